@@ -1,0 +1,15 @@
+# Turns shader files into a C++ source: one std::string_view per file, looked up
+# by file name. Run as: cmake -DOUT=... -DFILES="a|b" -P EmbedShaders.cmake
+string(REPLACE "|" ";" FILES "${FILES}")
+set(body "// Generated from shaders/ by cmake/EmbedShaders.cmake. Do not edit.\n")
+string(APPEND body "#include \"ShaderSources.h\"\n\nnamespace llum::shaders {\n")
+string(APPEND body "const std::vector<ShaderFile>& all() {\n    static const std::vector<ShaderFile> files = {\n")
+foreach(f IN LISTS FILES)
+  file(READ "${f}" text)
+  get_filename_component(name "${f}" NAME)
+  string(APPEND body "        {\"${name}\", R\"llumglsl(${text})llumglsl\"},\n")
+endforeach()
+string(APPEND body "    };\n    return files;\n}\n} // namespace llum::shaders\n")
+file(WRITE "${OUT}.tmp" "${body}")
+file(COPY_FILE "${OUT}.tmp" "${OUT}" ONLY_IF_DIFFERENT)
+file(REMOVE "${OUT}.tmp")

@@ -1,0 +1,30 @@
+#pragma once
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+namespace llum {
+
+enum class Projection { Perspective, Orthographic };
+
+/// The observer: view (SCA -> SCO) and projection matrices as glm::lookAt / glm::perspective /
+/// glm::ortho build them in the lecture's code.
+struct Camera {
+    glm::vec3 eye{0.0f, 0.0f, 3.0f};
+    glm::vec3 target{0.0f, 0.0f, 0.0f};
+    glm::vec3 up{0.0f, 1.0f, 0.0f};
+    Projection projection = Projection::Perspective;
+    float fovy = 60.0f;  ///< degrees, vertical (perspective)
+    float height = 2.0f; ///< view volume height (orthographic)
+    float near = 0.1f;
+    float far = 100.0f;
+
+    glm::mat4 view() const;
+    /// `aspect` is width / height of the image.
+    glm::mat4 proj(float aspect) const;
+};
+
+/// inverse(transpose(mat3(view * TG))): takes object-space normals to SCO.
+glm::mat3 normalMatrix(const glm::mat4& view, const glm::mat4& tg);
+
+} // namespace llum

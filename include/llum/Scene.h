@@ -1,0 +1,82 @@
+#pragma once
+
+#include "llum/Camera.h"
+#include "llum/Material.h"
+#include "llum/Mesh.h"
+#include "llum/Normals.h"
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace llum {
+
+enum class Shading { None, Flat, Gouraud, Phong };
+enum class Space { World, Eye };
+enum class SpecularModel { Phong, Blinn };
+enum class ProvokingVertex { Last, First };
+enum class NormalsMode { Vertex, Face, File };
+
+inline constexpr int MAX_LIGHTS = 8;
+
+struct Light {
+    bool directional = false;
+    glm::vec3 position{0.0f, 0.0f, 1.0f};  ///< point light (posFocus)
+    glm::vec3 direction{0.0f, 0.0f, 1.0f}; ///< towards the light, when directional
+    glm::vec3 color{1.0f, 1.0f, 1.0f};     ///< If
+    Space space = Space::World;
+    glm::vec3 attenuation{1.0f, 0.0f, 0.0f}; ///< c, l, q of 1 / (c + l d + q d^2)
+};
+
+/// Where an object's geometry comes from and how it is prepared; kept so that a viewer can
+/// change a parameter and rebuild.
+struct ObjectSpec {
+    std::string primitive;  ///< quad, cube, sphere, icosphere, torus, teapot; empty for a mesh
+    std::filesystem::path mesh; ///< resolved model path when primitive is empty
+    int subdivisions = 1;   ///< quad cells per side; icosphere levels (default 2 there)
+    int slices = 32, stacks = 16; ///< sphere
+    int rings = 48, sides = 24;   ///< torus
+    float majorRadius = 0.7f, minorRadius = 0.3f; ///< torus
+    int tessellation = 8;   ///< teapot
+    NormalsMode normals = NormalsMode::Vertex;
+    Weighting weighting = Weighting::Uniform;
+    std::optional<Material> material; ///< overrides the file's materials
+};
+
+struct Object {
+    ObjectSpec spec;
+    glm::mat4 transform{1.0f}; ///< TG
+    Mesh mesh;                 ///< ready to draw: normals and materials filled in
+};
+
+struct ImageSettings {
+    int width = 512;
+    int height = 512;
+    glm::vec3 background{0.0f, 0.0f, 0.0f};
+    int samples = 1;
+};
+
+inline constexpr int MAX_IMAGE_SIZE = 16384; ///< per side
+inline constexpr int MAX_SAMPLES = 16;
+
+struct Scene {
+    Camera camera;
+    glm::vec3 ambient{0.2f, 0.2f, 0.2f}; ///< Ia
+    std::vector<Light> lights;
+    Shading shading = Shading::Phong;
+    SpecularModel specular = SpecularModel::Phong;
+    bool twoSided = false;
+    ProvokingVertex provokingVertex = ProvokingVertex::Last;
+    std::vector<Object> objects;
+    ImageSettings image;
+};
+
+const char* toString(Shading s);
+/// Parses none|flat|gouraud|phong; throws UsageError otherwise.
+Shading parseShading(const std::string& s);
+
+} // namespace llum

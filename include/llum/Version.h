@@ -1,0 +1,5 @@
+#pragma once
+
+namespace llum {
+inline constexpr const char* VERSION = "0.1.0";
+}

@@ -1,0 +1,51 @@
+# The GLSL sources are real files in shaders/; they are embedded into the library at build time.
+set(LLUM_SHADER_FILES
+  ${PROJECT_SOURCE_DIR}/shaders/lighting.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/llum.vert
+  ${PROJECT_SOURCE_DIR}/shaders/llum.frag
+)
+string(REPLACE ";" "|" LLUM_SHADER_LIST "${LLUM_SHADER_FILES}")
+set(LLUM_SHADER_CPP ${CMAKE_CURRENT_BINARY_DIR}/ShaderSources.cpp)
+add_custom_command(OUTPUT ${LLUM_SHADER_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${LLUM_SHADER_CPP} "-DFILES=${LLUM_SHADER_LIST}"
+          -P ${PROJECT_SOURCE_DIR}/cmake/EmbedShaders.cmake
+  DEPENDS ${LLUM_SHADER_FILES} ${PROJECT_SOURCE_DIR}/cmake/EmbedShaders.cmake
+  COMMENT "Embedding shaders" VERBATIM)
+
+add_library(llum
+  core/Mesh.cpp
+  core/Normals.cpp
+  core/Primitives.cpp
+  core/Teapot.cpp
+  core/Camera.cpp
+  core/Scene.cpp
+  core/SceneParser.cpp
+  core/JsonLocator.cpp
+  core/Lighting.cpp
+  core/Image.cpp
+  io/AtomicFile.cpp
+  io/Png.cpp
+  io/ModelImport.cpp
+  io/ObjReader.cpp
+  io/AssimpReader.cpp
+  io/ObjExport.cpp
+  gl/Context.cpp
+  gl/Program.cpp
+  gl/Framebuffer.cpp
+  gl/GlRenderer.cpp
+  ${LLUM_SHADER_CPP}
+)
+add_library(llum::llum ALIAS llum)
+target_include_directories(llum
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/gl)
+target_link_libraries(llum
+  PUBLIC glm::glm
+  PRIVATE nlohmann_json::nlohmann_json assimp::assimp tinyobjloader::tinyobjloader
+          OpenGL::EGL PkgConfig::EPOXY PkgConfig::STB Threads::Threads)
+target_compile_options(llum PRIVATE -Wall -Wextra -Wpedantic)
+set_target_properties(llum PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+install(TARGETS llum EXPORT llumTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/llum DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,0 +1,29 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Tiers, told apart by name: *Test needs no GL, *GLTest needs a context (llvmpipe in CI),
+# CliTest drives the built `llum` binary. `ctest -E GLTest` runs where there is no GL.
+set(LLUM_TEST_ENV
+  "MESA_SHADER_CACHE_DIR=${CMAKE_BINARY_DIR}/mesa-shader-cache"
+  "LLUM_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data"
+  "LLUM_TEST_OUT=${CMAKE_BINARY_DIR}/test-output")
+
+function(llum_add_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE llum::llum GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+  target_compile_definitions(${name} PRIVATE
+    LLUM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    LLUM_TEST_OUT_DIR="${CMAKE_BINARY_DIR}/test-output"
+    LLUM_BINARY="$<TARGET_FILE:llum_cli>")
+  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_MODE PRE_TEST
+    PROPERTIES ENVIRONMENT "${LLUM_TEST_ENV}")
+endfunction()
+
+llum_add_test(MeshTest unit/MeshTest.cpp unit/NormalsTest.cpp unit/PrimitivesTest.cpp)
+llum_add_test(SceneTest unit/SceneParserTest.cpp unit/CameraTest.cpp)
+llum_add_test(IoTest unit/ModelImportTest.cpp unit/ObjExportTest.cpp unit/ImageTest.cpp)
+llum_add_test(LightingTest unit/LightingTest.cpp)
+llum_add_test(RendererGLTest gl/GlObjectsGLTest.cpp gl/GlRendererGLTest.cpp gl/GlTestUtil.cpp)
+llum_add_test(CliTest cli/CliTest.cpp cli/CliErrorsTest.cpp)
+add_dependencies(CliTest llum_cli)
