@@ -1,0 +1,36 @@
+// Fragment shader of every shading mode. PHONG lights here, per fragment, from the
+// interpolated N (normalised again: interpolation shortens it) and V in SCO.
+
+#if defined(SHADING_FLAT)
+flat in vec3 fcolor;
+flat in vec3 fcolorBack;
+#elif defined(SHADING_GOURAUD) || defined(SHADING_NONE)
+in vec3 fcolor;
+in vec3 fcolorBack;
+#elif defined(SHADING_PHONG)
+in vec3 NSCO;
+in vec3 VSCO;
+in vec3 fmatamb;
+in vec3 fmatdiff;
+in vec3 fmatspec;
+in float fmatshin;
+#endif
+
+out vec4 FragColor;
+
+void main()
+{
+#if defined(SHADING_PHONG)
+    vec3 N = normalize(NSCO);
+#ifdef TWO_SIDED
+    if (!gl_FrontFacing)
+        N = -N;
+#endif
+    FragColor = vec4(color_vertex(N, VSCO, fmatamb, fmatdiff, fmatspec, fmatshin), 1.0);
+#elif defined(SHADING_TRIVIAL)
+    FragColor = vec4(1.0);
+#else
+    // The unclamped interpolated colour; the framebuffer clamps it when it is written.
+    FragColor = vec4(gl_FrontFacing ? fcolor : fcolorBack, 1.0);
+#endif
+}

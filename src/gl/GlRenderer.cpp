@@ -1,1 +1,226 @@
-// placeholder
+#include "llum/GlRenderer.h"
+
+#include "Context.h"
+#include "Framebuffer.h"
+#include "GlObjects.h"
+#include "Program.h"
+#include "ShaderSources.h"
+
+#include "llum/Error.h"
+#include "llum/Lighting.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <array>
+#include <map>
+#include <optional>
+#include <tuple>
+
+namespace llum {
+
+namespace {
+
+// The lecture's attribute names, bound to fixed locations before linking.
+const std::vector<std::pair<std::string, GLuint>> ATTRIBUTES = {
+    {"vertex", 0}, {"normal", 1}, {"matamb", 2}, {"matdiff", 3}, {"matspec", 4}, {"matshin", 5}};
+
+std::string_view shaderFile(std::string_view name) {
+    for (const auto& f : shaders::all())
+        if (f.name == name)
+            return f.source;
+    throw GlError("llum was built without the shader " + std::string(name));
+}
+
+struct ProgramKey {
+    DrawMode mode;
+    Shading shading;
+    bool blinn;
+    bool twoSided;
+    auto operator<=>(const ProgramKey&) const = default;
+};
+
+// Uniform locations, looked up once per program after linking.
+struct Locations {
+    GLint proj, view, TG, normalMatrix, Ia, posFocus, If, attenuation, numLights;
+    explicit Locations(const gl::Program& p)
+        : proj(p.uniform("proj")), view(p.uniform("view")), TG(p.uniform("TG")),
+          normalMatrix(p.uniform("NormalMatrix")), Ia(p.uniform("Ia")),
+          posFocus(p.uniform("posFocus[0]")), If(p.uniform("If[0]")),
+          attenuation(p.uniform("attenuation[0]")), numLights(p.uniform("numLights")) {}
+};
+
+struct LitProgram {
+    gl::Program program;
+    Locations loc;
+};
+
+LitProgram buildProgram(const ProgramKey& key) {
+    std::string defines = "#version 330 core\n";
+    const char* mode = key.mode == DrawMode::Trivial     ? "SHADING_TRIVIAL"
+                       : key.shading == Shading::None    ? "SHADING_NONE"
+                       : key.shading == Shading::Flat    ? "SHADING_FLAT"
+                       : key.shading == Shading::Gouraud ? "SHADING_GOURAUD"
+                                                         : "SHADING_PHONG";
+    defines += std::string("#define ") + mode + "\n";
+    if (key.blinn)
+        defines += "#define BLINN\n";
+    if (key.twoSided)
+        defines += "#define TWO_SIDED\n";
+    const bool fragmentLights = key.mode == DrawMode::Scene && key.shading == Shading::Phong;
+    auto stage = [&](GLenum type, const char* file, bool lights) {
+        gl::StageSource s{type, {{"prelude", defines}}};
+        if (lights)
+            s.pieces.push_back({"lighting.glsl", std::string(shaderFile("lighting.glsl"))});
+        s.pieces.push_back({file, std::string(shaderFile(file))});
+        return s;
+    };
+    gl::Program p({stage(GL_VERTEX_SHADER, "llum.vert", !fragmentLights),
+                   stage(GL_FRAGMENT_SHADER, "llum.frag", fragmentLights)},
+                  ATTRIBUTES);
+    Locations loc(p);
+    return LitProgram{std::move(p), loc};
+}
+
+struct GpuObject {
+    gl::VertexArray vao;
+    std::array<gl::Buffer, 6> vbos;
+    gl::Buffer indices;
+    GLsizei indexCount = 0;
+};
+
+template <class T>
+void uploadAttribute(gl::Buffer& vbo, GLuint location, const std::vector<T>& data,
+                     GLint components) {
+    vbo = gl::Buffer::create();
+    glBindBuffer(GL_ARRAY_BUFFER, vbo.id());
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(T)), data.data(), GL_STATIC_DRAW);
+    glVertexAttribPointer(location, components, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glEnableVertexAttribArray(location);
+}
+
+} // namespace
+
+struct GlRenderer::Impl {
+    gl::HeadlessContext context;
+    std::map<ProgramKey, LitProgram> programs;
+    std::vector<GpuObject> objects;
+    std::optional<gl::RenderTarget> target;
+
+    LitProgram& program(const ProgramKey& key) {
+        auto it = programs.find(key);
+        if (it == programs.end())
+            it = programs.emplace(key, buildProgram(key)).first;
+        return it->second;
+    }
+};
+
+GlRenderer::GlRenderer() : impl_(std::make_unique<Impl>()) {}
+GlRenderer::~GlRenderer() = default;
+
+std::string GlRenderer::deviceName() const {
+    return impl_->context.description();
+}
+
+void GlRenderer::upload(const Scene& scene) {
+    impl_->objects.clear();
+    impl_->objects.reserve(scene.objects.size());
+    for (const Object& o : scene.objects) {
+        const Mesh& m = o.mesh;
+        if (m.normals.size() != m.vertexCount() || m.diffuse.size() != m.vertexCount())
+            throw Error("GlRenderer::upload(): an object's mesh has no normals or materials");
+        GpuObject g;
+        g.vao = gl::VertexArray::create();
+        glBindVertexArray(g.vao.id());
+        // One VBO per attribute, as in the lecture: vertex, normal, matamb, matdiff, matspec,
+        // matshin.
+        uploadAttribute(g.vbos[0], 0, m.positions, 3);
+        uploadAttribute(g.vbos[1], 1, m.normals, 3);
+        uploadAttribute(g.vbos[2], 2, m.ambient, 3);
+        uploadAttribute(g.vbos[3], 3, m.diffuse, 3);
+        uploadAttribute(g.vbos[4], 4, m.specular, 3);
+        uploadAttribute(g.vbos[5], 5, m.shininess, 1);
+        g.indices = gl::Buffer::create();
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.indices.id());
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(m.indices.size() * sizeof(std::uint32_t)),
+                     m.indices.data(), GL_STATIC_DRAW);
+        g.indexCount = GLsizei(m.indices.size());
+        glBindVertexArray(0);
+        impl_->objects.push_back(std::move(g));
+    }
+    if (glGetError() == GL_OUT_OF_MEMORY)
+        throw GlError("the driver ran out of memory uploading the scene's meshes");
+}
+
+void GlRenderer::draw(const Scene& scene, DrawMode mode) {
+    const ImageSettings& img = scene.image;
+    if (!impl_->target || impl_->target->width() != img.width ||
+        impl_->target->height() != img.height || impl_->target->samples() != img.samples)
+        impl_->target.emplace(img.width, img.height, img.samples);
+    impl_->target->bind();
+
+    glClearColor(img.background.r, img.background.g, img.background.b, 1.0f);
+    glClearDepth(1.0);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE); // both sides are drawn
+    if (img.samples > 1)
+        glEnable(GL_MULTISAMPLE);
+    glProvokingVertex(scene.provokingVertex == ProvokingVertex::Last ? GL_LAST_VERTEX_CONVENTION
+                                                                     : GL_FIRST_VERTEX_CONVENTION);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+    const ProgramKey key{mode, scene.shading, scene.specular == SpecularModel::Blinn,
+                         scene.twoSided};
+    LitProgram& lp = impl_->program(key);
+    const Locations& loc = lp.loc;
+    glUseProgram(lp.program.id());
+
+    const glm::mat4 view = scene.camera.view();
+    const glm::mat4 proj = scene.camera.proj(float(img.width) / float(img.height));
+    glUniformMatrix4fv(loc.proj, 1, GL_FALSE, glm::value_ptr(proj));
+    glUniformMatrix4fv(loc.view, 1, GL_FALSE, glm::value_ptr(view));
+    if (loc.Ia >= 0) {
+        const std::vector<EyeLight> lights = eyeLights(scene, view);
+        std::array<glm::vec4, MAX_LIGHTS> pos{};
+        std::array<glm::vec3, MAX_LIGHTS> color{}, att{};
+        for (std::size_t i = 0; i < lights.size() && i < MAX_LIGHTS; ++i) {
+            pos[i] = lights[i].position;
+            color[i] = lights[i].color;
+            att[i] = lights[i].attenuation;
+        }
+        glUniform3fv(loc.Ia, 1, glm::value_ptr(scene.ambient));
+        glUniform1i(loc.numLights, GLint(lights.size()));
+        glUniform4fv(loc.posFocus, MAX_LIGHTS, glm::value_ptr(pos[0]));
+        glUniform3fv(loc.If, MAX_LIGHTS, glm::value_ptr(color[0]));
+        glUniform3fv(loc.attenuation, MAX_LIGHTS, glm::value_ptr(att[0]));
+    }
+    const std::size_t n = std::min(scene.objects.size(), impl_->objects.size());
+    for (std::size_t i = 0; i < n; ++i) {
+        const glm::mat4& tg = scene.objects[i].transform;
+        glUniformMatrix4fv(loc.TG, 1, GL_FALSE, glm::value_ptr(tg));
+        if (loc.normalMatrix >= 0)
+            glUniformMatrix3fv(loc.normalMatrix, 1, GL_FALSE,
+                               glm::value_ptr(normalMatrix(view, tg)));
+        glBindVertexArray(impl_->objects[i].vao.id());
+        glDrawElements(GL_TRIANGLES, impl_->objects[i].indexCount, GL_UNSIGNED_INT, nullptr);
+    }
+    glBindVertexArray(0);
+}
+
+void GlRenderer::finish() {
+    glFinish();
+}
+
+Image GlRenderer::readback() {
+    if (!impl_->target)
+        throw Error("GlRenderer::readback(): nothing has been drawn");
+    return impl_->target->readback();
+}
+
+Image GlRenderer::render(const Scene& scene) {
+    upload(scene);
+    draw(scene);
+    return readback();
+}
+
+} // namespace llum

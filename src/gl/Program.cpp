@@ -1,1 +1,159 @@
-// placeholder
+#include "Program.h"
+
+#include "llum/Error.h"
+
+#include <algorithm>
+#include <cstring>
+#include <regex>
+#include <sstream>
+
+namespace llum::gl {
+
+namespace {
+
+const char* stageName(GLenum type) {
+    return type == GL_VERTEX_SHADER ? "vertex" : type == GL_FRAGMENT_SHADER ? "fragment" : "shader";
+}
+
+std::string infoLog(GLuint id, bool program) {
+    GLint len = 0;
+    program ? glGetProgramiv(id, GL_INFO_LOG_LENGTH, &len)
+            : glGetShaderiv(id, GL_INFO_LOG_LENGTH, &len);
+    std::string log(std::size_t(std::max(len, 1)), '\0');
+    program ? glGetProgramInfoLog(id, len, nullptr, log.data())
+            : glGetShaderInfoLog(id, len, nullptr, log.data());
+    log.resize(std::strlen(log.c_str()));
+    while (!log.empty() && (log.back() == '\n' || log.back() == ' '))
+        log.pop_back();
+    return log;
+}
+
+// The pieces are joined as they are: the driver's log counts lines from the start of the
+// whole text. Where it names a line ("0:14(3)" from Mesa, "0(14)" from NVIDIA), it is
+// rewritten as "piece:line" so the message points into the right file.
+struct PieceLines {
+    std::string name;
+    int first; // 1-based line of the joined text where the piece starts
+};
+
+std::string mapLog(const std::string& log, const std::vector<PieceLines>& pieces) {
+    static const std::regex lineRef(R"(\b0[:(](\d+)\)?(\((\d+)\))?)");
+    std::string out;
+    auto begin = log.cbegin();
+    for (std::smatch m; std::regex_search(begin, log.cend(), m, lineRef);
+         begin = m.suffix().first) {
+        out.append(begin, m[0].first);
+        const int line = std::stoi(m[1].str());
+        const PieceLines* p = &pieces.front();
+        for (const PieceLines& q : pieces)
+            if (q.first <= line)
+                p = &q;
+        out += p->name + ":" + std::to_string(line - p->first + 1);
+        if (m[3].matched)
+            out += ":" + m[3].str();
+    }
+    out.append(begin, log.cend());
+    return out;
+}
+
+std::string numberedSource(const StageSource& stage) {
+    std::ostringstream out;
+    for (const SourcePiece& piece : stage.pieces) {
+        out << "--- " << piece.name << "\n";
+        std::istringstream in(piece.text);
+        std::string line;
+        for (int n = 1; std::getline(in, line); ++n)
+            out << (n < 10     ? "   "
+                    : n < 100  ? "  "
+                    : n < 1000 ? " "
+                               : "")
+                << n << "  " << line << "\n";
+    }
+    return out.str();
+}
+
+Shader compile(const StageSource& stage) {
+    Shader shader(glCreateShader(stage.type));
+    std::string text;
+    std::vector<PieceLines> lines;
+    int line = 1;
+    for (const SourcePiece& piece : stage.pieces) {
+        lines.push_back({piece.name, line});
+        text += piece.text;
+        if (text.empty() || text.back() != '\n')
+            text += '\n';
+        line = int(std::count(text.begin(), text.end(), '\n')) + 1;
+    }
+    const GLchar* ptr = text.c_str();
+    glShaderSource(shader.id(), 1, &ptr, nullptr);
+    glCompileShader(shader.id());
+    GLint ok = GL_FALSE;
+    glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
+    if (ok != GL_TRUE)
+        throw GlError(std::string("the ") + stageName(stage.type) + " shader (" +
+                      stage.pieces.back().name + ") does not compile:\n" +
+                      mapLog(infoLog(shader.id(), false), lines) + "\n" + numberedSource(stage));
+    return shader;
+}
+
+} // namespace
+
+Program::Program(const std::vector<StageSource>& stages,
+                 const std::vector<std::pair<std::string, GLuint>>& attributeLocations)
+    : program_(ProgramObject::create()) {
+    std::vector<Shader> shaders;
+    for (const StageSource& s : stages) {
+        shaders.push_back(compile(s));
+        glAttachShader(program_.id(), shaders.back().id());
+    }
+    for (const auto& [name, location] : attributeLocations)
+        glBindAttribLocation(program_.id(), location, name.c_str());
+    glBindFragDataLocation(program_.id(), 0, "FragColor");
+    glLinkProgram(program_.id());
+    for (const Shader& s : shaders)
+        glDetachShader(program_.id(), s.id());
+    GLint ok = GL_FALSE;
+    glGetProgramiv(program_.id(), GL_LINK_STATUS, &ok);
+    if (ok != GL_TRUE) {
+        std::string names;
+        for (const StageSource& s : stages)
+            names += (names.empty() ? "" : " + ") + s.pieces.back().name;
+        throw GlError("the program " + names + " does not link:\n" + infoLog(program_.id(), true));
+    }
+
+    GLint count = 0, maxLen = 0;
+    glGetProgramiv(program_.id(), GL_ACTIVE_UNIFORMS, &count);
+    glGetProgramiv(program_.id(), GL_ACTIVE_UNIFORM_MAX_LENGTH, &maxLen);
+    std::string name(std::size_t(std::max(maxLen, 1)), '\0');
+    for (GLint i = 0; i < count; ++i) {
+        GLsizei len = 0;
+        GLint size = 0;
+        GLenum type = 0;
+        glGetActiveUniform(program_.id(), GLuint(i), maxLen, &len, &size, &type, name.data());
+        const std::string n(name.data(), std::size_t(len));
+        uniforms_[n] = glGetUniformLocation(program_.id(), n.c_str());
+    }
+    glGetProgramiv(program_.id(), GL_ACTIVE_ATTRIBUTES, &count);
+    glGetProgramiv(program_.id(), GL_ACTIVE_ATTRIBUTE_MAX_LENGTH, &maxLen);
+    name.assign(std::size_t(std::max(maxLen, 1)), '\0');
+    for (GLint i = 0; i < count; ++i) {
+        GLsizei len = 0;
+        GLint size = 0;
+        GLenum type = 0;
+        glGetActiveAttrib(program_.id(), GLuint(i), maxLen, &len, &size, &type, name.data());
+        const std::string n(name.data(), std::size_t(len));
+        attributes_[n] = glGetAttribLocation(program_.id(), n.c_str());
+    }
+}
+
+GLint Program::uniform(std::string_view name) const {
+    auto it = uniforms_.find(std::string(name));
+    return it == uniforms_.end() ? -1 : it->second;
+}
+
+GLint Program::attribute(std::string_view name) const {
+    auto it = attributes_.find(std::string(name));
+    return it == attributes_.end() ? -1 : it->second;
+}
+
+} // namespace llum::gl

@@ -1,0 +1,33 @@
+#pragma once
+
+#include "GlObjects.h"
+
+#include "llum/Image.h"
+
+namespace llum::gl {
+
+/// An offscreen RGBA8 colour + 24-bit depth target of a fixed size, multisampled when
+/// samples > 1 (resolved into a single-sample target on read back).
+class RenderTarget {
+  public:
+    /// Throws GlError if the driver cannot make the framebuffer (size or sample count).
+    RenderTarget(int width, int height, int samples);
+
+    int width() const { return width_; }
+    int height() const { return height_; }
+    int samples() const { return samples_; }
+
+    /// Binds the target for drawing and sets the viewport to its size.
+    void bind() const;
+    /// Resolves (when multisampled) and reads the colour back, row 0 at the top.
+    Image readback() const;
+
+  private:
+    int width_, height_, samples_;
+    Framebuffer fbo_;
+    Renderbuffer color_, depth_;
+    Framebuffer resolveFbo_;
+    Renderbuffer resolveColor_;
+};
+
+} // namespace llum::gl
