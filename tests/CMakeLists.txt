@@ -26,5 +26,5 @@ llum_add_test(IoTest unit/ModelImportTest.cpp unit/ObjExportTest.cpp unit/ImageT
 llum_add_test(LightingTest unit/LightingTest.cpp)
 llum_add_test(RendererGLTest gl/GlObjectsGLTest.cpp gl/GlRendererGLTest.cpp gl/GlTestUtil.cpp)
 target_link_libraries(RendererGLTest PRIVATE PkgConfig::EPOXY)
-llum_add_test(CliTest cli/CliTest.cpp cli/CliErrorsTest.cpp)
+llum_add_test(CliTest cli/CliTest.cpp cli/CliErrorsTest.cpp cli/CliRun.cpp)
 add_dependencies(CliTest llum_cli)

@@ -1,1 +1,110 @@
-// placeholder
+#include "Commands.h"
+#include "Options.h"
+
+#include "llum/GlRenderer.h"
+#include "llum/ModelImport.h"
+#include "llum/Normals.h"
+#include "llum/SceneLoader.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+namespace llum::cli {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n == 0 ? 0.0 : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Median time of `frames` frames, each drawn and waited for (glFinish), after one warm-up
+// frame that compiles the program.
+double frameMs(GlRenderer& r, const Scene& scene, DrawMode mode, int frames) {
+    r.draw(scene, mode);
+    r.finish();
+    std::vector<double> times;
+    for (int i = 0; i < frames; ++i) {
+        const auto t0 = Clock::now();
+        r.draw(scene, mode);
+        r.finish();
+        times.push_back(msSince(t0));
+    }
+    return median(times);
+}
+
+} // namespace
+
+void addBenchCommand(CLI::App& app, Action& run) {
+    struct Args {
+        std::string input;
+        int width = 800, height = 600, frames = 30;
+        bool json = false;
+    };
+    auto args = std::make_shared<Args>();
+    CLI::App* cmd = app.add_subcommand(
+        "bench", "Time loading, normals and frames in each shading mode on a model (headless)");
+    cmd->add_option("input", args->input, "model file")->required();
+    cmd->add_option("--width", args->width, "frame width")->capture_default_str()->check(CLI::Range(1, MAX_IMAGE_SIZE));
+    cmd->add_option("--height", args->height, "frame height")->capture_default_str()->check(CLI::Range(1, MAX_IMAGE_SIZE));
+    cmd->add_option("--frames", args->frames, "frames timed per mode")->capture_default_str()->check(CLI::Range(1, 100000));
+    cmd->add_flag("--json", args->json, "print one JSON object");
+    cmd->callback([args, &run] {
+        run = [args] {
+            auto t0 = Clock::now();
+            ImportedModel model = importModel(args->input);
+            const double loadMs = msSince(t0);
+            const std::size_t triangles = model.mesh.triangleCount();
+            t0 = Clock::now();
+            computeVertexNormals(model.mesh, Weighting::Uniform);
+            const double normalsMs = msSince(t0);
+
+            Scene scene = sceneForModel(args->input);
+            scene.image.width = args->width;
+            scene.image.height = args->height;
+            GlRenderer r;
+            r.upload(scene);
+            const Shading modes[] = {Shading::None, Shading::Flat, Shading::Gouraud,
+                                     Shading::Phong};
+            double ms[4];
+            for (int i = 0; i < 4; ++i) {
+                scene.shading = modes[i];
+                ms[i] = frameMs(r, scene, DrawMode::Scene, args->frames);
+            }
+            const double trivialMs = frameMs(r, scene, DrawMode::Trivial, args->frames);
+            if (args->json) {
+                std::printf("{\"model\": \"%s\", \"triangles\": %zu, \"vertices\": %zu, "
+                            "\"width\": %d, \"height\": %d, \"frames\": %d, \"load_ms\": %.3f, "
+                            "\"normals_ms\": %.3f, \"frame_ms\": {\"none\": %.3f, \"flat\": %.3f, "
+                            "\"gouraud\": %.3f, \"phong\": %.3f}, \"trivial_frame_ms\": %.3f, "
+                            "\"device\": \"%s\"}\n",
+                            args->input.c_str(), triangles, model.mesh.vertexCount(),
+                            args->width, args->height, args->frames, loadMs, normalsMs, ms[0],
+                            ms[1], ms[2], ms[3], trivialMs, r.deviceName().c_str());
+            } else {
+                std::printf("model      %s\ntriangles  %zu\nvertices   %zu\ndevice     %s\n"
+                            "load       %.2f ms\nnormals    %.2f ms\n"
+                            "frame %dx%d, median of %d:\n",
+                            args->input.c_str(), triangles, model.mesh.vertexCount(),
+                            r.deviceName().c_str(), loadMs, normalsMs, args->width, args->height,
+                            args->frames);
+                for (int i = 0; i < 4; ++i)
+                    std::printf("  %-8s %8.3f ms\n", toString(modes[i]), ms[i]);
+                std::printf("  %-8s %8.3f ms\n", "trivial", trivialMs);
+            }
+            return 0;
+        };
+    });
+}
+
+} // namespace llum::cli

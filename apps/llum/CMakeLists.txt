@@ -1,5 +1,6 @@
 add_executable(llum_cli
   main.cpp
+  Options.cpp
   RenderCommand.cpp
   NormalsCommand.cpp
   BenchCommand.cpp

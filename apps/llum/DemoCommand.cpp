@@ -1,1 +1,42 @@
-// placeholder
+#include "Commands.h"
+
+#include "llum/Error.h"
+#include "llum/GlRenderer.h"
+#include "llum/Image.h"
+#include "llum/SceneLoader.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+namespace llum::cli {
+
+void addDemoCommand(CLI::App& app, Action& run) {
+    auto out = std::make_shared<std::string>("llum-demo");
+    CLI::App* cmd = app.add_subcommand(
+        "demo", "Render the built-in default scene (a teapot on a square under a close light) "
+                "in the four shading modes and print the PNGs' paths");
+    cmd->add_option("--out", *out, "folder for the PNGs (created if missing)")->capture_default_str();
+    cmd->callback([out, &run] {
+        run = [out] {
+            namespace fs = std::filesystem;
+            std::error_code ec;
+            fs::create_directories(*out, ec);
+            if (ec)
+                throw IoError("cannot create the folder " + *out + ": " + ec.message());
+            Scene scene = defaultScene();
+            GlRenderer renderer;
+            renderer.upload(scene);
+            for (Shading s : {Shading::None, Shading::Flat, Shading::Gouraud, Shading::Phong}) {
+                scene.shading = s;
+                renderer.draw(scene);
+                const fs::path path = fs::path(*out) / (std::string("default-") + toString(s) + ".png");
+                writePng(renderer.readback(), path);
+                std::printf("%s\n", path.string().c_str());
+            }
+            return 0;
+        };
+    });
+}
+
+} // namespace llum::cli

@@ -1,1 +1,183 @@
-// placeholder
+// The CLI's working paths, driven through the binary.
+#include "cli/CliRun.h"
+
+#include "llum/Image.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+using namespace llum::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* BUNNY = "/usr/share/glmark2/models/bunny.obj";
+
+// Pixels that are not the (black) background.
+double coverage(const llum::Image& img) {
+    std::size_t lit = 0;
+    for (std::size_t i = 0; i < img.pixels.size(); i += 4)
+        lit += img.pixels[i] || img.pixels[i + 1] || img.pixels[i + 2];
+    return double(lit) / double(img.width * img.height);
+}
+
+int maxDiff(const llum::Image& a, const llum::Image& b) {
+    int m = 0;
+    for (std::size_t i = 0; i < a.pixels.size(); ++i)
+        m = std::max(m, std::abs(int(a.pixels[i]) - int(b.pixels[i])));
+    return m;
+}
+
+} // namespace
+
+TEST(Cli, VersionAndHelp) {
+    const RunResult v = runLlum({"--version"});
+    EXPECT_EQ(v.status, 0);
+    EXPECT_NE(v.out.find("llum 0.1.0"), std::string::npos) << v.out;
+    const RunResult h = runLlum({"--help"});
+    EXPECT_EQ(h.status, 0);
+    for (const char* sub : {"render", "normals", "bench", "demo"})
+        EXPECT_NE(h.out.find(sub), std::string::npos) << h.out;
+}
+
+TEST(Cli, RenderSceneWithCommandLineOverrides) {
+    const fs::path dir = freshDir("render-scene");
+    writeText(dir / "scene.json", R"({
+      "camera": { "eye": [0, 0, 2], "target": [0, 0, 0] },
+      "lights": [ { "position": [0, 0, 1] } ],
+      "shading": "phong",
+      "objects": [ { "primitive": "quad", "material": { "diffuse": [0.4, 0.6, 0.8] } } ],
+      "image": { "width": 40, "height": 40 }
+    })");
+    const fs::path out = dir / "out.png";
+    RunResult r = runLlum({"render", (dir / "scene.json").string(), "-o", out.string()});
+    ASSERT_EQ(r.status, 0) << r.err;
+    llum::Image img = llum::readPng(out);
+    EXPECT_EQ(img.width, 40);
+    EXPECT_EQ(img.height, 40);
+
+    // Overrides: size, and shading none shows kd unlit: round(255 * (0.4, 0.6, 0.8)).
+    r = runLlum({"render", (dir / "scene.json").string(), "-o", out.string(), "--width", "64",
+                 "--height", "32", "--shading", "none", "--samples", "4"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    img = llum::readPng(out);
+    EXPECT_EQ(img.width, 64);
+    EXPECT_EQ(img.height, 32);
+    const glm::u8vec4 c = img.at(32, 16);
+    EXPECT_EQ(int(c.r), 102);
+    EXPECT_EQ(int(c.g), 153);
+    EXPECT_EQ(int(c.b), 204);
+    EXPECT_EQ(int(c.a), 255);
+}
+
+TEST(Cli, RenderTheBunnyAloneInAllFourModes) {
+    if (!fs::exists(BUNNY))
+        GTEST_SKIP() << BUNNY << " is missing (Debian package glmark2-data)";
+    const fs::path dir = freshDir("bunny");
+    std::vector<llum::Image> images;
+    for (const char* mode : {"none", "flat", "gouraud", "phong"}) {
+        const fs::path out = dir / (std::string(mode) + ".png");
+        const RunResult r = runLlum({"render", BUNNY, "-o", out.string(), "--shading", mode,
+                                     "--width", "200", "--height", "150"});
+        ASSERT_EQ(r.status, 0) << r.err;
+        images.push_back(llum::readPng(out));
+        // Framed on its bounding sphere: the model fills a good part of the view, not all.
+        EXPECT_GT(coverage(images.back()), 0.15) << mode;
+        EXPECT_LT(coverage(images.back()), 0.9) << mode;
+    }
+    for (std::size_t i = 0; i < images.size(); ++i)
+        for (std::size_t j = i + 1; j < images.size(); ++j)
+            EXPECT_GT(maxDiff(images[i], images[j]), 10) << "modes " << i << " and " << j;
+}
+
+TEST(Cli, RenderModelsOfOtherFormats) {
+    const std::vector<std::string> models = {
+        "/usr/share/assimp/models/PLY/cube.ply",
+        "/usr/share/assimp/models/STL/Spider_ascii.stl",
+        "/usr/share/assimp/models/OFF/Wuson.off",
+        "/usr/share/glmark2/models/horse.3ds",
+        "/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb",
+    };
+    const fs::path dir = freshDir("formats");
+    for (const std::string& m : models) {
+        if (!fs::exists(m)) {
+            ADD_FAILURE() << m << " is missing (Debian packages assimp-testmodels, glmark2-data)";
+            continue;
+        }
+        const fs::path out = dir / (fs::path(m).stem().string() + ".png");
+        const RunResult r =
+            runLlum({"render", m, "-o", out.string(), "--width", "96", "--height", "96"});
+        ASSERT_EQ(r.status, 0) << m << ": " << r.err;
+        EXPECT_GT(coverage(llum::readPng(out)), 0.05) << m;
+    }
+}
+
+TEST(Cli, NormalsWritesOneNormalPerWeldedVertexOrPerCorner) {
+    const fs::path dir = freshDir("normals");
+    // A cube with 8 shared positions and 12 triangles, outward counter-clockwise.
+    writeText(dir / "cube.obj", "v -1 -1 -1\nv 1 -1 -1\nv 1 1 -1\nv -1 1 -1\n"
+                                "v -1 -1 1\nv 1 -1 1\nv 1 1 1\nv -1 1 1\n"
+                                "f 5 6 7\nf 5 7 8\nf 2 1 4\nf 2 4 3\nf 6 2 3\nf 6 3 7\n"
+                                "f 1 5 8\nf 1 8 4\nf 8 7 3\nf 8 3 4\nf 1 2 6\nf 1 6 5\n");
+    RunResult r = runLlum({"normals", (dir / "cube.obj").string(), "-o",
+                           (dir / "smooth.obj").string(), "--weighting", "angle"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::istringstream text(readText(dir / "smooth.obj"));
+    int v = 0, vn = 0, f = 0;
+    for (std::string line; std::getline(text, line);) {
+        std::istringstream in(line);
+        std::string tag;
+        in >> tag;
+        if (tag == "v") {
+            ++v;
+        } else if (tag == "vn") {
+            ++vn;
+            // Angle weighting at a cube corner: three faces, 90° each: (±1, ±1, ±1) / sqrt 3.
+            float x, y, z;
+            in >> x >> y >> z;
+            for (float c : {x, y, z})
+                EXPECT_NEAR(std::abs(c), 1 / std::sqrt(3.0f), 1e-6f) << line;
+        } else if (tag == "f") {
+            ++f;
+            std::string a;
+            for (int k = 0; k < 3; ++k) {
+                in >> a;
+                const std::size_t s = a.find("//");
+                ASSERT_NE(s, std::string::npos) << line;
+                EXPECT_EQ(a.substr(0, s), a.substr(s + 2)) << line; // welded: same index
+            }
+        }
+    }
+    EXPECT_EQ(v, 8);
+    EXPECT_EQ(vn, 8);
+    EXPECT_EQ(f, 12);
+
+    r = runLlum({"normals", (dir / "cube.obj").string(), "-o", (dir / "faces.obj").string(),
+                 "--normals", "face"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string faces = readText(dir / "faces.obj");
+    std::size_t vnFaces = 0;
+    for (std::size_t p = 0; (p = faces.find("\nvn ", p)) != std::string::npos; ++p)
+        ++vnFaces;
+    EXPECT_EQ(vnFaces, 36u); // one per corner
+}
+
+TEST(Cli, DemoRendersTheDefaultSceneInFourModesAndPrintsThePaths) {
+    const fs::path dir = freshDir("demo");
+    const RunResult r = runLlum({"demo", "--out", dir.string()});
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::istringstream lines(r.out);
+    int n = 0;
+    std::vector<llum::Image> images;
+    for (std::string line; std::getline(lines, line); ++n) {
+        ASSERT_TRUE(fs::exists(line)) << line;
+        images.push_back(llum::readPng(line));
+        EXPECT_GT(coverage(images.back()), 0.2) << line;
+    }
+    EXPECT_EQ(n, 4);
+    ASSERT_EQ(images.size(), 4u);
+    EXPECT_GT(maxDiff(images[2], images[3]), 20) << "gouraud and phong must differ";
+}

@@ -1,0 +1,18 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace llum::cli {
+
+/// Each subcommand registers its options on `app` and sets `run` to the action to take
+/// when it is the one given. An action returns the exit status.
+using Action = std::function<int()>;
+
+void addRenderCommand(CLI::App& app, Action& run);
+void addNormalsCommand(CLI::App& app, Action& run);
+void addBenchCommand(CLI::App& app, Action& run);
+void addDemoCommand(CLI::App& app, Action& run);
+
+} // namespace llum::cli

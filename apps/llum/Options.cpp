@@ -1,0 +1,39 @@
+#include "Options.h"
+
+#include "llum/Error.h"
+#include "llum/SceneLoader.h"
+
+namespace llum::cli {
+
+void ImageOptions::add(CLI::App& cmd) {
+    cmd.add_option("--shading", shading, "none, flat, gouraud or phong (overrides the scene)")
+        ->check(CLI::IsMember({"none", "flat", "gouraud", "phong"}));
+    cmd.add_option("--width", width, "image width in pixels");
+    cmd.add_option("--height", height, "image height in pixels");
+    cmd.add_option("--samples", samples, "MSAA samples per pixel (1 = off)");
+}
+
+void ImageOptions::apply(Scene& scene) const {
+    auto inRange = [](const char* name, std::optional<int> v, int lo, int hi) {
+        if (v && (*v < lo || *v > hi))
+            throw UsageError(std::string("--") + name + " must be between " + std::to_string(lo) +
+                             " and " + std::to_string(hi) + ", got " + std::to_string(*v));
+    };
+    inRange("width", width, 1, MAX_IMAGE_SIZE);
+    inRange("height", height, 1, MAX_IMAGE_SIZE);
+    inRange("samples", samples, 1, MAX_SAMPLES);
+    if (shading)
+        scene.shading = parseShading(*shading);
+    if (width)
+        scene.image.width = *width;
+    if (height)
+        scene.image.height = *height;
+    if (samples)
+        scene.image.samples = *samples;
+}
+
+Scene loadInput(const std::string& path) {
+    return isSceneFile(path) ? loadScene(path) : sceneForModel(path);
+}
+
+} // namespace llum::cli
