@@ -1,1 +1,26 @@
-// placeholder
+#include "llum/Camera.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+
+namespace llum {
+
+glm::mat4 Camera::view() const {
+    return glm::lookAt(eye, target, up);
+}
+
+glm::mat4 Camera::proj(float aspect) const {
+    if (projection == Projection::Orthographic) {
+        const float halfHeight = 0.5f * height;
+        const float halfWidth = halfHeight * aspect;
+        return glm::ortho(-halfWidth, halfWidth, -halfHeight, halfHeight, near, far);
+    }
+    return glm::perspective(glm::radians(fovy), aspect, near, far);
+}
+
+glm::mat3 normalMatrix(const glm::mat4& view, const glm::mat4& tg) {
+    return glm::inverse(glm::transpose(glm::mat3(view * tg)));
+}
+
+} // namespace llum
