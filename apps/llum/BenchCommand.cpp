@@ -65,11 +65,15 @@ void addBenchCommand(CLI::App& app, Action& run) {
             ImportedModel model = importModel(args->input);
             const double loadMs = msSince(t0);
             const std::size_t triangles = model.mesh.triangleCount();
+            const std::size_t vertices = model.mesh.vertexCount();
             t0 = Clock::now();
             computeVertexNormals(model.mesh, Weighting::Uniform);
             const double normalsMs = msSince(t0);
 
-            Scene scene = sceneForModel(args->input);
+            Object object;
+            object.spec.mesh = args->input;
+            object.mesh = std::move(model.mesh);
+            Scene scene = sceneForObject(std::move(object));
             scene.image.width = args->width;
             scene.image.height = args->height;
             GlRenderer r;
@@ -88,14 +92,14 @@ void addBenchCommand(CLI::App& app, Action& run) {
                             "\"normals_ms\": %.3f, \"frame_ms\": {\"none\": %.3f, \"flat\": %.3f, "
                             "\"gouraud\": %.3f, \"phong\": %.3f}, \"trivial_frame_ms\": %.3f, "
                             "\"device\": \"%s\"}\n",
-                            args->input.c_str(), triangles, model.mesh.vertexCount(),
+                            args->input.c_str(), triangles, vertices,
                             args->width, args->height, args->frames, loadMs, normalsMs, ms[0],
                             ms[1], ms[2], ms[3], trivialMs, r.deviceName().c_str());
             } else {
                 std::printf("model      %s\ntriangles  %zu\nvertices   %zu\ndevice     %s\n"
                             "load       %.2f ms\nnormals    %.2f ms\n"
                             "frame %dx%d, median of %d:\n",
-                            args->input.c_str(), triangles, model.mesh.vertexCount(),
+                            args->input.c_str(), triangles, vertices,
                             r.deviceName().c_str(), loadMs, normalsMs, args->width, args->height,
                             args->frames);
                 for (int i = 0; i < 4; ++i)

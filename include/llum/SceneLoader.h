@@ -24,6 +24,9 @@ Scene defaultScene();
 /// space), the default material unless the file has its own.
 Scene sceneForModel(const std::filesystem::path& model);
 
+/// The same framing around an object already built (its mesh ready to draw).
+Scene sceneForObject(Object object);
+
 /// (Re)builds `object.mesh` from `object.spec`: generates or loads, applies the material and
 /// computes normals as the spec says. Throws ParseError/IoError.
 void buildObject(Object& object);

@@ -177,8 +177,10 @@ Scene sceneForModel(const std::filesystem::path& model) {
     spec.mesh = model;
     spec.normals = NormalsMode::Vertex;
     spec.weighting = Weighting::Uniform;
-    Object object = makeObject(spec, glm::mat4(1.0f));
+    return sceneForObject(makeObject(spec, glm::mat4(1.0f)));
+}
 
+Scene sceneForObject(Object object) {
     Scene scene;
     const Sphere s = boundingSphere(object.mesh, object.transform);
     const float radius = s.radius > 0.0f && std::isfinite(s.radius) ? s.radius : 1.0f;
