@@ -1,1 +1,96 @@
-// placeholder
+#include "llum/AtomicFile.h"
+
+#include "llum/Error.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <random>
+#include <string>
+
+namespace llum {
+
+namespace {
+
+[[noreturn]] void fail(const std::filesystem::path& path, const std::string& what, int err) {
+    throw IoError(path.string() + ": " + what + ": " + std::strerror(err));
+}
+
+std::filesystem::path tempPathBeside(const std::filesystem::path& path) {
+    // pid + random: unique among concurrent writers of the same target; O_EXCL catches the rest.
+    static thread_local std::mt19937_64 rng{std::random_device{}()};
+    char suffix[40];
+    std::snprintf(suffix, sizeof suffix, ".tmp-%ld-%016llx", static_cast<long>(::getpid()),
+                  static_cast<unsigned long long>(rng()));
+    std::string name = ".";
+    name += path.filename().string();
+    name += suffix;
+    return path.parent_path() / name;
+}
+
+} // namespace
+
+void writeFileAtomically(const std::filesystem::path& path, std::string_view bytes) {
+    if (path.filename().empty())
+        throw IoError(path.string() + ": cannot write: the path names no file");
+
+    std::filesystem::path temp;
+    int fd = -1;
+    for (int attempt = 0; attempt < 16 && fd < 0; ++attempt) {
+        temp = tempPathBeside(path);
+        fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+        if (fd < 0 && errno != EEXIST)
+            fail(path, "cannot create a temporary file beside it", errno);
+    }
+    if (fd < 0)
+        fail(path, "cannot create a temporary file beside it", EEXIST);
+
+    // From here on every failure removes the temporary file; the target is never touched.
+    auto abandon = [&](const std::string& what, int err) {
+        if (fd >= 0)
+            ::close(fd);
+        ::unlink(temp.c_str());
+        fail(path, what, err);
+    };
+
+    // Keep the mode of a file being replaced (open() applied the umask to 0666 otherwise).
+    struct stat existing {};
+    if (::stat(path.c_str(), &existing) == 0 && S_ISREG(existing.st_mode))
+        ::fchmod(fd, existing.st_mode & 07777);
+
+    const char* data = bytes.data();
+    std::size_t left = bytes.size();
+    while (left > 0) {
+        const ssize_t n = ::write(fd, data, left);
+        if (n < 0) {
+            if (errno == EINTR)
+                continue;
+            abandon("cannot write", errno); // ENOSPC, EFBIG, EIO...
+        }
+        data += n;
+        left -= static_cast<std::size_t>(n);
+    }
+    // A full disk or a failing device may only show here (delayed allocation, NFS).
+    if (::fsync(fd) != 0)
+        abandon("cannot write (fsync)", errno);
+    const int closed = ::close(fd);
+    fd = -1;
+    if (closed != 0)
+        abandon("cannot write (close)", errno);
+    if (::rename(temp.c_str(), path.c_str()) != 0)
+        abandon("cannot replace it", errno);
+
+    // Make the rename itself durable; the file is already complete, so this is best effort.
+    const std::filesystem::path dir = path.parent_path().empty() ? "." : path.parent_path();
+    const int dirFd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (dirFd >= 0) {
+        ::fsync(dirFd);
+        ::close(dirFd);
+    }
+}
+
+} // namespace llum
