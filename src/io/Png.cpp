@@ -1,1 +1,62 @@
-// placeholder
+#include "llum/AtomicFile.h"
+#include "llum/Error.h"
+#include "llum/Image.h"
+
+// Debian's libstb carries the implementations: only the declarations are included here.
+#include <stb_image.h>
+#include <stb_image_write.h>
+
+#include <cassert>
+#include <cerrno>
+#include <climits>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <memory>
+#include <string>
+
+namespace llum {
+
+void writePng(const Image& image, const std::filesystem::path& path) {
+    assert(image.width > 0 && image.height > 0 &&
+           image.pixels.size() == std::size_t(image.width) * image.height * 4 &&
+           "writePng(): the image's size and pixels disagree");
+    std::string encoded;
+    auto append = [](void* context, void* data, int size) {
+        static_cast<std::string*>(context)->append(static_cast<const char*>(data),
+                                                   static_cast<std::size_t>(size));
+    };
+    if (!stbi_write_png_to_func(append, &encoded, image.width, image.height, 4, image.pixels.data(),
+                                image.width * 4))
+        throw IoError(path.string() + ": cannot encode the PNG (" + std::to_string(image.width) +
+                      "x" + std::to_string(image.height) + ")");
+    writeFileAtomically(path, encoded);
+}
+
+Image readPng(const std::filesystem::path& path) {
+    // Read the bytes ourselves so that a missing file says why (strerror), not just "can't fopen".
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        throw IoError(path.string() + ": cannot open: " + std::strerror(errno));
+    const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    if (in.bad())
+        throw IoError(path.string() + ": cannot read: " + std::strerror(errno));
+    if (bytes.size() > std::size_t(INT_MAX))
+        throw IoError(path.string() + ": cannot read image: the file is too large");
+
+    int w = 0, h = 0, channels = 0;
+    std::unique_ptr<stbi_uc, void (*)(void*)> data(
+        stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()),
+                              static_cast<int>(bytes.size()), &w, &h, &channels, 4),
+        stbi_image_free);
+    if (!data) {
+        const char* reason = stbi_failure_reason();
+        throw IoError(path.string() +
+                      ": cannot read image: " + (reason ? reason : "unknown error"));
+    }
+    Image image(w, h);
+    std::memcpy(image.pixels.data(), data.get(), image.pixels.size());
+    return image;
+}
+
+} // namespace llum
