@@ -1,1 +1,97 @@
-// placeholder
+#include "Readers.h"
+#include "llum/Error.h"
+
+#include <assimp/Importer.hpp>
+#include <assimp/config.h>
+#include <assimp/material.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <cstring>
+
+namespace llum::io {
+
+namespace {
+
+/// Sets `out` to the material of an Assimp mesh; false (and the default) for a stand-in.
+bool toMaterial(const aiMaterial* in, Material& out) {
+    out = Material::defaults();
+    if (!in)
+        return false;
+    // Loaders of formats without materials make one up: STL names it AI_DEFAULT_MATERIAL_NAME,
+    // PLY and OFF leave it unnamed (white or grey). Neither comes from the file; nor does
+    // glTF's unnamed default material.
+    aiString name;
+    if (in->Get(AI_MATKEY_NAME, name) != AI_SUCCESS || name.length == 0 ||
+        std::strcmp(name.C_Str(), AI_DEFAULT_MATERIAL_NAME) == 0)
+        return false;
+    // A key the file does not set keeps its documented default.
+    aiColor3D c;
+    if (in->Get(AI_MATKEY_COLOR_AMBIENT, c) == AI_SUCCESS)
+        out.ambient = {c.r, c.g, c.b};
+    if (in->Get(AI_MATKEY_COLOR_DIFFUSE, c) == AI_SUCCESS)
+        out.diffuse = {c.r, c.g, c.b};
+    if (in->Get(AI_MATKEY_COLOR_SPECULAR, c) == AI_SUCCESS)
+        out.specular = {c.r, c.g, c.b};
+    float shininess = 0.0f;
+    if (in->Get(AI_MATKEY_SHININESS, shininess) == AI_SUCCESS && shininess >= 0.0f)
+        out.shininess = shininess;
+    return true;
+}
+
+} // namespace
+
+ImportedModel readWithAssimp(const std::filesystem::path& path) {
+    const std::string name = path.string();
+    Assimp::Importer importer;
+    // SortByPType splits meshes by primitive type; this drops the points and lines.
+    importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
+                                aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+    // Never aiProcess_GenNormals / GenSmoothNormals: llum computes normals as the scene asks.
+    const aiScene* scene =
+        importer.ReadFile(name, aiProcess_Triangulate | aiProcess_PreTransformVertices |
+                                    aiProcess_SortByPType | aiProcess_JoinIdenticalVertices);
+    if (!scene)
+        throw ParseError(name + ": cannot import: " + oneLine(importer.GetErrorString()));
+
+    ImportedModel model;
+    bool everyMeshHasNormals = true;
+    for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+        const aiMesh* in = scene->mMeshes[m];
+        if (!in || !(in->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) || in->mNumFaces == 0)
+            continue;
+        Mesh part;
+        part.positions.reserve(in->mNumVertices);
+        for (unsigned v = 0; v < in->mNumVertices; ++v)
+            part.positions.emplace_back(in->mVertices[v].x, in->mVertices[v].y, in->mVertices[v].z);
+        if (in->HasNormals()) {
+            part.normals.reserve(in->mNumVertices);
+            for (unsigned v = 0; v < in->mNumVertices; ++v)
+                part.normals.emplace_back(in->mNormals[v].x, in->mNormals[v].y, in->mNormals[v].z);
+        } else {
+            everyMeshHasNormals = false;
+        }
+        part.indices.reserve(std::size_t(in->mNumFaces) * 3);
+        for (unsigned f = 0; f < in->mNumFaces; ++f) {
+            const aiFace& face = in->mFaces[f];
+            if (face.mNumIndices != 3)
+                continue;
+            part.indices.insert(part.indices.end(),
+                                {face.mIndices[0], face.mIndices[1], face.mIndices[2]});
+        }
+        Material material;
+        const aiMaterial* aiMat = in->mMaterialIndex < scene->mNumMaterials
+                                      ? scene->mMaterials[in->mMaterialIndex]
+                                      : nullptr;
+        model.hasFileMaterials = toMaterial(aiMat, material) || model.hasFileMaterials;
+        part.setMaterial(material);
+        model.mesh.append(part);
+    }
+    // Normals from some meshes only would leave holes: keep them only when all have them.
+    model.hasFileNormals = everyMeshHasNormals && !model.mesh.positions.empty();
+    if (!model.hasFileNormals)
+        model.mesh.normals.clear();
+    return model;
+}
+
+} // namespace llum::io
