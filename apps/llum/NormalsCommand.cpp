@@ -36,7 +36,8 @@ void addNormalsCommand(CLI::App& app, Action& run) {
             } else {
                 computeVertexNormals(model.mesh, args->weighting);
             }
-            writeObj(model.mesh, args->output);
+            writeObj(model.mesh, args->output,
+                     args->normals == "face" ? ObjNormals::PerCorner : ObjNormals::PerWeldedVertex);
             return 0;
         };
     });

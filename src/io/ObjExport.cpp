@@ -46,7 +46,7 @@ bool sameBits(const glm::vec3& a, const glm::vec3& b) {
 
 } // namespace
 
-std::string objText(const Mesh& mesh) {
+std::string objText(const Mesh& mesh, ObjNormals normals) {
     const std::size_t n = mesh.vertexCount();
     const bool withNormals = !mesh.normals.empty();
     assert((!withNormals || mesh.normals.size() == n) && "objText(): normals and positions differ");
@@ -61,7 +61,13 @@ std::string objText(const Mesh& mesh) {
         if (representative[weld[i]] == NONE)
             representative[weld[i]] = static_cast<std::uint32_t>(i);
     std::vector<std::uint32_t> normalSource; // vertex whose normal each `vn` writes
-    if (withNormals) {
+    const bool perCorner = withNormals && normals == ObjNormals::PerCorner;
+    if (perCorner) {
+        // Corners are numbered in face order; vnOf is unused.
+        normalSource.reserve(mesh.indices.size());
+        for (std::uint32_t v : mesh.indices)
+            normalSource.push_back(v);
+    } else if (withNormals) {
         // Chains of the vertices with a `vn` per welded position: nearly always one or a few.
         std::vector<std::uint32_t> firstAt(positionCount, NONE), next(n, NONE);
         normalSource.reserve(positionCount);
@@ -102,7 +108,7 @@ std::string objText(const Mesh& mesh) {
             if (withNormals) {
                 *p++ = '/';
                 *p++ = '/';
-                appendUint(p, vnOf[vertex] + 1);
+                appendUint(p, perCorner ? std::uint32_t(t + k + 1) : vnOf[vertex] + 1);
             }
         }
         *p++ = '\n';
@@ -111,8 +117,8 @@ std::string objText(const Mesh& mesh) {
     return out;
 }
 
-void writeObj(const Mesh& mesh, const std::filesystem::path& path) {
-    writeFileAtomically(path, objText(mesh));
+void writeObj(const Mesh& mesh, const std::filesystem::path& path, ObjNormals normals) {
+    writeFileAtomically(path, objText(mesh, normals));
 }
 
 } // namespace llum

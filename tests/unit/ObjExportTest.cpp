@@ -93,7 +93,7 @@ TEST(ObjExport, SmoothedCubeHasOneVnPerWeldedVertex) {
     EXPECT_EQ(text.rfind("# written by llum", 0), 0u);
 }
 
-TEST(ObjExport, FlatCubeHasOneVnPerFaceCorner) {
+TEST(ObjExport, FlatCubeSharesEqualNormalsOfAPositionByDefault) {
     Mesh m = importModel(fs::path(LLUM_TEST_DATA_DIR) / "cube.obj").mesh;
     const Mesh flat = expandFlat(m);
     ASSERT_EQ(flat.vertexCount(), 36u);
@@ -103,6 +103,31 @@ TEST(ObjExport, FlatCubeHasOneVnPerFaceCorner) {
     // share their normal at a shared corner, so it is written once: 8 * 3.
     EXPECT_EQ(c.vn, 24);
     EXPECT_EQ(c.f, 12);
+}
+
+TEST(ObjExport, FlatCubePerCornerHasOneVnPerTriangleCorner) {
+    // SPEC §4: `llum normals --normals face` writes one vn per corner: 12 triangles * 3.
+    const Mesh flat = expandFlat(importModel(fs::path(LLUM_TEST_DATA_DIR) / "cube.obj").mesh);
+    const std::string text = objText(flat, ObjNormals::PerCorner);
+    const Counts c = countLines(text);
+    EXPECT_EQ(c.v, 8);
+    EXPECT_EQ(c.vn, 36);
+    EXPECT_EQ(c.f, 12);
+    // Face t's corners use normals 3t+1, 3t+2, 3t+3.
+    std::istringstream in(text);
+    int t = 0;
+    for (std::string line; std::getline(in, line);) {
+        if (line.rfind("f ", 0) != 0)
+            continue;
+        std::istringstream f(line.substr(2));
+        for (int k = 1; k <= 3; ++k) {
+            std::string corner;
+            f >> corner;
+            EXPECT_EQ(corner.substr(corner.find("//") + 2), std::to_string(3 * t + k)) << line;
+        }
+        ++t;
+    }
+    EXPECT_EQ(t, 12);
 }
 
 TEST(ObjExport, RoundTripIsBitExact) {
