@@ -55,9 +55,15 @@ void addBenchCommand(CLI::App& app, Action& run) {
     CLI::App* cmd = app.add_subcommand(
         "bench", "Time loading, normals and frames in each shading mode on a model (headless)");
     cmd->add_option("input", args->input, "model file")->required();
-    cmd->add_option("--width", args->width, "frame width")->capture_default_str()->check(CLI::Range(1, MAX_IMAGE_SIZE));
-    cmd->add_option("--height", args->height, "frame height")->capture_default_str()->check(CLI::Range(1, MAX_IMAGE_SIZE));
-    cmd->add_option("--frames", args->frames, "frames timed per mode")->capture_default_str()->check(CLI::Range(1, 100000));
+    cmd->add_option("--width", args->width, "frame width")
+        ->capture_default_str()
+        ->check(CLI::Range(1, MAX_IMAGE_SIZE));
+    cmd->add_option("--height", args->height, "frame height")
+        ->capture_default_str()
+        ->check(CLI::Range(1, MAX_IMAGE_SIZE));
+    cmd->add_option("--frames", args->frames, "frames timed per mode")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 100000));
     cmd->add_flag("--json", args->json, "print one JSON object");
     cmd->callback([args, &run] {
         run = [args] {
@@ -92,16 +98,15 @@ void addBenchCommand(CLI::App& app, Action& run) {
                             "\"normals_ms\": %.3f, \"frame_ms\": {\"none\": %.3f, \"flat\": %.3f, "
                             "\"gouraud\": %.3f, \"phong\": %.3f}, \"trivial_frame_ms\": %.3f, "
                             "\"device\": \"%s\"}\n",
-                            args->input.c_str(), triangles, vertices,
-                            args->width, args->height, args->frames, loadMs, normalsMs, ms[0],
-                            ms[1], ms[2], ms[3], trivialMs, r.deviceName().c_str());
+                            args->input.c_str(), triangles, vertices, args->width, args->height,
+                            args->frames, loadMs, normalsMs, ms[0], ms[1], ms[2], ms[3], trivialMs,
+                            r.deviceName().c_str());
             } else {
                 std::printf("model      %s\ntriangles  %zu\nvertices   %zu\ndevice     %s\n"
                             "load       %.2f ms\nnormals    %.2f ms\n"
                             "frame %dx%d, median of %d:\n",
-                            args->input.c_str(), triangles, vertices,
-                            r.deviceName().c_str(), loadMs, normalsMs, args->width, args->height,
-                            args->frames);
+                            args->input.c_str(), triangles, vertices, r.deviceName().c_str(),
+                            loadMs, normalsMs, args->width, args->height, args->frames);
                 for (int i = 0; i < 4; ++i)
                     std::printf("  %-8s %8.3f ms\n", toString(modes[i]), ms[i]);
                 std::printf("  %-8s %8.3f ms\n", "trivial", trivialMs);

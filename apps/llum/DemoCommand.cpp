@@ -16,7 +16,8 @@ void addDemoCommand(CLI::App& app, Action& run) {
     CLI::App* cmd = app.add_subcommand(
         "demo", "Render the built-in default scene (a teapot on a square under a close light) "
                 "in the four shading modes and print the PNGs' paths");
-    cmd->add_option("--out", *out, "folder for the PNGs (created if missing)")->capture_default_str();
+    cmd->add_option("--out", *out, "folder for the PNGs (created if missing)")
+        ->capture_default_str();
     cmd->callback([out, &run] {
         run = [out] {
             namespace fs = std::filesystem;
@@ -30,7 +31,8 @@ void addDemoCommand(CLI::App& app, Action& run) {
             for (Shading s : {Shading::None, Shading::Flat, Shading::Gouraud, Shading::Phong}) {
                 scene.shading = s;
                 renderer.draw(scene);
-                const fs::path path = fs::path(*out) / (std::string("default-") + toString(s) + ".png");
+                const fs::path path =
+                    fs::path(*out) / (std::string("default-") + toString(s) + ".png");
                 writePng(renderer.readback(), path);
                 std::printf("%s\n", path.string().c_str());
             }

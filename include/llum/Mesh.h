@@ -15,12 +15,12 @@ namespace llum {
 /// have positions.size() entries once the mesh is ready to draw (normals may be empty before
 /// normals are computed).
 struct Mesh {
-    std::vector<glm::vec3> positions; ///< `vertex`
-    std::vector<glm::vec3> normals;   ///< `normal`, empty until computed or read
-    std::vector<glm::vec3> ambient;   ///< `matamb` (ka)
-    std::vector<glm::vec3> diffuse;   ///< `matdiff` (kd)
-    std::vector<glm::vec3> specular;  ///< `matspec` (ks)
-    std::vector<float> shininess;     ///< `matshin` (n)
+    std::vector<glm::vec3> positions;   ///< `vertex`
+    std::vector<glm::vec3> normals;     ///< `normal`, empty until computed or read
+    std::vector<glm::vec3> ambient;     ///< `matamb` (ka)
+    std::vector<glm::vec3> diffuse;     ///< `matdiff` (kd)
+    std::vector<glm::vec3> specular;    ///< `matspec` (ks)
+    std::vector<float> shininess;       ///< `matshin` (n)
     std::vector<std::uint32_t> indices; ///< three per triangle
 
     /// Optional: vertices with equal ids share one position of the source (an OBJ `v` index).

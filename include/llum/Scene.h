@@ -35,13 +35,13 @@ struct Light {
 /// Where an object's geometry comes from and how it is prepared; kept so that a viewer can
 /// change a parameter and rebuild.
 struct ObjectSpec {
-    std::string primitive;  ///< quad, cube, sphere, icosphere, torus, teapot; empty for a mesh
+    std::string primitive;      ///< quad, cube, sphere, icosphere, torus, teapot; empty for a mesh
     std::filesystem::path mesh; ///< resolved model path when primitive is empty
-    int subdivisions = 1;   ///< quad cells per side; icosphere levels (default 2 there)
-    int slices = 32, stacks = 16; ///< sphere
-    int rings = 48, sides = 24;   ///< torus
+    int subdivisions = 1;       ///< quad cells per side; icosphere levels (default 2 there)
+    int slices = 32, stacks = 16;                 ///< sphere
+    int rings = 48, sides = 24;                   ///< torus
     float majorRadius = 0.7f, minorRadius = 0.3f; ///< torus
-    int tessellation = 8;   ///< teapot
+    int tessellation = 8;                         ///< teapot
     NormalsMode normals = NormalsMode::Vertex;
     Weighting weighting = Weighting::Uniform;
     std::optional<Material> material; ///< overrides the file's materials

@@ -140,7 +140,7 @@ Scene defaultScene() {
     scene.image.background = {0.08f, 0.08f, 0.1f};
 
     Light light;
-    light.position = {0.4f, 1.3f, 0.9f}; // close above: a sharp highlight on floor and lid
+    light.position = {1.1f, 0.3f, -0.1f}; // close to the floor: a highlight between its corners
     light.space = Space::World;
     scene.lights.push_back(light);
 

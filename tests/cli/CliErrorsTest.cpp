@@ -34,8 +34,8 @@ RunResult renderFails(const std::string& name, const std::string& scene, int sta
                       const std::vector<std::string>& parts) {
     const fs::path dir = freshDir(name);
     writeText(dir / "scene.json", scene);
-    const RunResult r = runLlum({"render", (dir / "scene.json").string(), "-o",
-                                 (dir / "out.png").string()});
+    const RunResult r =
+        runLlum({"render", (dir / "scene.json").string(), "-o", (dir / "out.png").string()});
     expectError(r, status, parts);
     EXPECT_FALSE(fs::exists(dir / "out.png"));
     for (const auto& e : fs::directory_iterator(dir))
@@ -70,10 +70,11 @@ TEST(CliErrors, WrongTypeNamesTheKeyPath) {
 }
 
 TEST(CliErrors, NegativeShininessNamesTheKeyPath) {
-    renderFails("shininess",
-                "{\n  \"objects\": [\n    { \"primitive\": \"cube\" },\n"
-                "    { \"primitive\": \"quad\",\n      \"material\": { \"shininess\": -3 } }\n  ]\n}\n",
-                1, {"objects[1].material.shininess", "scene.json:5:"});
+    renderFails(
+        "shininess",
+        "{\n  \"objects\": [\n    { \"primitive\": \"cube\" },\n"
+        "    { \"primitive\": \"quad\",\n      \"material\": { \"shininess\": -3 } }\n  ]\n}\n",
+        1, {"objects[1].material.shininess", "scene.json:5:"});
 }
 
 TEST(CliErrors, NineLightsAreTooMany) {

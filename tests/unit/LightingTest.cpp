@@ -86,8 +86,8 @@ TEST(Lighting, LightBehindTheSurfaceGivesNoDiffuseAndNoSpecular) {
 
 TEST(Lighting, ShininessZeroDisablesSpecular) {
     const EyeLight l = point({0, 0, 0});
-    const LightTerms t = lightTerms({0, 0, -2}, {0, 0, 1}, material(0, 0.5f, 1, 0), l,
-                                    SpecularModel::Phong);
+    const LightTerms t =
+        lightTerms({0, 0, -2}, {0, 0, 1}, material(0, 0.5f, 1, 0), l, SpecularModel::Phong);
     EXPECT_EQ(t.specular, glm::vec3(0)); // not pow(x, 0) = 1
     EXPECT_NEAR(t.diffuse.r, 0.5f, EPS);
 }
@@ -101,8 +101,8 @@ TEST(Lighting, AmbientIsAddedOnceWithTwoLights) {
 
 TEST(Lighting, DirectionalLightIsNotAttenuated) {
     const EyeLight l{glm::vec4(0, 0, 1, 0), glm::vec3(1), glm::vec3(1, 1, 1)};
-    const LightTerms t = lightTerms({3, 2, -9}, {0, 0, 1}, material(0, 0.5f, 0, 8), l,
-                                    SpecularModel::Phong);
+    const LightTerms t =
+        lightTerms({3, 2, -9}, {0, 0, 1}, material(0, 0.5f, 0, 8), l, SpecularModel::Phong);
     EXPECT_NEAR(t.NdotL, 1, EPS);
     EXPECT_NEAR(t.diffuse.r, 0.5f, EPS);
 }
