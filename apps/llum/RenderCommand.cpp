@@ -4,6 +4,7 @@
 #include "llum/GlRenderer.h"
 #include "llum/Image.h"
 
+#include <future>
 #include <memory>
 
 namespace llum::cli {
@@ -22,10 +23,22 @@ void addRenderCommand(CLI::App& app, Action& run) {
     args->image.add(*cmd);
     cmd->callback([args, &run] {
         run = [args] {
-            Scene scene = loadInput(args->input);
-            args->image.apply(scene);
-            GlRenderer renderer;
-            writePng(renderer.render(scene), args->output);
+            // Reading the model and starting OpenGL (loading the driver) take about as long
+            // as each other: do both at once.
+            auto loading = std::async(std::launch::async, [args] {
+                Scene scene = loadInput(args->input);
+                args->image.apply(scene);
+                return scene;
+            });
+            std::unique_ptr<GlRenderer> renderer;
+            try {
+                renderer = std::make_unique<GlRenderer>();
+            } catch (...) {
+                loading.get(); // a bad input is the error to report, if there is one
+                throw;
+            }
+            const Scene scene = loading.get();
+            writePng(renderer->render(scene), args->output);
             return 0;
         };
     });

@@ -75,12 +75,16 @@ Image RenderTarget::readback() const {
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     Image image(width_, height_);
     const std::size_t row = std::size_t(width_) * 4;
-    std::vector<std::uint8_t> bottomUp(row * std::size_t(height_));
-    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, bottomUp.data());
+    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
     // OpenGL's row 0 is the bottom; the image's (and the PNG's) is the top.
-    for (int y = 0; y < height_; ++y)
-        std::memcpy(image.pixels.data() + std::size_t(y) * row,
-                    bottomUp.data() + std::size_t(height_ - 1 - y) * row, row);
+    std::vector<std::uint8_t> tmp(row);
+    for (int y = 0; y < height_ / 2; ++y) {
+        std::uint8_t* a = image.pixels.data() + std::size_t(y) * row;
+        std::uint8_t* b = image.pixels.data() + std::size_t(height_ - 1 - y) * row;
+        std::memcpy(tmp.data(), a, row);
+        std::memcpy(a, b, row);
+        std::memcpy(b, tmp.data(), row);
+    }
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
     return image;
 }

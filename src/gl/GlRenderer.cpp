@@ -36,17 +36,18 @@ struct ProgramKey {
     Shading shading;
     bool blinn;
     bool twoSided;
+    int lights;
     auto operator<=>(const ProgramKey&) const = default;
 };
 
 // Uniform locations, looked up once per program after linking.
 struct Locations {
-    GLint proj, view, TG, normalMatrix, Ia, posFocus, If, attenuation, numLights;
+    GLint proj, view, TG, normalMatrix, Ia, posFocus, If, attenuation;
     explicit Locations(const gl::Program& p)
         : proj(p.uniform("proj")), view(p.uniform("view")), TG(p.uniform("TG")),
           normalMatrix(p.uniform("NormalMatrix")), Ia(p.uniform("Ia")),
           posFocus(p.uniform("posFocus[0]")), If(p.uniform("If[0]")),
-          attenuation(p.uniform("attenuation[0]")), numLights(p.uniform("numLights")) {}
+          attenuation(p.uniform("attenuation[0]")) {}
 };
 
 struct LitProgram {
@@ -66,6 +67,7 @@ LitProgram buildProgram(const ProgramKey& key) {
         defines += "#define BLINN\n";
     if (key.twoSided)
         defines += "#define TWO_SIDED\n";
+    defines += "#define NUM_LIGHTS " + std::to_string(key.lights) + "\n";
     const bool fragmentLights = key.mode == DrawMode::Scene && key.shading == Shading::Phong;
     auto stage = [&](GLenum type, const char* file, bool lights) {
         gl::StageSource s{type, {{"prelude", defines}}};
@@ -169,8 +171,10 @@ void GlRenderer::draw(const Scene& scene, DrawMode mode) {
                                                                      : GL_FIRST_VERTEX_CONVENTION);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
-    const ProgramKey key{mode, scene.shading, scene.specular == SpecularModel::Blinn,
-                         scene.twoSided};
+    const int lightCount = int(std::min<std::size_t>(scene.lights.size(), MAX_LIGHTS));
+    const ProgramKey key{
+        mode, scene.shading, scene.specular == SpecularModel::Blinn, scene.twoSided,
+        mode == DrawMode::Trivial || scene.shading == Shading::None ? 0 : lightCount};
     LitProgram& lp = impl_->program(key);
     const Locations& loc = lp.loc;
     glUseProgram(lp.program.id());
@@ -179,20 +183,21 @@ void GlRenderer::draw(const Scene& scene, DrawMode mode) {
     const glm::mat4 proj = scene.camera.proj(float(img.width) / float(img.height));
     glUniformMatrix4fv(loc.proj, 1, GL_FALSE, glm::value_ptr(proj));
     glUniformMatrix4fv(loc.view, 1, GL_FALSE, glm::value_ptr(view));
-    if (loc.Ia >= 0) {
+    if (loc.Ia >= 0)
+        glUniform3fv(loc.Ia, 1, glm::value_ptr(scene.ambient));
+    if (key.lights > 0) {
         const std::vector<EyeLight> lights = eyeLights(scene, view);
         std::array<glm::vec4, MAX_LIGHTS> pos{};
         std::array<glm::vec3, MAX_LIGHTS> color{}, att{};
-        for (std::size_t i = 0; i < lights.size() && i < MAX_LIGHTS; ++i) {
+        for (int i = 0; i < key.lights; ++i) {
             pos[i] = lights[i].position;
             color[i] = lights[i].color;
-            att[i] = lights[i].attenuation;
+            // The shader attenuates every light; a directional one is not (SPEC §2).
+            att[i] = lights[i].position.w == 0.0f ? glm::vec3(1, 0, 0) : lights[i].attenuation;
         }
-        glUniform3fv(loc.Ia, 1, glm::value_ptr(scene.ambient));
-        glUniform1i(loc.numLights, GLint(lights.size()));
-        glUniform4fv(loc.posFocus, MAX_LIGHTS, glm::value_ptr(pos[0]));
-        glUniform3fv(loc.If, MAX_LIGHTS, glm::value_ptr(color[0]));
-        glUniform3fv(loc.attenuation, MAX_LIGHTS, glm::value_ptr(att[0]));
+        glUniform4fv(loc.posFocus, key.lights, glm::value_ptr(pos[0]));
+        glUniform3fv(loc.If, key.lights, glm::value_ptr(color[0]));
+        glUniform3fv(loc.attenuation, key.lights, glm::value_ptr(att[0]));
     }
     const std::size_t n = std::min(scene.objects.size(), impl_->objects.size());
     for (std::size_t i = 0; i < n; ++i) {

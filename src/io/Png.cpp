@@ -21,6 +21,9 @@ void writePng(const Image& image, const std::filesystem::path& path) {
     assert(image.width > 0 && image.height > 0 &&
            image.pixels.size() == std::size_t(image.width) * image.height * 4 &&
            "writePng(): the image's size and pixels disagree");
+    // stb tries all five PNG filters on every row by default; the "up" filter alone encodes
+    // llum's renders a third faster and about as small.
+    stbi_write_force_png_filter = 2;
     std::string encoded;
     auto append = [](void* context, void* data, int size) {
         static_cast<std::string*>(context)->append(static_cast<const char*>(data),
