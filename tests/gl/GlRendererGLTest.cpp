@@ -75,7 +75,7 @@ TEST(GlRenderer, ContextIsOpenGL33OrLater) {
 
 TEST(GlRenderer, PhongMatchesTheFormulaAtEveryPixelOfAQuadUnderACloseLight) {
     Scene s = quadScene(SIZE, 1, {0.2f, -0.1f, 0.6f});
-    const Image img = renderer().render(s);
+    const Image img = render(s);
     ASSERT_EQ(img.width, SIZE);
     int checked = 0;
     for (int y = 5; y < SIZE; y += 7)
@@ -93,9 +93,9 @@ TEST(GlRenderer, PhongMatchesTheFormulaAtEveryPixelOfAQuadUnderACloseLight) {
 
 TEST(GlRenderer, GouraudCentreIsTheInterpolatedVertexColourAndDarkerThanPhong) {
     Scene s = quadScene(SIZE, 1, {0, 0, 0.5f});
-    const Image phong = renderer().render(s);
+    const Image phong = render(s);
     s.shading = Shading::Gouraud;
-    const Image gouraud = renderer().render(s);
+    const Image gouraud = render(s);
     const int c = SIZE / 2;
     // The light is on the axis: the four corners get the same colour, so any interpolation of
     // them is that colour.
@@ -110,7 +110,7 @@ TEST(GlRenderer, GouraudCentreIsTheInterpolatedVertexColourAndDarkerThanPhong) {
 TEST(GlRenderer, GouraudInterpolatesTheVertexColoursAcrossEachTriangle) {
     Scene s = quadScene(SIZE, 2, {0.5f, 0.3f, 0.8f});
     s.shading = Shading::Gouraud;
-    const Image img = renderer().render(s);
+    const Image img = render(s);
     const Mesh& m = s.objects[0].mesh;
     int checked = 0;
     for (int y = 3; y < SIZE; y += 6)
@@ -137,7 +137,7 @@ TEST(GlRenderer, FlatGivesEachTriangleTheColourOfItsLastVertex) {
     for (ProvokingVertex pv : {ProvokingVertex::Last, ProvokingVertex::First}) {
         s.shading = Shading::Flat;
         s.provokingVertex = pv;
-        const Image img = renderer().render(s);
+        const Image img = render(s);
         const Mesh& m = s.objects[0].mesh;
         int checked = 0;
         for (int y = 2; y < SIZE; y += 3)
@@ -161,7 +161,7 @@ TEST(GlRenderer, FlatGivesEachTriangleTheColourOfItsLastVertex) {
 TEST(GlRenderer, NoneGivesTheDiffuseColourUnlit) {
     Scene s = quadScene(SIZE, 1, {0, 0, 0.5f});
     s.shading = Shading::None;
-    const Image img = renderer().render(s);
+    const Image img = render(s);
     EXPECT_PIXEL_NEAR(pixel(img, SIZE / 2, SIZE / 2), to8bit(materialOf(s).diffuse), 0);
     EXPECT_PIXEL_NEAR(pixel(img, 0, 0), to8bit(s.image.background), 0);
 }
@@ -169,21 +169,21 @@ TEST(GlRenderer, NoneGivesTheDiffuseColourUnlit) {
 TEST(GlRenderer, EyeSpaceLightMovesWithTheCameraAndWorldSpaceLightDoesNot) {
     Scene a = quadScene(SIZE, 1, {0, 0, 0.5f});
     const int c = SIZE / 2;
-    const glm::ivec3 before = pixel(renderer().render(a), c, c);
+    const glm::ivec3 before = pixel(render(a), c, c);
 
     // The same light, given in SCO: world (0,0,0.5) seen from eye (0,0,2) is (0,0,-1.5).
     Scene e = a;
     e.lights[0].space = Space::Eye;
     e.lights[0].position = {0, 0, -1.5f};
-    EXPECT_PIXEL_NEAR(pixel(renderer().render(e), c, c), before, 0);
+    EXPECT_PIXEL_NEAR(pixel(render(e), c, c), before, 0);
 
     // Move the camera sideways (looking straight ahead still).
     for (Scene* s : {&a, &e}) {
         s->camera.eye = {0.6f, 0, 2};
         s->camera.target = {0.6f, 0, 0};
     }
-    const glm::ivec3 worldAfter = pixel(renderer().render(a), c, c);
-    const glm::ivec3 eyeAfter = pixel(renderer().render(e), c, c);
+    const glm::ivec3 worldAfter = pixel(render(a), c, c);
+    const glm::ivec3 eyeAfter = pixel(render(e), c, c);
     EXPECT_PIXEL_NEAR(eyeAfter, before, PIXEL_FORMULA_TOLERANCE); // the highlight followed
     EXPECT_PIXEL_NEAR(worldAfter, to8bit(phongExpected(a, c, c, {0, 0, 1})),
                       PIXEL_FORMULA_TOLERANCE);
@@ -200,7 +200,7 @@ TEST(GlRenderer, NonUniformScaleIsLitCorrectlyThanksToTheNormalMatrix) {
     const glm::vec3 trueN = quadWorldNormal(s.objects[0]);
     const glm::vec3 wrongN = glm::normalize(glm::mat3(s.objects[0].transform) * glm::vec3(0, 0, 1));
     ASSERT_LT(glm::dot(trueN, wrongN), 0.9f); // the case does tell the two apart
-    const Image img = renderer().render(s);
+    const Image img = render(s);
     int checked = 0, distinguishing = 0;
     for (int y = 10; y < SIZE; y += 10)
         for (int x = 10; x < SIZE; x += 10) {
@@ -227,7 +227,7 @@ TEST(GlRenderer, NoSpecularWhereTheLightIsBehindTheSurface) {
     m.shininess = 1.0f;
     s.objects[0].spec.material = m;
     s.objects[0].mesh.setMaterial(m);
-    const Image img = renderer().render(s);
+    const Image img = render(s);
     const glm::ivec3 ambientOnly = to8bit(s.ambient * m.ambient);
     for (int x = SIZE / 2; x < SIZE - 25; x += 4) {
         const int y = SIZE / 2;
@@ -249,7 +249,7 @@ TEST(GlRenderer, ShininessZeroMeansNoSpecular) {
     m.shininess = 0.0f;
     s.objects[0].spec.material = m;
     s.objects[0].mesh.setMaterial(m);
-    const Image img = renderer().render(s);
+    const Image img = render(s);
     const int c = SIZE / 2;
     const glm::vec3 ambientDiffuse = s.ambient * m.ambient + m.diffuse; // N.L = 1, no specular
     EXPECT_PIXEL_NEAR(pixel(img, c, c), to8bit(ambientDiffuse), PIXEL_FORMULA_TOLERANCE);
@@ -267,7 +267,7 @@ TEST(GlRenderer, AmbientIsCountedOnceWithTwoLights) {
     m.specular = glm::vec3(0.1f);
     s.objects[0].spec.material = m;
     s.objects[0].mesh.setMaterial(m);
-    const Image img = renderer().render(s);
+    const Image img = render(s);
     for (int x : {30, 50, 70}) {
         const glm::vec3 once = phongExpected(s, x, 50, {0, 0, 1});
         EXPECT_PIXEL_NEAR(pixel(img, x, 50), to8bit(once), PIXEL_FORMULA_TOLERANCE);
@@ -295,7 +295,7 @@ TEST(GlRenderer, EightLightsDirectionalAttenuationAndBlinnFollowTheFormula) {
     }
     for (SpecularModel model : {SpecularModel::Phong, SpecularModel::Blinn}) {
         s.specular = model;
-        const Image img = renderer().render(s);
+        const Image img = render(s);
         for (int y = 20; y <= 80; y += 15)
             for (int x = 20; x <= 80; x += 15)
                 EXPECT_PIXEL_NEAR(pixel(img, x, y), to8bit(phongExpected(s, x, y, {0, 0, 1})),
@@ -307,7 +307,7 @@ TEST(GlRenderer, OrthographicCameraFollowsTheFormula) {
     Scene s = quadScene(SIZE, 1, {0.3f, 0.3f, 0.7f});
     s.camera.projection = Projection::Orthographic;
     s.camera.height = 2.5f;
-    const Image img = renderer().render(s);
+    const Image img = render(s);
     for (int y = 20; y <= 80; y += 20)
         for (int x = 20; x <= 80; x += 20)
             EXPECT_PIXEL_NEAR(pixel(img, x, y), to8bit(phongExpected(s, x, y, {0, 0, 1})),
@@ -321,13 +321,13 @@ TEST(GlRenderer, BackFaceKeepsItsNormalUnlessTwoSided) {
     s.camera.eye = {0, 0, -3};
     const int c = SIZE / 2;
     const Material& m = materialOf(s);
-    EXPECT_PIXEL_NEAR(pixel(renderer().render(s), c, c), to8bit(s.ambient * m.ambient),
+    EXPECT_PIXEL_NEAR(pixel(render(s), c, c), to8bit(s.ambient * m.ambient),
                       PIXEL_FORMULA_TOLERANCE);
     s.twoSided = true;
-    EXPECT_PIXEL_NEAR(pixel(renderer().render(s), c, c), to8bit(phongExpected(s, c, c, {0, 0, -1})),
+    EXPECT_PIXEL_NEAR(pixel(render(s), c, c), to8bit(phongExpected(s, c, c, {0, 0, -1})),
                       PIXEL_FORMULA_TOLERANCE);
     s.shading = Shading::Gouraud;
-    EXPECT_GT(pixel(renderer().render(s), c, c).r, to8bit(s.ambient * m.ambient).r + 30);
+    EXPECT_GT(pixel(render(s), c, c).r, to8bit(s.ambient * m.ambient).r + 30);
 }
 
 TEST(GlRenderer, DepthTestKeepsTheNearestSurface) {
@@ -343,16 +343,16 @@ TEST(GlRenderer, DepthTestKeepsTheNearestSurface) {
     // Drawn after the far quad and before it: the red one is in front either way.
     s.objects.push_back(front);
     const int c = SIZE / 2;
-    EXPECT_EQ(pixel(renderer().render(s), c, c), glm::ivec3(255, 0, 0));
+    EXPECT_EQ(pixel(render(s), c, c), glm::ivec3(255, 0, 0));
     std::swap(s.objects[0], s.objects[1]);
-    EXPECT_EQ(pixel(renderer().render(s), c, c), glm::ivec3(255, 0, 0));
+    EXPECT_EQ(pixel(render(s), c, c), glm::ivec3(255, 0, 0));
 }
 
 TEST(GlRenderer, MultisamplingKeepsInteriorPixels) {
     Scene s = quadScene(SIZE, 1, {0.2f, 0.1f, 0.6f});
-    const Image one = renderer().render(s);
+    const Image one = render(s);
     s.image.samples = 4;
-    const Image four = renderer().render(s);
+    const Image four = render(s);
     const int c = SIZE / 2;
     EXPECT_PIXEL_NEAR(pixel(four, c, c), pixel(one, c, c), PIXEL_FORMULA_TOLERANCE);
 }
@@ -362,7 +362,7 @@ TEST(GlRenderer, PngRowZeroIsTheTop) {
     Scene s = quadScene(SIZE, 1, {0, 0, 1});
     s.shading = Shading::None;
     s.objects[0].transform = glm::translate(glm::mat4(1), {0, 1.5f, 0});
-    const Image img = renderer().render(s);
+    const Image img = render(s);
     EXPECT_NE(pixel(img, SIZE / 2, 2), glm::ivec3(0));
     EXPECT_EQ(pixel(img, SIZE / 2, SIZE - 3), glm::ivec3(0));
 }

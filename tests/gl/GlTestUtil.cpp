@@ -4,6 +4,11 @@
 #include "llum/Primitives.h"
 
 #include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 
 #include <algorithm>
 #include <cmath>
@@ -13,6 +18,46 @@ namespace llum::test {
 GlRenderer& renderer() {
     static GlRenderer r;
     return r;
+}
+
+namespace {
+
+std::vector<Image>& renderedInThisTest() {
+    static std::vector<Image> images;
+    return images;
+}
+
+class KeepImagesOfFailures : public testing::EmptyTestEventListener {
+    void OnTestStart(const testing::TestInfo&) override { renderedInThisTest().clear(); }
+    void OnTestEnd(const testing::TestInfo& info) override {
+        if (!info.result()->Failed())
+            return;
+        const char* out = std::getenv("LLUM_TEST_OUT");
+        const std::filesystem::path dir =
+            std::filesystem::path(out ? out : LLUM_TEST_OUT_DIR) / "gl-failures";
+        std::filesystem::create_directories(dir);
+        int n = 0;
+        for (const Image& img : renderedInThisTest()) {
+            const auto path = dir / (std::string(info.test_suite_name()) + "." + info.name() + "-" +
+                                     std::to_string(n++) + ".png");
+            writePng(img, path);
+            std::printf("rendered image kept: %s\n", path.string().c_str());
+        }
+    }
+};
+
+const bool registered = [] {
+    testing::UnitTest::GetInstance()->listeners().Append(new KeepImagesOfFailures);
+    return true;
+}();
+
+} // namespace
+
+Image render(const Scene& scene) {
+    (void)registered;
+    Image img = renderer().render(scene);
+    renderedInThisTest().push_back(img);
+    return img;
 }
 
 glm::vec3 specFormula(const glm::vec3& P, const glm::vec3& N, const Material& m,

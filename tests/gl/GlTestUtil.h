@@ -13,6 +13,10 @@ namespace llum::test {
 /// One renderer (one EGL context) for the whole test binary.
 GlRenderer& renderer();
 
+/// Renders with renderer() and keeps the image: when the test fails, every image it
+/// rendered is written to $LLUM_TEST_OUT/gl-failures/<suite>.<test>-<n>.png.
+Image render(const Scene& scene);
+
 /// A light in SCO, for the test's own evaluation of SPEC §2.
 struct TestLight {
     glm::vec4 position; ///< w = 0: directional, xyz towards the light
