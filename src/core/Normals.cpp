@@ -9,11 +9,18 @@
 #include <bit>
 #include <cassert>
 #include <cmath>
-#include <cstring>
+#include <cstdint>
+#include <cstdlib>
 #include <limits>
+#include <new>
 #include <numbers>
+#include <optional>
 #include <thread>
 #include <unordered_map>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 namespace llum {
 
@@ -59,6 +66,57 @@ template <class F> void runParallel(unsigned threads, F&& fn) {
         th.join();
 }
 
+// Page faults on freshly allocated memory cost as much as the work here (several ms per MiB
+// with 4 KiB pages under a hypervisor), and every array is touched only a few times: large
+// arrays ask Linux for transparent huge pages. Advice only; elsewhere plain allocations.
+constexpr std::size_t HUGE_PAGE = std::size_t{2} << 20;
+
+void adviseHuge([[maybe_unused]] void* data, [[maybe_unused]] std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    const auto begin = reinterpret_cast<std::uintptr_t>(data);
+    const std::uintptr_t first = (begin + HUGE_PAGE - 1) & ~(HUGE_PAGE - 1);
+    const std::uintptr_t last = (begin + bytes) & ~(HUGE_PAGE - 1);
+    if (last > first)
+        madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+#endif
+}
+
+// Resizes an output vector whose memory is fresh, huge pages where they fit in it.
+template <class T> void resizeLarge(std::vector<T>& v, std::size_t n) {
+    if (v.capacity() < n && n * sizeof(T) >= 2 * HUGE_PAGE) {
+        std::vector<T>().swap(v);
+        v.reserve(n);
+        adviseHuge(v.data(), n * sizeof(T));
+    }
+    v.resize(n);
+}
+
+// An uninitialised scratch array of trivial T, aligned to huge pages when large.
+template <class T> class Scratch {
+  public:
+    explicit Scratch(std::size_t n) {
+        const std::size_t bytes = std::max<std::size_t>(1, n * sizeof(T));
+        if (bytes >= HUGE_PAGE) {
+            const std::size_t rounded = (bytes + HUGE_PAGE - 1) & ~(HUGE_PAGE - 1);
+            data_ = static_cast<T*>(std::aligned_alloc(HUGE_PAGE, rounded));
+            if (data_ != nullptr)
+                adviseHuge(data_, rounded);
+        } else {
+            data_ = static_cast<T*>(std::malloc(bytes));
+        }
+        if (data_ == nullptr)
+            throw std::bad_alloc();
+    }
+    Scratch(const Scratch&) = delete;
+    Scratch& operator=(const Scratch&) = delete;
+    ~Scratch() { std::free(data_); }
+    T* data() const { return data_; }
+    T& operator[](std::size_t i) const { return data_[i]; }
+
+  private:
+    T* data_ = nullptr;
+};
+
 // The triangle's cross product (twice its area along its normal) in double, or zero when
 // degenerate; `len` gets its length.
 glm::dvec3 crossOrZero(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, double& len) {
@@ -103,10 +161,10 @@ std::uint64_t hashKey(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
 // rep[i] = the smallest vertex index with the same position as vertex i. The vertices are
 // first scattered into hash buckets small enough that each bucket's table stays in cache,
 // then each bucket is resolved on its own: both steps run on all cores.
-std::vector<std::uint32_t> firstOccurrences(const std::vector<glm::vec3>& positions) {
+void firstOccurrences(const std::vector<glm::vec3>& positions, std::uint32_t* rep) {
     const std::size_t n = positions.size();
     const unsigned threads = workers(n, MIN_VERTICES_PER_THREAD);
-    const int bucketBits = std::clamp(static_cast<int>(std::bit_width(n / 4096)), 0, 12);
+    const int bucketBits = std::clamp(static_cast<int>(std::bit_width(n / 4096)), 0, 8);
     const std::size_t buckets = std::size_t{1} << bucketBits;
     auto bucketOf = [bucketBits](std::uint64_t h) {
         return bucketBits == 0 ? std::size_t{0} : static_cast<std::size_t>(h >> (64 - bucketBits));
@@ -137,7 +195,7 @@ std::vector<std::uint32_t> firstOccurrences(const std::vector<glm::vec3>& positi
         }
     }
     bucketStart[buckets] = running;
-    std::vector<Entry> entries(n);
+    Scratch<Entry> entries(n);
     runParallel(threads, [&](unsigned t) {
         std::size_t* next = offsets.data() + t * buckets;
         for (std::size_t i = chunkBegin(n, threads, t), e = chunkBegin(n, threads, t + 1); i < e;
@@ -147,7 +205,6 @@ std::vector<std::uint32_t> firstOccurrences(const std::vector<glm::vec3>& positi
         }
     });
 
-    std::vector<std::uint32_t> rep(n);
     runParallel(threads, [&](unsigned t) {
         std::vector<std::uint32_t> table;
         for (std::size_t b = chunkBegin(buckets, threads, t),
@@ -177,12 +234,11 @@ std::vector<std::uint32_t> firstOccurrences(const std::vector<glm::vec3>& positi
             }
         }
     });
-    return rep;
 }
 
-// Dense ids in order of first appearance from rep (rep[i] <= i, rep[rep[i]] == rep[i]).
-std::vector<std::uint32_t> denseIds(const std::vector<std::uint32_t>& rep, std::uint32_t& count) {
-    const std::size_t n = rep.size();
+// Dense ids in order of first appearance from rep (rep[i] <= i, rep[rep[i]] == rep[i]);
+// returns their count.
+std::uint32_t denseIds(const std::uint32_t* rep, std::size_t n, std::uint32_t* ids) {
     const unsigned threads = workers(n, MIN_VERTICES_PER_THREAD);
     std::vector<std::uint32_t> firsts(threads + 1, 0);
     runParallel(threads, [&](unsigned t) {
@@ -194,8 +250,6 @@ std::vector<std::uint32_t> denseIds(const std::vector<std::uint32_t>& rep, std::
     });
     for (unsigned t = 0; t < threads; ++t)
         firsts[t + 1] += firsts[t];
-    count = firsts[threads];
-    std::vector<std::uint32_t> ids(n);
     // Two passes: a later vertex's first occurrence may lie in another thread's chunk.
     runParallel(threads, [&](unsigned t) {
         std::uint32_t next = firsts[t];
@@ -210,14 +264,13 @@ std::vector<std::uint32_t> denseIds(const std::vector<std::uint32_t>& rep, std::
             if (rep[i] != i)
                 ids[i] = ids[rep[i]];
     });
-    return ids;
+    return firsts[threads];
 }
 
-// Dense ids from the mesh's own position ids, renumbered in order of first appearance.
-std::vector<std::uint32_t> renumber(const std::vector<std::uint32_t>& source,
-                                    std::uint32_t& count) {
+// Dense ids from the mesh's own position ids, renumbered in order of first appearance;
+// returns their count.
+std::uint32_t renumber(const std::vector<std::uint32_t>& source, std::uint32_t* ids) {
     const std::size_t n = source.size();
-    std::vector<std::uint32_t> ids(n);
     std::uint32_t next = 0;
     const std::uint32_t maxId = n == 0 ? 0 : *std::max_element(source.begin(), source.end());
     if (maxId <= 4 * n + 1024) {
@@ -236,8 +289,16 @@ std::vector<std::uint32_t> renumber(const std::vector<std::uint32_t>& source,
             ids[i] = it->second;
         }
     }
-    count = next;
-    return ids;
+    return next;
+}
+
+// weldIds into `ids` (positions.size() entries); returns the count.
+std::uint32_t weldInto(const Mesh& mesh, std::uint32_t* ids) {
+    if (!mesh.positionIds.empty())
+        return renumber(mesh.positionIds, ids);
+    Scratch<std::uint32_t> rep(mesh.positions.size());
+    firstOccurrences(mesh.positions, rep.data());
+    return denseIds(rep.data(), mesh.positions.size(), ids);
 }
 
 void checkIds(const Mesh& mesh) {
@@ -247,6 +308,28 @@ void checkIds(const Mesh& mesh) {
 }
 
 // ---- vertex normals ----------------------------------------------------------------------
+
+// atan2(y, x) for y >= 0, within 2e-7 of the true angle: Abramowitz & Stegun 4.4.49 (error
+// 2e-8 on [0, 1]) after folding the argument into [0, 1]. glibc's atan2 costs more than the
+// rest of the angle-weighted pass together.
+float angleOf(float y, float x) {
+    const float ax = std::abs(x);
+    const float lo = std::min(ax, y), hi = std::max(ax, y);
+    if (!(hi > 0.0f))
+        return 0.0f;
+    const float t = lo / hi;
+    const float s = t * t;
+    float r = 0.0028662257f;
+    for (float c : {-0.0161657367f, 0.0429096138f, -0.0752896400f, 0.1065626393f, -0.1420889944f,
+                    0.1999355085f, -0.3333314528f, 1.0f})
+        r = r * s + c;
+    r *= t;
+    if (y > ax)
+        r = std::numbers::pi_v<float> / 2 - r;
+    if (x < 0.0f)
+        r = std::numbers::pi_v<float> - r;
+    return r;
+}
 
 struct Sum {
     float x = 0.0f, y = 0.0f, z = 0.0f;
@@ -286,8 +369,9 @@ void accumulate(const Mesh& mesh, const std::uint32_t* group, Weighting weightin
             // atan2(|e1 x e2|, e1 . e2) is accurate for every angle; |e1 x e2| is 2 x area
             // at each corner, and the three angles sum to pi.
             const glm::dvec3 da(a), db(b), dc(c);
-            w[0] = std::atan2(len, glm::dot(db - da, dc - da));
-            w[1] = std::atan2(len, glm::dot(dc - db, da - db));
+            const auto l = static_cast<float>(len);
+            w[0] = angleOf(l, static_cast<float>(glm::dot(db - da, dc - da)));
+            w[1] = angleOf(l, static_cast<float>(glm::dot(dc - db, da - db)));
             w[2] = std::max(0.0, std::numbers::pi - w[0] - w[1]);
             break;
         }
@@ -337,9 +421,10 @@ std::vector<glm::vec3> faceNormals(const Mesh& mesh) {
 
 std::vector<std::uint32_t> weldIds(const Mesh& mesh, std::uint32_t& count) {
     checkIds(mesh);
-    if (!mesh.positionIds.empty())
-        return renumber(mesh.positionIds, count);
-    return denseIds(firstOccurrences(mesh.positions), count);
+    std::vector<std::uint32_t> ids;
+    resizeLarge(ids, mesh.positions.size());
+    count = weldInto(mesh, ids.data());
+    return ids;
 }
 
 void computeVertexNormals(Mesh& mesh, Weighting weighting) {
@@ -350,7 +435,7 @@ void computeVertexNormals(Mesh& mesh, Weighting weighting) {
            "computeVertexNormals(): index out of range; validate() the mesh first");
 
     // The mesh's own ids are used as they are when they are compact enough to index an array.
-    std::vector<std::uint32_t> welded;
+    std::optional<Scratch<std::uint32_t>> welded;
     const std::uint32_t* group = nullptr;
     std::uint32_t groups = 0;
     if (!mesh.positionIds.empty()) {
@@ -362,22 +447,23 @@ void computeVertexNormals(Mesh& mesh, Weighting weighting) {
         }
     }
     if (group == nullptr) {
-        welded = weldIds(mesh, groups);
-        group = welded.data();
+        welded.emplace(n);
+        groups = weldInto(mesh, welded->data());
+        group = welded->data();
     }
 
-    std::vector<Sum> sums(groups);
+    Scratch<Sum> sums(groups);
     const unsigned threads = workers(mesh.triangleCount(), MIN_TRIANGLES_PER_THREAD);
     // Each thread owns a range of groups and adds only to those: no locks, no per-thread
     // copies to merge, and the same result as one thread. In a mesh stored in a coherent
     // order each thread does little besides its own share.
     runParallel(threads, [&](unsigned t) {
-        accumulate(mesh, group, weighting,
-                   static_cast<std::uint32_t>(chunkBegin(groups, threads, t)),
-                   static_cast<std::uint32_t>(chunkBegin(groups, threads, t + 1)), sums.data());
+        const auto lo = static_cast<std::uint32_t>(chunkBegin(groups, threads, t));
+        const auto hi = static_cast<std::uint32_t>(chunkBegin(groups, threads, t + 1));
+        std::fill(sums.data() + lo, sums.data() + hi, Sum{});
+        accumulate(mesh, group, weighting, lo, hi, sums.data());
     });
-
-    mesh.normals.resize(n);
+    resizeLarge(mesh.normals, n);
     const unsigned vthreads = workers(n, MIN_VERTICES_PER_THREAD);
     runParallel(vthreads, [&](unsigned t) {
         for (std::size_t v = chunkBegin(n, vthreads, t), e = chunkBegin(n, vthreads, t + 1); v < e;
