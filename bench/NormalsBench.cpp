@@ -5,8 +5,10 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <random>
 
 namespace {
 
@@ -49,6 +51,24 @@ const llum::Mesh& soup() {
     return mesh;
 }
 
+// The grid's triangles in random order: the worst case for the threads' division of labour
+// (each thread owns a range of vertices and skips the triangles that do not touch it).
+const llum::Mesh& shuffled() {
+    static const llum::Mesh mesh = [] {
+        llum::Mesh m = grid();
+        std::vector<std::uint32_t> order(m.triangleCount());
+        std::iota(order.begin(), order.end(), 0u);
+        std::shuffle(order.begin(), order.end(), std::mt19937(12345));
+        std::vector<std::uint32_t> indices(m.indices.size());
+        for (std::size_t f = 0; f < order.size(); ++f)
+            for (int k = 0; k < 3; ++k)
+                indices[3 * f + k] = m.indices[3 * order[f] + k];
+        m.indices = std::move(indices);
+        return m;
+    }();
+    return mesh;
+}
+
 void weld(benchmark::State& state, const llum::Mesh& mesh) {
     std::uint32_t count = 0;
     for (auto _ : state) {
@@ -66,6 +86,18 @@ void normals(benchmark::State& state, const llum::Mesh& source, llum::Weighting 
         benchmark::DoNotOptimize(mesh.normals.data());
     }
     state.counters["triangles"] = static_cast<double>(mesh.triangleCount());
+}
+
+// As a freshly loaded mesh sees it: the output array is allocated (and faulted in) each time.
+void BM_NormalsUniformFreshOutput(benchmark::State& state) {
+    llum::Mesh mesh = grid();
+    for (auto _ : state) {
+        state.PauseTiming();
+        std::vector<glm::vec3>().swap(mesh.normals);
+        state.ResumeTiming();
+        llum::computeVertexNormals(mesh, llum::Weighting::Uniform);
+        benchmark::DoNotOptimize(mesh.normals.data());
+    }
 }
 
 void BM_WeldByPosition(benchmark::State& s) {
@@ -92,6 +124,9 @@ void BM_NormalsAngleByPosition(benchmark::State& s) {
 void BM_NormalsUniformSoup(benchmark::State& s) {
     normals(s, soup(), llum::Weighting::Uniform);
 }
+void BM_NormalsUniformShuffled(benchmark::State& s) {
+    normals(s, shuffled(), llum::Weighting::Uniform);
+}
 
 } // namespace
 
@@ -103,3 +138,5 @@ BENCHMARK(BM_NormalsUniformByPositionIds)->Unit(benchmark::kMillisecond)->UseRea
 BENCHMARK(BM_NormalsAreaByPosition)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_NormalsAngleByPosition)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_NormalsUniformSoup)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_NormalsUniformFreshOutput)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_NormalsUniformShuffled)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -379,7 +379,7 @@ void accumulate(const Mesh& mesh, const std::uint32_t* group, Weighting weightin
         for (int k = 0; k < 3; ++k) {
             if (!mine[k])
                 continue;
-            Sum& s = sums[g[k]];
+            Sum& s = sums[lo + g[k]];
             s.x += static_cast<float>(unit.x * w[k]);
             s.y += static_cast<float>(unit.y * w[k]);
             s.z += static_cast<float>(unit.z * w[k]);

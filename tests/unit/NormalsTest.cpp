@@ -247,11 +247,29 @@ TEST(Weld, LargeTriangleSoupWeldsLikeAMap) {
 }
 
 TEST(VertexNormals, FineSphereNormalsApproachThePosition) {
-    Mesh s = llum::makeIcosphere(5); // 20480 triangles
-    for (Weighting w : ALL_WEIGHTINGS) {
-        llum::computeVertexNormals(s, w);
-        for (std::size_t v = 0; v < s.vertexCount(); ++v)
-            ASSERT_GT(glm::dot(s.normals[v], s.positions[v]), 0.9999f);
+    // 20480 triangles run on one thread, 81920 on several: both must give the sphere's normal.
+    for (int level : {5, 6}) {
+        Mesh s = llum::makeIcosphere(level);
+        for (Weighting w : ALL_WEIGHTINGS) {
+            llum::computeVertexNormals(s, w);
+            for (std::size_t v = 0; v < s.vertexCount(); ++v)
+                ASSERT_GT(glm::dot(s.normals[v], s.positions[v]), 0.9999f)
+                    << "level " << level << " vertex " << v;
+        }
+    }
+}
+
+TEST(VertexNormals, LargeSoupWeldsIntoTheSmoothSphere) {
+    // Three vertices per triangle (245760 of them): the weld (multi-threaded here) must join
+    // them back into the sphere, and the result must equal the indexed sphere's.
+    Mesh indexed = llum::makeIcosphere(6);
+    Mesh soup = llum::expandFlat(indexed);
+    soup.normals.clear();
+    llum::computeVertexNormals(indexed, Weighting::Uniform);
+    llum::computeVertexNormals(soup, Weighting::Uniform);
+    for (std::size_t c = 0; c < soup.vertexCount(); ++c) {
+        const glm::vec3 expected = indexed.normals[indexed.indices[c]];
+        ASSERT_NEAR(glm::dot(soup.normals[c], expected), 1.0f, 1e-5f) << "corner " << c;
     }
 }
 
