@@ -28,3 +28,4 @@ llum_add_test(RendererGLTest gl/GlObjectsGLTest.cpp gl/GlRendererGLTest.cpp gl/G
 target_link_libraries(RendererGLTest PRIVATE PkgConfig::EPOXY)
 llum_add_test(CliTest cli/CliTest.cpp cli/CliErrorsTest.cpp cli/CliRun.cpp)
 add_dependencies(CliTest llum_cli)
+target_link_libraries(CliTest PRIVATE nlohmann_json::nlohmann_json)

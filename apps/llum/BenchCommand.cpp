@@ -6,8 +6,11 @@
 #include "llum/Normals.h"
 #include "llum/SceneLoader.h"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <vector>
@@ -41,6 +44,18 @@ double frameMs(GlRenderer& r, const Scene& scene, DrawMode mode, int frames) {
         times.push_back(msSince(t0));
     }
     return median(times);
+}
+
+// Frames drawn back to back with one glFinish at the end, as a frame-rate counter sees them:
+// the driver may prepare a frame while it rasterises the previous one.
+double pipelinedMs(GlRenderer& r, const Scene& scene, int frames) {
+    r.draw(scene);
+    r.finish();
+    const auto t0 = Clock::now();
+    for (int i = 0; i < frames; ++i)
+        r.draw(scene);
+    r.finish();
+    return msSince(t0) / frames;
 }
 
 } // namespace
@@ -92,23 +107,38 @@ void addBenchCommand(CLI::App& app, Action& run) {
                 ms[i] = frameMs(r, scene, DrawMode::Scene, args->frames);
             }
             const double trivialMs = frameMs(r, scene, DrawMode::Trivial, args->frames);
+            double pipelined[4];
+            for (int i = 0; i < 4; ++i) {
+                scene.shading = modes[i];
+                pipelined[i] = pipelinedMs(r, scene, args->frames);
+            }
             if (args->json) {
-                std::printf("{\"model\": \"%s\", \"triangles\": %zu, \"vertices\": %zu, "
-                            "\"width\": %d, \"height\": %d, \"frames\": %d, \"load_ms\": %.3f, "
-                            "\"normals_ms\": %.3f, \"frame_ms\": {\"none\": %.3f, \"flat\": %.3f, "
-                            "\"gouraud\": %.3f, \"phong\": %.3f}, \"trivial_frame_ms\": %.3f, "
-                            "\"device\": \"%s\"}\n",
-                            args->input.c_str(), triangles, vertices, args->width, args->height,
-                            args->frames, loadMs, normalsMs, ms[0], ms[1], ms[2], ms[3], trivialMs,
-                            r.deviceName().c_str());
+                const auto r3 = [](double v) { return std::round(v * 1000.0) / 1000.0; };
+                nlohmann::ordered_json j;
+                j["model"] = args->input;
+                j["triangles"] = triangles;
+                j["vertices"] = vertices;
+                j["width"] = args->width;
+                j["height"] = args->height;
+                j["frames"] = args->frames;
+                j["device"] = r.deviceName();
+                j["load_ms"] = r3(loadMs);
+                j["normals_ms"] = r3(normalsMs);
+                for (int i = 0; i < 4; ++i) {
+                    j["frame_ms"][toString(modes[i])] = r3(ms[i]);
+                    j["pipelined_frame_ms"][toString(modes[i])] = r3(pipelined[i]);
+                }
+                j["trivial_frame_ms"] = r3(trivialMs);
+                std::printf("%s\n", j.dump().c_str());
             } else {
                 std::printf("model      %s\ntriangles  %zu\nvertices   %zu\ndevice     %s\n"
                             "load       %.2f ms\nnormals    %.2f ms\n"
-                            "frame %dx%d, median of %d:\n",
+                            "frame %dx%d       median of %d (each finished) | back to back\n",
                             args->input.c_str(), triangles, vertices, r.deviceName().c_str(),
                             loadMs, normalsMs, args->width, args->height, args->frames);
                 for (int i = 0; i < 4; ++i)
-                    std::printf("  %-8s %8.3f ms\n", toString(modes[i]), ms[i]);
+                    std::printf("  %-8s %8.3f ms          | %8.3f ms\n", toString(modes[i]), ms[i],
+                                pipelined[i]);
                 std::printf("  %-8s %8.3f ms\n", "trivial", trivialMs);
             }
             return 0;

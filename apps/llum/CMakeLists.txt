@@ -7,6 +7,6 @@ add_executable(llum_cli
   DemoCommand.cpp
 )
 set_target_properties(llum_cli PROPERTIES OUTPUT_NAME llum RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(llum_cli PRIVATE llum::llum CLI11::CLI11)
+target_link_libraries(llum_cli PRIVATE llum::llum CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(llum_cli PRIVATE -Wall -Wextra)
 install(TARGETS llum_cli EXPORT llumTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

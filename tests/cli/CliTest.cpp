@@ -4,6 +4,7 @@
 #include "llum/Image.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <filesystem>
@@ -180,4 +181,17 @@ TEST(Cli, DemoRendersTheDefaultSceneInFourModesAndPrintsThePaths) {
     EXPECT_EQ(n, 4);
     ASSERT_EQ(images.size(), 4u);
     EXPECT_GT(maxDiff(images[2], images[3]), 20) << "gouraud and phong must differ";
+}
+
+TEST(Cli, BenchJsonHasTheSpecifiedKeys) {
+    // tests/data/pyramid.ply: a square base (2 triangles) and 4 sides.
+    const RunResult r = runLlum({"bench", std::string(LLUM_TEST_DATA_DIR) + "/pyramid.ply",
+                                 "--json", "--frames", "3", "--width", "64", "--height", "64"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j.at("triangles").get<int>(), 6);
+    for (const char* key : {"load_ms", "normals_ms", "trivial_frame_ms"})
+        EXPECT_GE(j.at(key).get<double>(), 0.0) << key;
+    for (const char* mode : {"none", "flat", "gouraud", "phong"})
+        EXPECT_GT(j.at("frame_ms").at(mode).get<double>(), 0.0) << mode;
 }
