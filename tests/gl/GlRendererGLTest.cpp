@@ -66,6 +66,26 @@ int containingTriangle(const Mesh& m, glm::vec2 p, glm::vec3& bary) {
     return -1;
 }
 
+// Calls fn(x, y, triangle, barycentrics) for every `step`-th pixel that sees the quad well
+// inside one of its triangles; returns how many.
+template <class F> int forEachTrianglePixel(const Scene& s, int first, int step, F&& fn) {
+    int count = 0;
+    for (int y = first; y < SIZE; y += step)
+        for (int x = first; x < SIZE; x += step) {
+            QuadHit hit;
+            glm::vec3 w;
+            if (!hitQuad(s, s.objects[0], x, y, hit))
+                continue;
+            const int t = containingTriangle(s.objects[0].mesh, hit.local, w);
+            if (t < 0)
+                continue;
+            SCOPED_TRACE(testing::Message() << "pixel " << x << "," << y);
+            fn(x, y, t, w);
+            ++count;
+        }
+    return count;
+}
+
 } // namespace
 
 TEST(GlRenderer, ContextIsOpenGL33OrLater) {
@@ -112,23 +132,12 @@ TEST(GlRenderer, GouraudInterpolatesTheVertexColoursAcrossEachTriangle) {
     s.shading = Shading::Gouraud;
     const Image img = render(s);
     const Mesh& m = s.objects[0].mesh;
-    int checked = 0;
-    for (int y = 3; y < SIZE; y += 6)
-        for (int x = 3; x < SIZE; x += 6) {
-            QuadHit hit;
-            glm::vec3 w;
-            if (!hitQuad(s, s.objects[0], x, y, hit))
-                continue;
-            const int t = containingTriangle(m, hit.local, w);
-            if (t < 0)
-                continue;
-            glm::vec3 c(0);
-            for (int k = 0; k < 3; ++k)
-                c += w[k] * vertexExpected(s, m.positions[m.indices[3 * t + k]]);
-            SCOPED_TRACE(testing::Message() << "pixel " << x << "," << y);
-            EXPECT_PIXEL_NEAR(pixel(img, x, y), to8bit(c), PIXEL_FORMULA_TOLERANCE);
-            ++checked;
-        }
+    const int checked = forEachTrianglePixel(s, 3, 6, [&](int x, int y, int t, glm::vec3 w) {
+        glm::vec3 c(0);
+        for (int k = 0; k < 3; ++k)
+            c += w[k] * vertexExpected(s, m.positions[m.indices[3 * t + k]]);
+        EXPECT_PIXEL_NEAR(pixel(img, x, y), to8bit(c), PIXEL_FORMULA_TOLERANCE);
+    });
     EXPECT_GT(checked, 100);
 }
 
@@ -139,21 +148,11 @@ TEST(GlRenderer, FlatGivesEachTriangleTheColourOfItsLastVertex) {
         s.provokingVertex = pv;
         const Image img = render(s);
         const Mesh& m = s.objects[0].mesh;
-        int checked = 0;
-        for (int y = 2; y < SIZE; y += 3)
-            for (int x = 2; x < SIZE; x += 3) {
-                QuadHit hit;
-                glm::vec3 w;
-                if (!hitQuad(s, s.objects[0], x, y, hit))
-                    continue;
-                const int t = containingTriangle(m, hit.local, w);
-                if (t < 0)
-                    continue;
-                const int k = pv == ProvokingVertex::Last ? 2 : 0;
-                const glm::vec3 c = vertexExpected(s, m.positions[m.indices[3 * t + k]]);
-                EXPECT_PIXEL_NEAR(pixel(img, x, y), to8bit(c), PIXEL_FORMULA_TOLERANCE);
-                ++checked;
-            }
+        const int k = pv == ProvokingVertex::Last ? 2 : 0;
+        const int checked = forEachTrianglePixel(s, 2, 3, [&](int x, int y, int t, glm::vec3) {
+            const glm::vec3 c = vertexExpected(s, m.positions[m.indices[3 * t + k]]);
+            EXPECT_PIXEL_NEAR(pixel(img, x, y), to8bit(c), PIXEL_FORMULA_TOLERANCE);
+        });
         EXPECT_GT(checked, 300);
     }
 }
@@ -365,4 +364,58 @@ TEST(GlRenderer, PngRowZeroIsTheTop) {
     const Image img = render(s);
     EXPECT_NE(pixel(img, SIZE / 2, 2), glm::ivec3(0));
     EXPECT_EQ(pixel(img, SIZE / 2, SIZE - 3), glm::ivec3(0));
+}
+
+TEST(GlRenderer, PhongRenormalisesTheInterpolatedNormal) {
+    // An icosahedron with smoothed normals: inside a face the interpolated normal is much
+    // shorter than 1 (about 0.8 at the centre), so skipping the FS normalize shows.
+    Scene s = quadScene(SIZE, 1, {0.8f, 1.0f, 1.6f});
+    Object& o = s.objects[0];
+    o.mesh = makeIcosphere(0);
+    o.mesh.setMaterial(*o.spec.material);
+    computeVertexNormals(o.mesh, Weighting::Uniform);
+    s.camera.eye = {0, 0, 3};
+    const Image img = render(s);
+    const glm::mat4 view = glm::lookAt(s.camera.eye, s.camera.target, s.camera.up);
+    const Mesh& m = o.mesh;
+    int checked = 0, distinguishing = 0;
+    for (int y = 8; y < SIZE; y += 8)
+        for (int x = 8; x < SIZE; x += 8) {
+            // The nearest triangle the pixel's ray hits (Möller-Trumbore), and its weights.
+            const Ray r = pixelRay(s, x, y);
+            float best = 1e9f;
+            glm::vec3 N(0), P(0);
+            float minWeight = 0;
+            for (std::size_t t = 0; t < m.triangleCount(); ++t) {
+                const std::uint32_t* i = &m.indices[3 * t];
+                const glm::vec3 a = m.positions[i[0]], e1 = m.positions[i[1]] - a,
+                                e2 = m.positions[i[2]] - a, p = glm::cross(r.dir, e2);
+                const float det = glm::dot(e1, p);
+                if (std::abs(det) < 1e-9f)
+                    continue;
+                const glm::vec3 tv = r.origin - a, q = glm::cross(tv, e1);
+                const float u = glm::dot(tv, p) / det, v = glm::dot(r.dir, q) / det;
+                const float dist = glm::dot(e2, q) / det;
+                if (u < 0 || v < 0 || u + v > 1 || dist <= 0 || dist >= best)
+                    continue;
+                best = dist;
+                minWeight = std::min({1 - u - v, u, v});
+                N = (1 - u - v) * m.normals[i[0]] + u * m.normals[i[1]] + v * m.normals[i[2]];
+                P = glm::vec3(view * glm::vec4(r.origin + dist * r.dir, 1));
+            }
+            if (best == 1e9f || minWeight < 0.05f) // away from edges, where pixels straddle
+                continue;
+            const glm::vec3 Nsco = glm::mat3(view) * N;
+            const auto lights = lightsInEye(s);
+            const glm::ivec3 right =
+                to8bit(specFormula(P, glm::normalize(Nsco), *o.spec.material, s.ambient, lights));
+            const glm::ivec3 wrong =
+                to8bit(specFormula(P, Nsco, *o.spec.material, s.ambient, lights));
+            SCOPED_TRACE(testing::Message() << "pixel " << x << "," << y);
+            EXPECT_PIXEL_NEAR(pixel(img, x, y), right, PIXEL_FORMULA_TOLERANCE);
+            distinguishing += std::abs(right.r - wrong.r) > 5;
+            ++checked;
+        }
+    EXPECT_GT(checked, 20);
+    EXPECT_GT(distinguishing, checked / 2);
 }
