@@ -38,8 +38,20 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view byt
     if (path.filename().empty())
         throw IoError(path.string() + ": cannot write: the path names no file");
 
+    // An unnamed file in the target's folder (O_TMPFILE) vanishes by itself if the process is
+    // killed while writing; it gets a name only once it is complete. Where the file system
+    // has no O_TMPFILE, a named temporary file does the same but for the kill.
+    const std::filesystem::path dir = path.parent_path().empty() ? "." : path.parent_path();
     std::filesystem::path temp;
     int fd = -1;
+#ifdef O_TMPFILE
+    fd = ::open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
+    if (fd < 0 && errno != EOPNOTSUPP && errno != EISDIR && errno != EINVAL)
+        fail(path,
+             errno == ENOENT ? "cannot write: no such folder" : "cannot create a file beside it",
+             errno);
+#endif
+    const bool unnamed = fd >= 0;
     for (int attempt = 0; attempt < 16 && fd < 0; ++attempt) {
         temp = tempPathBeside(path);
         fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
@@ -53,7 +65,8 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view byt
     auto abandon = [&](const std::string& what, int err) {
         if (fd >= 0)
             ::close(fd);
-        ::unlink(temp.c_str());
+        if (!temp.empty())
+            ::unlink(temp.c_str());
         fail(path, what, err);
     };
 
@@ -77,6 +90,21 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view byt
     // A full disk or a failing device may only show here (delayed allocation, NFS).
     if (::fsync(fd) != 0)
         abandon("cannot write (fsync)", errno);
+    if (unnamed) {
+        // linkat cannot replace a file: name it beside the target, then rename over it.
+        const std::string self = "/proc/self/fd/" + std::to_string(fd);
+        for (int attempt = 0; attempt < 16; ++attempt) {
+            temp = tempPathBeside(path);
+            if (::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, temp.c_str(), AT_SYMLINK_FOLLOW) == 0)
+                break;
+            const int err = errno;
+            temp.clear();
+            if (err != EEXIST)
+                abandon("cannot name the new file", err);
+        }
+        if (temp.empty())
+            abandon("cannot name the new file", EEXIST);
+    }
     const int closed = ::close(fd);
     fd = -1;
     if (closed != 0)
@@ -85,7 +113,6 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view byt
         abandon("cannot replace it", errno);
 
     // Make the rename itself durable; the file is already complete, so this is best effort.
-    const std::filesystem::path dir = path.parent_path().empty() ? "." : path.parent_path();
     const int dirFd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (dirFd >= 0) {
         ::fsync(dirFd);

@@ -186,15 +186,54 @@ TEST(AtomicFile, FullDiskKeepsTheOldFileAndNoTemporary) {
 }
 
 TEST(AtomicFile, ReadOnlyFolderIsAnErrorAndTheFileStays) {
-    if (geteuid() == 0)
-        GTEST_SKIP() << "root writes into read-only folders";
     const fs::path dir = scratch() / "ro";
     fs::create_directory(dir);
     writeText(dir / "keep.txt", "old");
-    fs::permissions(dir, fs::perms::owner_read | fs::perms::owner_exec);
-    const std::string e = writeError(dir / "keep.txt", "new");
+    fs::permissions(dir, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::others_read |
+                             fs::perms::others_exec);
+    // Root writes into read-only folders: the write is tried by a child that gives root up.
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        if (geteuid() == 0 && (setgid(65534) != 0 || setuid(65534) != 0))
+            _exit(3);
+        const std::string e = writeError(dir / "keep.txt", "new");
+        _exit(e.find("Permission denied") != std::string::npos ? 0 : 1);
+    }
+    int status = 0;
+    ASSERT_EQ(waitpid(child, &status, 0), child);
     fs::permissions(dir, fs::perms::owner_all);
-    EXPECT_NE(e.find("Permission denied"), std::string::npos) << e;
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0) << "the write did not fail with Permission denied";
     EXPECT_EQ(readText(dir / "keep.txt"), "old");
     EXPECT_TRUE(othersIn(dir, {"keep.txt"}).empty());
+}
+
+TEST(AtomicFile, KilledWhileWritingLeavesTheOldFileAndNothingElse) {
+    const fs::path dir = scratch();
+    writeText(dir / "out.bin", "old");
+    // A child writes 128 MiB (long enough to be caught in the middle) and is killed.
+    int ready[2];
+    ASSERT_EQ(pipe(ready), 0);
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        close(ready[0]);
+        const std::string big(std::size_t(128) << 20, 'z');
+        if (write(ready[1], "x", 1) != 1)
+            _exit(2);
+        writeError(dir / "out.bin", big);
+        _exit(0);
+    }
+    close(ready[1]);
+    char c = 0;
+    ASSERT_EQ(read(ready[0], &c, 1), 1);
+    close(ready[0]);
+    usleep(30 * 1000);
+    kill(child, SIGKILL);
+    int status = 0;
+    ASSERT_EQ(waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFSIGNALED(status)) << "the write finished before the kill: make it bigger";
+    EXPECT_EQ(readText(dir / "out.bin"), "old");
+    EXPECT_TRUE(othersIn(dir, {"out.bin"}).empty()) << "a partial file was left behind";
 }
