@@ -26,6 +26,7 @@ add_library(llum
   io/AtomicFile.cpp
   io/Png.cpp
   io/ModelImport.cpp
+  io/DeclaredCounts.cpp
   io/ObjReader.cpp
   io/AssimpReader.cpp
   io/ObjExport.cpp

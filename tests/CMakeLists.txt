@@ -22,7 +22,8 @@ endfunction()
 
 llum_add_test(MeshTest unit/MeshTest.cpp unit/NormalsTest.cpp unit/PrimitivesTest.cpp)
 llum_add_test(SceneTest unit/SceneParserTest.cpp unit/CameraTest.cpp)
-llum_add_test(IoTest unit/ModelImportTest.cpp unit/ObjExportTest.cpp unit/ImageTest.cpp)
+llum_add_test(IoTest unit/ModelImportTest.cpp unit/ObjExportTest.cpp unit/ImageTest.cpp
+  unit/HostileInputTest.cpp)
 llum_add_test(LightingTest unit/LightingTest.cpp)
 llum_add_test(RendererGLTest gl/GlObjectsGLTest.cpp gl/GlRendererGLTest.cpp gl/GlTestUtil.cpp)
 target_link_libraries(RendererGLTest PRIVATE PkgConfig::EPOXY)

@@ -2,9 +2,13 @@
 
 #include "llum/Mesh.h"
 
+#include <cstdint>
 #include <filesystem>
 
 namespace llum {
+
+/// The largest model file llum reads.
+inline constexpr std::uint64_t MAX_MODEL_FILE_BYTES = std::uint64_t(4) << 30;
 
 struct ImportedModel {
     Mesh mesh; ///< positions, indices, materials; normals only if the file had them

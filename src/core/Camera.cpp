@@ -20,7 +20,10 @@ glm::mat4 Camera::proj(float aspect) const {
 }
 
 glm::mat3 normalMatrix(const glm::mat4& view, const glm::mat4& tg) {
-    return glm::inverse(glm::transpose(glm::mat3(view * tg)));
+    // In double: the determinant of a TG that scales by 1e-30 (1e-90) is 0 in float, and the
+    // inverse would be infinite; its entries (1e30) fit a float again.
+    const glm::dmat3 m = glm::dmat3(glm::dmat4(view) * glm::dmat4(tg));
+    return glm::mat3(glm::inverse(glm::transpose(m)));
 }
 
 } // namespace llum

@@ -53,8 +53,8 @@ void Mesh::validate(const std::string& where) const {
     for (std::size_t i = 0; i < indices.size(); ++i)
         if (indices[i] >= n)
             throw ParseError(where + ": triangle " + std::to_string(i / 3 + 1) +
-                             " refers to vertex " + std::to_string(indices[i] + 1) +
-                             " of " + std::to_string(n));
+                             " refers to vertex " + std::to_string(indices[i] + 1) + " of " +
+                             std::to_string(n));
     auto sized = [n](std::size_t s) { return s == 0 || s == n; };
     if (!sized(normals.size()) || !sized(ambient.size()) || !sized(diffuse.size()) ||
         !sized(specular.size()) || !sized(shininess.size()) || !sized(positionIds.size()))

@@ -79,9 +79,15 @@ Sphere boundingSphere(const Mesh& mesh, const glm::mat4& tg) {
         hi = glm::max(hi, q);
     }
     Sphere s;
-    s.centre = 0.5f * (lo + hi);
-    for (const glm::vec3& p : mesh.positions)
-        s.radius = std::max(s.radius, glm::distance(s.centre, glm::vec3(tg * glm::vec4(p, 1.0f))));
+    s.centre = 0.5f * lo + 0.5f * hi; // (lo + hi) / 2 would overflow near FLT_MAX
+    // In double: the squared distances of a 1e30-sized model overflow a float.
+    double r2 = 0.0;
+    const glm::dvec3 c(s.centre);
+    for (const glm::vec3& p : mesh.positions) {
+        const glm::dvec3 d = glm::dvec3(glm::vec3(tg * glm::vec4(p, 1.0f))) - c;
+        r2 = std::max(r2, glm::dot(d, d));
+    }
+    s.radius = float(std::sqrt(r2));
     return s;
 }
 
@@ -183,14 +189,20 @@ Scene sceneForModel(const std::filesystem::path& model) {
 Scene sceneForObject(Object object) {
     Scene scene;
     const Sphere s = boundingSphere(object.mesh, object.transform);
-    const float radius = s.radius > 0.0f && std::isfinite(s.radius) ? s.radius : 1.0f;
+    const float size = s.radius > 0.0f && std::isfinite(s.radius) ? s.radius : 1.0f;
+    // TG takes the bounding sphere to the unit sphere at the origin: a model of any size and
+    // place (1e30 across, or 1e7 away from the origin) gets the same, well-conditioned
+    // matrices; a float projection of the model as it is would overflow.
+    object.transform = glm::scale(glm::mat4(1.0f), glm::vec3(1.0f / size)) *
+                       glm::translate(glm::mat4(1.0f), -s.centre) * object.transform;
+    const float radius = 1.0f;
     // The sphere fits a cone of half-angle fovy/2 at distance r / sin(fovy/2); 10% margin.
     Camera& cam = scene.camera;
     cam.projection = Projection::Perspective;
     cam.fovy = 60.0f;
     const float distance = 1.1f * radius / std::sin(glm::radians(0.5f * cam.fovy));
-    cam.target = s.centre;
-    cam.eye = s.centre + glm::vec3(0.0f, 0.0f, distance);
+    cam.target = glm::vec3(0.0f);
+    cam.eye = glm::vec3(0.0f, 0.0f, distance);
     cam.up = {0.0f, 1.0f, 0.0f};
     cam.near = 0.5f * (distance - radius);
     cam.far = 2.0f * (distance + radius);

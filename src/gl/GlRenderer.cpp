@@ -12,6 +12,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <array>
+#include <cmath>
 #include <map>
 #include <optional>
 #include <tuple>
@@ -203,9 +204,19 @@ void GlRenderer::draw(const Scene& scene, DrawMode mode) {
     for (std::size_t i = 0; i < n; ++i) {
         const glm::mat4& tg = scene.objects[i].transform;
         glUniformMatrix4fv(loc.TG, 1, GL_FALSE, glm::value_ptr(tg));
-        if (loc.normalMatrix >= 0)
-            glUniformMatrix3fv(loc.normalMatrix, 1, GL_FALSE,
-                               glm::value_ptr(normalMatrix(view, tg)));
+        if (loc.normalMatrix >= 0) {
+            // The shaders normalise what NormalMatrix gives, so any positive multiple of it
+            // lights the same; scaled to entries of about 1 it cannot overflow the normal's
+            // length (a TG that scales by 1e-30 has a NormalMatrix of 1e30).
+            glm::mat3 nm = normalMatrix(view, tg);
+            float largest = 0.0f;
+            for (int c = 0; c < 3; ++c)
+                for (int r = 0; r < 3; ++r)
+                    largest = std::max(largest, std::abs(nm[c][r]));
+            if (largest > 0.0f && std::isfinite(largest))
+                nm /= largest;
+            glUniformMatrix3fv(loc.normalMatrix, 1, GL_FALSE, glm::value_ptr(nm));
+        }
         glBindVertexArray(impl_->objects[i].vao.id());
         glDrawElements(GL_TRIANGLES, impl_->objects[i].indexCount, GL_UNSIGNED_INT, nullptr);
     }

@@ -195,3 +195,26 @@ TEST(Cli, BenchJsonHasTheSpecifiedKeys) {
     for (const char* mode : {"none", "flat", "gouraud", "phong"})
         EXPECT_GT(j.at("frame_ms").at(mode).get<double>(), 0.0) << mode;
 }
+
+TEST(Cli, AModelAloneLooksTheSameWhateverItsSizeAndPlace) {
+    // The same two triangles at unit size, 1e30 across, and 1e6 away from the origin: a
+    // model alone is framed on its bounding sphere, so the three images agree.
+    const fs::path dir = freshDir("scale");
+    const std::string faces = "f 1 2 3\nf 2 4 3\n";
+    writeText(dir / "unit.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 1\n" + faces);
+    writeText(dir / "huge.obj", "v 0 0 0\nv 1e30 0 0\nv 0 1e30 0\nv 1e30 1e30 1e30\n" + faces);
+    writeText(dir / "far.obj", "v 1e6 0 0\nv 1000001 0 0\nv 1e6 1 0\nv 1000001 1 1\n" + faces);
+    std::vector<llum::Image> images;
+    for (const char* name : {"unit", "huge", "far"}) {
+        const fs::path out = dir / (std::string(name) + ".png");
+        const RunResult r = runLlum({"render", (dir / (std::string(name) + ".obj")).string(), "-o",
+                                     out.string(), "--width", "64", "--height", "64"});
+        ASSERT_EQ(r.status, 0) << r.err;
+        images.push_back(llum::readPng(out));
+    }
+    EXPECT_GT(coverage(images[0]), 0.1);
+    // Float rounding of the far model's coordinates (1e6 + 1 has 7 digits) moves an edge by
+    // a pixel at most: compare the lit interiors, not every edge pixel.
+    EXPECT_LE(maxDiff(images[0], images[1]), 2);
+    EXPECT_LE(std::abs(coverage(images[0]) - coverage(images[2])), 0.02);
+}

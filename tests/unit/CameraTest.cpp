@@ -123,14 +123,20 @@ TEST(SceneForModel, FramesTheBoundingSphere) {
     EXPECT_GT(cam.near, 0.0f);
     EXPECT_GT(cam.far, cam.near);
 
+    // TG takes the bounding sphere (centre: the box's middle (13, 6.5, 0.5); radius: the
+    // farthest vertex) to the unit sphere at the origin.
+    const glm::mat4& tg = scene.objects[0].transform;
+    expectNear(transformPoint(tg, {13, 6.5f, 0.5f}), {0, 0, 0});
     const glm::mat4 pv = cam.proj(1.0f) * cam.view();
     const glm::vec3 centre = cam.target;
     float radius = 0.0f;
-    for (const glm::vec3& p : scene.objects[0].mesh.positions)
-        radius = std::max(radius, glm::distance(p, centre));
-    EXPECT_GT(radius, 3.0f);
+    std::vector<glm::vec3> points;
+    for (const glm::vec3& p : scene.objects[0].mesh.positions) {
+        points.push_back(transformPoint(tg, p));
+        radius = std::max(radius, glm::distance(points.back(), centre));
+    }
+    EXPECT_NEAR(radius, 1.0f, 1e-5f);
     // Every vertex and the sphere's extreme points across the view are inside NDC, with room.
-    std::vector<glm::vec3> points(scene.objects[0].mesh.positions);
     for (const glm::vec3& d : {glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0, 0, 1)}) {
         points.push_back(centre + radius * d);
         points.push_back(centre - radius * d);
