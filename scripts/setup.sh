@@ -5,7 +5,8 @@
 #
 #   scripts/setup.sh [--no-demo] [--deps-only]
 #
-# Environment: BUILD_DIR (default build), LLUM_DEMO_OUT (default out/demo).
+# Environment: BUILD_DIR (default build), LLUM_DEMO_OUT (default out/demo), EXTRA_PACKAGES
+# (more Debian packages to install when missing: the fuzz and sanitizer scripts use it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -26,6 +27,8 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   glmark2-data assimp-testmodels
 )
+# shellcheck disable=SC2206
+PACKAGES+=(${EXTRA_PACKAGES:-})
 
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -22,6 +22,11 @@ void ImageOptions::apply(Scene& scene) const {
     inRange("width", width, 1, MAX_IMAGE_SIZE);
     inRange("height", height, 1, MAX_IMAGE_SIZE);
     inRange("samples", samples, 1, MAX_SAMPLES);
+    const long long w = width.value_or(scene.image.width), h = height.value_or(scene.image.height);
+    if (w * h > MAX_IMAGE_PIXELS)
+        throw UsageError(std::to_string(w) + "x" + std::to_string(h) + " is " +
+                         std::to_string(w * h) + " pixels, more than llum renders (" +
+                         std::to_string(MAX_IMAGE_PIXELS) + ")");
     if (shading)
         scene.shading = parseShading(*shading);
     if (width)

@@ -61,6 +61,8 @@ struct ImageSettings {
 };
 
 inline constexpr int MAX_IMAGE_SIZE = 16384; ///< per side
+/// At most 8192 x 8192 in all: colour, depth and read-back buffers of 256 MiB each.
+inline constexpr long long MAX_IMAGE_PIXELS = 8192LL * 8192LL;
 inline constexpr int MAX_SAMPLES = 16;
 
 struct Scene {

@@ -8,6 +8,7 @@
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 
@@ -170,6 +171,11 @@ class SceneReader : JsonReader {
             im.background = color(*x, path + ".background", 1.0f);
         if (const Json* x = find(v, "samples"))
             im.samples = integer(*x, path + ".samples", 1, MAX_SAMPLES);
+        if (std::int64_t(im.width) * im.height > MAX_IMAGE_PIXELS)
+            fail(path, std::to_string(im.width) + "x" + std::to_string(im.height) + " is " +
+                           std::to_string(std::int64_t(im.width) * im.height) +
+                           " pixels, more than llum renders (" + std::to_string(MAX_IMAGE_PIXELS) +
+                           ")");
         return im;
     }
 

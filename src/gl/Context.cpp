@@ -105,7 +105,8 @@ HeadlessContext::HeadlessContext() : impl_(std::make_unique<Impl>()) {
     std::string tried;
     impl_->display = openDisplay(tried);
     if (impl_->display == EGL_NO_DISPLAY)
-        throw GlError("cannot open a headless EGL display (" + tried + ")");
+        throw GlError("cannot open a headless EGL display (" + tried +
+                      "): is an EGL driver installed (Debian: libegl-mesa0)?");
     auto fail = [this](const std::string& what) {
         const std::string msg = what + " (" + eglErrorName(eglGetError()) + ")";
         if (impl_->context != EGL_NO_CONTEXT)

@@ -137,3 +137,37 @@ TEST(CliErrors, NormalsOfAMissingModel) {
     expectError(r, 1, {"no.obj"});
     EXPECT_FALSE(fs::exists(dir / "out.obj"));
 }
+
+TEST(CliErrors, NoEglDriverIsOneClearLine) {
+    // glvnd finds no EGL vendor library: no display can be opened.
+    const fs::path dir = freshDir("no-egl");
+    writeText(dir / "scene.json", VALID_SCENE);
+    const RunResult r =
+        runLlum({"render", (dir / "scene.json").string(), "-o", (dir / "out.png").string()},
+                {"__EGL_VENDOR_LIBRARY_FILENAMES=" + (dir / "none.json").string()});
+    expectError(r, 1, {"EGL"});
+    EXPECT_FALSE(fs::exists(dir / "out.png"));
+}
+
+TEST(CliErrors, ADriverBelowOpenGL33IsOneClearLine) {
+    const fs::path dir = freshDir("old-gl");
+    writeText(dir / "scene.json", VALID_SCENE);
+    const RunResult r =
+        runLlum({"render", (dir / "scene.json").string(), "-o", (dir / "out.png").string()},
+                {"MESA_GL_VERSION_OVERRIDE=3.0"});
+    expectError(r, 1, {"OpenGL 3.3"});
+    EXPECT_FALSE(fs::exists(dir / "out.png"));
+}
+
+TEST(CliErrors, AnImageTooLargeIsRefusedBeforeAnythingIsAllocated) {
+    // Each side is allowed, the whole is not: 16384 x 16384 pixels.
+    renderFails("too-large", "{ \"image\": { \"width\": 16384, \"height\": 16384 } }", 1,
+                {"image", "268435456 pixels"});
+    const fs::path dir = freshDir("too-large-cli");
+    writeText(dir / "scene.json", VALID_SCENE);
+    const RunResult r =
+        runLlum({"render", (dir / "scene.json").string(), "-o", (dir / "out.png").string(),
+                 "--width", "16384", "--height", "8193"});
+    expectError(r, 2, {"pixels"});
+    EXPECT_FALSE(fs::exists(dir / "out.png"));
+}

@@ -13,7 +13,7 @@ extern char** environ;
 
 namespace llum::test {
 
-RunResult runLlum(const std::vector<std::string>& args) {
+RunResult runLlum(const std::vector<std::string>& args, const std::vector<std::string>& env) {
     const std::filesystem::path dir = freshDir("run-capture");
     const std::string outPath = (dir / "stdout").string(), errPath = (dir / "stderr").string();
     posix_spawn_file_actions_t fa;
@@ -27,8 +27,15 @@ RunResult runLlum(const std::vector<std::string>& args) {
     for (std::string& a : argv)
         cargv.push_back(a.data());
     cargv.push_back(nullptr);
+    std::vector<std::string> envStrings(env);
+    for (char** e = environ; *e != nullptr; ++e)
+        envStrings.emplace_back(*e);
+    std::vector<char*> cenv;
+    for (std::string& e : envStrings)
+        cenv.push_back(e.data());
+    cenv.push_back(nullptr);
     pid_t pid = 0;
-    if (posix_spawn(&pid, LLUM_BINARY, &fa, nullptr, cargv.data(), environ) != 0)
+    if (posix_spawn(&pid, LLUM_BINARY, &fa, nullptr, cargv.data(), cenv.data()) != 0)
         throw std::runtime_error("cannot start " + std::string(LLUM_BINARY));
     posix_spawn_file_actions_destroy(&fa);
     int wstatus = 0;

@@ -11,8 +11,9 @@ struct RunResult {
     std::string out, err;
 };
 
-/// Runs the built `llum` binary with `args` (no shell), capturing stdout and stderr.
-RunResult runLlum(const std::vector<std::string>& args);
+/// Runs the built `llum` binary with `args` (no shell), capturing stdout and stderr; `env`
+/// entries ("NAME=value") are added to the environment.
+RunResult runLlum(const std::vector<std::string>& args, const std::vector<std::string>& env = {});
 
 /// A fresh, empty folder for one test under the build's test-output folder.
 std::filesystem::path freshDir(const std::string& name);

@@ -1,0 +1,43 @@
+// OBJ in, smoothed normals, OBJ out (llum normals), read back: the positions must come back
+// bit for bit, the triangle count must match and the normals must stay within rounding.
+#include "FuzzUtil.h"
+
+#include "llum/Error.h"
+#include "llum/ModelImport.h"
+#include "llum/Normals.h"
+#include "llum/ObjExport.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    const auto in = llum::fuzz::writeInput(data, size, "in.obj");
+    llum::Mesh mesh;
+    try {
+        mesh = llum::importModel(in).mesh;
+    } catch (const llum::Error&) {
+        return 0;
+    }
+    llum::computeVertexNormals(mesh, llum::Weighting::Uniform);
+    const auto out = llum::fuzz::scratchFolder() / "out.obj";
+    llum::writeObj(mesh, out);
+    llum::Mesh back;
+    try {
+        back = llum::importModel(out).mesh;
+    } catch (const llum::Error&) {
+        std::abort(); // llum must read what it writes
+    }
+    if (back.triangleCount() != mesh.triangleCount())
+        std::abort();
+    for (std::size_t i = 0; i < mesh.indices.size(); ++i) {
+        const glm::vec3& a = mesh.positions[mesh.indices[i]];
+        const glm::vec3& b = back.positions[back.indices[i]];
+        if (std::memcmp(&a, &b, sizeof a) != 0 && !(a == b)) // -0 and 0 may swap
+            std::abort();
+        const glm::vec3 d = mesh.normals[mesh.indices[i]] - back.normals[back.indices[i]];
+        if (std::abs(d.x) + std::abs(d.y) + std::abs(d.z) > 1e-6f)
+            std::abort();
+    }
+    return 0;
+}

@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# Builds llum's libFuzzer targets (clang, ASan + UBSan), seeds each corpus from the
+# project's test data and Debian's assimp-testmodels, and runs each target for SECONDS
+# (default 60). Exits non-zero when a target finds a crash; the input that crashed is kept
+# in $FUZZ_DIR/crashes/ (turn it into a regression test, then fix).
+#
+#   scripts/fuzz.sh [SECONDS] [TARGET...]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-60}
+shift || true
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(SceneParserFuzz ModelImportFuzz ObjRoundTripFuzz PngReadFuzz)
+
+EXTRA_PACKAGES="clang libclang-rt-14-dev" scripts/setup.sh --deps-only
+FUZZ_DIR=${FUZZ_DIR:-build-fuzz}
+CC=clang CXX=clang++ cmake -S . -B "$FUZZ_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DLLUM_BUILD_FUZZERS=ON > "$FUZZ_DIR.configure.log" 2>&1 || { cat "$FUZZ_DIR.configure.log"; exit 1; }
+cmake --build "$FUZZ_DIR" -j "$(nproc)" --target "${targets[@]}"
+
+models=/usr/share/assimp/models
+seed() { # seed TARGET FILES...: copies the given files (<= 64 KiB) into the target's corpus
+  local dir="$FUZZ_DIR/corpus/$1"; shift
+  mkdir -p "$dir"
+  for f in "$@"; do
+    [ -f "$f" ] && [ "$(stat -c %s "$f")" -le 65536 ] && cp "$f" "$dir/" || true
+  done
+}
+# ModelImportFuzz takes one byte that picks the extension, then the file.
+seed_models() {
+  local dir="$FUZZ_DIR/corpus/ModelImportFuzz" i=0
+  mkdir -p "$dir"
+  local -A code=([obj]=0 [ply]=1 [stl]=2 [off]=3 [gltf]=4 [glb]=5 [3ds]=6)
+  for f in "$@"; do
+    [ -f "$f" ] && [ "$(stat -c %s "$f")" -le 65536 ] || continue
+    local ext="${f##*.}"; ext="${ext,,}"
+    [ -n "${code[$ext]:-}" ] || continue
+    { printf "\\x$(printf %02x "${code[$ext]}")"; cat "$f"; } > "$dir/seed-$((i++))"
+  done
+}
+shopt -s nullglob globstar
+seed SceneParserFuzz tests/data/scenes/*.json
+seed ObjRoundTripFuzz tests/data/*.obj $models/OBJ/*.obj
+seed PngReadFuzz docs/images/*.png $models/ReferenceImages/**/*.png
+seed_models tests/data/*.{obj,ply,stl,off} $models/{OBJ,PLY,STL,OFF,3DS}/*.* $models/glTF2/**/*.{gltf,glb}
+
+mkdir -p "$FUZZ_DIR/crashes"
+status=0
+for t in "${targets[@]}"; do
+  echo "== $t: ${seconds}s"
+  mkdir -p "$FUZZ_DIR/corpus/$t"
+  if ! "$FUZZ_DIR/fuzz/$t" "$FUZZ_DIR/corpus/$t" -max_total_time="$seconds" -timeout=20 \
+      -rss_limit_mb=4096 -max_len=65536 -print_final_stats=1 \
+      -artifact_prefix="$FUZZ_DIR/crashes/$t-" > "$FUZZ_DIR/$t.log" 2>&1; then
+    echo "fuzz.sh: $t found a crash; see $FUZZ_DIR/$t.log and $FUZZ_DIR/crashes/" >&2
+    tail -40 "$FUZZ_DIR/$t.log" >&2
+    status=1
+  fi
+  grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$FUZZ_DIR/$t.log" | sed "s/^/  /" || true
+done
+exit $status
