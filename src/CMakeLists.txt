@@ -23,6 +23,7 @@ add_library(llum
   core/JsonLocator.cpp
   core/Lighting.cpp
   core/Image.cpp
+  core/ImageCompare.cpp
   io/AtomicFile.cpp
   io/Png.cpp
   io/ModelImport.cpp
@@ -33,6 +34,9 @@ add_library(llum
   gl/Program.cpp
   gl/Framebuffer.cpp
   gl/GlRenderer.cpp
+  soft/Pipeline.cpp
+  soft/SoftRenderer.cpp
+  soft/Explain.cpp
   ${LLUM_SHADER_CPP}
 )
 add_library(llum::llum ALIAS llum)

@@ -5,6 +5,8 @@ add_executable(llum_cli
   NormalsCommand.cpp
   BenchCommand.cpp
   DemoCommand.cpp
+  CompareCommand.cpp
+  ExplainCommand.cpp
 )
 set_target_properties(llum_cli PROPERTIES OUTPUT_NAME llum RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(llum_cli PRIVATE llum::llum CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -14,5 +14,7 @@ void addRenderCommand(CLI::App& app, Action& run);
 void addNormalsCommand(CLI::App& app, Action& run);
 void addBenchCommand(CLI::App& app, Action& run);
 void addDemoCommand(CLI::App& app, Action& run);
+void addCompareCommand(CLI::App& app, Action& run);
+void addExplainCommand(CLI::App& app, Action& run);
 
 } // namespace llum::cli

@@ -1,7 +1,10 @@
 #include "Options.h"
 
 #include "llum/Error.h"
+#include "llum/ImageCompare.h"
 #include "llum/SceneLoader.h"
+
+#include <cstdio>
 
 namespace llum::cli {
 
@@ -30,6 +33,31 @@ void ImageOptions::apply(Scene& scene) const {
         scene.image.height = *height;
     if (samples)
         scene.image.samples = *samples;
+}
+
+void CompareOptions::add(CLI::App& cmd) {
+    cmd.add_option("--max-diff", maxDiff,
+                   "per-channel difference (0-255) a pixel may have and still count as equal")
+        ->check(CLI::Range(0, 255))
+        ->capture_default_str();
+    cmd.add_option("--max-fraction", maxFraction,
+                   "fraction of the pixels allowed over --max-diff for the comparison to pass")
+        ->check(CLI::Range(0.0, 1.0))
+        ->capture_default_str();
+    cmd.add_option("--diff", diff, "write a heat map of the differences to this PNG");
+}
+
+int CompareOptions::run(const Image& actual, const Image& reference,
+                        const std::string& what) const {
+    const ImageComparison c = compareImages(actual, reference, maxDiff);
+    const bool pass = c.passes(maxFraction);
+    std::printf("max_diff %d\nmean_diff %.4f\npixels_over %zu\nfraction_over %.6f "
+                "(threshold %d/255, allowed %.6f)\n%s: %s\n",
+                c.maxDiff, c.meanDiff, c.pixelsOver, c.fractionOver, maxDiff, maxFraction,
+                what.c_str(), pass ? "pass" : "FAIL");
+    if (!diff.empty())
+        writePng(c.heatMap, diff);
+    return pass ? 0 : 1;
 }
 
 Scene loadInput(const std::string& path) {

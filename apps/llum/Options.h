@@ -1,5 +1,6 @@
 #pragma once
 
+#include "llum/Image.h"
 #include "llum/Scene.h"
 
 #include <CLI/CLI.hpp>
@@ -17,6 +18,18 @@ struct ImageOptions {
     void add(CLI::App& cmd);
     /// Applies the given options to the scene; throws UsageError for values out of range.
     void apply(Scene& scene) const;
+};
+
+/// How two images are compared (`compare`, `render --reference`).
+struct CompareOptions {
+    int maxDiff = 2;            ///< per-channel threshold, 0..255
+    double maxFraction = 0.001; ///< fraction of pixels allowed over it
+    std::string diff;           ///< heat map to write; empty: none
+
+    void add(CLI::App& cmd);
+    /// Compares, prints the figures on stdout, writes the heat map if asked; returns the exit
+    /// status (0 pass, 1 fail). Throws Error when the sizes differ.
+    int run(const Image& actual, const Image& reference, const std::string& what) const;
 };
 
 /// Loads a scene file, or frames a model alone (SPEC §4).

@@ -64,6 +64,8 @@ int main(int argc, char** argv) {
     llum::cli::addNormalsCommand(app, run);
     llum::cli::addBenchCommand(app, run);
     llum::cli::addDemoCommand(app, run);
+    llum::cli::addCompareCommand(app, run);
+    llum::cli::addExplainCommand(app, run);
     const auto known = [&app](const char* name) {
         for (const CLI::App* sub : app.get_subcommands({}))
             if (sub->get_name() == name)
@@ -71,9 +73,10 @@ int main(int argc, char** argv) {
         return false;
     };
     if (argc > 1 && argv[1][0] != '-' && !known(argv[1]))
-        return fail(std::string("unknown command \"") + argv[1] +
-                        "\" (commands: render, normals, bench, demo; see llum --help)",
-                    2);
+        return fail(
+            std::string("unknown command \"") + argv[1] +
+                "\" (commands: render, compare, explain, normals, bench, demo; see llum --help)",
+            2);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,52 @@
+#include "Commands.h"
+#include "Options.h"
+
+#include "llum/Error.h"
+#include "llum/Explain.h"
+#include "llum/GlRenderer.h"
+
+#include <cstdio>
+#include <memory>
+
+namespace llum::cli {
+
+void addExplainCommand(CLI::App& app, Action& run) {
+    struct Args {
+        std::string input, pixel;
+        ImageOptions image;
+        bool json = false, noGpu = false;
+    };
+    auto args = std::make_shared<Args>();
+    CLI::App* cmd = app.add_subcommand(
+        "explain", "Explain one pixel: the triangle hit, its vertices in SCA and SCO, the "
+                   "interpolation weights, each lighting term, the colour before and after "
+                   "clamping, and what the GPU renderer wrote there");
+    cmd->add_option("input", args->input, "scene file (.json) or model")->required();
+    cmd->add_option("--pixel", args->pixel, "X,Y of the pixel (row 0 is the top, as in the PNG)")
+        ->required();
+    args->image.add(*cmd);
+    cmd->add_flag("--json", args->json, "print one JSON object instead of text");
+    cmd->add_flag("--no-gpu", args->noGpu, "do not render with OpenGL for comparison");
+    cmd->callback([args, &run] {
+        run = [args] {
+            int x = 0, y = 0;
+            char end = 0;
+            if (std::sscanf(args->pixel.c_str(), "%d,%d%c", &x, &y, &end) != 2)
+                throw UsageError("--pixel takes X,Y (two integers), got \"" + args->pixel + "\"");
+            Scene scene = loadInput(args->input);
+            args->image.apply(scene);
+            PixelExplanation e = explainPixel(scene, x, y);
+            if (!args->noGpu) {
+                Scene single = scene;
+                single.image.samples = 1; // the CPU pipeline's one sample
+                e.gpu = GlRenderer().render(single).at(x, y);
+            }
+            const std::string out =
+                args->json ? explanationJson(e, scene) + "\n" : explanationText(e, scene);
+            std::fputs(out.c_str(), stdout);
+            return 0;
+        };
+    });
+}
+
+} // namespace llum::cli
