@@ -5,6 +5,7 @@
 #include "llum/ModelImport.h"
 #include "llum/Normals.h"
 #include "llum/SceneLoader.h"
+#include "llum/SoftRenderer.h"
 
 #include <nlohmann/json.hpp>
 
@@ -58,6 +59,20 @@ double pipelinedMs(GlRenderer& r, const Scene& scene, int frames) {
     return msSince(t0) / frames;
 }
 
+// Median time of the CPU reference renderer's whole frame (vertex stage to image), after one
+// warm-up frame.
+double cpuFrameMs(const Scene& scene, int frames) {
+    const SoftRenderer soft;
+    soft.render(scene);
+    std::vector<double> times;
+    for (int i = 0; i < frames; ++i) {
+        const auto t0 = Clock::now();
+        soft.render(scene);
+        times.push_back(msSince(t0));
+    }
+    return median(times);
+}
+
 } // namespace
 
 void addBenchCommand(CLI::App& app, Action& run) {
@@ -107,6 +122,11 @@ void addBenchCommand(CLI::App& app, Action& run) {
                 ms[i] = frameMs(r, scene, DrawMode::Scene, args->frames);
             }
             const double trivialMs = frameMs(r, scene, DrawMode::Trivial, args->frames);
+            double cpuMs[4];
+            for (int i = 0; i < 4; ++i) {
+                scene.shading = modes[i];
+                cpuMs[i] = cpuFrameMs(scene, args->frames);
+            }
             double pipelined[4];
             for (int i = 0; i < 4; ++i) {
                 scene.shading = modes[i];
@@ -127,18 +147,20 @@ void addBenchCommand(CLI::App& app, Action& run) {
                 for (int i = 0; i < 4; ++i) {
                     j["frame_ms"][toString(modes[i])] = r3(ms[i]);
                     j["pipelined_frame_ms"][toString(modes[i])] = r3(pipelined[i]);
+                    j["cpu_frame_ms"][toString(modes[i])] = r3(cpuMs[i]);
                 }
                 j["trivial_frame_ms"] = r3(trivialMs);
                 std::printf("%s\n", j.dump().c_str());
             } else {
                 std::printf("model      %s\ntriangles  %zu\nvertices   %zu\ndevice     %s\n"
                             "load       %.2f ms\nnormals    %.2f ms\n"
-                            "frame %dx%d       median of %d (each finished) | back to back\n",
+                            "frame %dx%d       median of %d (each finished) | back to back | CPU "
+                            "reference\n",
                             args->input.c_str(), triangles, vertices, r.deviceName().c_str(),
                             loadMs, normalsMs, args->width, args->height, args->frames);
                 for (int i = 0; i < 4; ++i)
-                    std::printf("  %-8s %8.3f ms          | %8.3f ms\n", toString(modes[i]), ms[i],
-                                pipelined[i]);
+                    std::printf("  %-8s %8.3f ms          | %8.3f ms | %8.3f ms\n",
+                                toString(modes[i]), ms[i], pipelined[i], cpuMs[i]);
                 std::printf("  %-8s %8.3f ms\n", "trivial", trivialMs);
             }
             return 0;
