@@ -24,6 +24,7 @@ llum_add_test(MeshTest unit/MeshTest.cpp unit/NormalsTest.cpp unit/PrimitivesTes
 llum_add_test(SceneTest unit/SceneParserTest.cpp unit/CameraTest.cpp)
 llum_add_test(IoTest unit/ModelImportTest.cpp unit/ObjExportTest.cpp unit/ImageTest.cpp)
 llum_add_test(LightingTest unit/LightingTest.cpp)
+llum_add_test(SoftTest unit/SoftRasteriserTest.cpp unit/ImageCompareTest.cpp unit/ExplainTest.cpp)
 llum_add_test(RendererGLTest gl/GlObjectsGLTest.cpp gl/GlRendererGLTest.cpp gl/GlTestUtil.cpp)
 target_link_libraries(RendererGLTest PRIVATE PkgConfig::EPOXY)
 llum_add_test(CliTest cli/CliTest.cpp cli/CliErrorsTest.cpp cli/CliRun.cpp)
