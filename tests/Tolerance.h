@@ -12,4 +12,8 @@ inline constexpr int PIXEL_FORMULA_TOLERANCE = 1;
 inline constexpr int IMAGE_MAX_DIFF = 2;
 inline constexpr double IMAGE_MAX_FRACTION = 0.001;
 
+/// No pixel of a GPU vs CPU comparison may differ by more than this, over the whole image:
+/// coverage is bit-exact (same fixed-point edges), so only float rounding may differ.
+inline constexpr int IMAGE_HARD_MAX_DIFF = 16;
+
 } // namespace llum::test

@@ -41,8 +41,14 @@ LightingExplanation explainLighting(const glm::vec3& P, const glm::vec3& N, cons
 struct PixelExplanation {
     int x = 0, y = 0; ///< the pixel; row 0 is the top
     Shading shading = Shading::Phong;
-    bool hit = false;  ///< false: the background shows
-    int fragments = 0; ///< fragments that reached the pixel (depth test losers included)
+    bool hit = false; ///< false: the background shows
+    /// Every fragment that reached the pixel, in drawing order (the depth test's candidates).
+    struct Fragment {
+        std::uint32_t object, triangle;
+        float depth;
+        bool front;
+    };
+    std::vector<Fragment> fragments;
 
     // The triangle that won the depth test.
     std::uint32_t object = 0, triangle = 0;

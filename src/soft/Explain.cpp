@@ -53,7 +53,7 @@ PixelExplanation explainPixel(const Scene& scene, int x, int y, const RenderOpti
     const soft::Frame frame = soft::vertexStage(scene, options.threads > 0 ? options.threads : 1);
     const int glY = H - 1 - y;
     soft::SetupTriangle best;
-    float bestDepth = 1.0f;
+    std::uint32_t bestDepth = soft::DEPTH_MAX;
     std::vector<soft::SetupTriangle> tris;
     for (std::size_t o = 0; o < scene.objects.size(); ++o) {
         tris.clear();
@@ -64,13 +64,10 @@ PixelExplanation explainPixel(const Scene& scene, int x, int y, const RenderOpti
             const auto edges = soft::edgesAt(t, x, glY);
             if (!soft::covers(t, edges))
                 continue;
-            ++e.fragments;
-            // The same depth test as the renderer: GL_LESS, in float, in submission order.
-            const double inv = 1.0 / double(t.area);
-            const float z = std::clamp(float(double(edges[0]) * inv) * t.z[0] +
-                                           float(double(edges[1]) * inv) * t.z[1] +
-                                           float(double(edges[2]) * inv) * t.z[2],
-                                       0.0f, 1.0f);
+            // The same depth test as the renderer: GL_LESS on 24 bits, in submission order.
+            const std::uint32_t z = soft::depthAt(t, x, glY);
+            e.fragments.push_back(
+                {t.object, t.triangle, float(z) / float(soft::DEPTH_MAX), t.front});
             if (z < bestDepth) {
                 bestDepth = z;
                 best = t;
@@ -84,8 +81,7 @@ PixelExplanation explainPixel(const Scene& scene, int x, int y, const RenderOpti
         e.rgba8 = {soft::toUnorm8(bg.r), soft::toUnorm8(bg.g), soft::toUnorm8(bg.b), 255};
         return e;
     }
-    const soft::Weights w =
-        soft::weightsAt(best, soft::edgesAt(best, x, glY), options.interpolation);
+    const soft::Weights w = soft::weightsAt(best, x, glY, options.interpolation);
     const Object& obj = scene.objects[best.object];
     const Mesh& m = obj.mesh;
     e.object = best.object;
@@ -217,7 +213,12 @@ std::string explanationText(const PixelExplanation& e, const Scene& scene) {
     } else {
         s += "object " + std::to_string(e.object) + ", triangle " + std::to_string(e.triangle) +
              (e.frontFacing ? ", front face" : ", back face") + ", depth " + fmt(e.depth) + " (" +
-             std::to_string(e.fragments) + " fragment(s) reached the pixel; the nearest won)\n";
+             std::to_string(e.fragments.size()) +
+             " fragment(s) reached the pixel; the first of the nearest won)\n";
+        for (const PixelExplanation::Fragment& f : e.fragments)
+            s += "  fragment: object " + std::to_string(f.object) + ", triangle " +
+                 std::to_string(f.triangle) + ", depth " + fmt(f.depth) +
+                 (f.front ? ", front" : ", back") + "\n";
         if (e.clipped)
             s += "the triangle was clipped; the weights refer to its original vertices\n";
         for (int k = 0; k < 3; ++k)
@@ -265,7 +266,12 @@ std::string explanationJson(const PixelExplanation& e, const Scene& scene) {
         j["triangle"] = e.triangle;
         j["front_facing"] = e.frontFacing;
         j["depth"] = e.depth;
-        j["fragments"] = e.fragments;
+        j["fragments"] = nlohmann::json::array();
+        for (const PixelExplanation::Fragment& f : e.fragments)
+            j["fragments"].push_back({{"object", f.object},
+                                      {"triangle", f.triangle},
+                                      {"depth", f.depth},
+                                      {"front", f.front}});
         j["clipped"] = e.clipped;
         j["vertices"] = nlohmann::json::array();
         for (int k = 0; k < 3; ++k)

@@ -3,6 +3,7 @@
 #include "llum/Error.h"
 
 #include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -134,6 +135,28 @@ ClipPolygon clipTriangle(const std::array<glm::vec4, 3>& clip, float guard) {
     return poly.count >= 3 ? poly : ClipPolygon{};
 }
 
+namespace {
+
+bool setupPlanes(SetupTriangle& t, double area2) {
+    if (area2 == 0.0)
+        return false;
+    t.za = t.zb = t.zc = 0.0;
+    for (int i = 0; i < 3; ++i) {
+        const int j = (i + 1) % 3, k = (i + 2) % 3;
+        const glm::dvec2 pj(t.window[j]), pk(t.window[k]);
+        // E(x, y) = (pk.x - pj.x)(y - pj.y) - (pk.y - pj.y)(x - pj.x)
+        t.la[i] = -(pk.y - pj.y) / area2;
+        t.lb[i] = (pk.x - pj.x) / area2;
+        t.lc[i] = ((pk.y - pj.y) * pj.x - (pk.x - pj.x) * pj.y) / area2;
+        t.za += t.la[i] * t.z[i];
+        t.zb += t.lb[i] * t.z[i];
+        t.zc += t.lc[i] * t.z[i];
+    }
+    return true;
+}
+
+} // namespace
+
 bool setupTriangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, int width,
                    int height, SetupTriangle& t) {
     const ClipVertex* v[3] = {&a, &b, &c};
@@ -141,10 +164,12 @@ bool setupTriangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c
         const glm::vec4& p = v[i]->clip;
         if (!(p.w > 0.0f))
             return false;
+        // Perspective division, then the viewport transform, in the operation order of Mesa's
+        // draw module (x * (1/w) * scale + translate), so the float roundings are the same.
         const float iw = 1.0f / p.w;
-        // Perspective division, then the viewport transform.
-        const float x = (p.x * iw * 0.5f + 0.5f) * float(width);
-        const float y = (p.y * iw * 0.5f + 0.5f) * float(height);
+        const float sx = 0.5f * float(width), sy = 0.5f * float(height);
+        const float x = p.x * iw * sx + sx;
+        const float y = p.y * iw * sy + sy;
         t.window[i] = {x, y};
         t.z[i] = p.z * iw * 0.5f + 0.5f;
         t.invW[i] = iw;
@@ -183,16 +208,33 @@ bool setupTriangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c
     t.maxX = std::min(width - 1, floorDiv(x1));
     t.minY = std::max(0, ceilDiv(y0));
     t.maxY = std::min(height - 1, floorDiv(y1));
-    return t.minX <= t.maxX && t.minY <= t.maxY;
+    if (t.minX > t.maxX || t.minY > t.maxY)
+        return false;
+    // Barycentric planes from the float positions: lambda_i is the edge function of the edge
+    // opposite vertex i over twice the area.
+    const double fa =
+        (double(t.window[1].x) - t.window[0].x) * (double(t.window[2].y) - t.window[0].y) -
+        (double(t.window[2].x) - t.window[0].x) * (double(t.window[1].y) - t.window[0].y);
+    if (fa == 0.0) {
+        // Degenerate before snapping but not after: fall back on the snapped positions.
+        for (int i = 0; i < 3; ++i) {
+            t.window[i] = {float(double(t.fx[i]) / FIXED_ONE + 0.5),
+                           float(double(t.fy[i]) / FIXED_ONE + 0.5)};
+        }
+        return setupPlanes(
+            t,
+            (double(t.window[1].x) - t.window[0].x) * (double(t.window[2].y) - t.window[0].y) -
+                (double(t.window[2].x) - t.window[0].x) * (double(t.window[1].y) - t.window[0].y));
+    }
+    return setupPlanes(t, fa);
 }
 
-Weights weightsAt(const SetupTriangle& t, const std::array<std::int64_t, 3>& e,
-                  Interpolation interpolation) {
+Weights weightsAt(const SetupTriangle& t, int x, int y, Interpolation interpolation) {
     Weights w;
-    const double inv = 1.0 / double(t.area);
-    w.screen =
-        glm::vec3(float(double(e[0]) * inv), float(double(e[1]) * inv), float(double(e[2]) * inv));
-    w.depth = w.screen[0] * t.z[0] + w.screen[1] * t.z[1] + w.screen[2] * t.z[2];
+    const double X = x + 0.5, Y = y + 0.5;
+    for (int i = 0; i < 3; ++i)
+        w.screen[i] = float(t.la[i] * X + t.lb[i] * Y + t.lc[i]);
+    w.depth = float(t.za * X + t.zb * Y + t.zc);
     if (interpolation == Interpolation::PerspectiveCorrect) {
         // Interpolate a/w and 1/w linearly in window space, then divide (the lecture's
         // C_a, C_b, C_s are this with every w = 1).

@@ -14,7 +14,9 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -87,6 +89,11 @@ struct SetupTriangle {
     std::array<float, 3> invW;        ///< 1 / clip w
     std::array<glm::vec3, 3> bary;    ///< original-triangle barycentrics of each vertex
     std::array<glm::vec2, 3> window;  ///< window positions before snapping
+    /// Interpolation planes from the unsnapped positions, as the GPU's (llvmpipe sets up its
+    /// attribute planes from the float positions; only coverage uses the snapped ones):
+    /// lambda_i(x, y) = la[i] x + lb[i] y + lc[i], and the window depth z(x, y) likewise.
+    std::array<double, 3> la, lb, lc;
+    double za = 0, zb = 0, zc = 0;
     int minX = 0, minY = 0, maxX = -1, maxY = -1; ///< pixels to visit, inclusive
     std::uint32_t object = 0, triangle = 0;
     bool front = true; ///< counter-clockwise in window space, as gl_FrontFacing
@@ -120,8 +127,18 @@ struct Weights {
     float depth;              ///< window z, interpolated in window space
 };
 
-Weights weightsAt(const SetupTriangle& t, const std::array<std::int64_t, 3>& e,
-                  Interpolation interpolation);
+/// The weights at pixel (x, y)'s centre.
+Weights weightsAt(const SetupTriangle& t, int x, int y, Interpolation interpolation);
+
+/// The depth buffer's largest value (24 bits, what glClearDepth(1) writes).
+inline constexpr std::uint32_t DEPTH_MAX = (1u << 24) - 1;
+
+/// Window depth at pixel (x, y)'s centre (a plane in window space, clamped to the depth
+/// range), quantised to 24 bits as the GPU's depth buffer stores it.
+inline std::uint32_t depthAt(const SetupTriangle& t, int x, int y) {
+    const double z = t.za * (x + 0.5) + t.zb * (y + 0.5) + t.zc;
+    return std::uint32_t(std::lrint(std::clamp(z, 0.0, 1.0) * double(DEPTH_MAX)));
+}
 
 /// Calls fn(x, y, edges) for every covered pixel centre of `t` in rows [y0, y1) (GL rows).
 template <class F> void rasterise(const SetupTriangle& t, int y0, int y1, F&& fn) {

@@ -75,25 +75,21 @@ Image SoftRenderer::render(const Scene& scene, const RenderOptions& options) con
                                  255);
     std::atomic<int> nextBand{0};
     runThreads(std::min(threads, bandCount), [&](int) {
-        std::vector<float> depth(std::size_t(W) * BAND_ROWS);
+        std::vector<std::uint32_t> depth(std::size_t(W) * BAND_ROWS);
         std::vector<const soft::SetupTriangle*> visible(std::size_t(W) * BAND_ROWS);
         for (int b; (b = nextBand++) < bandCount;) {
             const int y0 = b * BAND_ROWS, y1 = std::min(H, y0 + BAND_ROWS);
-            std::fill(depth.begin(), depth.end(), 1.0f); // glClearDepth(1)
+            std::fill(depth.begin(), depth.end(), soft::DEPTH_MAX); // glClearDepth(1)
             std::fill(visible.begin(), visible.end(), nullptr);
-            // Depth pass: GL_LESS, compared in float (the GPU's buffer has 24 bits: exact
-            // ties, which would resolve the same way, are the only case that could differ).
+            // Depth pass: GL_LESS on the GPU's 24-bit depth buffer. Depths are quantised as
+            // the GPU stores them, so two surfaces closer than 2^-24 tie the same way there
+            // and here: the one drawn first stays.
             for (const Chunk& c : chunks)
                 for (std::uint32_t i : c.bands[std::size_t(b)]) {
                     const soft::SetupTriangle& t = c.triangles[i];
                     soft::rasterise(t, y0, y1, [&](int x, int y, const auto& e) {
                         const std::size_t p = std::size_t(y - y0) * W + std::size_t(x);
-                        const double inv = 1.0 / double(t.area);
-                        // Window depth is affine in window space; clamped to the depth range.
-                        const float z = std::clamp(float(double(e[0]) * inv) * t.z[0] +
-                                                       float(double(e[1]) * inv) * t.z[1] +
-                                                       float(double(e[2]) * inv) * t.z[2],
-                                                   0.0f, 1.0f);
+                        const std::uint32_t z = soft::depthAt(t, x, y);
                         if (z < depth[p]) {
                             depth[p] = z;
                             visible[p] = &t;
@@ -110,8 +106,7 @@ Image SoftRenderer::render(const Scene& scene, const RenderOptions& options) con
                         image.set(x, row, background);
                         continue;
                     }
-                    const soft::Weights w =
-                        soft::weightsAt(*t, soft::edgesAt(*t, x, y), options.interpolation);
+                    const soft::Weights w = soft::weightsAt(*t, x, y, options.interpolation);
                     const glm::vec3 c = soft::fragmentColor(scene, frame, *t, w.original);
                     image.set(x, row,
                               {soft::toUnorm8(c.r), soft::toUnorm8(c.g), soft::toUnorm8(c.b), 255});

@@ -38,8 +38,10 @@ class KeepImagesOfFailures : public testing::EmptyTestEventListener {
         std::filesystem::create_directories(dir);
         int n = 0;
         for (const Image& img : renderedInThisTest()) {
-            const auto path = dir / (std::string(info.test_suite_name()) + "." + info.name() + "-" +
-                                     std::to_string(n++) + ".png");
+            // Parameterised tests have '/' in their names.
+            std::string name = std::string(info.test_suite_name()) + "." + info.name();
+            std::replace(name.begin(), name.end(), '/', '_');
+            const auto path = dir / (name + "-" + std::to_string(n++) + ".png");
             writePng(img, path);
             std::printf("rendered image kept: %s\n", path.string().c_str());
         }

@@ -124,14 +124,14 @@ TEST(SoftRasteriser, PerspectiveCorrectWeightsDifferFromScreenSpaceOnes) {
     // (4, 2) the window-space weights are (0.25, 0.625, 0.125) (the lecture's C_a, C_b, C_s);
     // with perspective, (0.25/1, 0.625/3, 0.125/1) normalised = (3/7, 5/14, 3/14).
     const SetupTriangle t = setup(at(2, 2, 1), at(6, 2, 3), at(2, 6, 1));
-    const Weights p = weightsAt(t, edgesAt(t, 4, 2), Interpolation::PerspectiveCorrect);
+    const Weights p = weightsAt(t, 4, 2, Interpolation::PerspectiveCorrect);
     EXPECT_NEAR(p.screen[0], 0.25f, 1e-6f);
     EXPECT_NEAR(p.screen[1], 0.625f, 1e-6f);
     EXPECT_NEAR(p.screen[2], 0.125f, 1e-6f);
     EXPECT_NEAR(p.perspective[0], 3.0f / 7.0f, 1e-6f);
     EXPECT_NEAR(p.perspective[1], 5.0f / 14.0f, 1e-6f);
     EXPECT_NEAR(p.perspective[2], 3.0f / 14.0f, 1e-6f);
-    const Weights a = weightsAt(t, edgesAt(t, 4, 2), Interpolation::Affine);
+    const Weights a = weightsAt(t, 4, 2, Interpolation::Affine);
     EXPECT_EQ(a.perspective, a.screen);
 }
 
