@@ -28,6 +28,6 @@ llum_add_test(SoftTest unit/SoftRasteriserTest.cpp unit/ImageCompareTest.cpp uni
 llum_add_test(RendererGLTest gl/GlObjectsGLTest.cpp gl/GlRendererGLTest.cpp gl/GlTestUtil.cpp)
 target_link_libraries(RendererGLTest PRIVATE PkgConfig::EPOXY)
 llum_add_test(CrossCheckGLTest gl/CrossCheckGLTest.cpp gl/GlTestUtil.cpp)
-llum_add_test(CliTest cli/CliTest.cpp cli/CliErrorsTest.cpp cli/CliRun.cpp)
+llum_add_test(CliTest cli/CliTest.cpp cli/CliErrorsTest.cpp cli/CliSoftTest.cpp cli/CliRun.cpp)
 add_dependencies(CliTest llum_cli)
 target_link_libraries(CliTest PRIVATE nlohmann_json::nlohmann_json)
