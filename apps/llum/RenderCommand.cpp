@@ -1,6 +1,7 @@
 #include "Commands.h"
 #include "Options.h"
 
+#include "llum/Error.h"
 #include "llum/GlRenderer.h"
 #include "llum/Image.h"
 #include "llum/SoftRenderer.h"
@@ -12,7 +13,7 @@ namespace llum::cli {
 
 void addRenderCommand(CLI::App& app, Action& run) {
     struct Args {
-        std::string input, output, backend = "gl", reference;
+        std::string input, output, backend = "gl", reference, interpolation = "perspective";
         ImageOptions image;
         CompareOptions compare;
     };
@@ -29,16 +30,27 @@ void addRenderCommand(CLI::App& app, Action& run) {
                     "per pixel)")
         ->check(CLI::IsMember({"gl", "cpu"}))
         ->capture_default_str();
+    cmd->add_option("--interpolation", args->interpolation,
+                    "cpu backend: perspective (as OpenGL) or affine (the lecture's screen-space "
+                    "formulas, for comparison)")
+        ->check(CLI::IsMember({"perspective", "affine"}))
+        ->capture_default_str();
     cmd->add_option("--reference", args->reference,
                     "compare the render with this PNG (--max-diff, --max-fraction, --diff)");
     args->compare.add(*cmd);
     cmd->callback([args, &run] {
         run = [args] {
             Image image;
+            if (args->backend != "cpu" && args->interpolation != "perspective")
+                throw UsageError("--interpolation affine needs --backend cpu (OpenGL always "
+                                 "interpolates with perspective correction)");
             if (args->backend == "cpu") {
                 Scene scene = loadInput(args->input);
                 args->image.apply(scene);
-                image = SoftRenderer().render(scene);
+                RenderOptions options;
+                if (args->interpolation == "affine")
+                    options.interpolation = Interpolation::Affine;
+                image = SoftRenderer().render(scene, options);
             } else {
                 // Reading the model and starting OpenGL (loading the driver) take about as
                 // long as each other: do both at once.
