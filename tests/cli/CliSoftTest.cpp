@@ -1,4 +1,5 @@
 // compare, explain, render --backend and --reference, through the binary.
+#include "Tolerance.h"
 #include "cli/CliRun.h"
 
 #include "llum/Image.h"
@@ -105,7 +106,7 @@ TEST(CliSoft, ExplainPrintsTheTermsAndTheCpuAndGpuPixels) {
     const glm::u8vec4 p = img.at(24, 20);
     for (int c = 0; c < 3; ++c) {
         EXPECT_NEAR(j["gpu"][c].get<int>(), int(p[c]), 0);
-        EXPECT_NEAR(j["cpu"][c].get<int>(), int(p[c]), 2); // Tolerance.h IMAGE_MAX_DIFF
+        EXPECT_NEAR(j["cpu"][c].get<int>(), int(p[c]), IMAGE_MAX_DIFF);
         // The printed terms add up to the colour.
         double sum = j["fragment"]["ambient"][c].get<double>();
         for (const auto& l : j["fragment"]["lights"])

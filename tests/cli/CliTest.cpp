@@ -2,6 +2,7 @@
 #include "cli/CliRun.h"
 
 #include "llum/Image.h"
+#include "llum/ImageCompare.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -26,10 +27,7 @@ double coverage(const llum::Image& img) {
 }
 
 int maxDiff(const llum::Image& a, const llum::Image& b) {
-    int m = 0;
-    for (std::size_t i = 0; i < a.pixels.size(); ++i)
-        m = std::max(m, std::abs(int(a.pixels[i]) - int(b.pixels[i])));
-    return m;
+    return llum::compareImages(a, b, 0).maxDiff;
 }
 
 } // namespace
