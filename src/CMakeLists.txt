@@ -3,6 +3,10 @@ set(LLUM_SHADER_FILES
   ${PROJECT_SOURCE_DIR}/shaders/lighting.glsl
   ${PROJECT_SOURCE_DIR}/shaders/llum.vert
   ${PROJECT_SOURCE_DIR}/shaders/llum.frag
+  ${PROJECT_SOURCE_DIR}/shaders/overlay.vert
+  ${PROJECT_SOURCE_DIR}/shaders/overlay.frag
+  ${PROJECT_SOURCE_DIR}/shaders/normals.vert
+  ${PROJECT_SOURCE_DIR}/shaders/normals.geom
 )
 string(REPLACE ";" "|" LLUM_SHADER_LIST "${LLUM_SHADER_FILES}")
 set(LLUM_SHADER_CPP ${CMAKE_CURRENT_BINARY_DIR}/ShaderSources.cpp)
@@ -20,6 +24,7 @@ add_library(llum
   core/Camera.cpp
   core/Scene.cpp
   core/SceneParser.cpp
+  core/SceneWriter.cpp
   core/JsonLocator.cpp
   core/Lighting.cpp
   core/Image.cpp
@@ -33,6 +38,7 @@ add_library(llum
   gl/Program.cpp
   gl/Framebuffer.cpp
   gl/GlRenderer.cpp
+  gl/Overlays.cpp
   ${LLUM_SHADER_CPP}
 )
 add_library(llum::llum ALIAS llum)

@@ -3,7 +3,11 @@
 #include "llum/Image.h"
 #include "llum/Scene.h"
 
+#include <glm/vec3.hpp>
+
+#include <cstddef>
 #include <memory>
+#include <string>
 
 namespace llum {
 
@@ -11,12 +15,31 @@ namespace llum {
 /// the same buffers (benchmarks: the cost of everything but lighting).
 enum class DrawMode { Scene, Trivial };
 
-/// The OpenGL 3.3 core renderer on a headless EGL context (surfaceless Mesa, or a GPU).
-/// Construction throws GlError when no context can be had; rendering throws GlError on
-/// shader or framebuffer failures.
+/// Tag: run on the OpenGL 3.3 context the caller made current (a GLFW window's).
+struct UseCurrentContext {};
+
+/// What the viewer draws over the lit image (lines and points; depth-tested except markers).
+struct OverlayOptions {
+    bool wireframe = false;
+    bool vertexNormals = false;
+    bool faceNormals = false;
+    bool lightMarkers = false;
+    float normalLength = 0.1f; ///< world units
+    float markerSize = 11.0f;  ///< pixels
+    glm::vec3 wireframeColor{0.05f, 0.05f, 0.05f};
+    glm::vec3 vertexNormalColor{0.2f, 0.9f, 0.3f};
+    glm::vec3 faceNormalColor{0.3f, 0.6f, 1.0f};
+};
+
+/// The OpenGL 3.3 core renderer on a headless EGL context (surfaceless Mesa, or a GPU), or
+/// on the caller's context. Construction throws GlError when no context can be had;
+/// rendering throws GlError on shader or framebuffer failures.
 class GlRenderer {
   public:
     GlRenderer();
+    /// Uses the context current on the calling thread (it must stay current and outlive the
+    /// renderer); draws go to the renderer's own framebuffer, as headless.
+    explicit GlRenderer(UseCurrentContext);
     ~GlRenderer();
     GlRenderer(const GlRenderer&) = delete;
     GlRenderer& operator=(const GlRenderer&) = delete;
@@ -29,6 +52,16 @@ class GlRenderer {
     void draw(const Scene& scene, DrawMode mode = DrawMode::Scene);
     void finish();
     Image readback();
+
+    // For the viewer.
+    /// Re-uploads object `index` of the scene alone (after buildObject or a material change);
+    /// buffers of the same size are overwritten in place, not reallocated.
+    void uploadObject(const Scene& scene, std::size_t index);
+    /// Draws the overlays over the last draw(scene), with its depth buffer.
+    void drawOverlays(const Scene& scene, const OverlayOptions& overlays);
+    /// Copies the last image drawn into framebuffer `framebuffer` (0: the window's) with
+    /// its lower-left corner at (x, y), pixel for pixel.
+    void blitTo(unsigned framebuffer, int x, int y);
 
     /// GL_RENDERER and GL_VERSION of the context.
     std::string deviceName() const;

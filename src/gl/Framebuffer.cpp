@@ -62,15 +62,26 @@ void RenderTarget::bind() const {
     glViewport(0, 0, width_, height_);
 }
 
+GLuint RenderTarget::resolved() const {
+    if (!resolveFbo_)
+        return fbo_.id();
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.id());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo_.id());
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+    return resolveFbo_.id();
+}
+
+void RenderTarget::blitTo(GLuint target, int x, int y) const {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+    glBlitFramebuffer(0, 0, width_, height_, x, y, x + width_, y + height_, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, target);
+}
+
 Image RenderTarget::readback() const {
-    GLuint source = fbo_.id();
-    if (resolveFbo_) {
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.id());
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo_.id());
-        glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
-                          GL_NEAREST);
-        source = resolveFbo_.id();
-    }
+    const GLuint source = resolved();
     glBindFramebuffer(GL_READ_FRAMEBUFFER, source);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     Image image(width_, height_);

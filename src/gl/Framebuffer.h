@@ -21,8 +21,13 @@ class RenderTarget {
     void bind() const;
     /// Resolves (when multisampled) and reads the colour back, row 0 at the top.
     Image readback() const;
+    /// Resolves (when multisampled) and copies the colour into framebuffer `target` with its
+    /// lower-left corner at (x, y); the target is left bound for drawing.
+    void blitTo(GLuint target, int x, int y) const;
 
   private:
+    GLuint resolved() const;
+
     int width_, height_, samples_;
     Framebuffer fbo_;
     Renderbuffer color_, depth_;

@@ -3,6 +3,7 @@
 #include "Context.h"
 #include "Framebuffer.h"
 #include "GlObjects.h"
+#include "Overlays.h"
 #include "Program.h"
 #include "ShaderSources.h"
 
@@ -88,6 +89,7 @@ struct GpuObject {
     std::array<gl::Buffer, 6> vbos;
     gl::Buffer indices;
     GLsizei indexCount = 0;
+    GLsizei vertexCount = 0;
 };
 
 template <class T>
@@ -100,10 +102,67 @@ void uploadAttribute(gl::Buffer& vbo, GLuint location, const std::vector<T>& dat
     glEnableVertexAttribArray(location);
 }
 
+void checkMesh(const Mesh& m) {
+    if (m.normals.size() != m.vertexCount() || m.diffuse.size() != m.vertexCount())
+        throw Error("GlRenderer::upload(): an object's mesh has no normals or materials");
+}
+
+GpuObject uploadMesh(const Mesh& m) {
+    checkMesh(m);
+    GpuObject g;
+    g.vao = gl::VertexArray::create();
+    glBindVertexArray(g.vao.id());
+    // One VBO per attribute, as in the lecture: vertex, normal, matamb, matdiff, matspec,
+    // matshin.
+    uploadAttribute(g.vbos[0], 0, m.positions, 3);
+    uploadAttribute(g.vbos[1], 1, m.normals, 3);
+    uploadAttribute(g.vbos[2], 2, m.ambient, 3);
+    uploadAttribute(g.vbos[3], 3, m.diffuse, 3);
+    uploadAttribute(g.vbos[4], 4, m.specular, 3);
+    uploadAttribute(g.vbos[5], 5, m.shininess, 1);
+    g.indices = gl::Buffer::create();
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.indices.id());
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(m.indices.size() * sizeof(std::uint32_t)),
+                 m.indices.data(), GL_STATIC_DRAW);
+    g.indexCount = GLsizei(m.indices.size());
+    g.vertexCount = GLsizei(m.vertexCount());
+    glBindVertexArray(0);
+    return g;
+}
+
+template <class T>
+void overwrite(const gl::Buffer& vbo, GLenum target, const std::vector<T>& data) {
+    glBindBuffer(target, vbo.id());
+    glBufferSubData(target, 0, GLsizeiptr(data.size() * sizeof(T)), data.data());
+}
+
+// Same sizes: the buffers are rewritten in place (a slider dragged reallocates nothing).
+void overwriteMesh(const GpuObject& g, const Mesh& m) {
+    checkMesh(m);
+    overwrite(g.vbos[0], GL_ARRAY_BUFFER, m.positions);
+    overwrite(g.vbos[1], GL_ARRAY_BUFFER, m.normals);
+    overwrite(g.vbos[2], GL_ARRAY_BUFFER, m.ambient);
+    overwrite(g.vbos[3], GL_ARRAY_BUFFER, m.diffuse);
+    overwrite(g.vbos[4], GL_ARRAY_BUFFER, m.specular);
+    overwrite(g.vbos[5], GL_ARRAY_BUFFER, m.shininess);
+    glBindVertexArray(g.vao.id());
+    overwrite(g.indices, GL_ELEMENT_ARRAY_BUFFER, m.indices);
+    glBindVertexArray(0);
+}
+
+std::string describeContext() {
+    auto str = [](GLenum e) {
+        const auto* s = reinterpret_cast<const char*>(glGetString(e));
+        return std::string(s ? s : "?");
+    };
+    return str(GL_RENDERER) + " (OpenGL " + str(GL_VERSION) + ")";
+}
+
 } // namespace
 
 struct GlRenderer::Impl {
-    gl::HeadlessContext context;
+    std::optional<gl::HeadlessContext> context; ///< none on the caller's context
+    gl::OverlayRenderer overlays;
     std::map<ProgramKey, LitProgram> programs;
     std::vector<GpuObject> objects;
     std::optional<gl::RenderTarget> target;
@@ -116,41 +175,64 @@ struct GlRenderer::Impl {
     }
 };
 
-GlRenderer::GlRenderer() : impl_(std::make_unique<Impl>()) {}
+GlRenderer::GlRenderer() : impl_(std::make_unique<Impl>()) {
+    impl_->context.emplace();
+}
+
+GlRenderer::GlRenderer(UseCurrentContext) : impl_(std::make_unique<Impl>()) {
+    if (epoxy_gl_version() < 33)
+        throw GlError("llum needs OpenGL 3.3, the window's context gives " + describeContext());
+}
+
 GlRenderer::~GlRenderer() = default;
 
 std::string GlRenderer::deviceName() const {
-    return impl_->context.description();
+    return impl_->context ? impl_->context->description() : describeContext();
 }
 
 void GlRenderer::upload(const Scene& scene) {
     impl_->objects.clear();
     impl_->objects.reserve(scene.objects.size());
-    for (const Object& o : scene.objects) {
-        const Mesh& m = o.mesh;
-        if (m.normals.size() != m.vertexCount() || m.diffuse.size() != m.vertexCount())
-            throw Error("GlRenderer::upload(): an object's mesh has no normals or materials");
-        GpuObject g;
-        g.vao = gl::VertexArray::create();
-        glBindVertexArray(g.vao.id());
-        // One VBO per attribute, as in the lecture: vertex, normal, matamb, matdiff, matspec,
-        // matshin.
-        uploadAttribute(g.vbos[0], 0, m.positions, 3);
-        uploadAttribute(g.vbos[1], 1, m.normals, 3);
-        uploadAttribute(g.vbos[2], 2, m.ambient, 3);
-        uploadAttribute(g.vbos[3], 3, m.diffuse, 3);
-        uploadAttribute(g.vbos[4], 4, m.specular, 3);
-        uploadAttribute(g.vbos[5], 5, m.shininess, 1);
-        g.indices = gl::Buffer::create();
-        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.indices.id());
-        glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(m.indices.size() * sizeof(std::uint32_t)),
-                     m.indices.data(), GL_STATIC_DRAW);
-        g.indexCount = GLsizei(m.indices.size());
-        glBindVertexArray(0);
-        impl_->objects.push_back(std::move(g));
-    }
+    for (const Object& o : scene.objects)
+        impl_->objects.push_back(uploadMesh(o.mesh));
     if (glGetError() == GL_OUT_OF_MEMORY)
         throw GlError("the driver ran out of memory uploading the scene's meshes");
+}
+
+void GlRenderer::uploadObject(const Scene& scene, std::size_t index) {
+    if (index >= scene.objects.size())
+        throw Error("GlRenderer::uploadObject(): no object " + std::to_string(index));
+    const Mesh& m = scene.objects[index].mesh;
+    if (impl_->objects.size() < scene.objects.size())
+        impl_->objects.resize(scene.objects.size());
+    GpuObject& g = impl_->objects[index];
+    if (g.vao && g.vertexCount == GLsizei(m.vertexCount()) &&
+        g.indexCount == GLsizei(m.indices.size()))
+        overwriteMesh(g, m);
+    else
+        g = uploadMesh(m);
+    if (glGetError() == GL_OUT_OF_MEMORY)
+        throw GlError("the driver ran out of memory uploading an object's mesh");
+}
+
+void GlRenderer::drawOverlays(const Scene& scene, const OverlayOptions& overlays) {
+    if (!impl_->target)
+        throw Error("GlRenderer::drawOverlays(): nothing has been drawn");
+    impl_->target->bind();
+    std::vector<gl::OverlayMesh> meshes;
+    const std::size_t n = std::min(scene.objects.size(), impl_->objects.size());
+    meshes.reserve(n);
+    for (std::size_t i = 0; i < n; ++i)
+        meshes.push_back({impl_->objects[i].vao.id(), impl_->objects[i].indexCount,
+                          impl_->objects[i].vertexCount, scene.objects[i].transform});
+    const float aspect = float(impl_->target->width()) / float(impl_->target->height());
+    impl_->overlays.draw(scene, meshes, overlays, aspect);
+}
+
+void GlRenderer::blitTo(unsigned framebuffer, int x, int y) {
+    if (!impl_->target)
+        throw Error("GlRenderer::blitTo(): nothing has been drawn");
+    impl_->target->blitTo(GLuint(framebuffer), x, y);
 }
 
 void GlRenderer::draw(const Scene& scene, DrawMode mode) {

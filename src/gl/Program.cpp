@@ -12,7 +12,10 @@ namespace llum::gl {
 namespace {
 
 const char* stageName(GLenum type) {
-    return type == GL_VERTEX_SHADER ? "vertex" : type == GL_FRAGMENT_SHADER ? "fragment" : "shader";
+    return type == GL_VERTEX_SHADER     ? "vertex"
+           : type == GL_FRAGMENT_SHADER ? "fragment"
+           : type == GL_GEOMETRY_SHADER ? "geometry"
+                                        : "shader";
 }
 
 std::string infoLog(GLuint id, bool program) {
