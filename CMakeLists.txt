@@ -10,6 +10,7 @@ endif()
 
 option(LLUM_BUILD_TESTS "Build the test suite" ON)
 option(LLUM_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+option(LLUM_BUILD_VIEWER "Build the interactive viewer (llum view: GLFW + Dear ImGui)" ON)
 
 include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)
@@ -22,8 +23,15 @@ find_package(OpenGL REQUIRED COMPONENTS EGL)
 find_package(CLI11 REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+if(LLUM_BUILD_VIEWER)
+  find_package(glfw3 3.3 REQUIRED)
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+endif()
 
 add_subdirectory(src)
+if(LLUM_BUILD_VIEWER)
+  add_subdirectory(apps/viewer)
+endif()
 add_subdirectory(apps/llum)
 
 if(LLUM_BUILD_TESTS)

@@ -14,5 +14,8 @@ void addRenderCommand(CLI::App& app, Action& run);
 void addNormalsCommand(CLI::App& app, Action& run);
 void addBenchCommand(CLI::App& app, Action& run);
 void addDemoCommand(CLI::App& app, Action& run);
+#ifdef LLUM_HAS_VIEWER
+void addViewCommand(CLI::App& app, Action& run);
+#endif
 
 } // namespace llum::cli

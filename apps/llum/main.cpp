@@ -64,6 +64,12 @@ int main(int argc, char** argv) {
     llum::cli::addNormalsCommand(app, run);
     llum::cli::addBenchCommand(app, run);
     llum::cli::addDemoCommand(app, run);
+#ifdef LLUM_HAS_VIEWER
+    llum::cli::addViewCommand(app, run);
+    const char* commands = "render, normals, bench, demo, view";
+#else
+    const char* commands = "render, normals, bench, demo";
+#endif
     const auto known = [&app](const char* name) {
         for (const CLI::App* sub : app.get_subcommands({}))
             if (sub->get_name() == name)
@@ -71,8 +77,8 @@ int main(int argc, char** argv) {
         return false;
     };
     if (argc > 1 && argv[1][0] != '-' && !known(argv[1]))
-        return fail(std::string("unknown command \"") + argv[1] +
-                        "\" (commands: render, normals, bench, demo; see llum --help)",
+        return fail(std::string("unknown command \"") + argv[1] + "\" (commands: " + commands +
+                        "; see llum --help)",
                     2);
     try {
         app.parse(argc, argv);

@@ -1,0 +1,264 @@
+#include "Panel.h"
+
+#include "CameraController.h"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+
+namespace llum::viewer {
+
+namespace {
+
+const char* SHADINGS[] = {"none", "flat", "gouraud", "phong"};
+
+bool shadingCombo(const char* label, Shading& s) {
+    int i = int(s);
+    const bool changed = ImGui::Combo(label, &i, SHADINGS, 4);
+    s = Shading(i);
+    return changed;
+}
+
+void viewSection(ViewerState& st) {
+    Scene& scene = st.scene;
+    int mode = int(scene.shading);
+    for (int i = 0; i < 4; ++i) {
+        ImGui::RadioButton(SHADINGS[i], &mode, i);
+        if (i < 3)
+            ImGui::SameLine();
+    }
+    scene.shading = Shading(mode);
+    int spec = int(scene.specular);
+    ImGui::Text("specular");
+    ImGui::SameLine();
+    ImGui::RadioButton("phong R.v", &spec, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("blinn N.H", &spec, 1);
+    scene.specular = SpecularModel(spec);
+    int prov = int(scene.provokingVertex);
+    ImGui::Text("provoking vertex");
+    ImGui::SameLine();
+    ImGui::RadioButton("last", &prov, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("first", &prov, 1);
+    scene.provokingVertex = ProvokingVertex(prov);
+    ImGui::Checkbox("two-sided lighting", &scene.twoSided);
+    int proj = int(scene.camera.projection);
+    ImGui::RadioButton("perspective", &proj, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("orthographic", &proj, 1);
+    camera::setProjection(scene.camera, Projection(proj));
+    ImGui::ColorEdit3("background", glm::value_ptr(scene.image.background));
+
+    ImGui::Separator();
+    ImGui::TextDisabled("split view");
+    ImGui::Checkbox("split", &st.split.enabled);
+    ImGui::SameLine();
+    ImGui::Checkbox("difference heat map", &st.split.heatMap);
+    ImGui::SetNextItemWidth(110);
+    shadingCombo("left", st.split.left);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(110);
+    shadingCombo("right", st.split.right);
+
+    ImGui::Separator();
+    ImGui::TextDisabled("overlays");
+    ImGui::Checkbox("wireframe", &st.overlays.wireframe);
+    ImGui::SameLine();
+    ImGui::Checkbox("light markers", &st.overlays.lightMarkers);
+    ImGui::Checkbox("vertex normals", &st.overlays.vertexNormals);
+    ImGui::SameLine();
+    ImGui::Checkbox("face normals", &st.overlays.faceNormals);
+    ImGui::DragFloat("normal length", &st.overlays.normalLength, 0.001f, 0.0f, 100.0f);
+}
+
+void lightsSection(ViewerState& st) {
+    Scene& scene = st.scene;
+    ImGui::ColorEdit3("ambient Ia", glm::value_ptr(scene.ambient), ImGuiColorEditFlags_Float);
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        ImGui::PushID(int(i));
+        Light& l = scene.lights[i];
+        const std::string title = "light " + std::to_string(i) +
+                                  (l.directional ? " (directional)" : "") +
+                                  (l.space == Space::Eye ? " [eye]" : " [world]");
+        if (ImGui::TreeNodeEx(title.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
+            if (l.directional)
+                ImGui::DragFloat3("direction", glm::value_ptr(l.direction), 0.01f);
+            else
+                ImGui::DragFloat3("position", glm::value_ptr(l.position), 0.01f);
+            ImGui::ColorEdit3("colour If", glm::value_ptr(l.color), ImGuiColorEditFlags_Float);
+            int space = int(l.space);
+            ImGui::RadioButton("world", &space, 0);
+            ImGui::SameLine();
+            ImGui::RadioButton("eye", &space, 1);
+            l.space = Space(space);
+            ImGui::SameLine();
+            bool attached = l.space == Space::Eye;
+            if (ImGui::Checkbox("attach to camera", &attached))
+                st.attachLight(i, attached); // converts: the light stays where it is
+            if (ImGui::Button("remove")) {
+                st.removeLight(i);
+                ImGui::TreePop();
+                ImGui::PopID();
+                break;
+            }
+            ImGui::TreePop();
+        }
+        ImGui::PopID();
+    }
+    if (scene.lights.size() < std::size_t(MAX_LIGHTS) && ImGui::Button("add a light"))
+        st.addLight();
+}
+
+void objectSection(ViewerState& st) {
+    Scene& scene = st.scene;
+    if (scene.objects.empty()) {
+        ImGui::TextDisabled("no objects");
+        return;
+    }
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const ObjectSpec& s = scene.objects[i].spec;
+        names.push_back(std::to_string(i) + ": " +
+                        (s.primitive.empty() ? s.mesh.filename().string() : s.primitive));
+    }
+    st.selectedObject = std::clamp(st.selectedObject, 0, int(names.size()) - 1);
+    if (ImGui::BeginCombo("object", names[std::size_t(st.selectedObject)].c_str())) {
+        for (std::size_t i = 0; i < names.size(); ++i)
+            if (ImGui::Selectable(names[i].c_str(), int(i) == st.selectedObject))
+                st.selectedObject = int(i);
+        ImGui::EndCombo();
+    }
+    const std::size_t i = std::size_t(st.selectedObject);
+    Object& o = scene.objects[i];
+    ObjectSpec& s = o.spec;
+    ImGui::Text("%zu triangles, %zu vertices", o.mesh.triangleCount(), o.mesh.vertexCount());
+
+    Material m = s.material.value_or(Material::defaults());
+    bool mat = false;
+    mat |= ImGui::ColorEdit3("ka (matamb)", glm::value_ptr(m.ambient), ImGuiColorEditFlags_Float);
+    mat |= ImGui::ColorEdit3("kd (matdiff)", glm::value_ptr(m.diffuse), ImGuiColorEditFlags_Float);
+    mat |= ImGui::ColorEdit3("ks (matspec)", glm::value_ptr(m.specular), ImGuiColorEditFlags_Float);
+    mat |= ImGui::DragFloat("n (matshin)", &m.shininess, 0.5f, 0.0f, 4096.0f);
+    if (mat)
+        st.setMaterial(i, m);
+    if (!s.material)
+        ImGui::TextDisabled("(the file's materials; editing sets one for the object)");
+
+    bool rebuild = false;
+    int normals = int(s.normals);
+    ImGui::Text("normals");
+    ImGui::SameLine();
+    rebuild |= ImGui::RadioButton("vertex", &normals, 0);
+    ImGui::SameLine();
+    rebuild |= ImGui::RadioButton("face", &normals, 1);
+    if (s.primitive.empty()) {
+        ImGui::SameLine();
+        rebuild |= ImGui::RadioButton("file", &normals, 2);
+    }
+    s.normals = NormalsMode(normals);
+    int weighting = int(s.weighting);
+    const char* weightings[] = {"uniform (lecture)", "area", "angle"};
+    if (s.normals == NormalsMode::Vertex)
+        rebuild |= ImGui::Combo("weighting", &weighting, weightings, 3);
+    s.weighting = Weighting(weighting);
+    if (s.primitive == "quad")
+        rebuild |= ImGui::SliderInt("subdivisions", &s.subdivisions, 1, 256);
+    else if (s.primitive == "icosphere")
+        rebuild |= ImGui::SliderInt("subdivisions", &s.subdivisions, 0, 6);
+    else if (s.primitive == "sphere") {
+        rebuild |= ImGui::SliderInt("slices", &s.slices, 3, 256);
+        rebuild |= ImGui::SliderInt("stacks", &s.stacks, 2, 256);
+    } else if (s.primitive == "torus") {
+        rebuild |= ImGui::SliderInt("rings", &s.rings, 3, 256);
+        rebuild |= ImGui::SliderInt("sides", &s.sides, 3, 256);
+    } else if (s.primitive == "teapot")
+        rebuild |= ImGui::SliderInt("tessellation", &s.tessellation, 1, 64);
+    if (rebuild)
+        st.markRebuild(i);
+}
+
+} // namespace
+
+void Panel::draw(ViewerState& st, PanelRequests& r, const PanelStats& stats, int x, int height) {
+    ImGui::SetNextWindowPos(ImVec2(float(x), 0.0f));
+    ImGui::SetNextWindowSize(ImVec2(float(PANEL_WIDTH), float(height)));
+    ImGui::Begin("llum", nullptr,
+                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+    ImGui::Text("%.1f fps, %zu triangles, view %dx%d", stats.fps, st.triangles(), stats.viewWidth,
+                stats.viewHeight);
+    if (ImGui::CollapsingHeader("Shading and view", ImGuiTreeNodeFlags_DefaultOpen))
+        viewSection(st);
+    if (st.split.enabled && st.split.heatMap)
+        ImGui::Text("heat map: largest difference %d/255", stats.heatMapMax);
+    if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen))
+        lightsSection(st);
+    if (ImGui::CollapsingHeader("Object", ImGuiTreeNodeFlags_DefaultOpen))
+        objectSection(st);
+    if (ImGui::CollapsingHeader("Pixel inspector")) {
+        if (st.inspected)
+            ImGui::Text("pixel (%d, %d) of the view", st.inspected->x, st.inspected->y);
+        else
+            ImGui::TextDisabled("click a pixel in the view");
+        ImGui::TextWrapped("The breakdown of the pixel (N, L, R, v and each term of the "
+                           "model) comes with llum explain, the CPU reference renderer.");
+    }
+    if (ImGui::CollapsingHeader("Files")) {
+        ImGui::InputText("##open", &openPath_);
+        ImGui::SameLine();
+        if (ImGui::Button("open") && !openPath_.empty())
+            r.open = openPath_;
+        ImGui::InputText("##save", &savePath_);
+        ImGui::SameLine();
+        if (ImGui::Button("save scene") && !savePath_.empty())
+            r.save = savePath_;
+        ImGui::InputText("##shot", &screenshotPath_);
+        ImGui::SameLine();
+        if (ImGui::Button("screenshot") && !screenshotPath_.empty())
+            r.screenshot = screenshotPath_;
+        ImGui::TextDisabled("or drop a model or scene on the window");
+    }
+    if (!st.status.empty())
+        ImGui::TextWrapped("%s", st.status.c_str());
+    ImGui::TextDisabled("%s", stats.device.c_str());
+    ImGui::End();
+}
+
+void drawHelp(int viewWidth, int viewHeight) {
+    (void)viewHeight;
+    ImGui::SetNextWindowPos(ImVec2(float(viewWidth) * 0.5f, 40.0f), ImGuiCond_Always,
+                            ImVec2(0.5f, 0.0f));
+    ImGui::SetNextWindowBgAlpha(0.85f);
+    ImGui::Begin("keys", nullptr,
+                 ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove |
+                     ImGuiWindowFlags_NoCollapse);
+    static const char* KEYS[][2] = {
+        {"left drag", "orbit (on a light marker: move the light)"},
+        {"middle drag, shift + left drag", "pan"},
+        {"wheel", "zoom"},
+        {"click", "pick a pixel for the inspector"},
+        {"1 2 3 4", "shading none / flat / gouraud / phong"},
+        {"R", "reset the camera"},
+        {"F", "frame the scene"},
+        {"O", "perspective / orthographic"},
+        {"S", "split view on / off"},
+        {"D", "difference heat map on / off"},
+        {"W", "wireframe"},
+        {"N", "vertex normals"},
+        {"L", "light markers"},
+        {"P", "screenshot of the 3D view (PNG)"},
+        {"H", "this help"},
+        {"Esc", "quit"},
+    };
+    for (const auto& k : KEYS) {
+        ImGui::TextUnformatted(k[0]);
+        ImGui::SameLine(230.0f);
+        ImGui::TextUnformatted(k[1]);
+    }
+    ImGui::End();
+}
+
+} // namespace llum::viewer

@@ -1,0 +1,37 @@
+#pragma once
+
+#include "ViewerState.h"
+
+#include <string>
+
+namespace llum::viewer {
+
+/// What the panel asks of the window this frame (file operations).
+struct PanelRequests {
+    std::string open, save, screenshot;
+};
+
+struct PanelStats {
+    float fps = 0.0f;
+    int viewWidth = 0, viewHeight = 0;
+    int heatMapMax = 0;
+    std::string device;
+};
+
+inline constexpr int PANEL_WIDTH = 360;
+
+/// The panel at the window's right: every setting of the scene format, applied at once
+/// (geometry changes mark the object for a rebuild).
+class Panel {
+  public:
+    void draw(ViewerState& state, PanelRequests& requests, const PanelStats& stats, int x,
+              int height);
+
+  private:
+    std::string openPath_, savePath_ = "scene.json", screenshotPath_ = "view.png";
+};
+
+/// The keys, shown by H over the 3D view.
+void drawHelp(int viewWidth, int viewHeight);
+
+} // namespace llum::viewer

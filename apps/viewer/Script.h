@@ -1,0 +1,53 @@
+#pragma once
+
+#include "ViewerState.h"
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace llum::viewer {
+
+/// One line of a viewer script: its number in the file and its words.
+struct ScriptLine {
+    int line = 0;
+    std::vector<std::string> words;
+};
+
+/// A script of the viewer's commands (docs/viewer.md), checked whole before anything runs:
+/// an unknown command or a malformed line throws ParseError "FILE:LINE: ...". Blank lines and
+/// lines starting with # are skipped.
+class Script {
+  public:
+    static Script parse(std::string_view text, const std::string& sourceName);
+    static Script load(const std::filesystem::path& path);
+
+    const std::vector<ScriptLine>& lines() const { return lines_; }
+    const std::string& source() const { return source_; }
+    /// "FILE:LINE: " for messages about a line.
+    std::string where(const ScriptLine& l) const;
+    void append(ScriptLine l) { lines_.push_back(std::move(l)); }
+
+  private:
+    std::string source_;
+    std::vector<ScriptLine> lines_;
+};
+
+/// What a line asks of the window rather than of the state.
+struct WindowAction {
+    enum Kind { None, Open, Save, Screenshot, WindowScreenshot, Wait, Benchmark, Quit };
+    Kind kind = None;
+    std::string path;
+    int frames = 0;
+};
+
+/// Applies one checked line to the state, or returns what the window must do. Throws Error
+/// (without the line's position: the caller adds it) when the line does not fit the scene,
+/// e.g. a light that does not exist.
+WindowAction apply(const ScriptLine& line, ViewerState& state, int viewWidth, int viewHeight);
+
+/// Every command with its arguments, one per line (for errors and the docs).
+const std::vector<std::string>& scriptCommands();
+
+} // namespace llum::viewer

@@ -1,0 +1,120 @@
+#include "ViewRenderer.h"
+
+#include "HeatMap.h"
+
+#include "llum/Error.h"
+#include "llum/SceneLoader.h"
+
+#include <epoxy/gl.h>
+
+#include <algorithm>
+#include <cstring>
+#include <utility>
+
+namespace llum::viewer {
+
+ViewRenderer::ViewRenderer() : renderer_(UseCurrentContext{}) {}
+
+ViewRenderer::~ViewRenderer() {
+    if (textureFbo_ != 0)
+        glDeleteFramebuffers(1, &textureFbo_);
+    if (texture_ != 0)
+        glDeleteTextures(1, &texture_);
+}
+
+void ViewRenderer::sync(ViewerState& s) {
+    if (s.reuploadAll) {
+        renderer_.upload(s.scene);
+        s.reuploadAll = false;
+        s.dirty.assign(s.scene.objects.size(), 0);
+        return;
+    }
+    for (std::size_t i = 0; i < s.dirty.size() && i < s.scene.objects.size(); ++i) {
+        const std::uint8_t d = std::exchange(s.dirty[i], 0);
+        if (d == 0)
+            continue;
+        Object& o = s.scene.objects[i];
+        if (d & ViewerState::REBUILD) {
+            Object rebuilt{o.spec, o.transform, {}};
+            buildObject(rebuilt); // throws before anything is replaced
+            o.mesh = std::move(rebuilt.mesh);
+        } else if (o.spec.material) {
+            o.mesh.setMaterial(*o.spec.material);
+        }
+        renderer_.uploadObject(s.scene, i);
+    }
+}
+
+void ViewRenderer::draw(ViewerState& s, int width, int height, bool keep) {
+    Scene& scene = s.scene;
+    const int n = s.split.views();
+    const int w = std::max(1, width / n);
+    const Shading shading = scene.shading;
+    const ImageSettings image = scene.image;
+    scene.image.width = w;
+    scene.image.height = std::max(1, height);
+    const bool heat = s.split.enabled && s.split.heatMap;
+    for (int v = 0; v < std::min(n, 2); ++v) {
+        if (s.split.enabled)
+            scene.shading = v == 0 ? s.split.left : s.split.right;
+        renderer_.draw(scene);
+        renderer_.drawOverlays(scene, s.overlays);
+        if (keep || heat)
+            views_[std::size_t(v)] = renderer_.readback();
+        renderer_.blitTo(0, v * w, 0);
+    }
+    scene.shading = shading;
+    scene.image = image;
+    if (heat) {
+        heatMax_ = heatMap(views_[0], views_[1], heat_);
+        showHeatMap(2 * w, 0);
+    }
+    if (!keep)
+        return;
+    composite_ = Image(width, height);
+    const glm::u8vec4 bg(glm::round(255.0f * glm::clamp(image.background, 0.0f, 1.0f)), 255);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x)
+            composite_.set(x, y, bg);
+    for (int v = 0; v < n; ++v) {
+        const Image& src = v < 2 ? views_[std::size_t(v)] : heat_;
+        for (int y = 0; y < src.height && y < height; ++y)
+            std::memcpy(composite_.pixels.data() + (std::size_t(y) * width + v * w) * 4,
+                        src.pixels.data() + std::size_t(y) * src.width * 4,
+                        std::size_t(src.width) * 4);
+    }
+}
+
+// The heat map is computed on the CPU from the two views read back; it reaches the window
+// through a texture (rewritten in place while the size holds) and a flipping blit.
+void ViewRenderer::showHeatMap(int x, int y) {
+    if (texture_ == 0) {
+        glGenTextures(1, &texture_);
+        glGenFramebuffers(1, &textureFbo_);
+    }
+    glBindTexture(GL_TEXTURE_2D, texture_);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    if (textureWidth_ != heat_.width || textureHeight_ != heat_.height) {
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, heat_.width, heat_.height, 0, GL_RGBA,
+                     GL_UNSIGNED_BYTE, heat_.pixels.data());
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        textureWidth_ = heat_.width;
+        textureHeight_ = heat_.height;
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, textureFbo_);
+        glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_,
+                               0);
+    } else {
+        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, heat_.width, heat_.height, GL_RGBA,
+                        GL_UNSIGNED_BYTE, heat_.pixels.data());
+    }
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, textureFbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    // The image's row 0 is the top, the window's the bottom: the blit flips it.
+    glBlitFramebuffer(0, 0, heat_.width, heat_.height, x, y + heat_.height, x + heat_.width, y,
+                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+} // namespace llum::viewer

@@ -1,0 +1,48 @@
+#pragma once
+
+#include "ViewerState.h"
+
+#include "llum/GlRenderer.h"
+#include "llum/Image.h"
+
+#include <array>
+
+namespace llum::viewer {
+
+/// Draws the 3D area of the window with llum's GlRenderer on the window's context: each
+/// view rendered into the renderer's own framebuffer (the pixels `llum render` gives),
+/// overlays on top, then copied into the window. Split views share one framebuffer size,
+/// so nothing is reallocated from frame to frame.
+class ViewRenderer {
+  public:
+    ViewRenderer();
+    ~ViewRenderer();
+    ViewRenderer(const ViewRenderer&) = delete;
+    ViewRenderer& operator=(const ViewRenderer&) = delete;
+
+    /// Uploads what changed: the whole scene after setScene, else the objects marked dirty
+    /// (rebuilt through buildObject, or their material replaced). Throws what buildObject
+    /// throws; the object is left as it was drawn before.
+    void sync(ViewerState& state);
+
+    /// Draws the views into the window's framebuffer at (0, 0), `width` x `height` pixels.
+    /// With `keep`, image() is the 3D area as a screenshot shows it.
+    void draw(ViewerState& state, int width, int height, bool keep);
+
+    const Image& image() const { return composite_; }
+    /// The largest channel difference between the split halves in the last heat map.
+    int heatMapMax() const { return heatMax_; }
+    std::string deviceName() const { return renderer_.deviceName(); }
+
+  private:
+    void showHeatMap(int x, int y);
+
+    GlRenderer renderer_;
+    std::array<Image, 2> views_;
+    Image heat_, composite_;
+    int heatMax_ = 0;
+    unsigned texture_ = 0, textureFbo_ = 0;
+    int textureWidth_ = 0, textureHeight_ = 0;
+};
+
+} // namespace llum::viewer

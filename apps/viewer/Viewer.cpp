@@ -1,0 +1,438 @@
+#include "Viewer.h"
+
+#include "CameraController.h"
+#include "Panel.h"
+#include "Script.h"
+#include "ViewRenderer.h"
+#include "ViewerState.h"
+
+#include "llum/Error.h"
+#include "llum/SceneLoader.h"
+#include "llum/SceneWriter.h"
+
+#include <epoxy/gl.h>
+// GLFW after epoxy: it must not pull in a GL header of its own.
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace llum::viewer {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string glfwMessage;
+
+void glfwError(int, const char* description) {
+    glfwMessage = description ? description : "unknown GLFW error";
+}
+
+// What the GLFW callbacks collect between frames.
+struct Events {
+    std::vector<int> keys;
+    double scroll = 0.0;
+    std::vector<std::string> drops;
+};
+
+Events& events(GLFWwindow* w) {
+    return *static_cast<Events*>(glfwGetWindowUserPointer(w));
+}
+
+struct Glfw {
+    Glfw() {
+        const char* display = std::getenv("DISPLAY");
+        const char* wayland = std::getenv("WAYLAND_DISPLAY");
+        if ((display == nullptr || *display == '\0') && (wayland == nullptr || *wayland == '\0'))
+            throw Error("no display to open a window on ($DISPLAY is not set); use llum "
+                        "render to render headless");
+        glfwSetErrorCallback(glfwError);
+        if (!glfwInit())
+            throw Error("cannot open a window on display " +
+                        std::string(display ? display : wayland) + " (" + glfwMessage +
+                        "); use llum render to render headless");
+    }
+    ~Glfw() { glfwTerminate(); }
+};
+
+struct ImGuiContext {
+    explicit ImGuiContext(GLFWwindow* window) {
+        IMGUI_CHECKVERSION();
+        ImGui::CreateContext();
+        ImGui::GetIO().IniFilename = nullptr; // no imgui.ini left in the user's folder
+        ImGui::StyleColorsDark();
+        ImGui_ImplGlfw_InitForOpenGL(window, true); // chains the callbacks set before
+        ImGui_ImplOpenGL3_Init("#version 330 core");
+    }
+    ~ImGuiContext() {
+        ImGui_ImplOpenGL3_Shutdown();
+        ImGui_ImplGlfw_Shutdown();
+        ImGui::DestroyContext();
+    }
+};
+
+// A name for key P's screenshots that is not taken yet.
+std::string freeScreenshotName() {
+    for (int i = 1;; ++i) {
+        char name[64];
+        std::snprintf(name, sizeof name, "llum-view-%03d.png", i);
+        if (std::FILE* f = std::fopen(name, "rb"))
+            std::fclose(f);
+        else
+            return name;
+    }
+}
+
+Image readWindow(int width, int height) {
+    Image img(width, height);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glReadBuffer(GL_BACK);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, img.pixels.data());
+    Image flipped(width, height);
+    const std::size_t row = std::size_t(width) * 4;
+    for (int y = 0; y < height; ++y)
+        std::copy_n(img.pixels.data() + std::size_t(height - 1 - y) * row, row,
+                    flipped.pixels.data() + std::size_t(y) * row);
+    for (std::size_t i = 3; i < flipped.pixels.size(); i += 4)
+        flipped.pixels[i] = 255;
+    return flipped;
+}
+
+/// The mouse in the 3D view: orbit, pan, zoom, drag a light marker, click a pixel.
+class Mouse {
+  public:
+    void update(GLFWwindow* window, ViewerState& s, int viewWidth, int viewHeight) {
+        double cx = 0, cy = 0;
+        glfwGetCursorPos(window, &cx, &cy);
+        const glm::vec2 p(cx, cy);
+        const bool left = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+        const bool middle = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS;
+        const bool shift = glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
+                           glfwGetKey(window, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+        const bool inView = p.x >= 0 && p.y >= 0 && p.x < float(viewWidth) &&
+                            p.y < float(viewHeight) && !ImGui::GetIO().WantCaptureMouse;
+        const int n = s.split.views(), w = std::max(1, viewWidth / n);
+        if ((left || middle) && !down_ && inView) {
+            down_ = true;
+            moved_ = false;
+            press_ = last_ = p;
+            light_ = left && !shift ? pickLight(s, p, w, viewHeight) : -1;
+        }
+        if (!left && !middle && down_) {
+            if (!moved_) {
+                const int v = std::min(int(p.x) / w, n - 1);
+                s.inspected = glm::ivec2(int(p.x) - v * w, int(p.y));
+            }
+            down_ = false;
+        }
+        if (down_) {
+            const glm::vec2 d = p - last_;
+            moved_ = moved_ || glm::length(p - press_) > 2.0f;
+            if (light_ >= 0)
+                dragLight(s, p, w, viewHeight);
+            else if (middle || shift)
+                camera::pan(s.scene.camera, d.x, d.y, viewHeight);
+            else if (d != glm::vec2(0))
+                camera::orbit(s.scene.camera, 0.4f * d.x, 0.4f * d.y);
+            last_ = p;
+        }
+        const double scroll = std::exchange(events(window).scroll, 0.0);
+        if (scroll != 0.0 && inView)
+            camera::zoom(s.scene.camera, float(std::pow(1.1, scroll)));
+    }
+
+  private:
+    static glm::vec3 worldPosition(const ViewerState& s, const Light& l) {
+        if (l.space == Space::World)
+            return l.position;
+        return glm::vec3(glm::inverse(s.scene.camera.view()) * glm::vec4(l.position, 1.0f));
+    }
+
+    int pickLight(const ViewerState& s, const glm::vec2& p, int w, int h) {
+        if (!s.overlays.lightMarkers)
+            return -1;
+        const float x = std::fmod(p.x, float(w));
+        for (std::size_t i = 0; i < s.scene.lights.size(); ++i) {
+            const Light& l = s.scene.lights[i];
+            if (l.directional)
+                continue;
+            const glm::vec3 win = camera::project(s.scene.camera, worldPosition(s, l), w, h);
+            if (win.z > 0 && win.z < 1 && glm::length(glm::vec2(win.x - x, win.y - p.y)) < 8.0f) {
+                depth_ = win.z;
+                offset_ = float(int(p.x) / w * w);
+                return int(i);
+            }
+        }
+        return -1;
+    }
+
+    void dragLight(ViewerState& s, const glm::vec2& p, int w, int h) {
+        if (std::size_t(light_) >= s.scene.lights.size())
+            return;
+        Light& l = s.scene.lights[std::size_t(light_)];
+        const glm::vec3 world =
+            camera::unproject(s.scene.camera, glm::vec3(p.x - offset_, p.y, depth_), w, h);
+        l.position = l.space == Space::World
+                         ? world
+                         : glm::vec3(s.scene.camera.view() * glm::vec4(world, 1.0f));
+        s.selectedLight = light_;
+    }
+
+    bool down_ = false, moved_ = false;
+    glm::vec2 press_{0}, last_{0};
+    int light_ = -1;
+    float depth_ = 0.5f, offset_ = 0.0f;
+};
+
+void handleKey(int key, ViewerState& s, bool& quit, std::string& screenshot) {
+    switch (key) {
+    case GLFW_KEY_1:
+    case GLFW_KEY_2:
+    case GLFW_KEY_3:
+    case GLFW_KEY_4:
+        s.scene.shading = Shading(key - GLFW_KEY_1);
+        break;
+    case GLFW_KEY_R:
+        s.scene.camera = s.home;
+        break;
+    case GLFW_KEY_F:
+        camera::frame(s.scene.camera, s.scene);
+        break;
+    case GLFW_KEY_O:
+        camera::setProjection(s.scene.camera, s.scene.camera.projection == Projection::Perspective
+                                                  ? Projection::Orthographic
+                                                  : Projection::Perspective);
+        break;
+    case GLFW_KEY_S:
+        s.split.enabled = !s.split.enabled;
+        break;
+    case GLFW_KEY_D:
+        s.split.heatMap = !s.split.heatMap;
+        break;
+    case GLFW_KEY_W:
+        s.overlays.wireframe = !s.overlays.wireframe;
+        break;
+    case GLFW_KEY_N:
+        s.overlays.vertexNormals = !s.overlays.vertexNormals;
+        break;
+    case GLFW_KEY_L:
+        s.overlays.lightMarkers = !s.overlays.lightMarkers;
+        break;
+    case GLFW_KEY_H:
+        s.help = !s.help;
+        break;
+    case GLFW_KEY_P:
+        screenshot = freeScreenshotName();
+        break;
+    case GLFW_KEY_ESCAPE:
+        quit = true;
+        break;
+    default:
+        break;
+    }
+}
+
+} // namespace
+
+int runViewer(const ViewerOptions& options) {
+    // Everything that can be checked is checked before a window opens.
+    Script script;
+    if (options.script)
+        script = Script::load(*options.script);
+    if (options.benchmarkFrames > 0) {
+        script.append({0, {"benchmark", std::to_string(options.benchmarkFrames)}});
+        script.append({0, {"quit"}});
+    }
+    ViewerState state;
+    state.setScene(options.input ? loadInput(*options.input) : defaultScene(),
+                   options.input.value_or(""));
+    const bool fixed = options.width && options.height;
+    int viewWidth = options.width.value_or(1280), viewHeight = options.height.value_or(720);
+
+    Glfw glfw;
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_RESIZABLE, fixed ? GLFW_FALSE : GLFW_TRUE);
+    const std::string title =
+        "llum view" + (state.source.empty() ? std::string() : " - " + state.source.string());
+    GLFWwindow* window =
+        glfwCreateWindow(viewWidth + PANEL_WIDTH, viewHeight, title.c_str(), nullptr, nullptr);
+    if (window == nullptr)
+        throw GlError("cannot open an OpenGL 3.3 core window (" + glfwMessage + ")");
+    std::unique_ptr<GLFWwindow, void (*)(GLFWwindow*)> owner(window, glfwDestroyWindow);
+    Events ev;
+    glfwSetWindowUserPointer(window, &ev);
+    glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int) {
+        if (action == GLFW_PRESS)
+            events(w).keys.push_back(key);
+    });
+    glfwSetScrollCallback(window, [](GLFWwindow* w, double, double y) { events(w).scroll += y; });
+    glfwSetDropCallback(window, [](GLFWwindow* w, int count, const char** paths) {
+        for (int i = 0; i < count; ++i)
+            events(w).drops.emplace_back(paths[i]);
+    });
+    glfwMakeContextCurrent(window);
+    const bool scripted = !script.lines().empty();
+    glfwSwapInterval(scripted ? 0 : 1);
+
+    ViewRenderer views;
+    ImGuiContext imgui(window);
+    Panel panel;
+    Mouse mouse;
+    std::size_t next = 0;
+    int waitFrames = 0, benchFrames = 0, benchTotal = 0;
+    Clock::time_point benchStart, fpsStart = Clock::now();
+    int fpsFrames = 0;
+    float fps = 0.0f;
+    bool quit = false;
+
+    while (!quit && !glfwWindowShouldClose(window)) {
+        glfwPollEvents();
+        int fbw = 0, fbh = 0;
+        glfwGetFramebufferSize(window, &fbw, &fbh);
+        if (!fixed) {
+            viewWidth = std::max(1, fbw - PANEL_WIDTH);
+            viewHeight = std::max(1, fbh);
+        }
+        PanelRequests requests;
+        std::string windowShot;
+        const ScriptLine* line = nullptr;
+        if (waitFrames > 0) {
+            --waitFrames;
+        } else if (benchFrames == 0 && next < script.lines().size()) {
+            line = &script.lines()[next++];
+            try {
+                const WindowAction a = apply(*line, state, viewWidth, viewHeight);
+                switch (a.kind) {
+                case WindowAction::Open:
+                    requests.open = a.path;
+                    break;
+                case WindowAction::Save:
+                    requests.save = a.path;
+                    break;
+                case WindowAction::Screenshot:
+                    requests.screenshot = a.path;
+                    break;
+                case WindowAction::WindowScreenshot:
+                    windowShot = a.path;
+                    break;
+                case WindowAction::Wait:
+                    waitFrames = a.frames;
+                    break;
+                case WindowAction::Benchmark:
+                    benchFrames = benchTotal = a.frames;
+                    benchStart = Clock::now();
+                    break;
+                case WindowAction::Quit:
+                    quit = true;
+                    break;
+                case WindowAction::None:
+                    break;
+                }
+            } catch (const Error& e) {
+                throw Error(script.where(*line) + e.what());
+            }
+        }
+        for (const std::string& path : std::exchange(ev.drops, {}))
+            requests.open = path;
+
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        ImGui::NewFrame();
+        if (!ImGui::GetIO().WantCaptureKeyboard)
+            for (int key : std::exchange(ev.keys, {}))
+                handleKey(key, state, quit, requests.screenshot);
+        ev.keys.clear();
+        mouse.update(window, state, viewWidth, viewHeight);
+        PanelStats stats{fps, viewWidth, viewHeight, views.heatMapMax(), views.deviceName()};
+        panel.draw(state, requests, stats, viewWidth, std::max(fbh, 1));
+        if (state.help)
+            drawHelp(viewWidth, viewHeight);
+        char corner[96];
+        std::snprintf(corner, sizeof corner, "%.1f fps  %zu triangles  %s", fps, state.triangles(),
+                      toString(state.scene.shading));
+        ImGui::GetForegroundDrawList()->AddText(ImVec2(8, 6), IM_COL32(255, 255, 255, 230), corner);
+
+        // Files: errors go to the panel interactively, and end a script run.
+        try {
+            if (!requests.open.empty()) {
+                state.setScene(loadInput(requests.open), requests.open);
+                state.status = "opened " + requests.open;
+            }
+            if (!requests.save.empty()) {
+                writeScene(state.scene, requests.save);
+                state.status = "saved " + requests.save;
+            }
+            views.sync(state);
+        } catch (const Error& e) {
+            if (line != nullptr || scripted)
+                throw Error((line ? script.where(*line) : std::string()) + e.what());
+            state.status = e.what();
+            state.dirty.assign(state.scene.objects.size(), 0);
+        }
+
+        const glm::vec3 bg = state.scene.image.background;
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        glViewport(0, 0, fbw, fbh);
+        glClearColor(bg.r, bg.g, bg.b, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        views.draw(state, viewWidth, viewHeight, !requests.screenshot.empty());
+        if (!requests.screenshot.empty()) {
+            try {
+                writePng(views.image(), requests.screenshot);
+                state.status = "wrote " + requests.screenshot;
+            } catch (const Error& e) {
+                if (line != nullptr)
+                    throw Error(script.where(*line) + e.what());
+                state.status = e.what();
+            }
+        }
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        glViewport(0, 0, fbw, fbh);
+        ImGui::Render();
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        if (!windowShot.empty()) {
+            try {
+                writePng(readWindow(fbw, fbh), windowShot);
+            } catch (const Error& e) {
+                throw Error(script.where(*line) + e.what());
+            }
+        }
+        glfwSwapBuffers(window);
+
+        ++fpsFrames;
+        const double since = std::chrono::duration<double>(Clock::now() - fpsStart).count();
+        if (since >= 0.5) {
+            fps = float(fpsFrames / since);
+            fpsFrames = 0;
+            fpsStart = Clock::now();
+        }
+        if (benchFrames > 0 && --benchFrames == 0) {
+            glFinish();
+            const double s = std::chrono::duration<double>(Clock::now() - benchStart).count();
+            std::printf("llum view: %d frames of %dx%d (%s, %zu triangles) in %.3f s: %.1f fps "
+                        "(%.2f ms per frame)\n",
+                        benchTotal, viewWidth, viewHeight, toString(state.scene.shading),
+                        state.triangles(), s, benchTotal / s, 1000.0 * s / benchTotal);
+            std::fflush(stdout);
+        }
+    }
+    return 0;
+}
+
+} // namespace llum::viewer

@@ -1,0 +1,104 @@
+#include "ViewerState.h"
+
+#include "llum/SceneLoader.h"
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+#include <algorithm>
+#include <limits>
+
+namespace llum::viewer {
+
+Scene loadInput(const std::filesystem::path& path) {
+    return isSceneFile(path) ? loadScene(path) : sceneForModel(path);
+}
+
+void ViewerState::setScene(Scene s, std::filesystem::path from) {
+    scene = std::move(s);
+    home = scene.camera;
+    source = std::move(from);
+    selectedObject = 0;
+    selectedLight = 0;
+    dirty.assign(scene.objects.size(), 0);
+    reuploadAll = true;
+    overlays.normalLength = sceneScale();
+}
+
+Object* ViewerState::object() {
+    if (selectedObject < 0 || std::size_t(selectedObject) >= scene.objects.size())
+        return nullptr;
+    return &scene.objects[std::size_t(selectedObject)];
+}
+
+Light* ViewerState::light() {
+    if (selectedLight < 0 || std::size_t(selectedLight) >= scene.lights.size())
+        return nullptr;
+    return &scene.lights[std::size_t(selectedLight)];
+}
+
+void ViewerState::markRebuild(std::size_t i) {
+    dirty.resize(scene.objects.size(), 0);
+    dirty.at(i) |= REBUILD;
+}
+
+void ViewerState::markMaterial(std::size_t i) {
+    dirty.resize(scene.objects.size(), 0);
+    dirty.at(i) |= MATERIAL;
+}
+
+bool ViewerState::addLight() {
+    if (scene.lights.size() >= std::size_t(MAX_LIGHTS))
+        return false;
+    Light l;
+    l.position = scene.camera.eye;
+    l.space = Space::World;
+    scene.lights.push_back(l);
+    selectedLight = int(scene.lights.size()) - 1;
+    return true;
+}
+
+void ViewerState::removeLight(std::size_t i) {
+    if (i >= scene.lights.size())
+        return;
+    scene.lights.erase(scene.lights.begin() + std::ptrdiff_t(i));
+    selectedLight = std::clamp(selectedLight, 0, std::max(0, int(scene.lights.size()) - 1));
+}
+
+void ViewerState::attachLight(std::size_t i, bool attached) {
+    Light& l = scene.lights.at(i);
+    const Space want = attached ? Space::Eye : Space::World;
+    if (l.space == want)
+        return;
+    const glm::mat4 view = scene.camera.view();
+    const glm::mat4 m = attached ? view : glm::inverse(view);
+    l.position = glm::vec3(m * glm::vec4(l.position, 1.0f));
+    l.direction = glm::normalize(glm::vec3(m * glm::vec4(l.direction, 0.0f)));
+    l.space = want;
+}
+
+void ViewerState::setMaterial(std::size_t i, const Material& m) {
+    scene.objects.at(i).spec.material = m;
+    markMaterial(i);
+}
+
+std::size_t ViewerState::triangles() const {
+    std::size_t n = 0;
+    for (const Object& o : scene.objects)
+        n += o.mesh.triangleCount();
+    return n;
+}
+
+float ViewerState::sceneScale() const {
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    for (const Object& o : scene.objects)
+        for (const glm::vec3& p : o.mesh.positions) {
+            const glm::vec3 q(o.transform * glm::vec4(p, 1.0f));
+            lo = glm::min(lo, q);
+            hi = glm::max(hi, q);
+        }
+    const float size = glm::length(hi - lo);
+    return size > 0.0f && size < std::numeric_limits<float>::max() ? 0.015f * size : 0.05f;
+}
+
+} // namespace llum::viewer

@@ -1,0 +1,72 @@
+#pragma once
+
+#include "llum/GlRenderer.h"
+#include "llum/Scene.h"
+
+#include <glm/vec2.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace llum::viewer {
+
+/// Split view: the same scene in two settings side by side, and optionally the difference.
+struct SplitView {
+    bool enabled = false;
+    Shading left = Shading::Gouraud;
+    Shading right = Shading::Phong;
+    bool heatMap = false;
+    /// How many views share the 3D area: 1, 2, or 3 with the heat map.
+    int views() const { return enabled ? (heatMap ? 3 : 2) : 1; }
+};
+
+/// Everything the window shows, changed by the panel, the keys, the mouse and the script.
+/// The scene is the one `llum render` would render (after Save).
+struct ViewerState {
+    Scene scene;
+    Camera home; ///< what R goes back to
+    std::filesystem::path source;
+    int selectedObject = 0;
+    int selectedLight = 0;
+    OverlayOptions overlays;
+    SplitView split;
+    bool help = false;
+    std::optional<glm::ivec2> inspected; ///< the pixel last clicked (the inspector's seam)
+    std::string status;                  ///< the last message shown in the panel
+
+    enum Dirty : std::uint8_t { REBUILD = 1, MATERIAL = 2 };
+    std::vector<std::uint8_t> dirty; ///< per object: what must be redone before drawing
+    bool reuploadAll = true;
+
+    /// Replaces the scene (a file opened); everything is re-uploaded.
+    void setScene(Scene s, std::filesystem::path from);
+    /// The selected object, if there is one.
+    Object* object();
+    Light* light();
+
+    /// Marks object i for buildObject (geometry or normals changed) or a material update.
+    void markRebuild(std::size_t i);
+    void markMaterial(std::size_t i);
+
+    /// Adds a white point light at the eye, in world space; false when there are 8 already.
+    bool addLight();
+    void removeLight(std::size_t i);
+    /// Attaching a light to the camera makes it an eye-space light where it is now (it then
+    /// moves with the camera); detaching makes it a world light where it is now.
+    void attachLight(std::size_t i, bool attached);
+
+    /// Sets material (ka, kd, ks, n) of object i: the override the scene file would carry.
+    void setMaterial(std::size_t i, const Material& m);
+
+    std::size_t triangles() const;
+    /// A length for normals lines: 1.5% of the scene's size.
+    float sceneScale() const;
+};
+
+/// A scene file (.json) or a model alone, as `llum render` reads it.
+Scene loadInput(const std::filesystem::path& path);
+
+} // namespace llum::viewer
