@@ -21,7 +21,7 @@ function(llum_add_test name)
 endfunction()
 
 llum_add_test(MeshTest unit/MeshTest.cpp unit/NormalsTest.cpp unit/PrimitivesTest.cpp)
-llum_add_test(SceneTest unit/SceneParserTest.cpp unit/CameraTest.cpp)
+llum_add_test(SceneTest unit/SceneParserTest.cpp unit/CameraTest.cpp unit/SceneWriterTest.cpp)
 llum_add_test(IoTest unit/ModelImportTest.cpp unit/ObjExportTest.cpp unit/ImageTest.cpp)
 llum_add_test(LightingTest unit/LightingTest.cpp)
 llum_add_test(RendererGLTest gl/GlObjectsGLTest.cpp gl/GlRendererGLTest.cpp gl/GlTestUtil.cpp)
