@@ -29,3 +29,27 @@ target_link_libraries(RendererGLTest PRIVATE PkgConfig::EPOXY)
 llum_add_test(CliTest cli/CliTest.cpp cli/CliErrorsTest.cpp cli/CliRun.cpp)
 add_dependencies(CliTest llum_cli)
 target_link_libraries(CliTest PRIVATE nlohmann_json::nlohmann_json)
+
+if(LLUM_BUILD_VIEWER)
+  target_compile_definitions(CliTest PRIVATE LLUM_HAS_VIEWER)
+  llum_add_test(ViewerTest viewer/ViewerTest.cpp)
+  target_link_libraries(ViewerTest PRIVATE llum_viewer)
+
+  # A real window: the whole binary runs under xvfb-run (one X server for all its tests).
+  find_program(XVFB_RUN xvfb-run)
+  add_executable(ViewerGLTest viewer/ViewerGLTest.cpp cli/CliRun.cpp)
+  target_link_libraries(ViewerGLTest PRIVATE llum::llum GTest::gtest GTest::gtest_main)
+  target_include_directories(ViewerGLTest PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(ViewerGLTest PRIVATE
+    LLUM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    LLUM_TEST_OUT_DIR="${CMAKE_BINARY_DIR}/test-output"
+    LLUM_BINARY="$<TARGET_FILE:llum_cli>")
+  add_dependencies(ViewerGLTest llum_cli)
+  if(XVFB_RUN)
+    add_test(NAME ViewerGLTest
+      COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:ViewerGLTest>)
+    set_tests_properties(ViewerGLTest PROPERTIES ENVIRONMENT "${LLUM_TEST_ENV}")
+  else()
+    message(STATUS "xvfb-run not found: ViewerGLTest is built but not run (apt-get install xvfb xauth)")
+  endif()
+endif()

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 
 using namespace llum::test;
@@ -137,3 +138,26 @@ TEST(CliErrors, NormalsOfAMissingModel) {
     expectError(r, 1, {"no.obj"});
     EXPECT_FALSE(fs::exists(dir / "out.obj"));
 }
+
+#ifdef LLUM_HAS_VIEWER
+TEST(CliErrors, ViewWithoutADisplaySaysSoInOneLine) {
+    std::string display = std::getenv("DISPLAY") ? std::getenv("DISPLAY") : "";
+    std::string wayland = std::getenv("WAYLAND_DISPLAY") ? std::getenv("WAYLAND_DISPLAY") : "";
+    unsetenv("DISPLAY");
+    unsetenv("WAYLAND_DISPLAY");
+    const RunResult r = runLlum({"view"});
+    if (!display.empty())
+        setenv("DISPLAY", display.c_str(), 1);
+    if (!wayland.empty())
+        setenv("WAYLAND_DISPLAY", wayland.c_str(), 1);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(r.err, "llum: error: no display to open a window on ($DISPLAY is not set); use "
+                     "llum render to render headless\n");
+}
+
+TEST(CliErrors, ViewWithAMalformedSizeIsAUsageError) {
+    const RunResult r = runLlum({"view", "--size", "12by3"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--size"), std::string::npos) << r.err;
+}
+#endif

@@ -1,0 +1,161 @@
+// The viewer's logic without a window: the script language, camera moves, light attaching,
+// the heat map.
+#include "CameraController.h"
+#include "HeatMap.h"
+#include "Script.h"
+#include "ViewerState.h"
+
+#include "llum/Error.h"
+#include "llum/SceneLoader.h"
+
+#include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+#include <cmath>
+
+using namespace llum;
+using namespace llum::viewer;
+
+namespace {
+
+std::string parseError(const std::string& text) {
+    try {
+        Script::parse(text, "demo.txt");
+    } catch (const ParseError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+void run(ViewerState& s, const std::string& text) {
+    const Script script = Script::parse(text, "t.txt");
+    for (const ScriptLine& l : script.lines())
+        apply(l, s, 200, 100);
+}
+
+} // namespace
+
+TEST(ViewerScript, UnknownCommandNamesItsLine) {
+    const std::string e = parseError("shading phong\n\n# a comment\nfrobnicate 3\n");
+    EXPECT_NE(e.find("demo.txt:4: unknown command \"frobnicate\""), std::string::npos) << e;
+}
+
+TEST(ViewerScript, MalformedLinesNameTheirLineAndTheForms) {
+    EXPECT_NE(parseError("shading glossy\n").find("demo.txt:1: malformed \"shading\" line"),
+              std::string::npos);
+    EXPECT_NE(parseError("quit\nlight 0 position 1 2\n").find("demo.txt:2:"), std::string::npos);
+    EXPECT_NE(parseError("quit now\n").find("demo.txt:1:"), std::string::npos);
+    EXPECT_NE(parseError("wait x\n").find("demo.txt:1:"), std::string::npos);
+    EXPECT_EQ(parseError("light 0 position 0 0 1\nsplit gouraud phong\nscreenshot a.png\nquit\n"),
+              "");
+}
+
+TEST(ViewerScript, EveryCommandOfTheListParses) {
+    for (std::string form : scriptCommands()) {
+        for (auto [token, word] : {std::pair{"NUM", "1.5"}, {"INT", "0"}, {"PATH", "x.png"}})
+            for (std::size_t at; (at = form.find(token)) != std::string::npos;)
+                form.replace(at, std::string(token).size(), word);
+        for (std::size_t bar; (bar = form.find('|')) != std::string::npos;) {
+            const std::size_t end = form.find(' ', bar);
+            form.erase(bar, end == std::string::npos ? std::string::npos : end - bar);
+        }
+        EXPECT_EQ(parseError(form + "\n"), "") << form;
+    }
+}
+
+TEST(ViewerScript, LinesChangeTheState) {
+    ViewerState s;
+    s.setScene(defaultScene(), "");
+    run(s, "shading gouraud\nspecular blinn\nprovoking first\nambient 0.5 0.4 0.3\n"
+           "light add\nlight 1 position 1 2 3\nlight 1 color 0 1 0\nsplit flat phong\n"
+           "heatmap on\nwireframe on\nselect 0\nsubdivisions 8\nmaterial kd 1 0 0\n");
+    EXPECT_EQ(s.scene.shading, Shading::Gouraud);
+    EXPECT_EQ(s.scene.specular, SpecularModel::Blinn);
+    EXPECT_EQ(s.scene.provokingVertex, ProvokingVertex::First);
+    EXPECT_EQ(s.scene.ambient, glm::vec3(0.5f, 0.4f, 0.3f));
+    ASSERT_EQ(s.scene.lights.size(), 2u);
+    EXPECT_EQ(s.scene.lights[1].position, glm::vec3(1, 2, 3));
+    EXPECT_EQ(s.scene.lights[1].color, glm::vec3(0, 1, 0));
+    EXPECT_TRUE(s.split.enabled);
+    EXPECT_EQ(s.split.left, Shading::Flat);
+    EXPECT_EQ(s.split.views(), 3);
+    EXPECT_TRUE(s.overlays.wireframe);
+    EXPECT_EQ(s.scene.objects[0].spec.subdivisions, 8);
+    EXPECT_EQ(s.dirty[0], ViewerState::REBUILD | ViewerState::MATERIAL);
+    EXPECT_EQ(s.scene.objects[0].spec.material->diffuse, glm::vec3(1, 0, 0));
+    const Script shot = Script::parse("screenshot a.png", "t");
+    const auto window = apply(shot.lines()[0], s, 1, 1);
+    EXPECT_EQ(window.kind, WindowAction::Screenshot);
+    EXPECT_EQ(window.path, "a.png");
+}
+
+TEST(ViewerScript, ALineThatDoesNotFitTheSceneThrows) {
+    ViewerState s;
+    s.setScene(defaultScene(), "");
+    EXPECT_THROW(run(s, "light 3 color 1 1 1\n"), Error);
+    EXPECT_THROW(run(s, "select 9\n"), Error);
+    EXPECT_THROW(run(s, "select 1\nsubdivisions 3\n"), Error); // the teapot has none
+    EXPECT_THROW(run(s, "select 0\nnormals file\n"), Error);   // a primitive has no file normals
+}
+
+TEST(ViewerCamera, OrbitKeepsTheDistanceAndZoomChangesIt) {
+    Camera c;
+    c.eye = {0, 0, 5};
+    camera::orbit(c, 90.0f, 0.0f);
+    EXPECT_NEAR(glm::distance(c.eye, c.target), 5.0f, 1e-4f);
+    EXPECT_NEAR(c.eye.x, -5.0f, 1e-4f); // dragging right turns the scene right: the eye goes left
+    camera::orbit(c, 0.0f, 300.0f);     // clamped short of the pole
+    EXPECT_LT(glm::dot(glm::normalize(c.eye - c.target), c.up), 1.0f);
+    camera::zoom(c, 2.0f);
+    EXPECT_NEAR(glm::distance(c.eye, c.target), 2.5f, 1e-4f);
+}
+
+TEST(ViewerCamera, PanMovesEyeAndTargetTogether) {
+    Camera c;
+    camera::pan(c, 100.0f, 0.0f, 100);
+    EXPECT_LT(c.target.x, 0.0f); // the scene follows the cursor to the right
+    EXPECT_NEAR(c.eye.x, c.target.x, 1e-6f);
+    // The point under the cursor stays under it: a pan of the whole view height moves by
+    // the visible height at the target's depth.
+    EXPECT_NEAR(-c.target.x, 2.0f * 3.0f * std::tan(glm::radians(30.0f)), 1e-4f);
+}
+
+TEST(ViewerCamera, FrameFitsTheSceneAndProjectUnprojectAgree) {
+    Scene s = defaultScene();
+    camera::frame(s.camera, s);
+    const glm::vec3 p = camera::project(s.camera, s.camera.target, 200, 100);
+    EXPECT_NEAR(p.x, 100.0f, 1e-3f);
+    EXPECT_NEAR(p.y, 50.0f, 1e-3f);
+    const glm::vec3 back = camera::unproject(s.camera, p, 200, 100);
+    EXPECT_NEAR(glm::distance(back, s.camera.target), 0.0f, 1e-3f);
+    camera::setProjection(s.camera, Projection::Orthographic);
+    EXPECT_GT(s.camera.height, 0.0f);
+}
+
+TEST(ViewerState, AttachingALightKeepsItWhereItIs) {
+    ViewerState s;
+    s.setScene(defaultScene(), "");
+    const glm::vec3 world = s.scene.lights[0].position;
+    s.attachLight(0, true);
+    EXPECT_EQ(s.scene.lights[0].space, Space::Eye);
+    const glm::vec3 eye(s.scene.camera.view() * glm::vec4(world, 1.0f));
+    EXPECT_NEAR(glm::distance(s.scene.lights[0].position, eye), 0.0f, 1e-5f);
+    s.attachLight(0, false);
+    EXPECT_NEAR(glm::distance(s.scene.lights[0].position, world), 0.0f, 1e-5f);
+    for (int i = 0; i < 7; ++i)
+        EXPECT_TRUE(s.addLight());
+    EXPECT_FALSE(s.addLight()); // 8 at most
+}
+
+TEST(ViewerHeatMap, BlackWhereEqualAndYellowAtSaturation) {
+    Image a(2, 1), b(2, 1), out;
+    a.set(0, 0, {10, 20, 30, 255});
+    b.set(0, 0, {10, 20, 30, 255});
+    a.set(1, 0, {0, 0, 0, 255});
+    b.set(1, 0, {0, 200, 0, 255});
+    EXPECT_EQ(heatMap(a, b, out), 200);
+    EXPECT_EQ(out.at(0, 0), glm::u8vec4(0, 0, 0, 255));
+    EXPECT_EQ(out.at(1, 0), glm::u8vec4(255, 255, 0, 255));
+}
