@@ -25,6 +25,7 @@ PACKAGES=(
   libglm-dev libassimp-dev libtinyobjloader-dev libstb-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   glmark2-data assimp-testmodels
+  libglfw3-dev libimgui-dev xvfb xauth
 )
 
 missing=()

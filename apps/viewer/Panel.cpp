@@ -188,8 +188,7 @@ void Panel::draw(ViewerState& st, PanelRequests& r, const PanelStats& stats, int
     ImGui::SetNextWindowSize(ImVec2(float(PANEL_WIDTH), float(height)));
     ImGui::Begin("llum", nullptr,
                  ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
-    ImGui::Text("%.1f fps, %zu triangles, view %dx%d", stats.fps, st.triangles(), stats.viewWidth,
-                stats.viewHeight);
+    ImGui::Text("%zu triangles, view %dx%d", st.triangles(), stats.viewWidth, stats.viewHeight);
     if (ImGui::CollapsingHeader("Shading and view", ImGuiTreeNodeFlags_DefaultOpen))
         viewSection(st);
     if (st.split.enabled && st.split.heatMap)

@@ -364,8 +364,12 @@ int runViewer(const ViewerOptions& options) {
         if (state.help)
             drawHelp(viewWidth, viewHeight);
         char corner[96];
-        std::snprintf(corner, sizeof corner, "%.1f fps  %zu triangles  %s", fps, state.triangles(),
-                      toString(state.scene.shading));
+        if (fps > 0.0f)
+            std::snprintf(corner, sizeof corner, "%.1f fps  %zu triangles  %s", fps,
+                          state.triangles(), toString(state.scene.shading));
+        else // nothing measured in the first half second
+            std::snprintf(corner, sizeof corner, "%zu triangles  %s", state.triangles(),
+                          toString(state.scene.shading));
         ImGui::GetForegroundDrawList()->AddText(ImVec2(8, 6), IM_COL32(255, 255, 255, 230), corner);
 
         // Files: errors go to the panel interactively, and end a script run.
