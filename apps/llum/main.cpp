@@ -66,6 +66,12 @@ int main(int argc, char** argv) {
     llum::cli::addDemoCommand(app, run);
     llum::cli::addCompareCommand(app, run);
     llum::cli::addExplainCommand(app, run);
+#ifdef LLUM_HAS_VIEWER
+    llum::cli::addViewCommand(app, run);
+    const char* commands = "render, compare, explain, normals, bench, demo, view";
+#else
+    const char* commands = "render, compare, explain, normals, bench, demo";
+#endif
     const auto known = [&app](const char* name) {
         for (const CLI::App* sub : app.get_subcommands({}))
             if (sub->get_name() == name)
@@ -73,10 +79,9 @@ int main(int argc, char** argv) {
         return false;
     };
     if (argc > 1 && argv[1][0] != '-' && !known(argv[1]))
-        return fail(
-            std::string("unknown command \"") + argv[1] +
-                "\" (commands: render, compare, explain, normals, bench, demo; see llum --help)",
-            2);
+        return fail(std::string("unknown command \"") + argv[1] + "\" (commands: " + commands +
+                        "; see llum --help)",
+                    2);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -27,4 +27,10 @@ struct Camera {
 /// inverse(transpose(mat3(view * TG))): takes object-space normals to SCO.
 glm::mat3 normalMatrix(const glm::mat4& view, const glm::mat4& tg);
 
+/// normalMatrix scaled by a power of two so that its largest entry is in [0.5, 1): what the
+/// renderers use. They normalise the normal after it, so any positive multiple lights the
+/// same; this one cannot overflow the normal's length (a TG that scales by 1e-30 has a
+/// NormalMatrix of 1e30), and a power of two changes no bit of the result's direction.
+glm::mat3 shaderNormalMatrix(const glm::mat4& view, const glm::mat4& tg);
+
 } // namespace llum

@@ -55,7 +55,7 @@ Frame vertexStage(const Scene& scene, int threads) {
         if (m.normals.size() != m.vertexCount() || m.diffuse.size() != m.vertexCount())
             throw Error("SoftRenderer::render(): an object's mesh has no normals or materials");
         const glm::mat4 modelView = f.view * obj.transform;
-        const glm::mat3 nm = normalMatrix(f.view, obj.transform);
+        const glm::mat3 nm = shaderNormalMatrix(f.view, obj.transform);
         f.normalMatrices.push_back(nm);
         std::vector<VertexOut>& out = f.vertices[o];
         out.resize(m.vertexCount());
