@@ -197,13 +197,17 @@ void Panel::draw(ViewerState& st, PanelRequests& r, const PanelStats& stats, int
         lightsSection(st);
     if (ImGui::CollapsingHeader("Object", ImGuiTreeNodeFlags_DefaultOpen))
         objectSection(st);
-    if (ImGui::CollapsingHeader("Pixel inspector")) {
-        if (st.inspected)
-            ImGui::Text("pixel (%d, %d) of the view", st.inspected->x, st.inspected->y);
-        else
-            ImGui::TextDisabled("click a pixel in the view");
-        ImGui::TextWrapped("The breakdown of the pixel (N, L, R, v and each term of the "
-                           "model) comes with llum explain, the CPU reference renderer.");
+    if (ImGui::CollapsingHeader("Pixel inspector", ImGuiTreeNodeFlags_DefaultOpen)) {
+        if (st.inspected) {
+            ImGui::Text("pixel (%d, %d) of view %d: llum explain", st.inspected->x, st.inspected->y,
+                        st.inspectedView + 1);
+            ImGui::BeginChild("##inspection", ImVec2(0, 260), true,
+                              ImGuiWindowFlags_HorizontalScrollbar);
+            ImGui::TextUnformatted(st.inspection.c_str());
+            ImGui::EndChild();
+        } else {
+            ImGui::TextDisabled("click a pixel in the view: what the pipeline computes there");
+        }
     }
     if (ImGui::CollapsingHeader("Files")) {
         ImGui::InputText("##open", &openPath_);

@@ -6,6 +6,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -47,6 +48,7 @@ const std::map<std::string, std::vector<std::string>, std::less<>>& grammar() {
         {"save", {"PATH"}},
         {"screenshot", {"PATH"}},
         {"window-screenshot", {"PATH"}},
+        {"inspect", {"INT INT", "INT INT INT"}},
         {"wait", {"INT"}},
         {"benchmark", {"INT"}},
         {"quit", {""}},
@@ -316,6 +318,12 @@ WindowAction apply(const ScriptLine& line, ViewerState& s, int viewWidth, int vi
         return {WindowAction::Open, w[1], 0};
     } else if (c == "save") {
         return {WindowAction::Save, w[1], 0};
+    } else if (c == "inspect") {
+        // The pixel inspector, as a click at (x, y) of view v would: the text goes to stdout.
+        s.inspect(integer(w[1]), integer(w[2]), w.size() > 3 ? integer(w[3]) : 0, viewWidth,
+                  viewHeight);
+        std::fwrite(s.inspection.data(), 1, s.inspection.size(), stdout);
+        std::fflush(stdout);
     } else if (c == "screenshot") {
         return {WindowAction::Screenshot, w[1], 0};
     } else if (c == "window-screenshot") {

@@ -134,7 +134,7 @@ class Mouse {
         if (!left && !middle && down_) {
             if (!moved_) {
                 const int v = std::min(int(p.x) / w, n - 1);
-                s.inspected = glm::ivec2(int(p.x) - v * w, int(p.y));
+                s.inspect(int(p.x) - v * w, int(p.y), v, viewWidth, viewHeight);
             }
             down_ = false;
         }

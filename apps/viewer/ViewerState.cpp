@@ -1,5 +1,7 @@
 #include "ViewerState.h"
 
+#include "llum/Error.h"
+
 #include "llum/SceneLoader.h"
 
 #include <glm/geometric.hpp>
@@ -99,6 +101,32 @@ float ViewerState::sceneScale() const {
         }
     const float size = glm::length(hi - lo);
     return size > 0.0f && size < std::numeric_limits<float>::max() ? 0.015f * size : 0.05f;
+}
+
+PixelExplanation ViewerState::inspect(int x, int y, int view, int width, int height) {
+    inspected = glm::ivec2(x, y);
+    inspectedView = view;
+    // The view's own settings: its size in a split, and its side's shading.
+    const int n = split.views();
+    const Shading shading = scene.shading;
+    const ImageSettings image = scene.image;
+    scene.image.width = std::max(1, width / n);
+    scene.image.height = std::max(1, height);
+    if (split.enabled)
+        scene.shading = view == 0 ? split.left : split.right;
+    PixelExplanation e;
+    try {
+        if (view >= 2)
+            throw UsageError("the heat map view shows a difference, not a pipeline: click the "
+                             "left or right view");
+        e = explainPixel(scene, x, y);
+        inspection = explanationText(e, scene);
+    } catch (const Error& err) {
+        inspection = err.what();
+    }
+    scene.shading = shading;
+    scene.image = image;
+    return e;
 }
 
 } // namespace llum::viewer

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "llum/Explain.h"
 #include "llum/GlRenderer.h"
 #include "llum/Scene.h"
 
@@ -34,7 +35,9 @@ struct ViewerState {
     OverlayOptions overlays;
     SplitView split;
     bool help = false;
-    std::optional<glm::ivec2> inspected; ///< the pixel last clicked (the inspector's seam)
+    std::optional<glm::ivec2> inspected; ///< the pixel last clicked, in its view
+    int inspectedView = 0;               ///< which view of a split it is in
+    std::string inspection;              ///< `llum explain`'s text for that pixel
     std::string status;                  ///< the last message shown in the panel
 
     enum Dirty : std::uint8_t { REBUILD = 1, MATERIAL = 2 };
@@ -60,6 +63,11 @@ struct ViewerState {
 
     /// Sets material (ka, kd, ks, n) of object i: the override the scene file would carry.
     void setMaterial(std::size_t i, const Material& m);
+
+    /// The pixel inspector: explains pixel (x, y) (row 0 at the top) of view `view` (0 or 1;
+    /// 2 is the heat map) of a 3D area `width` x `height`, as `llum explain` does with the
+    /// CPU pipeline, and keeps the text in `inspection`. Returns the explanation.
+    PixelExplanation inspect(int x, int y, int view, int width, int height);
 
     std::size_t triangles() const;
     /// A length for normals lines: 1.5% of the scene's size.

@@ -159,3 +159,41 @@ TEST(ViewerHeatMap, BlackWhereEqualAndYellowAtSaturation) {
     EXPECT_EQ(out.at(0, 0), glm::u8vec4(0, 0, 0, 255));
     EXPECT_EQ(out.at(1, 0), glm::u8vec4(255, 255, 0, 255));
 }
+
+TEST(ViewerInspector, ExplainsThePixelOfTheClickedViewWithItsSettings) {
+    // A split gouraud | phong view of a 200x100 area: each view is 100x100. The inspector on
+    // the right view must explain the phong render of a 100x100 image, and its colour must be
+    // the CPU renderer's pixel of that render.
+    ViewerState s;
+    Scene scene = defaultScene();
+    s.setScene(scene, "default");
+    s.split.enabled = true;
+    s.split.left = Shading::Gouraud;
+    s.split.right = Shading::Phong;
+    const PixelExplanation e = s.inspect(60, 70, 1, 200, 100);
+    ASSERT_TRUE(e.hit);
+    EXPECT_EQ(e.shading, Shading::Phong);
+    EXPECT_NE(s.inspection.find("phong"), std::string::npos) << s.inspection;
+    Scene right = scene;
+    right.shading = Shading::Phong;
+    right.image.width = right.image.height = 100;
+    const glm::u8vec4 expected = explainPixel(right, 60, 70).rgba8;
+    EXPECT_EQ(e.rgba8, expected);
+    // The state's scene is as it was.
+    EXPECT_EQ(s.scene.image.width, scene.image.width);
+    EXPECT_EQ(s.scene.shading, scene.shading);
+    // The left view is gouraud; the heat map view has no pipeline to explain.
+    EXPECT_EQ(s.inspect(60, 70, 0, 200, 100).shading, Shading::Gouraud);
+    s.split.heatMap = true;
+    s.inspect(10, 10, 2, 300, 100);
+    EXPECT_NE(s.inspection.find("heat map"), std::string::npos) << s.inspection;
+}
+
+TEST(ViewerInspector, TheScriptCommandInspects) {
+    ViewerState s;
+    s.setScene(defaultScene(), "default");
+    run(s, "inspect 100 50\n");
+    ASSERT_TRUE(s.inspected.has_value());
+    EXPECT_EQ(*s.inspected, glm::ivec2(100, 50));
+    EXPECT_NE(s.inspection.find("pixel"), std::string::npos) << s.inspection;
+}
