@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -24,6 +26,13 @@ using Clock = std::chrono::steady_clock;
 
 double msSince(Clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// The process's peak resident memory so far (model, normals, GPU buffers, frames).
+double peakRssMb() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return double(u.ru_maxrss) / 1024.0; // KiB on Linux
 }
 
 double median(std::vector<double> v) {
@@ -150,6 +159,7 @@ void addBenchCommand(CLI::App& app, Action& run) {
                     j["cpu_frame_ms"][toString(modes[i])] = r3(cpuMs[i]);
                 }
                 j["trivial_frame_ms"] = r3(trivialMs);
+                j["peak_rss_mb"] = r3(peakRssMb());
                 std::printf("%s\n", j.dump().c_str());
             } else {
                 std::printf("model      %s\ntriangles  %zu\nvertices   %zu\ndevice     %s\n"
@@ -162,6 +172,7 @@ void addBenchCommand(CLI::App& app, Action& run) {
                     std::printf("  %-8s %8.3f ms          | %8.3f ms | %8.3f ms\n",
                                 toString(modes[i]), ms[i], pipelined[i], cpuMs[i]);
                 std::printf("  %-8s %8.3f ms\n", "trivial", trivialMs);
+                std::printf("peak RSS   %.1f MiB\n", peakRssMb());
             }
             return 0;
         };
