@@ -6,6 +6,7 @@
 #include <glm/vec3.hpp>
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -14,6 +15,14 @@ namespace llum {
 /// What the fragment program computes: the scene's shading mode, or a pass-through shader on
 /// the same buffers (benchmarks: the cost of everything but lighting).
 enum class DrawMode { Scene, Trivial };
+
+/// Shader invocations counted by the driver between beginInvocationCount and
+/// endInvocationCount (GL_ARB_pipeline_statistics_query).
+struct ShaderInvocations {
+    bool available = false;     ///< false: the driver has no such queries (counts are 0)
+    std::uint64_t vertex = 0;   ///< GL_VERTEX_SHADER_INVOCATIONS_ARB
+    std::uint64_t fragment = 0; ///< GL_FRAGMENT_SHADER_INVOCATIONS_ARB
+};
 
 /// Tag: run on the OpenGL 3.3 context the caller made current (a GLFW window's).
 struct UseCurrentContext {};
@@ -52,6 +61,14 @@ class GlRenderer {
     void draw(const Scene& scene, DrawMode mode = DrawMode::Scene);
     void finish();
     Image readback();
+
+    /// True if the driver counts shader invocations (GL_ARB_pipeline_statistics_query).
+    bool hasInvocationQueries() const;
+    /// Starts counting vertex and fragment shader invocations (around draw()); without the
+    /// extension it does nothing. Not nested.
+    void beginInvocationCount();
+    /// Stops counting and waits for the counts (`available` false without the extension).
+    ShaderInvocations endInvocationCount();
 
     // For the viewer.
     /// Re-uploads object `index` of the scene alone (after buildObject or a material change);

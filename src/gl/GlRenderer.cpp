@@ -167,6 +167,9 @@ struct GlRenderer::Impl {
     std::map<ProgramKey, LitProgram> programs;
     std::vector<GpuObject> objects;
     std::optional<gl::RenderTarget> target;
+    std::optional<bool> statistics; ///< GL_ARB_pipeline_statistics_query, asked once
+    gl::Query vertexQuery, fragmentQuery;
+    bool counting = false;
 
     LitProgram& program(const ProgramKey& key) {
         auto it = programs.find(key);
@@ -293,6 +296,42 @@ void GlRenderer::draw(const Scene& scene, DrawMode mode) {
         glDrawElements(GL_TRIANGLES, impl_->objects[i].indexCount, GL_UNSIGNED_INT, nullptr);
     }
     glBindVertexArray(0);
+}
+
+bool GlRenderer::hasInvocationQueries() const {
+    if (!impl_->statistics)
+        impl_->statistics = epoxy_has_gl_extension("GL_ARB_pipeline_statistics_query");
+    return *impl_->statistics;
+}
+
+void GlRenderer::beginInvocationCount() {
+    if (impl_->counting)
+        throw Error("GlRenderer::beginInvocationCount(): already counting");
+    if (!hasInvocationQueries())
+        return;
+    if (!impl_->vertexQuery) {
+        impl_->vertexQuery = gl::Query::create();
+        impl_->fragmentQuery = gl::Query::create();
+    }
+    glBeginQuery(GL_VERTEX_SHADER_INVOCATIONS_ARB, impl_->vertexQuery.id());
+    glBeginQuery(GL_FRAGMENT_SHADER_INVOCATIONS_ARB, impl_->fragmentQuery.id());
+    impl_->counting = true;
+}
+
+ShaderInvocations GlRenderer::endInvocationCount() {
+    ShaderInvocations counts;
+    if (!impl_->counting)
+        return counts;
+    glEndQuery(GL_VERTEX_SHADER_INVOCATIONS_ARB);
+    glEndQuery(GL_FRAGMENT_SHADER_INVOCATIONS_ARB);
+    impl_->counting = false;
+    GLuint64 v = 0, f = 0;
+    glGetQueryObjectui64v(impl_->vertexQuery.id(), GL_QUERY_RESULT, &v);
+    glGetQueryObjectui64v(impl_->fragmentQuery.id(), GL_QUERY_RESULT, &f);
+    counts.available = true;
+    counts.vertex = v;
+    counts.fragment = f;
+    return counts;
 }
 
 void GlRenderer::finish() {
