@@ -7,9 +7,24 @@ add_executable(llum_cli
   DemoCommand.cpp
   CompareCommand.cpp
   ExplainCommand.cpp
+  FiguresCommand.cpp
+  ExperimentCommand.cpp
+  BenchSweep.cpp
+  lecture/BitmapFont.cpp
+  lecture/Composite.cpp
+  lecture/Plot.cpp
+  lecture/Apng.cpp
+  lecture/LectureScenes.cpp
+  lecture/Gallery.cpp
+  lecture/Figures.cpp
+  lecture/Experiments.cpp
+  lecture/Sweep.cpp
 )
+find_package(ZLIB REQUIRED)
+target_include_directories(llum_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(llum_cli PROPERTIES OUTPUT_NAME llum RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(llum_cli PRIVATE llum::llum CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(llum_cli PRIVATE llum::llum CLI11::CLI11 nlohmann_json::nlohmann_json
+  PkgConfig::STB ZLIB::ZLIB)
 target_compile_options(llum_cli PRIVATE -Wall -Wextra)
 if(LLUM_BUILD_VIEWER)
   target_sources(llum_cli PRIVATE ViewCommand.cpp)

@@ -1,0 +1,31 @@
+#pragma once
+
+#include "llum/Scene.h"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace llum::lecture {
+
+/// What `llum experiment vs-or-fs` finds for one shading mode: the centre pixel of a large
+/// two-triangle square against the pixels at its four vertices, as a light comes close.
+struct VsOrFsResult {
+    Shading shading;
+    bool perFragment = false; ///< the verdict
+    std::string report;       ///< the measurements, one line per light height
+};
+
+/// Runs llum's own renderer in `shading` (gouraud or phong...) and decides from pixels alone
+/// whether it lights per vertex or per fragment. Writes vs-or-fs-MODE.png into `folder`.
+VsOrFsResult vsOrFs(Shading shading, const std::filesystem::path& folder);
+
+/// `llum experiment smoothing`: face vs vertex normals on a faceted model (cube) and a curved
+/// one (sphere); returns the answer text and writes smoothing.png.
+std::string smoothing(const std::filesystem::path& folder);
+
+/// `llum experiment cost`: the quick cost sweep; returns the answer text and writes
+/// cost.csv, cost.svg and cost.png.
+std::string cost(const std::filesystem::path& folder, bool full);
+
+} // namespace llum::lecture

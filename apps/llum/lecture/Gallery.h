@@ -1,0 +1,56 @@
+#pragma once
+
+#include "lecture/Composite.h"
+
+#include "llum/GlRenderer.h"
+#include "llum/Scene.h"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace llum::lecture {
+
+/// One figure of the gallery: a PNG, the scene files that made its panels, captions.
+struct Figure {
+    std::string name;    ///< file stem: NAME.png
+    std::string lecture; ///< the lecture's slide title it illustrates
+    std::string captionEn, captionCa;
+    Composite composite;
+    std::vector<std::string> scenes; ///< scene files, relative to the gallery folder
+    std::vector<std::string> extras; ///< other files (plots, animation), relative
+    nlohmann::ordered_json data;     ///< measured figures shown in the caption
+};
+
+/// A folder of figures rendered headless: each render's scene is written beside it as
+/// scenes/NAME.json, each figure as NAME.png, and at the end figures.json (the manifest:
+/// sizes, panel rectangles, scene files, measurements) and index.html.
+class Gallery {
+  public:
+    Gallery(std::filesystem::path folder, int panelSize);
+
+    int panelSize() const { return size_; }
+    const std::filesystem::path& folder() const { return folder_; }
+    GlRenderer& renderer() { return renderer_; }
+
+    /// Renders `scene`, writes it as scenes/`sceneName`.json and remembers it for the next
+    /// figure added.
+    Image render(const Scene& scene, const std::string& sceneName);
+
+    /// Writes the figure's PNG and records it with the scenes rendered since the last one.
+    void add(Figure figure);
+
+    /// Writes figures.json and index.html; returns the figures' paths.
+    std::vector<std::filesystem::path> finish();
+
+  private:
+    std::filesystem::path folder_;
+    int size_;
+    GlRenderer renderer_;
+    std::vector<std::string> pendingScenes_;
+    std::vector<Figure> figures_;
+};
+
+} // namespace llum::lecture
