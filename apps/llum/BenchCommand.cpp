@@ -1,6 +1,8 @@
+#include "BenchSweep.h"
 #include "Commands.h"
 #include "Options.h"
 
+#include "llum/Error.h"
 #include "llum/GlRenderer.h"
 #include "llum/ModelImport.h"
 #include "llum/Normals.h"
@@ -80,11 +82,14 @@ void addBenchCommand(CLI::App& app, Action& run) {
         std::string input;
         int width = 800, height = 600, frames = 30;
         bool json = false;
+        bool sweep = false;
+        SweepArgs sweepArgs;
     };
     auto args = std::make_shared<Args>();
     CLI::App* cmd = app.add_subcommand(
-        "bench", "Time loading, normals and frames in each shading mode on a model (headless)");
-    cmd->add_option("input", args->input, "model file")->required();
+        "bench", "Time loading, normals and frames in each shading mode on a model (headless); "
+                 "with --sweep, gouraud vs phong over resolutions and mesh sizes");
+    cmd->add_option("input", args->input, "model file (not with --sweep)");
     cmd->add_option("--width", args->width, "frame width")
         ->capture_default_str()
         ->check(CLI::Range(1, MAX_IMAGE_SIZE));
@@ -95,7 +100,35 @@ void addBenchCommand(CLI::App& app, Action& run) {
         ->capture_default_str()
         ->check(CLI::Range(1, 100000));
     cmd->add_flag("--json", args->json, "print one JSON object");
-    cmd->callback([args, &run] {
+    cmd->add_flag("--sweep", args->sweep,
+                  "sweep resolution (256^2..2048^2) and mesh size (2..2M triangles) for gouraud "
+                  "vs phong, 1 vs 8 lights; writes sweep.csv, sweep.svg, sweep.png");
+    cmd->add_option("--out", args->sweepArgs.out, "--sweep: folder for the CSV and plots")
+        ->capture_default_str();
+    cmd->add_flag("--quick", args->sweepArgs.quick,
+                  "--sweep: a short sweep (32^2 and 128^2, up to 200k triangles, 3 frames)");
+    cmd->add_option("--resolutions", args->sweepArgs.resolutions,
+                    "--sweep: square image sides, e.g. 256,512")
+        ->delimiter(',');
+    cmd->add_option("--max-triangles", args->sweepArgs.maxTriangles,
+                    "--sweep: leave out meshes with more triangles")
+        ->check(CLI::PositiveNumber);
+    cmd->callback([args, cmd, &run] {
+        // Thrown from the action: main reports a UsageError there (exit 2).
+        if (args->sweep && !args->input.empty()) {
+            run = []() -> int { throw UsageError("bench: give a model or --sweep, not both"); };
+            return;
+        }
+        if (!args->sweep && args->input.empty()) {
+            run = []() -> int { throw UsageError("bench: a model file is required (or --sweep)"); };
+            return;
+        }
+        if (args->sweep) {
+            if (cmd->count("--frames") > 0)
+                args->sweepArgs.frames = args->frames;
+            run = [args] { return runBenchSweep(args->sweepArgs); };
+            return;
+        }
         run = [args] {
             auto t0 = Clock::now();
             ImportedModel model = importModel(args->input);

@@ -16,6 +16,8 @@ void addBenchCommand(CLI::App& app, Action& run);
 void addDemoCommand(CLI::App& app, Action& run);
 void addCompareCommand(CLI::App& app, Action& run);
 void addExplainCommand(CLI::App& app, Action& run);
+void addFiguresCommand(CLI::App& app, Action& run);
+void addExperimentCommand(CLI::App& app, Action& run);
 #ifdef LLUM_HAS_VIEWER
 void addViewCommand(CLI::App& app, Action& run);
 #endif

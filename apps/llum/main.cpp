@@ -66,11 +66,14 @@ int main(int argc, char** argv) {
     llum::cli::addDemoCommand(app, run);
     llum::cli::addCompareCommand(app, run);
     llum::cli::addExplainCommand(app, run);
+    llum::cli::addFiguresCommand(app, run);
+    llum::cli::addExperimentCommand(app, run);
 #ifdef LLUM_HAS_VIEWER
     llum::cli::addViewCommand(app, run);
-    const char* commands = "render, compare, explain, normals, bench, demo, view";
+    const char* commands =
+        "render, compare, explain, normals, bench, demo, figures, experiment, view";
 #else
-    const char* commands = "render, compare, explain, normals, bench, demo";
+    const char* commands = "render, compare, explain, normals, bench, demo, figures, experiment";
 #endif
     const auto known = [&app](const char* name) {
         for (const CLI::App* sub : app.get_subcommands({}))

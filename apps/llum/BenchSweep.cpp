@@ -1,0 +1,64 @@
+#include "BenchSweep.h"
+
+#include "lecture/Sweep.h"
+
+#include "llum/AtomicFile.h"
+#include "llum/Error.h"
+#include "llum/GlRenderer.h"
+
+#include <cstdio>
+#include <filesystem>
+
+namespace llum::cli {
+
+int runBenchSweep(const SweepArgs& args) {
+    namespace fs = std::filesystem;
+    lecture::SweepConfig config =
+        args.quick ? lecture::SweepConfig::quick() : lecture::SweepConfig{};
+    if (!args.resolutions.empty())
+        config.resolutions = args.resolutions;
+    if (args.maxTriangles > 0) {
+        std::erase_if(config.gridSides, [&](int n) { return 2LL * n * n > args.maxTriangles; });
+        if (config.gridSides.empty())
+            throw UsageError("--max-triangles " + std::to_string(args.maxTriangles) +
+                             " leaves no mesh (the smallest has 2 triangles)");
+    }
+    if (args.frames > 0)
+        config.frames = args.frames;
+    for (int r : config.resolutions)
+        if (r < 1 || r > 8192)
+            throw UsageError("--resolutions: " + std::to_string(r) + " is not in 1..8192");
+    std::error_code ec;
+    fs::create_directories(args.out, ec);
+    if (ec)
+        throw IoError("cannot create the folder " + args.out + ": " + ec.message());
+    GlRenderer r;
+    std::printf("device %s\ninvocation counts: %s\n", r.deviceName().c_str(),
+                r.hasInvocationQueries()
+                    ? "GL_ARB_pipeline_statistics_query (driver), computed beside"
+                    : "computed only (the driver has no GL_ARB_pipeline_statistics_query)");
+    std::printf("%9s %9s %8s %7s %6s %10s %11s %11s %11s %11s\n", "res", "triangles", "vertices",
+                "mode", "lights", "median ms", "VS (query)", "FS (query)", "VS (verts)",
+                "FS (pixels)");
+    const auto rows = lecture::runSweep(config, r, [](const lecture::SweepRow& row) {
+        std::printf("%4dx%-4d %9zu %8zu %7s %6d %10.3f %11llu %11llu %11llu %11llu\n",
+                    row.resolution, row.resolution, row.triangles, row.vertices,
+                    toString(row.shading), row.lights, row.frameMs,
+                    (unsigned long long)row.queried.vertex,
+                    (unsigned long long)row.queried.fragment,
+                    (unsigned long long)row.computedVertex, (unsigned long long)row.coveredPixels);
+        std::fflush(stdout);
+    });
+    const fs::path out(args.out);
+    writeFileAtomically(out / "sweep.csv", lecture::sweepCsv(rows));
+    const lecture::Plot plot = lecture::sweepPlot(rows);
+    writeFileAtomically(out / "sweep.svg", plot.svg());
+    writePng(plot.png(), out / "sweep.png");
+    std::printf("crossover (per-fragment lighting stops being dearer):\n%s",
+                lecture::describeCrossovers(lecture::crossovers(rows)).c_str());
+    std::printf("%s\n%s\n%s\n", (out / "sweep.csv").string().c_str(),
+                (out / "sweep.svg").string().c_str(), (out / "sweep.png").string().c_str());
+    return 0;
+}
+
+} // namespace llum::cli
