@@ -1,0 +1,280 @@
+// The lecture reproduced: `llum figures`, `llum experiment` and `llum bench --sweep`, driven
+// through the binary (each needs a GL context: llvmpipe in CI).
+#include "Tolerance.h"
+#include "cli/CliRun.h"
+
+#include "llum/Camera.h"
+#include "llum/Image.h"
+#include "llum/ImageCompare.h"
+#include "llum/Lighting.h"
+#include "llum/SceneLoader.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <glm/vec4.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+using namespace llum::test;
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+const char* BUNNY = "/usr/share/glmark2/models/bunny.obj";
+
+llum::Image crop(const llum::Image& im, const json& panel) {
+    llum::Image out(panel["width"].get<int>(), panel["height"].get<int>());
+    for (int y = 0; y < out.height; ++y)
+        for (int x = 0; x < out.width; ++x)
+            out.set(x, y, im.at(panel["x"].get<int>() + x, panel["y"].get<int>() + y));
+    return out;
+}
+
+double luminance(glm::u8vec4 c) {
+    return (c.r + c.g + c.b) / 3.0;
+}
+
+double luminance(glm::vec3 c) {
+    c = glm::clamp(c, 0.0f, 1.0f);
+    return 255.0 * (c.r + c.g + c.b) / 3.0;
+}
+
+std::size_t distinctColours(const llum::Image& im) {
+    std::set<std::uint32_t> s;
+    for (std::size_t i = 0; i < im.pixels.size(); i += 4)
+        s.insert(im.pixels[i] | im.pixels[i + 1] << 8 | im.pixels[i + 2] << 16);
+    return s.size();
+}
+
+bool covered(const llum::Image& im, int x, int y) {
+    const glm::u8vec4 c = im.at(x, y);
+    return c.r || c.g || c.b;
+}
+
+// SPEC §2 at an object-space point of the scene's first object, normal +Z (the quad).
+glm::vec3 spec2(const llum::Scene& s, glm::vec3 p) {
+    const glm::mat4 view = s.camera.view();
+    const glm::mat4& tg = s.objects[0].transform;
+    const glm::vec3 P = glm::vec3(view * tg * glm::vec4(p, 1.0f));
+    const glm::vec3 N = glm::normalize(llum::normalMatrix(view, tg) * glm::vec3(0, 0, 1));
+    const llum::Mesh& m = s.objects[0].mesh;
+    const llum::Material mat{m.ambient[0], m.diffuse[0], m.specular[0], m.shininess[0]};
+    const auto lights = llum::eyeLights(s, view);
+    return llum::shade(P, N, mat, s.ambient, lights, s.specular);
+}
+
+const json* figure(const json& manifest, const std::string& name) {
+    for (const json& f : manifest["figures"])
+        if (f["name"] == name)
+            return &f;
+    return nullptr;
+}
+
+} // namespace
+
+// One process renders the gallery once and checks every figure (each ctest test is its own
+// process: a test per figure would render the gallery once per figure).
+TEST(FiguresGLTest, GalleryIsCompleteAndShowsTheLecture) {
+    ASSERT_TRUE(fs::exists(BUNNY)) << "glmark2-data is installed in CI (scripts/setup.sh)";
+    const fs::path dir = freshDir("figures");
+    const RunResult r = runLlum({"figures", "--out", dir.string(), "--size", "128"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::ifstream mf(dir / "figures.json");
+    ASSERT_TRUE(mf) << "figures.json";
+    const json manifest = json::parse(mf);
+    const std::string index = readText(dir / "index.html");
+
+    const std::vector<std::string> expected = {"model-terms",   "vs-vs-fs",       "flat-gouraud",
+                                               "vs-limitation", "light-approach", "subdivisions",
+                                               "normals",       "final"};
+    ASSERT_EQ(manifest["figures"].size(), expected.size());
+    for (const std::string& name : expected) {
+        SCOPED_TRACE(name);
+        const json* f = figure(manifest, name);
+        ASSERT_NE(f, nullptr);
+        const fs::path png = dir / (*f)["file"].get<std::string>();
+        ASSERT_TRUE(fs::exists(png));
+        EXPECT_NE(r.out.find(png.filename().string()), std::string::npos);
+        const llum::Image im = llum::readPng(png);
+        EXPECT_EQ(im.width, (*f)["width"].get<int>());
+        EXPECT_EQ(im.height, (*f)["height"].get<int>());
+        EXPECT_NE(index.find("src=\"" + png.filename().string() + "\""), std::string::npos);
+        EXPECT_FALSE((*f)["caption_en"].get<std::string>().empty());
+        EXPECT_FALSE((*f)["caption_ca"].get<std::string>().empty());
+        ASSERT_GE((*f)["panels"].size(), 2u);
+        for (const json& p : (*f)["panels"]) {
+            EXPECT_EQ(p["width"].get<int>(), name == "light-approach" ? 64 : 128);
+            // A rendered panel, not a blank page: the object over the clear colour.
+            EXPECT_GE(distinctColours(crop(im, p)), 2u) << p["label"];
+        }
+        ASSERT_FALSE((*f)["scenes"].empty());
+        for (const json& s : (*f)["scenes"]) {
+            ASSERT_TRUE(fs::exists(dir / s.get<std::string>())) << s;
+            EXPECT_NO_THROW(llum::loadScene(dir / s.get<std::string>())) << s;
+        }
+        for (const json& e : (*f)["extras"])
+            EXPECT_TRUE(fs::exists(dir / e.get<std::string>())) << e;
+    }
+
+    // VS limitation: the per-fragment centre is brighter than the per-vertex one by what
+    // SPEC §2 says: the centre lit itself vs the corners' colour interpolated (all four
+    // corners are lit alike: the light and the eye are on the square's axis).
+    {
+        const json& f = *figure(manifest, "vs-limitation");
+        const llum::Image im = llum::readPng(dir / "vs-limitation.png");
+        const llum::Scene s = llum::loadScene(dir / "scenes/vs-limitation-phong.json");
+        const double fsExpected = luminance(spec2(s, {0, 0, 0}));
+        const double vsExpected = luminance(spec2(s, {1, 1, 0}));
+        const double margin = fsExpected - vsExpected - 2 * PIXEL_FORMULA_TOLERANCE;
+        ASSERT_GT(margin, 50.0) << "the scene should show the limitation";
+        const llum::Image fsPanel = crop(im, f["panels"][0]), vsPanel = crop(im, f["panels"][1]);
+        const double fsCentre = luminance(fsPanel.at(64, 64)),
+                     vsCentre = luminance(vsPanel.at(64, 64));
+        EXPECT_GE(fsCentre - vsCentre, margin) << fsCentre << " vs " << vsCentre;
+        EXPECT_NEAR(vsCentre, vsExpected, 2.0);
+        EXPECT_NEAR(fsCentre, fsExpected, 3.0); // the pixel centre is half a pixel off
+    }
+    // The light approaching: per fragment the point under it keeps at least its full diffuse
+    // light (N.L = 1 there: Ia ka + If kd); per vertex the corners see it at a growing angle
+    // and the centre darkens at every step.
+    {
+        const json& f = *figure(manifest, "light-approach");
+        const llum::Image im = llum::readPng(dir / "light-approach.png");
+        const std::size_t n = f["panels"].size() / 2;
+        ASSERT_EQ(n, 5u);
+        const llum::Scene s = llum::loadScene(dir / "scenes/light-approach-phong-0.10.json");
+        const llum::Mesh& m = s.objects[0].mesh;
+        const double diffuseOnly = luminance(s.ambient * m.ambient[0] + m.diffuse[0]);
+        for (std::size_t i = 0; i < n; ++i) {
+            const llum::Image fsPanel = crop(im, f["panels"][i]);
+            double centre = 0.0; // the four pixels around the square's centre
+            for (int y = 31; y <= 32; ++y)
+                for (int x = 31; x <= 32; ++x)
+                    centre = std::max(centre, luminance(fsPanel.at(x, y)));
+            // 6 levels: a pixel centre is half a pixel off the point under the light.
+            EXPECT_GE(centre, diffuseOnly - 6.0) << f["panels"][i]["label"];
+            if (i > 0)
+                EXPECT_LT(luminance(crop(im, f["panels"][n + i]).at(32, 32)),
+                          luminance(crop(im, f["panels"][n + i - 1]).at(32, 32)));
+        }
+        const std::string anim = readText(dir / "light-approach-anim.png");
+        EXPECT_NE(anim.find("acTL"), std::string::npos);
+        EXPECT_NE(anim.find("fdAT"), std::string::npos);
+        EXPECT_EQ(llum::readPng(dir / "light-approach-anim.png").width > 0, true);
+    }
+    // Discretitzar més: the error against per fragment strictly falls.
+    {
+        const json& data = (*figure(manifest, "subdivisions"))["data"];
+        ASSERT_EQ(data.size(), 6u);
+        for (std::size_t i = 1; i < data.size(); ++i)
+            EXPECT_LT(data[i]["mean_abs_error"].get<double>(),
+                      data[i - 1]["mean_abs_error"].get<double>())
+                << "subdivisions " << data[i]["subdivisions"];
+        EXPECT_NE(readText(dir / "subdivisions-error.svg").find("<svg"), std::string::npos);
+        EXPECT_GT(llum::readPng(dir / "subdivisions-error.png").width, 0);
+    }
+    // Face vs vertex normals: the inside changes, the silhouette does not.
+    {
+        const json& f = *figure(manifest, "normals");
+        const llum::Image im = llum::readPng(dir / "normals.png");
+        ASSERT_EQ(f["panels"].size(), 6u) << "sphere, teapot and the bunny";
+        for (std::size_t i = 0; i < f["panels"].size(); i += 2) {
+            SCOPED_TRACE(f["panels"][i]["label"].get<std::string>());
+            const llum::Image face = crop(im, f["panels"][i]),
+                              vertex = crop(im, f["panels"][i + 1]);
+            std::size_t silhouette = 0, inside = 0, changed = 0;
+            for (int y = 0; y < face.height; ++y)
+                for (int x = 0; x < face.width; ++x) {
+                    silhouette += covered(face, x, y) != covered(vertex, x, y);
+                    if (covered(face, x, y) && covered(vertex, x, y)) {
+                        ++inside;
+                        changed +=
+                            std::abs(luminance(face.at(x, y)) - luminance(vertex.at(x, y))) > 2.0;
+                    }
+                }
+            EXPECT_EQ(silhouette, 0u);
+            EXPECT_GT(inside, 1000u);
+            EXPECT_GT(double(changed) / double(inside), 0.2);
+        }
+    }
+    // The model term by term: each term adds light.
+    {
+        const json& f = *figure(manifest, "model-terms");
+        const llum::Image im = llum::readPng(dir / "model-terms.png");
+        double prev = -1.0;
+        for (const json& p : f["panels"]) {
+            const llum::Image panel = crop(im, p);
+            double sum = 0.0;
+            for (int y = 0; y < panel.height; ++y)
+                for (int x = 0; x < panel.width; ++x)
+                    sum += luminance(panel.at(x, y));
+            EXPECT_GT(sum, prev) << p["label"];
+            prev = sum;
+        }
+    }
+}
+
+TEST(ExperimentGLTest, VsOrFsTellsLlumsOwnModesApart) {
+    const fs::path dir = freshDir("vs-or-fs");
+    const RunResult r = runLlum({"experiment", "vs-or-fs", "--out", dir.string()});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("gouraud: per vertex\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("phong: per fragment\n"), std::string::npos) << r.out;
+    EXPECT_TRUE(fs::exists(dir / "vs-or-fs-gouraud.png"));
+    EXPECT_TRUE(fs::exists(dir / "vs-or-fs-phong.png"));
+    const RunResult flat =
+        runLlum({"experiment", "vs-or-fs", "--shading", "flat", "--out", dir.string()});
+    ASSERT_EQ(flat.status, 0) << flat.err;
+    EXPECT_NE(flat.out.find("flat: per vertex\n"), std::string::npos) << flat.out;
+}
+
+TEST(ExperimentGLTest, SmoothingMeasuresFacetedAndCurved) {
+    const fs::path dir = freshDir("smoothing");
+    const RunResult r = runLlum({"experiment", "smoothing", "--out", dir.string()});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("cube"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("sphere"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("silhouette pixels that differ: 0\n"), std::string::npos) << r.out;
+    EXPECT_GT(llum::readPng(dir / "smoothing.png").width, 0);
+}
+
+TEST(ExperimentGLTest, BenchSweepCountsInvocationsAndFindsTheCrossover) {
+    const fs::path dir = freshDir("sweep");
+    const RunResult r = runLlum({"bench", "--sweep", "--quick", "--out", dir.string()});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("crossover"), std::string::npos) << r.out;
+    std::istringstream csv(readText(dir / "sweep.csv"));
+    std::string line;
+    std::getline(csv, line);
+    EXPECT_EQ(line.rfind("resolution,triangles,vertices,shading,lights,frame_ms,", 0), 0u);
+    int rows = 0;
+    while (std::getline(csv, line)) {
+        ++rows;
+        std::vector<std::string> c;
+        std::stringstream ls(line);
+        for (std::string cell; std::getline(ls, cell, ',');)
+            c.push_back(cell);
+        ASSERT_EQ(c.size(), 12u) << line;
+        const int res = std::stoi(c[0]);
+        const unsigned long long vertices = std::stoull(c[2]), vsQuery = std::stoull(c[6]),
+                                 fsQuery = std::stoull(c[7]), pixels = std::stoull(c[11]);
+        EXPECT_EQ(pixels, (unsigned long long)res * res) << "the grid fills the image";
+        if (c[8] == "1") {
+            // Every vertex is shaded at least once; every covered pixel gets a fragment.
+            EXPECT_GE(vsQuery, vertices) << line;
+            EXPECT_GE(fsQuery, pixels) << line;
+        }
+    }
+    EXPECT_EQ(rows, 2 * 3 * 2 * 2); // resolutions x meshes x light counts x modes
+    EXPECT_NE(readText(dir / "sweep.svg").find("<svg"), std::string::npos);
+    EXPECT_GT(llum::readPng(dir / "sweep.png").width, 0);
+    const RunResult bad = runLlum({"bench", "--sweep", "model.obj"});
+    EXPECT_EQ(bad.status, 2) << bad.err;
+}
