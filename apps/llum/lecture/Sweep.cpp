@@ -61,7 +61,7 @@ std::uint64_t coveredPixels(GlRenderer& r, Scene scene) {
 
 SweepConfig SweepConfig::quick() {
     SweepConfig c;
-    c.resolutions = {128, 256};
+    c.resolutions = {32, 128};
     c.gridSides = {1, 32, 316};
     c.frames = 3;
     return c;
@@ -114,25 +114,35 @@ std::vector<SweepRow> runSweep(const SweepConfig& config, GlRenderer& r,
 std::vector<Crossover> crossovers(const std::vector<SweepRow>& rows) {
     // (resolution, lights) -> triangles -> (gouraud ms, phong ms)
     std::map<std::pair<int, int>, std::map<std::size_t, std::pair<double, double>>> t;
+    // (resolution, lights) -> triangles -> (gouraud VS invocations, phong FS invocations)
+    std::map<std::pair<int, int>, std::map<std::size_t, std::pair<double, double>>> work;
     for (const SweepRow& r : rows) {
         auto& cell = t[{r.resolution, r.lights}][r.triangles];
         (r.shading == Shading::Gouraud ? cell.first : cell.second) = r.frameMs;
+        auto& w = work[{r.resolution, r.lights}][r.triangles];
+        if (r.shading == Shading::Gouraud)
+            w.first = double(r.queried.available ? r.queried.vertex : r.computedVertex);
+        else
+            w.second = double(r.queried.available ? r.queried.fragment : r.coveredPixels);
     }
     std::vector<Crossover> out;
     for (const auto& [key, byTriangles] : t) {
-        Crossover c{key.first, key.second, 0, 0.0, 0, 0.0};
+        Crossover c{key.first, key.second, 0, 0.0, 0, 0, 0.0};
         if (!byTriangles.empty()) {
             const auto& last = *byTriangles.rbegin();
             c.largestMesh = last.first;
             c.ratioAtLargest =
                 last.second.first > 0.0 ? last.second.second / last.second.first : 0.0;
         }
-        for (const auto& [tri, ms] : byTriangles)
-            if (ms.second <= ms.first) {
-                c.triangles = tri;
-                c.trianglesPerPixel = double(tri) / (double(key.first) * key.first);
-                break;
-            }
+        // From the largest mesh down: the crossover is where phong stays no dearer for every
+        // larger mesh too (a single tiny frame can come out either way in the noise).
+        for (auto it = work[key].rbegin();
+             it != work[key].rend() && it->second.second <= it->second.first; ++it)
+            c.countTriangles = it->first;
+        for (auto it = byTriangles.rbegin();
+             it != byTriangles.rend() && it->second.second <= it->second.first; ++it)
+            c.triangles = it->first;
+        c.trianglesPerPixel = double(c.triangles) / (double(key.first) * key.first);
         out.push_back(c);
     }
     return out;
@@ -204,6 +214,16 @@ std::string describeCrossovers(const std::vector<Crossover>& cs) {
                           "triangles per pixel; phong/gouraud %.2f at %zu triangles)\n",
                           c.resolution, c.resolution, c.lights, c.lights == 1 ? " " : "s",
                           c.triangles, c.trianglesPerPixel, c.ratioAtLargest, c.largestMesh);
+        s += buf;
+        if (c.countTriangles == 0)
+            std::snprintf(buf, sizeof buf,
+                          "            by work: phong lights more fragments than gouraud lights "
+                          "vertices at every mesh size\n");
+        else
+            std::snprintf(buf, sizeof buf,
+                          "            by work: phong lights no more fragments than gouraud "
+                          "lights vertices from %zu triangles\n",
+                          c.countTriangles);
         s += buf;
     }
     return s;

@@ -43,6 +43,10 @@ struct Crossover {
     int resolution = 0, lights = 0;
     std::size_t triangles = 0;
     double trianglesPerPixel = 0.0;
+    /// The same by work, not time: the smallest mesh where phong's lighting evaluations (FS
+    /// invocations) are no more than gouraud's (VS invocations); driver counts where there
+    /// are, computed otherwise (covered pixels, mesh vertices). 0: not reached.
+    std::size_t countTriangles = 0;
     std::size_t largestMesh = 0; ///< triangles of the largest mesh measured
     double ratioAtLargest = 0.0; ///< phong / gouraud frame time there
 };
