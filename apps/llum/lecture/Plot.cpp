@@ -19,7 +19,7 @@ std::string number(double v) {
     char buf[32];
     if (std::abs(v) >= 1e6)
         std::snprintf(buf, sizeof buf, "%.0fM", v / 1e6);
-    else if (std::abs(v) >= 1e4)
+    else if (std::abs(v) >= 1e3)
         std::snprintf(buf, sizeof buf, "%.0fk", v / 1e3);
     else
         std::snprintf(buf, sizeof buf, "%.3g", v);

@@ -169,8 +169,9 @@ Plot sweepPlot(const std::vector<SweepRow>& rows) {
     Plot p;
     p.title = "phong / gouraud frame time";
     p.xLabel = "triangles";
-    p.yLabel = "ratio";
+    p.yLabel = "ratio (log)";
     p.logX = true;
+    p.logY = true;
     const glm::vec3 colours[] = {{0.1f, 0.4f, 0.8f}, {0.85f, 0.35f, 0.1f}, {0.2f, 0.6f, 0.2f},
                                  {0.6f, 0.2f, 0.6f}, {0.4f, 0.4f, 0.4f},   {0.8f, 0.7f, 0.1f}};
     std::map<std::pair<int, int>, std::map<std::size_t, std::pair<double, double>>> t;
