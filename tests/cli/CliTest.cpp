@@ -38,7 +38,8 @@ TEST(Cli, VersionAndHelp) {
     EXPECT_NE(v.out.find("llum 0.1.0"), std::string::npos) << v.out;
     const RunResult h = runLlum({"--help"});
     EXPECT_EQ(h.status, 0);
-    for (const char* sub : {"render", "compare", "explain", "normals", "bench", "demo"})
+    for (const char* sub :
+         {"render", "compare", "explain", "normals", "bench", "demo", "figures", "experiment"})
         EXPECT_NE(h.out.find(sub), std::string::npos) << h.out;
 }
 
