@@ -29,6 +29,7 @@ add_library(llum
   core/Lighting.cpp
   core/Image.cpp
   core/ImageCompare.cpp
+  core/VertexCache.cpp
   io/AtomicFile.cpp
   io/Png.cpp
   io/ModelImport.cpp

@@ -8,6 +8,7 @@
 #include "llum/Normals.h"
 #include "llum/SceneLoader.h"
 #include "llum/SoftRenderer.h"
+#include "llum/VertexCache.h"
 
 #include <nlohmann/json.hpp>
 
@@ -138,6 +139,9 @@ void addBenchCommand(CLI::App& app, Action& run) {
             t0 = Clock::now();
             computeVertexNormals(model.mesh, Weighting::Uniform);
             const double normalsMs = msSince(t0);
+            // The triangle order llum draws a model in (buildObject does the same).
+            if (triangles >= REORDER_MIN_TRIANGLES && triangles <= REORDER_MAX_TRIANGLES)
+                optimizeTriangleOrder(model.mesh);
 
             Object object;
             object.spec.mesh = args->input;

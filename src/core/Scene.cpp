@@ -5,6 +5,7 @@
 #include "llum/Normals.h"
 #include "llum/Primitives.h"
 #include "llum/SceneLoader.h"
+#include "llum/VertexCache.h"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -131,6 +132,15 @@ void buildObject(Object& object) {
         break;
     }
     mesh.validate(where);
+    // A model file's triangle order can defeat the post-transform vertex cache (glmark2's
+    // bunny: 130k vertex shader runs for 35k vertices on llvmpipe; 45k once reordered).
+    // Reordered after the normals, so that their sums are taken in the file's order; both
+    // renderers draw this order. Small meshes are left as they are (nothing to gain), and
+    // huge ones too (the reorder costs about 0.4 us per triangle).
+    if (isMesh && spec.normals != NormalsMode::Face &&
+        mesh.triangleCount() >= REORDER_MIN_TRIANGLES &&
+        mesh.triangleCount() <= REORDER_MAX_TRIANGLES)
+        optimizeTriangleOrder(mesh);
     object.mesh = std::move(mesh);
 }
 
