@@ -20,7 +20,8 @@ function(llum_add_test name)
     PROPERTIES ENVIRONMENT "${LLUM_TEST_ENV}")
 endfunction()
 
-llum_add_test(MeshTest unit/MeshTest.cpp unit/NormalsTest.cpp unit/PrimitivesTest.cpp)
+llum_add_test(MeshTest unit/MeshTest.cpp unit/NormalsTest.cpp unit/PrimitivesTest.cpp
+  unit/VertexCacheTest.cpp)
 llum_add_test(SceneTest unit/SceneParserTest.cpp unit/CameraTest.cpp unit/SceneWriterTest.cpp)
 llum_add_test(IoTest unit/ModelImportTest.cpp unit/ObjExportTest.cpp unit/ImageTest.cpp
   unit/HostileInputTest.cpp)
