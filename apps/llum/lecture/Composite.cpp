@@ -41,7 +41,7 @@ Composite composePanels(const std::vector<Panel>& panels, const std::string& tit
     const int cols = columns > 0 ? columns : int(panels.size());
     const int rows = (int(panels.size()) + cols - 1) / cols;
     const int pw = panels[0].image.width, ph = panels[0].image.height;
-    const BitmapFont titleFont(2), labelFont(2);
+    const BitmapFont titleFont(2), labelFont(2), smallFont(1);
     const int titleH = title.empty() ? 0 : titleFont.height(title) + GAP;
     int labelH = 0;
     for (const Panel& p : panels)
@@ -49,7 +49,9 @@ Composite composePanels(const std::vector<Panel>& panels, const std::string& tit
     labelH += GAP / 2;
 
     Composite c;
-    c.image = Image(GAP + cols * (pw + GAP), GAP + titleH + rows * (ph + labelH + GAP));
+    // Wide enough for the title too: panels start at the left, the page extends to the right.
+    const int width = std::max(GAP + cols * (pw + GAP), 2 * GAP + titleFont.width(title));
+    c.image = Image(width, GAP + titleH + rows * (ph + labelH + GAP));
     fillRect(c.image, 0, 0, c.image.width, c.image.height, PAGE);
     if (!title.empty())
         titleFont.draw(c.image, GAP, GAP, title, INK);
@@ -58,9 +60,10 @@ Composite composePanels(const std::vector<Panel>& panels, const std::string& tit
         const int x = GAP + col * (pw + GAP);
         const int y = GAP + titleH + row * (ph + labelH + GAP);
         blit(c.image, panels[i].image, x, y);
-        const int lw = labelFont.width(panels[i].label);
-        labelFont.draw(c.image, x + std::max(0, (pw - lw) / 2), y + ph + GAP / 2, panels[i].label,
-                       INK);
+        // A label wider than its panel is drawn at half the size.
+        const BitmapFont& font = labelFont.width(panels[i].label) <= pw ? labelFont : smallFont;
+        const int lw = font.width(panels[i].label);
+        font.draw(c.image, x + std::max(0, (pw - lw) / 2), y + ph + GAP / 2, panels[i].label, INK);
         c.panels.push_back({x, y, panels[i].image.width, panels[i].image.height, panels[i].label});
     }
     return c;
