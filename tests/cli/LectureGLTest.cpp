@@ -221,6 +221,20 @@ TEST(FiguresGLTest, GalleryIsCompleteAndShowsTheLecture) {
     }
 }
 
+TEST(FiguresGLTest, WithoutTheRealModelTheNormalsFigureSaysSo) {
+    const fs::path dir = freshDir("figures-no-model");
+    const RunResult r = runLlum({"figures", "--out", dir.string(), "--size", "64"},
+                                {"LLUM_REAL_MODEL=" + (dir / "missing.obj").string()});
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::ifstream mf(dir / "figures.json");
+    const json manifest = json::parse(mf);
+    const json& f = *figure(manifest, "normals");
+    EXPECT_EQ(f["panels"].size(), 4u) << "sphere and teapot only";
+    EXPECT_NE(f["caption_en"].get<std::string>().find("missing.obj is missing"), std::string::npos);
+    EXPECT_EQ(f["data"]["real_model"], "");
+    EXPECT_EQ(manifest["figures"].size(), 8u);
+}
+
 TEST(ExperimentGLTest, VsOrFsTellsLlumsOwnModesApart) {
     const fs::path dir = freshDir("vs-or-fs");
     const RunResult r = runLlum({"experiment", "vs-or-fs", "--out", dir.string()});

@@ -193,9 +193,10 @@ void normals(Gallery& g) {
     const int n = g.panelSize();
     std::vector<Panel> panels;
     std::vector<std::string> models = {"sphere", "teapot"};
-    const bool haveBunny = fs::exists(BUNNY);
+    const fs::path model = realModel();
+    const bool haveBunny = fs::exists(model);
     if (haveBunny)
-        models.push_back(BUNNY.string());
+        models.push_back(model.string());
     for (const std::string& m : models) {
         const std::string tag = fs::path(m).stem().string();
         for (NormalsMode mode : {NormalsMode::Face, NormalsMode::Vertex})
@@ -213,11 +214,13 @@ void normals(Gallery& g) {
                   "change, since the geometry is the same.";
     f.captionCa = "Normal per cara contra normal per vèrtex: les arestes desapareixen a "
                   "l'interior, però la silueta no canvia (la geometria és la mateixa).";
-    if (!haveBunny)
-        f.captionEn += " (The real model is missing: " + BUNNY.string() +
-                       " is not installed, apt-get install glmark2-data.)";
+    if (!haveBunny) {
+        f.captionEn += " (The real model is left out: " + model.string() +
+                       " is missing; apt-get install glmark2-data.)";
+        f.captionCa += " (Falta el model real: " + model.string() + ".)";
+    }
     f.composite = composePanels(panels, "Face normals vs vertex normals", 2);
-    f.data = {{"real_model", haveBunny ? BUNNY.string() : ""}};
+    f.data = {{"real_model", haveBunny ? model.string() : ""}};
     g.add(std::move(f));
 }
 

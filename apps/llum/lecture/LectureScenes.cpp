@@ -4,7 +4,14 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <cstdlib>
+
 namespace llum::lecture {
+
+std::filesystem::path realModel() {
+    const char* env = std::getenv("LLUM_REAL_MODEL");
+    return env != nullptr && *env != '\0' ? std::filesystem::path(env) : BUNNY;
+}
 
 Scene squareUnderLight(float lightHeight, Shading shading, int subdivisions, int size,
                        glm::vec2 lightOffset) {
