@@ -48,12 +48,10 @@ void optimizeTriangleOrder(Mesh& mesh) {
         for (int c = 0; c < 3; ++c)
             around[fill[idx[3 * t + c]]++] = std::uint32_t(t);
 
-    std::vector<float> score(vertices), triScore(triangles, 0.0f);
+    std::vector<float> score(vertices);
     std::vector<int> position(vertices, -1);
     for (std::size_t v = 0; v < vertices; ++v)
         score[v] = vertexScore(-1, int(remaining[v]));
-    for (std::size_t t = 0; t < triangles; ++t)
-        triScore[t] = score[idx[3 * t]] + score[idx[3 * t + 1]] + score[idx[3 * t + 2]];
     std::vector<bool> done(triangles, false);
     std::vector<std::uint32_t> cache, out;
     out.reserve(idx.size());
@@ -95,7 +93,6 @@ void optimizeTriangleOrder(Mesh& mesh) {
             for (std::uint32_t k = 0; k < remaining[v]; ++k) {
                 const std::uint32_t u = around[start[v] + k];
                 const float s = score[idx[3 * u]] + score[idx[3 * u + 1]] + score[idx[3 * u + 2]];
-                triScore[u] = s;
                 if (s > bestScore) {
                     bestScore = s;
                     best = std::int64_t(u);

@@ -42,7 +42,6 @@ Scene objectScene(const std::string& what, Shading shading, NormalsMode normals,
         o.spec.primitive = what;
         o.spec.slices = 16;
         o.spec.stacks = 8;
-        o.spec.subdivisions = what == "icosphere" ? 1 : 1;
         o.spec.tessellation = 6;
     } else {
         o.spec.mesh = what;
