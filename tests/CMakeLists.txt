@@ -20,7 +20,8 @@ function(llum_add_test name)
     PROPERTIES ENVIRONMENT "${LLUM_TEST_ENV}")
 endfunction()
 
-llum_add_test(MeshTest unit/MeshTest.cpp unit/NormalsTest.cpp unit/PrimitivesTest.cpp)
+llum_add_test(MeshTest unit/MeshTest.cpp unit/NormalsTest.cpp unit/PrimitivesTest.cpp
+  unit/VertexCacheTest.cpp)
 llum_add_test(SceneTest unit/SceneParserTest.cpp unit/CameraTest.cpp unit/SceneWriterTest.cpp)
 llum_add_test(IoTest unit/ModelImportTest.cpp unit/ObjExportTest.cpp unit/ImageTest.cpp
   unit/HostileInputTest.cpp)
@@ -32,6 +33,9 @@ llum_add_test(CrossCheckGLTest gl/CrossCheckGLTest.cpp gl/GlTestUtil.cpp)
 llum_add_test(CliTest cli/CliTest.cpp cli/CliErrorsTest.cpp cli/CliSoftTest.cpp cli/CliRun.cpp)
 add_dependencies(CliTest llum_cli)
 target_link_libraries(CliTest PRIVATE nlohmann_json::nlohmann_json)
+llum_add_test(LectureGLTest cli/LectureGLTest.cpp cli/CliRun.cpp)
+add_dependencies(LectureGLTest llum_cli)
+target_link_libraries(LectureGLTest PRIVATE nlohmann_json::nlohmann_json)
 
 if(LLUM_BUILD_VIEWER)
   target_compile_definitions(CliTest PRIVATE LLUM_HAS_VIEWER)
