@@ -7,6 +7,9 @@ set(LLUM_SHADER_FILES
   ${PROJECT_SOURCE_DIR}/shaders/overlay.frag
   ${PROJECT_SOURCE_DIR}/shaders/normals.vert
   ${PROJECT_SOURCE_DIR}/shaders/normals.geom
+  ${PROJECT_SOURCE_DIR}/shaders/check/check_lighting.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/check/check.vert
+  ${PROJECT_SOURCE_DIR}/shaders/check/check.frag
 )
 string(REPLACE ";" "|" LLUM_SHADER_LIST "${LLUM_SHADER_FILES}")
 set(LLUM_SHADER_CPP ${CMAKE_CURRENT_BINARY_DIR}/ShaderSources.cpp)
@@ -44,6 +47,15 @@ add_library(llum
   soft/SoftRenderer.cpp
   soft/Explain.cpp
   gl/Overlays.cpp
+  check/Interface.cpp
+  check/Probes.cpp
+  check/StudentRenderer.cpp
+  check/Variants.cpp
+  check/Children.cpp
+  check/Diagnosis.cpp
+  check/Check.cpp
+  check/Report.cpp
+  check/Batch.cpp
   ${LLUM_SHADER_CPP}
 )
 add_library(llum::llum ALIAS llum)

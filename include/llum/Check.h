@@ -1,0 +1,118 @@
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace llum::check {
+
+/// Where the student's shader expects the light position (the lecture: world, multiplied
+/// by `view` in the shader).
+enum class LightSpace { World, Eye };
+
+struct CheckOptions {
+    LightSpace lightSpace = LightSpace::World;
+    /// Role (the lecture's name: "posFocus", "If", "Ia", "proj", ...) -> the student's name;
+    /// overrides what the synonyms find (docs/check.md lists the roles).
+    std::map<std::string, std::string> names;
+    double timeoutSeconds = 10.0; ///< per probe, for each student render
+    int size = 96;                ///< probe images are size x size
+    int maxDiff = 3;              ///< per-channel threshold against the reference (0..255)
+    double maxFraction = 0.01;    ///< fraction of pixels allowed over it
+    std::filesystem::path outDir; ///< student, reference and diff images; empty: none
+};
+
+/// One active attribute or uniform of a linked program (glGetActiveAttrib/Uniform).
+struct ActiveVariable {
+    std::string name;  ///< as the driver reports it: arrays as "posFocus[0]"
+    unsigned type = 0; ///< GL_FLOAT_VEC3, GL_FLOAT_MAT4, ...
+    int size = 1;      ///< array length, 1 for a scalar
+    bool operator==(const ActiveVariable&) const = default;
+};
+
+struct RoleBinding {
+    std::string role; ///< the lecture's name
+    ActiveVariable variable;
+    bool fromNames = false; ///< given by --names, not found by synonym
+};
+
+/// The student's interface mapped to llum's roles.
+struct Interface {
+    std::vector<RoleBinding> bound;
+    std::vector<std::string>
+        missing; ///< roles with no active variable (fixed in the shader, or unused)
+    std::vector<std::string> unmapped; ///< active variables llum does not know: left at 0
+    std::vector<std::string> errors;   ///< --names entries that name nothing, wrong types
+
+    const RoleBinding* find(const std::string& role) const;
+    /// Number of lights the interface can take (the posFocus array's length; 0 without one).
+    int lightSlots() const;
+};
+
+/// Maps active variables to roles: --names first, then known synonyms (case-insensitive),
+/// each checked against the types the role allows. Never throws.
+Interface mapInterface(const std::vector<ActiveVariable>& attributes,
+                       const std::vector<ActiveVariable>& uniforms,
+                       const std::map<std::string, std::string>& names);
+
+/// Reads a --names file: one JSON object of role -> name. Throws IoError / UsageError.
+std::map<std::string, std::string> readNamesFile(const std::filesystem::path& path);
+
+enum class ProbeStatus { Pass, Fail, Skipped, Inconclusive, Timeout, Crashed };
+const char* toString(ProbeStatus s);
+
+struct ProbeResult {
+    std::string probe;   ///< id, e.g. "close-light"
+    std::string purpose; ///< the mistake it shows
+    ProbeStatus status = ProbeStatus::Skipped;
+    std::string reason; ///< why skipped / inconclusive / timed out
+    double meanDiff = 0.0;
+    int maxDiff = 0;
+    double fractionOver = 0.0;
+    std::string studentImage, referenceImage, diffImage; ///< paths, when --out is given
+};
+
+/// One finding; `id` is one of the fixed ids documented in docs/check.md.
+struct Diagnosis {
+    std::string id;
+    double confidence = 0.0; ///< 0..1, from the margin to the nearest alternative
+    std::string text;
+};
+
+struct CheckReport {
+    std::string vertexFile, fragmentFile;
+    bool compiled = false;
+    std::string compileError; ///< the driver's log, lines as FILE:LINE
+    Interface interface;
+    LightSpace lightSpace = LightSpace::World;
+    std::vector<std::string> notes; ///< fitted constants and other remarks
+    std::vector<ProbeResult> probes;
+    std::vector<Diagnosis> diagnoses;
+    std::string nearestVariant; ///< e.g. "per-vertex + light-not-in-eye-space"
+    bool passed = false;
+};
+
+/// Checks a student's shader pair. Every GL call runs in child processes (each with its own
+/// EGL context and a time limit per probe), so a shader that hangs or crashes the driver
+/// only fails its probe. Throws IoError when a file cannot be read.
+CheckReport checkShaders(const std::filesystem::path& vertexFile,
+                         const std::filesystem::path& fragmentFile, const CheckOptions& options);
+
+std::string formatText(const CheckReport& report);
+/// One JSON object: passed, interface, probes, diagnoses (id, confidence, text).
+std::string formatJson(const CheckReport& report);
+
+struct BatchEntry {
+    std::string student; ///< the subfolder's name
+    std::string error;   ///< no or several .vert/.frag files
+    CheckReport report;
+};
+
+/// Checks every subfolder of `dir` (one submission each: one .vert and one .frag) and writes
+/// report.csv and report.html (thumbnails beside them) to `outDir`.
+std::vector<BatchEntry> checkBatch(const std::filesystem::path& dir, const CheckOptions& options,
+                                   const std::filesystem::path& outDir);
+
+} // namespace llum::check

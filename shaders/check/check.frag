@@ -1,0 +1,28 @@
+// llum check's reference and mutated variants, fragment stage (lights here unless PER_VERTEX).
+
+#ifdef PER_VERTEX
+in vec3 fcolor;
+#else
+in vec3 NSCO;
+in vec3 VSCO;
+in vec3 fmatamb;
+in vec3 fmatdiff;
+in vec3 fmatspec;
+in float fmatshin;
+#endif
+
+out vec4 FragColor;
+
+void main()
+{
+#ifdef PER_VERTEX
+    FragColor = vec4(fcolor, 1.0);
+#else
+#ifdef MUT_NO_RENORMALIZE
+    vec3 N = NSCO;
+#else
+    vec3 N = normalize(NSCO);
+#endif
+    FragColor = vec4(color_vertex(N, VSCO, fmatamb, fmatdiff, fmatspec, fmatshin), 1.0);
+#endif
+}

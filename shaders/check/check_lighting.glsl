@@ -1,0 +1,65 @@
+// llum check: the lecture's lighting in the student interface (posFocus, colorFocus,
+// llumAmbient as uniforms, light position in SCA multiplied by view), with one #define per
+// mistake students make. With no MUT_* defined it is SPEC §2 exactly, as GlRenderer draws it;
+// each MUT_* reproduces one known mistake, so llum check can name the nearest one.
+//   MUT_LIGHT_EYE          posFocus used as given (world mode) / multiplied by view again (eye)
+//   MUT_NORMAL_MAT3        normals by mat3(view * TG) instead of the NormalMatrix
+//   MUT_NO_RENORMALIZE     the interpolated normal is not normalised in the FS
+//   MUT_NO_GATE            specular without the N.L > 0 gate
+//   MUT_AMBIENT_PER_LIGHT  Ia ka added once per light
+//   MUT_BLINN              N.H (Blinn-Phong) instead of R.v
+//   MUT_POW_ZERO           shininess 0 gives pow(x, 0) = 1, a constant highlight
+//   MUT_NO_AMBIENT         no ambient term
+
+// `uniform mat4 view` is declared in the prelude: both stages use it.
+uniform vec3 posFocus[MAX_FOCUS];
+uniform vec3 colorFocus[MAX_FOCUS];
+uniform int numFocus;
+uniform vec3 llumAmbient;
+
+vec3 focusSCO(int i)
+{
+#if defined(LIGHT_SPACE_EYE) != defined(MUT_LIGHT_EYE)
+    return posFocus[i];
+#else
+    return (view * vec4(posFocus[i], 1.0)).xyz;
+#endif
+}
+
+vec3 color_vertex(vec3 N, vec3 P, vec3 ka, vec3 kd, vec3 ks, float n)
+{
+    vec3 c = vec3(0.0);
+#if !defined(MUT_AMBIENT_PER_LIGHT) && !defined(MUT_NO_AMBIENT)
+    c += llumAmbient * ka;
+#endif
+    vec3 v = normalize(-P);
+    for (int i = 0; i < MAX_FOCUS; ++i) {
+        if (i >= numFocus)
+            break;
+#ifdef MUT_AMBIENT_PER_LIGHT
+        c += llumAmbient * ka;
+#endif
+        vec3 L = normalize(focusSCO(i) - P);
+        float NdotL = dot(N, L);
+#ifdef MUT_BLINN
+        float s = dot(N, normalize(L + v));
+#else
+        float s = dot(reflect(-L, N), v);
+#endif
+#ifdef MUT_NO_GATE
+        bool lit = true;
+#else
+        bool lit = NdotL > 0.0;
+#endif
+        float spec = 0.0;
+#ifdef MUT_POW_ZERO
+        if (lit)
+            spec = n > 0.0 ? pow(max(0.0, s), n) : 1.0;
+#else
+        if (lit && n > 0.0)
+            spec = pow(max(0.0, s), max(n, 1e-6));
+#endif
+        c += colorFocus[i] * (kd * max(0.0, NdotL) + ks * spec);
+    }
+    return c;
+}

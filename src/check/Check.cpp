@@ -1,0 +1,296 @@
+// llum check: the student's program against llum's reference, probe by probe, and the
+// nearest of llum's mutated variants as the diagnosis.
+#include "CheckInternal.h"
+
+#include "llum/Error.h"
+#include "llum/GlRenderer.h"
+#include "llum/ImageCompare.h"
+#include "llum/SceneLoader.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+namespace llum::check {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string readFile(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    if (!in || fs::is_directory(p))
+        throw IoError("cannot read " + p.string());
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// The driver's log without the numbered source Program appends.
+std::string shortError(const std::string& e) {
+    const auto cut = e.find("\n--- ");
+    return cut == std::string::npos ? e : e.substr(0, cut);
+}
+
+// A quad face on, filling the image's centre: reads back a constant the shader fixes.
+Scene calibration(int size, const Material& m, bool lightAtEye) {
+    Scene s;
+    s.image.width = s.image.height = size;
+    Light l;
+    l.position = lightAtEye ? s.camera.eye : glm::vec3(0, 0, 1);
+    s.lights.push_back(l);
+    Object o;
+    o.spec.primitive = "quad";
+    o.spec.material = m;
+    buildObject(o);
+    s.objects.push_back(std::move(o));
+    return s;
+}
+
+glm::vec3 centre(const Image& img) {
+    const glm::u8vec4 c = img.at(img.width / 2, img.height / 2);
+    return glm::vec3(c.r, c.g, c.b) / 255.0f;
+}
+
+std::string vecText(glm::vec3 v) {
+    char b[64];
+    std::snprintf(b, sizeof b, "(%.3f, %.3f, %.3f)", v.x, v.y, v.z);
+    return b;
+}
+
+// Fits what the shader fixes (no uniform for Ia or If) by rendering once and reading back.
+void fitFixed(const ProgramSource& student, const Interface& roles, const CheckOptions& options,
+              std::vector<Probe>& probes, CheckReport& report) {
+    const bool fitIa = !roles.find("Ia"), fitIf = !roles.find("If") && roles.find("posFocus");
+    if (!fitIa && !fitIf)
+        return;
+    Material ambientOnly{glm::vec3(1.0f), glm::vec3(0.0f), glm::vec3(0.0f), 0.0f};
+    Material diffuseOnly{glm::vec3(0.0f), glm::vec3(1.0f), glm::vec3(0.0f), 0.0f};
+    std::vector<Scene> scenes = {calibration(options.size, ambientOnly, false),
+                                 calibration(options.size, diffuseOnly, true)};
+    std::shared_ptr<StudentRenderer> r;
+    ChildJob job{
+        2,
+        [&] {
+            r = std::make_shared<StudentRenderer>(student);
+            return std::string();
+        },
+        [&](int i) { return r->render(scenes[std::size_t(i)], roles, options.lightSpace); }};
+    const ChildOutcome o = runInChildren(job, options.timeoutSeconds);
+    if (o.images[0].image.width == 0 || o.images[1].image.width == 0)
+        return;
+    if (fitIa) {
+        const glm::vec3 ia = centre(o.images[0].image);
+        for (Probe& p : probes)
+            p.scene.ambient = ia;
+        report.notes.push_back("no uniform for the ambient light (Ia): read back from the shader "
+                               "as " +
+                               vecText(ia) + ", used in llum's probes");
+        if (ia == glm::vec3(0.0f))
+            report.diagnoses.push_back(
+                {"wrong-formula", 0.5, "the ambient light reads back as 0: no ambient term?"});
+    }
+    if (fitIf) {
+        const glm::vec3 c = centre(o.images[1].image);
+        for (Probe& p : probes)
+            for (Light& l : p.scene.lights)
+                l.color = c;
+        report.notes.push_back("no uniform for the light colour (If): read back from the shader "
+                               "as " +
+                               vecText(c) + ", used in llum's probes");
+    }
+}
+
+struct References {
+    std::vector<Image> gouraud, phong;
+    std::vector<std::vector<Image>> variants; // [variant][probe]
+};
+
+References renderReferences(const std::vector<Probe>& probes, const std::vector<int>& run,
+                            const std::vector<Variant>& variants, const CheckOptions& options) {
+    const int n = int(run.size()), perProbe = 2 + int(variants.size());
+    std::unique_ptr<GlRenderer> gl;
+    std::vector<std::unique_ptr<StudentRenderer>> programs(variants.size());
+    std::vector<Interface> roles(variants.size());
+    ChildJob job;
+    job.count = n * perProbe;
+    job.setup = [&] {
+        gl = std::make_unique<GlRenderer>(UseCurrentContext{});
+        return std::string();
+    };
+    job.draw = [&](int i) {
+        Scene scene = probes[std::size_t(run[std::size_t(i / perProbe)])].scene;
+        const int k = i % perProbe;
+        if (k < 2) {
+            scene.shading = k == 0 ? Shading::Gouraud : Shading::Phong;
+            return gl->render(scene);
+        }
+        const std::size_t v = std::size_t(k - 2);
+        if (!programs[v]) {
+            programs[v] =
+                std::make_unique<StudentRenderer>(variantSource(variants[v], options.lightSpace));
+            roles[v] = mapInterface(programs[v]->attributes(), programs[v]->uniforms(), {});
+        }
+        return programs[v]->render(scene, roles[v], options.lightSpace);
+    };
+    // llum's own programs: a generous limit, they do not loop.
+    const ChildOutcome o = runInChildren(job, std::max(60.0, options.timeoutSeconds));
+    if (!o.setupError.empty())
+        throw GlError("llum check: the reference does not render: " + o.setupError);
+    References r;
+    r.variants.assign(variants.size(), std::vector<Image>(probes.size()));
+    r.gouraud.resize(probes.size());
+    r.phong.resize(probes.size());
+    for (int i = 0; i < job.count; ++i) {
+        const ChildImage& c = o.images[std::size_t(i)];
+        if (c.status != ProbeStatus::Pass)
+            throw GlError("llum check: the reference does not render: " + c.reason);
+        const std::size_t p = std::size_t(run[std::size_t(i / perProbe)]);
+        const int k = i % perProbe;
+        (k == 0 ? r.gouraud[p] : k == 1 ? r.phong[p] : r.variants[std::size_t(k - 2)][p]) = c.image;
+    }
+    return r;
+}
+
+std::string skipReason(const Probe& p, const Interface& roles) {
+    if (!roles.find("vertex"))
+        return "the program has no vertex position attribute llum can bind (see --names)";
+    if (!roles.find("posFocus"))
+        return "the light position is fixed in the shader (no uniform posFocus): llum cannot "
+               "place the probe's light";
+    if (int(p.scene.lights.size()) > std::max(1, roles.lightSlots()))
+        return "needs " + std::to_string(p.scene.lights.size()) +
+               " lights; the shader takes one (posFocus is not an array)";
+    return "";
+}
+
+} // namespace
+
+const char* toString(ProbeStatus s) {
+    switch (s) {
+    case ProbeStatus::Pass:
+        return "pass";
+    case ProbeStatus::Fail:
+        return "FAIL";
+    case ProbeStatus::Skipped:
+        return "skipped";
+    case ProbeStatus::Inconclusive:
+        return "inconclusive";
+    case ProbeStatus::Timeout:
+        return "TIMEOUT";
+    case ProbeStatus::Crashed:
+        return "CRASHED";
+    }
+    return "?";
+}
+
+CheckReport checkShaders(const fs::path& vertexFile, const fs::path& fragmentFile,
+                         const CheckOptions& options) {
+    CheckReport report;
+    report.vertexFile = vertexFile.string();
+    report.fragmentFile = fragmentFile.string();
+    report.lightSpace = options.lightSpace;
+    const ProgramSource student{{{vertexFile.filename().string(), readFile(vertexFile)}},
+                                {{fragmentFile.filename().string(), readFile(fragmentFile)}}};
+
+    const Introspection in = introspect(student, options.timeoutSeconds);
+    if (!in.error.empty()) {
+        report.compileError = shortError(in.error);
+        report.diagnoses.push_back({in.timedOut ? "timeout" : "compile-error", 1.0,
+                                    in.timedOut ? "compiling timed out" : report.compileError});
+        return report;
+    }
+    report.compiled = true;
+    report.interface = mapInterface(in.attributes, in.uniforms, options.names);
+    const Interface& roles = report.interface;
+
+    std::vector<Probe> probes = makeProbes(options.size);
+    fitFixed(student, roles, options, probes, report);
+    std::vector<int> run;
+    for (std::size_t i = 0; i < probes.size(); ++i) {
+        ProbeResult r;
+        r.probe = probes[i].id;
+        r.purpose = probes[i].purpose;
+        r.reason = skipReason(probes[i], roles);
+        if (r.reason.empty())
+            run.push_back(int(i));
+        report.probes.push_back(r);
+    }
+    if (run.empty())
+        return report;
+
+    std::shared_ptr<StudentRenderer> sr;
+    ChildJob job{int(run.size()),
+                 [&] {
+                     sr = std::make_shared<StudentRenderer>(student);
+                     return std::string();
+                 },
+                 [&](int i) {
+                     return sr->render(probes[std::size_t(run[std::size_t(i)])].scene, roles,
+                                       options.lightSpace);
+                 }};
+    const ChildOutcome mine = runInChildren(job, options.timeoutSeconds);
+    std::vector<Image> studentImages(probes.size());
+    bool timedOut = false;
+    for (std::size_t k = 0; k < run.size(); ++k) {
+        ProbeResult& r = report.probes[std::size_t(run[k])];
+        r.status = mine.images[k].status;
+        r.reason = mine.images[k].reason;
+        timedOut |= r.status == ProbeStatus::Timeout;
+        if (r.status == ProbeStatus::Pass)
+            studentImages[std::size_t(run[k])] = mine.images[k].image;
+    }
+
+    const std::vector<Variant> variants = makeVariants(roles.lightSlots());
+    const References refs = renderReferences(probes, run, variants, options);
+    const Nearest nearest = diagnose(variants, refs.variants, studentImages);
+    const bool perVertex = nearest.best && nearest.best->perVertex;
+    if (nearest.best)
+        report.nearestVariant = nearest.best->name;
+
+    bool anyFail = false, anyPass = false;
+    if (!options.outDir.empty())
+        fs::create_directories(options.outDir);
+    for (int p : run) {
+        ProbeResult& r = report.probes[std::size_t(p)];
+        if (r.status != ProbeStatus::Pass) {
+            anyFail = true;
+            continue;
+        }
+        const Image& ref = perVertex ? refs.gouraud[std::size_t(p)] : refs.phong[std::size_t(p)];
+        const ImageComparison c =
+            compareImages(studentImages[std::size_t(p)], ref, options.maxDiff);
+        r.meanDiff = c.meanDiff;
+        r.maxDiff = c.maxDiff;
+        r.fractionOver = c.fractionOver;
+        r.status = c.passes(options.maxFraction) ? ProbeStatus::Pass : ProbeStatus::Fail;
+        (r.status == ProbeStatus::Pass ? anyPass : anyFail) = true;
+        if (!options.outDir.empty()) {
+            const fs::path base = options.outDir / r.probe;
+            r.studentImage = base.string() + "-student.png";
+            r.referenceImage = base.string() + "-reference.png";
+            r.diffImage = base.string() + "-diff.png";
+            writePng(studentImages[std::size_t(p)], r.studentImage);
+            writePng(ref, r.referenceImage);
+            writePng(c.heatMap, r.diffImage);
+        }
+    }
+    report.passed = anyPass && !anyFail && report.diagnoses.empty();
+
+    std::vector<Diagnosis> found = nearest.diagnoses;
+    if (!report.passed && anyFail && found.size() == 1 && !timedOut)
+        found.push_back({"wrong-formula", 0.5,
+                         "differs from llum's reference in a way none of its known mistakes "
+                         "explains"});
+    if (report.passed && found.size() > 1)
+        found.resize(1); // within tolerance of the reference: the nearest mutation is noise
+    if (timedOut)
+        found.push_back({"timeout", 1.0, "a probe timed out (an endless loop in the shader?)"});
+    report.diagnoses.insert(report.diagnoses.begin(), found.begin(), found.end());
+    return report;
+}
+
+} // namespace llum::check

@@ -1,0 +1,110 @@
+#pragma once
+
+// llum check's internals: probes, the student's program on a context, the reference and its
+// mutated variants, the child processes, the diagnosis.
+#include "llum/Check.h"
+#include "llum/Image.h"
+#include "llum/Scene.h"
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace llum::check {
+
+std::string glslTypeName(unsigned type);
+
+/// A scene chosen so that one common mistake shows.
+struct Probe {
+    std::string id;
+    std::string purpose;
+    Scene scene;
+};
+
+/// The probe scenes (docs/check.md), `size` x `size` pixels each.
+std::vector<Probe> makeProbes(int size);
+
+/// One program's two stages: pieces of source, each named for error messages.
+struct ProgramSource {
+    std::vector<std::pair<std::string, std::string>> vertex, fragment; ///< (name, text)
+};
+
+/// The student's (or a variant's) program on the current context, its active variables
+/// read back, and probes drawn through the roles of an Interface.
+class StudentRenderer {
+  public:
+    /// Compiles and links; throws GlError with the lines mapped to the pieces' names.
+    explicit StudentRenderer(const ProgramSource& source);
+    ~StudentRenderer();
+    StudentRenderer(const StudentRenderer&) = delete;
+    StudentRenderer& operator=(const StudentRenderer&) = delete;
+
+    const std::vector<ActiveVariable>& attributes() const;
+    const std::vector<ActiveVariable>& uniforms() const;
+
+    /// Draws the scene: attributes by the student's names, uniforms by role; posFocus as a
+    /// vec3 or vec4 (w = 1), in world or eye space; a light array and count when there is one.
+    Image render(const Scene& scene, const Interface& roles, LightSpace space);
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+/// One of llum's programs: the reference (mutation empty) or a known mistake, per vertex
+/// or per fragment.
+struct Variant {
+    std::string name; ///< "per-fragment", "per-vertex + normal-matrix", ...
+    bool perVertex = false;
+    std::string mutation; ///< a diagnosis id, or empty for the reference
+    std::string define;   ///< MUT_... of shaders/check/check_lighting.glsl
+    std::string text;     ///< what the report says when this mistake is the nearest
+};
+
+/// The variants that apply to an interface with `lightSlots` lights.
+std::vector<Variant> makeVariants(int lightSlots);
+ProgramSource variantSource(const Variant& v, LightSpace space);
+
+/// What became of one image rendered in a child process.
+struct ChildImage {
+    ProbeStatus status = ProbeStatus::Pass; ///< Pass: rendered; Timeout or Crashed otherwise
+    std::string reason;
+    Image image;
+};
+
+/// Renders `count` images in child processes: each child makes its own EGL context, runs
+/// `setup` once (compiling), then `draw(i)` for i = first, first + 1, ...; a child that
+/// outlives `timeoutSeconds` on one image is killed and the next child goes on after it.
+/// `setup` may return an error text (a compile error), then nothing is drawn.
+struct ChildJob {
+    int count = 0;
+    std::function<std::string()> setup;
+    std::function<Image(int)> draw;
+};
+struct ChildOutcome {
+    std::string setupError;
+    std::vector<ChildImage> images;
+};
+ChildOutcome runInChildren(const ChildJob& job, double timeoutSeconds);
+
+/// Reads the program's active variables in a child process. Returns the compile or link
+/// error in `error` instead.
+struct Introspection {
+    std::string error;
+    bool timedOut = false;
+    std::vector<ActiveVariable> attributes, uniforms;
+};
+Introspection introspect(const ProgramSource& source, double timeoutSeconds);
+
+/// Distance of the student's images to each variant's, and the diagnoses it supports.
+struct Nearest {
+    const Variant* best = nullptr;
+    std::vector<Diagnosis> diagnoses;
+};
+/// studentImages[p] may be empty (probe not run); variantImages[v][p] likewise.
+Nearest diagnose(const std::vector<Variant>& variants,
+                 const std::vector<std::vector<Image>>& variantImages,
+                 const std::vector<Image>& studentImages);
+
+} // namespace llum::check

@@ -1,0 +1,228 @@
+// Every GL call of llum check runs in a forked child with its own EGL context (the parent
+// never makes one, so forking is safe), and the parent waits with a time limit: a shader
+// that loops forever or crashes the driver only costs its probe.
+#include "CheckInternal.h"
+
+#include "Context.h"
+
+#include "llum/Error.h"
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+namespace llum::check {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int EXIT_SETUP = 3, EXIT_THROW = 4, EXIT_NO_CONTEXT = 5;
+// Making a context and compiling is not the student's probe: it gets its own, longer limit.
+constexpr double SETUP_SECONDS = 30.0;
+
+fs::path freshTempDir() {
+    static std::atomic<int> counter{0};
+    const fs::path d = fs::temp_directory_path() /
+                       ("llum-check-" + std::to_string(getpid()) + "-" + std::to_string(counter++));
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+}
+
+void writeText(const fs::path& p, const std::string& text) {
+    std::ofstream(p, std::ios::binary) << text;
+}
+
+std::string readText(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+std::string seconds(double s) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%g", s);
+    return b;
+}
+
+fs::path imagePath(const fs::path& dir, int i) {
+    return dir / (std::to_string(i) + ".png");
+}
+
+[[noreturn]] void childMain(const ChildJob& job, int first, const fs::path& dir) {
+    std::optional<gl::HeadlessContext> context;
+    try {
+        context.emplace();
+    } catch (const std::exception& e) {
+        writeText(dir / "error.txt", e.what());
+        _exit(EXIT_NO_CONTEXT);
+    }
+    try {
+        if (job.setup) {
+            const std::string error = job.setup();
+            if (!error.empty()) {
+                writeText(dir / "setup-error.txt", error);
+                _exit(EXIT_SETUP);
+            }
+        }
+        writeText(dir / "ready", "");
+        for (int i = first; i < job.count; ++i)
+            writePng(job.draw(i), imagePath(dir, i)); // whole or not at all
+    } catch (const std::exception& e) {
+        writeText(dir / "error.txt", e.what());
+        _exit(EXIT_THROW);
+    }
+    _exit(0);
+}
+
+} // namespace
+
+ChildOutcome runInChildren(const ChildJob& job, double timeoutSeconds) {
+    using Clock = std::chrono::steady_clock;
+    ChildOutcome out;
+    out.images.resize(std::size_t(job.count));
+    const fs::path dir = freshTempDir();
+    int next = 0;
+    bool first = true;
+    while (next < job.count || (first && job.count == 0)) {
+        first = false;
+        fs::remove(dir / "ready");
+        std::fflush(nullptr); // nothing buffered is written twice
+        const pid_t pid = fork();
+        if (pid < 0)
+            throw Error("llum check: cannot fork a child process");
+        if (pid == 0)
+            childMain(job, next, dir);
+        int done = next, status = 0;
+        bool killed = false;
+        auto last = Clock::now();
+        bool ready = false;
+        for (;;) {
+            const pid_t w = waitpid(pid, &status, WNOHANG);
+            while (done < job.count && fs::exists(imagePath(dir, done))) {
+                ++done;
+                last = Clock::now();
+            }
+            if (w == pid)
+                break;
+            if (!ready && fs::exists(dir / "ready")) {
+                ready = true;
+                last = Clock::now();
+            }
+            const double limit = ready ? timeoutSeconds : SETUP_SECONDS;
+            if (std::chrono::duration<double>(Clock::now() - last).count() > limit) {
+                kill(pid, SIGKILL);
+                waitpid(pid, &status, 0);
+                killed = true;
+                break;
+            }
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        }
+        while (done < job.count && fs::exists(imagePath(dir, done)))
+            ++done;
+        for (int i = next; i < done; ++i)
+            out.images[std::size_t(i)].image = readPng(imagePath(dir, i));
+        if (killed) {
+            if (!ready) {
+                out.setupError =
+                    "compiling took longer than " + std::to_string(int(SETUP_SECONDS)) + " s";
+                break;
+            }
+            out.images[std::size_t(done)].status = ProbeStatus::Timeout;
+            out.images[std::size_t(done)].reason =
+                "timed out: no image after " + seconds(timeoutSeconds) + " s (killed)";
+            next = done + 1;
+            continue;
+        }
+        const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        if (code == 0) {
+            next = job.count;
+        } else if (code == EXIT_SETUP) {
+            out.setupError = readText(dir / "setup-error.txt");
+            break;
+        } else if (code == EXIT_NO_CONTEXT) {
+            const std::string why = readText(dir / "error.txt");
+            fs::remove_all(dir);
+            throw GlError(why);
+        } else {
+            const std::string why =
+                code == EXIT_THROW ? readText(dir / "error.txt")
+                : WIFSIGNALED(status)
+                    ? "the driver crashed (signal " + std::to_string(WTERMSIG(status)) + ")"
+                    : "the child exited with status " + std::to_string(code);
+            if (done >= job.count || !ready) {
+                out.setupError = why;
+                break;
+            }
+            out.images[std::size_t(done)].status = ProbeStatus::Crashed;
+            out.images[std::size_t(done)].reason = why;
+            next = done + 1;
+        }
+    }
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+    return out;
+}
+
+Introspection introspect(const ProgramSource& source, double timeoutSeconds) {
+    Introspection result;
+    std::shared_ptr<StudentRenderer> renderer;
+    ChildJob job;
+    job.count = 1;
+    // The child sends the active variables back as the pixels of a one-row "image": a name
+    // per row would do too, but this keeps the child's only output the image files.
+    job.setup = [&]() -> std::string {
+        try {
+            renderer = std::make_shared<StudentRenderer>(source);
+        } catch (const GlError& e) {
+            return e.what();
+        }
+        return "";
+    };
+    job.draw = [&](int) {
+        std::string text;
+        for (bool a : {true, false})
+            for (const ActiveVariable& v : a ? renderer->attributes() : renderer->uniforms())
+                text += std::string(a ? "A " : "U ") + std::to_string(v.type) + " " +
+                        std::to_string(v.size) + " " + v.name + "\n";
+        Image img(int(text.size()) + 1, 1);
+        for (std::size_t i = 0; i < text.size(); ++i)
+            img.pixels[i * 4] = std::uint8_t(text[i]);
+        return img;
+    };
+    const ChildOutcome o = runInChildren(job, timeoutSeconds);
+    if (!o.setupError.empty()) {
+        result.error = o.setupError;
+        return result;
+    }
+    if (o.images[0].status != ProbeStatus::Pass || o.images[0].image.width == 0) {
+        result.timedOut = o.images[0].status == ProbeStatus::Timeout;
+        result.error = o.images[0].reason;
+        return result;
+    }
+    std::string text;
+    for (int x = 0; x < o.images[0].image.width; ++x)
+        if (char c = char(o.images[0].image.pixels[std::size_t(x) * 4]); c != 0)
+            text += c;
+    std::istringstream in(text);
+    std::string kind;
+    ActiveVariable v;
+    while (in >> kind >> v.type >> v.size) {
+        in.get();
+        std::getline(in, v.name);
+        (kind == "A" ? result.attributes : result.uniforms).push_back(v);
+    }
+    return result;
+}
+
+} // namespace llum::check

@@ -1,0 +1,76 @@
+// The nearest of llum's variants to the student's images, with a confidence from the margin.
+#include "CheckInternal.h"
+
+#include "llum/ImageCompare.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace llum::check {
+
+namespace {
+
+// Mean per-channel difference over the probes both have, 0..255.
+double distance(const std::vector<Image>& a, const std::vector<Image>& b) {
+    double sum = 0.0;
+    int n = 0;
+    for (std::size_t p = 0; p < a.size() && p < b.size(); ++p) {
+        if (a[p].width == 0 || b[p].width == 0 || a[p].width != b[p].width ||
+            a[p].height != b[p].height)
+            continue;
+        sum += compareImages(a[p], b[p], 255).meanDiff;
+        ++n;
+    }
+    return n == 0 ? std::numeric_limits<double>::infinity() : sum / n;
+}
+
+// 1 when the alternative is far, 0 when it is as near as the best.
+double margin(double best, double alternative) {
+    if (!(alternative > 0.0) || alternative == std::numeric_limits<double>::infinity())
+        return alternative == std::numeric_limits<double>::infinity() ? 1.0 : 0.0;
+    return std::clamp((alternative - best) / alternative, 0.0, 1.0);
+}
+
+} // namespace
+
+Nearest diagnose(const std::vector<Variant>& variants,
+                 const std::vector<std::vector<Image>>& variantImages,
+                 const std::vector<Image>& studentImages) {
+    Nearest out;
+    std::vector<double> d(variants.size());
+    std::size_t best = 0;
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+        d[v] = distance(studentImages, variantImages[v]);
+        // Strictly less: the reference comes first and wins a tie (a mutation that changes
+        // nothing on the probes that ran is not a finding).
+        if (d[v] < d[best])
+            best = v;
+    }
+    if (variants.empty() || d[best] == std::numeric_limits<double>::infinity())
+        return out;
+    out.best = &variants[best];
+    const Variant& b = variants[best];
+    auto nearestWhere = [&](auto pred) {
+        double m = std::numeric_limits<double>::infinity();
+        for (std::size_t v = 0; v < variants.size(); ++v)
+            if (pred(variants[v]))
+                m = std::min(m, d[v]);
+        return m;
+    };
+    const double otherPlace =
+        nearestWhere([&](const Variant& v) { return v.perVertex != b.perVertex; });
+    const Variant* reference = nullptr;
+    for (const Variant& v : variants)
+        if (v.perVertex == b.perVertex && v.mutation.empty())
+            reference = &v;
+    out.diagnoses.push_back({b.perVertex ? "per-vertex" : "per-fragment",
+                             margin(d[best], otherPlace), reference ? reference->text : ""});
+    if (!b.mutation.empty()) {
+        const double without =
+            nearestWhere([&](const Variant& v) { return v.mutation != b.mutation; });
+        out.diagnoses.push_back({b.mutation, margin(d[best], without), b.text});
+    }
+    return out;
+}
+
+} // namespace llum::check

@@ -1,0 +1,208 @@
+// The student's active attributes and uniforms -> llum's roles, by synonyms and type.
+#include "llum/Check.h"
+
+#include "llum/Error.h"
+
+#include <epoxy/gl.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+#include <sstream>
+
+namespace llum::check {
+
+namespace {
+
+struct Role {
+    const char* name;
+    bool attribute;
+    std::vector<GLenum> types;
+    std::vector<const char*> synonyms; // lower case; the role's own name is one of them
+};
+
+// Synonyms seen in this course's public coursework and in common tutorials.
+const std::vector<Role>& roles() {
+    static const std::vector<Role> r = {
+        {"vertex",
+         true,
+         {GL_FLOAT_VEC3, GL_FLOAT_VEC4},
+         {"vertex", "position", "pos", "vertexpos", "apos", "vertexposition", "vpos", "vertice"}},
+        {"normal",
+         true,
+         {GL_FLOAT_VEC3},
+         {"normal", "n", "norm", "anormal", "vertexnormal", "vnormal", "normals"}},
+        {"matamb", true, {GL_FLOAT_VEC3}, {"matamb", "ka", "ambientcolor", "amatamb"}},
+        {"matdiff", true, {GL_FLOAT_VEC3}, {"matdiff", "kd", "diffusecolor", "amatdiff", "color"}},
+        {"matspec", true, {GL_FLOAT_VEC3}, {"matspec", "ks", "specularcolor", "amatspec"}},
+        {"matshin", true, {GL_FLOAT}, {"matshin", "shininess", "ns", "shin", "amatshin"}},
+        {"proj",
+         false,
+         {GL_FLOAT_MAT4},
+         {"proj", "projection", "projmatrix", "projectionmatrix", "pm"}},
+        {"view", false, {GL_FLOAT_MAT4}, {"view", "viewmatrix", "vm"}},
+        {"TG", false, {GL_FLOAT_MAT4}, {"tg", "model", "modelmatrix", "mm"}},
+        {"NormalMatrix", false, {GL_FLOAT_MAT3}, {"normalmatrix", "nm", "normalmat"}},
+        {"posFocus",
+         false,
+         {GL_FLOAT_VEC3, GL_FLOAT_VEC4},
+         {"posfocus", "posfoc", "posfocusos", "posllum", "lightpos", "lightposition", "focuspos",
+          "posiciofocus", "posf"}},
+        {"If",
+         false,
+         {GL_FLOAT_VEC3},
+         {"if", "colorfocus", "colfocus", "colfoc", "colorfoc", "colfocusos", "lightcolor",
+          "lightcolour", "colorllum", "colllum"}},
+        {"Ia",
+         false,
+         {GL_FLOAT_VEC3},
+         {"ia", "llumambient", "llumamb", "ambientlight", "ambient", "colorambient", "lightambient",
+          "ambientcolor"}},
+        {"numLights",
+         false,
+         {GL_INT, GL_UNSIGNED_INT},
+         {"numlights", "numfocus", "nfocus", "numfocusos", "nlights", "lightcount", "numllums",
+          "nfocuses"}},
+    };
+    return r;
+}
+
+std::string lower(std::string s) {
+    for (char& c : s)
+        c = char(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+}
+
+std::string baseName(const std::string& active) {
+    const auto b = active.find('[');
+    return b == std::string::npos ? active : active.substr(0, b);
+}
+
+const char* typeName(GLenum t) {
+    switch (t) {
+    case GL_FLOAT:
+        return "float";
+    case GL_FLOAT_VEC2:
+        return "vec2";
+    case GL_FLOAT_VEC3:
+        return "vec3";
+    case GL_FLOAT_VEC4:
+        return "vec4";
+    case GL_FLOAT_MAT3:
+        return "mat3";
+    case GL_FLOAT_MAT4:
+        return "mat4";
+    case GL_INT:
+        return "int";
+    case GL_UNSIGNED_INT:
+        return "uint";
+    case GL_BOOL:
+        return "bool";
+    default:
+        return "other";
+    }
+}
+
+bool allows(const Role& r, GLenum type) {
+    return std::find(r.types.begin(), r.types.end(), type) != r.types.end();
+}
+
+} // namespace
+
+std::string glslTypeName(unsigned type) {
+    return typeName(GLenum(type));
+}
+
+const RoleBinding* Interface::find(const std::string& role) const {
+    for (const RoleBinding& b : bound)
+        if (b.role == role)
+            return &b;
+    return nullptr;
+}
+
+int Interface::lightSlots() const {
+    const RoleBinding* p = find("posFocus");
+    return p ? p->variable.size : 0;
+}
+
+Interface mapInterface(const std::vector<ActiveVariable>& attributes,
+                       const std::vector<ActiveVariable>& uniforms,
+                       const std::map<std::string, std::string>& names) {
+    Interface out;
+    std::vector<bool> usedA(attributes.size()), usedU(uniforms.size());
+    for (const auto& [role, name] : names) {
+        const bool known = std::any_of(roles().begin(), roles().end(),
+                                       [&](const Role& r) { return role == r.name; });
+        if (!known)
+            out.errors.push_back("--names: \"" + role + "\" is not a role");
+    }
+    for (const Role& r : roles()) {
+        const auto& vars = r.attribute ? attributes : uniforms;
+        auto& used = r.attribute ? usedA : usedU;
+        const auto given = names.find(r.name);
+        std::optional<std::size_t> hit;
+        if (given != names.end()) {
+            for (std::size_t i = 0; i < vars.size(); ++i)
+                if (baseName(vars[i].name) == given->second)
+                    hit = i;
+            if (!hit)
+                out.errors.push_back("--names: " + std::string(r.name) + " -> \"" + given->second +
+                                     "\": the program has no active " +
+                                     (r.attribute ? "attribute" : "uniform") + " of that name");
+            else if (!allows(r, vars[*hit].type)) {
+                out.errors.push_back("--names: " + std::string(r.name) + " -> \"" + given->second +
+                                     "\" is a " + typeName(vars[*hit].type) + ", not a " +
+                                     typeName(r.types.front()));
+                hit.reset();
+            }
+        } else {
+            for (std::size_t i = 0; i < vars.size() && !hit; ++i) {
+                const std::string n = lower(baseName(vars[i].name));
+                if (!used[i] && allows(r, vars[i].type) &&
+                    std::find(r.synonyms.begin(), r.synonyms.end(), n) != r.synonyms.end())
+                    hit = i;
+            }
+        }
+        if (hit) {
+            used[*hit] = true;
+            out.bound.push_back({r.name, vars[*hit], given != names.end()});
+        } else {
+            out.missing.push_back(r.name);
+        }
+    }
+    for (std::size_t i = 0; i < attributes.size(); ++i)
+        if (!usedA[i] && attributes[i].name.rfind("gl_", 0) != 0)
+            out.unmapped.push_back("attribute " + attributes[i].name + " (" +
+                                   typeName(attributes[i].type) + ")");
+    for (std::size_t i = 0; i < uniforms.size(); ++i)
+        if (!usedU[i])
+            out.unmapped.push_back("uniform " + uniforms[i].name + " (" +
+                                   typeName(uniforms[i].type) + ")");
+    return out;
+}
+
+std::map<std::string, std::string> readNamesFile(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        throw IoError("cannot read " + path.string());
+    std::ostringstream text;
+    text << in.rdbuf();
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(text.str());
+    } catch (const nlohmann::json::exception& e) {
+        throw UsageError(path.string() + ": not JSON: " + e.what());
+    }
+    if (!j.is_object())
+        throw UsageError(path.string() + ": expected one object of role -> name");
+    std::map<std::string, std::string> names;
+    for (auto it = j.begin(); it != j.end(); ++it) {
+        if (!it.value().is_string())
+            throw UsageError(path.string() + ": " + it.key() + ": expected a string");
+        names[it.key()] = it.value().get<std::string>();
+    }
+    return names;
+}
+
+} // namespace llum::check

@@ -1,0 +1,157 @@
+// The check's report as text (for the student) and JSON (for tools).
+#include "CheckInternal.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <sstream>
+
+namespace llum::check {
+
+namespace {
+
+std::string fmt(const char* f, double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, f, v);
+    return b;
+}
+
+std::string pad(std::string s, std::size_t n) {
+    if (s.size() < n)
+        s.append(n - s.size(), ' ');
+    return s;
+}
+
+const char* ROLE_ORDER[] = {"vertex",   "normal", "matamb", "matdiff",  "matspec",
+                            "matshin",  "proj",   "view",   "TG",       "NormalMatrix",
+                            "posFocus", "If",     "Ia",     "numLights"};
+
+std::string roleNote(const std::string& role, const CheckReport& r) {
+    if (role == "posFocus")
+        return r.lightSpace == LightSpace::World
+                   ? "in SCA: the shader is expected to multiply it by view (--light-space world)"
+                   : "in SCO: given multiplied by view (--light-space eye)";
+    return "";
+}
+
+std::string missingNote(const std::string& role) {
+    if (role == "NormalMatrix")
+        return "none: computed in the shader";
+    if (role == "numLights")
+        return "none";
+    if (role == "Ia" || role == "If" || role == "posFocus")
+        return "MISSING: no active uniform (a const in the shader, or unused)";
+    return "MISSING: not used by the program";
+}
+
+} // namespace
+
+std::string formatText(const CheckReport& r) {
+    std::ostringstream out;
+    out << "llum check: " << r.vertexFile << " + " << r.fragmentFile << "\n";
+    if (!r.compiled) {
+        out << "\n"
+            << r.compileError << "\n\nresult: FAIL ("
+            << (r.diagnoses.empty() ? "compile-error" : r.diagnoses.front().id) << ")\n";
+        return out.str();
+    }
+    out << "\ninterface (the program's active attributes and uniforms):\n";
+    for (const char* role : ROLE_ORDER) {
+        const RoleBinding* b = r.interface.find(role);
+        out << "  " << pad(role, 13);
+        if (b) {
+            out << "<- " << b->variable.name << " (" << glslTypeName(b->variable.type);
+            if (b->variable.size > 1)
+                out << "[" << b->variable.size << "]";
+            out << (b->fromNames ? ", from --names" : "") << ")";
+            if (const std::string n = roleNote(role, r); !n.empty())
+                out << ", " << n;
+        } else {
+            out << "-- " << missingNote(role);
+        }
+        out << "\n";
+    }
+    for (const std::string& u : r.interface.unmapped)
+        out << "  unknown      " << u << ": left at 0 (map it with --names)\n";
+    for (const std::string& e : r.interface.errors)
+        out << "  error        " << e << "\n";
+    for (const std::string& n : r.notes)
+        out << "note: " << n << "\n";
+
+    out << "\nprobes (against llum's reference; mean and max channel difference, pixels over "
+           "the threshold):\n";
+    int failed = 0, ran = 0;
+    for (const ProbeResult& p : r.probes) {
+        out << "  " << pad(p.probe, 18) << pad(toString(p.status), 13);
+        if (p.status == ProbeStatus::Pass || p.status == ProbeStatus::Fail) {
+            ++ran;
+            out << "mean " << pad(fmt("%.2f", p.meanDiff), 7) << "max "
+                << pad(std::to_string(p.maxDiff), 4) << "over "
+                << fmt("%.1f%%", 100.0 * p.fractionOver);
+            if (!p.diffImage.empty())
+                out << "  diff " << p.diffImage;
+        } else {
+            out << p.reason;
+        }
+        if (p.status == ProbeStatus::Fail || p.status == ProbeStatus::Timeout ||
+            p.status == ProbeStatus::Crashed)
+            ++failed;
+        out << "\n";
+    }
+    out << "\ndiagnosis";
+    if (!r.nearestVariant.empty())
+        out << " (nearest of llum's variants: " << r.nearestVariant << ")";
+    out << ":\n";
+    for (const Diagnosis& d : r.diagnoses)
+        out << "  " << pad(d.id, 24) << fmt("%.2f", d.confidence) << "  " << d.text << "\n";
+    out << "\nresult: " << (r.passed ? "pass" : "FAIL");
+    if (!r.passed)
+        out << " (" << failed << " of " << r.probes.size() << " probes fail)";
+    out << "\n";
+    return out.str();
+}
+
+std::string formatJson(const CheckReport& r) {
+    nlohmann::json j;
+    j["passed"] = r.passed;
+    j["vertex_shader"] = r.vertexFile;
+    j["fragment_shader"] = r.fragmentFile;
+    j["compiled"] = r.compiled;
+    if (!r.compiled)
+        j["compile_error"] = r.compileError;
+    j["light_space"] = r.lightSpace == LightSpace::World ? "world" : "eye";
+    nlohmann::json iface = nlohmann::json::object();
+    for (const RoleBinding& b : r.interface.bound)
+        iface[b.role] = {{"name", b.variable.name},
+                         {"type", glslTypeName(b.variable.type)},
+                         {"size", b.variable.size},
+                         {"from_names", b.fromNames}};
+    j["interface"] = iface;
+    j["missing"] = r.interface.missing;
+    j["unmapped"] = r.interface.unmapped;
+    j["names_errors"] = r.interface.errors;
+    j["notes"] = r.notes;
+    j["probes"] = nlohmann::json::array();
+    for (const ProbeResult& p : r.probes) {
+        nlohmann::json o = {
+            {"probe", p.probe},        {"purpose", p.purpose},  {"status", toString(p.status)},
+            {"mean_diff", p.meanDiff}, {"max_diff", p.maxDiff}, {"fraction_over", p.fractionOver}};
+        for (char& c : o["status"].get_ref<std::string&>())
+            c = char(std::tolower(static_cast<unsigned char>(c)));
+        if (!p.reason.empty())
+            o["reason"] = p.reason;
+        if (!p.diffImage.empty()) {
+            o["student_image"] = p.studentImage;
+            o["reference_image"] = p.referenceImage;
+            o["diff_image"] = p.diffImage;
+        }
+        j["probes"].push_back(o);
+    }
+    j["nearest_variant"] = r.nearestVariant;
+    j["diagnoses"] = nlohmann::json::array();
+    for (const Diagnosis& d : r.diagnoses)
+        j["diagnoses"].push_back({{"id", d.id}, {"confidence", d.confidence}, {"text", d.text}});
+    return j.dump(2) + "\n";
+}
+
+} // namespace llum::check

@@ -1,0 +1,171 @@
+// Binds a probe scene to a student's program: attributes by the student's names, uniforms
+// by role, as the lecture's application code does.
+#include "CheckInternal.h"
+
+#include "Framebuffer.h"
+#include "GlObjects.h"
+#include "Program.h"
+
+#include "llum/Camera.h"
+#include "llum/Error.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <array>
+#include <optional>
+
+namespace llum::check {
+
+namespace {
+
+std::vector<ActiveVariable> actives(GLuint program, bool attributes) {
+    GLint count = 0, maxLen = 0;
+    glGetProgramiv(program, attributes ? GL_ACTIVE_ATTRIBUTES : GL_ACTIVE_UNIFORMS, &count);
+    glGetProgramiv(program,
+                   attributes ? GL_ACTIVE_ATTRIBUTE_MAX_LENGTH : GL_ACTIVE_UNIFORM_MAX_LENGTH,
+                   &maxLen);
+    std::string name(std::size_t(std::max(maxLen, 1)), '\0');
+    std::vector<ActiveVariable> out;
+    for (GLint i = 0; i < count; ++i) {
+        GLsizei len = 0;
+        GLint size = 0;
+        GLenum type = 0;
+        if (attributes)
+            glGetActiveAttrib(program, GLuint(i), maxLen, &len, &size, &type, name.data());
+        else
+            glGetActiveUniform(program, GLuint(i), maxLen, &len, &size, &type, name.data());
+        out.push_back({std::string(name.data(), std::size_t(len)), unsigned(type), int(size)});
+    }
+    return out;
+}
+
+gl::StageSource stage(GLenum type, const std::vector<std::pair<std::string, std::string>>& p) {
+    gl::StageSource s{type, {}};
+    for (const auto& [name, text] : p)
+        s.pieces.push_back({name, text});
+    return s;
+}
+
+} // namespace
+
+struct StudentRenderer::Impl {
+    gl::Program program;
+    std::vector<ActiveVariable> attributes, uniforms;
+    std::optional<gl::RenderTarget> target;
+};
+
+StudentRenderer::StudentRenderer(const ProgramSource& source)
+    : impl_(new Impl{gl::Program({stage(GL_VERTEX_SHADER, source.vertex),
+                                  stage(GL_FRAGMENT_SHADER, source.fragment)},
+                                 {}),
+                     {},
+                     {},
+                     {}}) {
+    impl_->attributes = actives(impl_->program.id(), true);
+    impl_->uniforms = actives(impl_->program.id(), false);
+}
+
+StudentRenderer::~StudentRenderer() = default;
+
+const std::vector<ActiveVariable>& StudentRenderer::attributes() const {
+    return impl_->attributes;
+}
+const std::vector<ActiveVariable>& StudentRenderer::uniforms() const {
+    return impl_->uniforms;
+}
+
+Image StudentRenderer::render(const Scene& scene, const Interface& roles, LightSpace space) {
+    const int w = scene.image.width, h = scene.image.height;
+    if (!impl_->target || impl_->target->width() != w || impl_->target->height() != h)
+        impl_->target.emplace(w, h, 1);
+    impl_->target->bind();
+    glClearColor(scene.image.background.r, scene.image.background.g, scene.image.background.b,
+                 1.0f);
+    glClearDepth(1.0);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE);
+    glProvokingVertex(GL_LAST_VERTEX_CONVENTION);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+    const gl::Program& p = impl_->program;
+    glUseProgram(p.id());
+    auto location = [&](const char* role) -> GLint {
+        const RoleBinding* b = roles.find(role);
+        return b ? p.uniform(b->variable.name) : -1;
+    };
+    const glm::mat4 view = scene.camera.view();
+    const glm::mat4 proj = scene.camera.proj(float(w) / float(h));
+    if (GLint l = location("proj"); l >= 0)
+        glUniformMatrix4fv(l, 1, GL_FALSE, glm::value_ptr(proj));
+    if (GLint l = location("view"); l >= 0)
+        glUniformMatrix4fv(l, 1, GL_FALSE, glm::value_ptr(view));
+    if (GLint l = location("Ia"); l >= 0)
+        glUniform3fv(l, 1, glm::value_ptr(scene.ambient));
+
+    const int slots = std::max(1, roles.lightSlots());
+    const int lights = std::min<int>(int(scene.lights.size()), slots);
+    std::vector<glm::vec4> pos(std::size_t(slots), glm::vec4(0, 0, 0, 1));
+    std::vector<glm::vec3> color(std::size_t(slots), glm::vec3(0.0f));
+    for (int i = 0; i < lights; ++i) {
+        const glm::vec4 world(scene.lights[std::size_t(i)].position, 1.0f);
+        pos[std::size_t(i)] = space == LightSpace::World ? world : view * world;
+        color[std::size_t(i)] = scene.lights[std::size_t(i)].color;
+    }
+    if (const RoleBinding* b = roles.find("posFocus"); b && p.uniform(b->variable.name) >= 0) {
+        const GLint l = p.uniform(b->variable.name);
+        if (b->variable.type == GL_FLOAT_VEC4) {
+            glUniform4fv(l, slots, glm::value_ptr(pos[0]));
+        } else {
+            std::vector<glm::vec3> xyz(pos.begin(), pos.end());
+            glUniform3fv(l, slots, glm::value_ptr(xyz[0]));
+        }
+    }
+    if (GLint l = location("If"); l >= 0)
+        glUniform3fv(l, std::min(slots, roles.find("If")->variable.size), glm::value_ptr(color[0]));
+    if (const RoleBinding* b = roles.find("numLights"); b && p.uniform(b->variable.name) >= 0) {
+        if (b->variable.type == GL_UNSIGNED_INT)
+            glUniform1ui(p.uniform(b->variable.name), GLuint(lights));
+        else
+            glUniform1i(p.uniform(b->variable.name), lights);
+    }
+
+    // One VAO per object, one VBO per attribute, as in the lecture.
+    for (const Object& o : scene.objects) {
+        const Mesh& m = o.mesh;
+        gl::VertexArray vao = gl::VertexArray::create();
+        glBindVertexArray(vao.id());
+        std::vector<gl::Buffer> vbos;
+        auto attribute = [&](const char* role, const void* data, std::size_t bytes, GLint n) {
+            const RoleBinding* b = roles.find(role);
+            const GLint loc = b ? p.attribute(b->variable.name) : -1;
+            if (loc < 0)
+                return;
+            vbos.push_back(gl::Buffer::create());
+            glBindBuffer(GL_ARRAY_BUFFER, vbos.back().id());
+            glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(bytes), data, GL_STATIC_DRAW);
+            glVertexAttribPointer(GLuint(loc), n, GL_FLOAT, GL_FALSE, 0, nullptr);
+            glEnableVertexAttribArray(GLuint(loc));
+        };
+        const std::size_t v3 = m.vertexCount() * sizeof(glm::vec3);
+        attribute("vertex", m.positions.data(), v3, 3);
+        attribute("normal", m.normals.data(), v3, 3);
+        attribute("matamb", m.ambient.data(), v3, 3);
+        attribute("matdiff", m.diffuse.data(), v3, 3);
+        attribute("matspec", m.specular.data(), v3, 3);
+        attribute("matshin", m.shininess.data(), m.vertexCount() * sizeof(float), 1);
+        gl::Buffer indices = gl::Buffer::create();
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices.id());
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(m.indices.size() * sizeof(std::uint32_t)),
+                     m.indices.data(), GL_STATIC_DRAW);
+        if (GLint l = location("TG"); l >= 0)
+            glUniformMatrix4fv(l, 1, GL_FALSE, glm::value_ptr(o.transform));
+        if (GLint l = location("NormalMatrix"); l >= 0)
+            glUniformMatrix3fv(l, 1, GL_FALSE, glm::value_ptr(normalMatrix(view, o.transform)));
+        glDrawElements(GL_TRIANGLES, GLsizei(m.indices.size()), GL_UNSIGNED_INT, nullptr);
+        glBindVertexArray(0);
+    }
+    return impl_->target->readback();
+}
+
+} // namespace llum::check

@@ -1,0 +1,87 @@
+// llum's own mutated programs: the reference and one variant per known mistake, each per
+// vertex and per fragment, from shaders/check/ with a #define prelude.
+#include "CheckInternal.h"
+
+#include "ShaderSources.h"
+
+#include "llum/Error.h"
+
+namespace llum::check {
+
+namespace {
+
+std::string shaderFile(std::string_view name) {
+    for (const auto& f : shaders::all())
+        if (f.name == name)
+            return std::string(f.source);
+    throw GlError("llum was built without the shader " + std::string(name));
+}
+
+struct Mutation {
+    const char* id;
+    const char* define;
+    bool perFragmentOnly;
+    bool needsLights; // only where the interface takes several lights
+    const char* text;
+};
+
+const Mutation MUTATIONS[] = {
+    {"light-not-in-eye-space", "MUT_LIGHT_EYE", false, false,
+     "the light position is not transformed to eye space (SCO): posFocus must be multiplied "
+     "by view (or --light-space eye is wrong)"},
+    {"normal-matrix", "MUT_NORMAL_MAT3", false, false,
+     "normals are transformed by mat3(view * TG), not by the NormalMatrix "
+     "inverse(transpose(mat3(view * TG))): wrong under a non-uniform scale"},
+    {"normal-not-renormalized", "MUT_NO_RENORMALIZE", true, false,
+     "the interpolated normal is not normalised again in the fragment shader"},
+    {"specular-without-gate", "MUT_NO_GATE", false, false,
+     "the specular term is not gated by N.L > 0: a highlight shows where the light is behind "
+     "the surface"},
+    {"ambient-per-light", "MUT_AMBIENT_PER_LIGHT", false, true,
+     "the ambient term Ia * ka is added once per light instead of once"},
+    {"wrong-formula", "MUT_BLINN", false, false,
+     "the specular term uses N.H (Blinn-Phong), not the lecture's R.v"},
+    {"wrong-formula", "MUT_POW_ZERO", false, false,
+     "shininess 0 gives pow(x, 0) = 1, a constant highlight, instead of no specular term"},
+    {"wrong-formula", "MUT_NO_AMBIENT", false, false, "the ambient term Ia * ka is missing"},
+};
+
+} // namespace
+
+std::vector<Variant> makeVariants(int lightSlots) {
+    std::vector<Variant> out;
+    for (bool perVertex : {false, true}) {
+        const char* where = perVertex ? "per-vertex" : "per-fragment";
+        out.push_back({where, perVertex, "", "",
+                       perVertex ? "per-vertex lighting (Gouraud), as the lecture's VS version"
+                                 : "per-fragment lighting (Phong shading), as the lecture's FS "
+                                   "version"});
+        for (const Mutation& m : MUTATIONS) {
+            if ((m.perFragmentOnly && perVertex) || (m.needsLights && lightSlots < 2))
+                continue;
+            out.push_back({std::string(where) + " + " + m.id + " (" + m.define + ")", perVertex,
+                           m.id, m.define, m.text});
+        }
+    }
+    return out;
+}
+
+ProgramSource variantSource(const Variant& v, LightSpace space) {
+    std::string prelude = "#version 330 core\n#define MAX_FOCUS 4\nuniform mat4 view;\n";
+    if (v.perVertex)
+        prelude += "#define PER_VERTEX\n";
+    if (space == LightSpace::Eye)
+        prelude += "#define LIGHT_SPACE_EYE\n";
+    if (!v.define.empty())
+        prelude += "#define " + v.define + "\n";
+    ProgramSource s;
+    s.vertex.push_back({"prelude", prelude});
+    s.fragment.push_back({"prelude", prelude});
+    auto& lit = v.perVertex ? s.vertex : s.fragment;
+    lit.push_back({"check_lighting.glsl", shaderFile("check_lighting.glsl")});
+    s.vertex.push_back({"check.vert", shaderFile("check.vert")});
+    s.fragment.push_back({"check.frag", shaderFile("check.frag")});
+    return s;
+}
+
+} // namespace llum::check
