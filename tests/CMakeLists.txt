@@ -29,7 +29,12 @@ llum_add_test(SoftTest unit/SoftRasteriserTest.cpp unit/ImageCompareTest.cpp uni
 llum_add_test(RendererGLTest gl/GlObjectsGLTest.cpp gl/GlRendererGLTest.cpp gl/GlTestUtil.cpp)
 target_link_libraries(RendererGLTest PRIVATE PkgConfig::EPOXY)
 llum_add_test(CrossCheckGLTest gl/CrossCheckGLTest.cpp gl/GlTestUtil.cpp)
-llum_add_test(CliTest cli/CliTest.cpp cli/CliErrorsTest.cpp cli/CliSoftTest.cpp cli/CliRun.cpp)
+llum_add_test(CheckTest unit/CheckInterfaceTest.cpp)
+target_link_libraries(CheckTest PRIVATE PkgConfig::EPOXY)
+# Every render runs in llum check's own child processes (no context in the test process).
+llum_add_test(CheckGLTest check/CheckGLTest.cpp)
+llum_add_test(CliTest cli/CliTest.cpp cli/CliErrorsTest.cpp cli/CliSoftTest.cpp cli/CliRun.cpp
+  cli/CliCheckTest.cpp)
 add_dependencies(CliTest llum_cli)
 target_link_libraries(CliTest PRIVATE nlohmann_json::nlohmann_json)
 

@@ -1,0 +1,180 @@
+// llum check on student-style shader pairs written for the tests (tests/data/check/<case>):
+// the correct ones pass, each mistake is named. Every GL call runs in llum check's child
+// processes; this process makes no context.
+#include "llum/Check.h"
+#include "llum/Error.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+
+namespace fs = std::filesystem;
+using namespace llum::check;
+
+namespace {
+
+fs::path caseDir(const std::string& name) {
+    return fs::path(LLUM_TEST_DATA_DIR) / "check" / name;
+}
+
+CheckReport checkCase(const std::string& name, CheckOptions options = {}) {
+    options.outDir = fs::path(LLUM_TEST_OUT_DIR) / "check" / name;
+    return checkShaders(caseDir(name) / "student.vert", caseDir(name) / "student.frag", options);
+}
+
+std::vector<std::string> ids(const CheckReport& r) {
+    std::vector<std::string> out;
+    for (const Diagnosis& d : r.diagnoses)
+        out.push_back(d.id);
+    return out;
+}
+
+const Diagnosis* diagnosis(const CheckReport& r, const std::string& id) {
+    for (const Diagnosis& d : r.diagnoses)
+        if (d.id == id)
+            return &d;
+    return nullptr;
+}
+
+const ProbeResult& probe(const CheckReport& r, const std::string& id) {
+    for (const ProbeResult& p : r.probes)
+        if (p.probe == id)
+            return p;
+    throw std::runtime_error("no probe " + id);
+}
+
+// A mistake is named, with the place the lighting is computed, and confidently.
+void expectDiagnosis(const std::string& name, const std::string& where, const std::string& id) {
+    SCOPED_TRACE(name);
+    const CheckReport r = checkCase(name);
+    ASSERT_TRUE(r.compiled) << r.compileError;
+    EXPECT_FALSE(r.passed) << formatText(r);
+    const std::vector<std::string> got = ids(r);
+    ASSERT_GE(got.size(), 2u) << formatText(r);
+    EXPECT_EQ(got[0], where) << formatText(r);
+    EXPECT_EQ(got[1], id) << formatText(r);
+    EXPECT_GT(r.diagnoses[1].confidence, 0.2) << formatText(r);
+}
+
+} // namespace
+
+TEST(Check, CorrectGouraudPasses) {
+    // Proj/View capitalised, colFocus, posFocus a vec4: found by synonyms and type.
+    const CheckReport r = checkCase("gouraud");
+    ASSERT_TRUE(r.compiled) << r.compileError;
+    EXPECT_TRUE(r.passed) << formatText(r);
+    ASSERT_EQ(ids(r), std::vector<std::string>{"per-vertex"}) << formatText(r);
+    EXPECT_GT(r.diagnoses[0].confidence, 0.5);
+    EXPECT_EQ(r.interface.find("proj")->variable.name, "Proj");
+    EXPECT_EQ(r.interface.find("If")->variable.name, "colFocus");
+    EXPECT_EQ(probe(r, "two-lights").status, ProbeStatus::Skipped);
+    EXPECT_NE(probe(r, "two-lights").reason.find("one"), std::string::npos);
+    EXPECT_TRUE(fs::exists(probe(r, "plain").diffImage));
+}
+
+TEST(Check, CorrectPhongPasses) {
+    const CheckReport r = checkCase("phong");
+    EXPECT_TRUE(r.passed) << formatText(r);
+    ASSERT_EQ(ids(r), std::vector<std::string>{"per-fragment"}) << formatText(r);
+    EXPECT_GT(r.diagnoses[0].confidence, 0.5);
+    EXPECT_NE(formatText(r).find("as the lecture's FS version"), std::string::npos);
+}
+
+TEST(Check, CorrectPhongWithALightArrayPassesTheTwoLightProbe) {
+    const CheckReport r = checkCase("phong-lights");
+    EXPECT_TRUE(r.passed) << formatText(r);
+    EXPECT_EQ(probe(r, "two-lights").status, ProbeStatus::Pass) << formatText(r);
+    EXPECT_EQ(r.interface.lightSlots(), 4);
+    ASSERT_NE(r.interface.find("numLights"), nullptr);
+}
+
+TEST(Check, LightNotInEyeSpace) {
+    expectDiagnosis("light-not-in-eye-space", "per-fragment", "light-not-in-eye-space");
+    expectDiagnosis("gouraud-light-not-in-eye-space", "per-vertex", "light-not-in-eye-space");
+}
+
+TEST(Check, NormalMatrix) {
+    expectDiagnosis("normal-matrix", "per-vertex", "normal-matrix");
+}
+
+TEST(Check, NormalNotRenormalized) {
+    expectDiagnosis("normal-not-renormalized", "per-fragment", "normal-not-renormalized");
+}
+
+TEST(Check, SpecularWithoutGate) {
+    expectDiagnosis("specular-without-gate", "per-fragment", "specular-without-gate");
+}
+
+TEST(Check, AmbientPerLight) {
+    expectDiagnosis("ambient-per-light", "per-fragment", "ambient-per-light");
+}
+
+TEST(Check, WrongFormula) {
+    expectDiagnosis("wrong-formula", "per-fragment", "wrong-formula");
+}
+
+TEST(Check, AmbientConstInTheShaderIsReadBack) {
+    const CheckReport r = checkCase("const-ambient");
+    EXPECT_EQ(r.interface.find("Ia"), nullptr);
+    EXPECT_TRUE(r.passed) << formatText(r);
+    ASSERT_FALSE(r.notes.empty());
+    EXPECT_NE(r.notes[0].find("(0.200, 0.200, 0.200)"), std::string::npos) << r.notes[0];
+}
+
+TEST(Check, NamesMapOverridesAndMissingNamesAreReported) {
+    const CheckReport missing = checkCase("names");
+    EXPECT_FALSE(missing.passed);
+    EXPECT_NE(
+        std::find(missing.interface.missing.begin(), missing.interface.missing.end(), "posFocus"),
+        missing.interface.missing.end());
+    EXPECT_EQ(probe(missing, "plain").status, ProbeStatus::Skipped);
+    EXPECT_NE(formatText(missing).find("uniform elMeuFocus (vec3)"), std::string::npos);
+
+    CheckOptions o;
+    o.names = readNamesFile(caseDir("names") / "names.json");
+    const CheckReport r = checkCase("names", o);
+    EXPECT_TRUE(r.passed) << formatText(r);
+    EXPECT_TRUE(r.interface.find("posFocus")->fromNames);
+}
+
+TEST(Check, EyeSpaceLightOption) {
+    // Told the light comes in SCO, the lecture's shader (which multiplies it by view again)
+    // is one mistake away from the reference.
+    CheckOptions o;
+    o.lightSpace = LightSpace::Eye;
+    const CheckReport r = checkCase("phong", o);
+    EXPECT_FALSE(r.passed);
+    EXPECT_NE(diagnosis(r, "light-not-in-eye-space"), nullptr) << formatText(r);
+    const CheckReport ok = checkCase("light-not-in-eye-space", o);
+    EXPECT_TRUE(ok.passed) << formatText(ok);
+}
+
+TEST(Check, CompileErrorNamesTheFileAndLine) {
+    const CheckReport r = checkCase("compile-error");
+    EXPECT_FALSE(r.compiled);
+    EXPECT_FALSE(r.passed);
+    EXPECT_NE(r.compileError.find("student.frag:13"), std::string::npos) << r.compileError;
+    ASSERT_EQ(ids(r), std::vector<std::string>{"compile-error"});
+}
+
+TEST(Check, InfiniteLoopTimesOutWithoutHanging) {
+    const auto start = std::chrono::steady_clock::now();
+    CheckOptions o;
+    o.timeoutSeconds = 1.0;
+    const CheckReport r = checkCase("infinite-loop", o);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_LT(seconds, 60.0);
+    EXPECT_FALSE(r.passed);
+    EXPECT_EQ(probe(r, "plain").status, ProbeStatus::Timeout) << formatText(r);
+    EXPECT_NE(probe(r, "plain").reason.find("timed out"), std::string::npos);
+    EXPECT_NE(diagnosis(r, "timeout"), nullptr) << formatText(r);
+}
+
+TEST(Check, UnreadableFileThrows) {
+    EXPECT_THROW(
+        checkShaders(caseDir("nope") / "student.vert", caseDir("phong") / "student.frag", {}),
+        llum::IoError);
+}

@@ -1,0 +1,81 @@
+// llum check's interface mapping: active variables -> roles by synonyms and type (no GL).
+#include "llum/Check.h"
+
+#include <epoxy/gl.h>
+#include <gtest/gtest.h>
+
+using namespace llum::check;
+
+namespace {
+
+std::vector<ActiveVariable> lectureUniforms() {
+    return {{"proj", GL_FLOAT_MAT4, 1},     {"view", GL_FLOAT_MAT4, 1}, {"TG", GL_FLOAT_MAT4, 1},
+            {"posFocus", GL_FLOAT_VEC3, 1}, {"If", GL_FLOAT_VEC3, 1},   {"Ia", GL_FLOAT_VEC3, 1}};
+}
+
+std::vector<ActiveVariable> lectureAttributes() {
+    return {{"vertex", GL_FLOAT_VEC3, 1},  {"normal", GL_FLOAT_VEC3, 1},
+            {"matamb", GL_FLOAT_VEC3, 1},  {"matdiff", GL_FLOAT_VEC3, 1},
+            {"matspec", GL_FLOAT_VEC3, 1}, {"matshin", GL_FLOAT, 1}};
+}
+
+} // namespace
+
+TEST(CheckInterface, LectureNamesMapToTheirRoles) {
+    const Interface i = mapInterface(lectureAttributes(), lectureUniforms(), {});
+    for (const char* role : {"vertex", "normal", "matamb", "matdiff", "matspec", "matshin", "proj",
+                             "view", "TG", "posFocus", "If", "Ia"})
+        EXPECT_NE(i.find(role), nullptr) << role;
+    EXPECT_EQ(i.lightSlots(), 1);
+    EXPECT_TRUE(i.unmapped.empty());
+    EXPECT_TRUE(i.errors.empty());
+}
+
+TEST(CheckInterface, SynonymsAreCaseInsensitiveAndTyped) {
+    const std::vector<ActiveVariable> u = {
+        {"Proj", GL_FLOAT_MAT4, 1},     {"View", GL_FLOAT_MAT4, 1},
+        {"TG", GL_FLOAT_MAT4, 1},       {"posFocus", GL_FLOAT_VEC4, 1},
+        {"colFocus", GL_FLOAT_VEC3, 1}, {"llumAmbient", GL_FLOAT_VEC3, 1}};
+    const Interface i = mapInterface(lectureAttributes(), u, {});
+    EXPECT_EQ(i.find("proj")->variable.name, "Proj");
+    EXPECT_EQ(i.find("view")->variable.name, "View");
+    EXPECT_EQ(i.find("posFocus")->variable.type, unsigned(GL_FLOAT_VEC4));
+    EXPECT_EQ(i.find("If")->variable.name, "colFocus");
+    EXPECT_EQ(i.find("Ia")->variable.name, "llumAmbient");
+    // A name of the right spelling but the wrong type is not taken.
+    const Interface wrong = mapInterface(lectureAttributes(), {{"posFocus", GL_FLOAT_MAT4, 1}}, {});
+    EXPECT_EQ(wrong.find("posFocus"), nullptr);
+    EXPECT_EQ(wrong.unmapped.size(), 1u);
+}
+
+TEST(CheckInterface, ArraysAndCounts) {
+    const Interface i = mapInterface(lectureAttributes(),
+                                     {{"posFocus[0]", GL_FLOAT_VEC3, 4},
+                                      {"colorFocus[0]", GL_FLOAT_VEC3, 4},
+                                      {"numFocus", GL_INT, 1}},
+                                     {});
+    EXPECT_EQ(i.lightSlots(), 4);
+    EXPECT_NE(i.find("numLights"), nullptr);
+}
+
+TEST(CheckInterface, MissingRolesAreReportedNotGuessed) {
+    auto u = lectureUniforms();
+    u.pop_back(); // Ia: a const in the shader
+    u.push_back({"elMeuAmbient", GL_FLOAT_VEC3, 1});
+    const Interface i = mapInterface(lectureAttributes(), u, {});
+    EXPECT_EQ(i.find("Ia"), nullptr);
+    EXPECT_NE(std::find(i.missing.begin(), i.missing.end(), "Ia"), i.missing.end());
+    ASSERT_EQ(i.unmapped.size(), 1u);
+    EXPECT_EQ(i.unmapped[0], "uniform elMeuAmbient (vec3)");
+}
+
+TEST(CheckInterface, NamesOverride) {
+    auto u = lectureUniforms();
+    u.push_back({"elMeuAmbient", GL_FLOAT_VEC3, 1});
+    const Interface i = mapInterface(lectureAttributes(), u,
+                                     {{"Ia", "elMeuAmbient"}, {"bogus", "x"}, {"If", "nothing"}});
+    EXPECT_EQ(i.find("Ia")->variable.name, "elMeuAmbient");
+    EXPECT_TRUE(i.find("Ia")->fromNames);
+    EXPECT_EQ(i.find("If"), nullptr);
+    EXPECT_EQ(i.errors.size(), 2u); // "bogus" is no role; "nothing" is no uniform
+}
