@@ -7,6 +7,7 @@ add_executable(llum_cli
   DemoCommand.cpp
   CompareCommand.cpp
   ExplainCommand.cpp
+  CheckCommand.cpp
 )
 set_target_properties(llum_cli PROPERTIES OUTPUT_NAME llum RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(llum_cli PRIVATE llum::llum CLI11::CLI11 nlohmann_json::nlohmann_json)

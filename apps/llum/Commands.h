@@ -16,6 +16,7 @@ void addBenchCommand(CLI::App& app, Action& run);
 void addDemoCommand(CLI::App& app, Action& run);
 void addCompareCommand(CLI::App& app, Action& run);
 void addExplainCommand(CLI::App& app, Action& run);
+void addCheckCommand(CLI::App& app, Action& run);
 #ifdef LLUM_HAS_VIEWER
 void addViewCommand(CLI::App& app, Action& run);
 #endif

@@ -66,11 +66,12 @@ int main(int argc, char** argv) {
     llum::cli::addDemoCommand(app, run);
     llum::cli::addCompareCommand(app, run);
     llum::cli::addExplainCommand(app, run);
+    llum::cli::addCheckCommand(app, run);
 #ifdef LLUM_HAS_VIEWER
     llum::cli::addViewCommand(app, run);
-    const char* commands = "render, compare, explain, normals, bench, demo, view";
+    const char* commands = "render, compare, explain, check, normals, bench, demo, view";
 #else
-    const char* commands = "render, compare, explain, normals, bench, demo";
+    const char* commands = "render, compare, explain, check, normals, bench, demo";
 #endif
     const auto known = [&app](const char* name) {
         for (const CLI::App* sub : app.get_subcommands({}))

@@ -1,0 +1,94 @@
+#include "Commands.h"
+
+#include "llum/Check.h"
+#include "llum/Error.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+namespace llum::cli {
+
+void addCheckCommand(CLI::App& app, Action& run) {
+    struct Args {
+        std::string vert, frag, names, batch, out, lightSpace = "world";
+        bool json = false;
+        check::CheckOptions options;
+    };
+    auto args = std::make_shared<Args>();
+    CLI::App* cmd = app.add_subcommand(
+        "check", "Run a student's lighting shaders against llum's reference on probe scenes and "
+                 "say what is wrong (docs/check.md); exit 0 if every probe passes, 1 if any "
+                 "fails, 2 on bad usage or a file that cannot be read");
+    cmd->add_option("vertex", args->vert, "the student's vertex shader (GLSL 330 core)");
+    cmd->add_option("fragment", args->frag, "the student's fragment shader");
+    cmd->add_option(
+        "--names", args->names,
+        "JSON object mapping roles to the student's names ({\"posFocus\": \"lightPos\"})");
+    cmd->add_option("--out", args->out,
+                    "write each probe's student, reference and diff images here "
+                    "(batch: the reports and thumbnails; default DIR/llum-check)");
+    cmd->add_option("--light-space", args->lightSpace,
+                    "world: the shader multiplies posFocus by view (the lecture); eye: it gets "
+                    "posFocus in SCO")
+        ->check(CLI::IsMember({"world", "eye"}))
+        ->capture_default_str();
+    cmd->add_option("--timeout", args->options.timeoutSeconds,
+                    "seconds a student render may take per probe")
+        ->check(CLI::Range(0.05, 3600.0))
+        ->capture_default_str();
+    cmd->add_option("--size", args->options.size, "probe image size in pixels")
+        ->check(CLI::Range(16, 1024))
+        ->capture_default_str();
+    cmd->add_option("--max-diff", args->options.maxDiff,
+                    "per-channel difference (0-255) a pixel may have against the reference")
+        ->check(CLI::Range(0, 255))
+        ->capture_default_str();
+    cmd->add_option("--max-fraction", args->options.maxFraction,
+                    "fraction of pixels allowed over --max-diff for a probe to pass")
+        ->check(CLI::Range(0.0, 1.0))
+        ->capture_default_str();
+    cmd->add_flag("--json", args->json, "print one JSON object instead of the text report");
+    cmd->add_option("--batch", args->batch,
+                    "check every subfolder of DIR (one .vert and one .frag each); writes "
+                    "report.csv and report.html");
+    cmd->callback([args, &run] {
+        run = [args]() -> int {
+            const bool files = !args->vert.empty() || !args->frag.empty();
+            if (args->batch.empty() && (args->vert.empty() || args->frag.empty()))
+                throw UsageError("check needs STUDENT.vert and STUDENT.frag, or --batch DIR");
+            if (!args->batch.empty() && files)
+                throw UsageError("check takes either --batch DIR or two shader files, not both");
+            check::CheckOptions o = args->options;
+            o.lightSpace =
+                args->lightSpace == "eye" ? check::LightSpace::Eye : check::LightSpace::World;
+            try {
+                if (!args->names.empty())
+                    o.names = check::readNamesFile(args->names);
+                if (!args->batch.empty()) {
+                    const std::filesystem::path out =
+                        args->out.empty() ? std::filesystem::path(args->batch) / "llum-check"
+                                          : std::filesystem::path(args->out);
+                    const auto entries = check::checkBatch(args->batch, o, out);
+                    int passed = 0;
+                    for (const auto& e : entries)
+                        passed += e.error.empty() && e.report.passed;
+                    std::printf("%d of %zu submissions pass; wrote %s and %s\n", passed,
+                                entries.size(), (out / "report.csv").string().c_str(),
+                                (out / "report.html").string().c_str());
+                    return passed == int(entries.size()) ? 0 : 1;
+                }
+                o.outDir = args->out;
+                const check::CheckReport r = check::checkShaders(args->vert, args->frag, o);
+                std::fputs((args->json ? check::formatJson(r) : check::formatText(r)).c_str(),
+                           stdout);
+                return r.passed ? 0 : 1;
+            } catch (const IoError& e) {
+                std::fprintf(stderr, "llum: error: %s\n", e.what());
+                return 2; // the issue: a file that cannot be read is a usage error here
+            }
+        };
+    });
+}
+
+} // namespace llum::cli

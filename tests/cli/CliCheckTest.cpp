@@ -1,0 +1,111 @@
+// `llum check` driven through the binary: exit status, text and JSON, timeout, batch.
+#include "cli/CliRun.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <filesystem>
+
+using namespace llum::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string pair(const std::string& name, const char* file) {
+    return (fs::path(LLUM_TEST_DATA_DIR) / "check" / name / file).string();
+}
+
+std::vector<std::string> checkArgs(const std::string& name) {
+    return {"check", pair(name, "student.vert"), pair(name, "student.frag")};
+}
+
+} // namespace
+
+TEST(CliCheck, CorrectPairExitsZero) {
+    const RunResult r = runLlum(checkArgs("phong"));
+    EXPECT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("posFocus     <- posFocus (vec3)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("per-fragment"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("result: pass"), std::string::npos) << r.out;
+}
+
+TEST(CliCheck, JsonNamesTheMistake) {
+    const fs::path out = freshDir("check-json");
+    std::vector<std::string> args = checkArgs("gouraud-light-not-in-eye-space");
+    args.insert(args.end(), {"--json", "--out", out.string()});
+    const RunResult r = runLlum(args);
+    EXPECT_EQ(r.status, 1) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_FALSE(j["passed"].get<bool>());
+    ASSERT_GE(j["diagnoses"].size(), 2u) << r.out;
+    EXPECT_EQ(j["diagnoses"][0]["id"], "per-vertex");
+    EXPECT_EQ(j["diagnoses"][1]["id"], "light-not-in-eye-space");
+    EXPECT_GT(j["diagnoses"][1]["confidence"].get<double>(), 0.2);
+    bool failed = false;
+    for (const auto& p : j["probes"]) {
+        failed |= p["status"] == "fail";
+        if (p.contains("diff_image"))
+            EXPECT_TRUE(fs::exists(p["diff_image"].get<std::string>()));
+    }
+    EXPECT_TRUE(failed);
+}
+
+TEST(CliCheck, CompileErrorNamesTheStudentsFileAndLine) {
+    const RunResult r = runLlum(checkArgs("compile-error"));
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.out.find("student.frag:13"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("compile-error"), std::string::npos) << r.out;
+}
+
+TEST(CliCheck, InfiniteLoopTimesOut) {
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<std::string> args = checkArgs("infinite-loop");
+    args.insert(args.end(), {"--timeout", "1", "--json"});
+    const RunResult r = runLlum(args);
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+              60.0);
+    EXPECT_EQ(r.status, 1) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["probes"][0]["status"], "timeout");
+    bool timeout = false;
+    for (const auto& d : j["diagnoses"])
+        timeout |= d["id"] == "timeout";
+    EXPECT_TRUE(timeout) << r.out;
+}
+
+TEST(CliCheck, UsageAndUnreadableFilesExitTwo) {
+    RunResult r = runLlum({"check"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err.rfind("llum: error:", 0), 0u) << r.err;
+    r = runLlum({"check", "/nonexistent.vert", pair("phong", "student.frag")});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(r.err.rfind("llum: error: cannot read /nonexistent.vert", 0), 0u) << r.err;
+    r = runLlum({"check", pair("phong", "student.vert"), pair("phong", "student.frag"), "--names",
+                 "/nonexistent.json"});
+    EXPECT_EQ(r.status, 2) << r.err;
+    r = runLlum({"check", "--batch", "/nonexistent-dir"});
+    EXPECT_EQ(r.status, 2) << r.err;
+}
+
+TEST(CliCheck, BatchWritesCsvAndHtml) {
+    const fs::path dir = freshDir("check-batch");
+    for (const char* name : {"phong", "normal-matrix", "compile-error"}) {
+        fs::create_directories(dir / "submissions" / name);
+        for (const char* f : {"student.vert", "student.frag"})
+            fs::copy_file(pair(name, f), dir / "submissions" / name / f);
+    }
+    fs::create_directories(dir / "submissions" / "empty");
+    const RunResult r = runLlum(
+        {"check", "--batch", (dir / "submissions").string(), "--out", (dir / "report").string()});
+    EXPECT_EQ(r.status, 1) << r.out << r.err;
+    EXPECT_NE(r.out.find("1 of 4 submissions pass"), std::string::npos) << r.out;
+    const std::string csv = readText(dir / "report" / "report.csv");
+    EXPECT_NE(csv.find("phong,yes,per-fragment"), std::string::npos) << csv;
+    EXPECT_NE(csv.find("normal-matrix,no,per-vertex"), std::string::npos) << csv;
+    EXPECT_NE(csv.find("compile-error,no,compile-error"), std::string::npos) << csv;
+    EXPECT_NE(csv.find("empty,no,"), std::string::npos) << csv;
+    const std::string html = readText(dir / "report" / "report.html");
+    EXPECT_NE(html.find("<img class=\"pass\" src=\"phong/plain-student.png\""), std::string::npos);
+    EXPECT_TRUE(fs::exists(dir / "report" / "phong" / "plain-student.png"));
+}
