@@ -104,9 +104,11 @@ std::string formatText(const CheckReport& r) {
     out << ":\n";
     for (const Diagnosis& d : r.diagnoses)
         out << "  " << pad(d.id, 24) << fmt("%.2f", d.confidence) << "  " << d.text << "\n";
-    out << "\nresult: " << (r.passed ? "pass" : "FAIL");
-    if (!r.passed)
+    out << "\nresult: " << (r.passed ? "pass" : ran == 0 && failed == 0 ? "inconclusive" : "FAIL");
+    if (!r.passed && (ran > 0 || failed > 0))
         out << " (" << failed << " of " << r.probes.size() << " probes fail)";
+    else if (!r.passed)
+        out << " (no probe could run: see the reasons above)";
     out << "\n";
     return out.str();
 }

@@ -28,7 +28,7 @@ struct Mutation {
 const Mutation MUTATIONS[] = {
     {"light-not-in-eye-space", "MUT_LIGHT_EYE", false, false,
      "the light position is not transformed to eye space (SCO): posFocus must be multiplied "
-     "by view (or --light-space eye is wrong)"},
+     "by view (--light-space eye if the exercise gives it in SCO)"},
     {"normal-matrix", "MUT_NORMAL_MAT3", false, false,
      "normals are transformed by mat3(view * TG), not by the NormalMatrix "
      "inverse(transpose(mat3(view * TG))): wrong under a non-uniform scale"},
