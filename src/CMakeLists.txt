@@ -53,6 +53,7 @@ add_library(llum
   check/Variants.cpp
   check/Children.cpp
   check/Diagnosis.cpp
+  check/Fit.cpp
   check/Check.cpp
   check/Report.cpp
   check/Batch.cpp

@@ -5,7 +5,6 @@
 #include "llum/Error.h"
 #include "llum/GlRenderer.h"
 #include "llum/ImageCompare.h"
-#include "llum/SceneLoader.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -33,75 +32,6 @@ std::string readFile(const fs::path& p) {
 std::string shortError(const std::string& e) {
     const auto cut = e.find("\n--- ");
     return cut == std::string::npos ? e : e.substr(0, cut);
-}
-
-// A quad face on, filling the image's centre: reads back a constant the shader fixes.
-Scene calibration(int size, const Material& m, bool lightAtEye) {
-    Scene s;
-    s.image.width = s.image.height = size;
-    Light l;
-    l.position = lightAtEye ? s.camera.eye : glm::vec3(0, 0, 1);
-    s.lights.push_back(l);
-    Object o;
-    o.spec.primitive = "quad";
-    o.spec.material = m;
-    buildObject(o);
-    s.objects.push_back(std::move(o));
-    return s;
-}
-
-glm::vec3 centre(const Image& img) {
-    const glm::u8vec4 c = img.at(img.width / 2, img.height / 2);
-    return glm::vec3(c.r, c.g, c.b) / 255.0f;
-}
-
-std::string vecText(glm::vec3 v) {
-    char b[64];
-    std::snprintf(b, sizeof b, "(%.3f, %.3f, %.3f)", v.x, v.y, v.z);
-    return b;
-}
-
-// Fits what the shader fixes (no uniform for Ia or If) by rendering once and reading back.
-void fitFixed(const ProgramSource& student, const Interface& roles, const CheckOptions& options,
-              std::vector<Probe>& probes, CheckReport& report) {
-    const bool fitIa = !roles.find("Ia"), fitIf = !roles.find("If") && roles.find("posFocus");
-    if (!fitIa && !fitIf)
-        return;
-    Material ambientOnly{glm::vec3(1.0f), glm::vec3(0.0f), glm::vec3(0.0f), 0.0f};
-    Material diffuseOnly{glm::vec3(0.0f), glm::vec3(1.0f), glm::vec3(0.0f), 0.0f};
-    std::vector<Scene> scenes = {calibration(options.size, ambientOnly, false),
-                                 calibration(options.size, diffuseOnly, true)};
-    std::shared_ptr<StudentRenderer> r;
-    ChildJob job{
-        2,
-        [&] {
-            r = std::make_shared<StudentRenderer>(student);
-            return std::string();
-        },
-        [&](int i) { return r->render(scenes[std::size_t(i)], roles, options.lightSpace); }};
-    const ChildOutcome o = runInChildren(job, options.timeoutSeconds);
-    if (o.images[0].image.width == 0 || o.images[1].image.width == 0)
-        return;
-    if (fitIa) {
-        const glm::vec3 ia = centre(o.images[0].image);
-        for (Probe& p : probes)
-            p.scene.ambient = ia;
-        report.notes.push_back("no uniform for the ambient light (Ia): read back from the shader "
-                               "as " +
-                               vecText(ia) + ", used in llum's probes");
-        if (ia == glm::vec3(0.0f))
-            report.diagnoses.push_back(
-                {"wrong-formula", 0.5, "the ambient light reads back as 0: no ambient term?"});
-    }
-    if (fitIf) {
-        const glm::vec3 c = centre(o.images[1].image);
-        for (Probe& p : probes)
-            for (Light& l : p.scene.lights)
-                l.color = c;
-        report.notes.push_back("no uniform for the light colour (If): read back from the shader "
-                               "as " +
-                               vecText(c) + ", used in llum's probes");
-    }
 }
 
 struct References {
@@ -158,9 +88,8 @@ References renderReferences(const std::vector<Probe>& probes, const std::vector<
 std::string skipReason(const Probe& p, const Interface& roles) {
     if (!roles.find("vertex"))
         return "the program has no vertex position attribute llum can bind (see --names)";
-    if (!roles.find("posFocus"))
-        return "the light position is fixed in the shader (no uniform posFocus): llum cannot "
-               "place the probe's light";
+    if (!p.skip.empty())
+        return p.skip;
     if (int(p.scene.lights.size()) > std::max(1, roles.lightSlots()))
         return "needs " + std::to_string(p.scene.lights.size()) +
                " lights; the shader takes one (posFocus is not an array)";

@@ -20,10 +20,19 @@ struct Probe {
     std::string id;
     std::string purpose;
     Scene scene;
+    bool ownLight = false; ///< needs its own light position (skipped when the shader fixes it)
+    std::string skip;      ///< why it cannot run, set by fitFixed
 };
 
 /// The probe scenes (docs/check.md), `size` x `size` pixels each.
 std::vector<Probe> makeProbes(int size);
+
+struct ProgramSource;
+/// Reads back what the shader fixes where the interface has no uniform (the ambient light,
+/// the light colour, the light position: rendering calibration quads and fitting) and sets
+/// it in the probes' scenes, with a note in the report; probes that cannot run get `skip`.
+void fitFixed(const ProgramSource& student, const Interface& roles, const CheckOptions& options,
+              std::vector<Probe>& probes, CheckReport& report);
 
 /// One program's two stages: pieces of source, each named for error messages.
 struct ProgramSource {

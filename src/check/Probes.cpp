@@ -39,7 +39,7 @@ Light light(glm::vec3 position, glm::vec3 color = glm::vec3(1.0f)) {
 
 Probe probe(std::string id, std::string purpose, int size, std::vector<Light> lights,
             std::vector<Object> objects) {
-    Probe p{std::move(id), std::move(purpose), Scene{}};
+    Probe p{std::move(id), std::move(purpose), Scene{}, false, {}};
     p.scene.image.width = p.scene.image.height = size;
     p.scene.ambient = glm::vec3(0.2f);
     p.scene.lights = std::move(lights);
@@ -59,6 +59,7 @@ std::vector<Probe> makeProbes(int size) {
                            size, {light({0.25f, 0.15f, 0.6f})},
                            {object("quad", 1, material({0.3f, 0.6f, 0.8f}, glm::vec3(0.8f), 30.0f),
                                    glm::scale(glm::mat4(1.0f), glm::vec3(1.6f)))}));
+    probes.back().ownLight = true;
 
     Probe moving = probe("moving-camera",
                          "the light not multiplied by view (the camera moves, the light stays)",
@@ -77,6 +78,7 @@ std::vector<Probe> makeProbes(int size) {
         probe("light-behind", "specular without the N.L > 0 gate (a backlit sphere)", size,
               {light({0.3f, 0.6f, -3.0f})},
               {object("icosphere", 3, material({0.6f, 0.6f, 0.3f}, glm::vec3(1.0f), 4.0f))}));
+    probes.back().ownLight = true;
 
     Probe two =
         probe("two-lights", "the ambient term added once per light", size,
@@ -85,6 +87,7 @@ std::vector<Probe> makeProbes(int size) {
               {object("icosphere", 3,
                       material({0.5f, 0.5f, 0.5f}, glm::vec3(0.4f), 16.0f, glm::vec3(0.8f)))});
     two.scene.ambient = glm::vec3(0.35f);
+    two.ownLight = true;
     probes.push_back(std::move(two));
 
     Probe grazing =

@@ -123,6 +123,24 @@ TEST(Check, AmbientConstInTheShaderIsReadBack) {
     EXPECT_NE(r.notes[0].find("(0.200, 0.200, 0.200)"), std::string::npos) << r.notes[0];
 }
 
+TEST(Check, LightFixedInTheShaderIsReadBack) {
+    // A const posFocus in SCA, multiplied by view: fitted from calibration renders; the
+    // probes that need their own light are skipped, the rest run and pass.
+    const CheckReport world = checkCase("const-light");
+    EXPECT_EQ(world.interface.find("posFocus"), nullptr);
+    EXPECT_TRUE(world.passed) << formatText(world);
+    ASSERT_FALSE(world.notes.empty());
+    EXPECT_NE(world.notes[0].find("in SCA"), std::string::npos) << world.notes[0];
+    EXPECT_EQ(probe(world, "close-light").status, ProbeStatus::Skipped);
+    EXPECT_EQ(probe(world, "plain").status, ProbeStatus::Pass);
+    // A light at the camera, in SCO, per vertex.
+    const CheckReport eye = checkCase("camera-light");
+    EXPECT_TRUE(eye.passed) << formatText(eye);
+    ASSERT_FALSE(eye.notes.empty());
+    EXPECT_NE(eye.notes[0].find("in SCO"), std::string::npos) << eye.notes[0];
+    EXPECT_EQ(eye.diagnoses[0].id, "per-vertex");
+}
+
 TEST(Check, NamesMapOverridesAndMissingNamesAreReported) {
     const CheckReport missing = checkCase("names");
     EXPECT_FALSE(missing.passed);
