@@ -160,7 +160,8 @@ CheckReport checkShaders(const fs::path& vertexFile, const fs::path& fragmentFil
                  [&](int i) {
                      return sr->render(probes[std::size_t(run[std::size_t(i)])].scene, roles,
                                        options.lightSpace);
-                 }};
+                 },
+                 {}};
     const ChildOutcome mine = runInChildren(job, options.timeoutSeconds);
     std::vector<Image> studentImages(probes.size());
     bool timedOut = false;

@@ -90,9 +90,13 @@ struct ChildJob {
     int count = 0;
     std::function<std::string()> setup;
     std::function<Image(int)> draw;
+    /// Optional: text the child sends back after setup (the active variables).
+    std::function<std::string()> describe;
 };
 struct ChildOutcome {
     std::string setupError;
+    std::string description; ///< what `describe` returned
+    bool setupTimedOut = false;
     std::vector<ChildImage> images;
 };
 ChildOutcome runInChildren(const ChildJob& job, double timeoutSeconds);

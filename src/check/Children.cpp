@@ -75,6 +75,8 @@ fs::path imagePath(const fs::path& dir, int i) {
                 _exit(EXIT_SETUP);
             }
         }
+        if (job.describe)
+            writeText(dir / "description.txt", job.describe());
         writeText(dir / "ready", "");
         for (int i = first; i < job.count; ++i)
             writePng(job.draw(i), imagePath(dir, i)); // whole or not at all
@@ -169,6 +171,8 @@ ChildOutcome runInChildren(const ChildJob& job, double timeoutSeconds) {
             next = done + 1;
         }
     }
+    if (job.describe)
+        out.description = readText(dir / "description.txt");
     std::error_code ec;
     fs::remove_all(dir, ec);
     return out;
@@ -178,9 +182,6 @@ Introspection introspect(const ProgramSource& source, double timeoutSeconds) {
     Introspection result;
     std::shared_ptr<StudentRenderer> renderer;
     ChildJob job;
-    job.count = 1;
-    // The child sends the active variables back as the pixels of a one-row "image": a name
-    // per row would do too, but this keeps the child's only output the image files.
     job.setup = [&]() -> std::string {
         try {
             renderer = std::make_shared<StudentRenderer>(source);
@@ -189,32 +190,21 @@ Introspection introspect(const ProgramSource& source, double timeoutSeconds) {
         }
         return "";
     };
-    job.draw = [&](int) {
+    job.describe = [&] {
         std::string text;
         for (bool a : {true, false})
             for (const ActiveVariable& v : a ? renderer->attributes() : renderer->uniforms())
                 text += std::string(a ? "A " : "U ") + std::to_string(v.type) + " " +
                         std::to_string(v.size) + " " + v.name + "\n";
-        Image img(int(text.size()) + 1, 1);
-        for (std::size_t i = 0; i < text.size(); ++i)
-            img.pixels[i * 4] = std::uint8_t(text[i]);
-        return img;
+        return text;
     };
     const ChildOutcome o = runInChildren(job, timeoutSeconds);
     if (!o.setupError.empty()) {
         result.error = o.setupError;
+        result.timedOut = o.setupTimedOut;
         return result;
     }
-    if (o.images[0].status != ProbeStatus::Pass || o.images[0].image.width == 0) {
-        result.timedOut = o.images[0].status == ProbeStatus::Timeout;
-        result.error = o.images[0].reason;
-        return result;
-    }
-    std::string text;
-    for (int x = 0; x < o.images[0].image.width; ++x)
-        if (char c = char(o.images[0].image.pixels[std::size_t(x) * 4]); c != 0)
-            text += c;
-    std::istringstream in(text);
+    std::istringstream in(o.description);
     std::string kind;
     ActiveVariable v;
     while (in >> kind >> v.type >> v.size) {

@@ -133,7 +133,8 @@ void fitFixed(const ProgramSource& student, const Interface& roles, const CheckO
             r = std::make_shared<StudentRenderer>(student);
             return std::string();
         },
-        [&](int i) { return r->render(scenes[std::size_t(i)], roles, options.lightSpace); }};
+        [&](int i) { return r->render(scenes[std::size_t(i)], roles, options.lightSpace); },
+        {}};
     const ChildOutcome o = runInChildren(job, options.timeoutSeconds);
     for (const ChildImage& c : o.images)
         if (c.image.width == 0)

@@ -1,5 +1,10 @@
 #version 330 core
 
+#define S acc = sin(acc * 1.37 + 0.11);
+#define S8 S S S S S S S S
+#define S64 S8 S8 S8 S8 S8 S8 S8 S8
+#define S512 S64 S64 S64 S64 S64 S64 S64 S64
+
 in vec3 NSCO;
 in vec4 VSCO;
 in vec3 fmatamb;
@@ -46,9 +51,13 @@ void main()
     vec4 focusSCO = view * vec4(posFocus, 1.0);
     vec3 L = normalize(focusSCO.xyz - VSCO.xyz);
     FragColor = vec4(Ambient() + Difus(NSCO_norm, L, If) + Especular(NSCO_norm, L, VSCO, If), 1);
-    // Oops: the loop never ends (i stays in 0..999)
+    // Oops: the loop never ends (i stays in 0..999). Each turn is made dear because
+    // llvmpipe was seen to cut runaway loops short: there a probe takes minutes.
+    float acc = fmatshin;
     int i = int(fmatshin);
-    while (i >= 0)
+    while (i >= 0) {
+        S512
         i = (i * 7 + 1) % 1000;
-    FragColor.r += float(i);
+    }
+    FragColor.r += fract(acc) * 1e-3 + float(i);
 }
