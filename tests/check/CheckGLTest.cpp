@@ -1,10 +1,14 @@
 // llum check on student-style shader pairs written for the tests (tests/data/check/<case>):
 // the correct ones pass, each mistake is named. Every GL call runs in llum check's child
 // processes; this process makes no context.
+#include "check/CheckInternal.h"
 #include "llum/Check.h"
 #include "llum/Error.h"
 
 #include <gtest/gtest.h>
+
+#include <signal.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -195,4 +199,43 @@ TEST(Check, UnreadableFileThrows) {
     EXPECT_THROW(
         checkShaders(caseDir("nope") / "student.vert", caseDir("phong") / "student.frag", {}),
         llum::IoError);
+}
+
+TEST(CheckChildren, CrashAndHangCostOnlyTheirImage) {
+    // The isolation itself: image 1 crashes its child, image 2 hangs in it; the others come
+    // back from fresh children.
+    llum::check::ChildJob job;
+    job.count = 4;
+    job.setup = [] { return std::string(); };
+    job.draw = [](int i) {
+        if (i == 1)
+            kill(getpid(), SIGKILL); // as the driver dying would (no core file)
+        if (i == 2)
+            for (;;)
+                pause();
+        return llum::Image(4, 4);
+    };
+    const auto start = std::chrono::steady_clock::now();
+    const llum::check::ChildOutcome o = llum::check::runInChildren(job, 0.5);
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+              20.0);
+    ASSERT_EQ(o.images.size(), 4u);
+    EXPECT_TRUE(o.setupError.empty()) << o.setupError;
+    EXPECT_EQ(o.images[0].status, ProbeStatus::Pass);
+    EXPECT_EQ(o.images[0].image.width, 4);
+    EXPECT_EQ(o.images[1].status, ProbeStatus::Crashed);
+    EXPECT_NE(o.images[1].reason.find("signal 9"), std::string::npos) << o.images[1].reason;
+    EXPECT_EQ(o.images[2].status, ProbeStatus::Timeout);
+    EXPECT_EQ(o.images[3].status, ProbeStatus::Pass);
+    EXPECT_EQ(o.images[3].image.width, 4);
+}
+
+TEST(CheckChildren, SetupErrorStopsTheJob) {
+    llum::check::ChildJob job;
+    job.count = 2;
+    job.setup = [] { return std::string("student.frag:3: error: nope"); };
+    job.draw = [](int) { return llum::Image(4, 4); };
+    const llum::check::ChildOutcome o = llum::check::runInChildren(job, 5.0);
+    EXPECT_EQ(o.setupError, "student.frag:3: error: nope");
+    EXPECT_EQ(o.images[0].image.width, 0);
 }
