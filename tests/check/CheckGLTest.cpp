@@ -1,9 +1,12 @@
 // llum check on student-style shader pairs written for the tests (tests/data/check/<case>):
 // the correct ones pass, each mistake is named. Every GL call runs in llum check's child
 // processes; this process makes no context.
+#include "Tolerance.h"
 #include "check/CheckInternal.h"
 #include "llum/Check.h"
 #include "llum/Error.h"
+#include "llum/GlRenderer.h"
+#include "llum/ImageCompare.h"
 
 #include <gtest/gtest.h>
 
@@ -13,6 +16,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <memory>
 
 namespace fs = std::filesystem;
 using namespace llum::check;
@@ -238,4 +242,48 @@ TEST(CheckChildren, SetupErrorStopsTheJob) {
     const llum::check::ChildOutcome o = llum::check::runInChildren(job, 5.0);
     EXPECT_EQ(o.setupError, "student.frag:3: error: nope");
     EXPECT_EQ(o.images[0].image.width, 0);
+}
+
+TEST(CheckVariants, UnmutatedVariantsDrawWhatGlRendererDraws) {
+    // shaders/check/ without a MUT_* define is SPEC §2: per vertex as gouraud, per fragment as
+    // phong, on every probe, through the same binding as a student's program.
+    const std::vector<llum::check::Probe> probes = llum::check::makeProbes(64);
+    const std::vector<Variant> variants = makeVariants(4);
+    std::vector<const Variant*> references;
+    for (const Variant& v : variants)
+        if (v.mutation.empty())
+            references.push_back(&v);
+    ASSERT_EQ(references.size(), 2u);
+    std::unique_ptr<llum::GlRenderer> gl;
+    llum::check::ChildJob job;
+    job.count = int(probes.size()) * 4;
+    job.setup = [&] {
+        gl = std::make_unique<llum::GlRenderer>(llum::UseCurrentContext{});
+        return std::string();
+    };
+    job.draw = [&](int i) {
+        llum::Scene scene = probes[std::size_t(i / 4)].scene;
+        const bool perVertex = (i % 4) / 2 == 1;
+        if (i % 2 == 0) {
+            scene.shading = perVertex ? llum::Shading::Gouraud : llum::Shading::Phong;
+            return gl->render(scene);
+        }
+        llum::check::StudentRenderer r(
+            variantSource(*references[perVertex ? 1 : 0], LightSpace::World));
+        const Interface roles = mapInterface(r.attributes(), r.uniforms(), {});
+        return r.render(scene, roles, LightSpace::World);
+    };
+    const llum::check::ChildOutcome o = llum::check::runInChildren(job, 60.0);
+    ASSERT_TRUE(o.setupError.empty()) << o.setupError;
+    ASSERT_FALSE(references[0]->perVertex);
+    for (int i = 0; i < job.count; i += 2) {
+        SCOPED_TRACE(probes[std::size_t(i / 4)].id + (i % 4 ? " per vertex" : " per fragment"));
+        ASSERT_EQ(o.images[std::size_t(i)].status, ProbeStatus::Pass);
+        ASSERT_EQ(o.images[std::size_t(i + 1)].status, ProbeStatus::Pass);
+        const llum::ImageComparison c =
+            llum::compareImages(o.images[std::size_t(i + 1)].image, o.images[std::size_t(i)].image,
+                                llum::test::IMAGE_MAX_DIFF);
+        EXPECT_TRUE(c.passes(llum::test::IMAGE_MAX_FRACTION, llum::test::IMAGE_HARD_MAX_DIFF))
+            << "max " << c.maxDiff << ", over " << c.fractionOver;
+    }
 }
