@@ -19,6 +19,7 @@ add_executable(llum_cli
   lecture/Figures.cpp
   lecture/Experiments.cpp
   lecture/Sweep.cpp
+  CheckCommand.cpp
 )
 find_package(ZLIB REQUIRED)
 target_include_directories(llum_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -18,6 +18,7 @@ void addCompareCommand(CLI::App& app, Action& run);
 void addExplainCommand(CLI::App& app, Action& run);
 void addFiguresCommand(CLI::App& app, Action& run);
 void addExperimentCommand(CLI::App& app, Action& run);
+void addCheckCommand(CLI::App& app, Action& run);
 #ifdef LLUM_HAS_VIEWER
 void addViewCommand(CLI::App& app, Action& run);
 #endif

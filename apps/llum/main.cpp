@@ -68,12 +68,14 @@ int main(int argc, char** argv) {
     llum::cli::addExplainCommand(app, run);
     llum::cli::addFiguresCommand(app, run);
     llum::cli::addExperimentCommand(app, run);
+    llum::cli::addCheckCommand(app, run);
 #ifdef LLUM_HAS_VIEWER
     llum::cli::addViewCommand(app, run);
     const char* commands =
-        "render, compare, explain, normals, bench, demo, figures, experiment, view";
+        "render, compare, explain, check, normals, bench, demo, figures, experiment, view";
 #else
-    const char* commands = "render, compare, explain, normals, bench, demo, figures, experiment";
+    const char* commands =
+        "render, compare, explain, check, normals, bench, demo, figures, experiment";
 #endif
     const auto known = [&app](const char* name) {
         for (const CLI::App* sub : app.get_subcommands({}))

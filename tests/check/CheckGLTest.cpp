@@ -1,0 +1,289 @@
+// llum check on student-style shader pairs written for the tests (tests/data/check/<case>):
+// the correct ones pass, each mistake is named. Every GL call runs in llum check's child
+// processes; this process makes no context.
+#include "Tolerance.h"
+#include "check/CheckInternal.h"
+#include "llum/Check.h"
+#include "llum/Error.h"
+#include "llum/GlRenderer.h"
+#include "llum/ImageCompare.h"
+
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <memory>
+
+namespace fs = std::filesystem;
+using namespace llum::check;
+
+namespace {
+
+fs::path caseDir(const std::string& name) {
+    return fs::path(LLUM_TEST_DATA_DIR) / "check" / name;
+}
+
+CheckReport checkCase(const std::string& name, CheckOptions options = {}) {
+    options.outDir = fs::path(LLUM_TEST_OUT_DIR) / "check" / name;
+    return checkShaders(caseDir(name) / "student.vert", caseDir(name) / "student.frag", options);
+}
+
+std::vector<std::string> ids(const CheckReport& r) {
+    std::vector<std::string> out;
+    for (const Diagnosis& d : r.diagnoses)
+        out.push_back(d.id);
+    return out;
+}
+
+const Diagnosis* diagnosis(const CheckReport& r, const std::string& id) {
+    for (const Diagnosis& d : r.diagnoses)
+        if (d.id == id)
+            return &d;
+    return nullptr;
+}
+
+const ProbeResult& probe(const CheckReport& r, const std::string& id) {
+    for (const ProbeResult& p : r.probes)
+        if (p.probe == id)
+            return p;
+    throw std::runtime_error("no probe " + id);
+}
+
+// A mistake is named, with the place the lighting is computed, and confidently.
+void expectDiagnosis(const std::string& name, const std::string& where, const std::string& id) {
+    SCOPED_TRACE(name);
+    const CheckReport r = checkCase(name);
+    ASSERT_TRUE(r.compiled) << r.compileError;
+    EXPECT_FALSE(r.passed) << formatText(r);
+    const std::vector<std::string> got = ids(r);
+    ASSERT_GE(got.size(), 2u) << formatText(r);
+    EXPECT_EQ(got[0], where) << formatText(r);
+    EXPECT_EQ(got[1], id) << formatText(r);
+    EXPECT_GT(r.diagnoses[1].confidence, 0.2) << formatText(r);
+}
+
+} // namespace
+
+TEST(Check, CorrectGouraudPasses) {
+    // Proj/View capitalised, colFocus, posFocus a vec4: found by synonyms and type.
+    const CheckReport r = checkCase("gouraud");
+    ASSERT_TRUE(r.compiled) << r.compileError;
+    EXPECT_TRUE(r.passed) << formatText(r);
+    ASSERT_EQ(ids(r), std::vector<std::string>{"per-vertex"}) << formatText(r);
+    EXPECT_GT(r.diagnoses[0].confidence, 0.5);
+    EXPECT_EQ(r.interface.find("proj")->variable.name, "Proj");
+    EXPECT_EQ(r.interface.find("If")->variable.name, "colFocus");
+    EXPECT_EQ(probe(r, "two-lights").status, ProbeStatus::Skipped);
+    EXPECT_NE(probe(r, "two-lights").reason.find("one"), std::string::npos);
+    EXPECT_TRUE(fs::exists(probe(r, "plain").diffImage));
+}
+
+TEST(Check, CorrectPhongPasses) {
+    const CheckReport r = checkCase("phong");
+    EXPECT_TRUE(r.passed) << formatText(r);
+    ASSERT_EQ(ids(r), std::vector<std::string>{"per-fragment"}) << formatText(r);
+    EXPECT_GT(r.diagnoses[0].confidence, 0.5);
+    EXPECT_NE(formatText(r).find("as the lecture's FS version"), std::string::npos);
+}
+
+TEST(Check, CorrectPhongWithALightArrayPassesTheTwoLightProbe) {
+    const CheckReport r = checkCase("phong-lights");
+    EXPECT_TRUE(r.passed) << formatText(r);
+    EXPECT_EQ(probe(r, "two-lights").status, ProbeStatus::Pass) << formatText(r);
+    EXPECT_EQ(r.interface.lightSlots(), 4);
+    ASSERT_NE(r.interface.find("numLights"), nullptr);
+}
+
+TEST(Check, LightNotInEyeSpace) {
+    expectDiagnosis("light-not-in-eye-space", "per-fragment", "light-not-in-eye-space");
+    expectDiagnosis("gouraud-light-not-in-eye-space", "per-vertex", "light-not-in-eye-space");
+}
+
+TEST(Check, NormalMatrix) {
+    expectDiagnosis("normal-matrix", "per-vertex", "normal-matrix");
+}
+
+TEST(Check, NormalNotRenormalized) {
+    expectDiagnosis("normal-not-renormalized", "per-fragment", "normal-not-renormalized");
+}
+
+TEST(Check, SpecularWithoutGate) {
+    expectDiagnosis("specular-without-gate", "per-fragment", "specular-without-gate");
+}
+
+TEST(Check, AmbientPerLight) {
+    expectDiagnosis("ambient-per-light", "per-fragment", "ambient-per-light");
+}
+
+TEST(Check, WrongFormula) {
+    expectDiagnosis("wrong-formula", "per-fragment", "wrong-formula");
+}
+
+TEST(Check, AmbientConstInTheShaderIsReadBack) {
+    const CheckReport r = checkCase("const-ambient");
+    EXPECT_EQ(r.interface.find("Ia"), nullptr);
+    EXPECT_TRUE(r.passed) << formatText(r);
+    ASSERT_FALSE(r.notes.empty());
+    EXPECT_NE(r.notes[0].find("(0.200, 0.200, 0.200)"), std::string::npos) << r.notes[0];
+}
+
+TEST(Check, LightFixedInTheShaderIsReadBack) {
+    // A const posFocus in SCA, multiplied by view: fitted from calibration renders; the
+    // probes that need their own light are skipped, the rest run and pass.
+    const CheckReport world = checkCase("const-light");
+    EXPECT_EQ(world.interface.find("posFocus"), nullptr);
+    EXPECT_TRUE(world.passed) << formatText(world);
+    ASSERT_FALSE(world.notes.empty());
+    EXPECT_NE(world.notes[0].find("in SCA"), std::string::npos) << world.notes[0];
+    EXPECT_EQ(probe(world, "close-light").status, ProbeStatus::Skipped);
+    EXPECT_EQ(probe(world, "plain").status, ProbeStatus::Pass);
+    // A light at the camera, in SCO, per vertex.
+    const CheckReport eye = checkCase("camera-light");
+    EXPECT_TRUE(eye.passed) << formatText(eye);
+    ASSERT_FALSE(eye.notes.empty());
+    EXPECT_NE(eye.notes[0].find("in SCO"), std::string::npos) << eye.notes[0];
+    EXPECT_EQ(eye.diagnoses[0].id, "per-vertex");
+}
+
+TEST(Check, NamesMapOverridesAndMissingNamesAreReported) {
+    const CheckReport missing = checkCase("names");
+    EXPECT_FALSE(missing.passed);
+    EXPECT_NE(
+        std::find(missing.interface.missing.begin(), missing.interface.missing.end(), "posFocus"),
+        missing.interface.missing.end());
+    EXPECT_EQ(probe(missing, "plain").status, ProbeStatus::Skipped);
+    EXPECT_NE(formatText(missing).find("uniform elMeuFocus (vec3)"), std::string::npos);
+
+    CheckOptions o;
+    o.names = readNamesFile(caseDir("names") / "names.json");
+    const CheckReport r = checkCase("names", o);
+    EXPECT_TRUE(r.passed) << formatText(r);
+    EXPECT_TRUE(r.interface.find("posFocus")->fromNames);
+}
+
+TEST(Check, EyeSpaceLightOption) {
+    // Told the light comes in SCO, the lecture's shader (which multiplies it by view again)
+    // is one mistake away from the reference.
+    CheckOptions o;
+    o.lightSpace = LightSpace::Eye;
+    const CheckReport r = checkCase("phong", o);
+    EXPECT_FALSE(r.passed);
+    EXPECT_NE(diagnosis(r, "light-not-in-eye-space"), nullptr) << formatText(r);
+    const CheckReport ok = checkCase("light-not-in-eye-space", o);
+    EXPECT_TRUE(ok.passed) << formatText(ok);
+}
+
+TEST(Check, CompileErrorNamesTheFileAndLine) {
+    const CheckReport r = checkCase("compile-error");
+    EXPECT_FALSE(r.compiled);
+    EXPECT_FALSE(r.passed);
+    EXPECT_NE(r.compileError.find("student.frag:13"), std::string::npos) << r.compileError;
+    ASSERT_EQ(ids(r), std::vector<std::string>{"compile-error"});
+}
+
+TEST(Check, InfiniteLoopTimesOutWithoutHanging) {
+    const auto start = std::chrono::steady_clock::now();
+    CheckOptions o;
+    o.timeoutSeconds = 1.0;
+    const CheckReport r = checkCase("infinite-loop", o);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_LT(seconds, 60.0);
+    EXPECT_FALSE(r.passed);
+    EXPECT_EQ(probe(r, "plain").status, ProbeStatus::Timeout) << formatText(r);
+    EXPECT_NE(probe(r, "plain").reason.find("timed out"), std::string::npos);
+    EXPECT_NE(diagnosis(r, "timeout"), nullptr) << formatText(r);
+}
+
+TEST(Check, UnreadableFileThrows) {
+    EXPECT_THROW(
+        checkShaders(caseDir("nope") / "student.vert", caseDir("phong") / "student.frag", {}),
+        llum::IoError);
+}
+
+TEST(CheckChildren, CrashAndHangCostOnlyTheirImage) {
+    // The isolation itself: image 1 crashes its child, image 2 hangs in it; the others come
+    // back from fresh children.
+    llum::check::ChildJob job;
+    job.count = 4;
+    job.setup = [] { return std::string(); };
+    job.draw = [](int i) {
+        if (i == 1)
+            kill(getpid(), SIGKILL); // as the driver dying would (no core file)
+        if (i == 2)
+            for (;;)
+                pause();
+        return llum::Image(4, 4);
+    };
+    const auto start = std::chrono::steady_clock::now();
+    const llum::check::ChildOutcome o = llum::check::runInChildren(job, 0.5);
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+              20.0);
+    ASSERT_EQ(o.images.size(), 4u);
+    EXPECT_TRUE(o.setupError.empty()) << o.setupError;
+    EXPECT_EQ(o.images[0].status, ProbeStatus::Pass);
+    EXPECT_EQ(o.images[0].image.width, 4);
+    EXPECT_EQ(o.images[1].status, ProbeStatus::Crashed);
+    EXPECT_NE(o.images[1].reason.find("signal 9"), std::string::npos) << o.images[1].reason;
+    EXPECT_EQ(o.images[2].status, ProbeStatus::Timeout);
+    EXPECT_EQ(o.images[3].status, ProbeStatus::Pass);
+    EXPECT_EQ(o.images[3].image.width, 4);
+}
+
+TEST(CheckChildren, SetupErrorStopsTheJob) {
+    llum::check::ChildJob job;
+    job.count = 2;
+    job.setup = [] { return std::string("student.frag:3: error: nope"); };
+    job.draw = [](int) { return llum::Image(4, 4); };
+    const llum::check::ChildOutcome o = llum::check::runInChildren(job, 5.0);
+    EXPECT_EQ(o.setupError, "student.frag:3: error: nope");
+    EXPECT_EQ(o.images[0].image.width, 0);
+}
+
+TEST(CheckVariants, UnmutatedVariantsDrawWhatGlRendererDraws) {
+    // shaders/check/ without a MUT_* define is SPEC §2: per vertex as gouraud, per fragment as
+    // phong, on every probe, through the same binding as a student's program.
+    const std::vector<llum::check::Probe> probes = llum::check::makeProbes(64);
+    const std::vector<Variant> variants = makeVariants(4);
+    std::vector<const Variant*> references;
+    for (const Variant& v : variants)
+        if (v.mutation.empty())
+            references.push_back(&v);
+    ASSERT_EQ(references.size(), 2u);
+    std::unique_ptr<llum::GlRenderer> gl;
+    llum::check::ChildJob job;
+    job.count = int(probes.size()) * 4;
+    job.setup = [&] {
+        gl = std::make_unique<llum::GlRenderer>(llum::UseCurrentContext{});
+        return std::string();
+    };
+    job.draw = [&](int i) {
+        llum::Scene scene = probes[std::size_t(i / 4)].scene;
+        const bool perVertex = (i % 4) / 2 == 1;
+        if (i % 2 == 0) {
+            scene.shading = perVertex ? llum::Shading::Gouraud : llum::Shading::Phong;
+            return gl->render(scene);
+        }
+        llum::check::StudentRenderer r(
+            variantSource(*references[perVertex ? 1 : 0], LightSpace::World));
+        const Interface roles = mapInterface(r.attributes(), r.uniforms(), {});
+        return r.render(scene, roles, LightSpace::World);
+    };
+    const llum::check::ChildOutcome o = llum::check::runInChildren(job, 60.0);
+    ASSERT_TRUE(o.setupError.empty()) << o.setupError;
+    ASSERT_FALSE(references[0]->perVertex);
+    for (int i = 0; i < job.count; i += 2) {
+        SCOPED_TRACE(probes[std::size_t(i / 4)].id + (i % 4 ? " per vertex" : " per fragment"));
+        ASSERT_EQ(o.images[std::size_t(i)].status, ProbeStatus::Pass);
+        ASSERT_EQ(o.images[std::size_t(i + 1)].status, ProbeStatus::Pass);
+        const llum::ImageComparison c =
+            llum::compareImages(o.images[std::size_t(i + 1)].image, o.images[std::size_t(i)].image,
+                                llum::test::IMAGE_MAX_DIFF);
+        EXPECT_TRUE(c.passes(llum::test::IMAGE_MAX_FRACTION, llum::test::IMAGE_HARD_MAX_DIFF))
+            << "max " << c.maxDiff << ", over " << c.fractionOver;
+    }
+}
