@@ -1,7 +1,12 @@
 #!/usr/bin/env bash
-# The whole test suite built with AddressSanitizer + UndefinedBehaviorSanitizer (GCC), with
-# LeakSanitizer suppressions limited to the Mesa driver's and LLVM's modules
-# (tests/lsan.supp); then valgrind memcheck on the geometry tests of the normal build.
+# The whole test suite built with AddressSanitizer + UndefinedBehaviorSanitizer (GCC), then
+# valgrind memcheck on the geometry tests of the normal build.
+#
+# LeakSanitizer runs on every test that makes no OpenGL context, with suppressions limited to
+# the Mesa driver's and LLVM's modules (tests/lsan.supp). The tests that make a context (the
+# *GLTest ones, and CliTest, whose llum processes render) run with leak detection off: Mesa
+# leaves two 56-byte blocks per process whose allocation stack ends in JIT-compiled code, with
+# no module a suppression could name. Address and undefined-behaviour checks stay on there.
 #
 #   scripts/sanitize.sh [ctest args...]
 set -euo pipefail
@@ -11,10 +16,13 @@ ASAN_DIR=${ASAN_DIR:-build-asan}
 cmake -S . -B "$ASAN_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DLLUM_SANITIZE=address,undefined > "$ASAN_DIR.configure.log" 2>&1 || { cat "$ASAN_DIR.configure.log"; exit 1; }
 cmake --build "$ASAN_DIR" -j "$(nproc)"
-export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1
 export LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-ctest --test-dir "$ASAN_DIR" --output-on-failure -j "$(nproc)" "$@"
+GL_TESTS='GLTest|^CliTest\.'
+ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1 \
+  ctest --test-dir "$ASAN_DIR" --output-on-failure -j "$(nproc)" -E "$GL_TESTS" "$@"
+ASAN_OPTIONS=detect_leaks=0:strict_string_checks=1 \
+  ctest --test-dir "$ASAN_DIR" --output-on-failure -j "$(nproc)" -R "$GL_TESTS" "$@"
 
 # valgrind memcheck on the geometry tests (no GL: valgrind and llvmpipe's JIT don't mix well)
 BUILD_DIR=${BUILD_DIR:-build}
