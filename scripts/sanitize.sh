@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The whole test suite built with AddressSanitizer + UndefinedBehaviorSanitizer (GCC), then
-# valgrind memcheck on the geometry tests of the normal build.
+# valgrind memcheck on the geometry and CPU renderer tests of the normal build.
 #
 # LeakSanitizer runs on every test that makes no OpenGL context, with suppressions limited to
 # the Mesa driver's and LLVM's modules (tests/lsan.supp). The tests that make a context (the
@@ -24,9 +24,13 @@ ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1 \
 ASAN_OPTIONS=detect_leaks=0:strict_string_checks=1 \
   ctest --test-dir "$ASAN_DIR" --output-on-failure -j "$(nproc)" -R "$GL_TESTS" "$@"
 
-# valgrind memcheck on the geometry tests (no GL: valgrind and llvmpipe's JIT don't mix well)
+# valgrind memcheck on the geometry and CPU renderer tests of the normal build (no GL there:
+# valgrind and llvmpipe's JIT do not mix well).
 BUILD_DIR=${BUILD_DIR:-build}
-if [ -x "$BUILD_DIR/tests/MeshTest" ] && command -v valgrind > /dev/null; then
-  valgrind --quiet --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite \
-    "$BUILD_DIR/tests/MeshTest" --gtest_brief=1
-fi
+for t in MeshTest SoftTest; do
+  if [ -x "$BUILD_DIR/tests/$t" ] && command -v valgrind > /dev/null; then
+    echo "== valgrind memcheck: $t"
+    valgrind --quiet --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite \
+      "$BUILD_DIR/tests/$t" --gtest_brief=1
+  fi
+done
