@@ -45,6 +45,7 @@ seed PngReadFuzz docs/images/*.png $models/ReferenceImages/**/*.png
 seed_models tests/data/*.{obj,ply,stl,off} $models/{OBJ,PLY,STL,OFF,3DS}/*.* $models/glTF2/**/*.{gltf,glb}
 
 mkdir -p "$FUZZ_DIR/crashes"
+export LSAN_OPTIONS=suppressions=$PWD/fuzz/lsan.supp:print_suppressions=0
 status=0
 for t in "${targets[@]}"; do
   echo "== $t: ${seconds}s"

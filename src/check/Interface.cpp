@@ -131,7 +131,9 @@ Interface mapInterface(const std::vector<ActiveVariable>& attributes,
                        const std::map<std::string, std::string>& names) {
     Interface out;
     std::vector<bool> usedA(attributes.size()), usedU(uniforms.size());
-    for (const auto& [role, name] : names) {
+    for (const auto& entry : names) {
+        const std::string& role = entry.first; // a plain reference: clang 14 cannot capture
+                                               // a structured binding
         const bool known = std::any_of(roles().begin(), roles().end(),
                                        [&](const Role& r) { return role == r.name; });
         if (!known)

@@ -1,6 +1,7 @@
 #include "llum/AtomicFile.h"
 #include "llum/Error.h"
 #include "llum/Image.h"
+#include "llum/Scene.h"
 
 // Debian's libstb carries the implementations: only the declarations are included here.
 #include <stb_image.h>
@@ -48,6 +49,13 @@ Image readPng(const std::filesystem::path& path) {
         throw IoError(path.string() + ": cannot read image: the file is too large");
 
     int w = 0, h = 0, channels = 0;
+    // The header's size first: a few bytes may claim a 16M x 16M image.
+    if (stbi_info_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()),
+                              static_cast<int>(bytes.size()), &w, &h, &channels) &&
+        static_cast<long long>(w) * h > MAX_IMAGE_PIXELS)
+        throw IoError(path.string() + ": cannot read image: " + std::to_string(w) + "x" +
+                      std::to_string(h) + " is more than llum reads (" +
+                      std::to_string(MAX_IMAGE_PIXELS) + " pixels)");
     std::unique_ptr<stbi_uc, void (*)(void*)> data(
         stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()),
                               static_cast<int>(bytes.size()), &w, &h, &channels, 4),

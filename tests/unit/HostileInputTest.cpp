@@ -144,3 +144,23 @@ TEST(HostileInput, IndicesOutOfRangeAreErrorsNotCrashes) {
         EXPECT_NE(e.find("range.obj"), std::string::npos) << face << ": " << e;
     }
 }
+
+TEST(HostileInput, InputsTheFuzzersFoundAreReadOrRefusedCleanly) {
+    // tests/data/fuzz/: each input a fuzz run stopped on. assimp-3ds-leak.3ds made Assimp
+    // leak (its bug, suppressed in the fuzz runs); llum must give a mesh or one llum::Error.
+    const fs::path dir = fs::path(LLUM_TEST_DATA_DIR) / "fuzz";
+    int inputs = 0;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+        ++inputs;
+        try {
+            ImportedModel m = importModel(entry.path());
+            computeVertexNormals(m.mesh, Weighting::Uniform);
+            expectFiniteUnitNormals(m.mesh);
+        } catch (const Error& e) {
+            EXPECT_NE(std::string(e.what()).find(entry.path().filename().string()),
+                      std::string::npos)
+                << e.what();
+        }
+    }
+    EXPECT_GE(inputs, 1);
+}
