@@ -46,6 +46,9 @@ seed_models tests/data/*.{obj,ply,stl,off} $models/{OBJ,PLY,STL,OFF,3DS}/*.* $mo
 
 mkdir -p "$FUZZ_DIR/crashes"
 export LSAN_OPTIONS=suppressions=$PWD/fuzz/lsan.supp:print_suppressions=0
+# Assimp reads in a child process; one that loops is killed after this many seconds (below
+# libFuzzer's -timeout, so a looping Assimp is an error, not a fuzzer timeout).
+export LLUM_IMPORT_TIMEOUT=5
 status=0
 for t in "${targets[@]}"; do
   echo "== $t: ${seconds}s"

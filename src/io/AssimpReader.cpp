@@ -7,11 +7,15 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -107,7 +111,8 @@ namespace {
 template <class T> void put(std::string& out, const std::vector<T>& v) {
     const std::uint64_t n = v.size();
     out.append(reinterpret_cast<const char*>(&n), sizeof n);
-    out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+    if (!v.empty())
+        out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
 }
 
 template <class T> bool take(const std::string& in, std::size_t& at, std::vector<T>& v) {
@@ -119,7 +124,8 @@ template <class T> bool take(const std::string& in, std::size_t& at, std::vector
     if (n > (in.size() - at) / sizeof(T))
         return false;
     v.resize(n);
-    std::memcpy(v.data(), in.data() + at, n * sizeof(T));
+    if (n > 0)
+        std::memcpy(v.data(), in.data() + at, n * sizeof(T));
     at += n * sizeof(T);
     return true;
 }
@@ -154,6 +160,10 @@ ImportedModel readWithAssimp(const std::filesystem::path& path) {
     }
     if (child == 0) {
         ::close(fds[0]);
+        // Die of a crash as the signal says (no sanitizer or fuzzer handler inherited from
+        // the parent), so the parent can tell.
+        for (int sig : {SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT})
+            std::signal(sig, SIG_DFL);
         std::string out;
         try {
             const ImportedModel m = readWithAssimpHere(path);
@@ -174,9 +184,26 @@ ImportedModel readWithAssimp(const std::filesystem::path& path) {
         _exit(writeAll(fds[1], out) ? 0 : 3);
     }
     ::close(fds[1]);
+    // A file that sends Assimp into an endless loop must not stop llum: the child gets
+    // LLUM_IMPORT_TIMEOUT seconds (default 300).
+    const char* limitText = std::getenv("LLUM_IMPORT_TIMEOUT");
+    const int limitSeconds = limitText != nullptr ? std::max(1, std::atoi(limitText)) : 300;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(limitSeconds);
     std::string in;
     char buf[1 << 16];
+    bool timedOut = false;
     for (;;) {
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+            deadline - std::chrono::steady_clock::now());
+        pollfd p{fds[0], POLLIN, 0};
+        const int ready = left.count() > 0 ? ::poll(&p, 1, int(left.count())) : 0;
+        if (ready < 0 && errno == EINTR)
+            continue;
+        if (ready == 0) {
+            timedOut = true;
+            ::kill(child, SIGKILL);
+            break;
+        }
         const ssize_t n = ::read(fds[0], buf, sizeof buf);
         if (n < 0 && errno == EINTR)
             continue;
@@ -188,6 +215,9 @@ ImportedModel readWithAssimp(const std::filesystem::path& path) {
     int status = 0;
     while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
     }
+    if (timedOut)
+        throw ParseError(name + ": cannot import: the importer (Assimp) took more than " +
+                         std::to_string(limitSeconds) + " s (LLUM_IMPORT_TIMEOUT)");
     if (WIFSIGNALED(status))
         throw ParseError(name + ": cannot import: the importer (Assimp) crashed on this file (" +
                          strsignal(WTERMSIG(status)) + "); the file is malformed");

@@ -164,3 +164,24 @@ TEST(HostileInput, InputsTheFuzzersFoundAreReadOrRefusedCleanly) {
     }
     EXPECT_GE(inputs, 1);
 }
+
+TEST(HostileInput, AFileThatSendsAssimpIntoAnEndlessLoopIsAnErrorNotAHang) {
+    // Found by ModelImportFuzz: Assimp 5.2 never returns on this ASCII PLY. Assimp reads in a
+    // child process that is killed after LLUM_IMPORT_TIMEOUT seconds.
+    setenv("LLUM_IMPORT_TIMEOUT", "2", 1);
+    const std::string e =
+        importError(fs::path(LLUM_TEST_DATA_DIR) / "fuzz-hang" / "assimp-ply-hang.ply");
+    unsetenv("LLUM_IMPORT_TIMEOUT");
+    EXPECT_NE(
+        e.find("assimp-ply-hang.ply: cannot import: the importer (Assimp) took more than 2 s"),
+        std::string::npos)
+        << e;
+}
+
+TEST(HostileInput, AFileThatCrashesAssimpIsAnErrorNotACrash) {
+    const std::string e =
+        importError(fs::path(LLUM_TEST_DATA_DIR) / "fuzz" / "assimp-ply-segv.ply");
+    EXPECT_NE(e.find("assimp-ply-segv.ply: cannot import: the importer (Assimp) crashed"),
+              std::string::npos)
+        << e;
+}
