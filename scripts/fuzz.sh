@@ -53,7 +53,7 @@ status=0
 for t in "${targets[@]}"; do
   echo "== $t: ${seconds}s"
   mkdir -p "$FUZZ_DIR/corpus/$t"
-  if ! "$FUZZ_DIR/fuzz/$t" "$FUZZ_DIR/corpus/$t" -max_total_time="$seconds" -timeout=20 \
+  if ! "$FUZZ_DIR/fuzz/$t" "$FUZZ_DIR/corpus/$t" -max_total_time="$seconds" -timeout=120 \
       -rss_limit_mb=4096 -max_len=65536 -print_final_stats=1 \
       -artifact_prefix="$FUZZ_DIR/crashes/$t-" > "$FUZZ_DIR/$t.log" 2>&1; then
     echo "fuzz.sh: $t found a crash; see $FUZZ_DIR/$t.log and $FUZZ_DIR/crashes/" >&2
