@@ -39,6 +39,7 @@ add_library(llum
   io/DeclaredCounts.cpp
   io/ObjReader.cpp
   io/AssimpReader.cpp
+  io/ImportChild.cpp
   io/ObjExport.cpp
   gl/Context.cpp
   gl/Program.cpp
@@ -70,6 +71,18 @@ target_link_libraries(llum
           OpenGL::EGL PkgConfig::EPOXY PkgConfig::STB Threads::Threads)
 target_compile_options(llum PRIVATE -Wall -Wextra -Wpedantic)
 set_target_properties(llum PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# llum-import: Assimp in a child process of its own (src/io/ImportChild.cpp says why). Built
+# beside `llum`, installed in libexec; the library looks for it there (and LLUM_IMPORTER).
+add_executable(llum_import io/ImporterMain.cpp)
+set_target_properties(llum_import PROPERTIES OUTPUT_NAME llum-import
+  RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_include_directories(llum_import PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/io)
+target_link_libraries(llum_import PRIVATE llum)
+target_compile_options(llum_import PRIVATE -Wall -Wextra -Wpedantic)
+set_source_files_properties(io/ImportChild.cpp PROPERTIES COMPILE_DEFINITIONS
+  "LLUM_IMPORTER_BUILT=\"${PROJECT_BINARY_DIR}/llum-import\";LLUM_IMPORTER_INSTALLED=\"${CMAKE_INSTALL_FULL_LIBEXECDIR}/llum/llum-import\"")
+install(TARGETS llum_import RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/llum)
 
 install(TARGETS llum EXPORT llumTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -11,6 +11,7 @@ set(LLUM_TEST_ENV
 function(llum_add_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE llum::llum GTest::gtest GTest::gtest_main)
+  add_dependencies(${name} llum_import) # model imports run it
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
   target_compile_definitions(${name} PRIVATE
     LLUM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -27,6 +27,7 @@ set_target_properties(llum_cli PROPERTIES OUTPUT_NAME llum RUNTIME_OUTPUT_DIRECT
 target_link_libraries(llum_cli PRIVATE llum::llum CLI11::CLI11 nlohmann_json::nlohmann_json
   PkgConfig::STB ZLIB::ZLIB)
 target_compile_options(llum_cli PRIVATE -Wall -Wextra)
+add_dependencies(llum_cli llum_import) # reads models with Assimp through it
 if(LLUM_BUILD_VIEWER)
   target_sources(llum_cli PRIVATE ViewCommand.cpp)
   target_compile_definitions(llum_cli PRIVATE LLUM_HAS_VIEWER)

@@ -15,8 +15,20 @@ namespace llum::io {
 ImportedModel readObj(const std::filesystem::path& path);
 
 /// Every other format through Assimp (triangulated, node transforms applied, points and lines
-/// dropped, no normals generated). Throws ParseError naming the file.
+/// dropped, no normals generated), read by the `llum-import` program in a child process
+/// (ImportChild.cpp): a crash or an endless loop of Assimp's is an error naming the file.
+/// Throws ParseError naming the file.
 ImportedModel readWithAssimp(const std::filesystem::path& path);
+
+/// The same read in this process (AssimpReader.cpp): what `llum-import` runs.
+ImportedModel readWithAssimpInProcess(const std::filesystem::path& path);
+
+/// What `llum-import` sends back on its standard output: a version tag, then 'M' and the
+/// model, or 'E' and the message of the error.
+std::string importAnswer(const std::filesystem::path& path);
+
+/// Writes all of `data` to `fd`, through EINTR and short writes; false on an error.
+bool writeAll(int fd, const std::string& data);
 
 /// `text` on one line (a reader's message may span several).
 std::string oneLine(std::string text);

@@ -6,11 +6,18 @@
 
 #include <glm/geometric.hpp>
 
+#include <dlfcn.h>
+
+#include <atomic>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <set>
+#include <stdexcept>
 #include <string>
+#include <thread>
+#include <vector>
 
 namespace fs = std::filesystem;
 using namespace llum;
@@ -267,6 +274,66 @@ TEST(AssimpImport, OffTetrahedron) {
     EXPECT_EQ(model.mesh.vertexCount(), 4u);
     EXPECT_EQ(model.mesh.triangleCount(), 4u);
     EXPECT_FALSE(model.hasFileMaterials);
+}
+
+TEST(AssimpImport, ImportsWhileAnotherThreadAllocates) {
+    // `llum render` reads the model while another thread starts OpenGL, and the viewer reads
+    // while Mesa's threads run. A plain fork() then copies a process whose other thread may
+    // hold the allocator's lock: the ASan build's child deadlocked so (CI, cube.ply, 300 s).
+    // Assimp runs in a freshly exec'd importer, which inherits no lock.
+    std::atomic<bool> stop{false};
+    std::thread churn([&stop] {
+        // What starting OpenGL does: load and unload a large library (the loader's lock),
+        // allocate (the allocator's), and throw (the unwinder's).
+        std::vector<std::unique_ptr<char[]>> blocks(64);
+        for (std::size_t i = 0; !stop.load(std::memory_order_relaxed); ++i) {
+            blocks[i % blocks.size()] = std::make_unique<char[]>(16 + (i * 7919) % 300000);
+            if (i % 256 == 0) {
+                if (void* lib = dlopen("libLLVM-15.so.1", RTLD_NOW | RTLD_LOCAL))
+                    dlclose(lib);
+                try {
+                    throw std::runtime_error("unwind");
+                } catch (const std::exception&) {
+                }
+            }
+        }
+    });
+    setenv("LLUM_IMPORT_TIMEOUT", "20", 1);
+    int imported = 0;
+    for (int i = 0; i < 40; ++i) {
+        try {
+            const ImportedModel model = importModel(data("pyramid.ply"));
+            imported += model.mesh.triangleCount() == 6u ? 1 : 0;
+        } catch (const std::exception& e) {
+            ADD_FAILURE() << "import " << i << ": " << e.what();
+            break;
+        }
+    }
+    unsetenv("LLUM_IMPORT_TIMEOUT");
+    stop = true;
+    churn.join();
+    EXPECT_EQ(imported, 40);
+}
+
+TEST(AssimpImport, AnImporterThatCannotStartIsAnErrorNamingIt) {
+    setenv("LLUM_IMPORTER", "/nonexistent/llum-import", 1);
+    const std::string e = importError<ParseError>(data("pyramid.ply"));
+    unsetenv("LLUM_IMPORTER");
+    EXPECT_NE(e.find("pyramid.ply: cannot import: cannot start the importer "
+                     "/nonexistent/llum-import"),
+              std::string::npos)
+        << e;
+}
+
+TEST(AssimpImport, AnImporterThatIsNotLlumsIsAnError) {
+    // /bin/true answers nothing: not a model, and not a crash either.
+    setenv("LLUM_IMPORTER", "/bin/true", 1);
+    const std::string e = importError<ParseError>(data("pyramid.ply"));
+    unsetenv("LLUM_IMPORTER");
+    EXPECT_NE(e.find("pyramid.ply: cannot import: the importer /bin/true stopped without an "
+                     "answer (exit status 0)"),
+              std::string::npos)
+        << e;
 }
 
 // Models from Debian packages, when installed (assimp-testmodels, glmark2-data).
