@@ -13,6 +13,16 @@ std::filesystem::path realModel() {
     return env != nullptr && *env != '\0' ? std::filesystem::path(env) : BUNNY;
 }
 
+Object lectureSquare(int subdivisions) {
+    Object quad;
+    quad.spec.primitive = "quad";
+    quad.spec.subdivisions = subdivisions;
+    quad.spec.material =
+        Material{{0.3f, 0.2f, 0.1f}, {0.7f, 0.45f, 0.2f}, {0.8f, 0.8f, 0.8f}, 30.0f};
+    buildObject(quad);
+    return quad;
+}
+
 Scene squareUnderLight(float lightHeight, Shading shading, int subdivisions, int size,
                        glm::vec2 lightOffset) {
     Scene s;
@@ -25,13 +35,7 @@ Scene squareUnderLight(float lightHeight, Shading shading, int subdivisions, int
     s.shading = shading;
     s.image.width = s.image.height = size;
     s.image.background = {0.05f, 0.05f, 0.07f};
-    Object quad;
-    quad.spec.primitive = "quad";
-    quad.spec.subdivisions = subdivisions;
-    quad.spec.material =
-        Material{{0.3f, 0.2f, 0.1f}, {0.7f, 0.45f, 0.2f}, {0.8f, 0.8f, 0.8f}, 30.0f};
-    buildObject(quad);
-    s.objects.push_back(std::move(quad));
+    s.objects.push_back(lectureSquare(subdivisions));
     return s;
 }
 

@@ -15,6 +15,10 @@ inline const std::filesystem::path BUNNY = "/usr/share/glmark2/models/bunny.obj"
 /// The real model of the figures: $LLUM_REAL_MODEL if set (tests: a missing one), else BUNNY.
 std::filesystem::path realModel();
 
+/// The lecture's square ([-1,1]^2 in the plane z = 0, facing +z) as `subdivisions` x
+/// `subdivisions` cells, in its orange material, built.
+Object lectureSquare(int subdivisions);
+
 /// The lecture's square ([-1,1]^2, facing the camera on its axis) as `subdivisions` x
 /// `subdivisions` cells, under one white point light at `lightHeight` above its centre,
 /// moved by `lightOffset` in the square's plane.

@@ -1,4 +1,5 @@
 #include "lecture/Sweep.h"
+#include "lecture/LectureScenes.h"
 
 #include "llum/SceneLoader.h"
 
@@ -36,13 +37,7 @@ Scene gridScene(int side, int lights, int resolution) {
     }
     s.image.width = s.image.height = resolution;
     s.image.background = {1.0f, 0.0f, 1.0f};
-    Object quad;
-    quad.spec.primitive = "quad";
-    quad.spec.subdivisions = side;
-    quad.spec.material =
-        Material{{0.3f, 0.2f, 0.1f}, {0.7f, 0.45f, 0.2f}, {0.8f, 0.8f, 0.8f}, 30.0f};
-    buildObject(quad);
-    s.objects.push_back(std::move(quad));
+    s.objects.push_back(lectureSquare(side));
     return s;
 }
 
