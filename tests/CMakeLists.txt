@@ -51,7 +51,8 @@ if(LLUM_BUILD_VIEWER)
   # A real window: the whole binary runs under xvfb-run (one X server for all its tests).
   find_program(XVFB_RUN xvfb-run)
   add_executable(ViewerGLTest viewer/ViewerGLTest.cpp cli/CliRun.cpp)
-  target_link_libraries(ViewerGLTest PRIVATE llum::llum GTest::gtest GTest::gtest_main)
+  target_link_libraries(ViewerGLTest PRIVATE llum::llum GTest::gtest GTest::gtest_main
+    nlohmann_json::nlohmann_json)
   target_include_directories(ViewerGLTest PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(ViewerGLTest PRIVATE
     LLUM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

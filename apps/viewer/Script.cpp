@@ -49,6 +49,9 @@ const std::map<std::string, std::vector<std::string>, std::less<>>& grammar() {
         {"screenshot", {"PATH"}},
         {"window-screenshot", {"PATH"}},
         {"inspect", {"INT INT", "INT INT INT"}},
+        {"mouse", {"NUM NUM none|left|middle|shift-left"}},
+        {"scroll", {"NUM NUM NUM"}},
+        {"drop", {"PATH"}},
         {"wait", {"INT"}},
         {"benchmark", {"INT"}},
         {"quit", {""}},
@@ -324,6 +327,21 @@ WindowAction apply(const ScriptLine& line, ViewerState& s, int viewWidth, int vi
                   viewHeight);
         std::fwrite(s.inspection.data(), 1, s.inspection.size(), stdout);
         std::fflush(stdout);
+    } else if (c == "mouse" || c == "scroll") {
+        // The pointer as the window would report it: the mouse code cannot tell the two apart.
+        WindowAction a{WindowAction::Mouse, "", 0};
+        a.x = num(w[1]);
+        a.y = num(w[2]);
+        if (c == "mouse") {
+            a.left = w[3] == "left" || w[3] == "shift-left";
+            a.middle = w[3] == "middle";
+            a.shift = w[3] == "shift-left";
+        } else {
+            a.scroll = num(w[3]);
+        }
+        return a;
+    } else if (c == "drop") {
+        return {WindowAction::Drop, w[1], 0};
     } else if (c == "screenshot") {
         return {WindowAction::Screenshot, w[1], 0};
     } else if (c == "window-screenshot") {

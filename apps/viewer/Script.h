@@ -36,10 +36,25 @@ class Script {
 
 /// What a line asks of the window rather than of the state.
 struct WindowAction {
-    enum Kind { None, Open, Save, Screenshot, WindowScreenshot, Wait, Benchmark, Quit };
+    enum Kind {
+        None,
+        Open,
+        Save,
+        Screenshot,
+        WindowScreenshot,
+        Wait,
+        Benchmark,
+        Quit,
+        Mouse,
+        Drop
+    };
     Kind kind = None;
-    std::string path;
-    int frames = 0;
+    std::string path; // Open, Save, Screenshot, WindowScreenshot, Drop
+    int frames = 0;   // Wait, Benchmark
+    // Mouse: the pointer at (x, y) of the 3D view with these buttons held, `scroll` steps.
+    float x = 0.0f, y = 0.0f;
+    bool left = false, middle = false, shift = false;
+    double scroll = 0.0;
 };
 
 /// Applies one checked line to the state, or returns what the window must do. Throws Error

@@ -24,6 +24,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -111,19 +112,36 @@ Image readWindow(int width, int height) {
     return flipped;
 }
 
+/// The pointer for one frame: from the window, or from a script's `mouse` / `scroll` lines.
+struct Pointer {
+    glm::vec2 p{0.0f};
+    bool left = false, middle = false, shift = false;
+    double scroll = 0.0;
+    bool overPanel = false; // Dear ImGui wants the mouse
+};
+
+Pointer windowPointer(GLFWwindow* window) {
+    Pointer m;
+    double cx = 0, cy = 0;
+    glfwGetCursorPos(window, &cx, &cy);
+    m.p = glm::vec2(cx, cy);
+    m.left = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+    m.middle = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS;
+    m.shift = glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
+              glfwGetKey(window, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+    m.scroll = std::exchange(events(window).scroll, 0.0);
+    m.overPanel = ImGui::GetIO().WantCaptureMouse;
+    return m;
+}
+
 /// The mouse in the 3D view: orbit, pan, zoom, drag a light marker, click a pixel.
 class Mouse {
   public:
-    void update(GLFWwindow* window, ViewerState& s, int viewWidth, int viewHeight) {
-        double cx = 0, cy = 0;
-        glfwGetCursorPos(window, &cx, &cy);
-        const glm::vec2 p(cx, cy);
-        const bool left = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
-        const bool middle = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS;
-        const bool shift = glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
-                           glfwGetKey(window, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+    void update(const Pointer& m, ViewerState& s, int viewWidth, int viewHeight) {
+        const glm::vec2 p = m.p;
+        const bool left = m.left, middle = m.middle, shift = m.shift;
         const bool inView = p.x >= 0 && p.y >= 0 && p.x < float(viewWidth) &&
-                            p.y < float(viewHeight) && !ImGui::GetIO().WantCaptureMouse;
+                            p.y < float(viewHeight) && !m.overPanel;
         const int n = s.split.views(), w = std::max(1, viewWidth / n);
         if ((left || middle) && !down_ && inView) {
             down_ = true;
@@ -149,9 +167,8 @@ class Mouse {
                 camera::orbit(s.scene.camera, 0.4f * d.x, 0.4f * d.y);
             last_ = p;
         }
-        const double scroll = std::exchange(events(window).scroll, 0.0);
-        if (scroll != 0.0 && inView)
-            camera::zoom(s.scene.camera, float(std::pow(1.1, scroll)));
+        if (m.scroll != 0.0 && inView)
+            camera::zoom(s.scene.camera, float(std::pow(1.1, m.scroll)));
     }
 
   private:
@@ -294,6 +311,7 @@ int runViewer(const ViewerOptions& options) {
     ImGuiContext imgui(window);
     Panel panel;
     Mouse mouse;
+    std::optional<Pointer> scriptedPointer;
     std::size_t next = 0;
     int waitFrames = 0, benchFrames = 0, benchTotal = 0;
     Clock::time_point benchStart, fpsStart = Clock::now();
@@ -341,6 +359,13 @@ int runViewer(const ViewerOptions& options) {
                 case WindowAction::Quit:
                     quit = true;
                     break;
+                case WindowAction::Mouse:
+                    // From here on the script's pointer replaces the window's.
+                    scriptedPointer = Pointer{{a.x, a.y}, a.left, a.middle, a.shift, a.scroll};
+                    break;
+                case WindowAction::Drop:
+                    ev.drops.push_back(a.path); // as a file dropped on the window
+                    break;
                 case WindowAction::None:
                     break;
                 }
@@ -358,7 +383,12 @@ int runViewer(const ViewerOptions& options) {
             for (int key : std::exchange(ev.keys, {}))
                 handleKey(key, state, quit, requests.screenshot);
         ev.keys.clear();
-        mouse.update(window, state, viewWidth, viewHeight);
+        Pointer pointer = windowPointer(window);
+        if (scriptedPointer) {
+            pointer = *scriptedPointer;
+            scriptedPointer->scroll = 0.0; // a scroll happens once
+        }
+        mouse.update(pointer, state, viewWidth, viewHeight);
         PanelStats stats{fps, viewWidth, viewHeight, views.heatMapMax(), views.deviceName()};
         panel.draw(state, requests, stats, viewWidth, std::max(fbh, 1));
         if (state.help)

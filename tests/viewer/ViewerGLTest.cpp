@@ -6,9 +6,12 @@
 #include "llum/Image.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 
 using namespace llum::test;
 namespace fs = std::filesystem;
@@ -39,7 +42,110 @@ RunResult view(const fs::path& dir, const std::string& script,
     return runLlum(args);
 }
 
+/// The scene `llum view` saved.
+nlohmann::json savedScene(const fs::path& path) {
+    std::ifstream in(path);
+    return nlohmann::json::parse(in);
+}
+
+/// Runs `script` (then `save DIR/NAME.json` and quit) on the default scene in a 200x100 view,
+/// and returns the saved scene.
+nlohmann::json afterScript(const fs::path& dir, const std::string& name,
+                           const std::string& script) {
+    const fs::path saved = dir / (name + ".json");
+    const RunResult r =
+        view(dir, script + "save " + saved.string() + "\nquit\n", {"--size", "200x100"});
+    EXPECT_EQ(r.status, 0) << name << ": " << r.err;
+    return r.status == 0 ? savedScene(saved) : nlohmann::json::object();
+}
+
+void expectSameCamera(const nlohmann::json& a, const nlohmann::json& b, const char* what) {
+    for (const char* key : {"eye", "target", "up"})
+        for (int i = 0; i < 3; ++i)
+            EXPECT_NEAR(a["camera"][key][i].get<double>(), b["camera"][key][i].get<double>(), 1e-5)
+                << what << ": camera." << key << "[" << i << "]";
+}
+
 } // namespace
+
+// The mouse, driven by the script's `mouse` / `scroll` lines, which replace the window's
+// pointer and go through the same code: each gesture must do what its documented
+// equivalent does.
+TEST(ViewerGL, ALeftDragOrbitsAsTheOrbitCommand) {
+    const fs::path dir = freshDir("viewer-drag-orbit");
+    // 50 px right and 20 px up at 0.4 degrees per pixel: 20 degrees of yaw, -8 of pitch.
+    const nlohmann::json dragged =
+        afterScript(dir, "dragged", "mouse 100 80 left\nmouse 150 60 left\nmouse 150 60 none\n");
+    const nlohmann::json orbited = afterScript(dir, "orbited", "camera orbit 20 -8\n");
+    const nlohmann::json still = afterScript(dir, "still", "");
+    expectSameCamera(dragged, orbited, "drag vs camera orbit");
+    EXPECT_GT(std::abs(dragged["camera"]["eye"][0].get<double>() -
+                       still["camera"]["eye"][0].get<double>()),
+              0.1)
+        << "the drag moved the camera";
+}
+
+TEST(ViewerGL, ShiftDragPansAndScrollZoomsAsTheirCommands) {
+    const fs::path dir = freshDir("viewer-drag-pan");
+    // 30 px right, 10 down in a 100 px high view: pan 0.3 0.1 (fractions of the height).
+    const nlohmann::json dragged = afterScript(
+        dir, "dragged", "mouse 100 50 shift-left\nmouse 130 60 shift-left\nmouse 130 60 none\n");
+    expectSameCamera(dragged, afterScript(dir, "panned", "camera pan 0.3 0.1\n"),
+                     "shift drag vs camera pan");
+    const nlohmann::json middle =
+        afterScript(dir, "middle", "mouse 100 50 middle\nmouse 130 60 middle\nmouse 130 60 none\n");
+    expectSameCamera(middle, dragged, "middle drag vs shift drag");
+    // Two steps of the wheel: 1.1^2.
+    expectSameCamera(afterScript(dir, "scrolled", "scroll 100 50 2\n"),
+                     afterScript(dir, "zoomed", "camera zoom 1.21\n"), "scroll vs camera zoom");
+    // Over the panel (x >= the view's width) the wheel does not zoom the view.
+    expectSameCamera(afterScript(dir, "panel", "scroll 250 50 2\n"), afterScript(dir, "none", ""),
+                     "scroll outside the view");
+}
+
+TEST(ViewerGL, DraggingALightMarkerMovesTheLightInItsDepthPlane) {
+    const fs::path dir = freshDir("viewer-drag-light");
+    // The light at the origin, the camera on +z at 5 looking at it: its marker is at the
+    // view's centre (100, 50). Dragged 30 px right at that depth, it moves right by
+    // 30 px * (2 * 5 * tan(fovy / 2)) / 100 px in world units.
+    const std::string setup = "light 0 space world\nlight 0 position 0 0 0\ncamera eye 0 0 5\n"
+                              "camera target 0 0 0\nlight-markers on\n";
+    const nlohmann::json moved = afterScript(
+        dir, "moved", setup + "mouse 100 50 left\nmouse 130 50 left\nmouse 130 50 none\n");
+    const double fovy = moved["camera"]["fovy"].get<double>() * 3.14159265358979 / 180.0;
+    const double expected = 30.0 * 2.0 * 5.0 * std::tan(fovy / 2.0) / 100.0;
+    const nlohmann::json& p = moved["lights"][0]["position"];
+    // The marker is picked at its pixel (half a pixel off the exact centre at most).
+    EXPECT_NEAR(p[0].get<double>(), expected, 0.5 * expected / 30.0);
+    EXPECT_NEAR(p[1].get<double>(), 0.0, 0.5 * expected / 30.0);
+    EXPECT_NEAR(p[2].get<double>(), 0.0, 1e-3);
+    // The camera stayed where it was: the drag went to the light, not to an orbit.
+    EXPECT_NEAR(moved["camera"]["eye"][2].get<double>(), 5.0, 1e-5);
+    // Without markers the same drag orbits instead and the light stays.
+    const nlohmann::json orbited =
+        afterScript(dir, "orbited",
+                    "light 0 space world\nlight 0 position 0 0 0\ncamera eye 0 0 5\n"
+                    "camera target 0 0 0\nlight-markers off\n"
+                    "mouse 100 50 left\nmouse 130 50 left\nmouse 130 50 none\n");
+    EXPECT_EQ(orbited["lights"][0]["position"][0].get<double>(), 0.0);
+    EXPECT_LT(orbited["camera"]["eye"][2].get<double>(), 5.0 - 1e-3);
+}
+
+TEST(ViewerGL, ADroppedFileOpensAsTheOpenCommand) {
+    const fs::path dir = freshDir("viewer-drop");
+    const std::string cube = std::string(LLUM_TEST_DATA_DIR) + "/cube.obj";
+    const nlohmann::json dropped = afterScript(dir, "dropped", "drop " + cube + "\n");
+    const nlohmann::json opened = afterScript(dir, "opened", "open " + cube + "\n");
+    ASSERT_EQ(dropped["objects"].size(), 1u);
+    EXPECT_EQ(dropped["objects"], opened["objects"]);
+    EXPECT_NE(dropped["objects"][0].dump().find("cube.obj"), std::string::npos)
+        << dropped["objects"][0].dump();
+    // A file that cannot be read ends the script run with an error naming its line.
+    const RunResult r =
+        view(dir, "drop " + (dir / "missing.obj").string() + "\nquit\n", {"--size", "32x32"});
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("script.txt:1: "), std::string::npos) << r.err;
+}
 
 TEST(ViewerGL, SplitHalvesEqualLlumRenderOfTheSameSettings) {
     ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "run under xvfb-run";
