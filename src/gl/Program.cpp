@@ -75,6 +75,35 @@ std::string numberedSource(const StageSource& stage) {
     return out.str();
 }
 
+// A link log names variables ("fragment shader input `fcolour' has no matching output"),
+// never lines. For each name it quotes, the lines of the stages' sources that declare it:
+// "student.frag:3: in vec3 fcolour;".
+std::string declarationsNamedIn(const std::string& log, const std::vector<StageSource>& stages) {
+    static const std::regex quoted(R"([`'"]([A-Za-z_][A-Za-z0-9_]*)['"])");
+    std::vector<std::string> names;
+    for (auto it = std::sregex_iterator(log.begin(), log.end(), quoted);
+         it != std::sregex_iterator(); ++it)
+        if (std::find(names.begin(), names.end(), (*it)[1].str()) == names.end())
+            names.push_back((*it)[1].str());
+    std::string out;
+    for (const std::string& name : names) {
+        const std::regex declaration(
+            R"(^\s*(layout\s*\([^)]*\)\s*)?((flat|smooth|noperspective)\s+)?)"
+            R"((in|out|uniform|attribute|varying)\b[^;]*\b)" +
+            name + R"(\s*(\[[^\]]*\])?\s*[;,=])"); // the declared name, not a type
+        for (const StageSource& stage : stages)
+            for (const SourcePiece& piece : stage.pieces) {
+                std::istringstream in(piece.text);
+                std::string line;
+                for (int n = 1; std::getline(in, line); ++n)
+                    if (std::regex_search(line, declaration))
+                        out += "\n  " + piece.name + ":" + std::to_string(n) + ": " +
+                               line.substr(line.find_first_not_of(" \t"));
+            }
+    }
+    return out.empty() ? out : "\nwhere the names it gives are declared:" + out;
+}
+
 Shader compile(const StageSource& stage) {
     Shader shader(glCreateShader(stage.type));
     std::string text;
@@ -121,7 +150,9 @@ Program::Program(const std::vector<StageSource>& stages,
         std::string names;
         for (const StageSource& s : stages)
             names += (names.empty() ? "" : " + ") + s.pieces.back().name;
-        throw GlError("the program " + names + " does not link:\n" + infoLog(program_.id(), true));
+        const std::string log = infoLog(program_.id(), true);
+        throw GlError("the program " + names + " does not link:\n" + log +
+                      declarationsNamedIn(log, stages));
     }
 
     GLint count = 0, maxLen = 0;

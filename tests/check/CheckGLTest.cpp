@@ -185,6 +185,19 @@ TEST(Check, CompileErrorNamesTheFileAndLine) {
     ASSERT_EQ(ids(r), std::vector<std::string>{"compile-error"});
 }
 
+TEST(Check, LinkErrorNamesTheDeclarationsOfTheVariable) {
+    // The driver's link log gives no line; the report shows where both stages declare it.
+    const CheckReport r = checkCase("link-error");
+    EXPECT_FALSE(r.compiled);
+    EXPECT_FALSE(r.passed);
+    EXPECT_NE(r.compileError.find("does not link"), std::string::npos) << r.compileError;
+    EXPECT_NE(r.compileError.find("student.vert:19: out vec3 fcolor;"), std::string::npos)
+        << r.compileError;
+    EXPECT_NE(r.compileError.find("student.frag:4: in vec4 fcolor;"), std::string::npos)
+        << r.compileError;
+    ASSERT_EQ(ids(r), std::vector<std::string>{"compile-error"});
+}
+
 TEST(Check, InfiniteLoopTimesOutWithoutHanging) {
     const auto start = std::chrono::steady_clock::now();
     CheckOptions o;

@@ -72,6 +72,34 @@ TEST(GlProgram, CompileErrorNamesTheStageTheFileTheLogAndNumberedSource) {
     }
 }
 
+TEST(GlProgram, ALinkErrorPointsAtTheDeclarationsItNames) {
+    test::renderer();
+    // The stages disagree on a varying's type: the driver's link log names the variable but
+    // no line; llum adds where each stage declares it.
+    gl::StageSource vs{GL_VERTEX_SHADER,
+                       {{"prelude", "#version 330 core\n"},
+                        {"student.vert", "in vec3 vertex;\nout vec3 fcolor;\nvoid main() {\n"
+                                         "    fcolor = vertex;\n"
+                                         "    gl_Position = vec4(vertex, 1.0);\n}\n"}}};
+    gl::StageSource fs{GL_FRAGMENT_SHADER,
+                       {{"prelude", "#version 330 core\n"},
+                        {"student.frag", "out vec4 FragColor;\n\nin vec4 fcolor;\n"
+                                         "void main() { FragColor = fcolor; }\n"}}};
+    try {
+        gl::Program p({vs, fs}, {{"vertex", 0}});
+        FAIL() << "a vec3 output read as a vec4 input must not link";
+    } catch (const GlError& e) {
+        const std::string msg = e.what();
+        EXPECT_NE(msg.find("the program student.vert + student.frag does not link"),
+                  std::string::npos)
+            << msg;
+        EXPECT_NE(msg.find("fcolor"), std::string::npos) << msg; // the driver's log
+        EXPECT_NE(msg.find("student.vert:2: out vec3 fcolor;"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("student.frag:3: in vec4 fcolor;"), std::string::npos) << msg;
+        EXPECT_EQ(msg.find("student.vert:1"), std::string::npos) << msg; // vertex is fine
+    }
+}
+
 TEST(GlProgram, ActiveUniformsAreCachedAtLink) {
     test::renderer();
     gl::StageSource vs{
