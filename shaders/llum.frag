@@ -1,5 +1,6 @@
 // Fragment shader of every shading mode. PHONG lights here, per fragment, from the
-// interpolated N (normalised again: interpolation shortens it) and V in SCO.
+// interpolated N (normalised again: interpolation shortens it) and V in SCO, with the
+// material interpolated from the vertices or, under UNIFORM_MATERIAL, the object's uniforms.
 
 #if defined(SHADING_FLAT)
 flat in vec3 fcolor;
@@ -10,10 +11,22 @@ in vec3 fcolorBack;
 #elif defined(SHADING_PHONG)
 in vec3 NSCO;
 in vec3 VSCO;
+#ifdef UNIFORM_MATERIAL
+uniform vec3 matamb;
+uniform vec3 matdiff;
+uniform vec3 matspec;
+uniform float matshin;
+// main() below reads the f* names either way.
+#define fmatamb matamb
+#define fmatdiff matdiff
+#define fmatspec matspec
+#define fmatshin matshin
+#else
 in vec3 fmatamb;
 in vec3 fmatdiff;
 in vec3 fmatspec;
 in float fmatshin;
+#endif
 #endif
 
 out vec4 FragColor;

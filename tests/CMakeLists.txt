@@ -27,7 +27,8 @@ llum_add_test(IoTest unit/ModelImportTest.cpp unit/ObjExportTest.cpp unit/ImageT
   unit/HostileInputTest.cpp)
 llum_add_test(LightingTest unit/LightingTest.cpp)
 llum_add_test(SoftTest unit/SoftRasteriserTest.cpp unit/ImageCompareTest.cpp unit/ExplainTest.cpp)
-llum_add_test(RendererGLTest gl/GlObjectsGLTest.cpp gl/GlRendererGLTest.cpp gl/GlTestUtil.cpp)
+llum_add_test(RendererGLTest gl/GlObjectsGLTest.cpp gl/GlRendererGLTest.cpp
+  gl/UniformMaterialGLTest.cpp gl/GlTestUtil.cpp)
 target_link_libraries(RendererGLTest PRIVATE PkgConfig::EPOXY)
 llum_add_test(CrossCheckGLTest gl/CrossCheckGLTest.cpp gl/GlTestUtil.cpp)
 llum_add_test(CheckTest unit/CheckInterfaceTest.cpp)

@@ -18,6 +18,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <vector>
 
@@ -159,6 +160,10 @@ void addBenchCommand(CLI::App& app, Action& run) {
             scene.image.width = args->width;
             scene.image.height = args->height;
             GlRenderer r;
+            // LLUM_NO_UNIFORM_MATERIAL=1: the lecture's per-vertex material attributes even for
+            // a model of one material, to time what the uniform-material programs save.
+            if (std::getenv("LLUM_NO_UNIFORM_MATERIAL") != nullptr)
+                r.setUniformMaterials(false);
             r.upload(scene);
             const Shading modes[] = {Shading::None, Shading::Flat, Shading::Gouraud,
                                      Shading::Phong};

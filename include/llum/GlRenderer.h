@@ -62,6 +62,15 @@ class GlRenderer {
     void finish();
     Image readback();
 
+    /// An object whose material is the same at every vertex is drawn with a program that reads
+    /// the material from uniforms (fewer varyings; the same values, the same pixels). false:
+    /// every object through its per-vertex material attributes, as the lecture draws them
+    /// (for tests and benchmarks that compare the two). On by default.
+    void setUniformMaterials(bool enabled);
+    /// True if object `index` of the last upload is drawn that way (its material is uniform
+    /// and the switch is on).
+    bool drawsWithUniformMaterial(std::size_t index) const;
+
     /// True if the driver counts shader invocations (GL_ARB_pipeline_statistics_query).
     bool hasInvocationQueries() const;
     /// Starts counting vertex and fragment shader invocations (around draw()); without the

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,11 @@ struct Mesh {
 
     /// Sets every vertex's material attributes to `m`.
     void setMaterial(const Material& m);
+
+    /// The material when every vertex has the same one, bit for bit (ka, kd, ks and n); none
+    /// when they differ or the mesh has no vertices. The GPU renderer then feeds it as
+    /// uniforms instead of per-vertex attributes: the same values, fewer varyings.
+    std::optional<Material> uniformMaterial() const;
 
     /// Appends `other` (indices offset).
     void append(const Mesh& other);

@@ -2,7 +2,9 @@
 
 #include "llum/Error.h"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 namespace llum {
 
@@ -12,6 +14,32 @@ void Mesh::setMaterial(const Material& m) {
     diffuse.assign(n, m.diffuse);
     specular.assign(n, m.specular);
     shininess.assign(n, m.shininess);
+}
+
+namespace {
+
+// Bitwise, not ==: 0.0 and -0.0 compare equal but need not give the same pixel, and the
+// uniform path must draw exactly what the per-vertex path draws.
+bool sameBits(float a, float b) {
+    return std::bit_cast<std::uint32_t>(a) == std::bit_cast<std::uint32_t>(b);
+}
+
+bool sameBits(const glm::vec3& a, const glm::vec3& b) {
+    return sameBits(a.x, b.x) && sameBits(a.y, b.y) && sameBits(a.z, b.z);
+}
+
+} // namespace
+
+std::optional<Material> Mesh::uniformMaterial() const {
+    const std::size_t n = positions.size();
+    if (n == 0 || ambient.size() != n || diffuse.size() != n || specular.size() != n ||
+        shininess.size() != n)
+        return std::nullopt;
+    for (std::size_t i = 1; i < n; ++i)
+        if (!sameBits(ambient[i], ambient[0]) || !sameBits(diffuse[i], diffuse[0]) ||
+            !sameBits(specular[i], specular[0]) || !sameBits(shininess[i], shininess[0]))
+            return std::nullopt;
+    return Material{ambient[0], diffuse[0], specular[0], shininess[0]};
 }
 
 void Mesh::append(const Mesh& other) {

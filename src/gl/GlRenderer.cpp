@@ -12,6 +12,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -39,17 +40,21 @@ struct ProgramKey {
     bool blinn;
     bool twoSided;
     int lights;
+    bool uniformMaterial; ///< the material from uniforms (UNIFORM_MATERIAL), not attributes
     auto operator<=>(const ProgramKey&) const = default;
 };
 
-// Uniform locations, looked up once per program after linking.
+// Uniform locations, looked up once per program after linking (-1: not in this program).
 struct Locations {
     GLint proj, view, TG, normalMatrix, Ia, posFocus, If, attenuation;
+    GLint matamb, matdiff, matspec, matshin; // UNIFORM_MATERIAL programs only
     explicit Locations(const gl::Program& p)
         : proj(p.uniform("proj")), view(p.uniform("view")), TG(p.uniform("TG")),
           normalMatrix(p.uniform("NormalMatrix")), Ia(p.uniform("Ia")),
           posFocus(p.uniform("posFocus[0]")), If(p.uniform("If[0]")),
-          attenuation(p.uniform("attenuation[0]")) {}
+          attenuation(p.uniform("attenuation[0]")), matamb(p.uniform("matamb")),
+          matdiff(p.uniform("matdiff")), matspec(p.uniform("matspec")),
+          matshin(p.uniform("matshin")) {}
 };
 
 struct LitProgram {
@@ -69,6 +74,8 @@ LitProgram buildProgram(const ProgramKey& key) {
         defines += "#define BLINN\n";
     if (key.twoSided)
         defines += "#define TWO_SIDED\n";
+    if (key.uniformMaterial)
+        defines += "#define UNIFORM_MATERIAL\n";
     defines += "#define NUM_LIGHTS " + std::to_string(key.lights) + "\n";
     const bool fragmentLights = key.mode == DrawMode::Scene && key.shading == Shading::Phong;
     auto stage = [&](GLenum type, const char* file, bool lights) {
@@ -91,6 +98,10 @@ struct GpuObject {
     gl::Buffer indices;
     GLsizei indexCount = 0;
     GLsizei vertexCount = 0;
+    /// The mesh's material when it is the same at every vertex (found at upload): the object
+    /// is then drawn with a UNIFORM_MATERIAL program. The attribute VBOs are uploaded either
+    /// way (the per-vertex path, and the testing switch, draw from them).
+    std::optional<Material> material;
 };
 
 template <class T>
@@ -127,6 +138,7 @@ GpuObject uploadMesh(const Mesh& m) {
                  m.indices.data(), GL_STATIC_DRAW);
     g.indexCount = GLsizei(m.indices.size());
     g.vertexCount = GLsizei(m.vertexCount());
+    g.material = m.uniformMaterial();
     glBindVertexArray(0);
     return g;
 }
@@ -138,7 +150,7 @@ void overwrite(const gl::Buffer& vbo, GLenum target, const std::vector<T>& data)
 }
 
 // Same sizes: the buffers are rewritten in place (a slider dragged reallocates nothing).
-void overwriteMesh(const GpuObject& g, const Mesh& m) {
+void overwriteMesh(GpuObject& g, const Mesh& m) {
     checkMesh(m);
     overwrite(g.vbos[0], GL_ARRAY_BUFFER, m.positions);
     overwrite(g.vbos[1], GL_ARRAY_BUFFER, m.normals);
@@ -149,6 +161,51 @@ void overwriteMesh(const GpuObject& g, const Mesh& m) {
     glBindVertexArray(g.vao.id());
     overwrite(g.indices, GL_ELEMENT_ARRAY_BUFFER, m.indices);
     glBindVertexArray(0);
+    g.material = m.uniformMaterial(); // a material edit may make it uniform or not
+}
+
+// What every program of a frame gets: the matrices and the lights in SCO, computed once.
+struct FrameUniforms {
+    glm::mat4 view, proj;
+    glm::vec3 ambient;
+    std::array<glm::vec4, MAX_LIGHTS> pos{};
+    std::array<glm::vec3, MAX_LIGHTS> color{}, att{};
+
+    FrameUniforms(const Scene& scene, int lightCount)
+        : view(scene.camera.view()),
+          proj(scene.camera.proj(float(scene.image.width) / float(scene.image.height))),
+          ambient(scene.ambient) {
+        if (lightCount == 0)
+            return;
+        const std::vector<EyeLight> lights = eyeLights(scene, view);
+        for (int i = 0; i < lightCount; ++i) {
+            pos[i] = lights[i].position;
+            color[i] = lights[i].color;
+            // The shader attenuates every light; a directional one is not (SPEC §2).
+            att[i] = lights[i].position.w == 0.0f ? glm::vec3(1, 0, 0) : lights[i].attenuation;
+        }
+    }
+
+    void set(const Locations& loc, int lights) const {
+        glUniformMatrix4fv(loc.proj, 1, GL_FALSE, glm::value_ptr(proj));
+        glUniformMatrix4fv(loc.view, 1, GL_FALSE, glm::value_ptr(view));
+        if (loc.Ia >= 0)
+            glUniform3fv(loc.Ia, 1, glm::value_ptr(ambient));
+        if (lights > 0) {
+            glUniform4fv(loc.posFocus, lights, glm::value_ptr(pos[0]));
+            glUniform3fv(loc.If, lights, glm::value_ptr(color[0]));
+            glUniform3fv(loc.attenuation, lights, glm::value_ptr(att[0]));
+        }
+    }
+};
+
+// The uniform-material program's ka, kd, ks, n: the values the attributes would carry.
+// Trivial and unlit programs leave some out (-1), which glUniform ignores.
+void setMaterial(const Locations& loc, const Material& m) {
+    glUniform3fv(loc.matamb, 1, glm::value_ptr(m.ambient));
+    glUniform3fv(loc.matdiff, 1, glm::value_ptr(m.diffuse));
+    glUniform3fv(loc.matspec, 1, glm::value_ptr(m.specular));
+    glUniform1f(loc.matshin, m.shininess);
 }
 
 std::string describeContext() {
@@ -170,6 +227,7 @@ struct GlRenderer::Impl {
     std::optional<bool> statistics; ///< GL_ARB_pipeline_statistics_query, asked once
     gl::Query vertexQuery, fragmentQuery;
     bool counting = false;
+    bool uniformMaterials = true; ///< false: every object through its attributes (tests)
 
     LitProgram& program(const ProgramKey& key) {
         auto it = programs.find(key);
@@ -257,45 +315,47 @@ void GlRenderer::draw(const Scene& scene, DrawMode mode) {
                                                                      : GL_FIRST_VERTEX_CONVENTION);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
-    const int lightCount = int(std::min<std::size_t>(scene.lights.size(), MAX_LIGHTS));
-    const ProgramKey key{
-        mode, scene.shading, scene.specular == SpecularModel::Blinn, scene.twoSided,
-        mode == DrawMode::Trivial || scene.shading == Shading::None ? 0 : lightCount};
-    LitProgram& lp = impl_->program(key);
-    const Locations& loc = lp.loc;
-    glUseProgram(lp.program.id());
-
-    const glm::mat4 view = scene.camera.view();
-    const glm::mat4 proj = scene.camera.proj(float(img.width) / float(img.height));
-    glUniformMatrix4fv(loc.proj, 1, GL_FALSE, glm::value_ptr(proj));
-    glUniformMatrix4fv(loc.view, 1, GL_FALSE, glm::value_ptr(view));
-    if (loc.Ia >= 0)
-        glUniform3fv(loc.Ia, 1, glm::value_ptr(scene.ambient));
-    if (key.lights > 0) {
-        const std::vector<EyeLight> lights = eyeLights(scene, view);
-        std::array<glm::vec4, MAX_LIGHTS> pos{};
-        std::array<glm::vec3, MAX_LIGHTS> color{}, att{};
-        for (int i = 0; i < key.lights; ++i) {
-            pos[i] = lights[i].position;
-            color[i] = lights[i].color;
-            // The shader attenuates every light; a directional one is not (SPEC §2).
-            att[i] = lights[i].position.w == 0.0f ? glm::vec3(1, 0, 0) : lights[i].attenuation;
-        }
-        glUniform4fv(loc.posFocus, key.lights, glm::value_ptr(pos[0]));
-        glUniform3fv(loc.If, key.lights, glm::value_ptr(color[0]));
-        glUniform3fv(loc.attenuation, key.lights, glm::value_ptr(att[0]));
-    }
+    const int lightCount = mode == DrawMode::Trivial || scene.shading == Shading::None
+                               ? 0
+                               : int(std::min<std::size_t>(scene.lights.size(), MAX_LIGHTS));
+    const FrameUniforms frame(scene, lightCount);
+    // Each object picks its program (per-vertex or uniform material); a program gets the
+    // frame's uniforms the first time it is used in the frame (they stay set in it).
+    std::vector<const LitProgram*> ready;
+    const bool blinn = scene.specular == SpecularModel::Blinn;
     const std::size_t n = std::min(scene.objects.size(), impl_->objects.size());
     for (std::size_t i = 0; i < n; ++i) {
+        const GpuObject& g = impl_->objects[i];
+        const bool uniformMaterial =
+            impl_->uniformMaterials && g.material && mode == DrawMode::Scene;
+        const ProgramKey key{mode,           scene.shading, blinn,
+                             scene.twoSided, lightCount,    uniformMaterial};
+        const LitProgram& lp = impl_->program(key);
+        glUseProgram(lp.program.id());
+        if (std::find(ready.begin(), ready.end(), &lp) == ready.end()) {
+            frame.set(lp.loc, key.lights);
+            ready.push_back(&lp);
+        }
+        if (uniformMaterial)
+            setMaterial(lp.loc, *g.material);
         const glm::mat4& tg = scene.objects[i].transform;
-        glUniformMatrix4fv(loc.TG, 1, GL_FALSE, glm::value_ptr(tg));
-        if (loc.normalMatrix >= 0)
-            glUniformMatrix3fv(loc.normalMatrix, 1, GL_FALSE,
-                               glm::value_ptr(shaderNormalMatrix(view, tg)));
-        glBindVertexArray(impl_->objects[i].vao.id());
-        glDrawElements(GL_TRIANGLES, impl_->objects[i].indexCount, GL_UNSIGNED_INT, nullptr);
+        glUniformMatrix4fv(lp.loc.TG, 1, GL_FALSE, glm::value_ptr(tg));
+        if (lp.loc.normalMatrix >= 0)
+            glUniformMatrix3fv(lp.loc.normalMatrix, 1, GL_FALSE,
+                               glm::value_ptr(shaderNormalMatrix(frame.view, tg)));
+        glBindVertexArray(g.vao.id());
+        glDrawElements(GL_TRIANGLES, g.indexCount, GL_UNSIGNED_INT, nullptr);
     }
     glBindVertexArray(0);
+}
+
+void GlRenderer::setUniformMaterials(bool enabled) {
+    impl_->uniformMaterials = enabled;
+}
+
+bool GlRenderer::drawsWithUniformMaterial(std::size_t index) const {
+    return impl_->uniformMaterials && index < impl_->objects.size() &&
+           impl_->objects[index].material.has_value();
 }
 
 bool GlRenderer::hasInvocationQueries() const {

@@ -91,6 +91,25 @@ TEST(Mesh, SetMaterialFillsEveryVertex) {
     EXPECT_EQ(validationError(m), "");
 }
 
+TEST(Mesh, UniformMaterialIsFoundOnlyWhenEveryVertexHasTheSameBits) {
+    Mesh m = triangle();
+    llum::Material mat;
+    mat.specular = {0.3f, 0.0f, 0.3f};
+    mat.shininess = 12.0f;
+    m.setMaterial(mat);
+    ASSERT_TRUE(m.uniformMaterial().has_value());
+    EXPECT_EQ(m.uniformMaterial()->specular, mat.specular);
+    EXPECT_EQ(m.uniformMaterial()->shininess, 12.0f);
+    m.shininess[2] = 13.0f; // one attribute of one vertex differs
+    EXPECT_FALSE(m.uniformMaterial().has_value());
+    m.shininess[2] = 12.0f;
+    m.specular[1].y = -0.0f; // == 0.0f, but not the same bits
+    EXPECT_FALSE(m.uniformMaterial().has_value());
+    m.specular.pop_back(); // not ready to draw
+    EXPECT_FALSE(m.uniformMaterial().has_value());
+    EXPECT_FALSE(Mesh{}.uniformMaterial().has_value());
+}
+
 TEST(Mesh, AppendOffsetsIndicesAndCounts) {
     Mesh a = triangle();
     Mesh b = triangle();
