@@ -178,6 +178,12 @@ void addBenchCommand(CLI::App& app, Action& run) {
                 scene.shading = modes[i];
                 cpuMs[i] = cpuFrameMs(scene, args->frames);
             }
+            // The shader invocations of one phong frame (the same in every mode), to compare
+            // the work with another program's frame (bench/glmark2-compare.sh).
+            scene.shading = Shading::Phong;
+            r.beginInvocationCount();
+            r.draw(scene);
+            const ShaderInvocations inv = r.endInvocationCount();
             double pipelined[4];
             for (int i = 0; i < 4; ++i) {
                 scene.shading = modes[i];
@@ -201,6 +207,8 @@ void addBenchCommand(CLI::App& app, Action& run) {
                     j["cpu_frame_ms"][toString(modes[i])] = r3(cpuMs[i]);
                 }
                 j["trivial_frame_ms"] = r3(trivialMs);
+                if (inv.available)
+                    j["invocations"] = {{"vertex", inv.vertex}, {"fragment", inv.fragment}};
                 j["peak_rss_mb"] = r3(peakRssMb());
                 std::printf("%s\n", j.dump().c_str());
             } else {
@@ -214,6 +222,10 @@ void addBenchCommand(CLI::App& app, Action& run) {
                     std::printf("  %-8s %8.3f ms          | %8.3f ms | %8.3f ms\n",
                                 toString(modes[i]), ms[i], pipelined[i], cpuMs[i]);
                 std::printf("  %-8s %8.3f ms\n", "trivial", trivialMs);
+                if (inv.available)
+                    std::printf("invocations per frame: %llu vertex, %llu fragment shader\n",
+                                static_cast<unsigned long long>(inv.vertex),
+                                static_cast<unsigned long long>(inv.fragment));
                 std::printf("peak RSS   %.1f MiB\n", peakRssMb());
             }
             return 0;

@@ -193,6 +193,8 @@ TEST(Cli, BenchJsonHasTheSpecifiedKeys) {
         EXPECT_GE(j.at(key).get<double>(), 0.0) << key;
     for (const char* mode : {"none", "flat", "gouraud", "phong"})
         EXPECT_GT(j.at("frame_ms").at(mode).get<double>(), 0.0) << mode;
+    if (j.contains("invocations")) // drivers with GL_ARB_pipeline_statistics_query
+        EXPECT_GE(j.at("invocations").at("fragment").get<std::uint64_t>(), 1u);
 }
 
 TEST(Cli, AModelAloneLooksTheSameWhateverItsSizeAndPlace) {
