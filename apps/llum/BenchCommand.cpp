@@ -20,6 +20,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace llum::cli {
@@ -100,7 +102,9 @@ void addBenchCommand(CLI::App& app, Action& run) {
     CLI::App* cmd = app.add_subcommand(
         "bench", "Time loading, normals and frames in each shading mode on a model (headless); "
                  "with --sweep, gouraud vs phong over resolutions and mesh sizes");
-    cmd->add_option("input", args->input, "model file (not with --sweep)");
+    cmd->add_option(
+        "input", args->input,
+        "model file, or a scene file (its camera, lights, materials); not with --sweep");
     cmd->add_option("--width", args->width, "frame width")
         ->capture_default_str()
         ->check(CLI::Range(1, MAX_IMAGE_SIZE));
@@ -141,22 +145,36 @@ void addBenchCommand(CLI::App& app, Action& run) {
             return;
         }
         run = [args] {
+            Scene scene;
+            double loadMs = 0.0;
+            std::optional<double> normalsMs; // a scene file's loading includes its normals
+            std::size_t triangles = 0, vertices = 0;
             auto t0 = Clock::now();
-            ImportedModel model = importModel(args->input);
-            const double loadMs = msSince(t0);
-            const std::size_t triangles = model.mesh.triangleCount();
-            const std::size_t vertices = model.mesh.vertexCount();
-            t0 = Clock::now();
-            computeVertexNormals(model.mesh, Weighting::Uniform);
-            const double normalsMs = msSince(t0);
-            // The triangle order llum draws a model in (buildObject does the same).
-            if (triangles >= REORDER_MIN_TRIANGLES && triangles <= REORDER_MAX_TRIANGLES)
-                optimizeTriangleOrder(model.mesh);
-
-            Object object;
-            object.spec.mesh = args->input;
-            object.mesh = std::move(model.mesh);
-            Scene scene = sceneForObject(std::move(object));
+            if (isSceneFile(args->input)) {
+                // A scene file: its camera, lights and materials (e.g. another benchmark's
+                // view of a model, as bench/glmark2-compare.sh writes); modes as below.
+                scene = loadScene(args->input);
+                loadMs = msSince(t0);
+                for (const Object& o : scene.objects) {
+                    triangles += o.mesh.triangleCount();
+                    vertices += o.mesh.vertexCount();
+                }
+            } else {
+                ImportedModel model = importModel(args->input);
+                loadMs = msSince(t0);
+                triangles = model.mesh.triangleCount();
+                vertices = model.mesh.vertexCount();
+                t0 = Clock::now();
+                computeVertexNormals(model.mesh, Weighting::Uniform);
+                normalsMs = msSince(t0);
+                // The triangle order llum draws a model in (buildObject does the same).
+                if (triangles >= REORDER_MIN_TRIANGLES && triangles <= REORDER_MAX_TRIANGLES)
+                    optimizeTriangleOrder(model.mesh);
+                Object object;
+                object.spec.mesh = args->input;
+                object.mesh = std::move(model.mesh);
+                scene = sceneForObject(std::move(object));
+            }
             scene.image.width = args->width;
             scene.image.height = args->height;
             GlRenderer r;
@@ -200,7 +218,7 @@ void addBenchCommand(CLI::App& app, Action& run) {
                 j["frames"] = args->frames;
                 j["device"] = r.deviceName();
                 j["load_ms"] = r3(loadMs);
-                j["normals_ms"] = r3(normalsMs);
+                j["normals_ms"] = normalsMs ? nlohmann::ordered_json(r3(*normalsMs)) : nullptr;
                 for (int i = 0; i < 4; ++i) {
                     j["frame_ms"][toString(modes[i])] = r3(ms[i]);
                     j["pipelined_frame_ms"][toString(modes[i])] = r3(pipelined[i]);
@@ -213,11 +231,14 @@ void addBenchCommand(CLI::App& app, Action& run) {
                 std::printf("%s\n", j.dump().c_str());
             } else {
                 std::printf("model      %s\ntriangles  %zu\nvertices   %zu\ndevice     %s\n"
-                            "load       %.2f ms\nnormals    %.2f ms\n"
+                            "load       %.2f ms\nnormals    %s\n"
                             "frame %dx%d       median of %d (each finished) | back to back | CPU "
                             "reference\n",
                             args->input.c_str(), triangles, vertices, r.deviceName().c_str(),
-                            loadMs, normalsMs, args->width, args->height, args->frames);
+                            loadMs,
+                            normalsMs ? (std::to_string(*normalsMs) + " ms").c_str()
+                                      : "(in the scene's load)",
+                            args->width, args->height, args->frames);
                 for (int i = 0; i < 4; ++i)
                     std::printf("  %-8s %8.3f ms          | %8.3f ms | %8.3f ms\n",
                                 toString(modes[i]), ms[i], pipelined[i], cpuMs[i]);

@@ -46,6 +46,7 @@ void viewSection(ViewerState& st) {
     ImGui::RadioButton("first", &prov, 1);
     scene.provokingVertex = ProvokingVertex(prov);
     ImGui::Checkbox("two-sided lighting", &scene.twoSided);
+    ImGui::Checkbox("cull back faces (extension)", &scene.cullBackFaces);
     int proj = int(scene.camera.projection);
     ImGui::RadioButton("perspective", &proj, 0);
     ImGui::SameLine();

@@ -23,6 +23,7 @@ const std::map<std::string, std::vector<std::string>, std::less<>>& grammar() {
         {"specular", {"phong|blinn"}},
         {"provoking", {"first|last"}},
         {"two-sided", {"on|off"}},
+        {"cull-back-faces", {"on|off"}},
         {"projection", {"perspective|orthographic"}},
         {"ambient", {"NUM NUM NUM"}},
         {"background", {"NUM NUM NUM"}},
@@ -205,6 +206,8 @@ WindowAction apply(const ScriptLine& line, ViewerState& s, int viewWidth, int vi
         scene.provokingVertex = w[1] == "first" ? ProvokingVertex::First : ProvokingVertex::Last;
     } else if (c == "two-sided") {
         scene.twoSided = on(1);
+    } else if (c == "cull-back-faces") {
+        scene.cullBackFaces = on(1);
     } else if (c == "projection") {
         camera::setProjection(scene.camera, w[1] == "orthographic" ? Projection::Orthographic
                                                                    : Projection::Perspective);

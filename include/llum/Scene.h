@@ -72,6 +72,8 @@ struct Scene {
     Shading shading = Shading::Phong;
     SpecularModel specular = SpecularModel::Phong;
     bool twoSided = false;
+    /// Extension: back faces are not drawn (glEnable(GL_CULL_FACE)); SPEC §2 draws both sides.
+    bool cullBackFaces = false;
     ProvokingVertex provokingVertex = ProvokingVertex::Last;
     std::vector<Object> objects;
     ImageSettings image;

@@ -42,7 +42,7 @@ class SceneReader : JsonReader {
             fail("", std::string("expected an object at the top level, got ") + typeName(doc));
         checkKeys(doc, "",
                   {"version", "camera", "ambient", "lights", "shading", "specular", "two_sided",
-                   "provoking_vertex", "objects", "image"});
+                   "cull_back_faces", "provoking_vertex", "objects", "image"});
         Scene scene;
         if (const Json* v = find(doc, "version"); v && integer(*v, "version", 1, 1) != 1)
             fail("version", "unsupported");
@@ -77,6 +77,8 @@ class SceneReader : JsonReader {
                 *v, "specular", {{"phong", SpecularModel::Phong}, {"blinn", SpecularModel::Blinn}});
         if (const Json* v = find(doc, "two_sided"))
             scene.twoSided = boolean(*v, "two_sided");
+        if (const Json* v = find(doc, "cull_back_faces"))
+            scene.cullBackFaces = boolean(*v, "cull_back_faces");
         if (const Json* v = find(doc, "provoking_vertex"))
             scene.provokingVertex = enumeration<ProvokingVertex>(
                 *v, "provoking_vertex",

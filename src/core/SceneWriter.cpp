@@ -107,6 +107,8 @@ std::string sceneJson(const Scene& scene, const fs::path& baseDir) {
     doc["shading"] = toString(scene.shading);
     doc["specular"] = scene.specular == SpecularModel::Phong ? "phong" : "blinn";
     doc["two_sided"] = scene.twoSided;
+    if (scene.cullBackFaces) // written only when set: SPEC §2's files stay as they were
+        doc["cull_back_faces"] = true;
     doc["provoking_vertex"] = scene.provokingVertex == ProvokingVertex::Last ? "last" : "first";
     doc["objects"] = Json::array();
     for (const Object& o : scene.objects)

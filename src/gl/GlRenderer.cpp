@@ -308,7 +308,13 @@ void GlRenderer::draw(const Scene& scene, DrawMode mode) {
     glClearDepth(1.0);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
-    glDisable(GL_CULL_FACE); // both sides are drawn
+    if (scene.cullBackFaces) { // the extension; SPEC §2 draws both sides
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_BACK);
+        glFrontFace(GL_CCW);
+    } else {
+        glDisable(GL_CULL_FACE);
+    }
     if (img.samples > 1)
         glEnable(GL_MULTISAMPLE);
     glProvokingVertex(scene.provokingVertex == ProvokingVertex::Last ? GL_LAST_VERTEX_CONVENTION

@@ -265,7 +265,8 @@ void assemble(const Scene& scene, const Frame& frame, std::size_t object, std::s
         const ClipPolygon poly = clipTriangle(clip, guard);
         // A clipped polygon is drawn as a fan from its first vertex, as the GPU's clipper does.
         for (int k = 1; k + 1 < poly.count; ++k)
-            if (setupTriangle(poly.v[0], poly.v[k], poly.v[k + 1], W, H, t))
+            if (setupTriangle(poly.v[0], poly.v[k], poly.v[k + 1], W, H, t) &&
+                (t.front || !scene.cullBackFaces)) // culled as the GPU: by window-space area
                 out.push_back(t);
     }
 }

@@ -148,6 +148,21 @@ const std::vector<Case>& cases() {
              s.provokingVertex = ProvokingVertex::First;
              return s;
          }},
+        {"CulledBackFacesOfAnOpenTorusAndAQuadSeenFromBehind",
+         [] {
+             // The extension: a quad turned away (culled whole) in front of a torus seen
+             // from above (its far inner side culled).
+             Scene s = baseScene(
+                 {object("quad", 2,
+                         glm::translate(glm::mat4(1), glm::vec3(-0.5f, 0.3f, 0.6f)) *
+                             glm::rotate(glm::mat4(1), glm::radians(160.0f), glm::vec3(0, 1, 0)) *
+                             glm::scale(glm::mat4(1), glm::vec3(0.4f))),
+                  object("torus", 0,
+                         glm::rotate(glm::mat4(1), glm::radians(60.0f), glm::vec3(1, 0, 0)))},
+                 {pointLight({0.5f, 0.8f, 1.5f})});
+             s.cullBackFaces = true;
+             return s;
+         }},
         {"Bunny",
          [] {
              Object o;

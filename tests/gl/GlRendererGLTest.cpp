@@ -329,6 +329,27 @@ TEST(GlRenderer, BackFaceKeepsItsNormalUnlessTwoSided) {
     EXPECT_GT(pixel(render(s), c, c).r, to8bit(s.ambient * m.ambient).r + 30);
 }
 
+TEST(GlRenderer, BothSidesAreDrawnUnlessBackFacesAreCulled) {
+    // SPEC §2: no culling, so the quad seen from behind covers the centre; with the
+    // cull_back_faces extension it is not drawn there (the background shows), and seen from
+    // the front it is drawn as before.
+    Scene s = quadScene(SIZE, 1, {0, 0, -0.5f});
+    s.image.background = {0.0f, 1.0f, 0.0f};
+    s.camera.eye = {0, 0, -3};
+    const int c = SIZE / 2;
+    const glm::ivec3 background(0, 255, 0);
+    EXPECT_NE(pixel(render(s), c, c), background);
+    s.cullBackFaces = true;
+    const Image culled = render(s);
+    for (int y = 0; y < SIZE; y += 7)
+        for (int x = 0; x < SIZE; x += 7)
+            ASSERT_EQ(pixel(culled, x, y), background) << x << "," << y;
+    s.camera.eye = {0, 0, 3};
+    const Image front = render(s);
+    s.cullBackFaces = false;
+    EXPECT_EQ(front.pixels, render(s).pixels); // nothing of the front is culled
+}
+
 TEST(GlRenderer, DepthTestKeepsTheNearestSurface) {
     Scene s = quadScene(SIZE, 1, {0, 0, 2});
     Object front = s.objects[0];

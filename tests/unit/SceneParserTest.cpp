@@ -93,6 +93,7 @@ TEST(SceneParser, FullSceneParsesToItsValues) {
   "shading": "gouraud",
   "specular": "blinn",
   "two_sided": true,
+  "cull_back_faces": true,
   "provoking_vertex": "first",
   "objects": [
     {
@@ -136,6 +137,7 @@ TEST(SceneParser, FullSceneParsesToItsValues) {
     EXPECT_EQ(s.shading, Shading::Gouraud);
     EXPECT_EQ(s.specular, SpecularModel::Blinn);
     EXPECT_TRUE(s.twoSided);
+    EXPECT_TRUE(s.cullBackFaces);
     EXPECT_EQ(s.provokingVertex, ProvokingVertex::First);
     ASSERT_EQ(s.objects.size(), 7u);
 
@@ -206,6 +208,7 @@ TEST(SceneParser, DefaultsApply) {
     EXPECT_EQ(s.shading, Shading::Phong);
     EXPECT_EQ(s.specular, SpecularModel::Phong);
     EXPECT_FALSE(s.twoSided);
+    EXPECT_FALSE(s.cullBackFaces); // SPEC §2: both sides are drawn
     EXPECT_EQ(s.provokingVertex, ProvokingVertex::Last);
     EXPECT_EQ(s.image.width, 512);
     EXPECT_EQ(s.image.height, 512);
@@ -374,6 +377,8 @@ TEST(SceneParserErrors, WrongTypes) {
     expectError(R"({"camera": {"eye": 3}})",
                 "1:20: camera.eye: ", "expected an array of 3 numbers, got a number");
     expectError(R"({"two_sided": 1})", "1:15: two_sided: ", "expected true or false");
+    expectError(R"({"cull_back_faces": "yes"})",
+                "1:21: cull_back_faces: ", "expected true or false");
     expectError(R"({"lights": {}})", "1:12: lights: ", "expected an array, got an object");
     expectError(R"({"objects": [3]})", "1:14: objects[0]: ", "expected an object, got a number");
     expectError(R"({"shading": 2})", "1:13: shading: ", "expected a string, got a number");

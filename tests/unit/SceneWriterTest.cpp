@@ -39,6 +39,7 @@ void expectSame(const Scene& a, const Scene& b) {
     EXPECT_EQ(a.shading, b.shading);
     EXPECT_EQ(a.specular, b.specular);
     EXPECT_EQ(a.twoSided, b.twoSided);
+    EXPECT_EQ(a.cullBackFaces, b.cullBackFaces);
     EXPECT_EQ(a.provokingVertex, b.provokingVertex);
     ASSERT_EQ(a.lights.size(), b.lights.size());
     for (std::size_t i = 0; i < a.lights.size(); ++i) {
@@ -98,6 +99,7 @@ TEST(SceneWriter, EverySettingRoundTrips) {
       "lights": [ { "direction": [1, 2, 3], "color": [0.5, 1, 2] },
                   { "position": [1, 1, 1], "space": "eye", "attenuation": [1, 0.5, 0.25] } ],
       "shading": "gouraud", "specular": "blinn", "two_sided": true, "provoking_vertex": "first",
+      "cull_back_faces": true,
       "objects": [
         { "primitive": "quad", "subdivisions": 7, "normals": "face",
           "transform": [ { "translate": [1, 2, 3] }, { "rotate": [33, 1, 1, 0] }, { "scale": [2, 1, 0.5] } ],

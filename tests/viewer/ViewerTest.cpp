@@ -70,10 +70,12 @@ TEST(ViewerScript, LinesChangeTheState) {
     s.setScene(defaultScene(), "");
     run(s, "shading gouraud\nspecular blinn\nprovoking first\nambient 0.5 0.4 0.3\n"
            "light add\nlight 1 position 1 2 3\nlight 1 color 0 1 0\nsplit flat phong\n"
-           "heatmap on\nwireframe on\nselect 0\nsubdivisions 8\nmaterial kd 1 0 0\n");
+           "heatmap on\nwireframe on\nselect 0\nsubdivisions 8\nmaterial kd 1 0 0\n"
+           "cull-back-faces on\n");
     EXPECT_EQ(s.scene.shading, Shading::Gouraud);
     EXPECT_EQ(s.scene.specular, SpecularModel::Blinn);
     EXPECT_EQ(s.scene.provokingVertex, ProvokingVertex::First);
+    EXPECT_TRUE(s.scene.cullBackFaces);
     EXPECT_EQ(s.scene.ambient, glm::vec3(0.5f, 0.4f, 0.3f));
     ASSERT_EQ(s.scene.lights.size(), 2u);
     EXPECT_EQ(s.scene.lights[1].position, glm::vec3(1, 2, 3));
@@ -89,6 +91,19 @@ TEST(ViewerScript, LinesChangeTheState) {
     const auto window = apply(shot.lines()[0], s, 1, 1);
     EXPECT_EQ(window.kind, WindowAction::Screenshot);
     EXPECT_EQ(window.path, "a.png");
+    // The pointer lines are for the window: where and which buttons.
+    const Script mouse = Script::parse("mouse 10 20.5 shift-left\nscroll 3 4 -2\ndrop m.obj", "t");
+    const auto press = apply(mouse.lines()[0], s, 1, 1);
+    EXPECT_EQ(press.kind, WindowAction::Mouse);
+    EXPECT_EQ(press.x, 10.0f);
+    EXPECT_EQ(press.y, 20.5f);
+    EXPECT_TRUE(press.left && press.shift && !press.middle);
+    const auto wheel = apply(mouse.lines()[1], s, 1, 1);
+    EXPECT_EQ(wheel.scroll, -2.0);
+    EXPECT_FALSE(wheel.left || wheel.middle || wheel.shift);
+    const auto drop = apply(mouse.lines()[2], s, 1, 1);
+    EXPECT_EQ(drop.kind, WindowAction::Drop);
+    EXPECT_EQ(drop.path, "m.obj");
 }
 
 TEST(ViewerScript, ALineThatDoesNotFitTheSceneThrows) {
