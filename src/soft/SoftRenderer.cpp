@@ -87,7 +87,7 @@ Image SoftRenderer::render(const Scene& scene, const RenderOptions& options) con
             for (const Chunk& c : chunks)
                 for (std::uint32_t i : c.bands[std::size_t(b)]) {
                     const soft::SetupTriangle& t = c.triangles[i];
-                    soft::rasterise(t, y0, y1, [&](int x, int y, const auto& e) {
+                    soft::rasterise(t, y0, y1, [&](int x, int y, const auto& /*edges*/) {
                         const std::size_t p = std::size_t(y - y0) * W + std::size_t(x);
                         const std::uint32_t z = soft::depthAt(t, x, y);
                         if (z < depth[p]) {
