@@ -41,7 +41,7 @@ seed_models() {
 shopt -s nullglob globstar
 seed SceneParserFuzz tests/data/scenes/*.json
 seed ObjRoundTripFuzz tests/data/*.obj $models/OBJ/*.obj
-seed PngReadFuzz docs/images/*.png $models/ReferenceImages/**/*.png
+seed PngReadFuzz docs/images/*.png tests/data/fuzz-png/* $models/ReferenceImages/**/*.png
 seed_models tests/data/*.{obj,ply,stl,off} $models/{OBJ,PLY,STL,OFF,3DS}/*.* $models/glTF2/**/*.{gltf,glb}
 
 mkdir -p "$FUZZ_DIR/crashes"

@@ -65,6 +65,11 @@ Image readPng(const std::filesystem::path& path) {
         throw IoError(path.string() +
                       ": cannot read image: " + (reason ? reason : "unknown error"));
     }
+    // stb decodes a PNM header without digits ("P6G...", found by PngReadFuzz) as a 0x0
+    // image: no pixels to compare, and nothing to copy.
+    if (w <= 0 || h <= 0)
+        throw IoError(path.string() + ": cannot read image: it has no pixels (" +
+                      std::to_string(w) + "x" + std::to_string(h) + ")");
     Image image(w, h);
     std::memcpy(image.pixels.data(), data.get(), image.pixels.size());
     return image;

@@ -1,6 +1,7 @@
 // Hostile and degenerate model files: each one a clear error naming the file, or a mesh
 // with finite unit normals everywhere. docs/robustness.md lists every case and its test.
 #include "llum/Error.h"
+#include "llum/Image.h"
 #include "llum/ModelImport.h"
 #include "llum/Normals.h"
 
@@ -163,6 +164,20 @@ TEST(HostileInput, InputsTheFuzzersFoundAreReadOrRefusedCleanly) {
         }
     }
     EXPECT_GE(inputs, 1);
+}
+
+TEST(HostileInput, AnImageOfNoPixelsIsAnErrorNamingTheFile) {
+    // Found by PngReadFuzz: "P6G" then PNG bytes; stb reads it as a 0x0 PNM image.
+    const fs::path path = fs::path(LLUM_TEST_DATA_DIR) / "fuzz-png" / "pnm-zero-size.png";
+    try {
+        readPng(path);
+        FAIL() << "a 0x0 image must be refused";
+    } catch (const IoError& e) {
+        EXPECT_NE(std::string(e.what()).find("pnm-zero-size.png: cannot read image: it has no "
+                                             "pixels (0x0)"),
+                  std::string::npos)
+            << e.what();
+    }
 }
 
 TEST(HostileInput, AFileThatSendsAssimpIntoAnEndlessLoopIsAnErrorNotAHang) {
