@@ -49,12 +49,16 @@ export LSAN_OPTIONS=suppressions=$PWD/fuzz/lsan.supp:print_suppressions=0
 # Assimp reads in a child process; one that loops is killed after this many seconds (below
 # libFuzzer's -timeout, so a looping Assimp is an error, not a fuzzer timeout).
 export LLUM_IMPORT_TIMEOUT=5
+# CI's short runs take a fixed seed (1), so that a run repeats the last one's mutations and a
+# red CI means a change, not the luck of the draw; FUZZ_SEED=0 lets libFuzzer pick one (what a
+# long exploring run wants: a PngReadFuzz crash was found so).
+FUZZ_SEED=${FUZZ_SEED:-1}
 status=0
 for t in "${targets[@]}"; do
   echo "== $t: ${seconds}s"
   mkdir -p "$FUZZ_DIR/corpus/$t"
   if ! "$FUZZ_DIR/fuzz/$t" "$FUZZ_DIR/corpus/$t" -max_total_time="$seconds" -timeout=120 \
-      -rss_limit_mb=4096 -max_len=65536 -print_final_stats=1 \
+      -seed="$FUZZ_SEED" -rss_limit_mb=4096 -max_len=65536 -print_final_stats=1 \
       -artifact_prefix="$FUZZ_DIR/crashes/$t-" > "$FUZZ_DIR/$t.log" 2>&1; then
     echo "fuzz.sh: $t found a crash; see $FUZZ_DIR/$t.log and $FUZZ_DIR/crashes/" >&2
     tail -40 "$FUZZ_DIR/$t.log" >&2
