@@ -4,6 +4,7 @@
 
 #include "llum/Error.h"
 #include "llum/Image.h"
+#include "llum/Png.h"
 
 #include <cstdlib>
 

@@ -1,10 +1,11 @@
 #include "BenchSweep.h"
 
-#include "lecture/Sweep.h"
+#include "llum/lecture/Sweep.h"
 
 #include "llum/AtomicFile.h"
 #include "llum/Error.h"
 #include "llum/GlRenderer.h"
+#include "llum/Png.h"
 
 #include <cstdio>
 #include <filesystem>

@@ -2,6 +2,7 @@
 #include "Options.h"
 
 #include "llum/Image.h"
+#include "llum/Png.h"
 
 #include <memory>
 

@@ -3,6 +3,7 @@
 #include "llum/Error.h"
 #include "llum/GlRenderer.h"
 #include "llum/Image.h"
+#include "llum/Png.h"
 #include "llum/SceneLoader.h"
 
 #include <cstdio>

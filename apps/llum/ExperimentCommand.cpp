@@ -1,6 +1,6 @@
 #include "Commands.h"
 
-#include "lecture/Experiments.h"
+#include "llum/lecture/Experiments.h"
 
 #include "llum/Error.h"
 

@@ -3,7 +3,9 @@
 
 #include "llum/Error.h"
 #include "llum/Explain.h"
+#ifdef LLUM_HAS_GL
 #include "llum/GlRenderer.h"
+#endif
 
 #include <cstdio>
 #include <memory>
@@ -36,11 +38,13 @@ void addExplainCommand(CLI::App& app, Action& run) {
             Scene scene = loadInput(args->input);
             args->image.apply(scene);
             PixelExplanation e = explainPixel(scene, x, y);
+#ifdef LLUM_HAS_GL
             if (!args->noGpu) {
                 Scene single = scene;
                 single.image.samples = 1; // the CPU pipeline's one sample
                 e.gpu = GlRenderer().render(single).at(x, y);
             }
+#endif
             const std::string out =
                 args->json ? explanationJson(e, scene) + "\n" : explanationText(e, scene);
             std::fputs(out.c_str(), stdout);

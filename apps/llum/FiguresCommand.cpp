@@ -1,6 +1,6 @@
 #include "Commands.h"
 
-#include "lecture/Figures.h"
+#include "llum/lecture/Figures.h"
 
 #include "llum/Error.h"
 

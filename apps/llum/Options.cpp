@@ -2,6 +2,7 @@
 
 #include "llum/Error.h"
 #include "llum/ImageCompare.h"
+#include "llum/Png.h"
 #include "llum/SceneLoader.h"
 
 #include <cstdio>

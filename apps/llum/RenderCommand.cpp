@@ -2,8 +2,11 @@
 #include "Options.h"
 
 #include "llum/Error.h"
+#ifdef LLUM_HAS_GL
 #include "llum/GlRenderer.h"
+#endif
 #include "llum/Image.h"
+#include "llum/Png.h"
 #include "llum/SoftRenderer.h"
 
 #include <future>
@@ -13,7 +16,12 @@ namespace llum::cli {
 
 void addRenderCommand(CLI::App& app, Action& run) {
     struct Args {
-        std::string input, output, backend = "gl", reference, interpolation = "perspective";
+#ifdef LLUM_HAS_GL
+        std::string backend = "gl";
+#else
+        std::string backend = "cpu"; // built without OpenGL
+#endif
+        std::string input, output, reference, interpolation = "perspective";
         ImageOptions image;
         CompareOptions compare;
     };
@@ -28,7 +36,11 @@ void addRenderCommand(CLI::App& app, Action& run) {
     cmd->add_option("--backend", args->backend,
                     "gl: OpenGL (EGL, headless); cpu: the CPU reference renderer (one sample "
                     "per pixel)")
+#ifdef LLUM_HAS_GL
         ->check(CLI::IsMember({"gl", "cpu"}))
+#else
+        ->check(CLI::IsMember({"cpu"}))
+#endif
         ->capture_default_str();
     cmd->add_option("--interpolation", args->interpolation,
                     "cpu backend: perspective (as OpenGL) or affine (the lecture's screen-space "
@@ -52,6 +64,7 @@ void addRenderCommand(CLI::App& app, Action& run) {
                     options.interpolation = Interpolation::Affine;
                 image = SoftRenderer().render(scene, options);
             } else {
+#ifdef LLUM_HAS_GL
                 // Reading the model and starting OpenGL (loading the driver) take about as
                 // long as each other: do both at once.
                 auto loading = std::async(std::launch::async, [args] {
@@ -67,6 +80,7 @@ void addRenderCommand(CLI::App& app, Action& run) {
                     throw;
                 }
                 image = renderer->render(loading.get());
+#endif
             }
             const Image reference = args->reference.empty() ? Image() : readPng(args->reference);
             writePng(image, args->output);

@@ -1,4 +1,5 @@
-// llum: the command line. Parses, fills options, calls the library; nothing else.
+// llum: the command line. Registers each subcommand (one file each: parse the options, call
+// the library) and turns what they throw into SPEC §4's error line and exit status.
 #include "Commands.h"
 
 #include "llum/Error.h"
@@ -62,20 +63,20 @@ int main(int argc, char** argv) {
     llum::cli::Action run;
     llum::cli::addRenderCommand(app, run);
     llum::cli::addNormalsCommand(app, run);
-    llum::cli::addBenchCommand(app, run);
-    llum::cli::addDemoCommand(app, run);
     llum::cli::addCompareCommand(app, run);
     llum::cli::addExplainCommand(app, run);
+    std::string commands = "render, compare, explain, normals";
+#ifdef LLUM_HAS_GL
+    llum::cli::addBenchCommand(app, run);
+    llum::cli::addDemoCommand(app, run);
     llum::cli::addFiguresCommand(app, run);
     llum::cli::addExperimentCommand(app, run);
     llum::cli::addCheckCommand(app, run);
+    commands += ", check, bench, demo, figures, experiment";
+#endif
 #ifdef LLUM_HAS_VIEWER
     llum::cli::addViewCommand(app, run);
-    const char* commands =
-        "render, compare, explain, check, normals, bench, demo, figures, experiment, view";
-#else
-    const char* commands =
-        "render, compare, explain, check, normals, bench, demo, figures, experiment";
+    commands += ", view";
 #endif
     const auto known = [&app](const char* name) {
         for (const CLI::App* sub : app.get_subcommands({}))

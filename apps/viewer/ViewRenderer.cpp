@@ -58,10 +58,10 @@ void ViewRenderer::draw(ViewerState& s, int width, int height, bool keep) {
         if (s.split.enabled)
             scene.shading = v == 0 ? s.split.left : s.split.right;
         renderer_.draw(scene);
-        renderer_.drawOverlays(scene, s.overlays);
+        layer_.drawOverlays(scene, s.overlays);
         if (keep || heat)
             views_[std::size_t(v)] = renderer_.readback();
-        renderer_.blitTo(0, v * w, 0);
+        layer_.blitTo(0, v * w, 0);
     }
     scene.shading = shading;
     scene.image = image;

@@ -3,6 +3,7 @@
 #include "ViewerState.h"
 
 #include "llum/GlRenderer.h"
+#include "llum/GlViewLayer.h"
 #include "llum/Image.h"
 
 #include <array>
@@ -38,6 +39,7 @@ class ViewRenderer {
     void showHeatMap(int x, int y);
 
     GlRenderer renderer_;
+    GlViewLayer layer_{renderer_}; ///< overlays and the blit; destroyed before renderer_
     std::array<Image, 2> views_;
     Image heat_, composite_;
     int heatMax_ = 0;

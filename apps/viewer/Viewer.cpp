@@ -7,6 +7,7 @@
 #include "ViewerState.h"
 
 #include "llum/Error.h"
+#include "llum/Png.h"
 #include "llum/SceneLoader.h"
 #include "llum/SceneWriter.h"
 

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "llum/Explain.h"
-#include "llum/GlRenderer.h"
+#include "llum/GlViewLayer.h"
 #include "llum/Scene.h"
 
 #include <glm/vec2.hpp>

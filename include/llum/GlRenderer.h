@@ -9,8 +9,14 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace llum {
+
+namespace gl {
+class RenderTarget;
+struct OverlayMesh;
+} // namespace gl
 
 /// What the fragment program computes: the scene's shading mode, or a pass-through shader on
 /// the same buffers (benchmarks: the cost of everything but lighting).
@@ -26,19 +32,6 @@ struct ShaderInvocations {
 
 /// Tag: run on the OpenGL 3.3 context the caller made current (a GLFW window's).
 struct UseCurrentContext {};
-
-/// What the viewer draws over the lit image (lines and points; depth-tested except markers).
-struct OverlayOptions {
-    bool wireframe = false;
-    bool vertexNormals = false;
-    bool faceNormals = false;
-    bool lightMarkers = false;
-    float normalLength = 0.1f; ///< world units
-    float markerSize = 11.0f;  ///< pixels
-    glm::vec3 wireframeColor{0.05f, 0.05f, 0.05f};
-    glm::vec3 vertexNormalColor{0.2f, 0.9f, 0.3f};
-    glm::vec3 faceNormalColor{0.3f, 0.6f, 1.0f};
-};
 
 /// The OpenGL 3.3 core renderer on a headless EGL context (surfaceless Mesa, or a GPU), or
 /// on the caller's context. Construction throws GlError when no context can be had;
@@ -83,16 +76,16 @@ class GlRenderer {
     /// Re-uploads object `index` of the scene alone (after buildObject or a material change);
     /// buffers of the same size are overwritten in place, not reallocated.
     void uploadObject(const Scene& scene, std::size_t index);
-    /// Draws the overlays over the last draw(scene), with its depth buffer.
-    void drawOverlays(const Scene& scene, const OverlayOptions& overlays);
-    /// Copies the last image drawn into framebuffer `framebuffer` (0: the window's) with
-    /// its lower-left corner at (x, y), pixel for pixel.
-    void blitTo(unsigned framebuffer, int x, int y);
-
     /// GL_RENDERER and GL_VERSION of the context.
     std::string deviceName() const;
 
   private:
+    friend class GlViewLayer; // draws over the last image and blits it (llum/GlViewLayer.h)
+    /// The target of the last draw (null before any).
+    gl::RenderTarget* lastTarget() const;
+    /// The uploaded objects of `scene`, as the overlays draw them.
+    std::vector<gl::OverlayMesh> overlayMeshes(const Scene& scene) const;
+
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

@@ -3,7 +3,6 @@
 #include <glm/vec4.hpp>
 
 #include <cstdint>
-#include <filesystem>
 #include <vector>
 
 namespace llum {
@@ -20,11 +19,5 @@ struct Image {
     glm::u8vec4 at(int x, int y) const;
     void set(int x, int y, glm::u8vec4 c);
 };
-
-/// Writes a PNG whole or not at all (temporary file, then rename). Throws IoError.
-void writePng(const Image& image, const std::filesystem::path& path);
-
-/// Reads a PNG (or any format stb_image reads) as RGBA8. Throws IoError.
-Image readPng(const std::filesystem::path& path);
 
 } // namespace llum

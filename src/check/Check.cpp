@@ -5,6 +5,7 @@
 #include "llum/Error.h"
 #include "llum/GlRenderer.h"
 #include "llum/ImageCompare.h"
+#include "llum/Png.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 

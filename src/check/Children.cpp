@@ -6,6 +6,7 @@
 #include "Context.h"
 
 #include "llum/Error.h"
+#include "llum/Png.h"
 
 #include <signal.h>
 #include <sys/wait.h>

@@ -2,9 +2,9 @@
 // by role, as the lecture's application code does.
 #include "CheckInternal.h"
 
-#include "Framebuffer.h"
 #include "GlObjects.h"
 #include "Program.h"
+#include "RenderTarget.h"
 
 #include "llum/Camera.h"
 #include "llum/Error.h"

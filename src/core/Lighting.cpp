@@ -26,7 +26,9 @@ std::vector<EyeLight> eyeLights(const Scene& scene, const glm::mat4& view) {
     return out;
 }
 
-// Mirrors shaders/lighting.glsl line by line: keep the two in step.
+// Computes what shaders/lighting.glsl's color_vertex() computes for one light, term by term
+// (the same L, v, R, gates and attenuation; a directional light is never attenuated, as the
+// GL renderer uploads (1, 0, 0) for it), and keeps each term for explain. Keep the two in step.
 LightTerms lightTerms(const glm::vec3& P, const glm::vec3& N, const Material& m,
                       const EyeLight& light, SpecularModel model) {
     LightTerms t;

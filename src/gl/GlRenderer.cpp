@@ -1,12 +1,13 @@
 #include "llum/GlRenderer.h"
 
 #include "Context.h"
-#include "Framebuffer.h"
 #include "GlObjects.h"
 #include "Overlays.h"
 #include "Program.h"
+#include "RenderTarget.h"
 #include "ShaderSources.h"
 
+#include "llum/Assert.h"
 #include "llum/Error.h"
 #include "llum/Lighting.h"
 
@@ -220,7 +221,6 @@ std::string describeContext() {
 
 struct GlRenderer::Impl {
     std::optional<gl::HeadlessContext> context; ///< none on the caller's context
-    gl::OverlayRenderer overlays;
     std::map<ProgramKey, LitProgram> programs;
     std::vector<GpuObject> objects;
     std::optional<gl::RenderTarget> target;
@@ -262,8 +262,7 @@ void GlRenderer::upload(const Scene& scene) {
 }
 
 void GlRenderer::uploadObject(const Scene& scene, std::size_t index) {
-    if (index >= scene.objects.size())
-        throw Error("GlRenderer::uploadObject(): no object " + std::to_string(index));
+    LLUM_ASSERT(index < scene.objects.size(), "GlRenderer::uploadObject(): no such object");
     const Mesh& m = scene.objects[index].mesh;
     if (impl_->objects.size() < scene.objects.size())
         impl_->objects.resize(scene.objects.size());
@@ -277,24 +276,18 @@ void GlRenderer::uploadObject(const Scene& scene, std::size_t index) {
         throw GlError("the driver ran out of memory uploading an object's mesh");
 }
 
-void GlRenderer::drawOverlays(const Scene& scene, const OverlayOptions& overlays) {
-    if (!impl_->target)
-        throw Error("GlRenderer::drawOverlays(): nothing has been drawn");
-    impl_->target->bind();
+gl::RenderTarget* GlRenderer::lastTarget() const {
+    return impl_->target ? &*impl_->target : nullptr;
+}
+
+std::vector<gl::OverlayMesh> GlRenderer::overlayMeshes(const Scene& scene) const {
     std::vector<gl::OverlayMesh> meshes;
     const std::size_t n = std::min(scene.objects.size(), impl_->objects.size());
     meshes.reserve(n);
     for (std::size_t i = 0; i < n; ++i)
         meshes.push_back({impl_->objects[i].vao.id(), impl_->objects[i].indexCount,
                           impl_->objects[i].vertexCount, scene.objects[i].transform});
-    const float aspect = float(impl_->target->width()) / float(impl_->target->height());
-    impl_->overlays.draw(scene, meshes, overlays, aspect);
-}
-
-void GlRenderer::blitTo(unsigned framebuffer, int x, int y) {
-    if (!impl_->target)
-        throw Error("GlRenderer::blitTo(): nothing has been drawn");
-    impl_->target->blitTo(GLuint(framebuffer), x, y);
+    return meshes;
 }
 
 void GlRenderer::draw(const Scene& scene, DrawMode mode) {
@@ -371,8 +364,7 @@ bool GlRenderer::hasInvocationQueries() const {
 }
 
 void GlRenderer::beginInvocationCount() {
-    if (impl_->counting)
-        throw Error("GlRenderer::beginInvocationCount(): already counting");
+    LLUM_ASSERT(!impl_->counting, "GlRenderer::beginInvocationCount(): already counting");
     if (!hasInvocationQueries())
         return;
     if (!impl_->vertexQuery) {
@@ -405,8 +397,7 @@ void GlRenderer::finish() {
 }
 
 Image GlRenderer::readback() {
-    if (!impl_->target)
-        throw Error("GlRenderer::readback(): nothing has been drawn");
+    LLUM_ASSERT(impl_->target.has_value(), "GlRenderer::readback(): nothing has been drawn");
     return impl_->target->readback();
 }
 

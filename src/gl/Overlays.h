@@ -3,7 +3,7 @@
 #include "GlObjects.h"
 #include "Program.h"
 
-#include "llum/GlRenderer.h"
+#include "llum/GlViewLayer.h"
 
 #include <glm/mat4x4.hpp>
 

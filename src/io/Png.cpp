@@ -1,3 +1,4 @@
+#include "llum/Png.h"
 #include "llum/AtomicFile.h"
 #include "llum/Error.h"
 #include "llum/Image.h"

@@ -13,23 +13,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* VALID_SCENE = R"({
-  "camera": { "eye": [0, 0, 3], "target": [0, 0, 0] },
-  "lights": [ { "position": [0, 0, 1] } ],
-  "objects": [ { "primitive": "quad" } ],
-  "image": { "width": 32, "height": 32 }
-})";
-
-// One error line on stderr, starting as SPEC §4 says, containing every one of `parts`.
-void expectError(const RunResult& r, int status, const std::vector<std::string>& parts) {
-    EXPECT_EQ(r.status, status) << r.err;
-    EXPECT_EQ(r.err.rfind("llum: error: ", 0), 0u) << r.err;
-    ASSERT_FALSE(r.err.empty());
-    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "more than one line: " << r.err;
-    for (const std::string& p : parts)
-        EXPECT_NE(r.err.find(p), std::string::npos) << "'" << p << "' not in: " << r.err;
-}
-
 // Renders `scene` text; the command must fail with `status` and leave no output.
 RunResult renderFails(const std::string& name, const std::string& scene, int status,
                       const std::vector<std::string>& parts) {
@@ -137,27 +120,6 @@ TEST(CliErrors, NormalsOfAMissingModel) {
         runLlum({"normals", (dir / "no.obj").string(), "-o", (dir / "out.obj").string()});
     expectError(r, 1, {"no.obj"});
     EXPECT_FALSE(fs::exists(dir / "out.obj"));
-}
-
-TEST(CliErrors, NoEglDriverIsOneClearLine) {
-    // glvnd finds no EGL vendor library: no display can be opened.
-    const fs::path dir = freshDir("no-egl");
-    writeText(dir / "scene.json", VALID_SCENE);
-    const RunResult r =
-        runLlum({"render", (dir / "scene.json").string(), "-o", (dir / "out.png").string()},
-                {"__EGL_VENDOR_LIBRARY_FILENAMES=" + (dir / "none.json").string()});
-    expectError(r, 1, {"EGL"});
-    EXPECT_FALSE(fs::exists(dir / "out.png"));
-}
-
-TEST(CliErrors, ADriverBelowOpenGL33IsOneClearLine) {
-    const fs::path dir = freshDir("old-gl");
-    writeText(dir / "scene.json", VALID_SCENE);
-    const RunResult r =
-        runLlum({"render", (dir / "scene.json").string(), "-o", (dir / "out.png").string()},
-                {"MESA_GL_VERSION_OVERRIDE=3.0"});
-    expectError(r, 1, {"OpenGL 3.3"});
-    EXPECT_FALSE(fs::exists(dir / "out.png"));
 }
 
 TEST(CliErrors, AnImageTooLargeIsRefusedBeforeAnythingIsAllocated) {

@@ -7,6 +7,7 @@
 #include "llum/Image.h"
 #include "llum/ImageCompare.h"
 #include "llum/Lighting.h"
+#include "llum/Png.h"
 #include "llum/SceneLoader.h"
 
 #include <gtest/gtest.h>

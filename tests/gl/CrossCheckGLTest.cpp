@@ -7,6 +7,7 @@
 
 #include "llum/Explain.h"
 #include "llum/ImageCompare.h"
+#include "llum/Png.h"
 #include "llum/SceneLoader.h"
 #include "llum/SoftRenderer.h"
 

@@ -7,16 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include <type_traits>
-
 using namespace llum;
-
-static_assert(!std::is_copy_constructible_v<gl::Buffer>);
-static_assert(!std::is_copy_assignable_v<gl::Buffer>);
-static_assert(std::is_nothrow_move_constructible_v<gl::Buffer>);
-static_assert(std::is_nothrow_move_assignable_v<gl::VertexArray>);
-static_assert(!std::is_copy_constructible_v<gl::Program>);
-static_assert(std::is_nothrow_move_constructible_v<gl::Program>);
 
 TEST(GlObjects, MoveTransfersOwnershipAndDestructorDeletes) {
     test::renderer(); // a current context

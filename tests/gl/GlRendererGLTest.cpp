@@ -93,6 +93,17 @@ TEST(GlRenderer, ContextIsOpenGL33OrLater) {
     EXPECT_NE(name.find("OpenGL"), std::string::npos) << name;
 }
 
+TEST(GlRendererDeathTest, ReadbackWithNothingDrawnIsAProgrammingErrorThatStops) {
+    // Programmer misuse asserts (llum/Assert.h), in every build type; it is no llum::Error.
+    GTEST_FLAG_SET(death_test_style, "threadsafe"); // a fresh process: its own EGL context
+    EXPECT_DEATH(
+        {
+            GlRenderer fresh;
+            (void)fresh.readback();
+        },
+        "internal error: GlRenderer::readback\\(\\): nothing has been drawn");
+}
+
 TEST(GlRenderer, PhongMatchesTheFormulaAtEveryPixelOfAQuadUnderACloseLight) {
     Scene s = quadScene(SIZE, 1, {0.2f, -0.1f, 0.6f});
     const Image img = render(s);

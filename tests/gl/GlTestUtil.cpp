@@ -1,8 +1,10 @@
 #include "gl/GlTestUtil.h"
 
 #include "llum/Normals.h"
+#include "llum/Png.h"
 #include "llum/Primitives.h"
 
+#include <epoxy/gl.h>
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
@@ -55,9 +57,21 @@ const bool registered = [] {
 
 } // namespace
 
+void expectNoGlError(const char* step) {
+    for (GLenum e = glGetError(); e != GL_NO_ERROR; e = glGetError())
+        ADD_FAILURE() << "OpenGL error 0x" << std::hex << e << " after " << step;
+}
+
 Image render(const Scene& scene) {
     (void)registered;
-    Image img = renderer().render(scene);
+    GlRenderer& r = renderer();
+    expectNoGlError("an earlier step"); // a test's own GL calls
+    r.upload(scene);
+    expectNoGlError("upload");
+    r.draw(scene);
+    expectNoGlError("draw");
+    Image img = r.readback();
+    expectNoGlError("readback");
     renderedInThisTest().push_back(img);
     return img;
 }

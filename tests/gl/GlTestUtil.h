@@ -13,7 +13,11 @@ namespace llum::test {
 /// One renderer (one EGL context) for the whole test binary.
 GlRenderer& renderer();
 
-/// Renders with renderer() and keeps the image: when the test fails, every image it
+/// Fails the test for every OpenGL error pending (glGetError), naming `step`.
+void expectNoGlError(const char* step);
+
+/// Renders with renderer() (upload, draw, readback: glGetError checked after each step) and
+/// keeps the image: when the test fails, every image it
 /// rendered is written to $LLUM_TEST_OUT/gl-failures/<suite>.<test>-<n>.png.
 Image render(const Scene& scene);
 
@@ -50,7 +54,7 @@ struct QuadHit {
 };
 bool hitQuad(const Scene& scene, const Object& quad, int x, int y, QuadHit& hit);
 
-/// A quad seen face on from eye (0,0,3), fovy 60, one light, phong, `size` x `size` image.
+/// A quad seen face on from eye (0,0,2), fovy 60, one light, phong, `size` x `size` image.
 Scene quadScene(int size, int subdivisions, const glm::vec3& lightWorld);
 
 /// The quad's true unit normal in world space from its transformed edges (independent of

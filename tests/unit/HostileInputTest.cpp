@@ -4,6 +4,7 @@
 #include "llum/Image.h"
 #include "llum/ModelImport.h"
 #include "llum/Normals.h"
+#include "llum/Png.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>

@@ -1,6 +1,7 @@
 #include "llum/Image.h"
 #include "llum/AtomicFile.h"
 #include "llum/Error.h"
+#include "llum/Png.h"
 
 #include <gtest/gtest.h>
 

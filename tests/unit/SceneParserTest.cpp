@@ -1,6 +1,6 @@
-#include "core/JsonLocator.h"
 #include "llum/Error.h"
 #include "llum/SceneLoader.h"
+#include "scene/JsonLocator.h"
 
 #include <gtest/gtest.h>
 

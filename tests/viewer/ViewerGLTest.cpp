@@ -4,6 +4,7 @@
 #include "cli/CliRun.h"
 
 #include "llum/Image.h"
+#include "llum/Png.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -1,4 +1,4 @@
-#include "Framebuffer.h"
+#include "RenderTarget.h"
 
 #include "llum/Error.h"
 

@@ -1,12 +1,13 @@
-#include "lecture/Figures.h"
+#include "llum/lecture/Figures.h"
 
-#include "lecture/Apng.h"
-#include "lecture/Gallery.h"
-#include "lecture/LectureScenes.h"
-#include "lecture/Plot.h"
+#include "llum/Apng.h"
+#include "llum/lecture/Gallery.h"
+#include "llum/lecture/LectureScenes.h"
+#include "llum/lecture/Plot.h"
 
 #include "llum/AtomicFile.h"
 #include "llum/ImageCompare.h"
+#include "llum/Png.h"
 
 #include <cmath>
 #include <cstdio>

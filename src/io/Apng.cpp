@@ -1,4 +1,4 @@
-#include "lecture/Apng.h"
+#include "llum/Apng.h"
 
 #include "llum/AtomicFile.h"
 #include "llum/Error.h"
@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <string>
 
-namespace llum::lecture {
+namespace llum {
 
 namespace {
 
@@ -93,4 +93,4 @@ void writeApng(const std::vector<Image>& frames, const std::filesystem::path& pa
     writeFileAtomically(path, png);
 }
 
-} // namespace llum::lecture
+} // namespace llum

@@ -6,7 +6,7 @@
 
 #include <string>
 
-namespace llum::lecture {
+namespace llum {
 
 /// Labels drawn into images with stb_easy_font (Debian's libstb: a small vector font of
 /// axis-aligned quads, rasterised here at an integer scale). ASCII only.
@@ -25,4 +25,4 @@ class BitmapFont {
     int scale_;
 };
 
-} // namespace llum::lecture
+} // namespace llum

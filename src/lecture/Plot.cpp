@@ -1,7 +1,7 @@
-#include "lecture/Plot.h"
+#include "llum/lecture/Plot.h"
 
-#include "lecture/BitmapFont.h"
-#include "lecture/Composite.h"
+#include "llum/BitmapFont.h"
+#include "llum/Composite.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "lecture/LectureScenes.h"
+#include "llum/lecture/LectureScenes.h"
 
 #include "llum/SceneLoader.h"
 

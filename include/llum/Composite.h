@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace llum::lecture {
+namespace llum {
 
 /// One image of a composite with the label drawn under it.
 struct Panel {
@@ -35,4 +35,4 @@ void blit(Image& dst, const Image& src, int x, int y);
 /// Fills a rectangle, clipped.
 void fillRect(Image& image, int x, int y, int w, int h, glm::u8vec4 color);
 
-} // namespace llum::lecture
+} // namespace llum

@@ -1,12 +1,12 @@
-#include "lecture/Composite.h"
+#include "llum/Composite.h"
 
-#include "lecture/BitmapFont.h"
+#include "llum/BitmapFont.h"
 
 #include "llum/Error.h"
 
 #include <algorithm>
 
-namespace llum::lecture {
+namespace llum {
 
 namespace {
 
@@ -69,4 +69,4 @@ Composite composePanels(const std::vector<Panel>& panels, const std::string& tit
     return c;
 }
 
-} // namespace llum::lecture
+} // namespace llum

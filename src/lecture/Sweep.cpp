@@ -1,5 +1,5 @@
-#include "lecture/Sweep.h"
-#include "lecture/LectureScenes.h"
+#include "llum/lecture/Sweep.h"
+#include "llum/lecture/LectureScenes.h"
 
 #include "llum/SceneLoader.h"
 

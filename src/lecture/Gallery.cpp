@@ -1,7 +1,8 @@
-#include "lecture/Gallery.h"
+#include "llum/lecture/Gallery.h"
 
 #include "llum/AtomicFile.h"
 #include "llum/Error.h"
+#include "llum/Png.h"
 #include "llum/SceneWriter.h"
 
 namespace llum::lecture {

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <vector>
 
-namespace llum::lecture {
+namespace llum {
 
 /// Writes `frames` (all of one size) as an animated PNG (APNG: acTL, fcTL, fdAT chunks,
 /// zlib from Debian's libz), looping, `delayMs` per frame. A viewer without APNG shows the
@@ -13,4 +13,4 @@ namespace llum::lecture {
 void writeApng(const std::vector<Image>& frames, const std::filesystem::path& path,
                int delayMs = 400);
 
-} // namespace llum::lecture
+} // namespace llum

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "lecture/Composite.h"
+#include "llum/Composite.h"
 
 #include "llum/GlRenderer.h"
 #include "llum/Scene.h"

@@ -1,4 +1,4 @@
-#include "lecture/BitmapFont.h"
+#include "llum/BitmapFont.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,7 +15,7 @@
 #pragma GCC diagnostic pop
 #endif
 
-namespace llum::lecture {
+namespace llum {
 
 namespace {
 
@@ -63,4 +63,4 @@ void BitmapFont::draw(Image& image, int x, int y, const std::string& text, glm::
     }
 }
 
-} // namespace llum::lecture
+} // namespace llum

@@ -1,13 +1,14 @@
-#include "lecture/Experiments.h"
+#include "llum/lecture/Experiments.h"
 
-#include "lecture/Composite.h"
-#include "lecture/LectureScenes.h"
-#include "lecture/Sweep.h"
+#include "llum/Composite.h"
+#include "llum/lecture/LectureScenes.h"
+#include "llum/lecture/Sweep.h"
 
 #include "llum/AtomicFile.h"
 #include "llum/Error.h"
 #include "llum/GlRenderer.h"
 #include "llum/ImageCompare.h"
+#include "llum/Png.h"
 
 #include <glm/vec4.hpp>
 

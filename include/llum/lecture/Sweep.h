@@ -1,6 +1,6 @@
 #pragma once
 
-#include "lecture/Plot.h"
+#include "llum/lecture/Plot.h"
 
 #include "llum/GlRenderer.h"
 #include "llum/Scene.h"

@@ -1,0 +1,33 @@
+# llum_gl: OpenGL 3.3 core. The EGL (or window) context, RAII objects, programs, render
+# targets, GlRenderer, and the viewer's overlays. The GLSL sources are real files in shaders/,
+# embedded into the library at build time.
+set(LLUM_SHADER_FILES
+  ${PROJECT_SOURCE_DIR}/shaders/lighting.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/llum.vert
+  ${PROJECT_SOURCE_DIR}/shaders/llum.frag
+  ${PROJECT_SOURCE_DIR}/shaders/overlay.vert
+  ${PROJECT_SOURCE_DIR}/shaders/overlay.frag
+  ${PROJECT_SOURCE_DIR}/shaders/normals.vert
+  ${PROJECT_SOURCE_DIR}/shaders/normals.geom
+  ${PROJECT_SOURCE_DIR}/shaders/check/check_lighting.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/check/check.vert
+  ${PROJECT_SOURCE_DIR}/shaders/check/check.frag
+)
+string(REPLACE ";" "|" LLUM_SHADER_LIST "${LLUM_SHADER_FILES}")
+set(LLUM_SHADER_CPP ${CMAKE_CURRENT_BINARY_DIR}/ShaderSources.cpp)
+add_custom_command(OUTPUT ${LLUM_SHADER_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${LLUM_SHADER_CPP} "-DFILES=${LLUM_SHADER_LIST}"
+          -P ${PROJECT_SOURCE_DIR}/cmake/EmbedShaders.cmake
+  DEPENDS ${LLUM_SHADER_FILES} ${PROJECT_SOURCE_DIR}/cmake/EmbedShaders.cmake
+  COMMENT "Embedding shaders" VERBATIM)
+
+llum_add_layer(llum_gl
+  Context.cpp
+  Program.cpp
+  RenderTarget.cpp
+  GlRenderer.cpp
+  GlViewLayer.cpp
+  Overlays.cpp
+  ${LLUM_SHADER_CPP}
+)
+target_link_libraries(llum_gl PUBLIC llum_core PRIVATE OpenGL::EGL PkgConfig::EPOXY)

@@ -1,0 +1,27 @@
+# llum_io: files. PNG/APNG/JPEG, OBJ/PLY readers and writers, model import (Assimp in the
+# llum-import child program), atomic files.
+llum_add_layer(llum_io
+  AtomicFile.cpp
+  Png.cpp
+  Apng.cpp
+  ModelImport.cpp
+  DeclaredCounts.cpp
+  ObjReader.cpp
+  AssimpReader.cpp
+  ImportChild.cpp
+  ObjExport.cpp
+)
+target_link_libraries(llum_io PUBLIC llum_core
+  PRIVATE assimp::assimp tinyobjloader::tinyobjloader PkgConfig::STB ZLIB::ZLIB)
+set_source_files_properties(ImportChild.cpp PROPERTIES COMPILE_DEFINITIONS
+  "LLUM_IMPORTER_BUILT=\"${PROJECT_BINARY_DIR}/llum-import\";LLUM_IMPORTER_INSTALLED=\"${CMAKE_INSTALL_FULL_LIBEXECDIR}/llum/llum-import\"")
+
+# llum-import: Assimp in a child process of its own (ImportChild.cpp says why). Built beside
+# `llum`, installed in libexec; the library looks for it there (and LLUM_IMPORTER).
+add_executable(llum_import ImporterMain.cpp)
+set_target_properties(llum_import PROPERTIES OUTPUT_NAME llum-import
+  RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_include_directories(llum_import PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(llum_import PRIVATE llum_io)
+target_compile_options(llum_import PRIVATE -Wall -Wextra -Wpedantic)
+install(TARGETS llum_import RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/llum)

@@ -1,0 +1,112 @@
+// llum_lecture's logic that needs no OpenGL: the cost sweep's crossovers and CSV, the lecture's
+// square under its light, and the plots. Values worked out by hand from the rows given.
+#include "llum/lecture/LectureScenes.h"
+#include "llum/lecture/Plot.h"
+#include "llum/lecture/Sweep.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <sstream>
+
+using namespace llum;
+using namespace llum::lecture;
+
+namespace {
+
+SweepRow row(int resolution, std::size_t triangles, Shading shading, double ms) {
+    SweepRow r;
+    r.resolution = resolution;
+    r.triangles = triangles;
+    r.vertices = triangles; // any: not used by the crossover
+    r.shading = shading;
+    r.lights = 1;
+    r.frameMs = ms;
+    r.computedVertex = triangles * 3;     // gouraud's lighting evaluations
+    r.coveredPixels = std::size_t(10000); // phong's, the same for every mesh
+    return r;
+}
+
+} // namespace
+
+TEST(LectureSweep, TheCrossoverIsTheSmallestMeshFromWhichPhongStaysNoDearer) {
+    // 256^2: phong dearer at 2 and 200 triangles, cheaper at 20k, dearer at 200k (noise?) and
+    // cheaper again at 2M. "Stays no dearer for every larger mesh": the crossover is 2M.
+    std::vector<SweepRow> rows;
+    const std::vector<std::tuple<std::size_t, double, double>> times = {{2, 1.0, 1.5},
+                                                                        {200, 1.2, 1.6},
+                                                                        {20000, 3.0, 2.0},
+                                                                        {200000, 9.0, 9.5},
+                                                                        {2000000, 40.0, 20.0}};
+    for (const auto& [tri, g, p] : times) {
+        rows.push_back(row(256, tri, Shading::Gouraud, g));
+        rows.push_back(row(256, tri, Shading::Phong, p));
+    }
+    const std::vector<Crossover> c = crossovers(rows);
+    ASSERT_EQ(c.size(), 1u);
+    EXPECT_EQ(c[0].resolution, 256);
+    EXPECT_EQ(c[0].lights, 1);
+    EXPECT_EQ(c[0].triangles, 2000000u);
+    EXPECT_DOUBLE_EQ(c[0].trianglesPerPixel, 2000000.0 / 65536.0);
+    EXPECT_EQ(c[0].largestMesh, 2000000u);
+    EXPECT_DOUBLE_EQ(c[0].ratioAtLargest, 0.5);
+    // By work: phong's 10000 covered pixels against gouraud's 3 vertices per triangle; no
+    // dearer from 3334 triangles on (3 * 3334 >= 10000): the smallest mesh measured there is 20k.
+    EXPECT_EQ(c[0].countTriangles, 20000u);
+}
+
+TEST(LectureSweep, NoCrossoverWhenPhongIsDearerAtTheLargestMesh) {
+    std::vector<SweepRow> rows = {
+        row(64, 2, Shading::Gouraud, 1.0), row(64, 2, Shading::Phong, 0.5),
+        row(64, 50, Shading::Gouraud, 1.0), row(64, 50, Shading::Phong, 2.0)};
+    const std::vector<Crossover> c = crossovers(rows);
+    ASSERT_EQ(c.size(), 1u);
+    EXPECT_EQ(c[0].triangles, 0u);
+    EXPECT_DOUBLE_EQ(c[0].ratioAtLargest, 2.0);
+}
+
+TEST(LectureSweep, TheCsvHasAHeaderAndOneLinePerRow) {
+    const std::vector<SweepRow> rows = {row(32, 2, Shading::Gouraud, 1.25),
+                                        row(32, 2, Shading::Phong, 0.5)};
+    std::istringstream csv(sweepCsv(rows));
+    std::vector<std::string> lines;
+    for (std::string l; std::getline(csv, l);)
+        lines.push_back(l);
+    ASSERT_EQ(lines.size(), 3u);
+    EXPECT_EQ(lines[0].substr(0, 35), "resolution,triangles,vertices,shadi");
+    EXPECT_EQ(std::count(lines[0].begin(), lines[0].end(), ','), 11);
+    EXPECT_EQ(lines[1], "32,2,2,gouraud,1,1.250,0,0,0,6,0,10000");
+    EXPECT_EQ(lines[2], "32,2,2,phong,1,0.500,0,0,0,6,0,10000");
+}
+
+TEST(LectureScenes, TheSquareUnderTheLightHasTwoTrianglesPerCellAndTheLightAboveIt) {
+    const Scene s = squareUnderLight(0.3f, Shading::Gouraud, 5, 64, {0.25f, -0.5f});
+    ASSERT_EQ(s.lights.size(), 1u);
+    EXPECT_EQ(s.lights[0].position, glm::vec3(0.25f, -0.5f, 0.3f));
+    EXPECT_EQ(s.shading, Shading::Gouraud);
+    EXPECT_EQ(s.image.width, 64);
+    ASSERT_EQ(s.objects.size(), 1u);
+    EXPECT_EQ(s.objects[0].mesh.indices.size(), 5u * 5u * 2u * 3u);
+    for (const glm::vec3& p : s.objects[0].mesh.positions) {
+        EXPECT_LE(std::abs(p.x), 1.0f);
+        EXPECT_LE(std::abs(p.y), 1.0f);
+    }
+}
+
+TEST(LecturePlot, TheSvgDrawsEverySeriesAndItsName) {
+    Plot p;
+    p.title = "t";
+    p.series.push_back({"uno", {{1, 1}, {2, 4}, {3, 9}}, {1, 0, 0}});
+    p.series.push_back({"dos", {{1, 2}, {3, 1}}, {0, 0, 1}});
+    const std::string svg = p.svg(320, 200);
+    EXPECT_NE(svg.find("<svg"), std::string::npos);
+    EXPECT_NE(svg.find("uno"), std::string::npos);
+    EXPECT_NE(svg.find("dos"), std::string::npos);
+    std::size_t polylines = 0;
+    for (std::size_t at = 0; (at = svg.find("<polyline", at)) != std::string::npos; ++at)
+        ++polylines;
+    EXPECT_EQ(polylines, 2u);
+    const Image img = p.png(320, 200);
+    EXPECT_EQ(img.width, 320);
+    EXPECT_EQ(img.height, 200);
+}
