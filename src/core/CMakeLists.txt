@@ -7,7 +7,7 @@ llum_add_layer(llum_core
   Primitives.cpp
   Teapot.cpp
   Camera.cpp
-  Scene.cpp
+  Shading.cpp
   Lighting.cpp
   Image.cpp
   ImageCompare.cpp

@@ -1,4 +1,4 @@
-// The scene's own vocabulary (core); reading, building and framing scenes is llum_scene's
+// The shading modes' names (core); reading, building and framing scenes is llum_scene's
 // (src/scene/SceneLoader.cpp).
 #include "llum/Scene.h"
 
