@@ -25,7 +25,8 @@ struct Mesh {
     std::vector<std::uint32_t> indices; ///< three per triangle
 
     /// Optional: vertices with equal ids share one position of the source (an OBJ `v` index).
-    /// Empty means "weld by exact position". Same size as positions when present.
+    /// A hint that saves work: two ids of one position are still welded together. Empty means
+    /// "weld by exact position". Same size as positions when present.
     std::vector<std::uint32_t> positionIds;
 
     std::size_t vertexCount() const { return positions.size(); }

@@ -27,11 +27,13 @@ glm::vec3 faceNormal(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c)
 std::vector<glm::vec3> faceNormals(const Mesh& mesh);
 
 /// Ids such that two vertices have the same id exactly when they share a position: the
-/// mesh's positionIds when present, otherwise a weld by exact position. Ids are dense,
+/// mesh's positionIds when present (ids that name the same position merged: a source may list
+/// a position twice), otherwise a weld by exact position (-0 and +0 are one). Ids are dense,
 /// 0..count-1, numbered in order of first appearance. Returns the count in `count`.
 std::vector<std::uint32_t> weldIds(const Mesh& mesh, std::uint32_t& count);
 
-/// Smoothed per-vertex normals ("suavitzat d'arestes"): for each welded vertex the
+/// Smoothed per-vertex normals ("suavitzat d'arestes"): for each welded vertex (weldIds: by
+/// position, across the source's duplicate positions and across materials) the
 /// normalised weighted sum of the unit normals of the faces around it. Degenerate faces add
 /// nothing; a vertex without a usable face gets FALLBACK_NORMAL. Never NaN.
 void computeVertexNormals(Mesh& mesh, Weighting weighting);

@@ -161,8 +161,7 @@ std::uint64_t hashKey(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
 // rep[i] = the smallest vertex index with the same position as vertex i. The vertices are
 // first scattered into hash buckets small enough that each bucket's table stays in cache,
 // then each bucket is resolved on its own: both steps run on all cores.
-void firstOccurrences(const std::vector<glm::vec3>& positions, std::uint32_t* rep) {
-    const std::size_t n = positions.size();
+void firstOccurrences(const glm::vec3* positions, std::size_t n, std::uint32_t* rep) {
     const unsigned threads = workers(n, MIN_VERTICES_PER_THREAD);
     const int bucketBits = std::clamp(static_cast<int>(std::bit_width(n / 4096)), 0, 8);
     const std::size_t buckets = std::size_t{1} << bucketBits;
@@ -269,10 +268,9 @@ std::uint32_t denseIds(const std::uint32_t* rep, std::size_t n, std::uint32_t* i
 
 // Dense ids from the mesh's own position ids, renumbered in order of first appearance;
 // returns their count.
-std::uint32_t renumber(const std::vector<std::uint32_t>& source, std::uint32_t* ids) {
-    const std::size_t n = source.size();
+std::uint32_t renumber(const std::uint32_t* source, std::size_t n, std::uint32_t* ids) {
     std::uint32_t next = 0;
-    const std::uint32_t maxId = n == 0 ? 0 : *std::max_element(source.begin(), source.end());
+    const std::uint32_t maxId = n == 0 ? 0 : *std::max_element(source, source + n);
     if (maxId <= 4 * n + 1024) {
         std::vector<std::uint32_t> remap(std::size_t{maxId} + 1, NONE);
         for (std::size_t i = 0; i < n; ++i) {
@@ -292,13 +290,61 @@ std::uint32_t renumber(const std::vector<std::uint32_t>& source, std::uint32_t* 
     return next;
 }
 
+// The mesh's position ids as smoothing groups, when they are compact enough to index an
+// array: `group` points at positionIds, or at `merged` where the source listed one position
+// under several ids (the Utah teapot's patch seams: 792 `v` lines, 529 positions), which are
+// then merged by exact position. Only the ids' positions are welded, one per id, fewer than
+// the vertices when a position has several normals or materials. False when the ids are
+// sparse. `groups` gets one more than the largest group.
+bool idGroups(const Mesh& mesh, std::optional<Scratch<std::uint32_t>>& merged,
+              const std::uint32_t*& group, std::uint32_t& groups) {
+    const std::size_t n = mesh.positions.size();
+    if (mesh.positionIds.empty() || n == 0)
+        return false;
+    const std::uint32_t* ids = mesh.positionIds.data();
+    const std::uint32_t maxId = *std::max_element(ids, ids + n);
+    if (maxId > 4 * n + 1024)
+        return false;
+    const std::size_t count = std::size_t{maxId} + 1;
+    // An id no vertex uses keeps NaN (validate() refuses NaN positions): never merged.
+    Scratch<glm::vec3> idPosition(count);
+    std::fill(idPosition.data(), idPosition.data() + count,
+              glm::vec3(std::numeric_limits<float>::quiet_NaN()));
+    for (std::size_t v = 0; v < n; ++v)
+        idPosition[ids[v]] = mesh.positions[v];
+    Scratch<std::uint32_t> rep(count);
+    firstOccurrences(idPosition.data(), count, rep.data());
+    bool duplicates = false;
+    for (std::size_t i = 0; i < count && !duplicates; ++i)
+        duplicates = rep[i] != i && !std::isnan(idPosition[i].x);
+    groups = static_cast<std::uint32_t>(count);
+    if (!duplicates) {
+        group = ids;
+        return true;
+    }
+    merged.emplace(n);
+    std::uint32_t* out = merged->data();
+    const unsigned threads = workers(n, MIN_VERTICES_PER_THREAD);
+    runParallel(threads, [&](unsigned t) {
+        for (std::size_t v = chunkBegin(n, threads, t), e = chunkBegin(n, threads, t + 1); v < e;
+             ++v)
+            out[v] = rep[ids[v]];
+    });
+    group = out;
+    return true;
+}
+
 // weldIds into `ids` (positions.size() entries); returns the count.
 std::uint32_t weldInto(const Mesh& mesh, std::uint32_t* ids) {
-    if (!mesh.positionIds.empty())
-        return renumber(mesh.positionIds, ids);
-    Scratch<std::uint32_t> rep(mesh.positions.size());
-    firstOccurrences(mesh.positions, rep.data());
-    return denseIds(rep.data(), mesh.positions.size(), ids);
+    const std::size_t n = mesh.positions.size();
+    std::optional<Scratch<std::uint32_t>> merged;
+    const std::uint32_t* group = nullptr;
+    std::uint32_t groups = 0;
+    if (idGroups(mesh, merged, group, groups))
+        return renumber(group, n, ids);
+    Scratch<std::uint32_t> rep(n);
+    firstOccurrences(mesh.positions.data(), n, rep.data());
+    return denseIds(rep.data(), n, ids);
 }
 
 void checkIds(const Mesh& mesh) {
@@ -434,19 +480,12 @@ void computeVertexNormals(Mesh& mesh, Weighting weighting) {
                        [n](std::uint32_t i) { return i < n; }) &&
            "computeVertexNormals(): index out of range; validate() the mesh first");
 
-    // The mesh's own ids are used as they are when they are compact enough to index an array.
+    // The mesh's own ids (merged where they share a position) are used as they are when they
+    // are compact enough to index an array.
     std::optional<Scratch<std::uint32_t>> welded;
     const std::uint32_t* group = nullptr;
     std::uint32_t groups = 0;
-    if (!mesh.positionIds.empty()) {
-        const std::uint32_t maxId =
-            *std::max_element(mesh.positionIds.begin(), mesh.positionIds.end());
-        if (maxId <= 4 * n + 1024) {
-            group = mesh.positionIds.data();
-            groups = maxId + 1;
-        }
-    }
-    if (group == nullptr) {
+    if (!idGroups(mesh, welded, group, groups)) {
         welded.emplace(n);
         groups = weldInto(mesh, welded->data());
         group = welded->data();

@@ -199,12 +199,22 @@ TEST(Weld, NearlyEqualPositionsDoNotWeld) {
     EXPECT_NE(ids[1], ids[3]);
 }
 
+TEST(Weld, PositionIdsOfOnePositionAreMerged) {
+    Mesh m = twoTriangles();
+    m.positionIds = {0, 1, 2, 3, 4, 5}; // the source lists (0,0,0) and (1,0,0) twice
+    std::uint32_t count = 0;
+    EXPECT_EQ(llum::weldIds(m, count), (std::vector<std::uint32_t>{0, 1, 2, 1, 0, 3}));
+    EXPECT_EQ(count, 4u);
+    llum::computeVertexNormals(m, Weighting::Uniform);
+    const glm::vec3 shared = glm::vec3(0, 1, 1) / std::sqrt(2.0f);
+    for (int v : {0, 1, 3, 4})
+        expectNear(m.normals[v], shared);
+    expectNear(m.normals[2], {0, 0, 1});
+    expectNear(m.normals[5], {0, 1, 0});
+}
+
 TEST(Weld, PositionIdsAreRespected) {
     Mesh m = twoTriangles();
-    m.positionIds = {0, 1, 2, 3, 4, 5}; // the source says: no shared positions
-    llum::computeVertexNormals(m, Weighting::Uniform);
-    expectNear(m.normals[0], {0, 0, 1});
-    expectNear(m.normals[4], {0, 1, 0});
 
     // Ids are renumbered densely in order of first appearance.
     m.positionIds = {10, 5, 10, 7, 5, 9};
