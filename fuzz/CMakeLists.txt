@@ -1,6 +1,6 @@
 # libFuzzer targets (clang only: configure with -DLLUM_BUILD_FUZZERS=ON and CXX=clang++).
 # scripts/fuzz.sh builds them, seeds their corpora and runs each for a bounded time.
-foreach(target SceneParserFuzz ModelImportFuzz ObjRoundTripFuzz PngReadFuzz)
+foreach(target SceneParserFuzz ModelImportFuzz ObjRoundTripFuzz PngReadFuzz PlyRoundTripFuzz)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE llum::llum)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)

@@ -10,7 +10,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-60}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(SceneParserFuzz ModelImportFuzz ObjRoundTripFuzz PngReadFuzz)
+[ ${#targets[@]} -gt 0 ] || targets=(SceneParserFuzz ModelImportFuzz ObjRoundTripFuzz PngReadFuzz PlyRoundTripFuzz)
 
 EXTRA_PACKAGES="clang libclang-rt-14-dev" scripts/setup.sh --deps-only
 FUZZ_DIR=${FUZZ_DIR:-build-fuzz}
@@ -41,6 +41,7 @@ seed_models() {
 shopt -s nullglob globstar
 seed SceneParserFuzz tests/data/scenes/*.json
 seed ObjRoundTripFuzz tests/data/*.obj $models/OBJ/*.obj
+seed PlyRoundTripFuzz tests/data/*.obj $models/OBJ/*.obj
 seed PngReadFuzz docs/images/*.png tests/data/fuzz-png/* $models/ReferenceImages/**/*.png
 seed_models tests/data/*.{obj,ply,stl,off} $models/{OBJ,PLY,STL,OFF,3DS}/*.* $models/glTF2/**/*.{gltf,glb}
 

@@ -22,6 +22,7 @@ add_custom_command(OUTPUT ${LLUM_SHADER_CPP}
 add_library(llum
   core/Mesh.cpp
   core/Normals.cpp
+  core/Orientation.cpp
   core/Primitives.cpp
   core/Teapot.cpp
   core/Camera.cpp
@@ -41,6 +42,7 @@ add_library(llum
   io/AssimpReader.cpp
   io/ImportChild.cpp
   io/ObjExport.cpp
+  io/MeshExport.cpp
   gl/Context.cpp
   gl/Program.cpp
   gl/Framebuffer.cpp

@@ -24,7 +24,7 @@ endfunction()
 llum_add_test(MeshTest unit/MeshTest.cpp unit/NormalsTest.cpp unit/PrimitivesTest.cpp
   unit/VertexCacheTest.cpp)
 llum_add_test(SceneTest unit/SceneParserTest.cpp unit/CameraTest.cpp unit/SceneWriterTest.cpp)
-llum_add_test(IoTest unit/ModelImportTest.cpp unit/ObjExportTest.cpp unit/ImageTest.cpp
+llum_add_test(IoTest unit/ModelImportTest.cpp unit/ObjExportTest.cpp unit/ImageTest.cpp unit/RealModelsTest.cpp
   unit/HostileInputTest.cpp)
 llum_add_test(LightingTest unit/LightingTest.cpp)
 llum_add_test(SoftTest unit/SoftRasteriserTest.cpp unit/ImageCompareTest.cpp unit/ExplainTest.cpp)
@@ -37,7 +37,7 @@ target_link_libraries(CheckTest PRIVATE PkgConfig::EPOXY)
 # Every render runs in llum check's own child processes (no context in the test process).
 llum_add_test(CheckGLTest check/CheckGLTest.cpp)
 llum_add_test(CliTest cli/CliTest.cpp cli/CliErrorsTest.cpp cli/CliSoftTest.cpp cli/CliRun.cpp
-  cli/CliCheckTest.cpp)
+  cli/CliCheckTest.cpp cli/CliModelsTest.cpp)
 add_dependencies(CliTest llum_cli)
 target_link_libraries(CliTest PRIVATE nlohmann_json::nlohmann_json)
 llum_add_test(LectureGLTest cli/LectureGLTest.cpp cli/CliRun.cpp)

@@ -1,6 +1,7 @@
 #include "BenchSweep.h"
 #include "Commands.h"
 #include "Options.h"
+#include "Progress.h"
 
 #include "llum/Error.h"
 #include "llum/GlRenderer.h"
@@ -96,6 +97,7 @@ void addBenchCommand(CLI::App& app, Action& run) {
         int width = 800, height = 600, frames = 30;
         bool json = false;
         bool sweep = false;
+        bool quiet = false;
         SweepArgs sweepArgs;
     };
     auto args = std::make_shared<Args>();
@@ -115,6 +117,7 @@ void addBenchCommand(CLI::App& app, Action& run) {
         ->capture_default_str()
         ->check(CLI::Range(1, 100000));
     cmd->add_flag("--json", args->json, "print one JSON object");
+    cmd->add_flag("--quiet", args->quiet, "no progress on stderr (shown only on a terminal)");
     cmd->add_flag("--sweep", args->sweep,
                   "sweep resolution (256^2..2048^2) and mesh size (2..2M triangles) for gouraud "
                   "vs phong, 1 vs 8 lights; writes sweep.csv, sweep.svg, sweep.png");
@@ -149,6 +152,8 @@ void addBenchCommand(CLI::App& app, Action& run) {
             double loadMs = 0.0;
             std::optional<double> normalsMs; // a scene file's loading includes its normals
             std::size_t triangles = 0, vertices = 0;
+            Progress progress(args->quiet);
+            progress.stage("loading " + args->input);
             auto t0 = Clock::now();
             if (isSceneFile(args->input)) {
                 // A scene file: its camera, lights and materials (e.g. another benchmark's
@@ -164,6 +169,7 @@ void addBenchCommand(CLI::App& app, Action& run) {
                 loadMs = msSince(t0);
                 triangles = model.mesh.triangleCount();
                 vertices = model.mesh.vertexCount();
+                progress.stage("normals");
                 t0 = Clock::now();
                 computeVertexNormals(model.mesh, Weighting::Uniform);
                 normalsMs = msSince(t0);
@@ -188,12 +194,17 @@ void addBenchCommand(CLI::App& app, Action& run) {
             double ms[4];
             for (int i = 0; i < 4; ++i) {
                 scene.shading = modes[i];
+                progress.stage(std::string("drawing ") + std::to_string(args->frames) + " " +
+                               toString(modes[i]) + " frames (gl)");
                 ms[i] = frameMs(r, scene, DrawMode::Scene, args->frames);
             }
+            progress.stage("drawing the trivial frames (gl)");
             const double trivialMs = frameMs(r, scene, DrawMode::Trivial, args->frames);
             double cpuMs[4];
             for (int i = 0; i < 4; ++i) {
                 scene.shading = modes[i];
+                progress.stage(std::string("drawing ") + std::to_string(args->frames) + " " +
+                               toString(modes[i]) + " frames (cpu)");
                 cpuMs[i] = cpuFrameMs(scene, args->frames);
             }
             // The shader invocations of one phong frame (the same in every mode), to compare
@@ -207,6 +218,7 @@ void addBenchCommand(CLI::App& app, Action& run) {
                 scene.shading = modes[i];
                 pipelined[i] = pipelinedMs(r, scene, args->frames);
             }
+            progress.clear();
             if (args->json) {
                 const auto r3 = [](double v) { return std::round(v * 1000.0) / 1000.0; };
                 nlohmann::ordered_json j;

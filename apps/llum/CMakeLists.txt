@@ -1,6 +1,7 @@
 add_executable(llum_cli
   main.cpp
   Options.cpp
+  Progress.cpp
   RenderCommand.cpp
   NormalsCommand.cpp
   BenchCommand.cpp

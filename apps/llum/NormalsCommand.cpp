@@ -1,8 +1,8 @@
 #include "Commands.h"
 
+#include "llum/MeshExport.h"
 #include "llum/ModelImport.h"
 #include "llum/Normals.h"
-#include "llum/ObjExport.h"
 
 #include <map>
 #include <memory>
@@ -17,9 +17,10 @@ void addNormalsCommand(CLI::App& app, Action& run) {
     };
     auto args = std::make_shared<Args>();
     CLI::App* cmd = app.add_subcommand(
-        "normals", "Compute a model's normals and write it as OBJ with v, vn and f a//n lines");
+        "normals", "Compute a model's normals and write it as OBJ (v, vn and f a//n lines, its "
+                   "materials in a .mtl beside it) or binary PLY, as the output's extension says");
     cmd->add_option("input", args->input, "model file")->required();
-    cmd->add_option("-o,--output", args->output, "the OBJ to write")->required();
+    cmd->add_option("-o,--output", args->output, "the mesh to write: .obj or .ply")->required();
     const std::map<std::string, Weighting> weightings = {
         {"uniform", Weighting::Uniform}, {"area", Weighting::Area}, {"angle", Weighting::Angle}};
     cmd->add_option("--weighting", args->weighting,
@@ -30,14 +31,16 @@ void addNormalsCommand(CLI::App& app, Action& run) {
         ->check(CLI::IsMember({"vertex", "face"}));
     cmd->callback([args, &run] {
         run = [args] {
+            meshFormatOf(args->output); // a wrong extension: a usage error before any work
             ImportedModel model = importModel(args->input);
             if (args->normals == "face") {
                 model.mesh = expandFlat(model.mesh);
             } else {
                 computeVertexNormals(model.mesh, args->weighting);
             }
-            writeObj(model.mesh, args->output,
-                     args->normals == "face" ? ObjNormals::PerCorner : ObjNormals::PerWeldedVertex);
+            writeMesh(model.mesh, args->output,
+                      args->normals == "face" ? ObjNormals::PerCorner : ObjNormals::PerWeldedVertex,
+                      model.hasFileMaterials);
             return 0;
         };
     });

@@ -1,4 +1,5 @@
 #include "Options.h"
+#include "Progress.h"
 
 #include "llum/Error.h"
 #include "llum/ImageCompare.h"
@@ -61,12 +62,36 @@ int CompareOptions::run(const Image& actual, const Image& reference,
                 c.maxDiff, c.meanDiff, c.pixelsOver, c.fractionOver, maxDiff, maxFraction,
                 what.c_str(), pass ? "pass" : "FAIL");
     if (!diff.empty())
-        writePng(c.heatMap, diff);
+        writeImage(c.heatMap, diff);
     return pass ? 0 : 1;
 }
 
-Scene loadInput(const std::string& path) {
-    return isSceneFile(path) ? loadScene(path) : sceneForModel(path);
+void LoadArgs::add(CLI::App& cmd) {
+    cmd.add_option("--normals", normals,
+                   "file (the model's own), vertex (smoothed) or face, for every mesh (overrides "
+                   "the scene; a model alone uses its file's normals where it has them)")
+        ->check(CLI::IsMember({"file", "vertex", "face"}));
+    cmd.add_flag("--two-sided", twoSided,
+                 "light both sides of every face (the scene's two_sided: true)");
+}
+
+LoadOptions LoadArgs::options() const {
+    LoadOptions o;
+    if (normals)
+        o.normals = *normals == "file"     ? NormalsMode::File
+                    : *normals == "vertex" ? NormalsMode::Vertex
+                                           : NormalsMode::Face;
+    o.twoSided = twoSided;
+    return o;
+}
+
+Scene loadInput(const std::string& path, const LoadOptions& options, Progress* progress) {
+    Scene scene = isSceneFile(path) ? loadScene(path, options) : sceneForModel(path, options);
+    if (progress != nullptr && !scene.notes.empty())
+        progress->clear();
+    for (const std::string& note : scene.notes)
+        std::fprintf(stderr, "llum: note: %s\n", note.c_str());
+    return scene;
 }
 
 } // namespace llum::cli

@@ -2,6 +2,7 @@
 
 #include "llum/Image.h"
 #include "llum/Scene.h"
+#include "llum/SceneLoader.h"
 
 #include <CLI/CLI.hpp>
 
@@ -32,7 +33,20 @@ struct CompareOptions {
     int run(const Image& actual, const Image& reference, const std::string& what) const;
 };
 
-/// Loads a scene file, or frames a model alone (SPEC §4).
-Scene loadInput(const std::string& path);
+/// `--normals` and `--two-sided`: how the input's geometry is read (SPEC §4).
+struct LoadArgs {
+    std::optional<std::string> normals;
+    bool twoSided = false;
+
+    void add(CLI::App& cmd);
+    LoadOptions options() const;
+};
+
+class Progress;
+
+/// Loads a scene file, or frames a model alone (SPEC §4); prints the scene's notes on stderr
+/// (`llum: note: ...`), clearing `progress`'s line first.
+Scene loadInput(const std::string& path, const LoadOptions& options = {},
+                Progress* progress = nullptr);
 
 } // namespace llum::cli

@@ -1,5 +1,6 @@
 #include "Commands.h"
 #include "Options.h"
+#include "Progress.h"
 
 #include "llum/Error.h"
 #include "llum/GlRenderer.h"
@@ -15,7 +16,9 @@ void addRenderCommand(CLI::App& app, Action& run) {
     struct Args {
         std::string input, output, backend = "gl", reference, interpolation = "perspective";
         ImageOptions image;
+        LoadArgs load;
         CompareOptions compare;
+        bool quiet = false;
     };
     auto args = std::make_shared<Args>();
     CLI::App* cmd = app.add_subcommand(
@@ -23,8 +26,11 @@ void addRenderCommand(CLI::App& app, Action& run) {
                   "--reference, compare the render with an image and exit 1 if they differ");
     cmd->add_option("input", args->input, "scene file (.json) or model (OBJ, PLY, STL, OFF, ...)")
         ->required();
-    cmd->add_option("-o,--output", args->output, "the PNG to write")->required();
+    cmd->add_option("-o,--output", args->output, "the image to write: .png, .jpg or .jpeg")
+        ->required();
     args->image.add(*cmd);
+    args->load.add(*cmd);
+    cmd->add_flag("--quiet", args->quiet, "no progress on stderr (shown only on a terminal)");
     cmd->add_option("--backend", args->backend,
                     "gl: OpenGL (EGL, headless); cpu: the CPU reference renderer (one sample "
                     "per pixel)")
@@ -40,13 +46,20 @@ void addRenderCommand(CLI::App& app, Action& run) {
     args->compare.add(*cmd);
     cmd->callback([args, &run] {
         run = [args] {
+            // The extensions first: a wrong one is a usage error before any work (SPEC §4).
+            imageFormatOf(args->output);
+            if (!args->compare.diff.empty())
+                imageFormatOf(args->compare.diff);
+            Progress progress(args->quiet);
+            progress.stage("loading " + args->input);
             Image image;
             if (args->backend != "cpu" && args->interpolation != "perspective")
                 throw UsageError("--interpolation affine needs --backend cpu (OpenGL always "
                                  "interpolates with perspective correction)");
             if (args->backend == "cpu") {
-                Scene scene = loadInput(args->input);
+                Scene scene = loadInput(args->input, args->load.options(), &progress);
                 args->image.apply(scene);
+                progress.stage("drawing (cpu)");
                 RenderOptions options;
                 if (args->interpolation == "affine")
                     options.interpolation = Interpolation::Affine;
@@ -54,8 +67,8 @@ void addRenderCommand(CLI::App& app, Action& run) {
             } else {
                 // Reading the model and starting OpenGL (loading the driver) take about as
                 // long as each other: do both at once.
-                auto loading = std::async(std::launch::async, [args] {
-                    Scene scene = loadInput(args->input);
+                auto loading = std::async(std::launch::async, [args, &progress] {
+                    Scene scene = loadInput(args->input, args->load.options(), &progress);
                     args->image.apply(scene);
                     return scene;
                 });
@@ -66,10 +79,14 @@ void addRenderCommand(CLI::App& app, Action& run) {
                     loading.get(); // a bad input is the error to report, if there is one
                     throw;
                 }
-                image = renderer->render(loading.get());
+                Scene scene = loading.get();
+                progress.stage("drawing");
+                image = renderer->render(scene);
             }
             const Image reference = args->reference.empty() ? Image() : readPng(args->reference);
-            writePng(image, args->output);
+            progress.stage("writing " + args->output);
+            writeImage(image, args->output);
+            progress.clear();
             return args->reference.empty() ? 0 : args->compare.run(image, reference, "reference");
         };
     });

@@ -24,6 +24,17 @@ struct Image {
 /// Writes a PNG whole or not at all (temporary file, then rename). Throws IoError.
 void writePng(const Image& image, const std::filesystem::path& path);
 
+/// The image formats an output's extension names (SPEC §4).
+enum class ImageFormat { Png, Jpeg };
+
+/// `.png`, `.jpg` or `.jpeg` (any case); throws UsageError naming the path for any other
+/// extension, so that a command can refuse it before it does any work.
+ImageFormat imageFormatOf(const std::filesystem::path& path);
+
+/// Writes the image in the format its extension names (PNG; JPEG at quality 95, no alpha),
+/// whole or not at all. Throws UsageError for another extension, IoError.
+void writeImage(const Image& image, const std::filesystem::path& path);
+
 /// Reads a PNG (or any format stb_image reads) as RGBA8. Throws IoError.
 Image readPng(const std::filesystem::path& path);
 

@@ -13,6 +13,12 @@ struct Material {
 
     /// The documented default (docs/scene-format.md): ka 0.2, kd 0.8, ks 0.5 grey, n 32.
     static Material defaults() { return Material{}; }
+
+    /// ka for a vertex colour `kd` (SPEC §3): kd in the default material's ka : kd ratio.
+    static glm::vec3 ambientFor(const glm::vec3& kd) {
+        const Material m;
+        return kd * (m.ambient / m.diffuse);
+    }
 };
 
 } // namespace llum

@@ -4,6 +4,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 namespace llum {
 
@@ -14,6 +16,10 @@ struct ImportedModel {
     Mesh mesh; ///< positions, indices, materials; normals only if the file had them
     bool hasFileNormals = false;
     bool hasFileMaterials = false; ///< false: the default material was applied
+    bool hasVertexColors = false;  ///< kd (and ka) per vertex from the file's vertex colours
+    /// What the file has that llum reads past but does not use (texture coordinates, textures,
+    /// other properties), one line each, to be shown as `llum: note:` lines.
+    std::vector<std::string> notes;
 };
 
 /// Loads OBJ (+MTL; a fast parser of llum's own, MTL through tinyobjloader), keeping the file's

@@ -45,12 +45,16 @@ struct ObjectSpec {
     NormalsMode normals = NormalsMode::Vertex;
     Weighting weighting = Weighting::Uniform;
     std::optional<Material> material; ///< overrides the file's materials
+    /// A model alone (SPEC §4): the file's normals where it has them, `normals` otherwise.
+    bool preferFileNormals = false;
 };
 
 struct Object {
     ObjectSpec spec;
-    glm::mat4 transform{1.0f}; ///< TG
-    Mesh mesh;                 ///< ready to draw: normals and materials filled in
+    glm::mat4 transform{1.0f};      ///< TG
+    Mesh mesh;                      ///< ready to draw: normals and materials filled in
+    bool fileNormals = false;       ///< mesh.normals are the model file's own
+    std::vector<std::string> notes; ///< what the model file has that llum does not use
 };
 
 struct ImageSettings {
@@ -77,6 +81,9 @@ struct Scene {
     ProvokingVertex provokingVertex = ProvokingVertex::Last;
     std::vector<Object> objects;
     ImageSettings image;
+    /// What loading found and the user should know (an inside-out mesh, a property llum does
+    /// not use), one line each; the command line prints them as `llum: note:` lines.
+    std::vector<std::string> notes;
 };
 
 const char* toString(Shading s);

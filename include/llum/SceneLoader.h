@@ -3,29 +3,53 @@
 #include "llum/Scene.h"
 
 #include <filesystem>
+#include <optional>
+#include <string>
 #include <string_view>
 
 namespace llum {
 
+/// What the command line overrides while a scene or a model is loaded (SPEC §4).
+struct LoadOptions {
+    /// Every mesh's `normals` (and every primitive's, but for `file`: a primitive has none).
+    std::optional<NormalsMode> normals;
+    bool twoSided = false; ///< `--two-sided`: the scene's two_sided
+};
+
 /// Reads a scene file (SPEC §3). Throws IoError if it cannot be read and ParseError for
 /// malformed JSON ("file:line:col: ..."), unknown keys, wrong types and values out of range
 /// ("file:line:col: objects[1].material.shininess: ..."). Meshes are loaded and prepared.
-Scene loadScene(const std::filesystem::path& path);
+Scene loadScene(const std::filesystem::path& path, const LoadOptions& options = {});
 
 /// Parses scene text; relative mesh paths resolve against `baseDir`; `sourceName` names the
 /// text in error messages.
 Scene parseScene(std::string_view text, const std::filesystem::path& baseDir,
-                 std::string_view sourceName);
+                 std::string_view sourceName, const LoadOptions& options = {});
 
 /// The built-in default scene: a lit teapot on a quad under a close light.
 Scene defaultScene();
 
 /// A model alone: camera framed on its bounding sphere, one white light at the eye (eye
-/// space), the default material unless the file has its own.
-Scene sceneForModel(const std::filesystem::path& model);
+/// space), the default material unless the file has its own, the file's normals where it has
+/// them (smoothed vertex normals otherwise; `options.normals` overrides). A mesh wound inside
+/// out is turned the right way out, with a note saying so.
+Scene sceneForModel(const std::filesystem::path& model, const LoadOptions& options = {});
 
-/// The same framing around an object already built (its mesh ready to draw).
+/// The same framing around an object already built (its mesh ready to draw), and the same
+/// inside-out check.
 Scene sceneForObject(Object object);
+
+/// `camera.fit` (SPEC §3): the camera keeps its direction (eye - target), up, projection and
+/// fovy, and moves to see the bounding sphere of every object with a 10% margin (for an
+/// orthographic camera, `height` grows to it); near and far follow the sphere. Nothing
+/// happens without objects.
+void fitCamera(Scene& scene);
+
+/// The finding when a mesh object (not one with its file's normals, which say where out is)
+/// is wound inside out as the camera sees it (SPEC §4), without a trailing full stop; none
+/// otherwise.
+std::optional<std::string> insideOutFinding(const Object& object, const Camera& camera,
+                                            const ImageSettings& image);
 
 /// (Re)builds `object.mesh` from `object.spec`: generates or loads, applies the material and
 /// computes normals as the spec says. Throws ParseError/IoError.

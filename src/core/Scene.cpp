@@ -3,6 +3,7 @@
 #include "llum/Error.h"
 #include "llum/ModelImport.h"
 #include "llum/Normals.h"
+#include "llum/Orientation.h"
 #include "llum/Primitives.h"
 #include "llum/SceneLoader.h"
 #include "llum/VertexCache.h"
@@ -13,7 +14,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <vector>
 
 namespace llum {
 
@@ -112,12 +115,15 @@ void buildObject(Object& object) {
         ImportedModel model = importModel(spec.mesh);
         mesh = std::move(model.mesh);
         fileNormals = model.hasFileNormals && !mesh.normals.empty();
+        object.notes = std::move(model.notes);
     } else {
         mesh = makePrimitive(spec);
     }
     if (spec.material)
         mesh.setMaterial(*spec.material);
-    switch (spec.normals) {
+    const NormalsMode mode =
+        spec.preferFileNormals && fileNormals ? NormalsMode::File : spec.normals;
+    switch (mode) {
     case NormalsMode::Vertex:
         computeVertexNormals(mesh, spec.weighting);
         break;
@@ -137,11 +143,31 @@ void buildObject(Object& object) {
     // Reordered after the normals, so that their sums are taken in the file's order; both
     // renderers draw this order. Small meshes are left as they are (nothing to gain), and
     // huge ones too (the reorder costs about 0.4 us per triangle).
-    if (isMesh && spec.normals != NormalsMode::Face &&
-        mesh.triangleCount() >= REORDER_MIN_TRIANGLES &&
+    if (isMesh && mode != NormalsMode::Face && mesh.triangleCount() >= REORDER_MIN_TRIANGLES &&
         mesh.triangleCount() <= REORDER_MAX_TRIANGLES)
         optimizeTriangleOrder(mesh);
     object.mesh = std::move(mesh);
+    object.fileNormals = mode == NormalsMode::File;
+}
+
+std::optional<std::string> insideOutFinding(const Object& object, const Camera& camera,
+                                            const ImageSettings& image) {
+    if (!object.spec.primitive.empty() || object.fileNormals)
+        return std::nullopt;
+    const float aspect = static_cast<float>(image.width) / static_cast<float>(image.height);
+    const Orientation o =
+        judgeOrientation(object.mesh, object.transform, camera.proj(aspect) * camera.view());
+    if (!o.insideOut)
+        return std::nullopt;
+    char why[160];
+    if (o.closed)
+        std::snprintf(why, sizeof why, "a closed mesh of negative signed volume, %.4g", o.volume);
+    else
+        std::snprintf(why, sizeof why,
+                      "an open mesh of which the camera sees %d back faces to %d "
+                      "front over a %dx%d grid",
+                      o.backSamples, o.frontSamples, 64, 64);
+    return object.spec.mesh.string() + ": the faces are wound inside out (" + why + ")";
 }
 
 Scene defaultScene() {
@@ -188,12 +214,56 @@ Scene defaultScene() {
     return scene;
 }
 
-Scene sceneForModel(const std::filesystem::path& model) {
+void fitCamera(Scene& scene) {
+    bool any = false;
+    glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
+    std::vector<Sphere> spheres;
+    for (const Object& o : scene.objects) {
+        if (o.mesh.positions.empty())
+            continue;
+        const Sphere s = boundingSphere(o.mesh, o.transform);
+        spheres.push_back(s);
+        lo = glm::min(lo, glm::dvec3(s.centre) - double(s.radius));
+        hi = glm::max(hi, glm::dvec3(s.centre) + double(s.radius));
+        any = true;
+    }
+    if (!any)
+        return;
+    const glm::dvec3 centre = 0.5 * lo + 0.5 * hi;
+    double radius = 0.0;
+    for (const Sphere& s : spheres)
+        radius = std::max(radius, glm::length(glm::dvec3(s.centre) - centre) + double(s.radius));
+    if (!(radius > 0.0) || !std::isfinite(radius))
+        radius = 1.0;
+    Camera& cam = scene.camera;
+    glm::dvec3 dir = glm::dvec3(cam.eye) - glm::dvec3(cam.target);
+    dir = glm::length(dir) > 0.0 ? glm::normalize(dir) : glm::dvec3(0.0, 0.0, 1.0);
+    const double aspect = double(scene.image.width) / double(scene.image.height);
+    double distance;
+    if (cam.projection == Projection::Perspective) {
+        // The narrower of the two half-angles must hold the sphere.
+        const double half =
+            std::atan(std::tan(glm::radians(0.5 * double(cam.fovy))) * std::min(1.0, aspect));
+        distance = 1.1 * radius / std::sin(half);
+    } else {
+        cam.height = float(2.2 * radius / std::min(1.0, aspect));
+        distance = 2.0 * radius;
+    }
+    cam.target = glm::vec3(centre);
+    cam.eye = glm::vec3(centre + dir * distance);
+    cam.near = float(0.5 * (distance - radius));
+    cam.far = float(2.0 * (distance + radius));
+}
+
+Scene sceneForModel(const std::filesystem::path& model, const LoadOptions& options) {
     ObjectSpec spec;
     spec.mesh = model;
-    spec.normals = NormalsMode::Vertex;
+    spec.normals = options.normals.value_or(NormalsMode::Vertex);
+    spec.preferFileNormals = !options.normals;
     spec.weighting = Weighting::Uniform;
-    return sceneForObject(makeObject(spec, glm::mat4(1.0f)));
+    Scene scene = sceneForObject(makeObject(spec, glm::mat4(1.0f)));
+    scene.twoSided = options.twoSided;
+    return scene;
 }
 
 Scene sceneForObject(Object object) {
@@ -222,6 +292,13 @@ Scene sceneForObject(Object object) {
     headlight.space = Space::Eye;
     scene.lights.push_back(headlight);
 
+    // Inside out: turned the right way out (the winding reversed and the normals negated are
+    // what the formulas give for the reversed mesh), and said so.
+    scene.notes = object.notes;
+    if (const auto finding = insideOutFinding(object, cam, scene.image)) {
+        flipWinding(object.mesh);
+        scene.notes.push_back(*finding + ": drawn the right way out");
+    }
     scene.objects.push_back(std::move(object));
     return scene;
 }

@@ -3,6 +3,7 @@
 #include "JsonReader.h"
 #include "llum/Error.h"
 
+#include <algorithm>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/mat3x3.hpp>
@@ -29,8 +30,9 @@ constexpr int MAX_TESSELLATION = 128;
 /// Reads the parsed document into a Scene, section by section.
 class SceneReader : JsonReader {
   public:
-    SceneReader(std::string_view text, const fs::path& baseDir, std::string_view source)
-        : JsonReader(text, source), baseDir_(baseDir) {}
+    SceneReader(std::string_view text, const fs::path& baseDir, std::string_view source,
+                const LoadOptions& options)
+        : JsonReader(text, source), baseDir_(baseDir), options_(options) {}
 
     Scene read() {
         const Json doc = parse();
@@ -77,6 +79,7 @@ class SceneReader : JsonReader {
                 *v, "specular", {{"phong", SpecularModel::Phong}, {"blinn", SpecularModel::Blinn}});
         if (const Json* v = find(doc, "two_sided"))
             scene.twoSided = boolean(*v, "two_sided");
+        scene.twoSided = scene.twoSided || options_.twoSided;
         if (const Json* v = find(doc, "cull_back_faces"))
             scene.cullBackFaces = boolean(*v, "cull_back_faces");
         if (const Json* v = find(doc, "provoking_vertex"))
@@ -90,16 +93,32 @@ class SceneReader : JsonReader {
             for (std::size_t i = 0; i < list.size(); ++i)
                 scene.objects.push_back(object(list[i], element("objects", i)));
         }
+        if (fit_)
+            fitCamera(scene);
+        for (const Object& o : scene.objects)
+            for (const std::string& note : o.notes) // a model used twice: noted once
+                if (std::find(scene.notes.begin(), scene.notes.end(), note) == scene.notes.end())
+                    scene.notes.push_back(note);
+        // A scene draws what it says (SPEC §4); an inside-out mesh is only noted, unless both
+        // sides are lit anyway.
+        for (std::size_t i = 0; i < scene.objects.size() && !scene.twoSided; ++i)
+            if (const auto finding = insideOutFinding(scene.objects[i], scene.camera, scene.image))
+                scene.notes.push_back(source_ + ": " + element("objects", i) + ": " + *finding +
+                                      "; drawn as it is: \"two_sided\": true (or --two-sided) "
+                                      "lights its inner side");
         return scene;
     }
 
   private:
     // --- sections -------------------------------------------------------------------------
 
-    Camera camera(const Json& v, const std::string& path) const {
+    Camera camera(const Json& v, const std::string& path) {
         expectObject(v, path, "an object");
-        checkKeys(v, path, {"eye", "target", "up", "projection", "fovy", "height", "near", "far"});
+        checkKeys(v, path,
+                  {"eye", "target", "up", "projection", "fovy", "height", "near", "far", "fit"});
         Camera c;
+        if (const Json* x = find(v, "fit"))
+            fit_ = boolean(*x, path + ".fit");
         if (const Json* x = find(v, "eye"))
             c.eye = vec3(*x, path + ".eye");
         if (const Json* x = find(v, "target"))
@@ -357,6 +376,8 @@ class SceneReader : JsonReader {
                 fail(path + ".normals",
                      "a primitive has no file normals (use \"vertex\" or \"face\")");
         }
+        if (options_.normals && (!primitive || *options_.normals != NormalsMode::File))
+            s.normals = *options_.normals;
         if (const Json* x = find(v, "weighting"))
             s.weighting = enumeration<Weighting>(*x, path + ".weighting",
                                                  {{"uniform", Weighting::Uniform},
@@ -381,15 +402,18 @@ class SceneReader : JsonReader {
     }
 
     fs::path baseDir_;
+    LoadOptions options_;
+    bool fit_ = false; ///< camera.fit
 };
 
 } // namespace
 
-Scene parseScene(std::string_view text, const fs::path& baseDir, std::string_view sourceName) {
-    return SceneReader(text, baseDir, sourceName).read();
+Scene parseScene(std::string_view text, const fs::path& baseDir, std::string_view sourceName,
+                 const LoadOptions& options) {
+    return SceneReader(text, baseDir, sourceName, options).read();
 }
 
-Scene loadScene(const fs::path& path) {
+Scene loadScene(const fs::path& path, const LoadOptions& options) {
     std::ifstream in(path, std::ios::binary);
     if (!in)
         throw IoError("cannot open scene file " + path.string());
@@ -398,7 +422,7 @@ Scene loadScene(const fs::path& path) {
     if (in.bad())
         throw IoError("cannot read scene file " + path.string());
     const std::string text = buffer.str();
-    return parseScene(text, path.parent_path(), path.string());
+    return parseScene(text, path.parent_path(), path.string(), options);
 }
 
 } // namespace llum

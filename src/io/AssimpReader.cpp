@@ -1,6 +1,8 @@
 #include "Readers.h"
 #include "llum/Error.h"
 
+#include <glm/vec3.hpp>
+
 #include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/material.h>
@@ -8,6 +10,7 @@
 #include <assimp/scene.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -59,6 +62,9 @@ ImportedModel readWithAssimpInProcess(const std::filesystem::path& path) {
 
     ImportedModel model;
     bool everyMeshHasNormals = true;
+    struct {
+        bool texcoords = false, textures = false, colourSets = false, tangents = false;
+    } noted;
     for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
         const aiMesh* in = scene->mMeshes[m];
         if (!in || !(in->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) || in->mNumFaces == 0)
@@ -88,9 +94,41 @@ ImportedModel readWithAssimpInProcess(const std::filesystem::path& path) {
                                       : nullptr;
         model.hasFileMaterials = toMaterial(aiMat, material) || model.hasFileMaterials;
         part.setMaterial(material);
+        // Vertex colours (PLY red green blue, glTF COLOR_0, ...): the per-vertex kd, ka in the
+        // default ratio (SPEC §3); alpha is not used.
+        if (in->HasVertexColors(0)) {
+            model.hasVertexColors = true;
+            for (unsigned v = 0; v < in->mNumVertices; ++v) {
+                const aiColor4D& c = in->mColors[0][v];
+                const glm::vec3 kd(c.r, c.g, c.b);
+                if (!std::isfinite(kd.x) || !std::isfinite(kd.y) || !std::isfinite(kd.z))
+                    throw ParseError(name + ": vertex " + std::to_string(v) +
+                                     ": the colour is not finite");
+                part.diffuse[v] = kd;
+                part.ambient[v] = Material::ambientFor(kd);
+            }
+        }
+        for (unsigned k = 1; k < AI_MAX_NUMBER_OF_COLOR_SETS; ++k)
+            noted.colourSets = noted.colourSets || in->HasVertexColors(k);
+        noted.texcoords = noted.texcoords || in->HasTextureCoords(0);
+        noted.tangents = noted.tangents || in->HasTangentsAndBitangents();
+        if (aiMat)
+            for (aiTextureType t :
+                 {aiTextureType_DIFFUSE, aiTextureType_SPECULAR, aiTextureType_AMBIENT,
+                  aiTextureType_NORMALS, aiTextureType_HEIGHT, aiTextureType_BASE_COLOR})
+                noted.textures = noted.textures || aiMat->GetTextureCount(t) > 0;
         model.mesh.append(part);
     }
     // Normals from some meshes only would leave holes: keep them only when all have them.
+    if (noted.textures)
+        model.notes.push_back(name + ": its textures are not used (llum draws materials and "
+                                     "vertex colours only)");
+    else if (noted.texcoords)
+        model.notes.push_back(name + ": its texture coordinates are not used");
+    if (noted.colourSets)
+        model.notes.push_back(name + ": only its first set of vertex colours is used");
+    if (noted.tangents)
+        model.notes.push_back(name + ": its tangents are not used");
     model.hasFileNormals = everyMeshHasNormals && !model.mesh.positions.empty();
     if (!model.hasFileNormals)
         model.mesh.normals.clear();

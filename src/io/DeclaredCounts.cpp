@@ -2,7 +2,9 @@
 
 #include "llum/Error.h"
 
+#include <cctype>
 #include <charconv>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -37,15 +39,101 @@ std::uint64_t binarySize(const std::string& type) {
     return 4; // int, uint, float and their sized names
 }
 
+bool isNumberType(const std::string& type) {
+    for (const char* t :
+         {"char", "uchar", "short", "ushort", "int", "uint", "float", "double", "int8", "uint8",
+          "int16", "uint16", "int32", "uint32", "float32", "float64"})
+        if (type == t)
+            return true;
+    return false;
+}
+
+std::string colourNames(unsigned bits) {
+    std::string out;
+    const char* names[] = {"red", "green", "blue"};
+    for (int k = 0; k < 3; ++k)
+        if (bits & (1u << k))
+            out += (out.empty() ? "" : ", ") + std::string(names[k]);
+    return out;
+}
+
+// A vertex colour property (red, green, blue; r, g, b as Assimp also reads them) must be one
+// number: a list, or a type PLY does not have, is refused here with the file named, rather
+// than read as something else.
+void checkColourProperty(const std::filesystem::path& path, const std::string& type,
+                         const std::string& line, unsigned& colours) {
+    std::istringstream words(line);
+    std::string word, name;
+    words >> word >> word; // "property", type
+    if (type == "list")
+        words >> word >> word; // count type, item type
+    words >> name;
+    int bit = -1;
+    if (name == "red" || name == "r")
+        bit = 0;
+    else if (name == "green" || name == "g")
+        bit = 1;
+    else if (name == "blue" || name == "b")
+        bit = 2;
+    if (bit < 0)
+        return;
+    if (type == "list" || !isNumberType(type))
+        throw ParseError(path.string() + ": vertex property " + name + " is " +
+                         (type == "list" ? std::string("a list") : "of type \"" + type + "\"") +
+                         ": a colour is one number (uchar 0-255, or float 0-1)");
+    colours |= 1u << bit;
+}
+
+struct PlyElement {
+    std::string name;
+    std::uint64_t count = 0, minBytes = 0;
+    std::size_t scalars = 0; ///< properties that are one number
+    bool hasList = false;
+};
+
+// ASCII PLY: each row of the elements before the first with a list (the vertices, in every
+// file seen) has as many numbers as its element declares. Assimp reads numbers across line
+// ends, so a row cut short (a colour missing its blue) would take the next row's numbers.
+void checkAsciiRows(const std::filesystem::path& path, const std::vector<PlyElement>& elements) {
+    std::ifstream in(path, std::ios::binary);
+    std::string line;
+    std::uint64_t lineNo = 0;
+    while (std::getline(in, line)) {
+        ++lineNo;
+        if (line.rfind("end_header", 0) == 0)
+            break;
+    }
+    for (const PlyElement& e : elements) {
+        if (e.hasList)
+            return;
+        for (std::uint64_t i = 0; i < e.count; ++i) {
+            if (!std::getline(in, line))
+                return; // short of rows: the count check and the reader say so
+            ++lineNo;
+            std::size_t numbers = 0;
+            for (std::size_t k = 0; k < line.size();) {
+                while (k < line.size() && std::isspace(static_cast<unsigned char>(line[k])))
+                    ++k;
+                if (k == line.size())
+                    break;
+                ++numbers;
+                while (k < line.size() && !std::isspace(static_cast<unsigned char>(line[k])))
+                    ++k;
+            }
+            if (numbers != e.scalars)
+                throw ParseError(path.string() + ":" + std::to_string(lineNo) + ": " + e.name +
+                                 " " + std::to_string(i) + " has " + std::to_string(numbers) +
+                                 " numbers, the header declares " + std::to_string(e.scalars));
+        }
+    }
+}
+
 void checkPly(const std::filesystem::path& path, std::string_view head, std::uint64_t fileSize) {
     std::istringstream in{std::string(head)};
     std::string line;
     bool ascii = true;
-    struct Element {
-        std::string name;
-        std::uint64_t count = 0, minBytes = 0;
-    };
-    std::vector<Element> elements;
+    std::vector<PlyElement> elements;
+    unsigned colours = 0; // bits: red, green, blue seen in the vertex element
     while (std::getline(in, line)) {
         std::istringstream words(line);
         std::string word;
@@ -54,7 +142,7 @@ void checkPly(const std::filesystem::path& path, std::string_view head, std::uin
             words >> word;
             ascii = word == "ascii";
         } else if (word == "element") {
-            Element e;
+            PlyElement e;
             words >> e.name >> e.count;
             if (!words)
                 return; // malformed: the reader reports it
@@ -62,6 +150,8 @@ void checkPly(const std::filesystem::path& path, std::string_view head, std::uin
         } else if (word == "property" && !elements.empty()) {
             std::string type, countType;
             words >> type;
+            if (elements.back().name == "vertex")
+                checkColourProperty(path, type, line, colours);
             // Text: at least one digit and a separator per value. Binary: the value's size,
             // or the size of a list's count (the list may be empty).
             std::uint64_t bytes = 2;
@@ -69,13 +159,23 @@ void checkPly(const std::filesystem::path& path, std::string_view head, std::uin
                 bytes =
                     type == "list" ? (words >> countType, binarySize(countType)) : binarySize(type);
             elements.back().minBytes += bytes;
+            if (type == "list")
+                elements.back().hasList = true;
+            else
+                ++elements.back().scalars;
         } else if (word == "end_header") {
             break;
         }
     }
-    for (const Element& e : elements)
+    if (colours != 0 && colours != 7)
+        throw ParseError(path.string() + ": the vertex element has " + colourNames(colours) +
+                         " but not " + colourNames(7 & ~colours) +
+                         ": a vertex colour needs red, green and blue");
+    for (const PlyElement& e : elements)
         checkCount(path, e.name + " elements", e.count, std::max<std::uint64_t>(e.minBytes, 1),
                    fileSize);
+    if (ascii)
+        checkAsciiRows(path, elements);
 }
 
 void checkOff(const std::filesystem::path& path, std::string_view head, std::uint64_t fileSize) {

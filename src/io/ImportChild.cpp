@@ -36,7 +36,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Changes with the layout below: a `llum-import` of another llum is told apart.
-constexpr char ANSWER_TAG[] = "llum-import 1\n";
+constexpr char ANSWER_TAG[] = "llum-import 2\n";
 constexpr std::size_t TAG_SIZE = sizeof ANSWER_TAG - 1;
 
 template <class T> void put(std::string& out, const std::vector<T>& v) {
@@ -160,6 +160,15 @@ ImportedModel decode(const std::string& name, const std::string& in) {
         !take(in, at, m.mesh.specular) || !take(in, at, m.mesh.shininess) ||
         !take(in, at, m.mesh.indices) || !take(in, at, m.mesh.positionIds))
         throw truncated();
+    std::vector<char> notes;
+    if (!take(in, at, notes) || notes.size() < 1)
+        throw truncated();
+    m.hasVertexColors = notes[0] != 0;
+    for (std::size_t i = 1; i < notes.size();) {
+        const auto end = std::find(notes.begin() + std::ptrdiff_t(i), notes.end(), '\n');
+        m.notes.emplace_back(notes.begin() + std::ptrdiff_t(i), end);
+        i = std::size_t(end - notes.begin()) + 1;
+    }
     return m;
 }
 
@@ -192,6 +201,13 @@ std::string importAnswer(const fs::path& path) {
         put(out, m.mesh.shininess);
         put(out, m.mesh.indices);
         put(out, m.mesh.positionIds);
+        // The colour flag, then the notes, one a line (a note is one line).
+        std::vector<char> notes(1, char(m.hasVertexColors));
+        for (const std::string& note : m.notes) {
+            notes.insert(notes.end(), note.begin(), note.end());
+            notes.push_back('\n');
+        }
+        put(out, notes);
     } catch (const std::exception& e) {
         out.resize(TAG_SIZE);
         out += 'E';

@@ -44,9 +44,73 @@ bool sameBits(const glm::vec3& a, const glm::vec3& b) {
     return std::memcmp(&a, &b, sizeof a) == 0;
 }
 
+bool hasMaterials(const Mesh& mesh) {
+    const std::size_t n = mesh.vertexCount();
+    return n > 0 && mesh.ambient.size() == n && mesh.diffuse.size() == n &&
+           mesh.specular.size() == n && mesh.shininess.size() == n;
+}
+
+struct MaterialKey {
+    glm::vec3 ka, kd, ks;
+    float n;
+    bool operator==(const MaterialKey& o) const {
+        return sameBits(ka, o.ka) && sameBits(kd, o.kd) && sameBits(ks, o.ks) &&
+               std::bit_cast<std::uint32_t>(n) == std::bit_cast<std::uint32_t>(o.n);
+    }
+};
+
+MaterialKey keyOf(const Mesh& mesh, std::uint32_t v) {
+    return {mesh.ambient[v], mesh.diffuse[v], mesh.specular[v], mesh.shininess[v]};
+}
+
+// Each triangle's material number (in order of first use) and the distinct materials.
+std::vector<std::uint32_t> triangleMaterials(const Mesh& mesh, std::vector<MaterialKey>& keys) {
+    std::vector<std::uint32_t> of(mesh.triangleCount());
+    std::uint32_t last = NONE;
+    for (std::size_t f = 0; f < mesh.triangleCount(); ++f) {
+        const MaterialKey k = keyOf(mesh, mesh.indices[3 * f]);
+        // Faces of one material come in runs: the last one first, then the few others.
+        if (last == NONE || !(keys[last] == k)) {
+            last = NONE;
+            for (std::uint32_t i = 0; i < keys.size() && last == NONE; ++i)
+                if (keys[i] == k)
+                    last = i;
+            if (last == NONE) {
+                last = static_cast<std::uint32_t>(keys.size());
+                keys.push_back(k);
+            }
+        }
+        of[f] = last;
+    }
+    return of;
+}
+
 } // namespace
 
-std::string objText(const Mesh& mesh, ObjNormals normals) {
+std::string mtlText(const Mesh& mesh) {
+    if (!hasMaterials(mesh))
+        return "";
+    std::vector<MaterialKey> keys;
+    triangleMaterials(mesh, keys);
+    std::string out = "# written by llum ";
+    out += VERSION;
+    out += "\n";
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        out += "newmtl material_" + std::to_string(i + 1) + "\n";
+        appendVec(out, "Ka", keys[i].ka);
+        appendVec(out, "Kd", keys[i].kd);
+        appendVec(out, "Ks", keys[i].ks);
+        char buf[32];
+        char* end =
+            std::to_chars(buf, buf + sizeof buf, keys[i].n, std::chars_format::general, 9).ptr;
+        out += "Ns ";
+        out.append(buf, end);
+        out += "\n";
+    }
+    return out;
+}
+
+std::string objText(const Mesh& mesh, ObjNormals normals, const std::string& mtllib) {
     const std::size_t n = mesh.vertexCount();
     const bool withNormals = !mesh.normals.empty();
     assert((!withNormals || mesh.normals.size() == n) && "objText(): normals and positions differ");
@@ -97,8 +161,16 @@ std::string objText(const Mesh& mesh, ObjNormals normals) {
         appendVec(out, "v", mesh.positions[representative[id]]);
     for (std::uint32_t source : normalSource)
         appendVec(out, "vn", mesh.normals[source]);
+    std::vector<MaterialKey> keys;
+    std::vector<std::uint32_t> materialOf;
+    if (!mtllib.empty() && hasMaterials(mesh)) {
+        materialOf = triangleMaterials(mesh, keys);
+        out += "mtllib " + mtllib + "\n";
+    }
     char line[80];
     for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        if (!materialOf.empty() && (t == 0 || materialOf[t / 3] != materialOf[t / 3 - 1]))
+            out += "usemtl material_" + std::to_string(materialOf[t / 3] + 1) + "\n";
         char* p = line;
         *p++ = 'f';
         for (int k = 0; k < 3; ++k) {
@@ -117,7 +189,15 @@ std::string objText(const Mesh& mesh, ObjNormals normals) {
     return out;
 }
 
-void writeObj(const Mesh& mesh, const std::filesystem::path& path, ObjNormals normals) {
+void writeObj(const Mesh& mesh, const std::filesystem::path& path, ObjNormals normals,
+              bool materials) {
+    if (materials && hasMaterials(mesh)) {
+        std::filesystem::path mtl = path;
+        mtl.replace_extension(".mtl");
+        writeFileAtomically(mtl, mtlText(mesh));
+        writeFileAtomically(path, objText(mesh, normals, mtl.filename().string()));
+        return;
+    }
     writeFileAtomically(path, objText(mesh, normals));
 }
 

@@ -155,6 +155,7 @@ class ObjParser {
         if (keyword == "v") {
             for (int k = 0; k < 3; ++k)
                 positions_.push_back(number(p, eol, "v"));
+            vertexColor(p, eol);
         } else if (keyword == "vn") {
             for (int k = 0; k < 3; ++k)
                 normals_.push_back(number(p, eol, "vn"));
@@ -167,8 +168,37 @@ class ObjParser {
         } else if (keyword == "mtllib") {
             for (std::string_view file = token(p, eol); !file.empty(); file = token(p, eol))
                 loadMtl(std::string(file));
+        } else if (keyword == "vt") {
+            hasTexcoords_ = true;
         }
-        // vt, vp, l, p, g, o, s, comments and the rest carry nothing llum draws.
+        // vp, l, p, g, o, s, comments and the rest carry nothing llum draws.
+    }
+
+    // After x y z: nothing, w (ignored, as the weight of a rational curve is), or r g b (the
+    // vertex colour extension of MeshLab, Blender and others).
+    void vertexColor(const char* p, const char* eol) {
+        float extra[4];
+        int count = 0;
+        for (std::string_view t = token(p, eol); !t.empty(); t = token(p, eol)) {
+            if (count == 4)
+                fail("`v` has more than 6 numbers: x y z, then w or r g b");
+            const char* q = t.data();
+            extra[count++] = number(q, q + t.size(), "v");
+        }
+        if (count == 2 || count == 4)
+            fail("`v` has " + std::to_string(3 + count) +
+                 " numbers: x y z, then w or r g b (a colour needs all three)");
+        const std::size_t v = positions_.size() / 3 - 1;
+        if (count == 3 && !(extra[0] >= 0.0f && extra[1] >= 0.0f && extra[2] >= 0.0f))
+            fail("`v` colour (the 4th to 6th numbers) must not be negative");
+        if (count == 3) {
+            if (colors_.size() < 3 * v)
+                colors_.resize(3 * v, -1.0f); // earlier `v` lines without a colour
+            colors_.insert(colors_.end(), extra, extra + 3);
+        } else if (!colors_.empty()) {
+            colors_.insert(colors_.end(), {-1.0f, -1.0f, -1.0f});
+        }
+        hasWeight_ = hasWeight_ || count == 1;
     }
 
     void face(const char* p, const char* eol) {
@@ -216,6 +246,9 @@ class ObjParser {
         tinyobj::LoadMtl(&materialIds_, &objMaterials_, &in, &warn, &err);
         for (std::size_t i = before; i < objMaterials_.size(); ++i) {
             const tinyobj::material_t& m = objMaterials_[i];
+            hasTextures_ = hasTextures_ || !m.diffuse_texname.empty() ||
+                           !m.ambient_texname.empty() || !m.specular_texname.empty() ||
+                           !m.bump_texname.empty() || !m.normal_texname.empty();
             if (!finite3(m.ambient) || !finite3(m.diffuse) || !finite3(m.specular) ||
                 !std::isfinite(m.shininess) || m.shininess < 0.0f)
                 throw ParseError(name_ + ": material '" + m.name + "' in " + file +
@@ -266,7 +299,21 @@ class ObjParser {
                 mesh.specular[i] = materials_[std::size_t(m)].specular;
                 mesh.shininess[i] = materials_[std::size_t(m)].shininess;
             }
+            // A vertex colour is kd (SPEC §3), over the MTL's Kd; ks and n stay.
+            if (3 * v + 2 < colors_.size() && colors_[3 * v] >= 0.0f) {
+                const glm::vec3 kd(colors_[3 * v], colors_[3 * v + 1], colors_[3 * v + 2]);
+                mesh.diffuse[i] = kd;
+                mesh.ambient[i] = Material::ambientFor(kd);
+                model.hasVertexColors = true;
+            }
         }
+        if (hasTextures_)
+            model.notes.push_back(name_ + ": its textures are not used (llum draws materials "
+                                          "and vertex colours only)");
+        else if (hasTexcoords_)
+            model.notes.push_back(name_ + ": its texture coordinates (vt) are not used");
+        if (hasWeight_)
+            model.notes.push_back(name_ + ": the w of its `v` lines is not used");
         mesh.indices = std::move(indices_);
         return model;
     }
@@ -277,6 +324,9 @@ class ObjParser {
     std::size_t line_ = 0;
 
     std::vector<float> positions_, normals_; ///< the file's `v` and `vn`, xyz each
+    /// `v` colours, rgb each, -1 for a `v` without one; empty when no `v` has one
+    std::vector<float> colors_;
+    bool hasTexcoords_ = false, hasWeight_ = false, hasTextures_ = false;
     std::map<std::string, int> materialIds_;
     std::vector<tinyobj::material_t> objMaterials_;
     std::vector<Material> materials_; ///< parallel to objMaterials_

@@ -8,6 +8,7 @@
 #include <stb_image_write.h>
 
 #include <cassert>
+#include <cctype>
 #include <cerrno>
 #include <climits>
 #include <cstring>
@@ -17,6 +18,12 @@
 #include <string>
 
 namespace llum {
+
+namespace {
+
+constexpr int JPEG_QUALITY = 95;
+
+} // namespace
 
 void writePng(const Image& image, const std::filesystem::path& path) {
     assert(image.width > 0 && image.height > 0 &&
@@ -33,6 +40,39 @@ void writePng(const Image& image, const std::filesystem::path& path) {
     if (!stbi_write_png_to_func(append, &encoded, image.width, image.height, 4, image.pixels.data(),
                                 image.width * 4))
         throw IoError(path.string() + ": cannot encode the PNG (" + std::to_string(image.width) +
+                      "x" + std::to_string(image.height) + ")");
+    writeFileAtomically(path, encoded);
+}
+
+ImageFormat imageFormatOf(const std::filesystem::path& path) {
+    std::string ext = path.extension().string();
+    for (char& c : ext)
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (ext == ".png")
+        return ImageFormat::Png;
+    if (ext == ".jpg" || ext == ".jpeg")
+        return ImageFormat::Jpeg;
+    throw UsageError(path.string() + ": an image is written as .png, .jpg or .jpeg, not \"" +
+                     path.extension().string() + "\"");
+}
+
+void writeImage(const Image& image, const std::filesystem::path& path) {
+    if (imageFormatOf(path) == ImageFormat::Png) {
+        writePng(image, path);
+        return;
+    }
+    assert(image.width > 0 && image.height > 0 &&
+           image.pixels.size() == std::size_t(image.width) * image.height * 4 &&
+           "writeImage(): the image's size and pixels disagree");
+    std::string encoded;
+    auto append = [](void* context, void* data, int size) {
+        static_cast<std::string*>(context)->append(static_cast<const char*>(data),
+                                                   static_cast<std::size_t>(size));
+    };
+    // JPEG has no alpha: stb drops the fourth channel of each pixel.
+    if (!stbi_write_jpg_to_func(append, &encoded, image.width, image.height, 4, image.pixels.data(),
+                                JPEG_QUALITY))
+        throw IoError(path.string() + ": cannot encode the JPEG (" + std::to_string(image.width) +
                       "x" + std::to_string(image.height) + ")");
     writeFileAtomically(path, encoded);
 }

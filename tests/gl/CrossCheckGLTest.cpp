@@ -163,6 +163,31 @@ const std::vector<Case>& cases() {
              s.cullBackFaces = true;
              return s;
          }},
+        {"TeapotFromPatchesWelded",
+         [] {
+             // 800 `v` lines, 529 positions: the seams are welded (SPEC §3). Z up in the file.
+             Object o;
+             o.spec.mesh = std::filesystem::path(LLUM_TEST_DATA_DIR) / "teapot-patches.obj";
+             o.transform = glm::rotate(glm::scale(glm::mat4(1), glm::vec3(0.4f)),
+                                       glm::radians(-90.0f), glm::vec3(1, 0, 0));
+             o.transform = glm::translate(glm::mat4(1), {0, -0.5f, 0}) * o.transform;
+             return baseScene({o}, {pointLight({1.5f, 2, 2})});
+         }},
+        {"VertexColours",
+         [] {
+             // kd per vertex from the file (PLY red green blue, OBJ v x y z r g b).
+             Object ply;
+             ply.spec.mesh = std::filesystem::path(LLUM_TEST_DATA_DIR) / "colored.ply";
+             ply.transform = glm::translate(glm::mat4(1), {-0.55f, 0, 0}) *
+                             glm::rotate(glm::scale(glm::mat4(1), glm::vec3(0.5f)),
+                                         glm::radians(30.0f), glm::vec3(0, 1, 0));
+             Object obj;
+             obj.spec.mesh = std::filesystem::path(LLUM_TEST_DATA_DIR) / "colored.obj";
+             obj.transform = glm::translate(glm::mat4(1), {0.55f, 0, 0}) *
+                             glm::rotate(glm::scale(glm::mat4(1), glm::vec3(0.5f)),
+                                         glm::radians(-30.0f), glm::vec3(1, 0, 0));
+             return baseScene({ply, obj}, {pointLight({0.3f, 0.4f, 1.2f})});
+         }},
         {"Bunny",
          [] {
              Object o;
