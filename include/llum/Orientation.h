@@ -22,6 +22,11 @@ struct Orientation {
 /// over a coarse grid of the image.
 Orientation judgeOrientation(const Mesh& mesh, const glm::mat4& tg, const glm::mat4& toClip);
 
+/// True when the mesh's normals mostly point the way its windings do: the sum over
+/// triangles of (face normal . the mean of its corners' normals), weighted by area, is
+/// positive. False without normals.
+bool normalsFollowWinding(const Mesh& mesh);
+
 /// Turns the mesh the other way out: each triangle's winding reversed, its normals negated.
 void flipWinding(Mesh& mesh);
 

@@ -45,9 +45,10 @@ Scene sceneForObject(Object object);
 /// happens without objects.
 void fitCamera(Scene& scene);
 
-/// The finding when a mesh object (not one with its file's normals, which say where out is)
-/// is wound inside out as the camera sees it (SPEC §4), without a trailing full stop; none
-/// otherwise.
+/// The finding when a mesh object is wound inside out as the camera sees it (SPEC §4),
+/// without a trailing full stop; none otherwise. A mesh drawn with file normals that point
+/// against its winding is not inside out (the normals say where out is); with normals that
+/// follow the winding it is judged as any other.
 std::optional<std::string> insideOutFinding(const Object& object, const Camera& camera,
                                             const ImageSettings& image);
 

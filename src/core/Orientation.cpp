@@ -127,6 +127,22 @@ Orientation judgeOrientation(const Mesh& mesh, const glm::mat4& tg, const glm::m
     return o;
 }
 
+bool normalsFollowWinding(const Mesh& mesh) {
+    if (mesh.normals.size() != mesh.positions.size())
+        return false;
+    double sum = 0.0;
+    for (std::size_t f = 0; f < mesh.triangleCount(); ++f) {
+        const std::uint32_t* i = mesh.indices.data() + 3 * f;
+        const glm::dvec3 a(mesh.positions[i[0]]), b(mesh.positions[i[1]]), c(mesh.positions[i[2]]);
+        const glm::dvec3 n = glm::dvec3(mesh.normals[i[0]]) + glm::dvec3(mesh.normals[i[1]]) +
+                             glm::dvec3(mesh.normals[i[2]]);
+        const double d = glm::dot(glm::cross(b - a, c - a), n);
+        if (std::isfinite(d))
+            sum += d;
+    }
+    return sum > 0.0;
+}
+
 void flipWinding(Mesh& mesh) {
     for (std::size_t f = 0; f < mesh.triangleCount(); ++f)
         std::swap(mesh.indices[3 * f + 1], mesh.indices[3 * f + 2]);

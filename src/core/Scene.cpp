@@ -152,7 +152,12 @@ void buildObject(Object& object) {
 
 std::optional<std::string> insideOutFinding(const Object& object, const Camera& camera,
                                             const ImageSettings& image) {
-    if (!object.spec.primitive.empty() || object.fileNormals)
+    if (!object.spec.primitive.empty())
+        return std::nullopt;
+    // File normals that point against the winding already say where out is (the lighting
+    // uses them); ones that follow it (Assimp's 3DS reader makes them from the faces) are
+    // inside out with it.
+    if (object.fileNormals && !normalsFollowWinding(object.mesh))
         return std::nullopt;
     const float aspect = static_cast<float>(image.width) / static_cast<float>(image.height);
     const Orientation o =

@@ -31,6 +31,8 @@ TEST(CliModels, InsideOutModelAloneSaysSoOnce) {
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(count(r.err, "llum: note:"), 1) << r.err;
     EXPECT_EQ(count(r.err, "inside out"), 1) << r.err;
+    // stderr is a pipe here, not a terminal: no progress (SPEC §4).
+    EXPECT_EQ(r.err.find("loading"), std::string::npos) << r.err;
     EXPECT_TRUE(fs::exists(dir / "t.png"));
 }
 

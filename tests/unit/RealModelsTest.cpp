@@ -7,6 +7,7 @@
 #include "llum/Normals.h"
 #include "llum/Orientation.h"
 #include "llum/SceneLoader.h"
+#include "llum/SoftRenderer.h"
 
 #include <gtest/gtest.h>
 
@@ -568,6 +569,71 @@ TEST(RealModels, PlyWhoseColourListIsShortIsAnError) {
         << plyWith("property uchar red\nproperty uchar green\nproperty uchar blue\n",
                    "0 0 0 255 0 0\n1 0 0 0 255 0\n0 1 0 255\n");
     EXPECT_THROW(importModel(dir / "short.ply"), ParseError);
+}
+
+} // namespace
+
+namespace {
+
+TEST(RealModels, FileNormalsThatFollowAnInsideOutWindingAreTurnedToo) {
+    // glmark2's cat.3ds is wound inside out, and Assimp's 3DS reader makes its normals from
+    // the faces: they point in as well, and the model alone rendered black.
+    const fs::path cat = "/usr/share/glmark2/models/cat.3ds";
+    if (!fs::exists(cat))
+        GTEST_SKIP() << "glmark2-data is not installed";
+    const ImportedModel raw = importModel(cat);
+    ASSERT_TRUE(raw.hasFileNormals);
+    EXPECT_TRUE(normalsFollowWinding(raw.mesh));
+    const Scene scene = sceneForModel(cat);
+    ASSERT_TRUE(scene.objects[0].fileNormals);
+    ASSERT_EQ(scene.notes.size(), 1u);
+    EXPECT_NE(scene.notes[0].find("inside out"), std::string::npos) << scene.notes[0];
+    // What the user saw: drawn by the CPU renderer on a blue background, the model's pixels
+    // were almost black with the file's winding and normals, and are lit once turned.
+    auto meanLit = [](Scene sc) {
+        sc.image.width = sc.image.height = 64;
+        sc.image.background = {0, 0, 1};
+        const Image image = SoftRenderer().render(sc);
+        double sum = 0.0;
+        int covered = 0;
+        for (int y = 0; y < 64; ++y)
+            for (int x = 0; x < 64; ++x) {
+                const glm::u8vec4 c = image.at(x, y);
+                if (c == glm::u8vec4(0, 0, 255, 255))
+                    continue;
+                ++covered;
+                sum += std::max(c.r, c.g);
+            }
+        EXPECT_GT(covered, 200);
+        return sum / std::max(covered, 1);
+    };
+    Scene asInFile = scene;
+    flipWinding(asInFile.objects[0].mesh); // back as the file has it
+    EXPECT_LT(meanLit(asInFile), 60.0);
+    EXPECT_GT(meanLit(scene), 100.0);
+}
+
+TEST(RealModels, FileNormalsThatPointOutAreLeftAlone) {
+    // The inside-out tetrahedron with outward vn lines: the normals say where out is.
+    const fs::path dir = scratch();
+    std::ofstream(dir / "t.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
+                                    "vn 0 0 -1\nvn 0 -1 0\nvn -1 0 0\nvn 1 1 1\n"
+                                    "f 1//1 2//1 3//1\nf 1//2 4//2 2//2\nf 1//3 3//3 4//3\n"
+                                    "f 2//4 4//4 3//4\n";
+    const Scene scene = sceneForModel(dir / "t.obj");
+    EXPECT_TRUE(scene.objects[0].fileNormals);
+    EXPECT_TRUE(scene.notes.empty());
+    EXPECT_EQ(scene.objects[0].mesh.normals[0], glm::vec3(0, 0, -1));
+}
+
+} // namespace
+
+namespace {
+
+TEST(RealModels, GltfColour0IsTheDiffuseColour) {
+    // colored.gltf: one triangle, COLOR_0 red, green, blue at (0,0,0), (1,0,0), (0,1,0).
+    expectColors(importModel(data("colored.gltf")),
+                 {{{0, 0, 0}, {1, 0, 0}}, {{1, 0, 0}, {0, 1, 0}}, {{0, 1, 0}, {0, 0, 1}}});
 }
 
 } // namespace
