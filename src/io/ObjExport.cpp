@@ -194,8 +194,17 @@ void writeObj(const Mesh& mesh, const std::filesystem::path& path, ObjNormals no
     if (materials && hasMaterials(mesh)) {
         std::filesystem::path mtl = path;
         mtl.replace_extension(".mtl");
+        std::error_code ec;
+        const bool mtlWasThere = std::filesystem::exists(mtl, ec);
         writeFileAtomically(mtl, mtlText(mesh));
-        writeFileAtomically(path, objText(mesh, normals, mtl.filename().string()));
+        try {
+            writeFileAtomically(path, objText(mesh, normals, mtl.filename().string()));
+        } catch (...) {
+            // Nothing written when the command fails: a .mtl made for it goes too.
+            if (!mtlWasThere)
+                std::filesystem::remove(mtl, ec);
+            throw;
+        }
         return;
     }
     writeFileAtomically(path, objText(mesh, normals));

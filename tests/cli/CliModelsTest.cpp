@@ -93,3 +93,33 @@ TEST(CliModels, NormalsOptionAndTwoSidedAreTaken) {
 }
 
 } // namespace
+
+namespace {
+
+TEST(CliModels, AnOutputFolderThatCannotBeWrittenIsOneError) {
+    const fs::path dir = freshDir("models-unwritable");
+    for (const char* out : {"missing/p.ply", "missing/p.obj"}) {
+        const RunResult r =
+            runLlum({"normals", data("seam.obj").string(), "-o", (dir / out).string()});
+        EXPECT_EQ(r.status, 1) << r.err;
+        EXPECT_EQ(r.err.rfind("llum: error:", 0), 0u) << r.err;
+        EXPECT_EQ(count(r.err, "\n"), 1) << r.err;
+        EXPECT_NE(r.err.find((dir / "missing").string()), std::string::npos) << r.err;
+    }
+    EXPECT_TRUE(fs::is_empty(dir));
+}
+
+} // namespace
+
+namespace {
+
+TEST(CliModels, AnObjThatCannotBeWrittenLeavesNoMtl) {
+    const fs::path dir = freshDir("models-no-stray-mtl");
+    fs::create_directories(dir / "s.obj"); // the output is a folder: the .obj cannot be written
+    const RunResult r =
+        runLlum({"normals", data("seam.obj").string(), "-o", (dir / "s.obj").string()});
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "s.mtl"));
+}
+
+} // namespace
