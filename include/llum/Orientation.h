@@ -6,6 +6,9 @@
 
 namespace llum {
 
+/// The cells per side of the grid over the image that judges an open mesh.
+inline constexpr int ORIENTATION_GRID = 64;
+
 /// Which way a mesh's faces are wound, as SPEC §4 judges it.
 struct Orientation {
     /// Every edge (positions welded) is met once in each direction: the mesh encloses a

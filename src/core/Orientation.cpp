@@ -17,8 +17,7 @@ namespace llum {
 
 namespace {
 
-// The cells of the grid the open-mesh test samples the image with.
-constexpr int GRID = 64;
+constexpr int GRID = ORIENTATION_GRID;
 // A closed mesh whose signed volume is smaller than this fraction of the cube on its bounding
 // box's longest side is flat (a sheet listed with both windings): the camera decides.
 constexpr double MIN_VOLUME_FRACTION = 1e-6;

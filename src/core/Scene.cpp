@@ -171,7 +171,7 @@ std::optional<std::string> insideOutFinding(const Object& object, const Camera& 
         std::snprintf(why, sizeof why,
                       "an open mesh of which the camera sees %d back faces to %d "
                       "front over a %dx%d grid",
-                      o.backSamples, o.frontSamples, 64, 64);
+                      o.backSamples, o.frontSamples, ORIENTATION_GRID, ORIENTATION_GRID);
     return object.spec.mesh.string() + ": the faces are wound inside out (" + why + ")";
 }
 
