@@ -38,6 +38,7 @@ llum_add_test(MeshTest unit/MeshTest.cpp unit/NormalsTest.cpp unit/PrimitivesTes
 llum_add_test(SceneTest unit/SceneParserTest.cpp unit/CameraTest.cpp unit/SceneWriterTest.cpp
   unit/DocsTest.cpp)
 llum_add_test(IoTest unit/ModelImportTest.cpp unit/ObjExportTest.cpp unit/ImageTest.cpp
+  unit/RealModelsTest.cpp
   unit/HostileInputTest.cpp)
 llum_add_test(LightingTest unit/LightingTest.cpp)
 llum_add_test(SoftTest unit/SoftRasteriserTest.cpp unit/ImageCompareTest.cpp unit/ExplainTest.cpp)
@@ -61,7 +62,7 @@ if(LLUM_WITH_GL)
   # Every render runs in llum check's own child processes (no context in the test process).
   llum_add_test(CheckGLTest check/CheckGLTest.cpp)
   llum_add_test(CliGLTest cli/CliRenderGLTest.cpp cli/CliDriverGLTest.cpp cli/CliSoftTest.cpp
-    cli/CliCheckTest.cpp cli/CliRun.cpp)
+    cli/CliCheckTest.cpp cli/CliModelsTest.cpp cli/CliRun.cpp)
   target_link_libraries(CliGLTest PRIVATE nlohmann_json::nlohmann_json)
   llum_add_test(LectureGLTest cli/LectureGLTest.cpp cli/CliRun.cpp)
   target_link_libraries(LectureGLTest PRIVATE nlohmann_json::nlohmann_json)

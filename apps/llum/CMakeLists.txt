@@ -4,6 +4,7 @@
 add_executable(llum_cli
   main.cpp
   Options.cpp
+  Progress.cpp
   RenderCommand.cpp
   NormalsCommand.cpp
   CompareCommand.cpp

@@ -10,6 +10,7 @@ llum_add_layer(llum_io
   AssimpReader.cpp
   ImportChild.cpp
   ObjExport.cpp
+  MeshExport.cpp
 )
 target_link_libraries(llum_io PUBLIC llum_core
   PRIVATE assimp::assimp tinyobjloader::tinyobjloader PkgConfig::STB ZLIB::ZLIB)
