@@ -28,11 +28,12 @@ void addCheckCommand(CLI::App& app, Action& run) {
     cmd->add_option("--out", args->out,
                     "write each probe's student, reference and diff images here "
                     "(batch: the reports and thumbnails; default DIR/llum-check)");
-    cmd->add_option("--light-space", args->lightSpace,
-                    "world: the shader multiplies posFocus by view (the lecture); eye: it gets "
-                    "posFocus in SCO")
-        ->check(CLI::IsMember({"world", "eye"}))
-        ->capture_default_str();
+    CLI::Option* lightSpace =
+        cmd->add_option("--light-space", args->lightSpace,
+                        "world: the shader multiplies posFocus by view (the lecture); eye: it gets "
+                        "posFocus in SCO")
+            ->check(CLI::IsMember({"world", "eye"}))
+            ->capture_default_str();
     cmd->add_option("--timeout", args->options.timeoutSeconds,
                     "seconds a student render may take per probe")
         ->check(CLI::Range(0.05, 3600.0))
@@ -52,7 +53,8 @@ void addCheckCommand(CLI::App& app, Action& run) {
     cmd->add_option("--batch", args->batch,
                     "check every subfolder of DIR (one .vert and one .frag each); writes "
                     "report.csv and report.html");
-    cmd->callback([args, &run] {
+    cmd->callback([args, lightSpace, &run] {
+        args->options.lightSpaceGiven = lightSpace->count() > 0;
         run = [args]() -> int {
             const bool files = !args->vert.empty() || !args->frag.empty();
             if (args->batch.empty() && (args->vert.empty() || args->frag.empty()))

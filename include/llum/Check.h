@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -14,6 +15,8 @@ enum class LightSpace { World, Eye };
 
 struct CheckOptions {
     LightSpace lightSpace = LightSpace::World;
+    /// Set when the user chose lightSpace: then a name's hint (posFocusSCO) does not change it.
+    bool lightSpaceGiven = false;
     /// Role (the lecture's name: "posFocus", "If", "Ia", "proj", ...) -> the student's name;
     /// overrides what the synonyms find (docs/check.md lists the roles).
     std::map<std::string, std::string> names;
@@ -36,6 +39,7 @@ struct RoleBinding {
     std::string role; ///< the lecture's name
     ActiveVariable variable;
     bool fromNames = false; ///< given by --names, not found by synonym
+    std::string spaceHint;  ///< "SCO" or "SCA" when the name says so (posFocusSCO), else empty
 };
 
 /// The student's interface mapped to llum's roles.
@@ -43,8 +47,9 @@ struct Interface {
     std::vector<RoleBinding> bound;
     std::vector<std::string>
         missing; ///< roles with no active variable (fixed in the shader, or unused)
-    std::vector<std::string> unmapped; ///< active variables llum does not know: left at 0
-    std::vector<std::string> errors;   ///< --names entries that name nothing, wrong types
+    std::vector<std::string> unmapped;    ///< active variables llum does not know: left at 0
+    std::vector<ActiveVariable> leftover; ///< the unmapped uniforms themselves
+    std::vector<std::string> errors;      ///< --names entries that name nothing, wrong types
 
     const RoleBinding* find(const std::string& role) const;
     /// Number of lights the interface can take (the posFocus array's length; 0 without one).
@@ -81,13 +86,30 @@ struct Diagnosis {
     std::string text;
 };
 
+/// The light a shader fixes (no uniform for its position), as read back by fitting renders of
+/// a diffuse quad (docs/check.md).
+struct FixedLight {
+    bool fitted = false;
+    bool directional = false;
+    bool world = false; ///< fixed in the world (SCA); otherwise it moves with the camera (SCO)
+    bool atEye = false; ///< at the camera itself (SCO origin)
+    /// A point light: in SCA when `world`, else in SCO; a directional light: towards it.
+    std::array<float, 3> position{};
+    std::array<float, 3> color{}; ///< read back too when the colour is fixed
+    bool colorFitted = false;
+    double fitError = 0.0; ///< rms of the fit, 0..1 per channel
+};
+
 struct CheckReport {
     std::string vertexFile, fragmentFile;
     bool compiled = false;
     std::string compileError; ///< the driver's log, lines as FILE:LINE
     Interface interface;
     LightSpace lightSpace = LightSpace::World;
+    /// Set when the user chose lightSpace: then a name's hint (posFocusSCO) does not change it.
+    bool lightSpaceGiven = false;
     std::vector<std::string> notes; ///< fitted constants and other remarks
+    FixedLight fixedLight;
     std::vector<ProbeResult> probes;
     std::vector<Diagnosis> diagnoses;
     std::string nearestVariant; ///< e.g. "per-vertex + light-not-in-eye-space"

@@ -96,6 +96,9 @@ std::string skipReason(const Probe& p, const Interface& roles) {
     return "";
 }
 
+CheckReport runProbes(const ProgramSource& student, const CheckOptions& options,
+                      CheckReport report);
+
 } // namespace
 
 const char* toString(ProbeStatus s) {
@@ -134,6 +137,25 @@ CheckReport checkShaders(const fs::path& vertexFile, const fs::path& fragmentFil
     }
     report.compiled = true;
     report.interface = mapInterface(in.attributes, in.uniforms, options.names);
+    const Interface& roles = report.interface;
+    CheckOptions effective = options;
+    if (const RoleBinding* p = roles.find("posFocus"); p && !p->spaceHint.empty()) {
+        const LightSpace hinted = p->spaceHint == "SCO" ? LightSpace::Eye : LightSpace::World;
+        if (!options.lightSpaceGiven && hinted != options.lightSpace) {
+            effective.lightSpace = hinted;
+            report.notes.push_back("the light position's name " + p->variable.name + " says " +
+                                   p->spaceHint + ": checked as --light-space " +
+                                   (hinted == LightSpace::Eye ? "eye" : "world"));
+        }
+    }
+    report.lightSpace = effective.lightSpace;
+    return runProbes(student, effective, std::move(report));
+}
+
+namespace {
+
+CheckReport runProbes(const ProgramSource& student, const CheckOptions& options,
+                      CheckReport report) {
     const Interface& roles = report.interface;
 
     std::vector<Probe> probes = makeProbes(options.size);
@@ -208,19 +230,22 @@ CheckReport checkShaders(const fs::path& vertexFile, const fs::path& fragmentFil
             writePng(c.heatMap, r.diffImage);
         }
     }
-    report.passed = anyPass && !anyFail && report.diagnoses.empty();
+    const bool probesPass = anyPass && !anyFail;
+    report.passed = probesPass && report.diagnoses.empty();
 
     std::vector<Diagnosis> found = nearest.diagnoses;
     if (!report.passed && anyFail && found.size() == 1 && !timedOut)
         found.push_back({"wrong-formula", 0.5,
                          "differs from llum's reference in a way none of its known mistakes "
                          "explains"});
-    if (report.passed && found.size() > 1)
+    if (probesPass && found.size() > 1)
         found.resize(1); // within tolerance of the reference: the nearest mutation is noise
     if (timedOut)
         found.push_back({"timeout", 1.0, "a probe timed out (an endless loop in the shader?)"});
     report.diagnoses.insert(report.diagnoses.begin(), found.begin(), found.end());
     return report;
 }
+
+} // namespace
 
 } // namespace llum::check

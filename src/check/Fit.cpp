@@ -1,12 +1,16 @@
 // What a shader fixes instead of taking a uniform (a `const` ambient, light colour or light
-// position) is read back by rendering calibration quads once and fitting, so the remaining
-// probes can run against a reference lit the same way.
+// position) is read back by rendering calibration quads of known geometry and material and
+// fitting, so that the probes can run against a reference lit the same way. The same renders
+// tell a light that contributes nothing (a false pass otherwise).
 #include "CheckInternal.h"
 
 #include "llum/SceneLoader.h"
 
+#include <epoxy/gl.h>
+
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -16,17 +20,27 @@ namespace llum::check {
 
 namespace {
 
-// The camera of calibration image 1 is moved sideways by this much: a light fixed in the
+// The camera of the shifted image is moved sideways by this much: a point light fixed in the
 // world moves in SCO by minus it, one fixed in SCO does not.
 const glm::vec3 SHIFT{0.8f, 0.3f, 0.0f};
 constexpr int CALIBRATION_SIZE = 128;
-constexpr float QUAD_SCALE = 4.0f; // the quad fills the view from z = 3
+// The diffuse quad lies at z = -3 in the world, 6 in front of the default camera (SCO z = -6),
+// so that the course's lights (around the origin, or at the camera) are in front of it.
+constexpr float QUAD_Z = -3.0f, QUAD_DEPTH = 6.0f, QUAD_SCALE = 8.0f; // fills the view
+// Directional lights: the quad tilted by this much about x and y gives N.D for other N.
+constexpr float TILT_DEGREES = 40.0f, ORBIT_DEGREES = 35.0f;
+// A light this far from the eye (in SCO) is "at the camera", the course's camera light.
+constexpr float AT_EYE = 0.3f;
+// A directional light is drawn in llum's scenes as a point this far along its direction.
+constexpr float FAR_AWAY = 1.0e4f;
 
-Scene calibration(const Material& m, glm::vec3 light, glm::vec3 cameraShift) {
+enum Image_ { AMBIENT, FRONT, SHIFTED, ORBITED, TILT0, COUNT = TILT0 + 4 };
+
+const glm::vec3 TILT_AXES[4] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}};
+
+Scene calibration(const Material& m, glm::vec3 light, const glm::mat4& quad) {
     Scene s;
     s.image.width = s.image.height = CALIBRATION_SIZE;
-    s.camera.eye += cameraShift;
-    s.camera.target += cameraShift;
     Light l;
     l.position = light;
     s.lights.push_back(l);
@@ -35,15 +49,44 @@ Scene calibration(const Material& m, glm::vec3 light, glm::vec3 cameraShift) {
     // Fine cells: a per-vertex shader samples N.L nearly per pixel too.
     o.spec.subdivisions = 64;
     o.spec.material = m;
-    o.transform = glm::scale(glm::mat4(1.0f), glm::vec3(QUAD_SCALE));
+    o.transform = quad * glm::scale(glm::mat4(1.0f), glm::vec3(QUAD_SCALE));
     buildObject(o);
     s.objects.push_back(std::move(o));
     return s;
 }
 
-glm::vec3 centre(const Image& img) {
-    const glm::u8vec4 c = img.at(img.width / 2, img.height / 2);
+std::vector<Scene> calibrationScenes() {
+    const Material ambientOnly{glm::vec3(1.0f), glm::vec3(0.0f), glm::vec3(0.0f), 0.0f};
+    const Material diffuseOnly{glm::vec3(0.0f), glm::vec3(1.0f), glm::vec3(0.0f), 0.0f};
+    const Camera camera;
+    const glm::vec3 atEye = camera.eye; // where a uniform posFocus is put: N.L = 1 at the centre
+    const glm::mat4 at = glm::translate(glm::mat4(1.0f), {0.0f, 0.0f, QUAD_Z});
+    std::vector<Scene> s(COUNT);
+    s[AMBIENT] = calibration(ambientOnly, atEye, at);
+    s[FRONT] = calibration(diffuseOnly, atEye, at);
+    s[SHIFTED] = calibration(diffuseOnly, atEye + SHIFT, at);
+    s[SHIFTED].camera.eye += SHIFT;
+    s[SHIFTED].camera.target += SHIFT;
+    // Camera and quad orbited together: the same picture in SCO, unless the light is fixed
+    // in the world (a directional light does not move under SHIFT).
+    const glm::mat4 orbit =
+        glm::rotate(glm::mat4(1.0f), glm::radians(ORBIT_DEGREES), glm::vec3(0, 1, 0));
+    s[ORBITED] = calibration(diffuseOnly, atEye, at * orbit);
+    s[ORBITED].camera.target = glm::vec3(at[3]);
+    s[ORBITED].camera.eye = glm::vec3(at * orbit * glm::vec4(0.0f, 0.0f, QUAD_DEPTH, 1.0f));
+    for (int k = 0; k < 4; ++k)
+        s[TILT0 + k] = calibration(
+            diffuseOnly, atEye,
+            at * glm::rotate(glm::mat4(1.0f), glm::radians(TILT_DEGREES), TILT_AXES[k]));
+    return s;
+}
+
+glm::vec3 rgb(glm::u8vec4 c) {
     return glm::vec3(c.r, c.g, c.b) / 255.0f;
+}
+
+glm::vec3 centre(const Image& img) {
+    return rgb(img.at(img.width / 2, img.height / 2));
 }
 
 std::string vecText(glm::vec3 v) {
@@ -52,64 +95,176 @@ std::string vecText(glm::vec3 v) {
     return b;
 }
 
+std::string num(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.4f", v);
+    return b;
+}
+
 struct Sample {
-    glm::vec3 P; // in SCO
-    float cosine;
+    glm::vec3 P;     // in SCO
+    glm::vec3 value; // the pixel, 0..1
 };
 
-// The lit pixels of a diffuse-only quad face on at z = -3 in SCO: N.L per pixel.
+// The lit, unsaturated pixels of the front quad (SCO z = -QUAD_DEPTH, N = +z).
 std::vector<Sample> samples(const Image& img, const Camera& camera) {
-    const float t = std::tan(glm::radians(camera.fovy) / 2.0f) * 3.0f;
+    const float t = std::tan(glm::radians(camera.fovy) / 2.0f) * QUAD_DEPTH;
     std::vector<Sample> out;
-    for (int y = 0; y < img.height; y += 2)
-        for (int x = 0; x < img.width; x += 2) {
-            const int g = img.at(x, y).g;
-            if (g < 3) // clamped at 0: says only that N.L <= 0
+    for (int y = 1; y < img.height; y += 3)
+        for (int x = 1; x < img.width; x += 3) {
+            const glm::u8vec4 c = img.at(x, y);
+            const int hi = std::max({c.r, c.g, c.b});
+            if (hi < 3 || hi == 255) // clamped: says only that the value is <= 0 or >= 1
                 continue;
             const float nx = (float(x) + 0.5f) / float(img.width) * 2.0f - 1.0f;
             const float ny = 1.0f - (float(y) + 0.5f) / float(img.height) * 2.0f;
-            out.push_back({{nx * t, ny * t, -3.0f}, float(g) / 255.0f});
+            out.push_back({{nx * t, ny * t, -QUAD_DEPTH}, rgb(c)});
         }
     return out;
 }
 
-double cost(const std::vector<Sample>& s, glm::vec3 L) {
-    double c = 0.0;
+// The light read back from one image: its position in SCO and its colour, fitted jointly.
+struct PointFit {
+    glm::vec3 position{0.0f};
+    glm::vec3 color{0.0f};
+    double rms = 0.0;
+};
+
+// For a light at L, each pixel is colour * cos, cos = N.L; the best colour per channel is
+// the least-squares one, in closed form, so only L is searched.
+double pointCost(const std::vector<Sample>& s, glm::vec3 L, glm::vec3* color) {
+    double ff = 0.0;
+    glm::dvec3 gf(0.0), gg(0.0);
     for (const Sample& p : s) {
         const glm::vec3 d = L - p.P;
-        const double e = double(d.z / glm::length(d)) - double(p.cosine);
-        c += e * e;
+        const double f = std::max(0.0, double(d.z) / double(glm::length(d)));
+        ff += f * f;
+        gf += glm::dvec3(p.value) * f;
+        gg += glm::dvec3(p.value) * glm::dvec3(p.value);
     }
-    return c;
+    if (ff <= 0.0)
+        return std::numeric_limits<double>::infinity();
+    const glm::dvec3 c = gf / ff;
+    if (color)
+        *color = glm::vec3(c);
+    const glm::dvec3 r = gg - gf * c; // sum of squared residuals per channel
+    return r.x + r.y + r.z;
 }
 
-// Coarse grid, then a shrinking pattern search: N.L alone pins the light down.
-glm::vec3 fitLight(const std::vector<Sample>& s, double& rms) {
-    glm::vec3 best(0.0f);
+// Coarse grid, then a shrinking pattern search.
+PointFit fitPoint(const std::vector<Sample>& s) {
+    PointFit best;
     double bestCost = std::numeric_limits<double>::infinity();
-    for (float x = -6.0f; x <= 6.0f; x += 1.0f)
-        for (float y = -6.0f; y <= 6.0f; y += 1.0f)
-            for (float z = -2.5f; z <= 9.0f; z += 0.5f)
-                if (const double c = cost(s, {x, y, z}); c < bestCost) {
+    for (float x = -10.0f; x <= 10.0f; x += 1.0f)
+        for (float y = -10.0f; y <= 10.0f; y += 1.0f)
+            for (float z = -QUAD_DEPTH + 0.5f; z <= 10.0f; z += 0.5f)
+                if (const double c = pointCost(s, {x, y, z}, nullptr); c < bestCost) {
                     bestCost = c;
-                    best = {x, y, z};
+                    best.position = {x, y, z};
                 }
     for (float step = 0.5f; step > 1e-4f; step *= 0.5f)
         for (bool moved = true; moved;) {
             moved = false;
             for (int axis = 0; axis < 3; ++axis)
                 for (float sign : {-1.0f, 1.0f}) {
-                    glm::vec3 q = best;
+                    glm::vec3 q = best.position;
                     q[axis] += sign * step;
-                    if (const double c = cost(s, q); c < bestCost) {
+                    if (q.z <= -QUAD_DEPTH)
+                        continue;
+                    if (const double c = pointCost(s, q, nullptr); c < bestCost) {
                         bestCost = c;
-                        best = q;
+                        best.position = q;
                         moved = true;
                     }
                 }
         }
-    rms = std::sqrt(bestCost / double(std::max<std::size_t>(s.size(), 1)));
+    pointCost(s, best.position, &best.color);
+    best.rms = std::sqrt(bestCost / double(3 * std::max<std::size_t>(s.size(), 1)));
     return best;
+}
+
+// A directional light lights a plane evenly: every pixel within two levels.
+bool uniform(const std::vector<Sample>& s) {
+    glm::vec3 lo(1.0f), hi(0.0f);
+    for (const Sample& p : s) {
+        lo = glm::min(lo, p.value);
+        hi = glm::max(hi, p.value);
+    }
+    return !s.empty() && glm::all(glm::lessThanEqual(hi - lo, glm::vec3(2.5f / 255.0f)));
+}
+
+glm::vec3 meanValue(const Image& img) {
+    glm::dvec3 sum(0.0);
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x)
+            sum += glm::dvec3(rgb(img.at(x, y)));
+    return glm::vec3(sum / double(img.width * img.height));
+}
+
+// Under a directional light each plane k is evenly lit, value_k = colour * max(0, N_k.D):
+// the planes facing the light give colour * D by least squares, its length the colour.
+bool fitDirectional(const std::vector<ChildImage>& images, glm::vec3& direction, glm::vec3& color) {
+    glm::mat3 ata(0.0f);
+    glm::vec3 atb(0.0f);
+    int used = 0;
+    glm::vec3 sumValue(0.0f);
+    for (int k = -1; k < 4; ++k) {
+        const Image& img = images[std::size_t(k < 0 ? FRONT : TILT0 + k)].image;
+        // The quad's normal in SCO (the camera looks down -z at it).
+        const glm::vec3 n =
+            k < 0
+                ? glm::vec3(0, 0, 1)
+                : glm::vec3(glm::rotate(glm::mat4(1.0f), glm::radians(TILT_DEGREES), TILT_AXES[k]) *
+                            glm::vec4(0, 0, 1, 0));
+        const glm::vec3 v = meanValue(img);
+        const float lum = v.x + v.y + v.z;
+        if (lum < 3.0f / 255.0f)
+            continue; // facing away: says only that N.D <= 0
+        ata += glm::outerProduct(n, n);
+        atb += n * lum;
+        sumValue += v / glm::max(lum, 1e-6f);
+        ++used;
+    }
+    if (used < 3 || std::abs(glm::determinant(ata)) < 1e-4f)
+        return false;
+    const glm::vec3 cd = glm::inverse(ata) * atb; // (r + g + b) * D
+    const float total = glm::length(cd);
+    if (total <= 0.0f)
+        return false;
+    direction = cd / total;
+    color = total * sumValue / float(used); // the channels' shares, scaled
+    return true;
+}
+
+void skipAll(std::vector<Probe>& probes, const std::string& why) {
+    for (Probe& p : probes)
+        p.skip = why;
+}
+
+// A probe that needs its own light (close-light, light-behind) is moved to the light the
+// shader fixes: its objects (and, for a light fixed in the world, its camera) are translated
+// so that the light stands where the probe wants it. Returns false where that is impossible.
+bool moveToLight(Probe& p, glm::vec3 lightWorld, glm::vec3 lightEye, bool world) {
+    const glm::vec3 wanted = p.scene.lights.front().position;
+    const glm::mat4 view = p.scene.camera.view();
+    glm::vec3 delta;
+    if (world) {
+        delta = lightWorld - wanted;
+        p.scene.camera.eye += delta;
+        p.scene.camera.target += delta;
+    } else {
+        // The light moves with the camera: only the objects can move.
+        const glm::vec3 wantedEye = glm::vec3(view * glm::vec4(wanted, 1.0f));
+        delta = glm::mat3(glm::inverse(view)) * (lightEye - wantedEye);
+        for (const Object& o : p.scene.objects) {
+            const glm::vec3 centre = glm::vec3(view * o.transform[3]) + (lightEye - wantedEye);
+            if (centre.z > -0.3f)
+                return false; // it would be behind the camera
+        }
+    }
+    for (Object& o : p.scene.objects)
+        o.transform = glm::translate(glm::mat4(1.0f), delta) * o.transform;
+    return true;
 }
 
 } // namespace
@@ -118,14 +273,25 @@ void fitFixed(const ProgramSource& student, const Interface& roles, const CheckO
               std::vector<Probe>& probes, CheckReport& report) {
     const bool fitIa = !roles.find("Ia"), fitPos = !roles.find("posFocus"),
                fitIf = !roles.find("If");
-    if (!fitIa && !fitPos && !fitIf)
+    // A role with no uniform recognised, and an active uniform of its type left over: the
+    // light is not a constant but a uniform llum could not name; fitting would read back
+    // the 0 it was left at.
+    std::string leftover;
+    for (const ActiveVariable& v : roles.leftover)
+        if ((fitPos && (v.type == GL_FLOAT_VEC3 || v.type == GL_FLOAT_VEC4)) ||
+            ((fitIf || fitIa) && v.type == GL_FLOAT_VEC3))
+            leftover += (leftover.empty() ? "" : ", ") + v.name + " (" + glslTypeName(v.type) + ")";
+    if (!leftover.empty()) {
+        std::string missing;
+        for (const char* role : {"posFocus", "If", "Ia"})
+            if (!roles.find(role))
+                missing += (missing.empty() ? "" : ", ") + std::string(role);
+        skipAll(probes, "no uniform recognised for " + missing +
+                            "; left over, of the right type: " + leftover +
+                            ": map them with --names");
         return;
-    const Material ambientOnly{glm::vec3(1.0f), glm::vec3(0.0f), glm::vec3(0.0f), 0.0f};
-    const Material diffuseOnly{glm::vec3(0.0f), glm::vec3(1.0f), glm::vec3(0.0f), 0.0f};
-    const glm::vec3 atEye(0.0f, 0.0f, 3.0f);
-    const std::vector<Scene> scenes = {calibration(ambientOnly, atEye, glm::vec3(0.0f)),
-                                       calibration(diffuseOnly, atEye, glm::vec3(0.0f)),
-                                       calibration(diffuseOnly, atEye + SHIFT, SHIFT)};
+    }
+    const std::vector<Scene> scenes = calibrationScenes();
     std::shared_ptr<StudentRenderer> r;
     ChildJob job{
         int(scenes.size()),
@@ -140,7 +306,7 @@ void fitFixed(const ProgramSource& student, const Interface& roles, const CheckO
         if (c.image.width == 0)
             return; // the probes will time out or crash on their own and say so
     if (fitIa) {
-        const glm::vec3 ia = centre(o.images[0].image);
+        const glm::vec3 ia = centre(o.images[AMBIENT].image);
         for (Probe& p : probes)
             p.scene.ambient = ia;
         report.notes.push_back("no uniform for the ambient light (Ia): read back from the shader "
@@ -150,52 +316,132 @@ void fitFixed(const ProgramSource& student, const Interface& roles, const CheckO
             report.diagnoses.push_back(
                 {"wrong-formula", 0.5, "the ambient light reads back as 0: no ambient term?"});
     }
-    if (fitPos && fitIf) {
-        for (Probe& p : probes)
-            p.skip = "the light position and colour are both fixed in the shader: llum cannot "
-                     "read them back apart";
+
+    const Camera camera;
+    const std::vector<Sample> s0 = samples(o.images[FRONT].image, camera);
+    // Zero light: a diffuse-only surface facing the camera, the light (where llum sets it) at
+    // the eye, comes out black. Whatever the reason, this program must not pass.
+    if (s0.size() < 16) {
+        report.diagnoses.push_back(
+            {"no-light", 1.0,
+             std::string("the light adds nothing to a white diffuse surface facing it (kd = 1, "
+                         "ka = ks = 0 renders black): ") +
+                 (fitIf && !fitPos ? "its colour is 0 in the shader"
+                  : fitPos         ? "its colour is 0, it is behind the surface, or the diffuse "
+                                     "term is missing"
+                                   : "the light colour or the diffuse term is not used")});
+        skipAll(probes, "the light contributes nothing (see no-light): nothing to compare");
         return;
     }
-    if (fitIf) {
-        const glm::vec3 c = centre(o.images[1].image); // the light at the eye: N.L = 1 there
+    if (!fitPos && !fitIf)
+        return;
+    if (!fitPos) {
+        const glm::vec3 c = centre(o.images[FRONT].image); // the light at the eye: N.L = 1 there
         for (Probe& p : probes)
             for (Light& l : p.scene.lights)
                 l.color = c;
         report.notes.push_back("no uniform for the light colour (If): read back from the shader "
                                "as " +
                                vecText(c) + ", used in llum's probes");
-    }
-    if (!fitPos)
-        return;
-    const Camera camera;
-    double rms0 = 0.0, rms1 = 0.0;
-    const std::vector<Sample> s0 = samples(o.images[1].image, camera),
-                              s1 = samples(o.images[2].image, camera);
-    if (s0.size() < 16 || s1.size() < 16) {
-        for (Probe& p : probes)
-            p.skip = "the light position is fixed in the shader (no uniform posFocus) and does "
-                     "not light llum's calibration quad: it cannot be read back";
         return;
     }
-    const glm::vec3 eye0 = fitLight(s0, rms0), eye1 = fitLight(s1, rms1);
-    // Which moved with the camera: a light fixed in SCA shifts by -SHIFT in SCO.
-    const bool world = glm::length(eye1 - (eye0 - SHIFT)) < glm::length(eye1 - eye0);
-    const glm::vec3 world0 = eye0 + camera.eye;
+
+    // The position is fixed (and maybe the colour): position and colour fitted jointly.
+    const std::vector<Sample> s1 = samples(o.images[SHIFTED].image, camera);
+    glm::vec3 eye0(0.0f), color(0.0f), dir(0.0f);
+    bool world = false, directional = false;
+    double rms = 0.0;
+    if (uniform(s0) && fitDirectional(o.images, dir, color)) {
+        directional = true;
+        // Camera and quad orbited together: the same image if D turns with the camera.
+        const glm::vec3 a = meanValue(o.images[FRONT].image),
+                        b = meanValue(o.images[ORBITED].image);
+        world = glm::length(a - b) > 3.0f / 255.0f;
+        eye0 = dir * FAR_AWAY;
+    } else {
+        if (s1.size() < 16) {
+            skipAll(probes, "the light position is fixed in the shader and does not light "
+                            "llum's calibration quad when the camera moves: it cannot be read "
+                            "back");
+            return;
+        }
+        const PointFit f0 = fitPoint(s0), f1 = fitPoint(s1);
+        eye0 = f0.position;
+        color = f0.color;
+        rms = std::max(f0.rms, f1.rms);
+        // Which moved with the camera: a light fixed in SCA shifts by -SHIFT in SCO.
+        world = glm::length(f1.position - (f0.position - SHIFT)) <
+                glm::length(f1.position - f0.position);
+    }
+    const bool atEye = !directional && glm::length(eye0) < AT_EYE;
+    if (atEye)
+        world = false;
+    // SCA = the world of the default camera; a directional light in SCA turns with view.
+    const glm::mat4 fromEye = glm::inverse(camera.view());
+    const glm::vec3 world0 = directional ? glm::mat3(fromEye) * dir * FAR_AWAY
+                                         : glm::vec3(fromEye * glm::vec4(eye0, 1.0f));
+
+    std::string where =
+        directional
+            ? "a directional light towards " + vecText(world ? glm::mat3(fromEye) * dir : dir) +
+                  (world ? " in SCA (fixed in the world)" : " in SCO (turns with the camera)")
+        : atEye
+            ? "a point light at the camera " + vecText(eye0) + " in SCO (the course's camera light)"
+        : world ? "a point light at " + vecText(world0) + " in SCA (fixed in the world)"
+                : "a point light at " + vecText(eye0) + " in SCO (it moves with the camera)";
+    if (fitIf)
+        where += ", colour " + vecText(color);
     report.notes.push_back(
-        "no uniform for the light position (posFocus): read back from the shader as " +
-        (world ? vecText(world0) + " in SCA (fixed in the world)"
-               : vecText(eye0) + " in SCO (it moves with the camera)") +
-        ", fit error " + std::to_string(std::max(rms0, rms1)).substr(0, 6) +
-        "; probes that need their own light are skipped");
+        std::string("no uniform for the light ") + (fitIf ? "position and colour" : "position") +
+        ": read back from renders of a diffuse quad (fitted jointly" +
+        (directional ? "" : ", fit error " + num(rms)) + "): " + where + "; used in llum's probes");
+    FixedLight& fixed = report.fixedLight;
+    fixed.fitted = true;
+    fixed.directional = directional;
+    fixed.world = world;
+    fixed.atEye = atEye;
+    const glm::vec3 shown =
+        directional ? (world ? glm::mat3(fromEye) * dir : dir) : (world ? world0 : eye0);
+    fixed.position = {shown.x, shown.y, shown.z};
+    fixed.colorFitted = fitIf;
+    fixed.color = {color.x, color.y, color.z};
+    fixed.fitError = rms;
+    if (fitIf && color == glm::vec3(0.0f))
+        report.diagnoses.push_back({"no-light", 1.0, "the light colour reads back as 0"});
+    // SPEC §5: a light that stays with the camera is a mistake in world mode unless it is at
+    // the eye itself; in eye mode a light fixed in the world is (multiplied by view again).
+    if (!atEye && world != (options.lightSpace == LightSpace::World))
+        report.diagnoses.push_back(
+            {"light-not-in-eye-space", 1.0,
+             world ? "the light in the shader is fixed in the world, but the exercise gives it "
+                     "in SCO (--light-space eye): it must not be multiplied by view"
+                   : "the light in the shader moves with the camera: a light given in SCA must "
+                     "be multiplied by view (only a light at the camera itself may stay in SCO; "
+                     "--light-space eye if the exercise gives it in SCO)"});
+
     for (Probe& p : probes) {
-        if (p.ownLight) {
-            p.skip = "needs its own light position; the shader fixes it (no uniform posFocus)";
-            continue;
+        if (p.ownLight && p.scene.lights.size() == 1) {
+            if (directional) {
+                p.skip = "needs a light close to the surface; the shader fixes a directional one";
+                continue;
+            }
+            if (!moveToLight(p, world0, eye0, world)) {
+                p.skip = "needs a light behind the surface; the shader fixes the light at the "
+                         "camera, where no surface in view can be lit from behind";
+                continue;
+            }
+        } else if (p.ownLight) {
+            continue; // more lights than the shader has: skipped for the interface
         }
         const glm::mat4 toWorld = glm::inverse(p.scene.camera.view());
-        const glm::vec3 pos = world ? world0 : glm::vec3(toWorld * glm::vec4(eye0, 1.0f));
-        for (Light& l : p.scene.lights)
+        const glm::vec3 pos = world         ? world0
+                              : directional ? glm::mat3(toWorld) * dir * FAR_AWAY
+                                            : glm::vec3(toWorld * glm::vec4(eye0, 1.0f));
+        for (Light& l : p.scene.lights) {
             l.position = pos;
+            if (fitIf)
+                l.color = color;
+        }
     }
 }
 

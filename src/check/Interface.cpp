@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -48,17 +49,20 @@ const std::vector<Role>& roles() {
          false,
          {GL_FLOAT_VEC3, GL_FLOAT_VEC4},
          {"posfocus", "posfoc", "posfocusos", "posllum", "lightpos", "lightposition", "focuspos",
-          "posiciofocus", "posf"}},
+          "posiciofocus", "posf", "posfoco", "posluz", "posllum", "posicionluz", "posiciollum",
+          "posicionfoco", "focuspos", "focuposition"}},
         {"If",
          false,
          {GL_FLOAT_VEC3},
          {"if", "colorfocus", "colfocus", "colfoc", "colorfoc", "colfocusos", "lightcolor",
-          "lightcolour", "colorllum", "colllum"}},
+          "lightcolour", "colorllum", "colllum", "colorfoco", "colfoco", "colorluz", "colluz",
+          "focuscolor", "focuscolour", "lightintensity", "intensitatfocus"}},
         {"Ia",
          false,
          {GL_FLOAT_VEC3},
          {"ia", "llumambient", "llumamb", "ambientlight", "ambient", "colorambient", "lightambient",
-          "ambientcolor"}},
+          "ambientcolor", "luzambiente", "luzambient", "colambient", "colorambiente",
+          "llumambiental", "ambientllum"}},
         {"numLights",
          false,
          {GL_INT, GL_UNSIGNED_INT},
@@ -72,6 +76,24 @@ std::string lower(std::string s) {
     for (char& c : s)
         c = char(std::tolower(static_cast<unsigned char>(c)));
     return s;
+}
+
+// A name's hint of the space it is in (posFocusSCO, lightPosWorld, posFocus_SCA): the suffix
+// cut off and the space returned ("SCO" or "SCA"), or "" without one.
+std::string cutSpaceSuffix(std::string& n) {
+    static const std::pair<const char*, const char*> SUFFIXES[] = {
+        {"sco", "SCO"}, {"eye", "SCO"},   {"view", "SCO"}, {"camera", "SCO"},
+        {"sca", "SCA"}, {"world", "SCA"}, {"mon", "SCA"}};
+    for (const auto& [suffix, space] : SUFFIXES) {
+        const std::size_t k = std::strlen(suffix);
+        if (n.size() > k + 2 && n.compare(n.size() - k, k, suffix) == 0) {
+            n.resize(n.size() - k);
+            while (!n.empty() && n.back() == '_')
+                n.pop_back();
+            return space;
+        }
+    }
+    return "";
 }
 
 std::string baseName(const std::string& active) {
@@ -144,6 +166,7 @@ Interface mapInterface(const std::vector<ActiveVariable>& attributes,
         auto& used = r.attribute ? usedA : usedU;
         const auto given = names.find(r.name);
         std::optional<std::size_t> hit;
+        std::string hint;
         if (given != names.end()) {
             for (std::size_t i = 0; i < vars.size(); ++i)
                 if (baseName(vars[i].name) == given->second)
@@ -159,16 +182,26 @@ Interface mapInterface(const std::vector<ActiveVariable>& attributes,
                 hit.reset();
             }
         } else {
-            for (std::size_t i = 0; i < vars.size() && !hit; ++i) {
-                const std::string n = lower(baseName(vars[i].name));
-                if (!used[i] && allows(r, vars[i].type) &&
-                    std::find(r.synonyms.begin(), r.synonyms.end(), n) != r.synonyms.end())
+            auto known = [&](const std::string& n) {
+                return std::find(r.synonyms.begin(), r.synonyms.end(), n) != r.synonyms.end();
+            };
+            for (std::size_t i = 0; i < vars.size() && !hit; ++i)
+                if (!used[i] && allows(r, vars[i].type) && known(lower(baseName(vars[i].name))))
                     hit = i;
+            // Then with the underscores dropped and a space suffix cut off (posFocusSCO).
+            for (std::size_t i = 0; i < vars.size() && !hit; ++i) {
+                std::string n = lower(baseName(vars[i].name));
+                n.erase(std::remove(n.begin(), n.end(), '_'), n.end());
+                const std::string space = cutSpaceSuffix(n);
+                if (!used[i] && allows(r, vars[i].type) && known(n)) {
+                    hit = i;
+                    hint = space;
+                }
             }
         }
         if (hit) {
             used[*hit] = true;
-            out.bound.push_back({r.name, vars[*hit], given != names.end()});
+            out.bound.push_back({r.name, vars[*hit], given != names.end(), hint});
         } else {
             out.missing.push_back(r.name);
         }
@@ -178,9 +211,11 @@ Interface mapInterface(const std::vector<ActiveVariable>& attributes,
             out.unmapped.push_back("attribute " + attributes[i].name + " (" +
                                    typeName(attributes[i].type) + ")");
     for (std::size_t i = 0; i < uniforms.size(); ++i)
-        if (!usedU[i])
+        if (!usedU[i]) {
+            out.leftover.push_back(uniforms[i]);
             out.unmapped.push_back("uniform " + uniforms[i].name + " (" +
                                    typeName(uniforms[i].type) + ")");
+        }
     return out;
 }
 

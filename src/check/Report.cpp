@@ -68,6 +68,10 @@ std::string formatText(const CheckReport& r) {
                 out << ", " << n;
         } else {
             out << "-- " << missingNote(role);
+            if (std::string(role) == "posFocus" || std::string(role) == "If" ||
+                std::string(role) == "Ia")
+                for (std::size_t i = 0; i < r.interface.leftover.size(); ++i)
+                    out << (i ? ", " : "; uniforms left over: ") << r.interface.leftover[i].name;
         }
         out << "\n";
     }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <optional>
 #include <regex>
 #include <sstream>
 
@@ -104,7 +105,9 @@ std::string declarationsNamedIn(const std::string& log, const std::vector<StageS
     return out.empty() ? out : "\nwhere the names it gives are declared:" + out;
 }
 
-Shader compile(const StageSource& stage) {
+// Compiles one stage; on failure returns no shader and sets `error` to the driver's log with
+// its lines mapped to the pieces' names, and `source` to the numbered source.
+std::optional<Shader> compile(const StageSource& stage, std::string& error, std::string& source) {
     Shader shader(glCreateShader(stage.type));
     std::string text;
     std::vector<PieceLines> lines;
@@ -121,10 +124,13 @@ Shader compile(const StageSource& stage) {
     glCompileShader(shader.id());
     GLint ok = GL_FALSE;
     glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
-    if (ok != GL_TRUE)
-        throw GlError(std::string("the ") + stageName(stage.type) + " shader (" +
-                      stage.pieces.back().name + ") does not compile:\n" +
-                      mapLog(infoLog(shader.id(), false), lines) + "\n" + numberedSource(stage));
+    if (ok != GL_TRUE) {
+        error = std::string("the ") + stageName(stage.type) + " shader (" +
+                stage.pieces.back().name + ") does not compile:\n" +
+                mapLog(infoLog(shader.id(), false), lines);
+        source = numberedSource(stage);
+        return std::nullopt;
+    }
     return shader;
 }
 
@@ -133,11 +139,22 @@ Shader compile(const StageSource& stage) {
 Program::Program(const std::vector<StageSource>& stages,
                  const std::vector<std::pair<std::string, GLuint>>& attributeLocations)
     : program_(ProgramObject::create()) {
+    // Every stage is compiled before any error is thrown: a student whose two shaders both
+    // fail sees both logs at once. The logs come first, then the numbered sources.
     std::vector<Shader> shaders;
+    std::string errors, sources;
     for (const StageSource& s : stages) {
-        shaders.push_back(compile(s));
-        glAttachShader(program_.id(), shaders.back().id());
+        std::string error, source;
+        if (std::optional<Shader> shader = compile(s, error, source)) {
+            shaders.push_back(std::move(*shader));
+            glAttachShader(program_.id(), shaders.back().id());
+        } else {
+            errors += (errors.empty() ? "" : "\n") + error;
+            sources += source;
+        }
     }
+    if (!errors.empty())
+        throw GlError(errors + "\n" + sources);
     for (const auto& [name, location] : attributeLocations)
         glBindAttribLocation(program_.id(), location, name.c_str());
     glBindFragDataLocation(program_.id(), 0, "FragColor");

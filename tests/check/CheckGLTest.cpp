@@ -133,13 +133,14 @@ TEST(Check, AmbientConstInTheShaderIsReadBack) {
 
 TEST(Check, LightFixedInTheShaderIsReadBack) {
     // A const posFocus in SCA, multiplied by view: fitted from calibration renders; the
-    // probes that need their own light are skipped, the rest run and pass.
+    // probes that need their own light are moved to it, and all run and pass.
     const CheckReport world = checkCase("const-light");
     EXPECT_EQ(world.interface.find("posFocus"), nullptr);
     EXPECT_TRUE(world.passed) << formatText(world);
     ASSERT_FALSE(world.notes.empty());
     EXPECT_NE(world.notes[0].find("in SCA"), std::string::npos) << world.notes[0];
-    EXPECT_EQ(probe(world, "close-light").status, ProbeStatus::Skipped);
+    EXPECT_EQ(probe(world, "close-light").status, ProbeStatus::Pass) << formatText(world);
+    EXPECT_EQ(probe(world, "light-behind").status, ProbeStatus::Pass) << formatText(world);
     EXPECT_EQ(probe(world, "plain").status, ProbeStatus::Pass);
     // A light at the camera, in SCO, per vertex.
     const CheckReport eye = checkCase("camera-light");

@@ -79,3 +79,29 @@ TEST(CheckInterface, NamesOverride) {
     EXPECT_EQ(i.find("If"), nullptr);
     EXPECT_EQ(i.errors.size(), 2u); // "bogus" is no role; "nothing" is no uniform
 }
+
+TEST(CheckInterface, SpaceSuffixesAndCatalanOrSpanishLightNames) {
+    // posFocusSCO: the role with its space; colorFoco, luzAmbiente: Spanish; llumAmbient
+    // stays Catalan. The suffix is a hint, the role is what is left.
+    const std::vector<ActiveVariable> u = {
+        {"proj", GL_FLOAT_MAT4, 1},      {"view", GL_FLOAT_MAT4, 1},
+        {"TG", GL_FLOAT_MAT4, 1},        {"posFocusSCO", GL_FLOAT_VEC4, 1},
+        {"colorFoco", GL_FLOAT_VEC3, 1}, {"luzAmbiente", GL_FLOAT_VEC3, 1}};
+    const Interface i = mapInterface(lectureAttributes(), u, {});
+    ASSERT_NE(i.find("posFocus"), nullptr);
+    EXPECT_EQ(i.find("posFocus")->variable.name, "posFocusSCO");
+    EXPECT_EQ(i.find("posFocus")->spaceHint, "SCO");
+    ASSERT_NE(i.find("If"), nullptr);
+    EXPECT_EQ(i.find("If")->variable.name, "colorFoco");
+    ASSERT_NE(i.find("Ia"), nullptr);
+    EXPECT_EQ(i.find("Ia")->variable.name, "luzAmbiente");
+    EXPECT_TRUE(i.leftover.empty());
+
+    const std::vector<ActiveVariable> world = {{"lightPos_World", GL_FLOAT_VEC3, 1},
+                                               {"posFocus_SCA", GL_FLOAT_VEC3, 1}};
+    const Interface w = mapInterface({}, world, {});
+    ASSERT_NE(w.find("posFocus"), nullptr);
+    EXPECT_EQ(w.find("posFocus")->spaceHint, "SCA");
+    // Only one light: the second is left over, and named as such.
+    ASSERT_EQ(w.leftover.size(), 1u);
+}

@@ -1,0 +1,145 @@
+// llum check on pairs that fix the light in the shader, as the course's skeletons do
+// (tests/data/check/const-*): the light's position and colour are read back and compared with
+// the constants written in the shaders; a light that adds nothing never passes.
+#include "CheckTestUtil.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+
+using namespace llum::check;
+using namespace llum::check::test;
+
+namespace {
+
+// The constants of the pairs, as written in their shaders.
+void expectNear(const std::array<float, 3>& got, const std::array<float, 3>& want, float tol,
+                const CheckReport& r) {
+    for (int i = 0; i < 3; ++i)
+        EXPECT_NEAR(got[std::size_t(i)], want[std::size_t(i)], tol) << formatText(r);
+}
+
+// Fewer probes skipped than there are: everything that does not need a second light runs.
+void expectProbesRan(const CheckReport& r) {
+    for (const ProbeResult& p : r.probes)
+        if (p.probe != "two-lights")
+            EXPECT_NE(p.status, ProbeStatus::Skipped) << p.probe << ": " << p.reason;
+}
+
+} // namespace
+
+TEST(CheckFixedLight, BothConstantInScaArePassedAndReadBack) {
+    // vec3 posFocus = vec3(1, 1, 1); // en SCA, colFocus 0.8, multiplied by view: correct.
+    const CheckReport r = checkCase("const-both-sca");
+    ASSERT_TRUE(r.compiled) << r.compileError;
+    ASSERT_TRUE(r.fixedLight.fitted) << formatText(r);
+    EXPECT_TRUE(r.fixedLight.world) << formatText(r);
+    EXPECT_FALSE(r.fixedLight.directional);
+    expectNear(r.fixedLight.position, {1.0f, 1.0f, 1.0f}, 0.05f, r);
+    ASSERT_TRUE(r.fixedLight.colorFitted);
+    expectNear(r.fixedLight.color, {0.8f, 0.8f, 0.8f}, 0.01f, r);
+    expectProbesRan(r);
+    EXPECT_TRUE(r.passed) << formatText(r);
+    ASSERT_FALSE(ids(r).empty());
+    EXPECT_EQ(ids(r), std::vector<std::string>{"per-fragment"}) << formatText(r);
+}
+
+TEST(CheckFixedLight, BothConstantPerVertexPassAndTheStageIsTold) {
+    const CheckReport r = checkCase("const-both-gouraud");
+    ASSERT_TRUE(r.fixedLight.fitted) << formatText(r);
+    EXPECT_TRUE(r.fixedLight.world);
+    expectNear(r.fixedLight.position, {-1.0f, 2.0f, 1.5f}, 0.05f, r);
+    expectNear(r.fixedLight.color, {0.9f, 0.7f, 0.5f}, 0.01f, r);
+    expectProbesRan(r);
+    EXPECT_TRUE(r.passed) << formatText(r);
+    EXPECT_EQ(ids(r), std::vector<std::string>{"per-vertex"}) << formatText(r);
+    EXPECT_GT(r.diagnoses[0].confidence, 0.5) << formatText(r);
+}
+
+TEST(CheckFixedLight, CameraLightIsAccepted) {
+    // const vec3 posFocus = vec3(0); in SCO, not multiplied by view: the course's camera light.
+    const CheckReport r = checkCase("const-camera-light");
+    ASSERT_TRUE(r.fixedLight.fitted) << formatText(r);
+    EXPECT_TRUE(r.fixedLight.atEye) << formatText(r);
+    EXPECT_FALSE(r.fixedLight.world);
+    expectNear(r.fixedLight.position, {0.0f, 0.0f, 0.0f}, 0.05f, r);
+    expectNear(r.fixedLight.color, {0.9f, 0.9f, 0.7f}, 0.01f, r);
+    EXPECT_EQ(probe(r, "close-light").status, ProbeStatus::Pass) << formatText(r);
+    EXPECT_TRUE(r.passed) << formatText(r);
+    EXPECT_EQ(ids(r), std::vector<std::string>{"per-fragment"}) << formatText(r);
+}
+
+TEST(CheckFixedLight, ConstantInScaUsedWithoutViewIsNotInEyeSpace) {
+    // vec3 posFocus = vec3(1, 1, 1); // en SCA, but used as it comes: fixed to the camera.
+    const CheckReport r = checkCase("const-both-sco");
+    ASSERT_TRUE(r.fixedLight.fitted) << formatText(r);
+    EXPECT_FALSE(r.fixedLight.world) << formatText(r);
+    EXPECT_FALSE(r.fixedLight.atEye);
+    expectNear(r.fixedLight.position, {1.0f, 1.0f, 1.0f}, 0.05f, r);
+    expectNear(r.fixedLight.color, {0.8f, 0.8f, 0.8f}, 0.01f, r);
+    EXPECT_FALSE(r.passed);
+    ASSERT_NE(diagnosis(r, "light-not-in-eye-space"), nullptr) << formatText(r);
+    EXPECT_EQ(ids(r).front(), "per-vertex") << formatText(r);
+    // Told that the exercise gives the light in SCO, the same pair is right.
+    CheckOptions eye;
+    eye.lightSpace = LightSpace::Eye;
+    const CheckReport e = checkCase("const-both-sco", eye);
+    EXPECT_TRUE(e.passed) << formatText(e);
+}
+
+TEST(CheckFixedLight, ConstantLightWithAMistakeIsDiagnosed) {
+    // The light-behind probe is moved behind the sphere to the shader's own light.
+    const CheckReport r = checkCase("const-light-no-gate");
+    ASSERT_TRUE(r.fixedLight.fitted) << formatText(r);
+    expectNear(r.fixedLight.position, {0.5f, 1.5f, 2.0f}, 0.05f, r);
+    EXPECT_EQ(probe(r, "light-behind").status, ProbeStatus::Fail) << formatText(r);
+    EXPECT_FALSE(r.passed);
+    const std::vector<std::string> got = ids(r);
+    ASSERT_GE(got.size(), 2u) << formatText(r);
+    EXPECT_EQ(got[0], "per-fragment") << formatText(r);
+    EXPECT_EQ(got[1], "specular-without-gate") << formatText(r);
+}
+
+TEST(CheckFixedLight, ZeroLightNeverPasses) {
+    // vec3 colFocus = vec3(0.0); // TODO: the probes' reference would be lit by 0 as well.
+    const CheckReport r = checkCase("const-colour-zero");
+    ASSERT_TRUE(r.compiled) << r.compileError;
+    EXPECT_FALSE(r.passed) << formatText(r);
+    ASSERT_NE(diagnosis(r, "no-light"), nullptr) << formatText(r);
+    EXPECT_NE(formatText(r).find("no-light"), std::string::npos);
+}
+
+TEST(CheckCompile, BothStagesErrorsAreListed) {
+    // A missing ';' in the VS (reported on the next line) and an undeclared name in the FS.
+    const CheckReport r = checkCase("compile-error-both");
+    EXPECT_FALSE(r.compiled);
+    EXPECT_FALSE(r.passed);
+    EXPECT_NE(r.compileError.find("vertex shader (student.vert) does not compile"),
+              std::string::npos)
+        << r.compileError;
+    EXPECT_NE(r.compileError.find("fragment shader (student.frag) does not compile"),
+              std::string::npos)
+        << r.compileError;
+    EXPECT_NE(r.compileError.find("student.frag:8"), std::string::npos) << r.compileError;
+    EXPECT_TRUE(r.compileError.find("student.vert:50") != std::string::npos ||
+                r.compileError.find("student.vert:51") != std::string::npos)
+        << r.compileError;
+    EXPECT_EQ(ids(r), std::vector<std::string>{"compile-error"});
+}
+
+TEST(CheckNames, ASpaceSuffixSaysWhereTheLightIs) {
+    // uniform vec3 posFocusSCO, used without view: the name says SCO, so it is checked as
+    // --light-space eye and passes; colorFoco and llumAmbient are found by name.
+    const CheckReport r = checkCase("names-sco");
+    ASSERT_NE(r.interface.find("posFocus"), nullptr) << formatText(r);
+    EXPECT_EQ(r.interface.find("If")->variable.name, "colorFoco");
+    EXPECT_EQ(r.lightSpace, LightSpace::Eye);
+    EXPECT_TRUE(r.passed) << formatText(r);
+    // Told explicitly that the light comes in SCA, the same program is a mistake.
+    CheckOptions world;
+    world.lightSpaceGiven = true;
+    const CheckReport w = checkCase("names-sco", world);
+    EXPECT_FALSE(w.passed);
+    EXPECT_NE(diagnosis(w, "light-not-in-eye-space"), nullptr) << formatText(w);
+}
