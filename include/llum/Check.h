@@ -122,6 +122,10 @@ struct CheckReport {
 CheckReport checkShaders(const std::filesystem::path& vertexFile,
                          const std::filesystem::path& fragmentFile, const CheckOptions& options);
 
+/// SPEC §5's verdict: "pass", "fail" (a probe fails or a mistake is named), "error" (does
+/// not compile or link, a probe timed out or crashed) or "inconclusive" (nothing could run).
+const char* verdict(const CheckReport& report);
+
 std::string formatText(const CheckReport& report);
 /// One JSON object: passed, interface, probes, diagnoses (id, confidence, text).
 std::string formatJson(const CheckReport& report);

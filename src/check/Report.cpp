@@ -46,12 +46,32 @@ std::string missingNote(const std::string& role) {
 
 } // namespace
 
+const char* verdict(const CheckReport& r) {
+    if (!r.compiled)
+        return "error";
+    bool mistake = false, ran = false, failed = false;
+    for (const Diagnosis& d : r.diagnoses) {
+        if (d.id == "timeout")
+            return "error";
+        mistake |= d.id != "per-vertex" && d.id != "per-fragment";
+    }
+    for (const ProbeResult& p : r.probes) {
+        if (p.status == ProbeStatus::Crashed || p.status == ProbeStatus::Timeout)
+            return "error";
+        ran |= p.status == ProbeStatus::Pass || p.status == ProbeStatus::Fail;
+        failed |= p.status == ProbeStatus::Fail;
+    }
+    if (r.passed)
+        return "pass";
+    return mistake || failed ? "fail" : ran ? "fail" : "inconclusive";
+}
+
 std::string formatText(const CheckReport& r) {
     std::ostringstream out;
     out << "llum check: " << r.vertexFile << " + " << r.fragmentFile << "\n";
     if (!r.compiled) {
         out << "\n"
-            << r.compileError << "\n\nresult: FAIL ("
+            << r.compileError << "\n\nresult: ERROR ("
             << (r.diagnoses.empty() ? "compile-error" : r.diagnoses.front().id) << ")\n";
         return out.str();
     }
@@ -108,11 +128,18 @@ std::string formatText(const CheckReport& r) {
     out << ":\n";
     for (const Diagnosis& d : r.diagnoses)
         out << "  " << pad(d.id, 24) << fmt("%.2f", d.confidence) << "  " << d.text << "\n";
-    out << "\nresult: " << (r.passed ? "pass" : ran == 0 && failed == 0 ? "inconclusive" : "FAIL");
-    if (!r.passed && (ran > 0 || failed > 0))
-        out << " (" << failed << " of " << r.probes.size() << " probes fail)";
-    else if (!r.passed)
+    const std::string v = verdict(r);
+    out << "\nresult: " << (v == "fail" ? "FAIL" : v == "error" ? "ERROR" : v);
+    if (v != "pass" && v != "inconclusive") {
+        out << " (" << failed << " of " << r.probes.size() << " probes fail";
+        std::string named;
+        for (const Diagnosis& d : r.diagnoses)
+            if (d.id != "per-vertex" && d.id != "per-fragment")
+                named += ", " + d.id;
+        out << named << ")";
+    } else if (v == "inconclusive") {
         out << " (no probe could run: see the reasons above)";
+    }
     out << "\n";
     return out.str();
 }
@@ -120,6 +147,7 @@ std::string formatText(const CheckReport& r) {
 std::string formatJson(const CheckReport& r) {
     nlohmann::json j;
     j["passed"] = r.passed;
+    j["verdict"] = verdict(r);
     j["vertex_shader"] = r.vertexFile;
     j["fragment_shader"] = r.fragmentFile;
     j["compiled"] = r.compiled;

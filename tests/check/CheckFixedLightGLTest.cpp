@@ -41,6 +41,7 @@ TEST(CheckFixedLight, BothConstantInScaArePassedAndReadBack) {
     expectNear(r.fixedLight.color, {0.8f, 0.8f, 0.8f}, 0.01f, r);
     expectProbesRan(r);
     EXPECT_TRUE(r.passed) << formatText(r);
+    EXPECT_STREQ(verdict(r), "pass");
     ASSERT_FALSE(ids(r).empty());
     EXPECT_EQ(ids(r), std::vector<std::string>{"per-fragment"}) << formatText(r);
 }
@@ -107,6 +108,7 @@ TEST(CheckFixedLight, ZeroLightNeverPasses) {
     ASSERT_TRUE(r.compiled) << r.compileError;
     EXPECT_FALSE(r.passed) << formatText(r);
     ASSERT_NE(diagnosis(r, "no-light"), nullptr) << formatText(r);
+    EXPECT_STREQ(verdict(r), "fail");
     EXPECT_NE(formatText(r).find("no-light"), std::string::npos);
 }
 
@@ -126,6 +128,7 @@ TEST(CheckCompile, BothStagesErrorsAreListed) {
                 r.compileError.find("student.vert:51") != std::string::npos)
         << r.compileError;
     EXPECT_EQ(ids(r), std::vector<std::string>{"compile-error"});
+    EXPECT_STREQ(verdict(r), "error");
 }
 
 TEST(CheckNames, ASpaceSuffixSaysWhereTheLightIs) {
@@ -142,4 +145,18 @@ TEST(CheckNames, ASpaceSuffixSaysWhereTheLightIs) {
     const CheckReport w = checkCase("names-sco", world);
     EXPECT_FALSE(w.passed);
     EXPECT_NE(diagnosis(w, "light-not-in-eye-space"), nullptr) << formatText(w);
+}
+
+TEST(CheckFixedLight, DirectionalLightIsRecognised) {
+    // vec3 L = normalize(dirFocus), dirFocus = (0.5, 1, 2) in SCO: evenly lit planes.
+    const CheckReport r = checkCase("const-directional");
+    ASSERT_TRUE(r.fixedLight.fitted) << formatText(r);
+    EXPECT_TRUE(r.fixedLight.directional) << formatText(r);
+    EXPECT_FALSE(r.fixedLight.world);
+    const float n = std::sqrt(0.25f + 1.0f + 4.0f);
+    expectNear(r.fixedLight.position, {0.5f / n, 1.0f / n, 2.0f / n}, 0.02f, r);
+    EXPECT_EQ(probe(r, "plain").status, ProbeStatus::Pass) << formatText(r);
+    // It turns with the camera: not the camera light, so a mistake under --light-space world.
+    EXPECT_STREQ(verdict(r), "fail");
+    EXPECT_NE(diagnosis(r, "light-not-in-eye-space"), nullptr) << formatText(r);
 }
