@@ -35,7 +35,8 @@ llum_add_test(CrossCheckGLTest gl/CrossCheckGLTest.cpp gl/GlTestUtil.cpp)
 llum_add_test(CheckTest unit/CheckInterfaceTest.cpp)
 target_link_libraries(CheckTest PRIVATE PkgConfig::EPOXY)
 # Every render runs in llum check's own child processes (no context in the test process).
-llum_add_test(CheckGLTest check/CheckGLTest.cpp check/CheckFixedLightGLTest.cpp)
+llum_add_test(CheckGLTest check/CheckGLTest.cpp check/CheckFixedLightGLTest.cpp
+  check/CheckMistakesGLTest.cpp)
 llum_add_test(CliTest cli/CliTest.cpp cli/CliErrorsTest.cpp cli/CliSoftTest.cpp cli/CliRun.cpp
   cli/CliCheckTest.cpp)
 add_dependencies(CliTest llum_cli)

@@ -12,6 +12,9 @@ namespace llum::cli {
 void addCheckCommand(CLI::App& app, Action& run) {
     struct Args {
         std::string vert, frag, names, batch, out, lightSpace = "world";
+        std::vector<std::string> sets;
+        std::string moodle;
+        check::BatchOptions batchOptions;
         bool json = false;
         check::CheckOptions options;
     };
@@ -49,7 +52,22 @@ void addCheckCommand(CLI::App& app, Action& run) {
                     "fraction of pixels allowed over --max-diff for a probe to pass")
         ->check(CLI::Range(0.0, 1.0))
         ->capture_default_str();
+    cmd->add_option("--set", args->sets,
+                    "NAME=VALUE[,VALUE...]: a uniform that is no role (an array element as "
+                    "NAME[i]); repeatable")
+        ->allow_extra_args(false);
     cmd->add_flag("--json", args->json, "print one JSON object instead of the text report");
+    cmd->add_option("--moodle,--grades", args->moodle,
+                    "with --batch: also write a CSV for Moodle's grade import (Identifier, "
+                    "Grade, Feedback comments; docs/check.md)");
+    cmd->add_option("--points", args->batchOptions.points,
+                    "with --moodle: the grade of a pass (a fail gets up to half)")
+        ->check(CLI::Range(0.0, 1000.0))
+        ->capture_default_str();
+    cmd->add_option("--jobs", args->batchOptions.jobs,
+                    "with --batch: submissions checked at once (0: one per core)")
+        ->check(CLI::Range(0, 256))
+        ->capture_default_str();
     cmd->add_option("--batch", args->batch,
                     "check every subfolder of DIR (one .vert and one .frag each); writes "
                     "report.csv and report.html");
@@ -59,11 +77,15 @@ void addCheckCommand(CLI::App& app, Action& run) {
             const bool files = !args->vert.empty() || !args->frag.empty();
             if (args->batch.empty() && (args->vert.empty() || args->frag.empty()))
                 throw UsageError("check needs STUDENT.vert and STUDENT.frag, or --batch DIR");
+            if (args->batch.empty() && !args->moodle.empty())
+                throw UsageError("--moodle needs --batch DIR");
             if (!args->batch.empty() && files)
                 throw UsageError("check takes either --batch DIR or two shader files, not both");
             check::CheckOptions o = args->options;
             o.lightSpace =
                 args->lightSpace == "eye" ? check::LightSpace::Eye : check::LightSpace::World;
+            for (const std::string& a : args->sets)
+                o.set.insert(check::parseSetArgument(a));
             try {
                 if (!args->names.empty())
                     o.names = check::readNamesFile(args->names);
@@ -71,7 +93,9 @@ void addCheckCommand(CLI::App& app, Action& run) {
                     const std::filesystem::path out =
                         args->out.empty() ? std::filesystem::path(args->batch) / "llum-check"
                                           : std::filesystem::path(args->out);
-                    const auto entries = check::checkBatch(args->batch, o, out);
+                    check::BatchOptions b = args->batchOptions;
+                    b.moodle = args->moodle;
+                    const auto entries = check::checkBatch(args->batch, o, out, b);
                     int passed = 0;
                     for (const auto& e : entries)
                         passed += e.error.empty() && e.report.passed;

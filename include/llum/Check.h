@@ -25,6 +25,9 @@ struct CheckOptions {
     int maxDiff = 3;              ///< per-channel threshold against the reference (0..255)
     double maxFraction = 0.01;    ///< fraction of pixels allowed over it
     std::filesystem::path outDir; ///< student, reference and diff images; empty: none
+    /// --set NAME=VALUE: uniform ("k", or an array's element "k[2]") -> its components; wins
+    /// over the roles and the neutral values.
+    std::map<std::string, std::vector<float>> set;
 };
 
 /// One active attribute or uniform of a linked program (glGetActiveAttrib/Uniform).
@@ -42,6 +45,14 @@ struct RoleBinding {
     std::string spaceHint;  ///< "SCO" or "SCA" when the name says so (posFocusSCO), else empty
 };
 
+/// A value llum gives a uniform that is no role: a neutral one (docs/check.md) or --set's.
+struct UniformValue {
+    std::string name; ///< "k", or an array's element "k[2]"
+    unsigned type = 0;
+    std::vector<float> value;
+    bool fromSet = false;
+};
+
 /// The student's interface mapped to llum's roles.
 struct Interface {
     std::vector<RoleBinding> bound;
@@ -49,6 +60,7 @@ struct Interface {
         missing; ///< roles with no active variable (fixed in the shader, or unused)
     std::vector<std::string> unmapped;    ///< active variables llum does not know: left at 0
     std::vector<ActiveVariable> leftover; ///< the unmapped uniforms themselves
+    std::vector<UniformValue> values;     ///< set on every draw, after the roles
     std::vector<std::string> errors;      ///< --names entries that name nothing, wrong types
 
     const RoleBinding* find(const std::string& role) const;
@@ -61,6 +73,15 @@ struct Interface {
 Interface mapInterface(const std::vector<ActiveVariable>& attributes,
                        const std::vector<ActiveVariable>& uniforms,
                        const std::map<std::string, std::string>& names);
+
+/// Gives each leftover uniform its neutral value (1 for a float, int, bool or vector; the
+/// identity for a matrix; every element of an array) and applies `set` (--set) to any active
+/// uniform, checking names and component counts; problems go to `errors`. Never throws.
+void assignValues(Interface& interface, const std::vector<ActiveVariable>& uniforms,
+                  const std::map<std::string, std::vector<float>>& set);
+
+/// Parses one --set argument, NAME=V[,V...] (true/false for 1/0). Throws UsageError.
+std::pair<std::string, std::vector<float>> parseSetArgument(const std::string& text);
 
 /// Reads a --names file: one JSON object of role -> name. Throws IoError / UsageError.
 std::map<std::string, std::string> readNamesFile(const std::filesystem::path& path);
@@ -136,9 +157,23 @@ struct BatchEntry {
     CheckReport report;
 };
 
-/// Checks every subfolder of `dir` (one submission each: one .vert and one .frag) and writes
-/// report.csv and report.html (thumbnails beside them) to `outDir`.
+struct BatchOptions {
+    int jobs = 0;                 ///< submissions checked at once; 0: one per core
+    std::filesystem::path moodle; ///< also write a Moodle grade import CSV here; empty: none
+    double points = 10.0;         ///< the Moodle grade of a pass (docs/check.md: the scale)
+};
+
+/// Checks every subfolder of `dir` (one submission each: one .vert and one .frag), several at
+/// once, and writes report.csv and report.html (thumbnails beside them) to `outDir`, and the
+/// Moodle CSV when asked. A bad submission is one entry with `error`; the batch goes on.
 std::vector<BatchEntry> checkBatch(const std::filesystem::path& dir, const CheckOptions& options,
-                                   const std::filesystem::path& outDir);
+                                   const std::filesystem::path& outDir,
+                                   const BatchOptions& batch = {});
+
+/// The verdict of a batch entry: "error" for a bad submission, else verdict(report).
+const char* verdict(const BatchEntry& entry);
+/// The Moodle grade of an entry (docs/check.md): pass `points`, fail up to half of it by the
+/// probes that pass, error 0; an inconclusive one gets none (-1: graded by hand).
+double moodleGrade(const BatchEntry& entry, double points);
 
 } // namespace llum::check

@@ -5,6 +5,9 @@ in vec3 fcolor;
 #else
 in vec3 NSCO;
 in vec3 VSCO;
+#ifdef MUT_L_INTERPOLATED
+in vec3 LSCO;
+#endif
 in vec3 fmatamb;
 in vec3 fmatdiff;
 in vec3 fmatspec;
@@ -18,7 +21,10 @@ void main()
 #ifdef PER_VERTEX
     FragColor = vec4(fcolor, 1.0);
 #else
-#ifdef MUT_NO_RENORMALIZE
+#ifdef MUT_L_INTERPOLATED
+    interpolatedL = LSCO;
+#endif
+#if defined(MUT_NO_RENORMALIZE) || defined(MUT_VS_NORMALIZE_ONLY)
     vec3 N = NSCO;
 #else
     vec3 N = normalize(NSCO);

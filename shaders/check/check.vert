@@ -9,13 +9,16 @@ in vec3 matspec;
 in float matshin;
 
 uniform mat4 proj;
-uniform mat4 TG;
 
 #ifdef PER_VERTEX
 out vec3 fcolor;
 #else
 out vec3 NSCO;
 out vec3 VSCO;
+#ifdef MUT_L_INTERPOLATED
+uniform vec3 posFocus[MAX_FOCUS];
+out vec3 LSCO;
+#endif
 out vec3 fmatamb;
 out vec3 fmatdiff;
 out vec3 fmatspec;
@@ -34,8 +37,19 @@ void main()
     vec3 NormSCO = normalize(NormalMatrix * normal);
     fcolor = color_vertex(NormSCO, vertexSCO.xyz, matamb, matdiff, matspec, matshin);
 #else
+#ifdef MUT_VS_NORMALIZE_ONLY
+    NSCO = normalize(NormalMatrix * normal);
+#else
     NSCO = NormalMatrix * normal;
+#endif
     VSCO = vertexSCO.xyz;
+#ifdef MUT_L_INTERPOLATED
+#ifdef LIGHT_SPACE_EYE
+    LSCO = normalize(posFocus[0] - vertexSCO.xyz);
+#else
+    LSCO = normalize((view * vec4(posFocus[0], 1.0)).xyz - vertexSCO.xyz);
+#endif
+#endif
     fmatamb = matamb;
     fmatdiff = matdiff;
     fmatspec = matspec;

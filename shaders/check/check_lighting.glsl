@@ -10,8 +10,13 @@
 //   MUT_BLINN              N.H (Blinn-Phong) instead of R.v
 //   MUT_POW_ZERO           shininess 0 gives pow(x, 0) = 1, a constant highlight
 //   MUT_NO_AMBIENT         no ambient term
+//   MUT_VS_NORMALIZE_ONLY  N normalised in the VS, the interpolated N not again in the FS
+//   MUT_LIGHT_TG           the light multiplied by view * TG (a model transform too)
+//   MUT_SPEC_WHITE         the specular term lit by white, not by the light's colour
+//   MUT_L_INTERPOLATED     L normalised per vertex and interpolated into the FS
+//   MUT_TWICE              ambient and diffuse counted twice (Lambert() + Phong())
 
-// `uniform mat4 view` is declared in the prelude: both stages use it.
+// `uniform mat4 view` and `TG` are declared in the prelude: both stages use them.
 uniform vec3 posFocus[MAX_FOCUS];
 uniform vec3 colorFocus[MAX_FOCUS];
 uniform int numFocus;
@@ -21,10 +26,17 @@ vec3 focusSCO(int i)
 {
 #if defined(LIGHT_SPACE_EYE) != defined(MUT_LIGHT_EYE)
     return posFocus[i];
+#elif defined(MUT_LIGHT_TG)
+    return (view * TG * vec4(posFocus[i], 1.0)).xyz;
 #else
     return (view * vec4(posFocus[i], 1.0)).xyz;
 #endif
 }
+
+#ifdef MUT_L_INTERPOLATED
+// The first light's L, normalised per vertex (check.vert) and interpolated (check.frag).
+vec3 interpolatedL;
+#endif
 
 vec3 color_vertex(vec3 N, vec3 P, vec3 ka, vec3 kd, vec3 ks, float n)
 {
@@ -39,7 +51,11 @@ vec3 color_vertex(vec3 N, vec3 P, vec3 ka, vec3 kd, vec3 ks, float n)
 #ifdef MUT_AMBIENT_PER_LIGHT
         c += llumAmbient * ka;
 #endif
+#ifdef MUT_L_INTERPOLATED
+        vec3 L = i == 0 ? interpolatedL : normalize(focusSCO(i) - P);
+#else
         vec3 L = normalize(focusSCO(i) - P);
+#endif
         float NdotL = dot(N, L);
 #ifdef MUT_BLINN
         float s = dot(N, normalize(L + v));
@@ -59,7 +75,16 @@ vec3 color_vertex(vec3 N, vec3 P, vec3 ka, vec3 kd, vec3 ks, float n)
         if (lit && n > 0.0)
             spec = pow(max(0.0, s), max(n, 1e-6));
 #endif
+#ifdef MUT_SPEC_WHITE
+        c += colorFocus[i] * kd * max(0.0, NdotL) + ks * spec;
+#elif defined(MUT_TWICE)
+        c += colorFocus[i] * (2.0 * kd * max(0.0, NdotL) + ks * spec);
+#else
         c += colorFocus[i] * (kd * max(0.0, NdotL) + ks * spec);
+#endif
     }
+#ifdef MUT_TWICE
+    c += llumAmbient * ka;
+#endif
     return c;
 }

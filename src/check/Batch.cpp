@@ -5,8 +5,10 @@
 #include "llum/Error.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <sstream>
+#include <thread>
 
 namespace llum::check {
 
@@ -61,23 +63,38 @@ std::string relative(const std::string& path, const fs::path& base) {
     return fs::relative(path, base).generic_string();
 }
 
-} // namespace
+std::string feedback(const BatchEntry& b) {
+    std::string f = std::string("llum check: ") + verdict(b);
+    if (!b.error.empty())
+        return f + ": " + b.error;
+    if (!b.report.compiled) {
+        // The stage's header and its first error lines, without the numbered source.
+        std::istringstream in(b.report.compileError);
+        std::string line, log;
+        for (int n = 0; n < 4 && std::getline(in, line) && line.rfind("---", 0) != 0; ++n)
+            log += (log.empty() ? "" : " ") + line;
+        return f + ": " + log;
+    }
+    for (const Diagnosis& d : b.report.diagnoses)
+        if (d.id != "per-vertex" && d.id != "per-fragment" && d.id != "stage-unknown")
+            f += "; " + d.id + ": " + d.text;
+    const std::string failed = failedProbes(b.report);
+    if (!failed.empty())
+        f += "; probes that fail: " + failed;
+    return f;
+}
 
-std::vector<BatchEntry> checkBatch(const fs::path& dir, const CheckOptions& options,
-                                   const fs::path& outDir) {
-    if (!fs::is_directory(dir))
-        throw IoError("cannot read the folder " + dir.string());
-    std::vector<fs::path> subs;
-    const fs::path out = fs::weakly_canonical(outDir);
-    for (const fs::directory_entry& e : fs::directory_iterator(dir))
-        if (e.is_directory() && fs::weakly_canonical(e.path()) != out)
-            subs.push_back(e.path());
-    std::sort(subs.begin(), subs.end());
-    fs::create_directories(outDir);
-    std::vector<BatchEntry> entries;
-    for (const fs::path& sub : subs) {
-        BatchEntry b;
-        b.student = sub.filename().string();
+std::string number(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.2f", v);
+    return b;
+}
+
+// Checks one subfolder; never throws.
+BatchEntry checkOne(const fs::path& sub, const CheckOptions& options, const fs::path& outDir) {
+    BatchEntry b;
+    b.student = sub.filename().string();
+    try {
         std::vector<fs::path> verts, frags;
         for (const fs::directory_entry& e : fs::directory_iterator(sub)) {
             if (e.path().extension() == ".vert")
@@ -88,26 +105,87 @@ std::vector<BatchEntry> checkBatch(const fs::path& dir, const CheckOptions& opti
         if (verts.size() != 1 || frags.size() != 1) {
             b.error = "expected one .vert and one .frag, found " + std::to_string(verts.size()) +
                       " and " + std::to_string(frags.size());
-        } else {
-            CheckOptions o = options;
-            o.outDir = outDir / b.student;
-            try {
-                b.report = checkShaders(verts[0], frags[0], o);
-            } catch (const Error& e) {
-                b.error = e.what();
-            }
+            return b;
         }
-        entries.push_back(std::move(b));
+        CheckOptions o = options;
+        o.outDir = outDir / b.student;
+        b.report = checkShaders(verts[0], frags[0], o);
+    } catch (const std::exception& e) {
+        b.error = e.what();
     }
+    return b;
+}
+
+} // namespace
+
+const char* verdict(const BatchEntry& b) {
+    return b.error.empty() ? verdict(b.report) : "error";
+}
+
+double moodleGrade(const BatchEntry& b, double points) {
+    const std::string v = verdict(b);
+    if (v == "pass")
+        return points;
+    if (v == "inconclusive")
+        return -1.0;
+    if (v == "error")
+        return 0.0;
+    int ran = 0, passed = 0;
+    for (const ProbeResult& p : b.report.probes) {
+        ran += p.status != ProbeStatus::Skipped;
+        passed += p.status == ProbeStatus::Pass;
+    }
+    return ran == 0 ? 0.0 : points * 0.5 * double(passed) / double(ran);
+}
+
+std::vector<BatchEntry> checkBatch(const fs::path& dir, const CheckOptions& options,
+                                   const fs::path& outDir, const BatchOptions& batch) {
+    if (!fs::is_directory(dir))
+        throw IoError("cannot read the folder " + dir.string());
+    std::vector<fs::path> subs;
+    const fs::path out = fs::weakly_canonical(outDir);
+    for (const fs::directory_entry& e : fs::directory_iterator(dir))
+        if (e.is_directory() && fs::weakly_canonical(e.path()) != out)
+            subs.push_back(e.path());
+    std::sort(subs.begin(), subs.end());
+    fs::create_directories(outDir);
+    // Several submissions at once: each check forks its own GL children, so the threads
+    // share nothing but the index of the next submission.
+    std::vector<BatchEntry> entries(subs.size());
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    const std::size_t jobs =
+        std::min<std::size_t>(subs.size(), batch.jobs > 0 ? std::size_t(batch.jobs) : cores);
+    std::atomic<std::size_t> next{0};
+    auto work = [&] {
+        for (std::size_t i; (i = next++) < subs.size();)
+            entries[i] = checkOne(subs[i], options, outDir);
+    };
+    std::vector<std::thread> pool;
+    for (std::size_t t = 1; t < jobs; ++t)
+        pool.emplace_back(work);
+    work();
+    for (std::thread& t : pool)
+        t.join();
 
     std::ostringstream csv;
-    csv << "student,passed,diagnoses,failed_probes,nearest_variant,error\n";
+    csv << "student,verdict,passed,diagnoses,failed_probes,nearest_variant,error\n";
     for (const BatchEntry& b : entries)
-        csv << csvField(b.student) << "," << (b.error.empty() && b.report.passed ? "yes" : "no")
-            << "," << csvField(diagnosisList(b.report, "; ")) << ","
-            << csvField(failedProbes(b.report)) << "," << csvField(b.report.nearestVariant) << ","
+        csv << csvField(b.student) << "," << verdict(b) << ","
+            << (b.error.empty() && b.report.passed ? "yes" : "no") << ","
+            << csvField(diagnosisList(b.report, "; ")) << "," << csvField(failedProbes(b.report))
+            << "," << csvField(b.report.nearestVariant) << ","
             << csvField(b.error.empty() ? shortLine(b.report.compileError) : b.error) << "\n";
     writeFileAtomically(outDir / "report.csv", csv.str());
+    if (!batch.moodle.empty()) {
+        std::ostringstream m;
+        m << "Identifier,Grade,Feedback comments\n";
+        for (const BatchEntry& b : entries) {
+            const double g = moodleGrade(b, batch.points);
+            m << csvField(b.student) << "," << (g < 0.0 ? "" : number(g)) << ","
+              << csvField(feedback(b)) << "\n";
+        }
+        writeFileAtomically(batch.moodle, m.str());
+    }
 
     std::ostringstream h;
     h << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>llum check</title><style>"
@@ -118,11 +196,11 @@ std::vector<BatchEntry> checkBatch(const fs::path& dir, const CheckOptions& opti
       << html(dir.string())
       << ": one row per submission; thumbnails: the student's probe images (green border: "
          "pass, red: fail), then llum's reference</p>\n<table>\n<tr><th>student</th>"
-         "<th>passed</th><th>diagnoses</th><th>probes</th></tr>\n";
+         "<th>verdict</th><th>diagnoses</th><th>probes</th></tr>\n";
     for (const BatchEntry& b : entries) {
         const bool pass = b.error.empty() && b.report.passed;
         h << "<tr><td>" << html(b.student) << "</td><td class=\"" << (pass ? "yes" : "no") << "\">"
-          << (pass ? "yes" : "no") << "</td><td>";
+          << verdict(b) << "</td><td>";
         if (!b.error.empty())
             h << html(b.error);
         else if (!b.report.compiled)

@@ -24,6 +24,10 @@ double distance(const std::vector<Image>& a, const std::vector<Image>& b) {
     return n == 0 ? std::numeric_limits<double>::infinity() : sum / n;
 }
 
+// Under this margin between the places the stage is "stage-unknown" (real pairs were
+// misjudged at 0.2 and 0.12).
+constexpr double STAGE_MIN_CONFIDENCE = 0.25;
+
 // 1 when the alternative is far, 0 when it is as near as the best.
 double margin(double best, double alternative) {
     if (!(alternative > 0.0) || alternative == std::numeric_limits<double>::infinity())
@@ -63,8 +67,17 @@ Nearest diagnose(const std::vector<Variant>& variants,
     for (const Variant& v : variants)
         if (v.perVertex == b.perVertex && v.mutation.empty())
             reference = &v;
-    out.diagnoses.push_back({b.perVertex ? "per-vertex" : "per-fragment",
-                             margin(d[best], otherPlace), reference ? reference->text : ""});
+    // Never a guess: when the other place is nearly as near, the stage is not told.
+    const double place = margin(d[best], otherPlace);
+    if (place < STAGE_MIN_CONFIDENCE)
+        out.diagnoses.push_back(
+            {"stage-unknown", 1.0 - place,
+             std::string("per vertex or per fragment: cannot tell (the nearest is ") +
+                 (b.perVertex ? "per-vertex" : "per-fragment") +
+                 ", the other place is nearly as near on the probes that ran)"});
+    else
+        out.diagnoses.push_back(
+            {b.perVertex ? "per-vertex" : "per-fragment", place, reference ? reference->text : ""});
     if (!b.mutation.empty()) {
         const double without =
             nearestWhere([&](const Variant& v) { return v.mutation != b.mutation; });

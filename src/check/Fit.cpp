@@ -11,6 +11,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -24,6 +25,8 @@ namespace {
 // world moves in SCO by minus it, one fixed in SCO does not.
 const glm::vec3 SHIFT{0.8f, 0.3f, 0.0f};
 constexpr int CALIBRATION_SIZE = 128;
+// The calibration quad's kd: under 1, so that a term counted twice does not saturate.
+constexpr float CALIBRATION_KD = 0.5f;
 // The diffuse quad lies at z = -3 in the world, 6 in front of the default camera (SCO z = -6),
 // so that the course's lights (around the origin, or at the camera) are in front of it.
 constexpr float QUAD_Z = -3.0f, QUAD_DEPTH = 6.0f, QUAD_SCALE = 8.0f; // fills the view
@@ -57,7 +60,7 @@ Scene calibration(const Material& m, glm::vec3 light, const glm::mat4& quad) {
 
 std::vector<Scene> calibrationScenes() {
     const Material ambientOnly{glm::vec3(1.0f), glm::vec3(0.0f), glm::vec3(0.0f), 0.0f};
-    const Material diffuseOnly{glm::vec3(0.0f), glm::vec3(1.0f), glm::vec3(0.0f), 0.0f};
+    const Material diffuseOnly{glm::vec3(0.0f), glm::vec3(CALIBRATION_KD), glm::vec3(0.0f), 0.0f};
     const Camera camera;
     const glm::vec3 atEye = camera.eye; // where a uniform posFocus is put: N.L = 1 at the centre
     const glm::mat4 at = glm::translate(glm::mat4(1.0f), {0.0f, 0.0f, QUAD_Z});
@@ -118,9 +121,20 @@ std::vector<Sample> samples(const Image& img, const Camera& camera) {
                 continue;
             const float nx = (float(x) + 0.5f) / float(img.width) * 2.0f - 1.0f;
             const float ny = 1.0f - (float(y) + 0.5f) / float(img.height) * 2.0f;
-            out.push_back({{nx * t, ny * t, -QUAD_DEPTH}, rgb(c)});
+            out.push_back({{nx * t, ny * t, -QUAD_DEPTH}, rgb(c) / CALIBRATION_KD});
         }
     return out;
+}
+
+// Pixels the light reaches at all (saturated ones too).
+int litPixels(const Image& img) {
+    int n = 0;
+    for (int y = 1; y < img.height; y += 3)
+        for (int x = 1; x < img.width; x += 3) {
+            const glm::u8vec4 c = img.at(x, y);
+            n += std::max({c.r, c.g, c.b}) >= 3;
+        }
+    return n;
 }
 
 // The light read back from one image: its position in SCO and its colour, fitted jointly.
@@ -216,7 +230,7 @@ bool fitDirectional(const std::vector<ChildImage>& images, glm::vec3& direction,
                 ? glm::vec3(0, 0, 1)
                 : glm::vec3(glm::rotate(glm::mat4(1.0f), glm::radians(TILT_DEGREES), TILT_AXES[k]) *
                             glm::vec4(0, 0, 1, 0));
-        const glm::vec3 v = meanValue(img);
+        const glm::vec3 v = meanValue(img) / CALIBRATION_KD;
         const float lum = v.x + v.y + v.z;
         if (lum < 3.0f / 255.0f)
             continue; // facing away: says only that N.D <= 0
@@ -276,10 +290,21 @@ void fitFixed(const ProgramSource& student, const Interface& roles, const CheckO
     // A role with no uniform recognised, and an active uniform of its type left over: the
     // light is not a constant but a uniform llum could not name; fitting would read back
     // the 0 it was left at.
+    // Only names that look like a light's: a leftover that scales a term (factorDifus)
+    // gets its neutral value and the light is fitted under it.
+    auto lightLike = [](std::string n) {
+        for (char& c : n)
+            c = char(std::tolower(static_cast<unsigned char>(c)));
+        for (const char* hint : {"pos", "foc", "light", "llum", "luz", "amb"})
+            if (n.find(hint) != std::string::npos)
+                return true;
+        return false;
+    };
     std::string leftover;
     for (const ActiveVariable& v : roles.leftover)
-        if ((fitPos && (v.type == GL_FLOAT_VEC3 || v.type == GL_FLOAT_VEC4)) ||
-            ((fitIf || fitIa) && v.type == GL_FLOAT_VEC3))
+        if (lightLike(v.name) &&
+            ((fitPos && (v.type == GL_FLOAT_VEC3 || v.type == GL_FLOAT_VEC4)) ||
+             ((fitIf || fitIa) && v.type == GL_FLOAT_VEC3)))
             leftover += (leftover.empty() ? "" : ", ") + v.name + " (" + glslTypeName(v.type) + ")";
     if (!leftover.empty()) {
         std::string missing;
@@ -321,10 +346,10 @@ void fitFixed(const ProgramSource& student, const Interface& roles, const CheckO
     const std::vector<Sample> s0 = samples(o.images[FRONT].image, camera);
     // Zero light: a diffuse-only surface facing the camera, the light (where llum sets it) at
     // the eye, comes out black. Whatever the reason, this program must not pass.
-    if (s0.size() < 16) {
+    if (litPixels(o.images[FRONT].image) < 16) {
         report.diagnoses.push_back(
             {"no-light", 1.0,
-             std::string("the light adds nothing to a white diffuse surface facing it (kd = 1, "
+             std::string("the light adds nothing to a diffuse surface facing it (kd = 0.5, "
                          "ka = ks = 0 renders black): ") +
                  (fitIf && !fitPos ? "its colour is 0 in the shader"
                   : fitPos         ? "its colour is 0, it is behind the surface, or the diffuse "
@@ -336,7 +361,8 @@ void fitFixed(const ProgramSource& student, const Interface& roles, const CheckO
     if (!fitPos && !fitIf)
         return;
     if (!fitPos) {
-        const glm::vec3 c = centre(o.images[FRONT].image); // the light at the eye: N.L = 1 there
+        // The light at the eye: N.L = 1 at the centre.
+        const glm::vec3 c = centre(o.images[FRONT].image) / CALIBRATION_KD;
         for (Probe& p : probes)
             for (Light& l : p.scene.lights)
                 l.color = c;
@@ -359,7 +385,7 @@ void fitFixed(const ProgramSource& student, const Interface& roles, const CheckO
         world = glm::length(a - b) > 3.0f / 255.0f;
         eye0 = dir * FAR_AWAY;
     } else {
-        if (s1.size() < 16) {
+        if (s0.size() < 16 || s1.size() < 16) {
             skipAll(probes, "the light position is fixed in the shader and does not light "
                             "llum's calibration quad when the camera moves: it cannot be read "
                             "back");

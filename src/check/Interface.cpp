@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -217,6 +218,119 @@ Interface mapInterface(const std::vector<ActiveVariable>& attributes,
                                    typeName(uniforms[i].type) + ")");
         }
     return out;
+}
+
+namespace {
+
+int components(GLenum t) {
+    switch (t) {
+    case GL_FLOAT_VEC2:
+    case GL_INT_VEC2:
+        return 2;
+    case GL_FLOAT_VEC3:
+    case GL_INT_VEC3:
+        return 3;
+    case GL_FLOAT_VEC4:
+    case GL_INT_VEC4:
+        return 4;
+    case GL_FLOAT_MAT3:
+        return 9;
+    case GL_FLOAT_MAT4:
+        return 16;
+    case GL_FLOAT:
+    case GL_INT:
+    case GL_UNSIGNED_INT:
+    case GL_BOOL:
+        return 1;
+    default:
+        return 0; // samplers and the rest: left alone
+    }
+}
+
+std::vector<float> neutral(GLenum t) {
+    const int n = components(t);
+    if (t == GL_FLOAT_MAT3 || t == GL_FLOAT_MAT4) {
+        const int side = t == GL_FLOAT_MAT3 ? 3 : 4;
+        std::vector<float> m(std::size_t(n), 0.0f);
+        for (int i = 0; i < side; ++i)
+            m[std::size_t(i * side + i)] = 1.0f;
+        return m;
+    }
+    return std::vector<float>(std::size_t(n), 1.0f);
+}
+
+} // namespace
+
+void assignValues(Interface& interface, const std::vector<ActiveVariable>& uniforms,
+                  const std::map<std::string, std::vector<float>>& set) {
+    for (const ActiveVariable& v : interface.leftover) {
+        if (components(v.type) == 0)
+            continue;
+        const std::string base = baseName(v.name);
+        for (int i = 0; i < v.size; ++i)
+            interface.values.push_back({v.size > 1 || v.name.find('[') != std::string::npos
+                                            ? base + "[" + std::to_string(i) + "]"
+                                            : base,
+                                        v.type, neutral(v.type), false});
+    }
+    for (const auto& [name, value] : set) {
+        const std::string base = baseName(name);
+        const ActiveVariable* hit = nullptr;
+        for (const ActiveVariable& u : uniforms)
+            if (baseName(u.name) == base)
+                hit = &u;
+        if (!hit) {
+            interface.errors.push_back("--set " + name + ": the program has no active uniform " +
+                                       base);
+            continue;
+        }
+        if (const auto role = std::find_if(
+                interface.bound.begin(), interface.bound.end(),
+                [&](const RoleBinding& b) { return baseName(b.variable.name) == base; });
+            role != interface.bound.end()) {
+            interface.errors.push_back("--set " + name + ": " + base + " is the role " +
+                                       role->role + ", which llum sets in every probe");
+            continue;
+        }
+        if (int(value.size()) != components(hit->type)) {
+            interface.errors.push_back("--set " + name + ": " + base + " is a " +
+                                       typeName(hit->type) + ", " +
+                                       std::to_string(components(hit->type)) + " value(s), not " +
+                                       std::to_string(value.size()));
+            continue;
+        }
+        std::string element = name;
+        if (name == base && (hit->size > 1 || hit->name.find('[') != std::string::npos))
+            element = base + "[0]";
+        std::erase_if(interface.values, [&](const UniformValue& u) { return u.name == element; });
+        interface.values.push_back({element, hit->type, value, true});
+    }
+}
+
+std::pair<std::string, std::vector<float>> parseSetArgument(const std::string& text) {
+    const auto eq = text.find('=');
+    const std::string usage = "--set " + text + ": expected NAME=VALUE[,VALUE...]";
+    if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+        throw UsageError(usage);
+    std::vector<float> values;
+    std::istringstream in(text.substr(eq + 1));
+    for (std::string item; std::getline(in, item, ',');) {
+        if (item == "true" || item == "false") {
+            values.push_back(item == "true" ? 1.0f : 0.0f);
+            continue;
+        }
+        std::size_t used = 0;
+        float f = 0.0f;
+        try {
+            f = std::stof(item, &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (used == 0 || used != item.size() || !std::isfinite(f))
+            throw UsageError(usage + " (\"" + item + "\" is not a number)");
+        values.push_back(f);
+    }
+    return {text.substr(0, eq), values};
 }
 
 std::map<std::string, std::string> readNamesFile(const std::filesystem::path& path) {

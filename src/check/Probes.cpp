@@ -52,8 +52,10 @@ Probe probe(std::string id, std::string purpose, int size, std::vector<Light> li
 std::vector<Probe> makeProbes(int size) {
     const Material shiny = material({0.8f, 0.35f, 0.2f}, glm::vec3(0.7f), 20.0f);
     std::vector<Probe> probes;
+    // A tinted light: a term lit by white instead of If shows.
     probes.push_back(probe("plain", "a wrong formula (the plain case)", size,
-                           {light({2.0f, 2.0f, 3.0f})}, {object("icosphere", 3, shiny)}));
+                           {light({2.0f, 2.0f, 3.0f}, {1.0f, 0.85f, 0.6f})},
+                           {object("icosphere", 3, shiny)}));
 
     probes.push_back(probe("close-light", "per vertex or per fragment (a big quad, a close light)",
                            size, {light({0.25f, 0.15f, 0.6f})},

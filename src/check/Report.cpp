@@ -53,7 +53,7 @@ const char* verdict(const CheckReport& r) {
     for (const Diagnosis& d : r.diagnoses) {
         if (d.id == "timeout")
             return "error";
-        mistake |= d.id != "per-vertex" && d.id != "per-fragment";
+        mistake |= d.id != "per-vertex" && d.id != "per-fragment" && d.id != "stage-unknown";
     }
     for (const ProbeResult& p : r.probes) {
         if (p.status == ProbeStatus::Crashed || p.status == ProbeStatus::Timeout)
@@ -96,7 +96,13 @@ std::string formatText(const CheckReport& r) {
         out << "\n";
     }
     for (const std::string& u : r.interface.unmapped)
-        out << "  unknown      " << u << ": left at 0 (map it with --names)\n";
+        out << "  unknown      " << u << ": not a role (map it with --names)\n";
+    for (const UniformValue& v : r.interface.values) {
+        out << "  value        " << v.name << " = ";
+        for (std::size_t i = 0; i < v.value.size(); ++i)
+            out << (i ? "," : "") << fmt("%g", v.value[i]);
+        out << (v.fromSet ? " (--set)" : " (neutral: --set " + v.name + "=... to change)") << "\n";
+    }
     for (const std::string& e : r.interface.errors)
         out << "  error        " << e << "\n";
     for (const std::string& n : r.notes)
@@ -134,7 +140,7 @@ std::string formatText(const CheckReport& r) {
         out << " (" << failed << " of " << r.probes.size() << " probes fail";
         std::string named;
         for (const Diagnosis& d : r.diagnoses)
-            if (d.id != "per-vertex" && d.id != "per-fragment")
+            if (d.id != "per-vertex" && d.id != "per-fragment" && d.id != "stage-unknown")
                 named += ", " + d.id;
         out << named << ")";
     } else if (v == "inconclusive") {
@@ -164,7 +170,19 @@ std::string formatJson(const CheckReport& r) {
     j["missing"] = r.interface.missing;
     j["unmapped"] = r.interface.unmapped;
     j["names_errors"] = r.interface.errors;
+    j["values"] = nlohmann::json::object();
+    for (const UniformValue& v : r.interface.values)
+        j["values"][v.name] = {{"value", v.value}, {"from_set", v.fromSet}};
     j["notes"] = r.notes;
+    if (const FixedLight& f = r.fixedLight; f.fitted) {
+        j["fixed_light"] = {{"kind", f.directional ? "directional" : "point"},
+                            {"space", f.world ? "SCA" : "SCO"},
+                            {"at_eye", f.atEye},
+                            {f.directional ? "direction" : "position", f.position},
+                            {"fit_error", f.fitError}};
+        if (f.colorFitted)
+            j["fixed_light"]["color"] = f.color;
+    }
     j["probes"] = nlohmann::json::array();
     for (const ProbeResult& p : r.probes) {
         nlohmann::json o = {

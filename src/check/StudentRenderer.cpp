@@ -130,6 +130,48 @@ Image StudentRenderer::render(const Scene& scene, const Interface& roles, LightS
             glUniform1i(p.uniform(b->variable.name), lights);
     }
 
+    // Uniforms that are no role: neutral values, or --set's.
+    for (const UniformValue& u : roles.values) {
+        const GLint l = glGetUniformLocation(p.id(), u.name.c_str());
+        if (l < 0)
+            continue;
+        const float* v = u.value.data();
+        switch (u.type) {
+        case GL_FLOAT:
+            glUniform1fv(l, 1, v);
+            break;
+        case GL_FLOAT_VEC2:
+            glUniform2fv(l, 1, v);
+            break;
+        case GL_FLOAT_VEC3:
+            glUniform3fv(l, 1, v);
+            break;
+        case GL_FLOAT_VEC4:
+            glUniform4fv(l, 1, v);
+            break;
+        case GL_FLOAT_MAT3:
+            glUniformMatrix3fv(l, 1, GL_FALSE, v);
+            break;
+        case GL_FLOAT_MAT4:
+            glUniformMatrix4fv(l, 1, GL_FALSE, v);
+            break;
+        case GL_UNSIGNED_INT:
+            glUniform1ui(l, GLuint(v[0]));
+            break;
+        case GL_INT_VEC2:
+            glUniform2i(l, GLint(v[0]), GLint(v[1]));
+            break;
+        case GL_INT_VEC3:
+            glUniform3i(l, GLint(v[0]), GLint(v[1]), GLint(v[2]));
+            break;
+        case GL_INT_VEC4:
+            glUniform4i(l, GLint(v[0]), GLint(v[1]), GLint(v[2]), GLint(v[3]));
+            break;
+        default: // int, bool
+            glUniform1i(l, GLint(v[0]));
+        }
+    }
+
     // One VAO per object, one VBO per attribute, as in the lecture.
     for (const Object& o : scene.objects) {
         const Mesh& m = o.mesh;

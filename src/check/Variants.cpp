@@ -44,6 +44,20 @@ const Mutation MUTATIONS[] = {
     {"wrong-formula", "MUT_POW_ZERO", false, false,
      "shininess 0 gives pow(x, 0) = 1, a constant highlight, instead of no specular term"},
     {"wrong-formula", "MUT_NO_AMBIENT", false, false, "the ambient term Ia * ka is missing"},
+    {"normal-not-renormalized", "MUT_VS_NORMALIZE_ONLY", true, false,
+     "the normal is normalised in the vertex shader but not again in the fragment shader: "
+     "interpolated, it is shorter than 1 between the vertices"},
+    {"light-times-model", "MUT_LIGHT_TG", false, false,
+     "the light position is multiplied by view * TG: TG moves the object, not the light "
+     "(posFocus in SCA needs view only)"},
+    {"specular-other-colour", "MUT_SPEC_WHITE", false, false,
+     "the specular term is not lit by the light's colour (If) as the diffuse term is"},
+    {"light-interpolated", "MUT_L_INTERPOLATED", true, false,
+     "L is computed per vertex and interpolated into the fragment shader: for a close light it "
+     "must be computed per fragment from the interpolated position"},
+    {"ambient-diffuse-twice", "MUT_TWICE", false, false,
+     "ambient and diffuse are counted twice (Lambert() + Phong(), where Phong already has the "
+     "ambient and diffuse terms)"},
 };
 
 } // namespace
@@ -67,7 +81,8 @@ std::vector<Variant> makeVariants(int lightSlots) {
 }
 
 ProgramSource variantSource(const Variant& v, LightSpace space) {
-    std::string prelude = "#version 330 core\n#define MAX_FOCUS 4\nuniform mat4 view;\n";
+    std::string prelude =
+        "#version 330 core\n#define MAX_FOCUS 4\nuniform mat4 view;\nuniform mat4 TG;\n";
     if (v.perVertex)
         prelude += "#define PER_VERTEX\n";
     if (space == LightSpace::Eye)

@@ -3,6 +3,8 @@
 // the constants written in the shaders; a light that adds nothing never passes.
 #include "CheckTestUtil.h"
 
+#include "llum/Error.h"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -159,4 +161,32 @@ TEST(CheckFixedLight, DirectionalLightIsRecognised) {
     // It turns with the camera: not the camera light, so a mistake under --light-space world.
     EXPECT_STREQ(verdict(r), "fail");
     EXPECT_NE(diagnosis(r, "light-not-in-eye-space"), nullptr) << formatText(r);
+}
+
+TEST(CheckValues, UniformsThatAreNoRoleGetNeutralValuesAndSet) {
+    // factorEspecular, factorDifus and usarEspecular scale terms: 1 and true leave the
+    // lecture's model, so the pair passes; --set changes them.
+    const CheckReport r = checkCase("scaling-uniforms");
+    ASSERT_EQ(r.interface.values.size(), 3u) << formatText(r);
+    for (const UniformValue& v : r.interface.values) {
+        EXPECT_FALSE(v.fromSet);
+        for (float f : v.value)
+            EXPECT_EQ(f, 1.0f) << v.name;
+    }
+    EXPECT_NE(formatText(r).find("factorDifus = 1,1,1 (neutral"), std::string::npos)
+        << formatText(r);
+    EXPECT_TRUE(r.passed) << formatText(r);
+
+    CheckOptions o;
+    o.set = {parseSetArgument("usarEspecular=false")};
+    const CheckReport off = checkCase("scaling-uniforms", o);
+    EXPECT_FALSE(off.passed) << formatText(off);
+
+    CheckOptions bad;
+    bad.set = {parseSetArgument("factorDifus=1,2"), parseSetArgument("nope=1"),
+               parseSetArgument("If=1,1,1")};
+    const CheckReport b = checkCase("scaling-uniforms", bad);
+    EXPECT_EQ(b.interface.errors.size(), 3u) << formatText(b);
+    EXPECT_THROW(parseSetArgument("factorDifus"), llum::UsageError);
+    EXPECT_THROW(parseSetArgument("factorDifus=1,x"), llum::UsageError);
 }

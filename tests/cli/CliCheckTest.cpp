@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 
 using namespace llum::test;
 namespace fs = std::filesystem;
@@ -101,11 +102,69 @@ TEST(CliCheck, BatchWritesCsvAndHtml) {
     EXPECT_EQ(r.status, 1) << r.out << r.err;
     EXPECT_NE(r.out.find("1 of 4 submissions pass"), std::string::npos) << r.out;
     const std::string csv = readText(dir / "report" / "report.csv");
-    EXPECT_NE(csv.find("phong,yes,per-fragment"), std::string::npos) << csv;
-    EXPECT_NE(csv.find("normal-matrix,no,per-vertex"), std::string::npos) << csv;
-    EXPECT_NE(csv.find("compile-error,no,compile-error"), std::string::npos) << csv;
-    EXPECT_NE(csv.find("empty,no,"), std::string::npos) << csv;
+    EXPECT_NE(csv.find("phong,pass,yes,per-fragment"), std::string::npos) << csv;
+    EXPECT_NE(csv.find("normal-matrix,fail,no,per-vertex"), std::string::npos) << csv;
+    EXPECT_NE(csv.find("compile-error,error,no,compile-error"), std::string::npos) << csv;
+    EXPECT_NE(csv.find("empty,error,no,"), std::string::npos) << csv;
     const std::string html = readText(dir / "report" / "report.html");
     EXPECT_NE(html.find("<img class=\"pass\" src=\"phong/plain-student.png\""), std::string::npos);
     EXPECT_TRUE(fs::exists(dir / "report" / "phong" / "plain-student.png"));
+}
+
+TEST(CliCheck, BatchBadSubmissionsEachGetAnErrorRowAndMoodleGrades) {
+    // A class as it comes: a good pair in a folder with spaces, a missing file, an empty
+    // shader, a binary one, one not in UTF-8, one of 10 MB. One row each; the batch goes on,
+    // and nothing is written outside --out.
+    const fs::path dir = freshDir("check-batch-bad");
+    const fs::path subs = dir / "submissions";
+    auto put = [&](const std::string& who, const std::string& vert, const std::string& frag) {
+        fs::create_directories(subs / who);
+        if (!vert.empty())
+            std::ofstream(subs / who / "student.vert", std::ios::binary) << vert;
+        if (!frag.empty())
+            std::ofstream(subs / who / "student.frag", std::ios::binary) << frag;
+    };
+    fs::create_directories(subs / "Anna Puig_1001");
+    for (const char* f : {"student.vert", "student.frag"})
+        fs::copy_file(pair("phong", f), subs / "Anna Puig_1001" / f);
+    const std::string frag = readText(pair("phong", "student.frag"));
+    const std::string vert = readText(pair("phong", "student.vert"));
+    put("no-frag", vert, "");
+    put("empty", vert, "\n  \n");
+    put("binary", vert,
+        std::string("\x7f"
+                    "ELF\0\0\x01",
+                    7));
+    put("latin1", vert, "// il\xb7lumincaci\xf3\n" + frag);
+    put("huge", vert, std::string(10 << 20, ' ') + frag);
+    const RunResult r =
+        runLlum({"check", "--batch", subs.string(), "--out", (dir / "report").string(), "--moodle",
+                 (dir / "report" / "grades.csv").string()});
+    EXPECT_EQ(r.status, 1) << r.out << r.err;
+    EXPECT_NE(r.out.find("1 of 6 submissions pass"), std::string::npos) << r.out << r.err;
+    const std::string csv = readText(dir / "report" / "report.csv");
+    EXPECT_NE(csv.find("Anna Puig_1001,pass,yes,per-fragment"), std::string::npos) << csv;
+    EXPECT_NE(csv.find("no-frag,error,no,,,,\"expected one .vert and one .frag, found 1 and 0\""),
+              std::string::npos)
+        << csv;
+    EXPECT_NE(csv.find("empty: no shader in it"), std::string::npos) << csv;
+    EXPECT_NE(csv.find("is 0: a binary file"), std::string::npos) << csv;
+    EXPECT_NE(csv.find("byte 5 is not UTF-8"), std::string::npos) << csv;
+    EXPECT_NE(csv.find("too big for a shader"), std::string::npos) << csv;
+    std::size_t rows = 0;
+    for (char c : csv)
+        rows += c == '\n';
+    EXPECT_EQ(rows, 7u) << csv;
+    const std::string grades = readText(dir / "report" / "grades.csv");
+    EXPECT_EQ(grades.rfind("Identifier,Grade,Feedback comments\n", 0), 0u) << grades;
+    EXPECT_NE(grades.find("Anna Puig_1001,10.00,llum check: pass"), std::string::npos) << grades;
+    EXPECT_NE(grades.find("no-frag,0.00,\"llum check: error: expected one .vert"),
+              std::string::npos)
+        << grades;
+    // Nothing beside the submissions and the report.
+    for (const fs::directory_entry& e : fs::directory_iterator(dir))
+        EXPECT_TRUE(e.path().filename() == "submissions" || e.path().filename() == "report")
+            << e.path();
+    for (const fs::directory_entry& e : fs::directory_iterator(subs))
+        EXPECT_TRUE(e.is_directory()) << e.path();
 }

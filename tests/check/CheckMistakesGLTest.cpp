@@ -1,0 +1,46 @@
+// llum check on the mistakes seen in real coursework, each written here the way students of
+// the course write it (tests/data/check/): each must fail with its own id.
+#include "CheckTestUtil.h"
+
+#include <gtest/gtest.h>
+
+using namespace llum::check;
+using namespace llum::check::test;
+
+namespace {
+
+void expectMistake(const std::string& name, const std::string& where, const std::string& id) {
+    SCOPED_TRACE(name);
+    const CheckReport r = checkCase(name);
+    ASSERT_TRUE(r.compiled) << r.compileError;
+    EXPECT_FALSE(r.passed) << formatText(r);
+    EXPECT_STREQ(verdict(r), "fail");
+    const std::vector<std::string> got = ids(r);
+    ASSERT_GE(got.size(), 2u) << formatText(r);
+    EXPECT_EQ(got[0], where) << formatText(r);
+    EXPECT_EQ(got[1], id) << formatText(r);
+    EXPECT_EQ(diagnosis(r, "wrong-formula"), nullptr) << formatText(r);
+}
+
+} // namespace
+
+TEST(CheckMistakes, NormalisedInTheVertexShaderOnly) {
+    // NSCO = normalize(NormalMatrix * normal) in the VS, used as it comes in the FS.
+    expectMistake("vs-normalize-only", "per-fragment", "normal-not-renormalized");
+}
+
+TEST(CheckMistakes, LightMultipliedByTheModelTransform) {
+    expectMistake("light-times-model", "per-fragment", "light-times-model");
+}
+
+TEST(CheckMistakes, SpecularNotLitByTheLightColour) {
+    expectMistake("specular-white", "per-fragment", "specular-other-colour");
+}
+
+TEST(CheckMistakes, LightDirectionInterpolatedFromTheVertices) {
+    expectMistake("light-interpolated", "per-fragment", "light-interpolated");
+}
+
+TEST(CheckMistakes, LambertPlusPhongCountsAmbientAndDiffuseTwice) {
+    expectMistake("lambert-plus-phong", "per-fragment", "ambient-diffuse-twice");
+}
