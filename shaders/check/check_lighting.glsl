@@ -8,7 +8,7 @@
 //   MUT_NO_GATE            specular without the N.L > 0 gate
 //   MUT_AMBIENT_PER_LIGHT  Ia ka added once per light
 //   MUT_BLINN              N.H (Blinn-Phong) instead of R.v
-//   MUT_POW_ZERO           shininess 0 gives pow(x, 0) = 1, a constant highlight
+//   MUT_POW_ZERO           shininess 0 gives pow(x, 0) = 1 where R.v > 0, a constant highlight
 //   MUT_NO_AMBIENT         no ambient term
 //   MUT_VS_NORMALIZE_ONLY  N normalised in the VS, the interpolated N not again in the FS
 //   MUT_LIGHT_TG           the light multiplied by view * TG (a model transform too)
@@ -70,7 +70,9 @@ vec3 color_vertex(vec3 N, vec3 P, vec3 ka, vec3 kd, vec3 ks, float n)
         float spec = 0.0;
 #ifdef MUT_POW_ZERO
         if (lit)
-            spec = n > 0.0 ? pow(max(0.0, s), n) : 1.0;
+            // As pow(max(0, s), 0) comes out of a student's shader: 1 where s > 0, and
+            // pow(0, 0) = exp2(0 * -inf), NaN, stored as 0, elsewhere.
+            spec = n > 0.0 ? pow(max(0.0, s), n) : (s > 0.0 ? 1.0 : 0.0);
 #else
         if (lit && n > 0.0)
             spec = pow(max(0.0, s), max(n, 1e-6));

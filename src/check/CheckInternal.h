@@ -66,9 +66,11 @@ class StudentRenderer {
 struct Variant {
     std::string name; ///< "per-fragment", "per-vertex + normal-matrix", ...
     bool perVertex = false;
-    std::string mutation; ///< a diagnosis id, or empty for the reference
-    std::string define;   ///< MUT_... of shaders/check/check_lighting.glsl
+    std::string mutation; ///< a diagnosis id, or empty for the reference ("a + b" for several)
+    std::string define;   ///< MUT_... of shaders/check/check_lighting.glsl, space-separated
     std::string text;     ///< what the report says when this mistake is the nearest
+    /// The mistakes it is made of: one, or a few that real pairs have together.
+    std::vector<std::string> ids, texts;
 };
 
 /// The variants that apply to an interface with `lightSlots` lights.

@@ -78,10 +78,17 @@ Nearest diagnose(const std::vector<Variant>& variants,
     else
         out.diagnoses.push_back(
             {b.perVertex ? "per-vertex" : "per-fragment", place, reference ? reference->text : ""});
-    if (!b.mutation.empty()) {
-        const double without =
-            nearestWhere([&](const Variant& v) { return v.mutation != b.mutation; });
-        out.diagnoses.push_back({b.mutation, margin(d[best], without), b.text});
+    // Each mistake of the nearest variant, its confidence from the nearest variant without
+    // it (so one of two mistakes can be sure while the other is not).
+    for (std::size_t k = 0; k < b.ids.size(); ++k) {
+        const std::string& id = b.ids[k];
+        if (std::any_of(out.diagnoses.begin(), out.diagnoses.end(),
+                        [&](const Diagnosis& x) { return x.id == id; }))
+            continue; // two variants of one id (wrong-formula)
+        const double without = nearestWhere([&](const Variant& v) {
+            return std::find(v.ids.begin(), v.ids.end(), id) == v.ids.end();
+        });
+        out.diagnoses.push_back({id, margin(d[best], without), b.texts[k]});
     }
     return out;
 }

@@ -6,6 +6,8 @@
 
 #include "llum/Error.h"
 
+#include <sstream>
+
 namespace llum::check {
 
 namespace {
@@ -60,6 +62,24 @@ const Mutation MUTATIONS[] = {
      "ambient and diffuse terms)"},
 };
 
+// Mistakes seen together in real pairs, by their defines (each one of MUTATIONS).
+struct Combination {
+    std::vector<const char*> defines;
+    bool perFragmentOnly;
+};
+const Combination COMBINATIONS[] = {
+    {{"MUT_LIGHT_EYE", "MUT_VS_NORMALIZE_ONLY"}, true},
+    {{"MUT_NO_GATE", "MUT_POW_ZERO"}, false},
+    {{"MUT_NO_GATE", "MUT_POW_ZERO", "MUT_VS_NORMALIZE_ONLY"}, true},
+};
+
+const Mutation& byDefine(std::string_view define) {
+    for (const Mutation& m : MUTATIONS)
+        if (define == m.define)
+            return m;
+    throw GlError("llum check: no mutation " + std::string(define));
+}
+
 } // namespace
 
 std::vector<Variant> makeVariants(int lightSlots) {
@@ -73,8 +93,30 @@ std::vector<Variant> makeVariants(int lightSlots) {
         for (const Mutation& m : MUTATIONS) {
             if ((m.perFragmentOnly && perVertex) || (m.needsLights && lightSlots < 2))
                 continue;
-            out.push_back({std::string(where) + " + " + m.id + " (" + m.define + ")", perVertex,
-                           m.id, m.define, m.text});
+            out.push_back({std::string(where) + " + " + m.id + " (" + m.define + ")",
+                           perVertex,
+                           m.id,
+                           m.define,
+                           m.text,
+                           {m.id},
+                           {m.text}});
+        }
+        for (const Combination& c : COMBINATIONS) {
+            if (c.perFragmentOnly && perVertex)
+                continue;
+            Variant v{where, perVertex, "", "", "", {}, {}};
+            for (const char* d : c.defines) {
+                const Mutation& m = byDefine(d);
+                const bool first = v.ids.empty();
+                v.name += std::string(" + ") + m.id;
+                v.mutation += (first ? "" : " + ") + std::string(m.id);
+                v.define += (first ? "" : " ") + std::string(d);
+                v.text += (first ? "" : "; ") + std::string(m.text);
+                v.ids.push_back(m.id);
+                v.texts.push_back(m.text);
+            }
+            v.name += " (" + v.define + ")";
+            out.push_back(std::move(v));
         }
     }
     return out;
@@ -87,8 +129,9 @@ ProgramSource variantSource(const Variant& v, LightSpace space) {
         prelude += "#define PER_VERTEX\n";
     if (space == LightSpace::Eye)
         prelude += "#define LIGHT_SPACE_EYE\n";
-    if (!v.define.empty())
-        prelude += "#define " + v.define + "\n";
+    std::istringstream defines(v.define);
+    for (std::string d; defines >> d;)
+        prelude += "#define " + d + "\n";
     ProgramSource s;
     s.vertex.push_back({"prelude", prelude});
     s.fragment.push_back({"prelude", prelude});

@@ -44,3 +44,24 @@ TEST(CheckMistakes, LightDirectionInterpolatedFromTheVertices) {
 TEST(CheckMistakes, LambertPlusPhongCountsAmbientAndDiffuseTwice) {
     expectMistake("lambert-plus-phong", "per-fragment", "ambient-diffuse-twice");
 }
+
+TEST(CheckMistakes, TwoMistakesAreBothNamed) {
+    // posFocus used without view, and N normalised in the VS only.
+    const CheckReport r = checkCase("two-mistakes");
+    EXPECT_STREQ(verdict(r), "fail");
+    EXPECT_EQ(ids(r).front(), "per-fragment") << formatText(r);
+    for (const char* id : {"light-not-in-eye-space", "normal-not-renormalized"}) {
+        const Diagnosis* d = diagnosis(r, id);
+        ASSERT_NE(d, nullptr) << id << "\n" << formatText(r);
+        EXPECT_GT(d->confidence, 0.2) << id << "\n" << formatText(r);
+    }
+}
+
+TEST(CheckMistakes, ThreeMistakesAreAllNamed) {
+    // No N.L gate, pow(x, 0) = 1 for shininess 0 (no fmatshin == 0 test), N normalised in the
+    // VS only.
+    const CheckReport r = checkCase("three-mistakes");
+    EXPECT_STREQ(verdict(r), "fail");
+    for (const char* id : {"specular-without-gate", "wrong-formula", "normal-not-renormalized"})
+        EXPECT_NE(diagnosis(r, id), nullptr) << id << "\n" << formatText(r);
+}
