@@ -86,10 +86,15 @@ std::vector<Variant> makeVariants(int lightSlots) {
     std::vector<Variant> out;
     for (bool perVertex : {false, true}) {
         const char* where = perVertex ? "per-vertex" : "per-fragment";
-        out.push_back({where, perVertex, "", "",
+        out.push_back({where,
+                       perVertex,
+                       "",
+                       "",
                        perVertex ? "per-vertex lighting (Gouraud), as the lecture's VS version"
                                  : "per-fragment lighting (Phong shading), as the lecture's FS "
-                                   "version"});
+                                   "version",
+                       {},
+                       {}});
         for (const Mutation& m : MUTATIONS) {
             if ((m.perFragmentOnly && perVertex) || (m.needsLights && lightSlots < 2))
                 continue;
