@@ -60,7 +60,8 @@ if(LLUM_WITH_GL)
   llum_add_test(CrossCheckGLTest gl/CrossCheckGLTest.cpp gl/GlTestUtil.cpp)
   target_link_libraries(CrossCheckGLTest PRIVATE PkgConfig::EPOXY)
   # Every render runs in llum check's own child processes (no context in the test process).
-  llum_add_test(CheckGLTest check/CheckGLTest.cpp)
+  llum_add_test(CheckGLTest check/CheckGLTest.cpp check/CheckFixedLightGLTest.cpp
+    check/CheckMistakesGLTest.cpp)
   llum_add_test(CliGLTest cli/CliRenderGLTest.cpp cli/CliDriverGLTest.cpp cli/CliSoftTest.cpp
     cli/CliCheckTest.cpp cli/CliModelsTest.cpp cli/CliRun.cpp)
   target_link_libraries(CliGLTest PRIVATE nlohmann_json::nlohmann_json)

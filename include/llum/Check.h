@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -14,6 +15,8 @@ enum class LightSpace { World, Eye };
 
 struct CheckOptions {
     LightSpace lightSpace = LightSpace::World;
+    /// Set when the user chose lightSpace: then a name's hint (posFocusSCO) does not change it.
+    bool lightSpaceGiven = false;
     /// Role (the lecture's name: "posFocus", "If", "Ia", "proj", ...) -> the student's name;
     /// overrides what the synonyms find (docs/check.md lists the roles).
     std::map<std::string, std::string> names;
@@ -22,6 +25,9 @@ struct CheckOptions {
     int maxDiff = 3;              ///< per-channel threshold against the reference (0..255)
     double maxFraction = 0.01;    ///< fraction of pixels allowed over it
     std::filesystem::path outDir; ///< student, reference and diff images; empty: none
+    /// --set NAME=VALUE: uniform ("k", or an array's element "k[2]") -> its components; wins
+    /// over the roles and the neutral values.
+    std::map<std::string, std::vector<float>> set;
 };
 
 /// One active attribute or uniform of a linked program (glGetActiveAttrib/Uniform).
@@ -36,6 +42,15 @@ struct RoleBinding {
     std::string role; ///< the lecture's name
     ActiveVariable variable;
     bool fromNames = false; ///< given by --names, not found by synonym
+    std::string spaceHint;  ///< "SCO" or "SCA" when the name says so (posFocusSCO), else empty
+};
+
+/// A value llum gives a uniform that is no role: a neutral one (docs/check.md) or --set's.
+struct UniformValue {
+    std::string name; ///< "k", or an array's element "k[2]"
+    unsigned type = 0;
+    std::vector<float> value;
+    bool fromSet = false;
 };
 
 /// The student's interface mapped to llum's roles.
@@ -43,8 +58,10 @@ struct Interface {
     std::vector<RoleBinding> bound;
     std::vector<std::string>
         missing; ///< roles with no active variable (fixed in the shader, or unused)
-    std::vector<std::string> unmapped; ///< active variables llum does not know: left at 0
-    std::vector<std::string> errors;   ///< --names entries that name nothing, wrong types
+    std::vector<std::string> unmapped;    ///< active variables llum does not know: left at 0
+    std::vector<ActiveVariable> leftover; ///< the unmapped uniforms themselves
+    std::vector<UniformValue> values;     ///< set on every draw, after the roles
+    std::vector<std::string> errors;      ///< --names entries that name nothing, wrong types
 
     const RoleBinding* find(const std::string& role) const;
     /// Number of lights the interface can take (the posFocus array's length; 0 without one).
@@ -56,6 +73,15 @@ struct Interface {
 Interface mapInterface(const std::vector<ActiveVariable>& attributes,
                        const std::vector<ActiveVariable>& uniforms,
                        const std::map<std::string, std::string>& names);
+
+/// Gives each leftover uniform its neutral value (1 for a float, int, bool or vector; the
+/// identity for a matrix; every element of an array) and applies `set` (--set) to any active
+/// uniform, checking names and component counts; problems go to `errors`. Never throws.
+void assignValues(Interface& interface, const std::vector<ActiveVariable>& uniforms,
+                  const std::map<std::string, std::vector<float>>& set);
+
+/// Parses one --set argument, NAME=V[,V...] (true/false for 1/0). Throws UsageError.
+std::pair<std::string, std::vector<float>> parseSetArgument(const std::string& text);
 
 /// Reads a --names file: one JSON object of role -> name. Throws IoError / UsageError.
 std::map<std::string, std::string> readNamesFile(const std::filesystem::path& path);
@@ -81,13 +107,30 @@ struct Diagnosis {
     std::string text;
 };
 
+/// The light a shader fixes (no uniform for its position), as read back by fitting renders of
+/// a diffuse quad (docs/check.md).
+struct FixedLight {
+    bool fitted = false;
+    bool directional = false;
+    bool world = false; ///< fixed in the world (SCA); otherwise it moves with the camera (SCO)
+    bool atEye = false; ///< at the camera itself (SCO origin)
+    /// A point light: in SCA when `world`, else in SCO; a directional light: towards it.
+    std::array<float, 3> position{};
+    std::array<float, 3> color{}; ///< read back too when the colour is fixed
+    bool colorFitted = false;
+    double fitError = 0.0; ///< rms of the fit, 0..1 per channel
+};
+
 struct CheckReport {
     std::string vertexFile, fragmentFile;
     bool compiled = false;
     std::string compileError; ///< the driver's log, lines as FILE:LINE
     Interface interface;
     LightSpace lightSpace = LightSpace::World;
+    /// Set when the user chose lightSpace: then a name's hint (posFocusSCO) does not change it.
+    bool lightSpaceGiven = false;
     std::vector<std::string> notes; ///< fitted constants and other remarks
+    FixedLight fixedLight;
     std::vector<ProbeResult> probes;
     std::vector<Diagnosis> diagnoses;
     std::string nearestVariant; ///< e.g. "per-vertex + light-not-in-eye-space"
@@ -100,6 +143,10 @@ struct CheckReport {
 CheckReport checkShaders(const std::filesystem::path& vertexFile,
                          const std::filesystem::path& fragmentFile, const CheckOptions& options);
 
+/// SPEC §5's verdict: "pass", "fail" (a probe fails or a mistake is named), "error" (does
+/// not compile or link, a probe timed out or crashed) or "inconclusive" (nothing could run).
+const char* verdict(const CheckReport& report);
+
 std::string formatText(const CheckReport& report);
 /// One JSON object: passed, interface, probes, diagnoses (id, confidence, text).
 std::string formatJson(const CheckReport& report);
@@ -110,9 +157,23 @@ struct BatchEntry {
     CheckReport report;
 };
 
-/// Checks every subfolder of `dir` (one submission each: one .vert and one .frag) and writes
-/// report.csv and report.html (thumbnails beside them) to `outDir`.
+struct BatchOptions {
+    int jobs = 0;                 ///< submissions checked at once; 0: one per core
+    std::filesystem::path moodle; ///< also write a Moodle grade import CSV here; empty: none
+    double points = 10.0;         ///< the Moodle grade of a pass (docs/check.md: the scale)
+};
+
+/// Checks every subfolder of `dir` (one submission each: one .vert and one .frag), several at
+/// once, and writes report.csv and report.html (thumbnails beside them) to `outDir`, and the
+/// Moodle CSV when asked. A bad submission is one entry with `error`; the batch goes on.
 std::vector<BatchEntry> checkBatch(const std::filesystem::path& dir, const CheckOptions& options,
-                                   const std::filesystem::path& outDir);
+                                   const std::filesystem::path& outDir,
+                                   const BatchOptions& batch = {});
+
+/// The verdict of a batch entry: "error" for a bad submission, else verdict(report).
+const char* verdict(const BatchEntry& entry);
+/// The Moodle grade of an entry (docs/check.md): pass `points`, fail up to half of it by the
+/// probes that pass, error 0; an inconclusive one gets none (-1: graded by hand).
+double moodleGrade(const BatchEntry& entry, double points);
 
 } // namespace llum::check

@@ -20,13 +20,46 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// A shader is text: a file that is empty, bigger than any shader, binary or not UTF-8 is
+// refused with one line naming it (a teacher's batch gets an error row for it).
+constexpr std::uintmax_t MAX_SHADER_BYTES = 1 << 20;
+
 std::string readFile(const fs::path& p) {
+    std::error_code ec;
+    if (fs::is_directory(p, ec))
+        throw IoError("cannot read " + p.string() + ": a folder, not a shader");
+    const std::uintmax_t bytes = fs::file_size(p, ec);
+    if (!ec && bytes > MAX_SHADER_BYTES)
+        throw IoError(p.string() + ": " + std::to_string(bytes) +
+                      " bytes: too big for a shader (at most " + std::to_string(MAX_SHADER_BYTES) +
+                      ")");
     std::ifstream in(p, std::ios::binary);
-    if (!in || fs::is_directory(p))
+    if (!in)
         throw IoError("cannot read " + p.string());
     std::ostringstream s;
     s << in.rdbuf();
-    return s.str();
+    const std::string text = s.str();
+    if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+        throw IoError(p.string() + ": empty: no shader in it");
+    if (const auto nul = text.find('\0'); nul != std::string::npos)
+        throw IoError(p.string() + ": byte " + std::to_string(nul) +
+                      " is 0: a binary file, not a shader");
+    for (std::size_t i = 0; i < text.size();) {
+        const auto c = static_cast<unsigned char>(text[i]);
+        const int n = c < 0x80         ? 1
+                      : (c >> 5) == 6  ? 2
+                      : (c >> 4) == 14 ? 3
+                      : (c >> 3) == 30 ? 4
+                                       : 0;
+        bool ok = n > 0 && i + std::size_t(n) <= text.size();
+        for (int k = 1; ok && k < n; ++k)
+            ok = (static_cast<unsigned char>(text[i + std::size_t(k)]) >> 6) == 2;
+        if (!ok)
+            throw IoError(p.string() + ": byte " + std::to_string(i) +
+                          " is not UTF-8: save the shader as UTF-8 text");
+        i += std::size_t(n);
+    }
+    return text;
 }
 
 // The driver's log without the numbered source Program appends.
@@ -97,6 +130,9 @@ std::string skipReason(const Probe& p, const Interface& roles) {
     return "";
 }
 
+CheckReport runProbes(const ProgramSource& student, const CheckOptions& options,
+                      CheckReport report);
+
 } // namespace
 
 const char* toString(ProbeStatus s) {
@@ -135,6 +171,26 @@ CheckReport checkShaders(const fs::path& vertexFile, const fs::path& fragmentFil
     }
     report.compiled = true;
     report.interface = mapInterface(in.attributes, in.uniforms, options.names);
+    assignValues(report.interface, in.uniforms, options.set);
+    const Interface& roles = report.interface;
+    CheckOptions effective = options;
+    if (const RoleBinding* p = roles.find("posFocus"); p && !p->spaceHint.empty()) {
+        const LightSpace hinted = p->spaceHint == "SCO" ? LightSpace::Eye : LightSpace::World;
+        if (!options.lightSpaceGiven && hinted != options.lightSpace) {
+            effective.lightSpace = hinted;
+            report.notes.push_back("the light position's name " + p->variable.name + " says " +
+                                   p->spaceHint + ": checked as --light-space " +
+                                   (hinted == LightSpace::Eye ? "eye" : "world"));
+        }
+    }
+    report.lightSpace = effective.lightSpace;
+    return runProbes(student, effective, std::move(report));
+}
+
+namespace {
+
+CheckReport runProbes(const ProgramSource& student, const CheckOptions& options,
+                      CheckReport report) {
     const Interface& roles = report.interface;
 
     std::vector<Probe> probes = makeProbes(options.size);
@@ -209,19 +265,22 @@ CheckReport checkShaders(const fs::path& vertexFile, const fs::path& fragmentFil
             writePng(c.heatMap, r.diffImage);
         }
     }
-    report.passed = anyPass && !anyFail && report.diagnoses.empty();
+    const bool probesPass = anyPass && !anyFail;
+    report.passed = probesPass && report.diagnoses.empty();
 
     std::vector<Diagnosis> found = nearest.diagnoses;
     if (!report.passed && anyFail && found.size() == 1 && !timedOut)
         found.push_back({"wrong-formula", 0.5,
                          "differs from llum's reference in a way none of its known mistakes "
                          "explains"});
-    if (report.passed && found.size() > 1)
+    if (probesPass && found.size() > 1)
         found.resize(1); // within tolerance of the reference: the nearest mutation is noise
     if (timedOut)
         found.push_back({"timeout", 1.0, "a probe timed out (an endless loop in the shader?)"});
     report.diagnoses.insert(report.diagnoses.begin(), found.begin(), found.end());
     return report;
 }
+
+} // namespace
 
 } // namespace llum::check

@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -48,17 +50,20 @@ const std::vector<Role>& roles() {
          false,
          {GL_FLOAT_VEC3, GL_FLOAT_VEC4},
          {"posfocus", "posfoc", "posfocusos", "posllum", "lightpos", "lightposition", "focuspos",
-          "posiciofocus", "posf"}},
+          "posiciofocus", "posf", "posfoco", "posluz", "posllum", "posicionluz", "posiciollum",
+          "posicionfoco", "focuspos", "focuposition"}},
         {"If",
          false,
          {GL_FLOAT_VEC3},
          {"if", "colorfocus", "colfocus", "colfoc", "colorfoc", "colfocusos", "lightcolor",
-          "lightcolour", "colorllum", "colllum"}},
+          "lightcolour", "colorllum", "colllum", "colorfoco", "colfoco", "colorluz", "colluz",
+          "focuscolor", "focuscolour", "lightintensity", "intensitatfocus"}},
         {"Ia",
          false,
          {GL_FLOAT_VEC3},
          {"ia", "llumambient", "llumamb", "ambientlight", "ambient", "colorambient", "lightambient",
-          "ambientcolor"}},
+          "ambientcolor", "luzambiente", "luzambient", "colambient", "colorambiente",
+          "llumambiental", "ambientllum"}},
         {"numLights",
          false,
          {GL_INT, GL_UNSIGNED_INT},
@@ -72,6 +77,24 @@ std::string lower(std::string s) {
     for (char& c : s)
         c = char(std::tolower(static_cast<unsigned char>(c)));
     return s;
+}
+
+// A name's hint of the space it is in (posFocusSCO, lightPosWorld, posFocus_SCA): the suffix
+// cut off and the space returned ("SCO" or "SCA"), or "" without one.
+std::string cutSpaceSuffix(std::string& n) {
+    static const std::pair<const char*, const char*> SUFFIXES[] = {
+        {"sco", "SCO"}, {"eye", "SCO"},   {"view", "SCO"}, {"camera", "SCO"},
+        {"sca", "SCA"}, {"world", "SCA"}, {"mon", "SCA"}};
+    for (const auto& [suffix, space] : SUFFIXES) {
+        const std::size_t k = std::strlen(suffix);
+        if (n.size() > k + 2 && n.compare(n.size() - k, k, suffix) == 0) {
+            n.resize(n.size() - k);
+            while (!n.empty() && n.back() == '_')
+                n.pop_back();
+            return space;
+        }
+    }
+    return "";
 }
 
 std::string baseName(const std::string& active) {
@@ -144,6 +167,7 @@ Interface mapInterface(const std::vector<ActiveVariable>& attributes,
         auto& used = r.attribute ? usedA : usedU;
         const auto given = names.find(r.name);
         std::optional<std::size_t> hit;
+        std::string hint;
         if (given != names.end()) {
             for (std::size_t i = 0; i < vars.size(); ++i)
                 if (baseName(vars[i].name) == given->second)
@@ -159,16 +183,26 @@ Interface mapInterface(const std::vector<ActiveVariable>& attributes,
                 hit.reset();
             }
         } else {
-            for (std::size_t i = 0; i < vars.size() && !hit; ++i) {
-                const std::string n = lower(baseName(vars[i].name));
-                if (!used[i] && allows(r, vars[i].type) &&
-                    std::find(r.synonyms.begin(), r.synonyms.end(), n) != r.synonyms.end())
+            auto known = [&](const std::string& n) {
+                return std::find(r.synonyms.begin(), r.synonyms.end(), n) != r.synonyms.end();
+            };
+            for (std::size_t i = 0; i < vars.size() && !hit; ++i)
+                if (!used[i] && allows(r, vars[i].type) && known(lower(baseName(vars[i].name))))
                     hit = i;
+            // Then with the underscores dropped and a space suffix cut off (posFocusSCO).
+            for (std::size_t i = 0; i < vars.size() && !hit; ++i) {
+                std::string n = lower(baseName(vars[i].name));
+                n.erase(std::remove(n.begin(), n.end(), '_'), n.end());
+                const std::string space = cutSpaceSuffix(n);
+                if (!used[i] && allows(r, vars[i].type) && known(n)) {
+                    hit = i;
+                    hint = space;
+                }
             }
         }
         if (hit) {
             used[*hit] = true;
-            out.bound.push_back({r.name, vars[*hit], given != names.end()});
+            out.bound.push_back({r.name, vars[*hit], given != names.end(), hint});
         } else {
             out.missing.push_back(r.name);
         }
@@ -178,10 +212,125 @@ Interface mapInterface(const std::vector<ActiveVariable>& attributes,
             out.unmapped.push_back("attribute " + attributes[i].name + " (" +
                                    typeName(attributes[i].type) + ")");
     for (std::size_t i = 0; i < uniforms.size(); ++i)
-        if (!usedU[i])
+        if (!usedU[i]) {
+            out.leftover.push_back(uniforms[i]);
             out.unmapped.push_back("uniform " + uniforms[i].name + " (" +
                                    typeName(uniforms[i].type) + ")");
+        }
     return out;
+}
+
+namespace {
+
+int components(GLenum t) {
+    switch (t) {
+    case GL_FLOAT_VEC2:
+    case GL_INT_VEC2:
+        return 2;
+    case GL_FLOAT_VEC3:
+    case GL_INT_VEC3:
+        return 3;
+    case GL_FLOAT_VEC4:
+    case GL_INT_VEC4:
+        return 4;
+    case GL_FLOAT_MAT3:
+        return 9;
+    case GL_FLOAT_MAT4:
+        return 16;
+    case GL_FLOAT:
+    case GL_INT:
+    case GL_UNSIGNED_INT:
+    case GL_BOOL:
+        return 1;
+    default:
+        return 0; // samplers and the rest: left alone
+    }
+}
+
+std::vector<float> neutral(GLenum t) {
+    const int n = components(t);
+    if (t == GL_FLOAT_MAT3 || t == GL_FLOAT_MAT4) {
+        const int side = t == GL_FLOAT_MAT3 ? 3 : 4;
+        std::vector<float> m(std::size_t(n), 0.0f);
+        for (int i = 0; i < side; ++i)
+            m[std::size_t(i * side + i)] = 1.0f;
+        return m;
+    }
+    return std::vector<float>(std::size_t(n), 1.0f);
+}
+
+} // namespace
+
+void assignValues(Interface& interface, const std::vector<ActiveVariable>& uniforms,
+                  const std::map<std::string, std::vector<float>>& set) {
+    for (const ActiveVariable& v : interface.leftover) {
+        if (components(v.type) == 0)
+            continue;
+        const std::string base = baseName(v.name);
+        for (int i = 0; i < v.size; ++i)
+            interface.values.push_back({v.size > 1 || v.name.find('[') != std::string::npos
+                                            ? base + "[" + std::to_string(i) + "]"
+                                            : base,
+                                        v.type, neutral(v.type), false});
+    }
+    for (const auto& [name, value] : set) {
+        const std::string base = baseName(name);
+        const ActiveVariable* hit = nullptr;
+        for (const ActiveVariable& u : uniforms)
+            if (baseName(u.name) == base)
+                hit = &u;
+        if (!hit) {
+            interface.errors.push_back("--set " + name + ": the program has no active uniform " +
+                                       base);
+            continue;
+        }
+        if (const auto role = std::find_if(
+                interface.bound.begin(), interface.bound.end(),
+                [&](const RoleBinding& b) { return baseName(b.variable.name) == base; });
+            role != interface.bound.end()) {
+            interface.errors.push_back("--set " + name + ": " + base + " is the role " +
+                                       role->role + ", which llum sets in every probe");
+            continue;
+        }
+        if (int(value.size()) != components(hit->type)) {
+            interface.errors.push_back("--set " + name + ": " + base + " is a " +
+                                       typeName(hit->type) + ", " +
+                                       std::to_string(components(hit->type)) + " value(s), not " +
+                                       std::to_string(value.size()));
+            continue;
+        }
+        std::string element = name;
+        if (name == base && (hit->size > 1 || hit->name.find('[') != std::string::npos))
+            element = base + "[0]";
+        std::erase_if(interface.values, [&](const UniformValue& u) { return u.name == element; });
+        interface.values.push_back({element, hit->type, value, true});
+    }
+}
+
+std::pair<std::string, std::vector<float>> parseSetArgument(const std::string& text) {
+    const auto eq = text.find('=');
+    const std::string usage = "--set " + text + ": expected NAME=VALUE[,VALUE...]";
+    if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+        throw UsageError(usage);
+    std::vector<float> values;
+    std::istringstream in(text.substr(eq + 1));
+    for (std::string item; std::getline(in, item, ',');) {
+        if (item == "true" || item == "false") {
+            values.push_back(item == "true" ? 1.0f : 0.0f);
+            continue;
+        }
+        std::size_t used = 0;
+        float f = 0.0f;
+        try {
+            f = std::stof(item, &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (used == 0 || used != item.size() || !std::isfinite(f))
+            throw UsageError(usage + " (\"" + item + "\" is not a number)");
+        values.push_back(f);
+    }
+    return {text.substr(0, eq), values};
 }
 
 std::map<std::string, std::string> readNamesFile(const std::filesystem::path& path) {

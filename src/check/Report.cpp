@@ -46,12 +46,32 @@ std::string missingNote(const std::string& role) {
 
 } // namespace
 
+const char* verdict(const CheckReport& r) {
+    if (!r.compiled)
+        return "error";
+    bool mistake = false, ran = false, failed = false;
+    for (const Diagnosis& d : r.diagnoses) {
+        if (d.id == "timeout")
+            return "error";
+        mistake |= d.id != "per-vertex" && d.id != "per-fragment" && d.id != "stage-unknown";
+    }
+    for (const ProbeResult& p : r.probes) {
+        if (p.status == ProbeStatus::Crashed || p.status == ProbeStatus::Timeout)
+            return "error";
+        ran |= p.status == ProbeStatus::Pass || p.status == ProbeStatus::Fail;
+        failed |= p.status == ProbeStatus::Fail;
+    }
+    if (r.passed)
+        return "pass";
+    return mistake || failed ? "fail" : ran ? "fail" : "inconclusive";
+}
+
 std::string formatText(const CheckReport& r) {
     std::ostringstream out;
     out << "llum check: " << r.vertexFile << " + " << r.fragmentFile << "\n";
     if (!r.compiled) {
         out << "\n"
-            << r.compileError << "\n\nresult: FAIL ("
+            << r.compileError << "\n\nresult: ERROR ("
             << (r.diagnoses.empty() ? "compile-error" : r.diagnoses.front().id) << ")\n";
         return out.str();
     }
@@ -68,11 +88,21 @@ std::string formatText(const CheckReport& r) {
                 out << ", " << n;
         } else {
             out << "-- " << missingNote(role);
+            if (std::string(role) == "posFocus" || std::string(role) == "If" ||
+                std::string(role) == "Ia")
+                for (std::size_t i = 0; i < r.interface.leftover.size(); ++i)
+                    out << (i ? ", " : "; uniforms left over: ") << r.interface.leftover[i].name;
         }
         out << "\n";
     }
     for (const std::string& u : r.interface.unmapped)
-        out << "  unknown      " << u << ": left at 0 (map it with --names)\n";
+        out << "  unknown      " << u << ": not a role (map it with --names)\n";
+    for (const UniformValue& v : r.interface.values) {
+        out << "  value        " << v.name << " = ";
+        for (std::size_t i = 0; i < v.value.size(); ++i)
+            out << (i ? "," : "") << fmt("%g", v.value[i]);
+        out << (v.fromSet ? " (--set)" : " (neutral: --set " + v.name + "=... to change)") << "\n";
+    }
     for (const std::string& e : r.interface.errors)
         out << "  error        " << e << "\n";
     for (const std::string& n : r.notes)
@@ -104,11 +134,18 @@ std::string formatText(const CheckReport& r) {
     out << ":\n";
     for (const Diagnosis& d : r.diagnoses)
         out << "  " << pad(d.id, 24) << fmt("%.2f", d.confidence) << "  " << d.text << "\n";
-    out << "\nresult: " << (r.passed ? "pass" : ran == 0 && failed == 0 ? "inconclusive" : "FAIL");
-    if (!r.passed && (ran > 0 || failed > 0))
-        out << " (" << failed << " of " << r.probes.size() << " probes fail)";
-    else if (!r.passed)
+    const std::string v = verdict(r);
+    out << "\nresult: " << (v == "fail" ? "FAIL" : v == "error" ? "ERROR" : v);
+    if (v != "pass" && v != "inconclusive") {
+        out << " (" << failed << " of " << r.probes.size() << " probes fail";
+        std::string named;
+        for (const Diagnosis& d : r.diagnoses)
+            if (d.id != "per-vertex" && d.id != "per-fragment" && d.id != "stage-unknown")
+                named += ", " + d.id;
+        out << named << ")";
+    } else if (v == "inconclusive") {
         out << " (no probe could run: see the reasons above)";
+    }
     out << "\n";
     return out.str();
 }
@@ -116,6 +153,7 @@ std::string formatText(const CheckReport& r) {
 std::string formatJson(const CheckReport& r) {
     nlohmann::json j;
     j["passed"] = r.passed;
+    j["verdict"] = verdict(r);
     j["vertex_shader"] = r.vertexFile;
     j["fragment_shader"] = r.fragmentFile;
     j["compiled"] = r.compiled;
@@ -132,7 +170,19 @@ std::string formatJson(const CheckReport& r) {
     j["missing"] = r.interface.missing;
     j["unmapped"] = r.interface.unmapped;
     j["names_errors"] = r.interface.errors;
+    j["values"] = nlohmann::json::object();
+    for (const UniformValue& v : r.interface.values)
+        j["values"][v.name] = {{"value", v.value}, {"from_set", v.fromSet}};
     j["notes"] = r.notes;
+    if (const FixedLight& f = r.fixedLight; f.fitted) {
+        j["fixed_light"] = {{"kind", f.directional ? "directional" : "point"},
+                            {"space", f.world ? "SCA" : "SCO"},
+                            {"at_eye", f.atEye},
+                            {f.directional ? "direction" : "position", f.position},
+                            {"fit_error", f.fitError}};
+        if (f.colorFitted)
+            j["fixed_light"]["color"] = f.color;
+    }
     j["probes"] = nlohmann::json::array();
     for (const ProbeResult& p : r.probes) {
         nlohmann::json o = {

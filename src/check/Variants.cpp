@@ -6,6 +6,8 @@
 
 #include "llum/Error.h"
 
+#include <sstream>
+
 namespace llum::check {
 
 namespace {
@@ -44,7 +46,39 @@ const Mutation MUTATIONS[] = {
     {"wrong-formula", "MUT_POW_ZERO", false, false,
      "shininess 0 gives pow(x, 0) = 1, a constant highlight, instead of no specular term"},
     {"wrong-formula", "MUT_NO_AMBIENT", false, false, "the ambient term Ia * ka is missing"},
+    {"normal-not-renormalized", "MUT_VS_NORMALIZE_ONLY", true, false,
+     "the normal is normalised in the vertex shader but not again in the fragment shader: "
+     "interpolated, it is shorter than 1 between the vertices"},
+    {"light-times-model", "MUT_LIGHT_TG", false, false,
+     "the light position is multiplied by view * TG: TG moves the object, not the light "
+     "(posFocus in SCA needs view only)"},
+    {"specular-other-colour", "MUT_SPEC_WHITE", false, false,
+     "the specular term is not lit by the light's colour (If) as the diffuse term is"},
+    {"light-interpolated", "MUT_L_INTERPOLATED", true, false,
+     "L is computed per vertex and interpolated into the fragment shader: for a close light it "
+     "must be computed per fragment from the interpolated position"},
+    {"ambient-diffuse-twice", "MUT_TWICE", false, false,
+     "ambient and diffuse are counted twice (Lambert() + Phong(), where Phong already has the "
+     "ambient and diffuse terms)"},
 };
+
+// Mistakes seen together in real pairs, by their defines (each one of MUTATIONS).
+struct Combination {
+    std::vector<const char*> defines;
+    bool perFragmentOnly;
+};
+const Combination COMBINATIONS[] = {
+    {{"MUT_LIGHT_EYE", "MUT_VS_NORMALIZE_ONLY"}, true},
+    {{"MUT_NO_GATE", "MUT_POW_ZERO"}, false},
+    {{"MUT_NO_GATE", "MUT_POW_ZERO", "MUT_VS_NORMALIZE_ONLY"}, true},
+};
+
+const Mutation& byDefine(std::string_view define) {
+    for (const Mutation& m : MUTATIONS)
+        if (define == m.define)
+            return m;
+    throw GlError("llum check: no mutation " + std::string(define));
+}
 
 } // namespace
 
@@ -52,28 +86,57 @@ std::vector<Variant> makeVariants(int lightSlots) {
     std::vector<Variant> out;
     for (bool perVertex : {false, true}) {
         const char* where = perVertex ? "per-vertex" : "per-fragment";
-        out.push_back({where, perVertex, "", "",
+        out.push_back({where,
+                       perVertex,
+                       "",
+                       "",
                        perVertex ? "per-vertex lighting (Gouraud), as the lecture's VS version"
                                  : "per-fragment lighting (Phong shading), as the lecture's FS "
-                                   "version"});
+                                   "version",
+                       {},
+                       {}});
         for (const Mutation& m : MUTATIONS) {
             if ((m.perFragmentOnly && perVertex) || (m.needsLights && lightSlots < 2))
                 continue;
-            out.push_back({std::string(where) + " + " + m.id + " (" + m.define + ")", perVertex,
-                           m.id, m.define, m.text});
+            out.push_back({std::string(where) + " + " + m.id + " (" + m.define + ")",
+                           perVertex,
+                           m.id,
+                           m.define,
+                           m.text,
+                           {m.id},
+                           {m.text}});
+        }
+        for (const Combination& c : COMBINATIONS) {
+            if (c.perFragmentOnly && perVertex)
+                continue;
+            Variant v{where, perVertex, "", "", "", {}, {}};
+            for (const char* d : c.defines) {
+                const Mutation& m = byDefine(d);
+                const bool first = v.ids.empty();
+                v.name += std::string(" + ") + m.id;
+                v.mutation += (first ? "" : " + ") + std::string(m.id);
+                v.define += (first ? "" : " ") + std::string(d);
+                v.text += (first ? "" : "; ") + std::string(m.text);
+                v.ids.push_back(m.id);
+                v.texts.push_back(m.text);
+            }
+            v.name += " (" + v.define + ")";
+            out.push_back(std::move(v));
         }
     }
     return out;
 }
 
 ProgramSource variantSource(const Variant& v, LightSpace space) {
-    std::string prelude = "#version 330 core\n#define MAX_FOCUS 4\nuniform mat4 view;\n";
+    std::string prelude =
+        "#version 330 core\n#define MAX_FOCUS 4\nuniform mat4 view;\nuniform mat4 TG;\n";
     if (v.perVertex)
         prelude += "#define PER_VERTEX\n";
     if (space == LightSpace::Eye)
         prelude += "#define LIGHT_SPACE_EYE\n";
-    if (!v.define.empty())
-        prelude += "#define " + v.define + "\n";
+    std::istringstream defines(v.define);
+    for (std::string d; defines >> d;)
+        prelude += "#define " + d + "\n";
     ProgramSource s;
     s.vertex.push_back({"prelude", prelude});
     s.fragment.push_back({"prelude", prelude});
