@@ -59,6 +59,7 @@ add_library(llum
   check/Check.cpp
   check/Report.cpp
   check/Batch.cpp
+  gl/ShaderSources.cpp
   ${LLUM_SHADER_CPP}
 )
 add_library(llum::llum ALIAS llum)

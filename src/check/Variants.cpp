@@ -10,13 +10,6 @@ namespace llum::check {
 
 namespace {
 
-std::string shaderFile(std::string_view name) {
-    for (const auto& f : shaders::all())
-        if (f.name == name)
-            return std::string(f.source);
-    throw GlError("llum was built without the shader " + std::string(name));
-}
-
 struct Mutation {
     const char* id;
     const char* define;
@@ -78,9 +71,9 @@ ProgramSource variantSource(const Variant& v, LightSpace space) {
     s.vertex.push_back({"prelude", prelude});
     s.fragment.push_back({"prelude", prelude});
     auto& lit = v.perVertex ? s.vertex : s.fragment;
-    lit.push_back({"check_lighting.glsl", shaderFile("check_lighting.glsl")});
-    s.vertex.push_back({"check.vert", shaderFile("check.vert")});
-    s.fragment.push_back({"check.frag", shaderFile("check.frag")});
+    lit.push_back({"check_lighting.glsl", std::string(shaders::file("check_lighting.glsl"))});
+    s.vertex.push_back({"check.vert", std::string(shaders::file("check.vert"))});
+    s.fragment.push_back({"check.frag", std::string(shaders::file("check.frag"))});
     return s;
 }
 

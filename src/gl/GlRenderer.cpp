@@ -27,13 +27,6 @@ namespace {
 const std::vector<std::pair<std::string, GLuint>> ATTRIBUTES = {
     {"vertex", 0}, {"normal", 1}, {"matamb", 2}, {"matdiff", 3}, {"matspec", 4}, {"matshin", 5}};
 
-std::string_view shaderFile(std::string_view name) {
-    for (const auto& f : shaders::all())
-        if (f.name == name)
-            return f.source;
-    throw GlError("llum was built without the shader " + std::string(name));
-}
-
 struct ProgramKey {
     DrawMode mode;
     Shading shading;
@@ -81,8 +74,8 @@ LitProgram buildProgram(const ProgramKey& key) {
     auto stage = [&](GLenum type, const char* file, bool lights) {
         gl::StageSource s{type, {{"prelude", defines}}};
         if (lights)
-            s.pieces.push_back({"lighting.glsl", std::string(shaderFile("lighting.glsl"))});
-        s.pieces.push_back({file, std::string(shaderFile(file))});
+            s.pieces.push_back({"lighting.glsl", std::string(shaders::file("lighting.glsl"))});
+        s.pieces.push_back({file, std::string(shaders::file(file))});
         return s;
     };
     gl::Program p({stage(GL_VERTEX_SHADER, "llum.vert", !fragmentLights),

@@ -13,15 +13,8 @@ namespace llum::gl {
 
 namespace {
 
-std::string_view shaderFile(std::string_view name) {
-    for (const auto& f : shaders::all())
-        if (f.name == name)
-            return f.source;
-    throw GlError("llum was built without the shader " + std::string(name));
-}
-
 StageSource stage(GLenum type, const std::string& prelude, const char* file) {
-    return StageSource{type, {{"prelude", prelude}, {file, std::string(shaderFile(file))}}};
+    return StageSource{type, {{"prelude", prelude}, {file, std::string(shaders::file(file))}}};
 }
 
 const std::vector<std::pair<std::string, GLuint>> ATTRIBUTES = {{"vertex", 0}, {"normal", 1}};
