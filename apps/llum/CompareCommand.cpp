@@ -20,6 +20,7 @@ void addCompareCommand(CLI::App& app, Action& run) {
     cmd->add_option("a", args->a, "first PNG")->required();
     cmd->add_option("b", args->b, "second PNG (the reference)")->required();
     args->compare.add(*cmd);
+    args->compare.legend = true;
     cmd->callback([args, &run] {
         run = [args] {
             return args->compare.run(readPng(args->a), readPng(args->b), "comparison");

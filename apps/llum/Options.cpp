@@ -61,7 +61,7 @@ int CompareOptions::run(const Image& actual, const Image& reference,
                 c.maxDiff, c.meanDiff, c.pixelsOver, c.fractionOver, maxDiff, maxFraction,
                 what.c_str(), pass ? "pass" : "FAIL");
     if (!diff.empty())
-        writePng(c.heatMap, diff);
+        writePng(legend ? withHeatMapLegend(c.heatMap, maxDiff) : c.heatMap, diff);
     return pass ? 0 : 1;
 }
 

@@ -25,6 +25,7 @@ struct CompareOptions {
     int maxDiff = 2;            ///< per-channel threshold, 0..255
     double maxFraction = 0.001; ///< fraction of pixels allowed over it
     std::string diff;           ///< heat map to write; empty: none
+    bool legend = false;        ///< the heat map with its legend below it (`llum compare`)
 
     void add(CLI::App& cmd);
     /// Compares, prints the figures on stdout, writes the heat map if asked; returns the exit

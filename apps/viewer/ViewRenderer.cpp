@@ -1,8 +1,7 @@
 #include "ViewRenderer.h"
 
-#include "HeatMap.h"
-
 #include "llum/Error.h"
+#include "llum/ImageCompare.h"
 #include "llum/SceneLoader.h"
 
 #include <epoxy/gl.h>
@@ -66,7 +65,9 @@ void ViewRenderer::draw(ViewerState& s, int width, int height, bool keep) {
     scene.shading = shading;
     scene.image = image;
     if (heat) {
-        heatMax_ = heatMap(views_[0], views_[1], heat_);
+        ImageComparison c = compareImages(views_[0], views_[1], 0);
+        heatMax_ = c.maxDiff;
+        heat_ = std::move(c.heatMap);
         showHeatMap(2 * w, 0);
     }
     if (!keep)

@@ -2,6 +2,8 @@
 
 #include "llum/Image.h"
 
+#include <glm/vec4.hpp>
+
 #include <cstddef>
 
 namespace llum {
@@ -14,7 +16,7 @@ struct ImageComparison {
     std::size_t pixelsOver = 0; ///< pixels with a channel differing by more than the threshold
     double fractionOver = 0.0;  ///< pixelsOver / pixel count
     int threshold = 0;          ///< the per-channel threshold used
-    Image heatMap; ///< dim grey copy of `a`; blue where 0 < diff <= threshold, yellow to red above
+    Image heatMap;              ///< each pixel's largest channel difference, heatMapColour
 
     /// At most `maxFraction` of the pixels over the threshold, and none differing by more
     /// than `hardMax`.
@@ -25,5 +27,19 @@ struct ImageComparison {
 
 /// Compares `a` and `b` channel by channel. Throws Error if their sizes differ.
 ImageComparison compareImages(const Image& a, const Image& b, int threshold);
+
+/// The heat maps' one colour scale, for a difference d of 0..255 (a pixel's largest channel
+/// difference): black at 0, through red (d = 15) to yellow at 255, on t = log2(1 + d) / 8 so
+/// that a difference of one level shows (dim red) and each doubling moves as far.
+glm::u8vec4 heatMapColour(int d);
+
+/// `heatMap` with its legend drawn below it: the scale from 0 to 255 with a tick at each
+/// 2^k - 1 (0, 1, 3, ..., 255: evenly spaced), and a white tick at `threshold` (none when it
+/// is negative). The result is as wide as `heatMap`, at least 64 pixels, and 16 pixels taller.
+Image withHeatMapLegend(const Image& heatMap, int threshold = -1);
+
+/// Draws the legend of withHeatMapLegend into `image`, in the `width` x 16 pixels whose top-left
+/// corner is (x, y).
+void drawHeatMapLegend(Image& image, int x, int y, int width, int threshold = -1);
 
 } // namespace llum

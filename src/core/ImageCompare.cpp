@@ -3,10 +3,41 @@
 #include "llum/Error.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdlib>
 #include <string>
 
 namespace llum {
+
+namespace {
+
+constexpr int LEGEND_HEIGHT = 16;
+constexpr int LEGEND_MIN_WIDTH = 64;
+
+// Where a difference d falls on the scale: 0 at d = 0, 1 at d = 255.
+float scalePosition(int d) {
+    return std::log2(1.0f + float(std::clamp(d, 0, 255))) / 8.0f;
+}
+
+// Black, through red at t = 0.5, to yellow at t = 1.
+glm::u8vec4 scaleColour(float t) {
+    const float r = std::min(1.0f, 2.0f * t);
+    const float g = std::max(0.0f, 2.0f * t - 1.0f);
+    return {std::uint8_t(255.0f * r + 0.5f), std::uint8_t(255.0f * g + 0.5f), 0, 255};
+}
+
+} // namespace
+
+glm::u8vec4 heatMapColour(int d) {
+    static const std::array<glm::u8vec4, 256> table = [] {
+        std::array<glm::u8vec4, 256> t{};
+        for (int i = 0; i < 256; ++i)
+            t[std::size_t(i)] = scaleColour(scalePosition(i));
+        return t;
+    }();
+    return table[std::size_t(std::clamp(d, 0, 255))];
+}
 
 ImageComparison compareImages(const Image& a, const Image& b, int threshold) {
     if (a.width != b.width || a.height != b.height)
@@ -28,29 +59,51 @@ ImageComparison compareImages(const Image& a, const Image& b, int threshold) {
             d = std::max(d, dc);
         }
         r.maxDiff = std::max(r.maxDiff, d);
-        std::uint8_t* h = &r.heatMap.pixels[4 * p];
-        if (d > threshold) {
+        if (d > threshold)
             ++r.pixelsOver;
-            // Yellow just over the threshold, red at 64/255 and beyond.
-            const float t =
-                std::min(1.0f, float(d - threshold) / float(std::max(1, 64 - threshold)));
-            h[0] = 255;
-            h[1] = std::uint8_t(255.0f * (1.0f - t));
-            h[2] = 0;
-        } else if (d > 0) {
-            h[0] = 0;
-            h[1] = 64;
-            h[2] = 255;
-        } else {
-            // A dim grey copy of `a`, so the differences can be placed on the picture.
-            const std::uint8_t g = std::uint8_t((int(pa[0]) + int(pa[1]) + int(pa[2])) / 12);
-            h[0] = h[1] = h[2] = g;
-        }
-        h[3] = 255;
+        const glm::u8vec4 h = heatMapColour(d);
+        std::copy_n(&h[0], 4, &r.heatMap.pixels[4 * p]);
     }
     r.meanDiff = n ? double(sum) / double(3 * n) : 0.0;
     r.fractionOver = n ? double(r.pixelsOver) / double(n) : 0.0;
     return r;
+}
+
+void drawHeatMapLegend(Image& image, int x, int y, int width, int threshold) {
+    // Rows 3..10: the bar; 11..14: the ticks; the threshold's tick, white, in rows 0..2 and
+    // 11..15, above and below the bar.
+    const int n = width - 4; // a two-pixel margin each side, so the end ticks show
+    if (n < 2)
+        return;
+    auto put = [&](int px, int py, glm::u8vec4 c) {
+        if (px >= 0 && py >= 0 && px < image.width && py < image.height)
+            image.set(px, py, c);
+    };
+    for (int i = 0; i < n; ++i) {
+        const glm::u8vec4 c = scaleColour(float(i) / float(n - 1));
+        for (int row = 3; row <= 10; ++row)
+            put(x + 2 + i, y + row, c);
+    }
+    auto column = [&](int d) { return x + 2 + int(std::lround(scalePosition(d) * float(n - 1))); };
+    for (int d = 0; d <= 255; d = 2 * d + 1)
+        for (int row = 11; row <= 14; ++row)
+            put(column(d), y + row, {160, 160, 160, 255});
+    if (threshold >= 0)
+        for (int row = 0; row < LEGEND_HEIGHT; ++row)
+            if (row < 3 || row > 10)
+                put(column(threshold), y + row, {255, 255, 255, 255});
+}
+
+Image withHeatMapLegend(const Image& heatMap, int threshold) {
+    Image out(std::max(heatMap.width, LEGEND_MIN_WIDTH), heatMap.height + LEGEND_HEIGHT);
+    for (int y = 0; y < out.height; ++y)
+        for (int x = 0; x < out.width; ++x)
+            out.set(x, y, {0, 0, 0, 255});
+    for (int y = 0; y < heatMap.height; ++y)
+        for (int x = 0; x < heatMap.width; ++x)
+            out.set(x, y, heatMap.at(x, y));
+    drawHeatMapLegend(out, 0, heatMap.height, out.width, threshold);
+    return out;
 }
 
 } // namespace llum

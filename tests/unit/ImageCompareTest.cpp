@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 using namespace llum;
 
 TEST(ImageCompare, CountsPixelsOverTheThresholdAndDrawsThemInTheHeatMap) {
@@ -21,9 +23,61 @@ TEST(ImageCompare, CountsPixelsOverTheThresholdAndDrawsThemInTheHeatMap) {
     EXPECT_TRUE(c.passes(0.01));
     EXPECT_FALSE(c.passes(0.009));
     EXPECT_FALSE(c.passes(0.01, 2));
-    EXPECT_EQ(c.heatMap.at(3, 4).r, 255);                        // over: yellow to red
-    EXPECT_EQ(c.heatMap.at(5, 5), glm::u8vec4(0, 64, 255, 255)); // within: blue
-    EXPECT_EQ(c.heatMap.at(0, 0), glm::u8vec4(25, 25, 25, 255)); // equal: dim grey of a
+    // The heat map shows each pixel's largest difference on the one scale, whatever the
+    // threshold: d = 3 is at log2(4) / 8 = 1/4 of it, red at half strength; d = 2 at
+    // log2(3) / 8; equal pixels are black.
+    EXPECT_EQ(c.heatMap.at(3, 4), glm::u8vec4(128, 0, 0, 255));
+    const int red2 = int(255.0 * 2.0 * std::log2(3.0) / 8.0 + 0.5);
+    EXPECT_EQ(c.heatMap.at(5, 5), glm::u8vec4(red2, 0, 0, 255));
+    EXPECT_EQ(c.heatMap.at(0, 0), glm::u8vec4(0, 0, 0, 255));
+}
+
+TEST(ImageCompare, TheHeatMapScaleGoesFromBlackThroughRedToYellow) {
+    // t = log2(1 + d) / 8; red = min(1, 2t), green = max(0, 2t - 1), blue 0.
+    for (int d : {0, 1, 2, 7, 15, 16, 100, 200, 254, 255}) {
+        const double t = std::log2(1.0 + d) / 8.0;
+        const int r = int(255.0 * std::min(1.0, 2.0 * t) + 0.5);
+        const int g = int(255.0 * std::max(0.0, 2.0 * t - 1.0) + 0.5);
+        EXPECT_EQ(heatMapColour(d), glm::u8vec4(r, g, 0, 255)) << "d = " << d;
+    }
+    EXPECT_EQ(heatMapColour(0), glm::u8vec4(0, 0, 0, 255));
+    EXPECT_EQ(heatMapColour(15), glm::u8vec4(255, 0, 0, 255));
+    EXPECT_EQ(heatMapColour(255), glm::u8vec4(255, 255, 0, 255));
+    EXPECT_EQ(heatMapColour(-3), heatMapColour(0));
+    EXPECT_EQ(heatMapColour(400), heatMapColour(255));
+    // Larger differences are never darker.
+    for (int d = 1; d <= 255; ++d) {
+        const glm::u8vec4 a = heatMapColour(d - 1), b = heatMapColour(d);
+        EXPECT_GE(int(b.r) + int(b.g), int(a.r) + int(a.g)) << d;
+    }
+}
+
+TEST(ImageCompare, TheLegendIsDrawnBelowTheHeatMap) {
+    Image heat(100, 10);
+    for (int y = 0; y < 10; ++y)
+        for (int x = 0; x < 100; ++x)
+            heat.set(x, y, {1, 2, 3, 255});
+    const Image out = withHeatMapLegend(heat, 2);
+    ASSERT_EQ(out.width, 100);
+    ASSERT_EQ(out.height, 26);
+    EXPECT_EQ(out.at(50, 5), glm::u8vec4(1, 2, 3, 255)); // the heat map, unchanged
+    // The bar (rows 3..10 of the legend) runs from the scale's black, two pixels in, to its
+    // yellow, two pixels from the right edge.
+    EXPECT_EQ(out.at(2, 10 + 6), glm::u8vec4(0, 0, 0, 255));
+    EXPECT_EQ(out.at(97, 10 + 6), glm::u8vec4(255, 255, 0, 255));
+    EXPECT_EQ(out.at(0, 10 + 6), glm::u8vec4(0, 0, 0, 255)); // the margin
+    // Ticks below the bar at each 2^k - 1, evenly spaced: 0 at x = 2, 15 at the middle
+    // (2 + 47.5, rounded away from zero), 255 at 97.
+    const int ticksRow = 10 + 12;
+    for (int x : {2, 50, 97})
+        EXPECT_EQ(out.at(x, ticksRow), glm::u8vec4(160, 160, 160, 255)) << x;
+    EXPECT_EQ(out.at(3, ticksRow), glm::u8vec4(0, 0, 0, 255));
+    // The threshold (2: at log2(3) / 8 of the bar) is white above the bar.
+    const int at = 2 + int(std::lround(std::log2(3.0) / 8.0 * 95.0));
+    EXPECT_EQ(out.at(at, 10 + 1), glm::u8vec4(255, 255, 255, 255));
+    EXPECT_EQ(out.at(at + 3, 10 + 1), glm::u8vec4(0, 0, 0, 255));
+    // A narrow heat map gets a legend 64 pixels wide.
+    EXPECT_EQ(withHeatMapLegend(Image(8, 8)).width, 64);
 }
 
 TEST(ImageCompare, DifferentSizesThrow) {

@@ -1,7 +1,6 @@
 // The viewer's logic without a window: the script language, camera moves, light attaching,
-// the heat map.
+// the pixel inspector.
 #include "CameraController.h"
-#include "HeatMap.h"
 #include "Script.h"
 #include "ViewerState.h"
 
@@ -162,17 +161,6 @@ TEST(ViewerState, AttachingALightKeepsItWhereItIs) {
     for (int i = 0; i < 7; ++i)
         EXPECT_TRUE(s.addLight());
     EXPECT_FALSE(s.addLight()); // 8 at most
-}
-
-TEST(ViewerHeatMap, BlackWhereEqualAndYellowAtSaturation) {
-    Image a(2, 1), b(2, 1), out;
-    a.set(0, 0, {10, 20, 30, 255});
-    b.set(0, 0, {10, 20, 30, 255});
-    a.set(1, 0, {0, 0, 0, 255});
-    b.set(1, 0, {0, 200, 0, 255});
-    EXPECT_EQ(heatMap(a, b, out), 200);
-    EXPECT_EQ(out.at(0, 0), glm::u8vec4(0, 0, 0, 255));
-    EXPECT_EQ(out.at(1, 0), glm::u8vec4(255, 255, 0, 255));
 }
 
 TEST(ViewerInspector, ExplainsThePixelOfTheClickedViewWithItsSettings) {
