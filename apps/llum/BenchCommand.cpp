@@ -4,11 +4,8 @@
 
 #include "llum/Error.h"
 #include "llum/GlRenderer.h"
-#include "llum/ModelImport.h"
-#include "llum/Normals.h"
 #include "llum/SceneLoader.h"
 #include "llum/SoftRenderer.h"
-#include "llum/VertexCache.h"
 
 #include <nlohmann/json.hpp>
 
@@ -88,170 +85,190 @@ double cpuFrameMs(const Scene& scene, int frames) {
     return median(times);
 }
 
+const Shading MODES[] = {Shading::None, Shading::Flat, Shading::Gouraud, Shading::Phong};
+
+struct BenchArgs {
+    std::string input;
+    int width = 800, height = 600, frames = 30;
+    bool json = false;
+    bool sweep = false;
+    SweepArgs sweepArgs;
+};
+
+// The scene to time and what its loading cost.
+struct LoadedScene {
+    Scene scene;
+    double loadMs = 0.0;
+    std::optional<double> normalsMs; // a scene file's loading includes its normals
+    std::size_t triangles = 0, vertices = 0;
+};
+
+// The times of each shading mode, per frame.
+struct FrameTimes {
+    double finished[4], pipelined[4], cpu[4];
+    double trivial = 0.0;
+    ShaderInvocations invocations; // of one phong frame
+};
+
+void addOptions(CLI::App* cmd, BenchArgs& args) {
+    cmd->add_option(
+        "input", args.input,
+        "model file, or a scene file (its camera, lights, materials); not with --sweep");
+    cmd->add_option("--width", args.width, "frame width")
+        ->capture_default_str()
+        ->check(CLI::Range(1, MAX_IMAGE_SIZE));
+    cmd->add_option("--height", args.height, "frame height")
+        ->capture_default_str()
+        ->check(CLI::Range(1, MAX_IMAGE_SIZE));
+    cmd->add_option("--frames", args.frames, "frames timed per mode")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 100000));
+    cmd->add_flag("--json", args.json, "print one JSON object");
+    cmd->add_flag("--sweep", args.sweep,
+                  "sweep resolution (256^2..2048^2) and mesh size (2..2M triangles) for gouraud "
+                  "vs phong, 1 vs 8 lights; writes sweep.csv, sweep.svg, sweep.png");
+    cmd->add_option("--out", args.sweepArgs.out, "--sweep: folder for the CSV and plots")
+        ->capture_default_str();
+    cmd->add_flag("--quick", args.sweepArgs.quick,
+                  "--sweep: a short sweep (32^2 and 128^2, up to 200k triangles, 3 frames)");
+    cmd->add_option("--resolutions", args.sweepArgs.resolutions,
+                    "--sweep: square image sides, e.g. 256,512")
+        ->delimiter(',');
+    cmd->add_option("--max-triangles", args.sweepArgs.maxTriangles,
+                    "--sweep: leave out meshes with more triangles")
+        ->check(CLI::PositiveNumber);
+}
+
+// A scene file (its camera, lights and materials: e.g. another benchmark's view of a model,
+// as bench/glmark2-compare.sh writes), or a model as `llum render` frames it.
+LoadedScene loadBenchScene(const std::string& input) {
+    LoadedScene l;
+    const auto t0 = Clock::now();
+    if (isSceneFile(input)) {
+        l.scene = loadScene(input);
+        l.loadMs = msSince(t0);
+    } else {
+        BuildTimes times;
+        l.scene = sceneForModel(input, &times);
+        l.loadMs = times.loadMs;
+        l.normalsMs = times.normalsMs;
+    }
+    for (const Object& o : l.scene.objects) {
+        l.triangles += o.mesh.triangleCount();
+        l.vertices += o.mesh.vertexCount();
+    }
+    return l;
+}
+
+FrameTimes timeFrames(GlRenderer& r, Scene& scene, int frames) {
+    FrameTimes t;
+    for (int i = 0; i < 4; ++i) {
+        scene.shading = MODES[i];
+        t.finished[i] = frameMs(r, scene, DrawMode::Scene, frames);
+    }
+    t.trivial = frameMs(r, scene, DrawMode::Trivial, frames);
+    for (int i = 0; i < 4; ++i) {
+        scene.shading = MODES[i];
+        t.cpu[i] = cpuFrameMs(scene, frames);
+    }
+    // The shader invocations of one phong frame (the same in every mode), to compare the work
+    // with another program's frame (bench/glmark2-compare.sh).
+    scene.shading = Shading::Phong;
+    r.beginInvocationCount();
+    r.draw(scene);
+    t.invocations = r.endInvocationCount();
+    for (int i = 0; i < 4; ++i) {
+        scene.shading = MODES[i];
+        t.pipelined[i] = pipelinedMs(r, scene, frames);
+    }
+    return t;
+}
+
+void printJson(const BenchArgs& args, const LoadedScene& l, const FrameTimes& t,
+               const std::string& device) {
+    const auto r3 = [](double v) { return std::round(v * 1000.0) / 1000.0; };
+    nlohmann::ordered_json j;
+    j["model"] = args.input;
+    j["triangles"] = l.triangles;
+    j["vertices"] = l.vertices;
+    j["width"] = args.width;
+    j["height"] = args.height;
+    j["frames"] = args.frames;
+    j["device"] = device;
+    j["load_ms"] = r3(l.loadMs);
+    j["normals_ms"] = l.normalsMs ? nlohmann::ordered_json(r3(*l.normalsMs)) : nullptr;
+    for (int i = 0; i < 4; ++i) {
+        j["frame_ms"][toString(MODES[i])] = r3(t.finished[i]);
+        j["pipelined_frame_ms"][toString(MODES[i])] = r3(t.pipelined[i]);
+        j["cpu_frame_ms"][toString(MODES[i])] = r3(t.cpu[i]);
+    }
+    j["trivial_frame_ms"] = r3(t.trivial);
+    if (t.invocations.available)
+        j["invocations"] = {{"vertex", t.invocations.vertex}, {"fragment", t.invocations.fragment}};
+    j["peak_rss_mb"] = r3(peakRssMb());
+    std::printf("%s\n", j.dump().c_str());
+}
+
+void printText(const BenchArgs& args, const LoadedScene& l, const FrameTimes& t,
+               const std::string& device) {
+    std::printf("model      %s\ntriangles  %zu\nvertices   %zu\ndevice     %s\n"
+                "load       %.2f ms\nnormals    %s\n"
+                "frame %dx%d       median of %d (each finished) | back to back | CPU "
+                "reference\n",
+                args.input.c_str(), l.triangles, l.vertices, device.c_str(), l.loadMs,
+                l.normalsMs ? (std::to_string(*l.normalsMs) + " ms").c_str()
+                            : "(in the scene's load)",
+                args.width, args.height, args.frames);
+    for (int i = 0; i < 4; ++i)
+        std::printf("  %-8s %8.3f ms          | %8.3f ms | %8.3f ms\n", toString(MODES[i]),
+                    t.finished[i], t.pipelined[i], t.cpu[i]);
+    std::printf("  %-8s %8.3f ms\n", "trivial", t.trivial);
+    if (t.invocations.available)
+        std::printf("invocations per frame: %llu vertex, %llu fragment shader\n",
+                    static_cast<unsigned long long>(t.invocations.vertex),
+                    static_cast<unsigned long long>(t.invocations.fragment));
+    std::printf("peak RSS   %.1f MiB\n", peakRssMb());
+}
+
+int runBench(const BenchArgs& args) {
+    LoadedScene l = loadBenchScene(args.input);
+    l.scene.image.width = args.width;
+    l.scene.image.height = args.height;
+    GlRenderer r;
+    // LLUM_NO_UNIFORM_MATERIAL=1: the lecture's per-vertex material attributes even for a
+    // model of one material, to time what the uniform-material programs save.
+    if (std::getenv("LLUM_NO_UNIFORM_MATERIAL") != nullptr)
+        r.setUniformMaterials(false);
+    r.upload(l.scene);
+    const FrameTimes t = timeFrames(r, l.scene, args.frames);
+    (args.json ? printJson : printText)(args, l, t, r.deviceName());
+    return 0;
+}
+
+// The action for the options given: a model's bench, the sweep, or a usage error (thrown from
+// the action: main reports a UsageError there, exit 2).
+Action benchAction(const std::shared_ptr<BenchArgs>& args, bool framesGiven) {
+    if (args->sweep && !args->input.empty())
+        return []() -> int { throw UsageError("bench: give a model or --sweep, not both"); };
+    if (!args->sweep && args->input.empty())
+        return []() -> int { throw UsageError("bench: a model file is required (or --sweep)"); };
+    if (args->sweep) {
+        if (framesGiven)
+            args->sweepArgs.frames = args->frames;
+        return [args] { return runBenchSweep(args->sweepArgs); };
+    }
+    return [args] { return runBench(*args); };
+}
+
 } // namespace
 
 void addBenchCommand(CLI::App& app, Action& run) {
-    struct Args {
-        std::string input;
-        int width = 800, height = 600, frames = 30;
-        bool json = false;
-        bool sweep = false;
-        SweepArgs sweepArgs;
-    };
-    auto args = std::make_shared<Args>();
+    auto args = std::make_shared<BenchArgs>();
     CLI::App* cmd = app.add_subcommand(
         "bench", "Time loading, normals and frames in each shading mode on a model (headless); "
                  "with --sweep, gouraud vs phong over resolutions and mesh sizes");
-    cmd->add_option(
-        "input", args->input,
-        "model file, or a scene file (its camera, lights, materials); not with --sweep");
-    cmd->add_option("--width", args->width, "frame width")
-        ->capture_default_str()
-        ->check(CLI::Range(1, MAX_IMAGE_SIZE));
-    cmd->add_option("--height", args->height, "frame height")
-        ->capture_default_str()
-        ->check(CLI::Range(1, MAX_IMAGE_SIZE));
-    cmd->add_option("--frames", args->frames, "frames timed per mode")
-        ->capture_default_str()
-        ->check(CLI::Range(1, 100000));
-    cmd->add_flag("--json", args->json, "print one JSON object");
-    cmd->add_flag("--sweep", args->sweep,
-                  "sweep resolution (256^2..2048^2) and mesh size (2..2M triangles) for gouraud "
-                  "vs phong, 1 vs 8 lights; writes sweep.csv, sweep.svg, sweep.png");
-    cmd->add_option("--out", args->sweepArgs.out, "--sweep: folder for the CSV and plots")
-        ->capture_default_str();
-    cmd->add_flag("--quick", args->sweepArgs.quick,
-                  "--sweep: a short sweep (32^2 and 128^2, up to 200k triangles, 3 frames)");
-    cmd->add_option("--resolutions", args->sweepArgs.resolutions,
-                    "--sweep: square image sides, e.g. 256,512")
-        ->delimiter(',');
-    cmd->add_option("--max-triangles", args->sweepArgs.maxTriangles,
-                    "--sweep: leave out meshes with more triangles")
-        ->check(CLI::PositiveNumber);
-    cmd->callback([args, cmd, &run] {
-        // Thrown from the action: main reports a UsageError there (exit 2).
-        if (args->sweep && !args->input.empty()) {
-            run = []() -> int { throw UsageError("bench: give a model or --sweep, not both"); };
-            return;
-        }
-        if (!args->sweep && args->input.empty()) {
-            run = []() -> int { throw UsageError("bench: a model file is required (or --sweep)"); };
-            return;
-        }
-        if (args->sweep) {
-            if (cmd->count("--frames") > 0)
-                args->sweepArgs.frames = args->frames;
-            run = [args] { return runBenchSweep(args->sweepArgs); };
-            return;
-        }
-        run = [args] {
-            Scene scene;
-            double loadMs = 0.0;
-            std::optional<double> normalsMs; // a scene file's loading includes its normals
-            std::size_t triangles = 0, vertices = 0;
-            auto t0 = Clock::now();
-            if (isSceneFile(args->input)) {
-                // A scene file: its camera, lights and materials (e.g. another benchmark's
-                // view of a model, as bench/glmark2-compare.sh writes); modes as below.
-                scene = loadScene(args->input);
-                loadMs = msSince(t0);
-                for (const Object& o : scene.objects) {
-                    triangles += o.mesh.triangleCount();
-                    vertices += o.mesh.vertexCount();
-                }
-            } else {
-                ImportedModel model = importModel(args->input);
-                loadMs = msSince(t0);
-                triangles = model.mesh.triangleCount();
-                vertices = model.mesh.vertexCount();
-                t0 = Clock::now();
-                computeVertexNormals(model.mesh, Weighting::Uniform);
-                normalsMs = msSince(t0);
-                // The triangle order llum draws a model in (buildObject does the same).
-                if (triangles >= REORDER_MIN_TRIANGLES && triangles <= REORDER_MAX_TRIANGLES)
-                    optimizeTriangleOrder(model.mesh);
-                Object object;
-                object.spec.mesh = args->input;
-                object.mesh = std::move(model.mesh);
-                scene = sceneForObject(std::move(object));
-            }
-            scene.image.width = args->width;
-            scene.image.height = args->height;
-            GlRenderer r;
-            // LLUM_NO_UNIFORM_MATERIAL=1: the lecture's per-vertex material attributes even for
-            // a model of one material, to time what the uniform-material programs save.
-            if (std::getenv("LLUM_NO_UNIFORM_MATERIAL") != nullptr)
-                r.setUniformMaterials(false);
-            r.upload(scene);
-            const Shading modes[] = {Shading::None, Shading::Flat, Shading::Gouraud,
-                                     Shading::Phong};
-            double ms[4];
-            for (int i = 0; i < 4; ++i) {
-                scene.shading = modes[i];
-                ms[i] = frameMs(r, scene, DrawMode::Scene, args->frames);
-            }
-            const double trivialMs = frameMs(r, scene, DrawMode::Trivial, args->frames);
-            double cpuMs[4];
-            for (int i = 0; i < 4; ++i) {
-                scene.shading = modes[i];
-                cpuMs[i] = cpuFrameMs(scene, args->frames);
-            }
-            // The shader invocations of one phong frame (the same in every mode), to compare
-            // the work with another program's frame (bench/glmark2-compare.sh).
-            scene.shading = Shading::Phong;
-            r.beginInvocationCount();
-            r.draw(scene);
-            const ShaderInvocations inv = r.endInvocationCount();
-            double pipelined[4];
-            for (int i = 0; i < 4; ++i) {
-                scene.shading = modes[i];
-                pipelined[i] = pipelinedMs(r, scene, args->frames);
-            }
-            if (args->json) {
-                const auto r3 = [](double v) { return std::round(v * 1000.0) / 1000.0; };
-                nlohmann::ordered_json j;
-                j["model"] = args->input;
-                j["triangles"] = triangles;
-                j["vertices"] = vertices;
-                j["width"] = args->width;
-                j["height"] = args->height;
-                j["frames"] = args->frames;
-                j["device"] = r.deviceName();
-                j["load_ms"] = r3(loadMs);
-                j["normals_ms"] = normalsMs ? nlohmann::ordered_json(r3(*normalsMs)) : nullptr;
-                for (int i = 0; i < 4; ++i) {
-                    j["frame_ms"][toString(modes[i])] = r3(ms[i]);
-                    j["pipelined_frame_ms"][toString(modes[i])] = r3(pipelined[i]);
-                    j["cpu_frame_ms"][toString(modes[i])] = r3(cpuMs[i]);
-                }
-                j["trivial_frame_ms"] = r3(trivialMs);
-                if (inv.available)
-                    j["invocations"] = {{"vertex", inv.vertex}, {"fragment", inv.fragment}};
-                j["peak_rss_mb"] = r3(peakRssMb());
-                std::printf("%s\n", j.dump().c_str());
-            } else {
-                std::printf("model      %s\ntriangles  %zu\nvertices   %zu\ndevice     %s\n"
-                            "load       %.2f ms\nnormals    %s\n"
-                            "frame %dx%d       median of %d (each finished) | back to back | CPU "
-                            "reference\n",
-                            args->input.c_str(), triangles, vertices, r.deviceName().c_str(),
-                            loadMs,
-                            normalsMs ? (std::to_string(*normalsMs) + " ms").c_str()
-                                      : "(in the scene's load)",
-                            args->width, args->height, args->frames);
-                for (int i = 0; i < 4; ++i)
-                    std::printf("  %-8s %8.3f ms          | %8.3f ms | %8.3f ms\n",
-                                toString(modes[i]), ms[i], pipelined[i], cpuMs[i]);
-                std::printf("  %-8s %8.3f ms\n", "trivial", trivialMs);
-                if (inv.available)
-                    std::printf("invocations per frame: %llu vertex, %llu fragment shader\n",
-                                static_cast<unsigned long long>(inv.vertex),
-                                static_cast<unsigned long long>(inv.fragment));
-                std::printf("peak RSS   %.1f MiB\n", peakRssMb());
-            }
-            return 0;
-        };
-    });
+    addOptions(cmd, *args);
+    cmd->callback([args, cmd, &run] { run = benchAction(args, cmd->count("--frames") > 0); });
 }
 
 } // namespace llum::cli

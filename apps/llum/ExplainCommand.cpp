@@ -4,6 +4,7 @@
 #include "llum/Error.h"
 #include "llum/Explain.h"
 #include "llum/GlRenderer.h"
+#include "llum/SceneLoader.h"
 
 #include <cstdio>
 #include <memory>

@@ -2,7 +2,6 @@
 
 #include "llum/Error.h"
 #include "llum/ImageCompare.h"
-#include "llum/SceneLoader.h"
 
 #include <cstdio>
 
@@ -63,10 +62,6 @@ int CompareOptions::run(const Image& actual, const Image& reference,
     if (!diff.empty())
         writePng(legend ? withHeatMapLegend(c.heatMap, maxDiff) : c.heatMap, diff);
     return pass ? 0 : 1;
-}
-
-Scene loadInput(const std::string& path) {
-    return isSceneFile(path) ? loadScene(path) : sceneForModel(path);
 }
 
 } // namespace llum::cli

@@ -33,7 +33,4 @@ struct CompareOptions {
     int run(const Image& actual, const Image& reference, const std::string& what) const;
 };
 
-/// Loads a scene file, or frames a model alone (SPEC §4).
-Scene loadInput(const std::string& path);
-
 } // namespace llum::cli

@@ -4,6 +4,7 @@
 #include "llum/Error.h"
 #include "llum/GlRenderer.h"
 #include "llum/Image.h"
+#include "llum/SceneLoader.h"
 #include "llum/SoftRenderer.h"
 
 #include <future>

@@ -6,7 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
+#include <optional>
+#include <vector>
 
 namespace llum::viewer::camera {
 
@@ -64,33 +65,11 @@ void zoom(Camera& c, float factor) {
 }
 
 void frame(Camera& c, const Scene& scene) {
-    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
-    bool any = false;
+    std::vector<PlacedMesh> meshes;
     for (const Object& o : scene.objects)
-        for (const glm::vec3& p : o.mesh.positions) {
-            const glm::vec3 q(o.transform * glm::vec4(p, 1.0f));
-            lo = glm::min(lo, q);
-            hi = glm::max(hi, q);
-            any = true;
-        }
-    if (!any)
-        return;
-    const glm::vec3 centre = 0.5f * (lo + hi);
-    float radius = 0.0f;
-    for (const Object& o : scene.objects)
-        for (const glm::vec3& p : o.mesh.positions)
-            radius = std::max(radius,
-                              glm::distance(centre, glm::vec3(o.transform * glm::vec4(p, 1.0f))));
-    if (!(radius > 0.0f) || !std::isfinite(radius))
-        radius = 1.0f;
-    glm::vec3 dir = c.eye - c.target;
-    dir = glm::length(dir) > 0.0f ? glm::normalize(dir) : glm::vec3(0, 0, 1);
-    const float distance = 1.1f * radius / std::sin(glm::radians(0.5f * c.fovy));
-    c.target = centre;
-    c.eye = centre + distance * dir;
-    c.height = 2.2f * radius;
-    c.near = std::max(0.5f * (distance - radius), 1e-3f * radius);
-    c.far = 2.0f * (distance + radius);
+        meshes.push_back({&o.mesh, o.transform});
+    if (const std::optional<BoundingSphere> s = boundingSphere(meshes))
+        frameSphere(c, *s);
 }
 
 void setProjection(Camera& c, Projection p) {

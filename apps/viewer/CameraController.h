@@ -23,8 +23,8 @@ void pan(Camera& c, float dx, float dy, int viewHeight);
 /// volume `factor` times (orthographic); factor > 1 zooms in.
 void zoom(Camera& c, float factor);
 
-/// Points the camera at the scene's bounding sphere from the current direction, at the
-/// distance that fits it (as `llum render MODEL` frames a model), and sets near and far.
+/// Points the camera at the scene's bounding sphere from the current direction (frameSphere,
+/// as `llum render MODEL` frames a model); nothing changes for a scene without vertices.
 void frame(Camera& c, const Scene& scene);
 
 /// Switches the projection keeping the size of things at the target's depth.

@@ -2,8 +2,6 @@
 
 #include "llum/Error.h"
 
-#include "llum/SceneLoader.h"
-
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
@@ -11,10 +9,6 @@
 #include <limits>
 
 namespace llum::viewer {
-
-Scene loadInput(const std::filesystem::path& path) {
-    return isSceneFile(path) ? loadScene(path) : sceneForModel(path);
-}
 
 void ViewerState::setScene(Scene s, std::filesystem::path from) {
     scene = std::move(s);

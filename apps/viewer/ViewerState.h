@@ -74,7 +74,4 @@ struct ViewerState {
     float sceneScale() const;
 };
 
-/// A scene file (.json) or a model alone, as `llum render` reads it.
-Scene loadInput(const std::filesystem::path& path);
-
 } // namespace llum::viewer

@@ -1,7 +1,12 @@
 #pragma once
 
+#include "llum/Mesh.h"
+
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
+
+#include <optional>
+#include <span>
 
 namespace llum {
 
@@ -32,5 +37,28 @@ glm::mat3 normalMatrix(const glm::mat4& view, const glm::mat4& tg);
 /// same; this one cannot overflow the normal's length (a TG that scales by 1e-30 has a
 /// NormalMatrix of 1e30), and a power of two changes no bit of the result's direction.
 glm::mat3 shaderNormalMatrix(const glm::mat4& view, const glm::mat4& tg);
+
+/// A sphere around a set of points: the centre of their bounding box and the farthest point
+/// from it. Not the smallest sphere, but tight enough for framing, and stable.
+struct BoundingSphere {
+    glm::vec3 centre{0.0f};
+    float radius = 0.0f;
+};
+
+/// A mesh where its TG puts it.
+struct PlacedMesh {
+    const Mesh* mesh = nullptr;
+    glm::mat4 transform{1.0f};
+};
+
+/// The bounding sphere of the meshes' positions, each taken by its transform; none when they
+/// have no vertex. It does not overflow for coordinates up to FLT_MAX.
+std::optional<BoundingSphere> boundingSphere(std::span<const PlacedMesh> meshes);
+
+/// Points `c` at the sphere from the camera's current direction (+Z where eye = target), at
+/// the distance where the sphere fits the vertical field of view with a 10% margin, and sets
+/// near and far around it; an orthographic camera's height gets the same margin. A radius
+/// that is not positive and finite counts as 1.
+void frameSphere(Camera& c, const BoundingSphere& sphere);
 
 } // namespace llum

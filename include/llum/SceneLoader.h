@@ -20,16 +20,27 @@ Scene parseScene(std::string_view text, const std::filesystem::path& baseDir,
 /// The built-in default scene: a lit teapot on a quad under a close light.
 Scene defaultScene();
 
+/// What buildObject spent, for a caller that times it (llum bench).
+struct BuildTimes {
+    double loadMs = 0.0;    ///< reading the model file, or generating the primitive
+    double normalsMs = 0.0; ///< the material and the normals
+};
+
 /// A model alone: camera framed on its bounding sphere, one white light at the eye (eye
 /// space), the default material unless the file has its own.
-Scene sceneForModel(const std::filesystem::path& model);
+Scene sceneForModel(const std::filesystem::path& model, BuildTimes* times = nullptr);
 
 /// The same framing around an object already built (its mesh ready to draw).
 Scene sceneForObject(Object object);
 
 /// (Re)builds `object.mesh` from `object.spec`: generates or loads, applies the material and
-/// computes normals as the spec says. Throws ParseError/IoError.
-void buildObject(Object& object);
+/// computes normals as the spec says, validates it and, for a model file, orders its
+/// triangles for the vertex cache. Throws ParseError/IoError.
+void buildObject(Object& object, BuildTimes* times = nullptr);
+
+/// A scene file (loadScene) or, for any other path, a model alone (sceneForModel), as every
+/// command that takes either reads it.
+Scene loadInput(const std::filesystem::path& path);
 
 /// True if the path names a scene file (.json) rather than a model.
 bool isSceneFile(const std::filesystem::path& path);

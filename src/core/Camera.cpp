@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
@@ -41,6 +43,47 @@ glm::mat3 shaderNormalMatrix(const glm::mat4& view, const glm::mat4& tg) {
         nm *= std::ldexp(1.0f, -exponent);
     }
     return nm;
+}
+
+std::optional<BoundingSphere> boundingSphere(std::span<const PlacedMesh> meshes) {
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    bool any = false;
+    for (const PlacedMesh& m : meshes)
+        for (const glm::vec3& p : m.mesh->positions) {
+            const glm::vec3 q = glm::vec3(m.transform * glm::vec4(p, 1.0f));
+            lo = glm::min(lo, q);
+            hi = glm::max(hi, q);
+            any = true;
+        }
+    if (!any)
+        return std::nullopt;
+    BoundingSphere s;
+    s.centre = 0.5f * lo + 0.5f * hi; // (lo + hi) / 2 would overflow near FLT_MAX
+    // In double: the squared distances of a 1e30-sized model overflow a float.
+    double r2 = 0.0;
+    const glm::dvec3 c(s.centre);
+    for (const PlacedMesh& m : meshes)
+        for (const glm::vec3& p : m.mesh->positions) {
+            const glm::dvec3 d = glm::dvec3(glm::vec3(m.transform * glm::vec4(p, 1.0f))) - c;
+            r2 = std::max(r2, glm::dot(d, d));
+        }
+    s.radius = float(std::sqrt(r2));
+    return s;
+}
+
+void frameSphere(Camera& c, const BoundingSphere& sphere) {
+    const float radius =
+        sphere.radius > 0.0f && std::isfinite(sphere.radius) ? sphere.radius : 1.0f;
+    glm::vec3 dir = c.eye - c.target;
+    dir = glm::length(dir) > 0.0f ? glm::normalize(dir) : glm::vec3(0.0f, 0.0f, 1.0f);
+    // The sphere fits a cone of half-angle fovy/2 at distance r / sin(fovy/2); 10% margin.
+    const float distance = 1.1f * radius / std::sin(glm::radians(0.5f * c.fovy));
+    c.target = sphere.centre;
+    c.eye = sphere.centre + distance * dir;
+    if (c.projection == Projection::Orthographic)
+        c.height = 2.2f * radius;
+    c.near = std::max(0.5f * (distance - radius), 1e-3f * radius);
+    c.far = 2.0f * (distance + radius);
 }
 
 } // namespace llum

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -36,6 +37,10 @@ Shading parseShading(const std::string& s) {
         if (s == toString(m))
             return m;
     throw UsageError("unknown shading mode \"" + s + "\" (valid: none, flat, gouraud, phong)");
+}
+
+Scene loadInput(const std::filesystem::path& path) {
+    return isSceneFile(path) ? loadScene(path) : sceneForModel(path);
 }
 
 bool isSceneFile(const std::filesystem::path& path) {
@@ -65,44 +70,22 @@ Mesh makePrimitive(const ObjectSpec& spec) {
                      "\" (valid: quad, cube, sphere, icosphere, torus, teapot)");
 }
 
-struct Sphere {
-    glm::vec3 centre{0.0f};
-    float radius = 0.0f;
-};
-
-// The centre of the bounding box and the farthest vertex from it: not the smallest sphere,
-// but a tight enough one for framing, and stable.
-Sphere boundingSphere(const Mesh& mesh, const glm::mat4& tg) {
-    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
-    for (const glm::vec3& p : mesh.positions) {
-        const glm::vec3 q = glm::vec3(tg * glm::vec4(p, 1.0f));
-        lo = glm::min(lo, q);
-        hi = glm::max(hi, q);
-    }
-    Sphere s;
-    s.centre = 0.5f * lo + 0.5f * hi; // (lo + hi) / 2 would overflow near FLT_MAX
-    // In double: the squared distances of a 1e30-sized model overflow a float.
-    double r2 = 0.0;
-    const glm::dvec3 c(s.centre);
-    for (const glm::vec3& p : mesh.positions) {
-        const glm::dvec3 d = glm::dvec3(glm::vec3(tg * glm::vec4(p, 1.0f))) - c;
-        r2 = std::max(r2, glm::dot(d, d));
-    }
-    s.radius = float(std::sqrt(r2));
-    return s;
-}
-
-Object makeObject(ObjectSpec spec, const glm::mat4& tg) {
+Object makeObject(ObjectSpec spec, const glm::mat4& tg, BuildTimes* times = nullptr) {
     Object o;
     o.spec = std::move(spec);
     o.transform = tg;
-    buildObject(o);
+    buildObject(o, times);
     return o;
 }
 
 } // namespace
 
-void buildObject(Object& object) {
+void buildObject(Object& object, BuildTimes* times) {
+    using Clock = std::chrono::steady_clock;
+    const auto msSince = [](Clock::time_point t0) {
+        return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    };
+    auto t0 = Clock::now();
     const ObjectSpec& spec = object.spec;
     const bool isMesh = spec.primitive.empty();
     const std::string where = isMesh ? spec.mesh.string() : "primitive " + spec.primitive;
@@ -114,6 +97,10 @@ void buildObject(Object& object) {
         fileNormals = model.hasFileNormals && !mesh.normals.empty();
     } else {
         mesh = makePrimitive(spec);
+    }
+    if (times) {
+        times->loadMs = msSince(t0);
+        t0 = Clock::now();
     }
     if (spec.material)
         mesh.setMaterial(*spec.material);
@@ -131,6 +118,8 @@ void buildObject(Object& object) {
                              " (use \"vertex\" or \"face\")");
         break;
     }
+    if (times)
+        times->normalsMs = msSince(t0);
     mesh.validate(where);
     // A model file's triangle order can defeat the post-transform vertex cache (glmark2's
     // bunny: 130k vertex shader runs for 35k vertices on llvmpipe; 45k once reordered).
@@ -188,34 +177,31 @@ Scene defaultScene() {
     return scene;
 }
 
-Scene sceneForModel(const std::filesystem::path& model) {
+Scene sceneForModel(const std::filesystem::path& model, BuildTimes* times) {
     ObjectSpec spec;
     spec.mesh = model;
     spec.normals = NormalsMode::Vertex;
     spec.weighting = Weighting::Uniform;
-    return sceneForObject(makeObject(spec, glm::mat4(1.0f)));
+    return sceneForObject(makeObject(spec, glm::mat4(1.0f), times));
 }
 
 Scene sceneForObject(Object object) {
     Scene scene;
-    const Sphere s = boundingSphere(object.mesh, object.transform);
+    const PlacedMesh placed{&object.mesh, object.transform};
+    const BoundingSphere s = boundingSphere({&placed, 1}).value_or(BoundingSphere{});
     const float size = s.radius > 0.0f && std::isfinite(s.radius) ? s.radius : 1.0f;
     // TG takes the bounding sphere to the unit sphere at the origin: a model of any size and
     // place (1e30 across, or 1e7 away from the origin) gets the same, well-conditioned
     // matrices; a float projection of the model as it is would overflow.
     object.transform = glm::scale(glm::mat4(1.0f), glm::vec3(1.0f / size)) *
                        glm::translate(glm::mat4(1.0f), -s.centre) * object.transform;
-    const float radius = 1.0f;
-    // The sphere fits a cone of half-angle fovy/2 at distance r / sin(fovy/2); 10% margin.
     Camera& cam = scene.camera;
     cam.projection = Projection::Perspective;
     cam.fovy = 60.0f;
-    const float distance = 1.1f * radius / std::sin(glm::radians(0.5f * cam.fovy));
     cam.target = glm::vec3(0.0f);
-    cam.eye = glm::vec3(0.0f, 0.0f, distance);
+    cam.eye = glm::vec3(0.0f, 0.0f, 1.0f); // from +Z: frameSphere keeps the direction
     cam.up = {0.0f, 1.0f, 0.0f};
-    cam.near = 0.5f * (distance - radius);
-    cam.far = 2.0f * (distance + radius);
+    frameSphere(cam, BoundingSphere{glm::vec3(0.0f), 1.0f});
 
     Light headlight;
     headlight.position = {0.0f, 0.0f, 0.0f};

@@ -155,3 +155,42 @@ TEST(SceneForModel, FramesTheBoundingSphere) {
     EXPECT_LT(halfAngle, glm::radians(30.0f));
     EXPECT_GT(halfAngle, glm::radians(20.0f));
 }
+
+TEST(BoundingSphere, BoxCentreAndFarthestPointOverAllMeshesWithoutOverflow) {
+    Mesh a, b;
+    a.positions = {{0, 0, 0}, {2, 0, 0}};
+    b.positions = {{0, 4, 0}};
+    const glm::mat4 up = glm::translate(glm::mat4(1.0f), glm::vec3(0, 1, 0));
+    const std::vector<PlacedMesh> both = {{&a, glm::mat4(1.0f)}, {&b, up}};
+    const std::optional<BoundingSphere> s = boundingSphere(both);
+    ASSERT_TRUE(s.has_value());
+    expectNear(s->centre, {1, 2.5f, 0}); // the box (0..2, 0..5)
+    EXPECT_NEAR(s->radius, std::sqrt(1.0f + 2.5f * 2.5f), 1e-6f);
+    EXPECT_FALSE(boundingSphere({}).has_value());
+
+    // Near FLT_MAX: the box's middle and the squared distances must not overflow.
+    Mesh huge;
+    huge.positions = {{3e38f, 0, 0}, {-3e38f, 0, 0}, {3e38f, 3e38f, 0}};
+    const PlacedMesh h{&huge, glm::mat4(1.0f)};
+    const BoundingSphere big = *boundingSphere({&h, 1});
+    EXPECT_FLOAT_EQ(big.centre.y, 1.5e38f);
+    EXPECT_TRUE(std::isfinite(big.radius));
+    EXPECT_GT(big.radius, 3e38f);
+}
+
+TEST(FrameSphere, FitsTheSphereFromTheCurrentDirection) {
+    Camera c;
+    c.eye = {0, 0, -5};
+    c.target = {0, 0, 0};
+    c.fovy = 60.0f;
+    frameSphere(c, {{1, 2, 3}, 2.0f});
+    expectNear(c.target, {1, 2, 3});
+    const float distance = 1.1f * 2.0f / std::sin(glm::radians(30.0f));
+    expectNear(c.eye, {1, 2, 3 - distance});
+    EXPECT_FLOAT_EQ(c.near, 0.5f * (distance - 2.0f));
+    EXPECT_FLOAT_EQ(c.far, 2.0f * (distance + 2.0f));
+    EXPECT_FLOAT_EQ(c.height, Camera{}.height); // perspective: the height is left alone
+    c.projection = Projection::Orthographic;
+    frameSphere(c, {{0, 0, 0}, 0.0f}); // no size: a unit sphere
+    EXPECT_FLOAT_EQ(c.height, 2.2f);
+}

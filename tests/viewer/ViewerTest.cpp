@@ -148,6 +148,36 @@ TEST(ViewerCamera, FrameFitsTheSceneAndProjectUnprojectAgree) {
     EXPECT_GT(s.camera.height, 0.0f);
 }
 
+TEST(ViewerCamera, FrameIsTheLibrarysFramingAndSurvivesAHugeScene) {
+    Scene s = defaultScene();
+    Camera expected = s.camera;
+    camera::frame(s.camera, s);
+    std::vector<PlacedMesh> meshes;
+    for (const Object& o : s.objects)
+        meshes.push_back({&o.mesh, o.transform});
+    frameSphere(expected, *boundingSphere(meshes));
+    EXPECT_EQ(s.camera.eye, expected.eye);
+    EXPECT_EQ(s.camera.target, expected.target);
+    EXPECT_EQ(s.camera.near, expected.near);
+    EXPECT_EQ(s.camera.far, expected.far);
+
+    // Coordinates near FLT_MAX: (lo + hi) / 2 and float squared distances would overflow.
+    Scene huge;
+    Object o;
+    o.mesh.positions = {{2e38f, 0, 0}, {3e38f, 0, 0}, {3e38f, 1e38f, 0}};
+    o.mesh.indices = {0, 1, 2};
+    huge.objects.push_back(o);
+    camera::frame(huge.camera, huge);
+    EXPECT_FLOAT_EQ(huge.camera.target.x, 2.5e38f);
+    EXPECT_FLOAT_EQ(huge.camera.target.y, 0.5e38f);
+    EXPECT_TRUE(std::isfinite(huge.camera.eye.z));
+    // An empty scene leaves the camera as it is.
+    Scene none;
+    const glm::vec3 eye = none.camera.eye;
+    camera::frame(none.camera, none);
+    EXPECT_EQ(none.camera.eye, eye);
+}
+
 TEST(ViewerState, AttachingALightKeepsItWhereItIs) {
     ViewerState s;
     s.setScene(defaultScene(), "");
