@@ -124,7 +124,8 @@ void objectSection(ViewerState& st) {
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const ObjectSpec& s = scene.objects[i].spec;
         names.push_back(std::to_string(i) + ": " +
-                        (s.primitive.empty() ? s.mesh.filename().string() : s.primitive));
+                        (s.primitive ? std::string(primitiveInfo(*s.primitive).name)
+                                     : s.mesh.filename().string()));
     }
     st.selectedObject = std::clamp(st.selectedObject, 0, int(names.size()) - 1);
     if (ImGui::BeginCombo("object", names[std::size_t(st.selectedObject)].c_str())) {
@@ -156,7 +157,7 @@ void objectSection(ViewerState& st) {
     rebuild |= ImGui::RadioButton("vertex", &normals, 0);
     ImGui::SameLine();
     rebuild |= ImGui::RadioButton("face", &normals, 1);
-    if (s.primitive.empty()) {
+    if (!s.primitive) {
         ImGui::SameLine();
         rebuild |= ImGui::RadioButton("file", &normals, 2);
     }
@@ -166,18 +167,10 @@ void objectSection(ViewerState& st) {
     if (s.normals == NormalsMode::Vertex)
         rebuild |= ImGui::Combo("weighting", &weighting, weightings, 3);
     s.weighting = Weighting(weighting);
-    if (s.primitive == "quad")
-        rebuild |= ImGui::SliderInt("subdivisions", &s.subdivisions, 1, 256);
-    else if (s.primitive == "icosphere")
-        rebuild |= ImGui::SliderInt("subdivisions", &s.subdivisions, 0, 6);
-    else if (s.primitive == "sphere") {
-        rebuild |= ImGui::SliderInt("slices", &s.slices, 3, 256);
-        rebuild |= ImGui::SliderInt("stacks", &s.stacks, 2, 256);
-    } else if (s.primitive == "torus") {
-        rebuild |= ImGui::SliderInt("rings", &s.rings, 3, 256);
-        rebuild |= ImGui::SliderInt("sides", &s.sides, 3, 256);
-    } else if (s.primitive == "teapot")
-        rebuild |= ImGui::SliderInt("tessellation", &s.tessellation, 1, 64);
+    if (s.primitive)
+        for (const PrimitiveParameter& p : primitiveInfo(*s.primitive).parameters)
+            rebuild |=
+                ImGui::SliderInt(std::string(p.name).c_str(), &(s.*p.field), p.min, p.sliderMax);
     if (rebuild)
         st.markRebuild(i);
 }

@@ -138,6 +138,21 @@ Object& selected(ViewerState& s) {
     return *o;
 }
 
+// "a quad (1..1024) or an icosphere (0..8)": the primitives that take `parameter`, and its
+// range in each.
+std::string rangesOf(std::string_view parameter) {
+    std::string text;
+    for (const PrimitiveInfo& info : primitives())
+        if (const PrimitiveParameter* p = findParameter(info.primitive, parameter)) {
+            const bool vowel =
+                std::string_view("aeiou").find(info.name[0]) != std::string_view::npos;
+            text += std::string(text.empty() ? "" : " or ") + (vowel ? "an " : "a ") +
+                    std::string(info.name) + " (" + std::to_string(p->min) + ".." +
+                    std::to_string(p->max) + ")";
+        }
+    return text;
+}
+
 } // namespace
 
 const std::vector<std::string>& scriptCommands() {
@@ -254,7 +269,7 @@ WindowAction apply(const ScriptLine& line, ViewerState& s, int viewWidth, int vi
         const NormalsMode m = w[1] == "face"   ? NormalsMode::Face
                               : w[1] == "file" ? NormalsMode::File
                                                : NormalsMode::Vertex;
-        if (m == NormalsMode::File && !o.spec.primitive.empty())
+        if (m == NormalsMode::File && o.spec.primitive)
             throw Error("a primitive has no file normals (use vertex or face)");
         o.spec.normals = m;
         s.markRebuild(std::size_t(s.selectedObject));
@@ -267,12 +282,11 @@ WindowAction apply(const ScriptLine& line, ViewerState& s, int viewWidth, int vi
     } else if (c == "subdivisions") {
         Object& o = selected(s);
         const int n = integer(w[1]);
-        if (o.spec.primitive == "quad" && n >= 1 && n <= 1024)
-            o.spec.subdivisions = n;
-        else if (o.spec.primitive == "icosphere" && n >= 0 && n <= 8)
-            o.spec.subdivisions = n;
-        else
-            throw Error("subdivisions apply to a quad (1..1024) or an icosphere (0..8)");
+        const PrimitiveParameter* p =
+            o.spec.primitive ? findParameter(*o.spec.primitive, "subdivisions") : nullptr;
+        if (p == nullptr || n < p->min || n > p->max)
+            throw Error("subdivisions apply to " + rangesOf("subdivisions"));
+        o.spec.*p->field = n;
         s.markRebuild(std::size_t(s.selectedObject));
     } else if (c == "material") {
         Object& o = selected(s);

@@ -2,7 +2,62 @@
 
 #include "llum/Mesh.h"
 
+#include <optional>
+#include <string_view>
+#include <vector>
+
 namespace llum {
+
+/// The shapes llum generates (a scene's "primitive").
+enum class Primitive { Quad, Cube, Sphere, Icosphere, Torus, Teapot };
+
+/// The shape parameters of the primitives, each of which takes some of them (PrimitiveInfo).
+struct PrimitiveShape {
+    int subdivisions = 1;         ///< quad cells per side; icosphere levels (default 2 there)
+    int slices = 32, stacks = 16; ///< sphere
+    int rings = 48, sides = 24;   ///< torus
+    float majorRadius = 0.7f, minorRadius = 0.3f; ///< torus
+    int tessellation = 8;                         ///< teapot
+};
+
+/// An integer parameter of a primitive: its name (in a scene file and the viewer's script),
+/// where it is kept, its default and the range a scene may ask for: wide enough for any
+/// lesson, small enough that a typo cannot ask for billions of triangles. `sliderMax` is where
+/// the viewer's slider stops.
+struct PrimitiveParameter {
+    std::string_view name;
+    int PrimitiveShape::*field;
+    int defaultValue, min, max;
+    int sliderMax;
+};
+
+/// A positive real parameter of a primitive.
+struct PrimitiveRadius {
+    std::string_view name;
+    float PrimitiveShape::*field;
+};
+
+/// One row of the primitives' table.
+struct PrimitiveInfo {
+    Primitive primitive;
+    std::string_view name;
+    std::vector<PrimitiveParameter> parameters;
+    std::vector<PrimitiveRadius> radii;
+    Mesh (*make)(const PrimitiveShape& shape);
+};
+
+/// Every primitive, in the order of the enum.
+const std::vector<PrimitiveInfo>& primitives();
+const PrimitiveInfo& primitiveInfo(Primitive p);
+/// The primitive called `name` ("quad", ...), if there is one.
+std::optional<Primitive> findPrimitive(std::string_view name);
+/// The names of the primitives: "quad, cube, sphere, icosphere, torus, teapot".
+std::string primitiveNames();
+/// The integer parameter `name` of `p`, or nullptr when `p` does not take it.
+const PrimitiveParameter* findParameter(Primitive p, std::string_view name);
+
+/// Generates `p` with the parameters it takes from `shape`.
+Mesh makePrimitive(Primitive p, const PrimitiveShape& shape);
 
 // Every primitive comes with positions, indices (counter-clockwise front faces), the default
 // material and no normals: normals are computed by the caller as the scene asks.

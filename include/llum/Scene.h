@@ -4,6 +4,7 @@
 #include "llum/Material.h"
 #include "llum/Mesh.h"
 #include "llum/Normals.h"
+#include "llum/Primitives.h"
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
@@ -33,15 +34,10 @@ struct Light {
 };
 
 /// Where an object's geometry comes from and how it is prepared; kept so that a viewer can
-/// change a parameter and rebuild.
-struct ObjectSpec {
-    std::string primitive;      ///< quad, cube, sphere, icosphere, torus, teapot; empty for a mesh
-    std::filesystem::path mesh; ///< resolved model path when primitive is empty
-    int subdivisions = 1;       ///< quad cells per side; icosphere levels (default 2 there)
-    int slices = 32, stacks = 16;                 ///< sphere
-    int rings = 48, sides = 24;                   ///< torus
-    float majorRadius = 0.7f, minorRadius = 0.3f; ///< torus
-    int tessellation = 8;                         ///< teapot
+/// change a parameter and rebuild. A primitive's shape parameters are the PrimitiveShape.
+struct ObjectSpec : PrimitiveShape {
+    std::optional<Primitive> primitive; ///< none for a mesh
+    std::filesystem::path mesh;         ///< resolved model path when there is no primitive
     NormalsMode normals = NormalsMode::Vertex;
     Weighting weighting = Weighting::Uniform;
     std::optional<Material> material; ///< overrides the file's materials

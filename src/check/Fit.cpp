@@ -31,7 +31,7 @@ Scene calibration(const Material& m, glm::vec3 light, glm::vec3 cameraShift) {
     l.position = light;
     s.lights.push_back(l);
     Object o;
-    o.spec.primitive = "quad";
+    o.spec.primitive = Primitive::Quad;
     // Fine cells: a per-vertex shader samples N.L nearly per pixel too.
     o.spec.subdivisions = 64;
     o.spec.material = m;

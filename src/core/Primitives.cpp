@@ -194,4 +194,66 @@ Mesh makeTorus(float major, float minor, int rings, int sides) {
     return mesh;
 }
 
+const std::vector<PrimitiveInfo>& primitives() {
+    using S = PrimitiveShape;
+    static const std::vector<PrimitiveInfo> table = {
+        {Primitive::Quad,
+         "quad",
+         {{"subdivisions", &S::subdivisions, 1, 1, 1024, 256}},
+         {},
+         [](const S& s) { return makeQuad(s.subdivisions); }},
+        {Primitive::Cube, "cube", {}, {}, [](const S&) { return makeCube(); }},
+        {Primitive::Sphere,
+         "sphere",
+         {{"slices", &S::slices, 32, 3, 2048, 256}, {"stacks", &S::stacks, 16, 2, 2048, 256}},
+         {},
+         [](const S& s) { return makeSphere(s.slices, s.stacks); }},
+        {Primitive::Icosphere,
+         "icosphere",
+         {{"subdivisions", &S::subdivisions, 2, 0, 8, 6}},
+         {},
+         [](const S& s) { return makeIcosphere(s.subdivisions); }},
+        {Primitive::Torus,
+         "torus",
+         {{"rings", &S::rings, 48, 3, 2048, 256}, {"sides", &S::sides, 24, 3, 2048, 256}},
+         {{"major_radius", &S::majorRadius}, {"minor_radius", &S::minorRadius}},
+         [](const S& s) { return makeTorus(s.majorRadius, s.minorRadius, s.rings, s.sides); }},
+        {Primitive::Teapot,
+         "teapot",
+         {{"tessellation", &S::tessellation, 8, 1, 128, 64}},
+         {},
+         [](const S& s) { return makeTeapot(s.tessellation); }},
+    };
+    return table;
+}
+
+const PrimitiveInfo& primitiveInfo(Primitive p) {
+    return primitives().at(static_cast<std::size_t>(p));
+}
+
+std::optional<Primitive> findPrimitive(std::string_view name) {
+    for (const PrimitiveInfo& info : primitives())
+        if (info.name == name)
+            return info.primitive;
+    return std::nullopt;
+}
+
+std::string primitiveNames() {
+    std::string names;
+    for (const PrimitiveInfo& info : primitives())
+        names += (names.empty() ? "" : ", ") + std::string(info.name);
+    return names;
+}
+
+const PrimitiveParameter* findParameter(Primitive p, std::string_view name) {
+    for (const PrimitiveParameter& q : primitiveInfo(p).parameters)
+        if (q.name == name)
+            return &q;
+    return nullptr;
+}
+
+Mesh makePrimitive(Primitive p, const PrimitiveShape& shape) {
+    return primitiveInfo(p).make(shape);
+}
+
 } // namespace llum

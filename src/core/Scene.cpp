@@ -52,24 +52,6 @@ bool isSceneFile(const std::filesystem::path& path) {
 
 namespace {
 
-Mesh makePrimitive(const ObjectSpec& spec) {
-    const std::string& p = spec.primitive;
-    if (p == "quad")
-        return makeQuad(spec.subdivisions);
-    if (p == "cube")
-        return makeCube();
-    if (p == "sphere")
-        return makeSphere(spec.slices, spec.stacks);
-    if (p == "icosphere")
-        return makeIcosphere(spec.subdivisions);
-    if (p == "torus")
-        return makeTorus(spec.majorRadius, spec.minorRadius, spec.rings, spec.sides);
-    if (p == "teapot")
-        return makeTeapot(spec.tessellation);
-    throw ParseError("unknown primitive \"" + p +
-                     "\" (valid: quad, cube, sphere, icosphere, torus, teapot)");
-}
-
 Object makeObject(ObjectSpec spec, const glm::mat4& tg, BuildTimes* times = nullptr) {
     Object o;
     o.spec = std::move(spec);
@@ -87,8 +69,10 @@ void buildObject(Object& object, BuildTimes* times) {
     };
     auto t0 = Clock::now();
     const ObjectSpec& spec = object.spec;
-    const bool isMesh = spec.primitive.empty();
-    const std::string where = isMesh ? spec.mesh.string() : "primitive " + spec.primitive;
+    const bool isMesh = !spec.primitive;
+    const std::string where = isMesh
+                                  ? spec.mesh.string()
+                                  : "primitive " + std::string(primitiveInfo(*spec.primitive).name);
     Mesh mesh;
     bool fileNormals = false;
     if (isMesh) {
@@ -96,7 +80,7 @@ void buildObject(Object& object, BuildTimes* times) {
         mesh = std::move(model.mesh);
         fileNormals = model.hasFileNormals && !mesh.normals.empty();
     } else {
-        mesh = makePrimitive(spec);
+        mesh = makePrimitive(*spec.primitive, spec);
     }
     if (times) {
         times->loadMs = msSince(t0);
@@ -150,7 +134,7 @@ Scene defaultScene() {
     scene.lights.push_back(light);
 
     ObjectSpec teapot;
-    teapot.primitive = "teapot";
+    teapot.primitive = Primitive::Teapot;
     teapot.material =
         Material{{0.8f, 0.35f, 0.15f}, {0.8f, 0.35f, 0.15f}, {0.9f, 0.9f, 0.9f}, 64.0f};
     Object pot = makeObject(teapot, glm::mat4(1.0f));
@@ -164,7 +148,7 @@ Scene defaultScene() {
     }
 
     ObjectSpec floor;
-    floor.primitive = "quad";
+    floor.primitive = Primitive::Quad;
     floor.subdivisions = 1; // the four corners only: Gouraud misses the close light's highlight
     floor.material = Material{{0.5f, 0.5f, 0.55f}, {0.5f, 0.5f, 0.55f}, {0.8f, 0.8f, 0.8f}, 32.0f};
     glm::mat4 tg(1.0f);

@@ -19,12 +19,21 @@ namespace {
 using namespace json_reader;
 namespace fs = std::filesystem;
 
-// Ranges of the primitives' parameters: wide enough for any lesson, small enough that a typo
-// cannot ask for billions of triangles.
-constexpr int MAX_QUAD_SUBDIVISIONS = 1024;
-constexpr int MAX_ICOSPHERE_SUBDIVISIONS = 8;
-constexpr int MAX_SEGMENTS = 2048;
-constexpr int MAX_TESSELLATION = 128;
+// Every primitive's shape parameters, each once, in the order of the table.
+std::vector<std::string_view> shapeKeys() {
+    std::vector<std::string_view> keys;
+    auto add = [&](std::string_view k) {
+        if (std::find(keys.begin(), keys.end(), k) == keys.end())
+            keys.push_back(k);
+    };
+    for (const PrimitiveInfo& info : primitives()) {
+        for (const PrimitiveParameter& p : info.parameters)
+            add(p.name);
+        for (const PrimitiveRadius& r : info.radii)
+            add(r.name);
+    }
+    return keys;
+}
 
 /// Reads the parsed document into a Scene, section by section.
 class SceneReader : JsonReader {
@@ -288,24 +297,20 @@ class SceneReader : JsonReader {
 
         // Which shape parameters each kind of object takes; any other is an error.
         std::vector<std::string_view> takes;
+        const PrimitiveInfo* info = nullptr;
         if (primitive) {
-            s.primitive = enumeration<std::string_view>(*primitive, path + ".primitive",
-                                                        {{"quad", "quad"},
-                                                         {"cube", "cube"},
-                                                         {"sphere", "sphere"},
-                                                         {"icosphere", "icosphere"},
-                                                         {"torus", "torus"},
-                                                         {"teapot", "teapot"}});
-            if (s.primitive == "quad" || s.primitive == "icosphere")
-                takes = {"subdivisions"};
-            else if (s.primitive == "sphere")
-                takes = {"slices", "stacks"};
-            else if (s.primitive == "torus")
-                takes = {"rings", "sides", "major_radius", "minor_radius"};
-            else if (s.primitive == "teapot")
-                takes = {"tessellation"};
-            if (s.primitive == "icosphere")
-                s.subdivisions = 2;
+            const std::string name = string(*primitive, path + ".primitive");
+            s.primitive = findPrimitive(name);
+            if (!s.primitive)
+                fail(path + ".primitive",
+                     "unknown value \"" + name + "\" (valid: " + primitiveNames() + ")");
+            info = &primitiveInfo(*s.primitive);
+            for (const PrimitiveParameter& p : info->parameters) {
+                takes.push_back(p.name);
+                s.*p.field = p.defaultValue;
+            }
+            for (const PrimitiveRadius& r : info->radii)
+                takes.push_back(r.name);
         } else {
             const std::string file = string(*mesh, path + ".mesh");
             if (file.empty())
@@ -318,35 +323,23 @@ class SceneReader : JsonReader {
             if (fs::is_directory(s.mesh, ec))
                 fail(path + ".mesh", "is a directory, not a model file: " + s.mesh.string());
         }
-        for (std::string_view k : {"subdivisions", "slices", "stacks", "rings", "sides",
-                                   "major_radius", "minor_radius", "tessellation"}) {
+        for (std::string_view k : shapeKeys()) {
             if (!v.contains(k) || std::find(takes.begin(), takes.end(), k) != takes.end())
                 continue;
-            const std::string what = primitive ? "a " + s.primitive : std::string("a mesh");
+            const std::string what = info ? "a " + std::string(info->name) : std::string("a mesh");
             failAtKey(member(path, k),
                       "does not apply to " + what +
                           (takes.empty() ? std::string(" (it takes none)")
                                          : " (it takes: " + joinList(takes) + ")"));
         }
-        if (const Json* x = find(v, "subdivisions"))
-            s.subdivisions =
-                s.primitive == "quad"
-                    ? integer(*x, path + ".subdivisions", 1, MAX_QUAD_SUBDIVISIONS)
-                    : integer(*x, path + ".subdivisions", 0, MAX_ICOSPHERE_SUBDIVISIONS);
-        if (const Json* x = find(v, "slices"))
-            s.slices = integer(*x, path + ".slices", 3, MAX_SEGMENTS);
-        if (const Json* x = find(v, "stacks"))
-            s.stacks = integer(*x, path + ".stacks", 2, MAX_SEGMENTS);
-        if (const Json* x = find(v, "rings"))
-            s.rings = integer(*x, path + ".rings", 3, MAX_SEGMENTS);
-        if (const Json* x = find(v, "sides"))
-            s.sides = integer(*x, path + ".sides", 3, MAX_SEGMENTS);
-        if (const Json* x = find(v, "major_radius"))
-            s.majorRadius = positive(*x, path + ".major_radius");
-        if (const Json* x = find(v, "minor_radius"))
-            s.minorRadius = positive(*x, path + ".minor_radius");
-        if (const Json* x = find(v, "tessellation"))
-            s.tessellation = integer(*x, path + ".tessellation", 1, MAX_TESSELLATION);
+        if (info) {
+            for (const PrimitiveParameter& p : info->parameters)
+                if (const Json* x = find(v, p.name))
+                    s.*p.field = integer(*x, member(path, p.name), p.min, p.max);
+            for (const PrimitiveRadius& r : info->radii)
+                if (const Json* x = find(v, r.name))
+                    s.*r.field = positive(*x, member(path, r.name));
+        }
 
         if (const Json* x = find(v, "normals")) {
             s.normals = enumeration<NormalsMode>(*x, path + ".normals",

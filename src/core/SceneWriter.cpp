@@ -60,23 +60,15 @@ std::string meshPath(const fs::path& mesh, const fs::path& baseDir) {
 Json object(const Object& o, const fs::path& baseDir) {
     const ObjectSpec& s = o.spec;
     Json j = Json::object();
-    if (s.primitive.empty()) {
+    if (!s.primitive) {
         j["mesh"] = meshPath(s.mesh, baseDir);
     } else {
-        j["primitive"] = s.primitive;
-        if (s.primitive == "quad" || s.primitive == "icosphere") {
-            j["subdivisions"] = s.subdivisions;
-        } else if (s.primitive == "sphere") {
-            j["slices"] = s.slices;
-            j["stacks"] = s.stacks;
-        } else if (s.primitive == "torus") {
-            j["rings"] = s.rings;
-            j["sides"] = s.sides;
-            j["major_radius"] = double(s.majorRadius);
-            j["minor_radius"] = double(s.minorRadius);
-        } else if (s.primitive == "teapot") {
-            j["tessellation"] = s.tessellation;
-        }
+        const PrimitiveInfo& info = primitiveInfo(*s.primitive);
+        j["primitive"] = info.name;
+        for (const PrimitiveParameter& p : info.parameters)
+            j[std::string(p.name)] = s.*p.field;
+        for (const PrimitiveRadius& r : info.radii)
+            j[std::string(r.name)] = double(s.*r.field);
     }
     Json m = Json::array();
     for (int c = 0; c < 4; ++c)

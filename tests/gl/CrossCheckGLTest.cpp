@@ -40,7 +40,7 @@ Light pointLight(glm::vec3 p, glm::vec3 color = glm::vec3(1)) {
     return l;
 }
 
-Object object(const std::string& primitive, int subdivisions, glm::mat4 tg = glm::mat4(1)) {
+Object object(Primitive primitive, int subdivisions, glm::mat4 tg = glm::mat4(1)) {
     Object o;
     o.spec.primitive = primitive;
     o.spec.subdivisions = subdivisions;
@@ -68,34 +68,35 @@ const std::vector<Case>& cases() {
     static const std::vector<Case> all = {
         {"QuadCloseLight1",
          [] {
-             return baseScene({object("quad", 1)}, {pointLight({0.2f, -0.1f, 0.6f})});
+             return baseScene({object(Primitive::Quad, 1)}, {pointLight({0.2f, -0.1f, 0.6f})});
          }},
         {"QuadCloseLight4",
          [] {
-             return baseScene({object("quad", 4)}, {pointLight({0.2f, -0.1f, 0.6f})});
+             return baseScene({object(Primitive::Quad, 4)}, {pointLight({0.2f, -0.1f, 0.6f})});
          }},
         {"QuadCloseLight16",
          [] {
-             return baseScene({object("quad", 16)}, {pointLight({0.2f, -0.1f, 0.6f})});
+             return baseScene({object(Primitive::Quad, 16)}, {pointLight({0.2f, -0.1f, 0.6f})});
          }},
         {"Sphere",
          [] {
-             return baseScene({object("sphere", 1)}, {pointLight({1, 2, 3})});
+             return baseScene({object(Primitive::Sphere, 1)}, {pointLight({1, 2, 3})});
          }},
         {"Icosphere",
          [] {
-             return baseScene({object("icosphere", 2)}, {pointLight({-1, 1, 2})});
+             return baseScene({object(Primitive::Icosphere, 2)}, {pointLight({-1, 1, 2})});
          }},
         {"NonUniformScale",
          [] {
              const glm::mat4 tg = glm::rotate(glm::scale(glm::mat4(1), {1.6f, 0.5f, 1.0f}),
                                               glm::radians(35.0f), glm::vec3(1, 1, 0));
-             return baseScene({object("torus", 1, tg)}, {pointLight({1, 1.5f, 2})});
+             return baseScene({object(Primitive::Torus, 1, tg)}, {pointLight({1, 1.5f, 2})});
          }},
         {"TwoLights",
          [] {
-             return baseScene({object("teapot", 1)}, {pointLight({2, 1, 2}, {1, 0.8f, 0.6f}),
-                                                      pointLight({-2, 0.5f, 1}, {0.3f, 0.5f, 1})});
+             return baseScene({object(Primitive::Teapot, 1)},
+                              {pointLight({2, 1, 2}, {1, 0.8f, 0.6f}),
+                               pointLight({-2, 0.5f, 1}, {0.3f, 0.5f, 1})});
          }},
         {"EightLights",
          [] {
@@ -105,19 +106,19 @@ const std::vector<Case>& cases() {
                  ls.push_back(
                      pointLight({2 * std::cos(a), 2 * std::sin(a), 1.5f}, glm::vec3(0.25f)));
              }
-             return baseScene({object("sphere", 1)}, ls);
+             return baseScene({object(Primitive::Sphere, 1)}, ls);
          }},
         {"EyeSpaceLight",
          [] {
-             Scene s =
-                 baseScene({object("cube", 1, glm::rotate(glm::mat4(1), 0.6f, glm::vec3(1, 2, 0)))},
-                           {pointLight({0.3f, 0.3f, 0})});
+             Scene s = baseScene(
+                 {object(Primitive::Cube, 1, glm::rotate(glm::mat4(1), 0.6f, glm::vec3(1, 2, 0)))},
+                 {pointLight({0.3f, 0.3f, 0})});
              s.lights[0].space = Space::Eye;
              return s;
          }},
         {"Orthographic",
          [] {
-             Scene s = baseScene({object("teapot", 1)}, {pointLight({1, 2, 2})});
+             Scene s = baseScene({object(Primitive::Teapot, 1)}, {pointLight({1, 2, 2})});
              s.camera.projection = Projection::Orthographic;
              s.camera.height = 2.4f;
              return s;
@@ -128,7 +129,7 @@ const std::vector<Case>& cases() {
              // plane and are clipped.
              const glm::mat4 tg = glm::scale(
                  glm::rotate(glm::mat4(1), glm::radians(-90.0f), glm::vec3(1, 0, 0)), glm::vec3(6));
-             Scene s = baseScene({object("quad", 3, tg)}, {pointLight({0, 0.4f, 0.5f})});
+             Scene s = baseScene({object(Primitive::Quad, 3, tg)}, {pointLight({0, 0.4f, 0.5f})});
              s.camera.eye = {0, 0.3f, 1.0f};
              s.camera.target = {0, 0, -1};
              s.camera.near = 0.2f;
@@ -137,7 +138,7 @@ const std::vector<Case>& cases() {
         {"ExtensionsTwoSidedBlinnFirstVertexDirectional",
          [] {
              Scene s = baseScene(
-                 {object("quad", 2,
+                 {object(Primitive::Quad, 2,
                          glm::rotate(glm::mat4(1), glm::radians(120.0f), glm::vec3(0, 1, 0)))},
                  {pointLight({0.5f, 0.5f, 1.0f}), pointLight({0, 0, 0})});
              s.lights[0].attenuation = {1, 0.3f, 0.2f};
@@ -153,11 +154,11 @@ const std::vector<Case>& cases() {
              // The extension: a quad turned away (culled whole) in front of a torus seen
              // from above (its far inner side culled).
              Scene s = baseScene(
-                 {object("quad", 2,
+                 {object(Primitive::Quad, 2,
                          glm::translate(glm::mat4(1), glm::vec3(-0.5f, 0.3f, 0.6f)) *
                              glm::rotate(glm::mat4(1), glm::radians(160.0f), glm::vec3(0, 1, 0)) *
                              glm::scale(glm::mat4(1), glm::vec3(0.4f))),
-                  object("torus", 0,
+                  object(Primitive::Torus, 0,
                          glm::rotate(glm::mat4(1), glm::radians(60.0f), glm::vec3(1, 0, 0)))},
                  {pointLight({0.5f, 0.8f, 1.5f})});
              s.cullBackFaces = true;

@@ -163,7 +163,7 @@ Scene quadScene(int size, int subdivisions, const glm::vec3& lightWorld) {
     s.lights.push_back(l);
     s.shading = Shading::Phong;
     Object o;
-    o.spec.primitive = "quad";
+    o.spec.primitive = Primitive::Quad;
     o.spec.subdivisions = subdivisions;
     o.mesh = makeQuad(subdivisions);
     Material m;

@@ -330,3 +330,29 @@ TEST(Teapot, RejectsOutOfRangeTessellation) {
     expectRejected([] { llum::makeTeapot(0); }, "tessellation");
     expectRejected([] { llum::makeTeapot(100000); }, "tessellation");
 }
+
+TEST(PrimitiveTable, NamesLimitsAndBuildersInOneTable) {
+    using namespace llum;
+    EXPECT_EQ(primitiveNames(), "quad, cube, sphere, icosphere, torus, teapot");
+    for (const PrimitiveInfo& info : primitives()) {
+        EXPECT_EQ(&primitiveInfo(info.primitive), &info);
+        EXPECT_EQ(findPrimitive(info.name), info.primitive);
+        for (const PrimitiveParameter& p : info.parameters) {
+            EXPECT_LE(p.min, p.defaultValue) << info.name << " " << p.name;
+            EXPECT_LE(p.defaultValue, p.max) << info.name << " " << p.name;
+            EXPECT_LE(p.sliderMax, p.max) << info.name << " " << p.name;
+            EXPECT_EQ(findParameter(info.primitive, p.name), &p);
+        }
+    }
+    EXPECT_FALSE(findPrimitive("cone").has_value());
+    EXPECT_EQ(findParameter(Primitive::Cube, "subdivisions"), nullptr);
+    // The icosphere's levels default to 2; the rest to PrimitiveShape's defaults.
+    EXPECT_EQ(findParameter(Primitive::Icosphere, "subdivisions")->defaultValue, 2);
+    EXPECT_EQ(findParameter(Primitive::Quad, "subdivisions")->max, 1024);
+    // The builders are the make* functions.
+    PrimitiveShape shape;
+    shape.slices = 7;
+    shape.stacks = 3;
+    EXPECT_EQ(makePrimitive(Primitive::Sphere, shape).positions, makeSphere(7, 3).positions);
+    EXPECT_EQ(makePrimitive(Primitive::Cube, shape).indices, makeCube().indices);
+}

@@ -142,7 +142,7 @@ TEST(SceneParser, FullSceneParsesToItsValues) {
     ASSERT_EQ(s.objects.size(), 7u);
 
     const Object& floor = s.objects[0];
-    EXPECT_EQ(floor.spec.primitive, "quad");
+    EXPECT_EQ(floor.spec.primitive, Primitive::Quad);
     EXPECT_EQ(floor.spec.subdivisions, 3);
     EXPECT_EQ(floor.spec.normals, NormalsMode::Vertex);
     EXPECT_EQ(floor.spec.weighting, Weighting::Area);
@@ -160,7 +160,7 @@ TEST(SceneParser, FullSceneParsesToItsValues) {
     expectNear(apply(floor.transform, {0, 1, 0}), {0, 0, 1}); // rotate 90° about X
 
     const Object& tri = s.objects[1];
-    EXPECT_TRUE(tri.spec.primitive.empty());
+    EXPECT_FALSE(tri.spec.primitive.has_value());
     EXPECT_EQ(tri.spec.mesh, (testDir() / "tri_n.obj").lexically_normal());
     EXPECT_EQ(tri.spec.normals, NormalsMode::File);
     EXPECT_FALSE(tri.spec.material.has_value());
@@ -181,7 +181,7 @@ TEST(SceneParser, FullSceneParsesToItsValues) {
     EXPECT_FLOAT_EQ(torus.minorRadius, 0.25f);
     EXPECT_EQ(s.objects[4].spec.tessellation, 4);
     EXPECT_EQ(s.objects[5].spec.subdivisions, 1);
-    EXPECT_EQ(s.objects[6].spec.primitive, "cube");
+    EXPECT_EQ(s.objects[6].spec.primitive, Primitive::Cube);
 
     EXPECT_EQ(s.image.width, 320);
     EXPECT_EQ(s.image.height, 200);
@@ -641,9 +641,9 @@ TEST(Scene, DefaultSceneIsALitTeapotOnAFloor) {
     ASSERT_EQ(s.objects.size(), 2u);
     const Object& floor = s.objects[0];
     const Object& pot = s.objects[1];
-    EXPECT_EQ(floor.spec.primitive, "quad");
+    EXPECT_EQ(floor.spec.primitive, Primitive::Quad);
     EXPECT_EQ(floor.spec.subdivisions, 1);
-    EXPECT_EQ(pot.spec.primitive, "teapot");
+    EXPECT_EQ(pot.spec.primitive, Primitive::Teapot);
     for (const Object* o : {&floor, &pot}) {
         ASSERT_TRUE(o->spec.material.has_value());
         EXPECT_GT(o->spec.material->shininess, 0.0f);

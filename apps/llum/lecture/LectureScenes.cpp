@@ -15,7 +15,7 @@ std::filesystem::path realModel() {
 
 Object lectureSquare(int subdivisions) {
     Object quad;
-    quad.spec.primitive = "quad";
+    quad.spec.primitive = Primitive::Quad;
     quad.spec.subdivisions = subdivisions;
     quad.spec.material =
         Material{{0.3f, 0.2f, 0.1f}, {0.7f, 0.45f, 0.2f}, {0.8f, 0.8f, 0.8f}, 30.0f};
@@ -41,9 +41,8 @@ Scene squareUnderLight(float lightHeight, Shading shading, int subdivisions, int
 
 Scene objectScene(const std::string& what, Shading shading, NormalsMode normals, int size) {
     Object o;
-    if (what == "sphere" || what == "teapot" || what == "cube" || what == "torus" ||
-        what == "icosphere") {
-        o.spec.primitive = what;
+    if (const std::optional<Primitive> p = findPrimitive(what); p && what != "quad") {
+        o.spec.primitive = p;
         o.spec.slices = 16;
         o.spec.stacks = 8;
         o.spec.tessellation = 6;
