@@ -15,51 +15,6 @@ namespace llum::viewer {
 
 namespace {
 
-// Each command's accepted forms. Tokens: NUM a finite number, INT an integer, PATH any word,
-// a|b one of the words, anything else the word itself.
-const std::map<std::string, std::vector<std::string>, std::less<>>& grammar() {
-    static const std::map<std::string, std::vector<std::string>, std::less<>> g = {
-        {"shading", {"none|flat|gouraud|phong"}},
-        {"specular", {"phong|blinn"}},
-        {"provoking", {"first|last"}},
-        {"two-sided", {"on|off"}},
-        {"cull-back-faces", {"on|off"}},
-        {"projection", {"perspective|orthographic"}},
-        {"ambient", {"NUM NUM NUM"}},
-        {"background", {"NUM NUM NUM"}},
-        {"light",
-         {"add", "remove INT", "INT position NUM NUM NUM", "INT direction NUM NUM NUM",
-          "INT color NUM NUM NUM", "INT space world|eye", "INT attach on|off"}},
-        {"select", {"INT"}},
-        {"normals", {"vertex|face|file"}},
-        {"weighting", {"uniform|area|angle"}},
-        {"subdivisions", {"INT"}},
-        {"material", {"ka|kd|ks NUM NUM NUM", "n NUM"}},
-        {"camera",
-         {"orbit NUM NUM", "pan NUM NUM", "zoom NUM", "reset", "frame", "eye NUM NUM NUM",
-          "target NUM NUM NUM"}},
-        {"split", {"none|flat|gouraud|phong none|flat|gouraud|phong", "off"}},
-        {"heatmap", {"on|off"}},
-        {"wireframe", {"on|off"}},
-        {"vertex-normals", {"on|off"}},
-        {"face-normals", {"on|off"}},
-        {"light-markers", {"on|off"}},
-        {"help", {"on|off"}},
-        {"open", {"PATH"}},
-        {"save", {"PATH"}},
-        {"screenshot", {"PATH"}},
-        {"window-screenshot", {"PATH"}},
-        {"inspect", {"INT INT", "INT INT INT"}},
-        {"mouse", {"NUM NUM none|left|middle|shift-left"}},
-        {"scroll", {"NUM NUM NUM"}},
-        {"drop", {"PATH"}},
-        {"wait", {"INT"}},
-        {"benchmark", {"INT"}},
-        {"quit", {""}},
-    };
-    return g;
-}
-
 std::vector<std::string> split(const std::string& s) {
     std::istringstream in(s);
     std::vector<std::string> w;
@@ -153,13 +108,307 @@ std::string rangesOf(std::string_view parameter) {
     return text;
 }
 
+using Words = std::vector<std::string>;
+
+// The 3D area a line acts on, in pixels.
+struct ViewSize {
+    int width = 0, height = 0;
+};
+
+// A command: its accepted forms (tokens: NUM a finite number, INT an integer, PATH any word,
+// a|b one of the words, anything else the word itself), which are also its help text, and
+// what a line does. A handler only sees lines that match a form.
+struct Command {
+    std::vector<std::string> forms;
+    WindowAction (*handler)(const Words& w, ViewerState& s, ViewSize view);
+};
+
+bool on(const std::string& word) {
+    return word == "on";
+}
+
+WindowAction light(const Words& w, ViewerState& s, ViewSize) {
+    if (w[1] == "add") {
+        if (!s.addLight())
+            throw Error("light add: the scene has 8 lights already, the most there can be");
+        return {};
+    }
+    if (w[1] == "remove") {
+        s.removeLight(lightIndex(s, integer(w[2])));
+        return {};
+    }
+    Light& l = s.scene.lights[lightIndex(s, integer(w[1]))];
+    if (w[2] == "position") {
+        l.position = vec(w, 3);
+        l.directional = false;
+    } else if (w[2] == "direction") {
+        const glm::vec3 d = vec(w, 3);
+        if (glm::length(d) == 0.0f)
+            throw Error("a light's direction must not be the zero vector");
+        l.direction = glm::normalize(d);
+        l.directional = true;
+    } else if (w[2] == "color") {
+        l.color = colour(w, 3);
+    } else if (w[2] == "space") {
+        l.space = w[3] == "eye" ? Space::Eye : Space::World;
+    } else if (w[2] == "attach") {
+        s.attachLight(std::size_t(integer(w[1])), on(w[3]));
+    }
+    return {};
+}
+
+WindowAction selectObject(const Words& w, ViewerState& s, ViewSize) {
+    const int i = integer(w[1]);
+    if (i < 0 || std::size_t(i) >= s.scene.objects.size())
+        throw Error("select " + w[1] + ": the scene has " + std::to_string(s.scene.objects.size()) +
+                    " object(s), numbered from 0");
+    s.selectedObject = i;
+    return {};
+}
+
+WindowAction normals(const Words& w, ViewerState& s, ViewSize) {
+    Object& o = selected(s);
+    const NormalsMode m = w[1] == "face"   ? NormalsMode::Face
+                          : w[1] == "file" ? NormalsMode::File
+                                           : NormalsMode::Vertex;
+    if (m == NormalsMode::File && o.spec.primitive)
+        throw Error("a primitive has no file normals (use vertex or face)");
+    o.spec.normals = m;
+    s.markRebuild(std::size_t(s.selectedObject));
+    return {};
+}
+
+WindowAction weighting(const Words& w, ViewerState& s, ViewSize) {
+    selected(s).spec.weighting = w[1] == "area"    ? Weighting::Area
+                                 : w[1] == "angle" ? Weighting::Angle
+                                                   : Weighting::Uniform;
+    s.markRebuild(std::size_t(s.selectedObject));
+    return {};
+}
+
+WindowAction subdivisions(const Words& w, ViewerState& s, ViewSize) {
+    Object& o = selected(s);
+    const int n = integer(w[1]);
+    const PrimitiveParameter* p =
+        o.spec.primitive ? findParameter(*o.spec.primitive, "subdivisions") : nullptr;
+    if (p == nullptr || n < p->min || n > p->max)
+        throw Error("subdivisions apply to " + rangesOf("subdivisions"));
+    o.spec.*p->field = n;
+    s.markRebuild(std::size_t(s.selectedObject));
+    return {};
+}
+
+WindowAction material(const Words& w, ViewerState& s, ViewSize) {
+    Material m = selected(s).spec.material.value_or(Material::defaults());
+    if (w[1] == "n") {
+        m.shininess = num(w[2]);
+        if (m.shininess < 0)
+            throw Error("the shininess n is not negative");
+    } else {
+        (w[1] == "ka" ? m.ambient : w[1] == "kd" ? m.diffuse : m.specular) = colour(w, 2);
+    }
+    s.setMaterial(std::size_t(s.selectedObject), m);
+    return {};
+}
+
+WindowAction cameraMove(const Words& w, ViewerState& s, ViewSize view) {
+    Camera& cam = s.scene.camera;
+    if (w[1] == "orbit")
+        camera::orbit(cam, num(w[2]), num(w[3]));
+    else if (w[1] == "pan")
+        camera::pan(cam, num(w[2]) * float(view.height), num(w[3]) * float(view.height),
+                    view.height);
+    else if (w[1] == "zoom")
+        camera::zoom(cam, num(w[2]));
+    else if (w[1] == "reset")
+        cam = s.home;
+    else if (w[1] == "frame")
+        camera::frame(cam, s.scene);
+    else
+        (w[1] == "eye" ? cam.eye : cam.target) = vec(w, 2);
+    if (glm::length(cam.eye - cam.target) == 0.0f)
+        throw Error("the camera's eye and target are the same point");
+    return {};
+}
+
+WindowAction splitView(const Words& w, ViewerState& s, ViewSize) {
+    s.split.enabled = w[1] != "off";
+    if (s.split.enabled) {
+        s.split.left = parseShading(w[1]);
+        s.split.right = parseShading(w[2]);
+    }
+    return {};
+}
+
+// The pixel inspector, as a click at (x, y) of view v would: the text goes to stdout.
+WindowAction inspectPixel(const Words& w, ViewerState& s, ViewSize view) {
+    s.inspect(integer(w[1]), integer(w[2]), w.size() > 3 ? integer(w[3]) : 0, view.width,
+              view.height);
+    std::fwrite(s.inspection.data(), 1, s.inspection.size(), stdout);
+    std::fflush(stdout);
+    return {};
+}
+
+// The pointer as the window would report it: the mouse code cannot tell the two apart.
+WindowAction pointer(const Words& w, ViewerState&, ViewSize) {
+    WindowAction a{WindowAction::Mouse, "", 0};
+    a.x = num(w[1]);
+    a.y = num(w[2]);
+    if (w[0] == "mouse") {
+        a.left = w[3] == "left" || w[3] == "shift-left";
+        a.middle = w[3] == "middle";
+        a.shift = w[3] == "shift-left";
+    } else {
+        a.scroll = num(w[3]);
+    }
+    return a;
+}
+
+// The commands that hand the window a path, or a count of frames.
+template <WindowAction::Kind KIND> WindowAction withPath(const Words& w, ViewerState&, ViewSize) {
+    return {KIND, w[1], 0};
+}
+
+WindowAction waitFrames(const Words& w, ViewerState&, ViewSize) {
+    return {WindowAction::Wait, "", std::max(0, integer(w[1]))};
+}
+
+WindowAction timeFrames(const Words& w, ViewerState&, ViewSize) {
+    return {WindowAction::Benchmark, "", std::max(1, integer(w[1]))};
+}
+
+WindowAction quitWindow(const Words&, ViewerState&, ViewSize) {
+    return {WindowAction::Quit, "", 0};
+}
+
+const std::map<std::string, Command, std::less<>>& commands() {
+    static const std::map<std::string, Command, std::less<>> table = {
+        {"shading",
+         {{"none|flat|gouraud|phong"},
+          [](const Words& w, ViewerState& s, ViewSize) {
+              s.scene.shading = parseShading(w[1]);
+              return WindowAction{};
+          }}},
+        {"specular",
+         {{"phong|blinn"},
+          [](const Words& w, ViewerState& s, ViewSize) {
+              s.scene.specular = w[1] == "blinn" ? SpecularModel::Blinn : SpecularModel::Phong;
+              return WindowAction{};
+          }}},
+        {"provoking",
+         {{"first|last"},
+          [](const Words& w, ViewerState& s, ViewSize) {
+              s.scene.provokingVertex =
+                  w[1] == "first" ? ProvokingVertex::First : ProvokingVertex::Last;
+              return WindowAction{};
+          }}},
+        {"two-sided",
+         {{"on|off"},
+          [](const Words& w, ViewerState& s, ViewSize) {
+              s.scene.twoSided = on(w[1]);
+              return WindowAction{};
+          }}},
+        {"cull-back-faces",
+         {{"on|off"},
+          [](const Words& w, ViewerState& s, ViewSize) {
+              s.scene.cullBackFaces = on(w[1]);
+              return WindowAction{};
+          }}},
+        {"projection",
+         {{"perspective|orthographic"},
+          [](const Words& w, ViewerState& s, ViewSize) {
+              camera::setProjection(s.scene.camera, w[1] == "orthographic"
+                                                        ? Projection::Orthographic
+                                                        : Projection::Perspective);
+              return WindowAction{};
+          }}},
+        {"ambient",
+         {{"NUM NUM NUM"},
+          [](const Words& w, ViewerState& s, ViewSize) {
+              s.scene.ambient = colour(w, 1);
+              return WindowAction{};
+          }}},
+        {"background",
+         {{"NUM NUM NUM"},
+          [](const Words& w, ViewerState& s, ViewSize) {
+              const glm::vec3 b = colour(w, 1);
+              if (b.r > 1 || b.g > 1 || b.b > 1)
+                  throw Error("the background is a colour in [0, 1]");
+              s.scene.image.background = b;
+              return WindowAction{};
+          }}},
+        {"light",
+         {{"add", "remove INT", "INT position NUM NUM NUM", "INT direction NUM NUM NUM",
+           "INT color NUM NUM NUM", "INT space world|eye", "INT attach on|off"},
+          light}},
+        {"select", {{"INT"}, selectObject}},
+        {"normals", {{"vertex|face|file"}, normals}},
+        {"weighting", {{"uniform|area|angle"}, weighting}},
+        {"subdivisions", {{"INT"}, subdivisions}},
+        {"material", {{"ka|kd|ks NUM NUM NUM", "n NUM"}, material}},
+        {"camera",
+         {{"orbit NUM NUM", "pan NUM NUM", "zoom NUM", "reset", "frame", "eye NUM NUM NUM",
+           "target NUM NUM NUM"},
+          cameraMove}},
+        {"split", {{"none|flat|gouraud|phong none|flat|gouraud|phong", "off"}, splitView}},
+        {"heatmap",
+         {{"on|off"},
+          [](const Words& w, ViewerState& s, ViewSize) {
+              s.split.heatMap = on(w[1]);
+              return WindowAction{};
+          }}},
+        {"wireframe",
+         {{"on|off"},
+          [](const Words& w, ViewerState& s, ViewSize) {
+              s.overlays.wireframe = on(w[1]);
+              return WindowAction{};
+          }}},
+        {"vertex-normals",
+         {{"on|off"},
+          [](const Words& w, ViewerState& s, ViewSize) {
+              s.overlays.vertexNormals = on(w[1]);
+              return WindowAction{};
+          }}},
+        {"face-normals",
+         {{"on|off"},
+          [](const Words& w, ViewerState& s, ViewSize) {
+              s.overlays.faceNormals = on(w[1]);
+              return WindowAction{};
+          }}},
+        {"light-markers",
+         {{"on|off"},
+          [](const Words& w, ViewerState& s, ViewSize) {
+              s.overlays.lightMarkers = on(w[1]);
+              return WindowAction{};
+          }}},
+        {"help",
+         {{"on|off"},
+          [](const Words& w, ViewerState& s, ViewSize) {
+              s.help = on(w[1]);
+              return WindowAction{};
+          }}},
+        {"open", {{"PATH"}, withPath<WindowAction::Open>}},
+        {"save", {{"PATH"}, withPath<WindowAction::Save>}},
+        {"screenshot", {{"PATH"}, withPath<WindowAction::Screenshot>}},
+        {"window-screenshot", {{"PATH"}, withPath<WindowAction::WindowScreenshot>}},
+        {"inspect", {{"INT INT", "INT INT INT"}, inspectPixel}},
+        {"mouse", {{"NUM NUM none|left|middle|shift-left"}, pointer}},
+        {"scroll", {{"NUM NUM NUM"}, pointer}},
+        {"drop", {{"PATH"}, withPath<WindowAction::Drop>}},
+        {"wait", {{"INT"}, waitFrames}},
+        {"benchmark", {{"INT"}, timeFrames}},
+        {"quit", {{""}, quitWindow}},
+    };
+    return table;
+}
+
 } // namespace
 
 const std::vector<std::string>& scriptCommands() {
     static const std::vector<std::string> list = [] {
         std::vector<std::string> l;
-        for (const auto& [name, forms] : grammar())
-            for (const std::string& f : forms)
+        for (const auto& [name, command] : commands())
+            for (const std::string& f : command.forms)
                 l.push_back(f.empty() ? name : name + " " + f);
         return l;
     }();
@@ -179,16 +428,16 @@ Script Script::parse(std::string_view text, const std::string& sourceName) {
         ScriptLine l{n, split(line)};
         if (l.words.empty() || l.words[0][0] == '#')
             continue;
-        const auto it = grammar().find(l.words[0]);
-        if (it == grammar().end())
+        const auto it = commands().find(l.words[0]);
+        if (it == commands().end())
             throw ParseError(s.where(l) + "unknown command \"" + l.words[0] +
                              "\" (see docs/viewer.md for the script language)");
         bool ok = false;
-        for (const std::string& form : it->second)
+        for (const std::string& form : it->second.forms)
             ok = ok || matches(l.words, form);
         if (!ok) {
             std::string forms;
-            for (const std::string& f : it->second)
+            for (const std::string& f : it->second.forms)
                 forms += (forms.empty() ? "" : " | ") + l.words[0] + (f.empty() ? "" : " " + f);
             throw ParseError(s.where(l) + "malformed \"" + l.words[0] + "\" line (expected " +
                              forms + ")");
@@ -208,169 +457,9 @@ Script Script::load(const std::filesystem::path& path) {
 }
 
 WindowAction apply(const ScriptLine& line, ViewerState& s, int viewWidth, int viewHeight) {
-    const std::vector<std::string>& w = line.words;
-    const std::string& c = w[0];
-    Scene& scene = s.scene;
-    auto on = [&](std::size_t i) { return w[i] == "on"; };
-    (void)viewWidth;
-    if (c == "shading") {
-        scene.shading = parseShading(w[1]);
-    } else if (c == "specular") {
-        scene.specular = w[1] == "blinn" ? SpecularModel::Blinn : SpecularModel::Phong;
-    } else if (c == "provoking") {
-        scene.provokingVertex = w[1] == "first" ? ProvokingVertex::First : ProvokingVertex::Last;
-    } else if (c == "two-sided") {
-        scene.twoSided = on(1);
-    } else if (c == "cull-back-faces") {
-        scene.cullBackFaces = on(1);
-    } else if (c == "projection") {
-        camera::setProjection(scene.camera, w[1] == "orthographic" ? Projection::Orthographic
-                                                                   : Projection::Perspective);
-    } else if (c == "ambient") {
-        scene.ambient = colour(w, 1);
-    } else if (c == "background") {
-        const glm::vec3 b = colour(w, 1);
-        if (b.r > 1 || b.g > 1 || b.b > 1)
-            throw Error("the background is a colour in [0, 1]");
-        scene.image.background = b;
-    } else if (c == "light") {
-        if (w[1] == "add") {
-            if (!s.addLight())
-                throw Error("light add: the scene has 8 lights already, the most there can be");
-        } else if (w[1] == "remove") {
-            s.removeLight(lightIndex(s, integer(w[2])));
-        } else {
-            Light& l = scene.lights[lightIndex(s, integer(w[1]))];
-            if (w[2] == "position") {
-                l.position = vec(w, 3);
-                l.directional = false;
-            } else if (w[2] == "direction") {
-                const glm::vec3 d = vec(w, 3);
-                if (glm::length(d) == 0.0f)
-                    throw Error("a light's direction must not be the zero vector");
-                l.direction = glm::normalize(d);
-                l.directional = true;
-            } else if (w[2] == "color") {
-                l.color = colour(w, 3);
-            } else if (w[2] == "space") {
-                l.space = w[3] == "eye" ? Space::Eye : Space::World;
-            } else if (w[2] == "attach") {
-                s.attachLight(std::size_t(integer(w[1])), on(3));
-            }
-        }
-    } else if (c == "select") {
-        const int i = integer(w[1]);
-        if (i < 0 || std::size_t(i) >= scene.objects.size())
-            throw Error("select " + w[1] + ": the scene has " +
-                        std::to_string(scene.objects.size()) + " object(s), numbered from 0");
-        s.selectedObject = i;
-    } else if (c == "normals") {
-        Object& o = selected(s);
-        const NormalsMode m = w[1] == "face"   ? NormalsMode::Face
-                              : w[1] == "file" ? NormalsMode::File
-                                               : NormalsMode::Vertex;
-        if (m == NormalsMode::File && o.spec.primitive)
-            throw Error("a primitive has no file normals (use vertex or face)");
-        o.spec.normals = m;
-        s.markRebuild(std::size_t(s.selectedObject));
-    } else if (c == "weighting") {
-        Object& o = selected(s);
-        o.spec.weighting = w[1] == "area"    ? Weighting::Area
-                           : w[1] == "angle" ? Weighting::Angle
-                                             : Weighting::Uniform;
-        s.markRebuild(std::size_t(s.selectedObject));
-    } else if (c == "subdivisions") {
-        Object& o = selected(s);
-        const int n = integer(w[1]);
-        const PrimitiveParameter* p =
-            o.spec.primitive ? findParameter(*o.spec.primitive, "subdivisions") : nullptr;
-        if (p == nullptr || n < p->min || n > p->max)
-            throw Error("subdivisions apply to " + rangesOf("subdivisions"));
-        o.spec.*p->field = n;
-        s.markRebuild(std::size_t(s.selectedObject));
-    } else if (c == "material") {
-        Object& o = selected(s);
-        Material m = o.spec.material.value_or(Material::defaults());
-        if (w[1] == "n") {
-            m.shininess = num(w[2]);
-            if (m.shininess < 0)
-                throw Error("the shininess n is not negative");
-        } else {
-            (w[1] == "ka" ? m.ambient : w[1] == "kd" ? m.diffuse : m.specular) = colour(w, 2);
-        }
-        s.setMaterial(std::size_t(s.selectedObject), m);
-    } else if (c == "camera") {
-        Camera& cam = scene.camera;
-        if (w[1] == "orbit")
-            camera::orbit(cam, num(w[2]), num(w[3]));
-        else if (w[1] == "pan")
-            camera::pan(cam, num(w[2]) * float(viewHeight), num(w[3]) * float(viewHeight),
-                        viewHeight);
-        else if (w[1] == "zoom")
-            camera::zoom(cam, num(w[2]));
-        else if (w[1] == "reset")
-            cam = s.home;
-        else if (w[1] == "frame")
-            camera::frame(cam, scene);
-        else
-            (w[1] == "eye" ? cam.eye : cam.target) = vec(w, 2);
-        if (glm::length(cam.eye - cam.target) == 0.0f)
-            throw Error("the camera's eye and target are the same point");
-    } else if (c == "split") {
-        s.split.enabled = w[1] != "off";
-        if (s.split.enabled) {
-            s.split.left = parseShading(w[1]);
-            s.split.right = parseShading(w[2]);
-        }
-    } else if (c == "heatmap") {
-        s.split.heatMap = on(1);
-    } else if (c == "wireframe") {
-        s.overlays.wireframe = on(1);
-    } else if (c == "vertex-normals") {
-        s.overlays.vertexNormals = on(1);
-    } else if (c == "face-normals") {
-        s.overlays.faceNormals = on(1);
-    } else if (c == "light-markers") {
-        s.overlays.lightMarkers = on(1);
-    } else if (c == "help") {
-        s.help = on(1);
-    } else if (c == "open") {
-        return {WindowAction::Open, w[1], 0};
-    } else if (c == "save") {
-        return {WindowAction::Save, w[1], 0};
-    } else if (c == "inspect") {
-        // The pixel inspector, as a click at (x, y) of view v would: the text goes to stdout.
-        s.inspect(integer(w[1]), integer(w[2]), w.size() > 3 ? integer(w[3]) : 0, viewWidth,
-                  viewHeight);
-        std::fwrite(s.inspection.data(), 1, s.inspection.size(), stdout);
-        std::fflush(stdout);
-    } else if (c == "mouse" || c == "scroll") {
-        // The pointer as the window would report it: the mouse code cannot tell the two apart.
-        WindowAction a{WindowAction::Mouse, "", 0};
-        a.x = num(w[1]);
-        a.y = num(w[2]);
-        if (c == "mouse") {
-            a.left = w[3] == "left" || w[3] == "shift-left";
-            a.middle = w[3] == "middle";
-            a.shift = w[3] == "shift-left";
-        } else {
-            a.scroll = num(w[3]);
-        }
-        return a;
-    } else if (c == "drop") {
-        return {WindowAction::Drop, w[1], 0};
-    } else if (c == "screenshot") {
-        return {WindowAction::Screenshot, w[1], 0};
-    } else if (c == "window-screenshot") {
-        return {WindowAction::WindowScreenshot, w[1], 0};
-    } else if (c == "wait") {
-        return {WindowAction::Wait, "", std::max(0, integer(w[1]))};
-    } else if (c == "benchmark") {
-        return {WindowAction::Benchmark, "", std::max(1, integer(w[1]))};
-    } else if (c == "quit") {
-        return {WindowAction::Quit, "", 0};
-    }
-    return {};
+    const auto it = commands().find(line.words.at(0));
+    return it == commands().end() ? WindowAction{}
+                                  : it->second.handler(line.words, s, {viewWidth, viewHeight});
 }
 
 } // namespace llum::viewer

@@ -262,10 +262,8 @@ void handleKey(int key, ViewerState& s, bool& quit, std::string& screenshot) {
     }
 }
 
-} // namespace
-
-int runViewer(const ViewerOptions& options) {
-    // Everything that can be checked is checked before a window opens.
+// Everything that can be checked is checked before a window opens.
+Script loadScript(const ViewerOptions& options) {
     Script script;
     if (options.script)
         script = Script::load(*options.script);
@@ -273,26 +271,23 @@ int runViewer(const ViewerOptions& options) {
         script.append({0, {"benchmark", std::to_string(options.benchmarkFrames)}});
         script.append({0, {"quit"}});
     }
-    ViewerState state;
-    state.setScene(options.input ? loadInput(*options.input) : defaultScene(),
-                   options.input.value_or(""));
-    const bool fixed = options.width && options.height;
-    int viewWidth = options.width.value_or(1280), viewHeight = options.height.value_or(720);
+    return script;
+}
 
-    Glfw glfw;
+using Window = std::unique_ptr<GLFWwindow, void (*)(GLFWwindow*)>;
+
+// An OpenGL 3.3 core window whose callbacks collect into `ev`, its context current.
+Window openWindow(int width, int height, bool resizable, const std::string& title, Events& ev,
+                  bool vsync) {
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-    glfwWindowHint(GLFW_RESIZABLE, fixed ? GLFW_FALSE : GLFW_TRUE);
-    const std::string title =
-        "llum view" + (state.source.empty() ? std::string() : " - " + state.source.string());
-    GLFWwindow* window =
-        glfwCreateWindow(viewWidth + PANEL_WIDTH, viewHeight, title.c_str(), nullptr, nullptr);
+    glfwWindowHint(GLFW_RESIZABLE, resizable ? GLFW_TRUE : GLFW_FALSE);
+    GLFWwindow* window = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
     if (window == nullptr)
         throw GlError("cannot open an OpenGL 3.3 core window (" + glfwMessage + ")");
-    std::unique_ptr<GLFWwindow, void (*)(GLFWwindow*)> owner(window, glfwDestroyWindow);
-    Events ev;
+    Window owner(window, glfwDestroyWindow);
     glfwSetWindowUserPointer(window, &ev);
     glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int) {
         if (action == GLFW_PRESS)
@@ -304,167 +299,248 @@ int runViewer(const ViewerOptions& options) {
             events(w).drops.emplace_back(paths[i]);
     });
     glfwMakeContextCurrent(window);
-    const bool scripted = !script.lines().empty();
-    glfwSwapInterval(scripted ? 0 : 1);
+    glfwSwapInterval(vsync ? 1 : 0);
+    return owner;
+}
 
-    ViewRenderer views;
-    ImGuiContext imgui(window);
-    Panel panel;
-    Mouse mouse;
-    std::optional<Pointer> scriptedPointer;
+// A script run one line a frame, except while it waits or times frames.
+struct ScriptRun {
+    Script script;
     std::size_t next = 0;
     int waitFrames = 0, benchFrames = 0, benchTotal = 0;
-    Clock::time_point benchStart, fpsStart = Clock::now();
-    int fpsFrames = 0;
-    float fps = 0.0f;
+    Clock::time_point benchStart;
+    std::optional<Pointer> pointer; // from its first `mouse` line on, replaces the window's
+
+    bool scripted() const { return !script.lines().empty(); }
+};
+
+// What one frame must do beside drawing, and the script line that asked for it.
+struct FrameWork {
+    PanelRequests requests;
+    std::string windowShot;
+    const ScriptLine* line = nullptr;
     bool quit = false;
 
-    while (!quit && !glfwWindowShouldClose(window)) {
+    // An error of this frame: a script line's names the line.
+    Error fromLine(const ScriptRun& run, const Error& e) const {
+        return Error((line ? run.script.where(*line) : std::string()) + e.what());
+    }
+};
+
+// Runs the script's next line, if its turn has come, and takes what it asks of the window.
+void runScriptLine(ScriptRun& run, ViewerState& state, Events& ev, FrameWork& frame, int viewWidth,
+                   int viewHeight) {
+    if (run.waitFrames > 0) {
+        --run.waitFrames;
+        return;
+    }
+    if (run.benchFrames != 0 || run.next >= run.script.lines().size())
+        return;
+    frame.line = &run.script.lines()[run.next++];
+    try {
+        const WindowAction a = apply(*frame.line, state, viewWidth, viewHeight);
+        switch (a.kind) {
+        case WindowAction::Open:
+            frame.requests.open = a.path;
+            break;
+        case WindowAction::Save:
+            frame.requests.save = a.path;
+            break;
+        case WindowAction::Screenshot:
+            frame.requests.screenshot = a.path;
+            break;
+        case WindowAction::WindowScreenshot:
+            frame.windowShot = a.path;
+            break;
+        case WindowAction::Wait:
+            run.waitFrames = a.frames;
+            break;
+        case WindowAction::Benchmark:
+            run.benchFrames = run.benchTotal = a.frames;
+            run.benchStart = Clock::now();
+            break;
+        case WindowAction::Quit:
+            frame.quit = true;
+            break;
+        case WindowAction::Mouse:
+            run.pointer = Pointer{{a.x, a.y}, a.left, a.middle, a.shift, a.scroll};
+            break;
+        case WindowAction::Drop:
+            ev.drops.push_back(a.path); // as a file dropped on the window
+            break;
+        case WindowAction::None:
+            break;
+        }
+    } catch (const Error& e) {
+        throw frame.fromLine(run, e);
+    }
+}
+
+// Keys and the mouse (the window's, or the script's pointer) change the state.
+void handleInput(GLFWwindow* window, Events& ev, ScriptRun& run, Mouse& mouse, ViewerState& state,
+                 FrameWork& frame, int viewWidth, int viewHeight) {
+    if (!ImGui::GetIO().WantCaptureKeyboard)
+        for (int key : std::exchange(ev.keys, {}))
+            handleKey(key, state, frame.quit, frame.requests.screenshot);
+    ev.keys.clear();
+    Pointer pointer = windowPointer(window);
+    if (run.pointer) {
+        pointer = *run.pointer;
+        run.pointer->scroll = 0.0; // a scroll happens once
+    }
+    mouse.update(pointer, state, viewWidth, viewHeight);
+}
+
+// Frames per second and triangles in the view's top-left corner.
+void drawCorner(const ViewerState& state, float fps) {
+    char corner[96];
+    if (fps > 0.0f)
+        std::snprintf(corner, sizeof corner, "%.1f fps  %zu triangles  %s", fps, state.triangles(),
+                      toString(state.scene.shading));
+    else // nothing measured in the first half second
+        std::snprintf(corner, sizeof corner, "%zu triangles  %s", state.triangles(),
+                      toString(state.scene.shading));
+    ImGui::GetForegroundDrawList()->AddText(ImVec2(8, 6), IM_COL32(255, 255, 255, 230), corner);
+}
+
+// Opens and saves files as asked and brings the GPU's copy of the scene up to date. Errors go
+// to the panel interactively, and end a script run.
+void syncScene(ViewerState& state, ViewRenderer& views, const FrameWork& frame,
+               const ScriptRun& run) {
+    try {
+        if (!frame.requests.open.empty()) {
+            state.setScene(loadInput(frame.requests.open), frame.requests.open);
+            state.status = "opened " + frame.requests.open;
+        }
+        if (!frame.requests.save.empty()) {
+            writeScene(state.scene, frame.requests.save);
+            state.status = "saved " + frame.requests.save;
+        }
+        views.sync(state);
+    } catch (const Error& e) {
+        if (frame.line != nullptr || run.scripted())
+            throw frame.fromLine(run, e);
+        state.status = e.what();
+        state.dirty.assign(state.scene.objects.size(), 0);
+    }
+}
+
+// The views, the screenshot asked for, the panel over them and the window's screenshot.
+void drawWindow(ViewerState& state, ViewRenderer& views, const FrameWork& frame,
+                const ScriptRun& run, int fbw, int fbh, int viewWidth, int viewHeight) {
+    const glm::vec3 bg = state.scene.image.background;
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, fbw, fbh);
+    glClearColor(bg.r, bg.g, bg.b, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    const std::string& shot = frame.requests.screenshot;
+    views.draw(state, viewWidth, viewHeight, !shot.empty());
+    if (!shot.empty()) {
+        try {
+            writePng(views.image(), shot);
+            state.status = "wrote " + shot;
+        } catch (const Error& e) {
+            if (frame.line != nullptr)
+                throw frame.fromLine(run, e);
+            state.status = e.what();
+        }
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, fbw, fbh);
+    ImGui::Render();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    if (!frame.windowShot.empty()) {
+        try {
+            writePng(readWindow(fbw, fbh), frame.windowShot);
+        } catch (const Error& e) {
+            throw frame.fromLine(run, e);
+        }
+    }
+}
+
+// Frames per second over each half second.
+struct FrameRate {
+    Clock::time_point start = Clock::now();
+    int frames = 0;
+    float fps = 0.0f;
+
+    void count() {
+        ++frames;
+        const double since = std::chrono::duration<double>(Clock::now() - start).count();
+        if (since >= 0.5) {
+            fps = float(frames / since);
+            frames = 0;
+            start = Clock::now();
+        }
+    }
+};
+
+// After a script's `benchmark N` line's N frames: their time, on stdout.
+void countBenchmarkFrame(ScriptRun& run, const ViewerState& state, int viewWidth, int viewHeight) {
+    if (run.benchFrames == 0 || --run.benchFrames != 0)
+        return;
+    glFinish();
+    const double s = std::chrono::duration<double>(Clock::now() - run.benchStart).count();
+    std::printf("llum view: %d frames of %dx%d (%s, %zu triangles) in %.3f s: %.1f fps "
+                "(%.2f ms per frame)\n",
+                run.benchTotal, viewWidth, viewHeight, toString(state.scene.shading),
+                state.triangles(), s, run.benchTotal / s, 1000.0 * s / run.benchTotal);
+    std::fflush(stdout);
+}
+
+} // namespace
+
+int runViewer(const ViewerOptions& options) {
+    ScriptRun run{loadScript(options)};
+    ViewerState state;
+    state.setScene(options.input ? loadInput(*options.input) : defaultScene(),
+                   options.input.value_or(""));
+    const bool fixed = options.width && options.height;
+    int viewWidth = options.width.value_or(1280), viewHeight = options.height.value_or(720);
+
+    Glfw glfw;
+    const std::string title =
+        "llum view" + (state.source.empty() ? std::string() : " - " + state.source.string());
+    Events ev;
+    const Window window =
+        openWindow(viewWidth + PANEL_WIDTH, viewHeight, !fixed, title, ev, !run.scripted());
+    ViewRenderer views;
+    ImGuiContext imgui(window.get());
+    Panel panel;
+    Mouse mouse;
+    FrameRate rate;
+    bool quit = false;
+
+    while (!quit && !glfwWindowShouldClose(window.get())) {
         glfwPollEvents();
         int fbw = 0, fbh = 0;
-        glfwGetFramebufferSize(window, &fbw, &fbh);
+        glfwGetFramebufferSize(window.get(), &fbw, &fbh);
         if (!fixed) {
             viewWidth = std::max(1, fbw - PANEL_WIDTH);
             viewHeight = std::max(1, fbh);
         }
-        PanelRequests requests;
-        std::string windowShot;
-        const ScriptLine* line = nullptr;
-        if (waitFrames > 0) {
-            --waitFrames;
-        } else if (benchFrames == 0 && next < script.lines().size()) {
-            line = &script.lines()[next++];
-            try {
-                const WindowAction a = apply(*line, state, viewWidth, viewHeight);
-                switch (a.kind) {
-                case WindowAction::Open:
-                    requests.open = a.path;
-                    break;
-                case WindowAction::Save:
-                    requests.save = a.path;
-                    break;
-                case WindowAction::Screenshot:
-                    requests.screenshot = a.path;
-                    break;
-                case WindowAction::WindowScreenshot:
-                    windowShot = a.path;
-                    break;
-                case WindowAction::Wait:
-                    waitFrames = a.frames;
-                    break;
-                case WindowAction::Benchmark:
-                    benchFrames = benchTotal = a.frames;
-                    benchStart = Clock::now();
-                    break;
-                case WindowAction::Quit:
-                    quit = true;
-                    break;
-                case WindowAction::Mouse:
-                    // From here on the script's pointer replaces the window's.
-                    scriptedPointer = Pointer{{a.x, a.y}, a.left, a.middle, a.shift, a.scroll};
-                    break;
-                case WindowAction::Drop:
-                    ev.drops.push_back(a.path); // as a file dropped on the window
-                    break;
-                case WindowAction::None:
-                    break;
-                }
-            } catch (const Error& e) {
-                throw Error(script.where(*line) + e.what());
-            }
-        }
+        FrameWork frame;
+        runScriptLine(run, state, ev, frame, viewWidth, viewHeight);
         for (const std::string& path : std::exchange(ev.drops, {}))
-            requests.open = path;
+            frame.requests.open = path;
 
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
-        if (!ImGui::GetIO().WantCaptureKeyboard)
-            for (int key : std::exchange(ev.keys, {}))
-                handleKey(key, state, quit, requests.screenshot);
-        ev.keys.clear();
-        Pointer pointer = windowPointer(window);
-        if (scriptedPointer) {
-            pointer = *scriptedPointer;
-            scriptedPointer->scroll = 0.0; // a scroll happens once
-        }
-        mouse.update(pointer, state, viewWidth, viewHeight);
-        PanelStats stats{fps, viewWidth, viewHeight, views.heatMapMax(), views.deviceName()};
-        panel.draw(state, requests, stats, viewWidth, std::max(fbh, 1));
+        handleInput(window.get(), ev, run, mouse, state, frame, viewWidth, viewHeight);
+        const PanelStats stats{rate.fps, viewWidth, viewHeight, views.heatMapMax(),
+                               views.deviceName()};
+        panel.draw(state, frame.requests, stats, viewWidth, std::max(fbh, 1));
         if (state.help)
             drawHelp(viewWidth, viewHeight);
-        char corner[96];
-        if (fps > 0.0f)
-            std::snprintf(corner, sizeof corner, "%.1f fps  %zu triangles  %s", fps,
-                          state.triangles(), toString(state.scene.shading));
-        else // nothing measured in the first half second
-            std::snprintf(corner, sizeof corner, "%zu triangles  %s", state.triangles(),
-                          toString(state.scene.shading));
-        ImGui::GetForegroundDrawList()->AddText(ImVec2(8, 6), IM_COL32(255, 255, 255, 230), corner);
+        drawCorner(state, rate.fps);
 
-        // Files: errors go to the panel interactively, and end a script run.
-        try {
-            if (!requests.open.empty()) {
-                state.setScene(loadInput(requests.open), requests.open);
-                state.status = "opened " + requests.open;
-            }
-            if (!requests.save.empty()) {
-                writeScene(state.scene, requests.save);
-                state.status = "saved " + requests.save;
-            }
-            views.sync(state);
-        } catch (const Error& e) {
-            if (line != nullptr || scripted)
-                throw Error((line ? script.where(*line) : std::string()) + e.what());
-            state.status = e.what();
-            state.dirty.assign(state.scene.objects.size(), 0);
-        }
-
-        const glm::vec3 bg = state.scene.image.background;
-        glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        glViewport(0, 0, fbw, fbh);
-        glClearColor(bg.r, bg.g, bg.b, 1.0f);
-        glClear(GL_COLOR_BUFFER_BIT);
-        views.draw(state, viewWidth, viewHeight, !requests.screenshot.empty());
-        if (!requests.screenshot.empty()) {
-            try {
-                writePng(views.image(), requests.screenshot);
-                state.status = "wrote " + requests.screenshot;
-            } catch (const Error& e) {
-                if (line != nullptr)
-                    throw Error(script.where(*line) + e.what());
-                state.status = e.what();
-            }
-        }
-        glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        glViewport(0, 0, fbw, fbh);
-        ImGui::Render();
-        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-        if (!windowShot.empty()) {
-            try {
-                writePng(readWindow(fbw, fbh), windowShot);
-            } catch (const Error& e) {
-                throw Error(script.where(*line) + e.what());
-            }
-        }
-        glfwSwapBuffers(window);
-
-        ++fpsFrames;
-        const double since = std::chrono::duration<double>(Clock::now() - fpsStart).count();
-        if (since >= 0.5) {
-            fps = float(fpsFrames / since);
-            fpsFrames = 0;
-            fpsStart = Clock::now();
-        }
-        if (benchFrames > 0 && --benchFrames == 0) {
-            glFinish();
-            const double s = std::chrono::duration<double>(Clock::now() - benchStart).count();
-            std::printf("llum view: %d frames of %dx%d (%s, %zu triangles) in %.3f s: %.1f fps "
-                        "(%.2f ms per frame)\n",
-                        benchTotal, viewWidth, viewHeight, toString(state.scene.shading),
-                        state.triangles(), s, benchTotal / s, 1000.0 * s / benchTotal);
-            std::fflush(stdout);
-        }
+        syncScene(state, views, frame, run);
+        drawWindow(state, views, frame, run, fbw, fbh, viewWidth, viewHeight);
+        glfwSwapBuffers(window.get());
+        rate.count();
+        countBenchmarkFrame(run, state, viewWidth, viewHeight);
+        quit = frame.quit;
     }
     return 0;
 }
