@@ -35,7 +35,7 @@ void addExplainCommand(CLI::App& app, Action& run) {
             char end = 0;
             if (std::sscanf(args->pixel.c_str(), "%d,%d%c", &x, &y, &end) != 2)
                 throw UsageError("--pixel takes X,Y (two integers), got \"" + args->pixel + "\"");
-            Scene scene = loadInput(args->input);
+            Scene scene = readInput(args->input);
             args->image.apply(scene);
             PixelExplanation e = explainPixel(scene, x, y);
 #ifdef LLUM_HAS_GL

@@ -63,7 +63,7 @@ int CompareOptions::run(const Image& actual, const Image& reference,
                 c.maxDiff, c.meanDiff, c.pixelsOver, c.fractionOver, maxDiff, maxFraction,
                 what.c_str(), pass ? "pass" : "FAIL");
     if (!diff.empty())
-        writeImage(c.heatMap, diff);
+        writeImage(legend ? withHeatMapLegend(c.heatMap, maxDiff) : c.heatMap, diff);
     return pass ? 0 : 1;
 }
 
@@ -86,8 +86,8 @@ LoadOptions LoadArgs::options() const {
     return o;
 }
 
-Scene loadInput(const std::string& path, const LoadOptions& options, Progress* progress) {
-    Scene scene = isSceneFile(path) ? loadScene(path, options) : sceneForModel(path, options);
+Scene readInput(const std::string& path, const LoadOptions& options, Progress* progress) {
+    Scene scene = loadInput(path, options);
     if (progress != nullptr && !scene.notes.empty())
         progress->clear();
     for (const std::string& note : scene.notes)

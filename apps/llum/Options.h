@@ -26,6 +26,7 @@ struct CompareOptions {
     int maxDiff = 2;            ///< per-channel threshold, 0..255
     double maxFraction = 0.001; ///< fraction of pixels allowed over it
     std::string diff;           ///< heat map to write; empty: none
+    bool legend = false;        ///< the heat map with its legend below it (`llum compare`)
 
     void add(CLI::App& cmd);
     /// Compares, prints the figures on stdout, writes the heat map if asked; returns the exit
@@ -44,9 +45,9 @@ struct LoadArgs {
 
 class Progress;
 
-/// Loads a scene file, or frames a model alone (SPEC §4); prints the scene's notes on stderr
-/// (`llum: note: ...`), clearing `progress`'s line first.
-Scene loadInput(const std::string& path, const LoadOptions& options = {},
+/// The library's loadInput (a scene file, or a model alone framed: SPEC §4), then the scene's
+/// notes on stderr (`llum: note: ...`), clearing `progress`'s line first.
+Scene readInput(const std::string& path, const LoadOptions& options = {},
                 Progress* progress = nullptr);
 
 } // namespace llum::cli

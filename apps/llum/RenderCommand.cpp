@@ -69,7 +69,7 @@ void addRenderCommand(CLI::App& app, Action& run) {
                 throw UsageError("--interpolation affine needs --backend cpu (OpenGL always "
                                  "interpolates with perspective correction)");
             if (args->backend == "cpu") {
-                Scene scene = loadInput(args->input, args->load.options(), &progress);
+                Scene scene = readInput(args->input, args->load.options(), &progress);
                 args->image.apply(scene);
                 progress.stage("drawing (cpu)");
                 RenderOptions options;
@@ -81,7 +81,7 @@ void addRenderCommand(CLI::App& app, Action& run) {
                 // Reading the model and starting OpenGL (loading the driver) take about as
                 // long as each other: do both at once.
                 auto loading = std::async(std::launch::async, [args, &progress] {
-                    Scene scene = loadInput(args->input, args->load.options(), &progress);
+                    Scene scene = readInput(args->input, args->load.options(), &progress);
                     args->image.apply(scene);
                     return scene;
                 });

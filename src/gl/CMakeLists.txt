@@ -27,6 +27,7 @@ llum_add_layer(llum_gl
   RenderTarget.cpp
   GlRenderer.cpp
   GlViewLayer.cpp
+  ShaderSources.cpp
   Overlays.cpp
   ${LLUM_SHADER_CPP}
 )

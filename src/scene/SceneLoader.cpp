@@ -12,12 +12,17 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <vector>
 
 namespace llum {
+
+Scene loadInput(const std::filesystem::path& path, const LoadOptions& options) {
+    return isSceneFile(path) ? loadScene(path, options) : sceneForModel(path, options);
+}
 
 bool isSceneFile(const std::filesystem::path& path) {
     std::string ext = path.extension().string();
@@ -28,65 +33,27 @@ bool isSceneFile(const std::filesystem::path& path) {
 
 namespace {
 
-Mesh makePrimitive(const ObjectSpec& spec) {
-    const std::string& p = spec.primitive;
-    if (p == "quad")
-        return makeQuad(spec.subdivisions);
-    if (p == "cube")
-        return makeCube();
-    if (p == "sphere")
-        return makeSphere(spec.slices, spec.stacks);
-    if (p == "icosphere")
-        return makeIcosphere(spec.subdivisions);
-    if (p == "torus")
-        return makeTorus(spec.majorRadius, spec.minorRadius, spec.rings, spec.sides);
-    if (p == "teapot")
-        return makeTeapot(spec.tessellation);
-    throw ParseError("unknown primitive \"" + p +
-                     "\" (valid: quad, cube, sphere, icosphere, torus, teapot)");
-}
-
-struct Sphere {
-    glm::vec3 centre{0.0f};
-    float radius = 0.0f;
-};
-
-// The centre of the bounding box and the farthest vertex from it: not the smallest sphere,
-// but a tight enough one for framing, and stable.
-Sphere boundingSphere(const Mesh& mesh, const glm::mat4& tg) {
-    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
-    for (const glm::vec3& p : mesh.positions) {
-        const glm::vec3 q = glm::vec3(tg * glm::vec4(p, 1.0f));
-        lo = glm::min(lo, q);
-        hi = glm::max(hi, q);
-    }
-    Sphere s;
-    s.centre = 0.5f * lo + 0.5f * hi; // (lo + hi) / 2 would overflow near FLT_MAX
-    // In double: the squared distances of a 1e30-sized model overflow a float.
-    double r2 = 0.0;
-    const glm::dvec3 c(s.centre);
-    for (const glm::vec3& p : mesh.positions) {
-        const glm::dvec3 d = glm::dvec3(glm::vec3(tg * glm::vec4(p, 1.0f))) - c;
-        r2 = std::max(r2, glm::dot(d, d));
-    }
-    s.radius = float(std::sqrt(r2));
-    return s;
-}
-
-Object makeObject(ObjectSpec spec, const glm::mat4& tg) {
+Object makeObject(ObjectSpec spec, const glm::mat4& tg, BuildTimes* times = nullptr) {
     Object o;
     o.spec = std::move(spec);
     o.transform = tg;
-    buildObject(o);
+    buildObject(o, times);
     return o;
 }
 
 } // namespace
 
-void buildObject(Object& object) {
+void buildObject(Object& object, BuildTimes* times) {
+    using Clock = std::chrono::steady_clock;
+    const auto msSince = [](Clock::time_point t0) {
+        return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    };
+    auto t0 = Clock::now();
     const ObjectSpec& spec = object.spec;
-    const bool isMesh = spec.primitive.empty();
-    const std::string where = isMesh ? spec.mesh.string() : "primitive " + spec.primitive;
+    const bool isMesh = !spec.primitive;
+    const std::string where = isMesh
+                                  ? spec.mesh.string()
+                                  : "primitive " + std::string(primitiveInfo(*spec.primitive).name);
     Mesh mesh;
     bool fileNormals = false;
     if (isMesh) {
@@ -95,7 +62,11 @@ void buildObject(Object& object) {
         fileNormals = model.hasFileNormals && !mesh.normals.empty();
         object.notes = std::move(model.notes);
     } else {
-        mesh = makePrimitive(spec);
+        mesh = makePrimitive(*spec.primitive, spec);
+    }
+    if (times) {
+        times->loadMs = msSince(t0);
+        t0 = Clock::now();
     }
     if (spec.material)
         mesh.setMaterial(*spec.material);
@@ -115,6 +86,8 @@ void buildObject(Object& object) {
                              " (use \"vertex\" or \"face\")");
         break;
     }
+    if (times)
+        times->normalsMs = msSince(t0);
     mesh.validate(where);
     // A model file's triangle order can defeat the post-transform vertex cache (glmark2's
     // bunny: 130k vertex shader runs for 35k vertices on llvmpipe; 45k once reordered).
@@ -130,7 +103,7 @@ void buildObject(Object& object) {
 
 std::optional<std::string> insideOutFinding(const Object& object, const Camera& camera,
                                             const ImageSettings& image) {
-    if (!object.spec.primitive.empty())
+    if (object.spec.primitive)
         return std::nullopt;
     // File normals that point against the winding already say where out is (the lighting
     // uses them); ones that follow it (Assimp's 3DS reader makes them from the faces) are
@@ -170,7 +143,7 @@ Scene defaultScene() {
     scene.lights.push_back(light);
 
     ObjectSpec teapot;
-    teapot.primitive = "teapot";
+    teapot.primitive = Primitive::Teapot;
     teapot.material =
         Material{{0.8f, 0.35f, 0.15f}, {0.8f, 0.35f, 0.15f}, {0.9f, 0.9f, 0.9f}, 64.0f};
     Object pot = makeObject(teapot, glm::mat4(1.0f));
@@ -184,7 +157,7 @@ Scene defaultScene() {
     }
 
     ObjectSpec floor;
-    floor.primitive = "quad";
+    floor.primitive = Primitive::Quad;
     floor.subdivisions = 1; // the four corners only: Gouraud misses the close light's highlight
     floor.material = Material{{0.5f, 0.5f, 0.55f}, {0.5f, 0.5f, 0.55f}, {0.8f, 0.8f, 0.8f}, 32.0f};
     glm::mat4 tg(1.0f);
@@ -200,11 +173,13 @@ Scene defaultScene() {
 void fitCamera(Scene& scene) {
     bool any = false;
     glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
-    std::vector<Sphere> spheres;
+    std::vector<BoundingSphere> spheres;
     for (const Object& o : scene.objects) {
-        if (o.mesh.positions.empty())
+        const PlacedMesh placed{&o.mesh, o.transform};
+        const std::optional<BoundingSphere> sphere = boundingSphere({&placed, 1});
+        if (!sphere)
             continue;
-        const Sphere s = boundingSphere(o.mesh, o.transform);
+        const BoundingSphere& s = *sphere;
         spheres.push_back(s);
         lo = glm::min(lo, glm::dvec3(s.centre) - double(s.radius));
         hi = glm::max(hi, glm::dvec3(s.centre) + double(s.radius));
@@ -214,7 +189,7 @@ void fitCamera(Scene& scene) {
         return;
     const glm::dvec3 centre = 0.5 * lo + 0.5 * hi;
     double radius = 0.0;
-    for (const Sphere& s : spheres)
+    for (const BoundingSphere& s : spheres)
         radius = std::max(radius, glm::length(glm::dvec3(s.centre) - centre) + double(s.radius));
     if (!(radius > 0.0) || !std::isfinite(radius))
         radius = 1.0;
@@ -238,37 +213,35 @@ void fitCamera(Scene& scene) {
     cam.far = float(2.0 * (distance + radius));
 }
 
-Scene sceneForModel(const std::filesystem::path& model, const LoadOptions& options) {
+Scene sceneForModel(const std::filesystem::path& model, const LoadOptions& options,
+                    BuildTimes* times) {
     ObjectSpec spec;
     spec.mesh = model;
     spec.normals = options.normals.value_or(NormalsMode::Vertex);
     spec.preferFileNormals = !options.normals;
     spec.weighting = Weighting::Uniform;
-    Scene scene = sceneForObject(makeObject(spec, glm::mat4(1.0f)));
+    Scene scene = sceneForObject(makeObject(spec, glm::mat4(1.0f), times));
     scene.twoSided = options.twoSided;
     return scene;
 }
 
 Scene sceneForObject(Object object) {
     Scene scene;
-    const Sphere s = boundingSphere(object.mesh, object.transform);
+    const PlacedMesh placed{&object.mesh, object.transform};
+    const BoundingSphere s = boundingSphere({&placed, 1}).value_or(BoundingSphere{});
     const float size = s.radius > 0.0f && std::isfinite(s.radius) ? s.radius : 1.0f;
     // TG takes the bounding sphere to the unit sphere at the origin: a model of any size and
     // place (1e30 across, or 1e7 away from the origin) gets the same, well-conditioned
     // matrices; a float projection of the model as it is would overflow.
     object.transform = glm::scale(glm::mat4(1.0f), glm::vec3(1.0f / size)) *
                        glm::translate(glm::mat4(1.0f), -s.centre) * object.transform;
-    const float radius = 1.0f;
-    // The sphere fits a cone of half-angle fovy/2 at distance r / sin(fovy/2); 10% margin.
     Camera& cam = scene.camera;
     cam.projection = Projection::Perspective;
     cam.fovy = 60.0f;
-    const float distance = 1.1f * radius / std::sin(glm::radians(0.5f * cam.fovy));
     cam.target = glm::vec3(0.0f);
-    cam.eye = glm::vec3(0.0f, 0.0f, distance);
+    cam.eye = glm::vec3(0.0f, 0.0f, 1.0f); // from +Z: frameSphere keeps the direction
     cam.up = {0.0f, 1.0f, 0.0f};
-    cam.near = 0.5f * (distance - radius);
-    cam.far = 2.0f * (distance + radius);
+    frameSphere(cam, BoundingSphere{glm::vec3(0.0f), 1.0f});
 
     Light headlight;
     headlight.position = {0.0f, 0.0f, 0.0f};

@@ -1,7 +1,6 @@
 // The viewer's logic without a window: the script language, camera moves, light attaching,
-// the heat map.
+// the pixel inspector.
 #include "CameraController.h"
-#include "HeatMap.h"
 #include "Script.h"
 #include "ViewerState.h"
 
@@ -149,6 +148,36 @@ TEST(ViewerCamera, FrameFitsTheSceneAndProjectUnprojectAgree) {
     EXPECT_GT(s.camera.height, 0.0f);
 }
 
+TEST(ViewerCamera, FrameIsTheLibrarysFramingAndSurvivesAHugeScene) {
+    Scene s = defaultScene();
+    Camera expected = s.camera;
+    camera::frame(s.camera, s);
+    std::vector<PlacedMesh> meshes;
+    for (const Object& o : s.objects)
+        meshes.push_back({&o.mesh, o.transform});
+    frameSphere(expected, *boundingSphere(meshes));
+    EXPECT_EQ(s.camera.eye, expected.eye);
+    EXPECT_EQ(s.camera.target, expected.target);
+    EXPECT_EQ(s.camera.near, expected.near);
+    EXPECT_EQ(s.camera.far, expected.far);
+
+    // Coordinates near FLT_MAX: (lo + hi) / 2 and float squared distances would overflow.
+    Scene huge;
+    Object o;
+    o.mesh.positions = {{2e38f, 0, 0}, {3e38f, 0, 0}, {3e38f, 1e38f, 0}};
+    o.mesh.indices = {0, 1, 2};
+    huge.objects.push_back(o);
+    camera::frame(huge.camera, huge);
+    EXPECT_FLOAT_EQ(huge.camera.target.x, 2.5e38f);
+    EXPECT_FLOAT_EQ(huge.camera.target.y, 0.5e38f);
+    EXPECT_TRUE(std::isfinite(huge.camera.eye.z));
+    // An empty scene leaves the camera as it is.
+    Scene none;
+    const glm::vec3 eye = none.camera.eye;
+    camera::frame(none.camera, none);
+    EXPECT_EQ(none.camera.eye, eye);
+}
+
 TEST(ViewerState, AttachingALightKeepsItWhereItIs) {
     ViewerState s;
     s.setScene(defaultScene(), "");
@@ -162,17 +191,6 @@ TEST(ViewerState, AttachingALightKeepsItWhereItIs) {
     for (int i = 0; i < 7; ++i)
         EXPECT_TRUE(s.addLight());
     EXPECT_FALSE(s.addLight()); // 8 at most
-}
-
-TEST(ViewerHeatMap, BlackWhereEqualAndYellowAtSaturation) {
-    Image a(2, 1), b(2, 1), out;
-    a.set(0, 0, {10, 20, 30, 255});
-    b.set(0, 0, {10, 20, 30, 255});
-    a.set(1, 0, {0, 0, 0, 255});
-    b.set(1, 0, {0, 200, 0, 255});
-    EXPECT_EQ(heatMap(a, b, out), 200);
-    EXPECT_EQ(out.at(0, 0), glm::u8vec4(0, 0, 0, 255));
-    EXPECT_EQ(out.at(1, 0), glm::u8vec4(255, 255, 0, 255));
 }
 
 TEST(ViewerInspector, ExplainsThePixelOfTheClickedViewWithItsSettings) {
