@@ -7,6 +7,7 @@
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 #include <filesystem>
 #include <optional>
@@ -32,6 +33,26 @@ struct Light {
     glm::vec3 attenuation{1.0f, 0.0f, 0.0f}; ///< c, l, q of 1 / (c + l d + q d^2)
 };
 
+/// One step of a scene file's transform list, as written there.
+struct TransformStep {
+    enum class Kind { Translate, Rotate, Scale, Matrix };
+    Kind kind = Kind::Translate;
+    glm::vec4 value{0.0f};  ///< translate, scale: x y z; rotate: degrees, then the axis as given
+    glm::mat4 matrix{1.0f}; ///< Matrix
+
+    static TransformStep translate(glm::vec3 t) {
+        return {Kind::Translate, glm::vec4(t, 0.0f), {}};
+    }
+    static TransformStep rotate(float degrees, glm::vec3 axis) {
+        return {Kind::Rotate, {degrees, axis.x, axis.y, axis.z}, {}};
+    }
+    static TransformStep scale(glm::vec3 s) { return {Kind::Scale, glm::vec4(s, 0.0f), {}}; }
+    static TransformStep fromMatrix(const glm::mat4& m) { return {Kind::Matrix, {}, m}; }
+};
+
+/// TG of a transform list: each step multiplies on the right (the scene file's order).
+glm::mat4 composeTransform(const std::vector<TransformStep>& steps);
+
 /// Where an object's geometry comes from and how it is prepared; kept so that a viewer can
 /// change a parameter and rebuild.
 struct ObjectSpec {
@@ -45,6 +66,9 @@ struct ObjectSpec {
     NormalsMode normals = NormalsMode::Vertex;
     Weighting weighting = Weighting::Uniform;
     std::optional<Material> material; ///< overrides the file's materials
+    /// The steps the Object's TG was composed from, kept so that a written scene lists them
+    /// again; used only while composeTransform(steps) == transform (empty: TG alone).
+    std::vector<TransformStep> steps;
 };
 
 struct Object {

@@ -4,6 +4,9 @@
 
 #include "llum/Error.h"
 
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
 namespace llum {
 
 const char* toString(Shading s) {
@@ -25,6 +28,29 @@ Shading parseShading(const std::string& s) {
         if (s == toString(m))
             return m;
     throw UsageError("unknown shading mode \"" + s + "\" (valid: none, flat, gouraud, phong)");
+}
+
+glm::mat4 composeTransform(const std::vector<TransformStep>& steps) {
+    glm::mat4 tg(1.0f);
+    for (const TransformStep& s : steps) {
+        const glm::vec3 v(s.value);
+        switch (s.kind) {
+        case TransformStep::Kind::Translate:
+            tg = glm::translate(tg, v);
+            break;
+        case TransformStep::Kind::Rotate:
+            tg = glm::rotate(tg, glm::radians(s.value.x),
+                             glm::normalize(glm::vec3(s.value.y, s.value.z, s.value.w)));
+            break;
+        case TransformStep::Kind::Scale:
+            tg = glm::scale(tg, v);
+            break;
+        case TransformStep::Kind::Matrix:
+            tg = tg * s.matrix;
+            break;
+        }
+    }
+    return tg;
 }
 
 } // namespace llum

@@ -2,8 +2,6 @@
 
 #include "llum/SceneLoader.h"
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include <cstdlib>
 
 namespace llum::lecture {
@@ -52,10 +50,12 @@ Scene objectScene(const std::string& what, Shading shading, NormalsMode normals,
     }
     o.spec.normals = normals;
     o.spec.material = Material{{0.35f, 0.18f, 0.1f}, {0.8f, 0.4f, 0.2f}, {0.9f, 0.9f, 0.9f}, 40.0f};
-    if (what == "cube")
-        o.transform = glm::rotate(glm::rotate(glm::mat4(1.0f), glm::radians(30.0f), {1, 0, 0}),
-                                  glm::radians(35.0f), {0, 1, 0}) *
-                      glm::scale(glm::mat4(1.0f), glm::vec3(0.6f));
+    if (what == "cube") {
+        o.spec.steps = {TransformStep::rotate(30.0f, {1, 0, 0}),
+                        TransformStep::rotate(35.0f, {0, 1, 0}),
+                        TransformStep::scale(glm::vec3(0.6f))};
+        o.transform = composeTransform(o.spec.steps);
+    }
     buildObject(o);
     Scene s = sceneForObject(std::move(o));
     s.ambient = glm::vec3(0.25f);

@@ -254,8 +254,9 @@ class JsonReader {
         if (d != std::floor(d))
             fail(path, "expected an integer, got " + got(v, path));
         if (d < lo || d > hi)
-            fail(path, "must be in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got " +
-                           got(v, path));
+            fail(path, (lo == hi ? "must be " + std::to_string(lo)
+                                 : "must be in " + std::to_string(lo) + ".." + std::to_string(hi)) +
+                           ", got " + got(v, path));
         return static_cast<int>(d);
     }
     bool boolean(const Json& v, const std::string& path) const {

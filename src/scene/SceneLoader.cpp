@@ -156,12 +156,11 @@ Scene defaultScene() {
     floor.primitive = "quad";
     floor.subdivisions = 1; // the four corners only: Gouraud misses the close light's highlight
     floor.material = Material{{0.5f, 0.5f, 0.55f}, {0.5f, 0.5f, 0.55f}, {0.8f, 0.8f, 0.8f}, 32.0f};
-    glm::mat4 tg(1.0f);
-    tg = glm::translate(tg, glm::vec3(0.0f, bottom, 0.0f));
-    tg = glm::rotate(tg, glm::radians(-90.0f), glm::vec3(1.0f, 0.0f, 0.0f));
-    tg = glm::scale(tg, glm::vec3(4.0f, 4.0f, 1.0f));
-
-    scene.objects.push_back(makeObject(floor, tg));
+    const std::vector<TransformStep> steps = {TransformStep::translate({0.0f, bottom, 0.0f}),
+                                              TransformStep::rotate(-90.0f, {1, 0, 0}),
+                                              TransformStep::scale({4.0f, 4.0f, 1.0f})};
+    scene.objects.push_back(makeObject(floor, composeTransform(steps)));
+    scene.objects.back().spec.steps = steps; // written back as these steps
     scene.objects.push_back(std::move(pot));
     return scene;
 }
@@ -183,6 +182,11 @@ Scene sceneForObject(Object object) {
     // matrices; a float projection of the model as it is would overflow.
     object.transform = glm::scale(glm::mat4(1.0f), glm::vec3(1.0f / size)) *
                        glm::translate(glm::mat4(1.0f), -s.centre) * object.transform;
+    // The same as steps, so that a written scene says "scale, translate" (SceneWriter checks
+    // that they compose to TG, bit for bit, before it writes them).
+    object.spec.steps.insert(
+        object.spec.steps.begin(),
+        {TransformStep::scale(glm::vec3(1.0f / size)), TransformStep::translate(-s.centre)});
     const float radius = 1.0f;
     // The sphere fits a cone of half-angle fovy/2 at distance r / sin(fovy/2); 10% margin.
     Camera& cam = scene.camera;

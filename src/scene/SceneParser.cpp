@@ -210,20 +210,23 @@ class SceneReader : JsonReader {
         return m;
     }
 
-    glm::mat4 transform(const Json& v, const std::string& path) const {
+    // Fills `steps` with the list as written (left empty for the {"matrix": ...} form).
+    glm::mat4 transform(const Json& v, const std::string& path,
+                        std::vector<TransformStep>& steps) const {
         if (v.is_object()) {
+            if (!v.contains("matrix"))
+                fail(path, "must be a list of steps, e.g. [{\"translate\": [0, 1, 0]}, "
+                           "{\"rotate\": [90, 0, 1, 0]}] (or {\"matrix\": [16 numbers]}), "
+                           "got an object");
             checkKeys(v, path, {"matrix"});
-            const Json* m = find(v, "matrix");
-            if (!m)
-                fail(path, "expected a list of steps or {\"matrix\": [16 numbers]}");
-            return matrix(*m, path + ".matrix");
+            return matrix(*find(v, "matrix"), path + ".matrix");
         }
         if (!v.is_array())
             fail(path, std::string("expected a list of steps or {\"matrix\": [16 numbers]}, got ") +
                            typeName(v));
         static const std::vector<std::string_view> kinds = {"translate", "rotate", "scale",
                                                             "matrix"};
-        glm::mat4 tg(1.0f);
+        steps.clear();
         for (std::size_t i = 0; i < v.size(); ++i) {
             const std::string step = element(path, i);
             expectObject(v[i], step, "an object with one of translate, rotate, scale, matrix");
@@ -246,23 +249,29 @@ class SceneReader : JsonReader {
             const std::string kind = v[i].begin().key();
             const Json& arg = v[i].begin().value();
             const std::string p = member(step, kind);
+            TransformStep t;
             if (kind == "translate") {
-                tg = glm::translate(tg, vec3(arg, p));
+                t.value = glm::vec4(vec3(arg, p), 0.0f);
             } else if (kind == "rotate") {
                 const std::vector<float> r = numbers(arg, p, 4);
                 const glm::vec3 axis(r[1], r[2], r[3]);
                 if (glm::length(axis) == 0.0f)
                     fail(p, "the rotation axis (elements 1..3) must not be the zero vector");
-                tg = glm::rotate(tg, glm::radians(r[0]), glm::normalize(axis));
+                t.kind = TransformStep::Kind::Rotate;
+                t.value = {r[0], r[1], r[2], r[3]};
             } else if (kind == "scale") {
                 const glm::vec3 s = arg.is_number() ? glm::vec3(number(arg, p)) : vec3(arg, p);
                 if (s.x == 0.0f || s.y == 0.0f || s.z == 0.0f)
                     fail(p, "a scale factor of 0 flattens the object (its normals are undefined)");
-                tg = glm::scale(tg, s);
+                t.kind = TransformStep::Kind::Scale;
+                t.value = glm::vec4(s, 0.0f);
             } else {
-                tg = tg * matrix(arg, p);
+                t.kind = TransformStep::Kind::Matrix;
+                t.matrix = matrix(arg, p);
             }
+            steps.push_back(t);
         }
+        const glm::mat4 tg = composeTransform(steps);
         const float det = glm::determinant(glm::mat3(tg));
         if (!(std::abs(det) > 0.0f) || !std::isfinite(det))
             fail(path, "the composed transform is singular or not finite");
@@ -365,7 +374,7 @@ class SceneReader : JsonReader {
         if (const Json* x = find(v, "material"))
             s.material = material(*x, path + ".material");
         if (const Json* x = find(v, "transform"))
-            o.transform = transform(*x, path + ".transform");
+            o.transform = transform(*x, path + ".transform", o.spec.steps);
 
         const std::string at = member(path, primitive ? "primitive" : "mesh");
         try {

@@ -4,6 +4,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+
 namespace llum {
 
 namespace {
@@ -11,9 +16,69 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
-// A float goes out as the double it converts to exactly, so it reads back to the same float.
+// A float goes out as the shortest decimal that reads back (as a double, then a float, as
+// the parser reads it) to the same float: 2.4f is written 2.4, not 2.4000000953674316.
+Json num(float f) {
+    char buf[48];
+    double d = 0.0;
+    const auto readsBack = [&](std::to_chars_result r) {
+        if (r.ec != std::errc())
+            return false;
+        *r.ptr = '\0';
+        d = std::strtod(buf, nullptr);
+        // The parser refuses a double beyond FLT_MAX, even one that would round down to it.
+        return float(d) == f && std::abs(d) <= double(std::numeric_limits<float>::max());
+    };
+    if (readsBack(std::to_chars(buf, buf + sizeof buf - 1, f)))
+        return d;
+    // The float's shortest decimal read as a double can, rarely, round to the other float
+    // (double rounding): then the fewest digits that do read back.
+    for (int digits = 1; digits <= 9; ++digits)
+        if (readsBack(
+                std::to_chars(buf, buf + sizeof buf - 1, f, std::chars_format::general, digits)))
+            return d;
+    return double(f);
+}
+
 Json vec(const glm::vec3& v) {
-    return Json::array({double(v.x), double(v.y), double(v.z)});
+    return Json::array({num(v.x), num(v.y), num(v.z)});
+}
+
+Json matrix(const glm::mat4& m) {
+    Json a = Json::array();
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            a.push_back(num(m[c][r]));
+    return a;
+}
+
+// The steps as the scene listed them when they still make TG; one matrix step otherwise.
+Json transform(const Object& o) {
+    Json list = Json::array();
+    if (o.spec.steps.empty() || composeTransform(o.spec.steps) != o.transform) {
+        if (o.transform != glm::mat4(1.0f))
+            list.push_back(Json{{"matrix", matrix(o.transform)}});
+        return list;
+    }
+    for (const TransformStep& t : o.spec.steps) {
+        const glm::vec4& v = t.value;
+        switch (t.kind) {
+        case TransformStep::Kind::Translate:
+            list.push_back(Json{{"translate", vec(glm::vec3(v))}});
+            break;
+        case TransformStep::Kind::Rotate:
+            list.push_back(Json{{"rotate", Json::array({num(v.x), num(v.y), num(v.z), num(v.w)})}});
+            break;
+        case TransformStep::Kind::Scale:
+            list.push_back(
+                Json{{"scale", v.x == v.y && v.y == v.z ? num(v.x) : vec(glm::vec3(v))}});
+            break;
+        case TransformStep::Kind::Matrix:
+            list.push_back(Json{{"matrix", matrix(t.matrix)}});
+            break;
+        }
+    }
+    return list;
 }
 
 Json camera(const Camera& c) {
@@ -22,10 +87,10 @@ Json camera(const Camera& c) {
         {"target", vec(c.target)},
         {"up", vec(c.up)},
         {"projection", c.projection == Projection::Perspective ? "perspective" : "orthographic"},
-        {"fovy", double(c.fovy)},
-        {"height", double(c.height)},
-        {"near", double(c.near)},
-        {"far", double(c.far)}};
+        {"fovy", num(c.fovy)},
+        {"height", num(c.height)},
+        {"near", num(c.near)},
+        {"far", num(c.far)}};
 }
 
 Json light(const Light& l) {
@@ -44,7 +109,7 @@ Json material(const Material& m) {
     return Json{{"ambient", vec(m.ambient)},
                 {"diffuse", vec(m.diffuse)},
                 {"specular", vec(m.specular)},
-                {"shininess", double(m.shininess)}};
+                {"shininess", num(m.shininess)}};
 }
 
 std::string meshPath(const fs::path& mesh, const fs::path& baseDir) {
@@ -72,17 +137,14 @@ Json object(const Object& o, const fs::path& baseDir) {
         } else if (s.primitive == "torus") {
             j["rings"] = s.rings;
             j["sides"] = s.sides;
-            j["major_radius"] = double(s.majorRadius);
-            j["minor_radius"] = double(s.minorRadius);
+            j["major_radius"] = num(s.majorRadius);
+            j["minor_radius"] = num(s.minorRadius);
         } else if (s.primitive == "teapot") {
             j["tessellation"] = s.tessellation;
         }
     }
-    Json m = Json::array();
-    for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r)
-            m.push_back(double(o.transform[c][r]));
-    j["transform"] = Json{{"matrix", m}};
+    if (Json t = transform(o); !t.empty())
+        j["transform"] = std::move(t);
     j["normals"] = s.normals == NormalsMode::Vertex ? "vertex"
                    : s.normals == NormalsMode::Face ? "face"
                                                     : "file";

@@ -410,7 +410,7 @@ TEST(SceneParserErrors, UnknownEnumValues) {
 }
 
 TEST(SceneParserErrors, VersionMustBeOne) {
-    expectError(R"({"version": 2})", "1:13: version: ", "must be in 1..1");
+    expectError(R"({"version": 2})", "1:13: version: ", "must be 1, got 2");
 }
 
 // --- errors: ranges -------------------------------------------------------------------------
@@ -543,7 +543,8 @@ TEST(SceneParserErrors, Transforms) {
         R"({"objects": [{"primitive": "quad", "transform": {"matrix": [1,0,0,1, 0,1,0,0, 0,0,1,0, 0,0,0,1]}}]})",
         "1:60: objects[0].transform.matrix: ", "affine");
     expectError(R"({"objects": [{"primitive": "quad", "transform": {"scale": [1, 1, 1]}}]})",
-                "1:50: objects[0].transform.scale: ", "unknown key");
+                "1:49: objects[0].transform: ",
+                "must be a list of steps, e.g. [{\"translate\": [0, 1, 0]}");
     expectError(R"({"objects": [{"primitive": "quad", "transform": "identity"}]})",
                 "1:49: objects[0].transform: ", "expected a list of steps");
     expectError(R"({"objects": [{"primitive": "quad", "transform": [[1, 0, 0]]}]})",

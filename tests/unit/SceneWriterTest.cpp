@@ -6,8 +6,11 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 using namespace llum;
 namespace fs = std::filesystem;
@@ -138,4 +141,142 @@ TEST(SceneWriter, AMeshOutsideTheFolderIsWrittenAbsolute) {
               std::string::npos)
         << text;
     expectSame(s, parseScene(text, dir / "sub", "sub.json"));
+}
+
+namespace {
+
+std::string readText(const fs::path& path) {
+    std::ifstream in(path);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+// Significant digits of the longest number in a JSON text (leading zeros, and trailing zeros
+// after the point, not counted: 100.0 has 1, 0.45 has 2).
+int longestNumber(const std::string& text) {
+    int longest = 0;
+    std::string digits;
+    bool inMantissa = false;
+    const auto end = [&] {
+        const std::size_t a = digits.find_first_not_of('0'), b = digits.find_last_not_of('0');
+        if (a != std::string::npos)
+            longest = std::max(longest, int(b - a + 1));
+        digits.clear();
+        inMantissa = false;
+    };
+    for (char c : text + " ") {
+        if (c >= '0' && c <= '9') {
+            if (!inMantissa && digits.empty())
+                inMantissa = true;
+            if (inMantissa)
+                digits += c;
+        } else if (c == '.' && inMantissa) {
+            continue;
+        } else if ((c == 'e' || c == 'E') && inMantissa) {
+            end(); // the exponent is not a digit of the number
+        } else {
+            end();
+        }
+    }
+    return longest;
+}
+
+} // namespace
+
+TEST(SceneWriter, FloatsAreWrittenAsTheShortestDecimalThatReadsBack) {
+    const Scene s = parseScene(R"({
+      "camera": { "eye": [0, 0, 2.4], "fovy": 50, "near": 0.1 },
+      "ambient": [0.15, 0.15, 0.15],
+      "lights": [ { "position": [0.3, 0.2, 0.5] } ],
+      "objects": [ { "primitive": "quad",
+                     "material": { "ambient": [0.3, 0.2, 0.1], "diffuse": [0.7, 0.45, 0.2],
+                                   "shininess": 30 } } ]
+    })",
+                               outDir(), "in.json");
+    const std::string text = sceneJson(s, outDir());
+    EXPECT_NE(text.find("2.4\n"), std::string::npos) << text;
+    EXPECT_NE(text.find("0.45,"), std::string::npos) << text;
+    EXPECT_EQ(text.find("2.4000000953674316"), std::string::npos) << text;
+    // A float needs at most 9 significant digits; these all need 3 or fewer.
+    EXPECT_LE(longestNumber(text), 3) << text;
+    expectSame(s, parseScene(text, outDir(), "written.json"));
+
+    // Floats that are not short decimals read back bit for bit, in at most 9 digits.
+    Scene odd = s;
+    const float values[] = {1.0f / 3.0f, 1e-7f,       -12345.678f, 3e38f, 1.17549435e-38f,
+                            0.1f + 0.2f, 16777217.0f, 2.4f * 3.0f, -0.0f, 7.0f / 9.0f};
+    for (float v : values) {
+        glm::vec3& p = odd.lights[0].position;
+        p = glm::vec3(v, std::nextafter(v, 1.0f), std::nextafter(v, -1.0f));
+        const std::string t = sceneJson(odd, outDir());
+        EXPECT_LE(longestNumber(t), 9) << t;
+        const Scene back = parseScene(t, outDir(), "odd.json");
+        EXPECT_EQ(back.lights[0].position.x, p.x) << v;
+        EXPECT_EQ(back.lights[0].position.y, p.y) << v;
+        EXPECT_EQ(back.lights[0].position.z, p.z) << v;
+    }
+    // FLT_MAX's shortest decimal, 3.4028235e38, is above it as a double and the parser refuses
+    // that: the writer gives the exact double instead, which reads back.
+    odd.lights[0].position = glm::vec3(std::numeric_limits<float>::max());
+    const Scene back = parseScene(sceneJson(odd, outDir()), outDir(), "max.json");
+    EXPECT_EQ(back.lights[0].position.x, std::numeric_limits<float>::max());
+}
+
+TEST(SceneWriter, TransformListsAreWrittenAsLists) {
+    const fs::path dir = outDir();
+    const Scene s = parseScene(R"({ "objects": [ { "primitive": "cube", "transform": [
+        { "translate": [0.1, 2, 3] }, { "rotate": [33, 1, 1, 0] }, { "scale": 0.6 },
+        { "scale": [2, 1, 0.5] } ] } ] })",
+                               dir, "in.json");
+    writeScene(s, dir / "steps.json");
+    const std::string text = readText(dir / "steps.json");
+    // The steps as given, in order, and no 16-number matrix.
+    const std::size_t t = text.find("\"translate\""), r = text.find("\"rotate\""),
+                      s1 = text.find("\"scale\": 0.6"), s2 = text.find("\"scale\": [");
+    ASSERT_NE(t, std::string::npos) << text;
+    ASSERT_NE(r, std::string::npos) << text;
+    ASSERT_NE(s1, std::string::npos) << text;
+    ASSERT_NE(s2, std::string::npos) << text;
+    EXPECT_LT(t, r);
+    EXPECT_LT(r, s1);
+    EXPECT_LT(s1, s2);
+    EXPECT_EQ(text.find("matrix"), std::string::npos) << text;
+    EXPECT_LE(longestNumber(text), 3) << text;
+    const Scene back = loadScene(dir / "steps.json");
+    expectSame(s, back);
+    // TG computed independently: T * R * S * S2.
+    const glm::mat4 tg =
+        glm::translate(glm::mat4(1.0f), {0.1f, 2.0f, 3.0f}) *
+        glm::rotate(glm::mat4(1.0f), glm::radians(33.0f), glm::normalize(glm::vec3(1, 1, 0))) *
+        glm::scale(glm::mat4(1.0f), glm::vec3(0.6f)) *
+        glm::scale(glm::mat4(1.0f), glm::vec3(2.0f, 1.0f, 0.5f));
+    for (int c = 0; c < 4; ++c)
+        for (int k = 0; k < 4; ++k)
+            EXPECT_NEAR(back.objects[0].transform[c][k], tg[c][k], 1e-6f);
+}
+
+TEST(SceneWriter, ATransformWithoutStepsIsOneMatrixStep) {
+    Scene s = parseScene(R"({ "objects": [ { "primitive": "quad" } ] })", outDir(), "in.json");
+    EXPECT_EQ(sceneJson(s, outDir()).find("transform"), std::string::npos); // identity: none
+    s.objects[0].transform = glm::translate(glm::mat4(1.0f), {0.5f, 0.0f, 0.0f});
+    const std::string text = sceneJson(s, outDir());
+    EXPECT_NE(text.find("\"transform\": [\n        {\n          \"matrix\": ["), std::string::npos)
+        << text;
+    expectSame(s, parseScene(text, outDir(), "m.json"));
+    // Steps that no longer make TG are not written.
+    s.objects[0].spec.steps = {TransformStep::translate({9.0f, 0.0f, 0.0f})};
+    EXPECT_EQ(sceneJson(s, outDir()).find("\"translate\""), std::string::npos);
+}
+
+TEST(SceneWriter, AFramedModelIsWrittenAsScaleThenTranslate) {
+    const fs::path dir = outDir();
+    {
+        std::ofstream obj(dir / "tri3.obj");
+        obj << "v 0 0 0\nv 10 0 0\nv 0 10 0\nf 1 2 3\n";
+    }
+    const Scene s = sceneForModel(dir / "tri3.obj");
+    const std::string text = sceneJson(s, dir);
+    EXPECT_NE(text.find("\"scale\""), std::string::npos) << text;
+    EXPECT_NE(text.find("\"translate\""), std::string::npos) << text;
+    EXPECT_EQ(text.find("matrix"), std::string::npos) << text;
+    expectSame(s, parseScene(text, dir, "framed.json"));
 }
