@@ -24,7 +24,8 @@ void addNormalsCommand(CLI::App& app, Action& run) {
         {"uniform", Weighting::Uniform}, {"area", Weighting::Area}, {"angle", Weighting::Angle}};
     cmd->add_option("--weighting", args->weighting,
                     "how face normals are summed at a vertex: uniform (the lecture), area, angle")
-        ->transform(CLI::CheckedTransformer(weightings));
+        ->transform(CLI::CheckedTransformer(weightings))
+        ->option_text("uniform|area|angle (default: uniform)");
     cmd->add_option("--normals", args->normals,
                     "vertex (smoothed, one vn per welded vertex) or face (one vn per corner)")
         ->check(CLI::IsMember({"vertex", "face"}));

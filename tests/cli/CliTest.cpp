@@ -26,6 +26,37 @@ TEST(Cli, VersionAndHelp) {
 #endif
 }
 
+TEST(Cli, AMistypedCommandGetsTheNearestOne) {
+    expectError(runLlum({"rendr", "scene.json"}), 2,
+                {"unknown command \"rendr\"", "(did you mean \"render\"?)", "see llum --help"});
+    expectError(runLlum({"nromals"}), 2, {"(did you mean \"normals\"?)"});
+    // Nothing near: no guess.
+    const RunResult far = runLlum({"xyz"});
+    expectError(far, 2, {"unknown command \"xyz\""});
+    EXPECT_EQ(far.err.find("did you mean"), std::string::npos) << far.err;
+}
+
+TEST(Cli, HelpShowsNoParserInternals) {
+    const RunResult h = runLlum({"normals", "--help"});
+    EXPECT_EQ(h.status, 0);
+    EXPECT_NE(h.out.find("--weighting uniform|area|angle"), std::string::npos) << h.out;
+    for (const char* internal : {"ENUM", "->", "value in {"})
+        EXPECT_EQ(h.out.find(internal), std::string::npos) << internal << " in: " << h.out;
+}
+
+TEST(Cli, SceneErrorsReadAsSentences) {
+    const fs::path dir = freshDir("scene-errors");
+    writeText(dir / "v.json", R"({"version": 2})");
+    expectError(runLlum({"render", (dir / "v.json").string(), "-o", (dir / "v.png").string(),
+                         "--backend", "cpu"}),
+                1, {"version: must be 1, got 2"});
+    writeText(dir / "t.json",
+              R"({"objects": [{"primitive": "quad", "transform": {"translate": [0, 1, 0]}}]})");
+    expectError(runLlum({"render", (dir / "t.json").string(), "-o", (dir / "t.png").string(),
+                         "--backend", "cpu"}),
+                1, {"objects[0].transform: must be a list of steps"});
+}
+
 TEST(Cli, NormalsWritesOneNormalPerWeldedVertexOrPerCorner) {
     const fs::path dir = freshDir("normals");
     // A cube with 8 shared positions and 12 triangles, outward counter-clockwise.
