@@ -42,7 +42,8 @@ void addExperimentCommand(CLI::App& app, Action& run) {
                     modes = {parseShading(args->shading)};
                 for (Shading s : modes) {
                     const lecture::VsOrFsResult r = lecture::vsOrFs(s, args->out);
-                    std::printf("%s:\n%s%s: per %s\n", toString(s), r.report.c_str(), toString(s),
+                    std::printf("%s:\n%s  %s%s: per %s\n", toString(s), r.report.c_str(),
+                                r.answer.c_str(), toString(s),
                                 r.perFragment ? "fragment" : "vertex");
                 }
             } else if (args->name == "smoothing") {

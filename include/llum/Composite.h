@@ -26,8 +26,9 @@ struct Composite {
     std::vector<PanelRect> panels;
 };
 
-Composite composePanels(const std::vector<Panel>& panels, const std::string& title,
-                        int columns = 0);
+/// `labelScale`: the bitmap font's scale for the title and labels (2: 14 pixels a line).
+Composite composePanels(const std::vector<Panel>& panels, const std::string& title, int columns = 0,
+                        int labelScale = 2);
 
 /// Copies `src` into `dst` with its top-left corner at (x, y), clipped.
 void blit(Image& dst, const Image& src, int x, int y);

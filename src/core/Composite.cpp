@@ -35,13 +35,15 @@ void fillRect(Image& image, int x, int y, int w, int h, glm::u8vec4 color) {
             image.set(px, py, color);
 }
 
-Composite composePanels(const std::vector<Panel>& panels, const std::string& title, int columns) {
+Composite composePanels(const std::vector<Panel>& panels, const std::string& title, int columns,
+                        int labelScale) {
     if (panels.empty())
         throw Error("composePanels(): no panels");
     const int cols = columns > 0 ? columns : int(panels.size());
     const int rows = (int(panels.size()) + cols - 1) / cols;
     const int pw = panels[0].image.width, ph = panels[0].image.height;
-    const BitmapFont titleFont(2), labelFont(2), smallFont(1);
+    const BitmapFont titleFont(labelScale), labelFont(labelScale),
+        smallFont(std::max(1, labelScale / 2));
     const int titleH = title.empty() ? 0 : titleFont.height(title) + GAP;
     int labelH = 0;
     for (const Panel& p : panels)

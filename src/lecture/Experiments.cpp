@@ -87,11 +87,11 @@ std::size_t silhouetteDifference(const Image& a, const Image& b) {
 VsOrFsResult vsOrFs(Shading shading, const fs::path& folder) {
     ensureFolder(folder);
     GlRenderer r;
-    VsOrFsResult result{shading, false, ""};
+    VsOrFsResult result{shading, false, "", ""};
     std::vector<Panel> panels;
     char buf[256];
-    bool brighterCentre = false;
-    double firstCentre = 0.0, lastCentre = 0.0;
+    int brighterAt = 0; // light heights at which the centre beats every vertex
+    double firstCentre = 0.0, lastCentre = 0.0, firstVertex = 0.0, lastVertex = 0.0;
     for (float h : HEIGHTS) {
         const Scene s = squareUnderLight(h, shading, 1, SIZE);
         const Image im = r.render(s);
@@ -106,11 +106,13 @@ VsOrFsResult vsOrFs(Shading shading, const fs::path& folder) {
             corners = std::max(corners, luminance(im.at(p.x, p.y)));
         }
         const double centre = luminance(im.at(c.x, c.y));
-        if (centre > corners + SLACK)
-            brighterCentre = true;
-        if (h == HEIGHTS[0])
+        brighterAt += centre > corners + SLACK;
+        if (h == HEIGHTS[0]) {
             firstCentre = centre;
+            firstVertex = corners;
+        }
         lastCentre = centre;
+        lastVertex = corners;
         std::snprintf(buf, sizeof buf,
                       "  light %.2f above the centre: centre %.1f, brightest vertex %.1f "
                       "(0-255)%s\n",
@@ -119,10 +121,39 @@ VsOrFsResult vsOrFs(Shading shading, const fs::path& folder) {
         std::snprintf(buf, sizeof buf, "h=%.2f c=%.0f v=%.0f", h, centre, corners);
         panels.push_back({im, buf});
     }
-    result.perFragment = brighterCentre;
-    std::snprintf(buf, sizeof buf, "  as the light approaches, the centre goes %s (%.1f -> %.1f)\n",
-                  lastCentre > firstCentre ? "brighter" : "darker", firstCentre, lastCentre);
-    result.report += buf;
+    result.perFragment = brighterAt > 0;
+    const int heights = int(std::size(HEIGHTS));
+    const float h0 = HEIGHTS[0], h1 = HEIGHTS[heights - 1];
+    std::string& a = result.answer;
+    if (result.perFragment) {
+        std::snprintf(buf, sizeof buf,
+                      "The centre pixel is brighter than the brightest vertex pixel at %d of the "
+                      "%d heights (%.1f against %.1f with the light %.2f above, %.1f against "
+                      "%.1f at %.2f). ",
+                      brighterAt, heights, firstCentre, firstVertex, h0, lastCentre, lastVertex,
+                      h1);
+        a = buf;
+        a += "Colours interpolated from the vertices can never be brighter than all of them, so "
+             "this mode computes the colour at each fragment: the point under the light keeps "
+             "N.L = 1 and its highlight, whatever the height";
+        std::snprintf(buf, sizeof buf,
+                      " (its pixel changes by only %.1f levels, while the vertices, seeing the "
+                      "light at a growing angle, fall by %.1f).\n",
+                      std::abs(firstCentre - lastCentre), firstVertex - lastVertex);
+        a += buf;
+    } else {
+        std::snprintf(buf, sizeof buf,
+                      "The centre pixel is never brighter than the brightest vertex pixel "
+                      "(%.1f against %.1f with the light %.2f above, %.1f against %.1f at "
+                      "%.2f), and as the light approaches it darkens with the vertices "
+                      "(%.1f -> %.1f) instead of staying lit. ",
+                      firstCentre, firstVertex, h0, lastCentre, lastVertex, h1, firstCentre,
+                      lastCentre);
+        a = buf;
+        a += "Its colour is interpolated from the vertices' colours, so this mode computes the "
+             "colour per vertex: the point under the light, where N.L = 1, is never lit as "
+             "such.\n";
+    }
     const Composite comp =
         composePanels(panels, std::string("llum ") + toString(shading) + ": centre vs vertices");
     writePng(comp.image, folder / (std::string("vs-or-fs-") + toString(shading) + ".png"));
@@ -142,9 +173,10 @@ std::string smoothing(const fs::path& folder) {
         const double stepFace = largestInnerStep(face), stepVertex = largestInnerStep(vertex);
         const double changed = compareImages(face, vertex, 0).meanDiff;
         std::snprintf(buf, sizeof buf,
-                      "  %-6s largest step between neighbouring pixels inside: face normals "
-                      "%.0f, vertex normals %.0f (0-255); mean change %.1f; silhouette pixels "
-                      "that differ: %zu\n",
+                      "  %s: the largest brightness step between neighbouring pixels inside it is "
+                      "%.0f with face normals and %.0f with vertex normals (0-255; a step is an "
+                      "edge seen in the shading); the mean change is %.1f levels a pixel; "
+                      "silhouette pixels that differ: %zu (the geometry is the same).\n",
                       model, stepFace, stepVertex, changed, silhouetteDifference(face, vertex));
         text += buf;
         panels.push_back({face, std::string(model) + ": face N"});

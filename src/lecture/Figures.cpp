@@ -1,6 +1,7 @@
 #include "llum/lecture/Figures.h"
 
 #include "llum/Apng.h"
+#include "llum/lecture/Experiments.h"
 #include "llum/lecture/Gallery.h"
 #include "llum/lecture/LectureScenes.h"
 #include "llum/lecture/Plot.h"
@@ -25,6 +26,46 @@ std::string fixed(double v, int digits = 2) {
     return buf;
 }
 
+// Panels without a title (the page's heading names the figure, with its accents), labels at
+// the gallery's scale.
+Composite compose(const Gallery& g, const std::vector<Panel>& panels, int columns = 0) {
+    return composePanels(panels, "", columns, g.labelScale());
+}
+
+// Where an object-space point of the scene's first object lands: pixel (x, y), row 0 at the
+// top, and its NDC depth.
+glm::vec3 windowOf(const Scene& s, glm::vec3 p) {
+    const glm::vec4 clip = s.camera.proj(float(s.image.width) / float(s.image.height)) *
+                           s.camera.view() * s.objects[0].transform * glm::vec4(p, 1.0f);
+    const glm::vec3 ndc = glm::vec3(clip) / clip.w;
+    return {(ndc.x * 0.5f + 0.5f) * float(s.image.width),
+            (0.5f - ndc.y * 0.5f) * float(s.image.height), ndc.z};
+}
+
+// Marks, inside each front-facing triangle of the first object, the corner whose colour flat
+// shading spreads over it (the provoking vertex: OpenGL's last by default): a dot a third of
+// the way from that corner to the triangle's centre.
+Image markProvokingVertices(Image image, const Scene& s) {
+    const Mesh& m = s.objects[0].mesh;
+    const int dot = std::max(1, s.image.width / 160);
+    for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+        const glm::vec3 p[3] = {m.positions[m.indices[t]], m.positions[m.indices[t + 1]],
+                                m.positions[m.indices[t + 2]]};
+        const glm::vec3 w[3] = {windowOf(s, p[0]), windowOf(s, p[1]), windowOf(s, p[2])};
+        // Counter-clockwise in GL's window space is clockwise with y down.
+        const float area =
+            (w[1].x - w[0].x) * (w[2].y - w[0].y) - (w[2].x - w[0].x) * (w[1].y - w[0].y);
+        if (area > -float(8 * dot * dot)) // back-facing, or too small to mark
+            continue;
+        const int pv = s.provokingVertex == ProvokingVertex::Last ? 2 : 0;
+        const glm::vec3 centre = (w[0] + w[1] + w[2]) / 3.0f;
+        const glm::vec3 at = w[pv] + 0.35f * (centre - w[pv]);
+        fillRect(image, int(at.x) - dot, int(at.y) - dot, 2 * dot + 1, 2 * dot + 1,
+                 {40, 230, 255, 255});
+    }
+    return image;
+}
+
 void modelTerms(Gallery& g) {
     const int n = g.panelSize();
     Scene ambient = objectScene("teapot", Shading::Phong, NormalsMode::Vertex, n);
@@ -35,17 +76,16 @@ void modelTerms(Gallery& g) {
     const Scene full = objectScene("teapot", Shading::Phong, NormalsMode::Vertex, n);
     Figure f;
     f.name = "model-terms";
-    f.lecture = "Recordem: calcul color en un punt";
+    f.lecture = "Recordem: càlcul color en un punt";
     f.captionEn = "The empirical model term by term, per fragment on the teapot: the ambient "
                   "term Ia ka alone (no lights), plus Lambert's diffuse If kd cos(phi), plus "
                   "Phong's specular If ks cos^n(alpha).";
     f.captionCa = "El model empíric terme a terme, per fragment, a la tetera: només el terme "
                   "ambient Ia ka (sense focus), més el difús de Lambert, més l'especular de "
                   "Phong.";
-    f.composite = composePanels({{g.render(ambient, "model-terms-ambient"), "ambient"},
-                                 {g.render(diffuse, "model-terms-diffuse"), "+ diffuse"},
-                                 {g.render(full, "model-terms-specular"), "+ specular"}},
-                                "I = Ia ka + sum If kd cos(phi) + sum If ks cos^n(alpha)");
+    f.composite = compose(g, {{g.render(ambient, "model-terms-ambient"), "ambient"},
+                              {g.render(diffuse, "model-terms-diffuse"), "+ diffuse"},
+                              {g.render(full, "model-terms-specular"), "+ specular"}});
     g.add(std::move(f));
 }
 
@@ -53,40 +93,47 @@ void whereComputed(Gallery& g) {
     const int n = g.panelSize();
     Figure f;
     f.name = "vs-vs-fs";
-    f.lecture = "Proces de visualitzacio";
+    f.lecture = "Procés de visualització: on es calcula el color?";
     f.captionEn = "Where the colour is computed, on the same coarse sphere (16 x 8): in the "
                   "vertex shader, then interpolated (Gouraud), or in the fragment shader from "
                   "the interpolated N and V (Phong shading).";
     f.captionCa = "On es calcula el color, a la mateixa esfera: al vertex shader i "
                   "interpolat (Gouraud) o al fragment shader amb N i V interpolades (Phong).";
-    f.composite = composePanels(
+    f.composite = compose(
+        g,
         {{g.render(objectScene("sphere", Shading::Gouraud, NormalsMode::Vertex, n),
                    "vs-vs-fs-gouraud"),
           "colour in the VS"},
          {g.render(objectScene("sphere", Shading::Phong, NormalsMode::Vertex, n), "vs-vs-fs-phong"),
-          "colour in the FS"}},
-        "Vertex shader vs fragment shader");
+          "colour in the FS"}});
     g.add(std::move(f));
 }
 
 void flatGouraud(Gallery& g) {
     const int n = g.panelSize();
+    const Scene flatFace = objectScene("sphere", Shading::Flat, NormalsMode::Face, n);
+    const Scene flatVertex = objectScene("sphere", Shading::Flat, NormalsMode::Vertex, n);
+    const Scene gouraud = objectScene("sphere", Shading::Gouraud, NormalsMode::Vertex, n);
     Figure f;
     f.name = "flat-gouraud";
-    f.lecture = "Flat versus Gouraud/smooth shading";
-    f.captionEn = "Flat shading (one colour per triangle, the one computed at its last vertex) "
-                  "against Gouraud/smooth shading (the vertices' colours interpolated), on the "
-                  "same sphere with the same vertex normals.";
-    f.captionCa = "Colorat constant (un color per triangle, el del seu darrer vèrtex) contra "
-                  "colorat de Gouraud (colors dels vèrtexs interpolats).";
-    f.composite =
-        composePanels({{g.render(objectScene("sphere", Shading::Flat, NormalsMode::Vertex, n),
-                                 "flat-gouraud-flat"),
-                        "flat"},
-                       {g.render(objectScene("sphere", Shading::Gouraud, NormalsMode::Vertex, n),
-                                 "flat-gouraud-gouraud"),
-                        "Gouraud / smooth"}},
-                      "Flat vs Gouraud shading");
+    f.lecture = "Shading de polígons: flat vs Gouraud/smooth";
+    f.captionEn = "Left, the lecture's flat shading: face normals, so each face is lit once and "
+                  "filled with one colour. Middle, flat shading with the smoothed vertex normals: "
+                  "each triangle still gets one colour, but the one lit at its provoking vertex "
+                  "(OpenGL's default, the last; marked with a dot near that corner), with that "
+                  "vertex's normal: the two triangles of a quad take their colour from corners "
+                  "on different rows of the sphere, so each quad shows two colours, in stripes. "
+                  "Right, Gouraud/smooth shading: the three vertices' colours interpolated.";
+    f.captionCa = "Esquerra, el colorat constant de la classe: normal per cara, un color per "
+                  "cara. Centre, colorat constant amb normals per vèrtex: cada triangle pren el "
+                  "color del seu vèrtex provocador (el darrer, marcat), i els dos triangles "
+                  "d'un quadrilàter el prenen de files diferents: franges. Dreta, Gouraud: "
+                  "colors dels vèrtexs interpolats.";
+    f.composite = compose(
+        g, {{g.render(flatFace, "flat-gouraud-flat-face"), "flat, face N"},
+            {markProvokingVertices(g.render(flatVertex, "flat-gouraud-flat-vertex"), flatVertex),
+             "flat, vertex N"},
+            {g.render(gouraud, "flat-gouraud-gouraud"), "Gouraud, vertex N"}});
     g.add(std::move(f));
 }
 
@@ -94,19 +141,19 @@ void vsLimitation(Gallery& g) {
     const int n = g.panelSize();
     Figure f;
     f.name = "vs-limitation";
-    f.lecture = "Calcul color en VS: limitacions";
+    f.lecture = "Càlcul color en VS: limitacions";
     f.captionEn = "A large square (two triangles) under a light " + fixed(LIMIT_HEIGHT) +
                   " above its centre: how it should look (lit per fragment) and how it looks "
                   "(lit at its four corners, in the VS, then interpolated): the highlight and "
                   "the bright centre are lost.";
     f.captionCa = "Un quadrat gran sota un focus proper: com s'hauria de veure (per fragment) i "
                   "com es veu (calculat als quatre vèrtexs, al VS).";
-    f.composite = composePanels(
+    f.composite = compose(
+        g,
         {{g.render(squareUnderLight(LIMIT_HEIGHT, Shading::Phong, 1, n), "vs-limitation-phong"),
           "how it should look"},
          {g.render(squareUnderLight(LIMIT_HEIGHT, Shading::Gouraud, 1, n), "vs-limitation-gouraud"),
-          "how it looks"}},
-        "Per fragment vs per vertex");
+          "how it looks"}});
     g.add(std::move(f));
 
     // The light approaching: a strip (FS above, VS below) and an animation.
@@ -124,7 +171,7 @@ void vsLimitation(Gallery& g) {
     strip.insert(strip.end(), vs.begin(), vs.end());
     Figure a;
     a.name = "light-approach";
-    a.lecture = "Que passa si apropem el focus de llum al quadrat?";
+    a.lecture = "Què passa si apropem el focus de llum al quadrat?";
     a.captionEn = "The light approaches the square (height above its centre, left to right). "
                   "Per fragment (top) the point under the light keeps its full diffuse light "
                   "(N.L = 1) and the highlight narrows; per vertex (bottom) the corners see the "
@@ -134,14 +181,15 @@ void vsLimitation(Gallery& g) {
     a.captionCa = "El focus s'apropa al quadrat: per fragment el punt sota el focus manté tota la "
                   "llum difusa i la taca especular s'estreny; per vèrtex l'angle phi als vèrtexs "
                   "creix i tot el quadrat s'enfosqueix.";
-    a.composite =
-        composePanels(strip, "The light approaches: FS (top) vs VS (bottom)", int(fs.size()));
+    a.composite = composePanels(strip, "", int(fs.size()), g.labelScale());
     std::vector<Image> frames;
     for (int i = 0; i <= 16; ++i) {
         const float h = 2.0f * std::pow(0.05f / 2.0f, i / 16.0f); // 2 down to 0.05
         Image p = g.renderer().render(squareUnderLight(h, Shading::Phong, 1, n / 2));
         Image v = g.renderer().render(squareUnderLight(h, Shading::Gouraud, 1, n / 2));
-        frames.push_back(composePanels({{p, "FS"}, {v, "VS"}}, "light at h=" + fixed(h)).image);
+        frames.push_back(
+            composePanels({{p, "FS"}, {v, "VS"}}, "light at h=" + fixed(h), 0, g.labelScale())
+                .image);
     }
     writeApng(frames, g.folder() / "light-approach-anim.png", 300);
     a.extras.push_back("light-approach-anim.png");
@@ -163,20 +211,21 @@ void subdivisions(Gallery& g) {
         const double e = compareImages(im, reference, 0).meanDiff;
         error.points.push_back({double(s), e});
         data.push_back({{"subdivisions", s}, {"mean_abs_error", e}});
-        panels.push_back({im, "VS " + std::to_string(s) + "x" + std::to_string(s)});
+        panels.push_back(
+            {im, "VS " + std::to_string(s) + "x" + std::to_string(s) + "\nerror " + fixed(e, 1)});
     }
-    panels.push_back({reference, "FS"});
+    panels.push_back({reference, "FS\n(reference)"});
     Figure f;
     f.name = "subdivisions";
-    f.lecture = "Possible solucio: discretitzar mes";
+    f.lecture = "Possible solució: discretitzar més";
     f.captionEn = "The square split into 1, 2, 4, 8, 16 and 32 cells per side, lit per vertex, "
                   "next to the per-fragment result, under a light 0.5 above the point (0.3, 0.2): "
-                  "the more vertices, the closer per-vertex lighting gets. subdivisions-error.svg "
-                  "plots the mean absolute difference "
-                  "(0-255 per channel) against the per-fragment image.";
+                  "the more vertices, the closer per-vertex lighting gets. Under each panel, and "
+                  "plotted in subdivisions-error.svg: the mean absolute difference (0-255 per "
+                  "channel) to the per-fragment image.";
     f.captionCa = "Discretitzar més: el quadrat en 1 a 32 cel·les per costat, il·luminat per "
                   "vèrtex, al costat del resultat per fragment; l'error cau com més vèrtexs.";
-    f.composite = composePanels(panels, "Discretitzar mes: subdivisions under per-vertex light", 4);
+    f.composite = compose(g, panels, 4);
     Plot plot;
     plot.title = "Per-vertex error against per-fragment";
     plot.xLabel = "subdivisions per side";
@@ -184,8 +233,7 @@ void subdivisions(Gallery& g) {
     plot.logX = true;
     plot.series.push_back(error);
     writeFileAtomically(g.folder() / "subdivisions-error.svg", plot.svg());
-    writePng(plot.png(), g.folder() / "subdivisions-error.png");
-    f.extras = {"subdivisions-error.svg", "subdivisions-error.png"};
+    f.extras = {"subdivisions-error.svg"};
     f.data = data;
     g.add(std::move(f));
 }
@@ -200,28 +248,42 @@ void normals(Gallery& g) {
         models.push_back(model.string());
     for (const std::string& m : models) {
         const std::string tag = fs::path(m).stem().string();
-        for (NormalsMode mode : {NormalsMode::Face, NormalsMode::Vertex})
+        const bool real = m == model.string();
+        for (NormalsMode mode : {NormalsMode::Face, NormalsMode::Vertex}) {
+            // Lit per fragment in every panel: the normals are the only difference.
+            Scene s = objectScene(m, Shading::Phong, mode, n);
+            // The real model's 35k faces are smaller than a pixel of the whole model: a
+            // close-up (a fifth of the field of view) shows them.
+            if (real)
+                s.camera.fovy /= REAL_MODEL_ZOOM;
             panels.push_back(
-                {g.render(objectScene(m, Shading::Gouraud, mode, n),
-                          "normals-" + tag + (mode == NormalsMode::Face ? "-face" : "-vertex")),
-                 tag + (mode == NormalsMode::Face ? ": face N" : ": vertex N")});
+                {g.render(s, "normals-" + tag + (mode == NormalsMode::Face ? "-face" : "-vertex")),
+                 tag + (real ? " (close-up)" : "") +
+                     (mode == NormalsMode::Face ? "\nface N" : "\nvertex N")});
+        }
     }
     Figure f;
     f.name = "normals";
-    f.lecture = "Suavitzat d'arestes: normal per cara vs normal per vertex";
+    f.lecture = "Suavitzat d'arestes: normal per cara vs normal per vèrtex";
     f.captionEn = "Face normals against smoothed vertex normals (the normalised sum of the "
-                  "adjacent faces' normals), Gouraud-shaded, on a sphere, the teapot and a real "
-                  "model (glmark2's bunny): the edges disappear inside, the silhouettes do not "
-                  "change, since the geometry is the same.";
-    f.captionCa = "Normal per cara contra normal per vèrtex: les arestes desapareixen a "
-                  "l'interior, però la silueta no canvia (la geometria és la mateixa).";
+                  "adjacent faces' normals), all lit per fragment so that the normals are the "
+                  "only difference, on a sphere, the teapot and a real model (glmark2's bunny, "
+                  "a close-up: its faces are smaller than a pixel of the whole model): the "
+                  "edges disappear inside, the silhouettes do not change, since the geometry is "
+                  "the same. (Lit per vertex, a coarse sphere also loses its highlight: that is "
+                  "Gouraud's limitation, in vs-vs-fs and vs-limitation.)";
+    f.captionCa = "Normal per cara contra normal per vèrtex, tot il·luminat per fragment: les "
+                  "arestes desapareixen a l'interior, però la silueta no canvia (la geometria "
+                  "és la mateixa). El conill, de prop.";
     if (!haveBunny) {
         f.captionEn += " (The real model is left out: " + model.string() +
                        " is missing; apt-get install glmark2-data.)";
         f.captionCa += " (Falta el model real: " + model.string() + ".)";
     }
-    f.composite = composePanels(panels, "Face normals vs vertex normals", 2);
-    f.data = {{"real_model", haveBunny ? model.string() : ""}};
+    f.composite = compose(g, panels, 2);
+    f.data = {{"real_model", haveBunny ? model.string() : ""},
+              {"shading", "phong"},
+              {"real_model_zoom", REAL_MODEL_ZOOM}};
     g.add(std::move(f));
 }
 
@@ -229,17 +291,69 @@ void finalExample(Gallery& g) {
     const int n = g.panelSize();
     Figure f;
     f.name = "final";
-    f.lecture = "Exemple final: sense il·luminacio i il·luminacio en el VS versus FS";
+    f.lecture = "Exemple final: sense il·luminació i il·luminació en el VS versus FS";
     f.captionEn = "The final example: no lighting (the diffuse colour kd), lighting in the "
                   "vertex shader, lighting in the fragment shader; the floor's four corners miss "
                   "the close light's highlight per vertex.";
     f.captionCa = "Exemple final: sense il·luminació, il·luminació en el VS i en el FS.";
     f.composite =
-        composePanels({{g.render(finalScene(Shading::None, n), "final-none"), "no lighting"},
-                       {g.render(finalScene(Shading::Gouraud, n), "final-gouraud"), "in the VS"},
-                       {g.render(finalScene(Shading::Phong, n), "final-phong"), "in the FS"}},
-                      "No lighting vs VS vs FS");
+        compose(g, {{g.render(finalScene(Shading::None, n), "final-none"), "no lighting"},
+                    {g.render(finalScene(Shading::Gouraud, n), "final-gouraud"), "in the VS"},
+                    {g.render(finalScene(Shading::Phong, n), "final-phong"), "in the FS"}});
     g.add(std::move(f));
+}
+
+// The lecture's "Conceptes i preguntes", answered: from llum's own code where the answer is
+// how it is built, by `llum experiment` where it can be measured.
+void closingQuestions(Gallery& g) {
+    g.add(Answer{
+        "Càlcul del color en el vèrtex shader. Quants VBOs requereix per VAO d'un model? Quina "
+        "informació requereix? Cal fer algun càlcul en el fragment shader? La geometria en quin "
+        "sistema de coordenades de referència ha d'estar?",
+        "llum draws each object from one VAO with six VBOs, as the lecture does: vertex, normal, "
+        "matamb, matdiff, matspec and matshin (and an index buffer). The vertex shader needs the "
+        "matrices proj, view, TG and the NormalMatrix, the ambient light and each light's "
+        "position and colour (uniforms). It takes the vertex and its normal to eye space (SCO), "
+        "the light to SCO by view, and lights there; the fragment shader only writes the "
+        "interpolated colour.",
+        {"vs-vs-fs.png"}});
+    g.add(Answer{"Limitacions del càlcul del color en el vèrtex shader.",
+                 "A highlight or a bright spot that falls between vertices is lost: the square "
+                 "under a close light is lit only at its four corners (vs-limitation.png), it "
+                 "darkens as the light comes closer (light-approach.png), and only subdividing "
+                 "it brings the spot back (subdivisions.png: the error falls with every "
+                 "subdivision).",
+                 {"vs-limitation.png"}});
+    g.add(Answer{"Suavitzat d'arestes. Quan cal fer-lo? Quina informació requereix? Degut a quin "
+                 "procés del procés de visualització es pot realitzar? Requereix algun càlcul "
+                 "extra en el vèrtex i/o en el fragment shader?",
+                 "Measured by llum experiment smoothing:\n" + smoothing(g.folder()),
+                 {"smoothing.png"}});
+    g.add(Answer{"Càlcul del color en el fragment shader. Quina informació requereix? Com "
+                 "accedeix a aquesta informació?",
+                 "The vertex shader passes N and V in SCO and the material as out variables; "
+                 "the rasteriser interpolates them across the triangle and the fragment shader "
+                 "reads them as in variables, renormalises N and lights with the lights' "
+                 "uniforms (shaders/llum.frag, SHADING_PHONG).",
+                 {}});
+    g.add(Answer{"Perquè el càlcul de la il·luminació d'una escena és més costós si es realitza "
+                 "en el FS que en el VS (la fórmula és la mateixa)?",
+                 "Measured by llum experiment cost (the short sweep):\n" + cost(g.folder(), false),
+                 {"cost.svg"}});
+    std::string vsOrFsText =
+        "Measured by llum experiment vs-or-fs: a light close above the centre of a big "
+        "two-triangle square, the centre pixel against the pixels at its vertices.\n";
+    for (Shading mode : {Shading::Gouraud, Shading::Phong}) {
+        const VsOrFsResult r = vsOrFs(mode, g.folder());
+        vsOrFsText += std::string(toString(mode)) + ":\n" + r.report + "  " + r.answer;
+    }
+    g.add(Answer{"Quines limitacions en el realisme d'una escena es resolen calculant la "
+                 "il·luminació en el FS enlloc del VS? Quin experiment faries per assegurar-te "
+                 "executant un programa si calcula la il·luminació en el VS o en FS?",
+                 "Lit per fragment, highlights and bright spots between vertices are kept "
+                 "(vs-limitation.png). " +
+                     vsOrFsText,
+                 {"vs-or-fs-gouraud.png", "vs-or-fs-phong.png"}});
 }
 
 } // namespace
@@ -253,6 +367,7 @@ std::vector<fs::path> writeFigures(const fs::path& folder, int panelSize) {
     subdivisions(g);
     normals(g);
     finalExample(g);
+    closingQuestions(g);
     return g.finish();
 }
 

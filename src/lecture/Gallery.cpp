@@ -5,6 +5,8 @@
 #include "llum/Png.h"
 #include "llum/SceneWriter.h"
 
+#include <algorithm>
+
 namespace llum::lecture {
 
 namespace fs = std::filesystem;
@@ -58,8 +60,9 @@ std::vector<fs::path> Gallery::finish() {
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head><meta charset=\"utf-8\">\n"
         "<title>llum: the lecture's figures</title>\n<style>body{font-family:sans-serif;"
         "background:#222;color:#eee;max-width:1400px;margin:auto}figure{margin:2em 0}"
-        "img{max-width:100%}.ca{color:#bbb;font-style:italic}a{color:#9cf}</style>\n"
-        "</head>\n<body>\n<h1>Classe 7: il&middot;luminaci&oacute; en OpenGL 3.3, "
+        "img{max-width:100%}.ca{color:#bbb;font-style:italic}a{color:#9cf}"
+        ".answer{white-space:pre-wrap;font-family:sans-serif}</style>\n"
+        "</head>\n<body>\n<h1>Classe 7: il·luminació en OpenGL 3.3, "
         "reproduced by llum</h1>\n<p>Every figure was rendered headless by <code>llum "
         "figures</code>; each links the scene files that made it (<code>llum render "
         "SCENE.json -o out.png</code> renders one again).</p>\n";
@@ -92,14 +95,34 @@ std::vector<fs::path> Gallery::finish() {
                 std::to_string(f.composite.image.width) + "\" height=\"" +
                 std::to_string(f.composite.image.height) + "\" alt=\"" + escapeHtml(f.name) +
                 "\">\n";
-        for (const std::string& e : f.extras)
-            if (e.ends_with(".svg") || e.ends_with(".png"))
+        // One picture per plot: its SVG where it has one, the PNG otherwise.
+        for (const std::string& e : f.extras) {
+            const std::string svg = fs::path(e).replace_extension(".svg").string();
+            const bool hasSvg = std::find(f.extras.begin(), f.extras.end(), svg) != f.extras.end();
+            if (e.ends_with(".svg") || (e.ends_with(".png") && !hasSvg))
                 html += "<img src=\"" + e + "\" alt=\"" + escapeHtml(e) + "\">\n";
+        }
         html += "<figcaption><p>" + escapeHtml(f.captionEn) + "</p><p class=\"ca\" lang=\"ca\">" +
                 escapeHtml(f.captionCa) + "</p><p>Scenes:";
         for (const std::string& s : f.scenes)
             html += " <a href=\"" + s + "\">" + fs::path(s).stem().string() + "</a>";
         html += "</p></figcaption>\n</figure>\n";
+    }
+    if (!answers_.empty())
+        html += "<h2 id=\"preguntes\">Conceptes i preguntes: the closing questions, "
+                "measured</h2>\n<p>Each answer was measured by <code>llum experiment "
+                "NAME</code> when the gallery was rendered.</p>\n";
+    for (const Answer& a : answers_) {
+        nlohmann::ordered_json j;
+        j["question"] = a.question;
+        j["answer"] = a.text;
+        j["images"] = a.images;
+        manifest["answers"].push_back(j);
+        html += "<section class=\"answer-block\">\n<h3 lang=\"ca\">" + escapeHtml(a.question) +
+                "</h3>\n<p class=\"answer\">" + escapeHtml(a.text) + "</p>\n";
+        for (const std::string& im : a.images)
+            html += "<img src=\"" + im + "\" alt=\"" + escapeHtml(im) + "\">\n";
+        html += "</section>\n";
     }
     html += "</body>\n</html>\n";
     writeFileAtomically(folder_ / "figures.json", manifest.dump(2) + "\n");

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <limits>
 #include <set>
+#include <vector>
 
 namespace llum::lecture {
 
@@ -31,6 +32,16 @@ std::string hex(glm::vec3 c) {
     std::snprintf(buf, sizeof buf, "#%02x%02x%02x", int(std::lround(255 * c.r)),
                   int(std::lround(255 * c.g)), int(std::lround(255 * c.b)));
     return buf;
+}
+
+// A round step for about `count` ticks over `range`: 1, 2 or 5 times a power of ten.
+double roundStep(double range, int count) {
+    const double raw = range / count;
+    const double p = std::pow(10.0, std::floor(std::log10(raw)));
+    for (double m : {1.0, 2.0, 5.0})
+        if (m * p >= raw)
+            return m * p;
+    return 10.0 * p;
 }
 
 // Data to plot space: x and y in [0, 1].
@@ -60,8 +71,29 @@ Mapping mapping(const Plot& p, std::set<double>& xs) {
         x1 = x0 + 1;
     if (y1 <= y0)
         y1 = y0 + 1;
-    y1 += 0.05 * (y1 - y0);
+    if (p.logY) {
+        y0 = std::floor(y0); // whole decades
+        y1 = std::ceil(y1);
+    } else {
+        const double step = roundStep(y1 - y0, 5);
+        y0 = std::floor(y0 / step) * step;
+        y1 = std::ceil(y1 / step) * step; // the top tick is round too
+    }
     return {x0, x1, y0, y1, p.logX, p.logY};
+}
+
+// The y axis' ticks, in data values: round steps, or the decades on a log axis.
+std::vector<double> yTicks(const Mapping& m) {
+    std::vector<double> ticks;
+    if (m.logY) {
+        for (double e = m.y0; e <= m.y1 + 1e-9; e += 1.0)
+            ticks.push_back(std::pow(10.0, e));
+        return ticks;
+    }
+    const double step = roundStep(m.y1 - m.y0, 5);
+    for (double v = m.y0; v <= m.y1 + 1e-9 * step; v += step)
+        ticks.push_back(std::abs(v) < 1e-9 * step ? 0.0 : v);
+    return ticks;
 }
 
 void line(Image& im, double ax, double ay, double bx, double by, glm::u8vec4 c, int thick) {
@@ -95,7 +127,7 @@ std::string Plot::svg(int width, int height) const {
                   "height=\"100%%\" fill=\"white\"/>\n",
                   width, height);
     s += buf;
-    std::snprintf(buf, sizeof buf, "<text x=\"%d\" y=\"20\" font-size=\"14\">%s</text>\n", LEFT,
+    std::snprintf(buf, sizeof buf, "<text x=\"%d\" y=\"16\" font-size=\"14\">%s</text>\n", LEFT,
                   title.c_str());
     s += buf;
     std::snprintf(buf, sizeof buf,
@@ -108,19 +140,18 @@ std::string Plot::svg(int width, int height) const {
                       TOP + ph + 16, number(x).c_str());
         s += buf;
     }
-    for (int i = 0; i <= 4; ++i) {
-        const double t = m.y0 + (m.y1 - m.y0) * i / 4.0;
-        const double v = logY ? std::pow(10.0, t) : t;
-        std::snprintf(buf, sizeof buf, "<text x=\"%d\" y=\"%.1f\" text-anchor=\"end\">%s</text>\n",
-                      LEFT - 6, Y(v) + 4, number(v).c_str());
+    for (double v : yTicks(m)) {
+        std::snprintf(buf, sizeof buf,
+                      "<text x=\"%d\" y=\"%.1f\" text-anchor=\"end\">%s</text>\n"
+                      "<path d=\"M%d %.1f h-4\" stroke=\"black\"/>\n",
+                      LEFT - 6, Y(v) + 4, number(v).c_str(), LEFT, Y(v));
         s += buf;
     }
+    // The y label above its axis, left-aligned: never rotated out of the picture.
     std::snprintf(buf, sizeof buf,
                   "<text x=\"%.1f\" y=\"%d\" text-anchor=\"middle\">%s</text>\n"
-                  "<text x=\"14\" y=\"%.1f\" transform=\"rotate(-90 14 %.1f)\" "
-                  "text-anchor=\"middle\">%s</text>\n",
-                  LEFT + pw / 2, height - 10, xLabel.c_str(), TOP + ph / 2, TOP + ph / 2,
-                  yLabel.c_str());
+                  "<text x=\"8\" y=\"%d\">%s</text>\n",
+                  LEFT + pw / 2, height - 10, xLabel.c_str(), TOP - 8, yLabel.c_str());
     s += buf;
     int legend = TOP;
     for (const Series& se : series) {
@@ -152,21 +183,20 @@ Image Plot::png(int width, int height) const {
     fillRect(im, 0, 0, width, height, {255, 255, 255, 255});
     const BitmapFont font(1), big(2);
     const glm::vec3 ink(0.1f);
-    big.draw(im, LEFT, 8, title, ink);
+    big.draw(im, LEFT, 4, title, ink);
     line(im, LEFT, TOP, LEFT, TOP + ph, {0, 0, 0, 255}, 1);
     line(im, LEFT, TOP + ph, LEFT + pw, TOP + ph, {0, 0, 0, 255}, 1);
     for (double x : xs) {
         const std::string t = number(x);
         font.draw(im, int(X(x)) - font.width(t) / 2, int(TOP + ph + 6), t, ink);
     }
-    for (int i = 0; i <= 4; ++i) {
-        const double t = m.y0 + (m.y1 - m.y0) * i / 4.0;
-        const std::string label = number(logY ? std::pow(10.0, t) : t);
-        font.draw(im, LEFT - 6 - font.width(label), int(Y(logY ? std::pow(10.0, t) : t)) - 4, label,
-                  ink);
+    for (double v : yTicks(m)) {
+        const std::string label = number(v);
+        font.draw(im, LEFT - 8 - font.width(label), int(Y(v)) - 4, label, ink);
+        line(im, LEFT - 4, Y(v), LEFT, Y(v), {0, 0, 0, 255}, 1);
     }
     font.draw(im, LEFT + int(pw) / 2 - font.width(xLabel) / 2, height - 18, xLabel, ink);
-    font.draw(im, 4, TOP - 14, yLabel, ink);
+    font.draw(im, 4, TOP - 12, yLabel, ink);
     int legend = TOP;
     for (const Series& se : series) {
         for (std::size_t i = 1; i < se.points.size(); ++i)

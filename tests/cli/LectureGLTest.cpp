@@ -16,6 +16,7 @@
 #include <glm/vec4.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -71,6 +72,51 @@ glm::vec3 spec2(const llum::Scene& s, glm::vec3 p) {
     return llum::shade(P, N, mat, s.ambient, lights, s.specular);
 }
 
+// Where an object-space point of the first object lands (pixel, row 0 at the top), computed
+// from the scene's camera as SPEC §2 draws it.
+glm::vec2 windowOf(const llum::Scene& s, glm::vec3 p) {
+    const glm::vec4 clip = s.camera.proj(float(s.image.width) / float(s.image.height)) *
+                           s.camera.view() * s.objects[0].transform * glm::vec4(p, 1.0f);
+    return {(clip.x / clip.w * 0.5f + 0.5f) * float(s.image.width),
+            (0.5f - clip.y / clip.w * 0.5f) * float(s.image.height)};
+}
+
+// The first object's front-facing triangles of at least `minArea` pixels, as window corners.
+std::vector<std::array<glm::vec2, 3>> frontTriangles(const llum::Scene& s, float minArea) {
+    std::vector<std::array<glm::vec2, 3>> out;
+    const llum::Mesh& m = s.objects[0].mesh;
+    for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+        const std::array<glm::vec2, 3> w = {windowOf(s, m.positions[m.indices[t]]),
+                                            windowOf(s, m.positions[m.indices[t + 1]]),
+                                            windowOf(s, m.positions[m.indices[t + 2]])};
+        const float area =
+            -0.5f * ((w[1].x - w[0].x) * (w[2].y - w[0].y) - (w[2].x - w[0].x) * (w[1].y - w[0].y));
+        if (area >= minArea)
+            out.push_back(w);
+    }
+    return out;
+}
+
+// Numbers in a JSON text with `digits` or more significant digits (float noise).
+std::size_t longNumbers(const std::string& text, int digits) {
+    std::size_t found = 0;
+    int run = 0;
+    bool leading = true;
+    for (char c : text + " ") {
+        if (c >= '0' && c <= '9') {
+            if (!(leading && c == '0')) {
+                leading = false;
+                ++run;
+            }
+        } else if (c != '.') {
+            found += run >= digits;
+            run = 0;
+            leading = true;
+        }
+    }
+    return found;
+}
+
 const json* figure(const json& manifest, const std::string& name) {
     for (const json& f : manifest["figures"])
         if (f["name"] == name)
@@ -124,6 +170,110 @@ TEST(FiguresGLTest, GalleryIsCompleteAndShowsTheLecture) {
             EXPECT_TRUE(fs::exists(dir / e.get<std::string>())) << e;
     }
 
+    // Flat vs Gouraud. Flat with face normals (the lecture's picture): one colour per face,
+    // and the two triangles of a quad (one plane) nearly alike; flat with vertex normals: one
+    // colour per triangle too, but the quad's two take it from corners on different rows:
+    // stripes. The provoking vertices are marked in that panel only.
+    {
+        const json& f = *figure(manifest, "flat-gouraud");
+        ASSERT_EQ(f["panels"].size(), 3u);
+        EXPECT_EQ(f["panels"][0]["label"], "flat, face N");
+        EXPECT_EQ(f["panels"][1]["label"], "flat, vertex N");
+        EXPECT_EQ(f["panels"][2]["label"], "Gouraud, vertex N");
+        EXPECT_NE(f["caption_en"].get<std::string>().find("provoking vertex"), std::string::npos);
+        const llum::Image im = llum::readPng(dir / "flat-gouraud.png");
+        const llum::Scene face = llum::loadScene(dir / "scenes/flat-gouraud-flat-face.json");
+        const llum::Scene vertex = llum::loadScene(dir / "scenes/flat-gouraud-flat-vertex.json");
+        EXPECT_EQ(face.shading, llum::Shading::Flat);
+        EXPECT_EQ(face.objects[0].spec.normals, llum::NormalsMode::Face);
+        EXPECT_EQ(vertex.objects[0].spec.normals, llum::NormalsMode::Vertex);
+        const auto sample = [](const llum::Image& p, glm::vec2 at) {
+            return p.at(int(at.x), int(at.y));
+        };
+        // The two triangles of one quad of the sphere, (a, b, d) then (d, b, c) (Primitives.cpp):
+        // they share the quad's diagonal b-d, b second in both.
+        const auto quadSteps = [&](const llum::Image& panel, const llum::Scene& s) {
+            std::vector<double> steps;
+            const auto tris = frontTriangles(s, 30.0f);
+            for (std::size_t i = 0; i + 1 < tris.size(); ++i) {
+                if (glm::distance(tris[i][1], tris[i + 1][1]) > 1e-3f ||
+                    glm::distance(tris[i][2], tris[i + 1][0]) > 1e-3f)
+                    continue;
+                const glm::vec2 ca = (tris[i][0] + tris[i][1] + tris[i][2]) / 3.0f,
+                                cb = (tris[i + 1][0] + tris[i + 1][1] + tris[i + 1][2]) / 3.0f;
+                steps.push_back(
+                    std::abs(luminance(sample(panel, ca)) - luminance(sample(panel, cb))));
+            }
+            return steps;
+        };
+        const llum::Image facePanel = crop(im, f["panels"][0]),
+                          vertexPanel = crop(im, f["panels"][1]);
+        std::size_t faces = 0;
+        for (const auto& t : frontTriangles(face, 30.0f)) {
+            const glm::vec2 c = (t[0] + t[1] + t[2]) / 3.0f;
+            // The centre and three points halfway to the corners: one colour.
+            for (const glm::vec2& corner : t) {
+                const glm::u8vec4 a = sample(facePanel, c),
+                                  b = sample(facePanel, 0.5f * (c + corner));
+                EXPECT_EQ(glm::ivec3(a), glm::ivec3(b)) << c.x << "," << c.y;
+            }
+            ++faces;
+        }
+        EXPECT_GT(faces, 20u);
+        const std::vector<double> faceSteps = quadSteps(facePanel, face),
+                                  vertexSteps = quadSteps(vertexPanel, vertex);
+        ASSERT_GT(faceSteps.size(), 10u);
+        ASSERT_EQ(faceSteps.size(), vertexSteps.size());
+        double faceMean = 0.0, vertexMean = 0.0;
+        for (std::size_t i = 0; i < faceSteps.size(); ++i) {
+            faceMean += faceSteps[i] / double(faceSteps.size());
+            vertexMean += vertexSteps[i] / double(vertexSteps.size());
+        }
+        EXPECT_LT(faceMean, 4.0);
+        EXPECT_GT(vertexMean, 3.0 * faceMean + 4.0) << faceMean << " vs " << vertexMean;
+        // The provoking vertices' marks (the cyan of Figures.cpp) are in the middle panel only.
+        const auto marks = [](const llum::Image& p) {
+            std::size_t n = 0;
+            for (int y = 0; y < p.height; ++y)
+                for (int x = 0; x < p.width; ++x)
+                    n += p.at(x, y) == glm::u8vec4(40, 230, 255, 255);
+            return n;
+        };
+        EXPECT_EQ(marks(facePanel), 0u);
+        EXPECT_GT(marks(vertexPanel), 20u);
+    }
+    // Scene files a student can read: no float noise, and each reads back to its panel.
+    for (const json& f : manifest["figures"])
+        for (const json& sc : f["scenes"]) {
+            const std::string text = readText(dir / sc.get<std::string>());
+            EXPECT_EQ(longNumbers(text, 10), 0u) << sc << ":\n" << text;
+            EXPECT_EQ(text.find("\"matrix\""), std::string::npos) << sc << ":\n" << text;
+        }
+    {
+        const std::string bunny = readText(dir / "scenes/normals-bunny-face.json");
+        EXPECT_NE(bunny.find("\"scale\""), std::string::npos) << bunny;
+        const json& f = *figure(manifest, "flat-gouraud");
+        const fs::path again = dir / "again.png";
+        const RunResult rr =
+            runLlum({"render", (dir / "scenes/flat-gouraud-flat-face.json").string(), "-o",
+                     again.string()});
+        ASSERT_EQ(rr.status, 0) << rr.err;
+        const llum::Image panel = crop(llum::readPng(dir / "flat-gouraud.png"), f["panels"][0]);
+        EXPECT_EQ(llum::readPng(again).pixels, panel.pixels);
+    }
+    // The page: headings with their accents, the closing questions answered.
+    EXPECT_NE(index.find("<h2>Possible solució: discretitzar més</h2>"), std::string::npos);
+    EXPECT_NE(index.find("il·luminació"), std::string::npos);
+    EXPECT_NE(index.find("Conceptes i preguntes"), std::string::npos);
+    ASSERT_EQ(manifest["answers"].size(), 6u);
+    for (const json& a : manifest["answers"]) {
+        EXPECT_NE(index.find(a["question"].get<std::string>()), std::string::npos) << a["question"];
+        for (const json& im : a["images"])
+            EXPECT_TRUE(fs::exists(dir / im.get<std::string>())) << im;
+    }
+    EXPECT_NE(index.find("this mode computes the colour at each fragment"), std::string::npos);
+    EXPECT_NE(index.find("this mode computes the colour per vertex"), std::string::npos);
+
     // VS limitation: the per-fragment centre is brighter than the per-vertex one by what
     // SPEC §2 says: the centre lit itself vs the corners' colour interpolated (all four
     // corners are lit alike: the light and the eye are on the square's axis).
@@ -170,20 +320,43 @@ TEST(FiguresGLTest, GalleryIsCompleteAndShowsTheLecture) {
         EXPECT_NE(anim.find("fdAT"), std::string::npos);
         EXPECT_EQ(llum::readPng(dir / "light-approach-anim.png").width > 0, true);
     }
-    // Discretitzar més: the error against per fragment strictly falls.
+    // Discretitzar més: the error against per fragment strictly falls; each panel says its
+    // error; the page shows the plot once.
     {
-        const json& data = (*figure(manifest, "subdivisions"))["data"];
+        const json& f = *figure(manifest, "subdivisions");
+        const json& data = f["data"];
         ASSERT_EQ(data.size(), 6u);
         for (std::size_t i = 1; i < data.size(); ++i)
             EXPECT_LT(data[i]["mean_abs_error"].get<double>(),
                       data[i - 1]["mean_abs_error"].get<double>())
                 << "subdivisions " << data[i]["subdivisions"];
+        // The error measured here, independently: the panel against the FS panel.
+        const llum::Image im = llum::readPng(dir / "subdivisions.png");
+        const llum::Image reference = crop(im, f["panels"][6]);
+        for (std::size_t i = 0; i < data.size(); ++i) {
+            const double e = llum::compareImages(crop(im, f["panels"][i]), reference, 0).meanDiff;
+            char label[64];
+            std::snprintf(label, sizeof label, "VS %dx%d\nerror %.1f",
+                          data[i]["subdivisions"].get<int>(), data[i]["subdivisions"].get<int>(),
+                          e);
+            EXPECT_EQ(f["panels"][i]["label"], label);
+        }
         EXPECT_NE(readText(dir / "subdivisions-error.svg").find("<svg"), std::string::npos);
-        EXPECT_GT(llum::readPng(dir / "subdivisions-error.png").width, 0);
+        EXPECT_EQ(index.find("subdivisions-error.png"), std::string::npos);
+        const std::size_t svg = index.find("src=\"subdivisions-error.svg\"");
+        ASSERT_NE(svg, std::string::npos);
+        EXPECT_EQ(index.find("src=\"subdivisions-error.svg\"", svg + 1), std::string::npos);
     }
-    // Face vs vertex normals: the inside changes, the silhouette does not.
+    // Face vs vertex normals, all lit per fragment: the inside changes, the silhouette does
+    // not; the bunny is a close-up.
     {
         const json& f = *figure(manifest, "normals");
+        for (const char* sc :
+             {"normals-sphere-face", "normals-sphere-vertex", "normals-bunny-face"})
+            EXPECT_EQ(llum::loadScene(dir / "scenes" / (std::string(sc) + ".json")).shading,
+                      llum::Shading::Phong)
+                << sc;
+        EXPECT_EQ(f["panels"][4]["label"], "bunny (close-up)\nface N");
         const llum::Image im = llum::readPng(dir / "normals.png");
         ASSERT_EQ(f["panels"].size(), 6u) << "sphere, teapot and the bunny";
         for (std::size_t i = 0; i < f["panels"].size(); i += 2) {
@@ -242,6 +415,14 @@ TEST(ExperimentGLTest, VsOrFsTellsLlumsOwnModesApart) {
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("gouraud: per vertex\n"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("phong: per fragment\n"), std::string::npos) << r.out;
+    // Sentences that say what was measured and what it means: phong's centre stays lit.
+    EXPECT_NE(r.out.find("The centre pixel is never brighter than the brightest vertex pixel"),
+              std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("brighter than the brightest vertex pixel at 4 of the 4 heights"),
+              std::string::npos)
+        << r.out;
+    EXPECT_EQ(r.out.find("goes darker"), std::string::npos) << r.out;
     EXPECT_TRUE(fs::exists(dir / "vs-or-fs-gouraud.png"));
     EXPECT_TRUE(fs::exists(dir / "vs-or-fs-phong.png"));
     const RunResult flat =
@@ -256,7 +437,9 @@ TEST(ExperimentGLTest, SmoothingMeasuresFacetedAndCurved) {
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("cube"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("sphere"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("silhouette pixels that differ: 0\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("silhouette pixels that differ: 0 (the geometry is the same)"),
+              std::string::npos)
+        << r.out;
     EXPECT_GT(llum::readPng(dir / "smoothing.png").width, 0);
 }
 

@@ -1,8 +1,11 @@
 // llum_lecture's logic that needs no OpenGL: the cost sweep's crossovers and CSV, the lecture's
 // square under its light, and the plots. Values worked out by hand from the rows given.
+#include "llum/lecture/Figures.h"
 #include "llum/lecture/LectureScenes.h"
 #include "llum/lecture/Plot.h"
 #include "llum/lecture/Sweep.h"
+
+#include "llum/Composite.h"
 
 #include <gtest/gtest.h>
 
@@ -109,4 +112,44 @@ TEST(LecturePlot, TheSvgDrawsEverySeriesAndItsName) {
     const Image img = p.png(320, 200);
     EXPECT_EQ(img.width, 320);
     EXPECT_EQ(img.height, 200);
+}
+
+TEST(LectureFigures, LabelsGrowWithThePanels) {
+    EXPECT_EQ(labelScaleFor(64), 2);
+    EXPECT_EQ(labelScaleFor(192), 2);
+    EXPECT_EQ(labelScaleFor(224), 2);
+    EXPECT_EQ(labelScaleFor(512), 4);
+    EXPECT_EQ(labelScaleFor(1024), 8);
+    // Drawn at scale 4 a label is twice as tall as at 2: the page grows by the difference.
+    const Image panel(256, 64); // wide enough for the label at scale 4
+    const Composite two = composePanels({{panel, "label"}}, "", 0, 2);
+    const Composite four = composePanels({{panel, "label"}}, "", 0, 4);
+    int inkTwo = 0, inkFour = 0; // rows below the panel with ink in them
+    for (const auto& [c, rows] : {std::pair{&two, &inkTwo}, std::pair{&four, &inkFour}})
+        for (int y = c->panels[0].y + 64; y < c->image.height; ++y)
+            for (int x = 0; x < c->image.width; ++x)
+                if (c->image.at(x, y).r > 128) {
+                    ++*rows;
+                    break;
+                }
+    EXPECT_GT(inkTwo, 0);
+    EXPECT_EQ(inkFour, 2 * inkTwo);
+}
+
+TEST(LecturePlot, TicksAreRoundAndTheYLabelIsNotRotated) {
+    Plot p;
+    p.yLabel = "mean |diff| (0-255)";
+    p.logX = true;
+    p.series.push_back({"error", {{1, 22.1}, {2, 7.9}, {4, 3.1}, {8, 1.3}, {16, 0.4}, {32, 0.1}}});
+    const std::string svg = p.svg();
+    // The y ticks: text-anchor="end" labels, 0 5 10 15 20 25 for data up to 22.1.
+    std::vector<std::string> ticks;
+    for (std::size_t at = svg.find("text-anchor=\"end\">"); at != std::string::npos;
+         at = svg.find("text-anchor=\"end\">", at + 1)) {
+        const std::size_t from = at + std::string("text-anchor=\"end\">").size();
+        ticks.push_back(svg.substr(from, svg.find('<', from) - from));
+    }
+    EXPECT_EQ(ticks, (std::vector<std::string>{"0", "5", "10", "15", "20", "25"})) << svg;
+    EXPECT_EQ(svg.find("rotate("), std::string::npos) << svg;
+    EXPECT_NE(svg.find(">mean |diff| (0-255)</text>"), std::string::npos) << svg;
 }

@@ -14,6 +14,7 @@ struct VsOrFsResult {
     Shading shading;
     bool perFragment = false; ///< the verdict
     std::string report;       ///< the measurements, one line per light height
+    std::string answer;       ///< what they mean, in sentences
 };
 
 /// Runs llum's own renderer in `shading` (gouraud or phong...) and decides from pixels alone

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "llum/Composite.h"
+#include "llum/lecture/Figures.h"
 
 #include "llum/GlRenderer.h"
 #include "llum/Scene.h"
@@ -24,6 +25,14 @@ struct Figure {
     nlohmann::ordered_json data;     ///< measured figures shown in the caption
 };
 
+/// One of the lecture's closing questions answered by measuring (`llum experiment`): shown in
+/// index.html after the figures.
+struct Answer {
+    std::string question;            ///< the lecture's question, in Catalan
+    std::string text;                ///< the answer: what was measured and what it means
+    std::vector<std::string> images; ///< its figures, relative to the gallery folder
+};
+
 /// A folder of figures rendered headless: each render's scene is written beside it as
 /// scenes/NAME.json, each figure as NAME.png, and at the end figures.json (the manifest:
 /// sizes, panel rectangles, scene files, measurements) and index.html.
@@ -32,6 +41,8 @@ class Gallery {
     Gallery(std::filesystem::path folder, int panelSize);
 
     int panelSize() const { return size_; }
+    /// The bitmap font's scale for labels (labelScaleFor).
+    int labelScale() const { return labelScaleFor(size_); }
     const std::filesystem::path& folder() const { return folder_; }
     GlRenderer& renderer() { return renderer_; }
 
@@ -42,6 +53,9 @@ class Gallery {
     /// Writes the figure's PNG and records it with the scenes rendered since the last one.
     void add(Figure figure);
 
+    /// Records an answer for index.html (and figures.json).
+    void add(Answer answer) { answers_.push_back(std::move(answer)); }
+
     /// Writes figures.json and index.html; returns the figures' paths.
     std::vector<std::filesystem::path> finish();
 
@@ -51,6 +65,7 @@ class Gallery {
     GlRenderer renderer_;
     std::vector<std::string> pendingScenes_;
     std::vector<Figure> figures_;
+    std::vector<Answer> answers_;
 };
 
 } // namespace llum::lecture
