@@ -130,10 +130,10 @@ void flatGouraud(Gallery& g) {
                   "d'un quadrilàter el prenen de files diferents: franges. Dreta, Gouraud: "
                   "colors dels vèrtexs interpolats.";
     f.composite = compose(
-        g, {{g.render(flatFace, "flat-gouraud-flat-face"), "flat, face N"},
+        g, {{g.render(flatFace, "flat-gouraud-flat-face"), "flat\nface N"},
             {markProvokingVertices(g.render(flatVertex, "flat-gouraud-flat-vertex"), flatVertex),
-             "flat, vertex N"},
-            {g.render(gouraud, "flat-gouraud-gouraud"), "Gouraud, vertex N"}});
+             "flat\nvertex N"},
+            {g.render(gouraud, "flat-gouraud-gouraud"), "Gouraud\nvertex N"}});
     g.add(std::move(f));
 }
 

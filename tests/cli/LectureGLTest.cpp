@@ -177,9 +177,9 @@ TEST(FiguresGLTest, GalleryIsCompleteAndShowsTheLecture) {
     {
         const json& f = *figure(manifest, "flat-gouraud");
         ASSERT_EQ(f["panels"].size(), 3u);
-        EXPECT_EQ(f["panels"][0]["label"], "flat, face N");
-        EXPECT_EQ(f["panels"][1]["label"], "flat, vertex N");
-        EXPECT_EQ(f["panels"][2]["label"], "Gouraud, vertex N");
+        EXPECT_EQ(f["panels"][0]["label"], "flat\nface N");
+        EXPECT_EQ(f["panels"][1]["label"], "flat\nvertex N");
+        EXPECT_EQ(f["panels"][2]["label"], "Gouraud\nvertex N");
         EXPECT_NE(f["caption_en"].get<std::string>().find("provoking vertex"), std::string::npos);
         const llum::Image im = llum::readPng(dir / "flat-gouraud.png");
         const llum::Scene face = llum::loadScene(dir / "scenes/flat-gouraud-flat-face.json");
