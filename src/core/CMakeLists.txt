@@ -8,7 +8,7 @@ llum_add_layer(llum_core
   Primitives.cpp
   Teapot.cpp
   Camera.cpp
-  Shading.cpp
+  Scene.cpp
   Lighting.cpp
   Image.cpp
   ImageCompare.cpp

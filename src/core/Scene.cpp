@@ -1,4 +1,5 @@
-// The shading modes' names (core); reading, building and framing scenes is llum_scene's
+// What Scene.h declares (core): the shading modes' names, a transform list composed; reading,
+// building and framing scenes is llum_scene's
 // (src/scene/SceneLoader.cpp).
 #include "llum/Scene.h"
 
