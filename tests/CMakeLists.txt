@@ -34,6 +34,7 @@ endfunction()
 
 # No OpenGL.
 llum_add_test(MeshTest unit/MeshTest.cpp unit/NormalsTest.cpp unit/PrimitivesTest.cpp
+  unit/SurfaceFactsTest.cpp
   unit/VertexCacheTest.cpp)
 llum_add_test(SceneTest unit/SceneParserTest.cpp unit/CameraTest.cpp unit/SceneWriterTest.cpp
   unit/DocsTest.cpp)
@@ -54,7 +55,7 @@ if(LLUM_WITH_GL)
 
   # A context (llvmpipe in CI).
   llum_add_test(RendererGLTest gl/GlObjectsGLTest.cpp gl/GlRendererGLTest.cpp
-    gl/UniformMaterialGLTest.cpp gl/GlTestUtil.cpp)
+    gl/UniformMaterialGLTest.cpp gl/ExactCullingGLTest.cpp gl/GlTestUtil.cpp)
   target_link_libraries(RendererGLTest PRIVATE PkgConfig::EPOXY)
   llum_add_test(CrossCheckGLTest gl/CrossCheckGLTest.cpp gl/GlTestUtil.cpp)
   target_link_libraries(CrossCheckGLTest PRIVATE PkgConfig::EPOXY)

@@ -182,6 +182,10 @@ void addBenchCommand(CLI::App& app, Action& run) {
             // a model of one material, to time what the uniform-material programs save.
             if (std::getenv("LLUM_NO_UNIFORM_MATERIAL") != nullptr)
                 r.setUniformMaterials(false);
+            // LLUM_EXACT_CULLING=1: back faces culled where GlRenderer::setExactCulling
+            // allows, to time what it would save (off by default: not byte-exact).
+            if (std::getenv("LLUM_EXACT_CULLING") != nullptr)
+                r.setExactCulling(true);
             r.upload(scene);
             const Shading modes[] = {Shading::None, Shading::Flat, Shading::Gouraud,
                                      Shading::Phong};

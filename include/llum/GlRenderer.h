@@ -64,6 +64,17 @@ class GlRenderer {
     /// and the switch is on).
     bool drawsWithUniformMaterial(std::size_t index) const;
 
+    /// Culls the back faces no ray can reach first: an object whose mesh is closed and
+    /// oriented outwards (llum/SurfaceFacts.h), with its bounding sphere wholly beyond the near
+    /// plane, is drawn with its back faces culled; otherwise both sides (SPEC §2). Off by
+    /// default: it is not exact on llvmpipe, where a back face can win a depth tie with the
+    /// front face it meets at a silhouette, so about one silhouette pixel in some views
+    /// differs from the both-sided image (docs/architecture.md). The scene's `cullBackFaces`
+    /// extension culls every object either way.
+    void setExactCulling(bool enabled);
+    /// True if object `index` was drawn with its back faces culled in the last draw.
+    bool culledBackFaces(std::size_t index) const;
+
     /// True if the driver counts shader invocations (GL_ARB_pipeline_statistics_query).
     bool hasInvocationQueries() const;
     /// Starts counting vertex and fragment shader invocations (around draw()); without the

@@ -4,6 +4,7 @@ llum_add_layer(llum_core
   Assert.cpp
   Mesh.cpp
   Normals.cpp
+  SurfaceFacts.cpp
   Primitives.cpp
   Teapot.cpp
   Camera.cpp

@@ -10,8 +10,10 @@
 #include "llum/Assert.h"
 #include "llum/Error.h"
 #include "llum/Lighting.h"
+#include "llum/SurfaceFacts.h"
 
 #include <glm/gtc/type_ptr.hpp>
+#include <glm/matrix.hpp>
 
 #include <algorithm>
 #include <array>
@@ -103,6 +105,7 @@ struct GpuObject {
     /// is then drawn with a UNIFORM_MATERIAL program. The attribute VBOs are uploaded either
     /// way (the per-vertex path, and the testing switch, draw from them).
     std::optional<Material> material;
+    SurfaceFacts surface; ///< closed, oriented outward, bounding sphere: for exact culling
 };
 
 template <class T>
@@ -140,6 +143,7 @@ GpuObject uploadMesh(const Mesh& m) {
     g.indexCount = GLsizei(m.indices.size());
     g.vertexCount = GLsizei(m.vertexCount());
     g.material = m.uniformMaterial();
+    g.surface = surfaceFacts(m);
     glBindVertexArray(0);
     return g;
 }
@@ -163,6 +167,48 @@ void overwriteMesh(GpuObject& g, const Mesh& m) {
     overwrite(g.indices, GL_ELEMENT_ARRAY_BUFFER, m.indices);
     glBindVertexArray(0);
     g.material = m.uniformMaterial(); // a material edit may make it uniform or not
+    g.surface = surfaceFacts(m);
+}
+
+// Whether the back faces of `g` drawn under `tg` can be culled without changing a pixel, and
+// which winding is then the front. The facts of the mesh say that from anywhere outside it
+// no ray meets a back face before a front one (SurfaceFacts); this frame's test says the
+// rays start outside: the whole bounding sphere lies beyond the near plane (so the eye, and
+// every ray's start where the near plane would clip, is outside it). Every vertex then has
+// w > 0, so the rasteriser's facing is the geometric one. Conservative in double precision,
+// with margins above float rounding; anything unusual (a projective or singular TG) draws
+// both sides, as SPEC §2 says.
+bool backFacesHidden(const GpuObject& g, const glm::mat4& tg, const glm::mat4& view,
+                     const Camera& camera, GLenum& frontFace) {
+    if (!g.surface.backFacesHiddenFromOutside())
+        return false;
+    const glm::dmat4 m(tg);
+    if (m[0][3] != 0.0 || m[1][3] != 0.0 || m[2][3] != 0.0 || m[3][3] != 1.0)
+        return false;
+    const glm::dmat3 linear(m);
+    const double det = glm::determinant(linear);
+    // How far TG stretches any direction: the square root of the largest eigenvalue of
+    // LᵀL, bounded by its largest absolute row sum (Gershgorin; exact for a rotation times a
+    // scale along the axes, as TGs usually are).
+    const glm::dmat3 gram = glm::transpose(linear) * linear;
+    double stretch2 = 0.0;
+    for (int r = 0; r < 3; ++r)
+        stretch2 =
+            std::max(stretch2, std::abs(gram[0][r]) + std::abs(gram[1][r]) + std::abs(gram[2][r]));
+    const double stretch = std::sqrt(stretch2);
+    if (!std::isfinite(det) || !std::isfinite(stretch) ||
+        std::abs(det) <= 1e-12 * stretch * stretch * stretch)
+        return false;
+    const glm::dvec4 centre =
+        glm::dmat4(view) * (m * glm::dvec4(glm::dvec3(g.surface.center), 1.0));
+    // The view is a rotation and a translation (lookAt): it keeps lengths, to float rounding.
+    const double radius = double(g.surface.radius) * stretch * (1.0 + 1e-4) + 1e-6;
+    const double nearest = -centre.z - radius; // distance of the sphere's front from the eye
+    if (!(nearest > double(camera.near) * (1.0 + 1e-4) + 1e-4 * radius))
+        return false;
+    // A mirroring TG turns the outward faces' winding clockwise on the screen.
+    frontFace = det > 0.0 ? GL_CCW : GL_CW;
+    return true;
 }
 
 // What every program of a frame gets: the matrices and the lights in SCO, computed once.
@@ -228,6 +274,9 @@ struct GlRenderer::Impl {
     gl::Query vertexQuery, fragmentQuery;
     bool counting = false;
     bool uniformMaterials = true; ///< false: every object through its attributes (tests)
+    bool exactCulling = false;    ///< true: back faces culled where SurfaceFacts allow (off:
+                                  ///< silhouette depth ties, docs/architecture.md)
+    std::vector<bool> culled;     ///< per object of the last draw: its back faces were culled
 
     LitProgram& program(const ProgramKey& key) {
         auto it = programs.find(key);
@@ -301,9 +350,9 @@ void GlRenderer::draw(const Scene& scene, DrawMode mode) {
     glClearDepth(1.0);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
+    glCullFace(GL_BACK);
     if (scene.cullBackFaces) { // the extension; SPEC §2 draws both sides
         glEnable(GL_CULL_FACE);
-        glCullFace(GL_BACK);
         glFrontFace(GL_CCW);
     } else {
         glDisable(GL_CULL_FACE);
@@ -323,8 +372,22 @@ void GlRenderer::draw(const Scene& scene, DrawMode mode) {
     std::vector<const LitProgram*> ready;
     const bool blinn = scene.specular == SpecularModel::Blinn;
     const std::size_t n = std::min(scene.objects.size(), impl_->objects.size());
+    impl_->culled.assign(n, scene.cullBackFaces);
     for (std::size_t i = 0; i < n; ++i) {
         const GpuObject& g = impl_->objects[i];
+        const glm::mat4& tg = scene.objects[i].transform;
+        GLenum frontFace = GL_CCW;
+        if (!scene.cullBackFaces && impl_->exactCulling) {
+            // Exact: culled only where no back face can be seen (the same image, SPEC §2).
+            const bool cull = backFacesHidden(g, tg, frame.view, scene.camera, frontFace);
+            impl_->culled[i] = cull;
+            if (cull) {
+                glEnable(GL_CULL_FACE);
+                glFrontFace(frontFace);
+            } else {
+                glDisable(GL_CULL_FACE);
+            }
+        }
         const bool uniformMaterial =
             impl_->uniformMaterials && g.material && mode == DrawMode::Scene;
         const ProgramKey key{mode,           scene.shading, blinn,
@@ -337,7 +400,6 @@ void GlRenderer::draw(const Scene& scene, DrawMode mode) {
         }
         if (uniformMaterial)
             setMaterial(lp.loc, *g.material);
-        const glm::mat4& tg = scene.objects[i].transform;
         glUniformMatrix4fv(lp.loc.TG, 1, GL_FALSE, glm::value_ptr(tg));
         if (lp.loc.normalMatrix >= 0)
             glUniformMatrix3fv(lp.loc.normalMatrix, 1, GL_FALSE,
@@ -350,6 +412,14 @@ void GlRenderer::draw(const Scene& scene, DrawMode mode) {
 
 void GlRenderer::setUniformMaterials(bool enabled) {
     impl_->uniformMaterials = enabled;
+}
+
+void GlRenderer::setExactCulling(bool enabled) {
+    impl_->exactCulling = enabled;
+}
+
+bool GlRenderer::culledBackFaces(std::size_t index) const {
+    return index < impl_->culled.size() && impl_->culled[index];
 }
 
 bool GlRenderer::drawsWithUniformMaterial(std::size_t index) const {

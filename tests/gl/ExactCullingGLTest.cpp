@@ -1,0 +1,283 @@
+// Back-face culling of closed meshes seen from outside (GlRenderer::setExactCulling): an
+// object whose mesh is closed and oriented outwards, seen with the near plane clear of its
+// bounding sphere, is drawn with its back faces culled. In exact arithmetic that is the image
+// SPEC §2's both sides give. On llvmpipe it is not, byte for byte: at a silhouette a back face
+// can win the depth test against the front face it meets there (their depths at the pixel
+// differ by less than the rounding of the depth plane and the 24-bit buffer), so in about one
+// render in ten one silhouette pixel differs. That is why the switch is off by default. These
+// tests pin down what it does: where the proof does not hold (the eye inside, the near plane
+// cutting the mesh, an open mesh, a flipped face, an inside-out mesh) both sides are drawn;
+// where it holds, on primitives, glmark2's bunny and a mesh of many tiny triangles, from
+// several views and in every mode, no more than one pixel differs.
+#include "gl/GlTestUtil.h"
+
+#include "llum/Normals.h"
+#include "llum/Primitives.h"
+#include "llum/SceneLoader.h"
+#include "llum/SurfaceFacts.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+using namespace llum;
+using namespace llum::test;
+
+namespace {
+
+const char* const BUNNY = "/usr/share/glmark2/models/bunny.obj";
+
+struct BothWays {
+    Image exact, bothSides;
+    bool culled = false; // object 0 was drawn with its back faces culled
+};
+
+BothWays renderBoth(const Scene& s) {
+    GlRenderer& r = renderer();
+    BothWays out;
+    r.setExactCulling(true);
+    out.exact = render(s);
+    out.culled = r.culledBackFaces(0);
+    r.setExactCulling(false);
+    out.bothSides = render(s);
+    EXPECT_FALSE(r.culledBackFaces(0));
+    return out;
+}
+
+// The pixels that differ; the first few are printed (where, and both values).
+std::size_t differingPixels(const Image& a, const Image& b) {
+    std::size_t n = 0;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+            const glm::ivec3 pa = pixel(a, x, y), pb = pixel(b, x, y);
+            if (pa == pb)
+                continue;
+            if (++n <= 4)
+                std::printf("pixel (%d, %d): culled %d %d %d, both sides %d %d %d\n", x, y, pa.r,
+                            pa.g, pa.b, pb.r, pb.g, pb.b);
+        }
+    return n;
+}
+
+Material testMaterial() {
+    Material m;
+    m.ambient = {0.3f, 0.2f, 0.1f};
+    m.diffuse = {0.6f, 0.4f, 0.2f};
+    m.specular = glm::vec3(0.5f);
+    m.shininess = 20.0f;
+    return m;
+}
+
+Object primitive(const std::string& name, NormalsMode normals = NormalsMode::Vertex) {
+    Object o;
+    o.spec.primitive = name;
+    o.spec.normals = normals;
+    o.spec.material = testMaterial();
+    if (name == "icosphere")
+        o.spec.subdivisions = 6; // 81,920 triangles: many smaller than a pixel
+    buildObject(o);
+    return o;
+}
+
+Object meshObject(Mesh m) {
+    Object o;
+    o.mesh = std::move(m);
+    o.mesh.setMaterial(testMaterial());
+    computeVertexNormals(o.mesh, Weighting::Uniform);
+    return o;
+}
+
+// The object framed by llum (sceneForObject), then the eye moved around it: from the front,
+// the side, above, below, and close: the bounding sphere 0.3 of its radius from the eye and
+// the near plane just in front of it.
+Scene view(Scene s, int which) {
+    const glm::vec3 target = s.camera.target;
+    const glm::vec3 back = s.camera.eye - target;
+    const float d = glm::length(back);
+    const glm::vec3 dirs[] = {glm::normalize(back),
+                              {1, 0.2f, 0.1f},
+                              {0.1f, 1, 0.3f},
+                              {-0.4f, -0.8f, -0.5f},
+                              {0.3f, 0.4f, 1.0f}};
+    s.camera.eye = target + glm::normalize(dirs[which]) * d * (which == 3 ? 1.3f : 1.0f);
+    if (which == 4) {
+        const float r = surfaceFacts(s.objects[0].mesh).radius; // as framed: the same sphere
+        s.camera.eye = target + glm::normalize(dirs[which]) * 1.3f * r;
+        s.camera.near = 0.25f * r;
+    }
+    if (std::abs(glm::normalize(dirs[which]).y) > 0.9f)
+        s.camera.up = {0, 0, 1};
+    return s;
+}
+constexpr int VIEWS = 5;
+
+// Every view, mode and side lighting: `expectCulled` says whether the culling must have been
+// used (false: it must not, and the images are then the same bytes). Culled, at most one
+// silhouette pixel may differ (the depth ties above); the count is printed.
+void expectAtMostASilhouetteTie(const Scene& framed, bool expectCulled) {
+    int renders = 0, differing = 0;
+    for (int v = 0; v < VIEWS; ++v)
+        for (Shading shading : {Shading::None, Shading::Flat, Shading::Gouraud, Shading::Phong})
+            for (bool twoSided : {false, true}) {
+                if (twoSided && shading == Shading::None)
+                    continue;
+                Scene s = view(framed, v);
+                s.image.width = 160;
+                s.image.height = 120;
+                s.shading = shading;
+                s.twoSided = twoSided;
+                SCOPED_TRACE(testing::Message() << "view " << v << ", " << toString(shading)
+                                                << (twoSided ? ", two-sided" : ""));
+                const BothWays b = renderBoth(s);
+                EXPECT_EQ(b.culled, expectCulled);
+                const std::size_t n = differingPixels(b.exact, b.bothSides);
+                EXPECT_LE(n, expectCulled ? 1u : 0u);
+                ++renders;
+                differing += n > 0;
+            }
+    std::printf("%d of %d renders differ\n", differing, renders);
+}
+
+TEST(ExactCulling, TheFactsOfThePrimitives) {
+    EXPECT_TRUE(surfaceFacts(primitive("sphere").mesh).outward);
+    EXPECT_TRUE(surfaceFacts(primitive("cube").mesh).outward);
+    EXPECT_TRUE(surfaceFacts(primitive("cube", NormalsMode::Face).mesh).outward);
+    EXPECT_TRUE(surfaceFacts(primitive("torus").mesh).outward);
+    EXPECT_TRUE(surfaceFacts(primitive("icosphere").mesh).outward);
+    EXPECT_FALSE(surfaceFacts(primitive("quad").mesh).closed);
+}
+
+TEST(ExactCulling, ClosedPrimitivesAreCulledFromEveryView) {
+    for (const char* name : {"sphere", "cube", "torus", "icosphere"})
+        for (NormalsMode normals : {NormalsMode::Vertex, NormalsMode::Face}) {
+            SCOPED_TRACE(testing::Message()
+                         << name << (normals == NormalsMode::Face ? " face" : ""));
+            expectAtMostASilhouetteTie(sceneForObject(primitive(name, normals)), true);
+        }
+}
+
+TEST(ExactCulling, TheTeapot) {
+    const Object teapot = primitive("teapot");
+    expectAtMostASilhouetteTie(sceneForObject(teapot),
+                               surfaceFacts(teapot.mesh).backFacesHiddenFromOutside());
+}
+
+TEST(ExactCulling, TheBunnyIsCulledFromEveryView) {
+    if (!std::filesystem::exists(BUNNY))
+        GTEST_SKIP() << BUNNY << " is missing (Debian package glmark2-data)";
+    Object o;
+    o.spec.mesh = BUNNY;
+    buildObject(o);
+    EXPECT_TRUE(surfaceFacts(o.mesh).outward);
+    expectAtMostASilhouetteTie(sceneForObject(std::move(o)), true);
+}
+
+TEST(ExactCulling, AMirroringTransformCullsTheOtherWinding) {
+    Scene s = sceneForObject(primitive("torus"));
+    s.objects[0].transform = glm::scale(glm::mat4(1), glm::vec3(-1.0f, 1.0f, 0.8f));
+    expectAtMostASilhouetteTie(s, true);
+}
+
+TEST(ExactCulling, TheEyeInsideAClosedMeshDrawsBothSides) {
+    Scene s = sceneForObject(primitive("sphere"));
+    s.camera.eye = {0.1f, 0.2f, 0.3f};
+    s.camera.target = {0, 0, -1};
+    s.camera.near = 0.05f;
+    const BothWays b = renderBoth(s);
+    EXPECT_FALSE(b.culled);
+    EXPECT_EQ(differingPixels(b.exact, b.bothSides), 0u);
+    // The inside is what is seen: every pixel is the sphere's.
+    const Image& img = b.exact;
+    EXPECT_NE(pixel(img, img.width / 2, img.height / 2), to8bit(s.image.background));
+}
+
+TEST(ExactCulling, ANearPlaneThatCutsTheMeshDrawsBothSides) {
+    Scene s = sceneForObject(primitive("sphere"));
+    s.camera.eye = {0, 0, 3};
+    s.camera.target = {0, 0, 0};
+    s.camera.near = 2.5f; // the plane z = 0.5 cuts the unit sphere: its inside shows
+    const BothWays b = renderBoth(s);
+    EXPECT_FALSE(b.culled);
+    EXPECT_EQ(differingPixels(b.exact, b.bothSides), 0u);
+    // Just clear of the sphere (its nearest point is 2 away), it culls again.
+    s.camera.near = 1.9f;
+    EXPECT_TRUE(renderBoth(s).culled);
+    s.camera.near = 2.0f; // touching: not proven clear
+    EXPECT_FALSE(renderBoth(s).culled);
+}
+
+TEST(ExactCulling, AnOpenMeshDrawsBothSides) {
+    Mesh m = makeSphere(24, 12);
+    m.indices.resize(m.indices.size() - 3 * 24); // no bottom cap: a bowl
+    Scene s = sceneForObject(meshObject(std::move(m)));
+    s.camera.eye = {0.3f, -2.5f, 1.5f}; // looking into the bowl: its inside shows
+    const BothWays b = renderBoth(s);
+    EXPECT_FALSE(b.culled);
+    EXPECT_EQ(differingPixels(b.exact, b.bothSides), 0u);
+}
+
+TEST(ExactCulling, AMeshWithOneFlippedFaceDrawsBothSides) {
+    Mesh m = makeIcosphere(1);
+    std::swap(m.indices[0], m.indices[1]);
+    EXPECT_TRUE(surfaceFacts(m).closed);
+    EXPECT_FALSE(surfaceFacts(m).oriented);
+    Scene s = sceneForObject(meshObject(std::move(m)));
+    const BothWays b = renderBoth(s);
+    EXPECT_FALSE(b.culled);
+    EXPECT_EQ(differingPixels(b.exact, b.bothSides), 0u);
+}
+
+TEST(ExactCulling, AnInsideOutMeshDrawsBothSides) {
+    Mesh m = makeSphere(24, 12);
+    for (std::size_t t = 0; t < m.indices.size(); t += 3)
+        std::swap(m.indices[t], m.indices[t + 1]);
+    Scene s = sceneForObject(meshObject(std::move(m)));
+    const BothWays b = renderBoth(s);
+    EXPECT_FALSE(b.culled);
+    EXPECT_EQ(differingPixels(b.exact, b.bothSides), 0u);
+}
+
+TEST(ExactCulling, IsOffByDefault) {
+    GlRenderer r;
+    r.render(sceneForObject(primitive("sphere")));
+    EXPECT_FALSE(r.culledBackFaces(0));
+}
+
+TEST(ExactCulling, ObjectsAreDecidedOneByOne) {
+    Scene s = sceneForObject(primitive("sphere"));
+    Object quad = primitive("quad");
+    quad.transform = glm::translate(glm::mat4(1), glm::vec3(0.5f, 0, 1.2f)) *
+                     glm::rotate(glm::mat4(1), glm::radians(150.0f), glm::vec3(0, 1, 0));
+    s.objects.push_back(std::move(quad));
+    Object inner = primitive("cube");
+    inner.transform = glm::scale(glm::mat4(1), glm::vec3(0.3f));
+    s.objects.push_back(std::move(inner));
+    const BothWays b = renderBoth(s);
+    GlRenderer& r = renderer();
+    r.setExactCulling(true);
+    render(s);
+    EXPECT_TRUE(r.culledBackFaces(0));
+    EXPECT_FALSE(r.culledBackFaces(1));
+    EXPECT_TRUE(r.culledBackFaces(2));
+    r.setExactCulling(false);
+    EXPECT_LE(differingPixels(b.exact, b.bothSides), 1u);
+}
+
+TEST(ExactCulling, TheCullBackFacesExtensionStillCullsEverything) {
+    Scene s = sceneForObject(primitive("quad"));
+    s.cullBackFaces = true;
+    s.camera.eye = {0, 0, -3}; // behind the quad: nothing drawn
+    const Image img = render(s);
+    EXPECT_TRUE(renderer().culledBackFaces(0));
+    for (std::size_t i = 0; i < img.pixels.size(); i += 4)
+        ASSERT_EQ(img.pixels[i] + img.pixels[i + 1] + img.pixels[i + 2], 0);
+}
+
+} // namespace
