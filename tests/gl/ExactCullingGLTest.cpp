@@ -59,9 +59,17 @@ std::size_t differingPixels(const Image& a, const Image& b) {
             const glm::ivec3 pa = pixel(a, x, y), pb = pixel(b, x, y);
             if (pa == pb)
                 continue;
+            // How many of its 8 neighbours show the background (the corner's colour): > 0 on
+            // the model's outline.
+            int background = 0;
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx)
+                    if (x + dx >= 0 && x + dx < a.width && y + dy >= 0 && y + dy < a.height)
+                        background += pixel(b, x + dx, y + dy) == pixel(b, 0, 0);
             if (++n <= 4)
-                std::printf("pixel (%d, %d): culled %d %d %d, both sides %d %d %d\n", x, y, pa.r,
-                            pa.g, pa.b, pb.r, pb.g, pb.b);
+                std::printf("pixel (%d, %d): culled %d %d %d, both sides %d %d %d, %d neighbours "
+                            "background\n",
+                            x, y, pa.r, pa.g, pa.b, pb.r, pb.g, pb.b, background);
         }
     return n;
 }
