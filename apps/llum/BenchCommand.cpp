@@ -206,6 +206,26 @@ void addBenchCommand(CLI::App& app, Action& run) {
             r.beginInvocationCount();
             r.draw(scene);
             const ShaderInvocations inv = r.endInvocationCount();
+            // Per mode: the driver's fragment shader count of one frame, and the pixels the
+            // model covers (those that keep their colour when the background changes).
+            std::uint64_t fragments[4] = {}, covered[4] = {};
+            for (int i = 0; i < 4; ++i) {
+                Scene s = scene;
+                s.shading = modes[i];
+                r.beginInvocationCount();
+                r.draw(s);
+                fragments[i] = r.endInvocationCount().fragment;
+                s.image.background = glm::vec3(0.0f);
+                r.draw(s);
+                const Image black = r.readback();
+                s.image.background = glm::vec3(1.0f);
+                r.draw(s);
+                const Image white = r.readback();
+                for (std::size_t p = 0; p < black.pixels.size(); p += 4)
+                    covered[i] += std::equal(black.pixels.begin() + long(p),
+                                             black.pixels.begin() + long(p + 3),
+                                             white.pixels.begin() + long(p));
+            }
             double pipelined[4];
             for (int i = 0; i < 4; ++i) {
                 scene.shading = modes[i];
@@ -227,6 +247,9 @@ void addBenchCommand(CLI::App& app, Action& run) {
                     j["frame_ms"][toString(modes[i])] = r3(ms[i]);
                     j["pipelined_frame_ms"][toString(modes[i])] = r3(pipelined[i]);
                     j["cpu_frame_ms"][toString(modes[i])] = r3(cpuMs[i]);
+                    if (inv.available)
+                        j["fragment_invocations"][toString(modes[i])] = fragments[i];
+                    j["covered_pixels"][toString(modes[i])] = covered[i];
                 }
                 j["trivial_frame_ms"] = r3(trivialMs);
                 if (inv.available)

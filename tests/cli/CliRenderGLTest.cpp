@@ -135,6 +135,15 @@ TEST(CliRender, BenchJsonHasTheSpecifiedKeys) {
         EXPECT_GT(j.at("frame_ms").at(mode).get<double>(), 0.0) << mode;
     if (j.contains("invocations")) // drivers with GL_ARB_pipeline_statistics_query
         EXPECT_GE(j.at("invocations").at("fragment").get<std::uint64_t>(), 1u);
+    // The pixels the model covers: the same in every mode; the driver's fragment count (per
+    // block, before the depth test) is never below it.
+    const auto covered = j.at("covered_pixels").at("phong").get<std::uint64_t>();
+    EXPECT_GT(covered, 0u);
+    for (const char* mode : {"none", "flat", "gouraud", "phong"}) {
+        EXPECT_EQ(j.at("covered_pixels").at(mode).get<std::uint64_t>(), covered) << mode;
+        if (j.contains("fragment_invocations"))
+            EXPECT_GE(j.at("fragment_invocations").at(mode).get<std::uint64_t>(), covered) << mode;
+    }
 }
 
 TEST(CliRender, AModelAloneLooksTheSameWhateverItsSizeAndPlace) {
