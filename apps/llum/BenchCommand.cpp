@@ -110,7 +110,31 @@ struct FrameTimes {
     double finished[4], pipelined[4], cpu[4];
     double trivial = 0.0;
     ShaderInvocations invocations; // of one phong frame
+    // Per mode: the driver's fragment shader count of one frame, and the pixels the model
+    // covers (those that keep their colour when the background changes).
+    std::uint64_t fragments[4] = {}, covered[4] = {};
 };
+
+// FrameTimes::fragments and covered, one frame per mode.
+void countFragmentsAndCoverage(GlRenderer& r, const Scene& scene, FrameTimes& t) {
+    for (int i = 0; i < 4; ++i) {
+        Scene s = scene;
+        s.shading = MODES[i];
+        r.beginInvocationCount();
+        r.draw(s);
+        t.fragments[i] = r.endInvocationCount().fragment;
+        s.image.background = glm::vec3(0.0f);
+        r.draw(s);
+        const Image black = r.readback();
+        s.image.background = glm::vec3(1.0f);
+        r.draw(s);
+        const Image white = r.readback();
+        for (std::size_t p = 0; p < black.pixels.size(); p += 4)
+            t.covered[i] += std::equal(black.pixels.begin() + long(p),
+                                       black.pixels.begin() + long(p + 3),
+                                       white.pixels.begin() + long(p));
+    }
+}
 
 void addOptions(CLI::App* cmd, BenchArgs& args) {
     cmd->add_option(
@@ -190,6 +214,7 @@ FrameTimes timeFrames(GlRenderer& r, Scene& scene, int frames, Progress& progres
     r.beginInvocationCount();
     r.draw(scene);
     t.invocations = r.endInvocationCount();
+    countFragmentsAndCoverage(r, scene, t);
     for (int i = 0; i < 4; ++i) {
         scene.shading = MODES[i];
         t.pipelined[i] = pipelinedMs(r, scene, frames);
@@ -214,6 +239,9 @@ void printJson(const BenchArgs& args, const LoadedScene& l, const FrameTimes& t,
         j["frame_ms"][toString(MODES[i])] = r3(t.finished[i]);
         j["pipelined_frame_ms"][toString(MODES[i])] = r3(t.pipelined[i]);
         j["cpu_frame_ms"][toString(MODES[i])] = r3(t.cpu[i]);
+        if (t.invocations.available)
+            j["fragment_invocations"][toString(MODES[i])] = t.fragments[i];
+        j["covered_pixels"][toString(MODES[i])] = t.covered[i];
     }
     j["trivial_frame_ms"] = r3(t.trivial);
     if (t.invocations.available)
@@ -254,6 +282,10 @@ int runBench(const BenchArgs& args) {
     // model of one material, to time what the uniform-material programs save.
     if (std::getenv("LLUM_NO_UNIFORM_MATERIAL") != nullptr)
         r.setUniformMaterials(false);
+    // LLUM_EXACT_CULLING=1: back faces culled where GlRenderer::setExactCulling allows, to time
+    // what it would save (off by default: not byte-exact on llvmpipe).
+    if (std::getenv("LLUM_EXACT_CULLING") != nullptr)
+        r.setExactCulling(true);
     r.upload(l.scene);
     const FrameTimes t = timeFrames(r, l.scene, args.frames, progress);
     progress.clear();

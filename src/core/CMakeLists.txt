@@ -5,6 +5,7 @@ llum_add_layer(llum_core
   Mesh.cpp
   Normals.cpp
   Orientation.cpp
+  SurfaceFacts.cpp
   Primitives.cpp
   Teapot.cpp
   Camera.cpp
