@@ -14,7 +14,8 @@ set(LLUM_SHADER_FILES
   ${PROJECT_SOURCE_DIR}/shaders/check/check.frag
 )
 string(REPLACE ";" "|" LLUM_SHADER_LIST "${LLUM_SHADER_FILES}")
-set(LLUM_SHADER_CPP ${CMAKE_CURRENT_BINARY_DIR}/ShaderSources.cpp)
+# Not ShaderSources.cpp: that name is the lookup beside it, and one would hide the other.
+set(LLUM_SHADER_CPP ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedShaders.cpp)
 add_custom_command(OUTPUT ${LLUM_SHADER_CPP}
   COMMAND ${CMAKE_COMMAND} -DOUT=${LLUM_SHADER_CPP} "-DFILES=${LLUM_SHADER_LIST}"
           -P ${PROJECT_SOURCE_DIR}/cmake/EmbedShaders.cmake
