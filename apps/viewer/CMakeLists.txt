@@ -7,6 +7,7 @@ add_library(llum_viewer STATIC
   CameraController.cpp
   Panel.cpp
   Script.cpp
+  Vectors.cpp
 )
 target_include_directories(llum_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(llum_viewer

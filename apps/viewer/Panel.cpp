@@ -191,18 +191,8 @@ void Panel::draw(ViewerState& st, PanelRequests& r, const PanelStats& stats, int
         lightsSection(st);
     if (ImGui::CollapsingHeader("Object", ImGuiTreeNodeFlags_DefaultOpen))
         objectSection(st);
-    if (ImGui::CollapsingHeader("Pixel inspector", ImGuiTreeNodeFlags_DefaultOpen)) {
-        if (st.inspected) {
-            ImGui::Text("pixel (%d, %d) of view %d: llum explain", st.inspected->x, st.inspected->y,
-                        st.inspectedView + 1);
-            ImGui::BeginChild("##inspection", ImVec2(0, 260), true,
-                              ImGuiWindowFlags_HorizontalScrollbar);
-            ImGui::TextUnformatted(st.inspection.c_str());
-            ImGui::EndChild();
-        } else {
-            ImGui::TextDisabled("click a pixel in the view: what the pipeline computes there");
-        }
-    }
+    if (!st.inspected)
+        ImGui::TextDisabled("click a pixel in the view: what the pipeline computes there");
     if (ImGui::CollapsingHeader("Files")) {
         ImGui::InputText("##open", &openPath_);
         ImGui::SameLine();
@@ -221,6 +211,25 @@ void Panel::draw(ViewerState& st, PanelRequests& r, const PanelStats& stats, int
     if (!st.status.empty())
         ImGui::TextWrapped("%s", st.status.c_str());
     ImGui::TextDisabled("%s", stats.device.c_str());
+    ImGui::End();
+}
+
+void drawInspector(const ViewerState& st, int windowWidth, int height) {
+    if (!st.inspected)
+        return;
+    const float h = float(height);
+    ImGui::SetNextWindowPos(ImVec2(float(windowWidth - PANEL_WIDTH), 0.45f * h),
+                            ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(float(PANEL_WIDTH), 0.55f * h), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSizeConstraints(ImVec2(160, 80), ImVec2(FLT_MAX, FLT_MAX));
+    ImGui::Begin("Pixel inspector", nullptr, ImGuiWindowFlags_NoCollapse);
+    // Views are numbered as the script's `inspect X Y VIEW` numbers them.
+    ImGui::TextWrapped("pixel (%d, %d) of view %d: llum explain", st.inspected->x, st.inspected->y,
+                       st.inspectedView);
+    ImGui::Separator();
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextUnformatted(st.inspection.c_str());
+    ImGui::PopTextWrapPos();
     ImGui::End();
 }
 

@@ -31,6 +31,10 @@ class Panel {
     std::string openPath_, savePath_ = "scene.json", screenshotPath_ = "view.png";
 };
 
+/// The pixel inspector, a window of its own (moved and resized freely, its text wrapped),
+/// first placed over the lower half of the panel of a window `windowWidth` x `height`.
+void drawInspector(const ViewerState& state, int windowWidth, int height);
+
 /// The keys, shown by H over the 3D view.
 void drawHelp(int viewWidth, int viewHeight);
 

@@ -1,5 +1,6 @@
 #include "ViewRenderer.h"
 
+#include "llum/BitmapFont.h"
 #include "llum/Error.h"
 #include "llum/ImageCompare.h"
 #include "llum/SceneLoader.h"
@@ -83,6 +84,21 @@ void ViewRenderer::draw(ViewerState& s, int width, int height, bool keep) {
             std::memcpy(composite_.pixels.data() + (std::size_t(y) * width + v * w) * 4,
                         src.pixels.data() + std::size_t(y) * src.width * 4,
                         std::size_t(src.width) * 4);
+    }
+    if (n < 2)
+        return;
+    // Each label is drawn into its own box, then copied clipped to its view.
+    const BitmapFont font(labelScale(w));
+    for (int v = 0; v < n; ++v) {
+        const std::string label = s.viewLabel(v);
+        Image box(font.width(label) + 2 * LABEL_PAD, font.height(label) + 2 * LABEL_PAD);
+        for (int y = 0; y < box.height; ++y)
+            for (int x = 0; x < box.width; ++x)
+                box.set(x, y, glm::u8vec4(0, 0, 0, 255));
+        font.draw(box, LABEL_PAD, LABEL_PAD, label, glm::vec3(1.0f));
+        for (int y = 0; y < box.height && LABEL_Y + y < height; ++y)
+            for (int x = 0; x < box.width && LABEL_X + x < w; ++x)
+                composite_.set(v * w + LABEL_X + x, LABEL_Y + y, box.at(x, y));
     }
 }
 

@@ -14,6 +14,13 @@ namespace llum::viewer {
 /// view rendered into the renderer's own framebuffer (the pixels `llum render` gives),
 /// overlays on top, then copied into the window. Split views share one framebuffer size,
 /// so nothing is reallocated from frame to frame.
+/// Where each split view's label goes (its box's top-left corner, in the view), and its
+/// BitmapFont scale: 1 in views narrower than 480 pixels, else 2.
+inline constexpr int LABEL_X = 4, LABEL_Y = 24, LABEL_PAD = 2;
+inline int labelScale(int viewWidth) {
+    return viewWidth < 480 ? 1 : 2;
+}
+
 class ViewRenderer {
   public:
     ViewRenderer();
@@ -27,7 +34,8 @@ class ViewRenderer {
     void sync(ViewerState& state);
 
     /// Draws the views into the window's framebuffer at (0, 0), `width` x `height` pixels.
-    /// With `keep`, image() is the 3D area as a screenshot shows it.
+    /// With `keep`, image() is the 3D area as a screenshot shows it: split views carry their
+    /// labels (a black box, white BitmapFont text), as the window shows them.
     void draw(ViewerState& state, int width, int height, bool keep);
 
     const Image& image() const { return composite_; }

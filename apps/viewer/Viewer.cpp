@@ -36,6 +36,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// The inspector's arrows, in normals lengths (1.5% of the scene's size each): 7.5%.
+constexpr float VECTOR_LENGTH = 5.0f;
+
 std::string glfwMessage;
 
 void glfwError(int, const char* description) {
@@ -404,6 +407,26 @@ void drawCorner(const ViewerState& state, float fps) {
     ImGui::GetForegroundDrawList()->AddText(ImVec2(8, 6), IM_COL32(255, 255, 255, 230), corner);
 }
 
+// Each view of a split says what it shows, where a screenshot has its label too.
+void drawLabels(const ViewerState& state, int viewWidth) {
+    const int n = state.split.views();
+    if (n < 2)
+        return;
+    const int w = std::max(1, viewWidth / n);
+    ImDrawList* dl = ImGui::GetForegroundDrawList();
+    for (int v = 0; v < n; ++v) {
+        const std::string label = state.viewLabel(v);
+        const ImVec2 at(float(v * w + LABEL_X), float(LABEL_Y));
+        const ImVec2 size = ImGui::CalcTextSize(label.c_str());
+        dl->PushClipRect(ImVec2(float(v * w), 0.0f), ImVec2(float((v + 1) * w), 1e6f), false);
+        dl->AddRectFilled(at, ImVec2(at.x + size.x + 2 * LABEL_PAD, at.y + size.y + 2 * LABEL_PAD),
+                          IM_COL32(0, 0, 0, 255));
+        dl->AddText(ImVec2(at.x + LABEL_PAD, at.y + LABEL_PAD), IM_COL32(255, 255, 255, 255),
+                    label.c_str());
+        dl->PopClipRect();
+    }
+}
+
 // Opens and saves files as asked and brings the GPU's copy of the scene up to date. Errors go
 // to the panel interactively, and end a script run.
 void syncScene(ViewerState& state, ViewRenderer& views, const FrameWork& frame,
@@ -532,9 +555,14 @@ int runViewer(const ViewerOptions& options) {
         const PanelStats stats{rate.fps, viewWidth, viewHeight, views.heatMapMax(),
                                views.deviceName()};
         panel.draw(state, frame.requests, stats, viewWidth, std::max(fbh, 1));
+        drawInspector(state, viewWidth + PANEL_WIDTH, std::max(fbh, 1));
         if (state.help)
             drawHelp(viewWidth, viewHeight);
         drawCorner(state, rate.fps);
+        drawLabels(state, viewWidth);
+        if (state.point && state.point->view < std::min(2, state.split.views()))
+            drawVectors(*state.point, state.scene, viewWidth, viewHeight, state.split.views(),
+                        VECTOR_LENGTH * state.sceneScale());
 
         syncScene(state, views, frame, run);
         drawWindow(state, views, frame, run, fbw, fbh, viewWidth, viewHeight);

@@ -16,6 +16,9 @@ void ViewerState::setScene(Scene s, std::filesystem::path from) {
     source = std::move(from);
     selectedObject = 0;
     selectedLight = 0;
+    inspected.reset();
+    point.reset();
+    inspection.clear();
     dirty.assign(scene.objects.size(), 0);
     reuploadAll = true;
     overlays.normalLength = sceneScale();
@@ -78,6 +81,21 @@ void ViewerState::setMaterial(std::size_t i, const Material& m) {
     markMaterial(i);
 }
 
+std::string ViewerState::viewLabel(int view) const {
+    const std::string n = std::to_string(view) + ": ";
+    if (view >= 2)
+        return n + "difference |left - right|";
+    const Shading shading = split.enabled ? (view == 0 ? split.left : split.right) : scene.shading;
+    static const char* NORMALS[] = {"vertex normals", "face normals", "file normals"};
+    std::string normals;
+    for (const Object& o : scene.objects) {
+        const std::string mine = NORMALS[std::size_t(o.spec.normals)];
+        normals = normals.empty() || normals == mine ? mine : "mixed normals";
+    }
+    const char* specular = scene.specular == SpecularModel::Blinn ? "blinn N.H" : "phong R.v";
+    return n + toString(shading) + (normals.empty() ? "" : ", " + normals) + ", " + specular;
+}
+
 std::size_t ViewerState::triangles() const {
     std::size_t n = 0;
     for (const Object& o : scene.objects)
@@ -109,12 +127,14 @@ PixelExplanation ViewerState::inspect(int x, int y, int view, int width, int hei
     if (split.enabled)
         scene.shading = view == 0 ? split.left : split.right;
     PixelExplanation e;
+    point.reset();
     try {
         if (view >= 2)
             throw UsageError("the heat map view shows a difference, not a pipeline: click the "
                              "left or right view");
         e = explainPixel(scene, x, y);
         inspection = explanationText(e, scene);
+        point = InspectedPoint::from(e, scene, view);
     } catch (const Error& err) {
         inspection = err.what();
     }

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "Vectors.h"
+
 #include "llum/Explain.h"
 #include "llum/GlViewLayer.h"
 #include "llum/Scene.h"
@@ -38,6 +40,7 @@ struct ViewerState {
     std::optional<glm::ivec2> inspected; ///< the pixel last clicked, in its view
     int inspectedView = 0;               ///< which view of a split it is in
     std::string inspection;              ///< `llum explain`'s text for that pixel
+    std::optional<InspectedPoint> point; ///< its point, whose vectors the view draws
     std::string status;                  ///< the last message shown in the panel
 
     enum Dirty : std::uint8_t { REBUILD = 1, MATERIAL = 2 };
@@ -68,6 +71,10 @@ struct ViewerState {
     /// 2 is the heat map) of a 3D area `width` x `height`, as `llum explain` does with the
     /// CPU pipeline, and keeps the text in `inspection`. Returns the explanation.
     PixelExplanation inspect(int x, int y, int view, int width, int height);
+
+    /// What view `view` of the split shows, as its label says it: "0: gouraud, vertex normals,
+    /// phong R.v" (views numbered as the script's `inspect` numbers them; 2 is the heat map).
+    std::string viewLabel(int view) const;
 
     std::size_t triangles() const;
     /// A length for normals lines: 1.5% of the scene's size.

@@ -56,8 +56,11 @@ struct PixelExplanation {
     std::array<glm::vec3, 3> sca{};          ///< positions in SCA (world)
     std::array<glm::vec3, 3> sco{};          ///< positions in SCO
     std::array<glm::vec3, 3> window{};       ///< window x, y (row 0 at the top) and depth
-    bool clipped = false;                    ///< the triangle was clipped (weights then refer
-                                             ///< to the original vertices all the same)
+    /// Per vertex: outside the view volume, so the clipper cut it away (window is then
+    /// (0, 0, 0) when the vertex is behind the eye, w <= 0: it has no window position).
+    std::array<bool, 3> vertexClipped{};
+    bool clipped = false; ///< the triangle was clipped (weights then refer
+                          ///< to the original vertices all the same)
     bool frontFacing = true;
     glm::vec3 screenWeights{0.0f};      ///< barycentrics in window space (affine)
     glm::vec3 perspectiveWeights{0.0f}; ///< perspective-corrected: what the varyings use

@@ -100,6 +100,8 @@ PixelExplanation explainPixel(const Scene& scene, int x, int y, const RenderOpti
         e.sca[k] = glm::vec3(obj.transform * glm::vec4(m.positions[v], 1.0f));
         e.sco[k] = vs[v].sco;
         const glm::vec4 c = vs[v].clip;
+        e.vertexClipped[k] =
+            !(c.w > 0.0f) || std::abs(c.x) > c.w || std::abs(c.y) > c.w || std::abs(c.z) > c.w;
         if (c.w > 0.0f)
             e.window[k] = {(c.x / c.w * 0.5f + 0.5f) * float(W),
                            float(H) - (c.y / c.w * 0.5f + 0.5f) * float(H),
@@ -139,6 +141,16 @@ std::string fmt(float f) {
     char b[32];
     std::snprintf(b, sizeof b, "%.6g", f);
     return b;
+}
+
+// A vertex behind the eye has no window position; one outside the view volume has one, but
+// the clipper cut it away: the text says so instead of showing a number to trust.
+std::string windowText(const PixelExplanation& e, int k) {
+    if (!e.vertexClipped[std::size_t(k)])
+        return fmt(e.window[std::size_t(k)]);
+    if (e.window[std::size_t(k)] == glm::vec3(0.0f))
+        return "clipped (behind the eye, w <= 0: no window position)";
+    return fmt(e.window[std::size_t(k)]) + " clipped (outside the view volume)";
 }
 
 std::string rgba(const glm::u8vec4& c) {
@@ -224,7 +236,7 @@ std::string explanationText(const PixelExplanation& e, const Scene& scene) {
         for (int k = 0; k < 3; ++k)
             s += "vertex " + std::to_string(k) + " (index " + std::to_string(e.vertices[k]) +
                  "): SCA " + fmt(e.sca[k]) + " SCO " + fmt(e.sco[k]) + " window " +
-                 fmt(e.window[k]) + "\n";
+                 windowText(e, k) + "\n";
         s += "barycentric weights in window space " + fmt(e.screenWeights) + "\n";
         s += "perspective-corrected weights " + fmt(e.perspectiveWeights) + "\n";
         if (e.shading == Shading::Phong) {
@@ -279,6 +291,7 @@ std::string explanationJson(const PixelExplanation& e, const Scene& scene) {
                                      {"sca", vec(e.sca[k])},
                                      {"sco", vec(e.sco[k])},
                                      {"window", vec(e.window[k])},
+                                     {"clipped", e.vertexClipped[k]},
                                      {"color", vec(e.vertexColors[k])}});
         j["screen_weights"] = vec(e.screenWeights);
         j["perspective_weights"] = vec(e.perspectiveWeights);

@@ -3,16 +3,21 @@
 #include "Tolerance.h"
 #include "cli/CliRun.h"
 
+#include "llum/BitmapFont.h"
 #include "llum/Image.h"
 #include "llum/Png.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <utility>
 
 using namespace llum::test;
 namespace fs = std::filesystem;
@@ -32,6 +37,17 @@ double overFraction(const llum::Image& a, const llum::Image& b, int x0 = 0) {
             over += d > IMAGE_MAX_DIFF;
         }
     return double(over) / double(b.width * b.height);
+}
+
+// What a split view's label looks like, drawn here with BitmapFont as the viewer documents
+// it: a black box at (4, 24) with 2 pixels around white text at scale 1 (views < 480 wide).
+llum::Image withLabel(llum::Image img, const std::string& text) {
+    const llum::BitmapFont font(1);
+    for (int y = 24; y < 24 + font.height(text) + 4; ++y)
+        for (int x = 4; x < 4 + font.width(text) + 4 && x < img.width; ++x)
+            img.set(x, y, {0, 0, 0, 255});
+    font.draw(img, 6, 26, text, glm::vec3(1.0f));
+    return img;
 }
 
 RunResult view(const fs::path& dir, const std::string& script,
@@ -160,13 +176,19 @@ TEST(ViewerGL, SplitHalvesEqualLlumRenderOfTheSameSettings) {
     const llum::Image split = llum::readPng(dir / "split.png");
     ASSERT_EQ(split.width, 320);
     ASSERT_EQ(split.height, 160);
-    // The saved scene is what the window showed: render each half's settings headless.
+    // The saved scene is what the window showed: render each half's settings headless, and
+    // label it as each view is labelled.
     for (const auto& [mode, x0] : {std::pair{"gouraud", 0}, {"phong", 160}}) {
         const fs::path out = dir / (std::string(mode) + ".png");
         const RunResult rr = runLlum({"render", s + "/scene.json", "-o", out.string(), "--shading",
                                       mode, "--width", "160", "--height", "160"});
         ASSERT_EQ(rr.status, 0) << rr.err;
-        EXPECT_LE(overFraction(split, llum::readPng(out), x0), IMAGE_MAX_FRACTION) << mode;
+        const llum::Image render = llum::readPng(out);
+        const std::string label =
+            std::to_string(x0 / 160) + ": " + mode + ", vertex normals, phong R.v";
+        EXPECT_LE(overFraction(split, withLabel(render, label), x0), IMAGE_MAX_FRACTION) << mode;
+        // The label is there: without it the halves differ.
+        EXPECT_GT(overFraction(split, render, x0), 0.01) << mode;
     }
     // The single view too, at the view's full size (the default scene, phong).
     const RunResult rr = runLlum({"render", s + "/scene.json", "-o", s + "/full.png", "--width",
@@ -230,4 +252,51 @@ TEST(ViewerGL, BenchmarkPrintsTheFrameRate) {
     const RunResult r = runLlum({"view", "--size", "64x64", "--benchmark-frames", "3"});
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find(" fps ("), std::string::npos) << r.out;
+}
+
+namespace {
+
+// Pixels of the 3D view (x < width, below the corner's text) that differ between a and b, by
+// their distance to `centre`: {near (within `radius`), far}.
+std::pair<int, int> changedPixels(const llum::Image& a, const llum::Image& b, int width,
+                                  glm::vec2 centre, float radius) {
+    int near = 0, far = 0;
+    for (int y = 24; y < a.height; ++y)
+        for (int x = 0; x < width; ++x) {
+            const glm::u8vec4 p = a.at(x, y), q = b.at(x, y);
+            if (p.r == q.r && p.g == q.g && p.b == q.b)
+                continue;
+            (glm::length(glm::vec2(x, y) - centre) <= radius ? near : far) += 1;
+        }
+    return {near, far};
+}
+
+} // namespace
+
+// The inspector draws N, L, R and v at the picked point: the window changes around it and
+// nowhere far from it, and the arrows move with the light.
+TEST(ViewerGL, InspectedPointsVectorsAreDrawnThereAndFollowTheLight) {
+    const fs::path dir = freshDir("viewer-vectors");
+    const std::string s = dir.string();
+    const RunResult r =
+        view(dir,
+             "window-screenshot " + s + "/before.png\ninspect 320 240\n" + "window-screenshot " +
+                 s + "/picked.png\n" + "light 0 position -2 1 1\nwindow-screenshot " + s +
+                 "/moved.png\nquit\n",
+             {"--size", "640x480"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const llum::Image before = llum::readPng(dir / "before.png");
+    const llum::Image picked = llum::readPng(dir / "picked.png");
+    const llum::Image moved = llum::readPng(dir / "moved.png");
+    const auto [near, far] = changedPixels(before, picked, 640, {320, 240}, 240);
+    EXPECT_GT(near, 300) << "the arrows, their values and the marker";
+    EXPECT_EQ(far, 0) << "the values' text reaches ~210 px right of the point";
+    // The light moved: the scene's shading changes too, so compare the vectors' own pixels:
+    // where picked differs from before, moved must differ from picked somewhere.
+    int changed = 0;
+    for (int y = 24; y < picked.height; ++y)
+        for (int x = 0; x < 640; ++x)
+            if (picked.at(x, y) != before.at(x, y) && moved.at(x, y) != picked.at(x, y))
+                ++changed;
+    EXPECT_GT(changed, 100);
 }

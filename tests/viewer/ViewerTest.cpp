@@ -230,3 +230,94 @@ TEST(ViewerInspector, TheScriptCommandInspects) {
     EXPECT_EQ(*s.inspected, glm::ivec2(100, 50));
     EXPECT_NE(s.inspection.find("pixel"), std::string::npos) << s.inspection;
 }
+
+namespace {
+
+const VectorsLayout::Arrow* arrow(const VectorsLayout& l, const char* name, std::size_t from = 0) {
+    for (std::size_t i = from; i < l.arrows.size(); ++i)
+        if (std::string(l.arrows[i].name) == name)
+            return &l.arrows[i];
+    return nullptr;
+}
+
+} // namespace
+
+TEST(ViewerVectors, PerFragmentAtThePixelFollowingTheLightAndTheCamera) {
+    ViewerState s;
+    s.setScene(defaultScene(), "default");
+    const PixelExplanation e = s.inspect(100, 50, 0, 200, 100);
+    ASSERT_TRUE(e.hit);
+    ASSERT_TRUE(s.point.has_value());
+    EXPECT_FALSE(s.point->perVertex());
+    const float length = 0.2f;
+    const VectorsLayout a = layoutVectors(*s.point, s.scene, 200, 100, 1, length);
+    ASSERT_TRUE(a.visible);
+    // The marker is on the picked pixel's centre, every arrow starts there.
+    EXPECT_NEAR(a.pixel.x, 100.5f, 0.6f);
+    EXPECT_NEAR(a.pixel.y, 50.5f, 0.6f);
+    for (const char* n : {"N", "v", "L0", "R0"}) {
+        const VectorsLayout::Arrow* x = arrow(a, n);
+        ASSERT_NE(x, nullptr) << n;
+        EXPECT_LT(glm::length(x->from - a.pixel), 0.01f) << n;
+    }
+    // The light moves: L follows it, N stays.
+    s.scene.lights[0].position = {-2.0f, 1.0f, 1.0f};
+    const VectorsLayout b = layoutVectors(*s.point, s.scene, 200, 100, 1, length);
+    EXPECT_GT(glm::length(arrow(b, "L0")->to - arrow(a, "L0")->to), 2.0f);
+    EXPECT_LT(glm::length(arrow(b, "N")->to - arrow(a, "N")->to), 0.01f);
+    // The camera orbits: the point moves on screen with the surface.
+    camera::orbit(s.scene.camera, 20.0f, 0.0f);
+    const VectorsLayout c = layoutVectors(*s.point, s.scene, 200, 100, 1, length);
+    EXPECT_GT(glm::length(c.pixel - a.pixel), 2.0f);
+    EXPECT_LT(glm::length(arrow(c, "N")->from - c.pixel), 0.01f);
+}
+
+TEST(ViewerVectors, PerVertexAtTheTrianglesVerticesInTheClickedView) {
+    ViewerState s;
+    s.setScene(defaultScene(), "default");
+    s.split.enabled = true;
+    s.split.left = Shading::Gouraud;
+    s.split.right = Shading::Phong;
+    // The floor at the bottom of the left view: a gouraud triangle.
+    const PixelExplanation e = s.inspect(50, 95, 0, 200, 100);
+    ASSERT_TRUE(e.hit);
+    ASSERT_TRUE(s.point.has_value());
+    EXPECT_TRUE(s.point->perVertex());
+    EXPECT_EQ(s.point->view, 0);
+    for (int k = 0; k < 3; ++k)
+        EXPECT_LT(glm::distance(s.point->points[std::size_t(k)], e.sca[std::size_t(k)]), 1e-4f);
+    // The same pixel in the right view: one point, drawn in the right half.
+    s.inspect(50, 95, 1, 200, 100);
+    ASSERT_TRUE(s.point.has_value());
+    EXPECT_FALSE(s.point->perVertex());
+    const VectorsLayout r = layoutVectors(*s.point, s.scene, 200, 100, 2, 0.2f);
+    EXPECT_NEAR(r.pixel.x, 150.5f, 0.6f);
+}
+
+TEST(ViewerState, EachViewIsLabelledWithItsShadingNormalsAndSpecular) {
+    ViewerState s;
+    s.setScene(defaultScene(), "default");
+    s.split.enabled = true;
+    s.split.heatMap = true;
+    EXPECT_EQ(s.viewLabel(0), "0: gouraud, vertex normals, phong R.v");
+    EXPECT_EQ(s.viewLabel(1), "1: phong, vertex normals, phong R.v");
+    EXPECT_EQ(s.viewLabel(2), "2: difference |left - right|");
+    s.scene.specular = SpecularModel::Blinn;
+    s.scene.objects[0].spec.normals = NormalsMode::Face;
+    EXPECT_EQ(s.viewLabel(1), "1: phong, mixed normals, blinn N.H");
+}
+
+TEST(ViewerInspector, AClippedVertexSaysClippedAndTheViewIsNumberedAsTheScript) {
+    // Close over the floor: its two big triangles have corners behind the eye.
+    ViewerState s;
+    s.setScene(defaultScene(), "default");
+    s.scene.camera.eye = {0.0f, -0.2f, 1.0f};
+    s.scene.camera.target = {0.0f, -0.6f, -2.0f};
+    const PixelExplanation e = s.inspect(100, 95, 0, 200, 100);
+    ASSERT_TRUE(e.hit);
+    ASSERT_TRUE(e.clipped);
+    EXPECT_TRUE(e.vertexClipped[0] || e.vertexClipped[1] || e.vertexClipped[2]);
+    EXPECT_NE(s.inspection.find("clipped ("), std::string::npos) << s.inspection;
+    EXPECT_EQ(s.inspection.find("window (0, 0, 0)"), std::string::npos) << s.inspection;
+    EXPECT_EQ(s.inspectedView, 0);
+}

@@ -1,0 +1,191 @@
+#include "Vectors.h"
+
+#include "CameraController.h"
+
+#include "llum/Lighting.h"
+
+#include <imgui.h>
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+namespace llum::viewer {
+
+std::optional<InspectedPoint> InspectedPoint::from(const PixelExplanation& e, const Scene& scene,
+                                                   int view) {
+    if (!e.hit || e.shading == Shading::None)
+        return std::nullopt;
+    const glm::mat4 toWorld = glm::inverse(scene.camera.view());
+    const glm::mat3 toWorldDir(toWorld);
+    InspectedPoint p;
+    p.view = view;
+    p.shading = e.shading;
+    p.weights = e.perspectiveWeights;
+    p.provoking = e.provoking;
+    // The perspective-corrected weights interpolate world positions as they do SCO ones.
+    p.pixel = e.perspectiveWeights.x * e.sca[0] + e.perspectiveWeights.y * e.sca[1] +
+              e.perspectiveWeights.z * e.sca[2];
+    auto add = [&](const LightingExplanation& l) {
+        p.points.push_back(glm::vec3(toWorld * glm::vec4(l.position, 1.0f)));
+        p.normals.push_back(glm::normalize(toWorldDir * l.normal));
+        p.materials.push_back(l.material);
+    };
+    if (e.shading == Shading::Phong)
+        add(e.fragment);
+    else
+        for (const LightingExplanation& l : e.vertexLighting)
+            add(l);
+    return p;
+}
+
+namespace {
+
+struct Projected {
+    glm::vec2 p;
+    bool visible;
+};
+
+// The view's camera is the scene's; each view of a split has the same one, offset by x0.
+Projected at(const Scene& s, const glm::vec3& world, int x0, int w, int h) {
+    const glm::vec3 win = camera::project(s.camera, world, w, h);
+    // glm::project divides by w whatever its sign: a point behind the eye would land mirrored.
+    const bool front = s.camera.projection == Projection::Orthographic ||
+                       (s.camera.view() * glm::vec4(world, 1.0f)).z < 0.0f;
+    return {glm::vec2(win.x + float(x0), win.y), front};
+}
+
+struct Computed {
+    std::vector<LightingExplanation> lighting; // one per point, with the lights now
+    glm::vec3 color{0.0f};                     // at the pixel, clamped
+};
+
+Computed compute(const InspectedPoint& p, const Scene& s) {
+    const glm::mat4 view = s.camera.view();
+    const glm::mat3 dir(view);
+    const std::vector<EyeLight> lights = eyeLights(s, view);
+    Computed c;
+    for (std::size_t k = 0; k < p.points.size(); ++k)
+        c.lighting.push_back(explainLighting(glm::vec3(view * glm::vec4(p.points[k], 1.0f)),
+                                             glm::normalize(dir * p.normals[k]), p.materials[k], s,
+                                             lights));
+    auto clamped = [&](std::size_t k) { return glm::clamp(c.lighting[k].total, 0.0f, 1.0f); };
+    if (!p.perVertex())
+        c.color = clamped(0);
+    else if (p.shading == Shading::Flat)
+        c.color = clamped(std::size_t(std::clamp(p.provoking, 0, 2)));
+    else // gouraud: the vertex stage's clamped colours, interpolated
+        c.color = p.weights.x * clamped(0) + p.weights.y * clamped(1) + p.weights.z * clamped(2);
+    return c;
+}
+
+std::string vec(const glm::vec3& v) {
+    char b[64];
+    std::snprintf(b, sizeof b, "(%.2f, %.2f, %.2f)", v.x, v.y, v.z);
+    return b;
+}
+
+} // namespace
+
+VectorsLayout layoutVectors(const InspectedPoint& p, const Scene& s, int width, int height,
+                            int views, float length) {
+    VectorsLayout out;
+    const int w = std::max(1, width / std::max(1, views)), x0 = p.view * w;
+    const Projected pixel = at(s, p.pixel, x0, w, height);
+    out.pixel = pixel.p;
+    out.visible = pixel.visible;
+    const glm::mat3 toWorld(glm::inverse(s.camera.view()));
+    const Computed c = compute(p, s);
+    auto arrow = [&](const glm::vec3& from, const glm::vec3& eyeDir, const char* name) {
+        const glm::vec3 d = glm::normalize(toWorld * eyeDir);
+        const Projected a = at(s, from, x0, w, height), b = at(s, from + length * d, x0, w, height);
+        if (!a.visible || !b.visible)
+            return;
+        VectorsLayout::Arrow r{a.p, b.p, {}};
+        std::snprintf(r.name, sizeof r.name, "%s", name);
+        out.arrows.push_back(r);
+    };
+    const bool blinn = s.specular == SpecularModel::Blinn;
+    for (std::size_t k = 0; k < p.points.size(); ++k) {
+        const LightingExplanation& l = c.lighting[k];
+        arrow(p.points[k], l.normal, "N");
+        arrow(p.points[k], l.view, "v");
+        for (std::size_t i = 0; i < l.lights.size(); ++i) {
+            const std::string n = std::to_string(i);
+            arrow(p.points[k], l.lights[i].terms.L, ("L" + n).c_str());
+            arrow(p.points[k], l.lights[i].terms.R, ((blinn ? "H" : "R") + n).c_str());
+        }
+    }
+    return out;
+}
+
+void drawVectors(const InspectedPoint& p, const Scene& s, int width, int height, int views,
+                 float length) {
+    const VectorsLayout lay = layoutVectors(p, s, width, height, views, length);
+    if (!lay.visible)
+        return;
+    const int w = std::max(1, width / std::max(1, views)), x0 = p.view * w;
+    ImDrawList* dl = ImGui::GetForegroundDrawList();
+    dl->PushClipRect(ImVec2(float(x0), 0.0f), ImVec2(float(x0 + w), float(height)), false);
+    auto colour = [](char c) {
+        switch (c) {
+        case 'N':
+            return IM_COL32(255, 255, 255, 255);
+        case 'L':
+            return IM_COL32(255, 220, 40, 255);
+        case 'R':
+        case 'H':
+            return IM_COL32(255, 60, 220, 255);
+        default:
+            return IM_COL32(60, 220, 255, 255);
+        }
+    };
+    const Computed c = compute(p, s);
+    for (const VectorsLayout::Arrow& a : lay.arrows) {
+        const ImU32 col = colour(a.name[0]);
+        const glm::vec2 d = a.to - a.from;
+        const float len = glm::length(d);
+        dl->AddLine(ImVec2(a.from.x, a.from.y), ImVec2(a.to.x, a.to.y), col, 2.0f);
+        if (len > 1.0f) {
+            const glm::vec2 u = d / len, n(-u.y, u.x);
+            const glm::vec2 b = a.to - 8.0f * u;
+            dl->AddTriangleFilled(ImVec2(a.to.x, a.to.y), ImVec2(b.x + 4 * n.x, b.y + 4 * n.y),
+                                  ImVec2(b.x - 4 * n.x, b.y - 4 * n.y), col);
+        }
+        dl->AddText(ImVec2(a.to.x + 3, a.to.y - 6), col, a.name);
+    }
+    // Each point's values: N.L and R.v (N.H) per light, then the terms.
+    const char* dot = s.specular == SpecularModel::Blinn ? "N.H" : "R.v";
+    for (std::size_t k = 0; k < p.points.size(); ++k) {
+        const LightingExplanation& l = c.lighting[k];
+        std::string text = p.perVertex() ? "vertex " + std::to_string(k) + "\n" : std::string();
+        for (std::size_t i = 0; i < l.lights.size(); ++i) {
+            const LightTerms& t = l.lights[i].terms;
+            char b[160];
+            std::snprintf(b, sizeof b, "L%zu: N.L %.3f  %s %.3f\n  diffuse %s\n  specular %s\n", i,
+                          t.NdotL, dot, t.RdotV, vec(t.diffuse).c_str(), vec(t.specular).c_str());
+            text += b;
+        }
+        text += "ambient " + vec(l.ambient) + "\nI " + vec(l.total);
+        const Projected q = at(s, p.points[k], x0, w, height);
+        dl->AddText(ImVec2(q.p.x + 10, q.p.y + 8), IM_COL32(255, 255, 255, 235), text.c_str());
+    }
+    // The marker on the picked pixel, and per vertex the colour interpolated there.
+    const ImVec2 m(lay.pixel.x, lay.pixel.y);
+    dl->AddCircle(m, 6.0f, IM_COL32(255, 255, 255, 255), 16, 2.0f);
+    dl->AddCircle(m, 8.0f, IM_COL32(0, 0, 0, 255), 16, 1.0f);
+    if (p.perVertex()) {
+        const glm::vec3 col = c.color;
+        dl->AddRectFilled(ImVec2(m.x + 10, m.y - 22), ImVec2(m.x + 22, m.y - 10),
+                          IM_COL32(int(col.r * 255), int(col.g * 255), int(col.b * 255), 255));
+        const std::string text = std::string(toString(p.shading)) + " at the pixel " + vec(col);
+        dl->AddText(ImVec2(m.x + 26, m.y - 23), IM_COL32(255, 255, 255, 235), text.c_str());
+    }
+    dl->PopClipRect();
+}
+
+} // namespace llum::viewer

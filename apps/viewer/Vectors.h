@@ -1,0 +1,56 @@
+#pragma once
+
+#include "llum/Explain.h"
+#include "llum/Scene.h"
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <optional>
+#include <vector>
+
+namespace llum::viewer {
+
+/// The point the inspector picked, kept in world space so that its vectors follow the camera
+/// and the lights: the fragment's point (phong), or the triangle's three vertices, where the
+/// lecture's per-vertex shading computes the lighting (flat, gouraud).
+struct InspectedPoint {
+    int view = 0; ///< which view of a split was clicked
+    Shading shading = Shading::Phong;
+    glm::vec3 pixel{0.0f};          ///< the picked point, world
+    std::vector<glm::vec3> points;  ///< where the lighting is computed, world
+    std::vector<glm::vec3> normals; ///< unit N there, world
+    std::vector<Material> materials;
+    glm::vec3 weights{1.0f, 0.0f, 0.0f}; ///< per vertex: the pixel's perspective weights
+    int provoking = 2;
+
+    /// From explainPixel's answer for `scene` (the view's settings, its camera); nothing when
+    /// the pixel shows the background or the shading computes no lighting.
+    static std::optional<InspectedPoint> from(const PixelExplanation& e, const Scene& scene,
+                                              int view);
+    bool perVertex() const { return points.size() == 3; }
+};
+
+/// One arrow or label as drawn on screen (window pixels, y down), for tests.
+struct VectorsLayout {
+    struct Arrow {
+        glm::vec2 from, to;
+        char name[8];
+    };
+    std::vector<Arrow> arrows;
+    glm::vec2 pixel{0.0f}; ///< the marker
+    bool visible = false;  ///< the point is in front of the camera
+};
+
+/// Where the arrows of `p` fall in view `p.view` of `views` views of a `width` x `height` 3D
+/// area, with the scene's camera and lights now; `length` is the arrows' length in world units.
+VectorsLayout layoutVectors(const InspectedPoint& p, const Scene& scene, int width, int height,
+                            int views, float length);
+
+/// Draws N, L, R (H for Blinn) and v at the point with N.L, R.v and each term's value, a
+/// marker on the picked pixel and, per vertex, the interpolated colour there: ImGui's
+/// foreground draw list, clipped to the view.
+void drawVectors(const InspectedPoint& p, const Scene& scene, int width, int height, int views,
+                 float length);
+
+} // namespace llum::viewer
