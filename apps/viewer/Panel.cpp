@@ -222,6 +222,7 @@ void drawInspector(const ViewerState& st, int windowWidth, int height) {
                             ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(float(PANEL_WIDTH), 0.55f * h), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSizeConstraints(ImVec2(160, 80), ImVec2(FLT_MAX, FLT_MAX));
+    ImGui::SetNextWindowBgAlpha(1.0f); // opaque: it first lies over the panel
     ImGui::Begin("Pixel inspector", nullptr, ImGuiWindowFlags_NoCollapse);
     // Views are numbered as the script's `inspect X Y VIEW` numbers them.
     ImGui::TextWrapped("pixel (%d, %d) of view %d: llum explain", st.inspected->x, st.inspected->y,
