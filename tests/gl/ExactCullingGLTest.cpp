@@ -85,7 +85,7 @@ Material testMaterial() {
 
 Object primitive(const std::string& name, NormalsMode normals = NormalsMode::Vertex) {
     Object o;
-    o.spec.primitive = name;
+    o.spec.primitive = findPrimitive(name);
     o.spec.normals = normals;
     o.spec.material = testMaterial();
     if (name == "icosphere")
