@@ -51,6 +51,9 @@ struct UniformValue {
     unsigned type = 0;
     std::vector<float> value;
     bool fromSet = false;
+    /// A vec3/vec4 whose name looks like a light position (posFocusNou, elMeuFocus): given, in
+    /// every render, the scene's first light position as posFocus would be (`value` unused).
+    bool scenePosition = false;
 };
 
 /// The student's interface mapped to llum's roles.
@@ -75,7 +78,8 @@ Interface mapInterface(const std::vector<ActiveVariable>& attributes,
                        const std::map<std::string, std::string>& names);
 
 /// Gives each leftover uniform its neutral value (1 for a float, int, bool or vector; the
-/// identity for a matrix; every element of an array) and applies `set` (--set) to any active
+/// identity for a matrix; every element of an array; the scene's light position for a
+/// vec3/vec4 whose name looks like a light position) and applies `set` (--set) to any active
 /// uniform, checking names and component counts; problems go to `errors`. Never throws.
 void assignValues(Interface& interface, const std::vector<ActiveVariable>& uniforms,
                   const std::map<std::string, std::vector<float>>& set);

@@ -15,6 +15,12 @@ namespace llum::check {
 
 std::string glslTypeName(unsigned type);
 
+/// Whether a uniform's name says it belongs to a light (pos, foc, light, llum, luz, amb).
+bool lightLikeName(const std::string& name);
+/// Whether a uniform llum does not map looks like a light position: a vec3 or vec4 (not an
+/// array) with a light-like name and no hint of a colour or a direction (col, amb, int, dir).
+bool positionLike(const ActiveVariable& v);
+
 /// A scene chosen so that one common mistake shows.
 struct Probe {
     std::string id;

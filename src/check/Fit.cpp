@@ -37,7 +37,11 @@ constexpr float AT_EYE = 0.3f;
 // A directional light is drawn in llum's scenes as a point this far along its direction.
 constexpr float FAR_AWAY = 1.0e4f;
 
-enum Image_ { AMBIENT, FRONT, SHIFTED, ORBITED, TILT0, COUNT = TILT0 + 4 };
+enum Image_ { AMBIENT, FRONT, SHIFTED, ORBITED, TILT0, MOVED = TILT0 + 4, COUNT };
+
+// MOVED is FRONT with llum's light moved by this much: a leftover uniform that looks like a
+// light position (given the scene's) changes the image only if the shader lights with it.
+const glm::vec3 MOVE{2.5f, 1.5f, -1.0f};
 
 const glm::vec3 TILT_AXES[4] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}};
 
@@ -81,6 +85,7 @@ std::vector<Scene> calibrationScenes() {
         s[TILT0 + k] = calibration(
             diffuseOnly, atEye,
             at * glm::rotate(glm::mat4(1.0f), glm::radians(TILT_DEGREES), TILT_AXES[k]));
+    s[MOVED] = calibration(diffuseOnly, atEye + MOVE, at);
     return s;
 }
 
@@ -285,24 +290,27 @@ bool moveToLight(Probe& p, glm::vec3 lightWorld, glm::vec3 lightEye, bool world)
 
 void fitFixed(const ProgramSource& student, const Interface& roles, const CheckOptions& options,
               std::vector<Probe>& probes, CheckReport& report) {
-    const bool fitIa = !roles.find("Ia"), fitPos = !roles.find("posFocus"),
-               fitIf = !roles.find("If");
+    const bool fitIa = !roles.find("Ia"), fitIf = !roles.find("If");
+    bool fitPos = !roles.find("posFocus");
+    // A leftover that looks like a light position is given the scene's (SPEC §5); whether the
+    // shader lights with it or with a constant beside it is told by MOVED below.
+    const UniformValue* scenePos = nullptr;
+    for (const UniformValue& u : roles.values)
+        if (u.scenePosition && !scenePos)
+            scenePos = &u;
+    auto takesScenePosition = [&](const ActiveVariable& v) {
+        return std::any_of(roles.values.begin(), roles.values.end(), [&](const UniformValue& u) {
+            return u.scenePosition && u.name == v.name;
+        });
+    };
     // A role with no uniform recognised, and an active uniform of its type left over: the
     // light is not a constant but a uniform llum could not name; fitting would read back
-    // the 0 it was left at.
+    // the value it was left at.
     // Only names that look like a light's: a leftover that scales a term (factorDifus)
     // gets its neutral value and the light is fitted under it.
-    auto lightLike = [](std::string n) {
-        for (char& c : n)
-            c = char(std::tolower(static_cast<unsigned char>(c)));
-        for (const char* hint : {"pos", "foc", "light", "llum", "luz", "amb"})
-            if (n.find(hint) != std::string::npos)
-                return true;
-        return false;
-    };
     std::string leftover;
     for (const ActiveVariable& v : roles.leftover)
-        if (lightLike(v.name) &&
+        if (lightLikeName(v.name) && !takesScenePosition(v) &&
             ((fitPos && (v.type == GL_FLOAT_VEC3 || v.type == GL_FLOAT_VEC4)) ||
              ((fitIf || fitIa) && v.type == GL_FLOAT_VEC3)))
             leftover += (leftover.empty() ? "" : ", ") + v.name + " (" + glslTypeName(v.type) + ")";
@@ -330,6 +338,25 @@ void fitFixed(const ProgramSource& student, const Interface& roles, const CheckO
     for (const ChildImage& c : o.images)
         if (c.image.width == 0)
             return; // the probes will time out or crash on their own and say so
+    if (fitPos && scenePos) {
+        int most = 0;
+        const Image &a = o.images[FRONT].image, &b = o.images[MOVED].image;
+        for (int y = 0; y < a.height; ++y)
+            for (int x = 0; x < a.width; ++x)
+                for (int c = 0; c < 3; ++c)
+                    most = std::max(most, std::abs(int(a.at(x, y)[c]) - int(b.at(x, y)[c])));
+        if (most > 3) {
+            fitPos = false;
+            report.notes.push_back("no uniform recognised for the light position; " +
+                                   scenePos->name +
+                                   ", given the scene's light position, moves the light: used "
+                                   "as the light position");
+        } else {
+            report.notes.push_back(scenePos->name +
+                                   ", given the scene's light position, does not move the light: "
+                                   "the light is read back from the shader");
+        }
+    }
     if (fitIa) {
         const glm::vec3 ia = centre(o.images[AMBIENT].image);
         for (Probe& p : probes)

@@ -1,6 +1,8 @@
 // The student's active attributes and uniforms -> llum's roles, by synonyms and type.
 #include "llum/Check.h"
 
+#include "CheckInternal.h"
+
 #include "llum/Error.h"
 
 #include <epoxy/gl.h>
@@ -137,6 +139,25 @@ std::string glslTypeName(unsigned type) {
     return typeName(GLenum(type));
 }
 
+bool lightLikeName(const std::string& name) {
+    const std::string n = lower(name);
+    for (const char* hint : {"pos", "foc", "light", "llum", "luz", "amb"})
+        if (n.find(hint) != std::string::npos)
+            return true;
+    return false;
+}
+
+bool positionLike(const ActiveVariable& v) {
+    if ((v.type != GL_FLOAT_VEC3 && v.type != GL_FLOAT_VEC4) || v.size != 1 ||
+        v.name.find('[') != std::string::npos || !lightLikeName(v.name))
+        return false;
+    const std::string n = lower(v.name);
+    for (const char* other : {"col", "amb", "int", "dir"})
+        if (n.find(other) != std::string::npos)
+            return false;
+    return true;
+}
+
 const RoleBinding* Interface::find(const std::string& role) const {
     for (const RoleBinding& b : bound)
         if (b.role == role)
@@ -267,6 +288,10 @@ void assignValues(Interface& interface, const std::vector<ActiveVariable>& unifo
         if (components(v.type) == 0)
             continue;
         const std::string base = baseName(v.name);
+        if (positionLike(v)) {
+            interface.values.push_back({base, v.type, neutral(v.type), false, true});
+            continue;
+        }
         for (int i = 0; i < v.size; ++i)
             interface.values.push_back({v.size > 1 || v.name.find('[') != std::string::npos
                                             ? base + "[" + std::to_string(i) + "]"

@@ -99,7 +99,9 @@ std::string formatText(const CheckReport& r) {
         out << "  unknown      " << u << ": not a role (map it with --names)\n";
     for (const UniformValue& v : r.interface.values) {
         out << "  value        " << v.name << " = ";
-        for (std::size_t i = 0; i < v.value.size(); ++i)
+        if (v.scenePosition)
+            out << "the scene's light position, as posFocus";
+        for (std::size_t i = 0; i < v.value.size() && !v.scenePosition; ++i)
             out << (i ? "," : "") << fmt("%g", v.value[i]);
         out << (v.fromSet ? " (--set)" : " (neutral: --set " + v.name + "=... to change)") << "\n";
     }
@@ -172,7 +174,9 @@ std::string formatJson(const CheckReport& r) {
     j["names_errors"] = r.interface.errors;
     j["values"] = nlohmann::json::object();
     for (const UniformValue& v : r.interface.values)
-        j["values"][v.name] = {{"value", v.value}, {"from_set", v.fromSet}};
+        j["values"][v.name] = {{"value", v.scenePosition ? nlohmann::json("scene light position")
+                                                         : nlohmann::json(v.value)},
+                               {"from_set", v.fromSet}};
     j["notes"] = r.notes;
     if (const FixedLight& f = r.fixedLight; f.fitted) {
         j["fixed_light"] = {{"kind", f.directional ? "directional" : "point"},

@@ -136,6 +136,8 @@ Image StudentRenderer::render(const Scene& scene, const Interface& roles, LightS
         if (l < 0)
             continue;
         const float* v = u.value.data();
+        if (u.scenePosition) // as posFocus would be: the first light, in --light-space
+            v = glm::value_ptr(pos[0]);
         switch (u.type) {
         case GL_FLOAT:
             glUniform1fv(l, 1, v);

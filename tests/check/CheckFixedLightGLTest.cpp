@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 
 using namespace llum::check;
 using namespace llum::check::test;
@@ -189,4 +190,27 @@ TEST(CheckValues, UniformsThatAreNoRoleGetNeutralValuesAndSet) {
     EXPECT_EQ(b.interface.errors.size(), 3u) << formatText(b);
     EXPECT_THROW(parseSetArgument("factorDifus"), llum::UsageError);
     EXPECT_THROW(parseSetArgument("factorDifus=1,x"), llum::UsageError);
+}
+
+TEST(CheckValues, ALeftoverPositionIsGivenTheScenesLight) {
+    // uniform vec4 llumFocus, no synonym, used without View, per vertex; the colour and the
+    // ambient are constants. The leftover takes the scene's light position, the probes move
+    // it, and the mistake is named; the colour is read back with llum's light at the eye.
+    const CheckReport r = checkCase("leftover-position");
+    ASSERT_TRUE(r.compiled) << r.compileError;
+    ASSERT_EQ(r.interface.values.size(), 1u) << formatText(r);
+    EXPECT_EQ(r.interface.values[0].name, "llumFocus");
+    EXPECT_TRUE(r.interface.values[0].scenePosition);
+    EXPECT_FALSE(r.fixedLight.fitted) << formatText(r);
+    std::array<float, 3> c{};
+    bool read = false;
+    for (const std::string& n : r.notes)
+        if (const auto at = n.find("(If): read back from the shader as ("); at != std::string::npos)
+            read = std::sscanf(n.c_str() + at + 35, "(%f, %f, %f", &c[0], &c[1], &c[2]) == 3;
+    ASSERT_TRUE(read) << formatText(r);
+    expectNear(c, {0.9f, 0.7f, 0.5f}, 0.01f, r);
+    EXPECT_EQ(probe(r, "close-light").status, ProbeStatus::Fail) << formatText(r);
+    EXPECT_STREQ(verdict(r), "fail");
+    EXPECT_EQ(ids(r), (std::vector<std::string>{"per-vertex", "light-not-in-eye-space"}))
+        << formatText(r);
 }

@@ -151,13 +151,23 @@ TEST(Check, LightFixedInTheShaderIsReadBack) {
 }
 
 TEST(Check, NamesMapOverridesAndMissingNamesAreReported) {
+    // elMeuFocus is no synonym: posFocus is missing, and the leftover, whose name looks like a
+    // light position, is given the scene's light position (SPEC §5), so the probes run and
+    // the correct shader passes without --names too.
     const CheckReport missing = checkCase("names");
-    EXPECT_FALSE(missing.passed);
     EXPECT_NE(
         std::find(missing.interface.missing.begin(), missing.interface.missing.end(), "posFocus"),
         missing.interface.missing.end());
-    EXPECT_EQ(probe(missing, "plain").status, ProbeStatus::Skipped);
     EXPECT_NE(formatText(missing).find("uniform elMeuFocus (vec3)"), std::string::npos);
+    ASSERT_EQ(missing.interface.values.size(), 1u) << formatText(missing);
+    EXPECT_EQ(missing.interface.values[0].name, "elMeuFocus");
+    EXPECT_TRUE(missing.interface.values[0].scenePosition);
+    EXPECT_FALSE(missing.fixedLight.fitted) << formatText(missing);
+    for (const ProbeResult& p : missing.probes)
+        if (p.probe != "two-lights")
+            EXPECT_EQ(p.status, ProbeStatus::Pass) << p.probe << ": " << p.reason;
+    EXPECT_TRUE(missing.passed) << formatText(missing);
+    EXPECT_STREQ(verdict(missing), "pass");
 
     CheckOptions o;
     o.names = readNamesFile(caseDir("names") / "names.json");

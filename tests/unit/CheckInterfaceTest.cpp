@@ -105,3 +105,32 @@ TEST(CheckInterface, SpaceSuffixesAndCatalanOrSpanishLightNames) {
     // Only one light: the second is left over, and named as such.
     ASSERT_EQ(w.leftover.size(), 1u);
 }
+
+TEST(CheckInterface, LeftoverPositionsTakeTheScenesLight) {
+    // Names that are no synonym: a position-like vec3/vec4 is given the scene's light
+    // position; a colour, a direction, a factor or an array keep the neutral 1s.
+    const std::vector<ActiveVariable> u = {
+        {"elMeuFocus", GL_FLOAT_VEC3, 1},    {"llumFocus", GL_FLOAT_VEC4, 1},
+        {"colorDelFocus", GL_FLOAT_VEC3, 1}, {"dirLlum", GL_FLOAT_VEC3, 1},
+        {"factorDifus", GL_FLOAT_VEC3, 1},   {"focusExtra[0]", GL_FLOAT_VEC3, 2}};
+    Interface i = mapInterface(lectureAttributes(), u, {});
+    assignValues(i, u, {});
+    auto value = [&](const std::string& n) {
+        for (const UniformValue& v : i.values)
+            if (v.name == n)
+                return v;
+        ADD_FAILURE() << "no value " << n;
+        return UniformValue{};
+    };
+    EXPECT_TRUE(value("elMeuFocus").scenePosition);
+    EXPECT_TRUE(value("llumFocus").scenePosition);
+    EXPECT_FALSE(value("colorDelFocus").scenePosition);
+    EXPECT_FALSE(value("dirLlum").scenePosition);
+    EXPECT_FALSE(value("factorDifus").scenePosition);
+    EXPECT_FALSE(value("focusExtra[1]").scenePosition);
+    // --set wins over the scene's position.
+    i = mapInterface(lectureAttributes(), u, {});
+    assignValues(i, u, {{"elMeuFocus", {1.0f, 2.0f, 3.0f}}});
+    EXPECT_FALSE(value("elMeuFocus").scenePosition);
+    EXPECT_EQ(value("elMeuFocus").value, (std::vector<float>{1.0f, 2.0f, 3.0f}));
+}
