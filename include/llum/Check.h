@@ -43,6 +43,9 @@ struct RoleBinding {
     ActiveVariable variable;
     bool fromNames = false; ///< given by --names, not found by synonym
     std::string spaceHint;  ///< "SCO" or "SCA" when the name says so (posFocusSCO), else empty
+    /// Numbered lights (posFocus0, posFocus1, ...) mapped as an array: each element's own
+    /// uniform, in order; `variable` is the first, its `size` their number. Empty otherwise.
+    std::vector<std::string> numbered;
 };
 
 /// A value llum gives a uniform that is no role: a neutral one (docs/check.md) or --set's.

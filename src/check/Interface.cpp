@@ -133,6 +133,53 @@ bool allows(const Role& r, GLenum type) {
     return std::find(r.types.begin(), r.types.end(), type) != r.types.end();
 }
 
+// Numbered lights instead of an array (posFocus0, posFocus1; colFocus1, colFocus2; llum1,
+// llum2): the uniforms of the role's type whose name, its trailing number cut off, is a
+// synonym (for the position also llum, focus, foc, light), numbered one after the other from
+// 0 or 1, at least two. They are marked used and bound as one array; none: numbered is empty.
+RoleBinding numberedLights(const Role& r, const std::vector<ActiveVariable>& uniforms,
+                           std::vector<bool>& used) {
+    if (std::string(r.name) != "posFocus" && std::string(r.name) != "If")
+        return {};
+    const bool position = std::string(r.name) == "posFocus";
+    std::map<int, std::size_t> byNumber;
+    std::string hint;
+    GLenum type = 0;
+    for (std::size_t i = 0; i < uniforms.size(); ++i) {
+        const ActiveVariable& v = uniforms[i];
+        if (used[i] || v.size != 1 || !allows(r, v.type) || v.name.find('[') != std::string::npos)
+            continue;
+        std::string n = lower(v.name);
+        n.erase(std::remove(n.begin(), n.end(), '_'), n.end());
+        std::size_t d = n.size();
+        while (d > 0 && std::isdigit(static_cast<unsigned char>(n[d - 1])))
+            --d;
+        if (d == n.size() || d == 0 || n.size() - d > 2)
+            continue;
+        const int number = std::stoi(n.substr(d));
+        n.resize(d);
+        const std::string space = cutSpaceSuffix(n);
+        const bool known =
+            std::find(r.synonyms.begin(), r.synonyms.end(), n) != r.synonyms.end() ||
+            (position && (n == "llum" || n == "focus" || n == "foc" || n == "light"));
+        if (!known || (type != 0 && v.type != type) || byNumber.count(number))
+            continue;
+        type = v.type;
+        hint = space;
+        byNumber[number] = i;
+    }
+    if (byNumber.size() < 2 || byNumber.begin()->first > 1 ||
+        byNumber.rbegin()->first - byNumber.begin()->first + 1 != int(byNumber.size()))
+        return {};
+    RoleBinding b{r.name, uniforms[byNumber.begin()->second], false, hint, {}};
+    b.variable.size = int(byNumber.size());
+    for (const auto& [number, i] : byNumber) {
+        used[i] = true;
+        b.numbered.push_back(uniforms[i].name);
+    }
+    return b;
+}
+
 } // namespace
 
 std::string glslTypeName(unsigned type) {
@@ -221,9 +268,15 @@ Interface mapInterface(const std::vector<ActiveVariable>& attributes,
                 }
             }
         }
+        if (!hit && given == names.end() && !r.attribute) {
+            if (RoleBinding b = numberedLights(r, uniforms, used); !b.numbered.empty()) {
+                out.bound.push_back(std::move(b));
+                continue;
+            }
+        }
         if (hit) {
             used[*hit] = true;
-            out.bound.push_back({r.name, vars[*hit], given != names.end(), hint});
+            out.bound.push_back({r.name, vars[*hit], given != names.end(), hint, {}});
         } else {
             out.missing.push_back(r.name);
         }

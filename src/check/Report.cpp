@@ -84,6 +84,8 @@ std::string formatText(const CheckReport& r) {
             if (b->variable.size > 1)
                 out << "[" << b->variable.size << "]";
             out << (b->fromNames ? ", from --names" : "") << ")";
+            for (std::size_t i = 0; i < b->numbered.size(); ++i)
+                out << (i ? ", " : ", numbered lights as an array: ") << b->numbered[i];
             if (const std::string n = roleNote(role, r); !n.empty())
                 out << ", " << n;
         } else {

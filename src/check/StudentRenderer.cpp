@@ -112,7 +112,16 @@ Image StudentRenderer::render(const Scene& scene, const Interface& roles, LightS
         pos[std::size_t(i)] = space == LightSpace::World ? world : view * world;
         color[std::size_t(i)] = scene.lights[std::size_t(i)].color;
     }
-    if (const RoleBinding* b = roles.find("posFocus"); b && p.uniform(b->variable.name) >= 0) {
+    if (const RoleBinding* b = roles.find("posFocus"); b && !b->numbered.empty()) {
+        for (std::size_t i = 0; i < b->numbered.size(); ++i) {
+            const GLint l = p.uniform(b->numbered[i]);
+            if (l >= 0 && b->variable.type == GL_FLOAT_VEC4)
+                glUniform4fv(l, 1, glm::value_ptr(pos[i]));
+            else if (l >= 0)
+                glUniform3fv(l, 1, glm::value_ptr(glm::vec3(pos[i])));
+        }
+    } else if (const RoleBinding* b = roles.find("posFocus");
+               b && p.uniform(b->variable.name) >= 0) {
         const GLint l = p.uniform(b->variable.name);
         if (b->variable.type == GL_FLOAT_VEC4) {
             glUniform4fv(l, slots, glm::value_ptr(pos[0]));
@@ -121,8 +130,13 @@ Image StudentRenderer::render(const Scene& scene, const Interface& roles, LightS
             glUniform3fv(l, slots, glm::value_ptr(xyz[0]));
         }
     }
-    if (GLint l = location("If"); l >= 0)
+    if (const RoleBinding* b = roles.find("If"); b && !b->numbered.empty()) {
+        for (std::size_t i = 0; i < b->numbered.size() && int(i) < slots; ++i)
+            if (const GLint l = p.uniform(b->numbered[i]); l >= 0)
+                glUniform3fv(l, 1, glm::value_ptr(color[i]));
+    } else if (GLint l = location("If"); l >= 0) {
         glUniform3fv(l, std::min(slots, roles.find("If")->variable.size), glm::value_ptr(color[0]));
+    }
     if (const RoleBinding* b = roles.find("numLights"); b && p.uniform(b->variable.name) >= 0) {
         if (b->variable.type == GL_UNSIGNED_INT)
             glUniform1ui(p.uniform(b->variable.name), GLuint(lights));

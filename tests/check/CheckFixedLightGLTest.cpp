@@ -214,3 +214,22 @@ TEST(CheckValues, ALeftoverPositionIsGivenTheScenesLight) {
     EXPECT_EQ(ids(r), (std::vector<std::string>{"per-vertex", "light-not-in-eye-space"}))
         << formatText(r);
 }
+
+TEST(CheckNames, NumberedLightsAreALightArray) {
+    // posFocus0/posFocus1 with colFocus0/colFocus1, and llum1/llum2 with colLlum1/colLlum2:
+    // mapped as two-light arrays, so two-lights runs too; ambient constant 0.2 read back.
+    for (const char* pair : {"numbered-lights", "numbered-llum"}) {
+        const CheckReport r = checkCase(pair);
+        ASSERT_TRUE(r.compiled) << r.compileError;
+        ASSERT_NE(r.interface.find("posFocus"), nullptr) << formatText(r);
+        EXPECT_EQ(r.interface.find("posFocus")->numbered.size(), 2u) << formatText(r);
+        EXPECT_EQ(r.interface.lightSlots(), 2);
+        ASSERT_NE(r.interface.find("If"), nullptr) << formatText(r);
+        EXPECT_EQ(r.interface.find("If")->numbered.size(), 2u);
+        EXPECT_TRUE(r.interface.leftover.empty()) << formatText(r);
+        for (const ProbeResult& p : r.probes)
+            EXPECT_EQ(p.status, ProbeStatus::Pass) << pair << " " << p.probe << ": " << p.reason;
+        EXPECT_STREQ(verdict(r), "pass") << formatText(r);
+        EXPECT_EQ(ids(r), std::vector<std::string>{"per-fragment"}) << formatText(r);
+    }
+}

@@ -134,3 +134,29 @@ TEST(CheckInterface, LeftoverPositionsTakeTheScenesLight) {
     EXPECT_FALSE(value("elMeuFocus").scenePosition);
     EXPECT_EQ(value("elMeuFocus").value, (std::vector<float>{1.0f, 2.0f, 3.0f}));
 }
+
+TEST(CheckInterface, NumberedLightsAreALightArray) {
+    std::vector<ActiveVariable> u = {{"view", GL_FLOAT_MAT4, 1},
+                                     {"posFocus1", GL_FLOAT_VEC3, 1},
+                                     {"posFocus0", GL_FLOAT_VEC3, 1},
+                                     {"colFocus0", GL_FLOAT_VEC3, 1},
+                                     {"colFocus1", GL_FLOAT_VEC3, 1}};
+    Interface i = mapInterface(lectureAttributes(), u, {});
+    ASSERT_NE(i.find("posFocus"), nullptr);
+    EXPECT_EQ(i.find("posFocus")->numbered, (std::vector<std::string>{"posFocus0", "posFocus1"}));
+    EXPECT_EQ(i.lightSlots(), 2);
+    ASSERT_NE(i.find("If"), nullptr);
+    EXPECT_EQ(i.find("If")->numbered, (std::vector<std::string>{"colFocus0", "colFocus1"}));
+    EXPECT_TRUE(i.leftover.empty());
+    // llum1, llum2: numbered from 1; a single numbered name, or a gap, is no array.
+    u = {{"llum1", GL_FLOAT_VEC4, 1}, {"llum2", GL_FLOAT_VEC4, 1}};
+    i = mapInterface(lectureAttributes(), u, {});
+    ASSERT_NE(i.find("posFocus"), nullptr);
+    EXPECT_EQ(i.find("posFocus")->numbered, (std::vector<std::string>{"llum1", "llum2"}));
+    u = {{"posFocus0", GL_FLOAT_VEC3, 1}, {"posFocus2", GL_FLOAT_VEC3, 1}};
+    i = mapInterface(lectureAttributes(), u, {});
+    EXPECT_EQ(i.find("posFocus"), nullptr);
+    u = {{"posFocus1", GL_FLOAT_VEC3, 1}};
+    i = mapInterface(lectureAttributes(), u, {});
+    EXPECT_EQ(i.find("posFocus"), nullptr);
+}
