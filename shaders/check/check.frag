@@ -5,6 +5,9 @@ in vec3 fcolor;
 #else
 in vec3 NSCO;
 in vec3 VSCO;
+#ifdef MUT_V_MODEL
+in vec3 fvertex;
+#endif
 #ifdef MUT_L_INTERPOLATED
 in vec3 LSCO;
 #endif
@@ -23,6 +26,9 @@ void main()
 #else
 #ifdef MUT_L_INTERPOLATED
     interpolatedL = LSCO;
+#endif
+#ifdef MUT_V_MODEL
+    modelVertex = fvertex;
 #endif
 #if defined(MUT_NO_RENORMALIZE) || defined(MUT_VS_NORMALIZE_ONLY)
     vec3 N = NSCO;

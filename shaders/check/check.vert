@@ -13,6 +13,9 @@ uniform mat4 proj;
 #ifdef PER_VERTEX
 out vec3 fcolor;
 #else
+#ifdef MUT_V_MODEL
+out vec3 fvertex;
+#endif
 out vec3 NSCO;
 out vec3 VSCO;
 #ifdef MUT_L_INTERPOLATED
@@ -34,6 +37,9 @@ void main()
 #endif
     vec4 vertexSCO = view * TG * vec4(vertex, 1.0);
 #ifdef PER_VERTEX
+#ifdef MUT_V_MODEL
+    modelVertex = vertex;
+#endif
     vec3 NormSCO = normalize(NormalMatrix * normal);
     fcolor = color_vertex(NormSCO, vertexSCO.xyz, matamb, matdiff, matspec, matshin);
 #else
@@ -43,6 +49,9 @@ void main()
     NSCO = NormalMatrix * normal;
 #endif
     VSCO = vertexSCO.xyz;
+#ifdef MUT_V_MODEL
+    fvertex = vertex;
+#endif
 #ifdef MUT_L_INTERPOLATED
 #ifdef LIGHT_SPACE_EYE
     LSCO = normalize(posFocus[0] - vertexSCO.xyz);

@@ -15,6 +15,8 @@
 //   MUT_SPEC_WHITE         the specular term lit by white, not by the light's colour
 //   MUT_L_INTERPOLATED     L normalised per vertex and interpolated into the FS
 //   MUT_TWICE              ambient and diffuse counted twice (Lambert() + Phong())
+//   MUT_V_MODEL            v from the model-space vertex, normalize(-vertex), not from P in SCO
+//   MUT_LIGHT_TG_ONLY      the light multiplied by TG alone (as if TG took it to SCO)
 
 // `uniform mat4 view` and `TG` are declared in the prelude: both stages use them.
 uniform vec3 posFocus[MAX_FOCUS];
@@ -28,6 +30,8 @@ vec3 focusSCO(int i)
     return posFocus[i];
 #elif defined(MUT_LIGHT_TG)
     return (view * TG * vec4(posFocus[i], 1.0)).xyz;
+#elif defined(MUT_LIGHT_TG_ONLY)
+    return (TG * vec4(posFocus[i], 1.0)).xyz;
 #else
     return (view * vec4(posFocus[i], 1.0)).xyz;
 #endif
@@ -37,6 +41,10 @@ vec3 focusSCO(int i)
 // The first light's L, normalised per vertex (check.vert) and interpolated (check.frag).
 vec3 interpolatedL;
 #endif
+#ifdef MUT_V_MODEL
+// The vertex as it comes in, in model space (check.vert; interpolated into check.frag).
+vec3 modelVertex;
+#endif
 
 vec3 color_vertex(vec3 N, vec3 P, vec3 ka, vec3 kd, vec3 ks, float n)
 {
@@ -44,7 +52,11 @@ vec3 color_vertex(vec3 N, vec3 P, vec3 ka, vec3 kd, vec3 ks, float n)
 #if !defined(MUT_AMBIENT_PER_LIGHT) && !defined(MUT_NO_AMBIENT)
     c += llumAmbient * ka;
 #endif
+#ifdef MUT_V_MODEL
+    vec3 v = normalize(-modelVertex);
+#else
     vec3 v = normalize(-P);
+#endif
     for (int i = 0; i < MAX_FOCUS; ++i) {
         if (i >= numFocus)
             break;

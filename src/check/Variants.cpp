@@ -60,6 +60,12 @@ const Mutation MUTATIONS[] = {
     {"ambient-diffuse-twice", "MUT_TWICE", false, false,
      "ambient and diffuse are counted twice (Lambert() + Phong(), where Phong already has the "
      "ambient and diffuse terms)"},
+    {"view-from-model-vertex", "MUT_V_MODEL", false, false,
+     "v is computed from the vertex in model space (normalize(-vertex)), not from its position "
+     "in SCO (view * TG * vertex): the highlight is in the wrong place"},
+    {"light-times-model-only", "MUT_LIGHT_TG_ONLY", false, false,
+     "the light position is multiplied by TG alone: TG moves the object, and the light in SCA "
+     "needs view to reach SCO"},
 };
 
 // Mistakes seen together in real pairs, by their defines (each one of MUTATIONS).

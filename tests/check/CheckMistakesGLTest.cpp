@@ -33,6 +33,19 @@ TEST(CheckMistakes, LightMultipliedByTheModelTransform) {
     expectMistake("light-times-model", "per-fragment", "light-times-model");
 }
 
+TEST(CheckMistakes, LightMultipliedByTheModelTransformAlone) {
+    // focusSCO = TG * vec4(posFocus, 1.0): neither light-times-model (view * TG) nor a light
+    // left in SCA, which differ from it only where TG is not the identity.
+    expectMistake("light-times-model-only", "per-fragment", "light-times-model-only");
+    EXPECT_EQ(ids(checkCase("light-times-model-only")),
+              (std::vector<std::string>{"per-fragment", "light-times-model-only"}));
+}
+
+TEST(CheckMistakes, ViewVectorFromTheModelSpaceVertex) {
+    // Per vertex, Especular() takes V = normalize(-vertex), the attribute in model space.
+    expectMistake("v-model-vertex", "per-vertex", "view-from-model-vertex");
+}
+
 TEST(CheckMistakes, SpecularNotLitByTheLightColour) {
     expectMistake("specular-white", "per-fragment", "specular-other-colour");
 }
