@@ -57,6 +57,9 @@ struct UniformValue {
     /// A vec3/vec4 whose name looks like a light position (posFocusNou, elMeuFocus): given, in
     /// every render, the scene's first light position as posFocus would be (`value` unused).
     bool scenePosition = false;
+    /// A vec3/vec4 whose name says it is the observer's (posObs, posCamera, eyePos): given the
+    /// camera's position, in SCA (or SCO, the origin, with --light-space eye; `value` unused).
+    bool sceneEye = false;
 };
 
 /// The student's interface mapped to llum's roles.

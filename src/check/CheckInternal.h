@@ -18,8 +18,12 @@ std::string glslTypeName(unsigned type);
 /// Whether a uniform's name says it belongs to a light (pos, foc, light, llum, luz, amb).
 bool lightLikeName(const std::string& name);
 /// Whether a uniform llum does not map looks like a light position: a vec3 or vec4 (not an
-/// array) with a light-like name and no hint of a colour or a direction (col, amb, int, dir).
+/// array) with a light-like name, no hint of a colour or a direction (col, amb, int, dir), and
+/// not the observer's (observerLike).
 bool positionLike(const ActiveVariable& v);
+/// Whether a uniform llum does not map looks like the observer's position: a vec3 or vec4
+/// (not an array) with obs, cam or eye in its name.
+bool observerLike(const ActiveVariable& v);
 
 /// A scene chosen so that one common mistake shows.
 struct Probe {

@@ -292,15 +292,17 @@ void fitFixed(const ProgramSource& student, const Interface& roles, const CheckO
               std::vector<Probe>& probes, CheckReport& report) {
     const bool fitIa = !roles.find("Ia"), fitIf = !roles.find("If");
     bool fitPos = !roles.find("posFocus");
-    // A leftover that looks like a light position is given the scene's (SPEC §5); whether the
-    // shader lights with it or with a constant beside it is told by MOVED below.
+    // A leftover that looks like a light position is given the scene's (SPEC §5), one that
+    // looks like the observer's the camera's, and neither (nor one --set gives) blocks the fit;
+    // whether the shader lights with the position or with a constant beside it is told by
+    // MOVED below.
     const UniformValue* scenePos = nullptr;
     for (const UniformValue& u : roles.values)
         if (u.scenePosition && !scenePos)
             scenePos = &u;
     auto takesScenePosition = [&](const ActiveVariable& v) {
         return std::any_of(roles.values.begin(), roles.values.end(), [&](const UniformValue& u) {
-            return u.scenePosition && u.name == v.name;
+            return (u.scenePosition || u.sceneEye || u.fromSet) && u.name == v.name;
         });
     };
     // A role with no uniform recognised, and an active uniform of its type left over: the

@@ -194,9 +194,20 @@ bool lightLikeName(const std::string& name) {
     return false;
 }
 
+bool observerLike(const ActiveVariable& v) {
+    if ((v.type != GL_FLOAT_VEC3 && v.type != GL_FLOAT_VEC4) || v.size != 1 ||
+        v.name.find('[') != std::string::npos)
+        return false;
+    const std::string n = lower(v.name);
+    for (const char* hint : {"obs", "cam", "eye"})
+        if (n.find(hint) != std::string::npos)
+            return true;
+    return false;
+}
+
 bool positionLike(const ActiveVariable& v) {
     if ((v.type != GL_FLOAT_VEC3 && v.type != GL_FLOAT_VEC4) || v.size != 1 ||
-        v.name.find('[') != std::string::npos || !lightLikeName(v.name))
+        v.name.find('[') != std::string::npos || !lightLikeName(v.name) || observerLike(v))
         return false;
     const std::string n = lower(v.name);
     for (const char* other : {"col", "amb", "int", "dir"})
@@ -343,6 +354,10 @@ void assignValues(Interface& interface, const std::vector<ActiveVariable>& unifo
         const std::string base = baseName(v.name);
         if (positionLike(v)) {
             interface.values.push_back({base, v.type, neutral(v.type), false, true});
+            continue;
+        }
+        if (observerLike(v)) {
+            interface.values.push_back({base, v.type, neutral(v.type), false, false, true});
             continue;
         }
         for (int i = 0; i < v.size; ++i)

@@ -103,7 +103,9 @@ std::string formatText(const CheckReport& r) {
         out << "  value        " << v.name << " = ";
         if (v.scenePosition)
             out << "the scene's light position, as posFocus";
-        for (std::size_t i = 0; i < v.value.size() && !v.scenePosition; ++i)
+        if (v.sceneEye)
+            out << "the camera's position (the observer), in the light's space";
+        for (std::size_t i = 0; i < v.value.size() && !v.scenePosition && !v.sceneEye; ++i)
             out << (i ? "," : "") << fmt("%g", v.value[i]);
         out << (v.fromSet ? " (--set)" : " (neutral: --set " + v.name + "=... to change)") << "\n";
     }
@@ -176,8 +178,9 @@ std::string formatJson(const CheckReport& r) {
     j["names_errors"] = r.interface.errors;
     j["values"] = nlohmann::json::object();
     for (const UniformValue& v : r.interface.values)
-        j["values"][v.name] = {{"value", v.scenePosition ? nlohmann::json("scene light position")
-                                                         : nlohmann::json(v.value)},
+        j["values"][v.name] = {{"value", v.sceneEye        ? nlohmann::json("camera position")
+                                         : v.scenePosition ? nlohmann::json("scene light position")
+                                                           : nlohmann::json(v.value)},
                                {"from_set", v.fromSet}};
     j["notes"] = r.notes;
     if (const FixedLight& f = r.fixedLight; f.fitted) {

@@ -152,6 +152,10 @@ Image StudentRenderer::render(const Scene& scene, const Interface& roles, LightS
         const float* v = u.value.data();
         if (u.scenePosition) // as posFocus would be: the first light, in --light-space
             v = glm::value_ptr(pos[0]);
+        const glm::vec4 eye =
+            space == LightSpace::World ? glm::vec4(scene.camera.eye, 1.0f) : glm::vec4(0, 0, 0, 1);
+        if (u.sceneEye)
+            v = glm::value_ptr(eye);
         switch (u.type) {
         case GL_FLOAT:
             glUniform1fv(l, 1, v);

@@ -233,3 +233,24 @@ TEST(CheckNames, NumberedLightsAreALightArray) {
         EXPECT_EQ(ids(r), std::vector<std::string>{"per-fragment"}) << formatText(r);
     }
 }
+
+TEST(CheckValues, AnObserverUniformIsGivenTheCamera) {
+    // Constant light (1,1,1) in SCA, V from uniform vec3 posObs (SCA) multiplied by view:
+    // correct once posObs is the camera; the light is still read back from the shader.
+    const CheckReport r = checkCase("observer-uniform");
+    ASSERT_TRUE(r.compiled) << r.compileError;
+    ASSERT_EQ(r.interface.values.size(), 1u) << formatText(r);
+    EXPECT_TRUE(r.interface.values[0].sceneEye);
+    ASSERT_TRUE(r.fixedLight.fitted) << formatText(r);
+    expectNear(r.fixedLight.position, {1.0f, 1.0f, 1.0f}, 0.05f, r);
+    expectProbesRan(r);
+    EXPECT_STREQ(verdict(r), "pass") << formatText(r);
+    EXPECT_EQ(ids(r), std::vector<std::string>{"per-fragment"}) << formatText(r);
+    // posObs left at the point (1, 1, 1) instead: V is wrong, and a value --set gives does not
+    // stop the light from being read back.
+    CheckOptions o;
+    o.set["posObs"] = {1.0f, 1.0f, 1.0f};
+    const CheckReport w = checkCase("observer-uniform", o);
+    EXPECT_TRUE(w.fixedLight.fitted) << formatText(w);
+    EXPECT_STREQ(verdict(w), "fail") << formatText(w);
+}

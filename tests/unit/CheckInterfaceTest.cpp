@@ -160,3 +160,15 @@ TEST(CheckInterface, NumberedLightsAreALightArray) {
     i = mapInterface(lectureAttributes(), u, {});
     EXPECT_EQ(i.find("posFocus"), nullptr);
 }
+
+TEST(CheckInterface, AnObserverUniformTakesTheCamera) {
+    const std::vector<ActiveVariable> u = {{"posObs", GL_FLOAT_VEC3, 1},
+                                           {"posCamera", GL_FLOAT_VEC4, 1}};
+    Interface i = mapInterface(lectureAttributes(), u, {});
+    assignValues(i, u, {});
+    ASSERT_EQ(i.values.size(), 2u);
+    for (const UniformValue& v : i.values) {
+        EXPECT_TRUE(v.sceneEye) << v.name;
+        EXPECT_FALSE(v.scenePosition) << v.name;
+    }
+}
