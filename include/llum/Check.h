@@ -43,6 +43,9 @@ struct RoleBinding {
     ActiveVariable variable;
     bool fromNames = false; ///< given by --names, not found by synonym
     std::string spaceHint;  ///< "SCO" or "SCA" when the name says so (posFocusSCO), else empty
+    /// Numbered lights (posFocus0, posFocus1, ...) mapped as an array: each element's own
+    /// uniform, in order; `variable` is the first, its `size` their number. Empty otherwise.
+    std::vector<std::string> numbered;
 };
 
 /// A value llum gives a uniform that is no role: a neutral one (docs/check.md) or --set's.
@@ -51,6 +54,12 @@ struct UniformValue {
     unsigned type = 0;
     std::vector<float> value;
     bool fromSet = false;
+    /// A vec3/vec4 whose name looks like a light position (posFocusNou, elMeuFocus): given, in
+    /// every render, the scene's first light position as posFocus would be (`value` unused).
+    bool scenePosition = false;
+    /// A vec3/vec4 whose name says it is the observer's (posObs, posCamera, eyePos): given the
+    /// camera's position, in SCA (or SCO, the origin, with --light-space eye; `value` unused).
+    bool sceneEye = false;
 };
 
 /// The student's interface mapped to llum's roles.
@@ -75,7 +84,8 @@ Interface mapInterface(const std::vector<ActiveVariable>& attributes,
                        const std::map<std::string, std::string>& names);
 
 /// Gives each leftover uniform its neutral value (1 for a float, int, bool or vector; the
-/// identity for a matrix; every element of an array) and applies `set` (--set) to any active
+/// identity for a matrix; every element of an array; the scene's light position for a
+/// vec3/vec4 whose name looks like a light position) and applies `set` (--set) to any active
 /// uniform, checking names and component counts; problems go to `errors`. Never throws.
 void assignValues(Interface& interface, const std::vector<ActiveVariable>& uniforms,
                   const std::map<std::string, std::vector<float>>& set);

@@ -84,6 +84,8 @@ std::string formatText(const CheckReport& r) {
             if (b->variable.size > 1)
                 out << "[" << b->variable.size << "]";
             out << (b->fromNames ? ", from --names" : "") << ")";
+            for (std::size_t i = 0; i < b->numbered.size(); ++i)
+                out << (i ? ", " : ", numbered lights as an array: ") << b->numbered[i];
             if (const std::string n = roleNote(role, r); !n.empty())
                 out << ", " << n;
         } else {
@@ -99,7 +101,11 @@ std::string formatText(const CheckReport& r) {
         out << "  unknown      " << u << ": not a role (map it with --names)\n";
     for (const UniformValue& v : r.interface.values) {
         out << "  value        " << v.name << " = ";
-        for (std::size_t i = 0; i < v.value.size(); ++i)
+        if (v.scenePosition)
+            out << "the scene's light position, as posFocus";
+        if (v.sceneEye)
+            out << "the camera's position (the observer), in the light's space";
+        for (std::size_t i = 0; i < v.value.size() && !v.scenePosition && !v.sceneEye; ++i)
             out << (i ? "," : "") << fmt("%g", v.value[i]);
         out << (v.fromSet ? " (--set)" : " (neutral: --set " + v.name + "=... to change)") << "\n";
     }
@@ -172,7 +178,10 @@ std::string formatJson(const CheckReport& r) {
     j["names_errors"] = r.interface.errors;
     j["values"] = nlohmann::json::object();
     for (const UniformValue& v : r.interface.values)
-        j["values"][v.name] = {{"value", v.value}, {"from_set", v.fromSet}};
+        j["values"][v.name] = {{"value", v.sceneEye        ? nlohmann::json("camera position")
+                                         : v.scenePosition ? nlohmann::json("scene light position")
+                                                           : nlohmann::json(v.value)},
+                               {"from_set", v.fromSet}};
     j["notes"] = r.notes;
     if (const FixedLight& f = r.fixedLight; f.fitted) {
         j["fixed_light"] = {{"kind", f.directional ? "directional" : "point"},

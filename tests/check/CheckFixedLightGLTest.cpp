@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 
 using namespace llum::check;
 using namespace llum::check::test;
@@ -189,4 +190,67 @@ TEST(CheckValues, UniformsThatAreNoRoleGetNeutralValuesAndSet) {
     EXPECT_EQ(b.interface.errors.size(), 3u) << formatText(b);
     EXPECT_THROW(parseSetArgument("factorDifus"), llum::UsageError);
     EXPECT_THROW(parseSetArgument("factorDifus=1,x"), llum::UsageError);
+}
+
+TEST(CheckValues, ALeftoverPositionIsGivenTheScenesLight) {
+    // uniform vec4 llumFocus, no synonym, used without View, per vertex; the colour and the
+    // ambient are constants. The leftover takes the scene's light position, the probes move
+    // it, and the mistake is named; the colour is read back with llum's light at the eye.
+    const CheckReport r = checkCase("leftover-position");
+    ASSERT_TRUE(r.compiled) << r.compileError;
+    ASSERT_EQ(r.interface.values.size(), 1u) << formatText(r);
+    EXPECT_EQ(r.interface.values[0].name, "llumFocus");
+    EXPECT_TRUE(r.interface.values[0].scenePosition);
+    EXPECT_FALSE(r.fixedLight.fitted) << formatText(r);
+    std::array<float, 3> c{};
+    bool read = false;
+    for (const std::string& n : r.notes)
+        if (const auto at = n.find("(If): read back from the shader as ("); at != std::string::npos)
+            read = std::sscanf(n.c_str() + at + 35, "(%f, %f, %f", &c[0], &c[1], &c[2]) == 3;
+    ASSERT_TRUE(read) << formatText(r);
+    expectNear(c, {0.9f, 0.7f, 0.5f}, 0.01f, r);
+    EXPECT_EQ(probe(r, "close-light").status, ProbeStatus::Fail) << formatText(r);
+    EXPECT_STREQ(verdict(r), "fail");
+    EXPECT_EQ(ids(r), (std::vector<std::string>{"per-vertex", "light-not-in-eye-space"}))
+        << formatText(r);
+}
+
+TEST(CheckNames, NumberedLightsAreALightArray) {
+    // posFocus0/posFocus1 with colFocus0/colFocus1, and llum1/llum2 with colLlum1/colLlum2:
+    // mapped as two-light arrays, so two-lights runs too; ambient constant 0.2 read back.
+    for (const char* pair : {"numbered-lights", "numbered-llum"}) {
+        const CheckReport r = checkCase(pair);
+        ASSERT_TRUE(r.compiled) << r.compileError;
+        ASSERT_NE(r.interface.find("posFocus"), nullptr) << formatText(r);
+        EXPECT_EQ(r.interface.find("posFocus")->numbered.size(), 2u) << formatText(r);
+        EXPECT_EQ(r.interface.lightSlots(), 2);
+        ASSERT_NE(r.interface.find("If"), nullptr) << formatText(r);
+        EXPECT_EQ(r.interface.find("If")->numbered.size(), 2u);
+        EXPECT_TRUE(r.interface.leftover.empty()) << formatText(r);
+        for (const ProbeResult& p : r.probes)
+            EXPECT_EQ(p.status, ProbeStatus::Pass) << pair << " " << p.probe << ": " << p.reason;
+        EXPECT_STREQ(verdict(r), "pass") << formatText(r);
+        EXPECT_EQ(ids(r), std::vector<std::string>{"per-fragment"}) << formatText(r);
+    }
+}
+
+TEST(CheckValues, AnObserverUniformIsGivenTheCamera) {
+    // Constant light (1,1,1) in SCA, V from uniform vec3 posObs (SCA) multiplied by view:
+    // correct once posObs is the camera; the light is still read back from the shader.
+    const CheckReport r = checkCase("observer-uniform");
+    ASSERT_TRUE(r.compiled) << r.compileError;
+    ASSERT_EQ(r.interface.values.size(), 1u) << formatText(r);
+    EXPECT_TRUE(r.interface.values[0].sceneEye);
+    ASSERT_TRUE(r.fixedLight.fitted) << formatText(r);
+    expectNear(r.fixedLight.position, {1.0f, 1.0f, 1.0f}, 0.05f, r);
+    expectProbesRan(r);
+    EXPECT_STREQ(verdict(r), "pass") << formatText(r);
+    EXPECT_EQ(ids(r), std::vector<std::string>{"per-fragment"}) << formatText(r);
+    // posObs left at the point (1, 1, 1) instead: V is wrong, and a value --set gives does not
+    // stop the light from being read back.
+    CheckOptions o;
+    o.set["posObs"] = {1.0f, 1.0f, 1.0f};
+    const CheckReport w = checkCase("observer-uniform", o);
+    EXPECT_TRUE(w.fixedLight.fitted) << formatText(w);
+    EXPECT_STREQ(verdict(w), "fail") << formatText(w);
 }

@@ -105,3 +105,70 @@ TEST(CheckInterface, SpaceSuffixesAndCatalanOrSpanishLightNames) {
     // Only one light: the second is left over, and named as such.
     ASSERT_EQ(w.leftover.size(), 1u);
 }
+
+TEST(CheckInterface, LeftoverPositionsTakeTheScenesLight) {
+    // Names that are no synonym: a position-like vec3/vec4 is given the scene's light
+    // position; a colour, a direction, a factor or an array keep the neutral 1s.
+    const std::vector<ActiveVariable> u = {
+        {"elMeuFocus", GL_FLOAT_VEC3, 1},    {"llumFocus", GL_FLOAT_VEC4, 1},
+        {"colorDelFocus", GL_FLOAT_VEC3, 1}, {"dirLlum", GL_FLOAT_VEC3, 1},
+        {"factorDifus", GL_FLOAT_VEC3, 1},   {"focusExtra[0]", GL_FLOAT_VEC3, 2}};
+    Interface i = mapInterface(lectureAttributes(), u, {});
+    assignValues(i, u, {});
+    auto value = [&](const std::string& n) {
+        for (const UniformValue& v : i.values)
+            if (v.name == n)
+                return v;
+        ADD_FAILURE() << "no value " << n;
+        return UniformValue{};
+    };
+    EXPECT_TRUE(value("elMeuFocus").scenePosition);
+    EXPECT_TRUE(value("llumFocus").scenePosition);
+    EXPECT_FALSE(value("colorDelFocus").scenePosition);
+    EXPECT_FALSE(value("dirLlum").scenePosition);
+    EXPECT_FALSE(value("factorDifus").scenePosition);
+    EXPECT_FALSE(value("focusExtra[1]").scenePosition);
+    // --set wins over the scene's position.
+    i = mapInterface(lectureAttributes(), u, {});
+    assignValues(i, u, {{"elMeuFocus", {1.0f, 2.0f, 3.0f}}});
+    EXPECT_FALSE(value("elMeuFocus").scenePosition);
+    EXPECT_EQ(value("elMeuFocus").value, (std::vector<float>{1.0f, 2.0f, 3.0f}));
+}
+
+TEST(CheckInterface, NumberedLightsAreALightArray) {
+    std::vector<ActiveVariable> u = {{"view", GL_FLOAT_MAT4, 1},
+                                     {"posFocus1", GL_FLOAT_VEC3, 1},
+                                     {"posFocus0", GL_FLOAT_VEC3, 1},
+                                     {"colFocus0", GL_FLOAT_VEC3, 1},
+                                     {"colFocus1", GL_FLOAT_VEC3, 1}};
+    Interface i = mapInterface(lectureAttributes(), u, {});
+    ASSERT_NE(i.find("posFocus"), nullptr);
+    EXPECT_EQ(i.find("posFocus")->numbered, (std::vector<std::string>{"posFocus0", "posFocus1"}));
+    EXPECT_EQ(i.lightSlots(), 2);
+    ASSERT_NE(i.find("If"), nullptr);
+    EXPECT_EQ(i.find("If")->numbered, (std::vector<std::string>{"colFocus0", "colFocus1"}));
+    EXPECT_TRUE(i.leftover.empty());
+    // llum1, llum2: numbered from 1; a single numbered name, or a gap, is no array.
+    u = {{"llum1", GL_FLOAT_VEC4, 1}, {"llum2", GL_FLOAT_VEC4, 1}};
+    i = mapInterface(lectureAttributes(), u, {});
+    ASSERT_NE(i.find("posFocus"), nullptr);
+    EXPECT_EQ(i.find("posFocus")->numbered, (std::vector<std::string>{"llum1", "llum2"}));
+    u = {{"posFocus0", GL_FLOAT_VEC3, 1}, {"posFocus2", GL_FLOAT_VEC3, 1}};
+    i = mapInterface(lectureAttributes(), u, {});
+    EXPECT_EQ(i.find("posFocus"), nullptr);
+    u = {{"posFocus1", GL_FLOAT_VEC3, 1}};
+    i = mapInterface(lectureAttributes(), u, {});
+    EXPECT_EQ(i.find("posFocus"), nullptr);
+}
+
+TEST(CheckInterface, AnObserverUniformTakesTheCamera) {
+    const std::vector<ActiveVariable> u = {{"posObs", GL_FLOAT_VEC3, 1},
+                                           {"posCamera", GL_FLOAT_VEC4, 1}};
+    Interface i = mapInterface(lectureAttributes(), u, {});
+    assignValues(i, u, {});
+    ASSERT_EQ(i.values.size(), 2u);
+    for (const UniformValue& v : i.values) {
+        EXPECT_TRUE(v.sceneEye) << v.name;
+        EXPECT_FALSE(v.scenePosition) << v.name;
+    }
+}
