@@ -130,9 +130,9 @@ void countFragmentsAndCoverage(GlRenderer& r, const Scene& scene, FrameTimes& t)
         r.draw(s);
         const Image white = r.readback();
         for (std::size_t p = 0; p < black.pixels.size(); p += 4)
-            t.covered[i] += std::equal(black.pixels.begin() + long(p),
-                                       black.pixels.begin() + long(p + 3),
-                                       white.pixels.begin() + long(p));
+            t.covered[i] +=
+                std::equal(black.pixels.begin() + long(p), black.pixels.begin() + long(p + 3),
+                           white.pixels.begin() + long(p));
     }
 }
 

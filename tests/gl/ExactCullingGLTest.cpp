@@ -12,6 +12,7 @@
 #include "gl/GlTestUtil.h"
 
 #include "llum/Normals.h"
+#include "llum/Orientation.h"
 #include "llum/Primitives.h"
 #include "llum/SceneLoader.h"
 #include "llum/SurfaceFacts.h"
@@ -247,6 +248,10 @@ TEST(ExactCulling, AnInsideOutMeshDrawsBothSides) {
     for (std::size_t t = 0; t < m.indices.size(); t += 3)
         std::swap(m.indices[t], m.indices[t + 1]);
     Scene s = sceneForObject(meshObject(std::move(m)));
+    // A model alone is turned the right way out (SPEC §4); a scene draws what it says: undo.
+    ASSERT_EQ(s.notes.size(), 1u);
+    flipWinding(s.objects[0].mesh);
+    EXPECT_FALSE(surfaceFacts(s.objects[0].mesh).outward);
     const BothWays b = renderBoth(s);
     EXPECT_FALSE(b.culled);
     EXPECT_EQ(differingPixels(b.exact, b.bothSides), 0u);
