@@ -21,7 +21,8 @@ ImageFormat imageFormatOf(const std::filesystem::path& path);
 /// whole or not at all. Throws UsageError for another extension, IoError.
 void writeImage(const Image& image, const std::filesystem::path& path);
 
-/// Reads a PNG (or any format stb_image reads) as RGBA8. Throws IoError.
+/// Reads a PNG or a JPEG (what llum writes) as RGBA8. Throws IoError naming the file for any
+/// other content, whatever its extension says.
 Image readPng(const std::filesystem::path& path);
 
 } // namespace llum

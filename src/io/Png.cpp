@@ -4,9 +4,24 @@
 #include "llum/Image.h"
 #include "llum/Scene.h"
 
-// Debian's libstb carries the implementations: only the declarations are included here.
+// stb_image and stb_image_write are compiled here, from Debian's headers, with every function
+// static to this file. Debian's libstb exports them, but so does libdraco (which Assimp loads)
+// with an older copy of its own, and which of the two a call reaches depended on the order the
+// libraries were loaded in: PngReadFuzz crashed in libdraco's PNM reader. Only the formats llum
+// writes are read (PNG, JPEG): the other readers are not compiled in.
+#define STB_IMAGE_STATIC
+#define STB_IMAGE_IMPLEMENTATION
+#define STBI_ONLY_PNG
+#define STBI_ONLY_JPEG
+#define STB_IMAGE_WRITE_STATIC
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-function"
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#pragma GCC diagnostic ignored "-Wsign-compare"
 #include <stb_image.h>
 #include <stb_image_write.h>
+#pragma GCC diagnostic pop
 
 #include <cassert>
 #include <cctype>
@@ -17,12 +32,20 @@
 #include <iterator>
 #include <memory>
 #include <string>
+#include <string_view>
 
 namespace llum {
 
 namespace {
 
 constexpr int JPEG_QUALITY = 95;
+
+bool isPngOrJpeg(const std::string& bytes) {
+    static constexpr char PNG_SIGNATURE[] = "\x89PNG\r\n\x1a\n";
+    static constexpr char JPEG_START[] = "\xff\xd8\xff"; // SOI, then a marker
+    return bytes.starts_with(std::string_view(PNG_SIGNATURE, 8)) ||
+           bytes.starts_with(std::string_view(JPEG_START, 3));
+}
 
 } // namespace
 
@@ -89,6 +112,8 @@ Image readPng(const std::filesystem::path& path) {
     if (bytes.size() > std::size_t(INT_MAX))
         throw IoError(path.string() + ": cannot read image: the file is too large");
 
+    if (!isPngOrJpeg(bytes))
+        throw IoError(path.string() + ": cannot read image: it is neither a PNG nor a JPEG file");
     int w = 0, h = 0, channels = 0;
     // The header's size first: a few bytes may claim a 16M x 16M image.
     if (stbi_info_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()),
@@ -106,8 +131,8 @@ Image readPng(const std::filesystem::path& path) {
         throw IoError(path.string() +
                       ": cannot read image: " + (reason ? reason : "unknown error"));
     }
-    // stb decodes a PNM header without digits ("P6G...", found by PngReadFuzz) as a 0x0
-    // image: no pixels to compare, and nothing to copy.
+    // A decoder that says 0x0 (stb's PNM reader did, on "P6G...": PngReadFuzz) leaves no
+    // pixels to compare and nothing to copy.
     if (w <= 0 || h <= 0)
         throw IoError(path.string() + ": cannot read image: it has no pixels (" +
                       std::to_string(w) + "x" + std::to_string(h) + ")");

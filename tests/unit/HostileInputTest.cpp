@@ -167,17 +167,22 @@ TEST(HostileInput, InputsTheFuzzersFoundAreReadOrRefusedCleanly) {
     EXPECT_GE(inputs, 1);
 }
 
-TEST(HostileInput, AnImageOfNoPixelsIsAnErrorNamingTheFile) {
-    // Found by PngReadFuzz: "P6G" then PNG bytes; stb reads it as a 0x0 PNM image.
-    const fs::path path = fs::path(LLUM_TEST_DATA_DIR) / "fuzz-png" / "pnm-zero-size.png";
-    try {
-        readPng(path);
-        FAIL() << "a 0x0 image must be refused";
-    } catch (const IoError& e) {
-        EXPECT_NE(std::string(e.what()).find("pnm-zero-size.png: cannot read image: it has no "
-                                             "pixels (0x0)"),
-                  std::string::npos)
-            << e.what();
+TEST(HostileInput, AnImageThatIsNeitherPngNorJpegIsAnErrorNamingTheFile) {
+    // Both found by PngReadFuzz, both PNM headers: "P6G" then PNG bytes, which stb's PNM reader
+    // read as a 0x0 image, and one on which the older stb that libdraco carries (and exports:
+    // it answered the call in the fuzz build) read out of bounds. llum reads PNG and JPEG only.
+    for (const char* name : {"pnm-zero-size.png", "pnm-libdraco-segv.png"}) {
+        const fs::path path = fs::path(LLUM_TEST_DATA_DIR) / "fuzz-png" / name;
+        try {
+            readPng(path);
+            ADD_FAILURE() << name << " must be refused";
+        } catch (const IoError& e) {
+            EXPECT_NE(
+                std::string(e.what()).find(
+                    std::string(name) + ": cannot read image: it is neither a PNG nor a JPEG file"),
+                std::string::npos)
+                << e.what();
+        }
     }
 }
 
