@@ -40,8 +40,8 @@ seed_models() {
 }
 shopt -s nullglob globstar
 seed SceneParserFuzz tests/data/scenes/*.json
-seed ObjRoundTripFuzz tests/data/*.obj $models/OBJ/*.obj
-seed PlyRoundTripFuzz tests/data/*.obj $models/OBJ/*.obj
+seed ObjRoundTripFuzz tests/data/*.obj tests/data/fuzz/*.obj $models/OBJ/*.obj
+seed PlyRoundTripFuzz tests/data/*.obj tests/data/fuzz/*.obj $models/OBJ/*.obj
 seed PngReadFuzz docs/images/*.png tests/data/fuzz-png/* $models/ReferenceImages/**/*.png
 seed_models tests/data/*.{obj,ply,stl,off} $models/{OBJ,PLY,STL,OFF,3DS}/*.* $models/glTF2/**/*.{gltf,glb}
 

@@ -64,6 +64,9 @@ struct ObjectSpec : PrimitiveShape {
     std::optional<Material> material; ///< overrides the file's materials
     /// A model alone (SPEC §4): the file's normals where it has them, `normals` otherwise.
     bool preferFileNormals = false;
+    /// A model alone found inside out (SPEC §4): its winding is reversed (and its normals
+    /// negated) once it is built, on every rebuild too.
+    bool turnRightWayOut = false;
     /// The steps the Object's TG was composed from, kept so that a written scene lists them
     /// again; used only while composeTransform(steps) == transform (empty: TG alone).
     std::vector<TransformStep> steps;

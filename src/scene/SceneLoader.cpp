@@ -97,6 +97,8 @@ void buildObject(Object& object, BuildTimes* times) {
     if (isMesh && mode != NormalsMode::Face && mesh.triangleCount() >= REORDER_MIN_TRIANGLES &&
         mesh.triangleCount() <= REORDER_MAX_TRIANGLES)
         optimizeTriangleOrder(mesh);
+    if (spec.turnRightWayOut)
+        flipWinding(mesh);
     object.mesh = std::move(mesh);
     object.fileNormals = mode == NormalsMode::File;
 }
@@ -256,6 +258,7 @@ Scene sceneForObject(Object object) {
     // what the formulas give for the reversed mesh), and said so.
     scene.notes = object.notes;
     if (const auto finding = insideOutFinding(object, cam, scene.image)) {
+        object.spec.turnRightWayOut = true;
         flipWinding(object.mesh);
         scene.notes.push_back(*finding + ": drawn the right way out");
     }

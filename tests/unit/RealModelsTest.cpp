@@ -17,6 +17,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -206,6 +208,18 @@ TEST(RealModels, InsideOutModelAloneIsTurnedAndNoted) {
         EXPECT_GT(glm::dot(m.normals[v], m.positions[v] - glm::vec3(0.25f)), 0.0f);
     // The right way out: no note.
     EXPECT_TRUE(sceneForModel(data("tetra.off")).notes.empty());
+}
+
+TEST(RealModels, AModelTurnedTheRightWayOutStaysSoWhenRebuilt) {
+    // The viewer rebuilds an object when one of its parameters changes (its weighting here).
+    const Scene scene = sceneForModel(data("tetra-inside-out.off"));
+    Object rebuilt = scene.objects.at(0);
+    rebuilt.spec.weighting = Weighting::Area;
+    buildObject(rebuilt);
+    EXPECT_GT(signedVolume(rebuilt.mesh), 0.0);
+    for (std::size_t v = 0; v < rebuilt.mesh.vertexCount(); ++v)
+        EXPECT_GT(glm::dot(rebuilt.mesh.normals[v], rebuilt.mesh.positions[v] - glm::vec3(0.25f)),
+                  0.0f);
 }
 
 fs::path scratch() {
@@ -492,6 +506,96 @@ TEST(RealModels, PlyOfTooManyVerticesIsRefused) {
     m.indices = {0, 1, 2};
     EXPECT_NO_THROW(plyBytes(m, "m", 3));
     EXPECT_THROW(plyBytes(m, "m", 2), Error);
+}
+
+namespace {
+
+// The PLY body's first byte (PlyRoundTripFuzz, CI of 2026-12-15): Assimp skips a 0x0a that
+// follows end_header and then aborts on the shifted body.
+float withFirstByte(float f, unsigned char low) {
+    std::uint32_t u;
+    std::memcpy(&u, &f, 4);
+    u = (u & ~0xffu) | low; // the low byte comes first on this little-endian host
+    std::memcpy(&f, &u, 4);
+    return f;
+}
+
+std::string plyBody(const std::string& bytes) {
+    const std::string end = "end_header\n";
+    return bytes.substr(bytes.find(end) + end.size());
+}
+
+void expectSameCorners(const Mesh& written, const Mesh& back) {
+    ASSERT_EQ(back.indices.size(), written.indices.size());
+    for (std::size_t i = 0; i < written.indices.size(); ++i) {
+        const glm::vec3 a = written.positions[written.indices[i]];
+        const glm::vec3 b = back.positions[back.indices[i]];
+        EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0) << "corner " << i;
+    }
+}
+
+Mesh tetrahedron(float x0, float x1, float x2, float x3) {
+    Mesh m;
+    m.positions = {{x0, 0, 0}, {x1, 1, 0}, {x2, 0, 1}, {x3, 1, 1}};
+    m.indices = {0, 1, 2, 0, 2, 3, 0, 3, 1, 1, 3, 2};
+    return m;
+}
+
+} // namespace
+
+TEST(RealModels, PlyBodyNeverStartsWithANewline) {
+    const fs::path dir = scratch();
+    const Mesh m = tetrahedron(withFirstByte(0.5f, '\n'), 1, 2, 3);
+    const std::string bytes = plyBytes(m);
+    EXPECT_NE(plyBody(bytes).at(0), '\n');
+    EXPECT_NE(bytes.find("property float x\nproperty float y\nproperty float z\n"),
+              std::string::npos)
+        << "another vertex goes first; x stays first";
+    writeMesh(m, dir / "n.ply");
+    expectSameCorners(m, importModel(dir / "n.ply").mesh);
+}
+
+TEST(RealModels, PlyWhoseEveryXStartsWithANewlineListsYFirst) {
+    const fs::path dir = scratch();
+    const Mesh m = tetrahedron(withFirstByte(0.5f, '\n'), withFirstByte(1, '\n'),
+                               withFirstByte(2, '\n'), withFirstByte(3, '\n'));
+    const std::string bytes = plyBytes(m);
+    EXPECT_NE(plyBody(bytes).at(0), '\n');
+    EXPECT_NE(bytes.find("property float y\nproperty float z\nproperty float x\n"),
+              std::string::npos)
+        << bytes.substr(0, 200);
+    writeMesh(m, dir / "y.ply");
+    expectSameCorners(m, importModel(dir / "y.ply").mesh);
+}
+
+TEST(RealModels, PlyThatAssimpWouldMisreadIsRefusedAndNothingWritten) {
+    const fs::path dir = scratch();
+    const float a = withFirstByte(0.5f, '\n'), b = withFirstByte(1, '\n');
+    Mesh m;
+    m.positions = {{a, a, a}, {b, a, a}, {a, b, a}};
+    m.indices = {0, 1, 2};
+    try {
+        writeMesh(m, dir / "bad.ply");
+        FAIL() << "a PLY Assimp misreads must be refused";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("bad.ply: the first byte of every coordinate"),
+                  std::string::npos)
+            << e.what();
+        EXPECT_NE(std::string(e.what()).find("write it as .obj"), std::string::npos);
+    }
+    EXPECT_TRUE(fs::is_empty(dir));
+}
+
+TEST(RealModels, TheFuzzersPlyRoundTripReadsBack) {
+    const fs::path dir = scratch();
+    Mesh m = importModel(fs::path(LLUM_TEST_DATA_DIR) / "fuzz" / "ply-first-byte-newline.obj").mesh;
+    computeVertexNormals(m, Weighting::Uniform);
+    ASSERT_EQ(m.triangleCount(), 2u);
+    EXPECT_EQ(plyBytes(m).find("end_header\n\n"), std::string::npos);
+    writeMesh(m, dir / "f.ply");
+    const ImportedModel back = importModel(dir / "f.ply");
+    EXPECT_TRUE(back.hasFileNormals);
+    expectSameCorners(m, back.mesh);
 }
 
 TEST(RealModels, ObjKeepsItsMaterials) {
