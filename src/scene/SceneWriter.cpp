@@ -137,9 +137,13 @@ Json object(const Object& o, const fs::path& baseDir) {
     }
     if (Json t = transform(o); !t.empty())
         j["transform"] = std::move(t);
-    j["normals"] = s.normals == NormalsMode::Vertex ? "vertex"
-                   : s.normals == NormalsMode::Face ? "face"
-                                                    : "file";
+    // A model alone drawn with its file's normals (SPEC §4) says so, or it would read back
+    // smoothed.
+    const NormalsMode normals =
+        s.preferFileNormals && o.fileNormals ? NormalsMode::File : s.normals;
+    j["normals"] = normals == NormalsMode::Vertex ? "vertex"
+                   : normals == NormalsMode::Face ? "face"
+                                                  : "file";
     j["weighting"] = s.weighting == Weighting::Uniform ? "uniform"
                      : s.weighting == Weighting::Area  ? "area"
                                                        : "angle";

@@ -280,3 +280,18 @@ TEST(SceneWriter, AFramedModelIsWrittenAsScaleThenTranslate) {
     EXPECT_EQ(text.find("matrix"), std::string::npos) << text;
     expectSame(s, parseScene(text, dir, "framed.json"));
 }
+
+TEST(SceneWriter, AModelAloneWithItsOwnNormalsIsWrittenWithNormalsFile) {
+    // cube-facenormals.obj has vn lines (a sharp cube); written as "vertex" it would read back
+    // smoothed.
+    const fs::path dir = outDir();
+    const Scene s = sceneForModel(fs::path(LLUM_TEST_DATA_DIR) / "cube-facenormals.obj");
+    ASSERT_TRUE(s.objects.at(0).fileNormals);
+    const std::string text = sceneJson(s, dir);
+    EXPECT_NE(text.find("\"normals\": \"file\""), std::string::npos) << text;
+    const Scene back = parseScene(text, dir, "file-normals.json");
+    ASSERT_EQ(back.objects.size(), 1u);
+    EXPECT_TRUE(back.objects[0].fileNormals);
+    EXPECT_EQ(back.objects[0].mesh.positions, s.objects[0].mesh.positions);
+    EXPECT_EQ(back.objects[0].mesh.normals, s.objects[0].mesh.normals);
+}
