@@ -20,9 +20,45 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A shader is text: a file that is empty, bigger than any shader, binary or not UTF-8 is
-// refused with one line naming it (a teacher's batch gets an error row for it).
+// A shader is text: a file that is empty, bigger than any shader or binary is refused with one
+// line naming it (a teacher's batch gets an error row for it); one that is not UTF-8 is read
+// as Latin-1.
 constexpr std::uintmax_t MAX_SHADER_BYTES = 1 << 20;
+
+bool isUtf8(const std::string& text) {
+    for (std::size_t i = 0; i < text.size();) {
+        const auto c = static_cast<unsigned char>(text[i]);
+        const int n = c < 0x80         ? 1
+                      : (c >> 5) == 6  ? 2
+                      : (c >> 4) == 14 ? 3
+                      : (c >> 3) == 30 ? 4
+                                       : 0;
+        bool ok = n > 0 && i + std::size_t(n) <= text.size();
+        for (int k = 1; ok && k < n; ++k)
+            ok = (static_cast<unsigned char>(text[i + std::size_t(k)]) >> 6) == 2;
+        if (!ok)
+            return false;
+        i += std::size_t(n);
+    }
+    return true;
+}
+
+// A shader that is not UTF-8 was saved as Latin-1 (ISO 8859-1: what editors on Windows write
+// a Catalan comment's `à` and `l·l` in): every byte is the character of that number.
+std::string latin1ToUtf8(const std::string& text) {
+    std::string out;
+    out.reserve(text.size() + text.size() / 8);
+    for (const char ch : text) {
+        const auto c = static_cast<unsigned char>(ch);
+        if (c < 0x80) {
+            out += ch;
+        } else {
+            out += static_cast<char>(0xC0 | (c >> 6));
+            out += static_cast<char>(0x80 | (c & 0x3F));
+        }
+    }
+    return out;
+}
 
 std::string readFile(const fs::path& p) {
     std::error_code ec;
@@ -44,22 +80,7 @@ std::string readFile(const fs::path& p) {
     if (const auto nul = text.find('\0'); nul != std::string::npos)
         throw IoError(p.string() + ": byte " + std::to_string(nul) +
                       " is 0: a binary file, not a shader");
-    for (std::size_t i = 0; i < text.size();) {
-        const auto c = static_cast<unsigned char>(text[i]);
-        const int n = c < 0x80         ? 1
-                      : (c >> 5) == 6  ? 2
-                      : (c >> 4) == 14 ? 3
-                      : (c >> 3) == 30 ? 4
-                                       : 0;
-        bool ok = n > 0 && i + std::size_t(n) <= text.size();
-        for (int k = 1; ok && k < n; ++k)
-            ok = (static_cast<unsigned char>(text[i + std::size_t(k)]) >> 6) == 2;
-        if (!ok)
-            throw IoError(p.string() + ": byte " + std::to_string(i) +
-                          " is not UTF-8: save the shader as UTF-8 text");
-        i += std::size_t(n);
-    }
-    return text;
+    return isUtf8(text) ? text : latin1ToUtf8(text);
 }
 
 // The driver's log without the numbered source Program appends.

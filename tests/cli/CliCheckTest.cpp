@@ -113,8 +113,8 @@ TEST(CliCheck, BatchWritesCsvAndHtml) {
 
 TEST(CliCheck, BatchBadSubmissionsEachGetAnErrorRowAndMoodleGrades) {
     // A class as it comes: a good pair in a folder with spaces, a missing file, an empty
-    // shader, a binary one, one not in UTF-8, one of 10 MB. One row each; the batch goes on,
-    // and nothing is written outside --out.
+    // shader, a binary one, one of 10 MB, and a good pair with a comment in Latin-1 (read as
+    // such: it passes). One row each; the batch goes on, and nothing is written outside --out.
     const fs::path dir = freshDir("check-batch-bad");
     const fs::path subs = dir / "submissions";
     auto put = [&](const std::string& who, const std::string& vert, const std::string& frag) {
@@ -141,7 +141,7 @@ TEST(CliCheck, BatchBadSubmissionsEachGetAnErrorRowAndMoodleGrades) {
         runLlum({"check", "--batch", subs.string(), "--out", (dir / "report").string(), "--moodle",
                  (dir / "report" / "grades.csv").string()});
     EXPECT_EQ(r.status, 1) << r.out << r.err;
-    EXPECT_NE(r.out.find("1 of 6 submissions pass"), std::string::npos) << r.out << r.err;
+    EXPECT_NE(r.out.find("2 of 6 submissions pass"), std::string::npos) << r.out << r.err;
     const std::string csv = readText(dir / "report" / "report.csv");
     EXPECT_NE(csv.find("Anna Puig_1001,pass,yes,per-fragment"), std::string::npos) << csv;
     EXPECT_NE(csv.find("no-frag,error,no,,,,\"expected one .vert and one .frag, found 1 and 0\""),
@@ -149,7 +149,7 @@ TEST(CliCheck, BatchBadSubmissionsEachGetAnErrorRowAndMoodleGrades) {
         << csv;
     EXPECT_NE(csv.find("empty: no shader in it"), std::string::npos) << csv;
     EXPECT_NE(csv.find("is 0: a binary file"), std::string::npos) << csv;
-    EXPECT_NE(csv.find("byte 5 is not UTF-8"), std::string::npos) << csv;
+    EXPECT_NE(csv.find("latin1,pass,yes,per-fragment"), std::string::npos) << csv;
     EXPECT_NE(csv.find("too big for a shader"), std::string::npos) << csv;
     std::size_t rows = 0;
     for (char c : csv)
