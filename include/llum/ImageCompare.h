@@ -34,12 +34,16 @@ ImageComparison compareImages(const Image& a, const Image& b, int threshold);
 glm::u8vec4 heatMapColour(int d);
 
 /// `heatMap` with its legend drawn below it: the scale from 0 to 255 with a tick at each
-/// 2^k - 1 (0, 1, 3, ..., 255: evenly spaced), and a white tick at `threshold` (none when it
-/// is negative). The result is as wide as `heatMap`, at least 64 pixels, and 16 pixels taller.
+/// 2^k - 1 (0, 1, 3, ..., 255: evenly spaced), the ticks' numbers below them (0, 255 and 15
+/// always; the others where they fit), and a white tick at `threshold` (none when it is
+/// negative). The result is as wide as `heatMap`, at least 64 pixels, and 28 pixels taller.
 Image withHeatMapLegend(const Image& heatMap, int threshold = -1);
 
-/// Draws the legend of withHeatMapLegend into `image`, in the `width` x 16 pixels whose top-left
-/// corner is (x, y).
+/// The height of the legend: the bar and its ticks (16 pixels), then the numbers (12).
+inline constexpr int HEAT_MAP_LEGEND_HEIGHT = 28;
+
+/// Draws the legend of withHeatMapLegend into `image`, in the `width` x HEAT_MAP_LEGEND_HEIGHT
+/// pixels whose top-left corner is (x, y).
 void drawHeatMapLegend(Image& image, int x, int y, int width, int threshold = -1);
 
 } // namespace llum

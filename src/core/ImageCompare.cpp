@@ -1,5 +1,6 @@
 #include "llum/ImageCompare.h"
 
+#include "llum/BitmapFont.h"
 #include "llum/Error.h"
 
 #include <algorithm>
@@ -7,12 +8,19 @@
 #include <cmath>
 #include <cstdlib>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace llum {
 
 namespace {
 
-constexpr int LEGEND_HEIGHT = 16;
+constexpr int BAR_HEIGHT = 16;    // the bar, its ticks and the threshold's mark
+constexpr int LABELS_HEIGHT = 12; // one line of stb_easy_font at scale 1
+constexpr int LEGEND_HEIGHT = BAR_HEIGHT + LABELS_HEIGHT;
+static_assert(LEGEND_HEIGHT == HEAT_MAP_LEGEND_HEIGHT);
+constexpr int LABEL_GAP = 4; // the least room between two numbers
+const glm::vec3 LABEL_COLOUR{0.8f, 0.8f, 0.8f};
 constexpr int LEGEND_MIN_WIDTH = 64;
 
 // Where a difference d falls on the scale: 0 at d = 0, 1 at d = 255.
@@ -89,9 +97,26 @@ void drawHeatMapLegend(Image& image, int x, int y, int width, int threshold) {
         for (int row = 11; row <= 14; ++row)
             put(column(d), y + row, {160, 160, 160, 255});
     if (threshold >= 0)
-        for (int row = 0; row < LEGEND_HEIGHT; ++row)
+        for (int row = 0; row < BAR_HEIGHT; ++row)
             if (row < 3 || row > 10)
                 put(column(threshold), y + row, {255, 255, 255, 255});
+    // The ticks' numbers below them, centred on their tick and kept inside the legend: the
+    // ends and the middle first, then the others where they fit without touching a neighbour.
+    const BitmapFont font(1);
+    std::vector<std::pair<int, int>> taken; // [left, right) of each number drawn
+    for (int d : {0, 255, 15, 3, 63, 1, 7, 31, 127}) {
+        const std::string text = std::to_string(d);
+        const int w = font.width(text);
+        const int left = std::clamp(column(d) - w / 2, x, x + width - w);
+        const bool fits =
+            left >= x && std::none_of(taken.begin(), taken.end(), [&](std::pair<int, int> t) {
+                return left < t.second + LABEL_GAP && t.first < left + w + LABEL_GAP;
+            });
+        if (!fits)
+            continue;
+        font.draw(image, left, y + BAR_HEIGHT, text, LABEL_COLOUR);
+        taken.emplace_back(left, left + w);
+    }
 }
 
 Image withHeatMapLegend(const Image& heatMap, int threshold) {

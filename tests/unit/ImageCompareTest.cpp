@@ -1,9 +1,12 @@
 #include "llum/ImageCompare.h"
+#include "llum/BitmapFont.h"
 #include "llum/Error.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 using namespace llum;
 
@@ -59,7 +62,8 @@ TEST(ImageCompare, TheLegendIsDrawnBelowTheHeatMap) {
             heat.set(x, y, {1, 2, 3, 255});
     const Image out = withHeatMapLegend(heat, 2);
     ASSERT_EQ(out.width, 100);
-    ASSERT_EQ(out.height, 26);
+    ASSERT_EQ(out.height, 10 + HEAT_MAP_LEGEND_HEIGHT);
+    ASSERT_EQ(HEAT_MAP_LEGEND_HEIGHT, 28);
     EXPECT_EQ(out.at(50, 5), glm::u8vec4(1, 2, 3, 255)); // the heat map, unchanged
     // The bar (rows 3..10 of the legend) runs from the scale's black, two pixels in, to its
     // yellow, two pixels from the right edge.
@@ -78,6 +82,35 @@ TEST(ImageCompare, TheLegendIsDrawnBelowTheHeatMap) {
     EXPECT_EQ(out.at(at + 3, 10 + 1), glm::u8vec4(0, 0, 0, 255));
     // A narrow heat map gets a legend 64 pixels wide.
     EXPECT_EQ(withHeatMapLegend(Image(8, 8)).width, 64);
+}
+
+TEST(ImageCompare, TheLegendNumbersItsEndsAndItsMiddle) {
+    const Image out = withHeatMapLegend(Image(100, 10));
+    // "0", "15" and "255" under their ticks (x = 2, 50, 97: see above), centred on them and
+    // kept inside the legend, in rows 16.. of the legend: the same pixels as BitmapFont draws
+    // there on black.
+    const BitmapFont font(1);
+    const int top = 10 + 16;
+    struct Label {
+        std::string text;
+        int left;
+    };
+    const int w0 = font.width("0"), w15 = font.width("15"), w255 = font.width("255");
+    for (const Label& l : {Label{"0", std::max(0, 2 - w0 / 2)}, Label{"15", 50 - w15 / 2},
+                           Label{"255", std::min(97 - w255 / 2, 100 - w255)}}) {
+        Image expected(100, 12);
+        for (int y = 0; y < 12; ++y)
+            for (int x = 0; x < 100; ++x)
+                expected.set(x, y, {0, 0, 0, 255});
+        font.draw(expected, l.left, 0, l.text, {0.8f, 0.8f, 0.8f});
+        int lit = 0;
+        for (int y = 0; y < 12; ++y)
+            for (int x = l.left; x < l.left + font.width(l.text); ++x) {
+                EXPECT_EQ(out.at(x, top + y), expected.at(x, y)) << l.text << " at " << x;
+                lit += expected.at(x, y).r > 0;
+            }
+        EXPECT_GT(lit, 5) << l.text << " is drawn";
+    }
 }
 
 TEST(ImageCompare, DifferentSizesThrow) {
