@@ -100,6 +100,9 @@ VectorsLayout layoutVectors(const InspectedPoint& p, const Scene& s, int width, 
     out.visible = pixel.visible;
     const glm::mat3 toWorld(glm::inverse(s.camera.view()));
     const Computed c = compute(p, s);
+    // An arrow as long lying across the view (along the camera's right), for how foreshortened
+    // each one is.
+    const glm::vec3 across = toWorld * glm::vec3(1.0f, 0.0f, 0.0f);
     auto arrow = [&](const glm::vec3& from, const glm::vec3& eyeDir, const char* name) {
         const glm::vec3 d = glm::normalize(toWorld * eyeDir);
         const Projected a = at(s, from, x0, w, height), b = at(s, from + length * d, x0, w, height);
@@ -107,6 +110,10 @@ VectorsLayout layoutVectors(const InspectedPoint& p, const Scene& s, int width, 
             return;
         VectorsLayout::Arrow r{a.p, b.p, {}};
         std::snprintf(r.name, sizeof r.name, "%s", name);
+        const Projected side = at(s, from + length * across, x0, w, height);
+        const float full = glm::length(side.p - a.p);
+        r.onScreen = full > 0.0f ? glm::length(b.p - a.p) / full : 1.0f;
+        r.facing = eyeDir.z >= 0.0f ? 1 : -1;
         out.arrows.push_back(r);
     };
     const bool blinn = s.specular == SpecularModel::Blinn;
@@ -121,6 +128,23 @@ VectorsLayout layoutVectors(const InspectedPoint& p, const Scene& s, int width, 
         }
     }
     return out;
+}
+
+std::vector<LabelBox> stackLabels(std::vector<LabelBox> boxes, float gap) {
+    auto overlap = [gap](const LabelBox& a, const LabelBox& b) {
+        return a.min.x < b.min.x + b.size.x + gap && b.min.x < a.min.x + a.size.x + gap &&
+               a.min.y < b.min.y + b.size.y + gap && b.min.y < a.min.y + a.size.y + gap;
+    };
+    for (std::size_t i = 1; i < boxes.size(); ++i)
+        for (bool moved = true; moved;) {
+            moved = false;
+            for (std::size_t j = 0; j < i; ++j)
+                if (overlap(boxes[i], boxes[j])) {
+                    boxes[i].min.y = boxes[j].min.y + boxes[j].size.y + gap;
+                    moved = true;
+                }
+        }
+    return boxes;
 }
 
 void drawVectors(const InspectedPoint& p, const Scene& s, int width, int height, int views,
@@ -149,6 +173,21 @@ void drawVectors(const InspectedPoint& p, const Scene& s, int width, int height,
         const ImU32 col = colour(a.name[0]);
         const glm::vec2 d = a.to - a.from;
         const float len = glm::length(d);
+        if (a.endOn()) {
+            // Seen end on: the symbol a blackboard uses, beside the point so as not to hide it.
+            const ImVec2 o(a.from.x + 14.0f, a.from.y - 14.0f);
+            dl->AddCircle(o, 6.0f, col, 16, 2.0f);
+            if (a.facing > 0) {
+                dl->AddCircleFilled(o, 2.0f, col);
+            } else {
+                dl->AddLine(ImVec2(o.x - 4, o.y - 4), ImVec2(o.x + 4, o.y + 4), col, 2.0f);
+                dl->AddLine(ImVec2(o.x - 4, o.y + 4), ImVec2(o.x + 4, o.y - 4), col, 2.0f);
+            }
+            const std::string label =
+                std::string(a.name) + (a.facing > 0 ? " (towards you)" : " (away from you)");
+            dl->AddText(ImVec2(o.x + 9, o.y - 7), col, label.c_str());
+            continue;
+        }
         dl->AddLine(ImVec2(a.from.x, a.from.y), ImVec2(a.to.x, a.to.y), col, 2.0f);
         if (len > 1.0f) {
             const glm::vec2 u = d / len, n(-u.y, u.x);
@@ -160,6 +199,8 @@ void drawVectors(const InspectedPoint& p, const Scene& s, int width, int height,
     }
     // Each point's values: N.L and R.v (N.H) per light, then the terms.
     const char* dot = s.specular == SpecularModel::Blinn ? "N.H" : "R.v";
+    std::vector<std::string> texts;
+    std::vector<LabelBox> boxes;
     for (std::size_t k = 0; k < p.points.size(); ++k) {
         const LightingExplanation& l = c.lighting[k];
         std::string text = p.perVertex() ? "vertex " + std::to_string(k) + "\n" : std::string();
@@ -172,8 +213,14 @@ void drawVectors(const InspectedPoint& p, const Scene& s, int width, int height,
         }
         text += "ambient " + vec(l.ambient) + "\nI " + vec(l.total);
         const Projected q = at(s, p.points[k], x0, w, height);
-        dl->AddText(ImVec2(q.p.x + 10, q.p.y + 8), IM_COL32(255, 255, 255, 235), text.c_str());
+        const ImVec2 size = ImGui::CalcTextSize(text.c_str());
+        boxes.push_back({q.p + glm::vec2(10.0f, 8.0f), glm::vec2(size.x, size.y)});
+        texts.push_back(std::move(text));
     }
+    boxes = stackLabels(std::move(boxes));
+    for (std::size_t k = 0; k < texts.size(); ++k)
+        dl->AddText(ImVec2(boxes[k].min.x, boxes[k].min.y), IM_COL32(255, 255, 255, 235),
+                    texts[k].c_str());
     // The marker on the picked pixel, and per vertex the colour interpolated there.
     const ImVec2 m(lay.pixel.x, lay.pixel.y);
     dl->AddCircle(m, 6.0f, IM_COL32(255, 255, 255, 255), 16, 2.0f);

@@ -36,11 +36,29 @@ struct VectorsLayout {
     struct Arrow {
         glm::vec2 from, to;
         char name[8];
+        /// Its length on screen over that of an arrow as long lying across the view: near 0
+        /// for a vector along the line of sight (v in perspective points at the eye).
+        float onScreen = 1.0f;
+        /// +1 when it points towards the viewer, -1 away (the eye-space z of its direction).
+        int facing = 1;
+        /// Drawn as the symbol of a vector seen end on (a dot in a circle towards the viewer,
+        /// a cross away) instead of a line too short to read.
+        bool endOn() const { return onScreen < END_ON; }
+        static constexpr float END_ON = 0.3f;
     };
     std::vector<Arrow> arrows;
     glm::vec2 pixel{0.0f}; ///< the marker
     bool visible = false;  ///< the point is in front of the camera
 };
+
+/// A label's box on screen (window pixels, y down).
+struct LabelBox {
+    glm::vec2 min, size;
+};
+
+/// Each box moved down, in order, until it overlaps none placed before it (with `gap` pixels
+/// between): the per-vertex values of a small triangle's three corners, readable.
+std::vector<LabelBox> stackLabels(std::vector<LabelBox> boxes, float gap = 2.0f);
 
 /// Where the arrows of `p` fall in view `p.view` of `views` views of a `width` x `height` 3D
 /// area, with the scene's camera and lights now; `length` is the arrows' length in world units.

@@ -272,6 +272,39 @@ TEST(ViewerVectors, PerFragmentAtThePixelFollowingTheLightAndTheCamera) {
     EXPECT_LT(glm::length(arrow(c, "N")->from - c.pixel), 0.01f);
 }
 
+TEST(ViewerVectors, AVectorAlongTheLineOfSightIsSeenEndOn) {
+    // v points from the point at the eye: in perspective it projects onto the point itself.
+    ViewerState s;
+    s.setScene(defaultScene(), "default");
+    s.inspect(100, 50, 0, 200, 100);
+    ASSERT_TRUE(s.point.has_value());
+    const VectorsLayout a = layoutVectors(*s.point, s.scene, 200, 100, 1, 0.2f);
+    const VectorsLayout::Arrow* v = arrow(a, "v");
+    ASSERT_NE(v, nullptr);
+    EXPECT_LT(v->onScreen, 0.01f);
+    EXPECT_TRUE(v->endOn());
+    EXPECT_EQ(v->facing, 1);
+    // L (the light above and to the side) lies mostly across the view: drawn as a line.
+    const VectorsLayout::Arrow* l = arrow(a, "L0");
+    ASSERT_NE(l, nullptr);
+    EXPECT_FALSE(l->endOn()) << l->onScreen;
+}
+
+TEST(ViewerVectors, LabelsAreStackedWhereTheyWouldOverlap) {
+    // Three 50x20 boxes: the second overlaps the first and goes below it (2 pixels apart);
+    // the third overlaps neither and stays.
+    const std::vector<LabelBox> out =
+        stackLabels({{{0, 0}, {50, 20}}, {{10, 5}, {50, 20}}, {{200, 0}, {50, 20}}});
+    ASSERT_EQ(out.size(), 3u);
+    EXPECT_EQ(out[0].min, glm::vec2(0, 0));
+    EXPECT_EQ(out[1].min, glm::vec2(10, 22));
+    EXPECT_EQ(out[2].min, glm::vec2(200, 0));
+    // A fourth at the first's place goes below both.
+    const std::vector<LabelBox> four = stackLabels(
+        {{{0, 0}, {50, 20}}, {{10, 5}, {50, 20}}, {{200, 0}, {50, 20}}, {{0, 0}, {50, 20}}});
+    EXPECT_EQ(four[3].min, glm::vec2(0, 44));
+}
+
 TEST(ViewerVectors, PerVertexAtTheTrianglesVerticesInTheClickedView) {
     ViewerState s;
     s.setScene(defaultScene(), "default");
