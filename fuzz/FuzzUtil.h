@@ -3,10 +3,16 @@
 // Shared by the fuzz targets: inputs that must be files are written to a scratch folder in
 // memory (/dev/shm where there is one) under a name with the extension the target asks.
 
+#include "llum/Error.h"
+#include "llum/Mesh.h"
+#include "llum/ModelImport.h"
+#include "llum/Normals.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <unistd.h>
 
@@ -30,6 +36,20 @@ inline std::filesystem::path writeInput(const std::uint8_t* data, std::size_t si
     std::ofstream(path, std::ios::binary | std::ios::trunc)
         .write(reinterpret_cast<const char*>(data), std::streamsize(size));
     return path;
+}
+
+/// The round-trip targets' start: the input read as an OBJ and smoothed (uniform weights), or
+/// nothing when llum refuses it (a clear llum::Error is a right answer to a bad file).
+inline std::optional<Mesh> smoothedObj(const std::uint8_t* data, std::size_t size) {
+    const auto in = writeInput(data, size, "in.obj");
+    Mesh mesh;
+    try {
+        mesh = importModel(in).mesh;
+    } catch (const Error&) {
+        return std::nullopt;
+    }
+    computeVertexNormals(mesh, Weighting::Uniform);
+    return mesh;
 }
 
 } // namespace llum::fuzz

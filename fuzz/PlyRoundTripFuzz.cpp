@@ -6,20 +6,16 @@
 #include "llum/Error.h"
 #include "llum/MeshExport.h"
 #include "llum/ModelImport.h"
-#include "llum/Normals.h"
 
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    const auto in = llum::fuzz::writeInput(data, size, "in.obj");
-    llum::Mesh mesh;
-    try {
-        mesh = llum::importModel(in).mesh;
-    } catch (const llum::Error&) {
+    const std::optional<llum::Mesh> input = llum::fuzz::smoothedObj(data, size);
+    if (!input)
         return 0;
-    }
-    llum::computeVertexNormals(mesh, llum::Weighting::Uniform);
+    const llum::Mesh& mesh = *input;
     const auto out = llum::fuzz::scratchFolder() / "out.ply";
     llum::writeMesh(mesh, out);
     llum::ImportedModel back;

@@ -1,5 +1,6 @@
 #include "llum/Normals.h"
 
+#include "Hash.h"
 #include "llum/Error.h"
 
 #include <glm/geometric.hpp>
@@ -148,14 +149,7 @@ struct Entry {
 };
 
 std::uint64_t hashKey(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
-    std::uint64_t h = (std::uint64_t{y} << 32 | x) ^ (std::uint64_t{z} * 0x9E3779B97F4A7C15ull);
-    // MurmurHash3's 64-bit finaliser: every input bit reaches the high bits (the bucket).
-    h ^= h >> 33;
-    h *= 0xff51afd7ed558ccdull;
-    h ^= h >> 33;
-    h *= 0xc4ceb9fe1a85ec53ull;
-    h ^= h >> 33;
-    return h;
+    return detail::mix64((std::uint64_t{y} << 32 | x) ^ (std::uint64_t{z} * 0x9E3779B97F4A7C15ull));
 }
 
 // rep[i] = the smallest vertex index with the same position as vertex i. The vertices are

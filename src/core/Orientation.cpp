@@ -1,5 +1,6 @@
 #include "llum/Orientation.h"
 
+#include "Hash.h"
 #include "llum/Normals.h"
 
 #include <glm/geometric.hpp>
@@ -22,23 +23,14 @@ constexpr int GRID = ORIENTATION_GRID;
 // box's longest side is flat (a sheet listed with both windings): the camera decides.
 constexpr double MIN_VOLUME_FRACTION = 1e-6;
 
-std::uint64_t mix(std::uint64_t h) {
-    // MurmurHash3's 64-bit finaliser.
-    h ^= h >> 33;
-    h *= 0xff51afd7ed558ccdull;
-    h ^= h >> 33;
-    h *= 0xc4ceb9fe1a85ec53ull;
-    h ^= h >> 33;
-    return h;
-}
-
 // The sum over directed edges (a, b) of h(a, b) - h(b, a): zero when every edge is met once
 // in each direction (a closed, consistently wound surface: the boundary of a volume), and,
 // but for a chance of 2^-64, not zero otherwise. No table of edges: one pass, no memory.
 bool isClosed(const Mesh& mesh, const std::vector<std::uint32_t>& ids) {
     std::uint64_t sum = 0;
     auto edge = [&](std::uint32_t a, std::uint32_t b) {
-        sum += mix(std::uint64_t{a} << 32 | b) - mix(std::uint64_t{b} << 32 | a);
+        sum +=
+            detail::mix64(std::uint64_t{a} << 32 | b) - detail::mix64(std::uint64_t{b} << 32 | a);
     };
     for (std::size_t f = 0; f < mesh.triangleCount(); ++f) {
         const std::uint32_t a = ids[mesh.indices[3 * f]], b = ids[mesh.indices[3 * f + 1]],
