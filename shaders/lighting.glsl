@@ -14,9 +14,18 @@ uniform vec3 attenuation[NUM_LIGHTS];         // c, l, q of 1 / (c + l d + q d^2
                                               // for directional lights
 #endif
 
+#ifdef COUNT_LIGHTING
+// The counting variant, never the one timed (src/gl/LightingCounter.h): one increment per
+// evaluation of the formula, where it runs.
+layout(binding = 0, offset = 0) uniform atomic_uint lightingEvaluations;
+#endif
+
 // N: unit normal in SCO; P: the point in SCO (the eye is at the origin).
 vec3 color_vertex(vec3 N, vec3 P, vec3 ka, vec3 kd, vec3 ks, float n)
 {
+#ifdef COUNT_LIGHTING
+    atomicCounterIncrement(lightingEvaluations);
+#endif
     vec3 c = Ia * ka; // ambient once, not once per light
 #if NUM_LIGHTS > 0
     vec3 v = normalize(-P);

@@ -2,6 +2,12 @@
 // interpolated N (normalised again: interpolation shortens it) and V in SCO, with the
 // material interpolated from the vertices or, under UNIFORM_MATERIAL, the object's uniforms.
 
+#ifdef EARLY_TESTS
+// The counting variant: the depth test before the shader, as the timed program has it (its
+// shader has no side effects), so fragments hidden when drawn are not counted as lit.
+layout(early_fragment_tests) in;
+#endif
+
 #if defined(SHADING_FLAT)
 flat in vec3 fcolor;
 flat in vec3 fcolorBack;

@@ -52,11 +52,12 @@ if(LLUM_WITH_GL)
   target_link_libraries(GlObjectsTest PRIVATE PkgConfig::EPOXY)
   llum_add_test(CheckTest unit/CheckInterfaceTest.cpp)
   target_link_libraries(CheckTest PRIVATE PkgConfig::EPOXY)
-  llum_add_test(LectureTest unit/LectureTest.cpp)
+  llum_add_test(LectureTest unit/LectureTest.cpp unit/RatioIntervalTest.cpp)
 
   # A context (llvmpipe in CI).
   llum_add_test(RendererGLTest gl/GlObjectsGLTest.cpp gl/GlRendererGLTest.cpp
-    gl/UniformMaterialGLTest.cpp gl/ExactCullingGLTest.cpp gl/GlTestUtil.cpp)
+    gl/UniformMaterialGLTest.cpp gl/ExactCullingGLTest.cpp gl/WorkCountersGLTest.cpp
+    gl/GlTestUtil.cpp)
   target_link_libraries(RendererGLTest PRIVATE PkgConfig::EPOXY)
   llum_add_test(CrossCheckGLTest gl/CrossCheckGLTest.cpp gl/GlTestUtil.cpp)
   target_link_libraries(CrossCheckGLTest PRIVATE PkgConfig::EPOXY)

@@ -110,29 +110,23 @@ struct FrameTimes {
     double finished[4], pipelined[4], cpu[4];
     double trivial = 0.0;
     ShaderInvocations invocations; // of one phong frame
-    // Per mode: the driver's fragment shader count of one frame, and the pixels the model
-    // covers (those that keep their colour when the background changes).
+    // Per mode, one frame each: the driver's fragment shader count, the lighting formula's
+    // evaluations (the counting variant's atomic counter; none without the extension), and
+    // the pixels the model covers.
     std::uint64_t fragments[4] = {}, covered[4] = {};
+    std::optional<std::uint64_t> lighting[4];
 };
 
-// FrameTimes::fragments and covered, one frame per mode.
-void countFragmentsAndCoverage(GlRenderer& r, const Scene& scene, FrameTimes& t) {
+// FrameTimes::fragments, lighting and covered, in frames of their own (none of them timed).
+void countWork(GlRenderer& r, const Scene& scene, FrameTimes& t) {
     for (int i = 0; i < 4; ++i) {
         Scene s = scene;
         s.shading = MODES[i];
         r.beginInvocationCount();
         r.draw(s);
         t.fragments[i] = r.endInvocationCount().fragment;
-        s.image.background = glm::vec3(0.0f);
-        r.draw(s);
-        const Image black = r.readback();
-        s.image.background = glm::vec3(1.0f);
-        r.draw(s);
-        const Image white = r.readback();
-        for (std::size_t p = 0; p < black.pixels.size(); p += 4)
-            t.covered[i] +=
-                std::equal(black.pixels.begin() + long(p), black.pixels.begin() + long(p + 3),
-                           white.pixels.begin() + long(p));
+        t.lighting[i] = r.countLightingEvaluations(s);
+        t.covered[i] = r.coveredPixels(s);
     }
 }
 
@@ -146,7 +140,8 @@ void addOptions(CLI::App* cmd, BenchArgs& args) {
     cmd->add_option("--height", args.height, "frame height")
         ->capture_default_str()
         ->check(CLI::Range(1, MAX_IMAGE_SIZE));
-    cmd->add_option("--frames", args.frames, "frames timed per mode")
+    cmd->add_option("--frames", args.frames,
+                    "frames timed per mode (--sweep: the fewest interleaved rounds per cell)")
         ->capture_default_str()
         ->check(CLI::Range(1, 100000));
     cmd->add_flag("--json", args.json, "print one JSON object");
@@ -157,7 +152,10 @@ void addOptions(CLI::App* cmd, BenchArgs& args) {
     cmd->add_option("--out", args.sweepArgs.out, "--sweep: folder for the CSV and plots")
         ->capture_default_str();
     cmd->add_flag("--quick", args.sweepArgs.quick,
-                  "--sweep: a short sweep (32^2 and 128^2, up to 200k triangles, 3 frames)");
+                  "--sweep: a short sweep (32^2 and 128^2, up to 200k triangles, 1.5 s a cell)");
+    cmd->add_option("--budget", args.sweepArgs.budgetSeconds,
+                    "--sweep: seconds per cell at most (its first rounds are always drawn)")
+        ->check(CLI::PositiveNumber);
     cmd->add_option("--resolutions", args.sweepArgs.resolutions,
                     "--sweep: square image sides, e.g. 256,512")
         ->delimiter(',');
@@ -214,7 +212,7 @@ FrameTimes timeFrames(GlRenderer& r, Scene& scene, int frames, Progress& progres
     r.beginInvocationCount();
     r.draw(scene);
     t.invocations = r.endInvocationCount();
-    countFragmentsAndCoverage(r, scene, t);
+    countWork(r, scene, t);
     for (int i = 0; i < 4; ++i) {
         scene.shading = MODES[i];
         t.pipelined[i] = pipelinedMs(r, scene, frames);
@@ -241,7 +239,12 @@ void printJson(const BenchArgs& args, const LoadedScene& l, const FrameTimes& t,
         j["cpu_frame_ms"][toString(MODES[i])] = r3(t.cpu[i]);
         if (t.invocations.available)
             j["fragment_invocations"][toString(MODES[i])] = t.fragments[i];
+        if (t.lighting[i])
+            j["lighting_evaluations"][toString(MODES[i])] = *t.lighting[i];
         j["covered_pixels"][toString(MODES[i])] = t.covered[i];
+        if (t.lighting[i] && t.covered[i] > 0)
+            j["lighting_per_covered_pixel"][toString(MODES[i])] =
+                r3(double(*t.lighting[i]) / double(t.covered[i]));
     }
     j["trivial_frame_ms"] = r3(t.trivial);
     if (t.invocations.available)
@@ -268,6 +271,12 @@ void printText(const BenchArgs& args, const LoadedScene& l, const FrameTimes& t,
         std::printf("invocations per frame: %llu vertex, %llu fragment shader\n",
                     static_cast<unsigned long long>(t.invocations.vertex),
                     static_cast<unsigned long long>(t.invocations.fragment));
+    std::printf("per frame   fragment shader | lighting evaluations | covered pixels\n");
+    for (int i = 0; i < 4; ++i)
+        std::printf("  %-8s %15llu | %20s | %llu\n", toString(MODES[i]),
+                    static_cast<unsigned long long>(t.fragments[i]),
+                    t.lighting[i] ? std::to_string(*t.lighting[i]).c_str() : "(no counter)",
+                    static_cast<unsigned long long>(t.covered[i]));
     std::printf("peak RSS   %.1f MiB\n", peakRssMb());
 }
 

@@ -25,7 +25,9 @@ int runBenchSweep(const SweepArgs& args) {
                              " leaves no mesh (the smallest has 2 triangles)");
     }
     if (args.frames > 0)
-        config.frames = args.frames;
+        config.minPairs = args.frames;
+    if (args.budgetSeconds > 0.0)
+        config.budgetMs = 1000.0 * args.budgetSeconds;
     for (int r : config.resolutions)
         if (r < 1 || r > 8192)
             throw UsageError("--resolutions: " + std::to_string(r) + " is not in 1..8192");
@@ -38,16 +40,17 @@ int runBenchSweep(const SweepArgs& args) {
                 r.hasInvocationQueries()
                     ? "GL_ARB_pipeline_statistics_query (driver), computed beside"
                     : "computed only (the driver has no GL_ARB_pipeline_statistics_query)");
-    std::printf("%9s %9s %8s %7s %6s %10s %11s %11s %11s %11s\n", "res", "triangles", "vertices",
-                "mode", "lights", "median ms", "VS (query)", "FS (query)", "VS (verts)",
-                "FS (pixels)");
+    std::printf("%9s %9s %8s %7s %6s %10s %11s %11s %11s %11s  %s\n", "res", "triangles",
+                "vertices", "mode", "lights", "median ms", "VS (query)", "FS (query)", "VS (verts)",
+                "FS (pixels)", "phong/gouraud (interleaved)");
     const auto rows = lecture::runSweep(config, r, [](const lecture::SweepRow& row) {
-        std::printf("%4dx%-4d %9zu %8zu %7s %6d %10.3f %11llu %11llu %11llu %11llu\n",
-                    row.resolution, row.resolution, row.triangles, row.vertices,
-                    toString(row.shading), row.lights, row.frameMs,
-                    (unsigned long long)row.queried.vertex,
-                    (unsigned long long)row.queried.fragment,
-                    (unsigned long long)row.computedVertex, (unsigned long long)row.coveredPixels);
+        std::printf(
+            "%4dx%-4d %9zu %8zu %7s %6d %10.3f %11llu %11llu %11llu %11llu  %s\n", row.resolution,
+            row.resolution, row.triangles, row.vertices, toString(row.shading), row.lights,
+            row.frameMs, (unsigned long long)row.queried.vertex,
+            (unsigned long long)row.queried.fragment, (unsigned long long)row.computedVertex,
+            (unsigned long long)row.coveredPixels,
+            row.shading == Shading::Phong ? lecture::describeInterval(row.ratio).c_str() : "");
         std::fflush(stdout);
     });
     const fs::path out(args.out);

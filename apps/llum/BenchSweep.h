@@ -11,7 +11,8 @@ struct SweepArgs {
     bool quick = false;
     std::vector<int> resolutions; ///< empty: the default sweep's
     long long maxTriangles = 0;   ///< 0: no limit
-    int frames = 0;               ///< 0: the sweep's default
+    int frames = 0;               ///< the fewest rounds per cell; 0: the sweep's default
+    double budgetSeconds = 0.0;   ///< per cell; 0: the sweep's default
 };
 
 int runBenchSweep(const SweepArgs& args);

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,10 @@ class GlRenderer {
     void finish();
     Image readback();
 
+    /// The pixels the uploaded scene's objects cover: the scene drawn on a black and on a
+    /// white background, the pixels whose colour stays (llum::coveredPixels, ImageCompare.h).
+    std::uint64_t coveredPixels(const Scene& scene);
+
     /// An object whose material is the same at every vertex is drawn with a program that reads
     /// the material from uniforms (fewer varyings; the same values, the same pixels). false:
     /// every object through its per-vertex material attributes, as the lecture draws them
@@ -82,6 +87,17 @@ class GlRenderer {
     void beginInvocationCount();
     /// Stops counting and waits for the counts (`available` false without the extension).
     ShaderInvocations endInvocationCount();
+
+    /// True if the driver can count lighting evaluations (GL_ARB_shader_atomic_counters in
+    /// the vertex and fragment stages; llvmpipe has it).
+    bool hasLightingCounter() const;
+    /// Draws the uploaded scene once with the counting variant of its programs, which adds 1
+    /// to an atomic counter wherever the lighting formula runs: per vertex and side in flat
+    /// and gouraud (twice a vertex when two-sided), per fragment in phong, after the depth
+    /// test as in the timed program (a fragment hidden when drawn is not lit); none in
+    /// `none`. Returns the count (nullopt without hasLightingCounter()). The counter costs
+    /// time: never time this draw.
+    std::optional<std::uint64_t> countLightingEvaluations(const Scene& scene);
 
     // For the viewer.
     /// Re-uploads object `index` of the scene alone (after buildObject or a material change);

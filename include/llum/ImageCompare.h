@@ -5,6 +5,7 @@
 #include <glm/vec4.hpp>
 
 #include <cstddef>
+#include <cstdint>
 
 namespace llum {
 
@@ -27,6 +28,12 @@ struct ImageComparison {
 
 /// Compares `a` and `b` channel by channel. Throws Error if their sizes differ.
 ImageComparison compareImages(const Image& a, const Image& b, int threshold);
+
+/// The pixels a drawing covers, from two renders of it that differ only in the background
+/// (one black, one white): those whose RGB is the same in both (alpha ignored). A pixel that
+/// blends with the background (a multisampled edge) is not counted. Throws Error if the
+/// sizes differ.
+std::uint64_t coveredPixels(const Image& onBlack, const Image& onWhite);
 
 /// The heat maps' one colour scale, for a difference d of 0..255 (a pixel's largest channel
 /// difference): black at 0, through red (d = 15) to yellow at 255, on t = log2(1 + d) / 8 so

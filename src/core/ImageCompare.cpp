@@ -39,11 +39,29 @@ glm::u8vec4 heatMapColour(int d) {
     return table[std::size_t(std::clamp(d, 0, 255))];
 }
 
-ImageComparison compareImages(const Image& a, const Image& b, int threshold) {
+namespace {
+
+void requireSameSize(const Image& a, const Image& b) {
     if (a.width != b.width || a.height != b.height)
         throw Error("the images differ in size: " + std::to_string(a.width) + "x" +
                     std::to_string(a.height) + " and " + std::to_string(b.width) + "x" +
                     std::to_string(b.height));
+}
+
+} // namespace
+
+std::uint64_t coveredPixels(const Image& onBlack, const Image& onWhite) {
+    requireSameSize(onBlack, onWhite);
+    std::uint64_t n = 0;
+    for (std::size_t p = 0; p + 3 < onBlack.pixels.size(); p += 4)
+        n += onBlack.pixels[p] == onWhite.pixels[p] &&
+             onBlack.pixels[p + 1] == onWhite.pixels[p + 1] &&
+             onBlack.pixels[p + 2] == onWhite.pixels[p + 2];
+    return n;
+}
+
+ImageComparison compareImages(const Image& a, const Image& b, int threshold) {
+    requireSameSize(a, b);
     ImageComparison r;
     r.threshold = threshold;
     r.heatMap = Image(a.width, a.height);

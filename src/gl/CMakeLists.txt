@@ -29,6 +29,7 @@ llum_add_layer(llum_gl
   GlViewLayer.cpp
   ShaderSources.cpp
   Overlays.cpp
+  LightingCounter.cpp
   ${LLUM_SHADER_CPP}
 )
 target_link_libraries(llum_gl PUBLIC llum_core PRIVATE OpenGL::EGL PkgConfig::EPOXY)

@@ -2,6 +2,7 @@
 
 #include "Context.h"
 #include "GlObjects.h"
+#include "LightingCounter.h"
 #include "Overlays.h"
 #include "Program.h"
 #include "RenderTarget.h"
@@ -9,6 +10,7 @@
 
 #include "llum/Assert.h"
 #include "llum/Error.h"
+#include "llum/ImageCompare.h"
 #include "llum/Lighting.h"
 #include "llum/SurfaceFacts.h"
 
@@ -37,6 +39,7 @@ struct ProgramKey {
     bool twoSided;
     int lights;
     bool uniformMaterial; ///< the material from uniforms (UNIFORM_MATERIAL), not attributes
+    bool countLighting;   ///< the counting variant (COUNT_LIGHTING), never timed
     auto operator<=>(const ProgramKey&) const = default;
 };
 
@@ -59,7 +62,7 @@ struct LitProgram {
 };
 
 LitProgram buildProgram(const ProgramKey& key) {
-    std::string defines = "#version 330 core\n";
+    std::string defines;
     const char* mode = key.mode == DrawMode::Trivial     ? "SHADING_TRIVIAL"
                        : key.shading == Shading::None    ? "SHADING_NONE"
                        : key.shading == Shading::Flat    ? "SHADING_FLAT"
@@ -75,7 +78,10 @@ LitProgram buildProgram(const ProgramKey& key) {
     defines += "#define NUM_LIGHTS " + std::to_string(key.lights) + "\n";
     const bool fragmentLights = key.mode == DrawMode::Scene && key.shading == Shading::Phong;
     auto stage = [&](GLenum type, const char* file, bool lights) {
-        gl::StageSource s{type, {{"prelude", defines}}};
+        std::string prelude = "#version 330 core\n";
+        if (key.countLighting)
+            prelude += gl::LightingCounter::prelude(type == GL_FRAGMENT_SHADER && lights);
+        gl::StageSource s{type, {{"prelude", prelude + defines}}};
         if (lights)
             s.pieces.push_back({"lighting.glsl", std::string(shaders::file("lighting.glsl"))});
         s.pieces.push_back({file, std::string(shaders::file(file))});
@@ -266,10 +272,13 @@ struct GlRenderer::Impl {
     std::optional<bool> statistics; ///< GL_ARB_pipeline_statistics_query, asked once
     gl::Query vertexQuery, fragmentQuery;
     bool counting = false;
-    bool uniformMaterials = true; ///< false: every object through its attributes (tests)
-    bool exactCulling = false;    ///< true: back faces culled where SurfaceFacts allow (off:
-                                  ///< silhouette depth ties, docs/architecture.md)
-    std::vector<bool> culled;     ///< per object of the last draw: its back faces were culled
+    std::optional<bool> lightingCounter; ///< LightingCounter::supported(), asked once
+    gl::LightingCounter lightingEvaluations;
+    bool countingLighting = false; ///< draw() builds the counting variants
+    bool uniformMaterials = true;  ///< false: every object through its attributes (tests)
+    bool exactCulling = false;     ///< true: back faces culled where SurfaceFacts allow (off:
+                                   ///< silhouette depth ties, docs/architecture.md)
+    std::vector<bool> culled;      ///< per object of the last draw: its back faces were culled
 
     LitProgram& program(const ProgramKey& key) {
         auto it = programs.find(key);
@@ -383,8 +392,13 @@ void GlRenderer::draw(const Scene& scene, DrawMode mode) {
         }
         const bool uniformMaterial =
             impl_->uniformMaterials && g.material && mode == DrawMode::Scene;
-        const ProgramKey key{mode,           scene.shading, blinn,
-                             scene.twoSided, lightCount,    uniformMaterial};
+        const ProgramKey key{mode,
+                             scene.shading,
+                             blinn,
+                             scene.twoSided,
+                             lightCount,
+                             uniformMaterial,
+                             impl_->countingLighting};
         const LitProgram& lp = impl_->program(key);
         glUseProgram(lp.program.id());
         if (std::find(ready.begin(), ready.end(), &lp) == ready.end()) {
@@ -455,6 +469,27 @@ ShaderInvocations GlRenderer::endInvocationCount() {
     return counts;
 }
 
+bool GlRenderer::hasLightingCounter() const {
+    if (!impl_->lightingCounter)
+        impl_->lightingCounter = gl::LightingCounter::supported();
+    return *impl_->lightingCounter;
+}
+
+std::optional<std::uint64_t> GlRenderer::countLightingEvaluations(const Scene& scene) {
+    if (!hasLightingCounter())
+        return std::nullopt;
+    impl_->lightingEvaluations.reset();
+    impl_->countingLighting = true;
+    try {
+        draw(scene);
+    } catch (...) {
+        impl_->countingLighting = false;
+        throw;
+    }
+    impl_->countingLighting = false;
+    return impl_->lightingEvaluations.read();
+}
+
 void GlRenderer::finish() {
     glFinish();
 }
@@ -462,6 +497,16 @@ void GlRenderer::finish() {
 Image GlRenderer::readback() {
     LLUM_ASSERT(impl_->target.has_value(), "GlRenderer::readback(): nothing has been drawn");
     return impl_->target->readback();
+}
+
+std::uint64_t GlRenderer::coveredPixels(const Scene& scene) {
+    Scene s = scene;
+    s.image.background = glm::vec3(0.0f);
+    draw(s);
+    const Image onBlack = readback();
+    s.image.background = glm::vec3(1.0f);
+    draw(s);
+    return llum::coveredPixels(onBlack, readback());
 }
 
 Image GlRenderer::render(const Scene& scene) {

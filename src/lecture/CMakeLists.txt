@@ -7,5 +7,6 @@ llum_add_layer(llum_lecture
   Figures.cpp
   Experiments.cpp
   Sweep.cpp
+  RatioInterval.cpp
 )
 target_link_libraries(llum_lecture PUBLIC llum_core llum_gl PRIVATE llum_scene llum_io)

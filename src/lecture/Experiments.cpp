@@ -215,20 +215,23 @@ std::string cost(const fs::path& folder, bool full) {
     if (g && p) {
         std::snprintf(
             buf, sizeof buf,
-            "  %dx%d, 2 triangles, 8 lights: gouraud %.2f ms, phong %.2f ms (%.1fx); "
-            "lighting runs %llu times per vertex-lit frame (VS) but %llu times per "
-            "fragment-lit frame (FS)%s\n",
-            g->resolution, g->resolution, g->frameMs, p->frameMs,
-            p->frameMs / std::max(g->frameMs, 1e-6),
+            "  %dx%d, 2 triangles, 8 lights: phong/gouraud frame time %s (gouraud %.2f ms, "
+            "phong %.2f ms, medians); lighting runs %llu times per vertex-lit frame (VS) but "
+            "%llu times per fragment-lit frame (FS)%s\n",
+            g->resolution, g->resolution, describeInterval(p->ratio).c_str(), g->frameMs,
+            p->frameMs,
             (unsigned long long)(g->queried.available ? g->queried.vertex : g->computedVertex),
             (unsigned long long)(p->queried.available ? p->queried.fragment : p->coveredPixels),
             g->queried.available ? " (driver counters)" : " (computed)");
         text += buf;
     }
-    text += "  Answer: the formula is the same, but in the FS it is evaluated once per covered "
-            "pixel instead of once per vertex, and a triangle covers many pixels; the VS also "
-            "has to pass N, V and the material on to be interpolated. Per-fragment lighting "
-            "stops being dearer only when triangles are smaller than pixels:\n";
+    text +=
+        "  Answer: the formula is the same, but in the FS it is evaluated once per covered "
+        "pixel instead of once per vertex, and a triangle covers many pixels; the VS also "
+        "has to pass N, V and the material on to be interpolated. Per-fragment lighting "
+        "stops being dearer only when triangles are smaller than pixels. Verdicts below rest on "
+        "the 95% interval of the median phong/gouraud ratio of interleaved frames; a "
+        "difference within 15% counts as none:\n";
     text += describeCrossovers(crossovers(rows));
     return text;
 }

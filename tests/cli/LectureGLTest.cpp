@@ -445,7 +445,8 @@ TEST(ExperimentGLTest, SmoothingMeasuresFacetedAndCurved) {
 
 TEST(ExperimentGLTest, BenchSweepCountsInvocationsAndFindsTheCrossover) {
     const fs::path dir = freshDir("sweep");
-    const RunResult r = runLlum({"bench", "--sweep", "--quick", "--out", dir.string()});
+    const RunResult r =
+        runLlum({"bench", "--sweep", "--quick", "--budget", "0.2", "--out", dir.string()});
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("crossover"), std::string::npos) << r.out;
     std::istringstream csv(readText(dir / "sweep.csv"));
@@ -459,7 +460,7 @@ TEST(ExperimentGLTest, BenchSweepCountsInvocationsAndFindsTheCrossover) {
         std::stringstream ls(line);
         for (std::string cell; std::getline(ls, cell, ',');)
             c.push_back(cell);
-        ASSERT_EQ(c.size(), 12u) << line;
+        ASSERT_EQ(c.size(), 17u) << line;
         const int res = std::stoi(c[0]);
         const unsigned long long vertices = std::stoull(c[2]), vsQuery = std::stoull(c[6]),
                                  fsQuery = std::stoull(c[7]), pixels = std::stoull(c[11]);
@@ -469,6 +470,13 @@ TEST(ExperimentGLTest, BenchSweepCountsInvocationsAndFindsTheCrossover) {
             EXPECT_GE(vsQuery, vertices) << line;
             EXPECT_GE(fsQuery, pixels) << line;
         }
+        // The cell's interleaved rounds: at least the 6 a 95% interval of the median needs,
+        // the median inside its interval.
+        const double median = std::stod(c[12]), low = std::stod(c[13]), high = std::stod(c[14]);
+        EXPECT_GE(std::stoi(c[16]), 6) << line;
+        EXPECT_GE(std::stod(c[15]), 0.95) << line;
+        EXPECT_LE(low, median) << line;
+        EXPECT_LE(median, high) << line;
     }
     EXPECT_EQ(rows, 2 * 3 * 2 * 2); // resolutions x meshes x light counts x modes
     EXPECT_NE(readText(dir / "sweep.svg").find("<svg"), std::string::npos);

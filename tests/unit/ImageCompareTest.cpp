@@ -83,3 +83,31 @@ TEST(ImageCompare, TheLegendIsDrawnBelowTheHeatMap) {
 TEST(ImageCompare, DifferentSizesThrow) {
     EXPECT_THROW(compareImages(Image(2, 2), Image(2, 3), 2), Error);
 }
+
+TEST(ImageCompare, CoveredPixelsAreThoseThatKeepTheirColourOverBothBackgrounds) {
+    // 4x3, drawn by hand: the background is black in one, white in the other; the object
+    // covers the left two columns (6 pixels), one of them lit black, one with another alpha.
+    Image onBlack(4, 3), onWhite(4, 3);
+    for (int y = 0; y < 3; ++y)
+        for (int x = 0; x < 4; ++x) {
+            onBlack.set(x, y, {0, 0, 0, 255});
+            onWhite.set(x, y, {255, 255, 255, 255});
+        }
+    for (int y = 0; y < 3; ++y)
+        for (int x = 0; x < 2; ++x) {
+            onBlack.set(x, y, {10, 20, 30, 255});
+            onWhite.set(x, y, {10, 20, 30, 255});
+        }
+    onBlack.set(0, 1, {0, 0, 0, 255}); // lit black: still covered
+    onWhite.set(0, 1, {0, 0, 0, 255});
+    onWhite.set(1, 2, {10, 20, 30, 7}); // alpha is not colour
+    // A multisampled edge, half object and half background: 5 + 0.5 (255 - 5) on white.
+    onBlack.set(2, 0, {5, 5, 5, 255});
+    onWhite.set(2, 0, {130, 130, 130, 255});
+    // One channel differs by one level: not the same colour.
+    onBlack.set(3, 2, {40, 40, 40, 255});
+    onWhite.set(3, 2, {40, 41, 40, 255});
+    EXPECT_EQ(coveredPixels(onBlack, onWhite), 6u);
+    EXPECT_EQ(coveredPixels(onBlack, onBlack), 12u);
+    EXPECT_THROW(coveredPixels(onBlack, Image(3, 4)), Error);
+}

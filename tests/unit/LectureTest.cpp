@@ -3,6 +3,7 @@
 #include "llum/lecture/Figures.h"
 #include "llum/lecture/LectureScenes.h"
 #include "llum/lecture/Plot.h"
+#include "llum/lecture/RatioInterval.h"
 #include "llum/lecture/Sweep.h"
 
 #include "llum/Composite.h"
@@ -17,7 +18,13 @@ using namespace llum::lecture;
 
 namespace {
 
-SweepRow row(int resolution, std::size_t triangles, Shading shading, double ms) {
+// A cell's interval: the median and the bounds given, at a 96% coverage (9 pairs).
+RatioInterval interval(double median, double low, double high) {
+    return RatioInterval{9, median, low, high, 1.0 - 20.0 / 512.0};
+}
+
+SweepRow row(int resolution, std::size_t triangles, Shading shading, double ms,
+             RatioInterval ratio = {}) {
     SweepRow r;
     r.resolution = resolution;
     r.triangles = triangles;
@@ -25,6 +32,7 @@ SweepRow row(int resolution, std::size_t triangles, Shading shading, double ms) 
     r.shading = shading;
     r.lights = 1;
     r.frameMs = ms;
+    r.ratio = ratio;
     r.computedVertex = triangles * 3;     // gouraud's lighting evaluations
     r.coveredPixels = std::size_t(10000); // phong's, the same for every mesh
     return r;
@@ -32,18 +40,19 @@ SweepRow row(int resolution, std::size_t triangles, Shading shading, double ms) 
 
 } // namespace
 
-TEST(LectureSweep, TheCrossoverIsTheSmallestMeshFromWhichPhongStaysNoDearer) {
-    // 256^2: phong dearer at 2 and 200 triangles, cheaper at 20k, dearer at 200k (noise?) and
-    // cheaper again at 2M. "Stays no dearer for every larger mesh": the crossover is 2M.
+TEST(LectureSweep, TheCrossoverIsTheSmallestMeshFromWhichPhongIsNotShownDearer) {
+    // 256^2: phong dearer at 2 and 200 triangles, not distinguishable at 20k, dearer at 200k
+    // and cheaper at 2M. "Not shown dearer for every larger mesh": the crossover is 2M.
     std::vector<SweepRow> rows;
-    const std::vector<std::tuple<std::size_t, double, double>> times = {{2, 1.0, 1.5},
-                                                                        {200, 1.2, 1.6},
-                                                                        {20000, 3.0, 2.0},
-                                                                        {200000, 9.0, 9.5},
-                                                                        {2000000, 40.0, 20.0}};
-    for (const auto& [tri, g, p] : times) {
-        rows.push_back(row(256, tri, Shading::Gouraud, g));
-        rows.push_back(row(256, tri, Shading::Phong, p));
+    const std::vector<std::tuple<std::size_t, RatioInterval>> cells = {
+        {2, interval(1.5, 1.4, 1.6)},
+        {200, interval(1.3, 1.2, 1.4)},
+        {20000, interval(1.0, 0.9, 1.2)}, // 1 inside: not distinguishable
+        {200000, interval(1.3, 1.16, 1.4)},
+        {2000000, interval(0.5, 0.45, 0.55)}};
+    for (const auto& [tri, ratio] : cells) {
+        rows.push_back(row(256, tri, Shading::Gouraud, 1.0, ratio));
+        rows.push_back(row(256, tri, Shading::Phong, ratio.median, ratio));
     }
     const std::vector<Crossover> c = crossovers(rows);
     ASSERT_EQ(c.size(), 1u);
@@ -52,34 +61,57 @@ TEST(LectureSweep, TheCrossoverIsTheSmallestMeshFromWhichPhongStaysNoDearer) {
     EXPECT_EQ(c[0].triangles, 2000000u);
     EXPECT_DOUBLE_EQ(c[0].trianglesPerPixel, 2000000.0 / 65536.0);
     EXPECT_EQ(c[0].largestMesh, 2000000u);
-    EXPECT_DOUBLE_EQ(c[0].ratioAtLargest, 0.5);
+    EXPECT_DOUBLE_EQ(c[0].atLargest.median, 0.5);
+    ASSERT_EQ(c[0].meshes.size(), 5u);
+    EXPECT_EQ(c[0].meshes[2].verdict, CostVerdict::NotDistinguishable);
+    EXPECT_EQ(c[0].meshes[3].verdict, CostVerdict::Dearer);
+    EXPECT_EQ(c[0].meshes[4].verdict, CostVerdict::Cheaper);
+    EXPECT_EQ(verdictSentence(c[0]),
+              "phong not shown dearer from 2000000 triangles (30.52 triangles per pixel)");
     // By work: phong's 10000 covered pixels against gouraud's 3 vertices per triangle; no
     // dearer from 3334 triangles on (3 * 3334 >= 10000): the smallest mesh measured there is 20k.
     EXPECT_EQ(c[0].countTriangles, 20000u);
 }
 
 TEST(LectureSweep, NoCrossoverWhenPhongIsDearerAtTheLargestMesh) {
+    const RatioInterval cheaper = interval(0.5, 0.4, 0.6), dearer = interval(2.0, 1.8, 2.2);
     std::vector<SweepRow> rows = {
-        row(64, 2, Shading::Gouraud, 1.0), row(64, 2, Shading::Phong, 0.5),
-        row(64, 50, Shading::Gouraud, 1.0), row(64, 50, Shading::Phong, 2.0)};
+        row(64, 2, Shading::Gouraud, 1.0, cheaper), row(64, 2, Shading::Phong, 0.5, cheaper),
+        row(64, 50, Shading::Gouraud, 1.0, dearer), row(64, 50, Shading::Phong, 2.0, dearer)};
     const std::vector<Crossover> c = crossovers(rows);
     ASSERT_EQ(c.size(), 1u);
     EXPECT_EQ(c[0].triangles, 0u);
-    EXPECT_DOUBLE_EQ(c[0].ratioAtLargest, 2.0);
+    EXPECT_DOUBLE_EQ(c[0].atLargest.median, 2.0);
+    EXPECT_EQ(verdictSentence(c[0]), "phong dearer at the largest mesh measured (50 triangles)");
+}
+
+TEST(LectureSweep, OneVerdictEverywhereIsSaidOnce) {
+    const RatioInterval dearer = interval(2.0, 1.8, 2.2);
+    const std::vector<SweepRow> rows = {
+        row(64, 2, Shading::Gouraud, 1.0, dearer), row(64, 2, Shading::Phong, 2.0, dearer),
+        row(64, 50, Shading::Gouraud, 1.0, dearer), row(64, 50, Shading::Phong, 2.0, dearer)};
+    EXPECT_EQ(verdictSentence(crossovers(rows)[0]), "phong dearer at every mesh size measured");
+    const RatioInterval few{3, 2.0, 1.8, 2.2, 0.75}; // 3 pairs: no 95% interval
+    const std::vector<SweepRow> unsure = {row(64, 2, Shading::Gouraud, 1.0, few),
+                                          row(64, 2, Shading::Phong, 2.0, few)};
+    const Crossover c = crossovers(unsure)[0];
+    EXPECT_EQ(c.meshes[0].verdict, CostVerdict::NotDistinguishable);
+    EXPECT_EQ(verdictSentence(c), "phong not shown dearer at any mesh size measured");
 }
 
 TEST(LectureSweep, TheCsvHasAHeaderAndOneLinePerRow) {
-    const std::vector<SweepRow> rows = {row(32, 2, Shading::Gouraud, 1.25),
-                                        row(32, 2, Shading::Phong, 0.5)};
+    const RatioInterval r = interval(0.4, 0.25, 0.5);
+    const std::vector<SweepRow> rows = {row(32, 2, Shading::Gouraud, 1.25, r),
+                                        row(32, 2, Shading::Phong, 0.5, r)};
     std::istringstream csv(sweepCsv(rows));
     std::vector<std::string> lines;
     for (std::string l; std::getline(csv, l);)
         lines.push_back(l);
     ASSERT_EQ(lines.size(), 3u);
     EXPECT_EQ(lines[0].substr(0, 35), "resolution,triangles,vertices,shadi");
-    EXPECT_EQ(std::count(lines[0].begin(), lines[0].end(), ','), 11);
-    EXPECT_EQ(lines[1], "32,2,2,gouraud,1,1.250,0,0,0,6,0,10000");
-    EXPECT_EQ(lines[2], "32,2,2,phong,1,0.500,0,0,0,6,0,10000");
+    EXPECT_EQ(std::count(lines[0].begin(), lines[0].end(), ','), 16);
+    EXPECT_EQ(lines[1], "32,2,2,gouraud,1,1.250,0,0,0,6,0,10000,0.4000,0.2500,0.5000,0.9609,9");
+    EXPECT_EQ(lines[2], "32,2,2,phong,1,0.500,0,0,0,6,0,10000,0.4000,0.2500,0.5000,0.9609,9");
 }
 
 TEST(LectureScenes, TheSquareUnderTheLightHasTwoTrianglesPerCellAndTheLightAboveIt) {

@@ -1,0 +1,92 @@
+#include "llum/lecture/RatioInterval.h"
+
+#include "llum/Assert.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace llum::lecture {
+
+namespace {
+
+// P(B <= k), B ~ Binomial(n, 1/2), summed in logarithms: 2^-n underflows past n = 1074.
+double binomialHalfCdf(std::size_t n, std::size_t k) {
+    double p = 0.0;
+    const double logHalfN = -double(n) * std::log(2.0);
+    for (std::size_t i = 0; i <= k && i <= n; ++i)
+        p += std::exp(std::lgamma(double(n) + 1.0) - std::lgamma(double(i) + 1.0) -
+                      std::lgamma(double(n - i) + 1.0) + logHalfN);
+    return std::min(p, 1.0);
+}
+
+} // namespace
+
+double medianIntervalCoverage(std::size_t pairs, std::size_t rank) {
+    if (rank == 0 || 2 * rank > pairs + 1)
+        return 0.0;
+    return 1.0 - 2.0 * binomialHalfCdf(pairs, rank - 1);
+}
+
+std::size_t medianIntervalRank(std::size_t pairs, double level) {
+    std::size_t k = 0;
+    while (2 * (k + 1) <= pairs + 1 && medianIntervalCoverage(pairs, k + 1) >= level)
+        ++k;
+    return k;
+}
+
+RatioInterval ratioInterval(const std::vector<double>& baseMs, const std::vector<double>& otherMs,
+                            double level) {
+    LLUM_ASSERT(baseMs.size() == otherMs.size(),
+                "lecture::ratioInterval(): the samples are not paired");
+    RatioInterval r;
+    r.pairs = baseMs.size();
+    if (r.pairs == 0)
+        return r;
+    std::vector<double> ratios(r.pairs);
+    for (std::size_t i = 0; i < r.pairs; ++i)
+        ratios[i] = otherMs[i] / std::max(baseMs[i], 1e-9);
+    std::sort(ratios.begin(), ratios.end());
+    const std::size_t n = r.pairs;
+    r.median = n % 2 ? ratios[n / 2] : 0.5 * (ratios[n / 2 - 1] + ratios[n / 2]);
+    const std::size_t k = std::max<std::size_t>(medianIntervalRank(n, level), 1);
+    r.low = ratios[k - 1];
+    r.high = ratios[n - k];
+    r.confidence = medianIntervalCoverage(n, k);
+    return r;
+}
+
+bool isNarrow(const RatioInterval& r, double relativeWidth, double level) {
+    return r.confidence >= level && r.low > 0.0 && r.high <= r.low * (1.0 + relativeWidth);
+}
+
+CostVerdict costVerdict(const RatioInterval& r, double level) {
+    if (r.confidence < level)
+        return CostVerdict::NotDistinguishable;
+    if (r.low > 1.0 + NEGLIGIBLE_DIFFERENCE)
+        return CostVerdict::Dearer;
+    if (r.high < 1.0 / (1.0 + NEGLIGIBLE_DIFFERENCE))
+        return CostVerdict::Cheaper;
+    return CostVerdict::NotDistinguishable;
+}
+
+const char* toString(CostVerdict v) {
+    switch (v) {
+    case CostVerdict::Dearer:
+        return "dearer";
+    case CostVerdict::Cheaper:
+        return "cheaper";
+    case CostVerdict::NotDistinguishable:
+        break;
+    }
+    return "not distinguishable";
+}
+
+std::string describeInterval(const RatioInterval& r) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%.2f (%.0f%% interval %.2f to %.2f, %zu pairs)", r.median,
+                  std::floor(r.confidence * 100.0), r.low, r.high, r.pairs);
+    return buf;
+}
+
+} // namespace llum::lecture
