@@ -30,6 +30,12 @@ elseif(LLUM_SANITIZE)
   set(LLUM_BUILD_BENCHMARKS OFF)
 endif()
 
+# The web build (scripts/web.sh, docs/web.md): emcmake, the layers without OpenGL, the page.
+if(EMSCRIPTEN)
+  include(cmake/Web.cmake)
+  return()
+endif()
+
 include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)

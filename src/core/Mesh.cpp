@@ -1,8 +1,8 @@
 #include "llum/Mesh.h"
 
+#include "FloatBits.h"
 #include "llum/Error.h"
 
-#include <bit>
 #include <cmath>
 #include <cstdint>
 
@@ -21,7 +21,7 @@ namespace {
 // Bitwise, not ==: 0.0 and -0.0 compare equal but need not give the same pixel, and the
 // uniform path must draw exactly what the per-vertex path draws.
 bool sameBits(float a, float b) {
-    return std::bit_cast<std::uint32_t>(a) == std::bit_cast<std::uint32_t>(b);
+    return floatBits(a) == floatBits(b);
 }
 
 bool sameBits(const glm::vec3& a, const glm::vec3& b) {

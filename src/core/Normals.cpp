@@ -1,5 +1,6 @@
 #include "llum/Normals.h"
 
+#include "FloatBits.h"
 #include "llum/Error.h"
 
 #include <glm/geometric.hpp>
@@ -138,7 +139,7 @@ glm::dvec3 crossOrZero(const glm::vec3& a, const glm::vec3& b, const glm::vec3& 
 
 // The bit pattern of a coordinate, with -0 folded onto +0 so that the two weld together.
 std::uint32_t keyBits(float f) {
-    const auto u = std::bit_cast<std::uint32_t>(f);
+    const std::uint32_t u = floatBits(f);
     return u == 0x80000000u ? 0u : u;
 }
 

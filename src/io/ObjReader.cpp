@@ -6,6 +6,8 @@
 // face) and reads `nan`, `inf` or a missing coordinate as 0 without a word.
 #include <tiny_obj_loader.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -53,6 +55,51 @@ std::string quoted(std::string_view text) {
     out += text;
     out += '\'';
     return out;
+}
+
+bool isDigit(char c) {
+    return c >= '0' && c <= '9';
+}
+
+/// True if all of [first, last) is a float in std::from_chars's grammar (an optional '-', then
+/// digits with an optional point and exponent, or inf, infinity, nan, nan(...)): no blanks,
+/// no '+', no hex. strtof, which reads more than that, then converts it: emscripten's libc++ 13
+/// (scripts/web.sh) has no float from_chars, and this one path serves both builds.
+bool isFloatText(const char* first, const char* last) {
+    const char* p = first;
+    if (p < last && *p == '-')
+        ++p;
+    std::string word(p, last);
+    std::transform(word.begin(), word.end(), word.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (word == "inf" || word == "infinity" || word == "nan")
+        return true;
+    if (word.size() > 5 && word.compare(0, 4, "nan(") == 0 && word.back() == ')')
+        return std::all_of(word.begin() + 4, word.end() - 1,
+                           [](unsigned char c) { return std::isalnum(c) != 0 || c == '_'; });
+    const char* digits = p;
+    while (p < last && isDigit(*p))
+        ++p;
+    std::ptrdiff_t count = p - digits;
+    if (p < last && *p == '.') {
+        const char* fraction = ++p;
+        while (p < last && isDigit(*p))
+            ++p;
+        count += p - fraction;
+    }
+    if (count == 0)
+        return false;
+    if (p < last && (*p == 'e' || *p == 'E')) {
+        ++p;
+        if (p < last && (*p == '+' || *p == '-'))
+            ++p;
+        const char* exponent = p;
+        while (p < last && isDigit(*p))
+            ++p;
+        if (p == exponent)
+            return false;
+    }
+    return p == last;
 }
 
 bool finite3(const float* v) {
@@ -123,13 +170,12 @@ class ObjParser {
         const char* first = t.data();
         const char* last = first + t.size();
         if (*first == '+' && last - first > 1 && first[1] != '-')
-            ++first; // from_chars does not take a '+'
-        float value = 0.0f;
-        const auto [ptr, ec] = std::from_chars(first, last, value);
-        if (ptr != last || ec == std::errc::invalid_argument)
+            ++first; // isFloatText, as from_chars, takes no '+'
+        if (!isFloatText(first, last))
             fail(quoted(t) + " is not a number");
-        if (ec == std::errc::result_out_of_range) // strtof says which way: +-HUGE_VALF or ~0
-            value = std::strtof(std::string(first, last).c_str(), nullptr);
+        // Out of range, strtof says which way: +-HUGE_VALF or ~0. llum never calls setlocale,
+        // so the decimal point is '.'.
+        const float value = std::strtof(std::string(first, last).c_str(), nullptr);
         if (!std::isfinite(value))
             fail(quoted(t) + " is not a finite number");
         return value;

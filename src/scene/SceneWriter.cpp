@@ -4,8 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 
@@ -17,26 +17,19 @@ namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
 // A float goes out as the shortest decimal that reads back (as a double, then a float, as
-// the parser reads it) to the same float: 2.4f is written 2.4, not 2.4000000953674316.
+// the parser reads it) to the same float: 2.4f is written 2.4, not 2.4000000953674316. The
+// fewest significant digits that do, by snprintf: to_chars of a float would say it in one
+// call, but emscripten's libc++ 13 (the web build, scripts/web.sh) has none. llum never calls
+// setlocale, so the point is '.'.
 Json num(float f) {
     char buf[48];
-    double d = 0.0;
-    const auto readsBack = [&](std::to_chars_result r) {
-        if (r.ec != std::errc())
-            return false;
-        *r.ptr = '\0';
-        d = std::strtod(buf, nullptr);
+    for (int digits = 1; digits <= 9; ++digits) {
+        std::snprintf(buf, sizeof buf, "%.*g", digits, double(f));
+        const double d = std::strtod(buf, nullptr);
         // The parser refuses a double beyond FLT_MAX, even one that would round down to it.
-        return float(d) == f && std::abs(d) <= double(std::numeric_limits<float>::max());
-    };
-    if (readsBack(std::to_chars(buf, buf + sizeof buf - 1, f)))
-        return d;
-    // The float's shortest decimal read as a double can, rarely, round to the other float
-    // (double rounding): then the fewest digits that do read back.
-    for (int digits = 1; digits <= 9; ++digits)
-        if (readsBack(
-                std::to_chars(buf, buf + sizeof buf - 1, f, std::chars_format::general, digits)))
+        if (float(d) == f && std::abs(d) <= double(std::numeric_limits<float>::max()))
             return d;
+    }
     return double(f);
 }
 

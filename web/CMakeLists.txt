@@ -1,0 +1,40 @@
+# The page's module (cmake/Web.cmake includes this under emscripten): llum_io without Assimp,
+# and llum.js + llum.wasm, written with the page's static files into ${CMAKE_BINARY_DIR}/site.
+
+# llum_io for the page: OBJ (llum's reader, MTL through tinyobjloader compiled here) and PNG.
+# The other formats go through Assimp in a child process, which a page has neither of:
+# NoAssimp.cpp says so in an error.
+set(LLUM_IO ${PROJECT_SOURCE_DIR}/src/io)
+llum_add_layer(llum_io
+  ${LLUM_IO}/AtomicFile.cpp
+  ${LLUM_IO}/Png.cpp
+  ${LLUM_IO}/ModelImport.cpp
+  ${LLUM_IO}/DeclaredCounts.cpp
+  ${LLUM_IO}/ObjReader.cpp
+  src/NoAssimp.cpp
+  src/TinyObjLoader.cpp
+)
+target_include_directories(llum_io PRIVATE ${LLUM_IO})
+target_link_libraries(llum_io PUBLIC llum_core PRIVATE tinyobjloader::tinyobjloader PkgConfig::STB)
+
+set(LLUM_SITE ${CMAKE_BINARY_DIR}/site)
+add_executable(llum_web src/Lab.cpp src/Bindings.cpp
+  ${PROJECT_SOURCE_DIR}/src/lecture/LectureScenes.cpp)
+target_include_directories(llum_web PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(llum_web PRIVATE llum_soft llum_scene llum_io llum_core)
+target_compile_options(llum_web PRIVATE -Wall -Wextra -Wpedantic)
+# The files the page's scene list names, at the paths the command line reads them from (the
+# lecture's bunny) or under /scenes (docs/scenes), so that messages and results match.
+set(LLUM_BUNNY /usr/share/glmark2/models/bunny.obj)
+target_link_options(llum_web PRIVATE
+  --bind -sMODULARIZE=1 -sEXPORT_NAME=createLlum -sALLOW_MEMORY_GROWTH=1
+  -sMAXIMUM_MEMORY=1GB -sEXPORTED_RUNTIME_METHODS=FS -sENVIRONMENT=web
+  "SHELL:--embed-file ${LLUM_BUNNY}@${LLUM_BUNNY}"
+  "SHELL:--embed-file ${PROJECT_SOURCE_DIR}/docs/scenes@/scenes")
+set_target_properties(llum_web PROPERTIES OUTPUT_NAME llum SUFFIX .js
+  RUNTIME_OUTPUT_DIRECTORY ${LLUM_SITE})
+set_property(TARGET llum_web APPEND PROPERTY LINK_DEPENDS ${LLUM_BUNNY})
+
+foreach(file index.html page.js page.css)
+  configure_file(site/${file} ${LLUM_SITE}/${file} COPYONLY)
+endforeach()

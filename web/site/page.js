@@ -1,0 +1,154 @@
+// The page's glue: HTML controls to llum's Lab (web/src/Lab.h, through embind) and the
+// picture to a canvas. No framework; everything that computes is llum's C++.
+'use strict';
+(function () {
+  let resolveReady, rejectReady;
+  // Resolved after the first frame is on the canvas (the browser tests wait for it).
+  window.llumReady = new Promise((resolve, reject) => { resolveReady = resolve; rejectReady = reject; });
+
+  const $ = (id) => document.getElementById(id);
+  const canvas = $('picture');
+  const context = canvas.getContext('2d');
+  let module = null;
+  let lab = null;
+
+  function showError(message) {
+    $('error').textContent = message;
+    $('error').hidden = message === '';
+  }
+
+  // A Lab call that returns "" or an error's message: shown, and false when it failed.
+  function attempt(message) {
+    showError(message);
+    return message === '';
+  }
+
+  function draw() {
+    const ms = lab.render();
+    const w = lab.width(), h = lab.height();
+    if (canvas.width !== w || canvas.height !== h) {
+      canvas.width = w;
+      canvas.height = h;
+    }
+    context.putImageData(new ImageData(new Uint8ClampedArray(lab.pixels()), w, h), 0, 0);
+    window.llumFrameMs = ms;
+    $('status').textContent = `${w}x${h}, ${lab.shading()}: drawn in ${ms.toFixed(1)} ms`;
+  }
+
+  function vector(v) {
+    const out = [];
+    for (let i = 0; i < v.size(); ++i) out.push(v.get(i));
+    v.delete();
+    return out;
+  }
+
+  const hex = (r, g, b) => '#' + [r, g, b].map((c) =>
+    Math.round(Math.min(1, Math.max(0, c)) * 255).toString(16).padStart(2, '0')).join('');
+  const rgb = (h) => [1, 3, 5].map((i) => parseInt(h.slice(i, i + 2), 16) / 255);
+
+  // The controls show the scene's values.
+  function showScene() {
+    for (const r of document.querySelectorAll('input[name=shading]')) r.checked = r.value === lab.shading();
+    for (const r of document.querySelectorAll('input[name=normals]')) r.checked = r.value === lab.normals();
+    $('size').value = `${lab.width() || ''}x${lab.height() || ''}`;
+    const light = vector(lab.lightPosition(0));
+    $('light').disabled = light.length === 0;
+    ['lx', 'ly', 'lz'].forEach((id, i) => {
+      $(id).value = light.length ? light[i] : 0;
+      $(id).nextElementSibling.value = $(id).value;
+    });
+    const m = vector(lab.material());
+    $('material').disabled = m.length === 0;
+    if (m.length) {
+      $('ka').value = hex(m[0], m[1], m[2]);
+      $('kd').value = hex(m[3], m[4], m[5]);
+      $('ks').value = hex(m[6], m[7], m[8]);
+      $('n').value = m[9];
+      $('n').nextElementSibling.value = m[9];
+    }
+  }
+
+  function changed(ok) {
+    if (!ok) return;
+    draw();
+    showScene();
+  }
+
+  function setMaterial() {
+    const v = new module.FloatVector();
+    [...rgb($('ka').value), ...rgb($('kd').value), ...rgb($('ks').value), Number($('n').value)]
+      .forEach((x) => v.push_back(x));
+    lab.setMaterial(v);
+    v.delete();
+    $('n').nextElementSibling.value = $('n').value;
+    draw();
+  }
+
+  function setSize(text) {
+    const m = /^(\d+)x(\d+)$/.exec(text);
+    if (!m) return attempt(`size is WIDTHxHEIGHT, e.g. 800x600, not "${text}"`);
+    return attempt(lab.setSize(Number(m[1]), Number(m[2])));
+  }
+
+  function wire() {
+    for (const name of module.Lab.sceneNames().split(',')) $('scene').add(new Option(name, name));
+    $('scene').addEventListener('change', () => changed(attempt(lab.loadNamed($('scene').value))));
+    $('size').addEventListener('change', () => changed(setSize($('size').value)));
+    $('file').addEventListener('change', async () => {
+      const file = $('file').files[0];
+      if (file) changed(attempt(lab.loadText(await file.text(), file.name)));
+    });
+    for (const r of document.querySelectorAll('input[name=shading]'))
+      r.addEventListener('change', () => changed(attempt(lab.setShading(r.value))));
+    for (const r of document.querySelectorAll('input[name=normals]'))
+      r.addEventListener('change', () => changed(attempt(lab.setNormals(r.value))));
+    for (const id of ['lx', 'ly', 'lz'])
+      $(id).addEventListener('input', () => {
+        $(id).nextElementSibling.value = $(id).value;
+        lab.setLightPosition(0, Number($('lx').value), Number($('ly').value), Number($('lz').value));
+        draw();
+      });
+    for (const id of ['ka', 'kd', 'ks', 'n']) $(id).addEventListener('input', setMaterial);
+    canvas.addEventListener('click', (e) => {
+      // From the canvas's content box (inside its border) to image pixels, however it is scaled.
+      const box = canvas.getBoundingClientRect();
+      const x = Math.floor((e.clientX - box.left - canvas.clientLeft) * canvas.width / canvas.clientWidth);
+      const y = Math.floor((e.clientY - box.top - canvas.clientTop) * canvas.height / canvas.clientHeight);
+      $('explain').textContent = lab.explain(x, y);
+    });
+  }
+
+  // The PNG of the rendered image alone (not the controls).
+  window.llumSnapshot = () => canvas.toDataURL('image/png');
+  // For the tests and the curious: the Lab itself and the scene as a scene file.
+  window.llumLab = () => lab;
+  window.llumSceneJson = () => lab.sceneJson();
+
+  // ?scene=NAME&shading=MODE&size=WxH
+  function applyParameters() {
+    const p = new URLSearchParams(location.search);
+    let ok = true;
+    if (p.has('scene')) {
+      $('scene').value = p.get('scene');
+      ok = attempt(lab.loadNamed(p.get('scene')));
+    }
+    if (ok && p.has('shading')) ok = attempt(lab.setShading(p.get('shading')));
+    if (ok && p.has('size')) ok = setSize(p.get('size'));
+  }
+
+  createLlum().then((m) => {
+    module = m;
+    lab = new module.Lab();
+    wire();
+    applyParameters();
+    const error = $('error').textContent;
+    draw();
+    showScene();
+    showError(error);
+    window.llumFirstFrameMs = performance.now(); // since the page began to load
+    resolveReady();
+  }).catch((e) => {
+    showError(String(e));
+    rejectReady(e);
+  });
+})();

@@ -1,0 +1,52 @@
+// Lab, as the page's JS sees it (embind): web/site/page.js is the only caller.
+
+#include "Lab.h"
+
+#include <emscripten/bind.h>
+#include <emscripten/val.h>
+
+namespace {
+
+using llum::web::Lab;
+
+// The last render's RGBA8 bytes, a view into the module's memory (valid until the next render).
+emscripten::val pixels(const Lab& lab) {
+    const auto& p = lab.image().pixels;
+    return emscripten::val(emscripten::typed_memory_view(p.size(), p.data()));
+}
+
+int width(const Lab& lab) {
+    return lab.image().width;
+}
+
+int height(const Lab& lab) {
+    return lab.image().height;
+}
+
+} // namespace
+
+EMSCRIPTEN_BINDINGS(llum) {
+    emscripten::register_vector<float>("FloatVector");
+    emscripten::class_<Lab>("Lab")
+        .constructor<>()
+        .class_function("sceneNames", &Lab::sceneNames)
+        .function("loadNamed", &Lab::loadNamed)
+        .function("loadText", &Lab::loadText)
+        .function("setShading", &Lab::setShading)
+        .function("setNormals", &Lab::setNormals)
+        .function("setSize", &Lab::setSize)
+        .function("lightCount", &Lab::lightCount)
+        .function("lightPosition", &Lab::lightPosition)
+        .function("setLightPosition", &Lab::setLightPosition)
+        .function("material", &Lab::material)
+        .function("setMaterial", &Lab::setMaterial)
+        .function("render", &Lab::render)
+        .function("pixels", &pixels)
+        .function("width", &width)
+        .function("height", &height)
+        .function("explain", &Lab::explain)
+        .function("sceneJson", &Lab::sceneJson)
+        .function("shading", &Lab::shading)
+        .function("normals", &Lab::normals)
+        .function("notes", &Lab::notes);
+}

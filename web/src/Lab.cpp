@@ -1,0 +1,157 @@
+#include "Lab.h"
+
+#include "llum/Error.h"
+#include "llum/Explain.h"
+#include "llum/SceneLoader.h"
+#include "llum/SceneWriter.h"
+#include "llum/SoftRenderer.h"
+#include "llum/lecture/LectureScenes.h"
+
+#include <chrono>
+#include <exception>
+
+namespace llum::web {
+
+namespace {
+
+// The page has no threads: one, said here so that no renderer asks for more.
+RenderOptions pageOptions() {
+    RenderOptions o;
+    o.threads = 1;
+    return o;
+}
+
+// Runs `change` on a copy of the scene and keeps it only if nothing threw.
+template <class F> std::string tryChange(Scene& scene, F&& change) {
+    try {
+        Scene next = scene;
+        change(next);
+        scene = std::move(next);
+        return {};
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+}
+
+} // namespace
+
+Lab::Lab() : scene_(defaultScene()) {}
+
+std::string Lab::sceneNames() {
+    return "default,close-light,floor,square,bunny";
+}
+
+std::string Lab::loadNamed(const std::string& name) {
+    return tryChange(scene_, [&](Scene& s) {
+        if (name == "default")
+            s = defaultScene();
+        else if (name == "close-light" || name == "floor")
+            s = loadScene("/scenes/" + name + ".json");
+        else if (name == "square")
+            s = lecture::squareUnderLight(0.5f, Shading::Phong, 8, 256);
+        else if (name == "bunny")
+            s = sceneForModel(lecture::BUNNY);
+        else
+            throw UsageError("no scene named \"" + name + "\" (" + sceneNames() + ")");
+    });
+}
+
+std::string Lab::loadText(const std::string& text, const std::string& sourceName) {
+    return tryChange(scene_, [&](Scene& s) { s = parseScene(text, "/", sourceName); });
+}
+
+std::string Lab::setShading(const std::string& mode) {
+    return tryChange(scene_, [&](Scene& s) { s.shading = parseShading(mode); });
+}
+
+std::string Lab::setNormals(const std::string& mode) {
+    return tryChange(scene_, [&](Scene& s) {
+        if (mode != "face" && mode != "vertex")
+            throw UsageError("normals are face or vertex, not \"" + mode + "\"");
+        for (Object& o : s.objects) {
+            o.spec.normals = mode == "face" ? NormalsMode::Face : NormalsMode::Vertex;
+            o.spec.preferFileNormals = false;
+            buildObject(o);
+        }
+    });
+}
+
+std::string Lab::setSize(int width, int height) {
+    return tryChange(scene_, [&](Scene& s) {
+        if (width < 1 || height < 1 || width > MAX_IMAGE_SIZE || height > MAX_IMAGE_SIZE ||
+            (long long)width * height > MAX_IMAGE_PIXELS)
+            throw UsageError("the size must be 1 to " + std::to_string(MAX_IMAGE_SIZE) +
+                             " pixels a side and " + std::to_string(MAX_IMAGE_PIXELS) + " in all");
+        s.image.width = width;
+        s.image.height = height;
+    });
+}
+
+std::vector<float> Lab::lightPosition(int light) const {
+    if (light < 0 || light >= lightCount())
+        return {};
+    const glm::vec3 p = scene_.lights[std::size_t(light)].position;
+    return {p.x, p.y, p.z};
+}
+
+void Lab::setLightPosition(int light, float x, float y, float z) {
+    if (light >= 0 && light < lightCount())
+        scene_.lights[std::size_t(light)].position = {x, y, z};
+}
+
+std::vector<float> Lab::material() const {
+    if (scene_.objects.empty())
+        return {};
+    const Mesh& mesh = scene_.objects.front().mesh;
+    const Material m = mesh.uniformMaterial().value_or(
+        scene_.objects.front().spec.material.value_or(Material::defaults()));
+    return {m.ambient.x, m.ambient.y,  m.ambient.z,  m.diffuse.x,  m.diffuse.y,
+            m.diffuse.z, m.specular.x, m.specular.y, m.specular.z, m.shininess};
+}
+
+void Lab::setMaterial(const std::vector<float>& v) {
+    if (scene_.objects.empty() || v.size() != 10)
+        return;
+    const Material m{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}, {v[6], v[7], v[8]}, v[9]};
+    Object& o = scene_.objects.front();
+    o.spec.material = m;
+    o.mesh.setMaterial(m);
+}
+
+double Lab::render() {
+    const auto start = std::chrono::steady_clock::now();
+    image_ = SoftRenderer().render(scene_, pageOptions());
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+        .count();
+}
+
+std::string Lab::explain(int x, int y) const {
+    try {
+        return explanationText(explainPixel(scene_, x, y, pageOptions()), scene_);
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+}
+
+std::string Lab::sceneJson() const {
+    return llum::sceneJson(scene_, "/");
+}
+
+std::string Lab::shading() const {
+    return toString(scene_.shading);
+}
+
+std::string Lab::normals() const {
+    if (scene_.objects.empty())
+        return {};
+    return scene_.objects.front().spec.normals == NormalsMode::Face ? "face" : "vertex";
+}
+
+std::string Lab::notes() const {
+    std::string out;
+    for (const std::string& n : scene_.notes)
+        out += n + "\n";
+    return out;
+}
+
+} // namespace llum::web

@@ -1,0 +1,56 @@
+#pragma once
+
+// The page's state and what its controls do, in C++ (Bindings.cpp hands it to JS): one scene,
+// rendered by llum's CPU reference renderer, exactly as `llum render --backend cpu` does.
+
+#include "llum/Image.h"
+#include "llum/Scene.h"
+
+#include <string>
+#include <vector>
+
+namespace llum::web {
+
+class Lab {
+  public:
+    Lab(); ///< the default scene
+
+    /// The scenes the page lists, comma-separated: the default scene, docs/scenes' files,
+    /// the lecture's square and glmark2's bunny.
+    static std::string sceneNames();
+
+    // Each of these returns "" or the error's message; on an error the scene is unchanged.
+    std::string loadNamed(const std::string& name);
+    /// A scene file's text; `sourceName` names it in messages, as the command line's path.
+    std::string loadText(const std::string& text, const std::string& sourceName);
+    std::string setShading(const std::string& mode);
+    /// face or vertex, for every object: what `--normals` does.
+    std::string setNormals(const std::string& mode);
+    std::string setSize(int width, int height);
+
+    int lightCount() const { return int(scene_.lights.size()); }
+    std::vector<float> lightPosition(int light) const;
+    void setLightPosition(int light, float x, float y, float z);
+    /// The first object's material: ka rgb, kd rgb, ks rgb, n (10 values).
+    std::vector<float> material() const;
+    void setMaterial(const std::vector<float>& values);
+
+    /// Renders the scene; returns the milliseconds it took.
+    double render();
+    const Image& image() const { return image_; }
+    /// `llum explain --pixel x,y --no-gpu`'s text for the last scene rendered.
+    std::string explain(int x, int y) const;
+    /// The scene as a scene file (SceneWriter): what the page shows and the tests render natively.
+    std::string sceneJson() const;
+    std::string shading() const;
+    /// The first object's normals: face or vertex (a model's own count as vertex); "" without
+    /// objects.
+    std::string normals() const;
+    std::string notes() const;
+
+  private:
+    Scene scene_;
+    Image image_;
+};
+
+} // namespace llum::web
