@@ -192,6 +192,22 @@ TEST(ObjImport, InfiniteCoordinatesAreErrors) {
     EXPECT_EQ(importModel(tiny).mesh.positions[0], glm::vec3(0, 0, 0));
 }
 
+// The OBJ reader reads numbers in std::from_chars's grammar (ObjReader.cpp's isFloatText, then
+// strtof: the web build's libc++ has no float from_chars), whatever more strtof would take.
+TEST(ObjImport, CoordinatesAreReadInFromCharsGrammar) {
+    const auto good = writeText("good.obj", "v .5 5. +1.5e+2\nv -2E-1 1e0 0\nv 0 1 0\nf 1 2 3\n");
+    const Mesh mesh = importModel(good).mesh;
+    EXPECT_EQ(mesh.positions[0], glm::vec3(0.5f, 5.0f, 150.0f));
+    EXPECT_EQ(mesh.positions[1], glm::vec3(-0.2f, 1.0f, 0.0f));
+    for (const char* v : {"0x10", "1e", "1e+", ".", "-", "1.5f", "1,5", "nan(x", "--1"}) {
+        const auto path =
+            writeText("number.obj", std::string("v ") + v + " 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+        EXPECT_NE(importError<ParseError>(path).find(std::string("'") + v + "' is not a number"),
+                  std::string::npos)
+            << v;
+    }
+}
+
 TEST(ObjImport, MalformedFilesAreErrors) {
     const std::string zero = importError<ParseError>(data("malformed.obj"));
     EXPECT_NE(zero.find("malformed.obj:4: `f` refers to vertex 0"), std::string::npos) << zero;

@@ -14,6 +14,10 @@ namespace llum::web {
 
 namespace {
 
+// The page's memory is at most 1 GiB (web/CMakeLists.txt): 4096x4096 needs about 200 MiB
+// (the image, depth and visibility buffers); the command line's 16384 a side would not fit.
+constexpr int PAGE_MAX_SIDE = 4096;
+
 // The page has no threads: one, said here so that no renderer asks for more.
 RenderOptions pageOptions() {
     RenderOptions o;
@@ -78,10 +82,10 @@ std::string Lab::setNormals(const std::string& mode) {
 
 std::string Lab::setSize(int width, int height) {
     return tryChange(scene_, [&](Scene& s) {
-        if (width < 1 || height < 1 || width > MAX_IMAGE_SIZE || height > MAX_IMAGE_SIZE ||
-            (long long)width * height > MAX_IMAGE_PIXELS)
-            throw UsageError("the size must be 1 to " + std::to_string(MAX_IMAGE_SIZE) +
-                             " pixels a side and " + std::to_string(MAX_IMAGE_PIXELS) + " in all");
+        if (width < 1 || height < 1 || width > PAGE_MAX_SIDE || height > PAGE_MAX_SIDE)
+            throw UsageError("the page draws 1 to " + std::to_string(PAGE_MAX_SIDE) +
+                             " pixels a side, not " + std::to_string(width) + "x" +
+                             std::to_string(height));
         s.image.width = width;
         s.image.height = height;
     });
