@@ -25,6 +25,10 @@
 
   function draw() {
     const ms = lab.render();
+    if (ms < 0) {
+      showError(`the picture could not be drawn (${lab.renderError()}); the last one stays`);
+      return;
+    }
     const w = lab.width(), h = lab.height();
     if (canvas.width !== w || canvas.height !== h) {
       canvas.width = w;
@@ -90,13 +94,43 @@
     return attempt(lab.setSize(Number(m[1]), Number(m[2])));
   }
 
+  // A scene file or a model, as `llum render NAME` run in the file's folder reads it: the
+  // bytes go into the module's file system, in /upload, the current folder there.
+  async function load(name, bytes) {
+    const FS = module.FS;
+    if (!FS.analyzePath('/upload').exists) FS.mkdir('/upload');
+    FS.chdir('/upload');
+    FS.writeFile(name, bytes);
+    const ok = attempt(lab.loadFile(name));
+    FS.unlink(name);
+    return ok;
+  }
+
+  async function openFile(file) {
+    changed(await load(file.name, new Uint8Array(await file.arrayBuffer())));
+  }
+
+  // ?scene=URL: a scene file from the same site or another (no folders, so no mesh files).
+  async function fetchScene(url) {
+    try {
+      const response = await fetch(url);
+      if (!response.ok) return attempt(`${url}: ${response.status} ${response.statusText}`);
+      const name = new URL(url, location.href).pathname.split('/').pop() || 'scene.json';
+      return load(name, new Uint8Array(await response.arrayBuffer()));
+    } catch (e) {
+      return attempt(`${url}: ${e.message}`);
+    }
+  }
+
   function wire() {
     for (const name of module.Lab.sceneNames().split(',')) $('scene').add(new Option(name, name));
     $('scene').addEventListener('change', () => changed(attempt(lab.loadNamed($('scene').value))));
     $('size').addEventListener('change', () => changed(setSize($('size').value)));
-    $('file').addEventListener('change', async () => {
-      const file = $('file').files[0];
-      if (file) changed(attempt(lab.loadText(await file.text(), file.name)));
+    $('file').addEventListener('change', () => { if ($('file').files[0]) openFile($('file').files[0]); });
+    canvas.addEventListener('dragover', (e) => e.preventDefault());
+    canvas.addEventListener('drop', (e) => {
+      e.preventDefault();
+      if (e.dataTransfer.files[0]) openFile(e.dataTransfer.files[0]);
     });
     for (const r of document.querySelectorAll('input[name=shading]'))
       r.addEventListener('change', () => changed(attempt(lab.setShading(r.value))));
@@ -125,22 +159,27 @@
   window.llumSceneJson = () => lab.sceneJson();
 
   // ?scene=NAME&shading=MODE&size=WxH
-  function applyParameters() {
+  async function applyParameters() {
     const p = new URLSearchParams(location.search);
     let ok = true;
     if (p.has('scene')) {
-      $('scene').value = p.get('scene');
-      ok = attempt(lab.loadNamed(p.get('scene')));
+      const scene = p.get('scene');
+      if (module.Lab.sceneNames().split(',').includes(scene)) {
+        $('scene').value = scene;
+        ok = attempt(lab.loadNamed(scene));
+      } else {
+        ok = await fetchScene(scene);
+      }
     }
     if (ok && p.has('shading')) ok = attempt(lab.setShading(p.get('shading')));
     if (ok && p.has('size')) ok = setSize(p.get('size'));
   }
 
-  createLlum().then((m) => {
+  createLlum().then(async (m) => {
     module = m;
     lab = new module.Lab();
     wire();
-    applyParameters();
+    await applyParameters();
     const error = $('error').textContent;
     draw();
     showScene();

@@ -60,8 +60,8 @@ std::string Lab::loadNamed(const std::string& name) {
     });
 }
 
-std::string Lab::loadText(const std::string& text, const std::string& sourceName) {
-    return tryChange(scene_, [&](Scene& s) { s = parseScene(text, "/", sourceName); });
+std::string Lab::loadFile(const std::string& path) {
+    return tryChange(scene_, [&](Scene& s) { s = loadInput(path); });
 }
 
 std::string Lab::setShading(const std::string& mode) {
@@ -123,10 +123,16 @@ void Lab::setMaterial(const std::vector<float>& v) {
 }
 
 double Lab::render() {
-    const auto start = std::chrono::steady_clock::now();
-    image_ = SoftRenderer().render(scene_, pageOptions());
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-        .count();
+    try {
+        const auto start = std::chrono::steady_clock::now();
+        image_ = SoftRenderer().render(scene_, pageOptions());
+        renderError_.clear();
+        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+            .count();
+    } catch (const std::exception& e) { // std::bad_alloc past the page's memory
+        renderError_ = e.what();
+        return -1.0;
+    }
 }
 
 std::string Lab::explain(int x, int y) const {

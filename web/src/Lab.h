@@ -21,8 +21,9 @@ class Lab {
 
     // Each of these returns "" or the error's message; on an error the scene is unchanged.
     std::string loadNamed(const std::string& name);
-    /// A scene file's text; `sourceName` names it in messages, as the command line's path.
-    std::string loadText(const std::string& text, const std::string& sourceName);
+    /// A scene file (.json) or a model (OBJ) in the module's file system, read as
+    /// `llum render PATH` reads it: messages name `path` as given.
+    std::string loadFile(const std::string& path);
     std::string setShading(const std::string& mode);
     /// face or vertex, for every object: what `--normals` does.
     std::string setNormals(const std::string& mode);
@@ -35,8 +36,10 @@ class Lab {
     std::vector<float> material() const;
     void setMaterial(const std::vector<float>& values);
 
-    /// Renders the scene; returns the milliseconds it took.
+    /// Renders the scene; returns the milliseconds it took, or -1 and keeps the last image
+    /// when it failed (renderError says why: the page's memory, most likely).
     double render();
+    const std::string& renderError() const { return renderError_; }
     const Image& image() const { return image_; }
     /// `llum explain --pixel x,y --no-gpu`'s text for the last scene rendered.
     std::string explain(int x, int y) const;
@@ -51,6 +54,7 @@ class Lab {
   private:
     Scene scene_;
     Image image_;
+    std::string renderError_;
 };
 
 } // namespace llum::web

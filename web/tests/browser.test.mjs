@@ -1,7 +1,8 @@
 // The page in headless Chromium (Debian's, driven by playwright-core) against the native
 // `llum` (scripts/web.sh --test runs it): the page loads clean, renders what
 // `llum render --backend cpu` renders, explains a pixel as `llum explain` does, and shows a
-// malformed scene's error as the command line does while keeping the last scene.
+// malformed scene's error as the command line does while keeping the last scene, renders a
+// dropped model as the command line does, and reads a scene file from a URL.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync, spawnSync } from 'node:child_process';
@@ -152,6 +153,52 @@ test('a malformed scene file shows its error as the command line and keeps the s
   await page.setInputFiles('#file', join(ROOT, 'docs/scenes/close-light.json'));
   await page.waitForSelector('#error', { state: 'hidden' });
   assert.notEqual(await page.evaluate(() => window.llumSnapshot()), before);
+  await page.close();
+});
+
+// A File dropped on the picture, as a user drops one from the desktop.
+async function drop(page, name, bytes) {
+  const transfer = await page.evaluateHandle(([name, bytes]) => {
+    const t = new DataTransfer();
+    t.items.add(new File([new Uint8Array(bytes)], name));
+    return t;
+  }, [name, [...bytes]]);
+  await page.dispatchEvent('#picture', 'drop', { dataTransfer: transfer });
+}
+
+test('a dropped model renders as llum render renders it; an unsupported one says why', async () => {
+  const page = await open(`?size=${SIZE}`);
+  const model = readFileSync(join(ROOT, 'tests/data/teapot-patches.obj'));
+  writeFileSync(join(OUT, 'dropped.obj'), model);
+  await drop(page, 'dropped.obj', model);
+  await page.waitForFunction(() => document.getElementById('picture').width === 512);
+  const mine = await snapshot(page, 'page-dropped');
+  const native = join(OUT, 'native-dropped.png');
+  llum(['render', 'dropped.obj', '-o', native, '--backend', 'cpu', '--quiet'], { cwd: OUT });
+  expectSame(mine, native, 'dropped-teapot-patches');
+
+  const before = await page.evaluate(() => window.llumSnapshot());
+  await drop(page, 'tetra.off', readFileSync(join(ROOT, 'tests/data/tetra.off')));
+  await page.waitForSelector('#error:not([hidden])');
+  assert.match(await page.textContent('#error'), /^tetra\.off: the page reads OBJ models only/);
+  assert.equal(await page.evaluate(() => window.llumSnapshot()), before);
+  await page.close();
+});
+
+test('?scene=URL loads a scene file from a server', async () => {
+  const page = await browser.newPage();
+  page.on('pageerror', (e) => consoleErrors.push(`scene=URL: ${e.message}`));
+  await page.route('**/elsewhere/floor.json', (route) =>
+    route.fulfill({ body: readFileSync(join(ROOT, 'docs/scenes/floor.json')), contentType: 'application/json' }));
+  await page.goto(`http://127.0.0.1:${server.address().port}/?scene=elsewhere/floor.json&size=${SIZE}`);
+  await page.evaluate(() => window.llumReady);
+  assert.equal(await page.isHidden('#error'), true, await page.textContent('#error'));
+  const mine = await snapshot(page, 'page-url-floor');
+  const native = join(OUT, 'native-url-floor.png');
+  const [w, h] = SIZE.split('x');
+  llum(['render', join(ROOT, 'docs/scenes/floor.json'), '-o', native, '--backend', 'cpu',
+    '--width', w, '--height', h, '--quiet']);
+  expectSame(mine, native, 'url-floor');
   await page.close();
 });
 
