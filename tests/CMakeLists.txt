@@ -83,6 +83,15 @@ if(LLUM_BUILD_VIEWER)
     add_test(NAME ViewerGLTest
       COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:ViewerGLTest>)
     set_tests_properties(ViewerGLTest PROPERTIES ENVIRONMENT "${LLUM_TEST_ENV}")
+  endif()
+  # The "yours" view (llum view --shaders): a binary of its own, so it runs alone as well.
+  add_executable(ViewerYoursGLTest viewer/ViewerYoursGLTest.cpp cli/CliRun.cpp)
+  llum_test_target(ViewerYoursGLTest)
+  target_link_libraries(ViewerYoursGLTest PRIVATE nlohmann_json::nlohmann_json)
+  if(XVFB_RUN)
+    add_test(NAME ViewerYoursGLTest
+      COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:ViewerYoursGLTest>)
+    set_tests_properties(ViewerYoursGLTest PROPERTIES ENVIRONMENT "${LLUM_TEST_ENV}")
   else()
     message(STATUS "xvfb-run not found: ViewerGLTest is built but not run (apt-get install xvfb xauth)")
   endif()

@@ -2,6 +2,7 @@
 
 #include "llum/Check.h"
 #include "llum/Error.h"
+#include "llum/StudentProgram.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -16,6 +17,7 @@ void addCheckCommand(CLI::App& app, Action& run) {
         std::string moodle;
         check::BatchOptions batchOptions;
         bool json = false;
+        int trial = 0;
         check::CheckOptions options;
     };
     auto args = std::make_shared<Args>();
@@ -57,6 +59,10 @@ void addCheckCommand(CLI::App& app, Action& run) {
                     "NAME[i]); repeatable")
         ->allow_extra_args(false);
     cmd->add_flag("--json", args->json, "print one JSON object instead of the text report");
+    // The viewer's trial of a new version (llum/StudentProgram.h), not for users: no group.
+    cmd->add_option("--trial", args->trial, "draw the first probe once at N x N, exit 0 or 1")
+        ->check(CLI::Range(1, 1024))
+        ->group("");
     cmd->add_option("--moodle,--grades", args->moodle,
                     "with --batch: also write a CSV for Moodle's grade import (Identifier, "
                     "Grade, Feedback comments; docs/check.md)");
@@ -103,6 +109,13 @@ void addCheckCommand(CLI::App& app, Action& run) {
                                 entries.size(), (out / "report.csv").string().c_str(),
                                 (out / "report.html").string().c_str());
                     return passed == int(entries.size()) ? 0 : 1;
+                }
+                if (args->trial > 0) {
+                    const std::string e = check::trialRenderHere(
+                        check::readShaderPair(args->vert, args->frag), o, args->trial);
+                    if (!e.empty())
+                        std::fprintf(stderr, "%s\n", e.c_str());
+                    return e.empty() ? 0 : 1;
                 }
                 o.outDir = args->out;
                 const check::CheckReport r = check::checkShaders(args->vert, args->frag, o);

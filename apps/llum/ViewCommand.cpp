@@ -1,5 +1,6 @@
 #include "Commands.h"
 
+#include "llum/Check.h"
 #include "llum/Error.h"
 
 #include "Viewer.h"
@@ -10,8 +11,9 @@ namespace llum::cli {
 
 void addViewCommand(CLI::App& app, Action& run) {
     struct Args {
-        std::string input, size, script;
+        std::string input, size, script, names;
         int benchmarkFrames = 0;
+        std::vector<std::string> shaders, sets;
     };
     auto args = std::make_shared<Args>();
     CLI::App* cmd = app.add_subcommand(
@@ -22,6 +24,14 @@ void addViewCommand(CLI::App& app, Action& run) {
     cmd->add_option("--benchmark-frames", args->benchmarkFrames,
                     "draw N frames as fast as possible, print the frame rate, quit")
         ->check(CLI::PositiveNumber);
+    cmd->add_option("--shaders", args->shaders,
+                    "the student's pair, VERT FRAG: the \"yours\" view, beside the reference")
+        ->expected(2);
+    cmd->add_option("--names", args->names,
+                    "with --shaders: JSON object mapping roles to the student's names (as llum "
+                    "check)");
+    cmd->add_option("--set", args->sets,
+                    "with --shaders: NAME=VALUE, a uniform's value (as llum check); repeatable");
     cmd->callback([args, &run] {
         run = [args] {
             viewer::ViewerOptions o;
@@ -40,6 +50,18 @@ void addViewCommand(CLI::App& app, Action& run) {
             if (!args->script.empty())
                 o.script = args->script;
             o.benchmarkFrames = args->benchmarkFrames;
+            if (!args->shaders.empty())
+                o.shaders = {args->shaders[0], args->shaders[1]};
+            else if (!args->names.empty() || !args->sets.empty())
+                throw UsageError("--names and --set go with --shaders VERT FRAG");
+            if (!args->names.empty()) {
+                o.checkOptions.names = check::readNamesFile(args->names);
+                o.checkArguments.insert(o.checkArguments.end(), {"--names", args->names});
+            }
+            for (const std::string& a : args->sets) {
+                o.checkOptions.set.insert(check::parseSetArgument(a));
+                o.checkArguments.insert(o.checkArguments.end(), {"--set", a});
+            }
             return viewer::runViewer(o);
         };
     });

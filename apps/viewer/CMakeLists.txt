@@ -8,9 +8,12 @@ add_library(llum_viewer STATIC
   Panel.cpp
   Script.cpp
   Vectors.cpp
+  StudentShaders.cpp
+  BackgroundCheck.cpp
+  YoursSide.cpp
 )
 target_include_directories(llum_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(llum_viewer
   PUBLIC llum::llum
-  PRIVATE glfw PkgConfig::IMGUI PkgConfig::EPOXY ${CMAKE_DL_LIBS})
+  PRIVATE glfw PkgConfig::IMGUI nlohmann_json::nlohmann_json PkgConfig::EPOXY ${CMAKE_DL_LIBS})
 target_compile_options(llum_viewer PRIVATE -Wall -Wextra)

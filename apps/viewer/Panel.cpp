@@ -64,6 +64,9 @@ void viewSection(ViewerState& st) {
     ImGui::SameLine();
     ImGui::SetNextItemWidth(110);
     shadingCombo("right", st.split.right);
+    ImGui::Checkbox("left: yours", &st.split.yours[0]);
+    ImGui::SameLine();
+    ImGui::Checkbox("right: yours", &st.split.yours[1]);
 
     ImGui::Separator();
     ImGui::TextDisabled("overlays");
@@ -177,7 +180,8 @@ void objectSection(ViewerState& st) {
 
 } // namespace
 
-void Panel::draw(ViewerState& st, PanelRequests& r, const PanelStats& stats, int x, int height) {
+void Panel::draw(ViewerState& st, PanelRequests& r, const PanelStats& stats, int x, int height,
+                 const std::function<void()>& yours) {
     ImGui::SetNextWindowPos(ImVec2(float(x), 0.0f));
     ImGui::SetNextWindowSize(ImVec2(float(PANEL_WIDTH), float(height)));
     ImGui::Begin("llum", nullptr,
@@ -187,6 +191,8 @@ void Panel::draw(ViewerState& st, PanelRequests& r, const PanelStats& stats, int
         viewSection(st);
     if (st.split.enabled && st.split.heatMap)
         ImGui::Text("heat map: largest difference %d/255", stats.heatMapMax);
+    if (yours && ImGui::CollapsingHeader("Your shaders", ImGuiTreeNodeFlags_DefaultOpen))
+        yours();
     if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen))
         lightsSection(st);
     if (ImGui::CollapsingHeader("Object", ImGuiTreeNodeFlags_DefaultOpen))

@@ -2,6 +2,7 @@
 
 #include "ViewerState.h"
 
+#include <functional>
 #include <string>
 
 namespace llum::viewer {
@@ -24,8 +25,9 @@ inline constexpr int PANEL_WIDTH = 360;
 /// (geometry changes mark the object for a rebuild).
 class Panel {
   public:
+    /// `yours` draws the "Your shaders" section's body (YoursSide::drawPanel).
     void draw(ViewerState& state, PanelRequests& requests, const PanelStats& stats, int x,
-              int height);
+              int height, const std::function<void()>& yours = {});
 
   private:
     std::string openPath_, savePath_ = "scene.json", screenshotPath_ = "view.png";

@@ -231,13 +231,28 @@ WindowAction cameraMove(const Words& w, ViewerState& s, ViewSize view) {
     return {};
 }
 
+// A side is a shading mode of llum's, or "yours": the student's program.
 WindowAction splitView(const Words& w, ViewerState& s, ViewSize) {
     s.split.enabled = w[1] != "off";
     if (s.split.enabled) {
-        s.split.left = parseShading(w[1]);
-        s.split.right = parseShading(w[2]);
+        for (int side = 0; side < 2; ++side) {
+            const std::string& word = w[std::size_t(side + 1)];
+            s.split.yours[std::size_t(side)] = word == "yours";
+            if (word != "yours")
+                (side == 0 ? s.split.left : s.split.right) = parseShading(word);
+        }
     }
     return {};
+}
+
+WindowAction shaderPair(const Words& w, ViewerState&, ViewSize) {
+    WindowAction a{WindowAction::Shaders, w[1], 0};
+    a.second = w[2];
+    return a;
+}
+
+template <WindowAction::Kind KIND> WindowAction only(const Words&, ViewerState&, ViewSize) {
+    return {KIND, "", 0};
 }
 
 // The pixel inspector, as a click at (x, y) of view v would: the text goes to stdout.
@@ -350,7 +365,12 @@ const std::map<std::string, Command, std::less<>>& commands() {
          {{"orbit NUM NUM", "pan NUM NUM", "zoom NUM", "reset", "frame", "eye NUM NUM NUM",
            "target NUM NUM NUM"},
           cameraMove}},
-        {"split", {{"none|flat|gouraud|phong none|flat|gouraud|phong", "off"}, splitView}},
+        {"split",
+         {{"none|flat|gouraud|phong|yours none|flat|gouraud|phong|yours", "off"}, splitView}},
+        {"shaders", {{"PATH PATH"}, shaderPair}},
+        {"reload", {{""}, only<WindowAction::Reload>}},
+        {"wait-reload", {{""}, only<WindowAction::WaitReload>}},
+        {"check", {{""}, only<WindowAction::Check>}},
         {"heatmap",
          {{"on|off"},
           [](const Words& w, ViewerState& s, ViewSize) {

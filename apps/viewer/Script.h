@@ -46,15 +46,20 @@ struct WindowAction {
         Benchmark,
         Quit,
         Mouse,
-        Drop
+        Drop,
+        Shaders,
+        Reload,
+        WaitReload,
+        Check
     };
     Kind kind = None;
-    std::string path; // Open, Save, Screenshot, WindowScreenshot, Drop
+    std::string path; // Open, Save, Screenshot, WindowScreenshot, Drop; Shaders: the vertex
     int frames = 0;   // Wait, Benchmark
     // Mouse: the pointer at (x, y) of the 3D view with these buttons held, `scroll` steps.
     float x = 0.0f, y = 0.0f;
     bool left = false, middle = false, shift = false;
     double scroll = 0.0;
+    std::string second; // Shaders: the fragment shader
 };
 
 /// Applies one checked line to the state, or returns what the window must do. Throws Error

@@ -4,6 +4,7 @@
 #include "llum/Error.h"
 #include "llum/ImageCompare.h"
 #include "llum/SceneLoader.h"
+#include "llum/StudentProgram.h"
 
 #include <epoxy/gl.h>
 
@@ -45,7 +46,8 @@ void ViewRenderer::sync(ViewerState& s) {
     }
 }
 
-void ViewRenderer::draw(ViewerState& s, int width, int height, bool keep) {
+void ViewRenderer::draw(ViewerState& s, int width, int height, bool keep,
+                        check::StudentProgram* yours) {
     Scene& scene = s.scene;
     const int n = s.split.views();
     const int w = std::max(1, width / n);
@@ -55,6 +57,22 @@ void ViewRenderer::draw(ViewerState& s, int width, int height, bool keep) {
     scene.image.height = std::max(1, height);
     const bool heat = s.split.enabled && s.split.heatMap;
     for (int v = 0; v < std::min(n, 2); ++v) {
+        if (s.split.enabled && s.split.yours[std::size_t(v)]) {
+            Image& img = views_[std::size_t(v)];
+            if (yours) {
+                img = yours->render(scene);
+            } else {
+                img = Image(w, scene.image.height);
+                const glm::u8vec4 bg(glm::round(255.0f * glm::clamp(image.background, 0.0f, 1.0f)),
+                                     255);
+                for (int y = 0; y < img.height; ++y)
+                    for (int x = 0; x < img.width; ++x)
+                        img.set(x, y, bg);
+            }
+            showImage(img, v * w, 0);
+            s.yoursImages[std::size_t(v)] = img; // for the inspector
+            continue;
+        }
         if (s.split.enabled)
             scene.shading = v == 0 ? s.split.left : s.split.right;
         renderer_.draw(scene);
@@ -69,7 +87,7 @@ void ViewRenderer::draw(ViewerState& s, int width, int height, bool keep) {
         ImageComparison c = compareImages(views_[0], views_[1], 0);
         heatMax_ = c.maxDiff;
         heat_ = std::move(c.heatMap);
-        showHeatMap(2 * w, 0);
+        showImage(heat_, 2 * w, 0);
     }
     if (!keep)
         return;
@@ -102,34 +120,35 @@ void ViewRenderer::draw(ViewerState& s, int width, int height, bool keep) {
     }
 }
 
-// The heat map is computed on the CPU from the two views read back; it reaches the window
-// through a texture (rewritten in place while the size holds) and a flipping blit.
-void ViewRenderer::showHeatMap(int x, int y) {
+// The heat map is computed on the CPU from the two views read back, and the student's view is
+// read back from its own framebuffer; each reaches the window through a texture (rewritten in
+// place while the size holds) and a flipping blit.
+void ViewRenderer::showImage(const Image& img, int x, int y) {
     if (texture_ == 0) {
         glGenTextures(1, &texture_);
         glGenFramebuffers(1, &textureFbo_);
     }
     glBindTexture(GL_TEXTURE_2D, texture_);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    if (textureWidth_ != heat_.width || textureHeight_ != heat_.height) {
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, heat_.width, heat_.height, 0, GL_RGBA,
-                     GL_UNSIGNED_BYTE, heat_.pixels.data());
+    if (textureWidth_ != img.width || textureHeight_ != img.height) {
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, img.width, img.height, 0, GL_RGBA,
+                     GL_UNSIGNED_BYTE, img.pixels.data());
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-        textureWidth_ = heat_.width;
-        textureHeight_ = heat_.height;
+        textureWidth_ = img.width;
+        textureHeight_ = img.height;
         glBindFramebuffer(GL_READ_FRAMEBUFFER, textureFbo_);
         glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_,
                                0);
     } else {
-        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, heat_.width, heat_.height, GL_RGBA,
-                        GL_UNSIGNED_BYTE, heat_.pixels.data());
+        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, img.width, img.height, GL_RGBA, GL_UNSIGNED_BYTE,
+                        img.pixels.data());
     }
     glBindTexture(GL_TEXTURE_2D, 0);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, textureFbo_);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
     // The image's row 0 is the top, the window's the bottom: the blit flips it.
-    glBlitFramebuffer(0, 0, heat_.width, heat_.height, x, y + heat_.height, x + heat_.width, y,
+    glBlitFramebuffer(0, 0, img.width, img.height, x, y + img.height, x + img.width, y,
                       GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }

@@ -8,6 +8,10 @@
 
 #include <array>
 
+namespace llum::check {
+class StudentProgram;
+}
+
 namespace llum::viewer {
 
 /// Draws the 3D area of the window with llum's GlRenderer on the window's context: each
@@ -35,8 +39,13 @@ class ViewRenderer {
 
     /// Draws the views into the window's framebuffer at (0, 0), `width` x `height` pixels.
     /// With `keep`, image() is the 3D area as a screenshot shows it: split views carry their
-    /// labels (a black box, white BitmapFont text), as the window shows them.
-    void draw(ViewerState& state, int width, int height, bool keep);
+    /// labels (a black box, white BitmapFont text), as the window shows them. A split side
+    /// marked `yours` is drawn by `yours` (the background alone without one).
+    void draw(ViewerState& state, int width, int height, bool keep,
+              check::StudentProgram* yours = nullptr);
+    /// The last image of view 0 or 1 read back (always kept for a "yours" side and with the
+    /// heat map; otherwise only with `keep`).
+    const Image& view(int v) const { return views_[std::size_t(v)]; }
 
     const Image& image() const { return composite_; }
     /// The largest channel difference between the split halves in the last heat map.
@@ -44,7 +53,8 @@ class ViewRenderer {
     std::string deviceName() const { return renderer_.deviceName(); }
 
   private:
-    void showHeatMap(int x, int y);
+    /// An image (row 0 at the top) into the window at (x, y), through a texture.
+    void showImage(const Image& image, int x, int y);
 
     GlRenderer renderer_;
     GlViewLayer layer_{renderer_}; ///< overlays and the blit; destroyed before renderer_

@@ -5,6 +5,7 @@
 #include "Script.h"
 #include "ViewRenderer.h"
 #include "ViewerState.h"
+#include "YoursSide.h"
 
 #include "llum/Error.h"
 #include "llum/Png.h"
@@ -333,10 +334,18 @@ struct FrameWork {
 
 // Runs the script's next line, if its turn has come, and takes what it asks of the window.
 void runScriptLine(ScriptRun& run, ViewerState& state, Events& ev, FrameWork& frame, int viewWidth,
-                   int viewHeight) {
+                   int viewHeight, YoursSide& yours) {
     if (run.waitFrames > 0) {
         --run.waitFrames;
         return;
+    }
+    try {
+        if (yours.waiting())
+            return;
+    } catch (const Error& e) {
+        throw Error((run.next > 0 ? run.script.where(run.script.lines()[run.next - 1])
+                                  : std::string("--shaders: ")) +
+                    e.what());
     }
     if (run.benchFrames != 0 || run.next >= run.script.lines().size())
         return;
@@ -371,6 +380,24 @@ void runScriptLine(ScriptRun& run, ViewerState& state, Events& ev, FrameWork& fr
             break;
         case WindowAction::Drop:
             ev.drops.push_back(a.path); // as a file dropped on the window
+            break;
+        case WindowAction::Shaders:
+            yours.open(a.path, a.second, state);
+            yours.startWait(YoursSide::Wait::Settle);
+            break;
+        case WindowAction::Reload:
+            if (!yours.active())
+                throw Error("reload: no shaders open (shaders VERT FRAG first)");
+            yours.reload();
+            yours.startWait(YoursSide::Wait::Settle);
+            break;
+        case WindowAction::WaitReload:
+            if (!yours.active())
+                throw Error("wait-reload: no shaders open (shaders VERT FRAG first)");
+            yours.startWait(YoursSide::Wait::Change);
+            break;
+        case WindowAction::Check:
+            yours.startWait(YoursSide::Wait::Check);
             break;
         case WindowAction::None:
             break;
@@ -451,14 +478,15 @@ void syncScene(ViewerState& state, ViewRenderer& views, const FrameWork& frame,
 
 // The views, the screenshot asked for, the panel over them and the window's screenshot.
 void drawWindow(ViewerState& state, ViewRenderer& views, const FrameWork& frame,
-                const ScriptRun& run, int fbw, int fbh, int viewWidth, int viewHeight) {
+                const ScriptRun& run, int fbw, int fbh, int viewWidth, int viewHeight,
+                check::StudentProgram* yours) {
     const glm::vec3 bg = state.scene.image.background;
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, fbw, fbh);
     glClearColor(bg.r, bg.g, bg.b, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     const std::string& shot = frame.requests.screenshot;
-    views.draw(state, viewWidth, viewHeight, !shot.empty());
+    views.draw(state, viewWidth, viewHeight, !shot.empty(), yours);
     if (!shot.empty()) {
         try {
             writePng(views.image(), shot);
@@ -530,6 +558,12 @@ int runViewer(const ViewerOptions& options) {
         openWindow(viewWidth + PANEL_WIDTH, viewHeight, !fixed, title, ev, !run.scripted());
     ViewRenderer views;
     ImGuiContext imgui(window.get());
+    YoursSide yours(options);
+    if (options.shaders) {
+        yours.open(options.shaders->first, options.shaders->second, state);
+        if (run.scripted()) // the script starts on the pair tried
+            yours.startWait(YoursSide::Wait::Settle);
+    }
     Panel panel;
     Mouse mouse;
     FrameRate rate;
@@ -544,7 +578,7 @@ int runViewer(const ViewerOptions& options) {
             viewHeight = std::max(1, fbh);
         }
         FrameWork frame;
-        runScriptLine(run, state, ev, frame, viewWidth, viewHeight);
+        runScriptLine(run, state, ev, frame, viewWidth, viewHeight, yours);
         for (const std::string& path : std::exchange(ev.drops, {}))
             frame.requests.open = path;
 
@@ -554,7 +588,8 @@ int runViewer(const ViewerOptions& options) {
         handleInput(window.get(), ev, run, mouse, state, frame, viewWidth, viewHeight);
         const PanelStats stats{rate.fps, viewWidth, viewHeight, views.heatMapMax(),
                                views.deviceName()};
-        panel.draw(state, frame.requests, stats, viewWidth, std::max(fbh, 1));
+        panel.draw(state, frame.requests, stats, viewWidth, std::max(fbh, 1),
+                   [&] { yours.drawPanel(state); });
         drawInspector(state, viewWidth + PANEL_WIDTH, std::max(fbh, 1));
         if (state.help)
             drawHelp(viewWidth, viewHeight);
@@ -565,7 +600,8 @@ int runViewer(const ViewerOptions& options) {
                         VECTOR_LENGTH * state.sceneScale());
 
         syncScene(state, views, frame, run);
-        drawWindow(state, views, frame, run, fbw, fbh, viewWidth, viewHeight);
+        yours.update(state, run.scripted());
+        drawWindow(state, views, frame, run, fbw, fbh, viewWidth, viewHeight, yours.program());
         glfwSwapBuffers(window.get());
         rate.count();
         countBenchmarkFrame(run, state, viewWidth, viewHeight);

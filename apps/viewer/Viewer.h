@@ -1,7 +1,12 @@
 #pragma once
 
+#include "llum/Check.h"
+
 #include <filesystem>
 #include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace llum::viewer {
 
@@ -10,6 +15,11 @@ struct ViewerOptions {
     std::optional<int> width, height;            ///< the 3D view's exact size (not resizable)
     std::optional<std::filesystem::path> script; ///< commands run one per frame
     int benchmarkFrames = 0;                     ///< > 0: time this many frames, print, quit
+    /// --shaders: the student's pair, drawn in the "yours" view (split with the reference).
+    std::optional<std::pair<std::filesystem::path, std::filesystem::path>> shaders;
+    check::CheckOptions checkOptions;              ///< --names and --set, parsed
+    std::vector<std::string> checkArguments;       ///< the same as given, for the background check
+    std::filesystem::path self = "/proc/self/exe"; ///< the llum binary that runs `llum check`
 };
 
 /// Opens the window and runs until it is closed or the script quits; returns the exit

@@ -6,6 +6,7 @@
 #include <glm/matrix.hpp>
 
 #include <algorithm>
+#include <cstdio>
 #include <limits>
 
 namespace llum::viewer {
@@ -85,6 +86,8 @@ std::string ViewerState::viewLabel(int view) const {
     const std::string n = std::to_string(view) + ": ";
     if (view >= 2)
         return n + "difference |left - right|";
+    if (split.enabled && split.yours[std::size_t(view)])
+        return n + "yours, " + (shaderNames.empty() ? "no shaders open" : shaderNames);
     const Shading shading = split.enabled ? (view == 0 ? split.left : split.right) : scene.shading;
     static const char* NORMALS[] = {"vertex normals", "face normals", "file normals"};
     std::string normals;
@@ -115,6 +118,27 @@ float ViewerState::sceneScale() const {
     return size > 0.0f && size < std::numeric_limits<float>::max() ? 0.015f * size : 0.05f;
 }
 
+namespace {
+
+// The student's colour at the pixel beside the reference's (the CPU pipeline's, explained
+// below it) and the difference per channel.
+std::string yoursAgainstReference(const Image& yours, const PixelExplanation& e, int x, int y,
+                                  Shading reference) {
+    if (x < 0 || y < 0 || x >= yours.width || y >= yours.height)
+        return "yours: not drawn yet at this size\n\n";
+    const glm::u8vec4 s = yours.at(x, y), r = e.rgba8;
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "yours (the student's program): %d %d %d\n"
+                  "reference (%s, explained below): %d %d %d\n"
+                  "difference yours - reference: %+d %+d %+d\n\n",
+                  s.r, s.g, s.b, toString(reference), r.r, r.g, r.b, int(s.r) - int(r.r),
+                  int(s.g) - int(r.g), int(s.b) - int(r.b));
+    return text;
+}
+
+} // namespace
+
 PixelExplanation ViewerState::inspect(int x, int y, int view, int width, int height) {
     inspected = glm::ivec2(x, y);
     inspectedView = view;
@@ -126,6 +150,13 @@ PixelExplanation ViewerState::inspect(int x, int y, int view, int width, int hei
     scene.image.height = std::max(1, height);
     if (split.enabled)
         scene.shading = view == 0 ? split.left : split.right;
+    const bool yours = split.enabled && view >= 0 && view < 2 && split.yours[std::size_t(view)];
+    if (yours) {
+        const int other = 1 - view;
+        scene.shading = split.yours[std::size_t(other)] ? Shading::Phong
+                        : other == 0                    ? split.left
+                                                        : split.right;
+    }
     PixelExplanation e;
     point.reset();
     try {
@@ -133,7 +164,10 @@ PixelExplanation ViewerState::inspect(int x, int y, int view, int width, int hei
             throw UsageError("the heat map view shows a difference, not a pipeline: click the "
                              "left or right view");
         e = explainPixel(scene, x, y);
-        inspection = explanationText(e, scene);
+        inspection =
+            (yours ? yoursAgainstReference(yoursImages[std::size_t(view)], e, x, y, scene.shading)
+                   : std::string()) +
+            explanationText(e, scene);
         point = InspectedPoint::from(e, scene, view);
     } catch (const Error& err) {
         inspection = err.what();

@@ -4,10 +4,12 @@
 
 #include "llum/Explain.h"
 #include "llum/GlViewLayer.h"
+#include "llum/Image.h"
 #include "llum/Scene.h"
 
 #include <glm/vec2.hpp>
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -22,6 +24,9 @@ struct SplitView {
     Shading left = Shading::Gouraud;
     Shading right = Shading::Phong;
     bool heatMap = false;
+    /// Per side: the student's program ("yours") instead of llum's; that side's shading is
+    /// then the reference's the other side is compared with.
+    std::array<bool, 2> yours{};
     /// How many views share the 3D area: 1, 2, or 3 with the heat map.
     int views() const { return enabled ? (heatMap ? 3 : 2) : 1; }
 };
@@ -42,6 +47,8 @@ struct ViewerState {
     std::string inspection;              ///< `llum explain`'s text for that pixel
     std::optional<InspectedPoint> point; ///< its point, whose vectors the view draws
     std::string status;                  ///< the last message shown in the panel
+    std::string shaderNames;             ///< "a.vert + b.frag": the student's pair, if any
+    std::array<Image, 2> yoursImages;    ///< what a "yours" side drew last, per side
 
     enum Dirty : std::uint8_t { REBUILD = 1, MATERIAL = 2 };
     std::vector<std::uint8_t> dirty; ///< per object: what must be redone before drawing
@@ -69,7 +76,9 @@ struct ViewerState {
 
     /// The pixel inspector: explains pixel (x, y) (row 0 at the top) of view `view` (0 or 1;
     /// 2 is the heat map) of a 3D area `width` x `height`, as `llum explain` does with the
-    /// CPU pipeline, and keeps the text in `inspection`. Returns the explanation.
+    /// CPU pipeline, and keeps the text in `inspection`. Returns the explanation. On a "yours"
+    /// side the reference is the other side's shading (phong if both are yours), and the text
+    /// starts with the student's colour there, the reference's and their difference.
     PixelExplanation inspect(int x, int y, int view, int width, int height);
 
     /// What view `view` of the split shows, as its label says it: "0: gouraud, vertex normals,

@@ -8,6 +8,7 @@ llum_add_layer(llum_check
   Children.cpp
   Diagnosis.cpp
   Fit.cpp
+  StudentProgram.cpp
   Check.cpp
   Report.cpp
   Batch.cpp

@@ -6,6 +6,7 @@
 #include "llum/GlRenderer.h"
 #include "llum/ImageCompare.h"
 #include "llum/Png.h"
+#include "llum/StudentProgram.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -19,48 +20,6 @@ namespace llum::check {
 namespace fs = std::filesystem;
 
 namespace {
-
-// A shader is text: a file that is empty, bigger than any shader, binary or not UTF-8 is
-// refused with one line naming it (a teacher's batch gets an error row for it).
-constexpr std::uintmax_t MAX_SHADER_BYTES = 1 << 20;
-
-std::string readFile(const fs::path& p) {
-    std::error_code ec;
-    if (fs::is_directory(p, ec))
-        throw IoError("cannot read " + p.string() + ": a folder, not a shader");
-    const std::uintmax_t bytes = fs::file_size(p, ec);
-    if (!ec && bytes > MAX_SHADER_BYTES)
-        throw IoError(p.string() + ": " + std::to_string(bytes) +
-                      " bytes: too big for a shader (at most " + std::to_string(MAX_SHADER_BYTES) +
-                      ")");
-    std::ifstream in(p, std::ios::binary);
-    if (!in)
-        throw IoError("cannot read " + p.string());
-    std::ostringstream s;
-    s << in.rdbuf();
-    const std::string text = s.str();
-    if (text.find_first_not_of(" \t\r\n") == std::string::npos)
-        throw IoError(p.string() + ": empty: no shader in it");
-    if (const auto nul = text.find('\0'); nul != std::string::npos)
-        throw IoError(p.string() + ": byte " + std::to_string(nul) +
-                      " is 0: a binary file, not a shader");
-    for (std::size_t i = 0; i < text.size();) {
-        const auto c = static_cast<unsigned char>(text[i]);
-        const int n = c < 0x80         ? 1
-                      : (c >> 5) == 6  ? 2
-                      : (c >> 4) == 14 ? 3
-                      : (c >> 3) == 30 ? 4
-                                       : 0;
-        bool ok = n > 0 && i + std::size_t(n) <= text.size();
-        for (int k = 1; ok && k < n; ++k)
-            ok = (static_cast<unsigned char>(text[i + std::size_t(k)]) >> 6) == 2;
-        if (!ok)
-            throw IoError(p.string() + ": byte " + std::to_string(i) +
-                          " is not UTF-8: save the shader as UTF-8 text");
-        i += std::size_t(n);
-    }
-    return text;
-}
 
 // The driver's log without the numbered source Program appends.
 std::string shortError(const std::string& e) {
@@ -159,8 +118,8 @@ CheckReport checkShaders(const fs::path& vertexFile, const fs::path& fragmentFil
     report.vertexFile = vertexFile.string();
     report.fragmentFile = fragmentFile.string();
     report.lightSpace = options.lightSpace;
-    const ProgramSource student{{{vertexFile.filename().string(), readFile(vertexFile)}},
-                                {{fragmentFile.filename().string(), readFile(fragmentFile)}}};
+    const ProgramSource student{{{vertexFile.filename().string(), readShaderFile(vertexFile)}},
+                                {{fragmentFile.filename().string(), readShaderFile(fragmentFile)}}};
 
     const Introspection in = introspect(student, options.timeoutSeconds);
     if (!in.error.empty()) {
@@ -174,15 +133,12 @@ CheckReport checkShaders(const fs::path& vertexFile, const fs::path& fragmentFil
     assignValues(report.interface, in.uniforms, options.set);
     const Interface& roles = report.interface;
     CheckOptions effective = options;
-    if (const RoleBinding* p = roles.find("posFocus"); p && !p->spaceHint.empty()) {
-        const LightSpace hinted = p->spaceHint == "SCO" ? LightSpace::Eye : LightSpace::World;
-        if (!options.lightSpaceGiven && hinted != options.lightSpace) {
-            effective.lightSpace = hinted;
-            report.notes.push_back("the light position's name " + p->variable.name + " says " +
-                                   p->spaceHint + ": checked as --light-space " +
-                                   (hinted == LightSpace::Eye ? "eye" : "world"));
-        }
-    }
+    effective.lightSpace = lightSpaceFor(roles, options);
+    if (effective.lightSpace != options.lightSpace)
+        report.notes.push_back("the light position's name " +
+                               roles.find("posFocus")->variable.name + " says " +
+                               roles.find("posFocus")->spaceHint + ": checked as --light-space " +
+                               (effective.lightSpace == LightSpace::Eye ? "eye" : "world"));
     report.lightSpace = effective.lightSpace;
     return runProbes(student, effective, std::move(report));
 }

@@ -1,0 +1,75 @@
+#include "BackgroundCheck.h"
+
+#include <nlohmann/json.hpp>
+
+#include <unistd.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace llum::viewer {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string readText(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+} // namespace
+
+BackgroundCheck::BackgroundCheck(fs::path llum, std::vector<std::string> arguments)
+    : llum_(std::move(llum)), arguments_(std::move(arguments)) {
+    const std::string base = "llum-view-check-" + std::to_string(getpid());
+    out_ = fs::temp_directory_path() / (base + ".json");
+    err_ = fs::temp_directory_path() / (base + ".err");
+}
+
+BackgroundCheck::~BackgroundCheck() {
+    process_.reset();
+    std::error_code ec;
+    fs::remove(out_, ec);
+    fs::remove(err_, ec);
+}
+
+void BackgroundCheck::start(const fs::path& vertex, const fs::path& fragment, int generation) {
+    process_.reset(); // a check of an older version is of no use
+    std::vector<std::string> argv = {llum_.string(), "check", "--json", vertex.string(),
+                                     fragment.string()};
+    argv.insert(argv.end(), arguments_.begin(), arguments_.end());
+    process_ = std::make_unique<check::Spawned>(argv, out_, err_);
+    generation_ = generation;
+}
+
+bool BackgroundCheck::poll() {
+    if (!process_ || !process_->poll())
+        return false;
+    seconds_ = process_->seconds();
+    process_.reset();
+    doneGeneration_ = generation_;
+    json_.clear();
+    verdict_.clear();
+    error_.clear();
+    findings_.clear();
+    try {
+        const nlohmann::json j = nlohmann::json::parse(readText(out_));
+        json_ = j.dump();
+        verdict_ = j.value("verdict", "");
+        for (const nlohmann::json& d : j.at("diagnoses"))
+            findings_.push_back(
+                {d.value("id", ""), d.value("text", ""), d.value("confidence", 0.0)});
+    } catch (const std::exception&) {
+        std::string e = readText(err_);
+        while (!e.empty() && e.back() == '\n')
+            e.pop_back();
+        error_ = e.empty() ? "llum check printed no report" : e;
+        verdict_ = "error";
+    }
+    return true;
+}
+
+} // namespace llum::viewer

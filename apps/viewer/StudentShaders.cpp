@@ -1,0 +1,121 @@
+#include "StudentShaders.h"
+
+#include "llum/Error.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace llum::viewer {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The trial draws llum check's first probe at this size: every fragment runs the program's
+// paths, in a few milliseconds for a good one.
+constexpr int TRIAL_SIZE = 64;
+
+std::string seconds(double s) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f s", s);
+    return text;
+}
+
+} // namespace
+
+StudentShaders::StudentShaders(check::CheckOptions options, fs::path llum,
+                               std::vector<std::string> arguments)
+    : options_(std::move(options)), llum_(std::move(llum)), arguments_(std::move(arguments)) {}
+
+StudentShaders::~StudentShaders() = default;
+
+StudentShaders::Stamp StudentShaders::stamp(const fs::path& p) {
+    std::error_code ec;
+    Stamp s;
+    s.time = fs::last_write_time(p, ec);
+    s.exists = !ec;
+    if (s.exists)
+        s.size = fs::file_size(p, ec);
+    return s;
+}
+
+void StudentShaders::open(const fs::path& vertex, const fs::path& fragment) {
+    vertex_ = vertex;
+    fragment_ = fragment;
+    vertexStamp_ = stamp(vertex);
+    fragmentStamp_ = stamp(fragment);
+    trial_.reset();
+    reload();
+}
+
+void StudentShaders::reload() {
+    pending_ = active();
+    fromChange_ = false;
+}
+
+void StudentShaders::fail(const std::string& error, const std::string& line) {
+    error_ = error;
+    status_ = "yours: " + line + (program_ ? " (the last good program keeps drawing)" : "");
+}
+
+void StudentShaders::update() {
+    if (!active())
+        return;
+    const Stamp v = stamp(vertex_), f = stamp(fragment_);
+    if (v != vertexStamp_ || f != fragmentStamp_) {
+        vertexStamp_ = v;
+        fragmentStamp_ = f;
+        ++changes_;
+        fromChange_ = true;
+        changedAt_ = std::max(v.time, f.time);
+        pending_ = true;
+    }
+    if (pending_) {
+        pending_ = false;
+        trial_.reset(); // a newer version: the one being tried is stale
+        candidate_.reset();
+        try {
+            const check::ShaderPair pair = check::readShaderPair(vertex_, fragment_);
+            try {
+                candidate_ = std::make_unique<check::StudentProgram>(pair, options_);
+            } catch (const GlError& e) {
+                fail(check::compileErrorSummary(e.what(), pair),
+                     "does not compile or link: see the error below");
+                return;
+            }
+            trial_ = std::make_unique<check::TrialRender>(llum_, pair, arguments_, TRIAL_SIZE);
+        } catch (const Error& e) {
+            candidate_.reset();
+            fail(e.what(), e.what());
+            return;
+        }
+        error_.clear();
+        status_ = "yours: trying " + vertex_.string() + " + " + fragment_.string();
+    }
+    if (!trial_)
+        return;
+    switch (trial_->poll(TRIAL_SECONDS)) {
+    case check::TrialRender::State::Running:
+        return;
+    case check::TrialRender::State::TimedOut:
+    case check::TrialRender::State::Failed:
+        fail("yours: " + trial_->error(), trial_->error());
+        candidate_.reset();
+        break;
+    case check::TrialRender::State::Rendered:
+        program_ = std::move(candidate_);
+        ++generation_;
+        drawnNames_ = vertex_.filename().string() + " + " + fragment_.filename().string();
+        error_.clear();
+        status_ = "yours: " + vertex_.string() + " + " + fragment_.string() + " compiled";
+        if (fromChange_) {
+            latency_ = std::chrono::duration<double>(fs::file_time_type::clock::now() - changedAt_)
+                           .count();
+            status_ += ", " + seconds(*latency_) + " after the change on disk";
+        }
+        break;
+    }
+    trial_.reset();
+}
+
+} // namespace llum::viewer

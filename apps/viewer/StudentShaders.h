@@ -1,0 +1,87 @@
+#pragma once
+
+#include "llum/Check.h"
+#include "llum/StudentProgram.h"
+
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace llum::viewer {
+
+/// The time limit of a version's trial render (docs/viewer.md): one that draws nothing within
+/// it is "timed out" and never draws in the window. It includes starting llum and a context.
+inline constexpr double TRIAL_SECONDS = 2.0;
+
+/// The student's pair behind the "yours" view: the files watched; each new version compiled
+/// on the window's context (errors at once), drawn once in a process of its own (llum check's
+/// TrialRender) and only then drawn in the window. The last good program keeps drawing
+/// through any error.
+class StudentShaders {
+  public:
+    /// `llum` runs the trials (`llum check --trial`), with `arguments` (--names, --set).
+    StudentShaders(check::CheckOptions options, std::filesystem::path llum,
+                   std::vector<std::string> arguments);
+    ~StudentShaders();
+
+    /// Watches this pair from now on; the next update tries it.
+    void open(const std::filesystem::path& vertex, const std::filesystem::path& fragment);
+    /// Tries the pair again at the next update, changed or not.
+    void reload();
+
+    /// Once a frame, between frames: notices a change on disk (the files' times and sizes),
+    /// compiles the new version on the current context and starts its trial; once the trial
+    /// has drawn, the new version is the program.
+    void update();
+
+    bool active() const { return !vertex_.empty(); }
+    /// Nothing waiting: no change unread, no trial running.
+    bool settled() const { return !pending_ && !trial_; }
+    check::StudentProgram* program() const { return program_.get(); }
+    /// What went wrong with the newest version (a compile error with its source lines, a bad
+    /// file, a time-out); empty once a version draws.
+    const std::string& error() const { return error_; }
+    /// One line for the panel and a script's stdout: what the last try gave.
+    const std::string& status() const { return status_; }
+    /// Versions that compiled and drew so far; one more on every good reload.
+    int generation() const { return generation_; }
+    /// Changes on disk seen so far (a script's `wait-reload` waits for one more).
+    int changesSeen() const { return changes_; }
+    /// From the file's change on disk to the new program drawing, for the last good reload
+    /// that came from a change.
+    std::optional<double> lastLatency() const { return latency_; }
+    /// "a.vert + b.frag": the files of the program drawing now (empty before the first).
+    const std::string& drawnNames() const { return drawnNames_; }
+    const std::filesystem::path& vertexFile() const { return vertex_; }
+    const std::filesystem::path& fragmentFile() const { return fragment_; }
+    const check::CheckOptions& options() const { return options_; }
+
+  private:
+    struct Stamp {
+        bool exists = false;
+        std::filesystem::file_time_type time{};
+        std::uintmax_t size = 0;
+        bool operator==(const Stamp&) const = default;
+    };
+    static Stamp stamp(const std::filesystem::path& p);
+    void fail(const std::string& error, const std::string& line);
+
+    check::CheckOptions options_;
+    std::filesystem::path llum_;
+    std::vector<std::string> arguments_;
+    std::filesystem::path vertex_, fragment_;
+    Stamp vertexStamp_, fragmentStamp_;
+    bool pending_ = false, fromChange_ = false;
+    std::filesystem::file_time_type changedAt_{};
+    std::unique_ptr<check::StudentProgram> candidate_; ///< compiled, its trial running
+    std::unique_ptr<check::TrialRender> trial_;
+    std::unique_ptr<check::StudentProgram> program_;
+    std::string error_, status_, drawnNames_;
+    int generation_ = 0, changes_ = 0;
+    std::optional<double> latency_;
+};
+
+} // namespace llum::viewer

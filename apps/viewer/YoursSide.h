@@ -1,0 +1,60 @@
+#pragma once
+
+#include "BackgroundCheck.h"
+#include "StudentShaders.h"
+#include "ViewerState.h"
+
+#include <chrono>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace llum::viewer {
+
+struct ViewerOptions;
+
+/// The window's "yours" side: the student's pair (StudentShaders), llum check rerun in the
+/// background after every good reload (BackgroundCheck), what the panel shows of both and
+/// what a script waits for.
+class YoursSide {
+  public:
+    explicit YoursSide(const ViewerOptions& options);
+
+    /// Opens a pair; with no side showing "yours" yet, the split becomes "yours | phong" with
+    /// the heat map.
+    void open(const std::filesystem::path& vertex, const std::filesystem::path& fragment,
+              ViewerState& state);
+    void reload() { shaders_.reload(); }
+
+    /// Once a frame before drawing: watches, tries, compiles, starts and polls the check. In a
+    /// scripted run every new status line (and error) is printed on stdout.
+    void update(ViewerState& state, bool scripted);
+
+    check::StudentProgram* program() const { return shaders_.program(); }
+    bool active() const { return shaders_.active(); }
+
+    /// What a script line waits for: the pair settled (tried and compiled, or refused), one
+    /// more change on disk settled, or the check of the program drawing now.
+    enum class Wait { None, Settle, Change, Check };
+    void startWait(Wait w);
+    /// True while the script must wait; prints check's JSON on stdout when it is done.
+    /// Throws Error when a wait runs past its time.
+    bool waiting();
+
+    /// The panel's "Your shaders" section.
+    void drawPanel(ViewerState& state);
+
+  private:
+    void startCheck();
+
+    StudentShaders shaders_;
+    BackgroundCheck check_;
+    std::string printed_;
+    std::string vertexPath_, fragmentPath_; // the panel's fields
+    Wait wait_ = Wait::None;
+    int waitFrom_ = 0;
+    std::chrono::steady_clock::time_point waitStart_;
+    int checkedGeneration_ = -1;
+};
+
+} // namespace llum::viewer

@@ -1,0 +1,115 @@
+#pragma once
+
+// The student's own program outside llum check's probes: drawn on the caller's context
+// through llum check's interface mapping (the viewer's "yours" view), and tried first in a
+// process of its own so that a program that hangs or crashes the driver costs only that.
+#include "llum/Check.h"
+#include "llum/Image.h"
+#include "llum/Scene.h"
+
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace llum::check {
+
+/// A shader file read as llum check reads it. Throws IoError with one line naming the file
+/// when it is missing, a folder, empty, binary, not UTF-8 or too big for a shader.
+std::string readShaderFile(const std::filesystem::path& path);
+
+/// A pair's two stages, each with the name its errors give it (the path as given).
+struct ShaderPair {
+    std::string vertexName, vertexText, fragmentName, fragmentText;
+};
+
+/// Reads both files (readShaderFile) and refuses, with one IoError line, a pair given the
+/// wrong way round: a fragment file that writes gl_Position, a vertex file that does not.
+ShaderPair readShaderPair(const std::filesystem::path& vertexFile,
+                          const std::filesystem::path& fragmentFile);
+
+/// The light space llum check uses for an interface: --light-space when given, else the
+/// light position's name's hint (posFocusSCO: eye), else options.lightSpace.
+LightSpace lightSpaceFor(const Interface& roles, const CheckOptions& options);
+
+/// The driver's error for a panel: its log's lines (FILE:LINE: ...) without the numbered
+/// source, each followed by the source line it points at ("    13 | uniform vec3 If").
+std::string compileErrorSummary(const std::string& error, const ShaderPair& pair);
+
+/// The student's program on the current context, bound as llum check binds it (Interface,
+/// the neutral values, --names, --set): any scene drawn as a probe is drawn.
+class StudentProgram {
+  public:
+    /// Compiles and links; throws GlError (the log as FILE:LINE, then the numbered source).
+    StudentProgram(const ShaderPair& pair, const CheckOptions& options);
+    ~StudentProgram();
+    StudentProgram(const StudentProgram&) = delete;
+    StudentProgram& operator=(const StudentProgram&) = delete;
+
+    const Interface& interface() const;
+    LightSpace lightSpace() const;
+    /// The scene at scene.image's size, row 0 at the top.
+    Image render(const Scene& scene);
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+/// `llum check --trial SIZE`: draws llum check's first probe at SIZE x SIZE with the pair, on
+/// a context made in this process (a process of its own: a loop here hangs only it). Returns
+/// the error, empty when it drew.
+std::string trialRenderHere(const ShaderPair& pair, const CheckOptions& options, int size);
+
+/// A program started without waiting for it (posix_spawn, its own process group), its stdout
+/// and stderr into files; polled, killed with the whole group.
+class Spawned {
+  public:
+    /// argv[0] is the program; throws Error when it cannot start.
+    Spawned(const std::vector<std::string>& argv, const std::filesystem::path& out,
+            const std::filesystem::path& err);
+    ~Spawned(); ///< kills it (and its children) while it runs
+    Spawned(const Spawned&) = delete;
+    Spawned& operator=(const Spawned&) = delete;
+
+    /// Never blocks: its exit status once it has ended (128 + N for signal N).
+    std::optional<int> poll();
+    void kill();
+    double seconds() const; ///< since it started
+
+  private:
+    int pid_ = -1;
+    std::optional<int> status_;
+    std::chrono::steady_clock::time_point start_;
+};
+
+/// A new version of a pair drawn once by `llum check --trial` in a process of its own before
+/// the caller draws it on its own context: one that loops or crashes the driver there never
+/// reaches the caller. The texts are copied, so a file saved again meanwhile does not mix in.
+class TrialRender {
+  public:
+    enum class State { Running, Rendered, Failed, TimedOut };
+
+    /// `llum` is the binary; `arguments` go after the pair (--names, --set).
+    TrialRender(const std::filesystem::path& llum, const ShaderPair& pair,
+                const std::vector<std::string>& arguments, int size);
+    ~TrialRender();
+    TrialRender(const TrialRender&) = delete;
+    TrialRender& operator=(const TrialRender&) = delete;
+
+    /// Never blocks; a trial running longer than `timeoutSeconds` is killed (TimedOut).
+    State poll(double timeoutSeconds);
+    /// Failed or TimedOut: why, in one line.
+    const std::string& error() const { return error_; }
+    double seconds() const { return process_->seconds(); }
+
+  private:
+    std::filesystem::path dir_;
+    std::unique_ptr<Spawned> process_;
+    State state_ = State::Running;
+    std::string error_;
+};
+
+} // namespace llum::check

@@ -1,0 +1,297 @@
+// The student's program outside llum check's probes: on the caller's context for the
+// viewer's "yours" view, and tried once in a forked child first (a loop or a driver crash
+// there costs only the child).
+#include "llum/StudentProgram.h"
+
+#include "CheckInternal.h"
+#include "Context.h"
+
+#include "llum/Error.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <optional>
+#include <regex>
+#include <sstream>
+
+extern char** environ;
+
+namespace llum::check {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A shader is text: a file that is empty, bigger than any shader, binary or not UTF-8 is
+// refused with one line naming it (a teacher's batch gets an error row for it).
+constexpr std::uintmax_t MAX_SHADER_BYTES = 1 << 20;
+
+} // namespace
+
+std::string readShaderFile(const fs::path& p) {
+    std::error_code ec;
+    if (fs::is_directory(p, ec))
+        throw IoError("cannot read " + p.string() + ": a folder, not a shader");
+    const std::uintmax_t bytes = fs::file_size(p, ec);
+    if (!ec && bytes > MAX_SHADER_BYTES)
+        throw IoError(p.string() + ": " + std::to_string(bytes) +
+                      " bytes: too big for a shader (at most " + std::to_string(MAX_SHADER_BYTES) +
+                      ")");
+    std::ifstream in(p, std::ios::binary);
+    if (!in)
+        throw IoError("cannot read " + p.string());
+    std::ostringstream s;
+    s << in.rdbuf();
+    const std::string text = s.str();
+    if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+        throw IoError(p.string() + ": empty: no shader in it");
+    if (const auto nul = text.find('\0'); nul != std::string::npos)
+        throw IoError(p.string() + ": byte " + std::to_string(nul) +
+                      " is 0: a binary file, not a shader");
+    for (std::size_t i = 0; i < text.size();) {
+        const auto c = static_cast<unsigned char>(text[i]);
+        const int n = c < 0x80         ? 1
+                      : (c >> 5) == 6  ? 2
+                      : (c >> 4) == 14 ? 3
+                      : (c >> 3) == 30 ? 4
+                                       : 0;
+        bool ok = n > 0 && i + std::size_t(n) <= text.size();
+        for (int k = 1; ok && k < n; ++k)
+            ok = (static_cast<unsigned char>(text[i + std::size_t(k)]) >> 6) == 2;
+        if (!ok)
+            throw IoError(p.string() + ": byte " + std::to_string(i) +
+                          " is not UTF-8: save the shader as UTF-8 text");
+        i += std::size_t(n);
+    }
+    return text;
+}
+
+namespace {
+
+bool writesPosition(const std::string& text) {
+    static const std::regex assignment(R"(\bgl_Position\s*(\.[xyzw]+\s*)?=[^=])");
+    return std::regex_search(text, assignment);
+}
+
+// The source line `line` (from 1) of `text`, or empty.
+std::string sourceLine(const std::string& text, int line) {
+    std::istringstream in(text);
+    std::string l;
+    for (int n = 1; std::getline(in, l); ++n)
+        if (n == line)
+            return l;
+    return "";
+}
+
+std::string readText(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+} // namespace
+
+ShaderPair readShaderPair(const fs::path& vertexFile, const fs::path& fragmentFile) {
+    ShaderPair p{vertexFile.string(), readShaderFile(vertexFile), fragmentFile.string(),
+                 readShaderFile(fragmentFile)};
+    if (writesPosition(p.fragmentText))
+        throw IoError(p.fragmentName +
+                      ": writes gl_Position: a vertex shader given as the fragment shader");
+    if (!writesPosition(p.vertexText))
+        throw IoError(p.vertexName +
+                      ": never writes gl_Position: not a vertex shader (the pair the wrong way "
+                      "round?)");
+    return p;
+}
+
+LightSpace lightSpaceFor(const Interface& roles, const CheckOptions& options) {
+    const RoleBinding* p = roles.find("posFocus");
+    if (options.lightSpaceGiven || !p || p->spaceHint.empty())
+        return options.lightSpace;
+    return p->spaceHint == "SCO" ? LightSpace::Eye : LightSpace::World;
+}
+
+std::string compileErrorSummary(const std::string& error, const ShaderPair& pair) {
+    const std::size_t cut = error.find("\n--- ");
+    std::istringstream in(cut == std::string::npos ? error : error.substr(0, cut));
+    static const std::regex where(R"(^([^:]+):(\d+)(:\d+)?:)");
+    std::string out, line;
+    while (std::getline(in, line)) {
+        out += line + "\n";
+        std::smatch m;
+        if (!std::regex_search(line, m, where))
+            continue;
+        const std::string file = m[1].str();
+        const bool vertex = file.size() >= pair.vertexName.size() &&
+                            file.compare(file.size() - pair.vertexName.size(),
+                                         pair.vertexName.size(), pair.vertexName) == 0;
+        const bool fragment = file.size() >= pair.fragmentName.size() &&
+                              file.compare(file.size() - pair.fragmentName.size(),
+                                           pair.fragmentName.size(), pair.fragmentName) == 0;
+        if (!vertex && !fragment)
+            continue;
+        const int n = std::stoi(m[2].str());
+        const std::string text = sourceLine(fragment ? pair.fragmentText : pair.vertexText, n);
+        char number[16];
+        std::snprintf(number, sizeof number, "%6d | ", n);
+        out += number + text + "\n";
+    }
+    while (!out.empty() && out.back() == '\n')
+        out.pop_back();
+    return out;
+}
+
+struct StudentProgram::Impl {
+    StudentRenderer renderer;
+    Interface roles;
+    LightSpace space = LightSpace::World;
+};
+
+StudentProgram::StudentProgram(const ShaderPair& pair, const CheckOptions& options)
+    : impl_(new Impl{StudentRenderer(ProgramSource{{{pair.vertexName, pair.vertexText}},
+                                                   {{pair.fragmentName, pair.fragmentText}}}),
+                     {},
+                     options.lightSpace}) {
+    impl_->roles =
+        mapInterface(impl_->renderer.attributes(), impl_->renderer.uniforms(), options.names);
+    assignValues(impl_->roles, impl_->renderer.uniforms(), options.set);
+    impl_->space = lightSpaceFor(impl_->roles, options);
+}
+
+StudentProgram::~StudentProgram() = default;
+
+const Interface& StudentProgram::interface() const {
+    return impl_->roles;
+}
+
+LightSpace StudentProgram::lightSpace() const {
+    return impl_->space;
+}
+
+Image StudentProgram::render(const Scene& scene) {
+    return impl_->renderer.render(scene, impl_->roles, impl_->space);
+}
+
+std::string trialRenderHere(const ShaderPair& pair, const CheckOptions& options, int size) {
+    try {
+        gl::HeadlessContext context;
+        StudentProgram program(pair, options);
+        program.render(makeProbes(size).front().scene);
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+    return "";
+}
+
+Spawned::Spawned(const std::vector<std::string>& argv, const fs::path& out, const fs::path& err)
+    : start_(std::chrono::steady_clock::now()) {
+    std::vector<std::string> words = argv;
+    std::vector<char*> args;
+    for (std::string& w : words)
+        args.push_back(w.data());
+    args.push_back(nullptr);
+    posix_spawn_file_actions_t files;
+    posix_spawn_file_actions_init(&files);
+    posix_spawn_file_actions_addopen(&files, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    posix_spawn_file_actions_addopen(&files, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    posix_spawnattr_t attributes;
+    posix_spawnattr_init(&attributes);
+    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP); // a group of its own
+    posix_spawnattr_setpgroup(&attributes, 0);
+    pid_t pid = -1;
+    const int rc = posix_spawn(&pid, args[0], &files, &attributes, args.data(), environ);
+    posix_spawn_file_actions_destroy(&files);
+    posix_spawnattr_destroy(&attributes);
+    if (rc != 0)
+        throw Error("cannot run " + argv[0] + ": " + std::strerror(rc));
+    pid_ = pid;
+}
+
+Spawned::~Spawned() {
+    kill();
+}
+
+void Spawned::kill() {
+    if (pid_ <= 0 || status_)
+        return;
+    ::kill(-pid_, SIGKILL); // its children too (llum check's are in its group)
+    ::kill(pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+    status_ = 128 + SIGKILL;
+}
+
+std::optional<int> Spawned::poll() {
+    if (status_ || pid_ <= 0)
+        return status_;
+    int status = 0;
+    if (waitpid(pid_, &status, WNOHANG) == pid_)
+        status_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    return status_;
+}
+
+double Spawned::seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+TrialRender::TrialRender(const fs::path& llum, const ShaderPair& pair,
+                         const std::vector<std::string>& arguments, int size) {
+    static std::atomic<int> counter{0};
+    dir_ = fs::temp_directory_path() /
+           ("llum-trial-" + std::to_string(getpid()) + "-" + std::to_string(counter++));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    const fs::path vert = dir_ / ("v-" + fs::path(pair.vertexName).filename().string());
+    const fs::path frag = dir_ / ("f-" + fs::path(pair.fragmentName).filename().string());
+    std::ofstream(vert, std::ios::binary) << pair.vertexText;
+    std::ofstream(frag, std::ios::binary) << pair.fragmentText;
+    std::vector<std::string> argv = {llum.string(), "check",   vert.string(),
+                                     frag.string(), "--trial", std::to_string(size)};
+    argv.insert(argv.end(), arguments.begin(), arguments.end());
+    process_ = std::make_unique<Spawned>(argv, dir_ / "out.txt", dir_ / "err.txt");
+}
+
+TrialRender::~TrialRender() {
+    process_.reset();
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+}
+
+TrialRender::State TrialRender::poll(double timeoutSeconds) {
+    if (state_ != State::Running)
+        return state_;
+    if (const std::optional<int> status = process_->poll()) {
+        state_ = *status == 0 ? State::Rendered : State::Failed;
+        if (*status != 0) {
+            std::string why = readText(dir_ / "err.txt");
+            while (!why.empty() && why.back() == '\n')
+                why.pop_back();
+            if (const auto cut = why.find('\n'); cut != std::string::npos)
+                why.resize(cut);
+            error_ =
+                *status > 128 ? "the driver crashed (signal " + std::to_string(*status - 128) + ")"
+                : why.empty() ? "the trial render exited with status " + std::to_string(*status)
+                              : why;
+        }
+        return state_;
+    }
+    if (process_->seconds() > timeoutSeconds) {
+        process_->kill();
+        state_ = State::TimedOut;
+        char text[96];
+        std::snprintf(text, sizeof text, "timed out: no image after %g s (an endless loop?)",
+                      timeoutSeconds);
+        error_ = text;
+    }
+    return state_;
+}
+
+} // namespace llum::check

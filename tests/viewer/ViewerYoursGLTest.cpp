@@ -1,0 +1,317 @@
+// `llum view --shaders`: the student's own pair in the "yours" view beside llum's reference,
+// in a real window (run under xvfb-run by ctest). Every expectation is measured: the views'
+// pixels against each other and against what `llum check` says of the same pair.
+#include "cli/CliRun.h"
+
+#include "llum/Image.h"
+#include "llum/Png.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <future>
+#include <regex>
+#include <thread>
+
+using namespace llum::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+// llum check's own tolerance (docs/check.md: --max-diff 3, --max-fraction 0.01): a correct pair
+// is one within it of the reference.
+constexpr int CHECK_MAX_DIFF = 3;
+constexpr double CHECK_MAX_FRACTION = 0.01;
+// The view is 3 x 160 wide (yours | reference | heat map) and 160 high; the labels lie in the
+// top rows, which the comparisons leave out.
+constexpr int VIEW = 160, LABEL_ROWS = 48;
+
+// A sphere under one white light in world space, the course's pair's interface (one light).
+constexpr const char* SCENE = R"({
+  "camera": { "eye": [0, 0.5, 3], "target": [0, 0, 0] },
+  "ambient": [0.2, 0.2, 0.2],
+  "lights": [ { "position": [1.5, 1.0, 1.0], "color": [1, 1, 1] } ],
+  "objects": [ { "primitive": "sphere", "material": {
+      "ambient": [0.2, 0.1, 0.1], "diffuse": [0.7, 0.3, 0.2], "specular": [0.8, 0.8, 0.8], "shininess": 30 } } ]
+})";
+
+std::string pair(const std::string& name, const char* stage) {
+    return std::string(LLUM_TEST_DATA_DIR) + "/check/" + name + "/student." + stage;
+}
+
+// Views v and w of a screenshot: the fraction of pixels (below the labels) whose largest
+// channel difference exceeds `maxDiff`, and the largest difference.
+struct Difference {
+    double fractionOver = 0.0;
+    int maxDiff = 0;
+};
+Difference compareViews(const llum::Image& shot, int v, int w, int maxDiff) {
+    Difference d;
+    std::size_t over = 0, n = 0;
+    for (int y = LABEL_ROWS; y < shot.height; ++y)
+        for (int x = 0; x < VIEW; ++x) {
+            const glm::u8vec4 p = shot.at(v * VIEW + x, y), q = shot.at(w * VIEW + x, y);
+            int m = 0;
+            for (int c = 0; c < 3; ++c)
+                m = std::max(m, std::abs(int(p[c]) - int(q[c])));
+            d.maxDiff = std::max(d.maxDiff, m);
+            over += m > maxDiff;
+            ++n;
+        }
+    d.fractionOver = double(over) / double(n);
+    return d;
+}
+
+struct Viewed {
+    RunResult run;
+    fs::path dir;
+};
+
+// Runs the viewer on SCENE in a 480x160 view with `script` (quit appended).
+RunResult view(const fs::path& dir, const std::string& script,
+               const std::vector<std::string>& extra = {}) {
+    writeText(dir / "scene.json", SCENE);
+    writeText(dir / "script.txt", script + "quit\n");
+    std::vector<std::string> args = {"view",     (dir / "scene.json").string(), "--size", "480x160",
+                                     "--script", (dir / "script.txt").string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return runLlum(args);
+}
+
+bool has(const std::string& text, const std::string& part) {
+    return text.find(part) != std::string::npos;
+}
+
+} // namespace
+
+TEST(ViewerYoursGL, ACorrectPairMatchesTheReferenceWithinTheCheckTolerance) {
+    ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "run under xvfb-run";
+    const fs::path dir = freshDir("yours-correct");
+    const RunResult r = view(dir, "screenshot " + (dir / "shot.png").string() + "\n",
+                             {"--shaders", pair("phong", "vert"), pair("phong", "frag")});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(has(r.out, "compiled")) << r.out;
+    const llum::Image shot = llum::readPng(dir / "shot.png");
+    ASSERT_EQ(shot.width, 3 * VIEW);
+    const Difference d = compareViews(shot, 0, 1, CHECK_MAX_DIFF);
+    EXPECT_LE(d.fractionOver, CHECK_MAX_FRACTION) << "largest difference " << d.maxDiff;
+    // The sphere is there (not two empty backgrounds): a tenth of the view at least is lit.
+    std::size_t lit = 0;
+    const glm::u8vec4 background = shot.at(0, shot.height - 1);
+    for (int y = LABEL_ROWS; y < shot.height; ++y)
+        for (int x = 0; x < VIEW; ++x)
+            lit += shot.at(x, y) != background;
+    EXPECT_GT(double(lit) / double(VIEW * (shot.height - LABEL_ROWS)), 0.1);
+    // The heat map is dark where they agree.
+    std::size_t bright = 0;
+    for (int y = LABEL_ROWS; y < shot.height; ++y)
+        for (int x = 0; x < VIEW; ++x)
+            bright += shot.at(2 * VIEW + x, y).r > 128;
+    EXPECT_LE(double(bright) / double(VIEW * (shot.height - LABEL_ROWS)), CHECK_MAX_FRACTION);
+}
+
+TEST(ViewerYoursGL, ABuggyPairShowsTheDifferenceWhereTheMistakeIs) {
+    const fs::path dir = freshDir("yours-buggy");
+    const RunResult r = view(dir, "screenshot " + (dir / "shot.png").string() + "\n",
+                             {"--shaders", pair("light-not-in-eye-space", "vert"),
+                              pair("light-not-in-eye-space", "frag")});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const llum::Image shot = llum::readPng(dir / "shot.png");
+    // The light used in SCO as if it were in SCA: the sphere is lit from elsewhere.
+    EXPECT_GT(compareViews(shot, 0, 1, 15).fractionOver, 0.05);
+    // The heat map is bright exactly where the two views differ by more than its red (15/255)
+    // and black where they are equal (the background).
+    std::size_t agree = 0, n = 0;
+    for (int y = LABEL_ROWS; y < shot.height; ++y)
+        for (int x = 0; x < VIEW; ++x) {
+            const glm::u8vec4 p = shot.at(x, y), q = shot.at(VIEW + x, y),
+                              h = shot.at(2 * VIEW + x, y);
+            int m = 0;
+            for (int c = 0; c < 3; ++c)
+                m = std::max(m, std::abs(int(p[c]) - int(q[c])));
+            if (m == 0 || m > 30) {
+                agree += (m == 0) == (h.r == 0 && h.g == 0);
+                ++n;
+            }
+        }
+    EXPECT_GE(double(agree) / double(n), 0.99);
+}
+
+TEST(ViewerYoursGL, ACompileErrorIsReportedWithItsLineAndTheLastProgramKeepsDrawing) {
+    const fs::path dir = freshDir("yours-compile-error");
+    const std::string s = dir.string();
+    const RunResult r =
+        view(dir, "shaders " + pair("phong", "vert") + " " + pair("phong", "frag") +
+                      "\nscreenshot " + s + "/good.png\nshaders " + pair("compile-error", "vert") +
+                      " " + pair("compile-error", "frag") + "\nscreenshot " + s + "/kept.png\n");
+    ASSERT_EQ(r.status, 0) << r.err;
+    // The line the driver names, and that line of the source beside it.
+    const std::regex where("compile-error/student\\.frag:(\\d+)");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(r.out, m, where)) << r.out;
+    EXPECT_TRUE(has(r.out, "| uniform vec3")) << r.out;
+    EXPECT_TRUE(has(r.out, "the last good program keeps drawing")) << r.out;
+    const llum::Image good = llum::readPng(dir / "good.png"),
+                      kept = llum::readPng(dir / "kept.png");
+    EXPECT_EQ(good.pixels, kept.pixels);
+}
+
+TEST(ViewerYoursGL, AnEndlessLoopIsSurvivedAndTheLastProgramKeepsDrawing) {
+    const fs::path dir = freshDir("yours-endless-loop");
+    const std::string s = dir.string();
+    const auto start = std::chrono::steady_clock::now();
+    const RunResult r =
+        view(dir, "shaders " + pair("phong", "vert") + " " + pair("phong", "frag") +
+                      "\nscreenshot " + s + "/good.png\nshaders " + pair("infinite-loop", "vert") +
+                      " " + pair("infinite-loop", "frag") + "\nscreenshot " + s +
+                      "/kept.png\ncamera orbit 10 0\nscreenshot " + s + "/moved.png\n");
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(has(r.out, "timed out")) << r.out;
+    EXPECT_LT(seconds, 30.0);
+    const llum::Image good = llum::readPng(dir / "good.png"),
+                      kept = llum::readPng(dir / "kept.png"),
+                      moved = llum::readPng(dir / "moved.png");
+    EXPECT_EQ(good.pixels, kept.pixels);
+    // The window goes on: the orbit redraws both views with the last good program.
+    EXPECT_NE(moved.pixels, kept.pixels);
+    EXPECT_LE(compareViews(moved, 0, 1, CHECK_MAX_DIFF).fractionOver, CHECK_MAX_FRACTION);
+}
+
+TEST(ViewerYoursGL, BadFilesGiveOneLineAndKeepTheLastProgram) {
+    const fs::path dir = freshDir("yours-bad-files");
+    const std::string s = dir.string();
+    writeText(dir / "empty.frag", "\n\n");
+    writeText(dir / "binary.frag", std::string("\x7f"
+                                               "ELF\0\0\0",
+                                               7));
+    const std::string good = pair("phong", "vert") + " " + pair("phong", "frag") + "\n";
+    const RunResult r = view(dir, "shaders " + good + "screenshot " + s + "/good.png\nshaders " +
+                                      pair("phong", "vert") + " " + s + "/empty.frag\nshaders " +
+                                      pair("phong", "vert") + " " + s + "/binary.frag\nshaders " +
+                                      pair("phong", "vert") + " " + pair("phong", "vert") +
+                                      "\nshaders " + pair("phong", "vert") + " " + s +
+                                      "/missing.frag\nscreenshot " + s + "/kept.png\n");
+    ASSERT_EQ(r.status, 0) << r.err;
+    for (const char* line :
+         {"empty.frag: empty: no shader in it", "binary.frag: byte 4 is 0",
+          "a vertex shader given as the fragment shader", "cannot read " /* missing.frag */})
+        EXPECT_TRUE(has(r.out, line)) << line << " not in:\n" << r.out;
+    EXPECT_EQ(llum::readPng(dir / "good.png").pixels, llum::readPng(dir / "kept.png").pixels);
+}
+
+// The file edited on disk while the script waits (`wait-reload`): the view changes to the new
+// program, and a deleted file keeps it.
+TEST(ViewerYoursGL, EditingTheFileOnDiskChangesTheView) {
+    const fs::path dir = freshDir("yours-hot-reload");
+    const std::string s = dir.string();
+    fs::copy_file(pair("phong", "vert"), dir / "mine.vert");
+    fs::copy_file(pair("phong", "frag"), dir / "mine.frag");
+    auto viewer = std::async(std::launch::async, [&] {
+        return view(dir, "shaders " + s + "/mine.vert " + s + "/mine.frag\nscreenshot " + s +
+                             "/before.png\nwait-reload\nscreenshot " + s +
+                             "/after.png\nwait-reload\nscreenshot " + s + "/deleted.png\n");
+    });
+    auto waitFor = [&](const fs::path& p) {
+        for (int i = 0; i < 600 && !fs::exists(p); ++i)
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        std::this_thread::sleep_for(std::chrono::milliseconds(100)); // written whole
+        return fs::exists(p);
+    };
+    ASSERT_TRUE(waitFor(dir / "before.png"));
+    writeText(dir / "mine.frag", readText(pair("light-not-in-eye-space", "frag")));
+    ASSERT_TRUE(waitFor(dir / "after.png"));
+    fs::remove(dir / "mine.frag");
+    const RunResult r = viewer.get();
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(r.out, m, std::regex("([0-9.]+) s after the change on disk")))
+        << r.out;
+    const double latency = std::stod(m[1].str());
+    std::printf("hot reload: %.3f s from the change on disk to the new program drawing\n", latency);
+    EXPECT_LT(latency, 1.0);
+    EXPECT_TRUE(has(r.out, "mine.frag")) << r.out;
+
+    // The same pair opened directly draws what the edited file drew.
+    const fs::path direct = dir / "direct";
+    fs::create_directories(direct);
+    const RunResult d = view(direct, "screenshot " + (direct / "shot.png").string() + "\n",
+                             {"--shaders", pair("light-not-in-eye-space", "vert"),
+                              pair("light-not-in-eye-space", "frag")});
+    ASSERT_EQ(d.status, 0) << d.err;
+    const llum::Image before = llum::readPng(dir / "before.png"),
+                      after = llum::readPng(dir / "after.png"),
+                      deleted = llum::readPng(dir / "deleted.png"),
+                      shot = llum::readPng(direct / "shot.png");
+    EXPECT_LE(compareViews(before, 0, 1, CHECK_MAX_DIFF).fractionOver, CHECK_MAX_FRACTION);
+    EXPECT_GT(compareViews(after, 0, 1, 15).fractionOver, 0.05);
+    // Labels aside (the file names differ), the edited view is the direct one.
+    std::size_t same = 0, n = 0;
+    for (int y = LABEL_ROWS; y < after.height; ++y)
+        for (int x = 0; x < after.width; ++x, ++n)
+            same += after.at(x, y) == shot.at(x, y);
+    EXPECT_EQ(same, n);
+    EXPECT_EQ(after.pixels, deleted.pixels);
+    EXPECT_TRUE(has(r.out, "cannot read " + s + "/mine.frag")) << r.out;
+}
+
+TEST(ViewerYoursGL, TheScriptsCheckPrintsWhatLlumCheckJsonPrints) {
+    const fs::path dir = freshDir("yours-check");
+    const std::string vert = pair("light-not-in-eye-space", "vert"),
+                      frag = pair("light-not-in-eye-space", "frag");
+    const RunResult r = view(dir, "shaders " + vert + " " + frag + "\ncheck\n");
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::string line;
+    for (std::size_t at = 0, next; at < r.out.size(); at = next + 1) {
+        next = r.out.find('\n', at);
+        if (next == std::string::npos)
+            next = r.out.size();
+        if (r.out[at] == '{')
+            line = r.out.substr(at, next - at);
+    }
+    ASSERT_FALSE(line.empty()) << r.out;
+    const nlohmann::json viewed = nlohmann::json::parse(line);
+    const RunResult c = runLlum({"check", "--json", vert, frag});
+    ASSERT_EQ(c.status, 1) << c.err; // a failing pair
+    const nlohmann::json checked = nlohmann::json::parse(c.out);
+    EXPECT_EQ(viewed, checked);
+    EXPECT_EQ(viewed["verdict"], "fail");
+    bool named = false;
+    for (const nlohmann::json& d : viewed["diagnoses"])
+        named = named || d["id"] == "light-not-in-eye-space";
+    EXPECT_TRUE(named) << viewed["diagnoses"].dump();
+}
+
+TEST(ViewerYoursGL, TheInspectorOnYoursGivesTheStudentsColourBesideTheReference) {
+    const fs::path dir = freshDir("yours-inspect");
+    const RunResult r =
+        view(dir, "screenshot " + (dir / "shot.png").string() + "\ninspect 80 100 0\n",
+             {"--shaders", pair("light-not-in-eye-space", "vert"),
+              pair("light-not-in-eye-space", "frag")});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const llum::Image shot = llum::readPng(dir / "shot.png");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(
+        r.out, m,
+        std::regex("yours \\(the student's program\\): (\\d+) (\\d+) (\\d+)\\nreference \\(phong, "
+                   "explained below\\): (\\d+) (\\d+) (\\d+)\\ndifference yours - reference: "
+                   "([-+]\\d+) ([-+]\\d+) ([-+]\\d+)")))
+        << r.out;
+    const glm::u8vec4 yours = shot.at(80, 100), reference = shot.at(VIEW + 80, 100);
+    for (int c = 0; c < 3; ++c) {
+        const int s = std::stoi(m[1 + c].str()), ref = std::stoi(m[4 + c].str());
+        EXPECT_EQ(s, yours[c]) << "channel " << c; // the pixel the window shows
+        // The reference explained on the CPU is the GPU's reference view within the tests'
+        // tolerance.
+        EXPECT_LE(std::abs(ref - int(reference[c])), 2) << "channel " << c;
+        EXPECT_EQ(std::stoi(m[7 + c].str()), s - ref) << "channel " << c;
+    }
+    // The mistake shows at this pixel, and the explanation of the reference follows.
+    EXPECT_GT(std::abs(int(yours.r) - int(reference.r)) + std::abs(int(yours.g) - int(reference.g)),
+              10);
+    EXPECT_TRUE(has(r.out, "triangle")) << r.out;
+}
