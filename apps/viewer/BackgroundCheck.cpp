@@ -13,6 +13,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
+constexpr int CHECK_NICENESS = 10;
+
 std::string readText(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
     std::ostringstream s;
@@ -41,7 +43,8 @@ void BackgroundCheck::start(const fs::path& vertex, const fs::path& fragment, in
     std::vector<std::string> argv = {llum_.string(), "check", "--json", vertex.string(),
                                      fragment.string()};
     argv.insert(argv.end(), arguments_.begin(), arguments_.end());
-    process_ = std::make_unique<check::Spawned>(argv, out_, err_);
+    // Below the window's priority: on a machine of few cores the frame rate stays.
+    process_ = std::make_unique<check::Spawned>(argv, out_, err_, CHECK_NICENESS);
     generation_ = generation;
 }
 

@@ -187,12 +187,13 @@ void Panel::draw(ViewerState& st, PanelRequests& r, const PanelStats& stats, int
     ImGui::Begin("llum", nullptr,
                  ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
     ImGui::Text("%zu triangles, view %dx%d", st.triangles(), stats.viewWidth, stats.viewHeight);
+    // First: a student who opened a pair reads its errors and diagnosis here.
+    if (yours && ImGui::CollapsingHeader("Your shaders", ImGuiTreeNodeFlags_DefaultOpen))
+        yours();
     if (ImGui::CollapsingHeader("Shading and view", ImGuiTreeNodeFlags_DefaultOpen))
         viewSection(st);
     if (st.split.enabled && st.split.heatMap)
         ImGui::Text("heat map: largest difference %d/255", stats.heatMapMax);
-    if (yours && ImGui::CollapsingHeader("Your shaders", ImGuiTreeNodeFlags_DefaultOpen))
-        yours();
     if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen))
         lightsSection(st);
     if (ImGui::CollapsingHeader("Object", ImGuiTreeNodeFlags_DefaultOpen))

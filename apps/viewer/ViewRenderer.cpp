@@ -9,6 +9,7 @@
 #include <epoxy/gl.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstring>
 #include <utility>
 
@@ -58,6 +59,7 @@ void ViewRenderer::draw(ViewerState& s, int width, int height, bool keep,
     const bool heat = s.split.enabled && s.split.heatMap;
     for (int v = 0; v < std::min(n, 2); ++v) {
         if (s.split.enabled && s.split.yours[std::size_t(v)]) {
+            const auto start = std::chrono::steady_clock::now();
             Image& img = views_[std::size_t(v)];
             if (yours) {
                 img = yours->render(scene);
@@ -71,6 +73,8 @@ void ViewRenderer::draw(ViewerState& s, int width, int height, bool keep,
             }
             showImage(img, v * w, 0);
             s.yoursImages[std::size_t(v)] = img; // for the inspector
+            yoursSeconds_ +=
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             continue;
         }
         if (s.split.enabled)

@@ -45,6 +45,8 @@ class ViewRenderer {
               check::StudentProgram* yours = nullptr);
     /// The last image of view 0 or 1 read back (always kept for a "yours" side and with the
     /// heat map; otherwise only with `keep`).
+    /// Seconds spent so far drawing, reading back and showing "yours" sides.
+    double yoursSeconds() const { return yoursSeconds_; }
     const Image& view(int v) const { return views_[std::size_t(v)]; }
 
     const Image& image() const { return composite_; }
@@ -61,6 +63,7 @@ class ViewRenderer {
     std::array<Image, 2> views_;
     Image heat_, composite_;
     int heatMax_ = 0;
+    double yoursSeconds_ = 0.0;
     unsigned texture_ = 0, textureFbo_ = 0;
     int textureWidth_ = 0, textureHeight_ = 0;
 };

@@ -314,6 +314,7 @@ struct ScriptRun {
     std::size_t next = 0;
     int waitFrames = 0, benchFrames = 0, benchTotal = 0;
     Clock::time_point benchStart;
+    double benchYours = 0.0;        // the views' "yours" seconds when it started
     std::optional<Pointer> pointer; // from its first `mouse` line on, replaces the window's
 
     bool scripted() const { return !script.lines().empty(); }
@@ -371,6 +372,7 @@ void runScriptLine(ScriptRun& run, ViewerState& state, Events& ev, FrameWork& fr
         case WindowAction::Benchmark:
             run.benchFrames = run.benchTotal = a.frames;
             run.benchStart = Clock::now();
+            run.benchYours = -1.0; // read at the next frame's end (ViewRenderer's count)
             break;
         case WindowAction::Quit:
             frame.quit = true;
@@ -528,15 +530,23 @@ struct FrameRate {
 };
 
 // After a script's `benchmark N` line's N frames: their time, on stdout.
-void countBenchmarkFrame(ScriptRun& run, const ViewerState& state, int viewWidth, int viewHeight) {
+void countBenchmarkFrame(ScriptRun& run, const ViewerState& state, const ViewRenderer& views,
+                         int viewWidth, int viewHeight) {
+    if (run.benchYours < 0.0)
+        run.benchYours = views.yoursSeconds();
     if (run.benchFrames == 0 || --run.benchFrames != 0)
         return;
     glFinish();
     const double s = std::chrono::duration<double>(Clock::now() - run.benchStart).count();
+    const double yours = views.yoursSeconds() - run.benchYours;
+    char extra[96] = "";
+    if (yours > 0.0) // the student's view: drawn, read back, shown through a texture
+        std::snprintf(extra, sizeof extra, ", yours %.2f ms of it",
+                      1000.0 * yours / run.benchTotal);
     std::printf("llum view: %d frames of %dx%d (%s, %zu triangles) in %.3f s: %.1f fps "
-                "(%.2f ms per frame)\n",
+                "(%.2f ms per frame%s)\n",
                 run.benchTotal, viewWidth, viewHeight, toString(state.scene.shading),
-                state.triangles(), s, run.benchTotal / s, 1000.0 * s / run.benchTotal);
+                state.triangles(), s, run.benchTotal / s, 1000.0 * s / run.benchTotal, extra);
     std::fflush(stdout);
 }
 
@@ -604,7 +614,7 @@ int runViewer(const ViewerOptions& options) {
         drawWindow(state, views, frame, run, fbw, fbh, viewWidth, viewHeight, yours.program());
         glfwSwapBuffers(window.get());
         rate.count();
-        countBenchmarkFrame(run, state, viewWidth, viewHeight);
+        countBenchmarkFrame(run, state, views, viewWidth, viewHeight);
         quit = frame.quit;
     }
     return 0;

@@ -67,9 +67,10 @@ std::string trialRenderHere(const ShaderPair& pair, const CheckOptions& options,
 /// and stderr into files; polled, killed with the whole group.
 class Spawned {
   public:
-    /// argv[0] is the program; throws Error when it cannot start.
+    /// argv[0] is the program, run `niceness` below the caller's priority (0: the same);
+    /// throws Error when it cannot start.
     Spawned(const std::vector<std::string>& argv, const std::filesystem::path& out,
-            const std::filesystem::path& err);
+            const std::filesystem::path& err, int niceness = 0);
     ~Spawned(); ///< kills it (and its children) while it runs
     Spawned(const Spawned&) = delete;
     Spawned& operator=(const Spawned&) = delete;

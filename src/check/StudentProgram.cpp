@@ -11,6 +11,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -192,7 +193,8 @@ std::string trialRenderHere(const ShaderPair& pair, const CheckOptions& options,
     return "";
 }
 
-Spawned::Spawned(const std::vector<std::string>& argv, const fs::path& out, const fs::path& err)
+Spawned::Spawned(const std::vector<std::string>& argv, const fs::path& out, const fs::path& err,
+                 int niceness)
     : start_(std::chrono::steady_clock::now()) {
     std::vector<std::string> words = argv;
     std::vector<char*> args;
@@ -214,6 +216,8 @@ Spawned::Spawned(const std::vector<std::string>& argv, const fs::path& out, cons
     if (rc != 0)
         throw Error("cannot run " + argv[0] + ": " + std::strerror(rc));
     pid_ = pid;
+    if (niceness > 0) // before it forks children of its own: they inherit it
+        setpriority(PRIO_PROCESS, id_t(pid), getpriority(PRIO_PROCESS, 0) + niceness);
 }
 
 Spawned::~Spawned() {
