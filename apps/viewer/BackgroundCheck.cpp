@@ -58,6 +58,7 @@ bool BackgroundCheck::poll() {
     verdict_.clear();
     error_.clear();
     findings_.clear();
+    failed_.clear();
     try {
         const nlohmann::json j = nlohmann::json::parse(readText(out_));
         json_ = j.dump();
@@ -65,6 +66,11 @@ bool BackgroundCheck::poll() {
         for (const nlohmann::json& d : j.at("diagnoses"))
             findings_.push_back(
                 {d.value("id", ""), d.value("text", ""), d.value("confidence", 0.0)});
+        for (const nlohmann::json& p : j.at("probes")) {
+            const std::string status = p.value("status", "");
+            if (status == "fail" || status == "timeout" || status == "crashed")
+                failed_.push_back(p.value("probe", ""));
+        }
     } catch (const std::exception&) {
         std::string e = readText(err_);
         while (!e.empty() && e.back() == '\n')

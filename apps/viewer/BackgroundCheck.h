@@ -38,6 +38,8 @@ class BackgroundCheck {
     const std::string& json() const { return json_; }
     const std::string& verdict() const { return verdict_; }
     const std::vector<CheckFinding>& findings() const { return findings_; }
+    /// The probes that did not pass (fail, timeout, crashed), by id.
+    const std::vector<std::string>& failedProbes() const { return failed_; }
     /// The error line of a check that printed no JSON.
     const std::string& error() const { return error_; }
     double seconds() const { return seconds_; } ///< how long the last one took
@@ -50,6 +52,7 @@ class BackgroundCheck {
     int generation_ = -1, doneGeneration_ = -1;
     std::string json_, verdict_, error_;
     std::vector<CheckFinding> findings_;
+    std::vector<std::string> failed_;
     double seconds_ = 0.0;
 };
 

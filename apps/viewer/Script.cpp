@@ -371,6 +371,7 @@ const std::map<std::string, Command, std::less<>>& commands() {
         {"reload", {{""}, only<WindowAction::Reload>}},
         {"wait-reload", {{""}, only<WindowAction::WaitReload>}},
         {"check", {{""}, only<WindowAction::Check>}},
+        {"probe", {{"PATH"}, withPath<WindowAction::Probe>}},
         {"heatmap",
          {{"on|off"},
           [](const Words& w, ViewerState& s, ViewSize) {

@@ -50,10 +50,12 @@ struct WindowAction {
         Shaders,
         Reload,
         WaitReload,
-        Check
+        Check,
+        Probe
     };
     Kind kind = None;
-    std::string path; // Open, Save, Screenshot, WindowScreenshot, Drop; Shaders: the vertex
+    std::string path; // Open, Save, Screenshot, WindowScreenshot, Drop; Shaders: the vertex;
+                      // Probe: its id
     int frames = 0;   // Wait, Benchmark
     // Mouse: the pointer at (x, y) of the 3D view with these buttons held, `scroll` steps.
     float x = 0.0f, y = 0.0f;

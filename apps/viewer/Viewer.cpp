@@ -401,6 +401,9 @@ void runScriptLine(ScriptRun& run, ViewerState& state, Events& ev, FrameWork& fr
         case WindowAction::Check:
             yours.startWait(YoursSide::Wait::Check);
             break;
+        case WindowAction::Probe:
+            YoursSide::showProbe(a.path, state);
+            break;
         case WindowAction::None:
             break;
         }
@@ -590,7 +593,8 @@ int runViewer(const ViewerOptions& options) {
         FrameWork frame;
         runScriptLine(run, state, ev, frame, viewWidth, viewHeight, yours);
         for (const std::string& path : std::exchange(ev.drops, {}))
-            frame.requests.open = path;
+            if (!yours.drop(path, state)) // a shader goes to "yours", anything else opens
+                frame.requests.open = path;
 
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();

@@ -17,6 +17,8 @@ namespace {
 
 // How long a script waits: for a pair to be tried (the trial's own limit and a fork), for a
 // change on disk, for a whole llum check (its probes take seconds on llvmpipe).
+// A probe's scene is drawn at the view's size; this is only its file's.
+constexpr int PROBE_SIZE = 96;
 constexpr double SETTLE_SECONDS = 30.0, CHANGE_SECONDS = 10.0, CHECK_SECONDS = 300.0;
 
 void printLine(const std::string& text) {
@@ -41,6 +43,30 @@ void YoursSide::open(const fs::path& vertex, const fs::path& fragment, ViewerSta
         state.split.yours = {true, false};
         state.split.right = Shading::Phong;
     }
+}
+
+bool YoursSide::drop(const fs::path& file, ViewerState& state) {
+    const std::string ext = file.extension().string();
+    if (ext != ".vert" && ext != ".frag")
+        return false;
+    (ext == ".vert" ? vertexPath_ : fragmentPath_) = file.string();
+    if (!vertexPath_.empty() && !fragmentPath_.empty())
+        open(vertexPath_, fragmentPath_, state);
+    return true;
+}
+
+void YoursSide::showProbe(const std::string& id, ViewerState& state) {
+    std::string ids;
+    for (auto& [name, scene] : check::probeScenes(PROBE_SIZE)) {
+        if (name == id) {
+            state.setScene(std::move(scene), "");
+            state.home = state.scene.camera;
+            state.status = "llum check's probe " + id;
+            return;
+        }
+        ids += (ids.empty() ? "" : ", ") + name;
+    }
+    throw Error("probe " + id + ": no such probe (llum check's are " + ids + ")");
 }
 
 void YoursSide::startCheck() {
@@ -141,6 +167,9 @@ void YoursSide::drawPanel(ViewerState& state) {
         for (const CheckFinding& f : check_.findings())
             ImGui::TextWrapped("%s (%.0f%%): %s", f.id.c_str(), 100.0 * f.confidence,
                                f.text.c_str());
+        for (const std::string& p : check_.failedProbes())
+            if (ImGui::Button(("show probe " + p).c_str()))
+                showProbe(p, state); // errors cannot happen: the id is llum check's own
     }
 }
 

@@ -25,10 +25,18 @@ class YoursSide {
     void open(const std::filesystem::path& vertex, const std::filesystem::path& fragment,
               ViewerState& state);
     void reload() { shaders_.reload(); }
+    /// A file dropped on the window: a .vert or .frag is one of the pair (the pair opens once
+    /// both are known: dropped together, one after the other, or beside an open pair). False
+    /// for any other file.
+    bool drop(const std::filesystem::path& file, ViewerState& state);
 
     /// Once a frame before drawing: watches, tries, compiles, starts and polls the check. In a
     /// scripted run every new status line (and error) is printed on stdout.
     void update(ViewerState& state, bool scripted);
+
+    /// Replaces the scene by llum check's probe `id` (the split stays "yours | reference").
+    /// Throws Error for an id that is no probe.
+    static void showProbe(const std::string& id, ViewerState& state);
 
     check::StudentProgram* program() const { return shaders_.program(); }
     bool active() const { return shaders_.active(); }

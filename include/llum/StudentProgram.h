@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace llum::check {
@@ -57,6 +58,10 @@ class StudentProgram {
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
+
+/// llum check's probe scenes (docs/check.md), (id, scene) at size x size: what its verdict
+/// is about, to look at in the viewer.
+std::vector<std::pair<std::string, Scene>> probeScenes(int size);
 
 /// `llum check --trial SIZE`: draws llum check's first probe at SIZE x SIZE with the pair, on
 /// a context made in this process (a process of its own: a loop here hangs only it). Returns

@@ -182,6 +182,13 @@ Image StudentProgram::render(const Scene& scene) {
     return impl_->renderer.render(scene, impl_->roles, impl_->space);
 }
 
+std::vector<std::pair<std::string, Scene>> probeScenes(int size) {
+    std::vector<std::pair<std::string, Scene>> out;
+    for (Probe& p : makeProbes(size))
+        out.emplace_back(p.id, std::move(p.scene));
+    return out;
+}
+
 std::string trialRenderHere(const ShaderPair& pair, const CheckOptions& options, int size) {
     try {
         gl::HeadlessContext context;

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <future>
 #include <regex>
 #include <thread>
@@ -314,4 +315,25 @@ TEST(ViewerYoursGL, TheInspectorOnYoursGivesTheStudentsColourBesideTheReference)
     EXPECT_GT(std::abs(int(yours.r) - int(reference.r)) + std::abs(int(yours.g) - int(reference.g)),
               10);
     EXPECT_TRUE(has(r.out, "triangle")) << r.out;
+}
+
+TEST(ViewerYoursGL, AFailedProbeOpensAsTheScene) {
+    const fs::path dir = freshDir("yours-probe");
+    const std::string s = dir.string();
+    const RunResult r = view(dir,
+                             "probe moving-camera\nsave " + s + "/probe.json\nscreenshot " + s +
+                                 "/shot.png\nprobe no-such-probe\n",
+                             {"--shaders", pair("light-not-in-eye-space", "vert"),
+                              pair("light-not-in-eye-space", "frag")});
+    // The last line names the probes there are, and ends the run.
+    EXPECT_EQ(r.status, 1);
+    EXPECT_TRUE(has(r.err, "script.txt:4: probe no-such-probe: no such probe")) << r.err;
+    EXPECT_TRUE(has(r.err, "moving-camera")) << r.err;
+    std::ifstream in(dir / "probe.json");
+    const nlohmann::json scene = nlohmann::json::parse(in);
+    // docs/check.md's moving-camera probe: the camera moved, the light in the world.
+    EXPECT_NEAR(scene["camera"]["eye"][0].get<double>(), 2.4, 1e-5);
+    EXPECT_NEAR(scene["camera"]["eye"][2].get<double>(), 1.3, 1e-5);
+    // The probe shows the mistake: the light not multiplied by view lights it elsewhere.
+    EXPECT_GT(compareViews(llum::readPng(dir / "shot.png"), 0, 1, 15).fractionOver, 0.05);
 }
