@@ -384,25 +384,11 @@ void runScriptLine(ScriptRun& run, ViewerState& state, Events& ev, FrameWork& fr
             ev.drops.push_back(a.path); // as a file dropped on the window
             break;
         case WindowAction::Shaders:
-            yours.open(a.path, a.second, state);
-            yours.startWait(YoursSide::Wait::Settle);
-            break;
         case WindowAction::Reload:
-            if (!yours.active())
-                throw Error("reload: no shaders open (shaders VERT FRAG first)");
-            yours.reload();
-            yours.startWait(YoursSide::Wait::Settle);
-            break;
         case WindowAction::WaitReload:
-            if (!yours.active())
-                throw Error("wait-reload: no shaders open (shaders VERT FRAG first)");
-            yours.startWait(YoursSide::Wait::Change);
-            break;
         case WindowAction::Check:
-            yours.startWait(YoursSide::Wait::Check);
-            break;
         case WindowAction::Probe:
-            YoursSide::showProbe(a.path, state);
+            yours.apply(a, state);
             break;
         case WindowAction::None:
             break;

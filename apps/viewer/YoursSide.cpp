@@ -88,6 +88,32 @@ void YoursSide::update(ViewerState& state, bool scripted) {
     }
 }
 
+void YoursSide::apply(const WindowAction& a, ViewerState& state) {
+    const char* command = a.kind == WindowAction::Reload ? "reload" : "wait-reload";
+    switch (a.kind) {
+    case WindowAction::Shaders:
+        open(a.path, a.second, state);
+        startWait(Wait::Settle);
+        break;
+    case WindowAction::Reload:
+    case WindowAction::WaitReload:
+        if (!active())
+            throw Error(std::string(command) + ": no shaders open (shaders VERT FRAG first)");
+        if (a.kind == WindowAction::Reload)
+            reload();
+        startWait(a.kind == WindowAction::Reload ? Wait::Settle : Wait::Change);
+        break;
+    case WindowAction::Check:
+        startWait(Wait::Check);
+        break;
+    case WindowAction::Probe:
+        showProbe(a.path, state);
+        break;
+    default:
+        break;
+    }
+}
+
 void YoursSide::startWait(Wait w) {
     if (w == Wait::Check && !active())
         throw Error("check: no shaders open (shaders VERT FRAG first)");

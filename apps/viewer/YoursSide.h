@@ -1,6 +1,7 @@
 #pragma once
 
 #include "BackgroundCheck.h"
+#include "Script.h"
 #include "StudentShaders.h"
 #include "ViewerState.h"
 
@@ -40,6 +41,10 @@ class YoursSide {
 
     check::StudentProgram* program() const { return shaders_.program(); }
     bool active() const { return shaders_.active(); }
+
+    /// A script's shaders, reload, wait-reload, check or probe line (the first four then wait).
+    /// Throws Error when there is no pair to reload or check, or no such probe.
+    void apply(const WindowAction& action, ViewerState& state);
 
     /// What a script line waits for: the pair settled (tried and compiled, or refused), one
     /// more change on disk settled, or the check of the program drawing now.
