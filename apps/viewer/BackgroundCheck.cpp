@@ -59,6 +59,7 @@ bool BackgroundCheck::poll() {
     error_.clear();
     findings_.clear();
     failed_.clear();
+    fixedLight_.reset();
     try {
         const nlohmann::json j = nlohmann::json::parse(readText(out_));
         json_ = j.dump();
@@ -66,6 +67,20 @@ bool BackgroundCheck::poll() {
         for (const nlohmann::json& d : j.at("diagnoses"))
             findings_.push_back(
                 {d.value("id", ""), d.value("text", ""), d.value("confidence", 0.0)});
+        if (j.contains("fixed_light")) {
+            const nlohmann::json& f = j["fixed_light"];
+            Light l;
+            l.directional = f.value("kind", "") == "directional";
+            const nlohmann::json& at = f.at(l.directional ? "direction" : "position");
+            const glm::vec3 v(at[0].get<float>(), at[1].get<float>(), at[2].get<float>());
+            (l.directional ? l.direction : l.position) = v;
+            l.space = f.value("space", "") == "SCA" ? Space::World : Space::Eye;
+            fixedColour_ = f.contains("color");
+            if (fixedColour_)
+                l.color = {f["color"][0].get<float>(), f["color"][1].get<float>(),
+                           f["color"][2].get<float>()};
+            fixedLight_ = l;
+        }
         for (const nlohmann::json& p : j.at("probes")) {
             const std::string status = p.value("status", "");
             if (status == "fail" || status == "timeout" || status == "crashed")

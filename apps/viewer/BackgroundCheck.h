@@ -1,9 +1,11 @@
 #pragma once
 
+#include "llum/Scene.h"
 #include "llum/StudentProgram.h"
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +40,11 @@ class BackgroundCheck {
     const std::string& json() const { return json_; }
     const std::string& verdict() const { return verdict_; }
     const std::vector<CheckFinding>& findings() const { return findings_; }
+    /// The light the shader fixes (no uniform for its position), as llum check read it back:
+    /// what the reference must be lit by to be compared with the shader.
+    /// Its colour is read back too only with fixedLightColour(); otherwise the shader takes If.
+    const std::optional<Light>& fixedLight() const { return fixedLight_; }
+    bool fixedLightColour() const { return fixedColour_; }
     /// The probes that did not pass (fail, timeout, crashed), by id.
     const std::vector<std::string>& failedProbes() const { return failed_; }
     /// The error line of a check that printed no JSON.
@@ -53,6 +60,8 @@ class BackgroundCheck {
     std::string json_, verdict_, error_;
     std::vector<CheckFinding> findings_;
     std::vector<std::string> failed_;
+    std::optional<Light> fixedLight_;
+    bool fixedColour_ = false;
     double seconds_ = 0.0;
 };
 

@@ -48,7 +48,7 @@ void ViewRenderer::sync(ViewerState& s) {
 }
 
 void ViewRenderer::draw(ViewerState& s, int width, int height, bool keep,
-                        check::StudentProgram* yours) {
+                        check::StudentProgram* yours, const Light* referenceLight) {
     Scene& scene = s.scene;
     const int n = s.split.views();
     const int w = std::max(1, width / n);
@@ -79,7 +79,12 @@ void ViewRenderer::draw(ViewerState& s, int width, int height, bool keep,
         }
         if (s.split.enabled)
             scene.shading = v == 0 ? s.split.left : s.split.right;
+        std::vector<Light> lights;
+        if (referenceLight && yours)
+            lights = std::exchange(scene.lights, {*referenceLight});
         renderer_.draw(scene);
+        if (!lights.empty())
+            scene.lights = std::move(lights);
         layer_.drawOverlays(scene, s.overlays);
         if (keep || heat)
             views_[std::size_t(v)] = renderer_.readback();

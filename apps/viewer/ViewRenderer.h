@@ -40,9 +40,10 @@ class ViewRenderer {
     /// Draws the views into the window's framebuffer at (0, 0), `width` x `height` pixels.
     /// With `keep`, image() is the 3D area as a screenshot shows it: split views carry their
     /// labels (a black box, white BitmapFont text), as the window shows them. A split side
-    /// marked `yours` is drawn by `yours` (the background alone without one).
+    /// marked `yours` is drawn by `yours` (the background alone without one); with
+    /// `referenceLight` the other sides are lit by it alone (the light a student's shader fixes).
     void draw(ViewerState& state, int width, int height, bool keep,
-              check::StudentProgram* yours = nullptr);
+              check::StudentProgram* yours = nullptr, const Light* referenceLight = nullptr);
     /// The last image of view 0 or 1 read back (always kept for a "yours" side and with the
     /// heat map; otherwise only with `keep`).
     /// Seconds spent so far drawing, reading back and showing "yours" sides.

@@ -470,14 +470,14 @@ void syncScene(ViewerState& state, ViewRenderer& views, const FrameWork& frame,
 // The views, the screenshot asked for, the panel over them and the window's screenshot.
 void drawWindow(ViewerState& state, ViewRenderer& views, const FrameWork& frame,
                 const ScriptRun& run, int fbw, int fbh, int viewWidth, int viewHeight,
-                check::StudentProgram* yours) {
+                check::StudentProgram* yours, const Light* referenceLight) {
     const glm::vec3 bg = state.scene.image.background;
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, fbw, fbh);
     glClearColor(bg.r, bg.g, bg.b, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     const std::string& shot = frame.requests.screenshot;
-    views.draw(state, viewWidth, viewHeight, !shot.empty(), yours);
+    views.draw(state, viewWidth, viewHeight, !shot.empty(), yours, referenceLight);
     if (!shot.empty()) {
         try {
             writePng(views.image(), shot);
@@ -601,7 +601,8 @@ int runViewer(const ViewerOptions& options) {
 
         syncScene(state, views, frame, run);
         yours.update(state, run.scripted());
-        drawWindow(state, views, frame, run, fbw, fbh, viewWidth, viewHeight, yours.program());
+        drawWindow(state, views, frame, run, fbw, fbh, viewWidth, viewHeight, yours.program(),
+                   yours.referenceLight());
         glfwSwapBuffers(window.get());
         rate.count();
         countBenchmarkFrame(run, state, views, viewWidth, viewHeight);

@@ -80,6 +80,13 @@ void YoursSide::update(ViewerState& state, bool scripted) {
     if (shaders_.generation() > 0 && shaders_.generation() != checkedGeneration_)
         startCheck(); // every good reload
     check_.poll();
+    reference_.reset();
+    if (check_.generation() == shaders_.generation() && shaders_.generation() > 0 &&
+        check_.fixedLight()) {
+        reference_ = *check_.fixedLight();
+        if (!check_.fixedLightColour() && !state.scene.lights.empty())
+            reference_->color = state.scene.lights[0].color; // If is a uniform: the scene's
+    }
     if (scripted && shaders_.status() != printed_) {
         printed_ = shaders_.status();
         printLine("llum view: " + printed_);
@@ -193,6 +200,13 @@ void YoursSide::drawPanel(ViewerState& state) {
         for (const CheckFinding& f : check_.findings())
             ImGui::TextWrapped("%s (%.0f%%): %s", f.id.c_str(), 100.0 * f.confidence,
                                f.text.c_str());
+        if (const Light* l = referenceLight()) {
+            const glm::vec3 v = l->directional ? l->direction : l->position;
+            ImGui::TextWrapped("your shader fixes the light: the reference is lit by the %s llum "
+                               "check read back, (%.2f, %.2f, %.2f) in %s",
+                               l->directional ? "direction" : "position", v.x, v.y, v.z,
+                               l->space == Space::World ? "SCA" : "SCO");
+        }
         for (const std::string& p : check_.failedProbes())
             if (ImGui::Button(("show probe " + p).c_str()))
                 showProbe(p, state); // errors cannot happen: the id is llum check's own

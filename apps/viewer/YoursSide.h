@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,10 @@ class YoursSide {
     /// Throws Error for an id that is no probe.
     static void showProbe(const std::string& id, ViewerState& state);
 
+    /// The light llum check read back from the program drawing now, when it fixes one: the
+    /// reference sides are lit by it instead of the scene's lights.
+    const Light* referenceLight() const { return reference_ ? &*reference_ : nullptr; }
+
     check::StudentProgram* program() const { return shaders_.program(); }
     bool active() const { return shaders_.active(); }
 
@@ -68,6 +73,7 @@ class YoursSide {
     int waitFrom_ = 0;
     std::chrono::steady_clock::time_point waitStart_;
     int checkedGeneration_ = -1;
+    std::optional<Light> reference_;
 };
 
 } // namespace llum::viewer

@@ -337,3 +337,22 @@ TEST(ViewerYoursGL, AFailedProbeOpensAsTheScene) {
     // The probe shows the mistake: the light not multiplied by view lights it elsewhere.
     EXPECT_GT(compareViews(llum::readPng(dir / "shot.png"), 0, 1, 15).fractionOver, 0.05);
 }
+
+// A light position fixed in the shader (const vec3 posFocus): once llum check has read it
+// back, the reference is lit by it, and the two views agree.
+TEST(ViewerYoursGL, TheReferenceIsLitByTheLightReadBackFromTheShader) {
+    const fs::path dir = freshDir("yours-fixed-light");
+    const std::string s = dir.string();
+    const RunResult r =
+        view(dir, "screenshot " + s + "/before.png\ncheck\nscreenshot " + s + "/after.png\n",
+             {"--shaders", pair("const-light", "vert"), pair("const-light", "frag")});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const Difference before = compareViews(llum::readPng(dir / "before.png"), 0, 1, CHECK_MAX_DIFF),
+                     after = compareViews(llum::readPng(dir / "after.png"), 0, 1, CHECK_MAX_DIFF);
+    std::printf("fixed light: %.4f of the pixels over %d/255 before the check, %.4f after (largest "
+                "%d, then %d)\n",
+                before.fractionOver, CHECK_MAX_DIFF, after.fractionOver, before.maxDiff,
+                after.maxDiff);
+    EXPECT_GT(before.fractionOver, 0.05); // the scene's light is elsewhere than the shader's
+    EXPECT_LE(after.fractionOver, CHECK_MAX_FRACTION);
+}
