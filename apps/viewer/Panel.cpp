@@ -64,6 +64,9 @@ void viewSection(ViewerState& st) {
     ImGui::SameLine();
     ImGui::SetNextItemWidth(110);
     shadingCombo("right", st.split.right);
+    ImGui::Checkbox("left: yours", &st.split.yours[0]);
+    ImGui::SameLine();
+    ImGui::Checkbox("right: yours", &st.split.yours[1]);
 
     ImGui::Separator();
     ImGui::TextDisabled("overlays");
@@ -177,12 +180,16 @@ void objectSection(ViewerState& st) {
 
 } // namespace
 
-void Panel::draw(ViewerState& st, PanelRequests& r, const PanelStats& stats, int x, int height) {
+void Panel::draw(ViewerState& st, PanelRequests& r, const PanelStats& stats, int x, int height,
+                 const std::function<void()>& yours) {
     ImGui::SetNextWindowPos(ImVec2(float(x), 0.0f));
     ImGui::SetNextWindowSize(ImVec2(float(PANEL_WIDTH), float(height)));
     ImGui::Begin("llum", nullptr,
                  ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
     ImGui::Text("%zu triangles, view %dx%d", st.triangles(), stats.viewWidth, stats.viewHeight);
+    // First: a student who opened a pair reads its errors and diagnosis here.
+    if (yours && ImGui::CollapsingHeader("Your shaders", ImGuiTreeNodeFlags_DefaultOpen))
+        yours();
     if (ImGui::CollapsingHeader("Shading and view", ImGuiTreeNodeFlags_DefaultOpen))
         viewSection(st);
     if (st.split.enabled && st.split.heatMap)

@@ -5,6 +5,7 @@
 #include "Script.h"
 #include "ViewRenderer.h"
 #include "ViewerState.h"
+#include "YoursSide.h"
 
 #include "llum/Error.h"
 #include "llum/Png.h"
@@ -313,6 +314,7 @@ struct ScriptRun {
     std::size_t next = 0;
     int waitFrames = 0, benchFrames = 0, benchTotal = 0;
     Clock::time_point benchStart;
+    double benchYours = 0.0;        // the views' "yours" seconds when it started
     std::optional<Pointer> pointer; // from its first `mouse` line on, replaces the window's
 
     bool scripted() const { return !script.lines().empty(); }
@@ -333,10 +335,18 @@ struct FrameWork {
 
 // Runs the script's next line, if its turn has come, and takes what it asks of the window.
 void runScriptLine(ScriptRun& run, ViewerState& state, Events& ev, FrameWork& frame, int viewWidth,
-                   int viewHeight) {
+                   int viewHeight, YoursSide& yours) {
     if (run.waitFrames > 0) {
         --run.waitFrames;
         return;
+    }
+    try {
+        if (yours.waiting())
+            return;
+    } catch (const Error& e) {
+        throw Error((run.next > 0 ? run.script.where(run.script.lines()[run.next - 1])
+                                  : std::string("--shaders: ")) +
+                    e.what());
     }
     if (run.benchFrames != 0 || run.next >= run.script.lines().size())
         return;
@@ -362,6 +372,7 @@ void runScriptLine(ScriptRun& run, ViewerState& state, Events& ev, FrameWork& fr
         case WindowAction::Benchmark:
             run.benchFrames = run.benchTotal = a.frames;
             run.benchStart = Clock::now();
+            run.benchYours = -1.0; // read at the next frame's end (ViewRenderer's count)
             break;
         case WindowAction::Quit:
             frame.quit = true;
@@ -371,6 +382,13 @@ void runScriptLine(ScriptRun& run, ViewerState& state, Events& ev, FrameWork& fr
             break;
         case WindowAction::Drop:
             ev.drops.push_back(a.path); // as a file dropped on the window
+            break;
+        case WindowAction::Shaders:
+        case WindowAction::Reload:
+        case WindowAction::WaitReload:
+        case WindowAction::Check:
+        case WindowAction::Probe:
+            yours.apply(a, state);
             break;
         case WindowAction::None:
             break;
@@ -451,14 +469,15 @@ void syncScene(ViewerState& state, ViewRenderer& views, const FrameWork& frame,
 
 // The views, the screenshot asked for, the panel over them and the window's screenshot.
 void drawWindow(ViewerState& state, ViewRenderer& views, const FrameWork& frame,
-                const ScriptRun& run, int fbw, int fbh, int viewWidth, int viewHeight) {
+                const ScriptRun& run, int fbw, int fbh, int viewWidth, int viewHeight,
+                check::StudentProgram* yours, const Light* referenceLight) {
     const glm::vec3 bg = state.scene.image.background;
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, fbw, fbh);
     glClearColor(bg.r, bg.g, bg.b, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     const std::string& shot = frame.requests.screenshot;
-    views.draw(state, viewWidth, viewHeight, !shot.empty());
+    views.draw(state, viewWidth, viewHeight, !shot.empty(), yours, referenceLight);
     if (!shot.empty()) {
         try {
             writePng(views.image(), shot);
@@ -500,15 +519,23 @@ struct FrameRate {
 };
 
 // After a script's `benchmark N` line's N frames: their time, on stdout.
-void countBenchmarkFrame(ScriptRun& run, const ViewerState& state, int viewWidth, int viewHeight) {
+void countBenchmarkFrame(ScriptRun& run, const ViewerState& state, const ViewRenderer& views,
+                         int viewWidth, int viewHeight) {
+    if (run.benchYours < 0.0)
+        run.benchYours = views.yoursSeconds();
     if (run.benchFrames == 0 || --run.benchFrames != 0)
         return;
     glFinish();
     const double s = std::chrono::duration<double>(Clock::now() - run.benchStart).count();
+    const double yours = views.yoursSeconds() - run.benchYours;
+    char extra[96] = "";
+    if (yours > 0.0) // the student's view: drawn, read back, shown through a texture
+        std::snprintf(extra, sizeof extra, ", yours %.2f ms of it",
+                      1000.0 * yours / run.benchTotal);
     std::printf("llum view: %d frames of %dx%d (%s, %zu triangles) in %.3f s: %.1f fps "
-                "(%.2f ms per frame)\n",
+                "(%.2f ms per frame%s)\n",
                 run.benchTotal, viewWidth, viewHeight, toString(state.scene.shading),
-                state.triangles(), s, run.benchTotal / s, 1000.0 * s / run.benchTotal);
+                state.triangles(), s, run.benchTotal / s, 1000.0 * s / run.benchTotal, extra);
     std::fflush(stdout);
 }
 
@@ -530,6 +557,12 @@ int runViewer(const ViewerOptions& options) {
         openWindow(viewWidth + PANEL_WIDTH, viewHeight, !fixed, title, ev, !run.scripted());
     ViewRenderer views;
     ImGuiContext imgui(window.get());
+    YoursSide yours(options);
+    if (options.shaders) {
+        yours.open(options.shaders->first, options.shaders->second, state);
+        if (run.scripted()) // the script starts on the pair tried
+            yours.startWait(YoursSide::Wait::Settle);
+    }
     Panel panel;
     Mouse mouse;
     FrameRate rate;
@@ -544,9 +577,10 @@ int runViewer(const ViewerOptions& options) {
             viewHeight = std::max(1, fbh);
         }
         FrameWork frame;
-        runScriptLine(run, state, ev, frame, viewWidth, viewHeight);
+        runScriptLine(run, state, ev, frame, viewWidth, viewHeight, yours);
         for (const std::string& path : std::exchange(ev.drops, {}))
-            frame.requests.open = path;
+            if (!yours.drop(path, state)) // a shader goes to "yours", anything else opens
+                frame.requests.open = path;
 
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
@@ -554,7 +588,8 @@ int runViewer(const ViewerOptions& options) {
         handleInput(window.get(), ev, run, mouse, state, frame, viewWidth, viewHeight);
         const PanelStats stats{rate.fps, viewWidth, viewHeight, views.heatMapMax(),
                                views.deviceName()};
-        panel.draw(state, frame.requests, stats, viewWidth, std::max(fbh, 1));
+        panel.draw(state, frame.requests, stats, viewWidth, std::max(fbh, 1),
+                   [&] { yours.drawPanel(state); });
         drawInspector(state, viewWidth + PANEL_WIDTH, std::max(fbh, 1));
         if (state.help)
             drawHelp(viewWidth, viewHeight);
@@ -565,10 +600,12 @@ int runViewer(const ViewerOptions& options) {
                         VECTOR_LENGTH * state.sceneScale());
 
         syncScene(state, views, frame, run);
-        drawWindow(state, views, frame, run, fbw, fbh, viewWidth, viewHeight);
+        yours.update(state, run.scripted());
+        drawWindow(state, views, frame, run, fbw, fbh, viewWidth, viewHeight, yours.program(),
+                   yours.referenceLight());
         glfwSwapBuffers(window.get());
         rate.count();
-        countBenchmarkFrame(run, state, viewWidth, viewHeight);
+        countBenchmarkFrame(run, state, views, viewWidth, viewHeight);
         quit = frame.quit;
     }
     return 0;
