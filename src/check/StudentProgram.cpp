@@ -1,6 +1,6 @@
 // The student's program outside llum check's probes: on the caller's context for the
-// viewer's "yours" view, and tried once in a child process first (`llum check --trial`, spawned) (a
-// loop or a driver crash there costs only the child).
+// viewer's "yours" view, and tried once first in a child process (`llum check --trial`): a
+// loop or a driver crash there costs only the child.
 #include "llum/StudentProgram.h"
 
 #include "CheckInternal.h"
