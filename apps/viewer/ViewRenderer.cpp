@@ -96,6 +96,8 @@ void ViewRenderer::draw(ViewerState& s, int width, int height, bool keep,
         ImageComparison c = compareImages(views_[0], views_[1], 0);
         heatMax_ = c.maxDiff;
         heat_ = std::move(c.heatMap);
+        // Its legend across the bottom, as `llum compare --diff` writes it (one scale).
+        drawHeatMapLegend(heat_, 0, heat_.height - HEAT_MAP_LEGEND_HEIGHT, heat_.width);
         showImage(heat_, 2 * w, 0);
     }
     if (!keep)

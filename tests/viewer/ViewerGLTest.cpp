@@ -5,6 +5,7 @@
 
 #include "llum/BitmapFont.h"
 #include "llum/Image.h"
+#include "llum/ImageCompare.h"
 #include "llum/Png.h"
 
 #include <gtest/gtest.h>
@@ -196,6 +197,28 @@ TEST(ViewerGL, SplitHalvesEqualLlumRenderOfTheSameSettings) {
     ASSERT_EQ(rr.status, 0) << rr.err;
     EXPECT_LE(overFraction(llum::readPng(dir / "one.png"), llum::readPng(dir / "full.png")),
               IMAGE_MAX_FRACTION);
+}
+
+TEST(ViewerGL, TheHeatMapViewCarriesTheLegendOfLlumCompare) {
+    ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "run under xvfb-run";
+    const fs::path dir = freshDir("viewer-heat-legend");
+    const RunResult r = view(
+        dir, "split gouraud phong\nheatmap on\nscreenshot " + (dir / "s.png").string() + "\nquit\n",
+        {"--size", "300x160"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const llum::Image shot = llum::readPng(dir / "s.png");
+    ASSERT_EQ(shot.width, 300);
+    // Three views of 100: the heat map's legend lies across the bottom of the third, the bar
+    // (its rows 3..10) as drawHeatMapLegend draws it.
+    llum::Image legend(100, llum::HEAT_MAP_LEGEND_HEIGHT);
+    llum::drawHeatMapLegend(legend, 0, 0, 100);
+    const int top = shot.height - llum::HEAT_MAP_LEGEND_HEIGHT;
+    for (int y = 3; y <= 10; ++y)
+        for (int x = 2; x < 98; ++x)
+            ASSERT_EQ(shot.at(200 + x, top + y), legend.at(x, y)) << x << ", " << y;
+    // Its right end is the scale's yellow, its left end black.
+    EXPECT_EQ(shot.at(200 + 97, top + 6), glm::u8vec4(255, 255, 0, 255));
+    EXPECT_EQ(shot.at(200 + 2, top + 6), glm::u8vec4(0, 0, 0, 255));
 }
 
 TEST(ViewerGL, WireframeAndNormalsOverlaysChangePixels) {

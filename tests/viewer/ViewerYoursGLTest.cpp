@@ -4,6 +4,7 @@
 #include "cli/CliRun.h"
 
 #include "llum/Image.h"
+#include "llum/ImageCompare.h"
 #include "llum/Png.h"
 
 #include <gtest/gtest.h>
@@ -106,12 +107,14 @@ TEST(ViewerYoursGL, ACorrectPairMatchesTheReferenceWithinTheCheckTolerance) {
         for (int x = 0; x < VIEW; ++x)
             lit += shot.at(x, y) != background;
     EXPECT_GT(double(lit) / double(VIEW * (shot.height - LABEL_ROWS)), 0.1);
-    // The heat map is dark where they agree.
+    // The heat map is dark where they agree (above its legend).
     std::size_t bright = 0;
-    for (int y = LABEL_ROWS; y < shot.height; ++y)
+    for (int y = LABEL_ROWS; y < shot.height - llum::HEAT_MAP_LEGEND_HEIGHT; ++y)
         for (int x = 0; x < VIEW; ++x)
             bright += shot.at(2 * VIEW + x, y).r > 128;
-    EXPECT_LE(double(bright) / double(VIEW * (shot.height - LABEL_ROWS)), CHECK_MAX_FRACTION);
+    EXPECT_LE(double(bright) /
+                  double(VIEW * (shot.height - LABEL_ROWS - llum::HEAT_MAP_LEGEND_HEIGHT)),
+              CHECK_MAX_FRACTION);
 }
 
 TEST(ViewerYoursGL, ABuggyPairShowsTheDifferenceWhereTheMistakeIs) {
@@ -126,7 +129,7 @@ TEST(ViewerYoursGL, ABuggyPairShowsTheDifferenceWhereTheMistakeIs) {
     // The heat map is bright exactly where the two views differ by more than its red (15/255)
     // and black where they are equal (the background).
     std::size_t agree = 0, n = 0;
-    for (int y = LABEL_ROWS; y < shot.height; ++y)
+    for (int y = LABEL_ROWS; y < shot.height - llum::HEAT_MAP_LEGEND_HEIGHT; ++y)
         for (int x = 0; x < VIEW; ++x) {
             const glm::u8vec4 p = shot.at(x, y), q = shot.at(VIEW + x, y),
                               h = shot.at(2 * VIEW + x, y);
