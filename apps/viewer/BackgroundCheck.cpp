@@ -1,5 +1,7 @@
 #include "BackgroundCheck.h"
 
+#include "llum/AtomicFile.h"
+
 #include <nlohmann/json.hpp>
 
 #include <unistd.h>
@@ -14,13 +16,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr int CHECK_NICENESS = 10;
-
-std::string readText(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 } // namespace
 
@@ -61,7 +56,7 @@ bool BackgroundCheck::poll() {
     failed_.clear();
     fixedLight_.reset();
     try {
-        const nlohmann::json j = nlohmann::json::parse(readText(out_));
+        const nlohmann::json j = nlohmann::json::parse(readWholeFile(out_));
         json_ = j.dump();
         verdict_ = j.value("verdict", "");
         for (const nlohmann::json& d : j.at("diagnoses"))
@@ -87,7 +82,7 @@ bool BackgroundCheck::poll() {
                 failed_.push_back(p.value("probe", ""));
         }
     } catch (const std::exception&) {
-        std::string e = readText(err_);
+        std::string e = readWholeFile(err_);
         while (!e.empty() && e.back() == '\n')
             e.pop_back();
         error_ = e.empty() ? "llum check printed no report" : e;

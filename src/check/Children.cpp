@@ -5,6 +5,7 @@
 
 #include "Context.h"
 
+#include "llum/AtomicFile.h"
 #include "llum/Error.h"
 #include "llum/Png.h"
 
@@ -41,13 +42,6 @@ fs::path freshTempDir() {
 
 void writeText(const fs::path& p, const std::string& text) {
     std::ofstream(p, std::ios::binary) << text;
-}
-
-std::string readText(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
 }
 
 std::string seconds(double s) {
@@ -151,15 +145,15 @@ ChildOutcome runInChildren(const ChildJob& job, double timeoutSeconds) {
         if (code == 0) {
             next = job.count;
         } else if (code == EXIT_SETUP) {
-            out.setupError = readText(dir / "setup-error.txt");
+            out.setupError = readWholeFile(dir / "setup-error.txt");
             break;
         } else if (code == EXIT_NO_CONTEXT) {
-            const std::string why = readText(dir / "error.txt");
+            const std::string why = readWholeFile(dir / "error.txt");
             fs::remove_all(dir);
             throw GlError(why);
         } else {
             const std::string why =
-                code == EXIT_THROW ? readText(dir / "error.txt")
+                code == EXIT_THROW ? readWholeFile(dir / "error.txt")
                 : WIFSIGNALED(status)
                     ? "the driver crashed (signal " + std::to_string(WTERMSIG(status)) + ")"
                     : "the child exited with status " + std::to_string(code);
@@ -173,7 +167,7 @@ ChildOutcome runInChildren(const ChildJob& job, double timeoutSeconds) {
         }
     }
     if (job.describe)
-        out.description = readText(dir / "description.txt");
+        out.description = readWholeFile(dir / "description.txt");
     std::error_code ec;
     fs::remove_all(dir, ec);
     return out;

@@ -2,6 +2,7 @@
 // viewer's "yours" view, and tried once first in a child process (`llum check --trial`): a
 // loop or a driver crash there costs only the child.
 #include "llum/StudentProgram.h"
+#include "llum/AtomicFile.h"
 
 #include "CheckInternal.h"
 #include "Context.h"
@@ -111,13 +112,6 @@ std::string sourceLine(const std::string& text, int line) {
         if (n == line)
             return l;
     return "";
-}
-
-std::string readText(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
 }
 
 } // namespace
@@ -303,7 +297,7 @@ TrialRender::State TrialRender::poll(double timeoutSeconds) {
     if (const std::optional<int> status = process_->poll()) {
         state_ = *status == 0 ? State::Rendered : State::Failed;
         if (*status != 0) {
-            std::string why = readText(dir_ / "err.txt");
+            std::string why = readWholeFile(dir_ / "err.txt");
             while (!why.empty() && why.back() == '\n')
                 why.pop_back();
             if (const auto cut = why.find('\n'); cut != std::string::npos)

@@ -9,7 +9,9 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <random>
+#include <sstream>
 #include <string>
 
 namespace llum {
@@ -118,6 +120,13 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view byt
         ::fsync(dirFd);
         ::close(dirFd);
     }
+}
+
+std::string readWholeFile(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    return bytes.str();
 }
 
 } // namespace llum
