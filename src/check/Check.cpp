@@ -176,6 +176,10 @@ CheckReport runProbes(const ProgramSource& student, const CheckOptions& options,
                  },
                  {}};
     const ChildOutcome mine = runInChildren(job, options.timeoutSeconds);
+    // The program compiled in introspection: a setup that fails now is the machine (a compile
+    // over the time limit under load) or the driver, not a verdict on the student.
+    if (!mine.setupError.empty())
+        throw GlError("llum check: the student's program does not render: " + mine.setupError);
     std::vector<Image> studentImages(probes.size());
     bool timedOut = false;
     for (std::size_t k = 0; k < run.size(); ++k) {

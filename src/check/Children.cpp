@@ -90,7 +90,7 @@ ChildOutcome runInChildren(const ChildJob& job, double timeoutSeconds) {
     out.images.resize(std::size_t(job.count));
     const fs::path dir = freshTempDir();
     int next = 0;
-    bool first = true;
+    bool first = true, setupTimedOut = false;
     while (next < job.count || (first && job.count == 0)) {
         first = false;
         fs::remove(dir / "ready");
@@ -131,6 +131,7 @@ ChildOutcome runInChildren(const ChildJob& job, double timeoutSeconds) {
             out.images[std::size_t(i)].image = readPng(imagePath(dir, i));
         if (killed) {
             if (!ready) {
+                setupTimedOut = true;
                 out.setupError =
                     "compiling took longer than " + std::to_string(int(SETUP_SECONDS)) + " s";
                 break;
@@ -166,6 +167,13 @@ ChildOutcome runInChildren(const ChildJob& job, double timeoutSeconds) {
             next = done + 1;
         }
     }
+    // A job stopped at its setup rendered nothing after it: no such image may say Pass.
+    if (!out.setupError.empty())
+        for (int i = next; i < job.count; ++i)
+            if (ChildImage& c = out.images[std::size_t(i)]; c.image.width == 0) {
+                c.status = setupTimedOut ? ProbeStatus::Timeout : ProbeStatus::Crashed;
+                c.reason = out.setupError;
+            }
     if (job.describe)
         out.description = readWholeFile(dir / "description.txt");
     std::error_code ec;

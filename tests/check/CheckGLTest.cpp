@@ -265,7 +265,13 @@ TEST(CheckChildren, SetupErrorStopsTheJob) {
     job.draw = [](int) { return llum::Image(4, 4); };
     const llum::check::ChildOutcome o = llum::check::runInChildren(job, 5.0);
     EXPECT_EQ(o.setupError, "student.frag:3: error: nope");
-    EXPECT_EQ(o.images[0].image.width, 0);
+    // No image was rendered, and none says it was (a "pass" of no pixels was compared with a
+    // reference once: "the images differ in size: 0x0 and 96x96").
+    for (const llum::check::ChildImage& c : o.images) {
+        EXPECT_EQ(c.image.width, 0);
+        EXPECT_EQ(c.status, llum::check::ProbeStatus::Crashed);
+        EXPECT_EQ(c.reason, "student.frag:3: error: nope");
+    }
 }
 
 TEST(CheckVariants, UnmutatedVariantsDrawWhatGlRendererDraws) {
