@@ -20,6 +20,8 @@ cmake -S . -B "$ASAN_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 cmake --build "$ASAN_DIR" -j "$(nproc)"
 export LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+# llum check's children compile the student's pair under ASan: more than its 30 s (CI, 2026-12-17).
+export LLUM_CHECK_SETUP_TIMEOUT=300
 LEAKS_OFF='GLTest|^CliTest\.'
 __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl_vendor.json \
 ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1 \

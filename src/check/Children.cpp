@@ -13,9 +13,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -28,8 +30,14 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr int EXIT_SETUP = 3, EXIT_THROW = 4, EXIT_NO_CONTEXT = 5;
-// Making a context and compiling is not the student's probe: it gets its own, longer limit.
-constexpr double SETUP_SECONDS = 30.0;
+// Making a context and compiling is not the student's probe: it gets its own, longer limit,
+// LLUM_CHECK_SETUP_TIMEOUT seconds where it is set (a sanitizer build on a loaded machine
+// needs more: CI's ASan tier took over 30 s to compile a correct pair with two batches
+// running).
+int setupSeconds() {
+    const char* text = std::getenv("LLUM_CHECK_SETUP_TIMEOUT");
+    return text != nullptr ? std::max(1, std::atoi(text)) : 30;
+}
 
 fs::path freshTempDir() {
     static std::atomic<int> counter{0};
@@ -116,7 +124,7 @@ ChildOutcome runInChildren(const ChildJob& job, double timeoutSeconds) {
                 ready = true;
                 last = Clock::now();
             }
-            const double limit = ready ? timeoutSeconds : SETUP_SECONDS;
+            const double limit = ready ? timeoutSeconds : double(setupSeconds());
             if (std::chrono::duration<double>(Clock::now() - last).count() > limit) {
                 kill(pid, SIGKILL);
                 waitpid(pid, &status, 0);
@@ -133,7 +141,7 @@ ChildOutcome runInChildren(const ChildJob& job, double timeoutSeconds) {
             if (!ready) {
                 setupTimedOut = true;
                 out.setupError =
-                    "compiling took longer than " + std::to_string(int(SETUP_SECONDS)) + " s";
+                    "compiling took longer than " + std::to_string(setupSeconds()) + " s";
                 break;
             }
             out.images[std::size_t(done)].status = ProbeStatus::Timeout;
