@@ -146,7 +146,7 @@ Image StudentRenderer::render(const Scene& scene, const Interface& roles, LightS
 
     // Uniforms that are no role: neutral values, or --set's.
     for (const UniformValue& u : roles.values) {
-        const GLint l = glGetUniformLocation(p.id(), u.name.c_str());
+        const GLint l = p.uniform(u.name); // cached: the viewer draws this every frame
         if (l < 0)
             continue;
         const float* v = u.value.data();
