@@ -10,9 +10,12 @@
 #include <assimp/scene.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace llum::io {
@@ -45,6 +48,55 @@ bool toMaterial(const aiMaterial* in, Material& out) {
     return true;
 }
 
+// What a vertex of an Assimp mesh carries that llum uses: position, normal and colour, bit
+// for bit.
+using VertexKey = std::array<std::uint32_t, 9>;
+
+struct VertexKeyHash {
+    std::size_t operator()(const VertexKey& k) const {
+        std::uint64_t h = 0xcbf29ce484222325ull; // FNV-1a over the nine words
+        for (std::uint32_t w : k)
+            h = (h ^ w) * 0x100000001b3ull;
+        return static_cast<std::size_t>(h ^ (h >> 29));
+    }
+};
+
+std::uint32_t bitsOf(float f) {
+    std::uint32_t u;
+    std::memcpy(&u, &f, sizeof u);
+    return u;
+}
+
+// Loaders of unindexed formats (STL, PLY's and OFF's faces in Assimp) give each corner its
+// own vertex. One vertex per distinct (position, normal, colour), compared bit for bit:
+// Assimp's JoinIdenticalVertices merges vertices closer than 1e-5 and so moves a position or
+// a normal (PlyRoundTripFuzz: a PLY llum wrote came back with a vertex 1e-7 away moved onto
+// its neighbour), and -0 and +0 are kept apart too, so what llum wrote reads back exactly.
+// `remap` maps each Assimp vertex to its llum vertex.
+std::vector<std::uint32_t> joinExactly(const aiMesh& in) {
+    std::unordered_map<VertexKey, std::uint32_t, VertexKeyHash> first;
+    first.reserve(in.mNumVertices);
+    std::vector<std::uint32_t> remap(in.mNumVertices);
+    for (unsigned v = 0; v < in.mNumVertices; ++v) {
+        VertexKey k{};
+        k[0] = bitsOf(in.mVertices[v].x);
+        k[1] = bitsOf(in.mVertices[v].y);
+        k[2] = bitsOf(in.mVertices[v].z);
+        if (in.HasNormals()) {
+            k[3] = bitsOf(in.mNormals[v].x);
+            k[4] = bitsOf(in.mNormals[v].y);
+            k[5] = bitsOf(in.mNormals[v].z);
+        }
+        if (in.HasVertexColors(0)) {
+            k[6] = bitsOf(in.mColors[0][v].r);
+            k[7] = bitsOf(in.mColors[0][v].g);
+            k[8] = bitsOf(in.mColors[0][v].b);
+        }
+        remap[v] = first.emplace(k, static_cast<std::uint32_t>(first.size())).first->second;
+    }
+    return remap;
+}
+
 } // namespace
 
 ImportedModel readWithAssimpInProcess(const std::filesystem::path& path) {
@@ -54,9 +106,8 @@ ImportedModel readWithAssimpInProcess(const std::filesystem::path& path) {
     importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
                                 aiPrimitiveType_POINT | aiPrimitiveType_LINE);
     // Never aiProcess_GenNormals / GenSmoothNormals: llum computes normals as the scene asks.
-    const aiScene* scene =
-        importer.ReadFile(name, aiProcess_Triangulate | aiProcess_PreTransformVertices |
-                                    aiProcess_SortByPType | aiProcess_JoinIdenticalVertices);
+    const aiScene* scene = importer.ReadFile(
+        name, aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_SortByPType);
     if (!scene)
         throw ParseError(name + ": cannot import: " + oneLine(importer.GetErrorString()));
 
@@ -69,13 +120,19 @@ ImportedModel readWithAssimpInProcess(const std::filesystem::path& path) {
         const aiMesh* in = scene->mMeshes[m];
         if (!in || !(in->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) || in->mNumFaces == 0)
             continue;
+        const std::vector<std::uint32_t> remap = joinExactly(*in);
+        const std::uint32_t kept =
+            remap.empty() ? 0 : *std::max_element(remap.begin(), remap.end()) + 1;
+        std::vector<unsigned> source(kept); // the first Assimp vertex of each llum vertex
+        for (unsigned v = in->mNumVertices; v-- > 0;)
+            source[remap[v]] = v;
         Mesh part;
-        part.positions.reserve(in->mNumVertices);
-        for (unsigned v = 0; v < in->mNumVertices; ++v)
+        part.positions.reserve(kept);
+        for (unsigned v : source)
             part.positions.emplace_back(in->mVertices[v].x, in->mVertices[v].y, in->mVertices[v].z);
         if (in->HasNormals()) {
-            part.normals.reserve(in->mNumVertices);
-            for (unsigned v = 0; v < in->mNumVertices; ++v)
+            part.normals.reserve(kept);
+            for (unsigned v : source)
                 part.normals.emplace_back(in->mNormals[v].x, in->mNormals[v].y, in->mNormals[v].z);
         } else {
             everyMeshHasNormals = false;
@@ -85,8 +142,9 @@ ImportedModel readWithAssimpInProcess(const std::filesystem::path& path) {
             const aiFace& face = in->mFaces[f];
             if (face.mNumIndices != 3)
                 continue;
-            part.indices.insert(part.indices.end(),
-                                {face.mIndices[0], face.mIndices[1], face.mIndices[2]});
+            part.indices.insert(
+                part.indices.end(),
+                {remap[face.mIndices[0]], remap[face.mIndices[1]], remap[face.mIndices[2]]});
         }
         Material material;
         const aiMaterial* aiMat = in->mMaterialIndex < scene->mNumMaterials
@@ -98,11 +156,11 @@ ImportedModel readWithAssimpInProcess(const std::filesystem::path& path) {
         // default ratio (SPEC §3); alpha is not used.
         if (in->HasVertexColors(0)) {
             model.hasVertexColors = true;
-            for (unsigned v = 0; v < in->mNumVertices; ++v) {
-                const aiColor4D& c = in->mColors[0][v];
+            for (std::uint32_t v = 0; v < kept; ++v) {
+                const aiColor4D& c = in->mColors[0][source[v]];
                 const glm::vec3 kd(c.r, c.g, c.b);
                 if (!std::isfinite(kd.x) || !std::isfinite(kd.y) || !std::isfinite(kd.z))
-                    throw ParseError(name + ": vertex " + std::to_string(v) +
+                    throw ParseError(name + ": vertex " + std::to_string(source[v]) +
                                      ": the colour is not finite");
                 part.diffuse[v] = kd;
                 part.ambient[v] = Material::ambientFor(kd);

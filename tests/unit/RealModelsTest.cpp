@@ -555,6 +555,42 @@ TEST(RealModels, PlyBodyNeverStartsWithANewline) {
     expectSameCorners(m, importModel(dir / "n.ply").mesh);
 }
 
+// Assimp's JoinIdenticalVertices merged vertices closer than 1e-5 (moving one onto the
+// other) and -0 onto +0: PlyRoundTripFuzz found a PLY llum wrote that came back changed.
+TEST(RealModels, PlyVerticesAMillionthApartAndSignedZerosReadBackBitForBit) {
+    const fs::path dir = scratch();
+    Mesh m;
+    m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1e-7f, 0, 0}, {-0.0f, 1, 0}, {1, 1, 0}};
+    m.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {-0.0f, 1e-7f, 1}, {0, 0, 1}};
+    m.indices = {0, 1, 2, 3, 5, 4};
+    writeMesh(m, dir / "near.ply");
+    const ImportedModel back = importModel(dir / "near.ply");
+    expectSameCorners(m, back.mesh);
+    ASSERT_TRUE(back.hasFileNormals);
+    for (std::size_t i = 0; i < m.indices.size(); ++i) {
+        const glm::vec3 a = m.normals[m.indices[i]];
+        const glm::vec3 b = back.mesh.normals[back.mesh.indices[i]];
+        EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0) << "normal of corner " << i;
+    }
+    EXPECT_EQ(back.mesh.vertexCount(), 6u) << "no two of the six vertices are the same";
+}
+
+// An STL gives each corner its own vertex; equal ones (bit for bit) are still one vertex.
+TEST(RealModels, AnUnindexedStlIsJoinedIntoSharedVertices) {
+    const fs::path dir = scratch();
+    std::ofstream(dir / "two.stl") << "solid two\n"
+                                      "facet normal 0 0 1\nouter loop\n"
+                                      "vertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
+                                      "endloop\nendfacet\n"
+                                      "facet normal 0 0 1\nouter loop\n"
+                                      "vertex 1 0 0\nvertex 1 1 0\nvertex 0 1 0\n"
+                                      "endloop\nendfacet\n"
+                                      "endsolid two\n";
+    const ImportedModel back = importModel(dir / "two.stl");
+    EXPECT_EQ(back.mesh.triangleCount(), 2u);
+    EXPECT_EQ(back.mesh.vertexCount(), 4u) << "six corners, four distinct vertices";
+}
+
 TEST(RealModels, PlyWhoseEveryXStartsWithANewlineListsYFirst) {
     const fs::path dir = scratch();
     const Mesh m = tetrahedron(withFirstByte(0.5f, '\n'), withFirstByte(1, '\n'),
