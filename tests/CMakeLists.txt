@@ -50,7 +50,7 @@ if(LLUM_WITH_GL)
   # No context: the GL layers' logic that needs none.
   llum_add_test(GlObjectsTest unit/GlObjectsTest.cpp)
   target_link_libraries(GlObjectsTest PRIVATE PkgConfig::EPOXY)
-  llum_add_test(CheckTest unit/CheckInterfaceTest.cpp)
+  llum_add_test(CheckTest unit/CheckInterfaceTest.cpp unit/CheckReportJsonTest.cpp)
   target_link_libraries(CheckTest PRIVATE PkgConfig::EPOXY)
   llum_add_test(LectureTest unit/LectureTest.cpp unit/RatioIntervalTest.cpp)
 

@@ -1,6 +1,7 @@
 #include "BackgroundCheck.h"
 
 #include "llum/AtomicFile.h"
+#include "llum/Check.h"
 
 #include <nlohmann/json.hpp>
 
@@ -56,31 +57,27 @@ bool BackgroundCheck::poll() {
     failed_.clear();
     fixedLight_.reset();
     try {
-        const nlohmann::json j = nlohmann::json::parse(readWholeFile(out_));
-        json_ = j.dump();
-        verdict_ = j.value("verdict", "");
-        for (const nlohmann::json& d : j.at("diagnoses"))
-            findings_.push_back(
-                {d.value("id", ""), d.value("text", ""), d.value("confidence", 0.0)});
-        if (j.contains("fixed_light")) {
-            const nlohmann::json& f = j["fixed_light"];
+        const std::string text = readWholeFile(out_);
+        const check::CheckReport r = check::readJsonReport(text, out_.string());
+        json_ = nlohmann::json::parse(text).dump(); // one line
+        verdict_ = check::verdict(r);
+        for (const check::Diagnosis& d : r.diagnoses)
+            findings_.push_back({d.id, d.text, d.confidence});
+        if (const check::FixedLight& f = r.fixedLight; f.fitted) {
             Light l;
-            l.directional = f.value("kind", "") == "directional";
-            const nlohmann::json& at = f.at(l.directional ? "direction" : "position");
-            const glm::vec3 v(at[0].get<float>(), at[1].get<float>(), at[2].get<float>());
-            (l.directional ? l.direction : l.position) = v;
-            l.space = f.value("space", "") == "SCA" ? Space::World : Space::Eye;
-            fixedColour_ = f.contains("color");
+            l.directional = f.directional;
+            (l.directional ? l.direction : l.position) = {f.position[0], f.position[1],
+                                                          f.position[2]};
+            l.space = f.world ? Space::World : Space::Eye;
+            fixedColour_ = f.colorFitted;
             if (fixedColour_)
-                l.color = {f["color"][0].get<float>(), f["color"][1].get<float>(),
-                           f["color"][2].get<float>()};
+                l.color = {f.color[0], f.color[1], f.color[2]};
             fixedLight_ = l;
         }
-        for (const nlohmann::json& p : j.at("probes")) {
-            const std::string status = p.value("status", "");
-            if (status == "fail" || status == "timeout" || status == "crashed")
-                failed_.push_back(p.value("probe", ""));
-        }
+        for (const check::ProbeResult& p : r.probes)
+            if (p.status == check::ProbeStatus::Fail || p.status == check::ProbeStatus::Timeout ||
+                p.status == check::ProbeStatus::Crashed)
+                failed_.push_back(p.probe);
     } catch (const std::exception&) {
         std::string e = readWholeFile(err_);
         while (!e.empty() && e.back() == '\n')

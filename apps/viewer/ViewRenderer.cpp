@@ -37,7 +37,9 @@ void ViewRenderer::sync(ViewerState& s) {
             continue;
         Object& o = s.scene.objects[i];
         if (d & ViewerState::REBUILD) {
-            Object rebuilt{o.spec, o.transform, {}};
+            Object rebuilt;
+            rebuilt.spec = o.spec;
+            rebuilt.transform = o.transform;
             buildObject(rebuilt); // throws before anything is replaced
             o.mesh = std::move(rebuilt.mesh);
         } else if (o.spec.material) {

@@ -542,7 +542,8 @@ void countBenchmarkFrame(ScriptRun& run, const ViewerState& state, const ViewRen
 } // namespace
 
 int runViewer(const ViewerOptions& options) {
-    ScriptRun run{loadScript(options)};
+    ScriptRun run;
+    run.script = loadScript(options);
     ViewerState state;
     state.setScene(options.input ? loadInput(*options.input) : defaultScene(),
                    options.input.value_or(""));

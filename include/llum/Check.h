@@ -160,6 +160,11 @@ const char* verdict(const CheckReport& report);
 std::string formatText(const CheckReport& report);
 /// One JSON object: passed, interface, probes, diagnoses (id, confidence, text).
 std::string formatJson(const CheckReport& report);
+/// Reads formatJson's object back (what a program that ran `llum check --json` in a process
+/// of its own needs): files, compiled and compile_error, light space, notes, fixed light,
+/// probes, nearest variant, diagnoses and passed. The interface is not read back. Throws
+/// ParseError naming `where` for text that is not such an object.
+CheckReport readJsonReport(const std::string& text, const std::string& where);
 
 struct BatchEntry {
     std::string student; ///< the subfolder's name

@@ -1,10 +1,15 @@
 // The check's report as text (for the student) and JSON (for tools).
 #include "CheckInternal.h"
 
+#include "llum/Error.h"
+
 #include <nlohmann/json.hpp>
 
+#include <array>
+#include <cctype>
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
 
 namespace llum::check {
 
@@ -213,6 +218,79 @@ std::string formatJson(const CheckReport& r) {
     for (const Diagnosis& d : r.diagnoses)
         j["diagnoses"].push_back({{"id", d.id}, {"confidence", d.confidence}, {"text", d.text}});
     return j.dump(2) + "\n";
+}
+
+namespace {
+
+ProbeStatus probeStatusNamed(const std::string& name) {
+    for (ProbeStatus s : {ProbeStatus::Pass, ProbeStatus::Fail, ProbeStatus::Skipped,
+                          ProbeStatus::Inconclusive, ProbeStatus::Timeout, ProbeStatus::Crashed}) {
+        std::string n = toString(s);
+        for (char& c : n)
+            c = char(std::tolower(static_cast<unsigned char>(c)));
+        if (n == name)
+            return s;
+    }
+    throw std::invalid_argument("no probe status \"" + name + "\"");
+}
+
+std::array<float, 3> triple(const nlohmann::json& j) {
+    return {j.at(0).get<float>(), j.at(1).get<float>(), j.at(2).get<float>()};
+}
+
+} // namespace
+
+CheckReport readJsonReport(const std::string& text, const std::string& where) {
+    CheckReport r;
+    try {
+        const nlohmann::json j = nlohmann::json::parse(text);
+        r.vertexFile = j.at("vertex_shader").get<std::string>();
+        r.fragmentFile = j.at("fragment_shader").get<std::string>();
+        r.compiled = j.at("compiled").get<bool>();
+        r.compileError = j.value("compile_error", "");
+        r.lightSpace =
+            j.at("light_space").get<std::string>() == "eye" ? LightSpace::Eye : LightSpace::World;
+        r.notes = j.at("notes").get<std::vector<std::string>>();
+        if (j.contains("fixed_light")) {
+            const nlohmann::json& f = j["fixed_light"];
+            FixedLight& l = r.fixedLight;
+            l.fitted = true;
+            l.directional = f.at("kind").get<std::string>() == "directional";
+            l.world = f.at("space").get<std::string>() == "SCA";
+            l.atEye = f.at("at_eye").get<bool>();
+            l.position = triple(f.at(l.directional ? "direction" : "position"));
+            l.fitError = f.at("fit_error").get<double>();
+            l.colorFitted = f.contains("color");
+            if (l.colorFitted)
+                l.color = triple(f["color"]);
+        }
+        for (const nlohmann::json& p : j.at("probes")) {
+            ProbeResult o;
+            o.probe = p.at("probe").get<std::string>();
+            o.purpose = p.at("purpose").get<std::string>();
+            o.status = probeStatusNamed(p.at("status").get<std::string>());
+            o.reason = p.value("reason", "");
+            o.meanDiff = p.at("mean_diff").get<double>();
+            o.maxDiff = p.at("max_diff").get<int>();
+            o.fractionOver = p.at("fraction_over").get<double>();
+            o.studentImage = p.value("student_image", "");
+            o.referenceImage = p.value("reference_image", "");
+            o.diffImage = p.value("diff_image", "");
+            r.probes.push_back(std::move(o));
+        }
+        r.nearestVariant = j.at("nearest_variant").get<std::string>();
+        for (const nlohmann::json& d : j.at("diagnoses"))
+            r.diagnoses.push_back({d.at("id").get<std::string>(), d.at("confidence").get<double>(),
+                                   d.at("text").get<std::string>()});
+        r.passed = j.at("passed").get<bool>();
+        if (j.at("verdict").get<std::string>() != verdict(r))
+            throw std::invalid_argument("its verdict \"" + j["verdict"].get<std::string>() +
+                                        "\" is not what its probes and diagnoses give (\"" +
+                                        verdict(r) + "\")");
+    } catch (const std::exception& e) {
+        throw ParseError(where + ": not a report of llum check --json: " + e.what());
+    }
+    return r;
 }
 
 } // namespace llum::check
