@@ -50,7 +50,8 @@ if(LLUM_WITH_GL)
   # No context: the GL layers' logic that needs none.
   llum_add_test(GlObjectsTest unit/GlObjectsTest.cpp)
   target_link_libraries(GlObjectsTest PRIVATE PkgConfig::EPOXY)
-  llum_add_test(CheckTest unit/CheckInterfaceTest.cpp unit/CheckReportJsonTest.cpp)
+  llum_add_test(CheckTest unit/CheckInterfaceTest.cpp unit/CheckReportJsonTest.cpp
+    unit/CheckUseMappingTest.cpp)
   target_link_libraries(CheckTest PRIVATE PkgConfig::EPOXY)
   llum_add_test(LectureTest unit/LectureTest.cpp unit/RatioIntervalTest.cpp)
 

@@ -46,6 +46,7 @@ struct RoleBinding {
     /// Numbered lights (posFocus0, posFocus1, ...) mapped as an array: each element's own
     /// uniform, in order; `variable` is the first, its `size` their number. Empty otherwise.
     std::vector<std::string> numbered;
+    bool fromUse = false; ///< found by how the source uses it (mapByUse), not by its name
 };
 
 /// A value llum gives a uniform that is no role: a neutral one (docs/check.md) or --set's.
@@ -82,6 +83,15 @@ struct Interface {
 Interface mapInterface(const std::vector<ActiveVariable>& attributes,
                        const std::vector<ActiveVariable>& uniforms,
                        const std::map<std::string, std::string>& names);
+
+/// The light's roles that no name gave (posFocus, If, Ia), found by how the two shaders'
+/// source uses a leftover uniform (docs/check.md, "Names"): subtracted from the vertex's
+/// position (or from a copy of it in another space) it is the light's position; in a product
+/// with kd or ks the light's colour, with ka the ambient light. Plain copies, the varyings
+/// between the stages and functions' parameters are followed. A uniform used in two of these
+/// ways, or a role two uniforms fit, stays unmapped. Call it before assignValues.
+void mapByUse(Interface& interface, const std::string& vertexSource,
+              const std::string& fragmentSource);
 
 /// Gives each leftover uniform its neutral value (1 for a float, int, bool or vector; the
 /// identity for a matrix; every element of an array; the scene's light position for a

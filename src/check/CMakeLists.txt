@@ -2,6 +2,7 @@
 # run in child processes of their own, on llum_gl's objects.
 llum_add_layer(llum_check
   Interface.cpp
+  UseMapping.cpp
   Probes.cpp
   StudentRenderer.cpp
   Variants.cpp

@@ -130,6 +130,7 @@ CheckReport checkShaders(const fs::path& vertexFile, const fs::path& fragmentFil
     }
     report.compiled = true;
     report.interface = mapInterface(in.attributes, in.uniforms, options.names);
+    mapByUse(report.interface, student.vertex.front().second, student.fragment.front().second);
     assignValues(report.interface, in.uniforms, options.set);
     const Interface& roles = report.interface;
     CheckOptions effective = options;

@@ -88,7 +88,7 @@ std::string formatText(const CheckReport& r) {
             out << "<- " << b->variable.name << " (" << glslTypeName(b->variable.type);
             if (b->variable.size > 1)
                 out << "[" << b->variable.size << "]";
-            out << (b->fromNames ? ", from --names" : "") << ")";
+            out << (b->fromNames ? ", from --names" : b->fromUse ? ", by its use" : "") << ")";
             for (std::size_t i = 0; i < b->numbered.size(); ++i)
                 out << (i ? ", " : ", numbered lights as an array: ") << b->numbered[i];
             if (const std::string n = roleNote(role, r); !n.empty())
@@ -176,7 +176,8 @@ std::string formatJson(const CheckReport& r) {
         iface[b.role] = {{"name", b.variable.name},
                          {"type", glslTypeName(b.variable.type)},
                          {"size", b.variable.size},
-                         {"from_names", b.fromNames}};
+                         {"from_names", b.fromNames},
+                         {"from_use", b.fromUse}};
     j["interface"] = iface;
     j["missing"] = r.interface.missing;
     j["unmapped"] = r.interface.unmapped;

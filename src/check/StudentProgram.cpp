@@ -179,6 +179,7 @@ StudentProgram::StudentProgram(const ShaderPair& pair, const CheckOptions& optio
                      options.lightSpace}) {
     impl_->roles =
         mapInterface(impl_->renderer.attributes(), impl_->renderer.uniforms(), options.names);
+    mapByUse(impl_->roles, pair.vertexText, pair.fragmentText);
     assignValues(impl_->roles, impl_->renderer.uniforms(), options.set);
     impl_->space = lightSpaceFor(impl_->roles, options);
 }

@@ -150,6 +150,31 @@ TEST(CheckNames, ASpaceSuffixSaysWhereTheLightIs) {
     EXPECT_NE(diagnosis(w, "light-not-in-eye-space"), nullptr) << formatText(w);
 }
 
+TEST(CheckNames, UniformsNamedForNothingAreMappedByTheirUse) {
+    // punt, intensitat and entorn: no synonym, found by use (subtracted from the position,
+    // multiplying kd, multiplying ka), so every probe moves and colours the light through them
+    // and none is read back as a constant.
+    const CheckReport r = checkCase("names-by-use");
+    for (const auto& [role, name] : {std::pair{"posFocus", "punt"}, std::pair{"If", "intensitat"},
+                                     std::pair{"Ia", "entorn"}}) {
+        const RoleBinding* b = r.interface.find(role);
+        ASSERT_NE(b, nullptr) << role << "\n" << formatText(r);
+        EXPECT_EQ(b->variable.name, name);
+        EXPECT_TRUE(b->fromUse);
+    }
+    EXPECT_FALSE(r.fixedLight.fitted) << formatText(r);
+    EXPECT_NE(formatText(r).find("posFocus     <- punt (vec3, by its use)"), std::string::npos)
+        << formatText(r);
+    EXPECT_STREQ(verdict(r), "pass") << formatText(r);
+    // The same names with two mistakes (the light not taken to SCO, the normal normalised in
+    // the VS only): both named.
+    const CheckReport m = checkCase("names-by-use-two-mistakes");
+    EXPECT_STREQ(verdict(m), "fail");
+    EXPECT_EQ(ids(m), (std::vector<std::string>{"per-fragment", "light-not-in-eye-space",
+                                                "normal-not-renormalized"}))
+        << formatText(m);
+}
+
 TEST(CheckFixedLight, DirectionalLightIsRecognised) {
     // vec3 L = normalize(dirFocus), dirFocus = (0.5, 1, 2) in SCO: evenly lit planes.
     const CheckReport r = checkCase("const-directional");
@@ -194,13 +219,15 @@ TEST(CheckValues, UniformsThatAreNoRoleGetNeutralValuesAndSet) {
 
 TEST(CheckValues, ALeftoverPositionIsGivenTheScenesLight) {
     // uniform vec4 llumFocus, no synonym, used without View, per vertex; the colour and the
-    // ambient are constants. The leftover takes the scene's light position, the probes move
-    // it, and the mistake is named; the colour is read back with llum's light at the eye.
+    // ambient are constants. Subtracted from the vertex's position, it is posFocus by its use;
+    // the probes move it, and the mistake is named; the colour is read back with llum's light
+    // at the eye.
     const CheckReport r = checkCase("leftover-position");
     ASSERT_TRUE(r.compiled) << r.compileError;
-    ASSERT_EQ(r.interface.values.size(), 1u) << formatText(r);
-    EXPECT_EQ(r.interface.values[0].name, "llumFocus");
-    EXPECT_TRUE(r.interface.values[0].scenePosition);
+    ASSERT_NE(r.interface.find("posFocus"), nullptr) << formatText(r);
+    EXPECT_EQ(r.interface.find("posFocus")->variable.name, "llumFocus");
+    EXPECT_TRUE(r.interface.find("posFocus")->fromUse);
+    EXPECT_TRUE(r.interface.values.empty()) << formatText(r);
     EXPECT_FALSE(r.fixedLight.fitted) << formatText(r);
     std::array<float, 3> c{};
     bool read = false;

@@ -151,17 +151,18 @@ TEST(Check, LightFixedInTheShaderIsReadBack) {
 }
 
 TEST(Check, NamesMapOverridesAndMissingNamesAreReported) {
-    // elMeuFocus is no synonym: posFocus is missing, and the leftover, whose name looks like a
-    // light position, is given the scene's light position (SPEC §5), so the probes run and
-    // the correct shader passes without --names too.
+    // elMeuFocus is no synonym, but view * vec4(elMeuFocus, 1) is subtracted from the vertex's
+    // position: posFocus by its use (mapByUse), so the probes run and the correct shader
+    // passes without --names too. (A leftover whose name only looks like a light position is
+    // given the scene's light position: CheckInterfaceTest.)
     const CheckReport missing = checkCase("names");
-    EXPECT_NE(
-        std::find(missing.interface.missing.begin(), missing.interface.missing.end(), "posFocus"),
-        missing.interface.missing.end());
-    EXPECT_NE(formatText(missing).find("uniform elMeuFocus (vec3)"), std::string::npos);
-    ASSERT_EQ(missing.interface.values.size(), 1u) << formatText(missing);
-    EXPECT_EQ(missing.interface.values[0].name, "elMeuFocus");
-    EXPECT_TRUE(missing.interface.values[0].scenePosition);
+    ASSERT_NE(missing.interface.find("posFocus"), nullptr) << formatText(missing);
+    EXPECT_EQ(missing.interface.find("posFocus")->variable.name, "elMeuFocus");
+    EXPECT_TRUE(missing.interface.find("posFocus")->fromUse);
+    EXPECT_NE(formatText(missing).find("posFocus     <- elMeuFocus (vec3, by its use)"),
+              std::string::npos)
+        << formatText(missing);
+    EXPECT_TRUE(missing.interface.values.empty()) << formatText(missing);
     EXPECT_FALSE(missing.fixedLight.fitted) << formatText(missing);
     for (const ProbeResult& p : missing.probes)
         if (p.probe != "two-lights")
