@@ -226,7 +226,12 @@ struct Group {
 // Returns the names at the group's own level; a type constructor's or a plain parenthesis'
 // names also count in the term around it (`vec3(view * vec4(p, 1.0)) - v`: p is subtracted
 // from), a call's do not (`dot(N, L) * kd`: neither N nor L is multiplied by kd).
-std::vector<std::string> groups(const Statement& st, std::size_t& i, std::vector<Group>& out) {
+// Deeper parentheses than this are read as one group (what a compiler accepts is far less
+// deep; the limit keeps the recursion's stack small whatever the text).
+constexpr int MAX_DEPTH = 64;
+
+std::vector<std::string> groups(const Statement& st, std::size_t& i, std::vector<Group>& out,
+                                int depth = 0) {
     Group g;
     std::vector<std::vector<std::string>> terms(1);
     std::vector<char> separators; // what came before each term
@@ -234,10 +239,10 @@ std::vector<std::string> groups(const Statement& st, std::size_t& i, std::vector
     std::vector<std::string> names;
     while (i < st.size()) {
         const std::string& t = st[i].text;
-        if (t == "(") {
+        if (t == "(" && depth < MAX_DEPTH) {
             const bool call = i > 0 && st[i - 1].identifier && !typeWords().count(st[i - 1].text);
             ++i;
-            std::vector<std::string> inner = groups(st, i, out);
+            std::vector<std::string> inner = groups(st, i, out, depth + 1);
             if (!call) {
                 terms.back().insert(terms.back().end(), inner.begin(), inner.end());
                 names.insert(names.end(), inner.begin(), inner.end());

@@ -171,3 +171,15 @@ TEST(CheckUseMapping, ARoleANameGaveIsKept) {
     EXPECT_TRUE(std::any_of(i.leftover.begin(), i.leftover.end(),
                             [](const ActiveVariable& v) { return v.name == "intensitat"; }));
 }
+
+TEST(CheckUseMapping, TextNoCompilerWouldTakeIsReadWithoutHarm) {
+    // Parentheses a million deep, unbalanced, an unterminated comment: nothing found, no crash.
+    const std::string deep = std::string(1000000, '(') + "punt - vertex" + std::string(10, ')');
+    for (const std::string& fs : {deep, std::string(")))) punt - ;;; {{ }"),
+                                  std::string("/* punt - vertex"), std::string()}) {
+        Interface i = mapInterface(ATTRIBUTES, uniforms(CATALAN), {});
+        mapByUse(i, fs, fs);
+        EXPECT_EQ(i.find("If"), nullptr);
+        EXPECT_EQ(i.find("Ia"), nullptr);
+    }
+}
