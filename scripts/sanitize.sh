@@ -28,8 +28,12 @@ ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1 \
   ctest --test-dir "$ASAN_DIR" --output-on-failure -j "$(nproc)" -E "$LEAKS_OFF" "$@"
 __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl_vendor.json ASAN_OPTIONS=detect_leaks=0:strict_string_checks=1 \
   ctest --test-dir "$ASAN_DIR" --output-on-failure -j "$(nproc)" -R '^CliTest\.' "$@"
+# Not under ASan: CheckVariants.EveryPairOfMistakes... is some 180 shader compiles in Mesa (a
+# minute and more under ASan on 2 cores) whose llum side, extendVariant and StudentRenderer,
+# every other check test runs too; the normal build runs it.
 ASAN_OPTIONS=detect_leaks=0:strict_string_checks=1 \
-  ctest --test-dir "$ASAN_DIR" --output-on-failure -j "$(nproc)" -R GLTest "$@"
+  ctest --test-dir "$ASAN_DIR" --output-on-failure -j "$(nproc)" -R GLTest \
+  -E 'EveryPairOfMistakes' "$@"
 
 # valgrind memcheck on the geometry and CPU renderer tests of the normal build (no GL there:
 # valgrind and llvmpipe's JIT do not mix well).

@@ -10,8 +10,10 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <sstream>
 
@@ -76,6 +78,32 @@ References renderReferences(const std::vector<Probe>& probes, const std::vector<
         (k == 0 ? r.gouraud[p] : k == 1 ? r.phong[p] : r.variants[std::size_t(k - 2)][p]) = c.image;
     }
     return r;
+}
+
+// The peeling search (runProbes): a nearest variant farther than this mean channel difference
+// (0..255) from the student's images is tried with one more mistake, and a variant with one
+// more is taken only if it is nearer than PEEL_GAIN times the distance before.
+constexpr double PEEL_RESIDUAL = 1.0;
+constexpr double PEEL_GAIN = 0.6;
+constexpr int PEEL_ROUNDS = 2;
+// Extended: the PEEL_FROM nearest variants of each stage, of a stage whose nearest is within
+// PEEL_STAGE times the distance of the nearest of all.
+constexpr int PEEL_FROM = 2;
+constexpr double PEEL_STAGE = 2.0;
+
+// The same mistakes at the same stage, in any order.
+bool sameMistakes(const Variant& a, const Variant& b) {
+    if (a.perVertex != b.perVertex)
+        return false;
+    auto sorted = [](const std::string& define) {
+        std::istringstream in(define);
+        std::vector<std::string> d;
+        for (std::string x; in >> x;)
+            d.push_back(x);
+        std::sort(d.begin(), d.end());
+        return d;
+    };
+    return sorted(a.define) == sorted(b.define);
 }
 
 std::string skipReason(const Probe& p, const Interface& roles) {
@@ -192,9 +220,51 @@ CheckReport runProbes(const ProgramSource& student, const CheckOptions& options,
             studentImages[std::size_t(run[k])] = mine.images[k].image;
     }
 
-    const std::vector<Variant> variants = makeVariants(roles.lightSlots());
-    const References refs = renderReferences(probes, run, variants, options);
-    const Nearest nearest = diagnose(variants, refs.variants, studentImages);
+    std::vector<Variant> variants = makeVariants(roles.lightSlots());
+    References refs = renderReferences(probes, run, variants, options);
+    Nearest nearest = diagnose(variants, refs.variants, studentImages);
+    // Peeling: while the nearest variant leaves a difference, the nearest of each stage is
+    // tried with one more mistake; one that brings the student nearer by a clear margin is
+    // kept (three mistakes at most: two rounds after the first).
+    for (int round = 0; round < PEEL_ROUNDS && nearest.best && nearest.distance > PEEL_RESIDUAL;
+         ++round) {
+        std::vector<Variant> more;
+        // The PEEL_FROM nearest of each stage whose nearest is within PEEL_STAGE of the best.
+        std::vector<std::pair<double, std::size_t>> byDistance;
+        for (std::size_t v = 0; v < variants.size(); ++v)
+            byDistance.push_back({imagesDistance(studentImages, refs.variants[v]), v});
+        std::sort(byDistance.begin(), byDistance.end());
+        for (bool perVertex : {false, true}) {
+            int taken = 0;
+            for (const auto& [d, v] : byDistance) {
+                if (variants[v].perVertex != perVertex)
+                    continue;
+                if (taken == 0 && d > PEEL_STAGE * nearest.distance)
+                    break;
+                for (Variant& e : extendVariant(variants[v], roles.lightSlots()))
+                    if (std::none_of(variants.begin(), variants.end(),
+                                     [&](const Variant& x) { return sameMistakes(x, e); }) &&
+                        std::none_of(more.begin(), more.end(),
+                                     [&](const Variant& x) { return sameMistakes(x, e); }))
+                        more.push_back(std::move(e));
+                if (++taken == PEEL_FROM)
+                    break;
+            }
+        }
+        if (more.empty())
+            break;
+        const References extra = renderReferences(probes, run, more, options);
+        std::vector<Variant> tried = variants;
+        std::vector<std::vector<Image>> images = refs.variants;
+        tried.insert(tried.end(), more.begin(), more.end());
+        images.insert(images.end(), extra.variants.begin(), extra.variants.end());
+        const Nearest n = diagnose(tried, images, studentImages);
+        if (!n.best || n.distance >= PEEL_GAIN * nearest.distance)
+            break; // no clearly nearer: the first answer stands
+        variants = std::move(tried);
+        refs.variants = std::move(images);
+        nearest = diagnose(variants, refs.variants, studentImages);
+    }
     const bool perVertex = nearest.best && nearest.best->perVertex;
     if (nearest.best)
         report.nearestVariant = nearest.best->name;

@@ -85,6 +85,11 @@ struct Variant {
 
 /// The variants that apply to an interface with `lightSlots` lights.
 std::vector<Variant> makeVariants(int lightSlots);
+/// `base` with one more of llum's mistakes each: every mutation not in it that can be made
+/// together with its own (not two ways of one thing: two light transforms, no ambient and
+/// ambient per light, ...), at its stage. None for the reference itself (its extensions are
+/// makeVariants' single mistakes). The search that peels mistakes one at a time uses it.
+std::vector<Variant> extendVariant(const Variant& base, int lightSlots);
 ProgramSource variantSource(const Variant& v, LightSpace space);
 
 /// What became of one image rendered in a child process.
@@ -125,8 +130,12 @@ Introspection introspect(const ProgramSource& source, double timeoutSeconds);
 /// Distance of the student's images to each variant's, and the diagnoses it supports.
 struct Nearest {
     const Variant* best = nullptr;
+    double distance = 0.0; ///< best's mean channel difference from the student, 0..255
     std::vector<Diagnosis> diagnoses;
 };
+/// The mean per-channel difference (0..255) over the probes both have (an empty image: a
+/// probe not run); infinite when they have none.
+double imagesDistance(const std::vector<Image>& a, const std::vector<Image>& b);
 /// studentImages[p] may be empty (probe not run); variantImages[v][p] likewise.
 Nearest diagnose(const std::vector<Variant>& variants,
                  const std::vector<std::vector<Image>>& variantImages,

@@ -8,10 +8,7 @@
 
 namespace llum::check {
 
-namespace {
-
-// Mean per-channel difference over the probes both have, 0..255.
-double distance(const std::vector<Image>& a, const std::vector<Image>& b) {
+double imagesDistance(const std::vector<Image>& a, const std::vector<Image>& b) {
     double sum = 0.0;
     int n = 0;
     for (std::size_t p = 0; p < a.size() && p < b.size(); ++p) {
@@ -23,6 +20,8 @@ double distance(const std::vector<Image>& a, const std::vector<Image>& b) {
     }
     return n == 0 ? std::numeric_limits<double>::infinity() : sum / n;
 }
+
+namespace {
 
 // Under this margin between the places the stage is "stage-unknown" (real pairs were
 // misjudged at 0.2 and 0.12).
@@ -44,7 +43,7 @@ Nearest diagnose(const std::vector<Variant>& variants,
     std::vector<double> d(variants.size());
     std::size_t best = 0;
     for (std::size_t v = 0; v < variants.size(); ++v) {
-        d[v] = distance(studentImages, variantImages[v]);
+        d[v] = imagesDistance(studentImages, variantImages[v]);
         // Strictly less: the reference comes first and wins a tie (a mutation that changes
         // nothing on the probes that ran is not a finding).
         if (d[v] < d[best])
@@ -53,6 +52,7 @@ Nearest diagnose(const std::vector<Variant>& variants,
     if (variants.empty() || d[best] == std::numeric_limits<double>::infinity())
         return out;
     out.best = &variants[best];
+    out.distance = d[best];
     const Variant& b = variants[best];
     auto nearestWhere = [&](auto pred) {
         double m = std::numeric_limits<double>::infinity();

@@ -6,7 +6,9 @@
 
 #include "llum/Error.h"
 
+#include <algorithm>
 #include <sstream>
+#include <string_view>
 
 namespace llum::check {
 
@@ -79,6 +81,46 @@ const Mutation& byDefine(std::string_view define) {
     throw GlError("llum check: no mutation " + std::string(define));
 }
 
+// Mutations that are two ways of one thing (check_lighting.glsl picks one of each set with
+// #if/#elif): never made together.
+const std::vector<std::vector<std::string_view>> EXCLUSIVE = {
+    {"MUT_LIGHT_EYE", "MUT_LIGHT_TG", "MUT_LIGHT_TG_ONLY"},
+    {"MUT_NO_RENORMALIZE", "MUT_VS_NORMALIZE_ONLY"},
+    {"MUT_AMBIENT_PER_LIGHT", "MUT_NO_AMBIENT", "MUT_TWICE"},
+    {"MUT_SPEC_WHITE", "MUT_TWICE"},
+    {"MUT_BLINN", "MUT_POW_ZERO"},
+};
+
+bool exclusive(std::string_view a, std::string_view b) {
+    for (const auto& set : EXCLUSIVE)
+        if (std::find(set.begin(), set.end(), a) != set.end() &&
+            std::find(set.begin(), set.end(), b) != set.end())
+            return true;
+    return false;
+}
+
+std::vector<std::string> definesOf(const Variant& v) {
+    std::vector<std::string> out;
+    std::istringstream in(v.define);
+    for (std::string d; in >> d;)
+        out.push_back(d);
+    return out;
+}
+
+// `v` with `m` added: its name, define, texts and ids.
+void addMutation(Variant& v, const Mutation& m) {
+    const bool first = v.ids.empty();
+    if (!first) // the name's define list is rewritten below
+        v.name.erase(v.name.rfind(" ("));
+    v.name += std::string(" + ") + m.id;
+    v.mutation += (first ? "" : " + ") + std::string(m.id);
+    v.define += (first ? "" : " ") + std::string(m.define);
+    v.text += (first ? "" : "; ") + std::string(m.text);
+    v.ids.push_back(m.id);
+    v.texts.push_back(m.text);
+    v.name += " (" + v.define + ")";
+}
+
 } // namespace
 
 std::vector<Variant> makeVariants(int lightSlots) {
@@ -109,19 +151,30 @@ std::vector<Variant> makeVariants(int lightSlots) {
             if (c.perFragmentOnly && perVertex)
                 continue;
             Variant v{where, perVertex, "", "", "", {}, {}};
-            for (const char* d : c.defines) {
-                const Mutation& m = byDefine(d);
-                const bool first = v.ids.empty();
-                v.name += std::string(" + ") + m.id;
-                v.mutation += (first ? "" : " + ") + std::string(m.id);
-                v.define += (first ? "" : " ") + std::string(d);
-                v.text += (first ? "" : "; ") + std::string(m.text);
-                v.ids.push_back(m.id);
-                v.texts.push_back(m.text);
-            }
-            v.name += " (" + v.define + ")";
+            for (const char* d : c.defines)
+                addMutation(v, byDefine(d));
             out.push_back(std::move(v));
         }
+    }
+    return out;
+}
+
+std::vector<Variant> extendVariant(const Variant& base, int lightSlots) {
+    std::vector<Variant> out;
+    const std::vector<std::string> has = definesOf(base);
+    if (has.empty())
+        return out;
+    for (const Mutation& m : MUTATIONS) {
+        if ((m.perFragmentOnly && base.perVertex) || (m.needsLights && lightSlots < 2))
+            continue;
+        if (std::find(base.ids.begin(), base.ids.end(), m.id) != base.ids.end() ||
+            std::any_of(has.begin(), has.end(), [&](const std::string& d) {
+                return d == m.define || exclusive(d, m.define);
+            }))
+            continue;
+        Variant v = base;
+        addMutation(v, m);
+        out.push_back(std::move(v));
     }
     return out;
 }

@@ -17,6 +17,8 @@
 #include <chrono>
 #include <filesystem>
 #include <memory>
+#include <set>
+#include <sstream>
 
 namespace fs = std::filesystem;
 using namespace llum::check;
@@ -317,4 +319,38 @@ TEST(CheckVariants, UnmutatedVariantsDrawWhatGlRendererDraws) {
         EXPECT_TRUE(c.passes(llum::test::IMAGE_MAX_FRACTION, llum::test::IMAGE_HARD_MAX_DIFF))
             << "max " << c.maxDiff << ", over " << c.fractionOver;
     }
+}
+
+TEST(CheckVariants, EveryPairOfMistakesThePeelingSearchMakesCompilesAndDraws) {
+    // The peeling search (runProbes) adds one mistake at a time to the nearest variants: any
+    // pair it can make must compile and draw, or a student's check would end with "the
+    // reference does not render". Pairs are what each exclusive set of check_lighting.glsl
+    // decides (a third mistake meets the same #if chains pair by pair).
+    const std::vector<llum::check::Probe> probes = llum::check::makeProbes(16);
+    std::vector<Variant> pairs;
+    std::set<std::string> seen; // the stage and the two defines, in order
+    for (const Variant& v : makeVariants(2))
+        if (v.ids.size() == 1)
+            for (Variant& e : extendVariant(v, 2)) {
+                std::istringstream in(e.define);
+                std::string a, b;
+                in >> a >> b;
+                if (seen.insert((e.perVertex ? "v " : "f ") + std::min(a, b) + " " + std::max(a, b))
+                        .second)
+                    pairs.push_back(std::move(e));
+            }
+    ASSERT_GT(pairs.size(), 100u);
+    llum::check::ChildJob job;
+    job.count = int(pairs.size());
+    job.setup = [] { return std::string(); };
+    job.draw = [&](int i) {
+        llum::check::StudentRenderer r(variantSource(pairs[std::size_t(i)], LightSpace::World));
+        const Interface roles = mapInterface(r.attributes(), r.uniforms(), {});
+        return r.render(probes[0].scene, roles, LightSpace::World);
+    };
+    const llum::check::ChildOutcome o = llum::check::runInChildren(job, 120.0);
+    ASSERT_TRUE(o.setupError.empty()) << o.setupError;
+    for (int i = 0; i < job.count; ++i)
+        EXPECT_EQ(o.images[std::size_t(i)].status, ProbeStatus::Pass)
+            << pairs[std::size_t(i)].name << ": " << o.images[std::size_t(i)].reason;
 }

@@ -1,8 +1,11 @@
 // llum check on the mistakes seen in real coursework, each written here the way students of
 // the course write it (tests/data/check/): each must fail with its own id.
 #include "CheckTestUtil.h"
+#include "check/CheckInternal.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 using namespace llum::check;
 using namespace llum::check::test;
@@ -77,4 +80,23 @@ TEST(CheckMistakes, ThreeMistakesAreAllNamed) {
     EXPECT_STREQ(verdict(r), "fail");
     for (const char* id : {"specular-without-gate", "wrong-formula", "normal-not-renormalized"})
         EXPECT_NE(diagnosis(r, id), nullptr) << id << "\n" << formatText(r);
+}
+
+TEST(CheckMistakes, AMistakeCombinationNoFixedVariantHasIsFoundByPeeling) {
+    // posFocus without view, and N normalised nowhere (neither in the VS nor in the FS): no
+    // variant of the first round has both (makeVariants' combinations pair the light with the
+    // VS-only normalisation); the peeling search adds the second mistake to the nearest ones.
+    const std::vector<Variant> first = makeVariants(1);
+    EXPECT_TRUE(std::none_of(first.begin(), first.end(), [](const Variant& v) {
+        return v.define.find("MUT_LIGHT_EYE") != std::string::npos &&
+               v.define.find("MUT_NO_RENORMALIZE") != std::string::npos;
+    }));
+    const CheckReport r = checkCase("never-normalized-light-not-in-eye-space");
+    EXPECT_STREQ(verdict(r), "fail");
+    EXPECT_EQ(ids(r), (std::vector<std::string>{"per-fragment", "light-not-in-eye-space",
+                                                "normal-not-renormalized"}))
+        << formatText(r);
+    EXPECT_NE(r.nearestVariant.find("MUT_NO_RENORMALIZE"), std::string::npos) << r.nearestVariant;
+    for (const Diagnosis& d : r.diagnoses)
+        EXPECT_GT(d.confidence, 0.5) << d.id << "\n" << formatText(r);
 }
