@@ -40,7 +40,8 @@ llum_add_test(SceneTest unit/SceneParserTest.cpp unit/CameraTest.cpp unit/SceneW
   unit/DocsTest.cpp)
 llum_add_test(IoTest unit/ModelImportTest.cpp unit/ObjExportTest.cpp unit/ImageTest.cpp
   unit/RealModelsTest.cpp
-  unit/HostileInputTest.cpp)
+  unit/HostileInputTest.cpp
+  unit/OwnReadersTest.cpp)
 llum_add_test(LightingTest unit/LightingTest.cpp)
 llum_add_test(SoftTest unit/SoftRasteriserTest.cpp unit/ImageCompareTest.cpp unit/ExplainTest.cpp)
 llum_add_test(CliTest cli/CliTest.cpp cli/CliErrorsTest.cpp cli/CliRun.cpp)

@@ -1,16 +1,14 @@
 # The page's module (cmake/Web.cmake includes this under emscripten): llum_io without Assimp,
 # and llum.js + llum.wasm, written with the page's static files into ${CMAKE_BINARY_DIR}/site.
 
-# llum_io for the page: OBJ (llum's reader, MTL through tinyobjloader compiled here) and PNG.
-# The other formats go through Assimp in a child process, which a page has neither of:
-# NoAssimp.cpp says so in an error.
+# llum_io for the page: src/io's portable sources (Sources.cmake: OBJ, PLY, OFF and STL with
+# llum's own readers, MTL through tinyobjloader compiled here, PNG). Assimp, which reads the
+# other formats in a child process natively, the page has neither of: NoAssimp.cpp reads PLY,
+# OFF and STL with llum's readers and makes any other format an error that says so.
 set(LLUM_IO ${PROJECT_SOURCE_DIR}/src/io)
+include(${LLUM_IO}/Sources.cmake)
 llum_add_layer(llum_io
-  ${LLUM_IO}/AtomicFile.cpp
-  ${LLUM_IO}/Png.cpp
-  ${LLUM_IO}/ModelImport.cpp
-  ${LLUM_IO}/DeclaredCounts.cpp
-  ${LLUM_IO}/ObjReader.cpp
+  ${LLUM_IO_PORTABLE_SOURCES}
   src/NoAssimp.cpp
   src/TinyObjLoader.cpp
 )

@@ -1,12 +1,10 @@
 # llum_io: files. PNG/APNG/JPEG, OBJ/PLY readers and writers, model import (Assimp in the
-# llum-import child program), atomic files.
+# llum-import child program), atomic files. llum's own PLY/OFF/STL readers are the page's and
+# are built here too, so that the tests can hold them to Assimp's result.
+include(Sources.cmake)
 llum_add_layer(llum_io
-  AtomicFile.cpp
-  Png.cpp
+  ${LLUM_IO_PORTABLE_SOURCES}
   Apng.cpp
-  ModelImport.cpp
-  DeclaredCounts.cpp
-  ObjReader.cpp
   AssimpReader.cpp
   ImportChild.cpp
   ObjExport.cpp

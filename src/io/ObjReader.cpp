@@ -1,3 +1,4 @@
+#include "ReaderSupport.h"
 #include "Readers.h"
 #include "llum/Error.h"
 
@@ -55,51 +56,6 @@ std::string quoted(std::string_view text) {
     out += text;
     out += '\'';
     return out;
-}
-
-bool isDigit(char c) {
-    return c >= '0' && c <= '9';
-}
-
-/// True if all of [first, last) is a float in std::from_chars's grammar (an optional '-', then
-/// digits with an optional point and exponent, or inf, infinity, nan, nan(...)): no blanks,
-/// no '+', no hex. strtof, which reads more than that, then converts it: emscripten's libc++ 13
-/// (scripts/web.sh) has no float from_chars, and this one path serves both builds.
-bool isFloatText(const char* first, const char* last) {
-    const char* p = first;
-    if (p < last && *p == '-')
-        ++p;
-    std::string word(p, last);
-    std::transform(word.begin(), word.end(), word.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (word == "inf" || word == "infinity" || word == "nan")
-        return true;
-    if (word.size() > 5 && word.compare(0, 4, "nan(") == 0 && word.back() == ')')
-        return std::all_of(word.begin() + 4, word.end() - 1,
-                           [](unsigned char c) { return std::isalnum(c) != 0 || c == '_'; });
-    const char* digits = p;
-    while (p < last && isDigit(*p))
-        ++p;
-    std::ptrdiff_t count = p - digits;
-    if (p < last && *p == '.') {
-        const char* fraction = ++p;
-        while (p < last && isDigit(*p))
-            ++p;
-        count += p - fraction;
-    }
-    if (count == 0)
-        return false;
-    if (p < last && (*p == 'e' || *p == 'E')) {
-        ++p;
-        if (p < last && (*p == '+' || *p == '-'))
-            ++p;
-        const char* exponent = p;
-        while (p < last && isDigit(*p))
-            ++p;
-        if (p == exponent)
-            return false;
-    }
-    return p == last;
 }
 
 bool finite3(const float* v) {

@@ -1,6 +1,6 @@
 #pragma once
 
-// Private to src/io: the two model readers behind importModel.
+// Private to src/io: the model readers behind importModel.
 
 #include "llum/ModelImport.h"
 
@@ -13,6 +13,15 @@ namespace llum::io {
 /// indices as positionIds, one vertex per (position, normal, material) corner, polygons as
 /// fans. Throws ParseError ("file:line: ...") / IoError naming the file.
 ImportedModel readObj(const std::filesystem::path& path);
+
+/// PLY (ascii and binary), OFF (and COFF, NOFF, CNOFF) and STL (ASCII and binary) with
+/// llum's own readers (PlyReader.cpp, OffReader.cpp, StlReader.cpp): the page's, with no
+/// Assimp; natively the tests hold them to Assimp's result. Corners joined bit for bit as
+/// readWithAssimpInProcess joins them. Throws ParseError naming the file and the line (text)
+/// or byte / element (binary) / IoError.
+ImportedModel readPly(const std::filesystem::path& path);
+ImportedModel readOff(const std::filesystem::path& path);
+ImportedModel readStl(const std::filesystem::path& path);
 
 /// Every other format through Assimp (triangulated, node transforms applied, points and lines
 /// dropped, no normals generated), read by the `llum-import` program in a child process
