@@ -458,7 +458,7 @@ class PlyParser {
                         body.fail("face " + std::to_string(i) + " refers to vertex " +
                                   std::to_string(std::int64_t(v)) + ", of " +
                                   std::to_string(vertexCount_) + " (0 to " +
-                                  std::to_string(vertexCount_ - 1) + ")");
+                                  std::to_string(std::int64_t(vertexCount_) - 1) + ")");
                     corners.push_back(static_cast<std::uint32_t>(v));
                 }
                 if (source_.triangles.size() / 3 + (n - 2) > MAX_ELEMENTS)

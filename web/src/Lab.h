@@ -21,7 +21,7 @@ class Lab {
 
     // Each of these returns "" or the error's message; on an error the scene is unchanged.
     std::string loadNamed(const std::string& name);
-    /// A scene file (.json) or a model (OBJ) in the module's file system, read as
+    /// A scene file (.json) or a model (OBJ, PLY, OFF, STL) in the module's file system, read as
     /// `llum render PATH` reads it: messages name `path` as given.
     std::string loadFile(const std::string& path);
     std::string setShading(const std::string& mode);

@@ -2,7 +2,8 @@
 // `llum` (scripts/web.sh --test runs it): the page loads clean, renders what
 // `llum render --backend cpu` renders, explains a pixel as `llum explain` does, and shows a
 // malformed scene's error as the command line does while keeping the last scene, renders a
-// dropped model as the command line does, and reads a scene file from a URL.
+// dropped model (OBJ, PLY, OFF, STL) as the command line does, and reads a scene file from a
+// URL.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync, spawnSync } from 'node:child_process';
@@ -166,6 +167,15 @@ async function drop(page, name, bytes) {
   await page.dispatchEvent('#picture', 'drop', { dataTransfer: transfer });
 }
 
+// Drops a model file and waits for the picture it makes (a new snapshot, or the error line).
+async function dropModel(page, name, bytes) {
+  const before = await page.evaluate(() => window.llumSnapshot());
+  await drop(page, name, bytes);
+  await page.waitForFunction((before) => !document.getElementById('error').hidden ||
+    window.llumSnapshot() !== before, before, { polling: 100 });
+  assert.equal(await page.isHidden('#error'), true, await page.textContent('#error'));
+}
+
 test('a dropped model renders as llum render renders it; an unsupported one says why', async () => {
   const page = await open(`?size=${SIZE}`);
   const model = readFileSync(join(ROOT, 'tests/data/teapot-patches.obj'));
@@ -177,10 +187,26 @@ test('a dropped model renders as llum render renders it; an unsupported one says
   llum(['render', 'dropped.obj', '-o', native, '--backend', 'cpu', '--quiet'], { cwd: OUT });
   expectSame(mine, native, 'dropped-teapot-patches');
 
+  // PLY, OFF and STL: llum's own readers on the page, Assimp's natively (docs/web.md).
+  for (const file of ['tests/data/pyramid.ply', '/usr/share/assimp/models/PLY/Wuson.ply',
+    '/usr/share/assimp/models/PLY/cube_binary.ply', 'tests/data/tetra.off',
+    '/usr/share/assimp/models/STL/Spider_binary.stl']) {
+    const path = file.startsWith('/') ? file : join(ROOT, file);
+    const name = path.split('/').pop();
+    const bytes = readFileSync(path);
+    writeFileSync(join(OUT, `dropped-${name}`), bytes);
+    await dropModel(page, `dropped-${name}`, bytes);
+    const shot = await snapshot(page, `page-dropped-${name}`);
+    const reference = join(OUT, `native-dropped-${name}.png`);
+    llum(['render', `dropped-${name}`, '-o', reference, '--backend', 'cpu', '--quiet'], { cwd: OUT });
+    expectSame(shot, reference, `dropped-${name}`);
+  }
+
   const before = await page.evaluate(() => window.llumSnapshot());
-  await drop(page, 'tetra.off', readFileSync(join(ROOT, 'tests/data/tetra.off')));
+  await drop(page, 'colored.gltf', readFileSync(join(ROOT, 'tests/data/colored.gltf')));
   await page.waitForSelector('#error:not([hidden])');
-  assert.match(await page.textContent('#error'), /^tetra\.off: the page reads OBJ models only/);
+  assert.match(await page.textContent('#error'),
+    /^colored\.gltf: the page reads OBJ, PLY, OFF and STL models \(\.gltf needs Assimp/);
   assert.equal(await page.evaluate(() => window.llumSnapshot()), before);
   await page.close();
 });
