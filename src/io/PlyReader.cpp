@@ -310,8 +310,7 @@ class PlyParser {
 
     std::uint64_t parseCount(std::string_view word, std::size_t line) const {
         std::uint64_t n = 0;
-        float ignored;
-        if (word.empty() || word.front() == '-' || !parseFloat(word, ignored))
+        if (word.empty())
             headerError(line, "an element count must be a non-negative integer");
         for (char c : word) {
             if (c < '0' || c > '9')

@@ -450,3 +450,17 @@ TEST(OwnReadersHostile, EmptyAndTruncatedFilesNameTheFile) {
     EXPECT_CONTAINS(ownError(scratchFile("cut-binary.stl", stl)),
                     "cut-binary.stl: the header declares 2 triangles, but only 60 bytes");
 }
+
+TEST(OwnReadersHostile, MalformedPlyHeadersNameTheLine) {
+    EXPECT_CONTAINS(ownError(scratchFile("count.ply", "ply\nformat ascii 1.0\nelement vertex -3\n"
+                                                      "end_header\n")),
+                    "count.ply:3: an element count must be a non-negative integer");
+    EXPECT_CONTAINS(ownError(scratchFile("type.ply", "ply\nformat ascii 1.0\nelement vertex 1\n"
+                                                     "property half x\nend_header\n")),
+                    "type.ply:4: unknown property type 'half'");
+    EXPECT_CONTAINS(ownError(scratchFile("format.ply", "ply\nformat binary_middle_endian 1.0\n"
+                                                       "end_header\n")),
+                    "format.ply:2: unknown format 'binary_middle_endian'");
+    EXPECT_CONTAINS(ownError(scratchFile("noply.ply", "PLY\nformat ascii 1.0\nend_header\n")),
+                    "noply.ply:1: not a PLY file (the first line is not 'ply')");
+}
