@@ -33,8 +33,9 @@ class OffParser {
         const std::uint64_t vertices = in_.count("the vertex count");
         const std::uint64_t faces = in_.count("the face count");
         in_.wordOnLine(); // the edge count, which OFF readers ignore
+        const std::size_t countsLine = in_.line();
         if (in_.skipLine())
-            in_.fail("the counts line has more than three numbers");
+            in_.failAt(countsLine, "the counts line has more than three numbers");
         const std::uint64_t left = text_.size() - in_.offset();
         // "x y z" and a line end are at least 6 bytes, a face line at least 2 ("n" and a
         // line end: one that says too few vertices is reported as such).

@@ -107,8 +107,13 @@ class Body {
     // The value as a double (exact for every PLY type but float64, which llum reads as float).
     double value(Type t, const char* element, std::uint64_t index) {
         if (format_ == Format::Ascii) {
-            const std::string where = std::string(element) + " " + std::to_string(index);
             const std::string_view w = text_.wordOnLine();
+            std::int64_t i = 0;
+            float f = 0;
+            if (isInteger(t) ? parseInteger(w, i) : parseFloat(w, f) && std::isfinite(f))
+                return isInteger(t) ? double(i) : double(f);
+            // The message, built only for an error: what is missing or wrong, and where.
+            const std::string where = std::string(element) + " " + std::to_string(index);
             if (w.empty())
                 text_.failMissing(where, "fewer numbers than the header declares");
             return isInteger(t) ? double(text_.toInteger(w, where))
@@ -180,9 +185,12 @@ class Body {
 
     /// Text: the rest of a row must be empty (a row with more numbers than declared).
     void endRow(const char* element, std::uint64_t index) {
-        if (format_ == Format::Ascii && text_.skipLine())
-            fail(std::string(element) + " " + std::to_string(index) +
-                 " has more numbers than the header declares");
+        if (format_ != Format::Ascii)
+            return;
+        const std::size_t line = text_.line();
+        if (text_.skipLine())
+            text_.failAt(line, std::string(element) + " " + std::to_string(index) +
+                                   " has more numbers than the header declares");
     }
 
     bool atEnd() { return format_ == Format::Ascii ? text_.atEnd() : pos_ == bytes_.size(); }

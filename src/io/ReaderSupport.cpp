@@ -273,13 +273,18 @@ std::int64_t TextCursor::integer(std::string_view what) {
     return toInteger(w, what);
 }
 
+bool parseInteger(std::string_view text, std::int64_t& out) {
+    const char* first = text.data();
+    const char* last = first + text.size();
+    if (first < last && *first == '+')
+        ++first;
+    const auto r = std::from_chars(first, last, out);
+    return first < last && r.ec == std::errc() && r.ptr == last;
+}
+
 std::int64_t TextCursor::toInteger(std::string_view w, std::string_view what) const {
     std::int64_t value = 0;
-    const char* first = w.data();
-    if (*first == '+')
-        ++first;
-    const auto r = std::from_chars(first, w.data() + w.size(), value);
-    if (r.ec != std::errc() || r.ptr != w.data() + w.size())
+    if (!parseInteger(w, value))
         fail("'" + std::string(w) + "' is not an integer (" + std::string(what) + ")");
     return value;
 }

@@ -84,4 +84,7 @@ bool isFloatText(const char* first, const char* last);
 /// value, as strtof reads it (correctly rounded).
 bool parseFloat(std::string_view text, float& out);
 
+/// True if all of `text` is a decimal integer (an optional sign, digits) that fits `out`.
+bool parseInteger(std::string_view text, std::int64_t& out);
+
 } // namespace llum::io

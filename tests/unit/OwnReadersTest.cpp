@@ -436,6 +436,11 @@ TEST(OwnReadersHostile, EmptyAndTruncatedFilesNameTheFile) {
     EXPECT_CONTAINS(ownError(scratchFile("short.ply", "ply\nformat ascii 1.0\n" + TRIANGLE_HEADER +
                                                           "0 0 0\n1 0 0\n0 1\n3 0 1 2\n")),
                     "short.ply:12: vertex 2: fewer numbers than the header declares");
+    EXPECT_CONTAINS(ownError(scratchFile("long.ply", "ply\nformat ascii 1.0\n" + TRIANGLE_HEADER +
+                                                         "0 0 0\n1 0 0 7\n0 1 0\n3 0 1 2\n")),
+                    "long.ply:11: vertex 1 has more numbers than the header declares");
+    EXPECT_CONTAINS(ownError(scratchFile("counts.off", "OFF\n3 1 0 9\n0 0 0\n")),
+                    "counts.off:2: the counts line has more than three numbers");
     EXPECT_CONTAINS(ownError(scratchFile("cut.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n")),
                     "cut.off: the header declares 1 faces, but only 0 bytes");
     EXPECT_CONTAINS(ownError(scratchFile("cut2.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n"
