@@ -10,7 +10,8 @@ cd "$(dirname "$0")/.."
 seconds=${1:-60}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(SceneParserFuzz ModelImportFuzz ObjRoundTripFuzz PngReadFuzz PlyRoundTripFuzz)
+[ ${#targets[@]} -gt 0 ] || targets=(SceneParserFuzz ModelImportFuzz ObjRoundTripFuzz PngReadFuzz PlyRoundTripFuzz
+  OwnReadersFuzz)
 
 EXTRA_PACKAGES="clang libclang-rt-14-dev" scripts/setup.sh --deps-only
 FUZZ_DIR=${FUZZ_DIR:-build-fuzz}
@@ -26,11 +27,13 @@ seed() { # seed TARGET FILES...: copies the given files (<= 64 KiB) into the tar
     [ -f "$f" ] && [ "$(stat -c %s "$f")" -le 65536 ] && cp "$f" "$dir/" || true
   done
 }
-# ModelImportFuzz takes one byte that picks the extension, then the file.
+# ModelImportFuzz and OwnReadersFuzz take one byte that picks the extension, then the file.
 seed_models() {
-  local dir="$FUZZ_DIR/corpus/ModelImportFuzz" i=0
+  local target=$1; shift
+  local dir="$FUZZ_DIR/corpus/$target" i=0
   mkdir -p "$dir"
   local -A code=([obj]=0 [ply]=1 [stl]=2 [off]=3 [gltf]=4 [glb]=5 [3ds]=6)
+  [ "$target" = OwnReadersFuzz ] && code=([ply]=0 [off]=1 [stl]=2)
   for f in "$@"; do
     [ -f "$f" ] && [ "$(stat -c %s "$f")" -le 65536 ] || continue
     local ext="${f##*.}"; ext="${ext,,}"
@@ -43,7 +46,9 @@ seed SceneParserFuzz tests/data/scenes/*.json
 seed ObjRoundTripFuzz tests/data/*.obj tests/data/fuzz/*.obj $models/OBJ/*.obj
 seed PlyRoundTripFuzz tests/data/*.obj tests/data/fuzz/*.obj $models/OBJ/*.obj
 seed PngReadFuzz docs/images/*.png tests/data/fuzz-png/* $models/ReferenceImages/**/*.png
-seed_models tests/data/*.{obj,ply,stl,off} $models/{OBJ,PLY,STL,OFF,3DS}/*.* $models/glTF2/**/*.{gltf,glb}
+seed_models ModelImportFuzz tests/data/*.{obj,ply,stl,off} $models/{OBJ,PLY,STL,OFF,3DS}/*.* \
+  $models/glTF2/**/*.{gltf,glb}
+seed_models OwnReadersFuzz tests/data/*.{ply,stl,off} $models/{PLY,STL,OFF}/*.*
 
 mkdir -p "$FUZZ_DIR/crashes"
 export LSAN_OPTIONS=suppressions=$PWD/fuzz/lsan.supp:print_suppressions=0

@@ -441,7 +441,7 @@ class PlyParser {
         if (indices < 0)
             throw ParseError(name_ + ": the face element has no vertex_indices list");
         if (!sawVertices_)
-            throw ParseError(name_ + ": the face element comes before the vertex element");
+            throw ParseError(name_ + ": the face element comes before any vertex element");
         std::vector<std::uint32_t> corners;
         for (std::uint64_t i = 0; i < e.count; ++i) {
             body.beginRow();
