@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -23,9 +25,15 @@ fs::path testDir() {
     return dir;
 }
 
+// Whole or not at all: ctest runs each test in a process of its own, two at once, and several
+// write the same tri.obj (one read another's half-written file: SceneParserErrors, once).
 void writeFile(const fs::path& path, const std::string& text) {
-    std::ofstream out(path, std::ios::binary);
-    out << text;
+    const fs::path part = path.string() + "." + std::to_string(getpid()) + ".part";
+    {
+        std::ofstream out(part, std::ios::binary);
+        out << text;
+    }
+    fs::rename(part, path);
 }
 
 // A triangle, with or without normals, for scenes that load a mesh.
