@@ -6,6 +6,7 @@
 #include "llum/GlRenderer.h"
 #include "llum/ImageCompare.h"
 #include "llum/Png.h"
+#include "llum/SceneWriter.h"
 #include "llum/StudentProgram.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -15,7 +16,10 @@
 #include <fstream>
 #include <limits>
 #include <memory>
+#include <mutex>
+#include <optional>
 #include <sstream>
+#include <unordered_map>
 
 namespace llum::check {
 
@@ -34,21 +38,113 @@ struct References {
     std::vector<std::vector<Image>> variants; // [variant][probe]
 };
 
+// llum's own images (gouraud, phong, each variant) of a probe scene depend on nothing of the
+// student's but the scene (the constants read back from the shader go into it): a batch's
+// submissions share them. Each is kept by its scene (as a scene file, and its meshes' bytes),
+// what drew it and the light space, up to a bound on the bytes kept. Its threads look up and
+// fill it at once.
+class ReferenceCache {
+  public:
+    std::optional<Image> find(const std::string& key) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        const auto it = images_.find(key);
+        return it == images_.end() ? std::nullopt : std::optional<Image>(it->second);
+    }
+    void add(const std::string& key, const Image& image) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        const std::size_t bytes = image.pixels.size() + key.size();
+        if (bytes_ + bytes > MAX_BYTES || images_.count(key))
+            return;
+        images_.emplace(key, image);
+        bytes_ += bytes;
+    }
+
+  private:
+    static constexpr std::size_t MAX_BYTES = std::size_t{128} << 20;
+    std::mutex mutex_;
+    std::unordered_map<std::string, Image> images_;
+    std::size_t bytes_ = 0;
+};
+
+ReferenceCache& referenceCache() {
+    static ReferenceCache cache;
+    return cache;
+}
+
+// What a probe's images are kept by: its scene as a scene file and its meshes' bytes (FNV-1a),
+// or "" when the scene cannot be written (nothing kept then).
+std::string sceneKey(const Scene& scene) {
+    std::string key;
+    try {
+        key = sceneJson(scene, "/");
+    } catch (const std::exception&) {
+        return "";
+    }
+    std::uint64_t h = 0xcbf29ce484222325ull;
+    auto bytes = [&h](const void* data, std::size_t n) {
+        const auto* b = static_cast<const unsigned char*>(data);
+        for (std::size_t i = 0; i < n; ++i)
+            h = (h ^ b[i]) * 0x100000001b3ull;
+    };
+    for (const Object& o : scene.objects) {
+        const Mesh& m = o.mesh;
+        for (const auto* v : {&m.positions, &m.normals, &m.ambient, &m.diffuse, &m.specular})
+            bytes(v->data(), v->size() * sizeof(glm::vec3));
+        bytes(m.shininess.data(), m.shininess.size() * sizeof(float));
+        bytes(m.indices.data(), m.indices.size() * sizeof(std::uint32_t));
+        bytes(&o.transform, sizeof o.transform);
+    }
+    return key + "#" + std::to_string(h);
+}
+
 References renderReferences(const std::vector<Probe>& probes, const std::vector<int>& run,
                             const std::vector<Variant>& variants, const CheckOptions& options) {
-    const int n = int(run.size()), perProbe = 2 + int(variants.size());
+    const int perProbe = 2 + int(variants.size());
+    References r;
+    r.variants.assign(variants.size(), std::vector<Image>(probes.size()));
+    r.gouraud.resize(probes.size());
+    r.phong.resize(probes.size());
+    auto slot = [&](std::size_t p, int k) -> Image& {
+        return k == 0 ? r.gouraud[p] : k == 1 ? r.phong[p] : r.variants[std::size_t(k - 2)][p];
+    };
+    // Each image's key; those the cache has are taken from it, the others drawn.
+    std::vector<std::pair<std::size_t, int>> todo; // (probe, what)
+    std::vector<std::string> keys;
+    ReferenceCache& cache = referenceCache();
+    const std::string space = options.lightSpace == LightSpace::Eye ? "eye" : "world";
+    for (int p : run) {
+        const std::string scene = sceneKey(probes[std::size_t(p)].scene);
+        for (int k = 0; k < perProbe; ++k) {
+            const std::string what =
+                k == 0   ? std::string("gouraud")
+                : k == 1 ? std::string("phong")
+                         : (variants[std::size_t(k - 2)].perVertex ? "vertex " : "fragment ") +
+                               variants[std::size_t(k - 2)].define;
+            std::string key = scene.empty() ? "" : what + "|" + space + "|" + scene;
+            if (!key.empty())
+                if (std::optional<Image> hit = cache.find(key)) {
+                    slot(std::size_t(p), k) = std::move(*hit);
+                    continue;
+                }
+            todo.push_back({std::size_t(p), k});
+            keys.push_back(std::move(key));
+        }
+    }
+    if (todo.empty())
+        return r;
+
     std::unique_ptr<GlRenderer> gl;
     std::vector<std::unique_ptr<StudentRenderer>> programs(variants.size());
     std::vector<Interface> roles(variants.size());
     ChildJob job;
-    job.count = n * perProbe;
+    job.count = int(todo.size());
     job.setup = [&] {
         gl = std::make_unique<GlRenderer>(UseCurrentContext{});
         return std::string();
     };
     job.draw = [&](int i) {
-        Scene scene = probes[std::size_t(run[std::size_t(i / perProbe)])].scene;
-        const int k = i % perProbe;
+        const auto [p, k] = todo[std::size_t(i)];
+        Scene scene = probes[p].scene;
         if (k < 2) {
             scene.shading = k == 0 ? Shading::Gouraud : Shading::Phong;
             return gl->render(scene);
@@ -65,17 +161,13 @@ References renderReferences(const std::vector<Probe>& probes, const std::vector<
     const ChildOutcome o = runInChildren(job, std::max(60.0, options.timeoutSeconds));
     if (!o.setupError.empty())
         throw GlError("llum check: the reference does not render: " + o.setupError);
-    References r;
-    r.variants.assign(variants.size(), std::vector<Image>(probes.size()));
-    r.gouraud.resize(probes.size());
-    r.phong.resize(probes.size());
     for (int i = 0; i < job.count; ++i) {
         const ChildImage& c = o.images[std::size_t(i)];
         if (c.status != ProbeStatus::Pass)
             throw GlError("llum check: the reference does not render: " + c.reason);
-        const std::size_t p = std::size_t(run[std::size_t(i / perProbe)]);
-        const int k = i % perProbe;
-        (k == 0 ? r.gouraud[p] : k == 1 ? r.phong[p] : r.variants[std::size_t(k - 2)][p]) = c.image;
+        slot(todo[std::size_t(i)].first, todo[std::size_t(i)].second) = c.image;
+        if (!keys[std::size_t(i)].empty())
+            cache.add(keys[std::size_t(i)], c.image);
     }
     return r;
 }
@@ -204,6 +296,7 @@ CheckReport runProbes(const ProgramSource& student, const CheckOptions& options,
                                        options.lightSpace);
                  },
                  {}};
+    job.maxTimeouts = 1; // a loop on one probe is the verdict "error": no need to wait out all
     const ChildOutcome mine = runInChildren(job, options.timeoutSeconds);
     // The program compiled in introspection: a setup that fails now is the machine (a compile
     // over the time limit under load) or the driver, not a verdict on the student.

@@ -109,6 +109,10 @@ struct ChildJob {
     std::function<Image(int)> draw;
     /// Optional: text the child sends back after setup (the active variables).
     std::function<std::string()> describe;
+    /// After this many images timed out the rest are not drawn (each is Timeout, "not drawn");
+    /// 0: every image gets its own time limit. A student program that loops on every probe
+    /// would otherwise cost a whole limit per probe.
+    int maxTimeouts = 0;
 };
 struct ChildOutcome {
     std::string setupError;

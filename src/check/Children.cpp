@@ -99,6 +99,7 @@ ChildOutcome runInChildren(const ChildJob& job, double timeoutSeconds) {
     const fs::path dir = freshTempDir();
     int next = 0;
     bool first = true, setupTimedOut = false;
+    int timeouts = 0;
     while (next < job.count || (first && job.count == 0)) {
         first = false;
         fs::remove(dir / "ready");
@@ -148,6 +149,15 @@ ChildOutcome runInChildren(const ChildJob& job, double timeoutSeconds) {
             out.images[std::size_t(done)].reason =
                 "timed out: no image after " + seconds(timeoutSeconds) + " s (killed)";
             next = done + 1;
+            if (job.maxTimeouts > 0 && ++timeouts >= job.maxTimeouts) {
+                for (int i = next; i < job.count; ++i) {
+                    out.images[std::size_t(i)].status = ProbeStatus::Timeout;
+                    out.images[std::size_t(i)].reason =
+                        "not drawn: an earlier render of this program timed out";
+                }
+                next = job.count;
+                break;
+            }
             continue;
         }
         const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -336,6 +336,7 @@ void fitFixed(const ProgramSource& student, const Interface& roles, const CheckO
         },
         [&](int i) { return r->render(scenes[std::size_t(i)], roles, options.lightSpace); },
         {}};
+    job.maxTimeouts = 1; // one missing image is enough to give up below
     const ChildOutcome o = runInChildren(job, options.timeoutSeconds);
     for (const ChildImage& c : o.images)
         if (c.image.width == 0)
