@@ -15,7 +15,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <set>
 #include <sstream>
@@ -259,6 +261,41 @@ TEST(CheckChildren, CrashAndHangCostOnlyTheirImage) {
     EXPECT_EQ(o.images[2].status, ProbeStatus::Timeout);
     EXPECT_EQ(o.images[3].status, ProbeStatus::Pass);
     EXPECT_EQ(o.images[3].image.width, 4);
+}
+
+TEST(CheckChildren, AfterMaxTimeoutsTheRestIsNotDrawn) {
+    // Image 1 hangs; with maxTimeouts 1 images 2 and 3 are not drawn: no child is started for
+    // them (each child that draws notes the image it starts in a file), and a crash before
+    // does not count as a timeout.
+    const std::string log = std::string(LLUM_TEST_OUT_DIR) + "/children-started.txt";
+    std::remove(log.c_str());
+    llum::check::ChildJob job;
+    job.count = 4;
+    job.maxTimeouts = 1;
+    job.setup = [] { return std::string(); };
+    job.draw = [&log](int i) {
+        std::ofstream(log, std::ios::app) << i << "\n";
+        if (i == 0)
+            kill(getpid(), SIGKILL);
+        for (;;)
+            pause();
+        return llum::Image(4, 4);
+    };
+    const llum::check::ChildOutcome o = llum::check::runInChildren(job, 0.5);
+    ASSERT_EQ(o.images.size(), 4u);
+    EXPECT_EQ(o.images[0].status, ProbeStatus::Crashed);
+    EXPECT_EQ(o.images[1].status, ProbeStatus::Timeout);
+    EXPECT_NE(o.images[1].reason.find("timed out"), std::string::npos) << o.images[1].reason;
+    for (int i : {2, 3}) {
+        EXPECT_EQ(o.images[std::size_t(i)].status, ProbeStatus::Timeout);
+        EXPECT_EQ(o.images[std::size_t(i)].reason,
+                  "not drawn: an earlier render of this program timed out");
+        EXPECT_EQ(o.images[std::size_t(i)].image.width, 0);
+    }
+    std::ifstream in(log);
+    std::stringstream started;
+    started << in.rdbuf();
+    EXPECT_EQ(started.str(), "0\n1\n");
 }
 
 TEST(CheckChildren, SetupErrorStopsTheJob) {
