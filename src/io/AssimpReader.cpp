@@ -1,3 +1,4 @@
+#include "ReaderSupport.h"
 #include "Readers.h"
 #include "llum/Error.h"
 
@@ -46,25 +47,6 @@ bool toMaterial(const aiMaterial* in, Material& out) {
     if (in->Get(AI_MATKEY_SHININESS, shininess) == AI_SUCCESS && shininess >= 0.0f)
         out.shininess = shininess;
     return true;
-}
-
-// What a vertex of an Assimp mesh carries that llum uses: position, normal and colour, bit
-// for bit.
-using VertexKey = std::array<std::uint32_t, 9>;
-
-struct VertexKeyHash {
-    std::size_t operator()(const VertexKey& k) const {
-        std::uint64_t h = 0xcbf29ce484222325ull; // FNV-1a over the nine words
-        for (std::uint32_t w : k)
-            h = (h ^ w) * 0x100000001b3ull;
-        return static_cast<std::size_t>(h ^ (h >> 29));
-    }
-};
-
-std::uint32_t bitsOf(float f) {
-    std::uint32_t u;
-    std::memcpy(&u, &f, sizeof u);
-    return u;
 }
 
 // Loaders of unindexed formats (STL, PLY's and OFF's faces in Assimp) give each corner its

@@ -29,24 +29,6 @@ bool finite(const glm::vec3& v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
-std::uint32_t bitsOf(float f) {
-    std::uint32_t u;
-    std::memcpy(&u, &f, sizeof u);
-    return u;
-}
-
-// AssimpReader.cpp's key: position, normal and colour, bit for bit (zeros where absent).
-using VertexKey = std::array<std::uint32_t, 9>;
-
-struct VertexKeyHash {
-    std::size_t operator()(const VertexKey& k) const {
-        std::uint64_t h = 0xcbf29ce484222325ull; // FNV-1a over the nine words
-        for (std::uint32_t w : k)
-            h = (h ^ w) * 0x100000001b3ull;
-        return static_cast<std::size_t>(h ^ (h >> 29));
-    }
-};
-
 } // namespace
 
 /// True if all of [first, last) is a float in std::from_chars's grammar (an optional '-', then

@@ -10,13 +10,34 @@
 
 #include <glm/vec3.hpp>
 
+#include <array>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace llum::io {
+
+/// What a vertex carries that llum uses: position, normal and colour, bit for bit (zeros
+/// where absent): the key of the exact joins (joinCorners, AssimpReader.cpp's).
+using VertexKey = std::array<std::uint32_t, 9>;
+
+struct VertexKeyHash {
+    std::size_t operator()(const VertexKey& k) const {
+        std::uint64_t h = 0xcbf29ce484222325ull; // FNV-1a over the nine words
+        for (std::uint32_t w : k)
+            h = (h ^ w) * 0x100000001b3ull;
+        return static_cast<std::size_t>(h ^ (h >> 29));
+    }
+};
+
+inline std::uint32_t bitsOf(float f) {
+    std::uint32_t u;
+    std::memcpy(&u, &f, sizeof u);
+    return u;
+}
 
 /// A model as a reader found it: per-vertex arrays (normals and colours empty when the file
 /// has none) and three indices a triangle, polygons already fanned.
