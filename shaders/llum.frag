@@ -35,7 +35,16 @@ in float fmatshin;
 #endif
 #endif
 
+#ifdef GBUFFER
+// Deferred per-fragment lighting, its first pass (src/gl/DeferredLighting.h): the unit
+// normal and the point in SCO of the nearest fragment, and the object's material slot (0:
+// no object), for deferred.frag to light each covered pixel once.
+uniform float materialSlot;
+layout(location = 1) out vec4 gNormal;
+layout(location = 2) out vec4 gPosition;
+#else
 out vec4 FragColor;
+#endif
 
 void main()
 {
@@ -45,7 +54,12 @@ void main()
     if (!gl_FrontFacing)
         N = -N;
 #endif
+#ifdef GBUFFER
+    gNormal = vec4(N, materialSlot);
+    gPosition = vec4(VSCO, 1.0);
+#else
     FragColor = vec4(color_vertex(N, VSCO, fmatamb, fmatdiff, fmatspec, fmatshin), 1.0);
+#endif
 #elif defined(SHADING_TRIVIAL)
     FragColor = vec4(1.0);
 #else

@@ -105,6 +105,12 @@ struct LoadedScene {
     std::size_t triangles = 0, vertices = 0;
 };
 
+// Phong drawn forward, the lecture's pipeline (when the default lights it deferred).
+struct ForwardPhong {
+    double finished = 0.0, pipelined = 0.0;
+    std::optional<std::uint64_t> lighting;
+};
+
 // The times of each shading mode, per frame.
 struct FrameTimes {
     double finished[4], pipelined[4], cpu[4];
@@ -115,6 +121,7 @@ struct FrameTimes {
     // the pixels the model covers.
     std::uint64_t fragments[4] = {}, covered[4] = {};
     std::optional<std::uint64_t> lighting[4];
+    std::optional<ForwardPhong> forwardPhong; ///< none when phong is drawn forward anyway
 };
 
 // FrameTimes::fragments, lighting and covered, in frames of their own (none of them timed).
@@ -217,6 +224,20 @@ FrameTimes timeFrames(GlRenderer& r, Scene& scene, int frames, Progress& progres
         scene.shading = MODES[i];
         t.pipelined[i] = pipelinedMs(r, scene, frames);
     }
+    // Phong as the lecture's pipeline draws it, beside the default (lit once per covered
+    // pixel where the driver allows: GlRenderer::setDeferredLighting).
+    scene.shading = Shading::Phong;
+    r.draw(scene);
+    if (r.drewDeferred()) {
+        progress.stage("drawing " + std::to_string(frames) + " phong frames (gl, forward)");
+        r.setDeferredLighting(false);
+        ForwardPhong f;
+        f.finished = frameMs(r, scene, DrawMode::Scene, frames);
+        f.pipelined = pipelinedMs(r, scene, frames);
+        f.lighting = r.countLightingEvaluations(scene);
+        r.setDeferredLighting(true);
+        t.forwardPhong = f;
+    }
     return t;
 }
 
@@ -246,6 +267,19 @@ void printJson(const BenchArgs& args, const LoadedScene& l, const FrameTimes& t,
             j["lighting_per_covered_pixel"][toString(MODES[i])] =
                 r3(double(*t.lighting[i]) / double(t.covered[i]));
     }
+    j["phong_lit_deferred"] = t.forwardPhong.has_value();
+    if (t.forwardPhong) { // the lecture's forward phong, beside frame_ms.phong
+        nlohmann::ordered_json f;
+        f["frame_ms"] = r3(t.forwardPhong->finished);
+        f["pipelined_frame_ms"] = r3(t.forwardPhong->pipelined);
+        if (t.forwardPhong->lighting) {
+            f["lighting_evaluations"] = *t.forwardPhong->lighting;
+            if (t.covered[3] > 0)
+                f["lighting_per_covered_pixel"] =
+                    r3(double(*t.forwardPhong->lighting) / double(t.covered[3]));
+        }
+        j["forward_phong"] = f;
+    }
     j["trivial_frame_ms"] = r3(t.trivial);
     if (t.invocations.available)
         j["invocations"] = {{"vertex", t.invocations.vertex}, {"fragment", t.invocations.fragment}};
@@ -266,6 +300,10 @@ void printText(const BenchArgs& args, const LoadedScene& l, const FrameTimes& t,
     for (int i = 0; i < 4; ++i)
         std::printf("  %-8s %8.3f ms          | %8.3f ms | %8.3f ms\n", toString(MODES[i]),
                     t.finished[i], t.pipelined[i], t.cpu[i]);
+    if (t.forwardPhong)
+        std::printf("  phong, forward (the lecture's pipeline; phong above is lit once per "
+                    "covered pixel)\n           %8.3f ms          | %8.3f ms\n",
+                    t.forwardPhong->finished, t.forwardPhong->pipelined);
     std::printf("  %-8s %8.3f ms\n", "trivial", t.trivial);
     if (t.invocations.available)
         std::printf("invocations per frame: %llu vertex, %llu fragment shader\n",

@@ -69,6 +69,20 @@ class GlRenderer {
     /// and the switch is on).
     bool drawsWithUniformMaterial(std::size_t index) const;
 
+    /// Phong lit once per covered pixel: where the driver has GL_EXT_shader_framebuffer_fetch
+    /// (llvmpipe does), a phong frame of single-sample objects with uniform materials (at most
+    /// 16) is drawn in two passes, the first writing each pixel's nearest unit SCO normal,
+    /// point and material, the second lighting each covered pixel once with the same
+    /// lighting.glsl: the same pixels as the forward draw, with the formula evaluated once
+    /// per covered pixel instead of once per fragment of every triangle drawn
+    /// (docs/architecture.md). On by default; false: always the forward draw, the lecture's
+    /// pipeline (for `llum experiment cost`, `llum bench --sweep` and tests).
+    void setDeferredLighting(bool enabled);
+    /// True if the driver can (GL_EXT_shader_framebuffer_fetch).
+    bool hasDeferredLighting() const;
+    /// True if the last draw lit deferred.
+    bool drewDeferred() const;
+
     /// Culls the back faces no ray can reach first: an object whose mesh is closed and
     /// oriented outwards (llum/SurfaceFacts.h), with its bounding sphere wholly beyond the near
     /// plane, is drawn with its back faces culled; otherwise both sides (SPEC §2). Off by

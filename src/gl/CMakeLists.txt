@@ -5,6 +5,8 @@ set(LLUM_SHADER_FILES
   ${PROJECT_SOURCE_DIR}/shaders/lighting.glsl
   ${PROJECT_SOURCE_DIR}/shaders/llum.vert
   ${PROJECT_SOURCE_DIR}/shaders/llum.frag
+  ${PROJECT_SOURCE_DIR}/shaders/deferred.vert
+  ${PROJECT_SOURCE_DIR}/shaders/deferred.frag
   ${PROJECT_SOURCE_DIR}/shaders/overlay.vert
   ${PROJECT_SOURCE_DIR}/shaders/overlay.frag
   ${PROJECT_SOURCE_DIR}/shaders/normals.vert
@@ -26,6 +28,7 @@ llum_add_layer(llum_gl
   Program.cpp
   RenderTarget.cpp
   GlRenderer.cpp
+  DeferredLighting.cpp
   GlViewLayer.cpp
   ShaderSources.cpp
   Overlays.cpp

@@ -1,6 +1,7 @@
 #include "llum/GlRenderer.h"
 
 #include "Context.h"
+#include "DeferredLighting.h"
 #include "GlObjects.h"
 #include "LightingCounter.h"
 #include "Overlays.h"
@@ -32,7 +33,12 @@ namespace {
 const std::vector<std::pair<std::string, GLuint>> ATTRIBUTES = {
     {"vertex", 0}, {"normal", 1}, {"matamb", 2}, {"matdiff", 3}, {"matspec", 4}, {"matshin", 5}};
 
+// Which pass of a frame a program draws: the forward draw of every mode, or the two passes
+// of deferred per-fragment lighting (DeferredLighting.h).
+enum class Pass { Forward, GBuffer, Light };
+
 struct ProgramKey {
+    Pass pass;
     DrawMode mode;
     Shading shading;
     bool blinn;
@@ -46,14 +52,19 @@ struct ProgramKey {
 // Uniform locations, looked up once per program after linking (-1: not in this program).
 struct Locations {
     GLint proj, view, TG, normalMatrix, Ia, posFocus, If, attenuation;
-    GLint matamb, matdiff, matspec, matshin; // UNIFORM_MATERIAL programs only
+    GLint matamb, matdiff, matspec, matshin;                     // UNIFORM_MATERIAL programs only
+    GLint materialSlot;                                          // Pass::GBuffer
+    GLint slotAmbient, slotDiffuse, slotSpecular, slotShininess; // Pass::Light
     explicit Locations(const gl::Program& p)
         : proj(p.uniform("proj")), view(p.uniform("view")), TG(p.uniform("TG")),
           normalMatrix(p.uniform("NormalMatrix")), Ia(p.uniform("Ia")),
           posFocus(p.uniform("posFocus[0]")), If(p.uniform("If[0]")),
           attenuation(p.uniform("attenuation[0]")), matamb(p.uniform("matamb")),
           matdiff(p.uniform("matdiff")), matspec(p.uniform("matspec")),
-          matshin(p.uniform("matshin")) {}
+          matshin(p.uniform("matshin")), materialSlot(p.uniform("materialSlot")),
+          slotAmbient(p.uniform("slotAmbient[0]")), slotDiffuse(p.uniform("slotDiffuse[0]")),
+          slotSpecular(p.uniform("slotSpecular[0]")), slotShininess(p.uniform("slotShininess[0]")) {
+    }
 };
 
 struct LitProgram {
@@ -75,10 +86,17 @@ LitProgram buildProgram(const ProgramKey& key) {
         defines += "#define TWO_SIDED\n";
     if (key.uniformMaterial)
         defines += "#define UNIFORM_MATERIAL\n";
+    if (key.pass == Pass::GBuffer)
+        defines += "#define GBUFFER\n";
     defines += "#define NUM_LIGHTS " + std::to_string(key.lights) + "\n";
-    const bool fragmentLights = key.mode == DrawMode::Scene && key.shading == Shading::Phong;
+    const bool fragmentLights =
+        key.mode == DrawMode::Scene && key.shading == Shading::Phong && key.pass == Pass::Forward;
     auto stage = [&](GLenum type, const char* file, bool lights) {
         std::string prelude = "#version 330 core\n";
+        if (key.pass == Pass::Light && type == GL_FRAGMENT_SHADER)
+            prelude += "#extension GL_EXT_shader_framebuffer_fetch : require\n#define "
+                       "MATERIAL_SLOTS " +
+                       std::to_string(gl::MATERIAL_SLOTS) + "\n";
         if (key.countLighting)
             prelude += gl::LightingCounter::prelude(type == GL_FRAGMENT_SHADER && lights);
         gl::StageSource s{type, {{"prelude", prelude + defines}}};
@@ -87,9 +105,14 @@ LitProgram buildProgram(const ProgramKey& key) {
         s.pieces.push_back({file, std::string(shaders::file(file))});
         return s;
     };
-    gl::Program p({stage(GL_VERTEX_SHADER, "llum.vert", !fragmentLights),
-                   stage(GL_FRAGMENT_SHADER, "llum.frag", fragmentLights)},
-                  ATTRIBUTES);
+    gl::Program p = key.pass == Pass::Light
+                        ? gl::Program({stage(GL_VERTEX_SHADER, "deferred.vert", false),
+                                       stage(GL_FRAGMENT_SHADER, "deferred.frag", true)},
+                                      {})
+                        : gl::Program({stage(GL_VERTEX_SHADER, "llum.vert",
+                                             !fragmentLights && key.pass == Pass::Forward),
+                                       stage(GL_FRAGMENT_SHADER, "llum.frag", fragmentLights)},
+                                      ATTRIBUTES);
     Locations loc(p);
     return LitProgram{std::move(p), loc};
 }
@@ -177,18 +200,18 @@ void overwriteMesh(GpuObject& g, const Mesh& m) {
 // w > 0, so the rasteriser's facing is the geometric one. Conservative in double precision,
 // with margins above float rounding; anything unusual (a projective or singular TG) draws
 // both sides, as SPEC §2 says.
-bool backFacesHidden(const GpuObject& g, const glm::mat4& tg, const glm::mat4& view,
-                     const Camera& camera, GLenum& frontFace) {
-    if (!g.surface.backFacesHiddenFromOutside())
-        return false;
-    const glm::dmat4 m(tg);
+// An affine TG's determinant and a bound on how far it stretches any direction; none for a
+// projective, singular or non-finite one.
+struct AffineBounds {
+    double det, stretch;
+};
+std::optional<AffineBounds> affineBounds(const glm::dmat4& m) {
     if (m[0][3] != 0.0 || m[1][3] != 0.0 || m[2][3] != 0.0 || m[3][3] != 1.0)
-        return false;
+        return std::nullopt;
     const glm::dmat3 linear(m);
     const double det = glm::determinant(linear);
-    // How far TG stretches any direction: the square root of the largest eigenvalue of
-    // LᵀL, bounded by its largest absolute row sum (Gershgorin; exact for a rotation times a
-    // scale along the axes, as TGs usually are).
+    // The square root of the largest eigenvalue of LᵀL, bounded by its largest absolute row
+    // sum (Gershgorin; exact for a rotation times a scale along the axes, as TGs usually are).
     const glm::dmat3 gram = glm::transpose(linear) * linear;
     double stretch2 = 0.0;
     for (int r = 0; r < 3; ++r)
@@ -197,17 +220,86 @@ bool backFacesHidden(const GpuObject& g, const glm::mat4& tg, const glm::mat4& v
     const double stretch = std::sqrt(stretch2);
     if (!std::isfinite(det) || !std::isfinite(stretch) ||
         std::abs(det) <= 1e-12 * stretch * stretch * stretch)
-        return false;
+        return std::nullopt;
+    return AffineBounds{det, stretch};
+}
+
+// The object's bounding sphere in SCO (centre, radius with margins above float rounding).
+// The view is a rotation and a translation (lookAt): it keeps lengths, to float rounding.
+std::pair<glm::dvec3, double> eyeSphere(const GpuObject& g, const glm::dmat4& m, double stretch,
+                                        const glm::mat4& view) {
     const glm::dvec4 centre =
         glm::dmat4(view) * (m * glm::dvec4(glm::dvec3(g.surface.center), 1.0));
-    // The view is a rotation and a translation (lookAt): it keeps lengths, to float rounding.
-    const double radius = double(g.surface.radius) * stretch * (1.0 + 1e-4) + 1e-6;
+    return {glm::dvec3(centre), double(g.surface.radius) * stretch * (1.0 + 1e-4) + 1e-6};
+}
+
+bool backFacesHidden(const GpuObject& g, const glm::mat4& tg, const glm::mat4& view,
+                     const Camera& camera, GLenum& frontFace) {
+    if (!g.surface.backFacesHiddenFromOutside())
+        return false;
+    const glm::dmat4 m(tg);
+    const std::optional<AffineBounds> a = affineBounds(m);
+    if (!a)
+        return false;
+    const double det = a->det;
+    const auto [centre, radius] = eyeSphere(g, m, a->stretch, view);
     const double nearest = -centre.z - radius; // distance of the sphere's front from the eye
     if (!(nearest > double(camera.near) * (1.0 + 1e-4) + 1e-4 * radius))
         return false;
     // A mirroring TG turns the outward faces' winding clockwise on the screen.
     frontFace = det > 0.0 ? GL_CCW : GL_CW;
     return true;
+}
+
+// The pixels the objects can cover, for the deferred lighting pass: the box around each
+// bounding sphere's exact outline on the screen (for a perspective camera, its tangent lines
+// through the eye in the x-z and y-z planes: slope s = x / depth solves
+// (a - s b)^2 = r^2 (1 + s^2), a the centre's x, b its depth), widened by a pixel each side
+// (more than snapping and rounding move an edge). The whole image when a sphere reaches the
+// eye's plane, or for a TG or projection of another kind.
+gl::PixelBox coverBox(const Scene& scene, const std::vector<GpuObject>& objects, std::size_t n,
+                      const glm::mat4& view, const glm::mat4& proj) {
+    const int w = scene.image.width, h = scene.image.height;
+    const gl::PixelBox whole{0, 0, w, h};
+    const glm::dmat4 p(proj);
+    const bool perspective = p[0][3] == 0.0 && p[1][3] == 0.0 && p[2][3] == -1.0 && p[3][3] == 0.0;
+    const bool orthographic = p[0][3] == 0.0 && p[1][3] == 0.0 && p[2][3] == 0.0 &&
+                              p[3][3] == 1.0 && p[2][0] == 0.0 && p[2][1] == 0.0;
+    if (!perspective && !orthographic)
+        return whole;
+    double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+    for (std::size_t i = 0; i < n; ++i) {
+        const glm::dmat4 m(scene.objects[i].transform);
+        const std::optional<AffineBounds> a = affineBounds(m);
+        if (!a)
+            return whole;
+        const auto [centre, r] = eyeSphere(objects[i], m, a->stretch, view);
+        const double depth = -centre.z;
+        if (perspective && !(depth - r > 1e-6 * (depth + r)))
+            return whole;
+        for (int k = 0; k < 2; ++k) {
+            const double scale = p[k][k], shift = perspective ? -p[2][k] : p[3][k];
+            double s0 = centre[k] - r, s1 = centre[k] + r; // orthographic: x itself
+            if (perspective) {
+                const double c = centre[k], d2 = depth * depth - r * r;
+                const double root = r * std::sqrt(c * c + d2);
+                s0 = (c * depth - root) / d2;
+                s1 = (c * depth + root) / d2;
+            }
+            const double e0 = scale * s0 + shift, e1 = scale * s1 + shift;
+            if (!std::isfinite(e0) || !std::isfinite(e1))
+                return whole;
+            lo[k] = std::min({lo[k], e0, e1});
+            hi[k] = std::max({hi[k], e0, e1});
+        }
+    }
+    auto pixels = [](double ndc, int size, bool upper) {
+        const double px = (ndc * 0.5 + 0.5) * size;
+        const double edge = upper ? std::ceil(px) + 1.0 : std::floor(px) - 1.0;
+        return int(std::clamp(edge, 0.0, double(size)));
+    };
+    return {pixels(lo[0], w, false), pixels(lo[1], h, false), pixels(hi[0], w, true),
+            pixels(hi[1], h, true)};
 }
 
 // What every program of a frame gets: the matrices and the lights in SCO, computed once.
@@ -279,6 +371,10 @@ struct GlRenderer::Impl {
     bool exactCulling = false;     ///< true: back faces culled where SurfaceFacts allow (off:
                                    ///< silhouette depth ties, docs/architecture.md)
     std::vector<bool> culled;      ///< per object of the last draw: its back faces were culled
+    bool deferredLighting = true;  ///< phong lit once per covered pixel where it can be
+    std::optional<bool> deferredSupported; ///< DeferredLighting::supported(), asked once
+    gl::DeferredLighting deferred;
+    bool drewDeferred = false; ///< the last draw lit deferred
 
     LitProgram& program(const ProgramKey& key) {
         auto it = programs.find(key);
@@ -369,11 +465,23 @@ void GlRenderer::draw(const Scene& scene, DrawMode mode) {
                                ? 0
                                : int(std::min<std::size_t>(scene.lights.size(), MAX_LIGHTS));
     const FrameUniforms frame(scene, lightCount);
+    const std::size_t n = std::min(scene.objects.size(), impl_->objects.size());
+    // Phong lit once per covered pixel (DeferredLighting.h): every object with its material
+    // in a slot, one sample per pixel; otherwise the forward draw.
+    const bool deferred =
+        mode == DrawMode::Scene && scene.shading == Shading::Phong && impl_->deferredLighting &&
+        img.samples <= 1 && n > 0 && n <= std::size_t(gl::MATERIAL_SLOTS) &&
+        impl_->uniformMaterials &&
+        std::all_of(impl_->objects.begin(), impl_->objects.begin() + std::ptrdiff_t(n),
+                    [](const GpuObject& g) { return g.material.has_value(); }) &&
+        hasDeferredLighting();
+    impl_->drewDeferred = deferred;
+    if (deferred)
+        impl_->deferred.beginGeometry(*impl_->target);
     // Each object picks its program (per-vertex or uniform material); a program gets the
     // frame's uniforms the first time it is used in the frame (they stay set in it).
     std::vector<const LitProgram*> ready;
     const bool blinn = scene.specular == SpecularModel::Blinn;
-    const std::size_t n = std::min(scene.objects.size(), impl_->objects.size());
     impl_->culled.assign(n, scene.cullBackFaces);
     for (std::size_t i = 0; i < n; ++i) {
         const GpuObject& g = impl_->objects[i];
@@ -392,21 +500,25 @@ void GlRenderer::draw(const Scene& scene, DrawMode mode) {
         }
         const bool uniformMaterial =
             impl_->uniformMaterials && g.material && mode == DrawMode::Scene;
-        const ProgramKey key{mode,
+        // The first deferred pass lights nothing: one program for every light setting.
+        const ProgramKey key{deferred ? Pass::GBuffer : Pass::Forward,
+                             mode,
                              scene.shading,
-                             blinn,
+                             blinn && !deferred,
                              scene.twoSided,
-                             lightCount,
+                             deferred ? 0 : lightCount,
                              uniformMaterial,
-                             impl_->countingLighting};
+                             impl_->countingLighting && !deferred};
         const LitProgram& lp = impl_->program(key);
         glUseProgram(lp.program.id());
         if (std::find(ready.begin(), ready.end(), &lp) == ready.end()) {
             frame.set(lp.loc, key.lights);
             ready.push_back(&lp);
         }
-        if (uniformMaterial)
+        if (uniformMaterial && !deferred)
             setMaterial(lp.loc, *g.material);
+        if (deferred)
+            glUniform1f(lp.loc.materialSlot, float(i + 1));
         glUniformMatrix4fv(lp.loc.TG, 1, GL_FALSE, glm::value_ptr(tg));
         if (lp.loc.normalMatrix >= 0)
             glUniformMatrix3fv(lp.loc.normalMatrix, 1, GL_FALSE,
@@ -415,10 +527,47 @@ void GlRenderer::draw(const Scene& scene, DrawMode mode) {
         glDrawElements(GL_TRIANGLES, g.indexCount, GL_UNSIGNED_INT, nullptr);
     }
     glBindVertexArray(0);
+    if (!deferred)
+        return;
+    // The second pass: each covered pixel lit once, the objects' materials in slots.
+    const ProgramKey key{Pass::Light, DrawMode::Scene, Shading::Phong, blinn,
+                         false,       lightCount,      true,           impl_->countingLighting};
+    const LitProgram& lp = impl_->program(key);
+    glUseProgram(lp.program.id());
+    frame.set(lp.loc, lightCount);
+    std::array<glm::vec3, gl::MATERIAL_SLOTS> ka{}, kd{}, ks{};
+    std::array<float, gl::MATERIAL_SLOTS> shininess{};
+    for (std::size_t i = 0; i < n; ++i) {
+        const Material& m = *impl_->objects[i].material;
+        ka[i] = m.ambient;
+        kd[i] = m.diffuse;
+        ks[i] = m.specular;
+        shininess[i] = m.shininess;
+    }
+    const auto count = GLsizei(n);
+    glUniform3fv(lp.loc.slotAmbient, count, glm::value_ptr(ka[0]));
+    glUniform3fv(lp.loc.slotDiffuse, count, glm::value_ptr(kd[0]));
+    glUniform3fv(lp.loc.slotSpecular, count, glm::value_ptr(ks[0]));
+    glUniform1fv(lp.loc.slotShininess, count, shininess.data());
+    impl_->deferred.light(coverBox(scene, impl_->objects, n, frame.view, frame.proj));
 }
 
 void GlRenderer::setUniformMaterials(bool enabled) {
     impl_->uniformMaterials = enabled;
+}
+
+void GlRenderer::setDeferredLighting(bool enabled) {
+    impl_->deferredLighting = enabled;
+}
+
+bool GlRenderer::hasDeferredLighting() const {
+    if (!impl_->deferredSupported)
+        impl_->deferredSupported = gl::DeferredLighting::supported();
+    return *impl_->deferredSupported;
+}
+
+bool GlRenderer::drewDeferred() const {
+    return impl_->drewDeferred;
 }
 
 void GlRenderer::setExactCulling(bool enabled) {

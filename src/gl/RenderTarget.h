@@ -16,6 +16,8 @@ class RenderTarget {
     int width() const { return width_; }
     int height() const { return height_; }
     int samples() const { return samples_; }
+    /// The framebuffer drawn into (the multisampled one when samples > 1).
+    GLuint framebuffer() const { return fbo_.id(); }
 
     /// Binds the target for drawing and sets the viewport to its size.
     void bind() const;

@@ -224,6 +224,14 @@ std::string cost(const fs::path& folder, bool full) {
             (unsigned long long)(p->queried.available ? p->queried.fragment : p->coveredPixels),
             g->queried.available ? " (driver counters)" : " (computed)");
         text += buf;
+        if (p->deferredMs) {
+            std::snprintf(buf, sizeof buf,
+                          "  Beside it, not the lecture's pipeline: the same phong frame lit once "
+                          "per covered pixel (deferred, GlRenderer::setDeferredLighting), "
+                          "%.2f ms\n",
+                          *p->deferredMs);
+            text += buf;
+        }
     }
     text +=
         "  Answer: the formula is the same, but in the FS it is evaluated once per covered "

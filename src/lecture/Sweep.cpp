@@ -50,8 +50,10 @@ double timedFrame(GlRenderer& r, const Scene& scene) {
 
 // One cell's gouraud and phong frames in turns (the order swapped each round, so neither
 // mode always follows the other), until the ratio's interval is narrow or the budget spent.
+// Phong lit deferred is timed in the same rounds, after the pair (it is not in the ratio).
 void timeCell(const SweepConfig& config, GlRenderer& r, Scene& scene, SweepRow& g, SweepRow& p) {
-    std::vector<double> gMs, pMs;
+    std::vector<double> gMs, pMs, dMs;
+    const bool deferred = r.hasDeferredLighting();
     const auto frame = [&](Shading shading, std::vector<double>& into) {
         scene.shading = shading;
         into.push_back(timedFrame(r, scene));
@@ -66,6 +68,11 @@ void timeCell(const SweepConfig& config, GlRenderer& r, Scene& scene, SweepRow& 
             frame(Shading::Gouraud, gMs);
             frame(Shading::Phong, pMs);
         }
+        if (deferred) {
+            r.setDeferredLighting(true);
+            frame(Shading::Phong, dMs);
+            r.setDeferredLighting(false);
+        }
         if (round + 1 < config.minPairs)
             continue;
         ratio = ratioInterval(gMs, pMs);
@@ -76,6 +83,8 @@ void timeCell(const SweepConfig& config, GlRenderer& r, Scene& scene, SweepRow& 
     }
     g.frameMs = median(gMs);
     p.frameMs = median(pMs);
+    if (!dMs.empty())
+        p.deferredMs = median(dMs);
     g.ratio = p.ratio = ratio;
 }
 
@@ -92,6 +101,12 @@ SweepConfig SweepConfig::quick() {
 std::vector<SweepRow> runSweep(const SweepConfig& config, GlRenderer& r,
                                const std::function<void(const SweepRow&)>& progress) {
     std::vector<SweepRow> rows;
+    // The lecture's pipeline: phong lit per fragment as drawn (deferred only beside it).
+    struct Forward {
+        GlRenderer& r;
+        explicit Forward(GlRenderer& renderer) : r(renderer) { r.setDeferredLighting(false); }
+        ~Forward() { r.setDeferredLighting(true); }
+    } forward(r);
     for (int side : config.gridSides)
         for (int lights : config.lightCounts) {
             Scene scene = gridScene(side, lights, config.resolutions.front());
@@ -170,11 +185,11 @@ std::string sweepCsv(const std::vector<SweepRow>& rows) {
     std::string s = "resolution,triangles,vertices,shading,lights,frame_ms,vs_invocations_query,"
                     "fs_invocations_query,query_available,vertices_computed,indices_computed,"
                     "covered_pixels_computed,ratio_median,ratio_low,ratio_high,ratio_confidence,"
-                    "pairs\n";
+                    "pairs,phong_deferred_ms\n";
     char buf[400];
     for (const SweepRow& r : rows) {
         std::snprintf(buf, sizeof buf,
-                      "%d,%zu,%zu,%s,%d,%.3f,%llu,%llu,%d,%llu,%llu,%llu,%.4f,%.4f,%.4f,%.4f,%zu\n",
+                      "%d,%zu,%zu,%s,%d,%.3f,%llu,%llu,%d,%llu,%llu,%llu,%.4f,%.4f,%.4f,%.4f,%zu,",
                       r.resolution, r.triangles, r.vertices, toString(r.shading), r.lights,
                       r.frameMs, (unsigned long long)r.queried.vertex,
                       (unsigned long long)r.queried.fragment, r.queried.available ? 1 : 0,
@@ -182,6 +197,11 @@ std::string sweepCsv(const std::vector<SweepRow>& rows) {
                       (unsigned long long)r.coveredPixels, r.ratio.median, r.ratio.low,
                       r.ratio.high, r.ratio.confidence, r.ratio.pairs);
         s += buf;
+        if (r.deferredMs) {
+            std::snprintf(buf, sizeof buf, "%.3f", *r.deferredMs);
+            s += buf;
+        }
+        s += '\n';
     }
     return s;
 }

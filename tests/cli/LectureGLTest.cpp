@@ -460,7 +460,11 @@ TEST(ExperimentGLTest, BenchSweepCountsInvocationsAndFindsTheCrossover) {
         std::stringstream ls(line);
         for (std::string cell; std::getline(ls, cell, ',');)
             c.push_back(cell);
-        ASSERT_EQ(c.size(), 17u) << line;
+        // The last cell, phong's frame lit deferred beside the forward one, is empty for
+        // gouraud and where the driver cannot (getline drops it).
+        ASSERT_TRUE(c.size() == 17u || (c[3] == "phong" && c.size() == 18u)) << line;
+        if (c.size() == 18u)
+            EXPECT_GT(std::stod(c[17]), 0.0) << line;
         const int res = std::stoi(c[0]);
         const unsigned long long vertices = std::stoull(c[2]), vsQuery = std::stoull(c[6]),
                                  fsQuery = std::stoull(c[7]), pixels = std::stoull(c[11]);

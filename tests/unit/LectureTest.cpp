@@ -101,17 +101,19 @@ TEST(LectureSweep, OneVerdictEverywhereIsSaidOnce) {
 
 TEST(LectureSweep, TheCsvHasAHeaderAndOneLinePerRow) {
     const RatioInterval r = interval(0.4, 0.25, 0.5);
-    const std::vector<SweepRow> rows = {row(32, 2, Shading::Gouraud, 1.25, r),
-                                        row(32, 2, Shading::Phong, 0.5, r)};
+    std::vector<SweepRow> rows = {row(32, 2, Shading::Gouraud, 1.25, r),
+                                  row(32, 2, Shading::Phong, 0.5, r)};
+    rows[1].deferredMs = 0.25; // phong lit deferred, beside the forward frame
     std::istringstream csv(sweepCsv(rows));
     std::vector<std::string> lines;
     for (std::string l; std::getline(csv, l);)
         lines.push_back(l);
     ASSERT_EQ(lines.size(), 3u);
     EXPECT_EQ(lines[0].substr(0, 35), "resolution,triangles,vertices,shadi");
-    EXPECT_EQ(std::count(lines[0].begin(), lines[0].end(), ','), 16);
-    EXPECT_EQ(lines[1], "32,2,2,gouraud,1,1.250,0,0,0,6,0,10000,0.4000,0.2500,0.5000,0.9609,9");
-    EXPECT_EQ(lines[2], "32,2,2,phong,1,0.500,0,0,0,6,0,10000,0.4000,0.2500,0.5000,0.9609,9");
+    EXPECT_EQ(std::count(lines[0].begin(), lines[0].end(), ','), 17);
+    EXPECT_EQ(lines[0].substr(lines[0].size() - 18), ",phong_deferred_ms");
+    EXPECT_EQ(lines[1], "32,2,2,gouraud,1,1.250,0,0,0,6,0,10000,0.4000,0.2500,0.5000,0.9609,9,");
+    EXPECT_EQ(lines[2], "32,2,2,phong,1,0.500,0,0,0,6,0,10000,0.4000,0.2500,0.5000,0.9609,9,0.250");
 }
 
 TEST(LectureScenes, TheSquareUnderTheLightHasTwoTrianglesPerCellAndTheLightAboveIt) {

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,10 @@ struct SweepRow {
     std::uint64_t computedVertex = 0;  ///< vertices of the mesh (each shaded once at best)
     std::uint64_t computedIndices = 0; ///< indices drawn (each shaded once with no reuse)
     std::uint64_t coveredPixels = 0;   ///< pixels the mesh covers, counted in a render
+    /// Phong rows: the median of the same frame lit once per covered pixel
+    /// (GlRenderer::setDeferredLighting), timed in the same rounds beside the lecture's
+    /// forward pipeline, which frameMs and ratio are; none where the driver cannot.
+    std::optional<double> deferredMs;
 };
 
 /// One mesh of a crossover: what its interval supports.
