@@ -105,8 +105,8 @@ struct LoadedScene {
     std::size_t triangles = 0, vertices = 0;
 };
 
-// Phong drawn forward, the lecture's pipeline (when the default lights it deferred).
-struct ForwardPhong {
+// Phong drawn one way: forward (the lecture's pipeline) or lit deferred.
+struct PhongWay {
     double finished = 0.0, pipelined = 0.0;
     std::optional<std::uint64_t> lighting;
 };
@@ -121,7 +121,9 @@ struct FrameTimes {
     // the pixels the model covers.
     std::uint64_t fragments[4] = {}, covered[4] = {};
     std::optional<std::uint64_t> lighting[4];
-    std::optional<ForwardPhong> forwardPhong; ///< none when phong is drawn forward anyway
+    bool phongDeferred = false;            ///< the default phong frame was lit deferred
+    PhongWay forwardPhong;                 ///< setDeferredLighting(false)
+    std::optional<PhongWay> deferredPhong; ///< setDeferredLighting(true, true), if it can
 };
 
 // FrameTimes::fragments, lighting and covered, in frames of their own (none of them timed).
@@ -224,20 +226,24 @@ FrameTimes timeFrames(GlRenderer& r, Scene& scene, int frames, Progress& progres
         scene.shading = MODES[i];
         t.pipelined[i] = pipelinedMs(r, scene, frames);
     }
-    // Phong as the lecture's pipeline draws it, beside the default (lit once per covered
-    // pixel where the driver allows: GlRenderer::setDeferredLighting).
+    // Phong both ways beside the default: forward, as the lecture's pipeline draws it, and lit
+    // once per covered pixel wherever it can (GlRenderer::setDeferredLighting).
     scene.shading = Shading::Phong;
     r.draw(scene);
-    if (r.drewDeferred()) {
-        progress.stage("drawing " + std::to_string(frames) + " phong frames (gl, forward)");
-        r.setDeferredLighting(false);
-        ForwardPhong f;
-        f.finished = frameMs(r, scene, DrawMode::Scene, frames);
-        f.pipelined = pipelinedMs(r, scene, frames);
-        f.lighting = r.countLightingEvaluations(scene);
+    t.phongDeferred = r.drewDeferred();
+    const auto way = [&](bool deferred, const char* label) {
+        progress.stage("drawing " + std::to_string(frames) + " phong frames (gl, " + label + ")");
+        r.setDeferredLighting(deferred, deferred);
+        PhongWay w;
+        w.finished = frameMs(r, scene, DrawMode::Scene, frames);
+        w.pipelined = pipelinedMs(r, scene, frames);
+        w.lighting = r.countLightingEvaluations(scene);
         r.setDeferredLighting(true);
-        t.forwardPhong = f;
-    }
+        return w;
+    };
+    t.forwardPhong = way(false, "forward");
+    if (r.hasDeferredLighting())
+        t.deferredPhong = way(true, "deferred");
     return t;
 }
 
@@ -267,19 +273,20 @@ void printJson(const BenchArgs& args, const LoadedScene& l, const FrameTimes& t,
             j["lighting_per_covered_pixel"][toString(MODES[i])] =
                 r3(double(*t.lighting[i]) / double(t.covered[i]));
     }
-    j["phong_lit_deferred"] = t.forwardPhong.has_value();
-    if (t.forwardPhong) { // the lecture's forward phong, beside frame_ms.phong
+    j["phong_lit_deferred"] = t.phongDeferred; // what frame_ms.phong is
+    const auto wayJson = [&](const PhongWay& w) {
         nlohmann::ordered_json f;
-        f["frame_ms"] = r3(t.forwardPhong->finished);
-        f["pipelined_frame_ms"] = r3(t.forwardPhong->pipelined);
-        if (t.forwardPhong->lighting) {
-            f["lighting_evaluations"] = *t.forwardPhong->lighting;
+        f["frame_ms"] = r3(w.finished);
+        f["pipelined_frame_ms"] = r3(w.pipelined);
+        if (w.lighting) {
+            f["lighting_evaluations"] = *w.lighting;
             if (t.covered[3] > 0)
-                f["lighting_per_covered_pixel"] =
-                    r3(double(*t.forwardPhong->lighting) / double(t.covered[3]));
+                f["lighting_per_covered_pixel"] = r3(double(*w.lighting) / double(t.covered[3]));
         }
-        j["forward_phong"] = f;
-    }
+        return f;
+    };
+    j["forward_phong"] = wayJson(t.forwardPhong);
+    j["deferred_phong"] = t.deferredPhong ? wayJson(*t.deferredPhong) : nullptr;
     j["trivial_frame_ms"] = r3(t.trivial);
     if (t.invocations.available)
         j["invocations"] = {{"vertex", t.invocations.vertex}, {"fragment", t.invocations.fragment}};
@@ -300,10 +307,12 @@ void printText(const BenchArgs& args, const LoadedScene& l, const FrameTimes& t,
     for (int i = 0; i < 4; ++i)
         std::printf("  %-8s %8.3f ms          | %8.3f ms | %8.3f ms\n", toString(MODES[i]),
                     t.finished[i], t.pipelined[i], t.cpu[i]);
-    if (t.forwardPhong)
-        std::printf("  phong, forward (the lecture's pipeline; phong above is lit once per "
-                    "covered pixel)\n           %8.3f ms          | %8.3f ms\n",
-                    t.forwardPhong->finished, t.forwardPhong->pipelined);
+    std::printf("  phong above was %s; each way:\n  %-8s %8.3f ms          | %8.3f ms\n",
+                t.phongDeferred ? "lit deferred" : "drawn forward", "forward",
+                t.forwardPhong.finished, t.forwardPhong.pipelined);
+    if (t.deferredPhong)
+        std::printf("  %-8s %8.3f ms          | %8.3f ms\n", "deferred", t.deferredPhong->finished,
+                    t.deferredPhong->pipelined);
     std::printf("  %-8s %8.3f ms\n", "trivial", t.trivial);
     if (t.invocations.available)
         std::printf("invocations per frame: %llu vertex, %llu fragment shader\n",
@@ -329,10 +338,10 @@ int runBench(const BenchArgs& args) {
     // model of one material, to time what the uniform-material programs save.
     if (std::getenv("LLUM_NO_UNIFORM_MATERIAL") != nullptr)
         r.setUniformMaterials(false);
-    // LLUM_EXACT_CULLING=1: back faces culled where GlRenderer::setExactCulling allows, to time
-    // what it would save (off by default: not byte-exact on llvmpipe).
-    if (std::getenv("LLUM_EXACT_CULLING") != nullptr)
-        r.setExactCulling(true);
+    // LLUM_BOTH_SIDES=1: every object drawn both sides as the lecture's pipeline draws it, to
+    // time what leaving out the hidden back faces (GlRenderer::setExactCulling) saves.
+    if (std::getenv("LLUM_BOTH_SIDES") != nullptr)
+        r.setExactCulling(false);
     r.upload(l.scene);
     const FrameTimes t = timeFrames(r, l.scene, args.frames, progress);
     progress.clear();

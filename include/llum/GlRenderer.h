@@ -71,25 +71,28 @@ class GlRenderer {
 
     /// Phong lit once per covered pixel: where the driver has GL_EXT_shader_framebuffer_fetch
     /// (llvmpipe does), a phong frame of single-sample objects with uniform materials (at most
-    /// 16) is drawn in two passes, the first writing each pixel's nearest unit SCO normal,
+    /// 16) can be drawn in two passes, the first writing each pixel's nearest unit SCO normal,
     /// point and material, the second lighting each covered pixel once with the same
     /// lighting.glsl: the same pixels as the forward draw, with the formula evaluated once
-    /// per covered pixel instead of once per fragment of every triangle drawn
-    /// (docs/architecture.md). On by default; false: always the forward draw, the lecture's
-    /// pipeline (for `llum experiment cost`, `llum bench --sweep` and tests).
-    void setDeferredLighting(bool enabled);
+    /// per covered pixel instead of once per fragment drawn (docs/architecture.md). On by
+    /// default where it wins on llvmpipe's figures (docs/benchmarks.md): 4 lights or more and
+    /// a triangle drawn for every 10 pixels or more; `always`: wherever it can (tests). false:
+    /// always the forward draw, the lecture's pipeline (`llum experiment cost`, `llum bench
+    /// --sweep` and `llum bench`'s forward_phong).
+    void setDeferredLighting(bool enabled, bool always = false);
     /// True if the driver can (GL_EXT_shader_framebuffer_fetch).
     bool hasDeferredLighting() const;
     /// True if the last draw lit deferred.
     bool drewDeferred() const;
 
-    /// Culls the back faces no ray can reach first: an object whose mesh is closed and
+    /// Leaves out the back faces no ray can reach first: an object whose mesh is closed and
     /// oriented outwards (llum/SurfaceFacts.h), with its bounding sphere wholly beyond the near
-    /// plane, is drawn with its back faces culled; otherwise both sides (SPEC §2). Off by
-    /// default: it is not exact on llvmpipe, where a back face can win a depth tie with the
-    /// front face it meets at a silhouette, so about one silhouette pixel in some views
-    /// differs from the both-sided image (docs/architecture.md). The scene's `cullBackFaces`
-    /// extension culls every object either way.
+    /// plane, is drawn without its back faces but for those within two edges of a face that
+    /// is not surely a back face on the screen (the outline, where snapping to the sub-pixel
+    /// grid can let a back face win), in the mesh's order: the pixels of SPEC §2's both sides
+    /// (docs/architecture.md). Chosen again when the view or the image size changes (about 25
+    /// ns a triangle on the CPU). On by default; false: every object both sides as drawn. The
+    /// scene's `cullBackFaces` extension culls every object either way.
     void setExactCulling(bool enabled);
     /// True if object `index` was drawn with its back faces culled in the last draw.
     bool culledBackFaces(std::size_t index) const;

@@ -151,12 +151,16 @@ HeadlessContext::HeadlessContext() : impl_(std::make_unique<Impl>()) {
 }
 
 HeadlessContext::~HeadlessContext() {
-    eglMakeCurrent(impl_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    if (eglGetCurrentContext() == impl_->context)
+        eglMakeCurrent(impl_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(impl_->display, impl_->context);
-    eglTerminate(impl_->display);
+    // The display is not terminated: it is the process's one per device, and terminating it
+    // would release every other renderer's context on it.
 }
 
 void HeadlessContext::makeCurrent() {
+    if (eglGetCurrentContext() == impl_->context)
+        return;
     if (!eglMakeCurrent(impl_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, impl_->context))
         throw GlError("cannot make the OpenGL context current (" + eglErrorName(eglGetError()) +
                       ")");

@@ -13,6 +13,7 @@
 #include "llum/Error.h"
 #include "llum/ImageCompare.h"
 #include "llum/Lighting.h"
+#include "llum/Normals.h"
 #include "llum/SurfaceFacts.h"
 
 #include <glm/gtc/type_ptr.hpp>
@@ -128,7 +129,104 @@ struct GpuObject {
     /// way (the per-vertex path, and the testing switch, draw from them).
     std::optional<Material> material;
     SurfaceFacts surface; ///< closed, oriented outward, bounding sphere: for exact culling
+    /// Per triangle, the triangles across its three edges (welded positions; none: ~0u).
+    std::vector<std::array<std::uint32_t, 3>> neighbours;
+    gl::Buffer band; ///< the triangles of the last culled draw (visibleTriangles)
+    GLsizei bandCount = 0;
+    glm::mat4 bandClip{0.0f}; ///< the view they were chosen for
+    int bandWidth = 0, bandHeight = 0;
+    // visibleTriangles' buffers, kept between views (no allocation while the camera moves).
+    std::vector<glm::vec2> windowScratch;
+    std::array<std::vector<char>, 2> flagScratch;
+    std::vector<std::uint32_t> indexScratch;
 };
+
+std::vector<std::array<std::uint32_t, 3>> triangleNeighbours(const Mesh& m) {
+    std::uint32_t count = 0;
+    const std::vector<std::uint32_t> weld = weldIds(m, count);
+    const std::size_t n = m.indices.size() / 3;
+    std::vector<std::array<std::uint32_t, 3>> out(n, {~0u, ~0u, ~0u});
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> edges;
+    edges.reserve(3 * n);
+    for (std::size_t t = 0; t < n; ++t)
+        for (int k = 0; k < 3; ++k) {
+            std::uint64_t a = weld[m.indices[3 * t + k]], b = weld[m.indices[3 * t + (k + 1) % 3]];
+            if (a > b)
+                std::swap(a, b);
+            edges.push_back({(a << 32) | b, std::uint32_t(3 * t + k)});
+        }
+    std::sort(edges.begin(), edges.end());
+    for (std::size_t i = 0; i + 1 < edges.size(); ++i)
+        if (edges[i].first == edges[i + 1].first &&
+            (i + 2 >= edges.size() || edges[i + 2].first != edges[i].first) &&
+            (i == 0 || edges[i - 1].first != edges[i].first)) {
+            const std::uint32_t x = edges[i].second, y = edges[i + 1].second;
+            out[x / 3][x % 3] = y / 3;
+            out[y / 3][y % 3] = x / 3;
+        }
+    return out;
+}
+
+// The triangles of a culled draw, in the mesh's order: all but the back faces far from any
+// face that is not surely a back face on the screen (within two edges of one), so that the
+// triangles left out are never the nearest at a pixel and the pixels are the both-sided
+// draw's. A triangle's facing is "surely" back when its window-space area is below minus a
+// margin above what snapping the corners to the rasteriser's sub-pixel grid (1/256 pixel)
+// and float rounding can change. The same triangles in the same order as the full draw, less
+// some: a depth tie goes the same way. Built again only when the view or the size changes.
+void visibleTriangles(GpuObject& g, const Mesh& m, const glm::mat4& toClip, int w, int h,
+                      bool mirrored) {
+    if (g.band && g.bandClip == toClip && g.bandWidth == w && g.bandHeight == h)
+        return;
+    // Every vertex has w > 0 here (the bounding sphere lies beyond the near plane). Float is
+    // ample: its rounding is below 1e-3 pixel where the margin is 1/64 of the perimeter.
+    std::vector<glm::vec2>& win = g.windowScratch;
+    win.resize(m.positions.size());
+    const glm::vec2 half(0.5f * float(w), 0.5f * float(h));
+    for (std::size_t v = 0; v < win.size(); ++v) {
+        const glm::vec4 c = toClip * glm::vec4(m.positions[v], 1.0f);
+        win[v] = (glm::vec2(c) / c.w + 1.0f) * half;
+    }
+    const std::size_t n = m.indices.size() / 3;
+    std::vector<char>& notBack = g.flagScratch[0];
+    std::vector<char>& near = g.flagScratch[1];
+    notBack.resize(n);
+    near.resize(n);
+    const float sign = mirrored ? -1.0f : 1.0f;
+    const std::uint32_t* idx = m.indices.data();
+    for (std::size_t t = 0; t < n; ++t) {
+        const glm::vec2 a = win[idx[3 * t]], b = win[idx[3 * t + 1]], c = win[idx[3 * t + 2]];
+        const glm::vec2 ab = b - a, ac = c - a, bc = c - b;
+        const float area2 = sign * (ab.x * ac.y - ac.x * ab.y);
+        // The perimeter's L1 length: at least its length, so the margin only grows.
+        const float perimeter = std::abs(ab.x) + std::abs(ab.y) + std::abs(ac.x) + std::abs(ac.y) +
+                                std::abs(bc.x) + std::abs(bc.y);
+        notBack[t] = !(area2 < -(4.0f / 256.0f * perimeter + 1e-6f));
+    }
+    for (int ring = 0; ring < 2; ++ring) {
+        for (std::size_t t = 0; t < n; ++t) {
+            bool x = notBack[t];
+            for (std::uint32_t nb : g.neighbours[t])
+                x = x || nb == ~0u || notBack[nb];
+            near[t] = x;
+        }
+        notBack.swap(near);
+    }
+    std::vector<std::uint32_t>& kept = g.indexScratch;
+    kept.clear();
+    for (std::size_t t = 0; t < n; ++t)
+        if (notBack[t])
+            kept.insert(kept.end(), idx + 3 * t, idx + 3 * t + 3);
+    if (!g.band)
+        g.band = gl::Buffer::create();
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.band.id());
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(kept.size() * sizeof(std::uint32_t)),
+                 kept.data(), GL_STREAM_DRAW);
+    g.bandCount = GLsizei(kept.size());
+    g.bandClip = toClip;
+    g.bandWidth = w;
+    g.bandHeight = h;
+}
 
 template <class T>
 void uploadAttribute(gl::Buffer& vbo, GLuint location, const std::vector<T>& data,
@@ -166,6 +264,8 @@ GpuObject uploadMesh(const Mesh& m) {
     g.vertexCount = GLsizei(m.vertexCount());
     g.material = m.uniformMaterial();
     g.surface = surfaceFacts(m);
+    if (g.surface.backFacesHiddenFromOutside())
+        g.neighbours = triangleNeighbours(m);
     glBindVertexArray(0);
     return g;
 }
@@ -190,6 +290,9 @@ void overwriteMesh(GpuObject& g, const Mesh& m) {
     glBindVertexArray(0);
     g.material = m.uniformMaterial(); // a material edit may make it uniform or not
     g.surface = surfaceFacts(m);
+    g.neighbours.clear();
+    if (g.surface.backFacesHiddenFromOutside())
+        g.neighbours = triangleNeighbours(m);
 }
 
 // Whether the back faces of `g` drawn under `tg` can be culled without changing a pixel, and
@@ -368,13 +471,20 @@ struct GlRenderer::Impl {
     gl::LightingCounter lightingEvaluations;
     bool countingLighting = false; ///< draw() builds the counting variants
     bool uniformMaterials = true;  ///< false: every object through its attributes (tests)
-    bool exactCulling = false;     ///< true: back faces culled where SurfaceFacts allow (off:
-                                   ///< silhouette depth ties, docs/architecture.md)
+    bool exactCulling = true;      ///< hidden back faces left out where SurfaceFacts allow
     std::vector<bool> culled;      ///< per object of the last draw: its back faces were culled
-    bool deferredLighting = true;  ///< phong lit once per covered pixel where it can be
+    bool deferredLighting = true;  ///< phong lit once per covered pixel where that wins
+    bool alwaysDeferred = false;   ///< wherever it can (tests)
     std::optional<bool> deferredSupported; ///< DeferredLighting::supported(), asked once
     gl::DeferredLighting deferred;
     bool drewDeferred = false; ///< the last draw lit deferred
+
+    /// Its own context current on this thread (another headless renderer's may be).
+    void current() {
+        if (context)
+            context->makeCurrent();
+    }
+    ~Impl() { current(); } // the GL objects below are deleted in it, before the context
 
     LitProgram& program(const ProgramKey& key) {
         auto it = programs.find(key);
@@ -400,6 +510,7 @@ std::string GlRenderer::deviceName() const {
 }
 
 void GlRenderer::upload(const Scene& scene) {
+    impl_->current();
     impl_->objects.clear();
     impl_->objects.reserve(scene.objects.size());
     for (const Object& o : scene.objects)
@@ -410,6 +521,7 @@ void GlRenderer::upload(const Scene& scene) {
 
 void GlRenderer::uploadObject(const Scene& scene, std::size_t index) {
     LLUM_ASSERT(index < scene.objects.size(), "GlRenderer::uploadObject(): no such object");
+    impl_->current();
     const Mesh& m = scene.objects[index].mesh;
     if (impl_->objects.size() < scene.objects.size())
         impl_->objects.resize(scene.objects.size());
@@ -438,6 +550,7 @@ std::vector<gl::OverlayMesh> GlRenderer::overlayMeshes(const Scene& scene) const
 }
 
 void GlRenderer::draw(const Scene& scene, DrawMode mode) {
+    impl_->current();
     const ImageSettings& img = scene.image;
     if (!impl_->target || impl_->target->width() != img.width ||
         impl_->target->height() != img.height || impl_->target->samples() != img.samples)
@@ -449,9 +562,11 @@ void GlRenderer::draw(const Scene& scene, DrawMode mode) {
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glCullFace(GL_BACK);
+    // Counter-clockwise is the front always (gl_FrontFacing, two-sided lighting); a mirrored
+    // object culled exactly culls its counter-clockwise faces instead.
+    glFrontFace(GL_CCW);
     if (scene.cullBackFaces) { // the extension; SPEC §2 draws both sides
         glEnable(GL_CULL_FACE);
-        glFrontFace(GL_CCW);
     } else {
         glDisable(GL_CULL_FACE);
     }
@@ -466,14 +581,37 @@ void GlRenderer::draw(const Scene& scene, DrawMode mode) {
                                : int(std::min<std::size_t>(scene.lights.size(), MAX_LIGHTS));
     const FrameUniforms frame(scene, lightCount);
     const std::size_t n = std::min(scene.objects.size(), impl_->objects.size());
-    // Phong lit once per covered pixel (DeferredLighting.h): every object with its material
-    // in a slot, one sample per pixel; otherwise the forward draw.
+    // Which objects leave their hidden back faces out (the same image, SPEC §2), and the
+    // triangles the frame draws.
+    impl_->culled.assign(n, scene.cullBackFaces);
+    std::size_t drawn = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        GpuObject& g = impl_->objects[i];
+        const glm::mat4& tg = scene.objects[i].transform;
+        GLenum frontFace = GL_CCW;
+        if (!scene.cullBackFaces && impl_->exactCulling &&
+            backFacesHidden(g, tg, frame.view, scene.camera, frontFace)) {
+            impl_->culled[i] = true;
+            visibleTriangles(g, scene.objects[i].mesh, frame.proj * frame.view * tg, img.width,
+                             img.height, frontFace == GL_CW);
+            drawn += std::size_t(g.bandCount) / 3;
+        } else {
+            drawn += std::size_t(g.indexCount) / (scene.cullBackFaces ? 6 : 3);
+        }
+    }
+    // Phong lit once per covered pixel (DeferredLighting.h) where that wins: every object
+    // with its material in a slot, one sample per pixel, and, as measured on llvmpipe
+    // (docs/benchmarks.md), at least 4 lights and a triangle drawn for every 10 pixels or
+    // more (small triangles, both sides: many fragments lit per pixel that shows). Otherwise
+    // the forward draw.
     const bool deferred =
         mode == DrawMode::Scene && scene.shading == Shading::Phong && impl_->deferredLighting &&
         img.samples <= 1 && n > 0 && n <= std::size_t(gl::MATERIAL_SLOTS) &&
         impl_->uniformMaterials &&
         std::all_of(impl_->objects.begin(), impl_->objects.begin() + std::ptrdiff_t(n),
                     [](const GpuObject& g) { return g.material.has_value(); }) &&
+        (impl_->alwaysDeferred ||
+         (lightCount >= 4 && 10 * drawn >= std::size_t(img.width) * std::size_t(img.height))) &&
         hasDeferredLighting();
     impl_->drewDeferred = deferred;
     if (deferred)
@@ -482,22 +620,9 @@ void GlRenderer::draw(const Scene& scene, DrawMode mode) {
     // frame's uniforms the first time it is used in the frame (they stay set in it).
     std::vector<const LitProgram*> ready;
     const bool blinn = scene.specular == SpecularModel::Blinn;
-    impl_->culled.assign(n, scene.cullBackFaces);
     for (std::size_t i = 0; i < n; ++i) {
         const GpuObject& g = impl_->objects[i];
         const glm::mat4& tg = scene.objects[i].transform;
-        GLenum frontFace = GL_CCW;
-        if (!scene.cullBackFaces && impl_->exactCulling) {
-            // Exact: culled only where no back face can be seen (the same image, SPEC §2).
-            const bool cull = backFacesHidden(g, tg, frame.view, scene.camera, frontFace);
-            impl_->culled[i] = cull;
-            if (cull) {
-                glEnable(GL_CULL_FACE);
-                glFrontFace(frontFace);
-            } else {
-                glDisable(GL_CULL_FACE);
-            }
-        }
         const bool uniformMaterial =
             impl_->uniformMaterials && g.material && mode == DrawMode::Scene;
         // The first deferred pass lights nothing: one program for every light setting.
@@ -524,7 +649,13 @@ void GlRenderer::draw(const Scene& scene, DrawMode mode) {
             glUniformMatrix3fv(lp.loc.normalMatrix, 1, GL_FALSE,
                                glm::value_ptr(shaderNormalMatrix(frame.view, tg)));
         glBindVertexArray(g.vao.id());
-        glDrawElements(GL_TRIANGLES, g.indexCount, GL_UNSIGNED_INT, nullptr);
+        if (impl_->culled[i] && !scene.cullBackFaces) { // the visible triangles alone
+            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.band.id());
+            glDrawElements(GL_TRIANGLES, g.bandCount, GL_UNSIGNED_INT, nullptr);
+            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.indices.id());
+        } else {
+            glDrawElements(GL_TRIANGLES, g.indexCount, GL_UNSIGNED_INT, nullptr);
+        }
     }
     glBindVertexArray(0);
     if (!deferred)
@@ -556,8 +687,9 @@ void GlRenderer::setUniformMaterials(bool enabled) {
     impl_->uniformMaterials = enabled;
 }
 
-void GlRenderer::setDeferredLighting(bool enabled) {
+void GlRenderer::setDeferredLighting(bool enabled, bool always) {
     impl_->deferredLighting = enabled;
+    impl_->alwaysDeferred = always;
 }
 
 bool GlRenderer::hasDeferredLighting() const {
@@ -645,6 +777,7 @@ void GlRenderer::finish() {
 
 Image GlRenderer::readback() {
     LLUM_ASSERT(impl_->target.has_value(), "GlRenderer::readback(): nothing has been drawn");
+    impl_->current();
     return impl_->target->readback();
 }
 

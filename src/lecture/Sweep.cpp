@@ -69,7 +69,7 @@ void timeCell(const SweepConfig& config, GlRenderer& r, Scene& scene, SweepRow& 
             frame(Shading::Phong, pMs);
         }
         if (deferred) {
-            r.setDeferredLighting(true);
+            r.setDeferredLighting(true, true);
             frame(Shading::Phong, dMs);
             r.setDeferredLighting(false);
         }

@@ -29,10 +29,12 @@ struct BothWays {
     bool usedDeferred = false;
 };
 
-// Renders deferred (the default) and forward, on the shared renderer.
+// Renders deferred (wherever it can, not only where the default would) and forward, on the
+// shared renderer, and leaves the default.
 BothWays renderBoth(const Scene& s) {
     GlRenderer& r = renderer();
     BothWays out;
+    r.setDeferredLighting(true, true);
     out.deferred = render(s);
     out.usedDeferred = r.drewDeferred();
     r.setDeferredLighting(false);
@@ -207,6 +209,7 @@ TEST(DeferredLighting, WhereItCannotTheFrameIsDrawnForward) {
     Scene s = phong(defaultScene());
     s.image.width = 64;
     s.image.height = 48;
+    r.setDeferredLighting(true, true);
     render(s);
     EXPECT_TRUE(r.drewDeferred());
 
@@ -239,6 +242,39 @@ TEST(DeferredLighting, WhereItCannotTheFrameIsDrawnForward) {
     r.setDeferredLighting(true);
 }
 
+// By default it is chosen where it wins on llvmpipe (docs/benchmarks.md): 4 lights or more
+// and a triangle drawn for every 10 pixels or more.
+TEST(DeferredLighting, TheDefaultChoosesItForManyLightsAndSmallTriangles) {
+    GlRenderer& r = renderer();
+    if (!r.hasDeferredLighting())
+        GTEST_SKIP() << "the driver has no GL_EXT_shader_framebuffer_fetch";
+    if (!std::filesystem::exists(BUNNY))
+        GTEST_SKIP() << BUNNY << " is missing (Debian package glmark2-data)";
+    Object o;
+    o.spec.mesh = BUNNY;
+    buildObject(o);
+    Scene s = phong(sceneForObject(std::move(o))); // 69,666 triangles
+    s.image.width = 400;
+    s.image.height = 300;
+    for (int i = 0; i < 7; ++i)
+        s.lights.push_back(pointLight({float(i) - 3.0f, 2.0f, 2.0f}, glm::vec3(0.1f)));
+    r.setExactCulling(false); // both sides: 69,666 triangles for 120,000 pixels
+    render(s);
+    EXPECT_TRUE(r.drewDeferred());
+    Scene large = s;
+    large.image.width = 1200;
+    large.image.height = 900; // a triangle for every 15.5 pixels
+    render(large);
+    EXPECT_FALSE(r.drewDeferred());
+    Scene three = s;
+    three.lights.resize(3);
+    render(three);
+    EXPECT_FALSE(r.drewDeferred());
+    r.setExactCulling(true); // the back faces out: about half the triangles
+    render(large);
+    EXPECT_FALSE(r.drewDeferred());
+}
+
 // The point of it: the formula runs once per covered pixel (the counting variant counts the
 // second pass), where the forward draw runs it for every fragment that passes the depth test
 // when drawn, hidden later or not.
@@ -255,6 +291,7 @@ TEST(DeferredLighting, TheFormulaRunsOncePerCoveredPixel) {
     s.image.width = 400;
     s.image.height = 300;
     r.upload(s);
+    r.setDeferredLighting(true, true);
     const std::uint64_t covered = r.coveredPixels(s);
     const std::optional<std::uint64_t> deferred = r.countLightingEvaluations(s);
     ASSERT_TRUE(deferred.has_value());

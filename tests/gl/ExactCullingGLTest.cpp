@@ -1,16 +1,18 @@
-// Back-face culling of closed meshes seen from outside (GlRenderer::setExactCulling): an
-// object whose mesh is closed and oriented outwards, seen with the near plane clear of its
-// bounding sphere, is drawn with its back faces culled. In exact arithmetic that is the image
-// SPEC §2's both sides give. On llvmpipe it is not, byte for byte: at a silhouette a back face
-// can win the depth test against the front face it meets there (their depths at the pixel
-// differ by less than the rounding of the depth plane and the 24-bit buffer), so in about one
-// render in ten one silhouette pixel differs. That is why the switch is off by default. These
-// tests pin down what it does: where the proof does not hold (the eye inside, the near plane
-// cutting the mesh, an open mesh, a flipped face, an inside-out mesh) both sides are drawn;
-// where it holds, on primitives, glmark2's bunny and a mesh of many tiny triangles, from
-// several views and in every mode, no more than one pixel differs.
+// The hidden back faces of closed meshes seen from outside left out of the draw
+// (GlRenderer::setExactCulling, on by default): an object whose mesh is closed and oriented
+// outwards, seen with the near plane clear of its bounding sphere, is drawn without the back
+// faces that are more than two edges from any face not surely a back face on the screen. In
+// exact arithmetic no back face is ever the nearest surface from outside; on the rasteriser's
+// snapped geometry one can be at the outline (the CPU pipeline shows a back face nearer by
+// 1.3e-4 in depth there, and a tie at 6e-8 that the draw order settles), which is why the
+// faces near the outline stay, in the mesh's order. Every image here is the both-sided
+// draw's, byte for byte: primitives, glmark2's bunny, a mesh of many tiny triangles, a
+// mirrored TG, in every mode and side lighting, from fixed views and from hundreds of random
+// ones; where the proof does not hold (the eye inside, the near plane cutting the mesh, an
+// open mesh, a flipped face, an inside-out mesh) both sides are drawn.
 #include "gl/GlTestUtil.h"
 
+#include "llum/Explain.h"
 #include "llum/Normals.h"
 #include "llum/Orientation.h"
 #include "llum/Primitives.h"
@@ -49,6 +51,7 @@ BothWays renderBoth(const Scene& s) {
     r.setExactCulling(false);
     out.bothSides = render(s);
     EXPECT_FALSE(r.culledBackFaces(0));
+    r.setExactCulling(true); // the default
     return out;
 }
 
@@ -128,9 +131,8 @@ Scene view(Scene s, int which) {
 constexpr int VIEWS = 5;
 
 // Every view, mode and side lighting: `expectCulled` says whether the culling must have been
-// used (false: it must not, and the images are then the same bytes). Culled, at most one
-// silhouette pixel may differ (the depth ties above); the count is printed.
-void expectAtMostASilhouetteTie(const Scene& framed, bool expectCulled) {
+// used; either way the images are the same bytes.
+void expectTheSameBytes(const Scene& framed, bool expectCulled) {
     int renders = 0, differing = 0;
     for (int v = 0; v < VIEWS; ++v)
         for (Shading shading : {Shading::None, Shading::Flat, Shading::Gouraud, Shading::Phong})
@@ -147,7 +149,7 @@ void expectAtMostASilhouetteTie(const Scene& framed, bool expectCulled) {
                 const BothWays b = renderBoth(s);
                 EXPECT_EQ(b.culled, expectCulled);
                 const std::size_t n = differingPixels(b.exact, b.bothSides);
-                EXPECT_LE(n, expectCulled ? 1u : 0u);
+                EXPECT_EQ(n, 0u);
                 ++renders;
                 differing += n > 0;
             }
@@ -168,14 +170,14 @@ TEST(ExactCulling, ClosedPrimitivesAreCulledFromEveryView) {
         for (NormalsMode normals : {NormalsMode::Vertex, NormalsMode::Face}) {
             SCOPED_TRACE(testing::Message()
                          << name << (normals == NormalsMode::Face ? " face" : ""));
-            expectAtMostASilhouetteTie(sceneForObject(primitive(name, normals)), true);
+            expectTheSameBytes(sceneForObject(primitive(name, normals)), true);
         }
 }
 
 TEST(ExactCulling, TheTeapot) {
     const Object teapot = primitive("teapot");
-    expectAtMostASilhouetteTie(sceneForObject(teapot),
-                               surfaceFacts(teapot.mesh).backFacesHiddenFromOutside());
+    expectTheSameBytes(sceneForObject(teapot),
+                       surfaceFacts(teapot.mesh).backFacesHiddenFromOutside());
 }
 
 TEST(ExactCulling, TheBunnyIsCulledFromEveryView) {
@@ -185,13 +187,13 @@ TEST(ExactCulling, TheBunnyIsCulledFromEveryView) {
     o.spec.mesh = BUNNY;
     buildObject(o);
     EXPECT_TRUE(surfaceFacts(o.mesh).outward);
-    expectAtMostASilhouetteTie(sceneForObject(std::move(o)), true);
+    expectTheSameBytes(sceneForObject(std::move(o)), true);
 }
 
 TEST(ExactCulling, AMirroringTransformCullsTheOtherWinding) {
     Scene s = sceneForObject(primitive("torus"));
     s.objects[0].transform = glm::scale(glm::mat4(1), glm::vec3(-1.0f, 1.0f, 0.8f));
-    expectAtMostASilhouetteTie(s, true);
+    expectTheSameBytes(s, true);
 }
 
 TEST(ExactCulling, TheEyeInsideAClosedMeshDrawsBothSides) {
@@ -257,10 +259,17 @@ TEST(ExactCulling, AnInsideOutMeshDrawsBothSides) {
     EXPECT_EQ(differingPixels(b.exact, b.bothSides), 0u);
 }
 
-TEST(ExactCulling, IsOffByDefault) {
-    GlRenderer r;
-    r.render(sceneForObject(primitive("sphere")));
-    EXPECT_FALSE(r.culledBackFaces(0));
+// A renderer of its own (its own context), made and dropped while the shared one lives: the
+// shared one's context must survive it.
+TEST(ExactCulling, IsOnByDefault) {
+    const Scene s = sceneForObject(primitive("sphere"));
+    {
+        GlRenderer r;
+        r.render(s);
+        EXPECT_TRUE(r.culledBackFaces(0));
+    }
+    render(s);
+    EXPECT_TRUE(renderer().culledBackFaces(0));
 }
 
 TEST(ExactCulling, ObjectsAreDecidedOneByOne) {
@@ -279,8 +288,7 @@ TEST(ExactCulling, ObjectsAreDecidedOneByOne) {
     EXPECT_TRUE(r.culledBackFaces(0));
     EXPECT_FALSE(r.culledBackFaces(1));
     EXPECT_TRUE(r.culledBackFaces(2));
-    r.setExactCulling(false);
-    EXPECT_LE(differingPixels(b.exact, b.bothSides), 1u);
+    EXPECT_EQ(differingPixels(b.exact, b.bothSides), 0u);
 }
 
 TEST(ExactCulling, TheCullBackFacesExtensionStillCullsEverything) {
@@ -291,6 +299,70 @@ TEST(ExactCulling, TheCullBackFacesExtensionStillCullsEverything) {
     EXPECT_TRUE(renderer().culledBackFaces(0));
     for (std::size_t i = 0; i < img.pixels.size(); i += 4)
         ASSERT_EQ(img.pixels[i] + img.pixels[i + 1] + img.pixels[i + 2], 0);
+}
+
+// For a failure: what the CPU pipeline saw at each differing pixel (every fragment, in
+// drawing order, with its depth and facing).
+void explainDifferences(const Scene& s, const BothWays& b) {
+    for (int y = 0; y < s.image.height; ++y)
+        for (int x = 0; x < s.image.width; ++x) {
+            if (pixel(b.exact, x, y) == pixel(b.bothSides, x, y))
+                continue;
+            const PixelExplanation e = explainPixel(s, x, y);
+            std::printf("pixel (%d, %d): the CPU pipeline's winner is triangle %u\n", x, y,
+                        e.triangle);
+            for (const PixelExplanation::Fragment& f : e.fragments)
+                std::printf("  triangle %u depth %.9g %s\n", f.triangle, f.depth,
+                            f.front ? "front" : "back");
+        }
+}
+
+// Random views of the closed models: random directions and distances, sizes, modes, side
+// lighting, a third with a stretching or mirroring TG. The same bytes in every one.
+TEST(ExactCulling, RandomViewsGiveTheSameBytes) {
+    if (!std::filesystem::exists(BUNNY))
+        GTEST_SKIP() << BUNNY << " is missing (Debian package glmark2-data)";
+    // LLUM_CULLING_VIEWS=N: more (1,500 were drawn when the culling was made the default).
+    const char* env = std::getenv("LLUM_CULLING_VIEWS");
+    const int count = env ? std::max(1, std::atoi(env)) : 120;
+    std::vector<Object> objects;
+    for (const char* name : {"sphere", "icosphere", "torus", "cube"})
+        objects.push_back(primitive(name));
+    {
+        Object o;
+        o.spec.mesh = BUNNY;
+        buildObject(o);
+        objects.push_back(std::move(o));
+    }
+    std::srand(12345);
+    auto rnd = [] { return float(std::rand()) / float(RAND_MAX); };
+    int renders = 0, differing = 0, culled = 0;
+    for (int k = 0; k < count; ++k) {
+        Object o = objects[std::size_t(k) % objects.size()];
+        if (k % 3 == 0)
+            o.transform = glm::scale(glm::mat4(1),
+                                     glm::vec3(rnd() < 0.3f ? -1.0f : 1.0f, 0.5f + rnd(), 1.0f));
+        Scene s = sceneForObject(o);
+        const glm::vec3 dir = glm::normalize(glm::vec3(rnd() - 0.5f, rnd() - 0.5f, rnd() - 0.5f));
+        const float d = glm::length(s.camera.eye - s.camera.target) * (0.8f + 1.5f * rnd());
+        s.camera.eye = s.camera.target + dir * d;
+        if (std::abs(dir.y) > 0.9f)
+            s.camera.up = {0, 0, 1};
+        const int sizes[][2] = {{97, 71}, {160, 120}, {640, 480}, {333, 250}};
+        s.image.width = sizes[k % 4][0];
+        s.image.height = sizes[k % 4][1];
+        s.shading = Shading(k % 4);
+        s.twoSided = (k / 4) % 2;
+        const BothWays b = renderBoth(s);
+        culled += b.culled;
+        const std::size_t n = differingPixels(b.exact, b.bothSides);
+        if (n > 0)
+            explainDifferences(s, b);
+        ++renders;
+        differing += n > 0;
+    }
+    std::printf("%d of %d random renders differ (%d culled)\n", differing, renders, culled);
+    EXPECT_EQ(differing, 0);
 }
 
 } // namespace

@@ -79,8 +79,8 @@ TEST(WorkCounters, AFragmentHiddenWhenDrawnIsNotLit) {
         GTEST_SKIP() << "no GL_ARB_shader_atomic_counters";
     // Two squares filling the image, one 0.5 nearer. Drawn forward (the lecture's pipeline):
     // near one first, the far one's fragments fail the depth test before the shader, 1024
-    // evaluations; far one first, both lit, 2048. Lit deferred (the default where the driver
-    // can): once per covered pixel, 1024 either way.
+    // evaluations; far one first, both lit, 2048. Lit deferred: once per covered pixel, 1024
+    // either way.
     Scene s = squareScene();
     s.objects.push_back(s.objects[0]);
     const glm::mat4 nearer = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, 0.5f));
@@ -92,8 +92,10 @@ TEST(WorkCounters, AFragmentHiddenWhenDrawnIsNotLit) {
     renderer().setDeferredLighting(true);
     EXPECT_EQ(renderer().coveredPixels(s), 1024u);
     if (renderer().hasDeferredLighting()) {
+        renderer().setDeferredLighting(true, true);
         EXPECT_EQ(lightingOf(s, Shading::Phong), 1024u);
         std::swap(s.objects[0].transform, s.objects[1].transform);
         EXPECT_EQ(lightingOf(s, Shading::Phong), 1024u);
+        renderer().setDeferredLighting(true);
     }
 }
