@@ -1,8 +1,8 @@
 # The web build, included by the top-level CMakeLists.txt under emscripten's toolchain
-# (`emcmake cmake`, scripts/web.sh): llum_core, llum_scene and llum_soft from their own
-# CMakeLists, llum_io without Assimp (web/CMakeLists.txt), and the page's module. The
-# header-only dependencies are Debian's, from /usr/include, each folder linked alone into the
-# build tree so that no native system header can shadow emscripten's.
+# (`emcmake cmake`, scripts/web.sh): llum_core, llum_scene, llum_soft and llum_gl (WebGL2)
+# from their own CMakeLists, llum_io without Assimp (web/CMakeLists.txt), and the page's
+# module. The header-only dependencies are Debian's, from /usr/include, each folder linked
+# alone into the build tree so that no native system header can shadow emscripten's.
 include(GNUInstallDirs)
 set(LLUM_WEB_HEADERS ${CMAKE_BINARY_DIR}/web-headers)
 file(MAKE_DIRECTORY ${LLUM_WEB_HEADERS})
@@ -32,4 +32,5 @@ include(${PROJECT_SOURCE_DIR}/cmake/LlumLibrary.cmake)
 add_subdirectory(src/core)
 add_subdirectory(src/scene)
 add_subdirectory(src/soft)
+add_subdirectory(src/gl)
 add_subdirectory(web)

@@ -21,6 +21,23 @@ add_custom_command(OUTPUT ${LLUM_SHADER_CPP}
   DEPENDS ${LLUM_SHADER_FILES} ${PROJECT_SOURCE_DIR}/cmake/EmbedShaders.cmake
   COMMENT "Embedding shaders" VERBATIM)
 
+if(EMSCRIPTEN)
+  # The page's llum_gl (cmake/Web.cmake): GlRenderer on the WebGL2 context the page makes
+  # (GlApi.h: OpenGL ES 3.0's header, GLSL ES 3.00 preludes), no EGL (ContextWeb.cpp), and
+  # none of the viewer's overlays (geometry shaders and glPolygonMode, which WebGL2 lacks).
+  llum_add_layer(llum_gl
+    ContextWeb.cpp
+    Program.cpp
+    RenderTarget.cpp
+    GlRenderer.cpp
+    ShaderSources.cpp
+    LightingCounter.cpp
+    ${LLUM_SHADER_CPP}
+  )
+  target_link_libraries(llum_gl PUBLIC llum_core)
+  return()
+endif()
+
 llum_add_layer(llum_gl
   Context.cpp
   Program.cpp

@@ -1,6 +1,7 @@
 #include "llum/GlRenderer.h"
 
 #include "Context.h"
+#include "GlApi.h"
 #include "GlObjects.h"
 #include "LightingCounter.h"
 #include "Overlays.h"
@@ -78,7 +79,7 @@ LitProgram buildProgram(const ProgramKey& key) {
     defines += "#define NUM_LIGHTS " + std::to_string(key.lights) + "\n";
     const bool fragmentLights = key.mode == DrawMode::Scene && key.shading == Shading::Phong;
     auto stage = [&](GLenum type, const char* file, bool lights) {
-        std::string prelude = "#version 330 core\n";
+        std::string prelude = gl::SHADER_PRELUDE;
         if (key.countLighting)
             prelude += gl::LightingCounter::prelude(type == GL_FRAGMENT_SHADER && lights);
         gl::StageSource s{type, {{"prelude", prelude + defines}}};
@@ -293,8 +294,9 @@ GlRenderer::GlRenderer() : impl_(std::make_unique<Impl>()) {
 }
 
 GlRenderer::GlRenderer(UseCurrentContext) : impl_(std::make_unique<Impl>()) {
-    if (epoxy_gl_version() < 33)
-        throw GlError("llum needs OpenGL 3.3, the window's context gives " + describeContext());
+    if (gl::version() < gl::REQUIRED_VERSION)
+        throw GlError(std::string("llum needs ") + gl::REQUIRED_NAME +
+                      ", the window's context gives " + describeContext());
 }
 
 GlRenderer::~GlRenderer() = default;
@@ -359,10 +361,19 @@ void GlRenderer::draw(const Scene& scene, DrawMode mode) {
     } else {
         glDisable(GL_CULL_FACE);
     }
+#ifdef __EMSCRIPTEN__
+    // OpenGL ES multisamples whenever the target has samples, and always takes a flat
+    // varying from the last vertex (SPEC §2's default): the first vertex cannot be had.
+    if (mode == DrawMode::Scene && scene.shading == Shading::Flat &&
+        scene.provokingVertex == ProvokingVertex::First)
+        throw GlError("WebGL2 takes flat colours from the last vertex of each triangle only; "
+                      "this scene asks for the first (draw it with the CPU renderer)");
+#else
     if (img.samples > 1)
         glEnable(GL_MULTISAMPLE);
     glProvokingVertex(scene.provokingVertex == ProvokingVertex::Last ? GL_LAST_VERTEX_CONVENTION
                                                                      : GL_FIRST_VERTEX_CONVENTION);
+#endif
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
     const int lightCount = mode == DrawMode::Trivial || scene.shading == Shading::None
@@ -436,7 +447,7 @@ bool GlRenderer::drawsWithUniformMaterial(std::size_t index) const {
 
 bool GlRenderer::hasInvocationQueries() const {
     if (!impl_->statistics)
-        impl_->statistics = epoxy_has_gl_extension("GL_ARB_pipeline_statistics_query");
+        impl_->statistics = gl::hasExtension("GL_ARB_pipeline_statistics_query");
     return *impl_->statistics;
 }
 

@@ -7,18 +7,22 @@ namespace {
 // The layout qualifier that puts the fragment shader after the depth test
 // (GL_ARB_shader_image_load_store, core in 4.2).
 bool hasEarlyFragmentTests() {
-    return epoxy_gl_version() >= 42 || epoxy_has_gl_extension("GL_ARB_shader_image_load_store");
+    return gl::version() >= 42 || gl::hasExtension("GL_ARB_shader_image_load_store");
 }
 
 } // namespace
 
 bool LightingCounter::supported() {
-    if (epoxy_gl_version() < 42 && !epoxy_has_gl_extension("GL_ARB_shader_atomic_counters"))
+#ifdef __EMSCRIPTEN__
+    return false; // WebGL2 has no atomic counters
+#else
+    if (gl::version() < 42 && !gl::hasExtension("GL_ARB_shader_atomic_counters"))
         return false;
     GLint vertex = 0, fragment = 0;
     glGetIntegerv(GL_MAX_VERTEX_ATOMIC_COUNTERS, &vertex);
     glGetIntegerv(GL_MAX_FRAGMENT_ATOMIC_COUNTERS, &fragment);
     return vertex > 0 && fragment > 0;
+#endif
 }
 
 std::string LightingCounter::prelude(bool fragmentStage) {
@@ -28,6 +32,14 @@ std::string LightingCounter::prelude(bool fragmentStage) {
     return s + "#define COUNT_LIGHTING\n";
 }
 
+// WebGL2 has none of this: supported() is false there, and GlRenderer never counts.
+#ifdef __EMSCRIPTEN__
+void LightingCounter::reset() {}
+
+std::uint64_t LightingCounter::read() {
+    return 0;
+}
+#else
 void LightingCounter::reset() {
     if (!buffer_)
         buffer_ = Buffer::create();
@@ -39,7 +51,7 @@ void LightingCounter::reset() {
 
 std::uint64_t LightingCounter::read() {
     // The shaders' increments reach the buffer's reads only after a barrier.
-    if (epoxy_gl_version() >= 42 || epoxy_has_gl_extension("GL_ARB_shader_image_load_store"))
+    if (gl::version() >= 42 || gl::hasExtension("GL_ARB_shader_image_load_store"))
         glMemoryBarrier(GL_ATOMIC_COUNTER_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
     glFinish();
     GLuint count = 0;
@@ -48,5 +60,7 @@ std::uint64_t LightingCounter::read() {
     glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, 0);
     return count;
 }
+
+#endif
 
 } // namespace llum::gl

@@ -10,7 +10,8 @@ namespace llum::gl {
 /// The atomic counter that the counting variant of llum's programs (COUNT_LIGHTING)
 /// increments once per evaluation of the lighting formula, where it runs: in the vertex
 /// shader for flat and gouraud, in the fragment shader for phong. Needs
-/// GL_ARB_shader_atomic_counters with counters in both stages (llvmpipe has them).
+/// GL_ARB_shader_atomic_counters with counters in both stages (llvmpipe has them; WebGL2
+/// has none: supported() is false there).
 class LightingCounter {
   public:
     /// True if the driver can count in both stages.

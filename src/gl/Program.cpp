@@ -13,10 +13,16 @@ namespace llum::gl {
 namespace {
 
 const char* stageName(GLenum type) {
+#ifdef __EMSCRIPTEN__
+    return type == GL_VERTEX_SHADER     ? "vertex"
+           : type == GL_FRAGMENT_SHADER ? "fragment"
+                                        : "shader"; // WebGL2 has no geometry shaders
+#else
     return type == GL_VERTEX_SHADER     ? "vertex"
            : type == GL_FRAGMENT_SHADER ? "fragment"
            : type == GL_GEOMETRY_SHADER ? "geometry"
                                         : "shader";
+#endif
 }
 
 std::string infoLog(GLuint id, bool program) {
@@ -157,7 +163,9 @@ Program::Program(const std::vector<StageSource>& stages,
         throw GlError(errors + "\n" + sources);
     for (const auto& [name, location] : attributeLocations)
         glBindAttribLocation(program_.id(), location, name.c_str());
+#ifndef __EMSCRIPTEN__ // GLSL ES 3.00: a fragment shader's only output is at location 0
     glBindFragDataLocation(program_.id(), 0, "FragColor");
+#endif
     glLinkProgram(program_.id());
     for (const Shader& s : shaders)
         glDetachShader(program_.id(), s.id());
