@@ -1,5 +1,7 @@
 # The page's module (cmake/Web.cmake includes this under emscripten): llum_io without Assimp,
 # and llum.js + llum.wasm, written with the page's static files into ${CMAKE_BINARY_DIR}/site.
+# The module draws with llum_gl's GlRenderer on WebGL2 (WebGl.cpp makes the context; WebGL 2
+# only, -s*_WEBGL_VERSION) or with llum_soft, the CPU reference.
 
 # llum_io for the page: src/io's portable sources (Sources.cmake: OBJ, PLY, OFF and STL with
 # llum's own readers, MTL through tinyobjloader compiled here, PNG). Assimp, which reads the
@@ -16,10 +18,10 @@ target_include_directories(llum_io PRIVATE ${LLUM_IO})
 target_link_libraries(llum_io PUBLIC llum_core PRIVATE tinyobjloader::tinyobjloader PkgConfig::STB)
 
 set(LLUM_SITE ${CMAKE_BINARY_DIR}/site)
-add_executable(llum_web src/Lab.cpp src/Bindings.cpp
+add_executable(llum_web src/Lab.cpp src/WebGl.cpp src/Bindings.cpp
   ${PROJECT_SOURCE_DIR}/src/lecture/LectureScenes.cpp)
 target_include_directories(llum_web PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(llum_web PRIVATE llum_soft llum_scene llum_io llum_core)
+target_link_libraries(llum_web PRIVATE llum_gl llum_soft llum_scene llum_io llum_core)
 target_compile_options(llum_web PRIVATE -Wall -Wextra -Wpedantic)
 # The files the page's scene list names, at the paths the command line reads them from (the
 # lecture's bunny) or under /scenes (docs/scenes), so that messages and results match.
@@ -27,6 +29,7 @@ set(LLUM_BUNNY /usr/share/glmark2/models/bunny.obj)
 target_link_options(llum_web PRIVATE
   --bind -sMODULARIZE=1 -sEXPORT_NAME=createLlum -sALLOW_MEMORY_GROWTH=1
   -sMAXIMUM_MEMORY=1GB -sEXPORTED_RUNTIME_METHODS=FS -sENVIRONMENT=web
+  -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
   "SHELL:--embed-file ${LLUM_BUNNY}@${LLUM_BUNNY}"
   "SHELL:--embed-file ${PROJECT_SOURCE_DIR}/docs/scenes@/scenes")
 set_target_properties(llum_web PROPERTIES OUTPUT_NAME llum SUFFIX .js

@@ -11,6 +11,9 @@
   const context = canvas.getContext('2d');
   let module = null;
   let lab = null;
+  let rendererNote = ''; // why the renderer asked for is not the one drawing, or ''
+
+  const RENDERER_NAMES = { gpu: 'GPU (WebGL2)', cpu: 'CPU reference' };
 
   function showError(message) {
     $('error').textContent = message;
@@ -36,7 +39,25 @@
     }
     context.putImageData(new ImageData(new Uint8ClampedArray(lab.pixels()), w, h), 0, 0);
     window.llumFrameMs = ms;
-    $('status').textContent = `${w}x${h}, ${lab.shading()}: drawn in ${ms.toFixed(1)} ms`;
+    const by = RENDERER_NAMES[lab.lastRenderer()];
+    $('status').textContent = `${w}x${h}, ${lab.shading()}: drawn in ${ms.toFixed(1)} ms by the ${by}`;
+    const note = [rendererNote, lab.renderNote()].filter((n) => n !== '').join('; ');
+    $('note').textContent = note;
+    $('note').hidden = note === '';
+  }
+
+  // "gpu" (llum's GlRenderer on WebGL2) or "cpu" (the reference). Without WebGL2 the page
+  // stays on the CPU and says so.
+  function chooseRenderer(name) {
+    const message = lab.setRenderer(name);
+    if (name === 'gpu' && message !== '') {
+      rendererNote = message;
+      $('renderer').querySelector('option[value=gpu]').disabled = true;
+    } else if (message === '') {
+      rendererNote = '';
+    }
+    $('renderer').value = lab.renderer();
+    return name === 'gpu' || message === '' ? '' : message;
   }
 
   function vector(v) {
@@ -126,6 +147,7 @@
     for (const name of module.Lab.sceneNames().split(',')) $('scene').add(new Option(name, name));
     $('scene').addEventListener('change', () => changed(attempt(lab.loadNamed($('scene').value))));
     $('size').addEventListener('change', () => changed(setSize($('size').value)));
+    $('renderer').addEventListener('change', () => { chooseRenderer($('renderer').value); draw(); });
     $('file').addEventListener('change', () => { if ($('file').files[0]) openFile($('file').files[0]); });
     canvas.addEventListener('dragover', (e) => e.preventDefault());
     canvas.addEventListener('drop', (e) => {
@@ -157,12 +179,14 @@
   // For the tests and the curious: the Lab itself and the scene as a scene file.
   window.llumLab = () => lab;
   window.llumSceneJson = () => lab.sceneJson();
+  // The renderer of the last frame: "gpu" or "cpu".
+  window.llumRenderer = () => lab.lastRenderer();
 
-  // ?scene=NAME&shading=MODE&size=WxH
+  // ?renderer=gpu|cpu&scene=NAME&shading=MODE&size=WxH
   async function applyParameters() {
     const p = new URLSearchParams(location.search);
-    let ok = true;
-    if (p.has('scene')) {
+    let ok = attempt(chooseRenderer(p.get('renderer') ?? 'gpu'));
+    if (ok && p.has('scene')) {
       const scene = p.get('scene');
       if (module.Lab.sceneNames().split(',').includes(scene)) {
         $('scene').value = scene;

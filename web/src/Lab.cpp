@@ -1,5 +1,7 @@
 #include "Lab.h"
 
+#include "WebGl.h"
+
 #include "llum/Error.h"
 #include "llum/Explain.h"
 #include "llum/SceneLoader.h"
@@ -37,15 +39,26 @@ template <class F> std::string tryChange(Scene& scene, F&& change) {
     }
 }
 
+// Why WebGL2 cannot draw the scene as SPEC §2 says, or "".
+std::string gpuCannot(const Scene& scene) {
+    if (scene.shading == Shading::Flat && scene.provokingVertex == ProvokingVertex::First)
+        return "this scene takes flat colours from the first vertex, which WebGL2 cannot: "
+               "drawn with the CPU reference";
+    return {};
+}
+
 } // namespace
 
 Lab::Lab() : scene_(defaultScene()) {}
+
+Lab::~Lab() = default;
 
 std::string Lab::sceneNames() {
     return "default,close-light,floor,square,bunny";
 }
 
 std::string Lab::loadNamed(const std::string& name) {
+    meshesChanged_ = true;
     return tryChange(scene_, [&](Scene& s) {
         if (name == "default")
             s = defaultScene();
@@ -61,6 +74,7 @@ std::string Lab::loadNamed(const std::string& name) {
 }
 
 std::string Lab::loadFile(const std::string& path) {
+    meshesChanged_ = true;
     return tryChange(scene_, [&](Scene& s) { s = loadInput(path); });
 }
 
@@ -69,6 +83,7 @@ std::string Lab::setShading(const std::string& mode) {
 }
 
 std::string Lab::setNormals(const std::string& mode) {
+    meshesChanged_ = true;
     return tryChange(scene_, [&](Scene& s) {
         if (mode != "face" && mode != "vertex")
             throw UsageError("normals are face or vertex, not \"" + mode + "\"");
@@ -120,12 +135,45 @@ void Lab::setMaterial(const std::vector<float>& v) {
     Object& o = scene_.objects.front();
     o.spec.material = m;
     o.mesh.setMaterial(m);
+    meshesChanged_ = true;
+}
+
+std::string Lab::setRenderer(const std::string& name) {
+    if (name == "cpu") {
+        useGpu_ = false;
+        return {};
+    }
+    if (name != "gpu")
+        return "the renderer is gpu or cpu, not \"" + name + "\"";
+    if (!gpu_) {
+        try {
+            gpu_ = std::make_unique<WebGlRenderer>("#gl-canvas");
+        } catch (const std::exception& e) {
+            return std::string("WebGL2 is not available here (") + e.what() +
+                   "): the page draws with the CPU reference";
+        }
+    }
+    useGpu_ = true;
+    meshesChanged_ = true;
+    return {};
+}
+
+std::string Lab::deviceName() const {
+    return gpu_ ? gpu_->deviceName() : std::string();
 }
 
 double Lab::render() {
     try {
         const auto start = std::chrono::steady_clock::now();
-        image_ = SoftRenderer().render(scene_, pageOptions());
+        renderNote_ = useGpu_ ? gpuCannot(scene_) : std::string();
+        if (useGpu_ && renderNote_.empty()) {
+            image_ = gpu_->render(scene_, meshesChanged_);
+            meshesChanged_ = false;
+            lastRenderer_ = "gpu";
+        } else {
+            image_ = SoftRenderer().render(scene_, pageOptions());
+            lastRenderer_ = "cpu";
+        }
         renderError_.clear();
         return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
             .count();

@@ -1,19 +1,24 @@
 #pragma once
 
 // The page's state and what its controls do, in C++ (Bindings.cpp hands it to JS): one scene,
-// rendered by llum's CPU reference renderer, exactly as `llum render --backend cpu` does.
+// rendered by llum's GlRenderer on WebGL2 (as `llum render` does on the GPU) or by the CPU
+// reference renderer, exactly as `llum render --backend cpu` does.
 
 #include "llum/Image.h"
 #include "llum/Scene.h"
 
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace llum::web {
 
+class WebGlRenderer;
+
 class Lab {
   public:
-    Lab(); ///< the default scene
+    Lab(); ///< the default scene, drawn with the CPU reference until setRenderer("gpu")
+    ~Lab();
 
     /// The scenes the page lists, comma-separated: the default scene, docs/scenes' files,
     /// the lecture's square and glmark2's bunny.
@@ -36,6 +41,20 @@ class Lab {
     std::vector<float> material() const;
     void setMaterial(const std::vector<float>& values);
 
+    /// "gpu": llum's GlRenderer on a WebGL2 context of the canvas #gl-canvas (made on the
+    /// first call); "cpu": the CPU reference. Returns "" or why not (no WebGL2: the renderer
+    /// stays the CPU one).
+    std::string setRenderer(const std::string& name);
+    /// "gpu" or "cpu": the renderer asked for (the one that drew is lastRenderer()).
+    std::string renderer() const { return gpu_ && useGpu_ ? "gpu" : "cpu"; }
+    /// The renderer of the last frame: "cpu" also when the GPU was asked for a scene that
+    /// WebGL2 cannot draw (renderNote() says why).
+    const std::string& lastRenderer() const { return lastRenderer_; }
+    /// "" or why the last frame was drawn by the CPU reference instead of the GPU.
+    const std::string& renderNote() const { return renderNote_; }
+    /// The WebGL2 context's GL_RENDERER and GL_VERSION ("" before setRenderer("gpu")).
+    std::string deviceName() const;
+
     /// Renders the scene; returns the milliseconds it took, or -1 and keeps the last image
     /// when it failed (renderError says why: the page's memory, most likely).
     double render();
@@ -55,6 +74,11 @@ class Lab {
     Scene scene_;
     Image image_;
     std::string renderError_;
+    std::unique_ptr<WebGlRenderer> gpu_; ///< made by the first setRenderer("gpu")
+    bool useGpu_ = false;
+    bool meshesChanged_ = true; ///< the GPU's copy of the meshes is out of date
+    std::string lastRenderer_ = "cpu";
+    std::string renderNote_;
 };
 
 } // namespace llum::web

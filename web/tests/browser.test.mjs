@@ -1,7 +1,9 @@
 // The page in headless Chromium (Debian's, driven by playwright-core) against the native
-// `llum` (scripts/web.sh --test runs it): the page loads clean, renders what
-// `llum render --backend cpu` renders, explains a pixel as `llum explain` does, and shows a
-// malformed scene's error as the command line does while keeping the last scene, renders a
+// `llum` (scripts/web.sh --test runs it): the page loads clean on the GPU renderer (llum's
+// GlRenderer on WebGL2, SwiftShader here) and draws what the native `llum render` draws on
+// llvmpipe, falls back to the CPU reference without WebGL2; with the CPU reference it renders
+// what `llum render --backend cpu` renders, explains a pixel as `llum explain` does, and shows
+// a malformed scene's error as the command line does while keeping the last scene, renders a
 // dropped model (OBJ, PLY, OFF, STL) as the command line does, and reads a scene file from a
 // URL.
 import { after, before, test } from 'node:test';
@@ -76,8 +78,8 @@ function llum(args, options = {}) {
 }
 
 // `llum compare`'s figures for two PNGs (its exit status says pass or fail; both are read).
-function compare(a, b) {
-  const r = spawnSync(LLUM, ['compare', a, b, '--max-diff', String(TOLERANCE.IMAGE_MAX_DIFF),
+function compare(a, b, maxDiff = TOLERANCE.IMAGE_MAX_DIFF) {
+  const r = spawnSync(LLUM, ['compare', a, b, '--max-diff', String(maxDiff),
     '--max-fraction', String(TOLERANCE.IMAGE_MAX_FRACTION)], { encoding: 'utf8' });
   const figures = Object.fromEntries(r.stdout.trim().split(/\s+/).reduce((pairs, word, i, all) =>
     (i % 2 === 0 ? [...pairs, [word, Number(all[i + 1])]] : pairs), []));
@@ -92,17 +94,91 @@ function expectSame(page, native, name) {
   assert.ok(figures.fraction_over <= TOLERANCE.IMAGE_MAX_FRACTION, `${name}: ${JSON.stringify(figures)}`);
 }
 
-test('the page loads with no console error', async () => {
+// The page's GPU renderer (SwiftShader) against the native one (llvmpipe): tests/Tolerance.h's
+// IMAGE_MAX_DIFF and IMAGE_MAX_FRACTION, as for any two renderers. Not IMAGE_HARD_MAX_DIFF:
+// it holds where coverage is bit-exact (llvmpipe and the CPU reference share their fixed-point
+// edges), and SwiftShader's edges are its own, so a pixel whose centre lies within a subpixel
+// of an edge can belong to the other triangle there (a silhouette pixel shows the floor, a flat
+// pixel its neighbour's colour). The pixels over it are counted in measured.json instead.
+function expectSameAcrossRasterisers(page, native, name) {
+  const figures = compare(page, native);
+  const hard = compare(page, native, TOLERANCE.IMAGE_HARD_MAX_DIFF);
+  measured[name] = { max_diff: figures.max_diff, fraction_over: figures.fraction_over,
+    pixels_over: figures.pixels_over, pixels_over_hard_max: hard.pixels_over };
+  assert.ok(figures.fraction_over <= TOLERANCE.IMAGE_MAX_FRACTION, `${name}: ${JSON.stringify(figures)}`);
+}
+
+test('the page loads with no console error, drawing with the GPU renderer', async () => {
   const page = await open('');
   measured.firstFrameMs = await page.evaluate(() => window.llumFirstFrameMs);
-  assert.match(await page.textContent('#status'), /512x512, phong/);
+  assert.equal(await page.evaluate(() => window.llumRenderer()), 'gpu');
+  measured.webglDevice = await page.evaluate(() => window.llumLab().deviceName());
+  assert.match(await page.textContent('#status'), /512x512, phong: .* by the GPU \(WebGL2\)$/);
+  assert.equal(await page.isHidden('#note'), true);
+  assert.equal(await page.inputValue('#renderer'), 'gpu');
   await page.close();
+  const cpu = await open('?renderer=cpu');
+  measured.firstFrameMsCpu = await cpu.evaluate(() => window.llumFirstFrameMs);
+  assert.match(await cpu.textContent('#status'), /512x512, phong: .* by the CPU reference$/);
+  await cpu.close();
   assert.deepEqual(consoleErrors, []);
+});
+
+test('without WebGL2 the page draws with the CPU reference and says so', async () => {
+  const page = await browser.newPage();
+  page.on('pageerror', (e) => consoleErrors.push(`no WebGL2: ${e.message}`));
+  await page.addInitScript(() => {
+    const getContext = HTMLCanvasElement.prototype.getContext;
+    HTMLCanvasElement.prototype.getContext = function (type, ...rest) {
+      return type === 'webgl2' ? null : getContext.call(this, type, ...rest);
+    };
+  });
+  await page.goto(`http://127.0.0.1:${server.address().port}/?size=${SIZE}`);
+  await page.evaluate(() => window.llumReady);
+  assert.equal(await page.evaluate(() => window.llumRenderer()), 'cpu');
+  assert.equal(await page.isHidden('#note'), false);
+  assert.match(await page.textContent('#note'), /^WebGL2 is not available here .*the CPU reference$/);
+  assert.equal(await page.inputValue('#renderer'), 'cpu');
+  await page.close();
+});
+
+// The GPU renderer (SwiftShader's WebGL2) against the native GPU renderer (llvmpipe): two
+// rasterisers, so tests/Tolerance.h's tolerances, not byte equality.
+for (const mode of ['none', 'flat', 'gouraud', 'phong']) {
+  test(`${mode}, GPU: the default scene as the native llum render (OpenGL, llvmpipe)`, async () => {
+    const page = await open(`?renderer=gpu&shading=${mode}&size=${SIZE}`);
+    assert.equal(await page.evaluate(() => window.llumRenderer()), 'gpu');
+    const scene = join(OUT, `gpu-default-${mode}.json`);
+    writeFileSync(scene, await page.evaluate(() => window.llumSceneJson()));
+    const mine = await snapshot(page, `page-gpu-default-${mode}`);
+    const native = join(OUT, `native-gpu-default-${mode}.png`);
+    llum(['render', scene, '-o', native, '--backend', 'gl', '--quiet']);
+    expectSameAcrossRasterisers(mine, native, `gpu-default-${mode}`);
+    await page.close();
+  });
+}
+
+test('flat from the first vertex, which WebGL2 cannot: drawn by the CPU reference, with a note', async () => {
+  const page = await open(`?renderer=gpu&shading=flat&size=${SIZE}`);
+  const scene = JSON.parse(await page.evaluate(() => window.llumSceneJson()));
+  scene.provoking_vertex = 'first';
+  const file = join(OUT, 'first-vertex.json');
+  writeFileSync(file, JSON.stringify(scene, null, 2));
+  await page.setInputFiles('#file', file);
+  await page.waitForSelector('#note:not([hidden])');
+  assert.match(await page.textContent('#note'), /first vertex, which WebGL2 cannot: drawn with the CPU reference/);
+  assert.equal(await page.evaluate(() => window.llumRenderer()), 'cpu');
+  assert.equal(await page.inputValue('#renderer'), 'gpu');
+  const mine = await snapshot(page, 'page-first-vertex');
+  const native = join(OUT, 'native-first-vertex.png');
+  llum(['render', file, '-o', native, '--backend', 'cpu', '--quiet']);
+  expectSame(mine, native, 'first-vertex-flat');
+  await page.close();
 });
 
 for (const mode of ['none', 'flat', 'gouraud', 'phong']) {
   test(`${mode}: the default scene as the native llum render --backend cpu`, async () => {
-    const page = await open(`?shading=${mode}&size=${SIZE}`);
+    const page = await open(`?renderer=cpu&shading=${mode}&size=${SIZE}`);
     const scene = join(OUT, `default-${mode}.json`);
     writeFileSync(scene, await page.evaluate(() => window.llumSceneJson()));
     const mine = await snapshot(page, `page-default-${mode}`);
@@ -114,7 +190,7 @@ for (const mode of ['none', 'flat', 'gouraud', 'phong']) {
 }
 
 test('a scene file of docs/scenes as the native render of the same file', async () => {
-  const page = await open(`?scene=floor&shading=gouraud&size=${SIZE}`);
+  const page = await open(`?renderer=cpu&scene=floor&shading=gouraud&size=${SIZE}`);
   const mine = await snapshot(page, 'page-floor-gouraud');
   const native = join(OUT, 'native-floor-gouraud.png');
   const [w, h] = SIZE.split('x');
@@ -177,7 +253,7 @@ async function dropModel(page, name, bytes) {
 }
 
 test('a dropped model renders as llum render renders it; an unsupported one says why', async () => {
-  const page = await open(`?size=${SIZE}`);
+  const page = await open(`?renderer=cpu&size=${SIZE}`);
   const model = readFileSync(join(ROOT, 'tests/data/teapot-patches.obj'));
   writeFileSync(join(OUT, 'dropped.obj'), model);
   await drop(page, 'dropped.obj', model);
@@ -216,7 +292,7 @@ test('?scene=URL loads a scene file from a server', async () => {
   page.on('pageerror', (e) => consoleErrors.push(`scene=URL: ${e.message}`));
   await page.route('**/elsewhere/floor.json', (route) =>
     route.fulfill({ body: readFileSync(join(ROOT, 'docs/scenes/floor.json')), contentType: 'application/json' }));
-  await page.goto(`http://127.0.0.1:${server.address().port}/?scene=elsewhere/floor.json&size=${SIZE}`);
+  await page.goto(`http://127.0.0.1:${server.address().port}/?renderer=cpu&scene=elsewhere/floor.json&size=${SIZE}`);
   await page.evaluate(() => window.llumReady);
   assert.equal(await page.isHidden('#error'), true, await page.textContent('#error'));
   const mine = await snapshot(page, 'page-url-floor');
@@ -228,17 +304,22 @@ test('?scene=URL loads a scene file from a server', async () => {
   await page.close();
 });
 
-test('the bunny at 800x600, phong: frames per second', async () => {
-  const page = await open('?scene=bunny&size=800x600&shading=phong');
-  measured.bunnyFps = await page.evaluate(() => {
-    const lab = window.llumLab();
-    const start = performance.now();
-    const frames = 5;
-    for (let i = 0; i < frames; ++i) lab.render();
-    return frames * 1000 / (performance.now() - start);
-  });
-  assert.ok(measured.bunnyFps > 0);
-  await page.close();
+test('the bunny at 800x600, phong: frames per second, GPU and CPU', async () => {
+  for (const renderer of ['gpu', 'cpu']) {
+    const page = await open(`?renderer=${renderer}&scene=bunny&size=800x600&shading=phong`);
+    assert.equal(await page.evaluate(() => window.llumRenderer()), renderer);
+    const fps = await page.evaluate(() => {
+      const lab = window.llumLab();
+      lab.render(); // the GPU's first frame after a load uploads the meshes
+      const start = performance.now();
+      const frames = 5;
+      for (let i = 0; i < frames; ++i) lab.render();
+      return frames * 1000 / (performance.now() - start);
+    });
+    measured[renderer === 'gpu' ? 'bunnyFpsGpu' : 'bunnyFps'] = fps;
+    assert.ok(fps > 0);
+    await page.close();
+  }
 });
 
 test('a screenshot of the page (docs/web.md)', async () => {
