@@ -176,6 +176,32 @@ test('flat from the first vertex, which WebGL2 cannot: drawn by the CPU referenc
   await page.close();
 });
 
+// Multisampling on WebGL2: RenderTarget's multisampled renderbuffers resolved by
+// glBlitFramebuffer. Against native llvmpipe the figures are recorded, not checked: where the
+// samples of a pixel lie is each implementation's own (OpenGL and OpenGL ES leave it to them),
+// so every edge pixel may resolve to another blend.
+test('4 samples on the GPU renderer: multisampled, the figures against native llvmpipe recorded', async () => {
+  const page = await open(`?renderer=gpu&shading=phong&size=${SIZE}`);
+  const single = await page.evaluate(() => window.llumSnapshot());
+  const scene = JSON.parse(await page.evaluate(() => window.llumSceneJson()));
+  scene.image.samples = 4;
+  const file = join(OUT, 'samples4.json');
+  writeFileSync(file, JSON.stringify(scene, null, 2));
+  await page.setInputFiles('#file', file);
+  await page.waitForFunction((single) => window.llumSnapshot() !== single ||
+    !document.getElementById('error').hidden, single, { polling: 100 });
+  assert.equal(await page.isHidden('#error'), true, await page.textContent('#error'));
+  assert.equal(await page.evaluate(() => window.llumRenderer()), 'gpu');
+  const mine = await snapshot(page, 'page-gpu-samples4');
+  const native = join(OUT, 'native-gpu-samples4.png');
+  llum(['render', file, '-o', native, '--backend', 'gl', '--quiet']);
+  const figures = compare(mine, native);
+  const hard = compare(mine, native, TOLERANCE.IMAGE_HARD_MAX_DIFF);
+  measured['gpu-samples4-phong'] = { max_diff: figures.max_diff, fraction_over: figures.fraction_over,
+    pixels_over: figures.pixels_over, pixels_over_hard_max: hard.pixels_over };
+  await page.close();
+});
+
 for (const mode of ['none', 'flat', 'gouraud', 'phong']) {
   test(`${mode}: the default scene as the native llum render --backend cpu`, async () => {
     const page = await open(`?renderer=cpu&shading=${mode}&size=${SIZE}`);
