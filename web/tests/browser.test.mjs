@@ -124,6 +124,35 @@ test('the page loads with no console error, drawing with the GPU renderer', asyn
   assert.deepEqual(consoleErrors, []);
 });
 
+test('the renderer select switches between the GPU and the CPU reference', async () => {
+  const page = await open(`?size=${SIZE}`);
+  const gpu = await page.evaluate(() => window.llumSnapshot());
+  await page.selectOption('#renderer', 'cpu');
+  assert.equal(await page.evaluate(() => window.llumRenderer()), 'cpu');
+  assert.match(await page.textContent('#status'), /by the CPU reference$/);
+  const cpu = await snapshot(page, 'page-select-cpu');
+  const native = join(OUT, 'native-select-cpu.png');
+  const scene = join(OUT, 'select.json');
+  writeFileSync(scene, await page.evaluate(() => window.llumSceneJson()));
+  llum(['render', scene, '-o', native, '--backend', 'cpu', '--quiet']);
+  expectSame(cpu, native, 'select-cpu');
+  await page.selectOption('#renderer', 'gpu');
+  assert.equal(await page.evaluate(() => window.llumRenderer()), 'gpu');
+  assert.match(await page.textContent('#status'), /by the GPU \(WebGL2\)$/);
+  assert.equal(await page.evaluate(() => window.llumSnapshot()), gpu);
+  // The light's slider moved on the GPU (uniforms only, the meshes stay uploaded): the
+  // native render of the moved light, to the cross-rasteriser tolerance.
+  await page.$eval('#lx', (e) => { e.value = '-1'; e.dispatchEvent(new Event('input')); });
+  const moved = await snapshot(page, 'page-select-gpu-moved');
+  assert.notEqual(await page.evaluate(() => window.llumSnapshot()), gpu);
+  const movedScene = join(OUT, 'select-moved.json');
+  writeFileSync(movedScene, await page.evaluate(() => window.llumSceneJson()));
+  const movedNative = join(OUT, 'native-select-gpu-moved.png');
+  llum(['render', movedScene, '-o', movedNative, '--backend', 'gl', '--quiet']);
+  expectSameAcrossRasterisers(moved, movedNative, 'select-gpu-moved');
+  await page.close();
+});
+
 test('without WebGL2 the page draws with the CPU reference and says so', async () => {
   const page = await browser.newPage();
   page.on('pageerror', (e) => consoleErrors.push(`no WebGL2: ${e.message}`));
