@@ -1,5 +1,7 @@
 #include "DeferredLighting.h"
 
+#include "GlApi.h"
+
 #include "RenderTarget.h"
 
 #include "llum/Error.h"
@@ -18,7 +20,7 @@ void storage(Renderbuffer& rb, GLenum attachment, int w, int h) {
 } // namespace
 
 bool DeferredLighting::supported() {
-    return epoxy_has_gl_extension("GL_EXT_shader_framebuffer_fetch");
+    return gl::hasExtension("GL_EXT_shader_framebuffer_fetch");
 }
 
 void DeferredLighting::beginGeometry(const RenderTarget& target) {
