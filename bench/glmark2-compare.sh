@@ -10,14 +10,15 @@
 # pipelined_frame_ms (frames back to back, one glFinish at the end); frame_ms (each frame
 # finished) is shown beside. Needs glmark2-x11, glmark2-data, xvfb, xauth (scripts/setup.sh).
 #
-# The work per frame differs: glmark2's canvas culls back faces (glEnable(GL_CULL_FACE)),
-# SPEC §2 draws both sides, which on the bunny is about twice the fragment shader runs. So
-# llum is measured four ways: on its own framing of the model (`llum bench MODEL`, both
-# sides), the same with the back faces of a closed mesh seen from outside culled
-# (LLUM_EXACT_CULLING=1, GlRenderer::setExactCulling: off by default, as a silhouette pixel
-# may differ: docs/architecture.md), on glmark2's view of it (a scene file written here, both
-# sides), and on glmark2's view with back faces culled as glmark2 does (the
-# `cull_back_faces` extension): the same work as glmark2's frame. glmark2's view is:
+# The work per frame differs: glmark2's canvas culls back faces (glEnable(GL_CULL_FACE));
+# SPEC §2 draws both sides, and llum's default pipeline leaves out only the back faces that
+# cannot show (closed meshes seen from outside, GlRenderer::setExactCulling: the same bytes as
+# both sides, docs/architecture.md). So llum is measured four ways: on its own framing of the
+# model (`llum bench MODEL`, the default pipeline), the same with every triangle drawn both
+# sides as the lecture's pipeline does (LLUM_BOTH_SIDES=1), on glmark2's view of it (a scene
+# file written here, the default pipeline: SPEC's image of glmark2's scene, the figure the
+# goal of issue 15 is about), and on glmark2's view with back faces culled as glmark2 does
+# (the `cull_back_faces` extension, which is not SPEC's image). glmark2's view is:
 # glmark2's camera (its shading scene: the model's bounding-box centre 2 + r in front of the
 # eye, r half the box's diagonal, fovy 2 atan(r / (2 + r)), near 2, far 2 + 2r), its light
 # (eye space (20, 20, 10), 0.8 white) and its material (kd blue, ks 1, n 100), at glmark2's
@@ -71,10 +72,10 @@ for run in $(seq "$RUNS"); do
   for mode in gouraud phong; do
     echo "glmark2 $run $mode $(glmark_fps "$mode")" >>"$results"
   done
-  for what in llum:"$MODEL" llum-closed-culled:"$MODEL" llum-glmark2-view:"$scene" \
+  for what in llum:"$MODEL" llum-both-sides:"$MODEL" llum-glmark2-view:"$scene" \
     llum-glmark2-view-culled:"$culled"; do
     cull=()
-    [ "${what%%:*}" = llum-closed-culled ] && cull=(LLUM_EXACT_CULLING=1)
+    [ "${what%%:*}" = llum-both-sides ] && cull=(LLUM_BOTH_SIDES=1)
     env "${cull[@]}" "$LLUM" bench "${what#*:}" --width 800 --height 600 --frames 60 --json |
       python3 -c 'import json,sys; j=json.load(sys.stdin); who="'"${what%%:*}"'"
 for m in ("gouraud","phong"): print(who, '"$run"', m, j["pipelined_frame_ms"][m], j["frame_ms"][m])
@@ -103,8 +104,8 @@ for line in open(sys.argv[1]):
     elif f[0].startswith("llum"):
         lp.setdefault((f[0], f[2]), []).append(float(f[3]))
         lf.setdefault((f[0], f[2]), []).append(float(f[4]))
-WHO = ("llum", "llum-closed-culled", "llum-glmark2-view", "llum-glmark2-view-culled")
-names = {"llum": "llum, own framing", "llum-closed-culled": "llum, closed-mesh cull",
+WHO = ("llum", "llum-both-sides", "llum-glmark2-view", "llum-glmark2-view-culled")
+names = {"llum": "llum, own framing", "llum-both-sides": "llum, all both sides",
          "llum-glmark2-view": "llum, glmark2's view",
          "llum-glmark2-view-culled": "llum, as glmark2 (cull)"}
 print("mode     glmark2 ms (FPS)   llum                    back to back ms (FPS)  each finished ms  ratio llum/glmark2 FPS")

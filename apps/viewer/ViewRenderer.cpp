@@ -26,6 +26,7 @@ ViewRenderer::~ViewRenderer() {
 
 void ViewRenderer::sync(ViewerState& s) {
     if (s.reuploadAll) {
+        ++geometryVersion_;
         renderer_.upload(s.scene);
         s.reuploadAll = false;
         s.dirty.assign(s.scene.objects.size(), 0);
@@ -46,6 +47,7 @@ void ViewRenderer::sync(ViewerState& s) {
             o.mesh.setMaterial(*o.spec.material);
         }
         renderer_.uploadObject(s.scene, i);
+        ++geometryVersion_;
     }
 }
 
@@ -64,7 +66,7 @@ void ViewRenderer::draw(ViewerState& s, int width, int height, bool keep,
             const auto start = std::chrono::steady_clock::now();
             Image& img = views_[std::size_t(v)];
             if (yours) {
-                img = yours->render(scene);
+                img = yours->render(scene, geometryVersion_);
             } else {
                 img = Image(w, scene.image.height);
                 const glm::u8vec4 bg(glm::round(255.0f * glm::clamp(image.background, 0.0f, 1.0f)),

@@ -7,6 +7,7 @@
 #include "llum/Image.h"
 
 #include <array>
+#include <cstdint>
 
 namespace llum::check {
 class StudentProgram;
@@ -60,6 +61,8 @@ class ViewRenderer {
     void showImage(const Image& image, int x, int y);
 
     GlRenderer renderer_;
+    /// Counts the uploads: the student's program keeps its buffers while it holds.
+    std::uint64_t geometryVersion_ = 1;
     GlViewLayer layer_{renderer_}; ///< overlays and the blit; destroyed before renderer_
     std::array<Image, 2> views_;
     Image heat_, composite_;

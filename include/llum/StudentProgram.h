@@ -8,6 +8,7 @@
 #include "llum/Scene.h"
 
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -52,8 +53,10 @@ class StudentProgram {
 
     const Interface& interface() const;
     LightSpace lightSpace() const;
-    /// The scene at scene.image's size, row 0 at the top.
-    Image render(const Scene& scene);
+    /// The scene at scene.image's size, row 0 at the top. `geometryVersion` (not 0): the
+    /// caller's promise that the meshes are those of the last render with that number (only
+    /// transforms, camera, lights or size changed), so they are not uploaded again.
+    Image render(const Scene& scene, std::uint64_t geometryVersion = 0);
 
   private:
     struct Impl;

@@ -6,6 +6,7 @@
 #include "llum/Image.h"
 #include "llum/Scene.h"
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -64,7 +65,10 @@ class StudentRenderer {
 
     /// Draws the scene: attributes by the student's names, uniforms by role; posFocus as a
     /// vec3 or vec4 (w = 1), in world or eye space; a light array and count when there is one.
-    Image render(const Scene& scene, const Interface& roles, LightSpace space);
+    /// `geometryVersion` (not 0): the meshes are those of the last render with that number,
+    /// so their buffers are drawn again without an upload.
+    Image render(const Scene& scene, const Interface& roles, LightSpace space,
+                 std::uint64_t geometryVersion = 0);
 
   private:
     struct Impl;

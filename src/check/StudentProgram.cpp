@@ -194,8 +194,8 @@ LightSpace StudentProgram::lightSpace() const {
     return impl_->space;
 }
 
-Image StudentProgram::render(const Scene& scene) {
-    return impl_->renderer.render(scene, impl_->roles, impl_->space);
+Image StudentProgram::render(const Scene& scene, std::uint64_t geometryVersion) {
+    return impl_->renderer.render(scene, impl_->roles, impl_->space, geometryVersion);
 }
 
 std::vector<std::pair<std::string, Scene>> probeScenes(int size) {

@@ -48,10 +48,20 @@ gl::StageSource stage(GLenum type, const std::vector<std::pair<std::string, std:
 
 } // namespace
 
+// An object's buffers as the student's attributes take them.
+struct UploadedObject {
+    gl::VertexArray vao;
+    std::vector<gl::Buffer> vbos;
+    gl::Buffer indices;
+    GLsizei count = 0;
+};
+
 struct StudentRenderer::Impl {
     gl::Program program;
     std::vector<ActiveVariable> attributes, uniforms;
     std::optional<gl::RenderTarget> target;
+    std::vector<UploadedObject> uploaded; ///< the last render's objects
+    std::uint64_t uploadedVersion = 0;    ///< their geometryVersion (0: not to be kept)
 };
 
 StudentRenderer::StudentRenderer(const ProgramSource& source)
@@ -74,7 +84,8 @@ const std::vector<ActiveVariable>& StudentRenderer::uniforms() const {
     return impl_->uniforms;
 }
 
-Image StudentRenderer::render(const Scene& scene, const Interface& roles, LightSpace space) {
+Image StudentRenderer::render(const Scene& scene, const Interface& roles, LightSpace space,
+                              std::uint64_t geometryVersion) {
     const int w = scene.image.width, h = scene.image.height;
     if (!impl_->target || impl_->target->width() != w || impl_->target->height() != h)
         impl_->target.emplace(w, h, 1);
@@ -192,39 +203,53 @@ Image StudentRenderer::render(const Scene& scene, const Interface& roles, LightS
         }
     }
 
-    // One VAO per object, one VBO per attribute, as in the lecture.
-    for (const Object& o : scene.objects) {
-        const Mesh& m = o.mesh;
-        gl::VertexArray vao = gl::VertexArray::create();
-        glBindVertexArray(vao.id());
-        std::vector<gl::Buffer> vbos;
-        auto attribute = [&](const char* role, const void* data, std::size_t bytes, GLint n) {
-            const RoleBinding* b = roles.find(role);
-            const GLint loc = b ? p.attribute(b->variable.name) : -1;
-            if (loc < 0)
-                return;
-            vbos.push_back(gl::Buffer::create());
-            glBindBuffer(GL_ARRAY_BUFFER, vbos.back().id());
-            glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(bytes), data, GL_STATIC_DRAW);
-            glVertexAttribPointer(GLuint(loc), n, GL_FLOAT, GL_FALSE, 0, nullptr);
-            glEnableVertexAttribArray(GLuint(loc));
-        };
-        const std::size_t v3 = m.vertexCount() * sizeof(glm::vec3);
-        attribute("vertex", m.positions.data(), v3, 3);
-        attribute("normal", m.normals.data(), v3, 3);
-        attribute("matamb", m.ambient.data(), v3, 3);
-        attribute("matdiff", m.diffuse.data(), v3, 3);
-        attribute("matspec", m.specular.data(), v3, 3);
-        attribute("matshin", m.shininess.data(), m.vertexCount() * sizeof(float), 1);
-        gl::Buffer indices = gl::Buffer::create();
-        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices.id());
-        glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(m.indices.size() * sizeof(std::uint32_t)),
-                     m.indices.data(), GL_STATIC_DRAW);
+    // One VAO per object, one VBO per attribute, as in the lecture; kept while the caller's
+    // geometryVersion says the meshes are the same (the viewer, every frame).
+    if (geometryVersion == 0 || geometryVersion != impl_->uploadedVersion ||
+        impl_->uploaded.size() != scene.objects.size()) {
+        impl_->uploaded.clear();
+        for (const Object& o : scene.objects) {
+            const Mesh& m = o.mesh;
+            UploadedObject u;
+            u.vao = gl::VertexArray::create();
+            glBindVertexArray(u.vao.id());
+            auto attribute = [&](const char* role, const void* data, std::size_t bytes, GLint n) {
+                const RoleBinding* b = roles.find(role);
+                const GLint loc = b ? p.attribute(b->variable.name) : -1;
+                if (loc < 0)
+                    return;
+                u.vbos.push_back(gl::Buffer::create());
+                glBindBuffer(GL_ARRAY_BUFFER, u.vbos.back().id());
+                glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(bytes), data, GL_STATIC_DRAW);
+                glVertexAttribPointer(GLuint(loc), n, GL_FLOAT, GL_FALSE, 0, nullptr);
+                glEnableVertexAttribArray(GLuint(loc));
+            };
+            const std::size_t v3 = m.vertexCount() * sizeof(glm::vec3);
+            attribute("vertex", m.positions.data(), v3, 3);
+            attribute("normal", m.normals.data(), v3, 3);
+            attribute("matamb", m.ambient.data(), v3, 3);
+            attribute("matdiff", m.diffuse.data(), v3, 3);
+            attribute("matspec", m.specular.data(), v3, 3);
+            attribute("matshin", m.shininess.data(), m.vertexCount() * sizeof(float), 1);
+            u.indices = gl::Buffer::create();
+            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, u.indices.id());
+            glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                         GLsizeiptr(m.indices.size() * sizeof(std::uint32_t)), m.indices.data(),
+                         GL_STATIC_DRAW);
+            u.count = GLsizei(m.indices.size());
+            glBindVertexArray(0);
+            impl_->uploaded.push_back(std::move(u));
+        }
+        impl_->uploadedVersion = geometryVersion;
+    }
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const Object& o = scene.objects[i];
         if (GLint l = location("TG"); l >= 0)
             glUniformMatrix4fv(l, 1, GL_FALSE, glm::value_ptr(o.transform));
         if (GLint l = location("NormalMatrix"); l >= 0)
             glUniformMatrix3fv(l, 1, GL_FALSE, glm::value_ptr(normalMatrix(view, o.transform)));
-        glDrawElements(GL_TRIANGLES, GLsizei(m.indices.size()), GL_UNSIGNED_INT, nullptr);
+        glBindVertexArray(impl_->uploaded[i].vao.id());
+        glDrawElements(GL_TRIANGLES, impl_->uploaded[i].count, GL_UNSIGNED_INT, nullptr);
         glBindVertexArray(0);
     }
     return impl_->target->readback();

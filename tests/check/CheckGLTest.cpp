@@ -391,3 +391,35 @@ TEST(CheckVariants, EveryPairOfMistakesThePeelingSearchMakesCompilesAndDraws) {
         EXPECT_EQ(o.images[std::size_t(i)].status, ProbeStatus::Pass)
             << pairs[std::size_t(i)].name << ": " << o.images[std::size_t(i)].reason;
 }
+
+TEST(CheckStudentRenderer, KeepsItsBuffersWhileTheCallersGeometryVersionHolds) {
+    // The viewer draws the student's program every frame with a number that changes when the
+    // meshes do: the same number draws the buffers it has (even if the caller broke its
+    // promise, which shows it here), a new one or 0 uploads again.
+    const std::vector<llum::check::Probe> probes = llum::check::makeProbes(32);
+    const std::vector<llum::check::Variant> variants = llum::check::makeVariants(1);
+    llum::check::ChildJob job;
+    job.count = 1;
+    job.setup = [] { return std::string(); };
+    job.draw = [&](int) {
+        llum::check::StudentRenderer r(variantSource(variants[0], LightSpace::World));
+        const Interface roles = mapInterface(r.attributes(), r.uniforms(), {});
+        llum::Scene scene = probes[0].scene;
+        const llum::Image first = r.render(scene, roles, LightSpace::World, 7);
+        for (glm::vec3& kd : scene.objects[0].mesh.diffuse)
+            kd = glm::vec3(0.0f, 1.0f, 0.0f);
+        const llum::Image kept = r.render(scene, roles, LightSpace::World, 7);
+        const llum::Image next = r.render(scene, roles, LightSpace::World, 8);
+        const llum::Image fresh = r.render(scene, roles, LightSpace::World, 0);
+        llum::Image flags(1, 1);
+        flags.set(0, 0,
+                  glm::u8vec4(kept.pixels == first.pixels ? 255 : 0,
+                              next.pixels != first.pixels ? 255 : 0,
+                              fresh.pixels == next.pixels ? 255 : 0, 255));
+        return flags;
+    };
+    const llum::check::ChildOutcome o = llum::check::runInChildren(job, 60.0);
+    ASSERT_TRUE(o.setupError.empty()) << o.setupError;
+    ASSERT_EQ(o.images[0].status, ProbeStatus::Pass) << o.images[0].reason;
+    EXPECT_EQ(o.images[0].image.at(0, 0), glm::u8vec4(255, 255, 255, 255));
+}
