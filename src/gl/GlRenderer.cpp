@@ -291,6 +291,7 @@ void overwriteMesh(GpuObject& g, const Mesh& m) {
     glBindVertexArray(0);
     g.material = m.uniformMaterial(); // a material edit may make it uniform or not
     g.surface = surfaceFacts(m);
+    g.bandWidth = 0; // the visible triangles are chosen again: the positions may have moved
     g.neighbours.clear();
     if (g.surface.backFacesHiddenFromOutside())
         g.neighbours = triangleNeighbours(m);
@@ -600,11 +601,14 @@ void GlRenderer::draw(const Scene& scene, DrawMode mode) {
         GpuObject& g = impl_->objects[i];
         const glm::mat4& tg = scene.objects[i].transform;
         GLenum frontFace = GL_CCW;
-        if (!scene.cullBackFaces && impl_->exactCulling &&
+        const Mesh& m = scene.objects[i].mesh;
+        const bool asUploaded =
+            GLsizei(m.indices.size()) == g.indexCount && GLsizei(m.vertexCount()) == g.vertexCount;
+        if (!scene.cullBackFaces && impl_->exactCulling && asUploaded &&
             backFacesHidden(g, tg, frame.view, scene.camera, frontFace)) {
             impl_->culled[i] = true;
-            visibleTriangles(g, scene.objects[i].mesh, frame.proj * frame.view * tg, img.width,
-                             img.height, frontFace == GL_CW);
+            visibleTriangles(g, m, frame.proj * frame.view * tg, img.width, img.height,
+                             frontFace == GL_CW);
             drawn += std::size_t(g.bandCount) / 3;
         } else {
             drawn += std::size_t(g.indexCount) / (scene.cullBackFaces ? 6 : 3);

@@ -291,6 +291,30 @@ TEST(ExactCulling, ObjectsAreDecidedOneByOne) {
     EXPECT_EQ(differingPixels(b.exact, b.bothSides), 0u);
 }
 
+// The viewer rewrites an object's buffers in place when its sizes hold (uploadObject): the
+// triangles left out are chosen again for the moved positions, not kept from the last view.
+TEST(ExactCulling, AMeshRewrittenInPlaceIsChosenAgain) {
+    GlRenderer& r = renderer();
+    Scene s = sceneForObject(primitive("torus"));
+    s.image.width = 160;
+    s.image.height = 120;
+    r.upload(s);
+    r.draw(s);
+    ASSERT_TRUE(r.culledBackFaces(0));
+    for (glm::vec3& p : s.objects[0].mesh.positions) // the torus turned over, in place
+        p = glm::vec3(p.x, -p.z, p.y);
+    computeVertexNormals(s.objects[0].mesh, Weighting::Uniform);
+    r.uploadObject(s, 0);
+    r.draw(s);
+    EXPECT_TRUE(r.culledBackFaces(0));
+    const Image culled = r.readback();
+    r.setExactCulling(false);
+    r.draw(s);
+    const Image both = r.readback();
+    r.setExactCulling(true);
+    EXPECT_EQ(differingPixels(culled, both), 0u);
+}
+
 TEST(ExactCulling, TheCullBackFacesExtensionStillCullsEverything) {
     Scene s = sceneForObject(primitive("quad"));
     s.cullBackFaces = true;
