@@ -7,6 +7,8 @@
 
 #include <cstdio>
 #include <cstring>
+#include <map>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -101,6 +103,23 @@ struct HeadlessContext::Impl {
     EGLContext context = EGL_NO_CONTEXT;
 };
 
+namespace {
+
+// The live contexts on each display of the process. eglGetPlatformDisplay gives every caller
+// the same display and eglTerminate releases every context on it, so the display is
+// terminated when its last context goes (as before several renderers could live at once: a
+// child forked after that starts from a terminated display, as llum check's children do).
+std::mutex displaysMutex;
+std::map<EGLDisplay, int> liveContexts;
+
+void terminateUnlessUsed(EGLDisplay display) {
+    const std::lock_guard<std::mutex> lock(displaysMutex);
+    if (liveContexts[display] == 0)
+        eglTerminate(display);
+}
+
+} // namespace
+
 HeadlessContext::HeadlessContext() : impl_(std::make_unique<Impl>()) {
     std::string tried;
     impl_->display = openDisplay(tried);
@@ -111,7 +130,7 @@ HeadlessContext::HeadlessContext() : impl_(std::make_unique<Impl>()) {
         const std::string msg = what + " (" + eglErrorName(eglGetError()) + ")";
         if (impl_->context != EGL_NO_CONTEXT)
             eglDestroyContext(impl_->display, impl_->context);
-        eglTerminate(impl_->display);
+        terminateUnlessUsed(impl_->display);
         throw GlError(msg);
     };
     if (!eglBindAPI(EGL_OPENGL_API))
@@ -148,14 +167,19 @@ HeadlessContext::HeadlessContext() : impl_(std::make_unique<Impl>()) {
         eglMakeCurrent(impl_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         fail("llum needs OpenGL 3.3, the driver gives " + version);
     }
+    const std::lock_guard<std::mutex> lock(displaysMutex);
+    ++liveContexts[impl_->display];
 }
 
 HeadlessContext::~HeadlessContext() {
     if (eglGetCurrentContext() == impl_->context)
         eglMakeCurrent(impl_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(impl_->display, impl_->context);
-    // The display is not terminated: it is the process's one per device, and terminating it
-    // would release every other renderer's context on it.
+    {
+        const std::lock_guard<std::mutex> lock(displaysMutex);
+        --liveContexts[impl_->display];
+    }
+    terminateUnlessUsed(impl_->display);
 }
 
 void HeadlessContext::makeCurrent() {
