@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <thread>
 
@@ -152,7 +153,11 @@ std::vector<BatchEntry> checkBatch(const fs::path& dir, const CheckOptions& opti
     // Several submissions at once: each check forks its own GL children, so the threads
     // share nothing but the index of the next submission.
     std::vector<BatchEntry> entries(subs.size());
-    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    // LLUM_CHECK_JOBS: the default instead of one per core (scripts/sanitize.sh sets 1: under
+    // ASan a child forked while another thread allocates has hung, 2026-12-17).
+    unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    if (const char* env = std::getenv("LLUM_CHECK_JOBS"); env && std::atoi(env) > 0)
+        cores = unsigned(std::atoi(env));
     const std::size_t jobs =
         std::min<std::size_t>(subs.size(), batch.jobs > 0 ? std::size_t(batch.jobs) : cores);
     std::atomic<std::size_t> next{0};
