@@ -136,6 +136,8 @@ ChildOutcome runInChildren(const ChildJob& job, double timeoutSeconds) {
         }
         while (done < job.count && fs::exists(imagePath(dir, done)))
             ++done;
+        // A child can say ready, draw and die between two polls: look again once it is gone.
+        ready = ready || done > next || fs::exists(dir / "ready");
         for (int i = next; i < done; ++i)
             out.images[std::size_t(i)].image = readPng(imagePath(dir, i));
         if (killed) {
