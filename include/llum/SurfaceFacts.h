@@ -21,8 +21,9 @@ struct SurfaceFacts {
     float radius = 0.0f;
 
     /// True when no back face can be seen from outside the bounding sphere, so culling them
-    /// there draws the same image in exact arithmetic (not byte for byte on llvmpipe: depth
-    /// ties at the outline, GlRenderer::setExactCulling). Assumed beyond what is checked: no
+    /// there draws the same image in exact arithmetic (on the rasteriser's snapped geometry a
+    /// back face can still win at the outline: GlRenderer::setExactCulling keeps the back
+    /// faces near it). Assumed beyond what is checked: no
     /// component passes through itself inside out (not tested: self-intersection).
     bool backFacesHiddenFromOutside() const { return outward; }
 };
