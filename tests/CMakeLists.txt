@@ -65,7 +65,7 @@ if(LLUM_WITH_GL)
   target_link_libraries(CrossCheckGLTest PRIVATE PkgConfig::EPOXY)
   # Every render runs in llum check's own child processes (no context in the test process).
   llum_add_test(CheckGLTest check/CheckGLTest.cpp check/CheckFixedLightGLTest.cpp
-    check/CheckMistakesGLTest.cpp)
+    check/CheckMistakesGLTest.cpp check/StudentCullingGLTest.cpp)
   llum_add_test(CliGLTest cli/CliRenderGLTest.cpp cli/CliDriverGLTest.cpp cli/CliSoftTest.cpp
     cli/CliCheckTest.cpp cli/CliModelsTest.cpp cli/CliRun.cpp)
   target_link_libraries(CliGLTest PRIVATE nlohmann_json::nlohmann_json)

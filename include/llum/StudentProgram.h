@@ -55,8 +55,13 @@ class StudentProgram {
     LightSpace lightSpace() const;
     /// The scene at scene.image's size, row 0 at the top. `geometryVersion` (not 0): the
     /// caller's promise that the meshes are those of the last render with that number (only
-    /// transforms, camera, lights or size changed), so they are not uploaded again.
+    /// transforms, camera, lights or size changed), so they are not uploaded again; the back
+    /// faces that cannot be seen are then left out where that changes no pixel (as
+    /// GlRenderer's exact culling does, once the program's gl_Position is found to be the
+    /// camera's projection of each vertex in that view; docs/viewer.md).
     Image render(const Scene& scene, std::uint64_t geometryVersion = 0);
+    /// The triangles the last render drew.
+    std::size_t drawnTriangles() const;
 
   private:
     struct Impl;

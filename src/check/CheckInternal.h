@@ -54,8 +54,13 @@ struct ProgramSource {
 /// read back, and probes drawn through the roles of an Interface.
 class StudentRenderer {
   public:
+    /// Exact: the back faces that cannot be seen are left out where that changes no pixel
+    /// (the viewer's "yours" side, every frame): a render with a geometryVersion checks, once
+    /// per view, that the program's gl_Position is the camera's projection of each vertex
+    /// (captured by transform feedback) and then draws what GlRenderer's exact culling would.
+    enum class Culling { Off, Exact };
     /// Compiles and links; throws GlError with the lines mapped to the pieces' names.
-    explicit StudentRenderer(const ProgramSource& source);
+    explicit StudentRenderer(const ProgramSource& source, Culling culling = Culling::Off);
     ~StudentRenderer();
     StudentRenderer(const StudentRenderer&) = delete;
     StudentRenderer& operator=(const StudentRenderer&) = delete;
@@ -69,6 +74,8 @@ class StudentRenderer {
     /// so their buffers are drawn again without an upload.
     Image render(const Scene& scene, const Interface& roles, LightSpace space,
                  std::uint64_t geometryVersion = 0);
+    /// The triangles the last render drew.
+    std::size_t drawnTriangles() const;
 
   private:
     struct Impl;

@@ -174,7 +174,8 @@ struct StudentProgram::Impl {
 
 StudentProgram::StudentProgram(const ShaderPair& pair, const CheckOptions& options)
     : impl_(new Impl{StudentRenderer(ProgramSource{{{pair.vertexName, pair.vertexText}},
-                                                   {{pair.fragmentName, pair.fragmentText}}}),
+                                                   {{pair.fragmentName, pair.fragmentText}}},
+                                     StudentRenderer::Culling::Exact),
                      {},
                      options.lightSpace}) {
     impl_->roles =
@@ -196,6 +197,10 @@ LightSpace StudentProgram::lightSpace() const {
 
 Image StudentProgram::render(const Scene& scene, std::uint64_t geometryVersion) {
     return impl_->renderer.render(scene, impl_->roles, impl_->space, geometryVersion);
+}
+
+std::size_t StudentProgram::drawnTriangles() const {
+    return impl_->renderer.drawnTriangles();
 }
 
 std::vector<std::pair<std::string, Scene>> probeScenes(int size) {

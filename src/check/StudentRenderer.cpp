@@ -2,6 +2,7 @@
 // by role, as the lecture's application code does.
 #include "CheckInternal.h"
 
+#include "ExactCulling.h"
 #include "GlObjects.h"
 #include "Program.h"
 #include "RenderTarget.h"
@@ -12,7 +13,9 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <array>
+#include <cstring>
 #include <optional>
+#include <regex>
 
 namespace llum::check {
 
@@ -46,6 +49,41 @@ gl::StageSource stage(GLenum type, const std::vector<std::pair<std::string, std:
     return s;
 }
 
+// The student's program; for exact culling linked to capture gl_Position by transform
+// feedback when it can be (otherwise linked again without, so that an error is the student's
+// own).
+gl::Program linkStudent(const ProgramSource& source, bool capture, bool& captures) {
+    const std::vector<gl::StageSource> stages = {stage(GL_VERTEX_SHADER, source.vertex),
+                                                 stage(GL_FRAGMENT_SHADER, source.fragment)};
+    captures = false;
+    if (capture) {
+        try {
+            gl::Program p(stages, {}, {"gl_Position"});
+            captures = true;
+            return p;
+        } catch (const GlError&) {
+        }
+    }
+    return gl::Program(stages, {});
+}
+
+// A fragment shader that discards or writes its depth can show a back face through a front
+// one: its objects are drawn whole.
+bool mayShowBackFaces(const ProgramSource& source) {
+    static const std::regex word(R"(\b(discard|gl_FragDepth)\b)");
+    for (const auto& piece : source.fragment)
+        if (std::regex_search(piece.second, word))
+            return true;
+    return false;
+}
+
+// Appends the bits of `n` floats to a key (compared bit for bit).
+void appendBits(std::vector<std::uint32_t>& key, const float* v, std::size_t n) {
+    const std::size_t at = key.size();
+    key.resize(at + n);
+    std::memcpy(key.data() + at, v, n * sizeof(float));
+}
+
 } // namespace
 
 // An object's buffers as the student's attributes take them.
@@ -54,26 +92,106 @@ struct UploadedObject {
     std::vector<gl::Buffer> vbos;
     gl::Buffer indices;
     GLsizei count = 0;
+    // Exact culling: the mesh's facts, its triangles' neighbours, the student's gl_Position
+    // of each vertex (captured), and the triangles chosen for the view of `bandKey`.
+    SurfaceFacts surface;
+    gl::Neighbours neighbours;
+    gl::Buffer feedback;
+    gl::Buffer band;
+    GLsizei bandCount = -1; ///< -1: every triangle is drawn in that view
+    std::vector<std::uint32_t> bandKey;
 };
 
 struct StudentRenderer::Impl {
+    Impl(gl::Program p, bool capturing, bool showing)
+        : program(std::move(p)), captures(capturing), showsBackFaces(showing) {}
     gl::Program program;
+    bool captures = false;       ///< the program captures gl_Position: culling can be exact
+    bool showsBackFaces = false; ///< its fragment shader discards or writes gl_FragDepth
     std::vector<ActiveVariable> attributes, uniforms;
     std::optional<gl::RenderTarget> target;
     std::vector<UploadedObject> uploaded; ///< the last render's objects
     std::uint64_t uploadedVersion = 0;    ///< their geometryVersion (0: not to be kept)
+    std::size_t drawnTriangles = 0;
+    // chooseBand's buffers, kept between views.
+    std::vector<glm::vec4> clip;
+    std::vector<glm::vec2> window;
+    gl::TriangleChoice choice;
 };
 
-StudentRenderer::StudentRenderer(const ProgramSource& source)
-    : impl_(new Impl{gl::Program({stage(GL_VERTEX_SHADER, source.vertex),
-                                  stage(GL_FRAGMENT_SHADER, source.fragment)},
-                                 {}),
-                     {},
-                     {},
-                     {}}) {
+StudentRenderer::StudentRenderer(const ProgramSource& source, Culling culling) {
+    bool captures = false;
+    gl::Program program = linkStudent(source, culling == Culling::Exact, captures);
+    impl_.reset(new Impl{std::move(program), captures, mayShowBackFaces(source)});
     impl_->attributes = actives(impl_->program.id(), true);
     impl_->uniforms = actives(impl_->program.id(), false);
 }
+
+namespace {
+
+// The triangles of `u` to draw in this view: its vertices drawn once by the student's
+// program, gl_Position captured; when every one is the camera's projection of the vertex
+// (proj·view·TG·vertex, to what float rounding can change in any order of the products),
+// the mesh's facts and the view's say that the back faces far from the outline are never the
+// nearest (ExactCulling.h), and they are chosen on the captured positions, as the rasteriser
+// gets them. Otherwise (the student's own projection, a mistake in it) every triangle.
+void chooseBand(UploadedObject& u, const Mesh& m, const glm::dmat4& toClip, const glm::dmat4& bound,
+                bool mirrored, int w, int h, std::vector<glm::vec4>& clip,
+                std::vector<glm::vec2>& window, gl::TriangleChoice& choice) {
+    const std::size_t n = m.vertexCount();
+    const auto bytes = GLsizeiptr(n * sizeof(glm::vec4));
+    if (!u.feedback) {
+        u.feedback = gl::Buffer::create();
+        glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, u.feedback.id());
+        glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER, bytes, nullptr, GL_STREAM_READ);
+    }
+    glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, u.feedback.id());
+    glEnable(GL_RASTERIZER_DISCARD);
+    glBeginTransformFeedback(GL_POINTS);
+    glDrawArrays(GL_POINTS, 0, GLsizei(n));
+    glEndTransformFeedback();
+    glDisable(GL_RASTERIZER_DISCARD);
+    clip.resize(n);
+    glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, u.feedback.id());
+    glGetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0, bytes, clip.data());
+    glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, 0);
+    u.bandCount = -1;
+    window.resize(n);
+    const glm::vec2 half(0.5f * float(w), 0.5f * float(h));
+    for (std::size_t v = 0; v < n; ++v) {
+        const glm::dvec3 p(m.positions[v]);
+        const glm::dvec4 exact = toClip * glm::dvec4(p, 1.0);
+        // |proj|·|view|·|TG|·|vertex| bounds every partial product's size; float rounds each
+        // of the dozen steps by at most 2^-24 of it.
+        const glm::dvec4 size = bound * glm::dvec4(glm::abs(p), 1.0);
+        const glm::dvec4 got(clip[v]);
+        for (int k = 0; k < 4; ++k)
+            if (!(std::abs(got[k] - exact[k]) <= 2e-6 * size[k]))
+                return;
+        if (!(clip[v].w > 0.0f))
+            return;
+        window[v] = (glm::vec2(clip[v]) / clip[v].w + 1.0f) * half;
+    }
+    const std::vector<std::uint32_t>& kept =
+        choice.choose(window, m.indices, u.neighbours, mirrored);
+    if (!u.band)
+        u.band = gl::Buffer::create();
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, u.band.id());
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(kept.size() * sizeof(std::uint32_t)),
+                 kept.data(), GL_STREAM_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, u.indices.id());
+    u.bandCount = GLsizei(kept.size());
+}
+
+glm::dmat4 absolute(const glm::mat4& m) {
+    glm::dmat4 a;
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            a[c][r] = std::abs(double(m[c][r]));
+    return a;
+}
+
+} // namespace
 
 StudentRenderer::~StudentRenderer() = default;
 
@@ -82,6 +200,10 @@ const std::vector<ActiveVariable>& StudentRenderer::attributes() const {
 }
 const std::vector<ActiveVariable>& StudentRenderer::uniforms() const {
     return impl_->uniforms;
+}
+
+std::size_t StudentRenderer::drawnTriangles() const {
+    return impl_->drawnTriangles;
 }
 
 Image StudentRenderer::render(const Scene& scene, const Interface& roles, LightSpace space,
@@ -237,19 +359,65 @@ Image StudentRenderer::render(const Scene& scene, const Interface& roles, LightS
                          GLsizeiptr(m.indices.size() * sizeof(std::uint32_t)), m.indices.data(),
                          GL_STATIC_DRAW);
             u.count = GLsizei(m.indices.size());
+            if (impl_->captures && geometryVersion != 0) {
+                u.surface = surfaceFacts(m);
+                if (u.surface.backFacesHiddenFromOutside())
+                    u.neighbours = gl::triangleNeighbours(m);
+            }
             glBindVertexArray(0);
             impl_->uploaded.push_back(std::move(u));
         }
         impl_->uploadedVersion = geometryVersion;
     }
+    // What the student's gl_Position can depend on, for a view's culled triangles: every
+    // uniform set above comes from these.
+    std::vector<std::uint32_t> frameKey;
+    const bool cull = impl_->captures && !impl_->showsBackFaces && geometryVersion != 0;
+    if (cull) {
+        appendBits(frameKey, glm::value_ptr(proj), 16);
+        appendBits(frameKey, glm::value_ptr(view), 16);
+        appendBits(frameKey, glm::value_ptr(scene.camera.eye), 3);
+        appendBits(frameKey, glm::value_ptr(scene.ambient), 3);
+        appendBits(frameKey, glm::value_ptr(pos[0]), 4 * pos.size());
+        appendBits(frameKey, glm::value_ptr(color[0]), 3 * color.size());
+        frameKey.insert(frameKey.end(),
+                        {std::uint32_t(lights), std::uint32_t(space), std::uint32_t(w),
+                         std::uint32_t(h), std::uint32_t(geometryVersion),
+                         std::uint32_t(geometryVersion >> 32)});
+    }
+    impl_->drawnTriangles = 0;
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const Object& o = scene.objects[i];
+        UploadedObject& u = impl_->uploaded[i];
         if (GLint l = location("TG"); l >= 0)
             glUniformMatrix4fv(l, 1, GL_FALSE, glm::value_ptr(o.transform));
         if (GLint l = location("NormalMatrix"); l >= 0)
             glUniformMatrix3fv(l, 1, GL_FALSE, glm::value_ptr(normalMatrix(view, o.transform)));
-        glBindVertexArray(impl_->uploaded[i].vao.id());
-        glDrawElements(GL_TRIANGLES, impl_->uploaded[i].count, GL_UNSIGNED_INT, nullptr);
+        glBindVertexArray(u.vao.id());
+        bool mirrored = false;
+        if (cull && GLsizei(o.mesh.indices.size()) == u.count &&
+            gl::backFacesHidden(u.surface, o.transform, view, scene.camera, mirrored)) {
+            std::vector<std::uint32_t> key = frameKey;
+            appendBits(key, glm::value_ptr(o.transform), 16);
+            if (key != u.bandKey) {
+                chooseBand(u, o.mesh, glm::dmat4(proj) * glm::dmat4(view) * glm::dmat4(o.transform),
+                           absolute(proj) * absolute(view) * absolute(o.transform), mirrored, w, h,
+                           impl_->clip, impl_->window, impl_->choice);
+                u.bandKey = std::move(key);
+            }
+        } else {
+            u.bandKey.clear();
+            u.bandCount = -1;
+        }
+        if (u.bandCount >= 0) { // the triangles that can be seen alone
+            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, u.band.id());
+            glDrawElements(GL_TRIANGLES, u.bandCount, GL_UNSIGNED_INT, nullptr);
+            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, u.indices.id());
+            impl_->drawnTriangles += std::size_t(u.bandCount) / 3;
+        } else {
+            glDrawElements(GL_TRIANGLES, u.count, GL_UNSIGNED_INT, nullptr);
+            impl_->drawnTriangles += std::size_t(u.count) / 3;
+        }
         glBindVertexArray(0);
     }
     return impl_->target->readback();

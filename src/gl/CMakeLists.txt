@@ -32,6 +32,7 @@ if(EMSCRIPTEN)
     Program.cpp
     RenderTarget.cpp
     GlRenderer.cpp
+    ExactCulling.cpp
     DeferredLighting.cpp
     ShaderSources.cpp
     LightingCounter.cpp
@@ -46,6 +47,7 @@ llum_add_layer(llum_gl
   Program.cpp
   RenderTarget.cpp
   GlRenderer.cpp
+  ExactCulling.cpp
   DeferredLighting.cpp
   GlViewLayer.cpp
   ShaderSources.cpp

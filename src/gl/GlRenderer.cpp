@@ -2,6 +2,7 @@
 
 #include "Context.h"
 #include "DeferredLighting.h"
+#include "ExactCulling.h"
 #include "GlApi.h"
 #include "GlObjects.h"
 #include "LightingCounter.h"
@@ -131,93 +132,26 @@ struct GpuObject {
     std::optional<Material> material;
     SurfaceFacts surface; ///< closed, oriented outward, bounding sphere: for exact culling
     /// Per triangle, the triangles across its three edges (welded positions; none: ~0u).
-    std::vector<std::array<std::uint32_t, 3>> neighbours;
+    gl::Neighbours neighbours;
     gl::Buffer band; ///< the triangles of the last culled draw (visibleTriangles)
     GLsizei bandCount = 0;
     glm::mat4 bandClip{0.0f}; ///< the view they were chosen for
     int bandWidth = 0, bandHeight = 0;
     // visibleTriangles' buffers, kept between views (no allocation while the camera moves).
     std::vector<glm::vec2> windowScratch;
-    std::array<std::vector<char>, 2> flagScratch;
-    std::vector<std::uint32_t> indexScratch;
+    gl::TriangleChoice choice;
 };
 
-std::vector<std::array<std::uint32_t, 3>> triangleNeighbours(const Mesh& m) {
-    std::uint32_t count = 0;
-    const std::vector<std::uint32_t> weld = weldIds(m, count);
-    const std::size_t n = m.indices.size() / 3;
-    std::vector<std::array<std::uint32_t, 3>> out(n, {~0u, ~0u, ~0u});
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> edges;
-    edges.reserve(3 * n);
-    for (std::size_t t = 0; t < n; ++t)
-        for (int k = 0; k < 3; ++k) {
-            std::uint64_t a = weld[m.indices[3 * t + k]], b = weld[m.indices[3 * t + (k + 1) % 3]];
-            if (a > b)
-                std::swap(a, b);
-            edges.push_back({(a << 32) | b, std::uint32_t(3 * t + k)});
-        }
-    std::sort(edges.begin(), edges.end());
-    for (std::size_t i = 0; i + 1 < edges.size(); ++i)
-        if (edges[i].first == edges[i + 1].first &&
-            (i + 2 >= edges.size() || edges[i + 2].first != edges[i].first) &&
-            (i == 0 || edges[i - 1].first != edges[i].first)) {
-            const std::uint32_t x = edges[i].second, y = edges[i + 1].second;
-            out[x / 3][x % 3] = y / 3;
-            out[y / 3][y % 3] = x / 3;
-        }
-    return out;
-}
-
-// The triangles of a culled draw, in the mesh's order: all but the back faces far from any
-// face that is not surely a back face on the screen (within two edges of one), so that the
-// triangles left out are never the nearest at a pixel and the pixels are the both-sided
-// draw's. A triangle's facing is "surely" back when its window-space area is below minus a
-// margin above what snapping the corners to the rasteriser's sub-pixel grid (1/256 pixel)
-// and float rounding can change. The same triangles in the same order as the full draw, less
-// some: a depth tie goes the same way. Built again only when the view or the size changes.
+// The visible triangles of `g` for this view (ExactCulling.h), into its band buffer; built
+// again only when the view or the size changes.
 void visibleTriangles(GpuObject& g, const Mesh& m, const glm::mat4& toClip, int w, int h,
                       bool mirrored) {
     if (g.band && g.bandClip == toClip && g.bandWidth == w && g.bandHeight == h)
         return;
-    // Every vertex has w > 0 here (the bounding sphere lies beyond the near plane). Float is
-    // ample: its rounding is below 1e-3 pixel where the margin is 1/64 of the perimeter.
-    std::vector<glm::vec2>& win = g.windowScratch;
-    win.resize(m.positions.size());
-    const glm::vec2 half(0.5f * float(w), 0.5f * float(h));
-    for (std::size_t v = 0; v < win.size(); ++v) {
-        const glm::vec4 c = toClip * glm::vec4(m.positions[v], 1.0f);
-        win[v] = (glm::vec2(c) / c.w + 1.0f) * half;
-    }
-    const std::size_t n = m.indices.size() / 3;
-    std::vector<char>& notBack = g.flagScratch[0];
-    std::vector<char>& near = g.flagScratch[1];
-    notBack.resize(n);
-    near.resize(n);
-    const float sign = mirrored ? -1.0f : 1.0f;
-    const std::uint32_t* idx = m.indices.data();
-    for (std::size_t t = 0; t < n; ++t) {
-        const glm::vec2 a = win[idx[3 * t]], b = win[idx[3 * t + 1]], c = win[idx[3 * t + 2]];
-        const glm::vec2 ab = b - a, ac = c - a, bc = c - b;
-        const float area2 = sign * (ab.x * ac.y - ac.x * ab.y);
-        // The perimeter's L1 length: at least its length, so the margin only grows.
-        const float perimeter = std::abs(ab.x) + std::abs(ab.y) + std::abs(ac.x) + std::abs(ac.y) +
-                                std::abs(bc.x) + std::abs(bc.y);
-        notBack[t] = !(area2 < -(4.0f / 256.0f * perimeter + 1e-6f));
-    }
-    for (int ring = 0; ring < 2; ++ring) {
-        for (std::size_t t = 0; t < n; ++t) {
-            bool x = notBack[t];
-            for (std::uint32_t nb : g.neighbours[t])
-                x = x || nb == ~0u || notBack[nb];
-            near[t] = x;
-        }
-        notBack.swap(near);
-    }
-    std::vector<std::uint32_t>& kept = g.indexScratch;
-    kept.clear();
-    for (std::size_t t = 0; t < n; ++t)
-        if (notBack[t])
-            kept.insert(kept.end(), idx + 3 * t, idx + 3 * t + 3);
+    // Every vertex has w > 0 here (the bounding sphere lies beyond the near plane).
+    gl::windowPositions(m.positions, toClip, w, h, g.windowScratch);
+    const std::vector<std::uint32_t>& kept =
+        g.choice.choose(g.windowScratch, m.indices, g.neighbours, mirrored);
     if (!g.band)
         g.band = gl::Buffer::create();
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.band.id());
@@ -266,7 +200,7 @@ GpuObject uploadMesh(const Mesh& m) {
     g.material = m.uniformMaterial();
     g.surface = surfaceFacts(m);
     if (g.surface.backFacesHiddenFromOutside())
-        g.neighbours = triangleNeighbours(m);
+        g.neighbours = gl::triangleNeighbours(m);
     glBindVertexArray(0);
     return g;
 }
@@ -294,66 +228,7 @@ void overwriteMesh(GpuObject& g, const Mesh& m) {
     g.bandWidth = 0; // the visible triangles are chosen again: the positions may have moved
     g.neighbours.clear();
     if (g.surface.backFacesHiddenFromOutside())
-        g.neighbours = triangleNeighbours(m);
-}
-
-// Whether the back faces of `g` drawn under `tg` can be culled without changing a pixel, and
-// which winding is then the front. The facts of the mesh say that from anywhere outside it
-// no ray meets a back face before a front one (SurfaceFacts); this frame's test says the
-// rays start outside: the whole bounding sphere lies beyond the near plane (so the eye, and
-// every ray's start where the near plane would clip, is outside it). Every vertex then has
-// w > 0, so the rasteriser's facing is the geometric one. Conservative in double precision,
-// with margins above float rounding; anything unusual (a projective or singular TG) draws
-// both sides, as SPEC §2 says.
-// An affine TG's determinant and a bound on how far it stretches any direction; none for a
-// projective, singular or non-finite one.
-struct AffineBounds {
-    double det, stretch;
-};
-std::optional<AffineBounds> affineBounds(const glm::dmat4& m) {
-    if (m[0][3] != 0.0 || m[1][3] != 0.0 || m[2][3] != 0.0 || m[3][3] != 1.0)
-        return std::nullopt;
-    const glm::dmat3 linear(m);
-    const double det = glm::determinant(linear);
-    // The square root of the largest eigenvalue of LᵀL, bounded by its largest absolute row
-    // sum (Gershgorin; exact for a rotation times a scale along the axes, as TGs usually are).
-    const glm::dmat3 gram = glm::transpose(linear) * linear;
-    double stretch2 = 0.0;
-    for (int r = 0; r < 3; ++r)
-        stretch2 =
-            std::max(stretch2, std::abs(gram[0][r]) + std::abs(gram[1][r]) + std::abs(gram[2][r]));
-    const double stretch = std::sqrt(stretch2);
-    if (!std::isfinite(det) || !std::isfinite(stretch) ||
-        std::abs(det) <= 1e-12 * stretch * stretch * stretch)
-        return std::nullopt;
-    return AffineBounds{det, stretch};
-}
-
-// The object's bounding sphere in SCO (centre, radius with margins above float rounding).
-// The view is a rotation and a translation (lookAt): it keeps lengths, to float rounding.
-std::pair<glm::dvec3, double> eyeSphere(const GpuObject& g, const glm::dmat4& m, double stretch,
-                                        const glm::mat4& view) {
-    const glm::dvec4 centre =
-        glm::dmat4(view) * (m * glm::dvec4(glm::dvec3(g.surface.center), 1.0));
-    return {glm::dvec3(centre), double(g.surface.radius) * stretch * (1.0 + 1e-4) + 1e-6};
-}
-
-bool backFacesHidden(const GpuObject& g, const glm::mat4& tg, const glm::mat4& view,
-                     const Camera& camera, GLenum& frontFace) {
-    if (!g.surface.backFacesHiddenFromOutside())
-        return false;
-    const glm::dmat4 m(tg);
-    const std::optional<AffineBounds> a = affineBounds(m);
-    if (!a)
-        return false;
-    const double det = a->det;
-    const auto [centre, radius] = eyeSphere(g, m, a->stretch, view);
-    const double nearest = -centre.z - radius; // distance of the sphere's front from the eye
-    if (!(nearest > double(camera.near) * (1.0 + 1e-4) + 1e-4 * radius))
-        return false;
-    // A mirroring TG turns the outward faces' winding clockwise on the screen.
-    frontFace = det > 0.0 ? GL_CCW : GL_CW;
-    return true;
+        g.neighbours = gl::triangleNeighbours(m);
 }
 
 // The pixels the objects can cover, for the deferred lighting pass: the box around each
@@ -375,10 +250,10 @@ gl::PixelBox coverBox(const Scene& scene, const std::vector<GpuObject>& objects,
     double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
     for (std::size_t i = 0; i < n; ++i) {
         const glm::dmat4 m(scene.objects[i].transform);
-        const std::optional<AffineBounds> a = affineBounds(m);
+        const std::optional<gl::AffineBounds> a = gl::affineBounds(m);
         if (!a)
             return whole;
-        const auto [centre, r] = eyeSphere(objects[i], m, a->stretch, view);
+        const auto [centre, r] = gl::eyeSphere(objects[i].surface, m, a->stretch, view);
         const double depth = -centre.z;
         if (perspective && !(depth - r > 1e-6 * (depth + r)))
             return whole;
@@ -600,15 +475,14 @@ void GlRenderer::draw(const Scene& scene, DrawMode mode) {
     for (std::size_t i = 0; i < n; ++i) {
         GpuObject& g = impl_->objects[i];
         const glm::mat4& tg = scene.objects[i].transform;
-        GLenum frontFace = GL_CCW;
+        bool mirrored = false;
         const Mesh& m = scene.objects[i].mesh;
         const bool asUploaded =
             GLsizei(m.indices.size()) == g.indexCount && GLsizei(m.vertexCount()) == g.vertexCount;
         if (!scene.cullBackFaces && impl_->exactCulling && asUploaded &&
-            backFacesHidden(g, tg, frame.view, scene.camera, frontFace)) {
+            gl::backFacesHidden(g.surface, tg, frame.view, scene.camera, mirrored)) {
             impl_->culled[i] = true;
-            visibleTriangles(g, m, frame.proj * frame.view * tg, img.width, img.height,
-                             frontFace == GL_CW);
+            visibleTriangles(g, m, frame.proj * frame.view * tg, img.width, img.height, mirrored);
             drawn += std::size_t(g.bandCount) / 3;
         } else {
             drawn += std::size_t(g.indexCount) / (scene.cullBackFaces ? 6 : 3);

@@ -143,7 +143,8 @@ std::optional<Shader> compile(const StageSource& stage, std::string& error, std:
 } // namespace
 
 Program::Program(const std::vector<StageSource>& stages,
-                 const std::vector<std::pair<std::string, GLuint>>& attributeLocations)
+                 const std::vector<std::pair<std::string, GLuint>>& attributeLocations,
+                 const std::vector<std::string>& feedback)
     : program_(ProgramObject::create()) {
     // Every stage is compiled before any error is thrown: a student whose two shaders both
     // fail sees both logs at once. The logs come first, then the numbered sources.
@@ -166,6 +167,13 @@ Program::Program(const std::vector<StageSource>& stages,
 #ifndef __EMSCRIPTEN__ // GLSL ES 3.00: a fragment shader's only output is at location 0
     glBindFragDataLocation(program_.id(), 0, "FragColor");
 #endif
+    if (!feedback.empty()) {
+        std::vector<const char*> names;
+        for (const std::string& f : feedback)
+            names.push_back(f.c_str());
+        glTransformFeedbackVaryings(program_.id(), GLsizei(names.size()), names.data(),
+                                    GL_INTERLEAVED_ATTRIBS);
+    }
     glLinkProgram(program_.id());
     for (const Shader& s : shaders)
         glDetachShader(program_.id(), s.id());

@@ -28,9 +28,11 @@ class Program {
     /// Compiles each stage from its pieces (joined in order; the driver's line numbers in the
     /// log are rewritten as "piece:line:column"), binds the attribute
     /// locations given, links. Throws GlError whose text names the stage, the piece, the
-    /// driver's log and the numbered source.
+    /// driver's log and the numbered source. `feedback`: the vertex outputs transform
+    /// feedback captures (interleaved, in this order), for instance "gl_Position".
     Program(const std::vector<StageSource>& stages,
-            const std::vector<std::pair<std::string, GLuint>>& attributeLocations);
+            const std::vector<std::pair<std::string, GLuint>>& attributeLocations,
+            const std::vector<std::string>& feedback = {});
 
     Program(Program&&) noexcept = default;
     Program& operator=(Program&&) noexcept = default;
