@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -124,7 +125,23 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view byt
 
 std::string readWholeFile(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
-    std::ostringstream bytes;
+    std::error_code ec;
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (in && !ec) {
+        // A string of the file's size at once: past the memory there is, that throws
+        // std::bad_alloc. `<< rdbuf()` catches its buffer's failure to grow and stops, so a
+        // 600 MB model on the page (1 GiB) was read as its first 256 MiB and called truncated.
+        std::string bytes(std::size_t(size), '\0');
+        in.read(bytes.data(), std::streamsize(size));
+        bytes.resize(std::size_t(in.gcount()));                 // it shrank meanwhile
+        if (in && in.peek() != std::char_traits<char>::eof()) { // it grew meanwhile
+            std::ostringstream rest;
+            rest << in.rdbuf();
+            bytes += rest.str();
+        }
+        return bytes;
+    }
+    std::ostringstream bytes; // not a regular file, or none
     bytes << in.rdbuf();
     return bytes.str();
 }

@@ -12,6 +12,8 @@
   let module = null;
   let lab = null;
   let rendererNote = ''; // why the renderer asked for is not the one drawing, or ''
+  let explained = null; // the pixel last explained, [x, y], whose vectors are drawn
+  let lastVectors = []; // what the overlay shows: { name, from: [x, y], to: [x, y] } in image pixels
 
   const RENDERER_NAMES = { gpu: 'GPU (WebGL2)', cpu: 'CPU reference' };
 
@@ -44,6 +46,61 @@
     const note = [rendererNote, lab.renderNote()].filter((n) => n !== '').join('; ');
     $('note').textContent = note;
     $('note').hidden = note === '';
+    const heat = lab.heatMapMax();
+    $('views').textContent = lab.split()
+      ? lab.viewLabels() + (heat >= 0 ? `\nheat map: largest difference ${heat}/255` : '') : '';
+    drawVectors();
+  }
+
+  // The explain vectors of the explained pixel, as the viewer draws them (apps/viewer/
+  // Vectors.cpp's colours and names), projected by Lab::vectors with the scene's camera: 2D
+  // lines on the overlay canvas, at the picture's displayed size.
+  const VECTOR_COLOURS = ['rgb(255,255,255)', 'rgb(60,220,255)', 'rgb(255,220,40)', 'rgb(255,60,220)'];
+  function drawVectors() {
+    const overlay = $('vectors');
+    const w = canvas.clientWidth, h = canvas.clientHeight;
+    overlay.style.left = `${canvas.offsetLeft + canvas.clientLeft}px`;
+    overlay.style.top = `${canvas.offsetTop + canvas.clientTop}px`;
+    overlay.style.width = `${w}px`;
+    overlay.style.height = `${h}px`;
+    if (overlay.width !== w || overlay.height !== h) { overlay.width = w; overlay.height = h; }
+    const g = overlay.getContext('2d');
+    g.clearRect(0, 0, w, h);
+    lastVectors = [];
+    if (!explained) return;
+    const v = vector(lab.vectors(explained[0], explained[1]));
+    const blinn = lab.specular() === 'blinn';
+    const sx = w / canvas.width, sy = h / canvas.height;
+    g.lineWidth = 2;
+    g.font = '12px sans-serif';
+    for (let i = 0; i + 5 < v.length; i += 6) {
+      const kind = v[i], light = v[i + 1];
+      const name = ['N', 'v', `L${light}`, `${blinn ? 'H' : 'R'}${light}`][kind];
+      const from = [v[i + 2], v[i + 3]], to = [v[i + 4], v[i + 5]];
+      lastVectors.push({ name, from, to });
+      const a = [from[0] * sx, from[1] * sy], b = [to[0] * sx, to[1] * sy];
+      g.strokeStyle = g.fillStyle = VECTOR_COLOURS[kind];
+      g.beginPath();
+      g.moveTo(a[0], a[1]);
+      g.lineTo(b[0], b[1]);
+      g.stroke();
+      const len = Math.hypot(b[0] - a[0], b[1] - a[1]);
+      if (len > 1) { // the arrow's head
+        const u = [(b[0] - a[0]) / len, (b[1] - a[1]) / len], n = [-u[1], u[0]];
+        const c = [b[0] - 8 * u[0], b[1] - 8 * u[1]];
+        g.beginPath();
+        g.moveTo(b[0], b[1]);
+        g.lineTo(c[0] + 4 * n[0], c[1] + 4 * n[1]);
+        g.lineTo(c[0] - 4 * n[0], c[1] - 4 * n[1]);
+        g.fill();
+      }
+      g.fillText(name, b[0] + 3, b[1] + 4);
+    }
+    if (explained) { // the marker on the picked pixel
+      g.strokeStyle = 'rgb(255,255,255)';
+      g.lineWidth = 1;
+      g.strokeRect((explained[0] + 0.5) * sx - 3, (explained[1] + 0.5) * sy - 3, 6, 6);
+    }
   }
 
   // "gpu" (llum's GlRenderer on WebGL2) or "cpu" (the reference). Without WebGL2 the page
@@ -75,13 +132,22 @@
   function showScene() {
     for (const r of document.querySelectorAll('input[name=shading]')) r.checked = r.value === lab.shading();
     for (const r of document.querySelectorAll('input[name=normals]')) r.checked = r.value === lab.normals();
+    for (const r of document.querySelectorAll('input[name=specular]')) r.checked = r.value === lab.specular();
+    $('weighting').value = lab.weighting() || 'uniform';
+    $('weighting').disabled = lab.normals() !== 'vertex';
+    const subdivisions = lab.subdivisions();
+    $('subdivisions').disabled = subdivisions < 0;
+    $('subdivisions').value = subdivisions < 0 ? '' : subdivisions;
     $('size').value = `${lab.width() || ''}x${lab.height() || ''}`;
     const light = vector(lab.lightPosition(0));
     $('light').disabled = light.length === 0;
     ['lx', 'ly', 'lz'].forEach((id, i) => {
       $(id).value = light.length ? light[i] : 0;
-      $(id).nextElementSibling.value = $(id).value;
+      $(id).nextElementSibling.value = light.length ? light[i].toFixed(2) : '';
     });
+    const colour = vector(lab.lightColor(0));
+    if (colour.length) $('lc').value = hex(...colour);
+    for (const r of document.querySelectorAll('input[name=space]')) r.checked = r.value === lab.lightSpace(0);
     const m = vector(lab.material());
     $('material').disabled = m.length === 0;
     if (m.length) {
@@ -116,19 +182,81 @@
   }
 
   // A scene file or a model, as `llum render NAME` run in the file's folder reads it: the
-  // bytes go into the module's file system, in /upload, the current folder there.
+  // bytes go into the module's file system, a folder of /upload of their own, the current
+  // folder there. The scene's folder stays while it is shown: a model is read again when its
+  // normals, weighting or subdivisions change. A file that fails goes at once.
+  let sceneFolder = null;
+  let uploads = 0;
+  function removeFolder(folder) {
+    const FS = module.FS;
+    for (const entry of FS.readdir(folder)) if (entry !== '.' && entry !== '..') FS.unlink(`${folder}/${entry}`);
+    FS.rmdir(folder);
+  }
   async function load(name, bytes) {
     const FS = module.FS;
     if (!FS.analyzePath('/upload').exists) FS.mkdir('/upload');
-    FS.chdir('/upload');
+    const folder = `/upload/${++uploads}`;
+    FS.mkdir(folder);
+    FS.chdir(folder);
     FS.writeFile(name, bytes);
     const ok = attempt(lab.loadFile(name));
-    FS.unlink(name);
+    const gone = ok ? sceneFolder : folder;
+    if (ok) sceneFolder = folder;
+    FS.chdir(sceneFolder ?? '/');
+    if (gone) removeFolder(gone);
     return ok;
   }
 
+  // A file that cannot be read (gone from the disk since it was chosen, a revoked blob) is one
+  // message; the last scene stays.
   async function openFile(file) {
-    changed(await load(file.name, new Uint8Array(await file.arrayBuffer())));
+    let bytes;
+    try {
+      bytes = new Uint8Array(await file.arrayBuffer());
+    } catch (e) {
+      attempt(`${file.name}: the file could not be read (${e.message || e.name}); the last scene stays`);
+      return;
+    }
+    explained = null;
+    changed(await load(file.name, bytes));
+  }
+
+  // Image pixels (fractions) under a pointer event, however the canvas is scaled.
+  function pixelAt(e) {
+    const box = canvas.getBoundingClientRect();
+    return [(e.clientX - box.left - canvas.clientLeft) * canvas.width / canvas.clientWidth,
+      (e.clientY - box.top - canvas.clientTop) * canvas.height / canvas.clientHeight];
+  }
+
+  // Shift-drag, or any drag with "a drag moves the light" checked, moves light 1 in the plane
+  // through it parallel to the screen (Lab::dragLight); a click without a move explains.
+  function wireDrag() {
+    let last = null, moved = false;
+    canvas.addEventListener('pointerdown', (e) => {
+      if (e.button !== 0 || !(e.shiftKey || $('drag-light').checked) || lab.lightCount() === 0) return;
+      last = pixelAt(e);
+      moved = false;
+      canvas.setPointerCapture(e.pointerId);
+    });
+    canvas.addEventListener('pointermove', (e) => {
+      if (!last) return;
+      const at = pixelAt(e);
+      if (!attempt(lab.dragLight(0, last[0], last[1], at[0], at[1]))) { last = null; return; }
+      last = at;
+      moved = true;
+      draw();
+      showScene();
+    });
+    const end = () => { last = null; };
+    canvas.addEventListener('pointerup', end);
+    canvas.addEventListener('pointercancel', end);
+    // The click that ends a drag explains nothing.
+    canvas.addEventListener('click', (e) => { if (moved) { moved = false; e.stopImmediatePropagation(); } }, true);
+    $('drag-light').addEventListener('change', () => canvas.classList.toggle('drag-light', $('drag-light').checked));
+  }
+
+  function setSplit() {
+    changed(attempt(lab.setSplit($('split').checked, $('left').value, $('right').value, $('heat').checked)));
   }
 
   // ?scene=URL: a scene file from the same site or another (no folders, so no mesh files).
@@ -145,7 +273,10 @@
 
   function wire() {
     for (const name of module.Lab.sceneNames().split(',')) $('scene').add(new Option(name, name));
-    $('scene').addEventListener('change', () => changed(attempt(lab.loadNamed($('scene').value))));
+    $('scene').addEventListener('change', () => {
+      explained = null;
+      changed(attempt(lab.loadNamed($('scene').value)));
+    });
     $('size').addEventListener('change', () => changed(setSize($('size').value)));
     $('renderer').addEventListener('change', () => { chooseRenderer($('renderer').value); draw(); });
     $('file').addEventListener('change', () => { if ($('file').files[0]) openFile($('file').files[0]); });
@@ -158,6 +289,35 @@
       r.addEventListener('change', () => changed(attempt(lab.setShading(r.value))));
     for (const r of document.querySelectorAll('input[name=normals]'))
       r.addEventListener('change', () => changed(attempt(lab.setNormals(r.value))));
+    for (const r of document.querySelectorAll('input[name=specular]'))
+      r.addEventListener('change', () => changed(attempt(lab.setSpecular(r.value))));
+    for (const r of document.querySelectorAll('input[name=space]'))
+      r.addEventListener('change', () => changed(attempt(lab.setLightSpace(0, r.value))));
+    $('weighting').addEventListener('change', () => changed(attempt(lab.setWeighting($('weighting').value))));
+    $('subdivisions').addEventListener('change', () =>
+      changed(attempt(lab.setSubdivisions(Math.round(Number($('subdivisions').value))))));
+    $('lc').addEventListener('input', () => changed(attempt(lab.setLightColor(0, ...rgb($('lc').value)))));
+    for (const mode of ['none', 'flat', 'gouraud', 'phong'])
+      for (const side of ['left', 'right']) $(side).add(new Option(mode, mode));
+    $('left').value = 'gouraud';
+    $('right').value = 'phong';
+    for (const id of ['split', 'left', 'right', 'heat']) $(id).addEventListener('change', setSplit);
+    wireDrag();
+    // A lost WebGL2 context (the GPU reset, too many contexts, WEBGL_lose_context): the CPU
+    // reference draws from then on, and says so.
+    $('gl-canvas').addEventListener('webglcontextlost', (e) => {
+      e.preventDefault(); // so that the browser may restore it
+      lab.loseGpu();
+      rendererNote = 'the WebGL2 context was lost: the page draws with the CPU reference';
+      $('renderer').querySelector('option[value=gpu]').disabled = true;
+      $('renderer').value = lab.renderer();
+      draw();
+    });
+    $('gl-canvas').addEventListener('webglcontextrestored', () => {
+      $('renderer').querySelector('option[value=gpu]').disabled = false;
+      rendererNote = 'the WebGL2 context is back: choose the GPU renderer to draw with it again';
+      draw();
+    });
     for (const id of ['lx', 'ly', 'lz'])
       $(id).addEventListener('input', () => {
         $(id).nextElementSibling.value = $(id).value;
@@ -171,6 +331,8 @@
       const x = Math.floor((e.clientX - box.left - canvas.clientLeft) * canvas.width / canvas.clientWidth);
       const y = Math.floor((e.clientY - box.top - canvas.clientTop) * canvas.height / canvas.clientHeight);
       $('explain').textContent = lab.explain(x, y);
+      explained = [x, y];
+      drawVectors();
     });
   }
 
@@ -181,6 +343,8 @@
   window.llumSceneJson = () => lab.sceneJson();
   // The renderer of the last frame: "gpu" or "cpu".
   window.llumRenderer = () => lab.lastRenderer();
+  // The explain vectors on the overlay (image pixels): [{ name, from, to }].
+  window.llumVectors = () => lastVectors;
 
   // ?renderer=gpu|cpu&scene=NAME&shading=MODE&size=WxH
   async function applyParameters() {

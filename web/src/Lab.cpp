@@ -2,15 +2,26 @@
 
 #include "WebGl.h"
 
+#include "llum/Composite.h"
 #include "llum/Error.h"
 #include "llum/Explain.h"
+#include "llum/ImageCompare.h"
+#include "llum/Primitives.h"
 #include "llum/SceneLoader.h"
 #include "llum/SceneWriter.h"
 #include "llum/SoftRenderer.h"
 #include "llum/lecture/LectureScenes.h"
 
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+#include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <exception>
+#include <limits>
+#include <new>
 
 namespace llum::web {
 
@@ -47,6 +58,41 @@ std::string gpuCannot(const Scene& scene) {
     return {};
 }
 
+// The viewer's arrows (apps/viewer/Viewer.cpp's VECTOR_LENGTH times ViewerState::sceneScale):
+// 5 x 1.5% of the diagonal of every object's bounding box, in world units.
+float vectorLength(const Scene& scene) {
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    for (const Object& o : scene.objects)
+        for (const glm::vec3& p : o.mesh.positions) {
+            const glm::vec3 q(o.transform * glm::vec4(p, 1.0f));
+            lo = glm::min(lo, q);
+            hi = glm::max(hi, q);
+        }
+    const float size = glm::length(hi - lo);
+    return 5.0f * (size > 0.0f && size < std::numeric_limits<float>::max() ? 0.015f * size : 0.05f);
+}
+
+// The integer parameter `name` of every primitive that takes it: "a quad (1..512) or ...",
+// as the viewer's script says it.
+std::string rangesOf(std::string_view name) {
+    std::string text;
+    for (const PrimitiveInfo& info : primitives())
+        if (const PrimitiveParameter* p = findParameter(info.primitive, name)) {
+            const bool vowel =
+                std::string_view("aeiou").find(info.name[0]) != std::string_view::npos;
+            text += std::string(text.empty() ? "" : " or ") + (vowel ? "an " : "a ") +
+                    std::string(info.name) + " (" + std::to_string(p->min) + ".." +
+                    std::to_string(p->max) + ")";
+        }
+    return text;
+}
+
+Light* lightAt(Scene& scene, int light) {
+    if (light < 0 || light >= int(scene.lights.size()))
+        throw UsageError("the scene has no light " + std::to_string(light + 1));
+    return &scene.lights[std::size_t(light)];
+}
+
 } // namespace
 
 Lab::Lab() : scene_(defaultScene()) {}
@@ -75,7 +121,17 @@ std::string Lab::loadNamed(const std::string& name) {
 
 std::string Lab::loadFile(const std::string& path) {
     meshesChanged_ = true;
-    return tryChange(scene_, [&](Scene& s) { s = loadInput(path); });
+    try {
+        Scene next = loadInput(path);
+        scene_ = std::move(next);
+        return {};
+    } catch (const std::bad_alloc&) { // past -sMAXIMUM_MEMORY: nothing of it is kept
+        const bool scene = path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0;
+        return path + ": the " + (scene ? "scene" : "model") +
+               " does not fit in the page's memory (1 GiB); the last scene stays";
+    } catch (const std::exception& e) {
+        return e.what();
+    }
 }
 
 std::string Lab::setShading(const std::string& mode) {
@@ -104,6 +160,162 @@ std::string Lab::setSize(int width, int height) {
         s.image.width = width;
         s.image.height = height;
     });
+}
+
+std::string Lab::setWeighting(const std::string& mode) {
+    meshesChanged_ = true;
+    return tryChange(scene_, [&](Scene& s) {
+        if (mode != "uniform" && mode != "area" && mode != "angle")
+            throw UsageError("the weighting is uniform, area or angle, not \"" + mode + "\"");
+        const Weighting w = mode == "area"    ? Weighting::Area
+                            : mode == "angle" ? Weighting::Angle
+                                              : Weighting::Uniform;
+        for (Object& o : s.objects) {
+            o.spec.weighting = w;
+            buildObject(o);
+        }
+    });
+}
+
+std::string Lab::weighting() const {
+    if (scene_.objects.empty())
+        return {};
+    const Weighting w = scene_.objects.front().spec.weighting;
+    return w == Weighting::Area ? "area" : w == Weighting::Angle ? "angle" : "uniform";
+}
+
+std::string Lab::setSubdivisions(int n) {
+    meshesChanged_ = true;
+    return tryChange(scene_, [&](Scene& s) {
+        bool any = false;
+        for (Object& o : s.objects) {
+            const PrimitiveParameter* p =
+                o.spec.primitive ? findParameter(*o.spec.primitive, "subdivisions") : nullptr;
+            if (p == nullptr)
+                continue;
+            if (n < p->min || n > p->max)
+                throw UsageError("subdivisions apply to " + rangesOf("subdivisions") + ", not " +
+                                 std::to_string(n));
+            o.spec.*p->field = n;
+            buildObject(o);
+            any = true;
+        }
+        if (!any)
+            throw UsageError("no object of this scene takes subdivisions (" +
+                             rangesOf("subdivisions") + ")");
+    });
+}
+
+int Lab::subdivisions() const {
+    for (const Object& o : scene_.objects)
+        if (const PrimitiveParameter* p =
+                o.spec.primitive ? findParameter(*o.spec.primitive, "subdivisions") : nullptr)
+            return o.spec.*p->field;
+    return -1;
+}
+
+std::string Lab::setSpecular(const std::string& model) {
+    return tryChange(scene_, [&](Scene& s) {
+        if (model != "phong" && model != "blinn")
+            throw UsageError("the specular model is phong or blinn, not \"" + model + "\"");
+        s.specular = model == "blinn" ? SpecularModel::Blinn : SpecularModel::Phong;
+    });
+}
+
+std::string Lab::specular() const {
+    return scene_.specular == SpecularModel::Blinn ? "blinn" : "phong";
+}
+
+std::vector<float> Lab::lightColor(int light) const {
+    if (light < 0 || light >= lightCount())
+        return {};
+    const glm::vec3 c = scene_.lights[std::size_t(light)].color;
+    return {c.x, c.y, c.z};
+}
+
+std::string Lab::setLightColor(int light, float r, float g, float b) {
+    return tryChange(scene_, [&](Scene& s) {
+        const glm::vec3 c(r, g, b);
+        if (!(c.x >= 0.0f && c.y >= 0.0f && c.z >= 0.0f) || !std::isfinite(c.x + c.y + c.z))
+            throw UsageError("a light's colour is three finite numbers, none negative");
+        lightAt(s, light)->color = c;
+    });
+}
+
+std::string Lab::lightSpace(int light) const {
+    if (light < 0 || light >= lightCount())
+        return {};
+    return scene_.lights[std::size_t(light)].space == Space::Eye ? "eye" : "world";
+}
+
+std::string Lab::setLightSpace(int light, const std::string& space) {
+    return tryChange(scene_, [&](Scene& s) {
+        if (space != "world" && space != "eye")
+            throw UsageError("a light's space is world or eye, not \"" + space + "\"");
+        lightAt(s, light)->space = space == "eye" ? Space::Eye : Space::World;
+    });
+}
+
+std::string Lab::dragLight(int light, float x0, float y0, float x1, float y1) {
+    return tryChange(scene_, [&](Scene& s) {
+        Light& l = *lightAt(s, light);
+        if (l.directional)
+            throw UsageError("light " + std::to_string(light + 1) +
+                             " is directional: it has no position to drag");
+        const float w = float(s.image.width), h = float(s.image.height);
+        if (split_) { // a drag that starts in a view moves within that view's coordinates
+            const float view = std::floor(x0 / w);
+            x0 -= view * w;
+            x1 -= view * w;
+        }
+        const glm::mat4 view = s.camera.view();
+        const glm::mat4 proj = s.camera.proj(w / h);
+        const glm::mat4 unproj = glm::inverse(proj);
+        glm::vec3 eye =
+            l.space == Space::Eye ? l.position : glm::vec3(view * glm::vec4(l.position, 1.0f));
+        const glm::vec4 clip = proj * glm::vec4(eye, 1.0f);
+        if (clip.w <= 0.0f)
+            throw UsageError("light " + std::to_string(light + 1) +
+                             " is behind the camera: move it with the sliders");
+        const float depth = clip.z / clip.w;
+        auto at = [&](float x, float y) {
+            const glm::vec4 e =
+                unproj * glm::vec4(2.0f * x / w - 1.0f, 1.0f - 2.0f * y / h, depth, 1.0f);
+            return glm::vec3(e) / e.w;
+        };
+        eye += at(x1, y1) - at(x0, y0);
+        l.position =
+            l.space == Space::Eye ? eye : glm::vec3(glm::inverse(view) * glm::vec4(eye, 1.0f));
+    });
+}
+
+std::string Lab::setSplit(bool on, const std::string& left, const std::string& right, bool heat) {
+    try {
+        const Shading l = parseShading(left), r = parseShading(right);
+        split_ = on;
+        left_ = l;
+        right_ = r;
+        heat_ = heat;
+        return {};
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+}
+
+std::string Lab::viewLabels() const {
+    std::string normals;
+    for (const Object& o : scene_.objects) {
+        static const char* NAMES[] = {"vertex normals", "face normals", "file normals"};
+        const std::string mine = NAMES[std::size_t(o.spec.normals)];
+        normals = normals.empty() || normals == mine ? mine : "mixed normals";
+    }
+    const std::string tail = (normals.empty() ? "" : ", " + normals) + ", " +
+                             (scene_.specular == SpecularModel::Blinn ? "blinn N.H" : "phong R.v");
+    if (!split_)
+        return "0: " + std::string(toString(scene_.shading)) + tail;
+    std::string out =
+        "0: " + std::string(toString(left_)) + tail + "\n1: " + toString(right_) + tail;
+    return heat_ ? out + "\n2: difference |left - right|" : out;
 }
 
 std::vector<float> Lab::lightPosition(int light) const {
@@ -158,21 +370,65 @@ std::string Lab::setRenderer(const std::string& name) {
     return {};
 }
 
+void Lab::loseGpu() {
+    gpu_.reset(); // its GL calls on a lost context do nothing
+    useGpu_ = false;
+    meshesChanged_ = true;
+}
+
 std::string Lab::deviceName() const {
     return gpu_ ? gpu_->deviceName() : std::string();
+}
+
+Image Lab::renderOne(const Scene& scene) {
+    const std::string note = useGpu_ ? gpuCannot(scene) : std::string();
+    if (!note.empty())
+        renderNote_ = note;
+    if (useGpu_ && note.empty()) {
+        Image image = gpu_->render(scene, meshesChanged_);
+        meshesChanged_ = false;
+        lastRenderer_ = "gpu";
+        return image;
+    }
+    lastRenderer_ = "cpu";
+    return SoftRenderer().render(scene, pageOptions());
 }
 
 double Lab::render() {
     try {
         const auto start = std::chrono::steady_clock::now();
-        renderNote_ = useGpu_ ? gpuCannot(scene_) : std::string();
-        if (useGpu_ && renderNote_.empty()) {
-            image_ = gpu_->render(scene_, meshesChanged_);
-            meshesChanged_ = false;
-            lastRenderer_ = "gpu";
+        renderNote_.clear();
+        if (!split_) {
+            image_ = renderOne(scene_);
+            heatMax_ = -1;
         } else {
-            image_ = SoftRenderer().render(scene_, pageOptions());
-            lastRenderer_ = "cpu";
+            // The sides differ in the shading alone: uniforms only on the GPU.
+            std::array<Image, 2> side;
+            const Shading shading = scene_.shading;
+            try {
+                for (int v = 0; v < 2; ++v) {
+                    scene_.shading = v == 0 ? left_ : right_;
+                    side[std::size_t(v)] = renderOne(scene_);
+                }
+            } catch (...) {
+                scene_.shading = shading;
+                throw;
+            }
+            scene_.shading = shading;
+            const int w = side[0].width, h = side[0].height;
+            Image out(w * (heat_ ? 3 : 2), h);
+            blit(out, side[0], 0, 0);
+            blit(out, side[1], w, 0);
+            heatMax_ = -1;
+            if (heat_) { // as apps/viewer/ViewRenderer.cpp draws it: one scale, legend at the
+                         // bottom
+                ImageComparison c = compareImages(side[0], side[1], 0);
+                heatMax_ = c.maxDiff;
+                if (h >= HEAT_MAP_LEGEND_HEIGHT)
+                    drawHeatMapLegend(c.heatMap, 0, h - HEAT_MAP_LEGEND_HEIGHT, w);
+                blit(out, c.heatMap, 2 * w, 0);
+            }
+            image_ = std::move(out);
         }
         renderError_.clear();
         return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
@@ -183,11 +439,96 @@ double Lab::render() {
     }
 }
 
+int Lab::viewAt(int& x) const {
+    if (!split_ || scene_.image.width < 1)
+        return 0;
+    const int view = std::clamp(x / scene_.image.width, 0, heat_ ? 2 : 1);
+    x -= view * scene_.image.width;
+    return view;
+}
+
+Scene Lab::viewScene(int view) const {
+    Scene s = scene_;
+    if (split_ && view < 2)
+        s.shading = view == 0 ? left_ : right_;
+    return s;
+}
+
 std::string Lab::explain(int x, int y) const {
     try {
-        return explanationText(explainPixel(scene_, x, y, pageOptions()), scene_);
+        const int view = viewAt(x);
+        if (!split_)
+            return explanationText(explainPixel(scene_, x, y, pageOptions()), scene_);
+        if (view < 2) {
+            const Scene s = viewScene(view);
+            return "view " + std::to_string(view) + ", pixel (" + std::to_string(x) + ", " +
+                   std::to_string(y) + "):\n" +
+                   explanationText(explainPixel(s, x, y, pageOptions()), s);
+        }
+        const int w = scene_.image.width;
+        if (x < 0 || y < 0 || x >= w || y >= image_.height)
+            return "pixel (" + std::to_string(x) + ", " + std::to_string(y) +
+                   ") is outside the image";
+        const glm::u8vec4 a = image_.at(x, y), b = image_.at(x + w, y);
+        int d = 0;
+        for (int c = 0; c < 3; ++c)
+            d = std::max(d, std::abs(int(a[c]) - int(b[c])));
+        auto rgb = [](glm::u8vec4 p) {
+            return std::to_string(p.r) + " " + std::to_string(p.g) + " " + std::to_string(p.b);
+        };
+        return "view 2 (the heat map), pixel (" + std::to_string(x) + ", " + std::to_string(y) +
+               "): the largest channel difference |left - right| is " + std::to_string(d) +
+               "/255 (left " + rgb(a) + ", right " + rgb(b) + ")\n";
     } catch (const std::exception& e) {
         return e.what();
+    }
+}
+
+std::vector<float> Lab::vectors(int x, int y) const {
+    try {
+        const int view = viewAt(x);
+        if (view >= 2)
+            return {};
+        const Scene s = viewScene(view);
+        const PixelExplanation e = explainPixel(s, x, y, pageOptions());
+        if (!e.hit || e.shading == Shading::None)
+            return {};
+        const float w = float(s.image.width), h = float(s.image.height);
+        const float x0 = float(view) * w;
+        const glm::mat4 proj = s.camera.proj(w / h);
+        const float length = vectorLength(s);
+        const bool ortho = s.camera.projection == Projection::Orthographic;
+        std::vector<float> out;
+        // SCO to the picture's pixels (row 0 at the top), as the rasteriser maps them.
+        auto arrow = [&](int kind, int light, const glm::vec3& from, const glm::vec3& d) {
+            if (glm::length(d) == 0.0f)
+                return;
+            const glm::vec3 to = from + length * glm::normalize(d);
+            if (!ortho && (from.z >= 0.0f || to.z >= 0.0f)) // behind the eye
+                return;
+            const glm::vec4 a = proj * glm::vec4(from, 1.0f), b = proj * glm::vec4(to, 1.0f);
+            out.insert(out.end(),
+                       {float(kind), float(light), x0 + (a.x / a.w + 1.0f) * 0.5f * w,
+                        (1.0f - a.y / a.w) * 0.5f * h, x0 + (b.x / b.w + 1.0f) * 0.5f * w,
+                        (1.0f - b.y / b.w) * 0.5f * h});
+        };
+        std::vector<const LightingExplanation*> points;
+        if (e.shading == Shading::Phong)
+            points.push_back(&e.fragment);
+        else
+            for (const LightingExplanation& l : e.vertexLighting)
+                points.push_back(&l);
+        for (const LightingExplanation* l : points) {
+            arrow(0, -1, l->position, l->normal);
+            arrow(1, -1, l->position, l->view);
+            for (std::size_t i = 0; i < l->lights.size(); ++i) {
+                arrow(2, int(i), l->position, l->lights[i].terms.L);
+                arrow(3, int(i), l->position, l->lights[i].terms.R);
+            }
+        }
+        return out;
+    } catch (const std::exception&) {
+        return {};
     }
 }
 

@@ -8,6 +8,7 @@
 #include "llum/Scene.h"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,10 +34,40 @@ class Lab {
     /// face or vertex, for every object: what `--normals` does.
     std::string setNormals(const std::string& mode);
     std::string setSize(int width, int height);
+    /// uniform, area or angle, for every object: the scene file's "weighting" (SPEC §3), how
+    /// `--normals vertex` sums the face normals around a vertex.
+    std::string setWeighting(const std::string& mode);
+    std::string weighting() const; ///< the first object's
+    /// The subdivisions of every object whose primitive takes them (quad, icosphere): the scene
+    /// file's "subdivisions", the viewer's `subdivisions N`, in the primitive's range.
+    std::string setSubdivisions(int n);
+    int subdivisions() const; ///< the first such object's, -1 when none takes them
+    /// phong (R.v) or blinn (N.H): the scene file's "specular".
+    std::string setSpecular(const std::string& model);
+    std::string specular() const;
 
     int lightCount() const { return int(scene_.lights.size()); }
     std::vector<float> lightPosition(int light) const;
     void setLightPosition(int light, float x, float y, float z);
+    std::vector<float> lightColor(int light) const; ///< If, rgb
+    std::string setLightColor(int light, float r, float g, float b);
+    /// world or eye: the scene file's light "space" (the same numbers read in SCA or SCO).
+    std::string lightSpace(int light) const;
+    std::string setLightSpace(int light, const std::string& space);
+    /// Moves the light by a drag on the picture from (x0, y0) to (x1, y1) (image pixels, row 0
+    /// at the top; in a split, of the view it starts in): in the plane through the light
+    /// parallel to the screen, so that it stays under the pointer at its depth.
+    std::string dragLight(int light, float x0, float y0, float x1, float y1);
+
+    /// The split view, as `llum view`'s: the scene drawn with `left` and `right` shadings side
+    /// by side, and with `heat` the difference heat map (compareImages, its legend over the
+    /// bottom rows, as the viewer draws it) as a third view. Each view is the scene's size.
+    std::string setSplit(bool on, const std::string& left, const std::string& right, bool heat);
+    bool split() const { return split_; }
+    /// The viewer's labels of the views, one a line ("0: phong, vertex normals, phong R.v").
+    std::string viewLabels() const;
+    /// The heat map's largest difference (0..255), -1 without one.
+    int heatMapMax() const { return heatMax_; }
     /// The first object's material: ka rgb, kd rgb, ks rgb, n (10 values).
     std::vector<float> material() const;
     void setMaterial(const std::vector<float>& values);
@@ -45,6 +76,9 @@ class Lab {
     /// first call); "cpu": the CPU reference. Returns "" or why not (no WebGL2: the renderer
     /// stays the CPU one).
     std::string setRenderer(const std::string& name);
+    /// The WebGL2 context was lost (the page's webglcontextlost): the GPU renderer is dropped
+    /// and the CPU reference draws; a later setRenderer("gpu") makes a new context.
+    void loseGpu();
     /// "gpu" or "cpu": the renderer asked for (the one that drew is lastRenderer()).
     std::string renderer() const { return gpu_ && useGpu_ ? "gpu" : "cpu"; }
     /// The renderer of the last frame: "cpu" also when the GPU was asked for a scene that
@@ -62,6 +96,10 @@ class Lab {
     const Image& image() const { return image_; }
     /// `llum explain --pixel x,y --no-gpu`'s text for the last scene rendered.
     std::string explain(int x, int y) const;
+    /// The explain vectors at pixel (x, y), as the viewer draws them (N, v, L_i, R_i or H_i):
+    /// six numbers each, kind (0 N, 1 v, 2 L, 3 R or H), light, then from x, y and to x, y in
+    /// the picture's pixels; per vertex for flat and gouraud. Empty for the background.
+    std::vector<float> vectors(int x, int y) const;
     /// The scene as a scene file (SceneWriter): what the page shows and the tests render natively.
     std::string sceneJson() const;
     std::string shading() const;
@@ -79,6 +117,16 @@ class Lab {
     bool meshesChanged_ = true; ///< the GPU's copy of the meshes is out of date
     std::string lastRenderer_ = "cpu";
     std::string renderNote_;
+    bool split_ = false, heat_ = false;
+    Shading left_ = Shading::Gouraud, right_ = Shading::Phong;
+    int heatMax_ = -1;
+
+    Image renderOne(const Scene& scene);
+    /// The view of the picture that column x is in (0 without a split; 2: the heat map), x
+    /// made relative to it.
+    int viewAt(int& x) const;
+    /// The scene as view `view` draws it (a split's side with its shading).
+    Scene viewScene(int view) const;
 };
 
 } // namespace llum::web

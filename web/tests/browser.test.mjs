@@ -342,6 +342,27 @@ test('a dropped model renders as llum render renders it; an unsupported one says
   await page.close();
 });
 
+test('a dropped model is read again when its normals or weighting change', async () => {
+  const page = await open(`?renderer=cpu&size=${SIZE}`);
+  const model = readFileSync(join(ROOT, 'tests/data/teapot-patches.obj'));
+  writeFileSync(join(OUT, 'reread.obj'), model);
+  await dropModel(page, 'reread.obj', model);
+  const uniform = await page.evaluate(() => window.llumSnapshot());
+  await page.selectOption('#weighting', 'area');
+  assert.equal(await page.isHidden('#error'), true, await page.textContent('#error'));
+  assert.notEqual(await page.evaluate(() => window.llumSnapshot()), uniform);
+  const scene = await sceneOf(page);
+  assert.equal(scene.objects.length, 1);
+  scene.objects[0].mesh = join(OUT, 'reread.obj');
+  const mine = await snapshot(page, 'page-reread-area');
+  expectSame(mine, renderNative(scene, 'reread-area'), 'reread-area');
+  await page.check('input[name=normals][value=face]');
+  assert.equal(await page.isHidden('#error'), true, await page.textContent('#error'));
+  scene.objects[0].normals = 'face';
+  expectSame(await snapshot(page, 'page-reread-face'), renderNative(scene, 'reread-face'), 'reread-face');
+  await page.close();
+});
+
 test('?scene=URL loads a scene file from a server', async () => {
   const page = await browser.newPage();
   page.on('pageerror', (e) => consoleErrors.push(`scene=URL: ${e.message}`));
@@ -356,6 +377,437 @@ test('?scene=URL loads a scene file from a server', async () => {
   llum(['render', join(ROOT, 'docs/scenes/floor.json'), '-o', native, '--backend', 'cpu',
     '--width', w, '--height', h, '--quiet']);
   expectSame(mine, native, 'url-floor');
+  await page.close();
+});
+
+// ---- The controls of issue 16's second round: each against the native render of the page's
+// scene file edited by hand as SPEC §3 says the setting is written (not the page's own
+// llumSceneJson after the change), on the CPU reference: byte-identical (expectSame).
+
+// Sets an input's value as a user does and fires what the page listens to.
+async function setInput(page, selector, value, event = 'change') {
+  await page.$eval(selector, (e, [value, event]) => {
+    e.value = value;
+    e.dispatchEvent(new Event(event, { bubbles: true }));
+  }, [value, event]);
+}
+
+async function sceneOf(page) {
+  return JSON.parse(await page.evaluate(() => window.llumSceneJson()));
+}
+
+function renderNative(scene, name, backend = 'cpu') {
+  const file = join(OUT, `${name}.json`);
+  writeFileSync(file, JSON.stringify(scene, null, 2));
+  const png = join(OUT, `native-${name}.png`);
+  llum(['render', file, '-o', png, '--backend', backend, '--quiet']);
+  return png;
+}
+
+const CONTROLS = [
+  { name: 'weighting-area', shading: 'phong',
+    act: (page) => page.selectOption('#weighting', 'area'),
+    edit: (s) => { for (const o of s.objects) o.weighting = 'area'; } },
+  { name: 'weighting-angle', shading: 'gouraud',
+    act: (page) => page.selectOption('#weighting', 'angle'),
+    edit: (s) => { for (const o of s.objects) o.weighting = 'angle'; } },
+  { name: 'subdivisions-8', shading: 'gouraud',
+    act: (page) => setInput(page, '#subdivisions', '8'),
+    edit: (s) => { for (const o of s.objects) if (o.primitive === 'quad' || o.primitive === 'icosphere') o.subdivisions = 8; } },
+  { name: 'specular-blinn', shading: 'phong',
+    act: (page) => page.check('input[name=specular][value=blinn]'),
+    edit: (s) => { s.specular = 'blinn'; } },
+  { name: 'light-colour', shading: 'phong',
+    act: (page) => setInput(page, '#lc', '#ff8000', 'input'),
+    edit: (s) => { s.lights[0].color = [1, 128 / 255, 0]; } },
+  { name: 'light-space-eye', shading: 'phong',
+    act: (page) => page.check('input[name=space][value=eye]'),
+    edit: (s) => { s.lights[0].space = 'eye'; } },
+];
+
+for (const c of CONTROLS) {
+  test(`control ${c.name}: as llum render of the scene file with that setting`, async () => {
+    const page = await open(`?renderer=cpu&shading=${c.shading}&size=${SIZE}`);
+    const before = await page.evaluate(() => window.llumSnapshot());
+    const scene = await sceneOf(page);
+    await c.act(page);
+    assert.equal(await page.isHidden('#error'), true, await page.textContent('#error'));
+    assert.notEqual(await page.evaluate(() => window.llumSnapshot()), before, 'the control changed nothing');
+    const mine = await snapshot(page, `page-control-${c.name}`);
+    c.edit(scene);
+    expectSame(mine, renderNative(scene, `control-${c.name}`), `control-${c.name}`);
+    await page.close();
+  });
+}
+
+test('subdivisions out of range and weighting without vertex normals: one message, nothing changes', async () => {
+  const page = await open(`?renderer=cpu&shading=gouraud&size=${SIZE}`);
+  const before = await page.evaluate(() => window.llumSnapshot());
+  await setInput(page, '#subdivisions', '100000');
+  await page.waitForSelector('#error:not([hidden])');
+  assert.match(await page.textContent('#error'), /^subdivisions apply to a quad \(\d+\.\.\d+\) or an icosphere \(\d+\.\.\d+\), not 100000$/);
+  assert.equal(await page.evaluate(() => window.llumSnapshot()), before);
+  await page.check('input[name=normals][value=face]');
+  assert.equal(await page.isDisabled('#weighting'), true);
+  await page.close();
+});
+
+// Where the highlight is, R.v and N.H differ: the brightest pixel of the phong picture (the
+// highlight's centre) is another colour with blinn; the background is the same.
+test('blinn differs from phong in the highlight, on the CPU and on the GPU (as native gl)', async () => {
+  for (const renderer of ['cpu', 'gpu']) {
+    const page = await open(`?renderer=${renderer}&shading=phong&size=${SIZE}`);
+    assert.equal(await page.evaluate(() => window.llumRenderer()), renderer);
+    const pixels = () => page.evaluate(() => {
+      const c = document.getElementById('picture');
+      return Array.from(c.getContext('2d').getImageData(0, 0, c.width, c.height).data);
+    });
+    const phong = await pixels();
+    const W = Number(SIZE.split('x')[0]);
+    const sum = (p, i) => p[i] + p[i + 1] + p[i + 2];
+    let top = 0;
+    for (let i = 0; i < phong.length; i += 4) top = Math.max(top, sum(phong, i));
+    // The highlight: the phong picture's brightest pixels (within 10% of the brightest), and a
+    // margin of 8 pixels round their box.
+    const box = [Infinity, Infinity, -Infinity, -Infinity];
+    for (let i = 0; i < phong.length; i += 4)
+      if (sum(phong, i) >= 0.9 * top) {
+        const x = (i / 4) % W, y = Math.floor(i / 4 / W);
+        box[0] = Math.min(box[0], x - 8); box[1] = Math.min(box[1], y - 8);
+        box[2] = Math.max(box[2], x + 8); box[3] = Math.max(box[3], y + 8);
+      }
+    const scene = await sceneOf(page);
+    await page.check('input[name=specular][value=blinn]');
+    const blinn = await pixels();
+    let inside = 0, outside = 0;
+    for (let i = 0; i < phong.length; i += 4) {
+      if (Math.max(...[0, 1, 2].map((c) => Math.abs(phong[i + c] - blinn[i + c]))) <= TOLERANCE.IMAGE_MAX_DIFF) continue;
+      const x = (i / 4) % W, y = Math.floor(i / 4 / W);
+      if (x >= box[0] && x <= box[2] && y >= box[1] && y <= box[3]) ++inside; else ++outside;
+    }
+    assert.ok(inside > 0 && inside > outside, `pixels over ${TOLERANCE.IMAGE_MAX_DIFF}/255: ${inside} in the highlight ${box}, ${outside} outside`);
+    assert.deepEqual(blinn.slice(0, 4), phong.slice(0, 4)); // the background's corner
+    measured[`blinn-highlight-${renderer}`] = { box, inside, outside };
+    scene.specular = 'blinn';
+    const mine = await snapshot(page, `page-blinn-${renderer}`);
+    if (renderer === 'cpu') expectSame(mine, renderNative(scene, 'blinn-cpu'), 'blinn-cpu');
+    else expectSameAcrossRasterisers(mine, renderNative(scene, 'blinn-gpu', 'gl'), 'blinn-gpu');
+    await page.close();
+  }
+});
+
+// The scene's camera, independently of llum: SPEC §3's lookAt and perspective, to the
+// picture's pixels (row 0 at the top).
+function toEye(camera, p) {
+  const sub = (a, b) => a.map((x, i) => x - b[i]);
+  const dot = (a, b) => a.reduce((s, x, i) => s + x * b[i], 0);
+  const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+  const unit = (a) => a.map((x) => x / Math.hypot(...a));
+  const f = unit(sub(camera.target, camera.eye)), s = unit(cross(f, camera.up)), u = cross(s, f);
+  const d = sub(p, camera.eye);
+  return [dot(s, d), dot(u, d), -dot(f, d)];
+}
+function eyeToPixel(camera, e, w, h) {
+  const t = Math.tan(camera.fovy * Math.PI / 360);
+  const x = e[0] / (t * w / h) / -e[2], y = e[1] / t / -e[2];
+  return [(x + 1) / 2 * w, (1 - y) / 2 * h];
+}
+// From image pixels to the page's CSS pixels.
+async function pagePoint(page, [x, y]) {
+  return page.evaluate(([x, y]) => {
+    const c = document.getElementById('picture');
+    const r = c.getBoundingClientRect();
+    return [r.left + c.clientLeft + x * c.clientWidth / c.width, r.top + c.clientTop + y * c.clientHeight / c.height];
+  }, [x, y]);
+}
+
+test('shift-drag moves the light in the plane through it parallel to the screen; a click still explains', async () => {
+  const page = await open(`?renderer=cpu&shading=phong&size=${SIZE}`);
+  const [w, h] = SIZE.split('x').map(Number);
+  const before = await sceneOf(page);
+  assert.equal(before.lights[0].space, 'world');
+  const eye0 = toEye(before.camera, before.lights[0].position);
+  const start = eyeToPixel(before.camera, eye0, w, h);
+  // Whole CSS pixels, as a mouse gives them: the drag's ends in image pixels are those.
+  const from = (await pagePoint(page, start)).map(Math.round);
+  const to = [from[0] + 40, from[1] + 25];
+  await page.keyboard.down('Shift');
+  await page.mouse.move(from[0], from[1]);
+  await page.mouse.down();
+  await page.mouse.move(to[0], to[1], { steps: 6 });
+  await page.mouse.up();
+  await page.keyboard.up('Shift');
+  assert.equal(await page.textContent('#explain'), 'Click a pixel of the picture.', 'the drag explained');
+  const after = await sceneOf(page);
+  const eye1 = toEye(after.camera, after.lights[0].position);
+  // The same depth, and under the pointer: moved by the drag's (40, 25) CSS pixels.
+  assert.ok(Math.abs(eye1[2] - eye0[2]) < 1e-4 * Math.abs(eye0[2]), `depth ${eye0[2]} -> ${eye1[2]}`);
+  const p0 = eyeToPixel(before.camera, eye0, w, h), p1 = eyeToPixel(after.camera, eye1, w, h);
+  const scale = await page.evaluate(() => { const c = document.getElementById('picture'); return c.width / c.clientWidth; });
+  assert.ok(Math.abs(p1[0] - p0[0] - 40 * scale) < 0.01 && Math.abs(p1[1] - p0[1] - 25 * scale) < 0.01,
+    `the light projects to ${p1}, from ${p0}`);
+  measured['drag-light'] = { from: before.lights[0].position, to: after.lights[0].position, pixels: [p1[0] - p0[0], p1[1] - p0[1]] };
+  assert.equal(Number(await page.inputValue('#lx')).toFixed(2), after.lights[0].position[0].toFixed(2));
+  const mine = await snapshot(page, 'page-drag-light');
+  expectSame(mine, renderNative(after, 'drag-light'), 'drag-light');
+  // A plain click explains and moves nothing.
+  const file = join(OUT, 'drag-light.json');
+  await clickPixel(page, 100, 90);
+  assert.equal(await page.textContent('#explain'), llum(['explain', file, '--pixel', '100,90', '--no-gpu']));
+  assert.deepEqual((await sceneOf(page)).lights[0].position, after.lights[0].position);
+  // With the toggle, a drag without shift moves it too.
+  await page.check('#drag-light'); // scrolls the page to the box: the picture moves
+  await page.evaluate(() => window.scrollTo(0, 0));
+  const again = (await pagePoint(page, p1)).map(Math.round);
+  await page.mouse.move(again[0], again[1]);
+  await page.mouse.down();
+  await page.mouse.move(again[0] - 30, again[1], { steps: 3 });
+  await page.mouse.up();
+  const third = await sceneOf(page);
+  const p2 = eyeToPixel(third.camera, toEye(third.camera, third.lights[0].position), w, h);
+  assert.ok(Math.abs(p2[0] - p1[0] + 30 * scale) < 0.01 && Math.abs(p2[1] - p1[1]) < 0.01, `${p2} after ${p1}, started at ${p0}, ${from} ${to}`);
+  await page.close();
+});
+
+// RGBA values of a rectangle of a PNG (a data URL or a file), decoded by the browser.
+async function pixelsOf(page, png, [x, y, w, h]) {
+  const url = png.startsWith('data:') ? png : `data:image/png;base64,${readFileSync(png).toString('base64')}`;
+  return page.evaluate(async ([url, x, y, w, h]) => {
+    const blob = await (await fetch(url)).blob();
+    const bitmap = await createImageBitmap(blob, { colorSpaceConversion: 'none', premultiplyAlpha: 'none' });
+    const c = new OffscreenCanvas(bitmap.width, bitmap.height);
+    const g = c.getContext('2d');
+    g.drawImage(bitmap, 0, 0);
+    return Array.from(g.getImageData(x, y, w, h).data);
+  }, [url, x, y, w, h]);
+}
+
+function differingPixels(a, b) {
+  const out = [];
+  for (let i = 0; i < a.length; i += 4)
+    if (a[i] !== b[i] || a[i + 1] !== b[i + 1] || a[i + 2] !== b[i + 2]) out.push(i / 4);
+  return out;
+}
+
+test('the split view: left | right | heat map, each as the native path makes it', async () => {
+  const page = await open(`?renderer=cpu&shading=phong&size=${SIZE}`);
+  const [w, h] = SIZE.split('x').map(Number);
+  const scene = await sceneOf(page);
+  await page.selectOption('#left', 'flat');
+  await page.selectOption('#right', 'phong');
+  await page.check('#split');
+  assert.equal(await page.isHidden('#error'), true, await page.textContent('#error'));
+  const composite = await page.evaluate(() => window.llumSnapshot());
+  assert.deepEqual(await page.evaluate(() => [document.getElementById('picture').width,
+    document.getElementById('picture').height]), [3 * w, h]);
+  writeFileSync(join(OUT, 'page-split.png'), Buffer.from(composite.split(',')[1], 'base64'));
+  const left = renderNative({ ...scene, shading: 'flat' }, 'split-left');
+  const right = renderNative({ ...scene, shading: 'phong' }, 'split-right');
+  const all = [0, 0, w, h];
+  assert.deepEqual(differingPixels(await pixelsOf(page, composite, [0, 0, w, h]), await pixelsOf(page, left, all)), []);
+  assert.deepEqual(differingPixels(await pixelsOf(page, composite, [w, 0, w, h]), await pixelsOf(page, right, all)), []);
+  // `llum compare --diff`: the same heat map (compareImages) with the legend below it and a
+  // white tick at --max-diff; the viewer and the page draw it over the bottom rows, no tick.
+  const diff = join(OUT, 'native-split-diff.png');
+  const figures = spawnSync(LLUM, ['compare', left, right, '--max-diff', '2', '--diff', diff], { encoding: 'utf8' });
+  const maxDiff = Number(/max_diff (\d+)/.exec(figures.stdout)[1]);
+  const L = 28; // HEAT_MAP_LEGEND_HEIGHT
+  assert.deepEqual(differingPixels(await pixelsOf(page, composite, [2 * w, 0, w, h - L]),
+    await pixelsOf(page, diff, [0, 0, w, h - L])), []);
+  const mineLegend = await pixelsOf(page, composite, [2 * w, h - L, w, L]);
+  const nativeLegend = await pixelsOf(page, diff, [0, h, w, L]);
+  // Drawn over the heat map's bottom rows (the viewer's way), not on black: where the legend
+  // wrote (not black in native's), the page has the legend's pixel; elsewhere the heat map's
+  // or the legend's black. Only the threshold's white tick (one column) is native's alone.
+  const under = await pixelsOf(page, diff, [0, h - L, w, L]);
+  const px = (a, p) => a.slice(4 * p, 4 * p + 3).join(' ');
+  const off = [];
+  for (let p = 0; p < w * L; ++p) {
+    const n = px(nativeLegend, p), m = px(mineLegend, p);
+    if (n !== '0 0 0' ? m !== n : m !== '0 0 0' && m !== px(under, p)) off.push(p);
+  }
+  assert.ok(off.length > 0 && off.length <= L, `${off.length} legend pixels differ`);
+  assert.match(await page.textContent('#views'),
+    new RegExp(`^0: flat, vertex normals, phong R\\.v\\n1: phong, vertex normals, phong R\\.v\\n2: difference \\|left - right\\|\\nheat map: largest difference ${maxDiff}/255$`));
+  // A click on the right view explains it with the right's shading.
+  await clickPixel(page, w + 100, 90);
+  const text = await page.textContent('#explain');
+  assert.equal(text, `view 1, pixel (100, 90):\n${llum(['explain', join(OUT, 'split-right.json'), '--pixel', '100,90', '--no-gpu'])}`);
+  // Without the heat map: two views.
+  await page.uncheck('#heat');
+  assert.equal(await page.evaluate(() => document.getElementById('picture').width), 2 * w);
+  await page.uncheck('#split');
+  assert.equal(await page.evaluate(() => document.getElementById('picture').width), w);
+  await page.close();
+});
+
+test('the split view on the GPU: the composed image, its sides as native gl', async () => {
+  const page = await open(`?renderer=gpu&shading=phong&size=${SIZE}`);
+  const [w, h] = SIZE.split('x').map(Number);
+  const scene = await sceneOf(page);
+  await page.check('#split');
+  assert.equal(await page.evaluate(() => window.llumRenderer()), 'gpu');
+  const composite = await page.evaluate(() => window.llumSnapshot());
+  for (const [i, shading] of [[0, 'gouraud'], [1, 'phong']]) {
+    const side = await page.evaluate(async ([url, x, w, h]) => {
+      const bitmap = await createImageBitmap(await (await fetch(url)).blob());
+      const c = document.createElement('canvas');
+      c.width = w; c.height = h;
+      c.getContext('2d').drawImage(bitmap, -x, 0);
+      return c.toDataURL('image/png');
+    }, [composite, i * w, w, h]);
+    const file = join(OUT, `page-gpu-split-${i}.png`);
+    writeFileSync(file, Buffer.from(side.split(',')[1], 'base64'));
+    expectSameAcrossRasterisers(file, renderNative({ ...scene, shading }, `gpu-split-${i}`, 'gl'), `gpu-split-${shading}`);
+  }
+  await page.close();
+});
+
+// Perspective projection is not linear along a line: the arrow's far end is found as the
+// projection of P + t d, t the one length shared by every arrow (found from N's by bisection).
+function arrowEnd(camera, P, d, t, w, h) {
+  const n = Math.hypot(...d);
+  return eyeToPixel(camera, P.map((x, i) => x + t * d[i] / n), w, h);
+}
+function lengthOf(camera, P, d, to, w, h) {
+  let lo = 0, hi = 100;
+  const dist = (t) => Math.hypot(...arrowEnd(camera, P, d, t, w, h).map((x, i) => x - to[i]));
+  for (let i = 0; i < 200; ++i) { // the end's distance along the ray's screen image grows with t
+    const m = (lo + hi) / 2;
+    const a = Math.hypot(...arrowEnd(camera, P, d, m, w, h).map((x, i) => x - eyeToPixel(camera, P, w, h)[i]));
+    const b = Math.hypot(...to.map((x, i) => x - eyeToPixel(camera, P, w, h)[i]));
+    if (a < b) lo = m; else hi = m;
+  }
+  assert.ok(dist(lo) < 0.01, `N's end is off its ray by ${dist(lo)}`);
+  return lo;
+}
+
+test('the explain vectors: N, v, L0, R0 (H0 with blinn) at the point, as llum explain --json gives them', async () => {
+  const page = await open(`?renderer=cpu&shading=phong&size=${SIZE}`);
+  const [w, h] = SIZE.split('x').map(Number);
+  const file = join(OUT, 'vectors.json');
+  const scene = await sceneOf(page);
+  writeFileSync(file, JSON.stringify(scene, null, 2));
+  assert.deepEqual(await page.evaluate(() => window.llumVectors()), []);
+  for (const specular of ['phong', 'blinn']) {
+    if (specular === 'blinn') {
+      await page.check('input[name=specular][value=blinn]');
+      scene.specular = 'blinn';
+      writeFileSync(file, JSON.stringify(scene, null, 2));
+    }
+    await clickPixel(page, 100, 90);
+    const e = JSON.parse(llum(['explain', file, '--pixel', '100,90', '--no-gpu', '--json']));
+    const f = e.fragment;
+    const arrows = await page.evaluate(() => window.llumVectors());
+    const r = specular === 'blinn' ? 'H0' : 'R0';
+    assert.deepEqual(arrows.map((a) => a.name), ['N', 'v', 'L0', r]);
+    const from = eyeToPixel(scene.camera, f.P, w, h);
+    for (const a of arrows) assert.ok(Math.hypot(a.from[0] - from[0], a.from[1] - from[1]) < 0.01, `${a.name} from ${a.from}, P at ${from}`);
+    const t = lengthOf(scene.camera, f.P, f.N, arrows[0].to, w, h);
+    const dirs = { N: f.N, v: f.v, L0: f.lights[0].L, [r]: f.lights[0].R };
+    for (const a of arrows) {
+      const end = arrowEnd(scene.camera, f.P, dirs[a.name], t, w, h);
+      assert.ok(Math.hypot(a.to[0] - end[0], a.to[1] - end[1]) < 0.01, `${a.name} to ${a.to}, expected ${end}`);
+    }
+    measured[`vectors-${specular}`] = { length: t, arrows };
+  }
+  // Gouraud: at the triangle's three vertices, where the lighting is computed.
+  await page.check('input[name=shading][value=gouraud]');
+  scene.shading = 'gouraud';
+  writeFileSync(file, JSON.stringify(scene, null, 2));
+  await clickPixel(page, 100, 90);
+  const e = JSON.parse(llum(['explain', file, '--pixel', '100,90', '--no-gpu', '--json']));
+  const arrows = await page.evaluate(() => window.llumVectors());
+  assert.equal(arrows.length, 12);
+  for (let k = 0; k < 3; ++k) {
+    const at = eyeToPixel(scene.camera, e.vertices[k].lighting.P, w, h);
+    assert.ok(Math.hypot(arrows[4 * k].from[0] - at[0], arrows[4 * k].from[1] - at[1]) < 0.01);
+  }
+  // The background has none.
+  await clickPixel(page, 2, 2);
+  assert.deepEqual(await page.evaluate(() => window.llumVectors()), []);
+  await page.close();
+});
+
+// ---- Bad input: one message, the picture stays, the page goes on working.
+
+test('a model too big for the page\'s memory: one message, the page keeps working', async () => {
+  const page = await open(`?renderer=cpu&size=${SIZE}`);
+  const before = await page.evaluate(() => window.llumSnapshot());
+  // A binary STL of 5 million distinct triangles (250 MB): its bytes fit, its mesh (15 million
+  // vertices with their normals and materials) does not.
+  const bytes = await page.evaluate(() => {
+    const n = 5_000_000;
+    const buffer = new ArrayBuffer(84 + 50 * n);
+    const view = new DataView(buffer);
+    view.setUint32(80, n, true);
+    for (let i = 0; i < n; ++i) {
+      const o = 84 + 50 * i + 12;
+      for (let k = 0; k < 9; ++k) view.setFloat32(o + 4 * k, i + k * 0.25, true);
+    }
+    const t = new DataTransfer();
+    t.items.add(new File([buffer], 'huge.stl'));
+    window.hugeDrop = t;
+    return buffer.byteLength;
+  });
+  measured.hugeModelBytes = bytes;
+  const start = Date.now();
+  await page.evaluate(() => {
+    document.getElementById('picture').dispatchEvent(new DragEvent('drop', { dataTransfer: window.hugeDrop }));
+    delete window.hugeDrop;
+  });
+  await page.waitForSelector('#error:not([hidden])', { timeout: 120000 });
+  measured.hugeModelMs = Date.now() - start;
+  assert.match(await page.textContent('#error'), /^huge\.stl: the model does not fit in the page's memory \(1 GiB\); the last scene stays$/);
+  assert.equal(await page.evaluate(() => window.llumSnapshot()), before);
+  // A header that promises more than the file holds: the reader's message, before allocating.
+  const ply = Buffer.concat([Buffer.from('ply\nformat binary_little_endian 1.0\nelement vertex 200000000\n' +
+    'property float x\nproperty float y\nproperty float z\nelement face 1\n' +
+    'property list uchar int vertex_indices\nend_header\n'), Buffer.alloc(64)]);
+  await drop(page, 'liar.ply', ply);
+  await page.waitForFunction(() => document.getElementById('error').textContent.startsWith('liar.ply'));
+  assert.match(await page.textContent('#error'), /^liar\.ply: .*byte/);
+  assert.equal(await page.evaluate(() => window.llumSnapshot()), before);
+  // And the page still works.
+  await dropModel(page, 'pyramid.ply', readFileSync(join(ROOT, 'tests/data/pyramid.ply')));
+  await page.close();
+});
+
+test('a file that disappears before it is read: one message, the page keeps working', async () => {
+  const page = await open(`?renderer=cpu&size=${SIZE}`);
+  const before = await page.evaluate(() => window.llumSnapshot());
+  // What Chromium's File gives when its file is gone from the disk.
+  await page.evaluate(() => {
+    window.realArrayBuffer = File.prototype.arrayBuffer;
+    File.prototype.arrayBuffer = () => Promise.reject(new DOMException(
+      'A requested file or directory could not be found at the time an operation was processed.', 'NotFoundError'));
+  });
+  await drop(page, 'gone.obj', readFileSync(join(ROOT, 'tests/data/teapot-patches.obj')));
+  await page.waitForSelector('#error:not([hidden])');
+  assert.equal(await page.textContent('#error'), 'gone.obj: the file could not be read (A requested file or ' +
+    'directory could not be found at the time an operation was processed.); the last scene stays');
+  assert.equal(await page.evaluate(() => window.llumSnapshot()), before);
+  await page.evaluate(() => { File.prototype.arrayBuffer = window.realArrayBuffer; });
+  await dropModel(page, 'tetra.off', readFileSync(join(ROOT, 'tests/data/tetra.off')));
+  await page.close();
+});
+
+test('a lost WebGL2 context: the CPU reference draws from then on, with a note', async () => {
+  const page = await open(`?renderer=gpu&shading=phong&size=${SIZE}`);
+  assert.equal(await page.evaluate(() => window.llumRenderer()), 'gpu');
+  await page.evaluate(() => document.getElementById('gl-canvas').getContext('webgl2')
+    .getExtension('WEBGL_lose_context').loseContext());
+  await page.waitForSelector('#note:not([hidden])');
+  assert.equal(await page.textContent('#note'), 'the WebGL2 context was lost: the page draws with the CPU reference');
+  assert.equal(await page.evaluate(() => window.llumRenderer()), 'cpu');
+  assert.equal(await page.inputValue('#renderer'), 'cpu');
+  assert.equal(await page.$eval('#renderer option[value=gpu]', (o) => o.disabled), true);
+  assert.match(await page.textContent('#status'), /by the CPU reference$/);
+  // And it goes on: a moved light, drawn by the CPU reference as natively.
+  await setInput(page, '#lx', '-1', 'input');
+  const mine = await snapshot(page, 'page-context-lost');
+  expectSame(mine, renderNative(await sceneOf(page), 'context-lost'), 'context-lost');
+  assert.equal(await page.isHidden('#error'), true, await page.textContent('#error'));
   await page.close();
 });
 
