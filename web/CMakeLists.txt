@@ -18,7 +18,7 @@ target_include_directories(llum_io PRIVATE ${LLUM_IO})
 target_link_libraries(llum_io PUBLIC llum_core PRIVATE tinyobjloader::tinyobjloader PkgConfig::STB)
 
 set(LLUM_SITE ${CMAKE_BINARY_DIR}/site)
-add_executable(llum_web src/Lab.cpp src/WebGl.cpp src/Bindings.cpp
+add_executable(llum_web src/Lab.cpp src/LabViews.cpp src/WebGl.cpp src/Bindings.cpp
   ${PROJECT_SOURCE_DIR}/src/lecture/LectureScenes.cpp)
 target_include_directories(llum_web PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(llum_web PRIVATE llum_gl llum_soft llum_scene llum_io llum_core)

@@ -1,10 +1,12 @@
 #pragma once
 
-// The page's state and what its controls do, in C++ (Bindings.cpp hands it to JS): one scene,
+// The page's state and what its controls do, in C++ (Bindings.cpp hands it to JS; Lab.cpp, and
+// LabViews.cpp for the split view and the explain vectors): one scene,
 // rendered by llum's GlRenderer on WebGL2 (as `llum render` does on the GPU) or by the CPU
 // reference renderer, exactly as `llum render --backend cpu` does.
 
 #include "llum/Image.h"
+#include "llum/RenderOptions.h"
 #include "llum/Scene.h"
 
 #include <memory>
@@ -121,6 +123,7 @@ class Lab {
     Shading left_ = Shading::Gouraud, right_ = Shading::Phong;
     int heatMax_ = -1;
 
+    static RenderOptions pageOptions();
     Image renderOne(const Scene& scene);
     /// The view of the picture that column x is in (0 without a split; 2: the heat map), x
     /// made relative to it.

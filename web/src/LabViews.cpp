@@ -1,0 +1,157 @@
+// Lab's views (Lab.h): the split view's settings and labels, and what a click on the picture
+// explains: `llum explain`'s text and the vectors the viewer draws at the point.
+
+#include "Lab.h"
+
+#include "llum/Explain.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <exception>
+#include <limits>
+
+namespace llum::web {
+
+namespace {
+
+// The viewer's arrows (apps/viewer/Viewer.cpp's VECTOR_LENGTH times ViewerState::sceneScale):
+// 5 x 1.5% of the diagonal of every object's bounding box, in world units.
+float vectorLength(const Scene& scene) {
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    for (const Object& o : scene.objects)
+        for (const glm::vec3& p : o.mesh.positions) {
+            const glm::vec3 q(o.transform * glm::vec4(p, 1.0f));
+            lo = glm::min(lo, q);
+            hi = glm::max(hi, q);
+        }
+    const float size = glm::length(hi - lo);
+    return 5.0f * (size > 0.0f && size < std::numeric_limits<float>::max() ? 0.015f * size : 0.05f);
+}
+
+} // namespace
+
+std::string Lab::setSplit(bool on, const std::string& left, const std::string& right, bool heat) {
+    try {
+        const Shading l = parseShading(left), r = parseShading(right);
+        split_ = on;
+        left_ = l;
+        right_ = r;
+        heat_ = heat;
+        return {};
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+}
+
+std::string Lab::viewLabels() const {
+    std::string normals;
+    for (const Object& o : scene_.objects) {
+        static const char* NAMES[] = {"vertex normals", "face normals", "file normals"};
+        const std::string mine = NAMES[std::size_t(o.spec.normals)];
+        normals = normals.empty() || normals == mine ? mine : "mixed normals";
+    }
+    const std::string tail = (normals.empty() ? "" : ", " + normals) + ", " +
+                             (scene_.specular == SpecularModel::Blinn ? "blinn N.H" : "phong R.v");
+    if (!split_)
+        return "0: " + std::string(toString(scene_.shading)) + tail;
+    std::string out =
+        "0: " + std::string(toString(left_)) + tail + "\n1: " + toString(right_) + tail;
+    return heat_ ? out + "\n2: difference |left - right|" : out;
+}
+
+int Lab::viewAt(int& x) const {
+    if (!split_ || scene_.image.width < 1)
+        return 0;
+    const int view = std::clamp(x / scene_.image.width, 0, heat_ ? 2 : 1);
+    x -= view * scene_.image.width;
+    return view;
+}
+
+Scene Lab::viewScene(int view) const {
+    Scene s = scene_;
+    if (split_ && view < 2)
+        s.shading = view == 0 ? left_ : right_;
+    return s;
+}
+
+std::string Lab::explain(int x, int y) const {
+    try {
+        const int view = viewAt(x);
+        if (!split_)
+            return explanationText(explainPixel(scene_, x, y, pageOptions()), scene_);
+        if (view < 2) {
+            const Scene s = viewScene(view);
+            return "view " + std::to_string(view) + ", pixel (" + std::to_string(x) + ", " +
+                   std::to_string(y) + "):\n" +
+                   explanationText(explainPixel(s, x, y, pageOptions()), s);
+        }
+        const int w = scene_.image.width;
+        if (x < 0 || y < 0 || x >= w || y >= image_.height)
+            return "pixel (" + std::to_string(x) + ", " + std::to_string(y) +
+                   ") is outside the image";
+        const glm::u8vec4 a = image_.at(x, y), b = image_.at(x + w, y);
+        int d = 0;
+        for (int c = 0; c < 3; ++c)
+            d = std::max(d, std::abs(int(a[c]) - int(b[c])));
+        auto rgb = [](glm::u8vec4 p) {
+            return std::to_string(p.r) + " " + std::to_string(p.g) + " " + std::to_string(p.b);
+        };
+        return "view 2 (the heat map), pixel (" + std::to_string(x) + ", " + std::to_string(y) +
+               "): the largest channel difference |left - right| is " + std::to_string(d) +
+               "/255 (left " + rgb(a) + ", right " + rgb(b) + ")\n";
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+}
+
+std::vector<float> Lab::vectors(int x, int y) const {
+    try {
+        const int view = viewAt(x);
+        if (view >= 2)
+            return {};
+        const Scene s = viewScene(view);
+        const PixelExplanation e = explainPixel(s, x, y, pageOptions());
+        if (!e.hit || e.shading == Shading::None)
+            return {};
+        const float w = float(s.image.width), h = float(s.image.height);
+        const float x0 = float(view) * w;
+        const glm::mat4 proj = s.camera.proj(w / h);
+        const float length = vectorLength(s);
+        const bool ortho = s.camera.projection == Projection::Orthographic;
+        std::vector<float> out;
+        // SCO to the picture's pixels (row 0 at the top), as the rasteriser maps them.
+        auto arrow = [&](int kind, int light, const glm::vec3& from, const glm::vec3& d) {
+            if (glm::length(d) == 0.0f)
+                return;
+            const glm::vec3 to = from + length * glm::normalize(d);
+            if (!ortho && (from.z >= 0.0f || to.z >= 0.0f)) // behind the eye
+                return;
+            const glm::vec4 a = proj * glm::vec4(from, 1.0f), b = proj * glm::vec4(to, 1.0f);
+            out.insert(out.end(),
+                       {float(kind), float(light), x0 + (a.x / a.w + 1.0f) * 0.5f * w,
+                        (1.0f - a.y / a.w) * 0.5f * h, x0 + (b.x / b.w + 1.0f) * 0.5f * w,
+                        (1.0f - b.y / b.w) * 0.5f * h});
+        };
+        std::vector<const LightingExplanation*> points;
+        if (e.shading == Shading::Phong)
+            points.push_back(&e.fragment);
+        else
+            for (const LightingExplanation& l : e.vertexLighting)
+                points.push_back(&l);
+        for (const LightingExplanation* l : points) {
+            arrow(0, -1, l->position, l->normal);
+            arrow(1, -1, l->position, l->view);
+            for (std::size_t i = 0; i < l->lights.size(); ++i) {
+                arrow(2, int(i), l->position, l->lights[i].terms.L);
+                arrow(3, int(i), l->position, l->lights[i].terms.R);
+            }
+        }
+        return out;
+    } catch (const std::exception&) {
+        return {};
+    }
+}
+
+} // namespace llum::web
