@@ -129,8 +129,8 @@ std::string readWholeFile(const std::filesystem::path& path) {
     const std::uintmax_t size = std::filesystem::file_size(path, ec);
     if (in && !ec) {
         // A string of the file's size at once: past the memory there is, that throws
-        // std::bad_alloc. `<< rdbuf()` catches its buffer's failure to grow and stops, so a
-        // 600 MB model on the page (1 GiB) was read as its first 256 MiB and called truncated.
+        // std::bad_alloc. Under libc++ `<< rdbuf()` catches its buffer's failure to grow and stops,
+        // so a 600 MB model on the page (1 GiB) was read as its first 256 MiB and called truncated.
         std::string bytes(std::size_t(size), '\0');
         in.read(bytes.data(), std::streamsize(size));
         bytes.resize(std::size_t(in.gcount()));                 // it shrank meanwhile

@@ -186,6 +186,19 @@ TEST(AtomicFile, FullDiskKeepsTheOldFileAndNoTemporary) {
     EXPECT_TRUE(othersIn(dir, {"big.txt"}).empty());
 }
 
+TEST(ReadWholeFile, ReadsEveryByteAndNothingForAMissingFile) {
+    const fs::path dir = scratch();
+    std::string bytes(3 << 20, '\0');
+    std::mt19937 random(7);
+    for (char& c : bytes)
+        c = char(random());
+    writeText(dir / "bytes.bin", bytes);
+    EXPECT_EQ(readWholeFile(dir / "bytes.bin"), bytes);
+    writeText(dir / "empty.bin", "");
+    EXPECT_EQ(readWholeFile(dir / "empty.bin"), "");
+    EXPECT_EQ(readWholeFile(dir / "missing.bin"), "");
+}
+
 TEST(AtomicFile, ReadOnlyFolderIsAnErrorAndTheFileStays) {
     const fs::path dir = scratch() / "ro";
     fs::create_directory(dir);
