@@ -13,6 +13,7 @@
   let lab = null;
   let rendererNote = ''; // why the renderer asked for is not the one drawing, or ''
   let explained = null; // the pixel last explained, [x, y], whose vectors are drawn
+  let keyCursor = null; // the keyboard's pixel, [x, y]
   let lastVectors = []; // what the overlay shows: { name, from: [x, y], to: [x, y] } in image pixels
 
   const RENDERER_NAMES = { gpu: 'GPU (WebGL2)', cpu: 'CPU reference' };
@@ -67,10 +68,11 @@
     const g = overlay.getContext('2d');
     g.clearRect(0, 0, w, h);
     lastVectors = [];
+    const sx = w / canvas.width, sy = h / canvas.height;
+    drawKeyCursor(g, sx, sy);
     if (!explained) return;
     const v = vector(lab.vectors(explained[0], explained[1]));
     const blinn = lab.specular() === 'blinn';
-    const sx = w / canvas.width, sy = h / canvas.height;
     g.lineWidth = 2;
     g.font = '12px sans-serif';
     for (let i = 0; i + 5 < v.length; i += 6) {
@@ -101,6 +103,17 @@
       g.lineWidth = 1;
       g.strokeRect((explained[0] + 0.5) * sx - 3, (explained[1] + 0.5) * sy - 3, 6, 6);
     }
+  }
+
+  // The keyboard's cursor, while the picture has the focus: a dashed box round its pixel.
+  function drawKeyCursor(g, sx, sy) {
+    if (!keyCursor || document.activeElement !== canvas) return;
+    g.save();
+    g.setLineDash([3, 2]);
+    g.strokeStyle = 'rgb(0,255,0)';
+    g.lineWidth = 1;
+    g.strokeRect(keyCursor[0] * sx - 2, keyCursor[1] * sy - 2, sx + 4, sy + 4);
+    g.restore();
   }
 
   // "gpu" (llum's GlRenderer on WebGL2) or "cpu" (the reference). Without WebGL2 the page
@@ -330,10 +343,45 @@
       const box = canvas.getBoundingClientRect();
       const x = Math.floor((e.clientX - box.left - canvas.clientLeft) * canvas.width / canvas.clientWidth);
       const y = Math.floor((e.clientY - box.top - canvas.clientTop) * canvas.height / canvas.clientHeight);
-      $('explain').textContent = lab.explain(x, y);
-      explained = [x, y];
-      drawVectors();
+      explainAt(x, y);
     });
+    wireKeyboard();
+  }
+
+  function explainAt(x, y) {
+    $('explain').textContent = lab.explain(x, y);
+    explained = [x, y];
+    drawVectors();
+  }
+
+  // The picture from the keyboard (it takes the focus, tabindex 0): the arrows move a cursor
+  // pixel (with Ctrl or Alt by 10), Enter or Space explains it, Shift with an arrow moves light
+  // 1 by 10 pixels on the screen as a drag would.
+  function wireKeyboard() {
+    const ARROWS = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] };
+    canvas.addEventListener('keydown', (e) => {
+      const d = ARROWS[e.key];
+      if (!keyCursor) keyCursor = [Math.floor(canvas.width / 2), Math.floor(canvas.height / 2)];
+      if (d && e.shiftKey) {
+        const [x, y] = [keyCursor[0] + 0.5, keyCursor[1] + 0.5];
+        if (lab.lightCount() > 0 && attempt(lab.dragLight(0, x, y, x + 10 * d[0], y + 10 * d[1]))) {
+          draw();
+          showScene();
+        }
+      } else if (d) {
+        const step = e.ctrlKey || e.altKey ? 10 : 1;
+        keyCursor = [Math.min(canvas.width - 1, Math.max(0, keyCursor[0] + step * d[0])),
+          Math.min(canvas.height - 1, Math.max(0, keyCursor[1] + step * d[1]))];
+        drawVectors();
+      } else if (e.key === 'Enter' || e.key === ' ') {
+        explainAt(keyCursor[0], keyCursor[1]);
+      } else {
+        return;
+      }
+      e.preventDefault();
+    });
+    canvas.addEventListener('focus', drawVectors);
+    canvas.addEventListener('blur', drawVectors);
   }
 
   // The PNG of the rendered image alone (not the controls).

@@ -569,6 +569,27 @@ test('shift-drag moves the light in the plane through it parallel to the screen;
   await page.close();
 });
 
+test('from the keyboard: the arrows and Enter explain a pixel, Shift with an arrow moves the light', async () => {
+  const page = await open(`?renderer=cpu&shading=phong&size=${SIZE}`);
+  const [w, h] = SIZE.split('x').map(Number);
+  const file = join(OUT, 'keyboard.json');
+  const before = await sceneOf(page);
+  writeFileSync(file, JSON.stringify(before, null, 2));
+  await page.focus('#picture');
+  for (const key of ['ArrowRight', 'ArrowRight', 'ArrowRight', 'ArrowDown', 'ArrowDown', 'Control+ArrowLeft']) await page.keyboard.press(key);
+  await page.keyboard.press('Enter');
+  const [x, y] = [Math.floor(w / 2) + 3 - 10, Math.floor(h / 2) + 2];
+  assert.equal(await page.textContent('#explain'), llum(['explain', file, '--pixel', `${x},${y}`, '--no-gpu']));
+  assert.ok((await page.evaluate(() => window.llumVectors())).length > 0);
+  await page.keyboard.press('Shift+ArrowLeft');
+  const after = await sceneOf(page);
+  const e0 = toEye(before.camera, before.lights[0].position), e1 = toEye(after.camera, after.lights[0].position);
+  const p0 = eyeToPixel(before.camera, e0, w, h), p1 = eyeToPixel(after.camera, e1, w, h);
+  assert.ok(Math.abs(e1[2] - e0[2]) < 1e-4 * Math.abs(e0[2]), `depth ${e0[2]} -> ${e1[2]}`);
+  assert.ok(Math.abs(p1[0] - p0[0] + 10) < 0.01 && Math.abs(p1[1] - p0[1]) < 0.01, `${p0} -> ${p1}`);
+  await page.close();
+});
+
 // RGBA values of a rectangle of a PNG (a data URL or a file), decoded by the browser.
 async function pixelsOf(page, png, [x, y, w, h]) {
   const url = png.startsWith('data:') ? png : `data:image/png;base64,${readFileSync(png).toString('base64')}`;
