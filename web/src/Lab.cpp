@@ -2,15 +2,22 @@
 
 #include "WebGl.h"
 
+#include "llum/Composite.h"
 #include "llum/Error.h"
-#include "llum/Explain.h"
+#include "llum/ImageCompare.h"
+#include "llum/Primitives.h"
 #include "llum/SceneLoader.h"
 #include "llum/SceneWriter.h"
 #include "llum/SoftRenderer.h"
 #include "llum/lecture/LectureScenes.h"
 
+#include <glm/matrix.hpp>
+
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <exception>
+#include <new>
 
 namespace llum::web {
 
@@ -19,13 +26,6 @@ namespace {
 // The page's memory is at most 1 GiB (web/CMakeLists.txt): 4096x4096 needs about 200 MiB
 // (the image, depth and visibility buffers); the command line's 16384 a side would not fit.
 constexpr int PAGE_MAX_SIDE = 4096;
-
-// The page has no threads: one, said here so that no renderer asks for more.
-RenderOptions pageOptions() {
-    RenderOptions o;
-    o.threads = 1;
-    return o;
-}
 
 // Runs `change` on a copy of the scene and keeps it only if nothing threw.
 template <class F> std::string tryChange(Scene& scene, F&& change) {
@@ -47,7 +47,35 @@ std::string gpuCannot(const Scene& scene) {
     return {};
 }
 
+// The integer parameter `name` of every primitive that takes it: "a quad (1..512) or ...",
+// as the viewer's script says it.
+std::string rangesOf(std::string_view name) {
+    std::string text;
+    for (const PrimitiveInfo& info : primitives())
+        if (const PrimitiveParameter* p = findParameter(info.primitive, name)) {
+            const bool vowel =
+                std::string_view("aeiou").find(info.name[0]) != std::string_view::npos;
+            text += std::string(text.empty() ? "" : " or ") + (vowel ? "an " : "a ") +
+                    std::string(info.name) + " (" + std::to_string(p->min) + ".." +
+                    std::to_string(p->max) + ")";
+        }
+    return text;
+}
+
+Light* lightAt(Scene& scene, int light) {
+    if (light < 0 || light >= int(scene.lights.size()))
+        throw UsageError("the scene has no light " + std::to_string(light + 1));
+    return &scene.lights[std::size_t(light)];
+}
+
 } // namespace
+
+// The page has no threads: one, said here so that no renderer asks for more.
+RenderOptions Lab::pageOptions() {
+    RenderOptions o;
+    o.threads = 1;
+    return o;
+}
 
 Lab::Lab() : scene_(defaultScene()) {}
 
@@ -75,7 +103,17 @@ std::string Lab::loadNamed(const std::string& name) {
 
 std::string Lab::loadFile(const std::string& path) {
     meshesChanged_ = true;
-    return tryChange(scene_, [&](Scene& s) { s = loadInput(path); });
+    try {
+        Scene next = loadInput(path);
+        scene_ = std::move(next);
+        return {};
+    } catch (const std::bad_alloc&) { // past -sMAXIMUM_MEMORY: nothing of it is kept
+        const bool scene = path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0;
+        return path + ": the " + (scene ? "scene" : "model") +
+               " does not fit in the page's memory (1 GiB); the last scene stays";
+    } catch (const std::exception& e) {
+        return e.what();
+    }
 }
 
 std::string Lab::setShading(const std::string& mode) {
@@ -103,6 +141,133 @@ std::string Lab::setSize(int width, int height) {
                              std::to_string(height));
         s.image.width = width;
         s.image.height = height;
+    });
+}
+
+std::string Lab::setWeighting(const std::string& mode) {
+    meshesChanged_ = true;
+    return tryChange(scene_, [&](Scene& s) {
+        if (mode != "uniform" && mode != "area" && mode != "angle")
+            throw UsageError("the weighting is uniform, area or angle, not \"" + mode + "\"");
+        const Weighting w = mode == "area"    ? Weighting::Area
+                            : mode == "angle" ? Weighting::Angle
+                                              : Weighting::Uniform;
+        for (Object& o : s.objects) {
+            o.spec.weighting = w;
+            buildObject(o);
+        }
+    });
+}
+
+std::string Lab::weighting() const {
+    if (scene_.objects.empty())
+        return {};
+    const Weighting w = scene_.objects.front().spec.weighting;
+    return w == Weighting::Area ? "area" : w == Weighting::Angle ? "angle" : "uniform";
+}
+
+std::string Lab::setSubdivisions(int n) {
+    meshesChanged_ = true;
+    return tryChange(scene_, [&](Scene& s) {
+        bool any = false;
+        for (Object& o : s.objects) {
+            const PrimitiveParameter* p =
+                o.spec.primitive ? findParameter(*o.spec.primitive, "subdivisions") : nullptr;
+            if (p == nullptr)
+                continue;
+            if (n < p->min || n > p->max)
+                throw UsageError("subdivisions apply to " + rangesOf("subdivisions") + ", not " +
+                                 std::to_string(n));
+            o.spec.*p->field = n;
+            buildObject(o);
+            any = true;
+        }
+        if (!any)
+            throw UsageError("no object of this scene takes subdivisions (" +
+                             rangesOf("subdivisions") + ")");
+    });
+}
+
+int Lab::subdivisions() const {
+    for (const Object& o : scene_.objects)
+        if (const PrimitiveParameter* p =
+                o.spec.primitive ? findParameter(*o.spec.primitive, "subdivisions") : nullptr)
+            return o.spec.*p->field;
+    return -1;
+}
+
+std::string Lab::setSpecular(const std::string& model) {
+    return tryChange(scene_, [&](Scene& s) {
+        if (model != "phong" && model != "blinn")
+            throw UsageError("the specular model is phong or blinn, not \"" + model + "\"");
+        s.specular = model == "blinn" ? SpecularModel::Blinn : SpecularModel::Phong;
+    });
+}
+
+std::string Lab::specular() const {
+    return scene_.specular == SpecularModel::Blinn ? "blinn" : "phong";
+}
+
+std::vector<float> Lab::lightColor(int light) const {
+    if (light < 0 || light >= lightCount())
+        return {};
+    const glm::vec3 c = scene_.lights[std::size_t(light)].color;
+    return {c.x, c.y, c.z};
+}
+
+std::string Lab::setLightColor(int light, float r, float g, float b) {
+    return tryChange(scene_, [&](Scene& s) {
+        const glm::vec3 c(r, g, b);
+        if (!(c.x >= 0.0f && c.y >= 0.0f && c.z >= 0.0f) || !std::isfinite(c.x + c.y + c.z))
+            throw UsageError("a light's colour is three finite numbers, none negative");
+        lightAt(s, light)->color = c;
+    });
+}
+
+std::string Lab::lightSpace(int light) const {
+    if (light < 0 || light >= lightCount())
+        return {};
+    return scene_.lights[std::size_t(light)].space == Space::Eye ? "eye" : "world";
+}
+
+std::string Lab::setLightSpace(int light, const std::string& space) {
+    return tryChange(scene_, [&](Scene& s) {
+        if (space != "world" && space != "eye")
+            throw UsageError("a light's space is world or eye, not \"" + space + "\"");
+        lightAt(s, light)->space = space == "eye" ? Space::Eye : Space::World;
+    });
+}
+
+std::string Lab::dragLight(int light, float x0, float y0, float x1, float y1) {
+    return tryChange(scene_, [&](Scene& s) {
+        Light& l = *lightAt(s, light);
+        if (l.directional)
+            throw UsageError("light " + std::to_string(light + 1) +
+                             " is directional: it has no position to drag");
+        const float w = float(s.image.width), h = float(s.image.height);
+        if (split_) { // a drag that starts in a view moves within that view's coordinates
+            const float view = std::floor(x0 / w);
+            x0 -= view * w;
+            x1 -= view * w;
+        }
+        const glm::mat4 view = s.camera.view();
+        const glm::mat4 proj = s.camera.proj(w / h);
+        const glm::mat4 unproj = glm::inverse(proj);
+        glm::vec3 eye =
+            l.space == Space::Eye ? l.position : glm::vec3(view * glm::vec4(l.position, 1.0f));
+        const glm::vec4 clip = proj * glm::vec4(eye, 1.0f);
+        if (clip.w <= 0.0f)
+            throw UsageError("light " + std::to_string(light + 1) +
+                             " is behind the camera: move it with the sliders");
+        const float depth = clip.z / clip.w;
+        auto at = [&](float x, float y) {
+            const glm::vec4 e =
+                unproj * glm::vec4(2.0f * x / w - 1.0f, 1.0f - 2.0f * y / h, depth, 1.0f);
+            return glm::vec3(e) / e.w;
+        };
+        eye += at(x1, y1) - at(x0, y0);
+        l.position =
+            l.space == Space::Eye ? eye : glm::vec3(glm::inverse(view) * glm::vec4(eye, 1.0f));
     });
 }
 
@@ -158,21 +323,65 @@ std::string Lab::setRenderer(const std::string& name) {
     return {};
 }
 
+void Lab::loseGpu() {
+    gpu_.reset(); // its GL calls on a lost context do nothing
+    useGpu_ = false;
+    meshesChanged_ = true;
+}
+
 std::string Lab::deviceName() const {
     return gpu_ ? gpu_->deviceName() : std::string();
+}
+
+Image Lab::renderOne(const Scene& scene) {
+    const std::string note = useGpu_ ? gpuCannot(scene) : std::string();
+    if (!note.empty())
+        renderNote_ = note;
+    if (useGpu_ && note.empty()) {
+        Image image = gpu_->render(scene, meshesChanged_);
+        meshesChanged_ = false;
+        lastRenderer_ = "gpu";
+        return image;
+    }
+    lastRenderer_ = "cpu";
+    return SoftRenderer().render(scene, pageOptions());
 }
 
 double Lab::render() {
     try {
         const auto start = std::chrono::steady_clock::now();
-        renderNote_ = useGpu_ ? gpuCannot(scene_) : std::string();
-        if (useGpu_ && renderNote_.empty()) {
-            image_ = gpu_->render(scene_, meshesChanged_);
-            meshesChanged_ = false;
-            lastRenderer_ = "gpu";
+        renderNote_.clear();
+        if (!split_) {
+            image_ = renderOne(scene_);
+            heatMax_ = -1;
         } else {
-            image_ = SoftRenderer().render(scene_, pageOptions());
-            lastRenderer_ = "cpu";
+            // The sides differ in the shading alone: uniforms only on the GPU.
+            std::array<Image, 2> side;
+            const Shading shading = scene_.shading;
+            try {
+                for (int v = 0; v < 2; ++v) {
+                    scene_.shading = v == 0 ? left_ : right_;
+                    side[std::size_t(v)] = renderOne(scene_);
+                }
+            } catch (...) {
+                scene_.shading = shading;
+                throw;
+            }
+            scene_.shading = shading;
+            const int w = side[0].width, h = side[0].height;
+            Image out(w * (heat_ ? 3 : 2), h);
+            blit(out, side[0], 0, 0);
+            blit(out, side[1], w, 0);
+            heatMax_ = -1;
+            if (heat_) { // as apps/viewer/ViewRenderer.cpp draws it: one scale, legend at the
+                         // bottom
+                ImageComparison c = compareImages(side[0], side[1], 0);
+                heatMax_ = c.maxDiff;
+                if (h >= HEAT_MAP_LEGEND_HEIGHT)
+                    drawHeatMapLegend(c.heatMap, 0, h - HEAT_MAP_LEGEND_HEIGHT, w);
+                blit(out, c.heatMap, 2 * w, 0);
+            }
+            image_ = std::move(out);
         }
         renderError_.clear();
         return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
@@ -180,14 +389,6 @@ double Lab::render() {
     } catch (const std::exception& e) { // std::bad_alloc past the page's memory
         renderError_ = e.what();
         return -1.0;
-    }
-}
-
-std::string Lab::explain(int x, int y) const {
-    try {
-        return explanationText(explainPixel(scene_, x, y, pageOptions()), scene_);
-    } catch (const std::exception& e) {
-        return e.what();
     }
 }
 
