@@ -170,6 +170,31 @@ TEST(FiguresGLTest, GalleryIsCompleteAndShowsTheLecture) {
             EXPECT_TRUE(fs::exists(dir / e.get<std::string>())) << e;
     }
 
+    // docs/scenes/lecture, the lecture's scenes the web page lists, are the gallery's scene
+    // files (`llum figures --size 320`): the same files, the same bytes of JSON but for the
+    // image's size.
+    const fs::path lecture =
+        fs::path(LLUM_TEST_DATA_DIR) / ".." / ".." / "docs" / "scenes" / "lecture";
+    std::set<std::string> written, kept;
+    for (const auto& e : fs::directory_iterator(dir / "scenes"))
+        written.insert(e.path().filename().string());
+    for (const auto& e : fs::directory_iterator(lecture))
+        kept.insert(e.path().filename().string());
+    EXPECT_EQ(kept, written) << "docs/scenes/lecture is out of date: llum figures --size 320";
+    for (const std::string& name : written) {
+        if (!kept.count(name))
+            continue;
+        SCOPED_TRACE(name);
+        json a = json::parse(readText(dir / "scenes" / name));
+        json b = json::parse(readText(lecture / name));
+        EXPECT_EQ(b["image"]["width"].get<int>(), a["image"]["width"].get<int>() * 320 / 128);
+        for (json* j : {&a, &b}) {
+            (*j)["image"].erase("width");
+            (*j)["image"].erase("height");
+        }
+        EXPECT_EQ(a, b) << "docs/scenes/lecture is out of date: llum figures --size 320";
+    }
+
     // Flat vs Gouraud. Flat with face normals (the lecture's picture): one colour per face,
     // and the two triangles of a quad (one plane) nearly alike; flat with vertex normals: one
     // colour per triangle too, but the quad's two take it from corners on different rows:
