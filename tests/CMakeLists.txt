@@ -66,6 +66,9 @@ if(LLUM_WITH_GL)
   # Every render runs in llum check's own child processes (no context in the test process).
   llum_add_test(CheckGLTest check/CheckGLTest.cpp check/CheckFixedLightGLTest.cpp
     check/CheckMistakesGLTest.cpp)
+  # llum check --serve beside a context of the test's own, to compare their images.
+  llum_add_test(CheckServerGLTest check/CheckServerGLTest.cpp)
+  target_link_libraries(CheckServerGLTest PRIVATE PkgConfig::EPOXY)
   llum_add_test(CliGLTest cli/CliRenderGLTest.cpp cli/CliDriverGLTest.cpp cli/CliSoftTest.cpp
     cli/CliCheckTest.cpp cli/CliModelsTest.cpp cli/CliRun.cpp)
   target_link_libraries(CliGLTest PRIVATE nlohmann_json::nlohmann_json)

@@ -3,10 +3,13 @@
 #include "llum/Check.h"
 #include "llum/Error.h"
 #include "llum/StudentProgram.h"
+#include "llum/StudentServer.h"
 
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+
+#include <unistd.h>
 
 namespace llum::cli {
 
@@ -16,7 +19,7 @@ void addCheckCommand(CLI::App& app, Action& run) {
         std::vector<std::string> sets;
         std::string moodle;
         check::BatchOptions batchOptions;
-        bool json = false;
+        bool json = false, serve = false;
         int trial = 0;
         check::CheckOptions options;
     };
@@ -62,6 +65,11 @@ void addCheckCommand(CLI::App& app, Action& run) {
     // The viewer's trial of a new version (llum/StudentProgram.h), not for users: no group.
     cmd->add_option("--trial", args->trial, "draw the first probe once at N x N, exit 0 or 1")
         ->check(CLI::Range(1, 1024))
+        ->group("");
+    // The viewer's "yours" view drawn every frame (llum/StudentServer.h): requests on stdin,
+    // images on stdout, until stdin ends. Not for users either.
+    cmd->add_flag("--serve", args->serve,
+                  "draw the pair for each request on stdin, images on stdout")
         ->group("");
     cmd->add_option("--moodle,--grades", args->moodle,
                     "with --batch: also write a CSV for Moodle's grade import (Identifier, "
@@ -110,6 +118,9 @@ void addCheckCommand(CLI::App& app, Action& run) {
                                 (out / "report.html").string().c_str());
                     return passed == int(entries.size()) ? 0 : 1;
                 }
+                if (args->serve)
+                    return check::serveHere(check::readShaderPair(args->vert, args->frag), o,
+                                            STDIN_FILENO, STDOUT_FILENO);
                 if (args->trial > 0) {
                     const std::string e = check::trialRenderHere(
                         check::readShaderPair(args->vert, args->frag), o, args->trial);

@@ -80,6 +80,10 @@ class Spawned {
     /// throws Error when it cannot start.
     Spawned(const std::vector<std::string>& argv, const std::filesystem::path& out,
             const std::filesystem::path& err, int niceness = 0);
+    /// The same with its stdin and stdout the caller's descriptors `in` and `out` (a pipe's
+    /// ends, duplicated into it: the caller still closes its own).
+    Spawned(const std::vector<std::string>& argv, int in, int out,
+            const std::filesystem::path& err);
     ~Spawned(); ///< kills it (and its children) while it runs
     Spawned(const Spawned&) = delete;
     Spawned& operator=(const Spawned&) = delete;
@@ -88,8 +92,11 @@ class Spawned {
     std::optional<int> poll();
     void kill();
     double seconds() const; ///< since it started
+    int pid() const { return pid_; }
 
   private:
+    void start(const std::vector<std::string>& argv, void* fileActions);
+
     int pid_ = -1;
     std::optional<int> status_;
     std::chrono::steady_clock::time_point start_;

@@ -219,28 +219,43 @@ std::string trialRenderHere(const ShaderPair& pair, const CheckOptions& options,
 Spawned::Spawned(const std::vector<std::string>& argv, const fs::path& out, const fs::path& err,
                  int niceness)
     : start_(std::chrono::steady_clock::now()) {
+    posix_spawn_file_actions_t files;
+    posix_spawn_file_actions_init(&files);
+    posix_spawn_file_actions_addopen(&files, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    posix_spawn_file_actions_addopen(&files, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    start(argv, &files);
+    if (niceness > 0) // before it forks children of its own: they inherit it
+        setpriority(PRIO_PROCESS, id_t(pid_), getpriority(PRIO_PROCESS, 0) + niceness);
+}
+
+Spawned::Spawned(const std::vector<std::string>& argv, int in, int out, const fs::path& err)
+    : start_(std::chrono::steady_clock::now()) {
+    posix_spawn_file_actions_t files;
+    posix_spawn_file_actions_init(&files);
+    posix_spawn_file_actions_adddup2(&files, in, 0); // dup2 clears close-on-exec
+    posix_spawn_file_actions_adddup2(&files, out, 1);
+    posix_spawn_file_actions_addopen(&files, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    start(argv, &files);
+}
+
+void Spawned::start(const std::vector<std::string>& argv, void* fileActions) {
+    auto* files = static_cast<posix_spawn_file_actions_t*>(fileActions);
     std::vector<std::string> words = argv;
     std::vector<char*> args;
     for (std::string& w : words)
         args.push_back(w.data());
     args.push_back(nullptr);
-    posix_spawn_file_actions_t files;
-    posix_spawn_file_actions_init(&files);
-    posix_spawn_file_actions_addopen(&files, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-    posix_spawn_file_actions_addopen(&files, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
     posix_spawnattr_t attributes;
     posix_spawnattr_init(&attributes);
     posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP); // a group of its own
     posix_spawnattr_setpgroup(&attributes, 0);
     pid_t pid = -1;
-    const int rc = posix_spawn(&pid, args[0], &files, &attributes, args.data(), environ);
-    posix_spawn_file_actions_destroy(&files);
+    const int rc = posix_spawn(&pid, args[0], files, &attributes, args.data(), environ);
+    posix_spawn_file_actions_destroy(files);
     posix_spawnattr_destroy(&attributes);
     if (rc != 0)
         throw Error("cannot run " + argv[0] + ": " + std::strerror(rc));
     pid_ = pid;
-    if (niceness > 0) // before it forks children of its own: they inherit it
-        setpriority(PRIO_PROCESS, id_t(pid), getpriority(PRIO_PROCESS, 0) + niceness);
 }
 
 Spawned::~Spawned() {

@@ -1,0 +1,122 @@
+// `llum check --serve` (llum/StudentServer.h): the student's program drawing in a child
+// process, a scene sent and its image received. The image must be the one StudentProgram
+// draws in this process, byte for byte; a loop or a crash in the child costs the caller at most
+// the time limit.
+#include "check/CheckTestUtil.h"
+#include "gl/Context.h"
+
+#include "llum/StudentProgram.h"
+#include "llum/StudentServer.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include <signal.h>
+
+#include <chrono>
+#include <thread>
+
+using namespace llum;
+using namespace llum::check;
+
+namespace {
+
+ShaderPair casePair(const std::string& name) {
+    return readShaderPair(test::caseDir(name) / "student.vert",
+                          test::caseDir(name) / "student.frag");
+}
+
+// llum check's first probe, the scene the trial draws, at a size that is no square.
+Scene probeScene() {
+    Scene s = probeScenes(64).front().second;
+    s.image.width = 96;
+    s.image.height = 72;
+    return s;
+}
+
+double since(std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+constexpr double FRAME = 2.0, SETUP = 10.0;
+
+} // namespace
+
+TEST(CheckServerGL, TheChildsImagesAreTheProgramsInThisProcessByteForByte) {
+    const ShaderPair pair = casePair("phong");
+    StudentServer server(LLUM_BINARY, pair, {});
+    gl::HeadlessContext context;
+    StudentProgram here(pair, CheckOptions{});
+    Scene scene = probeScene();
+    auto both = [&](std::uint64_t version, const char* what) {
+        ASSERT_TRUE(server.send(scene, version)) << what;
+        const std::optional<Image> child = server.receive(FRAME, SETUP);
+        ASSERT_TRUE(child) << what << ": " << server.error();
+        const Image mine = here.render(scene, version);
+        EXPECT_EQ(child->width, mine.width) << what;
+        EXPECT_EQ(child->height, mine.height) << what;
+        EXPECT_TRUE(child->pixels == mine.pixels) << what;
+        std::size_t lit = 0;
+        for (int y = 0; y < mine.height; ++y)
+            for (int x = 0; x < mine.width; ++x)
+                lit += mine.at(x, y) != mine.at(0, 0);
+        EXPECT_GT(lit, std::size_t(mine.width * mine.height / 10)) << what << ": nothing drawn";
+    };
+    both(1, "the first request, with its meshes");
+    scene.lights[0].position = glm::vec3(-2.0f, 0.5f, 1.0f);
+    scene.camera.eye = glm::vec3(1.0f, 1.0f, 2.5f);
+    scene.objects[0].transform = glm::scale(glm::mat4(1.0f), glm::vec3(0.8f, 1.0f, 0.8f));
+    both(1, "light, camera and transform moved, the meshes kept");
+    scene.image.width = 50;
+    scene.ambient = glm::vec3(0.4f, 0.1f, 0.1f);
+    both(1, "another size and ambient");
+    // New meshes under a new version: the child takes them.
+    Object second = scene.objects[0];
+    second.mesh.setMaterial(Material{});
+    second.transform = glm::translate(glm::mat4(1.0f), glm::vec3(0.5f, 0.0f, -1.0f));
+    scene.objects.push_back(second);
+    both(2, "a second object");
+    scene.objects.erase(scene.objects.begin());
+    both(3, "the first object gone");
+    both(0, "version 0: the meshes every time");
+}
+
+TEST(CheckServerGL, ALoopOnlyAFarLightTriggersCostsTheLimitAndNoMore) {
+    StudentServer server(LLUM_BINARY, casePair("loop-at-light"), {});
+    Scene scene = probeScene();
+    ASSERT_TRUE(server.send(scene, 1));
+    ASSERT_TRUE(server.receive(FRAME, SETUP)) << server.error(); // the probe's light: it draws
+    scene.lights[0].position.x = 20.0f;
+    const auto start = std::chrono::steady_clock::now();
+    ASSERT_TRUE(server.send(scene, 1));
+    EXPECT_FALSE(server.receive(1.0, SETUP));
+    const double waited = since(start);
+    EXPECT_GE(waited, 1.0);
+    EXPECT_LT(waited, 1.8); // the limit, then a kill: no exit status waited for
+    EXPECT_EQ(server.error(), "timed out: no image after 1 s (an endless loop?)");
+    // Gone for good: the next frame fails at once.
+    EXPECT_FALSE(server.send(scene, 1));
+    EXPECT_FALSE(server.receive(FRAME, SETUP));
+}
+
+TEST(CheckServerGL, ACrashOfTheChildIsReportedWithItsSignal) {
+    // No shader crashes llvmpipe reliably: the child is killed as a crash would kill it.
+    StudentServer server(LLUM_BINARY, casePair("phong"), {});
+    Scene scene = probeScene();
+    ASSERT_TRUE(server.send(scene, 1));
+    ASSERT_TRUE(server.receive(FRAME, SETUP)) << server.error();
+    ASSERT_EQ(::kill(server.pid(), SIGSEGV), 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    const auto start = std::chrono::steady_clock::now();
+    ASSERT_TRUE(server.send(scene, 1));
+    EXPECT_FALSE(server.receive(FRAME, SETUP));
+    EXPECT_LT(since(start), 1.0);
+    EXPECT_EQ(server.error(), "the driver crashed (signal 11)");
+}
+
+TEST(CheckServerGL, APairThatDoesNotBuildSaysWhyAtTheFirstFrame) {
+    StudentServer server(LLUM_BINARY, casePair("link-error"), {});
+    ASSERT_TRUE(server.send(probeScene(), 1));
+    EXPECT_FALSE(server.receive(FRAME, SETUP));
+    EXPECT_NE(server.error().find("link"), std::string::npos) << server.error();
+}
