@@ -55,12 +55,17 @@ void StudentShaders::reload() {
 
 void StudentShaders::fail(const std::string& error, const std::string& line) {
     error_ = error;
-    status_ = "yours: " + line + (program_ ? " (the last good program keeps drawing)" : "");
+    status_ = "yours: " + line + (server_ ? " (the last good program keeps drawing)" : "");
 }
 
 void StudentShaders::update() {
     if (!active())
         return;
+    if (server_ && server_->failed()) {
+        const std::string why = server_->error();
+        server_.reset();
+        fail("yours: " + why, why + " (its last image stays: save or reload to try again)");
+    }
     const Stamp v = stamp(vertex_), f = stamp(fragment_);
     if (v != vertexStamp_ || f != fragmentStamp_) {
         vertexStamp_ = v;
@@ -84,6 +89,7 @@ void StudentShaders::update() {
                 return;
             }
             trial_ = std::make_unique<check::TrialRender>(llum_, pair, arguments_, TRIAL_SIZE);
+            candidatePair_ = pair;
         } catch (const Error& e) {
             candidate_.reset();
             fail(e.what(), e.what());
@@ -103,7 +109,13 @@ void StudentShaders::update() {
         candidate_.reset();
         break;
     case check::TrialRender::State::Rendered:
-        program_ = std::move(candidate_);
+        candidate_.reset(); // compiled here for its errors only: its own process draws it
+        try {
+            server_ = std::make_unique<check::StudentServer>(llum_, candidatePair_, arguments_);
+        } catch (const Error& e) {
+            fail(e.what(), e.what());
+            break;
+        }
         ++generation_;
         drawnNames_ = vertex_.filename().string() + " + " + fragment_.filename().string();
         error_.clear();

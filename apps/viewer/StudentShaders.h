@@ -2,6 +2,7 @@
 
 #include "llum/Check.h"
 #include "llum/StudentProgram.h"
+#include "llum/StudentServer.h"
 
 #include <chrono>
 #include <filesystem>
@@ -15,11 +16,17 @@ namespace llum::viewer {
 /// The time limit of a version's trial render (docs/viewer.md): one that draws nothing within
 /// it is "timed out" and never draws in the window. It includes starting llum and a context.
 inline constexpr double TRIAL_SECONDS = 2.0;
+/// How long a frame waits for the "yours" image from the program's own process: one that has
+/// not come back by then is "timed out", the process killed, the last image kept. The first
+/// frame of a process may take TRIAL_SECONDS more (starting llum, a context, compiling).
+inline constexpr double FRAME_SECONDS = 2.0;
 
 /// The student's pair behind the "yours" view: the files watched; each new version compiled
 /// on the window's context (errors at once), drawn once in a process of its own (llum check's
-/// TrialRender) and only then drawn in the window. The last good program keeps drawing
-/// through any error.
+/// TrialRender) and only then drawn every frame, in another process of its own
+/// (check::StudentServer: the window never runs the student's program). The last good
+/// program keeps drawing through any error in a newer version; once its own process times
+/// out or crashes, its last image stays until the next save or reload.
 class StudentShaders {
   public:
     /// `llum` runs the trials (`llum check --trial`), with `arguments` (--names, --set).
@@ -34,13 +41,16 @@ class StudentShaders {
 
     /// Once a frame, between frames: notices a change on disk (the files' times and sizes),
     /// compiles the new version on the current context and starts its trial; once the trial
-    /// has drawn, the new version is the program.
+    /// has drawn, the new version's process draws. A process that timed out or crashed in the
+    /// last frame is let go, its error the status.
     void update();
 
     bool active() const { return !vertex_.empty(); }
     /// Nothing waiting: no change unread, no trial running.
     bool settled() const { return !pending_ && !trial_; }
-    check::StudentProgram* program() const { return program_.get(); }
+    /// What draws the "yours" view; none before the first good version and after its process
+    /// failed.
+    check::StudentServer* server() const { return server_.get(); }
     /// What went wrong with the newest version (a compile error with its source lines, a bad
     /// file, a time-out); empty once a version draws.
     const std::string& error() const { return error_; }
@@ -77,8 +87,9 @@ class StudentShaders {
     bool pending_ = false, fromChange_ = false;
     std::filesystem::file_time_type changedAt_{};
     std::unique_ptr<check::StudentProgram> candidate_; ///< compiled, its trial running
+    check::ShaderPair candidatePair_;
     std::unique_ptr<check::TrialRender> trial_;
-    std::unique_ptr<check::StudentProgram> program_;
+    std::unique_ptr<check::StudentServer> server_;
     std::string error_, status_, drawnNames_;
     int generation_ = 0, changes_ = 0;
     std::optional<double> latency_;

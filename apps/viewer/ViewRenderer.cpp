@@ -4,7 +4,9 @@
 #include "llum/Error.h"
 #include "llum/ImageCompare.h"
 #include "llum/SceneLoader.h"
-#include "llum/StudentProgram.h"
+#include "llum/StudentServer.h"
+
+#include "StudentShaders.h"
 
 #include <epoxy/gl.h>
 
@@ -52,7 +54,7 @@ void ViewRenderer::sync(ViewerState& s) {
 }
 
 void ViewRenderer::draw(ViewerState& s, int width, int height, bool keep,
-                        check::StudentProgram* yours, const Light* referenceLight) {
+                        check::StudentServer* yours, const Light* referenceLight) {
     Scene& scene = s.scene;
     const int n = s.split.views();
     const int w = std::max(1, width / n);
@@ -61,26 +63,18 @@ void ViewRenderer::draw(ViewerState& s, int width, int height, bool keep,
     scene.image.width = w;
     scene.image.height = std::max(1, height);
     const bool heat = s.split.enabled && s.split.heatMap;
+    auto isYours = [&](int v) { return s.split.enabled && s.split.yours[std::size_t(v)]; };
+    const bool anyYours = isYours(0) || (n > 1 && isYours(1));
+    // The student's process draws this frame's scene while the reference sides are drawn here;
+    // the frame then waits for its image (each frame shows its own: scripts, screenshots and
+    // benchmarks are deterministic).
+    auto start = std::chrono::steady_clock::now();
+    const bool sent = anyYours && yours && yours->send(scene, geometryVersion_);
+    yoursSeconds_ +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     for (int v = 0; v < std::min(n, 2); ++v) {
-        if (s.split.enabled && s.split.yours[std::size_t(v)]) {
-            const auto start = std::chrono::steady_clock::now();
-            Image& img = views_[std::size_t(v)];
-            if (yours) {
-                img = yours->render(scene, geometryVersion_);
-            } else {
-                img = Image(w, scene.image.height);
-                const glm::u8vec4 bg(glm::round(255.0f * glm::clamp(image.background, 0.0f, 1.0f)),
-                                     255);
-                for (int y = 0; y < img.height; ++y)
-                    for (int x = 0; x < img.width; ++x)
-                        img.set(x, y, bg);
-            }
-            showImage(img, v * w, 0);
-            s.yoursImages[std::size_t(v)] = img; // for the inspector
-            yoursSeconds_ +=
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (isYours(v))
             continue;
-        }
         if (s.split.enabled)
             scene.shading = v == 0 ? s.split.left : s.split.right;
         std::vector<Light> lights;
@@ -93,6 +87,31 @@ void ViewRenderer::draw(ViewerState& s, int width, int height, bool keep,
         if (keep || heat)
             views_[std::size_t(v)] = renderer_.readback();
         layer_.blitTo(0, v * w, 0);
+    }
+    if (anyYours) {
+        start = std::chrono::steady_clock::now();
+        if (std::optional<Image> img =
+                sent ? yours->receive(FRAME_SECONDS, TRIAL_SECONDS) : std::nullopt) {
+            lastYours_ = std::move(*img);
+            lastIsStudents_ = true;
+        }
+        if (!lastIsStudents_ || lastYours_.width != w || lastYours_.height != scene.image.height) {
+            lastIsStudents_ = false;
+            lastYours_ = Image(w, scene.image.height);
+            const glm::u8vec4 bg(glm::round(255.0f * glm::clamp(image.background, 0.0f, 1.0f)),
+                                 255);
+            for (int y = 0; y < lastYours_.height; ++y)
+                for (int x = 0; x < lastYours_.width; ++x)
+                    lastYours_.set(x, y, bg);
+        }
+        for (int v = 0; v < std::min(n, 2); ++v)
+            if (isYours(v)) {
+                views_[std::size_t(v)] = lastYours_;
+                showImage(lastYours_, v * w, 0);
+                s.yoursImages[std::size_t(v)] = lastYours_; // for the inspector
+            }
+        yoursSeconds_ +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     }
     scene.shading = shading;
     scene.image = image;

@@ -10,7 +10,7 @@
 #include <cstdint>
 
 namespace llum::check {
-class StudentProgram;
+class StudentServer;
 }
 
 namespace llum::viewer {
@@ -41,13 +41,17 @@ class ViewRenderer {
     /// Draws the views into the window's framebuffer at (0, 0), `width` x `height` pixels.
     /// With `keep`, image() is the 3D area as a screenshot shows it: split views carry their
     /// labels (a black box, white BitmapFont text), as the window shows them. A split side
-    /// marked `yours` is drawn by `yours` (the background alone without one); with
-    /// `referenceLight` the other sides are lit by it alone (the light a student's shader fixes).
+    /// marked `yours` is drawn by `yours`, the student's program in its own process: the
+    /// scene is sent before the other sides are drawn here and its image awaited after them,
+    /// at most FRAME_SECONDS (StudentShaders.h). Without one, or when it fails, the last image
+    /// it gave stays (the background when there is none of this size). With `referenceLight`
+    /// the other sides are lit by it alone (the light a student's shader fixes).
     void draw(ViewerState& state, int width, int height, bool keep,
-              check::StudentProgram* yours = nullptr, const Light* referenceLight = nullptr);
+              check::StudentServer* yours = nullptr, const Light* referenceLight = nullptr);
     /// The last image of view 0 or 1 read back (always kept for a "yours" side and with the
     /// heat map; otherwise only with `keep`).
-    /// Seconds spent so far drawing, reading back and showing "yours" sides.
+    /// Seconds the window spent so far on "yours" sides: sending the scene, waiting for the
+    /// image after the other sides were drawn, showing it.
     double yoursSeconds() const { return yoursSeconds_; }
     const Image& view(int v) const { return views_[std::size_t(v)]; }
 
@@ -65,6 +69,8 @@ class ViewRenderer {
     std::uint64_t geometryVersion_ = 1;
     GlViewLayer layer_{renderer_}; ///< overlays and the blit; destroyed before renderer_
     std::array<Image, 2> views_;
+    Image lastYours_; ///< the student's last image, or the background
+    bool lastIsStudents_ = false;
     Image heat_, composite_;
     int heatMax_ = 0;
     double yoursSeconds_ = 0.0;

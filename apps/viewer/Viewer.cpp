@@ -470,7 +470,7 @@ void syncScene(ViewerState& state, ViewRenderer& views, const FrameWork& frame,
 // The views, the screenshot asked for, the panel over them and the window's screenshot.
 void drawWindow(ViewerState& state, ViewRenderer& views, const FrameWork& frame,
                 const ScriptRun& run, int fbw, int fbh, int viewWidth, int viewHeight,
-                check::StudentProgram* yours, const Light* referenceLight) {
+                check::StudentServer* yours, const Light* referenceLight) {
     const glm::vec3 bg = state.scene.image.background;
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, fbw, fbh);
@@ -602,7 +602,7 @@ int runViewer(const ViewerOptions& options) {
 
         syncScene(state, views, frame, run);
         yours.update(state, run.scripted());
-        drawWindow(state, views, frame, run, fbw, fbh, viewWidth, viewHeight, yours.program(),
+        drawWindow(state, views, frame, run, fbw, fbh, viewWidth, viewHeight, yours.server(),
                    yours.referenceLight());
         glfwSwapBuffers(window.get());
         rate.count();

@@ -44,7 +44,7 @@ class YoursSide {
     /// reference sides are lit by it instead of the scene's lights.
     const Light* referenceLight() const { return reference_ ? &*reference_ : nullptr; }
 
-    check::StudentProgram* program() const { return shaders_.program(); }
+    check::StudentServer* server() const { return shaders_.server(); }
     bool active() const { return shaders_.active(); }
 
     /// A script's shaders, reload, wait-reload, check or probe line (the first four then wait).

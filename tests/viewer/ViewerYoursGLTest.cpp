@@ -359,3 +359,66 @@ TEST(ViewerYoursGL, TheReferenceIsLitByTheLightReadBackFromTheShader) {
     EXPECT_GT(before.fractionOver, 0.05); // the scene's light is elsewhere than the shader's
     EXPECT_LE(after.fractionOver, CHECK_MAX_FRACTION);
 }
+
+// A loop that only a far light triggers (tests/data/check/loop-at-light: posFocus.x > 10)
+// passes the trial, whose probe has its light near, and is drawn; the script then moves the
+// light there. The student's program runs in a process of its own: that frame waits its limit
+// (FRAME_SECONDS, 2 s), the process is killed, and the window goes on with the reference.
+TEST(ViewerYoursGL, ALoopOnlyAFarLightTriggersTimesOutAndTheWindowGoesOn) {
+    const std::string script = "screenshot @/good.png\nlight 0 position 20 1 1\nwait 2\n"
+                               "screenshot @/far.png\ncamera orbit 10 0\nwait 1\n"
+                               "screenshot @/orbit.png\n";
+    auto run = [&](const fs::path& dir, const std::string& name) {
+        const std::string lines = std::regex_replace(script, std::regex("@"), dir.string());
+        return view(dir, lines, {"--shaders", pair(name, "vert"), pair(name, "frag")});
+    };
+    const fs::path dir = freshDir("yours-loop-at-light");
+    const auto start = std::chrono::steady_clock::now();
+    const RunResult r = run(dir, "loop-at-light");
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(has(r.out, "compiled")) << r.out; // the trial drew
+    EXPECT_TRUE(has(r.out, "llum view: yours: timed out: no image after 2 s")) << r.out;
+    std::printf("a loop at a far light: the whole run took %.1f s\n", seconds);
+    EXPECT_LT(seconds, 30.0);
+
+    // The same lines with the correct pair: the reference sides are the same, pixel for pixel.
+    const fs::path good = freshDir("yours-loop-at-light-phong");
+    const RunResult g = run(good, "phong");
+    ASSERT_EQ(g.status, 0) << g.err;
+    EXPECT_FALSE(has(g.out, "timed out")) << g.out;
+    auto img = [](const fs::path& d, const char* name) { return llum::readPng(d / name); };
+    auto sameView = [](const llum::Image& a, int v, const llum::Image& b, int w) {
+        for (int y = 0; y < a.height; ++y)
+            for (int x = 0; x < VIEW; ++x)
+                if (a.at(v * VIEW + x, y) != b.at(w * VIEW + x, y))
+                    return false;
+        return true;
+    };
+    // Before the light moves, the looping pair draws as the correct one does.
+    EXPECT_TRUE(sameView(img(dir, "good.png"), 0, img(good, "good.png"), 0));
+    for (const char* shot : {"good.png", "far.png", "orbit.png"})
+        EXPECT_TRUE(sameView(img(dir, shot), 1, img(good, shot), 1)) << shot << ": the reference";
+    // The reference follows the light and the camera; yours keeps its last good image.
+    EXPECT_FALSE(sameView(img(dir, "far.png"), 1, img(dir, "good.png"), 1));
+    EXPECT_FALSE(sameView(img(dir, "orbit.png"), 1, img(dir, "far.png"), 1));
+    EXPECT_TRUE(sameView(img(dir, "far.png"), 0, img(dir, "good.png"), 0));
+    EXPECT_TRUE(sameView(img(dir, "orbit.png"), 0, img(dir, "good.png"), 0));
+    // And the correct pair's yours follows both, as its reference does.
+    EXPECT_FALSE(sameView(img(good, "far.png"), 0, img(good, "good.png"), 0));
+    EXPECT_LE(compareViews(img(good, "orbit.png"), 0, 1, CHECK_MAX_DIFF).fractionOver,
+              CHECK_MAX_FRACTION);
+
+    // A reload starts a new process: it draws again where the light is near once more.
+    const fs::path again = freshDir("yours-loop-at-light-reload");
+    const RunResult a =
+        view(again,
+             "light 0 position 20 1 1\nwait 2\nlight 0 position 1.5 1 1\nreload\n"
+             "screenshot " +
+                 (again / "back.png").string() + "\n",
+             {"--shaders", pair("loop-at-light", "vert"), pair("loop-at-light", "frag")});
+    ASSERT_EQ(a.status, 0) << a.err;
+    EXPECT_TRUE(has(a.out, "timed out")) << a.out;
+    EXPECT_TRUE(sameView(img(again, "back.png"), 0, img(good, "good.png"), 0));
+}
