@@ -40,8 +40,8 @@ class StudentServer {
 
     /// Starts drawing `scene` at scene.image's size in the child (what StudentProgram::render
     /// reads of it: camera, lights, ambient, image, transforms, and the meshes when
-    /// `geometryVersion` is 0 or differs from the last one sent). Never blocks: what the pipe
-    /// does not take now is written by receive(). False once failed().
+    /// `geometryVersion` is 0 or differs from the last one sent). Never blocks: it writes what
+    /// the pipe takes now (the child starts drawing), receive() the rest. False once failed().
     bool send(const Scene& scene, std::uint64_t geometryVersion);
     /// The image of the last send(), byte for byte what StudentProgram::render gives on a
     /// context of the same driver. Waits at most `seconds` from the send (more for the first,
@@ -57,7 +57,8 @@ class StudentServer {
 
   private:
     void fail(const std::string& why);
-    void ended(); ///< the process closed its end: why, from its exit status and stderr
+    void ended();     ///< the process closed its end: why, from its exit status and stderr
+    bool writeSome(); ///< what the pipe takes now of the request; false once failed
 
     std::filesystem::path dir_;
     std::unique_ptr<Spawned> process_;

@@ -342,6 +342,26 @@ bool StudentServer::send(const Scene& scene, std::uint64_t geometryVersion) {
     waiting_ = true;
     incoming_.clear();
     sentAt_ = std::chrono::steady_clock::now();
+    // As much as the pipe takes now (all of a request without meshes): the child starts
+    // drawing while the caller does its own work.
+    return writeSome();
+}
+
+bool StudentServer::writeSome() {
+    while (written_ < outgoing_.size()) {
+        const ssize_t n =
+            ::write(toChild_, outgoing_.data() + written_, outgoing_.size() - written_);
+        if (n > 0) {
+            written_ += std::size_t(n);
+        } else if (n < 0 && errno == EINTR) {
+            continue;
+        } else if (n < 0 && errno == EAGAIN) {
+            return true;
+        } else {
+            ended(); // EPIPE: it has gone
+            return false;
+        }
+    }
     return true;
 }
 

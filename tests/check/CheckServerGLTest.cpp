@@ -108,7 +108,7 @@ TEST(CheckServerGL, ACrashOfTheChildIsReportedWithItsSignal) {
     ASSERT_EQ(::kill(server.pid(), SIGSEGV), 0);
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
     const auto start = std::chrono::steady_clock::now();
-    ASSERT_TRUE(server.send(scene, 1));
+    server.send(scene, 1); // false already when the write finds the pipe closed
     EXPECT_FALSE(server.receive(FRAME, SETUP));
     EXPECT_LT(since(start), 1.0);
     EXPECT_EQ(server.error(), "the driver crashed (signal 11)");
