@@ -1,8 +1,9 @@
 #pragma once
 
 // The student's own program outside llum check's probes: drawn on the caller's context
-// through llum check's interface mapping (the viewer's "yours" view), and tried first in a
-// process of its own so that a program that hangs or crashes the driver costs only that.
+// through llum check's interface mapping (for the viewer's "yours" view, in a process of its
+// own: llum/StudentServer.h), and tried first in a process of its own so that a program that
+// hangs or crashes the driver costs only that.
 #include "llum/Check.h"
 #include "llum/Image.h"
 #include "llum/Scene.h"
