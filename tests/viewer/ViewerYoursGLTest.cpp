@@ -18,6 +18,8 @@
 #include <regex>
 #include <thread>
 
+#include <signal.h>
+
 using namespace llum::test;
 namespace fs = std::filesystem;
 
@@ -421,4 +423,66 @@ TEST(ViewerYoursGL, ALoopOnlyAFarLightTriggersTimesOutAndTheWindowGoesOn) {
     ASSERT_EQ(a.status, 0) << a.err;
     EXPECT_TRUE(has(a.out, "timed out")) << a.out;
     EXPECT_TRUE(sameView(img(again, "back.png"), 0, img(good, "good.png"), 0));
+}
+
+namespace {
+
+// A process's command line, its words joined by spaces (empty when it has gone).
+std::string commandLine(const fs::path& proc) {
+    std::string text = readText(proc / "cmdline");
+    for (char& c : text)
+        if (c == '\0')
+            c = ' ';
+    return text;
+}
+
+// The `llum check --serve` processes whose parent's command line has `mark` in it.
+std::vector<int> serversOf(const std::string& mark) {
+    std::vector<int> out;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator("/proc", ec)) {
+        const std::string name = e.path().filename().string();
+        if (name.find_first_not_of("0123456789") != std::string::npos)
+            continue;
+        try {
+            if (!has(commandLine(e.path()), "--serve"))
+                continue;
+            const std::string stat = readText(e.path() / "stat"); // pid (comm) state ppid ...
+            const std::size_t close = stat.rfind(')');
+            const int ppid = std::stoi(stat.substr(close + 4));
+            if (has(commandLine(fs::path("/proc") / std::to_string(ppid)), mark))
+                out.push_back(std::stoi(name));
+        } catch (const std::exception&) { // gone meanwhile
+        }
+    }
+    return out;
+}
+
+} // namespace
+
+// No shader crashes llvmpipe reliably, so the test kills the student's process as a crash
+// would (SIGSEGV): the panel says so, the window goes on, and a save starts a new process.
+TEST(ViewerYoursGL, ACrashOfTheStudentsProcessIsReportedAndASaveStartsANewOne) {
+    const fs::path dir = freshDir("yours-crash");
+    const std::string s = dir.string();
+    fs::copy_file(pair("phong", "vert"), dir / "mine.vert");
+    fs::copy_file(pair("phong", "frag"), dir / "mine.frag");
+    auto viewer = std::async(std::launch::async, [&] {
+        return view(dir, "shaders " + s + "/mine.vert " + s + "/mine.frag\nscreenshot " + s +
+                             "/before.png\nwait-reload\nscreenshot " + s + "/after.png\n");
+    });
+    for (int i = 0; i < 600 && !fs::exists(dir / "before.png"); ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    std::vector<int> servers = serversOf(s + "/scene.json");
+    ASSERT_EQ(servers.size(), 1u);
+    ASSERT_EQ(::kill(servers[0], SIGSEGV), 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));          // a few frames notice it
+    writeText(dir / "mine.frag", readText(pair("phong", "frag")) + "\n"); // a save
+    const RunResult r = viewer.get();
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(has(r.out, "llum view: yours: the driver crashed (signal 11)")) << r.out;
+    EXPECT_TRUE(has(r.out, "after the change on disk")) << r.out; // the save drew again
+    const llum::Image before = llum::readPng(dir / "before.png"),
+                      after = llum::readPng(dir / "after.png");
+    EXPECT_EQ(before.pixels, after.pixels); // the new process draws what the old one drew
 }
