@@ -1,8 +1,9 @@
 #pragma once
 
 // The student's own program outside llum check's probes: drawn on the caller's context
-// through llum check's interface mapping (the viewer's "yours" view), and tried first in a
-// process of its own so that a program that hangs or crashes the driver costs only that.
+// through llum check's interface mapping (for the viewer's "yours" view, in a process of its
+// own: llum/StudentServer.h), and tried first in a process of its own so that a program that
+// hangs or crashes the driver costs only that.
 #include "llum/Check.h"
 #include "llum/Image.h"
 #include "llum/Scene.h"
@@ -85,6 +86,10 @@ class Spawned {
     /// throws Error when it cannot start.
     Spawned(const std::vector<std::string>& argv, const std::filesystem::path& out,
             const std::filesystem::path& err, int niceness = 0);
+    /// The same with its stdin and stdout the caller's descriptors `in` and `out` (a pipe's
+    /// ends, duplicated into it: the caller still closes its own).
+    Spawned(const std::vector<std::string>& argv, int in, int out,
+            const std::filesystem::path& err);
     ~Spawned(); ///< kills it (and its children) while it runs
     Spawned(const Spawned&) = delete;
     Spawned& operator=(const Spawned&) = delete;
@@ -93,8 +98,11 @@ class Spawned {
     std::optional<int> poll();
     void kill();
     double seconds() const; ///< since it started
+    int pid() const { return pid_; }
 
   private:
+    void start(const std::vector<std::string>& argv, void* fileActions);
+
     int pid_ = -1;
     std::optional<int> status_;
     std::chrono::steady_clock::time_point start_;
