@@ -34,7 +34,8 @@ target_link_options(llum_web PRIVATE
   "SHELL:--embed-file ${PROJECT_SOURCE_DIR}/docs/scenes@/scenes")
 set_target_properties(llum_web PROPERTIES OUTPUT_NAME llum SUFFIX .js
   RUNTIME_OUTPUT_DIRECTORY ${LLUM_SITE})
-set_property(TARGET llum_web APPEND PROPERTY LINK_DEPENDS ${LLUM_BUNNY})
+file(GLOB_RECURSE LLUM_WEB_SCENES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/scenes/*.json)
+set_property(TARGET llum_web APPEND PROPERTY LINK_DEPENDS ${LLUM_BUNNY} ${LLUM_WEB_SCENES})
 
 foreach(file index.html page.js page.css)
   configure_file(site/${file} ${LLUM_SITE}/${file} COPYONLY)

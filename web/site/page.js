@@ -285,7 +285,14 @@
   }
 
   function wire() {
-    for (const name of module.Lab.sceneNames().split(',')) $('scene').add(new Option(name, name));
+    // The lecture's figures' scenes (lecture/NAME) in a group of their own.
+    const figures = document.createElement('optgroup');
+    figures.label = "the lecture's figures";
+    for (const name of module.Lab.sceneNames().split(',')) {
+      const option = new Option(name.replace(/^lecture\//, ''), name);
+      (name.startsWith('lecture/') ? figures : $('scene')).appendChild(option);
+    }
+    if (figures.children.length) $('scene').appendChild(figures);
     $('scene').addEventListener('change', () => {
       explained = null;
       changed(attempt(lab.loadNamed($('scene').value)));

@@ -13,10 +13,12 @@
 
 #include <glm/matrix.hpp>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <filesystem>
 #include <new>
 
 namespace llum::web {
@@ -82,7 +84,17 @@ Lab::Lab() : scene_(defaultScene()) {}
 Lab::~Lab() = default;
 
 std::string Lab::sceneNames() {
-    return "default,close-light,floor,square,bunny";
+    std::string names = "default,close-light,floor,square,bunny";
+    // The scenes of the lecture's figures (docs/scenes/lecture: `llum figures`' scene files).
+    std::vector<std::string> lecture;
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator("/scenes/lecture", ec))
+        if (e.path().extension() == ".json")
+            lecture.push_back(e.path().stem().string());
+    std::sort(lecture.begin(), lecture.end());
+    for (const std::string& name : lecture)
+        names += ",lecture/" + name;
+    return names;
 }
 
 std::string Lab::loadNamed(const std::string& name) {
@@ -90,7 +102,10 @@ std::string Lab::loadNamed(const std::string& name) {
     return tryChange(scene_, [&](Scene& s) {
         if (name == "default")
             s = defaultScene();
-        else if (name == "close-light" || name == "floor")
+        else if (name == "close-light" || name == "floor" ||
+                 (name.rfind("lecture/", 0) == 0 && name.find('/', 8) == std::string::npos &&
+                  name.find("..") == std::string::npos &&
+                  std::filesystem::exists("/scenes/" + name + ".json")))
             s = loadScene("/scenes/" + name + ".json");
         else if (name == "square")
             s = lecture::squareUnderLight(0.5f, Shading::Phong, 8, 256);

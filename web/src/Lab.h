@@ -24,7 +24,8 @@ class Lab {
     ~Lab();
 
     /// The scenes the page lists, comma-separated: the default scene, docs/scenes' files,
-    /// the lecture's square and glmark2's bunny.
+    /// the lecture's square, glmark2's bunny, and the lecture's figures' scenes
+    /// (docs/scenes/lecture, `llum figures`' scene files) as lecture/NAME.
     static std::string sceneNames();
 
     // Each of these returns "" or the error's message; on an error the scene is unchanged.

@@ -9,7 +9,7 @@
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync, spawnSync } from 'node:child_process';
-import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
@@ -252,6 +252,39 @@ test('a scene file of docs/scenes as the native render of the same file', async 
   llum(['render', join(ROOT, 'docs/scenes/floor.json'), '-o', native, '--backend', 'cpu',
     '--shading', 'gouraud', '--width', w, '--height', h, '--quiet']);
   expectSame(mine, native, 'floor-gouraud');
+  await page.close();
+});
+
+test("the lecture's figures' scenes are listed and draw as the native render of their files", async () => {
+  // docs/scenes/lecture: llum figures' scene files (FiguresGLTest holds them to it).
+  const files = readdirSync(join(ROOT, 'docs/scenes/lecture')).filter((f) => f.endsWith('.json'))
+    .map((f) => `lecture/${f.slice(0, -5)}`).sort();
+  assert.ok(files.length >= 30, files.join());
+  const page = await open(`?renderer=cpu&size=${SIZE}`);
+  const listed = await page.evaluate(() =>
+    [...document.querySelectorAll('#scene optgroup option')].map((o) => o.value));
+  assert.deepEqual(listed, files);
+  const [w, h] = SIZE.split('x');
+  for (const name of ['lecture/vs-limitation-gouraud', 'lecture/normals-bunny-face']) {
+    const p = await open(`?renderer=cpu&scene=${name}&size=${SIZE}`);
+    const tag = name.replace('/', '-');
+    const mine = await snapshot(p, `page-${tag}`);
+    const native = join(OUT, `native-${tag}.png`);
+    llum(['render', join(ROOT, 'docs/scenes', `${name}.json`), '-o', native, '--backend', 'cpu',
+      '--width', w, '--height', h, '--quiet']);
+    expectSame(mine, native, tag);
+    assert.equal(measured[tag].max_diff, 0, tag);
+    await p.close();
+  }
+  // Picked in the list: the scene at its own size, as `llum render FILE` draws it.
+  await page.selectOption('#scene', 'lecture/final-phong');
+  await page.waitForFunction(() => window.llumSceneJson().includes('"width": 320'));
+  const mine = await snapshot(page, 'page-lecture-final-phong');
+  const native = join(OUT, 'native-lecture-final-phong.png');
+  llum(['render', join(ROOT, 'docs/scenes/lecture/final-phong.json'), '-o', native,
+    '--backend', 'cpu', '--quiet']);
+  expectSame(mine, native, 'lecture-final-phong');
+  assert.equal(measured['lecture-final-phong'].max_diff, 0);
   await page.close();
 });
 
