@@ -141,8 +141,22 @@
     Math.round(Math.min(1, Math.max(0, c)) * 255).toString(16).padStart(2, '0')).join('');
   const rgb = (h) => [1, 3, 5].map((i) => parseInt(h.slice(i, i + 2), 16) / 255);
 
+  // The light and the object the controls below act on (the first of each at first).
+  let lightIndex = 0, objectIndex = 0;
+  function fillIndex(select, count, name, index) {
+    if (select.options.length !== count) {
+      select.replaceChildren(...Array.from({ length: count }, (_, i) => new Option(`${name} ${i + 1}`, i)));
+    }
+    const i = Math.min(index, Math.max(0, count - 1));
+    select.value = String(i);
+    select.disabled = count < 2;
+    return i;
+  }
+
   // The controls show the scene's values.
   function showScene() {
+    lightIndex = fillIndex($('light-index'), lab.lightCount(), 'light', lightIndex);
+    objectIndex = fillIndex($('object-index'), lab.objectCount(), 'object', objectIndex);
     for (const r of document.querySelectorAll('input[name=shading]')) r.checked = r.value === lab.shading();
     for (const r of document.querySelectorAll('input[name=normals]')) r.checked = r.value === lab.normals();
     for (const r of document.querySelectorAll('input[name=specular]')) r.checked = r.value === lab.specular();
@@ -152,16 +166,16 @@
     $('subdivisions').disabled = subdivisions < 0;
     $('subdivisions').value = subdivisions < 0 ? '' : subdivisions;
     $('size').value = `${lab.width() || ''}x${lab.height() || ''}`;
-    const light = vector(lab.lightPosition(0));
+    const light = vector(lab.lightPosition(lightIndex));
     $('light').disabled = light.length === 0;
     ['lx', 'ly', 'lz'].forEach((id, i) => {
       $(id).value = light.length ? light[i] : 0;
       $(id).nextElementSibling.value = light.length ? light[i].toFixed(2) : '';
     });
-    const colour = vector(lab.lightColor(0));
+    const colour = vector(lab.lightColor(lightIndex));
     if (colour.length) $('lc').value = hex(...colour);
-    for (const r of document.querySelectorAll('input[name=space]')) r.checked = r.value === lab.lightSpace(0);
-    const m = vector(lab.material());
+    for (const r of document.querySelectorAll('input[name=space]')) r.checked = r.value === lab.lightSpace(lightIndex);
+    const m = vector(lab.material(objectIndex));
     $('material').disabled = m.length === 0;
     if (m.length) {
       $('ka').value = hex(m[0], m[1], m[2]);
@@ -182,7 +196,7 @@
     const v = new module.FloatVector();
     [...rgb($('ka').value), ...rgb($('kd').value), ...rgb($('ks').value), Number($('n').value)]
       .forEach((x) => v.push_back(x));
-    lab.setMaterial(v);
+    lab.setMaterial(objectIndex, v);
     v.delete();
     $('n').nextElementSibling.value = $('n').value;
     draw();
@@ -254,7 +268,7 @@
     canvas.addEventListener('pointermove', (e) => {
       if (!last) return;
       const at = pixelAt(e);
-      if (!attempt(lab.dragLight(0, last[0], last[1], at[0], at[1]))) { last = null; return; }
+      if (!attempt(lab.dragLight(lightIndex, last[0], last[1], at[0], at[1]))) { last = null; return; }
       last = at;
       moved = true;
       draw();
@@ -312,11 +326,11 @@
     for (const r of document.querySelectorAll('input[name=specular]'))
       r.addEventListener('change', () => changed(attempt(lab.setSpecular(r.value))));
     for (const r of document.querySelectorAll('input[name=space]'))
-      r.addEventListener('change', () => changed(attempt(lab.setLightSpace(0, r.value))));
+      r.addEventListener('change', () => changed(attempt(lab.setLightSpace(lightIndex, r.value))));
     $('weighting').addEventListener('change', () => changed(attempt(lab.setWeighting($('weighting').value))));
     $('subdivisions').addEventListener('change', () =>
       changed(attempt(lab.setSubdivisions(Math.round(Number($('subdivisions').value))))));
-    $('lc').addEventListener('input', () => changed(attempt(lab.setLightColor(0, ...rgb($('lc').value)))));
+    $('lc').addEventListener('input', () => changed(attempt(lab.setLightColor(lightIndex, ...rgb($('lc').value)))));
     for (const mode of ['none', 'flat', 'gouraud', 'phong'])
       for (const side of ['left', 'right']) $(side).add(new Option(mode, mode));
     $('left').value = 'gouraud';
@@ -341,10 +355,12 @@
     for (const id of ['lx', 'ly', 'lz'])
       $(id).addEventListener('input', () => {
         $(id).nextElementSibling.value = $(id).value;
-        lab.setLightPosition(0, Number($('lx').value), Number($('ly').value), Number($('lz').value));
+        lab.setLightPosition(lightIndex, Number($('lx').value), Number($('ly').value), Number($('lz').value));
         draw();
       });
     for (const id of ['ka', 'kd', 'ks', 'n']) $(id).addEventListener('input', setMaterial);
+    $('light-index').addEventListener('change', () => { lightIndex = Number($('light-index').value); showScene(); });
+    $('object-index').addEventListener('change', () => { objectIndex = Number($('object-index').value); showScene(); });
     canvas.addEventListener('click', (e) => {
       // From the canvas's content box (inside its border) to image pixels, however it is scaled.
       const box = canvas.getBoundingClientRect();
@@ -371,7 +387,7 @@
       if (!keyCursor) keyCursor = [Math.floor(canvas.width / 2), Math.floor(canvas.height / 2)];
       if (d && e.shiftKey) {
         const [x, y] = [keyCursor[0] + 0.5, keyCursor[1] + 0.5];
-        if (lab.lightCount() > 0 && attempt(lab.dragLight(0, x, y, x + 10 * d[0], y + 10 * d[1]))) {
+        if (lab.lightCount() > 0 && attempt(lab.dragLight(lightIndex, x, y, x + 10 * d[0], y + 10 * d[1]))) {
           draw();
           showScene();
         }

@@ -52,6 +52,7 @@ EMSCRIPTEN_BINDINGS(llum) {
         .function("heatMapMax", &Lab::heatMapMax)
         .function("vectors", &Lab::vectors)
         .function("lightCount", &Lab::lightCount)
+        .function("objectCount", &Lab::objectCount)
         .function("lightPosition", &Lab::lightPosition)
         .function("setLightPosition", &Lab::setLightPosition)
         .function("material", &Lab::material)

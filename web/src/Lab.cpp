@@ -298,21 +298,21 @@ void Lab::setLightPosition(int light, float x, float y, float z) {
         scene_.lights[std::size_t(light)].position = {x, y, z};
 }
 
-std::vector<float> Lab::material() const {
-    if (scene_.objects.empty())
+std::vector<float> Lab::material(int object) const {
+    if (object < 0 || object >= objectCount())
         return {};
-    const Mesh& mesh = scene_.objects.front().mesh;
-    const Material m = mesh.uniformMaterial().value_or(
-        scene_.objects.front().spec.material.value_or(Material::defaults()));
+    const Object& o = scene_.objects[std::size_t(object)];
+    const Material m =
+        o.mesh.uniformMaterial().value_or(o.spec.material.value_or(Material::defaults()));
     return {m.ambient.x, m.ambient.y,  m.ambient.z,  m.diffuse.x,  m.diffuse.y,
             m.diffuse.z, m.specular.x, m.specular.y, m.specular.z, m.shininess};
 }
 
-void Lab::setMaterial(const std::vector<float>& v) {
-    if (scene_.objects.empty() || v.size() != 10)
+void Lab::setMaterial(int object, const std::vector<float>& v) {
+    if (object < 0 || object >= objectCount() || v.size() != 10)
         return;
     const Material m{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}, {v[6], v[7], v[8]}, v[9]};
-    Object& o = scene_.objects.front();
+    Object& o = scene_.objects[std::size_t(object)];
     o.spec.material = m;
     o.mesh.setMaterial(m);
     meshesChanged_ = true;

@@ -71,9 +71,10 @@ class Lab {
     std::string viewLabels() const;
     /// The heat map's largest difference (0..255), -1 without one.
     int heatMapMax() const { return heatMax_; }
-    /// The first object's material: ka rgb, kd rgb, ks rgb, n (10 values).
-    std::vector<float> material() const;
-    void setMaterial(const std::vector<float>& values);
+    int objectCount() const { return int(scene_.objects.size()); }
+    /// An object's material: ka rgb, kd rgb, ks rgb, n (10 values; none for no such object).
+    std::vector<float> material(int object) const;
+    void setMaterial(int object, const std::vector<float>& values);
 
     /// "gpu": llum's GlRenderer on a WebGL2 context of the canvas #gl-canvas (made on the
     /// first call); "cpu": the CPU reference. Returns "" or why not (no WebGL2: the renderer

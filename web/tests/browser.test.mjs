@@ -473,6 +473,44 @@ for (const c of CONTROLS) {
   });
 }
 
+test('every light and every object has its controls: the second of each edited as in the scene file', async () => {
+  const page = await open(`?renderer=cpu&shading=phong&size=${SIZE}`);
+  const scene = await sceneOf(page);
+  assert.ok(scene.objects.length >= 2, 'the default scene has two objects or more');
+  assert.equal(await page.isDisabled('#light-index'), true); // one light: nothing to choose
+  scene.lights.push({ ...scene.lights[0], position: [-2, 3, 1], color: [0.2, 0.4, 1] });
+  await page.setInputFiles('#file', { name: 'two-lights.json', mimeType: 'application/json',
+    buffer: Buffer.from(JSON.stringify(scene)) });
+  await page.waitForFunction(() => JSON.parse(window.llumSceneJson()).lights.length === 2);
+  assert.deepEqual(await page.$$eval('#light-index option', (o) => o.map((e) => e.textContent)),
+    ['light 1', 'light 2']);
+  await page.selectOption('#light-index', '1');
+  assert.equal(Number(await page.inputValue('#lx')), -2); // the controls show light 2
+  assert.equal(await page.inputValue('#lc'), '#3366ff');
+  const before = await page.evaluate(() => window.llumSnapshot());
+  await setInput(page, '#lc', '#ff8000', 'input');
+  await page.selectOption('#object-index', '1');
+  await setInput(page, '#kd', '#00ff00', 'input');
+  assert.equal(await page.isHidden('#error'), true, await page.textContent('#error'));
+  assert.notEqual(await page.evaluate(() => window.llumSnapshot()), before);
+  const mine = await snapshot(page, 'page-second-light-and-object');
+  // As SPEC writes it: light 2's If, object 2's kd; the page sends the object's whole material
+  // from its colour inputs, so ka and ks are those of #rrggbb, rounded from the float it
+  // holds (0.9 is 0.89999998: #e5, 229) (n unchanged).
+  scene.lights[1].color = [1, 128 / 255, 0];
+  const m = scene.objects[1].material;
+  const byte = (c) => Math.round(Math.min(1, Math.max(0, Math.fround(c))) * 255) / 255;
+  scene.objects[1].material = { ambient: m.ambient.map(byte), diffuse: [0, 1, 0],
+    specular: m.specular.map(byte), shininess: m.shininess };
+  expectSame(mine, renderNative(scene, 'second-light-and-object'), 'second-light-and-object');
+  assert.equal(measured['second-light-and-object'].max_diff, 0);
+  // Light 1 and object 1 are as they were.
+  const now = await sceneOf(page);
+  assert.deepEqual(now.lights[0].color, scene.lights[0].color);
+  assert.deepEqual(now.objects[0].material, scene.objects[0].material);
+  await page.close();
+});
+
 test('subdivisions out of range and weighting without vertex normals: one message, nothing changes', async () => {
   const page = await open(`?renderer=cpu&shading=gouraud&size=${SIZE}`);
   const before = await page.evaluate(() => window.llumSnapshot());
