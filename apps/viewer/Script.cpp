@@ -3,6 +3,7 @@
 #include "CameraController.h"
 
 #include "llum/Error.h"
+#include "llum/Primitives.h"
 
 #include <charconv>
 #include <cmath>
@@ -93,21 +94,6 @@ Object& selected(ViewerState& s) {
     return *o;
 }
 
-// "a quad (1..1024) or an icosphere (0..8)": the primitives that take `parameter`, and its
-// range in each.
-std::string rangesOf(std::string_view parameter) {
-    std::string text;
-    for (const PrimitiveInfo& info : primitives())
-        if (const PrimitiveParameter* p = findParameter(info.primitive, parameter)) {
-            const bool vowel =
-                std::string_view("aeiou").find(info.name[0]) != std::string_view::npos;
-            text += std::string(text.empty() ? "" : " or ") + (vowel ? "an " : "a ") +
-                    std::string(info.name) + " (" + std::to_string(p->min) + ".." +
-                    std::to_string(p->max) + ")";
-        }
-    return text;
-}
-
 using Words = std::vector<std::string>;
 
 // The 3D area a line acts on, in pixels.
@@ -192,7 +178,7 @@ WindowAction subdivisions(const Words& w, ViewerState& s, ViewSize) {
     const PrimitiveParameter* p =
         o.spec.primitive ? findParameter(*o.spec.primitive, "subdivisions") : nullptr;
     if (p == nullptr || n < p->min || n > p->max)
-        throw Error("subdivisions apply to " + rangesOf("subdivisions"));
+        throw Error("subdivisions apply to " + parameterRanges("subdivisions"));
     o.spec.*p->field = n;
     s.markRebuild(std::size_t(s.selectedObject));
     return {};

@@ -107,15 +107,7 @@ std::size_t ViewerState::triangles() const {
 }
 
 float ViewerState::sceneScale() const {
-    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
-    for (const Object& o : scene.objects)
-        for (const glm::vec3& p : o.mesh.positions) {
-            const glm::vec3 q(o.transform * glm::vec4(p, 1.0f));
-            lo = glm::min(lo, q);
-            hi = glm::max(hi, q);
-        }
-    const float size = glm::length(hi - lo);
-    return size > 0.0f && size < std::numeric_limits<float>::max() ? 0.015f * size : 0.05f;
+    return llum::sceneScale(scene);
 }
 
 namespace {

@@ -55,6 +55,9 @@ std::optional<Primitive> findPrimitive(std::string_view name);
 std::string primitiveNames();
 /// The integer parameter `name` of `p`, or nullptr when `p` does not take it.
 const PrimitiveParameter* findParameter(Primitive p, std::string_view name);
+/// The primitives that take the parameter `name` and its range in each, for messages:
+/// "a quad (1..1024) or an icosphere (0..8)".
+std::string parameterRanges(std::string_view name);
 
 /// Generates `p` with the parameters it takes from `shape`.
 Mesh makePrimitive(Primitive p, const PrimitiveShape& shape);

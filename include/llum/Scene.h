@@ -109,6 +109,10 @@ struct Scene {
     std::vector<std::string> notes;
 };
 
+/// A length for drawn vectors and normals lines: 1.5% of the diagonal of the box around every
+/// object's vertices in world space (0.05 for an empty or non-finite scene).
+float sceneScale(const Scene& scene);
+
 const char* toString(Shading s);
 /// Parses none|flat|gouraud|phong; throws UsageError otherwise.
 Shading parseShading(const std::string& s);

@@ -7,6 +7,7 @@
 #include "llum/Scene.h"
 
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <string>
@@ -44,6 +45,14 @@ struct ProgramSource;
 /// it in the probes' scenes, with a note in the report; probes that cannot run get `skip`.
 void fitFixed(const ProgramSource& student, const Interface& roles, const CheckOptions& options,
               std::vector<Probe>& probes, CheckReport& report);
+
+/// A copy of a pair's two texts in a new folder of the temporary directory, `PREFIX-PID-N`,
+/// for a process of its own to read (a file saved again meanwhile does not mix in).
+struct ShaderPair;
+struct PairCopy {
+    std::filesystem::path dir, vertex, fragment;
+};
+PairCopy copyPair(const std::string& prefix, const ShaderPair& pair);
 
 /// One program's two stages: pieces of source, each named for error messages.
 struct ProgramSource {

@@ -289,17 +289,25 @@ double Spawned::seconds() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
 
+PairCopy copyPair(const std::string& prefix, const ShaderPair& pair) {
+    static std::atomic<int> counter{0};
+    PairCopy c;
+    c.dir = fs::temp_directory_path() /
+            (prefix + "-" + std::to_string(getpid()) + "-" + std::to_string(counter++));
+    fs::remove_all(c.dir);
+    fs::create_directories(c.dir);
+    c.vertex = c.dir / ("v-" + fs::path(pair.vertexName).filename().string());
+    c.fragment = c.dir / ("f-" + fs::path(pair.fragmentName).filename().string());
+    std::ofstream(c.vertex, std::ios::binary) << pair.vertexText;
+    std::ofstream(c.fragment, std::ios::binary) << pair.fragmentText;
+    return c;
+}
+
 TrialRender::TrialRender(const fs::path& llum, const ShaderPair& pair,
                          const std::vector<std::string>& arguments, int size) {
-    static std::atomic<int> counter{0};
-    dir_ = fs::temp_directory_path() /
-           ("llum-trial-" + std::to_string(getpid()) + "-" + std::to_string(counter++));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    const fs::path vert = dir_ / ("v-" + fs::path(pair.vertexName).filename().string());
-    const fs::path frag = dir_ / ("f-" + fs::path(pair.fragmentName).filename().string());
-    std::ofstream(vert, std::ios::binary) << pair.vertexText;
-    std::ofstream(frag, std::ios::binary) << pair.fragmentText;
+    const PairCopy copy = copyPair("llum-trial", pair);
+    dir_ = copy.dir;
+    const fs::path &vert = copy.vertex, &frag = copy.fragment;
     std::vector<std::string> argv = {llum.string(), "check",   vert.string(),
                                      frag.string(), "--trial", std::to_string(size)};
     argv.insert(argv.end(), arguments.begin(), arguments.end());

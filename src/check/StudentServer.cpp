@@ -14,6 +14,7 @@
 // Both ends are this binary on this machine: the numbers go in its own byte order.
 #include "llum/StudentServer.h"
 
+#include "CheckInternal.h"
 #include "Context.h"
 
 #include "llum/AtomicFile.h"
@@ -250,15 +251,9 @@ int serveHere(const ShaderPair& pair, const CheckOptions& options, int in, int o
 StudentServer::StudentServer(const fs::path& llum, const ShaderPair& pair,
                              const std::vector<std::string>& arguments) {
     ::signal(SIGPIPE, SIG_IGN);
-    static std::atomic<int> counter{0};
-    dir_ = fs::temp_directory_path() /
-           ("llum-serve-" + std::to_string(getpid()) + "-" + std::to_string(counter++));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    const fs::path vert = dir_ / ("v-" + fs::path(pair.vertexName).filename().string());
-    const fs::path frag = dir_ / ("f-" + fs::path(pair.fragmentName).filename().string());
-    std::ofstream(vert, std::ios::binary) << pair.vertexText;
-    std::ofstream(frag, std::ios::binary) << pair.fragmentText;
+    const PairCopy copy = copyPair("llum-serve", pair);
+    dir_ = copy.dir;
+    const fs::path &vert = copy.vertex, &frag = copy.fragment;
     std::vector<std::string> argv = {llum.string(), "check", vert.string(), frag.string(),
                                      "--serve"};
     argv.insert(argv.end(), arguments.begin(), arguments.end());

@@ -256,4 +256,17 @@ Mesh makePrimitive(Primitive p, const PrimitiveShape& shape) {
     return primitiveInfo(p).make(shape);
 }
 
+std::string parameterRanges(std::string_view name) {
+    std::string text;
+    for (const PrimitiveInfo& info : primitives())
+        if (const PrimitiveParameter* p = findParameter(info.primitive, name)) {
+            const bool vowel =
+                std::string_view("aeiou").find(info.name[0]) != std::string_view::npos;
+            text += std::string(text.empty() ? "" : " or ") + (vowel ? "an " : "a ") +
+                    std::string(info.name) + " (" + std::to_string(p->min) + ".." +
+                    std::to_string(p->max) + ")";
+        }
+    return text;
+}
+
 } // namespace llum

@@ -8,6 +8,8 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <limits>
+
 namespace llum {
 
 const char* toString(Shading s) {
@@ -52,6 +54,18 @@ glm::mat4 composeTransform(const std::vector<TransformStep>& steps) {
         }
     }
     return tg;
+}
+
+float sceneScale(const Scene& scene) {
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    for (const Object& o : scene.objects)
+        for (const glm::vec3& p : o.mesh.positions) {
+            const glm::vec3 q(o.transform * glm::vec4(p, 1.0f));
+            lo = glm::min(lo, q);
+            hi = glm::max(hi, q);
+        }
+    const float size = glm::length(hi - lo);
+    return size > 0.0f && size < std::numeric_limits<float>::max() ? 0.015f * size : 0.05f;
 }
 
 } // namespace llum

@@ -49,21 +49,6 @@ std::string gpuCannot(const Scene& scene) {
     return {};
 }
 
-// The integer parameter `name` of every primitive that takes it: "a quad (1..512) or ...",
-// as the viewer's script says it.
-std::string rangesOf(std::string_view name) {
-    std::string text;
-    for (const PrimitiveInfo& info : primitives())
-        if (const PrimitiveParameter* p = findParameter(info.primitive, name)) {
-            const bool vowel =
-                std::string_view("aeiou").find(info.name[0]) != std::string_view::npos;
-            text += std::string(text.empty() ? "" : " or ") + (vowel ? "an " : "a ") +
-                    std::string(info.name) + " (" + std::to_string(p->min) + ".." +
-                    std::to_string(p->max) + ")";
-        }
-    return text;
-}
-
 Light* lightAt(Scene& scene, int light) {
     if (light < 0 || light >= int(scene.lights.size()))
         throw UsageError("the scene has no light " + std::to_string(light + 1));
@@ -191,15 +176,15 @@ std::string Lab::setSubdivisions(int n) {
             if (p == nullptr)
                 continue;
             if (n < p->min || n > p->max)
-                throw UsageError("subdivisions apply to " + rangesOf("subdivisions") + ", not " +
-                                 std::to_string(n));
+                throw UsageError("subdivisions apply to " + parameterRanges("subdivisions") +
+                                 ", not " + std::to_string(n));
             o.spec.*p->field = n;
             buildObject(o);
             any = true;
         }
         if (!any)
             throw UsageError("no object of this scene takes subdivisions (" +
-                             rangesOf("subdivisions") + ")");
+                             parameterRanges("subdivisions") + ")");
     });
 }
 

@@ -16,18 +16,10 @@ namespace llum::web {
 
 namespace {
 
-// The viewer's arrows (apps/viewer/Viewer.cpp's VECTOR_LENGTH times ViewerState::sceneScale):
+// The viewer's arrows (apps/viewer/Viewer.cpp's VECTOR_LENGTH times sceneScale, llum/Scene.h):
 // 5 x 1.5% of the diagonal of every object's bounding box, in world units.
 float vectorLength(const Scene& scene) {
-    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
-    for (const Object& o : scene.objects)
-        for (const glm::vec3& p : o.mesh.positions) {
-            const glm::vec3 q(o.transform * glm::vec4(p, 1.0f));
-            lo = glm::min(lo, q);
-            hi = glm::max(hi, q);
-        }
-    const float size = glm::length(hi - lo);
-    return 5.0f * (size > 0.0f && size < std::numeric_limits<float>::max() ? 0.015f * size : 0.05f);
+    return 5.0f * sceneScale(scene);
 }
 
 } // namespace
