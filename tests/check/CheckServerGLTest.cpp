@@ -100,18 +100,20 @@ TEST(CheckServerGL, ALoopOnlyAFarLightTriggersCostsTheLimitAndNoMore) {
 }
 
 TEST(CheckServerGL, ACrashOfTheChildIsReportedWithItsSignal) {
-    // No shader crashes llvmpipe reliably: the child is killed as a crash would kill it.
+    // No shader crashes llvmpipe reliably: the child is killed as a crash would kill it, by
+    // SIGILL (an illegal instruction, a JIT's bug), which AddressSanitizer leaves alone (it
+    // catches SIGSEGV and SIGBUS and exits 1 with its own report: the CI's ASan tier).
     StudentServer server(LLUM_BINARY, casePair("phong"), {});
     Scene scene = probeScene();
     ASSERT_TRUE(server.send(scene, 1));
     ASSERT_TRUE(server.receive(FRAME, SETUP)) << server.error();
-    ASSERT_EQ(::kill(server.pid(), SIGSEGV), 0);
+    ASSERT_EQ(::kill(server.pid(), SIGILL), 0);
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
     const auto start = std::chrono::steady_clock::now();
     server.send(scene, 1); // false already when the write finds the pipe closed
     EXPECT_FALSE(server.receive(FRAME, SETUP));
     EXPECT_LT(since(start), 1.0);
-    EXPECT_EQ(server.error(), "the driver crashed (signal 11)");
+    EXPECT_EQ(server.error(), "the driver crashed (signal 4)");
 }
 
 TEST(CheckServerGL, APairThatDoesNotBuildSaysWhyAtTheFirstFrame) {

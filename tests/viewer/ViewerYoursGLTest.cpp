@@ -461,7 +461,8 @@ std::vector<int> serversOf(const std::string& mark) {
 } // namespace
 
 // No shader crashes llvmpipe reliably, so the test kills the student's process as a crash
-// would (SIGSEGV): the panel says so, the window goes on, and a save starts a new process.
+// would (SIGILL, which AddressSanitizer does not catch: CheckServerGL's crash test): the panel
+// says so, the window goes on, and a save starts a new process.
 TEST(ViewerYoursGL, ACrashOfTheStudentsProcessIsReportedAndASaveStartsANewOne) {
     const fs::path dir = freshDir("yours-crash");
     const std::string s = dir.string();
@@ -475,12 +476,12 @@ TEST(ViewerYoursGL, ACrashOfTheStudentsProcessIsReportedAndASaveStartsANewOne) {
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
     std::vector<int> servers = serversOf(s + "/scene.json");
     ASSERT_EQ(servers.size(), 1u);
-    ASSERT_EQ(::kill(servers[0], SIGSEGV), 0);
+    ASSERT_EQ(::kill(servers[0], SIGILL), 0);
     std::this_thread::sleep_for(std::chrono::milliseconds(500));          // a few frames notice it
     writeText(dir / "mine.frag", readText(pair("phong", "frag")) + "\n"); // a save
     const RunResult r = viewer.get();
     ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_TRUE(has(r.out, "llum view: yours: the driver crashed (signal 11)")) << r.out;
+    EXPECT_TRUE(has(r.out, "llum view: yours: the driver crashed (signal 4)")) << r.out;
     EXPECT_TRUE(has(r.out, "after the change on disk")) << r.out; // the save drew again
     const llum::Image before = llum::readPng(dir / "before.png"),
                       after = llum::readPng(dir / "after.png");
