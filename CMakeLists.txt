@@ -49,6 +49,8 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 if(LLUM_WITH_GL)
   find_package(OpenGL REQUIRED COMPONENTS EGL)
   pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+  # The student's program read (llum_glsl); glslang's config wants Threads found first.
+  find_package(glslang 12 REQUIRED)
 elseif(LLUM_BUILD_VIEWER)
   message(STATUS "LLUM_WITH_GL=OFF: no viewer")
   set(LLUM_BUILD_VIEWER OFF)

@@ -27,6 +27,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   glmark2-data glmark2-x11 assimp-testmodels
   libglfw3-dev libimgui-dev xvfb xauth
+  glslang-dev
 )
 # shellcheck disable=SC2206
 PACKAGES+=(${EXTRA_PACKAGES:-})

@@ -3,6 +3,7 @@
 #   llum_core   <- llum_io <- llum_scene <- llum_soft
 #        ^                        ^
 #        +------ llum_gl <--------+------ llum_check, llum_lecture
+#        +------ llum_glsl (glslang) <---- llum_check
 #
 # llum::llum is the umbrella of the exported package: every layer that was built.
 include(${PROJECT_SOURCE_DIR}/cmake/LlumLibrary.cmake)
@@ -14,9 +15,10 @@ add_subdirectory(soft)
 set(LLUM_LAYERS llum_core llum_io llum_scene llum_soft)
 if(LLUM_WITH_GL)
   add_subdirectory(gl)
+  add_subdirectory(glsl)
   add_subdirectory(check)
   add_subdirectory(lecture)
-  list(APPEND LLUM_LAYERS llum_gl llum_check llum_lecture)
+  list(APPEND LLUM_LAYERS llum_gl llum_glsl llum_check llum_lecture)
 endif()
 
 add_library(llum INTERFACE)

@@ -55,6 +55,7 @@ if(LLUM_WITH_GL)
     unit/CheckUseMappingTest.cpp)
   target_link_libraries(CheckTest PRIVATE PkgConfig::EPOXY)
   llum_add_test(LectureTest unit/LectureTest.cpp unit/RatioIntervalTest.cpp)
+  llum_add_test(GlslTest unit/GlslReadingTest.cpp unit/GlslInstrumentTest.cpp)
 
   # A context (llvmpipe in CI).
   llum_add_test(RendererGLTest gl/GlObjectsGLTest.cpp gl/GlRendererGLTest.cpp

@@ -17,4 +17,4 @@ llum_add_layer(llum_check
 )
 target_include_directories(llum_check PRIVATE ${PROJECT_SOURCE_DIR}/src/gl)
 target_link_libraries(llum_check PUBLIC llum_core
-  PRIVATE llum_gl llum_scene llum_io PkgConfig::EPOXY nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE llum_gl llum_glsl llum_scene llum_io PkgConfig::EPOXY nlohmann_json::nlohmann_json Threads::Threads)

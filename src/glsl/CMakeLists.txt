@@ -1,0 +1,10 @@
+# llum_glsl: a student's shader read as data (glslang; no OpenGL): variables, functions,
+# statements with their source ranges, the data flow, and the instrumented copies the trace
+# runs (docs/trace.md).
+llum_add_layer(llum_glsl
+  Lexer.cpp
+  Reader.cpp
+  Instrument.cpp
+)
+target_link_libraries(llum_glsl PRIVATE glslang::glslang glslang::glslang-default-resource-limits
+  glslang::OGLCompiler Threads::Threads)
