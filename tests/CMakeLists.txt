@@ -70,6 +70,9 @@ if(LLUM_WITH_GL)
   # llum check --serve beside a context of the test's own, to compare their images.
   llum_add_test(CheckServerGLTest check/CheckServerGLTest.cpp)
   target_link_libraries(CheckServerGLTest PRIVATE PkgConfig::EPOXY)
+  # The trace: the student's values at a pixel, checked against the drawn pixel bit for bit.
+  llum_add_test(TraceGLTest check/TraceGLTest.cpp)
+  target_link_libraries(TraceGLTest PRIVATE PkgConfig::EPOXY)
   llum_add_test(CliGLTest cli/CliRenderGLTest.cpp cli/CliDriverGLTest.cpp cli/CliSoftTest.cpp
     cli/CliCheckTest.cpp cli/CliModelsTest.cpp cli/CliRun.cpp)
   target_link_libraries(CliGLTest PRIVATE nlohmann_json::nlohmann_json)

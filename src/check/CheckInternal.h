@@ -6,6 +6,9 @@
 #include "llum/Image.h"
 #include "llum/Scene.h"
 
+#include <glm/vec4.hpp>
+
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -69,7 +72,9 @@ class StudentRenderer {
     /// (captured by transform feedback) and then draws what GlRenderer's exact culling would.
     enum class Culling { Off, Exact };
     /// Compiles and links; throws GlError with the lines mapped to the pieces' names.
-    explicit StudentRenderer(const ProgramSource& source, Culling culling = Culling::Off);
+    /// `feedback`: the vertex outputs to capture by transform feedback (the trace's).
+    explicit StudentRenderer(const ProgramSource& source, Culling culling = Culling::Off,
+                             const std::vector<std::string>& feedback = {});
     ~StudentRenderer();
     StudentRenderer(const StudentRenderer&) = delete;
     StudentRenderer& operator=(const StudentRenderer&) = delete;
@@ -86,7 +91,33 @@ class StudentRenderer {
     /// The triangles the last render drew.
     std::size_t drawnTriangles() const;
 
+    /// The trace's draw: the scene at its size into `outputs` RGBA32F colours, pixel (x, y)
+    /// alone (row 0 at the top; a scissor, so the rasterisation is the render's), every
+    /// triangle drawn; returns each output's value there. `ints` are set after the roles;
+    /// `objectUniform` gets each object's index.
+    std::vector<glm::vec4> drawPixel(const Scene& scene, const Interface& roles, LightSpace space,
+                                     int x, int y, int outputs,
+                                     const std::vector<std::pair<std::string, int>>& ints,
+                                     const std::string& objectUniform);
+    /// The program (linked with `feedback`) run on three vertices of one object as points,
+    /// the rasteriser off: the captured outputs, `perVertex` vec4s each, vertex by vertex.
+    std::vector<glm::vec4> feedbackVertices(const Scene& scene, const Interface& roles,
+                                            LightSpace space, std::size_t object,
+                                            const std::array<std::uint32_t, 3>& vertices,
+                                            int perVertex,
+                                            const std::vector<std::pair<std::string, int>>& ints);
+
   private:
+    /// What bind() set that the draws need.
+    struct Frame {
+        glm::mat4 view{1.0f}, proj{1.0f};
+        std::vector<glm::vec4> pos;
+        std::vector<glm::vec3> color;
+        int lights = 0;
+    };
+    Frame bind(const Scene& scene, const Interface& roles, LightSpace space);
+    void upload(const Scene& scene, const Interface& roles, std::uint64_t geometryVersion);
+
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

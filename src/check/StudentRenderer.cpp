@@ -52,10 +52,13 @@ gl::StageSource stage(GLenum type, const std::vector<std::pair<std::string, std:
 // The student's program; for exact culling linked to capture gl_Position by transform
 // feedback when it can be (otherwise linked again without, so that an error is the student's
 // own).
-gl::Program linkStudent(const ProgramSource& source, bool capture, bool& captures) {
+gl::Program linkStudent(const ProgramSource& source, bool capture, bool& captures,
+                        const std::vector<std::string>& feedback) {
     const std::vector<gl::StageSource> stages = {stage(GL_VERTEX_SHADER, source.vertex),
                                                  stage(GL_FRAGMENT_SHADER, source.fragment)};
     captures = false;
+    if (!feedback.empty())
+        return gl::Program(stages, {}, feedback);
     if (capture) {
         try {
             gl::Program p(stages, {}, {"gl_Position"});
@@ -110,6 +113,12 @@ struct StudentRenderer::Impl {
     bool showsBackFaces = false; ///< its fragment shader discards or writes gl_FragDepth
     std::vector<ActiveVariable> attributes, uniforms;
     std::optional<gl::RenderTarget> target;
+    // The trace's float target: `floatOutputs` RGBA32F colours and a depth buffer.
+    gl::Framebuffer floatFbo;
+    std::vector<gl::Renderbuffer> floatColors;
+    gl::Renderbuffer floatDepth;
+    int floatWidth = 0, floatHeight = 0, floatOutputs = 0;
+    gl::Buffer feedbackBuffer;
     std::vector<UploadedObject> uploaded; ///< the last render's objects
     std::uint64_t uploadedVersion = 0;    ///< their geometryVersion (0: not to be kept)
     std::size_t drawnTriangles = 0;
@@ -119,9 +128,10 @@ struct StudentRenderer::Impl {
     gl::TriangleChoice choice;
 };
 
-StudentRenderer::StudentRenderer(const ProgramSource& source, Culling culling) {
+StudentRenderer::StudentRenderer(const ProgramSource& source, Culling culling,
+                                 const std::vector<std::string>& feedback) {
     bool captures = false;
-    gl::Program program = linkStudent(source, culling == Culling::Exact, captures);
+    gl::Program program = linkStudent(source, culling == Culling::Exact, captures, feedback);
     impl_.reset(new Impl{std::move(program), captures, mayShowBackFaces(source)});
     impl_->attributes = actives(impl_->program.id(), true);
     impl_->uniforms = actives(impl_->program.id(), false);
@@ -206,12 +216,11 @@ std::size_t StudentRenderer::drawnTriangles() const {
     return impl_->drawnTriangles;
 }
 
-Image StudentRenderer::render(const Scene& scene, const Interface& roles, LightSpace space,
-                              std::uint64_t geometryVersion) {
-    const int w = scene.image.width, h = scene.image.height;
-    if (!impl_->target || impl_->target->width() != w || impl_->target->height() != h)
-        impl_->target.emplace(w, h, 1);
-    impl_->target->bind();
+namespace {
+
+// The state every draw of the student's program starts from: the background, a cleared
+// depth buffer, depth test LESS, no culling, the last vertex provoking (as the lecture's).
+void clearFor(const Scene& scene) {
     glClearColor(scene.image.background.r, scene.image.background.g, scene.image.background.b,
                  1.0f);
     glClearDepth(1.0);
@@ -220,7 +229,21 @@ Image StudentRenderer::render(const Scene& scene, const Interface& roles, LightS
     glDisable(GL_CULL_FACE);
     glProvokingVertex(GL_LAST_VERTEX_CONVENTION);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
 
+void setInts(const gl::Program& p, const std::vector<std::pair<std::string, int>>& ints) {
+    for (const auto& [name, value] : ints)
+        if (const GLint l = p.uniform(name); l >= 0)
+            glUniform1i(l, value);
+}
+
+} // namespace
+
+// What render() and the trace's draws set alike: the program, the roles' uniforms and the
+// neutral values, for `scene` at w x h.
+StudentRenderer::Frame StudentRenderer::bind(const Scene& scene, const Interface& roles,
+                                             LightSpace space) {
+    const int w = scene.image.width, h = scene.image.height;
     const gl::Program& p = impl_->program;
     glUseProgram(p.id());
     auto location = [&](const char* role) -> GLint {
@@ -238,8 +261,14 @@ Image StudentRenderer::render(const Scene& scene, const Interface& roles, LightS
 
     const int slots = std::max(1, roles.lightSlots());
     const int lights = std::min<int>(int(scene.lights.size()), slots);
-    std::vector<glm::vec4> pos(std::size_t(slots), glm::vec4(0, 0, 0, 1));
-    std::vector<glm::vec3> color(std::size_t(slots), glm::vec3(0.0f));
+    Frame frame;
+    frame.view = view;
+    frame.proj = proj;
+    frame.lights = lights;
+    std::vector<glm::vec4>& pos = frame.pos;
+    pos.assign(std::size_t(slots), glm::vec4(0, 0, 0, 1));
+    std::vector<glm::vec3>& color = frame.color;
+    color.assign(std::size_t(slots), glm::vec3(0.0f));
     for (int i = 0; i < lights; ++i) {
         const glm::vec4 world(scene.lights[std::size_t(i)].position, 1.0f);
         pos[std::size_t(i)] = space == LightSpace::World ? world : view * world;
@@ -325,6 +354,14 @@ Image StudentRenderer::render(const Scene& scene, const Interface& roles, LightS
         }
     }
 
+    return frame;
+}
+
+// The scene's meshes in buffers the student's attributes take; kept while geometryVersion
+// says they are the same.
+void StudentRenderer::upload(const Scene& scene, const Interface& roles,
+                             std::uint64_t geometryVersion) {
+    const gl::Program& p = impl_->program;
     // One VAO per object, one VBO per attribute, as in the lecture; kept while the caller's
     // geometryVersion says the meshes are the same (the viewer, every frame).
     if (geometryVersion == 0 || geometryVersion != impl_->uploadedVersion ||
@@ -369,6 +406,27 @@ Image StudentRenderer::render(const Scene& scene, const Interface& roles, LightS
         }
         impl_->uploadedVersion = geometryVersion;
     }
+}
+
+Image StudentRenderer::render(const Scene& scene, const Interface& roles, LightSpace space,
+                              std::uint64_t geometryVersion) {
+    const int w = scene.image.width, h = scene.image.height;
+    if (!impl_->target || impl_->target->width() != w || impl_->target->height() != h)
+        impl_->target.emplace(w, h, 1);
+    impl_->target->bind();
+    clearFor(scene);
+    const Frame frame = bind(scene, roles, space);
+    const glm::mat4& view = frame.view;
+    const glm::mat4& proj = frame.proj;
+    const std::vector<glm::vec4>& pos = frame.pos;
+    const std::vector<glm::vec3>& color = frame.color;
+    const int lights = frame.lights;
+    upload(scene, roles, geometryVersion);
+    const gl::Program& p = impl_->program;
+    auto location = [&](const char* role) -> GLint {
+        const RoleBinding* b = roles.find(role);
+        return b ? p.uniform(b->variable.name) : -1;
+    };
     // What the student's gl_Position can depend on, for a view's culled triangles: every
     // uniform set above comes from these.
     std::vector<std::uint32_t> frameKey;
@@ -421,6 +479,130 @@ Image StudentRenderer::render(const Scene& scene, const Interface& roles, LightS
         glBindVertexArray(0);
     }
     return impl_->target->readback();
+}
+
+std::vector<glm::vec4>
+StudentRenderer::drawPixel(const Scene& scene, const Interface& roles, LightSpace space, int x,
+                           int y, int outputs, const std::vector<std::pair<std::string, int>>& ints,
+                           const std::string& objectUniform) {
+    const int w = scene.image.width, h = scene.image.height;
+    Impl& m = *impl_;
+    if (!m.floatFbo || m.floatWidth != w || m.floatHeight != h || m.floatOutputs != outputs) {
+        m.floatFbo = gl::Framebuffer::create();
+        m.floatColors.clear();
+        glBindFramebuffer(GL_FRAMEBUFFER, m.floatFbo.id());
+        std::vector<GLenum> buffers;
+        for (int i = 0; i < outputs; ++i) {
+            m.floatColors.push_back(gl::Renderbuffer::create());
+            glBindRenderbuffer(GL_RENDERBUFFER, m.floatColors.back().id());
+            glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32F, w, h);
+            glFramebufferRenderbuffer(GL_FRAMEBUFFER, GLenum(GL_COLOR_ATTACHMENT0 + i),
+                                      GL_RENDERBUFFER, m.floatColors.back().id());
+            buffers.push_back(GLenum(GL_COLOR_ATTACHMENT0 + i));
+        }
+        m.floatDepth = gl::Renderbuffer::create();
+        glBindRenderbuffer(GL_RENDERBUFFER, m.floatDepth.id());
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                                  m.floatDepth.id());
+        glDrawBuffers(GLsizei(buffers.size()), buffers.data());
+        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+            throw GlError("the driver cannot make a " + std::to_string(w) + "x" +
+                          std::to_string(h) + " framebuffer of " + std::to_string(outputs) +
+                          " float colours");
+        m.floatWidth = w;
+        m.floatHeight = h;
+        m.floatOutputs = outputs;
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, m.floatFbo.id());
+    glViewport(0, 0, w, h);
+    // One pixel (row 0 at the top): the same rasterisation, the rest never shaded.
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(x, h - 1 - y, 1, 1);
+    clearFor(scene);
+    // The extra outputs start at 0: a pixel no fragment reached reads (0, 0, 0, 0) there.
+    const GLfloat zero[4] = {0, 0, 0, 0};
+    for (int i = 1; i < outputs; ++i)
+        glClearBufferfv(GL_COLOR, i, zero);
+    const Frame frame = bind(scene, roles, space);
+    setInts(m.program, ints);
+    upload(scene, roles, 0);
+    const GLint tg = [&] {
+        const RoleBinding* b = roles.find("TG");
+        return b ? m.program.uniform(b->variable.name) : -1;
+    }();
+    const GLint nm = [&] {
+        const RoleBinding* b = roles.find("NormalMatrix");
+        return b ? m.program.uniform(b->variable.name) : -1;
+    }();
+    const GLint object = objectUniform.empty() ? -1 : m.program.uniform(objectUniform);
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const Object& o = scene.objects[i];
+        if (tg >= 0)
+            glUniformMatrix4fv(tg, 1, GL_FALSE, glm::value_ptr(o.transform));
+        if (nm >= 0)
+            glUniformMatrix3fv(nm, 1, GL_FALSE,
+                               glm::value_ptr(normalMatrix(frame.view, o.transform)));
+        if (object >= 0)
+            glUniform1i(object, int(i));
+        glBindVertexArray(m.uploaded[i].vao.id());
+        glDrawElements(GL_TRIANGLES, m.uploaded[i].count, GL_UNSIGNED_INT, nullptr);
+    }
+    glBindVertexArray(0);
+    glDisable(GL_SCISSOR_TEST);
+    std::vector<glm::vec4> out(static_cast<std::size_t>(outputs));
+    for (int i = 0; i < outputs; ++i) {
+        glReadBuffer(GLenum(GL_COLOR_ATTACHMENT0 + i));
+        glReadPixels(x, h - 1 - y, 1, 1, GL_RGBA, GL_FLOAT, glm::value_ptr(out[std::size_t(i)]));
+    }
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    return out;
+}
+
+std::vector<glm::vec4>
+StudentRenderer::feedbackVertices(const Scene& scene, const Interface& roles, LightSpace space,
+                                  std::size_t objectIndex,
+                                  const std::array<std::uint32_t, 3>& vertices, int perVertex,
+                                  const std::vector<std::pair<std::string, int>>& ints) {
+    Impl& m = *impl_;
+    // A complete framebuffer bound, or the draw is refused (a surfaceless context has none).
+    if (!m.target)
+        m.target.emplace(1, 1, 1);
+    m.target->bind();
+    const Frame frame = bind(scene, roles, space);
+    setInts(m.program, ints);
+    upload(scene, roles, 0);
+    const Object& o = scene.objects.at(objectIndex);
+    if (const RoleBinding* b = roles.find("TG"); b && m.program.uniform(b->variable.name) >= 0)
+        glUniformMatrix4fv(m.program.uniform(b->variable.name), 1, GL_FALSE,
+                           glm::value_ptr(o.transform));
+    if (const RoleBinding* b = roles.find("NormalMatrix");
+        b && m.program.uniform(b->variable.name) >= 0)
+        glUniformMatrix3fv(m.program.uniform(b->variable.name), 1, GL_FALSE,
+                           glm::value_ptr(normalMatrix(frame.view, o.transform)));
+    const auto bytes = GLsizeiptr(3 * std::size_t(perVertex) * sizeof(glm::vec4));
+    if (!m.feedbackBuffer)
+        m.feedbackBuffer = gl::Buffer::create();
+    glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, m.feedbackBuffer.id());
+    glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER, bytes, nullptr, GL_STREAM_READ);
+    glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, m.feedbackBuffer.id());
+    glBindVertexArray(m.uploaded.at(objectIndex).vao.id());
+    // The three corners as points, from an index buffer of their own.
+    gl::Buffer corners = gl::Buffer::create();
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, corners.id());
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof vertices, vertices.data(), GL_STREAM_DRAW);
+    glEnable(GL_RASTERIZER_DISCARD);
+    glBeginTransformFeedback(GL_POINTS);
+    glDrawElements(GL_POINTS, 3, GL_UNSIGNED_INT, nullptr);
+    glEndTransformFeedback();
+    glDisable(GL_RASTERIZER_DISCARD);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.uploaded.at(objectIndex).indices.id());
+    glBindVertexArray(0);
+    std::vector<glm::vec4> out(3 * std::size_t(perVertex));
+    glGetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0, bytes, out.data());
+    glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, 0);
+    return out;
 }
 
 } // namespace llum::check

@@ -273,6 +273,8 @@ struct Builder {
     };
     std::vector<Call> calls;
     std::vector<std::pair<int, std::string>> returns; // statement -> function signature
+    // Each function's parameters' qualifiers (a call's own list can be empty).
+    std::map<std::string, std::vector<TStorageQualifier>> parameterQualifiers;
 
     int variableOf(TIntermSymbol& s) {
         const long long id = s.getId();
@@ -298,6 +300,30 @@ struct Builder {
             }();
         r.variables.push_back(std::move(v));
         bySymbol[id] = int(r.variables.size()) - 1;
+        return int(r.variables.size()) - 1;
+    }
+
+    // gl_Position and its kin: a member of the built-in block gl_PerVertex, a variable here.
+    int blockMember(TIntermTyped* n) {
+        TIntermBinary* b = n ? n->getAsBinaryNode() : nullptr;
+        if (!b || b->getOp() != EOpIndexDirectStruct || !b->getLeft()->getAsSymbolNode() ||
+            b->getLeft()->getType().getBasicType() != EbtBlock ||
+            !b->getRight()->getAsConstantUnion())
+            return -1;
+        const TTypeList* members = b->getLeft()->getType().getStruct();
+        const int index = b->getRight()->getAsConstantUnion()->getConstArray()[0].getIConst();
+        if (!members || index < 0 || index >= int(members->size()))
+            return -1;
+        const std::string name = (*members)[std::size_t(index)].type->getFieldName().c_str();
+        for (std::size_t v = 0; v < r.variables.size(); ++v)
+            if (r.variables[v].name == name && r.variables[v].storage == Storage::Builtin)
+                return int(v);
+        Variable v;
+        v.name = name;
+        v.type = typeOf(*(*members)[std::size_t(index)].type);
+        v.storage = Storage::Builtin;
+        v.line = b->getLoc().line;
+        r.variables.push_back(std::move(v));
         return int(r.variables.size()) - 1;
     }
 
@@ -341,7 +367,11 @@ struct Builder {
                     // The l-value is written; its indices are read; a compound assignment
                     // or a partial one (a.x = ) reads it too.
                     TIntermSymbol* base = baseSymbol(b->getLeft());
-                    if (base) {
+                    if (const int member = blockMember(b->getLeft()); member >= 0) {
+                        st.writes.push_back(member);
+                        if (op != EOpAssign)
+                            read(member);
+                    } else if (base) {
                         const int v = variableOf(*base);
                         st.writes.push_back(v);
                         if (op != EOpAssign || b->getLeft() != base)
@@ -380,7 +410,11 @@ struct Builder {
                     const std::string callee = a->getName().c_str();
                     st.calls.push_back(callee.substr(0, callee.find('(')));
                     Call c{callee, {}, {}, {}, statementIndex};
-                    const TQualifierList& q = a->getQualifierList();
+                    std::vector<TStorageQualifier> q(a->getQualifierList().begin(),
+                                                     a->getQualifierList().end());
+                    if (const auto pq = parameterQualifiers.find(callee);
+                        q.empty() && pq != parameterQualifiers.end())
+                        q = pq->second;
                     const TIntermSequence& args = a->getSequence();
                     c.arguments.resize(args.size());
                     c.bases.assign(args.size(), -1);
@@ -494,7 +528,7 @@ struct Builder {
         }
         first = i;
         depth = 0;
-        for (std::size_t k = at; k < t.size(); ++k) {
+        for (std::size_t k = first; k < t.size(); ++k) {
             const std::string_view s = tokens.text(t[k]);
             if (t[k].kind == Token::Kind::Directive)
                 return false;
@@ -882,7 +916,16 @@ StageReading readStage(Stage stage, std::string_view text, std::string_view name
         r.notes.push_back(where + ": glslang read nothing");
         return r;
     }
-    Builder b{r, tokens, clean, {}, {}, {}, {}, {}, {}};
+    Builder b{r, tokens, clean, {}, {}, {}, {}, {}, {}, {}};
+    for (TIntermNode* n : root->getSequence())
+        if (TIntermAggregate* a = n->getAsAggregate(); a && a->getOp() == EOpFunction) {
+            std::vector<TStorageQualifier>& q = b.parameterQualifiers[a->getName().c_str()];
+            if (!a->getSequence().empty())
+                if (TIntermAggregate* params = a->getSequence()[0]->getAsAggregate())
+                    for (TIntermNode* p : params->getSequence())
+                        if (TIntermTyped* t = p->getAsTyped())
+                            q.push_back(t->getQualifier().storage);
+        }
     for (TIntermNode* n : root->getSequence()) {
         TIntermAggregate* a = n->getAsAggregate();
         if (a && a->getOp() == EOpFunction) {
@@ -939,6 +982,26 @@ StageReading readStage(Stage stage, std::string_view text, std::string_view name
                 }
     }
     b.merge();
+    // A global's line is its declaration's: the first time its name is at brace depth 0.
+    {
+        std::map<std::string, int> declared;
+        int depth = 0;
+        for (const Token& t : tokens.all()) {
+            const std::string_view s = tokens.text(t);
+            if (s == "{")
+                ++depth;
+            else if (s == "}")
+                --depth;
+            else if (depth == 0 && t.kind == Token::Kind::Identifier)
+                declared.emplace(std::string(s), t.line);
+        }
+        for (Variable& v : r.variables)
+            if (v.storage == Storage::In || v.storage == Storage::Out ||
+                v.storage == Storage::Uniform || v.storage == Storage::Global ||
+                v.storage == Storage::Const)
+                if (const auto it = declared.find(v.name); it != declared.end())
+                    v.line = it->second;
+    }
     // Locals and globals initialised with a constant and never assigned again are constants.
     std::map<int, int> assignments;
     for (const Statement& st : r.statements)

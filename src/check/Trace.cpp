@@ -1,0 +1,482 @@
+// The trace: the student's pair and its two instrumented copies on the current context. A
+// pass draws the pixel alone (a scissor) with the instrumented fragment stage and reads its
+// float outputs; the first pass of a window of events takes their ids, the second their
+// values. The vertex stage's values come by transform feedback of the triangle's corners.
+#include "CheckInternal.h"
+#include "GlApi.h"
+
+#include "llum/Error.h"
+#include "llum/Explain.h"
+#include "llum/Trace.h"
+
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <map>
+
+namespace llum::check {
+
+using glsl::Instrumented;
+using glsl::Stage;
+using glsl::StageReading;
+using glsl::Storage;
+
+struct Tracer::Impl {
+    ShaderPair pair;
+    CheckOptions options;
+    std::unique_ptr<StudentRenderer> original, fragment, vertex;
+    Interface roles;
+    LightSpace space = LightSpace::World;
+    StageReading fsReading, vsReading;
+    Instrumented fsCopy, vsCopy;
+    std::vector<std::string> notes;
+};
+
+namespace {
+
+std::vector<std::string> activeNames(const std::vector<ActiveVariable>& uniforms) {
+    std::vector<std::string> out;
+    for (const ActiveVariable& u : uniforms) {
+        std::string n = u.name;
+        if (const auto b = n.find('['); b != std::string::npos)
+            n = n.substr(0, b);
+        out.push_back(n);
+    }
+    return out;
+}
+
+bool sameBits(float a, float b) {
+    std::uint32_t x, y;
+    std::memcpy(&x, &a, 4);
+    std::memcpy(&y, &b, 4);
+    return x == y;
+}
+
+std::uint8_t toByte(float v) {
+    // The unsigned normalised conversion: clamp, then round to nearest.
+    const float c = std::clamp(v, 0.0f, 1.0f);
+    return std::uint8_t(std::lround(c * 255.0f));
+}
+
+// Events (id, value) of one execution, turned into values per site execution.
+struct Event {
+    int site = -1, part = 0, iteration = 0;
+    glm::vec4 value{0.0f};
+};
+
+void assemble(const std::vector<Event>& events, const Instrumented& copy, const StageReading& r,
+              StageTrace& out) {
+    // Each (site, iteration) in the order its first part came.
+    std::map<std::pair<int, int>, std::size_t> first;
+    struct Group {
+        int site, iteration;
+        std::map<int, glm::vec4> parts;
+    };
+    std::vector<Group> groups;
+    for (const Event& e : events) {
+        if (e.site < 0 || e.site >= int(copy.sites.size()))
+            continue;
+        const auto key = std::make_pair(e.site, e.iteration);
+        auto it = first.find(key);
+        if (it == first.end()) {
+            it = first.emplace(key, groups.size()).first;
+            groups.push_back({e.site, e.iteration, {}});
+        }
+        groups[it->second].parts[e.part] = e.value;
+    }
+    std::vector<bool> ran(r.statements.size(), false);
+    for (const Group& g : groups) {
+        const glsl::TraceSite& site = copy.sites[std::size_t(g.site)];
+        if (site.statement >= 0)
+            ran[std::size_t(site.statement)] = true;
+        for (std::size_t k = 0; k < site.variables.size(); ++k) {
+            TracedValue v;
+            v.site = g.site;
+            v.iteration = g.iteration;
+            v.variable = site.variables[k];
+            glsl::Type type;
+            if (site.kind == glsl::TraceSite::Kind::Statement) {
+                const glsl::Statement& st = r.statements[std::size_t(site.statement)];
+                v.statement = st.id;
+                v.line = st.line;
+                if (v.variable < 0) {
+                    v.name = "return " + st.function + "()";
+                    type = st.returned;
+                }
+            }
+            if (v.variable >= 0) {
+                const glsl::Variable& var = r.variables[std::size_t(v.variable)];
+                v.name = var.name;
+                type = var.type;
+                if (site.kind == glsl::TraceSite::Kind::Input)
+                    v.line = var.line;
+            }
+            v.type = type.name;
+            const int from = site.firstChunk(k);
+            for (int c = 0; c < site.chunks[k]; ++c) {
+                const auto p = g.parts.find(from + c);
+                const glm::vec4 chunk = p == g.parts.end() ? glm::vec4(NAN) : p->second;
+                for (int i = 0; i < type.rows; ++i)
+                    v.components.push_back(chunk[i]);
+            }
+            out.values.push_back(std::move(v));
+        }
+    }
+    for (const glsl::Statement& st : r.statements)
+        if (st.traceable && !ran[std::size_t(st.id)])
+            out.notReached.push_back(st.id);
+    for (const glsl::Statement& st : r.statements)
+        if (!st.traceable && !st.writes.empty())
+            out.notes.push_back(std::to_string(st.line) + ": not traced: " + st.why);
+}
+
+// The reference's quantities at one point, by name: (name, components).
+using Quantities = std::vector<std::pair<std::string, std::vector<float>>>;
+
+std::vector<float> v3(const glm::vec3& v) {
+    return {v.x, v.y, v.z};
+}
+
+void addPoint(Quantities& q, const LightingExplanation& e, const Scene& scene,
+              const glm::mat4& view, const glm::mat4& proj, const glm::vec3* unnormalisedN) {
+    const glm::mat4 toWorld = glm::inverse(view);
+    const glm::mat3 rot(toWorld);
+    const glm::vec3 Pw = glm::vec3(toWorld * glm::vec4(e.position, 1.0f));
+    q.push_back({"P (SCO)", v3(e.position)});
+    q.push_back({"P (SCA)", v3(Pw)});
+    const glm::vec4 clip = proj * glm::vec4(e.position, 1.0f);
+    q.push_back({"proj * P (clip)", {clip.x, clip.y, clip.z, clip.w}});
+    q.push_back({"N (SCO)", v3(e.normal)});
+    q.push_back({"N (SCA)", v3(glm::normalize(rot * e.normal))});
+    if (unnormalisedN)
+        q.push_back({"N (SCO, interpolated, not normalised)", v3(*unnormalisedN)});
+    q.push_back({"v (SCO)", v3(e.view)});
+    q.push_back({"-P (SCO, v not normalised)", v3(-e.position)});
+    q.push_back({"v (SCA)", v3(glm::normalize(scene.camera.eye - Pw))});
+    q.push_back({"ka", v3(e.material.ambient)});
+    q.push_back({"kd", v3(e.material.diffuse)});
+    q.push_back({"ks", v3(e.material.specular)});
+    q.push_back({"shininess", {e.material.shininess}});
+    q.push_back({"Ia", v3(scene.ambient)});
+    q.push_back({"Ia ka (ambient)", v3(e.ambient)});
+    glm::vec3 diffuse(0.0f), specular(0.0f);
+    const std::vector<EyeLight> eye = eyeLights(scene, view);
+    for (std::size_t i = 0; i < e.lights.size(); ++i) {
+        const LightTerms& t = e.lights[i].terms;
+        const std::string n = e.lights.size() > 1 ? std::to_string(i) : "";
+        const glm::vec3 lightEye(eye[i].position);
+        q.push_back({"light" + n + " position (SCO)", v3(lightEye)});
+        q.push_back({"light" + n + " position (SCA)", v3(glm::vec3(toWorld * eye[i].position))});
+        q.push_back({"If" + n, v3(eye[i].color)});
+        q.push_back({"L" + n + " (SCO)", v3(t.L)});
+        q.push_back({"L" + n + " (SCO, not normalised)", v3(lightEye - e.position)});
+        q.push_back({"L" + n + " (SCA)", v3(glm::normalize(rot * t.L))});
+        q.push_back({"R" + n + " (SCO)", v3(t.R)});
+        q.push_back({"N.L" + n, {t.NdotL}});
+        q.push_back({"max(0, N.L" + n + ")", {std::max(0.0f, t.NdotL)}});
+        q.push_back({"R.v" + n, {t.RdotV}});
+        q.push_back(
+            {"max(0, R.v" + n + ")^n", {std::pow(std::max(0.0f, t.RdotV), e.material.shininess)}});
+        q.push_back({"If kd" + n, v3(eye[i].color * e.material.diffuse)});
+        q.push_back({"If ks" + n, v3(eye[i].color * e.material.specular)});
+        q.push_back({"diffuse" + n, v3(t.diffuse)});
+        q.push_back({"specular" + n, v3(t.specular)});
+        q.push_back({"diffuse" + n + " + specular" + n, v3(t.diffuse + t.specular)});
+        diffuse += t.diffuse;
+        specular += t.specular;
+    }
+    if (e.lights.size() > 1) {
+        q.push_back({"sum of diffuse", v3(diffuse)});
+        q.push_back({"sum of specular", v3(specular)});
+    }
+    q.push_back({"ambient + diffuse", v3(e.ambient + diffuse)});
+    q.push_back({"I (colour)", v3(e.total)});
+}
+
+// Names a value by the reference quantity it equals (to 2e-4 of its size), if any.
+void name(TracedValue& v, const Quantities& q) {
+    if (v.components.empty() || v.components.size() > 4)
+        return;
+    const std::size_t n = v.components.size() == 4 ? 3 : v.components.size();
+    double best = 1e30;
+    for (const auto& [label, ref] : q) {
+        if (ref.size() != n && !(ref.size() == 4 && v.components.size() == 4))
+            continue;
+        const std::size_t m = std::min(ref.size(), v.components.size());
+        double err = 0.0, size = 1.0;
+        for (std::size_t i = 0; i < m; ++i) {
+            err = std::max(err, std::abs(double(v.components[i]) - double(ref[i])));
+            size = std::max(size, std::abs(double(ref[i])));
+        }
+        if (!(err <= 2e-4 * size))
+            continue;
+        // A zero vector equals too much by chance to name it.
+        bool zero = true;
+        for (float c : ref)
+            zero = zero && std::abs(c) < 1e-3f;
+        for (float c : v.components)
+            zero = zero && std::abs(c) < 1e-3f;
+        if (zero)
+            continue;
+        if (err < 0.5 * best) { // ties go to the first named (SCO before SCA)
+            best = err;
+            v.matches = label + (v.components.size() == 4 && ref.size() == 3 ? " (xyz)" : "");
+            v.matchError = err;
+        }
+    }
+}
+
+} // namespace
+
+Tracer::Tracer(const ShaderPair& pair, const CheckOptions& options) : impl_(new Impl) {
+    Impl& m = *impl_;
+    m.pair = pair;
+    m.options = options;
+    const ProgramSource source{{{pair.vertexName, pair.vertexText}},
+                               {{pair.fragmentName, pair.fragmentText}}};
+    m.original = std::make_unique<StudentRenderer>(source);
+    m.roles = mapInterface(m.original->attributes(), m.original->uniforms(), options.names);
+    mapByUse(m.roles, pair.vertexText, pair.fragmentText);
+    assignValues(m.roles, m.original->uniforms(), options.set);
+    m.space = lightSpaceFor(m.roles, options);
+    const std::vector<std::string> active = activeNames(m.original->uniforms());
+
+    m.fsReading = glsl::readStage(Stage::Fragment, pair.fragmentText, pair.fragmentName);
+    m.vsReading = glsl::readStage(Stage::Vertex, pair.vertexText, pair.vertexName);
+    GLint drawBuffers = 0;
+    glGetIntegerv(GL_MAX_DRAW_BUFFERS, &drawBuffers);
+    // Location 0 the student's colour, the last one the fragment's facts.
+    for (int slots : {std::min(8, int(drawBuffers)) - 2, 2}) {
+        m.fsCopy = glsl::instrumentFragment(m.fsReading, pair.fragmentText, slots, active);
+        if (!m.fsCopy.ok)
+            break;
+        try {
+            m.fragment = std::make_unique<StudentRenderer>(
+                ProgramSource{{{pair.vertexName, pair.vertexText}},
+                              {{pair.fragmentName + " (traced)", m.fsCopy.text}}});
+            break;
+        } catch (const GlError& e) {
+            m.notes.push_back(std::string("the fragment stage's traced copy does not link (") +
+                              std::to_string(slots) + " outputs): " + e.what());
+        }
+    }
+    if (!m.fsCopy.ok)
+        m.notes.push_back("the fragment stage is not traced: " + m.fsCopy.why);
+    for (int slots : {15, 7, 3}) {
+        m.vsCopy = glsl::instrumentVertex(m.vsReading, pair.vertexText, slots, active);
+        if (!m.vsCopy.ok)
+            break;
+        try {
+            m.vertex = std::make_unique<StudentRenderer>(
+                ProgramSource{{{pair.vertexName + " (traced)", m.vsCopy.text}},
+                              {{pair.fragmentName, pair.fragmentText}}},
+                StudentRenderer::Culling::Off, m.vsCopy.outputs);
+            break;
+        } catch (const GlError& e) {
+            m.notes.push_back(std::string("the vertex stage's traced copy does not link (") +
+                              std::to_string(slots) + " outputs): " + e.what());
+        }
+    }
+    if (!m.vsCopy.ok)
+        m.notes.push_back("the vertex stage is not traced: " + m.vsCopy.why);
+}
+
+Tracer::~Tracer() = default;
+
+const Interface& Tracer::interface() const {
+    return impl_->roles;
+}
+
+Image Tracer::render(const Scene& scene) {
+    return impl_->original->render(scene, impl_->roles, impl_->space);
+}
+
+PixelTrace Tracer::trace(const Scene& scene, int x, int y) {
+    Impl& m = *impl_;
+    const int w = scene.image.width, h = scene.image.height;
+    if (x < 0 || y < 0 || x >= w || y >= h)
+        throw UsageError("pixel " + std::to_string(x) + "," + std::to_string(y) +
+                         " is outside the " + std::to_string(w) + "x" + std::to_string(h) +
+                         " image");
+    const auto start = std::chrono::steady_clock::now();
+    PixelTrace t;
+    t.x = x;
+    t.y = y;
+    t.fragment.reading = m.fsReading;
+    t.fragment.notes = m.notes;
+    for (StageTrace& v : t.vertex)
+        v.reading = m.vsReading;
+
+    const Image image = m.original->render(scene, m.roles, m.space);
+    const glm::u8vec4 bytes = image.at(x, y);
+    t.drawnBytes = {bytes.r, bytes.g, bytes.b, bytes.a};
+    t.drawn = m.original->drawPixel(scene, m.roles, m.space, x, y, 1, {}, "")[0];
+    if (!m.fragment) {
+        t.mismatch = "not traced";
+        return t;
+    }
+
+    // The fragment stage: windows of `slots` events, ids then values.
+    const Instrumented& fc = m.fsCopy;
+    const int outputs = fc.slots + 2;
+    std::vector<Event> events;
+    int total = 1;
+    glm::vec4 where(0.0f), colour(0.0f);
+    for (int first = 0; first < total; first += fc.slots) {
+        const std::vector<glm::vec4> ids = m.fragment->drawPixel(
+            scene, m.roles, m.space, x, y, outputs, {{fc.first, first}, {fc.mode, 1}}, fc.object);
+        const std::vector<glm::vec4> values = m.fragment->drawPixel(
+            scene, m.roles, m.space, x, y, outputs, {{fc.first, first}, {fc.mode, 0}}, fc.object);
+        where = ids[std::size_t(fc.slots + 1)];
+        colour = values[0];
+        if (where.w != 1.0f)
+            break; // no fragment of the program here
+        total = int(where.z);
+        for (int s = 0; s < fc.slots && first + s < total; ++s) {
+            const glm::vec4 id = ids[std::size_t(s + 1)];
+            events.push_back({int(id.x), int(id.y), int(id.z), values[std::size_t(s + 1)]});
+        }
+    }
+    t.covered = where.w == 1.0f;
+    t.fragment.events = int(events.size());
+    if (!t.covered) {
+        t.matches = true; // nothing drawn, nothing traced: the background
+        for (int c = 0; c < 4; ++c)
+            t.matches = t.matches && t.drawnBytes[std::size_t(c)] ==
+                                         toByte(c < 3 ? scene.image.background[c] : 1.0f);
+        t.mismatch = t.matches ? "" : "the background differs";
+        t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        return t;
+    }
+    t.triangle = std::uint32_t(where.x);
+    t.object = std::size_t(where.y);
+    assemble(events, fc, m.fsReading, t.fragment);
+
+    // The traced colour: the output's last value.
+    const TracedValue* last = nullptr;
+    for (const TracedValue& v : t.fragment.values)
+        if (v.variable >= 0 &&
+            m.fsReading.variables[std::size_t(v.variable)].storage == Storage::Out)
+            last = &v;
+    if (last) {
+        t.outputComponents = int(last->components.size());
+        for (std::size_t c = 0; c < last->components.size() && c < 4; ++c)
+            t.traced[int(c)] = last->components[c];
+    }
+    std::string differs;
+    for (int c = 0; c < t.outputComponents; ++c) {
+        if (!sameBits(colour[c], t.drawn[c]))
+            differs += " the traced copy's own colour[" + std::to_string(c) + "] is " +
+                       std::to_string(colour[c]) + ", the program's " + std::to_string(t.drawn[c]) +
+                       ";";
+        if (!last || !sameBits(t.traced[c], t.drawn[c]))
+            differs += std::string(" the traced ") + (last ? last->name : "colour") + "[" +
+                       std::to_string(c) + "] is " + std::to_string(t.traced[c]) + ", drawn " +
+                       std::to_string(t.drawn[c]) + ";";
+        if (toByte(t.drawn[c]) != t.drawnBytes[std::size_t(c)])
+            differs += " byte " + std::to_string(c) + " of the image is " +
+                       std::to_string(t.drawnBytes[std::size_t(c)]) + ", of the float colour " +
+                       std::to_string(toByte(t.drawn[c])) + ";";
+    }
+    t.matches = last != nullptr && differs.empty();
+    t.mismatch = last ? differs : "the colour output is not traced";
+
+    // The vertex stage at the triangle's three corners.
+    const Mesh& mesh = scene.objects.at(t.object).mesh;
+    if (std::size_t(t.triangle) * 3 + 2 < mesh.indices.size())
+        for (int k = 0; k < 3; ++k)
+            t.vertices[std::size_t(k)] = mesh.indices[std::size_t(t.triangle) * 3 + std::size_t(k)];
+    if (m.vertex) {
+        const Instrumented& vc = m.vsCopy;
+        const int per = vc.slots + 1;
+        std::array<std::vector<Event>, 3> vevents;
+        std::array<int, 3> vtotal{1, 1, 1};
+        for (int first = 0; first < *std::max_element(vtotal.begin(), vtotal.end());
+             first += vc.slots) {
+            const auto ids =
+                m.vertex->feedbackVertices(scene, m.roles, m.space, t.object, t.vertices, per,
+                                           {{vc.first, first}, {vc.mode, 1}});
+            const auto values =
+                m.vertex->feedbackVertices(scene, m.roles, m.space, t.object, t.vertices, per,
+                                           {{vc.first, first}, {vc.mode, 0}});
+            for (int k = 0; k < 3; ++k) {
+                const std::size_t base = std::size_t(k * per);
+                vtotal[std::size_t(k)] = int(ids[base + std::size_t(vc.slots)].x);
+
+                for (int s = 0; s < vc.slots && first + s < vtotal[std::size_t(k)]; ++s) {
+                    const glm::vec4 id = ids[base + std::size_t(s)];
+                    vevents[std::size_t(k)].push_back(
+                        {int(id.x), int(id.y), int(id.z), values[base + std::size_t(s)]});
+                }
+            }
+        }
+        for (int k = 0; k < 3; ++k) {
+            t.vertex[std::size_t(k)].events = int(vevents[std::size_t(k)].size());
+            assemble(vevents[std::size_t(k)], vc, m.vsReading, t.vertex[std::size_t(k)]);
+        }
+    }
+
+    // The reference's quantities: per fragment (llum's phong) and per vertex (gouraud).
+    Scene ref = scene;
+    ref.shading = Shading::Phong;
+    const PixelExplanation pe = explainPixel(ref, x, y);
+    ref.shading = Shading::Gouraud;
+    const PixelExplanation ve = explainPixel(ref, x, y);
+    const glm::mat4 view = scene.camera.view();
+    const glm::mat4 proj = scene.camera.proj(float(w) / float(h));
+    if (pe.hit) {
+        Quantities fq;
+        addPoint(fq, pe.fragment, scene, view, proj, &pe.interpolatedNormal);
+        for (TracedValue& v : t.fragment.values)
+            name(v, fq);
+        t.reference = pe.color;
+    }
+    if (ve.hit)
+        for (int k = 0; k < 3; ++k) {
+            // The corner of the explanation that is this mesh index.
+            for (int e = 0; e < 3; ++e)
+                if (ve.vertices[std::size_t(e)] == t.vertices[std::size_t(k)]) {
+                    Quantities vq;
+                    addPoint(vq, ve.vertexLighting[std::size_t(e)], scene, view, proj, nullptr);
+                    for (TracedValue& v : t.vertex[std::size_t(k)].values)
+                        name(v, vq);
+                }
+        }
+
+    // The first departure: where the colour is not the reference's, the first value on the
+    // way (not an input, not a constant, not a matrix) that equals none of its quantities.
+    bool sameColour = pe.hit;
+    for (int c = 0; c < 3 && sameColour; ++c)
+        sameColour = std::abs(int(toByte(t.traced[c])) - int(toByte(pe.color[c]))) <= 2;
+    if (!sameColour) {
+        auto departs = [](const StageTrace& s) -> int {
+            for (std::size_t i = 0; i < s.values.size(); ++i) {
+                const TracedValue& v = s.values[i];
+                if (v.statement < 0 || !v.matches.empty() || v.components.size() > 4)
+                    continue;
+                const glsl::Statement& st = s.reading.statements[std::size_t(v.statement)];
+                if (st.reads.empty())
+                    continue; // a constant
+                if (v.variable >= 0 && s.reading.variables[std::size_t(v.variable)].type.basic !=
+                                           glsl::Type::Basic::Float)
+                    continue;
+                return int(i);
+            }
+            return -1;
+        };
+        if (const int d = departs(t.vertex[0]); d >= 0) {
+            t.departure = d;
+            t.departureStage = "vertex";
+        } else if (const int f = departs(t.fragment); f >= 0) {
+            t.departure = f;
+            t.departureStage = "fragment";
+        }
+    }
+    t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return t;
+}
+
+} // namespace llum::check

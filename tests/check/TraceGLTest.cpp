@@ -1,0 +1,213 @@
+// The trace (llum/Trace.h): the student's values at a pixel from instrumented copies of the
+// student's own program on the driver. Exact: the traced colour is the drawn pixel, bit for
+// bit in float and byte for byte in the image, for every pair and pixel here; and the values
+// at the centre of a known quad are the ones computed here by hand.
+#include "check/CheckTestUtil.h"
+#include "gl/Context.h"
+
+#include "llum/Error.h"
+#include "llum/Normals.h"
+#include "llum/Primitives.h"
+#include "llum/Trace.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+using namespace llum;
+using namespace llum::check;
+namespace fs = std::filesystem;
+
+namespace {
+
+ShaderPair pairIn(const fs::path& dir) {
+    return readShaderPair(dir / "student.vert", dir / "student.frag");
+}
+fs::path data(const std::string& rel) {
+    return fs::path(LLUM_TEST_DATA_DIR) / rel;
+}
+
+// The last value of `name` traced at `line` (nullptr if none).
+const TracedValue* valueAt(const StageTrace& s, const std::string& name, int line = 0) {
+    const TracedValue* found = nullptr;
+    for (const TracedValue& v : s.values)
+        if (v.name == name && (line == 0 || v.line == line))
+            found = &v;
+    return found;
+}
+
+void expectNear(const TracedValue* v, std::vector<float> want, const char* what) {
+    ASSERT_NE(v, nullptr) << what;
+    ASSERT_EQ(v->components.size(), want.size()) << what;
+    for (std::size_t i = 0; i < want.size(); ++i)
+        EXPECT_NEAR(v->components[i], want[i], 2e-6) << what << "[" << i << "]";
+}
+
+// The unit quad z = 0 facing the camera at (0, 0, 3); one light at (1, 2, 2) in SCA, white;
+// ambient 0.2; ka 0.2, kd (0.8, 0.35, 0.2), ks 0.7, n 20. At the centre pixel of a 65 x 65
+// image P = (0, 0, 0) in SCA, (0, 0, -3) in SCO; N = (0, 0, 1); L = (1, 2, 2) / 3; N.L = 2/3;
+// R = reflect(-L, N) = (-1, -2, 2) / 3; v = (0, 0, 1); R.v = 2/3.
+Scene quadScene() {
+    Scene s;
+    s.image.width = s.image.height = 65;
+    s.camera.eye = {0, 0, 3};
+    s.ambient = glm::vec3(0.2f);
+    Light l;
+    l.position = {1, 2, 2};
+    l.color = glm::vec3(1.0f);
+    s.lights = {l};
+    Object o;
+    o.mesh = makeQuad(1);
+    computeVertexNormals(o.mesh, Weighting::Uniform);
+    o.mesh.setMaterial(Material{glm::vec3(0.2f), {0.8f, 0.35f, 0.2f}, glm::vec3(0.7f), 20.0f});
+    s.objects.push_back(o);
+    return s;
+}
+
+const float third = 1.0f / 3.0f;
+glm::vec3 quadColour() {
+    const float nl = 2.0f / 3.0f, spec = 0.7f * std::pow(2.0f / 3.0f, 20.0f);
+    return glm::vec3(0.04f) + glm::vec3(0.8f, 0.35f, 0.2f) * nl + glm::vec3(spec);
+}
+
+} // namespace
+
+TEST(TraceGL, TheValuesAtTheQuadsCentreAreTheHandComputedOnes) {
+    gl::HeadlessContext context;
+    const Scene scene = quadScene();
+    const glm::vec3 want = quadColour();
+    {
+        const ShaderPair pair = pairIn(data("check/phong"));
+        Tracer tracer(pair, CheckOptions{});
+        const PixelTrace t = tracer.trace(scene, 32, 32);
+        ASSERT_TRUE(t.covered);
+        EXPECT_TRUE(t.matches) << t.mismatch;
+        expectNear(valueAt(t.fragment, "L", 47), {third, 2 * third, 2 * third}, "phong L");
+        expectNear(valueAt(t.fragment, "focusSCO", 46), {1, 2, -1, 1}, "phong focusSCO");
+        expectNear(valueAt(t.fragment, "R", 35), {-third, -2 * third, 2 * third}, "phong R");
+        expectNear(valueAt(t.fragment, "V", 36), {0, 0, 1}, "phong V");
+        expectNear(valueAt(t.fragment, "shine", 39), {std::pow(2.0f / 3.0f, 20.0f)}, "shine");
+        expectNear(valueAt(t.fragment, "FragColor", 48), {want.r, want.g, want.b, 1}, "colour");
+        EXPECT_EQ(valueAt(t.fragment, "L", 47)->matches, "L (SCO)");
+        EXPECT_EQ(valueAt(t.fragment, "R", 35)->matches, "R (SCO)");
+        EXPECT_EQ(t.departure, -1);
+        // The vertex stage at the three corners: each VSCO is its corner in SCO.
+        for (int k = 0; k < 3; ++k) {
+            const TracedValue* v = valueAt(t.vertex[std::size_t(k)], "VSCO", 26);
+            ASSERT_NE(v, nullptr);
+            EXPECT_FLOAT_EQ(std::abs(v->components[0]), 1.0f);
+            EXPECT_FLOAT_EQ(v->components[2], -3.0f);
+            EXPECT_EQ(v->matches, "P (SCO) (xyz)");
+        }
+    }
+    {
+        const ShaderPair pair = pairIn(data("trace/phong-interruptor"));
+        Tracer tracer(pair, CheckOptions{});
+        const PixelTrace t = tracer.trace(scene, 32, 32);
+        if (std::getenv("LLUM_TRACE_PRINT"))
+            std::printf("%s\n", traceText(t, pair).c_str());
+        ASSERT_TRUE(t.covered);
+        EXPECT_TRUE(t.matches) << t.mismatch;
+        // modeLlum is no role: its neutral 1 takes the camera light's branch (posF = 0), so
+        // L = (0, 0, 3) / 3 and the out parameter d = 3.
+        expectNear(valueAt(t.fragment, "posF", 46), {0, 0, 0}, "posF");
+        expectNear(valueAt(t.fragment, "L", 22), {0, 0, 1}, "L / dist");
+        expectNear(valueAt(t.fragment, "d", 49), {3}, "out dist");
+        expectNear(valueAt(t.fragment, "NL", 27), {1}, "N.L");
+        // The scene light's branch never ran.
+        bool sceneBranchReached = false;
+        for (const TracedValue& v : t.fragment.values)
+            sceneBranchReached = sceneBranchReached || (v.line == 44 && v.name == "posF");
+        EXPECT_FALSE(sceneBranchReached);
+        CheckOptions zero;
+        zero.set["modeLlum"] = {0};
+        Tracer sceneLight(pair, zero);
+        const PixelTrace u = sceneLight.trace(scene, 32, 32);
+        EXPECT_TRUE(u.matches) << u.mismatch;
+        expectNear(valueAt(u.fragment, "posF", 44), {1, 2, -1}, "posF in SCO");
+        expectNear(valueAt(u.fragment, "L", 22), {third, 2 * third, 2 * third}, "L");
+        expectNear(valueAt(u.fragment, "d", 49), {3}, "dist");
+        expectNear(valueAt(u.fragment, "FragColor"), {want.r, want.g, want.b, 1}, "colour");
+    }
+    {
+        const ShaderPair pair = pairIn(data("trace/gouraud-dos-focus"));
+        Tracer tracer(pair, CheckOptions{});
+        const PixelTrace t = tracer.trace(scene, 32, 32);
+        if (std::getenv("LLUM_TRACE_PRINT"))
+            std::printf("%s\n", traceText(t, pair).c_str());
+        ASSERT_TRUE(t.covered);
+        EXPECT_TRUE(t.matches) << t.mismatch;
+        // At a corner (±1, ±1, 0): Lcam = normalize(-(±1, ±1, -3)) and the scene light's
+        // L = normalize((1, 2, -1) - (±1, ±1, -3)).
+        for (int k = 0; k < 3; ++k) {
+            const StageTrace& s = t.vertex[std::size_t(k)];
+            const TracedValue* vert = valueAt(s, "vertSCO", 51);
+            ASSERT_NE(vert, nullptr);
+            const glm::vec3 p(vert->components[0], vert->components[1], vert->components[2]);
+            const glm::vec3 lcam = glm::normalize(-p);
+            const glm::vec3 l = glm::normalize(glm::vec3(1, 2, -1) - p);
+            expectNear(valueAt(s, "Lcam", 57), {lcam.x, lcam.y, lcam.z}, "Lcam");
+            expectNear(valueAt(s, "L", 56), {l.x, l.y, l.z}, "L");
+            // Difus() is called twice per corner: two executions of its return.
+            int difus = 0;
+            for (const TracedValue& v : s.values)
+                difus += v.name == "return Difus()";
+            EXPECT_EQ(difus, 2);
+        }
+    }
+}
+
+TEST(TraceGL, EveryPairMatchesTheDrawnPixelBitForBitAtSeveralPixels) {
+    gl::HeadlessContext context;
+    Scene scene = probeScenes(64).front().second;
+    std::vector<fs::path> pairs;
+    for (const char* dir : {"check", "trace"})
+        for (const auto& e : fs::directory_iterator(data(dir)))
+            if (fs::exists(e.path() / "student.frag"))
+                pairs.push_back(e.path());
+    std::sort(pairs.begin(), pairs.end());
+    int traced = 0, covered = 0;
+    for (const fs::path& dir : pairs) {
+        const std::string name = dir.filename().string();
+        if (name == "infinite-loop") // loops at every pixel: in-process it would never end
+            continue;
+        ShaderPair pair;
+        try {
+            pair = pairIn(dir);
+        } catch (const Error&) {
+            continue; // not a readable pair (the wrong way round on purpose)
+        }
+        std::unique_ptr<Tracer> tracer;
+        try {
+            tracer = std::make_unique<Tracer>(pair, CheckOptions{});
+        } catch (const GlError&) {
+            continue; // a compile or link error: nothing to trace
+        }
+        for (const auto& [x, y] : std::vector<std::pair<int, int>>{
+                 {32, 32}, {20, 24}, {44, 40}, {28, 50}, {50, 14}, {2, 2}}) {
+            const PixelTrace t = tracer->trace(scene, x, y);
+            ++traced;
+            covered += t.covered;
+            EXPECT_TRUE(t.matches) << name << " at " << x << "," << y << ":" << t.mismatch;
+        }
+    }
+    EXPECT_GE(traced, 6 * 40);
+    EXPECT_GE(covered, 4 * 40); // (2, 2) and (50, 14) are the background
+    EXPECT_LE(covered, traced - 2 * 40);
+}
+
+TEST(TraceGL, ATraceStatesWhatItDidNotTrace) {
+    gl::HeadlessContext context;
+    const ShaderPair pair = pairIn(data("check/phong"));
+    Tracer tracer(pair, CheckOptions{});
+    const PixelTrace t = tracer.trace(quadScene(), 0, 0); // a corner: the background
+    EXPECT_FALSE(t.covered);
+    EXPECT_TRUE(t.matches);
+    const std::string text = traceText(t, pair);
+    EXPECT_NE(text.find("no fragment of the program there"), std::string::npos) << text;
+    EXPECT_THROW(tracer.trace(quadScene(), 65, 0), UsageError);
+}
