@@ -5,6 +5,7 @@
 #include "llum/Explain.h"
 #ifdef LLUM_HAS_GL
 #include "llum/GlRenderer.h"
+#include "llum/Trace.h"
 #endif
 
 #include <cstdio>
@@ -17,6 +18,7 @@ void addExplainCommand(CLI::App& app, Action& run) {
         std::string input, pixel;
         ImageOptions image;
         bool json = false, noGpu = false;
+        std::vector<std::string> shaders, set;
     };
     auto args = std::make_shared<Args>();
     CLI::App* cmd = app.add_subcommand(
@@ -29,6 +31,15 @@ void addExplainCommand(CLI::App& app, Action& run) {
     args->image.add(*cmd);
     cmd->add_flag("--json", args->json, "print one JSON object instead of text");
     cmd->add_flag("--no-gpu", args->noGpu, "do not render with OpenGL for comparison");
+#ifdef LLUM_HAS_GL
+    cmd->add_option("--shaders", args->shaders,
+                    "VERT FRAG: the student's pair, traced at the pixel on the driver (its "
+                    "values line by line beside the reference's quantities), then the "
+                    "reference's own explanation")
+        ->expected(2);
+    cmd->add_option("--set", args->set, "NAME=VALUE[,VALUE...]: a uniform of the pair's")
+        ->expected(1);
+#endif
     cmd->callback([args, &run] {
         run = [args] {
             int x = 0, y = 0;
@@ -39,14 +50,29 @@ void addExplainCommand(CLI::App& app, Action& run) {
             args->image.apply(scene);
             PixelExplanation e = explainPixel(scene, x, y);
 #ifdef LLUM_HAS_GL
+            std::string traced;
+            if (!args->shaders.empty()) {
+                const check::ShaderPair pair =
+                    check::readShaderPair(args->shaders[0], args->shaders[1]);
+                check::CheckOptions options;
+                for (const std::string& s : args->set)
+                    options.set.insert(check::parseSetArgument(s));
+                const check::PixelTrace t = check::tracePixel(pair, options, scene, x, y);
+                traced = args->json ? check::traceJson(t, pair) : check::traceText(t, pair);
+            }
             if (!args->noGpu) {
                 Scene single = scene;
                 single.image.samples = 1; // the CPU pipeline's one sample
                 e.gpu = GlRenderer().render(single).at(x, y);
             }
 #endif
-            const std::string out =
+            std::string out =
                 args->json ? explanationJson(e, scene) + "\n" : explanationText(e, scene);
+#ifdef LLUM_HAS_GL
+            if (!traced.empty())
+                out = args->json ? "{\"trace\": " + traced + ",\n\"reference\": " + out + "}\n"
+                                 : traced + "\nthe reference (llum's own pipeline):\n" + out;
+#endif
             std::fputs(out.c_str(), stdout);
             return 0;
         };

@@ -87,6 +87,11 @@ class Tracer {
     std::unique_ptr<Impl> impl_;
 };
 
+/// One pixel traced on an OpenGL context made for it (EGL, headless): `llum explain
+/// --shaders`. Throws GlError when the pair does not compile or link.
+PixelTrace tracePixel(const ShaderPair& pair, const CheckOptions& options, const Scene& scene,
+                      int x, int y);
+
 /// The trace as a student reads it: each stage's source line by line, each executed line
 /// followed by its values and the reference quantity each equals; the departure marked;
 /// then whether it matches the drawn pixel.

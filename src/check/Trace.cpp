@@ -3,6 +3,7 @@
 // float outputs; the first pass of a window of events takes their ids, the second their
 // values. The vertex stage's values come by transform feedback of the triangle's corners.
 #include "CheckInternal.h"
+#include "Context.h"
 #include "GlApi.h"
 
 #include "llum/Error.h"
@@ -477,6 +478,13 @@ PixelTrace Tracer::trace(const Scene& scene, int x, int y) {
     }
     t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return t;
+}
+
+PixelTrace tracePixel(const ShaderPair& pair, const CheckOptions& options, const Scene& scene,
+                      int x, int y) {
+    gl::HeadlessContext context;
+    Tracer tracer(pair, options);
+    return tracer.trace(scene, x, y);
 }
 
 } // namespace llum::check

@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -210,4 +212,43 @@ TEST(TraceGL, ATraceStatesWhatItDidNotTrace) {
     const std::string text = traceText(t, pair);
     EXPECT_NE(text.find("no fragment of the program there"), std::string::npos) << text;
     EXPECT_THROW(tracer.trace(quadScene(), 65, 0), UsageError);
+}
+
+TEST(TraceGL, ExplainWithShadersPrintsTheTraceBesideTheReference) {
+    const std::string scene = data("scenes/quad-close-light.json").string();
+    const std::string pair = data("trace/phong-interruptor/student.vert").string() + " " +
+                             data("trace/phong-interruptor/student.frag").string();
+    auto run = [](const std::string& command, int& status) {
+        std::string out;
+        FILE* p = popen(command.c_str(), "r");
+        char buf[4096];
+        while (p && fgets(buf, sizeof buf, p))
+            out += buf;
+        status = p ? pclose(p) : -1;
+        return out;
+    };
+    int status = 0;
+    const std::string text = run(std::string(LLUM_BINARY) + " explain " + scene +
+                                     " --pixel 100,100 --set modeLlum=0 --shaders " + pair,
+                                 status);
+    EXPECT_EQ(status, 0);
+    EXPECT_NE(text.find("   49 |     calculaL(posF, L, d);\n      |   d = "), std::string::npos)
+        << text;
+    EXPECT_NE(text.find("= L (SCO)"), std::string::npos);
+    EXPECT_NE(text.find("matches the drawn pixel: bit for bit in float"), std::string::npos);
+    EXPECT_NE(text.find("the reference (llum's own pipeline):"), std::string::npos);
+    const std::string json = run(std::string(LLUM_BINARY) + " explain " + scene +
+                                     " --pixel 100,100 --json --shaders " + pair,
+                                 status);
+    EXPECT_EQ(status, 0);
+    EXPECT_NE(json.find("\"matches_drawn_pixel\": true"), std::string::npos) << json;
+    EXPECT_NE(json.find("\"reference\": {"), std::string::npos);
+    // A pair that does not compile: one error line, exit 1.
+    const std::string bad = run(std::string(LLUM_BINARY) + " explain " + scene +
+                                    " --pixel 1,1 --shaders " +
+                                    data("check/compile-error/student.vert").string() + " " +
+                                    data("check/compile-error/student.frag").string() + " 2>&1",
+                                status);
+    EXPECT_EQ(WEXITSTATUS(status), 1) << bad;
+    EXPECT_EQ(bad.rfind("llum: error:", 0), 0u) << bad;
 }
