@@ -9,3 +9,7 @@ foreach(target SceneParserFuzz ModelImportFuzz ObjRoundTripFuzz PngReadFuzz PlyR
 endforeach()
 # llum's PLY/OFF/STL readers are private to llum_io (src/io/Readers.h).
 target_include_directories(OwnReadersFuzz PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# The student's GLSL read and instrumented: llum_glsl alone (glslang).
+add_executable(GlslReadFuzz GlslReadFuzz.cpp)
+target_link_libraries(GlslReadFuzz PRIVATE llum::llum_glsl)
+target_link_options(GlslReadFuzz PRIVATE -fsanitize=fuzzer)

@@ -11,7 +11,7 @@ seconds=${1:-60}
 shift || true
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(SceneParserFuzz ModelImportFuzz ObjRoundTripFuzz PngReadFuzz PlyRoundTripFuzz
-  OwnReadersFuzz)
+  OwnReadersFuzz GlslReadFuzz)
 
 EXTRA_PACKAGES="clang libclang-rt-14-dev" scripts/setup.sh --deps-only
 FUZZ_DIR=${FUZZ_DIR:-build-fuzz}
@@ -48,6 +48,13 @@ seed PlyRoundTripFuzz tests/data/*.obj tests/data/fuzz/*.obj $models/OBJ/*.obj
 seed PngReadFuzz docs/images/*.png tests/data/fuzz-png/* $models/ReferenceImages/**/*.png
 seed_models ModelImportFuzz tests/data/*.{obj,ply,stl,off} $models/{OBJ,PLY,STL,OFF,3DS}/*.* \
   $models/glTF2/**/*.{gltf,glb}
+# GlslReadFuzz takes one byte for the stage (odd: vertex), then the text.
+mkdir -p "$FUZZ_DIR/corpus/GlslReadFuzz"
+i=0
+for f in tests/data/check/*/student.* tests/data/trace/*/student.*; do
+  case "$f" in *.vert) b='\x01' ;; *) b='\x00' ;; esac
+  { printf "$b"; cat "$f"; } > "$FUZZ_DIR/corpus/GlslReadFuzz/seed-$((i++))"
+done
 seed_models OwnReadersFuzz tests/data/*.{ply,stl,off} $models/{PLY,STL,OFF}/*.*
 
 mkdir -p "$FUZZ_DIR/crashes"

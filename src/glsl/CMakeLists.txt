@@ -8,3 +8,5 @@ llum_add_layer(llum_glsl
 )
 target_link_libraries(llum_glsl PRIVATE glslang::glslang glslang::glslang-default-resource-limits
   glslang::OGLCompiler Threads::Threads)
+# Debian's glslang is built without RTTI: UBSan's vptr check would need its typeinfo.
+target_compile_options(llum_glsl PRIVATE -fno-sanitize=vptr)
