@@ -5,11 +5,13 @@
 #include "llum/Error.h"
 #ifdef LLUM_HAS_GL
 #include "llum/GlRenderer.h"
+#include "llum/Trace.h"
 #endif
 #include "llum/Image.h"
 #include "llum/Png.h"
 #include "llum/SoftRenderer.h"
 
+#include <cstdio>
 #include <future>
 #include <memory>
 
@@ -27,6 +29,8 @@ void addRenderCommand(CLI::App& app, Action& run) {
         LoadArgs load;
         CompareOptions compare;
         bool quiet = false;
+        std::vector<std::string> shaders, set;
+        std::string watch;
     };
     auto args = std::make_shared<Args>();
     CLI::App* cmd = app.add_subcommand(
@@ -56,6 +60,17 @@ void addRenderCommand(CLI::App& app, Action& run) {
     cmd->add_option("--reference", args->reference,
                     "compare the render with this PNG (--max-diff, --max-fraction, --diff)");
     args->compare.add(*cmd);
+#ifdef LLUM_HAS_GL
+    cmd->add_option("--shaders", args->shaders,
+                    "VERT FRAG: draw with the student's pair instead (bound as llum check binds "
+                    "it)")
+        ->expected(2);
+    cmd->add_option("--set", args->set, "NAME=VALUE[,VALUE...]: a uniform of the pair's")
+        ->expected(1);
+    cmd->add_option("--watch", args->watch,
+                    "NAME[@LINE]: with --shaders, the fragment shader's variable at every pixel "
+                    "as false colour (a vector as (v+1)/2, a scalar on a ramp with its range)");
+#endif
     cmd->callback([args, &run] {
         run = [args] {
             // The extensions first: a wrong one is a usage error before any work (SPEC §4).
@@ -68,7 +83,34 @@ void addRenderCommand(CLI::App& app, Action& run) {
             if (args->backend != "cpu" && args->interpolation != "perspective")
                 throw UsageError("--interpolation affine needs --backend cpu (OpenGL always "
                                  "interpolates with perspective correction)");
-            if (args->backend == "cpu") {
+#ifdef LLUM_HAS_GL
+            if (!args->watch.empty() && args->shaders.empty())
+                throw UsageError("--watch needs --shaders VERT FRAG");
+            if (!args->shaders.empty()) {
+                const check::ShaderPair pair =
+                    check::readShaderPair(args->shaders[0], args->shaders[1]);
+                check::CheckOptions options;
+                for (const std::string& s : args->set)
+                    options.set.insert(check::parseSetArgument(s));
+                Scene scene = readInput(args->input, args->load.options(), &progress);
+                args->image.apply(scene);
+                progress.stage("drawing the student's pair");
+                if (args->watch.empty()) {
+                    image = check::renderStudent(pair, options, scene);
+                } else {
+                    const check::WatchImage w =
+                        check::watchVariable(pair, options, scene, args->watch);
+                    image = w.image;
+                    std::fprintf(
+                        stderr, "llum: note: %s at %zu pixels%s\n", w.what.c_str(), w.covered,
+                        w.vector
+                            ? ""
+                            : (", from " + std::to_string(w.low) + " to " + std::to_string(w.high))
+                                  .c_str());
+                }
+            } else
+#endif
+                if (args->backend == "cpu") {
                 Scene scene = readInput(args->input, args->load.options(), &progress);
                 args->image.apply(scene);
                 progress.stage("drawing (cpu)");

@@ -66,6 +66,16 @@ struct PixelTrace {
     double seconds = 0.0;       ///< the trace's own time (compiled already)
 };
 
+/// One variable's value at every pixel (`llum render --shaders ... --watch NAME[@LINE]`).
+struct WatchImage {
+    Image image;         ///< the false colour: a vector as (v + 1) / 2, a scalar on a ramp
+    std::string what;    ///< "L (vec3), frag:47" or "NdotL (float), every assignment"
+    bool vector = false; ///< 2 to 4 components (else a scalar)
+    float low = 0.0f, high = 0.0f; ///< a scalar's range over the covered pixels
+    std::size_t covered = 0;       ///< pixels the program drew
+    std::vector<glm::vec4> values; ///< the raw values, row 0 at the top (NaN: not drawn)
+};
+
 /// The student's pair compiled, bound as llum check binds it, with its two instrumented
 /// copies; traces pixels on the current context.
 class Tracer {
@@ -81,6 +91,10 @@ class Tracer {
     PixelTrace trace(const Scene& scene, int x, int y);
     /// The uninstrumented program's image of the scene (the same binding).
     Image render(const Scene& scene);
+    /// The fragment stage's variable `name` at every pixel: its value where the stage ends
+    /// (the last assignment that ran), or with `line` > 0 the value the statement at that
+    /// line left. Throws UsageError naming the variables there are when none is `name`.
+    WatchImage watch(const Scene& scene, const std::string& name, int line = 0);
 
   private:
     struct Impl;
@@ -91,6 +105,11 @@ class Tracer {
 /// --shaders`. Throws GlError when the pair does not compile or link.
 PixelTrace tracePixel(const ShaderPair& pair, const CheckOptions& options, const Scene& scene,
                       int x, int y);
+
+/// `NAME[@LINE]` of --watch, on a context made for it; and the pair's own image.
+WatchImage watchVariable(const ShaderPair& pair, const CheckOptions& options, const Scene& scene,
+                         const std::string& spec);
+Image renderStudent(const ShaderPair& pair, const CheckOptions& options, const Scene& scene);
 
 /// The trace as a student reads it: each stage's source line by line, each executed line
 /// followed by its values and the reference quantity each equals; the departure marked;

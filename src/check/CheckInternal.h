@@ -6,6 +6,7 @@
 #include "llum/Image.h"
 #include "llum/Scene.h"
 
+#include <glm/ext/vector_int4.hpp>
 #include <glm/vec4.hpp>
 
 #include <array>
@@ -43,6 +44,9 @@ struct Probe {
 std::vector<Probe> makeProbes(int size);
 
 struct ProgramSource;
+/// Int uniforms (and int arrays) the trace sets after the roles: name -> values.
+using IntUniforms = std::vector<std::pair<std::string, std::vector<int>>>;
+
 /// Reads back what the shader fixes where the interface has no uniform (the ambient light,
 /// the light colour, the light position: rendering calibration quads and fitting) and sets
 /// it in the probes' scenes, with a note in the report; probes that cannot run get `skip`.
@@ -96,16 +100,21 @@ class StudentRenderer {
     /// triangle drawn; returns each output's value there. `ints` are set after the roles;
     /// `objectUniform` gets each object's index.
     std::vector<glm::vec4> drawPixel(const Scene& scene, const Interface& roles, LightSpace space,
-                                     int x, int y, int outputs,
-                                     const std::vector<std::pair<std::string, int>>& ints,
+                                     int x, int y, int outputs, const IntUniforms& ints,
                                      const std::string& objectUniform);
+    /// The same over the whole image: output `k`'s value at every pixel, row 0 at the top,
+    /// for each k in `read`.
+    std::vector<std::vector<glm::vec4>> drawFloat(const Scene& scene, const Interface& roles,
+                                                  LightSpace space, int outputs,
+                                                  const IntUniforms& ints,
+                                                  const std::string& objectUniform,
+                                                  const std::vector<int>& read);
     /// The program (linked with `feedback`) run on three vertices of one object as points,
     /// the rasteriser off: the captured outputs, `perVertex` vec4s each, vertex by vertex.
     std::vector<glm::vec4> feedbackVertices(const Scene& scene, const Interface& roles,
                                             LightSpace space, std::size_t object,
                                             const std::array<std::uint32_t, 3>& vertices,
-                                            int perVertex,
-                                            const std::vector<std::pair<std::string, int>>& ints);
+                                            int perVertex, const IntUniforms& ints);
 
   private:
     /// What bind() set that the draws need.
@@ -117,6 +126,11 @@ class StudentRenderer {
     };
     Frame bind(const Scene& scene, const Interface& roles, LightSpace space);
     void upload(const Scene& scene, const Interface& roles, std::uint64_t geometryVersion);
+    /// Draws every object into the float target (made for `outputs` at the scene's size),
+    /// within the scissor rectangle when `scissor`.
+    void drawFloatTarget(const Scene& scene, const Interface& roles, LightSpace space, int outputs,
+                         const IntUniforms& ints, const std::string& objectUniform,
+                         const glm::ivec4* scissor);
 
     struct Impl;
     std::unique_ptr<Impl> impl_;

@@ -231,10 +231,14 @@ void clearFor(const Scene& scene) {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 }
 
-void setInts(const gl::Program& p, const std::vector<std::pair<std::string, int>>& ints) {
-    for (const auto& [name, value] : ints)
-        if (const GLint l = p.uniform(name); l >= 0)
-            glUniform1i(l, value);
+void setInts(const gl::Program& p, const IntUniforms& ints) {
+    for (const auto& [name, values] : ints) {
+        GLint l = p.uniform(name);
+        if (l < 0)
+            l = p.uniform(name + "[0]"); // an array
+        if (l >= 0 && !values.empty())
+            glUniform1iv(l, GLsizei(values.size()), values.data());
+    }
 }
 
 } // namespace
@@ -481,10 +485,9 @@ Image StudentRenderer::render(const Scene& scene, const Interface& roles, LightS
     return impl_->target->readback();
 }
 
-std::vector<glm::vec4>
-StudentRenderer::drawPixel(const Scene& scene, const Interface& roles, LightSpace space, int x,
-                           int y, int outputs, const std::vector<std::pair<std::string, int>>& ints,
-                           const std::string& objectUniform) {
+void StudentRenderer::drawFloatTarget(const Scene& scene, const Interface& roles, LightSpace space,
+                                      int outputs, const IntUniforms& ints,
+                                      const std::string& objectUniform, const glm::ivec4* scissor) {
     const int w = scene.image.width, h = scene.image.height;
     Impl& m = *impl_;
     if (!m.floatFbo || m.floatWidth != w || m.floatHeight != h || m.floatOutputs != outputs) {
@@ -516,9 +519,11 @@ StudentRenderer::drawPixel(const Scene& scene, const Interface& roles, LightSpac
     }
     glBindFramebuffer(GL_FRAMEBUFFER, m.floatFbo.id());
     glViewport(0, 0, w, h);
-    // One pixel (row 0 at the top): the same rasterisation, the rest never shaded.
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(x, h - 1 - y, 1, 1);
+    // A scissor keeps the rasterisation the render's and shades only what is read.
+    if (scissor) {
+        glEnable(GL_SCISSOR_TEST);
+        glScissor((*scissor)[0], (*scissor)[1], (*scissor)[2], (*scissor)[3]);
+    }
     clearFor(scene);
     // The extra outputs start at 0: a pixel no fragment reached reads (0, 0, 0, 0) there.
     const GLfloat zero[4] = {0, 0, 0, 0};
@@ -550,6 +555,16 @@ StudentRenderer::drawPixel(const Scene& scene, const Interface& roles, LightSpac
     }
     glBindVertexArray(0);
     glDisable(GL_SCISSOR_TEST);
+}
+
+std::vector<glm::vec4> StudentRenderer::drawPixel(const Scene& scene, const Interface& roles,
+                                                  LightSpace space, int x, int y, int outputs,
+                                                  const IntUniforms& ints,
+                                                  const std::string& objectUniform) {
+    const int h = scene.image.height;
+    const glm::ivec4 pixel(x, h - 1 - y, 1, 1); // row 0 at the top
+    drawFloatTarget(scene, roles, space, outputs, ints, objectUniform, &pixel);
+    glBindFramebuffer(GL_FRAMEBUFFER, impl_->floatFbo.id());
     std::vector<glm::vec4> out(static_cast<std::size_t>(outputs));
     for (int i = 0; i < outputs; ++i) {
         glReadBuffer(GLenum(GL_COLOR_ATTACHMENT0 + i));
@@ -560,11 +575,32 @@ StudentRenderer::drawPixel(const Scene& scene, const Interface& roles, LightSpac
     return out;
 }
 
-std::vector<glm::vec4>
-StudentRenderer::feedbackVertices(const Scene& scene, const Interface& roles, LightSpace space,
-                                  std::size_t objectIndex,
-                                  const std::array<std::uint32_t, 3>& vertices, int perVertex,
-                                  const std::vector<std::pair<std::string, int>>& ints) {
+std::vector<std::vector<glm::vec4>>
+StudentRenderer::drawFloat(const Scene& scene, const Interface& roles, LightSpace space,
+                           int outputs, const IntUniforms& ints, const std::string& objectUniform,
+                           const std::vector<int>& read) {
+    const int w = scene.image.width, h = scene.image.height;
+    drawFloatTarget(scene, roles, space, outputs, ints, objectUniform, nullptr);
+    glBindFramebuffer(GL_FRAMEBUFFER, impl_->floatFbo.id());
+    std::vector<std::vector<glm::vec4>> out;
+    std::vector<glm::vec4> rows(std::size_t(w) * std::size_t(h));
+    for (int k : read) {
+        glReadBuffer(GLenum(GL_COLOR_ATTACHMENT0 + k));
+        glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, rows.data());
+        std::vector<glm::vec4> flipped(rows.size());
+        for (int y = 0; y < h; ++y)
+            std::copy_n(rows.begin() + std::ptrdiff_t(y) * w, w,
+                        flipped.begin() + std::ptrdiff_t(h - 1 - y) * w);
+        out.push_back(std::move(flipped));
+    }
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    return out;
+}
+
+std::vector<glm::vec4> StudentRenderer::feedbackVertices(
+    const Scene& scene, const Interface& roles, LightSpace space, std::size_t objectIndex,
+    const std::array<std::uint32_t, 3>& vertices, int perVertex, const IntUniforms& ints) {
     Impl& m = *impl_;
     // A complete framebuffer bound, or the draw is refused (a surfaceless context has none).
     if (!m.target)

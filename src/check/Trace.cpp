@@ -6,6 +6,7 @@
 #include "Context.h"
 #include "GlApi.h"
 
+#include "llum/BitmapFont.h"
 #include "llum/Error.h"
 #include "llum/Explain.h"
 #include "llum/Trace.h"
@@ -327,10 +328,12 @@ PixelTrace Tracer::trace(const Scene& scene, int x, int y) {
     int total = 1;
     glm::vec4 where(0.0f), colour(0.0f);
     for (int first = 0; first < total; first += fc.slots) {
-        const std::vector<glm::vec4> ids = m.fragment->drawPixel(
-            scene, m.roles, m.space, x, y, outputs, {{fc.first, first}, {fc.mode, 1}}, fc.object);
-        const std::vector<glm::vec4> values = m.fragment->drawPixel(
-            scene, m.roles, m.space, x, y, outputs, {{fc.first, first}, {fc.mode, 0}}, fc.object);
+        const std::vector<glm::vec4> ids =
+            m.fragment->drawPixel(scene, m.roles, m.space, x, y, outputs,
+                                  {{fc.first, {first}}, {fc.mode, {1}}}, fc.object);
+        const std::vector<glm::vec4> values =
+            m.fragment->drawPixel(scene, m.roles, m.space, x, y, outputs,
+                                  {{fc.first, {first}}, {fc.mode, {0}}}, fc.object);
         where = ids[std::size_t(fc.slots + 1)];
         colour = values[0];
         if (where.w != 1.0f)
@@ -399,10 +402,10 @@ PixelTrace Tracer::trace(const Scene& scene, int x, int y) {
              first += vc.slots) {
             const auto ids =
                 m.vertex->feedbackVertices(scene, m.roles, m.space, t.object, t.vertices, per,
-                                           {{vc.first, first}, {vc.mode, 1}});
+                                           {{vc.first, {first}}, {vc.mode, {1}}});
             const auto values =
                 m.vertex->feedbackVertices(scene, m.roles, m.space, t.object, t.vertices, per,
-                                           {{vc.first, first}, {vc.mode, 0}});
+                                           {{vc.first, {first}}, {vc.mode, {0}}});
             for (int k = 0; k < 3; ++k) {
                 const std::size_t base = std::size_t(k * per);
                 vtotal[std::size_t(k)] = int(ids[base + std::size_t(vc.slots)].x);
@@ -485,6 +488,132 @@ PixelTrace tracePixel(const ShaderPair& pair, const CheckOptions& options, const
     gl::HeadlessContext context;
     Tracer tracer(pair, options);
     return tracer.trace(scene, x, y);
+}
+
+WatchImage Tracer::watch(const Scene& scene, const std::string& name, int line) {
+    Impl& m = *impl_;
+    if (!m.fragment)
+        throw Error("the fragment stage cannot be watched: " +
+                    (m.notes.empty() ? std::string("not traced") : m.notes.back()));
+    const Instrumented& fc = m.fsCopy;
+    const StageReading& r = m.fsReading;
+    // Each site that takes the variable (at that line): the part where it starts.
+    std::vector<int> parts(fc.sites.size(), -1);
+    glsl::Type type;
+    bool found = false;
+    std::vector<std::string> names;
+    for (std::size_t s = 0; s < fc.sites.size(); ++s) {
+        const glsl::TraceSite& site = fc.sites[s];
+        for (std::size_t k = 0; k < site.variables.size(); ++k) {
+            const int v = site.variables[k];
+            if (v < 0)
+                continue;
+            const glsl::Variable& var = r.variables[std::size_t(v)];
+            names.push_back(var.name);
+            const int at =
+                site.statement >= 0 ? r.statements[std::size_t(site.statement)].line : var.line;
+            if (var.name != name || (line > 0 && at != line) || var.type.chunks() != 1)
+                continue;
+            parts[s] = site.firstChunk(k);
+            type = var.type;
+            found = true;
+        }
+    }
+    if (!found) {
+        std::sort(names.begin(), names.end());
+        names.erase(std::unique(names.begin(), names.end()), names.end());
+        std::string list;
+        for (const std::string& n : names)
+            list += (list.empty() ? "" : ", ") + n;
+        throw UsageError("--watch " + name + (line > 0 ? "@" + std::to_string(line) : "") +
+                         ": no scalar or vector of that name is assigned there in " +
+                         m.pair.fragmentName + " (its variables: " + list + ")");
+    }
+    const int w = scene.image.width, h = scene.image.height;
+    const auto out =
+        m.fragment->drawFloat(scene, m.roles, m.space, fc.slots + 2,
+                              {{fc.mode, {2}}, {fc.watch, parts}}, fc.object, {1, fc.slots + 1});
+    WatchImage wi;
+    wi.what = name + " (" + type.name + "), " +
+              (line > 0 ? "frag:" + std::to_string(line) : std::string("its last value"));
+    wi.vector = type.rows > 1;
+    wi.values = out[0];
+    wi.image = Image(w, h);
+    float low = INFINITY, high = -INFINITY;
+    for (std::size_t i = 0; i < wi.values.size(); ++i) {
+        if (out[1][i].w != 1.0f) {
+            wi.values[i] = glm::vec4(NAN);
+            continue;
+        }
+        ++wi.covered;
+        low = std::min(low, wi.values[i].x);
+        high = std::max(high, wi.values[i].x);
+    }
+    wi.low = wi.covered ? low : 0.0f;
+    wi.high = wi.covered ? high : 0.0f;
+    // A scalar's ramp: dark blue, blue, green, yellow, white.
+    auto ramp = [](float t) {
+        static const glm::vec3 stops[] = {{0.05f, 0.05f, 0.3f},
+                                          {0.1f, 0.35f, 0.9f},
+                                          {0.1f, 0.75f, 0.3f},
+                                          {0.95f, 0.85f, 0.1f},
+                                          {1.0f, 1.0f, 1.0f}};
+        t = std::clamp(t, 0.0f, 1.0f) * 4.0f;
+        const int i = std::min(3, int(t));
+        return glm::mix(stops[i], stops[i + 1], t - float(i));
+    };
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const glm::vec4 v = wi.values[std::size_t(y) * std::size_t(w) + std::size_t(x)];
+            glm::vec3 c(0.15f);
+            if (!std::isnan(v.x)) {
+                if (wi.vector)
+                    c = glm::clamp((glm::vec3(v.x, v.y, type.rows > 2 ? v.z : 0.0f) + 1.0f) / 2.0f,
+                                   0.0f, 1.0f);
+                else
+                    c = ramp(wi.high > wi.low ? (v.x - wi.low) / (wi.high - wi.low) : 0.5f);
+            }
+            wi.image.set(x, y, glm::u8vec4(glm::round(c * 255.0f), 255));
+        }
+    // The legend, in the image.
+    const BitmapFont font(1);
+    char text[160];
+    if (wi.vector) {
+        std::snprintf(text, sizeof text, "%s: (x,y,z) as ((x+1)/2, (y+1)/2, (z+1)/2)",
+                      name.c_str());
+    } else {
+        std::snprintf(text, sizeof text, "%s: %.4g .. %.4g", name.c_str(), double(wi.low),
+                      double(wi.high));
+        const int barW = std::min(w - 8, 128), barY = h - 14;
+        for (int x = 0; x < barW; ++x)
+            for (int y = barY; y < barY + 6 && y >= 0; ++y)
+                wi.image.set(
+                    4 + x, y,
+                    glm::u8vec4(glm::round(ramp(float(x) / float(barW - 1)) * 255.0f), 255));
+    }
+    font.draw(wi.image, 4, 4, text, glm::vec3(1.0f));
+    return wi;
+}
+
+WatchImage watchVariable(const ShaderPair& pair, const CheckOptions& options, const Scene& scene,
+                         const std::string& spec) {
+    std::string name = spec;
+    int line = 0;
+    if (const auto at = spec.find('@'); at != std::string::npos) {
+        name = spec.substr(0, at);
+        char end = 0;
+        if (std::sscanf(spec.c_str() + at + 1, "%d%c", &line, &end) != 1 || line < 1)
+            throw UsageError("--watch takes NAME or NAME@LINE, got \"" + spec + "\"");
+    }
+    gl::HeadlessContext context;
+    Tracer tracer(pair, options);
+    return tracer.watch(scene, name, line);
+}
+
+Image renderStudent(const ShaderPair& pair, const CheckOptions& options, const Scene& scene) {
+    gl::HeadlessContext context;
+    Tracer tracer(pair, options);
+    return tracer.render(scene);
 }
 
 } // namespace llum::check

@@ -102,6 +102,7 @@ Instrumented instrument(const StageReading& r, std::string_view text, int slots,
     out.first = p + "first";
     out.mode = p + "mode";
     out.object = p + "object";
+    out.watch = p + "watch";
     const std::string put = p + "put", counter = p + "C", k = p + "K";
 
     std::vector<Edit> edits;
@@ -197,9 +198,12 @@ Instrumented instrument(const StageReading& r, std::string_view text, int slots,
     decl += "uniform int " + out.first + ";\nuniform int " + out.mode + ";\n";
     if (fragment)
         decl += "uniform int " + out.object + ";\n";
+    decl += "uniform int " + out.watch + "[" + std::to_string(n) + "];\n";
     decl += "int " + k + ";\nint " + counter + "[" + std::to_string(n) + "];\n";
-    decl += "void " + put + "(vec4 v, int site, int part) {\n    int j = " + k + " - " + out.first +
-            ";\n    " + k + "++;\n    vec4 o = " + out.mode +
+    decl += "void " + put + "(vec4 v, int site, int part) {\n    if (" + out.mode +
+            " == 2) {\n        if (part == " + out.watch + "[site])\n            " + p +
+            "o0 = v;\n        return;\n    }\n    int j = " + k + " - " + out.first + ";\n    " +
+            k + "++;\n    vec4 o = " + out.mode +
             " == 0 ? v : vec4(float(site), float(part), float(" + counter + "[site]), 1.0);\n";
     for (int s = 0; s < slots; ++s)
         decl += std::string("    ") + (s ? "else " : "") + "if (j == " + std::to_string(s) + ") " +

@@ -244,11 +244,48 @@ TEST(TraceGL, ExplainWithShadersPrintsTheTraceBesideTheReference) {
     EXPECT_NE(json.find("\"matches_drawn_pixel\": true"), std::string::npos) << json;
     EXPECT_NE(json.find("\"reference\": {"), std::string::npos);
     // A pair that does not compile: one error line, exit 1.
-    const std::string bad = run(std::string(LLUM_BINARY) + " explain " + scene +
-                                    " --pixel 1,1 --shaders " +
-                                    data("check/compile-error/student.vert").string() + " " +
-                                    data("check/compile-error/student.frag").string() + " 2>&1",
-                                status);
+    const std::string bad =
+        run(std::string(LLUM_BINARY) + " explain " + scene + " --pixel 1,1 --shaders " +
+                data("check/compile-error/student.vert").string() + " " +
+                data("check/compile-error/student.frag").string() + " 2>&1",
+            status);
     EXPECT_EQ(WEXITSTATUS(status), 1) << bad;
     EXPECT_EQ(bad.rfind("llum: error:", 0), 0u) << bad;
+}
+
+TEST(TraceGL, AWatchedVariableIsTheTracedValueAtEveryPixel) {
+    gl::HeadlessContext context;
+    const ShaderPair pair = pairIn(data("check/phong"));
+    Tracer tracer(pair, CheckOptions{});
+    const Scene scene = quadScene();
+    const WatchImage l = tracer.watch(scene, "L");
+    const WatchImage shine = tracer.watch(scene, "shine", 39);
+    EXPECT_TRUE(l.vector);
+    EXPECT_FALSE(shine.vector);
+    EXPECT_GT(l.covered, std::size_t(65 * 65 / 4));
+    EXPECT_EQ(l.covered, shine.covered);
+    for (const auto& [x, y] : std::vector<std::pair<int, int>>{{32, 32}, {20, 40}, {45, 25}}) {
+        const PixelTrace t = tracer.trace(scene, x, y);
+        ASSERT_TRUE(t.covered);
+        const TracedValue* L = valueAt(t.fragment, "L", 47);
+        const TracedValue* s = valueAt(t.fragment, "shine", 39);
+        ASSERT_NE(L, nullptr);
+        ASSERT_NE(s, nullptr);
+        const glm::vec4 wl = l.values[std::size_t(y) * 65 + std::size_t(x)];
+        for (int c = 0; c < 3; ++c)
+            EXPECT_EQ(wl[c], L->components[std::size_t(c)]) << x << "," << y; // the same bits
+        EXPECT_EQ(shine.values[std::size_t(y) * 65 + std::size_t(x)].x, s->components[0]);
+        EXPECT_LE(s->components[0], shine.high);
+        EXPECT_GE(s->components[0], shine.low);
+    }
+    // The background is no value; the false colour there is the grey.
+    EXPECT_TRUE(std::isnan(l.values[0].x));
+    EXPECT_EQ(l.image.at(1, 64), glm::u8vec4(38, 38, 38, 255));
+    // (L + 1) / 2 at the centre: L = (1, 2, 2) / 3 -> (170, 212, 212).
+    const glm::u8vec4 c = l.image.at(32, 32);
+    EXPECT_NEAR(c.r, 170, 1);
+    EXPECT_NEAR(c.g, 212, 1);
+    EXPECT_NEAR(c.b, 212, 1);
+    EXPECT_THROW(tracer.watch(scene, "Lx"), UsageError);
+    EXPECT_THROW(tracer.watch(scene, "L", 12), UsageError); // not assigned at line 12
 }

@@ -34,8 +34,12 @@ struct Instrumented {
     int slots = 0; ///< values one pass takes
     /// The names of the instrumentation's uniforms and outputs (a prefix the student's
     /// text does not use).
-    std::string first, mode, object;  ///< int uniforms: the first event a pass takes; 0 values
-                                      ///< / 1 ids; the object drawn (fragment stage)
+    std::string first, mode, object; ///< int uniforms: the first event a pass takes; 0 values
+                                     ///< / 1 ids / 2 watch; the object drawn (fragment stage)
+    /// mode 2: an int array uniform, a part per site; each site's put() of that part writes
+    /// the first value output (-1: none), so the output holds the last such value at the
+    /// stage's end (`--watch`).
+    std::string watch;
     std::vector<std::string> outputs; ///< vertex: the varyings to capture, in order
 };
 
