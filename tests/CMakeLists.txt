@@ -70,6 +70,8 @@ if(LLUM_WITH_GL)
   # llum check --serve beside a context of the test's own, to compare their images.
   llum_add_test(CheckServerGLTest check/CheckServerGLTest.cpp)
   target_link_libraries(CheckServerGLTest PRIVATE PkgConfig::EPOXY)
+  # llum check reading the program (its children make the contexts).
+  llum_add_test(CheckProgramGLTest check/CheckProgramGLTest.cpp)
   # The trace: the student's values at a pixel, checked against the drawn pixel bit for bit.
   llum_add_test(TraceGLTest check/TraceGLTest.cpp)
   target_link_libraries(TraceGLTest PRIVATE PkgConfig::EPOXY)

@@ -125,6 +125,20 @@ struct Diagnosis {
     std::string id;
     double confidence = 0.0; ///< 0..1, from the margin to the nearest alternative
     std::string text;
+    /// Where the program makes the mistake, when it was read from the program: "vertex" or
+    /// "fragment", and the line (1-based); empty and 0 for a diagnosis from the images.
+    std::string file;
+    int line = 0;
+};
+
+/// What llum read of the program itself (docs/check.md, "What llum reads"): the stage that
+/// evaluates the lighting and the mistakes its traced values show, each at its line.
+struct ProgramReading {
+    bool read = false; ///< both stages read and traced
+    std::string stage; ///< "per-vertex" or "per-fragment" (where the dot(N, L) is), or empty
+    int pixels = 0;    ///< pixels traced
+    std::vector<Diagnosis> diagnoses;
+    std::vector<std::string> notes; ///< what could not be read or checked, and why
 };
 
 /// The light a shader fixes (no uniform for its position), as read back by fitting renders of
@@ -154,6 +168,7 @@ struct CheckReport {
     std::vector<ProbeResult> probes;
     std::vector<Diagnosis> diagnoses;
     std::string nearestVariant; ///< e.g. "per-vertex + light-not-in-eye-space"
+    ProgramReading program;     ///< what the program itself says
     bool passed = false;
 };
 

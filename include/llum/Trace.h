@@ -33,6 +33,9 @@ struct TracedValue {
     /// The reference's quantity it equals (explain's, at the same point), empty if none.
     std::string matches;
     double matchError = 0.0; ///< the largest component difference from it
+    /// When it equals none of those: the known mistake's quantity it equals (its id in
+    /// `mistake`, "light-not-in-eye-space", and what it is in `mistakeText`).
+    std::string mistake, mistakeText;
 };
 
 struct StageTrace {
@@ -63,7 +66,11 @@ struct PixelTrace {
     int departure = -1;
     std::string departureStage; ///< "fragment" or "vertex"
     glm::vec3 reference{0.0f};  ///< the reference's colour there (explain's)
-    double seconds = 0.0;       ///< the trace's own time (compiled already)
+    /// The reference's colour with one mistake each, at that pixel (id, colour): no-specular,
+    /// no-ambient, no-diffuse, ambient-without-ka, ambient-per-light.
+    std::vector<std::pair<std::string, glm::vec3>> colourMistakes;
+    std::vector<float> normalReference; ///< the reference's unit N (SCO) at the fragment
+    double seconds = 0.0;               ///< the trace's own time (compiled already)
 };
 
 /// One variable's value at every pixel (`llum render --shaders ... --watch NAME[@LINE]`).
@@ -87,6 +94,8 @@ class Tracer {
     Tracer& operator=(const Tracer&) = delete;
 
     const Interface& interface() const;
+    const glsl::StageReading& fragmentReading() const;
+    const glsl::StageReading& vertexReading() const;
     /// The pixel (x, y), row 0 at the top. Throws UsageError outside the image.
     PixelTrace trace(const Scene& scene, int x, int y);
     /// The uninstrumented program's image of the scene (the same binding).

@@ -16,7 +16,8 @@ llum_add_layer(llum_check
   Batch.cpp
   Trace.cpp
   TraceReport.cpp
+  ProgramJudge.cpp
 )
 target_include_directories(llum_check PRIVATE ${PROJECT_SOURCE_DIR}/src/gl)
 target_link_libraries(llum_check PUBLIC llum_core
-  PRIVATE llum_gl llum_glsl llum_scene llum_io PkgConfig::EPOXY nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE llum_gl llum_glsl llum_soft llum_scene llum_io PkgConfig::EPOXY nlohmann_json::nlohmann_json Threads::Threads)

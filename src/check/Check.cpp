@@ -282,8 +282,22 @@ CheckReport runProbes(const ProgramSource& student, const CheckOptions& options,
             run.push_back(int(i));
         report.probes.push_back(r);
     }
-    if (run.empty())
+    if (run.empty()) {
+        // No probe could run (the light adds nothing to the calibration quad, say): what the
+        // program's values show is the diagnosis, where they show one.
+        report.program = readProgram(student, roles, options);
+        if (report.program.read && !report.program.diagnoses.empty()) {
+            std::erase_if(report.diagnoses, [](const Diagnosis& d) { return d.id == "no-light"; });
+            report.diagnoses.push_back(
+                {report.program.stage, 0.95,
+                 "lighting computed in the " +
+                     std::string(report.program.stage == "per-vertex" ? "vertex" : "fragment") +
+                     " shader (read from the program)"});
+            report.diagnoses.insert(report.diagnoses.end(), report.program.diagnoses.begin(),
+                                    report.program.diagnoses.end());
+        }
         return report;
+    }
 
     std::shared_ptr<StudentRenderer> sr;
     ChildJob job{int(run.size()),
@@ -399,6 +413,68 @@ CheckReport runProbes(const ProgramSource& student, const CheckOptions& options,
                          "explains"});
     if (probesPass && found.size() > 1)
         found.resize(1); // within tolerance of the reference: the nearest mutation is noise
+    // The program read: its traced values decide the mistakes, each at its line; the images'
+    // nearest variant stays the witness where the program shows none.
+    if (!timedOut) {
+        report.program = readProgram(student, roles, options);
+        const ProgramReading& pr = report.program;
+        // The mistakes the reading checks; the images' others stay, as their witness.
+        static const std::vector<std::string> checked = {"light-not-in-eye-space",
+                                                         "light-as-direction",
+                                                         "light-w-zero",
+                                                         "light-times-model",
+                                                         "reflect-wrong-sign",
+                                                         "normal-not-transformed",
+                                                         "normal-matrix",
+                                                         "view-from-model-vertex",
+                                                         "view-wrong-sign",
+                                                         "no-specular",
+                                                         "no-ambient",
+                                                         "no-diffuse",
+                                                         "ambient-without-ka",
+                                                         "ambient-per-light",
+                                                         "normal-not-renormalized"};
+        auto isChecked = [&](const std::string& id) {
+            return std::find(checked.begin(), checked.end(), id) != checked.end();
+        };
+        auto named = [&](const std::string& id) {
+            return std::any_of(pr.diagnoses.begin(), pr.diagnoses.end(),
+                               [&](const Diagnosis& d) { return d.id == id; });
+        };
+        if (pr.read && !pr.diagnoses.empty()) {
+            std::vector<Diagnosis> decided;
+            const std::string stageText =
+                pr.stage == "per-vertex"
+                    ? "lighting computed in the vertex shader (read from the program)"
+                    : "lighting computed in the fragment shader (read from the program)";
+            decided.push_back({pr.stage, 0.95, stageText});
+            decided.insert(decided.end(), pr.diagnoses.begin(), pr.diagnoses.end());
+            for (const Diagnosis& d : found)
+                if (d.id != "per-vertex" && d.id != "per-fragment" && d.id != "stage-unknown" &&
+                    d.id != "wrong-formula" && !isChecked(d.id) && !named(d.id) &&
+                    d.confidence >= 0.5) {
+                    decided.push_back(d);
+                    decided.back().text += " (from the images: the program's values do not "
+                                           "check this one)";
+                }
+            // A difference the reading's mistakes do not explain stays named.
+            for (const Diagnosis& d : found)
+                if (d.id == "wrong-formula" &&
+                    std::none_of(pr.diagnoses.begin(), pr.diagnoses.end(),
+                                 [](const Diagnosis& x) { return x.id.rfind("no-", 0) == 0; }))
+                    decided.push_back(d);
+            found = std::move(decided);
+            report.passed = false;
+        } else if (pr.read) {
+            // The images name a mistake the program's values do not show: not sure.
+            for (Diagnosis& d : found)
+                if (isChecked(d.id)) {
+                    d.confidence = std::min(d.confidence, 0.5);
+                    d.text += " (not sure: the program's traced values do not show it; the "
+                              "images' nearest variant does)";
+                }
+        }
+    }
     if (timedOut)
         found.push_back({"timeout", 1.0, "a probe timed out (an endless loop in the shader?)"});
     report.diagnoses.insert(report.diagnoses.begin(), found.begin(), found.end());

@@ -196,6 +196,12 @@ struct Introspection {
 };
 Introspection introspect(const ProgramSource& source, double timeoutSeconds);
 
+/// The program read and traced in a child process (a loop or a crash costs only it): the
+/// stage from the data flow, and each mistake its values show at the trace probe's pixels,
+/// with its line (ProgramJudge.cpp).
+ProgramReading readProgram(const ProgramSource& student, const Interface& roles,
+                           const CheckOptions& options);
+
 /// Distance of the student's images to each variant's, and the diagnoses it supports.
 struct Nearest {
     const Variant* best = nullptr;

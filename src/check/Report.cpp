@@ -139,6 +139,11 @@ std::string formatText(const CheckReport& r) {
             ++failed;
         out << "\n";
     }
+    if (r.program.read)
+        out << "\nthe program, read and traced at " << r.program.pixels
+            << " pixels: the lighting is computed " << r.program.stage << "\n";
+    for (const std::string& n : r.program.notes)
+        out << "  note: " << n << "\n";
     out << "\ndiagnosis";
     if (!r.nearestVariant.empty())
         out << " (nearest of llum's variants: " << r.nearestVariant << ")";
@@ -216,8 +221,18 @@ std::string formatJson(const CheckReport& r) {
     }
     j["nearest_variant"] = r.nearestVariant;
     j["diagnoses"] = nlohmann::json::array();
-    for (const Diagnosis& d : r.diagnoses)
-        j["diagnoses"].push_back({{"id", d.id}, {"confidence", d.confidence}, {"text", d.text}});
+    for (const Diagnosis& d : r.diagnoses) {
+        nlohmann::json x{{"id", d.id}, {"confidence", d.confidence}, {"text", d.text}};
+        if (d.line > 0) {
+            x["file"] = d.file;
+            x["line"] = d.line;
+        }
+        j["diagnoses"].push_back(x);
+    }
+    j["program"] = {{"read", r.program.read},
+                    {"stage", r.program.stage},
+                    {"pixels", r.program.pixels},
+                    {"notes", r.program.notes}};
     return j.dump(2) + "\n";
 }
 
@@ -282,7 +297,16 @@ CheckReport readJsonReport(const std::string& text, const std::string& where) {
         r.nearestVariant = j.at("nearest_variant").get<std::string>();
         for (const nlohmann::json& d : j.at("diagnoses"))
             r.diagnoses.push_back({d.at("id").get<std::string>(), d.at("confidence").get<double>(),
-                                   d.at("text").get<std::string>()});
+                                   d.at("text").get<std::string>(), d.value("file", ""),
+                                   d.value("line", 0)});
+        if (j.contains("program")) {
+            const nlohmann::json& p = j.at("program");
+            r.program.read = p.value("read", false);
+            r.program.stage = p.value("stage", "");
+            r.program.pixels = p.value("pixels", 0);
+            for (const nlohmann::json& n : p.value("notes", nlohmann::json::array()))
+                r.program.notes.push_back(n.get<std::string>());
+        }
         r.passed = j.at("passed").get<bool>();
         if (j.at("verdict").get<std::string>() != verdict(r))
             throw std::invalid_argument("its verdict \"" + j["verdict"].get<std::string>() +

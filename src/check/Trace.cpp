@@ -198,6 +198,88 @@ void addPoint(Quantities& q, const LightingExplanation& e, const Scene& scene,
     q.push_back({"I (colour)", v3(e.total)});
 }
 
+// The quantities of the known mistakes at one point: (id, what, components). `model` is
+// the point and its normal as the mesh gives them (before TG).
+struct Model {
+    glm::vec3 position{0.0f}, normal{0.0f};
+    glm::mat4 transform{1.0f};
+};
+using Mistakes = std::vector<std::pair<std::string, std::pair<std::string, std::vector<float>>>>;
+
+void addMistakes(Mistakes& q, const LightingExplanation& e, const Scene& scene,
+                 const glm::mat4& view, const Model& model) {
+    auto add = [&](const char* id, const std::string& what, const glm::vec3& v) {
+        if (std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z))
+            q.push_back({id, {what, v3(v)}});
+    };
+    const std::vector<EyeLight> eye = eyeLights(scene, view);
+    for (std::size_t i = 0; i < e.lights.size() && i < scene.lights.size(); ++i) {
+        const glm::vec3 sca = scene.lights[i].position;
+        const glm::vec3 sco(eye[i].position);
+        const glm::vec3& P = e.position;
+        const std::string n = e.lights.size() > 1 ? std::to_string(i) : "";
+        add("light-not-in-eye-space", "L" + n + " from the light's SCA position taken as SCO",
+            glm::normalize(sca - P));
+        add("light-not-in-eye-space", "L" + n + " (not normalised) from the light in SCA", sca - P);
+        add("light-as-direction", "the light's position in SCO used as L" + n, glm::normalize(sco));
+        add("light-as-direction", "the light's position in SCA used as L" + n, glm::normalize(sca));
+        add("light-w-zero", "L" + n + " with the light transformed with w = 0",
+            glm::normalize(glm::mat3(view) * sca - P));
+        add("light-times-model", "L" + n + " with the light multiplied by view * TG",
+            glm::normalize(glm::vec3(view * model.transform * glm::vec4(sca, 1.0f)) - P));
+        const LightTerms& t = e.lights[i].terms;
+        add("reflect-wrong-sign", "R" + n + " = reflect(L, N) (the sign of L)",
+            glm::reflect(t.L, e.normal));
+    }
+    add("normal-not-transformed", "N in model space (no NormalMatrix)",
+        glm::normalize(model.normal));
+    add("normal-not-transformed", "N in model space, not normalised", model.normal);
+    add("normal-matrix", "N by mat3(view * TG), not the NormalMatrix",
+        glm::normalize(glm::mat3(view * model.transform) * model.normal));
+    add("view-from-model-vertex", "v from the vertex in model space",
+        glm::normalize(-model.position));
+    add("view-wrong-sign", "v pointing away from the eye (normalize(P))",
+        glm::normalize(e.position));
+}
+
+// The reference's colour with one mistake each (id, colour).
+std::vector<std::pair<std::string, glm::vec3>> colourMistakes(const LightingExplanation& e,
+                                                              const Scene& scene) {
+    glm::vec3 diffuse(0.0f), specular(0.0f);
+    for (const LightExplanation& l : e.lights) {
+        diffuse += l.terms.diffuse;
+        specular += l.terms.specular;
+    }
+    std::vector<std::pair<std::string, glm::vec3>> out = {
+        {"no-specular", e.ambient + diffuse},
+        {"no-ambient", diffuse + specular},
+        {"no-diffuse", e.ambient + specular},
+        {"ambient-without-ka", scene.ambient + diffuse + specular},
+    };
+    if (e.lights.size() > 1)
+        out.push_back(
+            {"ambient-per-light", float(e.lights.size()) * e.ambient + diffuse + specular});
+    return out;
+}
+
+// A value with no correct name that equals a known mistake's quantity.
+void nameMistake(TracedValue& v, const Mistakes& q) {
+    if (!v.matches.empty() || v.components.size() < 3 || v.components.size() > 4)
+        return;
+    for (const auto& [id, what] : q) {
+        double err = 0.0, size = 1.0;
+        for (std::size_t i = 0; i < 3; ++i) {
+            err = std::max(err, std::abs(double(v.components[i]) - double(what.second[i])));
+            size = std::max(size, std::abs(double(what.second[i])));
+        }
+        if (err <= 2e-4 * size) {
+            v.mistake = id;
+            v.mistakeText = what.first;
+            return;
+        }
+    }
+}
+
 // Names a value by the reference quantity it equals (to 2e-4 of its size), if any.
 void name(TracedValue& v, const Quantities& q) {
     if (v.components.empty() || v.components.size() > 4)
@@ -290,6 +372,14 @@ Tracer::~Tracer() = default;
 
 const Interface& Tracer::interface() const {
     return impl_->roles;
+}
+
+const glsl::StageReading& Tracer::fragmentReading() const {
+    return impl_->fsReading;
+}
+
+const glsl::StageReading& Tracer::vertexReading() const {
+    return impl_->vsReading;
 }
 
 Image Tracer::render(const Scene& scene) {
@@ -431,12 +521,33 @@ PixelTrace Tracer::trace(const Scene& scene, int x, int y) {
     const PixelExplanation ve = explainPixel(ref, x, y);
     const glm::mat4 view = scene.camera.view();
     const glm::mat4 proj = scene.camera.proj(float(w) / float(h));
+    auto modelAt = [&](std::size_t object, const std::array<std::uint32_t, 3>& corners,
+                       const glm::vec3& weights) {
+        Model m;
+        const Mesh& mm = scene.objects.at(object).mesh;
+        m.transform = scene.objects.at(object).transform;
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t i = corners[std::size_t(k)];
+            if (i < mm.positions.size())
+                m.position += weights[k] * mm.positions[i];
+            if (i < mm.normals.size())
+                m.normal += weights[k] * mm.normals[i];
+        }
+        return m;
+    };
     if (pe.hit) {
         Quantities fq;
         addPoint(fq, pe.fragment, scene, view, proj, &pe.interpolatedNormal);
-        for (TracedValue& v : t.fragment.values)
+        Mistakes mq;
+        addMistakes(mq, pe.fragment, scene, view,
+                    modelAt(pe.object, pe.vertices, pe.perspectiveWeights));
+        for (TracedValue& v : t.fragment.values) {
             name(v, fq);
+            nameMistake(v, mq);
+        }
         t.reference = pe.color;
+        t.colourMistakes = colourMistakes(pe.fragment, scene);
+        t.normalReference = v3(pe.fragment.normal);
     }
     if (ve.hit)
         for (int k = 0; k < 3; ++k) {
@@ -445,8 +556,15 @@ PixelTrace Tracer::trace(const Scene& scene, int x, int y) {
                 if (ve.vertices[std::size_t(e)] == t.vertices[std::size_t(k)]) {
                     Quantities vq;
                     addPoint(vq, ve.vertexLighting[std::size_t(e)], scene, view, proj, nullptr);
-                    for (TracedValue& v : t.vertex[std::size_t(k)].values)
+                    Mistakes mq;
+                    glm::vec3 corner(0.0f);
+                    corner[e] = 1.0f;
+                    addMistakes(mq, ve.vertexLighting[std::size_t(e)], scene, view,
+                                modelAt(ve.object, ve.vertices, corner));
+                    for (TracedValue& v : t.vertex[std::size_t(k)].values) {
                         name(v, vq);
+                        nameMistake(v, mq);
+                    }
                 }
         }
 

@@ -67,6 +67,8 @@ void stageText(std::ostringstream& o, const StageTrace& s, const std::string& te
                 o << " = " << valueText(*v);
                 if (!v->matches.empty())
                     o << "   = " << v->matches;
+                else if (!v->mistake.empty())
+                    o << "   = " << v->mistakeText << " [" << v->mistake << "]";
                 if (v == departure)
                     o << "   <- the first value that leaves the reference (" << file << ":" << line
                       << ")";
@@ -102,6 +104,8 @@ nlohmann::json valuesJson(const StageTrace& s) {
             j["matches"] = v.matches;
             j["match_error"] = v.matchError;
         }
+        if (!v.mistake.empty())
+            j["mistake"] = {{"id", v.mistake}, {"text", v.mistakeText}};
         a.push_back(j);
     }
     return a;

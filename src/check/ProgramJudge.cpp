@@ -1,0 +1,375 @@
+// llum check reads the program: the stage from the data flow, and the mistakes from the
+// traced values at a few pixels of a probe chosen so that the usual mistakes give values
+// unlike the reference's (a rotated, squashed sphere under an orbited camera and a tinted
+// light off to one side). A value that equals a known mistake's quantity and none of the
+// reference's names that mistake at its line; the final colour equal to the reference's
+// without one term names that term missing.
+#include "CheckInternal.h"
+
+#include "llum/Error.h"
+#include "llum/Explain.h"
+#include "llum/Normals.h"
+#include "llum/Primitives.h"
+#include "llum/Trace.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+
+namespace llum::check {
+
+namespace {
+
+// The trace probe: where SCA is not SCO, TG is not a rotation, the light is not at the eye.
+Scene traceProbe() {
+    Scene s;
+    s.image.width = s.image.height = 64;
+    s.camera.eye = {1.2f, 0.8f, 2.6f};
+    s.ambient = {0.2f, 0.2f, 0.25f};
+    Light l;
+    l.position = {2.0f, 2.5f, 1.5f};
+    l.color = {1.0f, 0.85f, 0.6f};
+    s.lights = {l};
+    Object o;
+    o.mesh = makeSphere(32, 16);
+    computeVertexNormals(o.mesh, Weighting::Uniform);
+    o.mesh.setMaterial(Material{{0.2f, 0.15f, 0.1f}, {0.8f, 0.35f, 0.2f}, glm::vec3(0.7f), 20.0f});
+    o.transform = glm::rotate(glm::mat4(1.0f), glm::radians(30.0f), glm::vec3(0, 1, 0)) *
+                  glm::scale(glm::mat4(1.0f), glm::vec3(1.3f, 0.8f, 1.0f));
+    s.objects.push_back(o);
+    return s;
+}
+
+// The pixels traced: the three with the most specular light and six spread over the lit
+// side, by llum's own pipeline.
+std::vector<std::pair<int, int>> tracePixels(const Scene& s) {
+    struct Candidate {
+        int x, y;
+        float specular, diffuse;
+    };
+    std::vector<Candidate> c;
+    for (int y = 4; y < s.image.height; y += 5)
+        for (int x = 4; x < s.image.width; x += 5) {
+            const PixelExplanation e = explainPixel(s, x, y);
+            if (!e.hit || e.fragment.lights.empty())
+                continue;
+            const LightTerms& t = e.fragment.lights[0].terms;
+            c.push_back({x, y, t.specular.r, t.diffuse.r});
+        }
+    std::vector<std::pair<int, int>> out;
+    std::sort(c.begin(), c.end(), [](auto& a, auto& b) { return a.specular > b.specular; });
+    for (std::size_t i = 0; i < c.size() && out.size() < 3; ++i)
+        out.push_back({c[i].x, c[i].y});
+    std::vector<Candidate> lit;
+    for (std::size_t i = 3; i < c.size(); ++i)
+        if (c[i].diffuse > 0.05f)
+            lit.push_back(c[i]);
+    for (std::size_t k = 0; k < 6 && !lit.empty(); ++k)
+        out.push_back({lit[k * lit.size() / 6].x, lit[k * lit.size() / 6].y});
+    return out;
+}
+
+const char* mistakeText(const std::string& id) {
+    static const std::map<std::string, const char*> texts = {
+        {"light-not-in-eye-space", "the light's position is in SCA here: the reference's L uses "
+                                   "view * posFocus (SCO)"},
+        {"light-as-direction", "the light's position is used as L: L must go from the point to "
+                               "the light (posFocus - P, normalised)"},
+        {"light-w-zero", "the light is transformed with w = 0 (a direction): view * vec4(posFocus, "
+                         "1.0) moves it"},
+        {"light-times-model", "the light is multiplied by TG: TG moves the object, not the light"},
+        {"reflect-wrong-sign", "R = reflect(L, N): reflect takes the incoming direction, -L"},
+        {"normal-not-transformed", "the normal is used in model space: it needs the "
+                                   "NormalMatrix, inverse(transpose(mat3(view * TG)))"},
+        {"normal-matrix", "the normal is multiplied by mat3(view * TG): with a non-uniform "
+                          "scale it needs inverse(transpose(mat3(view * TG)))"},
+        {"view-from-model-vertex", "v comes from the vertex in model space: it needs the vertex "
+                                   "in SCO, view * TG * vertex"},
+        {"view-wrong-sign", "v points away from the eye: v = normalize(-P) in SCO"},
+        {"no-specular", "the colour has no specular term: Σ If ks (R·v)^n is missing"},
+        {"no-ambient", "the colour has no ambient term: Ia ka is missing"},
+        {"no-diffuse", "the colour has no diffuse term: Σ If kd (N·L) is missing"},
+        {"ambient-without-ka", "the ambient term is Ia alone: it is Ia ka"},
+        {"ambient-per-light", "the ambient term is added once per light: Ia ka once"},
+        {"normal-not-renormalized", "the interpolated normal is not normalised again in the "
+                                    "fragment shader: between the vertices it is shorter than 1"},
+    };
+    const auto it = texts.find(id);
+    return it == texts.end() ? "" : it->second;
+}
+
+std::uint8_t byte(float v) {
+    return std::uint8_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
+}
+bool sameBytes(const glm::vec3& a, const glm::vec3& b, int tolerance) {
+    for (int c = 0; c < 3; ++c)
+        if (std::abs(int(byte(a[c])) - int(byte(b[c]))) > tolerance)
+            return false;
+    return true;
+}
+
+struct Evidence {
+    int flagged = 0, correct = 0;
+    std::string file, text, statement;
+    int line = 0;
+};
+
+ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& roles) {
+    ProgramReading out;
+    const Scene scene = traceProbe();
+    std::map<std::pair<std::string, std::pair<std::string, int>>, Evidence> byLine;
+    std::map<std::string, Evidence> byColour;
+    int fragmentDots = 0;
+    // The terms of the colour need the light's colour llum sets (an unused ambient light is
+    // what no-ambient is about).
+    const bool coloursKnown = roles.find("If") != nullptr;
+    for (const auto& [x, y] : tracePixels(scene)) {
+        const PixelTrace t = tracer.trace(scene, x, y);
+        if (!t.covered)
+            continue;
+        ++out.pixels;
+        if (!t.matches)
+            out.notes.push_back("the trace at " + std::to_string(x) + "," + std::to_string(y) +
+                                " does not match the drawn pixel:" + t.mismatch);
+        // Each statement's values: a mistake's quantity and no reference's name, or a name.
+        auto look = [&](const StageTrace& s, const char* file) {
+            std::map<std::pair<std::string, int>, bool> seen;
+            for (const TracedValue& v : s.values) {
+                if (v.statement < 0)
+                    continue;
+                const glsl::Statement& st = s.reading.statements[std::size_t(v.statement)];
+                if (!v.mistake.empty() && !seen[{v.mistake, v.line}]) {
+                    seen[{v.mistake, v.line}] = true;
+                    Evidence& e = byLine[{v.mistake, {file, v.line}}];
+                    ++e.flagged;
+                    e.file = file;
+                    e.line = v.line;
+                    e.statement = st.text;
+                    e.text = v.mistakeText;
+                }
+            }
+            for (auto& [key, e] : byLine)
+                if (key.second.first == file && key.first != "ambient-without-ka")
+                    for (const TracedValue& v : s.values)
+                        if (v.line == e.line && !v.matches.empty()) {
+                            ++e.correct;
+                            break;
+                        }
+        };
+        look(t.fragment, "fragment");
+        // A helper that returns Ia itself as the ambient term (Ia without ka).
+        for (const StageTrace* s : {&t.fragment, &t.vertex[0]})
+            for (const TracedValue& v : s->values)
+                if (v.statement >= 0 && v.variable < 0 && v.matches == "Ia") {
+                    const char* file = s == &t.fragment ? "fragment" : "vertex";
+                    Evidence& e = byLine[{"ambient-without-ka", {file, v.line}}];
+                    ++e.flagged;
+                    e.file = file;
+                    e.line = v.line;
+                    e.statement = s->reading.statements[std::size_t(v.statement)].text;
+                    e.text = "Ia alone, returned as the ambient term";
+                    break;
+                }
+        // The normal not normalised again in the FS: a varying in N's direction but not of
+        // length 1, and no value of the stage that is the unit N.
+        {
+            bool unitN = false;
+            const TracedValue* shortN = nullptr;
+            for (const TracedValue& v : t.fragment.values) {
+                if (v.matches == "N (SCO)" && v.statement >= 0)
+                    unitN = true;
+                if (v.statement < 0 && v.components.size() == 3 && !t.normalReference.empty()) {
+                    const glm::vec3 n(v.components[0], v.components[1], v.components[2]);
+                    const float len = glm::length(n);
+                    const glm::vec3 ref(t.normalReference[0], t.normalReference[1],
+                                        t.normalReference[2]);
+                    if (len > 0.0f && glm::length(n / len - ref) < 0.05f &&
+                        std::abs(len - 1.0f) > 1e-4f)
+                        shortN = &v;
+                }
+            }
+            if (shortN && !unitN) {
+                int line = shortN->line;
+                std::string text = shortN->name;
+                for (const glsl::Statement& st : t.fragment.reading.statements)
+                    if (std::find(st.reads.begin(), st.reads.end(), shortN->variable) !=
+                        st.reads.end()) {
+                        line = st.line;
+                        text = st.text;
+                        break;
+                    }
+                Evidence& e = byLine[{"normal-not-renormalized", {"fragment", line}}];
+                ++e.flagged;
+                e.file = "fragment";
+                e.line = line;
+                e.statement = text;
+                e.text = "the interpolated normal " + shortN->name + ", of length " +
+                         std::to_string(glm::length(glm::vec3(
+                             shortN->components[0], shortN->components[1], shortN->components[2])));
+            }
+        }
+        look(t.vertex[0], "vertex");
+        for (const TracedValue& v : t.fragment.values)
+            if (v.statement >= 0) {
+                const auto& b = t.fragment.reading.statements[std::size_t(v.statement)].builtins;
+                fragmentDots += std::count(b.begin(), b.end(), "dot") > 0;
+            }
+        // The colour without one term (where that differs from the reference's colour).
+        if (coloursKnown && !sameBytes(glm::vec3(t.traced), t.reference, 2)) {
+            for (const auto& [id, colour] : t.colourMistakes) {
+                if (sameBytes(colour, t.reference, 4))
+                    continue; // not told apart at this pixel
+                Evidence& e = byColour[id];
+                if (sameBytes(glm::vec3(t.traced), colour, 2))
+                    ++e.flagged;
+                else
+                    ++e.correct;
+            }
+        }
+    }
+    if (out.pixels == 0) {
+        out.notes.push_back("no pixel of the trace probe was drawn: nothing to read");
+        return out;
+    }
+    out.read = true;
+    // The stage: where the dot products that reach the colour are computed.
+    const glsl::StageReading& fs = tracer.fragmentReading();
+    const int output = [&] {
+        for (std::size_t v = 0; v < fs.variables.size(); ++v)
+            if (fs.variables[v].storage == glsl::Storage::Out)
+                return int(v);
+        return -1;
+    }();
+    if (output >= 0) {
+        const auto b = fs.builtinsTowards(output);
+        out.stage = std::find(b.begin(), b.end(), "dot") != b.end() ? "per-fragment" : "per-vertex";
+    }
+    (void)fragmentDots;
+    // A mistake found in the vertex stage is where it starts: its fragment echoes go.
+    std::map<std::string, bool> inVertex;
+    for (const auto& [key, e] : byLine)
+        if (e.file == "vertex" && e.flagged >= 2 && e.flagged > e.correct)
+            inVertex[key.first] = true;
+    for (const auto& [key, e] : byLine) {
+        if (e.flagged < 2 || e.flagged <= e.correct)
+            continue;
+        if (e.file == "fragment" && inVertex[key.first])
+            continue;
+        const double confidence = double(e.flagged) / double(e.flagged + e.correct);
+        Diagnosis d{key.first, confidence >= 0.9 ? 0.95 : 0.6,
+                    std::string(e.file == "vertex" ? "vert:" : "frag:") + std::to_string(e.line) +
+                        ": " + e.statement + ": " + mistakeText(key.first) + " (equals " + e.text +
+                        " at " + std::to_string(e.flagged) + " of " + std::to_string(out.pixels) +
+                        " pixels)",
+                    e.file, e.line};
+        out.diagnoses.push_back(d);
+    }
+    // The colour's terms: at the output's last assignment.
+    int outLine = 0;
+    for (const glsl::Statement& st : fs.statements)
+        for (int w : st.writes)
+            if (w == output)
+                outLine = st.line;
+    for (const auto& [id, e] : byColour) {
+        if (e.flagged < 2 || e.flagged < 2 * e.correct)
+            continue;
+        if (std::any_of(out.diagnoses.begin(), out.diagnoses.end(),
+                        [&](const Diagnosis& d) { return d.id == id; }))
+            continue;
+        // A term missing at the output is not also the missing term another finding explains.
+        out.diagnoses.push_back({id, e.correct == 0 ? 0.95 : 0.6,
+                                 "frag:" + std::to_string(outLine) + ": " +
+                                     mistakeText(id.c_str()) +
+                                     " (the colour equals the reference's without it at " +
+                                     std::to_string(e.flagged) + " pixels)",
+                                 "fragment", outLine});
+    }
+    if (!coloursKnown)
+        out.notes.push_back("the light's colour or the ambient light is not a uniform llum "
+                            "knows: the terms of the colour are not checked from the program");
+    (void)pair;
+    return out;
+}
+
+nlohmann::json toJson(const ProgramReading& r) {
+    nlohmann::json d = nlohmann::json::array();
+    for (const Diagnosis& x : r.diagnoses)
+        d.push_back({{"id", x.id},
+                     {"confidence", x.confidence},
+                     {"text", x.text},
+                     {"file", x.file},
+                     {"line", x.line}});
+    return {{"read", r.read},
+            {"stage", r.stage},
+            {"pixels", r.pixels},
+            {"diagnoses", d},
+            {"notes", r.notes}};
+}
+
+ProgramReading fromJson(const std::string& text) {
+    ProgramReading r;
+    const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+    if (j.is_discarded() || !j.is_object()) {
+        r.notes.push_back("the program's reading came back unreadable");
+        return r;
+    }
+    r.read = j.value("read", false);
+    r.stage = j.value("stage", "");
+    r.pixels = j.value("pixels", 0);
+    for (const auto& d : j.value("diagnoses", nlohmann::json::array()))
+        r.diagnoses.push_back({d.value("id", ""), d.value("confidence", 0.0), d.value("text", ""),
+                               d.value("file", ""), d.value("line", 0)});
+    for (const auto& n : j.value("notes", nlohmann::json::array()))
+        r.notes.push_back(n.get<std::string>());
+    return r;
+}
+
+} // namespace
+
+ProgramReading readProgram(const ProgramSource& student, const Interface& roles,
+                           const CheckOptions& options) {
+    ProgramReading result;
+    if (!roles.find("posFocus")) {
+        result.notes.push_back("the light's position is not a uniform llum knows (fixed in the "
+                               "shader?): the program's values are not checked against the "
+                               "reference's (llum reads the images only)");
+        return result;
+    }
+    const ShaderPair pair{student.vertex.front().first, student.vertex.front().second,
+                          student.fragment.front().first, student.fragment.front().second};
+    std::unique_ptr<Tracer> tracer;
+    std::string description;
+    ChildJob job;
+    job.setup = [&]() -> std::string {
+        try {
+            tracer = std::make_unique<Tracer>(pair, options);
+        } catch (const Error& e) {
+            return e.what();
+        }
+        return "";
+    };
+    job.describe = [&] {
+        try {
+            return toJson(judge(*tracer, pair, roles)).dump();
+        } catch (const std::exception& e) {
+            ProgramReading failed;
+            failed.notes.push_back(std::string("llum could not trace the program: ") + e.what());
+            return toJson(failed).dump();
+        }
+    };
+    const ChildOutcome o = runInChildren(job, options.timeoutSeconds);
+    if (!o.setupError.empty()) {
+        result.notes.push_back(o.setupTimedOut
+                                   ? "tracing the program timed out"
+                                   : "the program could not be traced: " +
+                                         o.setupError.substr(0, o.setupError.find('\n')));
+        return result;
+    }
+    return fromJson(o.description);
+}
+
+} // namespace llum::check
