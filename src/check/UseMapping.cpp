@@ -116,11 +116,19 @@ const std::set<std::string>& typeWords() {
 // arguments passed to it. Union-find over names.
 class Aliases {
   public:
+    // Iterative, with the path compressed after: a chain of copies as long as the text
+    // (`b0=b1;b1=b2;...`, 84,000 links) once overflowed the stack recursing.
     std::string root(const std::string& n) {
-        auto it = parent_.find(n);
-        if (it == parent_.end() || it->second == n)
-            return n;
-        return it->second = root(it->second);
+        std::string r = n;
+        for (auto it = parent_.find(r); it != parent_.end() && it->second != r;
+             it = parent_.find(r))
+            r = it->second;
+        for (std::string k = n; k != r;) {
+            auto it = parent_.find(k);
+            k = it->second;
+            it->second = r;
+        }
+        return r;
     }
     void join(const std::string& a, const std::string& b) {
         const std::string ra = root(a), rb = root(b);
@@ -163,6 +171,10 @@ void joinCopies(const std::vector<Statement>& all, const std::set<std::string>& 
     }
 }
 
+// Bounds on what one declaration's parameters and one call's arguments may span, in tokens.
+constexpr std::size_t MAX_PARAMETER_TOKENS = 256;
+constexpr std::size_t MAX_CALL_TOKENS = 4096;
+
 // A function's parameters and the plain names passed to them at each call.
 void joinParameters(const std::vector<Token>& all, Aliases& a) {
     std::map<std::string, std::vector<std::string>> parameters;
@@ -175,7 +187,10 @@ void joinParameters(const std::vector<Token>& all, Aliases& a) {
         std::vector<std::string> names;
         std::size_t j = i + 3;
         std::string last;
-        for (; j < all.size() && all[j].text != ")"; ++j) {
+        // A parameter list is short: a declaration-like run with no `)` near is not one (and
+        // scanning to the end from each would be quadratic in the text).
+        const std::size_t end = std::min(all.size(), j + MAX_PARAMETER_TOKENS);
+        for (; j < end && all[j].text != ")"; ++j) {
             if (all[j].text == ",") {
                 names.push_back(last);
                 last.clear();
@@ -183,6 +198,8 @@ void joinParameters(const std::vector<Token>& all, Aliases& a) {
                 last = all[j].text;
             }
         }
+        if (j == end && j < all.size())
+            continue;
         if (!last.empty())
             names.push_back(last);
         if (j + 1 < all.size() && all[j + 1].text == "{")
@@ -196,7 +213,8 @@ void joinParameters(const std::vector<Token>& all, Aliases& a) {
         // The arguments, split at the call's own commas.
         std::vector<std::vector<const Token*>> args(1);
         int depth = 0;
-        for (std::size_t j = i + 2; j < all.size(); ++j) {
+        const std::size_t end = std::min(all.size(), i + 2 + MAX_CALL_TOKENS);
+        for (std::size_t j = i + 2; j < end; ++j) {
             const std::string& t = all[j].text;
             if (t == "(") {
                 ++depth;
@@ -283,6 +301,8 @@ std::vector<Group> allGroups(const std::vector<Statement>& all) {
     return out;
 }
 
+constexpr std::size_t MAX_TOKENS = 200000, MAX_CANDIDATES = 64;
+
 } // namespace
 
 void mapByUse(Interface& interface, const std::string& vertexSource,
@@ -294,6 +314,11 @@ void mapByUse(Interface& interface, const std::string& vertexSource,
     if (!isMissing("posFocus") && !isMissing("If") && !isMissing("Ia"))
         return;
     const std::vector<Token> vs = tokens(vertexSource), fs = tokens(fragmentSource);
+    // What a shader of the course holds is a few thousand tokens; the reading below costs
+    // tokens x candidate uniforms, so a text far bigger, or far more candidates, is not read
+    // (the roles stay missing, as for a shader whose use says nothing).
+    if (vs.size() + fs.size() > MAX_TOKENS || interface.leftover.size() > MAX_CANDIDATES)
+        return;
     std::vector<Token> both = vs;
     both.insert(both.end(), fs.begin(), fs.end());
     const std::vector<Statement> st = statements(both);
@@ -326,12 +351,14 @@ void mapByUse(Interface& interface, const std::string& vertexSource,
     for (const Statement& s : st) {
         const auto eq =
             std::find_if(s.begin(), s.end(), [](const Token& t) { return t.text == "="; });
-        if (eq == s.end() || eq == s.begin() || !(eq - 1)->identifier)
+        if (eq == s.end() || eq == s.begin() || !(eq - 1)->identifier ||
+            std::any_of(eq + 1, s.end(), [](const Token& x) { return x.text == "-"; }))
             continue;
         for (auto t = eq + 1; t != s.end(); ++t)
-            if (t->identifier && positions.count(alias.root(t->text)) &&
-                std::none_of(eq + 1, s.end(), [](const Token& x) { return x.text == "-"; }))
+            if (t->identifier && positions.count(alias.root(t->text))) {
                 positions.insert(alias.root((eq - 1)->text));
+                break;
+            }
     }
     auto holdsPosition = [&](const std::vector<std::string>& names) {
         return std::any_of(names.begin(), names.end(), [&](const std::string& n) {

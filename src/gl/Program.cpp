@@ -85,12 +85,15 @@ std::string numberedSource(const StageSource& stage) {
 // A link log names variables ("fragment shader input `fcolour' has no matching output"),
 // never lines. For each name it quotes, the lines of the stages' sources that declare it:
 // "student.frag:3: in vec3 fcolour;".
+constexpr std::size_t MAX_DECLARATION_LINE = 2000, MAX_QUOTED_NAMES = 32;
+
 std::string declarationsNamedIn(const std::string& log, const std::vector<StageSource>& stages) {
     static const std::regex quoted(R"([`'"]([A-Za-z_][A-Za-z0-9_]*)['"])");
     std::vector<std::string> names;
     for (auto it = std::sregex_iterator(log.begin(), log.end(), quoted);
          it != std::sregex_iterator(); ++it)
-        if (std::find(names.begin(), names.end(), (*it)[1].str()) == names.end())
+        if (std::find(names.begin(), names.end(), (*it)[1].str()) == names.end() &&
+            names.size() < MAX_QUOTED_NAMES)
             names.push_back((*it)[1].str());
     std::string out;
     for (const std::string& name : names) {
@@ -102,8 +105,10 @@ std::string declarationsNamedIn(const std::string& log, const std::vector<StageS
             for (const SourcePiece& piece : stage.pieces) {
                 std::istringstream in(piece.text);
                 std::string line;
+                // libstdc++'s regex recurses once a character `[^;]*` matches: a line far
+                // longer than a declaration (a student's 900 KB line) overflowed the stack.
                 for (int n = 1; std::getline(in, line); ++n)
-                    if (std::regex_search(line, declaration))
+                    if (line.size() <= MAX_DECLARATION_LINE && std::regex_search(line, declaration))
                         out += "\n  " + piece.name + ":" + std::to_string(n) + ": " +
                                line.substr(line.find_first_not_of(" \t"));
             }
