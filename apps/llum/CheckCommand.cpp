@@ -13,13 +13,32 @@
 
 namespace llum::cli {
 
+namespace {
+
+// Beside the batch folder, never inside it (where a student's folder could be a link into it):
+// `submissions/` -> `submissions-llum-check/`.
+std::filesystem::path defaultBatchOut(const std::string& batch) {
+    std::error_code ec;
+    std::filesystem::path dir = std::filesystem::weakly_canonical(batch, ec);
+    if (ec)
+        dir = std::filesystem::absolute(batch);
+    if (!dir.has_filename())
+        dir = dir.parent_path();
+    if (dir.filename().empty() || dir == dir.root_path())
+        return std::filesystem::current_path() / "llum-check";
+    return dir.parent_path() / (dir.filename().string() + "-llum-check");
+}
+
+} // namespace
+
 void addCheckCommand(CLI::App& app, Action& run) {
     struct Args {
         std::string vert, frag, names, batch, out, lightSpace = "world";
         std::vector<std::string> sets;
         std::string moodle;
         check::BatchOptions batchOptions;
-        bool json = false, serve = false;
+        bool json = false, serve = false, followSymlinks = false;
+        double budget = 0.0;
         int trial = 0;
         check::CheckOptions options;
     };
@@ -35,7 +54,7 @@ void addCheckCommand(CLI::App& app, Action& run) {
         "JSON object mapping roles to the student's names ({\"posFocus\": \"lightPos\"})");
     cmd->add_option("--out", args->out,
                     "write each probe's student, reference and diff images here "
-                    "(batch: the reports and thumbnails; default DIR/llum-check)");
+                    "(batch: the reports and thumbnails; default DIR-llum-check beside DIR)");
     CLI::Option* lightSpace =
         cmd->add_option("--light-space", args->lightSpace,
                         "world: the shader multiplies posFocus by view (the lecture); eye: it gets "
@@ -82,6 +101,13 @@ void addCheckCommand(CLI::App& app, Action& run) {
                     "with --batch: submissions checked at once (0: one per core)")
         ->check(CLI::Range(0, 256))
         ->capture_default_str();
+    cmd->add_flag("--follow-symlinks", args->followSymlinks,
+                  "with --batch: follow symbolic links (a submission folder, a shader file) "
+                  "instead of giving each an error row");
+    cmd->add_option("--budget", args->budget,
+                    "with --batch: seconds one submission may take in all (default 15, or "
+                    "LLUM_CHECK_BUDGET)")
+        ->check(CLI::Range(1.0, 36000.0));
     cmd->add_option("--batch", args->batch,
                     "check every subfolder of DIR (one .vert and one .frag each); writes "
                     "report.csv and report.html");
@@ -104,20 +130,35 @@ void addCheckCommand(CLI::App& app, Action& run) {
                 if (!args->names.empty())
                     o.names = check::readNamesFile(args->names);
                 if (!args->batch.empty()) {
-                    const std::filesystem::path out =
-                        args->out.empty() ? std::filesystem::path(args->batch) / "llum-check"
-                                          : std::filesystem::path(args->out);
+                    const std::filesystem::path out = args->out.empty()
+                                                          ? defaultBatchOut(args->batch)
+                                                          : std::filesystem::path(args->out);
                     check::BatchOptions b = args->batchOptions;
                     b.moodle = args->moodle;
-                    const auto entries = check::checkBatch(args->batch, o, out, b);
+                    b.followSymlinks = args->followSymlinks;
+                    b.budgetSeconds = args->budget;
+                    check::catchInterrupts();
+                    std::vector<check::BatchEntry> entries;
+                    try {
+                        entries = check::checkBatch(args->batch, o, out, b);
+                    } catch (const check::Interrupted& e) {
+                        std::fprintf(
+                            stderr, "llum: interrupted: the rows finished are in %s and %s\n",
+                            check::printable((out / "report.csv").string(), false).c_str(),
+                            check::printable((out / "report.html").string(), false).c_str());
+                        return 128 + e.signal();
+                    }
                     int passed = 0;
                     for (const auto& e : entries)
                         passed += e.error.empty() && e.report.passed;
                     std::printf("%d of %zu submissions pass; wrote %s and %s\n", passed,
-                                entries.size(), (out / "report.csv").string().c_str(),
-                                (out / "report.html").string().c_str());
+                                entries.size(),
+                                check::printable((out / "report.csv").string(), false).c_str(),
+                                check::printable((out / "report.html").string(), false).c_str());
                     return passed == int(entries.size()) ? 0 : 1;
                 }
+                if (args->serve || args->trial > 0) // the viewer's children: capped too
+                    check::limitThisProcess(args->serve ? 0 : 120);
                 if (args->serve)
                     return check::serveHere(check::readShaderPair(args->vert, args->frag), o,
                                             STDIN_FILENO, STDOUT_FILENO);
@@ -129,12 +170,24 @@ void addCheckCommand(CLI::App& app, Action& run) {
                     return e.empty() ? 0 : 1;
                 }
                 o.outDir = args->out;
-                const check::CheckReport r = check::checkShaders(args->vert, args->frag, o);
-                std::fputs((args->json ? check::formatJson(r) : check::formatText(r)).c_str(),
+                check::catchInterrupts();
+                check::CheckReport r;
+                try {
+                    r = check::checkShaders(args->vert, args->frag, o);
+                } catch (const check::Interrupted& e) {
+                    std::fprintf(stderr, "llum: interrupted\n");
+                    return 128 + e.signal();
+                }
+                // The student's text (an #error's) reaches the terminal with its control
+                // characters shown, not obeyed; JSON escapes them itself.
+                std::fputs((args->json ? check::formatJson(r)
+                                       : check::printable(check::formatText(r), true))
+                               .c_str(),
                            stdout);
                 return r.passed ? 0 : 1;
             } catch (const IoError& e) {
-                std::fprintf(stderr, "llum: error: %s\n", e.what());
+                std::fprintf(stderr, "llum: error: %s\n",
+                             check::printable(e.what(), false).c_str());
                 return 2; // the issue: a file that cannot be read is a usage error here
             }
         };

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "llum/Error.h"
+
 #include <array>
 #include <filesystem>
 #include <map>
@@ -28,6 +30,9 @@ struct CheckOptions {
     /// --set NAME=VALUE: uniform ("k", or an array's element "k[2]") -> its components; wins
     /// over the roles and the neutral values.
     std::map<std::string, std::vector<float>> set;
+    /// Whether a shader file that is a symbolic link is read (the batch: not unless
+    /// --follow-symlinks).
+    bool followSymlinks = true;
 };
 
 /// One active attribute or uniform of a linked program (glGetActiveAttrib/Uniform).
@@ -177,8 +182,11 @@ std::string formatJson(const CheckReport& report);
 CheckReport readJsonReport(const std::string& text, const std::string& where);
 
 struct BatchEntry {
-    std::string student; ///< the subfolder's name
-    std::string error;   ///< no or several .vert/.frag files
+    std::string student; ///< the subfolder's name, as it is (any bytes)
+    std::string folder;  ///< where its images are: OUT/students/<folder> (safeName)
+    /// Why it has no report: its files (none or several .vert/.frag, a symbolic link, not a
+    /// regular file, ...), its budget, or llum's own failure ("llum's own error ...").
+    std::string error;
     CheckReport report;
 };
 
@@ -186,14 +194,51 @@ struct BatchOptions {
     int jobs = 0;                 ///< submissions checked at once; 0: one per core
     std::filesystem::path moodle; ///< also write a Moodle grade import CSV here; empty: none
     double points = 10.0;         ///< the Moodle grade of a pass (docs/check.md: the scale)
+    /// Whether symbolic links (a submission folder, a shader file) are followed; otherwise
+    /// each is an error row naming it.
+    bool followSymlinks = false;
+    /// The time one submission may take in all (its own child processes); 0: the default,
+    /// LLUM_CHECK_BUDGET seconds where it is set, else 15.
+    double budgetSeconds = 0.0;
 };
 
+/// The budget a submission gets for `budgetSeconds` (BatchOptions).
+double submissionBudget(double budgetSeconds);
+
 /// Checks every subfolder of `dir` (one submission each: one .vert and one .frag), several at
-/// once, and writes report.csv and report.html (thumbnails beside them) to `outDir`, and the
+/// once, and writes report.csv and report.html to `outDir` (each student's images under
+/// OUT/students/<safe name>/, each finished row as OUT/rows/NNNNN.json as it finishes), and the
 /// Moodle CSV when asked. A bad submission is one entry with `error`; the batch goes on.
+/// Throws check::Interrupted (after writing the reports of the rows done) on SIGINT/SIGTERM
+/// once catchInterrupts is on.
 std::vector<BatchEntry> checkBatch(const std::filesystem::path& dir, const CheckOptions& options,
                                    const std::filesystem::path& outDir,
                                    const BatchOptions& batch = {});
+
+/// Invalid UTF-8 as U+FFFD and control characters as `\x1b` (C1 ones as `\u009b`); tabs
+/// kept, and line ends when `keepNewlines`: what the terminal and the reports show of a
+/// student's text.
+std::string printable(const std::string& s, bool keepNewlines);
+
+/// setrlimit on this process, for one that compiles or draws a student's program: address
+/// space (2 GiB, LLUM_CHECK_MEMORY_MB; none under AddressSanitizer), CPU seconds (when > 0),
+/// file size (256 MiB), open files (1024), no core dump. Only ever lowers a limit.
+void limitThisProcess(int cpuSeconds);
+
+/// SIGINT and SIGTERM set a flag instead of ending the process: the waits for llum check's
+/// child processes see it, kill their child and throw Interrupted, so the temporary folders
+/// go and a batch writes the reports of the rows it finished.
+void catchInterrupts();
+int interruptedBy(); ///< the signal caught, or 0
+void throwIfInterrupted();
+class Interrupted : public Error {
+  public:
+    explicit Interrupted(int signal);
+    int signal() const { return signal_; }
+
+  private:
+    int signal_;
+};
 
 /// The verdict of a batch entry: "error" for a bad submission, else verdict(report).
 const char* verdict(const BatchEntry& entry);

@@ -21,8 +21,10 @@ namespace llum::check {
 
 /// A shader file read as llum check reads it, as UTF-8 text (a file that is not UTF-8 is read
 /// as Latin-1). Throws IoError with one line naming the file when it is missing, a folder,
-/// empty, binary or too big for a shader.
-std::string readShaderFile(const std::filesystem::path& path);
+/// empty, binary or too big for a shader, not a regular file (a FIFO, a device: opened without
+/// blocking, checked with fstat, never read), or, unless `followSymlinks`, a symbolic link.
+/// At most the limit and one byte are read, whatever the file says its size is.
+std::string readShaderFile(const std::filesystem::path& path, bool followSymlinks = true);
 
 /// A pair's two stages, each with the name its errors give it (the path as given).
 struct ShaderPair {

@@ -4,10 +4,16 @@
 #include "llum/AtomicFile.h"
 #include "llum/Error.h"
 
+#include <nlohmann/json.hpp>
+
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
+#include <mutex>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -16,26 +22,6 @@ namespace llum::check {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string csvField(const std::string& s) {
-    if (s.find_first_of(",\"\n") == std::string::npos)
-        return s;
-    std::string q = "\"";
-    for (char c : s)
-        q += c == '"' ? std::string("\"\"") : std::string(1, c == '\n' ? ' ' : c);
-    return q + "\"";
-}
-
-std::string html(const std::string& s) {
-    std::string o;
-    for (char c : s)
-        o += c == '<'   ? "&lt;"
-             : c == '>' ? "&gt;"
-             : c == '&' ? "&amp;"
-             : c == '"' ? "&quot;"
-                        : std::string(1, c);
-    return o;
-}
 
 std::string diagnosisList(const CheckReport& r, const char* sep) {
     std::string s;
@@ -56,26 +42,44 @@ std::string failedProbes(const CheckReport& r) {
     return s;
 }
 
-std::string shortLine(const std::string& s) {
-    return s.substr(0, s.find('\n'));
-}
-
 std::string relative(const std::string& path, const fs::path& base) {
     return fs::relative(path, base).generic_string();
+}
+
+// The driver's log for a pair that does not compile: each stage's header and its first error
+// lines, without the numbered source, on one line.
+std::string compileSummary(const std::string& error) {
+    std::istringstream in(error);
+    std::string line, log;
+    for (int n = 0; n < 6 && std::getline(in, line) && line.rfind("---", 0) != 0; ++n)
+        if (line.find_first_not_of(" \t") != std::string::npos)
+            log += (log.empty() ? "" : " ") + line.substr(0, 500);
+    return log;
+}
+
+// The folder name's bytes, for matching it whatever they are: printable ASCII as it is,
+// backslash and every other byte as \xNN.
+std::string nameBytes(const std::string& s) {
+    std::string o;
+    for (const char ch : s) {
+        const auto c = static_cast<unsigned char>(ch);
+        if (c >= 0x20 && c < 0x7F && c != '\\') {
+            o += ch;
+        } else {
+            char b[8];
+            std::snprintf(b, sizeof b, "\\x%02x", c);
+            o += b;
+        }
+    }
+    return o;
 }
 
 std::string feedback(const BatchEntry& b) {
     std::string f = std::string("llum check: ") + verdict(b);
     if (!b.error.empty())
         return f + ": " + b.error;
-    if (!b.report.compiled) {
-        // The stage's header and its first error lines, without the numbered source.
-        std::istringstream in(b.report.compileError);
-        std::string line, log;
-        for (int n = 0; n < 4 && std::getline(in, line) && line.rfind("---", 0) != 0; ++n)
-            log += (log.empty() ? "" : " ") + line;
-        return f + ": " + log;
-    }
+    if (!b.report.compiled)
+        return f + ": " + compileSummary(b.report.compileError);
     for (const Diagnosis& d : b.report.diagnoses)
         if (d.id != "per-vertex" && d.id != "per-fragment" && d.id != "stage-unknown")
             f += "; " + d.id + ": " + d.text;
@@ -85,23 +89,141 @@ std::string feedback(const BatchEntry& b) {
     return f;
 }
 
+// Moodle shows a feedback comment as HTML: the text's < > & as entities, so what a student
+// wrote (a `<script>` in a declaration the log quotes) is shown, never run.
+std::string moodleText(const std::string& s) {
+    std::string o;
+    for (char c : printable(s, false))
+        o += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
+    return o;
+}
+
 std::string number(double v) {
     char b[32];
     std::snprintf(b, sizeof b, "%.2f", v);
     return b;
 }
 
-// Checks one subfolder; never throws.
-BatchEntry checkOne(const fs::path& sub, const CheckOptions& options, const fs::path& outDir) {
+const char* fileKind(const fs::file_status& st) {
+    switch (st.type()) {
+    case fs::file_type::fifo:
+        return "a FIFO";
+    case fs::file_type::socket:
+        return "a socket";
+    case fs::file_type::character:
+        return "a character device";
+    case fs::file_type::block:
+        return "a block device";
+    case fs::file_type::regular:
+        return "a file";
+    default:
+        return "a special file";
+    }
+}
+
+std::string linkTarget(const fs::path& p) {
+    std::error_code ec;
+    const fs::path t = fs::read_symlink(p, ec);
+    return ec ? std::string() : " (to " + t.string() + ")";
+}
+
+// One entry of the batch's folder, as the walk found it: a submission to check, or a row whose
+// error is already known (a symbolic link not followed, a loop, a FIFO, an unreadable entry).
+struct Found {
+    std::string name;
+    fs::path path;
+    std::string error;
+};
+
+// The submissions in `dir`: its folders, and a row for each entry that is neither a folder nor
+// a regular file (plain files beside the folders are left alone). Never follows a symbolic
+// link unless `follow`; never throws for an entry.
+std::vector<Found> walk(const fs::path& dir, bool follow, const fs::path& out) {
+    struct stat outStat {};
+    const bool outExists = ::stat(out.c_str(), &outStat) == 0;
+    std::vector<Found> found;
+    std::error_code ec;
+    fs::directory_iterator it(dir, ec);
+    if (ec)
+        throw IoError("cannot read the folder " + printable(dir.string(), false) + ": " +
+                      ec.message());
+    for (; !ec && it != fs::directory_iterator(); it.increment(ec)) {
+        const fs::path p = it->path();
+        Found f{p.filename().string(), p, ""};
+        std::error_code e;
+        const fs::file_status l = fs::symlink_status(p, e);
+        if (e) {
+            f.error = "cannot read this entry: " + e.message();
+            found.push_back(f);
+            continue;
+        }
+        fs::file_status st = l;
+        if (fs::is_symlink(l)) {
+            if (!follow) {
+                f.error = "a symbolic link" + linkTarget(p) +
+                          ": not followed (--follow-symlinks to check it)";
+                found.push_back(f);
+                continue;
+            }
+            st = fs::status(p, e);
+            if (e) {
+                f.error =
+                    "a symbolic link" + linkTarget(p) + " that cannot be followed: " + e.message();
+                found.push_back(f);
+                continue;
+            }
+        }
+        struct stat s {};
+        if (outExists && ::stat(p.c_str(), &s) == 0 && s.st_dev == outStat.st_dev &&
+            s.st_ino == outStat.st_ino)
+            continue; // the output folder itself (an --out inside the batch folder)
+        if (fs::is_directory(st)) {
+            found.push_back(f);
+        } else if (!fs::is_regular_file(st)) {
+            f.error = std::string("not a folder: ") + fileKind(st) + ", not a submission";
+            found.push_back(f);
+        }
+    }
+    if (ec)
+        found.push_back({"(the rest of the folder)", dir,
+                         "the folder could not be read to its end: " + ec.message()});
+    std::sort(found.begin(), found.end(),
+              [](const Found& a, const Found& b) { return a.name < b.name; });
+    return found;
+}
+
+// Makes `p` a folder of llum's own, empty: whatever is there (a symbolic link someone put
+// there included: remove_all removes the link, not what it points to) goes first.
+void freshFolder(const fs::path& p) {
+    std::error_code ec;
+    fs::remove_all(p, ec);
+    if (ec)
+        throw IoError("cannot clear " + printable(p.string(), false) + ": " + ec.message());
+    fs::create_directories(p);
+}
+
+// A subfolder's check; never throws but Interrupted.
+BatchEntry checkOne(const Found& sub, const std::string& folder, const CheckOptions& options,
+                    const fs::path& outDir, double budgetSeconds) {
     BatchEntry b;
-    b.student = sub.filename().string();
+    b.student = sub.name;
+    b.folder = folder;
+    b.error = sub.error;
+    if (!b.error.empty())
+        return b;
     try {
         std::vector<fs::path> verts, frags;
-        for (const fs::directory_entry& e : fs::directory_iterator(sub)) {
-            if (e.path().extension() == ".vert")
-                verts.push_back(e.path());
-            if (e.path().extension() == ".frag")
-                frags.push_back(e.path());
+        std::error_code ec;
+        fs::directory_iterator it(sub.path, ec);
+        for (; !ec && it != fs::directory_iterator(); it.increment(ec)) {
+            if (it->path().extension() == ".vert")
+                verts.push_back(it->path());
+            if (it->path().extension() == ".frag")
+                frags.push_back(it->path());
+        }
+        if (ec) {
+            b.error = "cannot read the folder: " + ec.message();
+            return b;
         }
         if (verts.size() != 1 || frags.size() != 1) {
             b.error = "expected one .vert and one .frag, found " + std::to_string(verts.size()) +
@@ -109,13 +231,80 @@ BatchEntry checkOne(const fs::path& sub, const CheckOptions& options, const fs::
             return b;
         }
         CheckOptions o = options;
-        o.outDir = outDir / b.student;
+        o.outDir = outDir / "students" / folder;
+        freshFolder(o.outDir);
+        const Budget budget(budgetSeconds);
         b.report = checkShaders(verts[0], frags[0], o);
-    } catch (const std::exception& e) {
+    } catch (const Interrupted&) {
+        throw;
+    } catch (const BudgetExceeded& e) {
         b.error = e.what();
+    } catch (const IoError& e) {
+        b.error = e.what(); // the student's files
+    } catch (const std::exception& e) {
+        b.error =
+            std::string("llum's own error, not the student's (please report it): ") + e.what();
+    } catch (...) {
+        b.error = "llum's own error, not the student's (please report it): an unknown exception";
     }
     return b;
 }
+
+// A finished row as a file of its own (OUT/rows/NNNNN.json), written atomically: a batch that
+// is killed keeps every row it finished.
+nlohmann::json rowJson(const BatchEntry& b) {
+    nlohmann::json j;
+    j["student_bytes"] = nameBytes(b.student);
+    j["folder"] = b.folder;
+    j["error"] = b.error;
+    j["report"] = nlohmann::json::parse(formatJson(b.report));
+    return j;
+}
+
+std::string fromNameBytes(const std::string& s) {
+    std::string o;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        if (s[i] == '\\' && i + 3 < s.size() && s[i + 1] == 'x') {
+            o += char(std::stoi(s.substr(i + 2, 2), nullptr, 16));
+            i += 3;
+        } else {
+            o += s[i];
+        }
+    }
+    return o;
+}
+
+BatchEntry rowEntry(const nlohmann::json& j) {
+    BatchEntry b;
+    b.student = fromNameBytes(j.at("student_bytes").get<std::string>());
+    b.folder = j.at("folder").get<std::string>();
+    b.error = j.at("error").get<std::string>();
+    b.report = readJsonReport(j.at("report").dump(), "a row");
+    return b;
+}
+
+std::string rowName(std::size_t i) {
+    char n[32];
+    std::snprintf(n, sizeof n, "%06zu.json", i);
+    return n;
+}
+
+void writeRow(const fs::path& rows, std::size_t i, const BatchEntry& b) {
+    std::string text;
+    try {
+        text = rowJson(b).dump(1, ' ', false, nlohmann::json::error_handler_t::replace);
+    } catch (const std::exception& e) {
+        BatchEntry failed = b;
+        failed.report = CheckReport{};
+        failed.error = std::string("llum's own error, not the student's (please report it): ") +
+                       "its row could not be written: " + e.what();
+        text = rowJson(failed).dump(1, ' ', false, nlohmann::json::error_handler_t::replace);
+    }
+    writeFileAtomically(rows / rowName(i), text + "\n");
+}
+
+void writeReports(const fs::path& dir, const std::vector<BatchEntry>& entries,
+                  const fs::path& outDir, const BatchOptions& batch);
 
 } // namespace
 
@@ -139,31 +328,59 @@ double moodleGrade(const BatchEntry& b, double points) {
     return ran == 0 ? 0.0 : points * 0.5 * double(passed) / double(ran);
 }
 
+double submissionBudget(double budgetSeconds) {
+    if (budgetSeconds > 0)
+        return budgetSeconds;
+    if (const char* e = std::getenv("LLUM_CHECK_BUDGET"); e && std::atof(e) > 0)
+        return std::atof(e);
+    return 15.0;
+}
+
 std::vector<BatchEntry> checkBatch(const fs::path& dir, const CheckOptions& options,
                                    const fs::path& outDir, const BatchOptions& batch) {
     if (!fs::is_directory(dir))
-        throw IoError("cannot read the folder " + dir.string());
-    std::vector<fs::path> subs;
-    const fs::path out = fs::weakly_canonical(outDir);
-    for (const fs::directory_entry& e : fs::directory_iterator(dir))
-        if (e.is_directory() && fs::weakly_canonical(e.path()) != out)
-            subs.push_back(e.path());
-    std::sort(subs.begin(), subs.end());
+        throw IoError("cannot read the folder " + printable(dir.string(), false));
     fs::create_directories(outDir);
+    const std::vector<Found> subs = walk(dir, batch.followSymlinks, outDir);
+    // Each student's own folder under OUT/students, by a name that cannot be a report's or
+    // another student's; the rows, one file each, under OUT/rows.
+    std::set<std::string> taken;
+    std::vector<std::string> folders;
+    for (const Found& f : subs)
+        folders.push_back(safeName(f.name, taken));
+    freshFolder(outDir / "students");
+    const fs::path rows = outDir / "rows";
+    freshFolder(rows);
+    CheckOptions checkOptions = options;
+    checkOptions.followSymlinks = batch.followSymlinks;
+    const double budget = submissionBudget(batch.budgetSeconds);
+
     // Several submissions at once: each check forks its own GL children, so the threads
     // share nothing but the index of the next submission.
     std::vector<BatchEntry> entries(subs.size());
+    std::vector<char> finished(subs.size(), 0);
     // LLUM_CHECK_JOBS: the default instead of one per core (scripts/sanitize.sh sets 1: under
     // ASan a child forked while another thread allocates has hung, 2026-12-17).
     unsigned cores = std::max(1u, std::thread::hardware_concurrency());
     if (const char* env = std::getenv("LLUM_CHECK_JOBS"); env && std::atoi(env) > 0)
         cores = unsigned(std::atoi(env));
-    const std::size_t jobs =
-        std::min<std::size_t>(subs.size(), batch.jobs > 0 ? std::size_t(batch.jobs) : cores);
+    const std::size_t jobs = std::max<std::size_t>(
+        1, std::min<std::size_t>(subs.size(), batch.jobs > 0 ? std::size_t(batch.jobs) : cores));
     std::atomic<std::size_t> next{0};
     auto work = [&] {
-        for (std::size_t i; (i = next++) < subs.size();)
-            entries[i] = checkOne(subs[i], options, outDir);
+        for (std::size_t i; interruptedBy() == 0 && (i = next++) < subs.size();) {
+            try {
+                entries[i] = checkOne(subs[i], folders[i], checkOptions, outDir, budget);
+                writeRow(rows, i, entries[i]);
+                finished[i] = 1;
+            } catch (const Interrupted&) {
+                return;
+            } catch (const std::exception& e) {
+                // writeRow: the output folder itself failed; the row is kept in memory
+                entries[i].error = std::string("llum's own error, not the student's: ") + e.what();
+                finished[i] = 1;
+            }
+        }
     };
     std::vector<std::thread> pool;
     for (std::size_t t = 1; t < jobs; ++t)
@@ -172,24 +389,51 @@ std::vector<BatchEntry> checkBatch(const fs::path& dir, const CheckOptions& opti
     for (std::thread& t : pool)
         t.join();
 
+    // The reports, from the rows as written (a row that cannot be read back: as it was).
+    for (std::size_t i = 0; i < subs.size(); ++i) {
+        if (!finished[i]) {
+            entries[i] = BatchEntry{};
+            entries[i].student = subs[i].name;
+            entries[i].folder = folders[i];
+            entries[i].error = "not checked: the batch was interrupted";
+            continue;
+        }
+        try {
+            entries[i] = rowEntry(nlohmann::json::parse(readWholeFile(rows / rowName(i))));
+        } catch (const std::exception&) {
+        }
+    }
+    writeReports(dir, entries, outDir, batch);
+    throwIfInterrupted();
+    return entries;
+}
+
+namespace {
+
+void writeReports(const fs::path& dir, const std::vector<BatchEntry>& entries,
+                  const fs::path& outDir, const BatchOptions& batch) {
     std::ostringstream csv;
-    csv << "student,verdict,passed,diagnoses,failed_probes,nearest_variant,error\n";
+    csv << "student,verdict,passed,diagnoses,failed_probes,nearest_variant,error,images,"
+           "student_bytes\n";
     for (const BatchEntry& b : entries)
         csv << csvField(b.student) << "," << verdict(b) << ","
             << (b.error.empty() && b.report.passed ? "yes" : "no") << ","
             << csvField(diagnosisList(b.report, "; ")) << "," << csvField(failedProbes(b.report))
             << "," << csvField(b.report.nearestVariant) << ","
-            << csvField(b.error.empty() ? shortLine(b.report.compileError) : b.error) << "\n";
+            << csvField(b.error.empty() ? compileSummary(b.report.compileError) : b.error) << ","
+            << csvField("students/" + b.folder) << "," << csvField(nameBytes(b.student)) << "\n";
     writeFileAtomically(outDir / "report.csv", csv.str());
+    std::string moodle;
     if (!batch.moodle.empty()) {
         std::ostringstream m;
         m << "Identifier,Grade,Feedback comments\n";
         for (const BatchEntry& b : entries) {
             const double g = moodleGrade(b, batch.points);
+            // Moodle shows feedback as HTML: the student's text goes in as text, not markup.
             m << csvField(b.student) << "," << (g < 0.0 ? "" : number(g)) << ","
-              << csvField(feedback(b)) << "\n";
+              << csvField(moodleText(feedback(b))) << "\n";
         }
-        writeFileAtomically(batch.moodle, m.str());
+        moodle = m.str();
     }
 
     std::ostringstream h;
@@ -198,42 +442,47 @@ std::vector<BatchEntry> checkBatch(const fs::path& dir, const CheckOptions& opti
          "table{border-collapse:collapse}img{width:64px;height:64px;border:3px solid #888}"
          "img.pass{border-color:#2a2}img.fail{border-color:#d22}.no{color:#d22}.yes{color:#2a2}"
          "</style></head><body>\n<h1>llum check</h1>\n<p>"
-      << html(dir.string())
+      << htmlText(dir.string())
       << ": one row per submission; thumbnails: the student's probe images (green border: "
          "pass, red: fail), then llum's reference</p>\n<table>\n<tr><th>student</th>"
          "<th>verdict</th><th>diagnoses</th><th>probes</th></tr>\n";
+    auto src = [&](const std::string& path) { return htmlText(urlPath(relative(path, outDir))); };
     for (const BatchEntry& b : entries) {
         const bool pass = b.error.empty() && b.report.passed;
-        h << "<tr><td>" << html(b.student) << "</td><td class=\"" << (pass ? "yes" : "no") << "\">"
-          << verdict(b) << "</td><td>";
+        h << "<tr><td>" << htmlText(b.student) << "</td><td class=\"" << (pass ? "yes" : "no")
+          << "\">" << verdict(b) << "</td><td>";
         if (!b.error.empty())
-            h << html(b.error);
+            h << htmlText(b.error);
         else if (!b.report.compiled)
-            h << "<pre>" << html(b.report.compileError) << "</pre>";
+            h << "<pre>" << htmlText(b.report.compileError) << "</pre>";
         for (const Diagnosis& d : b.report.diagnoses) {
             char conf[16];
             std::snprintf(conf, sizeof conf, "%.2f", d.confidence);
-            h << "<b>" << html(d.id) << "</b> " << conf << ": " << html(d.text) << "<br>";
+            h << "<b>" << htmlText(d.id) << "</b> " << conf << ": " << htmlText(d.text) << "<br>";
         }
         h << "</td><td>";
         for (const ProbeResult& p : b.report.probes) {
             if (!p.studentImage.empty())
                 h << "<img class=\"" << (p.status == ProbeStatus::Pass ? "pass" : "fail")
-                  << "\" src=\"" << html(relative(p.studentImage, outDir)) << "\" title=\""
-                  << html(p.probe + ": " + toString(p.status)) << "\">";
+                  << "\" src=\"" << src(p.studentImage) << "\" title=\""
+                  << htmlText(p.probe + ": " + toString(p.status)) << "\">";
             else if (p.status != ProbeStatus::Skipped)
-                h << "[" << html(p.probe) << ": " << toString(p.status) << "] ";
+                h << "[" << htmlText(p.probe) << ": " << toString(p.status) << "] ";
         }
         h << "<br>";
         for (const ProbeResult& p : b.report.probes)
             if (!p.referenceImage.empty())
-                h << "<img src=\"" << html(relative(p.referenceImage, outDir)) << "\" title=\""
-                  << html(p.probe + ": reference") << "\">";
+                h << "<img src=\"" << src(p.referenceImage) << "\" title=\""
+                  << htmlText(p.probe + ": reference") << "\">";
         h << "</td></tr>\n";
     }
     h << "</table>\n</body></html>\n";
     writeFileAtomically(outDir / "report.html", h.str());
-    return entries;
+    // Last: a --moodle path that cannot be written (a folder of that name) costs no report.
+    if (!batch.moodle.empty())
+        writeFileAtomically(batch.moodle, moodle);
 }
+
+} // namespace
 
 } // namespace llum::check

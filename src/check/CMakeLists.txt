@@ -14,6 +14,7 @@ llum_add_layer(llum_check
   Check.cpp
   Report.cpp
   Batch.cpp
+  Hostile.cpp
 )
 target_include_directories(llum_check PRIVATE ${PROJECT_SOURCE_DIR}/src/gl)
 target_link_libraries(llum_check PUBLIC llum_core

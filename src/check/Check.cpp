@@ -157,7 +157,9 @@ References renderReferences(const std::vector<Probe>& probes, const std::vector<
         }
         return programs[v]->render(scene, roles[v], options.lightSpace);
     };
-    // llum's own programs: a generous limit, they do not loop.
+    // llum's own programs: a generous limit, they do not loop; not the submission's time.
+    job.own = true;
+    const BudgetPause pause;
     const ChildOutcome o = runInChildren(job, std::max(60.0, options.timeoutSeconds));
     if (!o.setupError.empty())
         throw GlError("llum check: the reference does not render: " + o.setupError);
@@ -238,13 +240,18 @@ CheckReport checkShaders(const fs::path& vertexFile, const fs::path& fragmentFil
     report.vertexFile = vertexFile.string();
     report.fragmentFile = fragmentFile.string();
     report.lightSpace = options.lightSpace;
-    const ProgramSource student{{{vertexFile.filename().string(), readShaderFile(vertexFile)}},
-                                {{fragmentFile.filename().string(), readShaderFile(fragmentFile)}}};
+    const ProgramSource student{
+        {{vertexFile.filename().string(), readShaderFile(vertexFile, options.followSymlinks)}},
+        {{fragmentFile.filename().string(), readShaderFile(fragmentFile, options.followSymlinks)}}};
 
     const Introspection in = introspect(student, options.timeoutSeconds);
     if (!in.error.empty()) {
         report.compileError = shortError(in.error);
-        report.diagnoses.push_back({in.timedOut ? "timeout" : "compile-error", 1.0,
+        const bool memory = in.error.rfind("ran out of memory", 0) == 0;
+        report.diagnoses.push_back({in.timedOut ? "timeout"
+                                    : memory    ? "out-of-memory"
+                                                : "compile-error",
+                                    1.0,
                                     in.timedOut ? "compiling timed out" : report.compileError});
         return report;
     }

@@ -3,13 +3,16 @@
 // llum check's internals: probes, the student's program on a context, the reference and its
 // mutated variants, the child processes, the diagnosis.
 #include "llum/Check.h"
+#include "llum/Error.h"
 #include "llum/Image.h"
 #include "llum/Scene.h"
 
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -46,13 +49,84 @@ struct ProgramSource;
 void fitFixed(const ProgramSource& student, const Interface& roles, const CheckOptions& options,
               std::vector<Probe>& probes, CheckReport& report);
 
-/// A copy of a pair's two texts in a new folder of the temporary directory, `PREFIX-PID-N`,
-/// for a process of its own to read (a file saved again meanwhile does not mix in).
+/// A new folder of the temporary directory, `PREFIX-XXXXXX` (mkdtemp: no existing folder is
+/// taken or removed); throws IoError.
+std::filesystem::path makeTempDir(const std::string& prefix);
+/// makeTempDir's folder, removed with everything in it when this goes.
+class TempDir {
+  public:
+    explicit TempDir(const std::string& prefix);
+    ~TempDir();
+    TempDir(const TempDir&) = delete;
+    TempDir& operator=(const TempDir&) = delete;
+    const std::filesystem::path& path() const { return path_; }
+
+  private:
+    std::filesystem::path path_;
+};
+
+/// A copy of a pair's two texts in a makeTempDir folder of its own, for a process of its own to
+/// read (a file saved again meanwhile does not mix in).
 struct ShaderPair;
 struct PairCopy {
-    std::filesystem::path dir, vertex, fragment;
+    std::filesystem::path dir, vertex, fragment; ///< dir: the caller removes it
 };
 PairCopy copyPair(const std::string& prefix, const ShaderPair& pair);
+
+// ---- the student's text where it lands (Hostile.cpp) ----
+
+/// Invalid UTF-8 as U+FFFD.
+std::string validUtf8(const std::string& s);
+/// One CSV field (RFC 4180: quoted when it has a comma, a quote, CR or LF, which stay inside
+/// the quotes), printable, and with a `'` before a leading = + - @ tab or CR (OWASP: no cell a
+/// spreadsheet evaluates).
+std::string csvField(const std::string& s);
+/// printable, with < > & " ' escaped.
+std::string htmlText(const std::string& s);
+/// Every byte but letters, digits and - . _ ~ / percent-encoded (then htmlText for an href).
+std::string urlPath(const std::string& s);
+/// A folder name made of letters, digits, - _ . only (at most 64 of the name's bytes, not
+/// starting with . or -), unique among `taken` ignoring case (a -2, -3 ... added); taken gains it.
+std::string safeName(const std::string& name, std::set<std::string>& taken);
+
+// ---- interruption, limits, the budget (Hostile.cpp) ----
+
+/// The address space a child that compiles or draws the student's program may have
+/// (2 GiB; LLUM_CHECK_MEMORY_MB sets another); 0 under AddressSanitizer, which needs more.
+std::uint64_t childMemoryLimit();
+std::string memoryText(); ///< "2 GiB"
+/// The time one submission may take in all (its children's time; llum's own reference renders
+/// pause it). While one lives on a thread, runInChildren stops a student's child when it runs
+/// out and throws BudgetExceeded.
+class Budget {
+  public:
+    explicit Budget(double seconds); ///< 0 or less: none
+    ~Budget();
+    Budget(const Budget&) = delete;
+    Budget& operator=(const Budget&) = delete;
+    static Budget* active(); ///< the innermost on this thread, or null
+    double seconds() const { return seconds_; }
+    double left() const;
+    void extend(std::chrono::steady_clock::duration d);
+
+  private:
+    double seconds_;
+    std::chrono::steady_clock::time_point deadline_;
+    Budget* outer_;
+};
+/// While it lives, the budget's clock stands still (llum's own renders).
+class BudgetPause {
+  public:
+    BudgetPause();
+    ~BudgetPause();
+
+  private:
+    std::chrono::steady_clock::time_point start_;
+};
+class BudgetExceeded : public Error {
+  public:
+    explicit BudgetExceeded(double seconds);
+};
 
 /// One program's two stages: pieces of source, each named for error messages.
 struct ProgramSource {
@@ -133,6 +207,9 @@ struct ChildJob {
     /// 0: every image gets its own time limit. A student program that loops on every probe
     /// would otherwise cost a whole limit per probe.
     int maxTimeouts = 0;
+    /// llum's own programs (the reference, its variants): no CPU limit, and not counted in
+    /// the submission's Budget.
+    bool own = false;
 };
 struct ChildOutcome {
     std::string setupError;

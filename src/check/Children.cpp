@@ -10,6 +10,7 @@
 #include "llum/Png.h"
 
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -39,15 +40,6 @@ int setupSeconds() {
     return text != nullptr ? std::max(1, std::atoi(text)) : 30;
 }
 
-fs::path freshTempDir() {
-    static std::atomic<int> counter{0};
-    const fs::path d = fs::temp_directory_path() /
-                       ("llum-check-" + std::to_string(getpid()) + "-" + std::to_string(counter++));
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
-
 void writeText(const fs::path& p, const std::string& text) {
     std::ofstream(p, std::ios::binary) << text;
 }
@@ -62,7 +54,41 @@ fs::path imagePath(const fs::path& dir, int i) {
     return dir / (std::to_string(i) + ".png");
 }
 
-[[noreturn]] void childMain(const ChildJob& job, int first, const fs::path& dir) {
+// What a child's end says when a limit of limitThisProcess ended it: a signal of the limit,
+// llum's own "out of memory", or (a driver that dies where an allocation fails) a peak
+// resident size of half the address space allowed or more. Empty otherwise.
+std::string limitReason(int status, const std::string& said, const struct rusage& use,
+                        std::uint64_t peakVirtual, int cpuSeconds) {
+    if (WIFSIGNALED(status) && WTERMSIG(status) == SIGXCPU)
+        return "used more than " + std::to_string(cpuSeconds) + " s of CPU time (killed)";
+    if (WIFSIGNALED(status) && WTERMSIG(status) == SIGXFSZ)
+        return "wrote a file over 256 MiB (killed)";
+    const std::uint64_t limit = childMemoryLimit();
+    const bool outOfMemory =
+        said.find("bad_alloc") != std::string::npos ||
+        said.find("out of memory") != std::string::npos ||
+        (limit > 0 && !(WIFEXITED(status) && WEXITSTATUS(status) == 0) &&
+         (std::uint64_t(use.ru_maxrss) * 1024 >= limit / 2 || peakVirtual >= limit / 4 * 3));
+    return outOfMemory ? "ran out of memory (" + memoryText() + ")" : "";
+}
+
+// The address space a process has now (/proc/PID/statm), 0 when it cannot be read.
+std::uint64_t virtualBytes(pid_t pid) {
+    char path[64];
+    std::snprintf(path, sizeof path, "/proc/%d/statm", int(pid));
+    std::FILE* f = std::fopen(path, "r");
+    if (!f)
+        return 0;
+    unsigned long long pages = 0;
+    const int got = std::fscanf(f, "%llu", &pages);
+    std::fclose(f);
+    return got == 1 ? pages * std::uint64_t(sysconf(_SC_PAGESIZE)) : 0;
+}
+
+[[noreturn]] void childMain(const ChildJob& job, int first, const fs::path& dir, int cpuSeconds) {
+    signal(SIGINT, SIG_DFL); // the parent's handler only sets a flag
+    signal(SIGTERM, SIG_DFL);
+    limitThisProcess(cpuSeconds);
     std::optional<gl::HeadlessContext> context;
     try {
         context.emplace();
@@ -96,7 +122,12 @@ ChildOutcome runInChildren(const ChildJob& job, double timeoutSeconds) {
     using Clock = std::chrono::steady_clock;
     ChildOutcome out;
     out.images.resize(std::size_t(job.count));
-    const fs::path dir = freshTempDir();
+    const TempDir temp("llum-check");
+    const fs::path dir = temp.path();
+    Budget* const budget = job.own ? nullptr : Budget::active();
+    // A backstop for what the wall limits miss: llvmpipe's threads together, every image.
+    const int cpuSeconds =
+        job.own ? 0 : int(2.0 * (setupSeconds() + (job.count + 1) * timeoutSeconds)) + 10;
     int next = 0;
     bool first = true, setupTimedOut = false;
     int timeouts = 0;
@@ -108,19 +139,23 @@ ChildOutcome runInChildren(const ChildJob& job, double timeoutSeconds) {
         if (pid < 0)
             throw Error("llum check: cannot fork a child process");
         if (pid == 0)
-            childMain(job, next, dir);
+            childMain(job, next, dir, cpuSeconds);
         int done = next, status = 0;
         bool killed = false;
+        struct rusage use {};
+        std::uint64_t peakVirtual = 0; // seen while it ran: a driver that dies of a failed
+                                       // allocation says nothing of it
         auto last = Clock::now();
         bool ready = false;
         for (;;) {
-            const pid_t w = waitpid(pid, &status, WNOHANG);
+            const pid_t w = wait4(pid, &status, WNOHANG, &use);
             while (done < job.count && fs::exists(imagePath(dir, done))) {
                 ++done;
                 last = Clock::now();
             }
             if (w == pid)
                 break;
+            peakVirtual = std::max(peakVirtual, virtualBytes(pid));
             if (!ready && fs::exists(dir / "ready")) {
                 ready = true;
                 last = Clock::now();
@@ -131,6 +166,12 @@ ChildOutcome runInChildren(const ChildJob& job, double timeoutSeconds) {
                 waitpid(pid, &status, 0);
                 killed = true;
                 break;
+            }
+            if (interruptedBy() != 0 || (budget && budget->left() <= 0)) {
+                kill(pid, SIGKILL);
+                waitpid(pid, &status, 0);
+                throwIfInterrupted();
+                throw BudgetExceeded(budget->seconds());
             }
             std::this_thread::sleep_for(std::chrono::milliseconds(5));
         }
@@ -144,7 +185,7 @@ ChildOutcome runInChildren(const ChildJob& job, double timeoutSeconds) {
             if (!ready) {
                 setupTimedOut = true;
                 out.setupError =
-                    "compiling took longer than " + std::to_string(setupSeconds()) + " s";
+                    "took longer than " + std::to_string(setupSeconds()) + " s to compile";
                 break;
             }
             out.images[std::size_t(done)].status = ProbeStatus::Timeout;
@@ -169,12 +210,13 @@ ChildOutcome runInChildren(const ChildJob& job, double timeoutSeconds) {
             out.setupError = readWholeFile(dir / "setup-error.txt");
             break;
         } else if (code == EXIT_NO_CONTEXT) {
-            const std::string why = readWholeFile(dir / "error.txt");
-            fs::remove_all(dir);
-            throw GlError(why);
+            throw GlError(readWholeFile(dir / "error.txt"));
         } else {
+            const std::string said = code == EXIT_THROW ? readWholeFile(dir / "error.txt") : "";
+            const std::string limited = limitReason(status, said, use, peakVirtual, cpuSeconds);
             const std::string why =
-                code == EXIT_THROW ? readWholeFile(dir / "error.txt")
+                !limited.empty()     ? limited
+                : code == EXIT_THROW ? said
                 : WIFSIGNALED(status)
                     ? "the driver crashed (signal " + std::to_string(WTERMSIG(status)) + ")"
                     : "the child exited with status " + std::to_string(code);
@@ -196,8 +238,6 @@ ChildOutcome runInChildren(const ChildJob& job, double timeoutSeconds) {
             }
     if (job.describe)
         out.description = readWholeFile(dir / "description.txt");
-    std::error_code ec;
-    fs::remove_all(dir, ec);
     return out;
 }
 

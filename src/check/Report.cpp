@@ -218,7 +218,8 @@ std::string formatJson(const CheckReport& r) {
     j["diagnoses"] = nlohmann::json::array();
     for (const Diagnosis& d : r.diagnoses)
         j["diagnoses"].push_back({{"id", d.id}, {"confidence", d.confidence}, {"text", d.text}});
-    return j.dump(2) + "\n";
+    // A path or a log that is not UTF-8 (a folder's name can be any bytes): U+FFFD, not a throw.
+    return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 namespace {

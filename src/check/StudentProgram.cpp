@@ -13,15 +13,17 @@
 #include <signal.h>
 #include <spawn.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cctype>
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <optional>
-#include <regex>
 #include <sstream>
 
 extern char** environ;
@@ -74,34 +76,98 @@ std::string latin1ToUtf8(const std::string& text) {
 
 } // namespace
 
-std::string readShaderFile(const fs::path& p) {
-    std::error_code ec;
-    if (fs::is_directory(p, ec))
-        throw IoError("cannot read " + p.string() + ": a folder, not a shader");
-    const std::uintmax_t bytes = fs::file_size(p, ec);
-    if (!ec && bytes > MAX_SHADER_BYTES)
-        throw IoError(p.string() + ": " + std::to_string(bytes) +
+std::string readShaderFile(const fs::path& p, bool followSymlinks) {
+    const std::string name = printable(p.string(), false);
+    // Not following a link and never blocking (a FIFO would wait for a writer forever).
+    const int fd = ::open(p.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY |
+                                         (followSymlinks ? 0 : O_NOFOLLOW));
+    if (fd < 0) {
+        const int e = errno;
+        struct stat l {};
+        if (!followSymlinks && (e == ELOOP || e == EMLINK) && ::lstat(p.c_str(), &l) == 0 &&
+            S_ISLNK(l.st_mode))
+            throw IoError(name + ": a symbolic link: not followed (--follow-symlinks to allow)");
+        throw IoError("cannot read " + name + ": " + std::strerror(e));
+    }
+    struct Closer {
+        int fd;
+        ~Closer() { ::close(fd); }
+    } closer{fd};
+    struct stat st {};
+    if (::fstat(fd, &st) != 0)
+        throw IoError("cannot read " + name + ": " + std::strerror(errno));
+    if (S_ISDIR(st.st_mode))
+        throw IoError("cannot read " + name + ": a folder, not a shader");
+    if (!S_ISREG(st.st_mode))
+        throw IoError(name + ": not a regular file (" +
+                      (S_ISFIFO(st.st_mode)   ? "a FIFO"
+                       : S_ISCHR(st.st_mode)  ? "a character device"
+                       : S_ISBLK(st.st_mode)  ? "a block device"
+                       : S_ISSOCK(st.st_mode) ? "a socket"
+                                              : "a special file") +
+                      "): not read");
+    if (std::uintmax_t(st.st_size) > MAX_SHADER_BYTES)
+        throw IoError(name + ": " + std::to_string(st.st_size) +
                       " bytes: too big for a shader (at most " + std::to_string(MAX_SHADER_BYTES) +
                       ")");
-    std::ifstream in(p, std::ios::binary);
-    if (!in)
-        throw IoError("cannot read " + p.string());
-    std::ostringstream s;
-    s << in.rdbuf();
-    const std::string text = s.str();
+    ::fcntl(fd, F_SETFL, 0); // a regular file: blocking reads from here on
+    std::string text(MAX_SHADER_BYTES + 1, '\0');
+    std::size_t got = 0;
+    while (got < text.size()) {
+        const ssize_t n = ::read(fd, text.data() + got, text.size() - got);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n < 0)
+            throw IoError("cannot read " + name + ": " + std::strerror(errno));
+        if (n == 0)
+            break;
+        got += std::size_t(n);
+    }
+    if (got > MAX_SHADER_BYTES)
+        throw IoError(name + ": more than " + std::to_string(MAX_SHADER_BYTES) +
+                      " bytes: too big for a shader (it grew while read)");
+    text.resize(got);
     if (text.find_first_not_of(" \t\r\n") == std::string::npos)
-        throw IoError(p.string() + ": empty: no shader in it");
+        throw IoError(name + ": empty: no shader in it");
     if (const auto nul = text.find('\0'); nul != std::string::npos)
-        throw IoError(p.string() + ": byte " + std::to_string(nul) +
+        throw IoError(name + ": byte " + std::to_string(nul) +
                       " is 0: a binary file, not a shader");
     return isUtf8(text) ? text : latin1ToUtf8(text);
 }
 
 namespace {
 
+bool identifierChar(char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+}
+
+// `gl_Position =` or `gl_Position.xy =` (not ==): a linear scan, no regex (libstdc++'s
+// recurses once per character a `\s*` matches, and a student's text can hold a megabyte).
 bool writesPosition(const std::string& text) {
-    static const std::regex assignment(R"(\bgl_Position\s*(\.[xyzw]+\s*)?=[^=])");
-    return std::regex_search(text, assignment);
+    static const std::string word = "gl_Position";
+    for (std::size_t at = text.find(word); at != std::string::npos; at = text.find(word, at + 1)) {
+        if (at > 0 && identifierChar(text[at - 1]))
+            continue;
+        std::size_t i = at + word.size();
+        if (i < text.size() && identifierChar(text[i]))
+            continue;
+        auto blanks = [&] {
+            while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i])))
+                ++i;
+        };
+        blanks();
+        if (i < text.size() && text[i] == '.') {
+            const std::size_t from = ++i;
+            while (i < text.size() && std::strchr("xyzw", text[i]) != nullptr && text[i] != 0)
+                ++i;
+            if (i == from)
+                continue;
+            blanks();
+        }
+        if (i + 1 < text.size() && text[i] == '=' && text[i + 1] != '=')
+            return true;
+    }
+    return false;
 }
 
 // The source line `line` (from 1) of `text`, or empty.
@@ -139,14 +205,24 @@ LightSpace lightSpaceFor(const Interface& roles, const CheckOptions& options) {
 std::string compileErrorSummary(const std::string& error, const ShaderPair& pair) {
     const std::size_t cut = error.find("\n--- ");
     std::istringstream in(cut == std::string::npos ? error : error.substr(0, cut));
-    static const std::regex where(R"(^([^:]+):(\d+)(:\d+)?:)");
     std::string out, line;
-    while (std::getline(in, line)) {
+    for (int lines = 0; std::getline(in, line); ++lines) {
+        if (lines == 200) {
+            out += "...\n";
+            break;
+        }
         out += line + "\n";
-        std::smatch m;
-        if (!std::regex_search(line, m, where))
+        // FILE:LINE: or FILE:LINE:COL: (a scan, not a regex: a line can be a megabyte)
+        const std::size_t colon = line.find(':');
+        if (colon == 0 || colon == std::string::npos)
             continue;
-        const std::string file = m[1].str();
+        std::size_t d = colon + 1;
+        while (d < line.size() && std::isdigit(static_cast<unsigned char>(line[d])))
+            ++d;
+        if (d == colon + 1 || d - colon > 9 || d >= line.size() || line[d] != ':')
+            continue;
+        const std::string file = line.substr(0, colon),
+                          digits = line.substr(colon + 1, d - colon - 1);
         const bool vertex = file.size() >= pair.vertexName.size() &&
                             file.compare(file.size() - pair.vertexName.size(),
                                          pair.vertexName.size(), pair.vertexName) == 0;
@@ -155,7 +231,7 @@ std::string compileErrorSummary(const std::string& error, const ShaderPair& pair
                                            pair.fragmentName.size(), pair.fragmentName) == 0;
         if (!vertex && !fragment)
             continue;
-        const int n = std::stoi(m[2].str());
+        const int n = std::stoi(digits);
         const std::string text = sourceLine(fragment ? pair.fragmentText : pair.vertexText, n);
         char number[16];
         std::snprintf(number, sizeof number, "%6d | ", n);
@@ -290,12 +366,8 @@ double Spawned::seconds() const {
 }
 
 PairCopy copyPair(const std::string& prefix, const ShaderPair& pair) {
-    static std::atomic<int> counter{0};
     PairCopy c;
-    c.dir = fs::temp_directory_path() /
-            (prefix + "-" + std::to_string(getpid()) + "-" + std::to_string(counter++));
-    fs::remove_all(c.dir);
-    fs::create_directories(c.dir);
+    c.dir = makeTempDir(prefix);
     c.vertex = c.dir / ("v-" + fs::path(pair.vertexName).filename().string());
     c.fragment = c.dir / ("f-" + fs::path(pair.fragmentName).filename().string());
     std::ofstream(c.vertex, std::ios::binary) << pair.vertexText;
