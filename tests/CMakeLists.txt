@@ -70,6 +70,7 @@ if(LLUM_WITH_GL)
   llum_add_test(CheckServerGLTest check/CheckServerGLTest.cpp)
   target_link_libraries(CheckServerGLTest PRIVATE PkgConfig::EPOXY)
   llum_add_test(CliGLTest cli/CliRenderGLTest.cpp cli/CliDriverGLTest.cpp cli/CliSoftTest.cpp
+    cli/CliHostileBatchTest.cpp
     cli/CliCheckTest.cpp cli/CliModelsTest.cpp cli/CliRun.cpp)
   target_link_libraries(CliGLTest PRIVATE nlohmann_json::nlohmann_json)
   llum_add_test(LectureGLTest cli/LectureGLTest.cpp cli/CliRun.cpp)

@@ -15,6 +15,7 @@
 #include <mutex>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 namespace llum::check {
@@ -230,6 +231,10 @@ BatchEntry checkOne(const Found& sub, const std::string& folder, const CheckOpti
                       " and " + std::to_string(frags.size());
             return b;
         }
+        // A test hook (tests/cli/CliHostileBatchTest.cpp): a fault of llum's own on one
+        // submission is that submission's row.
+        if (const char* fault = std::getenv("LLUM_CHECK_TEST_FAULT"); fault && sub.name == fault)
+            throw std::logic_error("a fault injected by LLUM_CHECK_TEST_FAULT");
         CheckOptions o = options;
         o.outDir = outDir / "students" / folder;
         freshFolder(o.outDir);

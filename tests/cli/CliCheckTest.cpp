@@ -107,8 +107,9 @@ TEST(CliCheck, BatchWritesCsvAndHtml) {
     EXPECT_NE(csv.find("compile-error,error,no,compile-error"), std::string::npos) << csv;
     EXPECT_NE(csv.find("empty,error,no,"), std::string::npos) << csv;
     const std::string html = readText(dir / "report" / "report.html");
-    EXPECT_NE(html.find("<img class=\"pass\" src=\"phong/plain-student.png\""), std::string::npos);
-    EXPECT_TRUE(fs::exists(dir / "report" / "phong" / "plain-student.png"));
+    EXPECT_NE(html.find("<img class=\"pass\" src=\"students/phong/plain-student.png\""),
+              std::string::npos);
+    EXPECT_TRUE(fs::exists(dir / "report" / "students" / "phong" / "plain-student.png"));
 }
 
 TEST(CliCheck, BatchBadSubmissionsEachGetAnErrorRowAndMoodleGrades) {
