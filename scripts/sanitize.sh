@@ -22,6 +22,8 @@ export LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # llum check's children compile the student's pair under ASan: more than its 30 s (CI, 2026-12-17).
 export LLUM_CHECK_SETUP_TIMEOUT=300
+# and the batch's budget per submission (docs/check.md, 15 s) likewise.
+export LLUM_CHECK_BUDGET=300
 # A batch checks one submission at a time here: in CI of 2026-12-17 two children a batch forked
 # from its two threads both hung in setup for the whole 300 s under ASan (the same test passes
 # in 3 s in the normal build and in 11 s alone under ASan); fork() beside a thread that may be

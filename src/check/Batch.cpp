@@ -128,18 +128,11 @@ std::string linkTarget(const fs::path& p) {
     return ec ? std::string() : " (to " + t.string() + ")";
 }
 
-// One entry of the batch's folder, as the walk found it: a submission to check, or a row whose
-// error is already known (a symbolic link not followed, a loop, a FIFO, an unreadable entry).
-struct Found {
-    std::string name;
-    fs::path path;
-    std::string error;
-};
+using Found = BatchFound;
 
-// The submissions in `dir`: its folders, and a row for each entry that is neither a folder nor
-// a regular file (plain files beside the folders are left alone). Never follows a symbolic
-// link unless `follow`; never throws for an entry.
-std::vector<Found> walk(const fs::path& dir, bool follow, const fs::path& out) {
+} // namespace
+
+std::vector<BatchFound> walkBatchFolder(const fs::path& dir, bool follow, const fs::path& out) {
     struct stat outStat {};
     const bool outExists = ::stat(out.c_str(), &outStat) == 0;
     std::vector<Found> found;
@@ -192,6 +185,8 @@ std::vector<Found> walk(const fs::path& dir, bool follow, const fs::path& out) {
               [](const Found& a, const Found& b) { return a.name < b.name; });
     return found;
 }
+
+namespace {
 
 // Makes `p` a folder of llum's own, empty: whatever is there (a symbolic link someone put
 // there included: remove_all removes the link, not what it points to) goes first.
@@ -346,7 +341,7 @@ std::vector<BatchEntry> checkBatch(const fs::path& dir, const CheckOptions& opti
     if (!fs::is_directory(dir))
         throw IoError("cannot read the folder " + printable(dir.string(), false));
     fs::create_directories(outDir);
-    const std::vector<Found> subs = walk(dir, batch.followSymlinks, outDir);
+    const std::vector<Found> subs = walkBatchFolder(dir, batch.followSymlinks, outDir);
     // Each student's own folder under OUT/students, by a name that cannot be a report's or
     // another student's; the rows, one file each, under OUT/rows.
     std::set<std::string> taken;

@@ -291,6 +291,15 @@ CheckReport runProbes(const ProgramSource& student, const CheckOptions& options,
     }
     if (run.empty())
         return report;
+    if (!probes.front().timedOut.empty()) { // a loop: it has had its time already
+        for (int p : run) {
+            report.probes[std::size_t(p)].status = ProbeStatus::Timeout;
+            report.probes[std::size_t(p)].reason = probes.front().timedOut;
+        }
+        report.diagnoses.push_back(
+            {"timeout", 1.0, "a render timed out (an endless loop in the shader?)"});
+        return report;
+    }
 
     std::shared_ptr<StudentRenderer> sr;
     ChildJob job{int(run.size()),

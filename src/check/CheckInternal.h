@@ -37,6 +37,9 @@ struct Probe {
     Scene scene;
     bool ownLight = false; ///< needs its own light position (skipped when the shader fixes it)
     std::string skip;      ///< why it cannot run, set by fitFixed
+    /// Set by fitFixed when the student's program timed out drawing its calibration quads:
+    /// the probes are not drawn (each Timeout with this reason), no second wait for a loop.
+    std::string timedOut;
 };
 
 /// The probe scenes (docs/check.md), `size` x `size` pixels each.
@@ -88,6 +91,20 @@ std::string urlPath(const std::string& s);
 /// A folder name made of letters, digits, - _ . only (at most 64 of the name's bytes, not
 /// starting with . or -), unique among `taken` ignoring case (a -2, -3 ... added); taken gains it.
 std::string safeName(const std::string& name, std::set<std::string>& taken);
+
+/// One entry of a batch's folder as the walk found it: a submission to check, or a row whose
+/// error is already known (a symbolic link not followed, a loop, a FIFO, an unreadable entry).
+struct BatchFound {
+    std::string name;
+    std::filesystem::path path;
+    std::string error;
+};
+/// The submissions in `dir`, by name: its folders, and a row for each entry that is neither a
+/// folder nor a regular file (plain files beside the folders are left alone); `out` (when it
+/// exists) is skipped. Follows no symbolic link unless `follow`; throws IoError only when `dir`
+/// cannot be opened.
+std::vector<BatchFound> walkBatchFolder(const std::filesystem::path& dir, bool follow,
+                                        const std::filesystem::path& out);
 
 // ---- interruption, limits, the budget (Hostile.cpp) ----
 

@@ -133,6 +133,7 @@ ChildOutcome runInChildren(const ChildJob& job, double timeoutSeconds) {
     int timeouts = 0;
     while (next < job.count || (first && job.count == 0)) {
         first = false;
+        throwIfInterrupted();
         fs::remove(dir / "ready");
         std::fflush(nullptr); // nothing buffered is written twice
         const pid_t pid = fork();
@@ -175,6 +176,9 @@ ChildOutcome runInChildren(const ChildJob& job, double timeoutSeconds) {
             }
             std::this_thread::sleep_for(std::chrono::milliseconds(5));
         }
+        // A child that died of the terminal's Ctrl-C (its whole group gets SIGINT) is not the
+        // student's crash: the parent stops too.
+        throwIfInterrupted();
         while (done < job.count && fs::exists(imagePath(dir, done)))
             ++done;
         // A child can say ready, draw and die between two polls: look again once it is gone.

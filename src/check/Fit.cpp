@@ -339,8 +339,15 @@ void fitFixed(const ProgramSource& student, const Interface& roles, const CheckO
     job.maxTimeouts = 1; // one missing image is enough to give up below
     const ChildOutcome o = runInChildren(job, options.timeoutSeconds);
     for (const ChildImage& c : o.images)
+        if (c.status == ProbeStatus::Timeout) {
+            for (Probe& p : probes)
+                p.timedOut = "not drawn: the program timed out drawing llum's calibration (" +
+                             c.reason + ")";
+            return;
+        }
+    for (const ChildImage& c : o.images)
         if (c.image.width == 0)
-            return; // the probes will time out or crash on their own and say so
+            return; // the probes will crash on their own and say so
     if (fitPos && scenePos) {
         int most = 0;
         const Image &a = o.images[FRONT].image, &b = o.images[MOVED].image;
