@@ -85,6 +85,15 @@ std::uint64_t virtualBytes(pid_t pid) {
     return got == 1 ? pages * std::uint64_t(sysconf(_SC_PAGESIZE)) : 0;
 }
 
+// A crash; under the memory cap, the likely cause said too (Mesa dereferences what an
+// allocation it was refused returned: `uniform float ua[100000000]` is SIGSEGV at once).
+std::string crashText(int sig) {
+    std::string t = "the driver crashed (signal " + std::to_string(sig);
+    if (childMemoryLimit() > 0 && (sig == SIGSEGV || sig == SIGBUS || sig == SIGABRT))
+        t += "; under the " + memoryText() + " memory cap: perhaps an allocation it was refused";
+    return t + ")";
+}
+
 [[noreturn]] void childMain(const ChildJob& job, int first, const fs::path& dir, int cpuSeconds) {
     signal(SIGINT, SIG_DFL); // the parent's handler only sets a flag
     signal(SIGTERM, SIG_DFL);
@@ -218,12 +227,11 @@ ChildOutcome runInChildren(const ChildJob& job, double timeoutSeconds) {
         } else {
             const std::string said = code == EXIT_THROW ? readWholeFile(dir / "error.txt") : "";
             const std::string limited = limitReason(status, said, use, peakVirtual, cpuSeconds);
-            const std::string why =
-                !limited.empty()     ? limited
-                : code == EXIT_THROW ? said
-                : WIFSIGNALED(status)
-                    ? "the driver crashed (signal " + std::to_string(WTERMSIG(status)) + ")"
-                    : "the child exited with status " + std::to_string(code);
+            const std::string why = !limited.empty()     ? limited
+                                    : code == EXIT_THROW ? said
+                                    : WIFSIGNALED(status)
+                                        ? crashText(WTERMSIG(status))
+                                        : "the child exited with status " + std::to_string(code);
             if (done >= job.count || !ready) {
                 out.setupError = why;
                 break;

@@ -286,6 +286,15 @@ TEST(HostileBatch, EveryHostileSubmissionIsItsOwnErrorRowAndTheClassIsGraded) {
                  "    N = N * a[int(gl_FragCoord.y)];\n"),
             "error", "ran out of memory (1 GiB)");
     }
+    // A uniform array of 400 MB (8.5 GB during its compile before): Mesa dies of the
+    // allocation it is refused (SIGSEGV, at once), or says it ran out.
+    if (!underAsan()) {
+        std::string f = frag();
+        f.replace(f.find("uniform vec3 Ia;"), 16, "uniform vec3 Ia;\nuniform float ua[100000000];");
+        f.replace(f.find("    vec3 N = normalize(normalSCO);"), 34,
+                  "    vec3 N = normalize(normalSCO) + vec3(ua[int(gl_FragCoord.x)] * 1e-9);");
+        add("uniforme-enorme", VERT, f, "error", "");
+    }
     // An endless loop: the submission's budget stops it.
     add("bucle-infinit", VERT,
         frag("(view * vec4(posFocus, 1.0)).xyz", "",
@@ -385,7 +394,14 @@ TEST(HostileBatch, EveryHostileSubmissionIsItsOwnErrorRowAndTheClassIsGraded) {
         if (!want.second.empty())
             EXPECT_NE(row[6].get<std::string>().find(want.second), std::string::npos)
                 << who << ": " << row.dump();
-        EXPECT_EQ(row[6].get<std::string>().find("crashed"), std::string::npos) << who;
+        if (who != "uniforme-enorme")
+            EXPECT_EQ(row[6].get<std::string>().find("crashed"), std::string::npos) << who;
+    }
+    if (!underAsan()) {
+        const std::string why = byName["uniforme-enorme"][6].get<std::string>();
+        EXPECT_TRUE(why.find("ran out of memory (1 GiB)") != std::string::npos ||
+                    why.find("under the 1 GiB memory cap") != std::string::npos)
+            << why;
     }
     EXPECT_NE(byName["Pau Ferrer"][3].get<std::string>().find("light-not-in-eye-space"),
               std::string::npos)
