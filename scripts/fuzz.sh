@@ -11,7 +11,7 @@ seconds=${1:-60}
 shift || true
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(SceneParserFuzz ModelImportFuzz ObjRoundTripFuzz PngReadFuzz PlyRoundTripFuzz
-  OwnReadersFuzz)
+  OwnReadersFuzz CheckTextFuzz BatchWalkFuzz)
 
 EXTRA_PACKAGES="clang libclang-rt-14-dev" scripts/setup.sh --deps-only
 FUZZ_DIR=${FUZZ_DIR:-build-fuzz}
@@ -49,6 +49,7 @@ seed PngReadFuzz docs/images/*.png tests/data/fuzz-png/* $models/ReferenceImages
 seed_models ModelImportFuzz tests/data/*.{obj,ply,stl,off} $models/{OBJ,PLY,STL,OFF,3DS}/*.* \
   $models/glTF2/**/*.{gltf,glb}
 seed_models OwnReadersFuzz tests/data/*.{ply,stl,off} $models/{PLY,STL,OFF}/*.*
+seed CheckTextFuzz tests/data/check/*/student.frag tests/data/check/*/student.vert
 
 mkdir -p "$FUZZ_DIR/crashes"
 export LSAN_OPTIONS=suppressions=$PWD/fuzz/lsan.supp:print_suppressions=0
