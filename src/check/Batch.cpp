@@ -341,6 +341,20 @@ std::vector<BatchEntry> checkBatch(const fs::path& dir, const CheckOptions& opti
     if (!fs::is_directory(dir))
         throw IoError("cannot read the folder " + printable(dir.string(), false));
     fs::create_directories(outDir);
+    // OUT/students and OUT/rows are emptied by each batch: only in a folder a batch wrote
+    // (its .llum-check), never in a folder of the teacher's that happens to have them.
+    {
+        const fs::path marker = outDir / ".llum-check";
+        std::error_code e;
+        const bool ours = fs::is_regular_file(fs::symlink_status(marker, e));
+        for (const char* sub : {"students", "rows"})
+            if (!ours && fs::symlink_status(outDir / sub, e).type() != fs::file_type::not_found)
+                throw IoError(printable((outDir / sub).string(), false) +
+                              " is there already and --out is not a folder llum check --batch "
+                              "wrote (no .llum-check in it): give another --out");
+        writeFileAtomically(marker, "llum check --batch writes here; its students/ and rows/ are "
+                                    "emptied by each batch\n");
+    }
     const std::vector<Found> subs = walkBatchFolder(dir, batch.followSymlinks, outDir);
     // Each student's own folder under OUT/students, by a name that cannot be a report's or
     // another student's; the rows, one file each, under OUT/rows.

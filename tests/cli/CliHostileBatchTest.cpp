@@ -323,8 +323,10 @@ TEST(HostileBatch, EveryHostileSubmissionIsItsOwnErrorRowAndTheClassIsGraded) {
     // llum's own failure on one submission (a test hook: LLUM_CHECK_TEST_FAULT).
     add("fallada", VERT, good, "error", "llum's own error, not the student's");
 
-    // Links planted under --out: llum removes them, never writes through them.
+    // Links planted under --out (a batch's folder of an earlier run: its .llum-check): llum
+    // removes them, never writes through them.
     fs::create_directories(out / "students");
+    writeText(out / ".llum-check", "");
     fs::create_directory_symlink(victim, out / "students" / "Marta_Vidal");
     fs::create_symlink(victim / "robat.csv", out / "report.csv");
     fs::create_directory_symlink(victim, out / "rows");
@@ -443,6 +445,19 @@ TEST(HostileBatch, EveryHostileSubmissionIsItsOwnErrorRowAndTheClassIsGraded) {
     }
     EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
               underAsan() ? 1200.0 : 90.0);
+}
+
+TEST(HostileBatch, AnOutFolderOfTheTeachersOwnIsNotEmptied) {
+    // A folder that has a students/ of its own and was never a batch's: refused, kept.
+    const fs::path dir = freshDir("check-hostile-out");
+    put(dir / "entregues" / "Marta Vidal", VERT, frag());
+    fs::create_directories(dir / "mine" / "students");
+    writeText(dir / "mine" / "students" / "llista.txt", "la llista de la classe\n");
+    const RunResult r = runLlum(
+        {"check", "--batch", (dir / "entregues").string(), "--out", (dir / "mine").string()});
+    expectError(r, 2, {"mine/students is there already", "give another --out"});
+    EXPECT_EQ(readText(dir / "mine" / "students" / "llista.txt"), "la llista de la classe\n");
+    EXPECT_FALSE(fs::exists(dir / "mine" / "report.csv"));
 }
 
 TEST(HostileBatch, SingleChecksRefuseAFifoAndADeviceAtOnce) {
