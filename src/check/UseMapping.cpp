@@ -301,7 +301,7 @@ std::vector<Group> allGroups(const std::vector<Statement>& all) {
     return out;
 }
 
-constexpr std::size_t MAX_TOKENS = 200000, MAX_CANDIDATES = 64;
+constexpr std::size_t MAX_TOKENS = 1000000, MAX_CANDIDATES = 64;
 
 } // namespace
 
@@ -315,7 +315,8 @@ void mapByUse(Interface& interface, const std::string& vertexSource,
         return;
     const std::vector<Token> vs = tokens(vertexSource), fs = tokens(fragmentSource);
     // What a shader of the course holds is a few thousand tokens; the reading below costs
-    // tokens x candidate uniforms, so a text far bigger, or far more candidates, is not read
+    // tokens x candidate uniforms, so a text far bigger (two files of 1 MiB hold about this
+    // many), or far more candidates, is not read
     // (the roles stay missing, as for a shader whose use says nothing).
     if (vs.size() + fs.size() > MAX_TOKENS || interface.leftover.size() > MAX_CANDIDATES)
         return;
@@ -331,7 +332,20 @@ void mapByUse(Interface& interface, const std::string& vertexSource,
     joinCopies(st, matrices, alias);
     joinParameters(vs, alias);
     joinParameters(fs, alias);
-    const std::vector<Group> gs = allGroups(st);
+    // Each name of the groups as its root, once (the loops below compare roots: candidates x
+    // names, not candidates x names x a root's walk).
+    std::vector<Group> gs = allGroups(st);
+    for (Group& g : gs) {
+        for (auto& p : g.products)
+            for (std::string& n : p)
+                n = alias.root(n);
+        for (auto& [left, right] : g.differences) {
+            for (std::string& n : left)
+                n = alias.root(n);
+            for (std::string& n : right)
+                n = alias.root(n);
+        }
+    }
 
     auto boundName = [&](const char* role) -> std::string {
         const RoleBinding* b = interface.find(role);
@@ -339,9 +353,12 @@ void mapByUse(Interface& interface, const std::string& vertexSource,
     };
     const std::string kd = boundName("matdiff"), ks = boundName("matspec"),
                       ka = boundName("matamb"), vertex = boundName("vertex");
+    // `names`: roots already.
     auto in = [&](const std::vector<std::string>& names, const std::string& of) {
-        return !of.empty() && std::any_of(names.begin(), names.end(),
-                                          [&](const std::string& n) { return alias.same(n, of); });
+        if (of.empty())
+            return false;
+        const std::string r = alias.root(of);
+        return std::find(names.begin(), names.end(), r) != names.end();
     };
     // A name that holds the vertex's position in some space: the attribute, or a name
     // assigned from an expression of it (VSCO = view * TG * vec4(vertex, 1.0)).
@@ -360,10 +377,9 @@ void mapByUse(Interface& interface, const std::string& vertexSource,
                 break;
             }
     }
-    auto holdsPosition = [&](const std::vector<std::string>& names) {
-        return std::any_of(names.begin(), names.end(), [&](const std::string& n) {
-            return positions.count(alias.root(n)) > 0;
-        });
+    auto holdsPosition = [&](const std::vector<std::string>& names) { // roots already
+        return std::any_of(names.begin(), names.end(),
+                           [&](const std::string& n) { return positions.count(n) > 0; });
     };
 
     struct Use {

@@ -357,9 +357,20 @@ TEST(HostileBatch, EveryHostileSubmissionIsItsOwnErrorRowAndTheClassIsGraded) {
     EXPECT_FALSE(fs::is_symlink(out / "students" / "Marta_Vidal"));
     EXPECT_TRUE(fs::exists(out / "students" / "Marta_Vidal" / "plain-student.png"));
     std::size_t rowFiles = 0;
-    for (const fs::directory_entry& e : fs::directory_iterator(out / "rows"))
+    bool chainRead = false;
+    for (const fs::directory_entry& e : fs::directory_iterator(out / "rows")) {
         rowFiles += e.is_regular_file() && e.path().extension() == ".json";
+        const nlohmann::json row = nlohmann::json::parse(readText(e.path()));
+        if (row["folder"] == "cadena") { // read by use, the chain and all: the roles found
+            const nlohmann::json& roles = row["report"]["interface"];
+            EXPECT_EQ(roles["posFocus"]["name"], "punt") << roles.dump();
+            EXPECT_EQ(roles["posFocus"]["from_use"], true);
+            EXPECT_EQ(roles["If"]["name"], "intensitat");
+            chainRead = true;
+        }
+    }
     EXPECT_EQ(rowFiles, expect.size());
+    EXPECT_TRUE(chainRead);
 
     // report.csv: one row per submission, as Python reads it; no cell a spreadsheet evaluates.
     const nlohmann::json report = pythonCsv(out / "report.csv");

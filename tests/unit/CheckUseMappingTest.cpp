@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 
 using namespace llum::check;
 
@@ -182,4 +183,56 @@ TEST(CheckUseMapping, TextNoCompilerWouldTakeIsReadWithoutHarm) {
         EXPECT_EQ(i.find("If"), nullptr);
         EXPECT_EQ(i.find("Ia"), nullptr);
     }
+}
+
+TEST(CheckUseMapping, AChainOf84000CopiesIsFollowedWithoutRecursion) {
+    // b0=b1; b1=b2; ... (issue 27): the copies' union-find recursed once per link and
+    // overflowed the stack; now the roles are found as without the chain, the chain's end
+    // taken for what it is: copies of one another.
+    std::string chain;
+    for (int k = 0; k < 84000; ++k)
+        chain += "b" + std::to_string(k) + "=b" + std::to_string(k + 1) + ";";
+    std::string fragment = FRAGMENT;
+    fragment.insert(fragment.find("out vec4 FragColor;"), "#if 0\n" + chain + "\n#endif\n");
+    const Interface i = mapped(CATALAN, VERTEX, fragment);
+    EXPECT_EQ(boundTo(i, "posFocus"), "punt");
+    EXPECT_EQ(boundTo(i, "If"), "intensitat");
+    EXPECT_EQ(boundTo(i, "Ia"), "entorn");
+}
+
+TEST(CheckUseMapping, DeclarationsWithNoEndAreReadInLinearTime) {
+    // `float f(` a hundred thousand times, no `)`: each was scanned to the end of the text
+    // (quadratic); and a hundred thousand calls into one another, each to its own end.
+    std::string opens, calls = "vec3 Difus(vec3 a) { return a; }\n";
+    for (int k = 0; k < 100000; ++k) {
+        opens += "float f" + std::to_string(k) + "(";
+        calls += "Difus(";
+    }
+    const auto start = std::chrono::steady_clock::now();
+    for (const std::string& fs : {opens, calls}) {
+        Interface i = mapInterface(ATTRIBUTES, uniforms(CATALAN), {});
+        mapByUse(i, VERTEX, fs);
+        EXPECT_EQ(i.find("If"), nullptr);
+    }
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+              20.0);
+}
+
+TEST(CheckUseMapping, TheMostItReadsTakesSecondsNotHours) {
+    // 64 candidate uniforms (the most it reads by use) and about a million tokens (the most
+    // too: two files of 1 MiB): every candidate against every product and difference.
+    std::vector<ActiveVariable> light;
+    for (int k = 0; k < 64; ++k)
+        light.push_back({"u" + std::to_string(k), GL_FLOAT_VEC3, 1});
+    std::string fs;
+    for (int k = 0; fs.size() < (1u << 20) - 64; ++k)
+        fs += "c" + std::to_string(k % 97) + " = u" + std::to_string(k % 64) + " * fmatdiff - x" +
+              std::to_string(k % 89) + ";\n";
+    const auto start = std::chrono::steady_clock::now();
+    Interface i = mapInterface(ATTRIBUTES, uniforms(light), {});
+    ASSERT_EQ(i.leftover.size(), 64u);
+    mapByUse(i, VERTEX, fs);
+    EXPECT_EQ(i.find("If"), nullptr) << "64 uniforms used alike: none is the light's colour";
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+              30.0);
 }
