@@ -11,7 +11,7 @@ seconds=${1:-60}
 shift || true
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(SceneParserFuzz ModelImportFuzz ObjRoundTripFuzz PngReadFuzz PlyRoundTripFuzz
-  OwnReadersFuzz GlslReadFuzz)
+  OwnReadersFuzz GlslReadFuzz CheckTextFuzz BatchWalkFuzz)
 
 EXTRA_PACKAGES="clang libclang-rt-14-dev" scripts/setup.sh --deps-only
 FUZZ_DIR=${FUZZ_DIR:-build-fuzz}
@@ -56,6 +56,7 @@ for f in tests/data/check/*/student.* tests/data/trace/*/student.*; do
   { printf "$b"; cat "$f"; } > "$FUZZ_DIR/corpus/GlslReadFuzz/seed-$((i++))"
 done
 seed_models OwnReadersFuzz tests/data/*.{ply,stl,off} $models/{PLY,STL,OFF}/*.*
+seed CheckTextFuzz tests/data/check/*/student.frag tests/data/check/*/student.vert
 
 mkdir -p "$FUZZ_DIR/crashes"
 export LSAN_OPTIONS=suppressions=$PWD/fuzz/lsan.supp:print_suppressions=0

@@ -3,6 +3,7 @@
 // llum check's internals: probes, the student's program on a context, the reference and its
 // mutated variants, the child processes, the diagnosis.
 #include "llum/Check.h"
+#include "llum/Error.h"
 #include "llum/Image.h"
 #include "llum/Scene.h"
 
@@ -10,10 +11,12 @@
 #include <glm/vec4.hpp>
 
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -38,6 +41,9 @@ struct Probe {
     Scene scene;
     bool ownLight = false; ///< needs its own light position (skipped when the shader fixes it)
     std::string skip;      ///< why it cannot run, set by fitFixed
+    /// Set by fitFixed when the student's program timed out drawing its calibration quads:
+    /// the probes are not drawn (each Timeout with this reason), no second wait for a loop.
+    std::string timedOut;
 };
 
 /// The probe scenes (docs/check.md), `size` x `size` pixels each.
@@ -53,13 +59,98 @@ using IntUniforms = std::vector<std::pair<std::string, std::vector<int>>>;
 void fitFixed(const ProgramSource& student, const Interface& roles, const CheckOptions& options,
               std::vector<Probe>& probes, CheckReport& report);
 
-/// A copy of a pair's two texts in a new folder of the temporary directory, `PREFIX-PID-N`,
-/// for a process of its own to read (a file saved again meanwhile does not mix in).
+/// A new folder of the temporary directory, `PREFIX-XXXXXX` (mkdtemp: no existing folder is
+/// taken or removed); throws IoError.
+std::filesystem::path makeTempDir(const std::string& prefix);
+/// makeTempDir's folder, removed with everything in it when this goes.
+class TempDir {
+  public:
+    explicit TempDir(const std::string& prefix);
+    ~TempDir();
+    TempDir(const TempDir&) = delete;
+    TempDir& operator=(const TempDir&) = delete;
+    const std::filesystem::path& path() const { return path_; }
+
+  private:
+    std::filesystem::path path_;
+};
+
+/// A copy of a pair's two texts in a makeTempDir folder of its own, for a process of its own to
+/// read (a file saved again meanwhile does not mix in).
 struct ShaderPair;
 struct PairCopy {
-    std::filesystem::path dir, vertex, fragment;
+    std::filesystem::path dir, vertex, fragment; ///< dir: the caller removes it
 };
 PairCopy copyPair(const std::string& prefix, const ShaderPair& pair);
+
+// ---- the student's text where it lands (Hostile.cpp) ----
+
+/// Invalid UTF-8 as U+FFFD.
+std::string validUtf8(const std::string& s);
+/// One CSV field (RFC 4180: quoted when it has a comma, a quote, CR or LF, which stay inside
+/// the quotes), printable, and with a `'` before a leading = + - @ tab or CR (OWASP: no cell a
+/// spreadsheet evaluates).
+std::string csvField(const std::string& s);
+/// printable, with < > & " ' escaped.
+std::string htmlText(const std::string& s);
+/// Every byte but letters, digits and - . _ ~ / percent-encoded (then htmlText for an href).
+std::string urlPath(const std::string& s);
+/// A folder name made of letters, digits, - _ . only (at most 64 of the name's bytes, not
+/// starting with . or -), unique among `taken` ignoring case (a -2, -3 ... added); taken gains it.
+std::string safeName(const std::string& name, std::set<std::string>& taken);
+
+/// One entry of a batch's folder as the walk found it: a submission to check, or a row whose
+/// error is already known (a symbolic link not followed, a loop, a FIFO, an unreadable entry).
+struct BatchFound {
+    std::string name;
+    std::filesystem::path path;
+    std::string error;
+};
+/// The submissions in `dir`, by name: its folders, and a row for each entry that is neither a
+/// folder nor a regular file (plain files beside the folders are left alone); `out` (when it
+/// exists) is skipped. Follows no symbolic link unless `follow`; throws IoError only when `dir`
+/// cannot be opened.
+std::vector<BatchFound> walkBatchFolder(const std::filesystem::path& dir, bool follow,
+                                        const std::filesystem::path& out);
+
+// ---- interruption, limits, the budget (Hostile.cpp) ----
+
+/// The address space a child that compiles or draws the student's program may have
+/// (2 GiB; LLUM_CHECK_MEMORY_MB sets another); 0 under AddressSanitizer, which needs more.
+std::uint64_t childMemoryLimit();
+std::string memoryText(); ///< "2 GiB"
+/// The time one submission may take in all (its children's time; llum's own reference renders
+/// pause it). While one lives on a thread, runInChildren stops a student's child when it runs
+/// out and throws BudgetExceeded.
+class Budget {
+  public:
+    explicit Budget(double seconds); ///< 0 or less: none
+    ~Budget();
+    Budget(const Budget&) = delete;
+    Budget& operator=(const Budget&) = delete;
+    static Budget* active(); ///< the innermost on this thread, or null
+    double seconds() const { return seconds_; }
+    double left() const;
+    void extend(std::chrono::steady_clock::duration d);
+
+  private:
+    double seconds_;
+    std::chrono::steady_clock::time_point deadline_;
+    Budget* outer_;
+};
+/// While it lives, the budget's clock stands still (llum's own renders).
+class BudgetPause {
+  public:
+    BudgetPause();
+    ~BudgetPause();
+
+  private:
+    std::chrono::steady_clock::time_point start_;
+};
+class BudgetExceeded : public Error {
+  public:
+    explicit BudgetExceeded(double seconds);
+};
 
 /// One program's two stages: pieces of source, each named for error messages.
 struct ProgramSource {
@@ -178,6 +269,9 @@ struct ChildJob {
     /// 0: every image gets its own time limit. A student program that loops on every probe
     /// would otherwise cost a whole limit per probe.
     int maxTimeouts = 0;
+    /// llum's own programs (the reference, its variants): no CPU limit, and not counted in
+    /// the submission's Budget.
+    bool own = false;
 };
 struct ChildOutcome {
     std::string setupError;

@@ -361,6 +361,10 @@ ProgramReading readProgram(const ProgramSource& student, const Interface& roles,
             return toJson(failed).dump();
         }
     };
+    // Outside the submission's budget (a batch's 15 s): the reading has its own limit, one
+    // --timeout for compiling the copies and tracing.
+    job.own = true;
+    const BudgetPause pause;
     const ChildOutcome o = runInChildren(job, options.timeoutSeconds);
     if (!o.setupError.empty()) {
         result.notes.push_back(o.setupTimedOut

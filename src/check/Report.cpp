@@ -233,7 +233,8 @@ std::string formatJson(const CheckReport& r) {
                     {"stage", r.program.stage},
                     {"pixels", r.program.pixels},
                     {"notes", r.program.notes}};
-    return j.dump(2) + "\n";
+    // A path or a log that is not UTF-8 (a folder's name can be any bytes): U+FFFD, not a throw.
+    return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 namespace {
