@@ -481,6 +481,13 @@ CheckReport runProbes(const ProgramSource& student, const CheckOptions& options,
                     decided.push_back(d);
             found = std::move(decided);
             report.passed = false;
+            // What the fit read back and the program explains (a term missing) goes.
+            const bool termMissing =
+                std::any_of(pr.diagnoses.begin(), pr.diagnoses.end(),
+                            [](const Diagnosis& x) { return x.id.rfind("no-", 0) == 0; });
+            if (termMissing)
+                std::erase_if(report.diagnoses,
+                              [](const Diagnosis& d) { return d.id == "wrong-formula"; });
         } else if (pr.read) {
             // The images name a mistake the program's values do not show: not sure.
             for (Diagnosis& d : found)

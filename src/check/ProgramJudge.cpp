@@ -268,7 +268,10 @@ ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& ro
                     e.file, e.line};
         out.diagnoses.push_back(d);
     }
-    // The colour's terms: at the output's last assignment.
+    // The colour's terms: at the output's last assignment, per fragment only (a per-vertex
+    // colour misses the highlight anyway: its colour is no evidence of a missing term).
+    if (out.stage != "per-fragment")
+        byColour.clear();
     int outLine = 0;
     for (const glsl::Statement& st : fs.statements)
         for (int w : st.writes)
