@@ -8,3 +8,13 @@ if(LLUM_WITH_GL)
   target_link_libraries(llum_framebench PRIVATE llum::llum benchmark::benchmark
     benchmark::benchmark_main)
 endif()
+
+# The trace at one pixel (llum/Trace.h): compiled, and with its context and links.
+if(LLUM_WITH_GL)
+  add_executable(llum_tracebench TraceBench.cpp)
+  target_include_directories(llum_tracebench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_compile_definitions(llum_tracebench PRIVATE
+    LLUM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+  target_link_libraries(llum_tracebench PRIVATE llum::llum PkgConfig::EPOXY benchmark::benchmark
+    benchmark::benchmark_main)
+endif()

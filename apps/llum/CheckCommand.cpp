@@ -33,7 +33,7 @@ std::filesystem::path defaultBatchOut(const std::string& batch) {
 
 void addCheckCommand(CLI::App& app, Action& run) {
     struct Args {
-        std::string vert, frag, names, batch, out, lightSpace = "world";
+        std::string vert, frag, names, batch, out, exercise, lightSpace = "world";
         std::vector<std::string> sets;
         std::string moodle;
         check::BatchOptions batchOptions;
@@ -81,6 +81,9 @@ void addCheckCommand(CLI::App& app, Action& run) {
                     "NAME[i]); repeatable")
         ->allow_extra_args(false);
     cmd->add_flag("--json", args->json, "print one JSON object instead of the text report");
+    cmd->add_option("--exercise", args->exercise,
+                    "FILE: what the exercise asks (JSON: stage per-vertex|per-fragment|either, "
+                    "lights [{kind: scene|camera}], specular phong; docs/check.md)");
     // The viewer's trial of a new version (llum/StudentProgram.h), not for users: no group.
     cmd->add_option("--trial", args->trial, "draw the first probe once at N x N, exit 0 or 1")
         ->check(CLI::Range(1, 1024))
@@ -129,6 +132,8 @@ void addCheckCommand(CLI::App& app, Action& run) {
             try {
                 if (!args->names.empty())
                     o.names = check::readNamesFile(args->names);
+                if (!args->exercise.empty())
+                    o.exercise = check::readExerciseFile(args->exercise);
                 if (!args->batch.empty()) {
                     const std::filesystem::path out = args->out.empty()
                                                           ? defaultBatchOut(args->batch)

@@ -15,6 +15,22 @@ namespace llum::check {
 /// by `view` in the shader).
 enum class LightSpace { World, Eye };
 
+/// What an exercise asks (`--exercise FILE`, docs/check.md "Exercises"): the stage, each
+/// light's kind and the specular model.
+struct Exercise {
+    bool given = false;
+    std::string file;
+    std::string stage = "either"; ///< "per-vertex", "per-fragment" or "either"
+    /// Each light's kind: "scene" (given in SCA, moves with the scene) or "camera" (fixed at
+    /// the eye, given in SCO).
+    std::vector<std::string> lights;
+    std::string specular = "phong";
+};
+
+/// Reads an exercise file: {"stage": ..., "lights": [{"kind": "scene"|"camera"}, ...],
+/// "specular": "phong"}. Throws UsageError naming the file and the key.
+Exercise readExerciseFile(const std::filesystem::path& path);
+
 struct CheckOptions {
     LightSpace lightSpace = LightSpace::World;
     /// Set when the user chose lightSpace: then a name's hint (posFocusSCO) does not change it.
@@ -33,6 +49,7 @@ struct CheckOptions {
     /// Whether a shader file that is a symbolic link is read (the batch: not unless
     /// --follow-symlinks).
     bool followSymlinks = true;
+    Exercise exercise; ///< --exercise: what the verdict is about
 };
 
 /// One active attribute or uniform of a linked program (glGetActiveAttrib/Uniform).
@@ -104,6 +121,13 @@ void mapByUse(Interface& interface, const std::string& vertexSource,
 /// uniform, checking names and component counts; problems go to `errors`. Never throws.
 void assignValues(Interface& interface, const std::vector<ActiveVariable>& uniforms,
                   const std::map<std::string, std::vector<float>>& set);
+
+/// The switches read from the program (`uniform int mode` choosing between two lights or two
+/// ways): each scalar uniform llum gave a neutral value (not --set) that a simple condition on
+/// the way to the light's position tests is set to a value under which the light's position
+/// is read, in both stages; one note each ("modeLlum = 0: ..."). Never throws.
+std::vector<std::string> chooseSwitches(Interface& interface, const std::string& vertexSource,
+                                        const std::string& fragmentSource);
 
 /// Parses one --set argument, NAME=V[,V...] (true/false for 1/0). Throws UsageError.
 std::pair<std::string, std::vector<float>> parseSetArgument(const std::string& text);

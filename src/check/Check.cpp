@@ -259,6 +259,9 @@ CheckReport checkShaders(const fs::path& vertexFile, const fs::path& fragmentFil
     report.interface = mapInterface(in.attributes, in.uniforms, options.names);
     mapByUse(report.interface, student.vertex.front().second, student.fragment.front().second);
     assignValues(report.interface, in.uniforms, options.set);
+    for (std::string& n : chooseSwitches(report.interface, student.vertex.front().second,
+                                         student.fragment.front().second))
+        report.notes.push_back(std::move(n));
     const Interface& roles = report.interface;
     CheckOptions effective = options;
     effective.lightSpace = lightSpaceFor(roles, options);
@@ -267,8 +270,41 @@ CheckReport checkShaders(const fs::path& vertexFile, const fs::path& fragmentFil
                                roles.find("posFocus")->variable.name + " says " +
                                roles.find("posFocus")->spaceHint + ": checked as --light-space " +
                                (effective.lightSpace == LightSpace::Eye ? "eye" : "world"));
+    // The exercise's first light: a camera light is given in SCO (--light-space eye), a scene
+    // light in SCA, unless --light-space says.
+    if (options.exercise.given && !options.exercise.lights.empty() && !options.lightSpaceGiven) {
+        effective.lightSpace =
+            options.exercise.lights.front() == "camera" ? LightSpace::Eye : LightSpace::World;
+        report.notes.push_back("the exercise " + options.exercise.file + " asks " +
+                               options.exercise.stage + " lighting, its first light a " +
+                               options.exercise.lights.front() + " light: checked as " +
+                               "--light-space " +
+                               (effective.lightSpace == LightSpace::Eye ? "eye" : "world"));
+    } else if (!options.exercise.given) {
+        report.notes.push_back(std::string("no --exercise: either stage is accepted, the light "
+                                           "is checked as given in ") +
+                               (effective.lightSpace == LightSpace::Eye ? "SCO" : "SCA"));
+    }
     report.lightSpace = effective.lightSpace;
-    return runProbes(student, effective, std::move(report));
+    report = runProbes(student, effective, std::move(report));
+    // The stage the exercise asks: the program's reading, else the images' nearest.
+    if (options.exercise.given && options.exercise.stage != "either" && report.compiled) {
+        std::string stage = report.program.stage;
+        bool fromProgram = !stage.empty();
+        if (stage.empty())
+            for (const Diagnosis& d : report.diagnoses)
+                if (d.id == "per-vertex" || d.id == "per-fragment")
+                    stage = d.id;
+        if (!stage.empty() && stage != options.exercise.stage) {
+            report.diagnoses.push_back(
+                {"wrong-stage", fromProgram ? 0.95 : 0.7,
+                 "the lighting is computed " + stage + " (" +
+                     (fromProgram ? "read from the program" : "from the images") +
+                     "); the exercise asks " + options.exercise.stage});
+            report.passed = false;
+        }
+    }
+    return report;
 }
 
 namespace {

@@ -449,4 +449,62 @@ std::map<std::string, std::string> readNamesFile(const std::filesystem::path& pa
     return names;
 }
 
+Exercise readExerciseFile(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        throw IoError("cannot read " + path.string());
+    std::ostringstream text;
+    text << in.rdbuf();
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(text.str());
+    } catch (const nlohmann::json::exception& e) {
+        throw UsageError(path.string() + ": not JSON: " + e.what());
+    }
+    if (!j.is_object())
+        throw UsageError(path.string() + ": expected one object (stage, lights, specular)");
+    Exercise x;
+    x.given = true;
+    x.file = path.string();
+    auto oneOf = [&](const std::string& key, const nlohmann::json& v,
+                     const std::vector<std::string>& allowed) {
+        if (!v.is_string() ||
+            std::find(allowed.begin(), allowed.end(), v.get<std::string>()) == allowed.end()) {
+            std::string list;
+            for (const std::string& a : allowed)
+                list += (list.empty() ? "" : ", ") + a;
+            throw UsageError(path.string() + ": " + key + ": expected one of " + list);
+        }
+        return v.get<std::string>();
+    };
+    for (auto it = j.begin(); it != j.end(); ++it) {
+        const std::string& key = it.key();
+        if (key == "stage") {
+            x.stage = oneOf("stage", it.value(), {"per-vertex", "per-fragment", "either"});
+        } else if (key == "specular") {
+            x.specular = oneOf("specular", it.value(), {"phong"});
+        } else if (key == "lights") {
+            if (!it.value().is_array() || it.value().empty())
+                throw UsageError(path.string() + ": lights: expected an array of {\"kind\": ...}");
+            for (std::size_t i = 0; i < it.value().size(); ++i) {
+                const nlohmann::json& l = it.value()[i];
+                const std::string where = "lights[" + std::to_string(i) + "]";
+                if (!l.is_object() || !l.contains("kind"))
+                    throw UsageError(path.string() + ": " + where +
+                                     ": expected {\"kind\": "
+                                     "\"scene\" or \"camera\"}");
+                for (auto k = l.begin(); k != l.end(); ++k)
+                    if (k.key() != "kind")
+                        throw UsageError(path.string() + ": " + where + "." + k.key() +
+                                         ": unknown key (kind is the only one)");
+                x.lights.push_back(oneOf(where + ".kind", l["kind"], {"scene", "camera"}));
+            }
+        } else {
+            throw UsageError(path.string() + ": " + key +
+                             ": unknown key (stage, lights and specular are known)");
+        }
+    }
+    return x;
+}
+
 } // namespace llum::check

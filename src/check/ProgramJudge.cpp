@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <memory>
 
@@ -332,6 +333,70 @@ ProgramReading fromJson(const std::string& text) {
 }
 
 } // namespace
+
+std::vector<std::string> chooseSwitches(Interface& interface, const std::string& vertexSource,
+                                        const std::string& fragmentSource) {
+    std::vector<std::string> notes;
+    const RoleBinding* light = interface.find("posFocus");
+    if (!light)
+        return notes;
+    std::string lightName = light->variable.name;
+    lightName = lightName.substr(0, lightName.find('['));
+    const glsl::StageReading stages[] = {
+        glsl::readStage(glsl::Stage::Vertex, vertexSource, "vertex"),
+        glsl::readStage(glsl::Stage::Fragment, fragmentSource, "fragment")};
+    // Each switch's conditions on the way to a statement that reads the light's position.
+    std::map<std::string, std::vector<glsl::Condition>> wanted;
+    std::map<std::string, std::string> where;
+    for (const glsl::StageReading& r : stages) {
+        if (!r.read)
+            continue;
+        const int l = r.variable(lightName, glsl::Storage::Uniform);
+        if (l < 0)
+            continue;
+        for (const glsl::Statement& st : r.statements) {
+            if (std::find(st.reads.begin(), st.reads.end(), l) == st.reads.end())
+                continue;
+            for (const glsl::Condition& c : st.conditions) {
+                const glsl::Variable& v = r.variables[std::size_t(c.variable)];
+                if (v.storage != glsl::Storage::Uniform || v.name == lightName)
+                    continue;
+                wanted[v.name].push_back(c);
+                where.emplace(v.name,
+                              std::string(r.stage == glsl::Stage::Vertex ? "vert:" : "frag:") +
+                                  std::to_string(st.line) + ": " + st.text);
+            }
+        }
+    }
+    for (auto& [name, conditions] : wanted) {
+        const auto u = std::find_if(interface.values.begin(), interface.values.end(),
+                                    [&](const UniformValue& x) { return x.name == name; });
+        if (u == interface.values.end() || u->fromSet || u->value.empty())
+            continue; // a role, or the user's own value
+        std::vector<double> candidates = {double(u->value[0]), 0.0, 1.0};
+        for (const glsl::Condition& c : conditions)
+            for (double d : {c.value, c.value + 1.0, c.value - 1.0, c.value + 0.5, c.value - 0.5})
+                candidates.push_back(d);
+        const bool integral = u->type != 0x1406; // GL_FLOAT: the others are int, uint, bool
+        for (double x : candidates) {
+            if (integral && x != std::floor(x))
+                continue;
+            if (!std::all_of(conditions.begin(), conditions.end(),
+                             [&](const glsl::Condition& c) { return c.holdsFor(x); }))
+                continue;
+            if (x != double(u->value[0])) {
+                u->value.assign(u->value.size(), float(x));
+                char text[64];
+                std::snprintf(text, sizeof text, "%g", x);
+                notes.push_back(name + " = " + text + ": the value under which the light " +
+                                lightName + " is read (" + where[name] + "); --set " + name +
+                                "=... checks another branch");
+            }
+            break;
+        }
+    }
+    return notes;
+}
 
 ProgramReading readProgram(const ProgramSource& student, const Interface& roles,
                            const CheckOptions& options) {

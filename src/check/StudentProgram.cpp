@@ -258,6 +258,7 @@ StudentProgram::StudentProgram(const ShaderPair& pair, const CheckOptions& optio
         mapInterface(impl_->renderer.attributes(), impl_->renderer.uniforms(), options.names);
     mapByUse(impl_->roles, pair.vertexText, pair.fragmentText);
     assignValues(impl_->roles, impl_->renderer.uniforms(), options.set);
+    chooseSwitches(impl_->roles, pair.vertexText, pair.fragmentText);
     impl_->space = lightSpaceFor(impl_->roles, options);
 }
 

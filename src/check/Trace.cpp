@@ -325,6 +325,7 @@ Tracer::Tracer(const ShaderPair& pair, const CheckOptions& options) : impl_(new 
     m.roles = mapInterface(m.original->attributes(), m.original->uniforms(), options.names);
     mapByUse(m.roles, pair.vertexText, pair.fragmentText);
     assignValues(m.roles, m.original->uniforms(), options.set);
+    m.notes = chooseSwitches(m.roles, pair.vertexText, pair.fragmentText);
     m.space = lightSpaceFor(m.roles, options);
     const std::vector<std::string> active = activeNames(m.original->uniforms());
 

@@ -51,6 +51,23 @@ int Type::chunks() const {
     return std::max(1, arraySize) * columns;
 }
 
+bool Condition::holdsFor(double x) const {
+    bool r = false;
+    if (op == "==")
+        r = x == value;
+    else if (op == "!=")
+        r = x != value;
+    else if (op == "<")
+        r = x < value;
+    else if (op == ">")
+        r = x > value;
+    else if (op == "<=")
+        r = x <= value;
+    else if (op == ">=")
+        r = x >= value;
+    return r == branch;
+}
+
 const Function* StageReading::function(std::string_view name) const {
     for (const Function& f : functions)
         if (f.name == name)
@@ -262,6 +279,7 @@ struct Builder {
     std::map<long long, int> bySymbol;      // glslang's symbol id -> variable
     std::string function;                   // the function being read
     std::vector<std::vector<int>> controls; // the enclosing conditions' reads
+    std::vector<Condition> conditionStack;  // one per control: variable -1 when not simple
     std::map<int, int> initialisers;        // variable -> times assigned (for constants)
     // Call sites: (callee signature, argument k's reads, argument k's base variable)
     struct Call {
@@ -576,6 +594,9 @@ struct Builder {
             for (int v : c)
                 if (std::find(st.reads.begin(), st.reads.end(), v) == st.reads.end())
                     st.reads.push_back(v);
+        for (const Condition& c : conditionStack)
+            if (c.variable >= 0)
+                st.conditions.push_back(c);
         const TSourceLoc loc = kind == StatementKind::Return ? node->getLoc() : leftmost(node);
         st.line = loc.line;
         st.column = loc.column;
@@ -637,6 +658,63 @@ struct Builder {
         r.statements.push_back(std::move(st));
     }
 
+    // `mode == 0`, `k > 0.5`, `on`, `!on`: a variable against a constant (else variable -1).
+    Condition simpleCondition(TIntermTyped* c) {
+        Condition out;
+        if (!c)
+            return out;
+        if (TIntermSymbol* s = c->getAsSymbolNode(); s && s->getBasicType() == EbtBool) {
+            out.variable = variableOf(*s);
+            out.op = "==";
+            out.value = 1.0;
+            return out;
+        }
+        if (TIntermUnary* u = c->getAsUnaryNode(); u && u->getOp() == EOpLogicalNot)
+            if (TIntermSymbol* s = u->getOperand()->getAsSymbolNode()) {
+                out.variable = variableOf(*s);
+                out.op = "==";
+                out.value = 0.0;
+                return out;
+            }
+        TIntermBinary* b = c->getAsBinaryNode();
+        if (!b)
+            return out;
+        static const std::map<TOperator, std::pair<const char*, const char*>> ops = {
+            {EOpEqual, {"==", "=="}},         {EOpNotEqual, {"!=", "!="}},
+            {EOpLessThan, {"<", ">"}},        {EOpGreaterThan, {">", "<"}},
+            {EOpLessThanEqual, {"<=", ">="}}, {EOpGreaterThanEqual, {">=", "<="}}};
+        const auto op = ops.find(b->getOp());
+        if (op == ops.end())
+            return out;
+        TIntermSymbol* left = b->getLeft()->getAsSymbolNode();
+        TIntermSymbol* right = b->getRight()->getAsSymbolNode();
+        TIntermConstantUnion* lc = b->getLeft()->getAsConstantUnion();
+        TIntermConstantUnion* rc = b->getRight()->getAsConstantUnion();
+        // A conversion of the variable (`mode == 0.0` on an int) is the variable too.
+        if (!left)
+            if (TIntermUnary* u = b->getLeft()->getAsUnaryNode())
+                left = u->getOperand()->getAsSymbolNode();
+        if (!right)
+            if (TIntermUnary* u = b->getRight()->getAsUnaryNode())
+                right = u->getOperand()->getAsSymbolNode();
+        if (left && rc) {
+            const std::vector<double> v = constantOf(*rc);
+            if (v.size() != 1)
+                return out;
+            out.variable = variableOf(*left);
+            out.op = op->second.first;
+            out.value = v[0];
+        } else if (right && lc) {
+            const std::vector<double> v = constantOf(*lc);
+            if (v.size() != 1)
+                return out;
+            out.variable = variableOf(*right);
+            out.op = op->second.second; // 0 == mode: mode == 0
+            out.value = v[0];
+        }
+        return out;
+    }
+
     // A declaration's initialiser: `vec3 L = ...` is an EOpAssign whose symbol sits where
     // the node is (an assignment's node sits at its '=').
     static bool isDeclaration(TIntermBinary* b) {
@@ -651,17 +729,22 @@ struct Builder {
         // Iterative over the statement tree; conditions push their reads as control.
         struct Item {
             TIntermNode* node;
-            int popControl; // > 0: after this item, pop that many controls
+            int popControl;  // > 0: after this item, pop that many controls
+            int branch = -1; // 0 or 1: this block is the innermost condition's false/true side
         };
         std::vector<Item> stack{{root, 0}};
         while (!stack.empty()) {
             const Item it = stack.back();
             stack.pop_back();
             if (it.popControl > 0) {
-                for (int k = 0; k < it.popControl && !controls.empty(); ++k)
+                for (int k = 0; k < it.popControl && !controls.empty(); ++k) {
                     controls.pop_back();
+                    conditionStack.pop_back();
+                }
                 continue;
             }
+            if (it.branch >= 0 && !conditionStack.empty())
+                conditionStack.back().branch = it.branch == 1;
             TIntermNode* n = it.node;
             if (!n)
                 continue;
@@ -675,9 +758,10 @@ struct Builder {
                 Statement cond;
                 expression(s->getCondition(), cond, -1);
                 stack.push_back({nullptr, 1});
-                stack.push_back({s->getFalseBlock(), 0});
-                stack.push_back({s->getTrueBlock(), 0});
+                stack.push_back({s->getFalseBlock(), 0, 0});
+                stack.push_back({s->getTrueBlock(), 0, 1});
                 controls.push_back(cond.reads);
+                conditionStack.push_back(simpleCondition(s->getCondition()));
                 continue;
             }
             if (TIntermLoop* l = n->getAsLoopNode()) {
@@ -687,6 +771,7 @@ struct Builder {
                 stack.push_back({nullptr, 1});
                 stack.push_back({l->getBody(), 0});
                 controls.push_back(cond.reads);
+                conditionStack.push_back({});
                 continue;
             }
             if (TIntermSwitch* s = n->getAsSwitchNode()) {
@@ -695,6 +780,7 @@ struct Builder {
                 stack.push_back({nullptr, 1});
                 stack.push_back({s->getBody(), 0});
                 controls.push_back(cond.reads);
+                conditionStack.push_back({});
                 continue;
             }
             if (TIntermBranch* b = n->getAsBranchNode()) {
@@ -916,7 +1002,7 @@ StageReading readStage(Stage stage, std::string_view text, std::string_view name
         r.notes.push_back(where + ": glslang read nothing");
         return r;
     }
-    Builder b{r, tokens, clean, {}, {}, {}, {}, {}, {}, {}};
+    Builder b{r, tokens, clean, {}, {}, {}, {}, {}, {}, {}, {}};
     for (TIntermNode* n : root->getSequence())
         if (TIntermAggregate* a = n->getAsAggregate(); a && a->getOp() == EOpFunction) {
             std::vector<TStorageQualifier>& q = b.parameterQualifiers[a->getName().c_str()];

@@ -4,6 +4,7 @@
 #include "check/CheckTestUtil.h"
 
 #include "llum/Check.h"
+#include "llum/Error.h"
 
 #include <gtest/gtest.h>
 
@@ -92,4 +93,62 @@ TEST(CheckProgramGL, TwoAndThreeMistakesAreAllNamed) {
                   {{"light-w-zero", "fragment", "vec3 L = normalize(focusSCO.xyz - vertSCO);"},
                    {"view-wrong-sign", "fragment", "vec3 V = normalize(vertSCO);"},
                    {"ambient-without-ka", "fragment", "return llumAmbient;"}});
+}
+
+TEST(CheckProgramGL, AnExerciseDecidesTheStage) {
+    const fs::path docs = fs::path(LLUM_TEST_DATA_DIR) / ".." / ".." / "docs" / "exercises";
+    CheckOptions phongExercise;
+    phongExercise.exercise = readExerciseFile(docs / "scene-light.json");
+    EXPECT_EQ(phongExercise.exercise.stage, "per-fragment");
+    ASSERT_EQ(phongExercise.exercise.lights, std::vector<std::string>{"scene"});
+    const fs::path gouraud = fs::path(LLUM_TEST_DATA_DIR) / "check" / "gouraud";
+    // A correct Gouraud pair on a Phong exercise: wrong-stage, read from the program.
+    const CheckReport onPhong =
+        checkShaders(gouraud / "student.vert", gouraud / "student.frag", phongExercise);
+    EXPECT_EQ(std::string(verdict(onPhong)), "fail") << formatText(onPhong);
+    const auto wrong = std::find_if(onPhong.diagnoses.begin(), onPhong.diagnoses.end(),
+                                    [](const Diagnosis& d) { return d.id == "wrong-stage"; });
+    ASSERT_NE(wrong, onPhong.diagnoses.end()) << formatText(onPhong);
+    EXPECT_GE(wrong->confidence, 0.9);
+    EXPECT_NE(wrong->text.find("per-vertex (read from the program); the exercise asks "
+                               "per-fragment"),
+              std::string::npos);
+    // The same pair on a Gouraud exercise passes.
+    CheckOptions gouraudExercise;
+    gouraudExercise.exercise = readExerciseFile(docs / "gouraud-scene-light.json");
+    const CheckReport onGouraud =
+        checkShaders(gouraud / "student.vert", gouraud / "student.frag", gouraudExercise);
+    EXPECT_EQ(std::string(verdict(onGouraud)), "pass") << formatText(onGouraud);
+    // A bad exercise file names its key.
+    const fs::path bad = fs::temp_directory_path() / "llum-bad-exercise.json";
+    std::ofstream(bad) << R"({"stage": "per-pixel"})";
+    try {
+        readExerciseFile(bad);
+        ADD_FAILURE() << "no error";
+    } catch (const UsageError& e) {
+        EXPECT_NE(std::string(e.what()).find("stage: expected one of per-vertex, per-fragment, "
+                                             "either"),
+                  std::string::npos)
+            << e.what();
+    }
+    fs::remove(bad);
+}
+
+TEST(CheckProgramGL, ASwitchUniformIsSetToTheBranchThatReadsTheLight) {
+    // modeLlum: 0 the scene's light (posFocus * view), 1 a light at the camera. The neutral 1
+    // would judge the camera light against the scene light's reference; the reading sets 0.
+    const fs::path d = fs::path(LLUM_TEST_DATA_DIR) / "trace" / "phong-interruptor";
+    const CheckReport r = checkShaders(d / "student.vert", d / "student.frag", CheckOptions{});
+    EXPECT_EQ(std::string(verdict(r)), "pass") << formatText(r);
+    EXPECT_TRUE(std::any_of(r.notes.begin(), r.notes.end(), [](const std::string& n) {
+        return n.rfind("modeLlum = 0: the value under which the light posFocus is read "
+                       "(frag:44: posF = (view * vec4(posFocus, 1.0)).xyz;)",
+                       0) == 0;
+    })) << formatText(r);
+    EXPECT_EQ(r.program.stage, "per-fragment");
+    // --set wins: the camera light's branch is judged, and fails against a scene light.
+    CheckOptions camera;
+    camera.set["modeLlum"] = {1};
+    const CheckReport c = checkShaders(d / "student.vert", d / "student.frag", camera);
+    EXPECT_EQ(std::string(verdict(c)), "fail") << formatText(c);
 }

@@ -114,26 +114,35 @@ TEST(TraceGL, TheValuesAtTheQuadsCentreAreTheHandComputedOnes) {
             std::printf("%s\n", traceText(t, pair).c_str());
         ASSERT_TRUE(t.covered);
         EXPECT_TRUE(t.matches) << t.mismatch;
-        // modeLlum is no role: its neutral 1 takes the camera light's branch (posF = 0), so
-        // L = (0, 0, 3) / 3 and the out parameter d = 3.
-        expectNear(valueAt(t.fragment, "posF", 46), {0, 0, 0}, "posF");
-        expectNear(valueAt(t.fragment, "L", 22), {0, 0, 1}, "L / dist");
-        expectNear(valueAt(t.fragment, "d", 49), {3}, "out dist");
-        expectNear(valueAt(t.fragment, "NL", 27), {1}, "N.L");
-        // The scene light's branch never ran.
+        // modeLlum is no role: llum reads that the light's position is used under
+        // modeLlum == 0 and sets it so (the scene light's branch): posF = (1, 2, -1) in SCO,
+        // L = (1, 2, 2) / 3 and the out parameter d = 3.
+        expectNear(valueAt(t.fragment, "posF", 44), {1, 2, -1}, "posF in SCO");
+        expectNear(valueAt(t.fragment, "L", 22), {third, 2 * third, 2 * third}, "L");
+        expectNear(valueAt(t.fragment, "d", 49), {3}, "dist");
+        expectNear(valueAt(t.fragment, "NL", 27), {2 * third}, "N.L");
+        ASSERT_FALSE(t.fragment.notes.empty());
+        EXPECT_EQ(t.fragment.notes[0].rfind("modeLlum = 0: the value under which the light "
+                                            "posFocus is read (frag:44",
+                                            0),
+                  0u)
+            << t.fragment.notes[0];
+        // --set modeLlum=1: the camera light's branch (posF = 0), L = (0, 0, 3) / 3, d = 3;
+        // the scene light's line never ran.
+        CheckOptions camera;
+        camera.set["modeLlum"] = {1};
+        Tracer cameraLight(pair, camera);
+        const PixelTrace u = cameraLight.trace(scene, 32, 32);
+        EXPECT_TRUE(u.matches) << u.mismatch;
+        expectNear(valueAt(u.fragment, "posF", 46), {0, 0, 0}, "posF");
+        expectNear(valueAt(u.fragment, "L", 22), {0, 0, 1}, "L / dist");
+        expectNear(valueAt(u.fragment, "d", 49), {3}, "out dist");
+        expectNear(valueAt(u.fragment, "NL", 27), {1}, "N.L");
         bool sceneBranchReached = false;
-        for (const TracedValue& v : t.fragment.values)
+        for (const TracedValue& v : u.fragment.values)
             sceneBranchReached = sceneBranchReached || (v.line == 44 && v.name == "posF");
         EXPECT_FALSE(sceneBranchReached);
-        CheckOptions zero;
-        zero.set["modeLlum"] = {0};
-        Tracer sceneLight(pair, zero);
-        const PixelTrace u = sceneLight.trace(scene, 32, 32);
-        EXPECT_TRUE(u.matches) << u.mismatch;
-        expectNear(valueAt(u.fragment, "posF", 44), {1, 2, -1}, "posF in SCO");
-        expectNear(valueAt(u.fragment, "L", 22), {third, 2 * third, 2 * third}, "L");
-        expectNear(valueAt(u.fragment, "d", 49), {3}, "dist");
-        expectNear(valueAt(u.fragment, "FragColor"), {want.r, want.g, want.b, 1}, "colour");
+        expectNear(valueAt(t.fragment, "FragColor"), {want.r, want.g, want.b, 1}, "colour");
     }
     {
         const ShaderPair pair = pairIn(data("trace/gouraud-dos-focus"));

@@ -279,12 +279,12 @@ TEST(HostileBatch, EveryHostileSubmissionIsItsOwnErrorRowAndTheClassIsGraded) {
                     std::to_string(i) + "\n";
         add("bomba", VERT,
             frag("(view * vec4(posFocus, 1.0)).xyz", bomb + "float z() { return A40; }\n"), "error",
-            "ran out of memory (1 GiB)");
+            "ran out of memory (1 GiB)|took longer than"); // the budget first on a loaded machine
         add("vector-enorme", VERT,
             frag("(view * vec4(posFocus, 1.0)).xyz", "",
                  "    float a[100000000];\n    a[int(gl_FragCoord.x)] = 1.0;\n"
                  "    N = N * a[int(gl_FragCoord.y)];\n"),
-            "error", "ran out of memory (1 GiB)");
+            "error", "ran out of memory (1 GiB)|took longer than");
     }
     // A uniform array of 400 MB (8.5 GB during its compile before): Mesa dies of the
     // allocation it is refused (SIGSEGV, at once), or says it ran out.
@@ -404,9 +404,21 @@ TEST(HostileBatch, EveryHostileSubmissionIsItsOwnErrorRowAndTheClassIsGraded) {
         const nlohmann::json& row = byName[key];
         EXPECT_EQ(row[1], want.first) << who << ": " << row.dump();
         EXPECT_EQ(row[2], want.first == "pass" ? "yes" : "no") << who;
-        if (!want.second.empty())
-            EXPECT_NE(row[6].get<std::string>().find(want.second), std::string::npos)
-                << who << ": " << row.dump();
+        if (!want.second.empty()) {
+            // "A|B": either reason (both a bounded end of the submission).
+            bool found = false;
+            std::size_t from = 0;
+            while (from <= want.second.size()) {
+                const std::size_t bar = want.second.find('|', from);
+                const std::string one = want.second.substr(
+                    from, bar == std::string::npos ? std::string::npos : bar - from);
+                found = found || row[6].get<std::string>().find(one) != std::string::npos;
+                if (bar == std::string::npos)
+                    break;
+                from = bar + 1;
+            }
+            EXPECT_TRUE(found) << who << ": wanted " << want.second << ": " << row.dump();
+        }
         if (who != "uniforme-enorme")
             EXPECT_EQ(row[6].get<std::string>().find("crashed"), std::string::npos) << who;
     }

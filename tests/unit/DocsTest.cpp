@@ -310,12 +310,7 @@ TEST(Docs, EveryRelativeLinkResolves) {
 // The contract is docs/model.md; no doc sends a reader to a specification outside the
 // repository.
 TEST(Docs, NoDocCitesASpecificationOutsideTheRepository) {
-    // docs/check.md is being rewritten by its owner (issue 25, item 3): remove it from this
-    // list once it cites model.md instead.
-    const std::set<std::string> notYet{"docs/check.md"};
     for (const std::string& file : markdownFiles()) {
-        if (notYet.count(file))
-            continue;
         std::istringstream in(readFile(ROOT / file));
         std::string line;
         for (int n = 1; std::getline(in, line); ++n)

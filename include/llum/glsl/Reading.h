@@ -59,6 +59,18 @@ enum class StatementKind {
     Return,      ///< `return e;` in a function that returns a value
 };
 
+/// A condition on the way to a statement: `variable OP value` holds (branch true) or does
+/// not (branch false). Only the simple ones are recorded: a variable compared with a
+/// constant (`mode == 0`, `k > 0.5`), a bool (`on`), its negation (`!on`).
+struct Condition {
+    int variable = -1;
+    std::string op; ///< "==", "!=", "<", ">", "<=", ">="
+    double value = 0.0;
+    bool branch = true;
+    /// Whether `x` for the variable takes this statement's side of the condition.
+    bool holdsFor(double x) const;
+};
+
 /// One statement of a function body, as the source spells it.
 struct Statement {
     int id = 0;
@@ -76,6 +88,7 @@ struct Statement {
     bool traceable = true;             ///< its value can be captured after it
     std::string why;                   ///< when not: why (a macro, a loop's header, a struct)
     bool braceable = true;             ///< may be wrapped in { } (not a declaration)
+    std::vector<Condition> conditions; ///< the enclosing if's simple conditions
 };
 
 struct Function {
