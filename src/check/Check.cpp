@@ -280,13 +280,13 @@ CheckReport checkShaders(const fs::path& vertexFile, const fs::path& fragmentFil
                                options.exercise.lights.front() + " light: checked as " +
                                "--light-space " +
                                (effective.lightSpace == LightSpace::Eye ? "eye" : "world"));
-    } else if (!options.exercise.given) {
-        report.notes.push_back(std::string("no --exercise: either stage is accepted, the light "
-                                           "is checked as given in ") +
-                               (effective.lightSpace == LightSpace::Eye ? "SCO" : "SCA"));
     }
     report.lightSpace = effective.lightSpace;
     report = runProbes(student, effective, std::move(report));
+    if (!options.exercise.given) // last: the notes before it are the ones tests index
+        report.notes.push_back(std::string("no --exercise: either stage is accepted, the light "
+                                           "is checked as given in ") +
+                               (report.lightSpace == LightSpace::Eye ? "SCO" : "SCA"));
     // The stage the exercise asks: the program's reading, else the images' nearest.
     if (options.exercise.given && options.exercise.stage != "either" && report.compiled) {
         std::string stage = report.program.stage;

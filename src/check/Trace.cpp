@@ -536,6 +536,33 @@ PixelTrace Tracer::trace(const Scene& scene, int x, int y) {
         }
         return m;
     };
+    // What llum gives the stage is named by its role, not by a value that may equal another
+    // (If white and ks white): `If` is the light's colour however its value reads.
+    auto roleNames = [&](StageTrace& st) {
+        for (TracedValue& v : st.values) {
+            if (v.statement >= 0)
+                continue;
+            for (const RoleBinding& b : m.roles.bound) {
+                const std::string name = b.variable.name.substr(0, b.variable.name.find('['));
+                if (name == v.name && b.role != "vertex" && b.role != "normal") {
+                    static const std::map<std::string, std::string> label = {
+                        {"matamb", "ka"},
+                        {"matdiff", "kd"},
+                        {"matspec", "ks"},
+                        {"matshin", "shininess"},
+                        {"If", "If (the light's colour)"},
+                        {"Ia", "Ia (the ambient light)"}};
+                    const auto l = label.find(b.role);
+                    v.matches = b.role == "posFocus"
+                                    ? std::string("the light's position, as llum gives it (") +
+                                          (m.space == LightSpace::Eye ? "SCO)" : "SCA)")
+                                : l != label.end() ? l->second
+                                                   : b.role;
+                    v.matchError = 0.0;
+                }
+            }
+        }
+    };
     if (pe.hit) {
         Quantities fq;
         addPoint(fq, pe.fragment, scene, view, proj, &pe.interpolatedNormal);
@@ -546,6 +573,7 @@ PixelTrace Tracer::trace(const Scene& scene, int x, int y) {
             name(v, fq);
             nameMistake(v, mq);
         }
+        roleNames(t.fragment);
         t.reference = pe.color;
         t.colourMistakes = colourMistakes(pe.fragment, scene);
         t.normalReference = v3(pe.fragment.normal);
@@ -566,6 +594,7 @@ PixelTrace Tracer::trace(const Scene& scene, int x, int y) {
                         name(v, vq);
                         nameMistake(v, mq);
                     }
+                    roleNames(t.vertex[std::size_t(k)]);
                 }
         }
 
