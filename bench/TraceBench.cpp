@@ -28,8 +28,8 @@ void TraceOnePixelCompiled(benchmark::State& state) {
     for (auto _ : state) {
         const llum::check::PixelTrace t = tracer.trace(scene, x, 100);
         benchmark::DoNotOptimize(t.matches);
-        if (!t.matches)
-            state.SkipWithError("the trace does not match the drawn pixel");
+        if (!t.matches || !t.covered || t.fragment.values.size() < 10)
+            state.SkipWithError("the trace does not cover the quad or match the drawn pixel");
         x = x == 60 ? 140 : 60; // two pixels in turn
     }
 }
@@ -41,6 +41,8 @@ void TracePixelWithContextAndLinks(benchmark::State& state) {
     for (auto _ : state) {
         const llum::check::PixelTrace t = llum::check::tracePixel(pair, {}, scene, 100, 100);
         benchmark::DoNotOptimize(t.matches);
+        if (!t.matches || !t.covered)
+            state.SkipWithError("the trace does not cover the quad or match the drawn pixel");
     }
 }
 BENCHMARK(TracePixelWithContextAndLinks)->Unit(benchmark::kMillisecond)->UseRealTime();
