@@ -129,6 +129,12 @@ void assignValues(Interface& interface, const std::vector<ActiveVariable>& unifo
 std::vector<std::string> chooseSwitches(Interface& interface, const std::string& vertexSource,
                                         const std::string& fragmentSource);
 
+/// Extra lights' colours: each vec3 uniform llum gave a neutral value (not --set) whose name
+/// says it is a colour (col, intens, If...) and that the program reads, beside the light
+/// colour llum maps, set to 0 so that the first light is judged alone; one note each.
+std::vector<std::string> switchOffExtraLights(Interface& interface, const std::string& vertexSource,
+                                              const std::string& fragmentSource);
+
 /// Parses one --set argument, NAME=V[,V...] (true/false for 1/0). Throws UsageError.
 std::pair<std::string, std::vector<float>> parseSetArgument(const std::string& text);
 

@@ -262,6 +262,9 @@ CheckReport checkShaders(const fs::path& vertexFile, const fs::path& fragmentFil
     for (std::string& n : chooseSwitches(report.interface, student.vertex.front().second,
                                          student.fragment.front().second))
         report.notes.push_back(std::move(n));
+    for (std::string& n : switchOffExtraLights(report.interface, student.vertex.front().second,
+                                               student.fragment.front().second))
+        report.notes.push_back(std::move(n));
     const Interface& roles = report.interface;
     CheckOptions effective = options;
     effective.lightSpace = lightSpaceFor(roles, options);

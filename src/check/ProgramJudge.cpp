@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -394,6 +395,45 @@ std::vector<std::string> chooseSwitches(Interface& interface, const std::string&
             }
             break;
         }
+    }
+    return notes;
+}
+
+std::vector<std::string> switchOffExtraLights(Interface& interface, const std::string& vertexSource,
+                                              const std::string& fragmentSource) {
+    std::vector<std::string> notes;
+    if (!interface.find("If"))
+        return notes; // no light colour llum sets: nothing to tell an extra one from
+    const glsl::StageReading stages[] = {
+        glsl::readStage(glsl::Stage::Vertex, vertexSource, "vertex"),
+        glsl::readStage(glsl::Stage::Fragment, fragmentSource, "fragment")};
+    for (UniformValue& u : interface.values) {
+        if (u.fromSet || u.scenePosition || u.type != 0x8B51) // GL_FLOAT_VEC3
+            continue;
+        std::string n = u.name;
+        for (char& c : n)
+            c = char(std::tolower(static_cast<unsigned char>(c)));
+        const bool colourName = n.find("col") != std::string::npos ||
+                                n.find("intens") != std::string::npos || n.rfind("if", 0) == 0;
+        if (!colourName || n.find("amb") != std::string::npos)
+            continue;
+        // Read on the way to the colour in the program.
+        bool used = false;
+        for (const glsl::StageReading& r : stages) {
+            const int v = r.variable(u.name, glsl::Storage::Uniform);
+            if (v < 0)
+                continue;
+            for (const glsl::Statement& st : r.statements)
+                used = used || std::find(st.reads.begin(), st.reads.end(), v) != st.reads.end();
+        }
+        if (!used)
+            continue;
+        u.value.assign(std::max<std::size_t>(u.value.size(), 3), 0.0f);
+        u.sceneEye = false; // a colour named for the camera light (colFocusCam): no position
+        notes.push_back(u.name + " = (0, 0, 0): a second light's colour beside " +
+                        interface.find("If")->variable.name +
+                        ": that light is switched off and the first one is judged; --set " +
+                        u.name + "=R,G,B turns it on");
     }
     return notes;
 }

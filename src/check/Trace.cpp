@@ -326,6 +326,8 @@ Tracer::Tracer(const ShaderPair& pair, const CheckOptions& options) : impl_(new 
     mapByUse(m.roles, pair.vertexText, pair.fragmentText);
     assignValues(m.roles, m.original->uniforms(), options.set);
     m.notes = chooseSwitches(m.roles, pair.vertexText, pair.fragmentText);
+    for (std::string& n : switchOffExtraLights(m.roles, pair.vertexText, pair.fragmentText))
+        m.notes.push_back(std::move(n));
     m.space = lightSpaceFor(m.roles, options);
     const std::vector<std::string> active = activeNames(m.original->uniforms());
 

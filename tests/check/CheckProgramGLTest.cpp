@@ -152,3 +152,19 @@ TEST(CheckProgramGL, ASwitchUniformIsSetToTheBranchThatReadsTheLight) {
     const CheckReport c = checkShaders(d / "student.vert", d / "student.frag", camera);
     EXPECT_EQ(std::string(verdict(c)), "fail") << formatText(c);
 }
+
+TEST(CheckProgramGL, ASecondLightsColourIsSwitchedOffAndTheFirstJudged) {
+    // A camera light (colFocusCam) beside the scene light: with the neutral 1 it would light
+    // every probe; the reading sets it to 0 and the pair, right for its scene light, passes.
+    const fs::path d = dir("dos-focus-uniformes");
+    const CheckReport r = checkShaders(d / "student.vert", d / "student.frag", CheckOptions{});
+    EXPECT_EQ(std::string(verdict(r)), "pass") << formatText(r);
+    EXPECT_TRUE(std::any_of(r.notes.begin(), r.notes.end(), [](const std::string& n) {
+        return n.rfind("colFocusCam = (0, 0, 0): a second light's colour beside colFocus", 0) == 0;
+    })) << formatText(r);
+    // Turned on by --set: judged with both on, it fails against one light.
+    CheckOptions on;
+    on.set["colFocusCam"] = {0.3f, 0.3f, 0.3f};
+    const CheckReport both = checkShaders(d / "student.vert", d / "student.frag", on);
+    EXPECT_EQ(std::string(verdict(both)), "fail") << formatText(both);
+}
