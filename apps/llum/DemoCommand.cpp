@@ -5,6 +5,7 @@
 #include "llum/Image.h"
 #include "llum/Png.h"
 #include "llum/SceneLoader.h"
+#include "llum/SceneWriter.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -37,6 +38,12 @@ void addDemoCommand(CLI::App& app, Action& run) {
                 writePng(renderer.readback(), path);
                 std::printf("%s\n", path.string().c_str());
             }
+            // Its scene beside the images: `llum explain default.json --pixel X,Y` (or the
+            // name `default` itself) explains a pixel of them at the same coordinates.
+            scene.shading = Shading::Phong;
+            const fs::path file = fs::path(*out) / "default.json";
+            writeScene(scene, file);
+            std::printf("%s\n", file.string().c_str());
             return 0;
         };
     });

@@ -7,6 +7,7 @@
 #include "llum/SceneLoader.h"
 
 #include <cstdio>
+#include <filesystem>
 
 namespace llum::cli {
 
@@ -87,6 +88,11 @@ LoadOptions LoadArgs::options() const {
 }
 
 Scene readInput(const std::string& path, const LoadOptions& options, Progress* progress) {
+    // `default` names the built-in scene wherever a scene is taken (a file of that name, when
+    // there is one, is read instead).
+    std::error_code ec;
+    if (path == "default" && !std::filesystem::exists(path, ec))
+        return defaultScene();
     Scene scene = loadInput(path, options);
     if (progress != nullptr && !scene.notes.empty())
         progress->clear();

@@ -100,7 +100,7 @@ void addRenderCommand(CLI::App& app, Action& run) {
                 } else {
                     const check::WatchImage w =
                         check::watchVariable(pair, options, scene, args->watch);
-                    image = w.image;
+                    image = w.sideBySide();
                     std::fprintf(
                         stderr, "llum: note: %s at %zu pixels%s\n", w.what.c_str(), w.covered,
                         w.vector

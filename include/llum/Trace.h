@@ -81,6 +81,13 @@ struct WatchImage {
     float low = 0.0f, high = 0.0f; ///< a scalar's range over the covered pixels
     std::size_t covered = 0;       ///< pixels the program drew
     std::vector<glm::vec4> values; ///< the raw values, row 0 at the top (NaN: not drawn)
+    /// The reference's quantity the variable equals (at the covered pixel nearest the
+    /// centre), over the image by llum's own pipeline, in the same false colour; empty when it
+    /// equals none. Sampled on a grid of at most 64 x 64 cells.
+    std::string referenceName;
+    Image reference;
+    /// The image, and the reference's beside it when there is one.
+    Image sideBySide() const;
 };
 
 /// The student's pair compiled, bound as llum check binds it, with its two instrumented

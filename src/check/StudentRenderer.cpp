@@ -274,8 +274,13 @@ StudentRenderer::Frame StudentRenderer::bind(const Scene& scene, const Interface
     std::vector<glm::vec3>& color = frame.color;
     color.assign(std::size_t(slots), glm::vec3(0.0f));
     for (int i = 0; i < lights; ++i) {
-        const glm::vec4 world(scene.lights[std::size_t(i)].position, 1.0f);
-        pos[std::size_t(i)] = space == LightSpace::World ? world : view * world;
+        // A light given in SCO (a model alone's light at the eye) is where the camera takes
+        // it: in SCA that is inverse(view) of it.
+        const Light& light = scene.lights[std::size_t(i)];
+        const glm::vec4 given(light.position, 1.0f);
+        const glm::vec4 world = light.space == Space::Eye ? glm::inverse(view) * given : given;
+        const glm::vec4 eye = light.space == Space::Eye ? given : view * given;
+        pos[std::size_t(i)] = space == LightSpace::World ? world : eye;
         color[std::size_t(i)] = scene.lights[std::size_t(i)].color;
     }
     if (const RoleBinding* b = roles.find("posFocus"); b && !b->numbered.empty()) {

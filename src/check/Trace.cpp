@@ -712,37 +712,114 @@ WatchImage Tracer::watch(const Scene& scene, const std::string& name, int line) 
         const int i = std::min(3, int(t));
         return glm::mix(stops[i], stops[i + 1], t - float(i));
     };
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            const glm::vec4 v = wi.values[std::size_t(y) * std::size_t(w) + std::size_t(x)];
-            glm::vec3 c(0.15f);
-            if (!std::isnan(v.x)) {
-                if (wi.vector)
-                    c = glm::clamp((glm::vec3(v.x, v.y, type.rows > 2 ? v.z : 0.0f) + 1.0f) / 2.0f,
-                                   0.0f, 1.0f);
-                else
-                    c = ramp(wi.high > wi.low ? (v.x - wi.low) / (wi.high - wi.low) : 0.5f);
+    // Values to false colour, with the legend written into the image.
+    auto paint = [&](const std::vector<glm::vec4>& values, int rows, const std::string& label) {
+        Image image(w, h);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const glm::vec4 v = values[std::size_t(y) * std::size_t(w) + std::size_t(x)];
+                glm::vec3 c(0.15f);
+                if (!std::isnan(v.x)) {
+                    if (wi.vector)
+                        c = glm::clamp((glm::vec3(v.x, v.y, rows > 2 ? v.z : 0.0f) + 1.0f) / 2.0f,
+                                       0.0f, 1.0f);
+                    else
+                        c = ramp(wi.high > wi.low ? (v.x - wi.low) / (wi.high - wi.low) : 0.5f);
+                }
+                image.set(x, y, glm::u8vec4(glm::round(c * 255.0f), 255));
             }
-            wi.image.set(x, y, glm::u8vec4(glm::round(c * 255.0f), 255));
+        const BitmapFont font(1);
+        char text[200];
+        if (wi.vector) {
+            std::snprintf(text, sizeof text, "%s: (x,y,z) as ((x+1)/2, (y+1)/2, (z+1)/2)",
+                          label.c_str());
+        } else {
+            std::snprintf(text, sizeof text, "%s: %.4g .. %.4g", label.c_str(), double(wi.low),
+                          double(wi.high));
+            const int barW = std::min(w - 8, 128), barY = h - 14;
+            for (int x = 0; x < barW; ++x)
+                for (int y = barY; y < barY + 6 && y >= 0; ++y)
+                    image.set(
+                        4 + x, y,
+                        glm::u8vec4(glm::round(ramp(float(x) / float(barW - 1)) * 255.0f), 255));
         }
-    // The legend, in the image.
-    const BitmapFont font(1);
-    char text[160];
-    if (wi.vector) {
-        std::snprintf(text, sizeof text, "%s: (x,y,z) as ((x+1)/2, (y+1)/2, (z+1)/2)",
-                      name.c_str());
-    } else {
-        std::snprintf(text, sizeof text, "%s: %.4g .. %.4g", name.c_str(), double(wi.low),
-                      double(wi.high));
-        const int barW = std::min(w - 8, 128), barY = h - 14;
-        for (int x = 0; x < barW; ++x)
-            for (int y = barY; y < barY + 6 && y >= 0; ++y)
-                wi.image.set(
-                    4 + x, y,
-                    glm::u8vec4(glm::round(ramp(float(x) / float(barW - 1)) * 255.0f), 255));
+        font.draw(image, 4, 4, text, glm::vec3(1.0f));
+        return image;
+    };
+    wi.image = paint(wi.values, type.rows, name);
+
+    // The reference's quantity the variable equals at the covered pixel nearest the centre,
+    // by llum's own pipeline over the image (a grid of at most 64 x 64 samples, each filling
+    // its cell).
+    int cx = -1, cy = -1;
+    double best = 1e30;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            if (!std::isnan(wi.values[std::size_t(y) * std::size_t(w) + std::size_t(x)].x)) {
+                const double d = std::hypot(x - w / 2.0, y - h / 2.0);
+                if (d < best) {
+                    best = d;
+                    cx = x;
+                    cy = y;
+                }
+            }
+    if (cx >= 0) {
+        const PixelTrace t = trace(scene, cx, cy);
+        const TracedValue* at = nullptr;
+        for (const TracedValue& v : t.fragment.values)
+            if (v.name == name && (line == 0 || v.line == line))
+                at = &v;
+        std::string label = at ? at->matches : "";
+        if (const auto xyz = label.find(" (xyz)"); xyz != std::string::npos)
+            label = label.substr(0, xyz);
+        Scene ref = scene;
+        ref.shading = Shading::Phong;
+        const glm::mat4 view = scene.camera.view();
+        const glm::mat4 proj = scene.camera.proj(float(w) / float(h));
+        const int step = std::max(1, int(std::ceil(std::sqrt(double(w) * h / 4096.0))));
+        std::vector<glm::vec4> refValues(wi.values.size(), glm::vec4(NAN));
+        bool found = false;
+        for (int y0 = 0; y0 < h && !label.empty(); y0 += step)
+            for (int x0 = 0; x0 < w; x0 += step) {
+                const int sx = std::min(w - 1, x0 + step / 2), sy = std::min(h - 1, y0 + step / 2);
+                const PixelExplanation e = explainPixel(ref, sx, sy);
+                if (!e.hit)
+                    continue;
+                Quantities q;
+                addPoint(q, e.fragment, scene, view, proj, &e.interpolatedNormal);
+                for (const auto& [l, c] : q)
+                    if (l == label) {
+                        glm::vec4 v(0.0f);
+                        for (std::size_t i = 0; i < c.size() && i < 4; ++i)
+                            v[int(i)] = c[i];
+                        for (int y = y0; y < std::min(h, y0 + step); ++y)
+                            for (int x = x0; x < std::min(w, x0 + step); ++x)
+                                refValues[std::size_t(y) * std::size_t(w) + std::size_t(x)] = v;
+                        found = true;
+                        break;
+                    }
+            }
+        if (found) {
+            wi.referenceName = label;
+            wi.reference = paint(refValues, 3, "reference " + label);
+        }
     }
-    font.draw(wi.image, 4, 4, text, glm::vec3(1.0f));
     return wi;
+}
+
+Image WatchImage::sideBySide() const {
+    if (reference.width == 0)
+        return image;
+    Image out(image.width * 2 + 4, image.height);
+    for (int y = 0; y < image.height; ++y) {
+        for (int x = 0; x < image.width; ++x) {
+            out.set(x, y, image.at(x, y));
+            out.set(image.width + 4 + x, y, reference.at(x, y));
+        }
+        for (int x = image.width; x < image.width + 4; ++x)
+            out.set(x, y, glm::u8vec4(255));
+    }
+    return out;
 }
 
 WatchImage watchVariable(const ShaderPair& pair, const CheckOptions& options, const Scene& scene,

@@ -7,6 +7,7 @@
 
 #include "llum/Error.h"
 #include "llum/Normals.h"
+#include "llum/Png.h"
 #include "llum/Primitives.h"
 #include "llum/Trace.h"
 
@@ -295,6 +296,47 @@ TEST(TraceGL, AWatchedVariableIsTheTracedValueAtEveryPixel) {
     EXPECT_NEAR(c.r, 170, 1);
     EXPECT_NEAR(c.g, 212, 1);
     EXPECT_NEAR(c.b, 212, 1);
+    // Beside it, the reference's quantity of the same name: L (SCO), by llum's pipeline (on a
+    // grid of 2 x 2 cells here: the centre's cell is sampled at (33, 33)).
+    EXPECT_EQ(l.referenceName, "L (SCO)");
+    ASSERT_EQ(l.reference.width, 65);
+    const glm::u8vec4 r = l.reference.at(32, 32);
+    EXPECT_NEAR(r.r, 170, 4);
+    EXPECT_NEAR(r.g, 212, 4);
+    EXPECT_NEAR(r.b, 212, 4);
+    EXPECT_EQ(l.sideBySide().width, 65 * 2 + 4);
+    // At the centre the specular factor is (2/3)^20 = 3e-4: too near 0 to be named, so no
+    // reference is drawn beside it.
+    EXPECT_TRUE(shine.referenceName.empty());
+    EXPECT_EQ(shine.reference.width, 0);
     EXPECT_THROW(tracer.watch(scene, "Lx"), UsageError);
     EXPECT_THROW(tracer.watch(scene, "L", 12), UsageError); // not assigned at line 12
+}
+
+TEST(TraceGL, RenderWithShadersOnAModelAloneIsItsReference) {
+    // A model alone is lit from the eye (a light given in SCO): the pair must get it where the
+    // camera is, in the space it expects, and then draws the reference's image.
+    const std::string model = data("pyramid.ply").string();
+    const fs::path out = fs::path(LLUM_TEST_OUT_DIR) / "trace-model-alone";
+    fs::create_directories(out);
+    const std::string pair =
+        data("check/phong/student.vert").string() + " " + data("check/phong/student.frag").string();
+    const std::string bin = LLUM_BINARY;
+    ASSERT_EQ(std::system((bin + " render " + model + " --width 96 --height 96 --shaders " + pair +
+                           " -o " + (out / "yours.png").string())
+                              .c_str()),
+              0);
+    ASSERT_EQ(std::system((bin + " render " + model + " --width 96 --height 96 -o " +
+                           (out / "reference.png").string())
+                              .c_str()),
+              0);
+    const Image yours = readPng(out / "yours.png"), reference = readPng(out / "reference.png");
+    ASSERT_EQ(yours.pixels.size(), reference.pixels.size());
+    int worst = 0, lit = 0;
+    for (std::size_t i = 0; i < yours.pixels.size(); ++i) {
+        worst = std::max(worst, std::abs(int(yours.pixels[i]) - int(reference.pixels[i])));
+        lit += i % 4 != 3 && reference.pixels[i] > 40;
+    }
+    EXPECT_LE(worst, 2);
+    EXPECT_GT(lit, 500); // the pyramid is lit, not black
 }

@@ -112,14 +112,33 @@ TEST(CliRender, DemoRendersTheDefaultSceneInFourModesAndPrintsThePaths) {
     std::istringstream lines(r.out);
     int n = 0;
     std::vector<llum::Image> images;
+    std::string sceneFile;
     for (std::string line; std::getline(lines, line); ++n) {
         ASSERT_TRUE(fs::exists(line)) << line;
+        if (fs::path(line).extension() == ".json") {
+            sceneFile = line;
+            continue;
+        }
         images.push_back(llum::readPng(line));
         EXPECT_GT(coverage(images.back()), 0.2) << line;
     }
-    EXPECT_EQ(n, 4);
+    EXPECT_EQ(n, 5); // four PNGs, then their scene
     ASSERT_EQ(images.size(), 4u);
     EXPECT_GT(maxDiff(images[2], images[3]), 20) << "gouraud and phong must differ";
+    // The scene beside the images, and the name `default`, explain a pixel of them at the
+    // same coordinates: the same explanation, and its GPU pixel is the phong image's.
+    ASSERT_EQ(fs::path(sceneFile).filename(), "default.json");
+    const RunResult byName = runLlum({"explain", "default", "--pixel", "385,420", "--json"});
+    const RunResult byFile = runLlum({"explain", sceneFile, "--pixel", "385,420", "--json"});
+    ASSERT_EQ(byName.status, 0) << byName.err;
+    ASSERT_EQ(byFile.status, 0) << byFile.err;
+    EXPECT_EQ(byName.out, byFile.out);
+    const nlohmann::json j = nlohmann::json::parse(byName.out);
+    ASSERT_TRUE(j.at("hit").get<bool>());
+    const glm::u8vec4 phong = images[3].at(385, 420);
+    EXPECT_EQ(j.at("gpu")[0].get<int>(), int(phong.r));
+    EXPECT_EQ(j.at("gpu")[1].get<int>(), int(phong.g));
+    EXPECT_EQ(j.at("gpu")[2].get<int>(), int(phong.b));
 }
 
 TEST(CliRender, BenchJsonHasTheSpecifiedKeys) {
