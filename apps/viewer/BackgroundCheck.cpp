@@ -53,6 +53,7 @@ bool BackgroundCheck::poll() {
     json_.clear();
     verdict_.clear();
     error_.clear();
+    stage_.clear();
     findings_.clear();
     failed_.clear();
     fixedLight_.reset();
@@ -61,6 +62,7 @@ bool BackgroundCheck::poll() {
         const check::CheckReport r = check::readJsonReport(text, out_.string());
         json_ = nlohmann::json::parse(text).dump(); // one line
         verdict_ = check::verdict(r);
+        stage_ = r.program.stage;
         for (const check::Diagnosis& d : r.diagnoses)
             findings_.push_back({d.id, d.text, d.confidence});
         if (const check::FixedLight& f = r.fixedLight; f.fitted) {

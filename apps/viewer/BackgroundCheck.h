@@ -45,6 +45,9 @@ class BackgroundCheck {
     /// Its colour is read back too only with fixedLightColour(); otherwise the shader takes If.
     const std::optional<Light>& fixedLight() const { return fixedLight_; }
     bool fixedLightColour() const { return fixedColour_; }
+    /// Where the program evaluates the lighting, as llum check read it in the program
+    /// ("per-vertex", "per-fragment"; empty when it could not read it).
+    const std::string& stage() const { return stage_; }
     /// The probes that did not pass (fail, timeout, crashed), by id.
     const std::vector<std::string>& failedProbes() const { return failed_; }
     /// The error line of a check that printed no JSON.
@@ -57,7 +60,7 @@ class BackgroundCheck {
     std::filesystem::path out_, err_;
     std::unique_ptr<check::Spawned> process_;
     int generation_ = -1, doneGeneration_ = -1;
-    std::string json_, verdict_, error_;
+    std::string json_, verdict_, error_, stage_;
     std::vector<CheckFinding> findings_;
     std::vector<std::string> failed_;
     std::optional<Light> fixedLight_;

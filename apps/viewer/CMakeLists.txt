@@ -11,6 +11,7 @@ add_library(llum_viewer STATIC
   StudentShaders.cpp
   BackgroundCheck.cpp
   YoursSide.cpp
+  StudentTools.cpp
 )
 target_include_directories(llum_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(llum_viewer

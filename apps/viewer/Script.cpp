@@ -237,6 +237,13 @@ WindowAction shaderPair(const Words& w, ViewerState&, ViewSize) {
     return a;
 }
 
+// The inspector's text as it is now (recomputed after a change: ViewerState::refreshInspection).
+WindowAction printInspector(const Words&, ViewerState& s, ViewSize) {
+    std::fwrite(s.inspection.data(), 1, s.inspection.size(), stdout);
+    std::fflush(stdout);
+    return {};
+}
+
 template <WindowAction::Kind KIND> WindowAction only(const Words&, ViewerState&, ViewSize) {
     return {KIND, "", 0};
 }
@@ -245,9 +252,7 @@ template <WindowAction::Kind KIND> WindowAction only(const Words&, ViewerState&,
 WindowAction inspectPixel(const Words& w, ViewerState& s, ViewSize view) {
     s.inspect(integer(w[1]), integer(w[2]), w.size() > 3 ? integer(w[3]) : 0, view.width,
               view.height);
-    std::fwrite(s.inspection.data(), 1, s.inspection.size(), stdout);
-    std::fflush(stdout);
-    return {};
+    return printInspector(w, s, view);
 }
 
 // The pointer as the window would report it: the mouse code cannot tell the two apart.
@@ -399,6 +404,7 @@ const std::map<std::string, Command, std::less<>>& commands() {
         {"screenshot", {{"PATH"}, withPath<WindowAction::Screenshot>}},
         {"window-screenshot", {{"PATH"}, withPath<WindowAction::WindowScreenshot>}},
         {"inspect", {{"INT INT", "INT INT INT"}, inspectPixel}},
+        {"inspector", {{""}, printInspector}},
         {"mouse", {{"NUM NUM none|left|middle|shift-left"}, pointer}},
         {"scroll", {{"NUM NUM NUM"}, pointer}},
         {"drop", {{"PATH"}, withPath<WindowAction::Drop>}},

@@ -7,6 +7,7 @@
 #include "llum/StudentServer.h"
 
 #include "StudentShaders.h"
+#include "StudentTools.h"
 
 #include <epoxy/gl.h>
 
@@ -69,7 +70,13 @@ void ViewRenderer::draw(ViewerState& s, int width, int height, bool keep,
     // the frame then waits for its image (each frame shows its own: scripts, screenshots and
     // benchmarks are deterministic).
     auto start = std::chrono::steady_clock::now();
-    const bool sent = anyYours && yours && yours->send(scene, geometryVersion_);
+    bool sent = false;
+    if (anyYours && yours) {
+        std::vector<Light> lights = studentLights(scene);
+        std::swap(scene.lights, lights);
+        sent = yours->send(scene, geometryVersion_); // the request is written out here
+        std::swap(scene.lights, lights);
+    }
     yoursSeconds_ +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     for (int v = 0; v < std::min(n, 2); ++v) {

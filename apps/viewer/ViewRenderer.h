@@ -45,7 +45,9 @@ class ViewRenderer {
     /// scene is sent before the other sides are drawn here and its image awaited after them,
     /// at most FRAME_SECONDS (StudentShaders.h). Without one, or when it fails, the last image
     /// it gave stays (the background when there is none of this size). With `referenceLight`
-    /// the other sides are lit by it alone (the light a student's shader fixes).
+    /// the other sides are lit by it alone (the light a student's shader fixes). The scene's
+    /// eye-space lights reach the student's program as the world lights they are under this
+    /// camera (studentLights, StudentTools.h).
     void draw(ViewerState& state, int width, int height, bool keep,
               check::StudentServer* yours = nullptr, const Light* referenceLight = nullptr);
     /// The last image of view 0 or 1 read back (always kept for a "yours" side and with the

@@ -578,6 +578,9 @@ int runViewer(const ViewerOptions& options) {
             viewHeight = std::max(1, fbh);
         }
         FrameWork frame;
+        // What the inspected pixel depends on changed last frame: it is inspected again before
+        // this frame's line sees it.
+        state.refreshInspection(viewWidth, viewHeight);
         runScriptLine(run, state, ev, frame, viewWidth, viewHeight, yours);
         for (const std::string& path : std::exchange(ev.drops, {}))
             if (!yours.drop(path, state)) // a shader goes to "yours", anything else opens

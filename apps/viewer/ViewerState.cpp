@@ -1,6 +1,7 @@
 #include "ViewerState.h"
 
 #include "llum/Error.h"
+#include "llum/SceneWriter.h"
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
@@ -8,6 +9,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <limits>
+#include <utility>
 
 namespace llum::viewer {
 
@@ -89,6 +91,13 @@ std::string ViewerState::viewLabel(int view) const {
     if (split.enabled && split.yours[std::size_t(view)])
         return n + "yours, " + (shaderNames.empty() ? "no shaders open" : shaderNames);
     const Shading shading = split.enabled ? (view == 0 ? split.left : split.right) : scene.shading;
+    // A reference beside a "yours" side says whether it follows the stage llum check read in
+    // the student's program (per-vertex: gouraud; per-fragment: phong).
+    std::string stage;
+    if (split.enabled && split.yours[std::size_t(1 - view)] && !yoursStage.empty()) {
+        const Shading follows = yoursStage == "per-vertex" ? Shading::Gouraud : Shading::Phong;
+        stage = shading == follows ? " (your stage)" : " (yours is " + yoursStage + ")";
+    }
     static const char* NORMALS[] = {"vertex normals", "face normals", "file normals"};
     std::string normals;
     for (const Object& o : scene.objects) {
@@ -96,7 +105,8 @@ std::string ViewerState::viewLabel(int view) const {
         normals = normals.empty() || normals == mine ? mine : "mixed normals";
     }
     const char* specular = scene.specular == SpecularModel::Blinn ? "blinn N.H" : "phong R.v";
-    return n + toString(shading) + (normals.empty() ? "" : ", " + normals) + ", " + specular;
+    return n + toString(shading) + stage + (normals.empty() ? "" : ", " + normals) + ", " +
+           specular;
 }
 
 std::size_t ViewerState::triangles() const {
@@ -131,9 +141,43 @@ std::string yoursAgainstReference(const Image& yours, const PixelExplanation& e,
 
 } // namespace
 
+Shading ViewerState::referenceShading(int view) const {
+    const int other = 1 - view;
+    return split.yours[std::size_t(other)] ? Shading::Phong : other == 0 ? split.left : split.right;
+}
+
+std::string ViewerState::inspectionKey(int width, int height) const {
+    std::string key = sceneJson(scene, "");
+    char more[256];
+    std::snprintf(more, sizeof more, "|%d %d %d %d %d %d %d|%d %d|%d|", int(split.enabled),
+                  int(split.left), int(split.right), int(split.heatMap), int(split.yours[0]),
+                  int(split.yours[1]), split.views(), width, height, yoursGeneration);
+    key += more;
+    if (referenceLight) {
+        const Light& l = *referenceLight;
+        std::snprintf(more, sizeof more, "%d %d %a %a %a %a %a %a %a %a %a", int(l.directional),
+                      int(l.space), double(l.position.x), double(l.position.y),
+                      double(l.position.z), double(l.direction.x), double(l.direction.y),
+                      double(l.direction.z), double(l.color.r), double(l.color.g),
+                      double(l.color.b));
+        key += more;
+    }
+    return key;
+}
+
+bool ViewerState::refreshInspection(int width, int height) {
+    if (!inspected || inspectionKey(width, height) == inspectedKey)
+        return false;
+    inspect(inspected->x, inspected->y, inspectedView, width, height);
+    return true;
+}
+
 PixelExplanation ViewerState::inspect(int x, int y, int view, int width, int height) {
     inspected = glm::ivec2(x, y);
     inspectedView = view;
+    inspectedArea = glm::ivec2(width, height);
+    inspectedKey = inspectionKey(width, height);
+    ++inspections;
     // The view's own settings: its size in a split, and its side's shading.
     const int n = split.views();
     const Shading shading = scene.shading;
@@ -143,14 +187,15 @@ PixelExplanation ViewerState::inspect(int x, int y, int view, int width, int hei
     if (split.enabled)
         scene.shading = view == 0 ? split.left : split.right;
     const bool yours = split.enabled && view >= 0 && view < 2 && split.yours[std::size_t(view)];
-    if (yours) {
-        const int other = 1 - view;
-        scene.shading = split.yours[std::size_t(other)] ? Shading::Phong
-                        : other == 0                    ? split.left
-                                                        : split.right;
-    }
+    if (yours)
+        scene.shading = referenceShading(view);
     PixelExplanation e;
     point.reset();
+    // The reference sides are lit by the light the student's shader fixes, once it is known
+    // (ViewRenderer): so is their explanation.
+    std::vector<Light> lights;
+    if (referenceLight)
+        lights = std::exchange(scene.lights, {*referenceLight});
     try {
         if (view >= 2)
             throw UsageError("the heat map view shows a difference, not a pipeline: click the "
@@ -164,6 +209,8 @@ PixelExplanation ViewerState::inspect(int x, int y, int view, int width, int hei
     } catch (const Error& err) {
         inspection = err.what();
     }
+    if (!lights.empty())
+        scene.lights = std::move(lights);
     scene.shading = shading;
     scene.image = image;
     return e;

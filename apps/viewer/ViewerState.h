@@ -49,6 +49,18 @@ struct ViewerState {
     std::string status;                  ///< the last message shown in the panel
     std::string shaderNames;             ///< "a.vert + b.frag": the student's pair, if any
     std::array<Image, 2> yoursImages;    ///< what a "yours" side drew last, per side
+    /// What the inspection depends on (inspectionKey) when it was computed, its 3D area's
+    /// size, and how many inspections there were so far.
+    std::string inspectedKey;
+    glm::ivec2 inspectedArea{0};
+    int inspections = 0;
+    /// Set by YoursSide once a frame: the student's program drawing now (its generation, 0
+    /// for none), the stage llum check read in it ("per-vertex", "per-fragment" or empty
+    /// until the check of that version is done), and the light it fixes, which the reference
+    /// sides are lit by.
+    int yoursGeneration = 0;
+    std::string yoursStage;
+    std::optional<Light> referenceLight;
 
     enum Dirty : std::uint8_t { REBUILD = 1, MATERIAL = 2 };
     std::vector<std::uint8_t> dirty; ///< per object: what must be redone before drawing
@@ -80,6 +92,16 @@ struct ViewerState {
     /// side the reference is the other side's shading (phong if both are yours), and the text
     /// starts with the student's colour there, the reference's and their difference.
     PixelExplanation inspect(int x, int y, int view, int width, int height);
+    /// Everything an inspection depends on, as one string: the scene's settings (shading,
+    /// lights, materials, camera, normals: its scene file), the split, the 3D area's size, the
+    /// student's program and the light it fixes.
+    std::string inspectionKey(int width, int height) const;
+    /// Inspects the inspected pixel again when what it depends on changed since (a script's
+    /// line, the panel, the mouse); true when it did.
+    bool refreshInspection(int width, int height);
+    /// The shading of the reference a "yours" side `view` is compared with: the other side's
+    /// (phong if both are yours).
+    Shading referenceShading(int view) const;
 
     /// What view `view` of the split shows, as its label says it: "0: gouraud, vertex normals,
     /// phong R.v" (views numbered as the script's `inspect` numbers them; 2 is the heat map).

@@ -77,6 +77,7 @@ void YoursSide::startCheck() {
 void YoursSide::update(ViewerState& state, bool scripted) {
     shaders_.update();
     state.shaderNames = shaders_.drawnNames();
+    state.yoursGeneration = shaders_.generation();
     if (shaders_.generation() > 0 && shaders_.generation() != checkedGeneration_)
         startCheck(); // every good reload
     check_.poll();
@@ -87,12 +88,37 @@ void YoursSide::update(ViewerState& state, bool scripted) {
         if (!check_.fixedLightColour() && !state.scene.lights.empty())
             reference_->color = state.scene.lights[0].color; // If is a uniform: the scene's
     }
+    // As ViewRenderer lights the reference sides: only while a process of the student's draws.
+    state.referenceLight = server() ? reference_ : std::nullopt;
+    followStage(state, scripted);
     if (scripted && shaders_.status() != printed_) {
         printed_ = shaders_.status();
         printLine("llum view: " + printed_);
         if (!shaders_.error().empty() && printed_.find(shaders_.error()) == std::string::npos)
             printLine(shaders_.error());
     }
+}
+
+void YoursSide::followStage(ViewerState& state, bool scripted) {
+    const int g = shaders_.generation();
+    if (g == 0 || check_.generation() != g) {
+        state.yoursStage.clear(); // not known for this version yet
+        return;
+    }
+    state.yoursStage = check_.stage();
+    if (stageFollowed_ == g || state.yoursStage.empty())
+        return;
+    stageFollowed_ = g;
+    // Once per version: the user may pick another shading for the reference afterwards (its
+    // label then says that the student's stage differs).
+    if (!state.split.enabled || state.split.yours[0] == state.split.yours[1])
+        return;
+    const Shading follows = state.yoursStage == "per-vertex" ? Shading::Gouraud : Shading::Phong;
+    Shading& reference = state.split.yours[0] ? state.split.right : state.split.left;
+    if (scripted && reference != follows)
+        printLine("llum view: the reference follows your program's stage: " + state.yoursStage +
+                  ", so " + toString(follows));
+    reference = follows;
 }
 
 void YoursSide::apply(const WindowAction& a, ViewerState& state) {
@@ -207,6 +233,10 @@ void YoursSide::drawPanel(ViewerState& state) {
                                l->directional ? "direction" : "position", v.x, v.y, v.z,
                                l->space == Space::World ? "SCA" : "SCO");
         }
+        if (!state.yoursStage.empty())
+            ImGui::TextWrapped("your program lights per %s: the reference beside it is %s",
+                               state.yoursStage == "per-vertex" ? "vertex" : "fragment",
+                               state.yoursStage == "per-vertex" ? "gouraud" : "phong");
         for (const std::string& p : check_.failedProbes())
             if (ImGui::Button(("show probe " + p).c_str()))
                 showProbe(p, state); // errors cannot happen: the id is llum check's own

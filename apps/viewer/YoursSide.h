@@ -32,8 +32,9 @@ class YoursSide {
     /// for any other file.
     bool drop(const std::filesystem::path& file, ViewerState& state);
 
-    /// Once a frame before drawing: watches, tries, compiles, starts and polls the check. In a
-    /// scripted run every new status line (and error) is printed on stdout.
+    /// Once a frame before drawing: watches, tries, compiles, starts and polls the check; sets
+    /// the reference side's shading to the stage llum check read in the program (once per
+    /// version). In a scripted run every new status line (and error) is printed on stdout.
     void update(ViewerState& state, bool scripted);
 
     /// Replaces the scene by llum check's probe `id` (the split stays "yours | reference").
@@ -64,6 +65,7 @@ class YoursSide {
 
   private:
     void startCheck();
+    void followStage(ViewerState& state, bool scripted);
 
     StudentShaders shaders_;
     BackgroundCheck check_;
@@ -74,6 +76,7 @@ class YoursSide {
     std::chrono::steady_clock::time_point waitStart_;
     int checkedGeneration_ = -1;
     std::optional<Light> reference_;
+    int stageFollowed_ = 0; ///< the generation whose stage the reference side was set to
 };
 
 } // namespace llum::viewer

@@ -2,6 +2,7 @@
 // the pixel inspector.
 #include "CameraController.h"
 #include "Script.h"
+#include "StudentTools.h"
 #include "ViewerState.h"
 
 #include "llum/Error.h"
@@ -13,6 +14,7 @@
 #include <glm/trigonometric.hpp>
 
 #include <cmath>
+#include <functional>
 
 using namespace llum;
 using namespace llum::viewer;
@@ -353,4 +355,111 @@ TEST(ViewerInspector, AClippedVertexSaysClippedAndTheViewIsNumberedAsTheScript) 
     EXPECT_NE(s.inspection.find("clipped ("), std::string::npos) << s.inspection;
     EXPECT_EQ(s.inspection.find("window (0, 0, 0)"), std::string::npos) << s.inspection;
     EXPECT_EQ(s.inspectedView, 0);
+}
+
+// Issue 25 item 2: whatever the inspected pixel depends on recomputes it. After each change
+// the inspector's text is the one a fresh inspection of the same pixel gives, and differs from
+// the text before the change.
+TEST(ViewerInspector, AChangeOfWhatThePixelDependsOnRecomputesIt) {
+    ViewerState s;
+    s.setScene(defaultScene(), "default");
+    s.scene.shading = Shading::Gouraud;
+    // A pixel of the teapot (the default scene's object 0) in a 200x100 view, and in its left
+    // half once the view is split.
+    const PixelExplanation first = s.inspect(70, 50, 0, 200, 100);
+    ASSERT_TRUE(first.hit);
+    EXPECT_FALSE(s.refreshInspection(200, 100)); // nothing changed: nothing done
+    const int inspections = s.inspections;
+
+    auto fresh = [&] {
+        ViewerState t;
+        t.scene = s.scene; // the changed scene, its meshes rebuilt as the window would
+        t.split = s.split;
+        t.inspect(70, 50, 0, 200, 100);
+        return t.inspection;
+    };
+    const std::vector<std::pair<std::string, std::function<void()>>> changes = {
+        {"shading phong", [&] { s.scene.shading = Shading::Phong; }},
+        {"a light moved", [&] { s.scene.lights[0].position += glm::vec3(-2.0f, 1.0f, 0.5f); }},
+        {"the material",
+         [&] {
+             Material m = Material::defaults();
+             m.diffuse = {0.1f, 0.7f, 0.2f};
+             s.setMaterial(0, m);
+             s.scene.objects[0].mesh.setMaterial(m); // as ViewRenderer::sync does
+         }},
+        {"the camera", [&] { camera::orbit(s.scene.camera, 4.0f, 2.0f); }},
+        {"the normals",
+         [&] {
+             s.scene.objects[0].spec.normals = NormalsMode::Face;
+             buildObject(s.scene.objects[0]); // as ViewRenderer::sync does
+         }},
+        {"the student's program", [&] { s.yoursGeneration += 1; }},
+        {"the split",
+         [&] {
+             s.split.enabled = true;
+             s.split.left = Shading::Gouraud;
+         }},
+    };
+    std::string before = s.inspection;
+    for (const auto& [what, change] : changes) {
+        change();
+        EXPECT_TRUE(s.refreshInspection(200, 100)) << what;
+        EXPECT_EQ(s.inspection, fresh()) << what;
+        if (what != "the student's program") // the reference's explanation itself is the same
+            EXPECT_NE(s.inspection, before) << what;
+        before = s.inspection;
+        EXPECT_FALSE(s.refreshInspection(200, 100)) << what << ": once is enough";
+    }
+    EXPECT_EQ(s.inspections, inspections + int(changes.size()));
+    EXPECT_NE(s.inspection.find("gouraud"), std::string::npos) << s.inspection;
+    // Another scene opened: nothing is inspected any more.
+    s.setScene(defaultScene(), "default");
+    EXPECT_FALSE(s.refreshInspection(200, 100));
+    EXPECT_FALSE(s.inspected.has_value());
+}
+
+// Issue 25 item 1: the reference beside a "yours" side says whether it follows the stage llum
+// check read in the student's program.
+TEST(ViewerState, TheReferenceLabelSaysWhetherItFollowsTheStudentsStage) {
+    ViewerState s;
+    s.setScene(defaultScene(), "default");
+    s.split.enabled = true;
+    s.split.yours = {true, false};
+    s.split.right = Shading::Gouraud;
+    s.shaderNames = "a.vert + b.frag";
+    EXPECT_EQ(s.viewLabel(1), "1: gouraud, vertex normals, phong R.v"); // not known yet
+    s.yoursStage = "per-vertex";
+    EXPECT_EQ(s.viewLabel(0), "0: yours, a.vert + b.frag");
+    EXPECT_EQ(s.viewLabel(1), "1: gouraud (your stage), vertex normals, phong R.v");
+    s.split.right = Shading::Phong; // the user picked another one since
+    EXPECT_EQ(s.viewLabel(1), "1: phong (yours is per-vertex), vertex normals, phong R.v");
+    s.yoursStage = "per-fragment";
+    EXPECT_EQ(s.viewLabel(1), "1: phong (your stage), vertex normals, phong R.v");
+}
+
+// A model alone is lit from the eye: the student's program gets that light where it is in
+// the world under the camera (llum check's binding takes a light position as a world one).
+TEST(ViewerYours, AnEyeLightReachesTheStudentAsTheWorldLightItIs) {
+    Scene scene = defaultScene();
+    scene.camera.eye = {1.0f, 2.0f, 3.0f};
+    scene.camera.target = {0.0f, 0.5f, 0.0f};
+    Light eye;
+    eye.space = Space::Eye;
+    eye.position = {0.0f, 0.0f, 0.0f};
+    eye.direction = {0.0f, 0.0f, -1.0f};
+    Light world;
+    world.space = Space::World;
+    world.position = {4.0f, 5.0f, 6.0f};
+    scene.lights = {eye, world};
+    const std::vector<Light> l = studentLights(scene);
+    ASSERT_EQ(l.size(), 2u);
+    EXPECT_EQ(l[0].space, Space::World);
+    EXPECT_LT(glm::length(l[0].position - scene.camera.eye), 1e-5f);
+    const glm::vec3 forward = glm::normalize(scene.camera.target - scene.camera.eye);
+    EXPECT_LT(glm::length(l[0].direction - forward), 1e-5f);
+    EXPECT_EQ(l[1].position, world.position);
+    // The light's own view-space position is what it was: view * world = the eye's origin.
+    const glm::vec4 back = scene.camera.view() * glm::vec4(l[0].position, 1.0f);
+    EXPECT_LT(glm::length(glm::vec3(back)), 1e-5f);
 }

@@ -3,6 +3,7 @@
 // pixels against each other and against what `llum check` says of the same pair.
 #include "cli/CliRun.h"
 
+#include "llum/BitmapFont.h"
 #include "llum/Image.h"
 #include "llum/ImageCompare.h"
 #include "llum/Png.h"
@@ -486,4 +487,111 @@ TEST(ViewerYoursGL, ACrashOfTheStudentsProcessIsReportedAndASaveStartsANewOne) {
     const llum::Image before = llum::readPng(dir / "before.png"),
                       after = llum::readPng(dir / "after.png");
     EXPECT_EQ(before.pixels, after.pixels); // the new process draws what the old one drew
+}
+
+// ---- The stage and a model alone (issue 25 item 1), an inspection kept up to date (item 2).
+
+// Whatever an inspected pixel depends on recomputes it (issue 25 item 2): the explanation
+// after `shading phong` is what a fresh inspection gives (ViewerTest checks the lights, the
+// material, the camera, the normals and the program the same way, without a window).
+TEST(ViewerYoursGL, AnInspectionFollowsTheShading) {
+    const fs::path dir = freshDir("yours-inspect-again");
+    const RunResult ref = view(
+        dir,
+        "split off\nshading gouraud\ninspect 240 70\nshading phong\ninspector\ninspect 240 70\n");
+    ASSERT_EQ(ref.status, 0) << ref.err;
+    std::vector<std::string> e;
+    for (std::size_t at = ref.out.find("pixel 240,70 (row 0 at the top), shading");
+         at != std::string::npos;) {
+        const std::size_t next = ref.out.find("pixel 240,70 (row 0 at the top), shading", at + 1);
+        e.push_back(ref.out.substr(at, next == std::string::npos ? next : next - at));
+        at = next;
+    }
+    ASSERT_EQ(e.size(), 3u) << ref.out;
+    EXPECT_TRUE(has(e[0], "shading gouraud")) << e[0];
+    EXPECT_TRUE(has(e[1], "shading phong")) << e[1];
+    EXPECT_EQ(e[1], e[2]); // the inspector after the change is a fresh inspection
+    EXPECT_TRUE(has(e[1], "interpolated N")) << e[1];
+    EXPECT_FALSE(has(e[0], "interpolated N")) << e[0];
+}
+
+namespace {
+
+// A view's label as the viewer draws it into a screenshot (docs/viewer.md): a black box at
+// (4, 24) with 2 pixels around white BitmapFont text, scale 1 in views < 480 wide, clipped.
+bool hasLabel(const llum::Image& shot, int v, const std::string& label) {
+    llum::Image box(VIEW, LABEL_ROWS);
+    for (int y = 0; y < box.height; ++y)
+        for (int x = 0; x < box.width; ++x)
+            box.set(x, y, shot.at(v * VIEW + x, y));
+    llum::Image expected = box;
+    const llum::BitmapFont font(1);
+    for (int y = 24; y < 24 + font.height(label) + 4 && y < box.height; ++y)
+        for (int x = 4; x < 4 + font.width(label) + 4 && x < box.width; ++x)
+            expected.set(x, y, {0, 0, 0, 255});
+    font.draw(expected, 6, 26, label, glm::vec3(1.0f));
+    return expected.pixels == box.pixels;
+}
+
+// The viewer on a model alone (framed and lit from the eye, as `llum render MODEL`).
+RunResult viewModel(const fs::path& dir, const std::string& model, const std::string& script,
+                    const std::string& name) {
+    writeText(dir / "script.txt", script + "quit\n");
+    return runLlum({"view", model, "--size", "480x160", "--script", (dir / "script.txt").string(),
+                    "--shaders", pair(name, "vert"), pair(name, "frag")});
+}
+
+} // namespace
+
+// Issue 25 item 1, a scene file: a correct Gouraud pair is drawn beside a gouraud reference
+// once llum check has read its stage, the label says so, and the two agree within llum
+// check's tolerance (beside phong they did not).
+TEST(ViewerYoursGL, TheReferenceFollowsTheStudentsStageOnASceneFile) {
+    const fs::path dir = freshDir("yours-stage-scene");
+    const std::string s = dir.string();
+    const RunResult r =
+        view(dir, "screenshot " + s + "/before.png\ncheck\nscreenshot " + s + "/after.png\n",
+             {"--shaders", pair("gouraud", "vert"), pair("gouraud", "frag")});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(
+        has(r.out, "llum view: the reference follows your program's stage: per-vertex, so gouraud"))
+        << r.out;
+    EXPECT_TRUE(has(r.out, "\"stage\":\"per-vertex\"")) << r.out;
+    const llum::Image before = llum::readPng(dir / "before.png"),
+                      after = llum::readPng(dir / "after.png");
+    const Difference b = compareViews(before, 0, 1, CHECK_MAX_DIFF),
+                     a = compareViews(after, 0, 1, CHECK_MAX_DIFF);
+    std::printf("a gouraud pair beside phong: %.4f of the pixels over %d/255 (largest %d); beside "
+                "gouraud: %.4f (largest %d)\n",
+                b.fractionOver, CHECK_MAX_DIFF, b.maxDiff, a.fractionOver, a.maxDiff);
+    EXPECT_GT(b.fractionOver, CHECK_MAX_FRACTION);
+    EXPECT_LE(a.fractionOver, CHECK_MAX_FRACTION);
+    EXPECT_TRUE(hasLabel(after, 1, "1: gouraud (your stage), vertex normals, phong R.v"));
+    EXPECT_TRUE(hasLabel(before, 1, "1: phong, vertex normals, phong R.v"));
+}
+
+// Issue 25 item 1, a model alone, lit from the eye: the student's light uniform gets the
+// position the reference's light has, in the space the pair expects: a pair that takes it in
+// the world (posFocus, times view in the shader), one that takes it in SCO (posFocusSCO), and
+// a Gouraud pair once its stage is read, each look like their reference.
+TEST(ViewerYoursGL, ACorrectPairLooksLikeItsReferenceOnAModelAlone) {
+    const std::string model = std::string(LLUM_TEST_DATA_DIR) + "/teapot-patches.obj";
+    for (const auto& [name, script] :
+         {std::pair{"phong", ""}, {"names-sco", ""}, {"gouraud", "check\n"}}) {
+        const fs::path dir = freshDir(std::string("yours-model-") + name);
+        const RunResult r = viewModel(
+            dir, model, std::string(script) + "screenshot " + (dir / "shot.png").string() + "\n",
+            name);
+        ASSERT_EQ(r.status, 0) << name << ": " << r.err;
+        const llum::Image shot = llum::readPng(dir / "shot.png");
+        const Difference d = compareViews(shot, 0, 1, CHECK_MAX_DIFF);
+        std::size_t lit = 0;
+        for (int y = LABEL_ROWS; y < shot.height; ++y)
+            for (int x = 0; x < VIEW; ++x)
+                lit += shot.at(x, y).r > 60;
+        std::printf("%s on a model alone: %.4f of the pixels over %d/255 (largest %d), %zu lit\n",
+                    name, d.fractionOver, CHECK_MAX_DIFF, d.maxDiff, lit);
+        EXPECT_LE(d.fractionOver, CHECK_MAX_FRACTION) << name << ", largest " << d.maxDiff;
+        EXPECT_GT(lit, 1000u) << name << ": the teapot is lit, not black";
+    }
 }
