@@ -237,22 +237,26 @@ WindowAction shaderPair(const Words& w, ViewerState&, ViewSize) {
     return a;
 }
 
-// The inspector's text as it is now (recomputed after a change: ViewerState::refreshInspection).
-WindowAction printInspector(const Words&, ViewerState& s, ViewSize) {
+template <WindowAction::Kind KIND> WindowAction only(const Words&, ViewerState&, ViewSize) {
+    return {KIND, "", 0};
+}
+
+// The pixel inspector, as a click at (x, y) of view v would: the text goes to stdout. On a
+// "yours" view the window prints it once the trace of the student's program is done.
+WindowAction inspectPixel(const Words& w, ViewerState& s, ViewSize view) {
+    s.inspect(integer(w[1]), integer(w[2]), w.size() > 3 ? integer(w[3]) : 0, view.width,
+              view.height);
+    if (s.inspectedYours())
+        return {WindowAction::Inspect, "", 0};
     std::fwrite(s.inspection.data(), 1, s.inspection.size(), stdout);
     std::fflush(stdout);
     return {};
 }
 
-template <WindowAction::Kind KIND> WindowAction only(const Words&, ViewerState&, ViewSize) {
-    return {KIND, "", 0};
-}
-
-// The pixel inspector, as a click at (x, y) of view v would: the text goes to stdout.
-WindowAction inspectPixel(const Words& w, ViewerState& s, ViewSize view) {
-    s.inspect(integer(w[1]), integer(w[2]), w.size() > 3 ? integer(w[3]) : 0, view.width,
-              view.height);
-    return printInspector(w, s, view);
+// `watch NAME[@LINE]`: the yours view shows that variable of the student's fragment shader.
+WindowAction watchVariable(const Words& w, ViewerState& s, ViewSize) {
+    s.watch = w[1] == "off" ? "" : w[1];
+    return {WindowAction::Watch, s.watch, 0};
 }
 
 // The pointer as the window would report it: the mouse code cannot tell the two apart.
@@ -404,7 +408,8 @@ const std::map<std::string, Command, std::less<>>& commands() {
         {"screenshot", {{"PATH"}, withPath<WindowAction::Screenshot>}},
         {"window-screenshot", {{"PATH"}, withPath<WindowAction::WindowScreenshot>}},
         {"inspect", {{"INT INT", "INT INT INT"}, inspectPixel}},
-        {"inspector", {{""}, printInspector}},
+        {"inspector", {{""}, only<WindowAction::Inspector>}},
+        {"watch", {{"PATH", "off"}, watchVariable}},
         {"mouse", {{"NUM NUM none|left|middle|shift-left"}, pointer}},
         {"scroll", {{"NUM NUM NUM"}, pointer}},
         {"drop", {{"PATH"}, withPath<WindowAction::Drop>}},

@@ -51,7 +51,10 @@ struct WindowAction {
         Reload,
         WaitReload,
         Check,
-        Probe
+        Probe,
+        Inspect,   ///< an inspection of a "yours" view: printed once its trace is done
+        Inspector, ///< prints the inspector's text as it is now (once a trace running is done)
+        Watch      ///< `watch NAME[@LINE]` / `watch off` (the state's `watch` is set)
     };
     Kind kind = None;
     std::string path; // Open, Save, Screenshot, WindowScreenshot, Drop; Shaders: the vertex;

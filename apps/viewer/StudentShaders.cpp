@@ -117,6 +117,7 @@ void StudentShaders::update() {
             break;
         }
         ++generation_;
+        drawnPair_ = candidatePair_;
         drawnNames_ = vertex_.filename().string() + " + " + fragment_.filename().string();
         error_.clear();
         status_ = "yours: " + vertex_.string() + " + " + fragment_.string() + " compiled";

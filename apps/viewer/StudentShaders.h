@@ -65,6 +65,9 @@ class StudentShaders {
     std::optional<double> lastLatency() const { return latency_; }
     /// "a.vert + b.frag": the files of the program drawing now (empty before the first).
     const std::string& drawnNames() const { return drawnNames_; }
+    /// The texts of the program drawing now (or that drew last, when its process failed): what
+    /// a trace or a watch runs.
+    const check::ShaderPair& drawnPair() const { return drawnPair_; }
     const std::filesystem::path& vertexFile() const { return vertex_; }
     const std::filesystem::path& fragmentFile() const { return fragment_; }
     const check::CheckOptions& options() const { return options_; }
@@ -87,7 +90,7 @@ class StudentShaders {
     bool pending_ = false, fromChange_ = false;
     std::filesystem::file_time_type changedAt_{};
     std::unique_ptr<check::StudentProgram> candidate_; ///< compiled, its trial running
-    check::ShaderPair candidatePair_;
+    check::ShaderPair candidatePair_, drawnPair_;
     std::unique_ptr<check::TrialRender> trial_;
     std::unique_ptr<check::StudentServer> server_;
     std::string error_, status_, drawnNames_;

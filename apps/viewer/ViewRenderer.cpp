@@ -55,7 +55,8 @@ void ViewRenderer::sync(ViewerState& s) {
 }
 
 void ViewRenderer::draw(ViewerState& s, int width, int height, bool keep,
-                        check::StudentServer* yours, const Light* referenceLight) {
+                        check::StudentServer* yours, const Light* referenceLight,
+                        const Image* watch) {
     Scene& scene = s.scene;
     const int n = s.split.views();
     const int w = std::max(1, width / n);
@@ -71,7 +72,7 @@ void ViewRenderer::draw(ViewerState& s, int width, int height, bool keep,
     // benchmarks are deterministic).
     auto start = std::chrono::steady_clock::now();
     bool sent = false;
-    if (anyYours && yours) {
+    if (anyYours && yours && !watch) {
         std::vector<Light> lights = studentLights(scene);
         std::swap(scene.lights, lights);
         sent = yours->send(scene, geometryVersion_); // the request is written out here
@@ -95,7 +96,22 @@ void ViewRenderer::draw(ViewerState& s, int width, int height, bool keep,
             views_[std::size_t(v)] = renderer_.readback();
         layer_.blitTo(0, v * w, 0);
     }
-    if (anyYours) {
+    if (anyYours && watch) {
+        Image shown = *watch;
+        if (shown.width != w || shown.height != scene.image.height) {
+            shown = Image(w, scene.image.height);
+            const glm::u8vec4 bg(glm::round(255.0f * glm::clamp(image.background, 0.0f, 1.0f)),
+                                 255);
+            for (int y = 0; y < shown.height; ++y)
+                for (int x = 0; x < shown.width; ++x)
+                    shown.set(x, y, bg);
+        }
+        for (int v = 0; v < std::min(n, 2); ++v)
+            if (isYours(v)) {
+                views_[std::size_t(v)] = shown;
+                showImage(shown, v * w, 0);
+            }
+    } else if (anyYours) {
         start = std::chrono::steady_clock::now();
         if (std::optional<Image> img =
                 sent ? yours->receive(FRAME_SECONDS, TRIAL_SECONDS) : std::nullopt) {

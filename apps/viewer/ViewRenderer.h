@@ -47,9 +47,12 @@ class ViewRenderer {
     /// it gave stays (the background when there is none of this size). With `referenceLight`
     /// the other sides are lit by it alone (the light a student's shader fixes). The scene's
     /// eye-space lights reach the student's program as the world lights they are under this
-    /// camera (studentLights, StudentTools.h).
+    /// camera (studentLights, StudentTools.h). With `watch` (a watched variable's image) the
+    /// yours sides show it instead, and nothing is sent; an image of another size than the
+    /// view shows the background.
     void draw(ViewerState& state, int width, int height, bool keep,
-              check::StudentServer* yours = nullptr, const Light* referenceLight = nullptr);
+              check::StudentServer* yours = nullptr, const Light* referenceLight = nullptr,
+              const Image* watch = nullptr);
     /// The last image of view 0 or 1 read back (always kept for a "yours" side and with the
     /// heat map; otherwise only with `keep`).
     /// Seconds the window spent so far on "yours" sides: sending the scene, waiting for the

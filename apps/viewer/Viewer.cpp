@@ -341,7 +341,7 @@ void runScriptLine(ScriptRun& run, ViewerState& state, Events& ev, FrameWork& fr
         return;
     }
     try {
-        if (yours.waiting())
+        if (yours.waiting(state))
             return;
     } catch (const Error& e) {
         throw Error((run.next > 0 ? run.script.where(run.script.lines()[run.next - 1])
@@ -388,6 +388,9 @@ void runScriptLine(ScriptRun& run, ViewerState& state, Events& ev, FrameWork& fr
         case WindowAction::WaitReload:
         case WindowAction::Check:
         case WindowAction::Probe:
+        case WindowAction::Inspect:
+        case WindowAction::Inspector:
+        case WindowAction::Watch:
             yours.apply(a, state);
             break;
         case WindowAction::None:
@@ -470,14 +473,14 @@ void syncScene(ViewerState& state, ViewRenderer& views, const FrameWork& frame,
 // The views, the screenshot asked for, the panel over them and the window's screenshot.
 void drawWindow(ViewerState& state, ViewRenderer& views, const FrameWork& frame,
                 const ScriptRun& run, int fbw, int fbh, int viewWidth, int viewHeight,
-                check::StudentServer* yours, const Light* referenceLight) {
+                check::StudentServer* yours, const Light* referenceLight, const Image* watch) {
     const glm::vec3 bg = state.scene.image.background;
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, fbw, fbh);
     glClearColor(bg.r, bg.g, bg.b, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     const std::string& shot = frame.requests.screenshot;
-    views.draw(state, viewWidth, viewHeight, !shot.empty(), yours, referenceLight);
+    views.draw(state, viewWidth, viewHeight, !shot.empty(), yours, referenceLight, watch);
     if (!shot.empty()) {
         try {
             writePng(views.image(), shot);
@@ -578,8 +581,8 @@ int runViewer(const ViewerOptions& options) {
             viewHeight = std::max(1, fbh);
         }
         FrameWork frame;
-        // What the inspected pixel depends on changed last frame: it is inspected again before
-        // this frame's line sees it.
+        // What the inspected pixel depends on changed last frame: it is inspected again (and a
+        // yours view's trace run again) before this frame's line sees it.
         state.refreshInspection(viewWidth, viewHeight);
         runScriptLine(run, state, ev, frame, viewWidth, viewHeight, yours);
         for (const std::string& path : std::exchange(ev.drops, {}))
@@ -604,9 +607,9 @@ int runViewer(const ViewerOptions& options) {
                         VECTOR_LENGTH * state.sceneScale());
 
         syncScene(state, views, frame, run);
-        yours.update(state, run.scripted());
+        yours.update(state, run.scripted(), viewWidth, viewHeight);
         drawWindow(state, views, frame, run, fbw, fbh, viewWidth, viewHeight, yours.server(),
-                   yours.referenceLight());
+                   yours.referenceLight(), yours.watchImage(state));
         glfwSwapBuffers(window.get());
         rate.count();
         countBenchmarkFrame(run, state, views, viewWidth, viewHeight);

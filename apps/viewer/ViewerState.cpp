@@ -22,6 +22,8 @@ void ViewerState::setScene(Scene s, std::filesystem::path from) {
     inspected.reset();
     point.reset();
     inspection.clear();
+    trace.clear();
+    tracing = false;
     dirty.assign(scene.objects.size(), 0);
     reuploadAll = true;
     overlays.normalLength = sceneScale();
@@ -88,6 +90,8 @@ std::string ViewerState::viewLabel(int view) const {
     const std::string n = std::to_string(view) + ": ";
     if (view >= 2)
         return n + "difference |left - right|";
+    if (split.enabled && split.yours[std::size_t(view)] && !watch.empty())
+        return n + "yours, watch " + watch;
     if (split.enabled && split.yours[std::size_t(view)])
         return n + "yours, " + (shaderNames.empty() ? "no shaders open" : shaderNames);
     const Shading shading = split.enabled ? (view == 0 ? split.left : split.right) : scene.shading;
@@ -146,6 +150,11 @@ Shading ViewerState::referenceShading(int view) const {
     return split.yours[std::size_t(other)] ? Shading::Phong : other == 0 ? split.left : split.right;
 }
 
+bool ViewerState::inspectedYours() const {
+    return inspected && split.enabled && inspectedView >= 0 && inspectedView < 2 &&
+           split.yours[std::size_t(inspectedView)];
+}
+
 std::string ViewerState::inspectionKey(int width, int height) const {
     std::string key = sceneJson(scene, "");
     char more[256];
@@ -178,6 +187,7 @@ PixelExplanation ViewerState::inspect(int x, int y, int view, int width, int hei
     inspectedArea = glm::ivec2(width, height);
     inspectedKey = inspectionKey(width, height);
     ++inspections;
+    trace.clear();
     // The view's own settings: its size in a split, and its side's shading.
     const int n = split.views();
     const Shading shading = scene.shading;

@@ -50,10 +50,14 @@ struct ViewerState {
     std::string shaderNames;             ///< "a.vert + b.frag": the student's pair, if any
     std::array<Image, 2> yoursImages;    ///< what a "yours" side drew last, per side
     /// What the inspection depends on (inspectionKey) when it was computed, its 3D area's
-    /// size, and how many inspections there were so far.
+    /// size, and how many inspections there were so far (a new one is a new trace to run).
     std::string inspectedKey;
     glm::ivec2 inspectedArea{0};
     int inspections = 0;
+    /// The trace of the inspected pixel of a "yours" view (the student's source with its
+    /// values, StudentTools), or the line that says why there is none; empty elsewhere.
+    std::string trace;
+    bool tracing = false; ///< a trace of the inspected pixel is running
     /// Set by YoursSide once a frame: the student's program drawing now (its generation, 0
     /// for none), the stage llum check read in it ("per-vertex", "per-fragment" or empty
     /// until the check of that version is done), and the light it fixes, which the reference
@@ -61,6 +65,8 @@ struct ViewerState {
     int yoursGeneration = 0;
     std::string yoursStage;
     std::optional<Light> referenceLight;
+    /// `watch NAME[@LINE]`: the yours view shows that variable (empty: the program's image).
+    std::string watch;
 
     enum Dirty : std::uint8_t { REBUILD = 1, MATERIAL = 2 };
     std::vector<std::uint8_t> dirty; ///< per object: what must be redone before drawing
@@ -99,6 +105,8 @@ struct ViewerState {
     /// Inspects the inspected pixel again when what it depends on changed since (a script's
     /// line, the panel, the mouse); true when it did.
     bool refreshInspection(int width, int height);
+    /// Whether the inspected view is a "yours" side (its trace is the student's program's).
+    bool inspectedYours() const;
     /// The shading of the reference a "yours" side `view` is compared with: the other side's
     /// (phong if both are yours).
     Shading referenceShading(int view) const;

@@ -20,6 +20,42 @@ namespace {
 // A probe's scene is drawn at the view's size; this is only its file's.
 constexpr int PROBE_SIZE = 96;
 constexpr double SETTLE_SECONDS = 30.0, CHANGE_SECONDS = 10.0, CHECK_SECONDS = 300.0;
+// A trace or a watch ends by its own deadline (StudentTools.h); this only guards the script.
+constexpr double TOOL_WAIT_SECONDS = 30.0;
+// Interactively, a trace or a watch starts once what it shows has held still this long: a drag
+// of the camera does not start (and kill) a process every frame.
+constexpr double STILL_SECONDS = 0.15;
+
+double since(std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// The scene as one view of the 3D area shows it to the student's program, while it lives:
+// that view's size, a shading (the reference's: the trace's scene file says it), and the lights
+// where the student's program gets them (studentLights).
+class StudentView {
+  public:
+    StudentView(Scene& s, int width, int height, Shading shading)
+        : scene_(s), image_(s.image), shading_(s.shading), lights_(studentLights(s)) {
+        s.image.width = std::max(1, width);
+        s.image.height = std::max(1, height);
+        s.shading = shading;
+        std::swap(s.lights, lights_);
+    }
+    ~StudentView() {
+        std::swap(scene_.lights, lights_);
+        scene_.image = image_;
+        scene_.shading = shading_;
+    }
+    StudentView(const StudentView&) = delete;
+    StudentView& operator=(const StudentView&) = delete;
+
+  private:
+    Scene& scene_;
+    ImageSettings image_;
+    Shading shading_;
+    std::vector<Light> lights_;
+};
 
 void printLine(const std::string& text) {
     std::fwrite(text.data(), 1, text.size(), stdout);
@@ -31,7 +67,7 @@ void printLine(const std::string& text) {
 
 YoursSide::YoursSide(const ViewerOptions& options)
     : shaders_(options.checkOptions, options.self, options.checkArguments),
-      check_(options.self, options.checkArguments) {}
+      check_(options.self, options.checkArguments), tools_(options.self, options.checkArguments) {}
 
 void YoursSide::open(const fs::path& vertex, const fs::path& fragment, ViewerState& state) {
     shaders_.open(vertex, fragment);
@@ -74,7 +110,7 @@ void YoursSide::startCheck() {
     checkedGeneration_ = shaders_.generation();
 }
 
-void YoursSide::update(ViewerState& state, bool scripted) {
+void YoursSide::update(ViewerState& state, bool scripted, int viewWidth, int viewHeight) {
     shaders_.update();
     state.shaderNames = shaders_.drawnNames();
     state.yoursGeneration = shaders_.generation();
@@ -91,6 +127,9 @@ void YoursSide::update(ViewerState& state, bool scripted) {
     // As ViewRenderer lights the reference sides: only while a process of the student's draws.
     state.referenceLight = server() ? reference_ : std::nullopt;
     followStage(state, scripted);
+    tools_.poll();
+    updateTrace(state, scripted);
+    updateWatch(state, scripted, viewWidth, viewHeight);
     if (scripted && shaders_.status() != printed_) {
         printed_ = shaders_.status();
         printLine("llum view: " + printed_);
@@ -121,6 +160,77 @@ void YoursSide::followStage(ViewerState& state, bool scripted) {
     reference = follows;
 }
 
+void YoursSide::updateTrace(ViewerState& state, bool scripted) {
+    if (state.inspections != inspectionSeen_) {
+        inspectionSeen_ = state.inspections;
+        inspectionSince_ = Clock::now();
+    }
+    if (inspectionTraced_ == state.inspections) {
+        if (state.tracing && !tools_.tracing()) {
+            state.trace = tools_.traceText();
+            state.tracing = false;
+        }
+        return;
+    }
+    if (!state.inspectedYours()) {
+        inspectionTraced_ = state.inspections;
+        state.tracing = false;
+        return;
+    }
+    if (shaders_.generation() == 0) {
+        inspectionTraced_ = state.inspections;
+        state.trace = "yours: no program of yours has drawn yet: nothing to trace\n";
+        state.tracing = false;
+        return;
+    }
+    state.tracing = true; // the inspector says so until the trace is there
+    if (!scripted && since(inspectionSince_) < STILL_SECONDS)
+        return;
+    const int n = state.split.views();
+    {
+        const StudentView view(state.scene, state.inspectedArea.x / n, state.inspectedArea.y,
+                               state.referenceShading(state.inspectedView));
+        tools_.trace(state.scene, shaders_.drawnPair(), state.inspected->x, state.inspected->y);
+    }
+    inspectionTraced_ = state.inspections;
+    if (!tools_.tracing()) { // it could not start: the text says why
+        state.trace = tools_.traceText();
+        state.tracing = false;
+    }
+}
+
+void YoursSide::updateWatch(ViewerState& state, bool scripted, int viewWidth, int viewHeight) {
+    if (state.watch.empty()) {
+        tools_.stopWatch();
+        watchWanted_.clear();
+        watchStarted_.clear();
+        return;
+    }
+    if (shaders_.generation() == 0)
+        return;
+    const int n = state.split.views();
+    const int w = std::max(1, viewWidth / n), h = std::max(1, viewHeight);
+    const std::string wanted = state.watch + "|" + state.inspectionKey(w, h);
+    if (wanted != watchWanted_) {
+        watchWanted_ = wanted;
+        watchSince_ = Clock::now();
+    }
+    if (watchStarted_ == watchWanted_ || (!scripted && since(watchSince_) < STILL_SECONDS))
+        return;
+    {
+        const StudentView view(state.scene, w, h, state.scene.shading);
+        tools_.watch(state.scene, shaders_.drawnPair(), state.watch);
+    }
+    watchStarted_ = watchWanted_;
+}
+
+const Image* YoursSide::watchImage(const ViewerState& state) const {
+    static const Image none;
+    if (state.watch.empty())
+        return nullptr;
+    return tools_.watchImage() ? &*tools_.watchImage() : &none;
+}
+
 void YoursSide::apply(const WindowAction& a, ViewerState& state) {
     const char* command = a.kind == WindowAction::Reload ? "reload" : "wait-reload";
     switch (a.kind) {
@@ -142,6 +252,17 @@ void YoursSide::apply(const WindowAction& a, ViewerState& state) {
     case WindowAction::Probe:
         showProbe(a.path, state);
         break;
+    case WindowAction::Inspect:
+    case WindowAction::Inspector:
+        startWait(Wait::Trace);
+        break;
+    case WindowAction::Watch:
+        if (!state.watch.empty()) {
+            if (!active())
+                throw Error("watch: no shaders open (shaders VERT FRAG first)");
+            startWait(Wait::Watch);
+        }
+        break;
     default:
         break;
     }
@@ -159,7 +280,7 @@ void YoursSide::startWait(Wait w) {
     waitStart_ = std::chrono::steady_clock::now();
 }
 
-bool YoursSide::waiting() {
+bool YoursSide::waiting(const ViewerState& state) {
     const double waited =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - waitStart_).count();
     switch (wait_) {
@@ -190,6 +311,37 @@ bool YoursSide::waiting() {
             throw Error("check: " + check_.error());
         printLine(check_.json());
         break;
+    case Wait::Trace:
+        if (inspectionTraced_ != state.inspections || state.tracing) {
+            if (waited > TOOL_WAIT_SECONDS)
+                throw Error("inspect: the trace did not end within " +
+                            std::to_string(int(TOOL_WAIT_SECONDS)) + " s");
+            return true;
+        }
+        if (state.inspectedYours()) {
+            printLine(state.trace);
+            char took[128];
+            std::snprintf(took, sizeof took, "llum view: the trace took %.2f s (%.2f s of CPU)",
+                          tools_.traceSeconds(), tools_.traceCpuSeconds());
+            printLine(took);
+        }
+        std::fwrite(state.inspection.data(), 1, state.inspection.size(), stdout);
+        std::fflush(stdout);
+        break;
+    case Wait::Watch:
+        if (shaders_.settled() && shaders_.generation() == 0) {
+            printLine("llum view: yours: nothing to watch: no program of yours has drawn");
+            break;
+        }
+        if (!shaders_.settled() || watchWanted_.empty() || watchStarted_ != watchWanted_ ||
+            tools_.watching()) {
+            if (waited > TOOL_WAIT_SECONDS)
+                throw Error("watch: no image within " + std::to_string(int(TOOL_WAIT_SECONDS)) +
+                            " s");
+            return true;
+        }
+        printLine("llum view: " + tools_.watchNote());
+        break;
     }
     wait_ = Wait::None;
     return false;
@@ -215,6 +367,18 @@ void YoursSide::drawPanel(ViewerState& state) {
         ImGui::PopTextWrapPos();
         ImGui::PopStyleColor();
     }
+    // A variable of the fragment shader at every pixel, in place of the yours view.
+    ImGui::SetNextItemWidth(140);
+    ImGui::InputText("##watch", &watchField_);
+    ImGui::SameLine();
+    if (ImGui::Button("watch") && !watchField_.empty())
+        state.watch = watchField_;
+    ImGui::SameLine();
+    if (ImGui::Button("off"))
+        state.watch.clear();
+    if (!state.watch.empty())
+        ImGui::TextWrapped("%s", tools_.watching() ? ("watching " + state.watch + "...").c_str()
+                                                   : tools_.watchNote().c_str());
     ImGui::Separator();
     if (check_.running() || (shaders_.generation() > 0 && check_.generation() < 0)) {
         ImGui::TextDisabled("llum check: running in the background...");

@@ -3,6 +3,7 @@
 #include "BackgroundCheck.h"
 #include "Script.h"
 #include "StudentShaders.h"
+#include "StudentTools.h"
 #include "ViewerState.h"
 
 #include <chrono>
@@ -34,8 +35,16 @@ class YoursSide {
 
     /// Once a frame before drawing: watches, tries, compiles, starts and polls the check; sets
     /// the reference side's shading to the stage llum check read in the program (once per
-    /// version). In a scripted run every new status line (and error) is printed on stdout.
-    void update(ViewerState& state, bool scripted);
+    /// version); starts the trace of a new inspection of a "yours" view and the image of a
+    /// watched variable when what it shows changed (at once in a scripted run, else once the
+    /// state has held still a moment: a drag does not start a process a frame), and takes
+    /// what they give. In a scripted run every new status line (and error) is printed on
+    /// stdout. `viewWidth` x `viewHeight` is the 3D area.
+    void update(ViewerState& state, bool scripted, int viewWidth, int viewHeight);
+
+    /// What the yours sides show instead of the program's image while a variable is watched
+    /// (the last watch image, or an empty image until there is one); null otherwise.
+    const Image* watchImage(const ViewerState& state) const;
 
     /// Replaces the scene by llum check's probe `id` (the split stays "yours | reference").
     /// Throws Error for an id that is no probe.
@@ -48,17 +57,20 @@ class YoursSide {
     check::StudentServer* server() const { return shaders_.server(); }
     bool active() const { return shaders_.active(); }
 
-    /// A script's shaders, reload, wait-reload, check or probe line (the first four then wait).
-    /// Throws Error when there is no pair to reload or check, or no such probe.
+    /// A script's shaders, reload, wait-reload, check, probe, inspect (of a yours view),
+    /// inspector or watch line (all but probe then wait). Throws Error when there is no pair to
+    /// reload, check or watch, or no such probe.
     void apply(const WindowAction& action, ViewerState& state);
 
     /// What a script line waits for: the pair settled (tried and compiled, or refused), one
-    /// more change on disk settled, or the check of the program drawing now.
-    enum class Wait { None, Settle, Change, Check };
+    /// more change on disk settled, the check of the program drawing now, the trace of the
+    /// inspected pixel, or the image of the watched variable.
+    enum class Wait { None, Settle, Change, Check, Trace, Watch };
     void startWait(Wait w);
-    /// True while the script must wait; prints check's JSON on stdout when it is done.
+    /// True while the script must wait; prints check's JSON, the inspector's text (the trace,
+    /// then the reference's explanation) or the watch's note on stdout when it is done.
     /// Throws Error when a wait runs past its time.
-    bool waiting();
+    bool waiting(const ViewerState& state);
 
     /// The panel's "Your shaders" section.
     void drawPanel(ViewerState& state);
@@ -66,6 +78,8 @@ class YoursSide {
   private:
     void startCheck();
     void followStage(ViewerState& state, bool scripted);
+    void updateTrace(ViewerState& state, bool scripted);
+    void updateWatch(ViewerState& state, bool scripted, int viewWidth, int viewHeight);
 
     StudentShaders shaders_;
     BackgroundCheck check_;
@@ -77,6 +91,13 @@ class YoursSide {
     int checkedGeneration_ = -1;
     std::optional<Light> reference_;
     int stageFollowed_ = 0; ///< the generation whose stage the reference side was set to
+
+    StudentTools tools_;
+    using Clock = std::chrono::steady_clock;
+    int inspectionSeen_ = -1, inspectionTraced_ = -1;
+    Clock::time_point inspectionSince_;
+    std::string watchWanted_, watchStarted_, watchField_ = "L";
+    Clock::time_point watchSince_;
 };
 
 } // namespace llum::viewer

@@ -436,6 +436,29 @@ TEST(ViewerState, TheReferenceLabelSaysWhetherItFollowsTheStudentsStage) {
     EXPECT_EQ(s.viewLabel(1), "1: phong (yours is per-vertex), vertex normals, phong R.v");
     s.yoursStage = "per-fragment";
     EXPECT_EQ(s.viewLabel(1), "1: phong (your stage), vertex normals, phong R.v");
+    s.watch = "L@31";
+    EXPECT_EQ(s.viewLabel(0), "0: yours, watch L@31");
+}
+
+TEST(ViewerScript, InspectOnYoursAndWatchAreHandedToTheWindow) {
+    ViewerState s;
+    s.setScene(defaultScene(), "default");
+    s.split.enabled = true;
+    s.split.yours = {true, false};
+    const Script script = Script::parse("inspect 20 30 0\ninspect 20 30 1\nwatch N@12\nwatch "
+                                        "off\ninspector\n",
+                                        "t.txt");
+    const std::vector<ScriptLine>& l = script.lines();
+    EXPECT_EQ(apply(l[0], s, 200, 100).kind, WindowAction::Inspect); // printed with its trace
+    EXPECT_TRUE(s.inspectedYours());
+    EXPECT_EQ(apply(l[1], s, 200, 100).kind, WindowAction::None); // the reference: printed now
+    EXPECT_FALSE(s.inspectedYours());
+    const WindowAction w = apply(l[2], s, 200, 100);
+    EXPECT_EQ(w.kind, WindowAction::Watch);
+    EXPECT_EQ(s.watch, "N@12");
+    apply(l[3], s, 200, 100);
+    EXPECT_EQ(s.watch, "");
+    EXPECT_EQ(apply(l[4], s, 200, 100).kind, WindowAction::Inspector);
 }
 
 // A model alone is lit from the eye: the student's program gets that light where it is in
@@ -462,4 +485,12 @@ TEST(ViewerYours, AnEyeLightReachesTheStudentAsTheWorldLightItIs) {
     // The light's own view-space position is what it was: view * world = the eye's origin.
     const glm::vec4 back = scene.camera.view() * glm::vec4(l[0].position, 1.0f);
     EXPECT_LT(glm::length(glm::vec3(back)), 1e-5f);
+}
+
+TEST(ViewerYours, OnlyTheSetArgumentsGoToExplainAndRender) {
+    bool names = false;
+    EXPECT_EQ(
+        traceArguments({"--names", "m.json", "--set", "modeLlum=0", "--set", "k=1,2"}, &names),
+        (std::vector<std::string>{"--set", "modeLlum=0", "--set", "k=1,2"}));
+    EXPECT_TRUE(names);
 }

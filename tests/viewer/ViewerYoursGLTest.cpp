@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <future>
+#include <optional>
 #include <regex>
 #include <thread>
 
@@ -489,7 +490,105 @@ TEST(ViewerYoursGL, ACrashOfTheStudentsProcessIsReportedAndASaveStartsANewOne) {
     EXPECT_EQ(before.pixels, after.pixels); // the new process draws what the old one drew
 }
 
-// ---- The stage and a model alone (issue 25 item 1), an inspection kept up to date (item 2).
+// ---- The trace in the viewer (issue 21 §4), the stage and a model alone (issue 25 item 1),
+// ---- an inspection kept up to date (issue 25 item 2).
+
+namespace {
+
+// The traces in a viewer's (or llum explain's) stdout, in order: each from "trace of pixel" to
+// its "the reference's colour there" line, included.
+std::vector<std::string> traces(const std::string& out) {
+    std::vector<std::string> found;
+    for (std::size_t at = out.find("trace of pixel"); at != std::string::npos;
+         at = out.find("trace of pixel", at + 1)) {
+        const std::size_t end = out.find("the reference's colour there", at);
+        if (end == std::string::npos)
+            break;
+        found.push_back(out.substr(at, out.find('\n', end) - at + 1));
+    }
+    return found;
+}
+
+// The value line of `name` in a trace ("  L = (0.92979, 0.350677, 0.111875)   = L (SCO)").
+std::string valueLine(const std::string& trace, const std::string& name) {
+    std::smatch m;
+    const std::regex line("\\n      \\|   " + name + " = ([^\\n]*)");
+    return std::regex_search(trace, m, line) ? m[1].str() : "";
+}
+
+// The 8-bit pixel the trace says the program drew.
+std::optional<glm::ivec3> drawnBytes(const std::string& trace) {
+    std::smatch m;
+    if (!std::regex_search(trace, m,
+                           std::regex("matches the drawn pixel: bit for bit in float, byte for "
+                                      "byte in the image \\((\\d+), (\\d+), (\\d+)\\)")))
+        return std::nullopt;
+    return glm::ivec3(std::stoi(m[1]), std::stoi(m[2]), std::stoi(m[3]));
+}
+
+// `llum explain` on the tests' scene at one view's size, the pair traced: the CLI's own trace.
+std::string cliTrace(const fs::path& scene, const std::string& name, int x, int y) {
+    const RunResult r =
+        runLlum({"explain", scene.string(), "--width", std::to_string(VIEW), "--height",
+                 std::to_string(VIEW), "--pixel", std::to_string(x) + "," + std::to_string(y),
+                 "--no-gpu", "--shaders", pair(name, "vert"), pair(name, "frag")});
+    EXPECT_EQ(r.status, 0) << r.err;
+    const std::vector<std::string> t = traces(r.out);
+    return t.empty() ? "" : t[0];
+}
+
+double secondsSince(std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// "llum view: the trace took 0.85 s (0.31 s of CPU)" lines, in order: (seconds, CPU seconds).
+std::vector<std::pair<double, double>> traceTimes(const std::string& out) {
+    std::vector<std::pair<double, double>> s;
+    const std::regex took("llum view: the trace took ([0-9.]+) s \\(([0-9.]+) s of CPU\\)");
+    for (auto it = std::sregex_iterator(out.begin(), out.end(), took); it != std::sregex_iterator();
+         ++it)
+        s.emplace_back(std::stod((*it)[1].str()), std::stod((*it)[2].str()));
+    return s;
+}
+
+} // namespace
+
+// A click on the yours view traces the student's own program at that pixel, in a process of
+// its own: the inspector's text (a script's stdout) has the student's source with its values,
+// each named by the reference quantity it equals, and says the traced colour is the drawn
+// pixel; that pixel is the one the window shows, and the trace is `llum explain --shaders`'s.
+TEST(ViewerYoursGL, AnInspectionOfYoursTracesTheStudentsProgramAtThatPixel) {
+    const fs::path dir = freshDir("yours-trace");
+    const RunResult r =
+        view(dir, "screenshot " + (dir / "shot.png").string() + "\ninspect 100 70 0\n",
+             {"--shaders", pair("phong", "vert"), pair("phong", "frag")});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::vector<std::string> t = traces(r.out);
+    ASSERT_EQ(t.size(), 1u) << r.out;
+    EXPECT_TRUE(has(t[0], "trace of pixel 100,70 (row 0 at the top): object 0")) << t[0];
+    EXPECT_TRUE(has(t[0], "fragment stage, " + pair("phong", "frag"))) << t[0]; // its own name
+    EXPECT_TRUE(has(valueLine(t[0], "L"), "= L (SCO)")) << t[0];
+    EXPECT_TRUE(has(valueLine(t[0], "NSCO_norm"), "= N (SCO)")) << t[0];
+    const std::optional<glm::ivec3> drawn = drawnBytes(t[0]);
+    ASSERT_TRUE(drawn) << t[0];
+    // The trace comes first, then the student's colour beside the reference's, explained.
+    EXPECT_LT(r.out.find("trace of pixel"), r.out.find("yours (the student's program)"));
+    EXPECT_TRUE(has(r.out, "yours (the student's program): " + std::to_string(drawn->x) + " " +
+                               std::to_string(drawn->y) + " " + std::to_string(drawn->z)))
+        << r.out;
+    const llum::Image shot = llum::readPng(dir / "shot.png");
+    const glm::u8vec4 shown = shot.at(100, 70);
+    EXPECT_EQ(glm::ivec3(shown.r, shown.g, shown.b), *drawn);
+    EXPECT_GT(drawn->x, 40); // a lit pixel, not the background
+    // Bit for bit what `llum explain --shaders` traces on the same scene at the view's size.
+    EXPECT_EQ(t[0], cliTrace(dir / "scene.json", "phong", 100, 70));
+    const auto took = traceTimes(r.out);
+    ASSERT_EQ(took.size(), 1u) << r.out;
+    std::printf("the trace of one pixel in the viewer: %.2f s, %.2f s of CPU (a process of llum "
+                "explain)\n",
+                took[0].first, took[0].second);
+    EXPECT_LT(took[0].second, 3.0);
+}
 
 // Whatever an inspected pixel depends on recomputes it (issue 25 item 2): the explanation
 // after `shading phong` is what a fresh inspection gives (ViewerTest checks the lights, the
@@ -513,6 +612,109 @@ TEST(ViewerYoursGL, AnInspectionFollowsTheShading) {
     EXPECT_EQ(e[1], e[2]); // the inspector after the change is a fresh inspection
     EXPECT_TRUE(has(e[1], "interpolated N")) << e[1];
     EXPECT_FALSE(has(e[0], "interpolated N")) << e[0];
+}
+
+// A yours view's trace is run again after a light moved and after another program was opened,
+// each what a fresh trace gives.
+TEST(ViewerYoursGL, ATraceOfYoursFollowsTheLightsAndTheProgram) {
+    const fs::path yours = freshDir("yours-trace-again");
+    const RunResult r = view(yours,
+                             "inspect 100 70 0\nlight 0 position -1.5 1 1\ninspector\n"
+                             "shaders " +
+                                 pair("light-not-in-eye-space", "vert") + " " +
+                                 pair("light-not-in-eye-space", "frag") + "\ninspector\n",
+                             {"--shaders", pair("phong", "vert"), pair("phong", "frag")});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::vector<std::string> t = traces(r.out);
+    ASSERT_EQ(t.size(), 3u) << r.out;
+    // The light moved: L is another, still the reference's; the trace is the CLI's of the
+    // scene with the light there.
+    const std::string before = valueLine(t[0], "L"), after = valueLine(t[1], "L");
+    EXPECT_TRUE(has(after, "= L (SCO)")) << t[1];
+    EXPECT_NE(before, after);
+    std::string moved = readText(yours / "scene.json");
+    moved.replace(moved.find("[1.5, 1.0, 1.0]"), 15, "[-1.5, 1, 1]");
+    writeText(yours / "moved.json", moved);
+    EXPECT_EQ(t[1], cliTrace(yours / "moved.json", "phong", 100, 70));
+    // Another program: its trace, its own files; the light not multiplied by view departs.
+    EXPECT_TRUE(has(t[2], "fragment stage, " + pair("light-not-in-eye-space", "frag"))) << t[2];
+    EXPECT_EQ(t[2], cliTrace(yours / "moved.json", "light-not-in-eye-space", 100, 70));
+    EXPECT_TRUE(has(t[2], ">>>")) << t[2];
+}
+
+// `watch L`: the yours view is the variable's false-colour image, byte for byte what `llum
+// render --shaders --watch L` gives for the same scene at the view's size; `watch off` brings
+// the program's own image back.
+TEST(ViewerYoursGL, WatchShowsTheVariableAsLlumRenderDrawsIt) {
+    const fs::path dir = freshDir("yours-watch");
+    const std::string s = dir.string();
+    const RunResult r = view(dir,
+                             "screenshot " + s + "/before.png\nwatch L\nscreenshot " + s +
+                                 "/watch.png\nwatch shine@39\nscreenshot " + s +
+                                 "/shine.png\nwatch off\nscreenshot " + s + "/after.png\n",
+                             {"--shaders", pair("phong", "vert"), pair("phong", "frag")});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(has(r.out, "llum view: watching L (vec3)")) << r.out;
+    EXPECT_TRUE(has(r.out, "llum view: watching shine (float)")) << r.out;
+    auto cli = [&](const std::string& spec, const std::string& name) {
+        const RunResult c =
+            runLlum({"render", (dir / "scene.json").string(), "--width", std::to_string(VIEW),
+                     "--height", std::to_string(VIEW), "--shaders", pair("phong", "vert"),
+                     pair("phong", "frag"), "--watch", spec, "-o", (dir / name).string()});
+        EXPECT_EQ(c.status, 0) << c.err;
+        return llum::readPng(dir / name);
+    };
+    for (const auto& [shot, spec] : {std::pair{"watch.png", "L"}, {"shine.png", "shine@39"}}) {
+        const llum::Image viewed = llum::readPng(dir / shot),
+                          rendered = cli(spec, std::string(spec) + ".png");
+        ASSERT_EQ(rendered.width, VIEW);
+        std::size_t same = 0, n = 0, coloured = 0;
+        for (int y = LABEL_ROWS; y < VIEW; ++y)
+            for (int x = 0; x < VIEW; ++x, ++n) {
+                same += viewed.at(x, y) == rendered.at(x, y);
+                coloured += viewed.at(x, y) != viewed.at(0, VIEW - 1);
+            }
+        EXPECT_EQ(same, n) << shot << ": the yours side below its label is llum render's image";
+        EXPECT_GT(coloured, n / 10) << shot;
+        // The reference side is the reference still.
+        EXPECT_NE(viewed.pixels, llum::readPng(dir / "before.png").pixels);
+    }
+    EXPECT_EQ(llum::readPng(dir / "before.png").pixels, llum::readPng(dir / "after.png").pixels);
+}
+
+// A loop that only a far light triggers, at the inspected pixel: the trace is killed at its
+// deadline and says so, within a few seconds, and the window goes on.
+TEST(ViewerYoursGL, ATraceThatLoopsTimesOutAndTheWindowGoesOn) {
+    const fs::path dir = freshDir("yours-trace-loop");
+    const std::string s = dir.string();
+    const auto start = std::chrono::steady_clock::now();
+    const RunResult r =
+        view(dir,
+             "light 0 position 20 1 1\nwait 2\nscreenshot " + s +
+                 "/far.png\ninspect 80 60 0\ncamera orbit 10 0\nscreenshot " + s + "/orbit.png\n",
+             {"--shaders", pair("loop-at-light", "vert"), pair("loop-at-light", "frag")});
+    const double seconds = secondsSince(start);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(has(r.out, "yours: the trace timed out: no answer after 3 s of computing"))
+        << r.out;
+    const auto took = traceTimes(r.out);
+    ASSERT_EQ(took.size(), 1u) << r.out;
+    std::printf("a trace that loops: killed after %.2f s (%.2f s of CPU); the whole run took %.1f "
+                "s\n",
+                took[0].first, took[0].second, seconds);
+    EXPECT_GE(took[0].second, 3.0);
+    EXPECT_LT(took[0].second, 3.5); // killed within a poll or two of its limit
+    EXPECT_LT(took[0].first, 20.0);
+    // The reference's explanation follows it, and the window goes on: the orbit redraws.
+    EXPECT_TRUE(has(r.out, "reference (phong, explained below)")) << r.out;
+    const llum::Image far = llum::readPng(dir / "far.png"),
+                      orbit = llum::readPng(dir / "orbit.png");
+    std::size_t moved = 0;
+    for (int y = LABEL_ROWS; y < VIEW; ++y)
+        for (int x = 0; x < VIEW; ++x)
+            moved += far.at(VIEW + x, y) != orbit.at(VIEW + x, y);
+    EXPECT_GT(moved, 100u);
+    EXPECT_LT(seconds, 30.0);
 }
 
 namespace {
