@@ -101,6 +101,9 @@ void addRenderCommand(CLI::App& app, Action& run) {
                     const check::WatchImage w =
                         check::watchVariable(pair, options, scene, args->watch);
                     image = w.sideBySide();
+                    if (!w.referenceName.empty())
+                        std::fprintf(stderr, "llum: note: beside it, the reference's %s\n",
+                                     w.referenceName.c_str());
                     std::fprintf(
                         stderr, "llum: note: %s at %zu pixels%s\n", w.what.c_str(), w.covered,
                         w.vector
