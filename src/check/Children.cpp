@@ -201,6 +201,14 @@ ChildOutcome runInChildren(const ChildJob& job, double timeoutSeconds) {
                     "took longer than " + std::to_string(setupSeconds()) + " s to compile";
                 break;
             }
+            if (done >= job.count) {
+                // Killed after its last image, or while it described the program (a job of
+                // no images: introspection, the program's reading): no image to mark.
+                setupTimedOut = true;
+                out.setupError = "timed out: no answer after " + seconds(timeoutSeconds) +
+                                 " s (killed; an endless loop?)";
+                break;
+            }
             out.images[std::size_t(done)].status = ProbeStatus::Timeout;
             out.images[std::size_t(done)].reason =
                 "timed out: no image after " + seconds(timeoutSeconds) + " s (killed)";
