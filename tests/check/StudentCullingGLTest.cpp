@@ -7,6 +7,7 @@
 // with mistakes) on glmark2's bunny and closed primitives, from random views, sizes and
 // mirroring TGs; a projection of the student's own (depth turned round, the view left out), or
 // a discard, draws every triangle.
+#include "TestData.h"
 #include "check/CheckInternal.h"
 #include "gl/ExactCulling.h"
 #include "llum/Primitives.h"
@@ -58,7 +59,7 @@ std::vector<Scene> framedScenes() {
     std::vector<Scene> out;
     for (const char* name : {"sphere", "torus", "cube", "teapot"}) // the teapot is open
         out.push_back(sceneForObject(primitive(name)));
-    if (fs::exists(BUNNY)) {
+    if (llum::test::haveTestData(BUNNY, "glmark2-data")) {
         Object o;
         o.spec.mesh = BUNNY;
         buildObject(o);

@@ -1,4 +1,5 @@
 // The CLI's rendering paths, driven through the binary (OpenGL: the GL tier).
+#include "TestData.h"
 #include "cli/CliRun.h"
 
 #include "llum/Image.h"
@@ -64,8 +65,7 @@ TEST(CliRender, RenderSceneWithCommandLineOverrides) {
 }
 
 TEST(CliRender, RenderTheBunnyAloneInAllFourModes) {
-    if (!fs::exists(BUNNY))
-        GTEST_SKIP() << BUNNY << " is missing (Debian package glmark2-data)";
+    LLUM_REQUIRE_TEST_DATA(BUNNY, "glmark2-data");
     const fs::path dir = freshDir("bunny");
     std::vector<llum::Image> images;
     for (const char* mode : {"none", "flat", "gouraud", "phong"}) {

@@ -2,6 +2,7 @@
 // in the four shading modes with face and vertex normals; the two must agree within
 // Tolerance.h's image limits. Then both against SPEC §2 at chosen pixels, and `explain`
 // against both.
+#include "TestData.h"
 #include "Tolerance.h"
 #include "gl/GlTestUtil.h"
 
@@ -248,8 +249,8 @@ class CrossCheck : public testing::TestWithParam<MatrixParam> {};
 
 TEST_P(CrossCheck, GpuAndCpuAgree) {
     const Param p = toParam(GetParam());
-    if (cases()[p.scene].name == std::string("Bunny") && !std::filesystem::exists(BUNNY))
-        GTEST_SKIP() << BUNNY << " is missing (Debian package glmark2-data)";
+    if (cases()[p.scene].name == std::string("Bunny"))
+        LLUM_REQUIRE_TEST_DATA(BUNNY, "glmark2-data");
     const Scene s = build(p);
     const Image gpu = render(s);
     const Image cpu = SoftRenderer().render(s);

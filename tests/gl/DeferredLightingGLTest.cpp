@@ -4,6 +4,7 @@
 // same N (interpolated, renormalised, turned for a back face when two-sided), the same P and
 // material reach the same color_vertex, so every picture here must be the forward draw's, byte
 // for byte; and the formula must run exactly once per covered pixel.
+#include "TestData.h"
 #include "gl/GlTestUtil.h"
 
 #include "llum/Normals.h"
@@ -102,8 +103,7 @@ TEST(DeferredLighting, TheDefaultSceneIsTheForwardDrawByteForByte) {
 }
 
 TEST(DeferredLighting, TheBunnyFromSeveralViews) {
-    if (!std::filesystem::exists(BUNNY))
-        GTEST_SKIP() << BUNNY << " is missing (Debian package glmark2-data)";
+    LLUM_REQUIRE_TEST_DATA(BUNNY, "glmark2-data");
     Object o;
     o.spec.mesh = BUNNY;
     buildObject(o);
@@ -248,8 +248,7 @@ TEST(DeferredLighting, TheDefaultChoosesItForManyLightsAndSmallTriangles) {
     GlRenderer& r = renderer();
     if (!r.hasDeferredLighting())
         GTEST_SKIP() << "the driver has no GL_EXT_shader_framebuffer_fetch";
-    if (!std::filesystem::exists(BUNNY))
-        GTEST_SKIP() << BUNNY << " is missing (Debian package glmark2-data)";
+    LLUM_REQUIRE_TEST_DATA(BUNNY, "glmark2-data");
     Object o;
     o.spec.mesh = BUNNY;
     buildObject(o);
@@ -282,8 +281,7 @@ TEST(DeferredLighting, TheFormulaRunsOncePerCoveredPixel) {
     GlRenderer& r = renderer();
     if (!r.hasDeferredLighting() || !r.hasLightingCounter())
         GTEST_SKIP() << "the driver has no framebuffer fetch or no atomic counters";
-    if (!std::filesystem::exists(BUNNY))
-        GTEST_SKIP() << BUNNY << " is missing (Debian package glmark2-data)";
+    LLUM_REQUIRE_TEST_DATA(BUNNY, "glmark2-data");
     Object o;
     o.spec.mesh = BUNNY;
     buildObject(o);

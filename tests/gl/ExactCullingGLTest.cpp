@@ -10,6 +10,7 @@
 // mirrored TG, in every mode and side lighting, from fixed views and from hundreds of random
 // ones; where the proof does not hold (the eye inside, the near plane cutting the mesh, an
 // open mesh, a flipped face, an inside-out mesh) both sides are drawn.
+#include "TestData.h"
 #include "gl/GlTestUtil.h"
 
 #include "llum/Explain.h"
@@ -181,8 +182,7 @@ TEST(ExactCulling, TheTeapot) {
 }
 
 TEST(ExactCulling, TheBunnyIsCulledFromEveryView) {
-    if (!std::filesystem::exists(BUNNY))
-        GTEST_SKIP() << BUNNY << " is missing (Debian package glmark2-data)";
+    LLUM_REQUIRE_TEST_DATA(BUNNY, "glmark2-data");
     Object o;
     o.spec.mesh = BUNNY;
     buildObject(o);
@@ -344,8 +344,7 @@ void explainDifferences(const Scene& s, const BothWays& b) {
 // Random views of the closed models: random directions and distances, sizes, modes, side
 // lighting, a third with a stretching or mirroring TG. The same bytes in every one.
 TEST(ExactCulling, RandomViewsGiveTheSameBytes) {
-    if (!std::filesystem::exists(BUNNY))
-        GTEST_SKIP() << BUNNY << " is missing (Debian package glmark2-data)";
+    LLUM_REQUIRE_TEST_DATA(BUNNY, "glmark2-data");
     // LLUM_CULLING_VIEWS=N: more (1,500 were drawn when the culling was made the default).
     const char* env = std::getenv("LLUM_CULLING_VIEWS");
     const int count = env ? std::max(1, std::atoi(env)) : 120;

@@ -7,6 +7,7 @@
 // material varyings `flat` makes the two byte-identical here, which is how that was told
 // apart from a difference in the lighting code.) Objects whose material varies keep the
 // per-vertex path and show every material.
+#include "TestData.h"
 #include "Tolerance.h"
 #include "gl/GlTestUtil.h"
 
@@ -139,8 +140,7 @@ TEST(UniformMaterial, SphereLooksAsOnThePerVertexPathInEveryMode) {
 }
 
 TEST(UniformMaterial, BunnyLooksAsOnThePerVertexPathInEveryMode) {
-    if (!std::filesystem::exists(BUNNY))
-        GTEST_SKIP() << BUNNY << " is missing (Debian package glmark2-data)";
+    LLUM_REQUIRE_TEST_DATA(BUNNY, "glmark2-data");
     Object o;
     o.spec.mesh = BUNNY;
     buildObject(o);

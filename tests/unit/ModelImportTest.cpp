@@ -1,4 +1,5 @@
 #include "llum/ModelImport.h"
+#include "TestData.h"
 
 #include "llum/Error.h"
 
@@ -354,20 +355,9 @@ TEST(AssimpImport, AnImporterThatIsNotLlumsIsAnError) {
 
 // Models from Debian packages, when installed (assimp-testmodels, glmark2-data).
 
-namespace {
-
-fs::path packaged(const std::string& path) {
-    if (!fs::exists(path))
-        return {};
-    return path;
-}
-
-} // namespace
-
 #define REQUIRE_PACKAGED(var, file, package)                                                       \
-    const fs::path var = packaged(file);                                                           \
-    if (var.empty())                                                                               \
-    GTEST_SKIP() << file << " is absent (Debian package " package ")"
+    const fs::path var = file;                                                                     \
+    LLUM_REQUIRE_TEST_DATA(var, package)
 
 TEST(PackagedModels, AssimpCubeUsemtlObj) {
     REQUIRE_PACKAGED(path, "/usr/share/assimp/models/OBJ/cube_usemtl.obj", "assimp-testmodels");

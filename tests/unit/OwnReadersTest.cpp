@@ -2,6 +2,7 @@
 // the page's readers) against Assimp's (importModel, natively), file by file: the same mesh,
 // corner by corner and bit for bit. And hostile inputs: each a ParseError naming the file and
 // where in it.
+#include "TestData.h"
 #include "io/Readers.h"
 #include "llum/Error.h"
 #include "llum/ModelImport.h"
@@ -188,6 +189,14 @@ TEST_P(OwnReadersVsAssimp, SameMeshCornerByCorner) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ModelFiles, OwnReadersVsAssimp, testing::ValuesIn(modelFiles()), testName);
+
+// The files above come from assimp-testmodels where it is installed: without it the suite
+// holds only tests/data's few, so this says so (a failure in CI).
+TEST(OwnReadersVsAssimpFiles, AssimpTestmodelsIsThere) {
+    for (const char* dir : {"/usr/share/assimp/models/PLY", "/usr/share/assimp/models/OFF",
+                            "/usr/share/assimp/models/STL"})
+        LLUM_REQUIRE_TEST_DATA(dir, "assimp-testmodels");
+}
 
 namespace {
 

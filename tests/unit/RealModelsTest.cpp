@@ -1,5 +1,6 @@
 // Model files as users bring them (issue 11): duplicated positions, file normals, inside-out
 // winding, vertex colours. Expected values are worked out by hand in the comments.
+#include "TestData.h"
 #include "llum/Error.h"
 #include "llum/Image.h"
 #include "llum/MeshExport.h"
@@ -296,8 +297,7 @@ TEST(RealModels, OpenMeshIsJudgedByWhatTheCameraSees) {
 TEST(RealModels, DebianModelsInsideOut) {
     // Wuson.off (assimp-testmodels) is wound clockwise: judged by hand-rolled signed volume.
     const fs::path wuson = "/usr/share/assimp/models/OFF/Wuson.off";
-    if (!fs::exists(wuson))
-        GTEST_SKIP() << "assimp-testmodels is not installed";
+    LLUM_REQUIRE_TEST_DATA(wuson, "assimp-testmodels");
     const Scene scene = sceneForModel(wuson);
     ASSERT_EQ(scene.notes.size(), 1u) << "no inside-out note";
     EXPECT_NE(scene.notes[0].find("inside out"), std::string::npos) << scene.notes[0];
@@ -360,8 +360,7 @@ TEST(RealModels, SceneMaterialOverridesVertexColours) {
 TEST(RealModels, DebianFloatColourPly) {
     // float-color.ply (assimp-testmodels): red green blue alpha as floats, read as they are.
     const fs::path ply = "/usr/share/assimp/models/PLY/float-color.ply";
-    if (!fs::exists(ply))
-        GTEST_SKIP() << "assimp-testmodels is not installed";
+    LLUM_REQUIRE_TEST_DATA(ply, "assimp-testmodels");
     const ImportedModel m = importModel(ply);
     EXPECT_TRUE(m.hasVertexColors);
     std::ifstream in(ply);
@@ -720,8 +719,7 @@ TEST(RealModels, FileNormalsThatFollowAnInsideOutWindingAreTurnedToo) {
     // glmark2's cat.3ds is wound inside out, and Assimp's 3DS reader makes its normals from
     // the faces: they point in as well, and the model alone rendered black.
     const fs::path cat = "/usr/share/glmark2/models/cat.3ds";
-    if (!fs::exists(cat))
-        GTEST_SKIP() << "glmark2-data is not installed";
+    LLUM_REQUIRE_TEST_DATA(cat, "glmark2-data");
     const ImportedModel raw = importModel(cat);
     ASSERT_TRUE(raw.hasFileNormals);
     EXPECT_TRUE(normalsFollowWinding(raw.mesh));
