@@ -44,7 +44,9 @@ llum_add_test(IoTest unit/ModelImportTest.cpp unit/ObjExportTest.cpp unit/ImageT
   unit/OwnReadersTest.cpp)
 llum_add_test(LightingTest unit/LightingTest.cpp)
 llum_add_test(SoftTest unit/SoftRasteriserTest.cpp unit/ImageCompareTest.cpp unit/ExplainTest.cpp)
-llum_add_test(CliTest cli/CliTest.cpp cli/CliErrorsTest.cpp cli/CliRun.cpp)
+# The CLI tier: the built `llum` on paths that need no OpenGL (the CPU backend, normals,
+# compare, errors), in the CPU-only build too.
+llum_add_test(CliTest cli/CliTest.cpp cli/CliErrorsTest.cpp cli/CliModelsTest.cpp cli/CliRun.cpp)
 target_link_libraries(CliTest PRIVATE nlohmann_json::nlohmann_json)
 
 if(LLUM_WITH_GL)
@@ -74,7 +76,7 @@ if(LLUM_WITH_GL)
   llum_add_test(TraceGLTest check/TraceGLTest.cpp)
   target_link_libraries(TraceGLTest PRIVATE PkgConfig::EPOXY)
   llum_add_test(CliGLTest cli/CliRenderGLTest.cpp cli/CliDriverGLTest.cpp cli/CliSoftTest.cpp
-    cli/CliCheckTest.cpp cli/CliModelsTest.cpp cli/CliRun.cpp)
+    cli/CliCheckTest.cpp cli/CliRun.cpp)
   target_link_libraries(CliGLTest PRIVATE nlohmann_json::nlohmann_json)
   llum_add_test(LectureGLTest cli/LectureGLTest.cpp cli/CliRun.cpp)
   target_link_libraries(LectureGLTest PRIVATE nlohmann_json::nlohmann_json)
