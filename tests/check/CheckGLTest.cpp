@@ -1,6 +1,7 @@
 // llum check on student-style shader pairs written for the tests (tests/data/check/<case>):
 // the correct ones pass, each mistake is named. Every GL call runs in llum check's child
 // processes; this process makes no context.
+#include "CheckTestUtil.h"
 #include "Tolerance.h"
 #include "check/CheckInternal.h"
 #include "llum/Check.h"
@@ -24,38 +25,9 @@
 
 namespace fs = std::filesystem;
 using namespace llum::check;
+using namespace llum::check::test;
 
 namespace {
-
-fs::path caseDir(const std::string& name) {
-    return fs::path(LLUM_TEST_DATA_DIR) / "check" / name;
-}
-
-CheckReport checkCase(const std::string& name, CheckOptions options = {}) {
-    options.outDir = fs::path(LLUM_TEST_OUT_DIR) / "check" / name;
-    return checkShaders(caseDir(name) / "student.vert", caseDir(name) / "student.frag", options);
-}
-
-std::vector<std::string> ids(const CheckReport& r) {
-    std::vector<std::string> out;
-    for (const Diagnosis& d : r.diagnoses)
-        out.push_back(d.id);
-    return out;
-}
-
-const Diagnosis* diagnosis(const CheckReport& r, const std::string& id) {
-    for (const Diagnosis& d : r.diagnoses)
-        if (d.id == id)
-            return &d;
-    return nullptr;
-}
-
-const ProbeResult& probe(const CheckReport& r, const std::string& id) {
-    for (const ProbeResult& p : r.probes)
-        if (p.probe == id)
-            return p;
-    throw std::runtime_error("no probe " + id);
-}
 
 // A mistake is named, with the place the lighting is computed, and confidently.
 void expectDiagnosis(const std::string& name, const std::string& where, const std::string& id) {

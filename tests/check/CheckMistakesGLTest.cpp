@@ -12,7 +12,9 @@ using namespace llum::check::test;
 
 namespace {
 
-void expectMistake(const std::string& name, const std::string& where, const std::string& id) {
+// `nothingElse`: the report names the place and the mistake and no other diagnosis.
+void expectMistake(const std::string& name, const std::string& where, const std::string& id,
+                   bool nothingElse = false) {
     SCOPED_TRACE(name);
     const CheckReport r = checkCase(name);
     ASSERT_TRUE(r.compiled) << r.compileError;
@@ -23,6 +25,8 @@ void expectMistake(const std::string& name, const std::string& where, const std:
     EXPECT_EQ(got[0], where) << formatText(r);
     EXPECT_EQ(got[1], id) << formatText(r);
     EXPECT_EQ(diagnosis(r, "wrong-formula"), nullptr) << formatText(r);
+    if (nothingElse)
+        EXPECT_EQ(got, (std::vector<std::string>{where, id})) << formatText(r);
 }
 
 } // namespace
@@ -39,9 +43,8 @@ TEST(CheckMistakes, LightMultipliedByTheModelTransform) {
 TEST(CheckMistakes, LightMultipliedByTheModelTransformAlone) {
     // focusSCO = TG * vec4(posFocus, 1.0): neither light-times-model (view * TG) nor a light
     // left in SCA, which differ from it only where TG is not the identity.
-    expectMistake("light-times-model-only", "per-fragment", "light-times-model-only");
-    EXPECT_EQ(ids(checkCase("light-times-model-only")),
-              (std::vector<std::string>{"per-fragment", "light-times-model-only"}));
+    expectMistake("light-times-model-only", "per-fragment", "light-times-model-only",
+                  /*nothingElse=*/true);
 }
 
 TEST(CheckMistakes, ViewVectorFromTheModelSpaceVertex) {
