@@ -23,7 +23,7 @@ RunResult renderFails(const std::string& name, const std::string& scene, int sta
     expectError(r, status, parts);
     EXPECT_FALSE(fs::exists(dir / "out.png"));
     for (const auto& e : fs::directory_iterator(dir))
-        EXPECT_EQ(e.path().filename() == "scene.json", true) << "left behind: " << e.path();
+        EXPECT_EQ(e.path().filename().string(), "scene.json") << "left behind: " << e.path();
     return r;
 }
 

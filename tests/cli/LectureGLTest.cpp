@@ -4,6 +4,7 @@
 #include "cli/CliRun.h"
 
 #include "llum/Camera.h"
+#include "llum/Composite.h"
 #include "llum/Image.h"
 #include "llum/ImageCompare.h"
 #include "llum/Lighting.h"
@@ -18,6 +19,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -340,10 +343,31 @@ TEST(FiguresGLTest, GalleryIsCompleteAndShowsTheLecture) {
                 EXPECT_LT(luminance(crop(im, f["panels"][n + i]).at(32, 32)),
                           luminance(crop(im, f["panels"][n + i - 1]).at(32, 32)));
         }
+        // The animation: 17 frames (acTL), h from 2 down to 0.05. Its first frame, the still
+        // image a PNG reader sees, is h = 2, the strip's first height: an FS and a VS panel
+        // under the title, the strip's first two panels pixel for pixel.
         const std::string anim = readText(dir / "light-approach-anim.png");
-        EXPECT_NE(anim.find("acTL"), std::string::npos);
+        const std::size_t actl = anim.find("acTL");
+        ASSERT_NE(actl, std::string::npos);
+        ASSERT_GE(anim.size(), actl + 8);
+        const auto byte = [&](std::size_t i) { return std::uint32_t(std::uint8_t(anim[i])); };
+        EXPECT_EQ(
+            byte(actl + 4) << 24 | byte(actl + 5) << 16 | byte(actl + 6) << 8 | byte(actl + 7), 17u)
+            << "frames";
         EXPECT_NE(anim.find("fdAT"), std::string::npos);
-        EXPECT_EQ(llum::readPng(dir / "light-approach-anim.png").width > 0, true);
+        const llum::Image first = llum::readPng(dir / "light-approach-anim.png");
+        const llum::Composite layout = llum::composePanels(
+            {{llum::Image(64, 64), "FS"}, {llum::Image(64, 64), "VS"}}, "light at h=2.00", 0, 2);
+        ASSERT_EQ(first.width, layout.image.width);
+        ASSERT_EQ(first.height, layout.image.height);
+        ASSERT_EQ(layout.panels.size(), 2u);
+        for (std::size_t k = 0; k < 2; ++k) {
+            const llum::PanelRect& at = layout.panels[k];
+            const json rect = {
+                {"x", at.x}, {"y", at.y}, {"width", at.width}, {"height", at.height}};
+            EXPECT_EQ(crop(first, rect).pixels, crop(im, f["panels"][k * n]).pixels)
+                << at.label << " of the first frame";
+        }
     }
     // Discretitzar més: the error against per fragment strictly falls; each panel says its
     // error; the page shows the plot once.
@@ -465,7 +489,37 @@ TEST(ExperimentGLTest, SmoothingMeasuresFacetedAndCurved) {
     EXPECT_NE(r.out.find("silhouette pixels that differ: 0 (the geometry is the same)"),
               std::string::npos)
         << r.out;
-    EXPECT_GT(llum::readPng(dir / "smoothing.png").width, 0);
+    // Smoothing removes the sphere's steps between facets: its largest step inside is smaller
+    // with vertex normals than with face normals.
+    double stepFace = 0.0, stepVertex = 0.0;
+    const std::size_t sphere = r.out.find("sphere: ");
+    ASSERT_NE(sphere, std::string::npos) << r.out;
+    ASSERT_EQ(std::sscanf(r.out.c_str() + sphere,
+                          "sphere: the largest brightness step between neighbouring pixels inside "
+                          "it is %lf with face normals and %lf with vertex normals",
+                          &stepFace, &stepVertex),
+              2)
+        << r.out;
+    EXPECT_LT(stepVertex, stepFace) << r.out;
+    // The figure: cube and sphere, face and vertex normals, two a row, 256 pixels a panel;
+    // the cube's two panels differ (smoothed, its flat faces shade as if curved).
+    const llum::Image fig = llum::readPng(dir / "smoothing.png");
+    const llum::Image blank(256, 256);
+    const llum::Composite layout =
+        llum::composePanels({{blank, "cube: face N"},
+                             {blank, "cube: vertex N"},
+                             {blank, "sphere: face N"},
+                             {blank, "sphere: vertex N"}},
+                            "Face vs vertex normals: faceted and curved", 2);
+    ASSERT_EQ(fig.width, layout.image.width);
+    ASSERT_EQ(fig.height, layout.image.height);
+    const auto panel = [&](int k) {
+        const llum::PanelRect& at = layout.panels[std::size_t(k)];
+        return crop(fig,
+                    json{{"x", at.x}, {"y", at.y}, {"width", at.width}, {"height", at.height}});
+    };
+    EXPECT_GT(llum::compareImages(panel(0), panel(1), 0).meanDiff, 0.0);
+    EXPECT_GT(llum::compareImages(panel(2), panel(3), 0).meanDiff, 0.0);
 }
 
 TEST(ExperimentGLTest, BenchSweepCountsInvocationsAndFindsTheCrossover) {
@@ -508,8 +562,29 @@ TEST(ExperimentGLTest, BenchSweepCountsInvocationsAndFindsTheCrossover) {
         EXPECT_LE(median, high) << line;
     }
     EXPECT_EQ(rows, 2 * 3 * 2 * 2); // resolutions x meshes x light counts x modes
-    EXPECT_NE(readText(dir / "sweep.svg").find("<svg"), std::string::npos);
-    EXPECT_GT(llum::readPng(dir / "sweep.png").width, 0);
+    // The PNG is the SVG's plot drawn into an image: 640x400, and each of the SVG's series in
+    // its colour (at least its 10x10 legend square).
+    const std::string svg = readText(dir / "sweep.svg");
+    EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+    const llum::Image plot = llum::readPng(dir / "sweep.png");
+    EXPECT_EQ(plot.width, 640);
+    EXPECT_EQ(plot.height, 400);
+    int series = 0;
+    for (std::size_t at = svg.find("<polyline"); at != std::string::npos;
+         at = svg.find("<polyline", at + 1)) {
+        ++series;
+        const std::size_t colour = svg.find("stroke=\"#", at);
+        ASSERT_NE(colour, std::string::npos);
+        const std::string hex = svg.substr(colour + 9, 6);
+        const unsigned rgb = unsigned(std::stoul(hex, nullptr, 16));
+        const glm::u8vec4 c(rgb >> 16, (rgb >> 8) & 255, rgb & 255, 255);
+        int pixels = 0;
+        for (int y = 0; y < plot.height; ++y)
+            for (int x = 0; x < plot.width; ++x)
+                pixels += plot.at(x, y) == c;
+        EXPECT_GE(pixels, 100) << "#" << hex;
+    }
+    EXPECT_GE(series, 2);
     const RunResult bad = runLlum({"bench", "--sweep", "model.obj"});
     EXPECT_EQ(bad.status, 2) << bad.err;
 }

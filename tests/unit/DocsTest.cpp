@@ -63,9 +63,9 @@ TEST(Docs, TheDefaultSceneIsDescribedWithTheCodesValues) {
     EXPECT_FLOAT_EQ(std::stof(m[1]), scene.camera.fovy);
     ASSERT_TRUE(std::regex_search(section, m, std::regex(R"(ambient ([0-9.]+))")));
     EXPECT_FLOAT_EQ(std::stof(m[1]), scene.ambient.x);
-    EXPECT_EQ(section.find(std::string("`") + llum::toString(scene.shading) + "`") !=
-                  std::string::npos,
-              true);
+    EXPECT_NE(section.find(std::string("`") + llum::toString(scene.shading) + "`"),
+              std::string::npos)
+        << llum::toString(scene.shading);
 }
 
 TEST(Docs, TheArchitectureNamesEveryPublicHeader) {

@@ -15,6 +15,7 @@
 #include <glm/vec2.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -243,13 +244,21 @@ TEST(ViewerGL, WireframeAndNormalsOverlaysChangePixels) {
 
 TEST(ViewerGL, AModelOpensAndTheScreenshotHasTheViewSize) {
     const fs::path dir = freshDir("viewer-model");
-    const RunResult r =
-        view(dir, "shading flat\nscreenshot " + (dir / "cube.png").string() + "\nquit\n",
-             {std::string(LLUM_TEST_DATA_DIR) + "/cube.obj", "--size", "64x48"});
+    const RunResult r = view(dir,
+                             "shading flat\nscreenshot " + (dir / "cube.png").string() + "\nsave " +
+                                 (dir / "scene.json").string() + "\nquit\n",
+                             {std::string(LLUM_TEST_DATA_DIR) + "/cube.obj", "--size", "64x48"});
     ASSERT_EQ(r.status, 0) << r.err;
     const llum::Image img = llum::readPng(dir / "cube.png");
-    EXPECT_EQ(img.width, 64);
-    EXPECT_EQ(img.height, 48);
+    ASSERT_EQ(img.width, 64);
+    ASSERT_EQ(img.height, 48);
+    // What the view showed is the model: `llum render` of the saved scene draws the same.
+    const RunResult rr =
+        runLlum({"render", (dir / "scene.json").string(), "-o", (dir / "render.png").string(),
+                 "--width", "64", "--height", "48"});
+    ASSERT_EQ(rr.status, 0) << rr.err;
+    EXPECT_LE(overFraction(img, llum::readPng(dir / "render.png")), IMAGE_MAX_FRACTION);
+    EXPECT_NE(savedScene(dir / "scene.json").dump().find("cube.obj"), std::string::npos);
 }
 
 TEST(ViewerGL, AnUnknownScriptLineIsAnErrorNamingItsLine) {
@@ -274,7 +283,27 @@ TEST(ViewerGL, BenchmarkPrintsTheFrameRate) {
     const fs::path dir = freshDir("viewer-bench");
     const RunResult r = runLlum({"view", "--size", "64x64", "--benchmark-frames", "3"});
     ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_NE(r.out.find(" fps ("), std::string::npos) << r.out;
+    // "llum view: 3 frames of 64x64 (phong, N triangles) in S s: F fps (M ms per frame)": the
+    // frames and size asked for, and the rate and the time a frame both from the same S.
+    int frames = 0, width = 0, height = 0;
+    char shading[16] = "";
+    unsigned long triangles = 0;
+    double seconds = 0.0, fps = 0.0, ms = 0.0;
+    ASSERT_EQ(std::sscanf(r.out.c_str(),
+                          "llum view: %d frames of %dx%d (%15[a-z], %lu triangles) in %lf s: %lf "
+                          "fps (%lf ms per frame",
+                          &frames, &width, &height, shading, &triangles, &seconds, &fps, &ms),
+              8)
+        << r.out;
+    EXPECT_EQ(frames, 3);
+    EXPECT_EQ(width, 64);
+    EXPECT_EQ(height, 64);
+    EXPECT_GT(triangles, 0u);
+    // S is printed to the millisecond (+-0.0005 s), F to 0.05, M to 0.005.
+    ASSERT_GT(seconds, 0.0005) << r.out;
+    EXPECT_GE(fps, 3.0 / (seconds + 0.0005) - 0.05) << r.out;
+    EXPECT_LE(fps, 3.0 / (seconds - 0.0005) + 0.05) << r.out;
+    EXPECT_NEAR(ms, 1000.0 * seconds / 3.0, 1000.0 * 0.0005 / 3.0 + 0.005) << r.out;
 }
 
 namespace {
