@@ -28,6 +28,7 @@ PACKAGES=(
   glmark2-data glmark2-x11 assimp-testmodels
   libglfw3-dev libimgui-dev xvfb xauth
   glslang-dev
+  ccache
 )
 # shellcheck disable=SC2206
 PACKAGES+=(${EXTRA_PACKAGES:-})
@@ -56,7 +57,8 @@ fi
 [ "$build" -eq 1 ] || exit 0
 
 BUILD_DIR=${BUILD_DIR:-build}
-cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release
+source scripts/ccache.sh
+cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release "${CCACHE_ARGS[@]}"
 cmake --build "$BUILD_DIR" -j "$(nproc)"
 
 if [ "$demo" -eq 1 ]; then

@@ -3,7 +3,8 @@
 # suite: unit tests (no GL), GL tests (a headless EGL context: Mesa llvmpipe without a GPU)
 # and CLI tests. The tiers run apart: every *Test first with no EGL driver to be found (they
 # must need no OpenGL at all), then every *GLTest. Extra arguments go to one ctest run
-# instead (e.g. -E GLTest where there is no GL at all).
+# instead (e.g. -E GLTest where there is no GL at all). Each run prints its time and its ten
+# slowest tests.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh --no-demo
@@ -12,5 +13,5 @@ if [ $# -gt 0 ]; then
   exec ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$(nproc)" "$@"
 fi
 __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl_vendor.json \
-  ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$(nproc)" -E GLTest
-ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$(nproc)" -R GLTest
+  scripts/ctest.sh --test-dir "$BUILD_DIR" --output-on-failure -j "$(nproc)" -E GLTest
+scripts/ctest.sh --test-dir "$BUILD_DIR" --output-on-failure -j "$(nproc)" -R GLTest
