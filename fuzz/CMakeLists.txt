@@ -1,15 +1,25 @@
 # libFuzzer targets (clang only: configure with -DLLUM_BUILD_FUZZERS=ON and CXX=clang++).
-# scripts/fuzz.sh builds them, seeds their corpora and runs each for a bounded time.
-foreach(target SceneParserFuzz ModelImportFuzz ObjRoundTripFuzz PngReadFuzz PlyRoundTripFuzz
-    OwnReadersFuzz)
-  add_executable(${target} ${target}.cpp)
-  target_link_libraries(${target} PRIVATE llum::llum)
-  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
-  add_dependencies(${target} llum_import)
+# scripts/fuzz.sh builds them, seeds their corpora and runs each for a bounded time. Each
+# links only the layer it fuzzes; those layers, and only those, carry libFuzzer's coverage
+# instrumentation (the rest of the build, the tests included, is the plain sanitizer build).
+foreach(layer llum_core llum_io llum_scene llum_glsl)
+  target_compile_options(${layer} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
+
+function(llum_add_fuzzer name layer)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${layer})
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+endfunction()
+
+llum_add_fuzzer(SceneParserFuzz llum::llum_scene)
+foreach(target ModelImportFuzz ObjRoundTripFuzz PngReadFuzz PlyRoundTripFuzz OwnReadersFuzz)
+  llum_add_fuzzer(${target} llum::llum_io)
+  add_dependencies(${target} llum_import) # model imports run llum-import
+endforeach()
+add_dependencies(SceneParserFuzz llum_import) # a scene's model files too
 # llum's PLY/OFF/STL readers are private to llum_io (src/io/Readers.h).
 target_include_directories(OwnReadersFuzz PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # The student's GLSL read and instrumented: llum_glsl alone (glslang).
-add_executable(GlslReadFuzz GlslReadFuzz.cpp)
-target_link_libraries(GlslReadFuzz PRIVATE llum::llum_glsl)
-target_link_options(GlslReadFuzz PRIVATE -fsanitize=fuzzer)
+llum_add_fuzzer(GlslReadFuzz llum::llum_glsl)

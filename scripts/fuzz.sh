@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Builds llum's libFuzzer targets (clang, ASan + UBSan), seeds each corpus from the
-# project's test data and Debian's assimp-testmodels, and runs each target for SECONDS
-# (default 60). Exits non-zero when a target finds a crash; the input that crashed is kept
-# in $FUZZ_DIR/crashes/ (turn it into a regression test, then fix).
+# Builds llum's libFuzzer targets in the sanitizer build of scripts/sanitize.sh (clang, ASan +
+# UBSan, build-asan/: CI has built them there already), seeds each corpus from the project's
+# test data and Debian's assimp-testmodels, and runs each target for SECONDS (default 60),
+# FUZZ_JOBS of them at a time. Exits non-zero when a target finds a crash; the input that
+# crashed is kept in build-asan/crashes/ (turn it into a regression test, then fix).
 #
 #   scripts/fuzz.sh [SECONDS] [TARGET...]
 set -euo pipefail
@@ -14,9 +15,10 @@ targets=("$@")
   OwnReadersFuzz GlslReadFuzz)
 
 EXTRA_PACKAGES="clang libclang-rt-14-dev" scripts/setup.sh --deps-only
-FUZZ_DIR=${FUZZ_DIR:-build-fuzz}
-CC=clang CXX=clang++ cmake -S . -B "$FUZZ_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DLLUM_BUILD_FUZZERS=ON > "$FUZZ_DIR.configure.log" 2>&1 || { cat "$FUZZ_DIR.configure.log"; exit 1; }
+# The sanitizer build of scripts/sanitize.sh (CI built it, fuzzers included, in its stage).
+source scripts/sanitizer-build.sh
+FUZZ_DIR=$ASAN_DIR
+configure_sanitizer_build
 cmake --build "$FUZZ_DIR" -j "$(nproc)" --target "${targets[@]}"
 
 models=/usr/share/assimp/models
@@ -66,17 +68,37 @@ export LLUM_IMPORT_TIMEOUT=5
 # red CI means a change, not the luck of the draw; FUZZ_SEED=0 lets libFuzzer pick one (what a
 # long exploring run wants: a PngReadFuzz crash was found so).
 FUZZ_SEED=${FUZZ_SEED:-1}
+# FUZZ_JOBS targets at a time (default: one per core). Each target is one process on one
+# core for its SECONDS, so a run of two at a time on two cores executes as many inputs per
+# target as one at a time, in half the time.
+FUZZ_JOBS=${FUZZ_JOBS:-$(nproc)}
+fuzz_one() { # fuzz_one TARGET: runs it; its output in $FUZZ_DIR/TARGET.log
+  local t=$1
+  mkdir -p "$FUZZ_DIR/corpus/$t"
+  "$FUZZ_DIR/fuzz/$t" "$FUZZ_DIR/corpus/$t" -max_total_time="$seconds" -timeout=120 \
+    -seed="$FUZZ_SEED" -rss_limit_mb=4096 -max_len=65536 -print_final_stats=1 \
+    -artifact_prefix="$FUZZ_DIR/crashes/$t-" > "$FUZZ_DIR/$t.log" 2>&1
+}
+declare -A pid_of
+running=0
+for t in "${targets[@]}"; do
+  if [ "$running" -ge "$FUZZ_JOBS" ]; then
+    wait -n || true
+    running=$((running - 1))
+  fi
+  echo "== $t: ${seconds}s"
+  fuzz_one "$t" &
+  pid_of[$t]=$!
+  running=$((running + 1))
+done
 status=0
 for t in "${targets[@]}"; do
-  echo "== $t: ${seconds}s"
-  mkdir -p "$FUZZ_DIR/corpus/$t"
-  if ! "$FUZZ_DIR/fuzz/$t" "$FUZZ_DIR/corpus/$t" -max_total_time="$seconds" -timeout=120 \
-      -seed="$FUZZ_SEED" -rss_limit_mb=4096 -max_len=65536 -print_final_stats=1 \
-      -artifact_prefix="$FUZZ_DIR/crashes/$t-" > "$FUZZ_DIR/$t.log" 2>&1; then
+  if ! wait "${pid_of[$t]}"; then
     echo "fuzz.sh: $t found a crash; see $FUZZ_DIR/$t.log and $FUZZ_DIR/crashes/" >&2
     tail -40 "$FUZZ_DIR/$t.log" >&2
     status=1
   fi
+  echo "$t:"
   grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$FUZZ_DIR/$t.log" | sed "s/^/  /" || true
 done
 exit $status

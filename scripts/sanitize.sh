@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The whole test suite built with AddressSanitizer + UndefinedBehaviorSanitizer (GCC), then
+# The whole test suite built with AddressSanitizer + UndefinedBehaviorSanitizer (clang, in
+# build-asan/: the build scripts/fuzz.sh fuzzes in, its fuzzers built here too), then
 # valgrind memcheck on the geometry and CPU renderer tests of the normal build.
 #
 # LeakSanitizer runs on every test that makes no OpenGL context (every *Test, run with no EGL
@@ -13,10 +14,9 @@
 #   scripts/sanitize.sh [ctest args...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-EXTRA_PACKAGES="valgrind" scripts/setup.sh --deps-only
-ASAN_DIR=${ASAN_DIR:-build-asan}
-cmake -S . -B "$ASAN_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DLLUM_SANITIZE=address,undefined > "$ASAN_DIR.configure.log" 2>&1 || { cat "$ASAN_DIR.configure.log"; exit 1; }
+EXTRA_PACKAGES="valgrind clang libclang-rt-14-dev" scripts/setup.sh --deps-only
+source scripts/sanitizer-build.sh
+configure_sanitizer_build
 cmake --build "$ASAN_DIR" -j "$(nproc)"
 export LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
@@ -26,18 +26,18 @@ export LLUM_CHECK_SETUP_TIMEOUT=300
 # from its two threads both hung in setup for the whole 300 s under ASan (the same test passes
 # in 3 s in the normal build and in 11 s alone under ASan); fork() beside a thread that may be
 # inside the allocator is the suspect (GCC 12's libasan).
-export LLUM_CHECK_JOBS=1
+export LLUM_CHECK_JOBS=${LLUM_CHECK_JOBS:-1}
 LEAKS_OFF='GLTest|^CliTest\.'
 __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl_vendor.json \
 ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1 \
-  ctest --test-dir "$ASAN_DIR" --output-on-failure -j "$(nproc)" -E "$LEAKS_OFF" "$@"
+  scripts/ctest.sh --test-dir "$ASAN_DIR" --output-on-failure -j "$(nproc)" -E "$LEAKS_OFF" "$@"
 __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl_vendor.json ASAN_OPTIONS=detect_leaks=0:strict_string_checks=1 \
-  ctest --test-dir "$ASAN_DIR" --output-on-failure -j "$(nproc)" -R '^CliTest\.' "$@"
+  scripts/ctest.sh --test-dir "$ASAN_DIR" --output-on-failure -j "$(nproc)" -R '^CliTest\.' "$@"
 # Not under ASan: CheckVariants.EveryPairOfMistakes... is some 180 shader compiles in Mesa (a
 # minute and more under ASan on 2 cores) whose llum side, extendVariant and StudentRenderer,
 # every other check test runs too; the normal build runs it.
 ASAN_OPTIONS=detect_leaks=0:strict_string_checks=1 \
-  ctest --test-dir "$ASAN_DIR" --output-on-failure -j "$(nproc)" -R GLTest \
+  scripts/ctest.sh --test-dir "$ASAN_DIR" --output-on-failure -j "$(nproc)" -R GLTest \
   -E 'EveryPairOfMistakes' "$@"
 
 # valgrind memcheck on the geometry and CPU renderer tests of the normal build (no GL there:
