@@ -61,6 +61,7 @@ seed_models OwnReadersFuzz tests/data/*.{ply,stl,off} $models/{PLY,STL,OFF}/*.*
 
 mkdir -p "$FUZZ_DIR/crashes"
 export LSAN_OPTIONS=suppressions=$PWD/fuzz/lsan.supp:print_suppressions=0
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:suppressions=$PWD/fuzz/ubsan.supp
 # Assimp reads in a child process; one that loops is killed after this many seconds (below
 # libFuzzer's -timeout, so a looping Assimp is an error, not a fuzzer timeout).
 export LLUM_IMPORT_TIMEOUT=5

@@ -24,3 +24,12 @@ target_include_directories(llum_import PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(llum_import PRIVATE llum_io)
 target_compile_options(llum_import PRIVATE -Wall -Wextra -Wpedantic)
 install(TARGETS llum_import RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/llum)
+
+# stb_image's stbi__getn copies zero bytes into a null buffer (memcpy(NULL, p, 0)) on some
+# malformed PNGs: undefined by the letter of memcpy's nonnull attribute, harmless (ASan still
+# stops any real write). PngReadFuzz found it once UBSan stopped the fuzzers (2026-12-22). That
+# one check is recoverable in the file that compiles stb, so that fuzz/ubsan.supp can name
+# stb_image.h alone; every other report still stops the run (halt_on_error=1).
+if(LLUM_SANITIZE MATCHES "undefined")
+  set_source_files_properties(Png.cpp PROPERTIES COMPILE_OPTIONS -fsanitize-recover=nonnull-attribute)
+endif()
