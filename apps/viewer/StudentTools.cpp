@@ -195,6 +195,7 @@ void StudentTools::trace(const Scene& scene, const check::ShaderPair& pair, int 
 void StudentTools::watch(const Scene& scene, const check::ShaderPair& pair,
                          const std::string& spec) {
     watch_.reset();
+    watchWidth_ = scene.image.width;
     try {
         const Files f = write("watch", scene, pair);
         std::vector<std::string> argv = {llum_.string(),
@@ -254,6 +255,15 @@ bool StudentTools::poll() {
         case ChildCommand::State::Done:
             try {
                 watchImage_ = readPng(dir_ / "watch.png");
+                // llum render puts the reference's quantity beside the variable when one
+                // matches: the view shows the variable, its left part.
+                if (watchImage_->width > watchWidth_) {
+                    Image left(watchWidth_, watchImage_->height);
+                    for (int y = 0; y < left.height; ++y)
+                        for (int x = 0; x < left.width; ++x)
+                            left.set(x, y, watchImage_->at(x, y));
+                    watchImage_ = std::move(left);
+                }
                 watchNote_ = "watching " + lastLine(readWholeFile(dir_ / "watch.err"));
                 replaceAll(watchNote_, "watching llum: note: ", "watching ");
             } catch (const Error& e) {

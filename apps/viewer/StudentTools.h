@@ -116,6 +116,7 @@ class StudentTools {
     Files traceFiles_;
     std::string traceText_, watchNote_;
     std::optional<Image> watchImage_;
+    int watchWidth_ = 0; ///< the view's width the watch was asked for
     double traceSeconds_ = 0.0, traceCpu_ = 0.0, watchSeconds_ = 0.0;
 };
 

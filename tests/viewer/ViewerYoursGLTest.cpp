@@ -667,7 +667,8 @@ TEST(ViewerYoursGL, WatchShowsTheVariableAsLlumRenderDrawsIt) {
     for (const auto& [shot, spec] : {std::pair{"watch.png", "L"}, {"shine.png", "shine@39"}}) {
         const llum::Image viewed = llum::readPng(dir / shot),
                           rendered = cli(spec, std::string(spec) + ".png");
-        ASSERT_EQ(rendered.width, VIEW);
+        // The CLI's image, and the reference's quantity beside it when one matches (L: L (SCO)).
+        ASSERT_TRUE(rendered.width == VIEW || rendered.width == 2 * VIEW + 4) << rendered.width;
         std::size_t same = 0, n = 0, coloured = 0;
         for (int y = LABEL_ROWS; y < VIEW; ++y)
             for (int x = 0; x < VIEW; ++x, ++n) {
