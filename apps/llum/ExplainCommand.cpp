@@ -18,7 +18,9 @@ void addExplainCommand(CLI::App& app, Action& run) {
         std::string input, pixel;
         ImageOptions image;
         bool json = false, noGpu = false;
-        std::vector<std::string> shaders, set;
+#ifdef LLUM_HAS_GL
+        StudentArgs student;
+#endif
     };
     auto args = std::make_shared<Args>();
     CLI::App* cmd = app.add_subcommand(
@@ -32,13 +34,9 @@ void addExplainCommand(CLI::App& app, Action& run) {
     cmd->add_flag("--json", args->json, "print one JSON object instead of text");
     cmd->add_flag("--no-gpu", args->noGpu, "do not render with OpenGL for comparison");
 #ifdef LLUM_HAS_GL
-    cmd->add_option("--shaders", args->shaders,
-                    "VERT FRAG: the student's pair, traced at the pixel on the driver (its "
-                    "values line by line beside the reference's quantities), then the "
-                    "reference's own explanation")
-        ->expected(2);
-    cmd->add_option("--set", args->set, "NAME=VALUE[,VALUE...]: a uniform of the pair's")
-        ->expected(1);
+    args->student.add(*cmd, "VERT FRAG: the student's pair, traced at the pixel on the driver (its "
+                            "values line by line beside the reference's quantities), then the "
+                            "reference's own explanation");
 #endif
     cmd->callback([args, &run] {
         run = [args] {
@@ -51,13 +49,10 @@ void addExplainCommand(CLI::App& app, Action& run) {
             PixelExplanation e = explainPixel(scene, x, y);
 #ifdef LLUM_HAS_GL
             std::string traced;
-            if (!args->shaders.empty()) {
-                const check::ShaderPair pair =
-                    check::readShaderPair(args->shaders[0], args->shaders[1]);
-                check::CheckOptions options;
-                for (const std::string& s : args->set)
-                    options.set.insert(check::parseSetArgument(s));
-                const check::PixelTrace t = check::tracePixel(pair, options, scene, x, y);
+            if (args->student.given()) {
+                const check::ShaderPair pair = args->student.pair();
+                const check::PixelTrace t =
+                    check::tracePixel(pair, args->student.options(), scene, x, y);
                 traced = args->json ? check::traceJson(t, pair) : check::traceText(t, pair);
             }
             if (!args->noGpu) {

@@ -101,4 +101,22 @@ Scene readInput(const std::string& path, const LoadOptions& options, Progress* p
     return scene;
 }
 
+#ifdef LLUM_HAS_GL
+void StudentArgs::add(CLI::App& cmd, const char* what) {
+    cmd.add_option("--shaders", shaders, what)->expected(2);
+    cmd.add_option("--set", set, "NAME=VALUE[,VALUE...]: a uniform of the pair's")->expected(1);
+}
+
+check::ShaderPair StudentArgs::pair() const {
+    return check::readShaderPair(shaders[0], shaders[1]);
+}
+
+check::CheckOptions StudentArgs::options() const {
+    check::CheckOptions o;
+    for (const std::string& s : set)
+        o.set.insert(check::parseSetArgument(s));
+    return o;
+}
+#endif
+
 } // namespace llum::cli

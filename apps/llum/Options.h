@@ -3,11 +3,15 @@
 #include "llum/Image.h"
 #include "llum/Scene.h"
 #include "llum/SceneLoader.h"
+#ifdef LLUM_HAS_GL
+#include "llum/StudentProgram.h"
+#endif
 
 #include <CLI/CLI.hpp>
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace llum::cli {
 
@@ -49,5 +53,18 @@ class Progress;
 /// notes on stderr (`llum: note: ...`), clearing `progress`'s line first.
 Scene readInput(const std::string& path, const LoadOptions& options = {},
                 Progress* progress = nullptr);
+
+#ifdef LLUM_HAS_GL
+/// `--shaders VERT FRAG` and `--set NAME=VALUE...` of render and explain: the student's pair,
+/// bound as llum check binds it.
+struct StudentArgs {
+    std::vector<std::string> shaders, set;
+
+    void add(CLI::App& cmd, const char* what);
+    bool given() const { return !shaders.empty(); }
+    check::ShaderPair pair() const;
+    check::CheckOptions options() const;
+};
+#endif
 
 } // namespace llum::cli

@@ -29,8 +29,10 @@ void addRenderCommand(CLI::App& app, Action& run) {
         LoadArgs load;
         CompareOptions compare;
         bool quiet = false;
-        std::vector<std::string> shaders, set;
         std::string watch;
+#ifdef LLUM_HAS_GL
+        StudentArgs student;
+#endif
     };
     auto args = std::make_shared<Args>();
     CLI::App* cmd = app.add_subcommand(
@@ -61,12 +63,8 @@ void addRenderCommand(CLI::App& app, Action& run) {
                     "compare the render with this PNG (--max-diff, --max-fraction, --diff)");
     args->compare.add(*cmd);
 #ifdef LLUM_HAS_GL
-    cmd->add_option("--shaders", args->shaders,
-                    "VERT FRAG: draw with the student's pair instead (bound as llum check binds "
-                    "it)")
-        ->expected(2);
-    cmd->add_option("--set", args->set, "NAME=VALUE[,VALUE...]: a uniform of the pair's")
-        ->expected(1);
+    args->student.add(*cmd, "VERT FRAG: draw with the student's pair instead (bound as llum "
+                            "check binds it)");
     cmd->add_option("--watch", args->watch,
                     "NAME[@LINE]: with --shaders, the fragment shader's variable at every pixel "
                     "as false colour (a vector as (v+1)/2, a scalar on a ramp with its range)");
@@ -84,14 +82,11 @@ void addRenderCommand(CLI::App& app, Action& run) {
                 throw UsageError("--interpolation affine needs --backend cpu (OpenGL always "
                                  "interpolates with perspective correction)");
 #ifdef LLUM_HAS_GL
-            if (!args->watch.empty() && args->shaders.empty())
+            if (!args->watch.empty() && !args->student.given())
                 throw UsageError("--watch needs --shaders VERT FRAG");
-            if (!args->shaders.empty()) {
-                const check::ShaderPair pair =
-                    check::readShaderPair(args->shaders[0], args->shaders[1]);
-                check::CheckOptions options;
-                for (const std::string& s : args->set)
-                    options.set.insert(check::parseSetArgument(s));
+            if (args->student.given()) {
+                const check::ShaderPair pair = args->student.pair();
+                const check::CheckOptions options = args->student.options();
                 Scene scene = readInput(args->input, args->load.options(), &progress);
                 args->image.apply(scene);
                 progress.stage("drawing the student's pair");

@@ -426,18 +426,26 @@ std::pair<std::string, std::vector<float>> parseSetArgument(const std::string& t
     return {text.substr(0, eq), values};
 }
 
-std::map<std::string, std::string> readNamesFile(const std::filesystem::path& path) {
+namespace {
+
+// A small JSON file of the user's (--names, --exercise), parsed.
+nlohmann::json readJsonFile(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in)
         throw IoError("cannot read " + path.string());
     std::ostringstream text;
     text << in.rdbuf();
-    nlohmann::json j;
     try {
-        j = nlohmann::json::parse(text.str());
+        return nlohmann::json::parse(text.str());
     } catch (const nlohmann::json::exception& e) {
         throw UsageError(path.string() + ": not JSON: " + e.what());
     }
+}
+
+} // namespace
+
+std::map<std::string, std::string> readNamesFile(const std::filesystem::path& path) {
+    const nlohmann::json j = readJsonFile(path);
     if (!j.is_object())
         throw UsageError(path.string() + ": expected one object of role -> name");
     std::map<std::string, std::string> names;
@@ -450,17 +458,7 @@ std::map<std::string, std::string> readNamesFile(const std::filesystem::path& pa
 }
 
 Exercise readExerciseFile(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw IoError("cannot read " + path.string());
-    std::ostringstream text;
-    text << in.rdbuf();
-    nlohmann::json j;
-    try {
-        j = nlohmann::json::parse(text.str());
-    } catch (const nlohmann::json::exception& e) {
-        throw UsageError(path.string() + ": not JSON: " + e.what());
-    }
+    const nlohmann::json j = readJsonFile(path);
     if (!j.is_object())
         throw UsageError(path.string() + ": expected one object (stage, lights, specular)");
     Exercise x;
