@@ -279,7 +279,8 @@ ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& ro
         for (int w : st.writes)
             if (w == output)
                 outLine = st.line;
-    for (const auto& [id, e] : byColour) {
+    for (const auto& [colourId, e] : byColour) {
+        const std::string id = colourId; // a lambda cannot capture a structured binding (C++17)
         if (e.flagged < 2 || e.flagged < 2 * e.correct)
             continue;
         if (std::any_of(out.diagnoses.begin(), out.diagnoses.end(),
@@ -369,7 +370,8 @@ std::vector<std::string> chooseSwitches(Interface& interface, const std::string&
             }
         }
     }
-    for (auto& [name, conditions] : wanted) {
+    for (auto& [switchName, conditions] : wanted) {
+        const std::string name = switchName; // captured below
         const auto u = std::find_if(interface.values.begin(), interface.values.end(),
                                     [&](const UniformValue& x) { return x.name == name; });
         if (u == interface.values.end() || u->fromSet || u->value.empty())
