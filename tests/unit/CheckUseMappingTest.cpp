@@ -214,8 +214,10 @@ TEST(CheckUseMapping, DeclarationsWithNoEndAreReadInLinearTime) {
         mapByUse(i, VERTEX, fs);
         EXPECT_EQ(i.find("If"), nullptr);
     }
+    // Linear: seconds (28 s under ASan with the fuzzers' coverage, 2026-12-22); quadratic would
+    // be 10^10 steps, hours. The bound tells the two apart on any machine.
     EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
-              20.0);
+              150.0);
 }
 
 TEST(CheckUseMapping, TheMostItReadsTakesSecondsNotHours) {
