@@ -30,6 +30,7 @@ void addRenderCommand(CLI::App& app, Action& run) {
         CompareOptions compare;
         bool quiet = false;
         std::string watch;
+        bool watchAlone = false;
 #ifdef LLUM_HAS_GL
         StudentArgs student;
 #endif
@@ -68,6 +69,8 @@ void addRenderCommand(CLI::App& app, Action& run) {
     cmd->add_option("--watch", args->watch,
                     "NAME[@LINE]: with --shaders, the fragment shader's variable at every pixel "
                     "as false colour (a vector as (v+1)/2, a scalar on a ramp with its range)");
+    cmd->add_flag("--watch-alone", args->watchAlone,
+                  "with --watch: the variable alone, not the reference's quantity beside it");
 #endif
     cmd->callback([args, &run] {
         run = [args] {
@@ -94,7 +97,7 @@ void addRenderCommand(CLI::App& app, Action& run) {
                     image = check::renderStudent(pair, options, scene);
                 } else {
                     const check::WatchImage w =
-                        check::watchVariable(pair, options, scene, args->watch);
+                        check::watchVariable(pair, options, scene, args->watch, !args->watchAlone);
                     image = w.sideBySide();
                     if (!w.referenceName.empty())
                         std::fprintf(stderr, "llum: note: beside it, the reference's %s\n",

@@ -206,6 +206,7 @@ void StudentTools::watch(const Scene& scene, const check::ShaderPair& pair,
                                          f.fragment.string(),
                                          "--watch",
                                          spec,
+                                         "--watch-alone",
                                          "--quiet",
                                          "-o",
                                          (dir_ / "watch.png").string()};

@@ -110,7 +110,10 @@ class Tracer {
     /// The fragment stage's variable `name` at every pixel: its value where the stage ends
     /// (the last assignment that ran), or with `line` > 0 the value the statement at that
     /// line left. Throws UsageError naming the variables there are when none is `name`.
-    WatchImage watch(const Scene& scene, const std::string& name, int line = 0);
+    /// `reference` false: not the reference's quantity beside it (the viewer shows the
+    /// variable alone, and llum's pipeline over the image costs more than the watch).
+    WatchImage watch(const Scene& scene, const std::string& name, int line = 0,
+                     bool reference = true);
 
   private:
     struct Impl;
@@ -124,7 +127,7 @@ PixelTrace tracePixel(const ShaderPair& pair, const CheckOptions& options, const
 
 /// `NAME[@LINE]` of --watch, on a context made for it; and the pair's own image.
 WatchImage watchVariable(const ShaderPair& pair, const CheckOptions& options, const Scene& scene,
-                         const std::string& spec);
+                         const std::string& spec, bool reference = true);
 Image renderStudent(const ShaderPair& pair, const CheckOptions& options, const Scene& scene);
 
 /// The trace as a student reads it: each stage's source line by line, each executed line

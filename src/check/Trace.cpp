@@ -640,7 +640,7 @@ PixelTrace tracePixel(const ShaderPair& pair, const CheckOptions& options, const
     return tracer.trace(scene, x, y);
 }
 
-WatchImage Tracer::watch(const Scene& scene, const std::string& name, int line) {
+WatchImage Tracer::watch(const Scene& scene, const std::string& name, int line, bool reference) {
     Impl& m = *impl_;
     if (!m.fragment)
         throw Error("the fragment stage cannot be watched: " +
@@ -763,7 +763,7 @@ WatchImage Tracer::watch(const Scene& scene, const std::string& name, int line) 
                     cy = y;
                 }
             }
-    if (cx >= 0) {
+    if (cx >= 0 && reference) {
         const PixelTrace t = trace(scene, cx, cy);
         const TracedValue* at = nullptr;
         for (const TracedValue& v : t.fragment.values)
@@ -823,7 +823,7 @@ Image WatchImage::sideBySide() const {
 }
 
 WatchImage watchVariable(const ShaderPair& pair, const CheckOptions& options, const Scene& scene,
-                         const std::string& spec) {
+                         const std::string& spec, bool reference) {
     std::string name = spec;
     int line = 0;
     if (const auto at = spec.find('@'); at != std::string::npos) {
@@ -834,7 +834,7 @@ WatchImage watchVariable(const ShaderPair& pair, const CheckOptions& options, co
     }
     gl::HeadlessContext context;
     Tracer tracer(pair, options);
-    return tracer.watch(scene, name, line);
+    return tracer.watch(scene, name, line, reference);
 }
 
 Image renderStudent(const ShaderPair& pair, const CheckOptions& options, const Scene& scene) {

@@ -197,6 +197,16 @@ std::set<std::string> entries(const fs::path& dir) {
     return s;
 }
 
+// An endless loop, each turn dear: llvmpipe ends a loop after some 65,000 turns, so a cheap
+// body finishes within a sanitizer build's longer limits (it passed so under ASan).
+const std::string DEAR_LOOP = [] {
+    std::string body;
+    for (int k = 0; k < 64; ++k)
+        body += "        s = sin(s * 1.37 + float(i));\n";
+    return "    float s = 0.0;\n    for (int i = 0; i >= 0; i += int(s > 2.0)) {\n" + body +
+           "    }\n    N = N + vec3(s * 1e-30);\n";
+}();
+
 bool underAsan() {
 #ifdef HOSTILE_UNDER_ASAN
     return true;
@@ -296,10 +306,7 @@ TEST(HostileBatch, EveryHostileSubmissionIsItsOwnErrorRowAndTheClassIsGraded) {
         add("uniforme-enorme", VERT, f, "error", "");
     }
     // An endless loop: the submission's budget stops it.
-    add("bucle-infinit", VERT,
-        frag("(view * vec4(posFocus, 1.0)).xyz", "",
-             "    float s = 0.0;\n    for (int i = 0; i >= 0; i += int(s >= 0.0))\n"
-             "        s = sin(s * 1.37 + float(i));\n    N = N + vec3(s * 1e-30);\n"),
+    add("bucle-infinit", VERT, frag("(view * vec4(posFocus, 1.0)).xyz", "", DEAR_LOOP),
         underAsan() ? "error" : "error", underAsan() ? "" : "took longer than 10 s in all");
     // Files that are no regular file, links, loops.
     fs::create_directories(subs / "fifo");
@@ -505,10 +512,7 @@ TEST(HostileBatch, AnInterruptedBatchWritesTheRowsItFinishedAndLeavesNothing) {
     for (const char* who : {"a1", "a2", "a3"})
         put(subs / who, VERT, frag());
     for (const char* who : {"z1", "z2", "z3", "z4"})
-        put(subs / who, VERT,
-            frag("(view * vec4(posFocus, 1.0)).xyz", "",
-                 "    float s = 0.0;\n    for (int i = 0; i >= 0; i += int(s >= 0.0))\n"
-                 "        s = sin(s * 1.37 + float(i));\n    N = N + vec3(s * 1e-30);\n"));
+        put(subs / who, VERT, frag("(view * vec4(posFocus, 1.0)).xyz", "", DEAR_LOOP));
     // `timeout` sends SIGTERM once the first rows are surely done (the budget and the per-probe
     // limit are far longer than the wait).
     const std::string cmd =

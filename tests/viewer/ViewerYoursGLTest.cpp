@@ -25,6 +25,14 @@
 using namespace llum::test;
 namespace fs = std::filesystem;
 
+#if defined(__SANITIZE_ADDRESS__)
+#define VIEWER_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define VIEWER_UNDER_ASAN 1
+#endif
+#endif
+
 namespace {
 
 // llum check's own tolerance (docs/check.md: --max-diff 3, --max-fraction 0.01): a correct pair
@@ -241,7 +249,13 @@ TEST(ViewerYoursGL, EditingTheFileOnDiskChangesTheView) {
         << r.out;
     const double latency = std::stod(m[1].str());
     std::printf("hot reload: %.3f s from the change on disk to the new program drawing\n", latency);
+    // The 1 s target is the normal build's (docs/viewer.md); under ASan everything llum does
+    // around the driver is several times slower (1.26 s seen at load 2).
+#ifdef VIEWER_UNDER_ASAN
+    EXPECT_LT(latency, 5.0);
+#else
     EXPECT_LT(latency, 1.0);
+#endif
     EXPECT_TRUE(has(r.out, "mine.frag")) << r.out;
 
     // The same pair opened directly draws what the edited file drew.
