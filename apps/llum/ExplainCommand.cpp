@@ -1,5 +1,6 @@
 #include "Commands.h"
 #include "Options.h"
+#include "Watchdog.h"
 
 #include "llum/Error.h"
 #include "llum/Explain.h"
@@ -51,8 +52,11 @@ void addExplainCommand(CLI::App& app, Action& run) {
             std::string traced;
             if (args->student.given()) {
                 const check::ShaderPair pair = args->student.pair();
-                const check::PixelTrace t =
-                    check::tracePixel(pair, args->student.options(), scene, x, y);
+                const check::CheckOptions options = args->student.options();
+                const Watchdog bound(args->student.budget, "the trace of your shaders at pixel " +
+                                                               std::to_string(x) + "," +
+                                                               std::to_string(y));
+                const check::PixelTrace t = check::tracePixel(pair, options, scene, x, y);
                 traced = args->json ? check::traceJson(t, pair) : check::traceText(t, pair);
             }
             if (!args->noGpu) {

@@ -105,6 +105,14 @@ Scene readInput(const std::string& path, const LoadOptions& options, Progress* p
 void StudentArgs::add(CLI::App& cmd, const char* what) {
     cmd.add_option("--shaders", shaders, what)->expected(2);
     cmd.add_option("--set", set, "NAME=VALUE[,VALUE...]: a uniform of the pair's")->expected(1);
+    cmd.add_option("--names", names,
+                   "with --shaders: JSON object mapping roles to the pair's names, as llum check "
+                   "takes it ({\"posFocus\": \"lightPos\"})");
+    cmd.add_option("--budget", budget,
+                   "with --shaders: seconds the pair's draws may take in all before llum stops "
+                   "(0: no bound)")
+        ->check(CLI::Range(0.0, 36000.0))
+        ->capture_default_str();
 }
 
 check::ShaderPair StudentArgs::pair() const {
@@ -115,6 +123,8 @@ check::CheckOptions StudentArgs::options() const {
     check::CheckOptions o;
     for (const std::string& s : set)
         o.set.insert(check::parseSetArgument(s));
+    if (!names.empty())
+        o.names = check::readNamesFile(names);
     return o;
 }
 #endif

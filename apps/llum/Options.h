@@ -59,6 +59,8 @@ Scene readInput(const std::string& path, const LoadOptions& options = {},
 /// bound as llum check binds it.
 struct StudentArgs {
     std::vector<std::string> shaders, set;
+    std::string names;    ///< --names FILE: roles to the pair's names, as `llum check` takes them
+    double budget = 20.0; ///< --budget: seconds the pair's draws may take in all
 
     void add(CLI::App& cmd, const char* what);
     bool given() const { return !shaders.empty(); }

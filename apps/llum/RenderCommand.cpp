@@ -1,6 +1,7 @@
 #include "Commands.h"
 #include "Options.h"
 #include "Progress.h"
+#include "Watchdog.h"
 
 #include "llum/Error.h"
 #ifdef LLUM_HAS_GL
@@ -93,6 +94,7 @@ void addRenderCommand(CLI::App& app, Action& run) {
                 Scene scene = readInput(args->input, args->load.options(), &progress);
                 args->image.apply(scene);
                 progress.stage("drawing the student's pair");
+                const Watchdog bound(args->student.budget, "drawing your shaders");
                 if (args->watch.empty()) {
                     image = check::renderStudent(pair, options, scene);
                 } else {

@@ -340,3 +340,59 @@ TEST(TraceGL, RenderWithShadersOnAModelAloneIsItsReference) {
     EXPECT_LE(worst, 2);
     EXPECT_GT(lit, 500); // the pyramid is lit, not black
 }
+
+TEST(TraceGL, AShaderThatTakesTooLongIsStoppedWithOneErrorAndNoOutput) {
+    // A loop that does not end (llvmpipe stops one after some 65,000 turns per fragment: the
+    // trace's passes then take minutes): --budget stops explain and render, with one error
+    // line, exit 1, nothing on stdout and no image written.
+    const std::string bin = LLUM_BINARY;
+    const std::string pair =
+        data("trace-bucle/student.vert").string() + " " + data("trace-bucle/student.frag").string();
+    const fs::path out = fs::path(LLUM_TEST_OUT_DIR) / "trace-budget";
+    fs::remove_all(out);
+    fs::create_directories(out);
+    const std::string stdoutFile = (out / "stdout.txt").string();
+    const std::string stderrFile = (out / "stderr.txt").string();
+    auto read = [](const std::string& path) {
+        std::string s;
+        if (FILE* f = std::fopen(path.c_str(), "rb")) {
+            char buf[4096];
+            std::size_t n;
+            while ((n = std::fread(buf, 1, sizeof buf, f)) > 0)
+                s.append(buf, n);
+            std::fclose(f);
+        }
+        return s;
+    };
+    int status = std::system((bin +
+                              " explain default --width 128 --height 128 --pixel 64,70 "
+                              "--budget 1 --shaders " +
+                              pair + " > " + stdoutFile + " 2> " + stderrFile)
+                                 .c_str());
+    EXPECT_EQ(WEXITSTATUS(status), 1);
+    EXPECT_EQ(read(stdoutFile), "");
+    EXPECT_EQ(read(stderrFile), "llum: error: the trace of your shaders at pixel 64,70 took longer "
+                                "than 1 s (--budget; an endless loop in the shader?); stopped\n");
+
+    const fs::path png = out / "yours.png";
+    status = std::system((bin + " render default --width 128 --height 128 --budget 1 --shaders " +
+                          pair + " -o " + png.string() + " 2> " + stderrFile)
+                             .c_str());
+    EXPECT_EQ(WEXITSTATUS(status), 1);
+    EXPECT_EQ(read(stderrFile), "llum: error: drawing your shaders took longer than 1 s "
+                                "(--budget; an endless loop in the shader?); stopped\n");
+    EXPECT_FALSE(fs::exists(png));
+    std::size_t left = 0;
+    for ([[maybe_unused]] const fs::directory_entry& e : fs::directory_iterator(out))
+        ++left;
+    EXPECT_EQ(left, 2u); // stdout.txt and stderr.txt: no temporary file either
+
+    // --names is read as llum check reads it: a missing file is the error.
+    status =
+        std::system((bin + " explain default --pixel 1,1 --names " + (out / "none.json").string() +
+                     " --shaders " + data("check/phong/student.vert").string() + " " +
+                     data("check/phong/student.frag").string() + " 2> " + stderrFile)
+                        .c_str());
+    EXPECT_EQ(WEXITSTATUS(status), 1);
+    EXPECT_NE(read(stderrFile).find("none.json"), std::string::npos) << read(stderrFile);
+}
