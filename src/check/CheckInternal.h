@@ -186,6 +186,10 @@ class StudentRenderer {
     /// The triangles the last render drew.
     std::size_t drawnTriangles() const;
 
+    /// From now on drawPixel and drawFloat draw each triangle's corners as vertices of their
+    /// own, not indexed: gl_VertexID / 3 is then the triangle's index (the trace's substitute
+    /// for gl_PrimitiveID, which WebGL2 lacks). The same positions give the same pixels.
+    void drawTrianglesApart();
     /// The trace's draw: the scene at its size into `outputs` RGBA32F colours, pixel (x, y)
     /// alone (row 0 at the top; a scissor, so the rasterisation is the render's), every
     /// triangle drawn; returns each output's value there. `ints` are set after the roles;

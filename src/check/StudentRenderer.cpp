@@ -87,6 +87,31 @@ void appendBits(std::vector<std::uint32_t>& key, const float* v, std::size_t n) 
     std::memcpy(key.data() + at, v, n * sizeof(float));
 }
 
+// `m` with each triangle's corners as vertices of their own, in order: vertex 3t + k is
+// corner k of triangle t, so a draw that is not indexed has gl_VertexID / 3 = t.
+Mesh trianglesApart(const Mesh& m) {
+    Mesh out;
+    const std::size_t n = m.indices.size();
+    out.positions.reserve(n);
+    out.normals.reserve(n);
+    out.ambient.reserve(n);
+    out.diffuse.reserve(n);
+    out.specular.reserve(n);
+    out.shininess.reserve(n);
+    for (std::uint32_t i : m.indices) {
+        out.positions.push_back(m.positions[i]);
+        out.normals.push_back(i < m.normals.size() ? m.normals[i] : glm::vec3(0.0f));
+        out.ambient.push_back(i < m.ambient.size() ? m.ambient[i] : glm::vec3(0.0f));
+        out.diffuse.push_back(i < m.diffuse.size() ? m.diffuse[i] : glm::vec3(0.0f));
+        out.specular.push_back(i < m.specular.size() ? m.specular[i] : glm::vec3(0.0f));
+        out.shininess.push_back(i < m.shininess.size() ? m.shininess[i] : 0.0f);
+    }
+    out.indices.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+        out.indices[i] = std::uint32_t(i);
+    return out;
+}
+
 } // namespace
 
 // An object's buffers as the student's attributes take them.
@@ -111,6 +136,7 @@ struct StudentRenderer::Impl {
     gl::Program program;
     bool captures = false;       ///< the program captures gl_Position: culling can be exact
     bool showsBackFaces = false; ///< its fragment shader discards or writes gl_FragDepth
+    bool apart = false;          ///< each triangle's corners uploaded as vertices of their own
     std::vector<ActiveVariable> attributes, uniforms;
     std::optional<gl::RenderTarget> target;
     // The trace's float target: `floatOutputs` RGBA32F colours and a depth buffer.
@@ -204,6 +230,12 @@ glm::dmat4 absolute(const glm::mat4& m) {
 } // namespace
 
 StudentRenderer::~StudentRenderer() = default;
+
+void StudentRenderer::drawTrianglesApart() {
+    impl_->apart = true;
+    impl_->uploaded.clear();
+    impl_->uploadedVersion = 0;
+}
 
 const std::vector<ActiveVariable>& StudentRenderer::attributes() const {
     return impl_->attributes;
@@ -377,7 +409,11 @@ void StudentRenderer::upload(const Scene& scene, const Interface& roles,
         impl_->uploaded.size() != scene.objects.size()) {
         impl_->uploaded.clear();
         for (const Object& o : scene.objects) {
-            const Mesh& m = o.mesh;
+            // Apart: a copy of the mesh whose vertex 3t + k is corner k of triangle t.
+            Mesh copy;
+            if (impl_->apart)
+                copy = trianglesApart(o.mesh);
+            const Mesh& m = impl_->apart ? copy : o.mesh;
             UploadedObject u;
             u.vao = gl::VertexArray::create();
             glBindVertexArray(u.vao.id());
@@ -556,7 +592,10 @@ void StudentRenderer::drawFloatTarget(const Scene& scene, const Interface& roles
         if (object >= 0)
             glUniform1i(object, int(i));
         glBindVertexArray(m.uploaded[i].vao.id());
-        glDrawElements(GL_TRIANGLES, m.uploaded[i].count, GL_UNSIGNED_INT, nullptr);
+        if (m.apart)
+            glDrawArrays(GL_TRIANGLES, 0, m.uploaded[i].count);
+        else
+            glDrawElements(GL_TRIANGLES, m.uploaded[i].count, GL_UNSIGNED_INT, nullptr);
     }
     glBindVertexArray(0);
     glDisable(GL_SCISSOR_TEST);

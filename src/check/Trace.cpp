@@ -337,13 +337,23 @@ Tracer::Tracer(const ShaderPair& pair, const CheckOptions& options) : impl_(new 
     glGetIntegerv(GL_MAX_DRAW_BUFFERS, &drawBuffers);
     // Location 0 the student's colour, the last one the fragment's facts.
     for (int slots : {std::min(8, int(drawBuffers)) - 2, 2}) {
-        m.fsCopy = glsl::instrumentFragment(m.fsReading, pair.fragmentText, slots, active);
+        m.fsCopy = glsl::instrumentFragment(m.fsReading, pair.fragmentText, slots, active,
+                                            pair.vertexText);
         if (!m.fsCopy.ok)
             break;
+        // The vertex stage as written, with the triangle's index for the fragment's facts.
+        const Instrumented indexed =
+            glsl::withTriangleIndex(m.vsReading, pair.vertexText, m.fsCopy.triangle);
+        if (!indexed.ok) {
+            m.fsCopy.ok = false;
+            m.fsCopy.why = "the vertex stage could not be read (" + indexed.why + ")";
+            break;
+        }
         try {
             m.fragment = std::make_unique<StudentRenderer>(
-                ProgramSource{{{pair.vertexName, pair.vertexText}},
+                ProgramSource{{{pair.vertexName, indexed.text}},
                               {{pair.fragmentName + " (traced)", m.fsCopy.text}}});
+            m.fragment->drawTrianglesApart();
             break;
         } catch (const GlError& e) {
             m.notes.push_back(std::string("the fragment stage's traced copy does not link (") +

@@ -25,12 +25,16 @@ int TraceSite::totalChunks() const {
 
 namespace {
 
-// A prefix no identifier of the text starts with.
-std::string freshPrefix(const Tokens& tokens) {
+// A prefix that no identifier of the texts contains.
+std::string freshPrefix(const Tokens& tokens, std::string_view other = {}) {
     std::set<std::string> used;
     for (const Token& t : tokens.all())
         if (t.kind == Token::Kind::Identifier || t.kind == Token::Kind::Directive)
             used.insert(std::string(tokens.text(t)));
+    const Tokens more(other);
+    for (const Token& t : more.all())
+        if (t.kind == Token::Kind::Identifier || t.kind == Token::Kind::Directive)
+            used.insert(std::string(more.text(t)));
     for (int n = 0;; ++n) {
         const std::string p = n == 0 ? "llumTr_" : "llumTr" + std::to_string(n) + "_";
         bool clash = false;
@@ -84,7 +88,8 @@ struct Edit {
 };
 
 Instrumented instrument(const StageReading& r, std::string_view text, int slots,
-                        const std::vector<std::string>& activeUniforms, bool fragment) {
+                        const std::vector<std::string>& activeUniforms, bool fragment,
+                        std::string_view vertexText = {}) {
     Instrumented out;
     out.slots = slots;
     if (!r.read) {
@@ -98,8 +103,9 @@ Instrumented instrument(const StageReading& r, std::string_view text, int slots,
     }
     const std::string clean = withoutLineDirectives(text);
     const Tokens tokens(clean);
-    const std::string p = freshPrefix(tokens);
+    const std::string p = freshPrefix(tokens, vertexText);
     out.first = p + "first";
+    out.triangle = fragment ? p + "triangle" : "";
     out.mode = p + "mode";
     out.object = p + "object";
     out.watch = p + "watch";
@@ -197,7 +203,7 @@ Instrumented instrument(const StageReading& r, std::string_view text, int slots,
     }
     decl += "uniform int " + out.first + ";\nuniform int " + out.mode + ";\n";
     if (fragment)
-        decl += "uniform int " + out.object + ";\n";
+        decl += "uniform int " + out.object + ";\nflat in int " + out.triangle + ";\n";
     decl += "uniform int " + out.watch + "[" + std::to_string(n) + "];\n";
     decl += "int " + k + ";\nint " + counter + "[" + std::to_string(n) + "];\n";
     decl += "void " + put + "(vec4 v, int site, int part) {\n    if (" + out.mode +
@@ -219,9 +225,8 @@ Instrumented instrument(const StageReading& r, std::string_view text, int slots,
         wrapper += "    " + p + "o" + std::to_string(s) + " = vec4(0.0);\n";
     wrapper += inputs + "    " + p + "main();\n";
     if (fragment)
-        wrapper += "    " + p + "o" + std::to_string(slots) +
-                   " = vec4(float(gl_PrimitiveID), float(" + out.object + "), float(" + k +
-                   "), 1.0);\n";
+        wrapper += "    " + p + "o" + std::to_string(slots) + " = vec4(float(" + out.triangle +
+                   "), float(" + out.object + "), float(" + k + "), 1.0);\n";
     else
         wrapper += "    " + p + "o" + std::to_string(slots) + " = vec4(float(" + k +
                    "), 0.0, 0.0, 1.0);\n";
@@ -251,8 +256,37 @@ Instrumented instrument(const StageReading& r, std::string_view text, int slots,
 } // namespace
 
 Instrumented instrumentFragment(const StageReading& reading, std::string_view text, int slots,
-                                const std::vector<std::string>& activeUniforms) {
-    return instrument(reading, text, slots, activeUniforms, true);
+                                const std::vector<std::string>& activeUniforms,
+                                std::string_view vertexText) {
+    return instrument(reading, text, slots, activeUniforms, true, vertexText);
+}
+
+Instrumented withTriangleIndex(const StageReading& r, std::string_view text,
+                               const std::string& name) {
+    Instrumented out;
+    if (!r.read) {
+        out.why = r.notes.empty() ? "the stage could not be read" : r.notes.front();
+        return out;
+    }
+    const Function* main = r.function("main");
+    if (!main || main->nameBegin == 0 || main->bodyBegin == 0) {
+        out.why = "no main() found";
+        return out;
+    }
+    const std::string clean = withoutLineDirectives(text);
+    const std::string renamed = name + "_main";
+    std::string result = clean.substr(0, r.declarationsAt);
+    result += "\nflat out int " + name + ";\n";
+    result.append(clean, r.declarationsAt, main->nameBegin - r.declarationsAt);
+    result += renamed;
+    result.append(clean, main->nameBegin + 4, std::string::npos);
+    // Run after the student's main, early returns included; each triangle's corners are
+    // vertices of their own (the draw is not indexed), so gl_VertexID / 3 is the triangle.
+    result += "\nvoid main() {\n    " + renamed + "();\n    " + name + " = gl_VertexID / 3;\n}\n";
+    out.text = std::move(result);
+    out.triangle = name;
+    out.ok = true;
+    return out;
 }
 
 Instrumented instrumentVertex(const StageReading& reading, std::string_view text, int slots,

@@ -6,6 +6,7 @@
 #include "gl/Context.h"
 
 #include "llum/Error.h"
+#include "llum/Explain.h"
 #include "llum/Normals.h"
 #include "llum/Png.h"
 #include "llum/Primitives.h"
@@ -395,4 +396,29 @@ TEST(TraceGL, AShaderThatTakesTooLongIsStoppedWithOneErrorAndNoOutput) {
                         .c_str());
     EXPECT_EQ(WEXITSTATUS(status), 1);
     EXPECT_NE(read(stderrFile).find("none.json"), std::string::npos) << read(stderrFile);
+}
+
+TEST(TraceGL, TheTracedTriangleIsTheOneTheCpuPipelineFindsUnderThePixel) {
+    // The triangle comes from gl_VertexID / 3 of a draw whose triangles have corners of their
+    // own (WebGL2 has no gl_PrimitiveID): on a sphere of many triangles it is the triangle
+    // llum's own pipeline finds under the pixel, and its corners are that triangle's.
+    gl::HeadlessContext context;
+    const Scene scene = probeScenes(64).front().second;
+    Tracer tracer(pairIn(data("check/phong")), CheckOptions{});
+    int compared = 0;
+    for (const auto& [x, y] : std::vector<std::pair<int, int>>{
+             {32, 32}, {20, 24}, {44, 40}, {28, 50}, {40, 20}, {24, 40}, {36, 28}, {30, 44}}) {
+        const PixelExplanation e = explainPixel(scene, x, y);
+        const PixelTrace t = tracer.trace(scene, x, y);
+        ASSERT_EQ(t.covered, e.hit) << x << "," << y;
+        if (!e.hit)
+            continue;
+        ++compared;
+        EXPECT_EQ(t.object, e.object) << x << "," << y;
+        EXPECT_EQ(t.triangle, e.triangle) << x << "," << y;
+        EXPECT_EQ(t.vertices, e.vertices) << x << "," << y;
+        EXPECT_TRUE(t.matches) << t.mismatch;
+    }
+    EXPECT_GE(compared, 6);
+    EXPECT_GT(scene.objects.front().mesh.indices.size() / 3, 100u); // many triangles to tell
 }

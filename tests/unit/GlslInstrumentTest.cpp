@@ -42,3 +42,32 @@ TEST(GlslInstrument, APrefixTheStudentUsesIsNotTaken) {
     ASSERT_TRUE(i.ok);
     EXPECT_EQ(i.first, "llumTr1_first");
 }
+
+TEST(GlslInstrument, TheTrianglesIndexComesFromTheVertexStageAsAFlatVarying) {
+    // gl_PrimitiveID is not in GLSL ES 3.00 (WebGL2): the vertex stage passes gl_VertexID / 3
+    // of a draw whose triangles have corners of their own, after the student's main (which
+    // may return early), and the fragment's facts read it. Names fresh in both stages.
+    const std::string vs = "#version 330 core\nin vec3 vertex;\nfloat llumTr_k = 2.0;\n"
+                           "void main() {\n    gl_Position = vec4(vertex * llumTr_k, 1.0);\n"
+                           "    if (vertex.x > 0.0)\n        return;\n}\n";
+    const std::string fs = "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n";
+    const StageReading rf = readStage(Stage::Fragment, fs, "f.frag");
+    const StageReading rv = readStage(Stage::Vertex, vs, "v.vert");
+    ASSERT_TRUE(rf.read && rv.read);
+    const Instrumented f = instrumentFragment(rf, fs, 2, {}, vs);
+    ASSERT_TRUE(f.ok) << f.why;
+    EXPECT_EQ(f.triangle, "llumTr1_triangle"); // llumTr_ is the vertex stage's
+    EXPECT_NE(f.text.find("flat in int llumTr1_triangle;"), std::string::npos) << f.text;
+    EXPECT_NE(f.text.find("vec4(float(llumTr1_triangle), float(llumTr1_object)"),
+              std::string::npos);
+    EXPECT_EQ(f.text.find("gl_PrimitiveID"), std::string::npos);
+    const Instrumented v = withTriangleIndex(rv, vs, f.triangle);
+    ASSERT_TRUE(v.ok) << v.why;
+    EXPECT_EQ(v.text, "#version 330 core\nflat out int llumTr1_triangle;\n\nin vec3 vertex;\n"
+                      "float llumTr_k = 2.0;\nvoid llumTr1_triangle_main() {\n"
+                      "    gl_Position = vec4(vertex * llumTr_k, 1.0);\n"
+                      "    if (vertex.x > 0.0)\n        return;\n}\n\nvoid main() {\n"
+                      "    llumTr1_triangle_main();\n    llumTr1_triangle = gl_VertexID / 3;\n}\n");
+    const StageReading again = readStage(Stage::Vertex, v.text, "indexed.vert");
+    EXPECT_TRUE(again.read) << (again.notes.empty() ? "" : again.notes[0]);
+}

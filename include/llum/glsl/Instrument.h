@@ -40,6 +40,9 @@ struct Instrumented {
     /// the first value output (-1: none), so the output holds the last such value at the
     /// stage's end (`--watch`).
     std::string watch;
+    /// fragment: the flat int varying that holds the triangle's index (gl_PrimitiveID's
+    /// substitute, which WebGL2 lacks), written by withTriangleIndex's vertex stage.
+    std::string triangle;
     std::vector<std::string> outputs; ///< vertex: the varyings to capture, in order
 };
 
@@ -47,10 +50,19 @@ struct Instrumented {
 inline constexpr int MAX_SITE_EXECUTIONS = 16;
 
 /// The fragment stage instrumented: `slots` value outputs at locations 1..slots, then one at
-/// slots + 1 with (gl_PrimitiveID, object, events, 1). `activeUniforms`: the uniforms the
-/// student's program uses (others are not read, so they stay inactive).
+/// slots + 1 with (triangle, object, events, 1). `activeUniforms`: the uniforms the student's
+/// program uses (others are not read, so they stay inactive). The triangle's index comes in
+/// the flat varying named in Instrumented::triangle: link it with withTriangleIndex(vertex
+/// stage, ..., that name) and draw each triangle's corners as vertices of their own. The
+/// names llum adds are fresh in `vertexText` too.
 Instrumented instrumentFragment(const StageReading& reading, std::string_view text, int slots,
-                                const std::vector<std::string>& activeUniforms);
+                                const std::vector<std::string>& activeUniforms,
+                                std::string_view vertexText = {});
+/// The vertex stage as the student wrote it, with a flat int output `name` set to
+/// gl_VertexID / 3 after the student's main: a triangle's index when the draw is not indexed
+/// (only what WebGL2 also has; gl_PrimitiveID is not in GLSL ES 3.00).
+Instrumented withTriangleIndex(const StageReading& reading, std::string_view text,
+                               const std::string& name);
 /// The vertex stage instrumented: `slots` value outputs, then one with (events, 0, 0, 1),
 /// each a vec4 output named in Instrumented::outputs for transform feedback.
 Instrumented instrumentVertex(const StageReading& reading, std::string_view text, int slots,
