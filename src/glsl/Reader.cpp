@@ -288,6 +288,7 @@ struct Builder {
         std::vector<int> bases;
         std::vector<bool> outs;
         int statement;
+        int parent = -1, parentArgument = -1;
     };
     std::vector<Call> calls;
     std::vector<std::pair<int, std::string>> returns; // statement -> function signature
@@ -363,6 +364,8 @@ struct Builder {
                 continue;
             auto read = [&](int v) {
                 st.reads.push_back(v);
+                if (it.argumentOf < 0)
+                    st.direct.push_back(v);
                 if (it.argumentOf >= 0)
                     calls[std::size_t(it.argumentOf)].arguments[std::size_t(it.argument)].push_back(
                         v);
@@ -427,7 +430,7 @@ struct Builder {
                 if (a->getOp() == EOpFunctionCall && a->isUserDefined()) {
                     const std::string callee = a->getName().c_str();
                     st.calls.push_back(callee.substr(0, callee.find('(')));
-                    Call c{callee, {}, {}, {}, statementIndex};
+                    Call c{callee, {}, {}, {}, statementIndex, it.argumentOf, it.argument};
                     std::vector<TStorageQualifier> q(a->getQualifierList().begin(),
                                                      a->getQualifierList().end());
                     if (const auto pq = parameterQualifiers.find(callee);
@@ -466,6 +469,7 @@ struct Builder {
         }
         dedupe(st.reads);
         dedupe(st.writes);
+        dedupe(st.direct);
     }
 
     template <class Stack, class It>
@@ -591,9 +595,12 @@ struct Builder {
         expression(kind == StatementKind::Return ? node->getAsBranchNode()->getExpression() : node,
                    st, index);
         for (const auto& c : controls)
-            for (int v : c)
+            for (int v : c) {
                 if (std::find(st.reads.begin(), st.reads.end(), v) == st.reads.end())
                     st.reads.push_back(v);
+                if (std::find(st.direct.begin(), st.direct.end(), v) == st.direct.end())
+                    st.direct.push_back(v);
+            }
         for (const Condition& c : conditionStack)
             if (c.variable >= 0)
                 st.conditions.push_back(c);
@@ -809,6 +816,7 @@ struct Builder {
                 Statement& m = merged.back();
                 m.writes.insert(m.writes.end(), st.writes.begin(), st.writes.end());
                 m.reads.insert(m.reads.end(), st.reads.begin(), st.reads.end());
+                m.direct.insert(m.direct.end(), st.direct.begin(), st.direct.end());
                 m.calls.insert(m.calls.end(), st.calls.begin(), st.calls.end());
                 m.builtins.insert(m.builtins.end(), st.builtins.begin(), st.builtins.end());
                 renumber[std::size_t(st.id)] = m.id;
@@ -830,80 +838,188 @@ struct Builder {
             c.statement = c.statement < 0 ? -1 : renumber[std::size_t(c.statement)];
         for (auto& [s, sig] : returns)
             s = renumber[std::size_t(s)];
+        for (const Call& c : calls) {
+            CallSite site;
+            site.function = c.callee.substr(0, c.callee.find('('));
+            site.statement = c.statement;
+            site.arguments = c.arguments;
+            for (std::vector<int>& a : site.arguments)
+                dedupe(a);
+            site.outs.assign(c.bases.size(), -1);
+            for (std::size_t k = 0; k < c.bases.size(); ++k)
+                if (c.outs[k])
+                    site.outs[k] = c.bases[k];
+            site.parent = c.parent;
+            site.parentArgument = c.parentArgument;
+            r.calls.push_back(std::move(site));
+        }
     }
 };
 
 } // namespace
 
-// The data flow, flow-insensitive: nodes are the variables, then one per function (its
-// returned value).
+// The data flow, each call site its own. A function's value (or an out parameter's) is
+// summarised once: the variables on the way inside it and the parameters it reaches; a call
+// maps those parameters to its own arguments.
 namespace {
 
-std::vector<std::vector<int>> flowInto(const StageReading& r) {
-    const std::size_t V = r.variables.size();
-    std::vector<std::vector<int>> into(V + r.functions.size());
-    auto fnode = [&](const std::string& name) -> int {
-        for (std::size_t i = 0; i < r.functions.size(); ++i)
-            if (r.functions[i].name == name)
-                return int(V + i);
-        return -1;
-    };
-    for (const Function& f : r.functions) {
-        const int self = fnode(f.name);
-        for (int si : f.statements) {
-            const Statement& st = r.statements[std::size_t(si)];
-            std::vector<int> sources = st.reads;
-            for (const std::string& c : st.calls)
-                if (const int cn = fnode(c); cn >= 0)
-                    sources.push_back(cn);
-            if (st.kind == StatementKind::Return) {
-                into[std::size_t(self)].insert(into[std::size_t(self)].end(), sources.begin(),
-                                               sources.end());
-                continue;
-            }
+class Flow {
+  public:
+    explicit Flow(const StageReading& r) : r_(r), writers_(r.variables.size()) {
+        for (const Statement& st : r.statements)
             for (int w : st.writes)
-                into[std::size_t(w)].insert(into[std::size_t(w)].end(), sources.begin(),
-                                            sources.end());
-            // A call's parameters take the statement's reads (its arguments); its out
-            // parameters flow back into what the statement writes.
-            for (const std::string& c : st.calls) {
-                const Function* callee = r.function(c);
-                if (!callee)
-                    continue;
-                for (int p : callee->parameters) {
-                    into[std::size_t(p)].insert(into[std::size_t(p)].end(), st.reads.begin(),
-                                                st.reads.end());
-                    for (int w : st.writes)
-                        into[std::size_t(w)].push_back(p);
-                }
-            }
+                writers_[std::size_t(w)].push_back(st.id);
+        callsIn_.resize(r.statements.size());
+        nested_.resize(r.calls.size());
+        for (std::size_t c = 0; c < r.calls.size(); ++c) {
+            const CallSite& site = r.calls[c];
+            if (site.statement >= 0 && std::size_t(site.statement) < callsIn_.size())
+                callsIn_[std::size_t(site.statement)].push_back(int(c));
+            if (site.parent >= 0 && std::size_t(site.parent) < r.calls.size())
+                nested_[std::size_t(site.parent)].push_back(int(c));
+            callsOf_[site.function].push_back(int(c));
         }
     }
-    return into;
-}
+
+    std::vector<int> dependencies(int variable) {
+        Walk w;
+        w.function = r_.variables[std::size_t(variable)].function;
+        w.free = true;
+        visit(w, variable);
+        run(w);
+        return {w.visited.begin(), w.visited.end()};
+    }
+
+  private:
+    // One closure: variables to visit, those visited, the parameters of `function` reached.
+    struct Walk {
+        std::string function; ///< whose parameters are recorded (summary) or followed (free)
+        bool free = false;    ///< a parameter of `function` takes every call site's argument
+        std::vector<int> stack;
+        std::set<int> visited;
+        std::set<int> parameters; ///< positions
+    };
+    struct Summary {
+        std::set<int> visited, parameters;
+        bool done = false;
+    };
+
+    int position(const Function& f, int variable) const {
+        for (std::size_t k = 0; k < f.parameters.size(); ++k)
+            if (f.parameters[k] == variable)
+                return int(k);
+        return -1;
+    }
+
+    void visit(Walk& w, int v) {
+        if (v >= 0 && std::size_t(v) < r_.variables.size() && w.visited.insert(v).second)
+            w.stack.push_back(v);
+    }
+
+    // What argument k of call c brings: its reads and its nested calls' values.
+    void argument(Walk& w, int c, int k) {
+        const CallSite& site = r_.calls[std::size_t(c)];
+        if (std::size_t(k) < site.arguments.size())
+            for (int v : site.arguments[std::size_t(k)])
+                visit(w, v);
+        for (int n : nested_[std::size_t(c)])
+            if (r_.calls[std::size_t(n)].parentArgument == k)
+                value(w, n, -1);
+    }
+
+    // Call c's value (target -1) or its out argument `target`, into the walk.
+    void value(Walk& w, int c, int target) {
+        const CallSite& site = r_.calls[std::size_t(c)];
+        const Summary& s = summary(site.function, target);
+        for (int v : s.visited)
+            w.visited.insert(v); // inside the callee: already followed there
+        for (int k : s.parameters)
+            argument(w, c, k);
+    }
+
+    const Summary& summary(const std::string& function, int target) {
+        Summary& s = summaries_[{function, target}];
+        if (s.done)
+            return s;
+        s.done = true; // a call back into itself (recursion) adds nothing
+        const Function* f = r_.function(function);
+        Walk w;
+        w.function = function;
+        if (f) {
+            if (target < 0) {
+                for (int si : f->statements) {
+                    const Statement& st = r_.statements[std::size_t(si)];
+                    if (st.kind == StatementKind::Return)
+                        fromStatement(w, st, -1);
+                }
+            } else if (std::size_t(target) < f->parameters.size()) {
+                visit(w, f->parameters[std::size_t(target)]);
+            }
+        }
+        run(w);
+        Summary& out = summaries_[{function, target}];
+        out.visited = std::move(w.visited);
+        out.parameters = std::move(w.parameters);
+        out.done = true;
+        return out;
+    }
+
+    // What statement st puts into `v` (-1: its returned value).
+    void fromStatement(Walk& w, const Statement& st, int v) {
+        bool viaOut = false;
+        for (int c : callsIn_[std::size_t(st.id)]) {
+            const CallSite& site = r_.calls[std::size_t(c)];
+            for (std::size_t k = 0; k < site.outs.size(); ++k)
+                if (v >= 0 && site.outs[k] == v) {
+                    value(w, c, int(k));
+                    viaOut = true;
+                }
+        }
+        if (viaOut)
+            return;
+        for (int d : st.direct)
+            visit(w, d);
+        for (int c : callsIn_[std::size_t(st.id)])
+            if (r_.calls[std::size_t(c)].parent < 0)
+                value(w, c, -1);
+    }
+
+    void run(Walk& w) {
+        while (!w.stack.empty()) {
+            const int v = w.stack.back();
+            w.stack.pop_back();
+            const Variable& var = r_.variables[std::size_t(v)];
+            if (var.storage == Storage::Parameter) {
+                const Function* f = r_.function(var.function);
+                const int k = f ? position(*f, v) : -1;
+                if (k >= 0) {
+                    if (var.function == w.function && !w.free) {
+                        w.parameters.insert(k); // the call site says what comes in
+                    } else {
+                        for (int c : callsOf_[var.function])
+                            argument(w, c, k);
+                    }
+                }
+            }
+            for (int si : writers_[std::size_t(v)])
+                fromStatement(w, r_.statements[std::size_t(si)], v);
+        }
+    }
+
+    const StageReading& r_;
+    std::vector<std::vector<int>> writers_;
+    std::vector<std::vector<int>> callsIn_;           ///< per statement, the calls in it
+    std::vector<std::vector<int>> nested_;            ///< per call, the calls in its arguments
+    std::map<std::string, std::vector<int>> callsOf_; ///< per function, the calls of it
+    std::map<std::pair<std::string, int>, Summary> summaries_;
+};
 
 } // namespace
 
 std::vector<int> StageReading::dependencies(int variable) const {
     if (variable < 0 || std::size_t(variable) >= variables.size())
         return {};
-    const auto into = flowInto(*this);
-    std::vector<bool> seen(into.size(), false);
-    std::vector<int> stack{variable}, out;
-    seen[std::size_t(variable)] = true;
-    while (!stack.empty()) {
-        const int n = stack.back();
-        stack.pop_back();
-        if (std::size_t(n) < variables.size())
-            out.push_back(n);
-        for (int m : into[std::size_t(n)])
-            if (!seen[std::size_t(m)]) {
-                seen[std::size_t(m)] = true;
-                stack.push_back(m);
-            }
-    }
-    std::sort(out.begin(), out.end());
-    return out;
+    return Flow(*this).dependencies(variable);
 }
 
 std::vector<std::string> StageReading::builtinsTowards(int variable) const {

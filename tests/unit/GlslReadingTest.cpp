@@ -172,6 +172,76 @@ void main()
     EXPECT_NE(std::find(deps.begin(), deps.end(), "col"), deps.end());
 }
 
+TEST(GlslReading, EachCallSiteIsItsOwnInTheDataFlow) {
+    // A camera light and a scene light through the same helpers: what each light's term
+    // depends on is that call's arguments, not the other call's. A parameter asked about
+    // directly (colF, inside Difus) takes every call site's argument.
+    const std::string fs = R"(#version 330 core
+in vec3 NormSCO;
+in vec3 vertSCO;
+uniform mat4 view;
+uniform vec3 posFocus;    // el focus d'escena, en SCA
+uniform vec3 colFocus;
+uniform vec3 colFocusCam; // el focus de camera
+out vec4 FragColor;
+vec3 Difus(vec3 N, vec3 L, vec3 colF)
+{
+    vec3 colRes = vec3(0);
+    if (dot(L, N) > 0)
+        colRes = colF * dot(L, N);
+    return colRes;
+}
+void calculaL(vec3 posF, out vec3 L)
+{
+    L = normalize(posF - vertSCO);
+}
+void main()
+{
+    vec3 N = normalize(NormSCO);
+    vec3 Lesc, Lcam;
+    calculaL((view * vec4(posFocus, 1.0)).xyz, Lesc);
+    calculaL(vec3(0.0), Lcam);
+    vec3 escena = Difus(N, Lesc, colFocus);
+    vec3 camera = Difus(normalize(N), Lcam, colFocusCam);
+    FragColor = vec4(escena + camera, 1);
+}
+)";
+    const StageReading r = readStage(Stage::Fragment, fs, "f.frag");
+    ASSERT_TRUE(r.read) << r.notes[0];
+    ASSERT_EQ(r.calls.size(), 4u); // 2 calculaL, 2 Difus (normalize is a built-in)
+    auto depsOf = [&](const char* name, Storage storage) {
+        return names(r, r.dependencies(r.variable(name, storage)));
+    };
+    auto has = [](const std::vector<std::string>& v, const char* n) {
+        return std::find(v.begin(), v.end(), n) != v.end();
+    };
+    const std::vector<std::string> escena = depsOf("escena", Storage::Local);
+    EXPECT_TRUE(has(escena, "colFocus"));
+    EXPECT_TRUE(has(escena, "posFocus"));
+    EXPECT_TRUE(has(escena, "view"));
+    EXPECT_TRUE(has(escena, "vertSCO"));
+    EXPECT_TRUE(has(escena, "NormSCO"));
+    EXPECT_TRUE(has(escena, "colRes")); // the way inside Difus
+    EXPECT_FALSE(has(escena, "colFocusCam"));
+    EXPECT_FALSE(has(escena, "Lcam"));
+    const std::vector<std::string> camera = depsOf("camera", Storage::Local);
+    EXPECT_TRUE(has(camera, "colFocusCam"));
+    EXPECT_TRUE(has(camera, "Lcam"));
+    EXPECT_TRUE(has(camera, "NormSCO")); // through the nested normalize(N)
+    EXPECT_FALSE(has(camera, "colFocus"));
+    EXPECT_FALSE(has(camera, "posFocus")); // the camera light is vec3(0.0) in SCO
+    EXPECT_FALSE(has(camera, "view"));
+    // The out parameter: Lesc comes from posFocus through view, Lcam not.
+    EXPECT_TRUE(has(depsOf("Lesc", Storage::Local), "posFocus"));
+    EXPECT_FALSE(has(depsOf("Lcam", Storage::Local), "posFocus"));
+    EXPECT_TRUE(has(depsOf("Lcam", Storage::Local), "vertSCO"));
+    // The output has both; Difus's colF, asked alone, both colours.
+    const std::vector<std::string> out = depsOf("FragColor", Storage::Out);
+    EXPECT_TRUE(has(out, "colFocus") && has(out, "colFocusCam") && has(out, "posFocus"));
+    const std::vector<std::string> colF = depsOf("colF", Storage::Parameter);
+    EXPECT_TRUE(has(colF, "colFocus") && has(colF, "colFocusCam"));
+}
+
 TEST(GlslReading, HostileTextGetsANoteNotACrash) {
     using clock = std::chrono::steady_clock;
     const auto start = clock::now();

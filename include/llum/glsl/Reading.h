@@ -79,9 +79,12 @@ struct Statement {
     int line = 0, column = 0; ///< where it starts (1-based)
     std::size_t begin = 0;    ///< its byte range in the stage's text: [begin, end), ';' included
     std::size_t end = 0;
-    std::vector<int> writes;        ///< variables it assigns (indices into StageReading::variables)
-    std::vector<int> reads;         ///< variables it reads
-    std::vector<std::string> calls; ///< the stage's own functions it calls
+    std::vector<int> writes; ///< variables it assigns (indices into StageReading::variables)
+    std::vector<int> reads;  ///< variables it reads
+    /// The reads outside any call's arguments (the enclosing conditions' included): what
+    /// flows into what it writes besides the calls' values.
+    std::vector<int> direct;
+    std::vector<std::string> calls;    ///< the stage's own functions it calls
     std::vector<std::string> builtins; ///< built-in functions and operators' names it uses
     std::string text;                  ///< its source on one line, spaces collapsed
     Type returned;                     ///< Return: the function's return type
@@ -89,6 +92,18 @@ struct Statement {
     std::string why;                   ///< when not: why (a macro, a loop's header, a struct)
     bool braceable = true;             ///< may be wrapped in { } (not a declaration)
     std::vector<Condition> conditions; ///< the enclosing if's simple conditions
+};
+
+/// A call of one of the stage's own functions, each call site its own.
+struct CallSite {
+    std::string function; ///< the callee's name
+    int statement = -1;   ///< the statement it is in
+    /// Argument k: the variables it reads, nested calls' values aside (those are the calls
+    /// whose parent is this one and parentArgument k).
+    std::vector<std::vector<int>> arguments;
+    std::vector<int> outs;   ///< argument k's variable when the parameter is out/inout, else -1
+    int parent = -1;         ///< the call (index into StageReading::calls) whose argument
+    int parentArgument = -1; ///< this call's value is in; -1: the statement's own
 };
 
 struct Function {
@@ -110,13 +125,18 @@ struct StageReading {
     std::vector<Variable> variables;
     std::vector<Function> functions;
     std::vector<Statement> statements;
+    std::vector<CallSite> calls;
     std::size_t declarationsAt = 0; ///< where declarations may be added (after #version/#extension)
 
     const Function* function(std::string_view name) const;
     int variable(std::string_view name, Storage storage) const; ///< -1 when none
-    /// The variables `variable`'s value depends on (itself included), following statements,
-    /// calls (arguments into parameters, returns into the call, out parameters back) and the
-    /// varyings as read: flow-insensitive, so a superset of what any one execution uses.
+    /// The variables `variable`'s value depends on (itself included), following statements
+    /// and calls, each call site its own: a call's value (or out parameter) depends on that
+    /// call's arguments only, through what the callee's value depends on, so
+    /// `d1 = Difus(N, L1, c1); d2 = Difus(N, L2, c2);` gives d1 c1 and not c2. Within a
+    /// function it is flow-insensitive (every assignment of a variable counts), so a superset
+    /// of what any one execution uses; a parameter of `variable`'s own function takes every
+    /// call site's argument.
     std::vector<int> dependencies(int variable) const;
     /// The built-ins on the way to `variable` (the statements in dependencies' order).
     std::vector<std::string> builtinsTowards(int variable) const;
