@@ -25,5 +25,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const llum::glsl::StageReading again = llum::glsl::readStage(stage, i.text, "copy");
         (void)again;
     }
+    // The vertex stage that gives the trace its triangle index (any stage's text will do).
+    const llum::glsl::Instrumented t = llum::glsl::withTriangleIndex(r, text, "llumTr_triangle");
+    if (t.ok) {
+        const llum::glsl::StageReading again = llum::glsl::readStage(stage, t.text, "indexed");
+        (void)again;
+    }
     return 0;
 }
