@@ -4,6 +4,7 @@
 #        ^                        ^
 #        +------ llum_gl <--------+------ llum_check, llum_lecture
 #        +------ llum_glsl (glslang) <---- llum_check
+#        +------ llum_lab (the front ends' interaction model, no GL)
 #
 # llum::llum is the umbrella of the exported package: every layer that was built.
 include(${PROJECT_SOURCE_DIR}/cmake/LlumLibrary.cmake)
@@ -12,7 +13,8 @@ add_subdirectory(core)
 add_subdirectory(io)
 add_subdirectory(scene)
 add_subdirectory(soft)
-set(LLUM_LAYERS llum_core llum_io llum_scene llum_soft)
+add_subdirectory(lab)
+set(LLUM_LAYERS llum_core llum_io llum_scene llum_soft llum_lab)
 if(LLUM_WITH_GL)
   add_subdirectory(gl)
   add_subdirectory(glsl)

@@ -21,7 +21,7 @@ set(LLUM_SITE ${CMAKE_BINARY_DIR}/site)
 add_executable(llum_web src/Lab.cpp src/LabViews.cpp src/WebGl.cpp src/Bindings.cpp
   ${PROJECT_SOURCE_DIR}/src/lecture/LectureScenes.cpp)
 target_include_directories(llum_web PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(llum_web PRIVATE llum_gl llum_soft llum_scene llum_io llum_core)
+target_link_libraries(llum_web PRIVATE llum_gl llum_soft llum_lab llum_scene llum_io llum_core)
 target_compile_options(llum_web PRIVATE -Wall -Wextra -Wpedantic)
 # The files the page's scene list names, at the paths the command line reads them from (the
 # lecture's bunny) or under /scenes (docs/scenes), so that messages and results match.

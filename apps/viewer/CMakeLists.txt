@@ -4,7 +4,6 @@ add_library(llum_viewer STATIC
   Viewer.cpp
   ViewerState.cpp
   ViewRenderer.cpp
-  CameraController.cpp
   Panel.cpp
   Script.cpp
   Vectors.cpp

@@ -177,12 +177,6 @@ class Mouse {
     }
 
   private:
-    static glm::vec3 worldPosition(const ViewerState& s, const Light& l) {
-        if (l.space == Space::World)
-            return l.position;
-        return glm::vec3(glm::inverse(s.scene.camera.view()) * glm::vec4(l.position, 1.0f));
-    }
-
     int pickLight(const ViewerState& s, const glm::vec2& p, int w, int h) {
         if (!s.overlays.lightMarkers)
             return -1;
@@ -191,7 +185,8 @@ class Mouse {
             const Light& l = s.scene.lights[i];
             if (l.directional)
                 continue;
-            const glm::vec3 win = camera::project(s.scene.camera, worldPosition(s, l), w, h);
+            const glm::vec3 win = camera::project(
+                s.scene.camera, camera::lightWorldPosition(s.scene.camera, l), w, h);
             if (win.z > 0 && win.z < 1 && glm::length(glm::vec2(win.x - x, win.y - p.y)) < 8.0f) {
                 depth_ = win.z;
                 offset_ = float(int(p.x) / w * w);
@@ -205,11 +200,9 @@ class Mouse {
         if (std::size_t(light_) >= s.scene.lights.size())
             return;
         Light& l = s.scene.lights[std::size_t(light_)];
-        const glm::vec3 world =
-            camera::unproject(s.scene.camera, glm::vec3(p.x - offset_, p.y, depth_), w, h);
-        l.position = l.space == Space::World
-                         ? world
-                         : glm::vec3(s.scene.camera.view() * glm::vec4(world, 1.0f));
+        camera::placeLight(
+            s.scene.camera, l,
+            camera::unproject(s.scene.camera, glm::vec3(p.x - offset_, p.y, depth_), w, h));
         s.selectedLight = light_;
     }
 

@@ -1,5 +1,7 @@
 #include "Lab.h"
 
+#include "llum/lab/CameraMoves.h"
+
 #include "WebGl.h"
 
 #include "llum/Composite.h"
@@ -20,6 +22,7 @@
 #include <exception>
 #include <filesystem>
 #include <new>
+#include <optional>
 
 namespace llum::web {
 
@@ -250,24 +253,13 @@ std::string Lab::dragLight(int light, float x0, float y0, float x1, float y1) {
             x0 -= view * w;
             x1 -= view * w;
         }
-        const glm::mat4 view = s.camera.view();
-        const glm::mat4 proj = s.camera.proj(w / h);
-        const glm::mat4 unproj = glm::inverse(proj);
-        glm::vec3 eye =
-            l.space == Space::Eye ? l.position : glm::vec3(view * glm::vec4(l.position, 1.0f));
-        const glm::vec4 clip = proj * glm::vec4(eye, 1.0f);
-        if (clip.w <= 0.0f)
+        const std::optional<glm::vec3> to =
+            lab::camera::dragPoint(s.camera, lab::camera::lightWorldPosition(s.camera, l), {x0, y0},
+                                   {x1, y1}, int(w), int(h));
+        if (!to)
             throw UsageError("light " + std::to_string(light + 1) +
                              " is behind the camera: move it with the sliders");
-        const float depth = clip.z / clip.w;
-        auto at = [&](float x, float y) {
-            const glm::vec4 e =
-                unproj * glm::vec4(2.0f * x / w - 1.0f, 1.0f - 2.0f * y / h, depth, 1.0f);
-            return glm::vec3(e) / e.w;
-        };
-        eye += at(x1, y1) - at(x0, y0);
-        l.position =
-            l.space == Space::Eye ? eye : glm::vec3(glm::inverse(view) * glm::vec4(eye, 1.0f));
+        lab::camera::placeLight(s.camera, l, *to);
     });
 }
 

@@ -1,6 +1,7 @@
-#include "CameraController.h"
+#include "llum/lab/CameraMoves.h"
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/trigonometric.hpp>
 
@@ -9,7 +10,7 @@
 #include <optional>
 #include <vector>
 
-namespace llum::viewer::camera {
+namespace llum::lab::camera {
 
 namespace {
 
@@ -91,4 +92,24 @@ glm::vec3 unproject(const Camera& c, const glm::vec3& window, int w, int h) {
                           c.proj(float(w) / float(h)), glm::vec4(0, 0, w, h));
 }
 
-} // namespace llum::viewer::camera
+std::optional<glm::vec3> dragPoint(const Camera& c, const glm::vec3& world, glm::vec2 from,
+                                   glm::vec2 to, int w, int h) {
+    const glm::vec4 eye = c.view() * glm::vec4(world, 1.0f);
+    if (c.projection == Projection::Perspective && eye.z >= 0.0f)
+        return std::nullopt; // at or behind the eye
+    const float depth = project(c, world, w, h).z;
+    return world + unproject(c, glm::vec3(to, depth), w, h) -
+           unproject(c, glm::vec3(from, depth), w, h);
+}
+
+glm::vec3 lightWorldPosition(const Camera& c, const Light& l) {
+    if (l.space == Space::World)
+        return l.position;
+    return glm::vec3(glm::inverse(c.view()) * glm::vec4(l.position, 1.0f));
+}
+
+void placeLight(const Camera& c, Light& l, const glm::vec3& world) {
+    l.position = l.space == Space::World ? world : glm::vec3(c.view() * glm::vec4(world, 1.0f));
+}
+
+} // namespace llum::lab::camera

@@ -1,0 +1,6 @@
+# llum_lab: the lab's interaction model for both front ends, the viewer and the page (camera
+# moves, dragging a light), no OpenGL: its tests need no context.
+llum_add_layer(llum_lab
+  CameraMoves.cpp
+)
+target_link_libraries(llum_lab PUBLIC llum_core)
