@@ -29,9 +29,27 @@
     return message === '';
   }
 
+  // The picture as large as its column allows, at a scale in sixteenths that makes its drawn
+  // size whole CSS pixels (so that a pointer's position maps to the same image pixel on both
+  // axes, and image pixels stay square): the size it is drawn at changes, never the image's.
+  function fitPicture() {
+    const view = $('view');
+    const w = canvas.width, h = canvas.height;
+    if (!w || !h) return;
+    const below = ['views', 'status', 'note', 'error'].reduce((sum, id) => sum + ($(id).hidden ? 0 : $(id).offsetHeight + 4), 0);
+    const room = Math.min((view.clientWidth - 4) / w, (view.clientHeight - below - 8) / h);
+    let scale = 0;
+    for (let m = Math.floor(room * 16); m >= 1 && !scale; --m)
+      if ((w * m) % 16 === 0 && (h * m) % 16 === 0) scale = m / 16;
+    if (!scale) scale = room >= 1 ? Math.floor(room) : 1 / Math.ceil(1 / Math.max(room, 1e-3));
+    canvas.style.width = `${w * scale}px`;
+    canvas.style.height = `${h * scale}px`;
+  }
+
   function draw() {
-    const ms = lab.render();
-    if (ms < 0) {
+    const start = performance.now();
+    const ok = lab.render() >= 0;
+    if (!ok) {
       showError(`the picture could not be drawn (${lab.renderError()}); the last one stays`);
       return;
     }
@@ -41,15 +59,20 @@
       canvas.height = h;
     }
     context.putImageData(new ImageData(new Uint8ClampedArray(lab.pixels()), w, h), 0, 0);
+    // The real time: the draw, the read back and the copy onto the canvas, as the page waits
+    // for them (performance.now, whose resolution the browser may coarsen to 0.1 ms).
+    const ms = performance.now() - start;
     window.llumFrameMs = ms;
     const by = RENDERER_NAMES[lab.lastRenderer()];
-    $('status').textContent = `${w}x${h}, ${lab.shading()}: drawn in ${ms.toFixed(1)} ms by the ${by}`;
+    const took = ms >= 10 ? ms.toFixed(0) : ms >= 0.1 ? ms.toFixed(1) : '< 0.1';
+    $('status').textContent = `${lab.viewWidth()}x${lab.viewHeight()}${lab.split() ? ' each view' : ''}, ${lab.shading()}: drawn in ${took} ms by the ${by}`;
     const note = [rendererNote, lab.renderNote()].filter((n) => n !== '').join('; ');
     $('note').textContent = note;
     $('note').hidden = note === '';
     const heat = lab.heatMapMax();
     $('views').textContent = lab.split()
       ? lab.viewLabels() + (heat >= 0 ? `\nheat map: largest difference ${heat}/255` : '') : '';
+    fitPicture();
     drawVectors();
   }
 
@@ -145,7 +168,7 @@
   let lightIndex = 0, objectIndex = 0;
   function fillIndex(select, count, name, index) {
     if (select.options.length !== count) {
-      select.replaceChildren(...Array.from({ length: count }, (_, i) => new Option(`${name} ${i + 1}`, i)));
+      select.replaceChildren(...Array.from({ length: count }, (_, i) => new Option(`${name} ${i}`, i)));
     }
     const i = Math.min(index, Math.max(0, count - 1));
     select.value = String(i);
@@ -165,7 +188,7 @@
     const subdivisions = lab.subdivisions();
     $('subdivisions').disabled = subdivisions < 0;
     $('subdivisions').value = subdivisions < 0 ? '' : subdivisions;
-    $('size').value = `${lab.width() || ''}x${lab.height() || ''}`;
+    $('size').value = `${lab.viewWidth() || ''}x${lab.viewHeight() || ''}`; // one view's
     const light = vector(lab.lightPosition(lightIndex));
     $('light').disabled = light.length === 0;
     ['lx', 'ly', 'lz'].forEach((id, i) => {
@@ -255,7 +278,7 @@
       (e.clientY - box.top - canvas.clientTop) * canvas.height / canvas.clientHeight];
   }
 
-  // Shift-drag, or any drag with "a drag moves the light" checked, moves light 1 in the plane
+  // Shift-drag, or any drag with "a drag moves the light" checked, moves the chosen light in the plane
   // through it parallel to the screen (Lab::dragLight); a click without a move explains.
   function wireDrag() {
     let last = null, moved = false;
@@ -369,6 +392,7 @@
       explainAt(x, y);
     });
     wireKeyboard();
+    window.addEventListener('resize', () => { fitPicture(); drawVectors(); });
   }
 
   function explainAt(x, y) {

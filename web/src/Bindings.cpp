@@ -68,6 +68,8 @@ EMSCRIPTEN_BINDINGS(llum) {
         .function("pixels", &pixels)
         .function("width", &width)
         .function("height", &height)
+        .function("viewWidth", &Lab::viewWidth)
+        .function("viewHeight", &Lab::viewHeight)
         .function("explain", &Lab::explain)
         .function("sceneJson", &Lab::sceneJson)
         .function("shading", &Lab::shading)

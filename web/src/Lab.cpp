@@ -54,7 +54,7 @@ std::string gpuCannot(const Scene& scene) {
 
 Light* lightAt(Scene& scene, int light) {
     if (light < 0 || light >= int(scene.lights.size()))
-        throw UsageError("the scene has no light " + std::to_string(light + 1));
+        throw UsageError("the scene has no light " + std::to_string(light));
     return &scene.lights[std::size_t(light)];
 }
 
@@ -245,7 +245,7 @@ std::string Lab::dragLight(int light, float x0, float y0, float x1, float y1) {
     return tryChange(scene_, [&](Scene& s) {
         Light& l = *lightAt(s, light);
         if (l.directional)
-            throw UsageError("light " + std::to_string(light + 1) +
+            throw UsageError("light " + std::to_string(light) +
                              " is directional: it has no position to drag");
         const float w = float(s.image.width), h = float(s.image.height);
         if (split_) { // a drag that starts in a view moves within that view's coordinates
@@ -257,7 +257,7 @@ std::string Lab::dragLight(int light, float x0, float y0, float x1, float y1) {
             lab::camera::dragPoint(s.camera, lab::camera::lightWorldPosition(s.camera, l), {x0, y0},
                                    {x1, y1}, int(w), int(h));
         if (!to)
-            throw UsageError("light " + std::to_string(light + 1) +
+            throw UsageError("light " + std::to_string(light) +
                              " is behind the camera: move it with the sliders");
         lab::camera::placeLight(s.camera, l, *to);
     });

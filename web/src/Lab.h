@@ -98,6 +98,9 @@ class Lab {
     double render();
     const std::string& renderError() const { return renderError_; }
     const Image& image() const { return image_; }
+    /// The size of one view (the scene's image): a split view's picture is two or three wide.
+    int viewWidth() const { return scene_.image.width; }
+    int viewHeight() const { return scene_.image.height; }
     /// `llum explain --pixel x,y --no-gpu`'s text for the last scene rendered.
     std::string explain(int x, int y) const;
     /// The explain vectors at pixel (x, y), as the viewer draws them (N, v, L_i, R_i or H_i):

@@ -62,13 +62,19 @@ async function snapshot(page, name) {
   return file;
 }
 
-// A click on the centre of image pixel (x, y), wherever the canvas is and however it is scaled.
+// A click on image pixel (x, y), wherever the canvas is and however it is scaled: at a whole
+// CSS pixel inside it (a mouse's position is one), its centre's nearest where that is inside.
 async function clickPixel(page, x, y) {
   const at = await page.evaluate(([x, y]) => {
     const c = document.getElementById('picture');
     const r = c.getBoundingClientRect();
-    return [r.left + c.clientLeft + (x + 0.5) * c.clientWidth / c.width,
-      r.top + c.clientTop + (y + 0.5) * c.clientHeight / c.height];
+    const inside = (origin, i, scale) => {
+      const lo = origin + i * scale, hi = origin + (i + 1) * scale;
+      const p = Math.round(lo + scale / 2);
+      return p >= lo && p < hi ? p : Math.ceil(lo);
+    };
+    return [inside(r.left + c.clientLeft, x, c.clientWidth / c.width),
+      inside(r.top + c.clientTop, y, c.clientHeight / c.height)];
   }, [x, y]);
   await page.mouse.click(at[0], at[1]);
 }
@@ -483,9 +489,9 @@ test('every light and every object has its controls: the second of each edited a
     buffer: Buffer.from(JSON.stringify(scene)) });
   await page.waitForFunction(() => JSON.parse(window.llumSceneJson()).lights.length === 2);
   assert.deepEqual(await page.$$eval('#light-index option', (o) => o.map((e) => e.textContent)),
-    ['light 1', 'light 2']);
+    ['light 0', 'light 1']); // as llum explain and the viewer number them
   await page.selectOption('#light-index', '1');
-  assert.equal(Number(await page.inputValue('#lx')), -2); // the controls show light 2
+  assert.equal(Number(await page.inputValue('#lx')), -2); // the controls show light 1
   assert.equal(await page.inputValue('#lc'), '#3366ff');
   const before = await page.evaluate(() => window.llumSnapshot());
   await setInput(page, '#lc', '#ff8000', 'input');
@@ -494,7 +500,7 @@ test('every light and every object has its controls: the second of each edited a
   assert.equal(await page.isHidden('#error'), true, await page.textContent('#error'));
   assert.notEqual(await page.evaluate(() => window.llumSnapshot()), before);
   const mine = await snapshot(page, 'page-second-light-and-object');
-  // As SPEC writes it: light 2's If, object 2's kd; the page sends the object's whole material
+  // As SPEC writes it: light 1's If, object 1's kd; the page sends the object's whole material
   // from its colour inputs, so ka and ks are those of #rrggbb, rounded from the float it
   // holds (0.9 is 0.89999998: #e5, 229) (n unchanged).
   scene.lights[1].color = [1, 128 / 255, 0];
@@ -504,7 +510,7 @@ test('every light and every object has its controls: the second of each edited a
     specular: m.specular.map(byte), shininess: m.shininess };
   expectSame(mine, renderNative(scene, 'second-light-and-object'), 'second-light-and-object');
   assert.equal(measured['second-light-and-object'].max_diff, 0);
-  // Light 1 and object 1 are as they were.
+  // Light 0 and object 0 are as they were.
   const now = await sceneOf(page);
   assert.deepEqual(now.lights[0].color, scene.lights[0].color);
   assert.deepEqual(now.objects[0].material, scene.objects[0].material);
@@ -919,6 +925,58 @@ test('the bunny at 800x600, phong: frames per second, GPU and CPU', async () => 
     assert.ok(fps > 0);
     await page.close();
   }
+});
+
+test('a lab on one laptop screen: 1366x768, nothing scrolls, the picture large, one numbering', async () => {
+  const page = await browser.newPage({ viewport: { width: 1366, height: 768 } });
+  page.on('pageerror', (e) => consoleErrors.push(`layout: ${e.message}`));
+  await page.goto(`http://127.0.0.1:${server.address().port}/?renderer=cpu&shading=phong`);
+  await page.evaluate(() => window.llumReady);
+  const boxes = async () => page.evaluate(() => {
+    const ids = ['picture', 'status', 'explain-box', 'controls'];
+    const out = { page: [document.documentElement.scrollWidth, document.documentElement.scrollHeight] };
+    for (const id of ids) out[id] = document.getElementById(id).getBoundingClientRect().toJSON();
+    out.fieldsets = [...document.querySelectorAll('#controls fieldset')].map((f) => f.getBoundingClientRect().toJSON());
+    out.image = [document.getElementById('picture').width, document.getElementById('picture').height];
+    return out;
+  });
+  const within = (b, what) => {
+    assert.ok(b.left >= 0 && b.top >= 0 && b.right <= 1366 && b.bottom <= 768,
+      `${what} at ${JSON.stringify(b)} is not within 1366x768`);
+  };
+  const check = async (what) => {
+    const b = await boxes();
+    assert.ok(b.page[0] <= 1366 && b.page[1] <= 768, `${what}: the page scrolls (${b.page})`);
+    for (const id of ['picture', 'status', 'explain-box', 'controls']) within(b[id], `${what}: #${id}`);
+    b.fieldsets.forEach((f, i) => within(f, `${what}: fieldset ${i}`));
+    // The picture side by side with the explanation, the controls beside them.
+    assert.ok(b.controls.right <= b.picture.left && b.picture.right <= b['explain-box'].left, what);
+    return b;
+  };
+  const single = await check('one view');
+  // Large: it fills its column's width or the height below it to 85% at least (the default
+  // scene is 512x512: drawn some 660 px high, not 512 as before).
+  const roomW = single['explain-box'].left - single.controls.right, roomH = 768 - single.picture.top;
+  assert.ok(single.picture.width >= 0.85 * roomW || single.picture.height >= 0.85 * roomH,
+    `the picture is ${single.picture.width}x${single.picture.height} in ${roomW}x${roomH}`);
+  assert.ok(single.picture.width > single.image[0], 'drawn larger than the image');
+  measured['layout-1366'] = { picture: [single.picture.width, single.picture.height], image: single.image };
+  await page.check('#split');
+  const split = await check('split view');
+  assert.equal(split.image[0], 3 * single.image[0]);
+  // The size box says one view's size in a split view too, as the status does.
+  assert.equal(await page.inputValue('#size'), `${single.image[0]}x${single.image[1]}`);
+  assert.match(await page.textContent('#status'), new RegExp(`^${single.image[0]}x${single.image[1]} each view, phong: drawn in [0-9.<]+`));
+  assert.doesNotMatch(await page.textContent('#status'), /drawn in 0\.0 ms/);
+  await page.uncheck('#split');
+  // One numbering: the panel's first light and object are 0, as explain's "object 0".
+  assert.deepEqual(await page.$$eval('#object-index option', (o) => o.map((e) => e.textContent)).then((t) => t[0]), 'object 0');
+  assert.equal(await page.$eval('#light-index option', (o) => o.textContent), 'light 0');
+  await clickPixel(page, 200, 200);
+  assert.match(await page.textContent('#explain'), /^pixel 200,200 .*\nobject \d+, triangle/);
+  await check('after an explanation');
+  await page.screenshot({ path: join(OUT, 'page-1366x768.png') });
+  await page.close();
 });
 
 test('a screenshot of the page (docs/web.md)', async () => {
