@@ -11,7 +11,7 @@ set(LLUM_TEST_ENV
 
 function(llum_test_target name)
   target_link_libraries(${name} PRIVATE llum::llum GTest::gtest GTest::gtest_main)
-  add_dependencies(${name} llum_import llum_cli) # model imports run llum-import; Cli* run llum
+  add_dependencies(${name} llum_import llum_student llum_cli) # model imports run llum-import, the student's program llum-student; Cli* run llum
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
   target_compile_definitions(${name} PRIVATE
     LLUM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -69,7 +69,7 @@ if(LLUM_WITH_GL)
   # Every render runs in llum check's own child processes (no context in the test process).
   llum_add_test(CheckGLTest check/CheckGLTest.cpp check/CheckFixedLightGLTest.cpp
     check/CheckMistakesGLTest.cpp check/StudentCullingGLTest.cpp)
-  # llum check --serve beside a context of the test's own, to compare their images.
+  # llum-student --serve beside a context of the test's own, to compare their images.
   llum_add_test(CheckServerGLTest check/CheckServerGLTest.cpp)
   target_link_libraries(CheckServerGLTest PRIVATE PkgConfig::EPOXY)
   # llum check reading the program (its children make the contexts).

@@ -2,14 +2,10 @@
 
 #include "llum/Check.h"
 #include "llum/Error.h"
-#include "llum/StudentProgram.h"
-#include "llum/StudentServer.h"
 
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-
-#include <unistd.h>
 
 namespace llum::cli {
 
@@ -37,9 +33,8 @@ void addCheckCommand(CLI::App& app, Action& run) {
         std::vector<std::string> sets;
         std::string moodle;
         check::BatchOptions batchOptions;
-        bool json = false, serve = false, followSymlinks = false;
+        bool json = false, followSymlinks = false;
         double budget = 0.0;
-        int trial = 0;
         check::CheckOptions options;
     };
     auto args = std::make_shared<Args>();
@@ -84,15 +79,6 @@ void addCheckCommand(CLI::App& app, Action& run) {
     cmd->add_option("--exercise", args->exercise,
                     "FILE: what the exercise asks (JSON: stage per-vertex|per-fragment|either, "
                     "lights [{kind: scene|camera}], specular phong; docs/check.md)");
-    // The viewer's trial of a new version (llum/StudentProgram.h), not for users: no group.
-    cmd->add_option("--trial", args->trial, "draw the first probe once at N x N, exit 0 or 1")
-        ->check(CLI::Range(1, 1024))
-        ->group("");
-    // The viewer's "yours" view drawn every frame (llum/StudentServer.h): requests on stdin,
-    // images on stdout, until stdin ends. Not for users either.
-    cmd->add_flag("--serve", args->serve,
-                  "draw the pair for each request on stdin, images on stdout")
-        ->group("");
     cmd->add_option("--moodle,--grades", args->moodle,
                     "with --batch: also write a CSV for Moodle's grade import (Identifier, "
                     "Grade, Feedback comments; docs/check.md)");
@@ -161,18 +147,6 @@ void addCheckCommand(CLI::App& app, Action& run) {
                                 check::printable((out / "report.csv").string(), false).c_str(),
                                 check::printable((out / "report.html").string(), false).c_str());
                     return passed == int(entries.size()) ? 0 : 1;
-                }
-                if (args->serve || args->trial > 0) // the viewer's children: capped too
-                    check::limitThisProcess(args->serve ? 0 : 120);
-                if (args->serve)
-                    return check::serveHere(check::readShaderPair(args->vert, args->frag), o,
-                                            STDIN_FILENO, STDOUT_FILENO);
-                if (args->trial > 0) {
-                    const std::string e = check::trialRenderHere(
-                        check::readShaderPair(args->vert, args->frag), o, args->trial);
-                    if (!e.empty())
-                        std::fprintf(stderr, "%s\n", e.c_str());
-                    return e.empty() ? 0 : 1;
                 }
                 o.outDir = args->out;
                 check::catchInterrupts();

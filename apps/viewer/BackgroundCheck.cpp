@@ -40,7 +40,13 @@ void BackgroundCheck::start(const fs::path& vertex, const fs::path& fragment, in
                                      fragment.string()};
     argv.insert(argv.end(), arguments_.begin(), arguments_.end());
     // Below the window's priority: on a machine of few cores the frame rate stays.
-    process_ = std::make_unique<check::Spawned>(argv, out_, err_, CHECK_NICENESS);
+    io::Subprocess::Spec spec;
+    spec.argv = std::move(argv);
+    spec.out = io::Subprocess::Stream::File;
+    spec.outFile = out_;
+    spec.errFile = err_;
+    spec.niceness = CHECK_NICENESS;
+    process_ = std::make_unique<io::Subprocess>(spec);
     generation_ = generation;
 }
 

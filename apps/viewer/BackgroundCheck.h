@@ -2,6 +2,7 @@
 
 #include "llum/Scene.h"
 #include "llum/StudentProgram.h"
+#include "llum/Subprocess.h"
 
 #include <filesystem>
 #include <memory>
@@ -17,7 +18,7 @@ struct CheckFinding {
     double confidence = 0.0;
 };
 
-/// `llum check --json` on the student's pair in a process of its own (llum check's Spawned, of
+/// `llum check --json` on the student's pair in a process of its own (io::Subprocess, of
 /// llum itself), so the window never waits for it; polled once a frame.
 class BackgroundCheck {
   public:
@@ -58,7 +59,7 @@ class BackgroundCheck {
     std::filesystem::path llum_;
     std::vector<std::string> arguments_;
     std::filesystem::path out_, err_;
-    std::unique_ptr<check::Spawned> process_;
+    std::unique_ptr<io::Subprocess> process_;
     int generation_ = -1, doneGeneration_ = -1;
     std::string json_, verdict_, error_, stage_;
     std::vector<CheckFinding> findings_;

@@ -88,7 +88,7 @@ void StudentShaders::update() {
                      "does not compile or link: see the error below");
                 return;
             }
-            trial_ = std::make_unique<check::TrialRender>(llum_, pair, arguments_, TRIAL_SIZE);
+            trial_ = std::make_unique<check::TrialRender>(pair, options_, TRIAL_SIZE);
             candidatePair_ = pair;
         } catch (const Error& e) {
             candidate_.reset();
@@ -111,7 +111,7 @@ void StudentShaders::update() {
     case check::TrialRender::State::Rendered:
         candidate_.reset(); // compiled here for its errors only: its own process draws it
         try {
-            server_ = std::make_unique<check::StudentServer>(llum_, candidatePair_, arguments_);
+            server_ = std::make_unique<check::StudentServer>(candidatePair_, options_);
         } catch (const Error& e) {
             fail(e.what(), e.what());
             break;

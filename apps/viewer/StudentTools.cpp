@@ -99,26 +99,31 @@ ChildCommand::ChildCommand(const std::vector<std::string>& argv, const fs::path&
                            const std::string& name, double cpuSeconds, double wallSeconds)
     : out_(dir / (name + ".out")), err_(dir / (name + ".err")), cpuLimit_(cpuSeconds),
       wallLimit_(wallSeconds) {
-    process_ = std::make_unique<check::Spawned>(argv, out_, err_);
+    io::Subprocess::Spec spec;
+    spec.argv = argv;
+    spec.out = io::Subprocess::Stream::File;
+    spec.outFile = out_;
+    spec.errFile = err_;
+    process_ = std::make_unique<io::Subprocess>(spec);
 }
 
-ChildCommand::~ChildCommand() = default; // Spawned's destructor kills it while it runs
+ChildCommand::~ChildCommand() = default; // Subprocess's destructor kills it while it runs
 
 ChildCommand::State ChildCommand::poll() {
     if (state_ != State::Running)
         return state_;
     if (const double cpu = cpuTime(process_->pid()); cpu > cpu_)
         cpu_ = cpu; // before it is reaped: a process that ended has no stat
-    if (const std::optional<int> status = process_->poll()) {
-        if (*status == 0) {
+    if (const std::optional<io::ExitStatus> exit = process_->poll()) {
+        if (exit->status() == 0) {
             state_ = State::Done;
             output_ = readWholeFile(out_);
         } else {
             state_ = State::Failed;
             const std::string why = lastLine(readWholeFile(err_));
-            error_ = *status > 128
-                         ? "the driver crashed (signal " + std::to_string(*status - 128) + ")"
-                     : why.empty() ? "exit status " + std::to_string(*status)
+            error_ = exit->signal != 0
+                         ? "the driver crashed (signal " + std::to_string(exit->signal) + ")"
+                     : why.empty() ? "exit status " + std::to_string(exit->code)
                                    : why;
         }
     } else if (cpu_ > cpuLimit_ || process_->seconds() > wallLimit_) {

@@ -3,6 +3,7 @@
 #include "llum/Image.h"
 #include "llum/Scene.h"
 #include "llum/StudentProgram.h"
+#include "llum/Subprocess.h"
 
 #include <filesystem>
 #include <memory>
@@ -34,7 +35,7 @@ std::vector<Light> studentLights(const Scene& scene);
 /// the ones `llum explain` and `llum render` take. Sets `names` when --names was among them.
 std::vector<std::string> traceArguments(const std::vector<std::string>& arguments, bool* names);
 
-/// One llum command in a process of its own (check::Spawned), its stdout and stderr into
+/// One llum command in a process of its own (io::Subprocess), its stdout and stderr into
 /// files of `dir`, killed once it has used `cpuSeconds` of CPU time (all its threads: llvmpipe
 /// draws in several) or run `wallSeconds`; polled, never waited for.
 class ChildCommand {
@@ -59,7 +60,7 @@ class ChildCommand {
 
   private:
     std::filesystem::path out_, err_;
-    std::unique_ptr<check::Spawned> process_;
+    std::unique_ptr<io::Subprocess> process_;
     double cpuLimit_, wallLimit_, cpu_ = 0.0;
     State state_ = State::Running;
     std::string output_, error_;

@@ -17,6 +17,10 @@
 #include <utility>
 #include <vector>
 
+namespace llum::io {
+class Subprocess;
+}
+
 namespace llum::check {
 
 /// A shader file read as llum check reads it, as UTF-8 text (a file that is not UTF-8 is read
@@ -75,51 +79,21 @@ class StudentProgram {
 /// is about, to look at in the viewer.
 std::vector<std::pair<std::string, Scene>> probeScenes(int size);
 
-/// `llum check --trial SIZE`: draws llum check's first probe at SIZE x SIZE with the pair, on
-/// a context made in this process (a process of its own: a loop here hangs only it). Returns
-/// the error, empty when it drew.
+/// `llum-student --trial SIZE`: draws llum check's first probe at SIZE x SIZE with the pair,
+/// on a context made in this process (a process of its own: a loop here hangs only it).
+/// Returns the error, empty when it drew.
 std::string trialRenderHere(const ShaderPair& pair, const CheckOptions& options, int size);
 
-/// A program started without waiting for it (posix_spawn, its own process group), its stdout
-/// and stderr into files; polled, killed with the whole group.
-class Spawned {
-  public:
-    /// argv[0] is the program, run `niceness` below the caller's priority (0: the same);
-    /// throws Error when it cannot start.
-    Spawned(const std::vector<std::string>& argv, const std::filesystem::path& out,
-            const std::filesystem::path& err, int niceness = 0);
-    /// The same with its stdin and stdout the caller's descriptors `in` and `out` (a pipe's
-    /// ends, duplicated into it: the caller still closes its own).
-    Spawned(const std::vector<std::string>& argv, int in, int out,
-            const std::filesystem::path& err);
-    ~Spawned(); ///< kills it (and its children) while it runs
-    Spawned(const Spawned&) = delete;
-    Spawned& operator=(const Spawned&) = delete;
-
-    /// Never blocks: its exit status once it has ended (128 + N for signal N).
-    std::optional<int> poll();
-    void kill();
-    double seconds() const; ///< since it started
-    int pid() const { return pid_; }
-
-  private:
-    void start(const std::vector<std::string>& argv, void* fileActions);
-
-    int pid_ = -1;
-    std::optional<int> status_;
-    std::chrono::steady_clock::time_point start_;
-};
-
-/// A new version of a pair drawn once by `llum check --trial` in a process of its own before
+/// A new version of a pair drawn once by `llum-student --trial` in a process of its own before
 /// the caller draws it on its own context: one that loops or crashes the driver there never
 /// reaches the caller. The texts are copied, so a file saved again meanwhile does not mix in.
 class TrialRender {
   public:
     enum class State { Running, Rendered, Failed, TimedOut };
 
-    /// `llum` is the binary; `arguments` go after the pair (--names, --set).
-    TrialRender(const std::filesystem::path& llum, const ShaderPair& pair,
-                const std::vector<std::string>& arguments, int size);
+    /// Drawn as `options` say (their names, set values and light space); throws Error when
+    /// the helper cannot start.
+    TrialRender(const ShaderPair& pair, const CheckOptions& options, int size);
     ~TrialRender();
     TrialRender(const TrialRender&) = delete;
     TrialRender& operator=(const TrialRender&) = delete;
@@ -128,11 +102,11 @@ class TrialRender {
     State poll(double timeoutSeconds);
     /// Failed or TimedOut: why, in one line.
     const std::string& error() const { return error_; }
-    double seconds() const { return process_->seconds(); }
+    double seconds() const; ///< since it started
 
   private:
     std::filesystem::path dir_;
-    std::unique_ptr<Spawned> process_;
+    std::unique_ptr<io::Subprocess> process_;
     State state_ = State::Running;
     std::string error_;
 };

@@ -1,6 +1,6 @@
 #pragma once
 
-// The student's program drawing every frame in a process of its own (`llum check --serve`):
+// The student's program drawing every frame in a process of its own (`llum-student --serve`):
 // the viewer's "yours" view, so that a loop only some camera or light position triggers, or a
 // driver crash, costs that process and not the window.
 #include "llum/Image.h"
@@ -17,23 +17,22 @@
 
 namespace llum::check {
 
-/// `llum check --serve`: makes a context in this process, builds the pair's StudentProgram,
+/// `llum-student --serve`: makes a context in this process, builds the pair's StudentProgram,
 /// then draws every request read from `in` and writes its image to `out` until `in` ends
 /// (docs/viewer.md, "How it is built", gives the protocol). Returns the exit status: 0 when
 /// `in` ended, 1 when the pair does not build (the error on stderr) or a message is malformed.
 int serveHere(const ShaderPair& pair, const CheckOptions& options, int in, int out);
 
-/// The caller's end of a `llum check --serve` process: a scene sent, its image received, and
+/// The caller's end of a `llum-student --serve` process: a scene sent, its image received, and
 /// never a wait longer than the limit given. Once the process is gone (killed at a time-out,
 /// crashed, exited) every later draw fails at once with the same error.
 class StudentServer {
   public:
-    /// `llum` is the binary; `arguments` go after the pair (--names, --set). The texts are
+    /// Drawn as `options` say (their names, set values and light space). The texts are
     /// copied, so a file saved again meanwhile does not mix in. Throws Error when it cannot
     /// start. Ignores SIGPIPE in this process from then on: a write to a child that died must
     /// be an error here, not the end of the caller.
-    StudentServer(const std::filesystem::path& llum, const ShaderPair& pair,
-                  const std::vector<std::string>& arguments);
+    StudentServer(const ShaderPair& pair, const CheckOptions& options);
     ~StudentServer(); ///< ends the process (closing its input; killed if it does not exit)
     StudentServer(const StudentServer&) = delete;
     StudentServer& operator=(const StudentServer&) = delete;
@@ -61,8 +60,7 @@ class StudentServer {
     bool writeSome(); ///< what the pipe takes now of the request; false once failed
 
     std::filesystem::path dir_;
-    std::unique_ptr<Spawned> process_;
-    int toChild_ = -1, fromChild_ = -1;
+    std::unique_ptr<io::Subprocess> process_;
     std::vector<char> outgoing_; ///< the request not yet written
     std::size_t written_ = 0;
     std::vector<char> incoming_; ///< the answer so far

@@ -11,6 +11,7 @@ llum_add_layer(llum_check
   Fit.cpp
   StudentProgram.cpp
   StudentServer.cpp
+  StudentHelper.cpp
   Check.cpp
   Report.cpp
   Batch.cpp
@@ -22,3 +23,16 @@ llum_add_layer(llum_check
 target_include_directories(llum_check PRIVATE ${PROJECT_SOURCE_DIR}/src/gl)
 target_link_libraries(llum_check PUBLIC llum_core
   PRIVATE llum_gl llum_glsl llum_soft llum_scene llum_io PkgConfig::EPOXY nlohmann_json::nlohmann_json Threads::Threads)
+set_source_files_properties(StudentHelper.cpp PROPERTIES COMPILE_DEFINITIONS
+  "LLUM_STUDENT_BUILT=\"${PROJECT_BINARY_DIR}/llum-student\";LLUM_STUDENT_INSTALLED=\"${CMAKE_INSTALL_FULL_LIBEXECDIR}/llum/llum-student\"")
+
+# llum-student: the student's program outside the probes runs in this program, started with
+# posix_spawn (StudentMain.cpp). Built beside `llum`, installed in libexec; the library looks
+# for it there (and LLUM_STUDENT), as for llum-import.
+add_executable(llum_student StudentMain.cpp)
+set_target_properties(llum_student PROPERTIES OUTPUT_NAME llum-student
+  RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_include_directories(llum_student PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(llum_student PRIVATE llum_check)
+target_compile_options(llum_student PRIVATE -Wall -Wextra -Wpedantic)
+install(TARGETS llum_student RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/llum)

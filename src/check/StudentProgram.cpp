@@ -1,20 +1,18 @@
 // The student's program outside llum check's probes: on the caller's context for the
-// viewer's "yours" view, and tried once first in a child process (`llum check --trial`): a
+// viewer's "yours" view, and tried once first in a child process (`llum-student --trial`): a
 // loop or a driver crash there costs only the child.
 #include "llum/StudentProgram.h"
 #include "llum/AtomicFile.h"
 
 #include "CheckInternal.h"
 #include "Context.h"
+#include "StudentHelper.h"
 
 #include "llum/Error.h"
+#include "llum/Subprocess.h"
 
 #include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/resource.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -25,8 +23,6 @@
 #include <fstream>
 #include <optional>
 #include <sstream>
-
-extern char** environ;
 
 namespace llum::check {
 
@@ -298,74 +294,6 @@ std::string trialRenderHere(const ShaderPair& pair, const CheckOptions& options,
     return "";
 }
 
-Spawned::Spawned(const std::vector<std::string>& argv, const fs::path& out, const fs::path& err,
-                 int niceness)
-    : start_(std::chrono::steady_clock::now()) {
-    posix_spawn_file_actions_t files;
-    posix_spawn_file_actions_init(&files);
-    posix_spawn_file_actions_addopen(&files, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-    posix_spawn_file_actions_addopen(&files, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-    start(argv, &files);
-    if (niceness > 0) // before it forks children of its own: they inherit it
-        setpriority(PRIO_PROCESS, id_t(pid_), getpriority(PRIO_PROCESS, 0) + niceness);
-}
-
-Spawned::Spawned(const std::vector<std::string>& argv, int in, int out, const fs::path& err)
-    : start_(std::chrono::steady_clock::now()) {
-    posix_spawn_file_actions_t files;
-    posix_spawn_file_actions_init(&files);
-    posix_spawn_file_actions_adddup2(&files, in, 0); // dup2 clears close-on-exec
-    posix_spawn_file_actions_adddup2(&files, out, 1);
-    posix_spawn_file_actions_addopen(&files, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-    start(argv, &files);
-}
-
-void Spawned::start(const std::vector<std::string>& argv, void* fileActions) {
-    auto* files = static_cast<posix_spawn_file_actions_t*>(fileActions);
-    std::vector<std::string> words = argv;
-    std::vector<char*> args;
-    for (std::string& w : words)
-        args.push_back(w.data());
-    args.push_back(nullptr);
-    posix_spawnattr_t attributes;
-    posix_spawnattr_init(&attributes);
-    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP); // a group of its own
-    posix_spawnattr_setpgroup(&attributes, 0);
-    pid_t pid = -1;
-    const int rc = posix_spawn(&pid, args[0], files, &attributes, args.data(), environ);
-    posix_spawn_file_actions_destroy(files);
-    posix_spawnattr_destroy(&attributes);
-    if (rc != 0)
-        throw Error("cannot run " + argv[0] + ": " + std::strerror(rc));
-    pid_ = pid;
-}
-
-Spawned::~Spawned() {
-    kill();
-}
-
-void Spawned::kill() {
-    if (pid_ <= 0 || status_)
-        return;
-    ::kill(-pid_, SIGKILL); // its children too (llum check's are in its group)
-    ::kill(pid_, SIGKILL);
-    waitpid(pid_, nullptr, 0);
-    status_ = 128 + SIGKILL;
-}
-
-std::optional<int> Spawned::poll() {
-    if (status_ || pid_ <= 0)
-        return status_;
-    int status = 0;
-    if (waitpid(pid_, &status, WNOHANG) == pid_)
-        status_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    return status_;
-}
-
-double Spawned::seconds() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-}
-
 PairCopy copyPair(const std::string& prefix, const ShaderPair& pair) {
     PairCopy c;
     c.dir = makeTempDir(prefix);
@@ -376,15 +304,19 @@ PairCopy copyPair(const std::string& prefix, const ShaderPair& pair) {
     return c;
 }
 
-TrialRender::TrialRender(const fs::path& llum, const ShaderPair& pair,
-                         const std::vector<std::string>& arguments, int size) {
-    const PairCopy copy = copyPair("llum-trial", pair);
-    dir_ = copy.dir;
-    const fs::path &vert = copy.vertex, &frag = copy.fragment;
-    std::vector<std::string> argv = {llum.string(), "check",   vert.string(),
-                                     frag.string(), "--trial", std::to_string(size)};
-    argv.insert(argv.end(), arguments.begin(), arguments.end());
-    process_ = std::make_unique<Spawned>(argv, dir_ / "out.txt", dir_ / "err.txt");
+TrialRender::TrialRender(const ShaderPair& pair, const CheckOptions& options, int size) {
+    const StudentFiles files = writeStudentFiles("llum-trial", pair, options);
+    dir_ = files.dir;
+    io::Subprocess::Spec spec;
+    spec.argv = studentArguments("--trial", std::to_string(size), files);
+    spec.errFile = dir_ / "err.txt";
+    try {
+        process_ = std::make_unique<io::Subprocess>(spec);
+    } catch (...) {
+        std::error_code ec;
+        fs::remove_all(dir_, ec);
+        throw;
+    }
 }
 
 TrialRender::~TrialRender() {
@@ -396,18 +328,19 @@ TrialRender::~TrialRender() {
 TrialRender::State TrialRender::poll(double timeoutSeconds) {
     if (state_ != State::Running)
         return state_;
-    if (const std::optional<int> status = process_->poll()) {
-        state_ = *status == 0 ? State::Rendered : State::Failed;
-        if (*status != 0) {
+    if (const std::optional<io::ExitStatus> exit = process_->poll()) {
+        state_ = exit->status() == 0 ? State::Rendered : State::Failed;
+        if (state_ == State::Failed) {
             std::string why = readWholeFile(dir_ / "err.txt");
             while (!why.empty() && why.back() == '\n')
                 why.pop_back();
             if (const auto cut = why.find('\n'); cut != std::string::npos)
                 why.resize(cut);
-            error_ =
-                *status > 128 ? "the driver crashed (signal " + std::to_string(*status - 128) + ")"
-                : why.empty() ? "the trial render exited with status " + std::to_string(*status)
-                              : why;
+            error_ = exit->signal != 0
+                         ? "the driver crashed (signal " + std::to_string(exit->signal) + ")"
+                     : why.empty()
+                         ? "the trial render exited with status " + std::to_string(exit->code)
+                         : why;
         }
         return state_;
     }
@@ -420,6 +353,10 @@ TrialRender::State TrialRender::poll(double timeoutSeconds) {
         error_ = text;
     }
     return state_;
+}
+
+double TrialRender::seconds() const {
+    return process_->seconds();
 }
 
 } // namespace llum::check

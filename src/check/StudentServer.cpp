@@ -1,4 +1,4 @@
-// The student's program drawing the viewer's frames in a child process: `llum check --serve`
+// The student's program drawing the viewer's frames in a child process: `llum-student --serve`
 // on one end of two pipes, StudentServer on the other. The protocol (docs/viewer.md):
 //
 //   child -> caller, once, after the program built:  u32 READY
@@ -16,9 +16,11 @@
 
 #include "CheckInternal.h"
 #include "Context.h"
+#include "StudentHelper.h"
 
 #include "llum/AtomicFile.h"
 #include "llum/Error.h"
+#include "llum/Subprocess.h"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -72,20 +74,6 @@ bool readExact(int fd, void* p, std::size_t n) {
             return false;
         c += r;
         n -= std::size_t(r);
-    }
-    return true;
-}
-
-bool writeExact(int fd, const void* p, std::size_t n) {
-    const char* c = static_cast<const char*>(p);
-    while (n > 0) {
-        const ssize_t w = ::write(fd, c, n);
-        if (w < 0 && errno == EINTR)
-            continue;
-        if (w <= 0)
-            return false;
-        c += w;
-        n -= std::size_t(w);
     }
     return true;
 }
@@ -222,7 +210,7 @@ int serveHere(const ShaderPair& pair, const CheckOptions& options, int in, int o
     try {
         gl::HeadlessContext context;
         StudentProgram program(pair, options);
-        if (!writeExact(out, &READY, sizeof READY))
+        if (writeAll(out, &READY, sizeof READY) != 0)
             return 0;
         Scene scene;
         Reader reader{in};
@@ -237,8 +225,8 @@ int serveHere(const ShaderPair& pair, const CheckOptions& options, int in, int o
             w.put(IMAGE);
             w.put(std::int32_t(image.width));
             w.put(std::int32_t(image.height));
-            if (!writeExact(out, answer.data(), answer.size()) ||
-                !writeExact(out, image.pixels.data(), image.pixels.size()))
+            if (writeAll(out, answer.data(), answer.size()) != 0 ||
+                writeAll(out, image.pixels.data(), image.pixels.size()) != 0)
                 return 0; // the caller has gone
         }
     } catch (const std::exception& e) {
@@ -248,46 +236,27 @@ int serveHere(const ShaderPair& pair, const CheckOptions& options, int in, int o
     return 0;
 }
 
-StudentServer::StudentServer(const fs::path& llum, const ShaderPair& pair,
-                             const std::vector<std::string>& arguments) {
+StudentServer::StudentServer(const ShaderPair& pair, const CheckOptions& options) {
     ::signal(SIGPIPE, SIG_IGN);
-    const PairCopy copy = copyPair("llum-serve", pair);
-    dir_ = copy.dir;
-    const fs::path &vert = copy.vertex, &frag = copy.fragment;
-    std::vector<std::string> argv = {llum.string(), "check", vert.string(), frag.string(),
-                                     "--serve"};
-    argv.insert(argv.end(), arguments.begin(), arguments.end());
-    int request[2] = {-1, -1}, answer[2] = {-1, -1};
-    if (pipe2(request, O_CLOEXEC) != 0 || pipe2(answer, O_CLOEXEC) != 0) {
-        const std::string why = std::strerror(errno);
-        for (int fd : {request[0], request[1]})
-            if (fd >= 0)
-                close(fd);
-        throw Error("cannot make a pipe for the student's program: " + why);
-    }
-    fcntl(request[1], F_SETPIPE_SZ, PIPE_BYTES); // a hint: the default works too
-    fcntl(answer[1], F_SETPIPE_SZ, PIPE_BYTES);
+    const StudentFiles files = writeStudentFiles("llum-serve", pair, options);
+    dir_ = files.dir;
+    io::Subprocess::Spec spec;
+    spec.argv = studentArguments("--serve", "", files);
+    spec.in = spec.out = io::Subprocess::Stream::Pipe;
+    spec.errFile = dir_ / "err.txt";
+    spec.pipeBytes = PIPE_BYTES;
+    spec.nonBlocking = true;
     try {
-        process_ = std::make_unique<Spawned>(argv, request[0], answer[1], dir_ / "err.txt");
+        process_ = std::make_unique<io::Subprocess>(spec);
     } catch (...) {
-        for (int fd : {request[0], request[1], answer[0], answer[1]})
-            close(fd);
+        std::error_code ec;
+        fs::remove_all(dir_, ec);
         throw;
     }
-    close(request[0]);
-    close(answer[1]);
-    toChild_ = request[1];
-    fromChild_ = answer[0];
-    fcntl(toChild_, F_SETFL, fcntl(toChild_, F_GETFL) | O_NONBLOCK);
-    fcntl(fromChild_, F_SETFL, fcntl(fromChild_, F_GETFL) | O_NONBLOCK);
 }
 
 StudentServer::~StudentServer() {
-    if (toChild_ >= 0)
-        close(toChild_); // the child's read ends: it exits
-    if (fromChild_ >= 0)
-        close(fromChild_);
-    process_.reset(); // killed if it has not
+    process_.reset(); // its input closed, it is killed if it has not exited
     std::error_code ec;
     fs::remove_all(dir_, ec);
 }
@@ -299,15 +268,12 @@ int StudentServer::pid() const {
 void StudentServer::fail(const std::string& why) {
     process_->kill();
     error_ = why;
-    for (int* fd : {&toChild_, &fromChild_})
-        if (*fd >= 0) {
-            close(*fd);
-            *fd = -1;
-        }
+    process_->closeIn();
+    process_->closeOut();
 }
 
 void StudentServer::ended() {
-    std::optional<int> status = process_->poll();
+    std::optional<io::ExitStatus> status = process_->poll();
     for (int i = 0; !status && i < int(EXIT_SECONDS * 200); ++i) {
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
         status = process_->poll();
@@ -319,10 +285,10 @@ void StudentServer::ended() {
         why.resize(cut);
     if (!status)
         why = "the student's program stopped answering" + (why.empty() ? "" : ": " + why);
-    else if (*status > 128)
-        why = "the driver crashed (signal " + std::to_string(*status - 128) + ")";
+    else if (status->signal != 0)
+        why = "the driver crashed (signal " + std::to_string(status->signal) + ")";
     else if (why.empty())
-        why = "the student's program exited with status " + std::to_string(*status);
+        why = "the student's program exited with status " + std::to_string(status->code);
     fail(why);
 }
 
@@ -345,7 +311,7 @@ bool StudentServer::send(const Scene& scene, std::uint64_t geometryVersion) {
 bool StudentServer::writeSome() {
     while (written_ < outgoing_.size()) {
         const ssize_t n =
-            ::write(toChild_, outgoing_.data() + written_, outgoing_.size() - written_);
+            ::write(process_->in(), outgoing_.data() + written_, outgoing_.size() - written_);
         if (n > 0) {
             written_ += std::size_t(n);
         } else if (n < 0 && errno == EINTR) {
@@ -401,7 +367,7 @@ std::optional<Image> StudentServer::receive(double seconds, double setupSeconds)
             fail(text);
             return std::nullopt;
         }
-        pollfd fds[2] = {{fromChild_, POLLIN, 0}, {toChild_, POLLOUT, 0}};
+        pollfd fds[2] = {{process_->out(), POLLIN, 0}, {process_->in(), POLLOUT, 0}};
         const bool writing = written_ < outgoing_.size();
         const int ms =
             int(std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now).count()) + 1;
@@ -411,7 +377,7 @@ std::optional<Image> StudentServer::receive(double seconds, double setupSeconds)
         }
         if (writing && (fds[1].revents & (POLLOUT | POLLERR | POLLHUP))) {
             const ssize_t n =
-                ::write(toChild_, outgoing_.data() + written_, outgoing_.size() - written_);
+                ::write(process_->in(), outgoing_.data() + written_, outgoing_.size() - written_);
             if (n > 0)
                 written_ += std::size_t(n);
             else if (n < 0 && errno != EAGAIN && errno != EINTR) {
@@ -423,7 +389,7 @@ std::optional<Image> StudentServer::receive(double seconds, double setupSeconds)
             const std::size_t at = incoming_.size();
             const std::size_t want = std::max<std::size_t>(need - at, 1);
             incoming_.resize(at + want);
-            const ssize_t n = ::read(fromChild_, incoming_.data() + at, want);
+            const ssize_t n = ::read(process_->out(), incoming_.data() + at, want);
             incoming_.resize(at + std::size_t(std::max<ssize_t>(n, 0)));
             if (n == 0 || (n < 0 && errno != EAGAIN && errno != EINTR)) {
                 ended();

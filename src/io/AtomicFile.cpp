@@ -78,18 +78,8 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view byt
     if (::stat(path.c_str(), &existing) == 0 && S_ISREG(existing.st_mode))
         ::fchmod(fd, existing.st_mode & 07777);
 
-    const char* data = bytes.data();
-    std::size_t left = bytes.size();
-    while (left > 0) {
-        const ssize_t n = ::write(fd, data, left);
-        if (n < 0) {
-            if (errno == EINTR)
-                continue;
-            abandon("cannot write", errno); // ENOSPC, EFBIG, EIO...
-        }
-        data += n;
-        left -= static_cast<std::size_t>(n);
-    }
+    if (const int err = writeAll(fd, bytes))
+        abandon("cannot write", err); // ENOSPC, EFBIG, EIO...
     // A full disk or a failing device may only show here (delayed allocation, NFS).
     if (::fsync(fd) != 0)
         abandon("cannot write (fsync)", errno);
@@ -144,6 +134,22 @@ std::string readWholeFile(const std::filesystem::path& path) {
     std::ostringstream bytes; // not a regular file, or none
     bytes << in.rdbuf();
     return bytes.str();
+}
+
+int writeAll(int fd, const void* data, std::size_t size) {
+    const char* at = static_cast<const char*>(data);
+    while (size > 0) {
+        const ssize_t n = ::write(fd, at, size);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n < 0)
+            return errno;
+        if (n == 0)
+            return EIO;
+        at += n;
+        size -= std::size_t(n);
+    }
+    return 0;
 }
 
 } // namespace llum

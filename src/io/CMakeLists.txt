@@ -7,6 +7,7 @@ llum_add_layer(llum_io
   Apng.cpp
   AssimpReader.cpp
   ImportChild.cpp
+  Subprocess.cpp
   ObjExport.cpp
   MeshExport.cpp
 )

@@ -9,25 +9,15 @@
 // deadlocked in its allocator that way. An exec'd program starts with nothing held.
 #include "Readers.h"
 #include "llum/Error.h"
-
-#include <fcntl.h>
-#include <poll.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
+#include "llum/Subprocess.h"
 
 #include <algorithm>
-#include <cerrno>
-#include <chrono>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <optional>
 #include <string>
-#include <system_error>
 #include <vector>
-
-extern char** environ;
 
 namespace llum::io {
 
@@ -61,85 +51,9 @@ template <class T> bool take(const std::string& in, std::size_t& at, std::vector
     return true;
 }
 
-bool executable(const fs::path& p) {
-    return !p.empty() && ::access(p.c_str(), X_OK) == 0 && !fs::is_directory(p);
-}
-
-/// The importer program: LLUM_IMPORTER if set; else beside the running program (llum's build
-/// folder, or an installed bin/ with libexec/llum/ beside it); else where `cmake --install`
-/// puts it; else this build's own. Empty when none is there.
-fs::path importerProgram() {
-    if (const char* env = std::getenv("LLUM_IMPORTER"); env != nullptr && *env != '\0')
-        return env; // used as given: a wrong path is an error that names it
-    std::vector<fs::path> candidates;
-    std::error_code ec;
-    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-    if (!ec) {
-        candidates.push_back(self.parent_path() / "llum-import");
-        candidates.push_back(self.parent_path().parent_path() / "libexec" / "llum" / "llum-import");
-    }
-    candidates.emplace_back(LLUM_IMPORTER_INSTALLED);
-    candidates.emplace_back(LLUM_IMPORTER_BUILT);
-    for (const fs::path& c : candidates)
-        if (executable(c))
-            return c;
-    return {};
-}
-
-/// Starts `program FILE` with its standard output into `outFd`; the child's pid.
-pid_t startImporter(const fs::path& program, const fs::path& file, int outFd) {
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_adddup2(&actions, outFd, STDOUT_FILENO);
-    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-    const std::string programText = program.string(), fileText = file.string();
-    char* argv[] = {const_cast<char*>(programText.c_str()), const_cast<char*>(fileText.c_str()),
-                    nullptr};
-    pid_t pid = -1;
-    const int err = posix_spawn(&pid, programText.c_str(), &actions, nullptr, argv, environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (err != 0)
-        throw ParseError(file.string() + ": cannot import: cannot start the importer " +
-                         programText + " (" + std::strerror(err) + ")");
-    return pid;
-}
-
 int importSeconds() {
     const char* text = std::getenv("LLUM_IMPORT_TIMEOUT");
     return text != nullptr ? std::max(1, std::atoi(text)) : 300;
-}
-
-/// Everything the child writes until it closes the pipe, or nullopt when `seconds` pass
-/// first (the child is then killed). Reaps the child into `status`.
-std::optional<std::string> collect(pid_t child, int fd, int seconds, int& status) {
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
-    std::string in;
-    char buf[1 << 16];
-    bool timedOut = false;
-    for (;;) {
-        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-            deadline - std::chrono::steady_clock::now());
-        pollfd p{fd, POLLIN, 0};
-        const int ready = left.count() > 0 ? ::poll(&p, 1, int(left.count())) : 0;
-        if (ready < 0 && errno == EINTR)
-            continue;
-        if (ready == 0) {
-            timedOut = true;
-            ::kill(child, SIGKILL);
-            break;
-        }
-        const ssize_t n = ::read(fd, buf, sizeof buf);
-        if (n < 0 && errno == EINTR)
-            continue;
-        if (n <= 0)
-            break;
-        in.append(buf, std::size_t(n));
-    }
-    while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
-    }
-    if (timedOut)
-        return std::nullopt;
-    return in;
 }
 
 ImportedModel decode(const std::string& name, const std::string& in) {
@@ -174,18 +88,6 @@ ImportedModel decode(const std::string& name, const std::string& in) {
 
 } // namespace
 
-bool writeAll(int fd, const std::string& data) {
-    for (std::size_t done = 0; done < data.size();) {
-        const ssize_t n = ::write(fd, data.data() + done, data.size() - done);
-        if (n < 0 && errno == EINTR)
-            continue;
-        if (n <= 0)
-            return false;
-        done += std::size_t(n);
-    }
-    return true;
-}
-
 std::string importAnswer(const fs::path& path) {
     std::string out = ANSWER_TAG;
     try {
@@ -218,38 +120,41 @@ std::string importAnswer(const fs::path& path) {
 
 ImportedModel readWithAssimp(const fs::path& path) {
     const std::string name = path.string();
-    const fs::path program = importerProgram();
+    // The importer program: LLUM_IMPORTER if set, else beside the running program, else where
+    // `cmake --install` puts it, else this build's own.
+    const fs::path program =
+        helperProgram("llum-import", "LLUM_IMPORTER", LLUM_IMPORTER_INSTALLED, LLUM_IMPORTER_BUILT);
     if (program.empty())
         return readWithAssimpInProcess(path); // no llum-import installed: no isolation
-    int fds[2];
-    if (::pipe2(fds, O_CLOEXEC) != 0)
+    Subprocess::Spec spec;
+    spec.argv = {program.string(), name};
+    spec.out = Subprocess::Stream::Pipe;
+    spec.ownGroup = false; // Assimp starts no children; the terminal's Ctrl-C ends it with llum
+    std::optional<Subprocess> child;
+    try {
+        child.emplace(spec);
+    } catch (const SpawnError& e) {
+        throw ParseError(name + ": cannot import: cannot start the importer " + program.string() +
+                         " (" + std::strerror(e.error()) + ")");
+    } catch (const IoError&) {
         throw ParseError(name + ": cannot import: no pipe to the importer (" +
                          std::strerror(errno) + ")");
-    pid_t child = -1;
-    try {
-        child = startImporter(program, path, fds[1]);
-    } catch (...) {
-        ::close(fds[0]);
-        ::close(fds[1]);
-        throw;
     }
-    ::close(fds[1]);
     // A file that sends Assimp into an endless loop must not stop llum: the child gets
     // LLUM_IMPORT_TIMEOUT seconds (default 300).
     const int seconds = importSeconds();
-    int status = 0;
-    const std::optional<std::string> answer = collect(child, fds[0], seconds, status);
-    ::close(fds[0]);
+    const std::optional<std::string> answer = child->readAll(seconds);
     if (!answer)
         throw ParseError(name + ": cannot import: the importer (Assimp) took more than " +
                          std::to_string(seconds) + " s (LLUM_IMPORT_TIMEOUT)");
-    if (WIFSIGNALED(status))
+    const ExitStatus status = child->wait();
+    if (status.signal != 0)
         throw ParseError(name + ": cannot import: the importer (Assimp) crashed on this file (" +
-                         strsignal(WTERMSIG(status)) + "); the file is malformed");
+                         strsignal(status.signal) + "); the file is malformed");
     if (answer->empty())
         throw ParseError(name + ": cannot import: the importer " + program.string() +
-                         " stopped without an answer (exit status " +
-                         std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
+                         " stopped without an answer (exit status " + std::to_string(status.code) +
+                         ")");
     return decode(name, *answer);
 }
 

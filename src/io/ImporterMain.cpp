@@ -4,6 +4,7 @@
 //
 //   llum-import FILE    (the answer, binary, on standard output)
 #include "Readers.h"
+#include "llum/AtomicFile.h"
 
 #include <unistd.h>
 
@@ -21,5 +22,5 @@ int main(int argc, char** argv) {
         std::signal(sig, SIG_DFL);
     const std::string answer = llum::io::importAnswer(argv[1]);
     // _exit: Assimp's leftovers go with the process, nothing to flush or check at exit.
-    _exit(llum::io::writeAll(STDOUT_FILENO, answer) ? 0 : 3);
+    _exit(llum::writeAll(STDOUT_FILENO, answer) == 0 ? 0 : 3);
 }

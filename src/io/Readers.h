@@ -36,9 +36,6 @@ ImportedModel readWithAssimpInProcess(const std::filesystem::path& path);
 /// model, or 'E' and the message of the error.
 std::string importAnswer(const std::filesystem::path& path);
 
-/// Writes all of `data` to `fd`, through EINTR and short writes; false on an error.
-bool writeAll(int fd, const std::string& data);
-
 /// `text` on one line (a reader's message may span several).
 std::string oneLine(std::string text);
 

@@ -1,4 +1,4 @@
-// `llum check --serve` (llum/StudentServer.h): the student's program drawing in a child
+// `llum-student --serve` (llum/StudentServer.h): the student's program drawing in a child
 // process, a scene sent and its image received. The image must be the one StudentProgram
 // draws in this process, byte for byte; a loop or a crash in the child costs the caller at most
 // the time limit.
@@ -44,7 +44,7 @@ constexpr double FRAME = 2.0, SETUP = 10.0;
 
 TEST(CheckServerGL, TheChildsImagesAreTheProgramsInThisProcessByteForByte) {
     const ShaderPair pair = casePair("phong");
-    StudentServer server(LLUM_BINARY, pair, {});
+    StudentServer server(pair, {});
     gl::HeadlessContext context;
     StudentProgram here(pair, CheckOptions{});
     Scene scene = probeScene();
@@ -82,7 +82,7 @@ TEST(CheckServerGL, TheChildsImagesAreTheProgramsInThisProcessByteForByte) {
 }
 
 TEST(CheckServerGL, ALoopOnlyAFarLightTriggersCostsTheLimitAndNoMore) {
-    StudentServer server(LLUM_BINARY, casePair("loop-at-light"), {});
+    StudentServer server(casePair("loop-at-light"), {});
     Scene scene = probeScene();
     ASSERT_TRUE(server.send(scene, 1));
     ASSERT_TRUE(server.receive(FRAME, SETUP)) << server.error(); // the probe's light: it draws
@@ -103,7 +103,7 @@ TEST(CheckServerGL, ACrashOfTheChildIsReportedWithItsSignal) {
     // No shader crashes llvmpipe reliably: the child is killed as a crash would kill it, by
     // SIGILL (an illegal instruction, a JIT's bug), which AddressSanitizer leaves alone (it
     // catches SIGSEGV and SIGBUS and exits 1 with its own report: the CI's ASan tier).
-    StudentServer server(LLUM_BINARY, casePair("phong"), {});
+    StudentServer server(casePair("phong"), {});
     Scene scene = probeScene();
     ASSERT_TRUE(server.send(scene, 1));
     ASSERT_TRUE(server.receive(FRAME, SETUP)) << server.error();
@@ -117,7 +117,7 @@ TEST(CheckServerGL, ACrashOfTheChildIsReportedWithItsSignal) {
 }
 
 TEST(CheckServerGL, APairThatDoesNotBuildSaysWhyAtTheFirstFrame) {
-    StudentServer server(LLUM_BINARY, casePair("link-error"), {});
+    StudentServer server(casePair("link-error"), {});
     ASSERT_TRUE(server.send(probeScene(), 1));
     EXPECT_FALSE(server.receive(FRAME, SETUP));
     EXPECT_NE(server.error().find("link"), std::string::npos) << server.error();

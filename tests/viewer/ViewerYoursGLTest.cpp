@@ -452,7 +452,7 @@ std::string commandLine(const fs::path& proc) {
     return text;
 }
 
-// The `llum check --serve` processes whose parent's command line has `mark` in it.
+// The `llum-student --serve` processes whose parent's command line has `mark` in it.
 std::vector<int> serversOf(const std::string& mark) {
     std::vector<int> out;
     std::error_code ec;
