@@ -2,6 +2,7 @@
 
 #include "llum/Check.h"
 #include "llum/Error.h"
+#include "llum/Names.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -54,7 +55,7 @@ void addCheckCommand(CLI::App& app, Action& run) {
         cmd->add_option("--light-space", args->lightSpace,
                         "world: the shader multiplies posFocus by view (the lecture); eye: it gets "
                         "posFocus in SCO")
-            ->check(CLI::IsMember({"world", "eye"}))
+            ->check(CLI::IsMember(nameList<Space>()))
             ->capture_default_str();
     cmd->add_option("--timeout", args->options.timeoutSeconds,
                     "seconds a student render may take per probe")
@@ -112,7 +113,7 @@ void addCheckCommand(CLI::App& app, Action& run) {
                 throw UsageError("check takes either --batch DIR or two shader files, not both");
             check::CheckOptions o = args->options;
             o.lightSpace =
-                args->lightSpace == "eye" ? check::LightSpace::Eye : check::LightSpace::World;
+                parse<Space>(args->lightSpace).value(); // IsMember let only a name through
             for (const std::string& a : args->sets)
                 o.set.insert(check::parseSetArgument(a));
             try {

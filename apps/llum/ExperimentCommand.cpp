@@ -3,6 +3,7 @@
 #include "llum/lecture/Experiments.h"
 
 #include "llum/Error.h"
+#include "llum/Names.h"
 
 #include <cstdio>
 #include <memory>
@@ -25,7 +26,7 @@ void addExperimentCommand(CLI::App& app, Action& run) {
         ->capture_default_str();
     cmd->add_option("--shading", args->shading,
                     "vs-or-fs: the mode to examine (default: gouraud and phong)")
-        ->check(CLI::IsMember({"none", "flat", "gouraud", "phong"}));
+        ->check(CLI::IsMember(nameList<Shading>()));
     cmd->add_flag("--full", args->full, "cost: the full sweep (256^2..2048^2, 2..2M triangles)");
     cmd->callback([args, &run] {
         run = [args] {

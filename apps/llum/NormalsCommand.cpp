@@ -2,6 +2,7 @@
 
 #include "llum/MeshExport.h"
 #include "llum/ModelImport.h"
+#include "llum/Names.h"
 #include "llum/Normals.h"
 
 #include <map>
@@ -21,8 +22,9 @@ void addNormalsCommand(CLI::App& app, Action& run) {
                    "materials in a .mtl beside it) or binary PLY, as the output's extension says");
     cmd->add_option("input", args->input, "model file")->required();
     cmd->add_option("-o,--output", args->output, "the mesh to write: .obj or .ply")->required();
-    const std::map<std::string, Weighting> weightings = {
-        {"uniform", Weighting::Uniform}, {"area", Weighting::Area}, {"angle", Weighting::Angle}};
+    std::map<std::string, Weighting> weightings;
+    for (const Named<Weighting>& w : namesOf<Weighting>())
+        weightings.emplace(w.name, w.value);
     cmd->add_option("--weighting", args->weighting,
                     "how face normals are summed at a vertex: uniform (the lecture), area, angle")
         ->transform(CLI::CheckedTransformer(weightings))

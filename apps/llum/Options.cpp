@@ -3,6 +3,7 @@
 
 #include "llum/Error.h"
 #include "llum/ImageCompare.h"
+#include "llum/Names.h"
 #include "llum/Png.h"
 #include "llum/SceneLoader.h"
 
@@ -13,7 +14,7 @@ namespace llum::cli {
 
 void ImageOptions::add(CLI::App& cmd) {
     cmd.add_option("--shading", shading, "none, flat, gouraud or phong (overrides the scene)")
-        ->check(CLI::IsMember({"none", "flat", "gouraud", "phong"}));
+        ->check(CLI::IsMember(nameList<Shading>()));
     cmd.add_option("--width", width, "image width in pixels");
     cmd.add_option("--height", height, "image height in pixels");
     cmd.add_option("--samples", samples, "MSAA samples per pixel (1 = off)");
@@ -80,9 +81,7 @@ void LoadArgs::add(CLI::App& cmd) {
 LoadOptions LoadArgs::options() const {
     LoadOptions o;
     if (normals)
-        o.normals = *normals == "file"     ? NormalsMode::File
-                    : *normals == "vertex" ? NormalsMode::Vertex
-                                           : NormalsMode::Face;
+        o.normals = parse<NormalsMode>(*normals).value(); // IsMember let only a name through
     o.twoSided = twoSided;
     return o;
 }

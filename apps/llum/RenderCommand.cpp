@@ -8,6 +8,7 @@
 #include "llum/Trace.h"
 #endif
 #include "llum/Image.h"
+#include "llum/Names.h"
 #include "llum/Png.h"
 #include "llum/SoftRenderer.h"
 
@@ -50,7 +51,7 @@ void addRenderCommand(CLI::App& app, Action& run) {
                     "gl: OpenGL (EGL, headless); cpu: the CPU reference renderer (one sample "
                     "per pixel)")
 #ifdef LLUM_HAS_GL
-        ->check(CLI::IsMember({"gl", "cpu"}))
+        ->check(CLI::IsMember(nameList<Backend>()))
 #else
         ->check(CLI::IsMember({"cpu"}))
 #endif
@@ -58,7 +59,7 @@ void addRenderCommand(CLI::App& app, Action& run) {
     cmd->add_option("--interpolation", args->interpolation,
                     "cpu backend: perspective (as OpenGL) or affine (the lecture's screen-space "
                     "formulas, for comparison)")
-        ->check(CLI::IsMember({"perspective", "affine"}))
+        ->check(CLI::IsMember(nameList<Interpolation>()))
         ->capture_default_str();
     cmd->add_option("--reference", args->reference,
                     "compare the render with this PNG (--max-diff, --max-fraction, --diff)");
@@ -81,7 +82,8 @@ void addRenderCommand(CLI::App& app, Action& run) {
             Progress progress(args->quiet);
             progress.stage("loading " + args->input);
             Image image;
-            if (args->backend != "cpu" && args->interpolation != "perspective")
+            if (parse<Backend>(args->backend) != Backend::Cpu &&
+                parse<Interpolation>(args->interpolation) != Interpolation::PerspectiveCorrect)
                 throw UsageError("--interpolation affine needs --backend cpu (OpenGL always "
                                  "interpolates with perspective correction)");
 #ifdef LLUM_HAS_GL
@@ -111,13 +113,12 @@ void addRenderCommand(CLI::App& app, Action& run) {
                 }
             } else
 #endif
-                if (args->backend == "cpu") {
+                if (parse<Backend>(args->backend) == Backend::Cpu) {
                 Scene scene = readInput(args->input, args->load.options(), &progress);
                 args->image.apply(scene);
                 progress.stage("drawing (cpu)");
                 RenderOptions options;
-                if (args->interpolation == "affine")
-                    options.interpolation = Interpolation::Affine;
+                options.interpolation = parse<Interpolation>(args->interpolation).value();
                 image = SoftRenderer().render(scene, options);
             } else {
 #ifdef LLUM_HAS_GL

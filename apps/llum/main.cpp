@@ -3,6 +3,7 @@
 #include "Commands.h"
 
 #include "llum/Error.h"
+#include "llum/Names.h"
 #include "llum/Version.h"
 
 #include <malloc.h>
@@ -53,30 +54,12 @@ void tuneHeap() {
 #endif
 }
 
-// Edits (insert, delete, replace, swap two neighbours) from a to b: the nearest command to a
-// mistyped one.
-std::size_t editDistance(const std::string& a, const std::string& b) {
-    std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
-    for (std::size_t i = 0; i <= a.size(); ++i)
-        d[i][0] = i;
-    for (std::size_t j = 0; j <= b.size(); ++j)
-        d[0][j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i)
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1,
-                                d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-                d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-        }
-    return d[a.size()][b.size()];
-}
-
 // " (did you mean \"render\"?)" when one command is near enough, else nothing.
 std::string didYouMean(const std::string& typed, const std::vector<std::string>& commands) {
     std::string best;
     std::size_t bestDistance = 0;
     for (const std::string& c : commands) {
-        const std::size_t d = editDistance(typed, c);
+        const std::size_t d = llum::editDistance(typed, c);
         if (best.empty() || d < bestDistance) {
             best = c;
             bestDistance = d;

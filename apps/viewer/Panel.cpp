@@ -2,6 +2,8 @@
 
 #include "CameraController.h"
 
+#include "llum/Names.h"
+
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
@@ -13,11 +15,23 @@ namespace llum::viewer {
 
 namespace {
 
-const char* SHADINGS[] = {"none", "flat", "gouraud", "phong"};
+// A vocabulary's names for ImGui (the table's are literals: each ends in a NUL).
+template <class E> std::vector<const char*> labels() {
+    std::vector<const char*> out;
+    for (const Named<E>& n : namesOf<E>())
+        out.push_back(n.name.data());
+    return out;
+}
+
+// A radio button of a vocabulary's value, by its name.
+template <class E> bool radio(E value, int& chosen) {
+    return ImGui::RadioButton(format(value).data(), &chosen, int(value));
+}
 
 bool shadingCombo(const char* label, Shading& s) {
     int i = int(s);
-    const bool changed = ImGui::Combo(label, &i, SHADINGS, 4);
+    static const std::vector<const char*> names = labels<Shading>();
+    const bool changed = ImGui::Combo(label, &i, names.data(), int(names.size()));
     s = Shading(i);
     return changed;
 }
@@ -25,10 +39,10 @@ bool shadingCombo(const char* label, Shading& s) {
 void viewSection(ViewerState& st) {
     Scene& scene = st.scene;
     int mode = int(scene.shading);
-    for (int i = 0; i < 4; ++i) {
-        ImGui::RadioButton(SHADINGS[i], &mode, i);
-        if (i < 3)
+    for (const Named<Shading>& n : namesOf<Shading>()) {
+        if (n.value != Shading::None)
             ImGui::SameLine();
+        radio(n.value, mode);
     }
     scene.shading = Shading(mode);
     int spec = int(scene.specular);
@@ -95,9 +109,9 @@ void lightsSection(ViewerState& st) {
                 ImGui::DragFloat3("position", glm::value_ptr(l.position), 0.01f);
             ImGui::ColorEdit3("colour If", glm::value_ptr(l.color), ImGuiColorEditFlags_Float);
             int space = int(l.space);
-            ImGui::RadioButton("world", &space, 0);
+            radio(Space::World, space);
             ImGui::SameLine();
-            ImGui::RadioButton("eye", &space, 1);
+            radio(Space::Eye, space);
             l.space = Space(space);
             ImGui::SameLine();
             bool attached = l.space == Space::Eye;
@@ -157,12 +171,12 @@ void objectSection(ViewerState& st) {
     int normals = int(s.normals);
     ImGui::Text("normals");
     ImGui::SameLine();
-    rebuild |= ImGui::RadioButton("vertex", &normals, 0);
+    rebuild |= radio(NormalsMode::Vertex, normals);
     ImGui::SameLine();
-    rebuild |= ImGui::RadioButton("face", &normals, 1);
+    rebuild |= radio(NormalsMode::Face, normals);
     if (!s.primitive) {
         ImGui::SameLine();
-        rebuild |= ImGui::RadioButton("file", &normals, 2);
+        rebuild |= radio(NormalsMode::File, normals);
     }
     s.normals = NormalsMode(normals);
     int weighting = int(s.weighting);

@@ -3,6 +3,7 @@
 #include "CameraController.h"
 
 #include "llum/Error.h"
+#include "llum/Names.h"
 #include "llum/Primitives.h"
 
 #include <charconv>
@@ -136,7 +137,7 @@ WindowAction light(const Words& w, ViewerState& s, ViewSize) {
     } else if (w[2] == "color") {
         l.color = colour(w, 3);
     } else if (w[2] == "space") {
-        l.space = w[3] == "eye" ? Space::Eye : Space::World;
+        l.space = parse<Space>(w[3]).value(); // the form let only a name through
     } else if (w[2] == "attach") {
         s.attachLight(std::size_t(integer(w[1])), on(w[3]));
     }
@@ -154,9 +155,7 @@ WindowAction selectObject(const Words& w, ViewerState& s, ViewSize) {
 
 WindowAction normals(const Words& w, ViewerState& s, ViewSize) {
     Object& o = selected(s);
-    const NormalsMode m = w[1] == "face"   ? NormalsMode::Face
-                          : w[1] == "file" ? NormalsMode::File
-                                           : NormalsMode::Vertex;
+    const NormalsMode m = parse<NormalsMode>(w[1]).value();
     if (m == NormalsMode::File && o.spec.primitive)
         throw Error("a primitive has no file normals (use vertex or face)");
     o.spec.normals = m;
@@ -165,9 +164,7 @@ WindowAction normals(const Words& w, ViewerState& s, ViewSize) {
 }
 
 WindowAction weighting(const Words& w, ViewerState& s, ViewSize) {
-    selected(s).spec.weighting = w[1] == "area"    ? Weighting::Area
-                                 : w[1] == "angle" ? Weighting::Angle
-                                                   : Weighting::Uniform;
+    selected(s).spec.weighting = parse<Weighting>(w[1]).value();
     s.markRebuild(std::size_t(s.selectedObject));
     return {};
 }
@@ -302,14 +299,13 @@ const std::map<std::string, Command, std::less<>>& commands() {
         {"specular",
          {{"phong|blinn"},
           [](const Words& w, ViewerState& s, ViewSize) {
-              s.scene.specular = w[1] == "blinn" ? SpecularModel::Blinn : SpecularModel::Phong;
+              s.scene.specular = parse<SpecularModel>(w[1]).value();
               return WindowAction{};
           }}},
         {"provoking",
          {{"first|last"},
           [](const Words& w, ViewerState& s, ViewSize) {
-              s.scene.provokingVertex =
-                  w[1] == "first" ? ProvokingVertex::First : ProvokingVertex::Last;
+              s.scene.provokingVertex = parse<ProvokingVertex>(w[1]).value();
               return WindowAction{};
           }}},
         {"two-sided",

@@ -1,6 +1,7 @@
 #include "ViewerState.h"
 
 #include "llum/Error.h"
+#include "llum/Names.h"
 #include "llum/SceneWriter.h"
 
 #include <glm/geometric.hpp>
@@ -102,10 +103,9 @@ std::string ViewerState::viewLabel(int view) const {
         const Shading follows = yoursStage == "per-vertex" ? Shading::Gouraud : Shading::Phong;
         stage = shading == follows ? " (your stage)" : " (yours is " + yoursStage + ")";
     }
-    static const char* NORMALS[] = {"vertex normals", "face normals", "file normals"};
     std::string normals;
     for (const Object& o : scene.objects) {
-        const std::string mine = NORMALS[std::size_t(o.spec.normals)];
+        const std::string mine = std::string(format(o.spec.normals)) + " normals";
         normals = normals.empty() || normals == mine ? mine : "mixed normals";
     }
     const char* specular = scene.specular == SpecularModel::Blinn ? "blinn N.H" : "phong R.v";

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "llum/Error.h"
+#include "llum/Scene.h"
 
 #include <array>
 #include <filesystem>
@@ -12,8 +13,8 @@
 namespace llum::check {
 
 /// Where the student's shader expects the light position (the lecture: world, multiplied
-/// by `view` in the shader).
-enum class LightSpace { World, Eye };
+/// by `view` in the shader): a scene light's Space, named in llum/Names.h.
+using LightSpace = Space;
 
 /// What an exercise asks (`--exercise FILE`, docs/check.md "Exercises"): the stage, each
 /// light's kind and the specular model.

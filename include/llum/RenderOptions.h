@@ -8,6 +8,9 @@ enum class Interpolation {
     Affine,             ///< the lecture's screen-space formulas (C_a, C_b, C_s), for figures
 };
 
+/// Which renderer draws (`llum render --backend`): OpenGL or the CPU reference.
+enum class Backend { Gl, Cpu };
+
 /// Options of the CPU reference renderer that the scene does not carry. The defaults
 /// reproduce what the GPU renderer draws.
 struct RenderOptions {

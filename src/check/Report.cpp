@@ -2,6 +2,7 @@
 #include "CheckInternal.h"
 
 #include "llum/Error.h"
+#include "llum/Names.h"
 
 #include <nlohmann/json.hpp>
 
@@ -175,7 +176,7 @@ std::string formatJson(const CheckReport& r) {
     j["compiled"] = r.compiled;
     if (!r.compiled)
         j["compile_error"] = r.compileError;
-    j["light_space"] = r.lightSpace == LightSpace::World ? "world" : "eye";
+    j["light_space"] = format(r.lightSpace);
     nlohmann::json iface = nlohmann::json::object();
     for (const RoleBinding& b : r.interface.bound)
         iface[b.role] = {{"name", b.variable.name},
@@ -266,7 +267,7 @@ CheckReport readJsonReport(const std::string& text, const std::string& where) {
         r.compiled = j.at("compiled").get<bool>();
         r.compileError = j.value("compile_error", "");
         r.lightSpace =
-            j.at("light_space").get<std::string>() == "eye" ? LightSpace::Eye : LightSpace::World;
+            parse<LightSpace>(j.at("light_space").get<std::string>()).value_or(LightSpace::World);
         r.notes = j.at("notes").get<std::vector<std::string>>();
         if (j.contains("fixed_light")) {
             const nlohmann::json& f = j["fixed_light"];

@@ -4,6 +4,7 @@
 
 #include "llum/AtomicFile.h"
 #include "llum/Error.h"
+#include "llum/Names.h"
 #include "llum/StudentProgram.h"
 #include "llum/Subprocess.h"
 
@@ -27,7 +28,7 @@ StudentFiles writeStudentFiles(const std::string& prefix, const ShaderPair& pair
     const PairCopy copy = copyPair(prefix, pair);
     StudentFiles f{copy.dir, copy.vertex, copy.fragment, copy.dir / "options.json"};
     nlohmann::json j;
-    j["lightSpace"] = options.lightSpace == LightSpace::Eye ? "eye" : "world";
+    j["lightSpace"] = format(options.lightSpace);
     j["lightSpaceGiven"] = options.lightSpaceGiven;
     j["names"] = options.names;
     j["set"] = options.set; // floats as doubles: exact both ways
@@ -45,7 +46,7 @@ CheckOptions readStudentOptions(const fs::path& file) {
     CheckOptions o;
     try {
         const nlohmann::json j = nlohmann::json::parse(readWholeFile(file));
-        o.lightSpace = j.at("lightSpace") == "eye" ? LightSpace::Eye : LightSpace::World;
+        o.lightSpace = parse<Space>(j.at("lightSpace").get<std::string>()).value_or(Space::World);
         o.lightSpaceGiven = j.at("lightSpaceGiven").get<bool>();
         o.names = j.at("names").get<std::map<std::string, std::string>>();
         o.set = j.at("set").get<std::map<std::string, std::vector<float>>>();

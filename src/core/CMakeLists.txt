@@ -10,6 +10,7 @@ llum_add_layer(llum_core
   Teapot.cpp
   Camera.cpp
   Scene.cpp
+  Names.cpp
   Lighting.cpp
   Image.cpp
   ImageCompare.cpp

@@ -1,6 +1,7 @@
 #include "llum/Primitives.h"
 
 #include "llum/Error.h"
+#include "llum/Names.h"
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
@@ -198,28 +199,28 @@ const std::vector<PrimitiveInfo>& primitives() {
     using S = PrimitiveShape;
     static const std::vector<PrimitiveInfo> table = {
         {Primitive::Quad,
-         "quad",
+         format(Primitive::Quad),
          {{"subdivisions", &S::subdivisions, 1, 1, 1024, 256}},
          {},
          [](const S& s) { return makeQuad(s.subdivisions); }},
-        {Primitive::Cube, "cube", {}, {}, [](const S&) { return makeCube(); }},
+        {Primitive::Cube, format(Primitive::Cube), {}, {}, [](const S&) { return makeCube(); }},
         {Primitive::Sphere,
-         "sphere",
+         format(Primitive::Sphere),
          {{"slices", &S::slices, 32, 3, 2048, 256}, {"stacks", &S::stacks, 16, 2, 2048, 256}},
          {},
          [](const S& s) { return makeSphere(s.slices, s.stacks); }},
         {Primitive::Icosphere,
-         "icosphere",
+         format(Primitive::Icosphere),
          {{"subdivisions", &S::subdivisions, 2, 0, 8, 6}},
          {},
          [](const S& s) { return makeIcosphere(s.subdivisions); }},
         {Primitive::Torus,
-         "torus",
+         format(Primitive::Torus),
          {{"rings", &S::rings, 48, 3, 2048, 256}, {"sides", &S::sides, 24, 3, 2048, 256}},
          {{"major_radius", &S::majorRadius}, {"minor_radius", &S::minorRadius}},
          [](const S& s) { return makeTorus(s.majorRadius, s.minorRadius, s.rings, s.sides); }},
         {Primitive::Teapot,
-         "teapot",
+         format(Primitive::Teapot),
          {{"tessellation", &S::tessellation, 8, 1, 128, 64}},
          {},
          [](const S& s) { return makeTeapot(s.tessellation); }},
@@ -232,17 +233,11 @@ const PrimitiveInfo& primitiveInfo(Primitive p) {
 }
 
 std::optional<Primitive> findPrimitive(std::string_view name) {
-    for (const PrimitiveInfo& info : primitives())
-        if (info.name == name)
-            return info.primitive;
-    return std::nullopt;
+    return parse<Primitive>(name);
 }
 
 std::string primitiveNames() {
-    std::string names;
-    for (const PrimitiveInfo& info : primitives())
-        names += (names.empty() ? "" : ", ") + std::string(info.name);
-    return names;
+    return joinedNames<Primitive>();
 }
 
 const PrimitiveParameter* findParameter(Primitive p, std::string_view name) {

@@ -4,6 +4,7 @@
 #include "llum/Scene.h"
 
 #include "llum/Error.h"
+#include "llum/Names.h"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -13,24 +14,13 @@
 namespace llum {
 
 const char* toString(Shading s) {
-    switch (s) {
-    case Shading::None:
-        return "none";
-    case Shading::Flat:
-        return "flat";
-    case Shading::Gouraud:
-        return "gouraud";
-    case Shading::Phong:
-        return "phong";
-    }
-    return "?";
+    return format(s).data(); // the table's names are literals
 }
 
 Shading parseShading(const std::string& s) {
-    for (Shading m : {Shading::None, Shading::Flat, Shading::Gouraud, Shading::Phong})
-        if (s == toString(m))
-            return m;
-    throw UsageError("unknown shading mode \"" + s + "\" (valid: none, flat, gouraud, phong)");
+    if (const std::optional<Shading> m = parse<Shading>(s))
+        return *m;
+    throw UsageError("unknown shading mode \"" + s + "\" (valid: " + joinedNames<Shading>() + ")");
 }
 
 glm::mat4 composeTransform(const std::vector<TransformStep>& steps) {

@@ -2,6 +2,7 @@
 
 #include "JsonLocator.h"
 #include "llum/Error.h"
+#include "llum/Names.h"
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
@@ -63,33 +64,12 @@ inline std::string formatNumber(double d) {
     return out.str();
 }
 
-inline std::size_t editDistance(std::string_view a, std::string_view b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j)
-        row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diagonal = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
-            diagonal = up;
-        }
-    }
-    return row[b.size()];
-}
-
 inline std::string joinList(const std::vector<std::string_view>& names) {
     std::string out;
     for (std::string_view n : names)
         out += (out.empty() ? "" : ", ") + std::string(n);
     return out;
 }
-
-template <class E> struct EnumName {
-    std::string_view name;
-    E value;
-};
 
 /// Parses the text with nlohmann::json and reads values out of it; every complaint names the
 /// source, the line and column (from the locator) and the key path.
@@ -192,15 +172,7 @@ class JsonReader {
         for (const auto& [key, value] : obj.items()) {
             if (std::find(allowed.begin(), allowed.end(), key) != allowed.end())
                 continue;
-            std::string_view best;
-            std::size_t bestDistance = 3; // suggest only close misspellings
-            for (std::string_view a : allowed) {
-                const std::size_t d = editDistance(key, a);
-                if (d < bestDistance && d < std::max<std::size_t>(a.size(), 2) / 2 + 1) {
-                    best = a;
-                    bestDistance = d;
-                }
-            }
+            const std::string_view best = closest(key, allowed);
             std::string message = "unknown key \"" + key + "\"";
             if (!best.empty())
                 message += "; did you mean \"" + std::string(best) + "\"?";
@@ -304,17 +276,12 @@ class JsonReader {
         return c;
     }
 
-    template <class E>
-    E enumeration(const Json& v, const std::string& path,
-                  std::initializer_list<EnumName<E>> names) const {
+    /// A value of a vocabulary (llum/Names.h), by its name.
+    template <class E> E enumeration(const Json& v, const std::string& path) const {
         const std::string s = string(v, path);
-        std::vector<std::string_view> valid;
-        for (const EnumName<E>& n : names) {
-            if (n.name == s)
-                return n.value;
-            valid.push_back(n.name);
-        }
-        fail(path, "unknown value \"" + s + "\" (valid: " + joinList(valid) + ")");
+        if (const std::optional<E> e = llum::parse<E>(s))
+            return *e;
+        fail(path, "unknown value \"" + s + "\" (valid: " + joinedNames<E>() + ")");
     }
 
     std::string_view text_;

@@ -78,23 +78,16 @@ class SceneReader : JsonReader {
             scene.lights.push_back(headlight);
         }
         if (const Json* v = find(doc, "shading"))
-            scene.shading = enumeration<Shading>(*v, "shading",
-                                                 {{"none", Shading::None},
-                                                  {"flat", Shading::Flat},
-                                                  {"gouraud", Shading::Gouraud},
-                                                  {"phong", Shading::Phong}});
+            scene.shading = enumeration<Shading>(*v, "shading");
         if (const Json* v = find(doc, "specular"))
-            scene.specular = enumeration<SpecularModel>(
-                *v, "specular", {{"phong", SpecularModel::Phong}, {"blinn", SpecularModel::Blinn}});
+            scene.specular = enumeration<SpecularModel>(*v, "specular");
         if (const Json* v = find(doc, "two_sided"))
             scene.twoSided = boolean(*v, "two_sided");
         scene.twoSided = scene.twoSided || options_.twoSided;
         if (const Json* v = find(doc, "cull_back_faces"))
             scene.cullBackFaces = boolean(*v, "cull_back_faces");
         if (const Json* v = find(doc, "provoking_vertex"))
-            scene.provokingVertex = enumeration<ProvokingVertex>(
-                *v, "provoking_vertex",
-                {{"last", ProvokingVertex::Last}, {"first", ProvokingVertex::First}});
+            scene.provokingVertex = enumeration<ProvokingVertex>(*v, "provoking_vertex");
         if (const Json* v = find(doc, "image"))
             scene.image = image(*v, "image");
         if (const Json* v = find(doc, "objects")) {
@@ -135,9 +128,7 @@ class SceneReader : JsonReader {
         if (const Json* x = find(v, "up"))
             c.up = nonZero(*x, path + ".up");
         if (const Json* x = find(v, "projection"))
-            c.projection = enumeration<Projection>(*x, path + ".projection",
-                                                   {{"perspective", Projection::Perspective},
-                                                    {"orthographic", Projection::Orthographic}});
+            c.projection = enumeration<Projection>(*x, path + ".projection");
         if (const Json* x = find(v, "fovy")) {
             c.fovy = number(*x, path + ".fovy");
             if (!(c.fovy > 0.0f && c.fovy < 180.0f))
@@ -179,8 +170,7 @@ class SceneReader : JsonReader {
         if (const Json* x = find(v, "color"))
             l.color = color(*x, path + ".color");
         if (const Json* x = find(v, "space"))
-            l.space = enumeration<Space>(*x, path + ".space",
-                                         {{"world", Space::World}, {"eye", Space::Eye}});
+            l.space = enumeration<Space>(*x, path + ".space");
         if (const Json* x = find(v, "attenuation")) {
             l.attenuation = color(*x, path + ".attenuation");
             if (l.attenuation == glm::vec3(0.0f))
@@ -370,10 +360,7 @@ class SceneReader : JsonReader {
         }
 
         if (const Json* x = find(v, "normals")) {
-            s.normals = enumeration<NormalsMode>(*x, path + ".normals",
-                                                 {{"vertex", NormalsMode::Vertex},
-                                                  {"face", NormalsMode::Face},
-                                                  {"file", NormalsMode::File}});
+            s.normals = enumeration<NormalsMode>(*x, path + ".normals");
             if (s.normals == NormalsMode::File && primitive)
                 fail(path + ".normals",
                      "a primitive has no file normals (use \"vertex\" or \"face\")");
@@ -381,10 +368,7 @@ class SceneReader : JsonReader {
         if (options_.normals && (!primitive || *options_.normals != NormalsMode::File))
             s.normals = *options_.normals;
         if (const Json* x = find(v, "weighting"))
-            s.weighting = enumeration<Weighting>(*x, path + ".weighting",
-                                                 {{"uniform", Weighting::Uniform},
-                                                  {"area", Weighting::Area},
-                                                  {"angle", Weighting::Angle}});
+            s.weighting = enumeration<Weighting>(*x, path + ".weighting");
         if (const Json* x = find(v, "material"))
             s.material = material(*x, path + ".material");
         if (const Json* x = find(v, "transform"))

@@ -1,6 +1,7 @@
 #include "llum/SceneWriter.h"
 
 #include "llum/AtomicFile.h"
+#include "llum/Names.h"
 
 #include <nlohmann/json.hpp>
 
@@ -75,15 +76,10 @@ Json transform(const Object& o) {
 }
 
 Json camera(const Camera& c) {
-    return Json{
-        {"eye", vec(c.eye)},
-        {"target", vec(c.target)},
-        {"up", vec(c.up)},
-        {"projection", c.projection == Projection::Perspective ? "perspective" : "orthographic"},
-        {"fovy", num(c.fovy)},
-        {"height", num(c.height)},
-        {"near", num(c.near)},
-        {"far", num(c.far)}};
+    return Json{{"eye", vec(c.eye)},   {"target", vec(c.target)},
+                {"up", vec(c.up)},     {"projection", format(c.projection)},
+                {"fovy", num(c.fovy)}, {"height", num(c.height)},
+                {"near", num(c.near)}, {"far", num(c.far)}};
 }
 
 Json light(const Light& l) {
@@ -93,7 +89,7 @@ Json light(const Light& l) {
     else
         j["position"] = vec(l.position);
     j["color"] = vec(l.color);
-    j["space"] = l.space == Space::World ? "world" : "eye";
+    j["space"] = format(l.space);
     j["attenuation"] = vec(l.attenuation);
     return j;
 }
@@ -134,12 +130,8 @@ Json object(const Object& o, const fs::path& baseDir) {
     // smoothed.
     const NormalsMode normals =
         s.preferFileNormals && o.fileNormals ? NormalsMode::File : s.normals;
-    j["normals"] = normals == NormalsMode::Vertex ? "vertex"
-                   : normals == NormalsMode::Face ? "face"
-                                                  : "file";
-    j["weighting"] = s.weighting == Weighting::Uniform ? "uniform"
-                     : s.weighting == Weighting::Area  ? "area"
-                                                       : "angle";
+    j["normals"] = format(normals);
+    j["weighting"] = format(s.weighting);
     if (s.material)
         j["material"] = material(*s.material);
     return j;
@@ -155,12 +147,12 @@ std::string sceneJson(const Scene& scene, const fs::path& baseDir) {
     doc["lights"] = Json::array();
     for (const Light& l : scene.lights)
         doc["lights"].push_back(light(l));
-    doc["shading"] = toString(scene.shading);
-    doc["specular"] = scene.specular == SpecularModel::Phong ? "phong" : "blinn";
+    doc["shading"] = format(scene.shading);
+    doc["specular"] = format(scene.specular);
     doc["two_sided"] = scene.twoSided;
     if (scene.cullBackFaces) // written only when set: SPEC §2's files stay as they were
         doc["cull_back_faces"] = true;
-    doc["provoking_vertex"] = scene.provokingVertex == ProvokingVertex::Last ? "last" : "first";
+    doc["provoking_vertex"] = format(scene.provokingVertex);
     doc["objects"] = Json::array();
     for (const Object& o : scene.objects)
         doc["objects"].push_back(object(o, baseDir));

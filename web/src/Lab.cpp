@@ -5,6 +5,7 @@
 #include "llum/Composite.h"
 #include "llum/Error.h"
 #include "llum/ImageCompare.h"
+#include "llum/Names.h"
 #include "llum/Primitives.h"
 #include "llum/SceneLoader.h"
 #include "llum/SceneWriter.h"
@@ -20,6 +21,7 @@
 #include <exception>
 #include <filesystem>
 #include <new>
+#include <optional>
 
 namespace llum::web {
 
@@ -123,10 +125,11 @@ std::string Lab::setShading(const std::string& mode) {
 std::string Lab::setNormals(const std::string& mode) {
     meshesChanged_ = true;
     return tryChange(scene_, [&](Scene& s) {
-        if (mode != "face" && mode != "vertex")
+        const std::optional<NormalsMode> m = parse<NormalsMode>(mode);
+        if (!m || *m == NormalsMode::File)
             throw UsageError("normals are face or vertex, not \"" + mode + "\"");
         for (Object& o : s.objects) {
-            o.spec.normals = mode == "face" ? NormalsMode::Face : NormalsMode::Vertex;
+            o.spec.normals = *m;
             o.spec.preferFileNormals = false;
             buildObject(o);
         }
@@ -147,13 +150,11 @@ std::string Lab::setSize(int width, int height) {
 std::string Lab::setWeighting(const std::string& mode) {
     meshesChanged_ = true;
     return tryChange(scene_, [&](Scene& s) {
-        if (mode != "uniform" && mode != "area" && mode != "angle")
+        const std::optional<Weighting> w = parse<Weighting>(mode);
+        if (!w)
             throw UsageError("the weighting is uniform, area or angle, not \"" + mode + "\"");
-        const Weighting w = mode == "area"    ? Weighting::Area
-                            : mode == "angle" ? Weighting::Angle
-                                              : Weighting::Uniform;
         for (Object& o : s.objects) {
-            o.spec.weighting = w;
+            o.spec.weighting = *w;
             buildObject(o);
         }
     });
@@ -162,8 +163,7 @@ std::string Lab::setWeighting(const std::string& mode) {
 std::string Lab::weighting() const {
     if (scene_.objects.empty())
         return {};
-    const Weighting w = scene_.objects.front().spec.weighting;
-    return w == Weighting::Area ? "area" : w == Weighting::Angle ? "angle" : "uniform";
+    return std::string(format(scene_.objects.front().spec.weighting));
 }
 
 std::string Lab::setSubdivisions(int n) {
@@ -198,14 +198,15 @@ int Lab::subdivisions() const {
 
 std::string Lab::setSpecular(const std::string& model) {
     return tryChange(scene_, [&](Scene& s) {
-        if (model != "phong" && model != "blinn")
+        const std::optional<SpecularModel> m = parse<SpecularModel>(model);
+        if (!m)
             throw UsageError("the specular model is phong or blinn, not \"" + model + "\"");
-        s.specular = model == "blinn" ? SpecularModel::Blinn : SpecularModel::Phong;
+        s.specular = *m;
     });
 }
 
 std::string Lab::specular() const {
-    return scene_.specular == SpecularModel::Blinn ? "blinn" : "phong";
+    return std::string(format(scene_.specular));
 }
 
 std::vector<float> Lab::lightColor(int light) const {
@@ -227,14 +228,15 @@ std::string Lab::setLightColor(int light, float r, float g, float b) {
 std::string Lab::lightSpace(int light) const {
     if (light < 0 || light >= lightCount())
         return {};
-    return scene_.lights[std::size_t(light)].space == Space::Eye ? "eye" : "world";
+    return std::string(format(scene_.lights[std::size_t(light)].space));
 }
 
 std::string Lab::setLightSpace(int light, const std::string& space) {
     return tryChange(scene_, [&](Scene& s) {
-        if (space != "world" && space != "eye")
+        const std::optional<Space> v = parse<Space>(space);
+        if (!v)
             throw UsageError("a light's space is world or eye, not \"" + space + "\"");
-        lightAt(s, light)->space = space == "eye" ? Space::Eye : Space::World;
+        lightAt(s, light)->space = *v;
     });
 }
 

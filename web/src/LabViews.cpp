@@ -4,6 +4,7 @@
 #include "Lab.h"
 
 #include "llum/Explain.h"
+#include "llum/Names.h"
 
 #include <glm/geometric.hpp>
 
@@ -40,8 +41,7 @@ std::string Lab::setSplit(bool on, const std::string& left, const std::string& r
 std::string Lab::viewLabels() const {
     std::string normals;
     for (const Object& o : scene_.objects) {
-        static const char* NAMES[] = {"vertex normals", "face normals", "file normals"};
-        const std::string mine = NAMES[std::size_t(o.spec.normals)];
+        const std::string mine = std::string(format(o.spec.normals)) + " normals";
         normals = normals.empty() || normals == mine ? mine : "mixed normals";
     }
     const std::string tail = (normals.empty() ? "" : ", " + normals) + ", " +
