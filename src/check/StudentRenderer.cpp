@@ -241,6 +241,101 @@ void setInts(const gl::Program& p, const IntUniforms& ints) {
     }
 }
 
+// A uniform that is no role, set to `v` as its GLSL type takes it (ints and bools from the
+// floats).
+void setUniformValue(GLint l, unsigned type, const float* v) {
+    switch (type) {
+    case GL_FLOAT:
+        glUniform1fv(l, 1, v);
+        break;
+    case GL_FLOAT_VEC2:
+        glUniform2fv(l, 1, v);
+        break;
+    case GL_FLOAT_VEC3:
+        glUniform3fv(l, 1, v);
+        break;
+    case GL_FLOAT_VEC4:
+        glUniform4fv(l, 1, v);
+        break;
+    case GL_FLOAT_MAT3:
+        glUniformMatrix3fv(l, 1, GL_FALSE, v);
+        break;
+    case GL_FLOAT_MAT4:
+        glUniformMatrix4fv(l, 1, GL_FALSE, v);
+        break;
+    case GL_UNSIGNED_INT:
+        glUniform1ui(l, GLuint(v[0]));
+        break;
+    case GL_INT_VEC2:
+        glUniform2i(l, GLint(v[0]), GLint(v[1]));
+        break;
+    case GL_INT_VEC3:
+        glUniform3i(l, GLint(v[0]), GLint(v[1]), GLint(v[2]));
+        break;
+    case GL_INT_VEC4:
+        glUniform4i(l, GLint(v[0]), GLint(v[1]), GLint(v[2]), GLint(v[3]));
+        break;
+    default: // int, bool
+        glUniform1i(l, GLint(v[0]));
+    }
+}
+
+// What the student's gl_Position can depend on in a view, for its culled triangles: every
+// uniform bind() sets comes from these.
+std::vector<std::uint32_t> viewKey(const Scene& scene, const glm::mat4& view, const glm::mat4& proj,
+                                   const std::vector<glm::vec4>& pos,
+                                   const std::vector<glm::vec3>& color, int lights,
+                                   LightSpace space, std::uint64_t geometryVersion) {
+    std::vector<std::uint32_t> key;
+    appendBits(key, glm::value_ptr(proj), 16);
+    appendBits(key, glm::value_ptr(view), 16);
+    appendBits(key, glm::value_ptr(scene.camera.eye), 3);
+    appendBits(key, glm::value_ptr(scene.ambient), 3);
+    appendBits(key, glm::value_ptr(pos[0]), 4 * pos.size());
+    appendBits(key, glm::value_ptr(color[0]), 3 * color.size());
+    key.insert(key.end(), {std::uint32_t(lights), std::uint32_t(space),
+                           std::uint32_t(scene.image.width), std::uint32_t(scene.image.height),
+                           std::uint32_t(geometryVersion), std::uint32_t(geometryVersion >> 32)});
+    return key;
+}
+
+// Which triangles of `u` the view of `frameKey` draws (its uniforms set, its VAO bound):
+// those chooseBand keeps where the object's back faces are hidden, chosen again only when
+// the view changed; otherwise every one.
+void chooseView(UploadedObject& u, const Object& o, const std::vector<std::uint32_t>& frameKey,
+                const glm::mat4& view, const glm::mat4& proj, const Camera& camera, int w, int h,
+                std::vector<glm::vec4>& clip, std::vector<glm::vec2>& window,
+                gl::TriangleChoice& choice) {
+    bool mirrored = false;
+    if (GLsizei(o.mesh.indices.size()) != u.count ||
+        !gl::backFacesHidden(u.surface, o.transform, view, camera, mirrored)) {
+        u.bandKey.clear();
+        u.bandCount = -1;
+        return;
+    }
+    std::vector<std::uint32_t> key = frameKey;
+    appendBits(key, glm::value_ptr(o.transform), 16);
+    if (key == u.bandKey)
+        return;
+    chooseBand(u, o.mesh, glm::dmat4(proj) * glm::dmat4(view) * glm::dmat4(o.transform),
+               absolute(proj) * absolute(view) * absolute(o.transform), mirrored, w, h, clip,
+               window, choice);
+    u.bandKey = std::move(key);
+}
+
+// Draws what chooseBand chose for `u` (its VAO bound): the triangles that can be seen alone,
+// or every one. Returns how many.
+std::size_t drawChosen(const UploadedObject& u) {
+    if (u.bandCount >= 0) {
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, u.band.id());
+        glDrawElements(GL_TRIANGLES, u.bandCount, GL_UNSIGNED_INT, nullptr);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, u.indices.id());
+        return std::size_t(u.bandCount) / 3;
+    }
+    glDrawElements(GL_TRIANGLES, u.count, GL_UNSIGNED_INT, nullptr);
+    return std::size_t(u.count) / 3;
+}
+
 } // namespace
 
 // What render() and the trace's draws set alike: the program, the roles' uniforms and the
@@ -327,40 +422,7 @@ StudentRenderer::Frame StudentRenderer::bind(const Scene& scene, const Interface
             space == LightSpace::World ? glm::vec4(scene.camera.eye, 1.0f) : glm::vec4(0, 0, 0, 1);
         if (u.sceneEye)
             v = glm::value_ptr(eye);
-        switch (u.type) {
-        case GL_FLOAT:
-            glUniform1fv(l, 1, v);
-            break;
-        case GL_FLOAT_VEC2:
-            glUniform2fv(l, 1, v);
-            break;
-        case GL_FLOAT_VEC3:
-            glUniform3fv(l, 1, v);
-            break;
-        case GL_FLOAT_VEC4:
-            glUniform4fv(l, 1, v);
-            break;
-        case GL_FLOAT_MAT3:
-            glUniformMatrix3fv(l, 1, GL_FALSE, v);
-            break;
-        case GL_FLOAT_MAT4:
-            glUniformMatrix4fv(l, 1, GL_FALSE, v);
-            break;
-        case GL_UNSIGNED_INT:
-            glUniform1ui(l, GLuint(v[0]));
-            break;
-        case GL_INT_VEC2:
-            glUniform2i(l, GLint(v[0]), GLint(v[1]));
-            break;
-        case GL_INT_VEC3:
-            glUniform3i(l, GLint(v[0]), GLint(v[1]), GLint(v[2]));
-            break;
-        case GL_INT_VEC4:
-            glUniform4i(l, GLint(v[0]), GLint(v[1]), GLint(v[2]), GLint(v[3]));
-            break;
-        default: // int, bool
-            glUniform1i(l, GLint(v[0]));
-        }
+        setUniformValue(l, u.type, v);
     }
 
     return frame;
@@ -436,22 +498,10 @@ Image StudentRenderer::render(const Scene& scene, const Interface& roles, LightS
         const RoleBinding* b = roles.find(role);
         return b ? p.uniform(b->variable.name) : -1;
     };
-    // What the student's gl_Position can depend on, for a view's culled triangles: every
-    // uniform set above comes from these.
-    std::vector<std::uint32_t> frameKey;
     const bool cull = impl_->captures && !impl_->showsBackFaces && geometryVersion != 0;
-    if (cull) {
-        appendBits(frameKey, glm::value_ptr(proj), 16);
-        appendBits(frameKey, glm::value_ptr(view), 16);
-        appendBits(frameKey, glm::value_ptr(scene.camera.eye), 3);
-        appendBits(frameKey, glm::value_ptr(scene.ambient), 3);
-        appendBits(frameKey, glm::value_ptr(pos[0]), 4 * pos.size());
-        appendBits(frameKey, glm::value_ptr(color[0]), 3 * color.size());
-        frameKey.insert(frameKey.end(),
-                        {std::uint32_t(lights), std::uint32_t(space), std::uint32_t(w),
-                         std::uint32_t(h), std::uint32_t(geometryVersion),
-                         std::uint32_t(geometryVersion >> 32)});
-    }
+    const std::vector<std::uint32_t> frameKey =
+        cull ? viewKey(scene, view, proj, pos, color, lights, space, geometryVersion)
+             : std::vector<std::uint32_t>{};
     impl_->drawnTriangles = 0;
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const Object& o = scene.objects[i];
@@ -461,30 +511,14 @@ Image StudentRenderer::render(const Scene& scene, const Interface& roles, LightS
         if (GLint l = location("NormalMatrix"); l >= 0)
             glUniformMatrix3fv(l, 1, GL_FALSE, glm::value_ptr(normalMatrix(view, o.transform)));
         glBindVertexArray(u.vao.id());
-        bool mirrored = false;
-        if (cull && GLsizei(o.mesh.indices.size()) == u.count &&
-            gl::backFacesHidden(u.surface, o.transform, view, scene.camera, mirrored)) {
-            std::vector<std::uint32_t> key = frameKey;
-            appendBits(key, glm::value_ptr(o.transform), 16);
-            if (key != u.bandKey) {
-                chooseBand(u, o.mesh, glm::dmat4(proj) * glm::dmat4(view) * glm::dmat4(o.transform),
-                           absolute(proj) * absolute(view) * absolute(o.transform), mirrored, w, h,
-                           impl_->clip, impl_->window, impl_->choice);
-                u.bandKey = std::move(key);
-            }
+        if (cull) {
+            chooseView(u, o, frameKey, view, proj, scene.camera, w, h, impl_->clip, impl_->window,
+                       impl_->choice);
         } else {
             u.bandKey.clear();
             u.bandCount = -1;
         }
-        if (u.bandCount >= 0) { // the triangles that can be seen alone
-            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, u.band.id());
-            glDrawElements(GL_TRIANGLES, u.bandCount, GL_UNSIGNED_INT, nullptr);
-            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, u.indices.id());
-            impl_->drawnTriangles += std::size_t(u.bandCount) / 3;
-        } else {
-            glDrawElements(GL_TRIANGLES, u.count, GL_UNSIGNED_INT, nullptr);
-            impl_->drawnTriangles += std::size_t(u.count) / 3;
-        }
+        impl_->drawnTriangles += drawChosen(u);
         glBindVertexArray(0);
     }
     return impl_->target->readback();

@@ -326,6 +326,47 @@ void setMaterial(const Locations& loc, const Material& m) {
     glUniform1f(loc.matshin, m.shininess);
 }
 
+// One object's draw, decided before any GL call of the frame is issued (filament's RenderPass
+// builds its commands, then executes them).
+struct DrawCommand {
+    const LitProgram* program = nullptr;
+    bool frameUniforms = false; ///< the program's first use in the frame: the frame's uniforms
+    int lights = 0;
+    const Material* material = nullptr; ///< a uniform-material forward draw's ka, kd, ks, n
+    float slot = 0.0f;                  ///< the G-buffer pass: the object's material slot (1..)
+    glm::mat4 tg{1.0f};
+    glm::mat3 normalMatrix{1.0f}; ///< set where the program has NormalMatrix
+    GLuint vao = 0;
+    GLuint band = 0;    ///< the visible triangles alone (exact culling); 0: every triangle
+    GLuint indices = 0; ///< the object's own index buffer, bound again after a band
+    GLsizei count = 0;
+};
+
+void issue(const std::vector<DrawCommand>& draws, const FrameUniforms& frame) {
+    for (const DrawCommand& d : draws) {
+        const Locations& loc = d.program->loc;
+        glUseProgram(d.program->program.id());
+        if (d.frameUniforms)
+            frame.set(loc, d.lights); // they stay set in the program for the frame
+        if (d.material)
+            setMaterial(loc, *d.material);
+        if (d.slot > 0.0f)
+            glUniform1f(loc.materialSlot, d.slot);
+        glUniformMatrix4fv(loc.TG, 1, GL_FALSE, glm::value_ptr(d.tg));
+        if (loc.normalMatrix >= 0)
+            glUniformMatrix3fv(loc.normalMatrix, 1, GL_FALSE, glm::value_ptr(d.normalMatrix));
+        glBindVertexArray(d.vao);
+        if (d.band != 0) {
+            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, d.band);
+            glDrawElements(GL_TRIANGLES, d.count, GL_UNSIGNED_INT, nullptr);
+            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, d.indices);
+        } else {
+            glDrawElements(GL_TRIANGLES, d.count, GL_UNSIGNED_INT, nullptr);
+        }
+    }
+    glBindVertexArray(0);
+}
+
 std::string describeContext() {
     auto str = [](GLenum e) {
         const auto* s = reinterpret_cast<const char*>(glGetString(e));
@@ -369,7 +410,167 @@ struct GlRenderer::Impl {
             it = programs.emplace(key, buildProgram(key)).first;
         return it->second;
     }
+
+    /// The frame's target at the scene's size, its fixed state, cleared.
+    void beginFrame(const Scene& scene, DrawMode mode);
+    /// Which objects leave their hidden back faces out (the same image, SPEC §2; `culled`,
+    /// their bands of visible triangles made); the triangles the frame draws.
+    std::size_t cullHidden(const Scene& scene, const FrameUniforms& frame, std::size_t n);
+    /// Whether Phong would be lit once per covered pixel (DeferredLighting.h) this frame, where
+    /// the driver can.
+    bool chooseDeferred(const Scene& scene, DrawMode mode, std::size_t n, int lightCount,
+                        std::size_t drawn);
+    /// Each object's program, uniforms and triangles, in drawing order.
+    std::vector<DrawCommand> planDraws(const Scene& scene, DrawMode mode,
+                                       const FrameUniforms& frame, std::size_t n, int lightCount,
+                                       bool deferred);
+    /// The deferred frame's second pass: each covered pixel lit once.
+    void lightDeferred(const Scene& scene, const FrameUniforms& frame, std::size_t n,
+                       int lightCount);
 };
+
+void GlRenderer::Impl::beginFrame(const Scene& scene, DrawMode mode) {
+    const ImageSettings& img = scene.image;
+    if (!target || target->width() != img.width || target->height() != img.height ||
+        target->samples() != img.samples)
+        target.emplace(img.width, img.height, img.samples);
+    target->bind();
+
+    glClearColor(img.background.r, img.background.g, img.background.b, 1.0f);
+    glClearDepth(1.0);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glCullFace(GL_BACK);
+    // Counter-clockwise is the front always (gl_FrontFacing, two-sided lighting); a mirrored
+    // object culled exactly culls its counter-clockwise faces instead.
+    glFrontFace(GL_CCW);
+    if (scene.cullBackFaces) { // the extension; SPEC §2 draws both sides
+        glEnable(GL_CULL_FACE);
+    } else {
+        glDisable(GL_CULL_FACE);
+    }
+#ifdef __EMSCRIPTEN__
+    // OpenGL ES multisamples whenever the target has samples, and always takes a flat
+    // varying from the last vertex (SPEC §2's default): the first vertex cannot be had.
+    if (mode == DrawMode::Scene && scene.shading == Shading::Flat &&
+        scene.provokingVertex == ProvokingVertex::First)
+        throw GlError("WebGL2 takes flat colours from the last vertex of each triangle only; "
+                      "this scene asks for the first (draw it with the CPU renderer)");
+#else
+    (void)mode;
+    if (img.samples > 1)
+        glEnable(GL_MULTISAMPLE);
+    glProvokingVertex(scene.provokingVertex == ProvokingVertex::Last ? GL_LAST_VERTEX_CONVENTION
+                                                                     : GL_FIRST_VERTEX_CONVENTION);
+#endif
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
+
+std::size_t GlRenderer::Impl::cullHidden(const Scene& scene, const FrameUniforms& frame,
+                                         std::size_t n) {
+    const ImageSettings& img = scene.image;
+    culled.assign(n, scene.cullBackFaces);
+    std::size_t drawn = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        GpuObject& g = objects[i];
+        const glm::mat4& tg = scene.objects[i].transform;
+        bool mirrored = false;
+        const Mesh& m = scene.objects[i].mesh;
+        const bool asUploaded =
+            GLsizei(m.indices.size()) == g.indexCount && GLsizei(m.vertexCount()) == g.vertexCount;
+        if (!scene.cullBackFaces && exactCulling && asUploaded &&
+            gl::backFacesHidden(g.surface, tg, frame.view, scene.camera, mirrored)) {
+            culled[i] = true;
+            visibleTriangles(g, m, frame.proj * frame.view * tg, img.width, img.height, mirrored);
+            drawn += std::size_t(g.bandCount) / 3;
+        } else {
+            drawn += std::size_t(g.indexCount) / (scene.cullBackFaces ? 6 : 3);
+        }
+    }
+    return drawn;
+}
+
+bool GlRenderer::Impl::chooseDeferred(const Scene& scene, DrawMode mode, std::size_t n,
+                                      int lightCount, std::size_t drawn) {
+    // Where that wins: every object with its material in a slot, one sample per pixel, and,
+    // as measured on llvmpipe (docs/benchmarks.md), at least 4 lights and a triangle drawn for
+    // every 10 pixels or more (small triangles, both sides: many fragments lit per pixel that
+    // shows). Otherwise the forward draw.
+    const ImageSettings& img = scene.image;
+    return mode == DrawMode::Scene && scene.shading == Shading::Phong && deferredLighting &&
+           img.samples <= 1 && n > 0 && n <= std::size_t(gl::MATERIAL_SLOTS) && uniformMaterials &&
+           std::all_of(objects.begin(), objects.begin() + std::ptrdiff_t(n),
+                       [](const GpuObject& g) { return g.material.has_value(); }) &&
+           (alwaysDeferred ||
+            (lightCount >= 4 && 10 * drawn >= std::size_t(img.width) * std::size_t(img.height)));
+}
+
+std::vector<DrawCommand> GlRenderer::Impl::planDraws(const Scene& scene, DrawMode mode,
+                                                     const FrameUniforms& frame, std::size_t n,
+                                                     int lightCount, bool deferred) {
+    // Each object picks its program (per-vertex or uniform material); a program gets the
+    // frame's uniforms the first time it is used in the frame (they stay set in it).
+    std::vector<DrawCommand> draws(n);
+    std::vector<const LitProgram*> ready;
+    const bool blinn = scene.specular == SpecularModel::Blinn;
+    for (std::size_t i = 0; i < n; ++i) {
+        const GpuObject& g = objects[i];
+        DrawCommand& d = draws[i];
+        const bool uniformMaterial = uniformMaterials && g.material && mode == DrawMode::Scene;
+        // The first deferred pass lights nothing: one program for every light setting.
+        const ProgramKey key{deferred ? Pass::GBuffer : Pass::Forward,
+                             mode,
+                             scene.shading,
+                             blinn && !deferred,
+                             scene.twoSided,
+                             deferred ? 0 : lightCount,
+                             uniformMaterial,
+                             countingLighting && !deferred};
+        d.program = &program(key);
+        d.lights = key.lights;
+        d.frameUniforms = std::find(ready.begin(), ready.end(), d.program) == ready.end();
+        if (d.frameUniforms)
+            ready.push_back(d.program);
+        if (uniformMaterial && !deferred)
+            d.material = &*g.material;
+        if (deferred)
+            d.slot = float(i + 1);
+        d.tg = scene.objects[i].transform;
+        if (d.program->loc.normalMatrix >= 0)
+            d.normalMatrix = shaderNormalMatrix(frame.view, d.tg);
+        d.vao = g.vao.id();
+        d.indices = g.indices.id();
+        const bool band = culled[i] && !scene.cullBackFaces; // the visible triangles alone
+        d.band = band ? g.band.id() : 0;
+        d.count = band ? g.bandCount : g.indexCount;
+    }
+    return draws;
+}
+
+void GlRenderer::Impl::lightDeferred(const Scene& scene, const FrameUniforms& frame, std::size_t n,
+                                     int lightCount) {
+    const bool blinn = scene.specular == SpecularModel::Blinn;
+    const ProgramKey key{Pass::Light, DrawMode::Scene, Shading::Phong, blinn,
+                         false,       lightCount,      true,           countingLighting};
+    const LitProgram& lp = program(key);
+    glUseProgram(lp.program.id());
+    frame.set(lp.loc, lightCount);
+    std::array<glm::vec3, gl::MATERIAL_SLOTS> ka{}, kd{}, ks{};
+    std::array<float, gl::MATERIAL_SLOTS> shininess{};
+    for (std::size_t i = 0; i < n; ++i) {
+        const Material& m = *objects[i].material;
+        ka[i] = m.ambient;
+        kd[i] = m.diffuse;
+        ks[i] = m.specular;
+        shininess[i] = m.shininess;
+    }
+    const auto count = GLsizei(n);
+    glUniform3fv(lp.loc.slotAmbient, count, glm::value_ptr(ka[0]));
+    glUniform3fv(lp.loc.slotDiffuse, count, glm::value_ptr(kd[0]));
+    glUniform3fv(lp.loc.slotSpecular, count, glm::value_ptr(ks[0]));
+    glUniform1fv(lp.loc.slotShininess, count, shininess.data());
+    deferred.light(coverBox(scene, objects, n, frame.view, frame.proj));
+}
 
 GlRenderer::GlRenderer() : impl_(std::make_unique<Impl>()) {
     impl_->context.emplace();
@@ -429,147 +630,25 @@ std::vector<gl::OverlayMesh> GlRenderer::overlayMeshes(const Scene& scene) const
 
 void GlRenderer::draw(const Scene& scene, DrawMode mode) {
     impl_->current();
-    const ImageSettings& img = scene.image;
-    if (!impl_->target || impl_->target->width() != img.width ||
-        impl_->target->height() != img.height || impl_->target->samples() != img.samples)
-        impl_->target.emplace(img.width, img.height, img.samples);
-    impl_->target->bind();
-
-    glClearColor(img.background.r, img.background.g, img.background.b, 1.0f);
-    glClearDepth(1.0);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glCullFace(GL_BACK);
-    // Counter-clockwise is the front always (gl_FrontFacing, two-sided lighting); a mirrored
-    // object culled exactly culls its counter-clockwise faces instead.
-    glFrontFace(GL_CCW);
-    if (scene.cullBackFaces) { // the extension; SPEC §2 draws both sides
-        glEnable(GL_CULL_FACE);
-    } else {
-        glDisable(GL_CULL_FACE);
-    }
-#ifdef __EMSCRIPTEN__
-    // OpenGL ES multisamples whenever the target has samples, and always takes a flat
-    // varying from the last vertex (SPEC §2's default): the first vertex cannot be had.
-    if (mode == DrawMode::Scene && scene.shading == Shading::Flat &&
-        scene.provokingVertex == ProvokingVertex::First)
-        throw GlError("WebGL2 takes flat colours from the last vertex of each triangle only; "
-                      "this scene asks for the first (draw it with the CPU renderer)");
-#else
-    if (img.samples > 1)
-        glEnable(GL_MULTISAMPLE);
-    glProvokingVertex(scene.provokingVertex == ProvokingVertex::Last ? GL_LAST_VERTEX_CONVENTION
-                                                                     : GL_FIRST_VERTEX_CONVENTION);
-#endif
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-
+    impl_->beginFrame(scene, mode);
     const int lightCount = mode == DrawMode::Trivial || scene.shading == Shading::None
                                ? 0
                                : int(std::min<std::size_t>(scene.lights.size(), MAX_LIGHTS));
     const FrameUniforms frame(scene, lightCount);
     const std::size_t n = std::min(scene.objects.size(), impl_->objects.size());
-    // Which objects leave their hidden back faces out (the same image, SPEC §2), and the
-    // triangles the frame draws.
-    impl_->culled.assign(n, scene.cullBackFaces);
-    std::size_t drawn = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        GpuObject& g = impl_->objects[i];
-        const glm::mat4& tg = scene.objects[i].transform;
-        bool mirrored = false;
-        const Mesh& m = scene.objects[i].mesh;
-        const bool asUploaded =
-            GLsizei(m.indices.size()) == g.indexCount && GLsizei(m.vertexCount()) == g.vertexCount;
-        if (!scene.cullBackFaces && impl_->exactCulling && asUploaded &&
-            gl::backFacesHidden(g.surface, tg, frame.view, scene.camera, mirrored)) {
-            impl_->culled[i] = true;
-            visibleTriangles(g, m, frame.proj * frame.view * tg, img.width, img.height, mirrored);
-            drawn += std::size_t(g.bandCount) / 3;
-        } else {
-            drawn += std::size_t(g.indexCount) / (scene.cullBackFaces ? 6 : 3);
-        }
-    }
-    // Phong lit once per covered pixel (DeferredLighting.h) where that wins: every object
-    // with its material in a slot, one sample per pixel, and, as measured on llvmpipe
-    // (docs/benchmarks.md), at least 4 lights and a triangle drawn for every 10 pixels or
-    // more (small triangles, both sides: many fragments lit per pixel that shows). Otherwise
-    // the forward draw.
+    // First what to draw: which objects leave hidden back faces out, forward or deferred,
+    // each object's program, uniforms and triangles; then the GL calls that draw it.
+    const std::size_t drawn = impl_->cullHidden(scene, frame, n);
     const bool deferred =
-        mode == DrawMode::Scene && scene.shading == Shading::Phong && impl_->deferredLighting &&
-        img.samples <= 1 && n > 0 && n <= std::size_t(gl::MATERIAL_SLOTS) &&
-        impl_->uniformMaterials &&
-        std::all_of(impl_->objects.begin(), impl_->objects.begin() + std::ptrdiff_t(n),
-                    [](const GpuObject& g) { return g.material.has_value(); }) &&
-        (impl_->alwaysDeferred ||
-         (lightCount >= 4 && 10 * drawn >= std::size_t(img.width) * std::size_t(img.height))) &&
-        hasDeferredLighting();
+        impl_->chooseDeferred(scene, mode, n, lightCount, drawn) && hasDeferredLighting();
     impl_->drewDeferred = deferred;
+    const std::vector<DrawCommand> draws =
+        impl_->planDraws(scene, mode, frame, n, lightCount, deferred);
     if (deferred)
         impl_->deferred.beginGeometry(*impl_->target);
-    // Each object picks its program (per-vertex or uniform material); a program gets the
-    // frame's uniforms the first time it is used in the frame (they stay set in it).
-    std::vector<const LitProgram*> ready;
-    const bool blinn = scene.specular == SpecularModel::Blinn;
-    for (std::size_t i = 0; i < n; ++i) {
-        const GpuObject& g = impl_->objects[i];
-        const glm::mat4& tg = scene.objects[i].transform;
-        const bool uniformMaterial =
-            impl_->uniformMaterials && g.material && mode == DrawMode::Scene;
-        // The first deferred pass lights nothing: one program for every light setting.
-        const ProgramKey key{deferred ? Pass::GBuffer : Pass::Forward,
-                             mode,
-                             scene.shading,
-                             blinn && !deferred,
-                             scene.twoSided,
-                             deferred ? 0 : lightCount,
-                             uniformMaterial,
-                             impl_->countingLighting && !deferred};
-        const LitProgram& lp = impl_->program(key);
-        glUseProgram(lp.program.id());
-        if (std::find(ready.begin(), ready.end(), &lp) == ready.end()) {
-            frame.set(lp.loc, key.lights);
-            ready.push_back(&lp);
-        }
-        if (uniformMaterial && !deferred)
-            setMaterial(lp.loc, *g.material);
-        if (deferred)
-            glUniform1f(lp.loc.materialSlot, float(i + 1));
-        glUniformMatrix4fv(lp.loc.TG, 1, GL_FALSE, glm::value_ptr(tg));
-        if (lp.loc.normalMatrix >= 0)
-            glUniformMatrix3fv(lp.loc.normalMatrix, 1, GL_FALSE,
-                               glm::value_ptr(shaderNormalMatrix(frame.view, tg)));
-        glBindVertexArray(g.vao.id());
-        if (impl_->culled[i] && !scene.cullBackFaces) { // the visible triangles alone
-            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.band.id());
-            glDrawElements(GL_TRIANGLES, g.bandCount, GL_UNSIGNED_INT, nullptr);
-            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.indices.id());
-        } else {
-            glDrawElements(GL_TRIANGLES, g.indexCount, GL_UNSIGNED_INT, nullptr);
-        }
-    }
-    glBindVertexArray(0);
-    if (!deferred)
-        return;
-    // The second pass: each covered pixel lit once, the objects' materials in slots.
-    const ProgramKey key{Pass::Light, DrawMode::Scene, Shading::Phong, blinn,
-                         false,       lightCount,      true,           impl_->countingLighting};
-    const LitProgram& lp = impl_->program(key);
-    glUseProgram(lp.program.id());
-    frame.set(lp.loc, lightCount);
-    std::array<glm::vec3, gl::MATERIAL_SLOTS> ka{}, kd{}, ks{};
-    std::array<float, gl::MATERIAL_SLOTS> shininess{};
-    for (std::size_t i = 0; i < n; ++i) {
-        const Material& m = *impl_->objects[i].material;
-        ka[i] = m.ambient;
-        kd[i] = m.diffuse;
-        ks[i] = m.specular;
-        shininess[i] = m.shininess;
-    }
-    const auto count = GLsizei(n);
-    glUniform3fv(lp.loc.slotAmbient, count, glm::value_ptr(ka[0]));
-    glUniform3fv(lp.loc.slotDiffuse, count, glm::value_ptr(kd[0]));
-    glUniform3fv(lp.loc.slotSpecular, count, glm::value_ptr(ks[0]));
-    glUniform1fv(lp.loc.slotShininess, count, shininess.data());
-    impl_->deferred.light(coverBox(scene, impl_->objects, n, frame.view, frame.proj));
+    issue(draws, frame);
+    if (deferred)
+        impl_->lightDeferred(scene, frame, n, lightCount);
 }
 
 void GlRenderer::setUniformMaterials(bool enabled) {
