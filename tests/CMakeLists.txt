@@ -37,11 +37,12 @@ llum_add_test(MeshTest unit/MeshTest.cpp unit/NormalsTest.cpp unit/PrimitivesTes
   unit/SurfaceFactsTest.cpp
   unit/VertexCacheTest.cpp)
 llum_add_test(SceneTest unit/SceneParserTest.cpp unit/CameraTest.cpp unit/SceneWriterTest.cpp
-  unit/DocsTest.cpp)
+  unit/DocsTest.cpp unit/NamesTest.cpp)
 llum_add_test(IoTest unit/ModelImportTest.cpp unit/ObjExportTest.cpp unit/ImageTest.cpp
   unit/RealModelsTest.cpp
   unit/HostileInputTest.cpp
-  unit/OwnReadersTest.cpp)
+  unit/OwnReadersTest.cpp
+  unit/SubprocessTest.cpp)
 llum_add_test(LightingTest unit/LightingTest.cpp)
 llum_add_test(SoftTest unit/SoftRasteriserTest.cpp unit/ImageCompareTest.cpp unit/ExplainTest.cpp)
 # The CLI tier: the built `llum` on paths that need no OpenGL (the CPU backend, normals,
