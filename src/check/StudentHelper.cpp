@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <fstream>
+
 namespace llum::check {
 
 namespace fs = std::filesystem;
@@ -32,12 +34,13 @@ StudentFiles writeStudentFiles(const std::string& prefix, const ShaderPair& pair
     j["lightSpaceGiven"] = options.lightSpaceGiven;
     j["names"] = options.names;
     j["set"] = options.set; // floats as doubles: exact both ways
-    try {
-        writeFileAtomically(f.options, j.dump());
-    } catch (...) {
+    // A plain write, as the pair's copy (no fsync: the viewer writes this at every save).
+    std::ofstream out(f.options, std::ios::binary);
+    out << j.dump();
+    if (!out.flush()) {
         std::error_code ec;
         fs::remove_all(f.dir, ec);
-        throw;
+        throw IoError("cannot write " + f.options.string());
     }
     return f;
 }
