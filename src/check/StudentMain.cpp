@@ -12,6 +12,7 @@
 
 #include "llum/Check.h"
 #include "llum/Error.h"
+#include "llum/HeapTuning.h"
 #include "llum/StudentProgram.h"
 #include "llum/StudentServer.h"
 
@@ -44,6 +45,7 @@ int fail(std::string message, int status) {
 
 int main(int argc, char** argv) {
     using namespace llum;
+    tuneHeap(); // as `llum` does: Mesa's buffers stay in the heap between draws
     const std::string mode = argc > 1 ? argv[1] : "";
     const bool serve = mode == "--serve", trial = mode == "--trial";
     if ((!serve && !trial) || argc != (serve ? 5 : 6))
