@@ -2,14 +2,11 @@
 
 #include "llum/Check.h"
 #include "llum/Error.h"
-#include "llum/StudentProgram.h"
-#include "llum/StudentServer.h"
+#include "llum/Names.h"
 
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-
-#include <unistd.h>
 
 namespace llum::cli {
 
@@ -37,9 +34,8 @@ void addCheckCommand(CLI::App& app, Action& run) {
         std::vector<std::string> sets;
         std::string moodle;
         check::BatchOptions batchOptions;
-        bool json = false, serve = false, followSymlinks = false;
+        bool json = false, followSymlinks = false;
         double budget = 0.0;
-        int trial = 0;
         check::CheckOptions options;
     };
     auto args = std::make_shared<Args>();
@@ -59,7 +55,7 @@ void addCheckCommand(CLI::App& app, Action& run) {
         cmd->add_option("--light-space", args->lightSpace,
                         "world: the shader multiplies posFocus by view (the lecture); eye: it gets "
                         "posFocus in SCO")
-            ->check(CLI::IsMember({"world", "eye"}))
+            ->check(CLI::IsMember(nameList<Space>()))
             ->capture_default_str();
     cmd->add_option("--timeout", args->options.timeoutSeconds,
                     "seconds a student render may take per probe")
@@ -84,15 +80,6 @@ void addCheckCommand(CLI::App& app, Action& run) {
     cmd->add_option("--exercise", args->exercise,
                     "FILE: what the exercise asks (JSON: stage per-vertex|per-fragment|either, "
                     "lights [{kind: scene|camera}], specular phong; docs/check.md)");
-    // The viewer's trial of a new version (llum/StudentProgram.h), not for users: no group.
-    cmd->add_option("--trial", args->trial, "draw the first probe once at N x N, exit 0 or 1")
-        ->check(CLI::Range(1, 1024))
-        ->group("");
-    // The viewer's "yours" view drawn every frame (llum/StudentServer.h): requests on stdin,
-    // images on stdout, until stdin ends. Not for users either.
-    cmd->add_flag("--serve", args->serve,
-                  "draw the pair for each request on stdin, images on stdout")
-        ->group("");
     cmd->add_option("--moodle,--grades", args->moodle,
                     "with --batch: also write a CSV for Moodle's grade import (Identifier, "
                     "Grade, Feedback comments; docs/check.md)");
@@ -126,7 +113,7 @@ void addCheckCommand(CLI::App& app, Action& run) {
                 throw UsageError("check takes either --batch DIR or two shader files, not both");
             check::CheckOptions o = args->options;
             o.lightSpace =
-                args->lightSpace == "eye" ? check::LightSpace::Eye : check::LightSpace::World;
+                parse<Space>(args->lightSpace).value(); // IsMember let only a name through
             for (const std::string& a : args->sets)
                 o.set.insert(check::parseSetArgument(a));
             try {
@@ -161,18 +148,6 @@ void addCheckCommand(CLI::App& app, Action& run) {
                                 check::printable((out / "report.csv").string(), false).c_str(),
                                 check::printable((out / "report.html").string(), false).c_str());
                     return passed == int(entries.size()) ? 0 : 1;
-                }
-                if (args->serve || args->trial > 0) // the viewer's children: capped too
-                    check::limitThisProcess(args->serve ? 0 : 120);
-                if (args->serve)
-                    return check::serveHere(check::readShaderPair(args->vert, args->frag), o,
-                                            STDIN_FILENO, STDOUT_FILENO);
-                if (args->trial > 0) {
-                    const std::string e = check::trialRenderHere(
-                        check::readShaderPair(args->vert, args->frag), o, args->trial);
-                    if (!e.empty())
-                        std::fprintf(stderr, "%s\n", e.c_str());
-                    return e.empty() ? 0 : 1;
                 }
                 o.outDir = args->out;
                 check::catchInterrupts();

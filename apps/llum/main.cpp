@@ -3,16 +3,11 @@
 #include "Commands.h"
 
 #include "llum/Error.h"
+#include "llum/HeapTuning.h"
+#include "llum/Names.h"
 #include "llum/Version.h"
 
-#include <malloc.h>
-#include <sys/mman.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cstdint>
-#include <cstdlib>
-
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -30,53 +25,12 @@ int fail(const std::string& message, int status) {
     return status;
 }
 
-// Mesa's software rasteriser allocates and frees its large per-draw vertex buffers on every
-// frame. With glibc's defaults each one is a fresh mmap, and every frame pays a page fault
-// per 4 KiB page (dear in a VM): the bunny's frame took 45 ms instead of 6. So freed memory
-// stays in the heap for reuse, and the heap, grown in large steps, is marked for huge pages:
-// the first frame faults 2 MiB at a time (a whole `llum render` of the bunny: 0.34 s ->
-// 0.2 s here). LLUM_NO_HEAP_TUNING=1 turns this off.
-void tuneHeap() {
-#ifdef __GLIBC__
-    if (std::getenv("LLUM_NO_HEAP_TUNING") != nullptr)
-        return;
-    constexpr std::size_t PAD = std::size_t(256) << 20, HUGE_PAGE = std::size_t(2) << 20;
-    mallopt(M_MMAP_THRESHOLD, int(PAD));
-    mallopt(M_TRIM_THRESHOLD, int(2 * PAD));
-    mallopt(M_TOP_PAD, int(PAD));
-    void* probe = std::malloc(PAD / 2); // grows the heap by 1.5 PAD, untouched
-    const auto start = (reinterpret_cast<std::uintptr_t>(probe) + HUGE_PAGE - 1) & ~(HUGE_PAGE - 1);
-    const auto top = reinterpret_cast<std::uintptr_t>(sbrk(0));
-    if (top > start)
-        madvise(reinterpret_cast<void*>(start), top - start, MADV_HUGEPAGE); // advice only
-    std::free(probe);
-#endif
-}
-
-// Edits (insert, delete, replace, swap two neighbours) from a to b: the nearest command to a
-// mistyped one.
-std::size_t editDistance(const std::string& a, const std::string& b) {
-    std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
-    for (std::size_t i = 0; i <= a.size(); ++i)
-        d[i][0] = i;
-    for (std::size_t j = 0; j <= b.size(); ++j)
-        d[0][j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i)
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1,
-                                d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-                d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-        }
-    return d[a.size()][b.size()];
-}
-
 // " (did you mean \"render\"?)" when one command is near enough, else nothing.
 std::string didYouMean(const std::string& typed, const std::vector<std::string>& commands) {
     std::string best;
     std::size_t bestDistance = 0;
     for (const std::string& c : commands) {
-        const std::size_t d = editDistance(typed, c);
+        const std::size_t d = llum::editDistance(typed, c);
         if (best.empty() || d < bestDistance) {
             best = c;
             bestDistance = d;
@@ -91,7 +45,7 @@ std::string didYouMean(const std::string& typed, const std::vector<std::string>&
 } // namespace
 
 int main(int argc, char** argv) {
-    tuneHeap();
+    llum::tuneHeap();
     CLI::App app("llum: a lighting laboratory for the classic empirical illumination model "
                  "(ambient + Lambert + Phong) with OpenGL 3.3",
                  "llum");

@@ -10,6 +10,8 @@ llum_add_layer(llum_core
   Teapot.cpp
   Camera.cpp
   Scene.cpp
+  Names.cpp
+  HeapTuning.cpp
   Lighting.cpp
   Image.cpp
   ImageCompare.cpp
