@@ -11,6 +11,7 @@
 #include "llum/Png.h"
 #include "llum/Primitives.h"
 #include "llum/Trace.h"
+#include "llum/lab/GlslEs.h"
 
 #include <gtest/gtest.h>
 
@@ -421,4 +422,51 @@ TEST(TraceGL, TheTracedTriangleIsTheOneTheCpuPipelineFindsUnderThePixel) {
     }
     EXPECT_GE(compared, 6);
     EXPECT_GT(scene.objects.front().mesh.indices.size() / 3, 100u); // many triangles to tell
+}
+
+TEST(TraceGL, EveryPairAsGlslEsDrawsAsTheOriginal) {
+    // The page compiles a student's pair with WebGL2, as GLSL ES 3.00 (llum/lab/GlslEs.h).
+    // llvmpipe takes GLSL ES 3.00 in a desktop context too: each pair's translation draws
+    // the same bytes as the pair itself (a literal written as a float is the same value; the
+    // precision is highp on both).
+    gl::HeadlessContext context;
+    Scene scene = probeScenes(64).front().second;
+    int compared = 0, converted = 0;
+    for (const char* dir : {"check", "check-program", "trace"})
+        for (const auto& e : fs::directory_iterator(data(dir))) {
+            const std::string name = e.path().filename().string();
+            if (!fs::exists(e.path() / "student.frag") || name == "infinite-loop")
+                continue;
+            ShaderPair pair;
+            try {
+                pair = pairIn(e.path());
+            } catch (const Error&) {
+                continue;
+            }
+            Image original;
+            try {
+                original = renderStudent(pair, CheckOptions{}, scene);
+            } catch (const GlError&) {
+                continue; // a compile or link error of its own
+            }
+            const lab::EsTranslation v = lab::toGlslEs(pair.vertexText, lab::EsStage::Vertex);
+            const lab::EsTranslation f = lab::toGlslEs(pair.fragmentText, lab::EsStage::Fragment);
+            ASSERT_TRUE(v.ok && f.ok) << name << ": " << v.why << f.why;
+            converted += v.literalsConverted + f.literalsConverted;
+            ShaderPair es = pair;
+            es.vertexText = v.text;
+            es.fragmentText = f.text;
+            Image translated;
+            try {
+                translated = renderStudent(es, CheckOptions{}, scene);
+            } catch (const GlError& g) {
+                ADD_FAILURE() << name << ": the translation does not compile: "
+                              << lab::mapCompileLog(g.what(), f, "student.frag");
+                continue;
+            }
+            EXPECT_EQ(translated.pixels, original.pixels) << name;
+            ++compared;
+        }
+    EXPECT_GE(compared, 45);
+    EXPECT_GT(converted, 100); // the course's style: vec3(0), dot(N, L) > 0, pow(x, 2)
 }
