@@ -6,6 +6,7 @@
 #include "FuzzUtil.h"
 
 #include "check/CheckInternal.h"
+#include "check/Submissions.h"
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -25,9 +26,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // Entries: a kind byte, a name length byte, the name (no '/' or NUL: a name can hold neither).
     std::vector<std::string> names;
     std::size_t i = 0, nonPlain = 0;
+    std::set<std::string> flatGroups;
     while (i + 2 <= size && names.size() < 32) {
         const int kind = data[i] % 6;
-        std::size_t n = 1 + data[i + 1] % 24;
+        std::size_t n = 1 + data[i + 1] % 40; // 40: room for a flat Moodle name
         i += 2;
         std::string name;
         for (; n > 0 && i < size; --n, ++i)
@@ -66,6 +68,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             continue;
         names.push_back(name);
         nonPlain += kind != 5;
+        // A plain file with Moodle's flat prefix is one more submission, one per prefix.
+        if (const llum::check::MoodleName m = llum::check::parseMoodleName(name);
+            kind == 5 && m.matched && !m.rest.empty())
+            flatGroups.insert(m.name + "_" + m.id);
     }
     for (const bool follow : {false, true}) {
         std::vector<llum::check::BatchFound> found;
@@ -84,8 +90,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             if (!safe.insert(llum::check::safeName(f.name, taken)).second)
                 std::abort();
         }
-        if (!follow && found.size() != nonPlain)
-            std::abort(); // every entry but the plain files is a row
+        if (!follow && found.size() != nonPlain + flatGroups.size())
+            std::abort(); // every entry but the plain files is a row, and each flat prefix
     }
     return 0;
 }

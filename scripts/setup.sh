@@ -23,7 +23,7 @@ done
 PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
-  libglm-dev libassimp-dev libtinyobjloader-dev libstb-dev libcli11-dev nlohmann-json3-dev zlib1g-dev
+  libglm-dev libassimp-dev libtinyobjloader-dev libstb-dev libcli11-dev nlohmann-json3-dev zlib1g-dev libarchive-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   glmark2-data glmark2-x11 assimp-testmodels
   libglfw3-dev libimgui-dev xvfb xauth

@@ -6,6 +6,7 @@
 #include "llum/StudentServer.h"
 
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 
@@ -26,7 +27,14 @@ std::filesystem::path defaultBatchOut(const std::string& batch) {
         dir = dir.parent_path();
     if (dir.filename().empty() || dir == dir.root_path())
         return std::filesystem::current_path() / "llum-check";
-    return dir.parent_path() / (dir.filename().string() + "-llum-check");
+    std::string name = dir.filename().string();
+    for (const char* ext : {".zip", ".tar.gz", ".tgz", ".tar"}) // Moodle's download itself
+        if (name.size() > std::strlen(ext) &&
+            name.compare(name.size() - std::strlen(ext), std::string::npos, ext) == 0) {
+            name.resize(name.size() - std::strlen(ext));
+            break;
+        }
+    return dir.parent_path() / (name + "-llum-check");
 }
 
 } // namespace
@@ -35,7 +43,7 @@ void addCheckCommand(CLI::App& app, Action& run) {
     struct Args {
         std::string vert, frag, names, batch, out, exercise, lightSpace = "world";
         std::vector<std::string> sets;
-        std::string moodle;
+        std::string moodle, worksheet, columns, skeleton;
         check::BatchOptions batchOptions;
         bool json = false, serve = false, followSymlinks = false;
         double budget = 0.0;
@@ -96,6 +104,16 @@ void addCheckCommand(CLI::App& app, Action& run) {
     cmd->add_option("--moodle,--grades", args->moodle,
                     "with --batch: also write a CSV for Moodle's grade import (Identifier, "
                     "Grade, Feedback comments; docs/check.md)");
+    cmd->add_option("--moodle-worksheet", args->worksheet,
+                    "with --moodle: Moodle's grading worksheet as downloaded (Download grading "
+                    "worksheet); --moodle writes it back with Grade and Feedback comments "
+                    "filled, every other field as read (docs/teachers.md)");
+    cmd->add_option("--moodle-columns", args->columns,
+                    "IDENTIFIER,GRADE,FEEDBACK: the worksheet's headers for them when Moodle is "
+                    "not in English");
+    cmd->add_option("--skeleton", args->skeleton,
+                    "with --batch: the course's skeleton folder; a shader of it left unchanged "
+                    "is not taken for the student's when there is another");
     cmd->add_option("--points", args->batchOptions.points,
                     "with --moodle: the grade of a pass (a fail gets up to half)")
         ->check(CLI::Range(0.0, 1000.0))
@@ -112,8 +130,9 @@ void addCheckCommand(CLI::App& app, Action& run) {
                     "LLUM_CHECK_BUDGET)")
         ->check(CLI::Range(1.0, 36000.0));
     cmd->add_option("--batch", args->batch,
-                    "check every subfolder of DIR (one .vert and one .frag each); writes "
-                    "report.csv and report.html");
+                    "check every submission in DIR or in Moodle's download zip (a folder each, "
+                    "Moodle's names and flat layout read; docs/teachers.md); writes report.csv "
+                    "and report.html");
     cmd->callback([args, lightSpace, &run] {
         args->options.lightSpaceGiven = lightSpace->count() > 0;
         run = [args]() -> int {
@@ -122,6 +141,11 @@ void addCheckCommand(CLI::App& app, Action& run) {
                 throw UsageError("check needs STUDENT.vert and STUDENT.frag, or --batch DIR");
             if (args->batch.empty() && !args->moodle.empty())
                 throw UsageError("--moodle needs --batch DIR");
+            if (!args->worksheet.empty() && args->moodle.empty())
+                throw UsageError("--moodle-worksheet needs --moodle OUT.csv (where the filled "
+                                 "worksheet goes)");
+            if (args->batch.empty() && (!args->skeleton.empty() || !args->worksheet.empty()))
+                throw UsageError("--skeleton and --moodle-worksheet need --batch DIR");
             if (!args->batch.empty() && files)
                 throw UsageError("check takes either --batch DIR or two shader files, not both");
             check::CheckOptions o = args->options;
@@ -140,6 +164,9 @@ void addCheckCommand(CLI::App& app, Action& run) {
                                                           : std::filesystem::path(args->out);
                     check::BatchOptions b = args->batchOptions;
                     b.moodle = args->moodle;
+                    b.moodleWorksheet = args->worksheet;
+                    b.moodleColumns = args->columns;
+                    b.skeleton = args->skeleton;
                     b.followSymlinks = args->followSymlinks;
                     b.budgetSeconds = args->budget;
                     check::catchInterrupts();
@@ -194,6 +221,10 @@ void addCheckCommand(CLI::App& app, Action& run) {
                 std::fprintf(stderr, "llum: error: %s\n",
                              check::printable(e.what(), false).c_str());
                 return 2; // the issue: a file that cannot be read is a usage error here
+            } catch (const ParseError& e) { // a worksheet that is not one
+                std::fprintf(stderr, "llum: error: %s\n",
+                             check::printable(e.what(), false).c_str());
+                return 2;
             }
         };
     });

@@ -15,6 +15,25 @@ namespace llum::check {
 /// by `view` in the shader).
 enum class LightSpace { World, Eye };
 
+/// How a batch grades (docs/teachers.md, "Rubric"): the exercise file's `rubric`, or the
+/// default one (a pass `max`, a fail up to `failFraction` of it by the probes that pass, a
+/// pair that does not compile 0).
+struct Rubric {
+    bool given = false;        ///< from the exercise file
+    double max = 10.0;         ///< the grade of a pass (the default: --points)
+    bool maxGiven = false;     ///< `max` is the file's, not --points'
+    double failFraction = 0.5; ///< the default's share of `max` a fail can reach
+    /// A pair that does not compile or link, or whose probe timed out or crashed: no grade
+    /// (for the teacher) instead of 0.
+    bool errorBlank = false;
+    /// Points for each probe that passes (probe id -> points): a fail's grade is their sum
+    /// when any is given, instead of max.
+    std::map<std::string, double> probes;
+    /// Points for each mistake named (diagnosis id -> points, negative: taken off a fail's
+    /// grade), e.g. light-not-in-eye-space: -3.
+    std::map<std::string, double> mistakes;
+};
+
 /// What an exercise asks (`--exercise FILE`, docs/check.md "Exercises"): the stage, each
 /// light's kind and the specular model.
 struct Exercise {
@@ -25,6 +44,7 @@ struct Exercise {
     /// the eye, given in SCO).
     std::vector<std::string> lights;
     std::string specular = "phong";
+    Rubric rubric; ///< the file's `rubric`, or the default
 };
 
 /// Reads an exercise file: {"stage": ..., "lights": [{"kind": "scene"|"camera"}, ...],
@@ -233,6 +253,11 @@ struct BatchEntry {
     /// regular file, ...), its budget, or llum's own failure ("llum's own error ...").
     std::string error;
     CheckReport report;
+    /// From a Moodle name (`Laia Serra_123456_assignsubmission_file`): the full name (or
+    /// "Participant", or the group's) and the participant id; empty otherwise.
+    std::string fullName, participant;
+    /// Which pair was checked and why, when the submission had a choice (docs/teachers.md).
+    std::string pair;
 };
 
 struct BatchOptions {
@@ -245,17 +270,26 @@ struct BatchOptions {
     /// The time one submission may take in all (its own child processes); 0: the default,
     /// LLUM_CHECK_BUDGET seconds where it is set, else 15.
     double budgetSeconds = 0.0;
+    /// Moodle's grading worksheet as downloaded: written back to `moodle` with the grades and
+    /// feedback filled, every other field as read. Empty: a grade import CSV.
+    std::filesystem::path moodleWorksheet;
+    /// The worksheet's column names when they are not English: "IDENTIFIER,GRADE,FEEDBACK".
+    std::string moodleColumns;
+    /// The course's skeleton (--skeleton): a shader of it left unchanged is not the student's.
+    std::filesystem::path skeleton;
 };
 
 /// The budget a submission gets for `budgetSeconds` (BatchOptions).
 double submissionBudget(double budgetSeconds);
 
-/// Checks every subfolder of `dir` (one submission each: one .vert and one .frag), several at
-/// once, and writes report.csv and report.html to `outDir` (each student's images under
-/// OUT/students/<safe name>/, each finished row as OUT/rows/NNNNN.json as it finishes), and the
-/// Moodle CSV when asked. A bad submission is one entry with `error`; the batch goes on.
-/// Throws check::Interrupted (after writing the reports of the rows done) on SIGINT/SIGTERM
-/// once catchInterrupts is on.
+/// Checks every submission in `dir` (a folder, or an archive of one: Moodle's "Download all
+/// submissions" zip), several at once: each subfolder, Moodle's flat files grouped by their
+/// `<name>_<id>_assignsubmission_file_` prefix; inside one, its subfolders and archives are
+/// searched and one .vert and one .frag chosen (docs/teachers.md), and writes report.csv and
+/// report.html to `outDir` (each student's images under OUT/students/<safe name>/, each finished
+/// row as OUT/rows/NNNNN.json as it finishes), and the Moodle CSV when asked. A bad submission is
+/// one entry with `error`; the batch goes on. Throws check::Interrupted (after writing the reports
+/// of the rows done) on SIGINT/SIGTERM once catchInterrupts is on.
 std::vector<BatchEntry> checkBatch(const std::filesystem::path& dir, const CheckOptions& options,
                                    const std::filesystem::path& outDir,
                                    const BatchOptions& batch = {});
@@ -288,7 +322,19 @@ class Interrupted : public Error {
 /// The verdict of a batch entry: "error" for a bad submission, else verdict(report).
 const char* verdict(const BatchEntry& entry);
 /// The Moodle grade of an entry (docs/check.md): pass `points`, fail up to half of it by the
-/// probes that pass, error 0; an inconclusive one gets none (-1: graded by hand).
+/// probes that pass, a pair that does not compile 0; an inconclusive one and a submission
+/// without a report (no usable pair, a link not followed, its budget, llum's own error) get
+/// none (-1: graded by hand).
 double moodleGrade(const BatchEntry& entry, double points);
+/// The grade of an entry under `rubric` (docs/teachers.md, "Rubric"): a pass `max`; a fail,
+/// without probe or mistake points, up to failFraction x max by the probes that pass; with
+/// them, the passing probes' points (or max when none are given) plus each named mistake's
+/// points, within [0, max]; a pair that does not compile 0 (none with errorBlank); -1 (none:
+/// graded by hand) for an inconclusive one and a submission without a report.
+double rubricGrade(const BatchEntry& entry, const Rubric& rubric);
+/// One line naming the exercise and the rubric a grade comes from: "exercise
+/// docs/exercises/scene-light.json, its rubric (max 10, ...)" or "no exercise, the default
+/// rubric (max 10: a pass 10, a fail up to 5 by the probes that pass, a compile error 0)".
+std::string gradingLine(const Exercise& exercise, const Rubric& rubric);
 
 } // namespace llum::check

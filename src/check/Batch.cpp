@@ -1,8 +1,12 @@
 // Batch mode for teachers: one submission per subfolder, report.csv and report.html.
 #include "CheckInternal.h"
+#include "MoodleWorksheet.h"
+#include "Similarity.h"
+#include "Submissions.h"
 
 #include "llum/AtomicFile.h"
 #include "llum/Error.h"
+#include "llum/StudentProgram.h"
 
 #include <nlohmann/json.hpp>
 
@@ -12,7 +16,9 @@
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -75,19 +81,20 @@ std::string nameBytes(const std::string& s) {
     return o;
 }
 
-std::string feedback(const BatchEntry& b) {
+std::string feedback(const BatchEntry& b, const std::string& grading) {
     std::string f = std::string("llum check: ") + verdict(b);
+    const std::string by = "; graded by " + grading;
     if (!b.error.empty())
-        return f + ": " + b.error;
+        return f + ": " + b.error + by;
     if (!b.report.compiled)
-        return f + ": " + compileSummary(b.report.compileError);
+        return f + ": " + compileSummary(b.report.compileError) + by;
     for (const Diagnosis& d : b.report.diagnoses)
         if (d.id != "per-vertex" && d.id != "per-fragment" && d.id != "stage-unknown")
             f += "; " + d.id + ": " + d.text;
     const std::string failed = failedProbes(b.report);
     if (!failed.empty())
         f += "; probes that fail: " + failed;
-    return f;
+    return f + by;
 }
 
 // Moodle shows a feedback comment as HTML: the text's < > & as entities, so what a student
@@ -135,7 +142,7 @@ using Found = BatchFound;
 std::vector<BatchFound> walkBatchFolder(const fs::path& dir, bool follow, const fs::path& out) {
     struct stat outStat {};
     const bool outExists = ::stat(out.c_str(), &outStat) == 0;
-    std::vector<Found> found;
+    std::vector<Found> found, flat;
     std::error_code ec;
     fs::directory_iterator it(dir, ec);
     if (ec)
@@ -143,7 +150,7 @@ std::vector<BatchFound> walkBatchFolder(const fs::path& dir, bool follow, const 
                       ec.message());
     for (; !ec && it != fs::directory_iterator(); it.increment(ec)) {
         const fs::path p = it->path();
-        Found f{p.filename().string(), p, ""};
+        Found f{p.filename().string(), p, "", {}};
         std::error_code e;
         const fs::file_status l = fs::symlink_status(p, e);
         if (e) {
@@ -173,14 +180,37 @@ std::vector<BatchFound> walkBatchFolder(const fs::path& dir, bool follow, const 
             continue; // the output folder itself (an --out inside the batch folder)
         if (fs::is_directory(st)) {
             found.push_back(f);
-        } else if (!fs::is_regular_file(st)) {
+        } else if (fs::is_regular_file(st)) {
+            // Moodle's flat download: `<name>_<id>_assignsubmission_file_<file>`, one
+            // submission per `<name>_<id>`.
+            const MoodleName m = parseMoodleName(f.name);
+            if (!m.matched || m.rest.empty())
+                continue;
+            const std::string key = m.name + "_" + m.id;
+            auto same = std::find_if(flat.begin(), flat.end(),
+                                     [&](const Found& g) { return g.name == key; });
+            if (same == flat.end()) {
+                flat.push_back({key, dir, "", {}});
+                same = flat.end() - 1;
+            }
+            same->files.push_back({m.rest, p});
+        } else {
             f.error = std::string("not a folder: ") + fileKind(st) + ", not a submission";
             found.push_back(f);
         }
     }
     if (ec)
-        found.push_back({"(the rest of the folder)", dir,
-                         "the folder could not be read to its end: " + ec.message()});
+        found.push_back({"(the rest of the folder)",
+                         dir,
+                         "the folder could not be read to its end: " + ec.message(),
+                         {}});
+    for (Found& g : flat) {
+        std::sort(g.files.begin(), g.files.end());
+        if (std::any_of(found.begin(), found.end(),
+                        [&](const Found& o) { return o.name == g.name; }))
+            g.name += " (files)"; // a folder of that name too: two rows
+        found.push_back(std::move(g));
+    }
     std::sort(found.begin(), found.end(),
               [](const Found& a, const Found& b) { return a.name < b.name; });
     return found;
@@ -198,34 +228,47 @@ void freshFolder(const fs::path& p) {
     fs::create_directories(p);
 }
 
-// A subfolder's check; never throws but Interrupted.
+// A submission's check; never throws but Interrupted.
 BatchEntry checkOne(const Found& sub, const std::string& folder, const CheckOptions& options,
-                    const fs::path& outDir, double budgetSeconds) {
+                    const fs::path& outDir, double budgetSeconds,
+                    const std::vector<std::string>& skeleton, Fingerprints& prints) {
     BatchEntry b;
     b.student = sub.name;
     b.folder = folder;
     b.error = sub.error;
+    std::vector<std::pair<std::string, std::string>> shownAs; // scratch path -> shown name
+    if (const MoodleName m =
+            parseMoodleName(sub.name + (sub.files.empty() ? "" : "_assignsubmission_file"));
+        m.matched) {
+        b.fullName = m.name;
+        b.participant = m.id;
+    }
     if (!b.error.empty())
         return b;
     try {
-        std::vector<fs::path> verts, frags;
-        std::error_code ec;
-        fs::directory_iterator it(sub.path, ec);
-        for (; !ec && it != fs::directory_iterator(); it.increment(ec)) {
-            if (it->path().extension() == ".vert")
-                verts.push_back(it->path());
-            if (it->path().extension() == ".frag")
-                frags.push_back(it->path());
+        // Its archives unpack into a folder of llum's own, gone with the check.
+        const TempDir scratch("llum-submission");
+        std::vector<std::string> notes;
+        std::vector<SubmissionFile> files;
+        if (sub.files.empty()) {
+            files = submissionFiles(sub.path, options.followSymlinks, scratch.path(), notes);
+        } else {
+            for (const auto& [shown, path] : sub.files)
+                files.push_back({shown, path});
+            files = expandArchives(std::move(files), scratch.path(), notes);
         }
-        if (ec) {
-            b.error = "cannot read the folder: " + ec.message();
+        const ChosenPair pair = choosePair(files, skeleton);
+        b.pair = pair.note;
+        for (const std::string& n : notes)
+            b.pair += (b.pair.empty() ? "" : "; ") + n;
+        if (!pair.error.empty()) {
+            b.error = pair.error; // and what was left out, which may be why
+            for (const std::string& n : notes)
+                b.error += "; " + n;
             return b;
         }
-        if (verts.size() != 1 || frags.size() != 1) {
-            b.error = "expected one .vert and one .frag, found " + std::to_string(verts.size()) +
-                      " and " + std::to_string(frags.size());
-            return b;
-        }
+        shownAs = {{pair.vertex.string(), pair.vertexShown},
+                   {pair.fragment.string(), pair.fragmentShown}};
         // A test hook (tests/cli/CliHostileBatchTest.cpp): a fault of llum's own on one
         // submission is that submission's row.
         if (const char* fault = std::getenv("LLUM_CHECK_TEST_FAULT"); fault && sub.name == fault)
@@ -234,13 +277,22 @@ BatchEntry checkOne(const Found& sub, const std::string& folder, const CheckOpti
         o.outDir = outDir / "students" / folder;
         freshFolder(o.outDir);
         const Budget budget(budgetSeconds);
-        b.report = checkShaders(verts[0], frags[0], o);
+        b.report = checkShaders(pair.vertex, pair.fragment, o);
+        // The texts as checkShaders read them (it refused any it could not read).
+        prints = fingerprint(readShaderFile(pair.vertex, o.followSymlinks),
+                             readShaderFile(pair.fragment, o.followSymlinks));
+        // The files as the teacher knows them, not the scratch folder's.
+        b.report.vertexFile = pair.vertexShown;
+        b.report.fragmentFile = pair.fragmentShown;
     } catch (const Interrupted&) {
         throw;
     } catch (const BudgetExceeded& e) {
         b.error = e.what();
     } catch (const IoError& e) {
-        b.error = e.what(); // the student's files
+        b.error = e.what(); // the student's files, by the names the teacher knows
+        for (const auto& name : shownAs)
+            if (const std::size_t at = b.error.find(name.first); at != std::string::npos)
+                b.error.replace(at, name.first.size(), name.second);
     } catch (const std::exception& e) {
         b.error =
             std::string("llum's own error, not the student's (please report it): ") + e.what();
@@ -257,6 +309,9 @@ nlohmann::json rowJson(const BatchEntry& b) {
     j["student_bytes"] = nameBytes(b.student);
     j["folder"] = b.folder;
     j["error"] = b.error;
+    j["full_name"] = b.fullName;
+    j["participant"] = b.participant;
+    j["pair"] = b.pair;
     j["report"] = nlohmann::json::parse(formatJson(b.report));
     return j;
 }
@@ -279,6 +334,9 @@ BatchEntry rowEntry(const nlohmann::json& j) {
     b.student = fromNameBytes(j.at("student_bytes").get<std::string>());
     b.folder = j.at("folder").get<std::string>();
     b.error = j.at("error").get<std::string>();
+    b.fullName = j.value("full_name", std::string());
+    b.participant = j.value("participant", std::string());
+    b.pair = j.value("pair", std::string());
     b.report = readJsonReport(j.at("report").dump(), "a row");
     return b;
 }
@@ -304,7 +362,9 @@ void writeRow(const fs::path& rows, std::size_t i, const BatchEntry& b) {
 }
 
 void writeReports(const fs::path& dir, const std::vector<BatchEntry>& entries,
-                  const fs::path& outDir, const BatchOptions& batch);
+                  const fs::path& outDir, const BatchOptions& batch, const MoodleWorksheet* sheet,
+                  const std::vector<std::string>& classNotes, const Exercise& exercise,
+                  const std::vector<SimilarPair>& similar);
 
 } // namespace
 
@@ -313,19 +373,9 @@ const char* verdict(const BatchEntry& b) {
 }
 
 double moodleGrade(const BatchEntry& b, double points) {
-    const std::string v = verdict(b);
-    if (v == "pass")
-        return points;
-    if (v == "inconclusive")
-        return -1.0;
-    if (v == "error")
-        return 0.0;
-    int ran = 0, passed = 0;
-    for (const ProbeResult& p : b.report.probes) {
-        ran += p.status != ProbeStatus::Skipped;
-        passed += p.status == ProbeStatus::Pass;
-    }
-    return ran == 0 ? 0.0 : points * 0.5 * double(passed) / double(ran);
+    Rubric r;
+    r.max = points;
+    return rubricGrade(b, r);
 }
 
 double submissionBudget(double budgetSeconds) {
@@ -336,10 +386,31 @@ double submissionBudget(double budgetSeconds) {
     return 15.0;
 }
 
-std::vector<BatchEntry> checkBatch(const fs::path& dir, const CheckOptions& options,
+std::vector<BatchEntry> checkBatch(const fs::path& input, const CheckOptions& options,
                                    const fs::path& outDir, const BatchOptions& batch) {
-    if (!fs::is_directory(dir))
+    // Moodle's "Download all submissions" zip itself: unpacked into a folder of llum's own,
+    // gone with the batch.
+    std::optional<TempDir> unpacked;
+    std::vector<std::string> classNotes; // what of the download was left out, and why
+    fs::path dir = input;
+    std::error_code typeError;
+    if (fs::is_regular_file(fs::symlink_status(input, typeError)) &&
+        isArchiveName(input.filename().string())) {
+        unpacked.emplace("llum-class");
+        unpackArchive(input, unpacked->path(), classUnpackLimits(), classNotes);
+        dir = unpacked->path();
+    } else if (!fs::is_directory(dir)) {
         throw IoError("cannot read the folder " + printable(dir.string(), false));
+    }
+    const std::vector<std::string> skeleton =
+        batch.skeleton.empty() ? std::vector<std::string>{} : readSkeleton(batch.skeleton);
+    // The worksheet is read first: one that cannot be read costs no batch.
+    std::optional<MoodleWorksheet> sheet;
+    if (!batch.moodleWorksheet.empty())
+        sheet = readMoodleWorksheet(batch.moodleWorksheet,
+                                    batch.moodleColumns.empty()
+                                        ? WorksheetColumns{}
+                                        : parseWorksheetColumns(batch.moodleColumns));
     fs::create_directories(outDir);
     // OUT/students and OUT/rows are emptied by each batch: only in a folder a batch wrote
     // (its .llum-check), never in a folder of the teacher's that happens to have them.
@@ -373,6 +444,7 @@ std::vector<BatchEntry> checkBatch(const fs::path& dir, const CheckOptions& opti
     // share nothing but the index of the next submission.
     std::vector<BatchEntry> entries(subs.size());
     std::vector<char> finished(subs.size(), 0);
+    std::vector<Fingerprints> prints(subs.size());
     // LLUM_CHECK_JOBS: the default instead of one per core (scripts/sanitize.sh sets 1: under
     // ASan a child forked while another thread allocates has hung, 2026-12-17).
     unsigned cores = std::max(1u, std::thread::hardware_concurrency());
@@ -384,7 +456,8 @@ std::vector<BatchEntry> checkBatch(const fs::path& dir, const CheckOptions& opti
     auto work = [&] {
         for (std::size_t i; interruptedBy() == 0 && (i = next++) < subs.size();) {
             try {
-                entries[i] = checkOne(subs[i], folders[i], checkOptions, outDir, budget);
+                entries[i] = checkOne(subs[i], folders[i], checkOptions, outDir, budget, skeleton,
+                                      prints[i]);
                 writeRow(rows, i, entries[i]);
                 finished[i] = 1;
             } catch (const Interrupted&) {
@@ -417,7 +490,14 @@ std::vector<BatchEntry> checkBatch(const fs::path& dir, const CheckOptions& opti
         } catch (const std::exception&) {
         }
     }
-    writeReports(dir, entries, outDir, batch);
+    Fingerprints skeletonPrints;
+    for (const std::string& text : skeleton) {
+        const Fingerprints f = fingerprint(text, "");
+        skeletonPrints.prints.insert(skeletonPrints.prints.end(), f.prints.begin(), f.prints.end());
+    }
+    const std::vector<SimilarPair> similar = similarPairs(prints, skeletonPrints);
+    writeReports(input, entries, outDir, batch, sheet ? &*sheet : nullptr, classNotes,
+                 options.exercise, similar);
     throwIfInterrupted();
     return entries;
 }
@@ -425,28 +505,44 @@ std::vector<BatchEntry> checkBatch(const fs::path& dir, const CheckOptions& opti
 namespace {
 
 void writeReports(const fs::path& dir, const std::vector<BatchEntry>& entries,
-                  const fs::path& outDir, const BatchOptions& batch) {
+                  const fs::path& outDir, const BatchOptions& batch, const MoodleWorksheet* sheet,
+                  const std::vector<std::string>& classNotes, const Exercise& exercise,
+                  const std::vector<SimilarPair>& similar) {
+    Rubric rubric = exercise.rubric;
+    if (!rubric.maxGiven)
+        rubric.max = batch.points;
+    const std::string grading = gradingLine(exercise, rubric);
+    auto grade = [&](const BatchEntry& b) {
+        const double g = rubricGrade(b, rubric);
+        return g < 0.0 ? std::string() : number(g);
+    };
     std::ostringstream csv;
     csv << "student,verdict,passed,diagnoses,failed_probes,nearest_variant,error,images,"
-           "student_bytes\n";
+           "student_bytes,full_name,participant,grade,pair,grading\n";
     for (const BatchEntry& b : entries)
         csv << csvField(b.student) << "," << verdict(b) << ","
             << (b.error.empty() && b.report.passed ? "yes" : "no") << ","
             << csvField(diagnosisList(b.report, "; ")) << "," << csvField(failedProbes(b.report))
             << "," << csvField(b.report.nearestVariant) << ","
             << csvField(b.error.empty() ? compileSummary(b.report.compileError) : b.error) << ","
-            << csvField("students/" + b.folder) << "," << csvField(nameBytes(b.student)) << "\n";
+            << csvField("students/" + b.folder) << "," << csvField(nameBytes(b.student)) << ","
+            << csvField(b.fullName) << "," << csvField(b.participant) << "," << grade(b) << ","
+            << csvField(b.pair) << "," << csvField(grading) << "\n";
     writeFileAtomically(outDir / "report.csv", csv.str());
     std::string moodle;
-    if (!batch.moodle.empty()) {
+    if (!batch.moodle.empty() && sheet) {
+        std::map<std::string, WorksheetGrade> grades;
+        for (const BatchEntry& b : entries)
+            if (!b.participant.empty())
+                grades[b.participant] = {grade(b), moodleText(feedback(b, grading))};
+        moodle = writeMoodleWorksheet(*sheet, grades);
+    } else if (!batch.moodle.empty()) {
         std::ostringstream m;
         m << "Identifier,Grade,Feedback comments\n";
-        for (const BatchEntry& b : entries) {
-            const double g = moodleGrade(b, batch.points);
-            // Moodle shows feedback as HTML: the student's text goes in as text, not markup.
-            m << csvField(b.student) << "," << (g < 0.0 ? "" : number(g)) << ","
-              << csvField(moodleText(feedback(b))) << "\n";
-        }
+        // Moodle shows feedback as HTML: the student's text goes in as text, not markup.
+        for (const BatchEntry& b : entries)
+            m << csvField(b.student) << "," << grade(b) << ","
+              << csvField(moodleText(feedback(b, grading))) << "\n";
         moodle = m.str();
     }
 
@@ -458,13 +554,25 @@ void writeReports(const fs::path& dir, const std::vector<BatchEntry>& entries,
          "</style></head><body>\n<h1>llum check</h1>\n<p>"
       << htmlText(dir.string())
       << ": one row per submission; thumbnails: the student's probe images (green border: "
-         "pass, red: fail), then llum's reference</p>\n<table>\n<tr><th>student</th>"
+         "pass, red: fail), then llum's reference</p>\n<p>Grades: "
+      << htmlText(grading)
+      << "</p>\n<table>\n<tr><th>student</th>"
          "<th>verdict</th><th>diagnoses</th><th>probes</th></tr>\n";
+    if (!classNotes.empty()) {
+        h << "<tr><td colspan=\"4\">left out of the download:";
+        for (const std::string& n : classNotes)
+            h << "<br>" << htmlText(n);
+        h << "</td></tr>\n";
+    }
     auto src = [&](const std::string& path) { return htmlText(urlPath(relative(path, outDir))); };
     for (const BatchEntry& b : entries) {
         const bool pass = b.error.empty() && b.report.passed;
-        h << "<tr><td>" << htmlText(b.student) << "</td><td class=\"" << (pass ? "yes" : "no")
-          << "\">" << verdict(b) << "</td><td>";
+        h << "<tr><td>" << htmlText(b.fullName.empty() ? b.student : b.fullName);
+        if (!b.participant.empty())
+            h << "<br><small>" << htmlText(b.participant) << "</small>";
+        h << "</td><td class=\"" << (pass ? "yes" : "no") << "\">" << verdict(b) << "</td><td>";
+        if (!b.pair.empty())
+            h << "<small>" << htmlText(b.pair) << "</small><br>";
         if (!b.error.empty())
             h << htmlText(b.error);
         else if (!b.report.compiled)
@@ -490,7 +598,29 @@ void writeReports(const fs::path& dir, const std::vector<BatchEntry>& entries,
                   << htmlText(p.probe + ": reference") << "\">";
         h << "</td></tr>\n";
     }
-    h << "</table>\n</body></html>\n";
+    h << "</table>\n";
+    // Similar submissions: what is shared, never why.
+    std::ostringstream sim;
+    sim << "a,b,share,identical,regions\n";
+    h << "<h2>Similar submissions</h2>\n<p>Pairs whose shaders share long runs of code once "
+         "names, numbers and spacing are set aside (the skeleton's code and code most of the "
+         "class shares not counted); byte-identical pairs always.</p>\n";
+    if (similar.empty())
+        h << "<p>None.</p>\n";
+    for (const SimilarPair& p : similar) {
+        const BatchEntry& a = entries[p.a];
+        const BatchEntry& b = entries[p.b];
+        std::string regions;
+        for (const std::string& r : p.regions)
+            regions += (regions.empty() ? "" : "; ") + r;
+        h << "<p><b>" << htmlText(a.student) << "</b> and <b>" << htmlText(b.student)
+          << "</b>: " << htmlText(p.sentence) << "<br><small>lines " << htmlText(regions)
+          << "</small></p>\n";
+        sim << csvField(a.student) << "," << csvField(b.student) << "," << number(p.share) << ","
+            << (p.identical ? "yes" : "no") << "," << csvField(regions) << "\n";
+    }
+    h << "</body></html>\n";
+    writeFileAtomically(outDir / "similar.csv", sim.str());
     writeFileAtomically(outDir / "report.html", h.str());
     // Last: a --moodle path that cannot be written (a folder of that name) costs no report.
     if (!batch.moodle.empty())

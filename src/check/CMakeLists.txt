@@ -18,7 +18,17 @@ llum_add_layer(llum_check
   TraceReport.cpp
   ProgramJudge.cpp
   Hostile.cpp
+  Submissions.cpp
+  Archive.cpp
+  MoodleWorksheet.cpp
+  Rubric.cpp
+  Similarity.cpp
 )
-target_include_directories(llum_check PRIVATE ${PROJECT_SOURCE_DIR}/src/gl)
+# src: the GLSL lexer of llum_glsl (src/glsl/Lexer.h), for the similarity of submissions
+target_include_directories(llum_check PRIVATE ${PROJECT_SOURCE_DIR}/src/gl ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(llum_check PUBLIC llum_core
   PRIVATE llum_gl llum_glsl llum_soft llum_scene llum_io PkgConfig::EPOXY nlohmann_json::nlohmann_json Threads::Threads)
+if(LIBARCHIVE_FOUND)
+  target_compile_definitions(llum_check PRIVATE LLUM_HAS_LIBARCHIVE)
+  target_link_libraries(llum_check PRIVATE PkgConfig::LIBARCHIVE)
+endif()

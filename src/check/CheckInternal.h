@@ -83,6 +83,10 @@ struct PairCopy {
 };
 PairCopy copyPair(const std::string& prefix, const ShaderPair& pair);
 
+/// An exercise file's `rubric` (Rubric.cpp): `text` its JSON, `where` "FILE: rubric" for the
+/// UsageError that names a bad key or value.
+Rubric readRubric(const std::string& text, const std::string& where);
+
 // ---- the student's text where it lands (Hostile.cpp) ----
 
 /// Invalid UTF-8 as U+FFFD.
@@ -105,9 +109,13 @@ struct BatchFound {
     std::string name;
     std::filesystem::path path;
     std::string error;
+    /// Moodle's flat download ("download in folders" off): the files of one prefix, each
+    /// by its name after the prefix; empty for a folder.
+    std::vector<std::pair<std::string, std::filesystem::path>> files;
 };
-/// The submissions in `dir`, by name: its folders, and a row for each entry that is neither a
-/// folder nor a regular file (plain files beside the folders are left alone); `out` (when it
+/// The submissions in `dir`, by name: its folders, the regular files with one Moodle prefix
+/// (`<name>_<id>_assignsubmission_file_<file>`) as one submission, and a row for each entry
+/// that is neither a folder nor a regular file (other plain files are left alone); `out` (when it
 /// exists) is skipped. Follows no symbolic link unless `follow`; throws IoError only when `dir`
 /// cannot be opened.
 std::vector<BatchFound> walkBatchFolder(const std::filesystem::path& dir, bool follow,

@@ -479,6 +479,8 @@ Exercise readExerciseFile(const std::filesystem::path& path) {
         const std::string& key = it.key();
         if (key == "stage") {
             x.stage = oneOf("stage", it.value(), {"per-vertex", "per-fragment", "either"});
+        } else if (key == "rubric") {
+            x.rubric = readRubric(it.value().dump(), path.string() + ": rubric");
         } else if (key == "specular") {
             x.specular = oneOf("specular", it.value(), {"phong"});
         } else if (key == "lights") {
@@ -499,7 +501,7 @@ Exercise readExerciseFile(const std::filesystem::path& path) {
             }
         } else {
             throw UsageError(path.string() + ": " + key +
-                             ": unknown key (stage, lights and specular are known)");
+                             ": unknown key (stage, lights, specular and rubric are known)");
         }
     }
     return x;

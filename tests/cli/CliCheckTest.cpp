@@ -158,9 +158,11 @@ TEST(CliCheck, BatchBadSubmissionsEachGetAnErrorRowAndMoodleGrades) {
     EXPECT_EQ(rows, 7u) << csv;
     const std::string grades = readText(dir / "report" / "grades.csv");
     EXPECT_EQ(grades.rfind("Identifier,Grade,Feedback comments\n", 0), 0u) << grades;
-    EXPECT_NE(grades.find("Anna Puig_1001,10.00,llum check: pass"), std::string::npos) << grades;
-    EXPECT_NE(grades.find("no-frag,0.00,\"llum check: error: expected one .vert"),
+    EXPECT_NE(grades.find("Anna Puig_1001,10.00,\"llum check: pass; graded by no exercise"),
               std::string::npos)
+        << grades;
+    // No pair: no grade (blank, not 0), the teacher's to give.
+    EXPECT_NE(grades.find("no-frag,,\"llum check: error: expected one .vert"), std::string::npos)
         << grades;
     // Nothing beside the submissions and the report.
     for (const fs::directory_entry& e : fs::directory_iterator(dir))

@@ -386,7 +386,7 @@ TEST(HostileBatch, EveryHostileSubmissionIsItsOwnErrorRowAndTheClassIsGraded) {
     EXPECT_EQ(report[0][8], "student_bytes");
     std::map<std::string, nlohmann::json> byName;
     for (std::size_t i = 1; i < report.size(); ++i) {
-        ASSERT_EQ(report[i].size(), 9u) << report[i].dump();
+        ASSERT_EQ(report[i].size(), 14u) << report[i].dump();
         for (const auto& cell : report[i]) {
             const std::string c = cell.get<std::string>();
             EXPECT_TRUE(c.empty() || std::string("=+-@\t\r").find(c[0]) == std::string::npos)
@@ -460,8 +460,8 @@ TEST(HostileBatch, EveryHostileSubmissionIsItsOwnErrorRowAndTheClassIsGraded) {
     EXPECT_EQ(grade["Marta Vidal"], "10.00");
     EXPECT_EQ(grade["'-2"], "10.00");
     EXPECT_EQ(grade["carol\r\nmallory,10.00"].substr(0, 1), "0") << "a fail is under half";
-    EXPECT_EQ(grade["lladre"], "0.00") << "another's file is not taken";
-    EXPECT_EQ(grade["zeros"], "0.00");
+    EXPECT_EQ(grade["lladre"], "") << "another's file is not taken: no pair, no grade";
+    EXPECT_EQ(grade["zeros"], "");
     EXPECT_NE(readText(out / "notes.csv").find("&lt;script&gt;"), std::string::npos);
 
     // report.html: the markup escaped, the thumbnails inside --out, their addresses encoded.

@@ -1,0 +1,146 @@
+// A batch entry's grade under the exercise's rubric (or the default one), and the line that
+// says which exercise and rubric a grade file comes from.
+#include "CheckInternal.h"
+
+#include "llum/Error.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <set>
+
+namespace llum::check {
+
+namespace {
+
+std::string points(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%g", v);
+    return b;
+}
+
+} // namespace
+
+double rubricGrade(const BatchEntry& b, const Rubric& rubric) {
+    if (!b.error.empty())
+        return -1.0; // no report: no usable pair, a link, its budget, llum's own error
+    const std::string v = verdict(b.report);
+    if (v == "pass")
+        return rubric.max;
+    if (v == "inconclusive")
+        return -1.0;
+    if (v == "error")
+        return rubric.errorBlank ? -1.0 : 0.0;
+    int ran = 0, passed = 0;
+    double probePoints = 0.0;
+    for (const ProbeResult& p : b.report.probes) {
+        ran += p.status != ProbeStatus::Skipped;
+        passed += p.status == ProbeStatus::Pass;
+        if (p.status == ProbeStatus::Pass)
+            if (const auto it = rubric.probes.find(p.probe); it != rubric.probes.end())
+                probePoints += it->second;
+    }
+    std::set<std::string> named;
+    for (const Diagnosis& d : b.report.diagnoses)
+        if (rubric.mistakes.count(d.id))
+            named.insert(d.id);
+    // Neither probe points nor a mistake the rubric names: the default's share by the probes.
+    if (rubric.probes.empty() && named.empty())
+        return ran == 0 ? 0.0 : rubric.max * rubric.failFraction * double(passed) / double(ran);
+    double g = rubric.probes.empty() ? rubric.max : probePoints;
+    for (const std::string& id : named)
+        g += rubric.mistakes.at(id);
+    return std::clamp(g, 0.0, rubric.max);
+}
+
+std::string gradingLine(const Exercise& exercise, const Rubric& r) {
+    std::string s = exercise.given ? "exercise " + exercise.file : "no exercise";
+    if (!r.given || (r.probes.empty() && r.mistakes.empty())) {
+        s += r.given ? ", its rubric (" : ", the default rubric (";
+        s += "max " + points(r.max) + ": a pass " + points(r.max) + ", a fail up to " +
+             points(r.max * r.failFraction) + " by the probes that pass";
+    } else {
+        s += ", its rubric (max " + points(r.max) + ": a pass " + points(r.max);
+        if (!r.probes.empty()) {
+            s += "; a fail: its probes that pass";
+            for (const auto& [probe, p] : r.probes)
+                s += ", " + probe + " " + points(p);
+        } else {
+            s += "; a fail: " + points(r.max);
+        }
+        if (r.probes.empty())
+            s += " less its mistakes' points (with none of them named: up to " +
+                 points(r.max * r.failFraction) + " by the probes that pass)";
+        s += "; each mistake named";
+        for (const auto& [id, p] : r.mistakes)
+            s += ", " + id + " " + points(p);
+        if (r.mistakes.empty())
+            s += ": none";
+    }
+    s += std::string(", a compile error ") + (r.errorBlank ? "no grade" : "0") + ")";
+    return s;
+}
+
+Rubric readRubric(const std::string& text, const std::string& where) {
+    const nlohmann::json j = nlohmann::json::parse(text);
+    if (!j.is_object())
+        throw UsageError(where + ": expected an object (max, compile_error, fail_fraction, "
+                                 "probes, mistakes)");
+    Rubric r;
+    r.given = true;
+    auto number = [&](const nlohmann::json& v, const std::string& key, double lo, double hi) {
+        if (!v.is_number() || v.get<double>() < lo || v.get<double>() > hi)
+            throw UsageError(where + "." + key + ": expected a number from " + points(lo) + " to " +
+                             points(hi));
+        return v.get<double>();
+    };
+    std::set<std::string> probeIds;
+    for (const Probe& p : makeProbes(16))
+        probeIds.insert(p.id);
+    for (auto it = j.begin(); it != j.end(); ++it) {
+        const std::string& key = it.key();
+        if (key == "max") {
+            r.max = number(it.value(), key, 0.01, 1000.0);
+            r.maxGiven = true;
+        } else if (key == "fail_fraction") {
+            r.failFraction = number(it.value(), key, 0.0, 1.0);
+        } else if (key == "compile_error") {
+            if (it.value() == "blank")
+                r.errorBlank = true;
+            else if (!(it.value().is_number() && it.value().get<double>() == 0.0))
+                throw UsageError(where + ".compile_error: expected 0 or \"blank\"");
+        } else if (key == "probes" || key == "mistakes") {
+            if (!it.value().is_object())
+                throw UsageError(where + "." + key + ": expected an object of id -> points");
+            for (auto p = it.value().begin(); p != it.value().end(); ++p) {
+                const std::string& id = p.key();
+                if (key == "probes" && !probeIds.count(id)) {
+                    std::string known;
+                    for (const std::string& k : probeIds)
+                        known += (known.empty() ? "" : ", ") + k;
+                    throw UsageError(where + ".probes." + id + ": no such probe (" + known + ")");
+                }
+                if (key == "mistakes" &&
+                    (id.empty() || !std::all_of(id.begin(), id.end(), [](char c) {
+                         return std::islower(static_cast<unsigned char>(c)) ||
+                                std::isdigit(static_cast<unsigned char>(c)) || c == '-';
+                     })))
+                    throw UsageError(where + ".mistakes." + id +
+                                     ": not a mistake's id (docs/check.md lists them)");
+                const double v = key == "probes"
+                                     ? number(p.value(), key + "." + id, 0.0, 1000.0)
+                                     : number(p.value(), key + "." + id, -1000.0, 1000.0);
+                (key == "probes" ? r.probes : r.mistakes)[id] = v;
+            }
+        } else {
+            throw UsageError(where + "." + key +
+                             ": unknown key (max, compile_error, fail_fraction, probes and "
+                             "mistakes are known)");
+        }
+    }
+    return r;
+}
+
+} // namespace llum::check

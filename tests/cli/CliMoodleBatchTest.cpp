@@ -1,0 +1,363 @@
+// `llum check --batch` on a class as Moodle hands it over: each folder layout Moodle writes,
+// the flat one, the download zip itself, archives and subfolders inside a submission, the
+// skeleton left beside the student's files, the bad cases (zip slip, a link in an archive, a
+// zip bomb, no pair); and the grading worksheet written back for Moodle's upload.
+#include "cli/CliRun.h"
+
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using namespace llum::test;
+
+namespace {
+
+fs::path pairFile(const std::string& name, const char* file) {
+    return fs::path(LLUM_TEST_DATA_DIR) / "check" / name / file;
+}
+
+void copyPair(const std::string& name, const fs::path& dir, const std::string& stem) {
+    fs::create_directories(dir);
+    fs::copy_file(pairFile(name, "student.vert"), dir / (stem + ".vert"));
+    fs::copy_file(pairFile(name, "student.frag"), dir / (stem + ".frag"));
+}
+
+void python(const fs::path& dir, const std::string& code) {
+    const fs::path script = dir / "make.py";
+    writeText(script, "import sys, os, zipfile, warnings\nwarnings.simplefilter('ignore')\n"
+                      "d = sys.argv[1]\n"
+                      "def addPair(z, name, prefix):\n"
+                      "    data = os.path.join('" +
+                          (fs::path(LLUM_TEST_DATA_DIR) / "check").string() +
+                          "', name)\n"
+                          "    for f in ('student.vert', 'student.frag'):\n"
+                          "        z.write(os.path.join(data, f), prefix + f)\n" +
+                          code);
+    const std::string cmd = "python3 '" + script.string() + "' '" + dir.string() + "'";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+}
+
+// report.csv (or any CSV) as Python's csv module reads it: rows of fields.
+// The script and its output go to the build's test folder, never beside a file of the source
+// tree.
+nlohmann::json csvRows(const fs::path& csv) {
+    static int n = 0;
+    const fs::path work = freshDir("moodle-batch-csv-" + std::to_string(n++));
+    const fs::path script = work / "read.py", out = work / "rows.json";
+    writeText(script, "import csv, json, sys\n"
+                      "with open(sys.argv[1], newline='', encoding='utf-8-sig') as f:\n"
+                      "    rows = list(csv.reader(f, strict=True))\n"
+                      "json.dump(rows, open(sys.argv[2], 'w'))\n");
+    const std::string cmd =
+        "python3 '" + script.string() + "' '" + csv.string() + "' '" + out.string() + "'";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    return nlohmann::json::parse(readText(out));
+}
+
+// The rows of report.csv by the submission's name (its first column).
+std::map<std::string, nlohmann::json> byStudent(const fs::path& csv) {
+    const nlohmann::json rows = csvRows(csv);
+    std::map<std::string, nlohmann::json> m;
+    EXPECT_EQ(rows[0][12], "pair") << rows[0].dump();
+    for (std::size_t i = 1; i < rows.size(); ++i)
+        m[rows[i][0].get<std::string>()] = rows[i];
+    return m;
+}
+
+std::string field(const nlohmann::json& row, int column) {
+    return row.is_array() && int(row.size()) > column ? row[column].get<std::string>() : "(none)";
+}
+
+constexpr int VERDICT = 1, ERROR = 6, FULL_NAME = 9, PARTICIPANT = 10, GRADE = 11, PAIR = 12;
+
+const std::string SKELETON_FRAG = "#version 330 core\n"
+                                  "// Esquelet de la pràctica: implementeu Ambient(), Difus() i "
+                                  "Especular()\n"
+                                  "in vec3 N;\nout vec4 fragColor;\n"
+                                  "void main() {\n    fragColor = vec4(normalize(N), 1.0);\n}\n";
+
+} // namespace
+
+TEST(MoodleBatch, EveryFolderLayoutArchivesAndTheSkeletonAndTheWorksheet) {
+    const fs::path dir = freshDir("moodle-batch-folders");
+    const fs::path subs = dir / "submissions", skeleton = dir / "esquelet";
+    // The skeleton: the vertex shader the students keep, a fragment shader to fill in.
+    fs::create_directories(skeleton);
+    fs::copy_file(pairFile("phong", "student.vert"), skeleton / "esquelet.vert");
+    writeText(skeleton / "esquelet.frag", SKELETON_FRAG);
+
+    // Moodle 4.1+: the pair in a subfolder.
+    copyPair("phong", subs / "Laia Serra_100001_assignsubmission_file" / "entrega", "phong");
+    // Moodle 3.1-4.0 (a trailing _): an editor's backup and an old copy beside the pair.
+    const fs::path pau = subs / "Pau Ferrer_100002_assignsubmission_file_";
+    copyPair("light-not-in-eye-space", pau, "llum");
+    fs::copy_file(pairFile("phong", "student.frag"), pau / "llum_old.frag");
+    fs::copy_file(pairFile("phong", "student.frag"), pau / "llum.frag~");
+    // Blind marking: the pair in a zip, in a folder of it.
+    fs::create_directories(subs / "Participant_100003_assignsubmission_file_");
+    // A group: the skeleton's vertex shader kept, its fragment shader left beside the group's.
+    const fs::path grup = subs / "Grup 4_100004_assignsubmission_file";
+    fs::create_directories(grup);
+    fs::copy_file(skeleton / "esquelet.vert", grup / "esquelet.vert");
+    fs::copy_file(skeleton / "esquelet.frag", grup / "esquelet.frag");
+    fs::copy_file(pairFile("phong", "student.frag"), grup / "phong.frag");
+    // No pair at all; the skeleton alone, unchanged.
+    fs::create_directories(subs / "Marc Soler_100005_assignsubmission_file");
+    writeText(subs / "Marc Soler_100005_assignsubmission_file" / "notes.txt", "no he acabat\n");
+    const fs::path nora = subs / "Nora Vila_100006_assignsubmission_file";
+    fs::create_directories(nora);
+    fs::copy_file(skeleton / "esquelet.vert", nora / "esquelet.vert");
+    fs::copy_file(skeleton / "esquelet.frag", nora / "esquelet.frag");
+    // A zip that reaches out (zip slip, a link to /etc/passwd) beside its pair; a zip bomb.
+    fs::create_directories(subs / "Oriol Roca_100007_assignsubmission_file");
+    fs::create_directories(subs / "Quim Mas_100008_assignsubmission_file");
+    python(dir, R"(
+s = os.path.join(d, 'submissions')
+z = zipfile.ZipFile(os.path.join(s, 'Participant_100003_assignsubmission_file_', 'entrega.zip'), 'w', zipfile.ZIP_DEFLATED)
+addPair(z, 'normal-matrix', 'practica/shaders/')
+z.close()
+z = zipfile.ZipFile(os.path.join(s, 'Oriol Roca_100007_assignsubmission_file', 'p.zip'), 'w')
+addPair(z, 'phong', '')
+z.writestr('../../../../escapat.frag', 'void main() {}\n')
+link = zipfile.ZipInfo('passwd.vert')
+link.create_system = 3
+link.external_attr = 0o120777 << 16
+z.writestr(link, '/etc/passwd')
+z.close()
+z = zipfile.ZipFile(os.path.join(s, 'Quim Mas_100008_assignsubmission_file', 'b.zip'), 'w', zipfile.ZIP_DEFLATED)
+z.writestr('bomba.frag', b' ' * (8 << 20))
+z.writestr('bomba.vert', b' ' * (8 << 20))
+z.close()
+)");
+    // A plain folder (no Moodle name) still works.
+    copyPair("phong", subs / "convidat", "student");
+
+    const fs::path out = dir / "out";
+    const RunResult r = runLlum(
+        {"check", "--batch", subs.string(), "--out", out.string(), "--skeleton", skeleton.string(),
+         "--moodle-worksheet", (fs::path(LLUM_TEST_DATA_DIR) / "moodle" / "worksheet.csv").string(),
+         "--moodle", (dir / "upload.csv").string()},
+        {"LLUM_CHECK_UNPACK_MB=4"});
+    EXPECT_EQ(r.status, 1) << r.out << r.err;
+    EXPECT_NE(r.out.find("4 of 9 submissions pass"), std::string::npos) << r.out << r.err;
+    auto rows = byStudent(out / "report.csv");
+    ASSERT_EQ(rows.size(), 9u);
+    const auto& laia = rows["Laia Serra_100001_assignsubmission_file"];
+    EXPECT_EQ(field(laia, 13), "no exercise, the default rubric (max 10: a pass 10, a fail up to "
+                               "5 by the probes that pass, a compile error 0)");
+    EXPECT_EQ(field(laia, VERDICT), "pass") << laia.dump();
+    EXPECT_EQ(field(laia, FULL_NAME), "Laia Serra");
+    EXPECT_EQ(field(laia, PARTICIPANT), "100001");
+    EXPECT_EQ(field(laia, GRADE), "10.00");
+    // The skeleton's vertex shader is the one the students keep: said, and taken.
+    EXPECT_EQ(field(laia, PAIR), "took entrega/phong.vert and entrega/phong.frag (of 1 .vert and "
+                                 "1 .frag); entrega/phong.vert is the skeleton's, unchanged (the "
+                                 "only one)");
+
+    const auto& pauRow = rows["Pau Ferrer_100002_assignsubmission_file_"];
+    EXPECT_EQ(field(pauRow, VERDICT), "fail") << pauRow.dump();
+    EXPECT_NE(field(pauRow, 3).find("light-not-in-eye-space"), std::string::npos) << pauRow.dump();
+    EXPECT_EQ(field(pauRow, PARTICIPANT), "100002");
+    EXPECT_NE(
+        field(pauRow, PAIR).find("llum_old.frag left aside: its name says it is a copy (old)"),
+        std::string::npos)
+        << pauRow.dump();
+    const double pauGrade = std::stod(field(pauRow, GRADE));
+    EXPECT_GE(pauGrade, 0.0);
+    EXPECT_LT(pauGrade, 5.0) << "a fail is under half";
+
+    const auto& blind = rows["Participant_100003_assignsubmission_file_"];
+    EXPECT_EQ(field(blind, VERDICT), "fail") << blind.dump();
+    EXPECT_EQ(field(blind, FULL_NAME), "Participant");
+    EXPECT_NE(field(blind, PAIR)
+                  .find("took entrega.zip:practica/shaders/student.vert and "
+                        "entrega.zip:practica/shaders/student.frag"),
+              std::string::npos)
+        << blind.dump();
+
+    const auto& grupRow = rows["Grup 4_100004_assignsubmission_file"];
+    EXPECT_EQ(field(grupRow, VERDICT), "pass") << grupRow.dump();
+    EXPECT_EQ(field(grupRow, FULL_NAME), "Grup 4");
+    EXPECT_NE(field(grupRow, PAIR).find("esquelet.frag left aside: the skeleton's, unchanged"),
+              std::string::npos)
+        << grupRow.dump();
+
+    const auto& marc = rows["Marc Soler_100005_assignsubmission_file"];
+    EXPECT_EQ(field(marc, VERDICT), "error");
+    EXPECT_EQ(field(marc, ERROR), "expected one .vert and one .frag, found 0 and 0");
+    EXPECT_EQ(field(marc, GRADE), "") << "no pair: no grade, not 0";
+
+    const auto& noraRow = rows["Nora Vila_100006_assignsubmission_file"];
+    EXPECT_EQ(field(noraRow, ERROR),
+              "both shaders are the skeleton's, unchanged: nothing of the student's to check");
+    EXPECT_EQ(field(noraRow, GRADE), "");
+
+    const auto& oriol = rows["Oriol Roca_100007_assignsubmission_file"];
+    EXPECT_EQ(field(oriol, VERDICT), "pass") << oriol.dump();
+    EXPECT_NE(field(oriol, PAIR)
+                  .find("p.zip: ../../../../escapat.frag: a path out of the "
+                        "archive's folder (..): not unpacked"),
+              std::string::npos)
+        << oriol.dump();
+    EXPECT_NE(field(oriol, PAIR).find("p.zip: passwd.vert: a symbolic link: not followed"),
+              std::string::npos)
+        << oriol.dump();
+
+    const auto& quim = rows["Quim Mas_100008_assignsubmission_file"];
+    EXPECT_EQ(field(quim, VERDICT), "error");
+    EXPECT_NE(field(quim, PAIR).find("b.zip: unpacks to more than 4 MiB"), std::string::npos)
+        << quim.dump();
+    EXPECT_EQ(field(quim, GRADE), "");
+
+    EXPECT_EQ(field(rows["convidat"], VERDICT), "pass");
+    EXPECT_EQ(field(rows["convidat"], PAIR), "took student.vert and student.frag (of 1 .vert and 1 "
+                                             ".frag); student.vert is the skeleton's, unchanged "
+                                             "(the only one)");
+
+    // Nothing escaped, nothing left in the temporary folder's place: only what the test made.
+    for (const auto& e : fs::recursive_directory_iterator(dir))
+        EXPECT_NE(e.path().filename(), "escapat.frag") << e.path();
+    EXPECT_FALSE(fs::exists(dir.parent_path() / "escapat.frag"));
+
+    // The worksheet written back: Grade and Feedback comments of the graded rows, the rest as
+    // downloaded, byte for byte.
+    const std::string original =
+        readText(fs::path(LLUM_TEST_DATA_DIR) / "moodle" / "worksheet.csv");
+    const std::string upload = readText(dir / "upload.csv");
+    EXPECT_EQ(upload.rfind("\xEF\xBB\xBF"
+                           "Identifier,\"Full name\",\"Email address\"",
+                           0),
+              0u);
+    std::vector<std::string> a, b;
+    for (const std::string* text : {&original, &upload}) {
+        std::istringstream in(*text);
+        std::vector<std::string>& lines = text == &original ? a : b;
+        for (std::string l; std::getline(in, l);)
+            lines.push_back(l);
+    }
+    ASSERT_EQ(a.size(), b.size()) << upload;
+    EXPECT_EQ(a[0], b[0]);
+    EXPECT_EQ(a[4], b[4]) << "Berta Camps has no submission: her row as read";
+    const nlohmann::json in = csvRows(fs::path(LLUM_TEST_DATA_DIR) / "moodle" / "worksheet.csv");
+    const nlohmann::json outRows = csvRows(dir / "upload.csv");
+    ASSERT_EQ(in.size(), outRows.size());
+    for (std::size_t i = 0; i < in.size(); ++i) {
+        ASSERT_EQ(in[i].size(), outRows[i].size()) << outRows[i].dump();
+        for (std::size_t c = 0; c < in[i].size(); ++c)
+            if (i == 0 || (c != 4 && c != 9))
+                EXPECT_EQ(in[i][c], outRows[i][c]) << i << "," << c;
+    }
+    // The prefix of each graded line, up to the Grade field, is the download's bytes.
+    for (int i : {1, 2, 3}) {
+        const std::string prefix = a[i].substr(0, a[i].find(",\"Tram"));
+        EXPECT_EQ(b[i].rfind(prefix, 0), 0u) << b[i];
+    }
+    EXPECT_EQ(outRows[1][4], "10.00");
+    const std::string by = "; graded by no exercise, the default rubric (max 10: a pass 10, a "
+                           "fail up to 5 by the probes that pass, a compile error 0)";
+    EXPECT_EQ(outRows[1][9], "llum check: pass" + by);
+    char pauText[16];
+    std::snprintf(pauText, sizeof pauText, "%.2f", pauGrade);
+    EXPECT_EQ(outRows[2][4], pauText) << "the grade of report.csv";
+    EXPECT_NE(outRows[2][9].get<std::string>().find("light-not-in-eye-space"), std::string::npos);
+    EXPECT_EQ(outRows[3][4], "") << "no pair: the grade as downloaded (none)";
+    EXPECT_EQ(outRows[3][9],
+              "llum check: error: expected one .vert and one .frag, found 0 and 0" + by);
+    EXPECT_EQ(outRows[4][9], "");
+
+    // Similar submissions: the four that checked the phong pair byte for byte, each pair
+    // (the skeleton's vertex shader excluded from the shares, never from identity).
+    const nlohmann::json sim = csvRows(out / "similar.csv");
+    ASSERT_GE(sim.size(), 1u);
+    EXPECT_EQ(sim[0], nlohmann::json::parse(R"(["a","b","share","identical","regions"])"));
+    std::set<std::string> identical;
+    for (std::size_t i = 1; i < sim.size(); ++i)
+        if (sim[i][3] == "yes")
+            identical.insert(sim[i][0].get<std::string>() + " + " + sim[i][1].get<std::string>());
+    EXPECT_EQ(identical,
+              (std::set<std::string>{"Grup 4_100004_assignsubmission_file + Laia "
+                                     "Serra_100001_assignsubmission_file",
+                                     "Grup 4_100004_assignsubmission_file + Oriol "
+                                     "Roca_100007_assignsubmission_file",
+                                     "Grup 4_100004_assignsubmission_file + convidat",
+                                     "Laia Serra_100001_assignsubmission_file + Oriol "
+                                     "Roca_100007_assignsubmission_file",
+                                     "Laia Serra_100001_assignsubmission_file + convidat",
+                                     "Oriol Roca_100007_assignsubmission_file + convidat"}))
+        << readText(out / "similar.csv");
+    const std::string html = readText(out / "report.html");
+    EXPECT_NE(html.find("these two are byte-identical"), std::string::npos);
+}
+
+TEST(MoodleBatch, TheFlatLayoutAndTheDownloadZipItself) {
+    const fs::path dir = freshDir("moodle-batch-flat");
+    const fs::path flat = dir / "flat";
+    fs::create_directories(flat);
+    fs::copy_file(pairFile("phong", "student.vert"),
+                  flat / "Laia Serra_100001_assignsubmission_file_phong.vert");
+    fs::copy_file(pairFile("phong", "student.frag"),
+                  flat / "Laia Serra_100001_assignsubmission_file_phong.frag");
+    writeText(flat / "Pau Ferrer_100002_assignsubmission_onlinetext_onlinetext.html",
+              "<p>Adjunto la pràctica</p>\n");
+    python(dir, R"(
+z = zipfile.ZipFile(os.path.join(d, 'flat', 'Pau Ferrer_100002_assignsubmission_file_entrega.zip'), 'w')
+addPair(z, 'light-not-in-eye-space', 'entrega/')
+z.close()
+# Moodle's download itself: the same files, and a 4.1 folder beside them.
+z = zipfile.ZipFile(os.path.join(d, 'curs-2026-p2.zip'), 'w', zipfile.ZIP_DEFLATED)
+for f in sorted(os.listdir(os.path.join(d, 'flat'))):
+    z.write(os.path.join(d, 'flat', f), f)
+addPair(z, 'normal-matrix', 'Anna Puig_100009_assignsubmission_file/')
+z.writestr('../fora-del-zip.txt', 'zip slip')
+z.close()
+)");
+    const RunResult r =
+        runLlum({"check", "--batch", flat.string(), "--out", (dir / "out-flat").string()});
+    EXPECT_EQ(r.status, 1) << r.out << r.err;
+    auto rows = byStudent(dir / "out-flat" / "report.csv");
+    ASSERT_EQ(rows.size(), 2u) << readText(dir / "out-flat" / "report.csv");
+    EXPECT_EQ(field(rows["Laia Serra_100001"], VERDICT), "pass");
+    EXPECT_EQ(field(rows["Laia Serra_100001"], PARTICIPANT), "100001");
+    EXPECT_EQ(field(rows["Pau Ferrer_100002"], VERDICT), "fail");
+    EXPECT_EQ(field(rows["Pau Ferrer_100002"], FULL_NAME), "Pau Ferrer");
+    EXPECT_NE(field(rows["Pau Ferrer_100002"], PAIR).find("took entrega.zip:entrega/student.vert"),
+              std::string::npos)
+        << rows["Pau Ferrer_100002"].dump();
+
+    // The zip: its default --out beside it, named without .zip.
+    const RunResult z = runLlum({"check", "--batch", (dir / "curs-2026-p2.zip").string()});
+    EXPECT_EQ(z.status, 1) << z.out << z.err;
+    EXPECT_NE(z.out.find("1 of 3 submissions pass"), std::string::npos) << z.out << z.err;
+    rows = byStudent(dir / "curs-2026-p2-llum-check" / "report.csv");
+    ASSERT_EQ(rows.size(), 3u);
+    EXPECT_EQ(field(rows["Laia Serra_100001"], VERDICT), "pass");
+    EXPECT_EQ(field(rows["Pau Ferrer_100002"], VERDICT), "fail");
+    EXPECT_EQ(field(rows["Anna Puig_100009_assignsubmission_file"], VERDICT), "fail");
+    EXPECT_FALSE(fs::exists(dir / "fora-del-zip.txt"));
+    EXPECT_NE(readText(dir / "curs-2026-p2-llum-check" / "report.html")
+                  .find("../fora-del-zip.txt: a path out of the archive"),
+              std::string::npos);
+    EXPECT_FALSE(fs::exists(dir.parent_path() / "fora-del-zip.txt"));
+
+    // A worksheet that is not one: one error line, exit 2, no report.
+    writeText(dir / "bad.csv", "Identifier,Grade\n\"Participant 1,\n");
+    const RunResult bad = runLlum(
+        {"check", "--batch", flat.string(), "--out", (dir / "out-bad").string(),
+         "--moodle-worksheet", (dir / "bad.csv").string(), "--moodle", (dir / "up.csv").string()});
+    expectError(bad, 2, {"bad.csv:2: a quoted field is never closed"});
+    EXPECT_FALSE(fs::exists(dir / "out-bad" / "report.csv"));
+    EXPECT_FALSE(fs::exists(dir / "up.csv"));
+    const RunResult noOut = runLlum(
+        {"check", "--batch", flat.string(), "--moodle-worksheet", (dir / "bad.csv").string()});
+    expectError(noOut, 2, {"--moodle-worksheet needs --moodle"});
+}
