@@ -1,5 +1,6 @@
 #include "Commands.h"
 
+#include "llum/AtomicFile.h"
 #include "llum/Check.h"
 #include "llum/Error.h"
 #include "llum/StudentProgram.h"
@@ -43,7 +44,7 @@ void addCheckCommand(CLI::App& app, Action& run) {
     struct Args {
         std::string vert, frag, names, batch, out, exercise, lightSpace = "world";
         std::vector<std::string> sets;
-        std::string moodle, worksheet, columns, skeleton;
+        std::string moodle, worksheet, columns, skeleton, gradescope;
         check::BatchOptions batchOptions;
         bool json = false, serve = false, followSymlinks = false;
         double budget = 0.0;
@@ -111,6 +112,9 @@ void addCheckCommand(CLI::App& app, Action& run) {
     cmd->add_option("--moodle-columns", args->columns,
                     "IDENTIFIER,GRADE,FEEDBACK: the worksheet's headers for them when Moodle is "
                     "not in English");
+    cmd->add_option("--gradescope", args->gradescope,
+                    "FILE: also write Gradescope's autograder results.json for this pair (score "
+                    "under the exercise's rubric, one test per probe; docs/teachers.md)");
     cmd->add_option("--skeleton", args->skeleton,
                     "with --batch: the course's skeleton folder; a shader of it left unchanged "
                     "is not taken for the student's when there is another");
@@ -144,6 +148,9 @@ void addCheckCommand(CLI::App& app, Action& run) {
             if (!args->worksheet.empty() && args->moodle.empty())
                 throw UsageError("--moodle-worksheet needs --moodle OUT.csv (where the filled "
                                  "worksheet goes)");
+            if (!args->batch.empty() && !args->gradescope.empty())
+                throw UsageError("--gradescope is for one pair (Gradescope runs the autograder "
+                                 "once per submission), not --batch");
             if (args->batch.empty() && (!args->skeleton.empty() || !args->worksheet.empty()))
                 throw UsageError("--skeleton and --moodle-worksheet need --batch DIR");
             if (!args->batch.empty() && files)
@@ -209,6 +216,16 @@ void addCheckCommand(CLI::App& app, Action& run) {
                 } catch (const check::Interrupted& e) {
                     std::fprintf(stderr, "llum: interrupted\n");
                     return 128 + e.signal();
+                }
+                if (!args->gradescope.empty()) {
+                    check::BatchEntry entry;
+                    entry.report = r;
+                    check::Rubric rubric = o.exercise.rubric;
+                    if (!rubric.maxGiven)
+                        rubric.max = args->batchOptions.points;
+                    writeFileAtomically(args->gradescope,
+                                        check::gradescopeJson(
+                                            entry, rubric, check::gradingLine(o.exercise, rubric)));
                 }
                 // The student's text (an #error's) reaches the terminal with its control
                 // characters shown, not obeyed; JSON escapes them itself.

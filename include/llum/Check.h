@@ -336,5 +336,12 @@ double rubricGrade(const BatchEntry& entry, const Rubric& rubric);
 /// docs/exercises/scene-light.json, its rubric (max 10, ...)" or "no exercise, the default
 /// rubric (max 10: a pass 10, a fail up to 5 by the probes that pass, a compile error 0)".
 std::string gradingLine(const Exercise& exercise, const Rubric& rubric);
+/// Gradescope's autograder results.json for one check (docs/teachers.md, "Gradescope"):
+/// `score` (rubricGrade; none when it gives none), `output` (the verdict, the mistakes and
+/// `grading`), and one test per probe that ran (`name` its id and purpose, `status`
+/// passed/failed, `score` and `max_score` its rubric points or 0, `output` its result,
+/// `visibility` visible).
+std::string gradescopeJson(const BatchEntry& entry, const Rubric& rubric,
+                           const std::string& grading);
 
 } // namespace llum::check

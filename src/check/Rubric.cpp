@@ -83,6 +83,41 @@ std::string gradingLine(const Exercise& exercise, const Rubric& r) {
     return s;
 }
 
+std::string gradescopeJson(const BatchEntry& b, const Rubric& rubric, const std::string& grading) {
+    nlohmann::json j;
+    const double g = rubricGrade(b, rubric);
+    if (g >= 0.0)
+        j["score"] = g;
+    std::string out = std::string("llum check: ") + verdict(b);
+    if (!b.error.empty())
+        out += ": " + b.error;
+    else if (!b.report.compiled)
+        out += ": " + b.report.compileError;
+    for (const Diagnosis& d : b.report.diagnoses)
+        out += "\n" + d.id + ": " + d.text;
+    j["output"] = printable(out + "\ngraded by " + grading, true);
+    j["tests"] = nlohmann::json::array();
+    for (const ProbeResult& p : b.report.probes) {
+        if (p.status == ProbeStatus::Skipped)
+            continue;
+        const auto it = rubric.probes.find(p.probe);
+        const double max = it == rubric.probes.end() ? 0.0 : it->second;
+        const bool passed = p.status == ProbeStatus::Pass;
+        char diff[96];
+        std::snprintf(diff, sizeof diff, ": %.1f%% of the pixels differ from the reference",
+                      p.fractionOver * 100.0);
+        j["tests"].push_back({{"name", p.probe + " (" + p.purpose + ")"},
+                              {"score", passed ? max : 0.0},
+                              {"max_score", max},
+                              {"status", passed ? "passed" : "failed"},
+                              {"output", printable(std::string(toString(p.status)) +
+                                                       (p.reason.empty() ? diff : ": " + p.reason),
+                                                   true)},
+                              {"visibility", "visible"}});
+    }
+    return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
 Rubric readRubric(const std::string& text, const std::string& where) {
     const nlohmann::json j = nlohmann::json::parse(text);
     if (!j.is_object())

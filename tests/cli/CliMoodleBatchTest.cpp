@@ -4,6 +4,8 @@
 // zip bomb, no pair); and the grading worksheet written back for Moodle's upload.
 #include "cli/CliRun.h"
 
+#include "check/Submissions.h"
+
 #include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
@@ -89,6 +91,8 @@ const std::string SKELETON_FRAG = "#version 330 core\n"
 } // namespace
 
 TEST(MoodleBatch, EveryFolderLayoutArchivesAndTheSkeletonAndTheWorksheet) {
+    if (!llum::check::canUnpackArchives())
+        GTEST_SKIP() << "built without libarchive (LLUM_WITH_LIBARCHIVE): its archives are rows";
     const fs::path dir = freshDir("moodle-batch-folders");
     const fs::path subs = dir / "submissions", skeleton = dir / "esquelet";
     // The skeleton: the vertex shader the students keep, a fragment shader to fill in.
@@ -300,6 +304,8 @@ z.close()
 }
 
 TEST(MoodleBatch, TheFlatLayoutAndTheDownloadZipItself) {
+    if (!llum::check::canUnpackArchives())
+        GTEST_SKIP() << "built without libarchive (LLUM_WITH_LIBARCHIVE): its archives are rows";
     const fs::path dir = freshDir("moodle-batch-flat");
     const fs::path flat = dir / "flat";
     fs::create_directories(flat);
@@ -360,4 +366,46 @@ z.close()
     const RunResult noOut = runLlum(
         {"check", "--batch", flat.string(), "--moodle-worksheet", (dir / "bad.csv").string()});
     expectError(noOut, 2, {"--moodle-worksheet needs --moodle"});
+}
+
+TEST(MoodleBatch, GradescopeResultsForOnePairUnderTheRubric) {
+    const fs::path dir = freshDir("gradescope");
+    auto results = [&](const std::string& pair, const std::vector<std::string>& more) {
+        std::vector<std::string> args = {"check", pairFile(pair, "student.vert").string(),
+                                         pairFile(pair, "student.frag").string(), "--gradescope",
+                                         (dir / (pair + ".json")).string()};
+        args.insert(args.end(), more.begin(), more.end());
+        const RunResult r = runLlum(args);
+        EXPECT_TRUE(r.status == 0 || r.status == 1) << r.err;
+        return nlohmann::json::parse(readText(dir / (pair + ".json")));
+    };
+    const nlohmann::json pass = results("phong", {});
+    EXPECT_EQ(pass["score"], 10.0);
+    ASSERT_FALSE(pass["tests"].empty());
+    for (const auto& t : pass["tests"]) {
+        EXPECT_EQ(t["status"], "passed") << t.dump();
+        EXPECT_EQ(t["visibility"], "visible");
+        EXPECT_EQ(t["max_score"], 0.0);
+    }
+    // The default rubric: 10 x 0.5 x (probes passed / probes that ran), from the tests.
+    const nlohmann::json fail = results("light-not-in-eye-space", {});
+    int ran = 0, passed = 0;
+    for (const auto& t : fail["tests"]) {
+        ++ran;
+        passed += t["status"] == "passed";
+    }
+    ASSERT_GT(ran, 0);
+    EXPECT_NEAR(fail["score"].get<double>(), 10.0 * 0.5 * passed / ran, 1e-9);
+    EXPECT_NE(fail["output"].get<std::string>().find("light-not-in-eye-space: "),
+              std::string::npos);
+    // The exercise's rubric: light-not-in-eye-space costs 3.
+    writeText(dir / "exercise.json", R"({"rubric": {"max": 10, "mistakes":
+        {"light-not-in-eye-space": -3}, "probes": {}}})");
+    const nlohmann::json weighed =
+        results("light-not-in-eye-space", {"--exercise", (dir / "exercise.json").string()});
+    EXPECT_EQ(weighed["score"], 7.0) << weighed.dump();
+    EXPECT_NE(weighed["output"].get<std::string>().find("light-not-in-eye-space -3"),
+              std::string::npos);
+    const RunResult batch = runLlum({"check", "--batch", dir.string(), "--gradescope", "x.json"});
+    expectError(batch, 2, {"--gradescope is for one pair"});
 }
