@@ -599,28 +599,13 @@ void writeReports(const fs::path& dir, const std::vector<BatchEntry>& entries,
         h << "</td></tr>\n";
     }
     h << "</table>\n";
-    // Similar submissions: what is shared, never why.
-    std::ostringstream sim;
-    sim << "a,b,share,identical,regions\n";
-    h << "<h2>Similar submissions</h2>\n<p>Pairs whose shaders share long runs of code once "
-         "names, numbers and spacing are set aside (the skeleton's code and code most of the "
-         "class shares not counted); byte-identical pairs always.</p>\n";
-    if (similar.empty())
-        h << "<p>None.</p>\n";
-    for (const SimilarPair& p : similar) {
-        const BatchEntry& a = entries[p.a];
-        const BatchEntry& b = entries[p.b];
-        std::string regions;
-        for (const std::string& r : p.regions)
-            regions += (regions.empty() ? "" : "; ") + r;
-        h << "<p><b>" << htmlText(a.student) << "</b> and <b>" << htmlText(b.student)
-          << "</b>: " << htmlText(p.sentence) << "<br><small>lines " << htmlText(regions)
-          << "</small></p>\n";
-        sim << csvField(a.student) << "," << csvField(b.student) << "," << number(p.share) << ","
-            << (p.identical ? "yes" : "no") << "," << csvField(regions) << "\n";
-    }
+    std::vector<std::string> names;
+    for (const BatchEntry& b : entries)
+        names.push_back(b.student);
+    std::string sim;
+    h << similarSection(similar, names, sim);
     h << "</body></html>\n";
-    writeFileAtomically(outDir / "similar.csv", sim.str());
+    writeFileAtomically(outDir / "similar.csv", sim);
     writeFileAtomically(outDir / "report.html", h.str());
     // Last: a --moodle path that cannot be written (a folder of that name) costs no report.
     if (!batch.moodle.empty())

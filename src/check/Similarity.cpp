@@ -2,12 +2,15 @@
 // share them.
 #include "Similarity.h"
 
+#include "CheckInternal.h"
+
 #include "glsl/Lexer.h"
 
 #include <algorithm>
 #include <cstdio>
 #include <map>
 #include <set>
+#include <sstream>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -220,6 +223,32 @@ std::vector<SimilarPair> similarPairs(const std::vector<Fingerprints>& subs,
         return x.identical != y.identical ? x.identical : x.share > y.share;
     });
     return pairs;
+}
+
+std::string similarSection(const std::vector<SimilarPair>& pairs,
+                           const std::vector<std::string>& names, std::string& csv) {
+    // What is shared, never why.
+    std::ostringstream h, c;
+    c << "a,b,share,identical,regions\n";
+    h << "<h2>Similar submissions</h2>\n<p>Pairs whose shaders share long runs of code once "
+         "names, numbers and spacing are set aside (the skeleton's code and code most of the "
+         "class shares not counted); byte-identical pairs always.</p>\n";
+    if (pairs.empty())
+        h << "<p>None.</p>\n";
+    for (const SimilarPair& p : pairs) {
+        std::string regions;
+        for (const std::string& r : p.regions)
+            regions += (regions.empty() ? "" : "; ") + r;
+        char share[16];
+        std::snprintf(share, sizeof share, "%.2f", p.share);
+        h << "<p><b>" << htmlText(names[p.a]) << "</b> and <b>" << htmlText(names[p.b])
+          << "</b>: " << htmlText(p.sentence) << "<br><small>lines " << htmlText(regions)
+          << "</small></p>\n";
+        c << csvField(names[p.a]) << "," << csvField(names[p.b]) << "," << share << ","
+          << (p.identical ? "yes" : "no") << "," << csvField(regions) << "\n";
+    }
+    csv = c.str();
+    return h.str();
 }
 
 } // namespace llum::check

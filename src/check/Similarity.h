@@ -49,4 +49,9 @@ struct SimilarPair {
 std::vector<SimilarPair> similarPairs(const std::vector<Fingerprints>& submissions,
                                       const Fingerprints& skeleton, double threshold = 0.6);
 
+/// The report's "Similar submissions" section (HTML) for `pairs` of the submissions named
+/// `names`; `csv` gets similar.csv (a,b,share,identical,regions). Names are escaped.
+std::string similarSection(const std::vector<SimilarPair>& pairs,
+                           const std::vector<std::string>& names, std::string& csv);
+
 } // namespace llum::check
