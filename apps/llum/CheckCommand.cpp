@@ -1,10 +1,12 @@
 #include "Commands.h"
 
+#include "llum/AtomicFile.h"
 #include "llum/Check.h"
 #include "llum/Error.h"
 #include "llum/Names.h"
 
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 
@@ -23,7 +25,14 @@ std::filesystem::path defaultBatchOut(const std::string& batch) {
         dir = dir.parent_path();
     if (dir.filename().empty() || dir == dir.root_path())
         return std::filesystem::current_path() / "llum-check";
-    return dir.parent_path() / (dir.filename().string() + "-llum-check");
+    std::string name = dir.filename().string();
+    for (const char* ext : {".zip", ".tar.gz", ".tgz", ".tar"}) // Moodle's download itself
+        if (name.size() > std::strlen(ext) &&
+            name.compare(name.size() - std::strlen(ext), std::string::npos, ext) == 0) {
+            name.resize(name.size() - std::strlen(ext));
+            break;
+        }
+    return dir.parent_path() / (name + "-llum-check");
 }
 
 } // namespace
@@ -32,7 +41,7 @@ void addCheckCommand(CLI::App& app, Action& run) {
     struct Args {
         std::string vert, frag, names, batch, out, exercise, lightSpace = "world";
         std::vector<std::string> sets;
-        std::string moodle;
+        std::string moodle, worksheet, columns, skeleton, gradescope;
         check::BatchOptions batchOptions;
         bool json = false, followSymlinks = false;
         double budget = 0.0;
@@ -83,6 +92,19 @@ void addCheckCommand(CLI::App& app, Action& run) {
     cmd->add_option("--moodle,--grades", args->moodle,
                     "with --batch: also write a CSV for Moodle's grade import (Identifier, "
                     "Grade, Feedback comments; docs/check.md)");
+    cmd->add_option("--moodle-worksheet", args->worksheet,
+                    "with --moodle: Moodle's grading worksheet as downloaded (Download grading "
+                    "worksheet); --moodle writes it back with Grade and Feedback comments "
+                    "filled, every other field as read (docs/teachers.md)");
+    cmd->add_option("--moodle-columns", args->columns,
+                    "IDENTIFIER,GRADE,FEEDBACK: the worksheet's headers for them when Moodle is "
+                    "not in English");
+    cmd->add_option("--gradescope", args->gradescope,
+                    "FILE: also write Gradescope's autograder results.json for this pair (score "
+                    "under the exercise's rubric, one test per probe; docs/teachers.md)");
+    cmd->add_option("--skeleton", args->skeleton,
+                    "with --batch: the course's skeleton folder; a shader of it left unchanged "
+                    "is not taken for the student's when there is another");
     cmd->add_option("--points", args->batchOptions.points,
                     "with --moodle: the grade of a pass (a fail gets up to half)")
         ->check(CLI::Range(0.0, 1000.0))
@@ -99,8 +121,9 @@ void addCheckCommand(CLI::App& app, Action& run) {
                     "LLUM_CHECK_BUDGET)")
         ->check(CLI::Range(1.0, 36000.0));
     cmd->add_option("--batch", args->batch,
-                    "check every subfolder of DIR (one .vert and one .frag each); writes "
-                    "report.csv and report.html");
+                    "check every submission in DIR or in Moodle's download zip (a folder each, "
+                    "Moodle's names and flat layout read; docs/teachers.md); writes report.csv "
+                    "and report.html");
     cmd->callback([args, lightSpace, &run] {
         args->options.lightSpaceGiven = lightSpace->count() > 0;
         run = [args]() -> int {
@@ -109,6 +132,14 @@ void addCheckCommand(CLI::App& app, Action& run) {
                 throw UsageError("check needs STUDENT.vert and STUDENT.frag, or --batch DIR");
             if (args->batch.empty() && !args->moodle.empty())
                 throw UsageError("--moodle needs --batch DIR");
+            if (!args->worksheet.empty() && args->moodle.empty())
+                throw UsageError("--moodle-worksheet needs --moodle OUT.csv (where the filled "
+                                 "worksheet goes)");
+            if (!args->batch.empty() && !args->gradescope.empty())
+                throw UsageError("--gradescope is for one pair (Gradescope runs the autograder "
+                                 "once per submission), not --batch");
+            if (args->batch.empty() && (!args->skeleton.empty() || !args->worksheet.empty()))
+                throw UsageError("--skeleton and --moodle-worksheet need --batch DIR");
             if (!args->batch.empty() && files)
                 throw UsageError("check takes either --batch DIR or two shader files, not both");
             check::CheckOptions o = args->options;
@@ -127,6 +158,9 @@ void addCheckCommand(CLI::App& app, Action& run) {
                                                           : std::filesystem::path(args->out);
                     check::BatchOptions b = args->batchOptions;
                     b.moodle = args->moodle;
+                    b.moodleWorksheet = args->worksheet;
+                    b.moodleColumns = args->columns;
+                    b.skeleton = args->skeleton;
                     b.followSymlinks = args->followSymlinks;
                     b.budgetSeconds = args->budget;
                     check::catchInterrupts();
@@ -158,6 +192,16 @@ void addCheckCommand(CLI::App& app, Action& run) {
                     std::fprintf(stderr, "llum: interrupted\n");
                     return 128 + e.signal();
                 }
+                if (!args->gradescope.empty()) {
+                    check::BatchEntry entry;
+                    entry.report = r;
+                    check::Rubric rubric = o.exercise.rubric;
+                    if (!rubric.maxGiven)
+                        rubric.max = args->batchOptions.points;
+                    writeFileAtomically(args->gradescope,
+                                        check::gradescopeJson(
+                                            entry, rubric, check::gradingLine(o.exercise, rubric)));
+                }
                 // The student's text (an #error's) reaches the terminal with its control
                 // characters shown, not obeyed; JSON escapes them itself.
                 std::fputs((args->json ? check::formatJson(r)
@@ -169,6 +213,10 @@ void addCheckCommand(CLI::App& app, Action& run) {
                 std::fprintf(stderr, "llum: error: %s\n",
                              check::printable(e.what(), false).c_str());
                 return 2; // the issue: a file that cannot be read is a usage error here
+            } catch (const ParseError& e) { // a worksheet that is not one
+                std::fprintf(stderr, "llum: error: %s\n",
+                             check::printable(e.what(), false).c_str());
+                return 2;
             }
         };
     });
