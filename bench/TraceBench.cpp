@@ -1,8 +1,11 @@
 // The trace's speed (docs/trace.md): one pixel traced once the pair is compiled (the two
 // instrumented copies linked, the shader cache warm), and the whole of `llum explain
 // --shaders`'s work (a context, three links, one trace). Target: <= 0.3 s a pixel on llvmpipe.
+// And `llum check` on one pair, all of it (introspection, probes, references, the program's
+// reading, each switch's branches): target <= 2 s a pair.
 #include "gl/Context.h"
 
+#include "llum/Check.h"
 #include "llum/SceneLoader.h"
 #include "llum/Trace.h"
 
@@ -46,5 +49,26 @@ void TracePixelWithContextAndLinks(benchmark::State& state) {
     }
 }
 BENCHMARK(TracePixelWithContextAndLinks)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// One pair checked, as `llum check VS FS` does (the references' cache warm after the first).
+const char* const CHECK_PAIRS[] = {"check/phong", "check/gouraud", "check-program/tres-errors",
+                                   "trace/phong-constants", "trace/phong-interruptor"};
+
+void CheckOnePair(benchmark::State& state) {
+    const std::string dir = DATA + "/" + CHECK_PAIRS[state.range(0)];
+    state.SetLabel(CHECK_PAIRS[state.range(0)]);
+    for (auto _ : state) {
+        const llum::check::CheckReport r =
+            llum::check::checkShaders(dir + "/student.vert", dir + "/student.frag", {});
+        benchmark::DoNotOptimize(r.passed);
+        if (!r.compiled)
+            state.SkipWithError("the pair does not compile");
+    }
+}
+BENCHMARK(CheckOnePair)
+    ->DenseRange(0, 4)
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 } // namespace

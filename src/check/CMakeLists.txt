@@ -17,6 +17,7 @@ llum_add_layer(llum_check
   Trace.cpp
   TraceReport.cpp
   ProgramJudge.cpp
+  ProgramConstants.cpp
   Hostile.cpp
 )
 target_include_directories(llum_check PRIVATE ${PROJECT_SOURCE_DIR}/src/gl)

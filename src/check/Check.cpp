@@ -185,6 +185,36 @@ constexpr int PEEL_ROUNDS = 2;
 constexpr int PEEL_FROM = 2;
 constexpr double PEEL_STAGE = 2.0;
 
+// A feature probe fails where more than this share of its feature's pixels differ.
+constexpr double FEATURE_FRACTION = 0.1;
+
+// The pixels where the reference and the reference without the feature differ by more than
+// maxDiff (the feature's), and how many of them the student's image misses by more than it.
+struct FeatureComparison {
+    int pixels = 0, over = 0;
+};
+FeatureComparison compareFeature(const Image& student, const Image& reference, const Image& bare,
+                                 int maxDiff) {
+    FeatureComparison f;
+    if (student.width != reference.width || bare.width != reference.width ||
+        student.height != reference.height || bare.height != reference.height)
+        return f;
+    auto differ = [maxDiff](glm::u8vec4 a, glm::u8vec4 b) {
+        for (int c = 0; c < 3; ++c)
+            if (std::abs(int(a[c]) - int(b[c])) > maxDiff)
+                return true;
+        return false;
+    };
+    for (int y = 0; y < reference.height; ++y)
+        for (int x = 0; x < reference.width; ++x) {
+            if (!differ(reference.at(x, y), bare.at(x, y)))
+                continue;
+            ++f.pixels;
+            f.over += differ(student.at(x, y), reference.at(x, y));
+        }
+    return f;
+}
+
 // The same mistakes at the same stage, in any order.
 bool sameMistakes(const Variant& a, const Variant& b) {
     if (a.perVertex != b.perVertex)
@@ -205,7 +235,7 @@ std::string skipReason(const Probe& p, const Interface& roles) {
         return "the program has no vertex position attribute llum can bind (see --names)";
     if (!p.skip.empty())
         return p.skip;
-    if (int(p.scene.lights.size()) > std::max(1, roles.lightSlots()))
+    if (!p.programLights && int(p.scene.lights.size()) > std::max(1, roles.lightSlots()))
         return "needs " + std::to_string(p.scene.lights.size()) +
                " lights; the shader takes one (posFocus is not an array)";
     return "";
@@ -234,15 +264,10 @@ const char* toString(ProbeStatus s) {
     return "?";
 }
 
-CheckReport checkShaders(const fs::path& vertexFile, const fs::path& fragmentFile,
-                         const CheckOptions& options) {
-    CheckReport report;
-    report.vertexFile = vertexFile.string();
-    report.fragmentFile = fragmentFile.string();
-    report.lightSpace = options.lightSpace;
-    const ProgramSource student{
-        {{vertexFile.filename().string(), readShaderFile(vertexFile, options.followSymlinks)}},
-        {{fragmentFile.filename().string(), readShaderFile(fragmentFile, options.followSymlinks)}}};
+namespace {
+
+// One check of the student's program under `options`.
+CheckReport checkSource(ProgramSource student, const CheckOptions& options, CheckReport report) {
 
     const Introspection in = introspect(student, options.timeoutSeconds);
     if (!in.error.empty()) {
@@ -261,6 +286,18 @@ CheckReport checkShaders(const fs::path& vertexFile, const fs::path& fragmentFil
     assignValues(report.interface, in.uniforms, options.set);
     for (std::string& n : chooseSwitches(report.interface, student.vertex.front().second,
                                          student.fragment.front().second))
+        report.notes.push_back(std::move(n));
+    // A switch's branch under which no statement reads the light's position uniform (a light
+    // fixed in the shader there): the light is read from the program or back from its images.
+    if (!lightReadUnderValues(report.interface, student.vertex.front().second,
+                              student.fragment.front().second))
+        if (const RoleBinding* light = report.interface.find("posFocus")) {
+            report.notes.push_back("under this branch no statement reads " + light->variable.name +
+                                   ": the light is the one the shader fixes there");
+            std::erase_if(report.interface.bound,
+                          [](const RoleBinding& b) { return b.role == "posFocus"; });
+        }
+    for (std::string& n : specialiseConstantLights(student, report.interface))
         report.notes.push_back(std::move(n));
     for (std::string& n : switchOffExtraLights(report.interface, student.vertex.front().second,
                                                student.fragment.front().second))
@@ -306,6 +343,60 @@ CheckReport checkShaders(const fs::path& vertexFile, const fs::path& fragmentFil
                      "); the exercise asks " + options.exercise.stage});
             report.passed = false;
         }
+    }
+    return report;
+}
+
+// A diagnosis that names a mistake (not the stage).
+bool namesAMistake(const Diagnosis& d) {
+    return d.id != "per-vertex" && d.id != "per-fragment" && d.id != "stage-unknown";
+}
+
+} // namespace
+
+CheckReport checkShaders(const fs::path& vertexFile, const fs::path& fragmentFile,
+                         const CheckOptions& options) {
+    CheckReport start;
+    start.vertexFile = vertexFile.string();
+    start.fragmentFile = fragmentFile.string();
+    start.lightSpace = options.lightSpace;
+    const ProgramSource student{
+        {{vertexFile.filename().string(), readShaderFile(vertexFile, options.followSymlinks)}},
+        {{fragmentFile.filename().string(), readShaderFile(fragmentFile, options.followSymlinks)}}};
+    CheckReport report = checkSource(student, options, start);
+    if (!report.compiled)
+        return report;
+    // Every branch of a switch uniform: the check again under a value of each other side,
+    // its verdict reported and its mistakes named with the branch.
+    for (const Switch& sw : findSwitches(report.interface, student.vertex.front().second,
+                                         student.fragment.front().second)) {
+        const std::string judged = verdict(report);
+        std::string line = "every branch of " + sw.name + " checked:";
+        for (const SwitchBranch& b : sw.branches) {
+            if (b.current) {
+                line += " " + b.text + ": " + judged + " (the check above);";
+                continue;
+            }
+            CheckOptions sub = options;
+            sub.set[sw.name] = {float(b.value)};
+            const CheckReport r = checkSource(student, sub, start);
+            const std::string v = verdict(r);
+            std::string named;
+            for (const Diagnosis& d : r.diagnoses)
+                if (namesAMistake(d))
+                    named += (named.empty() ? "" : ", ") + d.id;
+            line += " " + b.text + ": " + v + (named.empty() ? "" : " (" + named + ")") + ";";
+            if (v == "pass")
+                continue;
+            report.passed = false;
+            for (Diagnosis d : r.diagnoses)
+                if (namesAMistake(d)) {
+                    d.text = b.text + ": " + d.text;
+                    report.diagnoses.push_back(std::move(d));
+                }
+        }
+        line.back() = '.';
+        report.notes.push_back(line + " --set " + sw.name + "=... checks one alone");
     }
     return report;
 }
@@ -431,6 +522,24 @@ CheckReport runProbes(const ProgramSource& student, const CheckOptions& options,
     if (nearest.best)
         report.nearestVariant = nearest.best->name;
 
+    // Each feature probe's reference without its feature (ks = 0, or Ia = 0): where the two
+    // differ is where the feature lives, and the student's image is compared there too.
+    std::vector<Probe> without = probes;
+    std::vector<int> featureRun;
+    for (int p : run) {
+        Probe& w = without[std::size_t(p)];
+        if (w.feature == Probe::Feature::None || studentImages[std::size_t(p)].width == 0)
+            continue;
+        if (w.feature == Probe::Feature::Ambient)
+            w.scene.ambient = glm::vec3(0.0f);
+        else
+            for (Object& o : w.scene.objects)
+                std::fill(o.mesh.specular.begin(), o.mesh.specular.end(), glm::vec3(0.0f));
+        featureRun.push_back(p);
+    }
+    const References featureless =
+        featureRun.empty() ? References{} : renderReferences(without, featureRun, {}, options);
+
     bool anyFail = false, anyPass = false;
     if (!options.outDir.empty())
         fs::create_directories(options.outDir);
@@ -447,6 +556,21 @@ CheckReport runProbes(const ProgramSource& student, const CheckOptions& options,
         r.maxDiff = c.maxDiff;
         r.fractionOver = c.fractionOver;
         r.status = c.passes(options.maxFraction) ? ProbeStatus::Pass : ProbeStatus::Fail;
+        if (r.status == ProbeStatus::Pass &&
+            std::find(featureRun.begin(), featureRun.end(), p) != featureRun.end()) {
+            const Image& bare =
+                perVertex ? featureless.gouraud[std::size_t(p)] : featureless.phong[std::size_t(p)];
+            const FeatureComparison f =
+                compareFeature(studentImages[std::size_t(p)], ref, bare, options.maxDiff);
+            if (f.pixels > 0 && double(f.over) > FEATURE_FRACTION * double(f.pixels)) {
+                r.status = ProbeStatus::Fail;
+                r.reason = std::string(probes[std::size_t(p)].feature == Probe::Feature::Ambient
+                                           ? "the ambient light's"
+                                           : "the highlight's") +
+                           " pixels: " + std::to_string(f.over) + " of " +
+                           std::to_string(f.pixels) + " differ";
+            }
+        }
         (r.status == ProbeStatus::Pass ? anyPass : anyFail) = true;
         if (!options.outDir.empty()) {
             const fs::path base = options.outDir / r.probe;

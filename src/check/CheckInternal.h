@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -44,6 +45,12 @@ struct Probe {
     /// Set by fitFixed when the student's program timed out drawing its calibration quads:
     /// the probes are not drawn (each Timeout with this reason), no second wait for a loop.
     std::string timedOut;
+    /// Set by fitFixed when the lights are the program's own constants (several may be):
+    /// the probe draws as many lights as the program has.
+    bool programLights = false;
+    /// Where the probe's feature lives, compared there too (a tight highlight is under 1% of
+    /// the image: the whole image's tolerance would let it go missing).
+    enum class Feature { None, Specular, Ambient } feature = Feature::None;
 };
 
 /// The probe scenes (docs/check.md), `size` x `size` pixels each.
@@ -58,6 +65,32 @@ using IntUniforms = std::vector<std::pair<std::string, std::vector<int>>>;
 /// it in the probes' scenes, with a note in the report; probes that cannot run get `skip`.
 void fitFixed(const ProgramSource& student, const Interface& roles, const CheckOptions& options,
               std::vector<Probe>& probes, CheckReport& report);
+
+struct ProgramSource;
+/// The lights the program fixes in its text (ProgramConstants.cpp): constants (a `const`, or a
+/// global initialised with a constant and never assigned) that reach a statement, by name: a
+/// position (pos, foc, light, llum, luz; not col, amb, dir), a light's colour (col with foc,
+/// light, llum or luz; intens; If...), the ambient light (amb, not mat or ka; Ia). A position read
+/// beside the view matrix is in SCA, otherwise in SCO.
+struct ProgramLights {
+    struct Position {
+        glm::vec3 value;
+        bool world = false;
+        std::string file;      ///< "vertex" / "fragment": where it is used
+        int line = 0;          ///< the first statement that reads it (beside view, if any)
+        std::string statement; ///< that statement's text
+    };
+    std::vector<Position> positions; ///< in declaration order, an array's elements each
+    std::vector<glm::vec3> colours;  ///< one for all, or one per position; empty: none found
+    std::optional<glm::vec3> ambient;
+    std::vector<std::string> positionText; ///< "posFocus (frag:16, in SCA)", for the notes
+    std::string colourText, ambientText;
+};
+ProgramLights programLights(const ProgramSource& student, const Interface& roles);
+/// The program specialised for llum's probes: an extra light's colour that is a constant
+/// (where llum sets the first light's colour, If, and position) replaced by zero in the
+/// source, on the same lines. Returns a note for each.
+std::vector<std::string> specialiseConstantLights(ProgramSource& student, const Interface& roles);
 
 /// A new folder of the temporary directory, `PREFIX-XXXXXX` (mkdtemp: no existing folder is
 /// taken or removed); throws IoError.
@@ -289,6 +322,28 @@ struct Introspection {
     std::vector<ActiveVariable> attributes, uniforms;
 };
 Introspection introspect(const ProgramSource& source, double timeoutSeconds);
+
+/// Whether a statement reading the light's position uniform runs under the values llum gives
+/// the switch uniforms (each simple condition on one holds): false where a branch fixes its
+/// own light (`if (mode == 1) posF = vec3(0)`). True where the program cannot be read.
+bool lightReadUnderValues(const Interface& interface, const std::string& vertexSource,
+                          const std::string& fragmentSource);
+/// One side of a switch uniform's conditions (findSwitches): a value that takes it.
+struct SwitchBranch {
+    double value = 0.0;
+    std::string text;     ///< "modeLlum = 0", "modeLlum ≠ 0", "usaCamera = true"
+    bool current = false; ///< the value the check itself runs with
+};
+struct Switch {
+    std::string name;
+    std::vector<SwitchBranch> branches; ///< one value per distinct side, two or more
+};
+/// The switches between lights: the scalar uniforms (int, uint, bool, float) that llum gives a
+/// neutral or chosen value (not --set) and the program compares with a constant (`mode == 0`,
+/// `k > 0.5`, `on`) on the way to a statement that reads the light's position: each side of
+/// their conditions with one value that takes it.
+std::vector<Switch> findSwitches(const Interface& interface, const std::string& vertexSource,
+                                 const std::string& fragmentSource);
 
 /// The program read and traced in a child process (a loop or a crash costs only it): the
 /// stage from the data flow, and each mistake its values show at the trace probe's pixels,

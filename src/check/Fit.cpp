@@ -34,6 +34,8 @@ constexpr float QUAD_Z = -3.0f, QUAD_DEPTH = 6.0f, QUAD_SCALE = 8.0f; // fills t
 constexpr float TILT_DEGREES = 40.0f, ORBIT_DEGREES = 35.0f;
 // A light this far from the eye (in SCO) is "at the camera", the course's camera light.
 constexpr float AT_EYE = 0.3f;
+// A light fitted nearer the eye than this is at the eye (the fit's error is a few thousandths).
+constexpr float SNAP_TO_EYE = 0.03f;
 // A directional light is drawn in llum's scenes as a point this far along its direction.
 constexpr float FAR_AWAY = 1.0e4f;
 
@@ -286,11 +288,101 @@ bool moveToLight(Probe& p, glm::vec3 lightWorld, glm::vec3 lightEye, bool world)
     return true;
 }
 
+// A vector as the program spells it: (1, 2, 2), (0.8, 0.8, 0.8).
+std::string exactText(glm::vec3 v) {
+    char b[96];
+    std::snprintf(b, sizeof b, "(%g, %g, %g)", double(v.x), double(v.y), double(v.z));
+    return b;
+}
+
+// The lights the program fixes, as it has them (ProgramLights): each probe draws them, in SCA
+// or moved with its camera as the program uses them; the probes that need a light of their own
+// are moved to a single one, or skipped beside several.
+void useProgramLights(const ProgramLights& fixed, bool colourFixed, const CheckOptions& options,
+                      std::vector<Probe>& probes, CheckReport& report) {
+    std::string positions;
+    for (const ProgramLights::Position& p : fixed.positions)
+        positions += (positions.empty() ? "" : ", ") + exactText(p.value);
+    std::string names;
+    for (const std::string& t : fixed.positionText)
+        names += (names.empty() ? "" : ", ") + t;
+    report.notes.push_back(
+        "the light " + std::string(colourFixed ? "positions and colours are" : "positions are") +
+        " constants in the shader, read from the program: " + names + " = " + positions +
+        (colourFixed ? "; colour " + fixed.colourText + " = " + exactText(fixed.colours.front())
+                     : std::string()) +
+        "; llum's probes draw " +
+        (fixed.positions.size() == 1
+             ? std::string("that light")
+             : "those " + std::to_string(fixed.positions.size()) + " lights"));
+    const ProgramLights::Position& first = fixed.positions.front();
+    FixedLight& f = report.fixedLight;
+    f.fitted = true;
+    f.world = first.world;
+    f.atEye = !first.world && glm::length(first.value) < 1e-6f;
+    f.position = {first.value.x, first.value.y, first.value.z};
+    f.colorFitted = colourFixed;
+    if (colourFixed)
+        f.color = {fixed.colours.front().x, fixed.colours.front().y, fixed.colours.front().z};
+    if (colourFixed && std::all_of(fixed.colours.begin(), fixed.colours.end(),
+                                   [](glm::vec3 c) { return c == glm::vec3(0.0f); })) {
+        report.diagnoses.push_back({"no-light", 1.0, "the light colour is 0 in the shader"});
+        skipAll(probes, "the light contributes nothing (see no-light): nothing to compare");
+        return;
+    }
+    // SPEC §5, as for a fitted light: only a light at the camera itself may stay in SCO.
+    for (const ProgramLights::Position& p : fixed.positions) {
+        const bool atEye = !p.world && glm::length(p.value) < 1e-6f;
+        if (!atEye && p.world != (options.lightSpace == LightSpace::World)) {
+            report.diagnoses.push_back(
+                {"light-not-in-eye-space", 1.0,
+                 std::string(p.file == "vertex" ? "vert:" : "frag:") + std::to_string(p.line) +
+                     ": " + p.statement + ": " +
+                     (p.world ? "the light in the shader is multiplied by view, but the "
+                                "exercise gives it in SCO (--light-space eye): it must not be"
+                              : "the light in the shader is used as given, in SCO: a light "
+                                "given in SCA must be multiplied by view (--light-space eye if "
+                                "the exercise gives it in SCO)"),
+                 p.file, p.line});
+            break;
+        }
+    }
+    const std::size_t n = fixed.positions.size();
+    for (Probe& p : probes) {
+        if (p.ownLight && (n > 1 || p.scene.lights.size() != 1)) {
+            if (n > 1) {
+                p.skip = "needs lights of its own; the shader fixes its " + std::to_string(n) +
+                         " lights";
+                continue;
+            }
+            continue; // more lights than the shader has: skipped for the interface
+        }
+        if (p.ownLight && !moveToLight(p, first.value, first.value, first.world)) {
+            p.skip = "needs a light behind the surface; the shader fixes the light at the "
+                     "camera, where no surface in view can be lit from behind";
+            continue;
+        }
+        const glm::mat4 toWorld = glm::inverse(p.scene.camera.view());
+        const glm::vec3 colour = p.scene.lights.front().color;
+        p.scene.lights.clear();
+        for (std::size_t i = 0; i < n; ++i) {
+            Light l;
+            const ProgramLights::Position& q = fixed.positions[i];
+            l.position = q.world ? q.value : glm::vec3(toWorld * glm::vec4(q.value, 1.0f));
+            l.color = !colourFixed                ? colour
+                      : fixed.colours.size() == n ? fixed.colours[i]
+                                                  : fixed.colours.front();
+            p.scene.lights.push_back(l);
+        }
+        p.programLights = true;
+    }
+}
+
 } // namespace
 
 void fitFixed(const ProgramSource& student, const Interface& roles, const CheckOptions& options,
               std::vector<Probe>& probes, CheckReport& report) {
-    const bool fitIa = !roles.find("Ia"), fitIf = !roles.find("If");
+    bool fitIa = !roles.find("Ia"), fitIf = !roles.find("If");
     bool fitPos = !roles.find("posFocus");
     // A leftover that looks like a light position is given the scene's (SPEC §5), one that
     // looks like the observer's the camera's, and neither (nor one --set gives) blocks the fit;
@@ -305,6 +397,41 @@ void fitFixed(const ProgramSource& student, const Interface& roles, const CheckO
             return (u.scenePosition || u.sceneEye || u.fromSet) && u.name == v.name;
         });
     };
+    // What the program fixes in its text is taken from it exactly: no calibration for it.
+    const ProgramLights constants = programLights(student, roles);
+    if (fitIa && constants.ambient) {
+        for (Probe& p : probes)
+            p.scene.ambient = *constants.ambient;
+        report.notes.push_back("the ambient light (Ia) is a constant in the shader, read from "
+                               "the program: " +
+                               constants.ambientText + " = " + exactText(*constants.ambient) +
+                               ", used in llum's probes");
+        if (*constants.ambient == glm::vec3(0.0f))
+            report.diagnoses.push_back(
+                {"wrong-formula", 0.5, "the ambient light is 0 in the shader: no ambient term?"});
+        fitIa = false;
+    }
+    if (fitPos && !scenePos && !constants.positions.empty() &&
+        (!fitIf || !constants.colours.empty())) {
+        useProgramLights(constants, fitIf, options, probes, report);
+        fitPos = fitIf = false;
+    } else if (fitIf && !fitPos && constants.colours.size() == 1) {
+        for (Probe& p : probes)
+            for (Light& l : p.scene.lights)
+                l.color = constants.colours.front();
+        report.notes.push_back("the light colour (If) is a constant in the shader, read from the "
+                               "program: " +
+                               constants.colourText + " = " + exactText(constants.colours.front()) +
+                               ", used in llum's probes");
+        fitIf = false;
+        if (constants.colours.front() == glm::vec3(0.0f)) {
+            report.diagnoses.push_back({"no-light", 1.0, "the light colour is 0 in the shader"});
+            skipAll(probes, "the light contributes nothing (see no-light): nothing to compare");
+            return;
+        }
+    }
+    if (!fitIa && !fitIf && !fitPos)
+        return;
     // A role with no uniform recognised, and an active uniform of its type left over: the
     // light is not a constant but a uniform llum could not name; fitting would read back
     // the value it was left at.
@@ -369,11 +496,15 @@ void fitFixed(const ProgramSource& student, const Interface& roles, const CheckO
     }
     if (fitIa) {
         const glm::vec3 ia = centre(o.images[AMBIENT].image);
-        for (Probe& p : probes)
-            p.scene.ambient = ia;
-        report.notes.push_back("no uniform for the ambient light (Ia): read back from the shader "
-                               "as " +
-                               vecText(ia) + ", used in llum's probes");
+        // An ambient of 0 is no ambient term (a uniform Ia the program never uses reads back
+        // as 0 too): the probes keep their own ambient light, so that its absence shows.
+        if (ia != glm::vec3(0.0f))
+            for (Probe& p : probes)
+                p.scene.ambient = ia;
+        report.notes.push_back(
+            "no uniform for the ambient light (Ia): read back from the shader as " + vecText(ia) +
+            (ia == glm::vec3(0.0f) ? ": no ambient term? llum's probes keep their own ambient light"
+                                   : ", used in llum's probes"));
         if (ia == glm::vec3(0.0f))
             report.diagnoses.push_back(
                 {"wrong-formula", 0.5, "the ambient light reads back as 0: no ambient term?"});
@@ -439,6 +570,10 @@ void fitFixed(const ProgramSource& student, const Interface& roles, const CheckO
     const bool atEye = !directional && glm::length(eye0) < AT_EYE;
     if (atEye)
         world = false;
+    // Within the fit's noise of the eye (a few thousandths): the camera light itself, at the
+    // SCO origin exactly (read as (0.003, -0.003, 0.005) it would fail close-light).
+    if (atEye && glm::length(eye0) < SNAP_TO_EYE)
+        eye0 = glm::vec3(0.0f);
     // SCA = the world of the default camera; a directional light in SCA turns with view.
     const glm::mat4 fromEye = glm::inverse(camera.view());
     const glm::vec3 world0 = directional ? glm::mat3(fromEye) * dir * FAR_AWAY

@@ -56,6 +56,7 @@ std::vector<Probe> makeProbes(int size) {
     probes.push_back(probe("plain", "a wrong formula (the plain case)", size,
                            {light({2.0f, 2.0f, 3.0f}, {1.0f, 0.85f, 0.6f})},
                            {object(Primitive::Icosphere, 3, shiny)}));
+    probes.back().feature = Probe::Feature::Specular; // and on its highlight
 
     probes.push_back(
         probe("close-light", "per vertex or per fragment (a big quad, a close light)", size,
@@ -82,6 +83,7 @@ std::vector<Probe> makeProbes(int size) {
         {light({0.3f, 0.6f, -3.0f})},
         {object(Primitive::Icosphere, 3, material({0.6f, 0.6f, 0.3f}, glm::vec3(1.0f), 4.0f))}));
     probes.back().ownLight = true;
+    probes.back().feature = Probe::Feature::Ambient; // its unlit side
 
     Probe two =
         probe("two-lights", "the ambient term added once per light", size,
@@ -109,6 +111,7 @@ std::vector<Probe> makeProbes(int size) {
         "shininess-high", "pow misuse: a large shininess, a tight highlight", size,
         {light({1.0f, 1.0f, 3.0f})},
         {object(Primitive::Icosphere, 3, material({0.2f, 0.3f, 0.7f}, glm::vec3(1.0f), 300.0f))}));
+    probes.back().feature = Probe::Feature::Specular; // its highlight's pixels
     return probes;
 }
 

@@ -401,6 +401,136 @@ std::vector<std::string> chooseSwitches(Interface& interface, const std::string&
     return notes;
 }
 
+bool lightReadUnderValues(const Interface& interface, const std::string& vertexSource,
+                          const std::string& fragmentSource) {
+    const RoleBinding* light = interface.find("posFocus");
+    if (!light)
+        return false;
+    std::string lightName = light->variable.name;
+    lightName = lightName.substr(0, lightName.find('['));
+    const glsl::StageReading stages[] = {
+        glsl::readStage(glsl::Stage::Vertex, vertexSource, "vertex"),
+        glsl::readStage(glsl::Stage::Fragment, fragmentSource, "fragment")};
+    bool readAny = false, anyStage = false;
+    for (const glsl::StageReading& r : stages) {
+        if (!r.read)
+            return true; // not read: nothing to tell
+        const int l = r.variable(lightName, glsl::Storage::Uniform);
+        anyStage = anyStage || l >= 0;
+        for (const glsl::Statement& st : r.statements) {
+            if (l < 0 || std::find(st.reads.begin(), st.reads.end(), l) == st.reads.end())
+                continue;
+            // Every condition on a scalar uniform with a value llum sets holds for it.
+            const bool runs =
+                std::all_of(st.conditions.begin(), st.conditions.end(), [&](const auto& c) {
+                    const glsl::Variable& v = r.variables[std::size_t(c.variable)];
+                    if (v.storage != glsl::Storage::Uniform)
+                        return true;
+                    const auto u =
+                        std::find_if(interface.values.begin(), interface.values.end(),
+                                     [&](const UniformValue& x) { return x.name == v.name; });
+                    return u == interface.values.end() || u->value.size() != 1 ||
+                           c.holdsFor(double(u->value[0]));
+                });
+            readAny = readAny || runs;
+        }
+    }
+    return readAny || !anyStage;
+}
+
+std::vector<Switch> findSwitches(const Interface& interface, const std::string& vertexSource,
+                                 const std::string& fragmentSource) {
+    std::vector<Switch> out;
+    const RoleBinding* light = interface.find("posFocus");
+    if (!light)
+        return out;
+    std::string lightName = light->variable.name;
+    lightName = lightName.substr(0, lightName.find('['));
+    const glsl::StageReading stages[] = {
+        glsl::readStage(glsl::Stage::Vertex, vertexSource, "vertex"),
+        glsl::readStage(glsl::Stage::Fragment, fragmentSource, "fragment")};
+    for (const UniformValue& u : interface.values) {
+        // A scalar llum gives a neutral value: GL_INT, GL_UNSIGNED_INT, GL_BOOL, GL_FLOAT.
+        if (u.fromSet || u.value.size() != 1 ||
+            (u.type != 0x1404 && u.type != 0x1405 && u.type != 0x8B56 && u.type != 0x1406))
+            continue;
+        // Its conditions, each (op, value) once; a switch between lights guards a statement
+        // that reads the light's position (one that turns a term off, `usarEspecular`, is a
+        // feature the exercise asks for, not a branch to judge).
+        std::vector<glsl::Condition> conditions;
+        bool guardsLight = false;
+        for (const glsl::StageReading& r : stages) {
+            if (!r.read)
+                continue;
+            const int v = r.variable(u.name, glsl::Storage::Uniform);
+            const int l = r.variable(lightName, glsl::Storage::Uniform);
+            for (const glsl::Statement& st : r.statements) {
+                const bool readsLight =
+                    l >= 0 && std::find(st.reads.begin(), st.reads.end(), l) != st.reads.end();
+                for (const glsl::Condition& c : st.conditions)
+                    if (v >= 0 && c.variable == v) {
+                        guardsLight = guardsLight || readsLight;
+                        glsl::Condition plain = c;
+                        plain.branch = true;
+                        if (std::none_of(conditions.begin(), conditions.end(),
+                                         [&](const glsl::Condition& x) {
+                                             return x.op == plain.op && x.value == plain.value;
+                                         }))
+                            conditions.push_back(plain);
+                    }
+            }
+        }
+        if (conditions.empty() || !guardsLight)
+            continue;
+        const bool integral = u.type != 0x1406;
+        std::vector<double> candidates = {double(u.value[0]), 0.0, 1.0};
+        for (const glsl::Condition& c : conditions)
+            for (double d : {c.value, c.value + 1.0, c.value - 1.0, c.value + 0.5, c.value - 0.5})
+                candidates.push_back(d);
+        Switch sw{u.name, {}};
+        std::vector<std::vector<bool>> seen;
+        for (double x : candidates) {
+            if (integral && x != std::floor(x))
+                continue;
+            if (u.type == 0x8B56 && x != 0.0 && x != 1.0)
+                continue;
+            std::vector<bool> truth;
+            for (const glsl::Condition& c : conditions)
+                truth.push_back(c.holdsFor(x));
+            if (std::find(seen.begin(), seen.end(), truth) != seen.end())
+                continue;
+            seen.push_back(truth);
+            SwitchBranch b;
+            b.value = x;
+            b.current = x == double(u.value[0]);
+            char text[64];
+            if (u.type == 0x8B56) {
+                b.text = u.name + (x != 0.0 ? " = true" : " = false");
+            } else if (conditions.size() == 1) {
+                const glsl::Condition& c = conditions.front();
+                const bool holds = truth.front();
+                static const std::map<std::string, std::pair<const char*, const char*>> says = {
+                    {"==", {"=", "≠"}}, {"!=", {"≠", "="}}, {"<", {"<", "≥"}},
+                    {">", {">", "≤"}},  {"<=", {"≤", ">"}}, {">=", {"≥", "<"}}};
+                const auto it = says.find(c.op);
+                std::snprintf(text, sizeof text, " %s %g",
+                              it == says.end() ? "?"
+                              : holds          ? it->second.first
+                                               : it->second.second,
+                              c.value);
+                b.text = u.name + text;
+            } else {
+                std::snprintf(text, sizeof text, " = %g", x);
+                b.text = u.name + text;
+            }
+            sw.branches.push_back(b);
+        }
+        if (sw.branches.size() > 1)
+            out.push_back(std::move(sw));
+    }
+    return out;
+}
+
 std::vector<std::string> switchOffExtraLights(Interface& interface, const std::string& vertexSource,
                                               const std::string& fragmentSource) {
     std::vector<std::string> notes;

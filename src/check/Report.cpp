@@ -129,6 +129,8 @@ std::string formatText(const CheckReport& r) {
             out << "mean " << pad(fmt("%.2f", p.meanDiff), 7) << "max "
                 << pad(std::to_string(p.maxDiff), 4) << "over "
                 << fmt("%.1f%%", 100.0 * p.fractionOver);
+            if (!p.reason.empty())
+                out << "  " << p.reason;
             if (!p.diffImage.empty())
                 out << "  diff " << p.diffImage;
         } else {
@@ -153,12 +155,16 @@ std::string formatText(const CheckReport& r) {
     const std::string v = verdict(r);
     out << "\nresult: " << (v == "fail" ? "FAIL" : v == "error" ? "ERROR" : v);
     if (v != "pass" && v != "inconclusive") {
-        out << " (" << failed << " of " << r.probes.size() << " probes fail";
         std::string named;
         for (const Diagnosis& d : r.diagnoses)
             if (d.id != "per-vertex" && d.id != "per-fragment" && d.id != "stage-unknown")
                 named += ", " + d.id;
-        out << named << ")";
+        // Every probe's image within tolerance and still a fail: what fails is what the
+        // program shows, not the images.
+        if (failed == 0 && !named.empty())
+            out << " (no probe's image fails; the mistakes: " << named.substr(2) << ")";
+        else
+            out << " (" << failed << " of " << r.probes.size() << " probes fail" << named << ")";
     } else if (v == "inconclusive") {
         out << " (no probe could run: see the reasons above)";
     }

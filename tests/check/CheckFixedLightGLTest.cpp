@@ -1,6 +1,7 @@
 // llum check on pairs that fix the light in the shader, as the course's skeletons do
-// (tests/data/check/const-*): the light's position and colour are read back and compared with
-// the constants written in the shaders; a light that adds nothing never passes.
+// (tests/data/check/const-*): the light's position and colour, constants in the shader, are
+// read from the program exactly (a direction, which is no point light, is read back from
+// calibration renders); a light that adds nothing never passes.
 #include "CheckTestUtil.h"
 
 #include "llum/Error.h"
@@ -39,9 +40,9 @@ TEST(CheckFixedLight, BothConstantInScaArePassedAndReadBack) {
     ASSERT_TRUE(r.fixedLight.fitted) << formatText(r);
     EXPECT_TRUE(r.fixedLight.world) << formatText(r);
     EXPECT_FALSE(r.fixedLight.directional);
-    expectNear(r.fixedLight.position, {1.0f, 1.0f, 1.0f}, 0.05f, r);
+    expectNear(r.fixedLight.position, {1.0f, 1.0f, 1.0f}, 0.0f, r);
     ASSERT_TRUE(r.fixedLight.colorFitted);
-    expectNear(r.fixedLight.color, {0.8f, 0.8f, 0.8f}, 0.01f, r);
+    expectNear(r.fixedLight.color, {0.8f, 0.8f, 0.8f}, 0.0f, r);
     expectProbesRan(r);
     EXPECT_TRUE(r.passed) << formatText(r);
     EXPECT_STREQ(verdict(r), "pass");
@@ -53,8 +54,8 @@ TEST(CheckFixedLight, BothConstantPerVertexPassAndTheStageIsTold) {
     const CheckReport r = checkCase("const-both-gouraud");
     ASSERT_TRUE(r.fixedLight.fitted) << formatText(r);
     EXPECT_TRUE(r.fixedLight.world);
-    expectNear(r.fixedLight.position, {-1.0f, 2.0f, 1.5f}, 0.05f, r);
-    expectNear(r.fixedLight.color, {0.9f, 0.7f, 0.5f}, 0.01f, r);
+    expectNear(r.fixedLight.position, {-1.0f, 2.0f, 1.5f}, 0.0f, r);
+    expectNear(r.fixedLight.color, {0.9f, 0.7f, 0.5f}, 0.0f, r);
     expectProbesRan(r);
     EXPECT_TRUE(r.passed) << formatText(r);
     EXPECT_EQ(ids(r), std::vector<std::string>{"per-vertex"}) << formatText(r);
@@ -67,8 +68,8 @@ TEST(CheckFixedLight, CameraLightIsAccepted) {
     ASSERT_TRUE(r.fixedLight.fitted) << formatText(r);
     EXPECT_TRUE(r.fixedLight.atEye) << formatText(r);
     EXPECT_FALSE(r.fixedLight.world);
-    expectNear(r.fixedLight.position, {0.0f, 0.0f, 0.0f}, 0.05f, r);
-    expectNear(r.fixedLight.color, {0.9f, 0.9f, 0.7f}, 0.01f, r);
+    expectNear(r.fixedLight.position, {0.0f, 0.0f, 0.0f}, 0.0f, r);
+    expectNear(r.fixedLight.color, {0.9f, 0.9f, 0.7f}, 0.0f, r);
     EXPECT_EQ(probe(r, "close-light").status, ProbeStatus::Pass) << formatText(r);
     EXPECT_TRUE(r.passed) << formatText(r);
     EXPECT_EQ(ids(r), std::vector<std::string>{"per-fragment"}) << formatText(r);
@@ -80,8 +81,8 @@ TEST(CheckFixedLight, ConstantInScaUsedWithoutViewIsNotInEyeSpace) {
     ASSERT_TRUE(r.fixedLight.fitted) << formatText(r);
     EXPECT_FALSE(r.fixedLight.world) << formatText(r);
     EXPECT_FALSE(r.fixedLight.atEye);
-    expectNear(r.fixedLight.position, {1.0f, 1.0f, 1.0f}, 0.05f, r);
-    expectNear(r.fixedLight.color, {0.8f, 0.8f, 0.8f}, 0.01f, r);
+    expectNear(r.fixedLight.position, {1.0f, 1.0f, 1.0f}, 0.0f, r);
+    expectNear(r.fixedLight.color, {0.8f, 0.8f, 0.8f}, 0.0f, r);
     EXPECT_FALSE(r.passed);
     ASSERT_NE(diagnosis(r, "light-not-in-eye-space"), nullptr) << formatText(r);
     EXPECT_EQ(ids(r).front(), "per-vertex") << formatText(r);
@@ -96,7 +97,7 @@ TEST(CheckFixedLight, ConstantLightWithAMistakeIsDiagnosed) {
     // The light-behind probe is moved behind the sphere to the shader's own light.
     const CheckReport r = checkCase("const-light-no-gate");
     ASSERT_TRUE(r.fixedLight.fitted) << formatText(r);
-    expectNear(r.fixedLight.position, {0.5f, 1.5f, 2.0f}, 0.05f, r);
+    expectNear(r.fixedLight.position, {0.5f, 1.5f, 2.0f}, 0.0f, r);
     EXPECT_EQ(probe(r, "light-behind").status, ProbeStatus::Fail) << formatText(r);
     EXPECT_FALSE(r.passed);
     const std::vector<std::string> got = ids(r);
@@ -229,13 +230,17 @@ TEST(CheckValues, ALeftoverPositionIsGivenTheScenesLight) {
     EXPECT_TRUE(r.interface.find("posFocus")->fromUse);
     EXPECT_TRUE(r.interface.values.empty()) << formatText(r);
     EXPECT_FALSE(r.fixedLight.fitted) << formatText(r);
-    std::array<float, 3> c{};
-    bool read = false;
-    for (const std::string& n : r.notes)
-        if (const auto at = n.find("(If): read back from the shader as ("); at != std::string::npos)
-            read = std::sscanf(n.c_str() + at + 35, "(%f, %f, %f", &c[0], &c[1], &c[2]) == 3;
-    ASSERT_TRUE(read) << formatText(r);
-    expectNear(c, {0.9f, 0.7f, 0.5f}, 0.01f, r);
+    // The colour and the ambient are read from the program exactly, at their lines.
+    EXPECT_TRUE(std::find(r.notes.begin(), r.notes.end(),
+                          "the light colour (If) is a constant in the shader, read from the "
+                          "program: colFocus (vert:17) = (0.9, 0.7, 0.5), used in llum's "
+                          "probes") != r.notes.end())
+        << formatText(r);
+    EXPECT_TRUE(std::find(r.notes.begin(), r.notes.end(),
+                          "the ambient light (Ia) is a constant in the shader, read from the "
+                          "program: llumAmbient (vert:18) = (0.2, 0.2, 0.2), used in llum's "
+                          "probes") != r.notes.end())
+        << formatText(r);
     EXPECT_EQ(probe(r, "close-light").status, ProbeStatus::Fail) << formatText(r);
     EXPECT_STREQ(verdict(r), "fail");
     EXPECT_EQ(ids(r), (std::vector<std::string>{"per-vertex", "light-not-in-eye-space"}))
@@ -269,7 +274,7 @@ TEST(CheckValues, AnObserverUniformIsGivenTheCamera) {
     ASSERT_EQ(r.interface.values.size(), 1u) << formatText(r);
     EXPECT_TRUE(r.interface.values[0].sceneEye);
     ASSERT_TRUE(r.fixedLight.fitted) << formatText(r);
-    expectNear(r.fixedLight.position, {1.0f, 1.0f, 1.0f}, 0.05f, r);
+    expectNear(r.fixedLight.position, {1.0f, 1.0f, 1.0f}, 0.0f, r);
     expectProbesRan(r);
     EXPECT_STREQ(verdict(r), "pass") << formatText(r);
     EXPECT_EQ(ids(r), std::vector<std::string>{"per-fragment"}) << formatText(r);

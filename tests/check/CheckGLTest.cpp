@@ -104,12 +104,15 @@ TEST(Check, AmbientConstInTheShaderIsReadBack) {
     EXPECT_EQ(r.interface.find("Ia"), nullptr);
     EXPECT_TRUE(r.passed) << formatText(r);
     ASSERT_FALSE(r.notes.empty());
-    EXPECT_NE(r.notes[0].find("(0.200, 0.200, 0.200)"), std::string::npos) << r.notes[0];
+    // Read from the program as it is written, not from a render.
+    EXPECT_NE(r.notes[0].find("read from the program: Ia (frag:13) = (0.2, 0.2, 0.2)"),
+              std::string::npos)
+        << r.notes[0];
 }
 
 TEST(Check, LightFixedInTheShaderIsReadBack) {
-    // A const posFocus in SCA, multiplied by view: fitted from calibration renders; the
-    // probes that need their own light are moved to it, and all run and pass.
+    // A const posFocus in SCA, multiplied by view: read from the program; the probes that
+    // need their own light are moved to it, and all run and pass.
     const CheckReport world = checkCase("const-light");
     EXPECT_EQ(world.interface.find("posFocus"), nullptr);
     EXPECT_TRUE(world.passed) << formatText(world);

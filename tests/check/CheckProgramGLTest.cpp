@@ -146,11 +146,17 @@ TEST(CheckProgramGL, ASwitchUniformIsSetToTheBranchThatReadsTheLight) {
                        0) == 0;
     })) << formatText(r);
     EXPECT_EQ(r.program.stage, "per-fragment");
-    // --set wins: the camera light's branch is judged, and fails against a scene light.
+    // --set wins: the camera light's branch is judged. posFocus is not read there: the light
+    // is the shader's own, read back at the camera, and a camera light is right.
     CheckOptions camera;
     camera.set["modeLlum"] = {1};
     const CheckReport c = checkShaders(d / "student.vert", d / "student.frag", camera);
-    EXPECT_EQ(std::string(verdict(c)), "fail") << formatText(c);
+    EXPECT_EQ(std::string(verdict(c)), "pass") << formatText(c);
+    EXPECT_TRUE(c.fixedLight.fitted && c.fixedLight.atEye) << formatText(c);
+    EXPECT_TRUE(std::find(c.notes.begin(), c.notes.end(),
+                          "under this branch no statement reads posFocus: the light is the one "
+                          "the shader fixes there") != c.notes.end())
+        << formatText(c);
 }
 
 TEST(CheckProgramGL, ASecondLightsColourIsSwitchedOffAndTheFirstJudged) {
@@ -167,4 +173,144 @@ TEST(CheckProgramGL, ASecondLightsColourIsSwitchedOffAndTheFirstJudged) {
     on.set["colFocusCam"] = {0.3f, 0.3f, 0.3f};
     const CheckReport both = checkShaders(d / "student.vert", d / "student.frag", on);
     EXPECT_EQ(std::string(verdict(both)), "fail") << formatText(both);
+}
+
+TEST(CheckProgramGL, AConstantCameraLightBesideTheSceneLightIsSwitchedOffInLlumsCopy) {
+    // Gouraud: the scene light by uniforms, a camera light colFocusCam = vec3(0.3) fixed in the
+    // VS. No uniform turns it off: llum's copy of the program has it 0, on the same lines.
+    const fs::path d = fs::path(LLUM_TEST_DATA_DIR) / "trace" / "gouraud-dos-focus";
+    const CheckReport r = checkShaders(d / "student.vert", d / "student.frag", CheckOptions{});
+    EXPECT_EQ(std::string(verdict(r)), "pass") << formatText(r);
+    EXPECT_EQ(r.program.stage, "per-vertex");
+    EXPECT_TRUE(std::any_of(r.notes.begin(), r.notes.end(), [](const std::string& n) {
+        return n.rfind("colFocusCam = (0.3, 0.3, 0.3) at vert:21: a second light's colour fixed "
+                       "in the shader, beside colFocus",
+                       0) == 0;
+    })) << formatText(r);
+    // The same pair with its scene light not multiplied by view: the copy still judges it.
+    std::ifstream in(d / "student.vert");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string vert = text.str();
+    const std::string right = "vec3 posF = (view * vec4(posFocus, 1.0)).xyz;";
+    ASSERT_NE(vert.find(right), std::string::npos);
+    vert.replace(vert.find(right), right.size(), "vec3 posF = posFocus;");
+    const fs::path wrong = fs::temp_directory_path() / "llum-dos-focus-sense-view.vert";
+    std::ofstream(wrong) << vert;
+    const CheckReport w = checkShaders(wrong, d / "student.frag", CheckOptions{});
+    fs::remove(wrong);
+    EXPECT_EQ(std::string(verdict(w)), "fail") << formatText(w);
+    EXPECT_TRUE(std::any_of(w.diagnoses.begin(), w.diagnoses.end(), [](const Diagnosis& x) {
+        return x.id == "light-not-in-eye-space" && x.file == "vertex" && x.line == 56;
+    })) << formatText(w);
+}
+
+TEST(CheckProgramGL, ConstantLightsAreReadFromTheProgramAndDrawnAsItHasThem) {
+    // Two lights in a constant array (SCA, multiplied by view in the loop), one constant colour
+    // and a constant ambient: the values come from the program exactly, the probes draw both.
+    const fs::path d = fs::path(LLUM_TEST_DATA_DIR) / "trace" / "phong-constants";
+    const CheckReport r = checkShaders(d / "student.vert", d / "student.frag", CheckOptions{});
+    EXPECT_EQ(std::string(verdict(r)), "pass") << formatText(r);
+    EXPECT_TRUE(std::find(r.notes.begin(), r.notes.end(),
+                          "the light positions and colours are constants in the shader, read "
+                          "from the program: posFocus (frag:16, multiplied by view: in SCA) = "
+                          "(1, 2, 2), (-2, 0, 1); colour colFocus (frag:17) = (0.8, 0.8, 0.8); "
+                          "llum's probes draw those 2 lights") != r.notes.end())
+        << formatText(r);
+    EXPECT_TRUE(std::find(r.notes.begin(), r.notes.end(),
+                          "the ambient light (Ia) is a constant in the shader, read from the "
+                          "program: llumAmbient (frag:15) = (0.2, 0.2, 0.2), used in llum's "
+                          "probes") != r.notes.end())
+        << formatText(r);
+    EXPECT_EQ(r.fixedLight.position, (std::array<float, 3>{1.0f, 2.0f, 2.0f}));
+    EXPECT_EQ(r.fixedLight.fitError, 0.0);
+    int ran = 0;
+    for (const ProbeResult& p : r.probes)
+        ran += p.status == ProbeStatus::Pass;
+    EXPECT_EQ(ran, 6) << formatText(r); // all but the three that need lights of their own
+    // The same pair with one light's term summed without the view: light-not-in-eye-space.
+    std::ifstream in(d / "student.frag");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string frag = text.str();
+    const std::string right = "(view * vec4(posFocus[i], 1)).xyz";
+    ASSERT_NE(frag.find(right), std::string::npos);
+    frag.replace(frag.find(right), right.size(), "posFocus[i]");
+    const fs::path wrong = fs::temp_directory_path() / "llum-constants-sense-view.frag";
+    std::ofstream(wrong) << frag;
+    const CheckReport w = checkShaders(d / "student.vert", wrong, CheckOptions{});
+    fs::remove(wrong);
+    EXPECT_EQ(std::string(verdict(w)), "fail") << formatText(w);
+    EXPECT_TRUE(std::any_of(w.diagnoses.begin(), w.diagnoses.end(), [](const Diagnosis& x) {
+        return x.id == "light-not-in-eye-space" && x.confidence >= 0.9 && x.file == "fragment" &&
+               x.line == 39 &&
+               x.text.rfind("frag:39: vec3 L = normalize(posFocus[i] - vertSCO);", 0) == 0;
+    })) << formatText(w);
+}
+
+TEST(CheckProgramGL, EveryBranchOfASwitchIsCheckedAndAMistakeInOneIsNamedWithIt) {
+    // bool focusCamera: false, the scene light (view * posFocus), right; true, a light at the
+    // camera (L = normalize(-vertSCO)) whose branch forgot the ambient term. The check runs
+    // under false (the branch that reads posFocus) and again under true, where posFocus is
+    // not read: that light is read back from the shader (at the camera) and the branch fails.
+    const fs::path d = dir("interruptor-camera");
+    const CheckReport r = checkShaders(d / "student.vert", d / "student.frag", CheckOptions{});
+    EXPECT_EQ(std::string(verdict(r)), "fail") << formatText(r);
+    EXPECT_TRUE(std::find(r.notes.begin(), r.notes.end(),
+                          "every branch of focusCamera checked: focusCamera = false: pass (the "
+                          "check above); focusCamera = true: fail (wrong-formula). --set "
+                          "focusCamera=... checks one alone") != r.notes.end())
+        << formatText(r);
+    // Under false every probe passes; the mistake is the other branch's, named with it.
+    for (const ProbeResult& p : r.probes)
+        EXPECT_NE(p.status, ProbeStatus::Fail) << p.probe;
+    EXPECT_TRUE(std::any_of(r.diagnoses.begin(), r.diagnoses.end(), [](const Diagnosis& x) {
+        return x.id == "wrong-formula" &&
+               x.text == "focusCamera = true: the ambient term Ia * ka is missing";
+    })) << formatText(r);
+    // The camera branch alone (--set): posFocus unread, the light is the shader's own.
+    CheckOptions camera;
+    camera.set["focusCamera"] = {1.0f};
+    const CheckReport c = checkShaders(d / "student.vert", d / "student.frag", camera);
+    EXPECT_EQ(std::string(verdict(c)), "fail") << formatText(c);
+    EXPECT_TRUE(c.fixedLight.fitted && c.fixedLight.atEye) << formatText(c);
+}
+
+TEST(CheckProgramGL, BothBranchesOfAnIntSwitchThatAreRightPass) {
+    // modeLlum: 0 the scene light, 1 a light at the camera (posF = vec3(0.0)): both right.
+    const fs::path d = fs::path(LLUM_TEST_DATA_DIR) / "trace" / "phong-interruptor";
+    const CheckReport r = checkShaders(d / "student.vert", d / "student.frag", CheckOptions{});
+    EXPECT_EQ(std::string(verdict(r)), "pass") << formatText(r);
+    EXPECT_TRUE(std::find(r.notes.begin(), r.notes.end(),
+                          "every branch of modeLlum checked: modeLlum = 0: pass (the check "
+                          "above); modeLlum ≠ 0: pass. --set modeLlum=... checks one alone") !=
+                r.notes.end())
+        << formatText(r);
+}
+
+namespace {
+const ProbeResult& probeOf(const CheckReport& r, const std::string& id) {
+    for (const ProbeResult& p : r.probes)
+        if (p.probe == id)
+            return p;
+    throw std::runtime_error("no probe " + id);
+}
+} // namespace
+
+TEST(CheckProgramGL, AMissingTermFailsOnTheProbeWhereItLives) {
+    // No specular term: shininess-high's highlight is under 1% of its image, so the image's
+    // tolerance alone let it pass; compared on the highlight's own pixels it fails.
+    const fs::path s = dir("sense-especular");
+    const CheckReport spec = checkShaders(s / "student.vert", s / "student.frag", CheckOptions{});
+    const ProbeResult& high = probeOf(spec, "shininess-high");
+    EXPECT_EQ(high.status, ProbeStatus::Fail) << formatText(spec);
+    EXPECT_LT(high.fractionOver, 0.01) << formatText(spec); // the whole image: within tolerance
+    EXPECT_EQ(high.reason.rfind("the highlight's pixels: ", 0), 0u) << high.reason;
+    // No ambient term (llumAmbient declared, never used: it reads back as 0): the probes keep
+    // their ambient light, and light-behind's unlit side fails, as every probe does.
+    const fs::path a = dir("sense-ambient");
+    const CheckReport amb = checkShaders(a / "student.vert", a / "student.frag", CheckOptions{});
+    EXPECT_EQ(probeOf(amb, "light-behind").status, ProbeStatus::Fail) << formatText(amb);
+    EXPECT_EQ(probeOf(amb, "plain").status, ProbeStatus::Fail) << formatText(amb);
+    EXPECT_EQ(formatText(amb).find("0 of 9 probes fail"), std::string::npos) << formatText(amb);
 }

@@ -25,7 +25,7 @@ vec3 Difus(vec3 N, vec3 L)
 
 vec3 Especular(vec3 N, vec3 L, vec3 V)
 {
-    if (dot(N, L) <= 0.0) return vec3(0.0);
+    if (dot(N, L) <= 0.0 || fmatshin == 0.0) return vec3(0.0);
     vec3 R = reflect(-L, N);
     return fmatspec * colFocus * pow(max(0.0, dot(R, V)), fmatshin);
 }
