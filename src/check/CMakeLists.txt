@@ -18,6 +18,7 @@ llum_add_layer(llum_check
   Trace.cpp
   TraceReport.cpp
   ProgramJudge.cpp
+  ProgramConstants.cpp
   Hostile.cpp
   Submissions.cpp
   Archive.cpp
