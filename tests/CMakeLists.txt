@@ -54,7 +54,7 @@ if(LLUM_WITH_GL)
   llum_add_test(GlObjectsTest unit/GlObjectsTest.cpp)
   target_link_libraries(GlObjectsTest PRIVATE PkgConfig::EPOXY)
   llum_add_test(CheckTest unit/CheckInterfaceTest.cpp unit/CheckReportJsonTest.cpp
-    unit/CheckUseMappingTest.cpp)
+    unit/CheckUseMappingTest.cpp unit/PairOrderTest.cpp)
   target_link_libraries(CheckTest PRIVATE PkgConfig::EPOXY)
   llum_add_test(LectureTest unit/LectureTest.cpp unit/RatioIntervalTest.cpp)
   llum_add_test(GlslTest unit/GlslReadingTest.cpp unit/GlslInstrumentTest.cpp)
@@ -79,7 +79,7 @@ if(LLUM_WITH_GL)
   target_link_libraries(TraceGLTest PRIVATE PkgConfig::EPOXY)
   llum_add_test(CliGLTest cli/CliRenderGLTest.cpp cli/CliDriverGLTest.cpp cli/CliSoftTest.cpp
     cli/CliHostileBatchTest.cpp
-    cli/CliCheckTest.cpp cli/CliRun.cpp)
+    cli/CliCheckTest.cpp cli/CliSwappedPairTest.cpp cli/CliRun.cpp)
   target_link_libraries(CliGLTest PRIVATE nlohmann_json::nlohmann_json)
   llum_add_test(LectureGLTest cli/LectureGLTest.cpp cli/CliRun.cpp)
   target_link_libraries(LectureGLTest PRIVATE nlohmann_json::nlohmann_json)

@@ -175,6 +175,9 @@ void addCheckCommand(CLI::App& app, Action& run) {
                     return e.empty() ? 0 : 1;
                 }
                 o.outDir = args->out;
+                // Files given the wrong way round: one line saying so, not the driver's noise
+                // about the other stage's built-ins.
+                check::refuseSwappedPair(args->vert, args->frag, args->followSymlinks);
                 check::catchInterrupts();
                 check::CheckReport r;
                 try {

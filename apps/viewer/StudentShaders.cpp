@@ -50,6 +50,7 @@ void StudentShaders::open(const fs::path& vertex, const fs::path& fragment) {
 
 void StudentShaders::reload() {
     pending_ = active();
+    settling_ = false;
     fromChange_ = false;
 }
 
@@ -67,12 +68,23 @@ void StudentShaders::update() {
         fail("yours: " + why, why + " (its last image stays: save or reload to try again)");
     }
     const Stamp v = stamp(vertex_), f = stamp(fragment_);
+    const auto now = std::chrono::steady_clock::now();
     if (v != vertexStamp_ || f != fragmentStamp_) {
         vertexStamp_ = v;
         fragmentStamp_ = f;
         ++changes_;
         fromChange_ = true;
         changedAt_ = std::max(v.time, f.time);
+        settling_ = true;
+        lastChange_ = now;
+    }
+    if (settling_) {
+        // Judged only once the files have kept still: a half-saved file is no version.
+        const bool empty = (v.exists && v.size == 0) || (f.exists && f.size == 0);
+        const double still = std::chrono::duration<double>(now - lastChange_).count();
+        if (still < (empty ? EMPTY_SAVE_SETTLE_SECONDS : SAVE_SETTLE_SECONDS))
+            return;
+        settling_ = false;
         pending_ = true;
     }
     if (pending_) {

@@ -21,6 +21,13 @@ inline constexpr double TRIAL_SECONDS = 2.0;
 /// frame of a process may take TRIAL_SECONDS more (starting llum, a context, compiling).
 inline constexpr double FRAME_SECONDS = 2.0;
 
+/// How long both files' sizes and times stay the same before a change on disk is judged: an
+/// editor's save (truncate, then write; or write a new file and rename it) is seen whole, not
+/// half-written. An empty file waits EMPTY_SAVE_SETTLE_SECONDS: an editor may pause between the
+/// truncation and the writing. Until then the last good program keeps drawing.
+inline constexpr double SAVE_SETTLE_SECONDS = 0.15;
+inline constexpr double EMPTY_SAVE_SETTLE_SECONDS = 1.0;
+
 /// The student's pair behind the "yours" view: the files watched; each new version compiled
 /// on the window's context (errors at once), drawn once in a process of its own (llum check's
 /// TrialRender) and only then drawn every frame, in another process of its own
@@ -40,14 +47,15 @@ class StudentShaders {
     void reload();
 
     /// Once a frame, between frames: notices a change on disk (the files' times and sizes),
-    /// compiles the new version on the current context and starts its trial; once the trial
-    /// has drawn, the new version's process draws. A process that timed out or crashed in the
-    /// last frame is let go, its error the status.
+    /// waits for it to settle (SAVE_SETTLE_SECONDS with no further change), compiles the new
+    /// version on the current context and starts its trial; once the trial has drawn, the new
+    /// version's process draws. A process that timed out or crashed in the last frame is let go,
+    /// its error the status.
     void update();
 
     bool active() const { return !vertex_.empty(); }
-    /// Nothing waiting: no change unread, no trial running.
-    bool settled() const { return !pending_ && !trial_; }
+    /// Nothing waiting: no change unread or settling, no trial running.
+    bool settled() const { return !pending_ && !settling_ && !trial_; }
     /// What draws the "yours" view; none before the first good version and after its process
     /// failed.
     check::StudentServer* server() const { return server_.get(); }
@@ -87,7 +95,8 @@ class StudentShaders {
     std::vector<std::string> arguments_;
     std::filesystem::path vertex_, fragment_;
     Stamp vertexStamp_, fragmentStamp_;
-    bool pending_ = false, fromChange_ = false;
+    bool pending_ = false, fromChange_ = false, settling_ = false;
+    std::chrono::steady_clock::time_point lastChange_{}; ///< when a stamp last moved
     std::filesystem::file_time_type changedAt_{};
     std::unique_ptr<check::StudentProgram> candidate_; ///< compiled, its trial running
     check::ShaderPair candidatePair_, drawnPair_;

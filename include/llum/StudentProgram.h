@@ -31,8 +31,22 @@ struct ShaderPair {
     std::string vertexName, vertexText, fragmentName, fragmentText;
 };
 
+/// Whether the text writes gl_Position (`gl_Position =`, `gl_Position.xy =`), comments aside.
+bool writesPosition(const std::string& text);
+
+/// One line when the texts say the files were given the wrong way round: the "fragment" file
+/// writes gl_Position (and the "vertex" one a fragment output, or no gl_Position), or the
+/// "vertex" file uses a fragment-only built-in (gl_FragColor, discard...) and never writes
+/// gl_Position; it names the files and the order to give them in. Empty when they do not say.
+std::string swappedPairMessage(const ShaderPair& pair);
+
+/// Reads both files (readShaderFile) and throws IoError with swappedPairMessage's line when
+/// they were given the wrong way round: what llum check refuses before it compiles anything.
+void refuseSwappedPair(const std::filesystem::path& vertexFile,
+                       const std::filesystem::path& fragmentFile, bool followSymlinks);
+
 /// Reads both files (readShaderFile) and refuses, with one IoError line, a pair given the
-/// wrong way round: a fragment file that writes gl_Position, a vertex file that does not.
+/// wrong way round (swappedPairMessage) or a vertex file that never writes gl_Position.
 ShaderPair readShaderPair(const std::filesystem::path& vertexFile,
                           const std::filesystem::path& fragmentFile);
 

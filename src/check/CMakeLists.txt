@@ -10,6 +10,7 @@ llum_add_layer(llum_check
   Diagnosis.cpp
   Fit.cpp
   StudentProgram.cpp
+  PairOrder.cpp
   StudentServer.cpp
   Check.cpp
   Report.cpp

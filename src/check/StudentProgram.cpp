@@ -137,39 +137,6 @@ std::string readShaderFile(const fs::path& p, bool followSymlinks) {
 
 namespace {
 
-bool identifierChar(char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
-}
-
-// `gl_Position =` or `gl_Position.xy =` (not ==): a linear scan, no regex (libstdc++'s
-// recurses once per character a `\s*` matches, and a student's text can hold a megabyte).
-bool writesPosition(const std::string& text) {
-    static const std::string word = "gl_Position";
-    for (std::size_t at = text.find(word); at != std::string::npos; at = text.find(word, at + 1)) {
-        if (at > 0 && identifierChar(text[at - 1]))
-            continue;
-        std::size_t i = at + word.size();
-        if (i < text.size() && identifierChar(text[i]))
-            continue;
-        auto blanks = [&] {
-            while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i])))
-                ++i;
-        };
-        blanks();
-        if (i < text.size() && text[i] == '.') {
-            const std::size_t from = ++i;
-            while (i < text.size() && std::strchr("xyzw", text[i]) != nullptr && text[i] != 0)
-                ++i;
-            if (i == from)
-                continue;
-            blanks();
-        }
-        if (i + 1 < text.size() && text[i] == '=' && text[i + 1] != '=')
-            return true;
-    }
-    return false;
-}
-
 // The source line `line` (from 1) of `text`, or empty.
 std::string sourceLine(const std::string& text, int line) {
     std::istringstream in(text);
@@ -185,9 +152,8 @@ std::string sourceLine(const std::string& text, int line) {
 ShaderPair readShaderPair(const fs::path& vertexFile, const fs::path& fragmentFile) {
     ShaderPair p{vertexFile.string(), readShaderFile(vertexFile), fragmentFile.string(),
                  readShaderFile(fragmentFile)};
-    if (writesPosition(p.fragmentText))
-        throw IoError(p.fragmentName +
-                      ": writes gl_Position: a vertex shader given as the fragment shader");
+    if (std::string swapped = swappedPairMessage(p); !swapped.empty())
+        throw IoError(swapped);
     if (!writesPosition(p.vertexText))
         throw IoError(p.vertexName +
                       ": never writes gl_Position: not a vertex shader (the pair the wrong way "

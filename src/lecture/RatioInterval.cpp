@@ -63,9 +63,16 @@ bool isNarrow(const RatioInterval& r, double relativeWidth, double level) {
 CostVerdict costVerdict(const RatioInterval& r, double level) {
     if (r.confidence < level)
         return CostVerdict::NotDistinguishable;
-    if (r.low > 1.0 + NEGLIGIBLE_DIFFERENCE)
+    const double dearer = 1.0 + NEGLIGIBLE_DIFFERENCE, cheaper = 1.0 / dearer;
+    const double widen = 1.0 + BORDERLINE_MARGIN;
+    const auto touches = [&r, widen](double threshold) {
+        return r.low <= threshold * widen && r.high >= threshold / widen;
+    };
+    if (touches(dearer) || touches(cheaper))
+        return CostVerdict::Borderline;
+    if (r.low > dearer)
         return CostVerdict::Dearer;
-    if (r.high < 1.0 / (1.0 + NEGLIGIBLE_DIFFERENCE))
+    if (r.high < cheaper)
         return CostVerdict::Cheaper;
     return CostVerdict::NotDistinguishable;
 }
@@ -76,6 +83,8 @@ const char* toString(CostVerdict v) {
         return "dearer";
     case CostVerdict::Cheaper:
         return "cheaper";
+    case CostVerdict::Borderline:
+        return "borderline";
     case CostVerdict::NotDistinguishable:
         break;
     }

@@ -48,7 +48,7 @@ TEST(LectureSweep, TheCrossoverIsTheSmallestMeshFromWhichPhongIsNotShownDearer) 
         {2, interval(1.5, 1.4, 1.6)},
         {200, interval(1.3, 1.2, 1.4)},
         {20000, interval(1.0, 0.9, 1.2)}, // 1 inside: not distinguishable
-        {200000, interval(1.3, 1.16, 1.4)},
+        {200000, interval(1.3, 1.21, 1.4)},
         {2000000, interval(0.5, 0.45, 0.55)}};
     for (const auto& [tri, ratio] : cells) {
         rows.push_back(row(256, tri, Shading::Gouraud, 1.0, ratio));

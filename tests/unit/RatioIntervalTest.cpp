@@ -83,8 +83,8 @@ TEST(RatioInterval, AnEvenCountTakesTheMiddlePairsMean) {
     EXPECT_DOUBLE_EQ(r.median, 1.105);
     EXPECT_DOUBLE_EQ(r.low, 1.06);
     EXPECT_DOUBLE_EQ(r.high, 1.15);
-    // 6% to 15% dearer: within the negligible 15%, so no verdict.
-    EXPECT_EQ(costVerdict(r), CostVerdict::NotDistinguishable);
+    // 6% to 15% dearer: its top reaches 1.15, the threshold itself: borderline.
+    EXPECT_EQ(costVerdict(r), CostVerdict::Borderline);
     EXPECT_FALSE(isNarrow(r, 0.06)); // 1.15 / 1.06 = 1.085
     EXPECT_TRUE(isNarrow(r, 0.09));
 }
@@ -92,12 +92,15 @@ TEST(RatioInterval, AnEvenCountTakesTheMiddlePairsMean) {
 TEST(RatioInterval, AVerdictOnlyWhereTheIntervalSupportsIt) {
     // The interval holds 1: no difference shown, whatever the median says.
     EXPECT_EQ(costVerdict({31, 1.08, 0.97, 1.20, 0.96}), CostVerdict::NotDistinguishable);
-    // Above 1 but within the negligible 15%: none either.
-    EXPECT_EQ(costVerdict({31, 1.12, 1.10, 1.14, 0.96}), CostVerdict::NotDistinguishable);
-    EXPECT_EQ(costVerdict({31, 1.20, 1.16, 1.24, 0.96}), CostVerdict::Dearer);
-    // Wholly below 1 / 1.15 = 0.8696: cheaper.
-    EXPECT_EQ(costVerdict({31, 0.7, 0.5, 0.86, 0.96}), CostVerdict::Cheaper);
-    EXPECT_EQ(costVerdict({31, 0.85, 0.8, 0.88, 0.96}), CostVerdict::NotDistinguishable);
+    // Above 1 but within the negligible 15%, clear of its band (1.15 / 1.05 = 1.0952): none
+    // either.
+    EXPECT_EQ(costVerdict({31, 1.05, 1.02, 1.09, 0.96}), CostVerdict::NotDistinguishable);
+    // Wholly above 1.15 * 1.05 = 1.2075: dearer.
+    EXPECT_EQ(costVerdict({31, 1.30, 1.21, 1.34, 0.96}), CostVerdict::Dearer);
+    // Wholly below 0.8696 / 1.05 = 0.8282: cheaper.
+    EXPECT_EQ(costVerdict({31, 0.7, 0.5, 0.82, 0.96}), CostVerdict::Cheaper);
+    // Holding 0.8696: borderline.
+    EXPECT_EQ(costVerdict({31, 0.85, 0.8, 0.88, 0.96}), CostVerdict::Borderline);
     // Five rounds all at 2x: the widest interval covers only 93.75%, so no verdict.
     const Paired five = paired({2, 2, 2, 2, 2});
     const RatioInterval r = ratioInterval(five.gouraud, five.phong);
@@ -105,6 +108,41 @@ TEST(RatioInterval, AVerdictOnlyWhereTheIntervalSupportsIt) {
     EXPECT_EQ(costVerdict(r), CostVerdict::NotDistinguishable);
     EXPECT_FALSE(isNarrow(r, 0.06));
     EXPECT_STREQ(toString(CostVerdict::NotDistinguishable), "not distinguishable");
+}
+
+TEST(RatioInterval, AnIntervalThatTouchesAThresholdIsBorderline) {
+    // The bands, by hand: dearer D = 1.15, from D / 1.05 = 1.095238 to D * 1.05 = 1.2075;
+    // cheaper C = 1 / 1.15 = 0.869565, from C / 1.05 = 0.828157 to C * 1.05 = 0.913043.
+    const auto verdict = [](double low, double high) {
+        return costVerdict({31, 0.5 * (low + high), low, high, 0.96});
+    };
+    EXPECT_EQ(verdict(1.2076, 1.30), CostVerdict::Dearer);
+    EXPECT_EQ(verdict(1.2074, 1.30), CostVerdict::Borderline); // its bottom in the band
+    EXPECT_EQ(verdict(1.00, 1.0953), CostVerdict::Borderline); // its top in the band
+    EXPECT_EQ(verdict(1.00, 1.0951), CostVerdict::NotDistinguishable);
+    EXPECT_EQ(verdict(0.70, 0.8281), CostVerdict::Cheaper);
+    EXPECT_EQ(verdict(0.70, 0.8283), CostVerdict::Borderline);
+    EXPECT_EQ(verdict(0.9131, 1.0), CostVerdict::NotDistinguishable);
+    EXPECT_EQ(verdict(0.9129, 1.0), CostVerdict::Borderline);
+    // Wide enough to hold both thresholds: borderline, not "not distinguishable".
+    EXPECT_EQ(verdict(0.61, 4.10), CostVerdict::Borderline);
+    EXPECT_STREQ(toString(CostVerdict::Borderline), "borderline");
+}
+
+TEST(RatioInterval, TheCellThatFlippedIsBorderlineInEveryRun) {
+    // benchmarks.md: 32x32, 8 lights, 199,712 triangles printed "not distinguishable" at
+    // 0.88 (0.83 to 0.92) and "cheaper" in the two runs after (their intervals were not
+    // recorded: two just below 0.8696 stand for them here). And with the margin at 5%, before,
+    // 128x128, 8 lights at 199,712 said "dearer" at 1.14 (1.09 to 1.21), then not (1.18, 0.61
+    // to 4.10; 1.09, 1.02 to 1.16). Runs of one cell at a threshold now say one word.
+    for (const RatioInterval& r :
+         {RatioInterval{15, 0.88, 0.83, 0.92, 0.96}, RatioInterval{15, 0.85, 0.80, 0.86, 0.96},
+          RatioInterval{15, 0.86, 0.82, 0.90, 0.96}})
+        EXPECT_EQ(costVerdict(r), CostVerdict::Borderline) << describeInterval(r);
+    for (const RatioInterval& r :
+         {RatioInterval{14, 1.14, 1.09, 1.21, 0.96}, RatioInterval{14, 1.18, 0.61, 4.10, 0.96},
+          RatioInterval{14, 1.09, 1.02, 1.16, 0.96}})
+        EXPECT_EQ(costVerdict(r), CostVerdict::Borderline) << describeInterval(r);
 }
 
 TEST(RatioInterval, ThreeNoisyRunsOfOneTruthGiveOneVerdict) {

@@ -19,6 +19,7 @@
 #include <optional>
 #include <regex>
 #include <thread>
+#include <vector>
 
 #include <signal.h>
 
@@ -210,12 +211,15 @@ TEST(ViewerYoursGL, BadFilesGiveOneLineAndKeepTheLastProgram) {
                                       pair("phong", "vert") + " " + s + "/empty.frag\nshaders " +
                                       pair("phong", "vert") + " " + s + "/binary.frag\nshaders " +
                                       pair("phong", "vert") + " " + pair("phong", "vert") +
-                                      "\nshaders " + pair("phong", "vert") + " " + s +
-                                      "/missing.frag\nscreenshot " + s + "/kept.png\n");
+                                      "\nshaders " + pair("phong", "frag") + " " +
+                                      pair("phong", "vert") + "\nshaders " + pair("phong", "vert") +
+                                      " " + s + "/missing.frag\nscreenshot " + s + "/kept.png\n");
     ASSERT_EQ(r.status, 0) << r.err;
-    for (const char* line :
-         {"empty.frag: empty: no shader in it", "binary.frag: byte 4 is 0",
-          "a vertex shader given as the fragment shader", "cannot read " /* missing.frag */})
+    for (const std::string& line : std::vector<std::string>{
+             "empty.frag: empty: no shader in it", "binary.frag: byte 4 is 0",
+             "a vertex shader given as the fragment shader",
+             "the files are swapped: " + pair("phong", "frag") + " writes gl_Position",
+             "cannot read " /* missing.frag */})
         EXPECT_TRUE(has(r.out, line)) << line << " not in:\n" << r.out;
     EXPECT_EQ(llum::readPng(dir / "good.png").pixels, llum::readPng(dir / "kept.png").pixels);
 }
@@ -279,6 +283,37 @@ TEST(ViewerYoursGL, EditingTheFileOnDiskChangesTheView) {
     EXPECT_EQ(same, n);
     EXPECT_EQ(after.pixels, deleted.pixels);
     EXPECT_TRUE(has(r.out, "cannot read " + s + "/mine.frag")) << r.out;
+}
+
+// An editor's save that truncates the file and writes it a moment later (here 300 ms
+// apart): the empty file in between is no version (no "empty: no shader in it"), the last
+// good program draws until the new one is whole, and then the new one draws.
+TEST(ViewerYoursGL, AnEditorsTruncateThenWriteIsJudgedOnceWhole) {
+    const fs::path dir = freshDir("yours-truncate-then-write");
+    const std::string s = dir.string();
+    fs::copy_file(pair("phong", "vert"), dir / "mine.vert");
+    fs::copy_file(pair("phong", "frag"), dir / "mine.frag");
+    auto viewer = std::async(std::launch::async, [&] {
+        return view(dir, "shaders " + s + "/mine.vert " + s + "/mine.frag\nscreenshot " + s +
+                             "/before.png\nwait-reload\nscreenshot " + s + "/after.png\n");
+    });
+    auto waitFor = [&](const fs::path& p) {
+        for (int i = 0; i < 600 && !fs::exists(p); ++i)
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        std::this_thread::sleep_for(std::chrono::milliseconds(100)); // written whole
+        return fs::exists(p);
+    };
+    ASSERT_TRUE(waitFor(dir / "before.png"));
+    std::ofstream(dir / "mine.frag", std::ios::trunc).close();
+    ASSERT_EQ(fs::file_size(dir / "mine.frag"), 0u);
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    writeText(dir / "mine.frag", readText(pair("light-not-in-eye-space", "frag")));
+    const RunResult r = viewer.get();
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_FALSE(has(r.out, "empty")) << r.out;
+    EXPECT_TRUE(has(r.out, "after the change on disk")) << r.out;
+    // The new program drew: the light outside eye space moves the highlight.
+    EXPECT_NE(llum::readPng(dir / "before.png").pixels, llum::readPng(dir / "after.png").pixels);
 }
 
 TEST(ViewerYoursGL, TheScriptsCheckPrintsWhatLlumCheckJsonPrints) {

@@ -29,6 +29,13 @@ constexpr double RATIO_LEVEL = 0.95;
 /// a minute apart on the shared 2-core machine, more than one run's interval (benchmarks.md).
 constexpr double NEGLIGIBLE_DIFFERENCE = 0.15;
 
+/// An interval that reaches within this fraction of a threshold (1 + NEGLIGIBLE_DIFFERENCE or
+/// its inverse) touches it: its cell is "borderline", not a verdict. The same cell's bounds
+/// moved by up to 5% between runs on the shared machine (benchmarks.md), so a cell that sits
+/// at a threshold is borderline in every run instead of "cheaper" in one and "not
+/// distinguishable" in the next.
+constexpr double BORDERLINE_MARGIN = 0.05;
+
 /// The largest k (1-based) whose interval [x_(k), x_(n+1-k)] covers the median with
 /// probability >= level; 0 when even [x_(1), x_(n)] does not (n < 6 at 0.95).
 std::size_t medianIntervalRank(std::size_t pairs, double level = RATIO_LEVEL);
@@ -44,14 +51,18 @@ RatioInterval ratioInterval(const std::vector<double>& baseMs, const std::vector
 bool isNarrow(const RatioInterval& r, double relativeWidth, double level = RATIO_LEVEL);
 
 enum class CostVerdict {
-    Dearer,            ///< the whole interval above 1 + NEGLIGIBLE_DIFFERENCE
-    Cheaper,           ///< the whole interval below 1 / (1 + NEGLIGIBLE_DIFFERENCE)
-    NotDistinguishable ///< otherwise, or too few pairs for an interval at the level
+    Dearer,             ///< the whole interval above 1 + NEGLIGIBLE_DIFFERENCE, clear of it
+    Cheaper,            ///< the whole interval below 1 / (1 + NEGLIGIBLE_DIFFERENCE), clear of it
+    Borderline,         ///< the interval touches a threshold (BORDERLINE_MARGIN)
+    NotDistinguishable, ///< within the negligible difference, or too few pairs for an interval
 };
 
-/// What the interval supports, nothing more.
+/// What the interval supports, nothing more: the interval [low, high] against the thresholds
+/// D = 1 + NEGLIGIBLE_DIFFERENCE and C = 1 / D, each widened to a band by BORDERLINE_MARGIN
+/// (D / (1 + m) to D (1 + m)). Clear of both bands: dearer, cheaper or not distinguishable by
+/// where it lies; meeting a band (its ends included): borderline.
 CostVerdict costVerdict(const RatioInterval& r, double level = RATIO_LEVEL);
-/// "dearer", "cheaper", "not distinguishable".
+/// "dearer", "cheaper", "borderline", "not distinguishable".
 const char* toString(CostVerdict v);
 /// "1.52 (95% interval 1.48 to 1.57, 31 pairs)".
 std::string describeInterval(const RatioInterval& r);
