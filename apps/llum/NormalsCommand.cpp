@@ -41,7 +41,7 @@ void addNormalsCommand(CLI::App& app, Action& run) {
             }
             writeMesh(model.mesh, args->output,
                       args->normals == "face" ? ObjNormals::PerCorner : ObjNormals::PerWeldedVertex,
-                      model.hasFileMaterials);
+                      model.hasFileMaterials, &model.materialNames);
             return 0;
         };
     });

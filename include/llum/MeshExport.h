@@ -28,9 +28,10 @@ std::string plyBytes(const Mesh& mesh, const std::string& where = "mesh",
                      std::uint64_t maxVertices = MAX_PLY_VERTICES);
 
 /// Writes the mesh in the format its extension names (OBJ through writeObj, with its .mtl
-/// when `materials`; PLY through plyBytes, which has no materials), whole or not at all.
-/// Throws UsageError for another extension, IoError.
+/// when `materials`, named from `names`; PLY through plyBytes, which has no materials), whole or
+/// not at all. Throws UsageError for another extension, IoError.
 void writeMesh(const Mesh& mesh, const std::filesystem::path& path,
-               ObjNormals normals = ObjNormals::PerWeldedVertex, bool materials = false);
+               ObjNormals normals = ObjNormals::PerWeldedVertex, bool materials = false,
+               const MaterialNames* names = nullptr);
 
 } // namespace llum

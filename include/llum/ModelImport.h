@@ -1,5 +1,6 @@
 #pragma once
 
+#include "llum/MaterialNames.h"
 #include "llum/Mesh.h"
 
 #include <cstdint>
@@ -17,6 +18,8 @@ struct ImportedModel {
     bool hasFileNormals = false;
     bool hasFileMaterials = false; ///< false: the default material was applied
     bool hasVertexColors = false;  ///< kd (and ka) per vertex from the file's vertex colours
+    /// The file's material names per triangle (an OBJ's `usemtl`; other formats: none).
+    MaterialNames materialNames;
     /// What the file has that llum reads past but does not use (texture coordinates, textures,
     /// other properties), one line each, to be shown as `llum: note:` lines.
     std::vector<std::string> notes;

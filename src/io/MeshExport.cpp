@@ -103,9 +103,9 @@ std::string plyBytes(const Mesh& mesh, const std::string& where, std::uint64_t m
 }
 
 void writeMesh(const Mesh& mesh, const std::filesystem::path& path, ObjNormals normals,
-               bool materials) {
+               bool materials, const MaterialNames* names) {
     if (meshFormatOf(path) == MeshFormat::Obj)
-        writeObj(mesh, path, normals, materials);
+        writeObj(mesh, path, normals, materials, names);
     else
         writeFileAtomically(path, plyBytes(mesh, path.string()));
 }

@@ -1,6 +1,7 @@
 #include "llum/ObjExport.h"
 
 #include "llum/AtomicFile.h"
+#include "llum/Error.h"
 #include "llum/Normals.h"
 #include "llum/Version.h"
 
@@ -10,7 +11,9 @@
 #include <cassert>
 #include <charconv>
 #include <cstring>
+#include <fstream>
 #include <limits>
+#include <map>
 #include <vector>
 
 namespace llum {
@@ -53,22 +56,35 @@ bool hasMaterials(const Mesh& mesh) {
 struct MaterialKey {
     glm::vec3 ka, kd, ks;
     float n;
+    std::int32_t name; ///< the file's material's number, or -1
     bool operator==(const MaterialKey& o) const {
         return sameBits(ka, o.ka) && sameBits(kd, o.kd) && sameBits(ks, o.ks) &&
-               std::bit_cast<std::uint32_t>(n) == std::bit_cast<std::uint32_t>(o.n);
+               std::bit_cast<std::uint32_t>(n) == std::bit_cast<std::uint32_t>(o.n) &&
+               name == o.name;
     }
 };
 
-MaterialKey keyOf(const Mesh& mesh, std::uint32_t v) {
-    return {mesh.ambient[v], mesh.diffuse[v], mesh.specular[v], mesh.shininess[v]};
+bool usable(const MaterialNames* names, const Mesh& mesh) {
+    return names != nullptr && !names->empty() && names->ofTriangle.size() == mesh.triangleCount();
 }
 
-// Each triangle's material number (in order of first use) and the distinct materials.
-std::vector<std::uint32_t> triangleMaterials(const Mesh& mesh, std::vector<MaterialKey>& keys) {
+MaterialKey keyOf(const Mesh& mesh, std::size_t f, const MaterialNames* names) {
+    const std::uint32_t v = mesh.indices[3 * f];
+    std::int32_t name = -1;
+    if (usable(names, mesh) && names->ofTriangle[f] >= 0 &&
+        std::size_t(names->ofTriangle[f]) < names->names.size())
+        name = names->ofTriangle[f];
+    return {mesh.ambient[v], mesh.diffuse[v], mesh.specular[v], mesh.shininess[v], name};
+}
+
+// Each triangle's material number (in order of first use) and the distinct materials: by
+// value, and by the file's name where it has one (two names of one value stay two).
+std::vector<std::uint32_t> triangleMaterials(const Mesh& mesh, std::vector<MaterialKey>& keys,
+                                             const MaterialNames* names) {
     std::vector<std::uint32_t> of(mesh.triangleCount());
     std::uint32_t last = NONE;
     for (std::size_t f = 0; f < mesh.triangleCount(); ++f) {
-        const MaterialKey k = keyOf(mesh, mesh.indices[3 * f]);
+        const MaterialKey k = keyOf(mesh, f, names);
         // Faces of one material come in runs: the last one first, then the few others.
         if (last == NONE || !(keys[last] == k)) {
             last = NONE;
@@ -85,18 +101,33 @@ std::vector<std::uint32_t> triangleMaterials(const Mesh& mesh, std::vector<Mater
     return of;
 }
 
+// The name each material is written under: the file's (a second material of one name, split
+// by vertex colours, gets `_2`, `_3`...), else material_K.
+std::vector<std::string> materialNames(const std::vector<MaterialKey>& keys,
+                                       const MaterialNames* names) {
+    std::vector<std::string> out;
+    std::map<std::string, int> used;
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        std::string name = keys[i].name >= 0 ? names->names[std::size_t(keys[i].name)]
+                                             : "material_" + std::to_string(i + 1);
+        if (const int n = ++used[name]; n > 1)
+            name += "_" + std::to_string(n);
+        out.push_back(name);
+    }
+    return out;
+}
+
 } // namespace
 
-std::string mtlText(const Mesh& mesh) {
+std::string mtlText(const Mesh& mesh, const MaterialNames* names) {
     if (!hasMaterials(mesh))
         return "";
     std::vector<MaterialKey> keys;
-    triangleMaterials(mesh, keys);
-    std::string out = "# written by llum ";
-    out += VERSION;
-    out += "\n";
+    triangleMaterials(mesh, keys, names);
+    const std::vector<std::string> written = materialNames(keys, names);
+    std::string out = std::string(MTL_HEADER) + VERSION + "\n";
     for (std::size_t i = 0; i < keys.size(); ++i) {
-        out += "newmtl material_" + std::to_string(i + 1) + "\n";
+        out += "newmtl " + written[i] + "\n";
         appendVec(out, "Ka", keys[i].ka);
         appendVec(out, "Kd", keys[i].kd);
         appendVec(out, "Ks", keys[i].ks);
@@ -110,7 +141,8 @@ std::string mtlText(const Mesh& mesh) {
     return out;
 }
 
-std::string objText(const Mesh& mesh, ObjNormals normals, const std::string& mtllib) {
+std::string objText(const Mesh& mesh, ObjNormals normals, const std::string& mtllib,
+                    const MaterialNames* names) {
     const std::size_t n = mesh.vertexCount();
     const bool withNormals = !mesh.normals.empty();
     assert((!withNormals || mesh.normals.size() == n) && "objText(): normals and positions differ");
@@ -163,14 +195,16 @@ std::string objText(const Mesh& mesh, ObjNormals normals, const std::string& mtl
         appendVec(out, "vn", mesh.normals[source]);
     std::vector<MaterialKey> keys;
     std::vector<std::uint32_t> materialOf;
+    std::vector<std::string> written;
     if (!mtllib.empty() && hasMaterials(mesh)) {
-        materialOf = triangleMaterials(mesh, keys);
+        materialOf = triangleMaterials(mesh, keys, names);
+        written = materialNames(keys, names);
         out += "mtllib " + mtllib + "\n";
     }
     char line[80];
     for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
         if (!materialOf.empty() && (t == 0 || materialOf[t / 3] != materialOf[t / 3 - 1]))
-            out += "usemtl material_" + std::to_string(materialOf[t / 3] + 1) + "\n";
+            out += "usemtl " + written[materialOf[t / 3]] + "\n";
         char* p = line;
         *p++ = 'f';
         for (int k = 0; k < 3; ++k) {
@@ -189,16 +223,31 @@ std::string objText(const Mesh& mesh, ObjNormals normals, const std::string& mtl
     return out;
 }
 
+bool writtenByLlum(const std::filesystem::path& mtl) {
+    std::ifstream in(mtl, std::ios::binary);
+    std::string head(std::strlen(MTL_HEADER), '\0');
+    in.read(head.data(), std::streamsize(head.size()));
+    return in && head == MTL_HEADER;
+}
+
 void writeObj(const Mesh& mesh, const std::filesystem::path& path, ObjNormals normals,
-              bool materials) {
+              bool materials, const MaterialNames* names) {
     if (materials && hasMaterials(mesh)) {
         std::filesystem::path mtl = path;
         mtl.replace_extension(".mtl");
         std::error_code ec;
         const bool mtlWasThere = std::filesystem::exists(mtl, ec);
-        writeFileAtomically(mtl, mtlText(mesh));
+        // Someone's own .mtl (the model's, beside it) is never replaced: only one whose first
+        // line says llum wrote it.
+        if (mtlWasThere && !writtenByLlum(mtl))
+            throw IoError(mtl.string() +
+                          ": exists and was not written by llum (its first line "
+                          "is not \"" +
+                          std::string(MTL_HEADER) +
+                          "...\"): not overwritten; give the output another name");
+        writeFileAtomically(mtl, mtlText(mesh, names));
         try {
-            writeFileAtomically(path, objText(mesh, normals, mtl.filename().string()));
+            writeFileAtomically(path, objText(mesh, normals, mtl.filename().string(), names));
         } catch (...) {
             // Nothing written when the command fails: a .mtl made for it goes too.
             if (!mtlWasThere)

@@ -316,6 +316,13 @@ class ObjParser {
             model.notes.push_back(name_ + ": its texture coordinates (vt) are not used");
         if (hasWeight_)
             model.notes.push_back(name_ + ": the w of its `v` lines is not used");
+        if (hasMaterial_) {
+            for (const tinyobj::material_t& m : objMaterials_)
+                model.materialNames.names.push_back(m.name);
+            model.materialNames.ofTriangle.reserve(indices_.size() / 3);
+            for (std::size_t t = 0; t + 2 < indices_.size(); t += 3)
+                model.materialNames.ofTriangle.push_back(vertices_.material[indices_[t]]);
+        }
         mesh.indices = std::move(indices_);
         return model;
     }

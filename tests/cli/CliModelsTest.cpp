@@ -75,6 +75,35 @@ TEST(CliModels, NormalsKeepsMaterials) {
     const std::string mtl = readText(dir / "s.mtl");
     EXPECT_NE(mtl.find("Kd 0.800000012 0 0\n"), std::string::npos) << mtl;
     EXPECT_NE(mtl.find("Kd 0 0 0.800000012\n"), std::string::npos) << mtl;
+    // The file's own names (seam.obj: usemtl red, then blue), each with its values.
+    EXPECT_NE(obj.find("usemtl red\n"), std::string::npos) << obj;
+    EXPECT_LT(obj.find("usemtl red\n"), obj.find("usemtl blue\n")) << obj;
+    EXPECT_EQ(obj.find("material_"), std::string::npos) << obj;
+    EXPECT_NE(mtl.find("newmtl red\nKa 0.100000001 0 0\nKd 0.800000012 0 0\n"), std::string::npos)
+        << mtl;
+    EXPECT_NE(mtl.find("newmtl blue\nKa 0 0 0.100000001\nKd 0 0 0.800000012\n"), std::string::npos)
+        << mtl;
+    EXPECT_EQ(mtl.rfind("# written by llum ", 0), 0u) << mtl;
+}
+
+TEST(CliModels, NormalsNeverOverwritesAnMtlItDidNotWrite) {
+    const fs::path dir = freshDir("models-foreign-mtl");
+    // The model's own pair, copied: writing over seam.obj would replace its seam.mtl.
+    fs::copy_file(data("seam.obj"), dir / "seam.obj");
+    fs::copy_file(data("seam.mtl"), dir / "seam.mtl");
+    const std::string before = readText(dir / "seam.mtl"), obj = readText(dir / "seam.obj");
+    const RunResult r =
+        runLlum({"normals", (dir / "seam.obj").string(), "-o", (dir / "seam.obj").string()});
+    expectError(r, 1, {(dir / "seam.mtl").string() + ": exists and was not written by llum"});
+    EXPECT_EQ(readText(dir / "seam.mtl"), before);
+    EXPECT_EQ(readText(dir / "seam.obj"), obj);
+    // One that llum wrote is replaced: the second run writes it again.
+    for (int run = 0; run < 2; ++run) {
+        const RunResult again =
+            runLlum({"normals", (dir / "seam.obj").string(), "-o", (dir / "out.obj").string()});
+        EXPECT_EQ(again.status, 0) << again.err;
+    }
+    EXPECT_NE(readText(dir / "out.mtl").find("newmtl blue\n"), std::string::npos);
 }
 
 TEST(CliModels, NormalsOptionAndTwoSidedAreTaken) {

@@ -16,9 +16,10 @@ std::string pair(const char* file) {
     return (fs::path(LLUM_TEST_DATA_DIR) / "check" / "phong" / file).string();
 }
 
-void expectSwapped(const RunResult& r) {
+// `status`: check's for a file it cannot take (2), render's for any bad input (1).
+void expectSwapped(const RunResult& r, int status) {
     const std::string vert = pair("student.vert"), frag = pair("student.frag");
-    expectError(r, 2,
+    expectError(r, status,
                 {"the files are swapped: " + vert + " writes gl_Position (a vertex shader) and " +
                  frag + " writes FragColor (a fragment shader): give the vertex shader first (" +
                  vert + " " + frag + ")"});
@@ -30,7 +31,7 @@ void expectSwapped(const RunResult& r) {
 
 TEST(CliSwappedPair, CheckSaysTheFilesAreSwapped) {
     const RunResult r = runLlum({"check", pair("student.frag"), pair("student.vert")});
-    expectSwapped(r);
+    expectSwapped(r, 2);
     EXPECT_EQ(r.out, "");
 }
 
@@ -38,7 +39,7 @@ TEST(CliSwappedPair, RenderSaysTheFilesAreSwappedAndWritesNothing) {
     const fs::path dir = freshDir("swapped-render");
     const RunResult r = runLlum({"render", "default", "--shaders", pair("student.frag"),
                                  pair("student.vert"), "-o", (dir / "out.png").string()});
-    expectSwapped(r);
+    expectSwapped(r, 1);
     EXPECT_FALSE(fs::exists(dir / "out.png"));
 }
 

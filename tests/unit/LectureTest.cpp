@@ -41,13 +41,13 @@ SweepRow row(int resolution, std::size_t triangles, Shading shading, double ms,
 } // namespace
 
 TEST(LectureSweep, TheCrossoverIsTheSmallestMeshFromWhichPhongIsNotShownDearer) {
-    // 256^2: phong dearer at 2 and 200 triangles, not distinguishable at 20k, dearer at 200k
+    // 256^2: phong dearer at 2 and 200 triangles, borderline at 20k, dearer at 200k
     // and cheaper at 2M. "Not shown dearer for every larger mesh": the crossover is 2M.
     std::vector<SweepRow> rows;
     const std::vector<std::tuple<std::size_t, RatioInterval>> cells = {
         {2, interval(1.5, 1.4, 1.6)},
         {200, interval(1.3, 1.2, 1.4)},
-        {20000, interval(1.0, 0.9, 1.2)}, // 1 inside: not distinguishable
+        {20000, interval(1.0, 0.9, 1.2)}, // 1.15 inside: borderline
         {200000, interval(1.3, 1.21, 1.4)},
         {2000000, interval(0.5, 0.45, 0.55)}};
     for (const auto& [tri, ratio] : cells) {
@@ -63,7 +63,7 @@ TEST(LectureSweep, TheCrossoverIsTheSmallestMeshFromWhichPhongIsNotShownDearer) 
     EXPECT_EQ(c[0].largestMesh, 2000000u);
     EXPECT_DOUBLE_EQ(c[0].atLargest.median, 0.5);
     ASSERT_EQ(c[0].meshes.size(), 5u);
-    EXPECT_EQ(c[0].meshes[2].verdict, CostVerdict::NotDistinguishable);
+    EXPECT_EQ(c[0].meshes[2].verdict, CostVerdict::Borderline); // 0.9 to 1.2 holds 1.15
     EXPECT_EQ(c[0].meshes[3].verdict, CostVerdict::Dearer);
     EXPECT_EQ(c[0].meshes[4].verdict, CostVerdict::Cheaper);
     EXPECT_EQ(verdictSentence(c[0]),

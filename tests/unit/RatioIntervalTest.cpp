@@ -62,7 +62,8 @@ TEST(RatioInterval, TheMedianOfPairedRatiosAndItsInterval) {
     EXPECT_DOUBLE_EQ(r.low, 1.2);
     EXPECT_DOUBLE_EQ(r.high, 1.8);
     EXPECT_DOUBLE_EQ(r.confidence, 1.0 - 20.0 / 512.0);
-    EXPECT_EQ(costVerdict(r), CostVerdict::Dearer);
+    // Its bottom, 1.20, is within 5% of 1.15 (below 1.2075): borderline, not dearer.
+    EXPECT_EQ(costVerdict(r), CostVerdict::Borderline);
     EXPECT_EQ(describeInterval(r), "1.50 (96% interval 1.20 to 1.80, 9 pairs)");
     EXPECT_FALSE(isNarrow(r, 0.06)); // 1.8 / 1.2 = 1.5
     // A frame stalled by another process (a round at 100x) moves neither bound.
@@ -91,7 +92,9 @@ TEST(RatioInterval, AnEvenCountTakesTheMiddlePairsMean) {
 
 TEST(RatioInterval, AVerdictOnlyWhereTheIntervalSupportsIt) {
     // The interval holds 1: no difference shown, whatever the median says.
-    EXPECT_EQ(costVerdict({31, 1.08, 0.97, 1.20, 0.96}), CostVerdict::NotDistinguishable);
+    EXPECT_EQ(costVerdict({31, 1.01, 0.97, 1.05, 0.96}), CostVerdict::NotDistinguishable);
+    // Holding 1 and reaching 1.15 too: borderline.
+    EXPECT_EQ(costVerdict({31, 1.08, 0.97, 1.20, 0.96}), CostVerdict::Borderline);
     // Above 1 but within the negligible 15%, clear of its band (1.15 / 1.05 = 1.0952): none
     // either.
     EXPECT_EQ(costVerdict({31, 1.05, 1.02, 1.09, 0.96}), CostVerdict::NotDistinguishable);
