@@ -17,6 +17,7 @@ void addExplainCommand(CLI::App& app, Action& run) {
     struct Args {
         std::string input, pixel;
         ImageOptions image;
+        ViewArgs camera;
         bool json = false, noGpu = false;
 #ifdef LLUM_HAS_GL
         StudentArgs student;
@@ -31,6 +32,7 @@ void addExplainCommand(CLI::App& app, Action& run) {
     cmd->add_option("--pixel", args->pixel, "X,Y of the pixel (row 0 is the top, as in the PNG)")
         ->required();
     args->image.add(*cmd);
+    args->camera.add(*cmd);
     cmd->add_flag("--json", args->json, "print one JSON object instead of text");
     cmd->add_flag("--no-gpu", args->noGpu, "do not render with OpenGL for comparison");
 #ifdef LLUM_HAS_GL
@@ -44,7 +46,7 @@ void addExplainCommand(CLI::App& app, Action& run) {
             char end = 0;
             if (std::sscanf(args->pixel.c_str(), "%d,%d%c", &x, &y, &end) != 2)
                 throw UsageError("--pixel takes X,Y (two integers), got \"" + args->pixel + "\"");
-            Scene scene = readInput(args->input);
+            Scene scene = readInput(args->input, args->camera.options());
             args->image.apply(scene);
             PixelExplanation e = explainPixel(scene, x, y);
 #ifdef LLUM_HAS_GL

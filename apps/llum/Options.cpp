@@ -68,7 +68,24 @@ int CompareOptions::run(const Image& actual, const Image& reference,
     return pass ? 0 : 1;
 }
 
+void ViewArgs::add(CLI::App& cmd) {
+    cmd.add_option("--view", view,
+                   "AZIMUTH,ELEVATION[,DISTANCE]: the camera around its target, in degrees (0,0: "
+                   "from the front) and scene units (a model alone: radii of its sphere)");
+    cmd.add_option("--up", up,
+                   "x, y, z or auto: the up axis (auto: a model's format and shape; a scene's "
+                   "own camera)");
+}
+
+void ViewArgs::into(LoadOptions& options) const {
+    if (view)
+        options.view = parseViewAngles(*view);
+    if (up)
+        options.up = parseUpAxis(*up);
+}
+
 void LoadArgs::add(CLI::App& cmd) {
+    camera.add(cmd);
     cmd.add_option("--normals", normals,
                    "file (the model's own), vertex (smoothed) or face, for every mesh (overrides "
                    "the scene; a model alone uses its file's normals where it has them)")
@@ -84,6 +101,7 @@ LoadOptions LoadArgs::options() const {
                     : *normals == "vertex" ? NormalsMode::Vertex
                                            : NormalsMode::Face;
     o.twoSided = twoSided;
+    camera.into(o);
     return o;
 }
 
@@ -91,8 +109,11 @@ Scene readInput(const std::string& path, const LoadOptions& options, Progress* p
     // `default` names the built-in scene wherever a scene is taken (a file of that name, when
     // there is one, is read instead).
     std::error_code ec;
-    if (path == "default" && !std::filesystem::exists(path, ec))
-        return defaultScene();
+    if (path == "default" && !std::filesystem::exists(path, ec)) {
+        Scene scene = defaultScene();
+        applyView(scene.camera, options);
+        return scene;
+    }
     Scene scene = loadInput(path, options);
     if (progress != nullptr && !scene.notes.empty())
         progress->clear();

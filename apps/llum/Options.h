@@ -38,10 +38,26 @@ struct CompareOptions {
     int run(const Image& actual, const Image& reference, const std::string& what) const;
 };
 
-/// `--normals` and `--two-sided`: how the input's geometry is read (SPEC §4).
+/// `--view AZIMUTH,ELEVATION[,DISTANCE]` and `--up x|y|z|auto`: where the camera looks from
+/// (docs/model.md).
+struct ViewArgs {
+    std::optional<std::string> view, up;
+
+    void add(CLI::App& cmd);
+    /// Throws UsageError for a malformed value.
+    void into(LoadOptions& options) const;
+    LoadOptions options() const {
+        LoadOptions o;
+        into(o);
+        return o;
+    }
+};
+
+/// `--normals` and `--two-sided`: how the input's geometry is read (SPEC §4), and ViewArgs.
 struct LoadArgs {
     std::optional<std::string> normals;
     bool twoSided = false;
+    ViewArgs camera;
 
     void add(CLI::App& cmd);
     LoadOptions options() const;

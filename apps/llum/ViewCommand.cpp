@@ -1,4 +1,5 @@
 #include "Commands.h"
+#include "Options.h"
 
 #include "llum/Check.h"
 #include "llum/Error.h"
@@ -14,6 +15,7 @@ void addViewCommand(CLI::App& app, Action& run) {
         std::string input, size, script, names;
         int benchmarkFrames = 0;
         std::vector<std::string> shaders, sets;
+        ViewArgs camera;
     };
     auto args = std::make_shared<Args>();
     CLI::App* cmd = app.add_subcommand(
@@ -21,6 +23,7 @@ void addViewCommand(CLI::App& app, Action& run) {
     cmd->add_option("input", args->input, "scene file (.json) or model; the default scene if none");
     cmd->add_option("--size", args->size, "the 3D view's exact size, WxH (the window is fixed)");
     cmd->add_option("--script", args->script, "a file of viewer commands, run one per frame");
+    args->camera.add(*cmd);
     cmd->add_option("--benchmark-frames", args->benchmarkFrames,
                     "draw N frames as fast as possible, print the frame rate, quit")
         ->check(CLI::PositiveNumber);
@@ -37,6 +40,7 @@ void addViewCommand(CLI::App& app, Action& run) {
             viewer::ViewerOptions o;
             if (!args->input.empty())
                 o.input = args->input;
+            args->camera.into(o.load);
             if (!args->size.empty()) {
                 int w = 0, h = 0;
                 char x = 0, extra = 0;

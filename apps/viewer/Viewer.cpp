@@ -548,8 +548,10 @@ int runViewer(const ViewerOptions& options) {
     ScriptRun run;
     run.script = loadScript(options);
     ViewerState state;
-    state.setScene(options.input ? loadInput(*options.input) : defaultScene(),
-                   options.input.value_or(""));
+    Scene scene = options.input ? loadInput(*options.input, options.load) : defaultScene();
+    if (!options.input)
+        applyView(scene.camera, options.load);
+    state.setScene(std::move(scene), options.input.value_or(""));
     const bool fixed = options.width && options.height;
     int viewWidth = options.width.value_or(1280), viewHeight = options.height.value_or(720);
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "llum/Check.h"
+#include "llum/SceneLoader.h"
 
 #include <filesystem>
 #include <optional>
@@ -12,6 +13,7 @@ namespace llum::viewer {
 
 struct ViewerOptions {
     std::optional<std::filesystem::path> input;  ///< scene or model; the default scene if none
+    LoadOptions load;                            ///< --view and --up for the input
     std::optional<int> width, height;            ///< the 3D view's exact size (not resizable)
     std::optional<std::filesystem::path> script; ///< commands run one per frame
     int benchmarkFrames = 0;                     ///< > 0: time this many frames, print, quit

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "llum/Scene.h"
+#include "llum/ViewChoice.h"
 
 #include <filesystem>
 #include <optional>
@@ -14,6 +15,11 @@ struct LoadOptions {
     /// Every mesh's `normals` (and every primitive's, but for `file`: a primitive has none).
     std::optional<NormalsMode> normals;
     bool twoSided = false; ///< `--two-sided`: the scene's two_sided
+    /// `--up`: a model alone's up axis (Auto: autoUpAxis); for a scene, the camera's up
+    /// (Auto: the scene's own).
+    UpAxis up = UpAxis::Auto;
+    /// `--view`: the camera around its target (a model alone: from the front when none).
+    std::optional<ViewAngles> view;
 };
 
 /// Reads a scene file (SPEC §3). Throws IoError if it cannot be read and ParseError for
@@ -44,8 +50,19 @@ Scene sceneForModel(const std::filesystem::path& model, const LoadOptions& optio
                     BuildTimes* times = nullptr);
 
 /// The same framing around an object already built (its mesh ready to draw), and the same
-/// inside-out check.
-Scene sceneForObject(Object object);
+/// inside-out check, seen from `placement`.
+Scene sceneForObject(Object object, const CameraPlacement& placement = {});
+
+/// Where a model alone is seen from: `options.up` (Auto: autoUpAxis on the mesh's extent) as
+/// the file's axis, in the mesh's space (meshDirection), and `options.view`.
+CameraPlacement placementForModel(const std::filesystem::path& model, const Mesh& mesh,
+                                  const LoadOptions& options);
+
+/// `--view` and `--up` on a scene's camera (not a model alone's): with `--up` the camera's up
+/// is that axis and azimuth 0 looks from its front (frontFor); without, the camera keeps its
+/// up and azimuth 0 is its own direction laid level. The distance stays unless given.
+/// Nothing happens when neither is given.
+void applyView(Camera& camera, const LoadOptions& options);
 
 /// `camera.fit` (SPEC §3): the camera keeps its direction (eye - target), up, projection and
 /// fovy, and moves to see the bounding sphere of every object with a 10% margin (for an

@@ -239,7 +239,8 @@ std::string cost(const fs::path& folder, bool full) {
         "has to pass N, V and the material on to be interpolated. Per-fragment lighting "
         "stops being dearer only when triangles are smaller than pixels. Verdicts below rest on "
         "the 95% interval of the median phong/gouraud ratio of interleaved frames; a "
-        "difference within 15% counts as none:\n";
+        "difference within 15% counts as none, and an interval that reaches within 5% of "
+        "that 15% is borderline:\n";
     text += describeCrossovers(crossovers(rows));
     return text;
 }

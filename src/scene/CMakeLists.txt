@@ -2,6 +2,7 @@
 # primitives and model files (above io: core reads no files).
 llum_add_layer(llum_scene
   SceneLoader.cpp
+  ViewChoice.cpp
   SceneParser.cpp
   SceneWriter.cpp
   JsonLocator.cpp

@@ -21,7 +21,40 @@
 namespace llum {
 
 Scene loadInput(const std::filesystem::path& path, const LoadOptions& options) {
-    return isSceneFile(path) ? loadScene(path, options) : sceneForModel(path, options);
+    if (!isSceneFile(path))
+        return sceneForModel(path, options);
+    Scene scene = loadScene(path, options);
+    applyView(scene.camera, options);
+    return scene;
+}
+
+void applyView(Camera& camera, const LoadOptions& options) {
+    if (!options.view && options.up == UpAxis::Auto)
+        return;
+    const ViewAngles angles = options.view.value_or(ViewAngles{});
+    if (options.up != UpAxis::Auto) {
+        placeCamera(camera, axisVector(options.up), frontFor(options.up), angles);
+        return;
+    }
+    placeCamera(camera, camera.up, camera.eye - camera.target, angles);
+}
+
+CameraPlacement placementForModel(const std::filesystem::path& model, const Mesh& mesh,
+                                  const LoadOptions& options) {
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    for (const glm::vec3& p : mesh.positions) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    const glm::vec3 extent = mesh.positions.empty() ? glm::vec3(1.0f) : hi - lo;
+    const UpAxis up = options.up != UpAxis::Auto
+                          ? options.up
+                          : autoUpAxis(model, glm::abs(fileDirection(model, extent)));
+    CameraPlacement p;
+    p.up = meshDirection(model, axisVector(up));
+    p.front = meshDirection(model, frontFor(up));
+    p.angles = options.view.value_or(ViewAngles{});
+    return p;
 }
 
 bool isSceneFile(const std::filesystem::path& path) {
@@ -221,12 +254,14 @@ Scene sceneForModel(const std::filesystem::path& model, const LoadOptions& optio
     spec.normals = options.normals.value_or(NormalsMode::Vertex);
     spec.preferFileNormals = !options.normals;
     spec.weighting = Weighting::Uniform;
-    Scene scene = sceneForObject(makeObject(spec, glm::mat4(1.0f), times));
+    Object object = makeObject(spec, glm::mat4(1.0f), times);
+    const CameraPlacement placement = placementForModel(model, object.mesh, options);
+    Scene scene = sceneForObject(std::move(object), placement);
     scene.twoSided = options.twoSided;
     return scene;
 }
 
-Scene sceneForObject(Object object) {
+Scene sceneForObject(Object object, const CameraPlacement& placement) {
     Scene scene;
     const PlacedMesh placed{&object.mesh, object.transform};
     const BoundingSphere s = boundingSphere({&placed, 1}).value_or(BoundingSphere{});
@@ -245,9 +280,15 @@ Scene sceneForObject(Object object) {
     cam.projection = Projection::Perspective;
     cam.fovy = 60.0f;
     cam.target = glm::vec3(0.0f);
-    cam.eye = glm::vec3(0.0f, 0.0f, 1.0f); // from +Z: frameSphere keeps the direction
-    cam.up = {0.0f, 1.0f, 0.0f};
+    cam.eye = glm::vec3(0.0f, 0.0f, 1.0f);
+    // The direction first (frameSphere keeps it), then the distance when one is asked for:
+    // in radii of the model's sphere, which TG made the unit sphere.
+    ViewAngles direction = placement.angles;
+    direction.distance.reset();
+    placeCamera(cam, placement.up, placement.front, direction);
     frameSphere(cam, BoundingSphere{glm::vec3(0.0f), 1.0f});
+    if (placement.angles.distance)
+        placeCamera(cam, placement.up, placement.front, placement.angles);
 
     Light headlight;
     headlight.position = {0.0f, 0.0f, 0.0f};

@@ -218,7 +218,7 @@ TEST(ViewerYoursGL, BadFilesGiveOneLineAndKeepTheLastProgram) {
     for (const std::string& line : std::vector<std::string>{
              "empty.frag: empty: no shader in it", "binary.frag: byte 4 is 0",
              "a vertex shader given as the fragment shader",
-             "the files are swapped: " + pair("phong", "frag") + " writes gl_Position",
+             "the files are swapped: " + pair("phong", "vert") + " writes gl_Position",
              "cannot read " /* missing.frag */})
         EXPECT_TRUE(has(r.out, line)) << line << " not in:\n" << r.out;
     EXPECT_EQ(llum::readPng(dir / "good.png").pixels, llum::readPng(dir / "kept.png").pixels);
