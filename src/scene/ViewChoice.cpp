@@ -35,18 +35,21 @@ bool turnedByImporter(const std::filesystem::path& model) {
 ViewAngles parseViewAngles(const std::string& text) {
     std::vector<float> values;
     const char* p = text.c_str();
+    bool dangling = false; // a comma with no number after it
     while (true) {
         char* end = nullptr;
         const float v = std::strtof(p, &end);
         if (end == p || !std::isfinite(v))
             break;
         values.push_back(v);
+        dangling = false;
         p = end;
         if (*p != ',')
             break;
         ++p;
+        dangling = true;
     }
-    const bool complete = *p == '\0' && (values.size() == 2 || values.size() == 3);
+    const bool complete = !dangling && *p == '\0' && (values.size() == 2 || values.size() == 3);
     if (!complete)
         throw UsageError("--view: expected AZIMUTH,ELEVATION[,DISTANCE] (degrees, degrees, "
                          "scene units), got \"" +
