@@ -723,7 +723,11 @@ TEST(RealModels, FileNormalsThatFollowAnInsideOutWindingAreTurnedToo) {
     const ImportedModel raw = importModel(cat);
     ASSERT_TRUE(raw.hasFileNormals);
     EXPECT_TRUE(normalsFollowWinding(raw.mesh));
-    const Scene scene = sceneForModel(cat);
+    // Seen as llum drew it before `--up auto` (the format's Z up: from below, where the
+    // open mesh shows mostly its inside); auto stands the cat up (ViewChoiceTest).
+    LoadOptions fromBelow;
+    fromBelow.up = UpAxis::Z;
+    const Scene scene = sceneForModel(cat, fromBelow);
     ASSERT_TRUE(scene.objects[0].fileNormals);
     ASSERT_EQ(scene.notes.size(), 1u);
     EXPECT_NE(scene.notes[0].find("inside out"), std::string::npos) << scene.notes[0];
