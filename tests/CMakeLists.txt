@@ -37,7 +37,7 @@ llum_add_test(MeshTest unit/MeshTest.cpp unit/NormalsTest.cpp unit/PrimitivesTes
   unit/SurfaceFactsTest.cpp
   unit/VertexCacheTest.cpp)
 llum_add_test(SceneTest unit/SceneParserTest.cpp unit/CameraTest.cpp unit/SceneWriterTest.cpp
-  unit/DocsTest.cpp unit/ViewChoiceTest.cpp)
+  unit/DocsTest.cpp unit/ViewChoiceTest.cpp unit/NormalOverlayTest.cpp)
 llum_add_test(IoTest unit/ModelImportTest.cpp unit/ObjExportTest.cpp unit/ImageTest.cpp
   unit/RealModelsTest.cpp
   unit/HostileInputTest.cpp

@@ -76,7 +76,8 @@ void viewSection(ViewerState& st) {
     ImGui::Checkbox("vertex normals", &st.overlays.vertexNormals);
     ImGui::SameLine();
     ImGui::Checkbox("face normals", &st.overlays.faceNormals);
-    ImGui::DragFloat("normal length", &st.overlays.normalLength, 0.001f, 0.0f, 100.0f);
+    // Each object's normals at its own length (its mean edge), times this.
+    ImGui::DragFloat("normal length x", &st.overlays.normalScale, 0.01f, 0.0f, 10.0f);
 }
 
 void lightsSection(ViewerState& st) {

@@ -26,7 +26,6 @@ void ViewerState::setScene(Scene s, std::filesystem::path from) {
     tracing = false;
     dirty.assign(scene.objects.size(), 0);
     reuploadAll = true;
-    overlays.normalLength = sceneScale();
 }
 
 Object* ViewerState::object() {

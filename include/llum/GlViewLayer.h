@@ -17,8 +17,9 @@ struct OverlayOptions {
     bool vertexNormals = false;
     bool faceNormals = false;
     bool lightMarkers = false;
-    float normalLength = 0.1f; ///< world units
-    float markerSize = 11.0f;  ///< pixels
+    /// Each object's normals are drawn at its own length (normalOverlayLength) times this.
+    float normalScale = 1.0f;
+    float markerSize = 11.0f; ///< pixels
     glm::vec3 wireframeColor{0.05f, 0.05f, 0.05f};
     glm::vec3 vertexNormalColor{0.2f, 0.9f, 0.3f};
     glm::vec3 faceNormalColor{0.3f, 0.6f, 1.0f};

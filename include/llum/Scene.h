@@ -113,6 +113,19 @@ struct Scene {
 /// object's vertices in world space (0.05 for an empty or non-finite scene).
 float sceneScale(const Scene& scene);
 
+/// What the viewer's normals overlay needs of a mesh, in its own space: the mean length of its
+/// triangles' edges and the diagonal of its bounding box.
+struct MeshExtent {
+    float meanEdge = 0.0f, diagonal = 0.0f;
+};
+MeshExtent meshExtent(const Mesh& mesh);
+
+/// The length one object's normals are drawn at: half its mean edge length, at most 5% of its
+/// diagonal (a floor of two triangles), times TG's scale (the cube root of |det| of its 3x3);
+/// 0.05 for a mesh with no edge. Each object its own, so that a teapot's normals do not take
+/// the length of the floor it stands on.
+float normalOverlayLength(const MeshExtent& extent, const glm::mat4& tg);
+
 const char* toString(Shading s);
 /// Parses none|flat|gouraud|phong; throws UsageError otherwise.
 Shading parseShading(const std::string& s);

@@ -8,6 +8,8 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace llum {
@@ -66,6 +68,38 @@ float sceneScale(const Scene& scene) {
         }
     const float size = glm::length(hi - lo);
     return size > 0.0f && size < std::numeric_limits<float>::max() ? 0.015f * size : 0.05f;
+}
+
+MeshExtent meshExtent(const Mesh& mesh) {
+    MeshExtent e;
+    if (mesh.positions.empty())
+        return e;
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    for (const glm::vec3& p : mesh.positions) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    const double diagonal = glm::length(glm::dvec3(hi) - glm::dvec3(lo));
+    e.diagonal = diagonal < double(std::numeric_limits<float>::max()) ? float(diagonal) : 0.0f;
+    double sum = 0.0;
+    std::size_t n = 0;
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
+        for (int k = 0; k < 3; ++k) {
+            const glm::dvec3 a(mesh.positions[mesh.indices[t + std::size_t(k)]]),
+                b(mesh.positions[mesh.indices[t + std::size_t((k + 1) % 3)]]);
+            sum += glm::length(b - a);
+            ++n;
+        }
+    e.meanEdge = n > 0 ? float(sum / double(n)) : 0.0f;
+    return e;
+}
+
+float normalOverlayLength(const MeshExtent& extent, const glm::mat4& tg) {
+    // Half an edge: neighbouring vertices' lines do not reach each other (no hedgehog).
+    const float own = std::min(0.5f * extent.meanEdge, 0.05f * extent.diagonal);
+    const float scale = std::cbrt(std::abs(glm::determinant(glm::mat3(tg))));
+    const float length = own * scale;
+    return length > 0.0f && std::isfinite(length) ? length : 0.05f;
 }
 
 } // namespace llum

@@ -131,6 +131,7 @@ struct GpuObject {
     /// way (the per-vertex path, and the testing switch, draw from them).
     std::optional<Material> material;
     SurfaceFacts surface; ///< closed, oriented outward, bounding sphere: for exact culling
+    MeshExtent extent;    ///< for the normals overlay's length
     /// Per triangle, the triangles across its three edges (welded positions; none: ~0u).
     gl::Neighbours neighbours;
     gl::Buffer band; ///< the triangles of the last culled draw (visibleTriangles)
@@ -199,6 +200,7 @@ GpuObject uploadMesh(const Mesh& m) {
     g.vertexCount = GLsizei(m.vertexCount());
     g.material = m.uniformMaterial();
     g.surface = surfaceFacts(m);
+    g.extent = meshExtent(m);
     if (g.surface.backFacesHiddenFromOutside())
         g.neighbours = gl::triangleNeighbours(m);
     glBindVertexArray(0);
@@ -225,6 +227,7 @@ void overwriteMesh(GpuObject& g, const Mesh& m) {
     glBindVertexArray(0);
     g.material = m.uniformMaterial(); // a material edit may make it uniform or not
     g.surface = surfaceFacts(m);
+    g.extent = meshExtent(m);
     g.bandWidth = 0; // the visible triangles are chosen again: the positions may have moved
     g.neighbours.clear();
     if (g.surface.backFacesHiddenFromOutside())
@@ -422,8 +425,10 @@ std::vector<gl::OverlayMesh> GlRenderer::overlayMeshes(const Scene& scene) const
     const std::size_t n = std::min(scene.objects.size(), impl_->objects.size());
     meshes.reserve(n);
     for (std::size_t i = 0; i < n; ++i)
-        meshes.push_back({impl_->objects[i].vao.id(), impl_->objects[i].indexCount,
-                          impl_->objects[i].vertexCount, scene.objects[i].transform});
+        meshes.push_back(
+            {impl_->objects[i].vao.id(), impl_->objects[i].indexCount,
+             impl_->objects[i].vertexCount, scene.objects[i].transform,
+             normalOverlayLength(impl_->objects[i].extent, scene.objects[i].transform)});
     return meshes;
 }
 

@@ -60,9 +60,9 @@ void OverlayRenderer::draw(const Scene& scene, std::span<const OverlayMesh> mesh
         glUniformMatrix4fv(d.proj, 1, GL_FALSE, glm::value_ptr(proj));
         glUniformMatrix4fv(d.view, 1, GL_FALSE, glm::value_ptr(view));
         glUniform3fv(d.color, 1, glm::value_ptr(color));
-        if (d.normalLength >= 0)
-            glUniform1f(d.normalLength, o.normalLength);
         for (const OverlayMesh& m : meshes) {
+            if (d.normalLength >= 0)
+                glUniform1f(d.normalLength, o.normalScale * m.normalLength);
             glUniformMatrix4fv(d.TG, 1, GL_FALSE, glm::value_ptr(m.tg));
             if (d.normalMatrix >= 0)
                 glUniformMatrix3fv(d.normalMatrix, 1, GL_FALSE,

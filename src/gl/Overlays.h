@@ -20,6 +20,7 @@ struct OverlayMesh {
     GLsizei indexCount;
     GLsizei vertexCount;
     glm::mat4 tg;
+    float normalLength; ///< world units: normalOverlayLength, the object's own
 };
 
 /// Draws the viewer's overlays (wireframe, vertex and face normals as lines, light markers)
