@@ -147,6 +147,36 @@ std::vector<LabelBox> stackLabels(std::vector<LabelBox> boxes, float gap) {
     return boxes;
 }
 
+std::vector<LabelBox> placeLabels(std::vector<LabelBox> boxes, glm::vec2 viewMin, glm::vec2 viewMax,
+                                  float gap) {
+    auto inside = [&](LabelBox& b) {
+        b.min = glm::max(viewMin, glm::min(b.min, viewMax - b.size));
+    };
+    for (LabelBox& b : boxes)
+        inside(b);
+    boxes = stackLabels(std::move(boxes), gap);
+    auto overlap = [gap](const LabelBox& a, const LabelBox& b) {
+        return a.min.x < b.min.x + b.size.x + gap && b.min.x < a.min.x + a.size.x + gap &&
+               a.min.y < b.min.y + b.size.y + gap && b.min.y < a.min.y + a.size.y + gap;
+    };
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+        if (boxes[i].min.y + boxes[i].size.y <= viewMax.y)
+            continue;
+        // Past the bottom: from the bottom up, above whatever it meets.
+        boxes[i].min.y = viewMax.y - boxes[i].size.y;
+        for (bool moved = true; moved;) {
+            moved = false;
+            for (std::size_t j = 0; j < boxes.size(); ++j)
+                if (j != i && overlap(boxes[i], boxes[j]) && boxes[j].min.y <= viewMax.y) {
+                    boxes[i].min.y = boxes[j].min.y - boxes[i].size.y - gap;
+                    moved = boxes[i].min.y >= viewMin.y;
+                }
+        }
+        boxes[i].min.y = std::max(boxes[i].min.y, viewMin.y);
+    }
+    return boxes;
+}
+
 void drawVectors(const InspectedPoint& p, const Scene& s, int width, int height, int views,
                  float length) {
     const VectorsLayout lay = layoutVectors(p, s, width, height, views, length);
@@ -169,6 +199,17 @@ void drawVectors(const InspectedPoint& p, const Scene& s, int width, int height,
         }
     };
     const Computed c = compute(p, s);
+    // Every label of the view (the arrows' names, then each point's values) is placed at
+    // once, inside the view and apart (placeLabels), then drawn.
+    std::vector<std::string> texts;
+    std::vector<ImU32> colours;
+    std::vector<LabelBox> boxes;
+    auto label = [&](glm::vec2 at, std::string text, ImU32 col) {
+        const ImVec2 size = ImGui::CalcTextSize(text.c_str());
+        boxes.push_back({at, glm::vec2(size.x, size.y)});
+        texts.push_back(std::move(text));
+        colours.push_back(col);
+    };
     for (const VectorsLayout::Arrow& a : lay.arrows) {
         const ImU32 col = colour(a.name[0]);
         const glm::vec2 d = a.to - a.from;
@@ -183,9 +224,9 @@ void drawVectors(const InspectedPoint& p, const Scene& s, int width, int height,
                 dl->AddLine(ImVec2(o.x - 4, o.y - 4), ImVec2(o.x + 4, o.y + 4), col, 2.0f);
                 dl->AddLine(ImVec2(o.x - 4, o.y + 4), ImVec2(o.x + 4, o.y - 4), col, 2.0f);
             }
-            const std::string label =
-                std::string(a.name) + (a.facing > 0 ? " (towards you)" : " (away from you)");
-            dl->AddText(ImVec2(o.x + 9, o.y - 7), col, label.c_str());
+            label(glm::vec2(o.x + 9, o.y - 7),
+                  std::string(a.name) + (a.facing > 0 ? " (towards you)" : " (away from you)"),
+                  col);
             continue;
         }
         dl->AddLine(ImVec2(a.from.x, a.from.y), ImVec2(a.to.x, a.to.y), col, 2.0f);
@@ -195,12 +236,10 @@ void drawVectors(const InspectedPoint& p, const Scene& s, int width, int height,
             dl->AddTriangleFilled(ImVec2(a.to.x, a.to.y), ImVec2(b.x + 4 * n.x, b.y + 4 * n.y),
                                   ImVec2(b.x - 4 * n.x, b.y - 4 * n.y), col);
         }
-        dl->AddText(ImVec2(a.to.x + 3, a.to.y - 6), col, a.name);
+        label(a.to + glm::vec2(3.0f, -6.0f), a.name, col);
     }
     // Each point's values: N.L and R.v (N.H) per light, then the terms.
     const char* dot = s.specular == SpecularModel::Blinn ? "N.H" : "R.v";
-    std::vector<std::string> texts;
-    std::vector<LabelBox> boxes;
     for (std::size_t k = 0; k < p.points.size(); ++k) {
         const LightingExplanation& l = c.lighting[k];
         std::string text = p.perVertex() ? "vertex " + std::to_string(k) + "\n" : std::string();
@@ -213,14 +252,12 @@ void drawVectors(const InspectedPoint& p, const Scene& s, int width, int height,
         }
         text += "ambient " + vec(l.ambient) + "\nI " + vec(l.total);
         const Projected q = at(s, p.points[k], x0, w, height);
-        const ImVec2 size = ImGui::CalcTextSize(text.c_str());
-        boxes.push_back({q.p + glm::vec2(10.0f, 8.0f), glm::vec2(size.x, size.y)});
-        texts.push_back(std::move(text));
+        label(q.p + glm::vec2(10.0f, 8.0f), std::move(text), IM_COL32(255, 255, 255, 235));
     }
-    boxes = stackLabels(std::move(boxes));
+    boxes = placeLabels(std::move(boxes), glm::vec2(float(x0), 0.0f),
+                        glm::vec2(float(x0 + w), float(height)));
     for (std::size_t k = 0; k < texts.size(); ++k)
-        dl->AddText(ImVec2(boxes[k].min.x, boxes[k].min.y), IM_COL32(255, 255, 255, 235),
-                    texts[k].c_str());
+        dl->AddText(ImVec2(boxes[k].min.x, boxes[k].min.y), colours[k], texts[k].c_str());
     // The marker on the picked pixel, and per vertex the colour interpolated there.
     const ImVec2 m(lay.pixel.x, lay.pixel.y);
     dl->AddCircle(m, 6.0f, IM_COL32(255, 255, 255, 255), 16, 2.0f);

@@ -60,6 +60,12 @@ struct LabelBox {
 /// between): the per-vertex values of a small triangle's three corners, readable.
 std::vector<LabelBox> stackLabels(std::vector<LabelBox> boxes, float gap = 2.0f);
 
+/// The labels of one view of a split, inside it and apart: each box first moved into the view
+/// [viewMin, viewMax) (a box wider or taller than the view at its left or top), then stacked
+/// (stackLabels); one pushed past the bottom goes up instead, above every box it meets.
+std::vector<LabelBox> placeLabels(std::vector<LabelBox> boxes, glm::vec2 viewMin, glm::vec2 viewMax,
+                                  float gap = 2.0f);
+
 /// Where the arrows of `p` fall in view `p.view` of `views` views of a `width` x `height` 3D
 /// area, with the scene's camera and lights now; `length` is the arrows' length in world units.
 VectorsLayout layoutVectors(const InspectedPoint& p, const Scene& scene, int width, int height,

@@ -307,6 +307,42 @@ TEST(ViewerVectors, LabelsAreStackedWhereTheyWouldOverlap) {
     EXPECT_EQ(four[3].min, glm::vec2(0, 44));
 }
 
+TEST(ViewerVectors, LabelsStayInsideTheirViewAndApart) {
+    // The right view of two 200-wide views: x from 200 to 400, y from 0 to 100.
+    const glm::vec2 lo(200, 0), hi(400, 100);
+    const std::vector<LabelBox> out = placeLabels(
+        {{{380, 10}, {50, 20}},  // past the right border: moved left to x 350
+         {{360, 15}, {50, 20}},  // moved left too, onto the first: stacked below it, y 32
+         {{150, 40}, {30, 10}},  // in the left view: moved right to x 200
+         {{250, 95}, {40, 20}}}, // past the bottom: up to y 80
+        lo, hi);
+    ASSERT_EQ(out.size(), 4u);
+    EXPECT_EQ(out[0].min, glm::vec2(350, 10));
+    EXPECT_EQ(out[1].min, glm::vec2(350, 32));
+    EXPECT_EQ(out[2].min, glm::vec2(200, 40));
+    EXPECT_EQ(out[3].min, glm::vec2(250, 80));
+    // Every box inside the view, no two overlapping.
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        EXPECT_GE(out[i].min.x, lo.x);
+        EXPECT_GE(out[i].min.y, lo.y);
+        EXPECT_LE(out[i].min.x + out[i].size.x, hi.x);
+        EXPECT_LE(out[i].min.y + out[i].size.y, hi.y);
+        for (std::size_t j = 0; j < i; ++j) {
+            const bool apart = out[i].min.x >= out[j].min.x + out[j].size.x ||
+                               out[j].min.x >= out[i].min.x + out[i].size.x ||
+                               out[i].min.y >= out[j].min.y + out[j].size.y ||
+                               out[j].min.y >= out[i].min.y + out[i].size.y;
+            EXPECT_TRUE(apart) << i << " overlaps " << j;
+        }
+    }
+    // Three stacked at the bottom: the ones pushed past it go up, above the others.
+    const std::vector<LabelBox> bottom =
+        placeLabels({{{210, 70}, {50, 20}}, {{210, 70}, {50, 20}}, {{210, 70}, {50, 20}}}, lo, hi);
+    EXPECT_EQ(bottom[0].min, glm::vec2(210, 70));
+    EXPECT_EQ(bottom[1].min, glm::vec2(210, 48)); // 100 - 20, above the first: 70 - 20 - 2
+    EXPECT_EQ(bottom[2].min, glm::vec2(210, 26));
+}
+
 TEST(ViewerVectors, PerVertexAtTheTrianglesVerticesInTheClickedView) {
     ViewerState s;
     s.setScene(defaultScene(), "default");
