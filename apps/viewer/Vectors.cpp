@@ -1,6 +1,7 @@
 #include "Vectors.h"
 
 #include "CameraController.h"
+#include "ViewRenderer.h"
 
 #include "llum/Lighting.h"
 
@@ -11,6 +12,7 @@
 #include <glm/matrix.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -159,20 +161,39 @@ std::vector<LabelBox> placeLabels(std::vector<LabelBox> boxes, glm::vec2 viewMin
         return a.min.x < b.min.x + b.size.x + gap && b.min.x < a.min.x + a.size.x + gap &&
                a.min.y < b.min.y + b.size.y + gap && b.min.y < a.min.y + a.size.y + gap;
     };
+    const auto fits = [&](std::size_t i) {
+        for (std::size_t j = 0; j < boxes.size(); ++j)
+            if (j != i && boxes[j].min.y + boxes[j].size.y <= viewMax.y &&
+                overlap(boxes[i], boxes[j]))
+                return false;
+        return true;
+    };
     for (std::size_t i = 0; i < boxes.size(); ++i) {
         if (boxes[i].min.y + boxes[i].size.y <= viewMax.y)
             continue;
-        // Past the bottom: from the bottom up, above whatever it meets.
-        boxes[i].min.y = viewMax.y - boxes[i].size.y;
-        for (bool moved = true; moved;) {
-            moved = false;
-            for (std::size_t j = 0; j < boxes.size(); ++j)
-                if (j != i && overlap(boxes[i], boxes[j]) && boxes[j].min.y <= viewMax.y) {
-                    boxes[i].min.y = boxes[j].min.y - boxes[i].size.y - gap;
-                    moved = boxes[i].min.y >= viewMin.y;
+        // Past the bottom: the free place nearest to where it was wanted (a 4 x 2 pixel grid
+        // over the view); else at the bottom.
+        const LabelBox wanted = boxes[i];
+        bool placed = false;
+        float best = 0.0f;
+        glm::vec2 at = wanted.min;
+        // The grid passes through the wanted place itself.
+        const float x0 = viewMin.x + std::fmod(wanted.min.x - viewMin.x, 4.0f),
+                    y0 = viewMin.y + std::fmod(wanted.min.y - viewMin.y, 2.0f);
+        for (float x = x0; x + wanted.size.x <= viewMax.x; x += 4.0f)
+            for (float y = y0; y + wanted.size.y <= viewMax.y; y += 2.0f) {
+                boxes[i].min = {x, y};
+                const glm::vec2 d = boxes[i].min - wanted.min;
+                const float far = glm::dot(d, d);
+                if ((!placed || far < best) && fits(i)) {
+                    placed = true;
+                    best = far;
+                    at = boxes[i].min;
                 }
-        }
-        boxes[i].min.y = std::max(boxes[i].min.y, viewMin.y);
+            }
+        boxes[i].min = at;
+        if (!placed)
+            boxes[i].min = {wanted.min.x, viewMax.y - wanted.size.y};
     }
     return boxes;
 }
@@ -254,7 +275,9 @@ void drawVectors(const InspectedPoint& p, const Scene& s, int width, int height,
         const Projected q = at(s, p.points[k], x0, w, height);
         label(q.p + glm::vec2(10.0f, 8.0f), std::move(text), IM_COL32(255, 255, 255, 235));
     }
-    boxes = placeLabels(std::move(boxes), glm::vec2(float(x0), 0.0f),
+    // Below the corner's line and the view's own label (drawLabels), which are drawn too.
+    const float top = float(LABEL_Y + 2 * LABEL_PAD + 2) + ImGui::GetTextLineHeight();
+    boxes = placeLabels(std::move(boxes), glm::vec2(float(x0), top),
                         glm::vec2(float(x0 + w), float(height)));
     for (std::size_t k = 0; k < texts.size(); ++k)
         dl->AddText(ImVec2(boxes[k].min.x, boxes[k].min.y), colours[k], texts[k].c_str());

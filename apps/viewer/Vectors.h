@@ -62,7 +62,8 @@ std::vector<LabelBox> stackLabels(std::vector<LabelBox> boxes, float gap = 2.0f)
 
 /// The labels of one view of a split, inside it and apart: each box first moved into the view
 /// [viewMin, viewMax) (a box wider or taller than the view at its left or top), then stacked
-/// (stackLabels); one pushed past the bottom goes up instead, above every box it meets.
+/// (stackLabels); one pushed past the bottom takes the free place nearest to where it was
+/// (on a 4 x 2 pixel grid), else the bottom (a view too full overlaps).
 std::vector<LabelBox> placeLabels(std::vector<LabelBox> boxes, glm::vec2 viewMin, glm::vec2 viewMax,
                                   float gap = 2.0f);
 

@@ -335,12 +335,14 @@ TEST(ViewerVectors, LabelsStayInsideTheirViewAndApart) {
             EXPECT_TRUE(apart) << i << " overlaps " << j;
         }
     }
-    // Three stacked at the bottom: the ones pushed past it go up, above the others.
+    // Three stacked at the bottom: the ones pushed past it take the free place nearest to where
+    // they were wanted (210, 80, clamped): above the first (70 - 20 - 2 = 48), then beside
+    // it (x 210 + 50 + 2 = 262: 52 away, nearer than y 26).
     const std::vector<LabelBox> bottom =
         placeLabels({{{210, 70}, {50, 20}}, {{210, 70}, {50, 20}}, {{210, 70}, {50, 20}}}, lo, hi);
     EXPECT_EQ(bottom[0].min, glm::vec2(210, 70));
-    EXPECT_EQ(bottom[1].min, glm::vec2(210, 48)); // 100 - 20, above the first: 70 - 20 - 2
-    EXPECT_EQ(bottom[2].min, glm::vec2(210, 26));
+    EXPECT_EQ(bottom[1].min, glm::vec2(210, 48));
+    EXPECT_EQ(bottom[2].min, glm::vec2(262, 80));
 }
 
 TEST(ViewerVectors, PerVertexAtTheTrianglesVerticesInTheClickedView) {
