@@ -37,7 +37,7 @@ llum_add_test(MeshTest unit/MeshTest.cpp unit/NormalsTest.cpp unit/PrimitivesTes
   unit/SurfaceFactsTest.cpp
   unit/VertexCacheTest.cpp)
 llum_add_test(SceneTest unit/SceneParserTest.cpp unit/CameraTest.cpp unit/SceneWriterTest.cpp
-  unit/DocsTest.cpp unit/NamesTest.cpp)
+  unit/DocsTest.cpp unit/NamesTest.cpp unit/ViewChoiceTest.cpp unit/NormalOverlayTest.cpp)
 llum_add_test(IoTest unit/ModelImportTest.cpp unit/ObjExportTest.cpp unit/ImageTest.cpp
   unit/RealModelsTest.cpp
   unit/HostileInputTest.cpp
@@ -57,7 +57,7 @@ if(LLUM_WITH_GL)
   target_link_libraries(GlObjectsTest PRIVATE PkgConfig::EPOXY)
   llum_add_test(CheckTest unit/CheckInterfaceTest.cpp unit/CheckReportJsonTest.cpp
     unit/CheckUseMappingTest.cpp unit/MoodleSubmissionsTest.cpp
-    unit/RubricTest.cpp unit/SimilarityTest.cpp)
+    unit/RubricTest.cpp unit/SimilarityTest.cpp unit/PairOrderTest.cpp)
   target_link_libraries(CheckTest PRIVATE PkgConfig::EPOXY)
   llum_add_test(LectureTest unit/LectureTest.cpp unit/RatioIntervalTest.cpp)
   llum_add_test(GlslTest unit/GlslReadingTest.cpp unit/GlslInstrumentTest.cpp)
@@ -82,7 +82,7 @@ if(LLUM_WITH_GL)
   target_link_libraries(TraceGLTest PRIVATE PkgConfig::EPOXY)
   llum_add_test(CliGLTest cli/CliRenderGLTest.cpp cli/CliDriverGLTest.cpp cli/CliSoftTest.cpp
     cli/CliHostileBatchTest.cpp cli/CliMoodleBatchTest.cpp
-    cli/CliCheckTest.cpp cli/CliRun.cpp)
+    cli/CliCheckTest.cpp cli/CliSwappedPairTest.cpp cli/CliRun.cpp)
   target_link_libraries(CliGLTest PRIVATE nlohmann_json::nlohmann_json)
   llum_add_test(LectureGLTest cli/LectureGLTest.cpp cli/CliRun.cpp)
   target_link_libraries(LectureGLTest PRIVATE nlohmann_json::nlohmann_json)
