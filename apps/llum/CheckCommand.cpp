@@ -4,6 +4,7 @@
 #include "llum/Check.h"
 #include "llum/Error.h"
 #include "llum/Names.h"
+#include "llum/StudentProgram.h"
 
 #include <cstdio>
 #include <cstring>
