@@ -294,7 +294,9 @@ TEST(HostileBatch, EveryHostileSubmissionIsItsOwnErrorRowAndTheClassIsGraded) {
             frag("(view * vec4(posFocus, 1.0)).xyz", "",
                  "    float a[100000000];\n    a[int(gl_FragCoord.x)] = 1.0;\n"
                  "    N = N * a[int(gl_FragCoord.y)];\n"),
-            "error", "ran out of memory (1 GiB)|took longer than");
+            // Or Mesa dies of the allocation it is refused (which, depends on how much of
+            // the cap the child had used: seen once the batch's parent grew).
+            "error", "ran out of memory (1 GiB)|took longer than|under the 1 GiB memory cap");
     }
     // A uniform array of 400 MB (8.5 GB during its compile before): Mesa dies of the
     // allocation it is refused (SIGSEGV, at once), or says it ran out.
@@ -430,7 +432,7 @@ TEST(HostileBatch, EveryHostileSubmissionIsItsOwnErrorRowAndTheClassIsGraded) {
             }
             EXPECT_TRUE(found) << who << ": wanted " << want.second << ": " << row.dump();
         }
-        if (who != "uniforme-enorme")
+        if (who != "uniforme-enorme" && who != "vector-enorme")
             EXPECT_EQ(row[6].get<std::string>().find("crashed"), std::string::npos) << who;
     }
     if (!underAsan()) {
