@@ -11,7 +11,10 @@ set(LLUM_TEST_ENV
 
 function(llum_test_target name)
   target_link_libraries(${name} PRIVATE llum::llum GTest::gtest GTest::gtest_main)
-  add_dependencies(${name} llum_import llum_student llum_cli) # model imports run llum-import, the student's program llum-student; Cli* run llum
+  add_dependencies(${name} llum_import llum_cli) # model imports run llum-import; Cli* run llum
+  if(TARGET llum_student) # the student's program runs in llum-student (a build with GL)
+    add_dependencies(${name} llum_student)
+  endif()
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
   target_compile_definitions(${name} PRIVATE
     LLUM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

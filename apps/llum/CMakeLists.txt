@@ -26,7 +26,10 @@ target_include_directories(llum_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(llum_cli PROPERTIES OUTPUT_NAME llum RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(llum_cli PRIVATE llum::llum CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(llum_cli PRIVATE -Wall -Wextra)
-add_dependencies(llum_cli llum_import llum_student) # Assimp reads in llum-import; the viewer draws the student's program in llum-student
+add_dependencies(llum_cli llum_import) # Assimp reads in llum-import
+if(TARGET llum_student) # the viewer draws the student's program in llum-student
+  add_dependencies(llum_cli llum_student)
+endif()
 if(LLUM_BUILD_VIEWER)
   target_sources(llum_cli PRIVATE ViewCommand.cpp)
   target_compile_definitions(llum_cli PRIVATE LLUM_HAS_VIEWER)
