@@ -81,6 +81,20 @@ std::string puts(const std::string& put, const std::string& name, const Type& t,
     return out;
 }
 
+// The stage's main, where an instrumented copy renames it; null with `why` said otherwise.
+const Function* mainOf(const StageReading& r, std::string& why) {
+    if (!r.read) {
+        why = r.notes.empty() ? "the stage could not be read" : r.notes.front();
+        return nullptr;
+    }
+    const Function* main = r.function("main");
+    if (!main || main->nameBegin == 0 || main->bodyBegin == 0) {
+        why = "no main() found";
+        return nullptr;
+    }
+    return main;
+}
+
 struct Edit {
     std::size_t begin, end; ///< replaced range (begin == end: an insertion)
     std::string text;
@@ -92,15 +106,9 @@ Instrumented instrument(const StageReading& r, std::string_view text, int slots,
                         std::string_view vertexText = {}) {
     Instrumented out;
     out.slots = slots;
-    if (!r.read) {
-        out.why = r.notes.empty() ? "the stage could not be read" : r.notes.front();
+    const Function* main = mainOf(r, out.why);
+    if (!main)
         return out;
-    }
-    const Function* main = r.function("main");
-    if (!main || main->nameBegin == 0 || main->bodyBegin == 0) {
-        out.why = "no main() found";
-        return out;
-    }
     const std::string clean = withoutLineDirectives(text);
     const Tokens tokens(clean);
     const std::string p = freshPrefix(tokens, vertexText);
@@ -264,15 +272,9 @@ Instrumented instrumentFragment(const StageReading& reading, std::string_view te
 Instrumented withTriangleIndex(const StageReading& r, std::string_view text,
                                const std::string& name) {
     Instrumented out;
-    if (!r.read) {
-        out.why = r.notes.empty() ? "the stage could not be read" : r.notes.front();
+    const Function* main = mainOf(r, out.why);
+    if (!main)
         return out;
-    }
-    const Function* main = r.function("main");
-    if (!main || main->nameBegin == 0 || main->bodyBegin == 0) {
-        out.why = "no main() found";
-        return out;
-    }
     const std::string clean = withoutLineDirectives(text);
     const std::string renamed = name + "_main";
     std::string result = clean.substr(0, r.declarationsAt);
