@@ -23,8 +23,14 @@ void expectSwapped(const RunResult& r, int status) {
                 {"the files are swapped: " + vert + " writes gl_Position (a vertex shader) and " +
                  frag + " writes FragColor (a fragment shader): give the vertex shader first (" +
                  vert + " " + frag + ")"});
+    // The noise words are looked for outside the two paths, which may hold any of them (a
+    // checkout under /work/main/ does).
+    std::string words = r.err;
+    for (const std::string& path : {vert, frag})
+        for (std::size_t at; (at = words.find(path)) != std::string::npos;)
+            words.erase(at, path.size());
     for (const char* noise : {"compile", "undeclared", "main"})
-        EXPECT_EQ(r.err.find(noise), std::string::npos) << noise << " in: " << r.err;
+        EXPECT_EQ(words.find(noise), std::string::npos) << noise << " in: " << r.err;
 }
 
 } // namespace
