@@ -24,15 +24,6 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 export LLUM_CHECK_SETUP_TIMEOUT=300
 # and the batch's budget per submission (docs/check.md, 15 s) likewise.
 export LLUM_CHECK_BUDGET=300
-# A batch checks one submission at a time here: in CI of 2026-12-17 two children a batch forked
-# from its two threads both hung in setup for the whole 300 s under ASan (the same test passes
-# in 3 s in the normal build and in 11 s alone under ASan); fork() beside a thread that may be
-# inside the allocator is the suspect (GCC 12's libasan). Kept with clang 14's ASan: the batch
-# tests passed at the default parallelism once (LLUM_CHECK_JOBS=0, 2026-12-22), which does not
-# show a rare hang gone, and the cause (a fork() without exec from a threaded process) is
-# still there until the student's program runs in an exec'd helper; LLUM_CHECK_JOBS=0 here
-# gives the default.
-export LLUM_CHECK_JOBS=${LLUM_CHECK_JOBS:-1}
 LEAKS_OFF='GLTest|^CliTest\.'
 __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl_vendor.json \
 ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1 \

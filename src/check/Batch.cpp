@@ -1,5 +1,6 @@
 // Batch mode for teachers: one submission per subfolder, report.csv and report.html.
 #include "CheckInternal.h"
+#include "CheckWorker.h"
 #include "MoodleWorksheet.h"
 #include "Similarity.h"
 #include "Submissions.h"
@@ -229,9 +230,12 @@ void freshFolder(const fs::path& p) {
 }
 
 // A submission's check; never throws but Interrupted.
+constexpr const char* OWN_ERROR = "llum's own error, not the student's (please report it): ";
+
 BatchEntry checkOne(const Found& sub, const std::string& folder, const CheckOptions& options,
                     const fs::path& outDir, double budgetSeconds,
-                    const std::vector<std::string>& skeleton, Fingerprints& prints) {
+                    const std::vector<std::string>& skeleton, Fingerprints& prints,
+                    CheckWorker& worker, nlohmann::json& reportJson) {
     BatchEntry b;
     b.student = sub.name;
     b.folder = folder;
@@ -276,14 +280,30 @@ BatchEntry checkOne(const Found& sub, const std::string& folder, const CheckOpti
         CheckOptions o = options;
         o.outDir = outDir / "students" / folder;
         freshFolder(o.outDir);
-        const Budget budget(budgetSeconds);
-        b.report = checkShaders(pair.vertex, pair.fragment, o);
+        // In a process of its own, under the budget (CheckWorker.h): what it threw, as
+        // checkShaders threw it here.
+        using Answer = CheckWorker::Answer;
+        const Answer a = worker.check(pair.vertex, pair.fragment, o, budgetSeconds);
+        if (a.kind == Answer::Io)
+            throw IoError(a.message);
+        if (a.kind != Answer::Report) {
+            b.error = a.kind == Answer::Budget    ? a.message
+                      : a.kind == Answer::Unknown ? std::string(OWN_ERROR) + "an unknown exception"
+                                                  : OWN_ERROR + a.message;
+            return b;
+        }
+        b.report = readJsonReport(a.report, "the check's process");
+        // The row keeps the report as the worker wrote it: readJsonReport reads back what the
+        // class's reports need, not all of it (the interface, the values, the reading).
+        reportJson = nlohmann::json::parse(a.report);
         // The texts as checkShaders read them (it refused any it could not read).
         prints = fingerprint(readShaderFile(pair.vertex, o.followSymlinks),
                              readShaderFile(pair.fragment, o.followSymlinks));
         // The files as the teacher knows them, not the scratch folder's.
         b.report.vertexFile = pair.vertexShown;
         b.report.fragmentFile = pair.fragmentShown;
+        reportJson["vertex_shader"] = b.report.vertexFile;
+        reportJson["fragment_shader"] = b.report.fragmentFile;
     } catch (const Interrupted&) {
         throw;
     } catch (const BudgetExceeded& e) {
@@ -294,17 +314,17 @@ BatchEntry checkOne(const Found& sub, const std::string& folder, const CheckOpti
             if (const std::size_t at = b.error.find(name.first); at != std::string::npos)
                 b.error.replace(at, name.first.size(), name.second);
     } catch (const std::exception& e) {
-        b.error =
-            std::string("llum's own error, not the student's (please report it): ") + e.what();
+        b.error = OWN_ERROR + std::string(e.what());
     } catch (...) {
-        b.error = "llum's own error, not the student's (please report it): an unknown exception";
+        b.error = std::string(OWN_ERROR) + "an unknown exception";
     }
     return b;
 }
 
 // A finished row as a file of its own (OUT/rows/NNNNN.json), written atomically: a batch that
 // is killed keeps every row it finished.
-nlohmann::json rowJson(const BatchEntry& b) {
+// `report`: the entry's report as JSON, when it has one (formatJson's otherwise).
+nlohmann::json rowJson(const BatchEntry& b, const nlohmann::json& report = nullptr) {
     nlohmann::json j;
     j["student_bytes"] = nameBytes(b.student);
     j["folder"] = b.folder;
@@ -312,7 +332,7 @@ nlohmann::json rowJson(const BatchEntry& b) {
     j["full_name"] = b.fullName;
     j["participant"] = b.participant;
     j["pair"] = b.pair;
-    j["report"] = nlohmann::json::parse(formatJson(b.report));
+    j["report"] = report.is_object() ? report : nlohmann::json::parse(formatJson(b.report));
     return j;
 }
 
@@ -347,10 +367,11 @@ std::string rowName(std::size_t i) {
     return n;
 }
 
-void writeRow(const fs::path& rows, std::size_t i, const BatchEntry& b) {
+void writeRow(const fs::path& rows, std::size_t i, const BatchEntry& b,
+              const nlohmann::json& report) {
     std::string text;
     try {
-        text = rowJson(b).dump(1, ' ', false, nlohmann::json::error_handler_t::replace);
+        text = rowJson(b, report).dump(1, ' ', false, nlohmann::json::error_handler_t::replace);
     } catch (const std::exception& e) {
         BatchEntry failed = b;
         failed.report = CheckReport{};
@@ -440,13 +461,13 @@ std::vector<BatchEntry> checkBatch(const fs::path& input, const CheckOptions& op
     checkOptions.followSymlinks = batch.followSymlinks;
     const double budget = submissionBudget(batch.budgetSeconds);
 
-    // Several submissions at once: each check forks its own GL children, so the threads
-    // share nothing but the index of the next submission.
+    // Several submissions at once: each thread checks its submissions in a `llum-student
+    // --check` process of its own (CheckWorker.h), which forks the GL children, so the threads
+    // share nothing but the index of the next submission and fork nothing.
     std::vector<BatchEntry> entries(subs.size());
     std::vector<char> finished(subs.size(), 0);
     std::vector<Fingerprints> prints(subs.size());
-    // LLUM_CHECK_JOBS: the default instead of one per core (scripts/sanitize.sh sets 1: under
-    // ASan a child forked while another thread allocates has hung, 2026-12-17).
+    // LLUM_CHECK_JOBS: the default instead of one per core.
     unsigned cores = std::max(1u, std::thread::hardware_concurrency());
     if (const char* env = std::getenv("LLUM_CHECK_JOBS"); env && std::atoi(env) > 0)
         cores = unsigned(std::atoi(env));
@@ -454,11 +475,13 @@ std::vector<BatchEntry> checkBatch(const fs::path& input, const CheckOptions& op
         1, std::min<std::size_t>(subs.size(), batch.jobs > 0 ? std::size_t(batch.jobs) : cores));
     std::atomic<std::size_t> next{0};
     auto work = [&] {
+        CheckWorker worker; // started at its first submission
         for (std::size_t i; interruptedBy() == 0 && (i = next++) < subs.size();) {
             try {
+                nlohmann::json report;
                 entries[i] = checkOne(subs[i], folders[i], checkOptions, outDir, budget, skeleton,
-                                      prints[i]);
-                writeRow(rows, i, entries[i]);
+                                      prints[i], worker, report);
+                writeRow(rows, i, entries[i], report);
                 finished[i] = 1;
             } catch (const Interrupted&) {
                 return;

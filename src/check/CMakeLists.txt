@@ -13,6 +13,7 @@ llum_add_layer(llum_check
   PairOrder.cpp
   StudentServer.cpp
   StudentHelper.cpp
+  CheckWorker.cpp
   Check.cpp
   Report.cpp
   Batch.cpp

@@ -6,8 +6,13 @@
 //                                                 SIZE once: exit 0, or 1 and why on stderr
 //   llum-student --serve VERT FRAG OPTIONS        a scene per request on stdin, its image on
 //                                                 stdout, until stdin ends (StudentServer.cpp)
+//   llum-student --check TMPDIR                   a batch's submission checked per request on
+//                                                 stdin, its report on stdout, until stdin ends
+//                                                 (CheckWorker.h); its temporary folders in
+//                                                 TMPDIR
 //
 // OPTIONS is the JSON the caller wrote beside the pair (StudentHelper.cpp).
+#include "CheckWorker.h"
 #include "StudentHelper.h"
 
 #include "llum/Check.h"
@@ -27,6 +32,7 @@ namespace {
 int usage() {
     std::fprintf(stderr, "usage: llum-student --trial SIZE VERT FRAG OPTIONS\n"
                          "       llum-student --serve VERT FRAG OPTIONS\n"
+                         "       llum-student --check TMPDIR\n"
                          "(llum runs this to draw the student's program in a process of its "
                          "own)\n");
     return 2;
@@ -47,6 +53,20 @@ int main(int argc, char** argv) {
     using namespace llum;
     tuneHeap(); // as `llum` does: Mesa's buffers stay in the heap between draws
     const std::string mode = argc > 1 ? argv[1] : "";
+    if (mode == "--check") {
+        if (argc != 3)
+            return usage();
+        // Its answers alone on stdout: whatever else prints goes to stderr.
+        const int answers = dup(STDOUT_FILENO);
+        if (answers < 0 || dup2(STDERR_FILENO, STDOUT_FILENO) < 0 ||
+            setenv("TMPDIR", argv[2], 1) != 0)
+            return fail("cannot set up the check's process", 1);
+        try {
+            return check::serveChecks(STDIN_FILENO, answers);
+        } catch (const std::exception& e) {
+            return fail(e.what(), 1);
+        }
+    }
     const bool serve = mode == "--serve", trial = mode == "--trial";
     if ((!serve && !trial) || argc != (serve ? 5 : 6))
         return usage();
