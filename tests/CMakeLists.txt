@@ -47,7 +47,7 @@ llum_add_test(IoTest unit/ModelImportTest.cpp unit/ObjExportTest.cpp unit/ImageT
   unit/OwnReadersTest.cpp
   unit/SubprocessTest.cpp)
 llum_add_test(LightingTest unit/LightingTest.cpp)
-llum_add_test(LabTest unit/LabTest.cpp unit/GlslEsTest.cpp)
+llum_add_test(LabTest unit/LabTest.cpp unit/LabSplitTest.cpp unit/LabEditsTest.cpp unit/GlslEsTest.cpp)
 llum_add_test(SoftTest unit/SoftRasteriserTest.cpp unit/ImageCompareTest.cpp unit/ExplainTest.cpp)
 # The CLI tier: the built `llum` on paths that need no OpenGL (the CPU backend, normals,
 # compare, errors), in the CPU-only build too.
@@ -74,7 +74,7 @@ if(LLUM_WITH_GL)
   target_link_libraries(CrossCheckGLTest PRIVATE PkgConfig::EPOXY)
   # Every render runs in llum check's own child processes (no context in the test process).
   llum_add_test(CheckGLTest check/CheckGLTest.cpp check/CheckFixedLightGLTest.cpp
-    check/CheckMistakesGLTest.cpp check/StudentCullingGLTest.cpp)
+    check/CheckMistakesGLTest.cpp check/StudentCullingGLTest.cpp check/CheckWorkerGLTest.cpp)
   # llum-student --serve beside a context of the test's own, to compare their images.
   llum_add_test(CheckServerGLTest check/CheckServerGLTest.cpp)
   target_link_libraries(CheckServerGLTest PRIVATE PkgConfig::EPOXY)

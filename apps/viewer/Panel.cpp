@@ -2,7 +2,9 @@
 
 #include "CameraController.h"
 
+#include "llum/Error.h"
 #include "llum/Names.h"
+#include "llum/lab/SceneEdits.h"
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -119,7 +121,7 @@ void lightsSection(ViewerState& st) {
             if (ImGui::Checkbox("attach to camera", &attached))
                 st.attachLight(i, attached); // converts: the light stays where it is
             if (ImGui::Button("remove")) {
-                st.removeLight(i);
+                st.removeLight(int(i));
                 ImGui::TreePop();
                 ImGui::PopID();
                 break;
@@ -163,8 +165,13 @@ void objectSection(ViewerState& st) {
     mat |= ImGui::ColorEdit3("kd (matdiff)", glm::value_ptr(m.diffuse), ImGuiColorEditFlags_Float);
     mat |= ImGui::ColorEdit3("ks (matspec)", glm::value_ptr(m.specular), ImGuiColorEditFlags_Float);
     mat |= ImGui::DragFloat("n (matshin)", &m.shininess, 0.5f, 0.0f, 4096.0f);
-    if (mat)
-        st.setMaterial(i, m);
+    if (mat) {
+        try {
+            st.setMaterial(i, lab::edit::material(m)); // a value typed in is checked too
+        } catch (const Error& e) {
+            st.status = e.what();
+        }
+    }
     if (!s.material)
         ImGui::TextDisabled("(the file's materials; editing sets one for the object)");
 

@@ -4,7 +4,7 @@
 
 #include "llum/Error.h"
 #include "llum/Names.h"
-#include "llum/Primitives.h"
+#include "llum/lab/SceneEdits.h"
 
 #include <charconv>
 #include <cmath>
@@ -75,17 +75,7 @@ glm::vec3 vec(const std::vector<std::string>& w, std::size_t at) {
 }
 
 glm::vec3 colour(const std::vector<std::string>& w, std::size_t at) {
-    const glm::vec3 c = vec(w, at);
-    if (c.r < 0 || c.g < 0 || c.b < 0)
-        throw Error("a colour has no negative component");
-    return c;
-}
-
-std::size_t lightIndex(const ViewerState& s, int i) {
-    if (i < 0 || std::size_t(i) >= s.scene.lights.size())
-        throw Error("light " + std::to_string(i) + ": the scene has " +
-                    std::to_string(s.scene.lights.size()) + " light(s), numbered from 0");
-    return std::size_t(i);
+    return lab::edit::colour(vec(w, at));
 }
 
 Object& selected(ViewerState& s) {
@@ -116,49 +106,35 @@ bool on(const std::string& word) {
 
 WindowAction light(const Words& w, ViewerState& s, ViewSize) {
     if (w[1] == "add") {
-        if (!s.addLight())
-            throw Error("light add: the scene has 8 lights already, the most there can be");
+        s.addLight();
         return {};
     }
     if (w[1] == "remove") {
-        s.removeLight(lightIndex(s, integer(w[2])));
+        s.removeLight(integer(w[2]));
         return {};
     }
-    Light& l = s.scene.lights[lightIndex(s, integer(w[1]))];
-    if (w[2] == "position") {
-        l.position = vec(w, 3);
-        l.directional = false;
-    } else if (w[2] == "direction") {
-        const glm::vec3 d = vec(w, 3);
-        if (glm::length(d) == 0.0f)
-            throw Error("a light's direction must not be the zero vector");
-        l.direction = glm::normalize(d);
-        l.directional = true;
-    } else if (w[2] == "color") {
-        l.color = colour(w, 3);
-    } else if (w[2] == "space") {
+    Light& l = lab::edit::light(s.scene, integer(w[1]));
+    if (w[2] == "position")
+        lab::edit::setPosition(l, vec(w, 3));
+    else if (w[2] == "direction")
+        lab::edit::setDirection(l, vec(w, 3));
+    else if (w[2] == "color")
+        lab::edit::setColour(l, vec(w, 3));
+    else if (w[2] == "space")
         l.space = parse<Space>(w[3]).value(); // the form let only a name through
-    } else if (w[2] == "attach") {
-        s.attachLight(std::size_t(integer(w[1])), on(w[3]));
-    }
+    else if (w[2] == "attach")
+        lab::edit::attach(l, s.scene.camera, on(w[3]));
     return {};
 }
 
 WindowAction selectObject(const Words& w, ViewerState& s, ViewSize) {
-    const int i = integer(w[1]);
-    if (i < 0 || std::size_t(i) >= s.scene.objects.size())
-        throw Error("select " + w[1] + ": the scene has " + std::to_string(s.scene.objects.size()) +
-                    " object(s), numbered from 0");
-    s.selectedObject = i;
+    lab::edit::object(s.scene, integer(w[1]));
+    s.selectedObject = integer(w[1]);
     return {};
 }
 
 WindowAction normals(const Words& w, ViewerState& s, ViewSize) {
-    Object& o = selected(s);
-    const NormalsMode m = parse<NormalsMode>(w[1]).value();
-    if (m == NormalsMode::File && o.spec.primitive)
-        throw Error("a primitive has no file normals (use vertex or face)");
-    o.spec.normals = m;
+    lab::edit::setNormals(selected(s).spec, parse<NormalsMode>(w[1]).value());
     s.markRebuild(std::size_t(s.selectedObject));
     return {};
 }
@@ -170,27 +146,18 @@ WindowAction weighting(const Words& w, ViewerState& s, ViewSize) {
 }
 
 WindowAction subdivisions(const Words& w, ViewerState& s, ViewSize) {
-    Object& o = selected(s);
-    const int n = integer(w[1]);
-    const PrimitiveParameter* p =
-        o.spec.primitive ? findParameter(*o.spec.primitive, "subdivisions") : nullptr;
-    if (p == nullptr || n < p->min || n > p->max)
-        throw Error("subdivisions apply to " + parameterRanges("subdivisions"));
-    o.spec.*p->field = n;
+    lab::edit::setSubdivisions(selected(s).spec, integer(w[1]));
     s.markRebuild(std::size_t(s.selectedObject));
     return {};
 }
 
 WindowAction material(const Words& w, ViewerState& s, ViewSize) {
     Material m = selected(s).spec.material.value_or(Material::defaults());
-    if (w[1] == "n") {
+    if (w[1] == "n")
         m.shininess = num(w[2]);
-        if (m.shininess < 0)
-            throw Error("the shininess n is not negative");
-    } else {
-        (w[1] == "ka" ? m.ambient : w[1] == "kd" ? m.diffuse : m.specular) = colour(w, 2);
-    }
-    s.setMaterial(std::size_t(s.selectedObject), m);
+    else
+        (w[1] == "ka" ? m.ambient : w[1] == "kd" ? m.diffuse : m.specular) = vec(w, 2);
+    s.setMaterial(std::size_t(s.selectedObject), lab::edit::material(m));
     return {};
 }
 

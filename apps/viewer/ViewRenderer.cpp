@@ -1,8 +1,6 @@
 #include "ViewRenderer.h"
 
-#include "llum/BitmapFont.h"
 #include "llum/Error.h"
-#include "llum/ImageCompare.h"
 #include "llum/SceneLoader.h"
 #include "llum/StudentServer.h"
 
@@ -13,7 +11,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstring>
 #include <utility>
 
 namespace llum::viewer {
@@ -65,7 +62,7 @@ void ViewRenderer::draw(ViewerState& s, int width, int height, bool keep,
     scene.image.width = w;
     scene.image.height = std::max(1, height);
     const bool heat = s.split.enabled && s.split.heatMap;
-    auto isYours = [&](int v) { return s.split.enabled && s.split.yours[std::size_t(v)]; };
+    auto isYours = [&](int v) { return s.split.isYours(v); };
     const bool anyYours = isYours(0) || (n > 1 && isYours(1));
     // The student's process draws this frame's scene while the reference sides are drawn here;
     // the frame then waits for its image (each frame shows its own: scripts, screenshots and
@@ -83,8 +80,7 @@ void ViewRenderer::draw(ViewerState& s, int width, int height, bool keep,
     for (int v = 0; v < std::min(n, 2); ++v) {
         if (isYours(v))
             continue;
-        if (s.split.enabled)
-            scene.shading = v == 0 ? s.split.left : s.split.right;
+        scene.shading = s.split.shading(v, shading);
         std::vector<Light> lights;
         if (referenceLight && yours)
             lights = std::exchange(scene.lights, {*referenceLight});
@@ -98,14 +94,8 @@ void ViewRenderer::draw(ViewerState& s, int width, int height, bool keep,
     }
     if (anyYours && watch) {
         Image shown = *watch;
-        if (shown.width != w || shown.height != scene.image.height) {
-            shown = Image(w, scene.image.height);
-            const glm::u8vec4 bg(glm::round(255.0f * glm::clamp(image.background, 0.0f, 1.0f)),
-                                 255);
-            for (int y = 0; y < shown.height; ++y)
-                for (int x = 0; x < shown.width; ++x)
-                    shown.set(x, y, bg);
-        }
+        if (shown.width != w || shown.height != scene.image.height)
+            shown = lab::backgroundImage(w, scene.image.height, image.background);
         for (int v = 0; v < std::min(n, 2); ++v)
             if (isYours(v)) {
                 views_[std::size_t(v)] = shown;
@@ -120,12 +110,7 @@ void ViewRenderer::draw(ViewerState& s, int width, int height, bool keep,
         }
         if (!lastIsStudents_ || lastYours_.width != w || lastYours_.height != scene.image.height) {
             lastIsStudents_ = false;
-            lastYours_ = Image(w, scene.image.height);
-            const glm::u8vec4 bg(glm::round(255.0f * glm::clamp(image.background, 0.0f, 1.0f)),
-                                 255);
-            for (int y = 0; y < lastYours_.height; ++y)
-                for (int x = 0; x < lastYours_.width; ++x)
-                    lastYours_.set(x, y, bg);
+            lastYours_ = lab::backgroundImage(w, scene.image.height, image.background);
         }
         for (int v = 0; v < std::min(n, 2); ++v)
             if (isYours(v)) {
@@ -139,42 +124,20 @@ void ViewRenderer::draw(ViewerState& s, int width, int height, bool keep,
     scene.shading = shading;
     scene.image = image;
     if (heat) {
-        ImageComparison c = compareImages(views_[0], views_[1], 0);
-        heatMax_ = c.maxDiff;
-        heat_ = std::move(c.heatMap);
-        // Its legend across the bottom, as `llum compare --diff` writes it (one scale).
-        drawHeatMapLegend(heat_, 0, heat_.height - HEAT_MAP_LEGEND_HEIGHT, heat_.width);
+        lab::HeatMapView h = lab::heatMapView(views_[0], views_[1]);
+        heatMax_ = h.maxDiff;
+        heat_ = std::move(h.image);
         showImage(heat_, 2 * w, 0);
     }
     if (!keep)
         return;
-    composite_ = Image(width, height);
-    const glm::u8vec4 bg(glm::round(255.0f * glm::clamp(image.background, 0.0f, 1.0f)), 255);
-    for (int y = 0; y < height; ++y)
-        for (int x = 0; x < width; ++x)
-            composite_.set(x, y, bg);
+    std::vector<const Image*> shown;
+    std::vector<std::string> labels;
     for (int v = 0; v < n; ++v) {
-        const Image& src = v < 2 ? views_[std::size_t(v)] : heat_;
-        for (int y = 0; y < src.height && y < height; ++y)
-            std::memcpy(composite_.pixels.data() + (std::size_t(y) * width + v * w) * 4,
-                        src.pixels.data() + std::size_t(y) * src.width * 4,
-                        std::size_t(src.width) * 4);
+        shown.push_back(v < 2 ? &views_[std::size_t(v)] : &heat_);
+        labels.push_back(s.viewLabel(v));
     }
-    if (n < 2)
-        return;
-    // Each label is drawn into its own box, then copied clipped to its view.
-    const BitmapFont font(labelScale(w));
-    for (int v = 0; v < n; ++v) {
-        const std::string label = s.viewLabel(v);
-        Image box(font.width(label) + 2 * LABEL_PAD, font.height(label) + 2 * LABEL_PAD);
-        for (int y = 0; y < box.height; ++y)
-            for (int x = 0; x < box.width; ++x)
-                box.set(x, y, glm::u8vec4(0, 0, 0, 255));
-        font.draw(box, LABEL_PAD, LABEL_PAD, label, glm::vec3(1.0f));
-        for (int y = 0; y < box.height && LABEL_Y + y < height; ++y)
-            for (int x = 0; x < box.width && LABEL_X + x < w; ++x)
-                composite_.set(v * w + LABEL_X + x, LABEL_Y + y, box.at(x, y));
-    }
+    composite_ = lab::composeViews(shown, w, width, height, image.background, labels);
 }
 
 // The heat map is computed on the CPU from the two views read back, and the student's view is

@@ -19,12 +19,7 @@ namespace llum::viewer {
 /// view rendered into the renderer's own framebuffer (the pixels `llum render` gives),
 /// overlays on top, then copied into the window. Split views share one framebuffer size,
 /// so nothing is reallocated from frame to frame.
-/// Where each split view's label goes (its box's top-left corner, in the view), and its
-/// BitmapFont scale: 1 in views narrower than 480 pixels, else 2.
-inline constexpr int LABEL_X = 4, LABEL_Y = 24, LABEL_PAD = 2;
-inline int labelScale(int viewWidth) {
-    return viewWidth < 480 ? 1 : 2;
-}
+using lab::LABEL_PAD, lab::LABEL_X, lab::LABEL_Y; ///< llum/lab/SplitViews.h
 
 class ViewRenderer {
   public:

@@ -3,6 +3,7 @@
 #include "llum/Error.h"
 #include "llum/Names.h"
 #include "llum/SceneWriter.h"
+#include "llum/lab/SceneEdits.h"
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
@@ -51,34 +52,17 @@ void ViewerState::markMaterial(std::size_t i) {
     dirty.at(i) |= MATERIAL;
 }
 
-bool ViewerState::addLight() {
-    if (scene.lights.size() >= std::size_t(MAX_LIGHTS))
-        return false;
-    Light l;
-    l.position = scene.camera.eye;
-    l.space = Space::World;
-    scene.lights.push_back(l);
-    selectedLight = int(scene.lights.size()) - 1;
-    return true;
+void ViewerState::addLight() {
+    selectedLight = int(lab::edit::addLight(scene));
 }
 
-void ViewerState::removeLight(std::size_t i) {
-    if (i >= scene.lights.size())
-        return;
-    scene.lights.erase(scene.lights.begin() + std::ptrdiff_t(i));
+void ViewerState::removeLight(int i) {
+    lab::edit::removeLight(scene, i);
     selectedLight = std::clamp(selectedLight, 0, std::max(0, int(scene.lights.size()) - 1));
 }
 
 void ViewerState::attachLight(std::size_t i, bool attached) {
-    Light& l = scene.lights.at(i);
-    const Space want = attached ? Space::Eye : Space::World;
-    if (l.space == want)
-        return;
-    const glm::mat4 view = scene.camera.view();
-    const glm::mat4 m = attached ? view : glm::inverse(view);
-    l.position = glm::vec3(m * glm::vec4(l.position, 1.0f));
-    l.direction = glm::normalize(glm::vec3(m * glm::vec4(l.direction, 0.0f)));
-    l.space = want;
+    lab::edit::attach(scene.lights.at(i), scene.camera, attached);
 }
 
 void ViewerState::setMaterial(std::size_t i, const Material& m) {
@@ -87,29 +71,7 @@ void ViewerState::setMaterial(std::size_t i, const Material& m) {
 }
 
 std::string ViewerState::viewLabel(int view) const {
-    const std::string n = std::to_string(view) + ": ";
-    if (view >= 2)
-        return n + "difference |left - right|";
-    if (split.enabled && split.yours[std::size_t(view)] && !watch.empty())
-        return n + "yours, watch " + watch;
-    if (split.enabled && split.yours[std::size_t(view)])
-        return n + "yours, " + (shaderNames.empty() ? "no shaders open" : shaderNames);
-    const Shading shading = split.enabled ? (view == 0 ? split.left : split.right) : scene.shading;
-    // A reference beside a "yours" side says whether it follows the stage llum check read in
-    // the student's program (per-vertex: gouraud; per-fragment: phong).
-    std::string stage;
-    if (split.enabled && split.yours[std::size_t(1 - view)] && !yoursStage.empty()) {
-        const Shading follows = yoursStage == "per-vertex" ? Shading::Gouraud : Shading::Phong;
-        stage = shading == follows ? " (your stage)" : " (yours is " + yoursStage + ")";
-    }
-    std::string normals;
-    for (const Object& o : scene.objects) {
-        const std::string mine = std::string(format(o.spec.normals)) + " normals";
-        normals = normals.empty() || normals == mine ? mine : "mixed normals";
-    }
-    const char* specular = scene.specular == SpecularModel::Blinn ? "blinn N.H" : "phong R.v";
-    return n + toString(shading) + stage + (normals.empty() ? "" : ", " + normals) + ", " +
-           specular;
+    return lab::viewLabel(split, scene, view, {shaderNames, watch, yoursStage});
 }
 
 std::size_t ViewerState::triangles() const {
@@ -144,14 +106,8 @@ std::string yoursAgainstReference(const Image& yours, const PixelExplanation& e,
 
 } // namespace
 
-Shading ViewerState::referenceShading(int view) const {
-    const int other = 1 - view;
-    return split.yours[std::size_t(other)] ? Shading::Phong : other == 0 ? split.left : split.right;
-}
-
 bool ViewerState::inspectedYours() const {
-    return inspected && split.enabled && inspectedView >= 0 && inspectedView < 2 &&
-           split.yours[std::size_t(inspectedView)];
+    return inspected && split.isYours(inspectedView);
 }
 
 std::string ViewerState::inspectionKey(int width, int height) const {
@@ -194,10 +150,10 @@ PixelExplanation ViewerState::inspect(int x, int y, int view, int width, int hei
     scene.image.width = std::max(1, width / n);
     scene.image.height = std::max(1, height);
     if (split.enabled)
-        scene.shading = view == 0 ? split.left : split.right;
-    const bool yours = split.enabled && view >= 0 && view < 2 && split.yours[std::size_t(view)];
+        scene.shading = split.shading(view, scene.shading);
+    const bool yours = split.isYours(view);
     if (yours)
-        scene.shading = referenceShading(view);
+        scene.shading = split.referenceShading(view);
     PixelExplanation e;
     point.reset();
     // The reference sides are lit by the light the student's shader fixes, once it is known

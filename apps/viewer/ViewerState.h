@@ -6,6 +6,7 @@
 #include "llum/GlViewLayer.h"
 #include "llum/Image.h"
 #include "llum/Scene.h"
+#include "llum/lab/SplitViews.h"
 
 #include <glm/vec2.hpp>
 
@@ -18,18 +19,7 @@
 
 namespace llum::viewer {
 
-/// Split view: the same scene in two settings side by side, and optionally the difference.
-struct SplitView {
-    bool enabled = false;
-    Shading left = Shading::Gouraud;
-    Shading right = Shading::Phong;
-    bool heatMap = false;
-    /// Per side: the student's program ("yours") instead of llum's; that side's shading is
-    /// then the reference's the other side is compared with.
-    std::array<bool, 2> yours{};
-    /// How many views share the 3D area: 1, 2, or 3 with the heat map.
-    int views() const { return enabled ? (heatMap ? 3 : 2) : 1; }
-};
+using lab::SplitView; ///< llum/lab/SplitViews.h
 
 /// Everything the window shows, changed by the panel, the keys, the mouse and the script.
 /// The scene is the one `llum render` would render (after Save).
@@ -82,11 +72,11 @@ struct ViewerState {
     void markRebuild(std::size_t i);
     void markMaterial(std::size_t i);
 
-    /// Adds a white point light at the eye, in world space; false when there are 8 already.
-    bool addLight();
-    void removeLight(std::size_t i);
-    /// Attaching a light to the camera makes it an eye-space light where it is now (it then
-    /// moves with the camera); detaching makes it a world light where it is now.
+    /// Adds a white point light at the eye, in world space, and selects it; throws
+    /// UsageError when there are MAX_LIGHTS already (lab::edit::addLight).
+    void addLight();
+    void removeLight(int i); ///< throws UsageError for no such light
+    /// lab::edit::attach: the light stays where it is, in the other space.
     void attachLight(std::size_t i, bool attached);
 
     /// Sets material (ka, kd, ks, n) of object i: the override the scene file would carry.
@@ -107,12 +97,8 @@ struct ViewerState {
     bool refreshInspection(int width, int height);
     /// Whether the inspected view is a "yours" side (its trace is the student's program's).
     bool inspectedYours() const;
-    /// The shading of the reference a "yours" side `view` is compared with: the other side's
-    /// (phong if both are yours).
-    Shading referenceShading(int view) const;
-
-    /// What view `view` of the split shows, as its label says it: "0: gouraud, vertex normals,
-    /// phong R.v" (views numbered as the script's `inspect` numbers them; 2 is the heat map).
+    /// What view `view` of the split shows, as its label says it (lab::viewLabel; views
+    /// numbered as the script's `inspect` numbers them; 2 is the heat map).
     std::string viewLabel(int view) const;
 
     std::size_t triangles() const;

@@ -189,7 +189,7 @@ void YoursSide::updateTrace(ViewerState& state, bool scripted) {
     const int n = state.split.views();
     {
         const StudentView view(state.scene, state.inspectedArea.x / n, state.inspectedArea.y,
-                               state.referenceShading(state.inspectedView));
+                               state.split.referenceShading(state.inspectedView));
         tools_.trace(state.scene, shaders_.drawnPair(), state.inspected->x, state.inspected->y);
     }
     inspectionTraced_ = state.inspections;

@@ -1,7 +1,10 @@
 # llum_lab: the lab's interaction model for both front ends, the viewer and the page (camera
-# moves, dragging a light, the course's GLSL as GLSL ES 3.00 for WebGL2), no OpenGL: its tests need no context.
+# moves, dragging a light, the split view's labels, heat map and composite, the validated scene
+# edits, the course's GLSL as GLSL ES 3.00 for WebGL2), no OpenGL: its tests need no context.
 llum_add_layer(llum_lab
   CameraMoves.cpp
   GlslEs.cpp
+  SplitViews.cpp
+  SceneEdits.cpp
 )
 target_link_libraries(llum_lab PUBLIC llum_core)

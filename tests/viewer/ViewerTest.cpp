@@ -126,9 +126,13 @@ TEST(ViewerState, AttachingALightKeepsItWhereItIs) {
     EXPECT_NEAR(glm::distance(s.scene.lights[0].position, eye), 0.0f, 1e-5f);
     s.attachLight(0, false);
     EXPECT_NEAR(glm::distance(s.scene.lights[0].position, world), 0.0f, 1e-5f);
-    for (int i = 0; i < 7; ++i)
-        EXPECT_TRUE(s.addLight());
-    EXPECT_FALSE(s.addLight()); // 8 at most
+    for (int i = 0; i < 7; ++i) {
+        s.addLight();
+        EXPECT_EQ(s.selectedLight, i + 1); // the new one, selected
+    }
+    EXPECT_EQ(s.scene.lights.size(), 8u);
+    EXPECT_THROW(s.addLight(), UsageError); // 8 at most
+    EXPECT_EQ(s.scene.lights.size(), 8u);
 }
 
 TEST(ViewerInspector, ExplainsThePixelOfTheClickedViewWithItsSettings) {

@@ -1,12 +1,11 @@
 #include "Lab.h"
 
 #include "llum/lab/CameraMoves.h"
+#include "llum/lab/SceneEdits.h"
 
 #include "WebGl.h"
 
-#include "llum/Composite.h"
 #include "llum/Error.h"
-#include "llum/ImageCompare.h"
 #include "llum/Names.h"
 #include "llum/Primitives.h"
 #include "llum/SceneLoader.h"
@@ -54,9 +53,7 @@ std::string gpuCannot(const Scene& scene) {
 }
 
 Light* lightAt(Scene& scene, int light) {
-    if (light < 0 || light >= int(scene.lights.size()))
-        throw UsageError("the scene has no light " + std::to_string(light));
-    return &scene.lights[std::size_t(light)];
+    return &lab::edit::light(scene, light);
 }
 
 } // namespace
@@ -172,18 +169,12 @@ std::string Lab::setSubdivisions(int n) {
     meshesChanged_ = true;
     return tryChange(scene_, [&](Scene& s) {
         bool any = false;
-        for (Object& o : s.objects) {
-            const PrimitiveParameter* p =
-                o.spec.primitive ? findParameter(*o.spec.primitive, "subdivisions") : nullptr;
-            if (p == nullptr)
-                continue;
-            if (n < p->min || n > p->max)
-                throw UsageError("subdivisions apply to " + parameterRanges("subdivisions") +
-                                 ", not " + std::to_string(n));
-            o.spec.*p->field = n;
-            buildObject(o);
-            any = true;
-        }
+        for (Object& o : s.objects)
+            if (lab::edit::takesSubdivisions(o.spec)) {
+                lab::edit::setSubdivisions(o.spec, n);
+                buildObject(o);
+                any = true;
+            }
         if (!any)
             throw UsageError("no object of this scene takes subdivisions (" +
                              parameterRanges("subdivisions") + ")");
@@ -219,12 +210,8 @@ std::vector<float> Lab::lightColor(int light) const {
 }
 
 std::string Lab::setLightColor(int light, float r, float g, float b) {
-    return tryChange(scene_, [&](Scene& s) {
-        const glm::vec3 c(r, g, b);
-        if (!(c.x >= 0.0f && c.y >= 0.0f && c.z >= 0.0f) || !std::isfinite(c.x + c.y + c.z))
-            throw UsageError("a light's colour is three finite numbers, none negative");
-        lightAt(s, light)->color = c;
-    });
+    return tryChange(
+        scene_, [&](Scene& s) { lab::edit::setColour(*lightAt(s, light), glm::vec3(r, g, b)); });
 }
 
 std::string Lab::lightSpace(int light) const {
@@ -249,7 +236,7 @@ std::string Lab::dragLight(int light, float x0, float y0, float x1, float y1) {
             throw UsageError("light " + std::to_string(light) +
                              " is directional: it has no position to drag");
         const float w = float(s.image.width), h = float(s.image.height);
-        if (split_) { // a drag that starts in a view moves within that view's coordinates
+        if (split_.enabled) { // a drag that starts in a view moves within that view's coordinates
             const float view = std::floor(x0 / w);
             x0 -= view * w;
             x1 -= view * w;
@@ -344,7 +331,7 @@ double Lab::render() {
     try {
         const auto start = std::chrono::steady_clock::now();
         renderNote_.clear();
-        if (!split_) {
+        if (!split_.enabled) {
             image_ = renderOne(scene_);
             heatMax_ = -1;
         } else {
@@ -353,7 +340,7 @@ double Lab::render() {
             const Shading shading = scene_.shading;
             try {
                 for (int v = 0; v < 2; ++v) {
-                    scene_.shading = v == 0 ? left_ : right_;
+                    scene_.shading = split_.shading(v, shading);
                     side[std::size_t(v)] = renderOne(scene_);
                 }
             } catch (...) {
@@ -362,19 +349,14 @@ double Lab::render() {
             }
             scene_.shading = shading;
             const int w = side[0].width, h = side[0].height;
-            Image out(w * (heat_ ? 3 : 2), h);
-            blit(out, side[0], 0, 0);
-            blit(out, side[1], w, 0);
             heatMax_ = -1;
-            if (heat_) { // as apps/viewer/ViewRenderer.cpp draws it: one scale, legend at the
-                         // bottom
-                ImageComparison c = compareImages(side[0], side[1], 0);
-                heatMax_ = c.maxDiff;
-                if (h >= HEAT_MAP_LEGEND_HEIGHT)
-                    drawHeatMapLegend(c.heatMap, 0, h - HEAT_MAP_LEGEND_HEIGHT, w);
-                blit(out, c.heatMap, 2 * w, 0);
+            lab::HeatMapView heat; // as the viewer draws it (llum/lab/SplitViews.h)
+            if (split_.heatMap) {
+                heat = lab::heatMapView(side[0], side[1]);
+                heatMax_ = heat.maxDiff;
             }
-            image_ = std::move(out);
+            image_ = lab::composeViews({&side[0], &side[1], split_.heatMap ? &heat.image : nullptr},
+                                       w, w * split_.views(), h, scene_.image.background);
         }
         renderError_.clear();
         return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)

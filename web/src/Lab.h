@@ -8,6 +8,7 @@
 #include "llum/Image.h"
 #include "llum/RenderOptions.h"
 #include "llum/Scene.h"
+#include "llum/lab/SplitViews.h"
 
 #include <memory>
 #include <optional>
@@ -66,7 +67,7 @@ class Lab {
     /// by side, and with `heat` the difference heat map (compareImages, its legend over the
     /// bottom rows, as the viewer draws it) as a third view. Each view is the scene's size.
     std::string setSplit(bool on, const std::string& left, const std::string& right, bool heat);
-    bool split() const { return split_; }
+    bool split() const { return split_.enabled; }
     /// The viewer's labels of the views, one a line ("0: phong, vertex normals, phong R.v").
     std::string viewLabels() const;
     /// The heat map's largest difference (0..255), -1 without one.
@@ -124,15 +125,11 @@ class Lab {
     bool meshesChanged_ = true; ///< the GPU's copy of the meshes is out of date
     std::string lastRenderer_ = "cpu";
     std::string renderNote_;
-    bool split_ = false, heat_ = false;
-    Shading left_ = Shading::Gouraud, right_ = Shading::Phong;
+    lab::SplitView split_; ///< no "yours" sides on the page
     int heatMax_ = -1;
 
     static RenderOptions pageOptions();
     Image renderOne(const Scene& scene);
-    /// The view of the picture that column x is in (0 without a split; 2: the heat map), x
-    /// made relative to it.
-    int viewAt(int& x) const;
     /// The scene as view `view` draws it (a split's side with its shading).
     Scene viewScene(int view) const;
 };

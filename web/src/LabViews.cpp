@@ -5,6 +5,7 @@
 
 #include "llum/Explain.h"
 #include "llum/Names.h"
+#include "llum/lab/SplitViews.h"
 
 #include <glm/geometric.hpp>
 
@@ -28,10 +29,10 @@ float vectorLength(const Scene& scene) {
 std::string Lab::setSplit(bool on, const std::string& left, const std::string& right, bool heat) {
     try {
         const Shading l = parseShading(left), r = parseShading(right);
-        split_ = on;
-        left_ = l;
-        right_ = r;
-        heat_ = heat;
+        split_.enabled = on;
+        split_.left = l;
+        split_.right = r;
+        split_.heatMap = heat;
         return {};
     } catch (const std::exception& e) {
         return e.what();
@@ -39,39 +40,20 @@ std::string Lab::setSplit(bool on, const std::string& left, const std::string& r
 }
 
 std::string Lab::viewLabels() const {
-    std::string normals;
-    for (const Object& o : scene_.objects) {
-        const std::string mine = std::string(format(o.spec.normals)) + " normals";
-        normals = normals.empty() || normals == mine ? mine : "mixed normals";
-    }
-    const std::string tail = (normals.empty() ? "" : ", " + normals) + ", " +
-                             (scene_.specular == SpecularModel::Blinn ? "blinn N.H" : "phong R.v");
-    if (!split_)
-        return "0: " + std::string(toString(scene_.shading)) + tail;
-    std::string out =
-        "0: " + std::string(toString(left_)) + tail + "\n1: " + toString(right_) + tail;
-    return heat_ ? out + "\n2: difference |left - right|" : out;
-}
-
-int Lab::viewAt(int& x) const {
-    if (!split_ || scene_.image.width < 1)
-        return 0;
-    const int view = std::clamp(x / scene_.image.width, 0, heat_ ? 2 : 1);
-    x -= view * scene_.image.width;
-    return view;
+    return lab::viewLabels(split_, scene_);
 }
 
 Scene Lab::viewScene(int view) const {
     Scene s = scene_;
-    if (split_ && view < 2)
-        s.shading = view == 0 ? left_ : right_;
+    if (view < 2)
+        s.shading = split_.shading(view, s.shading);
     return s;
 }
 
 std::string Lab::explain(int x, int y) const {
     try {
-        const int view = viewAt(x);
-        if (!split_)
+        const int view = split_.viewAt(x, scene_.image.width);
+        if (!split_.enabled)
             return explanationText(explainPixel(scene_, x, y, pageOptions()), scene_);
         if (view < 2) {
             const Scene s = viewScene(view);
@@ -100,7 +82,7 @@ std::string Lab::explain(int x, int y) const {
 
 std::vector<float> Lab::vectors(int x, int y) const {
     try {
-        const int view = viewAt(x);
+        const int view = split_.viewAt(x, scene_.image.width);
         if (view >= 2)
             return {};
         const Scene s = viewScene(view);
