@@ -53,6 +53,9 @@ class CheckWorker {
     Answer check(const std::filesystem::path& vertex, const std::filesystem::path& fragment,
                  const CheckOptions& options, double budgetSeconds);
 
+    /// The worker's process id, -1 before the first check (tests kill it).
+    int pid() const { return process_ ? process_->pid() : -1; }
+
   private:
     Answer ended();
 
