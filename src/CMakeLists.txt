@@ -4,7 +4,7 @@
 #        ^                        ^
 #        +------ llum_gl <--------+------ llum_check, llum_lecture
 #        +------ llum_glsl (glslang) <---- llum_check
-#        +------ llum_lab (the front ends' interaction model, no GL)
+#        +------ llum_lab (the front ends' interaction model, no GL; on llum_soft too)
 #
 # llum::llum is the umbrella of the exported package: every layer that was built.
 include(${PROJECT_SOURCE_DIR}/cmake/LlumLibrary.cmake)

@@ -6,5 +6,6 @@ llum_add_layer(llum_lab
   GlslEs.cpp
   SplitViews.cpp
   SceneEdits.cpp
+  InspectedPoint.cpp
 )
-target_link_libraries(llum_lab PUBLIC llum_core)
+target_link_libraries(llum_lab PUBLIC llum_core llum_soft)

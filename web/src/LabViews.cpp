@@ -5,14 +5,14 @@
 
 #include "llum/Explain.h"
 #include "llum/Names.h"
+#include "llum/lab/InspectedPoint.h"
 #include "llum/lab/SplitViews.h"
-
-#include <glm/geometric.hpp>
 
 #include <algorithm>
 #include <cstdlib>
 #include <exception>
 #include <limits>
+#include <optional>
 
 namespace llum::web {
 
@@ -86,41 +86,19 @@ std::vector<float> Lab::vectors(int x, int y) const {
         if (view >= 2)
             return {};
         const Scene s = viewScene(view);
-        const PixelExplanation e = explainPixel(s, x, y, pageOptions());
-        if (!e.hit || e.shading == Shading::None)
+        const std::optional<lab::InspectedPoint> p =
+            lab::InspectedPoint::from(explainPixel(s, x, y, pageOptions()), s, view);
+        if (!p)
             return {};
-        const float w = float(s.image.width), h = float(s.image.height);
-        const float x0 = float(view) * w;
-        const glm::mat4 proj = s.camera.proj(w / h);
-        const float length = vectorLength(s);
-        const bool ortho = s.camera.projection == Projection::Orthographic;
+        // The viewer's layout (llum/lab/InspectedPoint.h), in the picture's pixels.
+        const lab::VectorsLayout layout = lab::layoutVectors(
+            *p, s, s.image.width * split_.views(), s.image.height, split_.views(), vectorLength(s));
         std::vector<float> out;
-        // SCO to the picture's pixels (row 0 at the top), as the rasteriser maps them.
-        auto arrow = [&](int kind, int light, const glm::vec3& from, const glm::vec3& d) {
-            if (glm::length(d) == 0.0f)
-                return;
-            const glm::vec3 to = from + length * glm::normalize(d);
-            if (!ortho && (from.z >= 0.0f || to.z >= 0.0f)) // behind the eye
-                return;
-            const glm::vec4 a = proj * glm::vec4(from, 1.0f), b = proj * glm::vec4(to, 1.0f);
-            out.insert(out.end(),
-                       {float(kind), float(light), x0 + (a.x / a.w + 1.0f) * 0.5f * w,
-                        (1.0f - a.y / a.w) * 0.5f * h, x0 + (b.x / b.w + 1.0f) * 0.5f * w,
-                        (1.0f - b.y / b.w) * 0.5f * h});
-        };
-        std::vector<const LightingExplanation*> points;
-        if (e.shading == Shading::Phong)
-            points.push_back(&e.fragment);
-        else
-            for (const LightingExplanation& l : e.vertexLighting)
-                points.push_back(&l);
-        for (const LightingExplanation* l : points) {
-            arrow(0, -1, l->position, l->normal);
-            arrow(1, -1, l->position, l->view);
-            for (std::size_t i = 0; i < l->lights.size(); ++i) {
-                arrow(2, int(i), l->position, l->lights[i].terms.L);
-                arrow(3, int(i), l->position, l->lights[i].terms.R);
-            }
+        for (const lab::VectorsLayout::Arrow& a : layout.arrows) {
+            const char k = a.name[0];
+            const int kind = k == 'N' ? 0 : k == 'v' ? 1 : k == 'L' ? 2 : 3;
+            const int light = kind < 2 ? -1 : std::atoi(a.name + 1);
+            out.insert(out.end(), {float(kind), float(light), a.from.x, a.from.y, a.to.x, a.to.y});
         }
         return out;
     } catch (const std::exception&) {
