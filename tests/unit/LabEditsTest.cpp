@@ -115,7 +115,7 @@ TEST(LabEdits, AddingAndRemovingLights) {
 
 TEST(LabEdits, AMaterialIsCheckedWhole) {
     Material m = Material::defaults();
-    m.shininess = 0.0f; // n = 0 is a value: the specular term is then ks everywhere lit
+    m.shininess = 0.0f; // allowed: no specular term at all (docs/model.md)
     EXPECT_EQ(edit::material(m).shininess, 0.0f);
     m.shininess = -1.0f;
     EXPECT_EQ(refusal([&] { edit::material(m); }),
