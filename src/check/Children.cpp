@@ -1,6 +1,8 @@
 // Every GL call of llum check runs in a forked child with its own EGL context (the parent
 // never makes one, so forking is safe), and the parent waits with a time limit: a shader
-// that loops forever or crashes the driver only costs its probe.
+// that loops forever or crashes the driver only costs its probe. The parent runs one thread:
+// `llum check` itself, or a batch's `llum-student --check` worker (CheckWorker.h), never a
+// thread of the batch.
 #include "CheckInternal.h"
 
 #include "Context.h"
