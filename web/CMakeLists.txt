@@ -18,10 +18,18 @@ target_include_directories(llum_io PRIVATE ${LLUM_IO})
 target_link_libraries(llum_io PUBLIC llum_core PRIVATE tinyobjloader::tinyobjloader PkgConfig::STB)
 
 set(LLUM_SITE ${CMAKE_BINARY_DIR}/site)
+# The student's pair (StudentPair.cpp): llum check's binder (StudentRenderer, the interface
+# mapping) compiled here from src/check, without the rest of llum_check (child processes, the
+# GLSL front end).
+set(LLUM_CHECK ${PROJECT_SOURCE_DIR}/src/check)
 add_executable(llum_web src/Lab.cpp src/LabViews.cpp src/WebGl.cpp src/Bindings.cpp
+  src/StudentPair.cpp src/StudentBindings.cpp
+  ${LLUM_CHECK}/StudentRenderer.cpp ${LLUM_CHECK}/Interface.cpp ${LLUM_CHECK}/UseMapping.cpp
   ${PROJECT_SOURCE_DIR}/src/lecture/LectureScenes.cpp)
-target_include_directories(llum_web PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(llum_web PRIVATE llum_gl llum_soft llum_lab llum_scene llum_io llum_core)
+target_include_directories(llum_web PRIVATE ${PROJECT_SOURCE_DIR}/src ${LLUM_CHECK}
+  ${PROJECT_SOURCE_DIR}/src/gl)
+target_link_libraries(llum_web PRIVATE llum_gl llum_soft llum_lab llum_scene llum_io llum_core
+  nlohmann_json::nlohmann_json)
 target_compile_options(llum_web PRIVATE -Wall -Wextra -Wpedantic)
 # The files the page's scene list names, at the paths the command line reads them from (the
 # lecture's bunny) or under /scenes (docs/scenes), so that messages and results match.
@@ -37,6 +45,6 @@ set_target_properties(llum_web PROPERTIES OUTPUT_NAME llum SUFFIX .js
 file(GLOB_RECURSE LLUM_WEB_SCENES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/scenes/*.json)
 set_property(TARGET llum_web APPEND PROPERTY LINK_DEPENDS ${LLUM_BUNNY} ${LLUM_WEB_SCENES})
 
-foreach(file index.html page.js page.css)
+foreach(file index.html page.js page.css editor.js)
   configure_file(site/${file} ${LLUM_SITE}/${file} COPYONLY)
 endforeach()

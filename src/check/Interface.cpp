@@ -1,11 +1,12 @@
 // The student's active attributes and uniforms -> llum's roles, by synonyms and type.
 #include "llum/Check.h"
+#include "llum/StudentProgram.h"
 
 #include "CheckInternal.h"
 
 #include "llum/Error.h"
 
-#include <epoxy/gl.h>
+#include "GlApi.h" // the GL enums (OpenGL ES 3.0's on the page)
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -226,6 +227,14 @@ const RoleBinding* Interface::find(const std::string& role) const {
 int Interface::lightSlots() const {
     const RoleBinding* p = find("posFocus");
     return p ? p->variable.size : 0;
+}
+
+// llum/StudentProgram.h; here, with the interface, so that the page (web/) has it too.
+LightSpace lightSpaceFor(const Interface& roles, const CheckOptions& options) {
+    const RoleBinding* p = roles.find("posFocus");
+    if (options.lightSpaceGiven || !p || p->spaceHint.empty())
+        return options.lightSpace;
+    return p->spaceHint == "SCO" ? LightSpace::Eye : LightSpace::World;
 }
 
 Interface mapInterface(const std::vector<ActiveVariable>& attributes,

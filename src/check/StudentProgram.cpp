@@ -157,13 +157,6 @@ ShaderPair readShaderPair(const fs::path& vertexFile, const fs::path& fragmentFi
     return p;
 }
 
-LightSpace lightSpaceFor(const Interface& roles, const CheckOptions& options) {
-    const RoleBinding* p = roles.find("posFocus");
-    if (options.lightSpaceGiven || !p || p->spaceHint.empty())
-        return options.lightSpace;
-    return p->spaceHint == "SCO" ? LightSpace::Eye : LightSpace::World;
-}
-
 std::string compileErrorSummary(const std::string& error, const ShaderPair& pair) {
     const std::size_t cut = error.find("\n--- ");
     std::istringstream in(cut == std::string::npos ? error : error.substr(0, cut));

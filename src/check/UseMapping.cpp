@@ -8,7 +8,7 @@
 
 #include "CheckInternal.h"
 
-#include <epoxy/gl.h>
+#include "GlApi.h" // the GL enums (OpenGL ES 3.0's on the page)
 
 #include <algorithm>
 #include <cctype>

@@ -82,4 +82,12 @@ inline constexpr GLenum GL_FRAGMENT_SHADER_INVOCATIONS_ARB = 0x82F4;
 inline void glGetQueryObjectui64v(GLuint, GLenum, GLuint64* value) {
     *value = 0;
 }
+// WebGL2 always takes the last vertex for flat outputs (the lecture's convention, which the
+// student's program is drawn with: src/check/StudentRenderer.cpp) and has no way to ask for
+// another.
+inline constexpr GLenum GL_LAST_VERTEX_CONVENTION = 0x8E4E;
+inline void glProvokingVertex(GLenum) {}
+// WebGL2's getBufferSubData, which emscripten implements (library_webgl2.js) but OpenGL ES
+// 3.0's header does not declare.
+extern "C" void glGetBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, void* data);
 #endif

@@ -46,19 +46,25 @@
     canvas.style.height = `${h * scale}px`;
   }
 
+  // Your shaders (editor.js), while ticked and compiled: the picture is theirs, yours beside
+  // the reference; otherwise, or when they cannot draw, the lab's.
+  const yoursDrawing = () => (window.llumYours && window.llumYours.active() ? window.llumYours : null);
+
   function draw() {
     const start = performance.now();
-    const ok = lab.render() >= 0;
+    const yours = yoursDrawing();
+    const drawn = yours && yours.render() ? yours.source() : lab;
+    const ok = drawn !== lab || lab.render() >= 0;
     if (!ok) {
       showError(`the picture could not be drawn (${lab.renderError()}); the last one stays`);
       return;
     }
-    const w = lab.width(), h = lab.height();
+    const w = drawn.width(), h = drawn.height();
     if (canvas.width !== w || canvas.height !== h) {
       canvas.width = w;
       canvas.height = h;
     }
-    context.putImageData(new ImageData(new Uint8ClampedArray(lab.pixels()), w, h), 0, 0);
+    context.putImageData(new ImageData(new Uint8ClampedArray(drawn.pixels()), w, h), 0, 0);
     // The real time: the draw, the read back and the copy onto the canvas, as the page waits
     // for them (performance.now, whose resolution the browser may coarsen to 0.1 ms).
     const ms = performance.now() - start;
@@ -72,6 +78,11 @@
     const heat = lab.heatMapMax();
     $('views').textContent = lab.split()
       ? lab.viewLabels() + (heat >= 0 ? `\nheat map: largest difference ${heat}/255` : '') : '';
+    if (drawn !== lab) {
+      explained = null; // the vectors are the lab's scene's
+      $('status').textContent = yours.status(ms);
+      $('views').textContent = yours.views();
+    }
     fitPicture();
     drawVectors();
   }
@@ -396,8 +407,9 @@
   }
 
   function explainAt(x, y) {
-    $('explain').textContent = lab.explain(x, y);
-    explained = [x, y];
+    const yours = yoursDrawing();
+    $('explain').textContent = yours ? yours.explain(x, y) : lab.explain(x, y);
+    explained = yours ? null : [x, y];
     drawVectors();
   }
 
@@ -440,6 +452,9 @@
   window.llumRenderer = () => lab.lastRenderer();
   // The explain vectors on the overlay (image pixels): [{ name, from, to }].
   window.llumVectors = () => lastVectors;
+  // For editor.js: the module (its StudentPair) and a new frame.
+  window.llumModule = () => module;
+  window.llumDraw = () => draw();
 
   // ?renderer=gpu|cpu&scene=NAME&shading=MODE&size=WxH
   async function applyParameters() {

@@ -340,6 +340,13 @@ Image Lab::renderOne(const Scene& scene) {
     return SoftRenderer().render(scene, pageOptions());
 }
 
+Image Lab::renderShaded(Shading shading) {
+    renderNote_.clear();
+    Scene s = scene_;
+    s.shading = shading;
+    return renderOne(s);
+}
+
 double Lab::render() {
     try {
         const auto start = std::chrono::steady_clock::now();

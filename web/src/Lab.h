@@ -97,6 +97,11 @@ class Lab {
     /// when it failed (renderError says why: the page's memory, most likely).
     double render();
     const std::string& renderError() const { return renderError_; }
+    /// The scene as it is (the student's pair draws it: StudentPair.h).
+    const Scene& scene() const { return scene_; }
+    /// The scene drawn with `shading` by the renderer render() uses (the GPU's, or the CPU
+    /// reference): the reference beside the student's pair. Throws what the renderer throws.
+    Image renderShaded(Shading shading);
     const Image& image() const { return image_; }
     /// The size of one view (the scene's image): a split view's picture is two or three wide.
     int viewWidth() const { return scene_.image.width; }

@@ -7,7 +7,7 @@
 
 namespace llum::web {
 
-WebGlRenderer::WebGlRenderer(const std::string& selector) {
+int makeWebGl2Context(const std::string& selector) {
     EmscriptenWebGLContextAttributes a;
     emscripten_webgl_init_context_attributes(&a);
     a.majorVersion = 2; // WebGL2 is OpenGL ES 3.0: GlRenderer's GLSL ES 3.00 programs
@@ -22,11 +22,16 @@ WebGlRenderer::WebGlRenderer(const std::string& selector) {
         emscripten_webgl_create_context(selector.c_str(), &a);
     if (context <= 0)
         throw GlError("the browser gives no WebGL2 context");
-    context_ = int(context);
     if (emscripten_webgl_make_context_current(context) != EMSCRIPTEN_RESULT_SUCCESS) {
         emscripten_webgl_destroy_context(context);
         throw GlError("the page's WebGL2 context cannot be made current");
     }
+    return int(context);
+}
+
+WebGlRenderer::WebGlRenderer(const std::string& selector) {
+    context_ = makeWebGl2Context(selector);
+    const auto context = EMSCRIPTEN_WEBGL_CONTEXT_HANDLE(context_);
     try {
         renderer_ = std::make_unique<GlRenderer>(UseCurrentContext{});
     } catch (...) {

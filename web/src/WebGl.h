@@ -14,6 +14,12 @@ class GlRenderer;
 
 namespace llum::web {
 
+/// A WebGL2 context of the canvas `selector` ("#gl-canvas"), made current: drawn into
+/// framebuffers of its own only (no alpha, depth or antialiasing on the canvas), a software
+/// WebGL (SwiftShader) accepted. Returns its EMSCRIPTEN_WEBGL_CONTEXT_HANDLE; throws GlError
+/// when the browser gives none or it cannot be made current.
+int makeWebGl2Context(const std::string& selector);
+
 class WebGlRenderer {
   public:
     /// Makes a WebGL2 context on the canvas `selector` ("#gl-canvas") current and a

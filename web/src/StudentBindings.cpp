@@ -1,0 +1,44 @@
+// StudentPair, as the page's JS sees it (embind): web/site/editor.js is the only caller.
+
+#include "Lab.h"
+#include "StudentPair.h"
+
+#include <emscripten/bind.h>
+#include <emscripten/val.h>
+
+namespace {
+
+using llum::web::StudentPair;
+
+// The last draw's RGBA8 bytes, a view into the module's memory (valid until the next draw).
+emscripten::val pixels(const StudentPair& pair) {
+    const auto& p = pair.image().pixels;
+    return emscripten::val(emscripten::typed_memory_view(p.size(), p.data()));
+}
+
+int width(const StudentPair& pair) {
+    return pair.image().width;
+}
+
+int height(const StudentPair& pair) {
+    return pair.image().height;
+}
+
+} // namespace
+
+EMSCRIPTEN_BINDINGS(llum_student) {
+    emscripten::class_<StudentPair>("StudentPair")
+        .constructor<>()
+        .function("compile", &StudentPair::compile)
+        .function("compiled", &StudentPair::compiled)
+        .function("draw", &StudentPair::draw)
+        .function("heatMapMax", &StudentPair::heatMapMax)
+        .function("meanDiff", &StudentPair::meanDiff)
+        .function("referenceShading", &StudentPair::referenceShading)
+        .function("pairMs", &StudentPair::pairMs)
+        .function("loseContext", &StudentPair::loseContext)
+        .function("deviceName", &StudentPair::deviceName)
+        .function("pixels", &pixels)
+        .function("width", &width)
+        .function("height", &height);
+}

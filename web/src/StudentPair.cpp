@@ -1,0 +1,254 @@
+#include "StudentPair.h"
+
+#include "Lab.h"
+#include "WebGl.h"
+
+#include "CheckInternal.h"
+#include "GlApi.h"
+
+#include "llum/Check.h"
+#include "llum/Composite.h"
+#include "llum/Error.h"
+#include "llum/ImageCompare.h"
+#include "llum/StudentProgram.h"
+#include "llum/lab/GlslEs.h"
+
+#include <emscripten/html5.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <regex>
+#include <sstream>
+
+namespace llum::web {
+
+namespace {
+
+// The names the pair's stages have in messages: the diagnoses' "file" natively.
+const char* const VERTEX = "vertex";
+const char* const FRAGMENT = "fragment";
+
+// `text` (a driver's log after gl::Program named its lines "vertex:N" and "fragment:N", N a
+// line of the translation) with each N the student's own line.
+std::string studentLines(const std::string& text, const lab::EsTranslation& v,
+                         const lab::EsTranslation& f) {
+    static const std::regex AT(R"(\b(vertex|fragment):(\d+))");
+    std::string out;
+    std::size_t cursor = 0;
+    for (std::sregex_iterator it(text.begin(), text.end(), AT), end; it != end; ++it) {
+        const std::smatch& m = *it;
+        out.append(text, cursor, std::size_t(m.position(0)) - cursor);
+        const lab::EsTranslation& t = m[1] == VERTEX ? v : f;
+        const long line = std::stol(m[2]);
+        const long mine =
+            line > 0 && std::size_t(line) < t.lineOf.size() ? t.lineOf[std::size_t(line)] : line;
+        out += m[1].str() + ":" + std::to_string(mine);
+        cursor = std::size_t(m.position(0) + m.length(0));
+    }
+    out.append(text, cursor, std::string::npos);
+    return out;
+}
+
+// One diagnostic per line of `message` that names a stage's line; the message's other lines
+// (a link error's) as one without a line.
+nlohmann::json diagnosticsOf(const std::string& message) {
+    static const std::regex AT(R"(\b(vertex|fragment):(\d+))");
+    nlohmann::json out = nlohmann::json::array();
+    std::istringstream in(message);
+    std::string line;
+    bool any = false;
+    while (std::getline(in, line)) {
+        std::smatch m;
+        if (line.size() < 4000 && std::regex_search(line, m, AT)) {
+            out.push_back({{"stage", m[1].str()}, {"line", std::stoi(m[2])}, {"text", line}});
+            any = true;
+        }
+    }
+    if (!any && !message.empty())
+        out.push_back({{"stage", ""}, {"line", 0}, {"text", message}});
+    return out;
+}
+
+// The interface as bound, for the page: each role's variable, the roles missing, and the
+// uniforms left at a neutral value.
+std::vector<std::string> interfaceNotes(const check::Interface& roles, check::LightSpace space) {
+    std::vector<std::string> notes;
+    std::string bound;
+    for (const check::RoleBinding& b : roles.bound)
+        bound += (bound.empty() ? "" : ", ") + b.role +
+                 (b.variable.name == b.role ? "" : " = " + b.variable.name);
+    if (!bound.empty())
+        notes.push_back("bound: " + bound);
+    if (roles.find("posFocus"))
+        notes.push_back(
+            std::string("the light's position is given in ") +
+            (space == check::LightSpace::Eye ? "SCO (eye space)" : "SCA (world space)"));
+    std::string missing;
+    for (const std::string& m : roles.missing)
+        missing += (missing.empty() ? "" : ", ") + m;
+    if (!missing.empty())
+        notes.push_back("no uniform or attribute for: " + missing);
+    for (const check::UniformValue& u : roles.values)
+        if (!u.fromSet)
+            notes.push_back(u.name + ": no role, " +
+                            (u.scenePosition ? std::string("given the light's position")
+                             : u.sceneEye    ? std::string("given the camera's position")
+                                             : std::string("given a neutral value")));
+    for (const std::string& e : roles.errors)
+        notes.push_back(e);
+    return notes;
+}
+
+bool contextLost(int context) {
+    return context > 0 &&
+           emscripten_is_webgl_context_lost(EMSCRIPTEN_WEBGL_CONTEXT_HANDLE(context));
+}
+
+} // namespace
+
+struct StudentPair::Impl {
+    int context = 0; ///< EMSCRIPTEN_WEBGL_CONTEXT_HANDLE of #student-canvas, 0: none yet
+    std::unique_ptr<check::StudentRenderer> renderer;
+    check::Interface roles;
+    check::LightSpace space = check::LightSpace::World;
+
+    ~Impl() { drop(); }
+    void drop() {
+        if (context > 0)
+            emscripten_webgl_make_context_current(EMSCRIPTEN_WEBGL_CONTEXT_HANDLE(context));
+        renderer.reset(); // its GL objects go while the context is current (or lost: no-ops)
+        if (context > 0)
+            emscripten_webgl_destroy_context(EMSCRIPTEN_WEBGL_CONTEXT_HANDLE(context));
+        context = 0;
+    }
+};
+
+StudentPair::StudentPair() : impl_(new Impl) {}
+
+StudentPair::~StudentPair() = default;
+
+bool StudentPair::compiled() const {
+    return impl_->renderer != nullptr;
+}
+
+std::string StudentPair::compile(const std::string& vertex, const std::string& fragment) {
+    nlohmann::json out = {{"ok", false},
+                          {"message", ""},
+                          {"diagnostics", nlohmann::json::array()},
+                          {"notes", nlohmann::json::array()}};
+    const lab::EsTranslation v = lab::toGlslEs(vertex, lab::EsStage::Vertex);
+    const lab::EsTranslation f = lab::toGlslEs(fragment, lab::EsStage::Fragment);
+    std::string message;
+    for (const auto* t : {&v, &f}) {
+        if (t->ok)
+            continue;
+        const std::string stage = t == &v ? VERTEX : FRAGMENT;
+        const std::string text = stage + ":" + std::to_string(t->line) +
+                                 ": cannot be translated to WebGL2's GLSL ES 3.00: " + t->why;
+        out["diagnostics"].push_back({{"stage", stage}, {"line", t->line}, {"text", text}});
+        message += (message.empty() ? "" : "\n") + text;
+    }
+    if (!message.empty()) {
+        out["message"] = message;
+        return out.dump();
+    }
+    try {
+        if (contextLost(impl_->context))
+            impl_->drop();
+        if (impl_->context == 0)
+            impl_->context = makeWebGl2Context("#student-canvas");
+        emscripten_webgl_make_context_current(EMSCRIPTEN_WEBGL_CONTEXT_HANDLE(impl_->context));
+        auto renderer = std::make_unique<check::StudentRenderer>(
+            check::ProgramSource{{{VERTEX, v.text}}, {{FRAGMENT, f.text}}});
+        check::Interface roles =
+            check::mapInterface(renderer->attributes(), renderer->uniforms(), {});
+        check::mapByUse(roles, vertex, fragment);
+        check::assignValues(roles, renderer->uniforms(), {});
+        impl_->space = check::lightSpaceFor(roles, check::CheckOptions{});
+        impl_->roles = std::move(roles);
+        impl_->renderer = std::move(renderer);
+        out["ok"] = true;
+        out["notes"] = interfaceNotes(impl_->roles, impl_->space);
+    } catch (const std::exception& e) {
+        // The driver's log with the student's lines, without gl::Program's numbered copy of
+        // the translation (the editors number the student's own).
+        std::string text = e.what();
+        if (const auto cut = text.find("\n--- "); cut != std::string::npos)
+            text.resize(cut);
+        text = studentLines(text, v, f);
+        out["message"] = text;
+        out["diagnostics"] = diagnosticsOf(text);
+    }
+    return out.dump();
+}
+
+std::string StudentPair::draw(Lab& lab, const std::string& reference) {
+    if (!impl_->renderer)
+        return "no program of yours yet: compile your pair first";
+    if (contextLost(impl_->context)) {
+        impl_->drop();
+        return "the WebGL2 context of your pair was lost: compile your pair again";
+    }
+    if (reference != "auto" && reference != "gouraud" && reference != "phong")
+        return "the reference is auto, gouraud or phong, not \"" + reference + "\"";
+    try {
+        const Scene& scene = lab.scene();
+        emscripten_webgl_make_context_current(EMSCRIPTEN_WEBGL_CONTEXT_HANDLE(impl_->context));
+        // An error the last draw left (a program of the student's whose output WebGL found
+        // missing) is not this draw's: RenderTarget checks glGetError after making its target.
+        for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i) {
+        }
+        const auto start = std::chrono::steady_clock::now();
+        Image yours = impl_->renderer->render(scene, impl_->roles, impl_->space);
+        pairMs_ =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                .count();
+        if (contextLost(impl_->context)) {
+            impl_->drop();
+            return "your shader took too long: the browser stopped it and lost its WebGL2 "
+                   "context (an endless loop?); fix it and compile again";
+        }
+        std::optional<ImageComparison> best;
+        Image ref;
+        for (const Shading s : {Shading::Gouraud, Shading::Phong}) {
+            const std::string name = toString(s);
+            if (reference != "auto" && reference != name)
+                continue;
+            Image candidate = lab.renderShaded(s);
+            ImageComparison c = compareImages(yours, candidate, 0);
+            if (!best || c.meanDiff < best->meanDiff) {
+                best = std::move(c);
+                ref = std::move(candidate);
+                referenceShading_ = name;
+            }
+        }
+        const int w = yours.width, h = yours.height;
+        Image out(3 * w, h);
+        blit(out, yours, 0, 0);
+        blit(out, ref, w, 0);
+        heatMax_ = best->maxDiff;
+        meanDiff_ = best->meanDiff;
+        if (h >= HEAT_MAP_LEGEND_HEIGHT)
+            drawHeatMapLegend(best->heatMap, 0, h - HEAT_MAP_LEGEND_HEIGHT, w);
+        blit(out, best->heatMap, 2 * w, 0);
+        image_ = std::move(out);
+        return {};
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+}
+
+void StudentPair::loseContext() {
+    impl_->drop();
+}
+
+std::string StudentPair::deviceName() const {
+    if (impl_->context <= 0)
+        return {};
+    emscripten_webgl_make_context_current(EMSCRIPTEN_WEBGL_CONTEXT_HANDLE(impl_->context));
+    const auto* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    const auto* v = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+    return std::string(r ? r : "") + ", " + (v ? v : "");
+}
+
+} // namespace llum::web
