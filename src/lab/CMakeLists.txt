@@ -3,5 +3,6 @@
 llum_add_layer(llum_lab
   CameraMoves.cpp
   GlslEs.cpp
+  LoopGuard.cpp
 )
 target_link_libraries(llum_lab PUBLIC llum_core)

@@ -209,7 +209,11 @@ EsTranslation toGlslEs(std::string_view source, EsStage stage) {
                             ": the page takes #version 330 core to 460 core",
                         versionLine);
         }
-        t[versionToken].text = "#version 300 es\nprecision highp float;\nprecision highp int;";
+        // GLSL ES 3.00 takes nothing before the version line, not even a comment (ANGLE:
+        // "#version directive must occur on the first line"): a comment above it moves below.
+        t[versionToken].text = versionLine == 1
+                                   ? "#version 300 es\nprecision highp float;\nprecision highp int;"
+                                   : "precision highp float;\nprecision highp int;";
     }
 
     // Integer-typed variables and the stage's functions' parameter types.
@@ -404,15 +408,21 @@ EsTranslation toGlslEs(std::string_view source, EsStage stage) {
         if (t[j].text.find('\n') == std::string::npos) // lines stay where they were
             t[j].text = "";
 
+    if (versionLine > 1)
+        out.text = "#version 300 es\n";
     for (const Token& x : t)
         out.text += x.text;
-    // Lines: two added after the version line.
+    // Lines: two added after the version line (and the version line first, when the student's
+    // had lines above it: those are one line down).
     int lines = 1;
     for (char c : out.text)
         lines += c == '\n';
     out.lineOf.assign(std::size_t(lines) + 1, 0);
     for (int l = 1; l <= lines; ++l)
-        out.lineOf[std::size_t(l)] = l <= versionLine ? l : std::max(versionLine, l - 2);
+        out.lineOf[std::size_t(l)] = versionLine > 1 && l == 1 ? versionLine
+                                     : versionLine > 1 && l <= versionLine
+                                         ? l - 1
+                                         : (l <= versionLine ? l : std::max(versionLine, l - 2));
     out.ok = true;
     return out;
 }

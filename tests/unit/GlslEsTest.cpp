@@ -124,3 +124,24 @@ TEST(GlslEs, ACompileLogNamesTheStudentsLines) {
     EXPECT_EQ(mapCompileLog("0:6(12): error: `x' undeclared", t, "student.frag"),
               "student.frag:4(12): error: `x' undeclared");
 }
+
+TEST(GlslEs, ACommentAboveTheVersionLineGoesBelowIt) {
+    // Desktop GLSL takes comments before #version; GLSL ES 3.00 takes nothing there (ANGLE:
+    // "#version directive must occur on the first line"). The comment moves one line down,
+    // the lines after the version line two, as always.
+    const std::string fs = "// the stages disagree\n\n#version 330 core\nout vec4 c;\n"
+                           "void main() {\n  c = vec4(x);\n}\n";
+    const EsTranslation t = toGlslEs(fs, EsStage::Fragment);
+    ASSERT_TRUE(t.ok) << t.why;
+    EXPECT_EQ(t.text, "#version 300 es\n// the stages disagree\n\nprecision highp float;\n"
+                      "precision highp int;\nout vec4 c;\nvoid main() {\n  c = vec4(x);\n}\n");
+    // Line by line: the version line (1) is the student's 3, the comment (2) the student's 1,
+    // the blank line (3) the student's 2, the precision lines (4, 5) the version's 3, and
+    // `c = vec4(x)` (8) the student's 6.
+    const std::vector<int> want = {0, 3, 1, 2, 3, 3, 4, 5, 6, 7, 7};
+    ASSERT_GE(t.lineOf.size(), 10u);
+    for (std::size_t l = 1; l <= 9; ++l)
+        EXPECT_EQ(t.lineOf[l], want[l]) << "line " << l;
+    EXPECT_EQ(mapCompileLog("ERROR: 0:8: 'x' : undeclared identifier", t, "student.frag"),
+              "ERROR: student.frag:6: 'x' : undeclared identifier");
+}

@@ -36,6 +36,8 @@ EMSCRIPTEN_BINDINGS(llum_student) {
         .function("meanDiff", &StudentPair::meanDiff)
         .function("referenceShading", &StudentPair::referenceShading)
         .function("pairMs", &StudentPair::pairMs)
+        .function("trialMs", &StudentPair::trialMs)
+        .function("predictedMs", &StudentPair::predictedMs)
         .function("loseContext", &StudentPair::loseContext)
         .function("deviceName", &StudentPair::deviceName)
         .function("pixels", &pixels)

@@ -12,17 +12,29 @@
 #include "llum/ImageCompare.h"
 #include "llum/StudentProgram.h"
 #include "llum/lab/GlslEs.h"
+#include "llum/lab/LoopGuard.h"
 
 #include <emscripten/html5.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <regex>
 #include <sstream>
 
 namespace llum::web {
 
 namespace {
+
+// The turns of all its loops one vertex or fragment of the student's may take on the page
+// (llum/lab/LoopGuard.h): the course's loops go over a few lights; an endless one stops here
+// instead of blocking the tab (docs/web.md has the times).
+constexpr int LOOP_LIMIT = 256;
+// A pair is drawn only where its trial says it will take at most this long (a draw cannot be
+// stopped once it started: the tab waits for it).
+constexpr double DRAW_BUDGET_MS = 2000.0;
+constexpr int TRIAL_SIDE = 32;
 
 // The names the pair's stages have in messages: the diagnoses' "file" natively.
 const char* const VERTEX = "vertex";
@@ -111,6 +123,10 @@ struct StudentPair::Impl {
     std::unique_ptr<check::StudentRenderer> renderer;
     check::Interface roles;
     check::LightSpace space = check::LightSpace::World;
+    // The trial of the program (draw()'s first): the time of a 1x1 draw (its vertices, the
+    // overheads) and of each pixel more, from a TRIAL_SIDE square one.
+    bool tried = false;
+    double fixedMs = 0.0, pixelMs = 0.0;
 
     ~Impl() { drop(); }
     void drop() {
@@ -136,6 +152,11 @@ std::string StudentPair::compile(const std::string& vertex, const std::string& f
                           {"message", ""},
                           {"diagnostics", nlohmann::json::array()},
                           {"notes", nlohmann::json::array()}};
+    // The last program goes whatever happens: what is drawn as yours is what the editors say.
+    if (impl_->context > 0)
+        emscripten_webgl_make_context_current(EMSCRIPTEN_WEBGL_CONTEXT_HANDLE(impl_->context));
+    impl_->renderer.reset();
+    impl_->tried = false;
     const lab::EsTranslation v = lab::toGlslEs(vertex, lab::EsStage::Vertex);
     const lab::EsTranslation f = lab::toGlslEs(fragment, lab::EsStage::Fragment);
     std::string message;
@@ -158,8 +179,10 @@ std::string StudentPair::compile(const std::string& vertex, const std::string& f
         if (impl_->context == 0)
             impl_->context = makeWebGl2Context("#student-canvas");
         emscripten_webgl_make_context_current(EMSCRIPTEN_WEBGL_CONTEXT_HANDLE(impl_->context));
+        const lab::GuardedStage gv = lab::guardLoops(v.text, LOOP_LIMIT);
+        const lab::GuardedStage gf = lab::guardLoops(f.text, LOOP_LIMIT);
         auto renderer = std::make_unique<check::StudentRenderer>(
-            check::ProgramSource{{{VERTEX, v.text}}, {{FRAGMENT, f.text}}});
+            check::ProgramSource{{{VERTEX, gv.text}}, {{FRAGMENT, gf.text}}});
         check::Interface roles =
             check::mapInterface(renderer->attributes(), renderer->uniforms(), {});
         check::mapByUse(roles, vertex, fragment);
@@ -168,7 +191,16 @@ std::string StudentPair::compile(const std::string& vertex, const std::string& f
         impl_->roles = std::move(roles);
         impl_->renderer = std::move(renderer);
         out["ok"] = true;
-        out["notes"] = interfaceNotes(impl_->roles, impl_->space);
+        std::vector<std::string> notes = interfaceNotes(impl_->roles, impl_->space);
+        if (gv.loops + gf.loops > 0)
+            notes.push_back(std::to_string(gv.loops + gf.loops) +
+                            " loop(s): on the page every vertex and fragment stops after " +
+                            std::to_string(LOOP_LIMIT) +
+                            " turns of its loops in all (a browser cannot stop a shader "
+                            "that never ends)");
+        out["notes"] = notes;
+        out["loops"] = gv.loops + gf.loops;
+        out["loopLimit"] = LOOP_LIMIT;
     } catch (const std::exception& e) {
         // The driver's log with the student's lines, without gl::Program's numbered copy of
         // the translation (the editors number the student's own).
@@ -198,15 +230,49 @@ std::string StudentPair::draw(Lab& lab, const std::string& reference) {
         // missing) is not this draw's: RenderTarget checks glGetError after making its target.
         for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i) {
         }
-        const auto start = std::chrono::steady_clock::now();
-        Image yours = impl_->renderer->render(scene, impl_->roles, impl_->space);
-        pairMs_ =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+        const auto timed = [&](const Scene& s, Image* image) {
+            const auto start = std::chrono::steady_clock::now();
+            Image drawn = impl_->renderer->render(s, impl_->roles, impl_->space);
+            if (image)
+                *image = std::move(drawn);
+            return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
+                                                             start)
                 .count();
+        };
+        const std::string lost = "your shader took too long: the browser stopped it and lost "
+                                 "its WebGL2 context (an endless loop?); fix it and compile again";
+        if (!impl_->tried) {
+            // Drawn small first: 1x1 twice (the first compiles), then TRIAL_SIDE square.
+            Scene trial = scene;
+            trial.image.width = trial.image.height = 1;
+            timed(trial, nullptr);
+            impl_->fixedMs = timed(trial, nullptr);
+            trial.image.width = trial.image.height = TRIAL_SIDE;
+            const double square = timed(trial, nullptr);
+            impl_->pixelMs = std::max(0.0, square - impl_->fixedMs) / (TRIAL_SIDE * TRIAL_SIDE);
+            impl_->tried = true;
+            trialMs_ = square;
+            if (contextLost(impl_->context)) {
+                impl_->drop();
+                return lost;
+            }
+        }
+        predictedMs_ = impl_->fixedMs + impl_->pixelMs * scene.image.width * scene.image.height;
+        if (predictedMs_ > DRAW_BUDGET_MS) {
+            char text[400];
+            std::snprintf(text, sizeof text,
+                          "your shader took too long: %dx%d took %.0f ms, so %dx%d would take "
+                          "about %.0f s (an endless loop? on the page each vertex and fragment "
+                          "stops after %d turns of its loops); fix it, or make the picture smaller",
+                          TRIAL_SIDE, TRIAL_SIDE, trialMs_, scene.image.width, scene.image.height,
+                          predictedMs_ / 1000.0, LOOP_LIMIT);
+            return text;
+        }
+        Image yours;
+        pairMs_ = timed(scene, &yours);
         if (contextLost(impl_->context)) {
             impl_->drop();
-            return "your shader took too long: the browser stopped it and lost its WebGL2 "
-                   "context (an endless loop?); fix it and compile again";
+            return lost;
         }
         std::optional<ImageComparison> best;
         Image ref;

@@ -27,7 +27,7 @@ class StudentPair {
     /// shows: the driver's log with the student's lines, or the construct that cannot be
     /// translated, or ""), "diagnostics" ([{"stage": "vertex"|"fragment", "line", "text"}],
     /// line 0 for one without a line: a link error), "notes" (the interface as bound: roles
-    /// found, missing and left at a neutral value). On an error the last program stays.
+    /// found, missing and left at a neutral value). The last program goes, whatever the result.
     std::string compile(const std::string& vertex, const std::string& fragment);
     bool compiled() const;
 
@@ -43,6 +43,11 @@ class StudentPair {
     const std::string& referenceShading() const { return referenceShading_; }
     /// The milliseconds the pair's own draw and read back took in the last draw.
     double pairMs() const { return pairMs_; }
+    /// The first draw of a program tries it small first (1x1, then 32x32) and draws the
+    /// scene's size only when the time that predicts is within 2 s: a draw cannot be stopped
+    /// once it started. The 32x32 trial's milliseconds, and the prediction of the last draw.
+    double trialMs() const { return trialMs_; }
+    double predictedMs() const { return predictedMs_; }
 
     /// The context of #student-canvas was lost (the page's webglcontextlost; a shader that
     /// ran too long): the program goes; the next compile makes a new context.
@@ -55,7 +60,7 @@ class StudentPair {
     std::unique_ptr<Impl> impl_;
     Image image_;
     int heatMax_ = -1;
-    double meanDiff_ = 0.0, pairMs_ = 0.0;
+    double meanDiff_ = 0.0, pairMs_ = 0.0, trialMs_ = 0.0, predictedMs_ = 0.0;
     std::string referenceShading_;
 };
 
