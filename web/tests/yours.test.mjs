@@ -8,7 +8,7 @@
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync, spawnSync } from 'node:child_process';
-import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
@@ -274,6 +274,48 @@ test('an endless loop: refused after a small trial, one message, and the page go
   assert.equal(fixed.ok, true);
   assert.equal(await page.isHidden('#yours-message'), true);
   assert.match(await page.textContent('#views'), /^0: yours\n1: reference, phong/);
+  await page.context().close();
+});
+
+test('every pair of tests/data/check: compiled and drawn in the page where native llum check compiles it', async () => {
+  const page = await open('?size=128x96');
+  const pairs = readdirSync(DATA).filter((n) => existsSync(join(DATA, n, 'student.frag'))).sort();
+  const figures = {};
+  const failed = [];
+  for (const name of pairs) {
+    const result = await drawPair(page, pair(name));
+    const message = await page.textContent('#yours-message');
+    if (!result.ok) {
+      failed.push(name);
+      figures[name] = { compiled: false, line: result.diagnostics[0]?.line ?? 0 };
+      continue;
+    }
+    const drawn = message === '';
+    figures[name] = drawn ? await page.evaluate(() => {
+      const p = window.llumStudentPair();
+      return { reference: p.referenceShading(), heat: p.heatMapMax(), mean: Number(p.meanDiff().toFixed(3)) };
+    }) : { refused: message.split(':')[0] };
+  }
+  measured['yours-every-pair'] = figures;
+  // What native llum check does not compile either, and nothing else.
+  for (const name of failed) {
+    const native = spawnSync(LLUM, ['check', join(DATA, name, 'student.vert'), join(DATA, name, 'student.frag'), '--json'],
+      { encoding: 'utf8' });
+    assert.equal(JSON.parse(native.stdout).compiled, false, `${name} compiles natively, not in the page: ${JSON.stringify(figures[name])}`);
+  }
+  assert.deepEqual(failed, ['compile-error', 'compile-error-both', 'link-error']);
+  // The endless loop alone is refused; the correct pairs draw as their references.
+  assert.deepEqual(pairs.filter((n) => figures[n].refused), ['infinite-loop']);
+  // The pairs that differ from the course's only in their names, numbering or scale draw
+  // as the reference (at most IMAGE_MAX_DIFF anywhere); a mistake that this scene shows
+  // does not (over IMAGE_HARD_MAX_DIFF somewhere).
+  for (const name of ['phong', 'gouraud', 'names', 'names-by-use', 'names-sco', 'numbered-lights',
+    'numbered-llum', 'phong-lights', 'scaling-uniforms'])
+    assert.ok(figures[name].heat <= TOLERANCE.IMAGE_MAX_DIFF, `${name}: ${JSON.stringify(figures[name])}`);
+  for (const name of ['light-not-in-eye-space', 'two-mistakes', 'wrong-formula', 'lambert-plus-phong'])
+    assert.ok(figures[name].heat > TOLERANCE.IMAGE_HARD_MAX_DIFF, `${name}: ${JSON.stringify(figures[name])}`);
+  assert.equal(figures.gouraud.reference, 'gouraud');
+  assert.equal(figures.phong.reference, 'phong');
   await page.context().close();
 });
 
