@@ -186,9 +186,12 @@ void main()
       number(stage);
     });
     area.addEventListener('scroll', () => { $(`${stage}-lines`).scrollTop = area.scrollTop; });
+    let escaped = false; // Esc, then Tab: the focus moves on, as from any field
     area.addEventListener('keydown', (e) => {
       if (e.key === 'Enter' && (e.ctrlKey || e.metaKey)) { e.preventDefault(); compileAndDraw(); }
-      if (e.key === 'Tab' && !e.shiftKey && !e.ctrlKey && !e.altKey) { // Tab indents; Esc then Tab leaves
+      const leave = escaped;
+      escaped = e.key === 'Escape';
+      if (e.key === 'Tab' && !leave && !e.shiftKey && !e.ctrlKey && !e.altKey) { // Tab indents
         e.preventDefault();
         area.setRangeText('    ', area.selectionStart, area.selectionEnd, 'end');
         area.dispatchEvent(new Event('input'));

@@ -277,6 +277,24 @@ test('an endless loop: refused after a small trial, one message, and the page go
   await page.context().close();
 });
 
+test('a lost context of your pair: one message, a new context, and your pair draws again', async () => {
+  const page = await open();
+  assert.equal((await drawPair(page, pair('phong'))).ok, true);
+  await page.evaluate(() => document.getElementById('student-canvas').getContext('webgl2')
+    .getExtension('WEBGL_lose_context').loseContext());
+  await page.waitForFunction(() => window.llumYoursLost === 1);
+  assert.equal(await page.textContent('#yours-message'),
+    'your shader took too long: the browser stopped it and lost its WebGL2 context (an endless loop?); fix it and compile again');
+  // The page's own renderer is on another context: still the GPU's.
+  assert.match(await page.textContent('#status'), /by the GPU \(WebGL2\)$/);
+  assert.equal(await page.isHidden('#note'), true);
+  const again = await drawPair(page, pair('phong'));
+  assert.equal(again.ok, true, again.message);
+  assert.equal(await page.isHidden('#yours-message'), true);
+  assert.equal(await page.evaluate(() => window.llumStudentPair().heatMapMax()), 0);
+  await page.context().close();
+});
+
 test('every pair of tests/data/check: compiled and drawn in the page where native llum check compiles it', async () => {
   const page = await open('?size=128x96');
   const pairs = readdirSync(DATA).filter((n) => existsSync(join(DATA, n, 'student.frag'))).sort();
