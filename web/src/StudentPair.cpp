@@ -127,6 +127,7 @@ struct StudentPair::Impl {
     // overheads) and of each pixel more, from a TRIAL_SIDE square one.
     bool tried = false;
     double fixedMs = 0.0, pixelMs = 0.0;
+    std::size_t triedVertices = 0; ///< the scene's vertices at the trial: another scene, again
 
     ~Impl() { drop(); }
     void drop() {
@@ -241,7 +242,10 @@ std::string StudentPair::draw(Lab& lab, const std::string& reference) {
         };
         const std::string lost = "your shader took too long: the browser stopped it and lost "
                                  "its WebGL2 context (an endless loop?); fix it and compile again";
-        if (!impl_->tried) {
+        std::size_t vertices = 0;
+        for (const Object& o : scene.objects)
+            vertices += o.mesh.vertexCount();
+        if (!impl_->tried || impl_->triedVertices != vertices) {
             // Drawn small first: 1x1 twice (the first compiles), then TRIAL_SIDE square.
             Scene trial = scene;
             trial.image.width = trial.image.height = 1;
@@ -251,6 +255,7 @@ std::string StudentPair::draw(Lab& lab, const std::string& reference) {
             const double square = timed(trial, nullptr);
             impl_->pixelMs = std::max(0.0, square - impl_->fixedMs) / (TRIAL_SIDE * TRIAL_SIDE);
             impl_->tried = true;
+            impl_->triedVertices = vertices;
             trialMs_ = square;
             if (contextLost(impl_->context)) {
                 impl_->drop();
