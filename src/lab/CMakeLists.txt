@@ -7,5 +7,6 @@ llum_add_layer(llum_lab
   SplitViews.cpp
   SceneEdits.cpp
   InspectedPoint.cpp
+  LoopGuard.cpp
 )
 target_link_libraries(llum_lab PUBLIC llum_core llum_soft)
