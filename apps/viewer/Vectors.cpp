@@ -161,9 +161,11 @@ std::vector<LabelBox> placeLabels(std::vector<LabelBox> boxes, glm::vec2 viewMin
         return a.min.x < b.min.x + b.size.x + gap && b.min.x < a.min.x + a.size.x + gap &&
                a.min.y < b.min.y + b.size.y + gap && b.min.y < a.min.y + a.size.y + gap;
     };
+    // Clear of every box shown: those placed already, and those still to be placed that lie
+    // inside the view (a box past the bottom is placed later, or left out).
     const auto fits = [&](std::size_t i) {
         for (std::size_t j = 0; j < boxes.size(); ++j)
-            if (j != i && boxes[j].min.y + boxes[j].size.y <= viewMax.y &&
+            if (j != i && boxes[j].shown && boxes[j].min.y + boxes[j].size.y <= viewMax.y &&
                 overlap(boxes[i], boxes[j]))
                 return false;
         return true;
@@ -192,10 +194,19 @@ std::vector<LabelBox> placeLabels(std::vector<LabelBox> boxes, glm::vec2 viewMin
                 }
             }
         boxes[i].min = at;
-        if (!placed)
-            boxes[i].min = {wanted.min.x, viewMax.y - wanted.size.y};
+        if (!placed) { // no room: left out, not drawn over another
+            boxes[i].min = wanted.min;
+            boxes[i].shown = false;
+        }
     }
     return boxes;
+}
+
+std::string vectorsLegend(std::size_t leftOut) {
+    if (leftOut == 0)
+        return {};
+    return std::to_string(leftOut) + (leftOut == 1 ? " label" : " labels") +
+           " left out: no room in this view (a larger window, or one view, shows them)";
 }
 
 void drawVectors(const InspectedPoint& p, const Scene& s, int width, int height, int views,
@@ -231,6 +242,12 @@ void drawVectors(const InspectedPoint& p, const Scene& s, int width, int height,
         texts.push_back(std::move(text));
         colours.push_back(col);
     };
+    // First, so that it has the first place: per vertex, the colour at the pixel.
+    const ImVec2 m(lay.pixel.x, lay.pixel.y);
+    if (p.perVertex())
+        label(glm::vec2(m.x + 10, m.y - 23),
+              "    " + std::string(toString(p.shading)) + " at the pixel " + vec(c.color),
+              IM_COL32(255, 255, 255, 235));
     for (const VectorsLayout::Arrow& a : lay.arrows) {
         const ImU32 col = colour(a.name[0]);
         const glm::vec2 d = a.to - a.from;
@@ -277,20 +294,33 @@ void drawVectors(const InspectedPoint& p, const Scene& s, int width, int height,
     }
     // Below the corner's line and the view's own label (drawLabels), which are drawn too.
     const float top = float(LABEL_Y + 2 * LABEL_PAD + 2) + ImGui::GetTextLineHeight();
-    boxes = placeLabels(std::move(boxes), glm::vec2(float(x0), top),
-                        glm::vec2(float(x0 + w), float(height)));
-    for (std::size_t k = 0; k < texts.size(); ++k)
+    const std::vector<LabelBox> wanted = boxes;
+    boxes = placeLabels(wanted, glm::vec2(float(x0), top), glm::vec2(float(x0 + w), float(height)));
+    const float legendY = top;
+    if (std::any_of(boxes.begin(), boxes.end(), [](const LabelBox& b) { return !b.shown; }))
+        // Some left out: placed again below a line that says so.
+        boxes = placeLabels(wanted, glm::vec2(float(x0), top + ImGui::GetTextLineHeight() + 2.0f),
+                            glm::vec2(float(x0 + w), float(height)));
+    std::size_t leftOut = 0;
+    for (std::size_t k = 0; k < texts.size(); ++k) {
+        if (!boxes[k].shown) {
+            ++leftOut;
+            continue;
+        }
         dl->AddText(ImVec2(boxes[k].min.x, boxes[k].min.y), colours[k], texts[k].c_str());
-    // The marker on the picked pixel, and per vertex the colour interpolated there.
-    const ImVec2 m(lay.pixel.x, lay.pixel.y);
+    }
+    if (const std::string legend = vectorsLegend(leftOut); !legend.empty())
+        dl->AddText(ImVec2(float(x0) + 4.0f, legendY), IM_COL32(255, 200, 120, 255),
+                    legend.c_str());
+    // The marker on the picked pixel, and per vertex the colour interpolated there, beside
+    // its label (placed with the others).
     dl->AddCircle(m, 6.0f, IM_COL32(255, 255, 255, 255), 16, 2.0f);
     dl->AddCircle(m, 8.0f, IM_COL32(0, 0, 0, 255), 16, 1.0f);
-    if (p.perVertex()) {
+    if (p.perVertex() && boxes[0].shown) {
         const glm::vec3 col = c.color;
-        dl->AddRectFilled(ImVec2(m.x + 10, m.y - 22), ImVec2(m.x + 22, m.y - 10),
+        const glm::vec2 at = boxes[0].min;
+        dl->AddRectFilled(ImVec2(at.x + 2, at.y + 1), ImVec2(at.x + 14, at.y + 13),
                           IM_COL32(int(col.r * 255), int(col.g * 255), int(col.b * 255), 255));
-        const std::string text = std::string(toString(p.shading)) + " at the pixel " + vec(col);
-        dl->AddText(ImVec2(m.x + 26, m.y - 23), IM_COL32(255, 255, 255, 235), text.c_str());
     }
     dl->PopClipRect();
 }

@@ -7,6 +7,7 @@
 #include <glm/vec3.hpp>
 
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace llum::viewer {
@@ -54,6 +55,7 @@ struct VectorsLayout {
 /// A label's box on screen (window pixels, y down).
 struct LabelBox {
     glm::vec2 min, size;
+    bool shown = true; ///< false: placeLabels found no free place in the view for it
 };
 
 /// Each box moved down, in order, until it overlaps none placed before it (with `gap` pixels
@@ -63,9 +65,14 @@ std::vector<LabelBox> stackLabels(std::vector<LabelBox> boxes, float gap = 2.0f)
 /// The labels of one view of a split, inside it and apart: each box first moved into the view
 /// [viewMin, viewMax) (a box wider or taller than the view at its left or top), then stacked
 /// (stackLabels); one pushed past the bottom takes the free place nearest to where it was
-/// (on a 4 x 2 pixel grid), else the bottom (a view too full overlaps).
+/// (on a 4 x 2 pixel grid) clear of every label shown. Where there is none (a view too full)
+/// it is left out (`shown` false), never drawn over another: the caller says how many were
+/// (vectorsLegend). Earlier boxes win: give the most important first.
 std::vector<LabelBox> placeLabels(std::vector<LabelBox> boxes, glm::vec2 viewMin, glm::vec2 viewMax,
                                   float gap = 2.0f);
+
+/// The line a view with `leftOut` labels left out shows (empty for none).
+std::string vectorsLegend(std::size_t leftOut);
 
 /// Where the arrows of `p` fall in view `p.view` of `views` views of a `width` x `height` 3D
 /// area, with the scene's camera and lights now; `length` is the arrows' length in world units.

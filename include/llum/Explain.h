@@ -70,6 +70,9 @@ struct PixelExplanation {
     std::array<glm::vec3, 3> vertexColors{};
     std::array<LightingExplanation, 3> vertexLighting{}; ///< flat, gouraud
     int provoking = 2;                                   ///< flat: the vertex whose colour fills
+    /// flat: lit with the triangle's face normal (the vertex lighting above is then each
+    /// corner lit with it), not the vertices' own normals.
+    bool faceNormal = false;
 
     // phong: the interpolated varyings and the lighting at the fragment.
     glm::vec3 interpolatedNormal{0.0f}; ///< before renormalising

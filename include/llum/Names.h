@@ -50,6 +50,10 @@ template <> struct Vocabulary<ProvokingVertex> {
     static constexpr Named<ProvokingVertex> names[] = {{"last", ProvokingVertex::Last},
                                                        {"first", ProvokingVertex::First}};
 };
+template <> struct Vocabulary<FlatNormal> {
+    static constexpr Named<FlatNormal> names[] = {{"face", FlatNormal::Face},
+                                                  {"provoking", FlatNormal::Provoking}};
+};
 template <> struct Vocabulary<Projection> {
     static constexpr Named<Projection> names[] = {{"perspective", Projection::Perspective},
                                                   {"orthographic", Projection::Orthographic}};

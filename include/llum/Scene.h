@@ -21,6 +21,10 @@ enum class Shading { None, Flat, Gouraud, Phong };
 enum class Space { World, Eye };
 enum class SpecularModel { Phong, Blinn };
 enum class ProvokingVertex { Last, First };
+/// The normal flat shading lights a triangle with (docs/shading.md): its face normal, the
+/// lecture's flat shading, or its provoking vertex's own normal, as a plain OpenGL `flat`
+/// varying gives it (smoothed normals then show the provoking vertex: stripes).
+enum class FlatNormal { Face, Provoking };
 enum class NormalsMode { Vertex, Face, File };
 
 inline constexpr int MAX_LIGHTS = 8;
@@ -102,6 +106,8 @@ struct Scene {
     /// Extension: back faces are not drawn (glEnable(GL_CULL_FACE)); SPEC §2 draws both sides.
     bool cullBackFaces = false;
     ProvokingVertex provokingVertex = ProvokingVertex::Last;
+    /// Flat shading's normal: the triangle's face normal by default (one colour per face).
+    FlatNormal flatNormal = FlatNormal::Face;
     std::vector<Object> objects;
     ImageSettings image;
     /// What loading found and the user should know (an inside-out mesh, a property llum does
@@ -125,6 +131,18 @@ MeshExtent meshExtent(const Mesh& mesh);
 /// 0.05 for a mesh with no edge. Each object its own, so that a teapot's normals do not take
 /// the length of the floor it stands on.
 float normalOverlayLength(const MeshExtent& extent, const glm::mat4& tg);
+
+/// True if the scene is drawn lit with face normals whatever its meshes' normals: flat shading
+/// with `flatNormal` Face. Both renderers then draw facetedMesh() of each object.
+bool litWithFaceNormals(const Scene& scene);
+
+/// What flat shading with face normals draws of `mesh`: each triangle its own three vertices
+/// with the triangle's face normal (expandFlat), the corners' positions and materials kept,
+/// in the same triangle order.
+Mesh facetedMesh(const Mesh& mesh);
+
+/// `scene` with every object's mesh faceted when litWithFaceNormals(scene), else a copy.
+Scene facetedForDrawing(const Scene& scene);
 
 const char* toString(Shading s);
 /// Parses none|flat|gouraud|phong; throws UsageError otherwise.

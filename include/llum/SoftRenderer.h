@@ -15,7 +15,11 @@ namespace llum {
 /// Throws Error if an object's mesh has no normals or materials.
 class SoftRenderer {
   public:
+    /// Flat shading with face normals (litWithFaceNormals) draws facetedForDrawing(scene).
     Image render(const Scene& scene, const RenderOptions& options = {}) const;
+
+  private:
+    Image renderDrawn(const Scene& scene, const RenderOptions& options) const;
 };
 
 } // namespace llum

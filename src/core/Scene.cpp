@@ -15,6 +15,22 @@
 
 namespace llum {
 
+bool litWithFaceNormals(const Scene& scene) {
+    return scene.shading == Shading::Flat && scene.flatNormal == FlatNormal::Face;
+}
+
+Mesh facetedMesh(const Mesh& mesh) {
+    return expandFlat(mesh);
+}
+
+Scene facetedForDrawing(const Scene& scene) {
+    Scene s = scene;
+    if (litWithFaceNormals(scene))
+        for (Object& o : s.objects)
+            o.mesh = facetedMesh(o.mesh);
+    return s;
+}
+
 const char* toString(Shading s) {
     return format(s).data(); // the table's names are literals
 }

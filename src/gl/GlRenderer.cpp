@@ -384,6 +384,11 @@ struct GlRenderer::Impl {
     std::optional<gl::HeadlessContext> context; ///< none on the caller's context
     std::map<ProgramKey, LitProgram> programs;
     std::vector<GpuObject> objects;
+    /// Flat shading with face normals draws these instead: each object's facetedMesh(),
+    /// uploaded at its first such draw (no VAO: not yet), dropped with its object's upload.
+    std::vector<GpuObject> faceted;
+    std::vector<Mesh> facetedMeshes; ///< what `faceted` holds, for exact culling
+    bool drawingFaceted = false;     ///< this frame draws `faceted` (in `objects`' place)
     std::optional<gl::RenderTarget> target;
     std::optional<bool> statistics; ///< GL_ARB_pipeline_statistics_query, asked once
     gl::Query vertexQuery, fragmentQuery;
@@ -430,7 +435,50 @@ struct GlRenderer::Impl {
     /// The deferred frame's second pass: each covered pixel lit once.
     void lightDeferred(const Scene& scene, const FrameUniforms& frame, std::size_t n,
                        int lightCount);
+    /// The first `n` objects' faceted copies, uploaded where missing.
+    void uploadFaceted(const Scene& scene, std::size_t n);
 };
+
+void GlRenderer::Impl::uploadFaceted(const Scene& scene, std::size_t n) {
+    faceted.resize(objects.size());
+    facetedMeshes.resize(objects.size());
+    for (std::size_t i = 0; i < n; ++i)
+        if (!faceted[i].vao) {
+            facetedMeshes[i] = facetedMesh(scene.objects[i].mesh);
+            faceted[i] = uploadMesh(facetedMeshes[i]);
+        }
+    if (glGetError() == GL_OUT_OF_MEMORY)
+        throw GlError("the driver ran out of memory uploading the faceted meshes of flat shading");
+}
+
+namespace {
+
+// For one frame the faceted copies stand in the uploaded objects' place (swapped back after,
+// exceptions included), so that the frame's every step reads them.
+class SwapObjects {
+  public:
+    SwapObjects(std::vector<GpuObject>& a, std::vector<GpuObject>& b, bool& flag, bool swap)
+        : a_(a), b_(b), flag_(flag), swap_(swap) {
+        if (swap_)
+            a_.swap(b_);
+        flag_ = swap_;
+    }
+    ~SwapObjects() {
+        if (swap_)
+            a_.swap(b_);
+        flag_ = false;
+    }
+    SwapObjects(const SwapObjects&) = delete;
+    SwapObjects& operator=(const SwapObjects&) = delete;
+
+  private:
+    std::vector<GpuObject>& a_;
+    std::vector<GpuObject>& b_;
+    bool& flag_;
+    bool swap_;
+};
+
+} // namespace
 
 void GlRenderer::Impl::beginFrame(const Scene& scene, DrawMode mode) {
     const ImageSettings& img = scene.image;
@@ -478,7 +526,7 @@ std::size_t GlRenderer::Impl::cullHidden(const Scene& scene, const FrameUniforms
         GpuObject& g = objects[i];
         const glm::mat4& tg = scene.objects[i].transform;
         bool mirrored = false;
-        const Mesh& m = scene.objects[i].mesh;
+        const Mesh& m = drawingFaceted ? facetedMeshes[i] : scene.objects[i].mesh;
         const bool asUploaded =
             GLsizei(m.indices.size()) == g.indexCount && GLsizei(m.vertexCount()) == g.vertexCount;
         if (!scene.cullBackFaces && exactCulling && asUploaded &&
@@ -594,6 +642,8 @@ std::string GlRenderer::deviceName() const {
 void GlRenderer::upload(const Scene& scene) {
     impl_->current();
     impl_->objects.clear();
+    impl_->faceted.clear();
+    impl_->facetedMeshes.clear();
     impl_->objects.reserve(scene.objects.size());
     for (const Object& o : scene.objects)
         impl_->objects.push_back(uploadMesh(o.mesh));
@@ -607,6 +657,8 @@ void GlRenderer::uploadObject(const Scene& scene, std::size_t index) {
     const Mesh& m = scene.objects[index].mesh;
     if (impl_->objects.size() < scene.objects.size())
         impl_->objects.resize(scene.objects.size());
+    if (index < impl_->faceted.size())
+        impl_->faceted[index] = GpuObject{};
     GpuObject& g = impl_->objects[index];
     if (g.vao && g.vertexCount == GLsizei(m.vertexCount()) &&
         g.indexCount == GLsizei(m.indices.size()))
@@ -641,6 +693,11 @@ void GlRenderer::draw(const Scene& scene, DrawMode mode) {
                                : int(std::min<std::size_t>(scene.lights.size(), MAX_LIGHTS));
     const FrameUniforms frame(scene, lightCount);
     const std::size_t n = std::min(scene.objects.size(), impl_->objects.size());
+    // Flat shading with face normals (the default): each object's faceted copy.
+    const bool faceted = mode == DrawMode::Scene && litWithFaceNormals(scene);
+    if (faceted)
+        impl_->uploadFaceted(scene, n);
+    const SwapObjects swap(impl_->objects, impl_->faceted, impl_->drawingFaceted, faceted);
     // First what to draw: which objects leave hidden back faces out, forward or deferred,
     // each object's program, uniforms and triangles; then the GL calls that draw it.
     const std::size_t drawn = impl_->cullHidden(scene, frame, n);

@@ -166,10 +166,12 @@ std::string smoothing(const fs::path& folder) {
     std::vector<Panel> panels;
     std::string text;
     char buf[400];
+    // Lit per fragment (phong) in every panel, so that the normals are the only difference: per
+    // vertex (Gouraud) a coarse sphere's highlight would come and go with its normals too.
     for (const char* model : {"cube", "sphere"}) {
-        const Image face = r.render(objectScene(model, Shading::Gouraud, NormalsMode::Face, SIZE));
+        const Image face = r.render(objectScene(model, SMOOTHING_SHADING, NormalsMode::Face, SIZE));
         const Image vertex =
-            r.render(objectScene(model, Shading::Gouraud, NormalsMode::Vertex, SIZE));
+            r.render(objectScene(model, SMOOTHING_SHADING, NormalsMode::Vertex, SIZE));
         const double stepFace = largestInnerStep(face), stepVertex = largestInnerStep(vertex);
         const double changed = compareImages(face, vertex, 0).meanDiff;
         std::snprintf(buf, sizeof buf,
@@ -182,6 +184,7 @@ std::string smoothing(const fs::path& folder) {
         panels.push_back({face, std::string(model) + ": face N"});
         panels.push_back({vertex, std::string(model) + ": vertex N"});
     }
+    text += "  All four lit per fragment: phong shading, the normals the only difference.\n";
     text += "  Answer: smoothing is needed when a curved surface is approximated by flat facets "
             "(the sphere): vertex normals remove the steps at its edges. A model that really "
             "is faceted (the cube) must keep face normals: smoothed, its sharp edges blur and "
@@ -189,8 +192,7 @@ std::string smoothing(const fs::path& folder) {
             "normalised sum of the adjacent faces' normals, computed once on the CPU), no "
             "extra work in the VS or FS, and works because rasterisation interpolates across "
             "the triangle; the silhouette does not change.\n";
-    writePng(composePanels(panels, "Face vs vertex normals: faceted and curved", 2).image,
-             folder / "smoothing.png");
+    writePng(composePanels(panels, SMOOTHING_TITLE, 2).image, folder / "smoothing.png");
     return text;
 }
 

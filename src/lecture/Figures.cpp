@@ -77,7 +77,8 @@ void modelTerms(Gallery& g) {
     Figure f;
     f.name = "model-terms";
     f.lecture = "Recordem: càlcul color en un punt";
-    f.captionEn = "The empirical model term by term, per fragment on the teapot: the ambient "
+    f.captionEn = "The empirical model term by term, per fragment (Phong shading, smoothed "
+                  "vertex normals) on the teapot: the ambient "
                   "term Ia ka alone (no lights), plus Lambert's diffuse If kd cos(phi), plus "
                   "Phong's specular If ks cos^n(alpha).";
     f.captionCa = "El model empíric terme a terme, per fragment, a la tetera: només el terme "
@@ -94,7 +95,8 @@ void whereComputed(Gallery& g) {
     Figure f;
     f.name = "vs-vs-fs";
     f.lecture = "Procés de visualització: on es calcula el color?";
-    f.captionEn = "Where the colour is computed, on the same coarse sphere (16 x 8): in the "
+    f.captionEn = "Where the colour is computed, on the same coarse sphere (16 x 8, smoothed "
+                  "vertex normals): in the "
                   "vertex shader, then interpolated (Gouraud), or in the fragment shader from "
                   "the interpolated N and V (Phong shading).";
     f.captionCa = "On es calcula el color, a la mateixa esfera: al vertex shader i "
@@ -111,29 +113,58 @@ void whereComputed(Gallery& g) {
 
 void flatGouraud(Gallery& g) {
     const int n = g.panelSize();
-    const Scene flatFace = objectScene("sphere", Shading::Flat, NormalsMode::Face, n);
-    const Scene flatVertex = objectScene("sphere", Shading::Flat, NormalsMode::Vertex, n);
+    // The same sphere, with its smoothed vertex normals, in both panels: only the mode
+    // changes. Flat lights each triangle with its face normal whatever the mesh carries.
+    const Scene flat = objectScene("sphere", Shading::Flat, NormalsMode::Vertex, n);
     const Scene gouraud = objectScene("sphere", Shading::Gouraud, NormalsMode::Vertex, n);
     Figure f;
     f.name = "flat-gouraud";
     f.lecture = "Shading de polígons: flat vs Gouraud/smooth";
-    f.captionEn = "Left, the lecture's flat shading: face normals, so each face is lit once and "
-                  "filled with one colour. Middle, flat shading with the smoothed vertex normals: "
-                  "each triangle still gets one colour, but the one lit at its provoking vertex "
-                  "(OpenGL's default, the last; marked with a dot near that corner), with that "
-                  "vertex's normal: the two triangles of a quad take their colour from corners "
-                  "on different rows of the sphere, so each quad shows two colours, in stripes. "
-                  "Right, Gouraud/smooth shading: the three vertices' colours interpolated.";
-    f.captionCa = "Esquerra, el colorat constant de la classe: normal per cara, un color per "
-                  "cara. Centre, colorat constant amb normals per vèrtex: cada triangle pren el "
-                  "color del seu vèrtex provocador (el darrer, marcat), i els dos triangles "
-                  "d'un quadrilàter el prenen de files diferents: franges. Dreta, Gouraud: "
-                  "colors dels vèrtexs interpolats.";
-    f.composite = compose(
-        g, {{g.render(flatFace, "flat-gouraud-flat-face"), "flat\nface N"},
-            {markProvokingVertices(g.render(flatVertex, "flat-gouraud-flat-vertex"), flatVertex),
-             "flat\nvertex N"},
-            {g.render(gouraud, "flat-gouraud-gouraud"), "Gouraud\nvertex N"}});
+    f.captionEn = "The same sphere (16 x 8, smoothed vertex normals) in two modes. Left, the "
+                  "lecture's flat shading: each face lit once, with its face normal, at its "
+                  "provoking vertex, and filled with that one colour: the sphere looks "
+                  "faceted. Right, Gouraud shading with the vertex normals: each vertex lit "
+                  "with its own normal, the three colours interpolated: the facets are gone "
+                  "inside, the silhouette stays polygonal.";
+    f.captionCa = "La mateixa esfera (normals per vèrtex) en dos modes. Esquerra, el colorat "
+                  "constant (flat) de la classe: cada cara il·luminada un cop amb la seva "
+                  "normal de cara, un color per cara. Dreta, Gouraud amb les normals per "
+                  "vèrtex: colors dels vèrtexs interpolats.";
+    f.composite = compose(g, {{g.render(flat, "flat-gouraud-flat"), "flat\n(face N)"},
+                              {g.render(gouraud, "flat-gouraud-gouraud"), "Gouraud\nvertex N"}});
+    f.data = {{"shading", {"flat", "gouraud"}}, {"normals", "vertex"}};
+    g.add(std::move(f));
+}
+
+// What a plain `flat` varying does with smoothed normals, apart from the lecture's flat: each
+// triangle shows the colour lit with its provoking vertex's own normal.
+void provokingVertex(Gallery& g) {
+    const int n = g.panelSize();
+    Scene last = objectScene("sphere", Shading::Flat, NormalsMode::Vertex, n);
+    last.flatNormal = FlatNormal::Provoking;
+    Scene first = last;
+    first.provokingVertex = ProvokingVertex::First;
+    Figure f;
+    f.name = "provoking-vertex";
+    f.lecture = "Flat shading i el vèrtex provocador";
+    f.captionEn = "Not the lecture's flat shading: what a shader that only marks its colour "
+                  "`flat` shows on smoothed vertex normals (flat shading, \"flat_normal\": "
+                  "\"provoking\"). Each triangle gets the colour lit at its provoking vertex "
+                  "with that vertex's own normal: OpenGL's default, the last vertex (left), or "
+                  "the first (right); a dot near each triangle's provoking corner marks it. The "
+                  "two triangles of a quad take their colours from corners on different rows "
+                  "of the sphere, so the quads show two colours, in stripes, and the stripes "
+                  "move with the provoking vertex.";
+    f.captionCa = "No és el flat de la classe: un shader que només declara el color `flat`, "
+                  "amb normals per vèrtex. Cada triangle pren el color del seu vèrtex "
+                  "provocador (el darrer, esquerra; el primer, dreta; marcat amb un punt), "
+                  "calculat amb la normal d'aquell vèrtex: franges.";
+    f.composite =
+        compose(g, {{markProvokingVertices(g.render(last, "provoking-vertex-last"), last),
+                     "flat, vertex N\nprovoking: last"},
+                    {markProvokingVertices(g.render(first, "provoking-vertex-first"), first),
+                     "flat, vertex N\nprovoking: first"}});
+    f.data = {{"shading", "flat"}, {"normals", "vertex"}, {"flat_normal", "provoking"}};
     g.add(std::move(f));
 }
 
@@ -143,9 +174,10 @@ void vsLimitation(Gallery& g) {
     f.name = "vs-limitation";
     f.lecture = "Càlcul color en VS: limitacions";
     f.captionEn = "A large square (two triangles) under a light " + fixed(LIMIT_HEIGHT) +
-                  " above its centre: how it should look (lit per fragment) and how it looks "
-                  "(lit at its four corners, in the VS, then interpolated): the highlight and "
-                  "the bright centre are lost.";
+                  " above its centre, its vertex normals all its face's: how it should look "
+                  "(lit per fragment, Phong shading) and how it looks (lit at its four corners, "
+                  "in the VS, then interpolated: Gouraud shading): the highlight and the bright "
+                  "centre are lost.";
     f.captionCa = "Un quadrat gran sota un focus proper: com s'hauria de veure (per fragment) i "
                   "com es veu (calculat als quatre vèrtexs, al VS).";
     f.composite = compose(
@@ -172,9 +204,11 @@ void vsLimitation(Gallery& g) {
     Figure a;
     a.name = "light-approach";
     a.lecture = "Què passa si apropem el focus de llum al quadrat?";
-    a.captionEn = "The light approaches the square (height above its centre, left to right). "
-                  "Per fragment (top) the point under the light keeps its full diffuse light "
-                  "(N.L = 1) and the highlight narrows; per vertex (bottom) the corners see the "
+    a.captionEn = "The light approaches the square (height above its centre, left to right; "
+                  "its vertex normals all its face's). Per fragment (Phong shading, top) the "
+                  "point under the light keeps its full diffuse light "
+                  "(N.L = 1) and the highlight narrows; per vertex (Gouraud shading, bottom) "
+                  "the corners see the "
                   "light at a growing angle phi, so the whole square darkens. "
                   "light-approach-anim.png is the same as an animation "
                   "(APNG).";
@@ -218,8 +252,9 @@ void subdivisions(Gallery& g) {
     Figure f;
     f.name = "subdivisions";
     f.lecture = "Possible solució: discretitzar més";
-    f.captionEn = "The square split into 1, 2, 4, 8, 16 and 32 cells per side, lit per vertex, "
-                  "next to the per-fragment result, under a light 0.5 above the point (0.3, 0.2): "
+    f.captionEn = "The square split into 1, 2, 4, 8, 16 and 32 cells per side (its vertex "
+                  "normals all its face's), lit per vertex (Gouraud shading), next to the "
+                  "per-fragment (Phong) result, under a light 0.5 above the point (0.3, 0.2): "
                   "the more vertices, the closer per-vertex lighting gets. Under each panel, and "
                   "plotted in subdivisions-error.svg: the mean absolute difference (0-255 per "
                   "channel) to the per-fragment image.";
@@ -266,7 +301,8 @@ void normals(Gallery& g) {
     f.name = "normals";
     f.lecture = "Suavitzat d'arestes: normal per cara vs normal per vèrtex";
     f.captionEn = "Face normals against smoothed vertex normals (the normalised sum of the "
-                  "adjacent faces' normals), all lit per fragment so that the normals are the "
+                  "adjacent faces' normals), all lit per fragment (Phong shading) so that the "
+                  "normals are the "
                   "only difference, on a sphere, the teapot and a real model (glmark2's bunny, "
                   "a close-up: its faces are smaller than a pixel of the whole model): the "
                   "edges disappear inside, the silhouettes do not change, since the geometry is "
@@ -292,9 +328,10 @@ void finalExample(Gallery& g) {
     Figure f;
     f.name = "final";
     f.lecture = "Exemple final: sense il·luminació i il·luminació en el VS versus FS";
-    f.captionEn = "The final example: no lighting (the diffuse colour kd), lighting in the "
-                  "vertex shader, lighting in the fragment shader; the floor's four corners miss "
-                  "the close light's highlight per vertex.";
+    f.captionEn = "The final example, smoothed vertex normals throughout: no lighting (the "
+                  "diffuse colour kd), lighting in the vertex shader (Gouraud shading), lighting "
+                  "in the fragment shader (Phong shading); the floor's four corners miss the "
+                  "close light's highlight per vertex.";
     f.captionCa = "Exemple final: sense il·luminació, il·luminació en el VS i en el FS.";
     f.composite =
         compose(g, {{g.render(finalScene(Shading::None, n), "final-none"), "no lighting"},
@@ -363,6 +400,7 @@ std::vector<fs::path> writeFigures(const fs::path& folder, int panelSize) {
     modelTerms(g);
     whereComputed(g);
     flatGouraud(g);
+    provokingVertex(g);
     vsLimitation(g);
     subdivisions(g);
     normals(g);

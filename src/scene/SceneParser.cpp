@@ -53,7 +53,7 @@ class SceneReader : JsonReader {
             fail("", std::string("expected an object at the top level, got ") + typeName(doc));
         checkKeys(doc, "",
                   {"version", "camera", "ambient", "lights", "shading", "specular", "two_sided",
-                   "cull_back_faces", "provoking_vertex", "objects", "image"});
+                   "cull_back_faces", "provoking_vertex", "flat_normal", "objects", "image"});
         Scene scene;
         if (const Json* v = find(doc, "version"); v && integer(*v, "version", 1, 1) != 1)
             fail("version", "unsupported");
@@ -88,6 +88,8 @@ class SceneReader : JsonReader {
             scene.cullBackFaces = boolean(*v, "cull_back_faces");
         if (const Json* v = find(doc, "provoking_vertex"))
             scene.provokingVertex = enumeration<ProvokingVertex>(*v, "provoking_vertex");
+        if (const Json* v = find(doc, "flat_normal"))
+            scene.flatNormal = enumeration<FlatNormal>(*v, "flat_normal");
         if (const Json* v = find(doc, "image"))
             scene.image = image(*v, "image");
         if (const Json* v = find(doc, "objects")) {

@@ -40,7 +40,30 @@ LightingExplanation explainLighting(const glm::vec3& P, const glm::vec3& N, cons
     return e;
 }
 
+namespace {
+
+PixelExplanation explainDrawn(const Scene& scene, int x, int y, const RenderOptions& options);
+
+} // namespace
+
 PixelExplanation explainPixel(const Scene& scene, int x, int y, const RenderOptions& options) {
+    if (!litWithFaceNormals(scene))
+        return explainDrawn(scene, x, y, options);
+    // Flat with face normals: explained on the faceted meshes the renderers draw, each vertex
+    // lit with its triangle's face normal; the vertex indices given are the mesh's own.
+    PixelExplanation e = explainDrawn(facetedForDrawing(scene), x, y, options);
+    e.faceNormal = true;
+    if (e.hit) {
+        const Mesh& m = scene.objects[e.object].mesh;
+        for (int k = 0; k < 3; ++k)
+            e.vertices[k] = m.indices[3 * std::size_t(e.triangle) + std::size_t(k)];
+    }
+    return e;
+}
+
+namespace {
+
+PixelExplanation explainDrawn(const Scene& scene, int x, int y, const RenderOptions& options) {
     const int W = scene.image.width, H = scene.image.height;
     if (x < 0 || y < 0 || x >= W || y >= H)
         throw UsageError("pixel " + std::to_string(x) + "," + std::to_string(y) +
@@ -128,8 +151,6 @@ PixelExplanation explainPixel(const Scene& scene, int x, int y, const RenderOpti
                255};
     return e;
 }
-
-namespace {
 
 std::string fmt(const glm::vec3& v) {
     char b[96];
@@ -255,7 +276,11 @@ std::string explanationText(const PixelExplanation& e, const Scene& scene) {
             }
             if (e.shading == Shading::Flat)
                 s += "flat: the triangle takes vertex " + std::to_string(e.provoking) +
-                     "'s colour\n";
+                     "'s colour" +
+                     (e.faceNormal ? ", lit with the triangle's face normal (flat_normal face)"
+                                   : ", lit with that vertex's own normal (flat_normal "
+                                     "provoking)") +
+                     "\n";
             else
                 s += "interpolated: w0*c0 + w1*c1 + w2*c2 with the perspective-corrected "
                      "weights\n";
@@ -302,8 +327,10 @@ std::string explanationJson(const PixelExplanation& e, const Scene& scene) {
         } else if (e.shading != Shading::None) {
             for (int k = 0; k < 3; ++k)
                 j["vertices"][k]["lighting"] = lightingJson(e.vertexLighting[k]);
-            if (e.shading == Shading::Flat)
+            if (e.shading == Shading::Flat) {
                 j["provoking"] = e.provoking;
+                j["flat_normal"] = e.faceNormal ? "face" : "provoking";
+            }
         }
     }
     j["color"] = vec(e.color);

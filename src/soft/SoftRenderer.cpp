@@ -38,6 +38,14 @@ template <class F> void runThreads(int n, F&& fn) {
 } // namespace
 
 Image SoftRenderer::render(const Scene& scene, const RenderOptions& options) const {
+    // Flat shading with face normals (the default): each triangle its own corners, carrying
+    // its face normal, as the GPU renderer draws it.
+    if (litWithFaceNormals(scene))
+        return renderDrawn(facetedForDrawing(scene), options);
+    return renderDrawn(scene, options);
+}
+
+Image SoftRenderer::renderDrawn(const Scene& scene, const RenderOptions& options) const {
     const int W = scene.image.width, H = scene.image.height;
     const int threads = threadCount(options);
     const soft::Frame frame = soft::vertexStage(scene, threads);

@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -141,9 +142,10 @@ TEST(FiguresGLTest, GalleryIsCompleteAndShowsTheLecture) {
     const json manifest = json::parse(mf);
     const std::string index = readText(dir / "index.html");
 
-    const std::vector<std::string> expected = {"model-terms",   "vs-vs-fs",       "flat-gouraud",
-                                               "vs-limitation", "light-approach", "subdivisions",
-                                               "normals",       "final"};
+    const std::vector<std::string> expected = {
+        "model-terms",      "vs-vs-fs",      "flat-gouraud",
+        "provoking-vertex", "vs-limitation", "light-approach",
+        "subdivisions",     "normals",       "final"};
     ASSERT_EQ(manifest["figures"].size(), expected.size());
     for (const std::string& name : expected) {
         SCOPED_TRACE(name);
@@ -198,22 +200,50 @@ TEST(FiguresGLTest, GalleryIsCompleteAndShowsTheLecture) {
         EXPECT_EQ(a, b) << "docs/scenes/lecture is out of date: llum figures --size 320";
     }
 
-    // Flat vs Gouraud. Flat with face normals (the lecture's picture): one colour per face,
-    // and the two triangles of a quad (one plane) nearly alike; flat with vertex normals: one
-    // colour per triangle too, but the quad's two take it from corners on different rows:
-    // stripes. The provoking vertices are marked in that panel only.
+    // Every caption names the shading mode and the normals of every scene in its figure, as
+    // the scene files say them.
+    for (const json& f : manifest["figures"]) {
+        std::string caption = f["caption_en"].get<std::string>();
+        std::transform(caption.begin(), caption.end(), caption.begin(),
+                       [](unsigned char c) { return char(std::tolower(c)); });
+        for (const json& sc : f["scenes"]) {
+            const json scene = json::parse(readText(dir / sc.get<std::string>()));
+            const std::string shading = scene.value("shading", "phong");
+            const std::string named = shading == "none" ? "no lighting" : shading;
+            EXPECT_NE(caption.find(named), std::string::npos)
+                << f["name"] << " (" << sc << ") does not name " << named << ": " << caption;
+            for (const json& o : scene["objects"]) {
+                const std::string normals = o.value("normals", "vertex");
+                EXPECT_NE(caption.find(normals + " normal"), std::string::npos)
+                    << f["name"] << " (" << sc << ") does not name its " << normals
+                    << " normals: " << caption;
+            }
+        }
+    }
+
+    // Flat vs Gouraud, on the same sphere with its smoothed vertex normals: flat lights each
+    // face with its face normal (the lecture's flat), one colour per face, and the two
+    // triangles of a quad (one plane) nearly alike. The provoking-vertex figure, flat with
+    // "flat_normal": "provoking": one colour per triangle too, but the quad's two take it from
+    // corners on different rows: stripes; the provoking vertices are marked there only.
     {
         const json& f = *figure(manifest, "flat-gouraud");
-        ASSERT_EQ(f["panels"].size(), 3u);
-        EXPECT_EQ(f["panels"][0]["label"], "flat\nface N");
-        EXPECT_EQ(f["panels"][1]["label"], "flat\nvertex N");
-        EXPECT_EQ(f["panels"][2]["label"], "Gouraud\nvertex N");
-        EXPECT_NE(f["caption_en"].get<std::string>().find("provoking vertex"), std::string::npos);
+        ASSERT_EQ(f["panels"].size(), 2u);
+        EXPECT_EQ(f["panels"][0]["label"], "flat\n(face N)");
+        EXPECT_EQ(f["panels"][1]["label"], "Gouraud\nvertex N");
+        const json& pv = *figure(manifest, "provoking-vertex");
+        ASSERT_EQ(pv["panels"].size(), 2u);
+        EXPECT_EQ(pv["panels"][0]["label"], "flat, vertex N\nprovoking: last");
+        EXPECT_EQ(pv["panels"][1]["label"], "flat, vertex N\nprovoking: first");
+        EXPECT_NE(pv["caption_en"].get<std::string>().find("provoking vertex"), std::string::npos);
         const llum::Image im = llum::readPng(dir / "flat-gouraud.png");
-        const llum::Scene face = llum::loadScene(dir / "scenes/flat-gouraud-flat-face.json");
-        const llum::Scene vertex = llum::loadScene(dir / "scenes/flat-gouraud-flat-vertex.json");
+        const llum::Image pvIm = llum::readPng(dir / "provoking-vertex.png");
+        const llum::Scene face = llum::loadScene(dir / "scenes/flat-gouraud-flat.json");
+        const llum::Scene vertex = llum::loadScene(dir / "scenes/provoking-vertex-last.json");
         EXPECT_EQ(face.shading, llum::Shading::Flat);
-        EXPECT_EQ(face.objects[0].spec.normals, llum::NormalsMode::Face);
+        EXPECT_EQ(face.flatNormal, llum::FlatNormal::Face);
+        EXPECT_EQ(face.objects[0].spec.normals, llum::NormalsMode::Vertex);
+        EXPECT_EQ(vertex.flatNormal, llum::FlatNormal::Provoking);
         EXPECT_EQ(vertex.objects[0].spec.normals, llum::NormalsMode::Vertex);
         const auto sample = [](const llum::Image& p, glm::vec2 at) {
             return p.at(int(at.x), int(at.y));
@@ -235,7 +265,7 @@ TEST(FiguresGLTest, GalleryIsCompleteAndShowsTheLecture) {
             return steps;
         };
         const llum::Image facePanel = crop(im, f["panels"][0]),
-                          vertexPanel = crop(im, f["panels"][1]);
+                          vertexPanel = crop(pvIm, pv["panels"][0]);
         std::size_t faces = 0;
         for (const auto& t : frontTriangles(face, 30.0f)) {
             const glm::vec2 c = (t[0] + t[1] + t[2]) / 3.0f;
@@ -259,7 +289,8 @@ TEST(FiguresGLTest, GalleryIsCompleteAndShowsTheLecture) {
         }
         EXPECT_LT(faceMean, 4.0);
         EXPECT_GT(vertexMean, 3.0 * faceMean + 4.0) << faceMean << " vs " << vertexMean;
-        // The provoking vertices' marks (the cyan of Figures.cpp) are in the middle panel only.
+        // The provoking vertices' marks (the cyan of Figures.cpp): in the provoking-vertex
+        // figure only, and in different places for the last and the first vertex.
         const auto marks = [](const llum::Image& p) {
             std::size_t n = 0;
             for (int y = 0; y < p.height; ++y)
@@ -269,6 +300,21 @@ TEST(FiguresGLTest, GalleryIsCompleteAndShowsTheLecture) {
         };
         EXPECT_EQ(marks(facePanel), 0u);
         EXPECT_GT(marks(vertexPanel), 20u);
+        const llum::Image firstPanel = crop(pvIm, pv["panels"][1]);
+        EXPECT_GT(marks(firstPanel), 20u);
+        EXPECT_GT(llum::compareImages(vertexPanel, firstPanel, 0).meanDiff, 1.0);
+        // The default flat on smoothed normals is the flat of face normals, pixel for pixel.
+        json asFace = json::parse(readText(dir / "scenes/flat-gouraud-flat.json"));
+        asFace["objects"][0]["normals"] = "face";
+        const fs::path faceScene = dir / "flat-face-normals.json";
+        {
+            std::ofstream out(faceScene);
+            out << asFace.dump(2);
+        }
+        const fs::path faceImage = dir / "flat-face-normals.png";
+        const RunResult fr = runLlum({"render", faceScene.string(), "-o", faceImage.string()});
+        ASSERT_EQ(fr.status, 0) << fr.err;
+        EXPECT_EQ(llum::readPng(faceImage).pixels, facePanel.pixels);
     }
     // Scene files a student can read: no float noise, and each reads back to its panel.
     for (const json& f : manifest["figures"])
@@ -282,9 +328,8 @@ TEST(FiguresGLTest, GalleryIsCompleteAndShowsTheLecture) {
         EXPECT_NE(bunny.find("\"scale\""), std::string::npos) << bunny;
         const json& f = *figure(manifest, "flat-gouraud");
         const fs::path again = dir / "again.png";
-        const RunResult rr =
-            runLlum({"render", (dir / "scenes/flat-gouraud-flat-face.json").string(), "-o",
-                     again.string()});
+        const RunResult rr = runLlum(
+            {"render", (dir / "scenes/flat-gouraud-flat.json").string(), "-o", again.string()});
         ASSERT_EQ(rr.status, 0) << rr.err;
         const llum::Image panel = crop(llum::readPng(dir / "flat-gouraud.png"), f["panels"][0]);
         EXPECT_EQ(llum::readPng(again).pixels, panel.pixels);
@@ -455,7 +500,7 @@ TEST(FiguresGLTest, WithoutTheRealModelTheNormalsFigureSaysSo) {
     EXPECT_EQ(f["panels"].size(), 4u) << "sphere and teapot only";
     EXPECT_NE(f["caption_en"].get<std::string>().find("missing.obj is missing"), std::string::npos);
     EXPECT_EQ(f["data"]["real_model"], "");
-    EXPECT_EQ(manifest["figures"].size(), 8u);
+    EXPECT_EQ(manifest["figures"].size(), 9u);
 }
 
 TEST(ExperimentGLTest, VsOrFsTellsLlumsOwnModesApart) {
@@ -505,12 +550,12 @@ TEST(ExperimentGLTest, SmoothingMeasuresFacetedAndCurved) {
     // the cube's two panels differ (smoothed, its flat faces shade as if curved).
     const llum::Image fig = llum::readPng(dir / "smoothing.png");
     const llum::Image blank(256, 256);
-    const llum::Composite layout =
-        llum::composePanels({{blank, "cube: face N"},
-                             {blank, "cube: vertex N"},
-                             {blank, "sphere: face N"},
-                             {blank, "sphere: vertex N"}},
-                            "Face vs vertex normals: faceted and curved", 2);
+    const llum::Composite layout = llum::composePanels(
+        {{blank, "cube: face N"},
+         {blank, "cube: vertex N"},
+         {blank, "sphere: face N"},
+         {blank, "sphere: vertex N"}},
+        "Face vs vertex normals, lit per fragment (phong): faceted and curved", 2);
     ASSERT_EQ(fig.width, layout.image.width);
     ASSERT_EQ(fig.height, layout.image.height);
     const auto panel = [&](int k) {
@@ -520,6 +565,18 @@ TEST(ExperimentGLTest, SmoothingMeasuresFacetedAndCurved) {
     };
     EXPECT_GT(llum::compareImages(panel(0), panel(1), 0).meanDiff, 0.0);
     EXPECT_GT(llum::compareImages(panel(2), panel(3), 0).meanDiff, 0.0);
+    // Lit per fragment, the smoothed sphere keeps the highlight the faceted one has (per
+    // vertex, Gouraud, it would lose it between its vertices: a lesson of its own).
+    const auto brightest = [](const llum::Image& p) {
+        double best = 0.0;
+        for (int y = 0; y < p.height; ++y)
+            for (int x = 0; x < p.width; ++x)
+                best = std::max(best, luminance(p.at(x, y)));
+        return best;
+    };
+    EXPECT_GT(brightest(panel(3)), 220.0);
+    EXPECT_NEAR(brightest(panel(3)), brightest(panel(2)), 25.0);
+    EXPECT_NE(r.out.find("lit per fragment: phong shading"), std::string::npos) << r.out;
 }
 
 TEST(ExperimentGLTest, BenchSweepCountsInvocationsAndFindsTheCrossover) {

@@ -4,6 +4,7 @@
 
 #include "llum/Normals.h"
 #include "llum/Primitives.h"
+#include "llum/SoftRenderer.h"
 
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -166,6 +167,64 @@ TEST(GlRenderer, FlatGivesEachTriangleTheColourOfItsLastVertex) {
         });
         EXPECT_GT(checked, 300);
     }
+}
+
+// A roof: two triangles at an angle sharing the edge a-c, with smoothed vertex normals, so
+// that the shared corners' normals are neither face's.
+Scene roofScene(ProvokingVertex pv, FlatNormal normal) {
+    Scene s = quadScene(SIZE, 1, {0.5f, 0.6f, 1.2f});
+    Mesh& m = s.objects[0].mesh;
+    m = Mesh{};
+    m.positions = {
+        {-0.8f, -0.8f, 0.0f}, {0.8f, -0.8f, 0.3f}, {0.1f, 0.8f, 0.0f}, {-0.8f, 0.7f, 0.6f}};
+    m.indices = {0, 1, 2, 0, 2, 3};
+    m.setMaterial(materialOf(s));
+    computeVertexNormals(m, Weighting::Uniform);
+    s.shading = Shading::Flat;
+    s.provokingVertex = pv;
+    s.flatNormal = normal;
+    return s;
+}
+
+TEST(GlRenderer, FlatLightsEachTriangleWithItsFaceNormalAtItsProvokingVertex) {
+    for (ProvokingVertex pv : {ProvokingVertex::Last, ProvokingVertex::First})
+        for (FlatNormal normal : {FlatNormal::Face, FlatNormal::Provoking}) {
+            const Scene s = roofScene(pv, normal);
+            const Mesh& m = s.objects[0].mesh;
+            const glm::mat4 view = glm::lookAt(s.camera.eye, s.camera.target, s.camera.up);
+            const glm::mat4 proj = s.camera.proj(1.0f);
+            const Image gpu = render(s);
+            const Image cpu = SoftRenderer().render(s);
+            for (int t = 0; t < 2; ++t) {
+                const glm::vec3 a = m.positions[m.indices[3 * t]],
+                                b = m.positions[m.indices[3 * t + 1]],
+                                c = m.positions[m.indices[3 * t + 2]];
+                const glm::vec3 corner = pv == ProvokingVertex::Last ? c : a;
+                const std::uint32_t k = m.indices[3 * t + (pv == ProvokingVertex::Last ? 2 : 0)];
+                const glm::vec3 n = normal == FlatNormal::Face
+                                        ? glm::normalize(glm::cross(b - a, c - a))
+                                        : m.normals[k];
+                const glm::vec3 P = glm::vec3(view * glm::vec4(corner, 1.0f));
+                const glm::vec3 N = glm::normalize(glm::inverseTranspose(glm::mat3(view)) * n);
+                const glm::ivec3 expected =
+                    to8bit(specFormula(P, N, materialOf(s), s.ambient, lightsInEye(s)));
+                // The triangle's centre and the points halfway from it to the corners.
+                const glm::vec3 centre = (a + b + c) / 3.0f;
+                for (const glm::vec3& q :
+                     {centre, 0.5f * (centre + a), 0.5f * (centre + b), 0.5f * (centre + c)}) {
+                    const glm::vec3 w = glm::project(q, view, proj, glm::vec4(0, 0, SIZE, SIZE));
+                    const int x = int(w.x), y = SIZE - 1 - int(w.y);
+                    SCOPED_TRACE(testing::Message()
+                                 << "triangle " << t << " pixel " << x << "," << y
+                                 << (normal == FlatNormal::Face ? " face" : " provoking"));
+                    EXPECT_PIXEL_NEAR(pixel(gpu, x, y), expected, PIXEL_FORMULA_TOLERANCE);
+                    EXPECT_PIXEL_NEAR(pixel(cpu, x, y), expected, PIXEL_FORMULA_TOLERANCE);
+                }
+            }
+        }
+    // The shared corners' smoothed normals are not the faces': the two rules differ there.
+    EXPECT_NE(render(roofScene(ProvokingVertex::Last, FlatNormal::Face)).pixels,
+              render(roofScene(ProvokingVertex::Last, FlatNormal::Provoking)).pixels);
 }
 
 TEST(GlRenderer, NoneGivesTheDiffuseColourUnlit) {

@@ -281,6 +281,43 @@ TEST(ViewerVectors, LabelsStayInsideTheirViewAndApart) {
     EXPECT_EQ(bottom[2].min, glm::vec2(262, 80));
 }
 
+TEST(ViewerVectors, ALabelWithNoRoomIsLeftOutNotDrawnOverAnother) {
+    // A view of 100 x 50 and six 60 x 20 labels wanted at its corner: two fit, one above the
+    // other (y 0 and 22: any x beside is within 60 of 0); the other four have no free place.
+    const glm::vec2 lo(0, 0), hi(100, 50);
+    std::vector<LabelBox> wanted(6, LabelBox{{0, 0}, {60, 20}});
+    const std::vector<LabelBox> out = placeLabels(wanted, lo, hi);
+    ASSERT_EQ(out.size(), 6u);
+    std::size_t shown = 0;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        if (!out[i].shown)
+            continue;
+        ++shown;
+        EXPECT_GE(out[i].min.x, lo.x);
+        EXPECT_GE(out[i].min.y, lo.y);
+        EXPECT_LE(out[i].min.x + out[i].size.x, hi.x);
+        EXPECT_LE(out[i].min.y + out[i].size.y, hi.y);
+        for (std::size_t j = 0; j < i; ++j) {
+            if (!out[j].shown)
+                continue;
+            const bool apart = out[i].min.x >= out[j].min.x + out[j].size.x ||
+                               out[j].min.x >= out[i].min.x + out[i].size.x ||
+                               out[i].min.y >= out[j].min.y + out[j].size.y ||
+                               out[j].min.y >= out[i].min.y + out[i].size.y;
+            EXPECT_TRUE(apart) << i << " overlaps " << j;
+        }
+    }
+    EXPECT_EQ(shown, 2u);
+    EXPECT_TRUE(out[0].shown); // the first (the colour at the pixel) keeps its place
+    EXPECT_EQ(out[0].min, glm::vec2(0, 0));
+    EXPECT_TRUE(out[1].shown);
+    EXPECT_EQ(out[1].min, glm::vec2(0, 22));
+    // The view says so, in one line; none left out, no line.
+    EXPECT_EQ(vectorsLegend(4),
+              "4 labels left out: no room in this view (a larger window, or one view, shows them)");
+    EXPECT_EQ(vectorsLegend(0), "");
+}
+
 TEST(ViewerVectors, PerVertexAtTheTrianglesVerticesInTheClickedView) {
     ViewerState s;
     s.setScene(defaultScene(), "default");

@@ -21,8 +21,13 @@ struct VsOrFsResult {
 /// whether it lights per vertex or per fragment. Writes vs-or-fs-MODE.png into `folder`.
 VsOrFsResult vsOrFs(Shading shading, const std::filesystem::path& folder);
 
+/// The mode smoothing.png is lit in, and its title, which says so.
+inline constexpr Shading SMOOTHING_SHADING = Shading::Phong;
+inline constexpr const char* SMOOTHING_TITLE =
+    "Face vs vertex normals, lit per fragment (phong): faceted and curved";
+
 /// `llum experiment smoothing`: face vs vertex normals on a faceted model (cube) and a curved
-/// one (sphere); returns the answer text and writes smoothing.png.
+/// one (sphere), lit per fragment; returns the answer text and writes smoothing.png.
 std::string smoothing(const std::filesystem::path& folder);
 
 /// `llum experiment cost`: the quick cost sweep; returns the answer text and writes
