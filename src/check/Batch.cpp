@@ -277,6 +277,9 @@ BatchEntry checkOne(const Found& sub, const std::string& folder, const CheckOpti
         o.outDir = outDir / "students" / folder;
         freshFolder(o.outDir);
         const Budget budget(budgetSeconds);
+        // A pair named the wrong way round is an error row that says so in one line
+        // (PairOrder.cpp), as a single check says it, not the driver's log of the wrong stage.
+        refuseSwappedPair(pair.vertex, pair.fragment, o.followSymlinks);
         b.report = checkShaders(pair.vertex, pair.fragment, o);
         // The texts as checkShaders read them (it refused any it could not read).
         prints = fingerprint(readShaderFile(pair.vertex, o.followSymlinks),
@@ -289,9 +292,10 @@ BatchEntry checkOne(const Found& sub, const std::string& folder, const CheckOpti
     } catch (const BudgetExceeded& e) {
         b.error = e.what();
     } catch (const IoError& e) {
-        b.error = e.what(); // the student's files, by the names the teacher knows
-        for (const auto& name : shownAs)
-            if (const std::size_t at = b.error.find(name.first); at != std::string::npos)
+        b.error = e.what();              // the student's files, by the names the teacher knows
+        for (const auto& name : shownAs) // every time it is named (a swapped pair: twice)
+            for (std::size_t at = 0; (at = b.error.find(name.first, at)) != std::string::npos;
+                 at += name.second.size())
                 b.error.replace(at, name.first.size(), name.second);
     } catch (const std::exception& e) {
         b.error =
