@@ -94,3 +94,35 @@ TEST(Explain, ShininessZeroAndTheBackgroundAreExplained) {
     EXPECT_EQ(bg.rgba8, glm::u8vec4(0, 0, 0, 255));
     EXPECT_NE(explanationJson(e, s).find("\"specular_zero\""), std::string::npos);
 }
+
+TEST(Explain, FlatIsLitWithTheFaceNormalUnlessTheSceneAsksForTheProvokingVertexsOwn) {
+    // The quad's vertex normals bent outwards (a bump), its faces' normal still +Z.
+    Scene s = litQuad(Shading::Flat);
+    Mesh& m = s.objects[0].mesh;
+    for (std::size_t i = 0; i < m.vertexCount(); ++i)
+        m.normals[i] =
+            glm::normalize(glm::vec3(0.6f * m.positions[i].x, 0.6f * m.positions[i].y, 1));
+    const glm::mat3 toEye = glm::mat3(s.camera.view()); // TG is the identity, view a rotation
+    for (FlatNormal rule : {FlatNormal::Face, FlatNormal::Provoking}) {
+        s.flatNormal = rule;
+        const PixelExplanation e = explainPixel(s, 27, 19);
+        ASSERT_TRUE(e.hit);
+        EXPECT_EQ(e.rgba8, SoftRenderer().render(s).at(27, 19));
+        const int k = e.provoking;
+        const std::uint32_t v = m.indices[3 * std::size_t(e.triangle) + std::size_t(k)];
+        EXPECT_EQ(e.vertices[std::size_t(k)], v); // the mesh's own index, not a faceted copy's
+        const glm::vec3 expected =
+            glm::normalize(toEye * (rule == FlatNormal::Face ? glm::vec3(0, 0, 1) : m.normals[v]));
+        expectVecNear(e.vertexLighting[std::size_t(k)].normal, expected, 1e-5f);
+        expectVecNear(e.color, e.vertexColors[std::size_t(k)], 1e-6f);
+        const std::string text = explanationText(e, s);
+        const std::string json = explanationJson(e, s);
+        if (rule == FlatNormal::Face) {
+            EXPECT_NE(text.find("lit with the triangle's face normal"), std::string::npos) << text;
+            EXPECT_NE(json.find("\"flat_normal\": \"face\""), std::string::npos) << json;
+        } else {
+            EXPECT_NE(text.find("lit with that vertex's own normal"), std::string::npos) << text;
+            EXPECT_NE(json.find("\"flat_normal\": \"provoking\""), std::string::npos) << json;
+        }
+    }
+}

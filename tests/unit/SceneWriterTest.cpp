@@ -2,6 +2,8 @@
 #include "llum/SceneWriter.h"
 #include "llum/SceneLoader.h"
 
+#include "llum/Error.h"
+
 #include <gtest/gtest.h>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -294,4 +296,22 @@ TEST(SceneWriter, AModelAloneWithItsOwnNormalsIsWrittenWithNormalsFile) {
     EXPECT_TRUE(back.objects[0].fileNormals);
     EXPECT_EQ(back.objects[0].mesh.positions, s.objects[0].mesh.positions);
     EXPECT_EQ(back.objects[0].mesh.normals, s.objects[0].mesh.normals);
+}
+
+TEST(SceneWriter, FlatNormalIsReadAndWrittenOnlyWhenNotTheDefault) {
+    const Scene face = parseScene(R"({"shading": "flat"})", outDir(), "face.json");
+    EXPECT_EQ(face.flatNormal, FlatNormal::Face);
+    EXPECT_EQ(sceneJson(face, outDir()).find("flat_normal"), std::string::npos);
+    const Scene provoking =
+        parseScene(R"({"shading": "flat", "flat_normal": "provoking"})", outDir(), "p.json");
+    EXPECT_EQ(provoking.flatNormal, FlatNormal::Provoking);
+    const std::string text = sceneJson(provoking, outDir());
+    EXPECT_NE(text.find("\"flat_normal\": \"provoking\""), std::string::npos) << text;
+    EXPECT_EQ(parseScene(text, outDir(), "again.json").flatNormal, FlatNormal::Provoking);
+    try {
+        parseScene(R"({"flat_normal": "vertex"})", outDir(), "bad.json");
+        ADD_FAILURE() << "no error";
+    } catch (const ParseError& e) {
+        EXPECT_NE(std::string(e.what()).find("flat_normal"), std::string::npos) << e.what();
+    }
 }
