@@ -1,4 +1,5 @@
 #include "Commands.h"
+#include "Options.h"
 
 #include "llum/AtomicFile.h"
 #include "llum/Check.h"
@@ -47,6 +48,7 @@ void addCheckCommand(CLI::App& app, Action& run) {
         bool json = false, followSymlinks = false;
         double budget = 0.0;
         check::CheckOptions options;
+        ViewArgs camera;
     };
     auto args = std::make_shared<Args>();
     CLI::App* cmd = app.add_subcommand(
@@ -121,6 +123,7 @@ void addCheckCommand(CLI::App& app, Action& run) {
                     "with --batch: seconds one submission may take in all (default 15, or "
                     "LLUM_CHECK_BUDGET)")
         ->check(CLI::Range(1.0, 36000.0));
+    args->camera.add(*cmd);
     cmd->add_option("--batch", args->batch,
                     "check every submission in DIR or in Moodle's download zip (a folder each, "
                     "Moodle's names and flat layout read; docs/teachers.md); writes report.csv "
@@ -148,6 +151,9 @@ void addCheckCommand(CLI::App& app, Action& run) {
                 parse<Space>(args->lightSpace).value(); // IsMember let only a name through
             for (const std::string& a : args->sets)
                 o.set.insert(check::parseSetArgument(a));
+            const LoadOptions camera = args->camera.options(); // --view, --up: every probe's
+            o.view = camera.view;
+            o.up = camera.up;
             try {
                 if (!args->names.empty())
                     o.names = check::readNamesFile(args->names);

@@ -2,6 +2,7 @@
 
 #include "llum/Error.h"
 #include "llum/Scene.h"
+#include "llum/ViewChoice.h"
 
 #include <array>
 #include <filesystem>
@@ -71,6 +72,10 @@ struct CheckOptions {
     /// --follow-symlinks).
     bool followSymlinks = true;
     Exercise exercise; ///< --exercise: what the verdict is about
+    /// --view and --up: every probe's camera moved as render moves a scene file's (applyView):
+    /// around its target, from the probe's own camera unless `up` names an axis.
+    std::optional<ViewAngles> view;
+    UpAxis up = UpAxis::Auto;
 };
 
 /// One active attribute or uniform of a linked program (glGetActiveAttrib/Uniform).

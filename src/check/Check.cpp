@@ -6,6 +6,7 @@
 #include "llum/GlRenderer.h"
 #include "llum/ImageCompare.h"
 #include "llum/Png.h"
+#include "llum/SceneLoader.h"
 #include "llum/SceneWriter.h"
 #include "llum/StudentProgram.h"
 
@@ -408,6 +409,13 @@ CheckReport runProbes(const ProgramSource& student, const CheckOptions& options,
     const Interface& roles = report.interface;
 
     std::vector<Probe> probes = makeProbes(options.size);
+    if (options.view || options.up != UpAxis::Auto) { // --view, --up: as render takes them
+        LoadOptions moved;
+        moved.view = options.view;
+        moved.up = options.up;
+        for (Probe& p : probes)
+            applyView(p.scene.camera, moved);
+    }
     fitFixed(student, roles, options, probes, report);
     std::vector<int> run;
     for (std::size_t i = 0; i < probes.size(); ++i) {

@@ -171,3 +171,37 @@ TEST(CliCheck, BatchBadSubmissionsEachGetAnErrorRowAndMoodleGrades) {
     for (const fs::directory_entry& e : fs::directory_iterator(subs))
         EXPECT_TRUE(e.is_directory()) << e.path();
 }
+
+TEST(CliCheck, TheProbesTakeViewAndUpAsRenderDoes) {
+    // A correct pair passes seen from elsewhere too (--view moves every probe's camera around
+    // its target, from its own camera, as render moves a scene file's), and the probes are
+    // drawn from there: every reference image differs from the default view's. A bad --view
+    // is refused as render refuses it.
+    const fs::path dir = freshDir("check-view");
+    const RunResult plain = runLlum({"check", pair("phong", "student.vert"),
+                                     pair("phong", "student.frag"), "--out", (dir / "a").string()});
+    ASSERT_EQ(plain.status, 0) << plain.out << plain.err;
+    const RunResult moved =
+        runLlum({"check", pair("phong", "student.vert"), pair("phong", "student.frag"), "--view",
+                 "40,25", "--out", (dir / "b").string()});
+    ASSERT_EQ(moved.status, 0) << moved.out << moved.err;
+    std::size_t references = 0;
+    for (const fs::directory_entry& e : fs::directory_iterator(dir / "a")) {
+        const std::string name = e.path().filename().string();
+        if (name.find("-reference.png") == std::string::npos)
+            continue;
+        ++references;
+        ASSERT_TRUE(fs::exists(dir / "b" / name)) << name;
+        EXPECT_NE(readText(e.path()), readText(dir / "b" / name)) << name << " did not move";
+    }
+    EXPECT_GE(references, 8u);
+    const RunResult upZ = runLlum({"check", pair("phong", "student.vert"),
+                                   pair("phong", "student.frag"), "--up", "z", "--view", "30,20"});
+    EXPECT_EQ(upZ.status, 0) << upZ.out << upZ.err;
+    const RunResult bad = runLlum(
+        {"check", pair("phong", "student.vert"), pair("phong", "student.frag"), "--view", "40,95"});
+    EXPECT_EQ(bad.status, 2) << bad.out << bad.err;
+    EXPECT_NE(bad.err.find("--view: the elevation must lie between -90 and 90 degrees"),
+              std::string::npos)
+        << bad.err;
+}
