@@ -81,7 +81,8 @@ void modelTerms(Gallery& g) {
                   "vertex normals) on the teapot: the ambient "
                   "term Ia ka alone (no lights), plus Lambert's diffuse If kd cos(phi), plus "
                   "Phong's specular If ks cos^n(alpha).";
-    f.captionCa = "El model empíric terme a terme, per fragment, a la tetera: només el terme "
+    f.captionCa = "El model empíric terme a terme, per fragment (Phong, normals per vèrtex), a "
+                  "la tetera: només el terme "
                   "ambient Ia ka (sense focus), més el difús de Lambert, més l'especular de "
                   "Phong.";
     f.composite = compose(g, {{g.render(ambient, "model-terms-ambient"), "ambient"},
@@ -99,7 +100,8 @@ void whereComputed(Gallery& g) {
                   "vertex normals): in the "
                   "vertex shader, then interpolated (Gouraud), or in the fragment shader from "
                   "the interpolated N and V (Phong shading).";
-    f.captionCa = "On es calcula el color, a la mateixa esfera: al vertex shader i "
+    f.captionCa = "On es calcula el color, a la mateixa esfera (normals per vèrtex): al vertex "
+                  "shader i "
                   "interpolat (Gouraud) o al fragment shader amb N i V interpolades (Phong).";
     f.composite = compose(
         g,
@@ -178,8 +180,9 @@ void vsLimitation(Gallery& g) {
                   "(lit per fragment, Phong shading) and how it looks (lit at its four corners, "
                   "in the VS, then interpolated: Gouraud shading): the highlight and the bright "
                   "centre are lost.";
-    f.captionCa = "Un quadrat gran sota un focus proper: com s'hauria de veure (per fragment) i "
-                  "com es veu (calculat als quatre vèrtexs, al VS).";
+    f.captionCa = "Un quadrat gran (normals per vèrtex, les de la cara) sota un focus proper: com "
+                  "s'hauria de veure (per fragment, Phong) i com es veu (calculat als quatre "
+                  "vèrtexs, al VS: Gouraud).";
     f.composite = compose(
         g,
         {{g.render(squareUnderLight(LIMIT_HEIGHT, Shading::Phong, 1, n), "vs-limitation-phong"),
@@ -212,8 +215,9 @@ void vsLimitation(Gallery& g) {
                   "light at a growing angle phi, so the whole square darkens. "
                   "light-approach-anim.png is the same as an animation "
                   "(APNG).";
-    a.captionCa = "El focus s'apropa al quadrat: per fragment el punt sota el focus manté tota la "
-                  "llum difusa i la taca especular s'estreny; per vèrtex l'angle phi als vèrtexs "
+    a.captionCa = "El focus s'apropa al quadrat (normals per vèrtex): per fragment (Phong) el punt "
+                  "sota el focus manté tota la llum difusa i la taca especular s'estreny; per "
+                  "vèrtex (Gouraud) l'angle phi als vèrtexs "
                   "creix i tot el quadrat s'enfosqueix.";
     a.composite = composePanels(strip, "", int(fs.size()), g.labelScale());
     std::vector<Image> frames;
@@ -258,8 +262,9 @@ void subdivisions(Gallery& g) {
                   "the more vertices, the closer per-vertex lighting gets. Under each panel, and "
                   "plotted in subdivisions-error.svg: the mean absolute difference (0-255 per "
                   "channel) to the per-fragment image.";
-    f.captionCa = "Discretitzar més: el quadrat en 1 a 32 cel·les per costat, il·luminat per "
-                  "vèrtex, al costat del resultat per fragment; l'error cau com més vèrtexs.";
+    f.captionCa = "Discretitzar més: el quadrat en 1 a 32 cel·les per costat (normals per "
+                  "vèrtex), il·luminat per vèrtex (Gouraud), al costat del resultat per fragment "
+                  "(Phong); l'error cau com més vèrtexs.";
     f.composite = compose(g, panels, 4);
     Plot plot;
     plot.title = "Per-vertex error against per-fragment";
@@ -308,7 +313,8 @@ void normals(Gallery& g) {
                   "edges disappear inside, the silhouettes do not change, since the geometry is "
                   "the same. (Lit per vertex, a coarse sphere also loses its highlight: that is "
                   "Gouraud's limitation, in vs-vs-fs and vs-limitation.)";
-    f.captionCa = "Normal per cara contra normal per vèrtex, tot il·luminat per fragment: les "
+    f.captionCa = "Normal per cara contra normal per vèrtex, tot il·luminat per fragment (Phong): "
+                  "les "
                   "arestes desapareixen a l'interior, però la silueta no canvia (la geometria "
                   "és la mateixa). El conill, de prop.";
     if (!haveBunny) {
@@ -332,7 +338,8 @@ void finalExample(Gallery& g) {
                   "diffuse colour kd), lighting in the vertex shader (Gouraud shading), lighting "
                   "in the fragment shader (Phong shading); the floor's four corners miss the "
                   "close light's highlight per vertex.";
-    f.captionCa = "Exemple final: sense il·luminació, il·luminació en el VS i en el FS.";
+    f.captionCa = "Exemple final, normals per vèrtex: sense il·luminació, il·luminació en el VS "
+                  "(Gouraud) i en el FS (Phong).";
     f.composite =
         compose(g, {{g.render(finalScene(Shading::None, n), "final-none"), "no lighting"},
                     {g.render(finalScene(Shading::Gouraud, n), "final-gouraud"), "in the VS"},
