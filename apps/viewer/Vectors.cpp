@@ -206,7 +206,7 @@ std::string vectorsLegend(std::size_t leftOut) {
     if (leftOut == 0)
         return {};
     return std::to_string(leftOut) + (leftOut == 1 ? " label" : " labels") +
-           " left out: no room in this view (a larger window, or one view, shows them)";
+           " left out (no room in this view)";
 }
 
 void drawVectors(const InspectedPoint& p, const Scene& s, int width, int height, int views,

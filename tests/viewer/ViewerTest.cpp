@@ -313,8 +313,8 @@ TEST(ViewerVectors, ALabelWithNoRoomIsLeftOutNotDrawnOverAnother) {
     EXPECT_TRUE(out[1].shown);
     EXPECT_EQ(out[1].min, glm::vec2(0, 22));
     // The view says so, in one line; none left out, no line.
-    EXPECT_EQ(vectorsLegend(4),
-              "4 labels left out: no room in this view (a larger window, or one view, shows them)");
+    EXPECT_EQ(vectorsLegend(4), "4 labels left out (no room in this view)");
+    EXPECT_EQ(vectorsLegend(1), "1 label left out (no room in this view)");
     EXPECT_EQ(vectorsLegend(0), "");
 }
 
