@@ -107,6 +107,9 @@ std::string ViewerState::viewLabel(int view) const {
         const std::string mine = std::string(format(o.spec.normals)) + " normals";
         normals = normals.empty() || normals == mine ? mine : "mixed normals";
     }
+    // Flat lights with each triangle's face normal whatever the meshes carry (litWithFaceNormals).
+    if (shading == Shading::Flat && scene.flatNormal == FlatNormal::Face && !normals.empty())
+        normals = "lit with face normals";
     const char* specular = scene.specular == SpecularModel::Blinn ? "blinn N.H" : "phong R.v";
     return n + toString(shading) + stage + (normals.empty() ? "" : ", " + normals) + ", " +
            specular;
