@@ -7,12 +7,13 @@
 #include <glm/vec3.hpp>
 
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace llum::viewer {
 
 using lab::InspectedPoint, lab::LabelBox, lab::VectorsLayout, lab::layoutVectors, lab::placeLabels,
-    lab::stackLabels; ///< llum/lab/InspectedPoint.h
+    lab::stackLabels, lab::vectorsLegend; ///< llum/lab/InspectedPoint.h
 
 /// Draws N, L, R (H for Blinn) and v at the point with N.L, R.v and each term's value, a
 /// marker on the picked pixel and, per vertex, the interpolated colour there: ImGui's

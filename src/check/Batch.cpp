@@ -280,6 +280,9 @@ BatchEntry checkOne(const Found& sub, const std::string& folder, const CheckOpti
         CheckOptions o = options;
         o.outDir = outDir / "students" / folder;
         freshFolder(o.outDir);
+        // A pair named the wrong way round is an error row that says so in one line
+        // (PairOrder.cpp), as a single check says it, not the driver's log of the wrong stage.
+        refuseSwappedPair(pair.vertex, pair.fragment, o.followSymlinks);
         // In a process of its own, under the budget (CheckWorker.h): what it threw, as
         // checkShaders threw it here.
         using Answer = CheckWorker::Answer;
@@ -309,9 +312,10 @@ BatchEntry checkOne(const Found& sub, const std::string& folder, const CheckOpti
     } catch (const BudgetExceeded& e) {
         b.error = e.what();
     } catch (const IoError& e) {
-        b.error = e.what(); // the student's files, by the names the teacher knows
-        for (const auto& name : shownAs)
-            if (const std::size_t at = b.error.find(name.first); at != std::string::npos)
+        b.error = e.what();              // the student's files, by the names the teacher knows
+        for (const auto& name : shownAs) // every time it is named (a swapped pair: twice)
+            for (std::size_t at = 0; (at = b.error.find(name.first, at)) != std::string::npos;
+                 at += name.second.size())
                 b.error.replace(at, name.first.size(), name.second);
     } catch (const std::exception& e) {
         b.error = OWN_ERROR + std::string(e.what());

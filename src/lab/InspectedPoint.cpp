@@ -137,9 +137,11 @@ std::vector<LabelBox> placeLabels(std::vector<LabelBox> boxes, glm::vec2 viewMin
         return a.min.x < b.min.x + b.size.x + gap && b.min.x < a.min.x + a.size.x + gap &&
                a.min.y < b.min.y + b.size.y + gap && b.min.y < a.min.y + a.size.y + gap;
     };
+    // Clear of every box shown: those placed already, and those still to be placed that lie
+    // inside the view (a box past the bottom is placed later, or left out).
     const auto fits = [&](std::size_t i) {
         for (std::size_t j = 0; j < boxes.size(); ++j)
-            if (j != i && boxes[j].min.y + boxes[j].size.y <= viewMax.y &&
+            if (j != i && boxes[j].shown && boxes[j].min.y + boxes[j].size.y <= viewMax.y &&
                 overlap(boxes[i], boxes[j]))
                 return false;
         return true;
@@ -168,10 +170,19 @@ std::vector<LabelBox> placeLabels(std::vector<LabelBox> boxes, glm::vec2 viewMin
                 }
             }
         boxes[i].min = at;
-        if (!placed)
-            boxes[i].min = {wanted.min.x, viewMax.y - wanted.size.y};
+        if (!placed) { // no room: left out, not drawn over another
+            boxes[i].min = wanted.min;
+            boxes[i].shown = false;
+        }
     }
     return boxes;
+}
+
+std::string vectorsLegend(std::size_t leftOut) {
+    if (leftOut == 0)
+        return {};
+    return std::to_string(leftOut) + (leftOut == 1 ? " label" : " labels") +
+           " left out (no room in this view)";
 }
 
 } // namespace llum::lab
