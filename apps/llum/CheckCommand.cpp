@@ -99,7 +99,7 @@ void addCheckCommand(CLI::App& app, Action& run) {
                     "filled, every other field as read (docs/teachers.md)");
     cmd->add_option("--moodle-columns", args->columns,
                     "IDENTIFIER,GRADE,FEEDBACK: the worksheet's headers for them when Moodle is "
-                    "not in English");
+                    "in a language other than English, Catalan or Spanish");
     cmd->add_option("--gradescope", args->gradescope,
                     "FILE: also write Gradescope's autograder results.json for this pair (score "
                     "under the exercise's rubric, one test per probe; docs/teachers.md)");

@@ -259,6 +259,10 @@ struct BatchEntry {
     std::string fullName, participant;
     /// Which pair was checked and why, when the submission had a choice (docs/teachers.md).
     std::string pair;
+    /// No usable pair was found (none, several, a link not followed, not a folder): `error`
+    /// says why; the report counts these apart from the pairs that failed to compile or run.
+    bool noPair = false;
+    double seconds = 0.0; ///< the wall time its check took
 };
 
 struct BatchOptions {

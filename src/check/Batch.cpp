@@ -1,4 +1,5 @@
 // Batch mode for teachers: one submission per subfolder, report.csv and report.html.
+#include "BatchHtml.h"
 #include "CheckInternal.h"
 #include "MoodleWorksheet.h"
 #include "Similarity.h"
@@ -14,6 +15,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -47,10 +49,6 @@ std::string failedProbes(const CheckReport& r) {
             p.status == ProbeStatus::Crashed)
             s += (s.empty() ? "" : " ") + p.probe;
     return s;
-}
-
-std::string relative(const std::string& path, const fs::path& base) {
-    return fs::relative(path, base).generic_string();
 }
 
 // The driver's log for a pair that does not compile: each stage's header and its first error
@@ -136,6 +134,10 @@ std::string linkTarget(const fs::path& p) {
 }
 
 using Found = BatchFound;
+
+// The shaders as checked, kept beside the student's images for their page.
+const char* const VERTEX_KEPT = "checked.vert.txt";
+const char* const FRAGMENT_KEPT = "checked.frag.txt";
 
 } // namespace
 
@@ -229,9 +231,9 @@ void freshFolder(const fs::path& p) {
 }
 
 // A submission's check; never throws but Interrupted.
-BatchEntry checkOne(const Found& sub, const std::string& folder, const CheckOptions& options,
-                    const fs::path& outDir, double budgetSeconds,
-                    const std::vector<std::string>& skeleton, Fingerprints& prints) {
+BatchEntry checkUntimed(const Found& sub, const std::string& folder, const CheckOptions& options,
+                        const fs::path& outDir, double budgetSeconds,
+                        const std::vector<std::string>& skeleton, Fingerprints& prints) {
     BatchEntry b;
     b.student = sub.name;
     b.folder = folder;
@@ -243,8 +245,10 @@ BatchEntry checkOne(const Found& sub, const std::string& folder, const CheckOpti
         b.fullName = m.name;
         b.participant = m.id;
     }
-    if (!b.error.empty())
+    if (!b.error.empty()) {
+        b.noPair = true;
         return b;
+    }
     try {
         // Its archives unpack into a folder of llum's own, gone with the check.
         const TempDir scratch("llum-submission");
@@ -262,6 +266,7 @@ BatchEntry checkOne(const Found& sub, const std::string& folder, const CheckOpti
         for (const std::string& n : notes)
             b.pair += (b.pair.empty() ? "" : "; ") + n;
         if (!pair.error.empty()) {
+            b.noPair = true;
             b.error = pair.error; // and what was left out, which may be why
             for (const std::string& n : notes)
                 b.error += "; " + n;
@@ -279,8 +284,12 @@ BatchEntry checkOne(const Found& sub, const std::string& folder, const CheckOpti
         const Budget budget(budgetSeconds);
         b.report = checkShaders(pair.vertex, pair.fragment, o);
         // The texts as checkShaders read them (it refused any it could not read).
-        prints = fingerprint(readShaderFile(pair.vertex, o.followSymlinks),
-                             readShaderFile(pair.fragment, o.followSymlinks));
+        const std::string vertexText = readShaderFile(pair.vertex, o.followSymlinks);
+        const std::string fragmentText = readShaderFile(pair.fragment, o.followSymlinks);
+        prints = fingerprint(vertexText, fragmentText);
+        // The texts as checked, for the student's page (the scratch folder goes).
+        writeFileAtomically(o.outDir / VERTEX_KEPT, vertexText);
+        writeFileAtomically(o.outDir / FRAGMENT_KEPT, fragmentText);
         // The files as the teacher knows them, not the scratch folder's.
         b.report.vertexFile = pair.vertexShown;
         b.report.fragmentFile = pair.fragmentShown;
@@ -302,6 +311,15 @@ BatchEntry checkOne(const Found& sub, const std::string& folder, const CheckOpti
     return b;
 }
 
+BatchEntry checkOne(const Found& sub, const std::string& folder, const CheckOptions& options,
+                    const fs::path& outDir, double budgetSeconds,
+                    const std::vector<std::string>& skeleton, Fingerprints& prints) {
+    const auto start = std::chrono::steady_clock::now();
+    BatchEntry b = checkUntimed(sub, folder, options, outDir, budgetSeconds, skeleton, prints);
+    b.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return b;
+}
+
 // A finished row as a file of its own (OUT/rows/NNNNN.json), written atomically: a batch that
 // is killed keeps every row it finished.
 nlohmann::json rowJson(const BatchEntry& b) {
@@ -312,6 +330,8 @@ nlohmann::json rowJson(const BatchEntry& b) {
     j["full_name"] = b.fullName;
     j["participant"] = b.participant;
     j["pair"] = b.pair;
+    j["no_pair"] = b.noPair;
+    j["seconds"] = b.seconds;
     j["report"] = nlohmann::json::parse(formatJson(b.report));
     return j;
 }
@@ -337,6 +357,8 @@ BatchEntry rowEntry(const nlohmann::json& j) {
     b.fullName = j.value("full_name", std::string());
     b.participant = j.value("participant", std::string());
     b.pair = j.value("pair", std::string());
+    b.noPair = j.value("no_pair", false);
+    b.seconds = j.value("seconds", 0.0);
     b.report = readJsonReport(j.at("report").dump(), "a row");
     return b;
 }
@@ -546,67 +568,36 @@ void writeReports(const fs::path& dir, const std::vector<BatchEntry>& entries,
         moodle = m.str();
     }
 
-    std::ostringstream h;
-    h << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>llum check</title><style>"
-         "body{font-family:sans-serif}td,th{border:1px solid #ccc;padding:4px;vertical-align:top}"
-         "table{border-collapse:collapse}img{width:64px;height:64px;border:3px solid #888}"
-         "img.pass{border-color:#2a2}img.fail{border-color:#d22}.no{color:#d22}.yes{color:#2a2}"
-         "</style></head><body>\n<h1>llum check</h1>\n<p>"
-      << htmlText(dir.string())
-      << ": one row per submission; thumbnails: the student's probe images (green border: "
-         "pass, red: fail), then llum's reference</p>\n<p>Grades: "
-      << htmlText(grading)
-      << "</p>\n<table>\n<tr><th>student</th>"
-         "<th>verdict</th><th>diagnoses</th><th>probes</th></tr>\n";
-    if (!classNotes.empty()) {
-        h << "<tr><td colspan=\"4\">left out of the download:";
-        for (const std::string& n : classNotes)
-            h << "<br>" << htmlText(n);
-        h << "</td></tr>\n";
-    }
-    auto src = [&](const std::string& path) { return htmlText(urlPath(relative(path, outDir))); };
-    for (const BatchEntry& b : entries) {
-        const bool pass = b.error.empty() && b.report.passed;
-        h << "<tr><td>" << htmlText(b.fullName.empty() ? b.student : b.fullName);
-        if (!b.participant.empty())
-            h << "<br><small>" << htmlText(b.participant) << "</small>";
-        h << "</td><td class=\"" << (pass ? "yes" : "no") << "\">" << verdict(b) << "</td><td>";
-        if (!b.pair.empty())
-            h << "<small>" << htmlText(b.pair) << "</small><br>";
-        if (!b.error.empty())
-            h << htmlText(b.error);
-        else if (!b.report.compiled)
-            h << "<pre>" << htmlText(b.report.compileError) << "</pre>";
-        for (const Diagnosis& d : b.report.diagnoses) {
-            char conf[16];
-            std::snprintf(conf, sizeof conf, "%.2f", d.confidence);
-            h << "<b>" << htmlText(d.id) << "</b> " << conf << ": " << htmlText(d.text) << "<br>";
-        }
-        h << "</td><td>";
-        for (const ProbeResult& p : b.report.probes) {
-            if (!p.studentImage.empty())
-                h << "<img class=\"" << (p.status == ProbeStatus::Pass ? "pass" : "fail")
-                  << "\" src=\"" << src(p.studentImage) << "\" title=\""
-                  << htmlText(p.probe + ": " + toString(p.status)) << "\">";
-            else if (p.status != ProbeStatus::Skipped)
-                h << "[" << htmlText(p.probe) << ": " << toString(p.status) << "] ";
-        }
-        h << "<br>";
-        for (const ProbeResult& p : b.report.probes)
-            if (!p.referenceImage.empty())
-                h << "<img src=\"" << src(p.referenceImage) << "\" title=\""
-                  << htmlText(p.probe + ": reference") << "\">";
-        h << "</td></tr>\n";
-    }
-    h << "</table>\n";
     std::vector<std::string> names;
     for (const BatchEntry& b : entries)
         names.push_back(b.student);
     std::string sim;
-    h << similarSection(similar, names, sim);
-    h << "</body></html>\n";
+    ClassReport page;
+    page.input = dir;
+    page.outDir = outDir;
+    page.grading = grading;
+    page.max = rubric.max;
+    for (const BatchEntry& b : entries)
+        page.grades.push_back(rubricGrade(b, rubric));
+    page.classNotes = classNotes;
+    page.similarHtml = similarSection(similar, names, sim);
+    // Each student's page in their own folder (made here for a row without images).
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+        const fs::path folder = outDir / "students" / entries[i].folder;
+        fs::create_directories(folder);
+        std::string vertex, fragment;
+        try {
+            if (fs::is_regular_file(folder / VERTEX_KEPT))
+                vertex = readWholeFile(folder / VERTEX_KEPT);
+            if (fs::is_regular_file(folder / FRAGMENT_KEPT))
+                fragment = readWholeFile(folder / FRAGMENT_KEPT);
+        } catch (const std::exception&) {
+        }
+        writeFileAtomically(folder / "index.html",
+                            studentPageHtml(entries[i], page, page.grades[i], vertex, fragment));
+    }
     writeFileAtomically(outDir / "similar.csv", sim);
-    writeFileAtomically(outDir / "report.html", h.str());
+    writeFileAtomically(outDir / "report.html", classReportHtml(entries, page));
     // Last: a --moodle path that cannot be written (a folder of that name) costs no report.
     if (!batch.moodle.empty())
         writeFileAtomically(batch.moodle, moodle);

@@ -16,6 +16,7 @@ llum_add_layer(llum_check
   Check.cpp
   Report.cpp
   Batch.cpp
+  BatchHtml.cpp
   Trace.cpp
   TraceReport.cpp
   ProgramJudge.cpp

@@ -7,6 +7,7 @@
 #include "llum/AtomicFile.h"
 #include "llum/Error.h"
 
+#include <algorithm>
 #include <cctype>
 
 namespace llum::check {
@@ -26,10 +27,36 @@ WorksheetColumns parseWorksheetColumns(const std::string& text) {
         throw UsageError("--moodle-columns: expected three header names, IDENTIFIER,GRADE,FEEDBACK "
                          "(as in the worksheet's first line), got " +
                          printable(text, false));
-    return {parts[0], parts[1], parts[2]};
+    return {parts[0], parts[1], parts[2], true};
+}
+
+const std::vector<std::string>& localisedHeaders(const std::string& role) {
+    // Moodle's language packs: the assignment's "recordid", the gradebook's "grade" and the
+    // feedback comments plugin's name (Spanish Moodle has had both "retroalimentación" and
+    // "retroacción").
+    static const std::vector<std::string> identifier{"Identifier", "Identificador"};
+    static const std::vector<std::string> grade{"Grade", "Qualificació", "Calificación"};
+    static const std::vector<std::string> feedback{"Feedback comments", "Comentaris de retroacció",
+                                                   "Comentarios de retroalimentación",
+                                                   "Comentarios de retroacción"};
+    static const std::vector<std::string> none;
+    return role == "identifier" ? identifier
+           : role == "grade"    ? grade
+           : role == "feedback" ? feedback
+                                : none;
 }
 
 namespace {
+
+// Whether header `h` names the column: the name given, or (none given) one of Moodle's own,
+// a trailing period aside.
+bool names(const std::string& h, const std::string& name, const std::string& role, bool given) {
+    if (h == name || given)
+        return h == name;
+    const std::string bare = !h.empty() && h.back() == '.' ? h.substr(0, h.size() - 1) : h;
+    const std::vector<std::string>& known = localisedHeaders(role);
+    return std::find(known.begin(), known.end(), bare) != known.end();
+}
 
 std::string where(const std::filesystem::path& path, int line) {
     return printable(path.string(), false) + ":" + std::to_string(line);
@@ -109,11 +136,11 @@ MoodleWorksheet readMoodleWorksheet(const std::filesystem::path& path,
     for (std::size_t c = 0; c < head.size(); ++c) {
         const std::string& h = head[c].value;
         headers += (headers.empty() ? "" : ", ") + printable(h, false);
-        if (h == columns.identifier && sheet.identifier < 0)
+        if (names(h, columns.identifier, "identifier", columns.given) && sheet.identifier < 0)
             sheet.identifier = int(c);
-        if (h == columns.grade && sheet.grade < 0)
+        if (names(h, columns.grade, "grade", columns.given) && sheet.grade < 0)
             sheet.grade = int(c);
-        if (h == columns.feedback && sheet.feedback < 0)
+        if (names(h, columns.feedback, "feedback", columns.given) && sheet.feedback < 0)
             sheet.feedback = int(c);
     }
     if (sheet.identifier < 0 || sheet.grade < 0 || sheet.feedback < 0)
@@ -123,7 +150,8 @@ MoodleWorksheet readMoodleWorksheet(const std::filesystem::path& path,
                                                         : columns.feedback,
                                    false) +
                          "\" (the headers read: " + headers +
-                         "; --moodle-columns IDENTIFIER,GRADE,FEEDBACK names them in another "
+                         "; Moodle's English, Catalan and Spanish headers are known; "
+                         "--moodle-columns IDENTIFIER,GRADE,FEEDBACK names them in another "
                          "language; Feedback comments must be on in the assignment's settings)");
     return sheet;
 }

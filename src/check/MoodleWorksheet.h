@@ -25,11 +25,17 @@ struct MoodleWorksheet {
     int identifier = -1, grade = -1, feedback = -1;
 };
 
-/// The column names (the header's, as in the teacher's Moodle language) llum looks for;
-/// English by default, `--moodle-columns IDENTIFIER,GRADE,FEEDBACK` for another language.
+/// The column names (the header's, as in the teacher's Moodle language) llum looks for. By
+/// default Moodle's own in English, Catalan and Spanish (localisedHeaders; a trailing period
+/// ignored, as Moodle's Catalan pack writes "Comentaris de retroacció."); with `given`
+/// (`--moodle-columns IDENTIFIER,GRADE,FEEDBACK`, for another language) only these three.
 struct WorksheetColumns {
     std::string identifier = "Identifier", grade = "Grade", feedback = "Feedback comments";
+    bool given = false;
 };
+/// Moodle's worksheet headers for `role` ("identifier", "grade" or "feedback") in English,
+/// Catalan and Spanish, English first.
+const std::vector<std::string>& localisedHeaders(const std::string& role);
 /// Parses "A,B,C" (three names, none empty); throws UsageError.
 WorksheetColumns parseWorksheetColumns(const std::string& text);
 

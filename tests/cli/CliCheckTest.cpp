@@ -107,8 +107,20 @@ TEST(CliCheck, BatchWritesCsvAndHtml) {
     EXPECT_NE(csv.find("compile-error,error,no,compile-error"), std::string::npos) << csv;
     EXPECT_NE(csv.find("empty,error,no,"), std::string::npos) << csv;
     const std::string html = readText(dir / "report" / "report.html");
-    EXPECT_NE(html.find("<img class=\"pass\" src=\"students/phong/plain-student.png\""),
-              std::string::npos);
+    EXPECT_NE(html.find("<img class=\"t pass\" loading=\"lazy\" "
+                        "src=\"students/phong/plain-student.png\""),
+              std::string::npos)
+        << html;
+    // The counts at the top: 1 pass, 1 fail, 1 error (compile-error), 1 without a pair.
+    for (const char* count :
+         {"data-category=\"pass\"><b>1</b>", "data-category=\"fail\"><b>1</b>",
+          "data-category=\"error\"><b>1</b>", "data-category=\"no-pair\"><b>1</b>"})
+        EXPECT_NE(html.find(count), std::string::npos) << count;
+    const std::string page = readText(dir / "report" / "students" / "phong" / "index.html");
+    for (const char* image : {"src=\"plain-student.png\"", "src=\"plain-reference.png\"",
+                              "src=\"plain-diff.png\"", "href=\"../../report.html\""})
+        EXPECT_NE(page.find(image), std::string::npos) << image;
+    EXPECT_TRUE(fs::exists(dir / "report" / "students" / "empty" / "index.html"));
     EXPECT_TRUE(fs::exists(dir / "report" / "students" / "phong" / "plain-student.png"));
 }
 

@@ -467,7 +467,13 @@ TEST(HostileBatch, EveryHostileSubmissionIsItsOwnErrorRowAndTheClassIsGraded) {
     EXPECT_NE(readText(out / "notes.csv").find("&lt;script&gt;"), std::string::npos);
 
     // report.html: the markup escaped, the thumbnails inside --out, their addresses encoded.
-    const std::string html = readText(out / "report.html");
+    // Its one script is llum's own (the table's sort and filter), at the end.
+    std::string html = readText(out / "report.html");
+    const std::size_t script = html.find("<script>");
+    ASSERT_NE(script, std::string::npos);
+    EXPECT_EQ(html.find("</script>"), html.rfind("</script>"));
+    const std::string scriptText = html.substr(script, html.find("</script>") - script);
+    html.erase(script, scriptText.size());
     EXPECT_EQ(html.find("<script"), std::string::npos);
     EXPECT_EQ(html.find('\x1b'), std::string::npos);
     EXPECT_NE(html.find("&lt;script&gt;"), std::string::npos);
@@ -479,6 +485,24 @@ TEST(HostileBatch, EveryHostileSubmissionIsItsOwnErrorRowAndTheClassIsGraded) {
         EXPECT_EQ(src.find(".."), std::string::npos) << src;
         EXPECT_TRUE(fs::is_regular_file(out / src)) << src;
     }
+    // Each row's page, the student's text escaped, its images beside it.
+    std::size_t pages = 0;
+    for (std::size_t at = html.find("href=\"students/"); at != std::string::npos;
+         at = html.find("href=\"students/", at + 1)) {
+        const std::string href = html.substr(at + 6, html.find('"', at + 6) - at - 6);
+        ASSERT_TRUE(fs::is_regular_file(out / href)) << href;
+        const std::string page = readText(out / href);
+        EXPECT_EQ(page.find("<script"), std::string::npos) << href;
+        EXPECT_EQ(page.find('\x1b'), std::string::npos) << href;
+        for (std::size_t i = page.find("src=\""); i != std::string::npos;
+             i = page.find("src=\"", i + 1)) {
+            const std::string src = page.substr(i + 5, page.find('"', i + 5) - i - 5);
+            EXPECT_EQ(src.find('/'), std::string::npos) << href << ": " << src;
+            EXPECT_TRUE(fs::is_regular_file((out / href).parent_path() / src)) << src;
+        }
+        ++pages;
+    }
+    EXPECT_GE(pages, expect.size()) << "a page per row (and the look-first list's links)";
     EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
               underAsan() ? 1200.0 : 90.0);
 }

@@ -412,22 +412,52 @@ TEST(MoodleWorksheet, CrLfLocalisedHeadersAndBadFilesAreHandled) {
     const fs::path d = freshDir("worksheet");
     write(d / "ca.csv", "Identificador,\"Nom complet\",Qualificació,\"Comentaris de "
                         "retroacció\"\r\n\"Participant 7\",\"Anna Puig\",,\r\n");
+    // Moodle's Catalan and Spanish headers are known (the Catalan pack's trailing period too).
+    const MoodleWorksheet ca = readMoodleWorksheet(d / "ca.csv");
+    EXPECT_EQ(ca.identifier, 0);
+    EXPECT_EQ(ca.grade, 2);
+    EXPECT_EQ(ca.feedback, 3);
+    EXPECT_EQ(ca.bom, "");
+    EXPECT_EQ(writeMoodleWorksheet(ca, {{"7", {"8.00", "bé"}}}),
+              "Identificador,\"Nom complet\",Qualificació,\"Comentaris de "
+              "retroacció\"\r\n\"Participant 7\",\"Anna Puig\",8.00,bé\r\n");
+    write(d / "ca-period.csv", "\xEF\xBB\xBFIdentificador,Estat,Qualificació,\"Darrera "
+                               "modificació (qualificació)\",\"Comentaris de retroacció.\"\n");
+    const MoodleWorksheet caPeriod = readMoodleWorksheet(d / "ca-period.csv");
+    EXPECT_EQ(caPeriod.bom, "\xEF\xBB\xBF");
+    EXPECT_EQ(caPeriod.feedback, 4);
+    write(d / "es.csv", "Identificador,\"Nombre completo\",\"Comentarios de "
+                        "retroalimentación\",Calificación\n\"Participante 9\",\"Pau Roig\",,\n");
+    const MoodleWorksheet es = readMoodleWorksheet(d / "es.csv");
+    EXPECT_EQ(es.identifier, 0);
+    EXPECT_EQ(es.grade, 3);
+    EXPECT_EQ(es.feedback, 2);
+    EXPECT_EQ(writeMoodleWorksheet(es, {{"9", {"4.50", "falta normalitzar"}}}),
+              "Identificador,\"Nombre completo\",\"Comentarios de retroalimentación\","
+              "Calificación\n\"Participante 9\",\"Pau Roig\",falta normalitzar,4.50\n");
+    // Another language: refused by name, until --moodle-columns names its headers; names given
+    // are the only ones then.
+    write(d / "de.csv", "Identifikator,\"Vollständiger Name\",Bewertung,Feedback als Kommentar\n");
     try {
-        readMoodleWorksheet(d / "ca.csv");
-        ADD_FAILURE() << "English names found in a Catalan worksheet";
+        readMoodleWorksheet(d / "de.csv");
+        ADD_FAILURE() << "a German worksheet read without --moodle-columns";
     } catch (const llum::ParseError& e) {
         EXPECT_NE(std::string(e.what()).find("no column \"Identifier\" (the headers read: "
-                                             "Identificador, Nom complet, Qualificació, Comentaris "
-                                             "de retroacció;"),
+                                             "Identifikator, Vollständiger Name, Bewertung, "
+                                             "Feedback als Kommentar;"),
                   std::string::npos)
             << e.what();
     }
+    EXPECT_EQ(
+        readMoodleWorksheet(d / "de.csv",
+                            parseWorksheetColumns("Identifikator,Bewertung,Feedback als Kommentar"))
+            .grade,
+        2);
+    EXPECT_THROW(readMoodleWorksheet(d / "ca.csv", parseWorksheetColumns("A,Qualificació,C")),
+                 llum::ParseError);
     const MoodleWorksheet sheet = readMoodleWorksheet(
         d / "ca.csv", parseWorksheetColumns("Identificador,Qualificació,Comentaris de retroacció"));
-    EXPECT_EQ(sheet.bom, "");
-    EXPECT_EQ(writeMoodleWorksheet(sheet, {{"7", {"8.00", "bé"}}}),
-              "Identificador,\"Nom complet\",Qualificació,\"Comentaris de "
-              "retroacció\"\r\n\"Participant 7\",\"Anna Puig\",8.00,bé\r\n");
+    EXPECT_EQ(sheet.grade, 2);
     write(d / "short.csv", "Identifier,Grade,Feedback comments\nParticipant 1,2\n");
     EXPECT_THROW(readMoodleWorksheet(d / "short.csv"), llum::ParseError);
     write(d / "open.csv", "Identifier,Grade,Feedback comments\n\"Participant 1,2,3\n");

@@ -1,0 +1,497 @@
+// report.html and each student's page, for a teacher who skims: the class first, then one
+// table, then a page per student.
+#include "BatchHtml.h"
+
+#include "CheckInternal.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace llum::check {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+bool isStage(const std::string& id) {
+    return id == "per-vertex" || id == "per-fragment" || id == "stage-unknown";
+}
+
+std::string fixed(const char* f, double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, f, v);
+    return b;
+}
+
+std::string gradeText(double g) {
+    return g < 0.0 ? std::string() : fixed("%.2f", g);
+}
+
+std::string stageOf(const CheckReport& r) {
+    if (!r.program.stage.empty() && r.program.stage != "unknown")
+        return r.program.stage;
+    for (const Diagnosis& d : r.diagnoses)
+        if (isStage(d.id))
+            return d.id;
+    return "";
+}
+
+// A diagnosis's place as the teacher knows the files: "student.frag:41".
+std::string placeOf(const Diagnosis& d, const CheckReport& r) {
+    if (d.line <= 0)
+        return "";
+    const std::string file = d.file == "vertex"     ? r.vertexFile
+                             : d.file == "fragment" ? r.fragmentFile
+                                                    : d.file;
+    return fs::path(file).filename().string() + ":" + std::to_string(d.line);
+}
+
+std::vector<const Diagnosis*> mistakesOf(const BatchEntry& b) {
+    std::vector<const Diagnosis*> m;
+    if (b.error.empty())
+        for (const Diagnosis& d : b.report.diagnoses)
+            if (!isStage(d.id))
+                m.push_back(&d);
+    return m;
+}
+
+// The driver's first error line: what the table shows of a compile error.
+std::string firstError(const std::string& log) {
+    std::istringstream in(log);
+    std::string line, first;
+    while (std::getline(in, line))
+        if (line.find("error") != std::string::npos && line.find(':') != std::string::npos) {
+            first = line;
+            if (line.find("does not compile") == std::string::npos &&
+                line.find("does not link") == std::string::npos)
+                break;
+        }
+    return first.size() > 160 ? first.substr(0, 157) + "..." : first;
+}
+
+std::string href(const std::string& path) {
+    return htmlText(urlPath(path));
+}
+
+std::string relativeTo(const std::string& path, const fs::path& base) {
+    return fs::relative(path, base).generic_string();
+}
+
+const char* STYLE =
+    "body{font:14px/1.35 sans-serif;margin:12px 16px;color:#222;max-width:1320px}"
+    "h1{font-size:20px;margin:0 0 4px}h2{font-size:16px;margin:14px 0 6px}"
+    "small,.dim{color:#666}a{color:#15c}"
+    ".glance{display:flex;gap:18px;flex-wrap:wrap;align-items:flex-start}"
+    ".glance>div{border:1px solid #ddd;border-radius:6px;padding:6px 10px}"
+    ".count{display:inline-block;margin-right:12px}.count b{font-size:20px;display:block}"
+    ".v-pass{color:#1a7f1a}.v-fail{color:#c62020}.v-error{color:#a0522d}"
+    ".v-inconclusive,.v-no-pair{color:#777}"
+    ".hist{display:flex;align-items:flex-end;gap:3px;height:90px}"
+    ".hist div{display:flex;flex-direction:column;justify-content:flex-end;align-items:center;"
+    "width:30px;height:100%;font-size:11px}.hist i{display:block;width:100%;background:#6a8fd0}"
+    ".hist .none i{background:#bbb}.mist li{margin:1px 0}"
+    "table{border-collapse:collapse;width:100%}"
+    "th,td{border-bottom:1px solid #e4e4e4;padding:3px 6px;vertical-align:top;text-align:left}"
+    "th{background:#f3f3f3;position:sticky;top:0;cursor:pointer;user-select:none;"
+    "white-space:nowrap}"
+    "th[aria-sort=ascending]::after{content:' \\25b2'}"
+    "th[aria-sort=descending]::after{content:' \\25bc'}"
+    "td.num{text-align:right;white-space:nowrap}.m{display:inline-block;margin:0 6px 1px 0}"
+    ".m code{color:#666;font-size:12px}"
+    "td.probes,td.stage{white-space:nowrap}"
+    "img.t{width:20px;height:20px;border:2px solid #999;margin:0 1px 0 0;"
+    "image-rendering:pixelated}"
+    "img.pass{border-color:#2a2}img.fail{border-color:#d22}"
+    ".tools{margin:8px 0;display:flex;gap:14px;align-items:center;flex-wrap:wrap}"
+    ".tools input[type=search]{width:260px}"
+    ".cards{display:flex;flex-wrap:wrap;gap:10px}"
+    "figure{display:inline-block;margin:0 4px 0 0;text-align:center;font-size:12px}"
+    "figure img{width:96px;height:96px;image-rendering:pixelated;border:1px solid #999}"
+    ".probe{border:1px solid #ddd;border-radius:6px;padding:6px;width:310px}"
+    ".probe h3{font-size:14px;margin:0 0 2px}.probe div{font-size:12px;min-height:3em}"
+    "pre{background:#f6f6f6;padding:6px;overflow-x:auto;white-space:pre-wrap}"
+    "pre.src span{display:block}pre.src .hit{background:#ffe1e1}"
+    "pre.src .n{color:#999;display:inline-block;width:3.5em;user-select:none}";
+
+// The table's sort and filter: plain JavaScript, in the page, nothing online.
+const char* SCRIPT = R"JS(
+(function () {
+  const table = document.getElementById('students');
+  const body = table.tBodies[0];
+  const rows = Array.from(body.rows);
+  const text = rows.map((r) => r.textContent.toLowerCase());
+  const filter = document.getElementById('filter');
+  const boxes = Array.from(document.querySelectorAll('input[name=category]'));
+  const shown = document.getElementById('shown');
+  function apply() {
+    const q = filter.value.trim().toLowerCase();
+    const on = new Set(boxes.filter((b) => b.checked).map((b) => b.value));
+    let n = 0;
+    rows.forEach((r, i) => {
+      const show = on.has(r.dataset.category) && (q === '' || text[i].includes(q));
+      r.hidden = !show;
+      n += show ? 1 : 0;
+    });
+    shown.textContent = n + ' of ' + rows.length + ' shown';
+  }
+  filter.addEventListener('input', apply);
+  boxes.forEach((b) => b.addEventListener('change', apply));
+  const heads = Array.from(table.tHead.rows[0].cells);
+  heads.forEach((th, col) => th.addEventListener('click', () => {
+    const dir = th.getAttribute('aria-sort') === 'ascending' ? -1 : 1;
+    heads.forEach((h) => h.removeAttribute('aria-sort'));
+    th.setAttribute('aria-sort', dir > 0 ? 'ascending' : 'descending');
+    const numeric = th.dataset.type === 'number';
+    const key = (r) => { const c = r.cells[col]; return c.dataset.v ?? c.textContent.trim(); };
+    const order = rows.map((r, i) => [r, key(r), i]);
+    order.sort((a, b) => {
+      if (numeric) {
+        const x = a[1] === '' ? NaN : Number(a[1]), y = b[1] === '' ? NaN : Number(b[1]);
+        if (isNaN(x) || isNaN(y)) return isNaN(x) === isNaN(y) ? a[2] - b[2] : isNaN(x) ? 1 : -1;
+        return dir * (x - y) || a[2] - b[2];
+      }
+      return dir * a[1].localeCompare(b[1]) || a[2] - b[2];
+    });
+    order.forEach((o) => body.appendChild(o[0]));
+  }));
+  document.querySelectorAll('a[data-mistake]').forEach((a) => a.addEventListener('click', (e) => {
+    e.preventDefault();
+    filter.value = a.dataset.mistake;
+    boxes.forEach((b) => { b.checked = true; });
+    apply();
+    table.scrollIntoView();
+  }));
+  apply();
+})();
+)JS";
+
+const char* CATEGORIES[] = {"pass", "fail", "error", "no-pair", "inconclusive"};
+
+std::string categoryLabel(const std::string& c) {
+    return c == "no-pair" ? "no pair" : c;
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2.0;
+}
+
+// The rows a teacher should look at first, each with why.
+std::vector<std::pair<std::size_t, std::string>> lookFirst(const std::vector<BatchEntry>& entries,
+                                                           const ClassReport& c) {
+    // The usual grade of each set of mistakes (three rows or more with it).
+    std::map<std::string, std::vector<double>> bySet;
+    std::vector<std::string> setOf(entries.size());
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+        std::set<std::string> ids;
+        for (const Diagnosis* d : mistakesOf(entries[i]))
+            ids.insert(d->id);
+        for (const std::string& id : ids)
+            setOf[i] += id + " ";
+        if (c.grades[i] >= 0.0 && !setOf[i].empty())
+            bySet[setOf[i]].push_back(c.grades[i]);
+    }
+    std::vector<std::pair<std::size_t, std::string>> out;
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+        const BatchEntry& b = entries[i];
+        std::string why;
+        if (b.error.find("llum's own error") != std::string::npos)
+            why = "llum's own error: check it by hand";
+        else if (reportCategory(b) == "inconclusive")
+            why = "inconclusive: no probe could run";
+        else if (b.error.empty()) {
+            for (const Diagnosis& d : b.report.diagnoses)
+                if (d.id == "stage-unknown")
+                    why = "the stage could not be told";
+                else if (d.confidence < 0.6 && why.empty())
+                    why = "llum is not sure of " + d.id + " (" + fixed("%.2f", d.confidence) + ")";
+            const auto set = bySet.find(setOf[i]);
+            if (why.empty() && set != bySet.end() && set->second.size() >= 3 && c.grades[i] >= 0) {
+                const double usual = median(set->second);
+                if (std::fabs(c.grades[i] - usual) > c.max / 5.0)
+                    why = "grade " + gradeText(c.grades[i]) + ", the usual grade with these " +
+                          "mistakes " + gradeText(usual);
+            }
+        }
+        if (!why.empty())
+            out.push_back({i, why});
+    }
+    return out;
+}
+
+void glance(std::ostringstream& h, const std::vector<BatchEntry>& entries, const ClassReport& c) {
+    std::map<std::string, int> counts;
+    for (const BatchEntry& b : entries)
+        ++counts[reportCategory(b)];
+    h << "<div class=\"glance\">\n<div id=\"counts\"><b>" << entries.size()
+      << " submissions</b><br>";
+    for (const char* k : CATEGORIES)
+        if (counts[k] > 0 || std::string(k) != "inconclusive")
+            h << "<span class=\"count v-" << k << "\" data-category=\"" << k << "\"><b>"
+              << counts[k] << "</b>" << categoryLabel(k) << "</span>";
+    h << "</div>\n";
+
+    // Ten bins over [0, max] (max in the last) and one for no grade.
+    int bins[10] = {}, none = 0, most = 1;
+    for (double g : c.grades) {
+        if (g < 0.0) {
+            ++none;
+            continue;
+        }
+        const int at = std::clamp(int(std::floor(g / c.max * 10.0)), 0, 9);
+        most = std::max(most, ++bins[at]);
+    }
+    most = std::max(most, none);
+    h << "<div><b>Grades</b> (out of " << fixed("%g", c.max) << ")<div class=\"hist\" id=\"hist\">";
+    for (int i = 0; i < 10; ++i) {
+        const std::string range =
+            fixed("%g", c.max * i / 10.0) + "-" + fixed("%g", c.max * (i + 1) / 10.0);
+        h << "<div data-range=\"" << range << "\" data-count=\"" << bins[i] << "\" title=\""
+          << bins[i] << " with a grade in [" << range << (i == 9 ? "]" : ")") << "\">"
+          << (bins[i] ? std::to_string(bins[i]) : "") << "<i style=\"height:" << 70 * bins[i] / most
+          << "px\"></i>" << fixed("%g", c.max * i / 10.0) << "</div>";
+    }
+    h << "<div class=\"none\" data-range=\"none\" data-count=\"" << none << "\" title=\"" << none
+      << " without a grade\">" << (none ? std::to_string(none) : "")
+      << "<i style=\"height:" << 70 * none / most << "px\"></i>none</div></div></div>\n";
+
+    // The mistakes, by how many students made each.
+    std::map<std::string, int> made;
+    for (const BatchEntry& b : entries) {
+        std::set<std::string> ids;
+        for (const Diagnosis* d : mistakesOf(b))
+            ids.insert(d->id);
+        for (const std::string& id : ids)
+            ++made[id];
+    }
+    std::vector<std::pair<int, std::string>> byCount;
+    for (const auto& m : made)
+        byCount.push_back({-m.second, m.first});
+    std::sort(byCount.begin(), byCount.end());
+    h << "<div><b>Most frequent mistakes</b> (students; a click filters the table)<ol "
+         "class=\"mist\" id=\"mistakes\">";
+    for (std::size_t i = 0; i < byCount.size() && i < 8; ++i)
+        h << "<li><a href=\"#students\" data-mistake=\"" << htmlText(byCount[i].second) << "\">"
+          << htmlText(byCount[i].second) << "</a>: " << -byCount[i].first << "</li>";
+    if (byCount.empty())
+        h << "<li>none</li>";
+    h << "</ol></div>\n";
+
+    const auto first = lookFirst(entries, c);
+    h << "<div><b>Look at these first</b><ul class=\"mist\" id=\"first\">";
+    for (const auto& [i, why] : first)
+        h << "<li><a href=\"" << href(studentPagePath(entries[i])) << "\">"
+          << htmlText(entries[i].fullName.empty() ? entries[i].student : entries[i].fullName)
+          << "</a>: " << htmlText(why) << "</li>";
+    if (first.empty())
+        h << "<li>none</li>";
+    h << "</ul></div>\n</div>\n";
+}
+
+void tableRow(std::ostringstream& h, const BatchEntry& b, double grade, const fs::path& outDir) {
+    const std::string cat = reportCategory(b);
+    h << "<tr data-category=\"" << cat << "\"><td><a href=\"" << href(studentPagePath(b)) << "\">"
+      << htmlText(b.fullName.empty() ? b.student : b.fullName) << "</a>";
+    if (!b.participant.empty())
+        h << " <small>" << htmlText(b.participant) << "</small>";
+    h << "</td><td class=\"num\" data-v=\"" << gradeText(grade) << "\">" << gradeText(grade)
+      << "</td><td class=\"v-" << cat << "\">" << categoryLabel(cat) << "</td><td class=\"stage\">"
+      << htmlText(b.error.empty() ? stageOf(b.report) : "") << "</td><td>";
+    if (!b.error.empty()) {
+        const std::string e = b.error.size() > 160 ? b.error.substr(0, 157) + "..." : b.error;
+        h << htmlText(e);
+    } else if (!b.report.compiled) {
+        h << "<span class=\"m\">compile error <code>" << htmlText(firstError(b.report.compileError))
+          << "</code></span>";
+    } else {
+        for (const Diagnosis* d : mistakesOf(b)) {
+            const std::string at = placeOf(*d, b.report);
+            h << "<span class=\"m\" title=\"" << htmlText(d->text) << "\">" << htmlText(d->id);
+            if (!at.empty())
+                h << " <code>" << htmlText(at) << "</code>";
+            h << "</span>";
+        }
+    }
+    h << "</td><td class=\"probes\">";
+    for (const ProbeResult& p : b.report.probes)
+        if (!p.studentImage.empty())
+            h << "<img class=\"t " << (p.status == ProbeStatus::Pass ? "pass" : "fail")
+              << "\" loading=\"lazy\" src=\"" << href(relativeTo(p.studentImage, outDir))
+              << "\" alt=\"" << htmlText(p.probe) << "\" title=\""
+              << htmlText(p.probe + ": " + toString(p.status)) << "\">";
+    h << "</td><td class=\"num\" data-v=\"" << fixed("%.2f", b.seconds) << "\">"
+      << fixed("%.1f s", b.seconds) << "</td></tr>\n";
+}
+
+} // namespace
+
+std::string reportCategory(const BatchEntry& b) {
+    return b.noPair ? "no-pair" : std::string(verdict(b));
+}
+
+std::string studentPagePath(const BatchEntry& b) {
+    return "students/" + b.folder + "/index.html";
+}
+
+std::string classReportHtml(const std::vector<BatchEntry>& entries, const ClassReport& c) {
+    std::ostringstream h;
+    h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+         "<meta name=\"viewport\" content=\"width=device-width\"><title>llum check: "
+      << htmlText(c.input.filename().string()) << "</title><style>" << STYLE
+      << "</style></head><body>\n<h1>llum check</h1>\n<p class=\"dim\">"
+      << htmlText(c.input.string()) << ". Grades: " << htmlText(c.grading) << ".</p>\n";
+    glance(h, entries, c);
+    if (!c.classNotes.empty()) {
+        h << "<p>Left out of the download:";
+        for (const std::string& n : c.classNotes)
+            h << "<br>" << htmlText(n);
+        h << "</p>\n";
+    }
+    h << "<h2>Students</h2>\n<div class=\"tools\"><input type=\"search\" id=\"filter\" "
+         "placeholder=\"filter: a name, a mistake, a probe\" aria-label=\"filter\">";
+    for (const char* k : CATEGORIES)
+        h << "<label><input type=\"checkbox\" name=\"category\" value=\"" << k << "\" checked> "
+          << categoryLabel(k) << "</label>";
+    h << "<span id=\"shown\" class=\"dim\"></span></div>\n"
+         "<table id=\"students\"><thead><tr><th data-type=\"text\">student</th>"
+         "<th data-type=\"number\">grade</th><th data-type=\"text\">verdict</th>"
+         "<th data-type=\"text\">stage</th><th data-type=\"text\">mistakes</th>"
+         "<th data-type=\"text\">probes</th><th data-type=\"number\">time</th></tr></thead>"
+         "<tbody>\n";
+    for (std::size_t i = 0; i < entries.size(); ++i)
+        tableRow(h, entries[i], c.grades[i], c.outDir);
+    h << "</tbody></table>\n" << c.similarHtml << "<script>" << SCRIPT << "</script>\n";
+    h << "</body></html>\n";
+    return h.str();
+}
+
+namespace {
+
+void sourceBlock(std::ostringstream& h, const std::string& name, const std::string& title,
+                 const std::string& text, const std::map<int, std::string>& marks) {
+    if (text.empty())
+        return;
+    h << "<h3>" << htmlText(title) << "</h3><pre class=\"src\">";
+    std::istringstream in(text);
+    std::string line;
+    for (int n = 1; std::getline(in, line); ++n) {
+        const auto m = marks.find(n);
+        h << "<span id=\"" << htmlText(name) << "-" << n << "\""
+          << (m != marks.end() ? " class=\"hit\" title=\"" + htmlText(m->second) + "\"" : "")
+          << "><span class=\"n\">" << n << "</span>" << htmlText(line) << "</span>";
+    }
+    h << "</pre>\n";
+}
+
+} // namespace
+
+std::string studentPageHtml(const BatchEntry& b, const ClassReport& c, double grade,
+                            const std::string& vertexSource, const std::string& fragmentSource) {
+    const fs::path here = c.outDir / "students" / b.folder;
+    const std::string name = b.fullName.empty() ? b.student : b.fullName;
+    const std::string cat = reportCategory(b);
+    const CheckReport& r = b.report;
+    std::ostringstream h;
+    h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>"
+      << htmlText(name) << ": llum check</title><style>" << STYLE
+      << "</style></head><body>\n<p><a id=\"back\" href=\"../../report.html\">&larr; the "
+         "class</a></p>\n<h1>"
+      << htmlText(name) << "</h1>\n<p>";
+    if (!b.participant.empty())
+        h << "participant " << htmlText(b.participant) << " &middot; ";
+    h << "<b class=\"v-" << cat << "\" id=\"verdict\">" << categoryLabel(cat) << "</b>";
+    if (grade >= 0.0)
+        h << " &middot; grade <b id=\"grade\">" << gradeText(grade) << "</b> / "
+          << fixed("%g", c.max);
+    else
+        h << " &middot; <span id=\"grade\">no grade</span> (graded by hand)";
+    if (const std::string s = stageOf(r); b.error.empty() && !s.empty())
+        h << " &middot; " << htmlText(s);
+    h << " &middot; " << fixed("%.1f s", b.seconds) << "</p>\n";
+    if (b.error.empty())
+        h << "<p class=\"dim\">" << htmlText(r.vertexFile) << " + " << htmlText(r.fragmentFile)
+          << "</p>\n";
+    if (!b.pair.empty())
+        h << "<p class=\"dim\">" << htmlText(b.pair) << "</p>\n";
+    if (!b.error.empty())
+        h << "<p id=\"error\">" << htmlText(b.error) << "</p>\n";
+    else if (!r.compiled)
+        h << "<h2>Compile error</h2><pre id=\"compile\">" << htmlText(r.compileError) << "</pre>\n";
+
+    std::map<int, std::string> vertexMarks, fragmentMarks;
+    const std::vector<const Diagnosis*> mistakes = mistakesOf(b);
+    if (b.error.empty() && r.compiled) {
+        h << "<h2>Mistakes</h2>\n<ul id=\"mistakes\">";
+        for (const Diagnosis* d : mistakes) {
+            const std::string at = placeOf(*d, r);
+            h << "<li><b>" << htmlText(d->id) << "</b>";
+            if (!at.empty()) {
+                const std::string file = d->file == "vertex" ? "vertex" : "fragment";
+                h << " <a href=\"#" << file << "-" << d->line << "\"><code>" << htmlText(at)
+                  << "</code></a>";
+                (d->file == "vertex" ? vertexMarks : fragmentMarks)[d->line] = d->id;
+            }
+            h << " <small>(" << fixed("%.2f", d->confidence) << ")</small>: " << htmlText(d->text)
+              << "</li>";
+        }
+        if (mistakes.empty())
+            h << "<li>none</li>";
+        h << "</ul>\n";
+        if (!r.nearestVariant.empty())
+            h << "<p class=\"dim\">nearest of llum's variants: " << htmlText(r.nearestVariant)
+              << "</p>\n";
+        for (const std::string& n : r.notes)
+            h << "<p class=\"dim\">note: " << htmlText(n) << "</p>\n";
+    }
+
+    if (!r.probes.empty()) {
+        h << "<h2>Probes</h2>\n<p class=\"dim\">Each probe: the student's image, llum's "
+             "reference, their difference.</p>\n<div class=\"cards\">";
+        std::string notRun;
+        for (const ProbeResult& p : r.probes) {
+            if (p.status == ProbeStatus::Skipped) {
+                notRun += (notRun.empty() ? "" : "; ") + p.probe +
+                          (p.reason.empty() ? "" : " (" + p.reason + ")");
+                continue;
+            }
+            h << "<section class=\"probe\" id=\"probe-" << htmlText(p.probe) << "\"><h3>"
+              << htmlText(p.probe) << ": <span class=\"v-"
+              << (p.status == ProbeStatus::Pass ? "pass" : "fail") << "\">" << toString(p.status)
+              << "</span></h3><div class=\"dim\">" << htmlText(p.purpose);
+            if (p.status == ProbeStatus::Pass || p.status == ProbeStatus::Fail)
+                h << "; mean difference " << fixed("%.2f", p.meanDiff) << ", max " << p.maxDiff
+                  << ", " << fixed("%.1f%%", 100.0 * p.fractionOver) << " of the pixels over";
+            if (!p.reason.empty())
+                h << "; " << htmlText(p.reason);
+            h << "</div>";
+            const std::pair<const std::string*, const char*> images[] = {
+                {&p.studentImage, "student"},
+                {&p.referenceImage, "reference"},
+                {&p.diffImage, "difference"}};
+            for (const auto& image : images)
+                if (!image.first->empty())
+                    h << "<figure><img loading=\"lazy\" src=\""
+                      << href(relativeTo(*image.first, here)) << "\" alt=\"" << htmlText(p.probe)
+                      << " " << image.second << "\"><figcaption>" << image.second
+                      << "</figcaption></figure>";
+            h << "</section>\n";
+        }
+        h << "</div>\n";
+        if (!notRun.empty())
+            h << "<p class=\"dim\">not run: " << htmlText(notRun) << "</p>\n";
+    }
+    if (!vertexSource.empty() || !fragmentSource.empty()) {
+        h << "<h2>The shaders as checked</h2>\n";
+        sourceBlock(h, "vertex", r.vertexFile, vertexSource, vertexMarks);
+        sourceBlock(h, "fragment", r.fragmentFile, fragmentSource, fragmentMarks);
+    }
+    h << "<p class=\"dim\">Grades: " << htmlText(c.grading) << ".</p>\n</body></html>\n";
+    return h.str();
+}
+
+} // namespace llum::check
