@@ -476,7 +476,9 @@ TEST(HostileBatch, EveryHostileSubmissionIsItsOwnErrorRowAndTheClassIsGraded) {
     html.erase(script, scriptText.size());
     EXPECT_EQ(html.find("<script"), std::string::npos);
     EXPECT_EQ(html.find('\x1b'), std::string::npos);
-    EXPECT_NE(html.find("&lt;script&gt;"), std::string::npos);
+    // The link log's markup, on the student's page (the table has its first error line only).
+    EXPECT_NE(readText(out / "students" / "marques" / "index.html").find("&lt;script&gt;"),
+              std::string::npos);
     EXPECT_NE(html.find("src=\"students/a_b_x_1_y_100_41/plain-student.png\""), std::string::npos);
     for (std::size_t at = html.find("src=\""); at != std::string::npos;
          at = html.find("src=\"", at + 1)) {
