@@ -40,7 +40,7 @@ llum_add_test(MeshTest unit/MeshTest.cpp unit/NormalsTest.cpp unit/PrimitivesTes
   unit/SurfaceFactsTest.cpp
   unit/VertexCacheTest.cpp)
 llum_add_test(SceneTest unit/SceneParserTest.cpp unit/CameraTest.cpp unit/SceneWriterTest.cpp
-  unit/DocsTest.cpp unit/NamesTest.cpp unit/ViewChoiceTest.cpp unit/NormalOverlayTest.cpp)
+  unit/DocsTest.cpp unit/NamesTest.cpp unit/MessagesTest.cpp unit/ViewChoiceTest.cpp unit/NormalOverlayTest.cpp)
 llum_add_test(IoTest unit/ModelImportTest.cpp unit/ObjExportTest.cpp unit/ImageTest.cpp
   unit/RealModelsTest.cpp
   unit/HostileInputTest.cpp

@@ -3,6 +3,7 @@
 #include "llum/AtomicFile.h"
 #include "llum/Check.h"
 #include "llum/Error.h"
+#include "llum/Messages.h"
 #include "llum/Names.h"
 #include "llum/StudentProgram.h"
 
@@ -42,7 +43,7 @@ void addCheckCommand(CLI::App& app, Action& run) {
     struct Args {
         std::string vert, frag, names, batch, out, exercise, lightSpace = "world";
         std::vector<std::string> sets;
-        std::string moodle, worksheet, columns, skeleton, gradescope;
+        std::string moodle, worksheet, columns, skeleton, gradescope, lang = "en";
         check::BatchOptions batchOptions;
         bool json = false, followSymlinks = false;
         double budget = 0.0;
@@ -100,6 +101,10 @@ void addCheckCommand(CLI::App& app, Action& run) {
     cmd->add_option("--moodle-columns", args->columns,
                     "IDENTIFIER,GRADE,FEEDBACK: the worksheet's headers for them when Moodle is "
                     "in a language other than English, Catalan or Spanish");
+    cmd->add_option("--lang", args->lang,
+                    "en, ca or es: the language of the batch's report pages and of the "
+                    "feedback comments (default en; verdict and mistake ids stay as they are)")
+        ->check(CLI::IsMember({"en", "ca", "es"}));
     cmd->add_option("--gradescope", args->gradescope,
                     "FILE: also write Gradescope's autograder results.json for this pair (score "
                     "under the exercise's rubric, one test per probe; docs/teachers.md)");
@@ -161,6 +166,7 @@ void addCheckCommand(CLI::App& app, Action& run) {
                     b.moodle = args->moodle;
                     b.moodleWorksheet = args->worksheet;
                     b.moodleColumns = args->columns;
+                    b.language = parseLanguage(args->lang).value(); // IsMember: one of three
                     b.skeleton = args->skeleton;
                     b.followSymlinks = args->followSymlinks;
                     b.budgetSeconds = args->budget;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "llum/Error.h"
+#include "llum/Messages.h"
 #include "llum/Scene.h"
 
 #include <array>
@@ -282,6 +283,9 @@ struct BatchOptions {
     std::string moodleColumns;
     /// The course's skeleton (--skeleton): a shader of it left unchanged is not the student's.
     std::filesystem::path skeleton;
+    /// The report pages' and the feedback's language (--lang; llum/Messages.h): ids (verdicts,
+    /// mistakes, CSV columns) stay as they are.
+    Language language = Language::English;
 };
 
 /// The budget a submission gets for `budgetSeconds` (BatchOptions).

@@ -79,7 +79,33 @@ std::string nameBytes(const std::string& s) {
     return o;
 }
 
-std::string feedback(const BatchEntry& b, const std::string& grading) {
+// The feedback in Catalan or Spanish: the catalogue's words and each mistake's sentence (its
+// own detailed text, English, where the catalogue has none); ids as they are.
+std::string translatedFeedback(const BatchEntry& b, const std::string& grading, Language lang) {
+    std::string f = "llum check: " + message("verdict." + reportCategory(b), lang);
+    const std::string by = "; " + message("feedback.graded-by", lang, {grading});
+    if (!b.error.empty())
+        return f + ": " + b.error + by;
+    if (!b.report.compiled)
+        return f + ": " + message("mistake.compile-error", lang) + ": " +
+               compileSummary(b.report.compileError) + by;
+    for (const Diagnosis& d : b.report.diagnoses) {
+        if (d.id == "per-vertex" || d.id == "per-fragment" || d.id == "stage-unknown")
+            continue;
+        f += "; " + d.id;
+        if (const std::string at = diagnosisPlace(d, b.report); !at.empty())
+            f += " (" + message("feedback.at", lang, {at}) + ")";
+        f += ": " + (hasMessage("mistake." + d.id) ? message("mistake." + d.id, lang) : d.text);
+    }
+    const std::string failed = failedProbes(b.report);
+    if (!failed.empty())
+        f += "; " + message("feedback.probes-fail", lang, {failed});
+    return f + by;
+}
+
+std::string feedback(const BatchEntry& b, const std::string& grading, Language lang) {
+    if (lang != Language::English)
+        return translatedFeedback(b, grading, lang);
     std::string f = std::string("llum check: ") + verdict(b);
     const std::string by = "; graded by " + grading;
     if (!b.error.empty())
@@ -556,7 +582,8 @@ void writeReports(const fs::path& dir, const std::vector<BatchEntry>& entries,
         std::map<std::string, WorksheetGrade> grades;
         for (const BatchEntry& b : entries)
             if (!b.participant.empty())
-                grades[b.participant] = {grade(b), moodleText(feedback(b, grading))};
+                grades[b.participant] = {grade(b),
+                                         moodleText(feedback(b, grading, batch.language))};
         moodle = writeMoodleWorksheet(*sheet, grades);
     } else if (!batch.moodle.empty()) {
         std::ostringstream m;
@@ -564,7 +591,7 @@ void writeReports(const fs::path& dir, const std::vector<BatchEntry>& entries,
         // Moodle shows feedback as HTML: the student's text goes in as text, not markup.
         for (const BatchEntry& b : entries)
             m << csvField(b.student) << "," << grade(b) << ","
-              << csvField(moodleText(feedback(b, grading))) << "\n";
+              << csvField(moodleText(feedback(b, grading, batch.language))) << "\n";
         moodle = m.str();
     }
 
@@ -581,6 +608,7 @@ void writeReports(const fs::path& dir, const std::vector<BatchEntry>& entries,
         page.grades.push_back(rubricGrade(b, rubric));
     page.classNotes = classNotes;
     page.similarHtml = similarSection(similar, names, sim);
+    page.language = batch.language;
     // Each student's page in their own folder (made here for a row without images).
     for (std::size_t i = 0; i < entries.size(); ++i) {
         const fs::path folder = outDir / "students" / entries[i].folder;

@@ -4,6 +4,8 @@
 
 #include "CheckInternal.h"
 
+#include "llum/Messages.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -40,8 +42,9 @@ std::string stageOf(const CheckReport& r) {
     return "";
 }
 
-// A diagnosis's place as the teacher knows the files: "student.frag:41".
-std::string placeOf(const Diagnosis& d, const CheckReport& r) {
+} // namespace
+
+std::string diagnosisPlace(const Diagnosis& d, const CheckReport& r) {
     if (d.line <= 0)
         return "";
     const std::string file = d.file == "vertex"     ? r.vertexFile
@@ -49,6 +52,8 @@ std::string placeOf(const Diagnosis& d, const CheckReport& r) {
                                                     : d.file;
     return fs::path(file).filename().string() + ":" + std::to_string(d.line);
 }
+
+namespace {
 
 std::vector<const Diagnosis*> mistakesOf(const BatchEntry& b) {
     std::vector<const Diagnosis*> m;
@@ -136,7 +141,7 @@ const char* SCRIPT = R"JS(
       r.hidden = !show;
       n += show ? 1 : 0;
     });
-    shown.textContent = n + ' of ' + rows.length + ' shown';
+    shown.textContent = shown.dataset.template.replace('{1}', n).replace('{2}', rows.length);
   }
   filter.addEventListener('input', apply);
   boxes.forEach((b) => b.addEventListener('change', apply));
@@ -171,8 +176,12 @@ const char* SCRIPT = R"JS(
 
 const char* CATEGORIES[] = {"pass", "fail", "error", "no-pair", "inconclusive"};
 
-std::string categoryLabel(const std::string& c) {
-    return c == "no-pair" ? "no pair" : c;
+std::string categoryLabel(const std::string& c, Language language) {
+    return message("verdict." + c, language);
+}
+
+std::string say(const ClassReport& c, const char* id, const std::vector<std::string>& args = {}) {
+    return htmlText(message(id, c.language, args));
 }
 
 double median(std::vector<double> v) {
@@ -228,12 +237,12 @@ void glance(std::ostringstream& h, const std::vector<BatchEntry>& entries, const
     std::map<std::string, int> counts;
     for (const BatchEntry& b : entries)
         ++counts[reportCategory(b)];
-    h << "<div class=\"glance\">\n<div id=\"counts\"><b>" << entries.size()
-      << " submissions</b><br>";
+    h << "<div class=\"glance\">\n<div id=\"counts\"><b>"
+      << say(c, "report.submissions", {std::to_string(entries.size())}) << "</b><br>";
     for (const char* k : CATEGORIES)
         if (counts[k] > 0 || std::string(k) != "inconclusive")
             h << "<span class=\"count v-" << k << "\" data-category=\"" << k << "\"><b>"
-              << counts[k] << "</b>" << categoryLabel(k) << "</span>";
+              << counts[k] << "</b>" << categoryLabel(k, c.language) << "</span>";
     h << "</div>\n";
 
     // Ten bins over [0, max] (max in the last) and one for no grade.
@@ -247,7 +256,8 @@ void glance(std::ostringstream& h, const std::vector<BatchEntry>& entries, const
         most = std::max(most, ++bins[at]);
     }
     most = std::max(most, none);
-    h << "<div><b>Grades</b> (out of " << fixed("%g", c.max) << ")<div class=\"hist\" id=\"hist\">";
+    h << "<div><b>" << say(c, "report.grades") << "</b> ("
+      << say(c, "report.out-of", {fixed("%g", c.max)}) << ")<div class=\"hist\" id=\"hist\">";
     for (int i = 0; i < 10; ++i) {
         const std::string range =
             fixed("%g", c.max * i / 10.0) + "-" + fixed("%g", c.max * (i + 1) / 10.0);
@@ -258,7 +268,8 @@ void glance(std::ostringstream& h, const std::vector<BatchEntry>& entries, const
     }
     h << "<div class=\"none\" data-range=\"none\" data-count=\"" << none << "\" title=\"" << none
       << " without a grade\">" << (none ? std::to_string(none) : "")
-      << "<i style=\"height:" << 70 * none / most << "px\"></i>none</div></div></div>\n";
+      << "<i style=\"height:" << 70 * none / most << "px\"></i>" << say(c, "report.no-grade-bin")
+      << "</div></div></div>\n";
 
     // The mistakes, by how many students made each.
     std::map<std::string, int> made;
@@ -273,35 +284,37 @@ void glance(std::ostringstream& h, const std::vector<BatchEntry>& entries, const
     for (const auto& m : made)
         byCount.push_back({-m.second, m.first});
     std::sort(byCount.begin(), byCount.end());
-    h << "<div><b>Most frequent mistakes</b> (students; a click filters the table)<ol "
-         "class=\"mist\" id=\"mistakes\">";
+    h << "<div><b>" << say(c, "report.frequent") << "</b> (" << say(c, "report.frequent-hint")
+      << ")<ol class=\"mist\" id=\"mistakes\">";
     for (std::size_t i = 0; i < byCount.size() && i < 8; ++i)
         h << "<li><a href=\"#students\" data-mistake=\"" << htmlText(byCount[i].second) << "\">"
           << htmlText(byCount[i].second) << "</a>: " << -byCount[i].first << "</li>";
     if (byCount.empty())
-        h << "<li>none</li>";
+        h << "<li>" << say(c, "report.none") << "</li>";
     h << "</ol></div>\n";
 
     const auto first = lookFirst(entries, c);
-    h << "<div><b>Look at these first</b><ul class=\"mist\" id=\"first\">";
+    h << "<div><b>" << say(c, "report.look-first") << "</b><ul class=\"mist\" id=\"first\">";
     for (const auto& [i, why] : first)
         h << "<li><a href=\"" << href(studentPagePath(entries[i])) << "\">"
           << htmlText(entries[i].fullName.empty() ? entries[i].student : entries[i].fullName)
           << "</a>: " << htmlText(why) << "</li>";
     if (first.empty())
-        h << "<li>none</li>";
+        h << "<li>" << say(c, "report.none") << "</li>";
     h << "</ul></div>\n</div>\n";
 }
 
-void tableRow(std::ostringstream& h, const BatchEntry& b, double grade, const fs::path& outDir) {
+void tableRow(std::ostringstream& h, const BatchEntry& b, double grade, const ClassReport& c) {
+    const fs::path& outDir = c.outDir;
     const std::string cat = reportCategory(b);
     h << "<tr data-category=\"" << cat << "\"><td><a href=\"" << href(studentPagePath(b)) << "\">"
       << htmlText(b.fullName.empty() ? b.student : b.fullName) << "</a>";
     if (!b.participant.empty())
         h << " <small>" << htmlText(b.participant) << "</small>";
     h << "</td><td class=\"num\" data-v=\"" << gradeText(grade) << "\">" << gradeText(grade)
-      << "</td><td class=\"v-" << cat << "\">" << categoryLabel(cat) << "</td><td class=\"stage\">"
-      << htmlText(b.error.empty() ? stageOf(b.report) : "") << "</td><td>";
+      << "</td><td class=\"v-" << cat << "\">" << categoryLabel(cat, c.language)
+      << "</td><td class=\"stage\">" << htmlText(b.error.empty() ? stageOf(b.report) : "")
+      << "</td><td>";
     if (!b.error.empty()) {
         const std::string e = b.error.size() > 160 ? b.error.substr(0, 157) + "..." : b.error;
         h << htmlText(e);
@@ -310,7 +323,7 @@ void tableRow(std::ostringstream& h, const BatchEntry& b, double grade, const fs
           << "</code></span>";
     } else {
         for (const Diagnosis* d : mistakesOf(b)) {
-            const std::string at = placeOf(*d, b.report);
+            const std::string at = diagnosisPlace(*d, b.report);
             h << "<span class=\"m\" title=\"" << htmlText(d->text) << "\">" << htmlText(d->id);
             if (!at.empty())
                 h << " <code>" << htmlText(at) << "</code>";
@@ -340,31 +353,34 @@ std::string studentPagePath(const BatchEntry& b) {
 
 std::string classReportHtml(const std::vector<BatchEntry>& entries, const ClassReport& c) {
     std::ostringstream h;
-    h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+    h << "<!DOCTYPE html>\n<html lang=\"" << languageCode(c.language)
+      << "\"><head><meta charset=\"utf-8\">"
          "<meta name=\"viewport\" content=\"width=device-width\"><title>llum check: "
       << htmlText(c.input.filename().string()) << "</title><style>" << STYLE
       << "</style></head><body>\n<h1>llum check</h1>\n<p class=\"dim\">"
       << htmlText(c.input.string()) << ". Grades: " << htmlText(c.grading) << ".</p>\n";
     glance(h, entries, c);
     if (!c.classNotes.empty()) {
-        h << "<p>Left out of the download:";
+        h << "<p>" << say(c, "report.left-out");
         for (const std::string& n : c.classNotes)
             h << "<br>" << htmlText(n);
         h << "</p>\n";
     }
-    h << "<h2>Students</h2>\n<div class=\"tools\"><input type=\"search\" id=\"filter\" "
-         "placeholder=\"filter: a name, a mistake, a probe\" aria-label=\"filter\">";
+    h << "<h2>" << say(c, "report.students")
+      << "</h2>\n<div class=\"tools\"><input type=\"search\" id=\"filter\" placeholder=\""
+      << say(c, "report.filter") << "\" aria-label=\"filter\">";
     for (const char* k : CATEGORIES)
         h << "<label><input type=\"checkbox\" name=\"category\" value=\"" << k << "\" checked> "
-          << categoryLabel(k) << "</label>";
-    h << "<span id=\"shown\" class=\"dim\"></span></div>\n"
-         "<table id=\"students\"><thead><tr><th data-type=\"text\">student</th>"
-         "<th data-type=\"number\">grade</th><th data-type=\"text\">verdict</th>"
-         "<th data-type=\"text\">stage</th><th data-type=\"text\">mistakes</th>"
-         "<th data-type=\"text\">probes</th><th data-type=\"number\">time</th></tr></thead>"
-         "<tbody>\n";
+          << categoryLabel(k, c.language) << "</label>";
+    h << "<span id=\"shown\" class=\"dim\" data-template=\"" << say(c, "report.shown")
+      << "\"></span></div>\n<table id=\"students\"><thead><tr>";
+    for (const std::string column :
+         {"student", "grade", "verdict", "stage", "mistakes", "probes", "time"})
+        h << "<th data-type=\"" << (column == "grade" || column == "time" ? "number" : "text")
+          << "\">" << say(c, ("column." + column).c_str()) << "</th>";
+    h << "</tr></thead><tbody>\n";
     for (std::size_t i = 0; i < entries.size(); ++i)
-        tableRow(h, entries[i], c.grades[i], c.outDir);
+        tableRow(h, entries[i], c.grades[i], c);
     h << "</tbody></table>\n" << c.similarHtml << "<script>" << SCRIPT << "</script>\n";
     h << "</body></html>\n";
     return h.str();
@@ -397,19 +413,20 @@ std::string studentPageHtml(const BatchEntry& b, const ClassReport& c, double gr
     const std::string cat = reportCategory(b);
     const CheckReport& r = b.report;
     std::ostringstream h;
-    h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>"
-      << htmlText(name) << ": llum check</title><style>" << STYLE
-      << "</style></head><body>\n<p><a id=\"back\" href=\"../../report.html\">&larr; the "
-         "class</a></p>\n<h1>"
-      << htmlText(name) << "</h1>\n<p>";
+    h << "<!DOCTYPE html>\n<html lang=\"" << languageCode(c.language)
+      << "\"><head><meta charset=\"utf-8\"><title>" << htmlText(name)
+      << ": llum check</title><style>" << STYLE
+      << "</style></head><body>\n<p><a id=\"back\" href=\"../../report.html\">&larr; "
+      << say(c, "page.back") << "</a></p>\n<h1>" << htmlText(name) << "</h1>\n<p>";
     if (!b.participant.empty())
-        h << "participant " << htmlText(b.participant) << " &middot; ";
-    h << "<b class=\"v-" << cat << "\" id=\"verdict\">" << categoryLabel(cat) << "</b>";
+        h << say(c, "page.participant", {b.participant}) << " &middot; ";
+    h << "<b class=\"v-" << cat << "\" id=\"verdict\">" << categoryLabel(cat, c.language) << "</b>";
     if (grade >= 0.0)
-        h << " &middot; grade <b id=\"grade\">" << gradeText(grade) << "</b> / "
-          << fixed("%g", c.max);
+        h << " &middot; " << say(c, "column.grade") << " <b id=\"grade\">" << gradeText(grade)
+          << "</b> / " << fixed("%g", c.max);
     else
-        h << " &middot; <span id=\"grade\">no grade</span> (graded by hand)";
+        h << " &middot; <span id=\"grade\">" << say(c, "page.no-grade") << "</span> ("
+          << say(c, "page.by-hand") << ")";
     if (const std::string s = stageOf(r); b.error.empty() && !s.empty())
         h << " &middot; " << htmlText(s);
     h << " &middot; " << fixed("%.1f s", b.seconds) << "</p>\n";
@@ -421,14 +438,15 @@ std::string studentPageHtml(const BatchEntry& b, const ClassReport& c, double gr
     if (!b.error.empty())
         h << "<p id=\"error\">" << htmlText(b.error) << "</p>\n";
     else if (!r.compiled)
-        h << "<h2>Compile error</h2><pre id=\"compile\">" << htmlText(r.compileError) << "</pre>\n";
+        h << "<h2>" << say(c, "page.compile-error") << "</h2><pre id=\"compile\">"
+          << htmlText(r.compileError) << "</pre>\n";
 
     std::map<int, std::string> vertexMarks, fragmentMarks;
     const std::vector<const Diagnosis*> mistakes = mistakesOf(b);
     if (b.error.empty() && r.compiled) {
-        h << "<h2>Mistakes</h2>\n<ul id=\"mistakes\">";
+        h << "<h2>" << say(c, "page.mistakes") << "</h2>\n<ul id=\"mistakes\">";
         for (const Diagnosis* d : mistakes) {
-            const std::string at = placeOf(*d, r);
+            const std::string at = diagnosisPlace(*d, r);
             h << "<li><b>" << htmlText(d->id) << "</b>";
             if (!at.empty()) {
                 const std::string file = d->file == "vertex" ? "vertex" : "fragment";
@@ -440,7 +458,7 @@ std::string studentPageHtml(const BatchEntry& b, const ClassReport& c, double gr
               << "</li>";
         }
         if (mistakes.empty())
-            h << "<li>none</li>";
+            h << "<li>" << say(c, "report.none") << "</li>";
         h << "</ul>\n";
         if (!r.nearestVariant.empty())
             h << "<p class=\"dim\">nearest of llum's variants: " << htmlText(r.nearestVariant)
@@ -450,8 +468,8 @@ std::string studentPageHtml(const BatchEntry& b, const ClassReport& c, double gr
     }
 
     if (!r.probes.empty()) {
-        h << "<h2>Probes</h2>\n<p class=\"dim\">Each probe: the student's image, llum's "
-             "reference, their difference.</p>\n<div class=\"cards\">";
+        h << "<h2>" << say(c, "page.probes") << "</h2>\n<p class=\"dim\">"
+          << say(c, "page.probes-hint") << "</p>\n<div class=\"cards\">";
         std::string notRun;
         for (const ProbeResult& p : r.probes) {
             if (p.status == ProbeStatus::Skipped) {
@@ -469,10 +487,10 @@ std::string studentPageHtml(const BatchEntry& b, const ClassReport& c, double gr
             if (!p.reason.empty())
                 h << "; " << htmlText(p.reason);
             h << "</div>";
-            const std::pair<const std::string*, const char*> images[] = {
-                {&p.studentImage, "student"},
-                {&p.referenceImage, "reference"},
-                {&p.diffImage, "difference"}};
+            const std::pair<const std::string*, std::string> images[] = {
+                {&p.studentImage, say(c, "page.student")},
+                {&p.referenceImage, say(c, "page.reference")},
+                {&p.diffImage, say(c, "page.difference")}};
             for (const auto& image : images)
                 if (!image.first->empty())
                     h << "<figure><img loading=\"lazy\" src=\""
@@ -483,10 +501,10 @@ std::string studentPageHtml(const BatchEntry& b, const ClassReport& c, double gr
         }
         h << "</div>\n";
         if (!notRun.empty())
-            h << "<p class=\"dim\">not run: " << htmlText(notRun) << "</p>\n";
+            h << "<p class=\"dim\">" << say(c, "page.not-run", {notRun}) << "</p>\n";
     }
     if (!vertexSource.empty() || !fragmentSource.empty()) {
-        h << "<h2>The shaders as checked</h2>\n";
+        h << "<h2>" << say(c, "page.shaders") << "</h2>\n";
         sourceBlock(h, "vertex", r.vertexFile, vertexSource, vertexMarks);
         sourceBlock(h, "fragment", r.fragmentFile, fragmentSource, fragmentMarks);
     }

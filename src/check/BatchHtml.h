@@ -3,6 +3,7 @@
 #pragma once
 
 #include "llum/Check.h"
+#include "llum/Messages.h"
 
 #include <filesystem>
 #include <string>
@@ -12,18 +13,23 @@ namespace llum::check {
 
 /// What the class's report shows beside its rows.
 struct ClassReport {
-    std::filesystem::path input;         ///< the batch's folder or zip, as given
-    std::filesystem::path outDir;        ///< where report.html goes
-    std::string grading;                 ///< gradingLine's
-    double max = 10.0;                   ///< the rubric's scale
-    std::vector<double> grades;          ///< one per row; < 0: none
-    std::vector<std::string> classNotes; ///< what of the download was left out, and why
-    std::string similarHtml;             ///< similarSection's
+    std::filesystem::path input;           ///< the batch's folder or zip, as given
+    std::filesystem::path outDir;          ///< where report.html goes
+    std::string grading;                   ///< gradingLine's
+    double max = 10.0;                     ///< the rubric's scale
+    std::vector<double> grades;            ///< one per row; < 0: none
+    std::vector<std::string> classNotes;   ///< what of the download was left out, and why
+    std::string similarHtml;               ///< similarSection's
+    Language language = Language::English; ///< the pages' words (--lang); ids stay as they are
 };
 
 /// The row's category in the report: "no-pair" for a submission without a usable pair,
 /// else its verdict ("pass", "fail", "error", "inconclusive").
 std::string reportCategory(const BatchEntry& b);
+
+/// Where a diagnosis is, as the teacher knows the files ("student.frag:41"); empty without a
+/// line.
+std::string diagnosisPlace(const Diagnosis& d, const CheckReport& r);
 
 /// The student's page, relative to OUT: students/<folder>/index.html.
 std::string studentPagePath(const BatchEntry& b);

@@ -11,6 +11,7 @@ llum_add_layer(llum_core
   Camera.cpp
   Scene.cpp
   Names.cpp
+  Messages.cpp
   HeapTuning.cpp
   Lighting.cpp
   Image.cpp

@@ -124,6 +124,57 @@ TEST(CliCheck, BatchWritesCsvAndHtml) {
     EXPECT_TRUE(fs::exists(dir / "report" / "students" / "phong" / "plain-student.png"));
 }
 
+TEST(CliCheck, BatchInCatalanAndSpanish) {
+    // --lang: the pages' words and the feedback from the catalogue; ids and CSV as they are.
+    const fs::path dir = freshDir("check-batch-lang");
+    for (const char* name : {"phong", "normal-matrix"}) {
+        fs::create_directories(dir / "submissions" / name);
+        for (const char* f : {"student.vert", "student.frag"})
+            fs::copy_file(pair(name, f), dir / "submissions" / name / f);
+    }
+    RunResult r =
+        runLlum({"check", "--batch", (dir / "submissions").string(), "--out", (dir / "ca").string(),
+                 "--lang", "ca", "--moodle", (dir / "ca.csv").string()});
+    EXPECT_EQ(r.status, 1) << r.out << r.err;
+    const std::string html = readText(dir / "ca" / "report.html");
+    for (const char* words :
+         {"<html lang=\"ca\">", "<h2>Estudiants</h2>", "2 trameses", "Errors més freqüents",
+          "data-template=\"{1} de {2} mostrats\"", ">correcte</td>", ">incorrecte</td>",
+          "<th data-type=\"number\">nota"})
+        EXPECT_NE(html.find(words), std::string::npos) << words;
+    EXPECT_EQ(html.find("<h2>Students</h2>"), std::string::npos);
+    const std::string page = readText(dir / "ca" / "students" / "normal-matrix" / "index.html");
+    for (const char* words : {"<h2>Proves</h2>", "<figcaption>referència</figcaption>",
+                              "<figcaption>diferència</figcaption>", "la classe</a>"})
+        EXPECT_NE(page.find(words), std::string::npos) << words;
+    // report.csv keeps the ids; the feedback is Catalan, the mistake's id and line kept.
+    const std::string csv = readText(dir / "ca" / "report.csv");
+    EXPECT_NE(csv.find("normal-matrix,fail,no,per-vertex"), std::string::npos) << csv;
+    const std::string grades = readText(dir / "ca.csv");
+    EXPECT_NE(grades.find("phong,10.00,\"llum check: correcte; qualificat segons no exercise"),
+              std::string::npos)
+        << grades;
+    EXPECT_NE(grades.find("llum check: incorrecte; normal-matrix (a student.vert:"),
+              std::string::npos)
+        << grades;
+    EXPECT_NE(grades.find("les normals no es transformen amb la NormalMatrix; proves que fallen: "
+                          "non-uniform-scale"),
+              std::string::npos)
+        << grades;
+
+    r = runLlum({"check", "--batch", (dir / "submissions").string(), "--out", (dir / "es").string(),
+                 "--lang", "es", "--moodle", (dir / "es.csv").string()});
+    EXPECT_EQ(r.status, 1) << r.out << r.err;
+    EXPECT_NE(readText(dir / "es" / "report.html").find("<h2>Estudiantes</h2>"), std::string::npos);
+    EXPECT_NE(
+        readText(dir / "es.csv").find("llum check: incorrecto; normal-matrix (en student.vert:"),
+        std::string::npos)
+        << readText(dir / "es.csv");
+    r = runLlum({"check", "--batch", (dir / "submissions").string(), "--lang", "fr"});
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find("--lang"), std::string::npos) << r.err;
+}
+
 TEST(CliCheck, BatchBadSubmissionsEachGetAnErrorRowAndMoodleGrades) {
     // A class as it comes: a good pair in a folder with spaces, a missing file, an empty
     // shader, a binary one, one of 10 MB, and a good pair with a comment in Latin-1 (read as
