@@ -17,6 +17,7 @@ RUNS=${RUNS:-3}
 JOBS=${JOBS:-0}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+trap 'exit 130' INT TERM
 
 # The pairs by kind, each drawn in turn: 12 in 20 with mistakes, 4 correct, 2 that do not
 # compile or link, 1 that hangs (its budget) and 1 without a usable pair.

@@ -60,7 +60,7 @@ if(LLUM_WITH_GL)
   target_link_libraries(GlObjectsTest PRIVATE PkgConfig::EPOXY)
   llum_add_test(CheckTest unit/CheckInterfaceTest.cpp unit/CheckReportJsonTest.cpp
     unit/CheckUseMappingTest.cpp unit/MoodleSubmissionsTest.cpp
-    unit/RubricTest.cpp unit/SimilarityTest.cpp unit/PairOrderTest.cpp)
+    unit/RubricTest.cpp unit/SimilarityTest.cpp unit/PairOrderTest.cpp unit/BatchHtmlTest.cpp)
   target_link_libraries(CheckTest PRIVATE PkgConfig::EPOXY)
   llum_add_test(LectureTest unit/LectureTest.cpp unit/RatioIntervalTest.cpp)
   llum_add_test(GlslTest unit/GlslReadingTest.cpp unit/GlslInstrumentTest.cpp)
