@@ -5,13 +5,14 @@
 
 #include "llum/Explain.h"
 #include "llum/Names.h"
-
-#include <glm/geometric.hpp>
+#include "llum/lab/InspectedPoint.h"
+#include "llum/lab/SplitViews.h"
 
 #include <algorithm>
 #include <cstdlib>
 #include <exception>
 #include <limits>
+#include <optional>
 
 namespace llum::web {
 
@@ -28,10 +29,10 @@ float vectorLength(const Scene& scene) {
 std::string Lab::setSplit(bool on, const std::string& left, const std::string& right, bool heat) {
     try {
         const Shading l = parseShading(left), r = parseShading(right);
-        split_ = on;
-        left_ = l;
-        right_ = r;
-        heat_ = heat;
+        split_.enabled = on;
+        split_.left = l;
+        split_.right = r;
+        split_.heatMap = heat;
         return {};
     } catch (const std::exception& e) {
         return e.what();
@@ -39,39 +40,20 @@ std::string Lab::setSplit(bool on, const std::string& left, const std::string& r
 }
 
 std::string Lab::viewLabels() const {
-    std::string normals;
-    for (const Object& o : scene_.objects) {
-        const std::string mine = std::string(format(o.spec.normals)) + " normals";
-        normals = normals.empty() || normals == mine ? mine : "mixed normals";
-    }
-    const std::string tail = (normals.empty() ? "" : ", " + normals) + ", " +
-                             (scene_.specular == SpecularModel::Blinn ? "blinn N.H" : "phong R.v");
-    if (!split_)
-        return "0: " + std::string(toString(scene_.shading)) + tail;
-    std::string out =
-        "0: " + std::string(toString(left_)) + tail + "\n1: " + toString(right_) + tail;
-    return heat_ ? out + "\n2: difference |left - right|" : out;
-}
-
-int Lab::viewAt(int& x) const {
-    if (!split_ || scene_.image.width < 1)
-        return 0;
-    const int view = std::clamp(x / scene_.image.width, 0, heat_ ? 2 : 1);
-    x -= view * scene_.image.width;
-    return view;
+    return lab::viewLabels(split_, scene_);
 }
 
 Scene Lab::viewScene(int view) const {
     Scene s = scene_;
-    if (split_ && view < 2)
-        s.shading = view == 0 ? left_ : right_;
+    if (view < 2)
+        s.shading = split_.shading(view, s.shading);
     return s;
 }
 
 std::string Lab::explain(int x, int y) const {
     try {
-        const int view = viewAt(x);
-        if (!split_)
+        const int view = split_.viewAt(x, scene_.image.width);
+        if (!split_.enabled)
             return explanationText(explainPixel(scene_, x, y, pageOptions()), scene_);
         if (view < 2) {
             const Scene s = viewScene(view);
@@ -100,45 +82,23 @@ std::string Lab::explain(int x, int y) const {
 
 std::vector<float> Lab::vectors(int x, int y) const {
     try {
-        const int view = viewAt(x);
+        const int view = split_.viewAt(x, scene_.image.width);
         if (view >= 2)
             return {};
         const Scene s = viewScene(view);
-        const PixelExplanation e = explainPixel(s, x, y, pageOptions());
-        if (!e.hit || e.shading == Shading::None)
+        const std::optional<lab::InspectedPoint> p =
+            lab::InspectedPoint::from(explainPixel(s, x, y, pageOptions()), s, view);
+        if (!p)
             return {};
-        const float w = float(s.image.width), h = float(s.image.height);
-        const float x0 = float(view) * w;
-        const glm::mat4 proj = s.camera.proj(w / h);
-        const float length = vectorLength(s);
-        const bool ortho = s.camera.projection == Projection::Orthographic;
+        // The viewer's layout (llum/lab/InspectedPoint.h), in the picture's pixels.
+        const lab::VectorsLayout layout = lab::layoutVectors(
+            *p, s, s.image.width * split_.views(), s.image.height, split_.views(), vectorLength(s));
         std::vector<float> out;
-        // SCO to the picture's pixels (row 0 at the top), as the rasteriser maps them.
-        auto arrow = [&](int kind, int light, const glm::vec3& from, const glm::vec3& d) {
-            if (glm::length(d) == 0.0f)
-                return;
-            const glm::vec3 to = from + length * glm::normalize(d);
-            if (!ortho && (from.z >= 0.0f || to.z >= 0.0f)) // behind the eye
-                return;
-            const glm::vec4 a = proj * glm::vec4(from, 1.0f), b = proj * glm::vec4(to, 1.0f);
-            out.insert(out.end(),
-                       {float(kind), float(light), x0 + (a.x / a.w + 1.0f) * 0.5f * w,
-                        (1.0f - a.y / a.w) * 0.5f * h, x0 + (b.x / b.w + 1.0f) * 0.5f * w,
-                        (1.0f - b.y / b.w) * 0.5f * h});
-        };
-        std::vector<const LightingExplanation*> points;
-        if (e.shading == Shading::Phong)
-            points.push_back(&e.fragment);
-        else
-            for (const LightingExplanation& l : e.vertexLighting)
-                points.push_back(&l);
-        for (const LightingExplanation* l : points) {
-            arrow(0, -1, l->position, l->normal);
-            arrow(1, -1, l->position, l->view);
-            for (std::size_t i = 0; i < l->lights.size(); ++i) {
-                arrow(2, int(i), l->position, l->lights[i].terms.L);
-                arrow(3, int(i), l->position, l->lights[i].terms.R);
-            }
+        for (const lab::VectorsLayout::Arrow& a : layout.arrows) {
+            const char k = a.name[0];
+            const int kind = k == 'N' ? 0 : k == 'v' ? 1 : k == 'L' ? 2 : 3;
+            const int light = kind < 2 ? -1 : std::atoi(a.name + 1);
+            out.insert(out.end(), {float(kind), float(light), a.from.x, a.from.y, a.to.x, a.to.y});
         }
         return out;
     } catch (const std::exception&) {
