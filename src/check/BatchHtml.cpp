@@ -252,7 +252,7 @@ void glance(std::ostringstream& h, const std::vector<BatchEntry>& entries, const
             ++none;
             continue;
         }
-        const int at = std::clamp(int(std::floor(g / c.max * 10.0)), 0, 9);
+        const int at = c.max > 0.0 ? std::clamp(int(std::floor(g / c.max * 10.0)), 0, 9) : 0;
         most = std::max(most, ++bins[at]);
     }
     most = std::max(most, none);
