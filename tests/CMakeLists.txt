@@ -40,7 +40,7 @@ llum_add_test(MeshTest unit/MeshTest.cpp unit/NormalsTest.cpp unit/PrimitivesTes
   unit/SurfaceFactsTest.cpp
   unit/VertexCacheTest.cpp)
 llum_add_test(SceneTest unit/SceneParserTest.cpp unit/CameraTest.cpp unit/SceneWriterTest.cpp
-  unit/DocsTest.cpp unit/NamesTest.cpp unit/ViewChoiceTest.cpp unit/NormalOverlayTest.cpp)
+  unit/DocsTest.cpp unit/NamesTest.cpp unit/MessagesTest.cpp unit/ViewChoiceTest.cpp unit/NormalOverlayTest.cpp)
 llum_add_test(IoTest unit/ModelImportTest.cpp unit/ObjExportTest.cpp unit/ImageTest.cpp
   unit/RealModelsTest.cpp
   unit/HostileInputTest.cpp
@@ -60,7 +60,7 @@ if(LLUM_WITH_GL)
   target_link_libraries(GlObjectsTest PRIVATE PkgConfig::EPOXY)
   llum_add_test(CheckTest unit/CheckInterfaceTest.cpp unit/CheckReportJsonTest.cpp
     unit/CheckUseMappingTest.cpp unit/MoodleSubmissionsTest.cpp
-    unit/RubricTest.cpp unit/SimilarityTest.cpp unit/PairOrderTest.cpp)
+    unit/RubricTest.cpp unit/SimilarityTest.cpp unit/PairOrderTest.cpp unit/BatchHtmlTest.cpp)
   target_link_libraries(CheckTest PRIVATE PkgConfig::EPOXY)
   llum_add_test(LectureTest unit/LectureTest.cpp unit/RatioIntervalTest.cpp)
   llum_add_test(GlslTest unit/GlslReadingTest.cpp unit/GlslInstrumentTest.cpp)

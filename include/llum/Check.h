@@ -1,6 +1,7 @@
 #pragma once
 
 #include "llum/Error.h"
+#include "llum/Messages.h"
 #include "llum/Scene.h"
 #include "llum/ViewChoice.h"
 
@@ -264,6 +265,10 @@ struct BatchEntry {
     std::string fullName, participant;
     /// Which pair was checked and why, when the submission had a choice (docs/teachers.md).
     std::string pair;
+    /// No usable pair was found (none, several, a link not followed, not a folder): `error`
+    /// says why; the report counts these apart from the pairs that failed to compile or run.
+    bool noPair = false;
+    double seconds = 0.0; ///< the wall time its check took
 };
 
 struct BatchOptions {
@@ -283,6 +288,9 @@ struct BatchOptions {
     std::string moodleColumns;
     /// The course's skeleton (--skeleton): a shader of it left unchanged is not the student's.
     std::filesystem::path skeleton;
+    /// The report pages' and the feedback's language (--lang; llum/Messages.h): ids (verdicts,
+    /// mistakes, CSV columns) stay as they are.
+    Language language = Language::English;
 };
 
 /// The budget a submission gets for `budgetSeconds` (BatchOptions).

@@ -107,9 +107,72 @@ TEST(CliCheck, BatchWritesCsvAndHtml) {
     EXPECT_NE(csv.find("compile-error,error,no,compile-error"), std::string::npos) << csv;
     EXPECT_NE(csv.find("empty,error,no,"), std::string::npos) << csv;
     const std::string html = readText(dir / "report" / "report.html");
-    EXPECT_NE(html.find("<img class=\"pass\" src=\"students/phong/plain-student.png\""),
-              std::string::npos);
+    EXPECT_NE(html.find("<img class=\"t pass\" loading=\"lazy\" "
+                        "src=\"students/phong/plain-student.png\""),
+              std::string::npos)
+        << html;
+    // The counts at the top: 1 pass, 1 fail, 1 error (compile-error), 1 without a pair.
+    for (const char* count :
+         {"data-category=\"pass\"><b>1</b>", "data-category=\"fail\"><b>1</b>",
+          "data-category=\"error\"><b>1</b>", "data-category=\"no-pair\"><b>1</b>"})
+        EXPECT_NE(html.find(count), std::string::npos) << count;
+    const std::string page = readText(dir / "report" / "students" / "phong" / "index.html");
+    for (const char* image : {"src=\"plain-student.png\"", "src=\"plain-reference.png\"",
+                              "src=\"plain-diff.png\"", "href=\"../../report.html\""})
+        EXPECT_NE(page.find(image), std::string::npos) << image;
+    EXPECT_TRUE(fs::exists(dir / "report" / "students" / "empty" / "index.html"));
     EXPECT_TRUE(fs::exists(dir / "report" / "students" / "phong" / "plain-student.png"));
+}
+
+TEST(CliCheck, BatchInCatalanAndSpanish) {
+    // --lang: the pages' words and the feedback from the catalogue; ids and CSV as they are.
+    const fs::path dir = freshDir("check-batch-lang");
+    for (const char* name : {"phong", "normal-matrix"}) {
+        fs::create_directories(dir / "submissions" / name);
+        for (const char* f : {"student.vert", "student.frag"})
+            fs::copy_file(pair(name, f), dir / "submissions" / name / f);
+    }
+    RunResult r =
+        runLlum({"check", "--batch", (dir / "submissions").string(), "--out", (dir / "ca").string(),
+                 "--lang", "ca", "--moodle", (dir / "ca.csv").string()});
+    EXPECT_EQ(r.status, 1) << r.out << r.err;
+    const std::string html = readText(dir / "ca" / "report.html");
+    for (const char* words :
+         {"<html lang=\"ca\">", "<h2>Estudiants</h2>", "2 trameses", "Errors més freqüents",
+          "data-template=\"{1} de {2} mostrats\"", ">correcte</td>", ">incorrecte</td>",
+          "<th data-type=\"number\">nota"})
+        EXPECT_NE(html.find(words), std::string::npos) << words;
+    EXPECT_EQ(html.find("<h2>Students</h2>"), std::string::npos);
+    const std::string page = readText(dir / "ca" / "students" / "normal-matrix" / "index.html");
+    for (const char* words : {"<h2>Proves</h2>", "<figcaption>referència</figcaption>",
+                              "<figcaption>diferència</figcaption>", "la classe</a>"})
+        EXPECT_NE(page.find(words), std::string::npos) << words;
+    // report.csv keeps the ids; the feedback is Catalan, the mistake's id and line kept.
+    const std::string csv = readText(dir / "ca" / "report.csv");
+    EXPECT_NE(csv.find("normal-matrix,fail,no,per-vertex"), std::string::npos) << csv;
+    const std::string grades = readText(dir / "ca.csv");
+    EXPECT_NE(grades.find("phong,10.00,\"llum check: correcte; qualificat segons no exercise"),
+              std::string::npos)
+        << grades;
+    EXPECT_NE(grades.find("llum check: incorrecte; normal-matrix (a student.vert:"),
+              std::string::npos)
+        << grades;
+    EXPECT_NE(grades.find("les normals no es transformen amb la NormalMatrix; proves que fallen: "
+                          "non-uniform-scale"),
+              std::string::npos)
+        << grades;
+
+    r = runLlum({"check", "--batch", (dir / "submissions").string(), "--out", (dir / "es").string(),
+                 "--lang", "es", "--moodle", (dir / "es.csv").string()});
+    EXPECT_EQ(r.status, 1) << r.out << r.err;
+    EXPECT_NE(readText(dir / "es" / "report.html").find("<h2>Estudiantes</h2>"), std::string::npos);
+    EXPECT_NE(
+        readText(dir / "es.csv").find("llum check: incorrecto; normal-matrix (en student.vert:"),
+        std::string::npos)
+        << readText(dir / "es.csv");
+    r = runLlum({"check", "--batch", (dir / "submissions").string(), "--lang", "fr"});
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find("--lang"), std::string::npos) << r.err;
 }
 
 TEST(CliCheck, BatchBadSubmissionsEachGetAnErrorRowAndMoodleGrades) {
