@@ -612,7 +612,11 @@ CheckReport runProbes(const ProgramSource& student, const CheckOptions& options,
                                                          "no-diffuse",
                                                          "ambient-without-ka",
                                                          "ambient-per-light",
-                                                         "normal-not-renormalized"};
+                                                         "normal-not-renormalized",
+                                                         "specular-without-gate",
+                                                         "ambient-diffuse-twice",
+                                                         "wrong-exponent",
+                                                         "uninitialised-variable"};
         auto isChecked = [&](const std::string& id) {
             return std::find(checked.begin(), checked.end(), id) != checked.end();
         };

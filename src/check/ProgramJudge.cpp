@@ -75,6 +75,105 @@ std::vector<std::pair<int, int>> tracePixels(const Scene& s) {
     return out;
 }
 
+// The light behind the sphere, seen from the camera: where N.L <= 0 near the rim, R.v is
+// close to 1, so a specular term without its N.L > 0 gate shows (a low shininess widens it).
+Scene behindProbe() {
+    Scene s = traceProbe();
+    s.lights[0].position = {-1.0f, 1.4f, -2.4f};
+    for (Object& o : s.objects)
+        o.mesh.setMaterial(
+            Material{{0.2f, 0.15f, 0.1f}, {0.8f, 0.35f, 0.2f}, glm::vec3(0.7f), 4.0f});
+    return s;
+}
+
+// The pixels where the light is behind the surface and the ungated specular term is bright.
+std::vector<std::pair<int, int>> gatePixels(const Scene& s) {
+    std::vector<std::pair<float, std::pair<int, int>>> c;
+    for (int y = 1; y < s.image.height; y += 2)
+        for (int x = 1; x < s.image.width; x += 2) {
+            const PixelExplanation e = explainPixel(s, x, y);
+            if (!e.hit || e.fragment.lights.empty())
+                continue;
+            const LightTerms& t = e.fragment.lights[0].terms;
+            if (t.NdotL > -0.02f)
+                continue;
+            const float shine = std::pow(std::max(0.0f, t.RdotV), e.fragment.material.shininess);
+            if (shine > 0.2f)
+                c.push_back({shine, {x, y}});
+        }
+    std::sort(c.begin(), c.end(), [](auto& a, auto& b) { return a.first > b.first; });
+    std::vector<std::pair<int, int>> out;
+    for (std::size_t k = 0; k < 3 && k < c.size(); ++k)
+        out.push_back(c[k * c.size() / 3].second);
+    return out;
+}
+
+// Two lights, for a program whose lights are an array: what is added once per light shows.
+Scene twoLightProbe() {
+    Scene s = traceProbe();
+    Light second;
+    second.position = {-2.0f, 0.5f, 2.5f};
+    second.color = {0.35f, 0.45f, 0.7f};
+    s.lights.push_back(second);
+    return s;
+}
+
+// The exponent of R.v a traced value was raised to (per component), from the reference's R.v
+// at its pixel.
+bool exponentOf(const std::vector<float>& value, float rv, const glm::vec3& ifKs, glm::vec3& k) {
+    if (!(rv > 0.05f && rv < 0.9995f) || (value.size() != 1 && value.size() < 3))
+        return false;
+    // A scalar is pow(R.v, k); a colour is If ks pow(R.v, k).
+    for (bool divided : {value.size() > 1}) {
+        bool ok = true;
+        for (int c = 0; c < 3 && ok; ++c) {
+            double x = value[value.size() == 1 ? 0 : std::size_t(c)];
+            if (divided)
+                x /= double(ifKs[c]);
+            ok = x > 1e-6 && x < 1.0 - 1e-6;
+            if (ok)
+                k[c] = float(std::log(x) / std::log(double(rv)));
+        }
+        if (ok)
+            return true;
+    }
+    return false;
+}
+
+// A local read before anything was assigned to it (`vec3 color; color += ...`): its value is
+// whatever the driver leaves there. Read from the program alone: the image may look right.
+void uninitialisedReads(const glsl::StageReading& r, const char* file,
+                        std::vector<Diagnosis>& out) {
+    if (!r.read)
+        return;
+    for (const glsl::Function& f : r.functions)
+        for (std::size_t v = 0; v < r.variables.size(); ++v) {
+            const glsl::Variable& var = r.variables[v];
+            if (var.storage != glsl::Storage::Local || var.function != f.name ||
+                var.type.basic != glsl::Type::Basic::Float || var.type.arraySize != 0)
+                continue;
+            for (int id : f.statements) {
+                const glsl::Statement& st = r.statements[std::size_t(id)];
+                const bool reads =
+                    std::find(st.reads.begin(), st.reads.end(), int(v)) != st.reads.end();
+                const bool writes =
+                    std::find(st.writes.begin(), st.writes.end(), int(v)) != st.writes.end();
+                if (!reads && !writes)
+                    continue;
+                if (reads)
+                    out.push_back({"uninitialised-variable", 0.95,
+                                   std::string(file[0] == 'v' ? "vert:" : "frag:") +
+                                       std::to_string(st.line) + ": " + st.text + ": " + var.name +
+                                       " is read before it is given a value (its value is "
+                                       "whatever the driver leaves there): give it one where "
+                                       "it is declared, " +
+                                       var.name + " = " + var.type.name + "(0.0)",
+                                   file, st.line});
+                break;
+            }
+        }
+}
+
 const char* mistakeText(const std::string& id) {
     static const std::map<std::string, const char*> texts = {
         {"light-not-in-eye-space", "the light's position is in SCA here: the reference's L uses "
@@ -99,6 +198,10 @@ const char* mistakeText(const std::string& id) {
         {"ambient-per-light", "the ambient term is added once per light: Ia ka once"},
         {"normal-not-renormalized", "the interpolated normal is not normalised again in the "
                                     "fragment shader: between the vertices it is shorter than 1"},
+        {"specular-without-gate", "the specular term is not gated by N.L > 0: a highlight "
+                                  "shows where the light is behind the surface"},
+        {"ambient-diffuse-twice", "ambient and diffuse are summed twice: Ia ka + Σ If kd (N·L) "
+                                  "once each"},
     };
     const auto it = texts.find(id);
     return it == texts.end() ? "" : it->second;
@@ -129,14 +232,51 @@ ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& ro
     // The terms of the colour need the light's colour llum sets (an unused ambient light is
     // what no-ambient is about).
     const bool coloursKnown = roles.find("If") != nullptr;
-    for (const auto& [x, y] : tracePixels(scene)) {
-        const PixelTrace t = tracer.trace(scene, x, y);
+    // The pixels traced: the main probe's; where the light is behind the surface (the gate);
+    // and, for a program with several lights, two lights at once.
+    struct Site {
+        const Scene* scene;
+        int x, y;
+    };
+    std::vector<Site> sites;
+    for (const auto& p : tracePixels(scene))
+        sites.push_back({&scene, p.first, p.second});
+    const Scene behind = behindProbe();
+    for (const auto& p : gatePixels(behind))
+        sites.push_back({&behind, p.first, p.second});
+    const Scene two = twoLightProbe();
+    if (roles.lightSlots() > 1)
+        for (const auto& p : tracePixels(two))
+            if (sites.size() < 18)
+                sites.push_back({&two, p.first, p.second});
+    // The exponent each statement that calls pow raised R.v to, per pixel (main probe).
+    struct Exponent {
+        std::string file, statement;
+        int line = 0;
+        std::vector<glm::vec3> k;
+    };
+    std::map<std::pair<std::string, int>, Exponent> exponents;
+    // The statements that read the ambient light and ran more than once at a pixel.
+    std::map<int, int> ambientRepeats;
+    const RoleBinding* iaRole = roles.find("Ia");
+    // Each pixel's colour whose bytes are not the reference's, with the mistakes' colours.
+    struct Colour {
+        glm::vec3 traced, reference;
+        std::vector<std::pair<std::string, glm::vec3>> mistakes;
+        float rv; ///< the reference's R.v on the main probe's lit side (else -1)
+        glm::vec3 ifKs, specular{0.0f};
+    };
+    std::vector<Colour> colours;
+    for (const Site& site : sites) {
+        const int x = site.x, y = site.y;
+        const PixelTrace t = tracer.trace(*site.scene, x, y);
         if (!t.covered)
             continue;
         ++out.pixels;
         if (!t.matches)
             out.notes.push_back("the trace at " + std::to_string(x) + "," + std::to_string(y) +
                                 " does not match the drawn pixel:" + t.mismatch);
+        const bool colourRight = sameBytes(glm::vec3(t.traced), t.reference, 2);
         // Each statement's values: a mistake's quantity and no reference's name, or a name.
         auto look = [&](const StageTrace& s, const char* file) {
             std::map<std::pair<std::string, int>, bool> seen;
@@ -144,6 +284,9 @@ ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& ro
                 if (v.statement < 0)
                     continue;
                 const glsl::Statement& st = s.reading.statements[std::size_t(v.statement)];
+                // An ungated specular value that never reaches the colour (gated later on).
+                if (v.mistake == "specular-without-gate" && colourRight)
+                    continue;
                 if (!v.mistake.empty() && !seen[{v.mistake, v.line}]) {
                     seen[{v.mistake, v.line}] = true;
                     Evidence& e = byLine[{v.mistake, {file, v.line}}];
@@ -155,7 +298,8 @@ ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& ro
                 }
             }
             for (auto& [key, e] : byLine)
-                if (key.second.first == file && key.first != "ambient-without-ka")
+                if (key.second.first == file && key.first != "ambient-without-ka" &&
+                    key.first != "specular-without-gate")
                     for (const TracedValue& v : s.values)
                         if (v.line == e.line && !v.matches.empty()) {
                             ++e.correct;
@@ -215,22 +359,65 @@ ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& ro
             }
         }
         look(t.vertex[0], "vertex");
+        // The exponent of R.v at the statements that call pow (the main probe's lit pixels).
+        if (site.scene == &scene) {
+            const PixelExplanation pe = explainPixel(scene, x, y);
+            if (pe.hit && !pe.fragment.lights.empty() && pe.fragment.lights[0].terms.NdotL > 0) {
+                const float rv = pe.fragment.lights[0].terms.RdotV;
+                const glm::vec3 ifKs = scene.lights[0].color * pe.fragment.material.specular;
+                for (const StageTrace* st : {&t.fragment, &t.vertex[0]})
+                    for (const TracedValue& v : st->values) {
+                        if (v.statement < 0 || !v.matches.empty() || !v.mistake.empty())
+                            continue;
+                        const glsl::Statement& s2 =
+                            st->reading.statements[std::size_t(v.statement)];
+                        if (std::find(s2.builtins.begin(), s2.builtins.end(), "pow") ==
+                            s2.builtins.end())
+                            continue;
+                        // Per vertex the fragment's R.v is not the vertex's: fragment only.
+                        if (st != &t.fragment)
+                            continue;
+                        glm::vec3 k(0.0f);
+                        if (!exponentOf(v.components, rv, ifKs, k))
+                            continue;
+                        Exponent& e = exponents[{"fragment", v.line}];
+                        e.file = "fragment";
+                        e.line = v.line;
+                        e.statement = s2.text;
+                        e.k.push_back(k);
+                        break;
+                    }
+            }
+        }
+        // A statement reading Ia run more than once at this pixel: once per light.
+        if (iaRole) {
+            const std::string ia = iaRole->variable.name.substr(0, iaRole->variable.name.find('['));
+            const int iv = t.fragment.reading.variable(ia, glsl::Storage::Uniform);
+            for (const TracedValue& v : t.fragment.values)
+                if (v.statement >= 0 && v.iteration >= 1) {
+                    const auto& rd = t.fragment.reading.statements[std::size_t(v.statement)].reads;
+                    if (iv >= 0 && std::find(rd.begin(), rd.end(), iv) != rd.end())
+                        ambientRepeats[v.line] = std::max(ambientRepeats[v.line], v.iteration + 1);
+                }
+        }
         for (const TracedValue& v : t.fragment.values)
             if (v.statement >= 0) {
                 const auto& b = t.fragment.reading.statements[std::size_t(v.statement)].builtins;
                 fragmentDots += std::count(b.begin(), b.end(), "dot") > 0;
             }
-        // The colour without one term (where that differs from the reference's colour).
+        // The colour, judged once the exponent is known (below).
         if (coloursKnown && !sameBytes(glm::vec3(t.traced), t.reference, 2)) {
-            for (const auto& [id, colour] : t.colourMistakes) {
-                if (sameBytes(colour, t.reference, 4))
-                    continue; // not told apart at this pixel
-                Evidence& e = byColour[id];
-                if (sameBytes(glm::vec3(t.traced), colour, 2))
-                    ++e.flagged;
-                else
-                    ++e.correct;
+            Colour c{glm::vec3(t.traced), t.reference, t.colourMistakes, -1.0f, glm::vec3(0.0f)};
+            if (site.scene == &scene) {
+                const PixelExplanation pe = explainPixel(scene, x, y);
+                if (pe.hit && !pe.fragment.lights.empty() &&
+                    pe.fragment.lights[0].terms.NdotL > 0) {
+                    c.rv = pe.fragment.lights[0].terms.RdotV;
+                    c.specular = pe.fragment.lights[0].terms.specular;
+                    c.ifKs = scene.lights[0].color * pe.fragment.material.specular;
+                }
             }
+            colours.push_back(std::move(c));
         }
     }
     if (out.pixels == 0) {
@@ -261,6 +448,21 @@ ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& ro
             continue;
         if (e.file == "fragment" && inVertex[key.first])
             continue;
+        // The same mistake passed on (`colRes = ...; return colRes;`): named where it starts.
+        const glsl::StageReading& stage =
+            e.file == "vertex" ? tracer.vertexReading() : tracer.fragmentReading();
+        bool passedOn = false;
+        for (const auto& [other, o] : byLine)
+            if (other.first == key.first && o.file == e.file && o.line < e.line && o.flagged >= 2 &&
+                o.flagged > o.correct)
+                for (const glsl::Statement& a : stage.statements)
+                    for (const glsl::Statement& b : stage.statements)
+                        if (a.line == o.line && b.line == e.line)
+                            for (int w : a.writes)
+                                passedOn = passedOn || std::find(b.reads.begin(), b.reads.end(),
+                                                                 w) != b.reads.end();
+        if (passedOn)
+            continue;
         const double confidence = double(e.flagged) / double(e.flagged + e.correct);
         Diagnosis d{key.first, confidence >= 0.9 ? 0.95 : 0.6,
                     std::string(e.file == "vertex" ? "vert:" : "frag:") + std::to_string(e.line) +
@@ -270,8 +472,77 @@ ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& ro
                     e.file, e.line};
         out.diagnoses.push_back(d);
     }
+    // The exponent: the same at every pixel and not the shininess.
+    bool exponentFound = false;
+    glm::vec3 exponentK(0.0f);
+    for (const auto& [where, e] : exponents) {
+        if (e.k.size() < 2)
+            continue;
+        bool same = true;
+        for (const glm::vec3& k : e.k)
+            for (int c = 0; c < 3; ++c)
+                same = same && std::abs(k[c] - e.k[0][c]) <= 0.02f * std::max(1.0f, e.k[0][c]);
+        const float n = 20.0f; // the trace probe's shininess
+        const glm::vec3 k = e.k[0];
+        if (!same ||
+            (std::abs(k.x - n) < 0.1f && std::abs(k.y - n) < 0.1f && std::abs(k.z - n) < 0.1f))
+            continue;
+        if (!exponentFound) {
+            exponentFound = true;
+            exponentK = k;
+        }
+        char value[96];
+        const glm::vec3 kd(0.8f, 0.35f, 0.2f), ka(0.2f, 0.15f, 0.1f), ks(0.7f);
+        auto near = [&](const glm::vec3& q) { return glm::length(k - q) < 0.02f; };
+        if (near(kd))
+            std::snprintf(value, sizeof value, "kd, the diffuse colour");
+        else if (near(ka))
+            std::snprintf(value, sizeof value, "ka, the ambient colour");
+        else if (near(ks))
+            std::snprintf(value, sizeof value, "ks, the specular colour");
+        else if (std::abs(k.x - k.y) < 0.02f * k.x && std::abs(k.x - k.z) < 0.02f * k.x)
+            std::snprintf(value, sizeof value, "%.3g at every pixel", double(k.x));
+        else
+            std::snprintf(value, sizeof value, "(%.3g, %.3g, %.3g)", double(k.x), double(k.y),
+                          double(k.z));
+        out.diagnoses.push_back({"wrong-exponent", 0.95,
+                                 "frag:" + std::to_string(e.line) + ": " + e.statement +
+                                     ": the exponent of R·v is " + value +
+                                     ", not the shininess (matshin, 20 in llum's probe) (at " +
+                                     std::to_string(e.k.size()) + " pixels)",
+                                 "fragment", e.line});
+    }
+    uninitialisedReads(tracer.vertexReading(), "vertex", out.diagnoses);
+    uninitialisedReads(fs, "fragment", out.diagnoses);
     // The colour's terms: at the output's last assignment, per fragment only (a per-vertex
     // colour misses the highlight anyway: its colour is no evidence of a missing term).
+    // Each pixel's colour: one mistake's colour, or two at once (their differences from the
+    // reference add up); the mistakes told apart there and not in it are evidence against.
+    for (Colour& c : colours) {
+        if (exponentFound && c.rv > 0.0f) {
+            glm::vec3 withK = c.reference - c.specular;
+            for (int k = 0; k < 3; ++k)
+                withK[k] += c.ifKs[k] * std::pow(c.rv, exponentK[k]);
+            c.mistakes.push_back({"wrong-exponent", withK});
+        }
+        const auto& m = c.mistakes;
+        std::vector<bool> apart(m.size()), hit(m.size());
+        for (std::size_t i = 0; i < m.size(); ++i)
+            apart[i] = !sameBytes(m[i].second, c.reference, 4);
+        bool found = false;
+        for (std::size_t i = 0; i < m.size() && !found; ++i)
+            if (apart[i] && sameBytes(c.traced, m[i].second, 2))
+                found = hit[i] = true;
+        for (std::size_t i = 0; i < m.size() && !found; ++i)
+            for (std::size_t j = i + 1; j < m.size() && !found; ++j)
+                if (apart[i] && apart[j] &&
+                    sameBytes(c.traced, m[i].second + m[j].second - c.reference, 2))
+                    found = hit[i] = hit[j] = true;
+        for (std::size_t i = 0; i < m.size(); ++i)
+            if (apart[i])
+                ++(hit[i] ? byColour[m[i].first].flagged : byColour[m[i].first].correct);
+    }
+    byColour.erase("wrong-exponent"); // named from the values above
     if (out.stage != "per-fragment")
         byColour.clear();
     int outLine = 0;
@@ -286,13 +557,22 @@ ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& ro
         if (std::any_of(out.diagnoses.begin(), out.diagnoses.end(),
                         [&](const Diagnosis& d) { return d.id == id; }))
             continue;
-        // A term missing at the output is not also the missing term another finding explains.
-        out.diagnoses.push_back({id, e.correct == 0 ? 0.95 : 0.6,
-                                 "frag:" + std::to_string(outLine) + ": " +
-                                     mistakeText(id.c_str()) +
-                                     " (the colour equals the reference's without it at " +
-                                     std::to_string(e.flagged) + " pixels)",
-                                 "fragment", outLine});
+        // Where it happens: the statement reading Ia that ran once per light; the output.
+        int line = outLine;
+        std::string statement;
+        if (id == "ambient-per-light" && !ambientRepeats.empty())
+            line = ambientRepeats.begin()->first;
+        for (const glsl::Statement& st : fs.statements)
+            if (st.line == line && statement.empty())
+                statement = st.text + ": ";
+        out.diagnoses.push_back(
+            {id, e.correct == 0 ? 0.95 : 0.6,
+             "frag:" + std::to_string(line) + ": " + statement + mistakeText(id.c_str()) +
+                 (id.rfind("no-", 0) == 0 ? " (the colour equals the reference's without it at "
+                                          : " (the colour equals the reference's with this "
+                                            "mistake at ") +
+                 std::to_string(e.flagged) + " pixels)",
+             "fragment", line});
     }
     if (!coloursKnown)
         out.notes.push_back("the light's colour or the ambient light is not a uniform llum "

@@ -198,6 +198,13 @@ void addPoint(Quantities& q, const LightingExplanation& e, const Scene& scene,
     q.push_back({"I (colour)", v3(e.total)});
 }
 
+// The specular term as the lecture's formula gives it without the N.L > 0 gate.
+glm::vec3 ungatedSpecular(const LightTerms& t, const Material& m, const glm::vec3& colour) {
+    if (m.shininess <= 0.0f)
+        return glm::vec3(0.0f);
+    return t.attenuation * colour * m.specular * std::pow(std::max(0.0f, t.RdotV), m.shininess);
+}
+
 // The quantities of the known mistakes at one point: (id, what, components). `model` is
 // the point and its normal as the mesh gives them (before TG).
 struct Model {
@@ -230,6 +237,14 @@ void addMistakes(Mistakes& q, const LightingExplanation& e, const Scene& scene,
         const LightTerms& t = e.lights[i].terms;
         add("reflect-wrong-sign", "R" + n + " = reflect(L, N) (the sign of L)",
             glm::reflect(t.L, e.normal));
+        // Where the light is behind the surface the reference has no specular term; one
+        // computed there all the same is the term without its N.L > 0 gate.
+        const glm::vec3 ungated = ungatedSpecular(t, e.material, scene.lights[i].color);
+        if (t.NdotL <= 0.0f && std::max({ungated.r, ungated.g, ungated.b}) > 0.02f)
+            add("specular-without-gate",
+                "specular" + n + " If ks max(0, R.v)^n where N.L = " + std::to_string(t.NdotL) +
+                    " (no N.L > 0 gate)",
+                ungated);
     }
     add("normal-not-transformed", "N in model space (no NormalMatrix)",
         glm::normalize(model.normal));
@@ -245,16 +260,22 @@ void addMistakes(Mistakes& q, const LightingExplanation& e, const Scene& scene,
 // The reference's colour with one mistake each (id, colour).
 std::vector<std::pair<std::string, glm::vec3>> colourMistakes(const LightingExplanation& e,
                                                               const Scene& scene) {
-    glm::vec3 diffuse(0.0f), specular(0.0f);
-    for (const LightExplanation& l : e.lights) {
-        diffuse += l.terms.diffuse;
-        specular += l.terms.specular;
+    glm::vec3 diffuse(0.0f), specular(0.0f), ungated(0.0f);
+    for (std::size_t i = 0; i < e.lights.size(); ++i) {
+        const LightTerms& t = e.lights[i].terms;
+        diffuse += t.diffuse;
+        specular += t.specular;
+        ungated += t.NdotL > 0.0f || i >= scene.lights.size()
+                       ? t.specular
+                       : ungatedSpecular(t, e.material, scene.lights[i].color);
     }
     std::vector<std::pair<std::string, glm::vec3>> out = {
         {"no-specular", e.ambient + diffuse},
         {"no-ambient", diffuse + specular},
         {"no-diffuse", e.ambient + specular},
         {"ambient-without-ka", scene.ambient + diffuse + specular},
+        {"ambient-diffuse-twice", 2.0f * (e.ambient + diffuse) + specular},
+        {"specular-without-gate", e.ambient + diffuse + ungated},
     };
     if (e.lights.size() > 1)
         out.push_back(

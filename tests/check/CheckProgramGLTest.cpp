@@ -95,6 +95,32 @@ TEST(CheckProgramGL, TwoAndThreeMistakesAreAllNamed) {
                    {"ambient-without-ka", "fragment", "return llumAmbient;"}});
 }
 
+TEST(CheckProgramGL, MistakesOfTheTermsAreReadFromTheValuesAtTheirLines) {
+    // Especular() without its N.L > 0 gate: traced where the light is behind the surface.
+    expectProgram("sense-porta", "per-fragment",
+                  {{"specular-without-gate", "fragment", "return ks * colF * s;"}});
+    // A constant exponent (10, not matshin) and Ambient() + Difus() + Phong(), where Phong()
+    // has them already; a camera light beside the scene light (switched off).
+    expectProgram("exponent-constant", "per-fragment",
+                  {{"wrong-exponent", "fragment", "colRes = ks * colF * pow(RV, exponent);"},
+                   {"ambient-diffuse-twice", "fragment", "FragColor = vec4(color, 1.0);"}});
+    // Lambert() + Phong() and no gate: the two at once, each at its line.
+    expectProgram("dos-errors-porta", "per-fragment",
+                  {{"specular-without-gate", "fragment",
+                    "return ks * colF * pow(max(0.0, dot(R, V)), brillantor);"},
+                   {"ambient-diffuse-twice", "fragment", "FragColor = vec4(suma, 1.0);"}});
+}
+
+TEST(CheckProgramGL, ALightArraysLoopWithThreeMistakes) {
+    // A loop over numFocus lights: the ambient added in the loop (once per light), the sum
+    // never initialised, the specular term ungated (named where it starts, not where it is
+    // returned).
+    expectProgram("tres-errors-bucle", "per-fragment",
+                  {{"specular-without-gate", "fragment", "colRes = ks * colF * pow("},
+                   {"uninitialised-variable", "fragment", "color += Ambient()"},
+                   {"ambient-per-light", "fragment", "return llumAmbient * ka;"}});
+}
+
 TEST(CheckProgramGL, AnExerciseDecidesTheStage) {
     const fs::path docs = fs::path(LLUM_TEST_DATA_DIR) / ".." / ".." / "docs" / "exercises";
     CheckOptions phongExercise;
