@@ -195,6 +195,9 @@ struct ProgramReading {
     int pixels = 0;    ///< pixels traced
     std::vector<Diagnosis> diagnoses;
     std::vector<std::string> notes; ///< what could not be read or checked, and why
+    /// Mistakes the trace probes could not show for this program (the gate with a camera
+    /// light, a per-light term with one light): the images' finding on them stands.
+    std::vector<std::string> unchecked;
 };
 
 /// The light a shader fixes (no uniform for its position), as read back by fitting renders of

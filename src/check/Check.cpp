@@ -403,6 +403,29 @@ CheckReport checkShaders(const fs::path& vertexFile, const fs::path& fragmentFil
 
 namespace {
 
+// What the probes draw where the program fixes it itself, for the trace probe.
+TraceFixed traceFixed(const CheckReport& report, const std::vector<Probe>& probes) {
+    TraceFixed f;
+    const FixedLight& l = report.fixedLight;
+    if (!report.interface.find("posFocus") && l.fitted && !l.directional) {
+        f.light = true;
+        f.world = l.world;
+        f.position = {l.position[0], l.position[1], l.position[2]};
+    }
+    if (probes.empty() || probes.front().scene.lights.empty())
+        return f;
+    if (!report.interface.find("If") && f.light) {
+        f.colour = true;
+        f.color = l.colorFitted ? glm::vec3(l.color[0], l.color[1], l.color[2])
+                                : probes.front().scene.lights[0].color;
+    }
+    if (!report.interface.find("Ia")) {
+        f.ambient = true;
+        f.ambientValue = probes.front().scene.ambient;
+    }
+    return f;
+}
+
 CheckReport runProbes(const ProgramSource& student, const CheckOptions& options,
                       CheckReport report) {
     const Interface& roles = report.interface;
@@ -422,7 +445,7 @@ CheckReport runProbes(const ProgramSource& student, const CheckOptions& options,
     if (run.empty()) {
         // No probe could run (the light adds nothing to the calibration quad, say): what the
         // program's values show is the diagnosis, where they show one.
-        report.program = readProgram(student, roles, options);
+        report.program = readProgram(student, roles, options, traceFixed(report, probes));
         if (report.program.read && !report.program.diagnoses.empty()) {
             std::erase_if(report.diagnoses, [](const Diagnosis& d) { return d.id == "no-light"; });
             report.diagnoses.push_back(
@@ -595,7 +618,7 @@ CheckReport runProbes(const ProgramSource& student, const CheckOptions& options,
     // The program read: its traced values decide the mistakes, each at its line; the images'
     // nearest variant stays the witness where the program shows none.
     if (!timedOut) {
-        report.program = readProgram(student, roles, options);
+        report.program = readProgram(student, roles, options, traceFixed(report, probes));
         const ProgramReading& pr = report.program;
         // The mistakes the reading checks; the images' others stay, as their witness.
         static const std::vector<std::string> checked = {"light-not-in-eye-space",
@@ -618,7 +641,8 @@ CheckReport runProbes(const ProgramSource& student, const CheckOptions& options,
                                                          "wrong-exponent",
                                                          "uninitialised-variable"};
         auto isChecked = [&](const std::string& id) {
-            return std::find(checked.begin(), checked.end(), id) != checked.end();
+            return std::find(checked.begin(), checked.end(), id) != checked.end() &&
+                   std::find(pr.unchecked.begin(), pr.unchecked.end(), id) == pr.unchecked.end();
         };
         auto named = [&](const std::string& id) {
             return std::any_of(pr.diagnoses.begin(), pr.diagnoses.end(),

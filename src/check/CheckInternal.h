@@ -360,8 +360,19 @@ std::vector<Switch> findSwitches(const Interface& interface, const std::string& 
 /// The program read and traced in a child process (a loop or a crash costs only it): the
 /// stage from the data flow, and each mistake its values show at the trace probe's pixels,
 /// with its line (ProgramJudge.cpp).
+/// What the probes fixed where the program has no uniform for it (a constant or computed
+/// light, read from the program or fitted to its images): the trace probe draws the same.
+struct TraceFixed {
+    bool light = false; ///< the light's position is the program's own (a point light)
+    bool world = true;  ///< `position` in SCA; otherwise in SCO (a camera light)
+    glm::vec3 position{0.0f};
+    bool colour = false; ///< the light's colour is the program's own
+    glm::vec3 color{0.0f};
+    bool ambient = false; ///< Ia is the program's own
+    glm::vec3 ambientValue{0.0f};
+};
 ProgramReading readProgram(const ProgramSource& student, const Interface& roles,
-                           const CheckOptions& options);
+                           const CheckOptions& options, const TraceFixed& fixed = {});
 
 /// Distance of the student's images to each variant's, and the diagnoses it supports.
 struct Nearest {

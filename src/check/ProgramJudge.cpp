@@ -223,15 +223,30 @@ struct Evidence {
     int line = 0;
 };
 
-ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& roles) {
+// The trace probe with what the program fixes itself: its light, its colour, its ambient.
+Scene withFixed(Scene s, const TraceFixed& fixed) {
+    if (fixed.light)
+        s.lights[0].position =
+            fixed.world
+                ? fixed.position
+                : glm::vec3(glm::inverse(s.camera.view()) * glm::vec4(fixed.position, 1.0f));
+    if (fixed.colour)
+        s.lights[0].color = fixed.color;
+    if (fixed.ambient)
+        s.ambient = fixed.ambientValue;
+    return s;
+}
+
+ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& roles,
+                     const TraceFixed& fixed) {
     ProgramReading out;
-    const Scene scene = traceProbe();
+    const Scene scene = withFixed(traceProbe(), fixed);
     std::map<std::pair<std::string, std::pair<std::string, int>>, Evidence> byLine;
     std::map<std::string, Evidence> byColour;
     int fragmentDots = 0;
     // The terms of the colour need the light's colour llum sets (an unused ambient light is
     // what no-ambient is about).
-    const bool coloursKnown = roles.find("If") != nullptr;
+    const bool coloursKnown = roles.find("If") != nullptr || fixed.colour;
     // The pixels traced: the main probe's; where the light is behind the surface (the gate);
     // and, for a program with several lights, two lights at once.
     struct Site {
@@ -241,11 +256,24 @@ ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& ro
     std::vector<Site> sites;
     for (const auto& p : tracePixels(scene))
         sites.push_back({&scene, p.first, p.second});
-    const Scene behind = behindProbe();
-    for (const auto& p : gatePixels(behind))
+    // A light the program fixes cannot be moved behind the sphere: for one fixed in the
+    // scene the camera goes to the other side instead; a camera light is never behind.
+    Scene behind = withFixed(behindProbe(), fixed);
+    if (fixed.light && fixed.world) {
+        const float d = glm::length(behind.camera.eye);
+        const glm::vec3 away = -glm::normalize(fixed.position);
+        behind.camera.eye = d * glm::normalize(away + glm::vec3(0.0f, 0.74f, 0.0f));
+    }
+    const std::vector<std::pair<int, int>> gate =
+        fixed.light && !fixed.world ? std::vector<std::pair<int, int>>{} : gatePixels(behind);
+    for (const auto& p : gate)
         sites.push_back({&behind, p.first, p.second});
-    const Scene two = twoLightProbe();
-    if (roles.lightSlots() > 1)
+    if (gate.size() < 2)
+        out.unchecked.push_back("specular-without-gate");
+    const Scene two = withFixed(twoLightProbe(), fixed);
+    if (roles.lightSlots() <= 1 || fixed.light)
+        out.unchecked.push_back("ambient-per-light");
+    if (roles.lightSlots() > 1 && !fixed.light)
         for (const auto& p : tracePixels(two))
             if (sites.size() < 18)
                 sites.push_back({&two, p.first, p.second});
@@ -530,7 +558,7 @@ ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& ro
         for (std::size_t i = 0; i < m.size(); ++i)
             apart[i] = !sameBytes(m[i].second, c.reference, 4);
         bool found = false;
-        for (std::size_t i = 0; i < m.size() && !found; ++i)
+        for (std::size_t i = 0; i < m.size(); ++i) // every one it equals (they may coincide)
             if (apart[i] && sameBytes(c.traced, m[i].second, 2))
                 found = hit[i] = true;
         for (std::size_t i = 0; i < m.size() && !found; ++i)
@@ -589,11 +617,8 @@ nlohmann::json toJson(const ProgramReading& r) {
                      {"text", x.text},
                      {"file", x.file},
                      {"line", x.line}});
-    return {{"read", r.read},
-            {"stage", r.stage},
-            {"pixels", r.pixels},
-            {"diagnoses", d},
-            {"notes", r.notes}};
+    return {{"read", r.read},     {"unchecked", r.unchecked}, {"stage", r.stage},
+            {"pixels", r.pixels}, {"diagnoses", d},           {"notes", r.notes}};
 }
 
 ProgramReading fromJson(const std::string& text) {
@@ -611,6 +636,8 @@ ProgramReading fromJson(const std::string& text) {
                                d.value("file", ""), d.value("line", 0)});
     for (const auto& n : j.value("notes", nlohmann::json::array()))
         r.notes.push_back(n.get<std::string>());
+    for (const auto& n : j.value("unchecked", nlohmann::json::array()))
+        r.unchecked.push_back(n.get<std::string>());
     return r;
 }
 
@@ -851,9 +878,9 @@ std::vector<std::string> switchOffExtraLights(Interface& interface, const std::s
 }
 
 ProgramReading readProgram(const ProgramSource& student, const Interface& roles,
-                           const CheckOptions& options) {
+                           const CheckOptions& options, const TraceFixed& fixed) {
     ProgramReading result;
-    if (!roles.find("posFocus")) {
+    if (!roles.find("posFocus") && !fixed.light) {
         result.notes.push_back("the light's position is not a uniform llum knows (fixed in the "
                                "shader?): the program's values are not checked against the "
                                "reference's (llum reads the images only)");
@@ -874,7 +901,7 @@ ProgramReading readProgram(const ProgramSource& student, const Interface& roles,
     };
     job.describe = [&] {
         try {
-            return toJson(judge(*tracer, pair, roles)).dump();
+            return toJson(judge(*tracer, pair, roles, fixed)).dump();
         } catch (const std::exception& e) {
             ProgramReading failed;
             failed.notes.push_back(std::string("llum could not trace the program: ") + e.what());
