@@ -21,6 +21,7 @@
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <set>
 
 namespace llum::check {
 
@@ -838,6 +839,66 @@ std::vector<Switch> findSwitches(const Interface& interface, const std::string& 
     return out;
 }
 
+namespace {
+
+// The variables of `r` that carry a material's colour (the attribute `attribute` in the
+// vertex stage; in the fragment stage the varyings the vertex stage writes from it).
+std::vector<int> materialVariables(const glsl::StageReading& vs, const glsl::StageReading& r,
+                                   const std::string& attribute) {
+    std::vector<int> out;
+    const int a = vs.variable(attribute, glsl::Storage::In);
+    if (a < 0)
+        return out;
+    if (&vs == &r)
+        return {a};
+    for (std::size_t o = 0; o < vs.variables.size(); ++o) {
+        if (vs.variables[o].storage != glsl::Storage::Out)
+            continue;
+        const std::vector<int> deps = vs.dependencies(int(o));
+        if (std::find(deps.begin(), deps.end(), a) == deps.end())
+            continue;
+        const int f = r.variable(vs.variables[o].name, glsl::Storage::In);
+        if (f >= 0)
+            out.push_back(f);
+    }
+    return out;
+}
+
+bool readsAny(const glsl::Statement& st, const std::vector<int>& vars) {
+    return std::any_of(vars.begin(), vars.end(), [&](int v) {
+        return std::find(st.reads.begin(), st.reads.end(), v) != st.reads.end();
+    });
+}
+
+// Whether the uniform `u` of `r` is a tint of kd: read beside kd, and never on the way to a
+// term with ks (directly, or as an argument of a function that reads ks). A light's colour
+// multiplies both terms. `where`: the statement that multiplies it with kd.
+bool tintOfKd(const glsl::StageReading& r, int u, const std::vector<int>& kd,
+              const std::vector<int>& ks, std::string& where) {
+    std::set<std::string> specularFunctions;
+    for (const glsl::Function& f : r.functions)
+        for (int id : f.statements)
+            if (readsAny(r.statements[std::size_t(id)], ks))
+                specularFunctions.insert(f.name);
+    bool withKd = false, withKs = false;
+    for (const glsl::Statement& st : r.statements) {
+        if (std::find(st.reads.begin(), st.reads.end(), u) == st.reads.end())
+            continue;
+        if (readsAny(st, ks))
+            withKs = true;
+        for (const std::string& c : st.calls)
+            withKs = withKs || specularFunctions.count(c) > 0;
+        if (!withKd && readsAny(st, kd)) {
+            withKd = true;
+            where = std::string(r.stage == glsl::Stage::Vertex ? "vert:" : "frag:") +
+                    std::to_string(st.line) + ": " + st.text;
+        }
+    }
+    return withKd && !withKs;
+}
+
+} // namespace
+
 std::vector<std::string> switchOffExtraLights(Interface& interface, const std::string& vertexSource,
                                               const std::string& fragmentSource) {
     std::vector<std::string> notes;
@@ -867,6 +928,27 @@ std::vector<std::string> switchOffExtraLights(Interface& interface, const std::s
         }
         if (!used)
             continue;
+        // A tint on kd (colObjecte * kd) is the material's, not a light's: white leaves the
+        // reference's kd as it is.
+        std::string tintAt;
+        const RoleBinding* kdRole = interface.find("matdiff");
+        const RoleBinding* ksRole = interface.find("matspec");
+        bool tint = false;
+        for (const glsl::StageReading& r : stages) {
+            const int v = r.variable(u.name, glsl::Storage::Uniform);
+            if (v < 0 || !kdRole || !ksRole || !r.read || !stages[0].read)
+                continue;
+            tint = tint || tintOfKd(r, v, materialVariables(stages[0], r, kdRole->variable.name),
+                                    materialVariables(stages[0], r, ksRole->variable.name), tintAt);
+        }
+        if (tint) {
+            u.value.assign(std::max<std::size_t>(u.value.size(), 3), 1.0f);
+            notes.push_back(u.name + " = (1, 1, 1): it multiplies kd alone (" + tintAt +
+                            "), a tint of the material, not a light's colour: white leaves kd "
+                            "as llum's reference has it; --set " +
+                            u.name + "=R,G,B to change");
+            continue;
+        }
         u.value.assign(std::max<std::size_t>(u.value.size(), 3), 0.0f);
         u.sceneEye = false; // a colour named for the camera light (colFocusCam): no position
         notes.push_back(u.name + " = (0, 0, 0): a second light's colour beside " +

@@ -121,6 +121,27 @@ TEST(CheckProgramGL, ALightArraysLoopWithThreeMistakes) {
                    {"ambient-per-light", "fragment", "return llumAmbient * ka;"}});
 }
 
+TEST(CheckProgramGL, ATintOnKdIsToldFromALightsColourByItsDataFlow) {
+    // colObjecte multiplies kd alone (a tint of the material): left white, not switched off
+    // as the camera light's colour colFocusCamera is (that one multiplies kd and ks).
+    const fs::path d = dir("tint-objecte");
+    const CheckReport r = checkShaders(d / "student.vert", d / "student.frag", CheckOptions{});
+    EXPECT_EQ(std::string(verdict(r)), "pass") << formatText(r);
+    const std::string at =
+        "frag:" +
+        std::to_string(lineOf(d / "student.frag", "colRes = colF * kd * colObjecte * dot(N, L);")) +
+        ": colRes = colF * kd * colObjecte * dot(N, L);";
+    EXPECT_TRUE(std::any_of(r.notes.begin(), r.notes.end(), [&](const std::string& n) {
+        return n.rfind("colObjecte = (1, 1, 1): it multiplies kd alone (" + at +
+                           "), a tint of the material",
+                       0) == 0;
+    })) << formatText(r);
+    EXPECT_TRUE(std::any_of(r.notes.begin(), r.notes.end(), [](const std::string& n) {
+        return n.rfind("colFocusCamera = (0, 0, 0): a second light's colour beside colFocus", 0) ==
+               0;
+    })) << formatText(r);
+}
+
 TEST(CheckProgramGL, AnExerciseDecidesTheStage) {
     const fs::path docs = fs::path(LLUM_TEST_DATA_DIR) / ".." / ".." / "docs" / "exercises";
     CheckOptions phongExercise;
@@ -278,21 +299,24 @@ TEST(CheckProgramGL, EveryBranchOfASwitchIsCheckedAndAMistakeInOneIsNamedWithIt)
     // bool focusCamera: false, the scene light (view * posFocus), right; true, a light at the
     // camera (L = normalize(-vertSCO)) whose branch forgot the ambient term. The check runs
     // under false (the branch that reads posFocus) and again under true, where posFocus is
-    // not read: that light is read back from the shader (at the camera) and the branch fails.
+    // not read: that light is read back from the shader (at the camera), the program is
+    // traced under it, and the branch fails with its missing term named at its line.
     const fs::path d = dir("interruptor-camera");
     const CheckReport r = checkShaders(d / "student.vert", d / "student.frag", CheckOptions{});
     EXPECT_EQ(std::string(verdict(r)), "fail") << formatText(r);
     EXPECT_TRUE(std::find(r.notes.begin(), r.notes.end(),
                           "every branch of focusCamera checked: focusCamera = false: pass (the "
-                          "check above); focusCamera = true: fail (wrong-formula). --set "
+                          "check above); focusCamera = true: fail (no-ambient). --set "
                           "focusCamera=... checks one alone") != r.notes.end())
         << formatText(r);
     // Under false every probe passes; the mistake is the other branch's, named with it.
     for (const ProbeResult& p : r.probes)
         EXPECT_NE(p.status, ProbeStatus::Fail) << p.probe;
-    EXPECT_TRUE(std::any_of(r.diagnoses.begin(), r.diagnoses.end(), [](const Diagnosis& x) {
-        return x.id == "wrong-formula" &&
-               x.text == "focusCamera = true: the ambient term Ia * ka is missing";
+    const std::string named = "focusCamera = true: frag:" +
+                              std::to_string(lineOf(d / "student.frag", "FragColor = vec4(")) +
+                              ": FragColor = vec4(color, 1.0);: the colour has no ambient term";
+    EXPECT_TRUE(std::any_of(r.diagnoses.begin(), r.diagnoses.end(), [&](const Diagnosis& x) {
+        return x.id == "no-ambient" && x.confidence >= 0.9 && x.text.rfind(named, 0) == 0;
     })) << formatText(r);
     // The camera branch alone (--set): posFocus unread, the light is the shader's own.
     CheckOptions camera;
