@@ -18,3 +18,11 @@ if(LLUM_WITH_GL)
   target_link_libraries(llum_tracebench PRIVATE llum::llum PkgConfig::EPOXY benchmark::benchmark
     benchmark::benchmark_main)
 endif()
+
+# The confusion matrix of llum check over the labelled pairs: docs/check-confusion.md.
+if(LLUM_WITH_GL)
+  add_executable(llum_confusion Confusion.cpp)
+  target_compile_definitions(llum_confusion PRIVATE
+    LLUM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+  target_link_libraries(llum_confusion PRIVATE llum::llum nlohmann_json::nlohmann_json)
+endif()

@@ -134,7 +134,6 @@ void appendUtf8(std::string& out, char32_t cp) {
     }
 }
 
-
 // GitHub's anchor for a heading's text: lower case, each space a '-', punctuation and symbols
 // dropped (letters, digits, '-' and '_' stay, accented letters too). The Latin-1 and general
 // punctuation blocks are the non-ASCII symbols these docs use (·, —, ’, §, ×, →, ≤).
@@ -208,7 +207,9 @@ std::vector<std::string> brokenLinks(const std::filesystem::path& root, const st
             const std::string path = target.substr(0, hash);
             const std::string anchor = hash == std::string::npos ? "" : target.substr(hash + 1);
             if (!path.empty() && path[0] == '/') {
-                broken.push_back(target + ": an absolute path (GitHub resolves it from the site, not the repository)");
+                broken.push_back(
+                    target +
+                    ": an absolute path (GitHub resolves it from the site, not the repository)");
                 continue;
             }
             const std::filesystem::path resolved = path.empty() ? root / file : dir / path;
@@ -229,7 +230,6 @@ std::vector<std::string> brokenLinks(const std::filesystem::path& root, const st
     }
     return broken;
 }
-
 
 } // namespace
 
@@ -318,4 +318,75 @@ TEST(Docs, NoDocCitesASpecificationOutsideTheRepository) {
                 EXPECT_EQ(line.find(cited), std::string::npos)
                     << file << ":" << n << ": cites \"" << cited << "\": link to docs/model.md";
     }
+}
+
+TEST(Docs, TheConfusionMatrixHoldsItsDiagonalForEveryLabelledPair) {
+    // docs/check-confusion.md is written by bench/Confusion.cpp from tests/data/labels.json:
+    // each labelled pair has its row, with the labels' ids as expected and llum's the same
+    // ("ok"), and nothing off the diagonal. A label added without running the tool again, or
+    // a run that names another id, fails here.
+    const std::string doc = readDoc("check-confusion.md");
+    ASSERT_FALSE(doc.empty());
+    std::ifstream in(std::filesystem::path(LLUM_TEST_DATA_DIR) / "labels.json");
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string labels = text.str();
+    const std::regex entry(
+        R"re(\{"pair": "([^"]+)", "verdict": "(pass|fail)", "ids": \[([^\]]*)\]\})re");
+    int pairs = 0;
+    for (std::sregex_iterator it(labels.begin(), labels.end(), entry), end; it != end; ++it) {
+        ++pairs;
+        const std::string pair = (*it)[1], verdict = (*it)[2];
+        std::vector<std::string> ids;
+        const std::string list = (*it)[3];
+        const std::regex quoted("\"([^\"]+)\"");
+        for (std::sregex_iterator q(list.begin(), list.end(), quoted), qend; q != qend; ++q)
+            ids.push_back((*q)[1]);
+        std::sort(ids.begin(), ids.end());
+        std::string expected;
+        for (const std::string& id : ids)
+            expected += (expected.empty() ? "" : ", ") + ("`" + id + "`");
+        if (expected.empty())
+            expected = "—";
+        const std::string row = "| `" + pair + "` | " + verdict + " (" + verdict + ") | " +
+                                expected + " | " + expected + " | ";
+        const std::size_t at = doc.find(row);
+        ASSERT_NE(at, std::string::npos) << row;
+        const std::size_t eol = doc.find('\n', at);
+        EXPECT_NE(doc.substr(at, eol - at).find("| ok |"), std::string::npos) << row;
+    }
+    EXPECT_GE(pairs, 20);
+    EXPECT_EQ(doc.find("**differs**"), std::string::npos);
+    EXPECT_NE(doc.find("Every pair as its labels say."), std::string::npos);
+    // Off the diagonal: each matrix row has one count, in its own column.
+    const std::size_t matrix = doc.find("| expected \\ named |");
+    ASSERT_NE(matrix, std::string::npos);
+    std::istringstream lines(doc.substr(matrix));
+    std::string header, line;
+    std::getline(lines, header);
+    std::vector<std::string> columns;
+    for (std::size_t p = header.find("`"); p != std::string::npos;
+         p = header.find("`", header.find("`", p + 1) + 1))
+        columns.push_back(header.substr(p + 1, header.find("`", p + 1) - p - 1));
+    std::getline(lines, line); // | --- |
+    int rows = 0;
+    while (std::getline(lines, line) && line.rfind("| `", 0) == 0) {
+        ++rows;
+        const std::string id = line.substr(3, line.find('`', 3) - 3);
+        std::vector<std::string> cells;
+        std::size_t p = line.find('|', 1);
+        while (p != std::string::npos) {
+            const std::size_t q = line.find('|', p + 1);
+            if (q == std::string::npos)
+                break;
+            std::string c = line.substr(p + 1, q - p - 1);
+            c.erase(std::remove(c.begin(), c.end(), ' '), c.end());
+            cells.push_back(c);
+            p = q;
+        }
+        ASSERT_EQ(cells.size(), columns.size()) << line;
+        for (std::size_t c = 0; c < cells.size(); ++c)
+            EXPECT_EQ(!cells[c].empty(), columns[c] == id) << id << " named as " << columns[c];
+    }
+    EXPECT_GE(rows, 10);
 }
