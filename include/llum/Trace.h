@@ -36,6 +36,9 @@ struct TracedValue {
     /// When it equals none of those: the known mistake's quantity it equals (its id in
     /// `mistake`, "light-not-in-eye-space", and what it is in `mistakeText`).
     std::string mistake, mistakeText;
+    /// When it equals a reference quantity: the mistake whose quantity it equals as well (the
+    /// two coincide at this point), else empty.
+    std::string alsoMistake;
 };
 
 struct StageTrace {

@@ -330,7 +330,7 @@ ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& ro
                 if (key.second.first == file && key.first != "ambient-without-ka" &&
                     key.first != "specular-without-gate")
                     for (const TracedValue& v : s.values)
-                        if (v.line == e.line && !v.matches.empty()) {
+                        if (v.line == e.line && !v.matches.empty() && v.alsoMistake != key.first) {
                             ++e.correct;
                             break;
                         }

@@ -285,8 +285,17 @@ std::vector<std::pair<std::string, glm::vec3>> colourMistakes(const LightingExpl
 
 // A value with no correct name that equals a known mistake's quantity.
 void nameMistake(TracedValue& v, const Mistakes& q) {
-    if (!v.matches.empty() || v.components.size() < 3 || v.components.size() > 4)
+    if (v.components.size() < 3 || v.components.size() > 4)
         return;
+    if (!v.matches.empty()) {
+        // Right, and equal to a mistake's quantity too (where the two coincide): no evidence
+        // either way for that mistake.
+        TracedValue other = v;
+        other.matches.clear();
+        nameMistake(other, q);
+        v.alsoMistake = other.mistake;
+        return;
+    }
     for (const auto& [id, what] : q) {
         double err = 0.0, size = 1.0;
         for (std::size_t i = 0; i < 3; ++i) {

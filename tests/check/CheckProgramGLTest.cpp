@@ -121,6 +121,15 @@ TEST(CheckProgramGL, ALightArraysLoopWithThreeMistakes) {
                    {"ambient-per-light", "fragment", "return llumAmbient * ka;"}});
 }
 
+TEST(CheckProgramGL, TheNormalMatrixMistakeIsDecidedByTheValues) {
+    // Gouraud, NormalMatrix = mat3(view * TG): at the vertices where it coincides with the
+    // right normal matrix (on the squashed sphere's axes) the value is no evidence either way,
+    // so the others decide it, confidently.
+    expectProgram(
+        "../check/normal-matrix", "per-vertex",
+        {{"normal-matrix", "vertex", "vec3 NormSCO = normalize(NormalMatrix * normal);"}});
+}
+
 TEST(CheckProgramGL, ATintOnKdIsToldFromALightsColourByItsDataFlow) {
     // colObjecte multiplies kd alone (a tint of the material): left white, not switched off
     // as the camera light's colour colFocusCamera is (that one multiplies kd and ks).
