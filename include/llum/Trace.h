@@ -72,6 +72,10 @@ struct PixelTrace {
     /// The reference's colour with one mistake each, at that pixel (id, colour): no-specular,
     /// no-ambient, no-diffuse, ambient-without-ka, ambient-per-light.
     std::vector<std::pair<std::string, glm::vec3>> colourMistakes;
+    /// The same per vertex (Gouraud's reference at each corner): its colour, and with one
+    /// mistake each.
+    std::array<glm::vec3, 3> vertexReference{};
+    std::array<std::vector<std::pair<std::string, glm::vec3>>, 3> vertexColourMistakes;
     std::vector<float> normalReference; ///< the reference's unit N (SCO) at the fragment
     double seconds = 0.0;               ///< the trace's own time (compiled already)
 };

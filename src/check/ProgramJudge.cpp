@@ -294,8 +294,37 @@ ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& ro
         std::vector<std::pair<std::string, glm::vec3>> mistakes;
         float rv; ///< the reference's R.v on the main probe's lit side (else -1)
         glm::vec3 ifKs, specular{0.0f};
+        std::vector<std::pair<int, glm::vec3>> steps; ///< per vertex: each value it took
     };
-    std::vector<Colour> colours;
+    std::map<std::string, int> firstLine; ///< per vertex: where the mistake's colour appears
+    std::vector<Colour> colours, vertexColours;
+    // The vertex stage's output the fragment's colour is passed on from (a per-vertex stage),
+    // and the statement that last writes it.
+    int vertexColour = -1, vertexColourLine = 0;
+    {
+        const glsl::StageReading& vs = tracer.vertexReading();
+        const glsl::StageReading& fr = tracer.fragmentReading();
+        int fout = -1;
+        for (std::size_t v = 0; v < fr.variables.size(); ++v)
+            if (fr.variables[v].storage == glsl::Storage::Out)
+                fout = int(v);
+        if (vs.read && fr.read && fout >= 0)
+            for (int d : fr.dependencies(fout)) {
+                const glsl::Variable& in = fr.variables[std::size_t(d)];
+                if (in.storage != glsl::Storage::In || in.type.rows < 3)
+                    continue;
+                const int o = vs.variable(in.name, glsl::Storage::Out);
+                if (o < 0)
+                    continue;
+                const auto b = vs.builtinsTowards(o);
+                if (std::find(b.begin(), b.end(), "dot") == b.end())
+                    continue;
+                vertexColour = o;
+                for (const glsl::Statement& st : vs.statements)
+                    if (std::find(st.writes.begin(), st.writes.end(), o) != st.writes.end())
+                        vertexColourLine = st.line;
+            }
+    }
     for (const Site& site : sites) {
         const int x = site.x, y = site.y;
         const PixelTrace t = tracer.trace(*site.scene, x, y);
@@ -434,6 +463,24 @@ ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& ro
                 const auto& b = t.fragment.reading.statements[std::size_t(v.statement)].builtins;
                 fragmentDots += std::count(b.begin(), b.end(), "dot") > 0;
             }
+        // The vertex stage's colour at the triangle's first corner (for a per-vertex stage):
+        // the last value of the varying the fragment's colour comes from.
+        if (coloursKnown && vertexColour >= 0 && !t.vertexColourMistakes[0].empty()) {
+            const TracedValue* last = nullptr;
+            std::vector<std::pair<int, glm::vec3>> steps;
+            for (const TracedValue& v : t.vertex[0].values)
+                if (v.variable == vertexColour && v.components.size() >= 3) {
+                    last = &v;
+                    steps.push_back(
+                        {v.line, glm::vec3(v.components[0], v.components[1], v.components[2])});
+                }
+            if (last) {
+                const glm::vec3 c(last->components[0], last->components[1], last->components[2]);
+                if (!sameBytes(c, t.vertexReference[0], 2))
+                    vertexColours.push_back({c, t.vertexReference[0], t.vertexColourMistakes[0],
+                                             -1.0f, glm::vec3(0.0f), glm::vec3(0.0f), steps});
+            }
+        }
         // The colour, judged once the exponent is known (below).
         if (coloursKnown && !sameBytes(glm::vec3(t.traced), t.reference, 2)) {
             Colour c{glm::vec3(t.traced), t.reference, t.colourMistakes, -1.0f, glm::vec3(0.0f)};
@@ -572,8 +619,27 @@ ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& ro
                 ++(hit[i] ? byColour[m[i].first].flagged : byColour[m[i].first].correct);
     }
     byColour.erase("wrong-exponent"); // named from the values above
+    // Per vertex: the vertex stage's colour against Gouraud's reference at the corner.
+    const bool perVertex = out.stage == "per-vertex" && vertexColour >= 0;
     if (out.stage != "per-fragment")
         byColour.clear();
+    if (perVertex)
+        for (const Colour& c : vertexColours) {
+            const auto& m = c.mistakes;
+            for (std::size_t i = 0; i < m.size(); ++i) {
+                if (sameBytes(m[i].second, c.reference, 4))
+                    continue; // not told apart at this corner
+                const bool hit = sameBytes(c.traced, m[i].second, 2);
+                ++(hit ? byColour[m[i].first].flagged : byColour[m[i].first].correct);
+                for (const auto& [stepLine, value] : c.steps)
+                    if (hit && sameBytes(value, m[i].second, 2)) {
+                        auto f = firstLine.find(m[i].first);
+                        if (f == firstLine.end() || stepLine < f->second)
+                            firstLine[m[i].first] = stepLine;
+                        break;
+                    }
+            }
+        }
     int outLine = 0;
     for (const glsl::Statement& st : fs.statements)
         for (int w : st.writes)
@@ -587,21 +653,24 @@ ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& ro
                         [&](const Diagnosis& d) { return d.id == id; }))
             continue;
         // Where it happens: the statement reading Ia that ran once per light; the output.
-        int line = outLine;
+        int line = perVertex ? vertexColourLine : outLine;
         std::string statement;
         if (id == "ambient-per-light" && !ambientRepeats.empty())
             line = ambientRepeats.begin()->first;
-        for (const glsl::Statement& st : fs.statements)
+        if (perVertex && firstLine.count(id))
+            line = firstLine[id];
+        for (const glsl::Statement& st : (perVertex ? tracer.vertexReading() : fs).statements)
             if (st.line == line && statement.empty())
                 statement = st.text + ": ";
         out.diagnoses.push_back(
             {id, e.correct == 0 ? 0.95 : 0.6,
-             "frag:" + std::to_string(line) + ": " + statement + mistakeText(id.c_str()) +
+             (perVertex ? "vert:" : "frag:") + std::to_string(line) + ": " + statement +
+                 mistakeText(id.c_str()) +
                  (id.rfind("no-", 0) == 0 ? " (the colour equals the reference's without it at "
                                           : " (the colour equals the reference's with this "
                                             "mistake at ") +
-                 std::to_string(e.flagged) + " pixels)",
-             "fragment", line});
+                 std::to_string(e.flagged) + (perVertex ? " vertices)" : " pixels)"),
+             perVertex ? "vertex" : "fragment", line});
     }
     if (!coloursKnown)
         out.notes.push_back("the light's colour or the ambient light is not a uniform llum "

@@ -637,6 +637,9 @@ PixelTrace Tracer::trace(const Scene& scene, int x, int y) {
                         nameMistake(v, mq);
                     }
                     roleNames(t.vertex[std::size_t(k)]);
+                    t.vertexReference[std::size_t(k)] = ve.vertexLighting[std::size_t(e)].total;
+                    t.vertexColourMistakes[std::size_t(k)] =
+                        colourMistakes(ve.vertexLighting[std::size_t(e)], scene);
                 }
         }
 

@@ -121,6 +121,14 @@ TEST(CheckProgramGL, ALightArraysLoopWithThreeMistakes) {
                    {"ambient-per-light", "fragment", "return llumAmbient * ka;"}});
 }
 
+TEST(CheckProgramGL, AGouraudPairsTermsAreReadInTheVertexStage) {
+    // Lambert() + Phong() in the vertex shader: the varying's value at the corner equals
+    // Gouraud's reference with ambient and diffuse twice, named where it first does.
+    expectProgram("gouraud-dues-vegades", "per-vertex",
+                  {{"ambient-diffuse-twice", "vertex",
+                    "colorVertex = Lambert(N, L, colFocus) + Phong(N, L, V, colFocus);"}});
+}
+
 TEST(CheckProgramGL, TheNormalMatrixMistakeIsDecidedByTheValues) {
     // Gouraud, NormalMatrix = mat3(view * TG): at the vertices where it coincides with the
     // right normal matrix (on the squashed sphere's axes) the value is no evidence either way,
