@@ -90,8 +90,8 @@ Scene behindProbe() {
 // The pixels where the light is behind the surface and the ungated specular term is bright.
 std::vector<std::pair<int, int>> gatePixels(const Scene& s) {
     std::vector<std::pair<float, std::pair<int, int>>> c;
-    for (int y = 1; y < s.image.height; y += 2)
-        for (int x = 1; x < s.image.width; x += 2) {
+    for (int y = 2; y < s.image.height; y += 4) // explainPixel runs the vertex stage: few
+        for (int x = 2; x < s.image.width; x += 4) {
             const PixelExplanation e = explainPixel(s, x, y);
             if (!e.hit || e.fragment.lights.empty())
                 continue;
