@@ -95,6 +95,70 @@ TEST(CheckProgramGL, TwoAndThreeMistakesAreAllNamed) {
                    {"ambient-without-ka", "fragment", "return llumAmbient;"}});
 }
 
+TEST(CheckProgramGL, MistakesOfTheTermsAreReadFromTheValuesAtTheirLines) {
+    // Especular() without its N.L > 0 gate: traced where the light is behind the surface.
+    expectProgram("sense-porta", "per-fragment",
+                  {{"specular-without-gate", "fragment", "return ks * colF * s;"}});
+    // A constant exponent (10, not matshin) and Ambient() + Difus() + Phong(), where Phong()
+    // has them already; a camera light beside the scene light (switched off).
+    expectProgram("exponent-constant", "per-fragment",
+                  {{"wrong-exponent", "fragment", "colRes = ks * colF * pow(RV, exponent);"},
+                   {"ambient-diffuse-twice", "fragment", "FragColor = vec4(color, 1.0);"}});
+    // Lambert() + Phong() and no gate: the two at once, each at its line.
+    expectProgram("dos-errors-porta", "per-fragment",
+                  {{"specular-without-gate", "fragment",
+                    "return ks * colF * pow(max(0.0, dot(R, V)), brillantor);"},
+                   {"ambient-diffuse-twice", "fragment", "FragColor = vec4(suma, 1.0);"}});
+}
+
+TEST(CheckProgramGL, ALightArraysLoopWithThreeMistakes) {
+    // A loop over numFocus lights: the ambient added in the loop (once per light), the sum
+    // never initialised, the specular term ungated (named where it starts, not where it is
+    // returned).
+    expectProgram("tres-errors-bucle", "per-fragment",
+                  {{"specular-without-gate", "fragment", "colRes = ks * colF * pow("},
+                   {"uninitialised-variable", "fragment", "color += Ambient()"},
+                   {"ambient-per-light", "fragment", "return llumAmbient * ka;"}});
+}
+
+TEST(CheckProgramGL, AGouraudPairsTermsAreReadInTheVertexStage) {
+    // Lambert() + Phong() in the vertex shader: the varying's value at the corner equals
+    // Gouraud's reference with ambient and diffuse twice, named where it first does.
+    expectProgram("gouraud-dues-vegades", "per-vertex",
+                  {{"ambient-diffuse-twice", "vertex",
+                    "colorVertex = Lambert(N, L, colFocus) + Phong(N, L, V, colFocus);"}});
+}
+
+TEST(CheckProgramGL, TheNormalMatrixMistakeIsDecidedByTheValues) {
+    // Gouraud, NormalMatrix = mat3(view * TG): at the vertices where it coincides with the
+    // right normal matrix (on the squashed sphere's axes) the value is no evidence either way,
+    // so the others decide it, confidently.
+    expectProgram(
+        "../check/normal-matrix", "per-vertex",
+        {{"normal-matrix", "vertex", "vec3 NormSCO = normalize(NormalMatrix * normal);"}});
+}
+
+TEST(CheckProgramGL, ATintOnKdIsToldFromALightsColourByItsDataFlow) {
+    // colObjecte multiplies kd alone (a tint of the material): left white, not switched off
+    // as the camera light's colour colFocusCamera is (that one multiplies kd and ks).
+    const fs::path d = dir("tint-objecte");
+    const CheckReport r = checkShaders(d / "student.vert", d / "student.frag", CheckOptions{});
+    EXPECT_EQ(std::string(verdict(r)), "pass") << formatText(r);
+    const std::string at =
+        "frag:" +
+        std::to_string(lineOf(d / "student.frag", "colRes = colF * kd * colObjecte * dot(N, L);")) +
+        ": colRes = colF * kd * colObjecte * dot(N, L);";
+    EXPECT_TRUE(std::any_of(r.notes.begin(), r.notes.end(), [&](const std::string& n) {
+        return n.rfind("colObjecte = (1, 1, 1): it multiplies kd alone (" + at +
+                           "), a tint of the material",
+                       0) == 0;
+    })) << formatText(r);
+    EXPECT_TRUE(std::any_of(r.notes.begin(), r.notes.end(), [](const std::string& n) {
+        return n.rfind("colFocusCamera = (0, 0, 0): a second light's colour beside colFocus", 0) ==
+               0;
+    })) << formatText(r);
+}
+
 TEST(CheckProgramGL, AnExerciseDecidesTheStage) {
     const fs::path docs = fs::path(LLUM_TEST_DATA_DIR) / ".." / ".." / "docs" / "exercises";
     CheckOptions phongExercise;
@@ -252,21 +316,24 @@ TEST(CheckProgramGL, EveryBranchOfASwitchIsCheckedAndAMistakeInOneIsNamedWithIt)
     // bool focusCamera: false, the scene light (view * posFocus), right; true, a light at the
     // camera (L = normalize(-vertSCO)) whose branch forgot the ambient term. The check runs
     // under false (the branch that reads posFocus) and again under true, where posFocus is
-    // not read: that light is read back from the shader (at the camera) and the branch fails.
+    // not read: that light is read back from the shader (at the camera), the program is
+    // traced under it, and the branch fails with its missing term named at its line.
     const fs::path d = dir("interruptor-camera");
     const CheckReport r = checkShaders(d / "student.vert", d / "student.frag", CheckOptions{});
     EXPECT_EQ(std::string(verdict(r)), "fail") << formatText(r);
     EXPECT_TRUE(std::find(r.notes.begin(), r.notes.end(),
                           "every branch of focusCamera checked: focusCamera = false: pass (the "
-                          "check above); focusCamera = true: fail (wrong-formula). --set "
+                          "check above); focusCamera = true: fail (no-ambient). --set "
                           "focusCamera=... checks one alone") != r.notes.end())
         << formatText(r);
     // Under false every probe passes; the mistake is the other branch's, named with it.
     for (const ProbeResult& p : r.probes)
         EXPECT_NE(p.status, ProbeStatus::Fail) << p.probe;
-    EXPECT_TRUE(std::any_of(r.diagnoses.begin(), r.diagnoses.end(), [](const Diagnosis& x) {
-        return x.id == "wrong-formula" &&
-               x.text == "focusCamera = true: the ambient term Ia * ka is missing";
+    const std::string named = "focusCamera = true: frag:" +
+                              std::to_string(lineOf(d / "student.frag", "FragColor = vec4(")) +
+                              ": FragColor = vec4(color, 1.0);: the colour has no ambient term";
+    EXPECT_TRUE(std::any_of(r.diagnoses.begin(), r.diagnoses.end(), [&](const Diagnosis& x) {
+        return x.id == "no-ambient" && x.confidence >= 0.9 && x.text.rfind(named, 0) == 0;
     })) << formatText(r);
     // The camera branch alone (--set): posFocus unread, the light is the shader's own.
     CheckOptions camera;
