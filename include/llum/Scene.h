@@ -106,8 +106,9 @@ struct Scene {
     /// Extension: back faces are not drawn (glEnable(GL_CULL_FACE)); SPEC §2 draws both sides.
     bool cullBackFaces = false;
     ProvokingVertex provokingVertex = ProvokingVertex::Last;
-    /// Flat shading's normal: the triangle's face normal by default (one colour per face).
-    FlatNormal flatNormal = FlatNormal::Face;
+    /// Flat shading's normal: by default the provoking vertex's own (OpenGL's flat: the colour
+    /// computed at that vertex); Face (extension) lights each triangle with its face normal.
+    FlatNormal flatNormal = FlatNormal::Provoking;
     std::vector<Object> objects;
     ImageSettings image;
     /// What loading found and the user should know (an inside-out mesh, a property llum does

@@ -117,20 +117,25 @@ void flatGouraud(Gallery& g) {
     const int n = g.panelSize();
     // The same sphere, with its smoothed vertex normals, in both panels: only the mode
     // changes. Flat lights each triangle with its face normal whatever the mesh carries.
-    const Scene flat = objectScene("sphere", Shading::Flat, NormalsMode::Vertex, n);
+    // The lecture's faceted flat on the smoothed sphere: each triangle lit with its face
+    // normal ("flat_normal": "face"; the default lights it with its provoking vertex's own).
+    Scene flat = objectScene("sphere", Shading::Flat, NormalsMode::Vertex, n);
+    flat.flatNormal = FlatNormal::Face;
     const Scene gouraud = objectScene("sphere", Shading::Gouraud, NormalsMode::Vertex, n);
     Figure f;
     f.name = "flat-gouraud";
     f.lecture = "Shading de polígons: flat vs Gouraud/smooth";
     f.captionEn = "The same sphere (16 x 8, smoothed vertex normals) in two modes. Left, the "
-                  "lecture's flat shading: each face lit once, with its face normal, at its "
-                  "provoking vertex, and filled with that one colour: the sphere looks "
-                  "faceted. Right, Gouraud shading with the vertex normals: each vertex lit "
+                  "lecture's flat shading: each face lit once, with its face normal "
+                  "(\"flat_normal\": \"face\"), at its provoking vertex, and filled with that "
+                  "one colour: the sphere looks faceted. Right, Gouraud shading with the vertex "
+                  "normals: each vertex lit "
                   "with its own normal, the three colours interpolated: the facets are gone "
                   "inside, the silhouette stays polygonal.";
     f.captionCa = "La mateixa esfera (normals per vèrtex) en dos modes. Esquerra, el colorat "
                   "constant (flat) de la classe: cada cara il·luminada un cop amb la seva "
-                  "normal de cara, un color per cara. Dreta, Gouraud amb les normals per "
+                  "normal de cara (\"flat_normal\": \"face\"), un color per cara. Dreta, Gouraud "
+                  "amb les normals per "
                   "vèrtex: colors dels vèrtexs interpolats.";
     f.composite = compose(g, {{g.render(flat, "flat-gouraud-flat"), "flat\n(face N)"},
                               {g.render(gouraud, "flat-gouraud-gouraud"), "Gouraud\nvertex N"}});
@@ -149,18 +154,19 @@ void provokingVertex(Gallery& g) {
     Figure f;
     f.name = "provoking-vertex";
     f.lecture = "Flat shading i el vèrtex provocador";
-    f.captionEn = "Not the lecture's flat shading: what a shader that only marks its colour "
-                  "`flat` shows on smoothed vertex normals (flat shading, \"flat_normal\": "
-                  "\"provoking\"). Each triangle gets the colour lit at its provoking vertex "
+    f.captionEn = "Flat shading as OpenGL does it, llum's default: what a shader that only "
+                  "marks its colour `flat` shows on smoothed vertex normals. Each triangle gets "
+                  "the colour lit at its provoking vertex "
                   "with that vertex's own normal: OpenGL's default, the last vertex (left), or "
                   "the first (right); a dot near each triangle's provoking corner marks it. The "
                   "two triangles of a quad take their colours from corners on different rows "
                   "of the sphere, so the quads show two colours, in stripes, and the stripes "
                   "move with the provoking vertex.";
-    f.captionCa = "No és el flat de la classe: un shader que només declara el color `flat`, "
-                  "amb normals per vèrtex. Cada triangle pren el color del seu vèrtex "
-                  "provocador (el darrer, esquerra; el primer, dreta; marcat amb un punt), "
-                  "calculat amb la normal d'aquell vèrtex: franges.";
+    f.captionCa =
+        "El flat d'OpenGL, el de llum per defecte: un shader que només declara el "
+        "color `flat`, amb normals per vèrtex. Cada triangle pren el color del seu vèrtex "
+        "provocador (el darrer, esquerra; el primer, dreta; marcat amb un punt), "
+        "calculat amb la normal d'aquell vèrtex: franges.";
     f.composite =
         compose(g, {{markProvokingVertices(g.render(last, "provoking-vertex-last"), last),
                      "flat, vertex N\nprovoking: last"},

@@ -153,7 +153,7 @@ std::string sceneJson(const Scene& scene, const fs::path& baseDir) {
     if (scene.cullBackFaces) // written only when set: SPEC §2's files stay as they were
         doc["cull_back_faces"] = true;
     doc["provoking_vertex"] = format(scene.provokingVertex);
-    if (scene.flatNormal != FlatNormal::Face) // written only when not the default
+    if (scene.flatNormal != FlatNormal::Provoking) // written only when not the default
         doc["flat_normal"] = format(scene.flatNormal);
     doc["objects"] = Json::array();
     for (const Object& o : scene.objects)

@@ -303,7 +303,8 @@ TEST(FiguresGLTest, GalleryIsCompleteAndShowsTheLecture) {
         const llum::Image firstPanel = crop(pvIm, pv["panels"][1]);
         EXPECT_GT(marks(firstPanel), 20u);
         EXPECT_GT(llum::compareImages(vertexPanel, firstPanel, 0).meanDiff, 1.0);
-        // The default flat on smoothed normals is the flat of face normals, pixel for pixel.
+        // Flat lit with face normals ("flat_normal": "face") on smoothed normals is the flat
+        // of face normals, pixel for pixel.
         json asFace = json::parse(readText(dir / "scenes/flat-gouraud-flat.json"));
         asFace["objects"][0]["normals"] = "face";
         const fs::path faceScene = dir / "flat-face-normals.json";

@@ -299,15 +299,16 @@ TEST(SceneWriter, AModelAloneWithItsOwnNormalsIsWrittenWithNormalsFile) {
 }
 
 TEST(SceneWriter, FlatNormalIsReadAndWrittenOnlyWhenNotTheDefault) {
-    const Scene face = parseScene(R"({"shading": "flat"})", outDir(), "face.json");
-    EXPECT_EQ(face.flatNormal, FlatNormal::Face);
-    EXPECT_EQ(sceneJson(face, outDir()).find("flat_normal"), std::string::npos);
-    const Scene provoking =
-        parseScene(R"({"shading": "flat", "flat_normal": "provoking"})", outDir(), "p.json");
+    // The default is OpenGL's flat: the colour computed at the provoking vertex, with its normal.
+    const Scene provoking = parseScene(R"({"shading": "flat"})", outDir(), "p.json");
     EXPECT_EQ(provoking.flatNormal, FlatNormal::Provoking);
-    const std::string text = sceneJson(provoking, outDir());
-    EXPECT_NE(text.find("\"flat_normal\": \"provoking\""), std::string::npos) << text;
-    EXPECT_EQ(parseScene(text, outDir(), "again.json").flatNormal, FlatNormal::Provoking);
+    EXPECT_EQ(sceneJson(provoking, outDir()).find("flat_normal"), std::string::npos);
+    const Scene face =
+        parseScene(R"({"shading": "flat", "flat_normal": "face"})", outDir(), "face.json");
+    EXPECT_EQ(face.flatNormal, FlatNormal::Face);
+    const std::string text = sceneJson(face, outDir());
+    EXPECT_NE(text.find("\"flat_normal\": \"face\""), std::string::npos) << text;
+    EXPECT_EQ(parseScene(text, outDir(), "again.json").flatNormal, FlatNormal::Face);
     try {
         parseScene(R"({"flat_normal": "vertex"})", outDir(), "bad.json");
         ADD_FAILURE() << "no error";

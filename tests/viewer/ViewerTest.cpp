@@ -355,12 +355,12 @@ TEST(ViewerState, EachViewIsLabelledWithItsShadingNormalsAndSpecular) {
     s.scene.specular = SpecularModel::Blinn;
     s.scene.objects[0].spec.normals = NormalsMode::Face;
     EXPECT_EQ(s.viewLabel(1), "1: phong, mixed normals, blinn N.H");
-    // Flat says what it lights with: the faces' normals, unless the scene asks for the
-    // provoking vertex's own.
+    // Flat says what it lights with: the provoking vertex's own normal (the default), or the
+    // faces' normals when the scene asks for them.
     s.split.left = Shading::Flat;
-    EXPECT_EQ(s.viewLabel(0), "0: flat, lit with face normals, blinn N.H");
-    s.scene.flatNormal = FlatNormal::Provoking;
     EXPECT_EQ(s.viewLabel(0), "0: flat, mixed normals, blinn N.H");
+    s.scene.flatNormal = FlatNormal::Face;
+    EXPECT_EQ(s.viewLabel(0), "0: flat, lit with face normals, blinn N.H");
 }
 
 TEST(ViewerInspector, AClippedVertexSaysClippedAndTheViewIsNumberedAsTheScript) {
