@@ -68,6 +68,7 @@ if(LLUM_WITH_GL)
   # A context (llvmpipe in CI).
   llum_add_test(RendererGLTest gl/GlObjectsGLTest.cpp gl/GlRendererGLTest.cpp
     gl/UniformMaterialGLTest.cpp gl/ExactCullingGLTest.cpp gl/DeferredLightingGLTest.cpp gl/WorkCountersGLTest.cpp
+    gl/RenderTargetGLTest.cpp
     gl/GlTestUtil.cpp)
   target_link_libraries(RendererGLTest PRIVATE PkgConfig::EPOXY)
   llum_add_test(CrossCheckGLTest gl/CrossCheckGLTest.cpp gl/GlTestUtil.cpp)

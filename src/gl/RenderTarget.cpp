@@ -9,6 +9,14 @@ namespace llum::gl {
 
 namespace {
 
+// glGetError reports an error of any earlier call on the context, one flag at a time: those are
+// read (and dropped) before the calls the target checks, so that what it checks is its
+// own. A lost WebGL context may report one for ever: a bound.
+void dropEarlierErrors() {
+    for (int i = 0; i < 32 && glGetError() != GL_NO_ERROR; ++i) {
+    }
+}
+
 void attach(const Framebuffer& fbo, const Renderbuffer& color, const Renderbuffer* depth, int w,
             int h, int samples) {
     glBindFramebuffer(GL_FRAMEBUFFER, fbo.id());
@@ -39,6 +47,7 @@ void attach(const Framebuffer& fbo, const Renderbuffer& color, const Renderbuffe
 RenderTarget::RenderTarget(int width, int height, int samples)
     : width_(width), height_(height), samples_(samples), fbo_(Framebuffer::create()),
       color_(Renderbuffer::create()), depth_(Renderbuffer::create()) {
+    dropEarlierErrors();
     GLint maxSize = 0, maxSamples = 0;
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
     glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
