@@ -1,6 +1,6 @@
 # The web build, included by the top-level CMakeLists.txt under emscripten's toolchain
-# (`emcmake cmake`, scripts/web.sh): llum_core, llum_scene, llum_soft and llum_gl (WebGL2)
-# from their own CMakeLists, llum_io without Assimp (web/CMakeLists.txt), and the page's
+# (`emcmake cmake`, scripts/web.sh): llum_core, llum_scene, llum_soft, llum_gl (WebGL2) and
+# llum_glsl (on glslang built with emscripten: web/GlslangWasm.cmake) from their own CMakeLists, llum_io without Assimp (web/CMakeLists.txt), and the page's
 # module. The header-only dependencies are Debian's, from /usr/include, each folder linked
 # alone into the build tree so that no native system header can shadow emscripten's.
 include(GNUInstallDirs)
@@ -34,4 +34,6 @@ add_subdirectory(src/scene)
 add_subdirectory(src/soft)
 add_subdirectory(src/lab)
 add_subdirectory(src/gl)
+include(${PROJECT_SOURCE_DIR}/web/GlslangWasm.cmake)
+add_subdirectory(src/glsl)
 add_subdirectory(web)
