@@ -18,18 +18,27 @@ target_include_directories(llum_io PRIVATE ${LLUM_IO})
 target_link_libraries(llum_io PUBLIC llum_core PRIVATE tinyobjloader::tinyobjloader PkgConfig::STB)
 
 set(LLUM_SITE ${CMAKE_BINARY_DIR}/site)
-# The student's pair (StudentPair.cpp): llum check's binder (StudentRenderer, the interface
-# mapping) compiled here from src/check, without the rest of llum_check (child processes, the
-# GLSL front end).
+# The student's pair (StudentPair.cpp) and `llum check` in the page (InPageCheck.cpp): llum
+# check's sources compiled here from src/check, without what runs child processes, batches
+# and archives (Children.cpp, CheckWorker.cpp, StudentServer.cpp, Batch*.cpp, ...):
+# InPageJobs.cpp runs its jobs in this process on the page's WebGL2 context instead.
 set(LLUM_CHECK ${PROJECT_SOURCE_DIR}/src/check)
+set(LLUM_CHECK_IN_PAGE Interface.cpp UseMapping.cpp Probes.cpp StudentRenderer.cpp Variants.cpp
+  Introspect.cpp Diagnosis.cpp Fit.cpp StudentProgram.cpp Check.cpp Report.cpp Trace.cpp
+  ProgramJudge.cpp ProgramConstants.cpp Hostile.cpp Rubric.cpp TraceReport.cpp)
+list(TRANSFORM LLUM_CHECK_IN_PAGE PREPEND ${LLUM_CHECK}/)
+# src/check's designated initialisers leave trailing fields to their defaults on purpose (its
+# native target is not built with -Wextra).
+set_source_files_properties(${LLUM_CHECK_IN_PAGE} PROPERTIES
+  COMPILE_OPTIONS -Wno-missing-field-initializers)
 add_executable(llum_web src/Lab.cpp src/LabViews.cpp src/WebGl.cpp src/Bindings.cpp
-  src/StudentPair.cpp src/StudentBindings.cpp
-  ${LLUM_CHECK}/StudentRenderer.cpp ${LLUM_CHECK}/Interface.cpp ${LLUM_CHECK}/UseMapping.cpp
+  src/StudentPair.cpp src/StudentBindings.cpp src/InPageJobs.cpp src/InPageCheck.cpp
+  ${LLUM_CHECK_IN_PAGE}
   ${PROJECT_SOURCE_DIR}/src/lecture/LectureScenes.cpp)
 target_include_directories(llum_web PRIVATE ${PROJECT_SOURCE_DIR}/src ${LLUM_CHECK}
   ${PROJECT_SOURCE_DIR}/src/gl)
-target_link_libraries(llum_web PRIVATE llum_gl llum_soft llum_lab llum_scene llum_io llum_core
-  nlohmann_json::nlohmann_json)
+target_link_libraries(llum_web PRIVATE llum_gl llum_glsl llum_soft llum_lab llum_scene llum_io
+  llum_core nlohmann_json::nlohmann_json)
 target_compile_options(llum_web PRIVATE -Wall -Wextra -Wpedantic)
 # The files the page's scene list names, at the paths the command line reads them from (the
 # lecture's bunny) or under /scenes (docs/scenes), so that messages and results match.

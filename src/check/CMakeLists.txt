@@ -7,6 +7,7 @@ llum_add_layer(llum_check
   StudentRenderer.cpp
   Variants.cpp
   Children.cpp
+  Introspect.cpp
   Diagnosis.cpp
   Fit.cpp
   StudentProgram.cpp

@@ -326,6 +326,14 @@ struct ChildOutcome {
 };
 ChildOutcome runInChildren(const ChildJob& job, double timeoutSeconds);
 
+#ifdef __EMSCRIPTEN__
+/// The page's (web/src/InPageJobs.cpp): the student's program as WebGL2 compiles it (GLSL ES
+/// 3.00; a piece already in it is left alone), and a driver's log of that with the lines of
+/// `source`, the student's own.
+ProgramSource pageSource(const ProgramSource& source);
+std::string pageLog(const std::string& log, const ProgramSource& source);
+#endif
+
 /// Reads the program's active variables in a child process. Returns the compile or link
 /// error in `error` instead.
 struct Introspection {

@@ -6,7 +6,7 @@
 
 #include "llum/SceneLoader.h"
 
-#include <epoxy/gl.h>
+#include "GlApi.h" // libepoxy natively, OpenGL ES 3.0 in the page
 
 #include <glm/gtc/matrix_transform.hpp>
 

@@ -52,8 +52,8 @@ gl::StageSource stage(GLenum type, const std::vector<std::pair<std::string, std:
 // The student's program; for exact culling linked to capture gl_Position by transform
 // feedback when it can be (otherwise linked again without, so that an error is the student's
 // own).
-gl::Program linkStudent(const ProgramSource& source, bool capture, bool& captures,
-                        const std::vector<std::string>& feedback) {
+gl::Program linkStudentAs(const ProgramSource& source, bool capture, bool& captures,
+                          const std::vector<std::string>& feedback) {
     const std::vector<gl::StageSource> stages = {stage(GL_VERTEX_SHADER, source.vertex),
                                                  stage(GL_FRAGMENT_SHADER, source.fragment)};
     captures = false;
@@ -68,6 +68,22 @@ gl::Program linkStudent(const ProgramSource& source, bool capture, bool& capture
         }
     }
     return gl::Program(stages, {});
+}
+
+gl::Program linkStudent(const ProgramSource& source, bool capture, bool& captures,
+                        const std::vector<std::string>& feedback) {
+#ifdef __EMSCRIPTEN__
+    // WebGL2 compiles GLSL ES 3.00 only: the page translates the course's GLSL (and caps its
+    // loops: a browser cannot stop a draw), and maps the driver's log back to the student's
+    // lines (web/src/InPageJobs.cpp).
+    try {
+        return linkStudentAs(pageSource(source), capture, captures, feedback);
+    } catch (const GlError& e) {
+        throw GlError(pageLog(e.what(), source));
+    }
+#else
+    return linkStudentAs(source, capture, captures, feedback);
+#endif
 }
 
 // A fragment shader that discards or writes its depth can show a back face through a front

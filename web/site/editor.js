@@ -259,8 +259,16 @@ void main()
     },
     source: () => pair,
     status: (ms) => `${pair.width() / 3}x${pair.height()} each view: yours, the reference (${pair.referenceShading()}), the difference; yours drawn in ${pair.pairMs().toFixed(1)} ms, all in ${ms.toFixed(0)} ms`,
-    views: () => `0: yours\n1: reference, ${pair.referenceShading()}\n2: difference |yours - reference|\nheat map: largest difference ${pair.heatMapMax()}/255, mean ${pair.meanDiff().toFixed(3)}`,
-    explain: (x) => `view ${Math.floor(x / (pair.width() / 3))}: a pixel of your pair is not traced on the page yet (llum trace does it natively); untick "your shaders" to explain the reference's`,
+    views: () => `0: yours\n1: reference, ${pair.referenceShading()}\n2: difference |yours - reference|\nheat map: largest difference ${pair.heatMapMax()}/255`,
+    // A click on yours: the trace of that pixel, as `llum trace` writes it (StudentPair::trace);
+    // on the reference or the heat map: which view it is.
+    explain: (x, y) => {
+      const w = pair.width() / 3, view = Math.floor(x / w);
+      if (view !== 0) return `view ${view}: llum's reference and the difference are not traced; click yours (view 0), or untick "your shaders" to explain the reference's`;
+      const text = pair.trace(window.llumLab(), x, y);
+      window.llumYoursTraceMs = pair.traceMs();
+      return text;
+    },
   };
 
   function show(on) {
@@ -273,6 +281,21 @@ void main()
   window.llumReady.then(() => {
     pair = new (window.llumModule().StudentPair)();
     window.llumStudentPair = () => pair;
+    // `llum check --json` in the page (web/src/InPageCheck.h): the same JSON object, from the
+    // same probes, reading and diagnosis compiled to wasm. The check runs on the page's one
+    // thread: the Promise settles when it is done; an exercise is its file's JSON text.
+    window.llumCheck = (vertex, fragment, exerciseJson = '') => new Promise((resolve, reject) => {
+      setTimeout(() => {
+        try {
+          const out = JSON.parse(window.llumModule().checkPair(String(vertex), String(fragment),
+            typeof exerciseJson === 'string' ? exerciseJson : JSON.stringify(exerciseJson)));
+          if (out.error) reject(new Error(out.error));
+          else resolve(out);
+        } catch (e) {
+          reject(e);
+        }
+      }, 0);
+    });
     for (const s of STAGES) {
       const kept = localStorage.getItem(STORE[s]);
       $(`${s}-text`).value = kept ?? START[s];

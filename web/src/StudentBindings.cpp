@@ -1,5 +1,6 @@
 // StudentPair, as the page's JS sees it (embind): web/site/editor.js is the only caller.
 
+#include "InPageCheck.h"
 #include "Lab.h"
 #include "StudentPair.h"
 
@@ -27,17 +28,19 @@ int height(const StudentPair& pair) {
 } // namespace
 
 EMSCRIPTEN_BINDINGS(llum_student) {
+    emscripten::function("checkPair", &llum::web::checkPair);
     emscripten::class_<StudentPair>("StudentPair")
         .constructor<>()
         .function("compile", &StudentPair::compile)
         .function("compiled", &StudentPair::compiled)
         .function("draw", &StudentPair::draw)
         .function("heatMapMax", &StudentPair::heatMapMax)
-        .function("meanDiff", &StudentPair::meanDiff)
         .function("referenceShading", &StudentPair::referenceShading)
         .function("pairMs", &StudentPair::pairMs)
         .function("trialMs", &StudentPair::trialMs)
         .function("predictedMs", &StudentPair::predictedMs)
+        .function("trace", &StudentPair::trace)
+        .function("traceMs", &StudentPair::traceMs)
         .function("loseContext", &StudentPair::loseContext)
         .function("deviceName", &StudentPair::deviceName)
         .function("pixels", &pixels)

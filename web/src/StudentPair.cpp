@@ -7,12 +7,12 @@
 #include "GlApi.h"
 
 #include "llum/Check.h"
-#include "llum/Composite.h"
 #include "llum/Error.h"
-#include "llum/ImageCompare.h"
 #include "llum/StudentProgram.h"
+#include "llum/Trace.h"
 #include "llum/lab/GlslEs.h"
 #include "llum/lab/LoopGuard.h"
+#include "llum/lab/SplitViews.h"
 
 #include <emscripten/html5.h>
 #include <nlohmann/json.hpp>
@@ -111,6 +111,21 @@ std::vector<std::string> interfaceNotes(const check::Interface& roles, check::Li
     return notes;
 }
 
+// Where the pair computes its lighting, as llum check reads it in the program (its reading
+// and trace, the viewer's yoursStage): "per-vertex", "per-fragment", or "" where it cannot be
+// read (no light position uniform llum knows, a program that does not trace: `notes` say why).
+check::ProgramReading readStage(const std::string& vertex, const std::string& fragment,
+                                const check::Interface& roles) {
+    try {
+        return check::readProgram({{{VERTEX, vertex}}, {{FRAGMENT, fragment}}}, roles,
+                                  check::CheckOptions{});
+    } catch (const std::exception& e) {
+        check::ProgramReading failed;
+        failed.notes.push_back(std::string("llum could not read the program: ") + e.what());
+        return failed;
+    }
+}
+
 bool contextLost(int context) {
     return context > 0 &&
            emscripten_is_webgl_context_lost(EMSCRIPTEN_WEBGL_CONTEXT_HANDLE(context));
@@ -123,6 +138,9 @@ struct StudentPair::Impl {
     std::unique_ptr<check::StudentRenderer> renderer;
     check::Interface roles;
     check::LightSpace space = check::LightSpace::World;
+    std::string stage;                     ///< readStage's, of the program compiled
+    check::ShaderPair pair;                ///< the student's own text, as compiled
+    std::unique_ptr<check::Tracer> tracer; ///< made at the first trace of the program
     // The trial of the program (draw()'s first): the time of a 1x1 draw (its vertices, the
     // overheads) and of each pixel more, from a TRIAL_SIDE square one.
     bool tried = false;
@@ -157,6 +175,8 @@ std::string StudentPair::compile(const std::string& vertex, const std::string& f
     if (impl_->context > 0)
         emscripten_webgl_make_context_current(EMSCRIPTEN_WEBGL_CONTEXT_HANDLE(impl_->context));
     impl_->renderer.reset();
+    impl_->tracer.reset();
+    impl_->stage.clear();
     impl_->tried = false;
     const lab::EsTranslation v = lab::toGlslEs(vertex, lab::EsStage::Vertex);
     const lab::EsTranslation f = lab::toGlslEs(fragment, lab::EsStage::Fragment);
@@ -189,10 +209,22 @@ std::string StudentPair::compile(const std::string& vertex, const std::string& f
         check::mapByUse(roles, vertex, fragment);
         check::assignValues(roles, renderer->uniforms(), {});
         impl_->space = check::lightSpaceFor(roles, check::CheckOptions{});
+        const check::ProgramReading reading = readStage(vertex, fragment, roles);
+        impl_->stage = reading.stage;
         impl_->roles = std::move(roles);
         impl_->renderer = std::move(renderer);
+        impl_->pair = {VERTEX, vertex, FRAGMENT, fragment};
         out["ok"] = true;
+        out["stage"] = impl_->stage;
         std::vector<std::string> notes = interfaceNotes(impl_->roles, impl_->space);
+        if (impl_->stage.empty())
+            notes.insert(notes.end(), reading.notes.begin(), reading.notes.end());
+        notes.push_back(impl_->stage.empty()
+                            ? std::string("llum could not read where your program computes its "
+                                          "lighting: the reference is phong")
+                            : "llum read your program: the lighting is computed " + impl_->stage +
+                                  ", so the reference is " +
+                                  (impl_->stage == "per-vertex" ? "gouraud" : "phong"));
         if (gv.loops + gf.loops > 0)
             notes.push_back(std::to_string(gv.loops + gf.loops) +
                             " loop(s): on the page every vertex and fragment stops after " +
@@ -227,10 +259,6 @@ std::string StudentPair::draw(Lab& lab, const std::string& reference) {
     try {
         const Scene& scene = lab.scene();
         emscripten_webgl_make_context_current(EMSCRIPTEN_WEBGL_CONTEXT_HANDLE(impl_->context));
-        // An error the last draw left (a program of the student's whose output WebGL found
-        // missing) is not this draw's: RenderTarget checks glGetError after making its target.
-        for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i) {
-        }
         const auto timed = [&](const Scene& s, Image* image) {
             const auto start = std::chrono::steady_clock::now();
             Image drawn = impl_->renderer->render(s, impl_->roles, impl_->space);
@@ -279,31 +307,45 @@ std::string StudentPair::draw(Lab& lab, const std::string& reference) {
             impl_->drop();
             return lost;
         }
-        std::optional<ImageComparison> best;
-        Image ref;
-        for (const Shading s : {Shading::Gouraud, Shading::Phong}) {
-            const std::string name = toString(s);
-            if (reference != "auto" && reference != name)
-                continue;
-            Image candidate = lab.renderShaded(s);
-            ImageComparison c = compareImages(yours, candidate, 0);
-            if (!best || c.meanDiff < best->meanDiff) {
-                best = std::move(c);
-                ref = std::move(candidate);
-                referenceShading_ = name;
-            }
-        }
-        const int w = yours.width, h = yours.height;
-        Image out(3 * w, h);
-        blit(out, yours, 0, 0);
-        blit(out, ref, w, 0);
-        heatMax_ = best->maxDiff;
-        meanDiff_ = best->meanDiff;
-        if (h >= HEAT_MAP_LEGEND_HEIGHT)
-            drawHeatMapLegend(best->heatMap, 0, h - HEAT_MAP_LEGEND_HEIGHT, w);
-        blit(out, best->heatMap, 2 * w, 0);
+        // The reference of the program's own stage, as the viewer's follows it.
+        const Shading shading =
+            reference == "gouraud" || (reference == "auto" && impl_->stage == "per-vertex")
+                ? Shading::Gouraud
+                : Shading::Phong;
+        referenceShading_ = toString(shading);
+        const Image ref = lab.renderShaded(shading);
+        const lab::HeatMapView heat = lab::heatMapView(yours, ref);
+        heatMax_ = heat.maxDiff;
+        Image out = lab::composeViews({&yours, &ref, &heat.image}, yours.width, 3 * yours.width,
+                                      yours.height, scene.image.background);
         image_ = std::move(out);
         return {};
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+}
+
+std::string StudentPair::trace(Lab& lab, int x, int y) {
+    if (!impl_->renderer)
+        return "no program of yours yet: compile your pair first";
+    if (contextLost(impl_->context)) {
+        impl_->drop();
+        return "the WebGL2 context of your pair was lost: compile your pair again";
+    }
+    try {
+        emscripten_webgl_make_context_current(EMSCRIPTEN_WEBGL_CONTEXT_HANDLE(impl_->context));
+        const auto start = std::chrono::steady_clock::now();
+        if (!impl_->tracer)
+            impl_->tracer = std::make_unique<check::Tracer>(impl_->pair, check::CheckOptions{});
+        const check::PixelTrace t = impl_->tracer->trace(lab.scene(), x, y);
+        traceMs_ =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                .count();
+        std::string text = check::traceText(t, impl_->pair);
+        // What could not be traced, and why (a copy that does not compile here, ...).
+        for (const std::string& n : t.fragment.notes)
+            text += "note: " + n + "\n";
+        return text;
     } catch (const std::exception& e) {
         return e.what();
     }

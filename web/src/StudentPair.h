@@ -25,20 +25,23 @@ class StudentPair {
 
     /// Translates and compiles the pair; returns a JSON object: "ok", "message" (what the page
     /// shows: the driver's log with the student's lines, or the construct that cannot be
-    /// translated, or ""), "diagnostics" ([{"stage": "vertex"|"fragment", "line", "text"}],
-    /// line 0 for one without a line: a link error), "notes" (the interface as bound: roles
-    /// found, missing and left at a neutral value). The last program goes, whatever the result.
+    /// translated, or ""), "stage" (where llum check reads that the program computes its
+    /// lighting: "per-vertex", "per-fragment", "" unknown), "diagnostics" ([{"stage":
+    /// "vertex"|"fragment", "line", "text"}], line 0 for one without a line: a link error), "notes"
+    /// (the interface as bound: roles found, missing and left at a neutral value). The last program
+    /// goes, whatever the result.
     std::string compile(const std::string& vertex, const std::string& fragment);
     bool compiled() const;
 
     /// Draws the lab's scene with the pair, and the reference with `reference` ("gouraud",
-    /// "phong", or "auto": of those two the one nearer the pair's picture, by the mean
-    /// difference) by the lab's renderer: yours | reference | heat map, each the scene's size.
-    /// Returns "" or why not (no program, a lost context, the driver's error).
+    /// "phong", or "auto": the stage llum check reads in the program, per-vertex gouraud and
+    /// per-fragment phong, as the viewer's reference follows it; phong where it cannot be
+    /// read) by the lab's renderer: yours | reference | heat map, each the scene's size
+    /// (lab::composeViews, lab::heatMapView). Returns "" or why not (no program, a lost
+    /// context, the driver's error).
     std::string draw(Lab& lab, const std::string& reference);
     const Image& image() const { return image_; }
     int heatMapMax() const { return heatMax_; }
-    double meanDiff() const { return meanDiff_; }
     /// The reference's shading of the last draw ("gouraud" or "phong").
     const std::string& referenceShading() const { return referenceShading_; }
     /// The milliseconds the pair's own draw and read back took in the last draw.
@@ -49,6 +52,14 @@ class StudentPair {
     /// once it started. The 32x32 trial's milliseconds, and the prediction of the last draw.
     double trialMs() const { return trialMs_; }
     double predictedMs() const { return predictedMs_; }
+
+    /// The trace of pixel (x, y) of yours (row 0 at the top) in the lab's scene, as `llum
+    /// trace` writes it (check::traceText: each executed line with its values and the
+    /// reference's quantity each equals), from the same instrumented copies, drawn on this
+    /// context; or why not. The first trace of a program compiles the copies.
+    std::string trace(Lab& lab, int x, int y);
+    /// The milliseconds the last trace took (the copies' compile included).
+    double traceMs() const { return traceMs_; }
 
     /// The context of #student-canvas was lost (the page's webglcontextlost; a shader that
     /// ran too long): the program goes; the next compile makes a new context.
@@ -61,7 +72,7 @@ class StudentPair {
     std::unique_ptr<Impl> impl_;
     Image image_;
     int heatMax_ = -1;
-    double meanDiff_ = 0.0, pairMs_ = 0.0, trialMs_ = 0.0, predictedMs_ = 0.0;
+    double traceMs_ = 0.0, pairMs_ = 0.0, trialMs_ = 0.0, predictedMs_ = 0.0;
     std::string referenceShading_;
 };
 

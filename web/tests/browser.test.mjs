@@ -6,51 +6,23 @@
 // a malformed scene's error as the command line does while keeping the last scene, renders a
 // dropped model (OBJ, PLY, OFF, STL) as the command line does, and reads a scene file from a
 // URL.
-import { after, before, test } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync, spawnSync } from 'node:child_process';
-import { mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
-import { dirname, join, resolve } from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
-import { serve } from './server.mjs';
+import { readdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { compare, LLUM, OUT, ROOT, TOLERANCE, usePage } from './harness.mjs';
 
-const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
-const SITE = process.env.LLUM_SITE ?? join(ROOT, 'build-web/site');
-const LLUM = process.env.LLUM_BIN ?? join(ROOT, 'build/llum');
-const OUT = process.env.LLUM_WEB_OUT ?? join(ROOT, 'build-web/test-out');
 const SIZE = '256x192';
 
-// tests/Tolerance.h, the one place the image tolerances are kept.
-const TOLERANCE = Object.fromEntries(
-  [...readFileSync(join(ROOT, 'tests/Tolerance.h'), 'utf8')
-    .matchAll(/constexpr \w+ (\w+) = ([\d.]+);/g)].map((m) => [m[1], Number(m[2])]));
-
-let server, browser;
-const consoleErrors = [];
-const measured = {};
-
-before(async () => {
-  mkdirSync(OUT, { recursive: true });
-  server = await serve(SITE);
-  browser = await chromium.launch({
-    executablePath: process.env.LLUM_CHROMIUM ?? '/usr/bin/chromium',
-    args: ['--no-sandbox', '--enable-unsafe-swiftshader', '--headless=new'],
-  });
-});
-
-after(async () => {
-  writeFileSync(join(OUT, 'measured.json'), JSON.stringify(measured, null, 2) + '\n');
-  console.log('measured:', JSON.stringify(measured, null, 2));
-  await browser?.close();
-  server?.close();
-});
+const h = usePage('measured.json');
+const { measured, consoleErrors } = h;
 
 async function open(query) {
-  const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+  const page = await h.browser.newPage({ viewport: { width: 1280, height: 900 } });
   page.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(`${query}: ${m.text()}`); });
   page.on('pageerror', (e) => consoleErrors.push(`${query}: ${e.message}`));
-  await page.goto(`http://127.0.0.1:${server.address().port}/${query}`);
+  await page.goto(`http://127.0.0.1:${h.server.address().port}/${query}`);
   await page.evaluate(() => window.llumReady);
   return page;
 }
@@ -81,16 +53,6 @@ async function clickPixel(page, x, y) {
 
 function llum(args, options = {}) {
   return execFileSync(LLUM, args, { encoding: 'utf8', ...options });
-}
-
-// `llum compare`'s figures for two PNGs (its exit status says pass or fail; both are read).
-function compare(a, b, maxDiff = TOLERANCE.IMAGE_MAX_DIFF) {
-  const r = spawnSync(LLUM, ['compare', a, b, '--max-diff', String(maxDiff),
-    '--max-fraction', String(TOLERANCE.IMAGE_MAX_FRACTION)], { encoding: 'utf8' });
-  const figures = Object.fromEntries(r.stdout.trim().split(/\s+/).reduce((pairs, word, i, all) =>
-    (i % 2 === 0 ? [...pairs, [word, Number(all[i + 1])]] : pairs), []));
-  assert.ok('max_diff' in figures, `llum compare said: ${r.stdout} ${r.stderr}`);
-  return figures;
 }
 
 function expectSame(page, native, name) {
@@ -160,7 +122,7 @@ test('the renderer select switches between the GPU and the CPU reference', async
 });
 
 test('without WebGL2 the page draws with the CPU reference and says so', async () => {
-  const page = await browser.newPage();
+  const page = await h.browser.newPage();
   page.on('pageerror', (e) => consoleErrors.push(`no WebGL2: ${e.message}`));
   await page.addInitScript(() => {
     const getContext = HTMLCanvasElement.prototype.getContext;
@@ -168,7 +130,7 @@ test('without WebGL2 the page draws with the CPU reference and says so', async (
       return type === 'webgl2' ? null : getContext.call(this, type, ...rest);
     };
   });
-  await page.goto(`http://127.0.0.1:${server.address().port}/?size=${SIZE}`);
+  await page.goto(`http://127.0.0.1:${h.server.address().port}/?size=${SIZE}`);
   await page.evaluate(() => window.llumReady);
   assert.equal(await page.evaluate(() => window.llumRenderer()), 'cpu');
   assert.equal(await page.isHidden('#note'), false);
@@ -403,11 +365,11 @@ test('a dropped model is read again when its normals or weighting change', async
 });
 
 test('?scene=URL loads a scene file from a server', async () => {
-  const page = await browser.newPage();
+  const page = await h.browser.newPage();
   page.on('pageerror', (e) => consoleErrors.push(`scene=URL: ${e.message}`));
   await page.route('**/elsewhere/floor.json', (route) =>
     route.fulfill({ body: readFileSync(join(ROOT, 'docs/scenes/floor.json')), contentType: 'application/json' }));
-  await page.goto(`http://127.0.0.1:${server.address().port}/?renderer=cpu&scene=elsewhere/floor.json&size=${SIZE}`);
+  await page.goto(`http://127.0.0.1:${h.server.address().port}/?renderer=cpu&scene=elsewhere/floor.json&size=${SIZE}`);
   await page.evaluate(() => window.llumReady);
   assert.equal(await page.isHidden('#error'), true, await page.textContent('#error'));
   const mine = await snapshot(page, 'page-url-floor');
@@ -928,9 +890,9 @@ test('the bunny at 800x600, phong: frames per second, GPU and CPU', async () => 
 });
 
 test('a lab on one laptop screen: 1366x768, nothing scrolls, the picture large, one numbering', async () => {
-  const page = await browser.newPage({ viewport: { width: 1366, height: 768 } });
+  const page = await h.browser.newPage({ viewport: { width: 1366, height: 768 } });
   page.on('pageerror', (e) => consoleErrors.push(`layout: ${e.message}`));
-  await page.goto(`http://127.0.0.1:${server.address().port}/?renderer=cpu&shading=phong`);
+  await page.goto(`http://127.0.0.1:${h.server.address().port}/?renderer=cpu&shading=phong`);
   await page.evaluate(() => window.llumReady);
   const boxes = async () => page.evaluate(() => {
     const ids = ['picture', 'status', 'explain-box', 'controls'];

@@ -5,45 +5,19 @@
 // at the line native `llum check` gives; a construct GLSL ES 3.00 lacks is named at its line;
 // a 10 MB paste and a binary file are one message each; an endless loop is refused after a
 // trial and the page goes on.
-import { after, before, test } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync, spawnSync } from 'node:child_process';
 import { existsSync, mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
-import { dirname, join, resolve } from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
-import { serve } from './server.mjs';
+import { join } from 'node:path';
+import { compare, DATA, LLUM, OUT, ROOT, TOLERANCE, usePage } from './harness.mjs';
 
-const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
-const SITE = process.env.LLUM_SITE ?? join(ROOT, 'build-web/site');
-const LLUM = process.env.LLUM_BIN ?? join(ROOT, 'build/llum');
-const OUT = process.env.LLUM_WEB_OUT ?? join(ROOT, 'build-web/test-out');
-const DATA = join(ROOT, 'tests/data/check');
+const PAIRS = join(ROOT, 'web/tests/pairs');
+
 const SIZE = '256x192';
 
-const TOLERANCE = Object.fromEntries(
-  [...readFileSync(join(ROOT, 'tests/Tolerance.h'), 'utf8')
-    .matchAll(/constexpr \w+ (\w+) = ([\d.]+);/g)].map((m) => [m[1], Number(m[2])]));
-
-let server, browser;
-const measured = {};
-const consoleErrors = [];
-
-before(async () => {
-  mkdirSync(OUT, { recursive: true });
-  server = await serve(SITE);
-  browser = await chromium.launch({
-    executablePath: process.env.LLUM_CHROMIUM ?? '/usr/bin/chromium',
-    args: ['--no-sandbox', '--enable-unsafe-swiftshader', '--headless=new'],
-  });
-});
-
-after(async () => {
-  writeFileSync(join(OUT, 'measured-yours.json'), JSON.stringify(measured, null, 2) + '\n');
-  console.log('measured:', JSON.stringify(measured, null, 2));
-  await browser?.close();
-  server?.close();
-});
+const h = usePage('measured-yours.json');
+const { measured, consoleErrors } = h;
 
 const pair = (name) => ({
   vertex: readFileSync(join(DATA, name, 'student.vert'), 'utf8'),
@@ -52,10 +26,10 @@ const pair = (name) => ({
 
 // A page of a browser context of its own (its own storage), the editors ready.
 async function open(query = `?size=${SIZE}`, context = null) {
-  const c = context ?? await browser.newContext({ viewport: { width: 1280, height: 900 } });
+  const c = context ?? await h.browser.newContext({ viewport: { width: 1280, height: 900 } });
   const page = await c.newPage();
   page.on('pageerror', (e) => consoleErrors.push(`${query}: ${e.message}`));
-  await page.goto(`http://127.0.0.1:${server.address().port}/${query}`);
+  await page.goto(`http://127.0.0.1:${h.server.address().port}/${query}`);
   await page.evaluate(() => window.llumReady);
   await page.waitForFunction(() => window.llumYoursReady);
   return page;
@@ -85,17 +59,8 @@ async function viewPng(page, view, name) {
   return file;
 }
 
-function compare(a, b, maxDiff = TOLERANCE.IMAGE_MAX_DIFF) {
-  const r = spawnSync(LLUM, ['compare', a, b, '--max-diff', String(maxDiff),
-    '--max-fraction', String(TOLERANCE.IMAGE_MAX_FRACTION)], { encoding: 'utf8' });
-  const figures = Object.fromEntries(r.stdout.trim().split(/\s+/).reduce((pairs, word, i, all) =>
-    (i % 2 === 0 ? [...pairs, [word, Number(all[i + 1])]] : pairs), []));
-  assert.ok('max_diff' in figures, `llum compare said: ${r.stdout} ${r.stderr}`);
-  return figures;
-}
-
 test('the editors start with the course\'s interface and keep what is typed over a reload', async () => {
-  const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
+  const context = await h.browser.newContext({ viewport: { width: 1280, height: 900 } });
   const page = await open(`?size=${SIZE}`, context);
   assert.equal(await page.isHidden('#yours'), true); // until "your shaders" is ticked
   await page.check('#yours-on');
@@ -133,10 +98,11 @@ for (const [name, stage] of [['phong', 'phong'], ['gouraud', 'gouraud']]) {
     assert.equal(await page.isHidden('#yours-message'), true, await page.textContent('#yours-message'));
     const got = await page.evaluate(() => {
       const p = window.llumStudentPair();
-      return { reference: p.referenceShading(), heat: p.heatMapMax(), mean: p.meanDiff(), width: p.width(),
+      return { reference: p.referenceShading(), heat: p.heatMapMax(), width: p.width(),
         pairMs: p.pairMs(), trialMs: p.trialMs(), device: p.deviceName() };
     });
-    // auto: of gouraud and phong the nearer, which is the pair's own stage.
+    // auto: the stage llum check reads in the program.
+    assert.equal(result.stage, stage === 'phong' ? 'per-fragment' : 'per-vertex');
     assert.equal(got.reference, stage);
     assert.equal(got.width, 3 * 256);
     assert.match(await page.textContent('#views'), new RegExp(`^0: yours\\n1: reference, ${stage}\\n`));
@@ -158,6 +124,58 @@ for (const [name, stage] of [['phong', 'phong'], ['gouraud', 'gouraud']]) {
     await page.context().close();
   });
 }
+
+// The mean channel difference of view 0 (yours) and view 1 (the reference) of the last draw,
+// from the pixels themselves.
+const meanOfViews = (page) => page.evaluate(() => {
+  const p = window.llumStudentPair(), px = p.pixels(), w = p.width() / 3, h = p.height();
+  let sum = 0;
+  for (let y = 0; y < h; ++y)
+    for (let x = 0; x < w; ++x)
+      for (let k = 0; k < 3; ++k) sum += Math.abs(px[(y * 3 * w + x) * 4 + k] - px[(y * 3 * w + x + w) * 4 + k]);
+  return sum / (w * h * 3);
+});
+
+test('the reference follows the program\'s stage as llum check reads it, not the nearer picture', async () => {
+  const page = await open();
+  // Per fragment, with mistakes that make gouraud's picture the nearer (web/tests/pairs).
+  const p = { vertex: pair('phong').vertex, fragment: readFileSync(join(PAIRS, 'nearer-gouraud.frag'), 'utf8') };
+  const nearer = {};
+  for (const reference of ['gouraud', 'phong']) {
+    await page.selectOption('#yours-reference', reference);
+    const result = await drawPair(page, p);
+    assert.equal(result.ok, true, result.message);
+    nearer[reference] = await meanOfViews(page);
+  }
+  measured['yours-nearer-gouraud'] = nearer;
+  assert.ok(nearer.gouraud < nearer.phong, JSON.stringify(nearer)); // the pair is what it claims
+  await page.selectOption('#yours-reference', 'auto');
+  const result = await drawPair(page, p);
+  // Native llum check reads the same stage in the same program.
+  const dir = join(OUT, 'nearer-gouraud');
+  mkdirSync(dir, { recursive: true });
+  writeFileSync(join(dir, 'student.vert'), p.vertex);
+  writeFileSync(join(dir, 'student.frag'), p.fragment);
+  const native = JSON.parse(spawnSync(LLUM, ['check', join(dir, 'student.vert'), join(dir, 'student.frag'), '--json'],
+    { encoding: 'utf8' }).stdout);
+  assert.equal(native.program.stage, 'per-fragment');
+  assert.equal(result.stage, native.program.stage);
+  assert.equal(await page.evaluate(() => window.llumStudentPair().referenceShading()), 'phong');
+  assert.ok(result.notes.includes('llum read your program: the lighting is computed per-fragment, so the reference is phong'),
+    JSON.stringify(result.notes));
+  await page.context().close();
+});
+
+test('a click on yours: the trace of that pixel, as native llum trace writes it', async () => {
+  const page = await open();
+  assert.equal((await drawPair(page, pair('two-mistakes'))).ok, true);
+  const text = await page.evaluate(() => window.llumStudentPair().trace(window.llumLab(), 128, 96));
+  measured['yours-trace-ms'] = await page.evaluate(() => window.llumStudentPair().traceMs());
+  // The fragment stage's lines with their values, the normal's line flagged as natively.
+  assert.match(text, /vec3 NSCO_norm = NSCO;/);
+  assert.match(text, /normal-not-renormalized|not normalised/);
+  await page.context().close();
+});
 
 test('a compile error is shown at the line native llum check gives, in the list and the gutter', async () => {
   const page = await open();
@@ -311,7 +329,7 @@ test('every pair of tests/data/check: compiled and drawn in the page where nativ
     const drawn = message === '';
     figures[name] = drawn ? await page.evaluate(() => {
       const p = window.llumStudentPair();
-      return { reference: p.referenceShading(), heat: p.heatMapMax(), mean: Number(p.meanDiff().toFixed(3)) };
+      return { reference: p.referenceShading(), heat: p.heatMapMax() };
     }) : { refused: message.split(':')[0] };
   }
   measured['yours-every-pair'] = figures;

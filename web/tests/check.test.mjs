@@ -1,0 +1,115 @@
+// `llum check` in the page (window.llumCheck, web/src/InPageCheck.h), in headless Chromium
+// against the native `llum check --json` (scripts/web.sh --test): on every pair of
+// tests/data/check the page's verdict, stage, mistakes' ids and lines are native's. The page
+// draws on SwiftShader, native on llvmpipe: the probes' figures may differ by what
+// tests/Tolerance.h allows two rasterisers (measured-check.json has them); the verdicts not.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { spawnSync } from 'node:child_process';
+import { existsSync, readdirSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { DATA, LLUM, ROOT, TOLERANCE, usePage } from './harness.mjs';
+
+const h = usePage('measured-check.json');
+const { measured, consoleErrors } = h;
+
+const pair = (name) => ({
+  vertex: readFileSync(join(DATA, name, 'student.vert'), 'utf8'),
+  fragment: readFileSync(join(DATA, name, 'student.frag'), 'utf8'),
+});
+
+// src/check/Report.cpp's verdict(), from the JSON object.
+function verdict(r) {
+  if (!r.compiled) return 'error';
+  if (r.diagnoses.some((d) => d.id === 'timeout')) return 'error';
+  if (r.probes.some((p) => p.status === 'crashed' || p.status === 'timeout')) return 'error';
+  if (r.passed) return 'pass';
+  const mistake = r.diagnoses.some((d) => !['per-vertex', 'per-fragment', 'stage-unknown'].includes(d.id));
+  const ran = r.probes.some((p) => p.status === 'pass' || p.status === 'fail');
+  return mistake || ran ? 'fail' : 'inconclusive';
+}
+
+// What the page must say as native does: the verdict, the stage read, each diagnosis's id
+// with its file and line (the text quotes figures that differ by rasteriser).
+const judged = (r) => ({
+  verdict: verdict(r),
+  compiled: r.compiled,
+  stage: r.program?.stage ?? '',
+  diagnoses: r.diagnoses.map((d) => `${d.id}${d.line ? ` ${d.file}:${d.line}` : ''}`).sort(),
+});
+
+function nativeCheck(name, exercise = null) {
+  const args = ['check', join(DATA, name, 'student.vert'), join(DATA, name, 'student.frag'), '--json'];
+  if (exercise) args.push('--exercise', exercise);
+  const r = spawnSync(LLUM, args, { encoding: 'utf8', maxBuffer: 1 << 26 });
+  return JSON.parse(r.stdout);
+}
+
+async function open() {
+  const page = await h.browser.newPage({ viewport: { width: 1280, height: 900 } });
+  page.on('pageerror', (e) => consoleErrors.push(`check: ${e.message}`));
+  const start = Date.now();
+  await page.goto(h.url('?size=256x192'));
+  await page.evaluate(() => window.llumReady);
+  await page.waitForFunction(() => window.llumCheck);
+  return { page, start, loadMs: Date.now() - start };
+}
+
+const pageCheck = (page, p, exercise = '') =>
+  page.evaluate(([v, f, e]) => window.llumCheck(v, f, e), [p.vertex, p.fragment, exercise]);
+
+test('page load to the first verdict, and a correct pair passes as natively', async () => {
+  const { page, start, loadMs } = await open();
+  const r = await pageCheck(page, pair('phong'));
+  measured.loadMs = loadMs;
+  measured.loadToFirstVerdictMs = Date.now() - start;
+  assert.deepEqual(judged(r), judged(nativeCheck('phong')));
+  assert.equal(verdict(r), 'pass');
+  assert.equal(r.program.stage, 'per-fragment');
+  await page.close();
+});
+
+test('an exercise: its solution passes, a pair of the other stage fails with wrong-stage', async () => {
+  const { page } = await open();
+  const exercise = join(ROOT, 'docs/exercises/scene-light.json'); // per fragment, a scene light
+  const text = readFileSync(exercise, 'utf8');
+  const got = {};
+  for (const name of ['phong', 'gouraud']) {
+    const r = await pageCheck(page, pair(name), text);
+    assert.deepEqual(judged(r), judged(nativeCheck(name, exercise)), name);
+    got[name] = judged(r);
+  }
+  assert.equal(got.phong.verdict, 'pass');
+  assert.equal(got.gouraud.verdict, 'fail');
+  assert.ok(got.gouraud.diagnoses.includes('wrong-stage'), JSON.stringify(got.gouraud));
+  await page.close();
+});
+
+test('every pair of tests/data/check: the page\'s verdict, stage, ids and lines are native\'s', async () => {
+  const { page } = await open();
+  const pairs = readdirSync(DATA).filter((n) => existsSync(join(DATA, n, 'student.frag'))).sort();
+  const differ = [];
+  measured.pairs = {};
+  for (const name of pairs) {
+    const t0 = Date.now();
+    const mine = await pageCheck(page, pair(name));
+    const ms = Date.now() - t0;
+    const native = nativeCheck(name);
+    const a = judged(mine), b = judged(native);
+    // The probes' figures on the two rasterisers: the largest difference of their means.
+    let meanGap = 0;
+    for (const p of mine.probes) {
+      const q = native.probes.find((n) => n.probe === p.probe);
+      if (q) meanGap = Math.max(meanGap, Math.abs(p.mean_diff - q.mean_diff));
+    }
+    measured.pairs[name] = { ms, verdict: a.verdict, native: b.verdict, meanGap: Number(meanGap.toFixed(3)) };
+    try {
+      assert.deepEqual(a, b);
+    } catch {
+      differ.push(`${name}: page ${JSON.stringify(a)} native ${JSON.stringify(b)}`);
+    }
+  }
+  assert.deepEqual(differ, []);
+  await page.close();
+  assert.deepEqual(consoleErrors, []);
+});
