@@ -718,16 +718,15 @@ std::vector<glm::vec4> StudentRenderer::feedbackVertices(
     glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER, bytes, nullptr, GL_STREAM_READ);
     glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, m.feedbackBuffer.id());
     glBindVertexArray(m.uploaded.at(objectIndex).vao.id());
-    // The three corners as points, from an index buffer of their own.
-    gl::Buffer corners = gl::Buffer::create();
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, corners.id());
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof vertices, vertices.data(), GL_STREAM_DRAW);
+    // The three corners as points, one draw each, captured one after the other (gl_VertexID
+    // is the vertex's index as in an indexed draw; WebGL2 refuses indexed draws while
+    // transform feedback is active).
     glEnable(GL_RASTERIZER_DISCARD);
     glBeginTransformFeedback(GL_POINTS);
-    glDrawElements(GL_POINTS, 3, GL_UNSIGNED_INT, nullptr);
+    for (const std::uint32_t v : vertices)
+        glDrawArrays(GL_POINTS, GLint(v), 1);
     glEndTransformFeedback();
     glDisable(GL_RASTERIZER_DISCARD);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.uploaded.at(objectIndex).indices.id());
     glBindVertexArray(0);
     std::vector<glm::vec4> out(3 * std::size_t(perVertex));
     glGetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0, bytes, out.data());

@@ -5,7 +5,7 @@
 // tests/Tolerance.h allows two rasterisers (measured-check.json has them); the verdicts not.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { spawnSync } from 'node:child_process';
+import { execFile, spawnSync } from 'node:child_process';
 import { existsSync, readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { DATA, LLUM, ROOT, TOLERANCE, usePage } from './harness.mjs';
@@ -43,6 +43,25 @@ function nativeCheck(name, exercise = null) {
   if (exercise) args.push('--exercise', exercise);
   const r = spawnSync(LLUM, args, { encoding: 'utf8', maxBuffer: 1 << 26 });
   return JSON.parse(r.stdout);
+}
+
+// The same, not waiting: native checks run beside the page's (two at a time).
+function nativeCheckLater(name) {
+  const args = ['check', join(DATA, name, 'student.vert'), join(DATA, name, 'student.frag'), '--json'];
+  return new Promise((resolve) => execFile(LLUM, args, { encoding: 'utf8', maxBuffer: 1 << 26 },
+    (error, stdout) => resolve(JSON.parse(stdout))));
+}
+function pool(names, width, run) {
+  const results = new Map();
+  let next = 0;
+  const worker = async () => {
+    while (next < names.length) {
+      const name = names[next++];
+      results.set(name, await run(name));
+    }
+  };
+  const done = Promise.all(Array.from({ length: width }, worker));
+  return async (name) => { while (!results.has(name)) await Promise.race([done, new Promise((r) => setTimeout(r, 100))]); return results.get(name); };
 }
 
 async function open() {
@@ -90,11 +109,12 @@ test('every pair of tests/data/check: the page\'s verdict, stage, ids and lines 
   const pairs = readdirSync(DATA).filter((n) => existsSync(join(DATA, n, 'student.frag'))).sort();
   const differ = [];
   measured.pairs = {};
+  const nativeOf = pool(pairs, 2, nativeCheckLater);
   for (const name of pairs) {
     const t0 = Date.now();
     const mine = await pageCheck(page, pair(name));
     const ms = Date.now() - t0;
-    const native = nativeCheck(name);
+    const native = await nativeOf(name);
     const a = judged(mine), b = judged(native);
     // The probes' figures on the two rasterisers: the largest difference of their means.
     let meanGap = 0;

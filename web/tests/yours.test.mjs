@@ -8,11 +8,9 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync, spawnSync } from 'node:child_process';
-import { existsSync, mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { existsSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { compare, DATA, LLUM, OUT, ROOT, TOLERANCE, usePage } from './harness.mjs';
-
-const PAIRS = join(ROOT, 'web/tests/pairs');
+import { compare, DATA, LLUM, OUT, TOLERANCE, usePage } from './harness.mjs';
 
 const SIZE = '256x192';
 
@@ -138,8 +136,9 @@ const meanOfViews = (page) => page.evaluate(() => {
 
 test('the reference follows the program\'s stage as llum check reads it, not the nearer picture', async () => {
   const page = await open();
-  // Per fragment, with mistakes that make gouraud's picture the nearer (web/tests/pairs).
-  const p = { vertex: pair('phong').vertex, fragment: readFileSync(join(PAIRS, 'nearer-gouraud.frag'), 'utf8') };
+  // Per vertex, with the light left in SCA: on this scene phong's picture is the nearer.
+  const name = 'gouraud-light-not-in-eye-space';
+  const p = pair(name);
   const nearer = {};
   for (const reference of ['gouraud', 'phong']) {
     await page.selectOption('#yours-reference', reference);
@@ -147,21 +146,17 @@ test('the reference follows the program\'s stage as llum check reads it, not the
     assert.equal(result.ok, true, result.message);
     nearer[reference] = await meanOfViews(page);
   }
-  measured['yours-nearer-gouraud'] = nearer;
-  assert.ok(nearer.gouraud < nearer.phong, JSON.stringify(nearer)); // the pair is what it claims
+  measured['yours-stage-not-nearer'] = nearer;
+  assert.ok(nearer.phong < nearer.gouraud, JSON.stringify(nearer)); // the pair is what it claims
   await page.selectOption('#yours-reference', 'auto');
   const result = await drawPair(page, p);
   // Native llum check reads the same stage in the same program.
-  const dir = join(OUT, 'nearer-gouraud');
-  mkdirSync(dir, { recursive: true });
-  writeFileSync(join(dir, 'student.vert'), p.vertex);
-  writeFileSync(join(dir, 'student.frag'), p.fragment);
-  const native = JSON.parse(spawnSync(LLUM, ['check', join(dir, 'student.vert'), join(dir, 'student.frag'), '--json'],
-    { encoding: 'utf8' }).stdout);
-  assert.equal(native.program.stage, 'per-fragment');
+  const native = JSON.parse(spawnSync(LLUM, ['check', join(DATA, name, 'student.vert'),
+    join(DATA, name, 'student.frag'), '--json'], { encoding: 'utf8' }).stdout);
+  assert.equal(native.program.stage, 'per-vertex');
   assert.equal(result.stage, native.program.stage);
-  assert.equal(await page.evaluate(() => window.llumStudentPair().referenceShading()), 'phong');
-  assert.ok(result.notes.includes('llum read your program: the lighting is computed per-fragment, so the reference is phong'),
+  assert.equal(await page.evaluate(() => window.llumStudentPair().referenceShading()), 'gouraud');
+  assert.ok(result.notes.includes('llum read your program: the lighting is computed per-vertex, so the reference is gouraud'),
     JSON.stringify(result.notes));
   await page.context().close();
 });
