@@ -161,14 +161,24 @@ test('the reference follows the program\'s stage as llum check reads it, not the
   await page.context().close();
 });
 
-test('a click on yours: the trace of that pixel, as native llum trace writes it', async () => {
+test('a click on yours: the trace of that pixel, as native llum explain --shaders writes it', async () => {
   const page = await open();
-  assert.equal((await drawPair(page, pair('two-mistakes'))).ok, true);
+  const name = 'two-mistakes';
+  assert.equal((await drawPair(page, pair(name))).ok, true);
   const text = await page.evaluate(() => window.llumStudentPair().trace(window.llumLab(), 128, 96));
   measured['yours-trace-ms'] = await page.evaluate(() => window.llumStudentPair().traceMs());
-  // The fragment stage's lines with their values, the normal's line flagged as natively.
-  assert.match(text, /vec3 NSCO_norm = NSCO;/);
-  assert.match(text, /normal-not-renormalized|not normalised/);
+  // Native, on the page's scene: the same triangle, and the same variables traced in the same
+  // order (their values are each rasteriser's).
+  const scene = join(OUT, 'yours-trace.json');
+  writeFileSync(scene, await page.evaluate(() => window.llumSceneJson()));
+  const native = execFileSync(LLUM, ['explain', scene, '--pixel', '128,96', '--shaders',
+    join(DATA, name, 'student.vert'), join(DATA, name, 'student.frag')], { encoding: 'utf8' });
+  const header = (t) => /^trace of pixel .*$/m.exec(t)?.[0];
+  const names = (t) => [...t.matchAll(/^ {6}\|   (\S+) = /gm)].map((m) => m[1]);
+  assert.ok(header(text), text);
+  assert.equal(header(text), header(native));
+  assert.ok(names(text).length > 10, text);
+  assert.deepEqual(names(text), names(native).slice(0, names(text).length));
   await page.context().close();
 });
 
