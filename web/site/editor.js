@@ -255,6 +255,10 @@ void main()
         return false;
       }
       drawError = '';
+      // The program's stage, read at its first draw: its note after the interface's.
+      const reading = pair.readingNotes();
+      if (reading && !$('yours-notes').textContent.endsWith(reading))
+        $('yours-notes').textContent = window.llumYoursCompiled.notes.concat([reading]).join('\n');
       return true;
     },
     source: () => pair,

@@ -17,6 +17,14 @@ emscripten::val pixels(const StudentPair& pair) {
     return emscripten::val(emscripten::typed_memory_view(p.size(), p.data()));
 }
 
+// The reading's notes as one text, a line each.
+std::string readingNotes(const StudentPair& pair) {
+    std::string text;
+    for (const std::string& n : pair.readingNotes())
+        text += (text.empty() ? "" : "\n") + n;
+    return text;
+}
+
 int width(const StudentPair& pair) {
     return pair.image().width;
 }
@@ -40,6 +48,8 @@ EMSCRIPTEN_BINDINGS(llum_student) {
         .function("trialMs", &StudentPair::trialMs)
         .function("predictedMs", &StudentPair::predictedMs)
         .function("trace", &StudentPair::trace)
+        .function("stage", &StudentPair::stage)
+        .function("readingNotes", &readingNotes)
         .function("traceMs", &StudentPair::traceMs)
         .function("loseContext", &StudentPair::loseContext)
         .function("deviceName", &StudentPair::deviceName)

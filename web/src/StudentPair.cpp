@@ -162,6 +162,10 @@ StudentPair::StudentPair() : impl_(new Impl) {}
 
 StudentPair::~StudentPair() = default;
 
+const std::string& StudentPair::stage() const {
+    return impl_->stage;
+}
+
 bool StudentPair::compiled() const {
     return impl_->renderer != nullptr;
 }
@@ -177,6 +181,7 @@ std::string StudentPair::compile(const std::string& vertex, const std::string& f
     impl_->renderer.reset();
     impl_->tracer.reset();
     impl_->stage.clear();
+    readingNotes_.clear();
     impl_->tried = false;
     const lab::EsTranslation v = lab::toGlslEs(vertex, lab::EsStage::Vertex);
     const lab::EsTranslation f = lab::toGlslEs(fragment, lab::EsStage::Fragment);
@@ -209,22 +214,12 @@ std::string StudentPair::compile(const std::string& vertex, const std::string& f
         check::mapByUse(roles, vertex, fragment);
         check::assignValues(roles, renderer->uniforms(), {});
         impl_->space = check::lightSpaceFor(roles, check::CheckOptions{});
-        const check::ProgramReading reading = readStage(vertex, fragment, roles);
-        impl_->stage = reading.stage;
         impl_->roles = std::move(roles);
         impl_->renderer = std::move(renderer);
         impl_->pair = {VERTEX, vertex, FRAGMENT, fragment};
+        impl_->read = false;
         out["ok"] = true;
-        out["stage"] = impl_->stage;
         std::vector<std::string> notes = interfaceNotes(impl_->roles, impl_->space);
-        if (impl_->stage.empty())
-            notes.insert(notes.end(), reading.notes.begin(), reading.notes.end());
-        notes.push_back(impl_->stage.empty()
-                            ? std::string("llum could not read where your program computes its "
-                                          "lighting: the reference is phong")
-                            : "llum read your program: the lighting is computed " + impl_->stage +
-                                  ", so the reference is " +
-                                  (impl_->stage == "per-vertex" ? "gouraud" : "phong"));
         if (gv.loops + gf.loops > 0)
             notes.push_back(std::to_string(gv.loops + gf.loops) +
                             " loop(s): on the page every vertex and fragment stops after " +
@@ -300,6 +295,22 @@ std::string StudentPair::draw(Lab& lab, const std::string& reference) {
                           TRIAL_SIDE, TRIAL_SIDE, trialMs_, scene.image.width, scene.image.height,
                           predictedMs_ / 1000.0, LOOP_LIMIT);
             return text;
+        }
+        // Read once the trial says the program's draws are quick: the reading draws it too.
+        if (!impl_->read) {
+            const check::ProgramReading reading =
+                readStage(impl_->pair.vertexText, impl_->pair.fragmentText, impl_->roles);
+            impl_->read = true;
+            impl_->stage = reading.stage;
+            readingNotes_ = impl_->stage.empty() ? reading.notes : std::vector<std::string>{};
+            readingNotes_.push_back(
+                impl_->stage.empty()
+                    ? std::string("llum could not read where your program computes its "
+                                  "lighting: the reference is phong")
+                    : "llum read your program: the lighting is computed " + impl_->stage +
+                          ", so the reference is " +
+                          (impl_->stage == "per-vertex" ? "gouraud" : "phong"));
+            emscripten_webgl_make_context_current(EMSCRIPTEN_WEBGL_CONTEXT_HANDLE(impl_->context));
         }
         Image yours;
         pairMs_ = timed(scene, &yours);

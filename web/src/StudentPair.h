@@ -11,6 +11,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace llum::web {
 
@@ -25,8 +26,7 @@ class StudentPair {
 
     /// Translates and compiles the pair; returns a JSON object: "ok", "message" (what the page
     /// shows: the driver's log with the student's lines, or the construct that cannot be
-    /// translated, or ""), "stage" (where llum check reads that the program computes its
-    /// lighting: "per-vertex", "per-fragment", "" unknown), "diagnostics" ([{"stage":
+    /// translated, or ""), "diagnostics" ([{"stage":
     /// "vertex"|"fragment", "line", "text"}], line 0 for one without a line: a link error), "notes"
     /// (the interface as bound: roles found, missing and left at a neutral value). The last program
     /// goes, whatever the result.
@@ -42,6 +42,11 @@ class StudentPair {
     std::string draw(Lab& lab, const std::string& reference);
     const Image& image() const { return image_; }
     int heatMapMax() const { return heatMax_; }
+    /// Where llum check reads that the program computes its lighting ("per-vertex",
+    /// "per-fragment", "" unknown), read at the program's first draw that the trial lets
+    /// start (the reading draws the program too), and what the page says of it.
+    const std::string& stage() const;
+    const std::vector<std::string>& readingNotes() const { return readingNotes_; }
     /// The reference's shading of the last draw ("gouraud" or "phong").
     const std::string& referenceShading() const { return referenceShading_; }
     /// The milliseconds the pair's own draw and read back took in the last draw.
@@ -74,6 +79,7 @@ class StudentPair {
     int heatMax_ = -1;
     double traceMs_ = 0.0, pairMs_ = 0.0, trialMs_ = 0.0, predictedMs_ = 0.0;
     std::string referenceShading_;
+    std::vector<std::string> readingNotes_;
 };
 
 } // namespace llum::web

@@ -100,7 +100,7 @@ for (const [name, stage] of [['phong', 'phong'], ['gouraud', 'gouraud']]) {
         pairMs: p.pairMs(), trialMs: p.trialMs(), device: p.deviceName() };
     });
     // auto: the stage llum check reads in the program.
-    assert.equal(result.stage, stage === 'phong' ? 'per-fragment' : 'per-vertex');
+    assert.equal(await page.evaluate(() => window.llumStudentPair().stage()), stage === 'phong' ? 'per-fragment' : 'per-vertex');
     assert.equal(got.reference, stage);
     assert.equal(got.width, 3 * 256);
     assert.match(await page.textContent('#views'), new RegExp(`^0: yours\\n1: reference, ${stage}\\n`));
@@ -154,10 +154,11 @@ test('the reference follows the program\'s stage as llum check reads it, not the
   const native = JSON.parse(spawnSync(LLUM, ['check', join(DATA, name, 'student.vert'),
     join(DATA, name, 'student.frag'), '--json'], { encoding: 'utf8' }).stdout);
   assert.equal(native.program.stage, 'per-vertex');
-  assert.equal(result.stage, native.program.stage);
+  assert.equal(result.ok, true);
+  assert.equal(await page.evaluate(() => window.llumStudentPair().stage()), native.program.stage);
   assert.equal(await page.evaluate(() => window.llumStudentPair().referenceShading()), 'gouraud');
-  assert.ok(result.notes.includes('llum read your program: the lighting is computed per-vertex, so the reference is gouraud'),
-    JSON.stringify(result.notes));
+  assert.match(await page.textContent('#yours-notes'),
+    /llum read your program: the lighting is computed per-vertex, so the reference is gouraud$/);
   await page.context().close();
 });
 
