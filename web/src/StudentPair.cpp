@@ -138,8 +138,9 @@ struct StudentPair::Impl {
     std::unique_ptr<check::StudentRenderer> renderer;
     check::Interface roles;
     check::LightSpace space = check::LightSpace::World;
-    std::string stage;                     ///< readStage's, of the program compiled
-    check::ShaderPair pair;                ///< the student's own text, as compiled
+    std::string stage;      ///< readStage's, of the program compiled
+    bool read = false;      ///< whether readStage ran for it (at its first draw within the budget)
+    check::ShaderPair pair; ///< the student's own text, as compiled
     std::unique_ptr<check::Tracer> tracer; ///< made at the first trace of the program
     // The trial of the program (draw()'s first): the time of a 1x1 draw (its vertices, the
     // overheads) and of each pixel more, from a TRIAL_SIDE square one.

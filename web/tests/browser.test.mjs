@@ -15,14 +15,14 @@ import { compare, LLUM, OUT, ROOT, TOLERANCE, usePage } from './harness.mjs';
 
 const SIZE = '256x192';
 
-const h = usePage('measured.json');
-const { measured, consoleErrors } = h;
+const harness = usePage('measured.json');
+const { measured, consoleErrors } = harness;
 
 async function open(query) {
-  const page = await h.browser.newPage({ viewport: { width: 1280, height: 900 } });
+  const page = await harness.browser.newPage({ viewport: { width: 1280, height: 900 } });
   page.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(`${query}: ${m.text()}`); });
   page.on('pageerror', (e) => consoleErrors.push(`${query}: ${e.message}`));
-  await page.goto(`http://127.0.0.1:${h.server.address().port}/${query}`);
+  await page.goto(`http://127.0.0.1:${harness.server.address().port}/${query}`);
   await page.evaluate(() => window.llumReady);
   return page;
 }
@@ -122,7 +122,7 @@ test('the renderer select switches between the GPU and the CPU reference', async
 });
 
 test('without WebGL2 the page draws with the CPU reference and says so', async () => {
-  const page = await h.browser.newPage();
+  const page = await harness.browser.newPage();
   page.on('pageerror', (e) => consoleErrors.push(`no WebGL2: ${e.message}`));
   await page.addInitScript(() => {
     const getContext = HTMLCanvasElement.prototype.getContext;
@@ -130,7 +130,7 @@ test('without WebGL2 the page draws with the CPU reference and says so', async (
       return type === 'webgl2' ? null : getContext.call(this, type, ...rest);
     };
   });
-  await page.goto(`http://127.0.0.1:${h.server.address().port}/?size=${SIZE}`);
+  await page.goto(`http://127.0.0.1:${harness.server.address().port}/?size=${SIZE}`);
   await page.evaluate(() => window.llumReady);
   assert.equal(await page.evaluate(() => window.llumRenderer()), 'cpu');
   assert.equal(await page.isHidden('#note'), false);
@@ -365,18 +365,18 @@ test('a dropped model is read again when its normals or weighting change', async
 });
 
 test('?scene=URL loads a scene file from a server', async () => {
-  const page = await h.browser.newPage();
+  const page = await harness.browser.newPage();
   page.on('pageerror', (e) => consoleErrors.push(`scene=URL: ${e.message}`));
   await page.route('**/elsewhere/floor.json', (route) =>
     route.fulfill({ body: readFileSync(join(ROOT, 'docs/scenes/floor.json')), contentType: 'application/json' }));
-  await page.goto(`http://127.0.0.1:${h.server.address().port}/?renderer=cpu&scene=elsewhere/floor.json&size=${SIZE}`);
+  await page.goto(`http://127.0.0.1:${harness.server.address().port}/?renderer=cpu&scene=elsewhere/floor.json&size=${SIZE}`);
   await page.evaluate(() => window.llumReady);
   assert.equal(await page.isHidden('#error'), true, await page.textContent('#error'));
   const mine = await snapshot(page, 'page-url-floor');
   const native = join(OUT, 'native-url-floor.png');
-  const [w, h] = SIZE.split('x');
+  const [width, height] = SIZE.split('x');
   llum(['render', join(ROOT, 'docs/scenes/floor.json'), '-o', native, '--backend', 'cpu',
-    '--width', w, '--height', h, '--quiet']);
+    '--width', width, '--height', height, '--quiet']);
   expectSame(mine, native, 'url-floor');
   await page.close();
 });
@@ -890,9 +890,9 @@ test('the bunny at 800x600, phong: frames per second, GPU and CPU', async () => 
 });
 
 test('a lab on one laptop screen: 1366x768, nothing scrolls, the picture large, one numbering', async () => {
-  const page = await h.browser.newPage({ viewport: { width: 1366, height: 768 } });
+  const page = await harness.browser.newPage({ viewport: { width: 1366, height: 768 } });
   page.on('pageerror', (e) => consoleErrors.push(`layout: ${e.message}`));
-  await page.goto(`http://127.0.0.1:${h.server.address().port}/?renderer=cpu&shading=phong`);
+  await page.goto(`http://127.0.0.1:${harness.server.address().port}/?renderer=cpu&shading=phong`);
   await page.evaluate(() => window.llumReady);
   const boxes = async () => page.evaluate(() => {
     const ids = ['picture', 'status', 'explain-box', 'controls'];

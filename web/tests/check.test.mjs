@@ -10,8 +10,8 @@ import { existsSync, readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { DATA, LLUM, ROOT, TOLERANCE, usePage } from './harness.mjs';
 
-const h = usePage('measured-check.json');
-const { measured, consoleErrors } = h;
+const harness = usePage('measured-check.json');
+const { measured, consoleErrors } = harness;
 
 const pair = (name) => ({
   vertex: readFileSync(join(DATA, name, 'student.vert'), 'utf8'),
@@ -65,10 +65,10 @@ function pool(names, width, run) {
 }
 
 async function open() {
-  const page = await h.browser.newPage({ viewport: { width: 1280, height: 900 } });
+  const page = await harness.browser.newPage({ viewport: { width: 1280, height: 900 } });
   page.on('pageerror', (e) => consoleErrors.push(`check: ${e.message}`));
   const start = Date.now();
-  await page.goto(h.url('?size=256x192'));
+  await page.goto(harness.url('?size=256x192'));
   await page.evaluate(() => window.llumReady);
   await page.waitForFunction(() => window.llumCheck);
   return { page, start, loadMs: Date.now() - start };

@@ -14,8 +14,8 @@ import { compare, DATA, LLUM, OUT, TOLERANCE, usePage } from './harness.mjs';
 
 const SIZE = '256x192';
 
-const h = usePage('measured-yours.json');
-const { measured, consoleErrors } = h;
+const harness = usePage('measured-yours.json');
+const { measured, consoleErrors } = harness;
 
 const pair = (name) => ({
   vertex: readFileSync(join(DATA, name, 'student.vert'), 'utf8'),
@@ -24,10 +24,10 @@ const pair = (name) => ({
 
 // A page of a browser context of its own (its own storage), the editors ready.
 async function open(query = `?size=${SIZE}`, context = null) {
-  const c = context ?? await h.browser.newContext({ viewport: { width: 1280, height: 900 } });
+  const c = context ?? await harness.browser.newContext({ viewport: { width: 1280, height: 900 } });
   const page = await c.newPage();
   page.on('pageerror', (e) => consoleErrors.push(`${query}: ${e.message}`));
-  await page.goto(`http://127.0.0.1:${h.server.address().port}/${query}`);
+  await page.goto(`http://127.0.0.1:${harness.server.address().port}/${query}`);
   await page.evaluate(() => window.llumReady);
   await page.waitForFunction(() => window.llumYoursReady);
   return page;
@@ -58,7 +58,7 @@ async function viewPng(page, view, name) {
 }
 
 test('the editors start with the course\'s interface and keep what is typed over a reload', async () => {
-  const context = await h.browser.newContext({ viewport: { width: 1280, height: 900 } });
+  const context = await harness.browser.newContext({ viewport: { width: 1280, height: 900 } });
   const page = await open(`?size=${SIZE}`, context);
   assert.equal(await page.isHidden('#yours'), true); // until "your shaders" is ticked
   await page.check('#yours-on');
