@@ -95,20 +95,43 @@ if(LLUM_BUILD_VIEWER)
   llum_add_test(ViewerTest viewer/ViewerTest.cpp)
   target_link_libraries(ViewerTest PRIVATE llum_viewer)
 
-  # A real window: each binary runs whole under xvfb-run (one X server for all its tests).
+  # A real window: each test case runs alone under an X server of its own (xvfb-run), so that
+  # ctest spreads a binary's cases over the cores instead of running one long binary last. The
+  # cases are read from the sources' TEST(Suite, Name) lines; each server number starts at its
+  # own value, so that two cases started at once do not race for the same one.
   find_program(XVFB_RUN xvfb-run)
   if(NOT XVFB_RUN)
     message(STATUS "xvfb-run not found: the viewer's GL tests are built but not run (apt-get install xvfb xauth)")
   endif()
+  set(LLUM_NEXT_DISPLAY 100)
   function(llum_add_window_test name)
     add_executable(${name} ${ARGN} cli/CliRun.cpp)
     llum_test_target(${name})
     target_link_libraries(${name} PRIVATE nlohmann_json::nlohmann_json)
-    if(XVFB_RUN)
-      add_test(NAME ${name}
-        COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:${name}>)
-      set_tests_properties(${name} PROPERTIES ENVIRONMENT "${LLUM_TEST_ENV}")
+    if(NOT XVFB_RUN)
+      return()
     endif()
+    set(display ${LLUM_NEXT_DISPLAY})
+    foreach(source ${ARGN})
+      set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${source})
+      file(STRINGS ${source} cases REGEX "^TEST\\([A-Za-z0-9_]+, *[A-Za-z0-9_]+\\)")
+      file(STRINGS ${source} macros REGEX "^[ ]*(TEST|TEST_F|TEST_P|TYPED_TEST)[ ]*\\(")
+      list(LENGTH cases found)
+      list(LENGTH macros declared)
+      if(NOT found EQUAL declared OR found EQUAL 0)
+        message(FATAL_ERROR "${source}: ${declared} test macros, ${found} read as TEST(Suite, Name) "
+                            "on one line: a window test must be written so, or ctest would not run it")
+      endif()
+      foreach(line ${cases})
+        string(REGEX REPLACE "^TEST\\(([A-Za-z0-9_]+), *([A-Za-z0-9_]+)\\).*" "\\1.\\2" case "${line}")
+        add_test(NAME ${name}.${case}
+          COMMAND ${XVFB_RUN} -a -n ${display} -s "-screen 0 1280x1024x24"
+                  $<TARGET_FILE:${name}> --gtest_filter=${case})
+        set_tests_properties(${name}.${case} PROPERTIES ENVIRONMENT "${LLUM_TEST_ENV}")
+        math(EXPR display "${display} + 1")
+      endforeach()
+    endforeach()
+    set(LLUM_NEXT_DISPLAY ${display} PARENT_SCOPE)
   endfunction()
   llum_add_window_test(ViewerGLTest viewer/ViewerGLTest.cpp)
   # The "yours" view (llum view --shaders): a binary of its own, so it runs alone as well.
