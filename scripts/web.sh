@@ -31,6 +31,10 @@ EXTRA_PACKAGES="$extra ${EXTRA_PACKAGES:-}" scripts/setup.sh --deps-only
 
 # Emscripten's tools need Debian's node modules (acorn and the rest).
 export NODE_PATH=/usr/share/nodejs${NODE_PATH:+:$NODE_PATH}
+# ccache in front of emscripten's clang (its own hook: em++ itself is a Python script), with the
+# native builds' cache and base folder (scripts/ccache.sh), so a later run recompiles nothing.
+source scripts/ccache.sh
+command -v ccache > /dev/null && export EM_COMPILER_WRAPPER=ccache
 WEB_BUILD_DIR=${WEB_BUILD_DIR:-build-web}
 nice emcmake cmake -S . -B "$WEB_BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 nice cmake --build "$WEB_BUILD_DIR" -j "$(nproc)"
