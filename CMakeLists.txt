@@ -41,6 +41,7 @@ if(EMSCRIPTEN)
 endif()
 
 include(GNUInstallDirs)
+include(cmake/CheckoutPaths.cmake)
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 find_package(glm REQUIRED)

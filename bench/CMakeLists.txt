@@ -13,8 +13,7 @@ endif()
 if(LLUM_WITH_GL)
   add_executable(llum_tracebench TraceBench.cpp)
   target_include_directories(llum_tracebench PRIVATE ${PROJECT_SOURCE_DIR}/src)
-  target_compile_definitions(llum_tracebench PRIVATE
-    LLUM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+  llum_use_checkout_paths(llum_tracebench)
   target_link_libraries(llum_tracebench PRIVATE llum::llum PkgConfig::EPOXY benchmark::benchmark
     benchmark::benchmark_main)
 endif()
@@ -22,7 +21,6 @@ endif()
 # The confusion matrix of llum check over the labelled pairs: docs/check-confusion.md.
 if(LLUM_WITH_GL)
   add_executable(llum_confusion Confusion.cpp)
-  target_compile_definitions(llum_confusion PRIVATE
-    LLUM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+  llum_use_checkout_paths(llum_confusion)
   target_link_libraries(llum_confusion PRIVATE llum::llum nlohmann_json::nlohmann_json)
 endif()

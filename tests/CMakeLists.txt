@@ -16,10 +16,7 @@ function(llum_test_target name)
     add_dependencies(${name} llum_student)
   endif()
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
-  target_compile_definitions(${name} PRIVATE
-    LLUM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-    LLUM_TEST_OUT_DIR="${CMAKE_BINARY_DIR}/test-output"
-    LLUM_BINARY="$<TARGET_FILE:llum_cli>")
+  llum_use_checkout_paths(${name}) # LLUM_TEST_DATA_DIR, LLUM_TEST_OUT_DIR, LLUM_BINARY
   if(LLUM_WITH_GL)
     target_compile_definitions(${name} PRIVATE LLUM_HAS_GL)
   endif()
@@ -95,10 +92,10 @@ if(LLUM_BUILD_VIEWER)
   llum_add_test(ViewerTest viewer/ViewerTest.cpp)
   target_link_libraries(ViewerTest PRIVATE llum_viewer)
 
-  # A real window: each test case runs alone under an X server of its own (xvfb-run), so that
-  # ctest spreads a binary's cases over the cores instead of running one long binary last. The
-  # cases are read from the sources' TEST(Suite, Name) lines; each server number starts at its
-  # own value, so that two cases started at once do not race for the same one.
+  # A real window: each test case runs under an X server of its own (xvfb-run), so that ctest
+  # can start a binary's cases first and run the other tests beside them, instead of one long
+  # binary last and alone. The cases are read from the sources' TEST(Suite, Name) lines; each
+  # server number starts at its own value, so that two cases started at once do not race.
   find_program(XVFB_RUN xvfb-run)
   if(NOT XVFB_RUN)
     message(STATUS "xvfb-run not found: the viewer's GL tests are built but not run (apt-get install xvfb xauth)")
@@ -127,7 +124,12 @@ if(LLUM_BUILD_VIEWER)
         add_test(NAME ${name}.${case}
           COMMAND ${XVFB_RUN} -a -n ${display} -s "-screen 0 1280x1024x24"
                   $<TARGET_FILE:${name}> --gtest_filter=${case})
-        set_tests_properties(${name}.${case} PROPERTIES ENVIRONMENT "${LLUM_TEST_ENV}")
+        # COST: started first (ctest runs the costliest first), so no window test is left to
+        # run alone at the end. RESOURCE_LOCK: one binary's cases run one at a time (beside
+        # the other tiers' tests), as the whole binary did: the "yours" view's student program
+        # has wall-clock limits of its own (2 s a frame) that two windows at once can miss.
+        set_tests_properties(${name}.${case} PROPERTIES ENVIRONMENT "${LLUM_TEST_ENV}"
+          COST 100 RESOURCE_LOCK ${name})
         math(EXPR display "${display} + 1")
       endforeach()
     endforeach()

@@ -13,6 +13,7 @@ llum_add_layer(llum_check
   PairOrder.cpp
   StudentServer.cpp
   StudentHelper.cpp
+  StudentProgramPath.cpp
   CheckWorker.cpp
   Check.cpp
   Report.cpp
@@ -37,7 +38,7 @@ if(LIBARCHIVE_FOUND)
   target_compile_definitions(llum_check PRIVATE LLUM_HAS_LIBARCHIVE)
   target_link_libraries(llum_check PRIVATE PkgConfig::LIBARCHIVE)
 endif()
-set_source_files_properties(StudentHelper.cpp PROPERTIES COMPILE_DEFINITIONS
+set_source_files_properties(StudentProgramPath.cpp PROPERTIES COMPILE_DEFINITIONS
   "LLUM_STUDENT_BUILT=\"${PROJECT_BINARY_DIR}/llum-student\";LLUM_STUDENT_INSTALLED=\"${CMAKE_INSTALL_FULL_LIBEXECDIR}/llum/llum-student\"")
 
 # llum-student: the student's program outside the probes runs in this program, started with

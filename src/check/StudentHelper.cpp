@@ -16,15 +16,6 @@ namespace llum::check {
 
 namespace fs = std::filesystem;
 
-fs::path studentProgram() {
-    const fs::path program = io::helperProgram("llum-student", "LLUM_STUDENT",
-                                               LLUM_STUDENT_INSTALLED, LLUM_STUDENT_BUILT);
-    if (program.empty())
-        throw Error("cannot run the student's program: llum-student is not installed beside "
-                    "llum (LLUM_STUDENT names it)");
-    return program;
-}
-
 StudentFiles writeStudentFiles(const std::string& prefix, const ShaderPair& pair,
                                const CheckOptions& options) {
     const PairCopy copy = copyPair(prefix, pair);

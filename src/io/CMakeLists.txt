@@ -8,12 +8,13 @@ llum_add_layer(llum_io
   AssimpReader.cpp
   ImportChild.cpp
   Subprocess.cpp
+  ImporterPath.cpp
   ObjExport.cpp
   MeshExport.cpp
 )
 target_link_libraries(llum_io PUBLIC llum_core
   PRIVATE assimp::assimp tinyobjloader::tinyobjloader PkgConfig::STB ZLIB::ZLIB)
-set_source_files_properties(ImportChild.cpp PROPERTIES COMPILE_DEFINITIONS
+set_source_files_properties(ImporterPath.cpp PROPERTIES COMPILE_DEFINITIONS
   "LLUM_IMPORTER_BUILT=\"${PROJECT_BINARY_DIR}/llum-import\";LLUM_IMPORTER_INSTALLED=\"${CMAKE_INSTALL_FULL_LIBEXECDIR}/llum/llum-import\"")
 
 # llum-import: Assimp in a child process of its own (ImportChild.cpp says why). Built beside

@@ -120,10 +120,7 @@ std::string importAnswer(const fs::path& path) {
 
 ImportedModel readWithAssimp(const fs::path& path) {
     const std::string name = path.string();
-    // The importer program: LLUM_IMPORTER if set, else beside the running program, else where
-    // `cmake --install` puts it, else this build's own.
-    const fs::path program =
-        helperProgram("llum-import", "LLUM_IMPORTER", LLUM_IMPORTER_INSTALLED, LLUM_IMPORTER_BUILT);
+    const fs::path program = importerProgram();
     if (program.empty())
         return readWithAssimpInProcess(path); // no llum-import installed: no isolation
     Subprocess::Spec spec;

@@ -29,6 +29,12 @@ ImportedModel readStl(const std::filesystem::path& path);
 /// Throws ParseError naming the file.
 ImportedModel readWithAssimp(const std::filesystem::path& path);
 
+/// The importer program readWithAssimp runs (llum-import: LLUM_IMPORTER if set, else beside the
+/// running program, else where `cmake --install` puts it, else this build's own), or an empty
+/// path where there is none. In a source of its own (ImporterPath.cpp): the build's folder is
+/// compiled into it, and into nothing else.
+std::filesystem::path importerProgram();
+
 /// The same read in this process (AssimpReader.cpp): what `llum-import` runs.
 ImportedModel readWithAssimpInProcess(const std::filesystem::path& path);
 
