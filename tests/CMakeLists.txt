@@ -110,7 +110,7 @@ if(LLUM_BUILD_VIEWER)
       set_tests_properties(${name} PROPERTIES ENVIRONMENT "${LLUM_TEST_ENV}")
     endif()
   endfunction()
-  llum_add_window_test(ViewerGLTest viewer/ViewerGLTest.cpp)
+  llum_add_window_test(ViewerGLTest viewer/ViewerGLTest.cpp viewer/ViewerLangGLTest.cpp)
   # The "yours" view (llum view --shaders): a binary of its own, so it runs alone as well.
   llum_add_window_test(ViewerYoursGLTest viewer/ViewerYoursGLTest.cpp)
 endif()

@@ -3,16 +3,18 @@
 
 #include "llum/Check.h"
 #include "llum/Error.h"
+#include "llum/Messages.h"
 
 #include "Viewer.h"
 
 #include <memory>
+#include <optional>
 
 namespace llum::cli {
 
 void addViewCommand(CLI::App& app, Action& run) {
     struct Args {
-        std::string input, size, script, names;
+        std::string input, size, script, names, lang = "en";
         int benchmarkFrames = 0;
         std::vector<std::string> shaders, sets;
         ViewArgs camera;
@@ -23,6 +25,9 @@ void addViewCommand(CLI::App& app, Action& run) {
     cmd->add_option("input", args->input, "scene file (.json) or model; the default scene if none");
     cmd->add_option("--size", args->size, "the 3D view's exact size, WxH (the window is fixed)");
     cmd->add_option("--script", args->script, "a file of viewer commands, run one per frame");
+    cmd->add_option("--lang", args->lang,
+                    "ca, es or en: the language of the panel, the view labels, the inspector and "
+                    "the status lines (default en)");
     args->camera.add(*cmd);
     cmd->add_option("--benchmark-frames", args->benchmarkFrames,
                     "draw N frames as fast as possible, print the frame rate, quit")
@@ -38,6 +43,10 @@ void addViewCommand(CLI::App& app, Action& run) {
     cmd->callback([args, &run] {
         run = [args] {
             viewer::ViewerOptions o;
+            const std::optional<Language> language = parseLanguage(args->lang);
+            if (!language)
+                throw UsageError("--lang: expected ca, es or en, got \"" + args->lang + "\"");
+            o.language = *language;
             if (!args->input.empty())
                 o.input = args->input;
             args->camera.into(o.load);

@@ -1,6 +1,7 @@
 #include "Panel.h"
 
 #include "CameraController.h"
+#include "Words.h"
 
 #include "llum/Error.h"
 #include "llum/Names.h"
@@ -25,102 +26,113 @@ template <class E> std::vector<const char*> labels() {
     return out;
 }
 
-// A radio button of a vocabulary's value, by its name.
-template <class E> bool radio(E value, int& chosen) {
-    return ImGui::RadioButton(format(value).data(), &chosen, int(value));
+// A radio button of a vocabulary's value, by its name (in the panel's language).
+template <class E> bool radio(Language l, E value, int& chosen) {
+    const std::string name(format(value));
+    return ImGui::RadioButton((shownName(l, name) + "##" + name).c_str(), &chosen, int(value));
 }
 
-bool shadingCombo(const char* label, Shading& s) {
+bool shadingCombo(Language l, const char* id, Shading& s) {
     int i = int(s);
-    static const std::vector<const char*> names = labels<Shading>();
-    const bool changed = ImGui::Combo(label, &i, names.data(), int(names.size()));
+    std::vector<const char*> names = labels<Shading>();
+    names[std::size_t(Shading::None)] = tr(l, "name.none");
+    const std::string label = widget(l, id);
+    const bool changed = ImGui::Combo(label.c_str(), &i, names.data(), int(names.size()));
     s = Shading(i);
     return changed;
 }
 
 void viewSection(ViewerState& st) {
     Scene& scene = st.scene;
+    const Language l = st.language;
     int mode = int(scene.shading);
     for (const Named<Shading>& n : namesOf<Shading>()) {
         if (n.value != Shading::None)
             ImGui::SameLine();
-        radio(n.value, mode);
+        radio(l, n.value, mode);
     }
     scene.shading = Shading(mode);
     int spec = int(scene.specular);
-    ImGui::Text("specular");
+    ImGui::TextUnformatted(tr(l, "lab.specular"));
     ImGui::SameLine();
     ImGui::RadioButton("phong R.v", &spec, 0);
     ImGui::SameLine();
     ImGui::RadioButton("blinn N.H", &spec, 1);
     scene.specular = SpecularModel(spec);
     int prov = int(scene.provokingVertex);
-    ImGui::Text("provoking vertex");
+    ImGui::TextUnformatted(tr(l, "view.provoking"));
     ImGui::SameLine();
-    ImGui::RadioButton("last", &prov, 0);
+    ImGui::RadioButton(widget(l, "view.last").c_str(), &prov, 0);
     ImGui::SameLine();
-    ImGui::RadioButton("first", &prov, 1);
+    ImGui::RadioButton(widget(l, "view.first").c_str(), &prov, 1);
     scene.provokingVertex = ProvokingVertex(prov);
-    ImGui::Checkbox("two-sided lighting", &scene.twoSided);
-    ImGui::Checkbox("cull back faces (extension)", &scene.cullBackFaces);
+    ImGui::Checkbox(widget(l, "view.two-sided").c_str(), &scene.twoSided);
+    ImGui::Checkbox(widget(l, "view.cull").c_str(), &scene.cullBackFaces);
     int proj = int(scene.camera.projection);
-    ImGui::RadioButton("perspective", &proj, 0);
+    ImGui::RadioButton(widget(l, "lab.perspective").c_str(), &proj, 0);
     ImGui::SameLine();
-    ImGui::RadioButton("orthographic", &proj, 1);
+    ImGui::RadioButton(widget(l, "lab.orthographic").c_str(), &proj, 1);
     camera::setProjection(scene.camera, Projection(proj));
-    ImGui::ColorEdit3("background", glm::value_ptr(scene.image.background));
+    ImGui::ColorEdit3(widget(l, "lab.background").c_str(), glm::value_ptr(scene.image.background));
 
     ImGui::Separator();
-    ImGui::TextDisabled("split view");
-    ImGui::Checkbox("split", &st.split.enabled);
+    ImGui::TextDisabled("%s", tr(l, "lab.split-view"));
+    ImGui::Checkbox(widget(l, "lab.split").c_str(), &st.split.enabled);
     ImGui::SameLine();
-    ImGui::Checkbox("difference heat map", &st.split.heatMap);
+    ImGui::Checkbox(widget(l, "lab.heat-map").c_str(), &st.split.heatMap);
     ImGui::SetNextItemWidth(110);
-    shadingCombo("left", st.split.left);
+    shadingCombo(l, "lab.left", st.split.left);
     ImGui::SameLine();
     ImGui::SetNextItemWidth(110);
-    shadingCombo("right", st.split.right);
-    ImGui::Checkbox("left: yours", &st.split.yours[0]);
+    shadingCombo(l, "lab.right", st.split.right);
+    ImGui::Checkbox(widget(l, "view.left-yours").c_str(), &st.split.yours[0]);
     ImGui::SameLine();
-    ImGui::Checkbox("right: yours", &st.split.yours[1]);
+    ImGui::Checkbox(widget(l, "view.right-yours").c_str(), &st.split.yours[1]);
 
     ImGui::Separator();
-    ImGui::TextDisabled("overlays");
-    ImGui::Checkbox("wireframe", &st.overlays.wireframe);
+    ImGui::TextDisabled("%s", tr(l, "view.overlays"));
+    ImGui::Checkbox(widget(l, "view.wireframe").c_str(), &st.overlays.wireframe);
     ImGui::SameLine();
-    ImGui::Checkbox("light markers", &st.overlays.lightMarkers);
-    ImGui::Checkbox("vertex normals", &st.overlays.vertexNormals);
+    ImGui::Checkbox(widget(l, "view.light-markers").c_str(), &st.overlays.lightMarkers);
+    ImGui::Checkbox(widget(l, "view.vertex-normals").c_str(), &st.overlays.vertexNormals);
     ImGui::SameLine();
-    ImGui::Checkbox("face normals", &st.overlays.faceNormals);
+    ImGui::Checkbox(widget(l, "view.face-normals").c_str(), &st.overlays.faceNormals);
     // Each object's normals at its own length (its mean edge), times this.
-    ImGui::DragFloat("normal length x", &st.overlays.normalScale, 0.01f, 0.0f, 10.0f);
+    ImGui::DragFloat(widget(l, "view.normal-length").c_str(), &st.overlays.normalScale, 0.01f, 0.0f,
+                     10.0f);
 }
 
 void lightsSection(ViewerState& st) {
     Scene& scene = st.scene;
-    ImGui::ColorEdit3("ambient Ia", glm::value_ptr(scene.ambient), ImGuiColorEditFlags_Float);
+    const Language lang = st.language;
+    ImGui::ColorEdit3(widget(lang, "view.ambient").c_str(), glm::value_ptr(scene.ambient),
+                      ImGuiColorEditFlags_Float);
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         ImGui::PushID(int(i));
         Light& l = scene.lights[i];
-        const std::string title = "light " + std::to_string(i) +
-                                  (l.directional ? " (directional)" : "") +
-                                  (l.space == Space::Eye ? " [eye]" : " [world]");
+        const std::string title =
+            tr(lang, "lab.light", {std::to_string(i)}) +
+            (l.directional ? std::string(" (") + tr(lang, "lab.directional") + ")" : "") + " [" +
+            shownName(lang, format(l.space)) + "]##light";
         if (ImGui::TreeNodeEx(title.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
             if (l.directional)
-                ImGui::DragFloat3("direction", glm::value_ptr(l.direction), 0.01f);
+                ImGui::DragFloat3(widget(lang, "lab.direction").c_str(),
+                                  glm::value_ptr(l.direction), 0.01f);
             else
-                ImGui::DragFloat3("position", glm::value_ptr(l.position), 0.01f);
-            ImGui::ColorEdit3("colour If", glm::value_ptr(l.color), ImGuiColorEditFlags_Float);
+                ImGui::DragFloat3(widget(lang, "lab.position").c_str(), glm::value_ptr(l.position),
+                                  0.01f);
+            ImGui::ColorEdit3(widget(lang, "lab.colour").c_str(), glm::value_ptr(l.color),
+                              ImGuiColorEditFlags_Float);
             int space = int(l.space);
-            radio(Space::World, space);
+            radio(lang, Space::World, space);
             ImGui::SameLine();
-            radio(Space::Eye, space);
+            radio(lang, Space::Eye, space);
             l.space = Space(space);
             ImGui::SameLine();
             bool attached = l.space == Space::Eye;
-            if (ImGui::Checkbox("attach to camera", &attached))
+            if (ImGui::Checkbox(widget(lang, "view.attach").c_str(), &attached))
                 st.attachLight(i, attached); // converts: the light stays where it is
-            if (ImGui::Button("remove")) {
+            if (ImGui::Button(widget(lang, "view.remove").c_str())) {
                 st.removeLight(int(i));
                 ImGui::TreePop();
                 ImGui::PopID();
@@ -130,14 +142,16 @@ void lightsSection(ViewerState& st) {
         }
         ImGui::PopID();
     }
-    if (scene.lights.size() < std::size_t(MAX_LIGHTS) && ImGui::Button("add a light"))
+    if (scene.lights.size() < std::size_t(MAX_LIGHTS) &&
+        ImGui::Button(widget(lang, "view.add-light").c_str()))
         st.addLight();
 }
 
 void objectSection(ViewerState& st) {
     Scene& scene = st.scene;
+    const Language l = st.language;
     if (scene.objects.empty()) {
-        ImGui::TextDisabled("no objects");
+        ImGui::TextDisabled("%s", tr(l, "view.no-objects"));
         return;
     }
     std::vector<std::string> names;
@@ -148,7 +162,8 @@ void objectSection(ViewerState& st) {
                                      : s.mesh.filename().string()));
     }
     st.selectedObject = std::clamp(st.selectedObject, 0, int(names.size()) - 1);
-    if (ImGui::BeginCombo("object", names[std::size_t(st.selectedObject)].c_str())) {
+    if (ImGui::BeginCombo(widget(l, "lab.object").c_str(),
+                          names[std::size_t(st.selectedObject)].c_str())) {
         for (std::size_t i = 0; i < names.size(); ++i)
             if (ImGui::Selectable(names[i].c_str(), int(i) == st.selectedObject))
                 st.selectedObject = int(i);
@@ -157,7 +172,10 @@ void objectSection(ViewerState& st) {
     const std::size_t i = std::size_t(st.selectedObject);
     Object& o = scene.objects[i];
     ObjectSpec& s = o.spec;
-    ImGui::Text("%zu triangles, %zu vertices", o.mesh.triangleCount(), o.mesh.vertexCount());
+    ImGui::TextUnformatted(
+        tr(l, "view.counts",
+           {std::to_string(o.mesh.triangleCount()), std::to_string(o.mesh.vertexCount())})
+            .c_str());
 
     Material m = s.material.value_or(Material::defaults());
     bool mat = false;
@@ -173,29 +191,30 @@ void objectSection(ViewerState& st) {
         }
     }
     if (!s.material)
-        ImGui::TextDisabled("(the file's materials; editing sets one for the object)");
+        ImGui::TextDisabled("%s", tr(l, "view.file-materials"));
 
     bool rebuild = false;
     int normals = int(s.normals);
-    ImGui::Text("normals");
+    ImGui::TextUnformatted(tr(l, "lab.normals"));
     ImGui::SameLine();
-    rebuild |= radio(NormalsMode::Vertex, normals);
+    rebuild |= radio(l, NormalsMode::Vertex, normals);
     ImGui::SameLine();
-    rebuild |= radio(NormalsMode::Face, normals);
+    rebuild |= radio(l, NormalsMode::Face, normals);
     if (!s.primitive) {
         ImGui::SameLine();
-        rebuild |= radio(NormalsMode::File, normals);
+        rebuild |= radio(l, NormalsMode::File, normals);
     }
     s.normals = NormalsMode(normals);
     int weighting = int(s.weighting);
-    const char* weightings[] = {"uniform (lecture)", "area", "angle"};
+    const char* weightings[] = {tr(l, "lab.weight.uniform"), tr(l, "lab.weight.area"),
+                                tr(l, "lab.weight.angle")};
     if (s.normals == NormalsMode::Vertex)
-        rebuild |= ImGui::Combo("weighting", &weighting, weightings, 3);
+        rebuild |= ImGui::Combo(widget(l, "lab.weighting").c_str(), &weighting, weightings, 3);
     s.weighting = Weighting(weighting);
     if (s.primitive)
         for (const PrimitiveParameter& p : primitiveInfo(*s.primitive).parameters)
-            rebuild |=
-                ImGui::SliderInt(std::string(p.name).c_str(), &(s.*p.field), p.min, p.sliderMax);
+            rebuild |= ImGui::SliderInt(widget(l, "param." + std::string(p.name)).c_str(),
+                                        &(s.*p.field), p.min, p.sliderMax);
     if (rebuild)
         st.markRebuild(i);
 }
@@ -204,38 +223,45 @@ void objectSection(ViewerState& st) {
 
 void Panel::draw(ViewerState& st, PanelRequests& r, const PanelStats& stats, int x, int height,
                  const std::function<void()>& yours) {
+    const Language l = st.language;
     ImGui::SetNextWindowPos(ImVec2(float(x), 0.0f));
     ImGui::SetNextWindowSize(ImVec2(float(PANEL_WIDTH), float(height)));
     ImGui::Begin("llum", nullptr,
                  ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
-    ImGui::Text("%zu triangles, view %dx%d", st.triangles(), stats.viewWidth, stats.viewHeight);
+    ImGui::TextUnformatted(tr(l, "view.summary",
+                              {std::to_string(st.triangles()), std::to_string(stats.viewWidth),
+                               std::to_string(stats.viewHeight)})
+                               .c_str());
     // First: a student who opened a pair reads its errors and diagnosis here.
-    if (yours && ImGui::CollapsingHeader("Your shaders", ImGuiTreeNodeFlags_DefaultOpen))
+    if (yours && ImGui::CollapsingHeader(widget(l, "lab.your-shaders").c_str(),
+                                         ImGuiTreeNodeFlags_DefaultOpen))
         yours();
-    if (ImGui::CollapsingHeader("Shading and view", ImGuiTreeNodeFlags_DefaultOpen))
+    if (ImGui::CollapsingHeader(widget(l, "view.shading-and-view").c_str(),
+                                ImGuiTreeNodeFlags_DefaultOpen))
         viewSection(st);
     if (st.split.enabled && st.split.heatMap)
-        ImGui::Text("heat map: largest difference %d/255", stats.heatMapMax);
-    if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen))
+        ImGui::TextUnformatted(tr(l, "lab.heat-max", {std::to_string(stats.heatMapMax)}).c_str());
+    if (ImGui::CollapsingHeader(widget(l, "lab.lights").c_str(), ImGuiTreeNodeFlags_DefaultOpen))
         lightsSection(st);
-    if (ImGui::CollapsingHeader("Object", ImGuiTreeNodeFlags_DefaultOpen))
+    if (ImGui::CollapsingHeader(widget(l, "lab.object-section").c_str(),
+                                ImGuiTreeNodeFlags_DefaultOpen))
         objectSection(st);
     if (!st.inspected)
-        ImGui::TextDisabled("click a pixel in the view: what the pipeline computes there");
-    if (ImGui::CollapsingHeader("Files")) {
+        ImGui::TextDisabled("%s", tr(l, "view.click-hint"));
+    if (ImGui::CollapsingHeader(widget(l, "view.files").c_str())) {
         ImGui::InputText("##open", &openPath_);
         ImGui::SameLine();
-        if (ImGui::Button("open") && !openPath_.empty())
+        if (ImGui::Button(widget(l, "view.open").c_str()) && !openPath_.empty())
             r.open = openPath_;
         ImGui::InputText("##save", &savePath_);
         ImGui::SameLine();
-        if (ImGui::Button("save scene") && !savePath_.empty())
+        if (ImGui::Button(widget(l, "view.save").c_str()) && !savePath_.empty())
             r.save = savePath_;
         ImGui::InputText("##shot", &screenshotPath_);
         ImGui::SameLine();
-        if (ImGui::Button("screenshot") && !screenshotPath_.empty())
+        if (ImGui::Button(widget(l, "view.screenshot").c_str()) && !screenshotPath_.empty())
             r.screenshot = screenshotPath_;
-        ImGui::TextDisabled("or drop a model or scene on the window");
+        ImGui::TextDisabled("%s", tr(l, "view.drop-hint"));
     }
     if (!st.status.empty())
         ImGui::TextWrapped("%s", st.status.c_str());
@@ -252,17 +278,20 @@ void drawInspector(const ViewerState& st, int windowWidth, int height) {
     ImGui::SetNextWindowSize(ImVec2(float(PANEL_WIDTH), 0.55f * h), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSizeConstraints(ImVec2(160, 80), ImVec2(FLT_MAX, FLT_MAX));
     ImGui::SetNextWindowBgAlpha(1.0f); // opaque: it first lies over the panel
-    ImGui::Begin("Pixel inspector", nullptr, ImGuiWindowFlags_NoCollapse);
+    const Language l = st.language;
+    ImGui::Begin(widget(l, "view.inspector").c_str(), nullptr, ImGuiWindowFlags_NoCollapse);
     // Views are numbered as the script's `inspect X Y VIEW` numbers them.
-    ImGui::TextWrapped("pixel (%d, %d) of view %d: llum explain", st.inspected->x, st.inspected->y,
-                       st.inspectedView);
+    ImGui::TextWrapped("%s", tr(l, "view.inspected",
+                                {std::to_string(st.inspected->x), std::to_string(st.inspected->y),
+                                 std::to_string(st.inspectedView)})
+                                 .c_str());
     ImGui::Separator();
     ImGui::PushTextWrapPos(0.0f);
     if (st.inspectedYours()) {
         if (st.tracing)
-            ImGui::TextDisabled("yours: tracing your program at this pixel...");
+            ImGui::TextDisabled("%s", tr(l, "view.tracing"));
         else
-            drawTrace(st.trace);
+            drawTrace(st.trace, l);
         ImGui::Separator();
     }
     ImGui::TextUnformatted(st.inspection.c_str());
@@ -270,7 +299,7 @@ void drawInspector(const ViewerState& st, int windowWidth, int height) {
     ImGui::End();
 }
 
-void drawTrace(const std::string& trace) {
+void drawTrace(const std::string& trace, Language l) {
     // The line marked >>> is where the student's value first leaves the reference's.
     const ImVec4 departure(1.0f, 0.55f, 0.2f, 1.0f), value(0.6f, 0.85f, 1.0f, 1.0f),
         good(0.45f, 0.9f, 0.45f, 1.0f), bad(1.0f, 0.4f, 0.35f, 1.0f);
@@ -287,7 +316,7 @@ void drawTrace(const std::string& trace) {
         while (from > 0 && trace.compare(from, 7, "      |") == 0) // values: up to their line
             from = previous(from);
         const std::size_t end = trace.find('\n', mark);
-        ImGui::TextColored(departure, "the first departure:");
+        ImGui::TextColored(departure, "%s", tr(l, "view.departure"));
         if (mark > from) // without its line end
             ImGui::TextUnformatted(trace.substr(from, mark - from - 1).c_str());
         ImGui::TextColored(departure, "%s", trace.substr(mark, end - mark).c_str());
@@ -323,36 +352,37 @@ void drawTrace(const std::string& trace) {
     }
 }
 
-void drawHelp(int viewWidth, int viewHeight) {
+void drawHelp(int viewWidth, int viewHeight, Language l) {
     (void)viewHeight;
     ImGui::SetNextWindowPos(ImVec2(float(viewWidth) * 0.5f, 40.0f), ImGuiCond_Always,
                             ImVec2(0.5f, 0.0f));
     ImGui::SetNextWindowBgAlpha(0.85f);
-    ImGui::Begin("keys", nullptr,
+    ImGui::Begin(widget(l, "view.keys").c_str(), nullptr,
                  ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove |
                      ImGuiWindowFlags_NoCollapse);
+    // The key's name where it is a word (the catalogue's), and what it does.
     static const char* KEYS[][2] = {
-        {"left drag", "orbit (on a light marker: move the light)"},
-        {"middle drag, shift + left drag", "pan"},
-        {"wheel", "zoom"},
-        {"click", "pick a pixel for the inspector"},
-        {"1 2 3 4", "shading none / flat / gouraud / phong"},
-        {"R", "reset the camera"},
-        {"F", "frame the scene"},
-        {"O", "perspective / orthographic"},
-        {"S", "split view on / off"},
-        {"D", "difference heat map on / off"},
-        {"W", "wireframe"},
-        {"N", "vertex normals"},
-        {"L", "light markers"},
-        {"P", "screenshot of the 3D view (PNG)"},
-        {"H", "this help"},
-        {"Esc", "quit"},
+        {"key.left-drag", "key.left-drag.does"},
+        {"key.middle-drag", "key.middle-drag.does"},
+        {"key.wheel", "key.wheel.does"},
+        {"key.click", "key.click.does"},
+        {"1 2 3 4", "key.shading.does"},
+        {"R", "key.reset.does"},
+        {"F", "key.frame.does"},
+        {"O", "key.projection.does"},
+        {"S", "key.split.does"},
+        {"D", "key.heat.does"},
+        {"W", "key.wireframe.does"},
+        {"N", "key.normals.does"},
+        {"L", "key.markers.does"},
+        {"P", "key.screenshot.does"},
+        {"H", "key.help.does"},
+        {"Esc", "key.quit.does"},
     };
     for (const auto& k : KEYS) {
-        ImGui::TextUnformatted(k[0]);
+        ImGui::TextUnformatted(hasMessage(k[0]) ? tr(l, k[0]) : k[0]);
         ImGui::SameLine(230.0f);
-        ImGui::TextUnformatted(k[1]);
+        ImGui::TextUnformatted(tr(l, k[1]));
     }
     ImGui::End();
 }

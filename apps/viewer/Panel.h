@@ -40,9 +40,9 @@ void drawInspector(const ViewerState& state, int windowWidth, int height);
 /// A trace of the student's program (StudentTools::traceText) line by line: the departure
 /// (the line marked >>>) in orange, the values under their lines in blue, "matches the drawn
 /// pixel" in green, a mismatch or a "yours: ..." line in red.
-void drawTrace(const std::string& trace);
+void drawTrace(const std::string& trace, Language language = Language::English);
 
 /// The keys, shown by H over the 3D view.
-void drawHelp(int viewWidth, int viewHeight);
+void drawHelp(int viewWidth, int viewHeight, Language language = Language::English);
 
 } // namespace llum::viewer

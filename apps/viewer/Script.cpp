@@ -360,6 +360,13 @@ const std::map<std::string, Command, std::less<>>& commands() {
               s.overlays.lightMarkers = on(w[1]);
               return WindowAction{};
           }}},
+        {"lang",
+         {{"ca|es|en"},
+          [](const Words& w, ViewerState& s, ViewSize) {
+              s.language = parseLanguage(w[1]).value_or(Language::English); // parse checked
+              return WindowAction{};
+          }}},
+        {"panel-text", {{"PATH"}, withPath<WindowAction::PanelText>}},
         {"help",
          {{"on|off"},
           [](const Words& w, ViewerState& s, ViewSize) {

@@ -54,11 +54,12 @@ struct WindowAction {
         Probe,
         Inspect,   ///< an inspection of a "yours" view: printed once its trace is done
         Inspector, ///< prints the inspector's text as it is now (once a trace running is done)
-        Watch      ///< `watch NAME[@LINE]` / `watch off` (the state's `watch` is set)
+        Watch,     ///< `watch NAME[@LINE]` / `watch off` (the state's `watch` is set)
+        PanelText  ///< writes every word the window drew this frame to `path` (tests, docs)
     };
     Kind kind = None;
-    std::string path; // Open, Save, Screenshot, WindowScreenshot, Drop; Shaders: the vertex;
-                      // Probe: its id
+    std::string path; // Open, Save, Screenshot, WindowScreenshot, Drop, PanelText; Shaders: the
+                      // vertex; Probe: its id
     int frames = 0;   // Wait, Benchmark
     // Mouse: the pointer at (x, y) of the 3D view with these buttons held, `scroll` steps.
     float x = 0.0f, y = 0.0f;

@@ -5,6 +5,7 @@
 #include "Script.h"
 #include "ViewRenderer.h"
 #include "ViewerState.h"
+#include "Words.h"
 #include "YoursSide.h"
 
 #include "llum/Error.h"
@@ -25,6 +26,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <memory>
 #include <optional>
 #include <string>
@@ -317,6 +319,7 @@ struct ScriptRun {
 struct FrameWork {
     PanelRequests requests;
     std::string windowShot;
+    std::string panelText; // `panel-text PATH`: the words drawn this frame go there
     const ScriptLine* line = nullptr;
     bool quit = false;
 
@@ -358,6 +361,9 @@ void runScriptLine(ScriptRun& run, ViewerState& state, Events& ev, FrameWork& fr
             break;
         case WindowAction::WindowScreenshot:
             frame.windowShot = a.path;
+            break;
+        case WindowAction::PanelText:
+            frame.panelText = a.path;
             break;
         case WindowAction::Wait:
             run.waitFrames = a.frames;
@@ -410,15 +416,35 @@ void handleInput(GLFWwindow* window, Events& ev, ScriptRun& run, Mouse& mouse, V
 }
 
 // Frames per second and triangles in the view's top-left corner.
+std::string cornerText(const ViewerState& state, float fps) {
+    const std::string triangles = std::to_string(state.triangles());
+    const std::string shading = shownName(state.language, toString(state.scene.shading));
+    if (fps <= 0.0f) // nothing measured in the first half second
+        return tr(state.language, "view.corner", {triangles, shading});
+    char rate[32];
+    std::snprintf(rate, sizeof rate, "%.1f", fps);
+    return tr(state.language, "view.corner-fps", {rate, triangles, shading});
+}
+
 void drawCorner(const ViewerState& state, float fps) {
-    char corner[96];
-    if (fps > 0.0f)
-        std::snprintf(corner, sizeof corner, "%.1f fps  %zu triangles  %s", fps, state.triangles(),
-                      toString(state.scene.shading));
-    else // nothing measured in the first half second
-        std::snprintf(corner, sizeof corner, "%zu triangles  %s", state.triangles(),
-                      toString(state.scene.shading));
-    ImGui::GetForegroundDrawList()->AddText(ImVec2(8, 6), IM_COL32(255, 255, 255, 230), corner);
+    ImGui::GetForegroundDrawList()->AddText(ImVec2(8, 6), IM_COL32(255, 255, 255, 230),
+                                            cornerText(state, fps).c_str());
+}
+
+// `panel-text PATH`: ImGui's log of every word drawn since LogToFile (the panel, the
+// inspector, the keys), then what the foreground draws with no log: the views' labels and
+// the corner.
+void finishPanelText(const FrameWork& frame, const ScriptRun& run, const ViewerState& state,
+                     float fps) {
+    ImGui::LogFinish();
+    std::ofstream out(frame.panelText, std::ios::app);
+    if (out)
+        for (int v = 0; v < state.split.views() && state.split.views() > 1; ++v)
+            out << "\n" << state.viewLabel(v);
+    if (out)
+        out << "\n" << cornerText(state, fps) << "\n";
+    if (!out)
+        throw frame.fromLine(run, IoError("cannot write " + frame.panelText));
 }
 
 // Each view of a split says what it shows, where a screenshot has its label too.
@@ -448,11 +474,11 @@ void syncScene(ViewerState& state, ViewRenderer& views, const FrameWork& frame,
     try {
         if (!frame.requests.open.empty()) {
             state.setScene(loadInput(frame.requests.open), frame.requests.open);
-            state.status = "opened " + frame.requests.open;
+            state.status = tr(state.language, "view.opened", {frame.requests.open});
         }
         if (!frame.requests.save.empty()) {
             writeScene(state.scene, frame.requests.save);
-            state.status = "saved " + frame.requests.save;
+            state.status = tr(state.language, "view.saved", {frame.requests.save});
         }
         views.sync(state);
     } catch (const Error& e) {
@@ -477,7 +503,7 @@ void drawWindow(ViewerState& state, ViewRenderer& views, const FrameWork& frame,
     if (!shot.empty()) {
         try {
             writePng(views.image(), shot);
-            state.status = "wrote " + shot;
+            state.status = tr(state.language, "view.wrote", {shot});
         } catch (const Error& e) {
             if (frame.line != nullptr)
                 throw frame.fromLine(run, e);
@@ -541,6 +567,7 @@ int runViewer(const ViewerOptions& options) {
     ScriptRun run;
     run.script = loadScript(options);
     ViewerState state;
+    state.language = options.language;
     Scene scene = options.input ? loadInput(*options.input, options.load) : defaultScene();
     if (!options.input)
         applyView(scene.camera, options.load);
@@ -588,15 +615,22 @@ int runViewer(const ViewerOptions& options) {
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
         handleInput(window.get(), ev, run, mouse, state, frame, viewWidth, viewHeight);
+        if (!frame.panelText.empty()) {
+            if (!std::ofstream(frame.panelText)) // ImGui's log appends, and asserts on a failure
+                throw frame.fromLine(run, IoError("cannot write " + frame.panelText));
+            ImGui::LogToFile(-1, frame.panelText.c_str());
+        }
         const PanelStats stats{rate.fps, viewWidth, viewHeight, views.heatMapMax(),
                                views.deviceName()};
         panel.draw(state, frame.requests, stats, viewWidth, std::max(fbh, 1),
                    [&] { yours.drawPanel(state); });
         drawInspector(state, viewWidth + PANEL_WIDTH, std::max(fbh, 1));
         if (state.help)
-            drawHelp(viewWidth, viewHeight);
+            drawHelp(viewWidth, viewHeight, state.language);
         drawCorner(state, rate.fps);
         drawLabels(state, viewWidth);
+        if (!frame.panelText.empty())
+            finishPanelText(frame, run, state, rate.fps);
         if (state.point && state.point->view < std::min(2, state.split.views()))
             drawVectors(*state.point, state.scene, viewWidth, viewHeight, state.split.views(),
                         VECTOR_LENGTH * state.sceneScale());

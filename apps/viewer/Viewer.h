@@ -1,6 +1,7 @@
 #pragma once
 
 #include "llum/Check.h"
+#include "llum/Messages.h"
 #include "llum/SceneLoader.h"
 
 #include <filesystem>
@@ -16,6 +17,7 @@ struct ViewerOptions {
     LoadOptions load;                            ///< --view and --up for the input
     std::optional<int> width, height;            ///< the 3D view's exact size (not resizable)
     std::optional<std::filesystem::path> script; ///< commands run one per frame
+    Language language = Language::English;       ///< --lang: the panel's and labels' words
     int benchmarkFrames = 0;                     ///< > 0: time this many frames, print, quit
     /// --shaders: the student's pair, drawn in the "yours" view (split with the reference).
     std::optional<std::pair<std::filesystem::path, std::filesystem::path>> shaders;

@@ -71,7 +71,7 @@ void ViewerState::setMaterial(std::size_t i, const Material& m) {
 }
 
 std::string ViewerState::viewLabel(int view) const {
-    return lab::viewLabel(split, scene, view, {shaderNames, watch, yoursStage});
+    return lab::viewLabel(split, scene, view, {shaderNames, watch, yoursStage}, language);
 }
 
 std::size_t ViewerState::triangles() const {
@@ -90,18 +90,18 @@ namespace {
 // The student's colour at the pixel beside the reference's (the CPU pipeline's, explained
 // below it) and the difference per channel.
 std::string yoursAgainstReference(const Image& yours, const PixelExplanation& e, int x, int y,
-                                  Shading reference) {
+                                  Shading reference, Language l) {
     if (x < 0 || y < 0 || x >= yours.width || y >= yours.height)
-        return "yours: not drawn yet at this size\n\n";
+        return message("view.yours-not-drawn", l) + "\n\n";
     const glm::u8vec4 s = yours.at(x, y), r = e.rgba8;
-    char text[256];
-    std::snprintf(text, sizeof text,
-                  "yours (the student's program): %d %d %d\n"
-                  "reference (%s, explained below): %d %d %d\n"
-                  "difference yours - reference: %+d %+d %+d\n\n",
-                  s.r, s.g, s.b, toString(reference), r.r, r.g, r.b, int(s.r) - int(r.r),
+    char mine[64], theirs[64], difference[64];
+    std::snprintf(mine, sizeof mine, "%d %d %d", s.r, s.g, s.b);
+    std::snprintf(theirs, sizeof theirs, "%d %d %d", r.r, r.g, r.b);
+    std::snprintf(difference, sizeof difference, "%+d %+d %+d", int(s.r) - int(r.r),
                   int(s.g) - int(r.g), int(s.b) - int(r.b));
-    return text;
+    return message("view.yours-colour", l, {mine}) + "\n" +
+           message("view.reference-colour", l, {toString(reference), theirs}) + "\n" +
+           message("view.difference-colour", l, {difference}) + "\n\n";
 }
 
 } // namespace
@@ -113,9 +113,11 @@ bool ViewerState::inspectedYours() const {
 std::string ViewerState::inspectionKey(int width, int height) const {
     std::string key = sceneJson(scene, "");
     char more[256];
-    std::snprintf(more, sizeof more, "|%d %d %d %d %d %d %d|%d %d|%d|", int(split.enabled),
+    // The language too: the inspector's own lines are in it.
+    std::snprintf(more, sizeof more, "|%d %d %d %d %d %d %d|%d %d|%d|%d|", int(split.enabled),
                   int(split.left), int(split.right), int(split.heatMap), int(split.yours[0]),
-                  int(split.yours[1]), split.views(), width, height, yoursGeneration);
+                  int(split.yours[1]), split.views(), width, height, yoursGeneration,
+                  int(language));
     key += more;
     if (referenceLight) {
         const Light& l = *referenceLight;
@@ -163,13 +165,12 @@ PixelExplanation ViewerState::inspect(int x, int y, int view, int width, int hei
         lights = std::exchange(scene.lights, {*referenceLight});
     try {
         if (view >= 2)
-            throw UsageError("the heat map view shows a difference, not a pipeline: click the "
-                             "left or right view");
+            throw UsageError(message("view.heat-not-pipeline", language));
         e = explainPixel(scene, x, y);
-        inspection =
-            (yours ? yoursAgainstReference(yoursImages[std::size_t(view)], e, x, y, scene.shading)
-                   : std::string()) +
-            explanationText(e, scene);
+        inspection = (yours ? yoursAgainstReference(yoursImages[std::size_t(view)], e, x, y,
+                                                    scene.shading, language)
+                            : std::string()) +
+                     explanationText(e, scene);
         point = InspectedPoint::from(e, scene, view);
     } catch (const Error& err) {
         inspection = err.what();

@@ -5,6 +5,7 @@
 #include "llum/Explain.h"
 #include "llum/GlViewLayer.h"
 #include "llum/Image.h"
+#include "llum/Messages.h"
 #include "llum/Scene.h"
 #include "llum/lab/SplitViews.h"
 
@@ -32,13 +33,14 @@ struct ViewerState {
     OverlayOptions overlays;
     SplitView split;
     bool help = false;
-    std::optional<glm::ivec2> inspected; ///< the pixel last clicked, in its view
-    int inspectedView = 0;               ///< which view of a split it is in
-    std::string inspection;              ///< `llum explain`'s text for that pixel
-    std::optional<InspectedPoint> point; ///< its point, whose vectors the view draws
-    std::string status;                  ///< the last message shown in the panel
-    std::string shaderNames;             ///< "a.vert + b.frag": the student's pair, if any
-    std::array<Image, 2> yoursImages;    ///< what a "yours" side drew last, per side
+    Language language = Language::English; ///< the panel's, labels' and status lines' (--lang)
+    std::optional<glm::ivec2> inspected;   ///< the pixel last clicked, in its view
+    int inspectedView = 0;                 ///< which view of a split it is in
+    std::string inspection;                ///< `llum explain`'s text for that pixel
+    std::optional<InspectedPoint> point;   ///< its point, whose vectors the view draws
+    std::string status;                    ///< the last message shown in the panel
+    std::string shaderNames;               ///< "a.vert + b.frag": the student's pair, if any
+    std::array<Image, 2> yoursImages;      ///< what a "yours" side drew last, per side
     /// What the inspection depends on (inspectionKey) when it was computed, its 3D area's
     /// size, and how many inspections there were so far (a new one is a new trace to run).
     std::string inspectedKey;

@@ -1,6 +1,7 @@
 #include "YoursSide.h"
 
 #include "Viewer.h"
+#include "Words.h"
 
 #include "llum/Error.h"
 
@@ -97,7 +98,7 @@ void YoursSide::showProbe(const std::string& id, ViewerState& state) {
         if (name == id) {
             state.setScene(std::move(scene), "");
             state.home = state.scene.camera;
-            state.status = "llum check's probe " + id;
+            state.status = tr(state.language, "view.probe", {id});
             return;
         }
         ids += (ids.empty() ? "" : ", ") + name;
@@ -348,15 +349,17 @@ bool YoursSide::waiting(const ViewerState& state) {
 }
 
 void YoursSide::drawPanel(ViewerState& state) {
-    ImGui::InputText("vertex", &vertexPath_);
-    ImGui::InputText("fragment", &fragmentPath_);
-    if (ImGui::Button("open pair") && !vertexPath_.empty() && !fragmentPath_.empty())
+    const Language l = state.language;
+    ImGui::InputText(widget(l, "view.vertex-shader").c_str(), &vertexPath_);
+    ImGui::InputText(widget(l, "view.fragment-shader").c_str(), &fragmentPath_);
+    if (ImGui::Button(widget(l, "view.open-pair").c_str()) && !vertexPath_.empty() &&
+        !fragmentPath_.empty())
         open(vertexPath_, fragmentPath_, state);
     ImGui::SameLine();
-    if (ImGui::Button("reload") && active())
+    if (ImGui::Button(widget(l, "view.reload").c_str()) && active())
         reload();
     if (!active()) {
-        ImGui::TextDisabled("no shaders open: llum view --shaders A.vert B.frag");
+        ImGui::TextDisabled("%s", tr(l, "view.no-pair"));
         return;
     }
     ImGui::TextWrapped("%s", shaders_.status().c_str());
@@ -371,38 +374,52 @@ void YoursSide::drawPanel(ViewerState& state) {
     ImGui::SetNextItemWidth(140);
     ImGui::InputText("##watch", &watchField_);
     ImGui::SameLine();
-    if (ImGui::Button("watch") && !watchField_.empty())
+    if (ImGui::Button(widget(l, "view.watch").c_str()) && !watchField_.empty())
         state.watch = watchField_;
     ImGui::SameLine();
-    if (ImGui::Button("off"))
+    if (ImGui::Button(widget(l, "view.off").c_str()))
         state.watch.clear();
     if (!state.watch.empty())
-        ImGui::TextWrapped("%s", tools_.watching() ? ("watching " + state.watch + "...").c_str()
+        ImGui::TextWrapped("%s", tools_.watching() ? tr(l, "view.watching", {state.watch}).c_str()
                                                    : tools_.watchNote().c_str());
     ImGui::Separator();
     if (check_.running() || (shaders_.generation() > 0 && check_.generation() < 0)) {
-        ImGui::TextDisabled("llum check: running in the background...");
+        ImGui::TextDisabled("%s", tr(l, "view.check-running"));
     } else if (check_.generation() >= 0) {
-        ImGui::Text("llum check: %s (%.1f s)%s", check_.verdict().c_str(), check_.seconds(),
-                    check_.generation() == shaders_.generation() ? "" : ", of an older version");
+        char seconds[32];
+        std::snprintf(seconds, sizeof seconds, "%.1f", check_.seconds());
+        const std::string verdict = "verdict." + check_.verdict();
+        ImGui::Text("%s%s",
+                    tr(l, "view.check-result",
+                       {hasMessage(verdict) ? tr(l, verdict) : check_.verdict(), seconds})
+                        .c_str(),
+                    check_.generation() == shaders_.generation() ? "" : tr(l, "view.older"));
         if (!check_.error().empty())
             ImGui::TextWrapped("%s", check_.error().c_str());
         for (const CheckFinding& f : check_.findings())
+            // The mistake's sentence in the student's language where the catalogue has it;
+            // the diagnosis's own details are English.
             ImGui::TextWrapped("%s (%.0f%%): %s", f.id.c_str(), 100.0 * f.confidence,
-                               f.text.c_str());
-        if (const Light* l = referenceLight()) {
-            const glm::vec3 v = l->directional ? l->direction : l->position;
-            ImGui::TextWrapped("your shader fixes the light: the reference is lit by the %s llum "
-                               "check read back, (%.2f, %.2f, %.2f) in %s",
-                               l->directional ? "direction" : "position", v.x, v.y, v.z,
-                               l->space == Space::World ? "SCA" : "SCO");
+                               l != Language::English && hasMessage("mistake." + f.id)
+                                   ? tr(l, "mistake." + f.id)
+                                   : f.text.c_str());
+        if (const Light* light = referenceLight()) {
+            const Language lang = l;
+            const glm::vec3 v = light->directional ? light->direction : light->position;
+            char at[96];
+            std::snprintf(at, sizeof at, "(%.2f, %.2f, %.2f)", v.x, v.y, v.z);
+            ImGui::TextWrapped("%s",
+                               tr(lang, "view.fixed-light",
+                                  {tr(lang, light->directional ? "lab.direction" : "lab.position"),
+                                   at, light->space == Space::World ? "SCA" : "SCO"})
+                                   .c_str());
         }
         if (!state.yoursStage.empty())
-            ImGui::TextWrapped("your program lights per %s: the reference beside it is %s",
-                               state.yoursStage == "per-vertex" ? "vertex" : "fragment",
-                               state.yoursStage == "per-vertex" ? "gouraud" : "phong");
+            ImGui::TextWrapped("%s",
+                               tr(l, state.yoursStage == "per-vertex" ? "view.stage-vertex"
+                                                                      : "view.stage-fragment"));
         for (const std::string& p : check_.failedProbes())
-            if (ImGui::Button(("show probe " + p).c_str()))
+            if (ImGui::Button(tr(l, "view.show-probe", {p}).c_str()))
                 showProbe(p, state); // errors cannot happen: the id is llum check's own
     }
 }

@@ -9,7 +9,8 @@
 namespace llum {
 
 /// Labels drawn into images with stb_easy_font (Debian's libstb: a small vector font of
-/// axis-aligned quads, rasterised here at an integer scale). ASCII only.
+/// axis-aligned quads, rasterised here at an integer scale). ASCII, Latin-1 letters as their base
+/// letter (è: e).
 class BitmapFont {
   public:
     explicit BitmapFont(int scale = 2) : scale_(scale) {}

@@ -21,6 +21,9 @@ bool hasMessage(std::string_view id);
 /// std::out_of_range naming an id the catalogue does not have.
 std::string message(std::string_view id, Language language,
                     const std::vector<std::string>& args = {});
+/// The message `id` in `language` as the catalogue holds it (placeholders left in), in
+/// static storage: for a label drawn every frame. Throws std::out_of_range as message().
+const char* messageText(std::string_view id, Language language);
 /// Every id of the catalogue, in its order.
 std::vector<std::string> messageIds();
 

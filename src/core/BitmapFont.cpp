@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #if defined(__GNUC__)
@@ -25,20 +26,53 @@ struct FontVertex {
     unsigned char rgba[4];
 };
 
+// stb_easy_font draws ASCII and indexes its table with any byte: the Latin-1 letters of the
+// catalogue's Catalan and Spanish (UTF-8, two bytes) are drawn as their base letter, the
+// middle dot of "l·l" as '.', anything else outside ASCII as '?'.
+std::string ascii(const std::string& text) {
+    // U+00C0 .. U+00FF, by the code point's low six bits plus 0xC0.
+    static const char LATIN1[] = "AAAAAAACEEEEIIIIDNOOOOOxOUUUUYTs"
+                                 "aaaaaaaceeeeiiiidnooooo/ouuuuyty";
+    std::string out;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const unsigned char c = static_cast<unsigned char>(text[i]);
+        if (c < 0x80) {
+            out += char(c);
+            continue;
+        }
+        const unsigned char next =
+            i + 1 < text.size() ? static_cast<unsigned char>(text[i + 1]) : 0;
+        if ((c == 0xC2 || c == 0xC3) && (next & 0xC0) == 0x80) {
+            const int code = ((c & 0x1F) << 6) | (next & 0x3F);
+            ++i;
+            out += code >= 0xC0   ? LATIN1[code - 0xC0]
+                   : code == 0xB7 ? '.'
+                   : code == 0xBF ? '?'
+                   : code == 0xA1 ? '!'
+                                  : '?';
+            continue;
+        }
+        while (i + 1 < text.size() && (static_cast<unsigned char>(text[i + 1]) & 0xC0) == 0x80)
+            ++i; // the rest of a longer sequence
+        out += '?';
+    }
+    return out;
+}
+
 } // namespace
 
 int BitmapFont::width(const std::string& text) const {
-    std::string copy = text;
+    std::string copy = ascii(text);
     return stb_easy_font_width(copy.data()) * scale_;
 }
 
 int BitmapFont::height(const std::string& text) const {
-    std::string copy = text;
+    std::string copy = ascii(text);
     return stb_easy_font_height(copy.data()) * scale_;
 }
 
 void BitmapFont::draw(Image& image, int x, int y, const std::string& text, glm::vec3 color) const {
-    std::string copy = text;
+    std::string copy = ascii(text);
     // About 270 bytes of quads per character (stb_easy_font's own estimate).
     std::vector<FontVertex> quads(copy.size() * 70 + 64);
     unsigned char white[4] = {255, 255, 255, 255};

@@ -104,11 +104,257 @@ const Entry CATALOGUE[] = {
      "un dibujo ha excedido el tiempo (¿un bucle infinito en el shader?)"},
 };
 
+// The lab's words: the viewer's panel, labels, inspector and status lines (`llum view
+// --lang`), and the page's (web/site, which reads this table through the wasm module). Kept
+// apart from CATALOGUE above so that either grows without touching the other.
+const Entry LAB_WORDS[] = {
+    // Names of the scene format's values, as the panel and the page show them.
+    {"name.none", "none", "cap", "ninguno"},
+    {"name.world", "world (SCA)", "món (SCA)", "mundo (SCA)"},
+    {"name.eye", "eye (SCO)", "ull (SCO)", "ojo (SCO)"},
+    {"name.vertex", "vertex", "vèrtex", "vértice"},
+    {"name.face", "face", "cara", "cara"},
+    {"name.file", "file", "fitxer", "archivo"},
+    // Shared by the viewer and the page.
+    {"lab.your-shaders", "Your shaders", "Els teus shaders", "Tus shaders"},
+    {"lab.shading", "Shading", "Ombrejat", "Sombreado"},
+    {"lab.specular", "specular", "especular", "especular"},
+    {"lab.perspective", "perspective", "perspectiva", "perspectiva"},
+    {"lab.orthographic", "orthographic", "ortogràfica", "ortográfica"},
+    {"lab.background", "background", "fons", "fondo"},
+    {"lab.split-view", "Split view", "Vista dividida", "Vista dividida"},
+    {"lab.split", "split", "divideix", "dividir"},
+    {"lab.heat-map", "difference heat map", "mapa de calor de la diferència",
+     "mapa de calor de la diferencia"},
+    {"lab.heat-max", "heat map: largest difference {1}/255",
+     "mapa de calor: diferència màxima {1}/255", "mapa de calor: diferencia máxima {1}/255"},
+    {"lab.left", "left", "esquerra", "izquierda"},
+    {"lab.right", "right", "dreta", "derecha"},
+    {"lab.lights", "Lights", "Focus", "Focos"},
+    {"lab.light", "light {1}", "focus {1}", "foco {1}"},
+    {"lab.light-word", "light", "focus", "foco"},
+    {"lab.directional", "directional", "direccional", "direccional"},
+    {"lab.position", "position", "posició", "posición"},
+    {"lab.direction", "direction", "direcció", "dirección"},
+    {"lab.colour", "colour If", "color If", "color If"},
+    {"lab.object", "object", "objecte", "objeto"},
+    {"lab.object-section", "Object", "Objecte", "Objeto"},
+    {"lab.material", "Material", "Material", "Material"},
+    {"lab.normals", "normals", "normals", "normales"},
+    {"lab.normals-section", "Normals", "Normals", "Normales"},
+    {"lab.weighting", "weighting", "ponderació", "ponderación"},
+    {"lab.weight.uniform", "uniform (lecture)", "uniforme (teoria)", "uniforme (teoría)"},
+    {"lab.weight.area", "area", "àrea", "área"},
+    {"lab.weight.angle", "angle", "angle", "ángulo"},
+    // A primitive's parameters (the scene format's names).
+    {"param.subdivisions", "subdivisions", "subdivisions", "subdivisiones"},
+    {"param.slices", "slices", "talls", "cortes"},
+    {"param.stacks", "stacks", "pisos", "pisos"},
+    {"param.rings", "rings", "anells", "anillos"},
+    {"param.sides", "sides", "costats", "lados"},
+    {"param.tessellation", "tessellation", "teselació", "teselación"},
+    {"lab.explain", "Explain", "Explicació", "Explicación"},
+    {"lab.click-pixel", "Click a pixel of the picture.", "Fes clic en un píxel de la imatge.",
+     "Haz clic en un píxel de la imagen."},
+    // A split view's label (the screenshot's and the window's).
+    {"label.difference", "difference |left - right|", "diferència |esquerra - dreta|",
+     "diferencia |izquierda - derecha|"},
+    {"label.yours", "yours, {1}", "el teu, {1}", "el tuyo, {1}"},
+    {"label.yours-watch", "yours, watch {1}", "el teu, observant {1}", "el tuyo, observando {1}"},
+    {"label.no-shaders", "no shaders open", "cap shader obert", "ningún shader abierto"},
+    {"label.your-stage", "your stage", "la teva etapa", "tu etapa"},
+    {"label.yours-is", "yours is {1}", "el teu és {1}", "el tuyo es {1}"},
+    {"label.normals.vertex", "vertex normals", "normals per vèrtex", "normales por vértice"},
+    {"label.normals.face", "face normals", "normals per cara", "normales por cara"},
+    {"label.normals.file", "file normals", "normals del fitxer", "normales del archivo"},
+    {"label.normals.mixed", "mixed normals", "normals mixtes", "normales mixtas"},
+    {"label.face-lit", "lit with face normals", "il·luminat amb les normals de les cares",
+     "iluminado con las normales de las caras"},
+    // The viewer's panel.
+    {"view.summary", "{1} triangles, view {2}x{3}", "{1} triangles, vista {2}x{3}",
+     "{1} triángulos, vista {2}x{3}"},
+    {"view.shading-and-view", "Shading and view", "Ombrejat i vista", "Sombreado y vista"},
+    {"view.provoking", "provoking vertex", "vèrtex provocador", "vértice provocador"},
+    {"view.last", "last", "l'últim", "el último"},
+    {"view.first", "first", "el primer", "el primero"},
+    {"view.two-sided", "two-sided lighting", "il·luminació per les dues cares",
+     "iluminación por las dos caras"},
+    {"view.cull", "cull back faces (extension)", "elimina les cares del darrere (extensió)",
+     "elimina las caras traseras (extensión)"},
+    {"view.left-yours", "left: yours", "esquerra: el teu", "izquierda: el tuyo"},
+    {"view.right-yours", "right: yours", "dreta: el teu", "derecha: el tuyo"},
+    {"view.overlays", "overlays", "superposicions", "superposiciones"},
+    {"view.wireframe", "wireframe", "filferro", "alambre"},
+    {"view.light-markers", "light markers", "marques dels focus", "marcas de los focos"},
+    {"view.vertex-normals", "vertex normals", "normals dels vèrtexs", "normales de los vértices"},
+    {"view.face-normals", "face normals", "normals de les cares", "normales de las caras"},
+    {"view.normal-length", "normal length x", "llargada de les normals x",
+     "longitud de las normales x"},
+    {"view.ambient", "ambient Ia", "ambient Ia", "ambiente Ia"},
+    {"view.attach", "attach to camera", "lliga'l a la càmera", "vincúlalo a la cámara"},
+    {"view.remove", "remove", "elimina", "eliminar"},
+    {"view.add-light", "add a light", "afegeix un focus", "añadir un foco"},
+    {"view.no-objects", "no objects", "cap objecte", "ningún objeto"},
+    {"view.counts", "{1} triangles, {2} vertices", "{1} triangles, {2} vèrtexs",
+     "{1} triángulos, {2} vértices"},
+    {"view.file-materials", "(the file's materials; editing sets one for the object)",
+     "(els materials del fitxer; editar-lo en fixa un per a l'objecte)",
+     "(los materiales del archivo; editarlo fija uno para el objeto)"},
+    {"view.click-hint", "click a pixel in the view: what the pipeline computes there",
+     "fes clic en un píxel de la vista: què hi calcula el pipeline",
+     "haz clic en un píxel de la vista: qué calcula allí el pipeline"},
+    {"view.files", "Files", "Fitxers", "Archivos"},
+    {"view.open", "open", "obre", "abrir"},
+    {"view.save", "save scene", "desa l'escena", "guardar la escena"},
+    {"view.screenshot", "screenshot", "captura", "captura"},
+    {"view.drop-hint", "or drop a model or scene on the window",
+     "o deixa anar un model o una escena a la finestra",
+     "o suelta un modelo o una escena en la ventana"},
+    {"view.vertex-shader", "vertex", "vèrtexs", "vértices"},
+    {"view.fragment-shader", "fragment", "fragments", "fragmentos"},
+    {"view.open-pair", "open pair", "obre el parell", "abrir el par"},
+    {"view.reload", "reload", "torna a carregar", "recargar"},
+    {"view.no-pair", "no shaders open: llum view --shaders A.vert B.frag",
+     "cap shader obert: llum view --shaders A.vert B.frag",
+     "ningún shader abierto: llum view --shaders A.vert B.frag"},
+    {"view.watch", "watch", "observa", "observar"},
+    {"view.off", "off", "treu", "quitar"},
+    {"view.watching", "watching {1}...", "observant {1}...", "observando {1}..."},
+    {"view.check-running", "llum check: running in the background...",
+     "llum check: s'executa en segon pla...", "llum check: se ejecuta en segundo plano..."},
+    {"view.check-result", "llum check: {1} ({2} s)", "llum check: {1} ({2} s)",
+     "llum check: {1} ({2} s)"},
+    {"view.older", ", of an older version", ", d'una versió anterior", ", de una versión anterior"},
+    {"view.fixed-light",
+     "your shader fixes the light: the reference is lit by the {1} llum check read back, {2} in "
+     "{3}",
+     "el teu shader fixa el focus: la referència s'il·lumina amb la {1} que llum check n'ha "
+     "llegit, {2} en {3}",
+     "tu shader fija el foco: la referencia se ilumina con la {1} que llum check ha leído, {2} "
+     "en {3}"},
+    {"view.stage-vertex", "your program lights per vertex: the reference beside it is gouraud",
+     "el teu programa il·lumina per vèrtex: la referència del costat és gouraud",
+     "tu programa ilumina por vértice: la referencia de al lado es gouraud"},
+    {"view.stage-fragment", "your program lights per fragment: the reference beside it is phong",
+     "el teu programa il·lumina per fragment: la referència del costat és phong",
+     "tu programa ilumina por fragmento: la referencia de al lado es phong"},
+    {"view.show-probe", "show probe {1}", "mostra la prova {1}", "mostrar la prueba {1}"},
+    {"view.inspector", "Pixel inspector", "Inspector de píxels", "Inspector de píxeles"},
+    {"view.inspected", "pixel ({1}, {2}) of view {3}: llum explain",
+     "píxel ({1}, {2}) de la vista {3}: llum explain",
+     "píxel ({1}, {2}) de la vista {3}: llum explain"},
+    {"view.tracing", "yours: tracing your program at this pixel...",
+     "el teu: seguint el teu programa en aquest píxel...",
+     "el tuyo: siguiendo tu programa en este píxel..."},
+    {"view.yours-not-drawn", "yours: not drawn yet at this size",
+     "el teu: encara no dibuixat a aquesta mida", "el tuyo: aún no dibujado a este tamaño"},
+    {"view.yours-colour", "yours (the student's program): {1}", "el teu (el teu programa): {1}",
+     "el tuyo (tu programa): {1}"},
+    {"view.reference-colour", "reference ({1}, explained below): {2}",
+     "referència ({1}, explicada a sota): {2}", "referencia ({1}, explicada debajo): {2}"},
+    {"view.difference-colour", "difference yours - reference: {1}",
+     "diferència el teu - referència: {1}", "diferencia el tuyo - referencia: {1}"},
+    {"view.heat-not-pipeline",
+     "the heat map view shows a difference, not a pipeline: click the left or right view",
+     "la vista del mapa de calor mostra una diferència, no un pipeline: fes clic a la vista "
+     "esquerra o dreta",
+     "la vista del mapa de calor muestra una diferencia, no un pipeline: haz clic en la vista "
+     "izquierda o derecha"},
+    {"view.departure", "the first departure:", "la primera desviació:", "la primera desviación:"},
+    {"view.corner", "{1} triangles  {2}", "{1} triangles  {2}", "{1} triángulos  {2}"},
+    {"view.corner-fps", "{1} fps  {2} triangles  {3}", "{1} fps  {2} triangles  {3}",
+     "{1} fps  {2} triángulos  {3}"},
+    {"view.opened", "opened {1}", "s'ha obert {1}", "se ha abierto {1}"},
+    {"view.saved", "saved {1}", "s'ha desat {1}", "se ha guardado {1}"},
+    {"view.wrote", "wrote {1}", "s'ha escrit {1}", "se ha escrito {1}"},
+    {"view.probe", "llum check's probe {1}", "la prova {1} de llum check",
+     "la prueba {1} de llum check"},
+    // The keys (H).
+    {"view.keys", "keys", "tecles", "teclas"},
+    {"key.left-drag", "left drag", "arrossegar amb l'esquerre", "arrastrar con el izquierdo"},
+    {"key.left-drag.does", "orbit (on a light marker: move the light)",
+     "orbita (sobre la marca d'un focus: mou el focus)",
+     "orbita (sobre la marca de un foco: mueve el foco)"},
+    {"key.middle-drag", "middle drag, shift + left drag",
+     "arrossegar amb el del mig, majúscules + esquerre",
+     "arrastrar con el central, mayúsculas + izquierdo"},
+    {"key.middle-drag.does", "pan", "desplaça", "desplaza"},
+    {"key.wheel", "wheel", "roda", "rueda"},
+    {"key.wheel.does", "zoom", "apropa / allunya", "acerca / aleja"},
+    {"key.click", "click", "clic", "clic"},
+    {"key.click.does", "pick a pixel for the inspector", "tria un píxel per a l'inspector",
+     "elige un píxel para el inspector"},
+    {"key.shading.does", "shading none / flat / gouraud / phong",
+     "ombrejat cap / flat / gouraud / phong", "sombreado ninguno / flat / gouraud / phong"},
+    {"key.reset.does", "reset the camera", "restableix la càmera", "restablece la cámara"},
+    {"key.frame.does", "frame the scene", "enquadra l'escena", "encuadra la escena"},
+    {"key.projection.does", "perspective / orthographic", "perspectiva / ortogràfica",
+     "perspectiva / ortográfica"},
+    {"key.split.does", "split view on / off", "vista dividida sí / no", "vista dividida sí / no"},
+    {"key.heat.does", "difference heat map on / off", "mapa de calor de la diferència sí / no",
+     "mapa de calor de la diferencia sí / no"},
+    {"key.wireframe.does", "wireframe", "filferro", "alambre"},
+    {"key.normals.does", "vertex normals", "normals dels vèrtexs", "normales de los vértices"},
+    {"key.markers.does", "light markers", "marques dels focus", "marcas de los focos"},
+    {"key.screenshot.does", "screenshot of the 3D view (PNG)", "captura de la vista 3D (PNG)",
+     "captura de la vista 3D (PNG)"},
+    {"key.help.does", "this help", "aquesta ajuda", "esta ayuda"},
+    {"key.quit.does", "quit", "surt", "salir"},
+    // The page (web/site).
+    {"web.title", "llum: the lighting lab", "llum: el laboratori d'il·luminació",
+     "llum: el laboratorio de iluminación"},
+    {"web.intro",
+     "The lighting lab: llum's own C++ compiled to WebAssembly, drawing with llum's OpenGL "
+     "renderer on WebGL2 or with the CPU reference (exactly what llum render --backend cpu "
+     "computes). Click the picture to explain a pixel.",
+     "El laboratori d'il·luminació: el C++ de llum compilat a WebAssembly, que dibuixa amb el "
+     "renderer OpenGL de llum sobre WebGL2 o amb la referència de CPU (exactament el que calcula "
+     "llum render --backend cpu). Fes clic a la imatge per explicar-ne un píxel.",
+     "El laboratorio de iluminación: el C++ de llum compilado a WebAssembly, que dibuja con el "
+     "renderer OpenGL de llum sobre WebGL2 o con la referencia de CPU (exactamente lo que calcula "
+     "llum render --backend cpu). Haz clic en la imagen para explicar un píxel."},
+    {"web.language", "language", "llengua", "idioma"},
+    {"web.your-shaders-on", "your shaders", "els teus shaders", "tus shaders"},
+    {"web.reference", "reference", "referència", "referencia"},
+    {"web.reference.auto", "the nearer of gouraud and phong", "la més propera de gouraud i phong",
+     "la más cercana de gouraud y phong"},
+    {"web.reference.gouraud", "gouraud (per vertex)", "gouraud (per vèrtex)",
+     "gouraud (por vértice)"},
+    {"web.reference.phong", "phong (per fragment)", "phong (per fragment)",
+     "phong (por fragmento)"},
+    {"web.scene-section", "Scene", "Escena", "Escena"},
+    {"web.scene", "scene", "escena", "escena"},
+    {"web.open", "open", "obre", "abrir"},
+    {"web.size", "size", "mida", "tamaño"},
+    {"web.renderer", "renderer", "renderer", "renderer"},
+    {"web.renderer.cpu", "CPU reference", "referència de CPU", "referencia de CPU"},
+    {"web.light-section", "Light", "Focus", "Foco"},
+    {"web.drag-light", "a drag moves the light", "arrossegar mou el focus",
+     "arrastrar mueve el foco"},
+    {"web.vertex-shader", "vertex shader", "vertex shader", "vertex shader"},
+    {"web.fragment-shader", "fragment shader", "fragment shader", "fragment shader"},
+    {"web.compile", "compile and draw", "compila i dibuixa", "compilar y dibujar"},
+    {"web.start-again", "start again", "torna a començar", "empezar de nuevo"},
+    {"web.loading", "loading...", "carregant...", "cargando..."},
+    {"web.each-view", " each view", " cada vista", " cada vista"},
+    {"web.drawn", "{1}{2}, {3}: drawn in {4} ms by the {5}",
+     "{1}{2}, {3}: dibuixat en {4} ms per la {5}", "{1}{2}, {3}: dibujado en {4} ms por la {5}"},
+    {"web.by.gpu", "GPU (WebGL2)", "GPU (WebGL2)", "GPU (WebGL2)"},
+    {"web.by.cpu", "CPU reference", "referència de CPU", "referencia de CPU"},
+};
+
 const Entry* find(std::string_view id) {
     for (const Entry& e : CATALOGUE)
         if (id == e.id)
             return &e;
+    for (const Entry& e : LAB_WORDS)
+        if (id == e.id)
+            return &e;
     return nullptr;
+}
+
+const char* inLanguage(const Entry& e, Language language) {
+    return language == Language::Catalan ? e.ca : language == Language::Spanish ? e.es : e.en;
 }
 
 } // namespace
@@ -142,9 +388,7 @@ std::string message(std::string_view id, Language language, const std::vector<st
     const Entry* e = find(id);
     if (!e)
         throw std::out_of_range("no message \"" + std::string(id) + "\" in llum's catalogue");
-    std::string text = language == Language::Catalan   ? e->ca
-                       : language == Language::Spanish ? e->es
-                                                       : e->en;
+    std::string text = inLanguage(*e, language);
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string key = "{" + std::to_string(i + 1) + "}";
         for (std::size_t at = text.find(key); at != std::string::npos;
@@ -154,9 +398,18 @@ std::string message(std::string_view id, Language language, const std::vector<st
     return text;
 }
 
+const char* messageText(std::string_view id, Language language) {
+    const Entry* e = find(id);
+    if (!e)
+        throw std::out_of_range("no message \"" + std::string(id) + "\" in llum's catalogue");
+    return inLanguage(*e, language);
+}
+
 std::vector<std::string> messageIds() {
     std::vector<std::string> ids;
     for (const Entry& e : CATALOGUE)
+        ids.push_back(e.id);
+    for (const Entry& e : LAB_WORDS)
         ids.push_back(e.id);
     return ids;
 }

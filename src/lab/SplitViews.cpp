@@ -18,42 +18,51 @@ int SplitView::viewAt(int& x, int viewWidth) const {
     return view;
 }
 
-std::string viewLabel(const SplitView& split, const Scene& scene, int view,
-                      const YoursLabel& yours) {
+std::string viewLabel(const SplitView& split, const Scene& scene, int view, const YoursLabel& yours,
+                      Language language) {
+    auto say = [language](std::string_view id, const std::vector<std::string>& args = {}) {
+        return message(id, language, args);
+    };
     const std::string n = std::to_string(view) + ": ";
     if (view >= 2)
-        return n + "difference |left - right|";
+        return n + say("label.difference");
     if (split.isYours(view) && !yours.watch.empty())
-        return n + "yours, watch " + yours.watch;
+        return n + say("label.yours-watch", {yours.watch});
     if (split.isYours(view))
-        return n + "yours, " + (yours.shaderNames.empty() ? "no shaders open" : yours.shaderNames);
+        return n + say("label.yours",
+                       {yours.shaderNames.empty() ? say("label.no-shaders") : yours.shaderNames});
     const Shading shading = split.shading(view, scene.shading);
     // A reference beside a "yours" side says whether it follows the stage llum check read in
     // the student's program (per-vertex: gouraud; per-fragment: phong).
     std::string stage;
     if (split.isYours(1 - view) && !yours.stage.empty()) {
         const Shading follows = yours.stage == "per-vertex" ? Shading::Gouraud : Shading::Phong;
-        stage = shading == follows ? " (your stage)" : " (yours is " + yours.stage + ")";
+        stage =
+            " (" +
+            (shading == follows ? say("label.your-stage") : say("label.yours-is", {yours.stage})) +
+            ")";
     }
     std::string normals;
     for (const Object& o : scene.objects) {
-        const std::string mine = std::string(format(o.spec.normals)) + " normals";
-        normals = normals.empty() || normals == mine ? mine : "mixed normals";
+        const std::string mine = say("label.normals." + std::string(format(o.spec.normals)));
+        normals = normals.empty() || normals == mine ? mine : say("label.normals.mixed");
     }
     // Flat lights with each triangle's face normal whatever the meshes carry (litWithFaceNormals).
     if (shading == Shading::Flat && scene.flatNormal == FlatNormal::Face && !normals.empty())
-        normals = "lit with face normals";
+        normals = say("label.face-lit");
     const char* specular = scene.specular == SpecularModel::Blinn ? "blinn N.H" : "phong R.v";
-    return n + toString(shading) + stage + (normals.empty() ? "" : ", " + normals) + ", " +
-           specular;
+    const std::string shown =
+        shading == Shading::None ? say("name.none") : std::string(toString(shading));
+    return n + shown + stage + (normals.empty() ? "" : ", " + normals) + ", " + specular;
 }
 
-std::string viewLabels(const SplitView& split, const Scene& scene, const YoursLabel& yours) {
+std::string viewLabels(const SplitView& split, const Scene& scene, const YoursLabel& yours,
+                       Language language) {
     std::string out;
     for (int v = 0; v < split.views(); ++v) {
         if (v > 0)
             out += '\n';
-        out += viewLabel(split, scene, v, yours);
+        out += viewLabel(split, scene, v, yours, language);
     }
     return out;
 }

@@ -2,7 +2,18 @@
 // placeholders in each, a few messages checked word for word.
 #include "llum/Messages.h"
 
+#include "llum/BitmapFont.h"
+#include "llum/Image.h"
+#include "llum/Names.h"
+#include "llum/Primitives.h"
+
 #include <gtest/gtest.h>
+
+#include <glm/vec3.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include <regex>
 #include <set>
@@ -69,4 +80,79 @@ TEST(Messages, LanguagesByCodeAndUnknownIds) {
     EXPECT_TRUE(llum::hasMessage("mistake.light-not-in-eye-space"));
     EXPECT_FALSE(llum::hasMessage("mistake.no-such-mistake"));
     EXPECT_THROW(message("mistake.no-such-mistake", Language::Catalan), std::out_of_range);
+}
+
+namespace {
+
+const std::filesystem::path ROOT = std::filesystem::path(LLUM_TEST_DATA_DIR) / ".." / "..";
+
+std::string sourceText(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+} // namespace
+
+// The viewer (tr/widget), the split views' labels and the page (data-msg, say('...')) name
+// their words by id: each id they name is the catalogue's, in the three languages.
+TEST(Messages, EveryIdTheViewerAndThePageNameIsInTheCatalogue) {
+    const std::regex quoted(
+        R"re(["'`]((?:name|lab|label|view|key|param|web)\.[a-z0-9.-]+)["'`])re");
+    std::set<std::string> named;
+    std::vector<std::filesystem::path> files = {
+        ROOT / "src/lab/SplitViews.cpp", ROOT / "web/site/index.html", ROOT / "web/site/page.js"};
+    for (const auto& e : std::filesystem::directory_iterator(ROOT / "apps/viewer"))
+        files.push_back(e.path());
+    for (const std::filesystem::path& f : files) {
+        const std::string text = sourceText(f);
+        ASSERT_FALSE(text.empty()) << f;
+        for (auto it = std::sregex_iterator(text.begin(), text.end(), quoted);
+             it != std::sregex_iterator(); ++it) {
+            std::string id = (*it)[1].str();
+            if (id.back() == '.') // a prefix completed in code ("param." + name)
+                continue;
+            named.insert(id);
+            EXPECT_TRUE(llum::hasMessage(id)) << f.filename() << " names \"" << id << "\"";
+        }
+    }
+    EXPECT_GE(named.size(), 100u) << "the sources name fewer ids than they draw";
+}
+
+// Each primitive's slider ("param." + its parameter's name) and each split label's normals
+// ("label.normals." + the mode) is looked up by a name made in code.
+TEST(Messages, EveryPrimitiveParameterAndNormalsModeHasItsWords) {
+    for (int p = 0; p <= int(llum::Primitive::Teapot); ++p)
+        for (const llum::PrimitiveParameter& q : llum::primitiveInfo(llum::Primitive(p)).parameters)
+            EXPECT_TRUE(llum::hasMessage("param." + std::string(q.name))) << q.name;
+    for (const llum::Named<llum::NormalsMode>& n : llum::namesOf<llum::NormalsMode>())
+        EXPECT_TRUE(llum::hasMessage("label.normals." + std::string(n.name))) << n.name;
+    for (const char* space : {"world", "eye"})
+        EXPECT_TRUE(llum::hasMessage(std::string("name.") + space));
+}
+
+TEST(Messages, TheTextAsHeldIsTheMessageWithoutArguments) {
+    for (const std::string& id : llum::messageIds())
+        for (Language l : {Language::English, Language::Catalan, Language::Spanish})
+            if (placeholders(message(id, l)).empty())
+                EXPECT_EQ(std::string(llum::messageText(id, l)), message(id, l)) << id;
+    EXPECT_EQ(std::string(llum::messageText("lab.light", Language::Catalan)), "focus {1}");
+    EXPECT_EQ(message("lab.light", Language::Catalan, {"0"}), "focus 0");
+    EXPECT_EQ(message("view.summary", Language::Spanish, {"12", "640", "480"}),
+              "12 triángulos, vista 640x480");
+    EXPECT_THROW(llum::messageText("view.no-such-word", Language::English), std::out_of_range);
+}
+
+// The split views' labels are drawn with stb_easy_font (ASCII): a Catalan letter is drawn as
+// its base letter, at its width, not read past the font's table.
+TEST(Messages, ALabelsLatinLettersAreDrawnAsTheirBaseLetters) {
+    const llum::BitmapFont font(1);
+    EXPECT_EQ(font.width("normals per vèrtex"), font.width("normals per vertex"));
+    EXPECT_EQ(font.width("il·luminació"), font.width("il.luminacio"));
+    EXPECT_EQ(font.width("¿señal?"), font.width("?senal?"));
+    llum::Image a(120, 16), b(120, 16);
+    font.draw(a, 0, 0, "diferència", glm::vec3(1.0f));
+    font.draw(b, 0, 0, "diferencia", glm::vec3(1.0f));
+    EXPECT_EQ(a.pixels, b.pixels);
 }

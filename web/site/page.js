@@ -16,7 +16,45 @@
   let keyCursor = null; // the keyboard's pixel, [x, y]
   let lastVectors = []; // what the overlay shows: { name, from: [x, y], to: [x, y] } in image pixels
 
-  const RENDERER_NAMES = { gpu: 'GPU (WebGL2)', cpu: 'CPU reference' };
+  // The page's words: llum's one message catalogue (llum/Messages.h, the module's
+  // messages(LANG)), in the language chosen with #lang, remembered in localStorage, at first
+  // the browser's (navigator.languages: the first of ca, es or en it names; else en).
+  const LANGUAGES = ['ca', 'es', 'en'];
+  let words = {};
+  let language = 'en';
+  function say(id, ...args) {
+    const text = words[id] ?? id;
+    return text.replace(/\{(\d)\}/g, (all, n) => (args[n - 1] === undefined ? all : String(args[n - 1])));
+  }
+  function browserLanguage() {
+    for (const tag of navigator.languages ?? [navigator.language ?? 'en']) {
+      const primary = String(tag).toLowerCase().split('-')[0];
+      if (LANGUAGES.includes(primary)) return primary;
+    }
+    return 'en';
+  }
+  function storedLanguage() {
+    try {
+      const stored = localStorage.getItem('llum-lang');
+      return LANGUAGES.includes(stored) ? stored : null;
+    } catch (e) {
+      return null; // storage refused (a private window): the browser's language
+    }
+  }
+  // Every element with data-msg="ID" shows that message; the selects' numbered options and
+  // the status line are redrawn in the language.
+  function applyLanguage(code) {
+    language = LANGUAGES.includes(code) ? code : 'en';
+    words = JSON.parse(module.messages(language));
+    document.documentElement.lang = language;
+    for (const element of document.querySelectorAll('[data-msg]')) element.textContent = say(element.dataset.msg);
+    $('lang').value = language;
+    for (const side of ['left', 'right'])
+      for (const option of $(side).options) option.textContent = option.value === 'none' ? say('name.none') : option.value;
+    $('light-index').replaceChildren();
+    $('object-index').replaceChildren();
+  }
+  const rendererName = (name) => say(name === 'gpu' ? 'web.by.gpu' : 'web.by.cpu');
 
   function showError(message) {
     $('error').textContent = message;
@@ -69,15 +107,18 @@
     // for them (performance.now, whose resolution the browser may coarsen to 0.1 ms).
     const ms = performance.now() - start;
     window.llumFrameMs = ms;
-    const by = RENDERER_NAMES[lab.lastRenderer()];
+    const by = rendererName(lab.lastRenderer());
     const took = ms >= 10 ? ms.toFixed(0) : ms >= 0.1 ? ms.toFixed(1) : '< 0.1';
-    $('status').textContent = `${lab.viewWidth()}x${lab.viewHeight()}${lab.split() ? ' each view' : ''}, ${lab.shading()}: drawn in ${took} ms by the ${by}`;
+    const shading = lab.shading() === 'none' ? say('name.none') : lab.shading();
+    $('status').removeAttribute('data-msg'); // "loading..." no more
+    $('status').textContent = say('web.drawn', `${lab.viewWidth()}x${lab.viewHeight()}`,
+      lab.split() ? say('web.each-view') : '', shading, took, by);
     const note = [rendererNote, lab.renderNote()].filter((n) => n !== '').join('; ');
     $('note').textContent = note;
     $('note').hidden = note === '';
     const heat = lab.heatMapMax();
     $('views').textContent = lab.split()
-      ? lab.viewLabels() + (heat >= 0 ? `\nheat map: largest difference ${heat}/255` : '') : '';
+      ? lab.viewLabels(language) + (heat >= 0 ? `\n${say('lab.heat-max', heat)}` : '') : '';
     if (drawn !== lab) {
       explained = null; // the vectors are the lab's scene's
       $('status').textContent = yours.status(ms);
@@ -189,8 +230,8 @@
 
   // The controls show the scene's values.
   function showScene() {
-    lightIndex = fillIndex($('light-index'), lab.lightCount(), 'light', lightIndex);
-    objectIndex = fillIndex($('object-index'), lab.objectCount(), 'object', objectIndex);
+    lightIndex = fillIndex($('light-index'), lab.lightCount(), say('lab.light-word'), lightIndex);
+    objectIndex = fillIndex($('object-index'), lab.objectCount(), say('lab.object'), objectIndex);
     for (const r of document.querySelectorAll('input[name=shading]')) r.checked = r.value === lab.shading();
     for (const r of document.querySelectorAll('input[name=normals]')) r.checked = r.value === lab.normals();
     for (const r of document.querySelectorAll('input[name=specular]')) r.checked = r.value === lab.specular();
@@ -408,6 +449,7 @@
 
   function explainAt(x, y) {
     const yours = yoursDrawing();
+    $('explain').removeAttribute('data-msg'); // an explanation, no more the hint
     $('explain').textContent = yours ? yours.explain(x, y) : lab.explain(x, y);
     explained = yours ? null : [x, y];
     drawVectors();
@@ -455,6 +497,9 @@
   // For editor.js: the module (its StudentPair) and a new frame.
   window.llumModule = () => module;
   window.llumDraw = () => draw();
+  // The page's language ("ca", "es" or "en") and a message of it, for editor.js and the tests.
+  window.llumLanguage = () => language;
+  window.llumSay = (id, ...args) => say(id, ...args);
 
   // ?renderer=gpu|cpu&scene=NAME&shading=MODE&size=WxH
   async function applyParameters() {
@@ -477,6 +522,13 @@
     module = m;
     lab = new module.Lab();
     wire();
+    applyLanguage(storedLanguage() ?? browserLanguage());
+    $('lang').addEventListener('change', () => {
+      applyLanguage($('lang').value);
+      try { localStorage.setItem('llum-lang', language); } catch (e) { /* not remembered */ }
+      draw();
+      showScene();
+    });
     await applyParameters();
     const error = $('error').textContent;
     draw();

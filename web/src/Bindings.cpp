@@ -2,8 +2,12 @@
 
 #include "Lab.h"
 
+#include "llum/Messages.h"
+
 #include <emscripten/bind.h>
 #include <emscripten/val.h>
+
+#include <nlohmann/json.hpp>
 
 namespace {
 
@@ -23,9 +27,21 @@ int height(const Lab& lab) {
     return lab.image().height;
 }
 
+// llum's message catalogue (llum/Messages.h) in `language` ("en", "ca" or "es"; English for
+// any other), as a JSON object of id to text: the page's every word, the same catalogue that
+// `llum view --lang` and `llum check --lang` read.
+std::string messages(const std::string& language) {
+    const llum::Language l = llum::parseLanguage(language).value_or(llum::Language::English);
+    nlohmann::json out = nlohmann::json::object();
+    for (const std::string& id : llum::messageIds())
+        out[id] = llum::messageText(id, l);
+    return out.dump();
+}
+
 } // namespace
 
 EMSCRIPTEN_BINDINGS(llum) {
+    emscripten::function("messages", &messages);
     emscripten::register_vector<float>("FloatVector");
     emscripten::class_<Lab>("Lab")
         .constructor<>()

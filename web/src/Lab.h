@@ -68,8 +68,9 @@ class Lab {
     /// bottom rows, as the viewer draws it) as a third view. Each view is the scene's size.
     std::string setSplit(bool on, const std::string& left, const std::string& right, bool heat);
     bool split() const { return split_.enabled; }
-    /// The viewer's labels of the views, one a line ("0: phong, vertex normals, phong R.v").
-    std::string viewLabels() const;
+    /// The viewer's labels of the views, one a line ("0: phong, vertex normals, phong R.v"),
+    /// in `language` ("en", "ca" or "es"; English for any other).
+    std::string viewLabels(const std::string& language) const;
     /// The heat map's largest difference (0..255), -1 without one.
     int heatMapMax() const { return heatMax_; }
     int objectCount() const { return int(scene_.objects.size()); }

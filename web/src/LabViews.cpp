@@ -3,7 +3,9 @@
 
 #include "Lab.h"
 
+
 #include "llum/Explain.h"
+#include "llum/Messages.h"
 #include "llum/Names.h"
 #include "llum/lab/InspectedPoint.h"
 #include "llum/lab/SplitViews.h"
@@ -39,8 +41,8 @@ std::string Lab::setSplit(bool on, const std::string& left, const std::string& r
     }
 }
 
-std::string Lab::viewLabels() const {
-    return lab::viewLabels(split_, scene_);
+std::string Lab::viewLabels(const std::string& language) const {
+    return lab::viewLabels(split_, scene_, {}, parseLanguage(language).value_or(Language::English));
 }
 
 Scene Lab::viewScene(int view) const {

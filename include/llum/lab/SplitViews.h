@@ -5,6 +5,7 @@
 // and the views, their labels and the heat map composed into the one image a screenshot is.
 #include "llum/Image.h"
 #include "llum/ImageCompare.h"
+#include "llum/Messages.h"
 #include "llum/Scene.h"
 
 #include <glm/vec3.hpp>
@@ -53,10 +54,12 @@ struct YoursLabel {
 /// What view `view` shows, as its label says it: "0: gouraud, vertex normals, phong R.v"
 /// (2: "2: difference |left - right|"; a yours side: "1: yours, a.vert + b.frag"; a reference
 /// beside a yours side with a stage known: " (your stage)" or " (yours is per-vertex)").
+/// The words are `language`'s (llum/Messages.h).
 std::string viewLabel(const SplitView& split, const Scene& scene, int view,
-                      const YoursLabel& yours = {});
+                      const YoursLabel& yours = {}, Language language = Language::English);
 /// Every view's label, one a line.
-std::string viewLabels(const SplitView& split, const Scene& scene, const YoursLabel& yours = {});
+std::string viewLabels(const SplitView& split, const Scene& scene, const YoursLabel& yours = {},
+                       Language language = Language::English);
 
 /// Where each split view's label goes (its box's top-left corner, in the view), and its
 /// BitmapFont scale: 1 in views narrower than 480 pixels, else 2.
