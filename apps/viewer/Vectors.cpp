@@ -4,6 +4,7 @@
 #include "ViewRenderer.h"
 
 #include "llum/Lighting.h"
+#include "llum/Messages.h"
 
 #include <imgui.h>
 
@@ -29,7 +30,7 @@ std::string vec(const glm::vec3& v) {
 } // namespace
 
 void drawVectors(const InspectedPoint& p, const Scene& s, int width, int height, int views,
-                 float length) {
+                 float length, Language language) {
     const VectorsLayout lay = layoutVectors(p, s, width, height, views, length);
     if (!lay.visible)
         return;
@@ -65,7 +66,7 @@ void drawVectors(const InspectedPoint& p, const Scene& s, int width, int height,
     const ImVec2 m(lay.pixel.x, lay.pixel.y);
     if (p.perVertex())
         label(glm::vec2(m.x + 10, m.y - 23),
-              "    " + std::string(toString(p.shading)) + " at the pixel " + vec(c.color),
+              "    " + message("view.at-pixel", language, {toString(p.shading), vec(c.color)}),
               IM_COL32(255, 255, 255, 235));
     for (const VectorsLayout::Arrow& a : lay.arrows) {
         const ImU32 col = colour(a.name[0]);
@@ -82,7 +83,8 @@ void drawVectors(const InspectedPoint& p, const Scene& s, int width, int height,
                 dl->AddLine(ImVec2(o.x - 4, o.y + 4), ImVec2(o.x + 4, o.y - 4), col, 2.0f);
             }
             label(glm::vec2(o.x + 9, o.y - 7),
-                  std::string(a.name) + (a.facing > 0 ? " (towards you)" : " (away from you)"),
+                  std::string(a.name) + " " +
+                      messageText(a.facing > 0 ? "view.towards" : "view.away", language),
                   col);
             continue;
         }
@@ -99,15 +101,20 @@ void drawVectors(const InspectedPoint& p, const Scene& s, int width, int height,
     const char* dot = s.specular == SpecularModel::Blinn ? "N.H" : "R.v";
     for (std::size_t k = 0; k < p.points.size(); ++k) {
         const LightingExplanation& l = c.lighting[k];
-        std::string text = p.perVertex() ? "vertex " + std::to_string(k) + "\n" : std::string();
+        std::string text = p.perVertex()
+                               ? message("view.vertex-n", language, {std::to_string(k)}) + "\n"
+                               : std::string();
         for (std::size_t i = 0; i < l.lights.size(); ++i) {
             const LightTerms& t = l.lights[i].terms;
             char b[160];
-            std::snprintf(b, sizeof b, "L%zu: N.L %.3f  %s %.3f\n  diffuse %s\n  specular %s\n", i,
-                          t.NdotL, dot, t.RdotV, vec(t.diffuse).c_str(), vec(t.specular).c_str());
+            std::snprintf(b, sizeof b, "L%zu: N.L %.3f  %s %.3f\n  %s %s\n  %s %s\n", i, t.NdotL,
+                          dot, t.RdotV, messageText("view.diffuse", language),
+                          vec(t.diffuse).c_str(), messageText("lab.specular", language),
+                          vec(t.specular).c_str());
             text += b;
         }
-        text += "ambient " + vec(l.ambient) + "\nI " + vec(l.total);
+        text += std::string(messageText("view.ambient-term", language)) + " " + vec(l.ambient) +
+                "\nI " + vec(l.total);
         const lab::Projected q = lab::projectInView(s, p.points[k], x0, w, height);
         label(q.p + glm::vec2(10.0f, 8.0f), std::move(text), IM_COL32(255, 255, 255, 235));
     }
@@ -128,7 +135,7 @@ void drawVectors(const InspectedPoint& p, const Scene& s, int width, int height,
         }
         dl->AddText(ImVec2(boxes[k].min.x, boxes[k].min.y), colours[k], texts[k].c_str());
     }
-    if (const std::string legend = vectorsLegend(leftOut); !legend.empty())
+    if (const std::string legend = vectorsLegend(leftOut, language); !legend.empty())
         dl->AddText(ImVec2(float(x0) + 4.0f, legendY), IM_COL32(255, 200, 120, 255),
                     legend.c_str());
     // The marker on the picked pixel, and per vertex the colour interpolated there, beside

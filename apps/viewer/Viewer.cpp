@@ -20,6 +20,7 @@
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
+#include <imgui_internal.h> // ImGuiContext::LogEnabled
 
 #include <algorithm>
 #include <chrono>
@@ -431,12 +432,20 @@ void drawCorner(const ViewerState& state, float fps) {
                                             cornerText(state, fps).c_str());
 }
 
+// Logs the next window's words to `panel-text`'s file, unless the log is still on (the window
+// before drew nothing).
+void logWindows(const FrameWork& frame) {
+    if (!frame.panelText.empty() && !ImGui::GetCurrentContext()->LogEnabled)
+        ImGui::LogToFile(-1, frame.panelText.c_str());
+}
+
 // `panel-text PATH`: ImGui's log of every word drawn since LogToFile (the panel, the
 // inspector, the keys), then what the foreground draws with no log: the views' labels and
 // the corner.
 void finishPanelText(const FrameWork& frame, const ScriptRun& run, const ViewerState& state,
                      float fps) {
-    ImGui::LogFinish();
+    if (ImGui::GetCurrentContext()->LogEnabled)
+        ImGui::LogFinish();
     std::ofstream out(frame.panelText, std::ios::app);
     if (out)
         for (int v = 0; v < state.split.views() && state.split.views() > 1; ++v)
@@ -618,13 +627,15 @@ int runViewer(const ViewerOptions& options) {
         if (!frame.panelText.empty()) {
             if (!std::ofstream(frame.panelText)) // ImGui's log appends, and asserts on a failure
                 throw frame.fromLine(run, IoError("cannot write " + frame.panelText));
-            ImGui::LogToFile(-1, frame.panelText.c_str());
         }
+        logWindows(frame); // ImGui's log ends with each window's End()
         const PanelStats stats{rate.fps, viewWidth, viewHeight, views.heatMapMax(),
                                views.deviceName()};
         panel.draw(state, frame.requests, stats, viewWidth, std::max(fbh, 1),
                    [&] { yours.drawPanel(state); });
+        logWindows(frame);
         drawInspector(state, viewWidth + PANEL_WIDTH, std::max(fbh, 1));
+        logWindows(frame);
         if (state.help)
             drawHelp(viewWidth, viewHeight, state.language);
         drawCorner(state, rate.fps);
@@ -633,7 +644,7 @@ int runViewer(const ViewerOptions& options) {
             finishPanelText(frame, run, state, rate.fps);
         if (state.point && state.point->view < std::min(2, state.split.views()))
             drawVectors(*state.point, state.scene, viewWidth, viewHeight, state.split.views(),
-                        VECTOR_LENGTH * state.sceneScale());
+                        VECTOR_LENGTH * state.sceneScale(), state.language);
 
         syncScene(state, views, frame, run);
         yours.update(state, run.scripted(), viewWidth, viewHeight);

@@ -178,11 +178,11 @@ std::vector<LabelBox> placeLabels(std::vector<LabelBox> boxes, glm::vec2 viewMin
     return boxes;
 }
 
-std::string vectorsLegend(std::size_t leftOut) {
+std::string vectorsLegend(std::size_t leftOut, Language language) {
     if (leftOut == 0)
         return {};
-    return std::to_string(leftOut) + (leftOut == 1 ? " label" : " labels") +
-           " left out (no room in this view)";
+    return leftOut == 1 ? message("label.left-out-1", language)
+                        : message("label.left-out", language, {std::to_string(leftOut)});
 }
 
 } // namespace llum::lab

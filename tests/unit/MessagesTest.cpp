@@ -111,7 +111,7 @@ TEST(Messages, EveryIdTheViewerAndThePageNameIsInTheCatalogue) {
         for (auto it = std::sregex_iterator(text.begin(), text.end(), quoted);
              it != std::sregex_iterator(); ++it) {
             std::string id = (*it)[1].str();
-            if (id.back() == '.') // a prefix completed in code ("param." + name)
+            if (id.back() == '.' || id.ends_with(".png")) // a prefix ("param." + name), a file
                 continue;
             named.insert(id);
             EXPECT_TRUE(llum::hasMessage(id)) << f.filename() << " names \"" << id << "\"";

@@ -320,6 +320,10 @@ TEST(ViewerVectors, ALabelWithNoRoomIsLeftOutNotDrawnOverAnother) {
     EXPECT_EQ(vectorsLegend(4), "4 labels left out (no room in this view)");
     EXPECT_EQ(vectorsLegend(1), "1 label left out (no room in this view)");
     EXPECT_EQ(vectorsLegend(0), "");
+    EXPECT_EQ(vectorsLegend(4, llum::Language::Catalan),
+              "4 etiquetes deixades fora (no hi caben en aquesta vista)");
+    EXPECT_EQ(vectorsLegend(1, llum::Language::Spanish),
+              "1 etiqueta dejada fuera (no cabe en esta vista)");
 }
 
 TEST(ViewerVectors, PerVertexAtTheTrianglesVerticesInTheClickedView) {
@@ -361,6 +365,27 @@ TEST(ViewerState, EachViewIsLabelledWithItsShadingNormalsAndSpecular) {
     EXPECT_EQ(s.viewLabel(0), "0: flat, mixed normals, blinn N.H");
     s.scene.flatNormal = FlatNormal::Face;
     EXPECT_EQ(s.viewLabel(0), "0: flat, lit with face normals, blinn N.H");
+}
+
+// --lang ca: the same labels in the catalogue's Catalan (the screenshot's and the window's).
+TEST(ViewerState, TheViewLabelsAreInTheViewersLanguage) {
+    ViewerState s;
+    s.setScene(defaultScene(), "default");
+    s.language = llum::Language::Catalan;
+    s.split.enabled = true;
+    s.split.heatMap = true;
+    s.split.left = Shading::None;
+    EXPECT_EQ(s.viewLabel(0), "0: cap, normals per vèrtex, phong R.v");
+    EXPECT_EQ(s.viewLabel(1), "1: phong, normals per vèrtex, phong R.v");
+    EXPECT_EQ(s.viewLabel(2), "2: diferència |esquerra - dreta|");
+    s.scene.objects[0].spec.normals = NormalsMode::Face;
+    EXPECT_EQ(s.viewLabel(1), "1: phong, normals mixtes, phong R.v");
+    s.split.yours[0] = true;
+    s.yoursStage = "per-vertex";
+    EXPECT_EQ(s.viewLabel(0), "0: el teu, cap shader obert");
+    EXPECT_EQ(s.viewLabel(1), "1: phong (el teu és per-vertex), normals mixtes, phong R.v");
+    s.language = llum::Language::Spanish;
+    EXPECT_EQ(s.viewLabel(2), "2: diferencia |izquierda - derecha|");
 }
 
 TEST(ViewerInspector, AClippedVertexSaysClippedAndTheViewIsNumberedAsTheScript) {

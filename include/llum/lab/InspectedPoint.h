@@ -5,6 +5,7 @@
 // its arrows (N, v, L, R or H) projected into its view, and the labels' places.
 #include "llum/Explain.h"
 #include "llum/Lighting.h"
+#include "llum/Messages.h"
 #include "llum/Scene.h"
 
 #include <glm/vec2.hpp>
@@ -75,8 +76,8 @@ std::vector<LabelBox> stackLabels(std::vector<LabelBox> boxes, float gap = 2.0f)
 std::vector<LabelBox> placeLabels(std::vector<LabelBox> boxes, glm::vec2 viewMin, glm::vec2 viewMax,
                                   float gap = 2.0f);
 
-/// The line a view with `leftOut` labels left out shows (empty for none).
-std::string vectorsLegend(std::size_t leftOut);
+/// The line a view with `leftOut` labels left out shows (empty for none), in `language`.
+std::string vectorsLegend(std::size_t leftOut, Language language = Language::English);
 
 /// Where the arrows of `p` fall in view `p.view` of `views` views of a `width` x `height` 3D
 /// area, with the scene's camera and lights now; `length` is the arrows' length in world units.
