@@ -66,6 +66,20 @@ TEST(ViewerScript, EveryCommandOfTheListParses) {
     }
 }
 
+TEST(ViewerScript, LangChangesTheWindowsLanguage) {
+    ViewerState s;
+    s.setScene(defaultScene(), "");
+    EXPECT_EQ(s.language, llum::Language::English);
+    run(s, "lang ca\n");
+    EXPECT_EQ(s.language, llum::Language::Catalan);
+    run(s, "lang es\n");
+    EXPECT_EQ(s.language, llum::Language::Spanish);
+    EXPECT_NE(parseError("lang fr\n")
+                  .find("demo.txt:1: malformed \"lang\" line (expected lang "
+                        "ca|es|en)"),
+              std::string::npos);
+}
+
 TEST(ViewerScript, LinesChangeTheState) {
     ViewerState s;
     s.setScene(defaultScene(), "");
