@@ -3,7 +3,6 @@
 
 #include "Lab.h"
 
-
 #include "llum/Explain.h"
 #include "llum/Messages.h"
 #include "llum/Names.h"
