@@ -135,7 +135,7 @@ if(LLUM_BUILD_VIEWER)
     endforeach()
     set(LLUM_NEXT_DISPLAY ${display} PARENT_SCOPE)
   endfunction()
-  llum_add_window_test(ViewerGLTest viewer/ViewerGLTest.cpp)
+  llum_add_window_test(ViewerGLTest viewer/ViewerGLTest.cpp viewer/ViewerLangGLTest.cpp)
   # The "yours" view (llum view --shaders): a binary of its own, so it runs alone as well.
   llum_add_window_test(ViewerYoursGLTest viewer/ViewerYoursGLTest.cpp)
 endif()
