@@ -45,6 +45,10 @@ int main(int argc, char** argv) {
     std::vector<Row> rows;
     std::map<std::string, std::map<std::string, int>> matrix; // expected -> predicted -> n
     std::set<std::string> columns;
+    // Each diagnosis besides the stage, by its confidence (to 2 decimals): right (an expected
+    // id) or not.
+    std::map<std::string, std::pair<int, int>> byConfidence;
+    std::vector<std::string> wrongConfident; // named at 0.9 or more, not expected
     bool allRight = true;
     for (const auto& p : labels.at("pairs")) {
         Row r;
@@ -58,10 +62,18 @@ int main(int argc, char** argv) {
             dir + "/student.vert", dir + "/student.frag", llum::check::CheckOptions{});
         r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         r.verdict = llum::check::verdict(report);
-        for (const llum::check::Diagnosis& d : report.diagnoses)
-            if (d.id != "per-vertex" && d.id != "per-fragment" && d.id != "stage-unknown" &&
-                d.confidence >= 0.5)
+        for (const llum::check::Diagnosis& d : report.diagnoses) {
+            if (d.id == "per-vertex" || d.id == "per-fragment" || d.id == "stage-unknown")
+                continue;
+            if (d.confidence >= 0.5)
                 r.predicted.insert(d.id);
+            char c[16];
+            std::snprintf(c, sizeof c, "%.2f", d.confidence);
+            const bool expected = r.expected.count(d.id) > 0;
+            ++(expected ? byConfidence[c].first : byConfidence[c].second);
+            if (!expected && d.confidence >= 0.9)
+                wrongConfident.push_back(r.pair + ": " + d.id);
+        }
         for (const std::string& id : r.expected) {
             const std::string got = r.predicted.count(id) ? id : NONE;
             ++matrix[id][got];
@@ -126,9 +138,26 @@ int main(int argc, char** argv) {
         }
         o << "\n";
     }
+    o << "\n## Confidence\n\n"
+      << "Every diagnosis of the pairs besides the stage, by its confidence: right when its id is\n"
+      << "one the pair's labels expect. Under 0.5 a diagnosis is not counted as named above (it\n"
+      << "says \"not sure\").\n\n| confidence | right | not expected |\n| --- | --- | --- |\n";
+    for (auto c = byConfidence.rbegin(); c != byConfidence.rend(); ++c)
+        o << "| " << c->first << " | " << c->second.first << " | " << c->second.second << " |\n";
     o << "\n"
+      << (wrongConfident.empty() ? std::string("Every diagnosis at 0.9 or more is right.")
+                                 : "Named at 0.9 or more and not expected: " +
+                                       [&] {
+                                           std::string w;
+                                           for (const std::string& x : wrongConfident)
+                                               w += (w.empty() ? "" : "; ") + x;
+                                           return w;
+                                       }() +
+                                       ".")
+      << "\n\n"
       << (allRight ? "Every pair as its labels say." : "Some pairs differ from their labels.")
       << "\n";
+    allRight = allRight && wrongConfident.empty();
     std::ofstream(outPath) << o.str();
     std::cout << o.str();
     return allRight ? 0 : 1;

@@ -60,7 +60,8 @@ if(LLUM_WITH_GL)
   target_link_libraries(GlObjectsTest PRIVATE PkgConfig::EPOXY)
   llum_add_test(CheckTest unit/CheckInterfaceTest.cpp unit/CheckReportJsonTest.cpp
     unit/CheckUseMappingTest.cpp unit/MoodleSubmissionsTest.cpp
-    unit/RubricTest.cpp unit/SimilarityTest.cpp unit/PairOrderTest.cpp unit/BatchHtmlTest.cpp)
+    unit/RubricTest.cpp unit/SimilarityTest.cpp unit/PairOrderTest.cpp unit/BatchHtmlTest.cpp
+    unit/CheckUninitialisedTest.cpp)
   target_link_libraries(CheckTest PRIVATE PkgConfig::EPOXY)
   llum_add_test(LectureTest unit/LectureTest.cpp unit/RatioIntervalTest.cpp)
   llum_add_test(GlslTest unit/GlslReadingTest.cpp unit/GlslInstrumentTest.cpp)
@@ -79,7 +80,7 @@ if(LLUM_WITH_GL)
   llum_add_test(CheckServerGLTest check/CheckServerGLTest.cpp)
   target_link_libraries(CheckServerGLTest PRIVATE PkgConfig::EPOXY)
   # llum check reading the program (its children make the contexts).
-  llum_add_test(CheckProgramGLTest check/CheckProgramGLTest.cpp)
+  llum_add_test(CheckProgramGLTest check/CheckProgramGLTest.cpp check/CheckProgramPairsGLTest.cpp)
   # The trace: the student's values at a pixel, checked against the drawn pixel bit for bit.
   llum_add_test(TraceGLTest check/TraceGLTest.cpp)
   target_link_libraries(TraceGLTest PRIVATE PkgConfig::EPOXY)

@@ -77,7 +77,22 @@ struct PixelTrace {
     std::array<glm::vec3, 3> vertexReference{};
     std::array<std::vector<std::pair<std::string, glm::vec3>>, 3> vertexColourMistakes;
     std::vector<float> normalReference; ///< the reference's unit N (SCO) at the fragment
-    double seconds = 0.0;               ///< the trace's own time (compiled already)
+    /// The colour as the lecture's formula gives it with the student's own L, N, v or R
+    /// where those carry a known mistake (a light in SCA taken as SCO, N in model space...),
+    /// and that colour with each colour mistake made too: so that a missing term or a wrong
+    /// exponent under a mistake of L or N is still told (one entry per set of such mistakes).
+    struct ColourFacts {
+        std::string geometry; ///< the mistakes of L, N, v and R made, sorted, joined by '+'
+        glm::vec3 colour{0.0f};
+        std::vector<std::pair<std::string, glm::vec3>> mistakes;
+        float rv = -1.0f;         ///< the first light's R.v where its N.L > 0 (else -1)
+        glm::vec3 specular{0.0f}; ///< the first light's specular term there
+        glm::vec3 ifKs{0.0f};     ///< the first light's If ks
+    };
+    /// [0]: the reference itself (geometry ""); then every set of those mistakes.
+    std::vector<ColourFacts> colourFacts;
+    std::array<std::vector<ColourFacts>, 3> vertexColourFacts; ///< the same at each corner
+    double seconds = 0.0; ///< the trace's own time (compiled already)
 };
 
 /// One variable's value at every pixel (`llum render --shaders ... --watch NAME[@LINE]`).

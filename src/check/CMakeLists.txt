@@ -19,6 +19,8 @@ llum_add_layer(llum_check
   Batch.cpp
   BatchHtml.cpp
   Trace.cpp
+  ColourFacts.cpp
+  Uninitialised.cpp
   TraceReport.cpp
   ProgramJudge.cpp
   ProgramConstants.cpp

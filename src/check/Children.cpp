@@ -9,7 +9,6 @@
 
 #include "llum/AtomicFile.h"
 #include "llum/Error.h"
-#include "llum/Png.h"
 
 #include <signal.h>
 #include <sys/resource.h>
@@ -53,7 +52,36 @@ std::string seconds(double s) {
 }
 
 fs::path imagePath(const fs::path& dir, int i) {
-    return dir / (std::to_string(i) + ".png");
+    return dir / (std::to_string(i) + ".rgba");
+}
+
+// The images between the child and the parent: their bytes as they are, behind a header of
+// their size (a PNG's compression and an atomic file's fsync cost more than the drawing of a
+// 96 x 96 probe). Written beside and renamed, so the parent sees each whole or not at all.
+void writeImage(const Image& image, const fs::path& path) {
+    const fs::path part = path.string() + ".part";
+    {
+        std::ofstream out(part, std::ios::binary);
+        out << image.width << ' ' << image.height << '\n';
+        out.write(reinterpret_cast<const char*>(image.pixels.data()),
+                  std::streamsize(image.pixels.size()));
+        if (!out)
+            throw IoError(part.string() + ": cannot write the image");
+    }
+    fs::rename(part, path);
+}
+
+Image readImage(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    int w = 0, h = 0;
+    in >> w >> h;
+    if (!in || in.get() != '\n' || w <= 0 || h <= 0 || w > 1 << 14 || h > 1 << 14)
+        throw IoError(path.string() + ": not an image of llum check's children");
+    Image image(w, h);
+    in.read(reinterpret_cast<char*>(image.pixels.data()), std::streamsize(image.pixels.size()));
+    if (in.gcount() != std::streamsize(image.pixels.size()))
+        throw IoError(path.string() + ": the image is cut short");
+    return image;
 }
 
 // What a child's end says when a limit of limitThisProcess ended it: a signal of the limit,
@@ -119,7 +147,7 @@ std::string crashText(int sig) {
             writeText(dir / "description.txt", job.describe());
         writeText(dir / "ready", "");
         for (int i = first; i < job.count; ++i)
-            writePng(job.draw(i), imagePath(dir, i)); // whole or not at all
+            writeImage(job.draw(i), imagePath(dir, i)); // whole or not at all
     } catch (const std::exception& e) {
         writeText(dir / "error.txt", e.what());
         _exit(EXIT_THROW);
@@ -195,7 +223,7 @@ ChildOutcome runInChildren(const ChildJob& job, double timeoutSeconds) {
         // A child can say ready, draw and die between two polls: look again once it is gone.
         ready = ready || done > next || fs::exists(dir / "ready");
         for (int i = next; i < done; ++i)
-            out.images[std::size_t(i)].image = readPng(imagePath(dir, i));
+            out.images[std::size_t(i)].image = readImage(imagePath(dir, i));
         if (killed) {
             if (!ready) {
                 setupTimedOut = true;

@@ -5,6 +5,7 @@
 // reference's names that mistake at its line; the final colour equal to the reference's
 // without one term names that term missing.
 #include "CheckInternal.h"
+#include "Uninitialised.h"
 
 #include "llum/Error.h"
 #include "llum/Explain.h"
@@ -141,40 +142,6 @@ bool exponentOf(const std::vector<float>& value, float rv, const glm::vec3& ifKs
     return false;
 }
 
-// A local read before anything was assigned to it (`vec3 color; color += ...`): its value is
-// whatever the driver leaves there. Read from the program alone: the image may look right.
-void uninitialisedReads(const glsl::StageReading& r, const char* file,
-                        std::vector<Diagnosis>& out) {
-    if (!r.read)
-        return;
-    for (const glsl::Function& f : r.functions)
-        for (std::size_t v = 0; v < r.variables.size(); ++v) {
-            const glsl::Variable& var = r.variables[v];
-            if (var.storage != glsl::Storage::Local || var.function != f.name ||
-                var.type.basic != glsl::Type::Basic::Float || var.type.arraySize != 0)
-                continue;
-            for (int id : f.statements) {
-                const glsl::Statement& st = r.statements[std::size_t(id)];
-                const bool reads =
-                    std::find(st.reads.begin(), st.reads.end(), int(v)) != st.reads.end();
-                const bool writes =
-                    std::find(st.writes.begin(), st.writes.end(), int(v)) != st.writes.end();
-                if (!reads && !writes)
-                    continue;
-                if (reads)
-                    out.push_back({"uninitialised-variable", 0.95,
-                                   std::string(file[0] == 'v' ? "vert:" : "frag:") +
-                                       std::to_string(st.line) + ": " + st.text + ": " + var.name +
-                                       " is read before it is given a value (its value is "
-                                       "whatever the driver leaves there): give it one where "
-                                       "it is declared, " +
-                                       var.name + " = " + var.type.name + "(0.0)",
-                                   file, st.line});
-                break;
-            }
-        }
-}
-
 const char* mistakeText(const std::string& id) {
     static const std::map<std::string, const char*> texts = {
         {"light-not-in-eye-space", "the light's position is in SCA here: the reference's L uses "
@@ -224,6 +191,67 @@ struct Evidence {
     int line = 0;
 };
 
+// A mistake of L, N, v or R: the colour's terms are computed from it.
+bool isGeometryMistake(const std::string& id) {
+    static const char* ids[] = {
+        "light-not-in-eye-space", "light-as-direction",     "light-w-zero",
+        "light-times-model",      "normal-not-transformed", "normal-matrix",
+        "view-wrong-sign",        "view-from-model-vertex", "reflect-wrong-sign"};
+    return std::find(std::begin(ids), std::end(ids), id) != std::end(ids);
+}
+
+// The colour and its mistakes' colours under the mistakes of L, N, v, R `geometry` (one of
+// `facts`; of two, as light-as-direction in SCO and in SCA, the one that explains `traced`).
+bool underGeometry(const glm::vec3& traced, const std::string& geometry,
+                   const std::vector<PixelTrace::ColourFacts>& facts, glm::vec3& reference,
+                   std::vector<std::pair<std::string, glm::vec3>>& mistakes, float& rv,
+                   glm::vec3& specular, glm::vec3& ifKs, bool withExponent) {
+    const PixelTrace::ColourFacts* best = nullptr;
+    for (const PixelTrace::ColourFacts& f : facts) {
+        if (f.geometry != geometry)
+            continue;
+        bool explains = sameBytes(traced, f.colour, 2);
+        for (const auto& m : f.mistakes)
+            explains = explains || sameBytes(traced, m.second, 2);
+        if (!best || explains)
+            best = &f;
+        if (explains)
+            break;
+    }
+    if (!best)
+        return false;
+    reference = best->colour;
+    mistakes = best->mistakes;
+    rv = withExponent ? best->rv : -1.0f;
+    specular = best->specular;
+    ifKs = best->ifKs;
+    return true;
+}
+
+// The ambient term as many times as the statement reading Ia ran (where the colours have no
+// ambient-per-light of their own: one light drawn): the term is the reference's colour less
+// its colour without ambient.
+void addAmbientRepeats(std::vector<std::pair<std::string, glm::vec3>>& mistakes,
+                       const glm::vec3& reference, const std::map<int, int>& repeats) {
+    int times = 0;
+    for (const auto& [line, n] : repeats)
+        times = std::max(times, n);
+    if (times < 2)
+        return;
+    glm::vec3 ambient(0.0f);
+    bool found = false;
+    for (const auto& [id, colour] : mistakes) {
+        if (id == "ambient-per-light")
+            return;
+        if (id == "no-ambient") {
+            ambient = reference - colour;
+            found = true;
+        }
+    }
+    if (found)
+        mistakes.push_back({"ambient-per-light", reference + float(times - 1) * ambient});
+}
+
 // The trace probe with what the program fixes itself: its light, its colour, its ambient.
 Scene withFixed(Scene s, const TraceFixed& fixed) {
     if (fixed.light)
@@ -272,16 +300,18 @@ ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& ro
     if (gate.size() < 2)
         out.unchecked.push_back("specular-without-gate");
     const Scene two = withFixed(twoLightProbe(), fixed);
-    if (roles.lightSlots() <= 1 || fixed.light)
-        out.unchecked.push_back("ambient-per-light");
     if (roles.lightSlots() > 1 && !fixed.light)
         for (const auto& p : tracePixels(two))
             if (sites.size() < 18)
                 sites.push_back({&two, p.first, p.second});
     // The exponent each statement that calls pow raised R.v to, per pixel (main probe).
+    // Each sample: the value traced, and the point's colour facts (R.v under each set of
+    // mistakes of L, N, v, R), judged once those mistakes are known.
+    using Facts = std::vector<PixelTrace::ColourFacts>;
     struct Exponent {
         std::string file, statement;
         int line = 0;
+        std::vector<std::pair<std::vector<float>, Facts>> samples;
         std::vector<glm::vec3> k;
     };
     std::map<std::pair<std::string, int>, Exponent> exponents;
@@ -295,6 +325,8 @@ ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& ro
         float rv; ///< the reference's R.v on the main probe's lit side (else -1)
         glm::vec3 ifKs, specular{0.0f};
         std::vector<std::pair<int, glm::vec3>> steps; ///< per vertex: each value it took
+        Facts facts;                                  ///< under the mistakes of L, N, v, R
+        bool main = false;                            ///< on the main probe
     };
     std::map<std::string, int> firstLine; ///< per vertex: where the mistake's colour appears
     std::vector<Colour> colours, vertexColours;
@@ -417,36 +449,29 @@ ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& ro
             }
         }
         look(t.vertex[0], "vertex");
-        // The exponent of R.v at the statements that call pow (the main probe's lit pixels).
-        if (site.scene == &scene) {
-            const PixelExplanation pe = explainPixel(scene, x, y);
-            if (pe.hit && !pe.fragment.lights.empty() && pe.fragment.lights[0].terms.NdotL > 0) {
-                const float rv = pe.fragment.lights[0].terms.RdotV;
-                const glm::vec3 ifKs = scene.lights[0].color * pe.fragment.material.specular;
-                for (const StageTrace* st : {&t.fragment, &t.vertex[0]})
-                    for (const TracedValue& v : st->values) {
-                        if (v.statement < 0 || !v.matches.empty() || !v.mistake.empty())
-                            continue;
-                        const glsl::Statement& s2 =
-                            st->reading.statements[std::size_t(v.statement)];
-                        if (std::find(s2.builtins.begin(), s2.builtins.end(), "pow") ==
-                            s2.builtins.end())
-                            continue;
-                        // Per vertex the fragment's R.v is not the vertex's: fragment only.
-                        if (st != &t.fragment)
-                            continue;
-                        glm::vec3 k(0.0f);
-                        if (!exponentOf(v.components, rv, ifKs, k))
-                            continue;
-                        Exponent& e = exponents[{"fragment", v.line}];
-                        e.file = "fragment";
-                        e.line = v.line;
-                        e.statement = s2.text;
-                        e.k.push_back(k);
-                        break;
-                    }
+        // The values of the statements that call pow (the main probe), in each stage: which
+        // stage computes the lighting is known after the loop.
+        if (site.scene == &scene)
+            for (const StageTrace* st : {&t.fragment, &t.vertex[0]}) {
+                const bool fragment = st == &t.fragment;
+                const Facts& facts = fragment ? t.colourFacts : t.vertexColourFacts[0];
+                if (facts.empty())
+                    continue;
+                for (const TracedValue& v : st->values) {
+                    if (v.statement < 0 || !v.matches.empty() || !v.mistake.empty())
+                        continue;
+                    const glsl::Statement& s2 = st->reading.statements[std::size_t(v.statement)];
+                    if (std::find(s2.builtins.begin(), s2.builtins.end(), "pow") ==
+                        s2.builtins.end())
+                        continue;
+                    Exponent& e = exponents[{fragment ? "fragment" : "vertex", v.line}];
+                    e.file = fragment ? "fragment" : "vertex";
+                    e.line = v.line;
+                    e.statement = s2.text;
+                    e.samples.push_back({v.components, facts});
+                    break;
+                }
             }
-        }
         // A statement reading Ia run more than once at this pixel: once per light.
         if (iaRole) {
             const std::string ia = iaRole->variable.name.substr(0, iaRole->variable.name.find('['));
@@ -478,24 +503,43 @@ ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& ro
                 const glm::vec3 c(last->components[0], last->components[1], last->components[2]);
                 if (!sameBytes(c, t.vertexReference[0], 2))
                     vertexColours.push_back({c, t.vertexReference[0], t.vertexColourMistakes[0],
-                                             -1.0f, glm::vec3(0.0f), glm::vec3(0.0f), steps});
+                                             -1.0f, glm::vec3(0.0f), glm::vec3(0.0f), steps,
+                                             t.vertexColourFacts[0]});
+                if (!vertexColours.empty() && !t.vertexColourFacts[0].empty() &&
+                    site.scene == &scene) {
+                    Colour& vc = vertexColours.back();
+                    vc.main = true;
+                    vc.rv = vc.facts[0].rv;
+                    vc.specular = vc.facts[0].specular;
+                    vc.ifKs = vc.facts[0].ifKs;
+                }
             }
         }
         // The colour, judged once the exponent is known (below).
         if (coloursKnown && !sameBytes(glm::vec3(t.traced), t.reference, 2)) {
-            Colour c{glm::vec3(t.traced), t.reference, t.colourMistakes, -1.0f, glm::vec3(0.0f)};
-            if (site.scene == &scene) {
-                const PixelExplanation pe = explainPixel(scene, x, y);
-                if (pe.hit && !pe.fragment.lights.empty() &&
-                    pe.fragment.lights[0].terms.NdotL > 0) {
-                    c.rv = pe.fragment.lights[0].terms.RdotV;
-                    c.specular = pe.fragment.lights[0].terms.specular;
-                    c.ifKs = scene.lights[0].color * pe.fragment.material.specular;
-                }
+            Colour c{glm::vec3(t.traced),
+                     t.reference,
+                     t.colourMistakes,
+                     -1.0f,
+                     glm::vec3(0.0f),
+                     glm::vec3(0.0f),
+                     {},
+                     {}};
+            c.facts = t.colourFacts;
+            c.main = site.scene == &scene;
+            if (c.main && !c.facts.empty() && c.facts[0].rv > -1.0f) {
+                c.rv = c.facts[0].rv;
+                c.specular = c.facts[0].specular;
+                c.ifKs = c.facts[0].ifKs;
             }
             colours.push_back(std::move(c));
         }
     }
+    // Once per light: with two lights drawn (a program that takes an array), or where the
+    // statement reading Ia ran more than once at a pixel (a helper with Ambient() in it called
+    // for each light, the others switched off or fixed in the shader).
+    if (ambientRepeats.empty() && (roles.lightSlots() <= 1 || fixed.light))
+        out.unchecked.push_back("ambient-per-light");
     if (out.pixels == 0) {
         out.notes.push_back("no pixel of the trace probe was drawn: nothing to read");
         return out;
@@ -548,6 +592,31 @@ ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& ro
                     e.file, e.line};
         out.diagnoses.push_back(d);
     }
+    // The mistakes of L, N, v and R named: the colour's facts are taken under them, so that
+    // a colour mistake beneath one of those is still told.
+    std::vector<std::string> geometryIds;
+    for (const Diagnosis& d : out.diagnoses)
+        if (isGeometryMistake(d.id) &&
+            std::find(geometryIds.begin(), geometryIds.end(), d.id) == geometryIds.end())
+            geometryIds.push_back(d.id);
+    std::sort(geometryIds.begin(), geometryIds.end());
+    std::string geometry;
+    for (const std::string& id : geometryIds)
+        geometry += (geometry.empty() ? "" : "+") + id;
+    // Each sample's exponent, from R.v under those mistakes, in the stage that lights.
+    const char* lightingFile = out.stage == "per-vertex" ? "vertex" : "fragment";
+    for (auto& [where, e] : exponents) {
+        if (e.file != lightingFile)
+            continue;
+        for (const auto& [value, facts] : e.samples) {
+            glm::vec3 k(0.0f);
+            for (const PixelTrace::ColourFacts& f : facts)
+                if (f.geometry == geometry && f.rv > 0.0f && exponentOf(value, f.rv, f.ifKs, k)) {
+                    e.k.push_back(k);
+                    break;
+                }
+        }
+    }
     // The exponent: the same at every pixel and not the shininess.
     bool exponentFound = false;
     glm::vec3 exponentK(0.0f);
@@ -577,16 +646,17 @@ ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& ro
         else if (near(ks))
             std::snprintf(value, sizeof value, "ks, the specular colour");
         else if (std::abs(k.x - k.y) < 0.02f * k.x && std::abs(k.x - k.z) < 0.02f * k.x)
-            std::snprintf(value, sizeof value, "%.3g at every pixel", double(k.x));
+            std::snprintf(value, sizeof value, "%.3g everywhere", double(k.x));
         else
             std::snprintf(value, sizeof value, "(%.3g, %.3g, %.3g)", double(k.x), double(k.y),
                           double(k.z));
-        out.diagnoses.push_back({"wrong-exponent", 0.95,
-                                 "frag:" + std::to_string(e.line) + ": " + e.statement +
-                                     ": the exponent of R·v is " + value +
-                                     ", not the shininess (matshin, 20 in llum's probe) (at " +
-                                     std::to_string(e.k.size()) + " pixels)",
-                                 "fragment", e.line});
+        out.diagnoses.push_back(
+            {"wrong-exponent", 0.95,
+             std::string(e.file == "vertex" ? "vert:" : "frag:") + std::to_string(e.line) + ": " +
+                 e.statement + ": the exponent of R·v is " + value +
+                 ", not the shininess (matshin, 20 in llum's probe) (at " +
+                 std::to_string(e.k.size()) + (e.file == "vertex" ? " vertices)" : " pixels)"),
+             e.file, e.line});
     }
     uninitialisedReads(tracer.vertexReading(), "vertex", out.diagnoses);
     uninitialisedReads(fs, "fragment", out.diagnoses);
@@ -595,12 +665,16 @@ ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& ro
     // Each pixel's colour: one mistake's colour, or two at once (their differences from the
     // reference add up); the mistakes told apart there and not in it are evidence against.
     for (Colour& c : colours) {
+        if (!geometry.empty() && !underGeometry(c.traced, geometry, c.facts, c.reference,
+                                                c.mistakes, c.rv, c.specular, c.ifKs, c.main))
+            continue; // no colour under those mistakes to judge it by
         if (exponentFound && c.rv > 0.0f) {
             glm::vec3 withK = c.reference - c.specular;
             for (int k = 0; k < 3; ++k)
                 withK[k] += c.ifKs[k] * std::pow(c.rv, exponentK[k]);
             c.mistakes.push_back({"wrong-exponent", withK});
         }
+        addAmbientRepeats(c.mistakes, c.reference, ambientRepeats);
         const auto& m = c.mistakes;
         std::vector<bool> apart(m.size()), hit(m.size());
         for (std::size_t i = 0; i < m.size(); ++i)
@@ -624,7 +698,16 @@ ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& ro
     if (out.stage != "per-fragment")
         byColour.clear();
     if (perVertex)
-        for (const Colour& c : vertexColours) {
+        for (Colour& c : vertexColours) {
+            if (!geometry.empty() && !underGeometry(c.traced, geometry, c.facts, c.reference,
+                                                    c.mistakes, c.rv, c.specular, c.ifKs, c.main))
+                continue;
+            if (exponentFound && c.rv > 0.0f) {
+                glm::vec3 withK = c.reference - c.specular;
+                for (int k = 0; k < 3; ++k)
+                    withK[k] += c.ifKs[k] * std::pow(c.rv, exponentK[k]);
+                c.mistakes.push_back({"wrong-exponent", withK});
+            }
             const auto& m = c.mistakes;
             for (std::size_t i = 0; i < m.size(); ++i) {
                 if (sameBytes(m[i].second, c.reference, 4))

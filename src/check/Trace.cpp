@@ -3,6 +3,7 @@
 // float outputs; the first pass of a window of events takes their ids, the second their
 // values. The vertex stage's values come by transform feedback of the triangle's corners.
 #include "CheckInternal.h"
+#include "ColourFacts.h"
 #include "Context.h"
 #include "GlApi.h"
 
@@ -198,19 +199,8 @@ void addPoint(Quantities& q, const LightingExplanation& e, const Scene& scene,
     q.push_back({"I (colour)", v3(e.total)});
 }
 
-// The specular term as the lecture's formula gives it without the N.L > 0 gate.
-glm::vec3 ungatedSpecular(const LightTerms& t, const Material& m, const glm::vec3& colour) {
-    if (m.shininess <= 0.0f)
-        return glm::vec3(0.0f);
-    return t.attenuation * colour * m.specular * std::pow(std::max(0.0f, t.RdotV), m.shininess);
-}
-
 // The quantities of the known mistakes at one point: (id, what, components). `model` is
 // the point and its normal as the mesh gives them (before TG).
-struct Model {
-    glm::vec3 position{0.0f}, normal{0.0f};
-    glm::mat4 transform{1.0f};
-};
 using Mistakes = std::vector<std::pair<std::string, std::pair<std::string, std::vector<float>>>>;
 
 void addMistakes(Mistakes& q, const LightingExplanation& e, const Scene& scene,
@@ -255,32 +245,6 @@ void addMistakes(Mistakes& q, const LightingExplanation& e, const Scene& scene,
         glm::normalize(-model.position));
     add("view-wrong-sign", "v pointing away from the eye (normalize(P))",
         glm::normalize(e.position));
-}
-
-// The reference's colour with one mistake each (id, colour).
-std::vector<std::pair<std::string, glm::vec3>> colourMistakes(const LightingExplanation& e,
-                                                              const Scene& scene) {
-    glm::vec3 diffuse(0.0f), specular(0.0f), ungated(0.0f);
-    for (std::size_t i = 0; i < e.lights.size(); ++i) {
-        const LightTerms& t = e.lights[i].terms;
-        diffuse += t.diffuse;
-        specular += t.specular;
-        ungated += t.NdotL > 0.0f || i >= scene.lights.size()
-                       ? t.specular
-                       : ungatedSpecular(t, e.material, scene.lights[i].color);
-    }
-    std::vector<std::pair<std::string, glm::vec3>> out = {
-        {"no-specular", e.ambient + diffuse},
-        {"no-ambient", diffuse + specular},
-        {"no-diffuse", e.ambient + specular},
-        {"ambient-without-ka", scene.ambient + diffuse + specular},
-        {"ambient-diffuse-twice", 2.0f * (e.ambient + diffuse) + specular},
-        {"specular-without-gate", e.ambient + diffuse + ungated},
-    };
-    if (e.lights.size() > 1)
-        out.push_back(
-            {"ambient-per-light", float(e.lights.size()) * e.ambient + diffuse + specular});
-    return out;
 }
 
 // A value with no correct name that equals a known mistake's quantity.
@@ -618,6 +582,8 @@ PixelTrace Tracer::trace(const Scene& scene, int x, int y) {
         roleNames(t.fragment);
         t.reference = pe.color;
         t.colourMistakes = colourMistakes(pe.fragment, scene);
+        t.colourFacts = colourFacts(pe.fragment, scene, view,
+                                    modelAt(pe.object, pe.vertices, pe.perspectiveWeights));
         t.normalReference = v3(pe.fragment.normal);
     }
     if (ve.hit)
@@ -640,6 +606,9 @@ PixelTrace Tracer::trace(const Scene& scene, int x, int y) {
                     t.vertexReference[std::size_t(k)] = ve.vertexLighting[std::size_t(e)].total;
                     t.vertexColourMistakes[std::size_t(k)] =
                         colourMistakes(ve.vertexLighting[std::size_t(e)], scene);
+                    t.vertexColourFacts[std::size_t(k)] =
+                        colourFacts(ve.vertexLighting[std::size_t(e)], scene, view,
+                                    modelAt(ve.object, ve.vertices, corner));
                 }
         }
 

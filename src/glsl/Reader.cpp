@@ -280,6 +280,8 @@ struct Builder {
     std::string function;                   // the function being read
     std::vector<std::vector<int>> controls; // the enclosing conditions' reads
     std::vector<Condition> conditionStack;  // one per control: variable -1 when not simple
+    std::vector<int> blockStack;            // the blocks the statement being read is in
+    int selections = 0;                     // ifs read so far (Block::selection)
     std::map<int, int> initialisers;        // variable -> times assigned (for constants)
     // Call sites: (callee signature, argument k's reads, argument k's base variable)
     struct Call {
@@ -596,14 +598,17 @@ struct Builder {
                    st, index);
         for (const auto& c : controls)
             for (int v : c) {
-                if (std::find(st.reads.begin(), st.reads.end(), v) == st.reads.end())
+                if (std::find(st.reads.begin(), st.reads.end(), v) == st.reads.end()) {
                     st.reads.push_back(v);
+                    st.fromConditions.push_back(v);
+                }
                 if (std::find(st.direct.begin(), st.direct.end(), v) == st.direct.end())
                     st.direct.push_back(v);
             }
         for (const Condition& c : conditionStack)
             if (c.variable >= 0)
                 st.conditions.push_back(c);
+        st.block = blockStack.empty() ? -1 : blockStack.back();
         const TSourceLoc loc = kind == StatementKind::Return ? node->getLoc() : leftmost(node);
         st.line = loc.line;
         st.column = loc.column;
@@ -738,11 +743,29 @@ struct Builder {
             TIntermNode* node;
             int popControl;  // > 0: after this item, pop that many controls
             int branch = -1; // 0 or 1: this block is the innermost condition's false/true side
+            int block = -1;  // >= 0: entering that block (-2: leaving the innermost one)
         };
+        auto open = [&](Block b) {
+            b.function = f.name;
+            b.parent = blockStack.empty() ? -1 : blockStack.back();
+            b.firstStatement = int(r.statements.size());
+            r.blocks.push_back(std::move(b));
+            return int(r.blocks.size()) - 1;
+        };
+        blockStack.push_back(open(Block{}));
         std::vector<Item> stack{{root, 0}};
         while (!stack.empty()) {
             const Item it = stack.back();
             stack.pop_back();
+            if (it.block == -2) {
+                blockStack.pop_back();
+                continue;
+            }
+            if (it.block >= 0) {
+                // Entering a branch or a body: its place is where its statements start.
+                r.blocks[std::size_t(it.block)].firstStatement = int(r.statements.size());
+                blockStack.push_back(it.block);
+            }
             if (it.popControl > 0) {
                 for (int k = 0; k < it.popControl && !controls.empty(); ++k) {
                     controls.pop_back();
@@ -764,9 +787,21 @@ struct Builder {
             if (TIntermSelection* s = n->getAsSelectionNode(); s && s->getBasicType() == EbtVoid) {
                 Statement cond;
                 expression(s->getCondition(), cond, -1);
+                Block then;
+                then.kind = Block::Kind::Then;
+                then.reads = cond.reads;
+                then.selection = selections++;
+                Block otherwise = then;
+                otherwise.kind = Block::Kind::Else;
+                const int t = open(then);
+                const int e = s->getFalseBlock() ? open(otherwise) : -1;
                 stack.push_back({nullptr, 1});
-                stack.push_back({s->getFalseBlock(), 0, 0});
-                stack.push_back({s->getTrueBlock(), 0, 1});
+                if (e >= 0) {
+                    stack.push_back({nullptr, 0, -1, -2});
+                    stack.push_back({s->getFalseBlock(), 0, 0, e});
+                }
+                stack.push_back({nullptr, 0, -1, -2});
+                stack.push_back({s->getTrueBlock(), 0, 1, t});
                 controls.push_back(cond.reads);
                 conditionStack.push_back(simpleCondition(s->getCondition()));
                 continue;
@@ -775,8 +810,16 @@ struct Builder {
                 Statement cond;
                 expression(l->getTest(), cond, -1);
                 expression(l->getTerminal(), cond, -1);
+                Block loop;
+                loop.kind = Block::Kind::Loop;
+                loop.testFirst = l->testFirst();
+                loop.reads = cond.reads;
+                if (l->getTest())
+                    loop.test = simpleCondition(l->getTest());
+                const int b = open(loop);
                 stack.push_back({nullptr, 1});
-                stack.push_back({l->getBody(), 0});
+                stack.push_back({nullptr, 0, -1, -2});
+                stack.push_back({l->getBody(), 0, -1, b});
                 controls.push_back(cond.reads);
                 conditionStack.push_back({});
                 continue;
@@ -784,13 +827,22 @@ struct Builder {
             if (TIntermSwitch* s = n->getAsSwitchNode()) {
                 Statement cond;
                 expression(s->getCondition(), cond, -1);
+                Block sw;
+                sw.kind = Block::Kind::Switch;
+                sw.reads = cond.reads;
+                const int b = open(sw);
                 stack.push_back({nullptr, 1});
-                stack.push_back({s->getBody(), 0});
+                stack.push_back({nullptr, 0, -1, -2});
+                stack.push_back({s->getBody(), 0, -1, b});
                 controls.push_back(cond.reads);
                 conditionStack.push_back({});
                 continue;
             }
             if (TIntermBranch* b = n->getAsBranchNode()) {
+                const TOperator op = b->getFlowOp();
+                if (!blockStack.empty() &&
+                    (op == EOpReturn || op == EOpKill || op == EOpBreak || op == EOpContinue))
+                    r.blocks[std::size_t(blockStack.back())].jumps = true;
                 if (b->getFlowOp() == EOpReturn && b->getExpression())
                     addStatement(n, StatementKind::Return, f, returned);
                 continue; // break, continue, discard, case labels
@@ -802,6 +854,7 @@ struct Builder {
             if (n->getAsTyped())
                 addStatement(n, StatementKind::Expression, f, returned);
         }
+        blockStack.pop_back();
     }
 
     void merge() {
@@ -826,6 +879,10 @@ struct Builder {
             st.id = int(merged.size());
             merged.push_back(std::move(st));
         }
+        for (Block& b : r.blocks)
+            b.firstStatement = std::size_t(b.firstStatement) < renumber.size()
+                                   ? renumber[std::size_t(b.firstStatement)]
+                                   : int(merged.size());
         r.statements = std::move(merged);
         for (Function& f : r.functions) {
             std::vector<int> s;
@@ -1118,7 +1175,7 @@ StageReading readStage(Stage stage, std::string_view text, std::string_view name
         r.notes.push_back(where + ": glslang read nothing");
         return r;
     }
-    Builder b{r, tokens, clean, {}, {}, {}, {}, {}, {}, {}, {}};
+    Builder b{r, tokens, clean, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}};
     for (TIntermNode* n : root->getSequence())
         if (TIntermAggregate* a = n->getAsAggregate(); a && a->getOp() == EOpFunction) {
             std::vector<TStorageQualifier>& q = b.parameterQualifiers[a->getName().c_str()];

@@ -1,6 +1,7 @@
 // llum check reads the program: the stage from the data flow and each mistake from the traced
 // values, named at its line. Pairs written as the course's students write them (Catalan names,
 // Ambient()/Difus()/Especular()), one mistake alone, two and three at once.
+#include "check/CheckProgramExpect.h"
 #include "check/CheckTestUtil.h"
 
 #include "llum/Check.h"
@@ -14,61 +15,8 @@
 
 using namespace llum;
 using namespace llum::check;
+using namespace llum::check::test;
 namespace fs = std::filesystem;
-
-namespace {
-
-fs::path dir(const std::string& name) {
-    return fs::path(LLUM_TEST_DATA_DIR) / "check-program" / name;
-}
-
-// The 1-based line of the first line of `file` containing `text`.
-int lineOf(const fs::path& file, const std::string& text) {
-    std::ifstream in(file);
-    std::string l;
-    for (int n = 1; std::getline(in, l); ++n)
-        if (l.find(text) != std::string::npos)
-            return n;
-    ADD_FAILURE() << text << " not in " << file;
-    return -1;
-}
-
-struct Expected {
-    std::string id, file, marker; ///< the mistake, "vertex"/"fragment", a text on its line
-};
-
-void expectProgram(const std::string& name, const std::string& stage,
-                   const std::vector<Expected>& mistakes) {
-    SCOPED_TRACE(name);
-    const CheckReport r =
-        checkShaders(dir(name) / "student.vert", dir(name) / "student.frag", CheckOptions{});
-    ASSERT_TRUE(r.compiled) << r.compileError;
-    EXPECT_TRUE(r.program.read) << (r.program.notes.empty() ? "" : r.program.notes[0]);
-    EXPECT_EQ(r.program.stage, stage);
-    EXPECT_EQ(std::string(verdict(r)), mistakes.empty() ? "pass" : "fail") << formatText(r);
-    std::vector<std::string> named;
-    for (const Diagnosis& d : r.program.diagnoses)
-        named.push_back(d.id + "@" + d.file + ":" + std::to_string(d.line));
-    std::vector<std::string> want;
-    for (const Expected& e : mistakes)
-        want.push_back(
-            e.id + "@" + e.file + ":" +
-            std::to_string(lineOf(
-                dir(name) / (e.file == "vertex" ? "student.vert" : "student.frag"), e.marker)));
-    std::sort(named.begin(), named.end());
-    std::sort(want.begin(), want.end());
-    EXPECT_EQ(named, want) << formatText(r);
-    for (const Diagnosis& d : r.program.diagnoses) {
-        EXPECT_GE(d.confidence, 0.9) << d.id;
-        // Each is in the report's diagnoses, its line in its text.
-        EXPECT_TRUE(std::any_of(r.diagnoses.begin(), r.diagnoses.end(), [&](const Diagnosis& x) {
-            return x.id == d.id && x.line == d.line &&
-                   x.text.find(":" + std::to_string(d.line) + ": ") != std::string::npos;
-        })) << d.id;
-    }
-}
-
-} // namespace
 
 TEST(CheckProgramGL, ACorrectPairPassesAndItsStageIsRead) {
     expectProgram("correcte", "per-fragment", {});

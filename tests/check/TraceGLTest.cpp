@@ -435,7 +435,10 @@ TEST(TraceGL, EveryPairAsGlslEsDrawsAsTheOriginal) {
     for (const char* dir : {"check", "check-program", "trace"})
         for (const auto& e : fs::directory_iterator(data(dir))) {
             const std::string name = e.path().filename().string();
-            if (!fs::exists(e.path() / "student.frag") || name == "infinite-loop")
+            // suma-sense-inicialitzar sums into a variable never given a value: its image is
+            // whatever the driver leaves there, not the same from one compile to the next.
+            if (!fs::exists(e.path() / "student.frag") || name == "infinite-loop" ||
+                name == "suma-sense-inicialitzar")
                 continue;
             ShaderPair pair;
             try {

@@ -71,6 +71,22 @@ struct Condition {
     bool holdsFor(double x) const;
 };
 
+/// A block of statements: a function's body, a branch of an if, a loop's or a switch's body.
+/// What flows through the blocks (a variable given a value on every path, a loop that may not
+/// run) is read from them.
+struct Block {
+    enum class Kind { Body, Then, Else, Loop, Switch };
+    Kind kind = Kind::Body;
+    std::string function;   ///< the function it is in
+    int parent = -1;        ///< the enclosing block (-1: a function's body has none)
+    int selection = -1;     ///< Then and Else: their if (the same number for both)
+    bool jumps = false;     ///< a return, discard, break or continue directly in it
+    int firstStatement = 0; ///< the first statement at or after its start (its place in order)
+    std::vector<int> reads; ///< what its condition (an if's, a loop's test, a switch's) reads
+    Condition test;         ///< Loop: its test when simple (`i < 3`), else variable -1
+    bool testFirst = true;  ///< Loop: false for `do ... while` (its body runs at least once)
+};
+
 /// One statement of a function body, as the source spells it.
 struct Statement {
     int id = 0;
@@ -92,6 +108,9 @@ struct Statement {
     std::string why;                   ///< when not: why (a macro, a loop's header, a struct)
     bool braceable = true;             ///< may be wrapped in { } (not a declaration)
     std::vector<Condition> conditions; ///< the enclosing if's simple conditions
+    int block = -1;                    ///< the innermost block it is in (StageReading::blocks)
+    /// The reads only the enclosing conditions give it (in `reads` and `direct` too).
+    std::vector<int> fromConditions;
 };
 
 /// A call of one of the stage's own functions, each call site its own.
@@ -125,6 +144,7 @@ struct StageReading {
     std::vector<Variable> variables;
     std::vector<Function> functions;
     std::vector<Statement> statements;
+    std::vector<Block> blocks; ///< in the order they start
     std::vector<CallSite> calls;
     std::size_t declarationsAt = 0; ///< where declarations may be added (after #version/#extension)
 

@@ -1,0 +1,55 @@
+#version 330 core
+
+in vec3 NormSCO;
+in vec3 vertSCO;
+in vec3 fmatamb;
+in vec3 fmatdiff;
+in vec3 fmatspec;
+in float fmatshin;
+
+uniform mat4 view;
+uniform vec3 posFocus;   // en SCA
+uniform vec3 colFocus;
+uniform vec3 llumAmbient;
+const vec3 colFocusCamera = vec3(0.4, 0.4, 0.4);   // el focus de càmera, fix
+
+out vec4 FragColor;
+
+vec3 Ambient()
+{
+    return llumAmbient * fmatamb;
+}
+
+vec3 Difus(vec3 N, vec3 L, vec3 colF)
+{
+    vec3 colRes = vec3(0);
+    if (dot(L, N) > 0)
+        colRes = colF * fmatdiff * dot(L, N);
+    return colRes;
+}
+
+vec3 Especular(vec3 N, vec3 L, vec3 V, vec3 colF)
+{
+    vec3 colRes = vec3(0);
+    if ((dot(N, L) < 0) || (fmatshin == 0))
+        return colRes;
+    vec3 R = reflect(-L, N);
+    if (dot(R, V) < 0)
+        return colRes;
+    float shine = pow(max(0.0, dot(R, V)), fmatshin);
+    return fmatspec * colF * shine;
+}
+
+vec3 Llum(vec3 N, vec3 L, vec3 V, vec3 colF)
+{
+    return Ambient() + Difus(N, L, colF) + Especular(N, L, V, colF);
+}
+
+void main()
+{
+    vec3 N = normalize(NormSCO);
+    vec3 V = normalize(-vertSCO);
+    vec3 L = normalize((view * vec4(posFocus, 1.0)).xyz - vertSCO);
+    vec3 Lcam = normalize(-vertSCO);
+    FragColor = vec4(Llum(N, L, V, colFocus) + Llum(N, Lcam, V, colFocusCamera), 1.0);
+}
