@@ -232,10 +232,7 @@ bool underGeometry(const glm::vec3& traced, const std::string& geometry,
 // ambient-per-light of their own: one light drawn): the term is the reference's colour less
 // its colour without ambient.
 void addAmbientRepeats(std::vector<std::pair<std::string, glm::vec3>>& mistakes,
-                       const glm::vec3& reference, const std::map<int, int>& repeats) {
-    int times = 0;
-    for (const auto& [line, n] : repeats)
-        times = std::max(times, n);
+                       const glm::vec3& reference, int times) {
     if (times < 2)
         return;
     glm::vec3 ambient(0.0f);
@@ -327,6 +324,7 @@ ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& ro
         std::vector<std::pair<int, glm::vec3>> steps; ///< per vertex: each value it took
         Facts facts;                                  ///< under the mistakes of L, N, v, R
         bool main = false;                            ///< on the main probe
+        int ambientTimes = 0; ///< the most times a statement reading Ia ran at this pixel
     };
     std::map<std::string, int> firstLine; ///< per vertex: where the mistake's colour appears
     std::vector<Colour> colours, vertexColours;
@@ -473,14 +471,17 @@ ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& ro
                 }
             }
         // A statement reading Ia run more than once at this pixel: once per light.
+        int ambientTimes = 0;
         if (iaRole) {
             const std::string ia = iaRole->variable.name.substr(0, iaRole->variable.name.find('['));
             const int iv = t.fragment.reading.variable(ia, glsl::Storage::Uniform);
             for (const TracedValue& v : t.fragment.values)
                 if (v.statement >= 0 && v.iteration >= 1) {
                     const auto& rd = t.fragment.reading.statements[std::size_t(v.statement)].reads;
-                    if (iv >= 0 && std::find(rd.begin(), rd.end(), iv) != rd.end())
+                    if (iv >= 0 && std::find(rd.begin(), rd.end(), iv) != rd.end()) {
                         ambientRepeats[v.line] = std::max(ambientRepeats[v.line], v.iteration + 1);
+                        ambientTimes = std::max(ambientTimes, v.iteration + 1);
+                    }
                 }
         }
         for (const TracedValue& v : t.fragment.values)
@@ -527,6 +528,7 @@ ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& ro
                      {}};
             c.facts = t.colourFacts;
             c.main = site.scene == &scene;
+            c.ambientTimes = ambientTimes;
             if (c.main && !c.facts.empty() && c.facts[0].rv > -1.0f) {
                 c.rv = c.facts[0].rv;
                 c.specular = c.facts[0].specular;
@@ -674,7 +676,7 @@ ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& ro
                 withK[k] += c.ifKs[k] * std::pow(c.rv, exponentK[k]);
             c.mistakes.push_back({"wrong-exponent", withK});
         }
-        addAmbientRepeats(c.mistakes, c.reference, ambientRepeats);
+        addAmbientRepeats(c.mistakes, c.reference, c.ambientTimes);
         const auto& m = c.mistakes;
         std::vector<bool> apart(m.size()), hit(m.size());
         for (std::size_t i = 0; i < m.size(); ++i)
