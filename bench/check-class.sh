@@ -9,15 +9,22 @@
 # the 90th percentile of one submission's own time (report.csv's rows, OUT/rows/*.json).
 #
 #   bench/check-class.sh     # BUILD_DIR=build, N=300, RUNS=3, JOBS=0 (one submission per core)
-set -euo pipefail
-cd "$(dirname "$0")/.."
-BUILD_DIR=${BUILD_DIR:-build}
+#   KEEP=DIR bench/check-class.sh   # run 1's --out kept in DIR (for bench/check-report.sh)
+#   (bench/check-common.sh holds what it shares with bench/check-batch.sh)
+
+# The categories from OUT/rows/*.json (a row without a pair is "no-pair", not its verdict).
+bench_categories() {
+  python3 - "$1/rows" <<'PY'
+import glob, json, sys, collections
+c = collections.Counter()
+for f in glob.glob(sys.argv[1] + "/*.json"):
+    j = json.load(open(f))
+    c["no-pair" if j.get("no_pair") else ("error" if j["error"] else j["report"]["verdict"])] += 1
+print(" ".join(f"{n} {k}" for k, n in sorted(c.items())))
+PY
+}
+source "$(dirname "$0")/check-common.sh"
 N=${N:-300}
-RUNS=${RUNS:-3}
-JOBS=${JOBS:-0}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-trap 'exit 130' INT TERM
 
 # The pairs by kind, each drawn in turn: 12 in 20 with mistakes, 4 correct, 2 that do not
 # compile or link, 1 that hangs (its budget) and 1 without a usable pair.
@@ -52,36 +59,13 @@ for i in $(seq 1 "$N"); do
   fi
 done
 
-echo "llum check --batch: a class of $N submissions, --jobs $JOBS, $(nproc) cores; load $(cut -d' ' -f1-3 /proc/loadavg)"
-times=()
-for r in $(seq "$RUNS"); do
-  start=$(date +%s.%N)
-  /usr/bin/time -f '%M' -o "$work/mem$r" "$BUILD_DIR/llum" check --batch "$class" \
-    --out "$work/run$r" --jobs "$JOBS" > "$work/run$r.txt" 2>&1 || true
-  end=$(date +%s.%N)
-  t=$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }')
-  times+=("$t")
-  cats=$(python3 - "$work/run$r/rows" <<'EOF'
-import glob, json, sys, collections
-c = collections.Counter()
-for f in glob.glob(sys.argv[1] + "/*.json"):
-    j = json.load(open(f))
-    c["no-pair" if j.get("no_pair") else ("error" if j["error"] else j["report"]["verdict"])] += 1
-print(" ".join(f"{n} {k}" for k, n in sorted(c.items())))
-EOF
-)
-  printf 'run %d: %.1f s, %.2f s a submission, peak %d MiB (largest process); %s\n' "$r" "$t" \
-    "$(awk -v t="$t" -v n="$N" 'BEGIN { print t / n }')" $(( $(tail -1 "$work/mem$r") / 1024 )) "$cats"
-  if [ "$r" -gt 1 ] && ! cmp -s <(cut -d, -f1-2 "$work/run1/report.csv") <(cut -d, -f1-2 "$work/run$r/report.csv"); then
-    echo "check-class.sh: run $r's verdicts differ from run 1's" >&2
-    exit 1
-  fi
-done
-median=$(printf '%s\n' "${times[@]}" | sort -n | sed -n "$(( (RUNS + 1) / 2 ))p")
-printf 'median %.1f s, %.2f s a submission\n' "$median" "$(awk -v t="$median" -v n="$N" 'BEGIN { print t / n }')"
+bench_runs "a class" "$class" "$N" 1-2
 python3 - "$work/run1/rows" <<'EOF'
 import glob, json, sys
 s = sorted(json.load(open(f)).get("seconds", 0.0) for f in glob.glob(sys.argv[1] + "/*.json"))
 print(f"one submission's own time (run 1): median {s[len(s) // 2]:.2f} s, "
       f"90th percentile {s[int(len(s) * 0.9)]:.2f} s, longest {s[-1]:.2f} s")
 EOF
+if [ -n "${KEEP:-}" ]; then
+  rm -rf "$KEEP" && cp -r "$work/run1" "$KEEP" && echo "run 1's report kept in $KEEP"
+fi
