@@ -86,7 +86,7 @@ std::string translatedFeedback(const BatchEntry& b, const std::string& grading, 
     std::string f = "llum check: " + message("verdict." + reportCategory(b), lang);
     const std::string by = "; " + message("feedback.graded-by", lang, {grading});
     if (!b.error.empty())
-        return f + ": " + b.error + by;
+        return f + ": " + localisedReason(b.error, lang) + by;
     if (!b.report.compiled)
         return f + ": " + message("mistake.compile-error", lang) + ": " +
                compileSummary(b.report.compileError) + by;
@@ -96,7 +96,7 @@ std::string translatedFeedback(const BatchEntry& b, const std::string& grading, 
         f += "; " + d.id;
         if (const std::string at = diagnosisPlace(d, b.report); !at.empty())
             f += " (" + message("feedback.at", lang, {at}) + ")";
-        f += ": " + (hasMessage("mistake." + d.id) ? message("mistake." + d.id, lang) : d.text);
+        f += ": " + mistakeSentence(d.id, lang, d.text);
     }
     const std::string failed = failedProbes(b.report);
     if (!failed.empty())
@@ -589,6 +589,9 @@ void writeReports(const fs::path& dir, const std::vector<BatchEntry>& entries,
     if (!rubric.maxGiven)
         rubric.max = batch.points;
     const std::string grading = gradingLine(exercise, rubric);
+    // The same in the teacher's language, for the feedback and the pages (report.csv keeps
+    // gradingLine's English, as its other columns).
+    const std::string gradingWords = gradingLine(exercise, rubric, batch.language);
     auto grade = [&](const BatchEntry& b) {
         const double g = rubricGrade(b, rubric);
         return g < 0.0 ? std::string() : number(g);
@@ -612,7 +615,7 @@ void writeReports(const fs::path& dir, const std::vector<BatchEntry>& entries,
         for (const BatchEntry& b : entries)
             if (!b.participant.empty())
                 grades[b.participant] = {grade(b),
-                                         moodleText(feedback(b, grading, batch.language))};
+                                         moodleText(feedback(b, gradingWords, batch.language))};
         moodle = writeMoodleWorksheet(*sheet, grades);
     } else if (!batch.moodle.empty()) {
         std::ostringstream m;
@@ -620,7 +623,7 @@ void writeReports(const fs::path& dir, const std::vector<BatchEntry>& entries,
         // Moodle shows feedback as HTML: the student's text goes in as text, not markup.
         for (const BatchEntry& b : entries)
             m << csvField(b.student) << "," << grade(b) << ","
-              << csvField(moodleText(feedback(b, grading, batch.language))) << "\n";
+              << csvField(moodleText(feedback(b, gradingWords, batch.language))) << "\n";
         moodle = m.str();
     }
 
@@ -631,28 +634,32 @@ void writeReports(const fs::path& dir, const std::vector<BatchEntry>& entries,
     ClassReport page;
     page.input = dir;
     page.outDir = outDir;
-    page.grading = grading;
+    page.grading = gradingWords;
     page.max = rubric.max;
     for (const BatchEntry& b : entries)
         page.grades.push_back(rubricGrade(b, rubric));
     page.classNotes = classNotes;
-    page.similarHtml = similarSection(similar, names, sim);
     page.language = batch.language;
-    // Each student's page in their own folder (made here for a row without images).
+    // The texts as checked (each student's folder, made here for a row without images): for
+    // the student's page and the similar pairs' code side by side.
+    std::vector<std::pair<std::string, std::string>> sources(entries.size());
     for (std::size_t i = 0; i < entries.size(); ++i) {
         const fs::path folder = outDir / "students" / entries[i].folder;
         fs::create_directories(folder);
-        std::string vertex, fragment;
         try {
             if (fs::is_regular_file(folder / VERTEX_KEPT))
-                vertex = readWholeFile(folder / VERTEX_KEPT);
+                sources[i].first = readWholeFile(folder / VERTEX_KEPT);
             if (fs::is_regular_file(folder / FRAGMENT_KEPT))
-                fragment = readWholeFile(folder / FRAGMENT_KEPT);
+                sources[i].second = readWholeFile(folder / FRAGMENT_KEPT);
         } catch (const std::exception&) {
         }
-        writeFileAtomically(folder / "index.html",
-                            studentPageHtml(entries[i], page, page.grades[i], vertex, fragment));
     }
+    page.similarHtml = similarSection(similar, names, sources, sim, batch.language);
+    // Each student's page in their own folder.
+    for (std::size_t i = 0; i < entries.size(); ++i)
+        writeFileAtomically(
+            outDir / "students" / entries[i].folder / "index.html",
+            studentPageHtml(entries[i], page, page.grades[i], sources[i].first, sources[i].second));
     writeFileAtomically(outDir / "similar.csv", sim);
     writeFileAtomically(outDir / "report.html", classReportHtml(entries, page));
     // Last: a --moodle path that cannot be written (a folder of that name) costs no report.

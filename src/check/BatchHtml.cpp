@@ -2,13 +2,16 @@
 // table, then a page per student.
 #include "BatchHtml.h"
 
+#include "BatchTrace.h"
 #include "CheckInternal.h"
 
 #include "llum/Messages.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -120,7 +123,15 @@ const char* STYLE =
     ".probe h3{font-size:14px;margin:0 0 2px}.probe div{font-size:12px;min-height:3em}"
     "pre{background:#f6f6f6;padding:6px;overflow-x:auto;white-space:pre-wrap}"
     "pre.src span{display:block}pre.src .hit{background:#ffe1e1}"
-    "pre.src .n{color:#999;display:inline-block;width:3.5em;user-select:none}";
+    "pre.src .n{color:#999;display:inline-block;width:3.5em;user-select:none}"
+    "section.trace{margin:0 0 10px}section.trace h3{font-size:14px;margin:8px 0 2px}"
+    "section.trace p{margin:2px 0}pre.trace{font-size:12px;margin:2px 0}"
+    "pre.trace .st{color:#555}pre.trace .n{color:#999;display:inline-block;width:5.5em}"
+    "pre.trace i{color:#1a7f1a;font-style:normal}pre.trace .dep{background:#ffe1e1;"
+    "font-weight:bold}.dep-line{font-weight:bold}p.tr{margin:2px 0;font-size:12px}"
+    "table.side{table-layout:fixed;margin:4px 0}table.side th,table.side td{width:50%;"
+    "position:static;cursor:auto}pre.code{font-size:12px;margin:0}"
+    "pre.code .n{color:#999;display:inline-block;width:3em;user-select:none}";
 
 // The table's sort and filter: plain JavaScript, in the page, nothing online.
 const char* SCRIPT = R"JS(
@@ -184,6 +195,25 @@ std::string say(const ClassReport& c, const char* id, const std::vector<std::str
     return htmlText(message(id, c.language, args));
 }
 
+// What llum writes in English only (a probe's reason, the pair taken and why): marked so
+// under another language.
+std::string english(const ClassReport& c) {
+    return c.language == Language::English ? "" : " lang=\"en\"";
+}
+
+// A probe's status as the catalogue names it: "probe.fail", ...
+std::string statusId(ProbeStatus status) {
+    std::string id = toString(status);
+    for (char& ch : id)
+        ch = char(std::tolower(static_cast<unsigned char>(ch)));
+    return "probe." + id;
+}
+
+// A diagnosis in a sentence: its own detailed text in English, the catalogue's otherwise.
+std::string sentenceOf(const Diagnosis& d, Language language) {
+    return language == Language::English ? d.text : mistakeSentence(d.id, language, d.text);
+}
+
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     const std::size_t n = v.size();
@@ -209,22 +239,23 @@ std::vector<std::pair<std::size_t, std::string>> lookFirst(const std::vector<Bat
     for (std::size_t i = 0; i < entries.size(); ++i) {
         const BatchEntry& b = entries[i];
         std::string why;
+        const Language lang = c.language;
         if (b.error.find("llum's own error") != std::string::npos)
-            why = "llum's own error: check it by hand";
+            why = message("report.look-own-error", lang);
         else if (reportCategory(b) == "inconclusive")
-            why = "inconclusive: no probe could run";
+            why = message("report.look-inconclusive", lang);
         else if (b.error.empty()) {
             for (const Diagnosis& d : b.report.diagnoses)
                 if (d.id == "stage-unknown")
-                    why = "the stage could not be told";
+                    why = message("report.look-stage", lang);
                 else if (d.confidence < 0.6 && why.empty())
-                    why = "llum is not sure of " + d.id + " (" + fixed("%.2f", d.confidence) + ")";
+                    why = message("report.look-unsure", lang, {d.id, fixed("%.2f", d.confidence)});
             const auto set = bySet.find(setOf[i]);
             if (why.empty() && set != bySet.end() && set->second.size() >= 3 && c.grades[i] >= 0) {
                 const double usual = median(set->second);
                 if (std::fabs(c.grades[i] - usual) > c.max / 5.0)
-                    why = "grade " + gradeText(c.grades[i]) + ", the usual grade with these " +
-                          "mistakes " + gradeText(usual);
+                    why = message("report.look-grade", lang,
+                                  {gradeText(c.grades[i]), gradeText(usual)});
             }
         }
         if (!why.empty())
@@ -262,14 +293,16 @@ void glance(std::ostringstream& h, const std::vector<BatchEntry>& entries, const
         const std::string range =
             fixed("%g", c.max * i / 10.0) + "-" + fixed("%g", c.max * (i + 1) / 10.0);
         h << "<div data-range=\"" << range << "\" data-count=\"" << bins[i] << "\" title=\""
-          << bins[i] << " with a grade in [" << range << (i == 9 ? "]" : ")") << "\">"
-          << (bins[i] ? std::to_string(bins[i]) : "") << "<i style=\"height:" << 70 * bins[i] / most
-          << "px\"></i>" << fixed("%g", c.max * i / 10.0) << "</div>";
+          << say(c, "report.bin-title",
+                 {std::to_string(bins[i]), "[" + range + (i == 9 ? "]" : ")")})
+          << "\">" << (bins[i] ? std::to_string(bins[i]) : "")
+          << "<i style=\"height:" << 70 * bins[i] / most << "px\"></i>"
+          << fixed("%g", c.max * i / 10.0) << "</div>";
     }
-    h << "<div class=\"none\" data-range=\"none\" data-count=\"" << none << "\" title=\"" << none
-      << " without a grade\">" << (none ? std::to_string(none) : "")
-      << "<i style=\"height:" << 70 * none / most << "px\"></i>" << say(c, "report.no-grade-bin")
-      << "</div></div></div>\n";
+    h << "<div class=\"none\" data-range=\"none\" data-count=\"" << none << "\" title=\""
+      << say(c, "report.bin-none-title", {std::to_string(none)}) << "\">"
+      << (none ? std::to_string(none) : "") << "<i style=\"height:" << 70 * none / most
+      << "px\"></i>" << say(c, "report.no-grade-bin") << "</div></div></div>\n";
 
     // The mistakes, by how many students made each.
     std::map<std::string, int> made;
@@ -316,15 +349,17 @@ void tableRow(std::ostringstream& h, const BatchEntry& b, double grade, const Cl
       << "</td><td class=\"stage\">" << htmlText(b.error.empty() ? stageOf(b.report) : "")
       << "</td><td>";
     if (!b.error.empty()) {
-        const std::string e = b.error.size() > 160 ? b.error.substr(0, 157) + "..." : b.error;
+        const std::string r = localisedReason(b.error, c.language);
+        const std::string e = r.size() > 160 ? r.substr(0, 157) + "..." : r;
         h << htmlText(e);
     } else if (!b.report.compiled) {
-        h << "<span class=\"m\">compile error <code>" << htmlText(firstError(b.report.compileError))
-          << "</code></span>";
+        h << "<span class=\"m\">" << say(c, "report.compile-error") << " <code>"
+          << htmlText(firstError(b.report.compileError)) << "</code></span>";
     } else {
         for (const Diagnosis* d : mistakesOf(b)) {
             const std::string at = diagnosisPlace(*d, b.report);
-            h << "<span class=\"m\" title=\"" << htmlText(d->text) << "\">" << htmlText(d->id);
+            h << "<span class=\"m\" title=\"" << htmlText(sentenceOf(*d, c.language)) << "\">"
+              << htmlText(d->id);
             if (!at.empty())
                 h << " <code>" << htmlText(at) << "</code>";
             h << "</span>";
@@ -358,7 +393,7 @@ std::string classReportHtml(const std::vector<BatchEntry>& entries, const ClassR
          "<meta name=\"viewport\" content=\"width=device-width\"><title>llum check: "
       << htmlText(c.input.filename().string()) << "</title><style>" << STYLE
       << "</style></head><body>\n<h1>llum check</h1>\n<p class=\"dim\">"
-      << htmlText(c.input.string()) << ". Grades: " << htmlText(c.grading) << ".</p>\n";
+      << htmlText(c.input.string()) << ". " << say(c, "grading.grades", {c.grading}) << "</p>\n";
     glance(h, entries, c);
     if (!c.classNotes.empty()) {
         h << "<p>" << say(c, "report.left-out");
@@ -404,6 +439,21 @@ void sourceBlock(std::ostringstream& h, const std::string& name, const std::stri
     h << "</pre>\n";
 }
 
+// The probe's trace file (the worker's, beside its images) as the page shows it; empty
+// without one.
+std::string traceOf(const ProbeResult& p, const std::string& vertexSource,
+                    const std::string& fragmentSource, Language language) {
+    const std::string path = tracePath(p);
+    if (path.empty())
+        return "";
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        return "";
+    std::ostringstream text;
+    text << in.rdbuf();
+    return traceHtml(text.str(), vertexSource, fragmentSource, language);
+}
+
 } // namespace
 
 std::string studentPageHtml(const BatchEntry& b, const ClassReport& c, double grade,
@@ -434,9 +484,9 @@ std::string studentPageHtml(const BatchEntry& b, const ClassReport& c, double gr
         h << "<p class=\"dim\">" << htmlText(r.vertexFile) << " + " << htmlText(r.fragmentFile)
           << "</p>\n";
     if (!b.pair.empty())
-        h << "<p class=\"dim\">" << htmlText(b.pair) << "</p>\n";
+        h << "<p class=\"dim\"" << english(c) << ">" << htmlText(b.pair) << "</p>\n";
     if (!b.error.empty())
-        h << "<p id=\"error\">" << htmlText(b.error) << "</p>\n";
+        h << "<p id=\"error\">" << htmlText(localisedReason(b.error, c.language)) << "</p>\n";
     else if (!r.compiled)
         h << "<h2>" << say(c, "page.compile-error") << "</h2><pre id=\"compile\">"
           << htmlText(r.compileError) << "</pre>\n";
@@ -454,38 +504,55 @@ std::string studentPageHtml(const BatchEntry& b, const ClassReport& c, double gr
                   << "</code></a>";
                 (d->file == "vertex" ? vertexMarks : fragmentMarks)[d->line] = d->id;
             }
-            h << " <small>(" << fixed("%.2f", d->confidence) << ")</small>: " << htmlText(d->text)
-              << "</li>";
+            h << " <small>(" << fixed("%.2f", d->confidence)
+              << ")</small>: " << htmlText(sentenceOf(*d, c.language));
+            if (c.language != Language::English && !d->text.empty())
+                h << " <details lang=\"en\"><summary>" << say(c, "page.details") << "</summary>"
+                  << htmlText(d->text) << "</details>";
+            h << "</li>";
         }
         if (mistakes.empty())
             h << "<li>" << say(c, "report.none") << "</li>";
         h << "</ul>\n";
         if (!r.nearestVariant.empty())
-            h << "<p class=\"dim\">nearest of llum's variants: " << htmlText(r.nearestVariant)
-              << "</p>\n";
-        for (const std::string& n : r.notes)
-            h << "<p class=\"dim\">note: " << htmlText(n) << "</p>\n";
+            h << "<p class=\"dim\">" << say(c, "page.nearest", {r.nearestVariant}) << "</p>\n";
+        if (c.language != Language::English && !r.notes.empty()) {
+            h << "<details class=\"dim\" lang=\"en\"><summary>" << say(c, "page.details")
+              << "</summary>";
+            for (const std::string& n : r.notes)
+                h << "<p>note: " << htmlText(n) << "</p>";
+            h << "</details>\n";
+        } else {
+            for (const std::string& n : r.notes)
+                h << "<p class=\"dim\">note: " << htmlText(n) << "</p>\n";
+        }
     }
 
     if (!r.probes.empty()) {
         h << "<h2>" << say(c, "page.probes") << "</h2>\n<p class=\"dim\">"
           << say(c, "page.probes-hint") << "</p>\n<div class=\"cards\">";
-        std::string notRun;
+        std::string notRun, notRunNames, traces;
         for (const ProbeResult& p : r.probes) {
             if (p.status == ProbeStatus::Skipped) {
+                notRunNames += (notRunNames.empty() ? "" : ", ") + p.probe;
                 notRun += (notRun.empty() ? "" : "; ") + p.probe +
                           (p.reason.empty() ? "" : " (" + p.reason + ")");
                 continue;
             }
             h << "<section class=\"probe\" id=\"probe-" << htmlText(p.probe) << "\"><h3>"
               << htmlText(p.probe) << ": <span class=\"v-"
-              << (p.status == ProbeStatus::Pass ? "pass" : "fail") << "\">" << toString(p.status)
-              << "</span></h3><div class=\"dim\">" << htmlText(p.purpose);
+              << (p.status == ProbeStatus::Pass ? "pass" : "fail") << "\">"
+              << say(c, statusId(p.status).c_str()) << "</span></h3><div class=\"dim\">"
+              << htmlText(hasMessage("purpose." + p.probe)
+                              ? message("purpose." + p.probe, c.language)
+                              : p.purpose);
             if (p.status == ProbeStatus::Pass || p.status == ProbeStatus::Fail)
-                h << "; mean difference " << fixed("%.2f", p.meanDiff) << ", max " << p.maxDiff
-                  << ", " << fixed("%.1f%%", 100.0 * p.fractionOver) << " of the pixels over";
+                h << "; "
+                  << say(c, "page.probe-numbers",
+                         {fixed("%.2f", p.meanDiff), std::to_string(p.maxDiff),
+                          fixed("%.1f%%", 100.0 * p.fractionOver)});
             if (!p.reason.empty())
-                h << "; " << htmlText(p.reason);
+                h << "; <span" << english(c) << ">" << htmlText(p.reason) << "</span>";
             h << "</div>";
             const std::pair<const std::string*, std::string> images[] = {
                 {&p.studentImage, say(c, "page.student")},
@@ -497,18 +564,34 @@ std::string studentPageHtml(const BatchEntry& b, const ClassReport& c, double gr
                       << href(relativeTo(*image.first, here)) << "\" alt=\"" << htmlText(p.probe)
                       << " " << image.second << "\"><figcaption>" << image.second
                       << "</figcaption></figure>";
+            if (std::string t = traceOf(p, vertexSource, fragmentSource, c.language); !t.empty()) {
+                h << "<p class=\"tr\"><a href=\"#trace-" << htmlText(p.probe) << "\">"
+                  << say(c, "trace.link") << "</a></p>";
+                traces += "<section class=\"trace\" id=\"trace-" + htmlText(p.probe) + "\"><h3>" +
+                          htmlText(p.probe) + "</h3>\n" + t + "</section>\n";
+            }
             h << "</section>\n";
         }
         h << "</div>\n";
-        if (!notRun.empty())
+        if (!traces.empty())
+            h << "<h2>" << say(c, "trace.title") << "</h2>\n<p class=\"dim\">"
+              << say(c, "trace.hint") << "</p>\n"
+              << traces;
+        // The reasons are llum's English: under another language, the names, and the
+        // reasons marked English beside them.
+        if (!notRun.empty() && c.language == Language::English)
             h << "<p class=\"dim\">" << say(c, "page.not-run", {notRun}) << "</p>\n";
+        else if (!notRun.empty())
+            h << "<p class=\"dim\">" << say(c, "page.not-run", {notRunNames})
+              << "</p>\n<details class=\"dim\" lang=\"en\"><summary>" << say(c, "page.details")
+              << "</summary>" << htmlText(notRun) << "</details>\n";
     }
     if (!vertexSource.empty() || !fragmentSource.empty()) {
         h << "<h2>" << say(c, "page.shaders") << "</h2>\n";
         sourceBlock(h, "vertex", r.vertexFile, vertexSource, vertexMarks);
         sourceBlock(h, "fragment", r.fragmentFile, fragmentSource, fragmentMarks);
     }
-    h << "<p class=\"dim\">Grades: " << htmlText(c.grading) << ".</p>\n</body></html>\n";
+    h << "<p class=\"dim\">" << say(c, "grading.grades", {c.grading}) << "</p>\n</body></html>\n";
     return h.str();
 }
 

@@ -23,6 +23,18 @@ struct ClassReport {
     Language language = Language::English; ///< the pages' words (--lang); ids stay as they are
 };
 
+/// gradingLine's words in `language` (English: gradingLine's own).
+std::string gradingLine(const Exercise& exercise, const Rubric& rubric, Language language);
+
+/// A row's reason (BatchEntry::error: no usable pair, the budget, llum's own error, ...) in
+/// `language`: each reason llum writes in its catalogue's words, the names and numbers in it
+/// as they are; a reason it does not know (an archive's, the system's) as it is.
+std::string localisedReason(const std::string& reason, Language language);
+
+/// The sentence of a diagnosis id (the catalogue's "mistake.<id>"), or `fallback` when the
+/// catalogue has none.
+std::string mistakeSentence(const std::string& id, Language language, const std::string& fallback);
+
 /// The row's category in the report: "no-pair" for a submission without a usable pair,
 /// else its verdict ("pass", "fail", "error", "inconclusive").
 std::string reportCategory(const BatchEntry& b);

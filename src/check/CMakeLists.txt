@@ -18,6 +18,8 @@ llum_add_layer(llum_check
   Report.cpp
   Batch.cpp
   BatchHtml.cpp
+  BatchTrace.cpp
+  BatchWords.cpp
   Trace.cpp
   TraceReport.cpp
   ProgramJudge.cpp

@@ -2,6 +2,7 @@
 // of it (CheckWorker.h gives the protocol).
 #include "CheckWorker.h"
 
+#include "BatchTrace.h"
 #include "CheckInternal.h"
 #include "StudentHelper.h"
 
@@ -76,7 +77,10 @@ CheckWorker::Answer checkHere(const fs::path& vertex, const fs::path& fragment,
     using Answer = CheckWorker::Answer;
     try {
         const Budget budget(budgetSeconds);
-        return {Answer::Report, "", formatJson(checkShaders(vertex, fragment, options))};
+        const CheckReport report = checkShaders(vertex, fragment, options);
+        // The student's page shows the trace at each failing probe's worst pixel.
+        traceWorstPixels(vertex, fragment, options, report);
+        return {Answer::Report, "", formatJson(report)};
     } catch (const BudgetExceeded& e) {
         return {Answer::Budget, e.what(), ""};
     } catch (const IoError& e) {

@@ -1,5 +1,6 @@
 // A batch entry's grade under the exercise's rubric (or the default one), and the line that
 // says which exercise and rubric a grade file comes from.
+#include "BatchHtml.h"
 #include "CheckInternal.h"
 
 #include "llum/Error.h"
@@ -55,32 +56,31 @@ double rubricGrade(const BatchEntry& b, const Rubric& rubric) {
     return std::clamp(g, 0.0, rubric.max);
 }
 
+std::string gradingLine(const Exercise& exercise, const Rubric& r, Language lang) {
+    const std::string ex = exercise.given ? message("grading.exercise", lang, {exercise.file})
+                                          : message("grading.no-exercise", lang);
+    const std::string error = r.errorBlank ? message("page.no-grade", lang) : "0";
+    const std::string max = points(r.max), upTo = points(r.max * r.failFraction);
+    if (!r.given || (r.probes.empty() && r.mistakes.empty()))
+        return message("grading.simple", lang,
+                       {ex,
+                        message(r.given ? "grading.its-rubric" : "grading.default-rubric", lang),
+                        max, upTo, error});
+    std::string mistakes;
+    for (const auto& [id, p] : r.mistakes)
+        mistakes += ", " + id + " " + points(p);
+    if (r.mistakes.empty())
+        mistakes = message("grading.none", lang);
+    if (r.probes.empty())
+        return message("grading.by-mistakes", lang, {ex, max, upTo, mistakes, error});
+    std::string probes;
+    for (const auto& [probe, p] : r.probes)
+        probes += ", " + probe + " " + points(p);
+    return message("grading.by-probes", lang, {ex, max, probes, mistakes, error});
+}
+
 std::string gradingLine(const Exercise& exercise, const Rubric& r) {
-    std::string s = exercise.given ? "exercise " + exercise.file : "no exercise";
-    if (!r.given || (r.probes.empty() && r.mistakes.empty())) {
-        s += r.given ? ", its rubric (" : ", the default rubric (";
-        s += "max " + points(r.max) + ": a pass " + points(r.max) + ", a fail up to " +
-             points(r.max * r.failFraction) + " by the probes that pass";
-    } else {
-        s += ", its rubric (max " + points(r.max) + ": a pass " + points(r.max);
-        if (!r.probes.empty()) {
-            s += "; a fail: its probes that pass";
-            for (const auto& [probe, p] : r.probes)
-                s += ", " + probe + " " + points(p);
-        } else {
-            s += "; a fail: " + points(r.max);
-        }
-        if (r.probes.empty())
-            s += " less its mistakes' points (with none of them named: up to " +
-                 points(r.max * r.failFraction) + " by the probes that pass)";
-        s += "; each mistake named";
-        for (const auto& [id, p] : r.mistakes)
-            s += ", " + id + " " + points(p);
-        if (r.mistakes.empty())
-            s += ": none";
-    }
-    s += std::string(", a compile error ") + (r.errorBlank ? "no grade" : "0") + ")";
-    return s;
+    return gradingLine(exercise, r, Language::English);
 }
 
 std::string gradescopeJson(const BatchEntry& b, const Rubric& rubric, const std::string& grading) {

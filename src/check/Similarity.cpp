@@ -11,6 +11,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <tuple>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -69,8 +70,11 @@ std::uint64_t fnv(std::uint64_t h, const std::string& s) {
 
 constexpr std::uint64_t FNV_START = 14695981039346656037ull;
 
-void winnow(const std::string& text, int stage, std::vector<Fingerprints::Print>& out) {
+void winnow(const std::string& text, int stage, Fingerprints& f) {
+    std::vector<Fingerprints::Print>& out = f.prints;
     const auto tokens = normalisedTokens(text);
+    for (const auto& [token, line] : tokens)
+        f.tokens[stage].push_back({fnv(FNV_START, token), line});
     if (tokens.size() < std::size_t(SIMILARITY_K))
         return;
     std::vector<std::uint64_t> grams;
@@ -90,7 +94,7 @@ void winnow(const std::string& text, int stage, std::vector<Fingerprints::Print>
             if (grams[i] <= grams[best])
                 best = i;
         if (best != last) {
-            out.push_back({grams[best], stage, tokens[best].second});
+            out.push_back({grams[best], stage, tokens[best].second, int(best)});
             last = best;
         }
     }
@@ -102,15 +106,21 @@ std::string percent(double v) {
     return b;
 }
 
-// Lines as "12-30" ranges, neighbours (within 3 lines) joined.
-std::vector<std::pair<int, int>> ranges(std::vector<int> lines) {
-    std::sort(lines.begin(), lines.end());
-    std::vector<std::pair<int, int>> r;
-    for (int l : lines) {
-        if (!r.empty() && l <= r.back().second + 3)
-            r.back().second = std::max(r.back().second, l);
-        else
-            r.push_back({l, l});
+// A shared k-gram at tokens i (a's stage) and j (b's) grown both ways over equal tokens: the
+// whole run the two share there, as token ranges [first, last].
+struct Run {
+    std::size_t a0, a1, b0, b1;
+};
+Run grow(const std::vector<Fingerprints::Token>& a, const std::vector<Fingerprints::Token>& b,
+         std::size_t i, std::size_t j) {
+    Run r{i, i, j, j};
+    while (r.a0 > 0 && r.b0 > 0 && a[r.a0 - 1].hash == b[r.b0 - 1].hash) {
+        --r.a0;
+        --r.b0;
+    }
+    while (r.a1 + 1 < a.size() && r.b1 + 1 < b.size() && a[r.a1 + 1].hash == b[r.b1 + 1].hash) {
+        ++r.a1;
+        ++r.b1;
     }
     return r;
 }
@@ -144,8 +154,8 @@ std::vector<std::pair<std::string, int>> normalisedTokens(const std::string& tex
 
 Fingerprints fingerprint(const std::string& vertex, const std::string& fragment) {
     Fingerprints f;
-    winnow(vertex, 0, f.prints);
-    winnow(fragment, 1, f.prints);
+    winnow(vertex, 0, f);
+    winnow(fragment, 1, f);
     f.bytesHash = fnv(fnv(FNV_START, vertex), fragment);
     return f;
 }
@@ -185,34 +195,62 @@ std::vector<SimilarPair> similarPairs(const std::vector<Fingerprints>& subs,
             SimilarPair s{a, b};
             s.identical = subs[a].bytesHash == subs[b].bytesHash;
             std::size_t shared = 0;
-            std::map<std::pair<int, int>, std::pair<std::vector<int>, std::vector<int>>> lines;
+            std::vector<std::pair<const Fingerprints::Print*, const Fingerprints::Print*>> matched;
             for (const auto& [hash, prints] : own[a]) {
                 const auto it = own[b].find(hash);
                 if (it == own[b].end())
                     continue;
                 ++shared;
                 for (const Fingerprints::Print* p : prints)
-                    for (const Fingerprints::Print* q : it->second) {
-                        lines[{p->stage, q->stage}].first.push_back(p->line);
-                        lines[{p->stage, q->stage}].second.push_back(q->line);
-                    }
+                    for (const Fingerprints::Print* q : it->second)
+                        matched.push_back({p, q});
             }
             const std::size_t smaller = std::min(own[a].size(), own[b].size());
             s.share = smaller == 0 ? (s.identical ? 1.0 : 0.0) : double(shared) / double(smaller);
             if (!s.identical && (shared < 8 || s.share < threshold))
                 continue;
-            for (const auto& [stages, ab] : lines) {
-                const auto ra = ranges(ab.first), rb = ranges(ab.second);
-                const char* names[] = {"vertex", "fragment"};
-                std::string r = std::string(names[stages.first]) + " ";
-                for (std::size_t i = 0; i < ra.size(); ++i)
-                    r += (i ? ", " : "") + std::to_string(ra[i].first) + "-" +
-                         std::to_string(ra[i].second);
-                r += std::string(" ~ ") + names[stages.second] + " ";
-                for (std::size_t i = 0; i < rb.size(); ++i)
-                    r += (i ? ", " : "") + std::to_string(rb[i].first) + "-" +
-                         std::to_string(rb[i].second);
-                s.regions.push_back(r);
+            // Each shared k-gram grown to its whole run, in a's order: one inside the run
+            // before it, on the same diagonal, is that run again.
+            std::sort(matched.begin(), matched.end(), [](const auto& x, const auto& y) {
+                return std::tie(x.first->stage, x.first->token, x.second->stage, x.second->token) <
+                       std::tie(y.first->stage, y.first->token, y.second->stage, y.second->token);
+            });
+            std::vector<std::pair<std::pair<int, int>, Run>> runs; // (stages, run)
+            for (const auto& [p, q] : matched) {
+                const std::size_t i = std::size_t(p->token), j = std::size_t(q->token);
+                bool inside = false;
+                for (auto r = runs.rbegin(); r != runs.rend() && !inside; ++r)
+                    inside = r->first == std::make_pair(p->stage, q->stage) && i >= r->second.a0 &&
+                             i <= r->second.a1 && j - i == r->second.b0 - r->second.a0;
+                if (!inside)
+                    runs.push_back(
+                        {{p->stage, q->stage},
+                         grow(subs[a].tokens[p->stage], subs[b].tokens[q->stage], i, j)});
+            }
+            // Each run once, in a's order; a run inside another one (the same code matched at
+            // two places of b) left out.
+            std::sort(runs.begin(), runs.end(), [](const auto& x, const auto& y) {
+                return std::tie(x.first.first, x.second.a0, x.second.a1, x.first.second,
+                                x.second.b0) < std::tie(y.first.first, y.second.a0, y.second.a1,
+                                                        y.first.second, y.second.b0);
+            });
+            const char* stageNames[] = {"vertex", "fragment"};
+            int lastStage = -1;
+            std::size_t reached = 0;
+            for (const auto& [stages, run] : runs) {
+                if (stages.first == lastStage && run.a1 <= reached)
+                    continue;
+                lastStage = stages.first;
+                reached = run.a1;
+                const auto& ta = subs[a].tokens[stages.first];
+                const auto& tb = subs[b].tokens[stages.second];
+                const SimilarPair::Region g{stages.first,  ta[run.a0].line, ta[run.a1].line,
+                                            stages.second, tb[run.b0].line, tb[run.b1].line};
+                s.spans.push_back(g);
+                s.regions.push_back(std::string(stageNames[g.stageA]) + " " +
+                                    std::to_string(g.firstA) + "-" + std::to_string(g.lastA) +
+                                    " ~ " + stageNames[g.stageB] + " " + std::to_string(g.firstB) +
+                                    "-" + std::to_string(g.lastB));
             }
             s.sentence = s.identical ? "these two are byte-identical"
                                      : "these two share " + percent(s.share) + " of their code";
@@ -225,25 +263,63 @@ std::vector<SimilarPair> similarPairs(const std::vector<Fingerprints>& subs,
     return pairs;
 }
 
+namespace {
+
+// Lines first..last of `text` (1-based), numbered, escaped.
+std::string codeLines(const std::string& text, int first, int last) {
+    std::istringstream in(text);
+    std::string line, out;
+    for (int n = 1; std::getline(in, line) && n <= last; ++n)
+        if (n >= first)
+            out += "<span class=\"n\">" + std::to_string(n) + "</span>" + htmlText(line) + "\n";
+    return out;
+}
+
+} // namespace
+
 std::string similarSection(const std::vector<SimilarPair>& pairs,
-                           const std::vector<std::string>& names, std::string& csv) {
+                           const std::vector<std::string>& names,
+                           const std::vector<std::pair<std::string, std::string>>& sources,
+                           std::string& csv, Language language) {
     // What is shared, never why.
     std::ostringstream h, c;
     c << "a,b,share,identical,regions\n";
-    h << "<h2>Similar submissions</h2>\n<p>Pairs whose shaders share long runs of code once "
-         "names, numbers and spacing are set aside (the skeleton's code and code most of the "
-         "class shares not counted); byte-identical pairs always.</p>\n";
+    h << "<h2>" << htmlText(message("similar.title", language)) << "</h2>\n<p>"
+      << htmlText(message("similar.hint", language)) << "</p>\n";
     if (pairs.empty())
-        h << "<p>None.</p>\n";
+        h << "<p>" << htmlText(message("similar.none", language)) << "</p>\n";
+    const char* stageNames[] = {"vertex", "fragment"};
     for (const SimilarPair& p : pairs) {
         std::string regions;
         for (const std::string& r : p.regions)
             regions += (regions.empty() ? "" : "; ") + r;
         char share[16];
         std::snprintf(share, sizeof share, "%.2f", p.share);
-        h << "<p><b>" << htmlText(names[p.a]) << "</b> and <b>" << htmlText(names[p.b])
-          << "</b>: " << htmlText(p.sentence) << "<br><small>lines " << htmlText(regions)
-          << "</small></p>\n";
+        const std::string sentence = p.identical
+                                         ? message("similar.identical", language)
+                                         : message("similar.share", language, {percent(p.share)});
+        h << "<div class=\"similar\"><p><b>" << htmlText(names[p.a]) << "</b> &amp; <b>"
+          << htmlText(names[p.b]) << "</b>: " << htmlText(sentence) << "<br><small>"
+          << htmlText(message("similar.lines", language, {regions})) << "</small></p>\n";
+        const bool code = p.a < sources.size() && p.b < sources.size();
+        if (code && !p.spans.empty()) {
+            h << "<details><summary>" << htmlText(message("similar.regions", language))
+              << "</summary>\n";
+            for (const SimilarPair::Region& g : p.spans) {
+                const std::string& ta = g.stageA == 0 ? sources[p.a].first : sources[p.a].second;
+                const std::string& tb = g.stageB == 0 ? sources[p.b].first : sources[p.b].second;
+                h << "<table class=\"side\"><tr><th>" << htmlText(names[p.a]) << ", "
+                  << stageNames[g.stageA] << " " << g.firstA << "-" << g.lastA << "</th><th>"
+                  << htmlText(names[p.b]) << ", " << stageNames[g.stageB] << " " << g.firstB << "-"
+                  << g.lastB << "</th></tr><tr><td><pre class=\"code\" data-lines=\"" << g.firstA
+                  << "-" << g.lastA << "\">" << codeLines(ta, g.firstA, g.lastA)
+                  << "</pre></td><td><pre class=\"code\" data-lines=\"" << g.firstB << "-"
+                  << g.lastB << "\">" << codeLines(tb, g.firstB, g.lastB)
+                  << "</pre></td></tr></table>\n";
+            }
+            h << "</details>\n";
+        }
+        h << "</div>\n";
         c << csvField(names[p.a]) << "," << csvField(names[p.b]) << "," << share << ","
           << (p.identical ? "yes" : "no") << "," << csvField(regions) << "\n";
     }

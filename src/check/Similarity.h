@@ -3,6 +3,8 @@
 // and Aiken's winnowing, as MOSS and Dolos use it) over the shaders' tokens with names,
 // literals and whitespace normalised; the course's skeleton excluded and what most of the
 // class shares discounted. It says what is shared, never why.
+#include "llum/Messages.h"
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -15,8 +17,16 @@ struct Fingerprints {
     struct Print {
         std::uint64_t hash;
         int stage, line;
+        int token = 0; ///< the k-gram's first token in its stage's `tokens`
     };
     std::vector<Print> prints;
+    /// Each stage's normalised tokens (their text's hash, their line): a match is grown over
+    /// them to the whole run the two texts share.
+    struct Token {
+        std::uint64_t hash;
+        int line;
+    };
+    std::vector<Token> tokens[2];
     std::uint64_t bytesHash = 0; ///< of the two texts as they are (byte-identical pairs)
     bool empty() const { return prints.empty(); }
 };
@@ -37,7 +47,14 @@ struct SimilarPair {
     std::size_t a = 0, b = 0; ///< indices into the submissions given
     double share = 0.0;       ///< of the smaller one's fingerprints, 0..1, after exclusions
     bool identical = false;   ///< the two texts byte for byte
-    /// The matching regions, "fragment 12-30 ~ fragment 14-32" (a's lines ~ b's lines).
+    /// One run of tokens the two share, whole (each shared fingerprint grown to the longest
+    /// run of equal normalised tokens around it): a's stage and lines, b's stage and lines.
+    struct Region {
+        int stageA = 0, firstA = 0, lastA = 0; ///< stage 0 vertex, 1 fragment; lines 1-based
+        int stageB = 0, firstB = 0, lastB = 0;
+    };
+    std::vector<Region> spans; ///< in a's order
+    /// The same as text, "fragment 12-30 ~ fragment 14-32" (a's lines ~ b's lines).
     std::vector<std::string> regions;
     std::string sentence; ///< "these two share 94% of their code" / "... are byte-identical"
 };
@@ -50,8 +67,12 @@ std::vector<SimilarPair> similarPairs(const std::vector<Fingerprints>& submissio
                                       const Fingerprints& skeleton, double threshold = 0.6);
 
 /// The report's "Similar submissions" section (HTML) for `pairs` of the submissions named
-/// `names`; `csv` gets similar.csv (a,b,share,identical,regions). Names are escaped.
+/// `names`: each pair's share and, side by side, each matching region's code in the two
+/// submissions (`sources[i]`: submission i's vertex and fragment texts; empty: lines only);
+/// `csv` gets similar.csv (a,b,share,identical,regions). Names and code are escaped.
 std::string similarSection(const std::vector<SimilarPair>& pairs,
-                           const std::vector<std::string>& names, std::string& csv);
+                           const std::vector<std::string>& names,
+                           const std::vector<std::pair<std::string, std::string>>& sources,
+                           std::string& csv, Language language = Language::English);
 
 } // namespace llum::check

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -408,4 +410,180 @@ TEST(MoodleBatch, GradescopeResultsForOnePairUnderTheRubric) {
               std::string::npos);
     const RunResult batch = runLlum({"check", "--batch", dir.string(), "--gradescope", "x.json"});
     expectError(batch, 2, {"--gradescope is for one pair"});
+}
+
+// Built without libarchive (-DLLUM_WITH_LIBARCHIVE=OFF): the download zip itself is one clear
+// error naming the missing support, exit 2 and no report; a zip inside a submission is a row
+// that says it was not unpacked; the folders are checked as ever.
+TEST(MoodleBatch, WithoutLibarchiveAZipIsAClearErrorAndFoldersStillWork) {
+    if (llum::check::canUnpackArchives())
+        GTEST_SKIP() << "built with libarchive: the no-libarchive build runs this one";
+    const fs::path dir = freshDir("moodle-batch-no-libarchive");
+    const fs::path subs = dir / "submissions";
+    copyPair("phong", subs / "Laia Serra_100001_assignsubmission_file", "student");
+    copyPair("normal-matrix", subs / "Marta Vidal_100003_assignsubmission_file", "student");
+    fs::create_directories(subs / "Pau Ferrer_100002_assignsubmission_file");
+    python(dir, R"(
+z = zipfile.ZipFile(os.path.join(d, 'submissions', 'Pau Ferrer_100002_assignsubmission_file', 'entrega.zip'), 'w')
+addPair(z, 'phong', 'entrega/')
+z.close()
+z = zipfile.ZipFile(os.path.join(d, 'curs.zip'), 'w')
+addPair(z, 'phong', 'Laia Serra_100001_assignsubmission_file/')
+z.close()
+)");
+    const RunResult zip = runLlum(
+        {"check", "--batch", (dir / "curs.zip").string(), "--out", (dir / "out-zip").string()});
+    EXPECT_EQ(zip.status, 2) << zip.out << zip.err;
+    EXPECT_NE(zip.err.find("curs.zip: an archive; this llum was built without libarchive "
+                           "(LLUM_WITH_LIBARCHIVE): unpack it first"),
+              std::string::npos)
+        << zip.err;
+    EXPECT_FALSE(fs::exists(dir / "out-zip" / "report.csv"));
+    EXPECT_FALSE(fs::exists(dir / "out-zip" / "report.html"));
+
+    const RunResult r =
+        runLlum({"check", "--batch", subs.string(), "--out", (dir / "out").string()});
+    EXPECT_EQ(r.status, 1) << r.out << r.err;
+    auto rows = byStudent(dir / "out" / "report.csv");
+    ASSERT_EQ(rows.size(), 3u) << readText(dir / "out" / "report.csv");
+    EXPECT_EQ(field(rows["Laia Serra_100001"], VERDICT), "pass");
+    EXPECT_EQ(field(rows["Laia Serra_100001"], GRADE), "10.00");
+    EXPECT_EQ(field(rows["Marta Vidal_100003"], VERDICT), "fail");
+    EXPECT_EQ(field(rows["Pau Ferrer_100002"], GRADE), "");
+    const std::string pau = field(rows["Pau Ferrer_100002"], ERROR);
+    EXPECT_NE(pau.find("entrega.zip: an archive; this llum was built without libarchive: not "
+                       "unpacked"),
+              std::string::npos)
+        << rows["Pau Ferrer_100002"].dump();
+}
+
+namespace {
+
+// The text a reader sees of an HTML page: tags gone, entities decoded (the few llum writes),
+// and what is marked lang="en" (llum's English-only details), <pre> (code, the driver's log)
+// and <code> left out.
+std::string visibleText(std::string h) {
+    for (const char* tag : {"pre", "code", "script", "style", "details", "span", "p"}) {
+        const std::string open = std::string("<") + tag, close = std::string("</") + tag + ">";
+        for (std::size_t at = 0; (at = h.find(open, at)) != std::string::npos;) {
+            const std::size_t end = h.find('>', at);
+            const std::string head = h.substr(at, end - at);
+            const bool drop = std::string(tag) == "pre" || std::string(tag) == "code" ||
+                              std::string(tag) == "script" || std::string(tag) == "style" ||
+                              head.find("lang=\"en\"") != std::string::npos;
+            if (!drop || (head.size() > open.size() && head[open.size()] != ' ' &&
+                          head[open.size()] != '>')) {
+                at = end;
+                continue;
+            }
+            const std::size_t stop = h.find(close, end);
+            h.erase(at, (stop == std::string::npos ? h.size() : stop + close.size()) - at);
+        }
+    }
+    std::string out;
+    bool inTag = false;
+    for (const char c : h) {
+        if (c == '<')
+            inTag = true;
+        else if (c == '>') {
+            inTag = false;
+            out += ' ';
+        } else if (!inTag)
+            out += c;
+    }
+    for (const auto& [entity, c] : std::vector<std::pair<std::string, std::string>>{
+             {"&#39;", "'"}, {"&quot;", "\""}, {"&lt;", "<"}, {"&gt;", ">"}, {"&amp;", "&"}})
+        for (std::size_t at; (at = out.find(entity)) != std::string::npos;)
+            out.replace(at, entity.size(), c);
+    return out;
+}
+
+// English sentences of `text`: its pieces between . ; : ( ) [ ] and line ends with three
+// words or more made of letters alone (ids, file names, numbers and names are not).
+std::set<std::string> sentences(const std::string& text) {
+    std::set<std::string> out;
+    std::string piece;
+    auto flush = [&] {
+        std::istringstream words(piece);
+        std::string w, kept;
+        int letters = 0;
+        while (words >> w) {
+            kept += (kept.empty() ? "" : " ") + w;
+            letters += std::all_of(w.begin(), w.end(), [](char c) {
+                return std::isalpha(static_cast<unsigned char>(c)) || c == '\'';
+            });
+        }
+        if (letters >= 3)
+            out.insert(kept);
+        piece.clear();
+    };
+    for (const char c : text) {
+        if (std::string(".;:()[]\n,").find(c) != std::string::npos)
+            flush();
+        else
+            piece += c;
+    }
+    flush();
+    return out;
+}
+
+} // namespace
+
+// --lang ca: the same class in English and in Catalan; no English sentence of the English
+// report, student pages or worksheet feedback is left in the Catalan ones (the driver's
+// compile log and what llum marks lang="en" aside).
+TEST(MoodleBatch, UnderLangCaNoEnglishSentenceIsLeft) {
+    const fs::path dir = freshDir("moodle-batch-lang-ca");
+    const fs::path subs = dir / "submissions";
+    copyPair("phong", subs / "Laia Serra_100001_assignsubmission_file", "student");
+    copyPair("three-mistakes", subs / "Jordi Puig_100004_assignsubmission_file", "student");
+    copyPair("two-mistakes", subs / "Marta Vidal_100003_assignsubmission_file", "student");
+    copyPair("compile-error", subs / "Anna Soler_100005_assignsubmission_file", "student");
+    fs::create_directories(subs / "Joan Riba_100006_assignsubmission_file");
+    copyPair("phong", subs / "Pere Mas_100007_assignsubmission_file", "a");
+    copyPair("gouraud", subs / "Pere Mas_100007_assignsubmission_file", "b");
+    writeText(dir / "worksheet.csv",
+              "\xEF\xBB\xBFIdentificador,Nom complet,Qualificació,Comentaris de retroacció\n");
+    std::string sheet = readText(dir / "worksheet.csv");
+    for (const char* who : {"100001,Laia Serra", "100004,Jordi Puig", "100003,Marta Vidal",
+                            "100005,Anna Soler", "100006,Joan Riba", "100007,Pere Mas"})
+        sheet += std::string("Participant ") + who + ",,\n";
+    writeText(dir / "worksheet.csv", sheet);
+    std::map<std::string, std::string> pages, moodle;
+    for (const char* lang : {"en", "ca"}) {
+        const fs::path out = dir / (std::string("out-") + lang);
+        const RunResult r =
+            runLlum({"check", "--batch", subs.string(), "--out", out.string(), "--lang", lang,
+                     "--moodle-worksheet", (dir / "worksheet.csv").string(), "--moodle",
+                     (out.string() + "-moodle.csv")});
+        ASSERT_EQ(r.status, 1) << r.out << r.err;
+        std::string all = visibleText(readText(out / "report.html"));
+        for (const auto& e : fs::recursive_directory_iterator(out / "students"))
+            if (e.path().filename() == "index.html")
+                all += "\n" + visibleText(readText(e.path()));
+        pages[lang] = all;
+        moodle[lang] = readText(out.string() + "-moodle.csv");
+    }
+    // The driver's log is the driver's: its lines (report.csv's error column) set aside.
+    const auto rows = byStudent(dir / "out-en" / "report.csv");
+    const std::string log = field(rows.at("Anna Soler_100005_assignsubmission_file"), ERROR);
+    ASSERT_FALSE(log.empty());
+    auto withoutLog = [&](std::string s) {
+        for (std::size_t at; (at = s.find(log)) != std::string::npos;)
+            s.replace(at, log.size(), " ");
+        return s;
+    };
+    std::set<std::string> english = sentences(pages["en"]);
+    for (const std::string& s : sentences(withoutLog(moodle["en"])))
+        english.insert(s);
+    EXPECT_GT(english.size(), 20u);
+    // The English is there to be found: the scan finds it in the English outputs.
+    EXPECT_NE(pages["en"].find("the interpolated normal is not normalised again"),
+              std::string::npos);
+    const std::string ca = pages["ca"] + "\n" + withoutLog(moodle["ca"]);
+    for (const std::string& s : english)
+        EXPECT_EQ(ca.find(s), std::string::npos) << "English left under --lang ca: \"" << s << "\"";
+    EXPECT_NE(ca.find("la normal interpolada no es torna a normalitzar"), std::string::npos);
+    EXPECT_NE(ca.find("s'esperava un .vert i un .frag"), std::string::npos);
+    EXPECT_NE(ca.find("la rúbrica per defecte"), std::string::npos);
 }

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <fstream>
@@ -176,4 +177,71 @@ TEST(Similarity, UnrelatedPairsAreNotFlagged) {
         fingerprint(read("names-by-use", "student.vert"), read("names-by-use", "student.frag"))};
     ASSERT_EQ(similarPairs(renamedPair, {}).size(), 1u);
     EXPECT_EQ(similarPairs(renamedPair, {})[0].sentence, "these two share 100% of their code");
+}
+
+// A renamed copy, two comment lines put on top: its matching region is the whole shader in
+// both, lines 1-22 of the original and 3-24 of the copy (by hand: the directive is the first
+// token, the closing brace of main the last), and the report shows the two regions' code side
+// by side, each with its own names.
+TEST(Similarity, TheMatchingRegionsOfARenamedCopyAreItsWholeShaderSideBySide) {
+    const std::string frag = "#version 330 core\n"                               // 1
+                             "in vec3 NormSCO;\n"                                // 2
+                             "in vec3 vertSCO;\n"                                // 3
+                             "out vec4 FragColor;\n"                             // 4
+                             "uniform vec3 posFocus;\n"                          // 5
+                             "uniform vec3 colFocus;\n"                          // 6
+                             "uniform vec3 llumAmbient;\n"                       // 7
+                             "uniform vec3 matamb, matdiff, matspec;\n"          // 8
+                             "uniform float matshin;\n"                          // 9
+                             "vec3 Ambient() { return llumAmbient * matamb; }\n" // 10
+                             "vec3 Difus(vec3 N, vec3 L) {\n"                    // 11
+                             "    float d = max(0.0, dot(N, L));\n"              // 12
+                             "    return colFocus * matdiff * d;\n"              // 13
+                             "}\n"                                               // 14
+                             "vec3 Especular(vec3 N, vec3 L, vec3 v) {\n"        // 15
+                             "    if (dot(N, L) <= 0.0) return vec3(0.0);\n"     // 16
+                             "    vec3 R = reflect(-L, N);\n"                    // 17
+                             "    return colFocus * matspec * pow(max(0.0, dot(R, v)), matshin);\n"
+                             "}\n"             // 19
+                             "void main() {\n" // 20
+                             "    vec3 N = normalize(NormSCO), L = normalize(posFocus - vertSCO);\n"
+                             "    FragColor = vec4(Ambient() + Difus(N, L) + Especular(N, L, "
+                             "normalize(-vertSCO)), 1.0); }\n"; // 22
+    const std::map<std::string, std::string> names = {
+        {"NormSCO", "nSCO"}, {"vertSCO", "pSCO"}, {"FragColor", "sortida"}, {"posFocus", "focus"},
+        {"Ambient", "Amb"},  {"Difus", "Dif"},    {"Especular", "Esp"},     {"matshin", "brill"}};
+    const std::string copy = "// Practica 2\n// la meva versio\n" + renamed(frag, names);
+    const std::vector<Fingerprints> cls = {fingerprint("", frag), fingerprint("", copy)};
+    const std::vector<SimilarPair> pairs = similarPairs(cls, {});
+    ASSERT_EQ(pairs.size(), 1u);
+    ASSERT_EQ(pairs[0].spans.size(), 1u) << pairs[0].regions.size();
+    const SimilarPair::Region& g = pairs[0].spans[0];
+    EXPECT_EQ(g.stageA, 1);
+    EXPECT_EQ(g.stageB, 1);
+    EXPECT_EQ(g.firstA, 1);
+    EXPECT_EQ(g.lastA, 22);
+    EXPECT_EQ(g.firstB, 3);
+    EXPECT_EQ(g.lastB, 24);
+    EXPECT_EQ(pairs[0].regions, std::vector<std::string>{"fragment 1-22 ~ fragment 3-24"});
+
+    std::string csv;
+    const std::string h = similarSection(pairs, {"Laia", "Pau"}, {{"", frag}, {"", copy}}, csv);
+    const std::size_t left = h.find("<pre class=\"code\" data-lines=\"1-22\">");
+    const std::size_t right = h.find("<pre class=\"code\" data-lines=\"3-24\">");
+    ASSERT_NE(left, std::string::npos) << h;
+    ASSERT_NE(right, std::string::npos) << h;
+    const std::string a = h.substr(left, h.find("</pre>", left) - left);
+    const std::string b = h.substr(right, h.find("</pre>", right) - right);
+    // Each side its own code: the original's names on the left, the copy's on the right, the
+    // comments above the copy's region left out.
+    EXPECT_NE(a.find("<span class=\"n\">17</span>    vec3 R = reflect(-L, N);"), std::string::npos)
+        << a;
+    EXPECT_NE(b.find("<span class=\"n\">19</span>    vec3 R = reflect(-L, N);"), std::string::npos)
+        << b;
+    EXPECT_NE(a.find("vec3 Difus(vec3 N, vec3 L)"), std::string::npos) << a;
+    EXPECT_NE(b.find("vec3 Dif(vec3 N, vec3 L)"), std::string::npos) << b;
+    EXPECT_EQ(b.find("Practica"), std::string::npos) << b;
+    EXPECT_EQ(std::count(a.begin(), a.end(), '\n'), 22);
+    EXPECT_EQ(std::count(b.begin(), b.end(), '\n'), 22);
+    EXPECT_NE(csv.find("Laia,Pau,1.00,no,fragment 1-22 ~ fragment 3-24"), std::string::npos) << csv;
 }
