@@ -5,6 +5,7 @@
 #include "cli/CliRun.h"
 
 #include "check/Submissions.h"
+#include "llum/Png.h"
 
 #include <nlohmann/json.hpp>
 
@@ -586,4 +587,80 @@ TEST(MoodleBatch, UnderLangCaNoEnglishSentenceIsLeft) {
     EXPECT_NE(ca.find("la normal interpolada no es torna a normalitzar"), std::string::npos);
     EXPECT_NE(ca.find("s'esperava un .vert i un .frag"), std::string::npos);
     EXPECT_NE(ca.find("la rúbrica per defecte"), std::string::npos);
+}
+
+// The student's page shows, for each probe that fails, the trace at its worst pixel: the pixel
+// of largest channel difference between the probe's student and reference images (found here
+// from the PNGs), traced by the student's own program, which drew the image's own bytes there,
+// with the first value off the reference marked at its line.
+TEST(MoodleBatch, TheStudentsPageHasTheTraceAtEachFailingProbesWorstPixel) {
+    const fs::path dir = freshDir("moodle-batch-trace");
+    copyPair("three-mistakes", dir / "class" / "Jordi Puig_100004_assignsubmission_file",
+             "student");
+    const RunResult r =
+        runLlum({"check", "--batch", (dir / "class").string(), "--out", (dir / "out").string()});
+    ASSERT_EQ(r.status, 1) << r.out << r.err;
+    const auto rows = byStudent(dir / "out" / "report.csv");
+    const nlohmann::json& row = rows.at("Jordi Puig_100004_assignsubmission_file");
+    std::istringstream failed(field(row, 4));
+    const fs::path student = dir / "out" / field(row, 7);
+    const std::string page = readText(student / "index.html");
+    int traced = 0;
+    for (std::string probe; failed >> probe;) {
+        const fs::path file = student / (probe + "-trace.json");
+        ASSERT_TRUE(fs::exists(file)) << file;
+        const nlohmann::json t = nlohmann::json::parse(readText(file));
+        const llum::Image s = llum::readPng(student / (probe + "-student.png"));
+        const llum::Image ref = llum::readPng(student / (probe + "-reference.png"));
+        int worst = -1, wx = 0, wy = 0;
+        for (int y = 0; y < s.height; ++y)
+            for (int x = 0; x < s.width; ++x)
+                for (int ch = 0; ch < 3; ++ch) {
+                    const int d = std::abs(int(s.pixels[std::size_t(y * s.width + x) * 4 + ch]) -
+                                           int(ref.pixels[std::size_t(y * s.width + x) * 4 + ch]));
+                    if (d > worst) {
+                        worst = d;
+                        wx = x;
+                        wy = y;
+                    }
+                }
+        EXPECT_GT(worst, 3) << probe; // it fails: over the threshold somewhere
+        EXPECT_EQ(t["pixel"], nlohmann::json::array({wx, wy})) << probe;
+        ASSERT_FALSE(t.contains("error")) << t.dump();
+        EXPECT_TRUE(t["same_pixel"].get<bool>()) << probe;
+        const std::size_t at = std::size_t(wy * s.width + wx) * 4;
+        EXPECT_EQ(t["trace"]["drawn_bytes"][0].get<int>(), int(s.pixels[at])) << probe;
+        EXPECT_EQ(t["trace"]["drawn_bytes"][1].get<int>(), int(s.pixels[at + 1])) << probe;
+        EXPECT_EQ(t["trace"]["drawn_bytes"][2].get<int>(), int(s.pixels[at + 2])) << probe;
+        // The page's section for it: the pixel, and the departure marked at its line.
+        const std::size_t from = page.find("<section class=\"trace\" id=\"trace-" + probe + "\">");
+        ASSERT_NE(from, std::string::npos) << probe;
+        const std::string section = page.substr(from, page.find("</section>", from) - from);
+        EXPECT_NE(section.find("Pixel (" + std::to_string(wx) + ", " + std::to_string(wy) + ")."),
+                  std::string::npos)
+            << section;
+        ASSERT_TRUE(t["trace"].contains("departure")) << probe;
+        const nlohmann::json& dep = t["trace"]["departure"];
+        const std::string where =
+            (dep["file"] == "vertex" ? "vert:" : "frag:") + std::to_string(dep["line"].get<int>());
+        EXPECT_NE(section.find("leaves the reference: " + dep["name"].get<std::string>() + " at " +
+                               where + "."),
+                  std::string::npos)
+            << section;
+        const std::size_t mark =
+            section.find("<span class=\"dep\">    " + dep["name"].get<std::string>() + " ");
+        ASSERT_NE(mark, std::string::npos) << section;
+        // The statement line above the marked value is the departure's line.
+        const std::size_t stmt = section.rfind("<span class=\"n\">", mark);
+        EXPECT_EQ(
+            section.compare(stmt, 16 + where.size() + 7, "<span class=\"n\">" + where + "</span>"),
+            0)
+            << section.substr(stmt, 80);
+        EXPECT_NE(page.find("<a href=\"#trace-" + probe + "\">"), std::string::npos) << probe;
+        ++traced;
+    }
+    EXPECT_GE(traced, 3) << field(row, 4);
+    // A probe that passes has no trace.
+    EXPECT_FALSE(fs::exists(student / "close-light-trace.json") &&
+                 field(row, 4).find("close-light") == std::string::npos);
 }

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <regex>
 #include <set>
 #include <stdexcept>
@@ -69,4 +71,44 @@ TEST(Messages, LanguagesByCodeAndUnknownIds) {
     EXPECT_TRUE(llum::hasMessage("mistake.light-not-in-eye-space"));
     EXPECT_FALSE(llum::hasMessage("mistake.no-such-mistake"));
     EXPECT_THROW(message("mistake.no-such-mistake", Language::Catalan), std::out_of_range);
+}
+
+// Every diagnosis id docs/check.md documents (its two tables of ids: the program's reading
+// and the diagnoses) has its sentence, "mistake.<id>", in the three languages: what --lang
+// writes for it in the feedback and the report.
+TEST(Messages, EveryDocumentedDiagnosisIdHasItsSentence) {
+    std::ifstream in(std::filesystem::path(LLUM_TEST_DATA_DIR) / ".." / ".." / "docs" / "check.md");
+    ASSERT_TRUE(in) << "docs/check.md";
+    std::set<std::string> ids;
+    std::string line;
+    bool inTable = false;
+    const std::regex id(R"(`([a-z]+(?:-[a-z]+)+|[a-z]+)`)");
+    while (std::getline(in, line)) {
+        if (line == "| id | meaning |" || line == "| id | the value at its line equals |") {
+            inTable = true;
+            continue;
+        }
+        if (line.rfind("#", 0) == 0) { // a table's rows go on after a paragraph, to a heading
+            inTable = false;
+            continue;
+        }
+        if (!inTable || line.rfind("| `", 0) != 0)
+            continue;
+        // The first cell: one id or several (`no-specular`, `no-ambient`, `no-diffuse`).
+        const std::string cell = line.substr(2, line.find(" |", 2) - 2);
+        for (auto it = std::sregex_iterator(cell.begin(), cell.end(), id);
+             it != std::sregex_iterator(); ++it)
+            ids.insert((*it)[1]);
+    }
+    EXPECT_GE(ids.size(), 28u) << ids.size();
+    for (const char* known : {"light-not-in-eye-space", "no-diffuse", "uninitialised-variable",
+                              "light-times-model-only", "timeout", "stage-unknown"})
+        EXPECT_TRUE(ids.count(known)) << known;
+    for (const std::string& i : ids) {
+        EXPECT_TRUE(llum::hasMessage("mistake." + i)) << "no sentence for the id " << i;
+        if (llum::hasMessage("mistake." + i))
+            EXPECT_NE(message("mistake." + i, Language::Catalan),
+                      message("mistake." + i, Language::English))
+                << i;
+    }
 }

@@ -200,6 +200,26 @@ test('report: a student page opens, with the images side by side and the lines',
   const failing = await page.$$eval('section.probe', (ss) =>
     ss.filter((s) => s.querySelector('h3 .v-fail')).map((s) => s.id.replace('probe-', '')));
   assert.deepEqual(failing.sort(), row.failed_probes.split(' ').sort());
+  // Each failing probe's card links to the trace at its worst pixel (the worker's
+  // <probe>-trace.json beside its images): the pixel, the first value off the reference
+  // marked, under the statement line the trace names.
+  for (const probe of row.failed_probes.split(' ')) {
+    const trace = JSON.parse(readFileSync(join(out, row.images, `${probe}-trace.json`), 'utf8'));
+    await page.click(`#probe-${probe} a[href="#trace-${probe}"]`);
+    const section = page.locator(`#trace-${probe}`);
+    assert.ok(await section.isVisible(), probe);
+    assert.match(await section.textContent(), new RegExp(`Pixel \\(${trace.pixel[0]}, ${trace.pixel[1]}\\)\\.`));
+    const dep = trace.trace.departure;
+    const where = `${dep.file === 'vertex' ? 'vert' : 'frag'}:${dep.line}`;
+    assert.ok((await section.textContent()).includes(`leaves the reference: ${dep.name} at ${where}.`), probe);
+    const marked = await section.locator('.dep').evaluateAll((ds) => ds.map((d) => {
+      let s = d.previousElementSibling;
+      while (s && !s.classList.contains('st')) s = s.previousElementSibling;
+      return [d.textContent.trim().split(' ')[0], s ? s.querySelector('.n').textContent : null];
+    }));
+    assert.deepEqual(marked, [[dep.name, where]], probe);
+  }
+  await page.evaluate(() => window.scrollTo(0, 0));
   // Every mistake of report.csv listed; one with a line links to it, marked in the source.
   const listed = await page.$$eval('#mistakes li b', (bs) => bs.map((b) => b.textContent));
   const named = row.diagnoses.split('; ').map((d) => d.split(' ')[0])
