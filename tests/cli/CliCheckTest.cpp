@@ -151,7 +151,8 @@ TEST(CliCheck, BatchInCatalanAndSpanish) {
     const std::string csv = readText(dir / "ca" / "report.csv");
     EXPECT_NE(csv.find("normal-matrix,fail,no,per-vertex"), std::string::npos) << csv;
     const std::string grades = readText(dir / "ca.csv");
-    EXPECT_NE(grades.find("phong,10.00,\"llum check: correcte; qualificat segons no exercise"),
+    EXPECT_NE(grades.find("phong,10.00,\"llum check: correcte; qualificat segons sense exercici, "
+                          "la rúbrica per defecte (màxim 10:"),
               std::string::npos)
         << grades;
     EXPECT_NE(grades.find("llum check: incorrecte; normal-matrix (a student.vert:"),
