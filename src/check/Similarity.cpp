@@ -265,6 +265,8 @@ std::vector<SimilarPair> similarPairs(const std::vector<Fingerprints>& subs,
 
 namespace {
 
+constexpr std::size_t SIDE_BY_SIDE_PAIRS = 20;
+
 // Lines first..last of `text` (1-based), numbered, escaped.
 std::string codeLines(const std::string& text, int first, int last) {
     std::istringstream in(text);
@@ -289,6 +291,7 @@ std::string similarSection(const std::vector<SimilarPair>& pairs,
     if (pairs.empty())
         h << "<p>" << htmlText(message("similar.none", language)) << "</p>\n";
     const char* stageNames[] = {"vertex", "fragment"};
+    std::size_t shownCode = 0;
     for (const SimilarPair& p : pairs) {
         std::string regions;
         for (const std::string& r : p.regions)
@@ -301,7 +304,11 @@ std::string similarSection(const std::vector<SimilarPair>& pairs,
         h << "<div class=\"similar\"><p><b>" << htmlText(names[p.a]) << "</b> &amp; <b>"
           << htmlText(names[p.b]) << "</b>: " << htmlText(sentence) << "<br><small>"
           << htmlText(message("similar.lines", language, {regions})) << "</small></p>\n";
-        const bool code = p.a < sources.size() && p.b < sources.size();
+        // The code side by side for the first pairs only, and not for byte-identical ones
+        // (their regions are the whole files): a class of 300 made of a few pairs has
+        // thousands, and their code would make report.html tens of MiB.
+        const bool code = p.a < sources.size() && p.b < sources.size() && !p.identical &&
+                          shownCode++ < SIDE_BY_SIDE_PAIRS;
         if (code && !p.spans.empty()) {
             h << "<details><summary>" << htmlText(message("similar.regions", language))
               << "</summary>\n";

@@ -68,7 +68,8 @@ std::vector<SimilarPair> similarPairs(const std::vector<Fingerprints>& submissio
 
 /// The report's "Similar submissions" section (HTML) for `pairs` of the submissions named
 /// `names`: each pair's share and, side by side, each matching region's code in the two
-/// submissions (`sources[i]`: submission i's vertex and fragment texts; empty: lines only);
+/// submissions for the first 20 pairs that are not byte-identical (`sources[i]`: submission
+/// i's vertex and fragment texts; empty: lines only);
 /// `csv` gets similar.csv (a,b,share,identical,regions). Names and code are escaped.
 std::string similarSection(const std::vector<SimilarPair>& pairs,
                            const std::vector<std::string>& names,
