@@ -447,15 +447,15 @@ z.close()
     EXPECT_EQ(r.status, 1) << r.out << r.err;
     auto rows = byStudent(dir / "out" / "report.csv");
     ASSERT_EQ(rows.size(), 3u) << readText(dir / "out" / "report.csv");
-    EXPECT_EQ(field(rows["Laia Serra_100001"], VERDICT), "pass");
-    EXPECT_EQ(field(rows["Laia Serra_100001"], GRADE), "10.00");
-    EXPECT_EQ(field(rows["Marta Vidal_100003"], VERDICT), "fail");
-    EXPECT_EQ(field(rows["Pau Ferrer_100002"], GRADE), "");
-    const std::string pau = field(rows["Pau Ferrer_100002"], ERROR);
+    EXPECT_EQ(field(rows["Laia Serra_100001_assignsubmission_file"], VERDICT), "pass");
+    EXPECT_EQ(field(rows["Laia Serra_100001_assignsubmission_file"], GRADE), "10.00");
+    EXPECT_EQ(field(rows["Marta Vidal_100003_assignsubmission_file"], VERDICT), "fail");
+    EXPECT_EQ(field(rows["Pau Ferrer_100002_assignsubmission_file"], GRADE), "");
+    const std::string pau = field(rows["Pau Ferrer_100002_assignsubmission_file"], ERROR);
     EXPECT_NE(pau.find("entrega.zip: an archive; this llum was built without libarchive: not "
                        "unpacked"),
               std::string::npos)
-        << rows["Pau Ferrer_100002"].dump();
+        << rows["Pau Ferrer_100002_assignsubmission_file"].dump();
 }
 
 namespace {
