@@ -47,7 +47,8 @@ llum_add_test(IoTest unit/ModelImportTest.cpp unit/ObjExportTest.cpp unit/ImageT
   unit/OwnReadersTest.cpp
   unit/SubprocessTest.cpp)
 llum_add_test(LightingTest unit/LightingTest.cpp)
-llum_add_test(LabTest unit/LabTest.cpp unit/LabSplitTest.cpp unit/LabEditsTest.cpp unit/LabInspectTest.cpp unit/GlslEsTest.cpp unit/LoopGuardTest.cpp)
+llum_add_test(LabTest unit/LabTest.cpp unit/LabSplitTest.cpp unit/LabEditsTest.cpp unit/LabInspectTest.cpp unit/GlslEsTest.cpp unit/LoopGuardTest.cpp
+  unit/LabSessionTest.cpp)
 llum_add_test(SoftTest unit/SoftRasteriserTest.cpp unit/ImageCompareTest.cpp unit/ExplainTest.cpp)
 # The CLI tier: the built `llum` on paths that need no OpenGL (the CPU backend, normals,
 # compare, errors), in the CPU-only build too.
@@ -60,9 +61,11 @@ if(LLUM_WITH_GL)
   target_link_libraries(GlObjectsTest PRIVATE PkgConfig::EPOXY)
   llum_add_test(CheckTest unit/CheckInterfaceTest.cpp unit/CheckReportJsonTest.cpp
     unit/CheckUseMappingTest.cpp unit/MoodleSubmissionsTest.cpp
-    unit/RubricTest.cpp unit/SimilarityTest.cpp unit/PairOrderTest.cpp unit/BatchHtmlTest.cpp)
+    unit/RubricTest.cpp unit/SimilarityTest.cpp unit/PairOrderTest.cpp unit/BatchHtmlTest.cpp
+    unit/StudentToolsTest.cpp)
   target_link_libraries(CheckTest PRIVATE PkgConfig::EPOXY)
-  llum_add_test(LectureTest unit/LectureTest.cpp unit/RatioIntervalTest.cpp)
+  llum_add_test(LectureTest unit/LectureTest.cpp unit/RatioIntervalTest.cpp unit/BenchTest.cpp)
+  target_link_libraries(LectureTest PRIVATE nlohmann_json::nlohmann_json)
   llum_add_test(GlslTest unit/GlslReadingTest.cpp unit/GlslInstrumentTest.cpp)
 
   # A context (llvmpipe in CI).
@@ -92,9 +95,6 @@ if(LLUM_WITH_GL)
 endif()
 
 if(LLUM_BUILD_VIEWER)
-  llum_add_test(ViewerTest viewer/ViewerTest.cpp)
-  target_link_libraries(ViewerTest PRIVATE llum_viewer)
-
   # A real window: each binary runs whole under xvfb-run (one X server for all its tests).
   find_program(XVFB_RUN xvfb-run)
   if(NOT XVFB_RUN)

@@ -2,15 +2,10 @@
 # Debian's libimgui-dev has the glfw and opengl3 backends compiled into libimgui.a.
 add_library(llum_viewer STATIC
   Viewer.cpp
-  ViewerState.cpp
   ViewRenderer.cpp
   Panel.cpp
-  Script.cpp
   Vectors.cpp
-  StudentShaders.cpp
-  BackgroundCheck.cpp
   YoursSide.cpp
-  StudentTools.cpp
 )
 target_include_directories(llum_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(llum_viewer

@@ -1,6 +1,6 @@
 #include "Panel.h"
 
-#include "CameraController.h"
+#include "llum/lab/CameraMoves.h"
 
 #include "llum/Error.h"
 #include "llum/Names.h"
@@ -38,7 +38,7 @@ bool shadingCombo(const char* label, Shading& s) {
     return changed;
 }
 
-void viewSection(ViewerState& st) {
+void viewSection(lab::Session& st) {
     Scene& scene = st.scene;
     int mode = int(scene.shading);
     for (const Named<Shading>& n : namesOf<Shading>()) {
@@ -67,7 +67,7 @@ void viewSection(ViewerState& st) {
     ImGui::RadioButton("perspective", &proj, 0);
     ImGui::SameLine();
     ImGui::RadioButton("orthographic", &proj, 1);
-    camera::setProjection(scene.camera, Projection(proj));
+    lab::camera::setProjection(scene.camera, Projection(proj));
     ImGui::ColorEdit3("background", glm::value_ptr(scene.image.background));
 
     ImGui::Separator();
@@ -96,7 +96,7 @@ void viewSection(ViewerState& st) {
     ImGui::DragFloat("normal length x", &st.overlays.normalScale, 0.01f, 0.0f, 10.0f);
 }
 
-void lightsSection(ViewerState& st) {
+void lightsSection(lab::Session& st) {
     Scene& scene = st.scene;
     ImGui::ColorEdit3("ambient Ia", glm::value_ptr(scene.ambient), ImGuiColorEditFlags_Float);
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
@@ -134,7 +134,7 @@ void lightsSection(ViewerState& st) {
         st.addLight();
 }
 
-void objectSection(ViewerState& st) {
+void objectSection(lab::Session& st) {
     Scene& scene = st.scene;
     if (scene.objects.empty()) {
         ImGui::TextDisabled("no objects");
@@ -202,7 +202,7 @@ void objectSection(ViewerState& st) {
 
 } // namespace
 
-void Panel::draw(ViewerState& st, PanelRequests& r, const PanelStats& stats, int x, int height,
+void Panel::draw(lab::Session& st, PanelRequests& r, const PanelStats& stats, int x, int height,
                  const std::function<void()>& yours) {
     ImGui::SetNextWindowPos(ImVec2(float(x), 0.0f));
     ImGui::SetNextWindowSize(ImVec2(float(PANEL_WIDTH), float(height)));
@@ -243,7 +243,7 @@ void Panel::draw(ViewerState& st, PanelRequests& r, const PanelStats& stats, int
     ImGui::End();
 }
 
-void drawInspector(const ViewerState& st, int windowWidth, int height) {
+void drawInspector(const lab::Session& st, int windowWidth, int height) {
     if (!st.inspected)
         return;
     const float h = float(height);

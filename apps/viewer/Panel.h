@@ -1,6 +1,6 @@
 #pragma once
 
-#include "ViewerState.h"
+#include "llum/lab/Session.h"
 
 #include <functional>
 #include <string>
@@ -26,7 +26,7 @@ inline constexpr int PANEL_WIDTH = 360;
 class Panel {
   public:
     /// `yours` draws the "Your shaders" section's body (YoursSide::drawPanel).
-    void draw(ViewerState& state, PanelRequests& requests, const PanelStats& stats, int x,
+    void draw(lab::Session& state, PanelRequests& requests, const PanelStats& stats, int x,
               int height, const std::function<void()>& yours = {});
 
   private:
@@ -35,7 +35,7 @@ class Panel {
 
 /// The pixel inspector, a window of its own (moved and resized freely, its text wrapped),
 /// first placed over the lower half of the panel of a window `windowWidth` x `height`.
-void drawInspector(const ViewerState& state, int windowWidth, int height);
+void drawInspector(const lab::Session& state, int windowWidth, int height);
 
 /// A trace of the student's program (StudentTools::traceText) line by line: the departure
 /// (the line marked >>>) in orange, the values under their lines in blue, "matches the drawn

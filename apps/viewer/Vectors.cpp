@@ -1,7 +1,7 @@
 #include "Vectors.h"
 
-#include "CameraController.h"
 #include "ViewRenderer.h"
+#include "llum/lab/CameraMoves.h"
 
 #include "llum/Lighting.h"
 

@@ -4,8 +4,8 @@
 #include "llum/SceneLoader.h"
 #include "llum/StudentServer.h"
 
-#include "StudentShaders.h"
-#include "StudentTools.h"
+#include "llum/check/StudentShaders.h"
+#include "llum/check/StudentTools.h"
 
 #include <epoxy/gl.h>
 
@@ -24,7 +24,7 @@ ViewRenderer::~ViewRenderer() {
         glDeleteTextures(1, &texture_);
 }
 
-void ViewRenderer::sync(ViewerState& s) {
+void ViewRenderer::sync(lab::Session& s) {
     if (s.reuploadAll) {
         ++geometryVersion_;
         renderer_.upload(s.scene);
@@ -37,7 +37,7 @@ void ViewRenderer::sync(ViewerState& s) {
         if (d == 0)
             continue;
         Object& o = s.scene.objects[i];
-        if (d & ViewerState::REBUILD) {
+        if (d & lab::Session::REBUILD) {
             Object rebuilt;
             rebuilt.spec = o.spec;
             rebuilt.transform = o.transform;
@@ -51,7 +51,7 @@ void ViewRenderer::sync(ViewerState& s) {
     }
 }
 
-void ViewRenderer::draw(ViewerState& s, int width, int height, bool keep,
+void ViewRenderer::draw(lab::Session& s, int width, int height, bool keep,
                         check::StudentServer* yours, const Light* referenceLight,
                         const Image* watch) {
     Scene& scene = s.scene;
@@ -70,7 +70,7 @@ void ViewRenderer::draw(ViewerState& s, int width, int height, bool keep,
     auto start = std::chrono::steady_clock::now();
     bool sent = false;
     if (anyYours && yours && !watch) {
-        std::vector<Light> lights = studentLights(scene);
+        std::vector<Light> lights = check::studentLights(scene);
         std::swap(scene.lights, lights);
         sent = yours->send(scene, geometryVersion_); // the request is written out here
         std::swap(scene.lights, lights);
@@ -87,7 +87,13 @@ void ViewRenderer::draw(ViewerState& s, int width, int height, bool keep,
         renderer_.draw(scene);
         if (!lights.empty())
             scene.lights = std::move(lights);
-        layer_.drawOverlays(scene, s.overlays);
+        OverlayOptions overlays;
+        overlays.wireframe = s.overlays.wireframe;
+        overlays.vertexNormals = s.overlays.vertexNormals;
+        overlays.faceNormals = s.overlays.faceNormals;
+        overlays.lightMarkers = s.overlays.lightMarkers;
+        overlays.normalScale = s.overlays.normalScale;
+        layer_.drawOverlays(scene, overlays);
         if (keep || heat)
             views_[std::size_t(v)] = renderer_.readback();
         layer_.blitTo(0, v * w, 0);
@@ -104,7 +110,7 @@ void ViewRenderer::draw(ViewerState& s, int width, int height, bool keep,
     } else if (anyYours) {
         start = std::chrono::steady_clock::now();
         if (std::optional<Image> img =
-                sent ? yours->receive(FRAME_SECONDS, TRIAL_SECONDS) : std::nullopt) {
+                sent ? yours->receive(check::FRAME_SECONDS, check::TRIAL_SECONDS) : std::nullopt) {
             lastYours_ = std::move(*img);
             lastIsStudents_ = true;
         }

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "ViewerState.h"
+#include "llum/lab/Session.h"
 
 #include "llum/GlRenderer.h"
 #include "llum/GlViewLayer.h"
@@ -31,7 +31,7 @@ class ViewRenderer {
     /// Uploads what changed: the whole scene after setScene, else the objects marked dirty
     /// (rebuilt through buildObject, or their material replaced). Throws what buildObject
     /// throws; the object is left as it was drawn before.
-    void sync(ViewerState& state);
+    void sync(lab::Session& state);
 
     /// Draws the views into the window's framebuffer at (0, 0), `width` x `height` pixels.
     /// With `keep`, image() is the 3D area as a screenshot shows it: split views carry their
@@ -45,7 +45,7 @@ class ViewRenderer {
     /// camera (studentLights, StudentTools.h). With `watch` (a watched variable's image) the
     /// yours sides show it instead, and nothing is sent; an image of another size than the
     /// view shows the background.
-    void draw(ViewerState& state, int width, int height, bool keep,
+    void draw(lab::Session& state, int width, int height, bool keep,
               check::StudentServer* yours = nullptr, const Light* referenceLight = nullptr,
               const Image* watch = nullptr);
     /// The last image of view 0 or 1 read back (always kept for a "yours" side and with the

@@ -1,16 +1,17 @@
 #include "Viewer.h"
 
-#include "CameraController.h"
 #include "Panel.h"
-#include "Script.h"
+#include "Vectors.h"
 #include "ViewRenderer.h"
-#include "ViewerState.h"
 #include "YoursSide.h"
 
 #include "llum/Error.h"
 #include "llum/Png.h"
 #include "llum/SceneLoader.h"
 #include "llum/SceneWriter.h"
+#include "llum/lab/Input.h"
+#include "llum/lab/Script.h"
+#include "llum/lab/Session.h"
 
 #include <epoxy/gl.h>
 // GLFW after epoxy: it must not pull in a GL header of its own.
@@ -34,6 +35,8 @@
 namespace llum::viewer {
 
 namespace {
+
+using lab::Mouse, lab::Pointer, lab::Script, lab::ScriptLine;
 
 using Clock = std::chrono::steady_clock;
 
@@ -117,14 +120,6 @@ Image readWindow(int width, int height) {
     return flipped;
 }
 
-/// The pointer for one frame: from the window, or from a script's `mouse` / `scroll` lines.
-struct Pointer {
-    glm::vec2 p{0.0f};
-    bool left = false, middle = false, shift = false;
-    double scroll = 0.0;
-    bool overPanel = false; // Dear ImGui wants the mouse
-};
-
 Pointer windowPointer(GLFWwindow* window) {
     Pointer m;
     double cx = 0, cy = 0;
@@ -137,127 +132,6 @@ Pointer windowPointer(GLFWwindow* window) {
     m.scroll = std::exchange(events(window).scroll, 0.0);
     m.overPanel = ImGui::GetIO().WantCaptureMouse;
     return m;
-}
-
-/// The mouse in the 3D view: orbit, pan, zoom, drag a light marker, click a pixel.
-class Mouse {
-  public:
-    void update(const Pointer& m, ViewerState& s, int viewWidth, int viewHeight) {
-        const glm::vec2 p = m.p;
-        const bool left = m.left, middle = m.middle, shift = m.shift;
-        const bool inView = p.x >= 0 && p.y >= 0 && p.x < float(viewWidth) &&
-                            p.y < float(viewHeight) && !m.overPanel;
-        const int n = s.split.views(), w = std::max(1, viewWidth / n);
-        if ((left || middle) && !down_ && inView) {
-            down_ = true;
-            moved_ = false;
-            press_ = last_ = p;
-            light_ = left && !shift ? pickLight(s, p, w, viewHeight) : -1;
-        }
-        if (!left && !middle && down_) {
-            if (!moved_) {
-                const int v = std::min(int(p.x) / w, n - 1);
-                s.inspect(int(p.x) - v * w, int(p.y), v, viewWidth, viewHeight);
-            }
-            down_ = false;
-        }
-        if (down_) {
-            const glm::vec2 d = p - last_;
-            moved_ = moved_ || glm::length(p - press_) > 2.0f;
-            if (light_ >= 0)
-                dragLight(s, p, w, viewHeight);
-            else if (middle || shift)
-                camera::pan(s.scene.camera, d.x, d.y, viewHeight);
-            else if (d != glm::vec2(0))
-                camera::orbit(s.scene.camera, 0.4f * d.x, 0.4f * d.y);
-            last_ = p;
-        }
-        if (m.scroll != 0.0 && inView)
-            camera::zoom(s.scene.camera, float(std::pow(1.1, m.scroll)));
-    }
-
-  private:
-    int pickLight(const ViewerState& s, const glm::vec2& p, int w, int h) {
-        if (!s.overlays.lightMarkers)
-            return -1;
-        const float x = std::fmod(p.x, float(w));
-        for (std::size_t i = 0; i < s.scene.lights.size(); ++i) {
-            const Light& l = s.scene.lights[i];
-            if (l.directional)
-                continue;
-            const glm::vec3 win = camera::project(
-                s.scene.camera, camera::lightWorldPosition(s.scene.camera, l), w, h);
-            if (win.z > 0 && win.z < 1 && glm::length(glm::vec2(win.x - x, win.y - p.y)) < 8.0f) {
-                depth_ = win.z;
-                offset_ = float(int(p.x) / w * w);
-                return int(i);
-            }
-        }
-        return -1;
-    }
-
-    void dragLight(ViewerState& s, const glm::vec2& p, int w, int h) {
-        if (std::size_t(light_) >= s.scene.lights.size())
-            return;
-        Light& l = s.scene.lights[std::size_t(light_)];
-        camera::placeLight(
-            s.scene.camera, l,
-            camera::unproject(s.scene.camera, glm::vec3(p.x - offset_, p.y, depth_), w, h));
-        s.selectedLight = light_;
-    }
-
-    bool down_ = false, moved_ = false;
-    glm::vec2 press_{0}, last_{0};
-    int light_ = -1;
-    float depth_ = 0.5f, offset_ = 0.0f;
-};
-
-void handleKey(int key, ViewerState& s, bool& quit, std::string& screenshot) {
-    switch (key) {
-    case GLFW_KEY_1:
-    case GLFW_KEY_2:
-    case GLFW_KEY_3:
-    case GLFW_KEY_4:
-        s.scene.shading = Shading(key - GLFW_KEY_1);
-        break;
-    case GLFW_KEY_R:
-        s.scene.camera = s.home;
-        break;
-    case GLFW_KEY_F:
-        camera::frame(s.scene.camera, s.scene);
-        break;
-    case GLFW_KEY_O:
-        camera::setProjection(s.scene.camera, s.scene.camera.projection == Projection::Perspective
-                                                  ? Projection::Orthographic
-                                                  : Projection::Perspective);
-        break;
-    case GLFW_KEY_S:
-        s.split.enabled = !s.split.enabled;
-        break;
-    case GLFW_KEY_D:
-        s.split.heatMap = !s.split.heatMap;
-        break;
-    case GLFW_KEY_W:
-        s.overlays.wireframe = !s.overlays.wireframe;
-        break;
-    case GLFW_KEY_N:
-        s.overlays.vertexNormals = !s.overlays.vertexNormals;
-        break;
-    case GLFW_KEY_L:
-        s.overlays.lightMarkers = !s.overlays.lightMarkers;
-        break;
-    case GLFW_KEY_H:
-        s.help = !s.help;
-        break;
-    case GLFW_KEY_P:
-        screenshot = freeScreenshotName();
-        break;
-    case GLFW_KEY_ESCAPE:
-        quit = true;
-        break;
-    default:
-        break;
-    }
 }
 
 // Everything that can be checked is checked before a window opens.
@@ -327,7 +201,7 @@ struct FrameWork {
 };
 
 // Runs the script's next line, if its turn has come, and takes what it asks of the window.
-void runScriptLine(ScriptRun& run, ViewerState& state, Events& ev, FrameWork& frame, int viewWidth,
+void runScriptLine(ScriptRun& run, lab::Session& state, Events& ev, FrameWork& frame, int viewWidth,
                    int viewHeight, YoursSide& yours) {
     if (run.waitFrames > 0) {
         --run.waitFrames;
@@ -345,48 +219,52 @@ void runScriptLine(ScriptRun& run, ViewerState& state, Events& ev, FrameWork& fr
         return;
     frame.line = &run.script.lines()[run.next++];
     try {
-        const WindowAction a = apply(*frame.line, state, viewWidth, viewHeight);
+        const lab::Action a = apply(*frame.line, state, viewWidth, viewHeight);
         switch (a.kind) {
-        case WindowAction::Open:
+        case lab::Action::Open:
             frame.requests.open = a.path;
             break;
-        case WindowAction::Save:
+        case lab::Action::Save:
             frame.requests.save = a.path;
             break;
-        case WindowAction::Screenshot:
+        case lab::Action::Screenshot:
             frame.requests.screenshot = a.path;
             break;
-        case WindowAction::WindowScreenshot:
+        case lab::Action::WindowScreenshot:
             frame.windowShot = a.path;
             break;
-        case WindowAction::Wait:
+        case lab::Action::Wait:
             run.waitFrames = a.frames;
             break;
-        case WindowAction::Benchmark:
+        case lab::Action::Benchmark:
             run.benchFrames = run.benchTotal = a.frames;
             run.benchStart = Clock::now();
             run.benchYours = -1.0; // read at the next frame's end (ViewRenderer's count)
             break;
-        case WindowAction::Quit:
+        case lab::Action::Quit:
             frame.quit = true;
             break;
-        case WindowAction::Mouse:
+        case lab::Action::Mouse:
             run.pointer = Pointer{{a.x, a.y}, a.left, a.middle, a.shift, a.scroll};
             break;
-        case WindowAction::Drop:
+        case lab::Action::Drop:
             ev.drops.push_back(a.path); // as a file dropped on the window
             break;
-        case WindowAction::Shaders:
-        case WindowAction::Reload:
-        case WindowAction::WaitReload:
-        case WindowAction::Check:
-        case WindowAction::Probe:
-        case WindowAction::Inspect:
-        case WindowAction::Inspector:
-        case WindowAction::Watch:
+        case lab::Action::Shaders:
+        case lab::Action::Reload:
+        case lab::Action::WaitReload:
+        case lab::Action::Check:
+        case lab::Action::Probe:
+        case lab::Action::Inspect:
+        case lab::Action::Inspector:
+        case lab::Action::Watch:
             yours.apply(a, state);
             break;
-        case WindowAction::None:
+        case lab::Action::Print:
+            std::fwrite(a.text.data(), 1, a.text.size(), stdout);
+            std::fflush(stdout);
+            break;
+        case lab::Action::None:
             break;
         }
     } catch (const Error& e) {
@@ -395,11 +273,16 @@ void runScriptLine(ScriptRun& run, ViewerState& state, Events& ev, FrameWork& fr
 }
 
 // Keys and the mouse (the window's, or the script's pointer) change the state.
-void handleInput(GLFWwindow* window, Events& ev, ScriptRun& run, Mouse& mouse, ViewerState& state,
+void handleInput(GLFWwindow* window, Events& ev, ScriptRun& run, Mouse& mouse, lab::Session& state,
                  FrameWork& frame, int viewWidth, int viewHeight) {
     if (!ImGui::GetIO().WantCaptureKeyboard)
-        for (int key : std::exchange(ev.keys, {}))
-            handleKey(key, state, frame.quit, frame.requests.screenshot);
+        for (int key : std::exchange(ev.keys, {})) {
+            const lab::KeyAction k =
+                lab::pressKey(state, key == GLFW_KEY_ESCAPE ? lab::KEY_ESCAPE : key);
+            if (k == lab::KeyAction::Screenshot)
+                frame.requests.screenshot = freeScreenshotName();
+            frame.quit = frame.quit || k == lab::KeyAction::Quit;
+        }
     ev.keys.clear();
     Pointer pointer = windowPointer(window);
     if (run.pointer) {
@@ -410,7 +293,7 @@ void handleInput(GLFWwindow* window, Events& ev, ScriptRun& run, Mouse& mouse, V
 }
 
 // Frames per second and triangles in the view's top-left corner.
-void drawCorner(const ViewerState& state, float fps) {
+void drawCorner(const lab::Session& state, float fps) {
     char corner[96];
     if (fps > 0.0f)
         std::snprintf(corner, sizeof corner, "%.1f fps  %zu triangles  %s", fps, state.triangles(),
@@ -422,7 +305,7 @@ void drawCorner(const ViewerState& state, float fps) {
 }
 
 // Each view of a split says what it shows, where a screenshot has its label too.
-void drawLabels(const ViewerState& state, int viewWidth) {
+void drawLabels(const lab::Session& state, int viewWidth) {
     const int n = state.split.views();
     if (n < 2)
         return;
@@ -443,7 +326,7 @@ void drawLabels(const ViewerState& state, int viewWidth) {
 
 // Opens and saves files as asked and brings the GPU's copy of the scene up to date. Errors go
 // to the panel interactively, and end a script run.
-void syncScene(ViewerState& state, ViewRenderer& views, const FrameWork& frame,
+void syncScene(lab::Session& state, ViewRenderer& views, const FrameWork& frame,
                const ScriptRun& run) {
     try {
         if (!frame.requests.open.empty()) {
@@ -464,7 +347,7 @@ void syncScene(ViewerState& state, ViewRenderer& views, const FrameWork& frame,
 }
 
 // The views, the screenshot asked for, the panel over them and the window's screenshot.
-void drawWindow(ViewerState& state, ViewRenderer& views, const FrameWork& frame,
+void drawWindow(lab::Session& state, ViewRenderer& views, const FrameWork& frame,
                 const ScriptRun& run, int fbw, int fbh, int viewWidth, int viewHeight,
                 check::StudentServer* yours, const Light* referenceLight, const Image* watch) {
     const glm::vec3 bg = state.scene.image.background;
@@ -515,7 +398,7 @@ struct FrameRate {
 };
 
 // After a script's `benchmark N` line's N frames: their time, on stdout.
-void countBenchmarkFrame(ScriptRun& run, const ViewerState& state, const ViewRenderer& views,
+void countBenchmarkFrame(ScriptRun& run, const lab::Session& state, const ViewRenderer& views,
                          int viewWidth, int viewHeight) {
     if (run.benchYours < 0.0)
         run.benchYours = views.yoursSeconds();
@@ -540,7 +423,7 @@ void countBenchmarkFrame(ScriptRun& run, const ViewerState& state, const ViewRen
 int runViewer(const ViewerOptions& options) {
     ScriptRun run;
     run.script = loadScript(options);
-    ViewerState state;
+    lab::Session state;
     Scene scene = options.input ? loadInput(*options.input, options.load) : defaultScene();
     if (!options.input)
         applyView(scene.camera, options.load);

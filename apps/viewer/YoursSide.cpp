@@ -36,7 +36,7 @@ double since(std::chrono::steady_clock::time_point t) {
 class StudentView {
   public:
     StudentView(Scene& s, int width, int height, Shading shading)
-        : scene_(s), image_(s.image), shading_(s.shading), lights_(studentLights(s)) {
+        : scene_(s), image_(s.image), shading_(s.shading), lights_(check::studentLights(s)) {
         s.image.width = std::max(1, width);
         s.image.height = std::max(1, height);
         s.shading = shading;
@@ -69,7 +69,7 @@ YoursSide::YoursSide(const ViewerOptions& options)
     : shaders_(options.checkOptions, options.self, options.checkArguments),
       check_(options.self, options.checkArguments), tools_(options.self, options.checkArguments) {}
 
-void YoursSide::open(const fs::path& vertex, const fs::path& fragment, ViewerState& state) {
+void YoursSide::open(const fs::path& vertex, const fs::path& fragment, lab::Session& state) {
     shaders_.open(vertex, fragment);
     vertexPath_ = vertex.string();
     fragmentPath_ = fragment.string();
@@ -81,7 +81,7 @@ void YoursSide::open(const fs::path& vertex, const fs::path& fragment, ViewerSta
     }
 }
 
-bool YoursSide::drop(const fs::path& file, ViewerState& state) {
+bool YoursSide::drop(const fs::path& file, lab::Session& state) {
     const std::string ext = file.extension().string();
     if (ext != ".vert" && ext != ".frag")
         return false;
@@ -91,7 +91,7 @@ bool YoursSide::drop(const fs::path& file, ViewerState& state) {
     return true;
 }
 
-void YoursSide::showProbe(const std::string& id, ViewerState& state) {
+void YoursSide::showProbe(const std::string& id, lab::Session& state) {
     std::string ids;
     for (auto& [name, scene] : check::probeScenes(PROBE_SIZE)) {
         if (name == id) {
@@ -110,7 +110,7 @@ void YoursSide::startCheck() {
     checkedGeneration_ = shaders_.generation();
 }
 
-void YoursSide::update(ViewerState& state, bool scripted, int viewWidth, int viewHeight) {
+void YoursSide::update(lab::Session& state, bool scripted, int viewWidth, int viewHeight) {
     shaders_.update();
     state.shaderNames = shaders_.drawnNames();
     state.yoursGeneration = shaders_.generation();
@@ -138,7 +138,7 @@ void YoursSide::update(ViewerState& state, bool scripted, int viewWidth, int vie
     }
 }
 
-void YoursSide::followStage(ViewerState& state, bool scripted) {
+void YoursSide::followStage(lab::Session& state, bool scripted) {
     const int g = shaders_.generation();
     if (g == 0 || check_.generation() != g) {
         state.yoursStage.clear(); // not known for this version yet
@@ -160,7 +160,7 @@ void YoursSide::followStage(ViewerState& state, bool scripted) {
     reference = follows;
 }
 
-void YoursSide::updateTrace(ViewerState& state, bool scripted) {
+void YoursSide::updateTrace(lab::Session& state, bool scripted) {
     if (state.inspections != inspectionSeen_) {
         inspectionSeen_ = state.inspections;
         inspectionSince_ = Clock::now();
@@ -199,7 +199,7 @@ void YoursSide::updateTrace(ViewerState& state, bool scripted) {
     }
 }
 
-void YoursSide::updateWatch(ViewerState& state, bool scripted, int viewWidth, int viewHeight) {
+void YoursSide::updateWatch(lab::Session& state, bool scripted, int viewWidth, int viewHeight) {
     if (state.watch.empty()) {
         tools_.stopWatch();
         watchWanted_.clear();
@@ -224,39 +224,39 @@ void YoursSide::updateWatch(ViewerState& state, bool scripted, int viewWidth, in
     watchStarted_ = watchWanted_;
 }
 
-const Image* YoursSide::watchImage(const ViewerState& state) const {
+const Image* YoursSide::watchImage(const lab::Session& state) const {
     static const Image none;
     if (state.watch.empty())
         return nullptr;
     return tools_.watchImage() ? &*tools_.watchImage() : &none;
 }
 
-void YoursSide::apply(const WindowAction& a, ViewerState& state) {
-    const char* command = a.kind == WindowAction::Reload ? "reload" : "wait-reload";
+void YoursSide::apply(const lab::Action& a, lab::Session& state) {
+    const char* command = a.kind == lab::Action::Reload ? "reload" : "wait-reload";
     switch (a.kind) {
-    case WindowAction::Shaders:
+    case lab::Action::Shaders:
         open(a.path, a.second, state);
         startWait(Wait::Settle);
         break;
-    case WindowAction::Reload:
-    case WindowAction::WaitReload:
+    case lab::Action::Reload:
+    case lab::Action::WaitReload:
         if (!active())
             throw Error(std::string(command) + ": no shaders open (shaders VERT FRAG first)");
-        if (a.kind == WindowAction::Reload)
+        if (a.kind == lab::Action::Reload)
             reload();
-        startWait(a.kind == WindowAction::Reload ? Wait::Settle : Wait::Change);
+        startWait(a.kind == lab::Action::Reload ? Wait::Settle : Wait::Change);
         break;
-    case WindowAction::Check:
+    case lab::Action::Check:
         startWait(Wait::Check);
         break;
-    case WindowAction::Probe:
+    case lab::Action::Probe:
         showProbe(a.path, state);
         break;
-    case WindowAction::Inspect:
-    case WindowAction::Inspector:
+    case lab::Action::Inspect:
+    case lab::Action::Inspector:
         startWait(Wait::Trace);
         break;
-    case WindowAction::Watch:
+    case lab::Action::Watch:
         if (!state.watch.empty()) {
             if (!active())
                 throw Error("watch: no shaders open (shaders VERT FRAG first)");
@@ -280,7 +280,7 @@ void YoursSide::startWait(Wait w) {
     waitStart_ = std::chrono::steady_clock::now();
 }
 
-bool YoursSide::waiting(const ViewerState& state) {
+bool YoursSide::waiting(const lab::Session& state) {
     const double waited =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - waitStart_).count();
     switch (wait_) {
@@ -347,7 +347,7 @@ bool YoursSide::waiting(const ViewerState& state) {
     return false;
 }
 
-void YoursSide::drawPanel(ViewerState& state) {
+void YoursSide::drawPanel(lab::Session& state) {
     ImGui::InputText("vertex", &vertexPath_);
     ImGui::InputText("fragment", &fragmentPath_);
     if (ImGui::Button("open pair") && !vertexPath_.empty() && !fragmentPath_.empty())
@@ -387,7 +387,7 @@ void YoursSide::drawPanel(ViewerState& state) {
                     check_.generation() == shaders_.generation() ? "" : ", of an older version");
         if (!check_.error().empty())
             ImGui::TextWrapped("%s", check_.error().c_str());
-        for (const CheckFinding& f : check_.findings())
+        for (const check::CheckFinding& f : check_.findings())
             ImGui::TextWrapped("%s (%.0f%%): %s", f.id.c_str(), 100.0 * f.confidence,
                                f.text.c_str());
         if (const Light* l = referenceLight()) {

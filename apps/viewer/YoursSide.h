@@ -1,10 +1,10 @@
 #pragma once
 
-#include "BackgroundCheck.h"
-#include "Script.h"
-#include "StudentShaders.h"
-#include "StudentTools.h"
-#include "ViewerState.h"
+#include "llum/check/BackgroundCheck.h"
+#include "llum/check/StudentShaders.h"
+#include "llum/check/StudentTools.h"
+#include "llum/lab/Script.h"
+#include "llum/lab/Session.h"
 
 #include <chrono>
 #include <filesystem>
@@ -26,12 +26,12 @@ class YoursSide {
     /// Opens a pair; with no side showing "yours" yet, the split becomes "yours | phong" with
     /// the heat map.
     void open(const std::filesystem::path& vertex, const std::filesystem::path& fragment,
-              ViewerState& state);
+              lab::Session& state);
     void reload() { shaders_.reload(); }
     /// A file dropped on the window: a .vert or .frag is one of the pair (the pair opens once
     /// both are known: dropped together, one after the other, or beside an open pair). False
     /// for any other file.
-    bool drop(const std::filesystem::path& file, ViewerState& state);
+    bool drop(const std::filesystem::path& file, lab::Session& state);
 
     /// Once a frame before drawing: watches, tries, compiles, starts and polls the check; sets
     /// the reference side's shading to the stage llum check read in the program (once per
@@ -40,15 +40,15 @@ class YoursSide {
     /// state has held still a moment: a drag does not start a process a frame), and takes
     /// what they give. In a scripted run every new status line (and error) is printed on
     /// stdout. `viewWidth` x `viewHeight` is the 3D area.
-    void update(ViewerState& state, bool scripted, int viewWidth, int viewHeight);
+    void update(lab::Session& state, bool scripted, int viewWidth, int viewHeight);
 
     /// What the yours sides show instead of the program's image while a variable is watched
     /// (the last watch image, or an empty image until there is one); null otherwise.
-    const Image* watchImage(const ViewerState& state) const;
+    const Image* watchImage(const lab::Session& state) const;
 
     /// Replaces the scene by llum check's probe `id` (the split stays "yours | reference").
     /// Throws Error for an id that is no probe.
-    static void showProbe(const std::string& id, ViewerState& state);
+    static void showProbe(const std::string& id, lab::Session& state);
 
     /// The light llum check read back from the program drawing now, when it fixes one: the
     /// reference sides are lit by it instead of the scene's lights.
@@ -60,7 +60,7 @@ class YoursSide {
     /// A script's shaders, reload, wait-reload, check, probe, inspect (of a yours view),
     /// inspector or watch line (all but probe then wait). Throws Error when there is no pair to
     /// reload, check or watch, or no such probe.
-    void apply(const WindowAction& action, ViewerState& state);
+    void apply(const lab::Action& action, lab::Session& state);
 
     /// What a script line waits for: the pair settled (tried and compiled, or refused), one
     /// more change on disk settled, the check of the program drawing now, the trace of the
@@ -70,19 +70,19 @@ class YoursSide {
     /// True while the script must wait; prints check's JSON, the inspector's text (the trace,
     /// then the reference's explanation) or the watch's note on stdout when it is done.
     /// Throws Error when a wait runs past its time.
-    bool waiting(const ViewerState& state);
+    bool waiting(const lab::Session& state);
 
     /// The panel's "Your shaders" section.
-    void drawPanel(ViewerState& state);
+    void drawPanel(lab::Session& state);
 
   private:
     void startCheck();
-    void followStage(ViewerState& state, bool scripted);
-    void updateTrace(ViewerState& state, bool scripted);
-    void updateWatch(ViewerState& state, bool scripted, int viewWidth, int viewHeight);
+    void followStage(lab::Session& state, bool scripted);
+    void updateTrace(lab::Session& state, bool scripted);
+    void updateWatch(lab::Session& state, bool scripted, int viewWidth, int viewHeight);
 
-    StudentShaders shaders_;
-    BackgroundCheck check_;
+    check::StudentShaders shaders_;
+    check::BackgroundCheck check_;
     std::string printed_;
     std::string vertexPath_, fragmentPath_; // the panel's fields
     Wait wait_ = Wait::None;
@@ -92,7 +92,7 @@ class YoursSide {
     std::optional<Light> reference_;
     int stageFollowed_ = 0; ///< the generation whose stage the reference side was set to
 
-    StudentTools tools_;
+    check::StudentTools tools_;
     using Clock = std::chrono::steady_clock;
     int inspectionSeen_ = -1, inspectionTraced_ = -1;
     Clock::time_point inspectionSince_;

@@ -95,4 +95,9 @@ class Subprocess {
     std::chrono::steady_clock::time_point start_;
 };
 
+/// Reads exactly `n` bytes from the descriptor (a child's pipe), again after a signal and a
+/// short read; false at the end of the input or on an error. `waiting`, when given, is asked
+/// every 100 ms while a read would block (the caller's interruption: it may throw).
+bool readExact(int fd, void* data, std::size_t n, void (*waiting)() = nullptr);
+
 } // namespace llum::io

@@ -28,6 +28,9 @@ llum_add_layer(llum_check
   MoodleWorksheet.cpp
   Rubric.cpp
   Similarity.cpp
+  BackgroundCheck.cpp
+  StudentShaders.cpp
+  StudentTools.cpp
 )
 # src: the GLSL lexer of llum_glsl (src/glsl/Lexer.h), for the similarity of submissions
 target_include_directories(llum_check PRIVATE ${PROJECT_SOURCE_DIR}/src/gl ${PROJECT_SOURCE_DIR}/src)

@@ -37,31 +37,7 @@ template <class T> void putValue(std::string& out, const T& v) {
     out.append(reinterpret_cast<const char*>(&v), sizeof v);
 }
 
-// Reads exactly `n` bytes; false at the end of the input. `waiting`, when given, is asked
-// between reads that would block (the caller's interruption), every 100 ms.
-bool readExact(int fd, void* data, std::size_t n, void (*waiting)() = nullptr) {
-    char* c = static_cast<char*>(data);
-    while (n > 0) {
-        if (waiting) {
-            pollfd p{fd, POLLIN, 0};
-            const int ready = ::poll(&p, 1, 100);
-            if (ready < 0 && errno != EINTR)
-                return false;
-            if (ready <= 0) {
-                waiting();
-                continue;
-            }
-        }
-        const ssize_t r = ::read(fd, c, n);
-        if (r < 0 && (errno == EINTR || errno == EAGAIN))
-            continue;
-        if (r <= 0)
-            return false;
-        c += r;
-        n -= std::size_t(r);
-    }
-    return true;
-}
+using io::readExact; // llum/Subprocess.h
 
 bool readString(int fd, std::string& s, void (*waiting)() = nullptr) {
     std::uint64_t n = 0;

@@ -64,19 +64,7 @@ struct Writer {
     }
 };
 
-bool readExact(int fd, void* p, std::size_t n) {
-    char* c = static_cast<char*>(p);
-    while (n > 0) {
-        const ssize_t r = ::read(fd, c, n);
-        if (r < 0 && errno == EINTR)
-            continue;
-        if (r <= 0)
-            return false;
-        c += r;
-        n -= std::size_t(r);
-    }
-    return true;
-}
+using io::readExact; // llum/Subprocess.h
 
 struct Reader {
     int fd;

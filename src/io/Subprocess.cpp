@@ -225,4 +225,28 @@ double Subprocess::seconds() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
 
+bool readExact(int fd, void* data, std::size_t n, void (*waiting)()) {
+    char* c = static_cast<char*>(data);
+    while (n > 0) {
+        if (waiting) {
+            pollfd p{fd, POLLIN, 0};
+            const int ready = ::poll(&p, 1, 100);
+            if (ready < 0 && errno != EINTR)
+                return false;
+            if (ready <= 0) {
+                waiting();
+                continue;
+            }
+        }
+        const ssize_t r = ::read(fd, c, n);
+        if (r < 0 && (errno == EINTR || errno == EAGAIN))
+            continue;
+        if (r <= 0)
+            return false;
+        c += r;
+        n -= std::size_t(r);
+    }
+    return true;
+}
+
 } // namespace llum::io

@@ -8,5 +8,8 @@ llum_add_layer(llum_lab
   SceneEdits.cpp
   InspectedPoint.cpp
   LoopGuard.cpp
+  Session.cpp
+  Script.cpp
+  Input.cpp
 )
-target_link_libraries(llum_lab PUBLIC llum_core llum_soft)
+target_link_libraries(llum_lab PUBLIC llum_core llum_soft PRIVATE llum_scene)

@@ -1,12 +1,15 @@
 #include "llum/lab/SceneEdits.h"
 
 #include "llum/Error.h"
+#include "llum/Names.h"
 #include "llum/Primitives.h"
+#include "llum/SceneLoader.h"
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
 #include <cmath>
+#include <optional>
 #include <string>
 
 namespace llum::lab::edit {
@@ -57,6 +60,12 @@ void setDirection(Light& l, const glm::vec3& d) {
     l.directional = true;
 }
 
+void movePosition(Light& l, const glm::vec3& p) {
+    if (!finite(p))
+        throw UsageError("a light's position is three finite numbers");
+    l.position = p;
+}
+
 void setColour(Light& l, const glm::vec3& c) {
     l.color = colour(c);
 }
@@ -97,6 +106,18 @@ Material material(const Material& m) {
     return m;
 }
 
+Material material(const std::vector<float>& v) {
+    if (v.size() != 10)
+        throw UsageError("a material is ten numbers (ka rgb, kd rgb, ks rgb, n), not " +
+                         std::to_string(v.size()));
+    return material(Material{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}, {v[6], v[7], v[8]}, v[9]});
+}
+
+void setMaterial(Object& o, const Material& m) {
+    o.spec.material = material(m);
+    o.mesh.setMaterial(m);
+}
+
 void setNormals(ObjectSpec& spec, NormalsMode mode) {
     if (mode == NormalsMode::File && spec.primitive)
         throw UsageError("a primitive has no file normals (use vertex or face)");
@@ -113,6 +134,40 @@ void setSubdivisions(ObjectSpec& spec, int n) {
         throw UsageError("subdivisions apply to " + parameterRanges("subdivisions") +
                          (p == nullptr ? "" : ", not " + std::to_string(n)));
     spec.*p->field = n;
+}
+
+void setNormals(Scene& scene, const std::string& mode) {
+    const std::optional<NormalsMode> m = parse<NormalsMode>(mode);
+    if (!m || *m == NormalsMode::File)
+        throw UsageError("normals are face or vertex, not \"" + mode + "\"");
+    for (Object& o : scene.objects) {
+        o.spec.normals = *m;
+        o.spec.preferFileNormals = false;
+        buildObject(o);
+    }
+}
+
+void setWeighting(Scene& scene, const std::string& mode) {
+    const std::optional<Weighting> w = parse<Weighting>(mode);
+    if (!w)
+        throw UsageError("the weighting is uniform, area or angle, not \"" + mode + "\"");
+    for (Object& o : scene.objects) {
+        o.spec.weighting = *w;
+        buildObject(o);
+    }
+}
+
+void setSubdivisions(Scene& scene, int n) {
+    bool any = false;
+    for (Object& o : scene.objects)
+        if (takesSubdivisions(o.spec)) {
+            setSubdivisions(o.spec, n);
+            buildObject(o);
+            any = true;
+        }
+    if (!any)
+        throw UsageError("no object of this scene takes subdivisions (" +
+                         parameterRanges("subdivisions") + ")");
 }
 
 } // namespace llum::lab::edit

@@ -8,5 +8,6 @@ llum_add_layer(llum_lecture
   Experiments.cpp
   Sweep.cpp
   RatioInterval.cpp
+  Bench.cpp
 )
-target_link_libraries(llum_lecture PUBLIC llum_core llum_gl PRIVATE llum_scene llum_io)
+target_link_libraries(llum_lecture PUBLIC llum_core llum_gl PRIVATE llum_scene llum_io llum_soft nlohmann_json::nlohmann_json)

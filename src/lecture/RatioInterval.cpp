@@ -22,6 +22,12 @@ double binomialHalfCdf(std::size_t n, std::size_t k) {
 
 } // namespace
 
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n == 0 ? 0.0 : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
 double medianIntervalCoverage(std::size_t pairs, std::size_t rank) {
     if (rank == 0 || 2 * rank > pairs + 1)
         return 0.0;
@@ -48,7 +54,7 @@ RatioInterval ratioInterval(const std::vector<double>& baseMs, const std::vector
         ratios[i] = otherMs[i] / std::max(baseMs[i], 1e-9);
     std::sort(ratios.begin(), ratios.end());
     const std::size_t n = r.pairs;
-    r.median = n % 2 ? ratios[n / 2] : 0.5 * (ratios[n / 2 - 1] + ratios[n / 2]);
+    r.median = median(ratios);
     const std::size_t k = std::max<std::size_t>(medianIntervalRank(n, level), 1);
     r.low = ratios[k - 1];
     r.high = ratios[n - k];

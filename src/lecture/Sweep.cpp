@@ -1,5 +1,6 @@
 #include "llum/lecture/Sweep.h"
 #include "llum/lecture/LectureScenes.h"
+#include "llum/lecture/RatioInterval.h"
 
 #include "llum/SceneLoader.h"
 
@@ -14,12 +15,6 @@ namespace llum::lecture {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n == 0 ? 0.0 : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 Scene gridScene(int side, int lights, int resolution) {
     Scene s;

@@ -4,6 +4,7 @@
 
 #include "llum/Error.h"
 #include "llum/Primitives.h"
+#include "llum/SceneLoader.h"
 
 #include <gtest/gtest.h>
 
@@ -11,6 +12,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 using namespace llum;
 namespace edit = llum::lab::edit;
@@ -153,4 +155,85 @@ TEST(LabEdits, NormalsAndSubdivisionsByWhatTheObjectIs) {
     cube.primitive = Primitive::Cube;
     EXPECT_EQ(refusal([&] { edit::setSubdivisions(cube, 2); }), ranges);
     EXPECT_EQ(refusal([&] { edit::setSubdivisions(model, 2); }), ranges);
+}
+
+namespace {
+
+// A quad of 2 subdivisions and a cube, their meshes built as a scene file's are.
+Scene quadAndCube() {
+    Scene s;
+    s.objects.resize(2);
+    s.objects[0].spec.primitive = Primitive::Quad;
+    s.objects[0].spec.subdivisions = 2;
+    s.objects[1].spec.primitive = Primitive::Cube;
+    for (Object& o : s.objects)
+        buildObject(o);
+    return s;
+}
+
+} // namespace
+
+// The page's controls: every object at once, each mesh rebuilt; a refused value changes none.
+TEST(LabEdits, ThePagesEditsActOnEveryObjectAndRebuildIt) {
+    Scene s = quadAndCube();
+    EXPECT_EQ(s.objects[0].mesh.triangleCount(), 2u * 2u * 2u); // 2 x 2 cells, 2 triangles each
+    edit::setSubdivisions(s, 5);
+    EXPECT_EQ(s.objects[0].spec.subdivisions, 5);
+    EXPECT_EQ(s.objects[0].mesh.triangleCount(), 2u * 5u * 5u);
+    EXPECT_EQ(s.objects[1].mesh.triangleCount(), 12u); // the cube takes none
+    Scene cube;
+    cube.objects = {s.objects[1]};
+    EXPECT_EQ(refusal([&] { edit::setSubdivisions(cube, 3); }),
+              "no object of this scene takes subdivisions (" + parameterRanges("subdivisions") +
+                  ")");
+
+    s.objects[1].mesh = Mesh{}; // rebuilt by the edit, whatever it was
+    edit::setWeighting(s, "angle");
+    EXPECT_EQ(s.objects[0].spec.weighting, Weighting::Angle);
+    EXPECT_EQ(s.objects[1].spec.weighting, Weighting::Angle);
+    EXPECT_EQ(s.objects[1].mesh.triangleCount(), 12u);
+    EXPECT_EQ(refusal([&] { edit::setWeighting(s, "equal"); }),
+              "the weighting is uniform, area or angle, not \"equal\"");
+
+    s.objects[1].spec.preferFileNormals = true;
+    edit::setNormals(s, "face");
+    EXPECT_EQ(s.objects[0].spec.normals, NormalsMode::Face);
+    EXPECT_EQ(s.objects[1].spec.normals, NormalsMode::Face);
+    EXPECT_FALSE(s.objects[1].spec.preferFileNormals);
+    EXPECT_EQ(refusal([&] { edit::setNormals(s, "file"); }),
+              "normals are face or vertex, not \"file\"");
+    EXPECT_EQ(s.objects[0].spec.normals, NormalsMode::Face);
+}
+
+TEST(LabEdits, ThePagesMaterialAndLightPosition) {
+    const Material m = edit::material(
+        std::vector<float>{0.1f, 0.2f, 0.3f, 0.4f, 0.5f, 0.6f, 0.7f, 0.8f, 0.9f, 12.0f});
+    EXPECT_EQ(m.ambient, glm::vec3(0.1f, 0.2f, 0.3f));
+    EXPECT_EQ(m.diffuse, glm::vec3(0.4f, 0.5f, 0.6f));
+    EXPECT_EQ(m.specular, glm::vec3(0.7f, 0.8f, 0.9f));
+    EXPECT_EQ(m.shininess, 12.0f);
+    EXPECT_EQ(refusal([&] { edit::material(std::vector<float>(9, 0.5f)); }),
+              "a material is ten numbers (ka rgb, kd rgb, ks rgb, n), not 9");
+    std::vector<float> negative(10, 0.5f);
+    negative[4] = -0.5f;
+    EXPECT_EQ(refusal([&] { edit::material(negative); }),
+              "a colour is three finite numbers, none negative");
+
+    Scene s = quadAndCube();
+    edit::setMaterial(s.objects[1], m);
+    EXPECT_EQ(s.objects[1].spec.material->diffuse, m.diffuse);
+    ASSERT_TRUE(s.objects[1].mesh.uniformMaterial().has_value());
+    EXPECT_EQ(s.objects[1].mesh.uniformMaterial()->diffuse, m.diffuse);
+
+    Light l;
+    l.directional = true;
+    l.direction = {0, 0, -1};
+    edit::movePosition(l, {1, 2, 3});
+    EXPECT_EQ(l.position, glm::vec3(1, 2, 3));
+    EXPECT_TRUE(l.directional); // a slider moves a position, it does not change the kind
+    EXPECT_EQ(refusal([&] {
+                  edit::movePosition(l, {1, NaN, 3});
+              }),
+              "a light's position is three finite numbers");
+    EXPECT_EQ(l.position, glm::vec3(1, 2, 3));
 }

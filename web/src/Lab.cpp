@@ -44,6 +44,17 @@ template <class F> std::string tryChange(Scene& scene, F&& change) {
     }
 }
 
+// Runs an edit that checks everything before it changes anything (lab::edit's setters), on the
+// scene itself: no copy of its meshes per slider step.
+template <class F> std::string tryEdit(F&& edit) {
+    try {
+        edit();
+        return {};
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+}
+
 // Why WebGL2 cannot draw the scene as SPEC §2 says, or "".
 std::string gpuCannot(const Scene& scene) {
     if (scene.shading == Shading::Flat && scene.provokingVertex == ProvokingVertex::First)
@@ -123,16 +134,7 @@ std::string Lab::setShading(const std::string& mode) {
 
 std::string Lab::setNormals(const std::string& mode) {
     meshesChanged_ = true;
-    return tryChange(scene_, [&](Scene& s) {
-        const std::optional<NormalsMode> m = parse<NormalsMode>(mode);
-        if (!m || *m == NormalsMode::File)
-            throw UsageError("normals are face or vertex, not \"" + mode + "\"");
-        for (Object& o : s.objects) {
-            o.spec.normals = *m;
-            o.spec.preferFileNormals = false;
-            buildObject(o);
-        }
-    });
+    return tryChange(scene_, [&](Scene& s) { lab::edit::setNormals(s, mode); });
 }
 
 std::string Lab::setSize(int width, int height) {
@@ -148,15 +150,7 @@ std::string Lab::setSize(int width, int height) {
 
 std::string Lab::setWeighting(const std::string& mode) {
     meshesChanged_ = true;
-    return tryChange(scene_, [&](Scene& s) {
-        const std::optional<Weighting> w = parse<Weighting>(mode);
-        if (!w)
-            throw UsageError("the weighting is uniform, area or angle, not \"" + mode + "\"");
-        for (Object& o : s.objects) {
-            o.spec.weighting = *w;
-            buildObject(o);
-        }
-    });
+    return tryChange(scene_, [&](Scene& s) { lab::edit::setWeighting(s, mode); });
 }
 
 std::string Lab::weighting() const {
@@ -167,18 +161,7 @@ std::string Lab::weighting() const {
 
 std::string Lab::setSubdivisions(int n) {
     meshesChanged_ = true;
-    return tryChange(scene_, [&](Scene& s) {
-        bool any = false;
-        for (Object& o : s.objects)
-            if (lab::edit::takesSubdivisions(o.spec)) {
-                lab::edit::setSubdivisions(o.spec, n);
-                buildObject(o);
-                any = true;
-            }
-        if (!any)
-            throw UsageError("no object of this scene takes subdivisions (" +
-                             parameterRanges("subdivisions") + ")");
-    });
+    return tryChange(scene_, [&](Scene& s) { lab::edit::setSubdivisions(s, n); });
 }
 
 int Lab::subdivisions() const {
@@ -258,9 +241,8 @@ std::vector<float> Lab::lightPosition(int light) const {
     return {p.x, p.y, p.z};
 }
 
-void Lab::setLightPosition(int light, float x, float y, float z) {
-    if (light >= 0 && light < lightCount())
-        scene_.lights[std::size_t(light)].position = {x, y, z};
+std::string Lab::setLightPosition(int light, float x, float y, float z) {
+    return tryEdit([&] { lab::edit::movePosition(*lightAt(scene_, light), glm::vec3(x, y, z)); });
 }
 
 std::vector<float> Lab::material(int object) const {
@@ -273,14 +255,11 @@ std::vector<float> Lab::material(int object) const {
             m.diffuse.z, m.specular.x, m.specular.y, m.specular.z, m.shininess};
 }
 
-void Lab::setMaterial(int object, const std::vector<float>& v) {
-    if (object < 0 || object >= objectCount() || v.size() != 10)
-        return;
-    const Material m{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}, {v[6], v[7], v[8]}, v[9]};
-    Object& o = scene_.objects[std::size_t(object)];
-    o.spec.material = m;
-    o.mesh.setMaterial(m);
-    meshesChanged_ = true;
+std::string Lab::setMaterial(int object, const std::vector<float>& v) {
+    return tryEdit([&] {
+        lab::edit::setMaterial(lab::edit::object(scene_, object), lab::edit::material(v));
+        meshesChanged_ = true;
+    });
 }
 
 std::string Lab::setRenderer(const std::string& name) {

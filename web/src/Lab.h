@@ -52,7 +52,7 @@ class Lab {
 
     int lightCount() const { return int(scene_.lights.size()); }
     std::vector<float> lightPosition(int light) const;
-    void setLightPosition(int light, float x, float y, float z);
+    std::string setLightPosition(int light, float x, float y, float z);
     std::vector<float> lightColor(int light) const; ///< If, rgb
     std::string setLightColor(int light, float r, float g, float b);
     /// world or eye: the scene file's light "space" (the same numbers read in SCA or SCO).
@@ -75,7 +75,7 @@ class Lab {
     int objectCount() const { return int(scene_.objects.size()); }
     /// An object's material: ka rgb, kd rgb, ks rgb, n (10 values; none for no such object).
     std::vector<float> material(int object) const;
-    void setMaterial(int object, const std::vector<float>& values);
+    std::string setMaterial(int object, const std::vector<float>& values);
 
     /// "gpu": llum's GlRenderer on a WebGL2 context of the canvas #gl-canvas (made on the
     /// first call); "cpu": the CPU reference. Returns "" or why not (no WebGL2: the renderer

@@ -11,6 +11,8 @@
 #include <glm/vec3.hpp>
 
 #include <cstddef>
+#include <string>
+#include <vector>
 
 namespace llum::lab::edit {
 
@@ -25,6 +27,8 @@ glm::vec3 colour(const glm::vec3& c);
 void setPosition(Light& l, const glm::vec3& p);
 /// A directional light along `d`, normalised: finite and not the zero vector.
 void setDirection(Light& l, const glm::vec3& d);
+/// A light's position as the page's sliders move it: finite; a directional light stays one.
+void movePosition(Light& l, const glm::vec3& p);
 void setColour(Light& l, const glm::vec3& c);
 /// Attaching a light to the camera makes it an eye-space light where it is now (it then
 /// moves with the camera); detaching makes it a world light where it is now.
@@ -35,6 +39,10 @@ void removeLight(Scene& scene, int i);
 
 /// Material `m` checked: colours as colour(), the shininess n finite and not negative.
 Material material(const Material& m);
+/// Material from the page's ten numbers (ka rgb, kd rgb, ks rgb, n), checked as material().
+Material material(const std::vector<float>& values);
+/// Object `i`'s material: the override the scene file would carry, and the mesh's own.
+void setMaterial(Object& o, const Material& m);
 
 /// An object's normals: a primitive has no file normals.
 void setNormals(ObjectSpec& spec, NormalsMode mode);
@@ -43,5 +51,16 @@ void setNormals(ObjectSpec& spec, NormalsMode mode);
 void setSubdivisions(ObjectSpec& spec, int n);
 /// Whether the object's primitive takes subdivisions.
 bool takesSubdivisions(const ObjectSpec& spec);
+
+// The page's controls act on every object, each rebuilt (buildObject) after the edit.
+
+/// Face or vertex normals for every object ("normals are face or vertex, not \"file\""): what
+/// `--normals` does; a model's own normals are dropped.
+void setNormals(Scene& scene, const std::string& mode);
+/// uniform, area or angle for every object: how vertex normals sum the faces around a vertex.
+void setWeighting(Scene& scene, const std::string& mode);
+/// The subdivisions of every object whose primitive takes them (setSubdivisions); throws when
+/// no object takes them.
+void setSubdivisions(Scene& scene, int n);
 
 } // namespace llum::lab::edit

@@ -20,6 +20,10 @@ struct RatioInterval {
     double confidence = 0.0;      ///< its exact coverage; below the level asked: too few pairs
 };
 
+/// The median of `v` (the mean of the middle two for an even count; 0 for none): of frame
+/// times (llum bench, the sweep) and of ratios.
+double median(std::vector<double> v);
+
 /// The level of every interval the sweep prints.
 constexpr double RATIO_LEVEL = 0.95;
 /// A ratio within this fraction of 1 is no difference the lecture answers on. Pairing

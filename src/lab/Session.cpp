@@ -1,4 +1,4 @@
-#include "ViewerState.h"
+#include "llum/lab/Session.h"
 
 #include "llum/Error.h"
 #include "llum/Names.h"
@@ -13,9 +13,9 @@
 #include <limits>
 #include <utility>
 
-namespace llum::viewer {
+namespace llum::lab {
 
-void ViewerState::setScene(Scene s, std::filesystem::path from) {
+void Session::setScene(Scene s, std::filesystem::path from) {
     scene = std::move(s);
     home = scene.camera;
     source = std::move(from);
@@ -30,58 +30,58 @@ void ViewerState::setScene(Scene s, std::filesystem::path from) {
     reuploadAll = true;
 }
 
-Object* ViewerState::object() {
+Object* Session::object() {
     if (selectedObject < 0 || std::size_t(selectedObject) >= scene.objects.size())
         return nullptr;
     return &scene.objects[std::size_t(selectedObject)];
 }
 
-Light* ViewerState::light() {
+Light* Session::light() {
     if (selectedLight < 0 || std::size_t(selectedLight) >= scene.lights.size())
         return nullptr;
     return &scene.lights[std::size_t(selectedLight)];
 }
 
-void ViewerState::markRebuild(std::size_t i) {
+void Session::markRebuild(std::size_t i) {
     dirty.resize(scene.objects.size(), 0);
     dirty.at(i) |= REBUILD;
 }
 
-void ViewerState::markMaterial(std::size_t i) {
+void Session::markMaterial(std::size_t i) {
     dirty.resize(scene.objects.size(), 0);
     dirty.at(i) |= MATERIAL;
 }
 
-void ViewerState::addLight() {
+void Session::addLight() {
     selectedLight = int(lab::edit::addLight(scene));
 }
 
-void ViewerState::removeLight(int i) {
+void Session::removeLight(int i) {
     lab::edit::removeLight(scene, i);
     selectedLight = std::clamp(selectedLight, 0, std::max(0, int(scene.lights.size()) - 1));
 }
 
-void ViewerState::attachLight(std::size_t i, bool attached) {
+void Session::attachLight(std::size_t i, bool attached) {
     lab::edit::attach(scene.lights.at(i), scene.camera, attached);
 }
 
-void ViewerState::setMaterial(std::size_t i, const Material& m) {
+void Session::setMaterial(std::size_t i, const Material& m) {
     scene.objects.at(i).spec.material = m;
     markMaterial(i);
 }
 
-std::string ViewerState::viewLabel(int view) const {
+std::string Session::viewLabel(int view) const {
     return lab::viewLabel(split, scene, view, {shaderNames, watch, yoursStage});
 }
 
-std::size_t ViewerState::triangles() const {
+std::size_t Session::triangles() const {
     std::size_t n = 0;
     for (const Object& o : scene.objects)
         n += o.mesh.triangleCount();
     return n;
 }
 
-float ViewerState::sceneScale() const {
+float Session::sceneScale() const {
     return llum::sceneScale(scene);
 }
 
@@ -106,11 +106,11 @@ std::string yoursAgainstReference(const Image& yours, const PixelExplanation& e,
 
 } // namespace
 
-bool ViewerState::inspectedYours() const {
+bool Session::inspectedYours() const {
     return inspected && split.isYours(inspectedView);
 }
 
-std::string ViewerState::inspectionKey(int width, int height) const {
+std::string Session::inspectionKey(int width, int height) const {
     std::string key = sceneJson(scene, "");
     char more[256];
     std::snprintf(more, sizeof more, "|%d %d %d %d %d %d %d|%d %d|%d|", int(split.enabled),
@@ -129,14 +129,14 @@ std::string ViewerState::inspectionKey(int width, int height) const {
     return key;
 }
 
-bool ViewerState::refreshInspection(int width, int height) {
+bool Session::refreshInspection(int width, int height) {
     if (!inspected || inspectionKey(width, height) == inspectedKey)
         return false;
     inspect(inspected->x, inspected->y, inspectedView, width, height);
     return true;
 }
 
-PixelExplanation ViewerState::inspect(int x, int y, int view, int width, int height) {
+PixelExplanation Session::inspect(int x, int y, int view, int width, int height) {
     inspected = glm::ivec2(x, y);
     inspectedView = view;
     inspectedArea = glm::ivec2(width, height);
@@ -181,4 +181,4 @@ PixelExplanation ViewerState::inspect(int x, int y, int view, int width, int hei
     return e;
 }
 
-} // namespace llum::viewer
+} // namespace llum::lab

@@ -1,13 +1,18 @@
 #pragma once
 
-#include "ViewerState.h"
+// llum_lab: the lab's command language (docs/viewer.md): one table of commands and their forms,
+// checked whole before anything runs, applied to the lab's Session. The scene's edits go through
+// lab::edit (SceneEdits.h), so a script, the panel and the page refuse a value with the same
+// words. What a line asks of the window (files, screenshots, frames, the pointer, the student's
+// pair) comes back as an Action for the front end to do.
+#include "llum/lab/Session.h"
 
 #include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
 
-namespace llum::viewer {
+namespace llum::lab {
 
 /// One line of a viewer script: its number in the file and its words.
 struct ScriptLine {
@@ -35,7 +40,7 @@ class Script {
 };
 
 /// What a line asks of the window rather than of the state.
-struct WindowAction {
+struct Action {
     enum Kind {
         None,
         Open,
@@ -54,7 +59,8 @@ struct WindowAction {
         Probe,
         Inspect,   ///< an inspection of a "yours" view: printed once its trace is done
         Inspector, ///< prints the inspector's text as it is now (once a trace running is done)
-        Watch      ///< `watch NAME[@LINE]` / `watch off` (the state's `watch` is set)
+        Watch,     ///< `watch NAME[@LINE]` / `watch off` (the state's `watch` is set)
+        Print      ///< `text` goes to stdout as it is (the inspector's text of a reference view)
     };
     Kind kind = None;
     std::string path; // Open, Save, Screenshot, WindowScreenshot, Drop; Shaders: the vertex;
@@ -65,14 +71,15 @@ struct WindowAction {
     bool left = false, middle = false, shift = false;
     double scroll = 0.0;
     std::string second; // Shaders: the fragment shader
+    std::string text;   // Print
 };
 
 /// Applies one checked line to the state, or returns what the window must do. Throws Error
 /// (without the line's position: the caller adds it) when the line does not fit the scene,
 /// e.g. a light that does not exist.
-WindowAction apply(const ScriptLine& line, ViewerState& state, int viewWidth, int viewHeight);
+Action apply(const ScriptLine& line, Session& state, int viewWidth, int viewHeight);
 
 /// Every command with its arguments, one per line (for errors and the docs).
 const std::vector<std::string>& scriptCommands();
 
-} // namespace llum::viewer
+} // namespace llum::lab

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace llum::viewer {
+namespace llum::check {
 
 /// One finding of llum check, as its JSON gives it.
 struct CheckFinding {
@@ -69,4 +69,4 @@ class BackgroundCheck {
     double seconds_ = 0.0;
 };
 
-} // namespace llum::viewer
+} // namespace llum::check

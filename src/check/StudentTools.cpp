@@ -1,4 +1,4 @@
-#include "StudentTools.h"
+#include "llum/check/StudentTools.h"
 
 #include "llum/AtomicFile.h"
 #include "llum/Error.h"
@@ -15,7 +15,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace llum::viewer {
+namespace llum::check {
 
 namespace fs = std::filesystem;
 
@@ -146,7 +146,7 @@ StudentTools::~StudentTools() {
 }
 
 StudentTools::Files StudentTools::write(const std::string& job, const Scene& scene,
-                                        const check::ShaderPair& pair) {
+                                        const ShaderPair& pair) {
     if (dir_.empty()) {
         std::string pattern = (fs::temp_directory_path() / "llum-view-XXXXXX").string();
         if (mkdtemp(pattern.data()) == nullptr)
@@ -173,7 +173,7 @@ StudentTools::Files StudentTools::write(const std::string& job, const Scene& sce
     return f;
 }
 
-void StudentTools::trace(const Scene& scene, const check::ShaderPair& pair, int x, int y) {
+void StudentTools::trace(const Scene& scene, const ShaderPair& pair, int x, int y) {
     trace_.reset();
     traceSeconds_ = traceCpu_ = 0.0;
     try {
@@ -197,8 +197,7 @@ void StudentTools::trace(const Scene& scene, const check::ShaderPair& pair, int 
     }
 }
 
-void StudentTools::watch(const Scene& scene, const check::ShaderPair& pair,
-                         const std::string& spec) {
+void StudentTools::watch(const Scene& scene, const ShaderPair& pair, const std::string& spec) {
     watch_.reset();
     watchWidth_ = scene.image.width;
     try {
@@ -289,4 +288,4 @@ bool StudentTools::poll() {
     return ended;
 }
 
-} // namespace llum::viewer
+} // namespace llum::check

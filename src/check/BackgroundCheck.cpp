@@ -1,4 +1,4 @@
-#include "BackgroundCheck.h"
+#include "llum/check/BackgroundCheck.h"
 
 #include "llum/AtomicFile.h"
 #include "llum/Check.h"
@@ -10,7 +10,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace llum::viewer {
+namespace llum::check {
 
 namespace fs = std::filesystem;
 
@@ -96,4 +96,4 @@ bool BackgroundCheck::poll() {
     return true;
 }
 
-} // namespace llum::viewer
+} // namespace llum::check

@@ -1,11 +1,12 @@
 #pragma once
 
-#include "Vectors.h"
-
+// llum_lab: the lab's state as a front end shows it (the viewer's window; the script and the
+// keys change it as the panel and the mouse do), GL-free: what the window draws is decided here
+// and drawn by the window.
 #include "llum/Explain.h"
-#include "llum/GlViewLayer.h"
 #include "llum/Image.h"
 #include "llum/Scene.h"
+#include "llum/lab/InspectedPoint.h"
 #include "llum/lab/SplitViews.h"
 
 #include <glm/vec2.hpp>
@@ -17,19 +18,27 @@
 #include <string>
 #include <vector>
 
-namespace llum::viewer {
+namespace llum::lab {
 
-using lab::SplitView; ///< llum/lab/SplitViews.h
+/// What the viewer draws over the lit image (the GPU renderer's OverlayOptions carries them).
+struct Overlays {
+    bool wireframe = false;
+    bool vertexNormals = false;
+    bool faceNormals = false;
+    bool lightMarkers = false;
+    /// Each object's normals are drawn at its own length times this.
+    float normalScale = 1.0f;
+};
 
 /// Everything the window shows, changed by the panel, the keys, the mouse and the script.
 /// The scene is the one `llum render` would render (after Save).
-struct ViewerState {
+struct Session {
     Scene scene;
     Camera home; ///< what R goes back to
     std::filesystem::path source;
     int selectedObject = 0;
     int selectedLight = 0;
-    OverlayOptions overlays;
+    Overlays overlays;
     SplitView split;
     bool help = false;
     std::optional<glm::ivec2> inspected; ///< the pixel last clicked, in its view
@@ -106,4 +115,4 @@ struct ViewerState {
     float sceneScale() const;
 };
 
-} // namespace llum::viewer
+} // namespace llum::lab

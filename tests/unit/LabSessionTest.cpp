@@ -1,9 +1,9 @@
-// The viewer's logic without a window: the script language, camera moves, light attaching,
-// the pixel inspector.
-#include "CameraController.h"
-#include "Script.h"
-#include "StudentTools.h"
-#include "ViewerState.h"
+// The lab's session without a window (the viewer's state, script and inspector: llum_lab):
+// the script language, camera moves, light attaching, the pixel inspector, the keys and mouse.
+#include "llum/lab/CameraMoves.h"
+#include "llum/lab/Input.h"
+#include "llum/lab/Script.h"
+#include "llum/lab/Session.h"
 
 #include "llum/Error.h"
 #include "llum/SceneLoader.h"
@@ -17,7 +17,7 @@
 #include <functional>
 
 using namespace llum;
-using namespace llum::viewer;
+using namespace llum::lab;
 
 namespace {
 
@@ -30,7 +30,7 @@ std::string parseError(const std::string& text) {
     return "";
 }
 
-void run(ViewerState& s, const std::string& text) {
+void run(Session& s, const std::string& text) {
     const Script script = Script::parse(text, "t.txt");
     for (const ScriptLine& l : script.lines())
         apply(l, s, 200, 100);
@@ -38,12 +38,12 @@ void run(ViewerState& s, const std::string& text) {
 
 } // namespace
 
-TEST(ViewerScript, UnknownCommandNamesItsLine) {
+TEST(LabScript, UnknownCommandNamesItsLine) {
     const std::string e = parseError("shading phong\n\n# a comment\nfrobnicate 3\n");
     EXPECT_NE(e.find("demo.txt:4: unknown command \"frobnicate\""), std::string::npos) << e;
 }
 
-TEST(ViewerScript, MalformedLinesNameTheirLineAndTheForms) {
+TEST(LabScript, MalformedLinesNameTheirLineAndTheForms) {
     EXPECT_NE(parseError("shading glossy\n").find("demo.txt:1: malformed \"shading\" line"),
               std::string::npos);
     EXPECT_NE(parseError("quit\nlight 0 position 1 2\n").find("demo.txt:2:"), std::string::npos);
@@ -53,7 +53,7 @@ TEST(ViewerScript, MalformedLinesNameTheirLineAndTheForms) {
               "");
 }
 
-TEST(ViewerScript, EveryCommandOfTheListParses) {
+TEST(LabScript, EveryCommandOfTheListParses) {
     for (std::string form : scriptCommands()) {
         for (auto [token, word] : {std::pair{"NUM", "1.5"}, {"INT", "0"}, {"PATH", "x.png"}})
             for (std::size_t at; (at = form.find(token)) != std::string::npos;)
@@ -66,8 +66,8 @@ TEST(ViewerScript, EveryCommandOfTheListParses) {
     }
 }
 
-TEST(ViewerScript, LinesChangeTheState) {
-    ViewerState s;
+TEST(LabScript, LinesChangeTheState) {
+    Session s;
     s.setScene(defaultScene(), "");
     run(s, "shading gouraud\nspecular blinn\nprovoking first\nambient 0.5 0.4 0.3\n"
            "light add\nlight 1 position 1 2 3\nlight 1 color 0 1 0\nsplit flat phong\n"
@@ -86,16 +86,16 @@ TEST(ViewerScript, LinesChangeTheState) {
     EXPECT_EQ(s.split.views(), 3);
     EXPECT_TRUE(s.overlays.wireframe);
     EXPECT_EQ(s.scene.objects[0].spec.subdivisions, 8);
-    EXPECT_EQ(s.dirty[0], ViewerState::REBUILD | ViewerState::MATERIAL);
+    EXPECT_EQ(s.dirty[0], Session::REBUILD | Session::MATERIAL);
     EXPECT_EQ(s.scene.objects[0].spec.material->diffuse, glm::vec3(1, 0, 0));
     const Script shot = Script::parse("screenshot a.png", "t");
     const auto window = apply(shot.lines()[0], s, 1, 1);
-    EXPECT_EQ(window.kind, WindowAction::Screenshot);
+    EXPECT_EQ(window.kind, Action::Screenshot);
     EXPECT_EQ(window.path, "a.png");
     // The pointer lines are for the window: where and which buttons.
     const Script mouse = Script::parse("mouse 10 20.5 shift-left\nscroll 3 4 -2\ndrop m.obj", "t");
     const auto press = apply(mouse.lines()[0], s, 1, 1);
-    EXPECT_EQ(press.kind, WindowAction::Mouse);
+    EXPECT_EQ(press.kind, Action::Mouse);
     EXPECT_EQ(press.x, 10.0f);
     EXPECT_EQ(press.y, 20.5f);
     EXPECT_TRUE(press.left && press.shift && !press.middle);
@@ -103,12 +103,12 @@ TEST(ViewerScript, LinesChangeTheState) {
     EXPECT_EQ(wheel.scroll, -2.0);
     EXPECT_FALSE(wheel.left || wheel.middle || wheel.shift);
     const auto drop = apply(mouse.lines()[2], s, 1, 1);
-    EXPECT_EQ(drop.kind, WindowAction::Drop);
+    EXPECT_EQ(drop.kind, Action::Drop);
     EXPECT_EQ(drop.path, "m.obj");
 }
 
-TEST(ViewerScript, ALineThatDoesNotFitTheSceneThrows) {
-    ViewerState s;
+TEST(LabScript, ALineThatDoesNotFitTheSceneThrows) {
+    Session s;
     s.setScene(defaultScene(), "");
     EXPECT_THROW(run(s, "light 3 color 1 1 1\n"), Error);
     EXPECT_THROW(run(s, "select 9\n"), Error);
@@ -116,8 +116,8 @@ TEST(ViewerScript, ALineThatDoesNotFitTheSceneThrows) {
     EXPECT_THROW(run(s, "select 0\nnormals file\n"), Error);   // a primitive has no file normals
 }
 
-TEST(ViewerState, AttachingALightKeepsItWhereItIs) {
-    ViewerState s;
+TEST(Session, AttachingALightKeepsItWhereItIs) {
+    Session s;
     s.setScene(defaultScene(), "");
     const glm::vec3 world = s.scene.lights[0].position;
     s.attachLight(0, true);
@@ -135,11 +135,11 @@ TEST(ViewerState, AttachingALightKeepsItWhereItIs) {
     EXPECT_EQ(s.scene.lights.size(), 8u);
 }
 
-TEST(ViewerInspector, ExplainsThePixelOfTheClickedViewWithItsSettings) {
+TEST(LabInspector, ExplainsThePixelOfTheClickedViewWithItsSettings) {
     // A split gouraud | phong view of a 200x100 area: each view is 100x100. The inspector on
     // the right view must explain the phong render of a 100x100 image, and its colour must be
     // the CPU renderer's pixel of that render.
-    ViewerState s;
+    Session s;
     Scene scene = defaultScene();
     s.setScene(scene, "default");
     s.split.enabled = true;
@@ -164,8 +164,8 @@ TEST(ViewerInspector, ExplainsThePixelOfTheClickedViewWithItsSettings) {
     EXPECT_NE(s.inspection.find("heat map"), std::string::npos) << s.inspection;
 }
 
-TEST(ViewerInspector, TheScriptCommandInspects) {
-    ViewerState s;
+TEST(LabInspector, TheScriptCommandInspects) {
+    Session s;
     s.setScene(defaultScene(), "default");
     run(s, "inspect 100 50\n");
     ASSERT_TRUE(s.inspected.has_value());
@@ -184,8 +184,8 @@ const VectorsLayout::Arrow* arrow(const VectorsLayout& l, const char* name, std:
 
 } // namespace
 
-TEST(ViewerVectors, PerFragmentAtThePixelFollowingTheLightAndTheCamera) {
-    ViewerState s;
+TEST(LabVectors, PerFragmentAtThePixelFollowingTheLightAndTheCamera) {
+    Session s;
     s.setScene(defaultScene(), "default");
     const PixelExplanation e = s.inspect(100, 50, 0, 200, 100);
     ASSERT_TRUE(e.hit);
@@ -214,9 +214,9 @@ TEST(ViewerVectors, PerFragmentAtThePixelFollowingTheLightAndTheCamera) {
     EXPECT_LT(glm::length(arrow(c, "N")->from - c.pixel), 0.01f);
 }
 
-TEST(ViewerVectors, AVectorAlongTheLineOfSightIsSeenEndOn) {
+TEST(LabVectors, AVectorAlongTheLineOfSightIsSeenEndOn) {
     // v points from the point at the eye: in perspective it projects onto the point itself.
-    ViewerState s;
+    Session s;
     s.setScene(defaultScene(), "default");
     s.inspect(100, 50, 0, 200, 100);
     ASSERT_TRUE(s.point.has_value());
@@ -232,7 +232,7 @@ TEST(ViewerVectors, AVectorAlongTheLineOfSightIsSeenEndOn) {
     EXPECT_FALSE(l->endOn()) << l->onScreen;
 }
 
-TEST(ViewerVectors, LabelsAreStackedWhereTheyWouldOverlap) {
+TEST(LabVectors, LabelsAreStackedWhereTheyWouldOverlap) {
     // Three 50x20 boxes: the second overlaps the first and goes below it (2 pixels apart);
     // the third overlaps neither and stays.
     const std::vector<LabelBox> out =
@@ -247,7 +247,7 @@ TEST(ViewerVectors, LabelsAreStackedWhereTheyWouldOverlap) {
     EXPECT_EQ(four[3].min, glm::vec2(0, 44));
 }
 
-TEST(ViewerVectors, LabelsStayInsideTheirViewAndApart) {
+TEST(LabVectors, LabelsStayInsideTheirViewAndApart) {
     // The right view of two 200-wide views: x from 200 to 400, y from 0 to 100.
     const glm::vec2 lo(200, 0), hi(400, 100);
     const std::vector<LabelBox> out = placeLabels(
@@ -285,7 +285,7 @@ TEST(ViewerVectors, LabelsStayInsideTheirViewAndApart) {
     EXPECT_EQ(bottom[2].min, glm::vec2(262, 80));
 }
 
-TEST(ViewerVectors, ALabelWithNoRoomIsLeftOutNotDrawnOverAnother) {
+TEST(LabVectors, ALabelWithNoRoomIsLeftOutNotDrawnOverAnother) {
     // A view of 100 x 50 and six 60 x 20 labels wanted at its corner: two fit, one above the
     // other (y 0 and 22: any x beside is within 60 of 0); the other four have no free place.
     const glm::vec2 lo(0, 0), hi(100, 50);
@@ -322,8 +322,8 @@ TEST(ViewerVectors, ALabelWithNoRoomIsLeftOutNotDrawnOverAnother) {
     EXPECT_EQ(vectorsLegend(0), "");
 }
 
-TEST(ViewerVectors, PerVertexAtTheTrianglesVerticesInTheClickedView) {
-    ViewerState s;
+TEST(LabVectors, PerVertexAtTheTrianglesVerticesInTheClickedView) {
+    Session s;
     s.setScene(defaultScene(), "default");
     s.split.enabled = true;
     s.split.left = Shading::Gouraud;
@@ -344,8 +344,8 @@ TEST(ViewerVectors, PerVertexAtTheTrianglesVerticesInTheClickedView) {
     EXPECT_NEAR(r.pixel.x, 150.5f, 0.6f);
 }
 
-TEST(ViewerState, EachViewIsLabelledWithItsShadingNormalsAndSpecular) {
-    ViewerState s;
+TEST(Session, EachViewIsLabelledWithItsShadingNormalsAndSpecular) {
+    Session s;
     s.setScene(defaultScene(), "default");
     s.split.enabled = true;
     s.split.heatMap = true;
@@ -363,9 +363,9 @@ TEST(ViewerState, EachViewIsLabelledWithItsShadingNormalsAndSpecular) {
     EXPECT_EQ(s.viewLabel(0), "0: flat, lit with face normals, blinn N.H");
 }
 
-TEST(ViewerInspector, AClippedVertexSaysClippedAndTheViewIsNumberedAsTheScript) {
+TEST(LabInspector, AClippedVertexSaysClippedAndTheViewIsNumberedAsTheScript) {
     // Close over the floor: its two big triangles have corners behind the eye.
-    ViewerState s;
+    Session s;
     s.setScene(defaultScene(), "default");
     s.scene.camera.eye = {0.0f, -0.2f, 1.0f};
     s.scene.camera.target = {0.0f, -0.6f, -2.0f};
@@ -381,8 +381,8 @@ TEST(ViewerInspector, AClippedVertexSaysClippedAndTheViewIsNumberedAsTheScript) 
 // Issue 25 item 2: whatever the inspected pixel depends on recomputes it. After each change
 // the inspector's text is the one a fresh inspection of the same pixel gives, and differs from
 // the text before the change.
-TEST(ViewerInspector, AChangeOfWhatThePixelDependsOnRecomputesIt) {
-    ViewerState s;
+TEST(LabInspector, AChangeOfWhatThePixelDependsOnRecomputesIt) {
+    Session s;
     s.setScene(defaultScene(), "default");
     s.scene.shading = Shading::Gouraud;
     // A pixel of the teapot (the default scene's object 0) in a 200x100 view, and in its left
@@ -393,7 +393,7 @@ TEST(ViewerInspector, AChangeOfWhatThePixelDependsOnRecomputesIt) {
     const int inspections = s.inspections;
 
     auto fresh = [&] {
-        ViewerState t;
+        Session t;
         t.scene = s.scene; // the changed scene, its meshes rebuilt as the window would
         t.split = s.split;
         t.inspect(70, 50, 0, 200, 100);
@@ -442,8 +442,8 @@ TEST(ViewerInspector, AChangeOfWhatThePixelDependsOnRecomputesIt) {
 
 // Issue 25 item 1: the reference beside a "yours" side says whether it follows the stage llum
 // check read in the student's program.
-TEST(ViewerState, TheReferenceLabelSaysWhetherItFollowsTheStudentsStage) {
-    ViewerState s;
+TEST(Session, TheReferenceLabelSaysWhetherItFollowsTheStudentsStage) {
+    Session s;
     s.setScene(defaultScene(), "default");
     s.split.enabled = true;
     s.split.yours = {true, false};
@@ -461,8 +461,8 @@ TEST(ViewerState, TheReferenceLabelSaysWhetherItFollowsTheStudentsStage) {
     EXPECT_EQ(s.viewLabel(0), "0: yours, watch L@31");
 }
 
-TEST(ViewerScript, InspectOnYoursAndWatchAreHandedToTheWindow) {
-    ViewerState s;
+TEST(LabScript, InspectOnYoursAndWatchAreHandedToTheWindow) {
+    Session s;
     s.setScene(defaultScene(), "default");
     s.split.enabled = true;
     s.split.yours = {true, false};
@@ -470,48 +470,105 @@ TEST(ViewerScript, InspectOnYoursAndWatchAreHandedToTheWindow) {
                                         "off\ninspector\n",
                                         "t.txt");
     const std::vector<ScriptLine>& l = script.lines();
-    EXPECT_EQ(apply(l[0], s, 200, 100).kind, WindowAction::Inspect); // printed with its trace
+    EXPECT_EQ(apply(l[0], s, 200, 100).kind, Action::Inspect); // printed with its trace
     EXPECT_TRUE(s.inspectedYours());
-    EXPECT_EQ(apply(l[1], s, 200, 100).kind, WindowAction::None); // the reference: printed now
+    const Action printed = apply(l[1], s, 200, 100); // the reference: printed now
+    EXPECT_EQ(printed.kind, Action::Print);
+    EXPECT_EQ(printed.text, s.inspection);
     EXPECT_FALSE(s.inspectedYours());
-    const WindowAction w = apply(l[2], s, 200, 100);
-    EXPECT_EQ(w.kind, WindowAction::Watch);
+    const Action w = apply(l[2], s, 200, 100);
+    EXPECT_EQ(w.kind, Action::Watch);
     EXPECT_EQ(s.watch, "N@12");
     apply(l[3], s, 200, 100);
     EXPECT_EQ(s.watch, "");
-    EXPECT_EQ(apply(l[4], s, 200, 100).kind, WindowAction::Inspector);
+    EXPECT_EQ(apply(l[4], s, 200, 100).kind, Action::Inspector);
 }
 
-// A model alone is lit from the eye: the student's program gets that light where it is in
-// the world under the camera (llum check's binding takes a light position as a world one).
-TEST(ViewerYours, AnEyeLightReachesTheStudentAsTheWorldLightItIs) {
-    Scene scene = defaultScene();
-    scene.camera.eye = {1.0f, 2.0f, 3.0f};
-    scene.camera.target = {0.0f, 0.5f, 0.0f};
-    Light eye;
-    eye.space = Space::Eye;
-    eye.position = {0.0f, 0.0f, 0.0f};
-    eye.direction = {0.0f, 0.0f, -1.0f};
-    Light world;
-    world.space = Space::World;
-    world.position = {4.0f, 5.0f, 6.0f};
-    scene.lights = {eye, world};
-    const std::vector<Light> l = studentLights(scene);
-    ASSERT_EQ(l.size(), 2u);
-    EXPECT_EQ(l[0].space, Space::World);
-    EXPECT_LT(glm::length(l[0].position - scene.camera.eye), 1e-5f);
-    const glm::vec3 forward = glm::normalize(scene.camera.target - scene.camera.eye);
-    EXPECT_LT(glm::length(l[0].direction - forward), 1e-5f);
-    EXPECT_EQ(l[1].position, world.position);
-    // The light's own view-space position is what it was: view * world = the eye's origin.
-    const glm::vec4 back = scene.camera.view() * glm::vec4(l[0].position, 1.0f);
-    EXPECT_LT(glm::length(glm::vec3(back)), 1e-5f);
+// The keys of docs/viewer.md, by their character: each changes what it names, P and Esc ask
+// the window.
+TEST(LabInput, TheKeysChangeTheSessionAsTheirLettersSay) {
+    Session s;
+    s.setScene(defaultScene(), "default");
+    EXPECT_EQ(pressKey(s, '2'), KeyAction::None);
+    EXPECT_EQ(s.scene.shading, Shading::Flat);
+    pressKey(s, '4');
+    EXPECT_EQ(s.scene.shading, Shading::Phong);
+    const Projection p = s.scene.camera.projection;
+    pressKey(s, 'O');
+    EXPECT_NE(s.scene.camera.projection, p);
+    camera::orbit(s.scene.camera, 30.0f, 10.0f);
+    pressKey(s, 'R');
+    EXPECT_EQ(s.scene.camera.eye, s.home.eye);
+    EXPECT_EQ(s.scene.camera.projection, s.home.projection);
+    pressKey(s, 'S');
+    pressKey(s, 'D');
+    pressKey(s, 'W');
+    pressKey(s, 'N');
+    pressKey(s, 'L');
+    pressKey(s, 'H');
+    EXPECT_TRUE(s.split.enabled);
+    EXPECT_TRUE(s.split.heatMap);
+    EXPECT_TRUE(s.overlays.wireframe);
+    EXPECT_TRUE(s.overlays.vertexNormals);
+    EXPECT_TRUE(s.overlays.lightMarkers);
+    EXPECT_FALSE(s.overlays.faceNormals);
+    EXPECT_TRUE(s.help);
+    EXPECT_EQ(pressKey(s, 'P'), KeyAction::Screenshot);
+    EXPECT_EQ(pressKey(s, KEY_ESCAPE), KeyAction::Quit);
+    EXPECT_EQ(pressKey(s, 'Z'), KeyAction::None);
 }
 
-TEST(ViewerYours, OnlyTheSetArgumentsGoToExplainAndRender) {
-    bool names = false;
-    EXPECT_EQ(
-        traceArguments({"--names", "m.json", "--set", "modeLlum=0", "--set", "k=1,2"}, &names),
-        (std::vector<std::string>{"--set", "modeLlum=0", "--set", "k=1,2"}));
-    EXPECT_TRUE(names);
+// A click that does not move inspects the pixel of the view it is in; a left drag orbits by
+// 0.4 degrees a pixel (the eye keeps its distance); the wheel zooms 1.1 times a step.
+TEST(LabInput, AClickInspectsADragOrbitsTheWheelZooms) {
+    Session s;
+    s.setScene(defaultScene(), "default");
+    s.split.enabled = true;
+    Mouse mouse;
+    mouse.update({{250.0f, 40.0f}, true}, s, 400, 100);
+    mouse.update({{250.0f, 40.0f}, false}, s, 400, 100);
+    ASSERT_TRUE(s.inspected.has_value());
+    EXPECT_EQ(*s.inspected, glm::ivec2(50, 40)); // the right view's own pixel
+    EXPECT_EQ(s.inspectedView, 1);
+
+    Camera expected = s.scene.camera;
+    camera::orbit(expected, 0.4f * 30.0f, 0.4f * -10.0f);
+    const float distance = glm::length(s.scene.camera.eye - s.scene.camera.target);
+    mouse.update({{100.0f, 50.0f}, true}, s, 400, 100);
+    mouse.update({{130.0f, 40.0f}, true}, s, 400, 100);
+    mouse.update({{130.0f, 40.0f}, false}, s, 400, 100);
+    EXPECT_LT(glm::length(s.scene.camera.eye - expected.eye), 1e-5f);
+    EXPECT_NEAR(glm::length(s.scene.camera.eye - s.scene.camera.target), distance, 1e-4f);
+    EXPECT_EQ(s.inspections, 1); // the drag inspected nothing
+
+    camera::zoom(expected, 1.1f);
+    Pointer wheel{{100.0f, 50.0f}};
+    wheel.scroll = 1.0;
+    mouse.update(wheel, s, 400, 100);
+    EXPECT_LT(glm::length(s.scene.camera.eye - expected.eye), 1e-5f);
+    wheel.overPanel = true; // the panel's: the 3D area does not zoom
+    mouse.update(wheel, s, 400, 100);
+    EXPECT_LT(glm::length(s.scene.camera.eye - expected.eye), 1e-5f);
+}
+
+// With the markers shown, a drag that starts on a point light's marker moves the light with
+// the pointer, at its depth, and selects it.
+TEST(LabInput, ADragOnALightsMarkerMovesTheLight) {
+    Session s;
+    s.setScene(defaultScene(), "default");
+    s.overlays.lightMarkers = true;
+    s.scene.lights.resize(1);
+    Light& l = s.scene.lights[0];
+    l.directional = false;
+    l.space = Space::World;
+    l.position = s.scene.camera.target + glm::vec3(0.3f, 0.2f, 0.0f);
+    const glm::vec3 at = camera::project(s.scene.camera, l.position, 200, 100);
+    Mouse mouse;
+    mouse.update({{at.x, at.y}, true}, s, 200, 100);
+    mouse.update({{at.x + 20.0f, at.y - 10.0f}, true}, s, 200, 100);
+    const glm::vec3 now = camera::project(s.scene.camera, l.position, 200, 100);
+    EXPECT_NEAR(now.x, at.x + 20.0f, 1e-2f);
+    EXPECT_NEAR(now.y, at.y - 10.0f, 1e-2f);
+    EXPECT_NEAR(now.z, at.z, 1e-5f);
+    EXPECT_EQ(s.selectedLight, 0);
 }

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace llum::viewer {
+namespace llum::check {
 
 /// The time limit of a version's trial render (docs/viewer.md): one that draws nothing within
 /// it is "timed out" and never draws in the window. It includes starting llum and a context.
@@ -31,13 +31,13 @@ inline constexpr double EMPTY_SAVE_SETTLE_SECONDS = 1.0;
 /// The student's pair behind the "yours" view: the files watched; each new version compiled
 /// on the window's context (errors at once), drawn once in a process of its own (llum check's
 /// TrialRender) and only then drawn every frame, in another process of its own
-/// (check::StudentServer: the window never runs the student's program). The last good
+/// (StudentServer: the window never runs the student's program). The last good
 /// program keeps drawing through any error in a newer version; once its own process times
 /// out or crashes, its last image stays until the next save or reload.
 class StudentShaders {
   public:
     /// `llum` runs the trials (`llum check --trial`), with `arguments` (--names, --set).
-    StudentShaders(check::CheckOptions options, std::filesystem::path llum,
+    StudentShaders(CheckOptions options, std::filesystem::path llum,
                    std::vector<std::string> arguments);
     ~StudentShaders();
 
@@ -58,7 +58,7 @@ class StudentShaders {
     bool settled() const { return !pending_ && !settling_ && !trial_; }
     /// What draws the "yours" view; none before the first good version and after its process
     /// failed.
-    check::StudentServer* server() const { return server_.get(); }
+    StudentServer* server() const { return server_.get(); }
     /// What went wrong with the newest version (a compile error with its source lines, a bad
     /// file, a time-out); empty once a version draws.
     const std::string& error() const { return error_; }
@@ -75,10 +75,10 @@ class StudentShaders {
     const std::string& drawnNames() const { return drawnNames_; }
     /// The texts of the program drawing now (or that drew last, when its process failed): what
     /// a trace or a watch runs.
-    const check::ShaderPair& drawnPair() const { return drawnPair_; }
+    const ShaderPair& drawnPair() const { return drawnPair_; }
     const std::filesystem::path& vertexFile() const { return vertex_; }
     const std::filesystem::path& fragmentFile() const { return fragment_; }
-    const check::CheckOptions& options() const { return options_; }
+    const CheckOptions& options() const { return options_; }
 
   private:
     struct Stamp {
@@ -90,7 +90,7 @@ class StudentShaders {
     static Stamp stamp(const std::filesystem::path& p);
     void fail(const std::string& error, const std::string& line);
 
-    check::CheckOptions options_;
+    CheckOptions options_;
     std::filesystem::path llum_;
     std::vector<std::string> arguments_;
     std::filesystem::path vertex_, fragment_;
@@ -98,13 +98,13 @@ class StudentShaders {
     bool pending_ = false, fromChange_ = false, settling_ = false;
     std::chrono::steady_clock::time_point lastChange_{}; ///< when a stamp last moved
     std::filesystem::file_time_type changedAt_{};
-    std::unique_ptr<check::StudentProgram> candidate_; ///< compiled, its trial running
-    check::ShaderPair candidatePair_, drawnPair_;
-    std::unique_ptr<check::TrialRender> trial_;
-    std::unique_ptr<check::StudentServer> server_;
+    std::unique_ptr<StudentProgram> candidate_; ///< compiled, its trial running
+    ShaderPair candidatePair_, drawnPair_;
+    std::unique_ptr<TrialRender> trial_;
+    std::unique_ptr<StudentServer> server_;
     std::string error_, status_, drawnNames_;
     int generation_ = 0, changes_ = 0;
     std::optional<double> latency_;
 };
 
-} // namespace llum::viewer
+} // namespace llum::check

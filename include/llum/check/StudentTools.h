@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace llum::viewer {
+namespace llum::check {
 
 /// How much the trace of one pixel of the "yours" view may compute (`llum explain --shaders` in
 /// a process of its own: starting llum, a context, compiling, tracing; about 0.3 s of CPU time
@@ -80,9 +80,9 @@ class StudentTools {
 
     /// Starts `llum explain SCENE --pixel X,Y --shaders ...` on `scene` (its image size is the
     /// view's), stopping a trace that runs.
-    void trace(const Scene& scene, const check::ShaderPair& pair, int x, int y);
+    void trace(const Scene& scene, const ShaderPair& pair, int x, int y);
     /// Starts `llum render SCENE --shaders ... --watch SPEC`, stopping a watch that runs.
-    void watch(const Scene& scene, const check::ShaderPair& pair, const std::string& spec);
+    void watch(const Scene& scene, const ShaderPair& pair, const std::string& spec);
     void stopWatch() { watch_.reset(); }
 
     /// Once a frame: true when a trace or watch ended since the last poll.
@@ -107,13 +107,13 @@ class StudentTools {
     struct Files {
         std::filesystem::path scene, vertex, fragment;
     };
-    Files write(const std::string& job, const Scene& scene, const check::ShaderPair& pair);
+    Files write(const std::string& job, const Scene& scene, const ShaderPair& pair);
 
     std::filesystem::path llum_, dir_;
     std::vector<std::string> arguments_;
     bool names_ = false;
     std::unique_ptr<ChildCommand> trace_, watch_;
-    check::ShaderPair tracePair_;
+    ShaderPair tracePair_;
     Files traceFiles_;
     std::string traceText_, watchNote_;
     std::optional<Image> watchImage_;
@@ -121,4 +121,4 @@ class StudentTools {
     double traceSeconds_ = 0.0, traceCpu_ = 0.0, watchSeconds_ = 0.0;
 };
 
-} // namespace llum::viewer
+} // namespace llum::check

@@ -1,6 +1,6 @@
-#include "Script.h"
+#include "llum/lab/Script.h"
 
-#include "CameraController.h"
+#include "llum/lab/CameraMoves.h"
 
 #include "llum/Error.h"
 #include "llum/Names.h"
@@ -8,12 +8,11 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
 
-namespace llum::viewer {
+namespace llum::lab {
 
 namespace {
 
@@ -75,10 +74,10 @@ glm::vec3 vec(const std::vector<std::string>& w, std::size_t at) {
 }
 
 glm::vec3 colour(const std::vector<std::string>& w, std::size_t at) {
-    return lab::edit::colour(vec(w, at));
+    return edit::colour(vec(w, at));
 }
 
-Object& selected(ViewerState& s) {
+Object& selected(Session& s) {
     Object* o = s.object();
     if (o == nullptr)
         throw Error("the scene has no object to change");
@@ -86,6 +85,14 @@ Object& selected(ViewerState& s) {
 }
 
 using Words = std::vector<std::string>;
+
+Action act(Action::Kind kind, std::string path = {}, int frames = 0) {
+    Action a;
+    a.kind = kind;
+    a.path = std::move(path);
+    a.frames = frames;
+    return a;
+}
 
 // The 3D area a line acts on, in pixels.
 struct ViewSize {
@@ -97,14 +104,14 @@ struct ViewSize {
 // what a line does. A handler only sees lines that match a form.
 struct Command {
     std::vector<std::string> forms;
-    WindowAction (*handler)(const Words& w, ViewerState& s, ViewSize view);
+    Action (*handler)(const Words& w, Session& s, ViewSize view);
 };
 
 bool on(const std::string& word) {
     return word == "on";
 }
 
-WindowAction light(const Words& w, ViewerState& s, ViewSize) {
+Action light(const Words& w, Session& s, ViewSize) {
     if (w[1] == "add") {
         s.addLight();
         return {};
@@ -113,55 +120,55 @@ WindowAction light(const Words& w, ViewerState& s, ViewSize) {
         s.removeLight(integer(w[2]));
         return {};
     }
-    Light& l = lab::edit::light(s.scene, integer(w[1]));
+    Light& l = edit::light(s.scene, integer(w[1]));
     if (w[2] == "position")
-        lab::edit::setPosition(l, vec(w, 3));
+        edit::setPosition(l, vec(w, 3));
     else if (w[2] == "direction")
-        lab::edit::setDirection(l, vec(w, 3));
+        edit::setDirection(l, vec(w, 3));
     else if (w[2] == "color")
-        lab::edit::setColour(l, vec(w, 3));
+        edit::setColour(l, vec(w, 3));
     else if (w[2] == "space")
         l.space = parse<Space>(w[3]).value(); // the form let only a name through
     else if (w[2] == "attach")
-        lab::edit::attach(l, s.scene.camera, on(w[3]));
+        edit::attach(l, s.scene.camera, on(w[3]));
     return {};
 }
 
-WindowAction selectObject(const Words& w, ViewerState& s, ViewSize) {
-    lab::edit::object(s.scene, integer(w[1]));
+Action selectObject(const Words& w, Session& s, ViewSize) {
+    edit::object(s.scene, integer(w[1]));
     s.selectedObject = integer(w[1]);
     return {};
 }
 
-WindowAction normals(const Words& w, ViewerState& s, ViewSize) {
-    lab::edit::setNormals(selected(s).spec, parse<NormalsMode>(w[1]).value());
+Action normals(const Words& w, Session& s, ViewSize) {
+    edit::setNormals(selected(s).spec, parse<NormalsMode>(w[1]).value());
     s.markRebuild(std::size_t(s.selectedObject));
     return {};
 }
 
-WindowAction weighting(const Words& w, ViewerState& s, ViewSize) {
+Action weighting(const Words& w, Session& s, ViewSize) {
     selected(s).spec.weighting = parse<Weighting>(w[1]).value();
     s.markRebuild(std::size_t(s.selectedObject));
     return {};
 }
 
-WindowAction subdivisions(const Words& w, ViewerState& s, ViewSize) {
-    lab::edit::setSubdivisions(selected(s).spec, integer(w[1]));
+Action subdivisions(const Words& w, Session& s, ViewSize) {
+    edit::setSubdivisions(selected(s).spec, integer(w[1]));
     s.markRebuild(std::size_t(s.selectedObject));
     return {};
 }
 
-WindowAction material(const Words& w, ViewerState& s, ViewSize) {
+Action material(const Words& w, Session& s, ViewSize) {
     Material m = selected(s).spec.material.value_or(Material::defaults());
     if (w[1] == "n")
         m.shininess = num(w[2]);
     else
         (w[1] == "ka" ? m.ambient : w[1] == "kd" ? m.diffuse : m.specular) = vec(w, 2);
-    s.setMaterial(std::size_t(s.selectedObject), lab::edit::material(m));
+    s.setMaterial(std::size_t(s.selectedObject), edit::material(m));
     return {};
 }
 
-WindowAction cameraMove(const Words& w, ViewerState& s, ViewSize view) {
+Action cameraMove(const Words& w, Session& s, ViewSize view) {
     Camera& cam = s.scene.camera;
     if (w[1] == "orbit")
         camera::orbit(cam, num(w[2]), num(w[3]));
@@ -182,7 +189,7 @@ WindowAction cameraMove(const Words& w, ViewerState& s, ViewSize view) {
 }
 
 // A side is a shading mode of llum's, or "yours": the student's program.
-WindowAction splitView(const Words& w, ViewerState& s, ViewSize) {
+Action splitView(const Words& w, Session& s, ViewSize) {
     s.split.enabled = w[1] != "off";
     if (s.split.enabled) {
         for (int side = 0; side < 2; ++side) {
@@ -195,37 +202,37 @@ WindowAction splitView(const Words& w, ViewerState& s, ViewSize) {
     return {};
 }
 
-WindowAction shaderPair(const Words& w, ViewerState&, ViewSize) {
-    WindowAction a{WindowAction::Shaders, w[1], 0};
+Action shaderPair(const Words& w, Session&, ViewSize) {
+    Action a = act(Action::Shaders, w[1]);
     a.second = w[2];
     return a;
 }
 
-template <WindowAction::Kind KIND> WindowAction only(const Words&, ViewerState&, ViewSize) {
-    return {KIND, "", 0};
+template <Action::Kind KIND> Action only(const Words&, Session&, ViewSize) {
+    return act(KIND);
 }
 
 // The pixel inspector, as a click at (x, y) of view v would: the text goes to stdout. On a
 // "yours" view the window prints it once the trace of the student's program is done.
-WindowAction inspectPixel(const Words& w, ViewerState& s, ViewSize view) {
+Action inspectPixel(const Words& w, Session& s, ViewSize view) {
     s.inspect(integer(w[1]), integer(w[2]), w.size() > 3 ? integer(w[3]) : 0, view.width,
               view.height);
     if (s.inspectedYours())
-        return {WindowAction::Inspect, "", 0};
-    std::fwrite(s.inspection.data(), 1, s.inspection.size(), stdout);
-    std::fflush(stdout);
-    return {};
+        return act(Action::Inspect);
+    Action a = act(Action::Print);
+    a.text = s.inspection;
+    return a;
 }
 
 // `watch NAME[@LINE]`: the yours view shows that variable of the student's fragment shader.
-WindowAction watchVariable(const Words& w, ViewerState& s, ViewSize) {
+Action watchVariable(const Words& w, Session& s, ViewSize) {
     s.watch = w[1] == "off" ? "" : w[1];
-    return {WindowAction::Watch, s.watch, 0};
+    return act(Action::Watch, s.watch);
 }
 
 // The pointer as the window would report it: the mouse code cannot tell the two apart.
-WindowAction pointer(const Words& w, ViewerState&, ViewSize) {
-    WindowAction a{WindowAction::Mouse, "", 0};
+Action pointer(const Words& w, Session&, ViewSize) {
+    Action a = act(Action::Mouse);
     a.x = num(w[1]);
     a.y = num(w[2]);
     if (w[0] == "mouse") {
@@ -239,76 +246,76 @@ WindowAction pointer(const Words& w, ViewerState&, ViewSize) {
 }
 
 // The commands that hand the window a path, or a count of frames.
-template <WindowAction::Kind KIND> WindowAction withPath(const Words& w, ViewerState&, ViewSize) {
-    return {KIND, w[1], 0};
+template <Action::Kind KIND> Action withPath(const Words& w, Session&, ViewSize) {
+    return act(KIND, w[1]);
 }
 
-WindowAction waitFrames(const Words& w, ViewerState&, ViewSize) {
-    return {WindowAction::Wait, "", std::max(0, integer(w[1]))};
+Action waitFrames(const Words& w, Session&, ViewSize) {
+    return act(Action::Wait, "", std::max(0, integer(w[1])));
 }
 
-WindowAction timeFrames(const Words& w, ViewerState&, ViewSize) {
-    return {WindowAction::Benchmark, "", std::max(1, integer(w[1]))};
+Action timeFrames(const Words& w, Session&, ViewSize) {
+    return act(Action::Benchmark, "", std::max(1, integer(w[1])));
 }
 
-WindowAction quitWindow(const Words&, ViewerState&, ViewSize) {
-    return {WindowAction::Quit, "", 0};
+Action quitWindow(const Words&, Session&, ViewSize) {
+    return act(Action::Quit);
 }
 
 const std::map<std::string, Command, std::less<>>& commands() {
     static const std::map<std::string, Command, std::less<>> table = {
         {"shading",
          {{"none|flat|gouraud|phong"},
-          [](const Words& w, ViewerState& s, ViewSize) {
+          [](const Words& w, Session& s, ViewSize) {
               s.scene.shading = parseShading(w[1]);
-              return WindowAction{};
+              return Action{};
           }}},
         {"specular",
          {{"phong|blinn"},
-          [](const Words& w, ViewerState& s, ViewSize) {
+          [](const Words& w, Session& s, ViewSize) {
               s.scene.specular = parse<SpecularModel>(w[1]).value();
-              return WindowAction{};
+              return Action{};
           }}},
         {"provoking",
          {{"first|last"},
-          [](const Words& w, ViewerState& s, ViewSize) {
+          [](const Words& w, Session& s, ViewSize) {
               s.scene.provokingVertex = parse<ProvokingVertex>(w[1]).value();
-              return WindowAction{};
+              return Action{};
           }}},
         {"two-sided",
          {{"on|off"},
-          [](const Words& w, ViewerState& s, ViewSize) {
+          [](const Words& w, Session& s, ViewSize) {
               s.scene.twoSided = on(w[1]);
-              return WindowAction{};
+              return Action{};
           }}},
         {"cull-back-faces",
          {{"on|off"},
-          [](const Words& w, ViewerState& s, ViewSize) {
+          [](const Words& w, Session& s, ViewSize) {
               s.scene.cullBackFaces = on(w[1]);
-              return WindowAction{};
+              return Action{};
           }}},
         {"projection",
          {{"perspective|orthographic"},
-          [](const Words& w, ViewerState& s, ViewSize) {
+          [](const Words& w, Session& s, ViewSize) {
               camera::setProjection(s.scene.camera, w[1] == "orthographic"
                                                         ? Projection::Orthographic
                                                         : Projection::Perspective);
-              return WindowAction{};
+              return Action{};
           }}},
         {"ambient",
          {{"NUM NUM NUM"},
-          [](const Words& w, ViewerState& s, ViewSize) {
+          [](const Words& w, Session& s, ViewSize) {
               s.scene.ambient = colour(w, 1);
-              return WindowAction{};
+              return Action{};
           }}},
         {"background",
          {{"NUM NUM NUM"},
-          [](const Words& w, ViewerState& s, ViewSize) {
+          [](const Words& w, Session& s, ViewSize) {
               const glm::vec3 b = colour(w, 1);
               if (b.r > 1 || b.g > 1 || b.b > 1)
                   throw Error("the background is a colour in [0, 1]");
               s.scene.image.background = b;
-              return WindowAction{};
+              return Action{};
           }}},
         {"light",
          {{"add", "remove INT", "INT position NUM NUM NUM", "INT direction NUM NUM NUM",
@@ -326,56 +333,56 @@ const std::map<std::string, Command, std::less<>>& commands() {
         {"split",
          {{"none|flat|gouraud|phong|yours none|flat|gouraud|phong|yours", "off"}, splitView}},
         {"shaders", {{"PATH PATH"}, shaderPair}},
-        {"reload", {{""}, only<WindowAction::Reload>}},
-        {"wait-reload", {{""}, only<WindowAction::WaitReload>}},
-        {"check", {{""}, only<WindowAction::Check>}},
-        {"probe", {{"PATH"}, withPath<WindowAction::Probe>}},
+        {"reload", {{""}, only<Action::Reload>}},
+        {"wait-reload", {{""}, only<Action::WaitReload>}},
+        {"check", {{""}, only<Action::Check>}},
+        {"probe", {{"PATH"}, withPath<Action::Probe>}},
         {"heatmap",
          {{"on|off"},
-          [](const Words& w, ViewerState& s, ViewSize) {
+          [](const Words& w, Session& s, ViewSize) {
               s.split.heatMap = on(w[1]);
-              return WindowAction{};
+              return Action{};
           }}},
         {"wireframe",
          {{"on|off"},
-          [](const Words& w, ViewerState& s, ViewSize) {
+          [](const Words& w, Session& s, ViewSize) {
               s.overlays.wireframe = on(w[1]);
-              return WindowAction{};
+              return Action{};
           }}},
         {"vertex-normals",
          {{"on|off"},
-          [](const Words& w, ViewerState& s, ViewSize) {
+          [](const Words& w, Session& s, ViewSize) {
               s.overlays.vertexNormals = on(w[1]);
-              return WindowAction{};
+              return Action{};
           }}},
         {"face-normals",
          {{"on|off"},
-          [](const Words& w, ViewerState& s, ViewSize) {
+          [](const Words& w, Session& s, ViewSize) {
               s.overlays.faceNormals = on(w[1]);
-              return WindowAction{};
+              return Action{};
           }}},
         {"light-markers",
          {{"on|off"},
-          [](const Words& w, ViewerState& s, ViewSize) {
+          [](const Words& w, Session& s, ViewSize) {
               s.overlays.lightMarkers = on(w[1]);
-              return WindowAction{};
+              return Action{};
           }}},
         {"help",
          {{"on|off"},
-          [](const Words& w, ViewerState& s, ViewSize) {
+          [](const Words& w, Session& s, ViewSize) {
               s.help = on(w[1]);
-              return WindowAction{};
+              return Action{};
           }}},
-        {"open", {{"PATH"}, withPath<WindowAction::Open>}},
-        {"save", {{"PATH"}, withPath<WindowAction::Save>}},
-        {"screenshot", {{"PATH"}, withPath<WindowAction::Screenshot>}},
-        {"window-screenshot", {{"PATH"}, withPath<WindowAction::WindowScreenshot>}},
+        {"open", {{"PATH"}, withPath<Action::Open>}},
+        {"save", {{"PATH"}, withPath<Action::Save>}},
+        {"screenshot", {{"PATH"}, withPath<Action::Screenshot>}},
+        {"window-screenshot", {{"PATH"}, withPath<Action::WindowScreenshot>}},
         {"inspect", {{"INT INT", "INT INT INT"}, inspectPixel}},
-        {"inspector", {{""}, only<WindowAction::Inspector>}},
+        {"inspector", {{""}, only<Action::Inspector>}},
         {"watch", {{"PATH", "off"}, watchVariable}},
         {"mouse", {{"NUM NUM none|left|middle|shift-left"}, pointer}},
         {"scroll", {{"NUM NUM NUM"}, pointer}},
-        {"drop", {{"PATH"}, withPath<WindowAction::Drop>}},
+        {"drop", {{"PATH"}, withPath<Action::Drop>}},
         {"wait", {{"INT"}, waitFrames}},
         {"benchmark", {{"INT"}, timeFrames}},
         {"quit", {{""}, quitWindow}},
@@ -437,10 +444,10 @@ Script Script::load(const std::filesystem::path& path) {
     return parse(text.str(), path.string());
 }
 
-WindowAction apply(const ScriptLine& line, ViewerState& s, int viewWidth, int viewHeight) {
+Action apply(const ScriptLine& line, Session& s, int viewWidth, int viewHeight) {
     const auto it = commands().find(line.words.at(0));
-    return it == commands().end() ? WindowAction{}
+    return it == commands().end() ? Action{}
                                   : it->second.handler(line.words, s, {viewWidth, viewHeight});
 }
 
-} // namespace llum::viewer
+} // namespace llum::lab

@@ -1,11 +1,11 @@
-#include "StudentShaders.h"
+#include "llum/check/StudentShaders.h"
 
 #include "llum/Error.h"
 
 #include <algorithm>
 #include <cstdio>
 
-namespace llum::viewer {
+namespace llum::check {
 
 namespace fs = std::filesystem;
 
@@ -23,7 +23,7 @@ std::string seconds(double s) {
 
 } // namespace
 
-StudentShaders::StudentShaders(check::CheckOptions options, fs::path llum,
+StudentShaders::StudentShaders(CheckOptions options, fs::path llum,
                                std::vector<std::string> arguments)
     : options_(std::move(options)), llum_(std::move(llum)), arguments_(std::move(arguments)) {}
 
@@ -92,15 +92,15 @@ void StudentShaders::update() {
         trial_.reset(); // a newer version: the one being tried is stale
         candidate_.reset();
         try {
-            const check::ShaderPair pair = check::readShaderPair(vertex_, fragment_);
+            const ShaderPair pair = check::readShaderPair(vertex_, fragment_);
             try {
-                candidate_ = std::make_unique<check::StudentProgram>(pair, options_);
+                candidate_ = std::make_unique<StudentProgram>(pair, options_);
             } catch (const GlError& e) {
                 fail(check::compileErrorSummary(e.what(), pair),
                      "does not compile or link: see the error below");
                 return;
             }
-            trial_ = std::make_unique<check::TrialRender>(pair, options_, TRIAL_SIZE);
+            trial_ = std::make_unique<TrialRender>(pair, options_, TRIAL_SIZE);
             candidatePair_ = pair;
         } catch (const Error& e) {
             candidate_.reset();
@@ -113,17 +113,17 @@ void StudentShaders::update() {
     if (!trial_)
         return;
     switch (trial_->poll(TRIAL_SECONDS)) {
-    case check::TrialRender::State::Running:
+    case TrialRender::State::Running:
         return;
-    case check::TrialRender::State::TimedOut:
-    case check::TrialRender::State::Failed:
+    case TrialRender::State::TimedOut:
+    case TrialRender::State::Failed:
         fail("yours: " + trial_->error(), trial_->error());
         candidate_.reset();
         break;
-    case check::TrialRender::State::Rendered:
+    case TrialRender::State::Rendered:
         candidate_.reset(); // compiled here for its errors only: its own process draws it
         try {
-            server_ = std::make_unique<check::StudentServer>(candidatePair_, options_);
+            server_ = std::make_unique<StudentServer>(candidatePair_, options_);
         } catch (const Error& e) {
             fail(e.what(), e.what());
             break;
@@ -143,4 +143,4 @@ void StudentShaders::update() {
     trial_.reset();
 }
 
-} // namespace llum::viewer
+} // namespace llum::check
