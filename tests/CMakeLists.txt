@@ -48,7 +48,8 @@ llum_add_test(IoTest unit/ModelImportTest.cpp unit/ObjExportTest.cpp unit/ImageT
   unit/SubprocessTest.cpp)
 llum_add_test(LightingTest unit/LightingTest.cpp)
 llum_add_test(LabTest unit/LabTest.cpp unit/LabSplitTest.cpp unit/LabEditsTest.cpp unit/LabInspectTest.cpp unit/GlslEsTest.cpp unit/LoopGuardTest.cpp
-  unit/LabSessionTest.cpp)
+  unit/LabSessionTest.cpp unit/LabTraceViewTest.cpp
+  unit/LabPictureClicksTest.cpp)
 llum_add_test(SoftTest unit/SoftRasteriserTest.cpp unit/ImageCompareTest.cpp unit/ExplainTest.cpp)
 # The CLI tier: the built `llum` on paths that need no OpenGL (the CPU backend, normals,
 # compare, errors), in the CPU-only build too.

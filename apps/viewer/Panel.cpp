@@ -5,6 +5,7 @@
 #include "llum/Error.h"
 #include "llum/Names.h"
 #include "llum/lab/SceneEdits.h"
+#include "llum/lab/TraceView.h"
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -276,50 +277,35 @@ void drawTrace(const std::string& trace) {
         good(0.45f, 0.9f, 0.45f, 1.0f), bad(1.0f, 0.4f, 0.35f, 1.0f);
     // First what to look at, without scrolling: the departure with the source line above it,
     // and whether the trace is the drawn pixel.
-    const std::size_t mark = trace.find("  >>> |");
-    if (mark != std::string::npos) {
-        // The start of the line before the one at `line` (a line's start), or 0.
-        auto previous = [&](std::size_t line) {
-            const std::size_t nl = line < 2 ? std::string::npos : trace.rfind('\n', line - 2);
-            return nl == std::string::npos ? std::size_t(0) : nl + 1;
-        };
-        std::size_t from = previous(mark);
-        while (from > 0 && trace.compare(from, 7, "      |") == 0) // values: up to their line
-            from = previous(from);
-        const std::size_t end = trace.find('\n', mark);
+    const lab::TraceView t = lab::traceView(trace);
+    if (t.departure) {
         ImGui::TextColored(departure, "the first departure:");
-        if (mark > from) // without its line end
-            ImGui::TextUnformatted(trace.substr(from, mark - from - 1).c_str());
-        ImGui::TextColored(departure, "%s", trace.substr(mark, end - mark).c_str());
+        if (t.before)
+            ImGui::TextUnformatted(t.before->c_str());
+        ImGui::TextColored(departure, "%s", t.departureLine.c_str());
     }
-    for (const char* verdict : {"matches the drawn pixel", "does NOT match"}) {
-        const std::size_t v = trace.find(verdict);
-        if (v == std::string::npos)
-            continue;
-        const std::size_t from = trace.rfind('\n', v), end = trace.find('\n', v);
-        const std::size_t b = from == std::string::npos ? 0 : from + 1;
-        ImGui::TextColored(verdict[0] == 'm' ? good : bad, "%s",
-                           trace.substr(b, end == std::string::npos ? end : end - b).c_str());
-    }
-    if (mark != std::string::npos || trace.find("match") != std::string::npos)
+    for (const lab::TraceLine& v : t.verdicts)
+        ImGui::TextColored(v.kind == lab::TraceLine::Match ? good : bad, "%s", v.text.c_str());
+    if (t.separated)
         ImGui::Separator();
-    std::size_t at = 0;
-    while (at < trace.size()) {
-        std::size_t end = trace.find('\n', at);
-        if (end == std::string::npos)
-            end = trace.size();
-        const std::string line = trace.substr(at, end - at);
-        at = end + 1;
-        if (line.find(">>>") != std::string::npos)
-            ImGui::TextColored(departure, "%s", line.c_str());
-        else if (line.find("matches the drawn pixel") != std::string::npos)
-            ImGui::TextColored(good, "%s", line.c_str());
-        else if (line.find("does NOT match") != std::string::npos || line.rfind("yours: ", 0) == 0)
-            ImGui::TextColored(bad, "%s", line.c_str());
-        else if (line.rfind("      |", 0) == 0) // a value under its line
-            ImGui::TextColored(value, "%s", line.c_str());
-        else
-            ImGui::TextUnformatted(line.c_str());
+    for (const lab::TraceLine& line : t.lines) {
+        switch (line.kind) {
+        case lab::TraceLine::Departure:
+            ImGui::TextColored(departure, "%s", line.text.c_str());
+            break;
+        case lab::TraceLine::Match:
+            ImGui::TextColored(good, "%s", line.text.c_str());
+            break;
+        case lab::TraceLine::Mismatch:
+            ImGui::TextColored(bad, "%s", line.text.c_str());
+            break;
+        case lab::TraceLine::Value:
+            ImGui::TextColored(value, "%s", line.text.c_str());
+            break;
+        case lab::TraceLine::Plain:
+            ImGui::TextUnformatted(line.text.c_str());
+            break;
+        }
     }
 }
 

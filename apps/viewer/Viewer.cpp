@@ -10,6 +10,7 @@
 #include "llum/SceneLoader.h"
 #include "llum/SceneWriter.h"
 #include "llum/lab/Input.h"
+#include "llum/lab/PictureClicks.h"
 #include "llum/lab/Script.h"
 #include "llum/lab/Session.h"
 
@@ -39,9 +40,6 @@ namespace {
 using lab::Mouse, lab::Pointer, lab::Script, lab::ScriptLine;
 
 using Clock = std::chrono::steady_clock;
-
-// The inspector's arrows, in normals lengths (1.5% of the scene's size each): 7.5%.
-constexpr float VECTOR_LENGTH = 5.0f;
 
 std::string glfwMessage;
 
@@ -482,7 +480,7 @@ int runViewer(const ViewerOptions& options) {
         drawLabels(state, viewWidth);
         if (state.point && state.point->view < std::min(2, state.split.views()))
             drawVectors(*state.point, state.scene, viewWidth, viewHeight, state.split.views(),
-                        VECTOR_LENGTH * state.sceneScale());
+                        lab::vectorLength(state.scene));
 
         syncScene(state, views, frame, run);
         yours.update(state, run.scripted(), viewWidth, viewHeight);

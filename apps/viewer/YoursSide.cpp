@@ -30,33 +30,6 @@ double since(std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
-// The scene as one view of the 3D area shows it to the student's program, while it lives:
-// that view's size, a shading (the reference's: the trace's scene file says it), and the lights
-// where the student's program gets them (studentLights).
-class StudentView {
-  public:
-    StudentView(Scene& s, int width, int height, Shading shading)
-        : scene_(s), image_(s.image), shading_(s.shading), lights_(check::studentLights(s)) {
-        s.image.width = std::max(1, width);
-        s.image.height = std::max(1, height);
-        s.shading = shading;
-        std::swap(s.lights, lights_);
-    }
-    ~StudentView() {
-        std::swap(scene_.lights, lights_);
-        scene_.image = image_;
-        scene_.shading = shading_;
-    }
-    StudentView(const StudentView&) = delete;
-    StudentView& operator=(const StudentView&) = delete;
-
-  private:
-    Scene& scene_;
-    ImageSettings image_;
-    Shading shading_;
-    std::vector<Light> lights_;
-};
-
 void printLine(const std::string& text) {
     std::fwrite(text.data(), 1, text.size(), stdout);
     std::fputc('\n', stdout);
@@ -150,14 +123,9 @@ void YoursSide::followStage(lab::Session& state, bool scripted) {
     stageFollowed_ = g;
     // Once per version: the user may pick another shading for the reference afterwards (its
     // label then says that the student's stage differs).
-    if (!state.split.enabled || state.split.yours[0] == state.split.yours[1])
-        return;
-    const Shading follows = state.yoursStage == "per-vertex" ? Shading::Gouraud : Shading::Phong;
-    Shading& reference = state.split.yours[0] ? state.split.right : state.split.left;
-    if (scripted && reference != follows)
+    if (const std::optional<Shading> follows = state.followStage(); follows && scripted)
         printLine("llum view: the reference follows your program's stage: " + state.yoursStage +
-                  ", so " + toString(follows));
-    reference = follows;
+                  ", so " + toString(*follows));
 }
 
 void YoursSide::updateTrace(lab::Session& state, bool scripted) {
@@ -188,8 +156,8 @@ void YoursSide::updateTrace(lab::Session& state, bool scripted) {
         return;
     const int n = state.split.views();
     {
-        const StudentView view(state.scene, state.inspectedArea.x / n, state.inspectedArea.y,
-                               state.split.referenceShading(state.inspectedView));
+        const check::StudentView view(state.scene, state.inspectedArea.x / n, state.inspectedArea.y,
+                                      state.split.referenceShading(state.inspectedView));
         tools_.trace(state.scene, shaders_.drawnPair(), state.inspected->x, state.inspected->y);
     }
     inspectionTraced_ = state.inspections;
@@ -218,7 +186,7 @@ void YoursSide::updateWatch(lab::Session& state, bool scripted, int viewWidth, i
     if (watchStarted_ == watchWanted_ || (!scripted && since(watchSince_) < STILL_SECONDS))
         return;
     {
-        const StudentView view(state.scene, w, h, state.scene.shading);
+        const check::StudentView view(state.scene, w, h, state.scene.shading);
         tools_.watch(state.scene, shaders_.drawnPair(), state.watch);
     }
     watchStarted_ = watchWanted_;

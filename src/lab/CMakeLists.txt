@@ -11,5 +11,7 @@ llum_add_layer(llum_lab
   Session.cpp
   Script.cpp
   Input.cpp
+  TraceView.cpp
+  PictureClicks.cpp
 )
 target_link_libraries(llum_lab PUBLIC llum_core llum_soft PRIVATE llum_scene)

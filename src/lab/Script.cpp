@@ -6,8 +6,11 @@
 #include "llum/Names.h"
 #include "llum/lab/SceneEdits.h"
 
+#include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -24,6 +27,20 @@ std::vector<std::string> split(const std::string& s) {
     return w;
 }
 
+// A float as std::from_chars reads one (no leading '+' or space, no hex), converted by strtof
+// (correctly rounded, as from_chars): emscripten's libc++ has no float from_chars, and the page
+// compiles this file too.
+bool parseFloat(const std::string& s, float& v) {
+    const std::size_t digits = s.rfind('-', 0) == 0 ? 1 : 0;
+    if (s.empty() || s[0] == '+' || std::isspace(static_cast<unsigned char>(s[0])) ||
+        s.compare(digits, 2, "0x") == 0 || s.compare(digits, 2, "0X") == 0)
+        return false;
+    char* end = nullptr;
+    errno = 0;
+    v = std::strtof(s.c_str(), &end);
+    return end == s.c_str() + s.size() && errno != ERANGE;
+}
+
 bool isNumber(const std::string& s, bool integer) {
     if (integer) {
         long v = 0;
@@ -31,8 +48,7 @@ bool isNumber(const std::string& s, bool integer) {
         return ec == std::errc() && p == s.data() + s.size();
     }
     float v = 0;
-    auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    return ec == std::errc() && p == s.data() + s.size() && std::isfinite(v);
+    return parseFloat(s, v) && std::isfinite(v);
 }
 
 bool matches(const std::vector<std::string>& words, const std::string& form) {
@@ -59,7 +75,7 @@ bool matches(const std::vector<std::string>& words, const std::string& form) {
 
 float num(const std::string& s) {
     float v = 0;
-    std::from_chars(s.data(), s.data() + s.size(), v);
+    parseFloat(s, v);
     return v;
 }
 

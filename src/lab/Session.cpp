@@ -74,6 +74,17 @@ std::string Session::viewLabel(int view) const {
     return lab::viewLabel(split, scene, view, {shaderNames, watch, yoursStage});
 }
 
+std::optional<Shading> Session::followStage() {
+    if (yoursStage.empty() || !split.enabled || split.yours[0] == split.yours[1])
+        return std::nullopt;
+    const Shading follows = yoursStage == "per-vertex" ? Shading::Gouraud : Shading::Phong;
+    Shading& reference = split.yours[0] ? split.right : split.left;
+    if (reference == follows)
+        return std::nullopt;
+    reference = follows;
+    return follows;
+}
+
 std::size_t Session::triangles() const {
     std::size_t n = 0;
     for (const Object& o : scene.objects)

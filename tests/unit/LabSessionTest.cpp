@@ -572,3 +572,40 @@ TEST(LabInput, ADragOnALightsMarkerMovesTheLight) {
     EXPECT_NEAR(now.z, at.z, 1e-5f);
     EXPECT_EQ(s.selectedLight, 0);
 }
+
+// The reference side follows the stage llum check read in the student's program, once it is
+// known, and only beside a "yours" side.
+TEST(LabSession, TheReferenceSideFollowsTheStudentsStage) {
+    Session s;
+    s.setScene(defaultScene(), "default");
+    s.split.enabled = true;
+    s.split.yours = {true, false};
+    s.split.right = Shading::Phong;
+    EXPECT_EQ(s.followStage(), std::nullopt); // not read yet
+    s.yoursStage = "per-vertex";
+    EXPECT_EQ(s.followStage(), Shading::Gouraud);
+    EXPECT_EQ(s.split.right, Shading::Gouraud);
+    EXPECT_EQ(s.followStage(), std::nullopt); // already there
+    s.yoursStage = "per-fragment";
+    s.split.yours = {false, true};
+    s.split.left = Shading::Flat;
+    EXPECT_EQ(s.followStage(), Shading::Phong);
+    EXPECT_EQ(s.split.left, Shading::Phong);
+    s.split.yours = {true, true}; // no reference side
+    s.split.left = s.split.right = Shading::Flat;
+    EXPECT_EQ(s.followStage(), std::nullopt);
+    EXPECT_EQ(s.split.right, Shading::Flat);
+}
+
+// A number is one as std::from_chars reads it, on the page's build too (which has no float
+// from_chars): no '+', no hex, nothing after it, finite.
+TEST(LabScript, NumbersAreFromCharsNumbers) {
+    for (const char* good : {"1", "-2.5", ".5", "5.", "1e-3", "-0", "3E2"})
+        EXPECT_EQ(parseError(std::string("ambient ") + good + " 0 0\n"), "") << good;
+    for (const char* bad : {"+1", "0x10", "-0x1p3", "1.5x", "inf", "nan", "1e50", "-", "1,5"})
+        EXPECT_NE(parseError(std::string("ambient ") + bad + " 0 0\n"), "") << bad;
+    Session s;
+    s.setScene(defaultScene(), "");
+    run(s, "ambient 0.1 2.5e-1 .75\n");
+    EXPECT_EQ(s.scene.ambient, glm::vec3(0.1f, 0.25f, 0.75f));
+}

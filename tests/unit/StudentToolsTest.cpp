@@ -88,3 +88,29 @@ TEST(StudentTools, AChildCommandIsDoneFailedOrTimedOut) {
     ASSERT_EQ(pollUntilDone(sleeper), ChildCommand::State::TimedOut);
     EXPECT_GE(sleeper.seconds(), 0.3);
 }
+
+// While it lives the scene is the view's as the student's program gets it; then as it was.
+TEST(StudentTools, AStudentViewIsTheViewsSceneWhileItLives) {
+    Scene scene = defaultScene();
+    scene.image.width = 640;
+    scene.image.height = 480;
+    scene.shading = Shading::Phong;
+    Light eye;
+    eye.space = Space::Eye;
+    eye.position = {0.0f, 0.0f, 0.0f};
+    scene.lights = {eye};
+    {
+        const StudentView view(scene, 320, 0, Shading::Gouraud);
+        EXPECT_EQ(scene.image.width, 320);
+        EXPECT_EQ(scene.image.height, 1); // at least a pixel
+        EXPECT_EQ(scene.shading, Shading::Gouraud);
+        ASSERT_EQ(scene.lights.size(), 1u);
+        EXPECT_EQ(scene.lights[0].space, Space::World);
+        EXPECT_LT(glm::length(scene.lights[0].position - scene.camera.eye), 1e-5f);
+    }
+    EXPECT_EQ(scene.image.width, 640);
+    EXPECT_EQ(scene.image.height, 480);
+    EXPECT_EQ(scene.shading, Shading::Phong);
+    EXPECT_EQ(scene.lights[0].space, Space::Eye);
+    EXPECT_EQ(scene.lights[0].position, glm::vec3(0.0f));
+}

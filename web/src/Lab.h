@@ -135,8 +135,6 @@ class Lab {
 
     static RenderOptions pageOptions();
     Image renderOne(const Scene& scene);
-    /// The scene as view `view` draws it (a split's side with its shading).
-    Scene viewScene(int view) const;
 };
 
 } // namespace llum::web

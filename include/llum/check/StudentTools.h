@@ -5,6 +5,7 @@
 #include "llum/StudentProgram.h"
 #include "llum/Subprocess.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -30,6 +31,33 @@ inline constexpr double TOOL_WALL_SECONDS = 20.0;
 /// scene's camera, so that the pair receives it in the space it expects (llum check binds a
 /// light position as a world position, times view for a pair that wants SCO).
 std::vector<Light> studentLights(const Scene& scene);
+
+/// The scene as one view of the 3D area shows it to the student's program, while it lives:
+/// that view's size, a shading (the reference's: a trace's scene file says it), and the lights
+/// where the student's program gets them (studentLights); all restored after.
+class StudentView {
+  public:
+    StudentView(Scene& s, int width, int height, Shading shading)
+        : scene_(s), image_(s.image), shading_(s.shading), lights_(studentLights(s)) {
+        s.image.width = std::max(1, width);
+        s.image.height = std::max(1, height);
+        s.shading = shading;
+        std::swap(s.lights, lights_);
+    }
+    ~StudentView() {
+        std::swap(scene_.lights, lights_);
+        scene_.image = image_;
+        scene_.shading = shading_;
+    }
+    StudentView(const StudentView&) = delete;
+    StudentView& operator=(const StudentView&) = delete;
+
+  private:
+    Scene& scene_;
+    ImageSettings image_;
+    Shading shading_;
+    std::vector<Light> lights_;
+};
 
 /// The --set arguments of `arguments` (what `llum view --shaders` was given after the pair):
 /// the ones `llum explain` and `llum render` take. Sets `names` when --names was among them.

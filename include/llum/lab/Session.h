@@ -110,6 +110,11 @@ struct Session {
     /// numbered as the script's `inspect` numbers them; 2 is the heat map).
     std::string viewLabel(int view) const;
 
+    /// Once llum check has read the student's program's stage (yoursStage): with one side
+    /// "yours" and the other llum's, that side follows it (per-vertex: gouraud, per-fragment:
+    /// phong). Returns the shading when the side changed to it.
+    std::optional<Shading> followStage();
+
     std::size_t triangles() const;
     /// A length for normals lines: 1.5% of the scene's size.
     float sceneScale() const;
