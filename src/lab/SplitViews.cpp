@@ -95,4 +95,33 @@ Image composeViews(const std::vector<const Image*>& views, int viewWidth, int wi
     return out;
 }
 
+SplitPicture drawSplit(Scene& scene, const SplitView& split,
+                       const std::function<Image(const Scene&)>& draw) {
+    if (!split.enabled)
+        return {draw(scene), -1};
+    // The sides differ in the shading alone: uniforms only on the GPU.
+    std::array<Image, 2> side;
+    const Shading shading = scene.shading;
+    try {
+        for (int v = 0; v < 2; ++v) {
+            scene.shading = split.shading(v, shading);
+            side[std::size_t(v)] = draw(scene);
+        }
+    } catch (...) {
+        scene.shading = shading;
+        throw;
+    }
+    scene.shading = shading;
+    const int w = side[0].width, h = side[0].height;
+    SplitPicture picture;
+    HeatMapView heat; // as the viewer draws it
+    if (split.heatMap) {
+        heat = heatMapView(side[0], side[1]);
+        picture.heatMax = heat.maxDiff;
+    }
+    picture.image = composeViews({&side[0], &side[1], split.heatMap ? &heat.image : nullptr}, w,
+                                 w * split.views(), h, scene.image.background);
+    return picture;
+}
+
 } // namespace llum::lab

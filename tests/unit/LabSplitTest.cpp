@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <stdexcept>
+
 using namespace llum;
 using lab::SplitView;
 
@@ -155,4 +158,52 @@ TEST(LabSplit, TheCompositeIsTheViewsOnTheBackgroundWithTheirLabelsClipped) {
     EXPECT_GT(white, 10);
     c = lab::composeViews({&wide}, 20, 20, 40, glm::vec3(0.0f), {"0: gouraud"});
     EXPECT_EQ(c.at(lab::LABEL_X, lab::LABEL_Y), red);
+}
+
+namespace {
+
+// A renderer of one view that paints the view in a grey of its shading (none 0 .. phong 30).
+Image paintShading(const Scene& s) {
+    Image img(s.image.width, s.image.height);
+    const auto g = std::uint8_t(10 * int(s.shading));
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x)
+            img.set(x, y, {g, g, g, 255});
+    return img;
+}
+
+} // namespace
+
+// Each side drawn with its shading, side by side; the heat map their difference; the scene's
+// shading as it was afterwards, also when the renderer throws.
+TEST(LabSplit, ASplitPictureIsItsSidesAndTheirHeatMap) {
+    Scene scene;
+    scene.image.width = 20;
+    scene.image.height = 200; // tall enough for the legend
+    scene.shading = Shading::Gouraud;
+    lab::SplitView split;
+    const lab::SplitPicture one = lab::drawSplit(scene, split, paintShading);
+    EXPECT_EQ(one.image.width, 20);
+    EXPECT_EQ(one.heatMax, -1);
+    EXPECT_EQ(one.image.at(5, 5).r, 20); // gouraud
+    split.enabled = true;
+    split.left = Shading::Flat;
+    split.right = Shading::Phong;
+    split.heatMap = true;
+    const lab::SplitPicture two = lab::drawSplit(scene, split, paintShading);
+    EXPECT_EQ(two.image.width, 60);
+    EXPECT_EQ(two.image.height, 200);
+    EXPECT_EQ(two.image.at(5, 100).r, 10);      // flat
+    EXPECT_EQ(two.image.at(20 + 5, 100).r, 30); // phong
+    EXPECT_EQ(two.heatMax, 20);
+    EXPECT_EQ(scene.shading, Shading::Gouraud);
+    int calls = 0;
+    EXPECT_THROW(lab::drawSplit(scene, split,
+                                [&](const Scene& s) -> Image {
+                                    if (++calls == 2)
+                                        throw std::runtime_error("out of memory");
+                                    return paintShading(s);
+                                }),
+                 std::runtime_error);
+    EXPECT_EQ(scene.shading, Shading::Gouraud);
 }

@@ -16,7 +16,6 @@
 #include <glm/matrix.hpp>
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -317,33 +316,10 @@ double Lab::render() {
     try {
         const auto start = std::chrono::steady_clock::now();
         renderNote_.clear();
-        if (!split_.enabled) {
-            image_ = renderOne(scene_);
-            heatMax_ = -1;
-        } else {
-            // The sides differ in the shading alone: uniforms only on the GPU.
-            std::array<Image, 2> side;
-            const Shading shading = scene_.shading;
-            try {
-                for (int v = 0; v < 2; ++v) {
-                    scene_.shading = split_.shading(v, shading);
-                    side[std::size_t(v)] = renderOne(scene_);
-                }
-            } catch (...) {
-                scene_.shading = shading;
-                throw;
-            }
-            scene_.shading = shading;
-            const int w = side[0].width, h = side[0].height;
-            heatMax_ = -1;
-            lab::HeatMapView heat; // as the viewer draws it (llum/lab/SplitViews.h)
-            if (split_.heatMap) {
-                heat = lab::heatMapView(side[0], side[1]);
-                heatMax_ = heat.maxDiff;
-            }
-            image_ = lab::composeViews({&side[0], &side[1], split_.heatMap ? &heat.image : nullptr},
-                                       w, w * split_.views(), h, scene_.image.background);
-        }
+        lab::SplitPicture picture =
+            lab::drawSplit(scene_, split_, [this](const Scene& s) { return renderOne(s); });
+        image_ = std::move(picture.image);
+        heatMax_ = picture.heatMax;
         renderError_.clear();
         return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
             .count();

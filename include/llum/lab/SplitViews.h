@@ -10,6 +10,7 @@
 #include <glm/vec3.hpp>
 
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -83,5 +84,16 @@ Image composeViews(const std::vector<const Image*>& views, int viewWidth, int wi
 
 /// A view of `width` x `height` filled with the background (a side with nothing to show).
 Image backgroundImage(int width, int height, const glm::vec3& background);
+
+/// A front end's picture of the scene: drawn once by `draw` (a renderer of one view), or in a
+/// split each side drawn with its shading (the scene's shading changed for the draw and then
+/// restored, also when `draw` throws) and composed with the heat map; heatMax is the heat
+/// map's largest difference, -1 without one. Throws what `draw` throws.
+struct SplitPicture {
+    Image image;
+    int heatMax = -1;
+};
+SplitPicture drawSplit(Scene& scene, const SplitView& split,
+                       const std::function<Image(const Scene&)>& draw);
 
 } // namespace llum::lab
