@@ -5,13 +5,14 @@
 #include "llum/StudentProgram.h"
 #include "llum/Subprocess.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-namespace llum::viewer {
+namespace llum::check {
 
 /// How much the trace of one pixel of the "yours" view may compute (`llum explain --shaders` in
 /// a process of its own: starting llum, a context, compiling, tracing; about 0.3 s of CPU time
@@ -30,6 +31,33 @@ inline constexpr double TOOL_WALL_SECONDS = 20.0;
 /// scene's camera, so that the pair receives it in the space it expects (llum check binds a
 /// light position as a world position, times view for a pair that wants SCO).
 std::vector<Light> studentLights(const Scene& scene);
+
+/// The scene as one view of the 3D area shows it to the student's program, while it lives:
+/// that view's size, a shading (the reference's: a trace's scene file says it), and the lights
+/// where the student's program gets them (studentLights); all restored after.
+class StudentView {
+  public:
+    StudentView(Scene& s, int width, int height, Shading shading)
+        : scene_(s), image_(s.image), shading_(s.shading), lights_(studentLights(s)) {
+        s.image.width = std::max(1, width);
+        s.image.height = std::max(1, height);
+        s.shading = shading;
+        std::swap(s.lights, lights_);
+    }
+    ~StudentView() {
+        std::swap(scene_.lights, lights_);
+        scene_.image = image_;
+        scene_.shading = shading_;
+    }
+    StudentView(const StudentView&) = delete;
+    StudentView& operator=(const StudentView&) = delete;
+
+  private:
+    Scene& scene_;
+    ImageSettings image_;
+    Shading shading_;
+    std::vector<Light> lights_;
+};
 
 /// The --set arguments of `arguments` (what `llum view --shaders` was given after the pair):
 /// the ones `llum explain` and `llum render` take. Sets `names` when --names was among them.
@@ -80,9 +108,9 @@ class StudentTools {
 
     /// Starts `llum explain SCENE --pixel X,Y --shaders ...` on `scene` (its image size is the
     /// view's), stopping a trace that runs.
-    void trace(const Scene& scene, const check::ShaderPair& pair, int x, int y);
+    void trace(const Scene& scene, const ShaderPair& pair, int x, int y);
     /// Starts `llum render SCENE --shaders ... --watch SPEC`, stopping a watch that runs.
-    void watch(const Scene& scene, const check::ShaderPair& pair, const std::string& spec);
+    void watch(const Scene& scene, const ShaderPair& pair, const std::string& spec);
     void stopWatch() { watch_.reset(); }
 
     /// Once a frame: true when a trace or watch ended since the last poll.
@@ -107,13 +135,13 @@ class StudentTools {
     struct Files {
         std::filesystem::path scene, vertex, fragment;
     };
-    Files write(const std::string& job, const Scene& scene, const check::ShaderPair& pair);
+    Files write(const std::string& job, const Scene& scene, const ShaderPair& pair);
 
     std::filesystem::path llum_, dir_;
     std::vector<std::string> arguments_;
     bool names_ = false;
     std::unique_ptr<ChildCommand> trace_, watch_;
-    check::ShaderPair tracePair_;
+    ShaderPair tracePair_;
     Files traceFiles_;
     std::string traceText_, watchNote_;
     std::optional<Image> watchImage_;
@@ -121,4 +149,4 @@ class StudentTools {
     double traceSeconds_ = 0.0, traceCpu_ = 0.0, watchSeconds_ = 0.0;
 };
 
-} // namespace llum::viewer
+} // namespace llum::check

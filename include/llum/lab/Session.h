@@ -1,12 +1,13 @@
 #pragma once
 
-#include "Vectors.h"
-
+// llum_lab: the lab's state as a front end shows it (the viewer's window; the script and the
+// keys change it as the panel and the mouse do), GL-free: what the window draws is decided here
+// and drawn by the window.
 #include "llum/Explain.h"
-#include "llum/GlViewLayer.h"
 #include "llum/Image.h"
 #include "llum/Messages.h"
 #include "llum/Scene.h"
+#include "llum/lab/InspectedPoint.h"
 #include "llum/lab/SplitViews.h"
 
 #include <glm/vec2.hpp>
@@ -18,19 +19,27 @@
 #include <string>
 #include <vector>
 
-namespace llum::viewer {
+namespace llum::lab {
 
-using lab::SplitView; ///< llum/lab/SplitViews.h
+/// What the viewer draws over the lit image (the GPU renderer's OverlayOptions carries them).
+struct Overlays {
+    bool wireframe = false;
+    bool vertexNormals = false;
+    bool faceNormals = false;
+    bool lightMarkers = false;
+    /// Each object's normals are drawn at its own length times this.
+    float normalScale = 1.0f;
+};
 
 /// Everything the window shows, changed by the panel, the keys, the mouse and the script.
 /// The scene is the one `llum render` would render (after Save).
-struct ViewerState {
+struct Session {
     Scene scene;
     Camera home; ///< what R goes back to
     std::filesystem::path source;
     int selectedObject = 0;
     int selectedLight = 0;
-    OverlayOptions overlays;
+    Overlays overlays;
     SplitView split;
     bool help = false;
     Language language = Language::English; ///< the panel's, labels' and status lines' (--lang)
@@ -103,9 +112,14 @@ struct ViewerState {
     /// numbered as the script's `inspect` numbers them; 2 is the heat map).
     std::string viewLabel(int view) const;
 
+    /// Once llum check has read the student's program's stage (yoursStage): with one side
+    /// "yours" and the other llum's, that side follows it (per-vertex: gouraud, per-fragment:
+    /// phong). Returns the shading when the side changed to it.
+    std::optional<Shading> followStage();
+
     std::size_t triangles() const;
     /// A length for normals lines: 1.5% of the scene's size.
     float sceneScale() const;
 };
 
-} // namespace llum::viewer
+} // namespace llum::lab
