@@ -9,7 +9,7 @@ if(LLUM_WITH_GL)
     benchmark::benchmark_main)
 endif()
 
-# The trace at one pixel (llum/Trace.h): compiled, and with its context and links.
+# The trace at one pixel (llum/check/Trace.h): compiled, and with its context and links.
 if(LLUM_WITH_GL)
   add_executable(llum_tracebench TraceBench.cpp)
   target_include_directories(llum_tracebench PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -3,7 +3,7 @@
 // FS` does, its ids (besides the stage, confidence >= 0.5) against the expected ones, written
 // as docs/check-confusion.md. Exit 1 when a pair's verdict or ids differ from its labels.
 //   llum_confusion [OUT.md]
-#include "llum/Check.h"
+#include "llum/check/Check.h"
 
 #include <nlohmann/json.hpp>
 

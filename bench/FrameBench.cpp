@@ -5,10 +5,10 @@
 // repetitions on a shared machine: the variants then see the same minutes. llum's heap tuning
 // (apps/llum/main.cpp) is not in this binary; glibc's tunables give most of it:
 //   GLIBC_TUNABLES=glibc.malloc.mmap_threshold=268435456:glibc.malloc.trim_threshold=536870912:glibc.malloc.top_pad=268435456
-#include "llum/GlRenderer.h"
-#include "llum/Normals.h"
-#include "llum/SceneLoader.h"
-#include "llum/VertexCache.h"
+#include "llum/core/Normals.h"
+#include "llum/core/VertexCache.h"
+#include "llum/gl/GlRenderer.h"
+#include "llum/scene/SceneLoader.h"
 
 #include <benchmark/benchmark.h>
 

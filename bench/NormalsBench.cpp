@@ -1,7 +1,7 @@
 // Weld and smoothed vertex normals on a ~3.5M-triangle mesh (the target: under 0.15 s on two
 // cores for the normals). Real time, since the work runs on several threads.
-#include "llum/Normals.h"
-#include "llum/Primitives.h"
+#include "llum/core/Normals.h"
+#include "llum/core/Primitives.h"
 
 #include <benchmark/benchmark.h>
 

@@ -3,11 +3,11 @@
 // --shaders`'s work (a context, three links, one trace). Target: <= 0.3 s a pixel on llvmpipe.
 // And `llum check` on one pair, all of it (introspection, probes, references, the program's
 // reading, each switch's branches): target <= 2 s a pair.
-#include "gl/Context.h"
+#include "llum/gl/Context.h"
 
-#include "llum/Check.h"
-#include "llum/SceneLoader.h"
-#include "llum/Trace.h"
+#include "llum/check/Check.h"
+#include "llum/check/Trace.h"
+#include "llum/scene/SceneLoader.h"
 
 #include <benchmark/benchmark.h>
 

@@ -7,8 +7,8 @@
 #include "FuzzUtil.h"
 
 #include "check/CheckInternal.h"
-#include "llum/Check.h"
-#include "llum/StudentProgram.h"
+#include "llum/check/Check.h"
+#include "llum/check/StudentProgram.h"
 
 #include <epoxy/gl.h>
 

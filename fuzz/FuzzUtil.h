@@ -3,10 +3,10 @@
 // Shared by the fuzz targets: inputs that must be files are written to a scratch folder in
 // memory (/dev/shm where there is one) under a name with the extension the target asks.
 
-#include "llum/Error.h"
-#include "llum/Mesh.h"
-#include "llum/ModelImport.h"
-#include "llum/Normals.h"
+#include "llum/core/Error.h"
+#include "llum/core/Mesh.h"
+#include "llum/core/Normals.h"
+#include "llum/io/ModelImport.h"
 
 #include <cstddef>
 #include <cstdint>

@@ -3,9 +3,9 @@
 // expansion. Either one llum::Error, or a mesh whose normals are all finite and unit.
 #include "FuzzUtil.h"
 
-#include "llum/Error.h"
-#include "llum/ModelImport.h"
-#include "llum/Normals.h"
+#include "llum/core/Error.h"
+#include "llum/core/Normals.h"
+#include "llum/io/ModelImport.h"
 
 #include <cmath>
 #include <cstdlib>

@@ -2,9 +2,9 @@
 // bit for bit, the triangle count must match and the normals must stay within rounding.
 #include "FuzzUtil.h"
 
-#include "llum/Error.h"
-#include "llum/ModelImport.h"
-#include "llum/ObjExport.h"
+#include "llum/core/Error.h"
+#include "llum/io/ModelImport.h"
+#include "llum/io/ObjExport.h"
 
 #include <cmath>
 #include <cstdlib>

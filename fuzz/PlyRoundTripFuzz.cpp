@@ -3,9 +3,9 @@
 // bit, corner by corner, and the triangle count must match.
 #include "FuzzUtil.h"
 
-#include "llum/Error.h"
-#include "llum/MeshExport.h"
-#include "llum/ModelImport.h"
+#include "llum/core/Error.h"
+#include "llum/io/MeshExport.h"
+#include "llum/io/ModelImport.h"
 
 #include <cstdlib>
 #include <cstring>

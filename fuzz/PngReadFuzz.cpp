@@ -2,9 +2,9 @@
 // llum::Error.
 #include "FuzzUtil.h"
 
-#include "llum/Error.h"
-#include "llum/Image.h"
-#include "llum/Png.h"
+#include "llum/core/Error.h"
+#include "llum/core/Image.h"
+#include "llum/io/Png.h"
 
 #include <cstdlib>
 

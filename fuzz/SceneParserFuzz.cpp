@@ -1,8 +1,8 @@
 // Scene text in, a Scene or one llum::Error out: never a crash, a hang or another exception.
 #include "FuzzUtil.h"
 
-#include "llum/Error.h"
-#include "llum/SceneLoader.h"
+#include "llum/core/Error.h"
+#include "llum/scene/SceneLoader.h"
 
 #include <string_view>
 

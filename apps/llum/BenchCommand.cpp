@@ -3,10 +3,10 @@
 #include "Options.h"
 #include "Progress.h"
 
-#include "llum/Error.h"
-#include "llum/GlRenderer.h"
-#include "llum/SceneLoader.h"
-#include "llum/SoftRenderer.h"
+#include "llum/core/Error.h"
+#include "llum/gl/GlRenderer.h"
+#include "llum/scene/SceneLoader.h"
+#include "llum/soft/SoftRenderer.h"
 
 #include <nlohmann/json.hpp>
 

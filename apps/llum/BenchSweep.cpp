@@ -2,10 +2,10 @@
 
 #include "llum/lecture/Sweep.h"
 
-#include "llum/AtomicFile.h"
-#include "llum/Error.h"
-#include "llum/GlRenderer.h"
-#include "llum/Png.h"
+#include "llum/core/Error.h"
+#include "llum/gl/GlRenderer.h"
+#include "llum/io/AtomicFile.h"
+#include "llum/io/Png.h"
 
 #include <cstdio>
 #include <filesystem>

@@ -1,12 +1,12 @@
 #include "Commands.h"
 #include "Options.h"
 
-#include "llum/AtomicFile.h"
-#include "llum/Check.h"
-#include "llum/Error.h"
-#include "llum/Messages.h"
-#include "llum/Names.h"
-#include "llum/StudentProgram.h"
+#include "llum/check/Check.h"
+#include "llum/check/StudentProgram.h"
+#include "llum/core/Error.h"
+#include "llum/core/Messages.h"
+#include "llum/core/Names.h"
+#include "llum/io/AtomicFile.h"
 
 #include <cstdio>
 #include <cstring>

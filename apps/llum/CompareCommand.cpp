@@ -1,8 +1,8 @@
 #include "Commands.h"
 #include "Options.h"
 
-#include "llum/Image.h"
-#include "llum/Png.h"
+#include "llum/core/Image.h"
+#include "llum/io/Png.h"
 
 #include <memory>
 

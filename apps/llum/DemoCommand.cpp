@@ -1,11 +1,11 @@
 #include "Commands.h"
 
-#include "llum/Error.h"
-#include "llum/GlRenderer.h"
-#include "llum/Image.h"
-#include "llum/Png.h"
-#include "llum/SceneLoader.h"
-#include "llum/SceneWriter.h"
+#include "llum/core/Error.h"
+#include "llum/core/Image.h"
+#include "llum/gl/GlRenderer.h"
+#include "llum/io/Png.h"
+#include "llum/scene/SceneLoader.h"
+#include "llum/scene/SceneWriter.h"
 
 #include <cstdio>
 #include <filesystem>

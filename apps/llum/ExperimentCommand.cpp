@@ -2,8 +2,8 @@
 
 #include "llum/lecture/Experiments.h"
 
-#include "llum/Error.h"
-#include "llum/Names.h"
+#include "llum/core/Error.h"
+#include "llum/core/Names.h"
 
 #include <cstdio>
 #include <memory>

@@ -2,11 +2,11 @@
 #include "Options.h"
 #include "Watchdog.h"
 
-#include "llum/Error.h"
-#include "llum/Explain.h"
+#include "llum/core/Error.h"
+#include "llum/soft/Explain.h"
 #ifdef LLUM_HAS_GL
-#include "llum/GlRenderer.h"
-#include "llum/Trace.h"
+#include "llum/check/Trace.h"
+#include "llum/gl/GlRenderer.h"
 #endif
 
 #include <cstdio>

@@ -2,7 +2,7 @@
 
 #include "llum/lecture/Figures.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <cstdio>
 #include <memory>

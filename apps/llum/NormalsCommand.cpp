@@ -1,9 +1,9 @@
 #include "Commands.h"
 
-#include "llum/MeshExport.h"
-#include "llum/ModelImport.h"
-#include "llum/Names.h"
-#include "llum/Normals.h"
+#include "llum/core/Names.h"
+#include "llum/core/Normals.h"
+#include "llum/io/MeshExport.h"
+#include "llum/io/ModelImport.h"
 
 #include <map>
 #include <memory>

@@ -1,11 +1,11 @@
 #include "Options.h"
 #include "Progress.h"
 
-#include "llum/Error.h"
-#include "llum/ImageCompare.h"
-#include "llum/Names.h"
-#include "llum/Png.h"
-#include "llum/SceneLoader.h"
+#include "llum/core/Error.h"
+#include "llum/core/ImageCompare.h"
+#include "llum/core/Names.h"
+#include "llum/io/Png.h"
+#include "llum/scene/SceneLoader.h"
 
 #include <cstdio>
 #include <filesystem>

@@ -1,10 +1,10 @@
 #pragma once
 
-#include "llum/Image.h"
-#include "llum/Scene.h"
-#include "llum/SceneLoader.h"
+#include "llum/core/Image.h"
+#include "llum/core/Scene.h"
+#include "llum/scene/SceneLoader.h"
 #ifdef LLUM_HAS_GL
-#include "llum/StudentProgram.h"
+#include "llum/check/StudentProgram.h"
 #endif
 
 #include <CLI/CLI.hpp>

@@ -3,15 +3,15 @@
 #include "Progress.h"
 #include "Watchdog.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 #ifdef LLUM_HAS_GL
-#include "llum/GlRenderer.h"
-#include "llum/Trace.h"
+#include "llum/check/Trace.h"
+#include "llum/gl/GlRenderer.h"
 #endif
-#include "llum/Image.h"
-#include "llum/Names.h"
-#include "llum/Png.h"
-#include "llum/SoftRenderer.h"
+#include "llum/core/Image.h"
+#include "llum/core/Names.h"
+#include "llum/io/Png.h"
+#include "llum/soft/SoftRenderer.h"
 
 #include <cstdio>
 #include <future>

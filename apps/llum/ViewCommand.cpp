@@ -1,8 +1,8 @@
 #include "Commands.h"
 #include "Options.h"
 
-#include "llum/Check.h"
-#include "llum/Error.h"
+#include "llum/check/Check.h"
+#include "llum/core/Error.h"
 
 #include "Viewer.h"
 

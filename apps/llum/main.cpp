@@ -2,10 +2,10 @@
 // the library) and turns what they throw into SPEC §4's error line and exit status.
 #include "Commands.h"
 
-#include "llum/Error.h"
-#include "llum/HeapTuning.h"
-#include "llum/Names.h"
-#include "llum/Version.h"
+#include "llum/core/Error.h"
+#include "llum/core/HeapTuning.h"
+#include "llum/core/Names.h"
+#include "llum/core/Version.h"
 
 #include <algorithm>
 #include <cstdio>

@@ -1,7 +1,7 @@
 #include "BackgroundCheck.h"
 
-#include "llum/AtomicFile.h"
-#include "llum/Check.h"
+#include "llum/check/Check.h"
+#include "llum/io/AtomicFile.h"
 
 #include <nlohmann/json.hpp>
 

@@ -1,8 +1,8 @@
 #pragma once
 
-#include "llum/Scene.h"
-#include "llum/StudentProgram.h"
-#include "llum/Subprocess.h"
+#include "llum/check/StudentProgram.h"
+#include "llum/core/Scene.h"
+#include "llum/io/Subprocess.h"
 
 #include <filesystem>
 #include <memory>

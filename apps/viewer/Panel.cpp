@@ -2,8 +2,8 @@
 
 #include "CameraController.h"
 
-#include "llum/Error.h"
-#include "llum/Names.h"
+#include "llum/core/Error.h"
+#include "llum/core/Names.h"
 #include "llum/lab/SceneEdits.h"
 
 #include <imgui.h>

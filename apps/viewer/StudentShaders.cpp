@@ -1,6 +1,6 @@
 #include "StudentShaders.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <algorithm>
 #include <cstdio>

@@ -1,8 +1,8 @@
 #pragma once
 
-#include "llum/Check.h"
-#include "llum/StudentProgram.h"
-#include "llum/StudentServer.h"
+#include "llum/check/Check.h"
+#include "llum/check/StudentProgram.h"
+#include "llum/check/StudentServer.h"
 
 #include <chrono>
 #include <filesystem>

@@ -1,9 +1,9 @@
 #include "StudentTools.h"
 
-#include "llum/AtomicFile.h"
-#include "llum/Error.h"
-#include "llum/Png.h"
-#include "llum/SceneWriter.h"
+#include "llum/core/Error.h"
+#include "llum/io/AtomicFile.h"
+#include "llum/io/Png.h"
+#include "llum/scene/SceneWriter.h"
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>

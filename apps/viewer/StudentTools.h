@@ -1,9 +1,9 @@
 #pragma once
 
-#include "llum/Image.h"
-#include "llum/Scene.h"
-#include "llum/StudentProgram.h"
-#include "llum/Subprocess.h"
+#include "llum/check/StudentProgram.h"
+#include "llum/core/Image.h"
+#include "llum/core/Scene.h"
+#include "llum/io/Subprocess.h"
 
 #include <filesystem>
 #include <memory>

@@ -3,7 +3,7 @@
 #include "CameraController.h"
 #include "ViewRenderer.h"
 
-#include "llum/Lighting.h"
+#include "llum/core/Lighting.h"
 
 #include <imgui.h>
 

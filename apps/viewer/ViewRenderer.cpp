@@ -1,8 +1,8 @@
 #include "ViewRenderer.h"
 
-#include "llum/Error.h"
-#include "llum/SceneLoader.h"
-#include "llum/StudentServer.h"
+#include "llum/check/StudentServer.h"
+#include "llum/core/Error.h"
+#include "llum/scene/SceneLoader.h"
 
 #include "StudentShaders.h"
 #include "StudentTools.h"

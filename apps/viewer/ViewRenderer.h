@@ -2,9 +2,9 @@
 
 #include "ViewerState.h"
 
-#include "llum/GlRenderer.h"
-#include "llum/GlViewLayer.h"
-#include "llum/Image.h"
+#include "llum/core/Image.h"
+#include "llum/gl/GlRenderer.h"
+#include "llum/gl/GlViewLayer.h"
 
 #include <array>
 #include <cstdint>

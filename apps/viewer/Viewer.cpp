@@ -7,10 +7,10 @@
 #include "ViewerState.h"
 #include "YoursSide.h"
 
-#include "llum/Error.h"
-#include "llum/Png.h"
-#include "llum/SceneLoader.h"
-#include "llum/SceneWriter.h"
+#include "llum/core/Error.h"
+#include "llum/io/Png.h"
+#include "llum/scene/SceneLoader.h"
+#include "llum/scene/SceneWriter.h"
 
 #include <epoxy/gl.h>
 // GLFW after epoxy: it must not pull in a GL header of its own.

@@ -1,7 +1,7 @@
 #pragma once
 
-#include "llum/Check.h"
-#include "llum/SceneLoader.h"
+#include "llum/check/Check.h"
+#include "llum/scene/SceneLoader.h"
 
 #include <filesystem>
 #include <optional>

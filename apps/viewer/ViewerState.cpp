@@ -1,9 +1,9 @@
 #include "ViewerState.h"
 
-#include "llum/Error.h"
-#include "llum/Names.h"
-#include "llum/SceneWriter.h"
+#include "llum/core/Error.h"
+#include "llum/core/Names.h"
 #include "llum/lab/SceneEdits.h"
+#include "llum/scene/SceneWriter.h"
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>

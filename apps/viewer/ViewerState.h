@@ -2,11 +2,11 @@
 
 #include "Vectors.h"
 
-#include "llum/Explain.h"
-#include "llum/GlViewLayer.h"
-#include "llum/Image.h"
-#include "llum/Scene.h"
+#include "llum/core/Image.h"
+#include "llum/core/Scene.h"
+#include "llum/gl/GlViewLayer.h"
 #include "llum/lab/SplitViews.h"
+#include "llum/soft/Explain.h"
 
 #include <glm/vec2.hpp>
 

@@ -2,7 +2,7 @@
 
 #include "Viewer.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <imgui.h>
 #include <imgui_stdlib.h>

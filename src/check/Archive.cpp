@@ -4,7 +4,7 @@
 
 #include "CheckInternal.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>

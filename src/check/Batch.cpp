@@ -6,9 +6,9 @@
 #include "Similarity.h"
 #include "Submissions.h"
 
-#include "llum/AtomicFile.h"
-#include "llum/Error.h"
-#include "llum/StudentProgram.h"
+#include "llum/check/StudentProgram.h"
+#include "llum/core/Error.h"
+#include "llum/io/AtomicFile.h"
 
 #include <nlohmann/json.hpp>
 

@@ -4,7 +4,7 @@
 
 #include "CheckInternal.h"
 
-#include "llum/Messages.h"
+#include "llum/core/Messages.h"
 
 #include <algorithm>
 #include <cmath>

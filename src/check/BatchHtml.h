@@ -2,8 +2,8 @@
 // glance, one sortable and filterable table, a page per student; one folder, relative links.
 #pragma once
 
-#include "llum/Check.h"
-#include "llum/Messages.h"
+#include "llum/check/Check.h"
+#include "llum/core/Messages.h"
 
 #include <filesystem>
 #include <string>

@@ -29,7 +29,7 @@ llum_add_layer(llum_check
   Rubric.cpp
   Similarity.cpp
 )
-# src: the GLSL lexer of llum_glsl (src/glsl/Lexer.h), for the similarity of submissions
+# src: the GLSL lexer of llum_glsl (include/llum/glsl/Lexer.h), for the similarity of submissions
 target_include_directories(llum_check PRIVATE ${PROJECT_SOURCE_DIR}/src/gl ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(llum_check PUBLIC llum_core
   PRIVATE llum_gl llum_glsl llum_soft llum_scene llum_io PkgConfig::EPOXY nlohmann_json::nlohmann_json Threads::Threads)

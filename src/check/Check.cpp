@@ -2,13 +2,13 @@
 // nearest of llum's mutated variants as the diagnosis.
 #include "CheckInternal.h"
 
-#include "llum/Error.h"
-#include "llum/GlRenderer.h"
-#include "llum/ImageCompare.h"
-#include "llum/Png.h"
-#include "llum/SceneLoader.h"
-#include "llum/SceneWriter.h"
-#include "llum/StudentProgram.h"
+#include "llum/check/StudentProgram.h"
+#include "llum/core/Error.h"
+#include "llum/core/ImageCompare.h"
+#include "llum/gl/GlRenderer.h"
+#include "llum/io/Png.h"
+#include "llum/scene/SceneLoader.h"
+#include "llum/scene/SceneWriter.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 

@@ -2,10 +2,10 @@
 
 // llum check's internals: probes, the student's program on a context, the reference and its
 // mutated variants, the child processes, the diagnosis.
-#include "llum/Check.h"
-#include "llum/Error.h"
-#include "llum/Image.h"
-#include "llum/Scene.h"
+#include "llum/check/Check.h"
+#include "llum/core/Error.h"
+#include "llum/core/Image.h"
+#include "llum/core/Scene.h"
 
 #include <glm/ext/vector_int4.hpp>
 #include <glm/vec4.hpp>

@@ -5,8 +5,8 @@
 #include "CheckInternal.h"
 #include "StudentHelper.h"
 
-#include "llum/AtomicFile.h"
-#include "llum/Error.h"
+#include "llum/core/Error.h"
+#include "llum/io/AtomicFile.h"
 
 #include <poll.h>
 #include <signal.h>

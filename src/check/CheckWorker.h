@@ -12,8 +12,8 @@
 //     exercise file, the options as JSON (studentOptionsJson), f64 budget seconds
 //   worker -> caller, its answer: u32 kind (Answer::Kind), string message, string report
 //     (formatJson's text, for Report)
-#include "llum/Check.h"
-#include "llum/Subprocess.h"
+#include "llum/check/Check.h"
+#include "llum/io/Subprocess.h"
 
 #include <filesystem>
 #include <memory>

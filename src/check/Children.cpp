@@ -5,11 +5,11 @@
 // thread of the batch.
 #include "CheckInternal.h"
 
-#include "Context.h"
+#include "llum/gl/Context.h"
 
-#include "llum/AtomicFile.h"
-#include "llum/Error.h"
-#include "llum/Png.h"
+#include "llum/core/Error.h"
+#include "llum/io/AtomicFile.h"
+#include "llum/io/Png.h"
 
 #include <signal.h>
 #include <sys/resource.h>

@@ -1,7 +1,7 @@
 // The nearest of llum's variants to the student's images, with a confidence from the margin.
 #include "CheckInternal.h"
 
-#include "llum/ImageCompare.h"
+#include "llum/core/ImageCompare.h"
 
 #include <algorithm>
 #include <limits>

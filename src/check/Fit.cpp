@@ -4,7 +4,7 @@
 // tell a light that contributes nothing (a false pass otherwise).
 #include "CheckInternal.h"
 
-#include "llum/SceneLoader.h"
+#include "llum/scene/SceneLoader.h"
 
 #include <epoxy/gl.h>
 

@@ -5,7 +5,7 @@
 // time per submission.
 #include "CheckInternal.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <signal.h>
 #include <sys/resource.h>

@@ -1,12 +1,12 @@
 // The student's active attributes and uniforms -> llum's roles, by synonyms and type.
-#include "llum/Check.h"
-#include "llum/StudentProgram.h"
+#include "llum/check/Check.h"
+#include "llum/check/StudentProgram.h"
 
 #include "CheckInternal.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
-#include "GlApi.h" // the GL enums (OpenGL ES 3.0's on the page)
+#include "llum/gl/GlApi.h" // the GL enums (OpenGL ES 3.0's on the page)
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -229,7 +229,7 @@ int Interface::lightSlots() const {
     return p ? p->variable.size : 0;
 }
 
-// llum/StudentProgram.h; here, with the interface, so that the page (web/) has it too.
+// llum/check/StudentProgram.h; here, with the interface, so that the page (web/) has it too.
 LightSpace lightSpaceFor(const Interface& roles, const CheckOptions& options) {
     const RoleBinding* p = roles.find("posFocus");
     if (options.lightSpaceGiven || !p || p->spaceHint.empty())

@@ -4,8 +4,8 @@
 
 #include "CheckInternal.h"
 
-#include "llum/AtomicFile.h"
-#include "llum/Error.h"
+#include "llum/core/Error.h"
+#include "llum/io/AtomicFile.h"
 
 #include <algorithm>
 #include <cctype>

@@ -1,9 +1,9 @@
 // Which stage a file's text is: a pair given the wrong way round (`llum check frag vert`,
 // `--shaders frag vert`) is told in one line before the driver sees it, in check, view and
 // render alike, instead of the driver's noise about the wrong stage's built-ins.
-#include "llum/StudentProgram.h"
+#include "llum/check/StudentProgram.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <cctype>
 #include <cstring>

@@ -1,7 +1,7 @@
 // The probe scenes: each one chosen so that one common mistake shows (docs/check.md).
 #include "CheckInternal.h"
 
-#include "llum/SceneLoader.h"
+#include "llum/scene/SceneLoader.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 

@@ -6,11 +6,11 @@
 // without one term names that term missing.
 #include "CheckInternal.h"
 
-#include "llum/Error.h"
-#include "llum/Explain.h"
-#include "llum/Normals.h"
-#include "llum/Primitives.h"
-#include "llum/Trace.h"
+#include "llum/check/Trace.h"
+#include "llum/core/Error.h"
+#include "llum/core/Normals.h"
+#include "llum/core/Primitives.h"
+#include "llum/soft/Explain.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>

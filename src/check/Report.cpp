@@ -1,8 +1,8 @@
 // The check's report as text (for the student) and JSON (for tools).
 #include "CheckInternal.h"
 
-#include "llum/Error.h"
-#include "llum/Names.h"
+#include "llum/core/Error.h"
+#include "llum/core/Names.h"
 
 #include <nlohmann/json.hpp>
 

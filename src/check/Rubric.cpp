@@ -2,7 +2,7 @@
 // says which exercise and rubric a grade file comes from.
 #include "CheckInternal.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <nlohmann/json.hpp>
 

@@ -4,7 +4,7 @@
 
 #include "CheckInternal.h"
 
-#include "glsl/Lexer.h"
+#include "llum/glsl/Lexer.h"
 
 #include <algorithm>
 #include <cstdio>

@@ -2,11 +2,11 @@
 
 #include "CheckInternal.h"
 
-#include "llum/AtomicFile.h"
-#include "llum/Error.h"
-#include "llum/Names.h"
-#include "llum/StudentProgram.h"
-#include "llum/Subprocess.h"
+#include "llum/check/StudentProgram.h"
+#include "llum/core/Error.h"
+#include "llum/core/Names.h"
+#include "llum/io/AtomicFile.h"
+#include "llum/io/Subprocess.h"
 
 #include <nlohmann/json.hpp>
 

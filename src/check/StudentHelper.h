@@ -2,7 +2,7 @@
 
 // The caller's side of `llum-student` (StudentMain.cpp), the helper program the student's
 // program runs in outside llum check's probes: where it is, and the files a run of it reads.
-#include "llum/Check.h"
+#include "llum/check/Check.h"
 
 #include <filesystem>
 #include <string>

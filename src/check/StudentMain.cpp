@@ -15,11 +15,11 @@
 #include "CheckWorker.h"
 #include "StudentHelper.h"
 
-#include "llum/Check.h"
-#include "llum/Error.h"
-#include "llum/HeapTuning.h"
-#include "llum/StudentProgram.h"
-#include "llum/StudentServer.h"
+#include "llum/check/Check.h"
+#include "llum/check/StudentProgram.h"
+#include "llum/check/StudentServer.h"
+#include "llum/core/Error.h"
+#include "llum/core/HeapTuning.h"
 
 #include <unistd.h>
 

@@ -1,15 +1,15 @@
 // The student's program outside llum check's probes: on the caller's context for the
 // viewer's "yours" view, and tried once first in a child process (`llum-student --trial`): a
 // loop or a driver crash there costs only the child.
-#include "llum/StudentProgram.h"
-#include "llum/AtomicFile.h"
+#include "llum/check/StudentProgram.h"
+#include "llum/io/AtomicFile.h"
 
 #include "CheckInternal.h"
-#include "Context.h"
 #include "StudentHelper.h"
+#include "llum/gl/Context.h"
 
-#include "llum/Error.h"
-#include "llum/Subprocess.h"
+#include "llum/core/Error.h"
+#include "llum/io/Subprocess.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>

@@ -2,13 +2,13 @@
 // by role, as the lecture's application code does.
 #include "CheckInternal.h"
 
-#include "ExactCulling.h"
-#include "GlObjects.h"
-#include "Program.h"
-#include "RenderTarget.h"
+#include "llum/gl/ExactCulling.h"
+#include "llum/gl/GlObjects.h"
+#include "llum/gl/Program.h"
+#include "llum/gl/RenderTarget.h"
 
-#include "llum/Camera.h"
-#include "llum/Error.h"
+#include "llum/core/Camera.h"
+#include "llum/core/Error.h"
 
 #include <glm/gtc/type_ptr.hpp>
 

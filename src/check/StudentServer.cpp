@@ -12,15 +12,15 @@
 //   child -> caller, its answer:                     u32 IMAGE, i32 width, height, RGBA8 rows
 //
 // Both ends are this binary on this machine: the numbers go in its own byte order.
-#include "llum/StudentServer.h"
+#include "llum/check/StudentServer.h"
 
 #include "CheckInternal.h"
-#include "Context.h"
 #include "StudentHelper.h"
+#include "llum/gl/Context.h"
 
-#include "llum/AtomicFile.h"
-#include "llum/Error.h"
-#include "llum/Subprocess.h"
+#include "llum/core/Error.h"
+#include "llum/io/AtomicFile.h"
+#include "llum/io/Subprocess.h"
 
 #include <fcntl.h>
 #include <poll.h>

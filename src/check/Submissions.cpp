@@ -4,8 +4,8 @@
 
 #include "CheckInternal.h"
 
-#include "llum/Error.h"
-#include "llum/StudentProgram.h"
+#include "llum/check/StudentProgram.h"
+#include "llum/core/Error.h"
 
 #include <algorithm>
 #include <cctype>

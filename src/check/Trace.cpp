@@ -3,13 +3,13 @@
 // float outputs; the first pass of a window of events takes their ids, the second their
 // values. The vertex stage's values come by transform feedback of the triangle's corners.
 #include "CheckInternal.h"
-#include "Context.h"
-#include "GlApi.h"
+#include "llum/gl/Context.h"
+#include "llum/gl/GlApi.h"
 
-#include "llum/BitmapFont.h"
-#include "llum/Error.h"
-#include "llum/Explain.h"
-#include "llum/Trace.h"
+#include "llum/check/Trace.h"
+#include "llum/core/BitmapFont.h"
+#include "llum/core/Error.h"
+#include "llum/soft/Explain.h"
 
 #include <glm/gtc/matrix_inverse.hpp>
 

@@ -1,6 +1,6 @@
 // The trace as text (the student's source with the values under each executed line) and as
 // JSON.
-#include "llum/Trace.h"
+#include "llum/check/Trace.h"
 
 #include <nlohmann/json.hpp>
 

@@ -4,11 +4,11 @@
 // ambient light. A reading of the source text, not a GLSL compiler: it follows plain
 // copies (`fmatdiff = matdiff`, `vec4 p = view * vec4(punt, 1.0)`), the varyings that carry
 // them between the stages (one name in both) and a function's parameters (`Difus(N, L, I)`).
-#include "llum/Check.h"
+#include "llum/check/Check.h"
 
 #include "CheckInternal.h"
 
-#include "GlApi.h" // the GL enums (OpenGL ES 3.0's on the page)
+#include "llum/gl/GlApi.h" // the GL enums (OpenGL ES 3.0's on the page)
 
 #include <algorithm>
 #include <cctype>

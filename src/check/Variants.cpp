@@ -2,9 +2,9 @@
 // vertex and per fragment, from shaders/check/ with a #define prelude.
 #include "CheckInternal.h"
 
-#include "ShaderSources.h"
+#include "llum/gl/ShaderSources.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <algorithm>
 #include <sstream>

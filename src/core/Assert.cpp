@@ -1,4 +1,4 @@
-#include "llum/Assert.h"
+#include "llum/core/Assert.h"
 
 #include <cstdio>
 #include <cstdlib>

@@ -1,4 +1,4 @@
-#include "llum/BitmapFont.h"
+#include "llum/core/BitmapFont.h"
 
 #include <algorithm>
 #include <cmath>

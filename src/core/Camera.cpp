@@ -1,4 +1,4 @@
-#include "llum/Camera.h"
+#include "llum/core/Camera.h"
 
 #include <algorithm>
 #include <cmath>

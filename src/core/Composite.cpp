@@ -1,8 +1,8 @@
-#include "llum/Composite.h"
+#include "llum/core/Composite.h"
 
-#include "llum/BitmapFont.h"
+#include "llum/core/BitmapFont.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <algorithm>
 

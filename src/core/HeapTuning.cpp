@@ -1,4 +1,4 @@
-#include "llum/HeapTuning.h"
+#include "llum/core/HeapTuning.h"
 
 #ifdef __GLIBC__
 #include <malloc.h>

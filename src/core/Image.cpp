@@ -1,4 +1,4 @@
-#include "llum/Image.h"
+#include "llum/core/Image.h"
 
 #include <cassert>
 

@@ -1,7 +1,7 @@
-#include "llum/ImageCompare.h"
+#include "llum/core/ImageCompare.h"
 
-#include "llum/BitmapFont.h"
-#include "llum/Error.h"
+#include "llum/core/BitmapFont.h"
+#include "llum/core/Error.h"
 
 #include <algorithm>
 #include <array>

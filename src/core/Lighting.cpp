@@ -1,4 +1,4 @@
-#include "llum/Lighting.h"
+#include "llum/core/Lighting.h"
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>

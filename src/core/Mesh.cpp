@@ -1,7 +1,7 @@
-#include "llum/Mesh.h"
+#include "llum/core/Mesh.h"
 
 #include "FloatBits.h"
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <cmath>
 #include <cstdint>

@@ -1,5 +1,5 @@
 // The catalogue of llum's messages in English, Catalan and Spanish.
-#include "llum/Messages.h"
+#include "llum/core/Messages.h"
 
 #include <stdexcept>
 

@@ -1,4 +1,4 @@
-#include "llum/Names.h"
+#include "llum/core/Names.h"
 
 #include <algorithm>
 

@@ -1,8 +1,8 @@
-#include "llum/Normals.h"
+#include "llum/core/Normals.h"
 
 #include "FloatBits.h"
 #include "Hash.h"
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>

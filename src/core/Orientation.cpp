@@ -1,7 +1,7 @@
-#include "llum/Orientation.h"
+#include "llum/core/Orientation.h"
 
 #include "Hash.h"
-#include "llum/Normals.h"
+#include "llum/core/Normals.h"
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>

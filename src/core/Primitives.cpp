@@ -1,7 +1,7 @@
-#include "llum/Primitives.h"
+#include "llum/core/Primitives.h"
 
-#include "llum/Error.h"
-#include "llum/Names.h"
+#include "llum/core/Error.h"
+#include "llum/core/Names.h"
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>

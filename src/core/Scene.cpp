@@ -1,10 +1,10 @@
 // What Scene.h declares (core): the shading modes' names, a transform list composed; reading,
 // building and framing scenes is llum_scene's
 // (src/scene/SceneLoader.cpp).
-#include "llum/Scene.h"
+#include "llum/core/Scene.h"
 
-#include "llum/Error.h"
-#include "llum/Names.h"
+#include "llum/core/Error.h"
+#include "llum/core/Names.h"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>

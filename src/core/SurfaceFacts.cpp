@@ -1,6 +1,6 @@
-#include "llum/SurfaceFacts.h"
+#include "llum/core/SurfaceFacts.h"
 
-#include "llum/Normals.h"
+#include "llum/core/Normals.h"
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>

@@ -1,6 +1,6 @@
-#include "llum/Primitives.h"
+#include "llum/core/Primitives.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <glm/common.hpp>
 #include <glm/vec3.hpp>

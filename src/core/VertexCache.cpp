@@ -1,4 +1,4 @@
-#include "llum/VertexCache.h"
+#include "llum/core/VertexCache.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
-#include "Context.h"
+#include "llum/gl/Context.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>

@@ -2,9 +2,9 @@
 // Context.cpp): a page has no EGL. The page makes a WebGL2 context on a canvas itself
 // (web/src/WebGl.cpp) and hands it to GlRenderer(UseCurrentContext{}).
 
-#include "Context.h"
+#include "llum/gl/Context.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 namespace llum::gl {
 

@@ -1,10 +1,10 @@
 #include "DeferredLighting.h"
 
-#include "GlApi.h"
+#include "llum/gl/GlApi.h"
 
-#include "RenderTarget.h"
+#include "llum/gl/RenderTarget.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 namespace llum::gl {
 

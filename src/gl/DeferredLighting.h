@@ -1,6 +1,6 @@
 #pragma once
 
-#include "GlObjects.h"
+#include "llum/gl/GlObjects.h"
 
 namespace llum::gl {
 

@@ -1,7 +1,7 @@
 // Which back faces a draw can leave out without changing a pixel (ExactCulling.h).
-#include "ExactCulling.h"
+#include "llum/gl/ExactCulling.h"
 
-#include "llum/Normals.h"
+#include "llum/core/Normals.h"
 
 #include <glm/matrix.hpp>
 

@@ -1,9 +1,9 @@
-#include "llum/GlViewLayer.h"
+#include "llum/gl/GlViewLayer.h"
 
 #include "Overlays.h"
-#include "RenderTarget.h"
+#include "llum/gl/RenderTarget.h"
 
-#include "llum/Assert.h"
+#include "llum/core/Assert.h"
 
 namespace llum {
 

@@ -1,9 +1,9 @@
 #include "Overlays.h"
 
-#include "ShaderSources.h"
+#include "llum/gl/ShaderSources.h"
 
-#include "llum/Error.h"
-#include "llum/Lighting.h"
+#include "llum/core/Error.h"
+#include "llum/core/Lighting.h"
 
 #include <glm/gtc/type_ptr.hpp>
 

@@ -1,9 +1,9 @@
 #pragma once
 
-#include "GlObjects.h"
-#include "Program.h"
+#include "llum/gl/GlObjects.h"
+#include "llum/gl/Program.h"
 
-#include "llum/GlViewLayer.h"
+#include "llum/gl/GlViewLayer.h"
 
 #include <glm/mat4x4.hpp>
 

@@ -1,6 +1,6 @@
-#include "Program.h"
+#include "llum/gl/Program.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <algorithm>
 #include <cstring>

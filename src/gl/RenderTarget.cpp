@@ -1,6 +1,6 @@
-#include "RenderTarget.h"
+#include "llum/gl/RenderTarget.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <cstring>
 #include <string>

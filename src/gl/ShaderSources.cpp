@@ -1,6 +1,6 @@
-#include "ShaderSources.h"
+#include "llum/gl/ShaderSources.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <string>
 

@@ -2,7 +2,7 @@
 // `if (C[site] < 16) { put(value, site, part) ... } C[site]++;`, the student's main renamed
 // and called from a main of llum's that sets the counters, takes the inputs and writes the
 // fragment's facts. The student's own arithmetic is left as written.
-#include "Lexer.h"
+#include "llum/glsl/Lexer.h"
 
 #include "llum/glsl/Instrument.h"
 

@@ -1,4 +1,4 @@
-#include "Lexer.h"
+#include "llum/glsl/Lexer.h"
 
 #include <algorithm>
 #include <cctype>

@@ -1,7 +1,7 @@
 // A stage read by glslang (parsed only, uncalled functions kept), its tree turned into
 // llum's Reading: variables by symbol, statements with their source ranges (glslang gives
 // start points; the ends come from the tokens), and reads, writes and calls per statement.
-#include "Lexer.h"
+#include "llum/glsl/Lexer.h"
 
 #include "llum/glsl/Reading.h"
 

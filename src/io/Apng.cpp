@@ -1,7 +1,7 @@
-#include "llum/Apng.h"
+#include "llum/io/Apng.h"
 
-#include "llum/AtomicFile.h"
-#include "llum/Error.h"
+#include "llum/core/Error.h"
+#include "llum/io/AtomicFile.h"
 
 #include <zlib.h>
 

@@ -1,6 +1,6 @@
 #include "ReaderSupport.h"
 #include "Readers.h"
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <glm/vec3.hpp>
 

@@ -1,6 +1,6 @@
-#include "llum/AtomicFile.h"
+#include "llum/io/AtomicFile.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>

@@ -1,6 +1,6 @@
 #include "DeclaredCounts.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <cctype>
 #include <charconv>

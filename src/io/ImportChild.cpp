@@ -8,8 +8,8 @@
 // inherits whatever lock another thread held at that instant: the sanitizer build's child
 // deadlocked in its allocator that way. An exec'd program starts with nothing held.
 #include "Readers.h"
-#include "llum/Error.h"
-#include "llum/Subprocess.h"
+#include "llum/core/Error.h"
+#include "llum/io/Subprocess.h"
 
 #include <algorithm>
 #include <cstdint>

@@ -4,7 +4,7 @@
 //
 //   llum-import FILE    (the answer, binary, on standard output)
 #include "Readers.h"
-#include "llum/AtomicFile.h"
+#include "llum/io/AtomicFile.h"
 
 #include <unistd.h>
 

@@ -1,8 +1,8 @@
-#include "llum/MeshExport.h"
+#include "llum/io/MeshExport.h"
 
-#include "llum/AtomicFile.h"
-#include "llum/Error.h"
-#include "llum/Version.h"
+#include "llum/core/Error.h"
+#include "llum/core/Version.h"
+#include "llum/io/AtomicFile.h"
 
 #include <bit>
 #include <cctype>

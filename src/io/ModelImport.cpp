@@ -1,8 +1,8 @@
-#include "llum/ModelImport.h"
+#include "llum/io/ModelImport.h"
 
 #include "DeclaredCounts.h"
 #include "Readers.h"
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <algorithm>
 #include <cctype>

@@ -1,9 +1,9 @@
-#include "llum/ObjExport.h"
+#include "llum/io/ObjExport.h"
 
-#include "llum/AtomicFile.h"
-#include "llum/Error.h"
-#include "llum/Normals.h"
-#include "llum/Version.h"
+#include "llum/core/Error.h"
+#include "llum/core/Normals.h"
+#include "llum/core/Version.h"
+#include "llum/io/AtomicFile.h"
 
 #include <glm/vec3.hpp>
 

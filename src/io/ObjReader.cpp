@@ -1,6 +1,6 @@
 #include "ReaderSupport.h"
 #include "Readers.h"
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 // Only the MTL reader of tinyobjloader is used (Debian's library carries the implementation).
 // Its OBJ parser was measured 3x slower than this one on large files (one allocation per

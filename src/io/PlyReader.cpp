@@ -5,8 +5,8 @@
 
 #include "ReaderSupport.h"
 #include "Readers.h"
-#include "llum/AtomicFile.h"
-#include "llum/Error.h"
+#include "llum/core/Error.h"
+#include "llum/io/AtomicFile.h"
 
 #include <cmath>
 #include <cstring>

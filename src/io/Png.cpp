@@ -1,8 +1,8 @@
-#include "llum/Png.h"
-#include "llum/AtomicFile.h"
-#include "llum/Error.h"
-#include "llum/Image.h"
-#include "llum/Scene.h"
+#include "llum/io/Png.h"
+#include "llum/core/Error.h"
+#include "llum/core/Image.h"
+#include "llum/core/Scene.h"
+#include "llum/io/AtomicFile.h"
 
 // stb_image and stb_image_write are compiled here, from Debian's headers, with every function
 // static to this file. Debian's libstb exports them, but so does libdraco (which Assimp loads)

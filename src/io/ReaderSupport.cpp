@@ -1,7 +1,7 @@
 #include "ReaderSupport.h"
 
 #include "DeclaredCounts.h"
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <algorithm>
 #include <array>

@@ -6,7 +6,7 @@
 // AssimpReader.cpp builds it from Assimp's unindexed meshes, so that both give the same mesh.
 
 #include "DeclaredCounts.h"
-#include "llum/ModelImport.h"
+#include "llum/io/ModelImport.h"
 
 #include <glm/vec3.hpp>
 

@@ -2,7 +2,7 @@
 
 // Private to src/io: the model readers behind importModel.
 
-#include "llum/ModelImport.h"
+#include "llum/io/ModelImport.h"
 
 #include <filesystem>
 #include <string>

@@ -6,8 +6,8 @@
 
 #include "ReaderSupport.h"
 #include "Readers.h"
-#include "llum/AtomicFile.h"
-#include "llum/Error.h"
+#include "llum/core/Error.h"
+#include "llum/io/AtomicFile.h"
 
 #include <algorithm>
 #include <cctype>

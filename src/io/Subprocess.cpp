@@ -1,4 +1,4 @@
-#include "llum/Subprocess.h"
+#include "llum/io/Subprocess.h"
 
 #include <fcntl.h>
 #include <poll.h>

@@ -1,7 +1,7 @@
 #include "llum/lab/SceneEdits.h"
 
-#include "llum/Error.h"
-#include "llum/Primitives.h"
+#include "llum/core/Error.h"
+#include "llum/core/Primitives.h"
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>

@@ -1,8 +1,8 @@
 #include "llum/lab/SplitViews.h"
 
-#include "llum/BitmapFont.h"
-#include "llum/Composite.h"
-#include "llum/Names.h"
+#include "llum/core/BitmapFont.h"
+#include "llum/core/Composite.h"
+#include "llum/core/Names.h"
 
 #include <glm/common.hpp>
 

@@ -1,14 +1,14 @@
 #include "llum/lecture/Experiments.h"
 
-#include "llum/Composite.h"
+#include "llum/core/Composite.h"
 #include "llum/lecture/LectureScenes.h"
 #include "llum/lecture/Sweep.h"
 
-#include "llum/AtomicFile.h"
-#include "llum/Error.h"
-#include "llum/GlRenderer.h"
-#include "llum/ImageCompare.h"
-#include "llum/Png.h"
+#include "llum/core/Error.h"
+#include "llum/core/ImageCompare.h"
+#include "llum/gl/GlRenderer.h"
+#include "llum/io/AtomicFile.h"
+#include "llum/io/Png.h"
 
 #include <glm/vec4.hpp>
 

@@ -1,14 +1,14 @@
 #include "llum/lecture/Figures.h"
 
-#include "llum/Apng.h"
+#include "llum/io/Apng.h"
 #include "llum/lecture/Experiments.h"
 #include "llum/lecture/Gallery.h"
 #include "llum/lecture/LectureScenes.h"
 #include "llum/lecture/Plot.h"
 
-#include "llum/AtomicFile.h"
-#include "llum/ImageCompare.h"
-#include "llum/Png.h"
+#include "llum/core/ImageCompare.h"
+#include "llum/io/AtomicFile.h"
+#include "llum/io/Png.h"
 
 #include <cmath>
 #include <cstdio>

@@ -1,6 +1,6 @@
 #include "llum/lecture/LectureScenes.h"
 
-#include "llum/SceneLoader.h"
+#include "llum/scene/SceneLoader.h"
 
 #include <cstdlib>
 

@@ -1,7 +1,7 @@
 #include "llum/lecture/Plot.h"
 
-#include "llum/BitmapFont.h"
-#include "llum/Composite.h"
+#include "llum/core/BitmapFont.h"
+#include "llum/core/Composite.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 #include "llum/lecture/RatioInterval.h"
 
-#include "llum/Assert.h"
+#include "llum/core/Assert.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 #include "llum/lecture/Sweep.h"
 #include "llum/lecture/LectureScenes.h"
 
-#include "llum/SceneLoader.h"
+#include "llum/scene/SceneLoader.h"
 
 #include <algorithm>
 #include <chrono>

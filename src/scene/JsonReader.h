@@ -1,8 +1,8 @@
 #pragma once
 
 #include "JsonLocator.h"
-#include "llum/Error.h"
-#include "llum/Names.h"
+#include "llum/core/Error.h"
+#include "llum/core/Names.h"
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
@@ -276,7 +276,7 @@ class JsonReader {
         return c;
     }
 
-    /// A value of a vocabulary (llum/Names.h), by its name.
+    /// A value of a vocabulary (llum/core/Names.h), by its name.
     template <class E> E enumeration(const Json& v, const std::string& path) const {
         const std::string s = string(v, path);
         if (const std::optional<E> e = llum::parse<E>(s))

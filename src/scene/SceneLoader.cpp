@@ -1,11 +1,11 @@
-#include "llum/SceneLoader.h"
+#include "llum/scene/SceneLoader.h"
 
-#include "llum/Error.h"
-#include "llum/ModelImport.h"
-#include "llum/Normals.h"
-#include "llum/Orientation.h"
-#include "llum/Primitives.h"
-#include "llum/VertexCache.h"
+#include "llum/core/Error.h"
+#include "llum/core/Normals.h"
+#include "llum/core/Orientation.h"
+#include "llum/core/Primitives.h"
+#include "llum/core/VertexCache.h"
+#include "llum/io/ModelImport.h"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>

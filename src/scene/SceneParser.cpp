@@ -1,7 +1,7 @@
-#include "llum/SceneLoader.h"
+#include "llum/scene/SceneLoader.h"
 
 #include "JsonReader.h"
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <algorithm>
 #include <glm/geometric.hpp>

@@ -1,7 +1,7 @@
-#include "llum/SceneWriter.h"
+#include "llum/scene/SceneWriter.h"
 
-#include "llum/AtomicFile.h"
-#include "llum/Names.h"
+#include "llum/core/Names.h"
+#include "llum/io/AtomicFile.h"
 
 #include <nlohmann/json.hpp>
 

@@ -1,8 +1,8 @@
 // Where the camera looks from (`--view`, `--up`): a model's up axis from its format's
 // convention and its shape, and the camera put around its target at given angles.
-#include "llum/ViewChoice.h"
+#include "llum/scene/ViewChoice.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>

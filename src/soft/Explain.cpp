@@ -1,8 +1,8 @@
-#include "llum/Explain.h"
+#include "llum/soft/Explain.h"
 
-#include "soft/Pipeline.h"
+#include "Pipeline.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>

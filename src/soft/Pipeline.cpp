@@ -1,6 +1,6 @@
-#include "soft/Pipeline.h"
+#include "Pipeline.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>

@@ -4,9 +4,9 @@
 // IShader split: vertex() then fragment()). Internal to the library; the tests include it
 // to check each stage by hand.
 
-#include "llum/Lighting.h"
-#include "llum/RenderOptions.h"
-#include "llum/Scene.h"
+#include "llum/core/Lighting.h"
+#include "llum/core/RenderOptions.h"
+#include "llum/core/Scene.h"
 
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>

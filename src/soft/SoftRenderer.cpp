@@ -1,6 +1,6 @@
-#include "llum/SoftRenderer.h"
+#include "llum/soft/SoftRenderer.h"
 
-#include "soft/Pipeline.h"
+#include "Pipeline.h"
 
 #include <algorithm>
 #include <atomic>

@@ -4,7 +4,7 @@
 // calibration renders); a light that adds nothing never passes.
 #include "CheckTestUtil.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <gtest/gtest.h>
 

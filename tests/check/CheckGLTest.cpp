@@ -4,10 +4,10 @@
 #include "CheckTestUtil.h"
 #include "Tolerance.h"
 #include "check/CheckInternal.h"
-#include "llum/Check.h"
-#include "llum/Error.h"
-#include "llum/GlRenderer.h"
-#include "llum/ImageCompare.h"
+#include "llum/check/Check.h"
+#include "llum/core/Error.h"
+#include "llum/core/ImageCompare.h"
+#include "llum/gl/GlRenderer.h"
 
 #include <gtest/gtest.h>
 

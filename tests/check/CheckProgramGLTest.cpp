@@ -3,8 +3,8 @@
 // Ambient()/Difus()/Especular()), one mistake alone, two and three at once.
 #include "check/CheckTestUtil.h"
 
-#include "llum/Check.h"
-#include "llum/Error.h"
+#include "llum/check/Check.h"
+#include "llum/core/Error.h"
 
 #include <gtest/gtest.h>
 

@@ -1,12 +1,12 @@
-// `llum-student --serve` (llum/StudentServer.h): the student's program drawing in a child
+// `llum-student --serve` (llum/check/StudentServer.h): the student's program drawing in a child
 // process, a scene sent and its image received. The image must be the one StudentProgram
 // draws in this process, byte for byte; a loop or a crash in the child costs the caller at most
 // the time limit.
 #include "check/CheckTestUtil.h"
-#include "gl/Context.h"
+#include "llum/gl/Context.h"
 
-#include "llum/StudentProgram.h"
-#include "llum/StudentServer.h"
+#include "llum/check/StudentProgram.h"
+#include "llum/check/StudentServer.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 #pragma once
 
 // Helpers of the llum check tests: run a pair of tests/data/check/, look at its report.
-#include "llum/Check.h"
+#include "llum/check/Check.h"
 
 #include <filesystem>
 #include <stdexcept>

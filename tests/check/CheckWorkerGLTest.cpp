@@ -7,7 +7,7 @@
 #include "check/CheckWorker.h"
 #include "check/StudentHelper.h"
 
-#include "llum/Check.h"
+#include "llum/check/Check.h"
 
 #include <gtest/gtest.h>
 

@@ -9,11 +9,11 @@
 // a discard, draws every triangle.
 #include "TestData.h"
 #include "check/CheckInternal.h"
-#include "gl/ExactCulling.h"
-#include "llum/Primitives.h"
-#include "llum/SceneLoader.h"
-#include "llum/StudentProgram.h"
-#include "llum/SurfaceFacts.h"
+#include "llum/check/StudentProgram.h"
+#include "llum/core/Primitives.h"
+#include "llum/core/SurfaceFacts.h"
+#include "llum/gl/ExactCulling.h"
+#include "llum/scene/SceneLoader.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>

@@ -1,17 +1,17 @@
-// The trace (llum/Trace.h): the student's values at a pixel from instrumented copies of the
+// The trace (llum/check/Trace.h): the student's values at a pixel from instrumented copies of the
 // student's own program on the driver. Exact: the traced colour is the drawn pixel, bit for
 // bit in float and byte for byte in the image, for every pair and pixel here; and the values
 // at the centre of a known quad are the ones computed here by hand.
 #include "check/CheckTestUtil.h"
-#include "gl/Context.h"
+#include "llum/gl/Context.h"
 
-#include "llum/Error.h"
-#include "llum/Explain.h"
-#include "llum/Normals.h"
-#include "llum/Png.h"
-#include "llum/Primitives.h"
-#include "llum/Trace.h"
+#include "llum/check/Trace.h"
+#include "llum/core/Error.h"
+#include "llum/core/Normals.h"
+#include "llum/core/Primitives.h"
+#include "llum/io/Png.h"
 #include "llum/lab/GlslEs.h"
+#include "llum/soft/Explain.h"
 
 #include <gtest/gtest.h>
 

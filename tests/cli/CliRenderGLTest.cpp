@@ -2,9 +2,9 @@
 #include "TestData.h"
 #include "cli/CliRun.h"
 
-#include "llum/Image.h"
-#include "llum/ImageCompare.h"
-#include "llum/Png.h"
+#include "llum/core/Image.h"
+#include "llum/core/ImageCompare.h"
+#include "llum/io/Png.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

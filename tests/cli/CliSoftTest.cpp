@@ -2,8 +2,8 @@
 #include "Tolerance.h"
 #include "cli/CliRun.h"
 
-#include "llum/Image.h"
-#include "llum/Png.h"
+#include "llum/core/Image.h"
+#include "llum/io/Png.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -3,13 +3,13 @@
 #include "Tolerance.h"
 #include "cli/CliRun.h"
 
-#include "llum/Camera.h"
-#include "llum/Composite.h"
-#include "llum/Image.h"
-#include "llum/ImageCompare.h"
-#include "llum/Lighting.h"
-#include "llum/Png.h"
-#include "llum/SceneLoader.h"
+#include "llum/core/Camera.h"
+#include "llum/core/Composite.h"
+#include "llum/core/Image.h"
+#include "llum/core/ImageCompare.h"
+#include "llum/core/Lighting.h"
+#include "llum/io/Png.h"
+#include "llum/scene/SceneLoader.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -6,11 +6,11 @@
 #include "Tolerance.h"
 #include "gl/GlTestUtil.h"
 
-#include "llum/Explain.h"
-#include "llum/ImageCompare.h"
-#include "llum/Png.h"
-#include "llum/SceneLoader.h"
-#include "llum/SoftRenderer.h"
+#include "llum/core/ImageCompare.h"
+#include "llum/io/Png.h"
+#include "llum/scene/SceneLoader.h"
+#include "llum/soft/Explain.h"
+#include "llum/soft/SoftRenderer.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>

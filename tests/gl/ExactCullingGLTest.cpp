@@ -13,12 +13,12 @@
 #include "TestData.h"
 #include "gl/GlTestUtil.h"
 
-#include "llum/Explain.h"
-#include "llum/Normals.h"
-#include "llum/Orientation.h"
-#include "llum/Primitives.h"
-#include "llum/SceneLoader.h"
-#include "llum/SurfaceFacts.h"
+#include "llum/core/Normals.h"
+#include "llum/core/Orientation.h"
+#include "llum/core/Primitives.h"
+#include "llum/core/SurfaceFacts.h"
+#include "llum/scene/SceneLoader.h"
+#include "llum/soft/Explain.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>

@@ -1,9 +1,9 @@
 #include "gl/GlTestUtil.h"
 
-#include "gl/GlObjects.h"
-#include "gl/Program.h"
+#include "llum/gl/GlObjects.h"
+#include "llum/gl/Program.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <gtest/gtest.h>
 

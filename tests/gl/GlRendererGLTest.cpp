@@ -2,9 +2,9 @@
 #include "Tolerance.h"
 #include "gl/GlTestUtil.h"
 
-#include "llum/Normals.h"
-#include "llum/Primitives.h"
-#include "llum/SoftRenderer.h"
+#include "llum/core/Normals.h"
+#include "llum/core/Primitives.h"
+#include "llum/soft/SoftRenderer.h"
 
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -95,7 +95,7 @@ TEST(GlRenderer, ContextIsOpenGL33OrLater) {
 }
 
 TEST(GlRendererDeathTest, ReadbackWithNothingDrawnIsAProgrammingErrorThatStops) {
-    // Programmer misuse asserts (llum/Assert.h), in every build type; it is no llum::Error.
+    // Programmer misuse asserts (llum/core/Assert.h), in every build type; it is no llum::Error.
     GTEST_FLAG_SET(death_test_style, "threadsafe"); // a fresh process: its own EGL context
     EXPECT_DEATH(
         {

@@ -1,8 +1,8 @@
 #include "gl/GlTestUtil.h"
 
-#include "llum/Normals.h"
-#include "llum/Png.h"
-#include "llum/Primitives.h"
+#include "llum/core/Normals.h"
+#include "llum/core/Primitives.h"
+#include "llum/io/Png.h"
 
 #include <epoxy/gl.h>
 #include <glm/gtc/matrix_transform.hpp>

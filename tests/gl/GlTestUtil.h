@@ -1,7 +1,7 @@
 #pragma once
 
-#include "llum/GlRenderer.h"
-#include "llum/Scene.h"
+#include "llum/core/Scene.h"
+#include "llum/gl/GlRenderer.h"
 
 #include <glm/glm.hpp>
 

@@ -11,9 +11,9 @@
 #include "Tolerance.h"
 #include "gl/GlTestUtil.h"
 
-#include "llum/Normals.h"
-#include "llum/Primitives.h"
-#include "llum/SceneLoader.h"
+#include "llum/core/Normals.h"
+#include "llum/core/Primitives.h"
+#include "llum/scene/SceneLoader.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>

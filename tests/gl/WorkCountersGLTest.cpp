@@ -6,8 +6,8 @@
 // two triangles share the diagonal, and the fill rule gives its pixels to one of them).
 #include "gl/GlTestUtil.h"
 
-#include "llum/Normals.h"
-#include "llum/Primitives.h"
+#include "llum/core/Normals.h"
+#include "llum/core/Primitives.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
-#include "llum/Camera.h"
-#include "llum/SceneLoader.h"
+#include "llum/core/Camera.h"
+#include "llum/scene/SceneLoader.h"
 
 #include <gtest/gtest.h>
 

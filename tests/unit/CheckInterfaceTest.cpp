@@ -1,5 +1,5 @@
 // llum check's interface mapping: active variables -> roles by synonyms and type (no GL).
-#include "llum/Check.h"
+#include "llum/check/Check.h"
 
 #include <epoxy/gl.h>
 #include <gtest/gtest.h>

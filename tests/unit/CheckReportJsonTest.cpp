@@ -1,7 +1,7 @@
 // llum check's JSON read back (readJsonReport): what the viewer's background check relies on.
 // Each report is built by hand, written by formatJson and read back field by field (no GL).
-#include "llum/Check.h"
-#include "llum/Error.h"
+#include "llum/check/Check.h"
+#include "llum/core/Error.h"
 
 #include <gtest/gtest.h>
 

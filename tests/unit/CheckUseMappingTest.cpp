@@ -1,6 +1,6 @@
 // llum check's mapping by use (mapByUse): uniforms whose names say nothing, given the light's
 // roles by how the shaders' source uses them (no GL: active variables written by hand).
-#include "llum/Check.h"
+#include "llum/check/Check.h"
 
 #include <epoxy/gl.h>
 #include <gtest/gtest.h>

@@ -2,7 +2,7 @@
 // description of the built-in default scene is read and compared with defaultScene().
 // Every relative link in README.md and docs/*.md leads to a file that exists and, with a
 // #section, to a heading of that file; no doc points to a contract outside the repository.
-#include "llum/SceneLoader.h"
+#include "llum/scene/SceneLoader.h"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // `explain` against the CPU renderer's own image, and its terms against its total.
-#include "llum/Explain.h"
-#include "llum/Normals.h"
-#include "llum/Primitives.h"
-#include "llum/SoftRenderer.h"
+#include "llum/soft/Explain.h"
+#include "llum/core/Normals.h"
+#include "llum/core/Primitives.h"
+#include "llum/soft/SoftRenderer.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // gl::Object's ownership rules, checked without an OpenGL context: the type traits at compile
 // time, and creation/deletion through traits that count instead of calling OpenGL.
-#include "gl/GlObjects.h"
-#include "gl/Program.h"
+#include "llum/gl/GlObjects.h"
+#include "llum/gl/Program.h"
 
 #include <gtest/gtest.h>
 

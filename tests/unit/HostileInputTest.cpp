@@ -1,10 +1,10 @@
 // Hostile and degenerate model files: each one a clear error naming the file, or a mesh
 // with finite unit normals everywhere. docs/robustness.md lists every case and its test.
-#include "llum/Error.h"
-#include "llum/Image.h"
-#include "llum/ModelImport.h"
-#include "llum/Normals.h"
-#include "llum/Png.h"
+#include "llum/core/Error.h"
+#include "llum/core/Image.h"
+#include "llum/core/Normals.h"
+#include "llum/io/ModelImport.h"
+#include "llum/io/Png.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
-#include "llum/ImageCompare.h"
-#include "llum/BitmapFont.h"
-#include "llum/Error.h"
+#include "llum/core/ImageCompare.h"
+#include "llum/core/BitmapFont.h"
+#include "llum/core/Error.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
-#include "llum/Image.h"
-#include "llum/AtomicFile.h"
-#include "llum/Error.h"
-#include "llum/Png.h"
+#include "llum/core/Image.h"
+#include "llum/core/Error.h"
+#include "llum/io/AtomicFile.h"
+#include "llum/io/Png.h"
 
 #include <gtest/gtest.h>
 

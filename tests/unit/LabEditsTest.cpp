@@ -2,8 +2,8 @@
 // the one message each, and what an accepted edit leaves in the scene.
 #include "llum/lab/SceneEdits.h"
 
-#include "llum/Error.h"
-#include "llum/Primitives.h"
+#include "llum/core/Error.h"
+#include "llum/core/Primitives.h"
 
 #include <gtest/gtest.h>
 

@@ -3,8 +3,8 @@
 // `llum explain` computed at the pixel, and against the light moved afterwards.
 #include "llum/lab/InspectedPoint.h"
 
-#include "llum/Explain.h"
-#include "llum/SceneLoader.h"
+#include "llum/scene/SceneLoader.h"
+#include "llum/soft/Explain.h"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // the page: no OpenGL, so both front ends' interaction is tested here at once.
 #include "llum/lab/CameraMoves.h"
 
-#include "llum/SceneLoader.h"
+#include "llum/scene/SceneLoader.h"
 
 #include <gtest/gtest.h>
 

@@ -6,7 +6,7 @@
 #include "llum/lecture/RatioInterval.h"
 #include "llum/lecture/Sweep.h"
 
-#include "llum/Composite.h"
+#include "llum/core/Composite.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // llum's C++ lighting (the CPU twin of shaders/lighting.glsl) against values worked out by
 // hand from SPEC §2.
-#include "llum/Lighting.h"
+#include "llum/core/Lighting.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
-#include "llum/Mesh.h"
+#include "llum/core/Mesh.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <gtest/gtest.h>
 

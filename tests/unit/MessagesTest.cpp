@@ -1,6 +1,6 @@
-// llum's message catalogue (llum/Messages.h): every id in the three languages, the same
+// llum's message catalogue (llum/core/Messages.h): every id in the three languages, the same
 // placeholders in each, a few messages checked word for word.
-#include "llum/Messages.h"
+#include "llum/core/Messages.h"
 
 #include <gtest/gtest.h>
 

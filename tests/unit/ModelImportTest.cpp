@@ -1,7 +1,7 @@
-#include "llum/ModelImport.h"
+#include "llum/io/ModelImport.h"
 #include "TestData.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <gtest/gtest.h>
 

@@ -4,7 +4,7 @@
 #include "check/MoodleWorksheet.h"
 #include "check/Submissions.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
-// llum/Names.h: one name table per vocabulary, and the edit distance behind "did you mean".
-#include "llum/Names.h"
+// llum/core/Names.h: one name table per vocabulary, and the edit distance behind "did you mean".
+#include "llum/core/Names.h"
 
 #include <gtest/gtest.h>
 

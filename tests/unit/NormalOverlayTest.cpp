@@ -1,9 +1,9 @@
 // The viewer's normals overlay: each object's lines at its own length (half its mean edge, at
 // most 5% of its diagonal, times TG's scale), not one length for the whole scene, so the
 // demo's teapot is no hedgehog for the floor it stands on.
-#include "llum/Primitives.h"
-#include "llum/Scene.h"
-#include "llum/SceneLoader.h"
+#include "llum/core/Primitives.h"
+#include "llum/core/Scene.h"
+#include "llum/scene/SceneLoader.h"
 
 #include <gtest/gtest.h>
 

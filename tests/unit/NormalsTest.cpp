@@ -1,6 +1,6 @@
-#include "llum/Normals.h"
+#include "llum/core/Normals.h"
 
-#include "llum/Primitives.h"
+#include "llum/core/Primitives.h"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
-#include "llum/ObjExport.h"
+#include "llum/io/ObjExport.h"
 
-#include "llum/Error.h"
-#include "llum/ModelImport.h"
-#include "llum/Normals.h"
+#include "llum/core/Error.h"
+#include "llum/core/Normals.h"
+#include "llum/io/ModelImport.h"
 
 #include <gtest/gtest.h>
 

@@ -4,8 +4,8 @@
 // where in it.
 #include "TestData.h"
 #include "io/Readers.h"
-#include "llum/Error.h"
-#include "llum/ModelImport.h"
+#include "llum/core/Error.h"
+#include "llum/io/ModelImport.h"
 
 #include <gtest/gtest.h>
 

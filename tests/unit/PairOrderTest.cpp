@@ -1,7 +1,7 @@
 // A pair given the wrong way round, told from the texts (swappedPairMessage): the sure signs
 // (gl_Position written, a fragment-only built-in) decide; a vertex shader that forgot
 // gl_Position is not called a fragment shader for its `out vec4` varying.
-#include "llum/StudentProgram.h"
+#include "llum/check/StudentProgram.h"
 
 #include <gtest/gtest.h>
 

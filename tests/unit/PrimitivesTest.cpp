@@ -1,7 +1,7 @@
-#include "llum/Primitives.h"
+#include "llum/core/Primitives.h"
 
-#include "llum/Error.h"
-#include "llum/Normals.h"
+#include "llum/core/Error.h"
+#include "llum/core/Normals.h"
 
 #include <gtest/gtest.h>
 

@@ -1,15 +1,15 @@
 // Model files as users bring them (issue 11): duplicated positions, file normals, inside-out
 // winding, vertex colours. Expected values are worked out by hand in the comments.
 #include "TestData.h"
-#include "llum/Error.h"
-#include "llum/Image.h"
-#include "llum/MeshExport.h"
-#include "llum/ModelImport.h"
-#include "llum/Normals.h"
-#include "llum/Orientation.h"
-#include "llum/Png.h"
-#include "llum/SceneLoader.h"
-#include "llum/SoftRenderer.h"
+#include "llum/core/Error.h"
+#include "llum/core/Image.h"
+#include "llum/core/Normals.h"
+#include "llum/core/Orientation.h"
+#include "llum/io/MeshExport.h"
+#include "llum/io/ModelImport.h"
+#include "llum/io/Png.h"
+#include "llum/scene/SceneLoader.h"
+#include "llum/soft/SoftRenderer.h"
 
 #include <gtest/gtest.h>
 

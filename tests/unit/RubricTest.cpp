@@ -1,8 +1,8 @@
 // Grades under a rubric, each computed here by hand from the rubric's rule, and the exercise
 // file's `rubric` read (and refused when wrong).
-#include "llum/Check.h"
+#include "llum/check/Check.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
-#include "llum/Error.h"
-#include "llum/SceneLoader.h"
+#include "llum/core/Error.h"
+#include "llum/scene/SceneLoader.h"
 #include "scene/JsonLocator.h"
 
 #include <gtest/gtest.h>

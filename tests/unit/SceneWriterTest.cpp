@@ -1,8 +1,8 @@
 // SceneWriter: what it writes reads back through parseScene to the same scene.
-#include "llum/SceneWriter.h"
-#include "llum/SceneLoader.h"
+#include "llum/scene/SceneWriter.h"
+#include "llum/scene/SceneLoader.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
 // The CPU renderer's stages, on cases worked out by hand.
 #include "soft/Pipeline.h"
 
-#include "llum/Normals.h"
-#include "llum/Primitives.h"
-#include "llum/SoftRenderer.h"
+#include "llum/core/Normals.h"
+#include "llum/core/Primitives.h"
+#include "llum/soft/SoftRenderer.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
-// io::Subprocess (llum/Subprocess.h): posix_spawn, pipes, a deadline, the group killed, how
+// io::Subprocess (llum/io/Subprocess.h): posix_spawn, pipes, a deadline, the group killed, how
 // the process ended; writeAll. Run on /bin/sh, whose behaviour is POSIX's.
-#include "llum/Subprocess.h"
-#include "llum/AtomicFile.h"
+#include "llum/io/Subprocess.h"
+#include "llum/io/AtomicFile.h"
 
 #include <gtest/gtest.h>
 

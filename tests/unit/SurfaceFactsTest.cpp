@@ -1,6 +1,6 @@
-// The facts exact culling rests on (llum/SurfaceFacts.h), on meshes built by hand.
-#include "llum/SurfaceFacts.h"
-#include "llum/Primitives.h"
+// The facts exact culling rests on (llum/core/SurfaceFacts.h), on meshes built by hand.
+#include "llum/core/SurfaceFacts.h"
+#include "llum/core/Primitives.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
-#include "llum/VertexCache.h"
+#include "llum/core/VertexCache.h"
 
-#include "llum/Primitives.h"
+#include "llum/core/Primitives.h"
 
 #include <gtest/gtest.h>
 

@@ -1,12 +1,12 @@
 // `--view` and `--up`: the angles parsed, the camera put where the angles say (worked by
 // hand), a model's up axis from its format and its shape, and a generated Z-up model drawn
 // standing (its apex at the top of the CPU renderer's image).
-#include "llum/ViewChoice.h"
-#include "llum/SceneLoader.h"
-#include "llum/SoftRenderer.h"
+#include "llum/scene/ViewChoice.h"
+#include "llum/scene/SceneLoader.h"
+#include "llum/soft/SoftRenderer.h"
 
 #include "TestData.h"
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <gtest/gtest.h>
 

@@ -5,8 +5,8 @@
 #include "StudentTools.h"
 #include "ViewerState.h"
 
-#include "llum/Error.h"
-#include "llum/SceneLoader.h"
+#include "llum/core/Error.h"
+#include "llum/scene/SceneLoader.h"
 
 #include <gtest/gtest.h>
 

@@ -3,10 +3,10 @@
 // pixels against each other and against what `llum check` says of the same pair.
 #include "cli/CliRun.h"
 
-#include "llum/BitmapFont.h"
-#include "llum/Image.h"
-#include "llum/ImageCompare.h"
-#include "llum/Png.h"
+#include "llum/core/BitmapFont.h"
+#include "llum/core/Image.h"
+#include "llum/core/ImageCompare.h"
+#include "llum/io/Png.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

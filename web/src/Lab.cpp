@@ -5,13 +5,13 @@
 
 #include "WebGl.h"
 
-#include "llum/Error.h"
-#include "llum/Names.h"
-#include "llum/Primitives.h"
-#include "llum/SceneLoader.h"
-#include "llum/SceneWriter.h"
-#include "llum/SoftRenderer.h"
+#include "llum/core/Error.h"
+#include "llum/core/Names.h"
+#include "llum/core/Primitives.h"
 #include "llum/lecture/LectureScenes.h"
+#include "llum/scene/SceneLoader.h"
+#include "llum/scene/SceneWriter.h"
+#include "llum/soft/SoftRenderer.h"
 
 #include <glm/matrix.hpp>
 

@@ -5,9 +5,9 @@
 // rendered by llum's GlRenderer on WebGL2 (as `llum render` does on the GPU) or by the CPU
 // reference renderer, exactly as `llum render --backend cpu` does.
 
-#include "llum/Image.h"
-#include "llum/RenderOptions.h"
-#include "llum/Scene.h"
+#include "llum/core/Image.h"
+#include "llum/core/RenderOptions.h"
+#include "llum/core/Scene.h"
 #include "llum/lab/SplitViews.h"
 
 #include <memory>

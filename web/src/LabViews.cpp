@@ -3,10 +3,10 @@
 
 #include "Lab.h"
 
-#include "llum/Explain.h"
-#include "llum/Names.h"
+#include "llum/core/Names.h"
 #include "llum/lab/InspectedPoint.h"
 #include "llum/lab/SplitViews.h"
+#include "llum/soft/Explain.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -18,7 +18,7 @@ namespace llum::web {
 
 namespace {
 
-// The viewer's arrows (apps/viewer/Viewer.cpp's VECTOR_LENGTH times sceneScale, llum/Scene.h):
+// The viewer's arrows (apps/viewer/Viewer.cpp's VECTOR_LENGTH times sceneScale, llum/core/Scene.h):
 // 5 x 1.5% of the diagonal of every object's bounding box, in world units.
 float vectorLength(const Scene& scene) {
     return 5.0f * sceneScale(scene);

@@ -4,7 +4,7 @@
 // (glTF, 3DS, ...) is an error that says what the page reads.
 
 #include "Readers.h"
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <algorithm>
 #include <cctype>

@@ -4,13 +4,13 @@
 #include "WebGl.h"
 
 #include "CheckInternal.h"
-#include "GlApi.h"
+#include "llum/gl/GlApi.h"
 
-#include "llum/Check.h"
-#include "llum/Composite.h"
-#include "llum/Error.h"
-#include "llum/ImageCompare.h"
-#include "llum/StudentProgram.h"
+#include "llum/check/Check.h"
+#include "llum/check/StudentProgram.h"
+#include "llum/core/Composite.h"
+#include "llum/core/Error.h"
+#include "llum/core/ImageCompare.h"
 #include "llum/lab/GlslEs.h"
 #include "llum/lab/LoopGuard.h"
 

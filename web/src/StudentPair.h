@@ -7,7 +7,7 @@
 // student's names, uniforms by role, neutral values for the rest) and drawn beside the
 // reference of the same stage with the difference heat map, as the split view draws it.
 
-#include "llum/Image.h"
+#include "llum/core/Image.h"
 
 #include <memory>
 #include <string>

@@ -1,7 +1,7 @@
 #include "WebGl.h"
 
-#include "llum/Error.h"
-#include "llum/GlRenderer.h"
+#include "llum/core/Error.h"
+#include "llum/gl/GlRenderer.h"
 
 #include <emscripten/html5.h>
 

@@ -2,8 +2,8 @@
 
 // llum's GlRenderer (src/gl) on a WebGL2 context of the page: the page's GPU renderer.
 
-#include "llum/Image.h"
-#include "llum/Scene.h"
+#include "llum/core/Image.h"
+#include "llum/core/Scene.h"
 
 #include <memory>
 #include <string>

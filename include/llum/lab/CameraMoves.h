@@ -3,8 +3,8 @@
 // llum_lab: the lab's interaction model, no OpenGL, one for both front ends (the viewer and
 // the page). The camera moves here change the scene's own Camera (eye, target, up), so that
 // what a front end shows is what `llum render` renders for the saved scene.
-#include "llum/Camera.h"
-#include "llum/Scene.h"
+#include "llum/core/Camera.h"
+#include "llum/core/Scene.h"
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>

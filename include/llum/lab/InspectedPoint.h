@@ -3,9 +3,9 @@
 // llum_lab: the inspected point of both front ends (the viewer's inspector, the page's explain
 // vectors): the point a click picked, kept in world space, relit with the scene's lights now,
 // its arrows (N, v, L, R or H) projected into its view, and the labels' places.
-#include "llum/Explain.h"
-#include "llum/Lighting.h"
-#include "llum/Scene.h"
+#include "llum/core/Lighting.h"
+#include "llum/core/Scene.h"
+#include "llum/soft/Explain.h"
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>

@@ -5,8 +5,8 @@
 // that a value one front end refuses the other refuses with the same words. They change the
 // scene's description (lights, materials, an object's spec); the caller rebuilds a mesh whose
 // spec changed (buildObject) and draws again.
-#include "llum/Material.h"
-#include "llum/Scene.h"
+#include "llum/core/Material.h"
+#include "llum/core/Scene.h"
 
 #include <glm/vec3.hpp>
 

@@ -3,9 +3,9 @@
 // llum_lab: the split view of both front ends (the viewer and the page): which views the 3D
 // area shows, what each is labelled, which view a column is in, the heat map of the two sides,
 // and the views, their labels and the heat map composed into the one image a screenshot is.
-#include "llum/Image.h"
-#include "llum/ImageCompare.h"
-#include "llum/Scene.h"
+#include "llum/core/Image.h"
+#include "llum/core/ImageCompare.h"
+#include "llum/core/Scene.h"
 
 #include <glm/vec3.hpp>
 

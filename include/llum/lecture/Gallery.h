@@ -1,10 +1,10 @@
 #pragma once
 
-#include "llum/Composite.h"
+#include "llum/core/Composite.h"
 #include "llum/lecture/Figures.h"
 
-#include "llum/GlRenderer.h"
-#include "llum/Scene.h"
+#include "llum/core/Scene.h"
+#include "llum/gl/GlRenderer.h"
 
 #include <nlohmann/json.hpp>
 

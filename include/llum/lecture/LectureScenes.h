@@ -1,6 +1,6 @@
 #pragma once
 
-#include "llum/Scene.h"
+#include "llum/core/Scene.h"
 
 #include <glm/vec2.hpp>
 

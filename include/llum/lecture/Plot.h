@@ -1,6 +1,6 @@
 #pragma once
 
-#include "llum/Image.h"
+#include "llum/core/Image.h"
 
 #include <glm/vec3.hpp>
 

@@ -3,8 +3,8 @@
 #include "llum/lecture/Plot.h"
 #include "llum/lecture/RatioInterval.h"
 
-#include "llum/GlRenderer.h"
-#include "llum/Scene.h"
+#include "llum/core/Scene.h"
+#include "llum/gl/GlRenderer.h"
 
 #include <cstdint>
 #include <functional>
