@@ -1,21 +1,21 @@
+# Each benchmark links the layers it measures (cmake/LlumLibrary.cmake), never the umbrella.
 find_package(benchmark REQUIRED)
 add_executable(llum_microbench NormalsBench.cpp)
-target_link_libraries(llum_microbench PRIVATE llum::llum benchmark::benchmark benchmark::benchmark_main)
+target_link_libraries(llum_microbench PRIVATE llum_core benchmark::benchmark benchmark::benchmark_main)
 
 # The bunny's frames on the GPU renderer (uniform vs per-vertex material), for A/B runs.
 if(LLUM_WITH_GL)
   add_executable(llum_framebench FrameBench.cpp)
-  target_link_libraries(llum_framebench PRIVATE llum::llum benchmark::benchmark
+  target_link_libraries(llum_framebench PRIVATE llum_gl llum_scene benchmark::benchmark
     benchmark::benchmark_main)
 endif()
 
 # The trace at one pixel (llum/check/Trace.h): compiled, and with its context and links.
 if(LLUM_WITH_GL)
   add_executable(llum_tracebench TraceBench.cpp)
-  target_include_directories(llum_tracebench PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_compile_definitions(llum_tracebench PRIVATE
     LLUM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
-  target_link_libraries(llum_tracebench PRIVATE llum::llum PkgConfig::EPOXY benchmark::benchmark
+  target_link_libraries(llum_tracebench PRIVATE llum_check llum_gl llum_scene benchmark::benchmark
     benchmark::benchmark_main)
 endif()
 
@@ -24,5 +24,5 @@ if(LLUM_WITH_GL)
   add_executable(llum_confusion Confusion.cpp)
   target_compile_definitions(llum_confusion PRIVATE
     LLUM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
-  target_link_libraries(llum_confusion PRIVATE llum::llum nlohmann_json::nlohmann_json)
+  target_link_libraries(llum_confusion PRIVATE llum_check nlohmann_json::nlohmann_json)
 endif()

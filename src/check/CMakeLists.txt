@@ -1,5 +1,17 @@
 # llum_check: `llum check`, the student's shaders against the reference (SPEC §5). Its renders
 # run in child processes of their own, on llum_gl's objects.
+if(EMSCRIPTEN)
+  # The page's llum_check (cmake/Web.cmake): the binder alone (StudentRenderer, the interface
+  # mapping), on the page's WebGL2 llum_gl, without child processes or the GLSL front end.
+  llum_add_layer(llum_check
+    StudentRenderer.cpp
+    Interface.cpp
+    UseMapping.cpp
+  )
+  target_link_libraries(llum_check PUBLIC llum_core llum_scene PRIVATE llum_gl)
+  return()
+endif()
+
 llum_add_layer(llum_check
   Interface.cpp
   UseMapping.cpp
@@ -29,10 +41,10 @@ llum_add_layer(llum_check
   Rubric.cpp
   Similarity.cpp
 )
-# src: the GLSL lexer of llum_glsl (include/llum/glsl/Lexer.h), for the similarity of submissions
-target_include_directories(llum_check PRIVATE ${PROJECT_SOURCE_DIR}/src/gl ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(llum_check PUBLIC llum_core
-  PRIVATE llum_gl llum_glsl llum_soft llum_scene llum_io PkgConfig::EPOXY nlohmann_json::nlohmann_json Threads::Threads)
+# Public: its headers name the scene's view choice (Check.h) and the program read (Trace.h).
+# Private: gl's public objects (context, program, render target, culling, shader sources).
+target_link_libraries(llum_check PUBLIC llum_core llum_scene llum_glsl
+  PRIVATE llum_gl llum_soft llum_io nlohmann_json::nlohmann_json Threads::Threads)
 if(LIBARCHIVE_FOUND)
   target_compile_definitions(llum_check PRIVATE LLUM_HAS_LIBARCHIVE)
   target_link_libraries(llum_check PRIVATE PkgConfig::LIBARCHIVE)
@@ -46,7 +58,6 @@ set_source_files_properties(StudentHelper.cpp PROPERTIES COMPILE_DEFINITIONS
 add_executable(llum_student StudentMain.cpp)
 set_target_properties(llum_student PROPERTIES OUTPUT_NAME llum-student
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_include_directories(llum_student PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(llum_student PRIVATE llum_check)
 target_compile_options(llum_student PRIVATE -Wall -Wextra -Wpedantic)
 install(TARGETS llum_student RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/llum)

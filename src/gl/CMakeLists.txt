@@ -55,4 +55,5 @@ llum_add_layer(llum_gl
   LightingCounter.cpp
   ${LLUM_SHADER_CPP}
 )
-target_link_libraries(llum_gl PUBLIC llum_core PRIVATE OpenGL::EGL PkgConfig::EPOXY)
+# Public: libepoxy, which llum/gl/GlApi.h (under the RAII objects and Program) includes.
+target_link_libraries(llum_gl PUBLIC llum_core PkgConfig::EPOXY PRIVATE OpenGL::EGL)

@@ -1,5 +1,11 @@
 # llum_lecture: the lecture made visible. Figures, experiments, the cost sweep, the gallery
 # page and plots.
+if(EMSCRIPTEN)
+  # The page's llum_lecture (cmake/Web.cmake): the lecture's scenes, which the page lists.
+  llum_add_layer(llum_lecture LectureScenes.cpp)
+  target_link_libraries(llum_lecture PUBLIC llum_core PRIVATE llum_scene)
+  return()
+endif()
 llum_add_layer(llum_lecture
   LectureScenes.cpp
   Plot.cpp
@@ -9,4 +15,6 @@ llum_add_layer(llum_lecture
   Sweep.cpp
   RatioInterval.cpp
 )
-target_link_libraries(llum_lecture PUBLIC llum_core llum_gl PRIVATE llum_scene llum_io)
+# Public: nlohmann_json, which llum/lecture/Gallery.h includes.
+target_link_libraries(llum_lecture PUBLIC llum_core llum_gl nlohmann_json::nlohmann_json
+  PRIVATE llum_scene llum_io)

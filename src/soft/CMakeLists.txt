@@ -4,5 +4,4 @@ llum_add_layer(llum_soft
   SoftRenderer.cpp
   Explain.cpp
 )
-target_include_directories(llum_soft PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(llum_soft PUBLIC llum_core PRIVATE nlohmann_json::nlohmann_json Threads::Threads)

@@ -1,7 +1,7 @@
 #pragma once
 
-// llum_gl's one way to OpenGL, private to src/gl: libepoxy natively (OpenGL 3.3 core), and
-// under emscripten the OpenGL ES 3.0 header that WebGL2 implements (web/CMakeLists.txt). The
+// llum_gl's one way to OpenGL, public under its RAII objects and Program: libepoxy natively
+// (OpenGL 3.3 core), and under emscripten the OpenGL ES 3.0 header that WebGL2 implements. The
 // version and extension checks go through gl::version() and gl::hasExtension(), which are
 // libepoxy's natively; the few entry points and enums that the shared code names but WebGL2
 // lacks are stood in for below, where they are never reached on the web.
