@@ -1,7 +1,7 @@
 # The web build, included by the top-level CMakeLists.txt under emscripten's toolchain
-# (`emcmake cmake`, scripts/web.sh): llum_core, llum_scene, llum_soft and llum_gl (WebGL2)
-# from their own CMakeLists, llum_io without Assimp (web/CMakeLists.txt), and the page's
-# module. The header-only dependencies are Debian's, from /usr/include, each folder linked
+# (`emcmake cmake`, scripts/web.sh): llum_core, llum_io without Assimp, llum_scene, llum_soft,
+# llum_lab, llum_gl (WebGL2), llum_check's binder and llum_lecture's scenes, each from its own
+# CMakeLists (the page's subset under if(EMSCRIPTEN) there), and the page's module. The header-only dependencies are Debian's, from /usr/include, each folder linked
 # alone into the build tree so that no native system header can shadow emscripten's.
 include(GNUInstallDirs)
 set(LLUM_WEB_HEADERS ${CMAKE_BINARY_DIR}/web-headers)
@@ -30,8 +30,11 @@ add_link_options(-fexceptions)
 
 include(${PROJECT_SOURCE_DIR}/cmake/LlumLibrary.cmake)
 add_subdirectory(src/core)
+add_subdirectory(src/io)
 add_subdirectory(src/scene)
 add_subdirectory(src/soft)
 add_subdirectory(src/lab)
 add_subdirectory(src/gl)
+add_subdirectory(src/check)
+add_subdirectory(src/lecture)
 add_subdirectory(web)

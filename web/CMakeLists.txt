@@ -1,35 +1,14 @@
-# The page's module (cmake/Web.cmake includes this under emscripten): llum_io without Assimp,
-# and llum.js + llum.wasm, written with the page's static files into ${CMAKE_BINARY_DIR}/site.
-# The module draws with llum_gl's GlRenderer on WebGL2 (WebGl.cpp makes the context; WebGL 2
-# only, -s*_WEBGL_VERSION) or with llum_soft, the CPU reference.
-
-# llum_io for the page: src/io's portable sources (Sources.cmake: OBJ, PLY, OFF and STL with
-# llum's own readers, MTL through tinyobjloader compiled here, PNG). Assimp, which reads the
-# other formats in a child process natively, the page has neither of: NoAssimp.cpp reads PLY,
-# OFF and STL with llum's readers and makes any other format an error that says so.
-set(LLUM_IO ${PROJECT_SOURCE_DIR}/src/io)
-include(${LLUM_IO}/Sources.cmake)
-llum_add_layer(llum_io
-  ${LLUM_IO_PORTABLE_SOURCES}
-  src/NoAssimp.cpp
-  src/TinyObjLoader.cpp
-)
-target_include_directories(llum_io PRIVATE ${LLUM_IO})
-target_link_libraries(llum_io PUBLIC llum_core PRIVATE tinyobjloader::tinyobjloader PkgConfig::STB)
-
+# The page's module (cmake/Web.cmake includes this under emscripten): llum.js + llum.wasm,
+# written with the page's static files into ${CMAKE_BINARY_DIR}/site. The module draws with
+# llum_gl's GlRenderer on WebGL2 (WebGl.cpp makes the context; WebGL 2 only,
+# -s*_WEBGL_VERSION) or with llum_soft, the CPU reference; the student's pair
+# (StudentPair.cpp) with llum_check's binder. Like any front end it includes the layers'
+# public headers alone (include/llum/<layer>/).
 set(LLUM_SITE ${CMAKE_BINARY_DIR}/site)
-# The student's pair (StudentPair.cpp): llum check's binder (StudentRenderer, the interface
-# mapping) compiled here from src/check, without the rest of llum_check (child processes, the
-# GLSL front end).
-set(LLUM_CHECK ${PROJECT_SOURCE_DIR}/src/check)
 add_executable(llum_web src/Lab.cpp src/LabViews.cpp src/WebGl.cpp src/Bindings.cpp
-  src/StudentPair.cpp src/StudentBindings.cpp
-  ${LLUM_CHECK}/StudentRenderer.cpp ${LLUM_CHECK}/Interface.cpp ${LLUM_CHECK}/UseMapping.cpp
-  ${PROJECT_SOURCE_DIR}/src/lecture/LectureScenes.cpp)
-target_include_directories(llum_web PRIVATE ${PROJECT_SOURCE_DIR}/src ${LLUM_CHECK}
-  ${PROJECT_SOURCE_DIR}/src/gl)
-target_link_libraries(llum_web PRIVATE llum_gl llum_soft llum_lab llum_scene llum_io llum_core
-  nlohmann_json::nlohmann_json)
+  src/StudentPair.cpp src/StudentBindings.cpp)
+target_link_libraries(llum_web PRIVATE llum_gl llum_check llum_lecture llum_soft llum_lab
+  llum_scene llum_io llum_core nlohmann_json::nlohmann_json)
 target_compile_options(llum_web PRIVATE -Wall -Wextra -Wpedantic)
 # The files the page's scene list names, at the paths the command line reads them from (the
 # lecture's bunny) or under /scenes (docs/scenes), so that messages and results match.

@@ -2,6 +2,20 @@
 # llum-import child program), atomic files. llum's own PLY/OFF/STL readers are the page's and
 # are built here too, so that the tests can hold them to Assimp's result.
 include(Sources.cmake)
+if(EMSCRIPTEN)
+  # The page's llum_io (cmake/Web.cmake): the portable sources, MTL through tinyobjloader
+  # compiled here (TinyObjLoader.cpp), and no Assimp, which reads the other formats in a child
+  # process natively: the page has neither, so NoAssimp.cpp reads PLY, OFF and STL with llum's
+  # readers and makes any other format an error that says so.
+  llum_add_layer(llum_io
+    ${LLUM_IO_PORTABLE_SOURCES}
+    NoAssimp.cpp
+    TinyObjLoader.cpp
+  )
+  target_link_libraries(llum_io PUBLIC llum_core PRIVATE tinyobjloader::tinyobjloader PkgConfig::STB)
+  return()
+endif()
+
 llum_add_layer(llum_io
   ${LLUM_IO_PORTABLE_SOURCES}
   Apng.cpp
@@ -21,7 +35,6 @@ set_source_files_properties(ImportChild.cpp PROPERTIES COMPILE_DEFINITIONS
 add_executable(llum_import ImporterMain.cpp)
 set_target_properties(llum_import PROPERTIES OUTPUT_NAME llum-import
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_include_directories(llum_import PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(llum_import PRIVATE llum_io)
 target_compile_options(llum_import PRIVATE -Wall -Wextra -Wpedantic)
 install(TARGETS llum_import RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/llum)

@@ -1,5 +1,5 @@
-# llum_io's sources that need neither Assimp nor a child process: the native llum_io
-# (CMakeLists.txt here) and the page's (web/CMakeLists.txt) both build them from this list.
+# llum_io's sources that need neither Assimp nor a child process: the native llum_io and the
+# page's (both in CMakeLists.txt here) build them from this list.
 set(LLUM_IO_PORTABLE_SOURCES
   AtomicFile.cpp
   Png.cpp

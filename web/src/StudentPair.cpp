@@ -3,7 +3,7 @@
 #include "Lab.h"
 #include "WebGl.h"
 
-#include "CheckInternal.h"
+#include "llum/check/StudentRenderer.h"
 #include "llum/gl/GlApi.h"
 
 #include "llum/check/Check.h"
