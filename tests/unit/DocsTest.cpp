@@ -251,18 +251,34 @@ TEST(Docs, TheDefaultSceneIsDescribedWithTheCodesValues) {
         << llum::toString(scene.shading);
 }
 
+// Every public header, include/llum/<layer>/X.h, has its row "| <layer>/X.h |" in
+// docs/architecture.md's tables of headers, and every row names a header that exists; no
+// header is left flat in include/llum/.
 TEST(Docs, TheArchitectureNamesEveryPublicHeader) {
     const std::string doc = readDoc("architecture.md");
     ASSERT_FALSE(doc.empty());
-    int headers = 0;
-    for (const auto& e : std::filesystem::directory_iterator(ROOT / "include" / "llum")) {
-        if (e.path().extension() != ".h")
+    std::set<std::string> headers;
+    for (const auto& layer : std::filesystem::directory_iterator(ROOT / "include" / "llum")) {
+        EXPECT_TRUE(layer.is_directory())
+            << layer.path().filename() << " is in include/llum/, not in a layer's folder";
+        if (!layer.is_directory())
             continue;
-        ++headers;
-        EXPECT_NE(doc.find("| " + e.path().filename().string() + " |"), std::string::npos)
-            << e.path().filename() << " is not in docs/architecture.md's table of headers";
+        for (const auto& e : std::filesystem::directory_iterator(layer.path()))
+            if (e.path().extension() == ".h")
+                headers.insert(layer.path().filename().string() + "/" +
+                               e.path().filename().string());
     }
-    EXPECT_GT(headers, 20);
+    for (const std::string& h : headers)
+        EXPECT_NE(doc.find("| " + h + " |"), std::string::npos)
+            << h << " is not in docs/architecture.md's tables of headers";
+    const std::regex row(R"(\n\| ([a-z]+/[A-Za-z0-9_]+\.h) \|)");
+    int rows = 0;
+    for (auto it = std::sregex_iterator(doc.begin(), doc.end(), row); it != std::sregex_iterator();
+         ++it, ++rows)
+        EXPECT_EQ(headers.count((*it)[1].str()), 1u)
+            << (*it)[1].str() << " is in docs/architecture.md but not in include/llum/";
+    EXPECT_EQ(rows, int(headers.size()));
+    EXPECT_GT(headers.size(), 60u);
 }
 
 TEST(Docs, AnchorsFollowGitHubsRule) {
