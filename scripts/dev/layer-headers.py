@@ -9,6 +9,12 @@ nothing; on a tree where someone added files with the old paths it fixes those f
 
     python3 scripts/dev/layer-headers.py            # move and rewrite
     python3 scripts/dev/layer-headers.py --check    # change nothing; exit 1 if something would
+    python3 scripts/dev/layer-headers.py --resolve  # after a merge: settle include conflicts
+
+After merging a branch that still has the flat paths, --resolve settles each conflict hunk
+made of #include lines alone by taking the side that spells the old paths (the side with the
+other branch's changes; this side only renamed), then moves and rewrites as above; it names
+the files it settled (git add them) and those with conflicts left for a person.
 
 A flat header the table does not know takes the layer of its src/<layer>/X.cpp; one with no
 such source stops the script with its name (add it to LAYER_OF below).
@@ -175,10 +181,47 @@ def rewrite_prose(text, flat):
     return text
 
 
+HUNK = re.compile(r"^<<<<<<< [^\n]*\n(.*?)(?:^\|\|\|\|\|\|\| [^\n]*\n.*?)?^=======\n(.*?)"
+                  r"^>>>>>>> [^\n]*\n", re.M | re.S)
+
+
+def resolve(flat):
+    """Settles the include-only conflict hunks of the files git says are unmerged."""
+    unmerged = git("diff", "--name-only", "--diff-filter=U").split()
+    for rel in unmerged:
+        path = os.path.join(ROOT, rel)
+        if not rel.endswith(CODE_EXT) or not os.path.isfile(path):
+            print(f"conflict left: {rel}")
+            continue
+        text = open(path, encoding="utf-8").read()
+
+        def old_spelling(side):
+            return any(rewrite_include(path, m.group(3), flat) is not None
+                       for m in INCLUDE.finditer(side))
+
+        def one(m):
+            ours, theirs = m.group(1), m.group(2)
+            lines = (ours + theirs).splitlines()
+            if not all(l.strip() == "" or INCLUDE.match(l) for l in lines):
+                return m.group(0)
+            old = [side for side in (ours, theirs) if old_spelling(side)]
+            return old[0] if len(old) == 1 else m.group(0)
+
+        after = HUNK.sub(one, text)
+        if after != text:
+            open(path, "w", encoding="utf-8").write(after)
+        left = HUNK.search(after) is not None
+        print(f"conflict left: {rel}" if left else f"settled (git add it): {rel}")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--check", action="store_true", help="change nothing; exit 1 if needed")
+    ap.add_argument("--resolve", action="store_true",
+                    help="first settle a merge's include-only conflicts")
     args = ap.parse_args()
+    if args.resolve:
+        resolve(flat_names())
 
     flat = flat_names()
     todo = moves()
