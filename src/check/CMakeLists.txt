@@ -58,6 +58,6 @@ set_source_files_properties(StudentHelper.cpp PROPERTIES COMPILE_DEFINITIONS
 add_executable(llum_student StudentMain.cpp)
 set_target_properties(llum_student PROPERTIES OUTPUT_NAME llum-student
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(llum_student PRIVATE llum_check)
+target_link_libraries(llum_student PRIVATE llum_check llum_io) # llum_io: CheckWorker.h's Subprocess
 target_compile_options(llum_student PRIVATE -Wall -Wextra -Wpedantic)
 install(TARGETS llum_student RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/llum)
