@@ -2,7 +2,7 @@
 # by file name. Run as: cmake -DOUT=... -DFILES="a|b" -P EmbedShaders.cmake
 string(REPLACE "|" ";" FILES "${FILES}")
 set(body "// Generated from shaders/ by cmake/EmbedShaders.cmake. Do not edit.\n")
-string(APPEND body "#include \"ShaderSources.h\"\n\nnamespace llum::shaders {\n")
+string(APPEND body "#include \"llum/gl/ShaderSources.h\"\n\nnamespace llum::shaders {\n")
 string(APPEND body "const std::vector<ShaderFile>& all() {\n    static const std::vector<ShaderFile> files = {\n")
 foreach(f IN LISTS FILES)
   file(READ "${f}" text)

@@ -170,6 +170,17 @@ def clang_format(text, path):
                           check=True, capture_output=True, text=True, cwd=ROOT).stdout
 
 
+def rewrite_generated(text):
+    """The includes cmake/*.cmake writes into generated sources (EmbedShaders.cmake)."""
+    def one(m):
+        for (old_layer, name), to in MADE_PUBLIC.items():
+            if m.group(1) in (f"{name}.h", f"{old_layer}/{name}.h"):
+                return f'#include \\"llum/{to}/{name}.h\\"'
+        return m.group(0)
+
+    return re.sub(r'#include \\"([A-Za-z0-9_/]+\.h)\\"', one, text)
+
+
 def rewrite_prose(text, flat):
     """Mentions of the old paths in comments and docs: llum/X.h, src/gl/Context.h."""
     names = "|".join(sorted(flat, key=len, reverse=True))
@@ -250,6 +261,8 @@ def main():
             continue
         before = open(path, encoding="utf-8").read()
         after = rewrite_prose(before, flat)
+        if path.endswith(".cmake"):
+            after = rewrite_generated(after)
         if after != before:
             changed.append(f"rewrite {os.path.relpath(path, ROOT)}")
             if not args.check:
