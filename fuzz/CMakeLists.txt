@@ -25,6 +25,8 @@ target_link_libraries(OwnReadersFuzz PRIVATE llum_io_private)
 llum_add_fuzzer(GlslReadFuzz llum::llum_glsl)
 # The readers of a student's text and the batch's walker are private to llum_check
 # (src/check/CheckInternal.h).
+# (FuzzUtil.h, which every fuzzer but GlslReadFuzz includes, names llum_io's model import.)
 foreach(target CheckTextFuzz BatchWalkFuzz)
   llum_add_fuzzer(${target} llum_check_private)
+  target_link_libraries(${target} PRIVATE llum_io)
 endforeach()
