@@ -3,8 +3,8 @@
 #include "Options.h"
 #include "Progress.h"
 
-#include "llum/Error.h"
-#include "llum/GlRenderer.h"
+#include "llum/core/Error.h"
+#include "llum/gl/GlRenderer.h"
 #include "llum/lecture/Bench.h"
 
 #include <cstdio>

@@ -1,9 +1,9 @@
 #include "Commands.h"
 #include "Options.h"
 
-#include "llum/Check.h"
-#include "llum/Error.h"
-#include "llum/Messages.h"
+#include "llum/check/Check.h"
+#include "llum/core/Error.h"
+#include "llum/core/Messages.h"
 
 #include "Viewer.h"
 

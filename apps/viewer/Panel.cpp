@@ -3,8 +3,8 @@
 #include "Words.h"
 #include "llum/lab/CameraMoves.h"
 
-#include "llum/Error.h"
-#include "llum/Names.h"
+#include "llum/core/Error.h"
+#include "llum/core/Names.h"
 #include "llum/lab/SceneEdits.h"
 #include "llum/lab/TraceView.h"
 

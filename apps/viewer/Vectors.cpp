@@ -3,8 +3,8 @@
 #include "ViewRenderer.h"
 #include "llum/lab/CameraMoves.h"
 
-#include "llum/Lighting.h"
-#include "llum/Messages.h"
+#include "llum/core/Lighting.h"
+#include "llum/core/Messages.h"
 
 #include <imgui.h>
 

@@ -6,14 +6,14 @@
 #include "Words.h"
 #include "YoursSide.h"
 
-#include "llum/Error.h"
-#include "llum/Png.h"
-#include "llum/SceneLoader.h"
-#include "llum/SceneWriter.h"
+#include "llum/core/Error.h"
+#include "llum/io/Png.h"
 #include "llum/lab/Input.h"
 #include "llum/lab/PictureClicks.h"
 #include "llum/lab/Script.h"
 #include "llum/lab/Session.h"
+#include "llum/scene/SceneLoader.h"
+#include "llum/scene/SceneWriter.h"
 
 #include <epoxy/gl.h>
 // GLFW after epoxy: it must not pull in a GL header of its own.

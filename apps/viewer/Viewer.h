@@ -1,8 +1,8 @@
 #pragma once
 
-#include "llum/Check.h"
-#include "llum/Messages.h"
-#include "llum/SceneLoader.h"
+#include "llum/check/Check.h"
+#include "llum/core/Messages.h"
+#include "llum/scene/SceneLoader.h"
 
 #include <filesystem>
 #include <optional>

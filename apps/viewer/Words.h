@@ -1,7 +1,7 @@
 #pragma once
 // The viewer's words in the student's language (--lang, the script's `lang`), from llum's one
-// message catalogue (llum/Messages.h), which the page and `llum check --lang` read too.
-#include "llum/Messages.h"
+// message catalogue (llum/core/Messages.h), which the page and `llum check --lang` read too.
+#include "llum/core/Messages.h"
 
 #include <string>
 #include <string_view>

@@ -3,7 +3,7 @@
 #include "Viewer.h"
 #include "Words.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <imgui.h>
 #include <imgui_stdlib.h>

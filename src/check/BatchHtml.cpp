@@ -5,7 +5,7 @@
 #include "BatchTrace.h"
 #include "CheckInternal.h"
 
-#include "llum/Messages.h"
+#include "llum/core/Messages.h"
 
 #include <algorithm>
 #include <cctype>

@@ -4,11 +4,11 @@
 
 #include "CheckInternal.h"
 
-#include "llum/AtomicFile.h"
-#include "llum/Error.h"
-#include "llum/Png.h"
-#include "llum/SceneLoader.h"
-#include "llum/Trace.h"
+#include "llum/check/Trace.h"
+#include "llum/core/Error.h"
+#include "llum/io/AtomicFile.h"
+#include "llum/io/Png.h"
+#include "llum/scene/SceneLoader.h"
 
 #include <nlohmann/json.hpp>
 

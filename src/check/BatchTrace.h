@@ -3,9 +3,9 @@
 // student's page (docs/teachers.md, "A student's page").
 #pragma once
 
-#include "llum/Check.h"
-#include "llum/Image.h"
-#include "llum/Messages.h"
+#include "llum/check/Check.h"
+#include "llum/core/Image.h"
+#include "llum/core/Messages.h"
 
 #include <filesystem>
 #include <string>

@@ -2,7 +2,7 @@
 // diagnosis's sentence through the catalogue (src/core/Messages.cpp).
 #include "BatchHtml.h"
 
-#include "llum/Messages.h"
+#include "llum/core/Messages.h"
 
 #include <regex>
 

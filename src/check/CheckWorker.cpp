@@ -6,8 +6,8 @@
 #include "CheckInternal.h"
 #include "StudentHelper.h"
 
-#include "llum/AtomicFile.h"
-#include "llum/Error.h"
+#include "llum/core/Error.h"
+#include "llum/io/AtomicFile.h"
 
 #include <poll.h>
 #include <signal.h>
@@ -38,7 +38,7 @@ template <class T> void putValue(std::string& out, const T& v) {
     out.append(reinterpret_cast<const char*>(&v), sizeof v);
 }
 
-using io::readExact; // llum/Subprocess.h
+using io::readExact; // llum/io/Subprocess.h
 
 bool readString(int fd, std::string& s, void (*waiting)() = nullptr) {
     std::uint64_t n = 0;

@@ -1,6 +1,6 @@
 #include "ColourFacts.h"
 
-#include "llum/Lighting.h"
+#include "llum/core/Lighting.h"
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>

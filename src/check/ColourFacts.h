@@ -3,9 +3,9 @@
 // The colours the lecture's formula gives at one point: the reference's, with one colour
 // mistake each (a missing term, Ia without ka, ...), and the same under the mistakes of L, N,
 // v and R the trace names, so that a colour mistake is still told beneath one of those.
-#include "llum/Explain.h"
-#include "llum/Scene.h"
-#include "llum/Trace.h"
+#include "llum/check/Trace.h"
+#include "llum/core/Scene.h"
+#include "llum/soft/Explain.h"
 
 #include <glm/mat4x4.hpp>
 

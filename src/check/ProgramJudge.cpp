@@ -7,11 +7,11 @@
 #include "CheckInternal.h"
 #include "Uninitialised.h"
 
-#include "llum/Error.h"
-#include "llum/Explain.h"
-#include "llum/Normals.h"
-#include "llum/Primitives.h"
-#include "llum/Trace.h"
+#include "llum/check/Trace.h"
+#include "llum/core/Error.h"
+#include "llum/core/Normals.h"
+#include "llum/core/Primitives.h"
+#include "llum/soft/Explain.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>

@@ -3,7 +3,7 @@
 #include "BatchHtml.h"
 #include "CheckInternal.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <nlohmann/json.hpp>
 

@@ -3,7 +3,7 @@
 // and Aiken's winnowing, as MOSS and Dolos use it) over the shaders' tokens with names,
 // literals and whitespace normalised; the course's skeleton excluded and what most of the
 // class shares discounted. It says what is shared, never why.
-#include "llum/Messages.h"
+#include "llum/core/Messages.h"
 
 #include <cstdint>
 #include <string>

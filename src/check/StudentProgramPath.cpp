@@ -2,8 +2,8 @@
 // and into no other, so that ccache can reuse the others' objects in a clone elsewhere.
 #include "StudentHelper.h"
 
-#include "llum/Error.h"
-#include "llum/Subprocess.h"
+#include "llum/core/Error.h"
+#include "llum/io/Subprocess.h"
 
 namespace llum::check {
 

@@ -1,6 +1,6 @@
 #include "llum/check/StudentShaders.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <algorithm>
 #include <cstdio>

@@ -4,7 +4,7 @@
 // ...`, or a value given in one branch of an if only, or in a loop that may not run): its
 // value is whatever the driver leaves there. Read from the program alone, following its
 // blocks (docs/check.md, "uninitialised-variable").
-#include "llum/Check.h"
+#include "llum/check/Check.h"
 #include "llum/glsl/Reading.h"
 
 #include <vector>

@@ -1,5 +1,5 @@
 #include "Readers.h"
-#include "llum/Subprocess.h"
+#include "llum/io/Subprocess.h"
 
 namespace llum::io {
 

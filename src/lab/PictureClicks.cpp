@@ -1,7 +1,7 @@
 #include "llum/lab/PictureClicks.h"
 
-#include "llum/Explain.h"
 #include "llum/lab/InspectedPoint.h"
+#include "llum/soft/Explain.h"
 
 #include <algorithm>
 #include <cstdlib>

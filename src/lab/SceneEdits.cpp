@@ -1,9 +1,9 @@
 #include "llum/lab/SceneEdits.h"
 
-#include "llum/Error.h"
-#include "llum/Names.h"
-#include "llum/Primitives.h"
-#include "llum/SceneLoader.h"
+#include "llum/core/Error.h"
+#include "llum/core/Names.h"
+#include "llum/core/Primitives.h"
+#include "llum/scene/SceneLoader.h"
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>

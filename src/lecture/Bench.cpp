@@ -1,8 +1,8 @@
 #include "llum/lecture/Bench.h"
 
-#include "llum/SceneLoader.h"
-#include "llum/SoftRenderer.h"
 #include "llum/lecture/RatioInterval.h"
+#include "llum/scene/SceneLoader.h"
+#include "llum/soft/SoftRenderer.h"
 
 #include <nlohmann/json.hpp>
 

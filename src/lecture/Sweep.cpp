@@ -2,7 +2,7 @@
 #include "llum/lecture/LectureScenes.h"
 #include "llum/lecture/RatioInterval.h"
 
-#include "llum/SceneLoader.h"
+#include "llum/scene/SceneLoader.h"
 
 #include <algorithm>
 #include <chrono>

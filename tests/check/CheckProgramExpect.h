@@ -3,7 +3,7 @@
 // The expectation of a pair of tests/data/check-program: its stage, its verdict, and each
 // mistake the program's reading names, at its file and line (found by a text on that line),
 // at confidence 0.9 or more and in the report's diagnoses with its line in its text.
-#include "llum/Check.h"
+#include "llum/check/Check.h"
 
 #include <gtest/gtest.h>
 

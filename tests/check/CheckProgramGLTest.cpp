@@ -4,8 +4,8 @@
 #include "check/CheckProgramExpect.h"
 #include "check/CheckTestUtil.h"
 
-#include "llum/Check.h"
-#include "llum/Error.h"
+#include "llum/check/Check.h"
+#include "llum/core/Error.h"
 
 #include <gtest/gtest.h>
 

@@ -4,7 +4,7 @@
 #include "check/CheckProgramExpect.h"
 #include "check/CheckTestUtil.h"
 
-#include "llum/Check.h"
+#include "llum/check/Check.h"
 
 #include <gtest/gtest.h>
 

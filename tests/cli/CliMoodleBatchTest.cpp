@@ -5,7 +5,7 @@
 #include "cli/CliRun.h"
 
 #include "check/Submissions.h"
-#include "llum/Png.h"
+#include "llum/io/Png.h"
 
 #include <nlohmann/json.hpp>
 

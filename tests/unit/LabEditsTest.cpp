@@ -2,9 +2,9 @@
 // the one message each, and what an accepted edit leaves in the scene.
 #include "llum/lab/SceneEdits.h"
 
-#include "llum/Error.h"
-#include "llum/Primitives.h"
-#include "llum/SceneLoader.h"
+#include "llum/core/Error.h"
+#include "llum/core/Primitives.h"
+#include "llum/scene/SceneLoader.h"
 
 #include <gtest/gtest.h>
 

@@ -2,8 +2,8 @@
 // in, in that view's pixels, and the heat map's difference read from the picture.
 #include "llum/lab/PictureClicks.h"
 
-#include "llum/Explain.h"
-#include "llum/SceneLoader.h"
+#include "llum/scene/SceneLoader.h"
+#include "llum/soft/Explain.h"
 
 #include <gtest/gtest.h>
 

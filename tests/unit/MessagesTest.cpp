@@ -1,11 +1,11 @@
-// llum's message catalogue (llum/Messages.h): every id in the three languages, the same
+// llum's message catalogue (llum/core/Messages.h): every id in the three languages, the same
 // placeholders in each, a few messages checked word for word.
-#include "llum/Messages.h"
+#include "llum/core/Messages.h"
 
-#include "llum/BitmapFont.h"
-#include "llum/Image.h"
-#include "llum/Names.h"
-#include "llum/Primitives.h"
+#include "llum/core/BitmapFont.h"
+#include "llum/core/Image.h"
+#include "llum/core/Names.h"
+#include "llum/core/Primitives.h"
 
 #include <gtest/gtest.h>
 

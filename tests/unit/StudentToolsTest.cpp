@@ -2,7 +2,7 @@
 // the student's program gets and the arguments its trace and watch take.
 #include "llum/check/StudentTools.h"
 
-#include "llum/SceneLoader.h"
+#include "llum/scene/SceneLoader.h"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
 // `llum view --lang` and the script's `lang` in a real window (xvfb-run, as ViewerGLTest):
 // every word the window draws (ImGui's log of the panel, the inspector and the keys, then
 // the views' labels and the corner: the script's `panel-text`) is the catalogue's Catalan
-// (llum/Messages.h), with none of its English left, the same frame drawn in English for
+// (llum/core/Messages.h), with none of its English left, the same frame drawn in English for
 // comparison.
 #include "cli/CliRun.h"
 
-#include "llum/Messages.h"
+#include "llum/core/Messages.h"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 
 #include "Lab.h"
 
-#include "llum/Messages.h"
+#include "llum/core/Messages.h"
 
 #include <emscripten/bind.h>
 #include <emscripten/val.h>
@@ -27,7 +27,7 @@ int height(const Lab& lab) {
     return lab.image().height;
 }
 
-// llum's message catalogue (llum/Messages.h) in `language` ("en", "ca" or "es"; English for
+// llum's message catalogue (llum/core/Messages.h) in `language` ("en", "ca" or "es"; English for
 // any other), as a JSON object of id to text: the page's every word, the same catalogue that
 // `llum view --lang` and `llum check --lang` read.
 std::string messages(const std::string& language) {

@@ -3,10 +3,11 @@
 
 #include "Lab.h"
 
-#include "llum/Messages.h"
-#include "llum/Names.h"
+#include "llum/core/Messages.h"
+#include "llum/core/Names.h"
 #include "llum/lab/PictureClicks.h"
 #include "llum/lab/SplitViews.h"
+#include "llum/soft/Explain.h"
 
 #include <exception>
 

@@ -3,9 +3,9 @@
 // llum_lab: what a click on a front end's picture explains (the page's; the viewer's inspector
 // is Session::inspect): `llum explain`'s text for the view the pixel is in, and the explain
 // arrows there as the viewer draws them.
-#include "llum/Image.h"
-#include "llum/RenderOptions.h"
-#include "llum/Scene.h"
+#include "llum/core/Image.h"
+#include "llum/core/RenderOptions.h"
+#include "llum/core/Scene.h"
 #include "llum/lab/SplitViews.h"
 
 #include <string>

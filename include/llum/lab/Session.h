@@ -3,12 +3,12 @@
 // llum_lab: the lab's state as a front end shows it (the viewer's window; the script and the
 // keys change it as the panel and the mouse do), GL-free: what the window draws is decided here
 // and drawn by the window.
-#include "llum/Explain.h"
-#include "llum/Image.h"
-#include "llum/Messages.h"
-#include "llum/Scene.h"
+#include "llum/core/Image.h"
+#include "llum/core/Messages.h"
+#include "llum/core/Scene.h"
 #include "llum/lab/InspectedPoint.h"
 #include "llum/lab/SplitViews.h"
+#include "llum/soft/Explain.h"
 
 #include <glm/vec2.hpp>
 

@@ -3,10 +3,10 @@
 // llum_lab: the split view of both front ends (the viewer and the page): which views the 3D
 // area shows, what each is labelled, which view a column is in, the heat map of the two sides,
 // and the views, their labels and the heat map composed into the one image a screenshot is.
-#include "llum/Image.h"
-#include "llum/ImageCompare.h"
-#include "llum/Messages.h"
-#include "llum/Scene.h"
+#include "llum/core/Image.h"
+#include "llum/core/ImageCompare.h"
+#include "llum/core/Messages.h"
+#include "llum/core/Scene.h"
 
 #include <glm/vec3.hpp>
 
@@ -55,7 +55,7 @@ struct YoursLabel {
 /// What view `view` shows, as its label says it: "0: gouraud, vertex normals, phong R.v"
 /// (2: "2: difference |left - right|"; a yours side: "1: yours, a.vert + b.frag"; a reference
 /// beside a yours side with a stage known: " (your stage)" or " (yours is per-vertex)").
-/// The words are `language`'s (llum/Messages.h).
+/// The words are `language`'s (llum/core/Messages.h).
 std::string viewLabel(const SplitView& split, const Scene& scene, int view,
                       const YoursLabel& yours = {}, Language language = Language::English);
 /// Every view's label, one a line.

@@ -4,8 +4,8 @@
 // each shading mode's frames on the GPU (each finished, and back to back), the CPU reference's,
 // the work counted per frame (shader invocations, lighting evaluations, covered pixels) and
 // phong both ways (forward and lit deferred). The command line only parses and prints.
-#include "llum/GlRenderer.h"
-#include "llum/Scene.h"
+#include "llum/core/Scene.h"
+#include "llum/gl/GlRenderer.h"
 
 #include <cstdint>
 #include <functional>
