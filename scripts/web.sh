@@ -90,6 +90,10 @@ if [ "$(cat "$GLSLANG_WASM/VERSION" 2>/dev/null)" != "$GLSLANG_DEB_VERSION" ]; t
   build_glslang_wasm
 fi
 
+# ccache in front of emscripten's clang (its own hook: em++ itself is a Python script), with the
+# native builds' cache and base folder (scripts/ccache.sh), so a later run recompiles nothing.
+source scripts/ccache.sh
+command -v ccache > /dev/null && export EM_COMPILER_WRAPPER=ccache
 WEB_BUILD_DIR=${WEB_BUILD_DIR:-build-web}
 nice emcmake cmake -S . -B "$WEB_BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DLLUM_GLSLANG_WASM="$GLSLANG_WASM" >/dev/null

@@ -1,8 +1,9 @@
 #include "YoursSide.h"
 
 #include "Viewer.h"
+#include "Words.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -30,33 +31,6 @@ double since(std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
-// The scene as one view of the 3D area shows it to the student's program, while it lives:
-// that view's size, a shading (the reference's: the trace's scene file says it), and the lights
-// where the student's program gets them (studentLights).
-class StudentView {
-  public:
-    StudentView(Scene& s, int width, int height, Shading shading)
-        : scene_(s), image_(s.image), shading_(s.shading), lights_(studentLights(s)) {
-        s.image.width = std::max(1, width);
-        s.image.height = std::max(1, height);
-        s.shading = shading;
-        std::swap(s.lights, lights_);
-    }
-    ~StudentView() {
-        std::swap(scene_.lights, lights_);
-        scene_.image = image_;
-        scene_.shading = shading_;
-    }
-    StudentView(const StudentView&) = delete;
-    StudentView& operator=(const StudentView&) = delete;
-
-  private:
-    Scene& scene_;
-    ImageSettings image_;
-    Shading shading_;
-    std::vector<Light> lights_;
-};
-
 void printLine(const std::string& text) {
     std::fwrite(text.data(), 1, text.size(), stdout);
     std::fputc('\n', stdout);
@@ -69,7 +43,7 @@ YoursSide::YoursSide(const ViewerOptions& options)
     : shaders_(options.checkOptions, options.self, options.checkArguments),
       check_(options.self, options.checkArguments), tools_(options.self, options.checkArguments) {}
 
-void YoursSide::open(const fs::path& vertex, const fs::path& fragment, ViewerState& state) {
+void YoursSide::open(const fs::path& vertex, const fs::path& fragment, lab::Session& state) {
     shaders_.open(vertex, fragment);
     vertexPath_ = vertex.string();
     fragmentPath_ = fragment.string();
@@ -81,7 +55,7 @@ void YoursSide::open(const fs::path& vertex, const fs::path& fragment, ViewerSta
     }
 }
 
-bool YoursSide::drop(const fs::path& file, ViewerState& state) {
+bool YoursSide::drop(const fs::path& file, lab::Session& state) {
     const std::string ext = file.extension().string();
     if (ext != ".vert" && ext != ".frag")
         return false;
@@ -91,13 +65,13 @@ bool YoursSide::drop(const fs::path& file, ViewerState& state) {
     return true;
 }
 
-void YoursSide::showProbe(const std::string& id, ViewerState& state) {
+void YoursSide::showProbe(const std::string& id, lab::Session& state) {
     std::string ids;
     for (auto& [name, scene] : check::probeScenes(PROBE_SIZE)) {
         if (name == id) {
             state.setScene(std::move(scene), "");
             state.home = state.scene.camera;
-            state.status = "llum check's probe " + id;
+            state.status = tr(state.language, "view.probe", {id});
             return;
         }
         ids += (ids.empty() ? "" : ", ") + name;
@@ -110,7 +84,7 @@ void YoursSide::startCheck() {
     checkedGeneration_ = shaders_.generation();
 }
 
-void YoursSide::update(ViewerState& state, bool scripted, int viewWidth, int viewHeight) {
+void YoursSide::update(lab::Session& state, bool scripted, int viewWidth, int viewHeight) {
     shaders_.update();
     state.shaderNames = shaders_.drawnNames();
     state.yoursGeneration = shaders_.generation();
@@ -138,7 +112,7 @@ void YoursSide::update(ViewerState& state, bool scripted, int viewWidth, int vie
     }
 }
 
-void YoursSide::followStage(ViewerState& state, bool scripted) {
+void YoursSide::followStage(lab::Session& state, bool scripted) {
     const int g = shaders_.generation();
     if (g == 0 || check_.generation() != g) {
         state.yoursStage.clear(); // not known for this version yet
@@ -150,17 +124,12 @@ void YoursSide::followStage(ViewerState& state, bool scripted) {
     stageFollowed_ = g;
     // Once per version: the user may pick another shading for the reference afterwards (its
     // label then says that the student's stage differs).
-    if (!state.split.enabled || state.split.yours[0] == state.split.yours[1])
-        return;
-    const Shading follows = state.yoursStage == "per-vertex" ? Shading::Gouraud : Shading::Phong;
-    Shading& reference = state.split.yours[0] ? state.split.right : state.split.left;
-    if (scripted && reference != follows)
+    if (const std::optional<Shading> follows = state.followStage(); follows && scripted)
         printLine("llum view: the reference follows your program's stage: " + state.yoursStage +
-                  ", so " + toString(follows));
-    reference = follows;
+                  ", so " + toString(*follows));
 }
 
-void YoursSide::updateTrace(ViewerState& state, bool scripted) {
+void YoursSide::updateTrace(lab::Session& state, bool scripted) {
     if (state.inspections != inspectionSeen_) {
         inspectionSeen_ = state.inspections;
         inspectionSince_ = Clock::now();
@@ -188,8 +157,8 @@ void YoursSide::updateTrace(ViewerState& state, bool scripted) {
         return;
     const int n = state.split.views();
     {
-        const StudentView view(state.scene, state.inspectedArea.x / n, state.inspectedArea.y,
-                               state.split.referenceShading(state.inspectedView));
+        const check::StudentView view(state.scene, state.inspectedArea.x / n, state.inspectedArea.y,
+                                      state.split.referenceShading(state.inspectedView));
         tools_.trace(state.scene, shaders_.drawnPair(), state.inspected->x, state.inspected->y);
     }
     inspectionTraced_ = state.inspections;
@@ -199,7 +168,7 @@ void YoursSide::updateTrace(ViewerState& state, bool scripted) {
     }
 }
 
-void YoursSide::updateWatch(ViewerState& state, bool scripted, int viewWidth, int viewHeight) {
+void YoursSide::updateWatch(lab::Session& state, bool scripted, int viewWidth, int viewHeight) {
     if (state.watch.empty()) {
         tools_.stopWatch();
         watchWanted_.clear();
@@ -218,45 +187,45 @@ void YoursSide::updateWatch(ViewerState& state, bool scripted, int viewWidth, in
     if (watchStarted_ == watchWanted_ || (!scripted && since(watchSince_) < STILL_SECONDS))
         return;
     {
-        const StudentView view(state.scene, w, h, state.scene.shading);
+        const check::StudentView view(state.scene, w, h, state.scene.shading);
         tools_.watch(state.scene, shaders_.drawnPair(), state.watch);
     }
     watchStarted_ = watchWanted_;
 }
 
-const Image* YoursSide::watchImage(const ViewerState& state) const {
+const Image* YoursSide::watchImage(const lab::Session& state) const {
     static const Image none;
     if (state.watch.empty())
         return nullptr;
     return tools_.watchImage() ? &*tools_.watchImage() : &none;
 }
 
-void YoursSide::apply(const WindowAction& a, ViewerState& state) {
-    const char* command = a.kind == WindowAction::Reload ? "reload" : "wait-reload";
+void YoursSide::apply(const lab::Action& a, lab::Session& state) {
+    const char* command = a.kind == lab::Action::Reload ? "reload" : "wait-reload";
     switch (a.kind) {
-    case WindowAction::Shaders:
+    case lab::Action::Shaders:
         open(a.path, a.second, state);
         startWait(Wait::Settle);
         break;
-    case WindowAction::Reload:
-    case WindowAction::WaitReload:
+    case lab::Action::Reload:
+    case lab::Action::WaitReload:
         if (!active())
             throw Error(std::string(command) + ": no shaders open (shaders VERT FRAG first)");
-        if (a.kind == WindowAction::Reload)
+        if (a.kind == lab::Action::Reload)
             reload();
-        startWait(a.kind == WindowAction::Reload ? Wait::Settle : Wait::Change);
+        startWait(a.kind == lab::Action::Reload ? Wait::Settle : Wait::Change);
         break;
-    case WindowAction::Check:
+    case lab::Action::Check:
         startWait(Wait::Check);
         break;
-    case WindowAction::Probe:
+    case lab::Action::Probe:
         showProbe(a.path, state);
         break;
-    case WindowAction::Inspect:
-    case WindowAction::Inspector:
+    case lab::Action::Inspect:
+    case lab::Action::Inspector:
         startWait(Wait::Trace);
         break;
-    case WindowAction::Watch:
+    case lab::Action::Watch:
         if (!state.watch.empty()) {
             if (!active())
                 throw Error("watch: no shaders open (shaders VERT FRAG first)");
@@ -280,7 +249,7 @@ void YoursSide::startWait(Wait w) {
     waitStart_ = std::chrono::steady_clock::now();
 }
 
-bool YoursSide::waiting(const ViewerState& state) {
+bool YoursSide::waiting(const lab::Session& state) {
     const double waited =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - waitStart_).count();
     switch (wait_) {
@@ -347,16 +316,18 @@ bool YoursSide::waiting(const ViewerState& state) {
     return false;
 }
 
-void YoursSide::drawPanel(ViewerState& state) {
-    ImGui::InputText("vertex", &vertexPath_);
-    ImGui::InputText("fragment", &fragmentPath_);
-    if (ImGui::Button("open pair") && !vertexPath_.empty() && !fragmentPath_.empty())
+void YoursSide::drawPanel(lab::Session& state) {
+    const Language l = state.language;
+    ImGui::InputText(widget(l, "view.vertex-shader").c_str(), &vertexPath_);
+    ImGui::InputText(widget(l, "view.fragment-shader").c_str(), &fragmentPath_);
+    if (ImGui::Button(widget(l, "view.open-pair").c_str()) && !vertexPath_.empty() &&
+        !fragmentPath_.empty())
         open(vertexPath_, fragmentPath_, state);
     ImGui::SameLine();
-    if (ImGui::Button("reload") && active())
+    if (ImGui::Button(widget(l, "view.reload").c_str()) && active())
         reload();
     if (!active()) {
-        ImGui::TextDisabled("no shaders open: llum view --shaders A.vert B.frag");
+        ImGui::TextDisabled("%s", tr(l, "view.no-pair"));
         return;
     }
     ImGui::TextWrapped("%s", shaders_.status().c_str());
@@ -371,38 +342,52 @@ void YoursSide::drawPanel(ViewerState& state) {
     ImGui::SetNextItemWidth(140);
     ImGui::InputText("##watch", &watchField_);
     ImGui::SameLine();
-    if (ImGui::Button("watch") && !watchField_.empty())
+    if (ImGui::Button(widget(l, "view.watch").c_str()) && !watchField_.empty())
         state.watch = watchField_;
     ImGui::SameLine();
-    if (ImGui::Button("off"))
+    if (ImGui::Button(widget(l, "view.off").c_str()))
         state.watch.clear();
     if (!state.watch.empty())
-        ImGui::TextWrapped("%s", tools_.watching() ? ("watching " + state.watch + "...").c_str()
+        ImGui::TextWrapped("%s", tools_.watching() ? tr(l, "view.watching", {state.watch}).c_str()
                                                    : tools_.watchNote().c_str());
     ImGui::Separator();
     if (check_.running() || (shaders_.generation() > 0 && check_.generation() < 0)) {
-        ImGui::TextDisabled("llum check: running in the background...");
+        ImGui::TextDisabled("%s", tr(l, "view.check-running"));
     } else if (check_.generation() >= 0) {
-        ImGui::Text("llum check: %s (%.1f s)%s", check_.verdict().c_str(), check_.seconds(),
-                    check_.generation() == shaders_.generation() ? "" : ", of an older version");
+        char seconds[32];
+        std::snprintf(seconds, sizeof seconds, "%.1f", check_.seconds());
+        const std::string verdict = "verdict." + check_.verdict();
+        ImGui::Text("%s%s",
+                    tr(l, "view.check-result",
+                       {hasMessage(verdict) ? tr(l, verdict) : check_.verdict(), seconds})
+                        .c_str(),
+                    check_.generation() == shaders_.generation() ? "" : tr(l, "view.older"));
         if (!check_.error().empty())
             ImGui::TextWrapped("%s", check_.error().c_str());
-        for (const CheckFinding& f : check_.findings())
+        for (const check::CheckFinding& f : check_.findings())
+            // The mistake's sentence in the student's language where the catalogue has it;
+            // the diagnosis's own details are English.
             ImGui::TextWrapped("%s (%.0f%%): %s", f.id.c_str(), 100.0 * f.confidence,
-                               f.text.c_str());
-        if (const Light* l = referenceLight()) {
-            const glm::vec3 v = l->directional ? l->direction : l->position;
-            ImGui::TextWrapped("your shader fixes the light: the reference is lit by the %s llum "
-                               "check read back, (%.2f, %.2f, %.2f) in %s",
-                               l->directional ? "direction" : "position", v.x, v.y, v.z,
-                               l->space == Space::World ? "SCA" : "SCO");
+                               l != Language::English && hasMessage("mistake." + f.id)
+                                   ? tr(l, "mistake." + f.id)
+                                   : f.text.c_str());
+        if (const Light* light = referenceLight()) {
+            const Language lang = l;
+            const glm::vec3 v = light->directional ? light->direction : light->position;
+            char at[96];
+            std::snprintf(at, sizeof at, "(%.2f, %.2f, %.2f)", v.x, v.y, v.z);
+            ImGui::TextWrapped("%s",
+                               tr(lang, "view.fixed-light",
+                                  {tr(lang, light->directional ? "lab.direction" : "lab.position"),
+                                   at, light->space == Space::World ? "SCA" : "SCO"})
+                                   .c_str());
         }
         if (!state.yoursStage.empty())
-            ImGui::TextWrapped("your program lights per %s: the reference beside it is %s",
-                               state.yoursStage == "per-vertex" ? "vertex" : "fragment",
-                               state.yoursStage == "per-vertex" ? "gouraud" : "phong");
+            ImGui::TextWrapped("%s",
+                               tr(l, state.yoursStage == "per-vertex" ? "view.stage-vertex"
+                                                                      : "view.stage-fragment"));
         for (const std::string& p : check_.failedProbes())
-            if (ImGui::Button(("show probe " + p).c_str()))
+            if (ImGui::Button(tr(l, "view.show-probe", {p}).c_str()))
                 showProbe(p, state); // errors cannot happen: the id is llum check's own
     }
 }

@@ -2,8 +2,8 @@
 // glance, one sortable and filterable table, a page per student; one folder, relative links.
 #pragma once
 
-#include "llum/Check.h"
-#include "llum/Messages.h"
+#include "llum/check/Check.h"
+#include "llum/core/Messages.h"
 
 #include <filesystem>
 #include <string>
@@ -22,6 +22,18 @@ struct ClassReport {
     std::string similarHtml;               ///< similarSection's
     Language language = Language::English; ///< the pages' words (--lang); ids stay as they are
 };
+
+/// gradingLine's words in `language` (English: gradingLine's own).
+std::string gradingLine(const Exercise& exercise, const Rubric& rubric, Language language);
+
+/// A row's reason (BatchEntry::error: no usable pair, the budget, llum's own error, ...) in
+/// `language`: each reason llum writes in its catalogue's words, the names and numbers in it
+/// as they are; a reason it does not know (an archive's, the system's) as it is.
+std::string localisedReason(const std::string& reason, Language language);
+
+/// The sentence of a diagnosis id (the catalogue's "mistake.<id>"), or `fallback` when the
+/// catalogue has none.
+std::string mistakeSentence(const std::string& id, Language language, const std::string& fallback);
 
 /// The row's category in the report: "no-pair" for a submission without a usable pair,
 /// else its verdict ("pass", "fail", "error", "inconclusive").

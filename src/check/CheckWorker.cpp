@@ -2,11 +2,12 @@
 // of it (CheckWorker.h gives the protocol).
 #include "CheckWorker.h"
 
+#include "BatchTrace.h"
 #include "CheckInternal.h"
 #include "StudentHelper.h"
 
-#include "llum/AtomicFile.h"
-#include "llum/Error.h"
+#include "llum/core/Error.h"
+#include "llum/io/AtomicFile.h"
 
 #include <poll.h>
 #include <signal.h>
@@ -37,31 +38,7 @@ template <class T> void putValue(std::string& out, const T& v) {
     out.append(reinterpret_cast<const char*>(&v), sizeof v);
 }
 
-// Reads exactly `n` bytes; false at the end of the input. `waiting`, when given, is asked
-// between reads that would block (the caller's interruption), every 100 ms.
-bool readExact(int fd, void* data, std::size_t n, void (*waiting)() = nullptr) {
-    char* c = static_cast<char*>(data);
-    while (n > 0) {
-        if (waiting) {
-            pollfd p{fd, POLLIN, 0};
-            const int ready = ::poll(&p, 1, 100);
-            if (ready < 0 && errno != EINTR)
-                return false;
-            if (ready <= 0) {
-                waiting();
-                continue;
-            }
-        }
-        const ssize_t r = ::read(fd, c, n);
-        if (r < 0 && (errno == EINTR || errno == EAGAIN))
-            continue;
-        if (r <= 0)
-            return false;
-        c += r;
-        n -= std::size_t(r);
-    }
-    return true;
-}
+using io::readExact; // llum/io/Subprocess.h
 
 bool readString(int fd, std::string& s, void (*waiting)() = nullptr) {
     std::uint64_t n = 0;
@@ -76,7 +53,10 @@ CheckWorker::Answer checkHere(const fs::path& vertex, const fs::path& fragment,
     using Answer = CheckWorker::Answer;
     try {
         const Budget budget(budgetSeconds);
-        return {Answer::Report, "", formatJson(checkShaders(vertex, fragment, options))};
+        const CheckReport report = checkShaders(vertex, fragment, options);
+        // The student's page shows the trace at each failing probe's worst pixel.
+        traceWorstPixels(vertex, fragment, options, report);
+        return {Answer::Report, "", formatJson(report)};
     } catch (const BudgetExceeded& e) {
         return {Answer::Budget, e.what(), ""};
     } catch (const IoError& e) {

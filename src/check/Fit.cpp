@@ -4,9 +4,9 @@
 // tell a light that contributes nothing (a false pass otherwise).
 #include "CheckInternal.h"
 
-#include "llum/SceneLoader.h"
+#include "llum/scene/SceneLoader.h"
 
-#include "GlApi.h" // libepoxy natively, OpenGL ES 3.0 in the page
+#include "llum/gl/GlApi.h" // libepoxy natively, OpenGL ES 3.0 in the page
 
 #include <glm/gtc/matrix_transform.hpp>
 

@@ -1,5 +1,5 @@
 // The program's active variables, read in a job of runInChildren (a child process natively;
-// in the page, on its WebGL2 context: web/src/InPageJobs.cpp). Apart from Children.cpp so
+// in the page, on its WebGL2 context: PageJobs.cpp). Apart from Children.cpp so
 // that the page, which has no processes, builds it too.
 
 #include "CheckInternal.h"

@@ -2,11 +2,11 @@
 
 #include "CheckInternal.h"
 
-#include "llum/AtomicFile.h"
-#include "llum/Error.h"
-#include "llum/Names.h"
-#include "llum/StudentProgram.h"
-#include "llum/Subprocess.h"
+#include "llum/check/StudentProgram.h"
+#include "llum/core/Error.h"
+#include "llum/core/Names.h"
+#include "llum/io/AtomicFile.h"
+#include "llum/io/Subprocess.h"
 
 #include <nlohmann/json.hpp>
 
@@ -15,15 +15,6 @@
 namespace llum::check {
 
 namespace fs = std::filesystem;
-
-fs::path studentProgram() {
-    const fs::path program = io::helperProgram("llum-student", "LLUM_STUDENT",
-                                               LLUM_STUDENT_INSTALLED, LLUM_STUDENT_BUILT);
-    if (program.empty())
-        throw Error("cannot run the student's program: llum-student is not installed beside "
-                    "llum (LLUM_STUDENT names it)");
-    return program;
-}
 
 StudentFiles writeStudentFiles(const std::string& prefix, const ShaderPair& pair,
                                const CheckOptions& options) {

@@ -2,13 +2,13 @@
 // by role, as the lecture's application code does.
 #include "CheckInternal.h"
 
-#include "ExactCulling.h"
-#include "GlObjects.h"
-#include "Program.h"
-#include "RenderTarget.h"
+#include "llum/gl/ExactCulling.h"
+#include "llum/gl/GlObjects.h"
+#include "llum/gl/Program.h"
+#include "llum/gl/RenderTarget.h"
 
-#include "llum/Camera.h"
-#include "llum/Error.h"
+#include "llum/core/Camera.h"
+#include "llum/core/Error.h"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -75,7 +75,7 @@ gl::Program linkStudent(const ProgramSource& source, bool capture, bool& capture
 #ifdef __EMSCRIPTEN__
     // WebGL2 compiles GLSL ES 3.00 only: the page translates the course's GLSL (and caps its
     // loops: a browser cannot stop a draw), and maps the driver's log back to the student's
-    // lines (web/src/InPageJobs.cpp).
+    // lines (PageJobs.cpp).
     try {
         return linkStudentAs(pageSource(source), capture, captures, feedback);
     } catch (const GlError& e) {

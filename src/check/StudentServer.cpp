@@ -12,15 +12,15 @@
 //   child -> caller, its answer:                     u32 IMAGE, i32 width, height, RGBA8 rows
 //
 // Both ends are this binary on this machine: the numbers go in its own byte order.
-#include "llum/StudentServer.h"
+#include "llum/check/StudentServer.h"
 
 #include "CheckInternal.h"
-#include "Context.h"
 #include "StudentHelper.h"
+#include "llum/gl/Context.h"
 
-#include "llum/AtomicFile.h"
-#include "llum/Error.h"
-#include "llum/Subprocess.h"
+#include "llum/core/Error.h"
+#include "llum/io/AtomicFile.h"
+#include "llum/io/Subprocess.h"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -64,19 +64,7 @@ struct Writer {
     }
 };
 
-bool readExact(int fd, void* p, std::size_t n) {
-    char* c = static_cast<char*>(p);
-    while (n > 0) {
-        const ssize_t r = ::read(fd, c, n);
-        if (r < 0 && errno == EINTR)
-            continue;
-        if (r <= 0)
-            return false;
-        c += r;
-        n -= std::size_t(r);
-    }
-    return true;
-}
+using io::readExact; // llum/io/Subprocess.h
 
 struct Reader {
     int fd;

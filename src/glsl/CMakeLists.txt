@@ -1,10 +1,13 @@
 # llum_glsl: a student's shader read as data (glslang; no OpenGL): variables, functions,
 # statements with their source ranges, the data flow, and the instrumented copies the trace
-# runs (docs/trace.md).
+# runs (docs/trace.md); and, as text alone, the course's GLSL as GLSL ES 3.00 for WebGL2 and the
+# page's cap on its loops (GlslEs, LoopGuard: docs/web.md).
 llum_add_layer(llum_glsl
   Lexer.cpp
   Reader.cpp
   Instrument.cpp
+  GlslEs.cpp
+  LoopGuard.cpp
 )
 target_link_libraries(llum_glsl PRIVATE glslang::glslang glslang::glslang-default-resource-limits
   glslang::OGLCompiler Threads::Threads)

@@ -8,8 +8,8 @@
 // inherits whatever lock another thread held at that instant: the sanitizer build's child
 // deadlocked in its allocator that way. An exec'd program starts with nothing held.
 #include "Readers.h"
-#include "llum/Error.h"
-#include "llum/Subprocess.h"
+#include "llum/core/Error.h"
+#include "llum/io/Subprocess.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -120,10 +120,7 @@ std::string importAnswer(const fs::path& path) {
 
 ImportedModel readWithAssimp(const fs::path& path) {
     const std::string name = path.string();
-    // The importer program: LLUM_IMPORTER if set, else beside the running program, else where
-    // `cmake --install` puts it, else this build's own.
-    const fs::path program =
-        helperProgram("llum-import", "LLUM_IMPORTER", LLUM_IMPORTER_INSTALLED, LLUM_IMPORTER_BUILT);
+    const fs::path program = importerProgram();
     if (program.empty())
         return readWithAssimpInProcess(path); // no llum-import installed: no isolation
     Subprocess::Spec spec;

@@ -1,17 +1,17 @@
-// The trace (llum/Trace.h): the student's values at a pixel from instrumented copies of the
+// The trace (llum/check/Trace.h): the student's values at a pixel from instrumented copies of the
 // student's own program on the driver. Exact: the traced colour is the drawn pixel, bit for
 // bit in float and byte for byte in the image, for every pair and pixel here; and the values
 // at the centre of a known quad are the ones computed here by hand.
 #include "check/CheckTestUtil.h"
-#include "gl/Context.h"
+#include "llum/gl/Context.h"
 
-#include "llum/Error.h"
-#include "llum/Explain.h"
-#include "llum/Normals.h"
-#include "llum/Png.h"
-#include "llum/Primitives.h"
-#include "llum/Trace.h"
-#include "llum/lab/GlslEs.h"
+#include "llum/check/Trace.h"
+#include "llum/core/Error.h"
+#include "llum/core/Normals.h"
+#include "llum/core/Primitives.h"
+#include "llum/io/Png.h"
+#include "llum/glsl/GlslEs.h"
+#include "llum/soft/Explain.h"
 
 #include <gtest/gtest.h>
 
@@ -425,7 +425,7 @@ TEST(TraceGL, TheTracedTriangleIsTheOneTheCpuPipelineFindsUnderThePixel) {
 }
 
 TEST(TraceGL, EveryPairAsGlslEsDrawsAsTheOriginal) {
-    // The page compiles a student's pair with WebGL2, as GLSL ES 3.00 (llum/lab/GlslEs.h).
+    // The page compiles a student's pair with WebGL2, as GLSL ES 3.00 (llum/glsl/GlslEs.h).
     // llvmpipe takes GLSL ES 3.00 in a desktop context too: each pair's translation draws
     // the same bytes as the pair itself (a literal written as a float is the same value; the
     // precision is highp on both).
@@ -435,7 +435,10 @@ TEST(TraceGL, EveryPairAsGlslEsDrawsAsTheOriginal) {
     for (const char* dir : {"check", "check-program", "trace"})
         for (const auto& e : fs::directory_iterator(data(dir))) {
             const std::string name = e.path().filename().string();
-            if (!fs::exists(e.path() / "student.frag") || name == "infinite-loop")
+            // suma-sense-inicialitzar sums into a variable never given a value: its image is
+            // whatever the driver leaves there, not the same from one compile to the next.
+            if (!fs::exists(e.path() / "student.frag") || name == "infinite-loop" ||
+                name == "suma-sense-inicialitzar")
                 continue;
             ShaderPair pair;
             try {
@@ -449,8 +452,8 @@ TEST(TraceGL, EveryPairAsGlslEsDrawsAsTheOriginal) {
             } catch (const GlError&) {
                 continue; // a compile or link error of its own
             }
-            const lab::EsTranslation v = lab::toGlslEs(pair.vertexText, lab::EsStage::Vertex);
-            const lab::EsTranslation f = lab::toGlslEs(pair.fragmentText, lab::EsStage::Fragment);
+            const glsl::EsTranslation v = glsl::toGlslEs(pair.vertexText, glsl::EsStage::Vertex);
+            const glsl::EsTranslation f = glsl::toGlslEs(pair.fragmentText, glsl::EsStage::Fragment);
             ASSERT_TRUE(v.ok && f.ok) << name << ": " << v.why << f.why;
             converted += v.literalsConverted + f.literalsConverted;
             ShaderPair es = pair;
@@ -461,7 +464,7 @@ TEST(TraceGL, EveryPairAsGlslEsDrawsAsTheOriginal) {
                 translated = renderStudent(es, CheckOptions{}, scene);
             } catch (const GlError& g) {
                 ADD_FAILURE() << name << ": the translation does not compile: "
-                              << lab::mapCompileLog(g.what(), f, "student.frag");
+                              << glsl::mapCompileLog(g.what(), f, "student.frag");
                 continue;
             }
             EXPECT_EQ(translated.pixels, original.pixels) << name;

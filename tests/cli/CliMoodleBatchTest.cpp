@@ -5,11 +5,14 @@
 #include "cli/CliRun.h"
 
 #include "check/Submissions.h"
+#include "llum/io/Png.h"
 
 #include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -408,4 +411,256 @@ TEST(MoodleBatch, GradescopeResultsForOnePairUnderTheRubric) {
               std::string::npos);
     const RunResult batch = runLlum({"check", "--batch", dir.string(), "--gradescope", "x.json"});
     expectError(batch, 2, {"--gradescope is for one pair"});
+}
+
+// Built without libarchive (-DLLUM_WITH_LIBARCHIVE=OFF): the download zip itself is one clear
+// error naming the missing support, exit 2 and no report; a zip inside a submission is a row
+// that says it was not unpacked; the folders are checked as ever.
+TEST(MoodleBatch, WithoutLibarchiveAZipIsAClearErrorAndFoldersStillWork) {
+    if (llum::check::canUnpackArchives())
+        GTEST_SKIP() << "built with libarchive: the no-libarchive build runs this one";
+    const fs::path dir = freshDir("moodle-batch-no-libarchive");
+    const fs::path subs = dir / "submissions";
+    copyPair("phong", subs / "Laia Serra_100001_assignsubmission_file", "student");
+    copyPair("normal-matrix", subs / "Marta Vidal_100003_assignsubmission_file", "student");
+    fs::create_directories(subs / "Pau Ferrer_100002_assignsubmission_file");
+    python(dir, R"(
+z = zipfile.ZipFile(os.path.join(d, 'submissions', 'Pau Ferrer_100002_assignsubmission_file', 'entrega.zip'), 'w')
+addPair(z, 'phong', 'entrega/')
+z.close()
+z = zipfile.ZipFile(os.path.join(d, 'curs.zip'), 'w')
+addPair(z, 'phong', 'Laia Serra_100001_assignsubmission_file/')
+z.close()
+)");
+    const RunResult zip = runLlum(
+        {"check", "--batch", (dir / "curs.zip").string(), "--out", (dir / "out-zip").string()});
+    EXPECT_EQ(zip.status, 2) << zip.out << zip.err;
+    EXPECT_NE(zip.err.find("curs.zip: an archive; this llum was built without libarchive "
+                           "(LLUM_WITH_LIBARCHIVE): unpack it first"),
+              std::string::npos)
+        << zip.err;
+    EXPECT_FALSE(fs::exists(dir / "out-zip" / "report.csv"));
+    EXPECT_FALSE(fs::exists(dir / "out-zip" / "report.html"));
+
+    const RunResult r =
+        runLlum({"check", "--batch", subs.string(), "--out", (dir / "out").string()});
+    EXPECT_EQ(r.status, 1) << r.out << r.err;
+    auto rows = byStudent(dir / "out" / "report.csv");
+    ASSERT_EQ(rows.size(), 3u) << readText(dir / "out" / "report.csv");
+    EXPECT_EQ(field(rows["Laia Serra_100001_assignsubmission_file"], VERDICT), "pass");
+    EXPECT_EQ(field(rows["Laia Serra_100001_assignsubmission_file"], GRADE), "10.00");
+    EXPECT_EQ(field(rows["Marta Vidal_100003_assignsubmission_file"], VERDICT), "fail");
+    EXPECT_EQ(field(rows["Pau Ferrer_100002_assignsubmission_file"], GRADE), "");
+    const std::string pau = field(rows["Pau Ferrer_100002_assignsubmission_file"], ERROR);
+    EXPECT_NE(pau.find("entrega.zip: an archive; this llum was built without libarchive: not "
+                       "unpacked"),
+              std::string::npos)
+        << rows["Pau Ferrer_100002_assignsubmission_file"].dump();
+}
+
+namespace {
+
+// The text a reader sees of an HTML page: tags gone, entities decoded (the few llum writes),
+// and what is marked lang="en" (llum's English-only details), <pre> (code, the driver's log)
+// and <code> left out.
+std::string visibleText(std::string h) {
+    for (const char* tag : {"pre", "code", "script", "style", "details", "span", "p"}) {
+        const std::string open = std::string("<") + tag, close = std::string("</") + tag + ">";
+        for (std::size_t at = 0; (at = h.find(open, at)) != std::string::npos;) {
+            const std::size_t end = h.find('>', at);
+            const std::string head = h.substr(at, end - at);
+            const bool drop = std::string(tag) == "pre" || std::string(tag) == "code" ||
+                              std::string(tag) == "script" || std::string(tag) == "style" ||
+                              head.find("lang=\"en\"") != std::string::npos;
+            if (!drop || (head.size() > open.size() && head[open.size()] != ' ' &&
+                          head[open.size()] != '>')) {
+                at = end;
+                continue;
+            }
+            const std::size_t stop = h.find(close, end);
+            h.erase(at, (stop == std::string::npos ? h.size() : stop + close.size()) - at);
+        }
+    }
+    std::string out;
+    bool inTag = false;
+    for (const char c : h) {
+        if (c == '<')
+            inTag = true;
+        else if (c == '>') {
+            inTag = false;
+            out += ' ';
+        } else if (!inTag)
+            out += c;
+    }
+    for (const auto& [entity, c] : std::vector<std::pair<std::string, std::string>>{
+             {"&#39;", "'"}, {"&quot;", "\""}, {"&lt;", "<"}, {"&gt;", ">"}, {"&amp;", "&"}})
+        for (std::size_t at; (at = out.find(entity)) != std::string::npos;)
+            out.replace(at, entity.size(), c);
+    return out;
+}
+
+// English sentences of `text`: its pieces between . ; : ( ) [ ] and line ends with three
+// words or more made of letters alone (ids, file names, numbers and names are not).
+std::set<std::string> sentences(const std::string& text) {
+    std::set<std::string> out;
+    std::string piece;
+    auto flush = [&] {
+        std::istringstream words(piece);
+        std::string w, kept;
+        int letters = 0;
+        while (words >> w) {
+            kept += (kept.empty() ? "" : " ") + w;
+            letters += std::all_of(w.begin(), w.end(), [](char c) {
+                return std::isalpha(static_cast<unsigned char>(c)) || c == '\'';
+            });
+        }
+        if (letters >= 3)
+            out.insert(kept);
+        piece.clear();
+    };
+    for (const char c : text) {
+        if (std::string(".;:()[]\n,").find(c) != std::string::npos)
+            flush();
+        else
+            piece += c;
+    }
+    flush();
+    return out;
+}
+
+} // namespace
+
+// --lang ca: the same class in English and in Catalan; no English sentence of the English
+// report, student pages or worksheet feedback is left in the Catalan ones (the driver's
+// compile log and what llum marks lang="en" aside).
+TEST(MoodleBatch, UnderLangCaNoEnglishSentenceIsLeft) {
+    const fs::path dir = freshDir("moodle-batch-lang-ca");
+    const fs::path subs = dir / "submissions";
+    copyPair("phong", subs / "Laia Serra_100001_assignsubmission_file", "student");
+    copyPair("three-mistakes", subs / "Jordi Puig_100004_assignsubmission_file", "student");
+    copyPair("two-mistakes", subs / "Marta Vidal_100003_assignsubmission_file", "student");
+    copyPair("compile-error", subs / "Anna Soler_100005_assignsubmission_file", "student");
+    fs::create_directories(subs / "Joan Riba_100006_assignsubmission_file");
+    copyPair("phong", subs / "Pere Mas_100007_assignsubmission_file", "a");
+    copyPair("gouraud", subs / "Pere Mas_100007_assignsubmission_file", "b");
+    writeText(dir / "worksheet.csv",
+              "\xEF\xBB\xBFIdentificador,Nom complet,Qualificació,Comentaris de retroacció\n");
+    std::string sheet = readText(dir / "worksheet.csv");
+    for (const char* who : {"100001,Laia Serra", "100004,Jordi Puig", "100003,Marta Vidal",
+                            "100005,Anna Soler", "100006,Joan Riba", "100007,Pere Mas"})
+        sheet += std::string("Participant ") + who + ",,\n";
+    writeText(dir / "worksheet.csv", sheet);
+    std::map<std::string, std::string> pages, moodle;
+    for (const char* lang : {"en", "ca"}) {
+        const fs::path out = dir / (std::string("out-") + lang);
+        const RunResult r =
+            runLlum({"check", "--batch", subs.string(), "--out", out.string(), "--lang", lang,
+                     "--moodle-worksheet", (dir / "worksheet.csv").string(), "--moodle",
+                     (out.string() + "-moodle.csv")});
+        ASSERT_EQ(r.status, 1) << r.out << r.err;
+        std::string all = visibleText(readText(out / "report.html"));
+        for (const auto& e : fs::recursive_directory_iterator(out / "students"))
+            if (e.path().filename() == "index.html")
+                all += "\n" + visibleText(readText(e.path()));
+        pages[lang] = all;
+        moodle[lang] = readText(out.string() + "-moodle.csv");
+    }
+    // The driver's log is the driver's: its lines (report.csv's error column) set aside.
+    const auto rows = byStudent(dir / "out-en" / "report.csv");
+    const std::string log = field(rows.at("Anna Soler_100005_assignsubmission_file"), ERROR);
+    ASSERT_FALSE(log.empty());
+    auto withoutLog = [&](std::string s) {
+        for (std::size_t at; (at = s.find(log)) != std::string::npos;)
+            s.replace(at, log.size(), " ");
+        return s;
+    };
+    std::set<std::string> english = sentences(pages["en"]);
+    for (const std::string& s : sentences(withoutLog(moodle["en"])))
+        english.insert(s);
+    EXPECT_GT(english.size(), 20u);
+    // The English is there to be found: the scan finds it in the English outputs.
+    EXPECT_NE(pages["en"].find("the interpolated normal is not normalised again"),
+              std::string::npos);
+    const std::string ca = pages["ca"] + "\n" + withoutLog(moodle["ca"]);
+    for (const std::string& s : english)
+        EXPECT_EQ(ca.find(s), std::string::npos) << "English left under --lang ca: \"" << s << "\"";
+    EXPECT_NE(ca.find("la normal interpolada no es torna a normalitzar"), std::string::npos);
+    EXPECT_NE(ca.find("s'esperava un .vert i un .frag"), std::string::npos);
+    EXPECT_NE(ca.find("la rúbrica per defecte"), std::string::npos);
+}
+
+// The student's page shows, for each probe that fails, the trace at its worst pixel: the pixel
+// of largest channel difference between the probe's student and reference images (found here
+// from the PNGs), traced by the student's own program, which drew the image's own bytes there,
+// with the first value off the reference marked at its line.
+TEST(MoodleBatch, TheStudentsPageHasTheTraceAtEachFailingProbesWorstPixel) {
+    const fs::path dir = freshDir("moodle-batch-trace");
+    copyPair("three-mistakes", dir / "class" / "Jordi Puig_100004_assignsubmission_file",
+             "student");
+    const RunResult r =
+        runLlum({"check", "--batch", (dir / "class").string(), "--out", (dir / "out").string()});
+    ASSERT_EQ(r.status, 1) << r.out << r.err;
+    const auto rows = byStudent(dir / "out" / "report.csv");
+    const nlohmann::json& row = rows.at("Jordi Puig_100004_assignsubmission_file");
+    std::istringstream failed(field(row, 4));
+    const fs::path student = dir / "out" / field(row, 7);
+    const std::string page = readText(student / "index.html");
+    int traced = 0;
+    for (std::string probe; failed >> probe;) {
+        const fs::path file = student / (probe + "-trace.json");
+        ASSERT_TRUE(fs::exists(file)) << file;
+        const nlohmann::json t = nlohmann::json::parse(readText(file));
+        const llum::Image s = llum::readPng(student / (probe + "-student.png"));
+        const llum::Image ref = llum::readPng(student / (probe + "-reference.png"));
+        int worst = -1, wx = 0, wy = 0;
+        for (int y = 0; y < s.height; ++y)
+            for (int x = 0; x < s.width; ++x)
+                for (int ch = 0; ch < 3; ++ch) {
+                    const int d = std::abs(int(s.pixels[std::size_t(y * s.width + x) * 4 + ch]) -
+                                           int(ref.pixels[std::size_t(y * s.width + x) * 4 + ch]));
+                    if (d > worst) {
+                        worst = d;
+                        wx = x;
+                        wy = y;
+                    }
+                }
+        EXPECT_GT(worst, 3) << probe; // it fails: over the threshold somewhere
+        EXPECT_EQ(t["pixel"], nlohmann::json::array({wx, wy})) << probe;
+        ASSERT_FALSE(t.contains("error")) << t.dump();
+        EXPECT_TRUE(t["same_pixel"].get<bool>()) << probe;
+        const std::size_t at = std::size_t(wy * s.width + wx) * 4;
+        EXPECT_EQ(t["trace"]["drawn_bytes"][0].get<int>(), int(s.pixels[at])) << probe;
+        EXPECT_EQ(t["trace"]["drawn_bytes"][1].get<int>(), int(s.pixels[at + 1])) << probe;
+        EXPECT_EQ(t["trace"]["drawn_bytes"][2].get<int>(), int(s.pixels[at + 2])) << probe;
+        // The page's section for it: the pixel, and the departure marked at its line.
+        const std::size_t from = page.find("<section class=\"trace\" id=\"trace-" + probe + "\">");
+        ASSERT_NE(from, std::string::npos) << probe;
+        const std::string section = page.substr(from, page.find("</section>", from) - from);
+        EXPECT_NE(section.find("Pixel (" + std::to_string(wx) + ", " + std::to_string(wy) + ")."),
+                  std::string::npos)
+            << section;
+        ASSERT_TRUE(t["trace"].contains("departure")) << probe;
+        const nlohmann::json& dep = t["trace"]["departure"];
+        const std::string where =
+            (dep["file"] == "vertex" ? "vert:" : "frag:") + std::to_string(dep["line"].get<int>());
+        EXPECT_NE(section.find("leaves the reference: " + dep["name"].get<std::string>() + " at " +
+                               where + "."),
+                  std::string::npos)
+            << section;
+        const std::size_t mark =
+            section.find("<span class=\"dep\">    " + dep["name"].get<std::string>() + " ");
+        ASSERT_NE(mark, std::string::npos) << section;
+        // The statement line above the marked value is the departure's line.
+        const std::size_t stmt = section.rfind("<span class=\"n\">", mark);
+        EXPECT_EQ(
+            section.compare(stmt, 16 + where.size() + 7, "<span class=\"n\">" + where + "</span>"),
+            0)
+            << section.substr(stmt, 80);
+        EXPECT_NE(page.find("<a href=\"#trace-" + probe + "\">"), std::string::npos) << probe;
+        ++traced;
+    }
+    EXPECT_GE(traced, 3) << field(row, 4);
+    // A probe that passes has no trace.
+    EXPECT_FALSE(fs::exists(student / "close-light-trace.json") &&
+                 field(row, 4).find("close-light") == std::string::npos);
 }

@@ -1,8 +1,8 @@
 #include "gl/GlTestUtil.h"
 
-#include "gl/RenderTarget.h"
+#include "llum/gl/RenderTarget.h"
 
-#include "llum/Error.h"
+#include "llum/core/Error.h"
 
 #include <gtest/gtest.h>
 

@@ -1,12 +1,12 @@
-// The course's GLSL as GLSL ES 3.00 (llum/lab/GlslEs.h), text against text: every integer
+// The course's GLSL as GLSL ES 3.00 (llum/glsl/GlslEs.h), text against text: every integer
 // literal's fate, the varyings' locations, what cannot be translated and the lines. That the
 // translations compile and draw as the originals is TraceGLTest's GlslEs test (on llvmpipe,
 // which takes GLSL ES 3.00 in a desktop context).
-#include "llum/lab/GlslEs.h"
+#include "llum/glsl/GlslEs.h"
 
 #include <gtest/gtest.h>
 
-using namespace llum::lab;
+using namespace llum::glsl;
 
 TEST(GlslEs, IntegerLiteralsBecomeFloatsWhereGlsl330ConvertsThem) {
     const std::string fs = R"(#version 330 core

@@ -1,13 +1,13 @@
-// The page's cap on a stage's loops (llum/lab/LoopGuard.h), text against text. That a capped
+// The page's cap on a stage's loops (llum/glsl/LoopGuard.h), text against text. That a capped
 // endless loop lets the page go on is the browser test's (web/tests/yours.test.mjs).
-#include "llum/lab/LoopGuard.h"
-#include "llum/lab/GlslEs.h"
+#include "llum/glsl/LoopGuard.h"
+#include "llum/glsl/GlslEs.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
-using namespace llum::lab;
+using namespace llum::glsl;
 
 TEST(LoopGuard, EveryLoopTestsTheCounterOnItsOwnLine) {
     const std::string fs = R"(#version 330 core

@@ -2,8 +2,8 @@
 
 #include "WebGl.h"
 
-#include "llum/Check.h"
-#include "llum/Error.h"
+#include "llum/check/Check.h"
+#include "llum/core/Error.h"
 
 #include <emscripten/html5.h>
 #include <nlohmann/json.hpp>

@@ -2,7 +2,7 @@
 
 // `llum check` in the page (window.llumCheck, docs/web.md): the same probes, reading and
 // diagnosis as native (src/check compiled to wasm, with llum_glsl on glslang), every job in
-// this process on a WebGL2 context of its own (the canvas #check-canvas; InPageJobs.cpp).
+// this process on a WebGL2 context of its own (the canvas #check-canvas; src/check/PageJobs.cpp).
 
 #include <string>
 

@@ -5,18 +5,17 @@
 
 #include "WebGl.h"
 
-#include "llum/Error.h"
-#include "llum/Names.h"
-#include "llum/Primitives.h"
-#include "llum/SceneLoader.h"
-#include "llum/SceneWriter.h"
-#include "llum/SoftRenderer.h"
+#include "llum/core/Error.h"
+#include "llum/core/Names.h"
+#include "llum/core/Primitives.h"
 #include "llum/lecture/LectureScenes.h"
+#include "llum/scene/SceneLoader.h"
+#include "llum/scene/SceneWriter.h"
+#include "llum/soft/SoftRenderer.h"
 
 #include <glm/matrix.hpp>
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -38,6 +37,17 @@ template <class F> std::string tryChange(Scene& scene, F&& change) {
         Scene next = scene;
         change(next);
         scene = std::move(next);
+        return {};
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+}
+
+// Runs an edit that checks everything before it changes anything (lab::edit's setters), on the
+// scene itself: no copy of its meshes per slider step.
+template <class F> std::string tryEdit(F&& edit) {
+    try {
+        edit();
         return {};
     } catch (const std::exception& e) {
         return e.what();
@@ -123,16 +133,7 @@ std::string Lab::setShading(const std::string& mode) {
 
 std::string Lab::setNormals(const std::string& mode) {
     meshesChanged_ = true;
-    return tryChange(scene_, [&](Scene& s) {
-        const std::optional<NormalsMode> m = parse<NormalsMode>(mode);
-        if (!m || *m == NormalsMode::File)
-            throw UsageError("normals are face or vertex, not \"" + mode + "\"");
-        for (Object& o : s.objects) {
-            o.spec.normals = *m;
-            o.spec.preferFileNormals = false;
-            buildObject(o);
-        }
-    });
+    return tryChange(scene_, [&](Scene& s) { lab::edit::setNormals(s, mode); });
 }
 
 std::string Lab::setSize(int width, int height) {
@@ -148,15 +149,7 @@ std::string Lab::setSize(int width, int height) {
 
 std::string Lab::setWeighting(const std::string& mode) {
     meshesChanged_ = true;
-    return tryChange(scene_, [&](Scene& s) {
-        const std::optional<Weighting> w = parse<Weighting>(mode);
-        if (!w)
-            throw UsageError("the weighting is uniform, area or angle, not \"" + mode + "\"");
-        for (Object& o : s.objects) {
-            o.spec.weighting = *w;
-            buildObject(o);
-        }
-    });
+    return tryChange(scene_, [&](Scene& s) { lab::edit::setWeighting(s, mode); });
 }
 
 std::string Lab::weighting() const {
@@ -167,18 +160,7 @@ std::string Lab::weighting() const {
 
 std::string Lab::setSubdivisions(int n) {
     meshesChanged_ = true;
-    return tryChange(scene_, [&](Scene& s) {
-        bool any = false;
-        for (Object& o : s.objects)
-            if (lab::edit::takesSubdivisions(o.spec)) {
-                lab::edit::setSubdivisions(o.spec, n);
-                buildObject(o);
-                any = true;
-            }
-        if (!any)
-            throw UsageError("no object of this scene takes subdivisions (" +
-                             parameterRanges("subdivisions") + ")");
-    });
+    return tryChange(scene_, [&](Scene& s) { lab::edit::setSubdivisions(s, n); });
 }
 
 int Lab::subdivisions() const {
@@ -258,9 +240,8 @@ std::vector<float> Lab::lightPosition(int light) const {
     return {p.x, p.y, p.z};
 }
 
-void Lab::setLightPosition(int light, float x, float y, float z) {
-    if (light >= 0 && light < lightCount())
-        scene_.lights[std::size_t(light)].position = {x, y, z};
+std::string Lab::setLightPosition(int light, float x, float y, float z) {
+    return tryEdit([&] { lab::edit::movePosition(*lightAt(scene_, light), glm::vec3(x, y, z)); });
 }
 
 std::vector<float> Lab::material(int object) const {
@@ -273,14 +254,11 @@ std::vector<float> Lab::material(int object) const {
             m.diffuse.z, m.specular.x, m.specular.y, m.specular.z, m.shininess};
 }
 
-void Lab::setMaterial(int object, const std::vector<float>& v) {
-    if (object < 0 || object >= objectCount() || v.size() != 10)
-        return;
-    const Material m{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}, {v[6], v[7], v[8]}, v[9]};
-    Object& o = scene_.objects[std::size_t(object)];
-    o.spec.material = m;
-    o.mesh.setMaterial(m);
-    meshesChanged_ = true;
+std::string Lab::setMaterial(int object, const std::vector<float>& v) {
+    return tryEdit([&] {
+        lab::edit::setMaterial(lab::edit::object(scene_, object), lab::edit::material(v));
+        meshesChanged_ = true;
+    });
 }
 
 std::string Lab::setRenderer(const std::string& name) {
@@ -338,33 +316,10 @@ double Lab::render() {
     try {
         const auto start = std::chrono::steady_clock::now();
         renderNote_.clear();
-        if (!split_.enabled) {
-            image_ = renderOne(scene_);
-            heatMax_ = -1;
-        } else {
-            // The sides differ in the shading alone: uniforms only on the GPU.
-            std::array<Image, 2> side;
-            const Shading shading = scene_.shading;
-            try {
-                for (int v = 0; v < 2; ++v) {
-                    scene_.shading = split_.shading(v, shading);
-                    side[std::size_t(v)] = renderOne(scene_);
-                }
-            } catch (...) {
-                scene_.shading = shading;
-                throw;
-            }
-            scene_.shading = shading;
-            const int w = side[0].width, h = side[0].height;
-            heatMax_ = -1;
-            lab::HeatMapView heat; // as the viewer draws it (llum/lab/SplitViews.h)
-            if (split_.heatMap) {
-                heat = lab::heatMapView(side[0], side[1]);
-                heatMax_ = heat.maxDiff;
-            }
-            image_ = lab::composeViews({&side[0], &side[1], split_.heatMap ? &heat.image : nullptr},
-                                       w, w * split_.views(), h, scene_.image.background);
-        }
+        lab::SplitPicture picture =
+            lab::drawSplit(scene_, split_, [this](const Scene& s) { return renderOne(s); });
+        image_ = std::move(picture.image);
+        heatMax_ = picture.heatMax;
         renderError_.clear();
         return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
             .count();

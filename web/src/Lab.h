@@ -5,9 +5,9 @@
 // rendered by llum's GlRenderer on WebGL2 (as `llum render` does on the GPU) or by the CPU
 // reference renderer, exactly as `llum render --backend cpu` does.
 
-#include "llum/Image.h"
-#include "llum/RenderOptions.h"
-#include "llum/Scene.h"
+#include "llum/core/Image.h"
+#include "llum/core/RenderOptions.h"
+#include "llum/core/Scene.h"
 #include "llum/lab/SplitViews.h"
 
 #include <memory>
@@ -52,7 +52,7 @@ class Lab {
 
     int lightCount() const { return int(scene_.lights.size()); }
     std::vector<float> lightPosition(int light) const;
-    void setLightPosition(int light, float x, float y, float z);
+    std::string setLightPosition(int light, float x, float y, float z);
     std::vector<float> lightColor(int light) const; ///< If, rgb
     std::string setLightColor(int light, float r, float g, float b);
     /// world or eye: the scene file's light "space" (the same numbers read in SCA or SCO).
@@ -68,14 +68,15 @@ class Lab {
     /// bottom rows, as the viewer draws it) as a third view. Each view is the scene's size.
     std::string setSplit(bool on, const std::string& left, const std::string& right, bool heat);
     bool split() const { return split_.enabled; }
-    /// The viewer's labels of the views, one a line ("0: phong, vertex normals, phong R.v").
-    std::string viewLabels() const;
+    /// The viewer's labels of the views, one a line ("0: phong, vertex normals, phong R.v"),
+    /// in `language` ("en", "ca" or "es"; English for any other).
+    std::string viewLabels(const std::string& language) const;
     /// The heat map's largest difference (0..255), -1 without one.
     int heatMapMax() const { return heatMax_; }
     int objectCount() const { return int(scene_.objects.size()); }
     /// An object's material: ka rgb, kd rgb, ks rgb, n (10 values; none for no such object).
     std::vector<float> material(int object) const;
-    void setMaterial(int object, const std::vector<float>& values);
+    std::string setMaterial(int object, const std::vector<float>& values);
 
     /// "gpu": llum's GlRenderer on a WebGL2 context of the canvas #gl-canvas (made on the
     /// first call); "cpu": the CPU reference. Returns "" or why not (no WebGL2: the renderer
@@ -135,8 +136,6 @@ class Lab {
 
     static RenderOptions pageOptions();
     Image renderOne(const Scene& scene);
-    /// The scene as view `view` draws it (a split's side with its shading).
-    Scene viewScene(int view) const;
 };
 
 } // namespace llum::web

@@ -3,15 +3,16 @@
 #include "Lab.h"
 #include "WebGl.h"
 
-#include "CheckInternal.h"
-#include "GlApi.h"
+#include "llum/check/StudentRenderer.h"
+#include "llum/gl/GlApi.h"
 
-#include "llum/Check.h"
-#include "llum/Error.h"
-#include "llum/StudentProgram.h"
-#include "llum/Trace.h"
-#include "llum/lab/GlslEs.h"
-#include "llum/lab/LoopGuard.h"
+#include "llum/check/Check.h"
+#include "llum/check/ReadProgram.h"
+#include "llum/check/StudentProgram.h"
+#include "llum/check/Trace.h"
+#include "llum/core/Error.h"
+#include "llum/glsl/GlslEs.h"
+#include "llum/glsl/LoopGuard.h"
 #include "llum/lab/SplitViews.h"
 
 #include <emscripten/html5.h>
@@ -28,7 +29,7 @@ namespace llum::web {
 namespace {
 
 // The turns of all its loops one vertex or fragment of the student's may take on the page
-// (llum/lab/LoopGuard.h): the course's loops go over a few lights; an endless one stops here
+// (llum/glsl/LoopGuard.h): the course's loops go over a few lights; an endless one stops here
 // instead of blocking the tab (docs/web.md has the times).
 constexpr int LOOP_LIMIT = 256;
 // A pair is drawn only where its trial says it will take at most this long (a draw cannot be
@@ -42,15 +43,15 @@ const char* const FRAGMENT = "fragment";
 
 // `text` (a driver's log after gl::Program named its lines "vertex:N" and "fragment:N", N a
 // line of the translation) with each N the student's own line.
-std::string studentLines(const std::string& text, const lab::EsTranslation& v,
-                         const lab::EsTranslation& f) {
+std::string studentLines(const std::string& text, const glsl::EsTranslation& v,
+                         const glsl::EsTranslation& f) {
     static const std::regex AT(R"(\b(vertex|fragment):(\d+))");
     std::string out;
     std::size_t cursor = 0;
     for (std::sregex_iterator it(text.begin(), text.end(), AT), end; it != end; ++it) {
         const std::smatch& m = *it;
         out.append(text, cursor, std::size_t(m.position(0)) - cursor);
-        const lab::EsTranslation& t = m[1] == VERTEX ? v : f;
+        const glsl::EsTranslation& t = m[1] == VERTEX ? v : f;
         const long line = std::stol(m[2]);
         const long mine =
             line > 0 && std::size_t(line) < t.lineOf.size() ? t.lineOf[std::size_t(line)] : line;
@@ -117,8 +118,7 @@ std::vector<std::string> interfaceNotes(const check::Interface& roles, check::Li
 check::ProgramReading readStage(const std::string& vertex, const std::string& fragment,
                                 const check::Interface& roles) {
     try {
-        return check::readProgram({{{VERTEX, vertex}}, {{FRAGMENT, fragment}}}, roles,
-                                  check::CheckOptions{});
+        return check::readStudentProgram({{{VERTEX, vertex}}, {{FRAGMENT, fragment}}}, roles);
     } catch (const std::exception& e) {
         check::ProgramReading failed;
         failed.notes.push_back(std::string("llum could not read the program: ") + e.what());
@@ -184,8 +184,8 @@ std::string StudentPair::compile(const std::string& vertex, const std::string& f
     impl_->stage.clear();
     readingNotes_.clear();
     impl_->tried = false;
-    const lab::EsTranslation v = lab::toGlslEs(vertex, lab::EsStage::Vertex);
-    const lab::EsTranslation f = lab::toGlslEs(fragment, lab::EsStage::Fragment);
+    const glsl::EsTranslation v = glsl::toGlslEs(vertex, glsl::EsStage::Vertex);
+    const glsl::EsTranslation f = glsl::toGlslEs(fragment, glsl::EsStage::Fragment);
     std::string message;
     for (const auto* t : {&v, &f}) {
         if (t->ok)
@@ -206,8 +206,8 @@ std::string StudentPair::compile(const std::string& vertex, const std::string& f
         if (impl_->context == 0)
             impl_->context = makeWebGl2Context("#student-canvas");
         emscripten_webgl_make_context_current(EMSCRIPTEN_WEBGL_CONTEXT_HANDLE(impl_->context));
-        const lab::GuardedStage gv = lab::guardLoops(v.text, LOOP_LIMIT);
-        const lab::GuardedStage gf = lab::guardLoops(f.text, LOOP_LIMIT);
+        const glsl::GuardedStage gv = glsl::guardLoops(v.text, LOOP_LIMIT);
+        const glsl::GuardedStage gf = glsl::guardLoops(f.text, LOOP_LIMIT);
         auto renderer = std::make_unique<check::StudentRenderer>(
             check::ProgramSource{{{VERTEX, gv.text}}, {{FRAGMENT, gf.text}}});
         check::Interface roles =

@@ -1,13 +1,13 @@
 #pragma once
 
 // The student's own pair on the page: the course's GLSL translated to GLSL ES 3.00
-// (llum/lab/GlslEs.h), compiled by the browser's WebGL2 on a context of its own (the canvas
+// (llum/glsl/GlslEs.h), compiled by the browser's WebGL2 on a context of its own (the canvas
 // #student-canvas: a pair that loops loses that context, not the page's renderer's), bound
 // as llum check binds it (src/check's StudentRenderer and Interface: attributes by the
 // student's names, uniforms by role, neutral values for the rest) and drawn beside the
 // reference of the same stage with the difference heat map, as the split view draws it.
 
-#include "llum/Image.h"
+#include "llum/core/Image.h"
 
 #include <memory>
 #include <string>

@@ -3,13 +3,15 @@
 // llum_lab: the split view of both front ends (the viewer and the page): which views the 3D
 // area shows, what each is labelled, which view a column is in, the heat map of the two sides,
 // and the views, their labels and the heat map composed into the one image a screenshot is.
-#include "llum/Image.h"
-#include "llum/ImageCompare.h"
-#include "llum/Scene.h"
+#include "llum/core/Image.h"
+#include "llum/core/ImageCompare.h"
+#include "llum/core/Messages.h"
+#include "llum/core/Scene.h"
 
 #include <glm/vec3.hpp>
 
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -53,10 +55,12 @@ struct YoursLabel {
 /// What view `view` shows, as its label says it: "0: gouraud, vertex normals, phong R.v"
 /// (2: "2: difference |left - right|"; a yours side: "1: yours, a.vert + b.frag"; a reference
 /// beside a yours side with a stage known: " (your stage)" or " (yours is per-vertex)").
+/// The words are `language`'s (llum/core/Messages.h).
 std::string viewLabel(const SplitView& split, const Scene& scene, int view,
-                      const YoursLabel& yours = {});
+                      const YoursLabel& yours = {}, Language language = Language::English);
 /// Every view's label, one a line.
-std::string viewLabels(const SplitView& split, const Scene& scene, const YoursLabel& yours = {});
+std::string viewLabels(const SplitView& split, const Scene& scene, const YoursLabel& yours = {},
+                       Language language = Language::English);
 
 /// Where each split view's label goes (its box's top-left corner, in the view), and its
 /// BitmapFont scale: 1 in views narrower than 480 pixels, else 2.
@@ -83,5 +87,16 @@ Image composeViews(const std::vector<const Image*>& views, int viewWidth, int wi
 
 /// A view of `width` x `height` filled with the background (a side with nothing to show).
 Image backgroundImage(int width, int height, const glm::vec3& background);
+
+/// A front end's picture of the scene: drawn once by `draw` (a renderer of one view), or in a
+/// split each side drawn with its shading (the scene's shading changed for the draw and then
+/// restored, also when `draw` throws) and composed with the heat map; heatMax is the heat
+/// map's largest difference, -1 without one. Throws what `draw` throws.
+struct SplitPicture {
+    Image image;
+    int heatMax = -1;
+};
+SplitPicture drawSplit(Scene& scene, const SplitView& split,
+                       const std::function<Image(const Scene&)>& draw);
 
 } // namespace llum::lab
