@@ -36,6 +36,7 @@ struct Tracer::Impl {
     StageReading fsReading, vsReading;
     Instrumented fsCopy, vsCopy;
     std::vector<std::string> notes;
+    int subpixelBits = 8; ///< the driver's GL_SUBPIXEL_BITS
 };
 
 namespace {
@@ -248,7 +249,8 @@ void addMistakes(Mistakes& q, const LightingExplanation& e, const Scene& scene,
 }
 
 // A value with no correct name that equals a known mistake's quantity.
-void nameMistake(TracedValue& v, const Mistakes& q) {
+// `slack[i]`: what q[i] may differ by besides (slackOf; none where `slack` is empty).
+void nameMistake(TracedValue& v, const Mistakes& q, const std::vector<double>& slack = {}) {
     if (v.components.size() < 3 || v.components.size() > 4)
         return;
     if (!v.matches.empty()) {
@@ -256,17 +258,18 @@ void nameMistake(TracedValue& v, const Mistakes& q) {
         // either way for that mistake.
         TracedValue other = v;
         other.matches.clear();
-        nameMistake(other, q);
+        nameMistake(other, q, slack);
         v.alsoMistake = other.mistake;
         return;
     }
-    for (const auto& [id, what] : q) {
+    for (std::size_t k = 0; k < q.size(); ++k) {
+        const auto& [id, what] = q[k];
         double err = 0.0, size = 1.0;
         for (std::size_t i = 0; i < 3; ++i) {
             err = std::max(err, std::abs(double(v.components[i]) - double(what.second[i])));
             size = std::max(size, std::abs(double(what.second[i])));
         }
-        if (err <= 2e-4 * size) {
+        if (err <= 2e-4 * size + (k < slack.size() ? slack[k] : 0.0)) {
             v.mistake = id;
             v.mistakeText = what.first;
             return;
@@ -274,13 +277,15 @@ void nameMistake(TracedValue& v, const Mistakes& q) {
     }
 }
 
-// Names a value by the reference quantity it equals (to 2e-4 of its size), if any.
-void name(TracedValue& v, const Quantities& q) {
+// Names a value by the reference quantity it equals (to 2e-4 of its size, and `slack[i]` more
+// for q[i]: slackOf), if any.
+void name(TracedValue& v, const Quantities& q, const std::vector<double>& slack = {}) {
     if (v.components.empty() || v.components.size() > 4)
         return;
     const std::size_t n = v.components.size() == 4 ? 3 : v.components.size();
     double best = 1e30;
-    for (const auto& [label, ref] : q) {
+    for (std::size_t k = 0; k < q.size(); ++k) {
+        const auto& [label, ref] = q[k];
         if (ref.size() != n && !(ref.size() == 4 && v.components.size() == 4))
             continue;
         const std::size_t m = std::min(ref.size(), v.components.size());
@@ -289,7 +294,7 @@ void name(TracedValue& v, const Quantities& q) {
             err = std::max(err, std::abs(double(v.components[i]) - double(ref[i])));
             size = std::max(size, std::abs(double(ref[i])));
         }
-        if (!(err <= 2e-4 * size))
+        if (!(err <= 2e-4 * size + (k < slack.size() ? slack[k] : 0.0)))
             continue;
         // A zero vector equals too much by chance to name it.
         bool zero = true;
@@ -307,6 +312,36 @@ void name(TracedValue& v, const Quantities& q) {
     }
 }
 
+// A rasteriser that snaps the vertices to a grid coarser than llum's pipeline and llvmpipe do
+// (GL_SUBPIXEL_BITS under 8: SwiftShader's 4, the page's WebGL2 in headless Chromium)
+// interpolates a fragment's inputs from the snapped corners: the values of a point up to half
+// a step of that grid off the pixel's centre (measured on SwiftShader: 0.027 px; docs/web.md,
+// "llum check in the page"). Each quantity of `q` may then differ from the reference's by its
+// change over a step of the grid (2^-bits px; twice the half step, for the snapped
+// triangle's shape), from `across` and `down`, the same quantities at the next pixel across
+// and down (none: no slack). The vertex stage's values are not interpolated: no slack.
+template <class List, class Values>
+std::vector<double> slackOf(const List& q, const List* across, const List* down, int bits,
+                            Values values) {
+    std::vector<double> slack(q.size(), 0.0);
+    if (bits >= 8)
+        return slack;
+    const double step = std::ldexp(1.0, -bits);
+    for (const List* next : {across, down})
+        for (std::size_t k = 0; next && k < q.size() && k < next->size(); ++k) {
+            const std::vector<float>& a = values(q[k]);
+            const std::vector<float>& b = values((*next)[k]);
+            if ((*next)[k].first != q[k].first || a.size() != b.size())
+                continue;
+            double change = 0.0;
+            for (std::size_t i = 0; i < a.size(); ++i)
+                change = std::max(change, std::abs(double(a[i]) - double(b[i])));
+            if (std::isfinite(change))
+                slack[k] += step * change;
+        }
+    return slack;
+}
+
 } // namespace
 
 Tracer::Tracer(const ShaderPair& pair, const CheckOptions& options) : impl_(new Impl) {
@@ -316,6 +351,9 @@ Tracer::Tracer(const ShaderPair& pair, const CheckOptions& options) : impl_(new 
     const ProgramSource source{{{pair.vertexName, pair.vertexText}},
                                {{pair.fragmentName, pair.fragmentText}}};
     m.original = std::make_unique<StudentRenderer>(source);
+    GLint bits = 8;
+    glGetIntegerv(GL_SUBPIXEL_BITS, &bits);
+    m.subpixelBits = int(bits);
     m.roles = mapInterface(m.original->attributes(), m.original->uniforms(), options.names);
     mapByUse(m.roles, pair.vertexText, pair.fragmentText);
     assignValues(m.roles, m.original->uniforms(), options.set);
@@ -575,9 +613,37 @@ PixelTrace Tracer::trace(const Scene& scene, int x, int y) {
         Mistakes mq;
         addMistakes(mq, pe.fragment, scene, view,
                     modelAt(pe.object, pe.vertices, pe.perspectiveWeights));
+        // The same quantities at the next pixel across and down (on the same object), for a
+        // rasteriser of a coarser grid (slackOf).
+        std::vector<Quantities> nq;
+        std::vector<Mistakes> nm;
+        for (const auto& [dx, dy] : {std::pair{1, 0}, std::pair{0, 1}})
+            for (int sign : {1, -1}) {
+                if (m.subpixelBits >= 8)
+                    break;
+                const int nx = x + sign * dx, ny = y + sign * dy;
+                if (nx < 0 || ny < 0 || nx >= w || ny >= h)
+                    continue;
+                ref.shading = Shading::Phong;
+                const PixelExplanation n = explainPixel(ref, nx, ny);
+                if (!n.hit || n.object != pe.object)
+                    continue;
+                nq.emplace_back();
+                addPoint(nq.back(), n.fragment, scene, view, proj, &n.interpolatedNormal);
+                nm.emplace_back();
+                addMistakes(nm.back(), n.fragment, scene, view,
+                            modelAt(n.object, n.vertices, n.perspectiveWeights));
+                break;
+            }
+        const std::vector<double> fs = slackOf(
+            fq, nq.empty() ? nullptr : &nq[0], nq.size() < 2 ? nullptr : &nq[1], m.subpixelBits,
+            [](const auto& e) -> const auto& { return e.second; });
+        const std::vector<double> ms = slackOf(
+            mq, nm.empty() ? nullptr : &nm[0], nm.size() < 2 ? nullptr : &nm[1], m.subpixelBits,
+            [](const auto& e) -> const auto& { return e.second.second; });
         for (TracedValue& v : t.fragment.values) {
-            name(v, fq);
-            nameMistake(v, mq);
+            name(v, fq, fs);
+            nameMistake(v, mq, ms);
         }
         roleNames(t.fragment);
         t.reference = pe.color;
