@@ -98,8 +98,8 @@ if(LLUM_WITH_GL)
   llum_add_test(CheckTest unit/CheckInterfaceTest.cpp unit/CheckReportJsonTest.cpp
     unit/CheckUseMappingTest.cpp unit/MoodleSubmissionsTest.cpp
     unit/RubricTest.cpp unit/SimilarityTest.cpp unit/PairOrderTest.cpp unit/BatchHtmlTest.cpp
-    unit/CheckUninitialisedTest.cpp unit/StudentToolsTest.cpp
-    LAYERS llum_check_private)
+    unit/CheckUninitialisedTest.cpp unit/StudentToolsTest.cpp unit/BindingNotesTest.cpp
+    LAYERS llum_check_private llum_io) # llum_io: StudentTools.h's Subprocess.h
   llum_add_test(LectureTest unit/LectureTest.cpp unit/RatioIntervalTest.cpp unit/BenchTest.cpp
     LAYERS llum_lecture)
   llum_add_test(GlslTest unit/GlslReadingTest.cpp unit/GlslInstrumentTest.cpp unit/GlslEsTest.cpp

@@ -26,6 +26,7 @@ if(EMSCRIPTEN)
     Hostile.cpp
     Rubric.cpp
     ReadProgram.cpp
+    BindingNotes.cpp
     PageJobs.cpp
   )
   target_link_libraries(llum_check PUBLIC llum_core llum_scene llum_glsl
@@ -63,6 +64,7 @@ llum_add_layer(llum_check
   TraceReport.cpp
   ProgramJudge.cpp
   ReadProgram.cpp
+  BindingNotes.cpp
   ProgramConstants.cpp
   Hostile.cpp
   Submissions.cpp
