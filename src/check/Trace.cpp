@@ -249,6 +249,22 @@ void addMistakes(Mistakes& q, const LightingExplanation& e, const Scene& scene,
 }
 
 // A value with no correct name that equals a known mistake's quantity.
+// With a slack (slackOf), a direction (a quantity of length 1: N, L, v, R) is named only in a
+// value of length 1 to the trace's own 2e-4: the rasteriser's grid
+// moves where a value is interpolated, not the length a normalize() gives it, and an
+// interpolated normal not normalised again is shorter by about as much as that slack.
+bool unitAsIts(const std::vector<float>& value, const std::vector<float>& ref) {
+    if (ref.size() != 3 || value.size() < 3)
+        return true;
+    const double r =
+        std::sqrt(double(ref[0]) * ref[0] + double(ref[1]) * ref[1] + double(ref[2]) * ref[2]);
+    if (std::abs(r - 1.0) > 1e-5)
+        return true;
+    const double l = std::sqrt(double(value[0]) * value[0] + double(value[1]) * value[1] +
+                               double(value[2]) * value[2]);
+    return std::abs(l - 1.0) <= 2e-4;
+}
+
 // `slack[i]`: what q[i] may differ by besides (slackOf; none where `slack` is empty).
 void nameMistake(TracedValue& v, const Mistakes& q, const std::vector<double>& slack = {}) {
     if (v.components.size() < 3 || v.components.size() > 4)
@@ -269,7 +285,8 @@ void nameMistake(TracedValue& v, const Mistakes& q, const std::vector<double>& s
             err = std::max(err, std::abs(double(v.components[i]) - double(what.second[i])));
             size = std::max(size, std::abs(double(what.second[i])));
         }
-        if (err <= 2e-4 * size + (k < slack.size() ? slack[k] : 0.0)) {
+        if (err <= 2e-4 * size + (k < slack.size() ? slack[k] : 0.0) &&
+            (k >= slack.size() || slack[k] == 0.0 || unitAsIts(v.components, what.second))) {
             v.mistake = id;
             v.mistakeText = what.first;
             return;
@@ -294,7 +311,8 @@ void name(TracedValue& v, const Quantities& q, const std::vector<double>& slack 
             err = std::max(err, std::abs(double(v.components[i]) - double(ref[i])));
             size = std::max(size, std::abs(double(ref[i])));
         }
-        if (!(err <= 2e-4 * size + (k < slack.size() ? slack[k] : 0.0)))
+        if (!(err <= 2e-4 * size + (k < slack.size() ? slack[k] : 0.0)) ||
+            (k < slack.size() && slack[k] > 0.0 && !unitAsIts(v.components, ref)))
             continue;
         // A zero vector equals too much by chance to name it.
         bool zero = true;
