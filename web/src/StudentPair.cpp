@@ -6,6 +6,7 @@
 #include "llum/check/StudentRenderer.h"
 #include "llum/gl/GlApi.h"
 
+#include "llum/check/BindingNotes.h"
 #include "llum/check/Check.h"
 #include "llum/check/ReadProgram.h"
 #include "llum/check/StudentProgram.h"
@@ -82,36 +83,6 @@ nlohmann::json diagnosticsOf(const std::string& message) {
     return out;
 }
 
-// The interface as bound, for the page: each role's variable, the roles missing, and the
-// uniforms left at a neutral value.
-std::vector<std::string> interfaceNotes(const check::Interface& roles, check::LightSpace space) {
-    std::vector<std::string> notes;
-    std::string bound;
-    for (const check::RoleBinding& b : roles.bound)
-        bound += (bound.empty() ? "" : ", ") + b.role +
-                 (b.variable.name == b.role ? "" : " = " + b.variable.name);
-    if (!bound.empty())
-        notes.push_back("bound: " + bound);
-    if (roles.find("posFocus"))
-        notes.push_back(
-            std::string("the light's position is given in ") +
-            (space == check::LightSpace::Eye ? "SCO (eye space)" : "SCA (world space)"));
-    std::string missing;
-    for (const std::string& m : roles.missing)
-        missing += (missing.empty() ? "" : ", ") + m;
-    if (!missing.empty())
-        notes.push_back("no uniform or attribute for: " + missing);
-    for (const check::UniformValue& u : roles.values)
-        if (!u.fromSet)
-            notes.push_back(u.name + ": no role, " +
-                            (u.scenePosition ? std::string("given the light's position")
-                             : u.sceneEye    ? std::string("given the camera's position")
-                                             : std::string("given a neutral value")));
-    for (const std::string& e : roles.errors)
-        notes.push_back(e);
-    return notes;
-}
-
 // Where the pair computes its lighting, as llum check reads it in the program (its reading
 // and trace, the viewer's yoursStage): "per-vertex", "per-fragment", or "" where it cannot be
 // read (no light position uniform llum knows, a program that does not trace: `notes` say why).
@@ -142,8 +113,8 @@ struct StudentPair::Impl {
     bool read = false;      ///< whether readStage ran for it (at its first draw within the budget)
     check::ShaderPair pair; ///< the student's own text, as compiled
     std::unique_ptr<check::Tracer> tracer; ///< made at the first trace of the program
-    // The trial of the program (draw()'s first): the time of a 1x1 draw (its vertices, the
-    // overheads) and of each pixel more, from a TRIAL_SIDE square one.
+    // The trial of the program (draw()'s first): a draw's fixed time (its vertices, the
+    // overheads) and that of each pixel more, from the trial's squares.
     bool tried = false;
     double fixedMs = 0.0, pixelMs = 0.0;
     std::size_t triedVertices = 0; ///< the scene's vertices at the trial: another scene, again
@@ -220,7 +191,7 @@ std::string StudentPair::compile(const std::string& vertex, const std::string& f
         impl_->pair = {VERTEX, vertex, FRAGMENT, fragment};
         impl_->read = false;
         out["ok"] = true;
-        std::vector<std::string> notes = interfaceNotes(impl_->roles, impl_->space);
+        std::vector<std::string> notes = check::bindingNotes(impl_->roles, impl_->space);
         if (gv.loops + gf.loops > 0)
             notes.push_back(std::to_string(gv.loops + gf.loops) +
                             " loop(s): on the page every vertex and fragment stops after " +
@@ -270,14 +241,26 @@ std::string StudentPair::draw(Lab& lab, const std::string& reference) {
         for (const Object& o : scene.objects)
             vertices += o.mesh.vertexCount();
         if (!impl_->tried || impl_->triedVertices != vertices) {
-            // Drawn small first: 1x1 twice (the first compiles), then TRIAL_SIDE square.
+            // Drawn small first: 1x1 twice (the first compiles), then TRIAL_SIDE square and,
+            // where that was quick, twice that side: a pixel's time is the two squares'
+            // difference per pixel (a draw's fixed cost, its read back above all, is in both,
+            // and on a loaded machine it is most of a small draw's).
             Scene trial = scene;
             trial.image.width = trial.image.height = 1;
             timed(trial, nullptr);
             impl_->fixedMs = timed(trial, nullptr);
             trial.image.width = trial.image.height = TRIAL_SIDE;
             const double square = timed(trial, nullptr);
-            impl_->pixelMs = std::max(0.0, square - impl_->fixedMs) / (TRIAL_SIDE * TRIAL_SIDE);
+            const double side = TRIAL_SIDE * TRIAL_SIDE;
+            impl_->pixelMs = std::max(0.0, square - impl_->fixedMs) / side;
+            if (square < DRAW_BUDGET_MS / 4 &&
+                impl_->fixedMs + impl_->pixelMs * scene.image.width * scene.image.height >
+                    DRAW_BUDGET_MS) {
+                trial.image.width = trial.image.height = 2 * TRIAL_SIDE;
+                const double twice = timed(trial, nullptr);
+                impl_->pixelMs = std::max(0.0, twice - square) / (3 * side);
+                impl_->fixedMs = std::max(0.0, twice - impl_->pixelMs * 4 * side);
+            }
             impl_->tried = true;
             impl_->triedVertices = vertices;
             trialMs_ = square;

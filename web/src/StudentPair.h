@@ -52,9 +52,10 @@ class StudentPair {
     /// The milliseconds the pair's own draw and read back took in the last draw.
     double pairMs() const { return pairMs_; }
     /// The first draw of a program (and the first after the scene's meshes changed: a new
-    /// scene, other subdivisions) tries it small first (1x1, then 32x32) and draws the
-    /// scene's size only when the time that predicts is within 2 s: a draw cannot be stopped
-    /// once it started. The 32x32 trial's milliseconds, and the prediction of the last draw.
+    /// scene, other subdivisions) tries it small first (1x1, then 32x32, and 64x64 where the
+    /// 32x32 one took under 0.5 s but alone predicts too long) and draws the scene's size only
+    /// when the time that predicts is within 2 s: a draw cannot be stopped once it started.
+    /// The 32x32 trial's milliseconds, and the prediction of the last draw.
     double trialMs() const { return trialMs_; }
     double predictedMs() const { return predictedMs_; }
 
