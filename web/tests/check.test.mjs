@@ -116,6 +116,16 @@ test('every pair of tests/data/check: the page\'s verdict, stage, ids and lines 
     const ms = Date.now() - t0;
     const native = await nativeOf(name);
     const a = judged(mine), b = judged(native);
+    // Which uniforms are active is the driver's to say: where Mesa drops the light's position
+    // as unused (a light whose colour is a constant 0: const-colour-zero) and ANGLE keeps it,
+    // native cannot read the program (its note says why) and the page can: the stage alone
+    // differs, the verdict and the ids must still agree.
+    const inactiveNatively = 'posFocus' in (mine.interface ?? {}) && !('posFocus' in (native.interface ?? {})) &&
+      (native.program?.notes ?? []).some((n) => /light's position is not a uniform llum knows/.test(n));
+    if (inactiveNatively) {
+      measured.activeUniformsDiffer = [...(measured.activeUniformsDiffer ?? []), name];
+      a.stage = b.stage;
+    }
     // The probes' figures on the two rasterisers: the largest difference of their means.
     let meanGap = 0;
     for (const p of mine.probes) {
