@@ -332,19 +332,20 @@ void name(TracedValue& v, const Quantities& q, const std::vector<double>& slack 
 
 // A rasteriser that snaps the vertices to a grid coarser than llum's pipeline and llvmpipe do
 // (GL_SUBPIXEL_BITS under 8: SwiftShader's 4, the page's WebGL2 in headless Chromium)
-// interpolates a fragment's inputs from the snapped corners: the values of a point up to half
-// a step of that grid off the pixel's centre (measured on SwiftShader: 0.027 px; docs/web.md,
-// "llum check in the page"). Each quantity of `q` may then differ from the reference's by its
-// change over a step of the grid (2^-bits px; twice the half step, for the snapped
-// triangle's shape), from `across` and `down`, the same quantities at the next pixel across
-// and down (none: no slack). The vertex stage's values are not interpolated: no slack.
+// interpolates a fragment's inputs from the snapped corners: the values of the point the
+// corners' moves carry the pixel's centre to, a blend of them, each at most half a step of
+// that grid across and down (measured on SwiftShader: 0.027 px; docs/web.md, "llum check in
+// the page"). Each quantity of `q` may then differ from the reference's by its change over
+// half a step (2^-(bits+1) px) across and down, from `across` and `down`, the same quantities
+// at the next pixel across and down (none: no slack). The vertex stage's values are not
+// interpolated: no slack.
 template <class List, class Values>
 std::vector<double> slackOf(const List& q, const List* across, const List* down, int bits,
                             Values values) {
     std::vector<double> slack(q.size(), 0.0);
     if (bits >= 8)
         return slack;
-    const double step = std::ldexp(1.0, -bits);
+    const double step = std::ldexp(1.0, -(bits + 1));
     for (const List* next : {across, down})
         for (std::size_t k = 0; next && k < q.size() && k < next->size(); ++k) {
             const std::vector<float>& a = values(q[k]);
