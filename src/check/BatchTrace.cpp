@@ -190,15 +190,6 @@ void traceWorstPixels(const fs::path& vertex, const fs::path& fragment, const Ch
 
 namespace {
 
-std::vector<std::string> sourceLines(const std::string& text) {
-    std::vector<std::string> out;
-    std::istringstream in(text);
-    std::string l;
-    while (std::getline(in, l))
-        out.push_back(l);
-    return out;
-}
-
 std::string trimmed(const std::string& s) {
     const std::size_t a = s.find_first_not_of(" \t\r");
     if (a == std::string::npos)

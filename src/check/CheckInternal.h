@@ -119,6 +119,10 @@ PairCopy copyPair(const std::string& prefix, const ShaderPair& pair);
 /// UsageError that names a bad key or value.
 Rubric readRubric(const std::string& text, const std::string& where);
 
+/// A student's source as its lines (line n is element n - 1; no line ending kept;
+/// TraceReport.cpp).
+std::vector<std::string> sourceLines(const std::string& text);
+
 // ---- the student's text where it lands (Hostile.cpp) ----
 
 /// Invalid UTF-8 as U+FFFD.

@@ -3,6 +3,7 @@
 #include "llum/core/Error.h"
 #include "llum/io/AtomicFile.h"
 #include "llum/io/Png.h"
+#include "llum/io/Subprocess.h"
 #include "llum/scene/SceneWriter.h"
 
 #include <glm/geometric.hpp>
@@ -108,6 +109,10 @@ ChildCommand::ChildCommand(const std::vector<std::string>& argv, const fs::path&
 }
 
 ChildCommand::~ChildCommand() = default; // Subprocess's destructor kills it while it runs
+
+double ChildCommand::seconds() const {
+    return process_->seconds();
+}
 
 ChildCommand::State ChildCommand::poll() {
     if (state_ != State::Running)

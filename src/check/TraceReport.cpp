@@ -1,5 +1,7 @@
 // The trace as text (the student's source with the values under each executed line) and as
 // JSON.
+#include "CheckInternal.h"
+
 #include "llum/check/Trace.h"
 
 #include <nlohmann/json.hpp>
@@ -10,6 +12,15 @@
 #include <sstream>
 
 namespace llum::check {
+
+std::vector<std::string> sourceLines(const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    std::string l;
+    while (std::getline(in, l))
+        out.push_back(l);
+    return out;
+}
 
 namespace {
 
@@ -30,15 +41,6 @@ std::string valueText(const TracedValue& v) {
     return s + ")";
 }
 
-std::vector<std::string> lines(const std::string& text) {
-    std::vector<std::string> out;
-    std::istringstream in(text);
-    std::string l;
-    while (std::getline(in, l))
-        out.push_back(l);
-    return out;
-}
-
 // The values by line, in execution order.
 std::map<int, std::vector<const TracedValue*>> byLine(const StageTrace& s) {
     std::map<int, std::vector<const TracedValue*>> out;
@@ -53,7 +55,7 @@ void stageText(std::ostringstream& o, const StageTrace& s, const std::string& te
     std::map<int, bool> notReached;
     for (int st : s.notReached)
         notReached[s.reading.statements[std::size_t(st)].line] = true;
-    const std::vector<std::string> src = lines(text);
+    const std::vector<std::string> src = sourceLines(text);
     for (std::size_t i = 0; i < src.size(); ++i) {
         const int line = int(i) + 1;
         char head[32];

@@ -3,7 +3,6 @@
 #include "llum/check/StudentProgram.h"
 #include "llum/core/Image.h"
 #include "llum/core/Scene.h"
-#include "llum/io/Subprocess.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -11,6 +10,10 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+namespace llum::io {
+class Subprocess;
+}
 
 namespace llum::check {
 
@@ -82,7 +85,7 @@ class ChildCommand {
     const std::string& output() const { return output_; }
     /// Failed: its stderr's last line, or the signal that ended it.
     const std::string& error() const { return error_; }
-    double seconds() const { return process_->seconds(); }
+    double seconds() const; ///< its wall time so far
     /// The CPU time it used (user and system, all its threads), as of the last poll.
     double cpuSeconds() const { return cpu_; }
 
