@@ -83,7 +83,7 @@ llum_add_test(IoTest unit/ModelImportTest.cpp unit/ObjExportTest.cpp unit/ImageT
 llum_add_test(LightingTest unit/LightingTest.cpp LAYERS llum_core)
 llum_add_test(LabTest unit/LabTest.cpp unit/LabSplitTest.cpp unit/LabEditsTest.cpp unit/LabInspectTest.cpp unit/GlslEsTest.cpp unit/LoopGuardTest.cpp
   unit/LabSessionTest.cpp unit/LabTraceViewTest.cpp
-  unit/LabPictureClicksTest.cpp
+  unit/LabPictureClicksTest.cpp unit/LabControlsTest.cpp
   LAYERS llum_lab llum_scene)
 llum_add_test(SoftTest unit/SoftRasteriserTest.cpp unit/ImageCompareTest.cpp unit/ExplainTest.cpp
   LAYERS llum_soft_private)

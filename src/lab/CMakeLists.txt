@@ -13,5 +13,6 @@ llum_add_layer(llum_lab
   Input.cpp
   TraceView.cpp
   PictureClicks.cpp
+  Controls.cpp
 )
-target_link_libraries(llum_lab PUBLIC llum_core llum_soft PRIVATE llum_scene)
+target_link_libraries(llum_lab PUBLIC llum_core llum_soft PRIVATE llum_scene nlohmann_json::nlohmann_json)
