@@ -5,7 +5,7 @@
 # (StudentPair.cpp) with llum_check's binder. Like any front end it includes the layers'
 # public headers alone (include/llum/<layer>/).
 set(LLUM_SITE ${CMAKE_BINARY_DIR}/site)
-add_executable(llum_web src/Lab.cpp src/LabViews.cpp src/WebGl.cpp src/Bindings.cpp
+add_executable(llum_web src/Lab.cpp src/WebGl.cpp src/Bindings.cpp
   src/StudentPair.cpp src/StudentBindings.cpp)
 target_link_libraries(llum_web PRIVATE llum_gl llum_check llum_lecture llum_soft llum_lab
   llum_scene llum_io llum_core nlohmann_json::nlohmann_json)

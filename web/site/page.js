@@ -109,15 +109,16 @@
     window.llumFrameMs = ms;
     const by = rendererName(lab.lastRenderer());
     const took = ms >= 10 ? ms.toFixed(0) : ms >= 0.1 ? ms.toFixed(1) : '< 0.1';
-    const shading = lab.shading() === 'none' ? say('name.none') : lab.shading();
+    const c = controls();
+    const shading = c.shading === 'none' ? say('name.none') : c.shading;
     $('status').removeAttribute('data-msg'); // "loading..." no more
-    $('status').textContent = say('web.drawn', `${lab.viewWidth()}x${lab.viewHeight()}`,
-      lab.split() ? say('web.each-view') : '', shading, took, by);
+    $('status').textContent = say('web.drawn', `${c.width}x${c.height}`,
+      c.split ? say('web.each-view') : '', shading, took, by);
     const note = [rendererNote, lab.renderNote()].filter((n) => n !== '').join('; ');
     $('note').textContent = note;
     $('note').hidden = note === '';
     const heat = lab.heatMapMax();
-    $('views').textContent = lab.split()
+    $('views').textContent = c.split
       ? lab.viewLabels(language) + (heat >= 0 ? `\n${say('lab.heat-max', heat)}` : '') : '';
     if (drawn !== lab) {
       explained = null; // the vectors are the lab's scene's
@@ -147,7 +148,7 @@
     drawKeyCursor(g, sx, sy);
     if (!explained) return;
     const v = vector(lab.vectors(explained[0], explained[1]));
-    const blinn = lab.specular() === 'blinn';
+    const blinn = controls().specular === 'blinn';
     g.lineWidth = 2;
     g.font = '12px sans-serif';
     for (let i = 0; i + 5 < v.length; i += 6) {
@@ -212,6 +213,11 @@
     return out;
   }
 
+  // What the controls show of the lab (lab::controlsJson), and a number for a command line:
+  // the float the module holds, written so that it reads back as that float.
+  const controls = () => JSON.parse(lab.controls());
+  const num = (x) => String(Math.fround(x));
+
   const hex = (r, g, b) => '#' + [r, g, b].map((c) =>
     Math.round(Math.min(1, Math.max(0, c)) * 255).toString(16).padStart(2, '0')).join('');
   const rgb = (h) => [1, 3, 5].map((i) => parseInt(h.slice(i, i + 2), 16) / 255);
@@ -230,29 +236,28 @@
 
   // The controls show the scene's values.
   function showScene() {
-    lightIndex = fillIndex($('light-index'), lab.lightCount(), say('lab.light-word'), lightIndex);
-    objectIndex = fillIndex($('object-index'), lab.objectCount(), say('lab.object'), objectIndex);
-    for (const r of document.querySelectorAll('input[name=shading]')) r.checked = r.value === lab.shading();
-    for (const r of document.querySelectorAll('input[name=normals]')) r.checked = r.value === lab.normals();
-    for (const r of document.querySelectorAll('input[name=specular]')) r.checked = r.value === lab.specular();
-    $('weighting').value = lab.weighting() || 'uniform';
-    $('weighting').disabled = lab.normals() !== 'vertex';
-    const subdivisions = lab.subdivisions();
-    $('subdivisions').disabled = subdivisions < 0;
-    $('subdivisions').value = subdivisions < 0 ? '' : subdivisions;
-    $('size').value = `${lab.viewWidth() || ''}x${lab.viewHeight() || ''}`; // one view's
-    const light = vector(lab.lightPosition(lightIndex));
-    $('light').disabled = light.length === 0;
+    const c = controls();
+    lightIndex = fillIndex($('light-index'), c.lights.length, say('lab.light-word'), lightIndex);
+    objectIndex = fillIndex($('object-index'), c.materials.length, say('lab.object'), objectIndex);
+    for (const r of document.querySelectorAll('input[name=shading]')) r.checked = r.value === c.shading;
+    for (const r of document.querySelectorAll('input[name=normals]')) r.checked = r.value === c.normals;
+    for (const r of document.querySelectorAll('input[name=specular]')) r.checked = r.value === c.specular;
+    $('weighting').value = c.weighting || 'uniform';
+    $('weighting').disabled = c.normals !== 'vertex';
+    $('subdivisions').disabled = c.subdivisions < 0;
+    $('subdivisions').value = c.subdivisions < 0 ? '' : c.subdivisions;
+    $('size').value = `${c.width || ''}x${c.height || ''}`; // one view's
+    const light = c.lights[lightIndex];
+    $('light').disabled = !light;
     ['lx', 'ly', 'lz'].forEach((id, i) => {
-      $(id).value = light.length ? light[i] : 0;
-      $(id).nextElementSibling.value = light.length ? light[i].toFixed(2) : '';
+      $(id).value = light ? light.position[i] : 0;
+      $(id).nextElementSibling.value = light ? light.position[i].toFixed(2) : '';
     });
-    const colour = vector(lab.lightColor(lightIndex));
-    if (colour.length) $('lc').value = hex(...colour);
-    for (const r of document.querySelectorAll('input[name=space]')) r.checked = r.value === lab.lightSpace(lightIndex);
-    const m = vector(lab.material(objectIndex));
-    $('material').disabled = m.length === 0;
-    if (m.length) {
+    if (light) $('lc').value = hex(...light.color);
+    for (const r of document.querySelectorAll('input[name=space]')) r.checked = light !== undefined && r.value === light.space;
+    const m = c.materials[objectIndex];
+    $('material').disabled = !m;
+    if (m) {
       $('ka').value = hex(m[0], m[1], m[2]);
       $('kd').value = hex(m[3], m[4], m[5]);
       $('ks').value = hex(m[6], m[7], m[8]);
@@ -267,12 +272,10 @@
     showScene();
   }
 
+  // The object's whole material, as the viewer's script lines set it.
   function setMaterial() {
-    const v = new module.FloatVector();
-    [...rgb($('ka').value), ...rgb($('kd').value), ...rgb($('ks').value), Number($('n').value)]
-      .forEach((x) => v.push_back(x));
-    lab.setMaterial(objectIndex, v);
-    v.delete();
+    lab.run([`select ${objectIndex}`, ...['ka', 'kd', 'ks'].map((k) => `material ${k} ${rgb($(k).value).map(num).join(' ')}`),
+      `material n ${num(Number($('n').value))}`].join('\n'));
     $('n').nextElementSibling.value = $('n').value;
     draw();
   }
@@ -335,7 +338,7 @@
   function wireDrag() {
     let last = null, moved = false;
     canvas.addEventListener('pointerdown', (e) => {
-      if (e.button !== 0 || !(e.shiftKey || $('drag-light').checked) || lab.lightCount() === 0) return;
+      if (e.button !== 0 || !(e.shiftKey || $('drag-light').checked) || controls().lights.length === 0) return;
       last = pixelAt(e);
       moved = false;
       canvas.setPointerCapture(e.pointerId);
@@ -358,7 +361,8 @@
   }
 
   function setSplit() {
-    changed(attempt(lab.setSplit($('split').checked, $('left').value, $('right').value, $('heat').checked)));
+    changed(attempt(lab.run(`split ${$('left').value} ${$('right').value}\n${$('split').checked ? '' : 'split off\n'}` +
+      `heatmap ${$('heat').checked ? 'on' : 'off'}`)));
   }
 
   // ?scene=URL: a scene file from the same site or another (no folders, so no mesh files).
@@ -395,17 +399,18 @@
       if (e.dataTransfer.files[0]) openFile(e.dataTransfer.files[0]);
     });
     for (const r of document.querySelectorAll('input[name=shading]'))
-      r.addEventListener('change', () => changed(attempt(lab.setShading(r.value))));
+      r.addEventListener('change', () => changed(attempt(lab.run(`shading ${r.value}`))));
     for (const r of document.querySelectorAll('input[name=normals]'))
       r.addEventListener('change', () => changed(attempt(lab.setNormals(r.value))));
     for (const r of document.querySelectorAll('input[name=specular]'))
-      r.addEventListener('change', () => changed(attempt(lab.setSpecular(r.value))));
+      r.addEventListener('change', () => changed(attempt(lab.run(`specular ${r.value}`))));
     for (const r of document.querySelectorAll('input[name=space]'))
-      r.addEventListener('change', () => changed(attempt(lab.setLightSpace(lightIndex, r.value))));
+      r.addEventListener('change', () => changed(attempt(lab.run(`light ${lightIndex} space ${r.value}`))));
     $('weighting').addEventListener('change', () => changed(attempt(lab.setWeighting($('weighting').value))));
     $('subdivisions').addEventListener('change', () =>
       changed(attempt(lab.setSubdivisions(Math.round(Number($('subdivisions').value))))));
-    $('lc').addEventListener('input', () => changed(attempt(lab.setLightColor(lightIndex, ...rgb($('lc').value)))));
+    $('lc').addEventListener('input', () =>
+      changed(attempt(lab.run(`light ${lightIndex} color ${rgb($('lc').value).map(num).join(' ')}`))));
     for (const mode of ['none', 'flat', 'gouraud', 'phong'])
       for (const side of ['left', 'right']) $(side).add(new Option(mode, mode));
     $('left').value = 'gouraud';
@@ -465,7 +470,7 @@
       if (!keyCursor) keyCursor = [Math.floor(canvas.width / 2), Math.floor(canvas.height / 2)];
       if (d && e.shiftKey) {
         const [x, y] = [keyCursor[0] + 0.5, keyCursor[1] + 0.5];
-        if (lab.lightCount() > 0 && attempt(lab.dragLight(lightIndex, x, y, x + 10 * d[0], y + 10 * d[1]))) {
+        if (controls().lights.length > 0 && attempt(lab.dragLight(lightIndex, x, y, x + 10 * d[0], y + 10 * d[1]))) {
           draw();
           showScene();
         }

@@ -1,27 +1,24 @@
 #include "Lab.h"
 
-#include "llum/lab/CameraMoves.h"
-#include "llum/lab/SceneEdits.h"
-
 #include "WebGl.h"
 
 #include "llum/core/Error.h"
-#include "llum/core/Names.h"
-#include "llum/core/Primitives.h"
+#include "llum/core/Messages.h"
+#include "llum/lab/Controls.h"
+#include "llum/lab/PictureClicks.h"
+#include "llum/lab/SceneEdits.h"
+#include "llum/lab/SplitViews.h"
 #include "llum/lecture/LectureScenes.h"
 #include "llum/scene/SceneLoader.h"
 #include "llum/scene/SceneWriter.h"
 #include "llum/soft/SoftRenderer.h"
 
-#include <glm/matrix.hpp>
-
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <exception>
 #include <filesystem>
 #include <new>
-#include <optional>
+#include <utility>
 
 namespace llum::web {
 
@@ -31,27 +28,22 @@ namespace {
 // (the image, depth and visibility buffers); the command line's 16384 a side would not fit.
 constexpr int PAGE_MAX_SIDE = 4096;
 
-// Runs `change` on a copy of the scene and keeps it only if nothing threw.
-template <class F> std::string tryChange(Scene& scene, F&& change) {
+// "" or the message of what `f` threw: lab::edit's calls check everything before they change
+// anything.
+template <class F> std::string attempt(F&& f) {
     try {
-        Scene next = scene;
-        change(next);
-        scene = std::move(next);
+        f();
         return {};
     } catch (const std::exception& e) {
         return e.what();
     }
 }
 
-// Runs an edit that checks everything before it changes anything (lab::edit's setters), on the
-// scene itself: no copy of its meshes per slider step.
-template <class F> std::string tryEdit(F&& edit) {
-    try {
-        edit();
-        return {};
-    } catch (const std::exception& e) {
-        return e.what();
-    }
+// The page has no threads: one, said here so that no renderer asks for more.
+RenderOptions pageOptions() {
+    RenderOptions o;
+    o.threads = 1;
+    return o;
 }
 
 // Why WebGL2 cannot draw the scene as SPEC §2 says, or "".
@@ -62,20 +54,11 @@ std::string gpuCannot(const Scene& scene) {
     return {};
 }
 
-Light* lightAt(Scene& scene, int light) {
-    return &lab::edit::light(scene, light);
-}
-
 } // namespace
 
-// The page has no threads: one, said here so that no renderer asks for more.
-RenderOptions Lab::pageOptions() {
-    RenderOptions o;
-    o.threads = 1;
-    return o;
+Lab::Lab() {
+    lab_.setScene(defaultScene(), {});
 }
-
-Lab::Lab() : scene_(defaultScene()) {}
 
 Lab::~Lab() = default;
 
@@ -94,29 +77,25 @@ std::string Lab::sceneNames() {
 }
 
 std::string Lab::loadNamed(const std::string& name) {
-    meshesChanged_ = true;
-    return tryChange(scene_, [&](Scene& s) {
+    return attempt([&] {
         if (name == "default")
-            s = defaultScene();
-        else if (name == "close-light" || name == "floor" ||
-                 (name.rfind("lecture/", 0) == 0 && name.find('/', 8) == std::string::npos &&
-                  name.find("..") == std::string::npos &&
-                  std::filesystem::exists("/scenes/" + name + ".json")))
-            s = loadScene("/scenes/" + name + ".json");
-        else if (name == "square")
-            s = lecture::squareUnderLight(0.5f, Shading::Phong, 8, 256);
-        else if (name == "bunny")
-            s = sceneForModel(lecture::BUNNY);
-        else
-            throw UsageError("no scene named \"" + name + "\" (" + sceneNames() + ")");
+            return lab_.setScene(defaultScene(), {});
+        if (name == "square")
+            return lab_.setScene(lecture::squareUnderLight(0.5f, Shading::Phong, 8, 256), {});
+        if (name == "bunny")
+            return lab_.setScene(sceneForModel(lecture::BUNNY), {});
+        if (name == "close-light" || name == "floor" ||
+            (name.rfind("lecture/", 0) == 0 && name.find('/', 8) == std::string::npos &&
+             name.find("..") == std::string::npos &&
+             std::filesystem::exists("/scenes/" + name + ".json")))
+            return lab_.setScene(loadScene("/scenes/" + name + ".json"), {});
+        throw UsageError("no scene named \"" + name + "\" (" + sceneNames() + ")");
     });
 }
 
 std::string Lab::loadFile(const std::string& path) {
-    meshesChanged_ = true;
     try {
-        Scene next = loadInput(path);
-        scene_ = std::move(next);
+        lab_.setScene(loadInput(path), {});
         return {};
     } catch (const std::bad_alloc&) { // past -sMAXIMUM_MEMORY: nothing of it is kept
         const bool scene = path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0;
@@ -127,138 +106,63 @@ std::string Lab::loadFile(const std::string& path) {
     }
 }
 
-std::string Lab::setShading(const std::string& mode) {
-    return tryChange(scene_, [&](Scene& s) { s.shading = parseShading(mode); });
+std::string Lab::run(const std::string& lines) {
+    return lab::runLines(lab_, lines);
 }
 
-std::string Lab::setNormals(const std::string& mode) {
-    meshesChanged_ = true;
-    return tryChange(scene_, [&](Scene& s) { lab::edit::setNormals(s, mode); });
+std::string Lab::controls() const {
+    return lab::controlsJson(lab_);
+}
+
+std::string Lab::setShading(const std::string& mode) {
+    return attempt([&] { lab_.scene.shading = parseShading(mode); });
 }
 
 std::string Lab::setSize(int width, int height) {
-    return tryChange(scene_, [&](Scene& s) {
-        if (width < 1 || height < 1 || width > PAGE_MAX_SIDE || height > PAGE_MAX_SIDE)
-            throw UsageError("the page draws 1 to " + std::to_string(PAGE_MAX_SIDE) +
-                             " pixels a side, not " + std::to_string(width) + "x" +
-                             std::to_string(height));
-        s.image.width = width;
-        s.image.height = height;
+    if (width < 1 || height < 1 || width > PAGE_MAX_SIDE || height > PAGE_MAX_SIDE)
+        return "the page draws 1 to " + std::to_string(PAGE_MAX_SIDE) + " pixels a side, not " +
+               std::to_string(width) + "x" + std::to_string(height);
+    lab_.scene.image.width = width;
+    lab_.scene.image.height = height;
+    return {};
+}
+
+// The every-object edits rebuild every mesh (lab::edit), on a copy of the scene kept only
+// if none threw (a model read again may be gone); the GPU's copy goes too.
+template <class F> std::string Lab::everyObject(F&& edit) {
+    lab_.reuploadAll = true;
+    return attempt([&] {
+        Scene next = lab_.scene;
+        edit(next);
+        lab_.scene = std::move(next);
     });
+}
+
+std::string Lab::setNormals(const std::string& mode) {
+    return everyObject([&](Scene& s) { lab::edit::setNormals(s, mode); });
 }
 
 std::string Lab::setWeighting(const std::string& mode) {
-    meshesChanged_ = true;
-    return tryChange(scene_, [&](Scene& s) { lab::edit::setWeighting(s, mode); });
-}
-
-std::string Lab::weighting() const {
-    if (scene_.objects.empty())
-        return {};
-    return std::string(format(scene_.objects.front().spec.weighting));
+    return everyObject([&](Scene& s) { lab::edit::setWeighting(s, mode); });
 }
 
 std::string Lab::setSubdivisions(int n) {
-    meshesChanged_ = true;
-    return tryChange(scene_, [&](Scene& s) { lab::edit::setSubdivisions(s, n); });
+    return everyObject([&](Scene& s) { lab::edit::setSubdivisions(s, n); });
 }
 
-int Lab::subdivisions() const {
-    for (const Object& o : scene_.objects)
-        if (const PrimitiveParameter* p =
-                o.spec.primitive ? findParameter(*o.spec.primitive, "subdivisions") : nullptr)
-            return o.spec.*p->field;
-    return -1;
-}
-
-std::string Lab::setSpecular(const std::string& model) {
-    return tryChange(scene_, [&](Scene& s) {
-        const std::optional<SpecularModel> m = parse<SpecularModel>(model);
-        if (!m)
-            throw UsageError("the specular model is phong or blinn, not \"" + model + "\"");
-        s.specular = *m;
-    });
-}
-
-std::string Lab::specular() const {
-    return std::string(format(scene_.specular));
-}
-
-std::vector<float> Lab::lightColor(int light) const {
-    if (light < 0 || light >= lightCount())
-        return {};
-    const glm::vec3 c = scene_.lights[std::size_t(light)].color;
-    return {c.x, c.y, c.z};
-}
-
-std::string Lab::setLightColor(int light, float r, float g, float b) {
-    return tryChange(
-        scene_, [&](Scene& s) { lab::edit::setColour(*lightAt(s, light), glm::vec3(r, g, b)); });
-}
-
-std::string Lab::lightSpace(int light) const {
-    if (light < 0 || light >= lightCount())
-        return {};
-    return std::string(format(scene_.lights[std::size_t(light)].space));
-}
-
-std::string Lab::setLightSpace(int light, const std::string& space) {
-    return tryChange(scene_, [&](Scene& s) {
-        const std::optional<Space> v = parse<Space>(space);
-        if (!v)
-            throw UsageError("a light's space is world or eye, not \"" + space + "\"");
-        lightAt(s, light)->space = *v;
+std::string Lab::setLightPosition(int light, float x, float y, float z) {
+    return attempt([&] {
+        lab::edit::movePosition(lab::edit::light(lab_.scene, light), {x, y, z});
     });
 }
 
 std::string Lab::dragLight(int light, float x0, float y0, float x1, float y1) {
-    return tryChange(scene_, [&](Scene& s) {
-        Light& l = *lightAt(s, light);
-        if (l.directional)
-            throw UsageError("light " + std::to_string(light) +
-                             " is directional: it has no position to drag");
-        const float w = float(s.image.width), h = float(s.image.height);
-        if (split_.enabled) { // a drag that starts in a view moves within that view's coordinates
-            const float view = std::floor(x0 / w);
-            x0 -= view * w;
-            x1 -= view * w;
-        }
-        const std::optional<glm::vec3> to =
-            lab::camera::dragPoint(s.camera, lab::camera::lightWorldPosition(s.camera, l), {x0, y0},
-                                   {x1, y1}, int(w), int(h));
-        if (!to)
-            throw UsageError("light " + std::to_string(light) +
-                             " is behind the camera: move it with the sliders");
-        lab::camera::placeLight(s.camera, l, *to);
-    });
+    return attempt([&] { lab::dragLight(lab_, light, {x0, y0}, {x1, y1}); });
 }
 
-std::vector<float> Lab::lightPosition(int light) const {
-    if (light < 0 || light >= lightCount())
-        return {};
-    const glm::vec3 p = scene_.lights[std::size_t(light)].position;
-    return {p.x, p.y, p.z};
-}
-
-std::string Lab::setLightPosition(int light, float x, float y, float z) {
-    return tryEdit([&] { lab::edit::movePosition(*lightAt(scene_, light), glm::vec3(x, y, z)); });
-}
-
-std::vector<float> Lab::material(int object) const {
-    if (object < 0 || object >= objectCount())
-        return {};
-    const Object& o = scene_.objects[std::size_t(object)];
-    const Material m =
-        o.mesh.uniformMaterial().value_or(o.spec.material.value_or(Material::defaults()));
-    return {m.ambient.x, m.ambient.y,  m.ambient.z,  m.diffuse.x,  m.diffuse.y,
-            m.diffuse.z, m.specular.x, m.specular.y, m.specular.z, m.shininess};
-}
-
-std::string Lab::setMaterial(int object, const std::vector<float>& v) {
-    return tryEdit([&] {
-        lab::edit::setMaterial(lab::edit::object(scene_, object), lab::edit::material(v));
-        meshesChanged_ = true;
-    });
+std::string Lab::viewLabels(const std::string& language) const {
+    return lab::viewLabels(lab_.split, lab_.scene, {},
+                           parseLanguage(language).value_or(Language::English));
 }
 
 std::string Lab::setRenderer(const std::string& name) {
@@ -277,27 +181,28 @@ std::string Lab::setRenderer(const std::string& name) {
         }
     }
     useGpu_ = true;
-    meshesChanged_ = true;
+    lab_.reuploadAll = true;
     return {};
 }
 
 void Lab::loseGpu() {
     gpu_.reset(); // its GL calls on a lost context do nothing
     useGpu_ = false;
-    meshesChanged_ = true;
+    lab_.reuploadAll = true;
 }
 
 std::string Lab::deviceName() const {
     return gpu_ ? gpu_->deviceName() : std::string();
 }
 
+// Draws one view. The meshes go up to the GPU when an edit changed them since the GPU last
+// drew (settleEdits says so; a frame the CPU draws leaves that for the GPU's next one).
 Image Lab::renderOne(const Scene& scene) {
     const std::string note = useGpu_ ? gpuCannot(scene) : std::string();
     if (!note.empty())
         renderNote_ = note;
     if (useGpu_ && note.empty()) {
-        Image image = gpu_->render(scene, meshesChanged_);
-        meshesChanged_ = false;
+        Image image = gpu_->render(scene, std::exchange(upload_, false));
         lastRenderer_ = "gpu";
         return image;
     }
@@ -307,7 +212,8 @@ Image Lab::renderOne(const Scene& scene) {
 
 Image Lab::renderShaded(Shading shading) {
     renderNote_.clear();
-    Scene s = scene_;
+    upload_ = lab::settleEdits(lab_) || upload_;
+    Scene s = lab_.scene;
     s.shading = shading;
     return renderOne(s);
 }
@@ -316,8 +222,9 @@ double Lab::render() {
     try {
         const auto start = std::chrono::steady_clock::now();
         renderNote_.clear();
+        upload_ = lab::settleEdits(lab_) || upload_;
         lab::SplitPicture picture =
-            lab::drawSplit(scene_, split_, [this](const Scene& s) { return renderOne(s); });
+            lab::drawSplit(lab_.scene, lab_.split, [this](const Scene& s) { return renderOne(s); });
         image_ = std::move(picture.image);
         heatMax_ = picture.heatMax;
         renderError_.clear();
@@ -329,23 +236,21 @@ double Lab::render() {
     }
 }
 
+std::string Lab::explain(int x, int y) const {
+    return lab::explainPicture(lab_.scene, lab_.split, image_, x, y, pageOptions());
+}
+
+std::vector<float> Lab::vectors(int x, int y) const {
+    return lab::pictureVectors(lab_.scene, lab_.split, x, y, pageOptions());
+}
+
 std::string Lab::sceneJson() const {
-    return llum::sceneJson(scene_, "/");
-}
-
-std::string Lab::shading() const {
-    return toString(scene_.shading);
-}
-
-std::string Lab::normals() const {
-    if (scene_.objects.empty())
-        return {};
-    return scene_.objects.front().spec.normals == NormalsMode::Face ? "face" : "vertex";
+    return llum::sceneJson(lab_.scene, "/");
 }
 
 std::string Lab::notes() const {
     std::string out;
-    for (const std::string& n : scene_.notes)
+    for (const std::string& n : lab_.scene.notes)
         out += n + "\n";
     return out;
 }

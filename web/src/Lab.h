@@ -1,17 +1,16 @@
 #pragma once
 
-// The page's state and what its controls do, in C++ (Bindings.cpp hands it to JS; Lab.cpp, and
-// LabViews.cpp for the split view and the explain vectors): one scene,
-// rendered by llum's GlRenderer on WebGL2 (as `llum render` does on the GPU) or by the CPU
-// reference renderer, exactly as `llum render --backend cpu` does.
+// The page's lab, in C++ (Bindings.cpp hands it to JS): llum_lab's Session, changed by the
+// page's controls as lines of the viewer's command language (lab::runLines) and llum_lab's
+// edits, rendered by llum's GlRenderer on WebGL2 (as `llum render` does on the GPU) or by the
+// CPU reference renderer, exactly as `llum render --backend cpu` does.
 
 #include "llum/core/Image.h"
 #include "llum/core/RenderOptions.h"
 #include "llum/core/Scene.h"
-#include "llum/lab/SplitViews.h"
+#include "llum/lab/Session.h"
 
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,49 +33,27 @@ class Lab {
     /// A scene file (.json) or a model (OBJ, PLY, OFF, STL) in the module's file system, read as
     /// `llum render PATH` reads it: messages name `path` as given.
     std::string loadFile(const std::string& path);
+    /// Lines of the viewer's command language (docs/viewer.md: `shading phong`, `light 0 space
+    /// eye`, `split flat phong`, ...), all or none: lab::runLines.
+    std::string run(const std::string& lines);
+    /// What the controls show, as JSON (lab::controlsJson).
+    std::string controls() const;
+    /// The URL's ?shading=MODE, read as the command line's --shading reads it.
     std::string setShading(const std::string& mode);
-    /// face or vertex, for every object: what `--normals` does.
-    std::string setNormals(const std::string& mode);
     std::string setSize(int width, int height);
-    /// uniform, area or angle, for every object: the scene file's "weighting" (SPEC §3), how
-    /// `--normals vertex` sums the face normals around a vertex.
+    /// For every object, as `--normals`, the scene file's "weighting" and "subdivisions" do:
+    /// face or vertex normals; uniform, area or angle; a quad's or icosphere's subdivisions.
+    std::string setNormals(const std::string& mode);
     std::string setWeighting(const std::string& mode);
-    std::string weighting() const; ///< the first object's
-    /// The subdivisions of every object whose primitive takes them (quad, icosphere): the scene
-    /// file's "subdivisions", the viewer's `subdivisions N`, in the primitive's range.
     std::string setSubdivisions(int n);
-    int subdivisions() const; ///< the first such object's, -1 when none takes them
-    /// phong (R.v) or blinn (N.H): the scene file's "specular".
-    std::string setSpecular(const std::string& model);
-    std::string specular() const;
-
-    int lightCount() const { return int(scene_.lights.size()); }
-    std::vector<float> lightPosition(int light) const;
+    /// A light's position as the sliders move it (a directional light stays one).
     std::string setLightPosition(int light, float x, float y, float z);
-    std::vector<float> lightColor(int light) const; ///< If, rgb
-    std::string setLightColor(int light, float r, float g, float b);
-    /// world or eye: the scene file's light "space" (the same numbers read in SCA or SCO).
-    std::string lightSpace(int light) const;
-    std::string setLightSpace(int light, const std::string& space);
-    /// Moves the light by a drag on the picture from (x0, y0) to (x1, y1) (image pixels, row 0
-    /// at the top; in a split, of the view it starts in): in the plane through the light
-    /// parallel to the screen, so that it stays under the pointer at its depth.
+    /// lab::dragLight: the light stays under the pointer at its depth.
     std::string dragLight(int light, float x0, float y0, float x1, float y1);
-
-    /// The split view, as `llum view`'s: the scene drawn with `left` and `right` shadings side
-    /// by side, and with `heat` the difference heat map (compareImages, its legend over the
-    /// bottom rows, as the viewer draws it) as a third view. Each view is the scene's size.
-    std::string setSplit(bool on, const std::string& left, const std::string& right, bool heat);
-    bool split() const { return split_.enabled; }
-    /// The viewer's labels of the views, one a line ("0: phong, vertex normals, phong R.v"),
-    /// in `language` ("en", "ca" or "es"; English for any other).
+    /// The viewer's labels of the split's views, one a line, in `language` (ca, es or en).
     std::string viewLabels(const std::string& language) const;
     /// The heat map's largest difference (0..255), -1 without one.
     int heatMapMax() const { return heatMax_; }
-    int objectCount() const { return int(scene_.objects.size()); }
-    /// An object's material: ka rgb, kd rgb, ks rgb, n (10 values; none for no such object).
-    std::vector<float> material(int object) const;
-    std::string setMaterial(int object, const std::vector<float>& values);
 
     /// "gpu": llum's GlRenderer on a WebGL2 context of the canvas #gl-canvas (made on the
     /// first call); "cpu": the CPU reference. Returns "" or why not (no WebGL2: the renderer
@@ -100,42 +77,32 @@ class Lab {
     double render();
     const std::string& renderError() const { return renderError_; }
     /// The scene as it is (the student's pair draws it: StudentPair.h).
-    const Scene& scene() const { return scene_; }
+    const Scene& scene() const { return lab_.scene; }
     /// The scene drawn with `shading` by the renderer render() uses (the GPU's, or the CPU
     /// reference): the reference beside the student's pair. Throws what the renderer throws.
     Image renderShaded(Shading shading);
     const Image& image() const { return image_; }
-    /// The size of one view (the scene's image): a split view's picture is two or three wide.
-    int viewWidth() const { return scene_.image.width; }
-    int viewHeight() const { return scene_.image.height; }
-    /// `llum explain --pixel x,y --no-gpu`'s text for the last scene rendered.
+    /// `llum explain --pixel x,y --no-gpu`'s text, and the explain vectors (lab::pictureVectors),
+    /// at pixel (x, y) of the last picture.
     std::string explain(int x, int y) const;
-    /// The explain vectors at pixel (x, y), as the viewer draws them (N, v, L_i, R_i or H_i):
-    /// six numbers each, kind (0 N, 1 v, 2 L, 3 R or H), light, then from x, y and to x, y in
-    /// the picture's pixels; per vertex for flat and gouraud. Empty for the background.
     std::vector<float> vectors(int x, int y) const;
     /// The scene as a scene file (SceneWriter): what the page shows and the tests render natively.
     std::string sceneJson() const;
-    std::string shading() const;
-    /// The first object's normals: face or vertex (a model's own count as vertex); "" without
-    /// objects.
-    std::string normals() const;
     std::string notes() const;
 
   private:
-    Scene scene_;
+    lab::Session lab_;
     Image image_;
     std::string renderError_;
     std::unique_ptr<WebGlRenderer> gpu_; ///< made by the first setRenderer("gpu")
     bool useGpu_ = false;
-    bool meshesChanged_ = true; ///< the GPU's copy of the meshes is out of date
     std::string lastRenderer_ = "cpu";
     std::string renderNote_;
-    lab::SplitView split_; ///< no "yours" sides on the page
     int heatMax_ = -1;
+    bool upload_ = true; ///< the GPU's copy of the meshes is out of date
 
-    static RenderOptions pageOptions();
     Image renderOne(const Scene& scene);
+    template <class F> std::string everyObject(F&& edit);
 };
 
 } // namespace llum::web
