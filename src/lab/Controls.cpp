@@ -50,21 +50,27 @@ std::string runLines(Session& s, std::string_view lines) {
     }
 }
 
-bool settleEdits(Session& s) {
-    bool changed = std::exchange(s.reuploadAll, false);
-    for (std::size_t i = 0; i < s.dirty.size() && i < s.scene.objects.size(); ++i) {
-        const std::uint8_t d = std::exchange(s.dirty[i], 0);
-        Object& o = s.scene.objects[i];
-        if (d & Session::REBUILD) {
-            Object rebuilt;
-            rebuilt.spec = o.spec;
-            rebuilt.transform = o.transform;
-            buildObject(rebuilt); // throws before anything is replaced
-            o.mesh = std::move(rebuilt.mesh);
-        } else if ((d & Session::MATERIAL) && o.spec.material) {
-            o.mesh.setMaterial(*o.spec.material);
+std::vector<std::size_t> settleEdits(Session& s) {
+    s.dirty.resize(s.scene.objects.size(), 0);
+    std::vector<Mesh> rebuilt; // every marked mesh built before any is replaced
+    for (std::size_t i = 0; i < s.dirty.size(); ++i)
+        if (s.dirty[i] & Session::REBUILD) {
+            Object o;
+            o.spec = s.scene.objects[i].spec;
+            o.transform = s.scene.objects[i].transform;
+            buildObject(o);
+            rebuilt.push_back(std::move(o.mesh));
         }
-        changed = changed || d != 0;
+    std::vector<std::size_t> changed;
+    auto next = rebuilt.begin();
+    for (std::size_t i = 0; i < s.dirty.size(); ++i) {
+        Object& o = s.scene.objects[i];
+        if (s.dirty[i] & Session::REBUILD)
+            o.mesh = std::move(*next++);
+        else if ((s.dirty[i] & Session::MATERIAL) && o.spec.material)
+            o.mesh.setMaterial(*o.spec.material);
+        if (s.dirty[i] != 0)
+            changed.push_back(i);
     }
     s.dirty.assign(s.scene.objects.size(), 0);
     return changed;

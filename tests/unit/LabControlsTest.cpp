@@ -94,21 +94,21 @@ TEST(LabControls, AnErrorChangesNothingAndHasNoFilePlace) {
 
 TEST(LabControls, AMaterialLineReachesTheMeshOnceSettled) {
     lab::Session s = pageSession();
-    EXPECT_TRUE(lab::settleEdits(s)); // a new scene: everything goes up
-    EXPECT_FALSE(lab::settleEdits(s));
+    EXPECT_TRUE(s.reuploadAll); // a new scene: everything goes up, nothing to rebuild
+    EXPECT_TRUE(lab::settleEdits(s).empty());
     ASSERT_GE(s.scene.objects.size(), 2u);
     EXPECT_EQ(lab::runLines(s, "select 1\nmaterial ka 0.1 0.2 0.3\nmaterial kd 0 1 0\n"
                                "material ks 0.5 0.5 0.5\nmaterial n 40"),
               "");
     EXPECT_EQ(s.selectedObject, 1);
-    EXPECT_TRUE(lab::settleEdits(s));
+    EXPECT_EQ(lab::settleEdits(s), std::vector<std::size_t>{1});
     const std::optional<Material> m = s.scene.objects[1].mesh.uniformMaterial();
     ASSERT_TRUE(m);
     EXPECT_EQ(m->ambient, glm::vec3(0.1f, 0.2f, 0.3f));
     EXPECT_EQ(m->diffuse, glm::vec3(0, 1, 0));
     EXPECT_EQ(m->specular, glm::vec3(0.5f));
     EXPECT_EQ(m->shininess, 40.0f);
-    EXPECT_FALSE(lab::settleEdits(s));
+    EXPECT_TRUE(lab::settleEdits(s).empty());
     const nlohmann::json c = nlohmann::json::parse(lab::controlsJson(s));
     EXPECT_EQ(c["materials"][1], nlohmann::json({0.1f, 0.2f, 0.3f, 0, 1, 0, 0.5, 0.5, 0.5, 40}));
 }
@@ -119,7 +119,7 @@ TEST(LabControls, ARebuiltObjectIsTheOneItsSpecBuilds) {
     const std::vector<glm::vec3> smooth = s.scene.objects[1].mesh.normals;
     EXPECT_EQ(lab::runLines(s, "select 1\nnormals face"), "");
     EXPECT_EQ(s.scene.objects[1].mesh.normals, smooth); // not until settled
-    ASSERT_TRUE(lab::settleEdits(s));
+    ASSERT_EQ(lab::settleEdits(s), std::vector<std::size_t>{1});
     EXPECT_NE(s.scene.objects[1].mesh.normals, smooth);
     Object fresh;
     fresh.spec = s.scene.objects[1].spec;
@@ -129,6 +129,19 @@ TEST(LabControls, ARebuiltObjectIsTheOneItsSpecBuilds) {
     EXPECT_EQ(s.scene.objects[1].mesh.positions, fresh.mesh.positions);
     EXPECT_EQ(s.scene.objects[1].mesh.normals, fresh.mesh.normals);
     EXPECT_EQ(s.scene.objects[1].mesh.indices, fresh.mesh.indices);
+}
+
+TEST(LabControls, AMeshThatCannotBeBuiltLeavesEveryMeshAsItWas) {
+    lab::Session s = pageSession();
+    ASSERT_GE(s.scene.objects.size(), 2u);
+    const std::vector<glm::vec3> smooth = s.scene.objects[0].mesh.normals;
+    EXPECT_EQ(lab::runLines(s, "select 0\nnormals face"), "");
+    s.scene.objects[1].spec.primitive.reset(); // a model whose file has gone
+    s.scene.objects[1].spec.mesh = "/nonexistent/gone.obj";
+    s.markRebuild(1);
+    EXPECT_THROW(lab::settleEdits(s), Error);
+    EXPECT_EQ(s.scene.objects[0].mesh.normals, smooth);
+    EXPECT_EQ(s.dirty, (std::vector<std::uint8_t>{lab::Session::REBUILD, lab::Session::REBUILD}));
 }
 
 TEST(LabControls, ADraggedLightStaysUnderThePointerAtItsDepth) {

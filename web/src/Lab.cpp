@@ -195,6 +195,13 @@ std::string Lab::deviceName() const {
     return gpu_ ? gpu_->deviceName() : std::string();
 }
 
+// The edits' meshes rebuilt (lab::settleEdits); the GPU's copy is out of date after any,
+// and after a new scene or renderer, until the GPU next draws.
+void Lab::settle() {
+    const bool edited = !lab::settleEdits(lab_).empty();
+    upload_ = std::exchange(lab_.reuploadAll, false) || edited || upload_;
+}
+
 // Draws one view. The meshes go up to the GPU when an edit changed them since the GPU last
 // drew (settleEdits says so; a frame the CPU draws leaves that for the GPU's next one).
 Image Lab::renderOne(const Scene& scene) {
@@ -212,7 +219,7 @@ Image Lab::renderOne(const Scene& scene) {
 
 Image Lab::renderShaded(Shading shading) {
     renderNote_.clear();
-    upload_ = lab::settleEdits(lab_) || upload_;
+    settle();
     Scene s = lab_.scene;
     s.shading = shading;
     return renderOne(s);
@@ -222,7 +229,7 @@ double Lab::render() {
     try {
         const auto start = std::chrono::steady_clock::now();
         renderNote_.clear();
-        upload_ = lab::settleEdits(lab_) || upload_;
+        settle();
         lab::SplitPicture picture =
             lab::drawSplit(lab_.scene, lab_.split, [this](const Scene& s) { return renderOne(s); });
         image_ = std::move(picture.image);

@@ -101,6 +101,7 @@ class Lab {
     int heatMax_ = -1;
     bool upload_ = true; ///< the GPU's copy of the meshes is out of date
 
+    void settle();
     Image renderOne(const Scene& scene);
     template <class F> std::string everyObject(F&& edit);
 };

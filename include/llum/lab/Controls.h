@@ -11,6 +11,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace llum::lab {
 
@@ -22,9 +23,10 @@ std::string runLines(Session& s, std::string_view lines);
 
 /// Rebuilds the meshes of the objects the edits marked (Session::dirty, REBUILD: their
 /// normals, weighting or subdivisions) and gives the others marked (MATERIAL) their
-/// material. Returns whether a mesh changed or the scene is new (reuploadAll) since the last
-/// call, and clears both: a GPU's copy of the meshes is out of date then.
-bool settleEdits(Session& s);
+/// material, then clears the marks; returns the objects whose mesh changed, for a GPU's copy
+/// to follow (after setScene, reuploadAll: all of them, which is the caller's to clear).
+/// Every rebuilt mesh is built before any is replaced: when one throws, nothing changed.
+std::vector<std::size_t> settleEdits(Session& s);
 
 /// Light `light` dragged on the picture from `from` to `to` (image pixels, row 0 at the top;
 /// in a split, of the view the drag starts in): in the plane through the light parallel to
