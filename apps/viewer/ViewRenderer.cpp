@@ -2,6 +2,7 @@
 
 #include "llum/check/StudentServer.h"
 #include "llum/core/Error.h"
+#include "llum/lab/Controls.h"
 #include "llum/scene/SceneLoader.h"
 
 #include "llum/check/StudentShaders.h"
@@ -25,27 +26,13 @@ ViewRenderer::~ViewRenderer() {
 }
 
 void ViewRenderer::sync(lab::Session& s) {
-    if (s.reuploadAll) {
+    const std::vector<std::size_t> changed = lab::settleEdits(s); // throws before any changes
+    if (std::exchange(s.reuploadAll, false)) {
         ++geometryVersion_;
         renderer_.upload(s.scene);
-        s.reuploadAll = false;
-        s.dirty.assign(s.scene.objects.size(), 0);
         return;
     }
-    for (std::size_t i = 0; i < s.dirty.size() && i < s.scene.objects.size(); ++i) {
-        const std::uint8_t d = std::exchange(s.dirty[i], 0);
-        if (d == 0)
-            continue;
-        Object& o = s.scene.objects[i];
-        if (d & lab::Session::REBUILD) {
-            Object rebuilt;
-            rebuilt.spec = o.spec;
-            rebuilt.transform = o.transform;
-            buildObject(rebuilt); // throws before anything is replaced
-            o.mesh = std::move(rebuilt.mesh);
-        } else if (o.spec.material) {
-            o.mesh.setMaterial(*o.spec.material);
-        }
+    for (const std::size_t i : changed) {
         renderer_.uploadObject(s.scene, i);
         ++geometryVersion_;
     }

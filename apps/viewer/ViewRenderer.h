@@ -28,9 +28,9 @@ class ViewRenderer {
     ViewRenderer(const ViewRenderer&) = delete;
     ViewRenderer& operator=(const ViewRenderer&) = delete;
 
-    /// Uploads what changed: the whole scene after setScene, else the objects marked dirty
-    /// (rebuilt through buildObject, or their material replaced). Throws what buildObject
-    /// throws; the object is left as it was drawn before.
+    /// Uploads what changed: the whole scene after setScene, else the objects that
+    /// lab::settleEdits rebuilt or gave their material. Throws what buildObject throws, every
+    /// object left as it was drawn before.
     void sync(lab::Session& state);
 
     /// Draws the views into the window's framebuffer at (0, 0), `width` x `height` pixels.

@@ -352,3 +352,32 @@ TEST(ViewerGL, InspectedPointsVectorsAreDrawnThereAndFollowTheLight) {
                 ++changed;
     EXPECT_GT(changed, 100);
 }
+
+// The script's edits reach the meshes drawn (lab::settleEdits, then the GPU's copy): the
+// screenshot after normals, subdivisions and a material is `llum render` of the scene saved
+// with them, and not the scene before them.
+TEST(ViewerGL, TheScriptsMeshEditsAreDrawnAsLlumRenderDrawsThem) {
+    ASSERT_NE(std::getenv("DISPLAY"), nullptr) << "run under xvfb-run";
+    const fs::path dir = freshDir("viewer-mesh-edits");
+    const std::string s = dir.string();
+    const RunResult r = view(dir,
+                             "save " + s +
+                                 "/before.json\nselect 1\nnormals face\nmaterial kd 1 0 0\n"
+                                 "select 0\nsubdivisions 8\nweighting area\nscreenshot " +
+                                 s + "/edited.png\nsave " + s + "/after.json\nquit\n",
+                             {"--size", "200x100"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const nlohmann::json after = savedScene(dir / "after.json");
+    EXPECT_EQ(after["objects"][1]["normals"], "face");
+    EXPECT_EQ(after["objects"][0]["subdivisions"], 8);
+    for (const char* name : {"before", "after"}) {
+        const RunResult rr =
+            runLlum({"render", s + "/" + name + ".json", "-o", s + "/" + name + ".png", "--width",
+                     "200", "--height", "100"});
+        ASSERT_EQ(rr.status, 0) << rr.err;
+    }
+    const llum::Image edited = llum::readPng(dir / "edited.png");
+    EXPECT_LE(overFraction(edited, llum::readPng(dir / "after.png")), IMAGE_MAX_FRACTION);
+    // The teapot, red now, covers about 5% of this view (2.1% of the pixels differ here).
+    EXPECT_GT(overFraction(edited, llum::readPng(dir / "before.png")), 0.01);
+}
