@@ -83,7 +83,7 @@ llum_add_test(IoTest unit/ModelImportTest.cpp unit/ObjExportTest.cpp unit/ImageT
 llum_add_test(LightingTest unit/LightingTest.cpp LAYERS llum_core)
 llum_add_test(LabTest unit/LabTest.cpp unit/LabSplitTest.cpp unit/LabEditsTest.cpp unit/LabInspectTest.cpp unit/GlslEsTest.cpp unit/LoopGuardTest.cpp
   unit/LabSessionTest.cpp unit/LabTraceViewTest.cpp
-  unit/LabPictureClicksTest.cpp
+  unit/LabPictureClicksTest.cpp unit/LabControlsTest.cpp
   LAYERS llum_lab llum_scene)
 llum_add_test(SoftTest unit/SoftRasteriserTest.cpp unit/ImageCompareTest.cpp unit/ExplainTest.cpp
   LAYERS llum_soft_private)
@@ -132,7 +132,6 @@ if(LLUM_WITH_GL)
 endif()
 
 if(LLUM_BUILD_VIEWER)
-
   # A real window: each test case runs under an X server of its own (xvfb-run), so that ctest
   # can start a binary's cases first and run the other tests beside them, instead of one long
   # binary last and alone. The cases are read from the sources' TEST(Suite, Name) lines; each
