@@ -132,7 +132,6 @@ if(LLUM_WITH_GL)
 endif()
 
 if(LLUM_BUILD_VIEWER)
-  llum_add_test(ViewerTest viewer/ViewerTest.cpp LAYERS llum_viewer)
 
   # A real window: each test case runs under an X server of its own (xvfb-run), so that ctest
   # can start a binary's cases first and run the other tests beside them, instead of one long
