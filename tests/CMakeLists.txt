@@ -78,12 +78,12 @@ llum_add_test(IoTest unit/ModelImportTest.cpp unit/ObjExportTest.cpp unit/ImageT
   unit/RealModelsTest.cpp
   unit/HostileInputTest.cpp
   unit/OwnReadersTest.cpp
-  unit/SubprocessTest.cpp
+  unit/SubprocessTest.cpp unit/IoProgressTest.cpp
   LAYERS llum_io_private llum_scene llum_soft)
 llum_add_test(LightingTest unit/LightingTest.cpp LAYERS llum_core)
 llum_add_test(LabTest unit/LabTest.cpp unit/LabSplitTest.cpp unit/LabEditsTest.cpp unit/LabInspectTest.cpp unit/GlslEsTest.cpp unit/LoopGuardTest.cpp
   unit/LabSessionTest.cpp unit/LabTraceViewTest.cpp
-  unit/LabPictureClicksTest.cpp
+  unit/LabPictureClicksTest.cpp unit/LabWindowTextTest.cpp
   LAYERS llum_lab llum_scene)
 llum_add_test(SoftTest unit/SoftRasteriserTest.cpp unit/ImageCompareTest.cpp unit/ExplainTest.cpp
   LAYERS llum_soft_private)
@@ -98,7 +98,7 @@ if(LLUM_WITH_GL)
   llum_add_test(CheckTest unit/CheckInterfaceTest.cpp unit/CheckReportJsonTest.cpp
     unit/CheckUseMappingTest.cpp unit/MoodleSubmissionsTest.cpp
     unit/RubricTest.cpp unit/SimilarityTest.cpp unit/PairOrderTest.cpp unit/BatchHtmlTest.cpp
-    unit/CheckUninitialisedTest.cpp unit/StudentToolsTest.cpp
+    unit/CheckUninitialisedTest.cpp unit/StudentToolsTest.cpp unit/StudentSideTest.cpp
     LAYERS llum_check_private)
   llum_add_test(LectureTest unit/LectureTest.cpp unit/RatioIntervalTest.cpp unit/BenchTest.cpp
     LAYERS llum_lecture)

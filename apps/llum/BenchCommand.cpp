@@ -1,7 +1,7 @@
 #include "BenchSweep.h"
 #include "Commands.h"
 #include "Options.h"
-#include "Progress.h"
+#include "llum/io/Progress.h"
 
 #include "llum/core/Error.h"
 #include "llum/gl/GlRenderer.h"

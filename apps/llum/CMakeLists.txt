@@ -4,8 +4,6 @@
 add_executable(llum_cli
   main.cpp
   Options.cpp
-  Progress.cpp
-  Watchdog.cpp
   RenderCommand.cpp
   NormalsCommand.cpp
   CompareCommand.cpp

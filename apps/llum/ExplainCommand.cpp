@@ -1,6 +1,6 @@
 #include "Commands.h"
 #include "Options.h"
-#include "Watchdog.h"
+#include "llum/io/Watchdog.h"
 
 #include "llum/core/Error.h"
 #include "llum/soft/Explain.h"

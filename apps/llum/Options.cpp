@@ -1,5 +1,5 @@
 #include "Options.h"
-#include "Progress.h"
+#include "llum/io/Progress.h"
 
 #include "llum/core/Error.h"
 #include "llum/core/ImageCompare.h"

@@ -2,6 +2,8 @@
 
 #include "llum/core/Image.h"
 #include "llum/core/Scene.h"
+#include "llum/io/Progress.h"
+#include "llum/io/Watchdog.h"
 #include "llum/scene/SceneLoader.h"
 #ifdef LLUM_HAS_GL
 #include "llum/check/StudentProgram.h"
@@ -14,6 +16,9 @@
 #include <vector>
 
 namespace llum::cli {
+
+using io::Progress;
+using io::Watchdog;
 
 /// The options every rendering command shares; given ones override the scene file.
 struct ImageOptions {
@@ -62,8 +67,6 @@ struct LoadArgs {
     void add(CLI::App& cmd);
     LoadOptions options() const;
 };
-
-class Progress;
 
 /// The library's loadInput (a scene file, or a model alone framed: SPEC §4), then the scene's
 /// notes on stderr (`llum: note: ...`), clearing `progress`'s line first.

@@ -1,7 +1,7 @@
 #include "Commands.h"
 #include "Options.h"
-#include "Progress.h"
-#include "Watchdog.h"
+#include "llum/io/Progress.h"
+#include "llum/io/Watchdog.h"
 
 #include "llum/core/Error.h"
 #ifdef LLUM_HAS_GL

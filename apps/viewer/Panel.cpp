@@ -36,7 +36,7 @@ template <class E> bool radio(Language l, E value, int& chosen) {
 bool shadingCombo(Language l, const char* id, Shading& s) {
     int i = int(s);
     std::vector<const char*> names = labels<Shading>();
-    names[std::size_t(Shading::None)] = tr(l, "name.none");
+    names[std::size_t(Shading::None)] = messageText("name.none", l);
     const std::string label = widget(l, id);
     const bool changed = ImGui::Combo(label.c_str(), &i, names.data(), int(names.size()));
     s = Shading(i);
@@ -54,14 +54,14 @@ void viewSection(lab::Session& st) {
     }
     scene.shading = Shading(mode);
     int spec = int(scene.specular);
-    ImGui::TextUnformatted(tr(l, "lab.specular"));
+    ImGui::TextUnformatted(messageText("lab.specular", l));
     ImGui::SameLine();
     ImGui::RadioButton("phong R.v", &spec, 0);
     ImGui::SameLine();
     ImGui::RadioButton("blinn N.H", &spec, 1);
     scene.specular = SpecularModel(spec);
     int prov = int(scene.provokingVertex);
-    ImGui::TextUnformatted(tr(l, "view.provoking"));
+    ImGui::TextUnformatted(messageText("view.provoking", l));
     ImGui::SameLine();
     ImGui::RadioButton(widget(l, "view.last").c_str(), &prov, 0);
     ImGui::SameLine();
@@ -77,7 +77,7 @@ void viewSection(lab::Session& st) {
     ImGui::ColorEdit3(widget(l, "lab.background").c_str(), glm::value_ptr(scene.image.background));
 
     ImGui::Separator();
-    ImGui::TextDisabled("%s", tr(l, "lab.split-view"));
+    ImGui::TextDisabled("%s", messageText("lab.split-view", l));
     ImGui::Checkbox(widget(l, "lab.split").c_str(), &st.split.enabled);
     ImGui::SameLine();
     ImGui::Checkbox(widget(l, "lab.heat-map").c_str(), &st.split.heatMap);
@@ -91,7 +91,7 @@ void viewSection(lab::Session& st) {
     ImGui::Checkbox(widget(l, "view.right-yours").c_str(), &st.split.yours[1]);
 
     ImGui::Separator();
-    ImGui::TextDisabled("%s", tr(l, "view.overlays"));
+    ImGui::TextDisabled("%s", messageText("view.overlays", l));
     ImGui::Checkbox(widget(l, "view.wireframe").c_str(), &st.overlays.wireframe);
     ImGui::SameLine();
     ImGui::Checkbox(widget(l, "view.light-markers").c_str(), &st.overlays.lightMarkers);
@@ -112,9 +112,9 @@ void lightsSection(lab::Session& st) {
         ImGui::PushID(int(i));
         Light& l = scene.lights[i];
         const std::string title =
-            tr(lang, "lab.light", {std::to_string(i)}) +
-            (l.directional ? std::string(" (") + tr(lang, "lab.directional") + ")" : "") + " [" +
-            shownName(lang, format(l.space)) + "]##light";
+            message("lab.light", lang, {std::to_string(i)}) +
+            (l.directional ? std::string(" (") + messageText("lab.directional", lang) + ")" : "") +
+            " [" + shownName(lang, format(l.space)) + "]##light";
         if (ImGui::TreeNodeEx(title.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
             if (l.directional)
                 ImGui::DragFloat3(widget(lang, "lab.direction").c_str(),
@@ -152,7 +152,7 @@ void objectSection(lab::Session& st) {
     Scene& scene = st.scene;
     const Language l = st.language;
     if (scene.objects.empty()) {
-        ImGui::TextDisabled("%s", tr(l, "view.no-objects"));
+        ImGui::TextDisabled("%s", messageText("view.no-objects", l));
         return;
     }
     std::vector<std::string> names;
@@ -174,8 +174,8 @@ void objectSection(lab::Session& st) {
     Object& o = scene.objects[i];
     ObjectSpec& s = o.spec;
     ImGui::TextUnformatted(
-        tr(l, "view.counts",
-           {std::to_string(o.mesh.triangleCount()), std::to_string(o.mesh.vertexCount())})
+        message("view.counts", l,
+                {std::to_string(o.mesh.triangleCount()), std::to_string(o.mesh.vertexCount())})
             .c_str());
 
     Material m = s.material.value_or(Material::defaults());
@@ -192,11 +192,11 @@ void objectSection(lab::Session& st) {
         }
     }
     if (!s.material)
-        ImGui::TextDisabled("%s", tr(l, "view.file-materials"));
+        ImGui::TextDisabled("%s", messageText("view.file-materials", l));
 
     bool rebuild = false;
     int normals = int(s.normals);
-    ImGui::TextUnformatted(tr(l, "lab.normals"));
+    ImGui::TextUnformatted(messageText("lab.normals", l));
     ImGui::SameLine();
     rebuild |= radio(l, NormalsMode::Vertex, normals);
     ImGui::SameLine();
@@ -207,8 +207,9 @@ void objectSection(lab::Session& st) {
     }
     s.normals = NormalsMode(normals);
     int weighting = int(s.weighting);
-    const char* weightings[] = {tr(l, "lab.weight.uniform"), tr(l, "lab.weight.area"),
-                                tr(l, "lab.weight.angle")};
+    const char* weightings[] = {messageText("lab.weight.uniform", l),
+                                messageText("lab.weight.area", l),
+                                messageText("lab.weight.angle", l)};
     if (s.normals == NormalsMode::Vertex)
         rebuild |= ImGui::Combo(widget(l, "lab.weighting").c_str(), &weighting, weightings, 3);
     s.weighting = Weighting(weighting);
@@ -229,9 +230,9 @@ void Panel::draw(lab::Session& st, PanelRequests& r, const PanelStats& stats, in
     ImGui::SetNextWindowSize(ImVec2(float(PANEL_WIDTH), float(height)));
     ImGui::Begin("llum", nullptr,
                  ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
-    ImGui::TextUnformatted(tr(l, "view.summary",
-                              {std::to_string(st.triangles()), std::to_string(stats.viewWidth),
-                               std::to_string(stats.viewHeight)})
+    ImGui::TextUnformatted(message("view.summary", l,
+                                   {std::to_string(st.triangles()), std::to_string(stats.viewWidth),
+                                    std::to_string(stats.viewHeight)})
                                .c_str());
     // First: a student who opened a pair reads its errors and diagnosis here.
     if (yours && ImGui::CollapsingHeader(widget(l, "lab.your-shaders").c_str(),
@@ -241,14 +242,15 @@ void Panel::draw(lab::Session& st, PanelRequests& r, const PanelStats& stats, in
                                 ImGuiTreeNodeFlags_DefaultOpen))
         viewSection(st);
     if (st.split.enabled && st.split.heatMap)
-        ImGui::TextUnformatted(tr(l, "lab.heat-max", {std::to_string(stats.heatMapMax)}).c_str());
+        ImGui::TextUnformatted(
+            message("lab.heat-max", l, {std::to_string(stats.heatMapMax)}).c_str());
     if (ImGui::CollapsingHeader(widget(l, "lab.lights").c_str(), ImGuiTreeNodeFlags_DefaultOpen))
         lightsSection(st);
     if (ImGui::CollapsingHeader(widget(l, "lab.object-section").c_str(),
                                 ImGuiTreeNodeFlags_DefaultOpen))
         objectSection(st);
     if (!st.inspected)
-        ImGui::TextDisabled("%s", tr(l, "view.click-hint"));
+        ImGui::TextDisabled("%s", messageText("view.click-hint", l));
     if (ImGui::CollapsingHeader(widget(l, "view.files").c_str())) {
         ImGui::InputText("##open", &openPath_);
         ImGui::SameLine();
@@ -262,7 +264,7 @@ void Panel::draw(lab::Session& st, PanelRequests& r, const PanelStats& stats, in
         ImGui::SameLine();
         if (ImGui::Button(widget(l, "view.screenshot").c_str()) && !screenshotPath_.empty())
             r.screenshot = screenshotPath_;
-        ImGui::TextDisabled("%s", tr(l, "view.drop-hint"));
+        ImGui::TextDisabled("%s", messageText("view.drop-hint", l));
     }
     if (!st.status.empty())
         ImGui::TextWrapped("%s", st.status.c_str());
@@ -282,15 +284,16 @@ void drawInspector(const lab::Session& st, int windowWidth, int height) {
     const Language l = st.language;
     ImGui::Begin(widget(l, "view.inspector").c_str(), nullptr, ImGuiWindowFlags_NoCollapse);
     // Views are numbered as the script's `inspect X Y VIEW` numbers them.
-    ImGui::TextWrapped("%s", tr(l, "view.inspected",
-                                {std::to_string(st.inspected->x), std::to_string(st.inspected->y),
-                                 std::to_string(st.inspectedView)})
-                                 .c_str());
+    ImGui::TextWrapped("%s",
+                       message("view.inspected", l,
+                               {std::to_string(st.inspected->x), std::to_string(st.inspected->y),
+                                std::to_string(st.inspectedView)})
+                           .c_str());
     ImGui::Separator();
     ImGui::PushTextWrapPos(0.0f);
     if (st.inspectedYours()) {
         if (st.tracing)
-            ImGui::TextDisabled("%s", tr(l, "view.tracing"));
+            ImGui::TextDisabled("%s", messageText("view.tracing", l));
         else
             drawTrace(st.trace, l);
         ImGui::Separator();
@@ -308,7 +311,7 @@ void drawTrace(const std::string& trace, Language l) {
     // and whether the trace is the drawn pixel.
     const lab::TraceView t = lab::traceView(trace);
     if (t.departure) {
-        ImGui::TextColored(departure, "%s", tr(l, "view.departure"));
+        ImGui::TextColored(departure, "%s", messageText("view.departure", l));
         if (t.before)
             ImGui::TextUnformatted(t.before->c_str());
         ImGui::TextColored(departure, "%s", t.departureLine.c_str());
@@ -366,9 +369,9 @@ void drawHelp(int viewWidth, int viewHeight, Language l) {
         {"Esc", "key.quit.does"},
     };
     for (const auto& k : KEYS) {
-        ImGui::TextUnformatted(hasMessage(k[0]) ? tr(l, k[0]) : k[0]);
+        ImGui::TextUnformatted(hasMessage(k[0]) ? messageText(k[0], l) : k[0]);
         ImGui::SameLine(230.0f);
-        ImGui::TextUnformatted(tr(l, k[1]));
+        ImGui::TextUnformatted(messageText(k[1], l));
     }
     ImGui::End();
 }

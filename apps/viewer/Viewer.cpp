@@ -12,6 +12,7 @@
 #include "llum/lab/PictureClicks.h"
 #include "llum/lab/Script.h"
 #include "llum/lab/Session.h"
+#include "llum/lab/WindowText.h"
 #include "llum/scene/SceneLoader.h"
 #include "llum/scene/SceneWriter.h"
 
@@ -43,6 +44,10 @@ namespace {
 using lab::Mouse, lab::Pointer, lab::Script, lab::ScriptLine;
 
 using Clock = std::chrono::steady_clock;
+
+double seconds() {
+    return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+}
 
 std::string glfwMessage;
 
@@ -92,18 +97,6 @@ struct ImGuiContext {
         ImGui::DestroyContext();
     }
 };
-
-// A name for key P's screenshots that is not taken yet.
-std::string freeScreenshotName() {
-    for (int i = 1;; ++i) {
-        char name[64];
-        std::snprintf(name, sizeof name, "llum-view-%03d.png", i);
-        if (std::FILE* f = std::fopen(name, "rb"))
-            std::fclose(f);
-        else
-            return name;
-    }
-}
 
 Image readWindow(int width, int height) {
     Image img(width, height);
@@ -285,7 +278,7 @@ void handleInput(GLFWwindow* window, Events& ev, ScriptRun& run, Mouse& mouse, l
             const lab::KeyAction k =
                 lab::pressKey(state, key == GLFW_KEY_ESCAPE ? lab::KEY_ESCAPE : key);
             if (k == lab::KeyAction::Screenshot)
-                frame.requests.screenshot = freeScreenshotName();
+                frame.requests.screenshot = lab::freeScreenshotName();
             frame.quit = frame.quit || k == lab::KeyAction::Quit;
         }
     ev.keys.clear();
@@ -298,19 +291,9 @@ void handleInput(GLFWwindow* window, Events& ev, ScriptRun& run, Mouse& mouse, l
 }
 
 // Frames per second and triangles in the view's top-left corner.
-std::string cornerText(const lab::Session& state, float fps) {
-    const std::string triangles = std::to_string(state.triangles());
-    const std::string shading = shownName(state.language, toString(state.scene.shading));
-    if (fps <= 0.0f) // nothing measured in the first half second
-        return tr(state.language, "view.corner", {triangles, shading});
-    char rate[32];
-    std::snprintf(rate, sizeof rate, "%.1f", fps);
-    return tr(state.language, "view.corner-fps", {rate, triangles, shading});
-}
-
 void drawCorner(const lab::Session& state, float fps) {
     ImGui::GetForegroundDrawList()->AddText(ImVec2(8, 6), IM_COL32(255, 255, 255, 230),
-                                            cornerText(state, fps).c_str());
+                                            lab::cornerText(state, fps).c_str());
 }
 
 // Logs the next window's words to `panel-text`'s file, unless the log is still on (the window
@@ -328,12 +311,7 @@ void finishPanelText(const FrameWork& frame, const ScriptRun& run, const lab::Se
     if (ImGui::GetCurrentContext()->LogEnabled)
         ImGui::LogFinish();
     std::ofstream out(frame.panelText, std::ios::app);
-    if (out)
-        for (int v = 0; v < state.split.views() && state.split.views() > 1; ++v)
-            out << "\n" << state.viewLabel(v);
-    if (out)
-        out << "\n" << cornerText(state, fps) << "\n";
-    if (!out)
+    if (!(out << lab::panelTextTail(state, fps)))
         throw frame.fromLine(run, IoError("cannot write " + frame.panelText));
 }
 
@@ -364,11 +342,11 @@ void syncScene(lab::Session& state, ViewRenderer& views, const FrameWork& frame,
     try {
         if (!frame.requests.open.empty()) {
             state.setScene(loadInput(frame.requests.open), frame.requests.open);
-            state.status = tr(state.language, "view.opened", {frame.requests.open});
+            state.status = message("view.opened", state.language, {frame.requests.open});
         }
         if (!frame.requests.save.empty()) {
             writeScene(state.scene, frame.requests.save);
-            state.status = tr(state.language, "view.saved", {frame.requests.save});
+            state.status = message("view.saved", state.language, {frame.requests.save});
         }
         views.sync(state);
     } catch (const Error& e) {
@@ -393,7 +371,7 @@ void drawWindow(lab::Session& state, ViewRenderer& views, const FrameWork& frame
     if (!shot.empty()) {
         try {
             writePng(views.image(), shot);
-            state.status = tr(state.language, "view.wrote", {shot});
+            state.status = message("view.wrote", state.language, {shot});
         } catch (const Error& e) {
             if (frame.line != nullptr)
                 throw frame.fromLine(run, e);
@@ -413,23 +391,6 @@ void drawWindow(lab::Session& state, ViewRenderer& views, const FrameWork& frame
     }
 }
 
-// Frames per second over each half second.
-struct FrameRate {
-    Clock::time_point start = Clock::now();
-    int frames = 0;
-    float fps = 0.0f;
-
-    void count() {
-        ++frames;
-        const double since = std::chrono::duration<double>(Clock::now() - start).count();
-        if (since >= 0.5) {
-            fps = float(frames / since);
-            frames = 0;
-            start = Clock::now();
-        }
-    }
-};
-
 // After a script's `benchmark N` line's N frames: their time, on stdout.
 void countBenchmarkFrame(ScriptRun& run, const lab::Session& state, const ViewRenderer& views,
                          int viewWidth, int viewHeight) {
@@ -439,15 +400,9 @@ void countBenchmarkFrame(ScriptRun& run, const lab::Session& state, const ViewRe
         return;
     glFinish();
     const double s = std::chrono::duration<double>(Clock::now() - run.benchStart).count();
-    const double yours = views.yoursSeconds() - run.benchYours;
-    char extra[96] = "";
-    if (yours > 0.0) // the student's view: drawn, read back, shown through a texture
-        std::snprintf(extra, sizeof extra, ", yours %.2f ms of it",
-                      1000.0 * yours / run.benchTotal);
-    std::printf("llum view: %d frames of %dx%d (%s, %zu triangles) in %.3f s: %.1f fps "
-                "(%.2f ms per frame%s)\n",
-                run.benchTotal, viewWidth, viewHeight, toString(state.scene.shading),
-                state.triangles(), s, run.benchTotal / s, 1000.0 * s / run.benchTotal, extra);
+    const std::string line = lab::benchmarkLine(state, run.benchTotal, viewWidth, viewHeight, s,
+                                                views.yoursSeconds() - run.benchYours);
+    std::fwrite(line.data(), 1, line.size(), stdout);
     std::fflush(stdout);
 }
 
@@ -481,7 +436,7 @@ int runViewer(const ViewerOptions& options) {
     }
     Panel panel;
     Mouse mouse;
-    FrameRate rate;
+    lab::FrameRate rate(seconds());
     bool quit = false;
 
     while (!quit && !glfwWindowShouldClose(window.get())) {
@@ -532,7 +487,7 @@ int runViewer(const ViewerOptions& options) {
         drawWindow(state, views, frame, run, fbw, fbh, viewWidth, viewHeight, yours.server(),
                    yours.referenceLight(), yours.watchImage(state));
         glfwSwapBuffers(window.get());
-        rate.count();
+        rate.count(seconds());
         countBenchmarkFrame(run, state, views, viewWidth, viewHeight);
         quit = frame.quit;
     }

@@ -36,7 +36,7 @@ ALLOWED = {
     "scene": {"core", "io", "soft"},
     "gl": {"core", "io", "soft", "scene"},
     "glsl": {"core"},
-    "check": {"core", "io", "soft", "scene", "gl", "glsl"},
+    "check": {"core", "io", "soft", "scene", "gl", "glsl", "lab"},
     "lab": {"core", "scene", "soft"},
     "lecture": {"core", "io", "soft", "scene", "gl"},
 }

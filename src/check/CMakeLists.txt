@@ -48,11 +48,14 @@ llum_add_layer(llum_check
   BackgroundCheck.cpp
   StudentShaders.cpp
   StudentTools.cpp
+  StudentSide.cpp
 )
-# Public: its headers name the scene's view choice (Check.h) and the program read (Trace.h).
+# Public: its headers name the scene's view choice (Check.h), the program read (Trace.h) and the
+# lab's session the "yours" side works on (StudentSide.h), io's Subprocess (the children of
+# BackgroundCheck.h and StudentTools.h).
 # Private: gl's public objects (context, program, render target, culling, shader sources).
-target_link_libraries(llum_check PUBLIC llum_core llum_scene llum_glsl
-  PRIVATE llum_gl llum_soft llum_io nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(llum_check PUBLIC llum_core llum_scene llum_glsl llum_lab llum_io
+  PRIVATE llum_gl llum_soft nlohmann_json::nlohmann_json Threads::Threads)
 if(LIBARCHIVE_FOUND)
   target_compile_definitions(llum_check PRIVATE LLUM_HAS_LIBARCHIVE)
   target_link_libraries(llum_check PRIVATE PkgConfig::LIBARCHIVE)

@@ -22,6 +22,8 @@ llum_add_layer(llum_io
   AssimpReader.cpp
   ImportChild.cpp
   Subprocess.cpp
+  Progress.cpp
+  Watchdog.cpp
   ImporterPath.cpp
   ObjExport.cpp
   MeshExport.cpp

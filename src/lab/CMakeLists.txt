@@ -13,5 +13,6 @@ llum_add_layer(llum_lab
   Input.cpp
   TraceView.cpp
   PictureClicks.cpp
+  WindowText.cpp
 )
 target_link_libraries(llum_lab PUBLIC llum_core llum_soft PRIVATE llum_scene)

@@ -11,7 +11,7 @@
 #include <string>
 #include <thread>
 
-namespace llum::cli {
+namespace llum::io {
 
 class Watchdog {
   public:
@@ -32,4 +32,4 @@ class Watchdog {
     std::thread thread_;
 };
 
-} // namespace llum::cli
+} // namespace llum::io

@@ -1,9 +1,10 @@
 #pragma once
 
 #include <chrono>
+#include <cstdio>
 #include <string>
 
-namespace llum::cli {
+namespace llum::io {
 
 /// What a long command is doing, on stderr, when stderr is a terminal and not `--quiet`
 /// (SPEC §4): one line rewritten in place ("llum: drawing..."), cleared when done. Nothing at
@@ -11,6 +12,8 @@ namespace llum::cli {
 class Progress {
   public:
     explicit Progress(bool quiet);
+    /// On or off whatever `out` is (a test's file).
+    Progress(std::FILE* out, bool on) : on_(on), out_(out) {}
     ~Progress();
     Progress(const Progress&) = delete;
     Progress& operator=(const Progress&) = delete;
@@ -25,9 +28,10 @@ class Progress {
   private:
     void show(const std::string& line);
     bool on_ = false;
+    std::FILE* out_ = stderr;
     std::size_t shown_ = 0; ///< characters on the line now
     std::string stage_;
     std::chrono::steady_clock::time_point last_{};
 };
 
-} // namespace llum::cli
+} // namespace llum::io

@@ -1,10 +1,10 @@
-#include "Progress.h"
+#include "llum/io/Progress.h"
 
 #include <unistd.h>
 
 #include <cstdio>
 
-namespace llum::cli {
+namespace llum::io {
 
 Progress::Progress(bool quiet) : on_(!quiet && ::isatty(STDERR_FILENO) == 1) {}
 
@@ -19,8 +19,8 @@ void Progress::show(const std::string& line) {
     if (line.size() < shown_)
         out += std::string(shown_ - line.size(), ' ') + "\r" + line;
     shown_ = line.size();
-    std::fputs(out.c_str(), stderr);
-    std::fflush(stderr);
+    std::fputs(out.c_str(), out_);
+    std::fflush(out_);
 }
 
 void Progress::stage(const std::string& what) {
@@ -40,9 +40,9 @@ void Progress::count(const std::string& what, int done, int total) {
 void Progress::clear() {
     if (!on_ || shown_ == 0)
         return;
-    std::fputs(("\r" + std::string(shown_, ' ') + "\r").c_str(), stderr);
-    std::fflush(stderr);
+    std::fputs(("\r" + std::string(shown_, ' ') + "\r").c_str(), out_);
+    std::fflush(out_);
     shown_ = 0;
 }
 
-} // namespace llum::cli
+} // namespace llum::io

@@ -1,10 +1,10 @@
-#include "Watchdog.h"
+#include "llum/io/Watchdog.h"
 
 #include <chrono>
 #include <cstdio>
 #include <unistd.h>
 
-namespace llum::cli {
+namespace llum::io {
 
 std::string Watchdog::message(double seconds, const std::string& what) {
     return what + " took longer than " + std::to_string(int(seconds + 0.5)) +
@@ -37,4 +37,4 @@ Watchdog::~Watchdog() {
     thread_.join();
 }
 
-} // namespace llum::cli
+} // namespace llum::io
