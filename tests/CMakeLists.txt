@@ -101,6 +101,7 @@ if(LLUM_WITH_GL)
     unit/CheckUninitialisedTest.cpp unit/StudentToolsTest.cpp unit/StudentSideTest.cpp
     LAYERS llum_check_private)
   llum_add_test(LectureTest unit/LectureTest.cpp unit/RatioIntervalTest.cpp unit/BenchTest.cpp
+    unit/BenchSweepTest.cpp
     LAYERS llum_lecture)
   llum_add_test(GlslTest unit/GlslReadingTest.cpp unit/GlslInstrumentTest.cpp LAYERS llum_glsl)
 

@@ -1,4 +1,3 @@
-#include "BenchSweep.h"
 #include "Commands.h"
 #include "Options.h"
 #include "llum/io/Progress.h"
@@ -6,6 +5,7 @@
 #include "llum/core/Error.h"
 #include "llum/gl/GlRenderer.h"
 #include "llum/lecture/Bench.h"
+#include "llum/lecture/BenchSweep.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -22,7 +22,7 @@ struct BenchArgs {
     bool json = false;
     bool sweep = false;
     bool quiet = false;
-    SweepArgs sweepArgs;
+    lecture::SweepArgs sweepArgs;
 };
 
 void addOptions(CLI::App* cmd, BenchArgs& args) {
@@ -95,7 +95,7 @@ Action benchAction(const std::shared_ptr<BenchArgs>& args, bool framesGiven) {
     if (args->sweep) {
         if (framesGiven)
             args->sweepArgs.frames = args->frames;
-        return [args] { return runBenchSweep(args->sweepArgs); };
+        return [args] { return lecture::runBenchSweep(args->sweepArgs); };
     }
     return [args] { return runBench(*args); };
 }

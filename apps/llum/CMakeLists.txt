@@ -12,7 +12,6 @@ add_executable(llum_cli
 if(LLUM_WITH_GL)
   target_sources(llum_cli PRIVATE
     BenchCommand.cpp
-    BenchSweep.cpp
     DemoCommand.cpp
     FiguresCommand.cpp
     ExperimentCommand.cpp
