@@ -83,7 +83,8 @@ llum_add_test(IoTest unit/ModelImportTest.cpp unit/ObjExportTest.cpp unit/ImageT
 llum_add_test(LightingTest unit/LightingTest.cpp LAYERS llum_core)
 llum_add_test(LabTest unit/LabTest.cpp unit/LabSplitTest.cpp unit/LabEditsTest.cpp unit/LabInspectTest.cpp unit/GlslEsTest.cpp unit/LoopGuardTest.cpp
   unit/LabSessionTest.cpp unit/LabTraceViewTest.cpp
-  unit/LabPictureClicksTest.cpp unit/LabWindowTextTest.cpp
+  unit/LabPictureClicksTest.cpp unit/LabWindowTextTest.cpp unit/LabVectorLabelsTest.cpp
+  unit/LabSceneSyncTest.cpp
   LAYERS llum_lab llum_scene)
 llum_add_test(SoftTest unit/SoftRasteriserTest.cpp unit/ImageCompareTest.cpp unit/ExplainTest.cpp
   LAYERS llum_soft_private)
@@ -108,6 +109,7 @@ if(LLUM_WITH_GL)
   # A context (llvmpipe in CI).
   llum_add_test(RendererGLTest gl/GlObjectsGLTest.cpp gl/GlRendererGLTest.cpp
     gl/UniformMaterialGLTest.cpp gl/ExactCullingGLTest.cpp gl/DeferredLightingGLTest.cpp gl/WorkCountersGLTest.cpp
+    gl/ImageBlitGLTest.cpp
     gl/GlTestUtil.cpp
     LAYERS llum_gl llum_io llum_scene llum_soft)
   llum_add_test(CrossCheckGLTest gl/CrossCheckGLTest.cpp gl/GlTestUtil.cpp

@@ -1,11 +1,6 @@
 #include "Commands.h"
 
-#include "llum/core/Error.h"
-#include "llum/core/Image.h"
-#include "llum/gl/GlRenderer.h"
-#include "llum/io/Png.h"
-#include "llum/scene/SceneLoader.h"
-#include "llum/scene/SceneWriter.h"
+#include "llum/lecture/Demo.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -22,28 +17,9 @@ void addDemoCommand(CLI::App& app, Action& run) {
         ->capture_default_str();
     cmd->callback([out, &run] {
         run = [out] {
-            namespace fs = std::filesystem;
-            std::error_code ec;
-            fs::create_directories(*out, ec);
-            if (ec)
-                throw IoError("cannot create the folder " + *out + ": " + ec.message());
-            Scene scene = defaultScene();
-            GlRenderer renderer;
-            renderer.upload(scene);
-            for (Shading s : {Shading::None, Shading::Flat, Shading::Gouraud, Shading::Phong}) {
-                scene.shading = s;
-                renderer.draw(scene);
-                const fs::path path =
-                    fs::path(*out) / (std::string("default-") + toString(s) + ".png");
-                writePng(renderer.readback(), path);
-                std::printf("%s\n", path.string().c_str());
-            }
-            // Its scene beside the images: `llum explain default.json --pixel X,Y` (or the
-            // name `default` itself) explains a pixel of them at the same coordinates.
-            scene.shading = Shading::Phong;
-            const fs::path file = fs::path(*out) / "default.json";
-            writeScene(scene, file);
-            std::printf("%s\n", file.string().c_str());
+            lecture::writeDemo(*out, [](const std::filesystem::path& file) {
+                std::printf("%s\n", file.string().c_str());
+            });
             return 0;
         };
     });

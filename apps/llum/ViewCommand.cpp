@@ -4,6 +4,7 @@
 #include "llum/check/Check.h"
 #include "llum/core/Error.h"
 #include "llum/core/Messages.h"
+#include "llum/lab/SceneSync.h"
 
 #include "Viewer.h"
 
@@ -51,14 +52,9 @@ void addViewCommand(CLI::App& app, Action& run) {
                 o.input = args->input;
             args->camera.into(o.load);
             if (!args->size.empty()) {
-                int w = 0, h = 0;
-                char x = 0, extra = 0;
-                if (std::sscanf(args->size.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 ||
-                    (x != 'x' && x != 'X') || w < 1 || h < 1 || w > 16384 || h > 16384)
-                    throw UsageError("--size: expected WxH with 1 <= W, H <= 16384, got \"" +
-                                     args->size + "\"");
-                o.width = w;
-                o.height = h;
+                const glm::ivec2 size = lab::parseViewSize(args->size);
+                o.width = size.x;
+                o.height = size.y;
             }
             if (!args->script.empty())
                 o.script = args->script;

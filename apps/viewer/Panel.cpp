@@ -155,13 +155,7 @@ void objectSection(lab::Session& st) {
         ImGui::TextDisabled("%s", messageText("view.no-objects", l));
         return;
     }
-    std::vector<std::string> names;
-    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-        const ObjectSpec& s = scene.objects[i].spec;
-        names.push_back(std::to_string(i) + ": " +
-                        (s.primitive ? std::string(primitiveInfo(*s.primitive).name)
-                                     : s.mesh.filename().string()));
-    }
+    const std::vector<std::string> names = lab::objectNames(scene);
     st.selectedObject = std::clamp(st.selectedObject, 0, int(names.size()) - 1);
     if (ImGui::BeginCombo(widget(l, "lab.object").c_str(),
                           names[std::size_t(st.selectedObject)].c_str())) {
@@ -349,29 +343,10 @@ void drawHelp(int viewWidth, int viewHeight, Language l) {
     ImGui::Begin(widget(l, "view.keys").c_str(), nullptr,
                  ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove |
                      ImGuiWindowFlags_NoCollapse);
-    // The key's name where it is a word (the catalogue's), and what it does.
-    static const char* KEYS[][2] = {
-        {"key.left-drag", "key.left-drag.does"},
-        {"key.middle-drag", "key.middle-drag.does"},
-        {"key.wheel", "key.wheel.does"},
-        {"key.click", "key.click.does"},
-        {"1 2 3 4", "key.shading.does"},
-        {"R", "key.reset.does"},
-        {"F", "key.frame.does"},
-        {"O", "key.projection.does"},
-        {"S", "key.split.does"},
-        {"D", "key.heat.does"},
-        {"W", "key.wireframe.does"},
-        {"N", "key.normals.does"},
-        {"L", "key.markers.does"},
-        {"P", "key.screenshot.does"},
-        {"H", "key.help.does"},
-        {"Esc", "key.quit.does"},
-    };
-    for (const auto& k : KEYS) {
-        ImGui::TextUnformatted(hasMessage(k[0]) ? messageText(k[0], l) : k[0]);
+    for (const auto& [key, does] : lab::keyHelp(l)) {
+        ImGui::TextUnformatted(key.c_str());
         ImGui::SameLine(230.0f);
-        ImGui::TextUnformatted(messageText(k[1], l));
+        ImGui::TextUnformatted(does.c_str());
     }
     ImGui::End();
 }

@@ -2,12 +2,10 @@
 
 #include "llum/check/StudentServer.h"
 #include "llum/core/Error.h"
-#include "llum/scene/SceneLoader.h"
+#include "llum/lab/SceneSync.h"
 
 #include "llum/check/StudentShaders.h"
 #include "llum/check/StudentTools.h"
-
-#include <epoxy/gl.h>
 
 #include <algorithm>
 #include <chrono>
@@ -17,38 +15,19 @@ namespace llum::viewer {
 
 ViewRenderer::ViewRenderer() : renderer_(UseCurrentContext{}) {}
 
-ViewRenderer::~ViewRenderer() {
-    if (textureFbo_ != 0)
-        glDeleteFramebuffers(1, &textureFbo_);
-    if (texture_ != 0)
-        glDeleteTextures(1, &texture_);
-}
+ViewRenderer::~ViewRenderer() = default;
 
 void ViewRenderer::sync(lab::Session& s) {
-    if (s.reuploadAll) {
-        ++geometryVersion_;
-        renderer_.upload(s.scene);
-        s.reuploadAll = false;
-        s.dirty.assign(s.scene.objects.size(), 0);
-        return;
-    }
-    for (std::size_t i = 0; i < s.dirty.size() && i < s.scene.objects.size(); ++i) {
-        const std::uint8_t d = std::exchange(s.dirty[i], 0);
-        if (d == 0)
-            continue;
-        Object& o = s.scene.objects[i];
-        if (d & lab::Session::REBUILD) {
-            Object rebuilt;
-            rebuilt.spec = o.spec;
-            rebuilt.transform = o.transform;
-            buildObject(rebuilt); // throws before anything is replaced
-            o.mesh = std::move(rebuilt.mesh);
-        } else if (o.spec.material) {
-            o.mesh.setMaterial(*o.spec.material);
-        }
-        renderer_.uploadObject(s.scene, i);
-        ++geometryVersion_;
-    }
+    lab::syncScene(
+        s,
+        [&] {
+            ++geometryVersion_;
+            renderer_.upload(s.scene);
+        },
+        [&](std::size_t i) {
+            renderer_.uploadObject(s.scene, i);
+            ++geometryVersion_;
+        });
 }
 
 void ViewRenderer::draw(lab::Session& s, int width, int height, bool keep,
@@ -105,7 +84,7 @@ void ViewRenderer::draw(lab::Session& s, int width, int height, bool keep,
         for (int v = 0; v < std::min(n, 2); ++v)
             if (isYours(v)) {
                 views_[std::size_t(v)] = shown;
-                showImage(shown, v * w, 0);
+                blit_.show(shown, 0, v * w, 0);
             }
     } else if (anyYours) {
         start = std::chrono::steady_clock::now();
@@ -121,7 +100,7 @@ void ViewRenderer::draw(lab::Session& s, int width, int height, bool keep,
         for (int v = 0; v < std::min(n, 2); ++v)
             if (isYours(v)) {
                 views_[std::size_t(v)] = lastYours_;
-                showImage(lastYours_, v * w, 0);
+                blit_.show(lastYours_, 0, v * w, 0);
                 s.yoursImages[std::size_t(v)] = lastYours_; // for the inspector
             }
         yoursSeconds_ +=
@@ -133,7 +112,7 @@ void ViewRenderer::draw(lab::Session& s, int width, int height, bool keep,
         lab::HeatMapView h = lab::heatMapView(views_[0], views_[1]);
         heatMax_ = h.maxDiff;
         heat_ = std::move(h.image);
-        showImage(heat_, 2 * w, 0);
+        blit_.show(heat_, 0, 2 * w, 0);
     }
     if (!keep)
         return;
@@ -144,39 +123,6 @@ void ViewRenderer::draw(lab::Session& s, int width, int height, bool keep,
         labels.push_back(s.viewLabel(v));
     }
     composite_ = lab::composeViews(shown, w, width, height, image.background, labels);
-}
-
-// The heat map is computed on the CPU from the two views read back, and the student's view is
-// read back from its own framebuffer; each reaches the window through a texture (rewritten in
-// place while the size holds) and a flipping blit.
-void ViewRenderer::showImage(const Image& img, int x, int y) {
-    if (texture_ == 0) {
-        glGenTextures(1, &texture_);
-        glGenFramebuffers(1, &textureFbo_);
-    }
-    glBindTexture(GL_TEXTURE_2D, texture_);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    if (textureWidth_ != img.width || textureHeight_ != img.height) {
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, img.width, img.height, 0, GL_RGBA,
-                     GL_UNSIGNED_BYTE, img.pixels.data());
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-        textureWidth_ = img.width;
-        textureHeight_ = img.height;
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, textureFbo_);
-        glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_,
-                               0);
-    } else {
-        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, img.width, img.height, GL_RGBA, GL_UNSIGNED_BYTE,
-                        img.pixels.data());
-    }
-    glBindTexture(GL_TEXTURE_2D, 0);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, textureFbo_);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    // The image's row 0 is the top, the window's the bottom: the blit flips it.
-    glBlitFramebuffer(0, 0, img.width, img.height, x, y + img.height, x + img.width, y,
-                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
 } // namespace llum::viewer

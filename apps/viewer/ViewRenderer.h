@@ -5,6 +5,7 @@
 #include "llum/core/Image.h"
 #include "llum/gl/GlRenderer.h"
 #include "llum/gl/GlViewLayer.h"
+#include "llum/gl/ImageBlit.h"
 
 #include <array>
 #include <cstdint>
@@ -61,9 +62,6 @@ class ViewRenderer {
     std::string deviceName() const { return renderer_.deviceName(); }
 
   private:
-    /// An image (row 0 at the top) into the window at (x, y), through a texture.
-    void showImage(const Image& image, int x, int y);
-
     GlRenderer renderer_;
     /// Counts the uploads: the student's program keeps its buffers while it holds.
     std::uint64_t geometryVersion_ = 1;
@@ -74,8 +72,7 @@ class ViewRenderer {
     Image heat_, composite_;
     int heatMax_ = 0;
     double yoursSeconds_ = 0.0;
-    unsigned texture_ = 0, textureFbo_ = 0;
-    int textureWidth_ = 0, textureHeight_ = 0;
+    gl::ImageBlit blit_; ///< the heat map and the student's images into the window
 };
 
 } // namespace llum::viewer

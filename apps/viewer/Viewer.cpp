@@ -7,14 +7,15 @@
 #include "YoursSide.h"
 
 #include "llum/core/Error.h"
+#include "llum/gl/ImageBlit.h"
 #include "llum/io/Png.h"
 #include "llum/lab/Input.h"
 #include "llum/lab/PictureClicks.h"
+#include "llum/lab/SceneSync.h"
 #include "llum/lab/Script.h"
 #include "llum/lab/Session.h"
 #include "llum/lab/WindowText.h"
 #include "llum/scene/SceneLoader.h"
-#include "llum/scene/SceneWriter.h"
 
 #include <epoxy/gl.h>
 // GLFW after epoxy: it must not pull in a GL header of its own.
@@ -97,22 +98,6 @@ struct ImGuiContext {
         ImGui::DestroyContext();
     }
 };
-
-Image readWindow(int width, int height) {
-    Image img(width, height);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-    glReadBuffer(GL_BACK);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, img.pixels.data());
-    Image flipped(width, height);
-    const std::size_t row = std::size_t(width) * 4;
-    for (int y = 0; y < height; ++y)
-        std::copy_n(img.pixels.data() + std::size_t(height - 1 - y) * row, row,
-                    flipped.pixels.data() + std::size_t(y) * row);
-    for (std::size_t i = 3; i < flipped.pixels.size(); i += 4)
-        flipped.pixels[i] = 255;
-    return flipped;
-}
 
 Pointer windowPointer(GLFWwindow* window) {
     Pointer m;
@@ -340,14 +325,10 @@ void drawLabels(const lab::Session& state, int viewWidth) {
 void syncScene(lab::Session& state, ViewRenderer& views, const FrameWork& frame,
                const ScriptRun& run) {
     try {
-        if (!frame.requests.open.empty()) {
-            state.setScene(loadInput(frame.requests.open), frame.requests.open);
-            state.status = message("view.opened", state.language, {frame.requests.open});
-        }
-        if (!frame.requests.save.empty()) {
-            writeScene(state.scene, frame.requests.save);
-            state.status = message("view.saved", state.language, {frame.requests.save});
-        }
+        if (!frame.requests.open.empty())
+            lab::openScene(state, frame.requests.open);
+        if (!frame.requests.save.empty())
+            lab::saveScene(state, frame.requests.save);
         views.sync(state);
     } catch (const Error& e) {
         if (frame.line != nullptr || run.scripted())
@@ -384,7 +365,7 @@ void drawWindow(lab::Session& state, ViewRenderer& views, const FrameWork& frame
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     if (!frame.windowShot.empty()) {
         try {
-            writePng(readWindow(fbw, fbh), frame.windowShot);
+            writePng(gl::readWindow(fbw, fbh), frame.windowShot);
         } catch (const Error& e) {
             throw frame.fromLine(run, e);
         }

@@ -50,6 +50,7 @@ llum_add_layer(llum_gl
   ExactCulling.cpp
   DeferredLighting.cpp
   GlViewLayer.cpp
+  ImageBlit.cpp
   ShaderSources.cpp
   Overlays.cpp
   LightingCounter.cpp

@@ -14,5 +14,7 @@ llum_add_layer(llum_lab
   TraceView.cpp
   PictureClicks.cpp
   WindowText.cpp
+  VectorLabels.cpp
+  SceneSync.cpp
 )
 target_link_libraries(llum_lab PUBLIC llum_core llum_soft PRIVATE llum_scene)

@@ -1,6 +1,7 @@
 #include "llum/lab/WindowText.h"
 
 #include "llum/core/Names.h"
+#include "llum/core/Primitives.h"
 
 #include <cstdio>
 #include <system_error>
@@ -51,6 +52,42 @@ void FrameRate::count(double now) {
         frames = 0;
         start = now;
     }
+}
+
+std::vector<std::pair<std::string, std::string>> keyHelp(Language l) {
+    static const char* KEYS[][2] = {
+        {"key.left-drag", "key.left-drag.does"},
+        {"key.middle-drag", "key.middle-drag.does"},
+        {"key.wheel", "key.wheel.does"},
+        {"key.click", "key.click.does"},
+        {"1 2 3 4", "key.shading.does"},
+        {"R", "key.reset.does"},
+        {"F", "key.frame.does"},
+        {"O", "key.projection.does"},
+        {"S", "key.split.does"},
+        {"D", "key.heat.does"},
+        {"W", "key.wireframe.does"},
+        {"N", "key.normals.does"},
+        {"L", "key.markers.does"},
+        {"P", "key.screenshot.does"},
+        {"H", "key.help.does"},
+        {"Esc", "key.quit.does"},
+    };
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const auto& k : KEYS)
+        out.emplace_back(hasMessage(k[0]) ? messageText(k[0], l) : k[0], messageText(k[1], l));
+    return out;
+}
+
+std::vector<std::string> objectNames(const Scene& scene) {
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const ObjectSpec& s = scene.objects[i].spec;
+        names.push_back(std::to_string(i) + ": " +
+                        (s.primitive ? std::string(primitiveInfo(*s.primitive).name)
+                                     : s.mesh.filename().string()));
+    }
+    return names;
 }
 
 std::string freeScreenshotName(const std::filesystem::path& dir) {

@@ -16,6 +16,7 @@ llum_add_layer(llum_lecture
   RatioInterval.cpp
   Bench.cpp
   BenchSweep.cpp
+  Demo.cpp
 )
 # Public: nlohmann_json, which llum/lecture/Gallery.h includes.
 target_link_libraries(llum_lecture PUBLIC llum_core llum_gl nlohmann_json::nlohmann_json

@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace llum::lab {
 
@@ -39,6 +41,13 @@ struct FrameRate {
     float fps = 0.0f;
     void count(double now);
 };
+
+/// The keys H shows: each key's name (the catalogue's where it is a word: "left drag") and
+/// what it does, in `language`.
+std::vector<std::pair<std::string, std::string>> keyHelp(Language language);
+
+/// "0: sphere", "1: bunny.obj": each object of the scene as the panel's list names it.
+std::vector<std::string> objectNames(const Scene& scene);
 
 /// Key P's file: llum-view-001.png, -002, ..., the first not taken in `dir` (the current
 /// folder by default, the name then alone).
