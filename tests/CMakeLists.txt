@@ -169,8 +169,9 @@ if(LLUM_BUILD_VIEWER)
                   $<TARGET_FILE:${name}> --gtest_filter=${case})
         # COST: started first (ctest runs the costliest first), so no window test is left to
         # run alone at the end. RESOURCE_LOCK: one binary's cases run one at a time (beside
-        # the other tiers' tests), as the whole binary did: the "yours" view's student program
-        # has wall-clock limits of its own (2 s a frame) that two windows at once can miss.
+        # the other tiers' tests), as the whole binary did: two windows at once would halve the
+        # CPU each gets (the student's program's limits are CPU time, 2 s a frame, but a
+        # script's waits and the hot-reload latency are the clock's).
         set_tests_properties(${name}.${case} PROPERTIES ENVIRONMENT "${LLUM_TEST_ENV}"
           COST 100 RESOURCE_LOCK ${name})
         math(EXPR display "${display} + 1")

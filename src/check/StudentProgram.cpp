@@ -8,7 +8,9 @@
 #include "StudentHelper.h"
 #include "llum/gl/Context.h"
 
+#include "llum/check/StudentServer.h"
 #include "llum/core/Error.h"
+#include "llum/io/CpuTime.h"
 #include "llum/io/Subprocess.h"
 
 #include <fcntl.h>
@@ -303,12 +305,21 @@ TrialRender::State TrialRender::poll(double timeoutSeconds) {
         }
         return state_;
     }
-    if (process_->seconds() > timeoutSeconds) {
+    // CPU time, as StudentServer::receive counts it: a loaded machine does not time a good
+    // pair out; the clock only stops one that waits.
+    const bool waited = process_->seconds() > STUDENT_WALL_SECONDS;
+    if (waited || io::cpuSeconds(process_->pid()) > timeoutSeconds) {
         process_->kill();
         state_ = State::TimedOut;
-        char text[96];
-        std::snprintf(text, sizeof text, "timed out: no image after %g s (an endless loop?)",
-                      timeoutSeconds);
+        char text[128];
+        if (waited)
+            std::snprintf(text, sizeof text,
+                          "timed out: no image after %g s (the program draws nothing)",
+                          STUDENT_WALL_SECONDS);
+        else
+            std::snprintf(text, sizeof text,
+                          "timed out: no image after %g s of CPU time (an endless loop?)",
+                          timeoutSeconds);
         error_ = text;
     }
     return state_;

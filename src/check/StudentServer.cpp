@@ -14,6 +14,8 @@
 // Both ends are this binary on this machine: the numbers go in its own byte order.
 #include "llum/check/StudentServer.h"
 
+#include "llum/io/CpuTime.h"
+
 #include "CheckInternal.h"
 #include "StudentHelper.h"
 #include "llum/gl/Context.h"
@@ -291,6 +293,7 @@ bool StudentServer::send(const Scene& scene, std::uint64_t geometryVersion) {
     waiting_ = true;
     incoming_.clear();
     sentAt_ = std::chrono::steady_clock::now();
+    cpuAtSend_ = io::cpuSeconds(process_->pid());
     // As much as the pipe takes now (all of a request without meshes): the child starts
     // drawing while the caller does its own work.
     return writeSome();
@@ -314,12 +317,15 @@ bool StudentServer::writeSome() {
     return true;
 }
 
-std::optional<Image> StudentServer::receive(double seconds, double setupSeconds) {
+std::optional<Image> StudentServer::receive(double seconds, double setupSeconds,
+                                            double wallSeconds) {
     if (failed() || !waiting_)
         return std::nullopt;
+    // The limit is on what the process computes (a loaded machine makes a good frame wait, not
+    // compute); the clock stops only a process that waits.
     const double limit = seconds + (answeredOnce_ ? 0.0 : setupSeconds);
     const auto deadline = sentAt_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                        std::chrono::duration<double>(limit));
+                                        std::chrono::duration<double>(wallSeconds));
     // What comes back: READY once, before the first answer, then the header and the pixels.
     const std::size_t head = (answeredOnce_ ? 0 : sizeof READY) + 3 * sizeof(std::uint32_t);
     std::size_t need = head;
@@ -348,17 +354,25 @@ std::optional<Image> StudentServer::receive(double seconds, double setupSeconds)
         if (need > head && incoming_.size() >= need)
             break;
         const auto now = std::chrono::steady_clock::now();
-        if (now >= deadline) {
-            char text[96];
-            std::snprintf(text, sizeof text, "timed out: no image after %g s (an endless loop?)",
-                          limit);
+        if (io::cpuSeconds(process_->pid()) - cpuAtSend_ > limit || now >= deadline) {
+            char text[128];
+            if (now >= deadline)
+                std::snprintf(text, sizeof text,
+                              "timed out: no image after %g s (the program draws nothing)",
+                              wallSeconds);
+            else
+                std::snprintf(text, sizeof text,
+                              "timed out: no image after %g s of CPU time (an endless loop?)",
+                              limit);
             fail(text);
             return std::nullopt;
         }
         pollfd fds[2] = {{process_->out(), POLLIN, 0}, {process_->in(), POLLOUT, 0}};
         const bool writing = written_ < outgoing_.size();
-        const int ms =
-            int(std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now).count()) + 1;
+        // Woken at least every 20 ms to read the process's CPU time again.
+        const int ms = std::min<int>(
+            20,
+            int(std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now).count()) + 1);
         if (::poll(fds, writing ? 2 : 1, ms) < 0 && errno != EINTR) {
             fail(std::string("poll: ") + std::strerror(errno));
             return std::nullopt;

@@ -1,5 +1,7 @@
 #include "llum/check/StudentTools.h"
 
+#include "llum/io/CpuTime.h"
+
 #include "llum/core/Error.h"
 #include "llum/io/AtomicFile.h"
 #include "llum/io/Png.h"
@@ -74,27 +76,6 @@ std::vector<std::string> traceArguments(const std::vector<std::string>& argument
     return out;
 }
 
-// The CPU time process `pid` used so far, all its threads (/proc/PID/stat's utime and stime);
-// 0 once it has gone.
-static double cpuTime(int pid) {
-    std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
-    std::string stat;
-    std::getline(in, stat);
-    const std::size_t close = stat.rfind(')'); // the name may hold spaces and parentheses
-    if (close == std::string::npos)
-        return 0.0;
-    std::istringstream fields(stat.substr(close + 2));
-    std::string field;
-    unsigned long long utime = 0, stime = 0;
-    for (int i = 3; i <= 15 && fields >> field; ++i) { // fields 3 (state) to 15 (stime)
-        if (i == 14)
-            utime = std::stoull(field);
-        else if (i == 15)
-            stime = std::stoull(field);
-    }
-    return double(utime + stime) / double(sysconf(_SC_CLK_TCK));
-}
-
 ChildCommand::ChildCommand(const std::vector<std::string>& argv, const fs::path& dir,
                            const std::string& name, double cpuSeconds, double wallSeconds)
     : out_(dir / (name + ".out")), err_(dir / (name + ".err")), cpuLimit_(cpuSeconds),
@@ -112,7 +93,7 @@ ChildCommand::~ChildCommand() = default; // Subprocess's destructor kills it whi
 ChildCommand::State ChildCommand::poll() {
     if (state_ != State::Running)
         return state_;
-    if (const double cpu = cpuTime(process_->pid()); cpu > cpu_)
+    if (const double cpu = io::cpuSeconds(process_->pid()); cpu > cpu_)
         cpu_ = cpu; // before it is reaped: a process that ended has no stat
     if (const std::optional<io::ExitStatus> exit = process_->poll()) {
         if (exit->status() == 0) {

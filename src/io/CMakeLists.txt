@@ -24,6 +24,7 @@ llum_add_layer(llum_io
   Subprocess.cpp
   Progress.cpp
   Watchdog.cpp
+  CpuTime.cpp
   ImporterPath.cpp
   ObjExport.cpp
   MeshExport.cpp

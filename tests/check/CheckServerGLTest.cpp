@@ -34,6 +34,14 @@ Scene probeScene() {
     return s;
 }
 
+// A frame drawn while its process gets no CPU for `seconds` (stopped, as a loaded machine
+// leaves it waiting), then continued.
+void starve(int pid, double seconds) {
+    ::kill(pid, SIGSTOP);
+    std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+    ::kill(pid, SIGCONT);
+}
+
 double since(std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
@@ -90,10 +98,9 @@ TEST(CheckServerGL, ALoopOnlyAFarLightTriggersCostsTheLimitAndNoMore) {
     const auto start = std::chrono::steady_clock::now();
     ASSERT_TRUE(server.send(scene, 1));
     EXPECT_FALSE(server.receive(1.0, SETUP));
-    const double waited = since(start);
-    EXPECT_GE(waited, 1.0);
-    EXPECT_LT(waited, 1.8); // the limit, then a kill: no exit status waited for
-    EXPECT_EQ(server.error(), "timed out: no image after 1 s (an endless loop?)");
+    // Stopped by its CPU time (1 s of it), not by the clock's bound.
+    EXPECT_LT(since(start), STUDENT_WALL_SECONDS);
+    EXPECT_EQ(server.error(), "timed out: no image after 1 s of CPU time (an endless loop?)");
     // Gone for good: the next frame fails at once.
     EXPECT_FALSE(server.send(scene, 1));
     EXPECT_FALSE(server.receive(FRAME, SETUP));
@@ -121,4 +128,37 @@ TEST(CheckServerGL, APairThatDoesNotBuildSaysWhyAtTheFirstFrame) {
     ASSERT_TRUE(server.send(probeScene(), 1));
     EXPECT_FALSE(server.receive(FRAME, SETUP));
     EXPECT_NE(server.error().find("link"), std::string::npos) << server.error();
+}
+
+// The frame's limit is the CPU time the program computes, not the clock's: a process left
+// waiting 3 s (a loaded machine) still gives its frame within FRAME (2 s of CPU time), the same
+// image as when it was not.
+TEST(CheckServerGL, AFrameThatWaitsForTheCpuIsNotTimedOut) {
+    StudentServer server(casePair("phong"), {});
+    const Scene scene = probeScene();
+    ASSERT_TRUE(server.send(scene, 1));
+    const std::optional<Image> first = server.receive(FRAME, SETUP);
+    ASSERT_TRUE(first) << server.error();
+    ASSERT_TRUE(server.send(scene, 1));
+    std::thread starving(starve, server.pid(), 3.0);
+    const auto start = std::chrono::steady_clock::now();
+    const std::optional<Image> waited = server.receive(FRAME, SETUP);
+    starving.join();
+    ASSERT_TRUE(waited) << server.error();
+    EXPECT_GE(since(start), 3.0); // it could not answer before it was continued
+    EXPECT_TRUE(waited->pixels == first->pixels);
+}
+
+// A process that computes nothing and never answers is stopped by the clock's bound.
+TEST(CheckServerGL, AProcessThatNeverAnswersIsStoppedByTheClock) {
+    StudentServer server(casePair("phong"), {});
+    const Scene scene = probeScene();
+    ASSERT_TRUE(server.send(scene, 1));
+    ASSERT_TRUE(server.receive(FRAME, SETUP)) << server.error();
+    ::kill(server.pid(), SIGSTOP); // never continued: the kill ends it
+    const auto start = std::chrono::steady_clock::now();
+    ASSERT_TRUE(server.send(scene, 1));
+    EXPECT_FALSE(server.receive(FRAME, SETUP, 3.0));
+    EXPECT_GE(since(start), 3.0);
+    EXPECT_EQ(server.error(), "timed out: no image after 3 s (the program draws nothing)");
 }

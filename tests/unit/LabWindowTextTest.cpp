@@ -3,6 +3,7 @@
 // frame rate and key P's next file name.
 #include "llum/lab/WindowText.h"
 
+#include "llum/core/Primitives.h"
 #include "llum/scene/SceneLoader.h"
 
 #include <gtest/gtest.h>
@@ -97,4 +98,26 @@ TEST(LabWindowText, AVocabularyNameIsShownInTheLanguage) {
     EXPECT_EQ(lab::shownName(Language::Catalan, "eye"), "ull (SCO)");
     EXPECT_EQ(lab::shownName(Language::English, "eye"), "eye (SCO)");
     EXPECT_EQ(lab::shownName(Language::Catalan, "no-such-name"), "no-such-name");
+}
+
+TEST(LabWindowText, TheKeysHelpSaysWordsInTheLanguageAndKeysAsTheyAre) {
+    const auto ca = lab::keyHelp(Language::Catalan);
+    ASSERT_EQ(ca.size(), 16u);
+    EXPECT_EQ(ca.front(),
+              std::make_pair(std::string("arrossegar amb l'esquerre"),
+                             std::string(messageText("key.left-drag.does", Language::Catalan))));
+    EXPECT_EQ(ca[14], std::make_pair(std::string("H"), std::string("aquesta ajuda")));
+    EXPECT_EQ(ca.back(), std::make_pair(std::string("Esc"), std::string("surt")));
+    EXPECT_EQ(lab::keyHelp(Language::English).back().second, "quit");
+}
+
+TEST(LabWindowText, ObjectsAreNamedByNumberAndPrimitiveOrFile) {
+    Scene s = defaultScene();
+    ASSERT_GE(s.objects.size(), 2u);
+    s.objects[1].spec.primitive.reset();
+    s.objects[1].spec.mesh = "/models/bunny.obj";
+    const std::vector<std::string> names = lab::objectNames(s);
+    ASSERT_EQ(names.size(), s.objects.size());
+    EXPECT_EQ(names[0], "0: " + std::string(primitiveInfo(*s.objects[0].spec.primitive).name));
+    EXPECT_EQ(names[1], "1: bunny.obj");
 }

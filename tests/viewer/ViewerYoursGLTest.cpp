@@ -416,7 +416,7 @@ TEST(ViewerYoursGL, TheReferenceIsLitByTheLightReadBackFromTheShader) {
 // A loop that only a far light triggers (tests/data/check/loop-at-light: posFocus.x > 10)
 // passes the trial, whose probe has its light near, and is drawn; the script then moves the
 // light there. The student's program runs in a process of its own: that frame waits its limit
-// (FRAME_SECONDS, 2 s), the process is killed, and the window goes on with the reference.
+// (FRAME_SECONDS, 2 s of CPU time), the process is killed, and the window goes on with the reference.
 TEST(ViewerYoursGL, ALoopOnlyAFarLightTriggersTimesOutAndTheWindowGoesOn) {
     const std::string script = "screenshot @/good.png\nlight 0 position 20 1 1\nwait 2\n"
                                "screenshot @/far.png\ncamera orbit 10 0\nwait 1\n"

@@ -112,7 +112,8 @@ class TrialRender {
     TrialRender(const TrialRender&) = delete;
     TrialRender& operator=(const TrialRender&) = delete;
 
-    /// Never blocks; a trial running longer than `timeoutSeconds` is killed (TimedOut).
+    /// Never blocks; a trial that has computed longer than `timeoutSeconds` of CPU time (or run
+    /// STUDENT_WALL_SECONDS of the clock) is killed (TimedOut).
     State poll(double timeoutSeconds);
     /// Failed or TimedOut: why, in one line.
     const std::string& error() const { return error_; }

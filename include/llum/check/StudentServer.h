@@ -3,9 +3,9 @@
 // The student's program drawing every frame in a process of its own (`llum-student --serve`):
 // the viewer's "yours" view, so that a loop only some camera or light position triggers, or a
 // driver crash, costs that process and not the window.
+#include "llum/check/StudentProgram.h"
 #include "llum/core/Image.h"
 #include "llum/core/Scene.h"
-#include "llum/check/StudentProgram.h"
 
 #include <chrono>
 #include <cstdint>
@@ -22,6 +22,10 @@ namespace llum::check {
 /// (docs/viewer.md, "How it is built", gives the protocol). Returns the exit status: 0 when
 /// `in` ended, 1 when the pair does not build (the error on stderr) or a message is malformed.
 int serveHere(const ShaderPair& pair, const CheckOptions& options, int in, int out);
+
+/// However little CPU time it used, a student's process that has not answered after this long
+/// is stopped too (it waits for something that never comes).
+inline constexpr double STUDENT_WALL_SECONDS = 30.0;
 
 /// The caller's end of a `llum-student --serve` process: a scene sent, its image received, and
 /// never a wait longer than the limit given. Once the process is gone (killed at a time-out,
@@ -43,11 +47,13 @@ class StudentServer {
     /// the pipe takes now (the child starts drawing), receive() the rest. False once failed().
     bool send(const Scene& scene, std::uint64_t geometryVersion);
     /// The image of the last send(), byte for byte what StudentProgram::render gives on a
-    /// context of the same driver. Waits at most `seconds` from the send (more for the first,
-    /// by `setupSeconds`: the process starting and compiling). None when it fails: the
-    /// process is killed and error() says why ("timed out: ...", "the driver crashed (signal
-    /// N)", its own error line).
-    std::optional<Image> receive(double seconds, double setupSeconds);
+    /// context of the same driver. Waits until the process has computed `seconds` of CPU time
+    /// since the send (more for the first, by `setupSeconds`: the process starting and
+    /// compiling), however long a loaded machine makes that take, and at most `wallSeconds` of
+    /// the clock. None when it fails: the process is killed and error()
+    /// says why ("timed out: ...", "the driver crashed (signal N)", its own error line).
+    std::optional<Image> receive(double seconds, double setupSeconds,
+                                 double wallSeconds = STUDENT_WALL_SECONDS);
 
     bool failed() const { return !error_.empty(); }
     const std::string& error() const { return error_; }
@@ -67,6 +73,7 @@ class StudentServer {
     bool waiting_ = false, answeredOnce_ = false;
     std::uint64_t sentGeometry_ = 0;
     std::chrono::steady_clock::time_point sentAt_;
+    double cpuAtSend_ = 0.0; ///< the process's CPU time when the request was sent
     std::string error_;
 };
 

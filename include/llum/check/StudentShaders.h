@@ -13,12 +13,14 @@
 
 namespace llum::check {
 
-/// The time limit of a version's trial render (docs/viewer.md): one that draws nothing within
-/// it is "timed out" and never draws in the window. It includes starting llum and a context.
+/// The limit on a version's trial render (docs/viewer.md), in CPU time (a loaded machine makes
+/// a good trial wait, not compute): one that draws nothing within it is "timed out" and never
+/// draws in the window. It includes starting llum and a context.
 inline constexpr double TRIAL_SECONDS = 2.0;
-/// How long a frame waits for the "yours" image from the program's own process: one that has
-/// not come back by then is "timed out", the process killed, the last image kept. The first
-/// frame of a process may take TRIAL_SECONDS more (starting llum, a context, compiling).
+/// How much CPU time the program's own process may spend on a frame of the "yours" view: one
+/// that has not answered by then is "timed out", the process killed, the last image kept. The
+/// first frame of a process may take TRIAL_SECONDS more (starting llum, a context, compiling).
+/// Either waits STUDENT_WALL_SECONDS of the clock at most (StudentServer.h).
 inline constexpr double FRAME_SECONDS = 2.0;
 
 /// How long both files' sizes and times stay the same before a change on disk is judged: an
