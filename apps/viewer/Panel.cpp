@@ -111,11 +111,8 @@ void lightsSection(lab::Session& st) {
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         ImGui::PushID(int(i));
         Light& l = scene.lights[i];
-        const std::string title =
-            message("lab.light", lang, {std::to_string(i)}) +
-            (l.directional ? std::string(" (") + messageText("lab.directional", lang) + ")" : "") +
-            " [" + shownName(lang, format(l.space)) + "]##light";
-        if (ImGui::TreeNodeEx(title.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
+        if (ImGui::TreeNodeEx((lab::lightTitle(i, l, lang) + "##light").c_str(),
+                              ImGuiTreeNodeFlags_DefaultOpen)) {
             if (l.directional)
                 ImGui::DragFloat3(widget(lang, "lab.direction").c_str(),
                                   glm::value_ptr(l.direction), 0.01f);

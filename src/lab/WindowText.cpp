@@ -79,6 +79,12 @@ std::vector<std::pair<std::string, std::string>> keyHelp(Language l) {
     return out;
 }
 
+std::string lightTitle(std::size_t index, const Light& light, Language l) {
+    return message("lab.light", l, {std::to_string(index)}) +
+           (light.directional ? std::string(" (") + messageText("lab.directional", l) + ")" : "") +
+           " [" + shownName(l, format(light.space)) + "]";
+}
+
 std::vector<std::string> objectNames(const Scene& scene) {
     std::vector<std::string> names;
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {

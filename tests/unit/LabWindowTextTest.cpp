@@ -121,3 +121,12 @@ TEST(LabWindowText, ObjectsAreNamedByNumberAndPrimitiveOrFile) {
     EXPECT_EQ(names[0], "0: " + std::string(primitiveInfo(*s.objects[0].spec.primitive).name));
     EXPECT_EQ(names[1], "1: bunny.obj");
 }
+
+TEST(LabWindowText, ALightsHeadingSaysItsNumberKindAndSpace) {
+    Light l;
+    l.space = Space::Eye;
+    EXPECT_EQ(lab::lightTitle(2, l, Language::Catalan), "focus 2 [ull (SCO)]");
+    l.directional = true;
+    l.space = Space::World;
+    EXPECT_EQ(lab::lightTitle(0, l, Language::English), "light 0 (directional) [world (SCA)]");
+}

@@ -46,6 +46,9 @@ struct FrameRate {
 /// what it does, in `language`.
 std::vector<std::pair<std::string, std::string>> keyHelp(Language language);
 
+/// A light's heading in the panel: "light 0 (directional) [eye (SCO)]", in `language`.
+std::string lightTitle(std::size_t index, const Light& light, Language language);
+
 /// "0: sphere", "1: bunny.obj": each object of the scene as the panel's list names it.
 std::vector<std::string> objectNames(const Scene& scene);
 
