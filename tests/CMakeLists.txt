@@ -78,12 +78,13 @@ llum_add_test(IoTest unit/ModelImportTest.cpp unit/ObjExportTest.cpp unit/ImageT
   unit/RealModelsTest.cpp
   unit/HostileInputTest.cpp
   unit/OwnReadersTest.cpp
-  unit/SubprocessTest.cpp
+  unit/SubprocessTest.cpp unit/IoProgressTest.cpp
   LAYERS llum_io_private llum_scene llum_soft)
 llum_add_test(LightingTest unit/LightingTest.cpp LAYERS llum_core)
 llum_add_test(LabTest unit/LabTest.cpp unit/LabSplitTest.cpp unit/LabEditsTest.cpp unit/LabInspectTest.cpp unit/GlslEsTest.cpp unit/LoopGuardTest.cpp
   unit/LabSessionTest.cpp unit/LabTraceViewTest.cpp
-  unit/LabPictureClicksTest.cpp unit/LabControlsTest.cpp
+  unit/LabPictureClicksTest.cpp unit/LabControlsTest.cpp unit/LabWindowTextTest.cpp
+  unit/LabVectorLabelsTest.cpp unit/LabSceneSyncTest.cpp
   LAYERS llum_lab llum_scene)
 llum_add_test(SoftTest unit/SoftRasteriserTest.cpp unit/ImageCompareTest.cpp unit/ExplainTest.cpp
   LAYERS llum_soft_private)
@@ -98,15 +99,17 @@ if(LLUM_WITH_GL)
   llum_add_test(CheckTest unit/CheckInterfaceTest.cpp unit/CheckReportJsonTest.cpp
     unit/CheckUseMappingTest.cpp unit/MoodleSubmissionsTest.cpp
     unit/RubricTest.cpp unit/SimilarityTest.cpp unit/PairOrderTest.cpp unit/BatchHtmlTest.cpp
-    unit/CheckUninitialisedTest.cpp unit/StudentToolsTest.cpp
+    unit/CheckUninitialisedTest.cpp unit/StudentToolsTest.cpp unit/StudentSideTest.cpp
     LAYERS llum_check_private)
   llum_add_test(LectureTest unit/LectureTest.cpp unit/RatioIntervalTest.cpp unit/BenchTest.cpp
+    unit/BenchSweepTest.cpp
     LAYERS llum_lecture)
   llum_add_test(GlslTest unit/GlslReadingTest.cpp unit/GlslInstrumentTest.cpp LAYERS llum_glsl)
 
   # A context (llvmpipe in CI).
   llum_add_test(RendererGLTest gl/GlObjectsGLTest.cpp gl/GlRendererGLTest.cpp
     gl/UniformMaterialGLTest.cpp gl/ExactCullingGLTest.cpp gl/DeferredLightingGLTest.cpp gl/WorkCountersGLTest.cpp
+    gl/ImageBlitGLTest.cpp
     gl/GlTestUtil.cpp
     LAYERS llum_gl llum_io llum_scene llum_soft)
   llum_add_test(CrossCheckGLTest gl/CrossCheckGLTest.cpp gl/GlTestUtil.cpp
@@ -165,8 +168,9 @@ if(LLUM_BUILD_VIEWER)
                   $<TARGET_FILE:${name}> --gtest_filter=${case})
         # COST: started first (ctest runs the costliest first), so no window test is left to
         # run alone at the end. RESOURCE_LOCK: one binary's cases run one at a time (beside
-        # the other tiers' tests), as the whole binary did: the "yours" view's student program
-        # has wall-clock limits of its own (2 s a frame) that two windows at once can miss.
+        # the other tiers' tests), as the whole binary did: two windows at once would halve the
+        # CPU each gets (the student's program's limits are CPU time, 2 s a frame, but a
+        # script's waits and the hot-reload latency are the clock's).
         set_tests_properties(${name}.${case} PROPERTIES ENVIRONMENT "${LLUM_TEST_ENV}"
           COST 100 RESOURCE_LOCK ${name})
         math(EXPR display "${display} + 1")
