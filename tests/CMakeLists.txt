@@ -99,7 +99,7 @@ if(LLUM_WITH_GL)
     unit/CheckUseMappingTest.cpp unit/MoodleSubmissionsTest.cpp
     unit/RubricTest.cpp unit/SimilarityTest.cpp unit/PairOrderTest.cpp unit/BatchHtmlTest.cpp
     unit/CheckUninitialisedTest.cpp unit/StudentToolsTest.cpp
-    LAYERS llum_check_private)
+    LAYERS llum_check_private llum_io) # llum_io: StudentTools.h includes Subprocess.h
   llum_add_test(LectureTest unit/LectureTest.cpp unit/RatioIntervalTest.cpp unit/BenchTest.cpp
     LAYERS llum_lecture)
   llum_add_test(GlslTest unit/GlslReadingTest.cpp unit/GlslInstrumentTest.cpp LAYERS llum_glsl)
@@ -119,6 +119,7 @@ if(LLUM_WITH_GL)
   llum_add_test(CheckServerGLTest check/CheckServerGLTest.cpp LAYERS llum_check llum_gl)
   # llum check reading the program (its children make the contexts).
   llum_add_test(CheckProgramGLTest check/CheckProgramGLTest.cpp check/CheckProgramPairsGLTest.cpp
+    check/CheckEachLightGLTest.cpp
     LAYERS llum_check)
   # The trace: the student's values at a pixel, checked against the drawn pixel bit for bit.
   llum_add_test(TraceGLTest check/TraceGLTest.cpp

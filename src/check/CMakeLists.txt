@@ -38,6 +38,7 @@ llum_add_layer(llum_check
   Uninitialised.cpp
   TraceReport.cpp
   ProgramJudge.cpp
+  EachLight.cpp
   ProgramConstants.cpp
   Hostile.cpp
   Submissions.cpp

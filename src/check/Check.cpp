@@ -626,10 +626,24 @@ CheckReport runProbes(const ProgramSource& student, const CheckOptions& options,
     // The program read: its traced values decide the mistakes, each at its line; the images'
     // nearest variant stays the witness where the program shows none.
     if (!timedOut) {
-        report.program = readProgram(student, roles, options, traceFixed(report, probes));
+        // Each light judged: the one llum maps here (the others' statements name nothing),
+        // then each other one on its own.
+        TraceFixed fixed = traceFixed(report, probes);
+        const std::vector<ExtraLight> extras = extraLights(roles, options);
+        std::vector<std::string> others;
+        for (const ExtraLight& x : extras)
+            others.insert(others.end(), {x.colour, x.position});
+        if (!extras.empty())
+            fixed.otherLines =
+                otherLightLines(student.vertex.front().second, student.fragment.front().second,
+                                lightUniforms(roles), others);
+        report.program = readProgram(student, roles, options, fixed);
+        if (report.program.read)
+            judgeExtraLights(student, extras, options, fixed, report);
         const ProgramReading& pr = report.program;
         // The mistakes the reading checks; the images' others stay, as their witness.
         static const std::vector<std::string> checked = {"light-not-in-eye-space",
+                                                         "light-already-in-eye-space",
                                                          "light-as-direction",
                                                          "light-w-zero",
                                                          "light-times-model",

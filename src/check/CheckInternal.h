@@ -290,9 +290,39 @@ struct TraceFixed {
     glm::vec3 color{0.0f};
     bool ambient = false; ///< Ia is the program's own
     glm::vec3 ambientValue{0.0f};
+    /// The statements ("vertex"/"fragment", line) of the lights this reading does not judge
+    /// (switched off: judged in readings of their own): their values name nothing here.
+    std::set<std::pair<std::string, int>> otherLines;
 };
 ProgramReading readProgram(const ProgramSource& student, const Interface& roles,
                            const CheckOptions& options, const TraceFixed& fixed = {});
+
+/// A light beside the one llum maps whose colour the check switched off (EachLight.cpp).
+struct ExtraLight {
+    std::string colour;   ///< its colour uniform
+    std::string position; ///< its position uniform; empty: none (the light is at the camera)
+    LightSpace space = LightSpace::World; ///< the space it is judged in
+    std::string why;                      ///< how that space was chosen
+    bool camera = false;                  ///< no position uniform: judged at the eye
+};
+/// The lights switched off beside posFocus/If (a vec3 colour uniform at 0 that is not --set),
+/// each with its position uniform (the light-like leftover whose name, once pos/col is cut
+/// off, is the colour's; or the only one) and its space: the name's SCO/SCA, else the
+/// exercise's next light's kind, else SCA; with no position uniform a camera light.
+std::vector<ExtraLight> extraLights(const Interface& roles, const CheckOptions& options);
+/// The statements (file, line) the uniforms `others` reach and `judged` do not.
+std::set<std::pair<std::string, int>> otherLightLines(const std::string& vertexSource,
+                                                      const std::string& fragmentSource,
+                                                      const std::vector<std::string>& judged,
+                                                      const std::vector<std::string>& others);
+/// The uniforms of the light llum maps (If, posFocus).
+std::vector<std::string> lightUniforms(const Interface& roles);
+/// Each extra light read on its own (its colour as If, the first light's at 0); the mistakes
+/// of its own (none the first light's reading names at that line) added to report.program's
+/// diagnoses, "the light NAME: " before each, and a note per light.
+void judgeExtraLights(const ProgramSource& student, const std::vector<ExtraLight>& extras,
+                      const CheckOptions& options, const TraceFixed& mainFixed,
+                      CheckReport& report);
 
 /// Distance of the student's images to each variant's, and the diagnoses it supports.
 struct Nearest {

@@ -146,6 +146,8 @@ const char* mistakeText(const std::string& id) {
     static const std::map<std::string, const char*> texts = {
         {"light-not-in-eye-space", "the light's position is in SCA here: the reference's L uses "
                                    "view * posFocus (SCO)"},
+        {"light-already-in-eye-space", "the light is given in SCO (at the camera) and multiplied "
+                                       "by view again: the reference's L uses it as given"},
         {"light-as-direction", "the light's position is used as L: L must go from the point to "
                                "the light (posFocus - P, normalised)"},
         {"light-w-zero", "the light is transformed with w = 0 (a direction): view * vec4(posFocus, "
@@ -194,9 +196,10 @@ struct Evidence {
 // A mistake of L, N, v or R: the colour's terms are computed from it.
 bool isGeometryMistake(const std::string& id) {
     static const char* ids[] = {
-        "light-not-in-eye-space", "light-as-direction",     "light-w-zero",
-        "light-times-model",      "normal-not-transformed", "normal-matrix",
-        "view-wrong-sign",        "view-from-model-vertex", "reflect-wrong-sign"};
+        "light-not-in-eye-space",     "light-as-direction",     "light-w-zero",
+        "light-times-model",          "normal-not-transformed", "normal-matrix",
+        "light-already-in-eye-space", "view-wrong-sign",        "view-from-model-vertex",
+        "reflect-wrong-sign"};
     return std::find(std::begin(ids), std::end(ids), id) != std::end(ids);
 }
 
@@ -369,7 +372,7 @@ ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& ro
         auto look = [&](const StageTrace& s, const char* file) {
             std::map<std::pair<std::string, int>, bool> seen;
             for (const TracedValue& v : s.values) {
-                if (v.statement < 0)
+                if (v.statement < 0 || fixed.otherLines.count({file, v.line}))
                     continue;
                 const glsl::Statement& st = s.reading.statements[std::size_t(v.statement)];
                 // An ungated specular value that never reaches the colour (gated later on).
@@ -681,8 +684,11 @@ ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& ro
         std::vector<bool> apart(m.size()), hit(m.size());
         for (std::size_t i = 0; i < m.size(); ++i)
             apart[i] = !sameBytes(m[i].second, c.reference, 4);
-        bool found = false;
-        for (std::size_t i = 0; i < m.size(); ++i) // every one it equals (they may coincide)
+        // The colour right under the mistakes of L, N, v, R: evidence against each of the
+        // others (two that cancel out, no-ambient and ambient-per-light, explain nothing).
+        const bool right = sameBytes(c.traced, c.reference, 2);
+        bool found = right;
+        for (std::size_t i = 0; i < m.size() && !right; ++i) // every one it equals
             if (apart[i] && sameBytes(c.traced, m[i].second, 2))
                 found = hit[i] = true;
         for (std::size_t i = 0; i < m.size() && !found; ++i)

@@ -410,6 +410,10 @@ StudentRenderer::Frame StudentRenderer::bind(const Scene& scene, const Interface
         pos[std::size_t(i)] = space == LightSpace::World ? world : eye;
         color[std::size_t(i)] = scene.lights[std::size_t(i)].color;
     }
+    // An unused slot (its colour 0) sits where the first light is: a loop's values for it then
+    // equal that light's, and no quantity by chance (at the origin, L with w = 0 would be v).
+    for (int i = lights; i < slots && lights > 0; ++i)
+        pos[std::size_t(i)] = pos[0];
     if (const RoleBinding* b = roles.find("posFocus"); b && !b->numbered.empty()) {
         for (std::size_t i = 0; i < b->numbered.size(); ++i) {
             const GLint l = p.uniform(b->numbered[i]);

@@ -204,7 +204,7 @@ void addPoint(Quantities& q, const LightingExplanation& e, const Scene& scene,
 using Mistakes = std::vector<std::pair<std::string, std::pair<std::string, std::vector<float>>>>;
 
 void addMistakes(Mistakes& q, const LightingExplanation& e, const Scene& scene,
-                 const glm::mat4& view, const Model& model) {
+                 const glm::mat4& view, const Model& model, LightSpace space) {
     auto add = [&](const char* id, const std::string& what, const glm::vec3& v) {
         if (std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z))
             q.push_back({id, {what, v3(v)}});
@@ -224,6 +224,16 @@ void addMistakes(Mistakes& q, const LightingExplanation& e, const Scene& scene,
             glm::normalize(glm::mat3(view) * sca - P));
         add("light-times-model", "L" + n + " with the light multiplied by view * TG",
             glm::normalize(glm::vec3(view * model.transform * glm::vec4(sca, 1.0f)) - P));
+        // A light given in SCO (a camera light) needs no view: with it, it lands elsewhere.
+        if (space == LightSpace::Eye) {
+            const glm::vec3 twice(view * glm::vec4(sco, 1.0f));
+            add("light-already-in-eye-space",
+                "L" + n + " from the light's SCO position multiplied by view again",
+                glm::normalize(twice - P));
+            add("light-already-in-eye-space",
+                "L" + n + " (not normalised) from the light's SCO position multiplied by view",
+                twice - P);
+        }
         const LightTerms& t = e.lights[i].terms;
         add("reflect-wrong-sign", "R" + n + " = reflect(L, N) (the sign of L)",
             glm::reflect(t.L, e.normal));
@@ -574,7 +584,7 @@ PixelTrace Tracer::trace(const Scene& scene, int x, int y) {
         addPoint(fq, pe.fragment, scene, view, proj, &pe.interpolatedNormal);
         Mistakes mq;
         addMistakes(mq, pe.fragment, scene, view,
-                    modelAt(pe.object, pe.vertices, pe.perspectiveWeights));
+                    modelAt(pe.object, pe.vertices, pe.perspectiveWeights), m.space);
         for (TracedValue& v : t.fragment.values) {
             name(v, fq);
             nameMistake(v, mq);
@@ -597,7 +607,7 @@ PixelTrace Tracer::trace(const Scene& scene, int x, int y) {
                     glm::vec3 corner(0.0f);
                     corner[e] = 1.0f;
                     addMistakes(mq, ve.vertexLighting[std::size_t(e)], scene, view,
-                                modelAt(ve.object, ve.vertices, corner));
+                                modelAt(ve.object, ve.vertices, corner), m.space);
                     for (TracedValue& v : t.vertex[std::size_t(k)].values) {
                         name(v, vq);
                         nameMistake(v, mq);

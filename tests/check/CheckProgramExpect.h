@@ -35,10 +35,11 @@ struct Expected {
 };
 
 inline void expectProgram(const std::string& name, const std::string& stage,
-                          const std::vector<Expected>& mistakes) {
+                          const std::vector<Expected>& mistakes,
+                          const CheckOptions& options = CheckOptions{}) {
     SCOPED_TRACE(name);
     const CheckReport r =
-        checkShaders(dir(name) / "student.vert", dir(name) / "student.frag", CheckOptions{});
+        checkShaders(dir(name) / "student.vert", dir(name) / "student.frag", options);
     ASSERT_TRUE(r.compiled) << r.compileError;
     EXPECT_TRUE(r.program.read) << (r.program.notes.empty() ? "" : r.program.notes[0]);
     EXPECT_EQ(r.program.stage, stage);
