@@ -663,8 +663,8 @@ ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& ro
                  std::to_string(e.k.size()) + (e.file == "vertex" ? " vertices)" : " pixels)"),
              e.file, e.line});
     }
-    uninitialisedReads(tracer.vertexReading(), "vertex", out.diagnoses);
-    uninitialisedReads(fs, "fragment", out.diagnoses);
+    uninitialisedReads(tracer.vertexReading(), "vertex", out.diagnoses, pair.vertexText);
+    uninitialisedReads(fs, "fragment", out.diagnoses, pair.fragmentText);
     // The colour's terms: at the output's last assignment, per fragment only (a per-vertex
     // colour misses the highlight anyway: its colour is no evidence of a missing term).
     // Each pixel's colour: one mistake's colour, or two at once (their differences from the

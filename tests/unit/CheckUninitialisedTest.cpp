@@ -27,7 +27,7 @@ std::vector<int> flagged(const std::string& body) {
     const glsl::StageReading r = glsl::readStage(glsl::Stage::Fragment, text, "student.frag");
     EXPECT_TRUE(r.read) << (r.notes.empty() ? "" : r.notes[0]);
     std::vector<Diagnosis> out;
-    check::uninitialisedReads(r, "fragment", out);
+    check::uninitialisedReads(r, "fragment", out, text);
     std::vector<int> lines;
     for (const Diagnosis& d : out) {
         EXPECT_EQ(d.id, "uninitialised-variable") << d.text;
@@ -90,4 +90,86 @@ TEST(CheckUninitialised, AValueGivenInALoopThatMayNotRunIsNamed) {
                       "        cap = colFocus;\n"                   // 13
                       "    FragColor = vec4(llums + cap, 1.0);\n"), // 14
               (std::vector<int>{14, 14}));
+}
+
+TEST(CheckUninitialised, AnIfElseOnTheLoopsFirstTurnGivesTheValue) {
+    // The first turn (i = 0) takes the side that assigns; the turns after add to it.
+    EXPECT_EQ(flagged("    vec3 color;\n"                      // 8
+                      "    for (int i = 0; i < 2; i++) {\n"    // 9
+                      "        if (i == 0)\n"                  // 10
+                      "            color = colFocus;\n"        // 11
+                      "        else\n"                         // 12
+                      "            color += colFocus * 0.5;\n" // 13
+                      "    }\n"                                // 14
+                      "    FragColor = vec4(color, 1.0);\n"),  // 15
+              std::vector<int>{});
+}
+
+TEST(CheckUninitialised, AnIfElseWhoseFirstTurnReadsFirstIsNamed) {
+    // The first turn (i = 0) takes the side that adds: nothing there yet.
+    EXPECT_EQ(flagged("    vec3 color;\n"                      // 8
+                      "    for (int i = 0; i < 2; i++) {\n"    // 9
+                      "        if (i > 0)\n"                   // 10
+                      "            color = colFocus;\n"        // 11
+                      "        else\n"                         // 12
+                      "            color += colFocus * 0.5;\n" // 13
+                      "    }\n"                                // 14
+                      "    FragColor = vec4(color, 1.0);\n"),  // 15
+              std::vector<int>{13});
+}
+
+TEST(CheckUninitialised, AnIfElseInALoopThatMayNotRunIsNamedAfterIt) {
+    // Right inside the loop, but numFocus may be 0: the read after it is named.
+    EXPECT_EQ(flagged("    vec3 color;\n"                          // 8
+                      "    for (int i = 0; i < numFocus; i++) {\n" // 9
+                      "        if (i == 0)\n"                      // 10
+                      "            color = colFocus;\n"            // 11
+                      "        else\n"                             // 12
+                      "            color += colFocus * 0.5;\n"     // 13
+                      "    }\n"                                    // 14
+                      "    FragColor = vec4(color, 1.0);\n"),      // 15
+              std::vector<int>{15});
+}
+
+TEST(CheckUninitialised, ASwitchWithADefaultThatGivesTheValueInEveryCaseIsNoMistake) {
+    EXPECT_EQ(flagged("    vec3 color;\n"
+                      "    switch (numFocus) {\n"
+                      "    case 0:\n"
+                      "        color = vec3(0.0);\n"
+                      "        break;\n"
+                      "    case 1:\n"
+                      "    case 2:\n"
+                      "        color = colFocus;\n"
+                      "        break;\n"
+                      "    default:\n"
+                      "        if (N.z > 0.0)\n"
+                      "            color = colFocus * 2.0;\n"
+                      "        else\n"
+                      "            color = vec3(1.0);\n"
+                      "    }\n"
+                      "    FragColor = vec4(color, 1.0);\n"),
+              std::vector<int>{});
+}
+
+TEST(CheckUninitialised, ASwitchThatMissesAPathIsNamedWhereItIsRead) {
+    // No default (numFocus = 5 takes no case); a case that breaks before assigning; a case
+    // that falls through into one that adds.
+    EXPECT_EQ(flagged("    vec3 a;\n"                             // 8
+                      "    switch (numFocus) {\n"                 // 9
+                      "    case 0: a = vec3(0.0); break;\n"       // 10
+                      "    case 1: a = colFocus; break;\n"        // 11
+                      "    }\n"                                   // 12
+                      "    vec3 b;\n"                             // 13
+                      "    switch (numFocus) {\n"                 // 14
+                      "    case 0: break;\n"                      // 15
+                      "    default: b = colFocus;\n"              // 16
+                      "    }\n"                                   // 17
+                      "    vec3 c;\n"                             // 18
+                      "    switch (numFocus) {\n"                 // 19
+                      "    case 0: c = colFocus;\n"               // 20
+                      "    case 1: c += colFocus; break;\n"       // 21
+                      "    default: c = vec3(0.0);\n"             // 22
+                      "    }\n"                                   // 23
+                      "    FragColor = vec4(a + b + c, 1.0);\n"), // 24
+              (std::vector<int>{21, 24, 24}));
 }
