@@ -1,7 +1,8 @@
 // The confusion matrix of `llum check` over the labelled pairs of tests/data (labels.json: each
 // pair's verdict and mistakes as its test expects them): each pair checked as `llum check VS
-// FS` does, its ids (besides the stage, confidence >= 0.5) against the expected ones, written
-// as docs/check-confusion.md. Exit 1 when a pair's verdict or ids differ from its labels.
+// FS` does (with `--exercise exercise.json` where the pair's folder has one), its ids (besides the
+// stage, confidence >= 0.5) against the expected ones, written as docs/check-confusion.md. Exit 1
+// when a pair's verdict or ids differ from its labels.
 //   llum_confusion [OUT.md]
 #include "llum/check/Check.h"
 
@@ -57,9 +58,13 @@ int main(int argc, char** argv) {
         for (const auto& id : p.at("ids"))
             r.expected.insert(id.get<std::string>());
         const std::string dir = DATA + "/" + r.pair;
+        // A pair with an exercise.json is checked against that exercise (--exercise).
+        llum::check::CheckOptions options;
+        if (std::ifstream(dir + "/exercise.json"))
+            options.exercise = llum::check::readExerciseFile(dir + "/exercise.json");
         const auto start = std::chrono::steady_clock::now();
-        const llum::check::CheckReport report = llum::check::checkShaders(
-            dir + "/student.vert", dir + "/student.frag", llum::check::CheckOptions{});
+        const llum::check::CheckReport report =
+            llum::check::checkShaders(dir + "/student.vert", dir + "/student.frag", options);
         r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         r.verdict = llum::check::verdict(report);
         for (const llum::check::Diagnosis& d : report.diagnoses) {
@@ -109,7 +114,8 @@ int main(int argc, char** argv) {
          "tests/data/labels.json:\n"
       << "each labelled pair of the tests (a verdict and the mistakes its test expects) checked "
          "as\n"
-      << "`llum check VS FS` does; its ids are the diagnoses besides the stage, at confidence 0.5\n"
+      << "`llum check VS FS` does (with `--exercise` the pair's exercise.json where its folder\n"
+      << "has one); its ids are the diagnoses besides the stage, at confidence 0.5\n"
       << "or more. Run " << when << " on llvmpipe, load average " << load << ".\n\n"
       << "## Each pair\n\n| pair | verdict (expected) | expected ids | llum's ids | s | |\n"
       << "| --- | --- | --- | --- | --- | --- |\n";

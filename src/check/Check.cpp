@@ -643,7 +643,6 @@ CheckReport runProbes(const ProgramSource& student, const CheckOptions& options,
         const ProgramReading& pr = report.program;
         // The mistakes the reading checks; the images' others stay, as their witness.
         static const std::vector<std::string> checked = {"light-not-in-eye-space",
-                                                         "light-already-in-eye-space",
                                                          "light-as-direction",
                                                          "light-w-zero",
                                                          "light-times-model",

@@ -220,6 +220,11 @@ void judgeExtraLights(const ProgramSource& student, const std::vector<ExtraLight
         }
         int named = 0;
         for (Diagnosis d : r.diagnoses) {
+            // The ambient term is no light's: judged in the first reading (here the first
+            // light's code still adds it, under its colour 0: Lambert() + Phong() would read
+            // as ambient once per light).
+            if (d.id == "no-ambient" || d.id == "ambient-without-ka" || d.id == "ambient-per-light")
+                continue;
             const bool again =
                 std::any_of(report.program.diagnoses.begin(), report.program.diagnoses.end(),
                             [&](const Diagnosis& m) {

@@ -766,6 +766,11 @@ ProgramReading judge(Tracer& tracer, const ShaderPair& pair, const Interface& ro
     if (!coloursKnown)
         out.notes.push_back("the light's colour or the ambient light is not a uniform llum "
                             "knows: the terms of the colour are not checked from the program");
+    // A light given in SCO multiplied by view again is the light in the wrong space, as the
+    // images' variant names it (the colours above were judged under its own vectors' id).
+    for (Diagnosis& d : out.diagnoses)
+        if (d.id == "light-already-in-eye-space")
+            d.id = "light-not-in-eye-space";
     (void)pair;
     return out;
 }

@@ -38,16 +38,16 @@ TEST(CheckEachLightGL, AMistakeOnlyInTheCameraLightIsNamedAtItsLine) {
     // posFocusCam is given in SCO (the exercise's camera light): view * it is wrong, and only
     // that light's term shows it; the scene light is right.
     const std::string name = "focus-camera-amb-view";
-    expectProgram(name, "per-fragment",
-                  {{"light-already-in-eye-space", "fragment",
-                    "vec3 Lcam = normalize(camSCO.xyz - vertSCO);"}},
-                  withExercise(name));
+    expectProgram(
+        name, "per-fragment",
+        {{"light-not-in-eye-space", "fragment", "vec3 Lcam = normalize(camSCO.xyz - vertSCO);"}},
+        withExercise(name));
     const CheckReport r = run(name, withExercise(name));
     EXPECT_TRUE(hasNoteWith(r, "the light colFocusCam (a camera light, given in SCO",
                             "1 mistake of its own"))
         << formatText(r);
     const auto d = std::find_if(r.diagnoses.begin(), r.diagnoses.end(), [](const Diagnosis& x) {
-        return x.id == "light-already-in-eye-space";
+        return x.id == "light-not-in-eye-space";
     });
     ASSERT_NE(d, r.diagnoses.end()) << formatText(r);
     EXPECT_EQ(d->text.rfind("the light colFocusCam: frag:", 0), 0u) << d->text;
