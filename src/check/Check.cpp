@@ -13,7 +13,9 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <memory>
@@ -404,6 +406,27 @@ CheckReport checkShaders(const fs::path& vertexFile, const fs::path& fragmentFil
 
 namespace {
 
+// Where a check's time goes, each stage's wall time, printed to stderr at the end of the
+// probes when LLUM_CHECK_TIMES is set (bench/check-times.sh).
+class StageTimes {
+  public:
+    void mark(const char* stage) {
+        const auto now = std::chrono::steady_clock::now();
+        text_ += std::string(text_.empty() ? "" : ", ") + stage + " " +
+                 std::to_string(std::chrono::duration<double>(now - last_).count()).substr(0, 5) +
+                 " s";
+        last_ = now;
+    }
+    ~StageTimes() {
+        if (std::getenv("LLUM_CHECK_TIMES"))
+            std::fprintf(stderr, "llum check: times: %s\n", text_.c_str());
+    }
+
+  private:
+    std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+    std::string text_;
+};
+
 // What the probes draw where the program fixes it itself, for the trace probe.
 TraceFixed traceFixed(const CheckReport& report, const std::vector<Probe>& probes) {
     TraceFixed f;
@@ -439,7 +462,9 @@ CheckReport runProbes(const ProgramSource& student, const CheckOptions& options,
         for (Probe& p : probes)
             applyView(p.scene.camera, moved);
     }
+    StageTimes times;
     fitFixed(student, roles, options, probes, report);
+    times.mark("calibration");
     std::vector<int> run;
     for (std::size_t i = 0; i < probes.size(); ++i) {
         ProbeResult r;
@@ -489,6 +514,7 @@ CheckReport runProbes(const ProgramSource& student, const CheckOptions& options,
                  {}};
     job.maxTimeouts = 1; // a loop on one probe is the verdict "error": no need to wait out all
     const ChildOutcome mine = runInChildren(job, options.timeoutSeconds);
+    times.mark("student's probes");
     // The program compiled in introspection: a setup that fails now is the machine (a compile
     // over the time limit under load) or the driver, not a verdict on the student.
     if (!mine.setupError.empty())
@@ -506,6 +532,7 @@ CheckReport runProbes(const ProgramSource& student, const CheckOptions& options,
 
     std::vector<Variant> variants = makeVariants(roles.lightSlots());
     References refs = renderReferences(probes, run, variants, options);
+    times.mark("references and variants");
     Nearest nearest = diagnose(variants, refs.variants, studentImages);
     // Peeling: while the nearest variant leaves a difference, the nearest of each stage is
     // tried with one more mistake; one that brings the student nearer by a clear margin is
@@ -568,6 +595,7 @@ CheckReport runProbes(const ProgramSource& student, const CheckOptions& options,
                 std::fill(o.mesh.specular.begin(), o.mesh.specular.end(), glm::vec3(0.0f));
         featureRun.push_back(p);
     }
+    times.mark("peeling");
     const References featureless =
         featureRun.empty() ? References{} : renderReferences(without, featureRun, {}, options);
 
@@ -637,9 +665,13 @@ CheckReport runProbes(const ProgramSource& student, const CheckOptions& options,
             fixed.otherLines =
                 otherLightLines(student.vertex.front().second, student.fragment.front().second,
                                 lightUniforms(roles), others);
+        times.mark("features");
         report.program = readProgram(student, roles, options, fixed);
-        if (report.program.read)
+        times.mark("reading");
+        if (report.program.read && !extras.empty()) {
             judgeExtraLights(student, extras, options, fixed, report);
+            times.mark("extra lights");
+        }
         const ProgramReading& pr = report.program;
         // The mistakes the reading checks; the images' others stay, as their witness.
         static const std::vector<std::string> checked = {"light-not-in-eye-space",

@@ -304,6 +304,7 @@ struct ExtraLight {
     LightSpace space = LightSpace::World; ///< the space it is judged in
     std::string why;                      ///< how that space was chosen
     bool camera = false;                  ///< no position uniform: judged at the eye
+    bool judged = true; ///< false: no position found and nothing says it is a camera light
 };
 /// The lights switched off beside posFocus/If (a vec3 colour uniform at 0 that is not --set),
 /// each with its position uniform (the light-like leftover whose name, once pos/col is cut

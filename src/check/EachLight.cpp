@@ -81,10 +81,17 @@ std::vector<ExtraLight> extraLights(const Interface& roles, const CheckOptions& 
     if (!colour || colour->variable.size > 1 || (position && position->variable.size > 1))
         return out; // an array's lights are drawn together: none is off
     // The colours switchOffExtraLights set to 0 (a leftover's neutral value is 1).
-    std::vector<std::string> positions;
+    std::vector<std::string> positions, cameraNamed;
     for (const UniformValue& u : roles.values) {
         if (u.scenePosition)
             positions.push_back(u.name);
+        // A light's position named for the camera too (posFocusCam: given the eye's position
+        // as an observer's would be): only by its name's match with a colour's.
+        const std::string n = lower(u.name);
+        if (u.sceneEye &&
+            (n.find("foc") != std::string::npos || n.find("light") != std::string::npos ||
+             n.find("llum") != std::string::npos || n.find("luz") != std::string::npos))
+            cameraNamed.push_back(u.name);
         if (!u.fromSet && !u.scenePosition && !u.sceneEye && u.type == 0x8B51 && allZero(u.value))
             out.push_back({u.name, "", LightSpace::World, ""});
     }
@@ -103,19 +110,28 @@ std::vector<ExtraLight> extraLights(const Interface& roles, const CheckOptions& 
         return k;
     };
     for (ExtraLight& x : out) {
-        for (const std::string& p : positions)
-            if (residue(p) == residue(x.colour))
-                x.position = p;
+        for (const auto* list : {&positions, &cameraNamed})
+            for (const std::string& p : *list)
+                if (residue(p) == residue(x.colour))
+                    x.position = p;
         if (x.position.empty() && out.size() == 1 && positions.size() == 1)
             x.position = positions.front();
         if (x.position.empty()) {
-            // No uniform for its position: the program computes its L from the point alone, a
-            // light at the eye.
+            // No uniform for its position: a camera light (its L from the point alone) where
+            // the exercise has a camera light left for it or its name says so; any other
+            // (a car's headlights, constants moved by a matrix) is not judged on its own.
+            const std::string n = lower(x.colour);
+            const bool named = n.find("cam") != std::string::npos ||
+                               n.find("obs") != std::string::npos ||
+                               n.find("eye") != std::string::npos;
+            const bool asked = !takeKind("camera").empty();
             x.space = LightSpace::Eye;
             x.camera = true;
-            x.why = takeKind("camera").empty()
-                        ? "no uniform gives its position: taken as a light at the camera"
-                        : "no uniform gives its position: the exercise's camera light";
+            x.judged = named || asked;
+            x.why = asked   ? "no uniform gives its position: the exercise's camera light"
+                    : named ? "no uniform gives its position, its name says camera: at the eye"
+                            : "no uniform gives its position, and neither its name nor the "
+                              "exercise says it is a camera light";
             continue;
         }
         const std::string n = lower(x.position);
@@ -124,7 +140,9 @@ std::vector<ExtraLight> extraLights(const Interface& roles, const CheckOptions& 
         const std::string kind = takeKind(saysSco ? "camera" : saysSca ? "scene" : "");
         x.space = saysSco || (!saysSca && kind == "camera") ? LightSpace::Eye : LightSpace::World;
         x.why = saysSco || saysSca ? "its name says " + std::string(saysSco ? "SCO" : "SCA")
-                : kind.empty()     ? std::string("the exercise names no other light: in SCA")
+                : kind.empty()     ? std::string(options.exercise.given
+                                                     ? "the exercise names no other light: in SCA"
+                                                     : "no --exercise: in SCA")
                                    : "the exercise's " + kind + " light";
     }
     return out;
@@ -170,6 +188,12 @@ void judgeExtraLights(const ProgramSource& student, const std::vector<ExtraLight
     const std::string& fs = student.fragment.front().second;
     const std::vector<std::string> mainLight = lightUniforms(roles);
     for (const ExtraLight& x : extras) {
+        if (!x.judged) {
+            report.program.notes.push_back(
+                "the light " + x.colour + " is not judged on its own (" + x.why +
+                "): an exercise file with a camera light for it (--exercise) judges it at the eye");
+            continue;
+        }
         CheckOptions o = options;
         o.names["If"] = baseName(x.colour);
         if (!x.position.empty())

@@ -86,3 +86,23 @@ TEST(CheckEachLightGL, ALightArrayLoopBodyMistakeIsNamed) {
     expectProgram("bucle-focus-w-zero", "per-fragment",
                   {{"light-w-zero", "fragment", "vec3 L = normalize(focus - vertSCO);"}});
 }
+
+TEST(CheckEachLightGL, ALightWithNoPositionAndNoCameraNameIsNotJudgedAtTheEye) {
+    // The car's headlights (constants moved by TGCotxe, one colour uniform for both) are no
+    // camera light: said, not judged as one.
+    const CheckReport r = run("fars-cotxe", CheckOptions{});
+    EXPECT_TRUE(hasNoteWith(r, "the light colFars is not judged on its own", "camera light"))
+        << formatText(r);
+    EXPECT_FALSE(hasNoteWith(r, "the light colFars (", "judged on its own")) << formatText(r);
+}
+
+TEST(CheckEachLightGL, ThreeNamedLightsAreEachJudged) {
+    const CheckReport r = run("tres-focus-noms", CheckOptions{});
+    EXPECT_TRUE(hasNoteWith(r, "the light colFocusLateral (a scene light, in SCA: no --exercise",
+                            "its position posFocusLateral) judged on its own, the others off: "
+                            "no mistake of its own"))
+        << formatText(r);
+    EXPECT_TRUE(hasNoteWith(r, "the light colFocusCamera (a camera light, given in SCO",
+                            "no mistake of its own"))
+        << formatText(r);
+}
