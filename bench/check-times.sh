@@ -23,7 +23,7 @@ for p in "${pairs[@]}"; do
   out=$(mktemp)
   /usr/bin/time -f '%e %U %S' -o "$out.time" env LLUM_CHECK_TIMES=1 \
     "$BUILD_DIR/llum" check "$p/student.vert" "$p/student.frag" "${exercise[@]}" > "$out" 2>&1 || true
-  read -r wall user sys < "$out.time"
+  read -r wall user sys < <(tail -1 "$out.time") # after "Command exited with ..." when it fails
   cpu=$(awk -v u="$user" -v s="$sys" 'BEGIN { print u + s }')
   printf '%-45s %6.2f s wall  %5.2f s cpu (user %.2f + sys %.2f)  %s\n' "$p" "$wall" "$cpu" \
     "$user" "$sys" "$(tail -1 "$out")"
