@@ -106,3 +106,18 @@ TEST(CheckEachLightGL, ThreeNamedLightsAreEachJudged) {
                             "no mistake of its own"))
         << formatText(r);
 }
+
+TEST(CheckEachLightGL, AMistakeOnlyInASecondSceneLightIsNamedAtItsLine) {
+    // Three named lights; the lateral scene light (posFocusLateral, in SCA) is used without
+    // view: named in its own reading, at its line; the images (the lateral light off) pass.
+    const std::string name = "focus-lateral-sense-view";
+    expectProgram(name, "per-fragment",
+                  {{"light-not-in-eye-space", "fragment",
+                    "vec3 Llat = normalize(posFocusLateral - vertSCO);"}});
+    const CheckReport r = run(name, CheckOptions{});
+    EXPECT_TRUE(
+        hasNoteWith(r, "the light colFocusLateral (a scene light, in SCA", "1 mistake of its own"))
+        << formatText(r);
+    EXPECT_TRUE(hasNoteWith(r, "the light colFocusCamera (a camera light", "no mistake of its own"))
+        << formatText(r);
+}
