@@ -122,6 +122,7 @@ if(LLUM_WITH_GL)
   llum_add_test(CheckServerGLTest check/CheckServerGLTest.cpp LAYERS llum_check llum_gl)
   # llum check reading the program (its children make the contexts).
   llum_add_test(CheckProgramGLTest check/CheckProgramGLTest.cpp check/CheckProgramPairsGLTest.cpp
+    check/CheckEachLightGLTest.cpp
     LAYERS llum_check)
   # The trace: the student's values at a pixel, checked against the drawn pixel bit for bit.
   llum_add_test(TraceGLTest check/TraceGLTest.cpp
