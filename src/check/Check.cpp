@@ -5,6 +5,7 @@
 #include "llum/check/StudentProgram.h"
 #include "llum/core/Error.h"
 #include "llum/core/ImageCompare.h"
+#include "llum/core/Names.h"
 #include "llum/gl/GlRenderer.h"
 #include "llum/io/Png.h"
 #include "llum/scene/SceneLoader.h"
@@ -114,7 +115,7 @@ References renderReferences(const std::vector<Probe>& probes, const std::vector<
     std::vector<std::pair<std::size_t, int>> todo; // (probe, what)
     std::vector<std::string> keys;
     ReferenceCache& cache = referenceCache();
-    const std::string space = options.lightSpace == LightSpace::Eye ? "eye" : "world";
+    const std::string space(format(options.lightSpace));
     for (int p : run) {
         const std::string scene = sceneKey(probes[std::size_t(p)].scene);
         for (int k = 0; k < perProbe; ++k) {
@@ -312,7 +313,7 @@ CheckReport checkSource(ProgramSource student, const CheckOptions& options, Chec
         report.notes.push_back("the light position's name " +
                                roles.find("posFocus")->variable.name + " says " +
                                roles.find("posFocus")->spaceHint + ": checked as --light-space " +
-                               (effective.lightSpace == LightSpace::Eye ? "eye" : "world"));
+                               std::string(format(effective.lightSpace)));
     // The exercise's first light: a camera light is given in SCO (--light-space eye), a scene
     // light in SCA, unless --light-space says.
     if (options.exercise.given && !options.exercise.lights.empty() && !options.lightSpaceGiven) {
@@ -321,8 +322,7 @@ CheckReport checkSource(ProgramSource student, const CheckOptions& options, Chec
         report.notes.push_back("the exercise " + options.exercise.file + " asks " +
                                options.exercise.stage + " lighting, its first light a " +
                                options.exercise.lights.front() + " light: checked as " +
-                               "--light-space " +
-                               (effective.lightSpace == LightSpace::Eye ? "eye" : "world"));
+                               "--light-space " + std::string(format(effective.lightSpace)));
     }
     report.lightSpace = effective.lightSpace;
     report = runProbes(student, effective, std::move(report));
