@@ -78,12 +78,13 @@ llum_add_test(IoTest unit/ModelImportTest.cpp unit/ObjExportTest.cpp unit/ImageT
   unit/RealModelsTest.cpp
   unit/HostileInputTest.cpp
   unit/OwnReadersTest.cpp
-  unit/SubprocessTest.cpp
+  unit/SubprocessTest.cpp unit/IoProgressTest.cpp
   LAYERS llum_io_private llum_scene llum_soft)
 llum_add_test(LightingTest unit/LightingTest.cpp LAYERS llum_core)
 llum_add_test(LabTest unit/LabTest.cpp unit/LabSplitTest.cpp unit/LabEditsTest.cpp unit/LabInspectTest.cpp
   unit/LabSessionTest.cpp unit/LabTraceViewTest.cpp
-  unit/LabPictureClicksTest.cpp
+  unit/LabPictureClicksTest.cpp unit/LabControlsTest.cpp unit/LabWindowTextTest.cpp
+  unit/LabVectorLabelsTest.cpp unit/LabSceneSyncTest.cpp
   LAYERS llum_lab llum_scene)
 llum_add_test(SoftTest unit/SoftRasteriserTest.cpp unit/ImageCompareTest.cpp unit/ExplainTest.cpp
   LAYERS llum_soft_private)
@@ -98,9 +99,11 @@ if(LLUM_WITH_GL)
   llum_add_test(CheckTest unit/CheckInterfaceTest.cpp unit/CheckReportJsonTest.cpp
     unit/CheckUseMappingTest.cpp unit/MoodleSubmissionsTest.cpp
     unit/RubricTest.cpp unit/SimilarityTest.cpp unit/PairOrderTest.cpp unit/BatchHtmlTest.cpp
-    unit/CheckUninitialisedTest.cpp unit/StudentToolsTest.cpp unit/BindingNotesTest.cpp
-    LAYERS llum_check_private llum_io) # llum_io: StudentTools.h's Subprocess.h
+    unit/CheckUninitialisedTest.cpp unit/StudentToolsTest.cpp unit/StudentSideTest.cpp
+    unit/BindingNotesTest.cpp
+    LAYERS llum_check_private)
   llum_add_test(LectureTest unit/LectureTest.cpp unit/RatioIntervalTest.cpp unit/BenchTest.cpp
+    unit/BenchSweepTest.cpp
     LAYERS llum_lecture)
   llum_add_test(GlslTest unit/GlslReadingTest.cpp unit/GlslInstrumentTest.cpp unit/GlslEsTest.cpp
     unit/LoopGuardTest.cpp LAYERS llum_glsl)
@@ -108,7 +111,8 @@ if(LLUM_WITH_GL)
   # A context (llvmpipe in CI).
   llum_add_test(RendererGLTest gl/GlObjectsGLTest.cpp gl/GlRendererGLTest.cpp
     gl/UniformMaterialGLTest.cpp gl/ExactCullingGLTest.cpp gl/DeferredLightingGLTest.cpp gl/WorkCountersGLTest.cpp
-    gl/RenderTargetGLTest.cpp gl/GlTestUtil.cpp
+    gl/RenderTargetGLTest.cpp gl/ImageBlitGLTest.cpp
+    gl/GlTestUtil.cpp
     LAYERS llum_gl llum_io llum_scene llum_soft)
   llum_add_test(CrossCheckGLTest gl/CrossCheckGLTest.cpp gl/GlTestUtil.cpp
     LAYERS llum_gl llum_io llum_scene llum_soft)
@@ -120,6 +124,7 @@ if(LLUM_WITH_GL)
   llum_add_test(CheckServerGLTest check/CheckServerGLTest.cpp LAYERS llum_check llum_gl)
   # llum check reading the program (its children make the contexts).
   llum_add_test(CheckProgramGLTest check/CheckProgramGLTest.cpp check/CheckProgramPairsGLTest.cpp
+    check/CheckEachLightGLTest.cpp
     LAYERS llum_check)
   # The trace: the student's values at a pixel, checked against the drawn pixel bit for bit.
   llum_add_test(TraceGLTest check/TraceGLTest.cpp
@@ -133,8 +138,6 @@ if(LLUM_WITH_GL)
 endif()
 
 if(LLUM_BUILD_VIEWER)
-  llum_add_test(ViewerTest viewer/ViewerTest.cpp LAYERS llum_viewer)
-
   # A real window: each test case runs under an X server of its own (xvfb-run), so that ctest
   # can start a binary's cases first and run the other tests beside them, instead of one long
   # binary last and alone. The cases are read from the sources' TEST(Suite, Name) lines; each
@@ -168,8 +171,9 @@ if(LLUM_BUILD_VIEWER)
                   $<TARGET_FILE:${name}> --gtest_filter=${case})
         # COST: started first (ctest runs the costliest first), so no window test is left to
         # run alone at the end. RESOURCE_LOCK: one binary's cases run one at a time (beside
-        # the other tiers' tests), as the whole binary did: the "yours" view's student program
-        # has wall-clock limits of its own (2 s a frame) that two windows at once can miss.
+        # the other tiers' tests), as the whole binary did: two windows at once would halve the
+        # CPU each gets (the student's program's limits are CPU time, 2 s a frame, but a
+        # script's waits and the hot-reload latency are the clock's).
         set_tests_properties(${name}.${case} PROPERTIES ENVIRONMENT "${LLUM_TEST_ENV}"
           COST 100 RESOURCE_LOCK ${name})
         math(EXPR display "${display} + 1")

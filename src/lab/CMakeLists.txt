@@ -11,5 +11,9 @@ llum_add_layer(llum_lab
   Input.cpp
   TraceView.cpp
   PictureClicks.cpp
+  Controls.cpp
+  WindowText.cpp
+  VectorLabels.cpp
+  SceneSync.cpp
 )
-target_link_libraries(llum_lab PUBLIC llum_core llum_soft PRIVATE llum_scene)
+target_link_libraries(llum_lab PUBLIC llum_core llum_soft PRIVATE llum_scene nlohmann_json::nlohmann_json)
