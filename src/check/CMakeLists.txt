@@ -19,6 +19,7 @@ if(EMSCRIPTEN)
     Report.cpp
     Trace.cpp
     ColourFacts.cpp
+    EachLight.cpp
     Uninitialised.cpp
     TraceReport.cpp
     ProgramJudge.cpp
