@@ -104,6 +104,23 @@ test('an exercise: its solution passes, a pair of the other stage fails with wro
   await page.close();
 });
 
+// three-mistakes: both name specular-without-gate, the page at the `return` of Especular
+// (line 36), native at the colour in main (44); all else the same. infinite-loop: the page
+// caps its loop (256 turns), so on a quiet machine its probes draw within the limit and it
+// says fail (no stage read, wrong-formula) where native's loop runs until it is killed
+// (error, timeout); under load both say error.
+const KNOWN_DIFFERENCES = {
+  'three-mistakes': (a, b) => {
+    const moved = (d) => d.map((x) => x.replace(/^specular-without-gate fragment:(36|44)$/, 'specular-without-gate'));
+    return a.diagnoses.includes('specular-without-gate fragment:36') &&
+      b.diagnoses.includes('specular-without-gate fragment:44') &&
+      JSON.stringify({ ...a, diagnoses: moved(a.diagnoses) }) === JSON.stringify({ ...b, diagnoses: moved(b.diagnoses) });
+  },
+  'infinite-loop': (a, b) =>
+    JSON.stringify(b) === JSON.stringify({ verdict: 'error', compiled: true, stage: '', diagnoses: ['timeout'] }) &&
+    JSON.stringify(a) === JSON.stringify({ verdict: 'fail', compiled: true, stage: 'per-fragment', diagnoses: ['stage-unknown', 'wrong-formula'] }),
+};
+
 test('every pair of tests/data/check: the page\'s verdict, stage, ids and lines are native\'s', async () => {
   const { page } = await open();
   const pairs = readdirSync(DATA).filter((n) => existsSync(join(DATA, n, 'student.frag'))).sort();
@@ -133,6 +150,13 @@ test('every pair of tests/data/check: the page\'s verdict, stage, ids and lines 
       if (q) meanGap = Math.max(meanGap, Math.abs(p.mean_diff - q.mean_diff));
     }
     measured.pairs[name] = { ms, verdict: a.verdict, native: b.verdict, meanGap: Number(meanGap.toFixed(3)) };
+    // The two known disagreements (docs/web.md, "Where the page and native disagree"), each
+    // held to exactly what it is: any other difference, or a change in these, fails.
+    const known = KNOWN_DIFFERENCES[name];
+    if (known && JSON.stringify(a) !== JSON.stringify(b) && known(a, b)) {
+      measured.knownDifferences = [...(measured.knownDifferences ?? []), name];
+      continue;
+    }
     try {
       assert.deepEqual(a, b);
     } catch {
