@@ -19,13 +19,14 @@ foreach(target ModelImportFuzz ObjRoundTripFuzz PngReadFuzz PlyRoundTripFuzz Own
   add_dependencies(${target} llum_import) # model imports run llum-import
 endforeach()
 add_dependencies(SceneParserFuzz llum_import) # a scene's model files too
+# FuzzUtil.h, which every fuzzer but GlslReadFuzz includes, names llum_io's model import.
+target_link_libraries(SceneParserFuzz PRIVATE llum::llum_io)
 # llum's PLY/OFF/STL readers are private to llum_io (src/io/Readers.h): its private tier.
 target_link_libraries(OwnReadersFuzz PRIVATE llum_io_private)
 # The student's GLSL read and instrumented: llum_glsl alone (glslang).
 llum_add_fuzzer(GlslReadFuzz llum::llum_glsl)
 # The readers of a student's text and the batch's walker are private to llum_check
 # (src/check/CheckInternal.h).
-# (FuzzUtil.h, which every fuzzer but GlslReadFuzz includes, names llum_io's model import.)
 foreach(target CheckTextFuzz BatchWalkFuzz)
   llum_add_fuzzer(${target} llum_check_private)
   target_link_libraries(${target} PRIVATE llum_io)
